@@ -1,0 +1,106 @@
+"""Conversions between the named frames: pixel, conditioned pixel, normalised camera.
+
+Conventions are those of :mod:`sv3dvision.core`. Arrays of points have shape ``(N, 2)``
+(pixel or normalised) or ``(N, 3)`` (homogeneous).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+
+def homogeneous(xy: np.ndarray) -> np.ndarray:
+    """``(N, 2)`` -> ``(N, 3)`` by appending ones."""
+    xy = np.asarray(xy, dtype=float)
+    return np.concatenate([xy, np.ones(xy.shape[:-1] + (1,))], axis=-1)
+
+
+def intrinsic_matrix(f: float, cx: float, cy: float) -> np.ndarray:
+    """``K = [[f, 0, cx], [0, f, cy], [0, 0, 1]]``."""
+    return np.array([[f, 0.0, cx], [0.0, f, cy], [0.0, 0.0, 1.0]])
+
+
+def conditioning_matrix(width: int, height: int) -> np.ndarray:
+    """Similarity T taking pixels to *conditioned* coordinates: centred, scaled by half the
+    larger image side, so image points have coordinates of order 1.
+
+    Vanishing points and lines are estimated in this frame (a pseudo-calibrated Gaussian
+    sphere), which keeps the homogeneous algebra well conditioned whatever the image size.
+    """
+    s = 0.5 * max(width, height)
+    cx, cy = (width - 1) / 2.0, (height - 1) / 2.0
+    return np.array([[1.0 / s, 0.0, -cx / s], [0.0, 1.0 / s, -cy / s], [0.0, 0.0, 1.0]])
+
+
+def normalised_from_pixel(uv: np.ndarray, f: float, cx: float, cy: float) -> np.ndarray:
+    """Undistorted pixels ``(N, 2)`` -> normalised camera coordinates ``(N, 2)``."""
+    uv = np.asarray(uv, dtype=float)
+    return np.stack([(uv[..., 0] - cx) / f, (uv[..., 1] - cy) / f], axis=-1)
+
+
+def pixel_from_normalised(xy: np.ndarray, f: float, cx: float, cy: float) -> np.ndarray:
+    xy = np.asarray(xy, dtype=float)
+    return np.stack([f * xy[..., 0] + cx, f * xy[..., 1] + cy], axis=-1)
+
+
+def distort_normalised(xy: np.ndarray, k1: float, k2: float) -> np.ndarray:
+    """OpenCV radial model: ``x_d = x_n (1 + k1 r^2 + k2 r^4)``."""
+    xy = np.asarray(xy, dtype=float)
+    r2 = np.sum(xy * xy, axis=-1, keepdims=True)
+    return xy * (1.0 + k1 * r2 + k2 * r2 * r2)
+
+
+def undistort_normalised(xy_d: np.ndarray, k1: float, k2: float, iterations: int = 50) -> np.ndarray:
+    """Invert :func:`distort_normalised` by Newton's method on the radius.
+
+    The radial model maps radius ``r`` to ``r_d = r (1 + k1 r^2 + k2 r^4)``; the direction is
+    unchanged, so only the scalar radius is solved. Converges to ~1e-15 in a few steps for
+    the distortions of real lenses (the model must be monotonic over the image).
+    """
+    xy_d = np.asarray(xy_d, dtype=float)
+    if k1 == 0.0 and k2 == 0.0:
+        return xy_d.copy()
+    rd = np.sqrt(np.sum(xy_d * xy_d, axis=-1))
+    r = rd.copy()
+    for _ in range(iterations):
+        r2 = r * r
+        g = r * (1.0 + k1 * r2 + k2 * r2 * r2) - rd
+        dg = 1.0 + 3.0 * k1 * r2 + 5.0 * k2 * r2 * r2
+        step = g / np.where(np.abs(dg) < 1e-12, 1e-12, dg)
+        r = r - step
+        if np.all(np.abs(step) < 1e-15):
+            break
+    scale = np.where(rd > 0, r / np.where(rd > 0, rd, 1.0), 1.0)
+    return xy_d * scale[..., None]
+
+
+def undistort_pixels(uv_d: np.ndarray, f: float, cx: float, cy: float, k1: float, k2: float) -> np.ndarray:
+    """Distorted pixels (as in the photo) -> undistorted pixels, same K."""
+    if k1 == 0.0 and k2 == 0.0:
+        return np.asarray(uv_d, dtype=float).copy()
+    xn = undistort_normalised(normalised_from_pixel(uv_d, f, cx, cy), k1, k2)
+    return pixel_from_normalised(xn, f, cx, cy)
+
+
+def distort_pixels(uv: np.ndarray, f: float, cx: float, cy: float, k1: float, k2: float) -> np.ndarray:
+    """Undistorted pixels -> distorted pixels (where the point appears in the photo)."""
+    if k1 == 0.0 and k2 == 0.0:
+        return np.asarray(uv, dtype=float).copy()
+    xd = distort_normalised(normalised_from_pixel(uv, f, cx, cy), k1, k2)
+    return pixel_from_normalised(xd, f, cx, cy)
+
+
+def unit(v: np.ndarray) -> np.ndarray:
+    v = np.asarray(v, dtype=float)
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
+def tangent_basis(v: np.ndarray) -> np.ndarray:
+    """Orthonormal ``(3, 2)`` basis of the plane orthogonal to the unit 3-vector ``v``.
+
+    Used to perturb a point on the unit sphere with two parameters: ``unit(v + B @ d)``.
+    """
+    v = unit(v)
+    a = np.array([1.0, 0.0, 0.0]) if abs(v[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    b1 = unit(np.cross(v, a))
+    b2 = np.cross(v, b1)
+    return np.stack([b1, b2], axis=1)

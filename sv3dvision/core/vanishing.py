@@ -1,0 +1,269 @@
+"""Vanishing point of a group of image segments, with its covariance.
+
+Segments are arrays of shape ``(N, 4)``: ``(u1, v1, u2, v2)`` in *undistorted* pixels.
+
+The vanishing point (VP) is estimated on a pseudo-calibrated Gaussian sphere: pixels are
+first mapped by the conditioning similarity T (:func:`~sv3dvision.core.frames.conditioning_matrix`),
+where the VP is a unit 3-vector ``v``. A VP at infinity is simply ``v[2] == 0``, so no step
+divides by a small number.
+
+1. Linear start: each segment gives the homogeneous line ``l = p1 x p2``; the VP minimises
+   ``sum w_i (n_i . v)^2`` over unit ``v`` with ``n_i = l_i / |l_i|`` (smallest eigenvector;
+   weights by segment length).
+2. Refinement: Gauss–Newton on the *geometric* residual ``r_i`` = distance in pixels from an
+   endpoint to the line through the segment's midpoint and the VP. Iteratively reweighted
+   with the modified Danish M-estimator (:func:`danish_weight`) so that outliers fade out.
+3. Covariance: ``sigma0^2 (J^T W J)^-1`` on the two tangent parameters of ``v``; ``sigma0``
+   is the a-posteriori value when there are at least :data:`MIN_DOF_POSTERIORI` degrees of
+   freedom, else the a-priori residual σ of the segments.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .frames import conditioning_matrix, tangent_basis, unit
+from .problems import GeometryError
+
+MIN_DOF_POSTERIORI = 5
+DANISH_C = 2.5
+# |v[2]| / |v| below this in the conditioned frame: the VP is treated as at infinity
+# (more than ~1e9 half-image-widths away).
+INFINITY_EPS = 1e-9
+
+
+@dataclass
+class VanishingPoint:
+    """A vanishing point with its uncertainty.
+
+    Attributes
+    ----------
+    v : (3,) unit vector in the conditioned frame (the Gaussian-sphere point).
+    T : (3, 3) conditioning matrix of the image (pixel -> conditioned).
+    cov_tangent : (2, 2) covariance of the tangent parameters ``d`` in ``unit(v + B d)``.
+    residuals_px : (N,) geometric residual of each segment, pixels.
+    weights : (N,) final weights (length weight x robust weight), 0 for rejected segments.
+    inliers : (N,) bool, segments kept by the M-estimator.
+    sigma0_px : residual σ used for the covariance, pixels.
+    sigma_source : ``"a-posteriori"`` or ``"a-priori"``.
+    dof : degrees of freedom of the fit (effective segments - 2).
+    rms_px : weighted RMS of the inlier residuals, pixels.
+    """
+
+    v: np.ndarray
+    T: np.ndarray
+    cov_tangent: np.ndarray
+    residuals_px: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    weights: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    inliers: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))
+    sigma0_px: float = 0.0
+    sigma_source: str = "a-priori"
+    dof: int = 0
+    rms_px: float = 0.0
+
+    @property
+    def basis(self) -> np.ndarray:
+        return tangent_basis(self.v)
+
+    @property
+    def h(self) -> np.ndarray:
+        """Homogeneous pixel position, unit norm (sign: third component >= 0)."""
+        return homogeneous_pixel_vp(self.v, self.T)
+
+    @property
+    def finite(self) -> bool:
+        return abs(self.v[2]) > INFINITY_EPS
+
+    @property
+    def xy(self) -> np.ndarray | None:
+        """Pixel position, or None when the VP is at infinity."""
+        if not self.finite:
+            return None
+        h = np.linalg.solve(self.T, self.v)
+        return h[:2] / h[2]
+
+    @property
+    def cov_h(self) -> np.ndarray:
+        """(3, 3) covariance of :attr:`h` (rank 2)."""
+        J = _jac(lambda d: homogeneous_pixel_vp(unit(self.v + self.basis @ d), self.T), np.zeros(2))
+        return J @ self.cov_tangent @ J.T
+
+    @property
+    def cov_xy(self) -> np.ndarray | None:
+        """(2, 2) covariance of :attr:`xy`, or None at infinity."""
+        if not self.finite:
+            return None
+
+        def xy_of(d):
+            h = np.linalg.solve(self.T, unit(self.v + self.basis @ d))
+            return h[:2] / h[2]
+
+        J = _jac(xy_of, np.zeros(2))
+        return J @ self.cov_tangent @ J.T
+
+    def perturbed(self, d: np.ndarray) -> np.ndarray:
+        """Conditioned unit vector moved by tangent parameters ``d`` (for propagation)."""
+        return unit(self.v + self.basis @ np.asarray(d, float))
+
+
+def homogeneous_pixel_vp(v_cond: np.ndarray, T: np.ndarray) -> np.ndarray:
+    """Conditioned unit vector -> unit homogeneous pixel vector with ``h[2] >= 0``."""
+    h = unit(np.linalg.solve(T, v_cond))
+    if h[2] < 0 or (h[2] == 0 and (h[0] < 0 or (h[0] == 0 and h[1] < 0))):
+        h = -h
+    return h
+
+
+def _jac(fun, x0: np.ndarray, eps: float = 1e-7) -> np.ndarray:
+    f0 = np.asarray(fun(x0))
+    J = np.empty((f0.size, x0.size))
+    for k in range(x0.size):
+        dx = np.zeros_like(x0)
+        dx[k] = eps
+        J[:, k] = (np.asarray(fun(x0 + dx)) - np.asarray(fun(x0 - dx))).ravel() / (2 * eps)
+    return J
+
+
+def danish_weight(u: np.ndarray, c: float = DANISH_C) -> np.ndarray:
+    """Modified Danish M-estimator weight of standardised residuals ``u``.
+
+    ``1`` for ``|u| <= c``, ``exp(1 - (u / c)^2)`` beyond (continuous at c, falls off fast,
+    so gross outliers get weight ~0 after a few iterations).
+    """
+    a = np.abs(np.asarray(u, float))
+    return np.where(a <= c, 1.0, np.exp(1.0 - (a / c) ** 2))
+
+
+def segment_lines(segments_cond: np.ndarray) -> np.ndarray:
+    """Unit homogeneous lines (Gaussian-sphere normals) ``(N, 3)`` of conditioned segments."""
+    p1 = np.column_stack([segments_cond[:, 0:2], np.ones(len(segments_cond))])
+    p2 = np.column_stack([segments_cond[:, 2:4], np.ones(len(segments_cond))])
+    return unit(np.cross(p1, p2))
+
+
+def condition_segments(segments: np.ndarray, T: np.ndarray) -> np.ndarray:
+    s = np.asarray(segments, float).reshape(-1, 4)
+    a = s[:, 0:2] * T[0, 0] + T[:2, 2]
+    b = s[:, 2:4] * T[0, 0] + T[:2, 2]
+    return np.column_stack([a, b])
+
+
+def geometric_residuals(v_cond: np.ndarray, segments_cond: np.ndarray, scale_px: float) -> np.ndarray:
+    """Signed distance (pixels) from each segment's first endpoint to the line joining its
+    midpoint and the VP. Works unchanged for a VP at infinity (``v[2] == 0``)."""
+    p1 = np.column_stack([segments_cond[:, 0:2], np.ones(len(segments_cond))])
+    m = np.column_stack([0.5 * (segments_cond[:, 0:2] + segments_cond[:, 2:4]), np.ones(len(segments_cond))])
+    g = np.cross(m, v_cond[None, :])
+    norm = np.hypot(g[:, 0], g[:, 1])
+    norm = np.where(norm < 1e-300, 1e-300, norm)
+    return np.sum(g * p1, axis=1) / norm * scale_px
+
+
+def vanishing_point_linear(segments: np.ndarray, width: int, height: int,
+                           weights: np.ndarray | None = None) -> np.ndarray:
+    """Weighted linear least-squares VP (conditioned unit vector) of segments ``(N, 4)``.
+
+    Minimises ``sum w_i (n_i . v)^2``, ``|v| = 1``; weights default to segment length.
+
+    Raises GeometryError when fewer than two segments are given or they are all collinear.
+    """
+    segs = np.asarray(segments, float).reshape(-1, 4)
+    if len(segs) < 2:
+        raise GeometryError("too_few_lines", f"a vanishing point needs at least 2 lines, got {len(segs)}")
+    T = conditioning_matrix(width, height)
+    sc = condition_segments(segs, T)
+    lengths = np.hypot(segs[:, 2] - segs[:, 0], segs[:, 3] - segs[:, 1])
+    if np.any(lengths < 1e-9):
+        raise GeometryError("zero_length_line", "a line has zero length (both endpoints at the same place)")
+    n = segment_lines(sc)
+    w = lengths / lengths.mean() if weights is None else np.asarray(weights, float)
+    M = (n * w[:, None]).T @ n
+    evals, evecs = np.linalg.eigh(M)
+    if evals[1] < 1e-10 * max(evals[2], 1e-300):
+        raise GeometryError("collinear_lines",
+                            "all lines of this direction lie on one image line; the vanishing point is undetermined")
+    return unit(evecs[:, 0])
+
+
+def vanishing_point_from_segments(segments: np.ndarray, width: int, height: int, *,
+                                  weighting: str = "length", robust: bool = True,
+                                  sigma_px: float = 1.0, max_iter: int = 30) -> VanishingPoint:
+    """Vanishing point of segments ``(N, 4)`` (undistorted px) with its covariance.
+
+    Parameters
+    ----------
+    weighting : ``"length"`` (extracted segments: endpoint variance falls with length) or
+        ``"uniform"`` (hand-drawn lines: every endpoint has the same σ).
+    robust : reweight with the modified Danish M-estimator (outliers get weight ~0).
+    sigma_px : a-priori σ of an endpoint perpendicular to the segment, pixels; the residual
+        a-priori σ is ``sigma_px / sqrt(2)`` (endpoint relative to the midpoint).
+
+    Raises GeometryError (``too_few_lines``, ``collinear_lines``, ``zero_length_line``).
+    """
+    segs = np.asarray(segments, float).reshape(-1, 4)
+    T = conditioning_matrix(width, height)
+    scale_px = 1.0 / T[0, 0]
+    lengths = np.hypot(segs[:, 2] - segs[:, 0], segs[:, 3] - segs[:, 1])
+    if weighting == "length":
+        w_base = lengths / max(lengths.mean(), 1e-300)
+    elif weighting == "uniform":
+        w_base = np.ones(len(segs))
+    else:
+        raise ValueError(f"unknown weighting {weighting!r}")
+    v = vanishing_point_linear(segs, width, height, w_base)
+    sc = condition_segments(segs, T)
+    sigma_prior = sigma_px / np.sqrt(2.0)
+    psi = np.ones(len(segs))
+    for it in range(max_iter):
+        W = w_base * psi
+        B = tangent_basis(v)
+        r0 = geometric_residuals(v, sc, scale_px)
+        J = _jac(lambda d: geometric_residuals(unit(v + B @ d), sc, scale_px), np.zeros(2), eps=1e-7)
+        N = (J * W[:, None]).T @ J
+        g = (J * W[:, None]).T @ r0
+        try:
+            step = -np.linalg.solve(N, g)
+        except np.linalg.LinAlgError:
+            raise GeometryError("collinear_lines", "the lines do not fix a vanishing point (singular normal equations)")
+        v_new = unit(v + B @ step)
+        if v_new @ v < 0:
+            v_new = -v_new
+        moved = np.linalg.norm(v_new - v)
+        v = v_new
+        if robust and len(segs) > 3:
+            r = geometric_residuals(v, sc, scale_px)
+            z = r * np.sqrt(w_base)
+            inl = psi > 0.5
+            mad = np.median(np.abs(z[inl])) * 1.4826 if inl.sum() >= 3 else sigma_prior
+            scale = max(mad, 0.25 * sigma_prior, 1e-12)
+            psi_new = danish_weight(z / scale)
+            changed = np.max(np.abs(psi_new - psi))
+            psi = psi_new
+            if moved < 1e-13 and changed < 1e-6 and it > 2:
+                break
+        elif moved < 1e-13:
+            break
+    B = tangent_basis(v)
+    r = geometric_residuals(v, sc, scale_px)
+    W = w_base * psi
+    J = _jac(lambda d: geometric_residuals(unit(v + B @ d), sc, scale_px), np.zeros(2), eps=1e-7)
+    N = (J * W[:, None]).T @ J
+    inliers = psi > 0.05
+    n_eff = int(round(psi.sum()))
+    dof = n_eff - 2
+    wsum = max(W[inliers].sum(), 1e-300)
+    rms = float(np.sqrt(np.sum(W[inliers] * r[inliers] ** 2) / wsum))
+    if dof >= MIN_DOF_POSTERIORI:
+        sigma0 = float(np.sqrt(np.sum(W * r ** 2) / dof))
+        source = "a-posteriori"
+    else:
+        # base weights are normalised to mean 1, so sigma_prior is the σ of a mean segment
+        sigma0 = sigma_prior
+        source = "a-priori"
+    try:
+        cov = sigma0 ** 2 * np.linalg.inv(N)
+    except np.linalg.LinAlgError:
+        raise GeometryError("collinear_lines", "the lines do not fix a vanishing point")
+    return VanishingPoint(v=v, T=T, cov_tangent=cov, residuals_px=r, weights=W, inliers=inliers,
+                          sigma0_px=sigma0, sigma_source=source, dof=max(dof, 0), rms_px=rms)
