@@ -1,0 +1,105 @@
+"""Inputs of a solve: what the user gave (lines, points, references, known camera values).
+
+All image positions are *distorted* pixels, as they appear in the photo (see the
+conventions in :mod:`sv3dvision.core`); the solver undistorts them with k1, k2.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+# Point constraints: what plane/line a clicked image point lies on.
+#   floor          Z = 0                                   (no 'through')
+#   known          a control point with known world xyz     (xyz, sigma_xyz)
+#   vertical_line  on the vertical line through a point     (through: id)   -> heights
+#   vertical       on the vertical plane through two points (through: [id, id]) -> a wall
+#   horizontal     on the plane Z = const through a point   (through: id)   -> a table top
+#   X | Y | Z      on the plane X|Y|Z = const through a point (through: id)
+CONSTRAINTS = ("floor", "known", "vertical_line", "vertical", "horizontal", "X", "Y", "Z")
+MEASUREMENT_KINDS = ("distance", "height", "area", "angle")
+CALIBRATION_MODES = ("auto", "3vp", "2vp")
+
+
+@dataclass
+class CameraPrior:
+    """What is known of the camera before the solve. ``None`` means "estimate it".
+
+    focal_px : known focal length in pixels (EXIF, calibration) or None.
+    principal_point : known (cx, cy) in pixels or None. In 2-VP mode an unknown principal
+        point is taken as the image centre.
+    k1, k2 : radial distortion (OpenCV model); known values, 0 when unknown.
+    k_sigma : optional (σk1, σk2) of k1, k2 when they were estimated; propagated.
+    mode : "auto" (3-VP when the three VPs are finite and well conditioned, else 2-VP),
+        "3vp" or "2vp".
+    """
+
+    focal_px: float | None = None
+    principal_point: tuple[float, float] | None = None
+    k1: float = 0.0
+    k2: float = 0.0
+    k_sigma: tuple[float, float] | None = None
+    mode: str = "auto"
+
+
+@dataclass
+class PointSpec:
+    """A named image point and the constraint that makes it 3-D.
+
+    xy : (u, v) distorted pixels.
+    on : one of :data:`CONSTRAINTS`.
+    through : id (or two ids for ``vertical``) of the point(s) the constraint refers to.
+    xyz, sigma_xyz : for ``on == "known"``: world coordinates (m) and their σ (m).
+    """
+
+    id: str
+    xy: tuple[float, float]
+    on: str = "floor"
+    through: str | list[str] | None = None
+    xyz: tuple[float, float, float] | None = None
+    sigma_xyz: tuple[float, float, float] | None = None
+
+
+@dataclass
+class ReferenceSpec:
+    """A known distance between two points: ``length`` ± ``sigma`` metres."""
+
+    points: tuple[str, str]
+    length: float
+    sigma: float = 0.0
+
+
+@dataclass
+class MeasurementSpec:
+    """A measurement asked for.
+
+    kind : distance (2 points), height (2 points: foot, top; Z difference), area (>= 3
+        points, a planar polygon in order), angle (3 points P, Q, R: angle at Q; or 4 points:
+        angle between segments P1P2 and P3P4), degrees in [0, 180].
+    """
+
+    id: str
+    kind: str
+    points: list[str]
+
+
+@dataclass
+class SceneInputs:
+    """Everything a solve needs; built by the model layer from a project.
+
+    lines : {"X"|"Y"|"Z": (N, 4) array of (u1, v1, u2, v2)} in distorted pixels.
+    line_weighting : "uniform" (hand-drawn, every endpoint has σ = line_sigma_px) or
+        "length" (extracted segments).
+    point_sigma_px : σ of a clicked point, pixels, each coordinate.
+    """
+
+    width: int
+    height: int
+    lines: dict[str, np.ndarray] = field(default_factory=dict)
+    line_weighting: str = "uniform"
+    line_sigma_px: float = 1.0
+    camera: CameraPrior = field(default_factory=CameraPrior)
+    point_sigma_px: float = 1.0
+    points: dict[str, PointSpec] = field(default_factory=dict)
+    references: list[ReferenceSpec] = field(default_factory=list)
+    measurements: list[MeasurementSpec] = field(default_factory=list)
