@@ -1,0 +1,280 @@
+"""Three orthogonal directions (a Manhattan frame) from image segments.
+
+Inputs are *undistorted* segments ``(N, 4)`` in pixels. Work happens in the conditioned
+frame of :func:`~sv3dvision.core.frames.conditioning_matrix` (centred, scaled by ``s`` =
+half the longer image side), where a camera is ``Kc = [[fc, 0, pcx], [0, fc, pcy], [0, 0, 1]]``
+with ``fc = f / s``.
+
+1. Hypotheses (exhaustive over minimal samples of the longest segments): two segments fix the
+   first direction ``d1 = n_i x n_j`` (``n`` = calibrated line normals ``Kc^T l``), a third
+   fixes ``d2 = n_k x d1`` (orthogonality enforced), ``d3 = d1 x d2``. The focal length is
+   unknown, so every sample is tried over a grid of focal lengths (principal point at the
+   centre); a known focal prior collapses the grid.
+2. Score (MSAC, image space, so scores of different focal lengths compare): for segment i
+   and VP a, ``e_ia`` = angle at the segment midpoint between the segment and the direction
+   to the VP; the per-segment threshold adapts to length, ``t_i = max(t_min, atan(k σ / L_i))``
+   (an endpoint error of σ px turns a short segment more). Score = Σ L_i max_a (1 - e²/t²)+.
+3. Joint refinement (Manhattan bundle on segments): f, principal point and R minimise the
+   geometric residuals (px, endpoint to the line through the midpoint and the VP ``K R e_a``)
+   of the assigned segments, robustly (soft-L1), with a Gaussian prior on the principal
+   point at the image centre (σ a fraction of the image) — the prior only matters where the
+   VPs do not fix it (a VP at infinity). Assignments are redone after each refinement.
+4. Axis labels: Z is the direction nearest the image vertical (largest |d_y| in the camera
+   frame); X and Y are the other two, X the one further to the right once both point away
+   from the camera.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from .frames import conditioning_matrix, unit
+from .problems import GeometryError
+from .vanishing import condition_segments, segment_lines
+
+# focal grid (fc = f / half longer side): horizontal fields of view from ~20 to ~110 deg
+FOCAL_GRID_FC = tuple(1.0 / np.tan(np.radians(np.array([110, 95, 82, 72, 64, 56, 49, 42, 34, 26, 20])) / 2))
+
+
+@dataclass
+class ManhattanFrame:
+    """Result of the clustering.
+
+    labels : (N,) int, 0/1/2 for the axes X/Y/Z, -1 for outliers.
+    dirs : (3, 3) columns = unit camera-frame directions of X, Y, Z (signs not fixed).
+    f, cx, cy : camera of the joint fit, pixels.
+    cov_intrinsics : (3, 3) covariance of (f, cx, cy) from the joint fit (px^2).
+    threshold_deg : (N,) the inlier angle threshold used per segment.
+    score : MSAC score of the best hypothesis.
+    n_hypotheses : number of hypotheses scored.
+    """
+
+    labels: np.ndarray
+    dirs: np.ndarray
+    f: float
+    cx: float
+    cy: float
+    cov_intrinsics: np.ndarray = field(default_factory=lambda: np.full((3, 3), np.nan))
+    threshold_deg: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    score: float = 0.0
+    n_hypotheses: int = 0
+    rms_px: float = float("nan")
+
+    def vp_h(self, axis: int) -> np.ndarray:
+        K = np.array([[self.f, 0, self.cx], [0, self.f, self.cy], [0, 0, 1.0]])
+        return unit(K @ self.dirs[:, axis])
+
+
+def angle_thresholds(lengths: np.ndarray, sigma_px: float, min_deg: float) -> np.ndarray:
+    """Per-segment inlier threshold (rad): ``max(min_deg, atan(3 σ / (L / 2)))``.
+
+    An endpoint error σ perpendicular to a segment of length L turns its direction by about
+    σ / (L / 2); 3 σ keeps ~all true inliers.
+    """
+    return np.maximum(np.radians(min_deg), np.arctan(3.0 * sigma_px / (0.5 * np.maximum(lengths, 1e-9))))
+
+
+def vp_angle_errors(vps_c: np.ndarray, mids_c: np.ndarray, tdir: np.ndarray) -> np.ndarray:
+    """Sine of the angle between each segment and the direction from its midpoint to each VP.
+
+    vps_c : (..., 3, 3) homogeneous conditioned VPs as columns; mids_c : (N, 2) midpoints;
+    tdir : (N, 2) unit segment directions. Returns (..., N, 3). Valid for VPs at infinity.
+    """
+    vx = vps_c[..., 0, None, :]
+    vy = vps_c[..., 1, None, :]
+    vw = vps_c[..., 2, None, :]
+    wx = vx - mids_c[:, 0, None] * vw
+    wy = vy - mids_c[:, 1, None] * vw
+    cr = np.abs(tdir[:, 0, None] * wy - tdir[:, 1, None] * wx)
+    return cr / np.maximum(np.hypot(wx, wy), 1e-300)
+
+
+def _msac(sin_err: np.ndarray, thr: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    t2 = np.sin(thr) ** 2
+    q = np.clip(1.0 - sin_err ** 2 / t2[:, None], 0.0, None).max(axis=-1)
+    return q @ lengths
+
+
+def hypotheses(n_c: np.ndarray, lengths: np.ndarray, fcs: np.ndarray, n_samples: int,
+               rng: np.random.Generator) -> np.ndarray:
+    """Orthogonal triplets ``(H, 3, 3)`` (columns d1, d2, d3, camera frame) and their fc ``(H,)``.
+
+    n_c : (N, 3) unit lines in the conditioned frame (principal point assumed at 0).
+    Samples are drawn with probability proportional to length.
+    """
+    N = len(n_c)
+    p = lengths / lengths.sum()
+    idx = rng.choice(N, size=(n_samples, 3), p=p)
+    ok = (idx[:, 0] != idx[:, 1]) & (idx[:, 0] != idx[:, 2]) & (idx[:, 1] != idx[:, 2])
+    idx = idx[ok]
+    D, F = [], []
+    for fc in fcs:
+        n = unit(n_c * np.array([fc, fc, 1.0]))
+        d1 = np.cross(n[idx[:, 0]], n[idx[:, 1]])
+        d2 = np.cross(n[idx[:, 2]], d1)
+        good = (np.linalg.norm(d1, axis=1) > 1e-6) & (np.linalg.norm(d2, axis=1) > 1e-6)
+        d1, d2 = unit(d1[good]), unit(d2[good])
+        d3 = np.cross(d1, d2)
+        D.append(np.stack([d1, d2, d3], axis=2))
+        F.append(np.full(len(d1), fc))
+    return np.concatenate(D), np.concatenate(F)
+
+
+def _seg_geometry(segs_c: np.ndarray):
+    mids = 0.5 * (segs_c[:, 0:2] + segs_c[:, 2:4])
+    d = segs_c[:, 2:4] - segs_c[:, 0:2]
+    L = np.hypot(d[:, 0], d[:, 1])
+    return mids, d / np.maximum(L, 1e-300)[:, None], L
+
+
+def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
+                         focal_px: float | None = None, principal_point=None,
+                         sigma_px: float = 1.0, min_angle_deg: float = 0.5,
+                         n_samples: int = 160, n_score: int = 150, pp_sigma_frac: float = 0.1,
+                         refine_rounds: int = 3, seed: int = 0) -> ManhattanFrame:
+    """Cluster segments ``(N, 4)`` (undistorted px) into three orthogonal directions.
+
+    focal_px, principal_point : known values (fixed) or None (estimated).
+    sigma_px : endpoint σ for the adaptive threshold; min_angle_deg : its floor.
+    n_samples : random minimal samples (each tried over the focal grid);
+    n_score : the longest segments used to score hypotheses (all are assigned at the end).
+    pp_sigma_frac : σ of the principal-point prior, fraction of half the longer side.
+
+    Raises GeometryError when there are too few segments or no orthogonal triplet.
+    """
+    segs = np.asarray(segments, float).reshape(-1, 4)
+    if len(segs) < 6:
+        raise GeometryError("too_few_lines", f"only {len(segs)} straight segments were found; at least 6 are needed")
+    T = conditioning_matrix(width, height)
+    s = 1.0 / T[0, 0]
+    sc = condition_segments(segs, T)
+    mids, tdir, Lc = _seg_geometry(sc)
+    L = Lc * s
+    thr = angle_thresholds(L, sigma_px, min_angle_deg)
+    pp_c = np.zeros(2) if principal_point is None else (T @ np.array([*principal_point, 1.0]))[:2]
+    rng = np.random.default_rng(seed)
+    order = np.argsort(-L)[:n_score]
+    lines = segment_lines(sc[order] - np.array([pp_c[0], pp_c[1], pp_c[0], pp_c[1]]))
+    fcs = np.array([focal_px / s]) if focal_px else np.array(FOCAL_GRID_FC)
+    D, F = hypotheses(lines, L[order], fcs, n_samples, rng)
+    if len(D) == 0:
+        raise GeometryError("no_orthogonal_triplet", "no three orthogonal directions could be formed from the segments")
+    Kc = np.zeros((len(D), 3, 3))
+    Kc[:, 0, 0] = F
+    Kc[:, 1, 1] = F
+    Kc[:, 0, 2], Kc[:, 1, 2], Kc[:, 2, 2] = pp_c[0], pp_c[1], 1.0
+    V = Kc @ D  # (H, 3, 3) VP columns, conditioned homogeneous
+    err = vp_angle_errors(V, mids[order], tdir[order])
+    scores = _msac(err, thr[order], L[order])
+    best = int(np.argmax(scores))
+    fc, R = float(F[best]), D[best]
+    frame = dict(fc=fc, pp=pp_c.copy(), R=R)
+    labels = _assign(frame, mids, tdir, thr)
+    cov = np.full((3, 3), np.nan)
+    rms = float("nan")
+    for _ in range(refine_rounds):
+        if np.sum(labels >= 0) < 6 or len(set(labels[labels >= 0])) < 2:
+            break
+        frame, cov, rms = _refine(frame, sc, labels, Lc, s, fix_f=focal_px is not None,
+                                  fix_pp=principal_point is not None, pp_prior=pp_c,
+                                  pp_sigma=pp_sigma_frac, sigma_px=sigma_px)
+        new = _assign(frame, mids, tdir, thr)
+        if np.array_equal(new, labels):
+            break
+        labels = new
+    counts = np.bincount(labels[labels >= 0], minlength=3)
+    if np.sum(counts >= 2) < 2:
+        raise GeometryError("no_orthogonal_triplet",
+                            "the segments do not show two or more orthogonal directions")
+    dirs = frame["R"]
+    # axis naming: Z nearest the image vertical, X the more rightward of the rest
+    iz = int(np.argmax(np.abs(dirs[1])))
+    rest = [i for i in range(3) if i != iz]
+    fw = [dirs[:, i] * (1.0 if dirs[2, i] >= 0 else -1.0) for i in rest]
+    ix, iy = (rest[0], rest[1]) if fw[0][0] >= fw[1][0] else (rest[1], rest[0])
+    perm = [ix, iy, iz]
+    remap = {old: new for new, old in enumerate(perm)}
+    labels = np.array([remap.get(int(l), -1) for l in labels])
+    dirs = dirs[:, perm]
+    f = frame["fc"] * s
+    cx, cy = (frame["pp"] * s + np.array([(width - 1) / 2.0, (height - 1) / 2.0]))
+    J = np.diag([s, s, s])
+    return ManhattanFrame(labels=labels, dirs=dirs, f=float(f), cx=float(cx), cy=float(cy),
+                          cov_intrinsics=J @ cov @ J.T, threshold_deg=np.degrees(thr),
+                          score=float(scores[best]), n_hypotheses=len(D), rms_px=rms)
+
+
+def _vps_c(frame: dict) -> np.ndarray:
+    K = np.array([[frame["fc"], 0, frame["pp"][0]], [0, frame["fc"], frame["pp"][1]], [0, 0, 1.0]])
+    return K @ frame["R"]
+
+
+def _assign(frame, mids, tdir, thr) -> np.ndarray:
+    err = vp_angle_errors(_vps_c(frame), mids, tdir)
+    a = np.argmin(err, axis=1)
+    ok = err[np.arange(len(a)), a] < np.sin(thr)
+    return np.where(ok, a, -1)
+
+
+def _rodrigues(w: np.ndarray) -> np.ndarray:
+    th = np.linalg.norm(w)
+    if th < 1e-15:
+        return np.eye(3)
+    k = w / th
+    Kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + np.sin(th) * Kx + (1 - np.cos(th)) * Kx @ Kx
+
+
+def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigma_px):
+    """Joint robust fit of (log fc, pp, rotation) to the assigned segments; returns the new
+    frame, the covariance of (fc, pcx, pcy) in conditioned units, and the residual RMS (px)."""
+    m = labels >= 0
+    S = sc[m]
+    lab = labels[m]
+    w = np.sqrt(Lc[m] / Lc[m].mean())
+    p1 = np.column_stack([S[:, 0:2], np.ones(len(S))])
+    mid = np.column_stack([0.5 * (S[:, 0:2] + S[:, 2:4]), np.ones(len(S))])
+    R0 = frame["R"]
+
+    def unpack(x):
+        fc = frame["fc"] if fix_f else np.exp(x[0])
+        pp = frame["pp"] if fix_pp else x[1:3]
+        R = _rodrigues(x[3:6]) @ R0
+        return fc, pp, R
+
+    def resid(x):
+        fc, pp, R = unpack(x)
+        K = np.array([[fc, 0, pp[0]], [0, fc, pp[1]], [0, 0, 1.0]])
+        V = (K @ R)[:, lab].T  # (n, 3)
+        g = np.cross(mid, V)
+        r = np.sum(g * p1, axis=1) / np.maximum(np.hypot(g[:, 0], g[:, 1]), 1e-300) * s
+        out = [r * w / sigma_px]
+        if not fix_pp:
+            out.append((pp - pp_prior) / pp_sigma)
+        return np.concatenate(out)
+
+    x0 = np.concatenate([[np.log(frame["fc"])], frame["pp"], np.zeros(3)])
+    res = least_squares(resid, x0, loss="soft_l1", f_scale=2.5, x_scale="jac", max_nfev=60, method="trf")
+    fc, pp, R = unpack(res.x)
+    U, _, Vt = np.linalg.svd(R)
+    R = U @ Vt
+    J = res.jac
+    n = np.sum(labels >= 0)
+    r = res.fun[:n]
+    dof = max(n - 6, 1)
+    sigma0 = np.sqrt(np.sum(np.minimum(r ** 2, 25.0)) / dof)
+    try:
+        C = sigma0 ** 2 * np.linalg.pinv(J.T @ J)
+    except np.linalg.LinAlgError:
+        C = np.full((6, 6), np.nan)
+    Jf = np.diag([fc, 1.0, 1.0])  # d fc / d log fc
+    cov = Jf @ C[:3, :3] @ Jf.T
+    if fix_f:
+        cov[0, :] = cov[:, 0] = 0.0
+    if fix_pp:
+        cov[1:, :] = 0.0
+        cov[:, 1:] = 0.0
+    rms = float(np.sqrt(np.mean(np.minimum(r, 5.0) ** 2)) * sigma_px)
+    return dict(fc=float(fc), pp=np.asarray(pp, float), R=R), cov, rms
