@@ -28,7 +28,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from .frames import conditioning_matrix, unit
 from .problems import GeometryError
@@ -80,20 +79,26 @@ def vp_angle_errors(vps_c: np.ndarray, mids_c: np.ndarray, tdir: np.ndarray) -> 
     """Sine of the angle between each segment and the direction from its midpoint to each VP.
 
     vps_c : (..., 3, 3) homogeneous conditioned VPs as columns; mids_c : (N, 2) midpoints;
-    tdir : (N, 2) unit segment directions. Returns (..., N, 3). Valid for VPs at infinity.
+    tdir : (N, 2) unit segment directions. Returns (..., 3, N). Valid for VPs at infinity.
+
+    With ``w = v_xy - m v_w`` (towards the VP), ``t x w = l . v`` where ``l`` is the unit line
+    of the segment, and ``|w|^2 = |v_xy|^2 - 2 v_w (m . v_xy) + v_w^2 |m|^2``: two matrix
+    products, so thousands of hypotheses score in a few milliseconds.
     """
-    vx = vps_c[..., 0, None, :]
-    vy = vps_c[..., 1, None, :]
-    vw = vps_c[..., 2, None, :]
-    wx = vx - mids_c[:, 0, None] * vw
-    wy = vy - mids_c[:, 1, None] * vw
-    cr = np.abs(tdir[:, 0, None] * wy - tdir[:, 1, None] * wx)
-    return cr / np.maximum(np.hypot(wx, wy), 1e-300)
+    V = np.swapaxes(vps_c, -1, -2)  # (..., 3 VPs, 3 coords)
+    lin = np.column_stack([-tdir[:, 1], tdir[:, 0], tdir[:, 1] * mids_c[:, 0] - tdir[:, 0] * mids_c[:, 1]])
+    m3 = np.column_stack([mids_c, np.zeros(len(mids_c))])
+    cr = np.abs(V @ lin.T)
+    P = V @ m3.T
+    vw = V[..., 2:3]
+    a = np.sum(V[..., :2] ** 2, axis=-1, keepdims=True)
+    w2 = a - 2.0 * vw * P + vw ** 2 * np.sum(mids_c ** 2, axis=1)
+    return cr / np.sqrt(np.maximum(w2, 1e-300))
 
 
 def _msac(sin_err: np.ndarray, thr: np.ndarray, lengths: np.ndarray) -> np.ndarray:
-    t2 = np.sin(thr) ** 2
-    q = np.clip(1.0 - sin_err ** 2 / t2[:, None], 0.0, None).max(axis=-1)
+    inv_t2 = 1.0 / np.sin(thr) ** 2
+    q = np.clip(1.0 - sin_err ** 2 * inv_t2, 0.0, None).max(axis=-2)
     return q @ lengths
 
 
@@ -212,7 +217,7 @@ def _vps_c(frame: dict) -> np.ndarray:
 
 
 def _assign(frame, mids, tdir, thr) -> np.ndarray:
-    err = vp_angle_errors(_vps_c(frame), mids, tdir)
+    err = vp_angle_errors(_vps_c(frame), mids, tdir).T
     a = np.argmin(err, axis=1)
     ok = err[np.arange(len(a)), a] < np.sin(thr)
     return np.where(ok, a, -1)
@@ -255,8 +260,35 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
             out.append((pp - pp_prior) / pp_sigma)
         return np.concatenate(out)
 
-    x0 = np.concatenate([[np.log(frame["fc"])], frame["pp"], np.zeros(3)])
-    res = least_squares(resid, x0, loss="soft_l1", f_scale=2.5, x_scale="jac", max_nfev=60, method="trf")
+    x = np.concatenate([[np.log(frame["fc"])], frame["pp"], np.zeros(3)])
+    free = np.array([not fix_f, not fix_pp, not fix_pp, True, True, True])
+    n = int(np.sum(m))
+    # Gauss-Newton, iteratively reweighted with soft-L1 weights (c = 2.5 sigma) on the
+    # segment residuals; the prior rows keep weight 1. Central-difference Jacobian.
+    for it in range(12):
+        r = resid(x)
+        J = np.zeros((len(r), 6))
+        for k in np.flatnonzero(free):
+            dx = np.zeros(6)
+            dx[k] = 1e-6
+            J[:, k] = (resid(x + dx) - resid(x - dx)) / 2e-6
+        wr = np.ones(len(r))
+        wr[:n] = 1.0 / np.sqrt(1.0 + (r[:n] / 2.5) ** 2)
+        Jf = J[:, free]
+        N = (Jf * wr[:, None]).T @ Jf
+        g = (Jf * wr[:, None]).T @ r
+        try:
+            step = -np.linalg.solve(N + 1e-12 * np.eye(len(N)), g)
+        except np.linalg.LinAlgError:
+            break
+        x[free] += step
+        if np.max(np.abs(step)) < 1e-9:
+            break
+    class _Res:  # noqa: D401 - minimal holder with least_squares' field names
+        pass
+    res = _Res()
+    res.x, res.fun = x, resid(x)
+    res.jac = J * np.sqrt(wr)[:, None]
     fc, pp, R = unpack(res.x)
     U, _, Vt = np.linalg.svd(R)
     R = U @ Vt

@@ -1,0 +1,268 @@
+"""Camera self-calibration from vanishing points (the paper's Eq. 1–2).
+
+Three finite, mutually orthogonal VPs ``v1, v2, v3`` (undistorted pixels):
+    * the principal point ``p`` is the orthocentre of the VP triangle;
+    * ``f^2 = -(v_i - p) . (v_j - p)`` for any pair (orthogonality of ``K^-1 v_i``).
+Two finite VPs (the third at or near infinity, e.g. a level camera):
+    * ``p`` is given, or the foot of the perpendicular from the image centre on the line
+      ``v1 v2`` (exact when the third VP is at infinity: ``p`` must lie on that line);
+    * ``f^2 = -(v1 - p) . (v2 - p)``.
+Known intrinsics (EXIF, a calibration, the user) replace the estimated values; with ``f``
+known and ``p`` unknown in 2-VP mode, ``p`` is the point of the circle
+``(v1 - p).(v2 - p) = -f^2`` nearest the image centre.
+
+Degenerate geometry (obtuse triangle, imaginary focal length, VPs too few or at infinity)
+raises :class:`~sv3dvision.core.problems.GeometryError`; :func:`calibrate` turns it into data.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .frames import intrinsic_matrix, unit
+from .orientation import axis_tilt_swing, rotation_from_vanishing_points
+from .problems import GeometryError, Problem
+from .scene import CameraPrior
+from .vanishing import VanishingPoint
+
+# A VP whose camera ray makes less than ~5.7 deg with the image plane is "near infinity":
+# the orthocentre construction becomes ill-conditioned, so "auto" mode uses 2-VP instead.
+NEAR_INFINITY_DZ = 0.1
+
+
+def principal_point_orthocentre(v1: np.ndarray, v2: np.ndarray, v3: np.ndarray) -> np.ndarray:
+    """Orthocentre ``(2,)`` of the triangle of three finite VPs (pixels).
+
+    Solves ``(p - v1).(v2 - v3) = 0`` and ``(p - v2).(v1 - v3) = 0``.
+
+    >>> principal_point_orthocentre(np.array([0., 0.]), np.array([4., 0.]), np.array([1., 3.]))
+    array([1., 1.])
+    """
+    v1, v2, v3 = (np.asarray(v, float) for v in (v1, v2, v3))
+    A = np.array([v2 - v3, v1 - v3])
+    b = np.array([v1 @ (v2 - v3), v2 @ (v1 - v3)])
+    if abs(np.linalg.det(A)) < 1e-12 * (np.linalg.norm(A) ** 2 + 1e-300):
+        raise GeometryError("collinear_vps", "the three vanishing points are collinear")
+    return np.linalg.solve(A, b)
+
+
+def is_acute_triangle(v1: np.ndarray, v2: np.ndarray, v3: np.ndarray) -> bool:
+    """True when every angle of the VP triangle is below 90 deg (required for 3 orthogonal VPs)."""
+    pts = [np.asarray(v, float) for v in (v1, v2, v3)]
+    for i in range(3):
+        a, b, c = pts[i], pts[(i + 1) % 3], pts[(i + 2) % 3]
+        if (b - a) @ (c - a) <= 0:
+            return False
+    return True
+
+
+def focal_from_vanishing_points(v1: np.ndarray, v2: np.ndarray, pp: np.ndarray) -> float:
+    """Focal length (px) from two finite orthogonal VPs and the principal point.
+
+    ``f = sqrt(-(v1 - p).(v2 - p))``; raises GeometryError when the product is not negative
+    (the VPs and p are not consistent with orthogonal directions: imaginary focal length).
+
+    >>> round(focal_from_vanishing_points(np.array([-1000., 0.]), np.array([1000., 0.]), np.zeros(2)), 6)
+    1000.0
+    """
+    q = -(np.asarray(v1, float) - pp) @ (np.asarray(v2, float) - pp)
+    if not q > 0:
+        raise GeometryError("focal_imaginary",
+                            "the vanishing points give an imaginary focal length "
+                            "(they are not images of orthogonal directions for this principal point)")
+    return float(np.sqrt(q))
+
+
+def foot_on_line(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Orthogonal projection of point ``p`` on the line through ``a`` and ``b``."""
+    d = b - a
+    return a + d * ((p - a) @ d) / (d @ d)
+
+
+def principal_point_on_circle(v1: np.ndarray, v2: np.ndarray, f: float, centre: np.ndarray) -> np.ndarray:
+    """Point p nearest ``centre`` with ``(v1 - p).(v2 - p) = -f^2`` (known f, 2 VPs)."""
+    m = 0.5 * (v1 + v2)
+    rho2 = 0.25 * (v2 - v1) @ (v2 - v1) - f * f
+    if rho2 < 0:
+        raise GeometryError("focal_inconsistent",
+                            "the known focal length is too long for these two vanishing points")
+    d = centre - m
+    n = np.linalg.norm(d)
+    u = d / n if n > 1e-12 else unit(np.array([-(v2 - v1)[1], (v2 - v1)[0]]))
+    return m + np.sqrt(rho2) * u
+
+
+@dataclass
+class Calibration:
+    """Result of a calibration: intrinsics, orientation, the mode used, and problems.
+
+    f : focal length px; cx, cy : principal point px; R : world-to-camera rotation.
+    mode : "3vp", "2vp" or "known" (both intrinsics given).
+    cov_intrinsics : (3, 3) covariance of (f, cx, cy), zeros for locked values.
+    cov_angles : (3, 3) covariance of (axis, tilt, swing) in deg^2.
+    used_axes : the VP axes used for the intrinsics.
+    """
+
+    f: float
+    cx: float
+    cy: float
+    R: np.ndarray
+    mode: str
+    used_axes: tuple[str, ...] = ()
+    cov_intrinsics: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
+    cov_angles: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
+    problems: list[Problem] = field(default_factory=list)
+
+    @property
+    def K(self) -> np.ndarray:
+        return intrinsic_matrix(self.f, self.cx, self.cy)
+
+    @property
+    def angles_deg(self) -> tuple[float, float, float]:
+        return axis_tilt_swing(self.R)
+
+
+def _pixel(h: np.ndarray) -> np.ndarray | None:
+    return None if abs(h[2]) < 1e-12 * np.linalg.norm(h) else h[:2] / h[2]
+
+
+def choose_mode(hs: dict[str, np.ndarray], width: int, height: int, prior: CameraPrior) -> str:
+    """Decide 3-VP or 2-VP for ``prior.mode == "auto"`` from the VPs' homogeneous pixels."""
+    if prior.mode in ("3vp", "2vp"):
+        return prior.mode
+    if len(hs) < 3 or any(_pixel(h) is None for h in hs.values()):
+        return "2vp"
+    # rough camera: 2-VP focal with the centre as principal point, or image diagonal
+    c = np.array([(width - 1) / 2.0, (height - 1) / 2.0])
+    f = prior.focal_px or float(np.hypot(width, height))
+    pts = {a: _pixel(h) for a, h in hs.items()}
+    if prior.focal_px is None:
+        try:
+            a, b = _two_most_finite(pts, c)
+            f = focal_from_vanishing_points(pts[a], pts[b], c)
+        except GeometryError:
+            pass
+    for a, p in pts.items():
+        d = unit(np.array([(p[0] - c[0]) / f, (p[1] - c[1]) / f, 1.0]))
+        if abs(d[2]) < NEAR_INFINITY_DZ:
+            return "2vp"
+    return "3vp"
+
+
+def intrinsics_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prior: CameraPrior,
+                        mode: str) -> tuple[float, float, float, tuple[str, ...]]:
+    """(f, cx, cy, axes used) from homogeneous pixel VPs ``{"X": (3,), ...}``.
+
+    Raises GeometryError for degenerate geometry.
+    """
+    centre = np.array([(width - 1) / 2.0, (height - 1) / 2.0])
+    f_known, pp_known = prior.focal_px, prior.principal_point
+    if f_known is not None and pp_known is not None:
+        return float(f_known), float(pp_known[0]), float(pp_known[1]), ()
+    finite = {a: _pixel(h) for a, h in hs.items() if _pixel(h) is not None}
+    if mode == "3vp":
+        if len(finite) < 3:
+            raise GeometryError("vp_at_infinity",
+                                "3-VP calibration needs three finite vanishing points; use 2-VP mode")
+        v1, v2, v3 = finite["X"], finite["Y"], finite["Z"]
+        if not is_acute_triangle(v1, v2, v3):
+            raise GeometryError("obtuse_triangle",
+                                "the vanishing-point triangle is not acute, so the three directions "
+                                "cannot be orthogonal; check the line assignment")
+        if pp_known is not None:
+            pp = np.asarray(pp_known, float)
+        else:
+            pp = principal_point_orthocentre(v1, v2, v3)
+        if f_known is not None:
+            return float(f_known), float(pp[0]), float(pp[1]), ("X", "Y", "Z")
+        if pp_known is None:
+            f2 = [-(finite[a] - pp) @ (finite[b] - pp) for a, b in (("X", "Y"), ("Y", "Z"), ("X", "Z"))]
+            if min(f2) <= 0:
+                raise GeometryError("focal_imaginary", "the vanishing points give an imaginary focal length")
+            return float(np.sqrt(np.mean(f2))), float(pp[0]), float(pp[1]), ("X", "Y", "Z")
+        a, b = _two_most_finite(finite, pp)
+        return focal_from_vanishing_points(finite[a], finite[b], pp), float(pp[0]), float(pp[1]), (a, b)
+    # 2-VP
+    if len(finite) < 2:
+        raise GeometryError("too_few_finite_vps",
+                            "calibration needs at least two finite vanishing points")
+    ref = np.asarray(pp_known, float) if pp_known is not None else centre
+    a, b = _two_most_finite(finite, ref)
+    v1, v2 = finite[a], finite[b]
+    if pp_known is not None:
+        pp = np.asarray(pp_known, float)
+    elif f_known is not None:
+        pp = principal_point_on_circle(v1, v2, float(f_known), centre)
+        return float(f_known), float(pp[0]), float(pp[1]), (a, b)
+    else:
+        pp = foot_on_line(centre, v1, v2)
+    f = f_known if f_known is not None else focal_from_vanishing_points(v1, v2, pp)
+    return float(f), float(pp[0]), float(pp[1]), (a, b)
+
+
+def _two_most_finite(finite: dict[str, np.ndarray], ref: np.ndarray) -> tuple[str, str]:
+    order = sorted(finite, key=lambda a: np.linalg.norm(finite[a] - ref))
+    a, b = order[0], order[1]
+    return tuple(sorted((a, b), key="XYZ".index))  # type: ignore[return-value]
+
+
+def camera_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prior: CameraPrior,
+                    mode: str | None = None) -> tuple[float, float, float, np.ndarray, str, tuple[str, ...]]:
+    """Intrinsics and rotation from homogeneous pixel VPs; the function propagation differentiates.
+
+    Returns (f, cx, cy, R, mode, used_axes). Raises GeometryError.
+    """
+    mode = mode or choose_mode(hs, width, height, prior)
+    f, cx, cy, used = intrinsics_from_vps(hs, width, height, prior, mode)
+    if not (np.isfinite(f) and f > 0):
+        raise GeometryError("focal_invalid", "the focal length is not a positive number")
+    Kinv = np.linalg.inv(intrinsic_matrix(f, cx, cy))
+    dirs = {a: unit(Kinv @ h) for a, h in hs.items()}
+    R = rotation_from_vanishing_points(dirs)
+    if prior.focal_px is not None and prior.principal_point is not None:
+        mode = "known"
+    return f, cx, cy, R, mode, used
+
+
+def calibrate(vps: dict[str, VanishingPoint], width: int, height: int,
+              prior: CameraPrior | None = None) -> Calibration | Problem:
+    """Calibrate the camera from estimated VPs; covariances by first-order propagation of
+    the VP covariances. Returns a :class:`Calibration` or, for degenerate input, a Problem."""
+    from .propagation import numeric_jacobian  # local: propagation imports nothing from here
+
+    prior = prior or CameraPrior()
+    try:
+        hs = {a: vp.h for a, vp in vps.items()}
+        f, cx, cy, R, mode, used = camera_from_vps(hs, width, height, prior)
+        axes = list(vps)
+        x0 = np.zeros(2 * len(axes))
+
+        def fun(x):
+            hh = {a: _h_of(vps[a], x[2 * k:2 * k + 2]) for k, a in enumerate(axes)}
+            f_, cx_, cy_, R_, _, _ = camera_from_vps(hh, width, height, prior, mode if mode != "known" else "2vp")
+            return np.array([f_, cx_, cy_, *_unwrap(axis_tilt_swing(R_), axis_tilt_swing(R))])
+
+        J = numeric_jacobian(fun, x0, 1e-6)
+        S = np.zeros((len(x0), len(x0)))
+        for k, a in enumerate(axes):
+            S[2 * k:2 * k + 2, 2 * k:2 * k + 2] = vps[a].cov_tangent
+        C = J @ S @ J.T
+        cal = Calibration(f, cx, cy, R, mode, used, C[:3, :3], C[3:, 3:])
+        if prior.mode == "auto" and mode == "2vp" and len(vps) == 3:
+            cal.problems.append(Problem("vp_near_infinity",
+                                        "one vanishing point is at or near infinity; the principal point "
+                                        "is assumed (2-VP calibration)", None, "warning"))
+        return cal
+    except GeometryError as e:
+        return e.problem
+
+
+def _h_of(vp: VanishingPoint, d: np.ndarray) -> np.ndarray:
+    from .vanishing import homogeneous_pixel_vp
+    return homogeneous_pixel_vp(vp.perturbed(d), vp.T)
+
+
+def _unwrap(angles, ref):
+    """Angles (deg) moved by multiples of 360 next to ``ref`` (for finite differences)."""
+    return [a + 360.0 * np.round((r - a) / 360.0) for a, r in zip(angles, ref)]

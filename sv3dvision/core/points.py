@@ -1,0 +1,138 @@
+"""Constrained 3-D points from image points (collinearity, the paper's Eq. 7).
+
+A clicked image point defines the ray ``X(t) = C + t d`` with ``d = R^T K^-1 x`` (world
+frame, ``x`` the undistorted homogeneous pixel). One constraint picks the point on the ray:
+
+========================  ==============================================================
+``floor``                  plane Z = 0
+``known``                  a control point: the world position is given (not on the ray)
+``vertical_line`` (Q)      the vertical line through Q: the ray point horizontally nearest
+                           to it, lifted onto the line (heights above Q)
+``vertical`` (A, B)        the vertical plane through A and B (a wall)
+``horizontal`` / ``Z`` (Q) the plane Z = Q_z (a table top)
+``X`` / ``Y`` (Q)          the plane X = Q_x / Y = Q_y
+========================  ==============================================================
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .problems import GeometryError
+from .scene import PointSpec
+
+# a ray closer than this (sine of the angle) to being parallel to its plane is refused
+PARALLEL_EPS = 1e-6
+
+
+def ray_directions(uv_undistorted: np.ndarray, K: np.ndarray, R: np.ndarray) -> np.ndarray:
+    """World-frame unit ray directions ``(N, 3)`` of undistorted pixels ``(N, 2)``."""
+    uv = np.atleast_2d(np.asarray(uv_undistorted, float))
+    xh = np.column_stack([uv, np.ones(len(uv))])
+    d = (R.T @ np.linalg.solve(K, xh.T)).T
+    return d / np.linalg.norm(d, axis=1, keepdims=True)
+
+
+def dependency_order(points: dict[str, PointSpec]) -> list[str]:
+    """Point ids ordered so every point comes after the points it is constructed from.
+
+    Raises GeometryError naming the point for missing references and cycles.
+    """
+    order: list[str] = []
+    state: dict[str, int] = {}
+
+    def visit(pid: str, chain: list[str]):
+        if state.get(pid) == 2:
+            return
+        if state.get(pid) == 1:
+            cyc = " -> ".join(chain[chain.index(pid):] + [pid])
+            raise GeometryError("constraint_cycle", f"the point constraints form a cycle: {cyc}", pid)
+        state[pid] = 1
+        for q in _through(points[pid]):
+            if q not in points:
+                raise GeometryError("missing_point", f'point "{pid}" refers to an unknown point "{q}"', pid)
+            visit(q, chain + [pid])
+        state[pid] = 2
+        order.append(pid)
+
+    for pid in points:
+        visit(pid, [])
+    return order
+
+
+def _through(p: PointSpec) -> list[str]:
+    if p.through is None:
+        return []
+    return [p.through] if isinstance(p.through, str) else list(p.through)
+
+
+def intersect_plane(C: np.ndarray, d: np.ndarray, n: np.ndarray, offset: float, pid: str) -> np.ndarray:
+    """Ray ``C + t d`` with the plane ``n . X = offset``; refuses parallel or behind-camera hits."""
+    den = n @ d
+    if abs(den) < PARALLEL_EPS * np.linalg.norm(n):
+        raise GeometryError("ray_parallel", f'the ray of point "{pid}" is parallel to its plane', pid)
+    t = (offset - n @ C) / den
+    if t <= 0:
+        raise GeometryError("behind_camera",
+                            f'point "{pid}" would lie behind the camera on its plane '
+                            "(for a floor point: it is above the horizon)", pid)
+    return C + t * d
+
+
+def point_on_vertical_line(C: np.ndarray, d: np.ndarray, q: np.ndarray, pid: str) -> np.ndarray:
+    """Point of the vertical line through ``q`` at the ray's horizontally nearest approach."""
+    dh = d[:2]
+    nh = dh @ dh
+    if nh < PARALLEL_EPS ** 2:
+        raise GeometryError("ray_parallel", f'the ray of point "{pid}" is vertical: no height can be read', pid)
+    t = ((q[:2] - C[:2]) @ dh) / nh
+    if t <= 0:
+        raise GeometryError("behind_camera", f'point "{pid}" would lie behind the camera', pid)
+    return np.array([q[0], q[1], C[2] + t * d[2]])
+
+
+def reconstruct_points(C: np.ndarray, rays: dict[str, np.ndarray], points: dict[str, PointSpec],
+                       order: list[str], known_xyz: dict[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
+    """World positions of all points for a camera centre ``C``.
+
+    rays : {id: (3,) world ray direction}; known_xyz : positions of ``known`` points
+    (defaults to their spec). Raises GeometryError for impossible constructions.
+    """
+    known_xyz = known_xyz or {}
+    X: dict[str, np.ndarray] = {}
+    for pid in order:
+        p = points[pid]
+        d = rays[pid]
+        on = p.on
+        if on == "floor":
+            X[pid] = intersect_plane(C, d, np.array([0.0, 0.0, 1.0]), 0.0, pid)
+        elif on == "known":
+            X[pid] = np.asarray(known_xyz.get(pid, p.xyz), float)
+        elif on == "vertical_line":
+            X[pid] = point_on_vertical_line(C, d, X[_through(p)[0]], pid)
+        elif on == "vertical":
+            a, b = (X[q] for q in _through(p))
+            e = b[:2] - a[:2]
+            if np.hypot(*e) < 1e-12:
+                raise GeometryError("degenerate_wall",
+                                    f'point "{pid}": the two points of its wall are on one vertical line', pid)
+            n = np.array([-e[1], e[0], 0.0])
+            X[pid] = intersect_plane(C, d, n, n @ a, pid)
+        elif on in ("horizontal", "Z"):
+            q = X[_through(p)[0]]
+            X[pid] = intersect_plane(C, d, np.array([0.0, 0.0, 1.0]), q[2], pid)
+        elif on == "X":
+            q = X[_through(p)[0]]
+            X[pid] = intersect_plane(C, d, np.array([1.0, 0.0, 0.0]), q[0], pid)
+        elif on == "Y":
+            q = X[_through(p)[0]]
+            X[pid] = intersect_plane(C, d, np.array([0.0, 1.0, 0.0]), q[1], pid)
+        else:
+            raise GeometryError("bad_constraint", f'point "{pid}": unknown constraint "{on}"', pid)
+    return X
+
+
+def project_points(X: np.ndarray, K: np.ndarray, R: np.ndarray, C: np.ndarray) -> np.ndarray:
+    """Undistorted pixels ``(N, 2)`` of world points ``(N, 3)``."""
+    Xc = (R @ (np.atleast_2d(X) - C).T)
+    x = K @ Xc
+    return (x[:2] / x[2]).T

@@ -1,0 +1,72 @@
+"""The Solution as plain JSON-ready data (the fixed keys of ``sv3dvision measure``).
+
+Only finite numbers leave this module: anything unknown or non-finite becomes None.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .propagation import sigmas
+
+
+def finite(x):
+    """Nested lists/floats with NaN/inf -> None; numpy -> Python."""
+    if x is None:
+        return None
+    if isinstance(x, dict):
+        return {k: finite(v) for k, v in x.items()}
+    if isinstance(x, np.ndarray):
+        return finite(x.tolist())
+    if isinstance(x, (list, tuple)):
+        return [finite(v) for v in x]
+    if isinstance(x, (bool, np.bool_)):
+        return bool(x)
+    if isinstance(x, (int, np.integer)):
+        return int(x)
+    if isinstance(x, (float, np.floating)):
+        return float(x) if math.isfinite(x) else None
+    return x
+
+
+def solution_as_dict(sol) -> dict:
+    out: dict = {"ok": sol.ok, "image_size": [sol.width, sol.height]}
+    cam = sol.camera
+    if cam is not None:
+        si = sigmas(cam.cov_intrinsics)
+        sa = sigmas(cam.cov_angles)
+        out["camera"] = {
+            "focal_px": cam.f, "focal_px_sigma": si[0],
+            "principal_point": [cam.cx, cam.cy], "principal_point_sigma": [si[1], si[2]],
+            "k1": cam.k1, "k2": cam.k2, "R": cam.R,
+            "axis_deg": cam.angles[0], "tilt_deg": cam.angles[1], "swing_deg": cam.angles[2],
+            "axis_deg_sigma": sa[0], "tilt_deg_sigma": sa[1], "swing_deg_sigma": sa[2],
+            "center": cam.C, "center_sigma": None if cam.cov_C is None else sigmas(cam.cov_C),
+            "center_cov": cam.cov_C,
+            "calibration_mode": cam.mode, "K": cam.K,
+            "cov_intrinsics": cam.cov_intrinsics,
+        }
+        out["horizon"] = cam.horizon
+    else:
+        out["camera"] = None
+        out["horizon"] = None
+    out["vanishing_points"] = {
+        a: {"h": vp.h, "xy": vp.xy, "cov": vp.cov_h, "cov_xy": vp.cov_xy,
+            "n_lines": int(len(vp.residuals_px)), "n_inliers": int(np.sum(vp.inliers)),
+            "residuals_px": vp.residuals_px, "rms_px": vp.rms_px,
+            "sigma0_px": vp.sigma0_px, "sigma_source": vp.sigma_source}
+        for a, vp in sol.vanishing_points.items()}
+    out["points"] = {
+        pid: {"xyz": p.xyz, "sigma": None if p.cov is None else sigmas(p.cov), "cov": p.cov,
+              "undistorted_xy": p.undistorted_xy}
+        for pid, p in sol.points.items()}
+    out["measurements"] = [
+        {"id": m.id, "kind": m.kind, "points": m.points, "value": m.value, "sigma": m.sigma,
+         "ci95": None if m.ci95 is None else list(m.ci95), "unit": m.unit}
+        for m in sol.measurements]
+    adj = sol.adjustment
+    out["adjustment"] = None if adj is None else {
+        "residuals": adj.residuals, "sigma0": adj.sigma0, "dof": adj.dof}
+    out["problems"] = [p.as_dict() for p in sol.problems]
+    return finite(out)

@@ -1,0 +1,397 @@
+"""The whole solve: vanishing lines and clicked points -> camera, 3-D points, measurements.
+
+Stages (each a function of its own module):
+
+1. Vanishing points from the lines of each axis (:mod:`.vanishing`), alternating with the
+   undistortion of the lines by k1, k2 (the normalisation needs K, which needs the VPs).
+2. Intrinsics and rotation (:mod:`.calibration`, :mod:`.orientation`).
+3. Camera position and scale by Gauss–Markov adjustment (:mod:`.position`).
+4. Constrained points (:mod:`.points`) and measurements (:mod:`.measurements`).
+
+Uncertainty: one function ``F(theta)`` maps the uncertain inputs ``theta`` — the tangent
+parameters of each VP (covariance from its line fit), k1/k2 when their σ is known, every
+clicked point (σ = ``point_sigma_px`` per coordinate, distorted pixels), every reference
+length and every control-point coordinate — to all outputs. Its central-difference
+Jacobian J gives ``C_out = J C_in J^T`` (first-order propagation), hence every σ and
+95 % interval. Without any scale (no reference, fewer than two control points) the
+camera position, points and metric values are unknown (None); angles are still given,
+because they do not depend on scale.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import AXES
+from .calibration import camera_from_vps, choose_mode
+from .frames import intrinsic_matrix, undistort_pixels
+from .measurements import N_POINTS, UNITS, measure
+from .orientation import axis_tilt_swing
+from .points import dependency_order, ray_directions, reconstruct_points
+from .position import Adjustment, adjust_position
+from .problems import GeometryError, Problem, Problems
+from .propagation import numeric_jacobian, propagate, sigmas
+from .scene import SceneInputs
+from .statistics import ci95
+from .vanishing import VanishingPoint, homogeneous_pixel_vp, vanishing_point_from_segments
+
+MAX_DISTORTION_ITERATIONS = 50
+
+
+@dataclass
+class PointResult:
+    id: str
+    xyz: np.ndarray | None
+    cov: np.ndarray | None
+    undistorted_xy: np.ndarray
+
+
+@dataclass
+class MeasurementResult:
+    id: str
+    kind: str
+    points: list[str]
+    value: float | None
+    sigma: float | None
+    unit: str
+
+    @property
+    def ci95(self) -> tuple[float, float] | None:
+        if self.value is None or self.sigma is None:
+            return None
+        return ci95(self.value, self.sigma)
+
+
+@dataclass
+class CameraResult:
+    f: float
+    cx: float
+    cy: float
+    R: np.ndarray
+    k1: float
+    k2: float
+    mode: str
+    cov_intrinsics: np.ndarray
+    angles: tuple[float, float, float]
+    cov_angles: np.ndarray
+    C: np.ndarray | None = None
+    cov_C: np.ndarray | None = None
+
+    @property
+    def K(self) -> np.ndarray:
+        return intrinsic_matrix(self.f, self.cx, self.cy)
+
+    @property
+    def horizon(self) -> np.ndarray:
+        """Horizon ``l = K^-T R e_Z`` (undistorted pixels), scaled so (a, b) is a unit vector."""
+        l = np.linalg.solve(self.K.T, self.R[:, 2])
+        return l / np.hypot(l[0], l[1])
+
+
+@dataclass
+class Solution:
+    """Everything a solve produced, with its problems. ``ok`` means no errors."""
+
+    width: int
+    height: int
+    vanishing_points: dict[str, VanishingPoint] = field(default_factory=dict)
+    camera: CameraResult | None = None
+    points: dict[str, PointResult] = field(default_factory=dict)
+    measurements: list[MeasurementResult] = field(default_factory=list)
+    adjustment: Adjustment | None = None
+    problems: list[Problem] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not any(p.severity == "error" for p in self.problems)
+
+    def as_dict(self) -> dict:
+        from .report_dict import solution_as_dict
+        return solution_as_dict(self)
+
+
+def _undistort_lines(lines: dict[str, np.ndarray], f, cx, cy, k1, k2) -> dict[str, np.ndarray]:
+    out = {}
+    for a, s in lines.items():
+        pts = undistort_pixels(s.reshape(-1, 2), f, cx, cy, k1, k2)
+        out[a] = pts.reshape(-1, 4)
+    return out
+
+
+def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
+    """Stage 1–2. Returns (vps, (f, cx, cy, R, mode, used)) or (vps, None) on failure."""
+    W, H = inp.width, inp.height
+    prior = inp.camera
+    lines = {a: np.asarray(inp.lines[a], float).reshape(-1, 4) for a in AXES
+             if a in inp.lines and len(inp.lines[a]) > 0}
+    for a in AXES:
+        n = len(lines.get(a, ()))
+        if n == 1:
+            probs.error("too_few_lines", f"direction {a} has only one line; a vanishing point needs two", a)
+            lines.pop(a)
+    distorted = prior.k1 != 0.0 or prior.k2 != 0.0
+    f = prior.focal_px or 0.9 * max(W, H)
+    cx, cy = prior.principal_point or ((W - 1) / 2.0, (H - 1) / 2.0)
+    vps: dict[str, VanishingPoint] = {}
+    cam = None
+    for it in range(MAX_DISTORTION_ITERATIONS if distorted else 1):
+        und = _undistort_lines(lines, f, cx, cy, prior.k1, prior.k2) if distorted else lines
+        vps = {}
+        for a, segs in und.items():
+            try:
+                vps[a] = vanishing_point_from_segments(segs, W, H, weighting=inp.line_weighting,
+                                                       robust=True, sigma_px=inp.line_sigma_px)
+            except GeometryError as e:
+                if it == 0:
+                    probs.items.append(Problem(e.problem.code, f"direction {a}: {e.problem.message}", a))
+        if len(vps) < 2:
+            if it == 0:
+                probs.error("too_few_vps", "at least two vanishing directions with two or more lines each "
+                                           "are needed to calibrate the camera")
+            return vps, None
+        try:
+            hs = {a: vp.h for a, vp in vps.items()}
+            cam = camera_from_vps(hs, W, H, prior)
+        except GeometryError as e:
+            probs.items.append(e.problem)
+            return vps, None
+        f_new, cx_new, cy_new = cam[0], cam[1], cam[2]
+        delta = abs(f_new - f) / f + (abs(cx_new - cx) + abs(cy_new - cy)) / f
+        f, cx, cy = f_new, cx_new, cy_new
+        if delta < 1e-13:
+            break
+    return vps, cam
+
+
+def solve_scene(inp: SceneInputs) -> Solution:
+    """Solve a scene; never raises for bad input (problems are in the Solution)."""
+    probs = Problems()
+    sol = Solution(inp.width, inp.height)
+    if not (inp.width > 0 and inp.height > 0):
+        probs.error("bad_image_size", "the image size must be positive")
+        sol.problems = probs.items
+        return sol
+    vps, cam = solve_vanishing_and_camera(inp, probs)
+    sol.vanishing_points = vps
+    for a, vp in vps.items():
+        if vp.sigma_source == "a-posteriori" and vp.sigma0_px > 3.0 * inp.line_sigma_px / np.sqrt(2):
+            probs.warn("lines_inconsistent",
+                       f"the lines of direction {a} disagree by {vp.rms_px:.1f} px RMS around their "
+                       f"vanishing point; check for lines of another direction", a)
+        n_out = int(np.sum(~vp.inliers))
+        if n_out:
+            probs.warn("line_outliers", f"{n_out} line(s) of direction {a} were rejected as outliers", a)
+    if cam is None:
+        sol.problems = probs.items
+        return sol
+    _, _, _, _, mode, _ = cam
+    if inp.camera.mode == "auto" and mode == "2vp" and len(vps) == 3:
+        probs.warn("vp_near_infinity", "one vanishing point is at or near infinity: 2-VP calibration with "
+                                       "the principal point assumed on the line of the other two, nearest "
+                                       "the image centre")
+    _propagate_solution(inp, vps, mode, probs, sol)
+    sol.problems = probs.items
+    return sol
+
+
+class _Layout:
+    """Index bookkeeping of the parameter vector theta and the output vector."""
+
+    def __init__(self):
+        self.n = 0
+        self.slices: dict[str, slice] = {}
+
+    def add(self, key: str, size: int) -> slice:
+        s = slice(self.n, self.n + size)
+        self.slices[key] = s
+        self.n += size
+        return s
+
+
+def _prune_points(inp: SceneInputs, probs: Problems):
+    """Drop points whose construction is impossible (and what depends on them)."""
+    points = dict(inp.points)
+    try:
+        order = dependency_order(points)
+    except GeometryError as e:
+        probs.items.append(e.problem)
+        return {}, []
+    for pid in list(points):
+        p = points[pid]
+        if p.on == "known" and (p.xyz is None or len(p.xyz) != 3):
+            probs.error("missing_xyz", f'control point "{pid}" has no known xyz', pid)
+            points.pop(pid)
+    return points, [q for q in order if q in points]
+
+
+def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str,
+                        probs: Problems, sol: Solution) -> None:
+    W, H = inp.width, inp.height
+    prior = inp.camera
+    points, order = _prune_points(inp, probs)
+    refs = list(inp.references)
+    meas = list(inp.measurements)
+
+    # --- parameter layout and input covariance
+    lay = _Layout()
+    axes = list(vps)
+    for a in axes:
+        lay.add("vp:" + a, 2)
+    k_unc = prior.k_sigma is not None and any(s > 0 for s in prior.k_sigma)
+    if k_unc:
+        lay.add("k", 2)
+    pids = list(points)
+    for pid in pids:
+        lay.add("pt:" + pid, 2)
+    for i, _ in enumerate(refs):
+        lay.add(f"ref:{i}", 1)
+    controls = [pid for pid in pids if points[pid].on == "known"]
+    for pid in controls:
+        lay.add("ctl:" + pid, 3)
+    cov_in = np.zeros((lay.n, lay.n))
+    steps = np.ones(lay.n)
+    for a in axes:
+        s = lay.slices["vp:" + a]
+        cov_in[s, s] = vps[a].cov_tangent
+        steps[s] = 1e-7
+    if k_unc:
+        s = lay.slices["k"]
+        cov_in[s, s] = np.diag(np.square(prior.k_sigma))
+        steps[s] = 1e-7
+    for pid in pids:
+        s = lay.slices["pt:" + pid]
+        cov_in[s, s] = np.eye(2) * inp.point_sigma_px ** 2
+        steps[s] = 1e-4
+    for i, r in enumerate(refs):
+        s = lay.slices[f"ref:{i}"]
+        cov_in[s, s] = r.sigma ** 2
+        steps[s] = 1e-6 * max(abs(r.length), 1e-3)
+    for pid in controls:
+        s = lay.slices["ctl:" + pid]
+        sx = points[pid].sigma_xyz or (0.0, 0.0, 0.0)
+        cov_in[s, s] = np.diag(np.square(sx))
+        steps[s] = 1e-6
+
+    # which references and measurements can be evaluated
+    valid_refs = []
+    for i, r in enumerate(refs):
+        missing = [q for q in r.points if q not in points]
+        if missing:
+            probs.error("missing_point", f'reference {i + 1} uses unknown point "{missing[0]}"', f"references[{i}]")
+        elif r.length <= 0:
+            probs.error("zero_reference", f"reference {i + 1} has a length of {r.length} m; it must be positive",
+                        f"references[{i}]")
+        else:
+            valid_refs.append(i)
+    scaled = bool(valid_refs) or len(controls) >= 2
+
+    def evaluate(theta: np.ndarray, *, want_adjustment: bool = False):
+        hs = {a: homogeneous_pixel_vp(vps[a].perturbed(theta[lay.slices["vp:" + a]]), vps[a].T) for a in axes}
+        k1, k2 = prior.k1, prior.k2
+        if k_unc:
+            dk = theta[lay.slices["k"]]
+            k1, k2 = k1 + dk[0], k2 + dk[1]
+        f, cx, cy, R, _, _ = camera_from_vps(hs, W, H, prior, mode)
+        K = intrinsic_matrix(f, cx, cy)
+        uv = {}
+        for pid in pids:
+            xy = np.asarray(points[pid].xy, float) + theta[lay.slices["pt:" + pid]]
+            uv[pid] = undistort_pixels(xy[None, :], f, cx, cy, k1, k2)[0]
+        rays = {pid: ray_directions(uv[pid][None, :], K, R)[0] for pid in pids}
+        from .scene import ReferenceSpec
+        rr = [ReferenceSpec(refs[i].points, refs[i].length + theta[lay.slices[f"ref:{i}"]][0], refs[i].sigma)
+              for i in valid_refs]
+        ctl = {pid: np.asarray(points[pid].xyz, float) + theta[lay.slices["ctl:" + pid]] for pid in controls}
+        adj = None
+        if scaled:
+            adj = adjust_position(rays, points, order, rr, ctl, K, R, inp.point_sigma_px, uv)
+            C = adj.C
+        else:
+            C = np.array([0.0, 0.0, 1.0])
+        X = reconstruct_points(C, rays, points, order, ctl)
+        vals = []
+        for m in meas:
+            vals.append(measure(m.kind, [X[q] for q in m.points]) if _meas_ok(m, points) else 0.0)
+        out = np.concatenate([[f, cx, cy], axis_tilt_swing(R), C,
+                              np.concatenate([X[p] for p in pids]) if pids else np.zeros(0),
+                              np.array(vals, float)])
+        if want_adjustment:
+            return out, adj, uv, (f, cx, cy, R, k1, k2)
+        return out
+
+    for m in meas:
+        bad = [q for q in m.points if q not in points]
+        if bad:
+            probs.error("missing_point", f'measurement "{m.id}" uses unknown point "{bad[0]}"', m.id)
+        elif len(m.points) not in N_POINTS.get(m.kind, ()):
+            probs.error("bad_point_count", f'measurement "{m.id}" ({m.kind}) has {len(m.points)} points', m.id)
+
+    theta0 = np.zeros(lay.n)
+    # prune points whose construction fails at the nominal camera
+    while True:
+        try:
+            y0, adj, uv0, (f, cx, cy, R, k1, k2) = evaluate(theta0, want_adjustment=True)
+            break
+        except GeometryError as e:
+            probs.items.append(e.problem)
+            bad = e.problem.where
+            if e.problem.code in ("no_scale", "zero_reference") or bad is None or bad not in points:
+                if scaled:
+                    scaled = False
+                    continue
+                sol.camera = None
+                return
+            drop = {bad} | _dependents(bad, points)
+            for q in drop:
+                points.pop(q, None)
+            order = [q for q in order if q in points]
+            # rebuild layout without the dropped points
+            sub = SceneInputs(inp.width, inp.height, inp.lines, inp.line_weighting, inp.line_sigma_px,
+                              inp.camera, inp.point_sigma_px, points, inp.references, inp.measurements)
+            return _propagate_solution(sub, vps, mode, probs, sol)
+
+    J = numeric_jacobian(evaluate, theta0, steps)
+    cov = propagate(J, cov_in)
+    sg = sigmas(cov)
+    ang_vals = tuple(float(a) for a in y0[3:6])
+    cam = CameraResult(f, cx, cy, R, k1, k2, "known" if (prior.focal_px and prior.principal_point) else mode,
+                       cov[0:3, 0:3], ang_vals, cov[3:6, 3:6])
+    if scaled:
+        cam.C, cam.cov_C = y0[6:9], cov[6:9, 6:9]
+        sol.adjustment = adj
+    else:
+        probs.warn("no_scale", "no reference distance: the camera position, the points and all lengths, "
+                               "heights and areas are unknown (angles are still measured)")
+    sol.camera = cam
+    base = 9
+    for k, pid in enumerate(pids):
+        s = slice(base + 3 * k, base + 3 * k + 3)
+        sol.points[pid] = PointResult(pid, y0[s] if scaled else None, cov[s, s] if scaled else None, uv0[pid])
+    base += 3 * len(pids)
+    for k, m in enumerate(meas):
+        if not _meas_ok(m, points):
+            sol.measurements.append(MeasurementResult(m.id, m.kind, list(m.points), None, None,
+                                                      UNITS.get(m.kind, "")))
+            continue
+        v, s = float(y0[base + k]), float(sg[base + k])
+        if not scaled and m.kind != "angle":
+            v, s = None, None
+        sol.measurements.append(MeasurementResult(m.id, m.kind, list(m.points), v, s, UNITS[m.kind]))
+
+
+def _meas_ok(m, points) -> bool:
+    return all(q in points for q in m.points) and len(m.points) in N_POINTS.get(m.kind, ())
+
+
+def _dependents(pid: str, points) -> set[str]:
+    out: set[str] = set()
+    changed = True
+    while changed:
+        changed = False
+        for q, p in points.items():
+            th = [] if p.through is None else ([p.through] if isinstance(p.through, str) else list(p.through))
+            if q not in out and any(t == pid or t in out for t in th):
+                out.add(q)
+                changed = True
+    return out
