@@ -310,3 +310,18 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
         cov[:, 1:] = 0.0
     rms = float(np.sqrt(np.mean(np.minimum(r, 5.0) ** 2)) * sigma_px)
     return dict(fc=float(fc), pp=np.asarray(pp, float), R=R), cov, rms
+
+
+def assign_segments(segments: np.ndarray, width: int, height: int, frame: ManhattanFrame, *,
+                    sigma_px: float = 1.0, min_angle_deg: float = 0.5) -> np.ndarray:
+    """Labels (N,) 0/1/2 or -1 of undistorted segments ``(N, 4)`` against a found frame."""
+    segs = np.asarray(segments, float).reshape(-1, 4)
+    if len(segs) == 0:
+        return np.zeros(0, int)
+    T = conditioning_matrix(width, height)
+    s = 1.0 / T[0, 0]
+    sc = condition_segments(segs, T)
+    mids, tdir, Lc = _seg_geometry(sc)
+    thr = angle_thresholds(Lc * s, sigma_px, min_angle_deg)
+    pp_c = (T @ np.array([frame.cx, frame.cy, 1.0]))[:2]
+    return _assign(dict(fc=frame.f / s, pp=pp_c, R=frame.dirs), mids, tdir, thr)

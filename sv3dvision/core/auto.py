@@ -1,0 +1,289 @@
+"""Automatic analysis of one photo: segments -> directions -> distortion -> VPs -> camera.
+
+:func:`analyze_image` is a pure function of the pixel array (the caller loads the file). Every
+image ends with an :class:`AutoResult`; what went wrong is in ``result.problems`` (codes such
+as ``image_too_small``, ``blank_image``, ``too_few_lines``, ``no_orthogonal_triplet``,
+``calibration_failed``), never an exception.
+
+Stages (timings in ``result.timings`` under these names):
+
+``segments``   LSD on a pyramid level + sub-pixel refinement (:mod:`.segments`).
+``merging``    collinear pieces joined; mini-segments kept apart (:mod:`.merging`).
+``clustering`` orthogonal triplet search + joint refinement (:mod:`.clustering`).
+``distortion`` k1 (k2) from the assigned edges (:mod:`.distortion`); when applied, the
+               segments are undistorted and the clustering runs again (alternation).
+``vps``        robust VP of each direction with covariance (:mod:`.vanishing`).
+``calibration`` camera from the VPs (:mod:`.calibration`) and the horizon.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from . import AXES
+from .calibration import Calibration, calibrate
+from .clustering import ManhattanFrame, assign_segments, find_manhattan_frame
+from .distortion import DistortionEstimate, estimate_radial_distortion
+from .frames import undistort_pixels, unit
+from .merging import default_tolerances, merge_collinear
+from .problems import GeometryError, Problem, Problems
+from .scene import CameraPrior
+from .segments import detect_segments, segment_lengths, to_gray_float
+from .vanishing import VanishingPoint, vanishing_point_from_segments
+
+MIN_IMAGE_SIDE = 32
+
+
+@dataclass
+class AutoParams:
+    """Thresholds of the pipeline; ``None`` = choose automatically (see ``AutoResult.params``).
+
+    min_length_px : shortest segment kept (default 1 % of the image diagonal, >= 10 px).
+    max_side : LSD runs on the pyramid level whose longer side is <= this (default 1600).
+    merge_angle_deg, merge_dist_px, merge_gap_px, mini_length_px : merging tolerances
+        (default :func:`~sv3dvision.core.merging.default_tolerances`).
+    inlier_sigma_px : endpoint σ behind the adaptive inlier threshold (default 1 px).
+    inlier_min_angle_deg : floor of the inlier angle threshold (default 0.5 deg).
+    n_samples : minimal samples of the triplet search (default 160, each over 11 focal lengths).
+    pp_sigma_frac : σ of the principal-point prior, fraction of half the longer side (0.1).
+    distortion : estimate k1 (default True); k2 : also k2 (default: when >= 40 lines).
+    seed : random seed of the search (results are deterministic for a seed).
+    """
+
+    min_length_px: float | None = None
+    max_side: int | None = None
+    merge_angle_deg: float | None = None
+    merge_dist_px: float | None = None
+    merge_gap_px: float | None = None
+    mini_length_px: float | None = None
+    inlier_sigma_px: float | None = None
+    inlier_min_angle_deg: float | None = None
+    n_samples: int | None = None
+    pp_sigma_frac: float | None = None
+    distortion: bool | None = None
+    k2: bool | None = None
+    seed: int = 0
+
+
+@dataclass
+class AutoResult:
+    """Everything found in one image.
+
+    width, height : image size px.
+    segments : (N, 4) all segments (merged ones, then mini-segments), distorted px.
+    labels : (N,) "X", "Y", "Z" or "outlier".
+    is_mini : (N,) bool, mini-segments (kept apart from merging, used for distortion).
+    vps : {"X"|"Y"|"Z": VanishingPoint} of the undistorted segments of each direction.
+    distortion : DistortionEstimate (k1, k2 applied and their σ).
+    frame : ManhattanFrame of the joint fit (f, principal point, directions) or None.
+    calibration : Calibration from ``vps`` (:func:`~sv3dvision.core.calibration.calibrate`) or None.
+    horizon : (3,) homogeneous line (a, b, c), ``a u + b v + c = 0``, undistorted px,
+        ``(a, b)`` unit; None when unknown.
+    timings : seconds per stage and ``total``.
+    counts : numbers of segments (raw, merged, mini, per direction, outliers).
+    params : the parameter values actually used.
+    problems : list of Problem (errors and warnings).
+    """
+
+    width: int
+    height: int
+    segments: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)))
+    labels: list = field(default_factory=list)
+    is_mini: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))
+    vps: dict = field(default_factory=dict)
+    distortion: DistortionEstimate = field(default_factory=DistortionEstimate)
+    frame: ManhattanFrame | None = None
+    calibration: Calibration | None = None
+    horizon: np.ndarray | None = None
+    timings: dict = field(default_factory=dict)
+    counts: dict = field(default_factory=dict)
+    params: dict = field(default_factory=dict)
+    problems: list = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not any(p.severity == "error" for p in self.problems)
+
+    @property
+    def k1(self) -> float:
+        return self.distortion.k1
+
+    @property
+    def k2(self) -> float:
+        return self.distortion.k2
+
+
+def resolve_params(params: AutoParams | None, width: int, height: int) -> AutoParams:
+    """Fill the ``None`` fields of ``params`` with the automatic choices for this image size."""
+    p = AutoParams(**asdict(params)) if params is not None else AutoParams()
+    diag = float(np.hypot(width, height))
+    tol = default_tolerances(width, height)
+    p.min_length_px = p.min_length_px if p.min_length_px is not None else max(10.0, 0.01 * diag)
+    p.max_side = p.max_side if p.max_side is not None else 1600
+    p.merge_angle_deg = p.merge_angle_deg if p.merge_angle_deg is not None else tol["angle_tol_deg"]
+    p.merge_dist_px = p.merge_dist_px if p.merge_dist_px is not None else tol["dist_tol_px"]
+    p.merge_gap_px = p.merge_gap_px if p.merge_gap_px is not None else tol["gap_tol_px"]
+    p.mini_length_px = p.mini_length_px if p.mini_length_px is not None else tol["mini_length_px"]
+    p.inlier_sigma_px = p.inlier_sigma_px if p.inlier_sigma_px is not None else 1.0
+    p.inlier_min_angle_deg = p.inlier_min_angle_deg if p.inlier_min_angle_deg is not None else 0.5
+    p.n_samples = p.n_samples if p.n_samples is not None else 160
+    p.pp_sigma_frac = p.pp_sigma_frac if p.pp_sigma_frac is not None else 0.1
+    p.distortion = True if p.distortion is None else p.distortion
+    return p
+
+
+def _check_image(gray) -> tuple[np.ndarray | None, Problem | None]:
+    a = np.asarray(gray)
+    if a.ndim not in (2, 3) or a.size == 0:
+        return None, Problem("bad_image", f"expected a (H, W) grey image, got an array of shape {a.shape}", "image")
+    g = to_gray_float(a)
+    H, W = g.shape
+    if min(H, W) < MIN_IMAGE_SIDE:
+        return None, Problem("image_too_small", f"the image is {W}x{H} px; at least {MIN_IMAGE_SIDE} px a side is needed", "image")
+    if float(g.std()) < 1.0:
+        return None, Problem("blank_image", "the image is (nearly) uniform: there are no edges to find", "image")
+    return g, None
+
+
+def analyze_image(gray: np.ndarray, prior: CameraPrior | None = None,
+                  params: AutoParams | None = None) -> AutoResult:
+    """Find the vanishing lines of a photo and calibrate the camera from them.
+
+    gray : (H, W) uint8 or float grey image (colour (H, W, 3) BGR is converted).
+    prior : what is known of the camera (focal px, principal point); None = nothing.
+    params : thresholds; None fields are chosen automatically (reported in ``params``).
+    """
+    t_all = time.perf_counter()
+    prior = prior or CameraPrior()
+    a = np.asarray(gray)
+    H, W = (a.shape[:2] if a.ndim >= 2 else (0, 0))
+    res = AutoResult(width=int(W), height=int(H))
+    probs = Problems()
+    try:
+        _run(a, prior, params, res, probs)
+    except GeometryError as e:  # degenerate geometry found by a stage: data, not a trace
+        probs.items.append(e.problem)
+    res.problems = probs.items
+    res.timings["total"] = time.perf_counter() - t_all
+    return res
+
+
+def _tick(res, name, t0):
+    res.timings[name] = time.perf_counter() - t0
+    return time.perf_counter()
+
+
+def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> None:
+    g, bad = _check_image(a)
+    if bad is not None:
+        probs.items.append(bad)
+        return
+    H, W = g.shape
+    p = resolve_params(params, W, H)
+    res.params = asdict(p)
+    t = time.perf_counter()
+    # detect down to half the mini-segment length: the short pieces are distortion evidence
+    ss = detect_segments(g, min_length=max(4.0, 0.5 * min(p.mini_length_px, p.min_length_px)),
+                         max_side=p.max_side)
+    t = _tick(res, "segments", t)
+    mr = merge_collinear(ss.segments, angle_tol_deg=p.merge_angle_deg, dist_tol_px=p.merge_dist_px,
+                         gap_tol_px=p.merge_gap_px, mini_length_px=p.mini_length_px)
+    keep = segment_lengths(mr.segments) >= p.min_length_px
+    merged = mr.segments[keep]
+    groups = [gr for gr, k in zip(mr.groups, keep) if k]
+    pts = [np.vstack([ss.points[i] for i in gr]) for gr in groups]
+    mini = ss.segments[mr.mini]
+    t = _tick(res, "merging", t)
+    res.counts = {"raw": len(ss), "merged": int(len(merged)), "mini": int(len(mini)),
+                  "pyramid_scale": ss.scale}
+    res.segments = np.vstack([merged, mini]) if len(mini) else merged
+    res.is_mini = np.r_[np.zeros(len(merged), bool), np.ones(len(mini), bool)]
+    res.labels = ["outlier"] * len(res.segments)
+    if len(merged) < 6:
+        probs.error("too_few_lines", f"only {len(merged)} straight segments longer than "
+                    f"{p.min_length_px:.0f} px were found; at least 6 are needed", "segments")
+        return
+    kw = dict(focal_px=prior.focal_px, principal_point=prior.principal_point,
+              sigma_px=p.inlier_sigma_px, min_angle_deg=p.inlier_min_angle_deg,
+              n_samples=p.n_samples, pp_sigma_frac=p.pp_sigma_frac, seed=p.seed)
+    k1, k2 = float(prior.k1), float(prior.k2)
+    und = _undistort_segments(merged, W, H, None, k1, k2)
+    frame = find_manhattan_frame(und, W, H, **kw)
+    t = _tick(res, "clustering", t)
+    dist = DistortionEstimate(k1=k1, k2=k2, reason="given" if (k1 or k2) else "not estimated")
+    if p.distortion and not (k1 or k2):
+        # alternation: distortion from the current assignment, then the directions again
+        for _ in range(2):
+            d = estimate_radial_distortion(pts, frame.labels, frame.f, frame.cx, frame.cy,
+                                           with_k2=bool(p.k2) if p.k2 is not None else True)
+            if not d.applied:
+                if dist.reason == "not estimated":
+                    dist = d
+                break
+            dist = d
+            und = _undistort_segments(merged, W, H, frame, d.k1, d.k2)
+            frame = find_manhattan_frame(und, W, H, **kw)
+    t = _tick(res, "distortion", t)
+    res.distortion, res.frame = dist, frame
+    mini_und = _undistort_segments(mini, W, H, frame, dist.k1, dist.k2)
+    mini_lab = assign_segments(mini_und, W, H, frame, sigma_px=p.inlier_sigma_px,
+                               min_angle_deg=p.inlier_min_angle_deg)
+    labels = np.r_[frame.labels, mini_lab]
+    res.labels = [AXES[l] if l >= 0 else "outlier" for l in labels]
+    vps = {}
+    for ax_i, ax in enumerate(AXES):
+        sel = frame.labels == ax_i
+        if sel.sum() < 2:
+            probs.warn("direction_missing", f"no lines found for direction {ax}", ax)
+            continue
+        try:
+            vps[ax] = vanishing_point_from_segments(und[sel], W, H, weighting="length", robust=True,
+                                                    sigma_px=p.inlier_sigma_px)
+        except GeometryError as e:
+            probs.warn(e.problem.code, e.problem.message, ax)
+    res.vps = vps
+    res.counts.update({ax: int(np.sum(labels == i)) for i, ax in enumerate(AXES)})
+    res.counts["outlier"] = int(np.sum(labels < 0))
+    t = _tick(res, "vps", t)
+    if len(vps) >= 2:
+        cal = calibrate(vps, W, H, prior)
+        if isinstance(cal, Problem):
+            probs.error("calibration_failed", f"calibration from the vanishing points failed: {cal.message}",
+                        cal.where)
+        else:
+            res.calibration = cal
+            for pr in cal.problems:
+                probs.items.append(pr)
+    else:
+        probs.error("too_few_directions", "fewer than two directions were found; the camera cannot be calibrated")
+    res.horizon = _horizon(res)
+    _tick(res, "calibration", t)
+
+
+def _undistort_segments(segs, W, H, frame: ManhattanFrame | None, k1, k2):
+    if not (k1 or k2) or len(segs) == 0:
+        return np.asarray(segs, float).copy()
+    if frame is None:
+        f, cx, cy = float(np.hypot(W, H)), (W - 1) / 2.0, (H - 1) / 2.0
+    else:
+        f, cx, cy = frame.f, frame.cx, frame.cy
+    a = undistort_pixels(segs[:, 0:2], f, cx, cy, k1, k2)
+    b = undistort_pixels(segs[:, 2:4], f, cx, cy, k1, k2)
+    return np.column_stack([a, b])
+
+
+def _horizon(res: AutoResult) -> np.ndarray | None:
+    """Image of the horizontal planes' line at infinity, ``K^-T R e_Z`` (px, (a, b) unit)."""
+    if res.calibration is not None:
+        h = np.linalg.inv(res.calibration.K).T @ res.calibration.R[:, 2]
+    elif "X" in res.vps and "Y" in res.vps:
+        h = np.cross(res.vps["X"].h, res.vps["Y"].h)
+    else:
+        return None
+    n = np.hypot(h[0], h[1])
+    if n < 1e-300:
+        return None
+    h = h / n
+    return h if h[1] <= 0 else -h

@@ -1,0 +1,144 @@
+"""Radial distortion (OpenCV k1, k2) from straight scene edges (plumb-line + vanishing points).
+
+Evidence: the sub-pixel edge points of segments already assigned to a direction, in
+*distorted* pixels. For a trial ``(k1, k2)`` the points are undistorted with the current
+camera ``(f, cx, cy)`` (:func:`~sv3dvision.core.frames.undistort_pixels`); then
+
+* each segment's points should be collinear (the plumb-line condition: a straight edge is
+  straight once undistorted), and
+* the lines of one direction should meet in one vanishing point.
+
+Both are measured by a single residual: the distance (px) of every edge point to the line
+through its segment's centroid and the direction's VP, the VP itself re-fitted (linear
+least squares on the segments' lines) for each trial — a variable-projection problem in one
+or two unknowns, solved robustly (soft-L1, 1 px) with :func:`scipy.optimize.least_squares`.
+σ of k1, k2 comes from the Jacobian and the a-posteriori residual σ.
+
+The estimate is *applied* only when the data support it: at least ``min_lines`` segments in
+at least two directions, and ``|k1| > 3 σ(k1)``; otherwise k1 = k2 = 0 with the reason. k2
+is estimated only when asked and when at least ``min_lines_k2`` segments are available; it is
+dropped when not significant.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from .frames import undistort_pixels
+
+MAX_POINTS_PER_SEGMENT = 10
+MAX_SEGMENTS = 300
+
+
+@dataclass
+class DistortionEstimate:
+    """k1, k2 applied (0 when not supported), their σ, the unconstrained fit, and why."""
+
+    k1: float = 0.0
+    k2: float = 0.0
+    sigma_k1: float = float("nan")
+    sigma_k2: float = float("nan")
+    k1_fit: float = 0.0
+    k2_fit: float = 0.0
+    applied: bool = False
+    n_segments: int = 0
+    reason: str = ""
+
+
+def _subsample(points: np.ndarray, m: int) -> np.ndarray:
+    if len(points) <= m:
+        return points
+    return points[np.linspace(0, len(points) - 1, m).round().astype(int)]
+
+
+def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, cx: float, cy: float,
+                               *, with_k2: bool = False, min_lines: int = 12,
+                               min_lines_k2: int = 40) -> DistortionEstimate:
+    """k1 (and k2) from edge points of direction-labelled segments.
+
+    point_sets : list of N arrays (M_i, 2), distorted px, the edge points of each segment.
+    labels : (N,) 0/1/2 direction, -1 for outliers (ignored).
+    f, cx, cy : current camera (px); k1, k2 are on coordinates normalised by it.
+    """
+    labels = np.asarray(labels)
+    cand = [i for i in range(len(point_sets)) if labels[i] >= 0 and len(point_sets[i]) >= 4]
+    if len(cand) > MAX_SEGMENTS:  # the longest (most curvature evidence) first
+        ext = [np.ptp(point_sets[i], axis=0).max() for i in cand]
+        cand = [cand[j] for j in np.argsort(ext)[::-1][:MAX_SEGMENTS]]
+    out = DistortionEstimate(n_segments=len(cand))
+    axes_used = {int(labels[i]) for i in cand}
+    if len(cand) < min_lines or len(axes_used) < 2:
+        out.reason = (f"too little evidence: {len(cand)} segments with edge points in "
+                      f"{len(axes_used)} direction(s) (need {min_lines} in 2)")
+        return out
+    pts = [_subsample(point_sets[i], MAX_POINTS_PER_SEGMENT) for i in cand]
+    P = np.vstack(pts)
+    sid = np.repeat(np.arange(len(pts)), [len(p) for p in pts])
+    lab = labels[cand]
+    s = 0.5 * max(np.ptp(P[:, 0]), np.ptp(P[:, 1]), 1.0)
+    scale = (f / s) ** 2  # k in units where the normalised radius of the image edge ~ 1
+
+    def resid(x):
+        k1 = x[0] * scale
+        k2 = (x[1] * scale ** 2) if len(x) > 1 else 0.0
+        U = undistort_pixels(P, f, cx, cy, k1, k2)
+        Uc = (U - np.array([cx, cy])) / s
+        n = len(pts)
+        cnt = np.bincount(sid, minlength=n)
+        c = np.column_stack([np.bincount(sid, Uc[:, 0], n), np.bincount(sid, Uc[:, 1], n)]) / cnt[:, None]
+        d = Uc - c[sid]
+        sxx = np.bincount(sid, d[:, 0] ** 2, n)
+        syy = np.bincount(sid, d[:, 1] ** 2, n)
+        sxy = np.bincount(sid, d[:, 0] * d[:, 1], n)
+        ang = 0.5 * np.arctan2(2 * sxy, sxx - syy)
+        nrm = np.column_stack([-np.sin(ang), np.cos(ang)])
+        lines = np.column_stack([nrm, -np.sum(nrm * c, axis=1)])
+        ext = np.sqrt(sxx + syy + 1e-300)
+        r = np.empty(len(P))
+        for a in range(3):
+            ia = np.flatnonzero(lab == a)
+            if len(ia) < 2:
+                # a lone segment: straightness only
+                sel = np.isin(sid, ia)
+                r[sel] = np.sum(d[sel] * nrm[sid[sel]], axis=1) * s
+                continue
+            la = lines[ia] * ext[ia, None]
+            _, _, Vt = np.linalg.svd(la, full_matrices=False)
+            v = Vt[-1]
+            sel = np.isin(sid, ia)
+            cs = c[sid[sel]]
+            # line through the centroid and the VP: g = (c, 1) x v
+            g = np.cross(np.column_stack([cs, np.ones(len(cs))]), v)
+            gn = np.hypot(g[:, 0], g[:, 1])
+            r[sel] = (np.sum(g[:, :2] * Uc[sel], axis=1) + g[:, 2]) / np.maximum(gn, 1e-300) * s
+        return r
+
+    def solve(n_par):
+        res = least_squares(resid, np.zeros(n_par), loss="soft_l1", f_scale=1.0, diff_step=1e-4,
+                            max_nfev=40, method="trf")
+        r = res.fun
+        rho_w = 1.0 / np.sqrt(1.0 + r ** 2)
+        dof = max(len(r) - n_par - 2 * len(pts), 1)
+        sigma0 = np.sqrt(np.sum(rho_w * r ** 2) / dof)
+        J = res.jac
+        cov = sigma0 ** 2 * np.linalg.pinv((J * rho_w[:, None]).T @ J)
+        return res.x, cov
+
+    x, cov = solve(1)
+    k1, sk1 = x[0] * scale, np.sqrt(cov[0, 0]) * scale
+    k2, sk2 = 0.0, float("nan")
+    if with_k2 and len(cand) >= min_lines_k2:
+        x2, cov2 = solve(2)
+        sk2_ = np.sqrt(cov2[1, 1]) * scale ** 2
+        if abs(x2[1] * scale ** 2) > 3 * sk2_:
+            k1, sk1 = x2[0] * scale, np.sqrt(cov2[0, 0]) * scale
+            k2, sk2 = x2[1] * scale ** 2, sk2_
+    out.k1_fit, out.k2_fit, out.sigma_k1, out.sigma_k2 = float(k1), float(k2), float(sk1), float(sk2)
+    if abs(k1) > 3 * sk1:
+        out.k1, out.k2, out.applied = float(k1), float(k2), True
+        out.reason = "estimated"
+    else:
+        out.reason = f"k1 = {k1:.4g} is not significant (sigma {sk1:.2g}); left at 0"
+    return out
