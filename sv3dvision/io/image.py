@@ -1,0 +1,210 @@
+"""Reading a photograph, read-only: bytes, SHA-256, size, pixels, EXIF camera data.
+
+The file is opened once for reading and never written. Its SHA-256 is taken over the exact
+file bytes (what a court exhibit's hash is), and the pixels are decoded from those same
+bytes with ``cv2.imdecode``, so the hash and the pixels cannot come from different reads.
+
+Orientation: cameras often store a portrait photo as a landscape raster plus an EXIF
+orientation tag. The program works on the image *as displayed* (the tag applied), which is
+what OpenCV's decoder returns; ``width``/``height`` are those of the displayed image, and
+every pixel position in a project refers to it.
+
+EXIF is read with Pillow, which only parses the header (no pixels are decoded for it).
+"""
+from __future__ import annotations
+
+import hashlib
+import io
+import math
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import cv2
+import numpy as np
+from PIL import Image, UnidentifiedImageError
+
+MAX_PIXELS = 120_000_000
+# The diagonal of a 36 x 24 mm frame: "35 mm equivalent" focal lengths refer to it.
+FULL_FRAME_DIAGONAL_MM = math.hypot(36.0, 24.0)
+
+_EXIF_IFD = 0x8769
+_TAG = {"make": 0x010F, "model": 0x0110, "orientation": 0x0112, "focal_length": 0x920A,
+        "focal_35mm": 0xA405, "focal_plane_xres": 0xA20E, "focal_plane_yres": 0xA20F,
+        "focal_plane_unit": 0xA210, "lens_model": 0xA434}
+# EXIF FocalPlaneResolutionUnit -> millimetres per unit.
+_UNIT_MM = {2: 25.4, 3: 10.0, 4: 1.0, 5: 0.001}
+
+
+class ImageError(Exception):
+    """The image cannot be used; the message is one line and names the file."""
+
+
+@dataclass
+class ExifInfo:
+    """Camera data from EXIF; None where a tag is absent or unusable.
+
+    focal_length_mm : the lens focal length as recorded.
+    focal_length_35mm : the 35 mm-equivalent focal length (mm).
+    focal_plane_px_per_mm : sensor resolution (x, y) in pixels per millimetre, as recorded
+        for the camera's full-resolution image.
+    orientation : EXIF orientation 1..8 (1 = as stored).
+    """
+
+    make: str | None = None
+    model: str | None = None
+    lens_model: str | None = None
+    focal_length_mm: float | None = None
+    focal_length_35mm: float | None = None
+    focal_plane_px_per_mm: tuple[float, float] | None = None
+    orientation: int = 1
+
+    @property
+    def camera_model(self) -> str | None:
+        parts = [p for p in (self.make, self.model) if p]
+        return " ".join(parts) or None
+
+    def focal_px_estimate(self, width: int, height: int) -> tuple[float, str] | None:
+        """A focal length in pixels for an image of ``width`` x ``height`` (as displayed),
+        with a sentence saying where it comes from; None if EXIF cannot give one.
+
+        From the 35 mm equivalent: ``f_px = f35 / 43.27 mm * diagonal_px`` (the equivalent
+        is defined on the diagonal, so it holds for any aspect ratio and for resized images).
+        Else from focal length x focal-plane resolution, which is only right if the image
+        has not been resized or cropped since it left the camera.
+        An estimate to start from, not a calibration: the user confirms it.
+        """
+        diagonal = math.hypot(width, height)
+        if self.focal_length_35mm:
+            f = self.focal_length_35mm / FULL_FRAME_DIAGONAL_MM * diagonal
+            return f, f"EXIF 35 mm-equivalent focal length {self.focal_length_35mm:g} mm"
+        if self.focal_length_mm and self.focal_plane_px_per_mm:
+            px_per_mm = self.focal_plane_px_per_mm[0]
+            f = self.focal_length_mm * px_per_mm
+            return f, (f"EXIF focal length {self.focal_length_mm:g} mm x focal-plane resolution "
+                       f"{px_per_mm:g} px/mm (valid only for the camera's unresized image)")
+        return None
+
+
+@dataclass
+class ImageFile:
+    """A photograph read from disk. ``data`` is the exact file content."""
+
+    path: Path
+    data: bytes = field(repr=False)
+    sha256: str
+    width: int
+    height: int
+    exif: ExifInfo
+
+    def _decode(self, flags: int) -> np.ndarray:
+        buf = np.frombuffer(self.data, dtype=np.uint8)
+        img = cv2.imdecode(buf, flags)
+        if img is None:
+            raise ImageError(f"{self.path}: the image data cannot be decoded (corrupt or unsupported)")
+        if img.shape[:2] != (self.height, self.width):
+            raise ImageError(f"{self.path}: decoded size {img.shape[1]}x{img.shape[0]} differs from "
+                             f"the header's {self.width}x{self.height}")
+        return img
+
+    def gray(self) -> np.ndarray:
+        """(H, W) uint8 grayscale as displayed, for line extraction."""
+        return self._decode(cv2.IMREAD_GRAYSCALE)
+
+    def bgr(self) -> np.ndarray:
+        """(H, W, 3) uint8 BGR as displayed, for the canvas."""
+        return self._decode(cv2.IMREAD_COLOR)
+
+
+def sha256_bytes(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+def sha256_file(path: str | Path, chunk: int = 1 << 20) -> str:
+    """Hex SHA-256 of a file's bytes, read in chunks."""
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        while block := f.read(chunk):
+            h.update(block)
+    return h.hexdigest()
+
+
+def _text(value) -> str | None:
+    if value is None:
+        return None
+    if isinstance(value, bytes):
+        value = value.decode("latin-1", "replace")
+    value = str(value).strip("\x00 ").strip()
+    return value or None
+
+
+def _positive(value) -> float | None:
+    try:
+        x = float(value)
+    except (TypeError, ValueError, ZeroDivisionError):
+        return None
+    return x if math.isfinite(x) and x > 0 else None
+
+
+def exif_info(pil_image: Image.Image) -> ExifInfo:
+    """EXIF camera data of an opened (not decoded) Pillow image."""
+    try:
+        exif = pil_image.getexif()
+        sub = exif.get_ifd(_EXIF_IFD)
+    except Exception:  # a malformed EXIF block must not stop the image from loading
+        return ExifInfo()
+
+    def tag(name):
+        key = _TAG[name]
+        return sub.get(key, exif.get(key))
+
+    orientation = tag("orientation")
+    orientation = int(orientation) if isinstance(orientation, int) and 1 <= orientation <= 8 else 1
+    f35 = _positive(tag("focal_35mm"))
+    xres, yres = _positive(tag("focal_plane_xres")), _positive(tag("focal_plane_yres"))
+    unit_mm = _UNIT_MM.get(tag("focal_plane_unit") or 2)
+    plane = (xres / unit_mm, (yres or xres) / unit_mm) if xres and unit_mm else None
+    return ExifInfo(make=_text(tag("make")), model=_text(tag("model")),
+                    lens_model=_text(tag("lens_model")),
+                    focal_length_mm=_positive(tag("focal_length")),
+                    focal_length_35mm=f35, focal_plane_px_per_mm=plane, orientation=orientation)
+
+
+def read_image(path: str | Path, *, max_pixels: int = MAX_PIXELS) -> ImageFile:
+    """Read the image at ``path`` (never writing it): bytes, SHA-256, displayed size, EXIF.
+
+    The size is checked from the header before any pixel is decoded, so an oversized file is
+    refused without allocating it. Raises ImageError with a one-line message.
+    """
+    path = Path(path)
+    try:
+        with open(path, "rb") as f:
+            data = f.read()
+    except FileNotFoundError:
+        raise ImageError(f"{path}: image file not found") from None
+    except IsADirectoryError:
+        raise ImageError(f"{path}: is a folder, not an image file") from None
+    except OSError as err:
+        raise ImageError(f"{path}: cannot read the image ({err.strerror or err})") from None
+    if not data:
+        raise ImageError(f"{path}: the file is empty")
+    digest = sha256_bytes(data)
+    with warnings.catch_warnings():
+        # Pillow's decompression-bomb guard: we apply our own limit below.
+        warnings.simplefilter("ignore", Image.DecompressionBombWarning)
+        try:
+            with Image.open(io.BytesIO(data)) as im:
+                raw_w, raw_h = im.size
+                exif = exif_info(im)
+        except Image.DecompressionBombError:
+            raise ImageError(f"{path}: the image is larger than {max_pixels / 1e6:g} megapixels") from None
+        except (UnidentifiedImageError, OSError, ValueError, SyntaxError):
+            raise ImageError(f"{path}: not an image file (or a format that cannot be read)") from None
+    # Orientations 5..8 turn the raster by 90 degrees.
+    width, height = (raw_h, raw_w) if exif.orientation >= 5 else (raw_w, raw_h)
+    if width <= 0 or height <= 0:
+        raise ImageError(f"{path}: the image has no pixels")
+    if width * height > max_pixels:
+        raise ImageError(f"{path}: the image has {width * height / 1e6:.0f} megapixels, more than "
+                         f"the limit of {max_pixels / 1e6:g}")
+    return ImageFile(path=path, data=data, sha256=digest, width=width, height=height, exif=exif)

@@ -1,0 +1,79 @@
+"""Strict JSON in, finite JSON out.
+
+Reading rejects what Python's json module would otherwise let through silently: NaN and
+Infinity literals, numbers that overflow to infinity, duplicate keys (the second value would
+win without a word) and absurd nesting. Writing emits finite numbers only: NaN/inf become
+null (unknown), numpy types become plain Python, and ``allow_nan=False`` makes any miss an
+error rather than an invalid file.
+"""
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+
+class JSONInputError(ValueError):
+    """The text is not acceptable JSON; the message is one line."""
+
+
+def _no_constants(name: str):
+    raise JSONInputError(f"{name} is not allowed (numbers must be finite)")
+
+
+def _pairs_no_duplicates(pairs):
+    out = {}
+    for key, value in pairs:
+        if key in out:
+            raise JSONInputError(f'duplicate key "{key}"')
+        out[key] = value
+    return out
+
+
+def _parse_float(text: str) -> float:
+    value = float(text)
+    if not math.isfinite(value):
+        raise JSONInputError(f"number {text} is too large")
+    return value
+
+
+def _parse_int(text: str) -> int:
+    # Python ints are unbounded; anything this long is garbage and would overflow floats.
+    if len(text.lstrip("-")) > 18:
+        raise JSONInputError(f"number {text[:24]}... is too large")
+    return int(text)
+
+
+def loads_strict(text: str):
+    """Parse JSON text; raises JSONInputError with a one-line message (line and column)."""
+    try:
+        return json.loads(text, parse_constant=_no_constants, object_pairs_hook=_pairs_no_duplicates,
+                          parse_float=_parse_float, parse_int=_parse_int)
+    except json.JSONDecodeError as err:
+        raise JSONInputError(f"not valid JSON: {err.msg} (line {err.lineno}, column {err.colno})") from None
+    except RecursionError:
+        raise JSONInputError("nested too deeply") from None
+
+
+def finite_json(obj):
+    """``obj`` with numpy types converted and every non-finite float replaced by None."""
+    if obj is None or isinstance(obj, str):
+        return obj
+    if isinstance(obj, (bool, np.bool_)):
+        return bool(obj)
+    if isinstance(obj, (int, np.integer)):
+        return int(obj)
+    if isinstance(obj, (float, np.floating)):
+        return float(obj) if math.isfinite(obj) else None
+    if isinstance(obj, np.ndarray):
+        return finite_json(obj.tolist())
+    if isinstance(obj, dict):
+        return {str(k): finite_json(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [finite_json(v) for v in obj]
+    raise TypeError(f"cannot write {type(obj).__name__} as JSON")
+
+
+def dumps_finite(obj, indent: int | None = 2) -> str:
+    """JSON text of ``obj`` with finite numbers only (see :func:`finite_json`)."""
+    return json.dumps(finite_json(obj), indent=indent, allow_nan=False, ensure_ascii=False) + "\n"

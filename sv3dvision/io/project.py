@@ -1,0 +1,289 @@
+"""Loading and saving project files (``resources/docs/project-file.md`` describes the format).
+
+Load: read the text (UTF-8) -> strict JSON (no NaN, no duplicate keys) -> upgrade to the
+current ``schema_version`` (:mod:`.migrations`) -> JSON Schema -> build the
+:class:`~sv3dvision.model.project.Project` -> consistency checks
+(:func:`sv3dvision.model.validate.check_project`) -> check the image (exists, readable,
+SHA-256 as recorded). Anything wrong with the file raises :class:`ProjectError` whose
+message is one line naming the field. Anything wrong with the image is a *warning* returned
+with the project: the caller must show it (the command line prints it and puts it in its
+JSON; the GUI shows a banner).
+
+Save: atomic (:mod:`.atomic`), image path relative to the project file's folder, finite
+numbers only. The image itself is never written.
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..core.problems import Problem
+from ..model.project import (DEFAULT_LINE_SIGMA_PX, DEFAULT_POINT_SIGMA_PX, CameraKnowns,
+                             ImageRef, Measurement, Point, Project, Reference)
+from ..model.validate import check_project
+from ..version import program_version
+from .atomic import atomic_write_text
+from .image import ImageError, ImageFile, read_image
+from .jsonio import JSONInputError, dumps_finite, loads_strict
+from .migrations import CURRENT_VERSION, SCHEMA_NAME, MigrationError, migrate
+from .schema import schema_errors
+
+MAX_PROJECT_BYTES = 64 * 1024 * 1024
+
+
+class ProjectError(Exception):
+    """A project file that cannot be used. ``errors`` lists every problem found (one line
+    each, naming the field); ``str(err)`` is the first, with a count of the others."""
+
+    def __init__(self, errors: list[str] | str, source: str | None = None):
+        self.errors = [errors] if isinstance(errors, str) else list(errors)
+        self.source = source
+        first = self.errors[0]
+        more = len(self.errors) - 1
+        text = first + (f" (and {more} more problem{'s' if more > 1 else ''})" if more else "")
+        super().__init__(f"{source}: {text}" if source else text)
+
+
+@dataclass
+class LoadedProject:
+    """A project read from ``path``.
+
+    warnings : problems the user must see (image missing, changed, unreadable); they do not
+        stop the project from loading.
+    image : the image read from disk, or None when it could not be read (see warnings).
+    migrated_from : schema versions the file was upgraded from (empty: current version).
+    """
+
+    project: Project
+    path: Path
+    warnings: list[Problem] = field(default_factory=list)
+    image: ImageFile | None = None
+    migrated_from: list[int] = field(default_factory=list)
+
+
+# --- document -> Project ---------------------------------------------------------------
+
+def _tuple(value):
+    return None if value is None else tuple(float(x) for x in value)
+
+
+def _through(value):
+    if value is None or isinstance(value, str):
+        return value
+    return tuple(value)
+
+
+def resolve_image_path(stored: str, base_dir: Path) -> Path:
+    """Absolute path of the image named ``stored`` in a project file in ``base_dir``."""
+    p = Path(stored)
+    return p if p.is_absolute() else (base_dir / p)
+
+
+def project_from_document(document, base_dir: Path) -> tuple[Project, list[int]]:
+    """A Project from a parsed document of any supported version; raises ProjectError."""
+    try:
+        doc, migrated = migrate(document)
+    except MigrationError as err:
+        raise ProjectError(str(err)) from None
+    errors = schema_errors(doc, CURRENT_VERSION)
+    if errors:
+        raise ProjectError(errors)
+    img = doc["image"]
+    cam = doc.get("camera", {})
+    project = Project(
+        image=ImageRef(path=str(resolve_image_path(img["path"], base_dir)),
+                       sha256=img.get("sha256"), width=img.get("width"), height=img.get("height")),
+        camera=CameraKnowns(focal_px=cam.get("focal_px"),
+                            principal_point=_tuple(cam.get("principal_point")),
+                            k1=float(cam.get("k1", 0.0)), k2=float(cam.get("k2", 0.0)),
+                            k_sigma=_tuple(cam.get("k_sigma")), mode=cam.get("mode", "auto")),
+        point_sigma_px=float(doc.get("point_sigma_px", DEFAULT_POINT_SIGMA_PX)),
+        line_weighting=doc.get("line_weighting", "uniform"),
+        line_sigma_px=float(doc.get("line_sigma_px", DEFAULT_LINE_SIGMA_PX)),
+        vanishing_lines={axis: [tuple(float(x) for x in seg) for seg in segs]
+                         for axis, segs in doc.get("vanishing_lines", {}).items()},
+        points={name: Point(xy=_tuple(p["xy"]), on=p["on"], through=_through(p.get("through")),
+                            xyz=_tuple(p.get("xyz")), sigma_xyz=_tuple(p.get("sigma_xyz")))
+                for name, p in doc.get("points", {}).items()},
+        references=[Reference(points=tuple(r["points"]), length=float(r["length"]),
+                              sigma=float(r.get("sigma", 0.0)))
+                    for r in doc.get("references", [])],
+        measurements=[Measurement(id=m["id"], kind=m["kind"], points=tuple(m["points"]))
+                      for m in doc.get("measurements", [])],
+    )
+    findings = check_project(project)
+    if findings:
+        raise ProjectError([str(f) for f in findings])
+    return project, migrated
+
+
+def parse_project_text(text: str, base_dir: Path) -> tuple[Project, list[int]]:
+    """A Project from the text of a project file in ``base_dir``; raises ProjectError."""
+    try:
+        document = loads_strict(text)
+    except JSONInputError as err:
+        raise ProjectError(str(err)) from None
+    return project_from_document(document, base_dir)
+
+
+# --- Project -> document ---------------------------------------------------------------
+
+def _stored_image_path(image_path: str, project_path: Path) -> str:
+    """The image path as written in a project file at ``project_path``: relative to its
+    folder with forward slashes, or absolute when no relative path exists (another drive)."""
+    image = Path(os.path.abspath(image_path))
+    folder = Path(os.path.abspath(project_path)).parent
+    try:
+        return Path(os.path.relpath(image, folder)).as_posix()
+    except ValueError:
+        return image.as_posix()
+
+
+def _point_document(p: Point) -> dict:
+    out: dict = {"xy": list(p.xy), "on": p.on}
+    if p.through is not None:
+        out["through"] = p.through if isinstance(p.through, str) else list(p.through)
+    if p.xyz is not None:
+        out["xyz"] = list(p.xyz)
+    if p.sigma_xyz is not None:
+        out["sigma_xyz"] = list(p.sigma_xyz)
+    return out
+
+
+def document_from_project(project: Project, project_path: Path) -> dict:
+    """The JSON document of ``project`` saved at ``project_path`` (current version)."""
+    cam = project.camera
+    return {
+        "schema": SCHEMA_NAME,
+        "schema_version": CURRENT_VERSION,
+        "generator": f"sv3dvision {program_version()}",
+        "image": {"path": _stored_image_path(project.image.path, project_path),
+                  "sha256": project.image.sha256,
+                  "width": project.image.width, "height": project.image.height},
+        "camera": {"focal_px": cam.focal_px,
+                   "principal_point": None if cam.principal_point is None else list(cam.principal_point),
+                   "k1": cam.k1, "k2": cam.k2,
+                   "k_sigma": None if cam.k_sigma is None else list(cam.k_sigma),
+                   "mode": cam.mode},
+        "point_sigma_px": project.point_sigma_px,
+        "line_weighting": project.line_weighting,
+        "line_sigma_px": project.line_sigma_px,
+        "vanishing_lines": {axis: [list(seg) for seg in segs]
+                            for axis, segs in project.vanishing_lines.items()},
+        "points": {name: _point_document(p) for name, p in project.points.items()},
+        "references": [{"points": list(r.points), "length": r.length, "sigma": r.sigma}
+                       for r in project.references],
+        "measurements": [{"id": m.id, "kind": m.kind, "points": list(m.points)}
+                         for m in project.measurements],
+    }
+
+
+def save_project(project: Project, path: str | os.PathLike) -> None:
+    """Write ``project`` to ``path`` atomically. Refuses (ProjectError) a project that would
+    not load again, so a file on disk is always valid. Never touches the image."""
+    path = Path(path)
+    findings = check_project(project)
+    if findings:
+        raise ProjectError([str(f) for f in findings], source=str(path))
+    document = document_from_project(project, path)
+    try:
+        text = dumps_finite(document)
+    except (TypeError, ValueError) as err:
+        raise ProjectError(f"project: cannot be written as JSON ({err})", source=str(path)) from None
+    errors = schema_errors(loads_strict(text), CURRENT_VERSION)
+    if errors:
+        raise ProjectError(errors, source=str(path))
+    if Path(os.path.abspath(path)) == Path(os.path.abspath(project.image.path)):
+        raise ProjectError("refusing to write the project over its own image", source=str(path))
+    try:
+        atomic_write_text(path, text)
+    except OSError as err:
+        raise ProjectError(f"cannot write the file ({err.strerror or err})", source=str(path)) from None
+
+
+# --- the image ---------------------------------------------------------------------------
+
+def check_image(project: Project) -> tuple[ImageFile | None, list[Problem]]:
+    """Read the project's image and compare it with what the project recorded.
+
+    Fills in ``project.image.width``/``height`` from the image when they were not recorded
+    (never the SHA-256: a file that was never verified stays unverified). Returns the image
+    (None if unreadable) and the warnings the user must see.
+    """
+    warnings: list[Problem] = []
+    ref = project.image
+    try:
+        image = read_image(ref.path)
+    except ImageError as err:
+        code = "image_missing" if "not found" in str(err) else "image_unreadable"
+        warnings.append(Problem(code, f"{err}; the measurements cannot be checked against the photo",
+                                "image.path", "warning"))
+        return None, warnings
+    if ref.sha256 is None:
+        warnings.append(Problem("image_sha256_missing",
+                                f"no SHA-256 is recorded for the image, so it cannot be verified "
+                                f"(the file's SHA-256 is {image.sha256})", "image.sha256", "warning"))
+    elif image.sha256 != ref.sha256:
+        warnings.append(Problem("image_sha256_mismatch",
+                                f"the image file is not the one the project was made with: SHA-256 "
+                                f"{image.sha256} found, {ref.sha256} recorded", "image.sha256",
+                                "warning"))
+    if (ref.width, ref.height) != (None, None) and (ref.width, ref.height) != (image.width, image.height):
+        warnings.append(Problem("image_size_mismatch",
+                                f"the image is {image.width}x{image.height} pixels but the project "
+                                f"recorded {ref.width}x{ref.height}; the recorded size is used",
+                                "image.width", "warning"))
+    if ref.width is None or ref.height is None:
+        ref.width, ref.height = image.width, image.height
+    return image, warnings
+
+
+def load_project(path: str | os.PathLike, *, with_image: bool = True) -> LoadedProject:
+    """Load the project file at ``path``; raises ProjectError (message names the file and
+    the field). With ``with_image``, the image is read and checked (see check_image)."""
+    path = Path(path)
+    source = str(path)
+    try:
+        size = path.stat().st_size
+        if size > MAX_PROJECT_BYTES:
+            raise ProjectError(f"the file is {size / 2**20:.0f} MB, more than a project can be "
+                               f"({MAX_PROJECT_BYTES // 2**20} MB)", source)
+        with open(path, "rb") as f:
+            raw = f.read()
+    except FileNotFoundError:
+        raise ProjectError("file not found", source) from None
+    except IsADirectoryError:
+        raise ProjectError("is a folder, not a project file", source) from None
+    except OSError as err:
+        raise ProjectError(f"cannot read the file ({err.strerror or err})", source) from None
+    try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as err:
+        raise ProjectError(f"not UTF-8 text (byte {err.start}); is this a project file?", source) from None
+    try:
+        project, migrated = parse_project_text(text, Path(os.path.abspath(path)).parent)
+    except ProjectError as err:
+        raise ProjectError(err.errors, source) from None
+    loaded = LoadedProject(project=project, path=path, migrated_from=migrated)
+    if with_image:
+        loaded.image, loaded.warnings = check_image(project)
+    return loaded
+
+
+def image_ref_for(image_path: str | os.PathLike) -> tuple[ImageRef, ImageFile]:
+    """Read the image at ``image_path`` and describe it as a project's image (absolute path,
+    SHA-256, size). Raises ImageError when the image cannot be used.
+
+    Also how a moved or re-exported image is re-linked: the caller applies the new ImageRef
+    as an undoable edit, an explicit user decision that is never made implicitly."""
+    image = read_image(image_path)
+    ref = ImageRef(path=os.path.abspath(image_path), sha256=image.sha256,
+                   width=image.width, height=image.height)
+    return ref, image
+
+
+def new_project(image_path: str | os.PathLike) -> tuple[Project, ImageFile]:
+    """A fresh project for the image at ``image_path``. Raises ImageError."""
+    ref, image = image_ref_for(image_path)
+    return Project(image=ref), image

@@ -1,0 +1,158 @@
+"""The project state: one photograph and everything the user said about it.
+
+Mirrors the project file (``resources/docs/project-file.md``) field by field, in memory.
+Pixel positions are *distorted* pixels of the image as displayed (origin at the centre of
+the top-left pixel, y down); lengths are metres. Reading and writing files is done by
+:mod:`sv3dvision.io.project`; this module only holds the state and turns it into the solver's
+:class:`~sv3dvision.core.scene.SceneInputs`.
+"""
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..core import AXES
+from ..core.scene import (CameraPrior, MeasurementSpec, PointSpec, ReferenceSpec,
+                          SceneInputs)
+
+LINE_WEIGHTINGS = ("uniform", "length")
+DEFAULT_POINT_SIGMA_PX = 1.0
+DEFAULT_LINE_SIGMA_PX = 1.0
+
+Segment = tuple[float, float, float, float]
+
+
+@dataclass
+class ImageRef:
+    """The photograph. ``path`` is absolute in memory (the file stores it relative to the
+    project file). ``sha256`` is the hex digest of the file bytes; ``width``/``height`` are
+    pixels as displayed. None means not known yet."""
+
+    path: str
+    sha256: str | None = None
+    width: int | None = None
+    height: int | None = None
+
+
+@dataclass
+class CameraKnowns:
+    """What the user knows of the camera; None means "estimate it" (see CameraPrior)."""
+
+    focal_px: float | None = None
+    principal_point: tuple[float, float] | None = None
+    k1: float = 0.0
+    k2: float = 0.0
+    k_sigma: tuple[float, float] | None = None
+    mode: str = "auto"
+
+
+@dataclass
+class Point:
+    """A named image point (distorted pixels) and its constraint (see core.scene.CONSTRAINTS).
+
+    ``through`` is a point name, or a pair of names for ``on == "vertical"``.
+    ``xyz``/``sigma_xyz`` (metres) only for ``on == "known"``.
+    """
+
+    xy: tuple[float, float]
+    on: str = "floor"
+    through: str | tuple[str, str] | None = None
+    xyz: tuple[float, float, float] | None = None
+    sigma_xyz: tuple[float, float, float] | None = None
+
+    def through_ids(self) -> tuple[str, ...]:
+        """The names this point's constraint depends on (0, 1 or 2)."""
+        if self.through is None:
+            return ()
+        if isinstance(self.through, str):
+            return (self.through,)
+        return tuple(self.through)
+
+
+@dataclass
+class Reference:
+    """A known distance ``length`` ± ``sigma`` metres between two named points."""
+
+    points: tuple[str, str]
+    length: float
+    sigma: float = 0.0
+
+
+@dataclass
+class Measurement:
+    """A measurement asked for: ``kind`` in core.scene.MEASUREMENT_KINDS over named points."""
+
+    id: str
+    kind: str
+    points: tuple[str, ...]
+
+
+@dataclass
+class Project:
+    """Everything the user said about one photograph.
+
+    vanishing_lines : {axis: [segment, ...]} with segment ``(u1, v1, u2, v2)`` in distorted
+        pixels. An axis absent from the dict means "extract automatically"; an empty list
+        means "no lines for this axis".
+    points : name -> Point, in insertion order (the order the user created them).
+    """
+
+    image: ImageRef
+    camera: CameraKnowns = field(default_factory=CameraKnowns)
+    point_sigma_px: float = DEFAULT_POINT_SIGMA_PX
+    line_weighting: str = "uniform"
+    line_sigma_px: float = DEFAULT_LINE_SIGMA_PX
+    vanishing_lines: dict[str, list[Segment]] = field(default_factory=dict)
+    points: dict[str, Point] = field(default_factory=dict)
+    references: list[Reference] = field(default_factory=list)
+    measurements: list[Measurement] = field(default_factory=list)
+
+    def copy(self) -> "Project":
+        """A deep copy (undo snapshots, solving on a worker thread)."""
+        return copy.deepcopy(self)
+
+    def dependents(self, name: str) -> list[str]:
+        """Fields that refer to point ``name`` (e.g. ``points.H.through``, ``references[0]``)."""
+        found = [f"points.{other}.through" for other, p in self.points.items()
+                 if name in p.through_ids()]
+        found += [f"references[{i}]" for i, r in enumerate(self.references) if name in r.points]
+        found += [f"measurements[{i}]" for i, m in enumerate(self.measurements)
+                  if name in m.points]
+        return found
+
+
+def scene_inputs(project: Project) -> SceneInputs:
+    """The solver's inputs for ``project``.
+
+    Requires the image size (``project.image.width``/``height``): the solver conditions the
+    geometry by it and takes the image centre as principal point in 2-VP mode. Raises
+    ValueError when it is unknown (the caller reads the image first).
+    """
+    img = project.image
+    if not img.width or not img.height:
+        raise ValueError("image.width/height: the image size is unknown (the image was not read)")
+    cam = project.camera
+    prior = CameraPrior(
+        focal_px=cam.focal_px,
+        principal_point=None if cam.principal_point is None else tuple(cam.principal_point),
+        k1=cam.k1, k2=cam.k2,
+        k_sigma=None if cam.k_sigma is None else tuple(cam.k_sigma),
+        mode=cam.mode)
+    lines = {axis: np.asarray(project.vanishing_lines[axis], dtype=float).reshape(-1, 4)
+             for axis in AXES if axis in project.vanishing_lines}
+    points = {}
+    for name, p in project.points.items():
+        through = p.through if (p.through is None or isinstance(p.through, str)) else list(p.through)
+        points[name] = PointSpec(id=name, xy=tuple(p.xy), on=p.on, through=through,
+                                 xyz=None if p.xyz is None else tuple(p.xyz),
+                                 sigma_xyz=None if p.sigma_xyz is None else tuple(p.sigma_xyz))
+    references = [ReferenceSpec(points=tuple(r.points), length=r.length, sigma=r.sigma)
+                  for r in project.references]
+    measurements = [MeasurementSpec(id=m.id, kind=m.kind, points=list(m.points))
+                    for m in project.measurements]
+    return SceneInputs(width=int(img.width), height=int(img.height), lines=lines,
+                       line_weighting=project.line_weighting, line_sigma_px=project.line_sigma_px,
+                       camera=prior, point_sigma_px=project.point_sigma_px, points=points,
+                       references=references, measurements=measurements)

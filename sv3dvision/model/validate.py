@@ -1,0 +1,243 @@
+"""Consistency checks of a Project that a JSON Schema cannot express.
+
+Every finding is ``(field, message)`` where ``field`` is the dotted path used in the project
+file (``points.H.through``, ``measurements[2].points``) so that a message can be read as
+``points.H.through: no point named "Z"``. The same checks guard files on load (io) and edits
+in the GUI (the controller refuses an edit that breaks them).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ..core import AXES
+from ..core.scene import CALIBRATION_MODES, CONSTRAINTS, MEASUREMENT_KINDS
+from .project import LINE_WEIGHTINGS, Project
+
+# Constraints that hang off exactly one other point / exactly two / none.
+ONE_THROUGH = ("vertical_line", "horizontal", "X", "Y", "Z")
+TWO_THROUGH = ("vertical",)
+NO_THROUGH = ("floor", "known")
+
+# Largest magnitude accepted for any coordinate (pixels or metres): beyond it the value is a
+# typo or garbage and would wreck the conditioning of the solve.
+MAX_ABS = 1e6
+
+
+@dataclass(frozen=True)
+class Finding:
+    field: str
+    message: str
+
+    def __str__(self) -> str:
+        return f"{self.field}: {self.message}"
+
+
+def _bad_number(x) -> str | None:
+    if isinstance(x, bool) or not isinstance(x, (int, float)):
+        return f"expected a number, got {x!r}"
+    if not math.isfinite(x):
+        return f"must be a finite number, got {x!r}"
+    if abs(x) > MAX_ABS:
+        return f"{x!r} is too large (the limit is {MAX_ABS:g})"
+    return None
+
+
+def _check_numbers(out: list[Finding], field: str, values, n: int | None, *, minimum=None) -> None:
+    values = tuple(values)
+    if n is not None and len(values) != n:
+        out.append(Finding(field, f"expected {n} numbers, got {len(values)}"))
+        return
+    for i, x in enumerate(values):
+        bad = _bad_number(x)
+        if bad is None and minimum is not None and x < minimum:
+            bad = f"must be >= {minimum}, got {x!r}"
+        if bad:
+            out.append(Finding(f"{field}[{i}]" if n != 1 else field, bad))
+
+
+def _check_scalars(project: Project, out: list[Finding]) -> None:
+    cam = project.camera
+    if cam.focal_px is not None:
+        _check_numbers(out, "camera.focal_px", (cam.focal_px,), 1)
+        if not _bad_number(cam.focal_px) and cam.focal_px <= 0:
+            out.append(Finding("camera.focal_px", f"must be > 0, got {cam.focal_px!r}"))
+    if cam.principal_point is not None:
+        _check_numbers(out, "camera.principal_point", cam.principal_point, 2)
+    _check_numbers(out, "camera.k1", (cam.k1,), 1)
+    _check_numbers(out, "camera.k2", (cam.k2,), 1)
+    if cam.k_sigma is not None:
+        _check_numbers(out, "camera.k_sigma", cam.k_sigma, 2, minimum=0)
+    if cam.mode not in CALIBRATION_MODES:
+        out.append(Finding("camera.mode", f"{cam.mode!r} is not one of {', '.join(CALIBRATION_MODES)}"))
+    for name in ("point_sigma_px", "line_sigma_px"):
+        value = getattr(project, name)
+        bad = _bad_number(value) or (None if value > 0 else f"must be > 0, got {value!r}")
+        if bad:
+            out.append(Finding(name, bad))
+    if project.line_weighting not in LINE_WEIGHTINGS:
+        out.append(Finding("line_weighting",
+                           f"{project.line_weighting!r} is not one of {', '.join(LINE_WEIGHTINGS)}"))
+    for axis, segs in project.vanishing_lines.items():
+        if axis not in AXES:
+            out.append(Finding("vanishing_lines", f'unknown axis "{axis}" (expected X, Y or Z)'))
+            continue
+        for i, seg in enumerate(segs):
+            _check_numbers(out, f"vanishing_lines.{axis}[{i}]", seg, 4)
+            if len(seg) == 4 and seg[0] == seg[2] and seg[1] == seg[3]:
+                out.append(Finding(f"vanishing_lines.{axis}[{i}]",
+                                   "the two endpoints are the same (a segment needs a length)"))
+
+
+def _check_point(project: Project, name: str, out: list[Finding]) -> None:
+    p = project.points[name]
+    field = f"points.{name}"
+    _check_numbers(out, f"{field}.xy", p.xy, 2)
+    if p.on not in CONSTRAINTS:
+        out.append(Finding(f"{field}.on", f"{p.on!r} is not one of {', '.join(CONSTRAINTS)}"))
+        return
+    through = p.through_ids()
+    if p.on in NO_THROUGH and p.through is not None:
+        out.append(Finding(f"{field}.through", f'not allowed with "on": "{p.on}"'))
+    if p.on in ONE_THROUGH and not isinstance(p.through, str):
+        out.append(Finding(f"{field}.through", f'"on": "{p.on}" needs "through": the name of one point'))
+    if p.on in TWO_THROUGH:
+        if isinstance(p.through, str) or len(through) != 2:
+            out.append(Finding(f"{field}.through",
+                               '"on": "vertical" needs "through": a list of two point names'))
+        elif through[0] == through[1]:
+            out.append(Finding(f"{field}.through", "the two points must differ"))
+    for other in through:
+        if other == name:
+            out.append(Finding(f"{field}.through", "a point cannot be constrained through itself"))
+        elif other not in project.points:
+            out.append(Finding(f"{field}.through", f'no point named "{other}"'))
+    if p.on == "known":
+        if p.xyz is None:
+            out.append(Finding(f"{field}.xyz", 'missing: "on": "known" needs the world position [X, Y, Z]'))
+        else:
+            _check_numbers(out, f"{field}.xyz", p.xyz, 3)
+        if p.sigma_xyz is not None:
+            _check_numbers(out, f"{field}.sigma_xyz", p.sigma_xyz, 3, minimum=0)
+    else:
+        for key in ("xyz", "sigma_xyz"):
+            if getattr(p, key) is not None:
+                out.append(Finding(f"{field}.{key}", f'only allowed with "on": "known", not "{p.on}"'))
+
+
+def constraint_cycle(project: Project) -> list[str] | None:
+    """The first cycle in the 'through' graph as a list of names (first == last), or None.
+
+    Iterative depth-first search, so a long chain of points cannot hit the recursion limit.
+    """
+    done: set[str] = set()
+    for start in project.points:
+        if start in done:
+            continue
+        path: list[str] = [start]
+        on_path = {start}
+        stack = [iter(project.points[start].through_ids())]
+        while stack:
+            other = next(stack[-1], None)
+            if other is None:
+                stack.pop()
+                done.add(path[-1])
+                on_path.discard(path.pop())
+                continue
+            if other not in project.points or other in done:
+                continue
+            if other in on_path:
+                return path[path.index(other):] + [other]
+            path.append(other)
+            on_path.add(other)
+            stack.append(iter(project.points[other].through_ids()))
+    return None
+
+
+def _check_graph(project: Project, out: list[Finding]) -> None:
+    cycle = constraint_cycle(project)
+    if cycle:
+        out.append(Finding(f"points.{cycle[0]}.through",
+                           "constraint cycle " + " -> ".join(cycle)
+                           + " (each point must hang off points that do not depend on it)"))
+
+
+def _check_references(project: Project, out: list[Finding]) -> None:
+    for i, r in enumerate(project.references):
+        field = f"references[{i}]"
+        if len(r.points) != 2:
+            out.append(Finding(f"{field}.points", f"expected 2 point names, got {len(r.points)}"))
+        elif r.points[0] == r.points[1]:
+            out.append(Finding(f"{field}.points", "the two points must differ"))
+        for name in r.points:
+            if name not in project.points:
+                out.append(Finding(f"{field}.points", f'no point named "{name}"'))
+        bad = _bad_number(r.length) or (None if r.length > 0 else f"must be > 0, got {r.length!r}")
+        if bad:
+            out.append(Finding(f"{field}.length", bad))
+        bad = _bad_number(r.sigma) or (None if r.sigma >= 0 else f"must be >= 0, got {r.sigma!r}")
+        if bad:
+            out.append(Finding(f"{field}.sigma", bad))
+
+
+def _measurement_count_problem(kind: str, points: tuple[str, ...]) -> str | None:
+    n = len(points)
+    if kind in ("distance", "height"):
+        if n != 2:
+            return f'"{kind}" takes 2 points, got {n}'
+        if points[0] == points[1]:
+            return "the two points must differ"
+    elif kind == "area":
+        if n < 3:
+            return f'"area" takes 3 or more points (a polygon in order), got {n}'
+        if len(set(points)) != n:
+            return "a polygon cannot visit the same point twice"
+    elif kind == "angle":
+        if n == 3:
+            if len(set(points)) != 3:
+                return 'the three points P, Q, R of an "angle" must differ'
+        elif n == 4:
+            if points[0] == points[1] or points[2] == points[3]:
+                return "each segment P1P2, P3P4 needs two different points"
+        else:
+            return f'"angle" takes 3 points (P, Q, R: angle at Q) or 4 (P1, P2, P3, P4), got {n}'
+    return None
+
+
+def _check_measurements(project: Project, out: list[Finding]) -> None:
+    seen: dict[str, int] = {}
+    for i, m in enumerate(project.measurements):
+        field = f"measurements[{i}]"
+        if not m.id:
+            out.append(Finding(f"{field}.id", "must not be empty"))
+        elif m.id in seen:
+            out.append(Finding(f"{field}.id", f'"{m.id}" is already used by measurements[{seen[m.id]}]'))
+        else:
+            seen[m.id] = i
+        if m.kind not in MEASUREMENT_KINDS:
+            out.append(Finding(f"{field}.kind", f"{m.kind!r} is not one of {', '.join(MEASUREMENT_KINDS)}"))
+            continue
+        problem = _measurement_count_problem(m.kind, tuple(m.points))
+        if problem:
+            out.append(Finding(f"{field}.points", problem))
+        for name in m.points:
+            if name not in project.points:
+                out.append(Finding(f"{field}.points", f'no point named "{name}"'))
+
+
+def check_project(project: Project) -> list[Finding]:
+    """All consistency problems of ``project`` (empty list: consistent)."""
+    out: list[Finding] = []
+    if project.image.width is not None and project.image.width < 1:
+        out.append(Finding("image.width", "must be >= 1"))
+    if project.image.height is not None and project.image.height < 1:
+        out.append(Finding("image.height", "must be >= 1"))
+    _check_scalars(project, out)
+    for name in project.points:
+        if not name or any(ch.isspace() for ch in name):
+            out.append(Finding(f"points.{name}", "a point name must be non-empty with no spaces"))
+        _check_point(project, name, out)
+    _check_graph(project, out)
+    _check_references(project, out)
+    _check_measurements(project, out)
+    return out
