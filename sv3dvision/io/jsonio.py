@@ -74,6 +74,30 @@ def finite_json(obj):
     raise TypeError(f"cannot write {type(obj).__name__} as JSON")
 
 
+def _scalar(x) -> str:
+    return json.dumps(x, allow_nan=False, ensure_ascii=False)
+
+
+def _emit(obj, indent: int, level: int) -> str:
+    """Indented JSON, with lists of plain values (coordinates, matrix rows) on one line."""
+    pad, inner = " " * (indent * level), " " * (indent * (level + 1))
+    if isinstance(obj, dict):
+        if not obj:
+            return "{}"
+        items = [f"{inner}{_scalar(k)}: {_emit(v, indent, level + 1)}" for k, v in obj.items()]
+        return "{\n" + ",\n".join(items) + "\n" + pad + "}"
+    if isinstance(obj, list):
+        if all(not isinstance(v, (dict, list)) for v in obj):
+            return "[" + ", ".join(_scalar(v) for v in obj) + "]"
+        items = [inner + _emit(v, indent, level + 1) for v in obj]
+        return "[\n" + ",\n".join(items) + "\n" + pad + "]"
+    return _scalar(obj)
+
+
 def dumps_finite(obj, indent: int | None = 2) -> str:
-    """JSON text of ``obj`` with finite numbers only (see :func:`finite_json`)."""
-    return json.dumps(finite_json(obj), indent=indent, allow_nan=False, ensure_ascii=False) + "\n"
+    """JSON text of ``obj`` with finite numbers only (see :func:`finite_json`); lists of
+    plain values are kept on one line so coordinates and matrices stay readable."""
+    data = finite_json(obj)
+    if indent is None:
+        return json.dumps(data, allow_nan=False, ensure_ascii=False) + "\n"
+    return _emit(data, indent, 0) + "\n"

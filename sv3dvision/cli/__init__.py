@@ -1,0 +1,59 @@
+"""Command line: ``sv3dvision <command> ...``.
+
+Each command is a module of this package with ``NAME``, ``HELP``, ``add_arguments(parser)``
+and ``run(args) -> int``; adding one (analyze, export, report, gui) is one module plus one
+entry in :data:`COMMANDS`.
+
+Exit codes: 0 success; 1 the solve reported errors (the JSON is still written, its
+"problems" say why); 2 unusable input (bad project file, unreadable image, bad arguments).
+A user error is one line on stderr, never a Python traceback.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from ..version import program_version
+from .common import EXIT_INPUT, CommandError, error
+
+COMMANDS = ("measure",)
+
+EPILOG = """exit codes: 0 success; 1 the solve reported errors (the JSON still says why);
+2 unusable input (bad project file, unreadable image, bad arguments)."""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="sv3dvision",
+        description="Metric analysis of a scene from a single photograph.",
+        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"sv3dvision {program_version()}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in COMMANDS:
+        module = importlib.import_module(f"{__name__}.{name}")
+        p = sub.add_parser(module.NAME, help=module.HELP, description=module.__doc__,
+                           epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+        module.add_arguments(p)
+        p.set_defaults(run=module.run)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "run", None):
+        parser.print_help(sys.stderr)
+        return EXIT_INPUT
+    try:
+        return args.run(args)
+    except CommandError as err:
+        error(args.command, str(err))
+        return err.exit_code
+    except KeyboardInterrupt:
+        error(args.command, "interrupted")
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

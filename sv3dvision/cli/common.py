@@ -1,0 +1,49 @@
+"""What every command shares: exit codes, one-line messages, writing JSON output."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from ..io.atomic import atomic_write_text
+from ..io.jsonio import dumps_finite
+
+EXIT_OK = 0
+EXIT_SOLVE = 1
+EXIT_INPUT = 2
+
+
+class CommandError(Exception):
+    """A user error: printed as one line, no traceback."""
+
+    def __init__(self, message: str, exit_code: int = EXIT_INPUT):
+        super().__init__(" ".join(message.split()))  # one line, whatever the message held
+        self.exit_code = exit_code
+
+
+def _say(command: str | None, level: str, message: str) -> None:
+    prefix = f"sv3dvision {command}" if command else "sv3dvision"
+    print(f"{prefix}: {level}: {' '.join(str(message).split())}", file=sys.stderr)
+
+
+def error(command: str | None, message: str) -> None:
+    _say(command, "error", message)
+
+
+def warning(command: str | None, message: str) -> None:
+    _say(command, "warning", message)
+
+
+def write_json(data, out: str | None) -> None:
+    """``data`` as JSON (finite numbers only) to the file ``out`` (atomically) or stdout."""
+    text = dumps_finite(data)
+    if out is None or out == "-":
+        try:
+            sys.stdout.write(text)
+            sys.stdout.flush()
+        except BrokenPipeError:  # e.g. piped into `head`; not an error of ours
+            pass
+        return
+    try:
+        atomic_write_text(Path(out), text)
+    except OSError as err:
+        raise CommandError(f"{out}: cannot write the output ({err.strerror or err})") from None
