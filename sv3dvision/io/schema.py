@@ -52,6 +52,8 @@ def _show(value) -> str:
 
 
 def _describe_type(value) -> str:
+    if isinstance(value, bool):
+        return json.dumps(value)
     kind = _JSON_TYPES.get(type(value), type(value).__name__)
     if isinstance(value, (dict, list)):
         return kind
