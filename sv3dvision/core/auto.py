@@ -34,6 +34,8 @@ from .segments import detect_segments, segment_lengths, to_gray_float
 from .vanishing import VanishingPoint, vanishing_point_from_segments
 
 MIN_IMAGE_SIDE = 32
+# the final VP fit of a direction uses at most this many (the longest) segments
+MAX_VP_SEGMENTS = 150
 
 
 @dataclass
@@ -193,7 +195,7 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
     keep = segment_lengths(mr.segments) >= p.min_length_px
     merged = mr.segments[keep]
     groups = [gr for gr, k in zip(mr.groups, keep) if k]
-    pts = [np.vstack([ss.points[i] for i in gr]) for gr in groups]
+    pts = _LazyPoints(ss.points, groups)
     mini = ss.segments[mr.mini]
     t = _tick(res, "merging", t)
     res.counts = {"raw": len(ss), "merged": int(len(merged)), "mini": int(len(mini)),
@@ -215,16 +217,24 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
     dist = DistortionEstimate(k1=k1, k2=k2, reason="given" if (k1 or k2) else "not estimated")
     if p.distortion and not (k1 or k2):
         # alternation: distortion from the current assignment, then the directions again
+        L_merged = segment_lengths(merged)
         for _ in range(2):
-            d = estimate_radial_distortion(pts, frame.labels, frame.f, frame.cx, frame.cy,
+            d = estimate_radial_distortion(pts, frame.labels, frame.f, frame.cx, frame.cy, lengths=L_merged,
                                            with_k2=bool(p.k2) if p.k2 is not None else True)
             if not d.applied:
                 if dist.reason == "not estimated":
                     dist = d
                 break
-            dist = d
-            und = _undistort_segments(merged, W, H, frame, d.k1, d.k2)
-            frame = find_manhattan_frame(und, W, H, **kw)
+            und_d = _undistort_segments(merged, W, H, frame, d.k1, d.k2)
+            frame_d = find_manhattan_frame(und_d, W, H, **kw)
+            # keep the correction only if the lines agree better with a Manhattan frame
+            if frame_d.score < frame.score:
+                d.applied, d.k1, d.k2 = False, 0.0, 0.0
+                d.reason = (f"k1 = {d.k1_fit:.4g} did not improve the vanishing-point consensus; left at 0")
+                if dist.reason in ("not estimated", "estimated") and not dist.applied:
+                    dist = d
+                break
+            dist, und, frame = d, und_d, frame_d
     t = _tick(res, "distortion", t)
     res.distortion, res.frame = dist, frame
     mini_und = _undistort_segments(mini, W, H, frame, dist.k1, dist.k2)
@@ -239,7 +249,10 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
             probs.warn("direction_missing", f"no lines found for direction {ax}", ax)
             continue
         try:
-            vps[ax] = vanishing_point_from_segments(und[sel], W, H, weighting="length", robust=True,
+            s_ax = und[sel]
+            if len(s_ax) > MAX_VP_SEGMENTS:  # the longest carry the information; bounded time
+                s_ax = s_ax[np.argsort(-segment_lengths(s_ax))[:MAX_VP_SEGMENTS]]
+            vps[ax] = vanishing_point_from_segments(s_ax, W, H, weighting="length", robust=True,
                                                     sigma_px=p.inlier_sigma_px)
         except GeometryError as e:
             probs.warn(e.problem.code, e.problem.message, ax)
@@ -262,6 +275,20 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
     _tick(res, "calibration", t)
 
 
+class _LazyPoints:
+    """Edge points of merged segments, stacked from their pieces only when asked for."""
+
+    def __init__(self, points, groups):
+        self.points, self.groups = points, groups
+
+    def __len__(self):
+        return len(self.groups)
+
+    def __getitem__(self, i):
+        gr = self.groups[i]
+        return self.points[gr[0]] if len(gr) == 1 else np.vstack([self.points[j] for j in gr])
+
+
 def _undistort_segments(segs, W, H, frame: ManhattanFrame | None, k1, k2):
     if not (k1 or k2) or len(segs) == 0:
         return np.asarray(segs, float).copy()
@@ -275,8 +302,17 @@ def _undistort_segments(segs, W, H, frame: ManhattanFrame | None, k1, k2):
 
 
 def _horizon(res: AutoResult) -> np.ndarray | None:
-    """Image of the horizontal planes' line at infinity, ``K^-T R e_Z`` (px, (a, b) unit)."""
-    if res.calibration is not None:
+    """Image of the horizontal planes' line at infinity, ``K^-T d_Z`` (px, (a, b) unit, b <= 0).
+
+    Taken from the joint Manhattan fit (orthogonality enforced, all three directions used):
+    on the benchmarks it beats both the line through the X and Y VPs and the 2-VP
+    calibration, whose principal point is only assumed. Falls back to those when absent.
+    """
+    if res.frame is not None:
+        fr = res.frame
+        K = np.array([[fr.f, 0, fr.cx], [0, fr.f, fr.cy], [0, 0, 1.0]])
+        h = np.linalg.inv(K).T @ fr.dirs[:, 2]
+    elif res.calibration is not None:
         h = np.linalg.inv(res.calibration.K).T @ res.calibration.R[:, 2]
     elif "X" in res.vps and "Y" in res.vps:
         h = np.cross(res.vps["X"].h, res.vps["Y"].h)

@@ -33,6 +33,8 @@ from .frames import conditioning_matrix, unit
 from .problems import GeometryError
 from .vanishing import condition_segments, segment_lines
 
+# the joint refinement uses at most this many (the longest) assigned segments
+MAX_REFINE = 300
 # focal grid (fc = f / half longer side): horizontal fields of view from ~20 to ~110 deg
 FOCAL_GRID_FC = tuple(1.0 / np.tan(np.radians(np.array([110, 95, 82, 72, 64, 56, 49, 42, 34, 26, 20])) / 2))
 
@@ -223,6 +225,13 @@ def _assign(frame, mids, tdir, thr) -> np.ndarray:
     return np.where(ok, a, -1)
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise cross product of (n, 3) arrays (np.cross is slow on small arrays)."""
+    return np.column_stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
+                            a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+                            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]])
+
+
 def _rodrigues(w: np.ndarray) -> np.ndarray:
     th = np.linalg.norm(w)
     if th < 1e-15:
@@ -236,6 +245,8 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
     """Joint robust fit of (log fc, pp, rotation) to the assigned segments; returns the new
     frame, the covariance of (fc, pcx, pcy) in conditioned units, and the residual RMS (px)."""
     m = labels >= 0
+    if m.sum() > MAX_REFINE:
+        m &= Lc >= np.sort(Lc[m])[-MAX_REFINE]
     S = sc[m]
     lab = labels[m]
     w = np.sqrt(Lc[m] / Lc[m].mean())
@@ -253,7 +264,7 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
         fc, pp, R = unpack(x)
         K = np.array([[fc, 0, pp[0]], [0, fc, pp[1]], [0, 0, 1.0]])
         V = (K @ R)[:, lab].T  # (n, 3)
-        g = np.cross(mid, V)
+        g = _cross(mid, V)
         r = np.sum(g * p1, axis=1) / np.maximum(np.hypot(g[:, 0], g[:, 1]), 1e-300) * s
         out = [r * w / sigma_px]
         if not fix_pp:
@@ -293,7 +304,6 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
     U, _, Vt = np.linalg.svd(R)
     R = U @ Vt
     J = res.jac
-    n = np.sum(labels >= 0)
     r = res.fun[:n]
     dof = max(n - 6, 1)
     sigma0 = np.sqrt(np.sum(np.minimum(r ** 2, 25.0)) / dof)

@@ -54,26 +54,29 @@ def _subsample(points: np.ndarray, m: int) -> np.ndarray:
 
 
 def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, cx: float, cy: float,
-                               *, with_k2: bool = False, min_lines: int = 12,
+                               *, lengths: np.ndarray | None = None, with_k2: bool = False,
+                               min_lines: int = 12,
                                min_lines_k2: int = 40) -> DistortionEstimate:
     """k1 (and k2) from edge points of direction-labelled segments.
 
     point_sets : list of N arrays (M_i, 2), distorted px, the edge points of each segment.
     labels : (N,) 0/1/2 direction, -1 for outliers (ignored).
     f, cx, cy : current camera (px); k1, k2 are on coordinates normalised by it.
+    lengths : (N,) segment lengths; when given, only the longest MAX_SEGMENTS are used.
     """
     labels = np.asarray(labels)
-    cand = [i for i in range(len(point_sets)) if labels[i] >= 0 and len(point_sets[i]) >= 4]
-    if len(cand) > MAX_SEGMENTS:  # the longest (most curvature evidence) first
-        ext = [np.ptp(point_sets[i], axis=0).max() for i in cand]
-        cand = [cand[j] for j in np.argsort(ext)[::-1][:MAX_SEGMENTS]]
+    cand = np.flatnonzero(labels >= 0)
+    if lengths is not None and len(cand) > MAX_SEGMENTS:  # the longest (most evidence) first
+        cand = cand[np.argsort(-np.asarray(lengths)[cand])[:MAX_SEGMENTS]]
+    sets = {i: point_sets[i] for i in cand}
+    cand = [i for i in cand if len(sets[i]) >= 4][:MAX_SEGMENTS]
     out = DistortionEstimate(n_segments=len(cand))
     axes_used = {int(labels[i]) for i in cand}
     if len(cand) < min_lines or len(axes_used) < 2:
         out.reason = (f"too little evidence: {len(cand)} segments with edge points in "
                       f"{len(axes_used)} direction(s) (need {min_lines} in 2)")
         return out
-    pts = [_subsample(point_sets[i], MAX_POINTS_PER_SEGMENT) for i in cand]
+    pts = [_subsample(sets[i], MAX_POINTS_PER_SEGMENT) for i in cand]
     P = np.vstack(pts)
     sid = np.repeat(np.arange(len(pts)), [len(p) for p in pts])
     lab = labels[cand]
@@ -116,8 +119,9 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
         return r
 
     def solve(n_par):
+        # bounds: at most ~25 % radial displacement at the image edge (far beyond real lenses)
         res = least_squares(resid, np.zeros(n_par), loss="soft_l1", f_scale=1.0, diff_step=1e-4,
-                            max_nfev=40, method="trf")
+                            max_nfev=40, method="trf", bounds=(-0.25 * np.ones(n_par), 0.25 * np.ones(n_par)))
         r = res.fun
         rho_w = 1.0 / np.sqrt(1.0 + r ** 2)
         dof = max(len(r) - n_par - 2 * len(pts), 1)

@@ -10,8 +10,9 @@ Two segments are joined when
 * both endpoints of each lie within ``dist_tol_px`` of the other's line (orthogonal
   distance);
 * the gap between them along the line is below ``gap_tol_px``.
-The joined segment is the total-least-squares line of the pieces' endpoints (weighted by
-piece length), spanning their extreme projections. Defaults adapt to the image size (see
+Compatible pairs are linked into connected components; each component becomes one segment,
+the total-least-squares line of the pieces' endpoints (weighted by piece length), spanning
+their extreme projections. Defaults adapt to the image size (see
 :func:`default_tolerances`).
 
 Pieces shorter than ``mini_length_px`` are not merged: they are returned apart (index list)
@@ -47,62 +48,61 @@ def default_tolerances(width: int, height: int) -> dict:
 
 def merge_collinear(segments: np.ndarray, *, angle_tol_deg: float, dist_tol_px: float,
                     gap_tol_px: float, mini_length_px: float) -> MergeResult:
-    """Greedy merging, longest segment first; see the module docstring."""
+    """Join compatible pairs (see the module docstring) into groups (connected components),
+    each fitted by one TLS line. Pair tests are vectorised over all pairs of candidate
+    segments (a few thousand at most, after the length filter)."""
     segs = np.asarray(segments, float).reshape(-1, 4)
     L = segment_lengths(segs)
     mini = np.flatnonzero(L < mini_length_px)
     idx = np.flatnonzero(L >= mini_length_px)
-    idx = idx[np.argsort(-L[idx])]
-    ang = np.arctan2(segs[:, 3] - segs[:, 1], segs[:, 2] - segs[:, 0]) % np.pi
+    n = len(idx)
+    if n == 0:
+        return MergeResult(np.zeros((0, 4)), [], mini)
+    S = segs[idx]
+    Ls = L[idx]
+    t = (S[:, 2:4] - S[:, 0:2]) / Ls[:, None]
+    nrm = np.column_stack([-t[:, 1], t[:, 0]])
+    off = np.sum(nrm * S[:, 0:2], axis=1)  # line i: nrm_i . p = off_i
+    # candidate pairs: directions within the tolerance (angle-sorted band, wrapping at pi)
+    ang = np.arctan2(t[:, 1], t[:, 0]) % np.pi
     tol = np.radians(angle_tol_deg)
-    used = np.zeros(len(segs), bool)
+    o = np.argsort(ang)
+    a_s = np.concatenate([ang[o], ang[o] + np.pi])
+    o2 = np.concatenate([o, o])
+    hi = np.searchsorted(a_s, ang[o] + tol, side="right")
+    cnt = hi - np.arange(n) - 1
+    cnt = np.clip(cnt, 0, n - 1)
+    ii = np.repeat(o, cnt)
+    start = np.repeat(np.arange(n) + 1, cnt)
+    k = np.arange(cnt.sum()) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+    jj = o2[start + k]
+    keep = ii != jj
+    ii, jj = ii[keep], jj[keep]
+    # orthogonal distance of j's endpoints to i's line and of i's endpoints to j's line
+    d_ij = np.maximum(np.abs(np.sum(nrm[ii] * S[jj, 0:2], 1) - off[ii]), np.abs(np.sum(nrm[ii] * S[jj, 2:4], 1) - off[ii]))
+    d_ji = np.maximum(np.abs(np.sum(nrm[jj] * S[ii, 0:2], 1) - off[jj]), np.abs(np.sum(nrm[jj] * S[ii, 2:4], 1) - off[jj]))
+    close = (d_ij < dist_tol_px) & (d_ji < dist_tol_px)
+    ii, jj = ii[close], jj[close]
+    # gap along i's direction between the two intervals
+    s0 = np.sum(t[ii] * (S[jj, 0:2] - S[ii, 0:2]), 1)
+    s1 = np.sum(t[ii] * (S[jj, 2:4] - S[ii, 0:2]), 1)
+    gap = np.maximum(np.minimum(s0, s1) - Ls[ii], -np.maximum(s0, s1))
+    g = gap < gap_tol_px
+    ii, jj = ii[g], jj[g]
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+    A = coo_matrix((np.ones(len(ii)), (ii, jj)), shape=(n, n))
+    ncomp, comp = connected_components(A, directed=False)
+    order = np.argsort(comp, kind="stable")
+    bounds = np.flatnonzero(np.diff(comp[order])) + 1
     out, groups = [], []
-    for i in idx:
-        if used[i]:
-            continue
-        group = [i]
-        used[i] = True
-        cur = segs[i].copy()
-        changed = True
-        while changed:
-            changed = False
-            c_ang = np.arctan2(cur[3] - cur[1], cur[2] - cur[0]) % np.pi
-            cand = idx[~used[idx]]
-            if len(cand) == 0:
-                break
-            da = np.abs(ang[cand] - c_ang)
-            da = np.minimum(da, np.pi - da)
-            cand = cand[da < tol]
-            if len(cand) == 0:
-                break
-            t = np.array([cur[2] - cur[0], cur[3] - cur[1]])
-            Lc = np.linalg.norm(t)
-            t = t / Lc
-            nrm = np.array([-t[1], t[0]])
-            a1 = (segs[cand, 0:2] - cur[0:2]) @ nrm
-            a2 = (segs[cand, 2:4] - cur[0:2]) @ nrm
-            s1 = (segs[cand, 0:2] - cur[0:2]) @ t
-            s2 = (segs[cand, 2:4] - cur[0:2]) @ t
-            lo, hi = np.minimum(s1, s2), np.maximum(s1, s2)
-            gap = np.maximum(lo - Lc, -hi)
-            ok = (np.abs(a1) < dist_tol_px) & (np.abs(a2) < dist_tol_px) & (gap < gap_tol_px)
-            if np.any(ok):
-                for j in cand[ok]:
-                    # symmetric test: the current line's endpoints near the piece's line
-                    tj = segs[j, 2:4] - segs[j, 0:2]
-                    nj = np.array([-tj[1], tj[0]]) / np.linalg.norm(tj)
-                    if abs((cur[0:2] - segs[j, 0:2]) @ nj) > dist_tol_px * max(1.0, Lc / L[j]) or \
-                       abs((cur[2:4] - segs[j, 0:2]) @ nj) > dist_tol_px * max(1.0, Lc / L[j]):
-                        continue
-                    group.append(j)
-                    used[j] = True
-                    changed = True
-                if changed:
-                    cur = _fit(segs[group], L[group])
-        out.append(cur)
-        groups.append(np.array(group))
-    merged = np.array(out) if out else np.zeros((0, 4))
-    return MergeResult(merged, groups, mini)
+    for members in np.split(order, bounds):
+        if len(members) == 1:
+            out.append(S[members[0]])
+        else:
+            out.append(_fit(S[members], Ls[members]))
+        groups.append(idx[members])
+    return MergeResult(np.array(out), groups, mini)
 
 
 def _fit(pieces: np.ndarray, lengths: np.ndarray) -> np.ndarray:

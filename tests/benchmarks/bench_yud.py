@@ -90,6 +90,12 @@ def main():
             ri, ci = linear_sum_assignment(C)
             for i, j in zip(ri, ci):
                 vp_err[j] = C[i, j]
+        vp_err_joint = [90.0] * 3
+        if r.frame is not None:
+            C = np.degrees(np.arccos(np.clip(np.abs((Kinv @ np.array([r.frame.vp_h(i) for i in range(3)]).T
+                                                      / np.linalg.norm(Kinv @ np.array([r.frame.vp_h(i) for i in range(3)]).T, axis=0)).T @ D), 0, 1)))
+            ri, ci = linear_sum_assignment(C)
+            vp_err_joint = [C[i, j] for i, j in zip(ri, ci)]
         h_true = Kinv.T @ D[:, 1]
         h_true = h_true / np.hypot(h_true[0], h_true[1])
         he = horizon_error(r.horizon, h_true, r.width, r.height)
@@ -98,7 +104,7 @@ def main():
         fe = abs(f - f_true) / f_true if cal is not None else np.inf
         notes = ";".join(p.code for p in r.problems)
         mode = cal.mode if cal is not None else "-"
-        rows.append(dict(fe=fe, vp=vp_err, he=he, t=statistics.median(times),
+        rows.append(dict(fe=fe, vp=vp_err, vpj=vp_err_joint, he=he, t=statistics.median(times),
                          fm=abs(r.frame.f - f_true) / f_true if r.frame else np.inf))
         print(f"{n:10s} {f:7.1f} {100 * fe:7.2f} {np.array2string(np.array(vp_err), precision=2):>22s} "
               f"{he:8.4f} {1000 * statistics.median(times):6.1f} {mode} k1={r.k1:+.3f} "
@@ -114,6 +120,8 @@ def main():
           f"(failed: {np.sum(~np.isfinite(fe))})")
     print(f"  joint-fit focal median     {100 * np.median(fm):.2f} %")
     print(f"VP error median / mean       {np.median(vp):.3f} / {np.mean(vp):.3f} deg")
+    vpj = np.concatenate([r["vpj"] for r in rows])
+    print(f"  joint-fit VP median / mean {np.median(vpj):.3f} / {np.mean(vpj):.3f} deg; AA@10 {auc(vpj, 10):.1f} %")
     print(f"AA@3 / AA@5 / AA@10          {auc(vp, 3):.1f} / {auc(vp, 5):.1f} / {auc(vp, 10):.1f} %")
     print(f"horizon AUC (0.25)           {auc(he, 0.25):.2f} %")
     print(f"time per image median / max  {1000 * np.median(ts):.1f} / {1000 * ts.max():.1f} ms")
