@@ -205,6 +205,6 @@ def read_image(path: str | Path, *, max_pixels: int = MAX_PIXELS) -> ImageFile:
     if width <= 0 or height <= 0:
         raise ImageError(f"{path}: the image has no pixels")
     if width * height > max_pixels:
-        raise ImageError(f"{path}: the image has {width * height / 1e6:.0f} megapixels, more than "
-                         f"the limit of {max_pixels / 1e6:g}")
+        raise ImageError(f"{path}: the image is {width}x{height} = {width * height / 1e6:.1f} "
+                         f"megapixels, more than the limit of {max_pixels / 1e6:g} megapixels")
     return ImageFile(path=path, data=data, sha256=digest, width=width, height=height, exif=exif)
