@@ -428,3 +428,14 @@ def test_document_round_trip_is_stable():
     project2, _ = project_from_document(json.loads(json.dumps(doc1)), DATA)
     assert project2 == project
     assert document_from_project(project2, GOLDEN) == doc1
+
+
+def test_the_documented_example_is_a_valid_project():
+    from sv3dvision.resources import resource_path
+    text = resource_path("docs", "project-file.md").read_text(encoding="utf-8")
+    block = text.split("```json", 1)[1].split("```", 1)[0]
+    doc = json.loads(block)
+    doc["image"]["sha256"] = None  # the page abbreviates it
+    project, _ = project_from_document(doc, Path("."))
+    assert set(project.points) == {"A", "B", "H", "W", "T", "Q", "K1"}
+    assert project.points["K1"].xyz == (3.2, -0.45, 0.0)
