@@ -50,6 +50,8 @@ class AutoParams:
     inlier_min_angle_deg : floor of the inlier angle threshold (default 0.5 deg).
     n_samples : minimal samples of the triplet search (default 160, each over 11 focal lengths).
     pp_sigma_frac : σ of the principal-point prior, fraction of half the longer side (0.1).
+    support_length_px : a direction counts only with >= 2 segments at least this long
+        (default 3 x min_length_px): short segments agree with any direction by chance.
     distortion : estimate k1 (default True); k2 : also k2 (default: when >= 40 lines).
     seed : random seed of the search (results are deterministic for a seed).
     """
@@ -64,6 +66,7 @@ class AutoParams:
     inlier_min_angle_deg: float | None = None
     n_samples: int | None = None
     pp_sigma_frac: float | None = None
+    support_length_px: float | None = None
     distortion: bool | None = None
     k2: bool | None = None
     seed: int = 0
@@ -133,6 +136,7 @@ def resolve_params(params: AutoParams | None, width: int, height: int) -> AutoPa
     p.n_samples = p.n_samples if p.n_samples is not None else 160
     p.pp_sigma_frac = p.pp_sigma_frac if p.pp_sigma_frac is not None else 0.1
     p.distortion = True if p.distortion is None else p.distortion
+    p.support_length_px = p.support_length_px if p.support_length_px is not None else 3.0 * p.min_length_px
     return p
 
 
@@ -242,10 +246,17 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
                                min_angle_deg=p.inlier_min_angle_deg)
     labels = np.r_[frame.labels, mini_lab]
     res.labels = [AXES[l] if l >= 0 else "outlier" for l in labels]
+    L_all = segment_lengths(merged)
+    supported = [int(np.sum((frame.labels == i) & (L_all >= p.support_length_px))) >= 2 for i in range(3)]
+    if sum(supported) < 2:
+        probs.error("no_orthogonal_triplet",
+                    f"fewer than two directions are supported by at least 2 segments of "
+                    f"{p.support_length_px:.0f} px or more; the lines found do not fix a camera")
+        return
     vps = {}
     for ax_i, ax in enumerate(AXES):
         sel = frame.labels == ax_i
-        if sel.sum() < 2:
+        if sel.sum() < 2 or not supported[ax_i]:
             probs.warn("direction_missing", f"no lines found for direction {ax}", ax)
             continue
         try:

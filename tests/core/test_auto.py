@@ -1,0 +1,110 @@
+"""The whole automatic pipeline on a rendered room, and bad images."""
+import importlib.util
+import os
+import sys
+
+import numpy as np
+import pytest
+
+_spec = importlib.util.spec_from_file_location(
+    "box_room", os.path.join(os.path.dirname(__file__), "..", "fixtures", "auto", "box_room.py"))
+box_room = sys.modules.setdefault("box_room", importlib.util.module_from_spec(_spec))
+_spec.loader.exec_module(box_room)
+
+from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
+from sv3dvision.core.scene import CameraPrior  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def room():
+    return box_room.render()  # 640x480, f = 520, centred principal point, no distortion
+
+
+@pytest.fixture(scope="module")
+def result(room):
+    return analyze_image(room.image)
+
+
+def test_vps_camera_and_horizon_match_truth(room, result):
+    assert result.ok, result.problems
+    Kinv = np.linalg.inv(room.K)
+    for ax, i in (("X", None), ("Y", None), ("Z", 2)):
+        d = Kinv @ result.vps[ax].h
+        err = min(box_room.angle_deg(d, room.R[:, b]) for b in range(3))
+        assert err < 0.05, (ax, err)
+    assert box_room.angle_deg(Kinv @ result.vps["Z"].h, room.R[:, 2]) < 0.05
+    cal = result.calibration
+    assert cal is not None and cal.mode == "3vp"
+    assert abs(cal.f - 520.0) / 520.0 < 0.005
+    assert np.hypot(cal.cx - 319.5, cal.cy - 239.5) < 2.0
+    h_true = np.linalg.inv(room.K).T @ room.R[:, 2]
+    h_true = h_true / np.hypot(h_true[0], h_true[1])
+    h = result.horizon
+    for u in (0.0, 639.0):
+        y_est = -(h[0] * u + h[2]) / h[1]
+        y_true = -(h_true[0] * u + h_true[2]) / h_true[1]
+        assert abs(y_est - y_true) < 1.0
+    assert result.k1 == 0.0  # no distortion in the image: none applied
+
+
+def test_result_bookkeeping(result):
+    n = len(result.segments)
+    assert result.segments.shape == (n, 4) and len(result.labels) == n and len(result.is_mini) == n
+    assert set(result.labels) <= {"X", "Y", "Z", "outlier"}
+    c = result.counts
+    assert c["X"] + c["Y"] + c["Z"] + c["outlier"] == n
+    for stage in ("segments", "merging", "clustering", "distortion", "vps", "calibration", "total"):
+        assert result.timings[stage] >= 0.0
+    # every automatic choice is reported
+    p = result.params
+    assert all(p[k] is not None for k in ("min_length_px", "merge_dist_px", "inlier_sigma_px", "mini_length_px"))
+
+
+def test_hand_set_params_are_used(room):
+    r = analyze_image(room.image, params=AutoParams(min_length_px=60.0, distortion=False))
+    assert r.params["min_length_px"] == 60.0
+    L = np.hypot(*(r.segments[~r.is_mini, 2:] - r.segments[~r.is_mini, :2]).T)
+    assert L.min() >= 60.0 - 1e-6
+
+
+def test_known_focal_prior(room):
+    r = analyze_image(room.image, prior=CameraPrior(focal_px=520.0))
+    assert r.ok
+    assert r.calibration.f == pytest.approx(520.0)
+
+
+def test_barrel_distortion_estimated_and_removed():
+    rm = box_room.render(width=480, height=360, f=380.0, k1=-0.12, seed=2)
+    r = analyze_image(rm.image)
+    assert r.ok, r.problems
+    assert r.distortion.applied
+    assert r.k1 == pytest.approx(-0.12, abs=0.015)
+    assert abs(r.calibration.f - 380.0) / 380.0 < 0.02
+
+
+@pytest.mark.parametrize("img,code", [
+    (np.full((240, 320), 120, np.uint8), "blank_image"),
+    (np.zeros((10, 12), np.uint8), "image_too_small"),
+    (np.zeros((0,), np.uint8), "bad_image"),
+])
+def test_bad_images_give_clear_problems(img, code):
+    r = analyze_image(img)
+    assert not r.ok
+    assert r.problems[0].code == code and r.problems[0].message
+
+
+def test_noise_only_image_ends_with_a_reason():
+    noise = np.random.default_rng(0).integers(0, 256, (240, 320)).astype(np.uint8)
+    r = analyze_image(noise)
+    assert not r.ok
+    assert {p.code for p in r.problems} & {"too_few_lines", "no_orthogonal_triplet", "calibration_failed",
+                                           "too_few_directions"}
+
+
+def test_one_direction_only_is_an_error_not_an_exception():
+    img = np.full((240, 320), 60, np.uint8)
+    for x in range(20, 300, 25):
+        img[:, x:x + 10] = 200  # vertical stripes only
+    r = analyze_image(img)
+    assert not r.ok
+    assert r.problems and all(p.message for p in r.problems)

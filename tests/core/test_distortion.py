@@ -1,0 +1,60 @@
+"""Radial distortion from the straight edges of a rendered room."""
+import importlib.util
+import os
+import sys
+
+import numpy as np
+import pytest
+
+_spec = importlib.util.spec_from_file_location(
+    "box_room", os.path.join(os.path.dirname(__file__), "..", "fixtures", "auto", "box_room.py"))
+box_room = sys.modules.setdefault("box_room", importlib.util.module_from_spec(_spec))
+_spec.loader.exec_module(box_room)
+
+from sv3dvision.core.clustering import find_manhattan_frame
+from sv3dvision.core.distortion import estimate_radial_distortion
+from sv3dvision.core.frames import undistort_pixels
+from sv3dvision.core.merging import default_tolerances, merge_collinear
+from sv3dvision.core.segments import detect_segments
+
+
+def _evidence(room, W, H):
+    ss = detect_segments(room.image)
+    tol = default_tolerances(W, H)
+    mr = merge_collinear(ss.segments, **tol)
+    pts = [np.vstack([ss.points[i] for i in g]) for g in mr.groups]
+    return mr.segments, pts
+
+
+@pytest.fixture(scope="module")
+def barrel_room():
+    return box_room.render(width=480, height=360, f=380.0, k1=-0.12, ss=3, seed=2)
+
+
+def test_k1_recovered_with_sigma(barrel_room):
+    room = barrel_room
+    segs, pts = _evidence(room, 480, 360)
+    # assignment from the true camera (this test isolates the distortion stage)
+    fr = find_manhattan_frame(np.column_stack([undistort_pixels(segs[:, :2], 380, 239.5, 179.5, -0.12, 0),
+                                               undistort_pixels(segs[:, 2:], 380, 239.5, 179.5, -0.12, 0)]),
+                              480, 360, focal_px=380.0, principal_point=(239.5, 179.5))
+    d = estimate_radial_distortion(pts, fr.labels, 380.0, 239.5, 179.5, lengths=np.hypot(*(segs[:, 2:] - segs[:, :2]).T))
+    assert d.applied
+    assert d.k1 == pytest.approx(-0.12, abs=0.01)
+    assert 0 < d.sigma_k1 < 0.01
+    assert abs(d.k1 + 0.12) < 4 * d.sigma_k1 + 0.003
+
+
+def test_no_distortion_gives_zero():
+    room = box_room.render(width=480, height=360, f=380.0, k1=0.0, ss=3, seed=3)
+    segs, pts = _evidence(room, 480, 360)
+    fr = find_manhattan_frame(segs, 480, 360)
+    d = estimate_radial_distortion(pts, fr.labels, fr.f, fr.cx, fr.cy)
+    assert abs(d.k1_fit) < 0.01
+    assert abs(d.k1) < 0.01
+
+
+def test_weak_evidence_leaves_zero_with_reason():
+    pts = [np.column_stack([np.linspace(0, 50, 10), np.full(10, 5.0 * i)]) for i in range(4)]
+    d = estimate_radial_distortion(pts, np.array([0, 0, 1, 1]), 500.0, 320.0, 240.0)
+    assert not d.applied and d.k1 == 0.0 and "too little evidence" in d.reason
