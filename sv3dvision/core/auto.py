@@ -232,12 +232,6 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
             und_d = _undistort_segments(merged, W, H, frame, d.k1, d.k2)
             frame_d = find_manhattan_frame(und_d, W, H, **kw)
             # keep the correction only if the lines agree better with a Manhattan frame
-            if frame_d.score < frame.score:
-                d.applied, d.k1, d.k2 = False, 0.0, 0.0
-                d.reason = (f"k1 = {d.k1_fit:.4g} did not improve the vanishing-point consensus; left at 0")
-                if dist.reason in ("not estimated", "estimated") and not dist.applied:
-                    dist = d
-                break
             dist, und, frame = d, und_d, frame_d
     t = _tick(res, "distortion", t)
     res.distortion, res.frame = dist, frame

@@ -15,7 +15,8 @@ or two unknowns, solved robustly (soft-L1, 1 px) with :func:`scipy.optimize.leas
 σ of k1, k2 comes from the Jacobian and the a-posteriori residual σ.
 
 The estimate is *applied* only when the data support it: at least ``min_lines`` segments in
-at least two directions, and ``|k1| > 3 σ(k1)``; otherwise k1 = k2 = 0 with the reason. k2
+at least two directions, ``|k1| > 5 σ(k1)`` and a plausible size (see the constants below);
+otherwise k1 = k2 = 0 with the reason. k2
 is estimated only when asked and when at least ``min_lines_k2`` segments are available; it is
 dropped when not significant.
 """
@@ -30,6 +31,11 @@ from .frames import undistort_pixels
 
 MAX_POINTS_PER_SEGMENT = 10
 MAX_SEGMENTS = 300
+# k1 is applied when |k1| > SIGNIFICANCE sigma (the residuals of real edges are correlated, so
+# the formal sigma is optimistic: 5, not 3) and its radial displacement at the farthest edge
+# point stays below MAX_EDGE_DISTORTION (a fraction of the radius; real lenses: a few %).
+SIGNIFICANCE = 5.0
+MAX_EDGE_DISTORTION = 0.15
 
 
 @dataclass
@@ -140,9 +146,11 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
             k1, sk1 = x2[0] * scale, np.sqrt(cov2[0, 0]) * scale
             k2, sk2 = x2[1] * scale ** 2, sk2_
     out.k1_fit, out.k2_fit, out.sigma_k1, out.sigma_k2 = float(k1), float(k2), float(sk1), float(sk2)
-    if abs(k1) > 3 * sk1:
+    r2_max = ((np.max(np.abs(P - np.array([cx, cy])), axis=0) ** 2).sum()) / f ** 2
+    if abs(k1) > SIGNIFICANCE * sk1 and abs(k1) * r2_max <= MAX_EDGE_DISTORTION:
         out.k1, out.k2, out.applied = float(k1), float(k2), True
         out.reason = "estimated"
     else:
-        out.reason = f"k1 = {k1:.4g} is not significant (sigma {sk1:.2g}); left at 0"
+        out.reason = (f"k1 = {k1:.4g} (sigma {sk1:.2g}) is not significant or implausible "
+                      f"({100 * abs(k1) * r2_max:.1f} % at the image corner); left at 0")
     return out
