@@ -156,3 +156,57 @@ def test_python_m_version_and_user_errors_without_traceback(tmp_path):
     assert r.returncode == 2 and "Traceback" not in r.stderr and "not valid JSON" in r.stderr
     r = _run("measure")
     assert r.returncode == 2 and "Traceback" not in r.stderr
+
+
+# --- analyze -----------------------------------------------------------------------------
+
+BOX = REPO / "tests" / "fixtures" / "box_640"
+
+
+def test_analyze_image_writes_a_project_that_measure_solves(tmp_path, capsys):
+    shutil.copy(BOX / "image.jpg", tmp_path / "room.jpg")
+    project = tmp_path / "room.json"
+    assert main(["analyze", str(tmp_path / "room.jpg"), "--project", str(project)]) == 0
+    summary = _strict_json(capsys.readouterr().out)
+    truth = json.loads((BOX / "truth.json").read_text())
+    assert summary["ok"] is True and sorted(summary["axes_filled"]) == ["X", "Y", "Z"]
+    assert summary["camera"]["focal_px"] == pytest.approx(truth["camera"]["f_px"], rel=0.05)
+    doc = json.loads(project.read_text())
+    assert doc["image"]["path"] == "room.jpg" and doc["line_weighting"] == "length"
+    assert all(len(doc["vanishing_lines"][a]) >= 2 for a in "XYZ")
+    assert main(["measure", str(project)]) == 0
+    out = _strict_json(capsys.readouterr().out)
+    assert out["camera"]["focal_px"] == pytest.approx(summary["camera"]["focal_px"], rel=1e-6)
+    assert out["camera"]["center"] is None  # no reference yet: position unknown
+
+
+def test_analyze_project_keeps_the_drawn_lines(case, tmp_path, capsys):
+    _edit(case, lambda d: d["vanishing_lines"].pop("Y"))
+    out = tmp_path / "filled.json"
+    assert main(["analyze", str(case), "--project", str(out)]) == 0
+    captured = capsys.readouterr()
+    summary = _strict_json(captured.out)
+    assert summary["axes_filled"] == ["Y"]
+    assert "X, Z keep the lines of the project" in captured.err
+    original = json.loads(case.read_text())
+    doc = json.loads(out.read_text())
+    assert doc["vanishing_lines"]["X"] == original["vanishing_lines"]["X"]
+    assert len(doc["vanishing_lines"]["Y"]) >= 2
+    assert doc["line_weighting"] == "uniform" and doc["points"] == original["points"]
+
+
+def test_analyze_errors(tmp_path, capsys):
+    assert main(["analyze", str(tmp_path / "none.jpg")]) == 2
+    assert "image file not found" in capsys.readouterr().err
+    blank = tmp_path / "blank.png"
+    import cv2
+    import numpy as np
+    cv2.imwrite(str(blank), np.full((100, 120), 128, np.uint8))
+    assert main(["analyze", str(blank)]) == 1
+    captured = capsys.readouterr()
+    assert _strict_json(captured.out)["ok"] is False
+    assert "error: image: the image is (nearly) uniform" in captured.err
+    assert main(["analyze", str(BOX / "image.jpg"), "--focal-px", "-5"]) == 2
+    assert "--focal-px: must be a positive number" in capsys.readouterr().err
+    assert main(["analyze", str(BOX / "image.jpg"), "--exif-focal"]) == 2
+    assert "gives no focal length" in capsys.readouterr().err

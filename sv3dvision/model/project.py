@@ -123,6 +123,17 @@ class Project:
         return found
 
 
+def camera_prior(project: Project) -> CameraPrior:
+    """What the project knows of the camera, as the solver's CameraPrior (a new object)."""
+    cam = project.camera
+    return CameraPrior(
+        focal_px=cam.focal_px,
+        principal_point=None if cam.principal_point is None else tuple(cam.principal_point),
+        k1=cam.k1, k2=cam.k2,
+        k_sigma=None if cam.k_sigma is None else tuple(cam.k_sigma),
+        mode=cam.mode)
+
+
 def scene_inputs(project: Project) -> SceneInputs:
     """The solver's inputs for ``project``.
 
@@ -133,13 +144,7 @@ def scene_inputs(project: Project) -> SceneInputs:
     img = project.image
     if not img.width or not img.height:
         raise ValueError("image.width/height: the image size is unknown (the image was not read)")
-    cam = project.camera
-    prior = CameraPrior(
-        focal_px=cam.focal_px,
-        principal_point=None if cam.principal_point is None else tuple(cam.principal_point),
-        k1=cam.k1, k2=cam.k2,
-        k_sigma=None if cam.k_sigma is None else tuple(cam.k_sigma),
-        mode=cam.mode)
+    prior = camera_prior(project)
     lines = {axis: np.asarray(project.vanishing_lines[axis], dtype=float).reshape(-1, 4)
              for axis in AXES if axis in project.vanishing_lines}
     points = {}
