@@ -171,6 +171,9 @@ def analyze_image(gray: np.ndarray, prior: CameraPrior | None = None,
         _run(a, prior, params, res, probs)
     except GeometryError as e:  # degenerate geometry found by a stage: data, not a trace
         probs.items.append(e.problem)
+    except (np.linalg.LinAlgError, ValueError, FloatingPointError, ZeroDivisionError) as e:
+        # numerical breakdown on a pathological image: reported, never a trace
+        probs.error("numerical_failure", f"the analysis broke down numerically ({type(e).__name__}: {e})")
     res.problems = probs.items
     res.timings["total"] = time.perf_counter() - t_all
     return res

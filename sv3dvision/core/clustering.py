@@ -33,6 +33,9 @@ from .frames import conditioning_matrix, unit
 from .problems import GeometryError
 from .vanishing import condition_segments, segment_lines
 
+# range of the focal length in the joint refinement (fc = f / half longer side: fields of
+# view of ~170 deg down to ~1 deg), a guard against divergence, not a prior
+FC_MIN, FC_MAX = 0.1, 100.0
 # the joint refinement uses at most this many (the longest) assigned segments
 MAX_REFINE = 300
 # focal grid (fc = f / half longer side): horizontal fields of view from ~20 to ~110 deg
@@ -292,7 +295,10 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
             step = -np.linalg.solve(N + 1e-12 * np.eye(len(N)), g)
         except np.linalg.LinAlgError:
             break
+        # damping: at most 0.3 in log f, 0.3 in pp and ~17 deg of rotation per step
+        step = step * min(1.0, 0.3 / max(np.max(np.abs(step)), 1e-300))
         x[free] += step
+        x[0] = np.clip(x[0], np.log(FC_MIN), np.log(FC_MAX))
         if np.max(np.abs(step)) < 1e-9:
             break
     class _Res:  # noqa: D401 - minimal holder with least_squares' field names
