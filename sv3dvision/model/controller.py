@@ -50,6 +50,9 @@ class Controller:
         # Problems of the inputs that stop a solve before the solver runs (unknown image size).
         self.input_problems: list[Problem] = []
         self._solution_stale = True
+        # Bumped on every change of the project: a solution computed elsewhere (a worker
+        # thread) is only accepted for the revision it was computed from.
+        self.revision = 0
         if auto_solve:
             self.solve()
 
@@ -89,6 +92,7 @@ class Controller:
         """Start over with ``project`` (a file was opened): history cleared, state clean."""
         self.project = project
         self.stack.clear()
+        self.revision += 1
         self._solution_stale = True
         self._notify("project")
         if self.auto_solve:
@@ -96,6 +100,7 @@ class Controller:
 
     # --- edits ---------------------------------------------------------------------------
     def _changed(self, kind: str, label: str | None, was_dirty: bool) -> None:
+        self.revision += 1
         self._solution_stale = True
         self._notify(kind, label)
         if self.dirty != was_dirty:
@@ -129,6 +134,23 @@ class Controller:
         return label
 
     # --- solving -------------------------------------------------------------------------
+    def inputs_for_background_solve(self):
+        """``(revision, SceneInputs)`` of the current project, independent of later edits, for
+        solving off the GUI thread; hand the result to :meth:`accept_solution`. Raises
+        ValueError when the image size is unknown."""
+        return self.revision, scene_inputs(self.project.copy())
+
+    def accept_solution(self, revision: int, solution: Solution) -> bool:
+        """Take a solution computed from :meth:`inputs_for_background_solve`; refused (False)
+        when the project changed since, so a late result never shows for newer inputs."""
+        if revision != self.revision:
+            return False
+        self.input_problems = []
+        self.solution = solution
+        self._solution_stale = False
+        self._notify("solved")
+        return True
+
     def solve(self) -> Solution | None:
         """Solve the current project; the result is also kept in :attr:`solution`.
 

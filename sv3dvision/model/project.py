@@ -9,7 +9,7 @@ the top-left pixel, y down); lengths are metres. Reading and writing files is do
 from __future__ import annotations
 
 import copy
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields, is_dataclass
 
 import numpy as np
 
@@ -110,8 +110,19 @@ class Project:
     measurements: list[Measurement] = field(default_factory=list)
 
     def copy(self) -> "Project":
-        """A deep copy (undo snapshots, solving on a worker thread)."""
-        return copy.deepcopy(self)
+        """A deep copy (undo snapshots, solving on a worker thread); see :func:`_copy`.
+
+        Segments are tuples of floats (immutable), so the line lists are copied shallowly:
+        thousands of extracted lines must not slow down every drag."""
+        lines = self.vanishing_lines
+        self.vanishing_lines = {}
+        try:
+            new = _copy(self)
+        finally:
+            self.vanishing_lines = lines
+        new.vanishing_lines = {a: [s if type(s) is tuple else tuple(s) for s in segs]
+                               for a, segs in lines.items()}
+        return new
 
     def dependents(self, name: str) -> list[str]:
         """Fields that refer to point ``name`` (e.g. ``points.H.through``, ``references[0]``)."""
@@ -121,6 +132,32 @@ class Project:
         found += [f"measurements[{i}]" for i, m in enumerate(self.measurements)
                   if name in m.points]
         return found
+
+
+_ATOMS = (str, int, float, bool, type(None))
+
+
+def _copy(obj):
+    """Deep copy specialised for project state, ~10x faster than copy.deepcopy (an undo
+    snapshot is taken on every mouse move of a drag). Tuples of plain values are immutable
+    and shared; lists, dicts and dataclasses are copied; anything else falls back to
+    copy.deepcopy."""
+    if isinstance(obj, _ATOMS):
+        return obj
+    if isinstance(obj, tuple):
+        if all(isinstance(x, _ATOMS) for x in obj):
+            return obj
+        return tuple(_copy(x) for x in obj)
+    if isinstance(obj, list):
+        return [_copy(x) for x in obj]
+    if isinstance(obj, dict):
+        return {k: _copy(v) for k, v in obj.items()}
+    if is_dataclass(obj) and not isinstance(obj, type):
+        new = object.__new__(type(obj))
+        for f in fields(obj):
+            object.__setattr__(new, f.name, _copy(getattr(obj, f.name)))
+        return new
+    return copy.deepcopy(obj)
 
 
 def camera_prior(project: Project) -> CameraPrior:

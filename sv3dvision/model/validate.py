@@ -10,6 +10,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from ..core import AXES
 from ..core.scene import CALIBRATION_MODES, CONSTRAINTS, MEASUREMENT_KINDS
 from .project import LINE_WEIGHTINGS, Project
@@ -56,6 +58,18 @@ def _check_numbers(out: list[Finding], field: str, values, n: int | None, *, min
             out.append(Finding(f"{field}[{i}]" if n != 1 else field, bad))
 
 
+def _segments_fine(segs) -> bool:
+    """True when every segment is 4 plain finite numbers within range with distinct ends."""
+    try:
+        a = np.asarray(segs)
+    except ValueError:  # ragged
+        return False
+    if len(segs) and (a.ndim != 2 or a.shape[1] != 4 or a.dtype.kind not in "fiu"):
+        return False  # wrong shape or not numbers: the slow path names the culprit
+    return bool(np.all(np.isfinite(a)) and np.all(np.abs(a) <= MAX_ABS)
+                and not np.any((a[:, 0] == a[:, 2]) & (a[:, 1] == a[:, 3])))
+
+
 def _check_scalars(project: Project, out: list[Finding]) -> None:
     cam = project.camera
     if cam.focal_px is not None:
@@ -82,6 +96,8 @@ def _check_scalars(project: Project, out: list[Finding]) -> None:
         if axis not in AXES:
             out.append(Finding("vanishing_lines", f'unknown axis "{axis}" (expected X, Y or Z)'))
             continue
+        if _segments_fine(segs):
+            continue  # the common case, checked at once (thousands of extracted lines)
         for i, seg in enumerate(segs):
             _check_numbers(out, f"vanishing_lines.{axis}[{i}]", seg, 4)
             if len(seg) == 4 and seg[0] == seg[2] and seg[1] == seg[3]:

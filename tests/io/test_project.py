@@ -395,7 +395,7 @@ def _load_or_project_error(text: str) -> None:
         assert str(err) and "\n" not in str(err)
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=300, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
 @given(path=st.sampled_from(GOLDEN_PATHS), value=JSON_VALUES, delete=st.booleans())
 def test_fuzz_one_field_of_the_golden_file(path, value, delete):
     doc = golden_doc()
@@ -409,13 +409,13 @@ def test_fuzz_one_field_of_the_golden_file(path, value, delete):
     _load_or_project_error(json.dumps(doc, allow_nan=True))
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=200, deadline=None, database=None)
 @given(st.text(max_size=200) | st.binary(max_size=200).map(lambda b: b.decode("latin-1")))
 def test_fuzz_arbitrary_text(text):
     _load_or_project_error(text)
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=100, deadline=None, database=None)
 @given(st.dictionaries(st.sampled_from(sorted(golden_doc()) + ["x"]), JSON_VALUES, max_size=6))
 def test_fuzz_top_level_documents(doc):
     doc = {"schema": "sv3dvision.project", "schema_version": 1, **doc}
@@ -439,3 +439,13 @@ def test_the_documented_example_is_a_valid_project():
     project, _ = project_from_document(doc, Path("."))
     assert set(project.points) == {"A", "B", "H", "W", "T", "Q", "K1"}
     assert project.points["K1"].xyz == (3.2, -0.45, 0.0)
+
+
+def test_atomic_write_keeps_the_permissions_of_the_replaced_file(tmp_path: Path):
+    from sv3dvision.io.atomic import atomic_write_text
+    target = tmp_path / "p.json"
+    target.write_text("old")
+    os.chmod(target, 0o640)
+    atomic_write_text(target, "new")
+    assert target.read_text() == "new" and (target.stat().st_mode & 0o777) == 0o640
+    assert [p.name for p in tmp_path.iterdir()] == ["p.json"]

@@ -146,3 +146,18 @@ def test_replace_starts_a_clean_history():
     c.replace(golden_project())
     assert kinds == ["project", "solved"]
     assert not c.dirty and not c.stack.can_undo()
+
+
+def test_background_solution_is_accepted_only_for_its_revision():
+    from sv3dvision.core.solve import solve_scene
+    c = Controller(golden_project(), auto_solve=False)
+    revision, inputs = c.inputs_for_background_solve()
+    c.apply(cmd.move_point("H", (300.0, 100.0)))  # the user edits while the worker runs
+    late = solve_scene(inputs)
+    assert c.accept_solution(revision, late) is False and c.solution is None
+    revision, inputs = c.inputs_for_background_solve()
+    inputs_points_before = dict(inputs.points)
+    c.project.points["A"].xy = (0.0, 0.0)  # the snapshot is independent of the live project
+    assert inputs.points["A"].xy == inputs_points_before["A"].xy != (0.0, 0.0)
+    assert c.accept_solution(revision, solve_scene(inputs)) is True
+    assert c.solution is not None and not c.solution_stale
