@@ -107,8 +107,8 @@ def rotation_from_axis_tilt_swing(axis_deg: float, tilt_deg: float, swing_deg: f
     y_cam = down_img                     # image y (down) for swing = 180
     x_cam = np.cross(y_cam, forward)     # right-handed: x = y x z
     R_upright = np.stack([x_cam, y_cam, forward])  # rows: camera axes in the world
-    # swing rotates the image: swing 180 = upright; rotate about z by (swing - 180)
-    phi = s - np.pi
+    # rotating the upright camera about its z axis by phi gives swing = 180 deg - phi
+    phi = np.pi - s
     c, sn = np.cos(phi), np.sin(phi)
     Rz = np.array([[c, sn, 0.0], [-sn, c, 0.0], [0.0, 0.0, 1.0]])
     return Rz @ R_upright
