@@ -46,7 +46,7 @@ class AutoParams:
     max_side : LSD runs on the pyramid level whose longer side is <= this (default 1600).
     merge_angle_deg, merge_dist_px, merge_gap_px, mini_length_px : merging tolerances
         (default :func:`~sv3dvision.core.merging.default_tolerances`).
-    inlier_sigma_px : endpoint σ behind the adaptive inlier threshold (default 1 px).
+    inlier_sigma_px : endpoint σ behind the adaptive inlier threshold (default 0.5 px).
     inlier_min_angle_deg : floor of the inlier angle threshold (default 0.5 deg).
     n_samples : minimal samples of the triplet search (default 160, each over 11 focal lengths).
     pp_sigma_frac : σ of the principal-point prior, fraction of half the longer side (0.1).
@@ -131,7 +131,7 @@ def resolve_params(params: AutoParams | None, width: int, height: int) -> AutoPa
     p.merge_dist_px = p.merge_dist_px if p.merge_dist_px is not None else tol["dist_tol_px"]
     p.merge_gap_px = p.merge_gap_px if p.merge_gap_px is not None else tol["gap_tol_px"]
     p.mini_length_px = p.mini_length_px if p.mini_length_px is not None else tol["mini_length_px"]
-    p.inlier_sigma_px = p.inlier_sigma_px if p.inlier_sigma_px is not None else 1.0
+    p.inlier_sigma_px = p.inlier_sigma_px if p.inlier_sigma_px is not None else 0.5
     p.inlier_min_angle_deg = p.inlier_min_angle_deg if p.inlier_min_angle_deg is not None else 0.5
     p.n_samples = p.n_samples if p.n_samples is not None else 160
     p.pp_sigma_frac = p.pp_sigma_frac if p.pp_sigma_frac is not None else 0.1

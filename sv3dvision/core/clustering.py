@@ -39,7 +39,12 @@ FC_MIN, FC_MAX = 0.1, 100.0
 # the joint refinement uses at most this many (the longest) assigned segments
 MAX_REFINE = 300
 # focal grid (fc = f / half longer side): horizontal fields of view from ~20 to ~110 deg
-FOCAL_GRID_FC = tuple(1.0 / np.tan(np.radians(np.array([110, 95, 82, 72, 64, 56, 49, 42, 34, 26, 20])) / 2))
+FOCAL_GRID_FC = tuple(1.0 / np.tan(np.radians(np.array([100, 88, 78, 70, 63, 57, 51, 45, 39, 33])) / 2))
+# weak log-normal prior on the focal length (consumer cameras): centre at a 60 deg field of
+# view along the longer side, sigma 0.35 in log f (+-42 %); it decides only where the lines
+# do not (a VP at infinity, few lines), and keeps wrong triplets from running to telephoto.
+FOCAL_PRIOR_FC = 1.0 / np.tan(np.radians(30.0))
+FOCAL_PRIOR_SIGMA_LOG = 0.35
 
 
 @dataclass
@@ -143,6 +148,7 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
                          focal_px: float | None = None, principal_point=None,
                          sigma_px: float = 1.0, min_angle_deg: float = 0.5,
                          n_samples: int = 160, n_score: int = 150, pp_sigma_frac: float = 0.1,
+                         focal_sigma_log: float | None = FOCAL_PRIOR_SIGMA_LOG,
                          refine_rounds: int = 3, seed: int = 0) -> ManhattanFrame:
     """Cluster segments ``(N, 4)`` (undistorted px) into three orthogonal directions.
 
@@ -151,6 +157,7 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
     n_samples : random minimal samples (each tried over the focal grid);
     n_score : the longest segments used to score hypotheses (all are assigned at the end).
     pp_sigma_frac : σ of the principal-point prior, fraction of half the longer side.
+    focal_sigma_log : σ (log f) of the weak focal prior, None/0 for none.
 
     Raises GeometryError when there are too few segments or no orthogonal triplet.
     """
@@ -189,7 +196,7 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
             break
         frame, cov, rms = _refine(frame, sc, labels, Lc, s, fix_f=focal_px is not None,
                                   fix_pp=principal_point is not None, pp_prior=pp_c,
-                                  pp_sigma=pp_sigma_frac, sigma_px=sigma_px)
+                                  pp_sigma=pp_sigma_frac, sigma_px=sigma_px, f_prior_sigma=focal_sigma_log)
         new = _assign(frame, mids, tdir, thr)
         if np.array_equal(new, labels):
             break
@@ -244,7 +251,8 @@ def _rodrigues(w: np.ndarray) -> np.ndarray:
     return np.eye(3) + np.sin(th) * Kx + (1 - np.cos(th)) * Kx @ Kx
 
 
-def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigma_px):
+def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigma_px,
+            f_prior_sigma=FOCAL_PRIOR_SIGMA_LOG):
     """Joint robust fit of (log fc, pp, rotation) to the assigned segments; returns the new
     frame, the covariance of (fc, pcx, pcy) in conditioned units, and the residual RMS (px)."""
     m = labels >= 0
@@ -272,6 +280,8 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
         out = [r * w / sigma_px]
         if not fix_pp:
             out.append((pp - pp_prior) / pp_sigma)
+        if not fix_f and f_prior_sigma:
+            out.append([(np.log(fc) - np.log(FOCAL_PRIOR_FC)) / f_prior_sigma])
         return np.concatenate(out)
 
     x = np.concatenate([[np.log(frame["fc"])], frame["pp"], np.zeros(3)])
