@@ -74,9 +74,17 @@ class Trial:
     error: str | None = None
 
 
-def run_trial(scene_dir: Path, noise_px: float, seed: int | None) -> tuple[Trial, dict, dict]:
-    """Convert, solve, compare. Returns (trial, truth values, conversion summary)."""
-    conv = t2p.scene_to_project(scene_dir, noise_px=noise_px, seed=seed,
+def run_trial(scene_dir: Path, noise_px: float, seed: int | None,
+              exact_reference: bool = False) -> tuple[Trial, dict, dict]:
+    """Convert, solve, compare. Returns (trial, truth values, conversion summary).
+
+    exact_reference : leave the reference's two points without noise (diagnostic).
+    """
+    exclude = frozenset()
+    if exact_reference:
+        ref = t2p.load_truth(scene_dir / "truth.json")["reference"]
+        exclude = frozenset((ref["p1"], ref["p2"]))
+    conv = t2p.scene_to_project(scene_dir, noise_px=noise_px, seed=seed, noise_exclude=exclude,
                                 point_sigma_px=noise_px if noise_px > 0 else 1.0)
     trial = Trial()
     summary = {"skipped": conv.skipped, "helpers": conv.helpers,
@@ -102,8 +110,8 @@ def run_trial(scene_dir: Path, noise_px: float, seed: int | None) -> tuple[Trial
 
 
 def _trial_job(args):
-    scene_dir, noise, seed = args
-    return run_trial(Path(scene_dir), noise, seed)
+    scene_dir, noise, seed, exact_reference = args
+    return run_trial(Path(scene_dir), noise, seed, exact_reference)
 
 
 @dataclass
@@ -146,11 +154,13 @@ def pct(x: float) -> str:
     return "   inf" if not np.isfinite(x) else f"{100 * x:6.3f}%"
 
 
-def run_scene(scene_dir: Path, draws: int, noise: float, pool: ProcessPoolExecutor | None) -> SceneResult:
+def run_scene(scene_dir: Path, draws: int, noise: float, pool: ProcessPoolExecutor | None,
+              exact_reference: bool = False) -> SceneResult:
     t0 = time.time()
     # Seeds: a fixed base per scene name, so one scene's draws do not depend on the others.
     base = int.from_bytes(scene_dir.name.encode()[:8].ljust(8, b"\0"), "little") % (2**31)
-    jobs = [(str(scene_dir), 0.0, None)] + [(str(scene_dir), noise, base + i) for i in range(draws)]
+    jobs = [(str(scene_dir), 0.0, None, False)] + [
+        (str(scene_dir), noise, base + i, exact_reference) for i in range(draws)]
     results = list(pool.map(_trial_job, jobs)) if pool else [_trial_job(j) for j in jobs]
     exact, truth, summary = results[0]
     return SceneResult(scene_dir.name, truth, summary, exact, [r[0] for r in results[1:]],
@@ -210,6 +220,9 @@ def main(argv=None) -> int:
     ap.add_argument("--only", nargs="*", help="scene names to run")
     ap.add_argument("--draws", type=int, default=50, help="noise draws per scene (0: exact only)")
     ap.add_argument("--noise", type=float, default=1.0, help="point noise σ, px")
+    ap.add_argument("--exact-reference", action="store_true",
+                    help="diagnostic: no noise on the reference's two points (shows how much "
+                         "of the noisy error is the scale error of a short reference)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--json", type=Path, help="write the per-scene results here")
     ap.add_argument("-v", "--verbose", action="store_true", help="print every measurement")
@@ -222,12 +235,13 @@ def main(argv=None) -> int:
         print(f"no scenes in {a.scenes}", file=sys.stderr)
         return 2
     print(f"bench_measure: {len(dirs)} scenes from {a.scenes}, {a.draws} draws of {a.noise:g} px "
-          f"point noise, ground-truth lines, exact reference")
+          f"point noise{' (reference points exact)' if a.exact_reference else ''}, "
+          f"ground-truth lines, reference length exact (σ = 0)")
     results, rows = [], []
     pool = ProcessPoolExecutor(a.jobs) if a.jobs > 1 else None
     try:
         for d in dirs:
-            r = run_scene(d, a.draws, a.noise, pool)
+            r = run_scene(d, a.draws, a.noise, pool, a.exact_reference)
             results.append(r)
             rows.append(report_scene(r, a.noise, a.verbose))
             sys.stdout.flush()

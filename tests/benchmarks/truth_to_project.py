@@ -302,6 +302,7 @@ def truth_to_project(truth: dict, image_path: str, image_sha256: str | None = No
                      measurement_ids: list[str] | None = None,
                      point_sigma_px: float = 1.0, reference_sigma: float = 0.0,
                      noise_px: float = 0.0, seed: int | None = None,
+                     noise_exclude: set[str] | frozenset = frozenset(),
                      line_weighting: str = "uniform") -> Conversion:
     """Build a project dict from a scene truth.
 
@@ -310,6 +311,8 @@ def truth_to_project(truth: dict, image_path: str, image_sha256: str | None = No
     measurement_ids : keep only these truth measurements (default: all).
     reference_sigma : σ (m) given to the truth reference distance.
     noise_px, seed : σ (px) of Gaussian noise added to each clicked coordinate, and its seed.
+    noise_exclude : points left exact (a diagnostic, e.g. the reference's two points, to
+        separate the scale error of a short reference from the rest).
     """
     if lines is None:
         lines = gt_lines(truth)
@@ -364,7 +367,9 @@ def truth_to_project(truth: dict, image_path: str, image_sha256: str | None = No
             continue
         xy = np.array(truth["points"][p]["distorted_px"], dtype=float)
         if noise_px > 0:
-            xy = xy + rng.normal(0.0, noise_px, size=2)
+            dxy = rng.normal(0.0, noise_px, size=2)  # drawn for every point: same stream
+            if p not in noise_exclude:
+                xy = xy + dxy
         points[p] = {"xy": [float(xy[0]), float(xy[1])], **constraints[p]}
 
     cam = truth["camera"]
