@@ -210,3 +210,18 @@ def test_analyze_errors(tmp_path, capsys):
     assert "--focal-px: must be a positive number" in capsys.readouterr().err
     assert main(["analyze", str(BOX / "image.jpg"), "--exif-focal"]) == 2
     assert "gives no focal length" in capsys.readouterr().err
+
+
+def test_measure_extracts_absent_axes_automatically(case, capsys):
+    _edit(case, lambda d: d.pop("vanishing_lines"))
+    assert main(["measure", str(case)]) == 0
+    out = _strict_json(capsys.readouterr().out)
+    assert sorted(out["input"]["automatic_axes"]) == ["X", "Y", "Z"]
+    # The line drawing of the fixture is rendered with anti-aliased 1 px lines: the
+    # automatic lines are good to a few tenths of a per cent, not exact.
+    assert out["camera"]["focal_px"] == pytest.approx(TRUTH["camera"]["focal_px"], rel=0.01)
+    values = {m["id"]: m["value"] for m in out["measurements"]}
+    assert values["pole"] == pytest.approx(TRUTH["measurements"]["pole"], rel=0.01)
+    assert main(["measure", str(case), "--no-auto"]) == 1
+    captured = capsys.readouterr()
+    assert _strict_json(captured.out)["input"]["automatic_axes"] == []

@@ -2,7 +2,9 @@
 
 Each command is a module of this package with ``NAME``, ``HELP``, ``add_arguments(parser)``
 and ``run(args) -> int``; adding one (analyze, export, report, gui) is one module plus one
-entry in :data:`COMMANDS`.
+entry in :data:`COMMANDS`. A command module imports heavy or GUI dependencies (Qt,
+pyvista) inside ``run`` only: the command line must start on a machine with no display,
+and tests/test_layers.py imports every module of this package with Qt blocked.
 
 Exit codes: 0 success; 1 the solve reported errors (the JSON is still written, its
 "problems" say why); 2 unusable input (bad project file, unreadable image, bad arguments).

@@ -17,6 +17,7 @@ from ..core import AXES
 from ..core.auto import AutoParams, AutoResult, analyze_image
 from ..io.image import ImageError, ImageFile
 from ..io.project import ProjectError, image_ref_for, load_project, save_project
+from ..model.autolines import apply_auto_lines
 from ..model.project import Project, camera_prior
 from ..resources import ResourceError
 from ..version import program_version
@@ -102,25 +103,6 @@ def summary(result: AutoResult, image: ImageFile, filled: list[str]) -> dict:
     }
 
 
-def fill_lines(project: Project, result: AutoResult) -> list[str]:
-    """Put the automatic lines into the axes ``project`` leaves out; returns those axes.
-
-    Only the merged segments labelled with an axis are used (not the mini-segments, which
-    are evidence for the distortion only). Distorted pixels, like every project position.
-    """
-    segments = np.asarray(result.segments, float).reshape(-1, 4)
-    labels = np.asarray(result.labels, dtype=object)
-    mini = np.asarray(result.is_mini, bool) if len(result.is_mini) else np.zeros(len(segments), bool)
-    filled = []
-    for axis in AXES:
-        if axis in project.vanishing_lines or axis not in result.vps:
-            continue
-        sel = (labels == axis) & ~mini
-        project.vanishing_lines[axis] = [tuple(float(x) for x in s) for s in segments[sel]]
-        filled.append(axis)
-    return filled
-
-
 def run(args: argparse.Namespace) -> int:
     project, image, notes = _open(args)
     for note in notes:
@@ -140,19 +122,11 @@ def run(args: argparse.Namespace) -> int:
     except ImageError as err:
         raise CommandError(str(err)) from None
     result = analyze_image(gray, prior, AutoParams(seed=args.seed))
-    filled = fill_lines(project, result) if result.ok else []
-    if filled:
-        drawn = [a for a in AXES if a in project.vanishing_lines and a not in filled]
-        if drawn:
-            warning(NAME, f"axes {', '.join(drawn)} keep the lines of the project; "
-                          f"{', '.join(filled)} are automatic")
-        else:
-            project.line_weighting = "length"  # extracted segments: weight by length
-        if result.distortion.applied and not (project.camera.k1 or project.camera.k2):
-            d = result.distortion
-            project.camera.k1, project.camera.k2 = float(d.k1), float(d.k2)
-            if np.isfinite(d.sigma_k1) and np.isfinite(d.sigma_k2):
-                project.camera.k_sigma = (float(d.sigma_k1), float(d.sigma_k2))
+    drawn = [a for a in AXES if a in project.vanishing_lines]
+    filled = apply_auto_lines(project, result)
+    if filled and drawn:
+        warning(NAME, f"axes {', '.join(drawn)} keep the lines of the project; "
+                      f"{', '.join(filled)} are automatic")
     if args.focal_px is not None or args.exif_focal:
         project.camera.focal_px = prior.focal_px
     write_json(summary(result, image, filled), args.out)

@@ -1,0 +1,49 @@
+"""Automatic vanishing lines (core.auto) into a project: only where the user gave none.
+
+An axis absent from ``project.vanishing_lines`` means "extract automatically"; lines the
+user drew are never replaced.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..core import AXES
+from ..core.auto import AutoResult
+from .project import Project
+
+
+def missing_axes(project: Project) -> list[str]:
+    """Axes whose lines are left to the automatic extraction."""
+    return [a for a in AXES if a not in project.vanishing_lines]
+
+
+def apply_auto_lines(project: Project, result: AutoResult) -> list[str]:
+    """Fill the axes ``project`` leaves out with the automatic lines; returns those axes.
+
+    Only the merged segments labelled with an axis are used (the mini-segments are evidence
+    for the distortion only); positions are distorted pixels, like every project position.
+    When every axis came from the extraction, the lines are weighted by length (extracted
+    segments); when the user drew some, the project's weighting is kept for all. A k1/k2
+    estimated by the extraction is taken (with its σ) only if the project has none.
+    """
+    if not result.ok:
+        return []
+    segments = np.asarray(result.segments, float).reshape(-1, 4)
+    labels = np.asarray(result.labels, dtype=object)
+    mini = (np.asarray(result.is_mini, bool) if len(result.is_mini) == len(segments)
+            else np.zeros(len(segments), bool))
+    filled = []
+    for axis in missing_axes(project):
+        if axis not in result.vps:
+            continue
+        sel = (labels == axis) & ~mini
+        project.vanishing_lines[axis] = [tuple(float(x) for x in s) for s in segments[sel]]
+        filled.append(axis)
+    if filled and len(filled) == len(AXES):
+        project.line_weighting = "length"
+    d = result.distortion
+    if filled and d.applied and not (project.camera.k1 or project.camera.k2):
+        project.camera.k1, project.camera.k2 = float(d.k1), float(d.k2)
+        if np.isfinite(d.sigma_k1) and np.isfinite(d.sigma_k2):
+            project.camera.k_sigma = (float(d.sigma_k1), float(d.sigma_k2))
+    return filled
