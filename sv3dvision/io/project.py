@@ -32,12 +32,19 @@ from .schema import schema_errors
 MAX_PROJECT_BYTES = 64 * 1024 * 1024
 
 
+def one_line(text: str) -> str:
+    """``text`` with control characters (newlines from a key or id in the file) escaped, so
+    a message is always exactly one line."""
+    return "".join(c if c.isprintable() or c == " " else repr(c)[1:-1] for c in str(text))
+
+
 class ProjectError(Exception):
     """A project file that cannot be used. ``errors`` lists every problem found (one line
     each, naming the field); ``str(err)`` is the first, with a count of the others."""
 
     def __init__(self, errors: list[str] | str, source: str | None = None):
-        self.errors = [errors] if isinstance(errors, str) else list(errors)
+        errors = [errors] if isinstance(errors, str) else list(errors)
+        self.errors = [one_line(e) for e in errors]
         self.source = source
         first = self.errors[0]
         more = len(self.errors) - 1

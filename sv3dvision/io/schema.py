@@ -76,7 +76,7 @@ def format_error(error: jsonschema.ValidationError) -> str:
     if v == "additionalProperties" and val is False:
         allowed = set(schema.get("properties", {}))
         extra = sorted(k for k in inst if k not in allowed)
-        return f'{path}: unknown key "{extra[0]}"' + (
+        return f"{path}: unknown key {json.dumps(extra[0], ensure_ascii=False)}" + (
             f" (known keys: {', '.join(sorted(allowed))})" if allowed else "")
     if v == "required":
         missing = [k for k in val if k not in inst]

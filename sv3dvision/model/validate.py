@@ -60,11 +60,13 @@ def _check_numbers(out: list[Finding], field: str, values, n: int | None, *, min
 
 def _segments_fine(segs) -> bool:
     """True when every segment is 4 plain finite numbers within range with distinct ends."""
+    if len(segs) == 0:
+        return True
     try:
         a = np.asarray(segs)
     except ValueError:  # ragged
         return False
-    if len(segs) and (a.ndim != 2 or a.shape[1] != 4 or a.dtype.kind not in "fiu"):
+    if a.ndim != 2 or a.shape[1] != 4 or a.dtype.kind not in "fiu":
         return False  # wrong shape or not numbers: the slow path names the culprit
     return bool(np.all(np.isfinite(a)) and np.all(np.abs(a) <= MAX_ABS)
                 and not np.any((a[:, 0] == a[:, 2]) & (a[:, 1] == a[:, 3])))
@@ -226,6 +228,8 @@ def _check_measurements(project: Project, out: list[Finding]) -> None:
         field = f"measurements[{i}]"
         if not m.id:
             out.append(Finding(f"{field}.id", "must not be empty"))
+        elif any(not c.isprintable() and c != " " for c in m.id):
+            out.append(Finding(f"{field}.id", "must not contain control characters (line breaks, tabs)"))
         elif m.id in seen:
             out.append(Finding(f"{field}.id", f'"{m.id}" is already used by measurements[{seen[m.id]}]'))
         else:

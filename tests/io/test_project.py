@@ -396,17 +396,30 @@ def _load_or_project_error(text: str) -> None:
 
 
 @settings(max_examples=300, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
-@given(path=st.sampled_from(GOLDEN_PATHS), value=JSON_VALUES, delete=st.booleans())
-def test_fuzz_one_field_of_the_golden_file(path, value, delete):
+@given(changes=st.lists(st.tuples(st.sampled_from(GOLDEN_PATHS), JSON_VALUES, st.booleans()),
+                        min_size=1, max_size=4))
+def test_fuzz_fields_of_the_golden_file(changes):
     doc = golden_doc()
-    target = doc
-    for key in path[:-1]:
-        target = target[key]
-    if delete:
-        del target[path[-1]]
-    else:
-        target[path[-1]] = value
+    for path, value, delete in changes:
+        target = doc
+        try:
+            for key in path[:-1]:
+                target = target[key]
+            if delete:
+                del target[path[-1]]
+            else:
+                target[path[-1]] = value
+        except (KeyError, IndexError, TypeError):
+            pass  # an earlier change removed or replaced the container
     _load_or_project_error(json.dumps(doc, allow_nan=True))
+
+
+def test_fuzz_regressions():
+    # Found by the fuzzer: an empty line list; a key with a line break in it.
+    for path, value in ((("vanishing_lines", "Z"), []), (("measurements", 4), {"\n": None})):
+        doc = golden_doc()
+        doc[path[0]][path[1]] = value
+        _load_or_project_error(json.dumps(doc))
 
 
 @settings(max_examples=200, deadline=None, database=None)
@@ -449,3 +462,10 @@ def test_atomic_write_keeps_the_permissions_of_the_replaced_file(tmp_path: Path)
     atomic_write_text(target, "new")
     assert target.read_text() == "new" and (target.stat().st_mode & 0o777) == 0o640
     assert [p.name for p in tmp_path.iterdir()] == ["p.json"]
+
+
+def test_empty_line_list_is_valid_and_kept():
+    doc = golden_doc()
+    doc["vanishing_lines"]["Z"] = []
+    project, _ = project_from_document(doc, DATA)
+    assert project.vanishing_lines["Z"] == []
