@@ -36,6 +36,9 @@ from .vanishing import VanishingPoint, vanishing_point_from_segments
 MIN_IMAGE_SIDE = 32
 # the final VP fit of a direction uses at most this many (the longest) segments
 MAX_VP_SEGMENTS = 150
+# Gauss-Newton / reweighting iterations of the final VP fits (converged well before on the
+# benchmarks; the default 30 costs 3x the time for no change)
+VP_MAX_ITER = 10
 
 
 @dataclass
@@ -225,7 +228,7 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
     if p.distortion and not (k1 or k2):
         # alternation: distortion from the current assignment, then the directions again
         L_merged = segment_lengths(merged)
-        for _ in range(2):
+        for _ in range(3):
             d = estimate_radial_distortion(pts, frame.labels, frame.f, frame.cx, frame.cy, lengths=L_merged,
                                            with_k2=bool(p.k2) if p.k2 is not None else True)
             if not d.applied:
@@ -261,7 +264,7 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
             if len(s_ax) > MAX_VP_SEGMENTS:  # the longest carry the information; bounded time
                 s_ax = s_ax[np.argsort(-segment_lengths(s_ax))[:MAX_VP_SEGMENTS]]
             vps[ax] = vanishing_point_from_segments(s_ax, W, H, weighting="length", robust=True,
-                                                    sigma_px=p.inlier_sigma_px)
+                                                    sigma_px=p.inlier_sigma_px, max_iter=VP_MAX_ITER)
         except GeometryError as e:
             probs.warn(e.problem.code, e.problem.message, ax)
     res.vps = vps

@@ -149,7 +149,8 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
                          sigma_px: float = 1.0, min_angle_deg: float = 0.5,
                          n_samples: int = 160, n_score: int = 150, pp_sigma_frac: float = 0.1,
                          focal_sigma_log: float | None = FOCAL_PRIOR_SIGMA_LOG,
-                         refine_rounds: int = 3, seed: int = 0) -> ManhattanFrame:
+                         refine_rounds: int = 3, seed: int = 0,
+                         init: "ManhattanFrame | None" = None) -> ManhattanFrame:
     """Cluster segments ``(N, 4)`` (undistorted px) into three orthogonal directions.
 
     focal_px, principal_point : known values (fixed) or None (estimated).
@@ -157,6 +158,7 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
     n_samples : random minimal samples (each tried over the focal grid);
     n_score : the longest segments used to score hypotheses (all are assigned at the end).
     pp_sigma_frac : σ of the principal-point prior, fraction of half the longer side.
+    init : a frame to start from instead of the hypothesis search (re-fit after undistortion).
     focal_sigma_log : σ (log f) of the weak focal prior, None/0 for none.
 
     Raises GeometryError when there are too few segments or no orthogonal triplet.
@@ -171,23 +173,30 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
     L = Lc * s
     thr = angle_thresholds(L, sigma_px, min_angle_deg)
     pp_c = np.zeros(2) if principal_point is None else (T @ np.array([*principal_point, 1.0]))[:2]
-    rng = np.random.default_rng(seed)
-    order = np.argsort(-L)[:n_score]
-    lines = segment_lines(sc[order] - np.array([pp_c[0], pp_c[1], pp_c[0], pp_c[1]]))
-    fcs = np.array([focal_px / s]) if focal_px else np.array(FOCAL_GRID_FC)
-    D, F = hypotheses(lines, L[order], fcs, n_samples, rng)
-    if len(D) == 0:
-        raise GeometryError("no_orthogonal_triplet", "no three orthogonal directions could be formed from the segments")
-    Kc = np.zeros((len(D), 3, 3))
-    Kc[:, 0, 0] = F
-    Kc[:, 1, 1] = F
-    Kc[:, 0, 2], Kc[:, 1, 2], Kc[:, 2, 2] = pp_c[0], pp_c[1], 1.0
-    V = Kc @ D  # (H, 3, 3) VP columns, conditioned homogeneous
-    err = vp_angle_errors(V, mids[order], tdir[order])
-    scores = _msac(err, thr[order], L[order])
-    best = int(np.argmax(scores))
-    fc, R = float(F[best]), D[best]
-    frame = dict(fc=fc, pp=pp_c.copy(), R=R)
+    if init is not None:
+        # start from a frame found before (e.g. before undistortion): no new search
+        pp_i = (T @ np.array([init.cx, init.cy, 1.0]))[:2]
+        frame = dict(fc=init.f / s, pp=pp_i if principal_point is None else pp_c, R=init.dirs.copy())
+        n_hyp, best_score = 0, init.score
+    else:
+        rng = np.random.default_rng(seed)
+        order = np.argsort(-L)[:n_score]
+        lines = segment_lines(sc[order] - np.array([pp_c[0], pp_c[1], pp_c[0], pp_c[1]]))
+        fcs = np.array([focal_px / s]) if focal_px else np.array(FOCAL_GRID_FC)
+        D, F = hypotheses(lines, L[order], fcs, n_samples, rng)
+        if len(D) == 0:
+            raise GeometryError("no_orthogonal_triplet", "no three orthogonal directions could be formed from the segments")
+        Kc = np.zeros((len(D), 3, 3))
+        Kc[:, 0, 0] = F
+        Kc[:, 1, 1] = F
+        Kc[:, 0, 2], Kc[:, 1, 2], Kc[:, 2, 2] = pp_c[0], pp_c[1], 1.0
+        V = Kc @ D  # (H, 3, 3) VP columns, conditioned homogeneous
+        err = vp_angle_errors(V, mids[order], tdir[order])
+        scores = _msac(err, thr[order], L[order])
+        best = int(np.argmax(scores))
+        fc, R = float(F[best]), D[best]
+        frame = dict(fc=fc, pp=pp_c.copy(), R=R)
+        n_hyp, best_score = len(D), float(scores[best])
     labels = _assign(frame, mids, tdir, thr)
     cov = np.full((3, 3), np.nan)
     rms = float("nan")
@@ -220,7 +229,7 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
     J = np.diag([s, s, s])
     return ManhattanFrame(labels=labels, dirs=dirs, f=float(f), cx=float(cx), cy=float(cy),
                           cov_intrinsics=J @ cov @ J.T, threshold_deg=np.degrees(thr),
-                          score=float(scores[best]), n_hypotheses=len(D), rms_px=rms)
+                          score=best_score, n_hypotheses=n_hyp, rms_px=rms)
 
 
 def _vps_c(frame: dict) -> np.ndarray:

@@ -33,9 +33,12 @@ MAX_POINTS_PER_SEGMENT = 10
 MAX_SEGMENTS = 300
 # k1 is applied when |k1| > SIGNIFICANCE sigma (the residuals of real edges are correlated, so
 # the formal sigma is optimistic: 5, not 3) and its radial displacement at the farthest edge
-# point stays below MAX_EDGE_DISTORTION (a fraction of the radius; real lenses: a few %).
+# point stays below a fraction of the radius: wide-angle lenses show strong barrel
+# distortion, pincushion of more than a few % is rare in photographs (and is what wrongly
+# assigned segments tend to fake).
 SIGNIFICANCE = 5.0
-MAX_EDGE_DISTORTION = 0.15
+MAX_EDGE_BARREL = 0.25
+MAX_EDGE_PINCUSHION = 0.08
 
 
 @dataclass
@@ -147,7 +150,8 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
             k2, sk2 = x2[1] * scale ** 2, sk2_
     out.k1_fit, out.k2_fit, out.sigma_k1, out.sigma_k2 = float(k1), float(k2), float(sk1), float(sk2)
     r2_max = ((np.max(np.abs(P - np.array([cx, cy])), axis=0) ** 2).sum()) / f ** 2
-    if abs(k1) > SIGNIFICANCE * sk1 and abs(k1) * r2_max <= MAX_EDGE_DISTORTION:
+    bound = MAX_EDGE_BARREL if k1 < 0 else MAX_EDGE_PINCUSHION
+    if abs(k1) > SIGNIFICANCE * sk1 and abs(k1) * r2_max <= bound:
         out.k1, out.k2, out.applied = float(k1), float(k2), True
         out.reason = "estimated"
     else:
