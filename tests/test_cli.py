@@ -225,3 +225,14 @@ def test_measure_extracts_absent_axes_automatically(case, capsys):
     assert main(["measure", str(case), "--no-auto"]) == 1
     captured = capsys.readouterr()
     assert _strict_json(captured.out)["input"]["automatic_axes"] == []
+
+
+def test_outputs_never_overwrite_the_inputs(case, capsys):
+    original = case.read_bytes()
+    image = case.parent / "project_v1.png"
+    assert main(["measure", str(case), "--json", str(case)]) == 2
+    assert "refusing to overwrite the project file" in capsys.readouterr().err
+    assert main(["measure", str(case), "--json", str(image)]) == 2
+    assert main(["analyze", str(image), "--project", str(image)]) == 2
+    assert "refusing to overwrite the image" in capsys.readouterr().err
+    assert case.read_bytes() == original and image.read_bytes() == (DATA / "project_v1.png").read_bytes()

@@ -21,7 +21,8 @@ from ..model.autolines import apply_auto_lines
 from ..model.project import Project, camera_prior
 from ..resources import ResourceError
 from ..version import program_version
-from .common import EXIT_OK, EXIT_SOLVE, CommandError, error, warning, write_json
+from .common import (EXIT_OK, EXIT_SOLVE, CommandError, error, refuse_overwrite, warning,
+                     write_json)
 
 NAME = "analyze"
 HELP = "find the vanishing lines of a photo automatically and calibrate the camera"
@@ -105,6 +106,9 @@ def summary(result: AutoResult, image: ImageFile, filled: list[str]) -> dict:
 
 def run(args: argparse.Namespace) -> int:
     project, image, notes = _open(args)
+    source = Path(args.input) if Path(args.input).suffix.lower() == ".json" else None
+    refuse_overwrite(args.out, "--json", project_file=source, image=image.path)
+    refuse_overwrite(args.project_out, "--project", image=image.path)
     for note in notes:
         warning(NAME, note)
     prior = camera_prior(project)

@@ -33,6 +33,17 @@ def warning(command: str | None, message: str) -> None:
     _say(command, "warning", message)
 
 
+def refuse_overwrite(out: str | None, option: str, **protected) -> None:
+    """Refuse an output path that is one of the ``protected`` files (the project read, the
+    evidence image): a typo must not destroy an input."""
+    if out is None or out == "-":
+        return
+    target = Path(out).resolve()
+    for what, path in protected.items():
+        if path is not None and target == Path(path).resolve():
+            raise CommandError(f"{option} {out}: refusing to overwrite the {what.replace('_', ' ')}")
+
+
 def write_json(data, out: str | None) -> None:
     """``data`` as JSON (finite numbers only) to the file ``out`` (atomically) or stdout."""
     text = dumps_finite(data)

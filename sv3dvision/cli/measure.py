@@ -16,7 +16,8 @@ from ..model.controller import Controller
 from ..model.project import camera_prior
 from ..resources import ResourceError
 from ..version import program_version
-from .common import EXIT_OK, EXIT_SOLVE, CommandError, error, warning, write_json
+from .common import (EXIT_OK, EXIT_SOLVE, CommandError, error, refuse_overwrite, warning,
+                     write_json)
 
 NAME = "measure"
 HELP = "solve a project file and print its measurements as JSON"
@@ -66,6 +67,7 @@ def run(args: argparse.Namespace) -> int:
     except ResourceError as err:
         raise CommandError(str(err)) from None
     project = loaded.project
+    refuse_overwrite(args.out, "--json", project_file=loaded.path, image=project.image.path)
     for w in loaded.warnings:
         warning(NAME, f"{w.where}: {w.message}" if w.where else w.message)
     if args.strict and loaded.warnings:
