@@ -298,13 +298,13 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
     n = int(np.sum(m))
     # Gauss-Newton, iteratively reweighted with soft-L1 weights (c = 2.5 sigma) on the
     # segment residuals; the prior rows keep weight 1. Central-difference Jacobian.
-    for it in range(12):
+    for it in range(8):
         r = resid(x)
         J = np.zeros((len(r), 6))
-        for k in np.flatnonzero(free):
+        for k in np.flatnonzero(free):  # forward differences: residuals are smooth, 1e-7 rel.
             dx = np.zeros(6)
-            dx[k] = 1e-6
-            J[:, k] = (resid(x + dx) - resid(x - dx)) / 2e-6
+            dx[k] = 1e-7
+            J[:, k] = (resid(x + dx) - r) / 1e-7
         wr = np.ones(len(r))
         wr[:n] = 1.0 / np.sqrt(1.0 + (r[:n] / 2.5) ** 2)
         Jf = J[:, free]
@@ -318,7 +318,7 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
         step = step * min(1.0, 0.3 / max(np.max(np.abs(step)), 1e-300))
         x[free] += step
         x[0] = np.clip(x[0], np.log(FC_MIN), np.log(FC_MAX))
-        if np.max(np.abs(step)) < 1e-9:
+        if np.max(np.abs(step)) < 1e-8:
             break
     class _Res:  # noqa: D401 - minimal holder with least_squares' field names
         pass

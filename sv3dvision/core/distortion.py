@@ -142,7 +142,7 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
     x, cov = solve(1)
     k1, sk1 = x[0] * scale, np.sqrt(cov[0, 0]) * scale
     k2, sk2 = 0.0, float("nan")
-    if with_k2 and len(cand) >= min_lines_k2:
+    if with_k2 and len(cand) >= min_lines_k2 and abs(k1) > SIGNIFICANCE * sk1:
         x2, cov2 = solve(2)
         sk2_ = np.sqrt(cov2[1, 1]) * scale ** 2
         if abs(x2[1] * scale ** 2) > 3 * sk2_:

@@ -30,6 +30,8 @@ PROFILE_STEP = 0.5
 # Spacing of the refinement stations along a segment (px) and their maximum number.
 STATION_SPACING = 4.0
 MAX_STATIONS = 48
+# LSD's internal Gaussian down-sampling (see detect_segments)
+LSD_SCALE = 0.8
 
 
 @dataclass
@@ -74,13 +76,14 @@ def to_gray_float(image: np.ndarray) -> np.ndarray:
     return np.nan_to_num(a)
 
 
-def lsd_segments(gray_u8: np.ndarray) -> np.ndarray:
+def lsd_segments(gray_u8: np.ndarray, scale: float = 0.8) -> np.ndarray:
     """Raw LSD segments ``(N, 4)`` in the pixel frame of ``gray_u8``.
 
     OpenCV 4 returns ``(N, 1, 4)``, OpenCV 5 ``(N, 4)``, and ``None`` when nothing is found;
-    all are normalised to ``(N, 4)`` float64.
+    all are normalised to ``(N, 4)`` float64. ``scale`` is LSD's own Gaussian
+    down-sampling (OpenCV default 0.8).
     """
-    lsd = cv2.createLineSegmentDetector(cv2.LSD_REFINE_NONE)
+    lsd = cv2.createLineSegmentDetector(cv2.LSD_REFINE_NONE, scale)
     out = lsd.detect(gray_u8)
     lines = out[0] if isinstance(out, tuple) else out
     if lines is None:
@@ -99,13 +102,15 @@ def pyramid_scale(width: int, height: int, max_side: int | None) -> float:
 
 
 def detect_segments(gray: np.ndarray, *, min_length: float = 10.0, max_side: int | None = 1600,
-                    refine: bool = True) -> SegmentSet:
+                    refine: bool = True, lsd_scale: float = LSD_SCALE) -> SegmentSet:
     """Segments of a grey image, sub-pixel, in full-resolution distorted pixels.
 
     gray : (H, W) uint8 or float image (float in [0, 1] or [0, 255]).
     min_length : shortest segment kept, full-resolution px.
     max_side : LSD runs on the pyramid level whose longer side is <= max_side (None: full).
     refine : fit each segment to the full-resolution gradient (see module docstring).
+    lsd_scale : LSD's internal down-sampling; 0.5 instead of OpenCV's 0.8 runs 2.4x faster
+        and drops texture fragments, and the refinement restores the sub-pixel positions.
     """
     g = to_gray_float(gray)
     H, W = g.shape
@@ -113,7 +118,7 @@ def detect_segments(gray: np.ndarray, *, min_length: float = 10.0, max_side: int
     g8 = np.clip(g + 0.5, 0, 255).astype(np.uint8)
     small = g8 if s == 1.0 else cv2.resize(g8, (max(1, round(W * s)), max(1, round(H * s))),
                                             interpolation=cv2.INTER_AREA)
-    raw = lsd_segments(small)
+    raw = lsd_segments(small, lsd_scale)
     if s != 1.0 and len(raw):
         # pixel centres: full = (small + 0.5) / s - 0.5
         raw = (raw + 0.5) / s - 0.5
