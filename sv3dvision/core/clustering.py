@@ -17,8 +17,11 @@ with ``fc = f / s``.
 3. Joint refinement (Manhattan bundle on segments): f, principal point and R minimise the
    geometric residuals (px, endpoint to the line through the midpoint and the VP ``K R e_a``)
    of the assigned segments, robustly (soft-L1), with a Gaussian prior on the principal
-   point at the image centre (σ a fraction of the image) — the prior only matters where the
-   VPs do not fix it (a VP at infinity). Assignments are redone after each refinement.
+   point at the image centre (σ a fraction of the image) and a weak log-normal prior on the
+   focal length (60 deg field of view, σ 0.35 in log f) — the priors only matter where the
+   VPs do not fix the camera (a VP at infinity, few lines); without the focal prior wrong
+   triplets ran to telephoto focal lengths on real photos. Assignments are redone after each
+   refinement.
 4. Axis labels: Z is the direction nearest the image vertical (largest |d_y| in the camera
    frame); X and Y are the other two, X the one further to the right once both point away
    from the camera.

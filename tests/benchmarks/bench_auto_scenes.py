@@ -53,11 +53,12 @@ def main():
         Kinv = np.linalg.inv(K)
         im = cv2.imread(os.path.join(os.path.dirname(d), "image.jpg"), cv2.IMREAD_GRAYSCALE)
         H, W = im.shape
-        times = []
+        times, cpu = [], []
         for _ in range(a.runs):
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.process_time()
             r = analyze_image(im)
             times.append(time.perf_counter() - t)
+            cpu.append(time.process_time() - c)
         D = np.array([tr["vanishing_points"][ax]["direction_cam"] for ax in "XYZ"]).T
         est = [Kinv @ vp.h for vp in r.vps.values()]
         est = [e / np.linalg.norm(e) for e in est]
@@ -72,7 +73,7 @@ def main():
         pe = float(np.hypot(cal.cx - cam["cx"], cal.cy - cam["cy"])) if cal else np.inf
         he = horizon_error(r.horizon, np.array(tr["horizon_line"]["homogeneous"], float), W, H)
         ke = abs(r.k1 - cam["k1"])
-        rows.append(dict(vp=vp_err, fe=fe, pe=pe, he=he, ke=ke, t=statistics.median(times)))
+        rows.append(dict(size=f"{W}x{H}", vp=vp_err, fe=fe, pe=pe, he=he, ke=ke, t=statistics.median(times), cpu=statistics.median(cpu)))
         notes = (cal.mode if cal else "-") + " " + ";".join(p.code for p in r.problems)
         print(f"{name:24s} {W:>5d}x{H:<4d} {np.array2string(np.array(vp_err), precision=3):>20s} "
               f"{100 * fe:7.3f} {pe:7.2f} {r.k1:+7.4f} {cam['k1']:+7.4f} {he:8.5f} "
@@ -86,7 +87,12 @@ def main():
     print(f"principal point err median    {np.median(col('pe')):.2f} px")
     print(f"k1 error median / max         {np.median(col('ke')):.4f} / {np.max(col('ke')):.4f}")
     print(f"horizon error median / max    {np.median(col('he')):.5f} / {np.max(col('he')):.5f} (fraction of H)")
-    print(f"time median / max             {1000 * np.median(col('t')):.1f} / {1000 * np.max(col('t')):.1f} ms")
+    print(f"time median / max             {1000 * np.median(col('t')):.1f} / {1000 * np.max(col('t')):.1f} ms (wall)")
+    print(f"CPU time median / max         {1000 * np.median(col('cpu')):.1f} / {1000 * np.max(col('cpu')):.1f} ms")
+    for size in sorted({r["size"] for r in rows}):
+        sel = [r for r in rows if r["size"] == size]
+        print(f"  {size:>10s}: wall median {1000 * np.median([r['t'] for r in sel]):.1f} ms, "
+              f"CPU median {1000 * np.median([r['cpu'] for r in sel]):.1f} ms ({len(sel)} scenes)")
 
 
 if __name__ == "__main__":

@@ -77,11 +77,12 @@ def main():
         gt = sio.loadmat(os.path.join(a.root, n, n + "GroundTruthVP_CamParams.mat"))["vp"]
         D = np.diag([1.0, -1.0, 1.0]) @ gt  # y-up -> y-down camera frame
         D = D / np.linalg.norm(D, axis=0)
-        times = []
+        times, cpu = [], []
         for _ in range(a.runs):
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.process_time()
             r = analyze_image(im)
             times.append(time.perf_counter() - t)
+            cpu.append(time.process_time() - c)
         est = [Kinv @ vp.h for vp in r.vps.values()]
         est = [e / np.linalg.norm(e) for e in est]
         vp_err = [90.0, 90.0, 90.0]
@@ -104,7 +105,7 @@ def main():
         fe = abs(f - f_true) / f_true if cal is not None else np.inf
         notes = ";".join(p.code for p in r.problems)
         mode = cal.mode if cal is not None else "-"
-        rows.append(dict(fe=fe, vp=vp_err, vpj=vp_err_joint, he=he, t=statistics.median(times),
+        rows.append(dict(fe=fe, vp=vp_err, vpj=vp_err_joint, he=he, t=statistics.median(times), cpu=statistics.median(cpu),
                          fm=abs(r.frame.f - f_true) / f_true if r.frame else np.inf))
         print(f"{n:10s} {f:7.1f} {100 * fe:7.2f} {np.array2string(np.array(vp_err), precision=2):>22s} "
               f"{he:8.4f} {1000 * statistics.median(times):6.1f} {mode} k1={r.k1:+.3f} "
@@ -124,7 +125,9 @@ def main():
     print(f"  joint-fit VP median / mean {np.median(vpj):.3f} / {np.mean(vpj):.3f} deg; AA@10 {auc(vpj, 10):.1f} %")
     print(f"AA@3 / AA@5 / AA@10          {auc(vp, 3):.1f} / {auc(vp, 5):.1f} / {auc(vp, 10):.1f} %")
     print(f"horizon AUC (0.25)           {auc(he, 0.25):.2f} %")
-    print(f"time per image median / max  {1000 * np.median(ts):.1f} / {1000 * ts.max():.1f} ms")
+    print(f"time per image median / max  {1000 * np.median(ts):.1f} / {1000 * ts.max():.1f} ms (wall)")
+    cs = np.array([r["cpu"] for r in rows])
+    print(f"CPU time per image median    {1000 * np.median(cs):.1f} ms (process time; the machine is shared)")
 
 
 if __name__ == "__main__":
