@@ -137,11 +137,12 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
     cam = None
     for it in range(MAX_DISTORTION_ITERATIONS if distorted else 1):
         und = _undistort_lines(lines, f, cx, cy, prior.k1, prior.k2) if distorted else lines
-        vps = {}
+        prev, vps = vps, {}
         for a, segs in und.items():
             try:
                 vps[a] = vanishing_point_from_segments(segs, W, H, weighting=inp.line_weighting,
-                                                       robust=True, sigma_px=inp.line_sigma_px)
+                                                       robust=True, sigma_px=inp.line_sigma_px,
+                                                       start=prev[a].v if a in prev else None)
             except GeometryError as e:
                 if it == 0:
                     probs.items.append(Problem(e.problem.code, f"direction {a}: {e.problem.message}", a))
@@ -159,9 +160,31 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
         f_new, cx_new, cy_new = cam[0], cam[1], cam[2]
         delta = abs(f_new - f) / f + (abs(cx_new - cx) + abs(cy_new - cy)) / f
         f, cx, cy = f_new, cx_new, cy_new
-        if delta < 1e-13:
+        if delta < 1e-11:
             break
+    if distorted and cam is not None:
+        _attach_undistortion_sensitivity(vps, lines, inp, cam)
     return vps, cam
+
+
+def _attach_undistortion_sensitivity(vps, lines, inp: SceneInputs, cam) -> None:
+    """``vp.G``: d(tangent parameters)/d(f, cx, cy, k1, k2) at fixed lines.
+
+    With distortion the lines are undistorted with K, so the VPs depend on K; the
+    propagation solves the resulting fixed point K = h(VP(lines, K)) to first order."""
+    f, cx, cy = cam[0], cam[1], cam[2]
+    x0 = np.array([f, cx, cy, inp.camera.k1, inp.camera.k2])
+    steps = np.array([1e-4 * f, 1e-3, 1e-3, 1e-6, 1e-6])
+    W, H = inp.width, inp.height
+    for a, vp in vps.items():
+        B = vp.basis
+
+        def tang(x):
+            und = _undistort_lines({a: lines[a]}, x[0], x[1], x[2], x[3], x[4])[a]
+            v = vanishing_point_from_segments(und, W, H, weighting=inp.line_weighting, robust=True,
+                                              sigma_px=inp.line_sigma_px, start=vp.v).v
+            return B.T @ (v * np.sign(v @ vp.v) - vp.v)
+        vp.G = numeric_jacobian(tang, x0, steps)
 
 
 def solve_scene(inp: SceneInputs) -> Solution:
@@ -249,6 +272,8 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
     controls = [pid for pid in pids if points[pid].on == "known"]
     for pid in controls:
         lay.add("ctl:" + pid, 3)
+    pt_index = np.concatenate([np.arange(lay.slices["pt:" + p].start, lay.slices["pt:" + p].stop)
+                               for p in pids]) if pids else np.zeros(0, int)
     cov_in = np.zeros((lay.n, lay.n))
     steps = np.ones(lay.n)
     for a in axes:
@@ -287,18 +312,35 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
     scaled = bool(valid_refs) or len(controls) >= 2
 
     def evaluate(theta: np.ndarray, *, want_adjustment: bool = False):
-        hs = {a: homogeneous_pixel_vp(vps[a].perturbed(theta[lay.slices["vp:" + a]]), vps[a].T) for a in axes}
         k1, k2 = prior.k1, prior.k2
+        dk = np.zeros(2)
         if k_unc:
             dk = theta[lay.slices["k"]]
             k1, k2 = k1 + dk[0], k2 + dk[1]
-        f, cx, cy, R, _, _ = camera_from_vps(hs, W, H, prior, mode)
+        dK = np.zeros(3)
+        for _ in range(8):  # fixed point K = h(VP(K)) when lines were undistorted with K
+            hs = {}
+            for a in axes:
+                d = theta[lay.slices["vp:" + a]]
+                G = getattr(vps[a], "G", None)
+                if G is not None:
+                    d = d + G[:, :3] @ dK + G[:, 3:] @ dk
+                hs[a] = homogeneous_pixel_vp(vps[a].perturbed(d), vps[a].T)
+            f, cx, cy, R, _, _ = camera_from_vps(hs, W, H, prior, mode)
+            new = np.array([f, cx, cy]) - K0
+            if not any(getattr(vps[a], "G", None) is not None for a in axes) or \
+                    np.max(np.abs(new - dK)) < 1e-12 * K0[0]:
+                break
+            dK = new
         K = intrinsic_matrix(f, cx, cy)
-        uv = {}
-        for pid in pids:
-            xy = np.asarray(points[pid].xy, float) + theta[lay.slices["pt:" + pid]]
-            uv[pid] = undistort_pixels(xy[None, :], f, cx, cy, k1, k2)[0]
-        rays = {pid: ray_directions(uv[pid][None, :], K, R)[0] for pid in pids}
+        uv, rays = {}, {}
+        if pids:
+            xy = np.array([points[pid].xy for pid in pids], float)
+            xy = xy + theta[pt_index].reshape(-1, 2)
+            und = undistort_pixels(xy, f, cx, cy, k1, k2)
+            dirs = ray_directions(und, K, R)
+            uv = dict(zip(pids, und))
+            rays = dict(zip(pids, dirs))
         from .scene import ReferenceSpec
         rr = [ReferenceSpec(refs[i].points, refs[i].length + theta[lay.slices[f"ref:{i}"]][0], refs[i].sigma)
               for i in valid_refs]
@@ -328,6 +370,8 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
             probs.error("bad_point_count", f'measurement "{m.id}" ({m.kind}) has {len(m.points)} points', m.id)
 
     theta0 = np.zeros(lay.n)
+    K0 = np.zeros(3)
+    K0[:] = camera_from_vps({a: vps[a].h for a in axes}, W, H, prior, mode)[:3]
     # prune points whose construction fails at the nominal camera
     while True:
         try:

@@ -149,15 +149,32 @@ def condition_segments(segments: np.ndarray, T: np.ndarray) -> np.ndarray:
     return np.column_stack([a, b])
 
 
-def geometric_residuals(v_cond: np.ndarray, segments_cond: np.ndarray, scale_px: float) -> np.ndarray:
+def geometric_residuals(v_cond: np.ndarray, segments_cond: np.ndarray, scale_px: float,
+                        with_jacobian: bool = False):
     """Signed distance (pixels) from each segment's first endpoint to the line joining its
-    midpoint and the VP. Works unchanged for a VP at infinity (``v[2] == 0``)."""
-    p1 = np.column_stack([segments_cond[:, 0:2], np.ones(len(segments_cond))])
-    m = np.column_stack([0.5 * (segments_cond[:, 0:2] + segments_cond[:, 2:4]), np.ones(len(segments_cond))])
-    g = np.cross(m, v_cond[None, :])
-    norm = np.hypot(g[:, 0], g[:, 1])
-    norm = np.where(norm < 1e-300, 1e-300, norm)
-    return np.sum(g * p1, axis=1) / norm * scale_px
+    midpoint and the VP. Works unchanged for a VP at infinity (``v[2] == 0``).
+
+    With ``with_jacobian`` also returns ``dr/dv`` ``(N, 3)``. Uses
+    ``(m x v) . p1 = v . (p1 x m)``; the line ``g = m x v`` has normal ``(g1, g2)``.
+    """
+    x1, y1 = segments_cond[:, 0], segments_cond[:, 1]
+    mx = 0.5 * (segments_cond[:, 0] + segments_cond[:, 2])
+    my = 0.5 * (segments_cond[:, 1] + segments_cond[:, 3])
+    # n = p1 x m with p1 = (x1, y1, 1), m = (mx, my, 1)
+    n = np.column_stack([y1 - my, mx - x1, x1 * my - y1 * mx])
+    a = n @ v_cond
+    g1 = my * v_cond[2] - v_cond[1]
+    g2 = v_cond[0] - mx * v_cond[2]
+    b = np.sqrt(g1 * g1 + g2 * g2)
+    b = np.where(b < 1e-300, 1e-300, b)
+    r = a / b * scale_px
+    if not with_jacobian:
+        return r
+    dg1 = np.column_stack([np.zeros_like(my), -np.ones_like(my), my])
+    dg2 = np.column_stack([np.ones_like(mx), np.zeros_like(mx), -mx])
+    db = (g1[:, None] * dg1 + g2[:, None] * dg2) / b[:, None]
+    J = (n / b[:, None] - (a / (b * b))[:, None] * db) * scale_px
+    return r, J
 
 
 def vanishing_point_linear(segments: np.ndarray, width: int, height: int,
@@ -188,8 +205,11 @@ def vanishing_point_linear(segments: np.ndarray, width: int, height: int,
 
 def vanishing_point_from_segments(segments: np.ndarray, width: int, height: int, *,
                                   weighting: str = "length", robust: bool = True,
-                                  sigma_px: float = 1.0, max_iter: int = 30) -> VanishingPoint:
+                                  sigma_px: float = 1.0, max_iter: int = 30,
+                                  start: np.ndarray | None = None) -> VanishingPoint:
     """Vanishing point of segments ``(N, 4)`` (undistorted px) with its covariance.
+
+    ``start``: optional conditioned unit vector to start from (skips the linear solution).
 
     Parameters
     ----------
@@ -212,14 +232,16 @@ def vanishing_point_from_segments(segments: np.ndarray, width: int, height: int,
     else:
         raise ValueError(f"unknown weighting {weighting!r}")
     v = vanishing_point_linear(segs, width, height, w_base)
+    if start is not None and abs(np.asarray(start) @ v) > 0.99:
+        v = unit(np.asarray(start, float)) * np.sign(np.asarray(start) @ v)
     sc = condition_segments(segs, T)
     sigma_prior = sigma_px / np.sqrt(2.0)
     psi = np.ones(len(segs))
     for it in range(max_iter):
         W = w_base * psi
         B = tangent_basis(v)
-        r0 = geometric_residuals(v, sc, scale_px)
-        J = _jac(lambda d: geometric_residuals(unit(v + B @ d), sc, scale_px), np.zeros(2), eps=1e-7)
+        r0, Jv = geometric_residuals(v, sc, scale_px, with_jacobian=True)
+        J = Jv @ B
         N = (J * W[:, None]).T @ J
         g = (J * W[:, None]).T @ r0
         try:
@@ -240,14 +262,14 @@ def vanishing_point_from_segments(segments: np.ndarray, width: int, height: int,
             psi_new = danish_weight(z / scale)
             changed = np.max(np.abs(psi_new - psi))
             psi = psi_new
-            if moved < 1e-13 and changed < 1e-6 and it > 2:
+            if moved < 1e-12 and changed < 1e-6 and it > 1:
                 break
-        elif moved < 1e-13:
+        elif moved < 1e-12:
             break
     B = tangent_basis(v)
-    r = geometric_residuals(v, sc, scale_px)
+    r, Jv = geometric_residuals(v, sc, scale_px, with_jacobian=True)
     W = w_base * psi
-    J = _jac(lambda d: geometric_residuals(unit(v + B @ d), sc, scale_px), np.zeros(2), eps=1e-7)
+    J = Jv @ B
     N = (J * W[:, None]).T @ J
     inliers = psi > 0.05
     n_eff = int(round(psi.sum()))
