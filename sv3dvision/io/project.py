@@ -20,7 +20,7 @@ from pathlib import Path
 
 from ..core.problems import Problem
 from ..model.project import (DEFAULT_LINE_SIGMA_PX, DEFAULT_POINT_SIGMA_PX, CameraKnowns,
-                             ImageRef, Measurement, Point, Project, Reference)
+                             ImageRef, Measurement, Point, Project, Reference, Take)
 from ..model.validate import check_project
 from ..version import program_version
 from .atomic import atomic_write_text
@@ -81,6 +81,16 @@ def _through(value):
     return tuple(value)
 
 
+def _measurement(m: dict) -> Measurement:
+    value = m.get("reference_value")
+    return Measurement(id=m["id"], kind=m["kind"], points=tuple(m["points"]),
+                       label=m.get("label"),
+                       reference_value=None if value is None else float(value),
+                       takes=[Take(xy={name: _tuple(xy) for name, xy in t["xy"].items()},
+                                   operator=t.get("operator"))
+                              for t in m.get("takes", [])])
+
+
 def resolve_image_path(stored: str, base_dir: Path) -> Path:
     """Absolute path of the image named ``stored`` in a project file in ``base_dir``."""
     p = Path(stored)
@@ -116,8 +126,7 @@ def project_from_document(document, base_dir: Path) -> tuple[Project, list[int]]
         references=[Reference(points=tuple(r["points"]), length=float(r["length"]),
                               sigma=float(r.get("sigma", 0.0)))
                     for r in doc.get("references", [])],
-        measurements=[Measurement(id=m["id"], kind=m["kind"], points=tuple(m["points"]))
-                      for m in doc.get("measurements", [])],
+        measurements=[_measurement(m) for m in doc.get("measurements", [])],
     )
     findings = check_project(project)
     if findings:
@@ -158,6 +167,19 @@ def _point_document(p: Point) -> dict:
     return out
 
 
+def _measurement_document(m: Measurement) -> dict:
+    """Optional keys only when set, so a project without them stays a plain version 1 file."""
+    out: dict = {"id": m.id, "kind": m.kind, "points": list(m.points)}
+    if m.label is not None:
+        out["label"] = m.label
+    if m.reference_value is not None:
+        out["reference_value"] = m.reference_value
+    if m.takes:
+        out["takes"] = [{**({"operator": t.operator} if t.operator is not None else {}),
+                         "xy": {name: list(xy) for name, xy in t.xy.items()}} for t in m.takes]
+    return out
+
+
 def document_from_project(project: Project, project_path: Path) -> dict:
     """The JSON document of ``project`` saved at ``project_path`` (current version)."""
     cam = project.camera
@@ -181,8 +203,7 @@ def document_from_project(project: Project, project_path: Path) -> dict:
         "points": {name: _point_document(p) for name, p in project.points.items()},
         "references": [{"points": list(r.points), "length": r.length, "sigma": r.sigma}
                        for r in project.references],
-        "measurements": [{"id": m.id, "kind": m.kind, "points": list(m.points)}
-                         for m in project.measurements],
+        "measurements": [_measurement_document(m) for m in project.measurements],
     }
 
 

@@ -18,7 +18,7 @@ from dataclasses import fields, replace
 from typing import Callable, Hashable
 
 from ..core import AXES
-from .project import Measurement, Point, Project, Reference, Segment
+from .project import Measurement, Point, Project, Reference, Segment, Take
 from .validate import Finding, check_project
 
 
@@ -382,3 +382,41 @@ def remove_measurement(mid: str) -> Edit:
     def mutate(project: Project) -> None:
         del project.measurements[_measurement_index(project, mid)]
     return Edit(f"Remove measurement {mid}", mutate)
+
+
+def set_measurement_label(mid: str, label: str | None) -> Edit:
+    """Give a measurement a display label (None or empty: show its id)."""
+    def mutate(project: Project) -> None:
+        project.measurements[_measurement_index(project, mid)].label = label or None
+    return Edit(f"Label measurement {mid}", mutate)
+
+
+def set_reference_value(mid: str, value: float | None) -> Edit:
+    """Type the true value of a measurement (None: unknown)."""
+    def mutate(project: Project) -> None:
+        project.measurements[_measurement_index(project, mid)].reference_value = (
+            None if value is None else float(value))
+    return Edit(f"Set reference value of {mid}", mutate)
+
+
+def add_take(mid: str, take: Take | None = None, operator: str | None = None) -> Edit:
+    """Record a repeated taking of measurement ``mid``. Without ``take``, the current image
+    positions of its points are recorded (the operator has just placed them)."""
+    def mutate(project: Project) -> None:
+        m = project.measurements[_measurement_index(project, mid)]
+        if take is not None:
+            new = copy.deepcopy(take)
+        else:
+            new = Take(xy={q: tuple(_require_point(project, q).xy) for q in m.points},
+                       operator=operator)
+        m.takes.append(new)
+    return Edit(f"Record take of {mid}", mutate)
+
+
+def remove_take(mid: str, index: int) -> Edit:
+    def mutate(project: Project) -> None:
+        m = project.measurements[_measurement_index(project, mid)]
+        if not 0 <= index < len(m.takes):
+            raise ModelError([Finding(f"measurements.{mid}.takes[{index}]", "no such take")])
+        del m.takes[index]
+    return Edit(f"Remove take of {mid}", mutate)

@@ -81,12 +81,32 @@ class Reference:
 
 
 @dataclass
+class Take:
+    """One repeated taking of a measurement (e.g. by another operator): the image positions
+    (distorted pixels) this take gave to the measurement's points. A point of the
+    measurement absent from ``xy`` keeps its current position."""
+
+    xy: dict[str, tuple[float, float]] = field(default_factory=dict)
+    operator: str | None = None
+
+
+@dataclass
 class Measurement:
-    """A measurement asked for: ``kind`` in core.scene.MEASUREMENT_KINDS over named points."""
+    """A measurement asked for: ``kind`` in core.scene.MEASUREMENT_KINDS over named points.
+
+    label : free text shown instead of the id (None: show the id).
+    reference_value : the true value when known (tape, plan), in the measurement's unit;
+        the discrepancy of repeated takes is reported against it.
+    takes : repeated takings (see :class:`Take`); two or more give the validation statistics
+        of :func:`sv3dvision.core.statistics.repeat_statistics`.
+    """
 
     id: str
     kind: str
     points: tuple[str, ...]
+    label: str | None = None
+    reference_value: float | None = None
+    takes: list[Take] = field(default_factory=list)
 
 
 @dataclass

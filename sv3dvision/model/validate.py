@@ -243,6 +243,38 @@ def _check_measurements(project: Project, out: list[Finding]) -> None:
         for name in m.points:
             if name not in project.points:
                 out.append(Finding(f"{field}.points", f'no point named "{name}"'))
+        _check_measurement_extras(m, field, out)
+
+
+def _printable_problem(text) -> str | None:
+    if not isinstance(text, str):
+        return f"expected text, got {text!r}"
+    if any(not c.isprintable() and c != " " for c in text):
+        return "must not contain control characters (line breaks, tabs)"
+    return None
+
+
+def _check_measurement_extras(m, field: str, out: list[Finding]) -> None:
+    """Label, reference value and repeated takes (issue 5)."""
+    if m.label is not None:
+        bad = _printable_problem(m.label)
+        if bad:
+            out.append(Finding(f"{field}.label", bad))
+    if m.reference_value is not None:
+        bad = _bad_number(m.reference_value)
+        if bad:
+            out.append(Finding(f"{field}.reference_value", bad))
+    for k, take in enumerate(m.takes):
+        tfield = f"{field}.takes[{k}]"
+        if take.operator is not None:
+            bad = _printable_problem(take.operator)
+            if bad:
+                out.append(Finding(f"{tfield}.operator", bad))
+        for name, xy in take.xy.items():
+            if name not in m.points:
+                out.append(Finding(f"{tfield}.xy.{name}", "is not a point of this measurement"))
+                continue
+            _check_numbers(out, f"{tfield}.xy.{name}", xy, 2)
 
 
 def check_project(project: Project) -> list[Finding]:
