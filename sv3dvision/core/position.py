@@ -85,14 +85,15 @@ def adjust_position(rays: dict[str, np.ndarray], points: dict[str, PointSpec], o
         return np.array(res)
 
     p = p0.astype(float)
-    for _ in range(20):
+    # without control points the weighted closed form above is already the LS solution
+    for _ in range(20 if controls else 0):
         r = residuals(p)
         J = numeric_jacobian(residuals, p, 1e-7 * max(1.0, np.abs(p).max()))
         step, *_ = np.linalg.lstsq(J, -r, rcond=None)
         p = p + step
         if np.linalg.norm(step) < 1e-12 * max(1.0, np.linalg.norm(p)):
             break
-    if np.linalg.matrix_rank(J, tol=1e-9 * max(1.0, np.abs(J).max())) < len(p):
+    if controls and np.linalg.matrix_rank(J, tol=1e-9 * max(1.0, np.abs(J).max())) < len(p):
         raise GeometryError("no_scale", "the references and control points do not fix the camera position")
     C = camera(p)
     r = residuals(p)

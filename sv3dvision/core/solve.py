@@ -311,7 +311,21 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
             valid_refs.append(i)
     scaled = bool(valid_refs) or len(controls) >= 2
 
-    def evaluate(theta: np.ndarray, *, want_adjustment: bool = False):
+    cam_index = np.concatenate([np.arange(lay.slices[k].start, lay.slices[k].stop)
+                                for k in lay.slices if k.startswith("vp:") or k == "k"]).astype(int) \
+        if lay.n else np.zeros(0, int)
+    camera_cache: dict = {}
+
+    def camera_of(theta):
+        """Intrinsics and rotation; depend on the VP and k parameters only (cached)."""
+        key = theta[cam_index].tobytes()
+        if key not in camera_cache:
+            if len(camera_cache) > 4:
+                camera_cache.clear()
+            camera_cache[key] = _camera(theta)
+        return camera_cache[key]
+
+    def _camera(theta):
         k1, k2 = prior.k1, prior.k2
         dk = np.zeros(2)
         if k_unc:
@@ -332,6 +346,10 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
                     np.max(np.abs(new - dK)) < 1e-12 * K0[0]:
                 break
             dK = new
+        return f, cx, cy, R, k1, k2
+
+    def evaluate(theta: np.ndarray, *, want_adjustment: bool = False):
+        f, cx, cy, R, k1, k2 = camera_of(theta)
         K = intrinsic_matrix(f, cx, cy)
         uv, rays = {}, {}
         if pids:
