@@ -39,6 +39,8 @@ MAX_VP_SEGMENTS = 150
 # Gauss-Newton / reweighting iterations of the final VP fits (converged well before on the
 # benchmarks; the default 30 costs 3x the time for no change)
 VP_MAX_ITER = 10
+# rounds of the distortion / directions alternation
+DISTORTION_ROUNDS = 2
 
 
 @dataclass
@@ -228,7 +230,7 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
     if p.distortion and not (k1 or k2):
         # alternation: distortion from the current assignment, then the directions again
         L_merged = segment_lengths(merged)
-        for _ in range(3):
+        for _ in range(DISTORTION_ROUNDS):
             d = estimate_radial_distortion(pts, frame.labels, frame.f, frame.cx, frame.cy, lengths=L_merged,
                                            with_k2=bool(p.k2) if p.k2 is not None else True)
             if not d.applied:
@@ -236,7 +238,9 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
                     dist = d
                 break
             und_d = _undistort_segments(merged, W, H, frame, d.k1, d.k2)
-            frame_d = find_manhattan_frame(und_d, W, H, **kw)
+            # re-fit from the current frame (no new search): undistortion moves lines by a
+            # few pixels, far less than the search's resolution
+            frame_d = find_manhattan_frame(und_d, W, H, init=frame, **kw)
             # keep the correction only if the lines agree better with a Manhattan frame
             dist, und, frame = d, und_d, frame_d
     t = _tick(res, "distortion", t)

@@ -283,31 +283,65 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
         R = _rodrigues(x[3:6]) @ R0
         return fc, pp, R
 
-    def resid(x):
+    # segment geometry for the analytic residual derivative w.r.t. each VP (see
+    # vanishing.geometric_residuals: r = (p1 x m) . V / |g_xy|, homogeneous of degree 0 in V)
+    nvec = _cross(p1, mid)
+    ax_rows = [np.flatnonzero(lab == a) for a in range(3)]
+    n_prior = (0 if fix_pp else 2) + (1 if (not fix_f and f_prior_sigma) else 0)
+
+    def vps_of(x):
         fc, pp, R = unpack(x)
         K = np.array([[fc, 0, pp[0]], [0, fc, pp[1]], [0, 0, 1.0]])
-        V = (K @ R)[:, lab].T  # (n, 3)
-        g = _cross(mid, V)
-        r = np.sum(g * p1, axis=1) / np.maximum(np.hypot(g[:, 0], g[:, 1]), 1e-300) * s
-        out = [r * w / sigma_px]
+        return fc, pp, K @ R  # columns = VPs
+
+    def priors(fc, pp):
+        out = []
         if not fix_pp:
-            out.append((pp - pp_prior) / pp_sigma)
+            out.extend((pp - pp_prior) / pp_sigma)
         if not fix_f and f_prior_sigma:
-            out.append([(np.log(fc) - np.log(FOCAL_PRIOR_FC)) / f_prior_sigma])
-        return np.concatenate(out)
+            out.append((np.log(fc) - np.log(FOCAL_PRIOR_FC)) / f_prior_sigma)
+        return np.asarray(out, float)
+
+    def resid_jac(x, with_jac=True):
+        """Residuals (segments then priors) and, optionally, their Jacobian (len, 6).
+
+        Segment rows by the chain rule: analytic dr/dV times dV/dx, the latter by forward
+        differences of the three 3-vectors V_a (cheap: no segment is touched)."""
+        fc, pp, V = vps_of(x)
+        Vr = V[:, lab].T  # (n, 3)
+        a = np.sum(nvec * Vr, axis=1)
+        g1 = mid[:, 1] * Vr[:, 2] - Vr[:, 1]
+        g2 = Vr[:, 0] - mid[:, 0] * Vr[:, 2]
+        b = np.maximum(np.sqrt(g1 * g1 + g2 * g2), 1e-300)
+        k = w * s / sigma_px
+        r = np.concatenate([a / b * k, priors(fc, pp)])
+        if not with_jac:
+            return r, None
+        # dr/dV (n, 3): n / b - a / b^3 (g1 dg1 + g2 dg2)
+        db = np.column_stack([g2, -g1, g1 * mid[:, 1] - g2 * mid[:, 0]]) / b[:, None]
+        dr_dV = (nvec / b[:, None] - (a / (b * b))[:, None] * db) * k[:, None]
+        J = np.zeros((len(r), 6))
+        h = 1e-7
+        pr0 = priors(fc, pp)
+        for j in np.flatnonzero(free):
+            xj = x.copy()
+            xj[j] += h
+            fcj, ppj, Vj = vps_of(xj)
+            dV = (Vj - V) / h  # (3, 3): column a = dV_a / dx_j
+            for ax, rows in enumerate(ax_rows):
+                if len(rows):
+                    J[rows, j] = dr_dV[rows] @ dV[:, ax]
+            if n_prior:
+                J[n:, j] = (priors(fcj, ppj) - pr0) / h
+        return r, J
 
     x = np.concatenate([[np.log(frame["fc"])], frame["pp"], np.zeros(3)])
     free = np.array([not fix_f, not fix_pp, not fix_pp, True, True, True])
     n = int(np.sum(m))
     # Gauss-Newton, iteratively reweighted with soft-L1 weights (c = 2.5 sigma) on the
-    # segment residuals; the prior rows keep weight 1. Central-difference Jacobian.
+    # segment residuals; the prior rows keep weight 1.
     for it in range(8):
-        r = resid(x)
-        J = np.zeros((len(r), 6))
-        for k in np.flatnonzero(free):  # forward differences: residuals are smooth, 1e-7 rel.
-            dx = np.zeros(6)
-            dx[k] = 1e-7
-            J[:, k] = (resid(x + dx) - r) / 1e-7
+        r, J = resid_jac(x)
         wr = np.ones(len(r))
         wr[:n] = 1.0 / np.sqrt(1.0 + (r[:n] / 2.5) ** 2)
         Jf = J[:, free]
@@ -326,7 +360,7 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
     class _Res:  # noqa: D401 - minimal holder with least_squares' field names
         pass
     res = _Res()
-    res.x, res.fun = x, resid(x)
+    res.x, res.fun = x, resid_jac(x, with_jac=False)[0]
     res.jac = J * np.sqrt(wr)[:, None]
     fc, pp, R = unpack(res.x)
     U, _, Vt = np.linalg.svd(R)
