@@ -1,0 +1,181 @@
+"""What every 3-D export writes: the solved scene as faces, points, lines and the camera.
+
+Built once from the project, its solution and the photo, then handed to the writers
+(:mod:`.export_vrml`, :mod:`.export_gltf`, :mod:`.export_mesh`). Coordinates are the
+project's world frame (metres, Z up, floor Z = 0; see :mod:`sv3dvision.core`); a writer
+whose format has another convention (glTF is Y-up) converts and says so.
+
+Faces come from the caller (a list of :class:`~sv3dvision.core.faces.Face`) or, when none
+are given, from :func:`sv3dvision.core.faces.propose_faces` (floor, main walls, the area
+measurements' polygons): the project file has no faces yet.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..core.faces import (Face, RectifiedFace, face_polygon, plane_frame, propose_faces,
+                          rectify_face, triangulate_polygon)
+from ..core.problems import GeometryError, Problem
+from ..core.solve import Solution
+from ..model.project import Project, scene_inputs
+
+LEVELS = ("wireframe", "shaded", "textured")
+
+
+class ExportError(Exception):
+    """The scene cannot be exported (no camera, no scale); the message is one line."""
+
+
+@dataclass
+class ExportFace:
+    """One face ready to write.
+
+    vertices : (N, 3) world. triangles : (M, 3) indices into vertices (counter-clockwise
+    seen from ``normal``'s side). normal : (3,) unit, towards the camera. uv : (N, 2)
+    texture coordinates (origin bottom-left) or None. texture : (h, w, 3) uint8 **RGB** or
+    None. color : (3,) mean colour of the face in the photo (or the face's own colour).
+    """
+
+    id: str
+    kind: str
+    vertices: np.ndarray
+    triangles: np.ndarray
+    normal: np.ndarray
+    uv: np.ndarray | None = None
+    texture: np.ndarray | None = None
+    color: tuple[float, float, float] = (0.8, 0.8, 0.8)
+    transparency: float = 0.0
+    px_per_m: float | None = None
+
+
+@dataclass
+class ExportCamera:
+    """The solved camera: R world-to-camera (OpenCV frame), C centre (m), f, cx, cy pixels."""
+
+    R: np.ndarray
+    C: np.ndarray
+    f: float
+    cx: float
+    cy: float
+    width: int
+    height: int
+
+    @property
+    def yfov(self) -> float:
+        """Vertical field of view (radians) of the full image height: ``2 atan(H / 2f)``."""
+        return float(2.0 * np.arctan(self.height / (2.0 * self.f)))
+
+    @property
+    def min_fov(self) -> float:
+        """Field of view of the image's shorter side (VRML Viewpoint.fieldOfView)."""
+        return float(2.0 * np.arctan(min(self.width, self.height) / (2.0 * self.f)))
+
+    def cam_to_world_gl(self) -> np.ndarray:
+        """3x3 rotation whose columns are the world directions of a camera looking down -Z
+        with +Y up (VRML, glTF): ``R^T diag(1, -1, -1)``."""
+        return self.R.T @ np.diag([1.0, -1.0, -1.0])
+
+
+@dataclass
+class ExportScene:
+    faces: list[ExportFace] = field(default_factory=list)
+    points: dict[str, np.ndarray] = field(default_factory=dict)
+    lines: list[tuple[str, np.ndarray, np.ndarray]] = field(default_factory=list)
+    camera: ExportCamera | None = None
+    level: str = "textured"
+    problems: list[Problem] = field(default_factory=list)
+
+
+def measurement_segments(project: Project, points: dict[str, np.ndarray]):
+    """The 3-D segments that show the measurements and references: (label, a, b)."""
+    out = []
+
+    def seg(label, p, q):
+        if p in points and q in points:
+            out.append((label, points[p], points[q]))
+
+    for i, r in enumerate(project.references):
+        seg(f"reference{i + 1}", *r.points)
+    for m in project.measurements:
+        ids = list(m.points)
+        if m.kind in ("distance", "height"):
+            seg(m.id, ids[0], ids[1])
+        elif m.kind == "area":
+            for k in range(len(ids)):
+                seg(m.id, ids[k], ids[(k + 1) % len(ids)])
+        elif m.kind == "angle":
+            if len(ids) == 3:
+                seg(m.id, ids[0], ids[1])
+                seg(m.id, ids[1], ids[2])
+            else:
+                seg(m.id, ids[0], ids[1])
+                seg(m.id, ids[2], ids[3])
+    return out
+
+
+def default_faces(project: Project, solution: Solution) -> list[Face]:
+    """Proposed faces (see :func:`sv3dvision.core.faces.propose_faces`)."""
+    cam = solution.camera
+    xyz = {k: p.xyz for k, p in solution.points.items() if p.xyz is not None}
+    specs = scene_inputs(project).points
+    polys = {m.id: list(m.points) for m in project.measurements if m.kind == "area"}
+    return propose_faces(xyz, specs, cam.K, cam.R, cam.C, solution.width, solution.height,
+                         cam.k1, cam.k2, polys)
+
+
+def build_export_scene(project: Project, solution: Solution, image_rgb: np.ndarray | None,
+                       faces: list[Face] | None = None, level: str = "textured",
+                       px_per_m: float | str | None = "auto") -> ExportScene:
+    """The scene to export. ``image_rgb`` (H, W, 3) uint8 is needed for "textured" (and for
+    the photo colours of "shaded"); faces that cannot be built are skipped with a problem."""
+    if level not in LEVELS:
+        raise ExportError(f"level {level!r}: must be one of {', '.join(LEVELS)}")
+    cam = solution.camera
+    if cam is None or cam.C is None:
+        raise ExportError("the solution has no camera position (no reference distance or "
+                          "control points): there is no metric scene to export")
+    if level == "textured" and image_rgb is None:
+        raise ExportError("a textured export needs the photo, which cannot be read")
+    points = {k: np.asarray(p.xyz, float) for k, p in solution.points.items() if p.xyz is not None}
+    scene = ExportScene(points=points, lines=measurement_segments(project, points),
+                        camera=ExportCamera(np.asarray(cam.R, float), np.asarray(cam.C, float),
+                                            cam.f, cam.cx, cam.cy, solution.width, solution.height),
+                        level=level)
+    if faces is None:
+        faces = default_faces(project, solution)
+    for face in faces:
+        try:
+            scene.faces.append(_export_face(face, points, cam, image_rgb, level, px_per_m))
+        except GeometryError as err:
+            scene.problems.append(Problem(err.problem.code, f"face skipped: {err}",
+                                          f"faces.{face.id}", "warning"))
+    return scene
+
+
+def _export_face(face: Face, points, cam, image_rgb, level, px_per_m) -> ExportFace:
+    X = face_polygon(face, points)
+    frame = plane_frame(X, cam.C, name=face.id)
+    tris = triangulate_polygon(frame.to_plane(X))
+    out = ExportFace(face.id, face.kind, X, tris, frame.n, color=tuple(face.color),
+                     transparency=float(face.transparency))
+    if image_rgb is not None and (face.texture or level == "shaded"):
+        rect: RectifiedFace = rectify_face(image_rgb, X, cam.K, cam.R, cam.C, cam.k1, cam.k2,
+                                           px_per_m=px_per_m, name=face.id)
+        inside = _polygon_mask(rect, X)
+        if np.any(inside):
+            out.color = tuple(float(c) / 255.0 for c in rect.texture[inside].mean(axis=0))
+        if face.texture and level == "textured":
+            out.uv, out.texture, out.px_per_m = rect.uv, rect.texture, rect.px_per_m
+    return out
+
+
+def _polygon_mask(rect: RectifiedFace, X: np.ndarray) -> np.ndarray:
+    """Texels inside the face polygon and inside the photo (for the face's mean colour)."""
+    import cv2
+    h, w = rect.valid.shape
+    px = np.column_stack([rect.uv[:, 0] * w - 0.5, (1.0 - rect.uv[:, 1]) * h - 0.5])
+    mask = np.zeros((h, w), np.uint8)
+    cv2.fillPoly(mask, [np.round(px * 16).astype(np.int32)], 1, shift=4)
+    return (mask > 0) & rect.valid
