@@ -180,10 +180,13 @@ def gltf_text(scene: ExportScene) -> str:
     return json.dumps(doc, indent=1)
 
 
-def write_gltf(scene: ExportScene, path: str | os.PathLike) -> list[Path]:
-    """Write ``.glb`` (binary) or ``.gltf`` (text) by the file's suffix, atomically."""
+def write_gltf(scene: ExportScene, path: str | os.PathLike, binary: bool | None = None) -> list[Path]:
+    """Write a binary ``.glb`` or a text ``.gltf`` (``binary``; default: by the file's
+    suffix), atomically."""
     path = Path(path)
-    if path.suffix.lower() == ".gltf":
+    if binary is None:
+        binary = path.suffix.lower() != ".gltf"
+    if not binary:
         atomic_write_text(path, gltf_text(scene))
     else:
         atomic_write_bytes(path, glb_bytes(scene))

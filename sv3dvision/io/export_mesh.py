@@ -1,0 +1,100 @@
+"""Wavefront OBJ (+ MTL) and PLY export of the faces' geometry.
+
+Both keep the project's world frame as is (metres, Z up, floor Z = 0), stated in a header
+comment; an importer that assumes Y up (Blender's OBJ default) must be told "Z up".
+
+OBJ
+    ``v``/``vt``/``vn``/``f`` per face, one ``usemtl`` per face; the MTL gives ``Kd`` (the
+    face's colour), ``d`` (1 - transparency) and, for textured faces, ``map_Kd`` naming a PNG
+    written beside the .obj (OBJ texture coordinates have their origin bottom-left, as ours).
+PLY
+    ASCII, one vertex list (x, y, z, red, green, blue: the face's mean colour) and one face
+    list (vertex_indices, triangles); each face has its own vertices so colours stay per face.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from ..version import program_version
+from .atomic import atomic_write_bytes, atomic_write_text
+from .export_scene import ExportScene
+from .export_vrml import png_bytes, vrml_name
+
+HEADER = "sv3dvision {v}: world frame, metres, Z up (floor Z = 0)"
+
+
+def _f(x: float) -> str:
+    return f"{float(x):.6f}"
+
+
+def obj_texts(scene: ExportScene, mtl_name: str, texture_names: dict[str, str]) -> tuple[str, str]:
+    """(OBJ text, MTL text)."""
+    obj = [f"# {HEADER.format(v=program_version())}", f"mtllib {mtl_name}"]
+    mtl = [f"# {HEADER.format(v=program_version())}"]
+    nv = nt = nn = 0
+    for face in scene.faces:
+        name = vrml_name(face.id)
+        mtl += [f"newmtl {name}", "Ka 0 0 0", "Ks 0 0 0", "illum 1",
+                "Kd " + " ".join(_f(c) for c in face.color), f"d {_f(1.0 - face.transparency)}"]
+        tex = texture_names.get(face.id)
+        if tex:
+            mtl[-2] = "Kd 1 1 1"
+            mtl.append(f"map_Kd {tex}")
+        obj += [f"o {name}", f"usemtl {name}"]
+        obj += [f"v {_f(x)} {_f(y)} {_f(z)}" for x, y, z in face.vertices]
+        has_uv = tex is not None and face.uv is not None
+        if has_uv:
+            obj += [f"vt {_f(s)} {_f(t)}" for s, t in face.uv]
+        obj.append("vn " + " ".join(_f(c) for c in face.normal))
+        for tri in face.triangles:
+            if has_uv:
+                obj.append("f " + " ".join(f"{nv + i + 1}/{nt + i + 1}/{nn + 1}" for i in tri))
+            else:
+                obj.append("f " + " ".join(f"{nv + i + 1}//{nn + 1}" for i in tri))
+        nv += len(face.vertices)
+        nt += len(face.vertices) if has_uv else 0
+        nn += 1
+    return "\n".join(obj) + "\n", "\n".join(mtl) + "\n"
+
+
+def write_obj(scene: ExportScene, path: str | os.PathLike) -> list[Path]:
+    """Write ``path`` (.obj), the .mtl beside it and (textured level) one PNG per textured
+    face; atomically, the .obj last."""
+    path = Path(path)
+    written = []
+    names = {}
+    if scene.level == "textured":
+        for face in scene.faces:
+            if face.texture is not None:
+                name = f"{path.stem}_{vrml_name(face.id)}.png"
+                atomic_write_bytes(path.parent / name, png_bytes(face.texture))
+                names[face.id] = name
+                written.append(path.parent / name)
+    mtl_path = path.with_suffix(".mtl")
+    obj, mtl = obj_texts(scene, mtl_path.name, names)
+    atomic_write_text(mtl_path, mtl)
+    atomic_write_text(path, obj)
+    return written + [mtl_path, path]
+
+
+def ply_text(scene: ExportScene) -> str:
+    verts, faces = [], []
+    for face in scene.faces:
+        base = len(verts)
+        rgb = [int(round(255 * min(max(c, 0.0), 1.0))) for c in face.color]
+        verts += [f"{_f(x)} {_f(y)} {_f(z)} {rgb[0]} {rgb[1]} {rgb[2]}" for x, y, z in face.vertices]
+        faces += [f"3 {base + a} {base + b} {base + c}" for a, b, c in face.triangles]
+    head = ["ply", "format ascii 1.0", f"comment {HEADER.format(v=program_version())}",
+            f"comment faces: {', '.join(f.id for f in scene.faces)}",
+            f"element vertex {len(verts)}", "property float x", "property float y",
+            "property float z", "property uchar red", "property uchar green",
+            "property uchar blue", f"element face {len(faces)}",
+            "property list uchar int vertex_indices", "end_header"]
+    return "\n".join(head + verts + faces) + "\n"
+
+
+def write_ply(scene: ExportScene, path: str | os.PathLike) -> list[Path]:
+    path = Path(path)
+    atomic_write_text(path, ply_text(scene))
+    return [path]
