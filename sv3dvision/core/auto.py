@@ -26,7 +26,7 @@ from . import AXES
 from .calibration import Calibration, calibrate
 from .clustering import ManhattanFrame, assign_segments, find_manhattan_frame
 from .distortion import DistortionEstimate, estimate_radial_distortion
-from .frames import undistort_pixels, unit
+from .frames import conditioning_matrix, undistort_pixels, unit
 from .merging import default_tolerances, merge_collinear
 from .problems import GeometryError, Problem, Problems
 from .scene import CameraPrior
@@ -267,8 +267,11 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
             s_ax = und[sel]
             if len(s_ax) > MAX_VP_SEGMENTS:  # the longest carry the information; bounded time
                 s_ax = s_ax[np.argsort(-segment_lengths(s_ax))[:MAX_VP_SEGMENTS]]
+            # start from the joint fit's VP (conditioned frame): converges in a few steps
+            start = conditioning_matrix(W, H) @ frame.vp_h(ax_i)
             vps[ax] = vanishing_point_from_segments(s_ax, W, H, weighting="length", robust=True,
-                                                    sigma_px=p.inlier_sigma_px, max_iter=VP_MAX_ITER)
+                                                    sigma_px=p.inlier_sigma_px, max_iter=VP_MAX_ITER,
+                                                    start=start / np.linalg.norm(start))
         except GeometryError as e:
             probs.warn(e.problem.code, e.problem.message, ax)
     res.vps = vps

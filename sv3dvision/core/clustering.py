@@ -99,14 +99,16 @@ def vp_angle_errors(vps_c: np.ndarray, mids_c: np.ndarray, tdir: np.ndarray) -> 
     products, so thousands of hypotheses score in a few milliseconds.
     """
     V = np.swapaxes(vps_c, -1, -2)  # (..., 3 VPs, 3 coords)
+    shp = V.shape[:-1]
+    V2 = V.reshape(-1, 3)  # one GEMM for all hypotheses (a batched 3x3 matmul is far slower)
     lin = np.column_stack([-tdir[:, 1], tdir[:, 0], tdir[:, 1] * mids_c[:, 0] - tdir[:, 0] * mids_c[:, 1]])
-    m3 = np.column_stack([mids_c, np.zeros(len(mids_c))])
-    cr = np.abs(V @ lin.T)
-    P = V @ m3.T
-    vw = V[..., 2:3]
-    a = np.sum(V[..., :2] ** 2, axis=-1, keepdims=True)
+    cr = np.abs(V2 @ lin.T)
+    P = V2[:, :2] @ mids_c.T  # m . v_xy
+    vw = V2[:, 2:3]
+    a = np.sum(V2[:, :2] ** 2, axis=-1, keepdims=True)
     w2 = a - 2.0 * vw * P + vw ** 2 * np.sum(mids_c ** 2, axis=1)
-    return cr / np.sqrt(np.maximum(w2, 1e-300))
+    out = cr / np.sqrt(np.maximum(w2, 1e-30))
+    return out.reshape(*shp, len(mids_c))
 
 
 def _msac(sin_err: np.ndarray, thr: np.ndarray, lengths: np.ndarray) -> np.ndarray:
@@ -194,8 +196,11 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
         Kc[:, 1, 1] = F
         Kc[:, 0, 2], Kc[:, 1, 2], Kc[:, 2, 2] = pp_c[0], pp_c[1], 1.0
         V = Kc @ D  # (H, 3, 3) VP columns, conditioned homogeneous
-        err = vp_angle_errors(V, mids[order], tdir[order])
-        scores = _msac(err, thr[order], L[order])
+        # single precision: the scores only rank hypotheses (errors of ~1e-7 rad do not
+        # matter against thresholds >= 0.5 deg) and the arrays are halved
+        f32 = np.float32
+        err = vp_angle_errors(V.astype(f32), mids[order].astype(f32), tdir[order].astype(f32))
+        scores = _msac(err, thr[order].astype(f32), L[order].astype(f32)).astype(float)
         best = int(np.argmax(scores))
         fc, R = float(F[best]), D[best]
         frame = dict(fc=fc, pp=pp_c.copy(), R=R)
@@ -355,7 +360,7 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
         step = step * min(1.0, 0.3 / max(np.max(np.abs(step)), 1e-300))
         x[free] += step
         x[0] = np.clip(x[0], np.log(FC_MIN), np.log(FC_MAX))
-        if np.max(np.abs(step)) < 1e-8:
+        if np.max(np.abs(step)) < 1e-7:  # 1e-7 rad ~ 6e-6 deg, 1e-7 relative in f
             break
     class _Res:  # noqa: D401 - minimal holder with least_squares' field names
         pass

@@ -11,7 +11,7 @@ camera ``(f, cx, cy)`` (:func:`~sv3dvision.core.frames.undistort_pixels`); then
 Both are measured by a single residual: the distance (px) of every edge point to the line
 through its segment's centroid and the direction's VP, the VP itself re-fitted (linear
 least squares on the segments' lines) for each trial — a variable-projection problem in one
-or two unknowns, solved robustly (soft-L1, 1 px) with :func:`scipy.optimize.least_squares`.
+or two unknowns, solved robustly (soft-L1, 1 px) by reweighted Gauss-Newton.
 σ of k1, k2 comes from the Jacobian and the a-posteriori residual σ.
 
 The estimate is *applied* only when the data support it: at least ``min_lines`` segments in
@@ -25,7 +25,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from .frames import undistort_pixels
 
@@ -92,13 +91,18 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
     s = 0.5 * max(np.ptp(P[:, 0]), np.ptp(P[:, 1]), 1.0)
     scale = (f / s) ** 2  # k in units where the normalised radius of the image edge ~ 1
 
+    n = len(pts)
+    cnt = np.bincount(sid, minlength=n).astype(float)
+    axis_sel = [np.flatnonzero(lab == a) for a in range(3)]
+    lone = np.concatenate([ia for ia in axis_sel if len(ia) < 2] or [np.zeros(0, int)])
+    lone_pt = np.isin(sid, lone)
+    ones = np.ones(len(P))
+
     def resid(x):
         k1 = x[0] * scale
         k2 = (x[1] * scale ** 2) if len(x) > 1 else 0.0
         U = undistort_pixels(P, f, cx, cy, k1, k2)
         Uc = (U - np.array([cx, cy])) / s
-        n = len(pts)
-        cnt = np.bincount(sid, minlength=n)
         c = np.column_stack([np.bincount(sid, Uc[:, 0], n), np.bincount(sid, Uc[:, 1], n)]) / cnt[:, None]
         d = Uc - c[sid]
         sxx = np.bincount(sid, d[:, 0] ** 2, n)
@@ -106,38 +110,48 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
         sxy = np.bincount(sid, d[:, 0] * d[:, 1], n)
         ang = 0.5 * np.arctan2(2 * sxy, sxx - syy)
         nrm = np.column_stack([-np.sin(ang), np.cos(ang)])
-        lines = np.column_stack([nrm, -np.sum(nrm * c, axis=1)])
-        ext = np.sqrt(sxx + syy + 1e-300)
-        r = np.empty(len(P))
-        for a in range(3):
-            ia = np.flatnonzero(lab == a)
-            if len(ia) < 2:
-                # a lone segment: straightness only
-                sel = np.isin(sid, ia)
-                r[sel] = np.sum(d[sel] * nrm[sid[sel]], axis=1) * s
-                continue
-            la = lines[ia] * ext[ia, None]
-            _, _, Vt = np.linalg.svd(la, full_matrices=False)
-            v = Vt[-1]
-            sel = np.isin(sid, ia)
-            cs = c[sid[sel]]
-            # line through the centroid and the VP: g = (c, 1) x v
-            g = np.cross(np.column_stack([cs, np.ones(len(cs))]), v)
-            gn = np.hypot(g[:, 0], g[:, 1])
-            r[sel] = (np.sum(g[:, :2] * Uc[sel], axis=1) + g[:, 2]) / np.maximum(gn, 1e-300) * s
+        # each segment's line scaled by its extent: long segments weigh more in the VP
+        la = np.column_stack([nrm, -np.sum(nrm * c, axis=1)]) * np.sqrt(sxx + syy + 1e-300)[:, None]
+        vps = np.zeros((n, 3))
+        for ia in axis_sel:
+            if len(ia) >= 2:
+                _, _, Vt = np.linalg.svd(la[ia], full_matrices=False)
+                vps[ia] = Vt[-1]
+        # line through each point's segment centroid and its direction's VP: g = (c, 1) x v
+        v = vps[sid]
+        cs = c[sid]
+        g = np.column_stack([cs[:, 1] * v[:, 2] - v[:, 1], v[:, 0] - cs[:, 0] * v[:, 2],
+                             cs[:, 0] * v[:, 1] - cs[:, 1] * v[:, 0]])
+        gn = np.maximum(np.hypot(g[:, 0], g[:, 1]), 1e-300)
+        r = (g[:, 0] * Uc[:, 0] + g[:, 1] * Uc[:, 1] + g[:, 2] * ones) / gn * s
+        if lone_pt.any():  # a lone segment of its direction: straightness only
+            r[lone_pt] = np.sum(d[lone_pt] * nrm[sid[lone_pt]], axis=1) * s
         return r
 
     def solve(n_par):
-        # bounds: at most ~25 % radial displacement at the image edge (far beyond real lenses)
-        res = least_squares(resid, np.zeros(n_par), loss="soft_l1", f_scale=1.0, diff_step=1e-4,
-                            max_nfev=40, method="trf", bounds=(-0.25 * np.ones(n_par), 0.25 * np.ones(n_par)))
-        r = res.fun
+        """Robust (soft-L1, 1 px) Gauss-Newton in the scaled k; |k| <= 0.25 (a guard: ~25 %
+        radial displacement at the image edge, far beyond real lenses)."""
+        x = np.zeros(n_par)
+        h = 1e-4
+        for _ in range(8):
+            r = resid(x)
+            J = np.column_stack([(resid(x + h * e) - r) / h for e in np.eye(n_par)])
+            rho_w = 1.0 / np.sqrt(1.0 + r ** 2)
+            N = (J * rho_w[:, None]).T @ J
+            try:
+                step = -np.linalg.solve(N + 1e-15 * np.trace(N) * np.eye(n_par), (J * rho_w[:, None]).T @ r)
+            except np.linalg.LinAlgError:
+                break
+            x = np.clip(x + step, -0.25, 0.25)
+            if np.max(np.abs(step)) < 1e-6:
+                break
+        r = resid(x)
+        J = np.column_stack([(resid(x + h * e) - r) / h for e in np.eye(n_par)])
         rho_w = 1.0 / np.sqrt(1.0 + r ** 2)
         dof = max(len(r) - n_par - 2 * len(pts), 1)
         sigma0 = np.sqrt(np.sum(rho_w * r ** 2) / dof)
-        J = res.jac
         cov = sigma0 ** 2 * np.linalg.pinv((J * rho_w[:, None]).T @ J)
-        return res.x, cov
+        return x, cov
 
     x, cov = solve(1)
     k1, sk1 = x[0] * scale, np.sqrt(cov[0, 0]) * scale
