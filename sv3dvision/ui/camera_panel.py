@@ -1,0 +1,282 @@
+"""The camera panel: the solved camera with σ, the locks for known intrinsics, the
+calibration mode, and the solver's warnings in plain words.
+
+Values come from the latest Solution (camera frame and angles as in sv3dvision.core:
+axis/tilt/swing in degrees, centre in world metres, Z up). A lock turns an estimated value
+into a known one (``set_camera``), e.g. the focal length of a calibrated camera.
+"""
+from __future__ import annotations
+
+import numpy as np
+from PySide6.QtCore import Qt, Signal
+from PySide6.QtGui import QColor
+from PySide6.QtWidgets import (QCheckBox, QComboBox, QDoubleSpinBox, QFormLayout, QGroupBox,
+                               QHBoxLayout, QLabel, QListWidget, QListWidgetItem, QScrollArea,
+                               QVBoxLayout, QWidget)
+
+from ..core.propagation import sigmas
+from .formatting import UNKNOWN, is_number, num, with_sigma
+
+MODES = (("auto", "Automatic (3-VP when all three are finite)"), ("3vp", "3-VP: principal point from the VPs"),
+         ("2vp", "2-VP: principal point at the image centre or known"))
+MODE_USED = {"3vp": "3-VP (orthocentre of the VP triangle)", "2vp": "2-VP (principal point assumed)",
+             "known": "known intrinsics (locked)"}
+
+
+def _spin(lo: float, hi: float, decimals: int, step: float) -> QDoubleSpinBox:
+    s = QDoubleSpinBox()
+    s.setRange(lo, hi)
+    s.setDecimals(decimals)
+    s.setSingleStep(step)
+    s.setKeyboardTracking(False)  # one command per finished edit, not per keystroke
+    s.setAlignment(Qt.AlignRight)
+    return s
+
+
+def _value_label() -> QLabel:
+    label = QLabel(UNKNOWN)
+    label.setTextInteractionFlags(Qt.TextSelectableByMouse)
+    label.setAlignment(Qt.AlignRight | Qt.AlignVCenter)
+    return label
+
+
+class CameraPanel(QWidget):
+    """camera_change_requested(dict) : keyword arguments for ``commands.set_camera``."""
+
+    camera_change_requested = Signal(dict)
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self._updating = False
+        self._solved_f = None
+        self._solved_pp = None
+        self._width = 0
+        self._px_per_mm_exif = None
+
+        self.mode = QComboBox()
+        for key, text in MODES:
+            self.mode.addItem(text, key)
+        self.mode.currentIndexChanged.connect(self._mode_changed)
+        self.mode_used = QLabel(UNKNOWN)
+
+        self.focal = _value_label()
+        self.focal_mm = _value_label()
+        self.sensor_mm = _spin(0.0, 100.0, 2, 0.1)
+        self.sensor_mm.setSpecialValueText("unknown")
+        self.sensor_mm.setSuffix(" mm")
+        self.sensor_mm.setToolTip("Sensor width, to give the focal length in mm (0 = unknown)")
+        self.sensor_mm.valueChanged.connect(lambda _: self._show_focal_mm())
+        self.lock_focal = QCheckBox("known")
+        self.known_focal = _spin(1.0, 1e6, 2, 1.0)
+        self.known_focal.setSuffix(" px")
+        self.lock_focal.toggled.connect(self._focal_lock_toggled)
+        self.known_focal.valueChanged.connect(self._focal_edited)
+
+        self.pp = _value_label()
+        self.lock_pp = QCheckBox("known")
+        self.known_cx = _spin(-1e6, 1e6, 2, 1.0)
+        self.known_cy = _spin(-1e6, 1e6, 2, 1.0)
+        self.lock_pp.toggled.connect(self._pp_lock_toggled)
+        self.known_cx.valueChanged.connect(self._pp_edited)
+        self.known_cy.valueChanged.connect(self._pp_edited)
+
+        self.k1 = _spin(-2.0, 2.0, 5, 0.001)
+        self.k2 = _spin(-2.0, 2.0, 5, 0.001)
+        self.k_sigma = QLabel(UNKNOWN)
+        self.k1.valueChanged.connect(lambda v: self._emit(k1=float(v)))
+        self.k2.valueChanged.connect(lambda v: self._emit(k2=float(v)))
+
+        self.angles = {k: _value_label() for k in ("axis", "tilt", "swing")}
+        self.centre = {k: _value_label() for k in "XYZ"}
+
+        intr = QGroupBox("Intrinsics")
+        f = QFormLayout(intr)
+        f.addRow("Mode", self.mode)
+        f.addRow("Used", self.mode_used)
+        f.addRow("Focal length", self.focal)
+        f.addRow("… in mm", self.focal_mm)
+        f.addRow("Sensor width", self.sensor_mm)
+        row = QHBoxLayout()
+        row.addWidget(self.lock_focal)
+        row.addWidget(self.known_focal, 1)
+        f.addRow("Lock focal", row)
+        f.addRow("Principal point", self.pp)
+        row = QHBoxLayout()
+        row.addWidget(self.lock_pp)
+        row.addWidget(self.known_cx, 1)
+        row.addWidget(self.known_cy, 1)
+        f.addRow("Lock point", row)
+        f.addRow("k1 (known)", self.k1)
+        f.addRow("k2 (known)", self.k2)
+        f.addRow("σ k1, k2", self.k_sigma)
+
+        orient = QGroupBox("Orientation (degrees)")
+        f = QFormLayout(orient)
+        for k, label in self.angles.items():
+            f.addRow(k.capitalize(), label)
+        pos = QGroupBox("Camera position (world metres, Z up)")
+        f = QFormLayout(pos)
+        for k, label in self.centre.items():
+            f.addRow(k, label)
+        self.position_note = QLabel("")
+        self.position_note.setWordWrap(True)
+        f.addRow(self.position_note)
+
+        probs = QGroupBox("Solver messages")
+        v = QVBoxLayout(probs)
+        self.problems = QListWidget()
+        self.problems.setWordWrap(True)
+        self.problems.setMinimumHeight(70)
+        v.addWidget(self.problems)
+
+        body = QWidget()
+        layout = QVBoxLayout(body)
+        layout.setContentsMargins(4, 4, 4, 4)
+        for box in (intr, orient, pos, probs):
+            layout.addWidget(box)
+        layout.addStretch(1)
+        scroll = QScrollArea()
+        scroll.setWidgetResizable(True)
+        scroll.setWidget(body)
+        scroll.setFrameShape(QScrollArea.NoFrame)
+        outer = QVBoxLayout(self)
+        outer.setContentsMargins(0, 0, 0, 0)
+        outer.addWidget(scroll)
+
+    # --- requests ------------------------------------------------------------------------
+    def _emit(self, **changes) -> None:
+        if not self._updating:
+            self.camera_change_requested.emit(changes)
+
+    def _mode_changed(self, _):
+        self._emit(mode=self.mode.currentData())
+
+    def _focal_lock_toggled(self, on: bool) -> None:
+        self.known_focal.setEnabled(on)
+        if self._updating:
+            return
+        if on:
+            value = self.known_focal.value()
+            if is_number(self._solved_f) and self._solved_f > 0:
+                value = float(self._solved_f)
+                self._set_quietly(self.known_focal, value)
+            self._emit(focal_px=value)
+        else:
+            self._emit(focal_px=None)
+
+    def _focal_edited(self, value: float) -> None:
+        if self.lock_focal.isChecked():
+            self._emit(focal_px=float(value))
+
+    def _pp_lock_toggled(self, on: bool) -> None:
+        self.known_cx.setEnabled(on)
+        self.known_cy.setEnabled(on)
+        if self._updating:
+            return
+        if on:
+            if self._solved_pp is not None:
+                self._set_quietly(self.known_cx, self._solved_pp[0])
+                self._set_quietly(self.known_cy, self._solved_pp[1])
+            self._emit(principal_point=(self.known_cx.value(), self.known_cy.value()))
+        else:
+            self._emit(principal_point=None)
+
+    def _pp_edited(self, _):
+        if self.lock_pp.isChecked():
+            self._emit(principal_point=(self.known_cx.value(), self.known_cy.value()))
+
+    def _set_quietly(self, widget, value) -> None:
+        was = self._updating
+        self._updating = True
+        try:
+            widget.setValue(value)
+        finally:
+            self._updating = was
+
+    # --- display -------------------------------------------------------------------------
+    def set_exif(self, exif, width: int) -> None:
+        """EXIF of the photo: its focal-plane resolution gives the focal length in mm."""
+        self._width = width
+        self._px_per_mm_exif = None
+        if exif is not None and exif.focal_plane_px_per_mm:
+            self._px_per_mm_exif = exif.focal_plane_px_per_mm[0]
+        self._show_focal_mm()
+
+    def _show_focal_mm(self) -> None:
+        f = self._solved_f
+        if not is_number(f):
+            self.focal_mm.setText(UNKNOWN)
+            return
+        if self.sensor_mm.value() > 0 and self._width:
+            self.focal_mm.setText(f"{f * self.sensor_mm.value() / self._width:.2f} mm (sensor width)")
+        elif self._px_per_mm_exif:
+            self.focal_mm.setText(f"{f / self._px_per_mm_exif:.2f} mm (EXIF focal plane)")
+        else:
+            self.focal_mm.setText(f"{UNKNOWN} (give the sensor width)")
+
+    def update_from(self, project, solution, input_problems=()) -> None:
+        """Show ``project``'s knowns and ``solution``'s camera (either may be None)."""
+        self._updating = True
+        try:
+            self._update(project, solution, list(input_problems))
+        finally:
+            self._updating = False
+
+    def _update(self, project, solution, input_problems) -> None:
+        cam_known = project.camera if project is not None else None
+        cam = solution.camera if solution is not None else None
+        if cam_known is not None:
+            self.mode.setCurrentIndex(max(0, self.mode.findData(cam_known.mode)))
+            self.lock_focal.setChecked(cam_known.focal_px is not None)
+            if cam_known.focal_px is not None:
+                self.known_focal.setValue(cam_known.focal_px)
+            self.lock_pp.setChecked(cam_known.principal_point is not None)
+            if cam_known.principal_point is not None:
+                self.known_cx.setValue(cam_known.principal_point[0])
+                self.known_cy.setValue(cam_known.principal_point[1])
+            self.k1.setValue(cam_known.k1)
+            self.k2.setValue(cam_known.k2)
+            ks = cam_known.k_sigma
+            self.k_sigma.setText(f"{num(ks[0], 5)}, {num(ks[1], 5)}" if ks else "not estimated (taken as exact)")
+        self.known_focal.setEnabled(self.lock_focal.isChecked())
+        self.known_cx.setEnabled(self.lock_pp.isChecked())
+        self.known_cy.setEnabled(self.lock_pp.isChecked())
+        if cam is not None:
+            si = sigmas(cam.cov_intrinsics)
+            sa = sigmas(cam.cov_angles)
+            self._solved_f = cam.f
+            self._solved_pp = (cam.cx, cam.cy)
+            self.mode_used.setText(MODE_USED.get(cam.mode, cam.mode))
+            self.focal.setText(with_sigma(cam.f, si[0], 2, "px"))
+            self.pp.setText(f"{with_sigma(cam.cx, si[1], 2)}, {with_sigma(cam.cy, si[2], 2)} px")
+            for (k, label), value, s in zip(self.angles.items(), cam.angles, sa):
+                label.setText(with_sigma(value, s, 3, "°"))
+            if cam.C is not None:
+                sc = sigmas(cam.cov_C) if cam.cov_C is not None else [None] * 3
+                for (k, label), value, s in zip(self.centre.items(), cam.C, sc):
+                    label.setText(with_sigma(value, s, 3, "m"))
+                self.position_note.setText("")
+            else:
+                for label in self.centre.values():
+                    label.setText(UNKNOWN)
+                self.position_note.setText("Unknown until a reference distance (or two known "
+                                           "points) gives the scale.")
+        else:
+            self._solved_f = self._solved_pp = None
+            self.mode_used.setText(UNKNOWN)
+            for label in (self.focal, self.pp, *self.angles.values(), *self.centre.values()):
+                label.setText(UNKNOWN)
+            self.position_note.setText("")
+        self._show_focal_mm()
+        self.problems.clear()
+        problems = list(input_problems) + (list(solution.problems) if solution is not None else [])
+        if not problems and cam is not None:
+            item = QListWidgetItem("✓ The camera is calibrated; no warnings.")
+            item.setForeground(QColor(60, 160, 60))
+            self.problems.addItem(item)
+        for p in problems:
+            icon = "✖" if p.severity == "error" else "⚠"
+            item = QListWidgetItem(f"{icon} {p.message}")
+            item.setForeground(QColor(210, 60, 50) if p.severity == "error" else QColor(200, 140, 0))
+            item.setToolTip(f"{p.code}" + (f" ({p.where})" if p.where else ""))
+            self.problems.addItem(item)

@@ -1,0 +1,265 @@
+"""The vanishing-line inspector: lines grouped by direction, with each line's residual.
+
+A tree model (groups X, Y, Z and "Outliers", a row per line) over the lines the window
+shows; 2000+ lines cost nothing until scrolled into view. Residuals come from the latest
+solution: the geometric distance (px) of the line to its direction's vanishing point, and
+whether the robust fit rejected it. Lines marked as outliers are not in the solve.
+"""
+from __future__ import annotations
+
+import numpy as np
+from PySide6.QtCore import QAbstractItemModel, QItemSelection, QItemSelectionModel, QModelIndex, Qt, Signal
+from PySide6.QtGui import QBrush, QColor, QKeySequence, QShortcut
+from PySide6.QtWidgets import (QAbstractItemView, QComboBox, QHBoxLayout, QHeaderView, QLabel,
+                               QPushButton, QToolButton, QTreeView, QVBoxLayout, QWidget)
+
+from ..core import AXES
+from .canvas import OUTLIER
+from .formatting import UNKNOWN
+from .overlays import AXIS_COLORS, OUTLIER_COLOR
+
+GROUPS = (*AXES, OUTLIER)
+COLUMNS = ("Line", "Length px", "Residual px", "Status")
+
+
+class LineTreeModel(QAbstractItemModel):
+    """Two levels: a group per direction (internal id 0), a row per line (id = group + 1)."""
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.lines = {g: np.zeros((0, 4)) for g in GROUPS}
+        self.residuals: dict[str, np.ndarray | None] = {a: None for a in AXES}
+        self.rejected: dict[str, np.ndarray | None] = {a: None for a in AXES}
+
+    def set_lines(self, lines: dict[str, np.ndarray]) -> None:
+        new = {g: np.asarray(lines.get(g, ()), float).reshape(-1, 4) for g in GROUPS}
+        if any(len(new[g]) != len(self.lines[g]) for g in GROUPS):
+            self.beginResetModel()
+            self.lines = new
+            self.endResetModel()
+            return
+        self.lines = new  # same rows: only lengths may have changed (a drag)
+        self._row_data_changed(1, 1)
+
+    def set_residuals(self, residuals: dict, rejected: dict) -> None:
+        """Per axis (N,) arrays matching the lines, or None when not known for these lines."""
+        for a in AXES:
+            n = len(self.lines[a])
+            r, j = residuals.get(a), rejected.get(a)
+            ok = r is not None and len(r) == n and j is not None and len(j) == n
+            self.residuals[a] = np.asarray(r, float) if ok else None
+            self.rejected[a] = np.asarray(j, bool) if ok else None
+        self._row_data_changed(0, 3)
+        self.dataChanged.emit(self.index(0, 0), self.index(len(GROUPS) - 1, 3))
+
+    def _row_data_changed(self, c0: int, c1: int) -> None:
+        for gi, g in enumerate(GROUPS):
+            n = len(self.lines[g])
+            if n:
+                parent = self.index(gi, 0)
+                self.dataChanged.emit(self.index(0, c0, parent), self.index(n - 1, c1, parent))
+
+    # --- QAbstractItemModel --------------------------------------------------------------
+    def index(self, row: int, column: int, parent=QModelIndex()) -> QModelIndex:
+        if not parent.isValid():
+            return self.createIndex(row, column, 0) if 0 <= row < len(GROUPS) else QModelIndex()
+        if parent.internalId() != 0:
+            return QModelIndex()
+        g = parent.row()
+        if not 0 <= row < len(self.lines[GROUPS[g]]):
+            return QModelIndex()
+        return self.createIndex(row, column, g + 1)
+
+    def parent(self, index: QModelIndex) -> QModelIndex:
+        if not index.isValid() or index.internalId() == 0:
+            return QModelIndex()
+        return self.createIndex(index.internalId() - 1, 0, 0)
+
+    def rowCount(self, parent=QModelIndex()) -> int:
+        if not parent.isValid():
+            return len(GROUPS)
+        if parent.internalId() != 0 or parent.column() != 0:
+            return 0
+        return len(self.lines[GROUPS[parent.row()]])
+
+    def columnCount(self, parent=QModelIndex()) -> int:
+        return len(COLUMNS)
+
+    def headerData(self, section, orientation, role=Qt.DisplayRole):
+        if orientation == Qt.Horizontal and role == Qt.DisplayRole:
+            return COLUMNS[section]
+        return None
+
+    def flags(self, index):
+        if not index.isValid():
+            return Qt.NoItemFlags
+        return Qt.ItemIsEnabled | Qt.ItemIsSelectable
+
+    def ref(self, index: QModelIndex) -> tuple[str, int] | None:
+        """(group, row) of a line index; None for a group row."""
+        if not index.isValid() or index.internalId() == 0:
+            return None
+        return GROUPS[index.internalId() - 1], index.row()
+
+    def line_index(self, group: str, row: int, column: int = 0) -> QModelIndex:
+        return self.index(row, column, self.index(GROUPS.index(group), 0))
+
+    def _group_data(self, g: str, column: int, role: int):
+        n = len(self.lines[g])
+        if role == Qt.DisplayRole:
+            if column == 0:
+                name = "Outliers (not in the solve)" if g == OUTLIER else f"Direction {g}"
+                return f"{name} — {n} line{'s' if n != 1 else ''}"
+            if column == 3 and g in AXES and self.rejected[g] is not None:
+                k = int(self.rejected[g].sum())
+                return f"{k} rejected by the fit" if k else "all used"
+            if column == 2 and g in AXES and self.residuals[g] is not None and n:
+                r = self.residuals[g][~self.rejected[g]]
+                return f"RMS {np.sqrt(np.mean(r ** 2)):.2f}" if len(r) else UNKNOWN
+            return None
+        if role == Qt.ForegroundRole and column == 0:
+            return QBrush(AXIS_COLORS.get(g, OUTLIER_COLOR))
+        return None
+
+    def data(self, index: QModelIndex, role=Qt.DisplayRole):
+        if not index.isValid():
+            return None
+        column = index.column()
+        if index.internalId() == 0:
+            return self._group_data(GROUPS[index.row()], column, role)
+        g, i = GROUPS[index.internalId() - 1], index.row()
+        if role == Qt.DisplayRole:
+            if column == 0:
+                return f"{g if g != OUTLIER else 'o'}{i + 1}"
+            if column == 1:
+                s = self.lines[g][i]
+                return f"{np.hypot(s[2] - s[0], s[3] - s[1]):.1f}"
+            if g == OUTLIER:
+                return "marked outlier" if column == 3 else None
+            r, j = self.residuals[g], self.rejected[g]
+            if column == 2:
+                return UNKNOWN if r is None or not np.isfinite(r[i]) else f"{r[i]:+.2f}"
+            if column == 3:
+                return UNKNOWN if j is None else ("rejected by the fit" if j[i] else "used")
+        if role == Qt.ForegroundRole:
+            if g == OUTLIER or (self.rejected.get(g) is not None and self.rejected[g][i]):
+                return QBrush(QColor(150, 150, 150))
+            if column == 0:
+                return QBrush(AXIS_COLORS[g])
+        if role == Qt.TextAlignmentRole and column in (1, 2):
+            return int(Qt.AlignRight | Qt.AlignVCenter)
+        return None
+
+
+class LineInspector(QWidget):
+    """The tree of lines and the actions on the selection.
+
+    selection_changed(list) : [(group, row), ...] picked in the tree.
+    reassign_requested(list, axis), outlier_requested(list), delete_requested(list).
+    draw_toggled(bool, axis) : the draw-a-new-line mode was switched.
+    """
+
+    selection_changed = Signal(list)
+    reassign_requested = Signal(list, str)
+    outlier_requested = Signal(list)
+    delete_requested = Signal(list)
+    draw_toggled = Signal(bool, str)
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.model = LineTreeModel(self)
+        self.tree = QTreeView()
+        self.tree.setModel(self.model)
+        self.tree.setUniformRowHeights(True)
+        self.tree.setSelectionMode(QAbstractItemView.ExtendedSelection)
+        self.tree.setSelectionBehavior(QAbstractItemView.SelectRows)
+        self.tree.setAlternatingRowColors(True)
+        self.tree.header().setSectionResizeMode(QHeaderView.ResizeToContents)
+        self.tree.header().setStretchLastSection(True)
+        self.tree.expandAll()
+        self.model.modelReset.connect(self.tree.expandAll)
+        self.tree.selectionModel().selectionChanged.connect(self._on_selection)
+        self._syncing = False
+
+        self.draw_button = QPushButton("Draw line")
+        self.draw_button.setCheckable(True)
+        self.draw_button.setToolTip("Drag on the photo to draw a new line of the chosen direction (L)")
+        self.draw_axis = QComboBox()
+        self.draw_axis.addItems(list(AXES))
+        self.draw_button.toggled.connect(lambda on: self.draw_toggled.emit(on, self.draw_axis.currentText()))
+        self.draw_axis.currentTextChanged.connect(
+            lambda a: self.draw_toggled.emit(self.draw_button.isChecked(), a))
+        top = QHBoxLayout()
+        top.addWidget(self.draw_button)
+        top.addWidget(QLabel("direction"))
+        top.addWidget(self.draw_axis)
+        top.addStretch(1)
+
+        actions = QHBoxLayout()
+        actions.addWidget(QLabel("Selection:"))
+        self.reassign_buttons = {}
+        for a in AXES:
+            b = QToolButton()
+            b.setText(f"→ {a}")
+            b.setToolTip(f"Assign the selected lines to direction {a}")
+            b.clicked.connect(lambda _=False, a=a: self._emit(self.reassign_requested, a))
+            actions.addWidget(b)
+            self.reassign_buttons[a] = b
+        self.outlier_button = QToolButton()
+        self.outlier_button.setText("Outlier")
+        self.outlier_button.setToolTip("Leave the selected lines out of the solve (kept, grey)")
+        self.outlier_button.clicked.connect(lambda: self._emit(self.outlier_requested))
+        self.delete_button = QToolButton()
+        self.delete_button.setText("Delete")
+        self.delete_button.setToolTip("Delete the selected lines (Del)")
+        self.delete_button.clicked.connect(lambda: self._emit(self.delete_requested))
+        actions.addWidget(self.outlier_button)
+        actions.addWidget(self.delete_button)
+        actions.addStretch(1)
+        QShortcut(QKeySequence.Delete, self.tree, activated=lambda: self._emit(self.delete_requested))
+
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(4, 4, 4, 4)
+        layout.addLayout(top)
+        layout.addWidget(self.tree, 1)
+        layout.addLayout(actions)
+        self._update_buttons()
+
+    def selected_refs(self) -> list[tuple[str, int]]:
+        rows = self.tree.selectionModel().selectedRows(0)
+        refs = [self.model.ref(i) for i in rows]
+        return sorted(r for r in refs if r is not None)
+
+    def _emit(self, signal, *extra) -> None:
+        refs = self.selected_refs()
+        if refs:
+            signal.emit(refs, *extra)
+
+    def _update_buttons(self) -> None:
+        refs = self.selected_refs()
+        for b in (*self.reassign_buttons.values(), self.outlier_button, self.delete_button):
+            b.setEnabled(bool(refs))
+        self.outlier_button.setEnabled(any(g != OUTLIER for g, _ in refs))
+
+    def _on_selection(self, *_):
+        self._update_buttons()
+        if not self._syncing:
+            self.selection_changed.emit(self.selected_refs())
+
+    def select(self, refs: list[tuple[str, int]]) -> None:
+        """Select ``refs`` without emitting selection_changed (the canvas picked them)."""
+        self._syncing = True
+        try:
+            sel = QItemSelection()
+            for g, i in refs:
+                idx = self.model.line_index(g, i)
+                if idx.isValid():
+                    sel.select(idx, self.model.line_index(g, i, len(COLUMNS) - 1))
+            self.tree.selectionModel().select(sel, QItemSelectionModel.ClearAndSelect)
+            if refs:
+                idx = self.model.line_index(*refs[0])
+                if idx.isValid():
+                    self.tree.scrollTo(idx)
+        finally:
+            self._syncing = False
+        self._update_buttons()

@@ -1,0 +1,649 @@
+"""The main window: canvas in the middle, dockable panels round it, menus, status bar.
+
+Every edit goes through the :class:`~sv3dvision.model.controller.Controller` as an
+undoable command; the controller notifies the window (plain callbacks), the window asks the
+:class:`~.background.BackgroundSolver` for a new solution and shows it when it arrives.
+Lines marked as outliers leave the project (the solve ignores them) and are kept in the
+session's outlier list so they stay visible in grey; the project file has no field for them.
+"""
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+from PySide6.QtCore import QByteArray, QSettings, Qt, QTimer
+from PySide6.QtGui import QAction, QImage, QKeySequence
+from PySide6.QtWidgets import (QDockWidget, QFileDialog, QLabel, QMainWindow, QMessageBox,
+                               QVBoxLayout, QWidget)
+
+from ..core import AXES
+from ..core.frames import undistort_pixels
+from ..io.image import ImageError
+from ..io.project import ProjectError, load_project, new_project, save_project
+from ..model import commands
+from ..model import line_edits
+from ..model.autolines import missing_axes
+from ..model.commands import ModelError
+from ..model.controller import Controller
+from ..model.project import camera_prior
+from ..resources import ResourceError
+from .auto_extract import AutoExtractor, AutoExtractPanel
+from .background import BackgroundSolver
+from .camera_panel import CameraPanel
+from .canvas import OUTLIER, ImageCanvas
+from .evidence_panel import EvidencePanel
+from .geometry_view import GeometryItem, GeometryPanel
+from .inspector import LineInspector
+
+APP_NAME = "sv3dvision"
+MAX_RECENT = 10
+IMAGE_FILTER = "Photos (*.jpg *.jpeg *.png *.tif *.tiff *.bmp *.webp)"
+PROJECT_FILTER = "Projects (*.json)"
+
+
+def qimage_from_bgr(bgr: np.ndarray) -> QImage:
+    """A QImage owning a copy of an (H, W, 3) uint8 BGR array."""
+    h, w = bgr.shape[:2]
+    bgr = np.ascontiguousarray(bgr)
+    return QImage(bgr.data, w, h, 3 * w, QImage.Format_BGR888).copy()
+
+
+def floor_point(camera, u: float, v: float) -> np.ndarray | None:
+    """World point (m) on the floor Z = 0 seen at distorted pixel (u, v), or None when the
+    camera position is unknown or the ray does not reach the floor (above the horizon)."""
+    if camera is None or camera.C is None:
+        return None
+    und = undistort_pixels(np.array([[u, v]], float), camera.f, camera.cx, camera.cy,
+                           camera.k1, camera.k2)[0]
+    ray = camera.R.T @ np.linalg.solve(camera.K, np.array([und[0], und[1], 1.0]))
+    C = np.asarray(camera.C, float)
+    if abs(ray[2]) < 1e-12:
+        return None
+    t = -C[2] / ray[2]
+    if not (t > 0 and math.isfinite(t)):
+        return None
+    return C + t * ray
+
+
+class MainWindow(QMainWindow):
+    """sv3dvision's window. ``settings`` defaults to the user's QSettings (tests pass one)."""
+
+    def __init__(self, settings: QSettings | None = None, *, auto_extract_on_open: bool = True):
+        super().__init__()
+        self.settings = settings if settings is not None else QSettings(APP_NAME, APP_NAME)
+        self.auto_extract_on_open = auto_extract_on_open
+        self.controller: Controller | None = None
+        self._unsubscribe = None
+        self.project_path: Path | None = None
+        self.image_file = None
+        self.load_warnings: list = []
+        self.session_outliers: list[tuple] = []
+        self.ask = self._ask_dialog  # tests replace it: returns "save", "discard" or "cancel"
+        self.show_error = self._error_dialog  # headless runs replace it (no modal dialog)
+        self.setWindowTitle(APP_NAME)
+        self.setAcceptDrops(True)
+        self.setDockOptions(QMainWindow.AnimatedDocks | QMainWindow.AllowTabbedDocks)
+
+        self.canvas = ImageCanvas()
+        self.geometry_item = GeometryItem()
+        self.canvas.scene().addItem(self.geometry_item)
+        self.banner = QLabel()
+        self.banner.setWordWrap(True)
+        self.banner.setStyleSheet("background: #7a2a1a; color: white; padding: 6px;")
+        self.banner.hide()
+        self.hint = QLabel("Open a photo or a project (Ctrl+O), or drop a file here.")
+        self.hint.setAlignment(Qt.AlignCenter)
+        self.hint.setStyleSheet("color: #bbb; font-size: 15px; background: #2d2d30;")
+        central = QWidget()
+        lay = QVBoxLayout(central)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.setSpacing(0)
+        lay.addWidget(self.banner)
+        lay.addWidget(self.hint, 1)
+        lay.addWidget(self.canvas, 1)
+        self.canvas.hide()
+        self.setCentralWidget(central)
+
+        self.inspector = LineInspector()
+        self.camera_panel = CameraPanel()
+        self.auto_panel = AutoExtractPanel()
+        self.geometry_panel = GeometryPanel()
+        self.evidence = EvidencePanel()
+        self.docks = {}
+        for key, title, widget, area in (
+                ("lines", "Vanishing lines", self.inspector, Qt.RightDockWidgetArea),
+                ("auto", "Auto-extract", self.auto_panel, Qt.RightDockWidgetArea),
+                ("geometry", "Geometry", self.geometry_panel, Qt.RightDockWidgetArea),
+                ("camera", "Camera", self.camera_panel, Qt.LeftDockWidgetArea),
+                ("evidence", "Evidence", self.evidence, Qt.LeftDockWidgetArea)):
+            dock = QDockWidget(title, self)
+            dock.setObjectName(f"dock_{key}")  # saveState needs names
+            dock.setWidget(widget)
+            self.addDockWidget(area, dock)
+            self.docks[key] = dock
+        self.tabifyDockWidget(self.docks["lines"], self.docks["auto"])
+        self.tabifyDockWidget(self.docks["auto"], self.docks["geometry"])
+        self.tabifyDockWidget(self.docks["camera"], self.docks["evidence"])
+        self.docks["lines"].raise_()
+        self.docks["camera"].raise_()
+        self.resizeDocks([self.docks["camera"], self.docks["lines"]], [330, 400], Qt.Horizontal)
+
+        self.solver = BackgroundSolver(self)
+        self.solver.busy_changed.connect(self._solver_busy)
+        self.extractor = AutoExtractor(self)
+        self._build_actions()
+        self._build_status_bar()
+        self._connect()
+        self._restore_settings()
+        self._update_title()
+        self._update_actions()
+
+    # --- construction --------------------------------------------------------------------
+    def _action(self, text, slot, shortcut=None, checkable=False, tip=None) -> QAction:
+        a = QAction(text, self)
+        if shortcut is not None:
+            a.setShortcuts(shortcut if isinstance(shortcut, list) else [QKeySequence(shortcut)])
+        a.setCheckable(checkable)
+        if tip:
+            a.setStatusTip(tip)
+        (a.toggled if checkable else a.triggered).connect(slot)
+        self.addAction(a)
+        return a
+
+    def _build_actions(self) -> None:
+        A = self._action
+        self.act_open = A("&Open…", self.open_dialog, QKeySequence.Open)
+        self.act_save = A("&Save", self.save, QKeySequence.Save)
+        self.act_save_as = A("Save &As…", self.save_as, QKeySequence("Ctrl+Shift+S"))
+        self.act_quit = A("&Quit", self.close, QKeySequence.Quit)
+        self.act_undo = A("&Undo", self.undo, QKeySequence("Ctrl+Z"))
+        self.act_redo = A("&Redo", self.redo, [QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")])
+        self.act_zoom_in = A("Zoom &in", lambda: self.canvas.zoom_by(1.25), [QKeySequence.ZoomIn, QKeySequence("Ctrl+=")])
+        self.act_zoom_out = A("Zoom &out", lambda: self.canvas.zoom_by(0.8), QKeySequence.ZoomOut)
+        self.act_fit = A("&Fit to window", self.canvas.fit, [QKeySequence("Ctrl+0"), QKeySequence("F")])
+        self.act_1to1 = A("&Actual pixels (1:1)", self.canvas.zoom_1to1, QKeySequence("Ctrl+1"))
+        self.act_loupe = A("&Loupe", self._toggle_loupe, QKeySequence("M"), checkable=True,
+                           tip="A magnifier for sub-pixel placement")
+        self.act_draw = A("&Draw line", self._set_draw_mode, QKeySequence("L"), checkable=True,
+                          tip="Drag on the photo to draw a new line of the chosen direction")
+        self.act_auto = A("&Auto-extract lines", self._auto_run_from_menu, QKeySequence("Ctrl+E"))
+        self.act_geometry = A("Show the &geometry", self._show_geometry, QKeySequence("Ctrl+G"), checkable=True)
+        menu = self.menuBar().addMenu("&File")
+        menu.addAction(self.act_open)
+        self.recent_menu = menu.addMenu("Open &Recent")
+        self.recent_menu.aboutToShow.connect(self._fill_recent)
+        menu.addSeparator()
+        menu.addAction(self.act_save)
+        menu.addAction(self.act_save_as)
+        menu.addSeparator()
+        menu.addAction(self.act_quit)
+        menu = self.menuBar().addMenu("&Edit")
+        menu.addAction(self.act_undo)
+        menu.addAction(self.act_redo)
+        menu = self.menuBar().addMenu("&View")
+        for a in (self.act_zoom_in, self.act_zoom_out, self.act_fit, self.act_1to1, self.act_loupe):
+            menu.addAction(a)
+        menu.addSeparator()
+        menu.addAction(self.act_geometry)
+        menu.addSeparator()
+        for dock in self.docks.values():
+            menu.addAction(dock.toggleViewAction())
+        menu = self.menuBar().addMenu("&Lines")
+        menu.addAction(self.act_draw)
+        menu.addAction(self.act_auto)
+        tb = self.addToolBar("Main")
+        tb.setObjectName("toolbar_main")
+        for a in (self.act_open, self.act_save, None, self.act_undo, self.act_redo, None,
+                  self.act_fit, self.act_1to1, self.act_loupe, None, self.act_draw, self.act_auto,
+                  self.act_geometry):
+            tb.addSeparator() if a is None else tb.addAction(a)
+
+    def _build_status_bar(self) -> None:
+        self.pos_label = QLabel("")
+        self.floor_label = QLabel("")
+        self.zoom_label = QLabel("")
+        self.solve_label = QLabel("")
+        for w in (self.pos_label, self.floor_label, self.zoom_label, self.solve_label):
+            self.statusBar().addPermanentWidget(w)
+
+    def _connect(self) -> None:
+        c = self.canvas
+        c.line_clicked.connect(self._canvas_clicked)
+        c.endpoint_dragged.connect(self._endpoint_dragged)
+        c.drag_finished.connect(self._drag_finished)
+        c.line_drawn.connect(self._line_drawn)
+        c.cursor_moved.connect(self._cursor_moved)
+        c.files_dropped.connect(lambda paths: self.open_path(paths[0]))
+        c.zoom_changed.connect(lambda s: self.zoom_label.setText(f"zoom {100 * s:.0f} %"))
+        i = self.inspector
+        i.selection_changed.connect(self.canvas.select)
+        i.reassign_requested.connect(self.reassign)
+        i.outlier_requested.connect(self.mark_outliers)
+        i.delete_requested.connect(self.delete_lines)
+        i.draw_toggled.connect(self._inspector_draw)
+        self.camera_panel.camera_change_requested.connect(self._camera_change)
+        self.auto_panel.run_requested.connect(self.run_auto_extract)
+        self.auto_panel.cancel_requested.connect(self.extractor.cancel)
+        self.extractor.finished.connect(self._auto_finished)
+        self.extractor.cancelled.connect(self.auto_panel.show_cancelled)
+        self.geometry_panel.shown_changed.connect(self.act_geometry.setChecked)
+        self.geometry_panel.step_changed.connect(self.geometry_item.set_step)
+        self.docks["geometry"].visibilityChanged.connect(lambda v: v and self._update_sphere())
+
+    # --- settings ------------------------------------------------------------------------
+    def _restore_settings(self) -> None:
+        geometry = self.settings.value("window/geometry")
+        if isinstance(geometry, QByteArray) and not geometry.isEmpty():
+            self.restoreGeometry(geometry)
+        else:
+            self.resize(1500, 920)
+        state = self.settings.value("window/state")
+        if isinstance(state, QByteArray) and not state.isEmpty():
+            self.restoreState(state)
+
+    def _save_settings(self) -> None:
+        self.settings.setValue("window/geometry", self.saveGeometry())
+        self.settings.setValue("window/state", self.saveState())
+        self.settings.sync()
+
+    def recent_files(self) -> list[str]:
+        value = self.settings.value("recent", [])
+        if isinstance(value, str):
+            value = [value]
+        return [str(v) for v in (value or [])]
+
+    def _add_recent(self, path: Path) -> None:
+        p = str(Path(path).resolve())
+        recent = [p] + [r for r in self.recent_files() if r != p]
+        self.settings.setValue("recent", recent[:MAX_RECENT])
+        self.settings.setValue("last_folder", str(Path(p).parent))
+
+    def _fill_recent(self) -> None:
+        self.recent_menu.clear()
+        recent = self.recent_files()
+        for r in recent:
+            a = self.recent_menu.addAction(r)
+            a.setEnabled(os.path.exists(r))
+            a.triggered.connect(lambda _=False, r=r: self.open_path(r))
+        if not recent:
+            self.recent_menu.addAction("(none)").setEnabled(False)
+
+    def last_folder(self) -> str:
+        return str(self.settings.value("last_folder", str(Path.home())))
+
+    # --- files ---------------------------------------------------------------------------
+    def open_dialog(self) -> None:
+        path, _ = QFileDialog.getOpenFileName(self, "Open a photo or a project", self.last_folder(),
+                                              f"{IMAGE_FILTER};;{PROJECT_FILTER};;All files (*)")
+        if path:
+            self.open_path(path)
+
+    def open_path(self, path) -> bool:
+        """Open a project (.json) or a photo. Asks before discarding unsaved changes."""
+        path = Path(path)
+        if not self.maybe_discard():
+            return False
+        image_file, warnings = None, []
+        try:
+            if path.suffix.lower() == ".json":
+                loaded = load_project(path)
+                project, image_file, warnings = loaded.project, loaded.image, list(loaded.warnings)
+                project_path = path.resolve()
+            else:
+                project, image_file = new_project(path)
+                project_path = None
+        except (ProjectError, ImageError, ResourceError, OSError) as err:
+            self.show_error(f"Cannot open {path.name}: {err}")
+            return False
+        self._set_document(project, image_file, project_path, warnings)
+        self._add_recent(path)
+        if (self.auto_extract_on_open and image_file is not None and missing_axes(project)):
+            self.run_auto_extract(self.auto_panel.params(), missing_axes(project))
+        return True
+
+    def _set_document(self, project, image_file, project_path, warnings) -> None:
+        if self._unsubscribe is not None:
+            self._unsubscribe()
+        self.extractor.cancel()
+        self.controller = Controller(project, auto_solve=False)
+        self._unsubscribe = self.controller.subscribe(self._on_change)
+        self.project_path = project_path
+        self.image_file = image_file
+        self.load_warnings = warnings
+        self.session_outliers = []
+        self.canvas.set_image(qimage_from_bgr(image_file.bgr()) if image_file is not None else None)
+        self.hint.setVisible(image_file is None)
+        self.canvas.setVisible(image_file is not None)
+        if image_file is None:
+            self.hint.setText("The photo of this project cannot be shown (see the warning above).")
+        self.banner.setText("\n".join("⚠ " + w.message for w in warnings))
+        self.banner.setVisible(bool(warnings))
+        self.evidence.show_image(image_file, project_path, warnings)
+        self.camera_panel.set_exif(image_file.exif if image_file else None, project.image.width or 0)
+        self._refresh_lines()
+        self._refresh_solution()
+        self.solver.set_controller(self.controller)
+        self._update_title()
+        self._update_actions()
+
+    def save(self) -> bool:
+        if self.controller is None:
+            return False
+        if self.project_path is None:
+            return self.save_as()
+        return self.save_to(self.project_path)
+
+    def save_as(self) -> bool:
+        if self.controller is None:
+            return False
+        image = Path(self.controller.project.image.path)
+        suggestion = (self.project_path or image.with_name(image.stem + ".project.json"))
+        path, _ = QFileDialog.getSaveFileName(self, "Save the project", str(suggestion), PROJECT_FILTER)
+        if not path:
+            return False
+        if not path.lower().endswith(".json"):
+            path += ".json"
+        return self.save_to(Path(path))
+
+    def save_to(self, path: Path) -> bool:
+        """Write the project atomically to ``path`` (never over the photo)."""
+        path = Path(path)
+        image = Path(self.controller.project.image.path)
+        if image.exists() and path.exists() and path.resolve() == image.resolve():
+            self.show_error("Refusing to write the project over the photo.")
+            return False
+        try:
+            save_project(self.controller.project, path)
+        except (OSError, ValueError) as err:
+            self.show_error(f"Cannot save {path}: {err}")
+            return False
+        self.project_path = path.resolve()
+        self.controller.mark_saved()
+        self.evidence.show_image(self.image_file, self.project_path, self.load_warnings)
+        self._add_recent(path)
+        self._update_title()
+        self.statusBar().showMessage(f"Saved {path}", 4000)
+        return True
+
+    def _error_dialog(self, message: str) -> None:
+        QMessageBox.critical(self, APP_NAME, message)
+
+    def _ask_dialog(self) -> str:
+        box = QMessageBox(QMessageBox.Warning, APP_NAME, "The project has unsaved changes.",
+                          QMessageBox.Save | QMessageBox.Discard | QMessageBox.Cancel, self)
+        box.setInformativeText("Save them before closing it?")
+        answer = box.exec()
+        return {QMessageBox.Save: "save", QMessageBox.Discard: "discard"}.get(answer, "cancel")
+
+    def maybe_discard(self) -> bool:
+        """True when the current project may be closed (saved, discarded or clean)."""
+        if self.controller is None or not self.controller.dirty:
+            return True
+        answer = self.ask()
+        if answer == "save":
+            return self.save()
+        return answer == "discard"
+
+    def closeEvent(self, event) -> None:
+        if not self.maybe_discard():
+            event.ignore()
+            return
+        self._save_settings()
+        self.shutdown()
+        event.accept()
+
+    def shutdown(self) -> None:
+        """Stop the worker threads (the window is closing)."""
+        if self._unsubscribe is not None:
+            self._unsubscribe()
+            self._unsubscribe = None
+        self.extractor.shutdown()
+        self.solver.shutdown()
+
+    def dragEnterEvent(self, event) -> None:
+        if event.mimeData().hasUrls():
+            event.acceptProposedAction()
+
+    def dropEvent(self, event) -> None:
+        paths = [u.toLocalFile() for u in event.mimeData().urls() if u.isLocalFile()]
+        if paths:
+            self.open_path(paths[0])
+
+    # --- model notifications -------------------------------------------------------------
+    def _on_change(self, controller, change) -> None:
+        if change.kind in ("project", "edit", "undo", "redo"):
+            self._refresh_lines()
+            self.canvas.set_solution(controller.solution, controller.project)
+            self.solver.request()
+            self._update_actions()
+            if change.kind in ("undo", "redo"):
+                self.statusBar().showMessage(f"{change.kind.capitalize()}: {change.label}", 3000)
+        elif change.kind == "solved":
+            self._refresh_solution()
+        self._update_title()
+
+    def current_lines(self) -> dict[str, list]:
+        p = self.controller.project
+        return {a: list(p.vanishing_lines.get(a, [])) for a in AXES}
+
+    def shown_outliers(self) -> list[tuple]:
+        """Session outliers not back in the project (an undo may have restored them)."""
+        present = {tuple(s) for segs in self.current_lines().values() for s in segs}
+        seen, out = set(), []
+        for s in self.session_outliers:
+            if s not in present and s not in seen:
+                seen.add(s)
+                out.append(s)
+        return out
+
+    def _rejected(self) -> tuple[dict, dict]:
+        """Residuals and rejected flags per axis from the current solution (when they match
+        the lines shown)."""
+        sol = self.controller.solution if self.controller else None
+        residuals, rejected = {}, {}
+        if sol is not None:
+            lines = self.controller.project.vanishing_lines
+            for a, vp in sol.vanishing_points.items():
+                if len(vp.residuals_px) == len(lines.get(a, ())):
+                    residuals[a] = np.asarray(vp.residuals_px, float)
+                    rejected[a] = ~np.asarray(vp.inliers, bool)
+        return residuals, rejected
+
+    def _refresh_lines(self) -> None:
+        if self.controller is None:
+            return
+        lines = self.current_lines()
+        outliers = self.shown_outliers()
+        residuals, rejected = self._rejected()
+        self.canvas.set_lines(lines, outliers, rejected)
+        group_lines = dict(lines)
+        group_lines[OUTLIER] = outliers
+        self.inspector.model.set_lines(group_lines)
+        self.inspector.model.set_residuals(residuals, rejected)
+        self.inspector.select(self.canvas.selected)
+
+    def _refresh_solution(self) -> None:
+        c = self.controller
+        if c is None:
+            return
+        sol = c.solution
+        residuals, rejected = self._rejected()
+        self.canvas.set_lines(self.current_lines(), self.shown_outliers(), rejected)
+        self.inspector.model.set_residuals(residuals, rejected)
+        self.canvas.set_solution(sol, c.project)
+        self.camera_panel.update_from(c.project, sol, c.input_problems)
+        self.geometry_item.set_content(sol, self.current_lines(), self.canvas.image_rect)
+        self.geometry_panel.set_caption(sol)
+        if self.docks["geometry"].isVisible():
+            self._update_sphere()
+
+    def _update_sphere(self) -> None:
+        c = self.controller
+        if c is None:
+            return
+        img = c.project.image
+        self.geometry_panel.sphere.set_content(c.solution, self.current_lines(), self.shown_outliers(),
+                                               img.width or 0, img.height or 0)
+
+    def _update_title(self) -> None:
+        if self.controller is None:
+            self.setWindowTitle(APP_NAME)
+            self.setWindowModified(False)
+            return
+        name = self.project_path.name if self.project_path else Path(self.controller.project.image.path).name
+        self.setWindowTitle(f"{name}[*] — {APP_NAME}")
+        self.setWindowModified(self.controller.dirty)
+
+    def _update_actions(self) -> None:
+        c = self.controller
+        has = c is not None
+        for a in (self.act_save, self.act_save_as, self.act_auto, self.act_draw):
+            a.setEnabled(has)
+        self.act_undo.setEnabled(has and c.stack.can_undo())
+        self.act_redo.setEnabled(has and c.stack.can_redo())
+        self.act_undo.setText(f"&Undo {c.stack.undo_label()}" if has and c.stack.can_undo() else "&Undo")
+        self.act_redo.setText(f"&Redo {c.stack.redo_label()}" if has and c.stack.can_redo() else "&Redo")
+
+    def _solver_busy(self, busy: bool) -> None:
+        if busy:
+            self.solve_label.setText("solving…")
+        else:
+            d = self.solver.last_duration_s
+            self.solve_label.setText(f"solved in {1000 * d:.0f} ms" if d is not None else "")
+
+    # --- edits ---------------------------------------------------------------------------
+    def apply(self, command) -> bool:
+        """Push ``command``; a refused edit is shown in the status bar, nothing changes."""
+        if self.controller is None:
+            return False
+        try:
+            self.controller.apply(command)
+        except ModelError as err:
+            self.statusBar().showMessage(f"Not done: {err}", 6000)
+            return False
+        return True
+
+    def undo(self) -> None:
+        if self.controller is not None:
+            self.controller.undo()
+
+    def redo(self) -> None:
+        if self.controller is not None:
+            self.controller.redo()
+
+    def _split(self, refs):
+        in_project = [(g, i) for g, i in refs if g in AXES]
+        outliers = [self.canvas.segment(g, i) for g, i in refs if g == OUTLIER]
+        return in_project, [tuple(float(x) for x in s) for s in outliers]
+
+    def reassign(self, refs, axis: str) -> None:
+        in_project, outliers = self._split(refs)
+        n_before = len(self.controller.project.vanishing_lines.get(axis, []))
+        moving = [r for r in in_project if r[0] != axis]
+        if moving:
+            self.apply(line_edits.reassign_lines(moving, axis))
+        if outliers:
+            self.apply(line_edits.add_lines(axis, outliers, f"Use {len(outliers)} outlier line(s) as {axis}"))
+        n_after = len(self.controller.project.vanishing_lines.get(axis, []))
+        keep = [r for r in in_project if r[0] == axis]
+        self.select(keep + [(axis, i) for i in range(n_before, n_after)])
+
+    def mark_outliers(self, refs) -> None:
+        in_project, _ = self._split(refs)
+        if not in_project:
+            return
+        segs = [tuple(self.canvas.segment(g, i).tolist()) for g, i in in_project]
+        n = len(segs)
+        self.session_outliers.extend(segs)
+        if not self.apply(line_edits.remove_lines(in_project, f"Mark {n} line{'s' if n > 1 else ''} as outlier")):
+            del self.session_outliers[-n:]
+        self.select([])
+
+    def delete_lines(self, refs) -> None:
+        in_project, outliers = self._split(refs)
+        if outliers:  # outliers live in the session only; forgetting them is not an edit
+            drop = set(outliers)
+            self.session_outliers = [s for s in self.session_outliers if s not in drop]
+        if in_project:
+            self.apply(line_edits.remove_lines(in_project))
+        elif outliers:
+            self._refresh_lines()
+        self.select([])
+
+    def select(self, refs) -> None:
+        self.canvas.select(refs)
+        self.inspector.select(self.canvas.selected)
+
+    def _canvas_clicked(self, group: str, index: int) -> None:
+        self.select([(group, index)] if group else [])
+
+    def _endpoint_dragged(self, axis, index, segment, gesture) -> None:
+        self.apply(commands.move_line(axis, index, segment, gesture=gesture))
+
+    def _drag_finished(self) -> None:
+        if self.controller is not None:
+            self.controller.end_gesture()
+
+    def _line_drawn(self, axis: str, segment) -> None:
+        if self.apply(commands.add_line(axis, segment)):
+            self.select([(axis, len(self.controller.project.vanishing_lines[axis]) - 1)])
+
+    def _camera_change(self, changes: dict) -> None:
+        self.apply(commands.set_camera(**changes))
+
+    def _cursor_moved(self, u: float, v: float) -> None:
+        self.pos_label.setText(f"u {u:.1f}  v {v:.1f} px")
+        sol = self.controller.solution if self.controller else None
+        X = floor_point(sol.camera if sol is not None else None, u, v)
+        self.floor_label.setText("" if X is None else f"floor X {X[0]:.3f}  Y {X[1]:.3f} m")
+
+    def _toggle_loupe(self, on: bool) -> None:
+        self.canvas.loupe.setVisible(on)
+
+    def _set_draw_mode(self, on: bool) -> None:
+        self.canvas.draw_mode = on
+        self.canvas.draw_axis = self.inspector.draw_axis.currentText()
+        self.inspector.draw_button.blockSignals(True)
+        self.inspector.draw_button.setChecked(on)
+        self.inspector.draw_button.blockSignals(False)
+        self.canvas.viewport().setCursor(Qt.CrossCursor if on else Qt.ArrowCursor)
+
+    def _inspector_draw(self, on: bool, axis: str) -> None:
+        self.canvas.draw_axis = axis
+        if self.act_draw.isChecked() != on:
+            self.act_draw.setChecked(on)
+
+    def _show_geometry(self, on: bool) -> None:
+        self.geometry_item.setVisible(on)
+        self.geometry_panel.show_box.blockSignals(True)
+        self.geometry_panel.show_box.setChecked(on)
+        self.geometry_panel.show_box.blockSignals(False)
+        if on:
+            self.docks["geometry"].show()
+            self.docks["geometry"].raise_()
+
+    # --- automatic lines -----------------------------------------------------------------
+    def _auto_run_from_menu(self) -> None:
+        self.docks["auto"].show()
+        self.docks["auto"].raise_()
+        self.auto_panel._run()
+
+    def run_auto_extract(self, params, axes) -> None:
+        if self.controller is None or self.image_file is None:
+            return
+        self._auto_axes = list(axes)
+        self.auto_panel.set_running(True)
+        self.extractor.start(self.image_file, camera_prior(self.controller.project), params)
+
+    def _auto_finished(self, result) -> None:
+        self.auto_panel.show_result(result)
+        if isinstance(result, Exception) or self.controller is None or not result.ok:
+            return
+        labels = np.asarray(result.labels, dtype=object)
+        segs = np.asarray(result.segments, float).reshape(-1, 4)
+        mini = np.asarray(result.is_mini, bool) if len(result.is_mini) == len(segs) else np.zeros(len(segs), bool)
+        if self.apply(line_edits.use_auto_lines(result, self._auto_axes)):
+            self.session_outliers.extend(tuple(float(x) for x in s) for s in segs[(labels == "outlier") & ~mini])
+            self._refresh_lines()

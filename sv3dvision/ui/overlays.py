@@ -1,0 +1,335 @@
+"""Graphics items drawn over the photo on the canvas (scene units = image pixels).
+
+Pixel convention (sv3dvision.core): pixel (i, j) has its centre at (i, j), so the photo
+covers ``[-0.5, W-0.5] x [-0.5, H-0.5]`` in the scene. Lines use cosmetic pens (a width in
+screen pixels whatever the zoom); markers and labels are drawn in device pixels by mapping
+their anchor through the painter's transform, so they keep their size when zooming.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from PySide6.QtCore import QPointF, QRectF, Qt
+from PySide6.QtGui import QBrush, QColor, QFont, QPainter, QPainterPath, QPen, QPolygonF
+from PySide6.QtWidgets import QGraphicsItem
+
+from ..core.frames import distort_pixels
+from .formatting import is_number, with_sigma
+
+AXIS_COLORS = {"X": QColor(235, 50, 45), "Y": QColor(40, 200, 70), "Z": QColor(60, 120, 255)}
+OUTLIER_COLOR = QColor(160, 160, 160)
+SELECTION_COLOR = QColor(255, 230, 0)
+POINT_COLOR = QColor(255, 255, 255)
+CHI2_2DOF_95 = 5.991464547107979  # 95 % quantile of chi-square with 2 dof: the VP ellipse
+
+
+def cosmetic_pen(color: QColor, width: float = 1.5, style=Qt.SolidLine) -> QPen:
+    pen = QPen(color, width, style)
+    pen.setCosmetic(True)
+    return pen
+
+
+def view_scale(painter: QPainter) -> float:
+    """Device pixels per scene unit of the painter's current transform."""
+    t = painter.worldTransform()
+    return math.hypot(t.m11(), t.m12()) or 1.0
+
+
+def draw_label(painter: QPainter, anchor: QPointF, text: str, color: QColor,
+               offset=(8, -8), background=QColor(0, 0, 0, 170)) -> None:
+    """Text at ``anchor`` (scene) + ``offset`` (device px), on a dark box for legibility."""
+    device = painter.worldTransform().map(anchor)
+    painter.save()
+    painter.resetTransform()
+    fm = painter.fontMetrics()
+    rect = fm.boundingRect(text).adjusted(-3, -1, 3, 1)
+    rect.moveBottomLeft((device + QPointF(*offset)).toPoint())
+    painter.setPen(Qt.NoPen)
+    painter.setBrush(background)
+    painter.drawRoundedRect(rect, 3, 3)
+    painter.setPen(color)
+    painter.drawText(rect, Qt.AlignCenter, text)
+    painter.restore()
+
+
+class SegmentLayer(QGraphicsItem):
+    """Many segments as ONE cached QPainterPath stroked with a cosmetic pen.
+
+    Thousands of QGraphicsLineItems would cost a scene-index update each; one path is built
+    once per change (~1 µs per segment) and drawn in a single call.
+    """
+
+    def __init__(self, color: QColor, width: float = 1.5, z: float = 1.0):
+        super().__init__()
+        self._pen = cosmetic_pen(color, width)
+        self._path = QPainterPath()
+        self._rect = QRectF()
+        self.segments = np.zeros((0, 4))
+        self.setZValue(z)
+        self.setFlag(QGraphicsItem.ItemUsesExtendedStyleOption, False)
+
+    def set_segments(self, segments: np.ndarray) -> None:
+        """segments : (N, 4) ``(u1, v1, u2, v2)`` scene px."""
+        segments = np.asarray(segments, float).reshape(-1, 4)
+        self.prepareGeometryChange()
+        path = QPainterPath()
+        move, line = path.moveTo, path.lineTo
+        for u1, v1, u2, v2 in segments.tolist():
+            move(u1, v1)
+            line(u2, v2)
+        self.segments = segments
+        self._path = path
+        if len(segments):
+            lo = segments.reshape(-1, 2).min(axis=0)
+            hi = segments.reshape(-1, 2).max(axis=0)
+            m = 0.02 * float(np.hypot(*(hi - lo))) + 20.0  # room for the pen at any zoom
+            self._rect = QRectF(lo[0] - m, lo[1] - m, hi[0] - lo[0] + 2 * m, hi[1] - lo[1] + 2 * m)
+        else:
+            self._rect = QRectF()
+        self.update()
+
+    def boundingRect(self) -> QRectF:
+        return self._rect
+
+    def paint(self, painter: QPainter, option, widget=None) -> None:
+        painter.setPen(self._pen)
+        painter.setBrush(Qt.NoBrush)
+        painter.drawPath(self._path)
+
+
+class SelectionItem(QGraphicsItem):
+    """The selected line(s), highlighted, with square handles on the endpoints of the
+    one that can be dragged."""
+
+    HANDLE = 5.0  # half-size of a handle, device px
+
+    def __init__(self):
+        super().__init__()
+        self.setZValue(10)
+        self.segments = np.zeros((0, 4))
+        self.handles = False
+        self._rect = QRectF()
+
+    def set_segments(self, segments: np.ndarray, handles: bool) -> None:
+        self.prepareGeometryChange()
+        self.segments = np.asarray(segments, float).reshape(-1, 4)
+        self.handles = handles
+        if len(self.segments):
+            pts = self.segments.reshape(-1, 2)
+            lo, hi = pts.min(axis=0), pts.max(axis=0)
+            m = 60.0  # handles are device-sized; this covers them down to 1/6 zoom
+            self._rect = QRectF(lo[0] - m, lo[1] - m, hi[0] - lo[0] + 2 * m, hi[1] - lo[1] + 2 * m)
+        else:
+            self._rect = QRectF()
+        self.update()
+
+    def boundingRect(self) -> QRectF:
+        return self._rect
+
+    def paint(self, painter: QPainter, option, widget=None) -> None:
+        if not len(self.segments):
+            return
+        painter.setRenderHint(QPainter.Antialiasing, True)
+        halo = cosmetic_pen(QColor(0, 0, 0, 200), 5.0)
+        pen = cosmetic_pen(SELECTION_COLOR, 2.5)
+        for pen_ in (halo, pen):
+            painter.setPen(pen_)
+            for u1, v1, u2, v2 in self.segments.tolist():
+                painter.drawLine(QPointF(u1, v1), QPointF(u2, v2))
+        if self.handles and len(self.segments) == 1:
+            u1, v1, u2, v2 = self.segments[0]
+            s = self.HANDLE / view_scale(painter)
+            painter.setPen(cosmetic_pen(QColor(0, 0, 0), 1.5))
+            painter.setBrush(SELECTION_COLOR)
+            for u, v in ((u1, v1), (u2, v2)):
+                painter.drawRect(QRectF(u - s, v - s, 2 * s, 2 * s))
+
+
+def _ellipse_axes(cov: np.ndarray) -> tuple[float, float, float] | None:
+    """(semi-major, semi-minor, angle deg) of the 95 % ellipse of a 2x2 covariance."""
+    cov = np.asarray(cov, float)
+    if cov.shape != (2, 2) or not np.all(np.isfinite(cov)):
+        return None
+    w, V = np.linalg.eigh(0.5 * (cov + cov.T))
+    w = np.clip(w, 0.0, None)
+    a, b = math.sqrt(CHI2_2DOF_95 * w[1]), math.sqrt(CHI2_2DOF_95 * w[0])
+    angle = math.degrees(math.atan2(V[1, 1], V[0, 1]))
+    return a, b, angle
+
+
+def border_point(rect: QRectF, origin: np.ndarray, direction: np.ndarray) -> np.ndarray | None:
+    """Where the ray ``origin + t direction`` (t > 0) leaves ``rect``."""
+    d = np.asarray(direction, float)
+    if not np.all(np.isfinite(d)) or np.hypot(*d) == 0:
+        return None
+    ts = []
+    for lo, hi, o, di in ((rect.left(), rect.right(), origin[0], d[0]),
+                          (rect.top(), rect.bottom(), origin[1], d[1])):
+        if di > 0:
+            ts.append((hi - o) / di)
+        elif di < 0:
+            ts.append((lo - o) / di)
+    return origin + min(ts) * d if ts else None
+
+
+class AnnotationItem(QGraphicsItem):
+    """VPs (marker, 95 % ellipse, border arrow when off the image), horizon, points and
+    measurements with their labels, from the latest Solution."""
+
+    def __init__(self):
+        super().__init__()
+        self.setZValue(5)
+        self.image_rect = QRectF()
+        self.vps: dict = {}          # axis -> VanishingPoint
+        self.horizon_px: np.ndarray | None = None  # (M, 2) distorted px polyline
+        self.points: dict = {}       # name -> (u, v)
+        self.measurements: list = []  # (label, [(u, v), ...], closed)
+        self.show_vps = True
+        self.show_horizon = True
+        self.show_points = True
+        self._rect = QRectF()
+
+    def set_image_rect(self, rect: QRectF) -> None:
+        self.prepareGeometryChange()
+        self.image_rect = QRectF(rect)
+        self._rect = rect.adjusted(-rect.width(), -rect.height(), rect.width(), rect.height())
+        self.update()
+
+    def set_content(self, solution, project) -> None:
+        self.vps = dict(solution.vanishing_points) if solution is not None else {}
+        self.horizon_px = horizon_polyline(solution, self.image_rect)
+        self.points = {n: p.xy for n, p in project.points.items()} if project is not None else {}
+        self.measurements = []
+        if project is not None:
+            results = {m.id: m for m in solution.measurements} if solution is not None else {}
+            for m in project.measurements:
+                xy = [project.points[n].xy for n in m.points if n in project.points]
+                r = results.get(m.id)
+                value = with_sigma(r.value, r.sigma, 3 if r.unit != "deg" else 1,
+                                   r.unit) if r is not None else "—"
+                self.measurements.append((f"{m.id}: {value}", xy, m.kind == "area"))
+        self.update()
+
+    def boundingRect(self) -> QRectF:
+        return self._rect
+
+    def paint(self, painter: QPainter, option, widget=None) -> None:
+        painter.setRenderHint(QPainter.Antialiasing, True)
+        font = QFont(painter.font())
+        font.setPointSizeF(9)
+        painter.setFont(font)
+        if self.show_horizon and self.horizon_px is not None:
+            painter.setPen(cosmetic_pen(QColor(255, 170, 0), 2.0, Qt.DashLine))
+            painter.drawPolyline(QPolygonF([QPointF(u, v) for u, v in self.horizon_px]))
+            u, v = self.horizon_px[len(self.horizon_px) // 8]
+            draw_label(painter, QPointF(u, v), "horizon", QColor(255, 170, 0))
+        if self.show_points:
+            self._paint_measurements(painter)
+        if self.show_vps:
+            for axis, vp in self.vps.items():
+                self._paint_vp(painter, axis, vp)
+
+    def _paint_measurements(self, painter: QPainter) -> None:
+        s = 1.0 / view_scale(painter)
+        painter.setPen(cosmetic_pen(QColor(255, 255, 255, 220), 1.5))
+        for label, xy, closed in self.measurements:
+            if len(xy) < 2:
+                continue
+            poly = QPolygonF([QPointF(u, v) for u, v in xy])
+            painter.setBrush(Qt.NoBrush)
+            if closed:
+                painter.drawPolygon(poly)
+            else:
+                painter.drawPolyline(poly)
+            c = np.mean(np.asarray(xy, float), axis=0)
+            draw_label(painter, QPointF(*c), label, QColor(255, 255, 255), offset=(6, 6))
+        painter.setBrush(QColor(255, 255, 255, 60))
+        for name, (u, v) in self.points.items():
+            painter.setPen(cosmetic_pen(QColor(0, 0, 0), 3.0))
+            painter.drawEllipse(QPointF(u, v), 4 * s, 4 * s)
+            painter.setPen(cosmetic_pen(POINT_COLOR, 1.5))
+            painter.drawEllipse(QPointF(u, v), 4 * s, 4 * s)
+        for name, (u, v) in self.points.items():
+            draw_label(painter, QPointF(u, v), name, QColor(230, 230, 230),
+                       offset=(6, -4), background=QColor(0, 0, 0, 110))
+
+    def _paint_vp(self, painter: QPainter, axis: str, vp) -> None:
+        color = AXIS_COLORS.get(axis, OUTLIER_COLOR)
+        s = 1.0 / view_scale(painter)
+        xy = vp.xy
+        rect = self.image_rect
+        centre = np.array([rect.center().x(), rect.center().y()])
+        if xy is not None and np.all(np.isfinite(xy)):
+            ell = _ellipse_axes(vp.cov_xy) if vp.cov_xy is not None else None
+            if ell is not None and max(ell[0], ell[1]) < 1e7:
+                a, b, angle = ell
+                painter.save()
+                painter.translate(QPointF(*xy))
+                painter.rotate(angle)
+                painter.setPen(cosmetic_pen(color, 1.5))
+                painter.setBrush(QColor(color.red(), color.green(), color.blue(), 50))
+                painter.drawEllipse(QPointF(0, 0), max(a, 0.5 * s), max(b, 0.5 * s))
+                painter.restore()
+            p = QPointF(*xy)
+            painter.setPen(cosmetic_pen(color, 2.0))
+            r = 7 * s
+            painter.drawLine(p - QPointF(r, 0), p + QPointF(r, 0))
+            painter.drawLine(p - QPointF(0, r), p + QPointF(0, r))
+            draw_label(painter, p, f"VP {axis}", color)
+            if rect.contains(p):
+                return
+            direction = np.asarray(xy) - centre
+            text = f"VP {axis} off image ({xy[0]:.0f}, {xy[1]:.0f})"
+        else:
+            direction = np.asarray(vp.h[:2], float)
+            # at infinity the VP is a direction; point the arrow the way the lines converge
+            text = f"VP {axis} at infinity"
+        inner = rect.adjusted(12 * s, 12 * s, -12 * s, -12 * s)
+        tip = border_point(inner, centre, direction)
+        if tip is None:
+            return
+        d = direction / np.hypot(*direction)
+        n = np.array([-d[1], d[0]])
+        L, W = 26 * s, 9 * s
+        base = tip - L * d
+        head = QPolygonF([QPointF(*tip), QPointF(*(base + 0.45 * L * d + W * n)),
+                          QPointF(*(base + 0.45 * L * d - W * n))])
+        painter.setPen(cosmetic_pen(QColor(0, 0, 0), 1.0))
+        painter.setBrush(color)
+        painter.drawPolygon(head)
+        painter.setPen(cosmetic_pen(color, 3.0))
+        painter.drawLine(QPointF(*base), QPointF(*(base + 0.5 * L * d)))
+        draw_label(painter, QPointF(*base), text, color,
+                   offset=(-150 if d[0] > 0.3 else 8, 18 if d[1] < -0.3 else -8))
+
+
+def horizon_polyline(solution, rect: QRectF, samples: int = 65) -> np.ndarray | None:
+    """The horizon across the photo in *distorted* pixels (a curve when k1, k2 != 0), or None.
+
+    ``camera.horizon`` is a line of the undistorted image; it is clipped to the photo,
+    sampled, and each sample distorted with k1, k2 so it lies on the photo's horizon."""
+    if solution is None or solution.camera is None or rect.isEmpty():
+        return None
+    cam = solution.camera
+    a, b, c = (float(x) for x in cam.horizon)
+    if not all(map(is_number, (a, b, c))):
+        return None
+    x0, x1, y0, y1 = rect.left(), rect.right(), rect.top(), rect.bottom()
+    pts = []
+    if abs(b) > 1e-12:
+        for x in (x0, x1):
+            pts.append((x, -(a * x + c) / b))
+    if abs(a) > 1e-12:
+        for y in (y0, y1):
+            pts.append((-(b * y + c) / a, y))
+    eps = 1e-6 * (rect.width() + rect.height())
+    inside = [p for p in pts if x0 - eps <= p[0] <= x1 + eps and y0 - eps <= p[1] <= y1 + eps]
+    if len(inside) < 2:
+        return None
+    p, q = np.asarray(inside[0]), np.asarray(max(inside, key=lambda r: np.hypot(*(np.asarray(r) - inside[0]))))
+    t = np.linspace(0.0, 1.0, samples)[:, None]
+    und = p + t * (q - p)
+    if cam.k1 or cam.k2:
+        und = distort_pixels(und, cam.f, cam.cx, cam.cy, cam.k1, cam.k2)
+    return und if np.all(np.isfinite(und)) else None
