@@ -61,7 +61,7 @@ def test_wireframe_mode_has_no_texture_and_no_filled_polygons(solved):
     for name, data, kwargs in items:
         assert "texture" not in kwargs, name
         if name.startswith(("measurement:", "face:", "camera")):
-            assert data.n_polys == 0, name
+            assert data.GetNumberOfPolys() == 0, name
 
 
 def test_highlighted_measurement_is_drawn_in_the_highlight_colour(solved):
