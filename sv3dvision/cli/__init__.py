@@ -19,7 +19,7 @@ import sys
 from ..version import program_version
 from .common import EXIT_INPUT, CommandError, error
 
-COMMANDS = ("measure", "analyze")
+COMMANDS = ("measure", "analyze", "gui")
 
 EPILOG = """exit codes: 0 success; 1 the solve reported errors (the JSON still says why);
 2 unusable input (bad project file, unreadable image, bad arguments)."""
