@@ -10,7 +10,16 @@ Figures exactly as defined in the database's README (../shared/data/yud/README.m
   (area under the cumulative error curve up to 3/5/10 deg, %). A missing VP counts as 90 deg;
 * horizon error: max vertical distance at x = 0 and x = W between estimated and true horizon
   (``h = K^-T d_vertical``, true K and direction) over H; AUC of its cumulative curve to 0.25;
-* time per image (median over runs of analyze_image, image already loaded).
+* time per image (median over runs of analyze_image, image already loaded), wall and CPU
+  (process time: the machine is shared).
+
+``--oracle`` instead measures what is reachable: YUD's hand-labelled segments
+(``NAMELinesAndVP.mat``, 1-based -> 0-based) per ground-truth group through our estimator
+``vanishing_point_from_segments``; the horizon from the estimated vertical VP with the TRUE K
+(``K^-T K^-1 v_z``) and with the K self-calibrated from those VPs; and two checks of the ground
+truth itself (its orthogonalised frame; the line through its two horizontal VPs). It also
+checks that the ground truth is the *unweighted algebraic* fit (smallest eigenvector of the
+sum of n n^T, n the unit calibrated normals K^T l) of those segments.
 """
 from __future__ import annotations
 
@@ -58,11 +67,89 @@ def horizon_error(h_est, h_true, W, H):
     return max(abs(y_at(h_est, x) - y_at(h_true, x)) for x in (0.0, float(W))) / H
 
 
+def load_gt(root, name):
+    """Ground-truth unit directions (3, 3) in the y-down camera frame (columns; vertical = 1)."""
+    gt = sio.loadmat(os.path.join(root, name, name + "GroundTruthVP_CamParams.mat"))["vp"]
+    D = np.diag([1.0, -1.0, 1.0]) @ gt  # y-up -> y-down camera frame
+    return D / np.linalg.norm(D, axis=0)
+
+
+def oracle(root, names):
+    from sv3dvision.core.calibration import calibrate
+    from sv3dvision.core.scene import CameraPrior
+    from sv3dvision.core.vanishing import vanishing_point_from_segments
+    K = true_camera(root)
+    Ki = np.linalg.inv(K)
+    keys = ("true_K", "self_K", "self_K_R", "xy_line", "gt_orthogonal", "gt_xy_line")
+    he = {k: [] for k in keys}
+    vp_err, alg_err, fe = [], [], []
+    for n in names:
+        m = sio.loadmat(os.path.join(root, n, n + "LinesAndVP.mat"))
+        L = m["lines"] - 1.0  # Matlab 1-based -> 0-based pixel centres
+        segs = np.column_stack([L[0::2], L[1::2]])
+        grp = m["vp_association"].ravel()
+        D = load_gt(root, n)
+        go = sio.loadmat(os.path.join(root, n, n + "GroundTruthVP_Orthogonal_CamParams.mat"))["vp_orthogonal"]
+        Do = np.diag([1.0, -1.0, 1.0]) @ go
+        ht = Ki.T @ D[:, 1]
+        vps = {}
+        for g in (1, 2, 3):
+            sel = grp == g
+            if sel.sum() < 2:
+                continue
+            vps[g] = vanishing_point_from_segments(segs[sel], 640, 480, weighting="length", robust=True, sigma_px=1.0)
+            d = unit3(Ki @ vps[g].h)
+            vp_err.append(np.degrees(np.arccos(min(1.0, abs(d @ D[:, g - 1])))))
+            p1 = np.column_stack([segs[sel, :2], np.ones(sel.sum())])
+            p2 = np.column_stack([segs[sel, 2:], np.ones(sel.sum())])
+            nrm = (K.T @ np.cross(p1, p2).T).T
+            nrm /= np.linalg.norm(nrm, axis=1)[:, None]
+            d_alg = np.linalg.eigh(nrm.T @ nrm)[1][:, 0]
+            alg_err.append(np.degrees(np.arccos(min(1.0, abs(d_alg @ D[:, g - 1])))))
+        vz = vps[2].h if 2 in vps else None
+        he["true_K"].append(horizon_error(None if vz is None else Ki.T @ Ki @ vz, ht, 640, 480))
+        he["xy_line"].append(horizon_error(np.cross(vps[1].h, vps[3].h) if 1 in vps and 3 in vps else None,
+                                           ht, 640, 480))
+        he["gt_orthogonal"].append(horizon_error(Ki.T @ Do[:, 1], ht, 640, 480))
+        he["gt_xy_line"].append(horizon_error(np.cross(K @ D[:, 0], K @ D[:, 2]), ht, 640, 480))
+        cal = calibrate({ax: vps[g] for ax, g in (("X", 1), ("Z", 2), ("Y", 3)) if g in vps}, 640, 480,
+                        CameraPrior())
+        if hasattr(cal, "K") and vz is not None:
+            Kei = np.linalg.inv(cal.K)
+            he["self_K"].append(horizon_error(Kei.T @ Kei @ vz, ht, 640, 480))
+            he["self_K_R"].append(horizon_error(Kei.T @ cal.R[:, 2], ht, 640, 480))
+            fe.append(abs(cal.f - K[0, 0]) / K[0, 0])
+        else:
+            he["self_K"].append(np.inf)
+            he["self_K_R"].append(np.inf)
+            fe.append(np.inf)
+    print(f"oracle over {len(names)} images (hand-labelled segments, our VP estimator)")
+    print(f"  ground truth = unweighted algebraic fit: median / max deviation "
+          f"{np.median(alg_err):.4f} / {np.max(alg_err):.3f} deg")
+    print(f"  VP error median / mean {np.median(vp_err):.3f} / {np.mean(vp_err):.3f} deg; "
+          f"AA@3/5/10 {auc(vp_err, 3):.1f} / {auc(vp_err, 5):.1f} / {auc(vp_err, 10):.1f} %")
+    print(f"  self-calibrated focal error median / mean {100 * np.median(fe):.2f} / "
+          f"{100 * np.mean(np.array(fe)[np.isfinite(fe)]):.2f} %")
+    labels = {"true_K": "vertical VP, TRUE K (K^-T K^-1 v_z)",
+              "self_K": "vertical VP, self-calibrated K",
+              "self_K_R": "self-calibrated K^-T R e_Z",
+              "xy_line": "line through the two horizontal VPs",
+              "gt_orthogonal": "GT's own orthogonalised frame",
+              "gt_xy_line": "GT's own two horizontal VPs"}
+    for k in keys:
+        print(f"  horizon AUC {auc(he[k], 0.25):6.2f} %  median {np.median(he[k]):.4f}  {labels[k]}")
+
+
+def unit3(v):
+    return v / np.linalg.norm(v)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("root", nargs="?", default=DEFAULT)
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--limit", type=int, default=0)
+    ap.add_argument("--oracle", action="store_true", help="what is reachable (see the docstring)")
     a = ap.parse_args()
     K = true_camera(a.root)
     f_true = K[0, 0]
@@ -70,13 +157,14 @@ def main():
     names = sorted(os.path.basename(d) for d in glob.glob(os.path.join(a.root, "P*")))
     if a.limit:
         names = names[:a.limit]
+    if a.oracle:
+        oracle(a.root, names)
+        return
     rows = []
-    print(f"{'image':10s} {'f':>7s} {'f_err%':>7s} {'vp_err_deg (matched)':>22s} {'hor_err':>8s} {'ms':>6s} notes")
+    print(f"{'image':10s} {'f':>7s} {'f_err%':>7s} {'vp_err_deg (matched)':>22s} {'hor_err':>8s} {'ms':>6s} {'cpu_ms':>6s} notes")
     for n in names:
         im = cv2.imread(os.path.join(a.root, n, n + ".jpg"), cv2.IMREAD_GRAYSCALE)
-        gt = sio.loadmat(os.path.join(a.root, n, n + "GroundTruthVP_CamParams.mat"))["vp"]
-        D = np.diag([1.0, -1.0, 1.0]) @ gt  # y-up -> y-down camera frame
-        D = D / np.linalg.norm(D, axis=0)
+        D = load_gt(a.root, n)
         times, cpu = [], []
         for _ in range(a.runs):
             t, c = time.perf_counter(), time.process_time()
@@ -108,7 +196,7 @@ def main():
         rows.append(dict(fe=fe, vp=vp_err, vpj=vp_err_joint, he=he, t=statistics.median(times), cpu=statistics.median(cpu),
                          fm=abs(r.frame.f - f_true) / f_true if r.frame else np.inf))
         print(f"{n:10s} {f:7.1f} {100 * fe:7.2f} {np.array2string(np.array(vp_err), precision=2):>22s} "
-              f"{he:8.4f} {1000 * statistics.median(times):6.1f} {mode} k1={r.k1:+.3f} "
+              f"{he:8.4f} {1000 * statistics.median(times):6.1f} {1000 * statistics.median(cpu):6.1f} {mode} k1={r.k1:+.3f} "
               f"fjoint_err={100 * rows[-1]['fm']:.2f}% {notes}")
     fe = np.array([r["fe"] for r in rows])
     fm = np.array([r["fm"] for r in rows])
