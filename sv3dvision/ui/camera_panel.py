@@ -17,8 +17,9 @@ from PySide6.QtWidgets import (QCheckBox, QComboBox, QDoubleSpinBox, QFormLayout
 from ..core.propagation import sigmas
 from .formatting import UNKNOWN, is_number, num, with_sigma
 
-MODES = (("auto", "Automatic (3-VP when all three are finite)"), ("3vp", "3-VP: principal point from the VPs"),
-         ("2vp", "2-VP: principal point at the image centre or known"))
+MODES = (("auto", "Automatic", "3-VP when the three VPs are finite and well conditioned, else 2-VP"),
+         ("3vp", "3-VP", "Principal point = orthocentre of the VP triangle"),
+         ("2vp", "2-VP", "Principal point at the image centre (or the locked one); focal from two VPs"))
 MODE_USED = {"3vp": "3-VP (orthocentre of the VP triangle)", "2vp": "2-VP (principal point assumed)",
              "known": "known intrinsics (locked)"}
 
@@ -30,13 +31,14 @@ def _spin(lo: float, hi: float, decimals: int, step: float) -> QDoubleSpinBox:
     s.setSingleStep(step)
     s.setKeyboardTracking(False)  # one command per finished edit, not per keystroke
     s.setAlignment(Qt.AlignRight)
+    s.setMinimumWidth(70)  # below the size hint of the widest value: the dock may be narrow
     return s
 
 
 def _value_label() -> QLabel:
     label = QLabel(UNKNOWN)
     label.setTextInteractionFlags(Qt.TextSelectableByMouse)
-    label.setAlignment(Qt.AlignRight | Qt.AlignVCenter)
+    label.setWordWrap(True)
     return label
 
 
@@ -54,8 +56,10 @@ class CameraPanel(QWidget):
         self._px_per_mm_exif = None
 
         self.mode = QComboBox()
-        for key, text in MODES:
+        self.mode.setMinimumWidth(80)
+        for i, (key, text, tip) in enumerate(MODES):
             self.mode.addItem(text, key)
+            self.mode.setItemData(i, tip, Qt.ToolTipRole)
         self.mode.currentIndexChanged.connect(self._mode_changed)
         self.mode_used = QLabel(UNKNOWN)
 
@@ -69,6 +73,7 @@ class CameraPanel(QWidget):
         self.lock_focal = QCheckBox("known")
         self.known_focal = _spin(1.0, 1e6, 2, 1.0)
         self.known_focal.setSuffix(" px")
+        self.known_focal.setMinimumWidth(110)
         self.lock_focal.toggled.connect(self._focal_lock_toggled)
         self.known_focal.valueChanged.connect(self._focal_edited)
 
@@ -139,6 +144,7 @@ class CameraPanel(QWidget):
         scroll.setWidgetResizable(True)
         scroll.setWidget(body)
         scroll.setFrameShape(QScrollArea.NoFrame)
+        scroll.setHorizontalScrollBarPolicy(Qt.ScrollBarAlwaysOff)
         outer = QVBoxLayout(self)
         outer.setContentsMargins(0, 0, 0, 0)
         outer.addWidget(scroll)
@@ -212,7 +218,7 @@ class CameraPanel(QWidget):
         elif self._px_per_mm_exif:
             self.focal_mm.setText(f"{f / self._px_per_mm_exif:.2f} mm (EXIF focal plane)")
         else:
-            self.focal_mm.setText(f"{UNKNOWN} (give the sensor width)")
+            self.focal_mm.setText(f"{UNKNOWN} (needs the sensor width)")
 
     def update_from(self, project, solution, input_problems=()) -> None:
         """Show ``project``'s knowns and ``solution``'s camera (either may be None)."""

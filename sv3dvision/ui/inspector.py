@@ -107,16 +107,18 @@ class LineTreeModel(QAbstractItemModel):
     def _group_data(self, g: str, column: int, role: int):
         n = len(self.lines[g])
         if role == Qt.DisplayRole:
-            if column == 0:
-                name = "Outliers (not in the solve)" if g == OUTLIER else f"Direction {g}"
-                return f"{name} — {n} line{'s' if n != 1 else ''}"
-            if column == 3 and g in AXES and self.rejected[g] is not None:
-                k = int(self.rejected[g].sum())
-                return f"{k} rejected by the fit" if k else "all used"
-            if column == 2 and g in AXES and self.residuals[g] is not None and n:
-                r = self.residuals[g][~self.rejected[g]]
-                return f"RMS {np.sqrt(np.mean(r ** 2)):.2f}" if len(r) else UNKNOWN
-            return None
+            if column != 0:
+                return None  # the group row spans the columns
+            name = "Outliers (not in the solve)" if g == OUTLIER else f"Direction {g}"
+            text = f"{name} — {n} line{'s' if n != 1 else ''}"
+            if g in AXES and self.residuals[g] is not None and n:
+                used = ~self.rejected[g]
+                r = self.residuals[g][used]
+                k = int((~used).sum())
+                if len(r):
+                    text += f", RMS {np.sqrt(np.mean(r ** 2)):.2f} px"
+                text += f", {k} rejected by the fit" if k else ", all used"
+            return text
         if role == Qt.ForegroundRole and column == 0:
             return QBrush(AXIS_COLORS.get(g, OUTLIER_COLOR))
         return None
@@ -138,7 +140,7 @@ class LineTreeModel(QAbstractItemModel):
                 return "marked outlier" if column == 3 else None
             r, j = self.residuals[g], self.rejected[g]
             if column == 2:
-                return UNKNOWN if r is None or not np.isfinite(r[i]) else f"{r[i]:+.2f}"
+                return UNKNOWN if r is None or not np.isfinite(r[i]) else f"{round(float(r[i]), 2) + 0.0:+.2f}"
             if column == 3:
                 return UNKNOWN if j is None else ("rejected by the fit" if j[i] else "used")
         if role == Qt.ForegroundRole:
@@ -174,10 +176,14 @@ class LineInspector(QWidget):
         self.tree.setSelectionMode(QAbstractItemView.ExtendedSelection)
         self.tree.setSelectionBehavior(QAbstractItemView.SelectRows)
         self.tree.setAlternatingRowColors(True)
-        self.tree.header().setSectionResizeMode(QHeaderView.ResizeToContents)
-        self.tree.header().setStretchLastSection(True)
-        self.tree.expandAll()
-        self.model.modelReset.connect(self.tree.expandAll)
+        header = self.tree.header()
+        header.setSectionResizeMode(QHeaderView.Interactive)
+        header.resizeSection(0, 80)
+        header.resizeSection(1, 80)
+        header.resizeSection(2, 90)
+        header.setStretchLastSection(True)
+        self._span_groups()
+        self.model.modelReset.connect(self._span_groups)
         self.tree.selectionModel().selectionChanged.connect(self._on_selection)
         self._syncing = False
 
@@ -224,6 +230,11 @@ class LineInspector(QWidget):
         layout.addWidget(self.tree, 1)
         layout.addLayout(actions)
         self._update_buttons()
+
+    def _span_groups(self) -> None:
+        for row in range(len(GROUPS)):
+            self.tree.setFirstColumnSpanned(row, QModelIndex(), True)
+        self.tree.expandAll()
 
     def selected_refs(self) -> list[tuple[str, int]]:
         rows = self.tree.selectionModel().selectedRows(0)

@@ -128,7 +128,7 @@ class MainWindow(QMainWindow):
         self.tabifyDockWidget(self.docks["camera"], self.docks["evidence"])
         self.docks["lines"].raise_()
         self.docks["camera"].raise_()
-        self.resizeDocks([self.docks["camera"], self.docks["lines"]], [330, 400], Qt.Horizontal)
+        self._docks_sized = False
 
         self.solver = BackgroundSolver(self)
         self.solver.busy_changed.connect(self._solver_busy)
@@ -170,6 +170,11 @@ class MainWindow(QMainWindow):
                           tip="Drag on the photo to draw a new line of the chosen direction")
         self.act_auto = A("&Auto-extract lines", self._auto_run_from_menu, QKeySequence("Ctrl+E"))
         self.act_geometry = A("Show the &geometry", self._show_geometry, QKeySequence("Ctrl+G"), checkable=True)
+        self.act_show_points = A("Points and &measurements", lambda on: self._overlay("show_points", on), checkable=True)
+        self.act_show_vps = A("&Vanishing points", lambda on: self._overlay("show_vps", on), checkable=True)
+        self.act_show_horizon = A("&Horizon", lambda on: self._overlay("show_horizon", on), checkable=True)
+        for a in (self.act_show_points, self.act_show_vps, self.act_show_horizon):
+            a.setChecked(True)
         menu = self.menuBar().addMenu("&File")
         menu.addAction(self.act_open)
         self.recent_menu = menu.addMenu("Open &Recent")
@@ -186,7 +191,8 @@ class MainWindow(QMainWindow):
         for a in (self.act_zoom_in, self.act_zoom_out, self.act_fit, self.act_1to1, self.act_loupe):
             menu.addAction(a)
         menu.addSeparator()
-        menu.addAction(self.act_geometry)
+        for a in (self.act_show_points, self.act_show_vps, self.act_show_horizon, self.act_geometry):
+            menu.addAction(a)
         menu.addSeparator()
         for dock in self.docks.values():
             menu.addAction(dock.toggleViewAction())
@@ -402,6 +408,13 @@ class MainWindow(QMainWindow):
         self.extractor.shutdown()
         self.solver.shutdown()
 
+    def showEvent(self, event) -> None:
+        super().showEvent(event)
+        if not self._docks_sized and self.settings.value("window/state") is None:
+            # first start: panels wide enough for their numbers, the rest to the photo
+            self.resizeDocks([self.docks["camera"], self.docks["lines"]], [340, 380], Qt.Horizontal)
+        self._docks_sized = True
+
     def dragEnterEvent(self, event) -> None:
         if event.mimeData().hasUrls():
             event.acceptProposedAction()
@@ -598,6 +611,10 @@ class MainWindow(QMainWindow):
         sol = self.controller.solution if self.controller else None
         X = floor_point(sol.camera if sol is not None else None, u, v)
         self.floor_label.setText("" if X is None else f"floor X {X[0]:.3f}  Y {X[1]:.3f} m")
+
+    def _overlay(self, attribute: str, on: bool) -> None:
+        setattr(self.canvas.annotations, attribute, on)
+        self.canvas.annotations.update()
 
     def _toggle_loupe(self, on: bool) -> None:
         self.canvas.loupe.setVisible(on)

@@ -1,0 +1,383 @@
+"""The measurement table: every measurement with its value, σ, 95 % interval and, for
+repeated takes, the validation statistics (paper Eq. 12) and the discrepancy to a typed
+reference value.
+
+Integration API
+---------------
+``table = MeasurementTable(controller)`` is a QWidget (put it in a QDockWidget). It follows
+the controller by itself (subscribes to its changes). Signals and slots:
+
+* ``table.measurementsSelected(list[str])``: the ids selected in the table (highlight them on
+  the canvas and in 3-D).
+* ``table.select_measurement(mid)``: select a row from outside (a pick in 3-D or on canvas).
+* ``table.model.set_live_values({mid: value})``: values computed while a point is dragged
+  (:class:`sv3dvision.model.live.LiveEvaluator`); shown until the next full solve, their σ
+  in grey (it is the σ of the last full solve).
+* ``table.copy_csv()``: the table as CSV on the clipboard (also Ctrl+C on the table).
+
+Labels and reference values are edited in place (double-click) and go through the
+controller as undoable commands.
+"""
+from __future__ import annotations
+
+import csv
+import io
+from dataclasses import dataclass
+
+from PySide6.QtCore import (QAbstractTableModel, QItemSelectionModel, QModelIndex,
+                            QSortFilterProxyModel, Qt, Signal)
+from PySide6.QtGui import QBrush, QColor, QFont, QGuiApplication, QKeySequence, QShortcut
+from PySide6.QtWidgets import (QAbstractItemView, QHBoxLayout, QHeaderView, QInputDialog,
+                               QLabel, QPushButton, QTableView, QVBoxLayout, QWidget)
+
+from ..model import commands
+from ..model.controller import Change, Controller
+from ..model.live import LiveEvaluator, TakeSummary
+from ..model.commands import ModelError
+from .scene3d import UNIT_TEXT
+
+# (key, header, tooltip)
+COLUMNS = (
+    ("label", "Measurement", "Label (double-click to edit); the id when no label is set"),
+    ("kind", "Kind", "distance, height, area or angle"),
+    ("points", "Points", "The points measured, in order"),
+    ("value", "Value", "Value from the solve (live while a point is dragged)"),
+    ("sigma", "σ", "Standard deviation by first-order propagation"),
+    ("ci95", "95 % interval", "value ± 1.96 σ"),
+    ("unit", "Unit", ""),
+    ("n", "Takes", "Number of repeated takes of this measurement"),
+    ("mean", "Mean", "Mean of the takes"),
+    ("S", "S", "Standard deviation of the takes (n − 1)"),
+    ("t_interval", "Student-t 95 %", "mean ± (1 + 1/n)^½ · S · t(n−1, 0.975), paper Eq. 12"),
+    ("reference", "Reference", "The true value, typed (double-click to edit)"),
+    ("discrepancy", "Discrepancy", "mean of the takes (or the value) − reference"),
+)
+KEYS = tuple(c[0] for c in COLUMNS)
+COL = {k: i for i, k in enumerate(KEYS)}
+EDITABLE = {"label", "reference"}
+SORT_ROLE = Qt.UserRole + 1
+ID_ROLE = Qt.UserRole + 2
+
+
+def _digits(unit: str) -> int:
+    return 1 if unit == "deg" else 4
+
+
+@dataclass
+class Row:
+    """One measurement as the table shows it (numbers in the measurement's unit)."""
+
+    id: str
+    label: str | None
+    kind: str
+    points: tuple[str, ...]
+    value: float | None
+    sigma: float | None
+    ci95: tuple[float, float] | None
+    unit: str
+    takes: TakeSummary | None
+    reference: float | None
+    live: bool = False
+
+    @property
+    def discrepancy(self) -> float | None:
+        if self.reference is None:
+            return None
+        if self.takes is not None and self.takes.statistics is not None:
+            return self.takes.statistics.discrepancy
+        return None if self.value is None else self.value - self.reference
+
+    def cell(self, key: str):
+        """The raw value of column ``key`` (numbers for sorting, text otherwise)."""
+        st = self.takes.statistics if self.takes else None
+        return {
+            "label": self.label or self.id, "kind": self.kind, "points": " – ".join(self.points),
+            "value": self.value, "sigma": self.sigma,
+            "ci95": None if self.ci95 is None else self.ci95[0],
+            "unit": UNIT_TEXT.get(self.unit, self.unit),
+            "n": len(self.takes.values) if self.takes else 0,
+            "mean": st.mean if st else None, "S": st.S if st else None,
+            "t_interval": st.half_width if st else None,
+            "reference": self.reference, "discrepancy": self.discrepancy,
+        }[key]
+
+    def text(self, key: str) -> str:
+        d = _digits(self.unit)
+        v = self.cell(key)
+        if key == "ci95":
+            return "" if self.ci95 is None else f"[{self.ci95[0]:.{d}f}, {self.ci95[1]:.{d}f}]"
+        if key == "t_interval":
+            st = self.takes.statistics if self.takes else None
+            return "" if st is None else f"±{st.half_width:.{d}f}  [{st.interval[0]:.{d}f}, {st.interval[1]:.{d}f}]"
+        if key == "n":
+            return str(v) if v else ""
+        if key == "value" and v is None:
+            return "—"
+        if isinstance(v, float):
+            return f"{v:+.{d}f}" if key == "discrepancy" else f"{v:.{d}f}"
+        return "" if v is None else str(v)
+
+
+class MeasurementTableModel(QAbstractTableModel):
+    """Rows of :class:`Row`, one per measurement of the controller's project, in project
+    order (sort with a proxy; :data:`SORT_ROLE` gives numbers)."""
+
+    def __init__(self, controller: Controller, parent=None):
+        super().__init__(parent)
+        self.controller = controller
+        self.rows: list[Row] = []
+        self.live = False  # a drag is in progress: values are live, structure unchanged
+        self._unsubscribe = controller.subscribe(self._on_change)
+        self.refresh()
+
+    # --- following the controller ----------------------------------------------------------
+    def _on_change(self, controller: Controller, change: Change) -> None:
+        if change.kind == "clean":
+            return
+        if self.live and change.kind == "edit":
+            return  # moves of a drag: live values come through set_live_values
+        self.refresh()
+
+    def detach(self) -> None:
+        self._unsubscribe()
+
+    def refresh(self) -> None:
+        """Rebuild every row from the project and the latest solution."""
+        project, solution = self.controller.project, self.controller.solution
+        results = {m.id: m for m in solution.measurements} if solution is not None else {}
+        evaluator = LiveEvaluator(solution) if any(m.takes for m in project.measurements) else None
+        rows = []
+        for m in project.measurements:
+            r = results.get(m.id)
+            summary = evaluator.take_summary(project, m) if (evaluator and m.takes) else None
+            rows.append(Row(m.id, m.label, m.kind, tuple(m.points),
+                            r.value if r else None, r.sigma if r else None,
+                            r.ci95 if r else None, r.unit if r else "", summary,
+                            m.reference_value))
+        self.beginResetModel()
+        self.rows = rows
+        self.live = False
+        self.endResetModel()
+
+    def set_live_values(self, values: dict[str, float | None]) -> None:
+        """Show ``values`` (measurement id -> value) from a live re-evaluation; the 95 %
+        interval is recentred on them with the last σ. Emits one dataChanged."""
+        self.live = True
+        for row in self.rows:
+            if row.id in values:
+                row.value = values[row.id]
+                row.live = True
+                row.ci95 = (None if row.value is None or row.sigma is None
+                            else (row.value - 1.959964 * row.sigma, row.value + 1.959964 * row.sigma))
+        if self.rows:
+            self.dataChanged.emit(self.index(0, COL["value"]),
+                                  self.index(len(self.rows) - 1, COL["discrepancy"]))
+
+    def row_of(self, mid: str) -> int:
+        for i, r in enumerate(self.rows):
+            if r.id == mid:
+                return i
+        return -1
+
+    # --- Qt model ----------------------------------------------------------------------------
+    def rowCount(self, parent=QModelIndex()) -> int:
+        return 0 if parent.isValid() else len(self.rows)
+
+    def columnCount(self, parent=QModelIndex()) -> int:
+        return 0 if parent.isValid() else len(COLUMNS)
+
+    def headerData(self, section, orientation, role=Qt.DisplayRole):
+        if orientation != Qt.Horizontal:
+            return None
+        if role == Qt.DisplayRole:
+            return COLUMNS[section][1]
+        if role == Qt.ToolTipRole:
+            return COLUMNS[section][2] or None
+        return None
+
+    def data(self, index: QModelIndex, role=Qt.DisplayRole):
+        if not index.isValid():
+            return None
+        row, key = self.rows[index.row()], KEYS[index.column()]
+        if role == Qt.DisplayRole:
+            return row.text(key)
+        if role == Qt.EditRole:
+            if key == "label":
+                return row.label or ""
+            if key == "reference":
+                return "" if row.reference is None else repr(row.reference)
+        if role == SORT_ROLE:
+            v = row.cell(key)
+            return float("-inf") if v is None and key not in ("label", "kind", "points", "unit") else v
+        if role == ID_ROLE:
+            return row.id
+        if role == Qt.TextAlignmentRole and key not in ("label", "kind", "points", "unit"):
+            return int(Qt.AlignRight | Qt.AlignVCenter)
+        if role == Qt.ForegroundRole:
+            if row.live and key in ("sigma", "ci95"):
+                return QBrush(QColor("#888888"))
+            if key == "value" and row.value is None:
+                return QBrush(QColor("#aa3333"))
+        if role == Qt.FontRole and row.live and key == "value":
+            f = QFont()
+            f.setItalic(True)
+            return f
+        if role == Qt.ToolTipRole:
+            if row.live and key in ("value", "sigma", "ci95"):
+                return "live value while dragging; σ from the last full solve"
+            if key == "n" and row.takes is not None:
+                return "takes: " + ", ".join("—" if v is None else f"{v:.{_digits(row.unit)}f}"
+                                             for v in row.takes.values)
+        return None
+
+    def flags(self, index: QModelIndex):
+        base = super().flags(index)
+        if index.isValid() and KEYS[index.column()] in EDITABLE:
+            return base | Qt.ItemIsEditable
+        return base
+
+    def setData(self, index: QModelIndex, value, role=Qt.EditRole) -> bool:
+        if role != Qt.EditRole or not index.isValid():
+            return False
+        row, key = self.rows[index.row()], KEYS[index.column()]
+        text = str(value).strip()
+        try:
+            if key == "label":
+                if (row.label or "") == text:
+                    return False
+                self.controller.apply(commands.set_measurement_label(row.id, text or None))
+            elif key == "reference":
+                number = None if text == "" else float(text.replace(",", "."))
+                if number == row.reference:
+                    return False
+                self.controller.apply(commands.set_reference_value(row.id, number))
+            else:
+                return False
+        except (ValueError, ModelError):
+            return False  # not a number / refused by the model: the cell keeps its value
+        return True
+
+    # --- export --------------------------------------------------------------------------------
+    def csv_text(self, rows: list[int] | None = None) -> str:
+        """The rows (all by default) as CSV with a header, numbers unrounded, the id first."""
+        out = io.StringIO()
+        w = csv.writer(out, lineterminator="\n")
+        w.writerow(["id", "label", "kind", "points", "value", "sigma", "ci95_low", "ci95_high",
+                    "unit", "takes", "mean", "S", "t_half_width", "reference", "discrepancy"])
+
+        def num(x):
+            return "" if x is None else repr(float(x))
+        for i in (range(len(self.rows)) if rows is None else rows):
+            r = self.rows[i]
+            st = r.takes.statistics if r.takes else None
+            w.writerow([r.id, r.label or "", r.kind, " ".join(r.points), num(r.value), num(r.sigma),
+                        num(r.ci95[0] if r.ci95 else None), num(r.ci95[1] if r.ci95 else None),
+                        r.unit, len(r.takes.values) if r.takes else 0,
+                        num(st.mean if st else None), num(st.S if st else None),
+                        num(st.half_width if st else None), num(r.reference), num(r.discrepancy)])
+        return out.getvalue()
+
+
+class MeasurementTable(QWidget):
+    """The table view with sorting, CSV copy and repeated-take buttons (see module doc)."""
+
+    measurementsSelected = Signal(list)
+
+    def __init__(self, controller: Controller, parent=None):
+        super().__init__(parent)
+        self.controller = controller
+        self.model = MeasurementTableModel(controller, self)
+        self.proxy = QSortFilterProxyModel(self)
+        self.proxy.setSourceModel(self.model)
+        self.proxy.setSortRole(SORT_ROLE)
+        self.view = QTableView(self)
+        self.view.setModel(self.proxy)
+        self.view.setSortingEnabled(True)
+        self.view.sortByColumn(-1, Qt.AscendingOrder)  # project order until a header is clicked
+        self.view.setSelectionBehavior(QAbstractItemView.SelectRows)
+        self.view.setSelectionMode(QAbstractItemView.ExtendedSelection)
+        self.view.setEditTriggers(QAbstractItemView.DoubleClicked | QAbstractItemView.EditKeyPressed)
+        self.view.setAlternatingRowColors(True)
+        self.view.verticalHeader().setVisible(False)
+        self.view.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeToContents)
+        self.view.horizontalHeader().setStretchLastSection(True)
+        self.view.selectionModel().selectionChanged.connect(self._selection_changed)
+        self.model.modelReset.connect(self._restore_selection)
+        self._selected: list[str] = []
+
+        self.copy_button = QPushButton("Copy CSV", self)
+        self.copy_button.clicked.connect(self.copy_csv)
+        self.take_button = QPushButton("Record take", self)
+        self.take_button.setToolTip("Record the current positions of the selected measurement's "
+                                    "points as one more take (e.g. another operator's)")
+        self.take_button.clicked.connect(self.record_take)
+        self.status = QLabel(self)
+        buttons = QHBoxLayout()
+        buttons.addWidget(self.copy_button)
+        buttons.addWidget(self.take_button)
+        buttons.addStretch(1)
+        buttons.addWidget(self.status)
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(2, 2, 2, 2)
+        layout.addWidget(self.view)
+        layout.addLayout(buttons)
+        QShortcut(QKeySequence.Copy, self.view, self.copy_csv, context=Qt.WidgetShortcut)
+
+    # --- selection -----------------------------------------------------------------------------
+    def selected_ids(self) -> list[str]:
+        rows = sorted({i.row() for i in self.view.selectionModel().selectedRows()})
+        return [self.proxy.index(r, 0).data(ID_ROLE) for r in rows]
+
+    def _selection_changed(self, *_):
+        ids = self.selected_ids()
+        if ids != self._selected:
+            self._selected = ids
+            self.measurementsSelected.emit(ids)
+
+    def _restore_selection(self):
+        keep = [mid for mid in self._selected if self.model.row_of(mid) >= 0]
+        self._selected = []
+        sm = self.view.selectionModel()
+        for mid in keep:
+            src = self.model.index(self.model.row_of(mid), 0)
+            sm.select(self.proxy.mapFromSource(src),
+                      QItemSelectionModel.Select | QItemSelectionModel.Rows)
+        self._selection_changed()
+
+    def select_measurement(self, mid: str | None) -> None:
+        """Select the row of ``mid`` only (None clears the selection)."""
+        sm = self.view.selectionModel()
+        row = self.model.row_of(mid) if mid is not None else -1
+        if row < 0:
+            sm.clearSelection()
+            return
+        idx = self.proxy.mapFromSource(self.model.index(row, 0))
+        sm.select(idx, QItemSelectionModel.ClearAndSelect | QItemSelectionModel.Rows)
+        self.view.scrollTo(idx)
+
+    # --- actions -------------------------------------------------------------------------------
+    def copy_csv(self) -> str:
+        """Copy the selected rows (all when none is selected) as CSV; returns the text."""
+        rows = [self.model.row_of(mid) for mid in self.selected_ids()] or None
+        text = self.model.csv_text(rows)
+        QGuiApplication.clipboard().setText(text)
+        self.status.setText(f"copied {len(rows) if rows else len(self.model.rows)} row(s)")
+        return text
+
+    def record_take(self, operator: str | None = None) -> bool:
+        """Record a take of the (single) selected measurement; asks for the operator's name
+        when not given. Returns True when recorded."""
+        ids = self.selected_ids()
+        if len(ids) != 1:
+            self.status.setText("select one measurement to record a take")
+            return False
+        if operator is None:
+            operator, ok = QInputDialog.getText(self, "Record take", "Operator (optional):")
+            if not ok:
+                return False
+        try:
+            self.controller.apply(commands.add_take(ids[0], operator=operator or None))
+        except ModelError as err:
+            self.status.setText(str(err))
+            return False
+        return True
