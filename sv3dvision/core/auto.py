@@ -238,9 +238,9 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
                     dist = d
                 break
             und_d = _undistort_segments(merged, W, H, frame, d.k1, d.k2)
-            # re-fit from the current frame (no new search): undistortion moves lines by a
-            # few pixels, far less than the search's resolution
-            frame_d = find_manhattan_frame(und_d, W, H, init=frame, **kw)
+            # a new search, not a re-fit from the current frame: on YUD the re-fit kept a
+            # wrong triplet once the distortion had been fitted to it (P1080032: f +50 %)
+            frame_d = find_manhattan_frame(und_d, W, H, **kw)
             # keep the correction only if the lines agree better with a Manhattan frame
             dist, und, frame = d, und_d, frame_d
     t = _tick(res, "distortion", t)
