@@ -475,9 +475,9 @@ def propose_faces(points_xyz: dict[str, np.ndarray], specs: dict, K: np.ndarray,
             continue
         kind = classify_normal(n)
         if kind == "wall_X":
-            fid = f"wall_X={d / n[0] + 0.0:+.3f}"
+            fid = f"wall_X={round(d / n[0], 3) + 0.0:+.3f}"
         elif kind == "wall_Y":
-            fid = f"wall_Y={d / n[1] + 0.0:+.3f}"
+            fid = f"wall_Y={round(d / n[1], 3) + 0.0:+.3f}"
         else:
             kind, fid = "vertical", f"wall_{i}"
         faces.append(Face(fid, kind, vertices=frame.to_world(poly)))
