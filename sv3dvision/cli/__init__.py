@@ -19,7 +19,7 @@ import sys
 from ..version import program_version
 from .common import EXIT_INPUT, CommandError, error
 
-COMMANDS = ("measure", "analyze", "gui")
+COMMANDS = ("measure", "analyze", "export", "report", "gui")
 
 EPILOG = """exit codes: 0 success; 1 the solve reported errors (the JSON still says why);
 2 unusable input (bad project file, unreadable image, bad arguments)."""

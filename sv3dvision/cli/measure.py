@@ -35,7 +35,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "one the project was made with (default: warn)")
 
 
-def _extract_missing_lines(project, image) -> tuple[list[str], list[Problem]]:
+def extract_missing_lines(project, image) -> tuple[list[str], list[Problem]]:
     """Fill the axes the project leaves out with automatic lines (core.auto, seed 0, so the
     result is reproducible). Returns the axes filled and the problems to report."""
     missing = missing_axes(project)
@@ -77,7 +77,7 @@ def run(args: argparse.Namespace) -> int:
                            "its size (image.width, image.height), so nothing can be measured")
     automatic, auto_problems = [], []
     if missing_axes(project) and not args.no_auto:
-        automatic, auto_problems = _extract_missing_lines(project, loaded.image)
+        automatic, auto_problems = extract_missing_lines(project, loaded.image)
         for p in auto_problems:
             (error if p.severity == "error" else warning)(
                 NAME, (f"{p.where}: " if p.where else "") + p.message)

@@ -42,7 +42,7 @@ class Solved:
 
 def load_and_solve(path: str, command: str, *, no_auto: bool = False) -> Solved:
     """Raises CommandError (one line) for unusable input; prints the load warnings."""
-    from .measure import _extract_missing_lines  # the same automatic lines as `measure`
+    from .measure import extract_missing_lines  # the same automatic lines as `measure`
     try:
         loaded = load_project(path)
     except (ProjectError, ResourceError) as err:
@@ -55,7 +55,7 @@ def load_and_solve(path: str, command: str, *, no_auto: bool = False) -> Solved:
                            "its size (image.width, image.height)")
     automatic, problems = [], list(loaded.warnings)
     if missing_axes(project) and not no_auto:
-        automatic, auto_problems = _extract_missing_lines(project, loaded.image)
+        automatic, auto_problems = extract_missing_lines(project, loaded.image)
         problems += auto_problems
         for p in auto_problems:
             warning(command, (f"{p.where}: " if p.where else "") + p.message)

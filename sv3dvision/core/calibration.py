@@ -27,8 +27,17 @@ from .scene import CameraPrior
 from .vanishing import VanishingPoint
 
 # A VP whose camera ray makes less than ~5.7 deg with the image plane is "near infinity":
-# the orthocentre construction becomes ill-conditioned, so "auto" mode uses 2-VP instead.
+# the orthocentre construction becomes ill-conditioned (used when no covariance is known).
 NEAR_INFINITY_DZ = 0.1
+# σ of an *assumed* principal point (image centre) per coordinate, as a fraction of the
+# larger image side: real lenses sit within ~1-2 % of the centre. It enters the propagation,
+# so 2-VP results carry the uncertainty of their assumption.
+ASSUMED_PP_SIGMA_FRACTION = 0.015
+
+
+def assumed_pp_sigma(width: int, height: int) -> float:
+    """σ (px) of the principal point assumed at the image centre in 2-VP mode."""
+    return ASSUMED_PP_SIGMA_FRACTION * max(width, height)
 
 
 def principal_point_orthocentre(v1: np.ndarray, v2: np.ndarray, v3: np.ndarray) -> np.ndarray:
@@ -151,12 +160,15 @@ def choose_mode(hs: dict[str, np.ndarray], width: int, height: int, prior: Camer
 
 
 def intrinsics_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prior: CameraPrior,
-                        mode: str) -> tuple[float, float, float, tuple[str, ...]]:
+                        mode: str, centre_offset=None) -> tuple[float, float, float, tuple[str, ...]]:
     """(f, cx, cy, axes used) from homogeneous pixel VPs ``{"X": (3,), ...}``.
 
+    ``centre_offset`` moves the assumed image centre (for propagating its uncertainty).
     Raises GeometryError for degenerate geometry.
     """
     centre = np.array([(width - 1) / 2.0, (height - 1) / 2.0])
+    if centre_offset is not None:
+        centre = centre + np.asarray(centre_offset, float)
     f_known, pp_known = prior.focal_px, prior.principal_point
     if f_known is not None and pp_known is not None:
         return float(f_known), float(pp_known[0]), float(pp_known[1]), ()
@@ -208,13 +220,14 @@ def _two_most_finite(finite: dict[str, np.ndarray], ref: np.ndarray) -> tuple[st
 
 
 def camera_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prior: CameraPrior,
-                    mode: str | None = None) -> tuple[float, float, float, np.ndarray, str, tuple[str, ...]]:
+                    mode: str | None = None, centre_offset=None
+                    ) -> tuple[float, float, float, np.ndarray, str, tuple[str, ...]]:
     """Intrinsics and rotation from homogeneous pixel VPs; the function propagation differentiates.
 
     Returns (f, cx, cy, R, mode, used_axes). Raises GeometryError.
     """
     mode = mode or choose_mode(hs, width, height, prior)
-    f, cx, cy, used = intrinsics_from_vps(hs, width, height, prior, mode)
+    f, cx, cy, used = intrinsics_from_vps(hs, width, height, prior, mode, centre_offset)
     if not (np.isfinite(f) and f > 0):
         raise GeometryError("focal_invalid", "the focal length is not a positive number")
     Kinv = np.linalg.inv(intrinsic_matrix(f, cx, cy))
@@ -223,6 +236,56 @@ def camera_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prior: C
     if prior.focal_px is not None and prior.principal_point is not None:
         mode = "known"
     return f, cx, cy, R, mode, used
+
+
+def pp_is_assumed(prior: CameraPrior, mode: str) -> bool:
+    """True when the principal point is neither known nor estimated (2-VP, image centre)."""
+    return mode == "2vp" and prior.principal_point is None
+
+
+def focal_sigma(vps: dict[str, VanishingPoint], width: int, height: int, prior: CameraPrior,
+                mode: str) -> float:
+    """σ (px) of the focal length of ``mode`` from the VP covariances (and the assumed
+    principal point's σ in 2-VP mode). Raises GeometryError when the mode fails."""
+    from .propagation import numeric_jacobian
+    axes = list(vps)
+    assumed = pp_is_assumed(prior, mode)
+    n = 2 * len(axes) + (2 if assumed else 0)
+
+    def fun(x):
+        hh = {a: _h_of(vps[a], x[2 * k:2 * k + 2]) for k, a in enumerate(axes)}
+        off = x[-2:] if assumed else None
+        return np.array([camera_from_vps(hh, width, height, prior, mode, off)[0]])
+
+    fun(np.zeros(n))  # raises for a failing mode
+    steps = np.array([1e-7] * (2 * len(axes)) + ([1e-3, 1e-3] if assumed else []))
+    J = numeric_jacobian(fun, np.zeros(n), steps)
+    S = np.zeros((n, n))
+    for k, a in enumerate(axes):
+        S[2 * k:2 * k + 2, 2 * k:2 * k + 2] = vps[a].cov_tangent
+    if assumed:
+        S[-2:, -2:] = np.eye(2) * assumed_pp_sigma(width, height) ** 2
+    return float(np.sqrt((J @ S @ J.T)[0, 0]))
+
+
+def select_mode(vps: dict[str, VanishingPoint], width: int, height: int, prior: CameraPrior) -> str:
+    """3-VP or 2-VP for ``prior.mode == "auto"``: the mode whose focal length is more precise,
+    given the VP covariances and the σ of an assumed principal point. A far (but finite)
+    VP makes the orthocentre uncertain, and then 2-VP wins; otherwise 3-VP is preferred."""
+    if prior.mode in ("3vp", "2vp"):
+        return prior.mode
+    hs = {a: vp.h for a, vp in vps.items()}
+    if len(hs) < 3 or any(_pixel(h) is None for h in hs.values()) or prior.focal_px is not None:
+        return choose_mode(hs, width, height, prior)
+    try:
+        s3 = focal_sigma(vps, width, height, prior, "3vp")
+    except GeometryError:
+        return "2vp"
+    try:
+        s2 = focal_sigma(vps, width, height, prior, "2vp")
+    except GeometryError:
+        return "3vp"
+    return "3vp" if s3 <= s2 else "2vp"
 
 
 def calibrate(vps: dict[str, VanishingPoint], width: int, height: int,
@@ -234,19 +297,25 @@ def calibrate(vps: dict[str, VanishingPoint], width: int, height: int,
     prior = prior or CameraPrior()
     try:
         hs = {a: vp.h for a, vp in vps.items()}
-        f, cx, cy, R, mode, used = camera_from_vps(hs, width, height, prior)
+        mode0 = select_mode(vps, width, height, prior)
+        f, cx, cy, R, mode, used = camera_from_vps(hs, width, height, prior, mode0)
         axes = list(vps)
-        x0 = np.zeros(2 * len(axes))
+        assumed = pp_is_assumed(prior, mode0)
+        x0 = np.zeros(2 * len(axes) + (2 if assumed else 0))
 
         def fun(x):
             hh = {a: _h_of(vps[a], x[2 * k:2 * k + 2]) for k, a in enumerate(axes)}
-            f_, cx_, cy_, R_, _, _ = camera_from_vps(hh, width, height, prior, mode if mode != "known" else "2vp")
+            off = x[-2:] if assumed else None
+            f_, cx_, cy_, R_, _, _ = camera_from_vps(hh, width, height, prior, mode0, off)
             return np.array([f_, cx_, cy_, *_unwrap(axis_tilt_swing(R_), axis_tilt_swing(R))])
 
-        J = numeric_jacobian(fun, x0, 1e-6)
+        steps = np.array([1e-6] * (2 * len(axes)) + ([1e-3, 1e-3] if assumed else []))
+        J = numeric_jacobian(fun, x0, steps)
         S = np.zeros((len(x0), len(x0)))
         for k, a in enumerate(axes):
             S[2 * k:2 * k + 2, 2 * k:2 * k + 2] = vps[a].cov_tangent
+        if assumed:
+            S[-2:, -2:] = np.eye(2) * assumed_pp_sigma(width, height) ** 2
         C = J @ S @ J.T
         cal = Calibration(f, cx, cy, R, mode, used, C[:3, :3], C[3:, 3:])
         if prior.mode == "auto" and mode == "2vp" and len(vps) == 3:

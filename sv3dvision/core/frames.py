@@ -99,8 +99,12 @@ def tangent_basis(v: np.ndarray) -> np.ndarray:
 
     Used to perturb a point on the unit sphere with two parameters: ``unit(v + B @ d)``.
     """
-    v = unit(v)
-    a = np.array([1.0, 0.0, 0.0]) if abs(v[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    b1 = unit(np.cross(v, a))
-    b2 = np.cross(v, b1)
+    x, y, z = np.asarray(v, float) / np.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+    # b1 = v x a with a = e_x (or e_y when v is near e_x); written out: np.cross is slow on 3-vectors
+    if abs(x) < 0.9:
+        b1 = np.array([0.0, z, -y])
+    else:
+        b1 = np.array([-z, 0.0, x])
+    b1 /= np.sqrt(b1 @ b1)
+    b2 = np.array([y * b1[2] - z * b1[1], z * b1[0] - x * b1[2], x * b1[1] - y * b1[0]])
     return np.stack([b1, b2], axis=1)

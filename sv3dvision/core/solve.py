@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import AXES
-from .calibration import camera_from_vps, choose_mode
+from .calibration import assumed_pp_sigma, camera_from_vps, pp_is_assumed, select_mode
 from .frames import intrinsic_matrix, undistort_pixels
 from .measurements import N_POINTS, UNITS, measure
 from .orientation import axis_tilt_swing
@@ -153,7 +153,9 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
             return vps, None
         try:
             hs = {a: vp.h for a, vp in vps.items()}
-            cam = camera_from_vps(hs, W, H, prior)
+            if it == 0:
+                mode = select_mode(vps, W, H, prior)  # kept through the distortion iterations
+            cam = camera_from_vps(hs, W, H, prior, mode)
         except GeometryError as e:
             probs.items.append(e.problem)
             return vps, None
@@ -264,6 +266,9 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
     k_unc = prior.k_sigma is not None and any(s > 0 for s in prior.k_sigma)
     if k_unc:
         lay.add("k", 2)
+    pp_assumed = pp_is_assumed(prior, mode)
+    if pp_assumed:
+        lay.add("pp", 2)
     pids = list(points)
     for pid in pids:
         lay.add("pt:" + pid, 2)
@@ -284,6 +289,10 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
         s = lay.slices["k"]
         cov_in[s, s] = np.diag(np.square(prior.k_sigma))
         steps[s] = 1e-7
+    if pp_assumed:
+        s = lay.slices["pp"]
+        cov_in[s, s] = np.eye(2) * assumed_pp_sigma(W, H) ** 2
+        steps[s] = 1e-3
     for pid in pids:
         s = lay.slices["pt:" + pid]
         cov_in[s, s] = np.eye(2) * inp.point_sigma_px ** 2
@@ -312,7 +321,7 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
     scaled = bool(valid_refs) or len(controls) >= 2
 
     cam_index = np.concatenate([np.arange(lay.slices[k].start, lay.slices[k].stop)
-                                for k in lay.slices if k.startswith("vp:") or k == "k"]).astype(int) \
+                                for k in lay.slices if k.startswith("vp:") or k in ("k", "pp")]).astype(int) \
         if lay.n else np.zeros(0, int)
     camera_cache: dict = {}
 
@@ -340,7 +349,8 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
                 if G is not None:
                     d = d + G[:, :3] @ dK + G[:, 3:] @ dk
                 hs[a] = homogeneous_pixel_vp(vps[a].perturbed(d), vps[a].T)
-            f, cx, cy, R, _, _ = camera_from_vps(hs, W, H, prior, mode)
+            off = theta[lay.slices["pp"]] if pp_assumed else None
+            f, cx, cy, R, _, _ = camera_from_vps(hs, W, H, prior, mode, off)
             new = np.array([f, cx, cy]) - K0
             if not any(getattr(vps[a], "G", None) is not None for a in axes) or \
                     np.max(np.abs(new - dK)) < 1e-12 * K0[0]:
