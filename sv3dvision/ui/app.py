@@ -1,6 +1,7 @@
 """Application setup and the entry point of ``sv3dvision gui``."""
 from __future__ import annotations
 
+import gc
 import sys
 import tempfile
 import time
@@ -39,6 +40,11 @@ def create_app(argv: list[str] | None = None) -> QApplication:
     app.setOrganizationName("sv3dvision")
     app.setStyle("Fusion")
     app.setPalette(dark_palette())
+    # The ~10^5 objects of the imported libraries never die; moving them out of the
+    # collector's generations keeps full collections (which stall a drag by 30-60 ms with
+    # them) short. Objects created later are collected as usual.
+    gc.collect()
+    gc.freeze()
     return app
 
 

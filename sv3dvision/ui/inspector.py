@@ -22,8 +22,19 @@ GROUPS = (*AXES, OUTLIER)
 COLUMNS = ("Line", "Length px", "Residual px", "Status")
 
 
+def _same(a, b) -> bool:
+    if a is None or b is None:
+        return a is b
+    return a.shape == b.shape and bool(np.array_equal(a, b))
+
+
 class LineTreeModel(QAbstractItemModel):
-    """Two levels: a group per direction (internal id 0), a row per line (id = group + 1)."""
+    """Two levels: a group per direction (internal id 0), a row per line (id = group + 1).
+
+    display_changed : many line rows changed at once; the view should repaint.
+    """
+
+    display_changed = Signal()
 
     def __init__(self, parent=None):
         super().__init__(parent)
@@ -38,26 +49,33 @@ class LineTreeModel(QAbstractItemModel):
             self.lines = new
             self.endResetModel()
             return
-        self.lines = new  # same rows: only lengths may have changed (a drag)
-        self._row_data_changed(1, 1)
+        old, self.lines = self.lines, new
+        # same rows (a drag): tell the view about the rows that changed, not all 2000
+        for gi, g in enumerate(GROUPS):
+            changed = np.flatnonzero(np.any(old[g] != new[g], axis=1)) if len(new[g]) else ()
+            parent = self.index(gi, 0)
+            for r in changed[:20]:
+                self.dataChanged.emit(self.index(int(r), 1, parent), self.index(int(r), 1, parent))
+            if len(changed) > 20:
+                self.display_changed.emit()
 
     def set_residuals(self, residuals: dict, rejected: dict) -> None:
         """Per axis (N,) arrays matching the lines, or None when not known for these lines."""
+        changed = False
         for a in AXES:
             n = len(self.lines[a])
             r, j = residuals.get(a), rejected.get(a)
             ok = r is not None and len(r) == n and j is not None and len(j) == n
-            self.residuals[a] = np.asarray(r, float) if ok else None
-            self.rejected[a] = np.asarray(j, bool) if ok else None
-        self._row_data_changed(0, 3)
-        self.dataChanged.emit(self.index(0, 0), self.index(len(GROUPS) - 1, 3))
-
-    def _row_data_changed(self, c0: int, c1: int) -> None:
-        for gi, g in enumerate(GROUPS):
-            n = len(self.lines[g])
-            if n:
-                parent = self.index(gi, 0)
-                self.dataChanged.emit(self.index(0, c0, parent), self.index(n - 1, c1, parent))
+            r = np.asarray(r, float) if ok else None
+            j = np.asarray(j, bool) if ok else None
+            if not (_same(r, self.residuals[a]) and _same(j, self.rejected[a])):
+                self.residuals[a], self.rejected[a] = r, j
+                changed = True
+        if changed:
+            # group rows via dataChanged; the line rows are many: the view repaints the
+            # visible ones (it keeps no copy of the data), instead of a signal per row
+            self.dataChanged.emit(self.index(0, 0), self.index(len(GROUPS) - 1, len(COLUMNS) - 1))
+            self.display_changed.emit()
 
     # --- QAbstractItemModel --------------------------------------------------------------
     def index(self, row: int, column: int, parent=QModelIndex()) -> QModelIndex:
@@ -184,6 +202,7 @@ class LineInspector(QWidget):
         header.setStretchLastSection(True)
         self._span_groups()
         self.model.modelReset.connect(self._span_groups)
+        self.model.display_changed.connect(self.tree.viewport().update)
         self.tree.selectionModel().selectionChanged.connect(self._on_selection)
         self._syncing = False
 

@@ -80,6 +80,7 @@ class MainWindow(QMainWindow):
         self.image_file = None
         self.load_warnings: list = []
         self.session_outliers: list[tuple] = []
+        self._line_cache: dict = {}
         self.ask = self._ask_dialog  # tests replace it: returns "save", "discard" or "cancel"
         self.show_error = self._error_dialog  # headless runs replace it (no modal dialog)
         self.setWindowTitle(APP_NAME)
@@ -319,6 +320,7 @@ class MainWindow(QMainWindow):
         self.image_file = image_file
         self.load_warnings = warnings
         self.session_outliers = []
+        self._line_cache = {}
         self.canvas.set_image(qimage_from_bgr(image_file.bgr()) if image_file is not None else None)
         self.hint.setVisible(image_file is None)
         self.canvas.setVisible(image_file is not None)
@@ -441,8 +443,22 @@ class MainWindow(QMainWindow):
         p = self.controller.project
         return {a: list(p.vanishing_lines.get(a, [])) for a in AXES}
 
+    def line_arrays(self) -> dict[str, np.ndarray]:
+        """(N, 4) array of the lines of each axis; converted again only when they changed
+        (comparing tuples is ~20x cheaper than converting 700 of them on every mouse move)."""
+        out = {}
+        for a, segs in self.current_lines().items():
+            cached = self._line_cache.get(a)
+            if cached is None or cached[0] != segs:
+                cached = (segs, np.asarray(segs, float).reshape(-1, 4))
+                self._line_cache[a] = cached
+            out[a] = cached[1]
+        return out
+
     def shown_outliers(self) -> list[tuple]:
         """Session outliers not back in the project (an undo may have restored them)."""
+        if not self.session_outliers:
+            return []
         present = {tuple(s) for segs in self.current_lines().values() for s in segs}
         seen, out = set(), []
         for s in self.session_outliers:
@@ -467,7 +483,7 @@ class MainWindow(QMainWindow):
     def _refresh_lines(self) -> None:
         if self.controller is None:
             return
-        lines = self.current_lines()
+        lines = self.line_arrays()
         outliers = self.shown_outliers()
         residuals, rejected = self._rejected()
         self.canvas.set_lines(lines, outliers, rejected)
@@ -475,7 +491,8 @@ class MainWindow(QMainWindow):
         group_lines[OUTLIER] = outliers
         self.inspector.model.set_lines(group_lines)
         self.inspector.model.set_residuals(residuals, rejected)
-        self.inspector.select(self.canvas.selected)
+        if self.inspector.selected_refs() != sorted(self.canvas.selected):
+            self.inspector.select(self.canvas.selected)
 
     def _refresh_solution(self) -> None:
         c = self.controller
@@ -483,7 +500,7 @@ class MainWindow(QMainWindow):
             return
         sol = c.solution
         residuals, rejected = self._rejected()
-        self.canvas.set_lines(self.current_lines(), self.shown_outliers(), rejected)
+        self.canvas.set_lines(self.line_arrays(), self.shown_outliers(), rejected)
         self.inspector.model.set_residuals(residuals, rejected)
         self.canvas.set_solution(sol, c.project)
         self.camera_panel.update_from(c.project, sol, c.input_problems)

@@ -197,7 +197,15 @@ class AnnotationItem(QGraphicsItem):
         self.update()
 
     def set_content(self, solution, project) -> None:
-        self.vps = dict(solution.vanishing_points) if solution is not None else {}
+        # what each VP needs on screen, computed once per solution (cov_xy costs a Jacobian)
+        self.vps = {}
+        if solution is not None:
+            for axis, vp in solution.vanishing_points.items():
+                xy = vp.xy
+                finite = xy is not None and bool(np.all(np.isfinite(xy)))
+                ell = _ellipse_axes(vp.cov_xy) if finite and vp.cov_xy is not None else None
+                self.vps[axis] = (np.asarray(xy, float) if finite else None, ell,
+                                  np.asarray(vp.h, float))
         self.horizon_px = horizon_polyline(solution, self.image_rect)
         self.points = {n: p.xy for n, p in project.points.items()} if project is not None else {}
         self.measurements = []
@@ -227,8 +235,8 @@ class AnnotationItem(QGraphicsItem):
         if self.show_points:
             self._paint_measurements(painter)
         if self.show_vps:
-            for axis, vp in self.vps.items():
-                self._paint_vp(painter, axis, vp)
+            for axis, (xy, ell, h) in self.vps.items():
+                self._paint_vp(painter, axis, xy, ell, h)
 
     def _paint_measurements(self, painter: QPainter) -> None:
         s = 1.0 / view_scale(painter)
@@ -254,15 +262,14 @@ class AnnotationItem(QGraphicsItem):
             draw_label(painter, QPointF(u, v), name, QColor(230, 230, 230),
                        offset=(6, -4), background=QColor(0, 0, 0, 110))
 
-    def _paint_vp(self, painter: QPainter, axis: str, vp) -> None:
+    def _paint_vp(self, painter: QPainter, axis: str, xy, ell, h) -> None:
         color = AXIS_COLORS.get(axis, OUTLIER_COLOR)
         s = 1.0 / view_scale(painter)
-        xy = vp.xy
         rect = self.image_rect
         centre = np.array([rect.center().x(), rect.center().y()])
-        if xy is not None and np.all(np.isfinite(xy)):
-            ell = _ellipse_axes(vp.cov_xy) if vp.cov_xy is not None else None
-            if ell is not None and max(ell[0], ell[1]) < 1e7:
+        if xy is not None:
+            # an ellipse far larger than the photo says "unknown direction", not a place
+            if ell is not None and max(ell[0], ell[1]) < 20 * (rect.width() + rect.height()):
                 a, b, angle = ell
                 painter.save()
                 painter.translate(QPointF(*xy))
@@ -282,7 +289,7 @@ class AnnotationItem(QGraphicsItem):
             direction = np.asarray(xy) - centre
             text = f"VP {axis} off image ({xy[0]:.0f}, {xy[1]:.0f})"
         else:
-            direction = np.asarray(vp.h[:2], float)
+            direction = np.asarray(h[:2], float)
             # at infinity the VP is a direction; point the arrow the way the lines converge
             text = f"VP {axis} at infinity"
         inner = rect.adjusted(12 * s, 12 * s, -12 * s, -12 * s)

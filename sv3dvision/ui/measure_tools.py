@@ -1,0 +1,572 @@
+"""Tools to place constrained points and measurements on the image canvas.
+
+Integration API
+---------------
+``tools = MeasureTools(controller, view)`` with ``view`` the canvas (a QGraphicsView whose
+scene units are image pixels, the centre of the top-left pixel at (0, 0), y down — as
+:class:`sv3dvision.ui.canvas.ImageCanvas`). It filters the view's mouse and key events only
+while a tool other than "select" is active, or while a point is dragged, so the canvas keeps
+its own zoom, pan and line editing otherwise. ``tools.toolbar()`` is a QToolBar with one
+checkable action per tool (shortcuts in :data:`TOOLS`), the point-σ box and the reference
+dialog. Signals:
+
+* ``pointSelected(str)``: a point was clicked or dragged (select it in 3-D / inspector).
+* ``liveValues(dict)``: ``{measurement id: value}`` while a point is dragged
+  (connect to ``MeasurementTable.model.set_live_values``); ``livePoints(dict)`` the 3-D
+  positions, for the 3-D view.
+* ``message(str)``: what the tool expects next (for the status bar).
+
+The same actions are available without a mouse (``click``, ``drag_*``, ``finish``) in image
+pixels; the tests drive them directly and through real mouse events.
+
+Tools
+-----
+========== =================================================================================
+select     drag a point: every dependent value updates live; released, the scene re-solves
+floor      a point on the floor (Z = 0)
+height     click the top (a head), then the foot: it snaps straight below the top along the
+           vertical vanishing point; gives a floor foot, the top on the vertical line through
+           it and a height measurement. Clicking an existing point first uses it as the foot.
+vertical   a point on the vertical line through a point (click the point, then the top)
+wall       a point on the wall through two floor points (click both, then the point)
+horizontal a point on the horizontal plane through a point (a table top)
+X, Y, Z    a point on the plane X, Y or Z = const through a point
+distance   two points (existing, or new floor points)
+area       a polygon: click its corners, close on the first corner or press Enter
+angle      three points P, Q, R: the angle at Q
+reference  two points, then the known length and its σ
+========== =================================================================================
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from PySide6.QtCore import QEvent, QObject, QPointF, QRectF, Qt, Signal
+from PySide6.QtGui import QAction, QActionGroup, QColor, QKeySequence, QPainter, QPen, QPolygonF
+from PySide6.QtWidgets import (QComboBox, QDialog, QDialogButtonBox, QDoubleSpinBox, QFormLayout,
+                               QGraphicsItem, QLabel, QToolBar, QWidget)
+
+from ..core.frames import distort_pixels, undistort_pixels
+from ..model import commands
+from ..model.commands import ModelError
+from ..model.controller import Controller
+from ..model.live import LiveEvaluator
+from ..model.project import Measurement, Point, Reference
+
+# tool -> (label, shortcut, constraint of the point it creates, points to pick first)
+TOOLS = {
+    "select": ("Select / drag", "Esc", None, 0),
+    "floor": ("Floor point", "F", "floor", 0),
+    "height": ("Height", "H", None, 0),
+    "vertical_line": ("On vertical line", "V", "vertical_line", 1),
+    "vertical": ("On wall", "W", "vertical", 2),
+    "horizontal": ("On horizontal plane", "T", "horizontal", 1),
+    "X": ("On X = const", "Shift+X", "X", 1),
+    "Y": ("On Y = const", "Shift+Y", "Y", 1),
+    "Z": ("On Z = const", "Shift+Z", "Z", 1),
+    "distance": ("Distance", "D", None, 0),
+    "area": ("Area", "A", None, 0),
+    "angle": ("Angle", "G", None, 0),
+    "reference": ("Reference distance", "R", None, 0),
+}
+PICK_RADIUS_PX = 8.0  # screen pixels within which a click picks an existing point
+HIGHLIGHT = QColor(224, 32, 224)
+PREVIEW = QColor(255, 255, 255)
+
+
+def vertical_snap(anchor_xy, cursor_xy, solution) -> tuple[float, float]:
+    """The point of the image of the vertical line through ``anchor_xy`` nearest to
+    ``cursor_xy`` (both distorted pixels): the line joins the anchor and the vertical
+    vanishing point in the undistorted image (a VP at infinity is a direction), and the
+    result is distorted back. Without a calibrated camera and a Z vanishing point the
+    cursor is returned unchanged."""
+    cam = solution.camera if solution is not None else None
+    vp = solution.vanishing_points.get("Z") if solution is not None else None
+    if cam is None or vp is None:
+        return (float(cursor_xy[0]), float(cursor_xy[1]))
+    a, c = undistort_pixels(np.array([anchor_xy, cursor_xy], float), cam.f, cam.cx, cam.cy,
+                            cam.k1, cam.k2)
+    h = np.asarray(vp.h, float)
+    d = h[:2] - h[2] * a  # direction anchor -> VP (homogeneous: valid at infinity too)
+    n = np.linalg.norm(d)
+    if n < 1e-12:
+        return (float(cursor_xy[0]), float(cursor_xy[1]))
+    d = d / n
+    s = (c - a) @ d
+    u = distort_pixels((a + s * d)[None, :], cam.f, cam.cx, cam.cy, cam.k1, cam.k2)[0]
+    return (float(u[0]), float(u[1]))
+
+
+def unique_name(taken, prefix: str) -> str:
+    k = 1
+    while f"{prefix}{k}" in taken:
+        k += 1
+    return f"{prefix}{k}"
+
+
+@dataclass
+class _Pending:
+    """What a multi-click tool has collected so far: existing point names or new
+    (name, Point) to create, in click order."""
+
+    picks: list = field(default_factory=list)  # str (existing) or (name, Point)
+
+    def names(self) -> list[str]:
+        return [p if isinstance(p, str) else p[0] for p in self.picks]
+
+
+class MeasureOverlay(QGraphicsItem):
+    """Tool feedback on the canvas: highlighted measurements, the constraint of the selected
+    point (dashed to the point(s) it hangs off) and the preview of the tool in progress."""
+
+    def __init__(self, tools: "MeasureTools"):
+        super().__init__()
+        self.tools = tools
+        self.setZValue(15)
+        self.setAcceptedMouseButtons(Qt.NoButton)
+
+    def boundingRect(self) -> QRectF:
+        img = self.tools.controller.project.image
+        w, h = (img.width or 1), (img.height or 1)
+        return QRectF(-w, -h, 3 * w, 3 * h)
+
+    def paint(self, painter: QPainter, option, widget=None) -> None:
+        project = self.tools.controller.project
+        painter.setRenderHint(QPainter.Antialiasing, True)
+
+        def pen(color, width, style=Qt.SolidLine):
+            p = QPen(color, width, style)
+            p.setCosmetic(True)
+            return p
+        scale = painter.worldTransform().m11() or 1.0
+        for m in project.measurements:
+            if m.id not in self.tools.highlighted:
+                continue
+            xy = [project.points[n].xy for n in m.points if n in project.points]
+            poly = QPolygonF([QPointF(u, v) for u, v in xy])
+            painter.setPen(pen(HIGHLIGHT, 4.0))
+            painter.setBrush(Qt.NoBrush)
+            painter.drawPolygon(poly) if m.kind == "area" else painter.drawPolyline(poly)
+        sel = self.tools.selected_point
+        if sel in project.points:
+            p = project.points[sel]
+            painter.setPen(pen(HIGHLIGHT, 2.0, Qt.DashLine))
+            for q in p.through_ids():
+                if q in project.points:
+                    painter.drawLine(QPointF(*p.xy), QPointF(*project.points[q].xy))
+            painter.setPen(pen(HIGHLIGHT, 2.5))
+            r = 7.0 / scale
+            painter.drawEllipse(QPointF(*p.xy), r, r)
+        preview = self.tools.preview
+        if preview:
+            painter.setPen(pen(PREVIEW, 1.5, Qt.DashLine))
+            painter.drawPolyline(QPolygonF([QPointF(u, v) for u, v in preview]))
+            painter.setPen(pen(HIGHLIGHT, 2.0))
+            r = 4.0 / scale
+            u, v = preview[-1]
+            painter.drawEllipse(QPointF(u, v), r, r)
+
+
+class ReferenceDialog(QDialog):
+    """Two points, the known length between them (m) and its σ (m)."""
+
+    def __init__(self, point_names: list[str], first: str | None = None, second: str | None = None,
+                 length: float = 1.0, sigma: float = 0.002, parent: QWidget | None = None):
+        super().__init__(parent)
+        self.setWindowTitle("Reference distance")
+        self.a, self.b = QComboBox(self), QComboBox(self)
+        for box, name in ((self.a, first), (self.b, second)):
+            box.addItems(point_names)
+            if name in point_names:
+                box.setCurrentText(name)
+        self.length = QDoubleSpinBox(self)
+        self.length.setRange(0.0001, 100000.0)
+        self.length.setDecimals(4)
+        self.length.setSuffix(" m")
+        self.length.setValue(length)
+        self.sigma = QDoubleSpinBox(self)
+        self.sigma.setRange(0.0, 1000.0)
+        self.sigma.setDecimals(4)
+        self.sigma.setSuffix(" m")
+        self.sigma.setValue(sigma)
+        self.sigma.setToolTip("standard deviation of the length (e.g. 0.002 m for a tape)")
+        self.error = QLabel(self)
+        self.error.setStyleSheet("color: #b00")
+        form = QFormLayout(self)
+        form.addRow("From point", self.a)
+        form.addRow("To point", self.b)
+        form.addRow("Length", self.length)
+        form.addRow("σ", self.sigma)
+        form.addRow(self.error)
+        buttons = QDialogButtonBox(QDialogButtonBox.Ok | QDialogButtonBox.Cancel, parent=self)
+        buttons.accepted.connect(self._accept)
+        buttons.rejected.connect(self.reject)
+        form.addRow(buttons)
+
+    def reference(self) -> Reference:
+        return Reference((self.a.currentText(), self.b.currentText()), float(self.length.value()),
+                         float(self.sigma.value()))
+
+    def _accept(self) -> None:
+        if self.a.currentText() == self.b.currentText():
+            self.error.setText("choose two different points")
+            return
+        self.accept()
+
+
+class MeasureTools(QObject):
+    """The measuring tools on a canvas (see the module doc for the integration API)."""
+
+    pointSelected = Signal(str)
+    liveValues = Signal(dict)
+    livePoints = Signal(dict)
+    message = Signal(str)
+    toolChanged = Signal(str)
+
+    def __init__(self, controller: Controller, view=None, parent: QObject | None = None):
+        super().__init__(parent)
+        self.controller = controller
+        self.view = view
+        self.tool = "select"
+        self.pending = _Pending()
+        self.preview: list[tuple[float, float]] = []
+        self.highlighted: set[str] = set()
+        self.selected_point: str | None = None
+        self.reference_dialog_factory = ReferenceDialog  # tests replace it
+        self._drag: str | None = None
+        self._gesture = 0
+        self._evaluator: LiveEvaluator | None = None
+        self._auto_solve_before = controller.auto_solve
+        self.overlay = MeasureOverlay(self)
+        self.actions = QActionGroup(self)
+        self.actions.setExclusive(True)
+        self._action = {}
+        for tool, (label, key, _, _) in TOOLS.items():
+            act = QAction(label, self)
+            act.setCheckable(True)
+            act.setShortcut(QKeySequence(key))
+            act.setToolTip(f"{label} ({key})")
+            act.triggered.connect(lambda _=False, t=tool: self.set_tool(t))
+            self.actions.addAction(act)
+            self._action[tool] = act
+        self._action["select"].setChecked(True)
+        if view is not None:
+            view.scene().addItem(self.overlay)
+            view.viewport().installEventFilter(self)
+            view.installEventFilter(self)
+
+    # --- tool state -----------------------------------------------------------------------
+    def set_tool(self, tool: str) -> None:
+        if tool not in TOOLS:
+            raise ValueError(f"unknown tool {tool!r}")
+        self.tool = tool
+        self.cancel()
+        self._action[tool].setChecked(True)
+        self.toolChanged.emit(tool)
+        self.message.emit(self._hint())
+
+    def cancel(self) -> None:
+        """Forget the clicks of the tool in progress."""
+        self.pending = _Pending()
+        self.preview = []
+        self._update()
+
+    def _hint(self) -> str:
+        n = len(self.pending.picks)
+        t = self.tool
+        if t == "height":
+            return "click the top (e.g. the head)" if n == 0 else "click the foot: it snaps below the top"
+        needed = TOOLS[t][3]
+        if needed:
+            if n < needed:
+                return f"click the point{'s' if needed > 1 else ''} the new point hangs off ({n}/{needed})"
+            return "click the new point"
+        if t == "area":
+            return "click the corners; click the first again or press Enter to close"
+        return {"select": "drag a point to move it", "floor": "click a point on the floor",
+                "distance": "click two points", "angle": "click P, Q (the vertex), R",
+                "reference": "click the two points of the known distance"}[t]
+
+    def set_highlighted(self, measurement_ids) -> None:
+        """Measurements to highlight (the table's selection)."""
+        self.highlighted = set(measurement_ids)
+        self._update()
+
+    def select_point(self, name: str | None) -> None:
+        self.selected_point = name
+        self._update()
+
+    def _update(self) -> None:
+        self.overlay.update()
+
+    # --- geometry helpers -----------------------------------------------------------------
+    def _pick_radius(self) -> float:
+        """PICK_RADIUS_PX screen pixels in image pixels."""
+        if self.view is None:
+            return PICK_RADIUS_PX
+        s = self.view.transform().m11() or 1.0
+        return PICK_RADIUS_PX / s
+
+    def hit_point(self, xy) -> str | None:
+        """The existing point nearest to ``xy`` within the pick radius, or None."""
+        best, best_d = None, self._pick_radius()
+        for name, p in self.controller.project.points.items():
+            d = float(np.hypot(p.xy[0] - xy[0], p.xy[1] - xy[1]))
+            if d <= best_d:
+                best, best_d = name, d
+        return best
+
+    def _new_name(self, extra=()) -> str:
+        return unique_name(set(self.controller.project.points) | set(extra), "P")
+
+    def _new_measurement_id(self, kind: str) -> str:
+        prefix = {"distance": "d", "height": "h", "area": "area", "angle": "angle"}[kind]
+        return unique_name({m.id for m in self.controller.project.measurements}, prefix)
+
+    def _apply(self, edit) -> bool:
+        try:
+            self.controller.apply(edit)
+        except ModelError as err:
+            self.message.emit(str(err))
+            return False
+        return True
+
+    # --- clicks -----------------------------------------------------------------------------
+    def click(self, xy) -> None:
+        """A click of the current tool at image position ``xy`` (distorted px)."""
+        xy = (float(xy[0]), float(xy[1]))
+        tool = self.tool
+        hit = self.hit_point(xy)
+        if tool == "select":
+            self.select_point(hit)
+            if hit:
+                self.pointSelected.emit(hit)
+            return
+        if tool == "floor":
+            name = self._new_name()
+            if self._apply(commands.add_point(name, Point(xy=xy, on="floor"))):
+                self.select_point(name)
+            return
+        if tool == "height":
+            return self._height_click(xy, hit)
+        on, needed = TOOLS[tool][2], TOOLS[tool][3]
+        if on is not None:  # constrained point tools
+            if len(self.pending.picks) < needed:
+                if hit is None:
+                    self.message.emit("click an existing point first")
+                    return
+                self.pending.picks.append(hit)
+                self.message.emit(self._hint())
+                return
+            base = self.pending.names()
+            name = self._new_name()
+            through = base[0] if needed == 1 else tuple(base)
+            ok = self._apply(commands.add_point(name, Point(xy=xy, on=on, through=through)))
+            self.cancel()
+            if ok:
+                self.select_point(name)
+            return
+        # measurement tools: existing points, or new floor points
+        names = self.pending.names()
+        if tool == "area" and hit is not None and names and hit == names[0] and len(names) >= 3:
+            return self.finish()
+        if hit is not None and hit in names:
+            self.message.emit(f"{hit} is already part of this {tool}")
+            return
+        self.pending.picks.append(hit if hit is not None else
+                                  (self._new_name(n for n in names), Point(xy=xy, on="floor")))
+        n = len(self.pending.picks)
+        if (tool in ("distance", "reference") and n == 2) or (tool == "angle" and n == 3):
+            return self.finish()
+        self.preview = [self._xy_of(p) for p in self.pending.picks]
+        self._update()
+        self.message.emit(self._hint())
+
+    def _xy_of(self, pick) -> tuple[float, float]:
+        return tuple(self.controller.project.points[pick].xy) if isinstance(pick, str) else pick[1].xy
+
+    def _height_click(self, xy, hit) -> None:
+        if not self.pending.picks:
+            if hit is not None:  # an existing point: it is the foot, next click the top
+                self.pending.picks.append(("foot", hit))
+            else:
+                self.pending.picks.append(("top", xy))
+            self.message.emit("click the top: it snaps above the foot" if hit is not None
+                              else self._hint())
+            return
+        kind, first = self.pending.picks[0]
+        project = self.controller.project
+        solution = self.controller.solution
+        edits = []
+        if kind == "foot":
+            foot = first
+            top_xy = vertical_snap(project.points[foot].xy, xy, solution)
+        else:
+            foot = self._new_name()
+            edits.append(commands.add_point(foot, Point(xy=vertical_snap(first, xy, solution),
+                                                        on="floor")))
+            top_xy = first
+        top = self._new_name([foot])
+        edits.append(commands.add_point(top, Point(xy=top_xy, on="vertical_line", through=foot)))
+        mid = self._new_measurement_id("height")
+        edits.append(commands.add_measurement(Measurement(mid, "height", (foot, top))))
+        self.cancel()
+        self._apply(commands.compound(f"Measure height {mid}", edits))
+
+    def hover(self, xy) -> None:
+        """The cursor moved to ``xy`` (preview of the tool in progress)."""
+        if not self.pending.picks:
+            if self.preview:
+                self.preview = []
+                self._update()
+            return
+        if self.tool == "height":
+            kind, first = self.pending.picks[0]
+            anchor = self.controller.project.points[first].xy if kind == "foot" else first
+            self.preview = [tuple(anchor), vertical_snap(anchor, xy, self.controller.solution)]
+        elif TOOLS[self.tool][2] is not None:
+            self.preview = [tuple(self.controller.project.points[self.pending.names()[-1]].xy), tuple(xy)]
+        else:
+            self.preview = [self._xy_of(p) for p in self.pending.picks] + [tuple(xy)]
+        self._update()
+
+    def finish(self) -> None:
+        """Complete the measurement in progress (Enter; closes an area)."""
+        tool, picks = self.tool, list(self.pending.picks)
+        names = self.pending.names()
+        need = {"distance": 2, "reference": 2, "angle": 3, "area": 3}.get(tool)
+        if need is None or len(picks) < need:
+            return
+        edits = [commands.add_point(p[0], p[1]) for p in picks if not isinstance(p, str)]
+        self.cancel()
+        if tool == "reference":
+            dialog = self.reference_dialog_factory(list(self.controller.project.points) +
+                                                   [p[0] for p in picks if not isinstance(p, str)],
+                                                   names[0], names[1])
+            if not dialog.exec():
+                return
+            edits.append(commands.add_reference(dialog.reference()))
+            self._apply(commands.compound(f"Add reference {'-'.join(names)}", edits))
+            return
+        mid = self._new_measurement_id(tool)
+        edits.append(commands.add_measurement(Measurement(mid, tool, tuple(names))))
+        self._apply(commands.compound(f"Measure {tool} {mid}", edits))
+
+    # --- dragging a point (live update) --------------------------------------------------------
+    def drag_start(self, name: str) -> None:
+        """Start moving point ``name``: the camera of the last solve is kept; every value
+        is re-evaluated on each move (see :mod:`sv3dvision.model.live`)."""
+        self._drag = name
+        self._gesture += 1
+        self._auto_solve_before = self.controller.auto_solve
+        self.controller.auto_solve = False
+        self._evaluator = LiveEvaluator(self.controller.solution)
+        self.select_point(name)
+        self.pointSelected.emit(name)
+
+    def drag_move(self, xy) -> dict:
+        """Move the dragged point to ``xy``; returns (and emits) the live values."""
+        if self._drag is None:
+            return {}
+        p = self.controller.project.points[self._drag]
+        if p.on == "vertical_line" and p.through in self.controller.project.points:
+            xy = vertical_snap(self.controller.project.points[p.through].xy, xy,
+                               self.controller.solution)
+        self.controller.apply(commands.move_point(self._drag, xy, gesture=self._gesture))
+        result = self._evaluator.evaluate(self.controller.project)
+        self.liveValues.emit(result.values)
+        self.livePoints.emit(result.points)
+        self._update()
+        return result.values
+
+    def drag_end(self) -> None:
+        """Release: one undo step for the whole drag, then a full solve (σ included)."""
+        if self._drag is None:
+            return
+        self._drag = None
+        self.controller.end_gesture()
+        self.controller.auto_solve = self._auto_solve_before
+        if self.controller.auto_solve:
+            self.controller.solve()
+
+    # --- settings -----------------------------------------------------------------------------
+    def set_point_sigma(self, sigma_px: float) -> bool:
+        """σ of a clicked point, pixels (default 1 px), as an undoable setting."""
+        if sigma_px == self.controller.project.point_sigma_px:
+            return False
+        return self._apply(commands.set_settings(point_sigma_px=float(sigma_px)))
+
+    def set_constraint(self, name: str, on: str, through=None) -> bool:
+        """Change the constraint of point ``name`` (undoable; refused if inconsistent)."""
+        p = self.controller.project.points[name]
+        return self._apply(commands.set_point(name, Point(xy=p.xy, on=on, through=through,
+                                                          xyz=p.xyz, sigma_xyz=p.sigma_xyz)))
+
+    def open_reference_dialog(self, first: str | None = None, second: str | None = None) -> bool:
+        names = list(self.controller.project.points)
+        dialog = self.reference_dialog_factory(names, first, second)
+        if not dialog.exec():
+            return False
+        return self._apply(commands.add_reference(dialog.reference()))
+
+    def toolbar(self, parent: QWidget | None = None) -> QToolBar:
+        """A toolbar with the tools, the clicked-point σ and the reference dialog."""
+        bar = QToolBar("Measure", parent)
+        bar.setObjectName("measure_toolbar")
+        for act in self.actions.actions():
+            bar.addAction(act)
+        bar.addSeparator()
+        bar.addWidget(QLabel(" point σ ", bar))
+        spin = QDoubleSpinBox(bar)
+        spin.setRange(0.05, 50.0)
+        spin.setDecimals(2)
+        spin.setSingleStep(0.1)
+        spin.setSuffix(" px")
+        spin.setValue(self.controller.project.point_sigma_px)
+        spin.setToolTip("σ of a clicked point, pixels (each coordinate); use the loupe to "
+                        "place to sub-pixel and lower it")
+        spin.editingFinished.connect(lambda: self.set_point_sigma(spin.value()))
+        self.sigma_box = spin
+        bar.addWidget(spin)
+        return bar
+
+    # --- Qt events of the canvas -----------------------------------------------------------------
+    def eventFilter(self, obj, event) -> bool:
+        if self.view is None:
+            return False
+        et = event.type()
+        if obj is self.view and et == QEvent.KeyPress:
+            if event.key() in (Qt.Key_Return, Qt.Key_Enter) and self.pending.picks:
+                self.finish()
+                return True
+            if event.key() == Qt.Key_Escape and self.pending.picks:
+                self.cancel()
+                return True
+            return False
+        if obj is not self.view.viewport():
+            return False
+        if et not in (QEvent.MouseButtonPress, QEvent.MouseMove, QEvent.MouseButtonRelease):
+            return False
+        pos = self.view.mapToScene(event.position().toPoint())
+        xy = (pos.x(), pos.y())
+        if et == QEvent.MouseButtonPress and event.button() == Qt.LeftButton:
+            if self.tool == "select":
+                hit = self.hit_point(xy)
+                if hit is None:
+                    return False  # the canvas pans / picks lines
+                self.drag_start(hit)
+                return True
+            self.click(xy)
+            return True
+        if et == QEvent.MouseMove:
+            if self._drag is not None:
+                self.drag_move(xy)
+                return True
+            if self.tool != "select":
+                self.hover(xy)
+            return False  # the canvas still tracks the cursor (status bar, loupe)
+        if et == QEvent.MouseButtonRelease and self._drag is not None:
+            self.drag_end()
+            return True
+        return self.tool != "select" and et == QEvent.MouseButtonRelease

@@ -1,0 +1,216 @@
+"""The embedded 3-D view (pyvistaqt.QtInteractor) of the solved scene.
+
+Integration API
+---------------
+``view = View3D(controller)`` is a QWidget for a QDockWidget; it follows the controller (it
+rebuilds the scene after every solve). ``view.set_image(rgb)`` gives it the photo
+((H, W, 3) uint8 RGB) for the textured camera frustum and faces. Slots:
+``set_highlight(ids)`` (the table's selection), ``select_point(name)``,
+``set_live(points, values)`` (positions and values while a point is dragged, from
+:class:`sv3dvision.ui.measure_tools.MeasureTools`' ``livePoints``/``liveValues``) and
+``set_mode("wireframe" | "shaded" | "textured")``. ``view.pointPicked(str)`` is emitted when a
+3-D point is clicked (select it in the table and on the canvas). Views: ``look("X" | "Y" |
+"Z" | "-X" | "-Y" | "camera" | "overview")``.
+
+QtInteractor needs a real (or virtual, Xvfb) X display; it does not render with
+``QT_QPA_PLATFORM=offscreen``. The scene itself is built by :mod:`.scene3d`, which renders
+anywhere.
+"""
+from __future__ import annotations
+
+import numpy as np
+from PySide6.QtCore import Qt, QTimer, Signal
+from PySide6.QtWidgets import (QCheckBox, QComboBox, QHBoxLayout, QLabel, QToolButton,
+                               QVBoxLayout, QWidget)
+
+from ..model.controller import Change, Controller
+from . import scene3d
+
+PICK_TOLERANCE_PX = 12.0  # how near (screen px) a click must be to a point to pick it
+
+
+class View3D(QWidget):
+    """The 3-D view dock content (see the module doc)."""
+
+    pointPicked = Signal(str)
+
+    def __init__(self, controller: Controller, image: np.ndarray | None = None, parent=None):
+        super().__init__(parent)
+        from pyvistaqt import QtInteractor  # imported here: needs a display
+        self.controller = controller
+        self.image = image
+        self.mode = "textured"
+        self.highlight: set[str] = set()
+        self.selected_point: str | None = None
+        self.show_faces = True
+        self._live_points = None
+        self._live_values = None
+        self._first = True
+        self._view = "overview"
+        self.plotter = QtInteractor(self)
+        self.plotter.set_background("white")
+        self.plotter.enable_anti_aliasing("fxaa")  # cheap: SSAA costs 0.4 s a frame in software GL
+
+        bar = QHBoxLayout()
+        bar.setContentsMargins(2, 2, 2, 2)
+        self.mode_box = QComboBox(self)
+        self.mode_box.addItems(scene3d.MODES)
+        self.mode_box.setCurrentText(self.mode)
+        self.mode_box.currentTextChanged.connect(self.set_mode)
+        bar.addWidget(QLabel("Mode", self))
+        bar.addWidget(self.mode_box)
+        self.buttons = {}
+        for name, tip in (("overview", "From behind the camera"), ("camera", "From the camera: the "
+                          "photo lines up with the 3-D scene"), ("X", "Along X"), ("Y", "Along Y"),
+                          ("Z", "From above")):
+            b = QToolButton(self)
+            b.setText(name.capitalize() if len(name) > 1 else name)
+            b.setToolTip(tip)
+            b.clicked.connect(lambda _=False, n=name: self.look(n))
+            bar.addWidget(b)
+            self.buttons[name] = b
+        self.faces_box = QCheckBox("Planes", self)
+        self.faces_box.setChecked(self.show_faces)
+        self.faces_box.setToolTip("floor, walls and measured polygons reconstructed from the photo")
+        self.faces_box.toggled.connect(self._set_faces)
+        bar.addWidget(self.faces_box)
+        bar.addStretch(1)
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addLayout(bar)
+        layout.addWidget(self.plotter.interactor, 1)
+
+        self.plotter.track_click_position(self._clicked, side="left", viewport=False)
+        self._unsubscribe = controller.subscribe(self._on_change)
+        # coalesce bursts of changes (a drag) into one rebuild per event-loop turn
+        self._timer = QTimer(self)
+        self._timer.setSingleShot(True)
+        self._timer.setInterval(0)
+        self._timer.timeout.connect(self.rebuild)
+        self.rebuild()
+
+    # --- inputs ------------------------------------------------------------------------------
+    def _on_change(self, controller: Controller, change: Change) -> None:
+        if change.kind in ("solved", "project"):
+            self._live_points = self._live_values = None
+            self._timer.start()
+
+    def set_image(self, image: np.ndarray | None) -> None:
+        self.image = image
+        self.rebuild()
+
+    def set_mode(self, mode: str) -> None:
+        if mode not in scene3d.MODES:
+            raise ValueError(f"unknown mode {mode!r}")
+        self.mode = mode
+        if self.mode_box.currentText() != mode:
+            self.mode_box.setCurrentText(mode)
+        self.rebuild()
+
+    def _set_faces(self, on: bool) -> None:
+        self.show_faces = bool(on)
+        self.rebuild()
+
+    def set_highlight(self, ids) -> None:
+        self.highlight = set(ids)
+        self._timer.start()
+
+    def select_point(self, name: str | None) -> None:
+        self.selected_point = name
+        self._timer.start()
+
+    def set_live(self, points: dict | None = None, values: dict | None = None) -> None:
+        if points is not None:
+            self._live_points = points
+        if values is not None:
+            self._live_values = values
+        self._timer.start()
+
+    # --- scene ---------------------------------------------------------------------------------
+    def rebuild(self) -> None:
+        """Build the scene anew (textures are cached) and keep the viewpoint."""
+        p = self.plotter
+        cam_state = None if self._first else p.camera_position
+        p.clear_actors()
+        p.remove_all_lights() if hasattr(p, "remove_all_lights") else None
+        p.enable_lightkit()
+        self.items = scene3d.build_scene(
+            self.controller.project, self.controller.solution, self.image, self.mode,
+            highlight=self.highlight, selected_point=self.selected_point,
+            faces="propose" if self.show_faces else None,
+            values=self._live_values, points_xyz=self._live_points)
+        self.actors = scene3d.show_scene(p, self.items, self.mode)
+        self._point_names = list(self._live_points or scene3d.solved_points(self.controller.solution))
+        if cam_state is None:
+            self._first = False
+            self.look(self._view)
+        else:
+            p.camera_position = cam_state
+            self._camera_overlay()
+        p.render()
+
+    def _camera_overlay(self) -> None:
+        """Seen from the camera, the photo on its image plane is half transparent so the
+        3-D points can be checked against it."""
+        actor = self.actors.get("camera_image")
+        if actor is not None and hasattr(actor, "GetProperty"):
+            actor.GetProperty().SetOpacity(0.45 if self._view == "camera" else 1.0)
+
+    def look(self, view: str) -> None:
+        """``"overview"``, ``"camera"``, or an axis ``"X"``, ``"Y"``, ``"Z"``, ``"-X"``..."""
+        sol = self.controller.solution
+        self._view = view
+        if view == "camera":
+            if sol is None or sol.camera is None or sol.camera.C is None:
+                return
+            scene3d.view_from_camera(self.plotter, sol)
+        elif view == "overview":
+            scene3d.view_overview(self.plotter, sol)
+        else:
+            scene3d.view_along_axis(self.plotter, view, sol)
+        self._camera_overlay()
+        self.plotter.render()
+
+    # --- picking -------------------------------------------------------------------------------
+    def point_at(self, x: float, y: float) -> str | None:
+        """The 3-D point drawn nearest to display position ``(x, y)`` (VTK display
+        coordinates: pixels from the bottom-left) within :data:`PICK_TOLERANCE_PX`."""
+        X = self._live_points or scene3d.solved_points(self.controller.solution)
+        if not X:
+            return None
+        ren = self.plotter.renderer
+        best, best_d = None, PICK_TOLERANCE_PX * self.devicePixelRatioF()
+        for name, xyz in X.items():
+            ren.SetWorldPoint(*xyz, 1.0)
+            ren.WorldToDisplay()
+            dx, dy, dz = ren.GetDisplayPoint()
+            if not 0.0 <= dz <= 1.0:
+                continue  # behind the viewpoint
+            d = float(np.hypot(dx - x, dy - y))
+            if d < best_d:
+                best, best_d = name, d
+        return best
+
+    def display_position(self, name: str) -> tuple[float, float] | None:
+        """Display coordinates of point ``name`` (for tests and tooltips)."""
+        X = self._live_points or scene3d.solved_points(self.controller.solution)
+        if name not in X:
+            return None
+        ren = self.plotter.renderer
+        ren.SetWorldPoint(*X[name], 1.0)
+        ren.WorldToDisplay()
+        x, y, _ = ren.GetDisplayPoint()
+        return (x, y)
+
+    def _clicked(self, *_args) -> None:
+        x, y = self.plotter.iren.get_event_position()
+        name = self.point_at(x, y)
+        if name is not None:
+            self.selected_point = name
+            self.pointPicked.emit(name)
+            self._timer.start()
+
+    def closeEvent(self, event) -> None:
+        self._unsubscribe()
+        self.plotter.close()
+        super().closeEvent(event)
