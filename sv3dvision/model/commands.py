@@ -420,3 +420,14 @@ def remove_take(mid: str, index: int) -> Edit:
             raise ModelError([Finding(f"measurements.{mid}.takes[{index}]", "no such take")])
         del m.takes[index]
     return Edit(f"Remove take of {mid}", mutate)
+
+
+def compound(label: str, edits: list[Edit]) -> Edit:
+    """One undo step made of several edits done in order (a tool that creates two points
+    and a measurement with one gesture). Validated once, after all of them."""
+    parts = list(edits)
+
+    def mutate(project: Project) -> None:
+        for e in parts:
+            e._mutate(project)
+    return Edit(label, mutate)

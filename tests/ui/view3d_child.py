@@ -1,0 +1,80 @@
+"""Run by tests/ui/test_view3d.py in a child process with a real (Xvfb) X display: drives the
+QtInteractor-based View3D on the sample and prints a JSON report on the last line.
+
+Usage: python view3d_child.py [SCREENSHOT.png]
+"""
+from __future__ import annotations
+
+import json
+import sys
+
+import numpy as np
+from PySide6.QtCore import QPoint, Qt
+from PySide6.QtTest import QTest
+from PySide6.QtWidgets import QApplication
+
+from sv3dvision.io.project import load_project
+from sv3dvision.model import commands
+from sv3dvision.model.controller import Controller
+from sv3dvision.resources import resource_path
+from sv3dvision.ui.view3d import View3D
+
+
+def main() -> None:
+    app = QApplication([])
+    loaded = load_project(resource_path("samples", "room.project.json"))
+    controller = Controller(loaded.project)
+    rgb = np.ascontiguousarray(loaded.image.bgr()[..., ::-1])
+    view = View3D(controller, rgb)
+    view.resize(1000, 700)
+    view.show()
+    QTest.qWaitForWindowExposed(view)
+    app.processEvents()
+    out: dict = {"platform": app.platformName()}
+    out["textured"] = "texture" in dict((n, k) for n, _, k in view.items)["camera_image"]
+    out["actors"] = sorted(view.actors)
+
+    # picking: each visible point is found at its own display position; a real click too
+    names = list(controller.solution.points)
+    found = {}
+    for name in names:
+        x, y = view.display_position(name)
+        found[name] = view.point_at(x, y)
+    out["picked_self"] = sum(found[n] == n for n in names)
+    out["n_points"] = len(names)
+    picked = []
+    view.pointPicked.connect(picked.append)
+    target = "person_head"
+    x, y = view.display_position(target)
+    widget = view.plotter.interactor
+    ratio = widget.devicePixelRatioF()
+    pos = QPoint(round(x / ratio), round(widget.height() - y / ratio))
+    QTest.mouseClick(widget, Qt.LeftButton, Qt.NoModifier, pos)
+    app.processEvents()
+    out["clicked"] = picked
+
+    # views
+    view.look("Z")
+    out["z_parallel"] = bool(view.plotter.camera.parallel_projection)
+    view.look("camera")
+    out["camera_distance"] = float(np.linalg.norm(np.subtract(view.plotter.camera.position,
+                                                              controller.solution.camera.C)))
+    view.look("overview")
+    for mode in ("wireframe", "shaded", "textured"):
+        view.set_mode(mode)
+        app.processEvents()
+    # follows the controller: a new measurement appears after the solve
+    controller.apply(commands.add_measurement(
+        type(controller.project.measurements[0])("extra", "distance", ("rug_0", "person_feet"))))
+    app.processEvents()
+    out["follows"] = "measurement:extra" in view.actors
+    view.set_highlight(["person_height"])
+    app.processEvents()
+    if len(sys.argv) > 1:
+        view.grab().save(sys.argv[1])
+    view.close()
+    print(json.dumps(out))
+
+
+if __name__ == "__main__":
+    main()
