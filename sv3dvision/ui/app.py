@@ -93,7 +93,8 @@ def main(path: str | None = None, *, screenshot: str | None = None, size: tuple[
         window.select([(axis, int(index or 0))])
     for _ in range(5):
         app.processEvents(QEventLoop.AllEvents, 50)
-    window.canvas.fit()
+    if not geometry:
+        window.canvas.fit()
     app.processEvents()
     ok = window.grab().save(screenshot) and not errors
     window.close()

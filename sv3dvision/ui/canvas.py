@@ -226,6 +226,22 @@ class ImageCanvas(QGraphicsView):
             return
         self._apply_scale(self._fit_scale(), self.image_rect.center())
 
+    def fit_rect(self, rect: QRectF) -> None:
+        """Show ``rect`` (scene px) whole, e.g. the VP triangle of the geometry view."""
+        if rect.isEmpty():
+            return self.fit()
+        self._fitted = False
+        vp = self.viewport().rect()
+        scale = min(vp.width() / rect.width(), vp.height() / rect.height()) * 0.95
+        r = self.image_rect
+        # let the view scroll to the construction even when it reaches far off the photo
+        self.scene().setSceneRect(self.scene().sceneRect().united(rect.adjusted(
+            -0.1 * rect.width(), -0.1 * rect.height(), 0.1 * rect.width(), 0.1 * rect.height())))
+        self.setTransform(QTransform.fromScale(scale, scale))
+        self.centerOn(rect.center())
+        self._set_smoothing()
+        self.zoom_changed.emit(scale)
+
     def zoom_1to1(self) -> None:
         self._fitted = False
         self._apply_scale(1.0, self.mapToScene(self.viewport().rect().center()))

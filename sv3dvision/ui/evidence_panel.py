@@ -25,7 +25,6 @@ class EvidencePanel(QWidget):
         self.fields = {k: _label() for k in ("file", "folder", "size", "pixels", "camera", "lens",
                                               "focal", "sha256", "project", "warnings")}
         self.fields["sha256"].setStyleSheet("font-family: monospace;")
-        self.fields["warnings"].setStyleSheet("color: #d04030;")
         form = QFormLayout(self)
         for key, title in (("file", "File"), ("folder", "Folder"), ("size", "File size"),
                            ("pixels", "Image"), ("camera", "Camera (EXIF)"), ("lens", "Lens"),
@@ -60,3 +59,4 @@ class EvidencePanel(QWidget):
             f["sha256"].setText(image_file.sha256[:32] + "\n" + image_file.sha256[32:])
         f["project"].setText(str(project_path) if project_path else "not saved yet")
         f["warnings"].setText("\n".join(f"{w.message}" for w in warnings) if warnings else "none")
+        f["warnings"].setStyleSheet("color: #e05040;" if warnings else "")

@@ -92,6 +92,20 @@ class GeometryItem(QGraphicsItem):
             self.horizon = np.asarray(cam.horizon, float)
         self.update()
 
+    def construction_rect(self, image_rect: QRectF, limit: float = 6.0) -> QRectF:
+        """The photo and the finite VPs within ``limit`` photo sizes of it: what to show."""
+        rect = QRectF(image_rect)
+        reach = image_rect.adjusted(-limit * image_rect.width(), -limit * image_rect.height(),
+                                    limit * image_rect.width(), limit * image_rect.height())
+        for xy in self.vps.values():
+            if reach.contains(QPointF(*xy)):
+                rect = rect.united(QRectF(xy[0] - 1, xy[1] - 1, 2, 2))
+        if self.pp is not None and self.f is not None and math.isfinite(self.f):
+            circle = QRectF(self.pp[0] - self.f, self.pp[1] - self.f, 2 * self.f, 2 * self.f)
+            if reach.contains(circle):
+                rect = rect.united(circle)
+        return rect
+
     def set_step(self, step: int) -> None:
         self.step = step
         self.update()
@@ -149,15 +163,16 @@ class GeometryItem(QGraphicsItem):
             painter.setPen(cosmetic_pen(QColor(0, 230, 230), 2.0))
             painter.setBrush(Qt.NoBrush)
             painter.drawEllipse(QPointF(*self.pp), self.f, self.f)
-            end = self.pp + np.array([self.f, 0.0])
+            # the radius up and to the left, away from the principal point's label
+            end = self.pp + self.f * np.array([-math.sqrt(0.5), -math.sqrt(0.5)])
             painter.drawLine(QPointF(*self.pp), QPointF(*end))
-            draw_label(painter, QPointF(*(self.pp + np.array([0.5 * self.f, 0.0]))),
-                       f"f = {self.f:.1f} px", QColor(0, 230, 230), offset=(-30, -6))
+            draw_label(painter, QPointF(*end), f"radius f = {self.f:.1f} px", QColor(0, 230, 230),
+                       offset=(-60, -6))
         for a, xy in self.vps.items():
             painter.setPen(cosmetic_pen(AXIS_COLORS[a], 2.0))
             painter.setBrush(AXIS_COLORS[a])
             painter.drawEllipse(QPointF(*xy), 5 * s, 5 * s)
-            draw_label(painter, QPointF(*xy), f"V{a}", AXIS_COLORS[a])
+            draw_label(painter, QPointF(*xy), f"VP {a}", AXIS_COLORS[a])
 
 
 def interpretation_normals(segments: np.ndarray, K: np.ndarray) -> np.ndarray:
@@ -238,7 +253,7 @@ class GaussianSphere(QWidget):
             p.setPen(Qt.NoPen)
             p.setBrush(color)
             for v in n[:3000]:
-                p.drawEllipse(to_screen(v), 1.8, 1.8)
+                p.drawEllipse(to_screen(v), 2.5, 2.5)
         for a, d in self.directions.items():
             q = to_screen(d)
             p.setPen(QPen(QColor(0, 0, 0), 1))

@@ -84,8 +84,9 @@ class MainWindow(QMainWindow):
         self.ask = self._ask_dialog  # tests replace it: returns "save", "discard" or "cancel"
         self.show_error = self._error_dialog  # headless runs replace it (no modal dialog)
         self.setWindowTitle(APP_NAME)
+        self.resize(1500, 920)  # before the docks: a tab bar laid out at 640x480 lingers
         self.setAcceptDrops(True)
-        self.setDockOptions(QMainWindow.AnimatedDocks | QMainWindow.AllowTabbedDocks)
+        self.setDockOptions(QMainWindow.AllowTabbedDocks | QMainWindow.AllowNestedDocks)
 
         self.canvas = ImageCanvas()
         self.geometry_item = GeometryItem()
@@ -121,6 +122,8 @@ class MainWindow(QMainWindow):
                 ("evidence", "Evidence", self.evidence, Qt.LeftDockWidgetArea)):
             dock = QDockWidget(title, self)
             dock.setObjectName(f"dock_{key}")  # saveState needs names
+            # opaque: Qt's dock layout can leave a stale tab bar behind a transparent panel
+            widget.setAutoFillBackground(True)
             dock.setWidget(widget)
             self.addDockWidget(area, dock)
             self.docks[key] = dock
@@ -533,8 +536,9 @@ class MainWindow(QMainWindow):
             a.setEnabled(has)
         self.act_undo.setEnabled(has and c.stack.can_undo())
         self.act_redo.setEnabled(has and c.stack.can_redo())
-        self.act_undo.setText(f"&Undo {c.stack.undo_label()}" if has and c.stack.can_undo() else "&Undo")
-        self.act_redo.setText(f"&Redo {c.stack.redo_label()}" if has and c.stack.can_redo() else "&Redo")
+        # the label goes in the tooltip: a toolbar button must not change width with it
+        self.act_undo.setToolTip(f"Undo {c.stack.undo_label()} (Ctrl+Z)" if has and c.stack.can_undo() else "Undo")
+        self.act_redo.setToolTip(f"Redo {c.stack.redo_label()} (Ctrl+Shift+Z)" if has and c.stack.can_redo() else "Redo")
 
     def _solver_busy(self, busy: bool) -> None:
         if busy:
@@ -654,9 +658,16 @@ class MainWindow(QMainWindow):
         self.geometry_panel.show_box.blockSignals(True)
         self.geometry_panel.show_box.setChecked(on)
         self.geometry_panel.show_box.blockSignals(False)
+        # the construction needs the room the point labels take
+        self.canvas.annotations.show_points = self.act_show_points.isChecked() and not on
+        self.canvas.annotations.show_vps = self.act_show_vps.isChecked() and not on
+        self.canvas.annotations.update()
         if on:
             self.docks["geometry"].show()
             self.docks["geometry"].raise_()
+            self.canvas.fit_rect(self.geometry_item.construction_rect(self.canvas.image_rect))
+        else:
+            self.canvas.fit()
 
     # --- automatic lines -----------------------------------------------------------------
     def _auto_run_from_menu(self) -> None:

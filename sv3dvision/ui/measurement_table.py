@@ -55,8 +55,11 @@ COLUMNS = (
 KEYS = tuple(c[0] for c in COLUMNS)
 COL = {k: i for i, k in enumerate(KEYS)}
 EDITABLE = {"label", "reference"}
-SORT_ROLE = Qt.UserRole + 1
-ID_ROLE = Qt.UserRole + 2
+SORT_ROLE = int(Qt.UserRole.value) + 1
+ID_ROLE = int(Qt.UserRole.value) + 2
+_DISPLAY = int(Qt.DisplayRole.value)
+_TEXT_KEYS = frozenset(("label", "kind", "points", "unit"))
+_RIGHT = int((Qt.AlignRight | Qt.AlignVCenter).value)
 
 
 def _digits(unit: str) -> int:
@@ -78,6 +81,7 @@ class Row:
     takes: TakeSummary | None
     reference: float | None
     live: bool = False
+    texts: list | None = None  # display texts, cached (None: to be formatted)
 
     @property
     def discrepancy(self) -> float | None:
@@ -118,6 +122,11 @@ class Row:
         return "" if v is None else str(v)
 
 
+_GREY = QBrush(QColor("#888888"))
+_RED = QBrush(QColor("#aa3333"))
+_ITALIC: list = []  # the italic font, made once a QGuiApplication exists
+
+
 class MeasurementTableModel(QAbstractTableModel):
     """Rows of :class:`Row`, one per measurement of the controller's project, in project
     order (sort with a proxy; :data:`SORT_ROLE` gives numbers)."""
@@ -127,6 +136,12 @@ class MeasurementTableModel(QAbstractTableModel):
         self.controller = controller
         self.rows: list[Row] = []
         self.live = False  # a drag is in progress: values are live, structure unchanged
+        self._roles = {_DISPLAY: self._display, int(Qt.EditRole.value): self._edit,
+                       SORT_ROLE: self._sort, ID_ROLE: lambda row, col: row.id,
+                       int(Qt.TextAlignmentRole.value): self._align,
+                       int(Qt.ForegroundRole.value): self._foreground,
+                       int(Qt.FontRole.value): self._font,
+                       int(Qt.ToolTipRole.value): self._tooltip}
         self._unsubscribe = controller.subscribe(self._on_change)
         self.refresh()
 
@@ -167,11 +182,16 @@ class MeasurementTableModel(QAbstractTableModel):
             if row.id in values:
                 row.value = values[row.id]
                 row.live = True
+                row.texts = None
                 row.ci95 = (None if row.value is None or row.sigma is None
                             else (row.value - 1.959964 * row.sigma, row.value + 1.959964 * row.sigma))
         if self.rows:
-            self.dataChanged.emit(self.index(0, COL["value"]),
-                                  self.index(len(self.rows) - 1, COL["discrepancy"]))
+            # only the columns a drag changes: every cell repainted costs its data() calls
+            last = len(self.rows) - 1
+            self.dataChanged.emit(self.index(0, COL["value"]), self.index(last, COL["ci95"]))
+            if any(r.reference is not None for r in self.rows):
+                self.dataChanged.emit(self.index(0, COL["discrepancy"]),
+                                      self.index(last, COL["discrepancy"]))
 
     def row_of(self, mid: str) -> int:
         for i, r in enumerate(self.rows):
@@ -195,39 +215,61 @@ class MeasurementTableModel(QAbstractTableModel):
             return COLUMNS[section][2] or None
         return None
 
-    def data(self, index: QModelIndex, role=Qt.DisplayRole):
-        if not index.isValid():
+    def data(self, index: QModelIndex, role=_DISPLAY):
+        # called thousands of times per repaint: plain-int roles, texts cached per row
+        # (comparing PySide6 enums costs ~20 µs a call)
+        role = int(role) if not isinstance(role, int) else role
+        handler = self._roles.get(role)
+        if handler is None or not index.isValid():
             return None
-        row, key = self.rows[index.row()], KEYS[index.column()]
-        if role == Qt.DisplayRole:
-            return row.text(key)
-        if role == Qt.EditRole:
-            if key == "label":
-                return row.label or ""
-            if key == "reference":
-                return "" if row.reference is None else repr(row.reference)
-        if role == SORT_ROLE:
-            v = row.cell(key)
-            return float("-inf") if v is None and key not in ("label", "kind", "points", "unit") else v
-        if role == ID_ROLE:
-            return row.id
-        if role == Qt.TextAlignmentRole and key not in ("label", "kind", "points", "unit"):
-            return int(Qt.AlignRight | Qt.AlignVCenter)
-        if role == Qt.ForegroundRole:
-            if row.live and key in ("sigma", "ci95"):
-                return QBrush(QColor("#888888"))
-            if key == "value" and row.value is None:
-                return QBrush(QColor("#aa3333"))
-        if role == Qt.FontRole and row.live and key == "value":
-            f = QFont()
-            f.setItalic(True)
-            return f
-        if role == Qt.ToolTipRole:
-            if row.live and key in ("value", "sigma", "ci95"):
-                return "live value while dragging; σ from the last full solve"
-            if key == "n" and row.takes is not None:
-                return "takes: " + ", ".join("—" if v is None else f"{v:.{_digits(row.unit)}f}"
-                                             for v in row.takes.values)
+        return handler(self.rows[index.row()], index.column())
+
+    def _display(self, row: Row, col: int):
+        texts = row.texts
+        if texts is None:
+            texts = row.texts = [row.text(k) for k in KEYS]
+        return texts[col]
+
+    def _edit(self, row: Row, col: int):
+        key = KEYS[col]
+        if key == "label":
+            return row.label or ""
+        if key == "reference":
+            return "" if row.reference is None else repr(row.reference)
+        return None
+
+    def _sort(self, row: Row, col: int):
+        key = KEYS[col]
+        v = row.cell(key)
+        return float("-inf") if v is None and key not in _TEXT_KEYS else v
+
+    def _align(self, row: Row, col: int):
+        return None if KEYS[col] in _TEXT_KEYS else _RIGHT
+
+    def _foreground(self, row: Row, col: int):
+        key = KEYS[col]
+        if row.live and key in ("sigma", "ci95"):
+            return _GREY
+        if key == "value" and row.value is None:
+            return _RED
+        return None
+
+    def _font(self, row: Row, col: int):
+        if not (row.live and KEYS[col] == "value"):
+            return None
+        if not _ITALIC:
+            font = QFont()
+            font.setItalic(True)
+            _ITALIC.append(font)
+        return _ITALIC[0]
+
+    def _tooltip(self, row: Row, col: int):
+        key = KEYS[col]
+        if row.live and key in ("value", "sigma", "ci95"):
+            return "live value while dragging; σ from the last full solve"
+        if key == "n" and row.takes is not None:
+            return "takes: " + ", ".join("—" if v is None else f"{v:.{_digits(row.unit)}f}"
+                                         for v in row.takes.values)
         return None
 
     def flags(self, index: QModelIndex):
@@ -299,8 +341,11 @@ class MeasurementTable(QWidget):
         self.view.setEditTriggers(QAbstractItemView.DoubleClicked | QAbstractItemView.EditKeyPressed)
         self.view.setAlternatingRowColors(True)
         self.view.verticalHeader().setVisible(False)
-        self.view.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeToContents)
+        # columns are fitted to their contents on a full refresh only: ResizeToContents
+        # would measure every cell on each live update of a drag (~150 ms for 50 rows)
+        self.view.horizontalHeader().setSectionResizeMode(QHeaderView.Interactive)
         self.view.horizontalHeader().setStretchLastSection(True)
+        self.model.modelReset.connect(self.view.resizeColumnsToContents)
         self.view.selectionModel().selectionChanged.connect(self._selection_changed)
         self.model.modelReset.connect(self._restore_selection)
         self._selected: list[str] = []
