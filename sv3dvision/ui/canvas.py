@@ -283,6 +283,12 @@ class ImageCanvas(QGraphicsView):
             painter.drawImage(self.image_rect, self.image)
 
     # --- mouse ---------------------------------------------------------------------------
+    def scene_point(self, view_pos: QPointF) -> QPointF:
+        """Exact scene position of a (possibly fractional) viewport position: at high zoom a
+        screen pixel is a fraction of an image pixel, so mapToScene(QPoint) would round."""
+        inverse, _ = self.viewportTransform().inverted()
+        return inverse.map(QPointF(view_pos))
+
     def _device_tolerance(self) -> float:
         return HIT_TOLERANCE_PX / max(self.current_scale(), 1e-9)
 
@@ -315,7 +321,7 @@ class ImageCanvas(QGraphicsView):
 
     def mousePressEvent(self, event) -> None:
         pos = event.position()
-        scene_pos = self.mapToScene(pos.toPoint())
+        scene_pos = self.scene_point(pos)
         if event.button() == Qt.MiddleButton:
             self._pan_from = pos.toPoint()
             return
@@ -339,7 +345,7 @@ class ImageCanvas(QGraphicsView):
 
     def mouseMoveEvent(self, event) -> None:
         pos = event.position()
-        scene_pos = self.mapToScene(pos.toPoint())
+        scene_pos = self.scene_point(pos)
         if self.image_rect.contains(scene_pos):
             self.cursor_moved.emit(scene_pos.x(), scene_pos.y())
         if self.loupe.isVisible():
@@ -373,7 +379,7 @@ class ImageCanvas(QGraphicsView):
 
     def mouseReleaseEvent(self, event) -> None:
         pos = event.position()
-        scene_pos = self.mapToScene(pos.toPoint())
+        scene_pos = self.scene_point(pos)
         if self._drag is not None:
             self._drag = None
             self.unsetCursor()

@@ -344,8 +344,10 @@ class MeasurementTable(QWidget):
         # columns are fitted to their contents on a full refresh only: ResizeToContents
         # would measure every cell on each live update of a drag (~150 ms for 50 rows)
         self.view.horizontalHeader().setSectionResizeMode(QHeaderView.Interactive)
-        self.view.horizontalHeader().setStretchLastSection(True)
+        self.view.horizontalHeader().setStretchLastSection(False)
+        self.view.setWordWrap(False)
         self.model.modelReset.connect(self.view.resizeColumnsToContents)
+        self.view.resizeColumnsToContents()
         self.view.selectionModel().selectionChanged.connect(self._selection_changed)
         self.model.modelReset.connect(self._restore_selection)
         self._selected: list[str] = []
