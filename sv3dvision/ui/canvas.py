@@ -117,6 +117,10 @@ class ImageCanvas(QGraphicsView):
         self.setResizeAnchor(QGraphicsView.AnchorViewCenter)
         self.setMouseTracking(True)
         self.setAcceptDrops(True)
+        # the scene reaches past the photo (to VPs just outside it); scroll bars would show
+        # even when the photo fits, so panning is by dragging instead
+        self.setHorizontalScrollBarPolicy(Qt.ScrollBarAlwaysOff)
+        self.setVerticalScrollBarPolicy(Qt.ScrollBarAlwaysOff)
         self.scene().setItemIndexMethod(QGraphicsScene.NoIndex)  # few, large items
         self.image: QImage | None = None
         self.image_rect = QRectF()
