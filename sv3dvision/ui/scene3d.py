@@ -423,3 +423,4 @@ def view_overview(plotter, solution: Solution | None) -> None:
     plotter.camera.position = tuple(eye)
     plotter.camera.up = (0.0, 0.0, 1.0)
     plotter.reset_camera(bounds=(lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]))
+    plotter.camera.zoom(1.2)  # reset_camera fits a bounding sphere: leaves wide margins
