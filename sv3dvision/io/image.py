@@ -5,9 +5,27 @@ file bytes (what a court exhibit's hash is), and the pixels are decoded from tho
 bytes with ``cv2.imdecode``, so the hash and the pixels cannot come from different reads.
 
 Orientation: cameras often store a portrait photo as a landscape raster plus an EXIF
-orientation tag. The program works on the image *as displayed* (the tag applied), which is
-what OpenCV's decoder returns; ``width``/``height`` are those of the displayed image, and
-every pixel position in a project refers to it.
+orientation tag. The program works on the image *as displayed* by a standard viewer (the
+tag applied, as Pillow's ``ImageOps.exif_transpose`` does): ``width``/``height`` are those
+of the displayed image, every pixel position in a project refers to it, and the canvas shows
+exactly the raster the coordinates refer to. OpenCV's decoder applies the tag (for TIFF it
+cannot be told not to: libtiff's reader orients by itself), and it is the one place the tag
+is applied; the displayed size is that of the decoded raster (readers disagree on whether a
+header's size is the stored or the displayed one: Pillow's TIFF reader reports the turned
+size). tests/hardening/test_bad_images.py pins the decoded pixels to Pillow's
+``exif_transpose`` for all 8 tags in JPEG, PNG, TIFF and WebP.
+
+Decoding: the pixels are decoded once when the file is read, so a file that cannot be used
+(truncated, corrupt, an unsupported pixel format such as 32-bit float TIFF) is refused when
+it is opened, with one line saying why, and not later in the middle of a computation. Any
+bit depth and channel layout OpenCV reads (8/16-bit, grey, RGB, RGBA, CMYK JPEG, TIFF) is
+converted to 8-bit grey and BGR; alpha is dropped.
+
+Size: the pixel count is checked from the header, before any pixel is decoded, so a
+decompression bomb (a tiny file declaring a huge raster) is refused without allocating it.
+The limit, :data:`MAX_PIXELS` = 120 megapixels, admits today's largest cameras (100 MP
+medium format); such an image costs about 1 byte/pixel of memory for the grey raster kept
+here (plus 3 bytes/pixel transiently for the colour raster the canvas asks for).
 
 EXIF is read with Pillow, which only parses the header (no pixels are decoded for it).
 """
@@ -97,23 +115,42 @@ class ImageFile:
     height: int
     exif: ExifInfo
 
+    _gray: np.ndarray | None = field(default=None, repr=False, compare=False)
+
     def _decode(self, flags: int) -> np.ndarray:
-        buf = np.frombuffer(self.data, dtype=np.uint8)
-        img = cv2.imdecode(buf, flags)
-        if img is None:
-            raise ImageError(f"{self.path}: the image data cannot be decoded (corrupt or unsupported)")
-        if img.shape[:2] != (self.height, self.width):
-            raise ImageError(f"{self.path}: decoded size {img.shape[1]}x{img.shape[0]} differs from "
-                             f"the header's {self.width}x{self.height}")
-        return img
+        return decode_displayed(self.data, flags, (self.width, self.height), self.path)
 
     def gray(self) -> np.ndarray:
-        """(H, W) uint8 grayscale as displayed, for line extraction."""
-        return self._decode(cv2.IMREAD_GRAYSCALE)
+        """(H, W) uint8 grayscale as displayed, for line extraction. Read-only: it is the
+        raster decoded (and verified) when the file was read, shared by every caller."""
+        if self._gray is None:
+            # From the colour decode (as read_image does): grey and colour are one raster.
+            self._gray = cv2.cvtColor(self.bgr(), cv2.COLOR_BGR2GRAY)
+            self._gray.flags.writeable = False
+        return self._gray
 
     def bgr(self) -> np.ndarray:
-        """(H, W, 3) uint8 BGR as displayed, for the canvas."""
+        """(H, W, 3) uint8 BGR as displayed, for the canvas (decoded anew on each call: a
+        100-megapixel colour raster is not kept in memory)."""
         return self._decode(cv2.IMREAD_COLOR)
+
+
+def decode_displayed(data: bytes, flags: int, size: tuple[int, int] | None, path) -> np.ndarray:
+    """Decode ``data`` with cv2 ``flags`` (IMREAD_COLOR: 8-bit BGR, the EXIF orientation
+    applied by the decoder); when ``size`` = (width, height) is given, check the raster has
+    it. Raises ImageError naming ``path``."""
+    buf = np.frombuffer(data, dtype=np.uint8)
+    try:
+        img = cv2.imdecode(buf, flags)
+    except cv2.error:
+        img = None
+    if img is None or img.size == 0:
+        raise ImageError(f"{path}: the image data cannot be decoded: the file is truncated or "
+                         "corrupt, or its pixel format is not supported (e.g. floating-point TIFF)")
+    if size is not None and img.shape[:2] != (size[1], size[0]):
+        raise ImageError(f"{path}: decoded size {img.shape[1]}x{img.shape[0]} differs from "
+                         f"{size[0]}x{size[1]} decoded before")
+    return img
 
 
 def sha256_bytes(data: bytes) -> str:
@@ -174,7 +211,8 @@ def read_image(path: str | Path, *, max_pixels: int = MAX_PIXELS) -> ImageFile:
     """Read the image at ``path`` (never writing it): bytes, SHA-256, displayed size, EXIF.
 
     The size is checked from the header before any pixel is decoded, so an oversized file is
-    refused without allocating it. Raises ImageError with a one-line message.
+    refused without allocating it; then the pixels are decoded once (see the module
+    docstring). Raises ImageError with a one-line message.
     """
     path = Path(path)
     try:
@@ -200,11 +238,22 @@ def read_image(path: str | Path, *, max_pixels: int = MAX_PIXELS) -> ImageFile:
             raise ImageError(f"{path}: the image is larger than {max_pixels / 1e6:g} megapixels") from None
         except (UnidentifiedImageError, OSError, ValueError, SyntaxError):
             raise ImageError(f"{path}: not an image file (or a format that cannot be read)") from None
-    # Orientations 5..8 turn the raster by 90 degrees.
-    width, height = (raw_h, raw_w) if exif.orientation >= 5 else (raw_w, raw_h)
-    if width <= 0 or height <= 0:
+        except Exception:  # noqa: BLE001 - a malformed header may raise anything in a parser
+            raise ImageError(f"{path}: not an image file (its header is malformed)") from None
+    if raw_w <= 0 or raw_h <= 0:
         raise ImageError(f"{path}: the image has no pixels")
-    if width * height > max_pixels:
-        raise ImageError(f"{path}: the image is {width}x{height} = {width * height / 1e6:.1f} "
+    if raw_w * raw_h > max_pixels:  # the count does not depend on the orientation
+        raise ImageError(f"{path}: the image is {raw_w}x{raw_h} = {raw_w * raw_h / 1e6:.1f} "
                          f"megapixels, more than the limit of {max_pixels / 1e6:g} megapixels")
-    return ImageFile(path=path, data=data, sha256=digest, width=width, height=height, exif=exif)
+    # Decode now, so a truncated or corrupt file is refused when it is opened. The displayed
+    # size is the decoded raster's: whether a reader reports the stored or the displayed
+    # size for a rotated photo differs between formats (Pillow's TIFF reader turns it).
+    bgr = decode_displayed(data, cv2.IMREAD_COLOR, None, path)
+    height, width = bgr.shape[:2]
+    if sorted((width, height)) != sorted((raw_w, raw_h)):
+        raise ImageError(f"{path}: decoded size {width}x{height} differs from the header's "
+                         f"{raw_w}x{raw_h}")
+    image = ImageFile(path=path, data=data, sha256=digest, width=width, height=height, exif=exif)
+    image._gray = cv2.cvtColor(bgr, cv2.COLOR_BGR2GRAY)
+    image._gray.flags.writeable = False
+    return image

@@ -143,9 +143,8 @@ def test_size_limit_is_a_parameter(tmp_path: Path):
     assert read_image(path, max_pixels=10000).width == 100
 
 
-def test_corrupt_pixel_data_is_reported_when_decoding(tmp_path: Path):
+def test_corrupt_pixel_data_is_reported_when_the_file_is_opened(tmp_path: Path):
     path = tmp_path / "broken.png"
     path.write_bytes(_png_header_only(64, 48))  # valid header, no real pixel data
-    img = read_image(path)
     with pytest.raises(ImageError, match="cannot be decoded"):
-        img.gray()
+        read_image(path)
