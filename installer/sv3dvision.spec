@@ -1,0 +1,40 @@
+# PyInstaller spec: one-folder build of sv3dvision (GUI and command line in one program).
+# Build with installer/build_linux.sh, build_macos.sh or build_windows.ps1, which run
+#   pyinstaller --noconfirm --clean installer/sv3dvision.spec
+# from the repository root. The result is dist/sv3dvision/ (dist/sv3dvision.app on macOS).
+import sys
+from pathlib import Path
+import tomllib
+
+from PyInstaller.utils.hooks import collect_submodules, copy_metadata
+
+ROOT = Path(SPECPATH).resolve().parent  # the repository (SPECPATH is this file's folder)
+VERSION = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"]
+
+# sv3dvision.resources looks for <package>/../resources: in the bundle, <_MEIPASS>/resources.
+datas = [(str(ROOT / "resources" / d), f"resources/{d}") for d in ("schema", "samples")]
+datas += [(str(ROOT / "resources" / "docs" / "project-file.md"), "resources/docs")]
+datas += copy_metadata("sv3dvision")  # program_version() reads the distribution's metadata
+datas += copy_metadata("platformdirs")
+
+# The CLI imports its commands by name (importlib), which PyInstaller cannot see.
+hiddenimports = collect_submodules("sv3dvision")
+
+# Not used by the program; leaving them out keeps the bundle smaller. matplotlib is an
+# optional import of pyvista (colour maps by name) that the 3-D view does not need.
+excludes = ["tkinter", "matplotlib", "IPython", "pytest", "hypothesis", "PySide6.QtWebEngineCore",
+            "PySide6.Qt3DCore", "PySide6.QtQuick", "PySide6.QtQml", "PySide6.QtMultimedia"]
+
+a = Analysis([str(ROOT / "installer" / "entry.py")], pathex=[str(ROOT)], datas=datas,
+             hiddenimports=hiddenimports, excludes=excludes, noarchive=False)
+pyz = PYZ(a.pure)
+exe = EXE(pyz, a.scripts, [], exclude_binaries=True, name="sv3dvision",
+          # A console program: the command line prints to it; on Windows the installer's
+          # shortcut starts the GUI (see sv3dvision.iss).
+          console=True, disable_windowed_traceback=False, upx=False,
+          icon=None)
+coll = COLLECT(exe, a.binaries, a.datas, strip=False, upx=False, name="sv3dvision")
+if sys.platform == "darwin":
+    app = BUNDLE(coll, name="sv3dvision.app", bundle_identifier="org.sv3dvision.app",
+                 info_plist={"NSHighResolutionCapable": True,
+                             "CFBundleShortVersionString": VERSION})
