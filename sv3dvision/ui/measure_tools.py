@@ -570,3 +570,82 @@ class MeasureTools(QObject):
             self.drag_end()
             return True
         return self.tool != "select" and et == QEvent.MouseButtonRelease
+
+
+class ConstraintEditor(QWidget):
+    """Shows and edits the constraint of one point: what it lies on and the point(s) it hangs
+    off. Follow the selection with ``set_point(name)``; edits go through
+    :meth:`MeasureTools.set_constraint` (undoable; an inconsistent choice is refused and
+    the editor shows why)."""
+
+    def __init__(self, tools: MeasureTools, parent: QWidget | None = None):
+        super().__init__(parent)
+        from PySide6.QtWidgets import QPushButton
+        self.tools = tools
+        self.name: str | None = None
+        self.title = QLabel("no point selected", self)
+        self.on = QComboBox(self)
+        self.on.addItems(["floor", "vertical_line", "vertical", "horizontal", "X", "Y", "Z", "known"])
+        self.through = [QComboBox(self), QComboBox(self)]
+        self.apply_button = QPushButton("Apply", self)
+        self.apply_button.clicked.connect(self.apply)
+        self.error = QLabel(self)
+        self.error.setStyleSheet("color: #b00")
+        self.error.setWordWrap(True)
+        form = QFormLayout(self)
+        form.addRow(self.title)
+        form.addRow("lies on", self.on)
+        form.addRow("through", self.through[0])
+        form.addRow("and", self.through[1])
+        form.addRow(self.apply_button)
+        form.addRow(self.error)
+        self.on.currentTextChanged.connect(self._enable)
+        tools.pointSelected.connect(self.set_point)
+        tools.controller.subscribe(lambda c, ch: self.set_point(self.name)
+                                   if ch.kind in ("undo", "redo", "project") else None)
+        self.set_point(None)
+
+    def _enable(self, on: str) -> None:
+        n = {"floor": 0, "known": 0, "vertical": 2}.get(on, 1)
+        self.through[0].setEnabled(n >= 1)
+        self.through[1].setEnabled(n >= 2)
+
+    def set_point(self, name: str | None) -> None:
+        project = self.tools.controller.project
+        self.name = name if name in project.points else None
+        self.error.clear()
+        enabled = self.name is not None
+        for w in (self.on, *self.through, self.apply_button):
+            w.setEnabled(enabled)
+        if not enabled:
+            self.title.setText("no point selected")
+            return
+        p = project.points[self.name]
+        self.title.setText(f"point {self.name}")
+        others = [n for n in project.points if n != self.name]
+        ids = p.through_ids()
+        for k, box in enumerate(self.through):
+            box.blockSignals(True)
+            box.clear()
+            box.addItems(others)
+            if k < len(ids):
+                box.setCurrentText(ids[k])
+            box.blockSignals(False)
+        self.on.setCurrentText(p.on)
+        self._enable(p.on)
+
+    def apply(self) -> bool:
+        if self.name is None:
+            return False
+        on = self.on.currentText()
+        n = {"floor": 0, "known": 0, "vertical": 2}.get(on, 1)
+        through = (None if n == 0 else self.through[0].currentText() if n == 1
+                   else (self.through[0].currentText(), self.through[1].currentText()))
+        messages = []
+        self.tools.message.connect(messages.append)
+        try:
+            ok = self.tools.set_constraint(self.name, on, through)
+        finally:
+            self.tools.message.disconnect(messages.append)
+        self.error.setText("" if ok else (messages[-1] if messages else "refused"))
+        return ok

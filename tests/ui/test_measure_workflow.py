@@ -310,3 +310,28 @@ def test_tools_on_a_graphics_view_with_real_mouse_events(qtbot):
     assert controller.project.points["rug_0"].xy[0] > px("rug_0")[0] + 5
     controller.undo()
     assert controller.project.points["rug_0"].xy == pytest.approx(px("rug_0"), abs=1e-9)
+
+
+def test_constraint_editor_shows_and_changes_a_points_constraint(blank, qtbot):
+    from sv3dvision.ui.measure_tools import ConstraintEditor
+    controller, tools, table = blank
+    place_reference_height_and_area(tools)
+    editor = ConstraintEditor(tools)
+    qtbot.addWidget(editor)
+    foot, top = controller.project.measurements[0].points
+    tools.set_tool("select")
+    tools.click(controller.project.points[top].xy)
+    assert editor.name == top and editor.on.currentText() == "vertical_line"
+    assert editor.through[0].currentText() == foot
+    # a cycle is refused with a message, nothing changes
+    tools.click(controller.project.points[foot].xy)
+    editor.on.setCurrentText("horizontal")
+    editor.through[0].setCurrentText(top)
+    assert not editor.apply() and "cycle" in editor.error.text()
+    assert controller.project.points[foot].on == "floor"
+    rug = next(n for n in controller.project.points if n.startswith("P") and n not in (foot, top))
+    editor.through[0].setCurrentText(rug)
+    assert editor.apply()
+    assert controller.project.points[foot].on == "horizontal"
+    controller.undo()
+    assert controller.project.points[foot].on == "floor" and editor.on.currentText() == "floor"
