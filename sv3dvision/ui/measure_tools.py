@@ -223,6 +223,7 @@ class MeasureTools(QObject):
     livePoints = Signal(dict)
     message = Signal(str)
     toolChanged = Signal(str)
+    projectChanged = Signal(str)  # the controller's change kind: "undo", "redo", "project", ...
 
     def __init__(self, controller: Controller, view=None, parent: QObject | None = None):
         super().__init__(parent)
@@ -238,6 +239,7 @@ class MeasureTools(QObject):
         self._gesture = 0
         self._evaluator: LiveEvaluator | None = None
         self._auto_solve_before = controller.auto_solve
+        self._unsubscribe = controller.subscribe(self._forward)
         self.overlay = MeasureOverlay(self)
         self.actions = QActionGroup(self)
         self.actions.setExclusive(True)
@@ -255,6 +257,24 @@ class MeasureTools(QObject):
             view.scene().addItem(self.overlay)
             view.viewport().installEventFilter(self)
             view.installEventFilter(self)
+
+    def _forward(self, controller, change) -> None:
+        if change.kind != "clean":
+            self.projectChanged.emit(change.kind)
+            if change.kind in ("undo", "redo", "project"):
+                self._update()
+
+    def set_controller(self, controller: Controller) -> None:
+        """Work on another controller (the main window makes one per opened document)."""
+        if self._drag is not None:
+            self.drag_end()
+        self._unsubscribe()
+        self.controller = controller
+        self._unsubscribe = controller.subscribe(self._forward)
+        self.selected_point = None
+        self.highlighted = set()
+        self.cancel()
+        self.projectChanged.emit("project")
 
     # --- tool state -----------------------------------------------------------------------
     def set_tool(self, tool: str) -> None:
@@ -601,8 +621,8 @@ class ConstraintEditor(QWidget):
         form.addRow(self.error)
         self.on.currentTextChanged.connect(self._enable)
         tools.pointSelected.connect(self.set_point)
-        tools.controller.subscribe(lambda c, ch: self.set_point(self.name)
-                                   if ch.kind in ("undo", "redo", "project") else None)
+        tools.projectChanged.connect(lambda kind: self.set_point(self.name)
+                                     if kind in ("undo", "redo", "project") else None)
         self.set_point(None)
 
     def _enable(self, on: str) -> None:

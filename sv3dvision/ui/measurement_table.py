@@ -156,6 +156,13 @@ class MeasurementTableModel(QAbstractTableModel):
     def detach(self) -> None:
         self._unsubscribe()
 
+    def set_controller(self, controller: Controller) -> None:
+        """Follow another controller (a new document was opened)."""
+        self._unsubscribe()
+        self.controller = controller
+        self._unsubscribe = controller.subscribe(self._on_change)
+        self.refresh()
+
     def refresh(self) -> None:
         """Rebuild every row from the project and the latest solution."""
         project, solution = self.controller.project, self.controller.solution
@@ -369,6 +376,12 @@ class MeasurementTable(QWidget):
         layout.addWidget(self.view)
         layout.addLayout(buttons)
         QShortcut(QKeySequence.Copy, self.view, self.copy_csv, context=Qt.WidgetShortcut)
+
+    def set_controller(self, controller: Controller) -> None:
+        """Follow another controller (the main window makes one per opened document)."""
+        self.controller = controller
+        self._selected = []
+        self.model.set_controller(controller)
 
     # --- selection -----------------------------------------------------------------------------
     def selected_ids(self) -> list[str]:

@@ -95,6 +95,17 @@ class View3D(QWidget):
             self._live_points = self._live_values = None
             self._timer.start()
 
+    def set_controller(self, controller: Controller, image: np.ndarray | None = None) -> None:
+        """Show another document (the main window makes one controller per document)."""
+        self._unsubscribe()
+        self.controller = controller
+        self._unsubscribe = controller.subscribe(self._on_change)
+        self.image = image
+        self.highlight, self.selected_point = set(), None
+        self._live_points = self._live_values = None
+        self._first = True
+        self.rebuild()
+
     def set_image(self, image: np.ndarray | None) -> None:
         self.image = image
         self.rebuild()

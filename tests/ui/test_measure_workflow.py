@@ -335,3 +335,17 @@ def test_constraint_editor_shows_and_changes_a_points_constraint(blank, qtbot):
     assert controller.project.points[foot].on == "horizontal"
     controller.undo()
     assert controller.project.points[foot].on == "floor" and editor.on.currentText() == "floor"
+
+
+def test_table_and_tools_follow_a_new_controller(blank):
+    controller, tools, table = blank
+    place_reference_height_and_area(tools)
+    other = Controller(load_project(SAMPLE, with_image=False).project)
+    table.set_controller(other)
+    tools.set_controller(other)
+    assert [r.id for r in table.model.rows] == [m.id for m in other.project.measurements]
+    tools.set_tool("floor")
+    tools.click((700.0, 900.0))
+    assert len(other.project.points) == 20 and len(controller.project.points) == 8
+    controller.undo()  # the old controller no longer drives the table
+    assert [r.id for r in table.model.rows] == [m.id for m in other.project.measurements]
