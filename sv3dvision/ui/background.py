@@ -15,7 +15,6 @@ import traceback
 from PySide6.QtCore import QCoreApplication, QEventLoop, QObject, QThread, Signal, Slot
 
 from ..core.problems import Problem
-from ..core.solve import Solution, solve_scene
 
 
 class _SolveWorker(QObject):
@@ -25,6 +24,7 @@ class _SolveWorker(QObject):
 
     @Slot(int, object)
     def solve(self, revision: int, inputs) -> None:
+        from ..core.solve import solve_scene  # heavy (scipy.stats): first needed here
         try:
             solution = solve_scene(inputs)
             self.done.emit(revision, solution, None)
@@ -88,13 +88,14 @@ class BackgroundSolver(QObject):
         self._request.emit(revision, inputs)
 
     @Slot(int, object, object)
-    def _on_done(self, revision: int, solution: Solution | None, error: str | None) -> None:
+    def _on_done(self, revision: int, solution, error: str | None) -> None:
         self._busy = False
         self.last_duration_s = time.perf_counter() - self._started_at
         controller = self.controller
         if controller is None:
             return
         if solution is None:
+            from ..core.solve import Solution
             solution = Solution(0, 0, problems=[Problem(
                 "internal_error", "the solver failed unexpectedly; please report this: "
                 + (error or "").strip().splitlines()[-1])])

@@ -26,7 +26,6 @@ from ..model import commands
 from ..model import line_edits
 from ..model.autolines import missing_axes
 from ..model.commands import ModelError
-from ..model.controller import Controller
 from ..model.project import camera_prior
 from ..resources import ResourceError
 from .auto_extract import AutoExtractor, AutoExtractPanel
@@ -74,7 +73,7 @@ class MainWindow(QMainWindow):
         super().__init__()
         self.settings = settings if settings is not None else QSettings(APP_NAME, APP_NAME)
         self.auto_extract_on_open = auto_extract_on_open
-        self.controller: Controller | None = None
+        self.controller = None  # model.controller.Controller once a file is open
         self._unsubscribe = None
         self.project_path: Path | None = None
         self.image_file = None
@@ -314,6 +313,9 @@ class MainWindow(QMainWindow):
         return True
 
     def _set_document(self, project, image_file, project_path, warnings) -> None:
+        # imported here, not at start-up: the solver pulls in scipy.stats (~0.7 s), which
+        # need not delay the window from appearing
+        from ..model.controller import Controller
         if self._unsubscribe is not None:
             self._unsubscribe()
         self.extractor.cancel()

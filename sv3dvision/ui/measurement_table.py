@@ -415,6 +415,17 @@ class MeasurementTable(QWidget):
         sm.select(idx, QItemSelectionModel.ClearAndSelect | QItemSelectionModel.Rows)
         self.view.scrollTo(idx)
 
+    def select_measurements_using(self, point: str | None) -> list[str]:
+        """Select every measurement that uses ``point`` (a point picked in 3-D or on the
+        canvas); returns their ids."""
+        ids = [m.id for m in self.controller.project.measurements if point in m.points]
+        sm = self.view.selectionModel()
+        sm.clearSelection()
+        for mid in ids:
+            idx = self.proxy.mapFromSource(self.model.index(self.model.row_of(mid), 0))
+            sm.select(idx, QItemSelectionModel.Select | QItemSelectionModel.Rows)
+        return ids
+
     # --- actions -------------------------------------------------------------------------------
     def copy_csv(self) -> str:
         """Copy the selected rows (all when none is selected) as CSV; returns the text."""

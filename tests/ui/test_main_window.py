@@ -272,3 +272,17 @@ def test_loupe_and_zoom(make_window, sample, qtbot):
     w.act_fit.trigger()
     assert w.canvas.current_scale() < 1.0
     assert "u " in w.pos_label.text() and "floor X" in w.floor_label.text()
+
+
+def test_drop_a_file_opens_it(make_window, sample):
+    from PySide6.QtCore import QMimeData, QUrl
+    from PySide6.QtGui import QDropEvent
+    w = make_window()
+    mime = QMimeData()
+    mime.setUrls([QUrl.fromLocalFile(str(sample))])
+    event = QDropEvent(QPointF(10, 10), Qt.CopyAction, mime, Qt.LeftButton, Qt.NoModifier)
+    w.dropEvent(event)
+    settle(w)
+    assert w.controller is not None and _counts(w)["X"] == 6
+    assert w.recent_files()[0] == str(sample.resolve())
+    assert w.settings.value("last_folder") == str(sample.resolve().parent)
