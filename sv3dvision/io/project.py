@@ -97,13 +97,26 @@ def resolve_image_path(stored: str, base_dir: Path) -> Path:
     return p if p.is_absolute() else (base_dir / p)
 
 
+# A known distance shorter than a micrometre is a typing or unit error, and one near the
+# smallest float makes the scale underflow: the solve then fails with misleading reasons.
+MIN_REFERENCE_LENGTH_M = 1e-6
+
+
+def _range_errors(doc: dict) -> list[str]:
+    """Checks the JSON Schema cannot state (the schema only says "> 0")."""
+    return [f"references[{i}].length: {r['length']:g} m is shorter than a micrometre "
+            f"({MIN_REFERENCE_LENGTH_M:g} m); is the unit right?"
+            for i, r in enumerate(doc.get("references", []))
+            if r["length"] < MIN_REFERENCE_LENGTH_M]
+
+
 def project_from_document(document, base_dir: Path) -> tuple[Project, list[int]]:
     """A Project from a parsed document of any supported version; raises ProjectError."""
     try:
         doc, migrated = migrate(document)
     except MigrationError as err:
         raise ProjectError(str(err)) from None
-    errors = schema_errors(doc, CURRENT_VERSION)
+    errors = schema_errors(doc, CURRENT_VERSION) or _range_errors(doc)
     if errors:
         raise ProjectError(errors)
     img = doc["image"]
