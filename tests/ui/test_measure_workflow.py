@@ -259,6 +259,9 @@ def test_sorting_csv_copy_and_selection_signal(blank, qtbot):
     assert len(lines) == 2 and lines[1].startswith("area1,,area,")
     table.view.clearSelection()
     assert len(table.copy_csv().strip().splitlines()) == 4  # header + all 3 rows
+    rug0 = controller.project.measurements[2].points[0]  # a corner of the area, end of d1
+    assert table.select_measurements_using(rug0) == ["area1", "d1"]
+    assert sorted(table.selected_ids()) == ["area1", "d1"]
 
 
 def test_dragging_a_reference_point_updates_every_value_live(blank):
