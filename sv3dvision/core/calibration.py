@@ -230,7 +230,7 @@ def camera_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prior: C
     f, cx, cy, used = intrinsics_from_vps(hs, width, height, prior, mode, centre_offset)
     if not (np.isfinite(f) and f > 0):
         raise GeometryError("focal_invalid", "the focal length is not a positive number")
-    Kinv = np.linalg.inv(intrinsic_matrix(f, cx, cy))
+    Kinv = np.array([[1.0 / f, 0.0, -cx / f], [0.0, 1.0 / f, -cy / f], [0.0, 0.0, 1.0]])
     dirs = {a: unit(Kinv @ h) for a, h in hs.items()}
     R = rotation_from_vanishing_points(dirs)
     if prior.focal_px is not None and prior.principal_point is not None:
@@ -297,7 +297,7 @@ def calibrate(vps: dict[str, VanishingPoint], width: int, height: int,
     prior = prior or CameraPrior()
     try:
         hs = {a: vp.h for a, vp in vps.items()}
-        mode0 = select_mode(vps, width, height, prior)
+        mode0 = select_mode(vps, width, height, prior) if prior.mode == "auto" else prior.mode
         f, cx, cy, R, mode, used = camera_from_vps(hs, width, height, prior, mode0)
         axes = list(vps)
         assumed = pp_is_assumed(prior, mode0)

@@ -107,9 +107,17 @@ class VanishingPoint:
         return unit(self.v + self.basis @ np.asarray(d, float))
 
 
+def pixel_from_conditioned(v_cond: np.ndarray, T: np.ndarray) -> np.ndarray:
+    """``T^-1 v`` for the conditioning similarity T (written out: it is called very often)."""
+    s = 1.0 / T[0, 0]
+    return np.array([s * v_cond[0] - T[0, 2] * s * v_cond[2],
+                     s * v_cond[1] - T[1, 2] * s * v_cond[2], v_cond[2]])
+
+
 def homogeneous_pixel_vp(v_cond: np.ndarray, T: np.ndarray) -> np.ndarray:
     """Conditioned unit vector -> unit homogeneous pixel vector with ``h[2] >= 0``."""
-    h = unit(np.linalg.solve(T, v_cond))
+    h = pixel_from_conditioned(v_cond, T)
+    h = h / np.sqrt(h @ h)
     if h[2] < 0 or (h[2] == 0 and (h[0] < 0 or (h[0] == 0 and h[1] < 0))):
         h = -h
     return h
