@@ -6,13 +6,17 @@ snapshot of the inputs and hands the result back through
 :meth:`Controller.accept_solution`, which refuses a result computed for an older revision.
 Requests coalesce: while a solve runs, further requests only mark "dirty" and one new solve
 starts from the latest project when the running one ends, so a drag never queues work.
+
+Solving is mostly Python, so on the worker thread it competes with the GUI thread for the
+interpreter lock; a short gap between back-to-back solves (a drag) keeps redraws fluid.
+(A solver *process* was measured too: no gain on a 2-core machine, and a slower first solve.)
 """
 from __future__ import annotations
 
 import time
 import traceback
 
-from PySide6.QtCore import QCoreApplication, QEventLoop, QObject, QThread, Signal, Slot
+from PySide6.QtCore import QCoreApplication, QEventLoop, QObject, QThread, QTimer, Signal, Slot
 
 from ..core.problems import Problem
 
@@ -26,8 +30,7 @@ class _SolveWorker(QObject):
     def solve(self, revision: int, inputs) -> None:
         from ..core.solve import solve_scene  # heavy (scipy.stats): first needed here
         try:
-            solution = solve_scene(inputs)
-            self.done.emit(revision, solution, None)
+            self.done.emit(revision, solve_scene(inputs), None)
         except Exception:  # a bug in the solver must not take the window down
             self.done.emit(revision, None, traceback.format_exc(limit=3))
 
@@ -40,6 +43,7 @@ class BackgroundSolver(QObject):
 
     busy_changed = Signal(bool)
     _request = Signal(int, object)
+    RESOLVE_GAP_MS = 40
 
     def __init__(self, parent: QObject | None = None):
         super().__init__(parent)
@@ -101,9 +105,16 @@ class BackgroundSolver(QObject):
                 + (error or "").strip().splitlines()[-1])])
         controller.accept_solution(revision, solution)
         if self._pending or revision != controller.revision:
-            self._start()
+            # a short breath between back-to-back solves (a drag): on a 2-core machine the
+            # GUI thread then gets a core for its redraws; the VPs still follow ~8x a second
+            self._pending = True
+            QTimer.singleShot(self.RESOLVE_GAP_MS, self._start_if_pending)
         else:
             self.busy_changed.emit(False)
+
+    def _start_if_pending(self) -> None:
+        if self._pending and not self._busy and self.controller is not None:
+            self._start()
 
     def wait_idle(self, timeout_s: float = 30.0) -> bool:
         """Process events until no solve is running or pending (tests, screenshots)."""
