@@ -25,6 +25,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import least_squares
 
 from .frames import undistort_pixels
 
@@ -129,29 +130,17 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
         return r
 
     def solve(n_par):
-        """Robust (soft-L1, 1 px) Gauss-Newton in the scaled k; |k| <= 0.25 (a guard: ~25 %
+        """Robust (soft-L1, 1 px) trust-region fit in the scaled k; |k| <= 0.25 (a guard: ~25 %
         radial displacement at the image edge, far beyond real lenses)."""
-        x = np.zeros(n_par)
-        h = 1e-4
-        for _ in range(8):
-            r = resid(x)
-            J = np.column_stack([(resid(x + h * e) - r) / h for e in np.eye(n_par)])
-            rho_w = 1.0 / np.sqrt(1.0 + r ** 2)
-            N = (J * rho_w[:, None]).T @ J
-            try:
-                step = -np.linalg.solve(N + 1e-15 * np.trace(N) * np.eye(n_par), (J * rho_w[:, None]).T @ r)
-            except np.linalg.LinAlgError:
-                break
-            x = np.clip(x + step, -0.25, 0.25)
-            if np.max(np.abs(step)) < 1e-6:
-                break
-        r = resid(x)
-        J = np.column_stack([(resid(x + h * e) - r) / h for e in np.eye(n_par)])
+        bnd = 0.25 * np.ones(n_par)
+        res = least_squares(resid, np.zeros(n_par), loss="soft_l1", f_scale=1.0, diff_step=1e-4,
+                            max_nfev=40, method="trf", bounds=(-bnd, bnd))
+        r, J = res.fun, res.jac
         rho_w = 1.0 / np.sqrt(1.0 + r ** 2)
         dof = max(len(r) - n_par - 2 * len(pts), 1)
         sigma0 = np.sqrt(np.sum(rho_w * r ** 2) / dof)
         cov = sigma0 ** 2 * np.linalg.pinv((J * rho_w[:, None]).T @ J)
-        return x, cov
+        return res.x, cov
 
     x, cov = solve(1)
     k1, sk1 = x[0] * scale, np.sqrt(cov[0, 0]) * scale

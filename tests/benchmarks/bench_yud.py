@@ -36,7 +36,7 @@ import scipy.io as sio
 from scipy.optimize import linear_sum_assignment
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", ".."))
-from sv3dvision.core.auto import analyze_image  # noqa: E402
+from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "yud"))
@@ -150,7 +150,10 @@ def main():
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--limit", type=int, default=0)
     ap.add_argument("--oracle", action="store_true", help="what is reachable (see the docstring)")
+    ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                    help="an AutoParams field (e.g. distortion=False, n_samples=400); repeatable")
     a = ap.parse_args()
+    params = AutoParams(**{k: eval(v, {}) for k, v in (kv.split("=", 1) for kv in a.param)})
     K = true_camera(a.root)
     f_true = K[0, 0]
     Kinv = np.linalg.inv(K)
@@ -168,7 +171,7 @@ def main():
         times, cpu = [], []
         for _ in range(a.runs):
             t, c = time.perf_counter(), time.process_time()
-            r = analyze_image(im)
+            r = analyze_image(im, params=params)
             times.append(time.perf_counter() - t)
             cpu.append(time.process_time() - c)
         est = [Kinv @ vp.h for vp in r.vps.values()]
