@@ -8,7 +8,7 @@ import time
 from pathlib import Path
 
 from PySide6.QtCore import QCoreApplication, QEventLoop, QSettings, Qt
-from PySide6.QtGui import QColor, QPalette
+from PySide6.QtGui import QColor, QPalette, QPixmapCache
 from PySide6.QtWidgets import QApplication
 
 from .main_window import MainWindow
@@ -40,6 +40,8 @@ def create_app(argv: list[str] | None = None) -> QApplication:
     app.setOrganizationName("sv3dvision")
     app.setStyle("Fusion")
     app.setPalette(dark_palette())
+    # the canvas caches each segment layer as a viewport-sized pixmap (4 x ~8 MB at 2K)
+    QPixmapCache.setCacheLimit(max(QPixmapCache.cacheLimit(), 128 * 1024))
     # The ~10^5 objects of the imported libraries never die; moving them out of the
     # collector's generations keeps full collections (which stall a drag by 30-60 ms with
     # them) short. Objects created later are collected as usual.

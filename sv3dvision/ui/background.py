@@ -8,7 +8,8 @@ Requests coalesce: while a solve runs, further requests only mark "dirty" and on
 starts from the latest project when the running one ends, so a drag never queues work.
 
 Solving is mostly Python, so on the worker thread it competes with the GUI thread for the
-interpreter lock; a short gap between back-to-back solves (a drag) keeps redraws fluid.
+interpreter lock; a gap as long as the last solve between back-to-back solves (a drag)
+keeps redraws fluid.
 (A solver *process* was measured too: no gain on a 2-core machine, and a slower first solve.)
 """
 from __future__ import annotations
@@ -105,10 +106,12 @@ class BackgroundSolver(QObject):
                 + (error or "").strip().splitlines()[-1])])
         controller.accept_solution(revision, solution)
         if self._pending or revision != controller.revision:
-            # a short breath between back-to-back solves (a drag): on a 2-core machine the
-            # GUI thread then gets a core for its redraws; the VPs still follow ~8x a second
+            # a breath between back-to-back solves (a drag), as long as the solve took: the
+            # solver then holds the interpreter at most half the time and redraws stay
+            # fluid; the VPs still follow several times a second
             self._pending = True
-            QTimer.singleShot(self.RESOLVE_GAP_MS, self._start_if_pending)
+            gap = max(self.RESOLVE_GAP_MS, int(1000 * (self.last_duration_s or 0)))
+            QTimer.singleShot(gap, self._start_if_pending)
         else:
             self.busy_changed.emit(False)
 

@@ -67,7 +67,9 @@ class SegmentLayer(QGraphicsItem):
         self._rect = QRectF()
         self.segments = np.zeros((0, 4))
         self.setZValue(z)
-        self.setFlag(QGraphicsItem.ItemUsesExtendedStyleOption, False)
+        # drawn once into a device-pixel cache: while one line is dragged, only its own
+        # direction's path is stroked again; the other layers are blitted
+        self.setCacheMode(QGraphicsItem.DeviceCoordinateCache)
 
     def set_segments(self, segments: np.ndarray) -> None:
         """segments : (N, 4) ``(u1, v1, u2, v2)`` scene px."""
@@ -180,6 +182,7 @@ class AnnotationItem(QGraphicsItem):
     def __init__(self):
         super().__init__()
         self.setZValue(5)
+        self.setCacheMode(QGraphicsItem.DeviceCoordinateCache)
         self.image_rect = QRectF()
         self.vps: dict = {}          # axis -> VanishingPoint
         self.horizon_px: np.ndarray | None = None  # (M, 2) distorted px polyline
@@ -188,9 +191,11 @@ class AnnotationItem(QGraphicsItem):
         self.show_vps = True
         self.show_horizon = True
         self.show_points = True
+        self._solution = None
         self._rect = QRectF()
 
     def set_image_rect(self, rect: QRectF) -> None:
+        self._solution = None  # the horizon is clipped to the photo: recompute it
         self.prepareGeometryChange()
         self.image_rect = QRectF(rect)
         self._rect = rect.adjusted(-rect.width(), -rect.height(), rect.width(), rect.height())
@@ -198,6 +203,19 @@ class AnnotationItem(QGraphicsItem):
 
     def set_content(self, solution, project) -> None:
         # what each VP needs on screen, computed once per solution (cov_xy costs a Jacobian)
+        if solution is not self._solution:
+            self._solution = solution
+            self._set_vps(solution)
+            self.horizon_px = horizon_polyline(solution, self.image_rect)
+            changed = True
+        else:
+            changed = False
+        before = (self.points, self.measurements)
+        self._set_points(solution, project)
+        if changed or before != (self.points, self.measurements):
+            self.update()  # else keep the cached drawing (a line drag changes none of it)
+
+    def _set_vps(self, solution) -> None:
         self.vps = {}
         if solution is not None:
             for axis, vp in solution.vanishing_points.items():
@@ -206,7 +224,8 @@ class AnnotationItem(QGraphicsItem):
                 ell = _ellipse_axes(vp.cov_xy) if finite and vp.cov_xy is not None else None
                 self.vps[axis] = (np.asarray(xy, float) if finite else None, ell,
                                   np.asarray(vp.h, float))
-        self.horizon_px = horizon_polyline(solution, self.image_rect)
+
+    def _set_points(self, solution, project) -> None:
         self.points = {n: p.xy for n, p in project.points.items()} if project is not None else {}
         self.measurements = []
         if project is not None:
@@ -217,7 +236,6 @@ class AnnotationItem(QGraphicsItem):
                 value = with_sigma(r.value, r.sigma, 3 if r.unit != "deg" else 1,
                                    r.unit) if r is not None else "—"
                 self.measurements.append((f"{m.id}: {value}", xy, m.kind == "area"))
-        self.update()
 
     def boundingRect(self) -> QRectF:
         return self._rect

@@ -6,7 +6,9 @@
    dragged; each update is the whole chain a mouse move triggers — the move_line command
    through the controller (undo snapshot, validation), the canvas and inspector refresh,
    and a synchronous repaint of the view — timed per update, with the background solver
-   running as in real use. Target <= 16 ms per update.
+   running as in real use (and, as a diagnostic, with it paused). Target <= 16 ms per update.
+   Wall time depends on what else the machine runs; the GUI thread's CPU time per update
+   (printed too) does not.
 
     python tests/benchmarks/bench_gui.py [--image PATH] [--segments 2000] [--moves 200]
 
@@ -103,7 +105,12 @@ def drag_benchmark(image: str | None, n_segments: int, moves: int) -> None:
     w.solver.wait_idle(120)
     print(f"image {W}x{H} ({Path(image).name}), {shown} segments shown; "
           f"one background solve of them takes {1000 * (w.solver.last_duration_s or 0):.0f} ms")
-    for zoom_name, zoom in (("fit", w.canvas.fit), ("1:1", w.canvas.zoom_1to1)):
+    live_request = w.solver.request
+    for zoom_name, zoom, live in (("fit", w.canvas.fit, True), ("1:1", w.canvas.zoom_1to1, True),
+                                  ("fit", w.canvas.fit, False), ("1:1", w.canvas.zoom_1to1, False)):
+        # live: the background solver runs as in real use (it competes for the CPU and
+        # the interpreter); paused: the GUI's own cost alone (a diagnostic)
+        w.solver.request = live_request if live else (lambda: None)
         zoom()
         app.processEvents()
         u1, v1, u2, v2 = w.controller.project.vanishing_lines["X"][0]
@@ -112,18 +119,21 @@ def drag_benchmark(image: str | None, n_segments: int, moves: int) -> None:
         w.canvas._gesture += 1
         w.canvas._drag = ("X", 0, 0)
         app.processEvents()
-        times = []
+        times, cpu = [], []
         for k in range(moves):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.thread_time()
             w.canvas.move_endpoint(QPointF(u1 + 40 * np.sin(k / 10), v1 + 40 * np.cos(k / 10)))
             w.canvas.viewport().repaint()
             times.append(time.perf_counter() - t0)
+            cpu.append(time.thread_time() - c0)
             app.processEvents()  # lets finished background solves arrive, as in real use
         w.canvas._drag = None
         w.controller.end_gesture()
         t = np.array(times) * 1000
-        print(f"drag redraw at {zoom_name} zoom ({moves} updates): median {np.median(t):.1f} ms, "
-              f"p95 {np.percentile(t, 95):.1f} ms, max {t.max():.1f} ms (target <= 16 ms)")
+        what = "solving live" if live else "solver paused"
+        print(f"drag redraw at {zoom_name} zoom, {what} ({moves} updates): median {np.median(t):.1f} ms, "
+              f"p95 {np.percentile(t, 95):.1f} ms, max {t.max():.1f} ms (target <= 16 ms); "
+              f"GUI-thread CPU median {1000 * np.median(cpu):.1f} ms")
         w.solver.wait_idle(120)
     w.ask = lambda: "discard"
     w.close()

@@ -224,6 +224,10 @@ def test_open_a_photo_extracts_lines_automatically(make_window, sample):
     assert all(counts[a] >= 5 for a in AXES), counts
     assert w.isWindowModified() and w.controller.solution.camera is not None
     assert w.auto_panel.spins["min_length_px"].value() > 0  # the automatic value is shown
+    # the extraction's outliers stay visible, grey, in their own group
+    auto = w.controller.project.vanishing_lines
+    assert counts[OUTLIER] > 0 and len(w.canvas.layers[OUTLIER].segments) >= counts[OUTLIER]
+    assert not set(map(tuple, w.canvas._lines[OUTLIER].tolist())) & {s for a in AXES for s in auto[a]}
     w.act_undo.trigger()
     assert all(_counts(w)[a] == 0 for a in AXES)
 
@@ -286,3 +290,14 @@ def test_drop_a_file_opens_it(make_window, sample):
     assert w.controller is not None and _counts(w)["X"] == 6
     assert w.recent_files()[0] == str(sample.resolve())
     assert w.settings.value("last_folder") == str(sample.resolve().parent)
+
+
+def test_picking_a_row_highlights_the_line(make_window, sample):
+    from PySide6.QtCore import QItemSelectionModel
+    w = open_sample(make_window, sample)
+    tree, model = w.inspector.tree, w.inspector.model
+    tree.selectionModel().select(model.line_index("Y", 4),
+                                 QItemSelectionModel.ClearAndSelect | QItemSelectionModel.Rows)
+    assert w.canvas.selected == [("Y", 4)]
+    np.testing.assert_allclose(w.canvas.selection_item.segments[0], w.controller.project.vanishing_lines["Y"][4])
+    assert w.canvas.selection_item.handles
