@@ -273,6 +273,12 @@ class CameraPanel(QWidget):
             for label in (self.focal, self.pp, *self.angles.values(), *self.centre.values()):
                 label.setText(UNKNOWN)
             self.position_note.setText("")
+        # unlocked fields show the solved values, so a lock starts from them
+        if cam is not None and not self.lock_focal.isChecked():
+            self.known_focal.setValue(cam.f)
+        if cam is not None and not self.lock_pp.isChecked():
+            self.known_cx.setValue(cam.cx)
+            self.known_cy.setValue(cam.cy)
         self._show_focal_mm()
         self.problems.clear()
         problems = list(input_problems) + (list(solution.problems) if solution is not None else [])

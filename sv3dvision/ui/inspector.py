@@ -155,12 +155,17 @@ class LineTreeModel(QAbstractItemModel):
                 s = self.lines[g][i]
                 return f"{np.hypot(s[2] - s[0], s[3] - s[1]):.1f}"
             if g == OUTLIER:
-                return "marked outlier" if column == 3 else None
+                return "outlier" if column == 3 else None
             r, j = self.residuals[g], self.rejected[g]
             if column == 2:
                 return UNKNOWN if r is None or not np.isfinite(r[i]) else f"{round(float(r[i]), 2) + 0.0:+.2f}"
             if column == 3:
-                return UNKNOWN if j is None else ("rejected by the fit" if j[i] else "used")
+                return UNKNOWN if j is None else ("rejected" if j[i] else "used")
+        if role == Qt.ToolTipRole and g in AXES:
+            r, j = self.residuals[g], self.rejected[g]
+            if r is not None and j is not None:
+                return (f"{g}{i + 1}: {abs(r[i]):.2f} px from the vanishing point of {g}; "
+                        + ("rejected by the robust fit (not used)" if j[i] else "used in the fit"))
         if role == Qt.ForegroundRole:
             if g == OUTLIER or (self.rejected.get(g) is not None and self.rejected[g][i]):
                 return QBrush(QColor(150, 150, 150))
