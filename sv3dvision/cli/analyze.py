@@ -29,8 +29,8 @@ from ..model.autolines import apply_auto_lines
 from ..model.project import Project, camera_prior
 from ..resources import ResourceError
 from ..version import program_version
-from .common import (EXIT_INPUT, EXIT_OK, EXIT_SOLVE, CommandError, error, refuse_overwrite,
-                     warning, write_json)
+from .common import (EXIT_INPUT, EXIT_OK, EXIT_SOLVE, CommandError, audit, error,
+                     refuse_overwrite, warning, write_json)
 
 NAME = "analyze"
 HELP = "find the vanishing lines of photos automatically and calibrate the camera"
@@ -222,6 +222,9 @@ def analyze_one(path: Path, args, *, json_out: str | None, project_out: str | No
             save_project(project, project_out)
         except ProjectError as err:
             raise CommandError(str(err)) from None
+    audit(NAME, project_file=source, image=image, project=project, solution=out,
+          automatic_axes=filled, seed=args.seed,
+          outputs=[project_out] if project_out else [])
     return out, (EXIT_OK if result.ok else EXIT_SOLVE), result
 
 

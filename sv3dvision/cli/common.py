@@ -12,6 +12,18 @@ EXIT_SOLVE = 1
 EXIT_INPUT = 2
 
 
+def solve_guarded(controller_factory):
+    """``controller_factory()`` (which solves), with a geometry error that escaped the solver
+    turned into a one-line CommandError (exit 1): the solver is meant to return such cases as
+    problems, so this is a program error to report, but the user gets words, not a traceback."""
+    from ..core.problems import GeometryError
+    try:
+        return controller_factory()
+    except GeometryError as err:
+        raise CommandError(f"the solver stopped on a case it does not handle ({err}); nothing was "
+                           "measured. Please report this with the project file", EXIT_SOLVE) from None
+
+
 class CommandError(Exception):
     """A user error: printed as one line, no traceback."""
 
@@ -58,3 +70,41 @@ def write_json(data, out: str | None) -> None:
         atomic_write_text(Path(out), text)
     except OSError as err:
         raise CommandError(f"{out}: cannot write the output ({err.strerror or err})") from None
+
+
+def audit(command: str, *, project_file=None, loaded=None, image=None, project=None,
+          solution: dict | None = None, outputs=(), **extra) -> None:
+    """Append what ``command`` computed to the audit log (sv3dvision.io.audit_log): the
+    input files with their SHA-256, the inputs and the results. A log that cannot be
+    written is a warning, never a failure of the command."""
+    from ..io import audit_log
+    fields: dict = {"argv": sys.argv[1:]}
+    if loaded is not None:
+        project_file = project_file or loaded.path
+        image = image if image is not None else loaded.image
+        project = project if project is not None else loaded.project
+        fields["migrated_from_schema_versions"] = loaded.migrated_from
+        fields["load_warnings"] = [w.as_dict() for w in loaded.warnings]
+    if project_file is not None:
+        fields["project_file"] = {"path": str(Path(project_file).resolve()),
+                                  "sha256": audit_log.file_sha256(project_file)}
+    if image is not None:
+        fields["image_found"] = {"path": str(image.path), "sha256": image.sha256,
+                                 "width": image.width, "height": image.height}
+        if project is not None:
+            fields["image_verified"] = image.sha256 == project.image.sha256
+    elif project is not None:
+        fields["image_found"] = None
+        fields["image_verified"] = False
+    if project is not None:
+        fields["inputs"] = audit_log.inputs_summary(project)
+    if solution is not None:
+        fields["results"] = audit_log.results_summary(solution)
+    if outputs:
+        fields["outputs"] = [{"path": str(Path(o).resolve()), "sha256": audit_log.file_sha256(o)}
+                             for o in outputs]
+    fields.update(extra)
+    problem = audit_log.record(command, **fields)
+    if problem:
+        warning(command, problem)
+

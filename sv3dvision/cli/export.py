@@ -9,7 +9,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from .common import EXIT_OK, CommandError, refuse_overwrite, warning
+from .common import EXIT_OK, CommandError, audit, refuse_overwrite, warning
 
 NAME = "export"
 HELP = "export the solved scene (wrl, glb, gltf, obj, ply) or its tables (csv, json)"
@@ -79,4 +79,6 @@ def run(args: argparse.Namespace) -> int:
         raise CommandError(f"{args.out}: cannot write ({err.strerror or err})") from None
     for f in files:
         print(f)
+    audit(NAME, loaded=solved.loaded, solution=solved.solution.as_dict(), outputs=files,
+          format=fmt, level=args.level, automatic_axes=solved.automatic_axes)
     return EXIT_OK

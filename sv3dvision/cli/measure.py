@@ -16,8 +16,8 @@ from ..model.controller import Controller
 from ..model.project import camera_prior
 from ..resources import ResourceError
 from ..version import program_version
-from .common import (EXIT_OK, EXIT_SOLVE, CommandError, error, refuse_overwrite, warning,
-                     write_json)
+from .common import (EXIT_OK, EXIT_SOLVE, CommandError, audit, error, refuse_overwrite,
+                     solve_guarded, warning, write_json)
 
 NAME = "measure"
 HELP = "solve a project file and print its measurements as JSON"
@@ -81,7 +81,7 @@ def run(args: argparse.Namespace) -> int:
         for p in auto_problems:
             (error if p.severity == "error" else warning)(
                 NAME, (f"{p.where}: " if p.where else "") + p.message)
-    controller = Controller(project)
+    controller = solve_guarded(lambda: Controller(project))
     solution = controller.solution
     out = solution.as_dict()
     out["problems"] = ([w.as_dict() for w in loaded.warnings] + [p.as_dict() for p in auto_problems]
@@ -98,6 +98,8 @@ def run(args: argparse.Namespace) -> int:
         "program": f"sv3dvision {program_version()}",
     }
     write_json(out, args.out)
+    audit(NAME, loaded=loaded, solution=out, automatic_axes=automatic,
+          outputs=[args.out] if args.out and args.out != "-" else [])
     if not solution.ok:
         errors = [p for p in solution.problems if p.severity == "error"]
         first = errors[0]

@@ -11,7 +11,7 @@ import os
 import sys
 from pathlib import Path
 
-from .common import EXIT_OK, CommandError, refuse_overwrite
+from .common import EXIT_OK, CommandError, audit, refuse_overwrite
 
 NAME = "report"
 HELP = "write the measurement report of a project as PDF"
@@ -57,4 +57,6 @@ def run(args: argparse.Namespace) -> int:
     except OSError as err:
         raise CommandError(f"{args.out}: cannot write ({err.strerror or err})") from None
     print(out)
+    audit(NAME, loaded=solved.loaded, solution=solved.solution.as_dict(), outputs=[out],
+          case=args.case, examiner=args.examiner, automatic_axes=solved.automatic_axes)
     return EXIT_OK

@@ -13,7 +13,7 @@ from ..io.project import LoadedProject, ProjectError, load_project
 from ..model.autolines import missing_axes
 from ..model.controller import Controller
 from ..resources import ResourceError
-from .common import CommandError, warning
+from .common import CommandError, solve_guarded, warning
 
 
 @dataclass
@@ -59,7 +59,7 @@ def load_and_solve(path: str, command: str, *, no_auto: bool = False) -> Solved:
         problems += auto_problems
         for p in auto_problems:
             warning(command, (f"{p.where}: " if p.where else "") + p.message)
-    solution = Controller(project).solution
+    solution = solve_guarded(lambda: Controller(project)).solution
     if not solution.ok:
         first = next(p for p in solution.problems if p.severity == "error")
         raise CommandError(f"the project does not solve: {(first.where + ': ') if first.where else ''}"

@@ -2,7 +2,11 @@
 solves without an exception, with no NaN or infinity anywhere in the solution and no
 measurement left without a value unless a problem says why: never a crash, never a silent
 wrong answer. (tests/io/test_project.py fuzzes the loader's structure; these push numbers
-to extremes, build constraint graphs with cycles, and run the solver on what loads.)"""
+to extremes, build constraint graphs with cycles, and run the solver on what loads.)
+
+The fuzzers are derandomized (the same examples every run) so CI is reproducible; to hunt
+for new cases run them with another seed, e.g. ``pytest --hypothesis-seed=N`` after
+removing ``derandomize``, and keep what they find as regressions below."""
 from __future__ import annotations
 
 import copy
@@ -10,9 +14,11 @@ import json
 import math
 from pathlib import Path
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from sv3dvision.core.problems import GeometryError
 from sv3dvision.io.project import ProjectError, parse_project_text
 from sv3dvision.model.controller import Controller
 
@@ -76,7 +82,7 @@ def _load_solve(doc) -> None:
     _solution_is_honest(project)
 
 
-@settings(max_examples=60, deadline=None, database=None,
+@settings(max_examples=60, deadline=None, database=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(st.tuples(st.sampled_from(NUMERIC_PATHS), HOSTILE), min_size=1, max_size=3))
 def test_extreme_numbers_are_refused_or_solved_honestly(changes):
@@ -89,7 +95,7 @@ def test_extreme_numbers_are_refused_or_solved_honestly(changes):
 POINTS = sorted(GOLDEN["points"])
 
 
-@settings(max_examples=40, deadline=None, database=None,
+@settings(max_examples=40, deadline=None, database=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow])
 @given(st.dictionaries(st.sampled_from(POINTS),
                        st.tuples(st.sampled_from(["vertical_line", "horizontal", "X", "Y", "Z"]),
@@ -155,3 +161,33 @@ def test_a_reference_shorter_than_a_micrometre_is_refused():
     project, _ = parse_project_text(json.dumps(doc), DATA)
     assert Controller(project).solution.ok
 
+
+
+def _point_near_the_horizon(doc):
+    # Found by the number fuzzer: the nominal solve places H, but a step of the numerical
+    # Jacobian (uncertainty propagation) puts it behind the camera.
+    doc["vanishing_lines"]["X"][1][3] = 25.40625
+    doc["points"]["H"]["xy"][0] = -2399.5
+
+
+@pytest.mark.xfail(strict=True, raises=GeometryError,
+                   reason="core: a GeometryError from a perturbed evaluation in the propagation "
+                          "(core/solve.py _propagate_solution -> numeric_jacobian) escapes solve_scene")
+def test_a_point_whose_uncertainty_step_crosses_the_horizon_is_a_problem_not_an_exception():
+    doc = copy.deepcopy(GOLDEN)
+    _point_near_the_horizon(doc)
+    project, _ = parse_project_text(json.dumps(doc), DATA)
+    _solution_is_honest(project)
+
+
+def test_the_command_line_reports_an_escaped_solver_error_in_one_line(tmp_path, capsys):
+    import shutil
+
+    from sv3dvision.cli import main
+    doc = copy.deepcopy(GOLDEN)
+    _point_near_the_horizon(doc)
+    shutil.copy(DATA / "project_v1.png", tmp_path / "project_v1.png")
+    (tmp_path / "p.json").write_text(json.dumps(doc))
+    assert main(["measure", str(tmp_path / "p.json")]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "behind the camera" in err[0] and "report" in err[0]

@@ -1,0 +1,152 @@
+"""The audit log: what was computed, from what, by which program, for later checking.
+
+One JSON object per line (JSON Lines) in ``audit.log`` in the platform's log folder,
+``platformdirs.user_log_dir("sv3dvision")`` (``SV3DVISION_LOG_DIR`` overrides it, e.g. for a
+station's central folder). Each record holds the time (UTC), the program version, the user,
+machine and process, the event (``measure``, ``analyze``, ``export``, ``report``, a GUI
+solve or save), the input files with their SHA-256 (the project file's bytes and the image's,
+recorded and found), a summary of the inputs (line counts, points, references), and the
+results (camera, measurements with σ, problems).
+
+The file rotates at :data:`MAX_BYTES` and keeps :data:`BACKUPS` old files (``audit.log.1``
+...), so it never fills a disk. Writing it never stops a computation: a failure is returned
+as a one-line message for the caller to show (the command line prints it as a warning).
+
+Several processes may append at once: each record is one ``write`` of one line to a file
+opened for appending, which POSIX and Windows keep whole; a rotation racing another process
+can at worst start a new file early.
+"""
+from __future__ import annotations
+
+import getpass
+import hashlib
+import json
+import logging
+import logging.handlers
+import os
+import socket
+import threading
+from datetime import datetime, timezone
+from pathlib import Path
+
+import platformdirs
+
+from ..version import program_version
+from .jsonio import finite_json
+
+MAX_BYTES = 5 * 2**20
+BACKUPS = 20
+LOG_NAME = "audit.log"
+
+_lock = threading.Lock()
+_handler = None
+_handler_path: Path | None = None
+
+
+def log_folder() -> Path:
+    override = os.environ.get("SV3DVISION_LOG_DIR")
+    return Path(override) if override else Path(platformdirs.user_log_dir("sv3dvision"))
+
+
+def log_path() -> Path:
+    return log_folder() / LOG_NAME
+
+
+def file_sha256(path) -> str | None:
+    """SHA-256 of a file's bytes, or None when it cannot be read."""
+    h = hashlib.sha256()
+    try:
+        with open(path, "rb") as f:
+            while block := f.read(1 << 20):
+                h.update(block)
+    except OSError:
+        return None
+    return h.hexdigest()
+
+
+class _Handler(logging.handlers.RotatingFileHandler):
+    """Rotating file handler whose errors reach the caller (logging's default prints a
+    traceback to stderr and goes on, which would hide a log that is not being written)."""
+
+    def handleError(self, record) -> None:  # noqa: N802 - logging's name
+        raise  # called inside emit's except block: re-raises the error being handled
+
+
+def _get_handler(max_bytes: int, backups: int) -> _Handler:
+    global _handler, _handler_path
+    path = log_path()
+    if _handler is None or _handler_path != path or _handler.maxBytes != max_bytes:
+        if _handler is not None:
+            _handler.close()
+        path.parent.mkdir(parents=True, exist_ok=True)
+        _handler = _Handler(path, maxBytes=max_bytes, backupCount=backups, encoding="utf-8",
+                            delay=True)
+        _handler.setFormatter(logging.Formatter("%(message)s"))
+        _handler_path = path
+    return _handler
+
+
+def _user() -> str | None:
+    try:
+        return getpass.getuser()
+    except Exception:  # noqa: BLE001 - no user name (a service account): not an error
+        return None
+
+
+def record(event: str, *, max_bytes: int = MAX_BYTES, backups: int = BACKUPS, **fields) -> str | None:
+    """Append one record; returns None, or a one-line message when it could not be written."""
+    entry = {"time": datetime.now(timezone.utc).isoformat(timespec="milliseconds"),
+             "event": event, "program": f"sv3dvision {program_version()}",
+             "user": _user(), "host": socket.gethostname(), "pid": os.getpid(), **fields}
+    try:
+        line = json.dumps(finite_json(entry), ensure_ascii=False, allow_nan=False)
+    except (TypeError, ValueError) as err:
+        return f"the audit log record could not be written ({err})"
+    with _lock:
+        try:
+            handler = _get_handler(max_bytes, backups)
+            handler.emit(logging.LogRecord("sv3dvision.audit", logging.INFO, __file__, 0, line,
+                                           None, None))
+        except OSError as err:
+            return f"cannot write the audit log {log_path()} ({err.strerror or err})"
+    return None
+
+
+def read_records(path: str | os.PathLike | None = None) -> list[dict]:
+    """The records of one log file (the current one by default), oldest first."""
+    path = Path(path) if path is not None else log_path()
+    with open(path, encoding="utf-8") as f:
+        return [json.loads(line) for line in f if line.strip()]
+
+
+# --- summaries --------------------------------------------------------------------------------
+
+def inputs_summary(project) -> dict:
+    """What the computation started from (a :class:`~sv3dvision.model.project.Project`)."""
+    cam = project.camera
+    return {
+        "image": {"path": project.image.path, "sha256_recorded": project.image.sha256,
+                  "width": project.image.width, "height": project.image.height},
+        "camera_knowns": {"focal_px": cam.focal_px, "principal_point": cam.principal_point,
+                          "k1": cam.k1, "k2": cam.k2, "mode": cam.mode},
+        "lines": {axis: len(segs) for axis, segs in project.vanishing_lines.items()},
+        "points": len(project.points),
+        "references": [{"points": list(r.points), "length": r.length, "sigma": r.sigma}
+                       for r in project.references],
+        "measurements": [m.id for m in project.measurements],
+    }
+
+
+def results_summary(solution_dict: dict) -> dict:
+    """The results of a solve (the dict of ``Solution.as_dict``), without the bulk."""
+    cam = solution_dict.get("camera") or {}
+    keep = ("focal_px", "focal_px_sigma", "principal_point", "k1", "k2", "calibration_mode",
+            "tilt_deg", "swing_deg", "center", "center_sigma")
+    return {
+        "ok": solution_dict.get("ok"),
+        "camera": {k: cam.get(k) for k in keep if k in cam} or None,
+        "measurements": [{k: m.get(k) for k in ("id", "kind", "value", "sigma", "ci95", "unit")}
+                         for m in solution_dict.get("measurements", [])],
+        "problems": [{k: p.get(k) for k in ("severity", "code", "where", "message")}
+                     for p in solution_dict.get("problems", [])],
+    }
