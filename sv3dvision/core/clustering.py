@@ -48,6 +48,7 @@ FOCAL_GRID_FC = tuple(1.0 / np.tan(np.radians(np.array([100, 88, 78, 70, 63, 57,
 # do not (a VP at infinity, few lines), and keeps wrong triplets from running to telephoto.
 FOCAL_PRIOR_FC = 1.0 / np.tan(np.radians(30.0))
 FOCAL_PRIOR_SIGMA_LOG = 0.35
+SCORE_FOCAL_SIGMA_LOG = 1.0
 
 
 @dataclass
@@ -142,6 +143,62 @@ def hypotheses(n_c: np.ndarray, lengths: np.ndarray, fcs: np.ndarray, n_samples:
     return np.concatenate(D), np.concatenate(F)
 
 
+def minimal_hypotheses(n_c: np.ndarray, vps_score, fcs: np.ndarray, *, n_pairs: int = 24,
+                       n_first: int = 8, n_third: int = 40, min_sep_deg: float = 2.0):
+    """Deterministic orthogonal triplets ``(H, 3, 3)`` and their fc ``(H,)`` (the standard
+    minimal Manhattan search, made affordable for an unknown focal length).
+
+    n_c : (N, 3) unit lines, conditioned frame relative to the assumed principal point,
+        longest first. vps_score : callable ``(P, 3) VPs -> ((P,) score, (P, N) inlier mask)``
+        of single VPs in the same frame.
+
+    1. First VP: the intersections of all pairs of the ``n_pairs`` longest lines. In the image
+       they do not depend on the focal length, so they are scored alone, once, and the
+       ``n_first`` best distinct ones (``min_sep_deg`` apart on the sphere) are kept.
+    2. For each kept first VP and each fc of the grid, the second direction from each of the
+       ``n_third`` longest lines that are *not* inliers of the first VP (``d2 = n_k x d1``,
+       orthogonal by construction), the third by ``d3 = d1 x d2``.
+    """
+    m = min(n_pairs, len(n_c))
+    i, j = np.triu_indices(m, 1)
+    v1 = np.cross(n_c[i], n_c[j])
+    nv = np.linalg.norm(v1, axis=1)
+    ok = nv > 1e-9
+    v1 = v1[ok] / nv[ok, None]
+    if len(v1) == 0:
+        return np.zeros((0, 3, 3)), np.zeros(0)
+    sc, inl = vps_score(v1)
+    kept = []
+    cos_sep = np.cos(np.radians(min_sep_deg))
+    fmid = float(np.median(fcs))
+    dirs = unit(v1 / np.array([fmid, fmid, 1.0]))
+    for a in np.argsort(-sc):
+        if all(abs(dirs[a] @ dirs[b]) < cos_sep for b in kept):
+            kept.append(int(a))
+            if len(kept) >= n_first:
+                break
+    D, F = [], []
+    for a in kept:
+        third = np.flatnonzero(~inl[a])[:n_third]
+        if len(third) == 0:
+            continue
+        for fc in fcs:
+            sc_f = np.array([fc, fc, 1.0])
+            d1 = unit(v1[a] / sc_f)
+            n3 = unit(n_c[third] * sc_f)
+            d2 = np.cross(n3, d1)
+            good = np.linalg.norm(d2, axis=1) > 1e-6
+            if not good.any():
+                continue
+            d2 = unit(d2[good])
+            d3 = np.cross(np.broadcast_to(d1, d2.shape), d2)
+            D.append(np.stack([np.broadcast_to(d1, d2.shape), d2, d3], axis=2))
+            F.append(np.full(len(d2), fc))
+    if not D:
+        return np.zeros((0, 3, 3)), np.zeros(0)
+    return np.concatenate(D), np.concatenate(F)
+
+
 def _seg_geometry(segs_c: np.ndarray):
     mids = 0.5 * (segs_c[:, 0:2] + segs_c[:, 2:4])
     d = segs_c[:, 2:4] - segs_c[:, 0:2]
@@ -154,7 +211,7 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
                          sigma_px: float = 1.0, min_angle_deg: float = 0.5,
                          n_samples: int = 160, n_score: int = 150, pp_sigma_frac: float = 0.1,
                          focal_sigma_log: float | None = FOCAL_PRIOR_SIGMA_LOG,
-                         refine_rounds: int = 3, seed: int = 0,
+                         refine_rounds: int = 3, seed: int = 0, n_refine: int = 4,
                          init: "ManhattanFrame | None" = None) -> ManhattanFrame:
     """Cluster segments ``(N, 4)`` (undistorted px) into three orthogonal directions.
 
@@ -164,6 +221,7 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
     n_score : the longest segments used to score hypotheses (all are assigned at the end).
     pp_sigma_frac : σ of the principal-point prior, fraction of half the longer side.
     init : a frame to start from instead of the hypothesis search (re-fit after undistortion).
+    n_refine : the best distinct hypotheses refined; the best refined frame wins.
     focal_sigma_log : σ (log f) of the weak focal prior, None/0 for none.
 
     Raises GeometryError when there are too few segments or no orthogonal triplet.
@@ -188,7 +246,17 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
         order = np.argsort(-L)[:n_score]
         lines = segment_lines(sc[order] - np.array([pp_c[0], pp_c[1], pp_c[0], pp_c[1]]))
         fcs = np.array([focal_px / s]) if focal_px else np.array(FOCAL_GRID_FC)
-        D, F = hypotheses(lines, L[order], fcs, n_samples, rng)
+        mo, to, tho, Lo = mids[order], tdir[order], thr[order], L[order]
+        sin_t = np.sin(tho)
+
+        def vps_score(v):  # single VPs relative to pp -> absolute conditioned coordinates
+            va = v + np.outer(v[:, 2], [pp_c[0], pp_c[1], 0.0])
+            e = vp_angle_errors(va.T[None], mo, to)[0]  # (P, N)
+            return np.clip(1.0 - (e / sin_t) ** 2, 0.0, None) @ Lo, e < sin_t
+
+        Dd, Fd = minimal_hypotheses(lines, vps_score, fcs)
+        D, F = hypotheses(lines, L[order], fcs, n_samples, rng) if n_samples > 0 else (np.zeros((0, 3, 3)), np.zeros(0))
+        D, F = np.concatenate([Dd, D]), np.concatenate([Fd, F])
         if len(D) == 0:
             raise GeometryError("no_orthogonal_triplet", "no three orthogonal directions could be formed from the segments")
         Kc = np.zeros((len(D), 3, 3))
@@ -201,23 +269,30 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
         f32 = np.float32
         err = vp_angle_errors(V.astype(f32), mids[order].astype(f32), tdir[order].astype(f32))
         scores = _msac(err, thr[order].astype(f32), L[order].astype(f32)).astype(float)
-        best = int(np.argmax(scores))
-        fc, R = float(F[best]), D[best]
-        frame = dict(fc=fc, pp=pp_c.copy(), R=R)
-        n_hyp, best_score = len(D), float(scores[best])
-    labels = _assign(frame, mids, tdir, thr)
-    cov = np.full((3, 3), np.nan)
-    rms = float("nan")
-    for _ in range(refine_rounds):
-        if np.sum(labels >= 0) < 6 or len(set(labels[labels >= 0])) < 2:
-            break
-        frame, cov, rms = _refine(frame, sc, labels, Lc, s, fix_f=focal_px is not None,
-                                  fix_pp=principal_point is not None, pp_prior=pp_c,
-                                  pp_sigma=pp_sigma_frac, sigma_px=sigma_px, f_prior_sigma=focal_sigma_log)
-        new = _assign(frame, mids, tdir, thr)
-        if np.array_equal(new, labels):
-            break
-        labels = new
+        n_hyp = len(D)
+    rkw = dict(fix_f=focal_px is not None, fix_pp=principal_point is not None, pp_prior=pp_c,
+               pp_sigma=pp_sigma_frac, sigma_px=sigma_px, f_prior_sigma=focal_sigma_log)
+    if init is not None:
+        frame, labels, cov, rms = _refine_rounds(frame, sc, mids, tdir, thr, Lc, s, refine_rounds, rkw)
+    else:
+        # local optimisation of the few best distinct hypotheses: the best raw score is not
+        # always the best frame once refined (on YUD the right triplet is often only second
+        # or third before refinement); they are then compared by the score of the refined frame
+        best, seen = None, []
+        for h in _distinct_best(scores, D, F, n_refine):
+            fr0 = dict(fc=float(F[h]), pp=pp_c.copy(), R=D[h])
+            cand = _refine_rounds(fr0, sc, mids, tdir, thr, Lc, s, refine_rounds, rkw)
+            # a candidate that converged into the basin of a better-ranked one adds nothing
+            # (and would win only by absorbing a few more outliers)
+            if any(_same_frame(cand[0], o) for o in seen):
+                continue
+            seen.append(cand[0])
+            sc_ref = frame_score(cand[0], mids[order], tdir[order], thr[order], L[order])
+            if SCORE_FOCAL_SIGMA_LOG and focal_px is None:
+                sc_ref *= np.exp(-0.5 * (np.log(cand[0]["fc"] / FOCAL_PRIOR_FC) / SCORE_FOCAL_SIGMA_LOG) ** 2)
+            if best is None or sc_ref > best[0]:
+                best = (sc_ref, cand)
+        best_score, (frame, labels, cov, rms) = best
     counts = np.bincount(labels[labels >= 0], minlength=3)
     if np.sum(counts >= 2) < 2:
         raise GeometryError("no_orthogonal_triplet",
@@ -238,6 +313,53 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
     return ManhattanFrame(labels=labels, dirs=dirs, f=float(f), cx=float(cx), cy=float(cy),
                           cov_intrinsics=J @ cov @ J.T, threshold_deg=np.degrees(thr),
                           score=best_score, n_hypotheses=n_hyp, rms_px=rms)
+
+
+def frame_score(frame: dict, mids, tdir, thr, lengths) -> float:
+    """MSAC score (length-weighted) of a frame dict (fc, pp, R) on segments."""
+    err = vp_angle_errors(_vps_c(frame), mids, tdir)
+    return float(_msac(err, thr, lengths))
+
+
+def _distinct_best(scores, D, F, k, min_deg: float = 3.0, min_log_f: float = 0.1) -> list:
+    """Indices of the ``k`` best-scoring hypotheses that differ (a direction more than
+    ``min_deg`` from every direction of a kept one, or the focal length by > 10 %)."""
+    out = []
+    cmin = np.cos(np.radians(min_deg))
+    for h in np.argsort(-scores)[: 50 * k]:
+        same = False
+        for o in out:
+            near = np.max(np.abs(D[h].T @ D[o]), axis=1) > cmin  # each axis matches some axis
+            if near.all() and abs(np.log(F[h] / F[o])) < min_log_f:
+                same = True
+                break
+        if not same:
+            out.append(int(h))
+            if len(out) >= k:
+                break
+    return out
+
+
+def _same_frame(a: dict, b: dict, max_deg: float = 1.0, max_log_f: float = 0.05) -> bool:
+    """Whether two frame dicts agree (every direction within ``max_deg``, f within 5 %)."""
+    near = np.max(np.abs(a["R"].T @ b["R"]), axis=1) > np.cos(np.radians(max_deg))
+    return bool(near.all() and abs(np.log(a["fc"] / b["fc"])) < max_log_f)
+
+
+def _refine_rounds(frame, sc, mids, tdir, thr, Lc, s, rounds, rkw):
+    """Assign, refine, re-assign until the labels settle; returns (frame, labels, cov, rms)."""
+    labels = _assign(frame, mids, tdir, thr)
+    cov = np.full((3, 3), np.nan)
+    rms = float("nan")
+    for _ in range(rounds):
+        if np.sum(labels >= 0) < 6 or len(set(labels[labels >= 0])) < 2:
+            break
+        frame, cov, rms = _refine(frame, sc, labels, Lc, s, **rkw)
+        new = _assign(frame, mids, tdir, thr)
+        if np.array_equal(new, labels):
+            break
+        labels = new
+    return frame, labels, cov, rms
 
 
 def _vps_c(frame: dict) -> np.ndarray:

@@ -187,7 +187,7 @@ def main():
             C = np.degrees(np.arccos(np.clip(np.abs((Kinv @ np.array([r.frame.vp_h(i) for i in range(3)]).T
                                                       / np.linalg.norm(Kinv @ np.array([r.frame.vp_h(i) for i in range(3)]).T, axis=0)).T @ D), 0, 1)))
             ri, ci = linear_sum_assignment(C)
-            vp_err_joint = [C[i, j] for i, j in zip(ri, ci)]
+            vp_err_joint = [float(x) for x in C[ri, ci][np.argsort(ci)]]
         h_true = Kinv.T @ D[:, 1]
         h_true = h_true / np.hypot(h_true[0], h_true[1])
         he = horizon_error(r.horizon, h_true, r.width, r.height)
@@ -200,7 +200,8 @@ def main():
                          fm=abs(r.frame.f - f_true) / f_true if r.frame else np.inf))
         print(f"{n:10s} {f:7.1f} {100 * fe:7.2f} {np.array2string(np.array(vp_err), precision=2):>22s} "
               f"{he:8.4f} {1000 * statistics.median(times):6.1f} {1000 * statistics.median(cpu):6.1f} {mode} k1={r.k1:+.3f} "
-              f"fjoint_err={100 * rows[-1]['fm']:.2f}% {notes}")
+              f"fjoint_err={100 * rows[-1]['fm']:.2f}% "
+              f"joint={np.array2string(np.array(vp_err_joint), precision=2)} {notes}")
     fe = np.array([r["fe"] for r in rows])
     fm = np.array([r["fm"] for r in rows])
     vp = np.concatenate([r["vp"] for r in rows])
