@@ -18,7 +18,7 @@ Stages (timings in ``result.timings`` under these names):
 from __future__ import annotations
 
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
@@ -31,7 +31,7 @@ from .merging import default_tolerances, merge_collinear
 from .problems import GeometryError, Problem, Problems
 from .scene import CameraPrior
 from .segments import detect_segments, segment_lengths, to_gray_float
-from .vanishing import VanishingPoint, vanishing_point_from_segments
+from .vanishing import VanishingPoint, condition_segments, geometric_residuals, vanishing_point_from_segments
 
 MIN_IMAGE_SIDE = 32
 # the final VP fit of a direction uses at most this many (the longest) segments
@@ -39,6 +39,8 @@ MAX_VP_SEGMENTS = 150
 # Gauss-Newton / reweighting iterations of the final VP fits (converged well before on the
 # benchmarks; the default 30 costs 3x the time for no change)
 VP_MAX_ITER = 10
+# a direction's own VP further than this from the joint frame's is replaced by the latter
+MAX_FRAME_DEVIATION_DEG = 2.0
 # rounds of the distortion / directions alternation
 DISTORTION_ROUNDS = 2
 
@@ -269,9 +271,10 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
                 s_ax = s_ax[np.argsort(-segment_lengths(s_ax))[:MAX_VP_SEGMENTS]]
             # start from the joint fit's VP (conditioned frame): converges in a few steps
             start = conditioning_matrix(W, H) @ frame.vp_h(ax_i)
-            vps[ax] = vanishing_point_from_segments(s_ax, W, H, weighting="length", robust=True,
-                                                    sigma_px=p.inlier_sigma_px, max_iter=VP_MAX_ITER,
-                                                    start=start / np.linalg.norm(start))
+            vp = vanishing_point_from_segments(s_ax, W, H, weighting="length", robust=True,
+                                               sigma_px=p.inlier_sigma_px, max_iter=VP_MAX_ITER,
+                                               start=start / np.linalg.norm(start))
+            vps[ax] = _consistent_vp(vp, frame, ax_i, s_ax, W, H, probs, ax)
         except GeometryError as e:
             probs.warn(e.problem.code, e.problem.message, ax)
     res.vps = vps
@@ -291,6 +294,33 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
         probs.error("too_few_directions", "fewer than two directions were found; the camera cannot be calibrated")
     res.horizon = _horizon(res)
     _tick(res, "calibration", t)
+
+
+def _consistent_vp(vp: VanishingPoint, frame: ManhattanFrame, ax_i: int, segs, W, H,
+                   probs: Problems, ax: str) -> VanishingPoint:
+    """The direction's own VP, or the joint frame's when the two disagree by more than
+    ``MAX_FRAME_DEVIATION_DEG`` (through the frame's K).
+
+    A direction's own fit is free of the orthogonality constraint; when its segments do not
+    pin it down (short or few lines: on YUD P1040815, P1080033, P1040811 it drifted 3-5 deg
+    while the joint frame, held by the two other directions, stayed within ~1 deg) the frame's
+    direction is taken instead, with the covariance inflated so that its σ covers the
+    disagreement (an honest σ, not the optimistic one of either fit).
+    """
+    Ki = np.linalg.inv(np.array([[frame.f, 0, frame.cx], [0, frame.f, frame.cy], [0, 0, 1.0]]))
+    a, b = unit(Ki @ vp.h), unit(Ki @ frame.vp_h(ax_i))
+    dev = float(np.degrees(np.arccos(min(1.0, abs(a @ b)))))
+    if dev <= MAX_FRAME_DEVIATION_DEG:
+        return vp
+    vj = unit(vp.T @ frame.vp_h(ax_i))
+    vj = vj if vj @ vp.v >= 0 else -vj
+    dev_c = float(np.arccos(min(1.0, abs(vj @ vp.v))))
+    sig_c = float(np.sqrt(max(np.linalg.eigvalsh(vp.cov_tangent)[-1], 1e-300)))
+    cov = vp.cov_tangent * max(1.0, (dev_c / sig_c) ** 2)
+    res = geometric_residuals(vj, condition_segments(np.asarray(segs, float), vp.T), 1.0 / vp.T[0, 0])
+    probs.warn("vp_from_frame", f"the lines of {ax} alone put its vanishing point {dev:.1f} deg away from "
+               f"the direction orthogonal to the other two; the latter is used, with its σ widened", ax)
+    return replace(vp, v=vj, cov_tangent=cov, residuals_px=res)
 
 
 class _LazyPoints:
