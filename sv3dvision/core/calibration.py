@@ -35,6 +35,30 @@ NEAR_INFINITY_DZ = 0.1
 ASSUMED_PP_SIGMA_FRACTION = 0.015
 
 
+# a finite VP farther than this many image sizes from the centre is "near infinity" when a
+# construction fails, so the message can name the cause
+FAR_VP_FACTOR = 50.0
+# two VPs closer than this angle on the pseudo-calibrated sphere are the same direction
+COINCIDENT_VP_DEG = 1.0
+
+
+def check_distinct_vps(hs: dict[str, np.ndarray], width: int, height: int) -> None:
+    """Raise GeometryError("vps_coincide") when two VPs are (nearly) the same point, i.e. the
+    lines of two directions point the same way (usually lines assigned to the wrong axis)."""
+    from .frames import conditioning_matrix
+    T = conditioning_matrix(width, height)
+    us = {a: unit(T @ h) for a, h in hs.items()}
+    axes = list(us)
+    for i, a in enumerate(axes):
+        for b in axes[i + 1:]:
+            ang = np.degrees(np.arccos(min(1.0, abs(float(us[a] @ us[b])))))
+            if ang < COINCIDENT_VP_DEG:
+                raise GeometryError("vps_coincide",
+                                    f"the {a} and {b} vanishing points (nearly) coincide: the lines of the two "
+                                    "directions are parallel in the image; check which direction each line "
+                                    "belongs to")
+
+
 def assumed_pp_sigma(width: int, height: int) -> float:
     """σ (px) of the principal point assumed at the image centre in 2-VP mode."""
     return ASSUMED_PP_SIGMA_FRACTION * max(width, height)
@@ -172,13 +196,23 @@ def intrinsics_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prio
     f_known, pp_known = prior.focal_px, prior.principal_point
     if f_known is not None and pp_known is not None:
         return float(f_known), float(pp_known[0]), float(pp_known[1]), ()
+    check_distinct_vps(hs, width, height)
     finite = {a: _pixel(h) for a, h in hs.items() if _pixel(h) is not None}
+    far = [a for a, p in finite.items() if np.linalg.norm(p - centre) > FAR_VP_FACTOR * max(width, height)]
     if mode == "3vp":
+        at_inf = [a for a in hs if a not in finite]
         if len(finite) < 3:
             raise GeometryError("vp_at_infinity",
-                                "3-VP calibration needs three finite vanishing points; use 2-VP mode")
+                                f"the {' and '.join(at_inf) or 'third'} vanishing point is at infinity (its lines "
+                                "are parallel in the image): 3-VP calibration needs three finite vanishing "
+                                "points; use 2-VP mode")
         v1, v2, v3 = finite["X"], finite["Y"], finite["Z"]
         if not is_acute_triangle(v1, v2, v3):
+            if far:
+                raise GeometryError("vp_at_infinity",
+                                    f"the {' and '.join(far)} vanishing point is at or near infinity (its lines are "
+                                    "parallel in the image), so the vanishing-point triangle is degenerate; "
+                                    "use 2-VP mode")
             raise GeometryError("obtuse_triangle",
                                 "the vanishing-point triangle is not acute, so the three directions "
                                 "cannot be orthogonal; check the line assignment")
@@ -197,8 +231,11 @@ def intrinsics_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prio
         return focal_from_vanishing_points(finite[a], finite[b], pp), float(pp[0]), float(pp[1]), (a, b)
     # 2-VP
     if len(finite) < 2:
+        at_inf = [a for a in hs if a not in finite]
         raise GeometryError("too_few_finite_vps",
-                            "calibration needs at least two finite vanishing points")
+                            f"the {' and '.join(at_inf)} vanishing points are at infinity (their lines are "
+                            "parallel in the image): the focal length needs at least two finite vanishing "
+                            "points")
     ref = np.asarray(pp_known, float) if pp_known is not None else centre
     a, b = _two_most_finite(finite, ref)
     v1, v2 = finite[a], finite[b]
@@ -209,7 +246,21 @@ def intrinsics_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prio
         return float(f_known), float(pp[0]), float(pp[1]), (a, b)
     else:
         pp = foot_on_line(centre, v1, v2)
-    f = f_known if f_known is not None else focal_from_vanishing_points(v1, v2, pp)
+    if f_known is not None:
+        return float(f_known), float(pp[0]), float(pp[1]), (a, b)
+    try:
+        f = focal_from_vanishing_points(v1, v2, pp)
+    except GeometryError:
+        used_far = [x for x in (a, b) if x in far]
+        if used_far:
+            raise GeometryError("vp_at_infinity",
+                                f"the {' and '.join(used_far)} vanishing point is at or near infinity (its lines "
+                                "are parallel in the image): the focal length cannot be found from it") from None
+        raise GeometryError("focal_imaginary",
+                            f"the {a} and {b} vanishing points give an imaginary focal length: seen from the "
+                            "principal point they lie on the same side, which orthogonal directions never do; "
+                            "usually the lines of one direction are nearly parallel in the image (a vanishing "
+                            "point near infinity) or assigned to the wrong direction") from None
     return float(f), float(pp[0]), float(pp[1]), (a, b)
 
 

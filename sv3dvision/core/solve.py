@@ -215,7 +215,10 @@ def solve_scene(inp: SceneInputs) -> Solution:
         probs.warn("vp_near_infinity", "one vanishing point is at or near infinity: 2-VP calibration with "
                                        "the principal point assumed on the line of the other two, nearest "
                                        "the image centre")
-    _propagate_solution(inp, vps, mode, probs, sol)
+    try:
+        _propagate_solution(inp, vps, mode, probs, sol)
+    except GeometryError as e:  # a construction no check above foresaw: data, not a crash
+        probs.items.append(e.problem)
     sol.problems = probs.items
     return sol
 
@@ -423,7 +426,24 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
                               inp.camera, inp.point_sigma_px, points, inp.references, inp.measurements)
             return _propagate_solution(sub, vps, mode, probs, sol)
 
-    J = numeric_jacobian(evaluate, theta0, steps)
+    try:
+        J = numeric_jacobian(evaluate, theta0, steps)
+    except GeometryError as e:
+        # a tiny step of an input makes a construction impossible: the point is on the edge
+        # of its domain (e.g. a floor point at the horizon), so its position is undetermined
+        bad = e.problem.where
+        if bad is None or bad not in points:
+            probs.items.append(e.problem)
+            sol.camera = None
+            return
+        probs.error("point_undetermined",
+                    f'point "{bad}" is (almost) at the horizon of its plane or parallel to it: '
+                    "its position is undetermined and it is left out", bad)
+        for q in {bad} | _dependents(bad, points):
+            points.pop(q, None)
+        sub = SceneInputs(inp.width, inp.height, inp.lines, inp.line_weighting, inp.line_sigma_px,
+                          inp.camera, inp.point_sigma_px, points, inp.references, inp.measurements)
+        return _propagate_solution(sub, vps, mode, probs, sol)
     cov = propagate(J, cov_in)
     sg = sigmas(cov)
     ang_vals = tuple(float(a) for a in y0[3:6])

@@ -4,9 +4,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
 
-Z95 = float(stats.norm.ppf(0.975))  # 1.959964
+# norm.ppf(0.975); written out because importing scipy.stats costs ~0.7 s at start-up
+Z95 = 1.959963984540054
+
+
+def _t975(dof: int) -> float:
+    from scipy import stats  # lazy: see Z95
+    return float(stats.t.ppf(0.975, dof))
 
 
 def ci95(value: float, sigma: float) -> tuple[float, float]:
@@ -52,10 +57,10 @@ def repeat_statistics(values, reference: float | None = None) -> RepeatStatistic
     if n < 2:
         raise ValueError("repeated-measurement statistics need at least 2 values")
     S = float(np.std(x, ddof=1))
-    t = float(stats.t.ppf(0.975, n - 1))
+    t = _t975(n - 1)
     return RepeatStatistics(n, float(x.mean()), S, t, prediction_half_width(n, S), reference)
 
 
 def prediction_half_width(n: int, S: float) -> float:
     """``(1 + 1/n)^(1/2) · S · t(n−1, 0.975)``."""
-    return float(np.sqrt(1.0 + 1.0 / n) * S * stats.t.ppf(0.975, n - 1))
+    return float(np.sqrt(1.0 + 1.0 / n) * S * _t975(n - 1))

@@ -39,7 +39,17 @@ def test_obtuse_vp_triangle_in_3vp_mode():
     inp.camera.mode = "3vp"
     sol = solve_scene(inp)
     assert not sol.ok and no_nan(sol)
-    assert codes(sol) & {"obtuse_triangle", "focal_imaginary", "collinear_vps"}
+    assert codes(sol) & {"obtuse_triangle", "focal_imaginary", "collinear_vps", "vps_coincide"}
+
+
+def test_lines_of_two_directions_pointing_the_same_way():
+    cam = default_camera()
+    inp = make_scene(cam)
+    inp.lines["Y"] = inp.lines["X"] + 0.2  # the Y lines drawn on the X lines
+    sol = solve_scene(inp)
+    assert not sol.ok and "vps_coincide" in codes(sol) and no_nan(sol)
+    msg = next(p.message for p in sol.problems if p.code == "vps_coincide")
+    assert "X and Y" in msg
 
 
 def test_floor_point_above_horizon_is_dropped_with_its_dependents():

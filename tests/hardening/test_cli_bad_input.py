@@ -265,16 +265,12 @@ def test_no_reference_measures_angles_only_and_says_so(case, capsys):
     assert values["corner"] is not None and values["pole"] is None
 
 
-# Core gaps (reported in issue 7's closing note): the reason given is true but not the cause.
-@pytest.mark.xfail(strict=True, reason="core: 3-VP mode with a VP at infinity says 'triangle not "
-                                       "acute' instead of naming the VP at infinity")
+# The reason given names the cause (a VP at infinity, coincident VPs), not only its symptom.
 def test_3vp_with_a_vp_at_infinity_names_it(case, capsys):
     code, result, err = _degenerate_run(case, capsys, _parallel_x)
     assert "infinity" in err[-1]
 
 
-@pytest.mark.xfail(strict=True, reason="core: two VPs at infinity or nearly coincident VPs say "
-                                       "'imaginary focal length' instead of naming the cause")
 @pytest.mark.parametrize("change", [_auto(_parallel_xy), _auto(_near_parallel_vps)])
 def test_unusable_vp_pairs_are_named(case, capsys, change):
     code, result, err = _degenerate_run(case, capsys, change)

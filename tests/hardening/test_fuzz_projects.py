@@ -170,9 +170,6 @@ def _point_near_the_horizon(doc):
     doc["points"]["H"]["xy"][0] = -2399.5
 
 
-@pytest.mark.xfail(strict=True, raises=GeometryError,
-                   reason="core: a GeometryError from a perturbed evaluation in the propagation "
-                          "(core/solve.py _propagate_solution -> numeric_jacobian) escapes solve_scene")
 def test_a_point_whose_uncertainty_step_crosses_the_horizon_is_a_problem_not_an_exception():
     doc = copy.deepcopy(GOLDEN)
     _point_near_the_horizon(doc)
@@ -180,7 +177,7 @@ def test_a_point_whose_uncertainty_step_crosses_the_horizon_is_a_problem_not_an_
     _solution_is_honest(project)
 
 
-def test_the_command_line_reports_an_escaped_solver_error_in_one_line(tmp_path, capsys):
+def test_the_command_line_reports_a_point_at_the_horizon_in_one_line(tmp_path, capsys):
     import shutil
 
     from sv3dvision.cli import main
@@ -190,4 +187,4 @@ def test_the_command_line_reports_an_escaped_solver_error_in_one_line(tmp_path, 
     (tmp_path / "p.json").write_text(json.dumps(doc))
     assert main(["measure", str(tmp_path / "p.json")]) == 1
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "behind the camera" in err[0] and "report" in err[0]
+    assert len(err) == 1 and '"H"' in err[0] and "horizon" in err[0]
