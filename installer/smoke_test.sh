@@ -13,6 +13,7 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUNDLE=$(realpath "${1:-$ROOT/dist/sv3dvision}")
 EXE=$BUNDLE/sv3dvision
 [[ -x $EXE ]] || { echo "smoke: no executable $EXE" >&2; exit 2; }
+[[ -x $BUNDLE/sv3dvision-gui ]] || { echo "smoke: no executable $BUNDLE/sv3dvision-gui" >&2; exit 1; }
 SAMPLE=$(find "$BUNDLE" -path '*resources/samples/room.project.json' | head -1)
 [[ -n $SAMPLE ]] || { echo "smoke: the sample is not in the bundle" >&2; exit 1; }
 WORK=$(mktemp -d)
@@ -69,4 +70,24 @@ sig=$(head -c 8 "$WORK/window.png" | od -An -tx1 | tr -d ' \n')
 dims=$(od -An -tu1 -j16 -N8 "$WORK/window.png" | awk '{printf "%dx%d", $3*256+$4, $7*256+$8}')
 echo "smoke: gui --screenshot on the sample: $dims PNG in $(elapsed "$t0" "$t1") s (start, load, solve, render, exit)"
 if [[ -n ${SMOKE_SCREENSHOT:-} ]]; then cp "$WORK/window.png" "$SMOKE_SCREENSHOT"; fi
+
+# The windowed program (shortcuts, file associations): same window, no console needed.
+set +e
+run_clean "${NET[@]}" /usr/bin/xvfb-run -a -s "-screen 0 1920x1200x24" \
+  "$BUNDLE/sv3dvision-gui" "$SAMPLE" --screenshot "$WORK/window-gui.png" 2>"$WORK/gui2.err"
+rc=$?
+set -e
+[[ $rc -eq 0 && -s $WORK/window-gui.png ]] || { echo "smoke: sv3dvision-gui failed (exit $rc):" >&2; cat "$WORK/gui2.err" >&2; exit 1; }
+echo "smoke: sv3dvision-gui --screenshot: ok"
+
+# A bad input is one line, no traceback, from the frozen program too.
+printf 'not an image' > "$WORK/bad.jpg"
+set +e
+run_clean "${NET[@]}" "$EXE" analyze "$WORK/bad.jpg" 2>"$WORK/bad.err" >/dev/null
+rc=$?
+set -e
+if [[ $rc -ne 2 ]] || grep -q Traceback "$WORK/bad.err"; then
+  echo "smoke: a bad image did not give exit 2 and one line:" >&2; cat "$WORK/bad.err" >&2; exit 1
+fi
+echo "smoke: bad image refused: $(head -1 "$WORK/bad.err")"
 echo "smoke: bundle $(du -sh "$BUNDLE" | cut -f1) — passed"

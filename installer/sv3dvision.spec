@@ -25,16 +25,20 @@ hiddenimports = collect_submodules("sv3dvision")
 excludes = ["tkinter", "matplotlib", "IPython", "pytest", "hypothesis", "PySide6.QtWebEngineCore",
             "PySide6.Qt3DCore", "PySide6.QtQuick", "PySide6.QtQml", "PySide6.QtMultimedia"]
 
-a = Analysis([str(ROOT / "installer" / "entry.py")], pathex=[str(ROOT)], datas=datas,
-             hiddenimports=hiddenimports, excludes=excludes, noarchive=False)
+# Two programs sharing one folder: `sv3dvision` (console: the command line, and `gui`) and
+# `sv3dvision-gui` (no console window: shortcuts and file associations on Windows/macOS).
+a = Analysis([str(ROOT / "installer" / "entry.py"), str(ROOT / "installer" / "entry_gui.py")],
+             pathex=[str(ROOT)], datas=datas, hiddenimports=hiddenimports, excludes=excludes,
+             noarchive=False)
 pyz = PYZ(a.pure)
-exe = EXE(pyz, a.scripts, [], exclude_binaries=True, name="sv3dvision",
-          # A console program: the command line prints to it; on Windows the installer's
-          # shortcut starts the GUI (see sv3dvision.iss).
-          console=True, disable_windowed_traceback=False, upx=False,
-          icon=None)
-coll = COLLECT(exe, a.binaries, a.datas, strip=False, upx=False, name="sv3dvision")
+cli_script = [s for s in a.scripts if s[0] not in ("entry_gui",)]
+gui_script = [s for s in a.scripts if s[0] not in ("entry",)]
+exe = EXE(pyz, cli_script, [], exclude_binaries=True, name="sv3dvision", console=True,
+          upx=False, icon=None)
+exe_gui = EXE(pyz, gui_script, [], exclude_binaries=True, name="sv3dvision-gui", console=False,
+              upx=False, icon=None)
+coll = COLLECT(exe, exe_gui, a.binaries, a.datas, strip=False, upx=False, name="sv3dvision")
 if sys.platform == "darwin":
     app = BUNDLE(coll, name="sv3dvision.app", bundle_identifier="org.sv3dvision.app",
-                 info_plist={"NSHighResolutionCapable": True,
+                 info_plist={"NSHighResolutionCapable": True, "CFBundleExecutable": "sv3dvision-gui",
                              "CFBundleShortVersionString": VERSION})
