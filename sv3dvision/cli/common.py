@@ -72,39 +72,11 @@ def write_json(data, out: str | None) -> None:
         raise CommandError(f"{out}: cannot write the output ({err.strerror or err})") from None
 
 
-def audit(command: str, *, project_file=None, loaded=None, image=None, project=None,
-          solution: dict | None = None, outputs=(), **extra) -> None:
-    """Append what ``command`` computed to the audit log (sv3dvision.io.audit_log): the
-    input files with their SHA-256, the inputs and the results. A log that cannot be
-    written is a warning, never a failure of the command."""
+def audit(command: str, **fields) -> None:
+    """Append what ``command`` computed to the audit log
+    (:func:`sv3dvision.io.audit_log.record_computation`, same keywords). A log that cannot
+    be written is a warning, never a failure of the command."""
     from ..io import audit_log
-    fields: dict = {"argv": sys.argv[1:]}
-    if loaded is not None:
-        project_file = project_file or loaded.path
-        image = image if image is not None else loaded.image
-        project = project if project is not None else loaded.project
-        fields["migrated_from_schema_versions"] = loaded.migrated_from
-        fields["load_warnings"] = [w.as_dict() for w in loaded.warnings]
-    if project_file is not None:
-        fields["project_file"] = {"path": str(Path(project_file).resolve()),
-                                  "sha256": audit_log.file_sha256(project_file)}
-    if image is not None:
-        fields["image_found"] = {"path": str(image.path), "sha256": image.sha256,
-                                 "width": image.width, "height": image.height}
-        if project is not None:
-            fields["image_verified"] = image.sha256 == project.image.sha256
-    elif project is not None:
-        fields["image_found"] = None
-        fields["image_verified"] = False
-    if project is not None:
-        fields["inputs"] = audit_log.inputs_summary(project)
-    if solution is not None:
-        fields["results"] = audit_log.results_summary(solution)
-    if outputs:
-        fields["outputs"] = [{"path": str(Path(o).resolve()), "sha256": audit_log.file_sha256(o)}
-                             for o in outputs]
-    fields.update(extra)
-    problem = audit_log.record(command, **fields)
+    problem = audit_log.record_computation(command, argv=sys.argv[1:], **fields)
     if problem:
         warning(command, problem)
-

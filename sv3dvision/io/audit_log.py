@@ -112,6 +112,42 @@ def record(event: str, *, max_bytes: int = MAX_BYTES, backups: int = BACKUPS, **
     return None
 
 
+def record_computation(event: str, *, project_file=None, loaded=None, image=None, project=None,
+                       solution: dict | None = None, outputs=(), **extra) -> str | None:
+    """Record a computation: the input files with their SHA-256, the inputs and the results.
+    For the command line (cli.common.audit) and the GUI (a solve the user accepts, a save,
+    an export). ``loaded`` is a LoadedProject (gives project_file, image and project),
+    ``image`` an ImageFile, ``solution`` the dict of ``Solution.as_dict()``, ``outputs`` the
+    files written. Returns None, or a one-line message when the log could not be written."""
+    fields: dict = {}
+    if loaded is not None:
+        project_file = project_file or loaded.path
+        image = image if image is not None else loaded.image
+        project = project if project is not None else loaded.project
+        fields["migrated_from_schema_versions"] = loaded.migrated_from
+        fields["load_warnings"] = [w.as_dict() for w in loaded.warnings]
+    if project_file is not None:
+        fields["project_file"] = {"path": str(Path(project_file).resolve()),
+                                  "sha256": file_sha256(project_file)}
+    if image is not None:
+        fields["image_found"] = {"path": str(image.path), "sha256": image.sha256,
+                                 "width": image.width, "height": image.height}
+        if project is not None:
+            fields["image_verified"] = image.sha256 == project.image.sha256
+    elif project is not None:
+        fields["image_found"] = None
+        fields["image_verified"] = False
+    if project is not None:
+        fields["inputs"] = inputs_summary(project)
+    if solution is not None:
+        fields["results"] = results_summary(solution)
+    if outputs:
+        fields["outputs"] = [{"path": str(Path(o).resolve()), "sha256": file_sha256(o)}
+                             for o in outputs]
+    fields.update(extra)
+    return record(event, **fields)
+
+
 def read_records(path: str | os.PathLike | None = None) -> list[dict]:
     """The records of one log file (the current one by default), oldest first."""
     path = Path(path) if path is not None else log_path()

@@ -98,3 +98,16 @@ def test_non_finite_values_are_written_as_null():
     assert audit_log.record("test", value=float("nan"), big=float("inf")) is None
     (rec,) = audit_log.read_records()
     assert rec["value"] is None and rec["big"] is None
+
+
+def test_record_computation_for_the_gui_without_the_command_line(case):
+    from sv3dvision.io.project import load_project
+    from sv3dvision.model.controller import Controller
+    loaded = load_project(case)
+    solution = Controller(loaded.project).solution.as_dict()
+    assert audit_log.record_computation("gui_save", loaded=loaded, solution=solution,
+                                        outputs=[case]) is None
+    (rec,) = audit_log.read_records()
+    assert rec["event"] == "gui_save" and "argv" not in rec
+    assert rec["image_verified"] and rec["results"]["ok"]
+    assert rec["outputs"][0]["sha256"] == rec["project_file"]["sha256"]
