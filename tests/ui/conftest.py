@@ -47,20 +47,24 @@ def make_window(qtbot, settings):
         return w
 
     yield make
+    import shiboken6
     threads = []
     for w in made:
         w.ask = lambda: "discard"
         threads.append(w.solver._thread)
         threads += list(w.extractor._threads)
         w.close()
-        w.deleteLater()
+    QCoreApplication.processEvents()
+    # check the threads while their C++ objects surely exist: touching a QThread wrapper
+    # after deleteLater() has run can crash the interpreter instead of raising
+    for t in threads:
+        if shiboken6.isValid(t):
+            assert not t.isRunning(), "a worker thread was left running"
+    for w in made:
+        if shiboken6.isValid(w):
+            w.deleteLater()
     QCoreApplication.sendPostedEvents(None, QEvent.DeferredDelete)
     QCoreApplication.processEvents()
-    for t in threads:
-        try:
-            assert not t.isRunning(), "a worker thread was left running"
-        except RuntimeError:
-            pass  # already deleted: certainly not running
     left = [w for w in QApplication.topLevelWidgets() if w.isVisible()]
     assert not left, f"widgets left open: {left}"
 
