@@ -41,6 +41,8 @@ MAX_VP_SEGMENTS = 150
 VP_MAX_ITER = 10
 # a direction's own VP further than this from the joint frame's is replaced by the latter
 MAX_FRAME_DEVIATION_DEG = 2.0
+# the distortion step labels segments with the inlier threshold widened by this factor
+DISTORTION_LABEL_WIDEN = 2.0
 # rounds of the distortion / directions alternation
 DISTORTION_ROUNDS = 2
 
@@ -55,12 +57,13 @@ class AutoParams:
         (default :func:`~sv3dvision.core.merging.default_tolerances`).
     inlier_sigma_px : endpoint σ behind the adaptive inlier threshold (default 0.5 px).
     inlier_min_angle_deg : floor of the inlier angle threshold (default 0.5 deg).
-    n_samples : minimal samples of the triplet search (default 160, each over 11 focal lengths).
+    n_samples : random minimal samples added to the deterministic triplet search (default 0;
+        each is tried over the 10 focal lengths of the grid).
     pp_sigma_frac : σ of the principal-point prior, fraction of half the longer side (0.1).
     support_length_px : a direction counts only with >= 2 segments at least this long
         (default 3 x min_length_px): short segments agree with any direction by chance.
     distortion : estimate k1 (default True); k2 : also k2 (default: when >= 40 lines).
-    seed : random seed of the search (results are deterministic for a seed).
+    seed : random seed of the extra samples (the default search is deterministic).
     """
 
     min_length_px: float | None = None
@@ -140,7 +143,7 @@ def resolve_params(params: AutoParams | None, width: int, height: int) -> AutoPa
     p.mini_length_px = p.mini_length_px if p.mini_length_px is not None else tol["mini_length_px"]
     p.inlier_sigma_px = p.inlier_sigma_px if p.inlier_sigma_px is not None else 0.5
     p.inlier_min_angle_deg = p.inlier_min_angle_deg if p.inlier_min_angle_deg is not None else 0.5
-    p.n_samples = p.n_samples if p.n_samples is not None else 160
+    p.n_samples = p.n_samples if p.n_samples is not None else 0
     p.pp_sigma_frac = p.pp_sigma_frac if p.pp_sigma_frac is not None else 0.1
     p.distortion = True if p.distortion is None else p.distortion
     p.support_length_px = p.support_length_px if p.support_length_px is not None else 3.0 * p.min_length_px
@@ -233,7 +236,11 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
         # alternation: distortion from the current assignment, then the directions again
         L_merged = segment_lengths(merged)
         for _ in range(DISTORTION_ROUNDS):
-            d = estimate_radial_distortion(pts, frame.labels, frame.f, frame.cx, frame.cy, lengths=L_merged,
+            # labels with a wider threshold: edges curved by a strong distortion are what
+            # measures it, and the frame's own threshold tends to leave them out
+            lab_d = assign_segments(und, W, H, frame, sigma_px=DISTORTION_LABEL_WIDEN * p.inlier_sigma_px,
+                                    min_angle_deg=DISTORTION_LABEL_WIDEN * p.inlier_min_angle_deg)
+            d = estimate_radial_distortion(pts, lab_d, frame.f, frame.cx, frame.cy, lengths=L_merged,
                                            with_k2=bool(p.k2) if p.k2 is not None else True)
             if not d.applied:
                 if dist.reason == "not estimated":

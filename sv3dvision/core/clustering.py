@@ -49,6 +49,8 @@ FOCAL_GRID_FC = tuple(1.0 / np.tan(np.radians(np.array([100, 88, 78, 70, 63, 57,
 FOCAL_PRIOR_FC = 1.0 / np.tan(np.radians(30.0))
 FOCAL_PRIOR_SIGMA_LOG = 0.35
 SCORE_FOCAL_SIGMA_LOG = 1.0
+# refinement rounds of each candidate of the local optimisation (the winner gets the rest)
+LO_ROUNDS = 1
 
 
 @dataclass
@@ -143,21 +145,30 @@ def hypotheses(n_c: np.ndarray, lengths: np.ndarray, fcs: np.ndarray, n_samples:
     return np.concatenate(D), np.concatenate(F)
 
 
-def minimal_hypotheses(n_c: np.ndarray, vps_score, fcs: np.ndarray, *, n_pairs: int = 24,
-                       n_first: int = 8, n_third: int = 40, min_sep_deg: float = 2.0):
-    """Deterministic orthogonal triplets ``(H, 3, 3)`` and their fc ``(H,)`` (the standard
-    minimal Manhattan search, made affordable for an unknown focal length).
+def minimal_hypotheses(n_c: np.ndarray, lengths: np.ndarray, vps_score, fcs: np.ndarray, *,
+                       n_pairs: int = 24, n_first: int = 8, n_peaks: int = 4,
+                       min_sep_deg: float = 2.0, bin_deg=(2.0,)):
+    """Deterministic orthogonal triplets ``(H, 3, 3)`` and their fc ``(H,)`` (a minimal
+    Manhattan search, made affordable for an unknown focal length).
 
     n_c : (N, 3) unit lines, conditioned frame relative to the assumed principal point,
-        longest first. vps_score : callable ``(P, 3) VPs -> ((P,) score, (P, N) inlier mask)``
-        of single VPs in the same frame.
+        longest first; lengths : (N,) their lengths (px). vps_score : callable
+        ``(P, 3) VPs -> ((P,) score, (P, N) inlier mask)`` of single VPs in the same frame.
 
     1. First VP: the intersections of all pairs of the ``n_pairs`` longest lines. In the image
        they do not depend on the focal length, so they are scored alone, once, and the
        ``n_first`` best distinct ones (``min_sep_deg`` apart on the sphere) are kept.
-    2. For each kept first VP and each fc of the grid, the second direction from each of the
-       ``n_third`` longest lines that are *not* inliers of the first VP (``d2 = n_k x d1``,
-       orthogonal by construction), the third by ``d3 = d1 x d2``.
+    2. For each kept first VP and each fc of the grid, the other two directions lie on the
+       great circle orthogonal to ``d1``, at an angle θ and θ + 90 deg. Every line that is not
+       an inlier of the first VP fixes one θ (``d2 = n_k x d1``); folded modulo 90 deg, its
+       vote (weight: length x the sine of its angle to ``d1``, which conditions θ) goes to a
+       histogram, smoothed over ±1 bin, at each bin width of ``bin_deg`` (fine bins separate
+       close directions, coarse ones gather the votes of curved, i.e. distorted, or noisy
+       lines; on the benchmarks neither alone was best everywhere). The ``n_peaks`` best peaks
+       (the weighted mean θ of their bin and its neighbours) give the triplets
+       ``(d1, d2(θ), d1 x d2)``.
+    This replaces scoring every (first VP, fc, line) triplet on all lines by one histogram
+    per (first VP, fc).
     """
     m = min(n_pairs, len(n_c))
     i, j = np.triu_indices(m, 1)
@@ -177,26 +188,38 @@ def minimal_hypotheses(n_c: np.ndarray, vps_score, fcs: np.ndarray, *, n_pairs: 
             kept.append(int(a))
             if len(kept) >= n_first:
                 break
+    nbs = [int(round(90.0 / b)) for b in np.atleast_1d(bin_deg)]
     D, F = [], []
     for a in kept:
-        third = np.flatnonzero(~inl[a])[:n_third]
-        if len(third) == 0:
+        out = np.flatnonzero(~inl[a])
+        if len(out) == 0:
             continue
         for fc in fcs:
             sc_f = np.array([fc, fc, 1.0])
             d1 = unit(v1[a] / sc_f)
-            n3 = unit(n_c[third] * sc_f)
-            d2 = np.cross(n3, d1)
-            good = np.linalg.norm(d2, axis=1) > 1e-6
-            if not good.any():
-                continue
-            d2 = unit(d2[good])
-            d3 = np.cross(np.broadcast_to(d1, d2.shape), d2)
-            D.append(np.stack([np.broadcast_to(d1, d2.shape), d2, d3], axis=2))
-            F.append(np.full(len(d2), fc))
+            e1 = unit(np.cross(d1, [1.0, 0.0, 0.0] if abs(d1[0]) < 0.9 else [0.0, 1.0, 0.0]))
+            e2 = np.cross(d1, e1)
+            nk = unit(n_c[out] * sc_f)
+            d2 = np.cross(nk, d1)  # in the plane orthogonal to d1, |d2| = sin(n_k, d1)
+            w = lengths[out] * np.linalg.norm(d2, axis=1)
+            th = np.mod(np.arctan2(d2 @ e2, d2 @ e1), np.pi / 2)
+            for nb in nbs:
+                k = np.minimum((th / (np.pi / 2) * nb).astype(int), nb - 1)
+                hist = np.bincount(k, w, nb)
+                sm = hist + np.roll(hist, 1) + np.roll(hist, -1)
+                # peaks: local maxima of the smoothed histogram, strongest first
+                pk = np.flatnonzero((sm >= np.roll(sm, 1)) & (sm > np.roll(sm, -1)) & (sm > 0))
+                pk = pk[np.argsort(-sm[pk])][:n_peaks]
+                for b in pk:
+                    sel = np.abs(((k - b + nb // 2) % nb) - nb // 2) <= 1  # the bin and its neighbours
+                    # weighted circular mean (period 90 deg) of the votes of the peak
+                    t = np.angle(np.sum(w[sel] * np.exp(4j * th[sel]))) / 4.0
+                    c2 = np.cos(t) * e1 + np.sin(t) * e2
+                    D.append(np.column_stack([d1, c2, np.cross(d1, c2)]))
+                    F.append(fc)
     if not D:
         return np.zeros((0, 3, 3)), np.zeros(0)
-    return np.concatenate(D), np.concatenate(F)
+    return np.array(D), np.array(F)
 
 
 def _seg_geometry(segs_c: np.ndarray):
@@ -254,7 +277,7 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
             e = vp_angle_errors(va.T[None], mo, to)[0]  # (P, N)
             return np.clip(1.0 - (e / sin_t) ** 2, 0.0, None) @ Lo, e < sin_t
 
-        Dd, Fd = minimal_hypotheses(lines, vps_score, fcs)
+        Dd, Fd = minimal_hypotheses(lines, Lo, vps_score, fcs)
         D, F = hypotheses(lines, L[order], fcs, n_samples, rng) if n_samples > 0 else (np.zeros((0, 3, 3)), np.zeros(0))
         D, F = np.concatenate([Dd, D]), np.concatenate([Fd, F])
         if len(D) == 0:
@@ -281,7 +304,7 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
         best, seen = None, []
         for h in _distinct_best(scores, D, F, n_refine):
             fr0 = dict(fc=float(F[h]), pp=pp_c.copy(), R=D[h])
-            cand = _refine_rounds(fr0, sc, mids, tdir, thr, Lc, s, refine_rounds, rkw)
+            cand = _refine_rounds(fr0, sc, mids, tdir, thr, Lc, s, LO_ROUNDS, rkw)
             # a candidate that converged into the basin of a better-ranked one adds nothing
             # (and would win only by absorbing a few more outliers)
             if any(_same_frame(cand[0], o) for o in seen):
@@ -293,6 +316,9 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
             if best is None or sc_ref > best[0]:
                 best = (sc_ref, cand)
         best_score, (frame, labels, cov, rms) = best
+        if refine_rounds > LO_ROUNDS:  # the winner only: the remaining rounds
+            frame, labels, cov, rms = _refine_rounds(frame, sc, mids, tdir, thr, Lc, s,
+                                                     refine_rounds - LO_ROUNDS, rkw, labels=labels, cov=cov, rms=rms)
     counts = np.bincount(labels[labels >= 0], minlength=3)
     if np.sum(counts >= 2) < 2:
         raise GeometryError("no_orthogonal_triplet",
@@ -346,11 +372,10 @@ def _same_frame(a: dict, b: dict, max_deg: float = 1.0, max_log_f: float = 0.05)
     return bool(near.all() and abs(np.log(a["fc"] / b["fc"])) < max_log_f)
 
 
-def _refine_rounds(frame, sc, mids, tdir, thr, Lc, s, rounds, rkw):
+def _refine_rounds(frame, sc, mids, tdir, thr, Lc, s, rounds, rkw, labels=None, cov=None, rms=float("nan")):
     """Assign, refine, re-assign until the labels settle; returns (frame, labels, cov, rms)."""
-    labels = _assign(frame, mids, tdir, thr)
-    cov = np.full((3, 3), np.nan)
-    rms = float("nan")
+    labels = _assign(frame, mids, tdir, thr) if labels is None else labels
+    cov = np.full((3, 3), np.nan) if cov is None else cov
     for _ in range(rounds):
         if np.sum(labels >= 0) < 6 or len(set(labels[labels >= 0])) < 2:
             break
