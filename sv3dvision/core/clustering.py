@@ -188,38 +188,42 @@ def minimal_hypotheses(n_c: np.ndarray, lengths: np.ndarray, vps_score, fcs: np.
             kept.append(int(a))
             if len(kept) >= n_first:
                 break
-    nbs = [int(round(90.0 / b)) for b in np.atleast_1d(bin_deg)]
-    D, F = [], []
-    for a in kept:
-        out = np.flatnonzero(~inl[a])
-        if len(out) == 0:
-            continue
-        for fc in fcs:
-            sc_f = np.array([fc, fc, 1.0])
-            d1 = unit(v1[a] / sc_f)
-            e1 = unit(np.cross(d1, [1.0, 0.0, 0.0] if abs(d1[0]) < 0.9 else [0.0, 1.0, 0.0]))
-            e2 = np.cross(d1, e1)
-            nk = unit(n_c[out] * sc_f)
-            d2 = np.cross(nk, d1)  # in the plane orthogonal to d1, |d2| = sin(n_k, d1)
-            w = lengths[out] * np.linalg.norm(d2, axis=1)
-            th = np.mod(np.arctan2(d2 @ e2, d2 @ e1), np.pi / 2)
-            for nb in nbs:
-                k = np.minimum((th / (np.pi / 2) * nb).astype(int), nb - 1)
-                hist = np.bincount(k, w, nb)
-                sm = hist + np.roll(hist, 1) + np.roll(hist, -1)
-                # peaks: local maxima of the smoothed histogram, strongest first
-                pk = np.flatnonzero((sm >= np.roll(sm, 1)) & (sm > np.roll(sm, -1)) & (sm > 0))
-                pk = pk[np.argsort(-sm[pk])][:n_peaks]
-                for b in pk:
-                    sel = np.abs(((k - b + nb // 2) % nb) - nb // 2) <= 1  # the bin and its neighbours
-                    # weighted circular mean (period 90 deg) of the votes of the peak
-                    t = np.angle(np.sum(w[sel] * np.exp(4j * th[sel]))) / 4.0
-                    c2 = np.cos(t) * e1 + np.sin(t) * e2
-                    D.append(np.column_stack([d1, c2, np.cross(d1, c2)]))
-                    F.append(fc)
-    if not D:
+    if not kept:
         return np.zeros((0, 3, 3)), np.zeros(0)
-    return np.array(D), np.array(F)
+    # all (first VP, fc) pairs at once: arrays (A, F, ...) and lines (N)
+    A, Fn = len(kept), len(fcs)
+    sc_f = np.column_stack([fcs, fcs, np.ones(Fn)])  # (F, 3)
+    d1 = unit(v1[kept][:, None, :] / sc_f[None])  # (A, F, 3)
+    ref = np.where((np.abs(d1[..., 0]) < 0.9)[..., None], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
+    e1 = unit(np.cross(d1, ref))
+    e2 = np.cross(d1, e1)
+    nk = unit(n_c[None] * sc_f[:, None, :])  # (F, N, 3)
+    d2 = np.cross(nk[None], d1[:, :, None, :])  # (A, F, N, 3), |d2| = sin(n_k, d1)
+    w = lengths[None, None] * np.linalg.norm(d2, axis=-1) * (~inl[kept])[:, None, :]
+    th = np.mod(np.arctan2(np.einsum("afnk,afk->afn", d2, e2), np.einsum("afnk,afk->afn", d2, e1)), np.pi / 2)
+    rows = A * Fn
+    w, th = w.reshape(rows, -1), th.reshape(rows, -1)
+    e1, e2, d1r = e1.reshape(rows, 3), e2.reshape(rows, 3), d1.reshape(rows, 3)
+    D, F = [], []
+    for nb in [int(round(90.0 / b)) for b in np.atleast_1d(bin_deg)]:
+        k = np.minimum((th / (np.pi / 2) * nb).astype(int), nb - 1)
+        hist = np.bincount((k + nb * np.arange(rows)[:, None]).ravel(), w.ravel(), rows * nb).reshape(rows, nb)
+        sm = hist + np.roll(hist, 1, axis=1) + np.roll(hist, -1, axis=1)
+        # peaks: local maxima of the smoothed histogram, strongest first
+        is_pk = (sm >= np.roll(sm, 1, axis=1)) & (sm > np.roll(sm, -1, axis=1)) & (sm > 0)
+        pk = np.argsort(-np.where(is_pk, sm, -1.0), axis=1)[:, :n_peaks]  # (rows, P)
+        valid = np.take_along_axis(is_pk, pk, axis=1)
+        # the votes of a peak: its bin and its neighbours (circular); weighted circular mean
+        # of theta with period 90 deg
+        dk = np.abs(((k[:, None, :] - pk[:, :, None] + nb // 2) % nb) - nb // 2) <= 1  # (rows, P, N)
+        z = np.einsum("rpn,rn->rp", dk * w[:, None, :], np.exp(4j * th))
+        t = np.angle(z) / 4.0
+        c2 = np.cos(t)[..., None] * e1[:, None] + np.sin(t)[..., None] * e2[:, None]  # (rows, P, 3)
+        d1p = np.broadcast_to(d1r[:, None], c2.shape)
+        Dn = np.stack([d1p, c2, np.cross(d1p, c2)], axis=-1)  # (rows, P, 3, 3) columns d1 d2 d3
+        D.append(Dn[valid])
+        F.append(np.broadcast_to(np.tile(fcs, A)[:, None], valid.shape)[valid])
+    return np.concatenate(D), np.concatenate(F)
 
 
 def _seg_geometry(segs_c: np.ndarray):
