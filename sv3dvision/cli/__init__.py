@@ -6,6 +6,8 @@ entry in :data:`COMMANDS`. A command module imports heavy or GUI dependencies (Q
 pyvista) inside ``run`` only: the command line must start on a machine with no display,
 and tests/test_layers.py imports every module of this package with Qt blocked.
 
+``sv3dvision IMAGE|PROJECT`` (no command) is ``sv3dvision gui IMAGE|PROJECT``.
+
 Exit codes: 0 success; 1 the solve reported errors (the JSON is still written, its
 "problems" say why); 2 unusable input (bad project file, unreadable image, bad arguments).
 A user error is one line on stderr, never a Python traceback.
@@ -41,9 +43,17 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def default_to_gui(argv: list[str]) -> list[str]:
+    """``sv3dvision IMAGE|PROJECT`` opens the window: when the first argument is neither a
+    command nor an option (``--help``, ``--version``), ``gui`` is put in front of it."""
+    if argv and argv[0] not in COMMANDS and not argv[0].startswith("-"):
+        return ["gui", *argv]
+    return list(argv)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(default_to_gui(sys.argv[1:] if argv is None else argv))
     if not getattr(args, "run", None):
         parser.print_help(sys.stderr)
         return EXIT_INPUT

@@ -16,7 +16,7 @@ from .common import CommandError
 
 NAME = "gui"
 HELP = "open the desktop application (optionally on an image or a project)"
-DOCKS = ("lines", "auto", "geometry", "camera", "evidence")
+DOCKS = ("lines", "auto", "geometry", "camera", "evidence", "measurements", "view3d", "constraint")
 
 
 def _size(text: str) -> tuple[int, int]:

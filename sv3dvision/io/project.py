@@ -140,6 +140,7 @@ def project_from_document(document, base_dir: Path) -> tuple[Project, list[int]]
                               sigma=float(r.get("sigma", 0.0)))
                     for r in doc.get("references", [])],
         measurements=[_measurement(m) for m in doc.get("measurements", [])],
+        outlier_lines=[tuple(float(x) for x in seg) for seg in doc.get("outlier_lines", [])],
     )
     findings = check_project(project)
     if findings:
@@ -196,7 +197,7 @@ def _measurement_document(m: Measurement) -> dict:
 def document_from_project(project: Project, project_path: Path) -> dict:
     """The JSON document of ``project`` saved at ``project_path`` (current version)."""
     cam = project.camera
-    return {
+    doc = {
         "schema": SCHEMA_NAME,
         "schema_version": CURRENT_VERSION,
         "generator": f"sv3dvision {program_version()}",
@@ -218,6 +219,9 @@ def document_from_project(project: Project, project_path: Path) -> dict:
                        for r in project.references],
         "measurements": [_measurement_document(m) for m in project.measurements],
     }
+    if project.outlier_lines:  # optional key: files without outliers stay as they were
+        doc["outlier_lines"] = [list(seg) for seg in project.outlier_lines]
+    return doc
 
 
 def save_project(project: Project, path: str | os.PathLike) -> None:

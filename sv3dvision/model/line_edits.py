@@ -87,3 +87,53 @@ def use_auto_lines(result: AutoResult, axes: list[str]) -> Edit:
             if a not in filled:  # the extraction found no such direction: say so, keep none
                 project.vanishing_lines[a] = []
     return Edit(f"Automatic lines ({', '.join(axes)})", mutate)
+
+
+# --- outliers: kept in project.outlier_lines (saved), never solved ---------------------------
+
+def _segments(segments) -> list[Segment]:
+    return [tuple(float(x) for x in s) for s in segments]
+
+
+def mark_outliers(selection: list[LineRef], label: str | None = None) -> Edit:
+    """Take the selected lines out of the solve and keep them as outliers (one undo step)."""
+    selection = list(dict.fromkeys(selection))
+
+    def mutate(project: Project) -> None:
+        project.outlier_lines.extend(_take(project, selection))
+    return Edit(label or f"Mark {_plural(len(selection))} as outlier", mutate)
+
+
+def add_outliers(segments, label: str | None = None) -> Edit:
+    """Record ``segments`` as outliers (e.g. those the automatic extraction rejected)."""
+    segs = _segments(segments)
+
+    def mutate(project: Project) -> None:
+        known = set(project.outlier_lines)  # a re-run of the extraction finds them again
+        project.outlier_lines.extend(s for s in dict.fromkeys(segs) if s not in known)
+    return Edit(label or f"Add {_plural(len(segs))} as outliers", mutate)
+
+
+def _drop_outliers(project: Project, segs: list[Segment]) -> None:
+    drop = set(segs)
+    project.outlier_lines = [s for s in project.outlier_lines if tuple(s) not in drop]
+
+
+def forget_outliers(segments, label: str | None = None) -> Edit:
+    """Delete outlier lines (they are not solved either way; this forgets them)."""
+    segs = _segments(segments)
+
+    def mutate(project: Project) -> None:
+        _drop_outliers(project, segs)
+    return Edit(label or f"Delete {_plural(len(segs))} (outliers)", mutate)
+
+
+def use_outliers(axis: str, segments, label: str | None = None) -> Edit:
+    """Give outlier lines the direction ``axis`` again (appended to its lines)."""
+    segs = _segments(segments)
+
+    def mutate(project: Project) -> None:
+        _check_axis(axis)
+        _drop_outliers(project, segs)
+        project.vanishing_lines.setdefault(axis, []).extend(segs)
+    return Edit(label or f"Use {_plural(len(segs))} (outliers) as {axis}", mutate)

@@ -117,6 +117,8 @@ class Project:
         pixels. An axis absent from the dict means "extract automatically"; an empty list
         means "no lines for this axis".
     points : name -> Point, in insertion order (the order the user created them).
+    outlier_lines : segments ``(u1, v1, u2, v2)`` the user (or the automatic extraction)
+        marked as outliers: kept so they stay visible and can be taken back, never solved.
     """
 
     image: ImageRef
@@ -128,20 +130,22 @@ class Project:
     points: dict[str, Point] = field(default_factory=dict)
     references: list[Reference] = field(default_factory=list)
     measurements: list[Measurement] = field(default_factory=list)
+    outlier_lines: list[Segment] = field(default_factory=list)
 
     def copy(self) -> "Project":
         """A deep copy (undo snapshots, solving on a worker thread); see :func:`_copy`.
 
         Segments are tuples of floats (immutable), so the line lists are copied shallowly:
         thousands of extracted lines must not slow down every drag."""
-        lines = self.vanishing_lines
-        self.vanishing_lines = {}
+        lines, outliers = self.vanishing_lines, self.outlier_lines
+        self.vanishing_lines, self.outlier_lines = {}, []
         try:
             new = _copy(self)
         finally:
-            self.vanishing_lines = lines
+            self.vanishing_lines, self.outlier_lines = lines, outliers
         new.vanishing_lines = {a: [s if type(s) is tuple else tuple(s) for s in segs]
                                for a, segs in lines.items()}
+        new.outlier_lines = [s if type(s) is tuple else tuple(s) for s in outliers]
         return new
 
     def dependents(self, name: str) -> list[str]:

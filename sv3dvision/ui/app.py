@@ -13,7 +13,7 @@ from PySide6.QtWidgets import QApplication
 
 from .main_window import MainWindow
 
-DOCKS = ("lines", "auto", "geometry", "camera", "evidence")
+DOCKS = ("lines", "auto", "geometry", "camera", "evidence", "measurements", "view3d", "constraint")
 
 
 def dark_palette() -> QPalette:

@@ -3,8 +3,12 @@
 Every edit goes through the :class:`~sv3dvision.model.controller.Controller` as an
 undoable command; the controller notifies the window (plain callbacks), the window asks the
 :class:`~.background.BackgroundSolver` for a new solution and shows it when it arrives.
-Lines marked as outliers leave the project (the solve ignores them) and are kept in the
-session's outlier list so they stay visible in grey; the project file has no field for them.
+Lines marked as outliers leave the solve and are kept in ``project.outlier_lines`` (saved
+with the project), so they stay visible in grey and can be given a direction again.
+
+The measuring tools, the measurement table, the constraint editor and the 3-D view
+(issue 5) follow the controller of the open document; File > Export and File > Report
+(issue 6) write what ``sv3dvision export`` / ``sv3dvision report`` write.
 """
 from __future__ import annotations
 
@@ -14,9 +18,9 @@ from pathlib import Path
 
 import numpy as np
 from PySide6.QtCore import QByteArray, QSettings, Qt, QTimer
-from PySide6.QtGui import QAction, QImage, QKeySequence
-from PySide6.QtWidgets import (QDockWidget, QFileDialog, QLabel, QMainWindow, QMessageBox,
-                               QVBoxLayout, QWidget)
+from PySide6.QtGui import QAction, QGuiApplication, QImage, QKeySequence
+from PySide6.QtWidgets import (QApplication, QDockWidget, QFileDialog, QLabel, QMainWindow,
+                               QMessageBox, QSplitter, QVBoxLayout, QWidget)
 
 from ..core import AXES
 from ..core.frames import undistort_pixels
@@ -33,6 +37,7 @@ from .background import BackgroundSolver
 from .camera_panel import CameraPanel
 from .canvas import OUTLIER, ImageCanvas
 from .evidence_panel import EvidencePanel
+from . import exports
 from .geometry_view import GeometryItem, GeometryPanel
 from .inspector import LineInspector
 
@@ -78,8 +83,17 @@ class MainWindow(QMainWindow):
         self.project_path: Path | None = None
         self.image_file = None
         self.load_warnings: list = []
-        self.session_outliers: list[tuple] = []
         self._line_cache: dict = {}
+        # issue 5: made on the first document (they need a controller), then re-pointed
+        self.measure_tools = None
+        self.table = None
+        self.constraint_editor = None
+        self.view3d = None
+        self._export_job = None
+        self.report_fields = ("", "", "")
+        # tests and headless runs replace these: a path (or None = cancelled)
+        self.ask_save_path = self._save_path_dialog
+        self.ask_report_fields = self._report_fields_dialog
         self.ask = self._ask_dialog  # tests replace it: returns "save", "discard" or "cancel"
         self.show_error = self._error_dialog  # headless runs replace it (no modal dialog)
         self.setWindowTitle(APP_NAME)
@@ -129,6 +143,7 @@ class MainWindow(QMainWindow):
         self.tabifyDockWidget(self.docks["lines"], self.docks["auto"])
         self.tabifyDockWidget(self.docks["auto"], self.docks["geometry"])
         self.tabifyDockWidget(self.docks["camera"], self.docks["evidence"])
+        self._build_measure_docks()
         self.docks["lines"].raise_()
         self.docks["camera"].raise_()
         self._docks_sized = False
@@ -136,6 +151,12 @@ class MainWindow(QMainWindow):
         self.solver = BackgroundSolver(self)
         self.solver.busy_changed.connect(self._solver_busy)
         self.extractor = AutoExtractor(self)
+        # proposed faces follow accepted solves, merged, never each move of a drag
+        self._scene_timer = QTimer(self)
+        self._scene_timer.setSingleShot(True)
+        self._scene_timer.setInterval(150)
+        self._scene_timer.timeout.connect(self._scene_idle)
+        self._saved_state = None
         self._build_actions()
         self._build_status_bar()
         self._connect()
@@ -144,6 +165,145 @@ class MainWindow(QMainWindow):
         self._update_actions()
 
     # --- construction --------------------------------------------------------------------
+    def _build_measure_docks(self) -> None:
+        """The docks of issue 5, made now (empty) so the View menu lists them and a saved
+        layout places them; their widgets arrive with the first document."""
+        self.faces_panel = exports.FacesPanel()
+        self.view3d_holder = QWidget()
+        QVBoxLayout(self.view3d_holder).setContentsMargins(0, 0, 0, 0)
+        self.view3d_split = QSplitter(Qt.Horizontal)
+        self.view3d_split.addWidget(self.view3d_holder)
+        self.view3d_split.addWidget(self.faces_panel)
+        self.view3d_split.setStretchFactor(0, 1)
+        self.view3d_split.setStretchFactor(1, 0)
+        self.view3d_split.setSizes([700, 230])
+        for key, title, widget, area in (
+                ("measurements", "Measurements", self._placeholder("Open a photo or a project to measure."),
+                 Qt.BottomDockWidgetArea),
+                ("view3d", "3-D view", self.view3d_split, Qt.BottomDockWidgetArea),
+                ("constraint", "Point constraint", self._placeholder("Open a photo or a project."),
+                 Qt.LeftDockWidgetArea)):
+            dock = QDockWidget(title, self)
+            dock.setObjectName(f"dock_{key}")
+            widget.setAutoFillBackground(True)
+            dock.setWidget(widget)
+            self.addDockWidget(area, dock)
+            self.docks[key] = dock
+        self.splitDockWidget(self.docks["measurements"], self.docks["view3d"], Qt.Horizontal)
+        self.tabifyDockWidget(self.docks["evidence"], self.docks["constraint"])
+        self._set_view3d_widget(self._placeholder("The 3-D view appears with the first solved document."))
+
+    @staticmethod
+    def _placeholder(text: str) -> QLabel:
+        label = QLabel(text)
+        label.setAlignment(Qt.AlignCenter)
+        label.setWordWrap(True)
+        label.setStyleSheet("color: #aaa; padding: 12px;")
+        return label
+
+    def _set_view3d_widget(self, widget: QWidget) -> None:
+        lay = self.view3d_holder.layout()
+        while lay.count():
+            old = lay.takeAt(0).widget()
+            if old is not None:
+                old.setParent(None)
+                old.deleteLater()
+        lay.addWidget(widget)
+
+    def _attach_measuring(self, image_file) -> None:
+        """Point the issue-5 tools at the new controller (made on the first document)."""
+        from .measure_tools import ConstraintEditor, MeasureTools
+        from .measurement_table import MeasurementTable
+        c = self.controller
+        rgb = None if image_file is None else np.ascontiguousarray(image_file.bgr()[..., ::-1])
+        if self.measure_tools is not None:
+            self.measure_tools.set_controller(c)
+            self.measure_tools.sigma_box.setValue(c.project.point_sigma_px)
+            self.table.set_controller(c)
+            if self.view3d is not None:
+                self.view3d.set_controller(c, rgb)
+            self.faces_panel.unticked = set()
+            self._schedule_scene()
+            return
+        self.measure_tools = tools = MeasureTools(c, self.canvas, self)
+        self.measure_toolbar = tools.toolbar(self)
+        self.addToolBar(self.measure_toolbar)
+        self.table = MeasurementTable(c)
+        self.table.setAutoFillBackground(True)
+        self.constraint_editor = ConstraintEditor(tools)
+        self.constraint_editor.setAutoFillBackground(True)
+        self._replace_dock_widget("measurements", self.table)
+        self._replace_dock_widget("constraint", self.constraint_editor)
+        if QGuiApplication.platformName() != "offscreen":
+            from .view3d import View3D
+            self.view3d = View3D(c, rgb)
+            self.view3d.hold = self._interaction_busy
+            self.view3d.faces = self.faces_panel.confirmed()
+            self._set_view3d_widget(self.view3d)
+        else:
+            self._set_view3d_widget(self._placeholder(
+                "The 3-D view needs a display: it cannot render on Qt's offscreen platform."))
+        tools.liveValues.connect(self.table.model.set_live_values)
+        tools.message.connect(lambda text: self.statusBar().showMessage(text, 8000))
+        self.table.measurementsSelected.connect(tools.set_highlighted)
+        v = self.view3d
+        if v is not None:
+            tools.liveValues.connect(lambda values: v.set_live(values=values))
+            tools.livePoints.connect(lambda points: v.set_live(points=points))
+            self.table.measurementsSelected.connect(v.set_highlight)
+            v.pointPicked.connect(tools.select_point)
+            v.pointPicked.connect(self.table.select_measurements_using)
+            v.pointPicked.connect(self.constraint_editor.set_point)
+        self.faces_panel.changed.connect(self._faces_changed)
+        # one thing at a time on the canvas: a measuring tool ends line drawing, and back
+        tools.toolChanged.connect(lambda t: t != "select" and self.act_draw.setChecked(False))
+        if self._saved_state is not None:
+            # the toolbar did not exist when the saved layout was restored
+            self.restoreState(self._saved_state)
+
+    def _replace_dock_widget(self, key: str, widget: QWidget) -> None:
+        dock = self.docks[key]
+        old = dock.widget()
+        dock.setWidget(widget)
+        if old is not None:
+            old.deleteLater()
+
+    def _interaction_busy(self) -> bool:
+        """True while the 3-D scene must not be rebuilt: a drag on the canvas, or a solve
+        in flight (its result, not each move, is what the 3-D view shows)."""
+        dragging_point = self.measure_tools is not None and self.measure_tools._drag is not None
+        return self.canvas._drag is not None or dragging_point or self.solver.busy
+
+    def _schedule_scene(self) -> None:
+        self._scene_timer.start()
+
+    def _scene_idle(self) -> None:
+        """After an accepted solve (merged over a burst): the proposed faces, then the 3-D
+        view (which waits the same way on its own timer)."""
+        if self._interaction_busy():
+            self._scene_timer.start()
+            return
+        self.faces_panel.set_faces(*self._proposed_faces())
+
+    def _proposed_faces(self) -> tuple[list, str]:
+        c = self.controller
+        sol = c.solution if c is not None else None
+        if sol is None or not sol.ok:
+            return [], "no solution yet" if sol is None else "the project does not solve"
+        if sol.camera is None or sol.camera.C is None:
+            return [], "no camera position yet: add a reference distance"
+        from ..core.problems import GeometryError
+        from ..io.export_scene import default_faces
+        try:
+            return default_faces(c.project, sol), ""
+        except (GeometryError, ValueError, np.linalg.LinAlgError) as err:
+            return [], f"no face can be proposed: {err}"
+
+    def _faces_changed(self) -> None:
+        if self.view3d is not None:
+            self.view3d.faces = self.faces_panel.confirmed()
+            self.view3d.request_rebuild()
+
     def _action(self, text, slot, shortcut=None, checkable=False, tip=None) -> QAction:
         a = QAction(text, self)
         if shortcut is not None:
@@ -165,7 +325,8 @@ class MainWindow(QMainWindow):
         self.act_redo = A("&Redo", self.redo, [QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")])
         self.act_zoom_in = A("Zoom &in", lambda: self.canvas.zoom_by(1.25), [QKeySequence.ZoomIn, QKeySequence("Ctrl+=")])
         self.act_zoom_out = A("Zoom &out", lambda: self.canvas.zoom_by(0.8), QKeySequence.ZoomOut)
-        self.act_fit = A("&Fit to window", self.canvas.fit, [QKeySequence("Ctrl+0"), QKeySequence("F")])
+        # no plain "F": it is the floor-point tool's key (measure_tools.TOOLS)
+        self.act_fit = A("&Fit to window", self.canvas.fit, QKeySequence("Ctrl+0"))
         self.act_1to1 = A("&Actual pixels (1:1)", self.canvas.zoom_1to1, QKeySequence("Ctrl+1"))
         self.act_loupe = A("&Loupe", self._toggle_loupe, QKeySequence("M"), checkable=True,
                            tip="A magnifier for sub-pixel placement")
@@ -176,6 +337,12 @@ class MainWindow(QMainWindow):
         self.act_show_points = A("Points and &measurements", lambda on: self._overlay("show_points", on), checkable=True)
         self.act_show_vps = A("&Vanishing points", lambda on: self._overlay("show_vps", on), checkable=True)
         self.act_show_horizon = A("&Horizon", lambda on: self._overlay("show_horizon", on), checkable=True)
+        self.act_report = A("&Report (PDF)…", self.report_dialog, QKeySequence("Ctrl+P"),
+                            tip="The court report: camera, references, measurements with σ")
+        self.export_actions = []
+        for label, fmt, level, filt in exports.EXPORTS:
+            a = A(label, lambda _=False, f=fmt, lv=level, fl=filt: self.export_dialog(f, lv, fl))
+            self.export_actions.append(a)
         for a in (self.act_show_points, self.act_show_vps, self.act_show_horizon):
             a.setChecked(True)
         menu = self.menuBar().addMenu("&File")
@@ -185,6 +352,11 @@ class MainWindow(QMainWindow):
         menu.addSeparator()
         menu.addAction(self.act_save)
         menu.addAction(self.act_save_as)
+        menu.addSeparator()
+        self.export_menu = menu.addMenu("&Export")
+        for a in self.export_actions:
+            self.export_menu.addAction(a)
+        menu.addAction(self.act_report)
         menu.addSeparator()
         menu.addAction(self.act_quit)
         menu = self.menuBar().addMenu("&Edit")
@@ -250,6 +422,7 @@ class MainWindow(QMainWindow):
             self.resize(1500, 920)
         state = self.settings.value("window/state")
         if isinstance(state, QByteArray) and not state.isEmpty():
+            self._saved_state = state
             self.restoreState(state)
 
     def _save_settings(self) -> None:
@@ -324,7 +497,6 @@ class MainWindow(QMainWindow):
         self.project_path = project_path
         self.image_file = image_file
         self.load_warnings = warnings
-        self.session_outliers = []
         self._line_cache = {}
         self.canvas.set_image(qimage_from_bgr(image_file.bgr()) if image_file is not None else None)
         self.hint.setVisible(image_file is None)
@@ -337,9 +509,15 @@ class MainWindow(QMainWindow):
         self.camera_panel.set_exif(image_file.exif if image_file else None, project.image.width or 0)
         self._refresh_lines()
         self._refresh_solution()
+        self._attach_measuring(image_file)
         self.solver.set_controller(self.controller)
         self._update_title()
         self._update_actions()
+
+    @property
+    def session_outliers(self) -> list[tuple]:
+        """The outlier lines of the open project (saved with it)."""
+        return self.controller.project.outlier_lines if self.controller is not None else []
 
     def save(self) -> bool:
         if self.controller is None:
@@ -414,6 +592,22 @@ class MainWindow(QMainWindow):
             self._unsubscribe = None
         self.extractor.shutdown()
         self.solver.shutdown()
+        self._scene_timer.stop()
+        if self.measure_tools is not None:
+            # a Python event filter still installed, or a Python-made item still in the
+            # scene, while Qt tears the canvas down crashes the interpreter
+            tools = self.measure_tools
+            self.canvas.viewport().removeEventFilter(tools)
+            self.canvas.removeEventFilter(tools)
+            if tools.overlay.scene() is not None:
+                tools.overlay.scene().removeItem(tools.overlay)
+            tools._unsubscribe()
+            self.table.model.detach()
+            if self.view3d is not None:
+                self.view3d._timer.stop()
+                self.view3d._unsubscribe()
+        if self._export_job is not None:
+            self._export_job.wait(60.0)  # a half-written export must finish (atomic writes)
 
     def showEvent(self, event) -> None:
         super().showEvent(event)
@@ -442,6 +636,7 @@ class MainWindow(QMainWindow):
                 self.statusBar().showMessage(f"{change.kind.capitalize()}: {change.label}", 3000)
         elif change.kind == "solved":
             self._refresh_solution()
+            self._schedule_scene()
         self._update_title()
 
     def current_lines(self) -> dict[str, list]:
@@ -534,7 +729,8 @@ class MainWindow(QMainWindow):
     def _update_actions(self) -> None:
         c = self.controller
         has = c is not None
-        for a in (self.act_save, self.act_save_as, self.act_auto, self.act_draw):
+        for a in (self.act_save, self.act_save_as, self.act_auto, self.act_draw, self.act_report,
+                  *self.export_actions):
             a.setEnabled(has)
         self.act_undo.setEnabled(has and c.stack.can_undo())
         self.act_redo.setEnabled(has and c.stack.can_redo())
@@ -581,7 +777,7 @@ class MainWindow(QMainWindow):
         if moving:
             self.apply(line_edits.reassign_lines(moving, axis))
         if outliers:
-            self.apply(line_edits.add_lines(axis, outliers, f"Use {len(outliers)} outlier line(s) as {axis}"))
+            self.apply(line_edits.use_outliers(axis, outliers, f"Use {len(outliers)} outlier line(s) as {axis}"))
         n_after = len(self.controller.project.vanishing_lines.get(axis, []))
         keep = [r for r in in_project if r[0] == axis]
         self.select(keep + [(axis, i) for i in range(n_before, n_after)])
@@ -590,22 +786,21 @@ class MainWindow(QMainWindow):
         in_project, _ = self._split(refs)
         if not in_project:
             return
-        segs = [tuple(self.canvas.segment(g, i).tolist()) for g, i in in_project]
-        n = len(segs)
-        self.session_outliers.extend(segs)
-        if not self.apply(line_edits.remove_lines(in_project, f"Mark {n} line{'s' if n > 1 else ''} as outlier")):
-            del self.session_outliers[-n:]
+        n = len(in_project)
+        self.apply(line_edits.mark_outliers(in_project, f"Mark {n} line{'s' if n > 1 else ''} as outlier"))
         self.select([])
 
     def delete_lines(self, refs) -> None:
         in_project, outliers = self._split(refs)
-        if outliers:  # outliers live in the session only; forgetting them is not an edit
-            drop = set(outliers)
-            self.session_outliers = [s for s in self.session_outliers if s not in drop]
+        edits = []
+        if outliers:
+            edits.append(line_edits.forget_outliers(outliers))
         if in_project:
-            self.apply(line_edits.remove_lines(in_project))
-        elif outliers:
-            self._refresh_lines()
+            edits.append(line_edits.remove_lines(in_project))
+        if len(edits) == 1:
+            self.apply(edits[0])
+        elif edits:
+            self.apply(commands.compound(f"Delete {len(in_project) + len(outliers)} lines", edits))
         self.select([])
 
     def select(self, refs) -> None:
@@ -643,6 +838,8 @@ class MainWindow(QMainWindow):
         self.canvas.loupe.setVisible(on)
 
     def _set_draw_mode(self, on: bool) -> None:
+        if on and self.measure_tools is not None and self.measure_tools.tool != "select":
+            self.measure_tools.set_tool("select")
         self.canvas.draw_mode = on
         self.canvas.draw_axis = self.inspector.draw_axis.currentText()
         self.inspector.draw_button.blockSignals(True)
@@ -691,6 +888,180 @@ class MainWindow(QMainWindow):
         labels = np.asarray(result.labels, dtype=object)
         segs = np.asarray(result.segments, float).reshape(-1, 4)
         mini = np.asarray(result.is_mini, bool) if len(result.is_mini) == len(segs) else np.zeros(len(segs), bool)
-        if self.apply(line_edits.use_auto_lines(result, self._auto_axes)):
-            self.session_outliers.extend(tuple(float(x) for x in s) for s in segs[(labels == "outlier") & ~mini])
+        use = line_edits.use_auto_lines(result, self._auto_axes)
+        rejected = segs[(labels == "outlier") & ~mini]
+        if len(rejected):  # one undo step: the lines and the outliers the extraction found
+            use = commands.compound(use.label, [use, line_edits.add_outliers(rejected)])
+        if self.apply(use):
             self._refresh_lines()
+
+    # --- exports and the report (issue 6) ------------------------------------------------
+    def _save_path_dialog(self, caption: str, suggestion: str, file_filter: str) -> str | None:
+        path, _ = QFileDialog.getSaveFileName(self, caption, suggestion, file_filter)
+        return path or None
+
+    def _report_fields_dialog(self) -> tuple[str, str, str] | None:
+        dialog = exports.ReportDialog(*self.report_fields, parent=self)
+        return dialog.fields() if dialog.exec() else None
+
+    def _suggest(self, suffix: str) -> str:
+        if self.project_path is not None:
+            base = self.project_path
+            stem = base.name.removesuffix(".json").removesuffix(".project")
+        else:
+            base = Path(self.controller.project.image.path)
+            stem = base.stem
+        return str(Path(self.settings.value("export_folder", str(base.parent))) / f"{stem}{suffix}")
+
+    def _refuse_path(self, out: Path) -> str | None:
+        """Why ``out`` must not be written (the photo or the project file), or None."""
+        for name, other in (("the photo", Path(self.controller.project.image.path)),
+                            ("the project file", self.project_path)):
+            if other is not None and other.exists() and out.exists() and out.resolve() == other.resolve():
+                return f"refusing to write the export over {name}"
+        if not out.parent.is_dir():
+            return f"{out.parent}: the folder does not exist"
+        return None
+
+    def _busy_exporting(self) -> bool:
+        if self._export_job is not None and self._export_job.running:
+            self.statusBar().showMessage("An export is still being written; wait for it.", 6000)
+            return True
+        return False
+
+    def export_dialog(self, fmt: str, level: str | None, file_filter: str) -> bool:
+        """File > Export > …: ask where, then :meth:`export_to`."""
+        if self.controller is None or self._busy_exporting():
+            return False
+        suffix = f".{level}.wrl" if fmt == "wrl" and level != "textured" else f".{fmt}"
+        path = self.ask_save_path(f"Export ({fmt})", self._suggest(suffix), file_filter)
+        if not path:
+            return False
+        out = Path(path)
+        if not out.suffix:
+            out = out.with_suffix("." + fmt)
+        return self.export_to(out, fmt, level)
+
+    def export_to(self, out: Path, fmt: str, level: str | None = None) -> bool:
+        """Write the export in a worker thread; the status bar says when it is done (or why
+        not). Returns False when refused at once."""
+        c = self.controller
+        out = Path(out)
+        why = self._refuse_path(out)
+        if why is None:
+            try:
+                exports.check_solution(c.solution, fmt)
+            except exports.ExportRefused as err:
+                why = str(err)
+        if why is not None:
+            self.show_error(f"Cannot export: {why}")
+            return False
+        project, solution = c.project.copy(), c.solution
+        rgb = None
+        if self.image_file is not None and fmt not in ("csv", "json") and level != "wireframe":
+            rgb = np.ascontiguousarray(self.image_file.bgr()[..., ::-1])
+        unticked = set(self.faces_panel.unticked)
+        info = {"project": None if self.project_path is None else str(self.project_path),
+                "image": project.image.path, "image_sha256_recorded": project.image.sha256,
+                "image_sha256_found": None if self.image_file is None else self.image_file.sha256,
+                "image_verified": self.image_file is not None and self.image_file.sha256 == project.image.sha256,
+                "unsaved_changes": c.dirty}
+
+        def work():
+            faces = None
+            if fmt not in ("csv", "json"):
+                from ..io.export_scene import default_faces
+                faces = [f for f in default_faces(project, solution) if f.id not in unticked]
+            return exports.export_files(project, solution, rgb, fmt, level, out, faces, info,
+                                        title=Path(project.image.path).name)
+        self.settings.setValue("export_folder", str(out.parent))
+        self._start_job(work, lambda result: self._export_done(out, fmt, result))
+        self.statusBar().showMessage(f"Exporting {out.name}…")
+        return True
+
+    def _start_job(self, work, done) -> None:
+        job = exports.Job(work, self)
+        job.done.connect(done)
+        self._export_job = job
+        QApplication.setOverrideCursor(Qt.BusyCursor)
+        job.start()
+
+    def _job_finished(self) -> None:
+        QApplication.restoreOverrideCursor()
+
+    def _export_done(self, out: Path, fmt: str, result) -> None:
+        self._job_finished()
+        if isinstance(result, BaseException):
+            self.statusBar().clearMessage()
+            self.show_error(f"Cannot export {out.name}: {exports.user_message(result)}")
+            return
+        files, warnings = result
+        self._audit("export", files, format=fmt)
+        tail = f" ({len(warnings)} warning(s): {warnings[0]})" if warnings else ""
+        self.statusBar().showMessage(f"Exported {len(files)} file(s): {out}{tail}", 10000)
+        self.last_export = (files, warnings)
+
+    def report_dialog(self) -> bool:
+        """File > Report: the case fields, then where to write the PDF."""
+        if self.controller is None or self._busy_exporting():
+            return False
+        fields = self.ask_report_fields()
+        if fields is None:
+            return False
+        self.report_fields = fields
+        path = self.ask_save_path("Write the report", self._suggest(".report.pdf"), "PDF (*.pdf)")
+        if not path:
+            return False
+        out = Path(path)
+        if out.suffix.lower() != ".pdf":
+            out = out.with_name(out.name + ".pdf")
+        return self.report_to(out, *fields)
+
+    def report_to(self, out: Path, case: str = "", title: str = "", examiner: str = "") -> bool:
+        """The content is built in a worker thread (solving each repeated take again); the
+        PDF is laid out on the GUI thread (QTextDocument), well under a second."""
+        c = self.controller
+        out = Path(out)
+        why = self._refuse_path(out)
+        if why is None and c.solution is None:
+            why = "there is no solution yet (wait for the solve to finish)"
+        if why is not None:
+            self.show_error(f"Cannot write the report: {why}")
+            return False
+        from .report_pdf import printable_width_px
+        project, solution, image_file = c.project.copy(), c.solution, self.image_file
+        width = printable_width_px()
+        self.settings.setValue("export_folder", str(out.parent))
+        self._start_job(lambda: exports.report_content(project, solution, image_file, case, title,
+                                                       examiner, width),
+                        lambda result: self._report_done(out, case, result))
+        self.statusBar().showMessage(f"Writing the report {out.name}…")
+        return True
+
+    def _report_done(self, out: Path, case: str, result) -> None:
+        from .report_pdf import write_pdf
+        try:
+            if isinstance(result, BaseException):
+                raise result
+            write_pdf(result, out, footer=case or Path(self.controller.project.image.path).name)
+        except Exception as err:  # noqa: BLE001 - every failure is one message, not a crash
+            self._job_finished()
+            self.statusBar().clearMessage()
+            self.show_error(f"Cannot write the report {out.name}: {exports.user_message(err)}")
+            return
+        self._job_finished()
+        self._audit("report", [out], case=case)
+        self.statusBar().showMessage(f"Report written: {out}", 10000)
+
+    def _audit(self, event: str, outputs, **extra) -> None:
+        """What left the program, as the command line records it (never fails the export)."""
+        from ..io import audit_log
+        c = self.controller
+        problem = audit_log.record(
+            event, source="gui", outputs=[str(Path(f).resolve()) for f in outputs],
+            project_file=None if self.project_path is None else str(self.project_path),
+            unsaved_changes=c.dirty, inputs=audit_log.inputs_summary(c.project),
+            results=None if c.solution is None else audit_log.results_summary(c.solution.as_dict()),
+            **extra)
+        if problem:
+            self.statusBar().showMessage(f"⚠ {problem}", 8000)

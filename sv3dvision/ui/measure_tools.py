@@ -45,7 +45,7 @@ import numpy as np
 from PySide6.QtCore import QEvent, QObject, QPointF, QRectF, Qt, Signal
 from PySide6.QtGui import QAction, QActionGroup, QColor, QKeySequence, QPainter, QPen, QPolygonF
 from PySide6.QtWidgets import (QComboBox, QDialog, QDialogButtonBox, QDoubleSpinBox, QFormLayout,
-                               QGraphicsItem, QLabel, QToolBar, QWidget)
+                               QGraphicsObject, QLabel, QToolBar, QWidget)
 
 from ..core.frames import distort_pixels, undistort_pixels
 from ..model import commands
@@ -116,9 +116,12 @@ class _Pending:
         return [p if isinstance(p, str) else p[0] for p in self.picks]
 
 
-class MeasureOverlay(QGraphicsItem):
+class MeasureOverlay(QGraphicsObject):
     """Tool feedback on the canvas: highlighted measurements, the constraint of the selected
-    point (dashed to the point(s) it hangs off) and the preview of the tool in progress."""
+    point (dashed to the point(s) it hangs off) and the preview of the tool in progress.
+
+    A QGraphicsObject, not a plain QGraphicsItem: the scene deletes its items, and only a
+    QObject tells Python so; a plain item's wrapper, collected later, crashed the process."""
 
     def __init__(self, tools: "MeasureTools"):
         super().__init__()
@@ -552,10 +555,25 @@ class MeasureTools(QObject):
         return bar
 
     # --- Qt events of the canvas -----------------------------------------------------------------
+    def _view_claims(self, event) -> bool:
+        """With the select tool, the canvas's own gestures win over dragging a point: the
+        endpoint handle of the line the user selected (room corners are often both), and
+        drawing a new line (ImageCanvas.hit_handle / draw_mode; absent on a plain view)."""
+        if getattr(self.view, "draw_mode", False):
+            return True
+        hit_handle = getattr(self.view, "hit_handle", None)
+        return hit_handle is not None and hit_handle(event.position()) is not None
+
+    _FILTERED = (QEvent.KeyPress, QEvent.MouseButtonPress, QEvent.MouseMove,
+                 QEvent.MouseButtonRelease)
+
     def eventFilter(self, obj, event) -> bool:
-        if self.view is None:
-            return False
+        # the event type first, before touching the view: a view being destroyed sends its
+        # filters events from its destructor, when self.view.viewport() would raise (and a
+        # Python error raised there crashes the process)
         et = event.type()
+        if self.view is None or et not in self._FILTERED:
+            return False
         if obj is self.view and et == QEvent.KeyPress:
             if event.key() in (Qt.Key_Return, Qt.Key_Enter) and self.pending.picks:
                 self.finish()
@@ -572,6 +590,8 @@ class MeasureTools(QObject):
         xy = (pos.x(), pos.y())
         if et == QEvent.MouseButtonPress and event.button() == Qt.LeftButton:
             if self.tool == "select":
+                if self._view_claims(event):
+                    return False  # the canvas's own gesture (a line endpoint, draw mode)
                 hit = self.hit_point(xy)
                 if hit is None:
                     return False  # the canvas pans / picks lines

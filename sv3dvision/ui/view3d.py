@@ -27,6 +27,9 @@ from ..model.controller import Change, Controller
 from . import scene3d
 
 PICK_TOLERANCE_PX = 12.0  # how near (screen px) a click must be to a point to pick it
+# A rebuild costs ~0.7 s on software GL: requests within this delay merge into one, and
+# none runs while ``hold()`` says the user is dragging or a solve is in flight.
+REBUILD_DELAY_MS = 120
 
 
 class View3D(QWidget):
@@ -47,6 +50,9 @@ class View3D(QWidget):
         self._live_values = None
         self._first = True
         self._view = "overview"
+        self.hold = None  # callable -> True while a rebuild must wait (the main window's drag)
+        self.faces = "propose"  # or the list of core.faces.Face confirmed by the user
+        self._stale = False
         self.plotter = QtInteractor(self)
         self.plotter.set_background("white")
         self.plotter.enable_anti_aliasing("fxaa")  # cheap: SSAA costs 0.4 s a frame in software GL
@@ -82,14 +88,33 @@ class View3D(QWidget):
 
         self.plotter.track_click_position(self._clicked, side="left", viewport=False)
         self._unsubscribe = controller.subscribe(self._on_change)
-        # coalesce bursts of changes (a drag) into one rebuild per event-loop turn
+        # coalesce bursts of changes (a drag) into one rebuild, after the burst
         self._timer = QTimer(self)
         self._timer.setSingleShot(True)
-        self._timer.setInterval(0)
-        self._timer.timeout.connect(self.rebuild)
+        self._timer.setInterval(REBUILD_DELAY_MS)
+        self._timer.timeout.connect(self._rebuild_when_idle)
         self.rebuild()
 
     # --- inputs ------------------------------------------------------------------------------
+    def request_rebuild(self) -> None:
+        """Rebuild soon: merged with other requests, deferred while ``hold()`` is true and
+        while the view is hidden (a tabbed-away dock costs nothing)."""
+        self._timer.start()
+
+    def _rebuild_when_idle(self) -> None:
+        if self.hold is not None and self.hold():
+            self._timer.start()
+            return
+        if not self.isVisible():
+            self._stale = True
+            return
+        self.rebuild()
+
+    def showEvent(self, event) -> None:
+        super().showEvent(event)
+        if self._stale:
+            self._timer.start()
+
     def _on_change(self, controller: Controller, change: Change) -> None:
         if change.kind in ("solved", "project"):
             self._live_points = self._live_values = None
@@ -148,7 +173,7 @@ class View3D(QWidget):
         self.items = scene3d.build_scene(
             self.controller.project, self.controller.solution, self.image, self.mode,
             highlight=self.highlight, selected_point=self.selected_point,
-            faces="propose" if self.show_faces else None,
+            faces=self.faces if self.show_faces else None,
             values=self._live_values, points_xyz=self._live_points)
         self.actors = scene3d.show_scene(p, self.items, self.mode)
         self._point_names = list(self._live_points or scene3d.solved_points(self.controller.solution))
@@ -158,6 +183,7 @@ class View3D(QWidget):
         else:
             p.camera_position = cam_state
             self._camera_overlay()
+        self._stale = False
         p.render()
 
     def _camera_overlay(self) -> None:

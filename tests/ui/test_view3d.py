@@ -69,4 +69,9 @@ def test_views_from_the_axes_and_the_camera(report):
 
 def test_follows_the_controller_and_saves_a_screenshot(report):
     assert report["follows"]
+    assert not report["rebuilt_at_once"]  # bursts of changes merge into one rebuild
+
+
+def test_no_rebuild_while_held_then_one_after(report):
+    assert not report["rebuilt_while_held"] and report["rebuilt_after_hold"]
     assert report["shot"].stat().st_size > 10_000

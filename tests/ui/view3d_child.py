@@ -17,7 +17,7 @@ from sv3dvision.io.project import load_project
 from sv3dvision.model import commands
 from sv3dvision.model.controller import Controller
 from sv3dvision.resources import resource_path
-from sv3dvision.ui.view3d import View3D
+from sv3dvision.ui.view3d import REBUILD_DELAY_MS, View3D
 
 
 def main() -> None:
@@ -66,10 +66,20 @@ def main() -> None:
     # follows the controller: a new measurement appears after the solve
     controller.apply(commands.add_measurement(
         type(controller.project.measurements[0])("extra", "distance", ("rug_0", "person_feet"))))
-    app.processEvents()
+    out["rebuilt_at_once"] = "measurement:extra" in view.actors  # merged: not before the delay
+    QTest.qWait(REBUILD_DELAY_MS + 300)
     out["follows"] = "measurement:extra" in view.actors
+    # held (a drag in the main window): no rebuild until released
+    view.hold = lambda: True
+    controller.apply(commands.add_measurement(
+        type(controller.project.measurements[0])("held", "distance", ("rug_1", "person_feet"))))
+    QTest.qWait(REBUILD_DELAY_MS + 300)
+    out["rebuilt_while_held"] = "measurement:held" in view.actors
+    view.hold = None
+    QTest.qWait(REBUILD_DELAY_MS + 300)
+    out["rebuilt_after_hold"] = "measurement:held" in view.actors
     view.set_highlight(["person_height"])
-    app.processEvents()
+    QTest.qWait(REBUILD_DELAY_MS + 300)
     if len(sys.argv) > 1:
         view.grab().save(sys.argv[1])
     view.close()

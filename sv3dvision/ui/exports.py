@@ -1,0 +1,237 @@
+"""File > Export and File > Report from the window: the same io functions as
+``sv3dvision export`` and ``sv3dvision report`` (sv3dvision/cli/export.py, cli/report.py),
+run on the current project and solution, the slow part off the GUI thread.
+
+* :data:`EXPORTS` — the menu entries: (label, format, level, file filter).
+* :func:`export_files` — writes one export (thread-safe: numpy/cv2/trimesh only, no Qt).
+* :func:`report_content` — the report's HTML and figures (thread-safe); the PDF itself is
+  laid out by :func:`sv3dvision.ui.report_pdf.write_pdf` on the GUI thread (QTextDocument).
+* :class:`Job` — runs a function in a Python thread and delivers its result (or the
+  exception it raised) on the GUI thread.
+* :class:`ReportDialog` — case / title / examiner fields.
+* :class:`FacesPanel` — the proposed faces with a tick box each; ticked faces are exported
+  and shown in 3-D.
+"""
+from __future__ import annotations
+
+import threading
+from pathlib import Path
+
+import numpy as np
+from PySide6.QtCore import QObject, Qt, Signal
+from PySide6.QtWidgets import (QDialog, QDialogButtonBox, QFormLayout, QLabel, QLineEdit,
+                               QListWidget, QListWidgetItem, QVBoxLayout, QWidget)
+
+from ..io.export_scene import ExportError
+
+# (menu label, format, level, file-dialog filter)
+EXPORTS = (
+    ("VRML 2.0, wireframe (.wrl)…", "wrl", "wireframe", "VRML (*.wrl)"),
+    ("VRML 2.0, shaded (.wrl)…", "wrl", "shaded", "VRML (*.wrl)"),
+    ("VRML 2.0, textured (.wrl)…", "wrl", "textured", "VRML (*.wrl)"),
+    ("glTF binary (.glb)…", "glb", "textured", "glTF binary (*.glb)"),
+    ("glTF (.gltf)…", "gltf", "textured", "glTF (*.gltf)"),
+    ("OBJ + MTL (.obj)…", "obj", "textured", "Wavefront OBJ (*.obj)"),
+    ("PLY (.ply)…", "ply", "shaded", "PLY (*.ply)"),
+    ("Measurements as CSV (.csv)…", "csv", None, "CSV (*.csv)"),
+    ("Whole solution as JSON (.json)…", "json", None, "JSON (*.json)"),
+)
+
+
+class ExportRefused(Exception):
+    """The export cannot be made (one line for the user)."""
+
+
+def check_solution(solution, fmt: str) -> None:
+    """Refuse (ExportRefused) what has nothing to export: no solve, a failed solve, or a 3-D
+    format without a metric camera."""
+    if solution is None:
+        raise ExportRefused("there is no solution yet (wait for the solve to finish)")
+    if not solution.ok:
+        first = next((p for p in solution.problems if p.severity == "error"), None)
+        why = f"{first.where + ': ' if first and first.where else ''}{first.message if first else ''}"
+        raise ExportRefused(f"the project does not solve: {why}")
+    if fmt not in ("csv", "json") and (solution.camera is None or solution.camera.C is None):
+        raise ExportRefused("the solution has no camera position (add a reference distance): "
+                            "there is no metric scene to export")
+
+
+def export_files(project, solution, image_rgb: np.ndarray | None, fmt: str, level: str | None,
+                 out: Path, faces=None, input_info: dict | None = None,
+                 title: str = "") -> tuple[list[Path], list[str]]:
+    """Write the export ``fmt`` of ``solution`` to ``out``; returns (files written, warnings).
+
+    project : a copy (the GUI keeps editing its own). image_rgb : (H, W, 3) uint8 RGB photo
+    as displayed, or None. faces : list of core.faces.Face (the ticked ones), or None for
+    the proposed ones (as the command line does). Raises ExportRefused / ExportError / OSError.
+    """
+    check_solution(solution, fmt)
+    out = Path(out)
+    if fmt in ("csv", "json"):
+        from ..io.export_tables import write_csv, write_json
+        files = write_csv(solution, out) if fmt == "csv" else write_json(solution, out, input_info)
+        return [Path(f) for f in files], []
+    level = level or "textured"
+    image = image_rgb if level != "wireframe" else None
+    if level == "textured" and image is None:
+        raise ExportRefused("a textured export needs the photo, which cannot be read "
+                            "(export it shaded or as wireframe)")
+    from ..io.export_scene import build_export_scene
+    scene = build_export_scene(project, solution, image, faces=faces, level=level)
+    warnings = [f"{p.where}: {p.message}" for p in scene.problems]
+    if fmt == "wrl":
+        from ..io.export_vrml import write_vrml
+        files = write_vrml(scene, out, title=title)
+    elif fmt in ("glb", "gltf"):
+        from ..io.export_gltf import write_gltf
+        files = write_gltf(scene, out, binary=fmt == "glb")
+    elif fmt == "obj":
+        from ..io.export_mesh import write_obj
+        files = write_obj(scene, out)
+    elif fmt == "ply":
+        from ..io.export_mesh import write_ply
+        files = write_ply(scene, out)
+    else:
+        raise ExportRefused(f"unknown format {fmt!r}")
+    return [Path(f) for f in files], warnings
+
+
+def report_content(project, solution, image_file, case: str, title: str, examiner: str,
+                   figure_width_px: int):
+    """The report of ``solution`` (HTML + figures), as ``sv3dvision report`` builds it."""
+    from ..io.report_content import CaseInfo, ImageInfo, build_report
+    if solution is None:
+        raise ExportRefused("there is no solution yet (wait for the solve to finish)")
+    info = ImageInfo(Path(project.image.path).name, int(project.image.width or 0),
+                     int(project.image.height or 0), project.image.sha256,
+                     None if image_file is None else image_file.sha256)
+    return build_report(project, solution, None if image_file is None else image_file.bgr(), info,
+                        CaseInfo(case, title, examiner), figure_width_px=figure_width_px)
+
+
+def user_message(err: BaseException) -> str:
+    """One line for the status bar / error box."""
+    if isinstance(err, OSError):
+        return f"cannot write {err.filename or ''} ({err.strerror or err})".replace(" ()", "")
+    if isinstance(err, (ExportRefused, ExportError)):
+        return str(err)
+    return f"unexpected error ({type(err).__name__}: {err}); please report it"
+
+
+class Job(QObject):
+    """``Job(fn).start()`` runs ``fn()`` in a Python thread; ``done(result)`` is emitted on
+    the GUI thread with its return value, or with the exception it raised."""
+
+    done = Signal(object)
+
+    def __init__(self, fn, parent: QObject | None = None):
+        super().__init__(parent)
+        self._fn = fn
+        self._thread: threading.Thread | None = None
+
+    def start(self) -> None:
+        self._thread = threading.Thread(target=self._run, name="sv3dvision-export", daemon=True)
+        self._thread.start()
+
+    def _run(self) -> None:
+        try:
+            result = self._fn()
+        except BaseException as err:  # delivered to the GUI thread, shown there
+            result = err
+        self.done.emit(result)  # queued: the Job lives on the GUI thread
+
+    def wait(self, timeout_s: float | None = None) -> bool:
+        if self._thread is not None:
+            self._thread.join(timeout_s)
+            return not self._thread.is_alive()
+        return True
+
+    @property
+    def running(self) -> bool:
+        return self._thread is not None and self._thread.is_alive()
+
+
+class ReportDialog(QDialog):
+    """Case identifier, report title and examiner for the report's first page."""
+
+    def __init__(self, case: str = "", title: str = "", examiner: str = "", parent=None):
+        super().__init__(parent)
+        self.setWindowTitle("Report")
+        self.case = QLineEdit(case, self)
+        self.title = QLineEdit(title, self)
+        self.examiner = QLineEdit(examiner, self)
+        self.case.setPlaceholderText("e.g. 2024-0173")
+        self.title.setPlaceholderText("e.g. Height of the person in photo 12")
+        self.examiner.setPlaceholderText("name of the examiner")
+        form = QFormLayout(self)
+        form.addRow("Case", self.case)
+        form.addRow("Title", self.title)
+        form.addRow("Examiner", self.examiner)
+        buttons = QDialogButtonBox(QDialogButtonBox.Ok | QDialogButtonBox.Cancel, self)
+        buttons.button(QDialogButtonBox.Ok).setText("Choose the PDF…")
+        buttons.accepted.connect(self.accept)
+        buttons.rejected.connect(self.reject)
+        form.addRow(buttons)
+        self.setMinimumWidth(420)
+
+    def fields(self) -> tuple[str, str, str]:
+        return self.case.text().strip(), self.title.text().strip(), self.examiner.text().strip()
+
+
+class FacesPanel(QWidget):
+    """The faces proposed from the solution (floor, main walls, area polygons), each with a
+    tick box. Ticked faces are the confirmed ones: exported and drawn in 3-D. A face keeps
+    its tick across re-solves by its id; a new face starts ticked (the proposal, as the
+    command line exports it, until the user says otherwise)."""
+
+    changed = Signal()
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.faces: list = []
+        self.unticked: set[str] = set()
+        self.list = QListWidget(self)
+        self.list.setToolTip("Planar faces proposed from the points and the area measurements; "
+                             "untick one to leave it out of the 3-D view and the exports")
+        self.caption = QLabel(self)
+        self.caption.setWordWrap(True)
+        self.caption.setStyleSheet("color: #aaa;")
+        lay = QVBoxLayout(self)
+        lay.setContentsMargins(4, 2, 4, 2)
+        lay.addWidget(QLabel("Proposed faces (ticked = confirmed: exported and shown)", self))
+        lay.addWidget(self.list, 1)
+        lay.addWidget(self.caption)
+        self.list.itemChanged.connect(self._ticked)
+        self.set_faces([], "no solution yet")
+
+    def set_faces(self, faces: list, why_none: str = "") -> None:
+        self.faces = list(faces)
+        self.list.blockSignals(True)
+        self.list.clear()
+        for face in self.faces:
+            n = len(face.points) if face.points else len(face.vertices)
+            item = QListWidgetItem(f"{face.id}  ({face.kind}, {n} corners)")
+            item.setData(Qt.UserRole, face.id)
+            item.setFlags(Qt.ItemIsEnabled | Qt.ItemIsUserCheckable | Qt.ItemIsSelectable)
+            item.setCheckState(Qt.Unchecked if face.id in self.unticked else Qt.Checked)
+            self.list.addItem(item)
+        self.list.blockSignals(False)
+        self.caption.setText("" if self.faces else (why_none or "no face can be proposed"))
+        self.changed.emit()
+
+    def confirmed(self) -> list:
+        return [f for f in self.faces if f.id not in self.unticked]
+
+    def set_ticked(self, face_id: str, on: bool) -> None:
+        for i in range(self.list.count()):
+            item = self.list.item(i)
+            if item.data(Qt.UserRole) == face_id:
+                item.setCheckState(Qt.Checked if on else Qt.Unchecked)
+
+    def _ticked(self, item: QListWidgetItem) -> None:
+        fid = item.data(Qt.UserRole)
+        if item.checkState() == Qt.Checked:
+            self.unticked.discard(fid)
+        else:
+            self.unticked.add(fid)
+        self.changed.emit()
