@@ -246,6 +246,8 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
                 if dist.reason == "not estimated":
                     dist = d
                 break
+            if dist.applied and abs(d.k1 - dist.k1) <= dist.sigma_k1 and abs(d.k2 - dist.k2) <= (dist.sigma_k2 if np.isfinite(dist.sigma_k2) else 0.0):
+                break  # settled: the same correction again (within its σ) would not change the frame
             und_d = _undistort_segments(merged, W, H, frame, d.k1, d.k2)
             # a new search, not a re-fit from the current frame: on YUD the re-fit kept a
             # wrong triplet once the distortion had been fitted to it (P1080032: f +50 %)
