@@ -198,7 +198,9 @@ class FacesPanel(QWidget):
         self.caption.setStyleSheet("color: #aaa;")
         lay = QVBoxLayout(self)
         lay.setContentsMargins(4, 2, 4, 2)
-        lay.addWidget(QLabel("Proposed faces (ticked = confirmed: exported and shown)", self))
+        title = QLabel("Proposed faces: the ticked ones are exported and shown in 3-D", self)
+        title.setWordWrap(True)  # the dock is narrow; the 3-D view needs the width
+        lay.addWidget(title)
         lay.addWidget(self.list, 1)
         lay.addWidget(self.caption)
         self.list.itemChanged.connect(self._ticked)

@@ -227,6 +227,7 @@ class MainWindow(QMainWindow):
             return
         self.measure_tools = tools = MeasureTools(c, self.canvas, self)
         self.measure_toolbar = tools.toolbar(self)
+        self.addToolBarBreak()  # a row of its own: beside the main toolbar its tools are cut off
         self.addToolBar(self.measure_toolbar)
         self.table = MeasurementTable(c)
         self.table.setAutoFillBackground(True)
@@ -614,6 +615,12 @@ class MainWindow(QMainWindow):
         if not self._docks_sized and self.settings.value("window/state") is None:
             # first start: panels wide enough for their numbers, the rest to the photo
             self.resizeDocks([self.docks["camera"], self.docks["lines"]], [340, 380], Qt.Horizontal)
+            # the table's numbers need the width more than the 3-D view does
+            w = max(600, self.width())
+            self.resizeDocks([self.docks["measurements"], self.docks["view3d"]],
+                             [int(0.5 * w), int(0.5 * w)], Qt.Horizontal)
+            self.resizeDocks([self.docks["measurements"]], [250], Qt.Vertical)
+            self.view3d_split.setSizes([int(0.36 * w), int(0.14 * w)])
         self._docks_sized = True
 
     def dragEnterEvent(self, event) -> None:
