@@ -73,3 +73,17 @@ def settle(window, timeout_s: float = 30.0) -> None:
     """Wait for the automatic extraction and the background solve to finish."""
     assert window.extractor.wait(timeout_s)
     assert window.solver.wait_idle(timeout_s)
+
+
+@pytest.fixture(autouse=True)
+def _collect_qt_garbage():
+    """After each test, run Qt's deferred deletes and Python's collector while the
+    application is alive, so objects of one test are not finalised in the middle of another
+    (a wrapper finalised late can touch a C++ object that is gone)."""
+    yield
+    import gc
+    from PySide6.QtCore import QCoreApplication, QEvent
+    if QCoreApplication.instance() is not None:
+        QCoreApplication.sendPostedEvents(None, QEvent.DeferredDelete)
+        QCoreApplication.processEvents()
+    gc.collect()
