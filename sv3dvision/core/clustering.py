@@ -51,6 +51,9 @@ FOCAL_PRIOR_SIGMA_LOG = 0.35
 SCORE_FOCAL_SIGMA_LOG = 1.0
 # refinement rounds of each candidate of the local optimisation (the winner gets the rest)
 LO_ROUNDS = 1
+# Gauss-Newton iterations of a candidate's refinement (only ranks the candidates; the winner's
+# remaining rounds run the full 8)
+LO_ITER = 4
 
 
 @dataclass
@@ -308,7 +311,7 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
         best, seen = None, []
         for h in _distinct_best(scores, D, F, n_refine):
             fr0 = dict(fc=float(F[h]), pp=pp_c.copy(), R=D[h])
-            cand = _refine_rounds(fr0, sc, mids, tdir, thr, Lc, s, LO_ROUNDS, rkw)
+            cand = _refine_rounds(fr0, sc, mids, tdir, thr, Lc, s, LO_ROUNDS, dict(rkw, max_iter=LO_ITER))
             # a candidate that converged into the basin of a better-ranked one adds nothing
             # (and would win only by absorbing a few more outliers)
             if any(_same_frame(cand[0], o) for o in seen):
@@ -420,7 +423,7 @@ def _rodrigues(w: np.ndarray) -> np.ndarray:
 
 
 def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigma_px,
-            f_prior_sigma=FOCAL_PRIOR_SIGMA_LOG):
+            f_prior_sigma=FOCAL_PRIOR_SIGMA_LOG, max_iter=8):
     """Joint robust fit of (log fc, pp, rotation) to the assigned segments; returns the new
     frame, the covariance of (fc, pcx, pcy) in conditioned units, and the residual RMS (px)."""
     m = labels >= 0
@@ -496,7 +499,7 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
     n = int(np.sum(m))
     # Gauss-Newton, iteratively reweighted with soft-L1 weights (c = 2.5 sigma) on the
     # segment residuals; the prior rows keep weight 1.
-    for it in range(8):
+    for it in range(max_iter):
         r, J = resid_jac(x)
         wr = np.ones(len(r))
         wr[:n] = 1.0 / np.sqrt(1.0 + (r[:n] / 2.5) ** 2)

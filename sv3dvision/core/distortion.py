@@ -134,7 +134,7 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
         radial displacement at the image edge, far beyond real lenses)."""
         bnd = 0.25 * np.ones(n_par)
         res = least_squares(resid, np.zeros(n_par), loss="soft_l1", f_scale=1.0, diff_step=1e-4,
-                            max_nfev=40, method="trf", bounds=(-bnd, bnd))
+                            max_nfev=40, method="trf", bounds=(-bnd, bnd), ftol=1e-6, xtol=1e-6)
         r, J = res.fun, res.jac
         rho_w = 1.0 / np.sqrt(1.0 + r ** 2)
         dof = max(len(r) - n_par - 2 * len(pts), 1)
