@@ -14,11 +14,9 @@ import json
 import math
 from pathlib import Path
 
-import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from sv3dvision.core.problems import GeometryError
 from sv3dvision.io.project import ProjectError, parse_project_text
 from sv3dvision.model.controller import Controller
 
