@@ -108,3 +108,37 @@ def test_one_direction_only_is_an_error_not_an_exception():
     r = analyze_image(img)
     assert not r.ok
     assert r.problems and all(p.message for p in r.problems)
+
+
+def test_stray_direction_falls_back_to_the_frame_with_a_widened_sigma():
+    # a direction whose own lines point 5 deg away from the orthogonal frame: the frame's VP
+    # is used, a warning says so, and the stated sigma covers the gap
+    from sv3dvision.core.auto import _consistent_vp
+    from sv3dvision.core.clustering import ManhattanFrame
+    from sv3dvision.core.frames import unit
+    from sv3dvision.core.problems import Problems
+    from sv3dvision.core.vanishing import vanishing_point_from_segments
+    K = np.array([[500.0, 0, 319.5], [0, 500.0, 239.5], [0, 0, 1]])
+    R = box_room.rotation(30, -20)
+    fr = ManhattanFrame(labels=np.zeros(0, int), dirs=R.copy(), f=500.0, cx=319.5, cy=239.5)
+    import cv2
+    tilt = cv2.Rodrigues(np.radians(5.0) * R[:, 1])[0] @ R[:, 0]  # the X lines: 5 deg off the frame
+    rng = np.random.default_rng(0)
+    segs = []
+    for _ in range(30):
+        P = rng.uniform([-2, -2, 4], [2, 2, 8])
+        p, q = K @ P, K @ (P + tilt)
+        segs.append(np.r_[p[:2] / p[2], q[:2] / q[2]])
+    vp = vanishing_point_from_segments(np.array(segs), 640, 480)
+    probs = Problems()
+    out = _consistent_vp(vp, fr, 0, np.array(segs), 640, 480, probs, "X")
+    Ki = np.linalg.inv(K)
+    assert box_room.angle_deg(unit(Ki @ out.h), R[:, 0]) < 1e-6
+    assert [p.code for p in probs.items] == ["vp_from_frame"]
+    gap = np.arccos(abs(out.v @ vp.v))
+    assert np.sqrt(np.linalg.eigvalsh(out.cov_tangent)[-1]) >= 0.999 * gap
+    # a consistent direction is left alone
+    probs2 = Problems()
+    assert _consistent_vp(vp, ManhattanFrame(labels=np.zeros(0, int), dirs=np.column_stack(
+        [unit(tilt), R[:, 1], R[:, 2]]), f=500.0, cx=319.5, cy=239.5), 0, np.array(segs), 640, 480, probs2, "X") is vp
+    assert not probs2.items

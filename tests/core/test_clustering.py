@@ -109,3 +109,42 @@ def test_too_few_and_no_orthogonal_lines_raise_geometry_error():
     with pytest.raises(GeometryError) as e:
         find_manhattan_frame(segs, 640, 480)
     assert e.value.problem.code == "no_orthogonal_triplet"
+
+
+def test_minimal_hypotheses_contain_the_true_triplet():
+    # exact lines of the three directions (no noise, no outliers) and the true fc in the grid:
+    # some hypothesis must be the true frame to within the histogram's resolution
+    from sv3dvision.core.clustering import _seg_geometry, minimal_hypotheses, vp_angle_errors
+    from sv3dvision.core.frames import conditioning_matrix
+    from sv3dvision.core.vanishing import condition_segments, segment_lines
+    R = box_room.rotation(35, -15, 0)
+    segs, _ = synthetic_segments(K0, R, n_out=0, noise=0.0, seed=11)
+    T = conditioning_matrix(640, 480)
+    s = 1.0 / T[0, 0]
+    sc = condition_segments(segs, T)
+    mids, tdir, Lc = _seg_geometry(sc)
+    order = np.argsort(-Lc)
+    lines = segment_lines(sc[order])
+    thr = np.full(len(order), np.radians(0.5))
+
+    def vps_score(v):
+        e = vp_angle_errors(v.T[None], mids[order], tdir[order])[0]
+        return np.clip(1 - (e / np.sin(thr)) ** 2, 0, None) @ (Lc[order] * s), e < np.sin(thr)
+
+    fc_true = 500.0 / s
+    D, F = minimal_hypotheses(lines, Lc[order] * s, vps_score, np.array([0.8 * fc_true, fc_true, 1.25 * fc_true]))
+    assert len(D) > 0 and D.shape[1:] == (3, 3)
+    # every hypothesis is orthonormal
+    assert np.allclose(np.einsum("hji,hjk->hik", D, D), np.eye(3), atol=1e-9)
+    at_true = D[np.isclose(F, fc_true)]
+    # worst axis error (sign- and permutation-invariant) of the best hypothesis
+    err = [np.degrees(np.arccos(np.clip(np.min(np.max(np.abs(d.T @ R), axis=0)), 0, 1))) for d in at_true]
+    assert min(err) < 1.0
+
+
+def test_search_is_deterministic_and_seed_free_by_default():
+    R = box_room.rotation(50, -25, 4)
+    segs, _ = synthetic_segments(K0, R, seed=50)
+    a = find_manhattan_frame(segs, 640, 480, n_samples=0, seed=1)
+    b = find_manhattan_frame(segs, 640, 480, n_samples=0, seed=2)
+    assert np.array_equal(a.labels, b.labels) and a.f == b.f
