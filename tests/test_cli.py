@@ -176,7 +176,11 @@ def test_analyze_image_writes_a_project_that_measure_solves(tmp_path, capsys):
     assert all(len(doc["vanishing_lines"][a]) >= 2 for a in "XYZ")
     assert main(["measure", str(project)]) == 0
     out = _strict_json(capsys.readouterr().out)
-    assert out["camera"]["focal_px"] == pytest.approx(summary["camera"]["focal_px"], rel=1e-6)
+    # `analyze` fits each VP to its 150 longest lines (bounded time) and may fall back on the
+    # joint frame; `measure` fits every line written to the project. The two cameras must
+    # agree far inside the reported uncertainty.
+    sigma_f = out["camera"]["focal_px_sigma"]
+    assert abs(out["camera"]["focal_px"] - summary["camera"]["focal_px"]) <= 0.2 * sigma_f
     assert out["camera"]["center"] is None  # no reference yet: position unknown
 
 
