@@ -20,9 +20,9 @@ datas += copy_metadata("platformdirs")
 # The CLI imports its commands by name (importlib), which PyInstaller cannot see.
 hiddenimports = collect_submodules("sv3dvision")
 
-# Not used by the program; leaving them out keeps the bundle smaller. matplotlib is an
-# optional import of pyvista (colour maps by name) that the 3-D view does not need.
-excludes = ["tkinter", "matplotlib", "IPython", "pytest", "hypothesis", "PySide6.QtWebEngineCore",
+# Not used by the program; leaving them out keeps the bundle smaller. (matplotlib stays:
+# pyvista.plotting imports it for its colours, and the 3-D view needs pyvista.plotting.)
+excludes = ["tkinter", "IPython", "pytest", "hypothesis", "PySide6.QtWebEngineCore",
             "PySide6.Qt3DCore", "PySide6.QtQuick", "PySide6.QtQml", "PySide6.QtMultimedia"]
 
 # Two programs sharing one folder: `sv3dvision` (console: the command line, and `gui`) and
