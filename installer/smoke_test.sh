@@ -52,6 +52,10 @@ if [[ $rc -ne 0 ]]; then
 fi
 grep -q '"measurements"' "$WORK/measure.json" || { echo "smoke: measure wrote no measurements" >&2; exit 1; }
 echo "smoke: measure on the sample: exit 0 in $(elapsed "$t0" "$t1") s"
+# The audit log, in the platform's log folder of the clean environment (XDG_STATE_HOME).
+log=$WORK/state/sv3dvision/log/audit.log
+grep -q '"event": "measure"' "$log" 2>/dev/null || { echo "smoke: no audit record in $log" >&2; exit 1; }
+echo "smoke: audit log written ($log)"
 
 command -v xvfb-run >/dev/null || { echo "smoke: xvfb-run is needed for the GUI check" >&2; exit 2; }
 t0=$(now)
