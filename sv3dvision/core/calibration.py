@@ -294,85 +294,81 @@ def pp_is_assumed(prior: CameraPrior, mode: str) -> bool:
     return mode == "2vp" and prior.principal_point is None
 
 
-def focal_sigma(vps: dict[str, VanishingPoint], width: int, height: int, prior: CameraPrior,
-                mode: str) -> float:
-    """σ (px) of the focal length of ``mode`` from the VP covariances (and the assumed
-    principal point's σ in 2-VP mode). Raises GeometryError when the mode fails."""
-    from .propagation import numeric_jacobian
+def calibration_covariance(vps: dict[str, VanishingPoint], width: int, height: int,
+                           prior: CameraPrior, mode: str):
+    """Camera of ``mode`` and the (6, 6) covariance of (f, cx, cy, axis, tilt, swing) by
+    first-order propagation of the VP covariances (and of the σ of an assumed principal
+    point in 2-VP mode). Returns ((f, cx, cy, R, mode, used), C). Raises GeometryError."""
+    from .propagation import numeric_jacobian  # local: propagation imports nothing from here
+    hs = {a: vp.h for a, vp in vps.items()}
+    cam = camera_from_vps(hs, width, height, prior, mode)
+    R = cam[3]
     axes = list(vps)
     assumed = pp_is_assumed(prior, mode)
     n = 2 * len(axes) + (2 if assumed else 0)
+    ref_angles = axis_tilt_swing(R)
 
     def fun(x):
         hh = {a: _h_of(vps[a], x[2 * k:2 * k + 2]) for k, a in enumerate(axes)}
         off = x[-2:] if assumed else None
-        return np.array([camera_from_vps(hh, width, height, prior, mode, off)[0]])
+        f_, cx_, cy_, R_, _, _ = camera_from_vps(hh, width, height, prior, mode, off)
+        return np.array([f_, cx_, cy_, *_unwrap(axis_tilt_swing(R_), ref_angles)])
 
-    fun(np.zeros(n))  # raises for a failing mode
-    steps = np.array([1e-7] * (2 * len(axes)) + ([1e-3, 1e-3] if assumed else []))
+    steps = np.array([1e-6] * (2 * len(axes)) + ([1e-3, 1e-3] if assumed else []))
     J = numeric_jacobian(fun, np.zeros(n), steps)
     S = np.zeros((n, n))
     for k, a in enumerate(axes):
         S[2 * k:2 * k + 2, 2 * k:2 * k + 2] = vps[a].cov_tangent
     if assumed:
         S[-2:, -2:] = np.eye(2) * assumed_pp_sigma(width, height) ** 2
-    return float(np.sqrt((J @ S @ J.T)[0, 0]))
+    return cam, J @ S @ J.T
+
+
+def focal_sigma(vps: dict[str, VanishingPoint], width: int, height: int, prior: CameraPrior,
+                mode: str) -> float:
+    """σ (px) of the focal length of ``mode``. Raises GeometryError when the mode fails."""
+    return float(np.sqrt(calibration_covariance(vps, width, height, prior, mode)[1][0, 0]))
+
+
+def _select(vps, width, height, prior):
+    """(mode, its (camera, covariance) or None): the more precise of 3-VP and 2-VP in auto mode."""
+    if prior.mode in ("3vp", "2vp"):
+        return prior.mode, None
+    hs = {a: vp.h for a, vp in vps.items()}
+    if len(hs) < 3 or any(_pixel(h) is None for h in hs.values()) or prior.focal_px is not None:
+        return choose_mode(hs, width, height, prior), None
+    try:
+        r3 = calibration_covariance(vps, width, height, prior, "3vp")
+    except GeometryError:
+        return "2vp", None
+    try:
+        r2 = calibration_covariance(vps, width, height, prior, "2vp")
+    except GeometryError:
+        return "3vp", r3
+    return ("3vp", r3) if r3[1][0, 0] <= r2[1][0, 0] else ("2vp", r2)
 
 
 def select_mode(vps: dict[str, VanishingPoint], width: int, height: int, prior: CameraPrior) -> str:
     """3-VP or 2-VP for ``prior.mode == "auto"``: the mode whose focal length is more precise,
     given the VP covariances and the σ of an assumed principal point. A far (but finite)
     VP makes the orthocentre uncertain, and then 2-VP wins; otherwise 3-VP is preferred."""
-    if prior.mode in ("3vp", "2vp"):
-        return prior.mode
-    hs = {a: vp.h for a, vp in vps.items()}
-    if len(hs) < 3 or any(_pixel(h) is None for h in hs.values()) or prior.focal_px is not None:
-        return choose_mode(hs, width, height, prior)
-    try:
-        s3 = focal_sigma(vps, width, height, prior, "3vp")
-    except GeometryError:
-        return "2vp"
-    try:
-        s2 = focal_sigma(vps, width, height, prior, "2vp")
-    except GeometryError:
-        return "3vp"
-    return "3vp" if s3 <= s2 else "2vp"
+    return _select(vps, width, height, prior)[0]
 
 
 def calibrate(vps: dict[str, VanishingPoint], width: int, height: int,
               prior: CameraPrior | None = None) -> Calibration | Problem:
     """Calibrate the camera from estimated VPs; covariances by first-order propagation of
     the VP covariances. Returns a :class:`Calibration` or, for degenerate input, a Problem."""
-    from .propagation import numeric_jacobian  # local: propagation imports nothing from here
-
     prior = prior or CameraPrior()
     try:
-        hs = {a: vp.h for a, vp in vps.items()}
-        mode0 = select_mode(vps, width, height, prior) if prior.mode == "auto" else prior.mode
-        f, cx, cy, R, mode, used = camera_from_vps(hs, width, height, prior, mode0)
-        axes = list(vps)
-        assumed = pp_is_assumed(prior, mode0)
-        x0 = np.zeros(2 * len(axes) + (2 if assumed else 0))
-
-        def fun(x):
-            hh = {a: _h_of(vps[a], x[2 * k:2 * k + 2]) for k, a in enumerate(axes)}
-            off = x[-2:] if assumed else None
-            f_, cx_, cy_, R_, _, _ = camera_from_vps(hh, width, height, prior, mode0, off)
-            return np.array([f_, cx_, cy_, *_unwrap(axis_tilt_swing(R_), axis_tilt_swing(R))])
-
-        steps = np.array([1e-6] * (2 * len(axes)) + ([1e-3, 1e-3] if assumed else []))
-        J = numeric_jacobian(fun, x0, steps)
-        S = np.zeros((len(x0), len(x0)))
-        for k, a in enumerate(axes):
-            S[2 * k:2 * k + 2, 2 * k:2 * k + 2] = vps[a].cov_tangent
-        if assumed:
-            S[-2:, -2:] = np.eye(2) * assumed_pp_sigma(width, height) ** 2
-        C = J @ S @ J.T
+        mode0, done = _select(vps, width, height, prior)
+        (f, cx, cy, R, mode, used), C = done or calibration_covariance(vps, width, height, prior, mode0)
         cal = Calibration(f, cx, cy, R, mode, used, C[:3, :3], C[3:, 3:])
         if prior.mode == "auto" and mode == "2vp" and len(vps) == 3:
             cal.problems.append(Problem("vp_near_infinity",
-                                        "one vanishing point is at or near infinity; the principal point "
-                                        "is assumed (2-VP calibration)", None, "warning"))
+                                        "one vanishing point is at or near infinity, or too uncertain for the "
+                                        "3-VP construction; the principal point is assumed (2-VP calibration)",
+                                        None, "warning"))
         return cal
     except GeometryError as e:
         return e.problem

@@ -99,3 +99,20 @@ def test_axis_tilt_swing_round_trip_and_meaning(yaw, pitch, roll):
 def test_upright_photo_has_swing_180():
     a, t, s = axis_tilt_swing(look_rotation(40, 15, 0))
     assert s == pytest.approx(180.0)
+
+
+def test_auto_mode_prefers_the_more_precise_focal_length():
+    """Oblique view: 3-VP; a nearly frontal view (X VP ~90 image widths away) with noisy lines:
+    the orthocentre is too uncertain and 2-VP (principal point assumed) is more precise."""
+    from sv3dvision.core.calibration import select_mode
+    from sv3dvision.core.solve import solve_scene
+
+    from .synthetic import make_scene
+    oblique = solve_scene(make_scene(default_camera(), line_noise=1.0, rng=np.random.default_rng(3)))
+    assert oblique.camera.mode == "3vp"
+    frontal_cam = default_camera(yaw=89.4, pitch=12.0, roll=0.0, cx=799.5, cy=599.5)
+    frontal = solve_scene(make_scene(frontal_cam, line_noise=1.0, rng=np.random.default_rng(3)))
+    assert frontal.ok, frontal.problems
+    assert frontal.camera.mode == "2vp"
+    assert select_mode(frontal.vanishing_points, 1600, 1200, CameraPrior(mode="3vp")) == "3vp"
+    assert abs(frontal.camera.f - frontal_cam.f) < 3 * np.sqrt(frontal.camera.cov_intrinsics[0, 0])
