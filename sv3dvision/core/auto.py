@@ -14,15 +14,25 @@ Stages (timings in ``result.timings`` under these names):
                segments are undistorted and the clustering runs again (alternation).
 ``vps``        robust VP of each direction with covariance (:mod:`.vanishing`).
 ``calibration`` camera from the VPs (:mod:`.calibration`) and the horizon.
+
+Progress and cancelling: ``analyze_image(..., progress=cb)`` calls ``cb(stage, fraction)``
+when each stage above has finished (``distortion`` also after each round of the
+alternation), then ``cb("done", 1.0)``; ``fraction`` in [0, 1] grows at every call (fixed
+shares of a typical run, see ``STAGE_DONE``). When ``cb`` returns False the run stops at that
+boundary and returns an AutoResult without lines, VPs or camera whose problems hold the error
+``cancelled`` -- never an exception. The callback runs on the caller's thread; it is a plain
+function (no Qt here), so a GUI passes one that reads a flag its Cancel button sets.
 """
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
 from . import AXES
+from .auto_uncertainty import VP_ANGULAR_FLOOR_RAD, with_angular_floor
 from .calibration import Calibration, calibrate
 from .clustering import ManhattanFrame, assign_segments, find_manhattan_frame
 from .distortion import DistortionEstimate, estimate_radial_distortion
@@ -45,6 +55,12 @@ MAX_FRAME_DEVIATION_DEG = 2.0
 DISTORTION_LABEL_WIDEN = 2.0
 # rounds of the distortion / directions alternation
 DISTORTION_ROUNDS = 2
+# fraction of the run done when a stage has finished: rough shares of the wall time on the
+# synthetic scenes (640x480 .. 3008x2000: LSD ~40 %, distortion rounds up to 30 %)
+STAGE_DONE = {"segments": 0.40, "merging": 0.45, "clustering": 0.55, "distortion": 0.85,
+              "vps": 0.90, "calibration": 0.97, "done": 1.0}
+# (stage, fraction done) -> keep going?  (False stops the run at that stage boundary)
+ProgressCallback = Callable[[str, float], bool]
 
 
 @dataclass
@@ -64,6 +80,9 @@ class AutoParams:
         (default 3 x min_length_px): short segments agree with any direction by chance.
     distortion : estimate k1 (default True); k2 : also k2 (default: when >= 40 lines).
     seed : random seed of the extra samples (the default search is deterministic).
+    vp_angular_floor_deg : systematic angular σ per VP direction added to the segment fit's
+        covariance (default :data:`~sv3dvision.core.auto_uncertainty.VP_ANGULAR_FLOOR_RAD`;
+        0 = the formal fit covariance only; see :mod:`.auto_uncertainty`).
     """
 
     min_length_px: float | None = None
@@ -80,6 +99,7 @@ class AutoParams:
     distortion: bool | None = None
     k2: bool | None = None
     seed: int = 0
+    vp_angular_floor_deg: float | None = None
 
 
 @dataclass
@@ -147,6 +167,8 @@ def resolve_params(params: AutoParams | None, width: int, height: int) -> AutoPa
     p.pp_sigma_frac = p.pp_sigma_frac if p.pp_sigma_frac is not None else 0.1
     p.distortion = True if p.distortion is None else p.distortion
     p.support_length_px = p.support_length_px if p.support_length_px is not None else 3.0 * p.min_length_px
+    p.vp_angular_floor_deg = (p.vp_angular_floor_deg if p.vp_angular_floor_deg is not None
+                              else float(np.degrees(VP_ANGULAR_FLOOR_RAD)))
     return p
 
 
@@ -163,13 +185,35 @@ def _check_image(gray) -> tuple[np.ndarray | None, Problem | None]:
     return g, None
 
 
+class _Cancelled(Exception):
+    """Raised inside the pipeline when the progress callback asks to stop; never escapes."""
+
+
+class _Progress:
+    """Reports finished stages to the caller's callback; raises _Cancelled when told to stop."""
+
+    def __init__(self, callback: ProgressCallback | None):
+        self.callback = callback
+
+    def __call__(self, stage: str, fraction: float | None = None) -> None:
+        if self.callback is None:
+            return
+        keep_going = self.callback(stage, STAGE_DONE[stage] if fraction is None else fraction)
+        # only an explicit False stops: a callback that returns nothing means "go on"
+        if keep_going is not None and not keep_going:
+            raise _Cancelled(stage)
+
+
 def analyze_image(gray: np.ndarray, prior: CameraPrior | None = None,
-                  params: AutoParams | None = None) -> AutoResult:
+                  params: AutoParams | None = None, *,
+                  progress: ProgressCallback | None = None) -> AutoResult:
     """Find the vanishing lines of a photo and calibrate the camera from them.
 
     gray : (H, W) uint8 or float grey image (colour (H, W, 3) BGR is converted).
     prior : what is known of the camera (focal px, principal point); None = nothing.
     params : thresholds; None fields are chosen automatically (reported in ``params``).
+    progress : ``progress(stage, fraction) -> bool`` called at each stage boundary (see the
+        module docstring); returning False cancels (error problem ``cancelled``).
     """
     t_all = time.perf_counter()
     prior = prior or CameraPrior()
@@ -177,8 +221,14 @@ def analyze_image(gray: np.ndarray, prior: CameraPrior | None = None,
     H, W = (a.shape[:2] if a.ndim >= 2 else (0, 0))
     res = AutoResult(width=int(W), height=int(H))
     probs = Problems()
+    report = _Progress(progress)
     try:
-        _run(a, prior, params, res, probs)
+        _run(a, prior, params, res, probs, report)
+    except _Cancelled:
+        # a stopped run hands back nothing half-made: no lines, directions or camera
+        res = AutoResult(width=int(W), height=int(H), params=res.params, timings=res.timings)
+        probs = Problems()
+        probs.error("cancelled", "the extraction was cancelled")
     except GeometryError as e:  # degenerate geometry found by a stage: data, not a trace
         probs.items.append(e.problem)
     except (np.linalg.LinAlgError, ValueError, FloatingPointError, ZeroDivisionError) as e:
@@ -186,6 +236,8 @@ def analyze_image(gray: np.ndarray, prior: CameraPrior | None = None,
         probs.error("numerical_failure", f"the analysis broke down numerically ({type(e).__name__}: {e})")
     res.problems = probs.items
     res.timings["total"] = time.perf_counter() - t_all
+    if not any(p.code == "cancelled" for p in res.problems):
+        report("done")  # nothing is left to stop: its answer is not looked at
     return res
 
 
@@ -194,7 +246,8 @@ def _tick(res, name, t0):
     return time.perf_counter()
 
 
-def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> None:
+def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
+         report: _Progress) -> None:
     g, bad = _check_image(a)
     if bad is not None:
         probs.items.append(bad)
@@ -207,6 +260,7 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
     ss = detect_segments(g, min_length=max(4.0, 0.5 * min(p.mini_length_px, p.min_length_px)),
                          max_side=p.max_side)
     t = _tick(res, "segments", t)
+    report("segments")
     mr = merge_collinear(ss.segments, angle_tol_deg=p.merge_angle_deg, dist_tol_px=p.merge_dist_px,
                          gap_tol_px=p.merge_gap_px, mini_length_px=p.mini_length_px)
     keep = segment_lengths(mr.segments) >= p.min_length_px
@@ -215,6 +269,7 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
     pts = _LazyPoints(ss.points, groups)
     mini = ss.segments[mr.mini]
     t = _tick(res, "merging", t)
+    report("merging")
     res.counts = {"raw": len(ss), "merged": int(len(merged)), "mini": int(len(mini)),
                   "pyramid_scale": ss.scale}
     res.segments = np.vstack([merged, mini]) if len(mini) else merged
@@ -231,11 +286,12 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
     und = _undistort_segments(merged, W, H, None, k1, k2)
     frame = find_manhattan_frame(und, W, H, **kw)
     t = _tick(res, "clustering", t)
+    report("clustering")
     dist = DistortionEstimate(k1=k1, k2=k2, reason="given" if (k1 or k2) else "not estimated")
     if p.distortion and not (k1 or k2):
         # alternation: distortion from the current assignment, then the directions again
         L_merged = segment_lengths(merged)
-        for _ in range(DISTORTION_ROUNDS):
+        for round_i in range(DISTORTION_ROUNDS):
             # labels with a wider threshold: edges curved by a strong distortion are what
             # measures it, and the frame's own threshold tends to leave them out
             lab_d = assign_segments(und, W, H, frame, sigma_px=DISTORTION_LABEL_WIDEN * p.inlier_sigma_px,
@@ -254,7 +310,11 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
             frame_d = find_manhattan_frame(und_d, W, H, **kw)
             # keep the correction only if the lines agree better with a Manhattan frame
             dist, und, frame = d, und_d, frame_d
+            # each round is a new triplet search (the dearest part): a boundary of its own
+            lo, hi = STAGE_DONE["clustering"], STAGE_DONE["distortion"]
+            report("distortion", lo + (hi - lo) * (round_i + 1) / (DISTORTION_ROUNDS + 1))
     t = _tick(res, "distortion", t)
+    report("distortion")
     res.distortion, res.frame = dist, frame
     mini_und = _undistort_segments(mini, W, H, frame, dist.k1, dist.k2)
     mini_lab = assign_segments(mini_und, W, H, frame, sigma_px=p.inlier_sigma_px,
@@ -283,13 +343,18 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
             vp = vanishing_point_from_segments(s_ax, W, H, weighting="length", robust=True,
                                                sigma_px=p.inlier_sigma_px, max_iter=VP_MAX_ITER,
                                                start=start / np.linalg.norm(start))
-            vps[ax] = _consistent_vp(vp, frame, ax_i, s_ax, W, H, probs, ax)
+            vp = _consistent_vp(vp, frame, ax_i, s_ax, W, H, probs, ax)
+            # extracted segments share systematic errors the fit's σ0 cannot see: floor the
+            # direction's angular σ (auto_uncertainty), expressed through the joint frame's K
+            K_frame = np.array([[frame.f, 0, frame.cx], [0, frame.f, frame.cy], [0, 0, 1.0]])
+            vps[ax] = with_angular_floor(vp, K_frame, float(np.radians(p.vp_angular_floor_deg)))
         except GeometryError as e:
             probs.warn(e.problem.code, e.problem.message, ax)
     res.vps = vps
     res.counts.update({ax: int(np.sum(labels == i)) for i, ax in enumerate(AXES)})
     res.counts["outlier"] = int(np.sum(labels < 0))
     t = _tick(res, "vps", t)
+    report("vps")
     if len(vps) >= 2:
         cal = calibrate(vps, W, H, prior)
         if isinstance(cal, Problem):
@@ -303,6 +368,7 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems) -> Non
         probs.error("too_few_directions", "fewer than two directions were found; the camera cannot be calibrated")
     res.horizon = _horizon(res)
     _tick(res, "calibration", t)
+    report("calibration")
 
 
 def _consistent_vp(vp: VanishingPoint, frame: ManhattanFrame, ax_i: int, segs, W, H,
