@@ -6,8 +6,9 @@ project's world frame (metres, Z up, floor Z = 0; see :mod:`sv3dvision.core`); a
 whose format has another convention (glTF is Y-up) converts and says so.
 
 Faces come from the caller (a list of :class:`~sv3dvision.core.faces.Face`) or, when none
-are given, from :func:`sv3dvision.core.faces.propose_faces` (floor, main walls, the area
-measurements' polygons): the project file has no faces yet.
+are given, from the project file's ``faces`` (the ones the user confirmed) when it has any,
+else from :func:`sv3dvision.core.faces.propose_faces` (floor, main walls, the area
+measurements' polygons).
 """
 from __future__ import annotations
 
@@ -15,8 +16,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..core.faces import (Face, RectifiedFace, face_polygon, plane_frame, propose_faces,
-                          rectify_face, triangulate_polygon)
+from ..core.faces import (Face, RectifiedFace, classify_normal, face_polygon, fit_plane,
+                          plane_frame, propose_faces, rectify_face, triangulate_polygon)
 from ..core.problems import GeometryError, Problem
 from ..core.solve import Solution
 from ..model.project import Project, scene_inputs
@@ -125,6 +126,31 @@ def default_faces(project: Project, solution: Solution) -> list[Face]:
                          cam.k1, cam.k2, polys)
 
 
+def project_faces(project: Project, solution: Solution) -> list[Face]:
+    """The project's recorded faces as core Faces (vertices: the solved points). ``kind``
+    is read from the plane of the solved points when they are all solved, else "plane"
+    (the export then skips the face with a problem naming the missing point)."""
+    xyz = {k: p.xyz for k, p in solution.points.items() if p.xyz is not None}
+    out = []
+    for f in project.faces:
+        kind = "plane"
+        if all(q in xyz for q in f.points):
+            c, n, _ = fit_plane(np.array([xyz[q] for q in f.points], float))
+            kind = classify_normal(n, float(n @ c) if abs(n[2]) > 0.9 else None)
+        face = Face(f.id, kind, points=tuple(f.points), texture=bool(f.texture),
+                    transparency=0.0 if f.transparency is None else float(f.transparency))
+        if f.color is not None:
+            face.color = tuple(float(c) for c in f.color)
+        out.append(face)
+    return out
+
+
+def scene_faces(project: Project, solution: Solution) -> list[Face]:
+    """The faces an export writes by default: the project's own when it records any, else
+    the proposals (see :func:`default_faces`)."""
+    return project_faces(project, solution) if project.faces else default_faces(project, solution)
+
+
 def build_export_scene(project: Project, solution: Solution, image_rgb: np.ndarray | None,
                        faces: list[Face] | None = None, level: str = "textured",
                        px_per_m: float | str | None = "auto") -> ExportScene:
@@ -143,11 +169,16 @@ def build_export_scene(project: Project, solution: Solution, image_rgb: np.ndarr
                         camera=ExportCamera(np.asarray(cam.R, float), np.asarray(cam.C, float),
                                             cam.f, cam.cx, cam.cy, solution.width, solution.height),
                         level=level)
+    # a colour the project file gives a face is the user's: the photo's mean must not replace it
+    own_color = {f.id for f in project.faces if f.color is not None}
     if faces is None:
-        faces = default_faces(project, solution)
+        faces = scene_faces(project, solution)
     for face in faces:
         try:
-            scene.faces.append(_export_face(face, points, cam, image_rgb, level, px_per_m))
+            out = _export_face(face, points, cam, image_rgb, level, px_per_m)
+            if face.id in own_color and face.points:
+                out.color = tuple(face.color)
+            scene.faces.append(out)
         except GeometryError as err:
             scene.problems.append(Problem(err.problem.code, f"face skipped: {err}",
                                           f"faces.{face.id}", "warning"))

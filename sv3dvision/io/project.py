@@ -20,7 +20,8 @@ from pathlib import Path
 
 from ..core.problems import Problem
 from ..model.project import (DEFAULT_LINE_SIGMA_PX, DEFAULT_POINT_SIGMA_PX, CameraKnowns,
-                             ImageRef, Measurement, Point, Project, Reference, Take)
+                             FaceSpec, ImageRef, Measurement, Point, Project, Reference,
+                             Take)
 from ..model.validate import check_project
 from ..version import program_version
 from .atomic import atomic_write_text
@@ -91,6 +92,24 @@ def _measurement(m: dict) -> Measurement:
                               for t in m.get("takes", [])])
 
 
+def _face(f: dict) -> FaceSpec:
+    return FaceSpec(id=f["id"], points=tuple(f["points"]), texture=bool(f.get("texture", True)),
+                    color=_tuple(f.get("color")),
+                    transparency=None if f.get("transparency") is None else float(f["transparency"]))
+
+
+def _face_document(f: FaceSpec) -> dict:
+    """Optional keys only when set (texture only when false: true is the default)."""
+    out: dict = {"id": f.id, "points": list(f.points)}
+    if not f.texture:
+        out["texture"] = False
+    if f.color is not None:
+        out["color"] = list(f.color)
+    if f.transparency is not None:
+        out["transparency"] = f.transparency
+    return out
+
+
 def resolve_image_path(stored: str, base_dir: Path) -> Path:
     """Absolute path of the image named ``stored`` in a project file in ``base_dir``."""
     p = Path(stored)
@@ -141,6 +160,7 @@ def project_from_document(document, base_dir: Path) -> tuple[Project, list[int]]
                     for r in doc.get("references", [])],
         measurements=[_measurement(m) for m in doc.get("measurements", [])],
         outlier_lines=[tuple(float(x) for x in seg) for seg in doc.get("outlier_lines", [])],
+        faces=[_face(f) for f in doc.get("faces", [])],
     )
     findings = check_project(project)
     if findings:
@@ -221,6 +241,8 @@ def document_from_project(project: Project, project_path: Path) -> dict:
     }
     if project.outlier_lines:  # optional key: files without outliers stay as they were
         doc["outlier_lines"] = [list(seg) for seg in project.outlier_lines]
+    if project.faces:  # optional key, likewise: files without faces stay as they were
+        doc["faces"] = [_face_document(f) for f in project.faces]
     return doc
 
 

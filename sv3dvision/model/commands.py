@@ -18,7 +18,7 @@ from dataclasses import fields, replace
 from typing import Callable, Hashable
 
 from ..core import AXES
-from .project import Measurement, Point, Project, Reference, Segment, Take
+from .project import FaceSpec, Measurement, Point, Project, Reference, Segment, Take
 from .validate import Finding, check_project
 
 
@@ -267,6 +267,8 @@ def rename_point(old: str, new: str) -> Edit:
             r.points = tuple(sub(n) for n in r.points)
         for m in project.measurements:
             m.points = tuple(sub(n) for n in m.points)
+        for f in project.faces:
+            f.points = tuple(sub(n) for n in f.points)
     return Edit(f"Rename point {old} to {new}", mutate)
 
 
@@ -420,6 +422,37 @@ def remove_take(mid: str, index: int) -> Edit:
             raise ModelError([Finding(f"measurements.{mid}.takes[{index}]", "no such take")])
         del m.takes[index]
     return Edit(f"Remove take of {mid}", mutate)
+
+
+def _face_index(project: Project, fid: str) -> int:
+    for i, f in enumerate(project.faces):
+        if f.id == fid:
+            return i
+    raise ModelError([Finding("faces", f'no face "{fid}"')])
+
+
+def add_face(face: FaceSpec) -> Edit:
+    """Record a planar face (a proposal the user ticked, or a polygon of their own). A face
+    whose id is already recorded is refused (validation names the duplicate)."""
+    def mutate(project: Project) -> None:
+        project.faces.append(copy.deepcopy(face))
+    return Edit(f"Add face {face.id}", mutate)
+
+
+def remove_face(fid: str) -> Edit:
+    def mutate(project: Project) -> None:
+        del project.faces[_face_index(project, fid)]
+    return Edit(f"Remove face {fid}", mutate)
+
+
+def confirm_faces(faces: list[FaceSpec], label: str = "Confirm faces") -> Edit:
+    """Replace the recorded faces with ``faces`` in one undo step (the user confirms a set
+    of proposals at once; an empty list goes back to exporting the proposals)."""
+    chosen = copy.deepcopy(list(faces))
+
+    def mutate(project: Project) -> None:
+        project.faces = copy.deepcopy(chosen)
+    return Edit(label, mutate)
 
 
 def compound(label: str, edits: list[Edit]) -> Edit:

@@ -110,6 +110,23 @@ class Measurement:
 
 
 @dataclass
+class FaceSpec:
+    """A planar face of the scene the user confirmed: a polygon of named points, in order.
+
+    points : three or more point ids, all on one plane (the solved positions are the
+        vertices). texture : texture it from the photo by rectification; else it is drawn
+        in ``color``. color : (r, g, b) in [0, 1], or None for the default (the photo's
+        mean colour on the face). transparency : 0 (opaque) .. 1, or None for opaque.
+    """
+
+    id: str
+    points: tuple[str, ...]
+    texture: bool = True
+    color: tuple[float, float, float] | None = None
+    transparency: float | None = None
+
+
+@dataclass
 class Project:
     """Everything the user said about one photograph.
 
@@ -119,6 +136,8 @@ class Project:
     points : name -> Point, in insertion order (the order the user created them).
     outlier_lines : segments ``(u1, v1, u2, v2)`` the user (or the automatic extraction)
         marked as outliers: kept so they stay visible and can be taken back, never solved.
+    faces : the planar faces the user confirmed (exported instead of the proposals when
+        not empty).
     """
 
     image: ImageRef
@@ -131,6 +150,7 @@ class Project:
     references: list[Reference] = field(default_factory=list)
     measurements: list[Measurement] = field(default_factory=list)
     outlier_lines: list[Segment] = field(default_factory=list)
+    faces: list[FaceSpec] = field(default_factory=list)
 
     def copy(self) -> "Project":
         """A deep copy (undo snapshots, solving on a worker thread); see :func:`_copy`.
@@ -155,6 +175,7 @@ class Project:
         found += [f"references[{i}]" for i, r in enumerate(self.references) if name in r.points]
         found += [f"measurements[{i}]" for i, m in enumerate(self.measurements)
                   if name in m.points]
+        found += [f"faces[{i}]" for i, f in enumerate(self.faces) if name in f.points]
         return found
 
 

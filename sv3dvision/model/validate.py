@@ -277,6 +277,41 @@ def _check_measurement_extras(m, field: str, out: list[Finding]) -> None:
             _check_numbers(out, f"{tfield}.xy.{name}", xy, 2)
 
 
+def _check_faces(project: Project, out: list[Finding]) -> None:
+    """Faces: unique printable ids, 3 or more distinct existing points, colour and
+    transparency in [0, 1]. (Planarity needs the solution: the export checks it.)"""
+    seen: dict[str, int] = {}
+    for i, f in enumerate(project.faces):
+        field = f"faces[{i}]"
+        bad = _printable_problem(f.id) or (None if f.id else "must not be empty")
+        if bad:
+            out.append(Finding(f"{field}.id", bad))
+        elif f.id in seen:
+            out.append(Finding(f"{field}.id", f'"{f.id}" is already used by faces[{seen[f.id]}]'))
+        else:
+            seen[f.id] = i
+        points = tuple(f.points)
+        if len(points) < 3:
+            out.append(Finding(f"{field}.points",
+                               f"a face takes 3 or more points (a polygon in order), got {len(points)}"))
+        elif len(set(points)) != len(points):
+            out.append(Finding(f"{field}.points", "a polygon cannot visit the same point twice"))
+        for name in points:
+            if name not in project.points:
+                out.append(Finding(f"{field}.points", f'no point named "{name}"'))
+        if not isinstance(f.texture, bool):
+            out.append(Finding(f"{field}.texture", f"expected true or false, got {f.texture!r}"))
+        if f.color is not None:
+            _check_numbers(out, f"{field}.color", f.color, 3, minimum=0)
+            if len(tuple(f.color)) == 3 and any(not _bad_number(c) and c > 1 for c in f.color):
+                out.append(Finding(f"{field}.color", "each component must be in [0, 1]"))
+        if f.transparency is not None:
+            t = f.transparency
+            bad = _bad_number(t) or (None if 0 <= t <= 1 else f"must be in [0, 1], got {t!r}")
+            if bad:
+                out.append(Finding(f"{field}.transparency", bad))
+
+
 def check_project(project: Project) -> list[Finding]:
     """All consistency problems of ``project`` (empty list: consistent)."""
     out: list[Finding] = []
@@ -292,4 +327,5 @@ def check_project(project: Project) -> list[Finding]:
     _check_graph(project, out)
     _check_references(project, out)
     _check_measurements(project, out)
+    _check_faces(project, out)
     return out
