@@ -236,8 +236,8 @@ def analyze_image(gray: np.ndarray, prior: CameraPrior | None = None,
         probs.error("numerical_failure", f"the analysis broke down numerically ({type(e).__name__}: {e})")
     res.problems = probs.items
     res.timings["total"] = time.perf_counter() - t_all
-    if not any(p.code == "cancelled" for p in res.problems):
-        report("done")  # nothing is left to stop: its answer is not looked at
+    if progress is not None and not any(p.code == "cancelled" for p in res.problems):
+        progress("done", STAGE_DONE["done"])  # nothing is left to stop: the answer is not used
     return res
 
 
