@@ -157,7 +157,7 @@ class Calibration:
 
 
 def _pixel(h: np.ndarray) -> np.ndarray | None:
-    return None if abs(h[2]) < 1e-12 * np.linalg.norm(h) else h[:2] / h[2]
+    return None if abs(h[2]) < 1e-12 * np.sqrt(h @ h) else h[:2] / h[2]
 
 
 def choose_mode(hs: dict[str, np.ndarray], width: int, height: int, prior: CameraPrior) -> str:

@@ -90,8 +90,16 @@ def distort_pixels(uv: np.ndarray, f: float, cx: float, cy: float, k1: float, k2
 
 
 def unit(v: np.ndarray) -> np.ndarray:
+    """``v / |v|`` along the last axis (the 1-D case written out: it is in every hot loop)."""
     v = np.asarray(v, dtype=float)
+    if v.ndim == 1:
+        return v / np.sqrt(v @ v)
     return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
+def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Cross product of two 3-vectors (np.cross is slow for single vectors)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
 
 
 def tangent_basis(v: np.ndarray) -> np.ndarray:

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .frames import cross3
 from .problems import GeometryError
 
 _SMALL = 1e-12
@@ -40,7 +41,7 @@ def signed_axis_directions(dirs: dict[str, np.ndarray]) -> dict[str, np.ndarray]
 
     Needs at least two axes. Returns unit directions with consistent signs.
     """
-    d = {a: np.asarray(v, float) / np.linalg.norm(v) for a, v in dirs.items() if v is not None}
+    d = {a: np.asarray(v, float) / np.sqrt(np.dot(v, v)) for a, v in dirs.items() if v is not None}
     if len(d) < 2:
         raise GeometryError("too_few_vps", "the orientation needs at least two vanishing points")
     if "Z" in d and d["Z"][1] > 0:
@@ -48,11 +49,11 @@ def signed_axis_directions(dirs: dict[str, np.ndarray]) -> dict[str, np.ndarray]
     if "X" in d:
         d["X"] = _sign_forward(d["X"])
         if "Z" in d:
-            y = np.cross(d["Z"], d["X"])
+            y = cross3(d["Z"], d["X"])
             if "Y" in d and d["Y"] @ y < 0:
                 d["Y"] = -d["Y"]
         else:  # X, Y: choose Y so that Z = X x Y points up
-            if np.cross(d["X"], d["Y"])[1] > 0:
+            if cross3(d["X"], d["Y"])[1] > 0:
                 d["Y"] = -d["Y"]
     else:  # Y, Z
         d["Y"] = _sign_forward(d["Y"])
