@@ -179,26 +179,36 @@ class ReportDialog(QDialog):
 
 
 class FacesPanel(QWidget):
-    """The faces proposed from the solution (floor, main walls, area polygons), each with a
-    tick box. Ticked faces are the confirmed ones: exported and drawn in 3-D. A face keeps
-    its tick across re-solves by its id; a new face starts ticked (the proposal, as the
-    command line exports it, until the user says otherwise)."""
+    """The planar faces: the ones the project records (confirmed by the user, saved with
+    the project) and the ones proposed from the solution (floor, main walls, area
+    polygons), each with a tick box. Ticked faces are exported and drawn in 3-D.
+
+    While the project records no face, every proposal starts ticked (what the command line
+    exports) and an untick of the floor or a wall lasts for the session. Ticking or
+    unticking a face made of named points asks (:attr:`record`) to record the ticked faces
+    made of points in the project, an undoable edit saved with it. From then on the
+    exports write exactly the recorded faces; the floor and walls proposed from the photo's
+    extent are not polygons of points, so they cannot be recorded and are shown greyed.
+    """
 
     changed = Signal()
+    record = Signal(list)  # core.faces.Face of the faces to record (made of points)
 
     def __init__(self, parent=None):
         super().__init__(parent)
         self.faces: list = []
+        self.recorded_ids: set[str] = set()
         self.unticked: set[str] = set()
         self.list = QListWidget(self)
-        self.list.setToolTip("Planar faces proposed from the points and the area measurements; "
-                             "untick one to leave it out of the 3-D view and the exports")
+        self.list.setToolTip("Planar faces recorded in the project and proposed from the points "
+                             "and the area measurements; tick or untick one to choose what is "
+                             "exported and shown in 3-D")
         self.caption = QLabel(self)
         self.caption.setWordWrap(True)
         self.caption.setStyleSheet("color: #aaa;")
         lay = QVBoxLayout(self)
         lay.setContentsMargins(4, 2, 4, 2)
-        title = QLabel("Proposed faces: the ticked ones are exported and shown in 3-D", self)
+        title = QLabel("Faces: the ticked ones are exported and shown in 3-D", self)
         title.setWordWrap(True)  # the dock is narrow; the 3-D view needs the width
         lay.addWidget(title)
         lay.addWidget(self.list, 1)
@@ -206,23 +216,38 @@ class FacesPanel(QWidget):
         self.list.itemChanged.connect(self._ticked)
         self.set_faces([], "no solution yet")
 
-    def set_faces(self, faces: list, why_none: str = "") -> None:
-        self.faces = list(faces)
+    def set_faces(self, faces: list, why_none: str = "", recorded: list | None = None) -> None:
+        """``faces``: the proposals; ``recorded``: the project's faces (core Faces), listed
+        first, ticked; a proposal with a recorded face's id is that face."""
+        recorded = list(recorded or [])
+        self.recorded_ids = {f.id for f in recorded}
+        self.faces = recorded + [f for f in faces if f.id not in self.recorded_ids]
         self.list.blockSignals(True)
         self.list.clear()
         for face in self.faces:
             n = len(face.points) if face.points else len(face.vertices)
-            item = QListWidgetItem(f"{face.id}  ({face.kind}, {n} corners)")
+            where = "recorded" if face.id in self.recorded_ids else "proposed"
+            item = QListWidgetItem(f"{face.id}  ({face.kind}, {n} corners, {where})")
             item.setData(Qt.UserRole, face.id)
-            item.setFlags(Qt.ItemIsEnabled | Qt.ItemIsUserCheckable | Qt.ItemIsSelectable)
-            item.setCheckState(Qt.Unchecked if face.id in self.unticked else Qt.Checked)
+            flags = Qt.ItemIsEnabled | Qt.ItemIsUserCheckable | Qt.ItemIsSelectable
+            if self.recorded_ids and not face.points:
+                flags = Qt.ItemIsSelectable  # bounded by the photo, not by points
+                item.setToolTip("bounded by the photo's extent, not by named points: it cannot "
+                                "be recorded in the project, which exports its recorded faces")
+            item.setFlags(flags)
+            item.setCheckState(Qt.Checked if self._is_ticked(face) else Qt.Unchecked)
             self.list.addItem(item)
         self.list.blockSignals(False)
         self.caption.setText("" if self.faces else (why_none or "no face can be proposed"))
         self.changed.emit()
 
+    def _is_ticked(self, face) -> bool:
+        if self.recorded_ids:
+            return face.id in self.recorded_ids
+        return face.id not in self.unticked
+
     def confirmed(self) -> list:
-        return [f for f in self.faces if f.id not in self.unticked]
+        return [f for f in self.faces if self._is_ticked(f)]
 
     def set_ticked(self, face_id: str, on: bool) -> None:
         for i in range(self.list.count()):
@@ -232,7 +257,17 @@ class FacesPanel(QWidget):
 
     def _ticked(self, item: QListWidgetItem) -> None:
         fid = item.data(Qt.UserRole)
-        if item.checkState() == Qt.Checked:
+        on = item.checkState() == Qt.Checked
+        face = next((f for f in self.faces if f.id == fid), None)
+        if face is not None and face.points:
+            # the choice of a face made of points is the project's: record it (undoable)
+            chosen = [f for f in self.faces if f.points
+                      and (f.id == fid and on or f.id != fid and self._is_ticked(f))]
+            self.record.emit(chosen)
+            return
+        if self.recorded_ids:
+            return  # not recordable (see the class doc); set_faces shows it greyed
+        if on:
             self.unticked.discard(fid)
         else:
             self.unticked.add(fid)

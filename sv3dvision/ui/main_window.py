@@ -256,6 +256,7 @@ class MainWindow(QMainWindow):
             v.pointPicked.connect(self.table.select_measurements_using)
             v.pointPicked.connect(self.constraint_editor.set_point)
         self.faces_panel.changed.connect(self._faces_changed)
+        self.faces_panel.record.connect(self._record_faces)
         # one thing at a time on the canvas: a measuring tool ends line drawing, and back
         tools.toolChanged.connect(lambda t: t != "select" and self.act_draw.setChecked(False))
         if self._saved_state is not None:
@@ -284,7 +285,30 @@ class MainWindow(QMainWindow):
         if self._interaction_busy():
             self._scene_timer.start()
             return
-        self.faces_panel.set_faces(*self._proposed_faces())
+        self.faces_panel.set_faces(*self._proposed_faces(), recorded=self._recorded_faces())
+
+    def _recorded_faces(self) -> list:
+        """The project's own faces as core Faces (empty without a metric solution)."""
+        c = self.controller
+        sol = c.solution if c is not None else None
+        if sol is None or not sol.ok or not c.project.faces:
+            return []
+        from ..io.export_scene import project_faces
+        return project_faces(c.project, sol)
+
+    def _record_faces(self, faces: list) -> None:
+        """Record the faces the user ticked in the project (one undoable edit)."""
+        from ..model.commands import ModelError, confirm_faces
+        from ..model.project import FaceSpec
+        c = self.controller
+        old = {f.id: f for f in c.project.faces}
+        specs = [old.get(f.id) or FaceSpec(f.id, tuple(f.points)) for f in faces]
+        label = "Confirm faces" if specs else "Clear recorded faces"
+        try:
+            c.apply(confirm_faces(specs, label))
+        except ModelError as err:
+            self.show_error(f"Cannot record the faces: {err}")
+        self._schedule_scene()
 
     def _proposed_faces(self) -> tuple[list, str]:
         c = self.controller
@@ -968,6 +992,7 @@ class MainWindow(QMainWindow):
         if self.image_file is not None and fmt not in ("csv", "json") and level != "wireframe":
             rgb = np.ascontiguousarray(self.image_file.bgr()[..., ::-1])
         unticked = set(self.faces_panel.unticked)
+        recorded = bool(project.faces)
         info = {"project": None if self.project_path is None else str(self.project_path),
                 "image": project.image.path, "image_sha256_recorded": project.image.sha256,
                 "image_sha256_found": None if self.image_file is None else self.image_file.sha256,
@@ -977,8 +1002,11 @@ class MainWindow(QMainWindow):
         def work():
             faces = None
             if fmt not in ("csv", "json"):
-                from ..io.export_scene import default_faces
-                faces = [f for f in default_faces(project, solution) if f.id not in unticked]
+                from ..io.export_scene import default_faces, project_faces
+                if recorded:  # the project's faces, exactly as the command line exports them
+                    faces = project_faces(project, solution)
+                else:
+                    faces = [f for f in default_faces(project, solution) if f.id not in unticked]
             return exports.export_files(project, solution, rgb, fmt, level, out, faces, info,
                                         title=Path(project.image.path).name)
         self.settings.setValue("export_folder", str(out.parent))

@@ -245,3 +245,49 @@ def test_new_docks_are_in_the_view_menu_and_the_saved_layout(make_window, sample
     w2.open_path(sample)
     settle(w2)
     assert w2.docks["measurements"].isHidden() and w2.measure_toolbar is not None
+
+
+def _faces_settled(w) -> None:
+    settle(w)
+    qtbot_wait(400)  # the faces follow the accepted solve on a 150 ms timer
+    settle(w)
+
+
+def test_a_ticked_face_is_recorded_in_the_project_and_survives_save_and_reload(make_window, sample, tmp_path):
+    w = open_window(make_window, sample)
+    _faces_settled(w)
+    assert w.controller.project.faces == []
+    polygons = [f.id for f in w.faces_panel.faces if f.points]
+    assert len(polygons) >= 2, polygons  # the sample's area measurements are proposed
+    dropped, kept = polygons[0], polygons[1:]
+    w.faces_panel.set_ticked(dropped, False)  # the user's choice: recorded, undoable
+    _faces_settled(w)
+    assert [f.id for f in w.controller.project.faces] == kept
+    assert [f.id for f in w.faces_panel.confirmed()] == kept
+    assert w.isWindowModified()
+    w.faces_panel.set_ticked(dropped, True)
+    _faces_settled(w)
+    assert sorted(f.id for f in w.controller.project.faces) == sorted(polygons)
+    w.act_undo.trigger()
+    _faces_settled(w)
+    assert [f.id for f in w.controller.project.faces] == kept
+
+    out = tmp_path / "faces.project.json"
+    assert w.save_to(out)
+    doc = json.loads(out.read_text(encoding="utf-8"))
+    assert [f["id"] for f in doc["faces"]] == kept
+    w2 = open_window(make_window, out)
+    _faces_settled(w2)
+    assert [f.id for f in w2.controller.project.faces] == kept
+    assert [f.id for f in w2.faces_panel.confirmed()] == kept  # ticked as saved
+    floor = next(w2.faces_panel.list.item(i) for i in range(w2.faces_panel.list.count())
+                 if w2.faces_panel.list.item(i).data(Qt.UserRole) == "floor")
+    assert floor.checkState() == Qt.Unchecked and not floor.flags() & Qt.ItemIsUserCheckable
+    # the window's export writes exactly the recorded faces, as the command line does
+    import trimesh
+    glb = tmp_path / "recorded.glb"
+    assert w2.export_to(glb, "glb", "textured")
+    wait_job(w2)
+    names = [n for n, g in trimesh.load(glb).geometry.items() if isinstance(g, trimesh.Trimesh)]
+    assert sorted(names) == sorted(kept) or all(any(k in n for n in names) for k in kept), names
+    assert len(names) == len(kept)
