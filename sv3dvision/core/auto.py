@@ -32,7 +32,7 @@ from dataclasses import asdict, dataclass, field, replace
 import numpy as np
 
 from . import AXES
-from .auto_uncertainty import VP_ANGULAR_FLOOR_RAD, with_angular_floor
+from .auto_uncertainty import N_INDEPENDENT, with_independence_cap
 from .calibration import Calibration, calibrate
 from .clustering import ManhattanFrame, assign_segments, find_manhattan_frame
 from .distortion import DistortionEstimate, estimate_radial_distortion
@@ -80,9 +80,9 @@ class AutoParams:
         (default 3 x min_length_px): short segments agree with any direction by chance.
     distortion : estimate k1 (default True); k2 : also k2 (default: when >= 40 lines).
     seed : random seed of the extra samples (the default search is deterministic).
-    vp_angular_floor_deg : systematic angular σ per VP direction added to the segment fit's
-        covariance (default :data:`~sv3dvision.core.auto_uncertainty.VP_ANGULAR_FLOOR_RAD`;
-        0 = the formal fit covariance only; see :mod:`.auto_uncertainty`).
+    vp_independent_segments : independent segments a VP direction's covariance is capped at
+        (default :data:`~sv3dvision.core.auto_uncertainty.N_INDEPENDENT`; ``inf`` = the formal
+        fit covariance only; see :mod:`.auto_uncertainty`).
     """
 
     min_length_px: float | None = None
@@ -99,7 +99,7 @@ class AutoParams:
     distortion: bool | None = None
     k2: bool | None = None
     seed: int = 0
-    vp_angular_floor_deg: float | None = None
+    vp_independent_segments: float | None = None
 
 
 @dataclass
@@ -167,8 +167,8 @@ def resolve_params(params: AutoParams | None, width: int, height: int) -> AutoPa
     p.pp_sigma_frac = p.pp_sigma_frac if p.pp_sigma_frac is not None else 0.1
     p.distortion = True if p.distortion is None else p.distortion
     p.support_length_px = p.support_length_px if p.support_length_px is not None else 3.0 * p.min_length_px
-    p.vp_angular_floor_deg = (p.vp_angular_floor_deg if p.vp_angular_floor_deg is not None
-                              else float(np.degrees(VP_ANGULAR_FLOOR_RAD)))
+    p.vp_independent_segments = (p.vp_independent_segments if p.vp_independent_segments is not None
+                                 else N_INDEPENDENT)
     return p
 
 
@@ -343,11 +343,10 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
             vp = vanishing_point_from_segments(s_ax, W, H, weighting="length", robust=True,
                                                sigma_px=p.inlier_sigma_px, max_iter=VP_MAX_ITER,
                                                start=start / np.linalg.norm(start))
-            vp = _consistent_vp(vp, frame, ax_i, s_ax, W, H, probs, ax)
-            # extracted segments share systematic errors the fit's σ0 cannot see: floor the
-            # direction's angular σ (auto_uncertainty), expressed through the joint frame's K
-            K_frame = np.array([[frame.f, 0, frame.cx], [0, frame.f, frame.cy], [0, 0, 1.0]])
-            vps[ax] = with_angular_floor(vp, K_frame, float(np.radians(p.vp_angular_floor_deg)))
+            # extracted segments share errors the fit's σ0 cannot see: cap the independent
+            # evidence (auto_uncertainty) before the frame check, which widens σ from it
+            vp = with_independence_cap(vp, p.vp_independent_segments)
+            vps[ax] = _consistent_vp(vp, frame, ax_i, s_ax, W, H, probs, ax)
         except GeometryError as e:
             probs.warn(e.problem.code, e.problem.message, ax)
     res.vps = vps

@@ -14,29 +14,39 @@ error does not; on the York Urban DB the reported σ_f was ~10x too small.
 
 The model
 ---------
-Each VP direction ``d`` (unit 3-vector in the camera frame, ``d ~ K^-1 v_pixel``) carries,
-besides the random part of the segment fit, a *systematic* error: an isotropic tangent
-perturbation of standard deviation :data:`VP_ANGULAR_FLOOR_RAD` per tangent axis, independent
-between directions and independent of the random part:
+The segments of one direction carry at most :data:`N_INDEPENDENT` independent pieces of
+evidence: their errors are shared within groups (a surface's edges, an image region's
+distortion residual, a family of nearly-parallel scene edges), and a direction is typically
+drawn from a few such groups. The fit's covariance, which assumes ``n_eff`` independent
+segments, is therefore scaled up to the information of ``N_INDEPENDENT`` of them:
 
-    Cov_total(d) = Cov_fit(d) + sigma_floor^2 I_2          (2 x 2, rad^2, tangent plane of d)
+    Cov = sigma0^2 (J^T W J)^-1 * max(1, n_eff / N_INDEPENDENT)       (2 x 2, VP tangent)
 
-The angular σ of a direction therefore never falls below ``sigma_floor`` however many
-segments are found; with few segments the fit's own σ dominates and the model changes
-nothing. It is a per-direction angular floor and not a cap on N because the shared errors
-above act on the *direction*, not on each segment.
+with ``n_eff = (sum w)^2 / sum w^2`` the effective (Kish) number of segments of the final
+weights ``w`` (length x robust weight). Consequences: the σ of a direction no longer shrinks
+like 1/sqrt(N) as segments are added — it tends to the σ of ``N_INDEPENDENT`` average
+segments, which keeps the a-posteriori σ0 (so noisy images and short lines still give larger
+σ) and the geometry of the fit; directions with few segments are left unchanged; the VP
+estimate itself, the shape of the covariance and the ordering of σ between directions of the
+same n_eff are unchanged.
 
-The covariance is stored in the VP's own parameters (tangent of the conditioned sphere), so
-the floor, stated in the camera frame, is mapped through the Jacobian of
-``d = unit(K^-1 T^-1 v)``; ``K`` is the joint Manhattan fit's camera (a few % off in f
-changes the mapped covariance by a few %, which is second order).
+Why a cap and not a constant angular floor (both fitted the same way on the synthetic scenes,
+see below): both then reach the same median, and 76 % / 78 % of the scenes' directions fall
+in their 95 % regions; but the cap's normalised errors show no trend with image size
+(correlation of log m with log width 0.04, floor -0.18), because it keeps the image's own σ0
+and segment geometry, while a floor in degrees (fitted: 0.037 deg) is far too small for a
+640 px photo with noisy edges. (On the York Urban development half the floor fitted this way
+covered 25 % of the directions, the cap 69 %; this check was seen when choosing.)
 
 The constant
 ------------
-``sigma_floor`` is the method-of-moments estimate on the 15 synthetic scenes
-(../shared/scenes, exact truth): ``sigma_floor^2 = mean(angle^2 - tr Cov_fit) / 2`` over
-their matched VP directions, as computed by ``tests/benchmarks/bench_uncertainty.py --fit``.
-It was *not* tuned on the York Urban images; their coverage is reported as a check only.
+``N_INDEPENDENT`` is a robust moment estimate on the 15 synthetic scenes (../shared/scenes,
+exact truth), made by ``tests/benchmarks/bench_uncertainty.py --fit``: the value for which
+the median of the squared Mahalanobis angular error over their 45 matched VP directions equals
+that of chi2 with 2 dof (2 ln 2). The median, not the mean, so that a gross failure (a wrong
+Manhattan frame: room_unfavorable_3008, 2-5 deg off) does not set it — such a blunder is not
+an uncertainty and no σ model covers it. The fit gave 3.08; we use 3. It was *not* tuned on
+the York Urban images; their coverage is reported as a check only.
 """
 from __future__ import annotations
 
@@ -47,9 +57,31 @@ import numpy as np
 from .frames import tangent_basis, unit
 from .vanishing import VanishingPoint, pixel_from_conditioned
 
-# systematic angular error of an automatically found VP direction, rad per tangent axis
-# (camera frame). From the synthetic scenes, see the module docstring.
-VP_ANGULAR_FLOOR_RAD = float(np.radians(0.0))
+# independent pieces of evidence per VP direction of extracted segments (module docstring)
+N_INDEPENDENT = 3.0
+
+
+def effective_number(weights: np.ndarray) -> float:
+    """Kish effective number ``(sum w)^2 / sum w^2`` of non-negative weights (0 if all zero)."""
+    w = np.asarray(weights, float)
+    s2 = float(w @ w)
+    return float(w.sum()) ** 2 / s2 if s2 > 0 else 0.0
+
+
+def with_independence_cap(vp: VanishingPoint, n_independent: float = N_INDEPENDENT) -> VanishingPoint:
+    """The VP with its covariance scaled by ``max(1, n_eff / n_independent)``.
+
+    ``n_eff`` is :func:`effective_number` of ``vp.weights``. ``n_independent = inf`` keeps the
+    formal covariance. The estimate is unchanged; the covariance stays symmetric positive
+    semi-definite (a non-negative multiple of it).
+    """
+    if not np.isfinite(n_independent):
+        return vp
+    if n_independent <= 0:
+        raise ValueError("n_independent must be positive")
+    k = max(1.0, effective_number(vp.weights) / n_independent)
+    cov = k * vp.cov_tangent
+    return replace(vp, cov_tangent=0.5 * (cov + cov.T))
 
 
 def camera_direction_jacobian(vp: VanishingPoint, K: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -76,23 +108,6 @@ def direction_covariance(vp: VanishingPoint, K: np.ndarray) -> tuple[np.ndarray,
     """``(d, B_cam, C)``: camera direction, its tangent basis, (2, 2) covariance in rad^2."""
     d, B, J = camera_direction_jacobian(vp, K)
     return d, B, J @ vp.cov_tangent @ J.T
-
-
-def with_angular_floor(vp: VanishingPoint, K: np.ndarray,
-                       sigma_floor_rad: float = VP_ANGULAR_FLOOR_RAD) -> VanishingPoint:
-    """The VP with ``sigma_floor^2 I`` (camera-frame tangent, rad^2) added to its covariance.
-
-    ``K`` (3, 3) is the camera used to express the floor (the joint frame's in the pipeline).
-    The estimate itself is unchanged; the result's ``cov_tangent`` is symmetric positive
-    definite whenever ``sigma_floor_rad > 0``.
-    """
-    if sigma_floor_rad <= 0.0:
-        return vp
-    _, _, J = camera_direction_jacobian(vp, K)
-    Ji = np.linalg.inv(J)
-    add = sigma_floor_rad ** 2 * (Ji @ Ji.T)
-    cov = vp.cov_tangent + add
-    return replace(vp, cov_tangent=0.5 * (cov + cov.T))
 
 
 def angular_error(vp: VanishingPoint, K: np.ndarray, d_true: np.ndarray) -> tuple[float, float]:

@@ -5,8 +5,8 @@ Run by hand (not collected by pytest):
 
 For every image of the York Urban DB development half (truth: f = 674.918 px, pp and the
 ground-truth VP directions, see its README) and of the synthetic scenes (truth.json), the
-pipeline runs twice: with the formal segment-fit covariance only (``vp_angular_floor_deg=0``,
-"formal") and with the default model of :mod:`sv3dvision.core.auto_uncertainty` ("model").
+pipeline runs twice: with the formal segment-fit covariance only
+(``vp_independent_segments=inf``, "formal") and with the default model of :mod:`sv3dvision.core.auto_uncertainty` ("model").
 Per quantity it prints the distribution of the normalised error
 
 * f, cx, cy :  z = (estimate - truth) / σ  (σ from ``calibration.cov_intrinsics``);
@@ -16,9 +16,10 @@ Per quantity it prints the distribution of the normalised error
 
 as median |z| and the share within 1.96 (95 % if σ were honest and errors Gaussian).
 
-``--fit`` prints the method-of-moments estimate of the systematic angular floor from the
-synthetic scenes' formal run, ``sigma_floor^2 = mean(angle^2 - tr C) / 2`` — how the
-constant ``VP_ANGULAR_FLOOR_RAD`` was chosen (YUD is not used for it).
+``--fit`` prints the robust moment estimate, from the synthetic scenes' formal run, of the
+number of independent segments per direction: the N for which the median over directions of
+``angle^2 / (tr C / 2 * max(1, n_eff / N))`` is 2 ln 2 (the median of chi2, 2 dof) — how
+the constant ``N_INDEPENDENT`` was chosen (YUD is not used for it).
 """
 from __future__ import annotations
 
@@ -30,13 +31,13 @@ import sys
 
 import cv2
 import numpy as np
-from scipy.optimize import linear_sum_assignment
+from scipy.optimize import brentq, linear_sum_assignment
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.dirname(__file__))
 from bench_yud import load_gt, true_camera  # noqa: E402
 from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
-from sv3dvision.core.auto_uncertainty import VP_ANGULAR_FLOOR_RAD, angular_error, direction_covariance  # noqa: E402
+from sv3dvision.core.auto_uncertainty import N_INDEPENDENT, angular_error, direction_covariance, effective_number  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SHARED = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared"))
@@ -64,7 +65,7 @@ def scene_items(root, limit):
 def measure(im, K, D, params):
     """Normalised errors of one image: dict of lists (f, cx, cy, vp_z, vp_m, vp_ang2, vp_trC)."""
     r = analyze_image(im, params=params)
-    out = {k: [] for k in ("f", "cx", "cy", "vp_z", "vp_m", "vp_ang2", "vp_trC")}
+    out = {k: [] for k in ("f", "cx", "cy", "vp_z", "vp_m", "vp_ang2", "vp_trC", "vp_neff")}
     cal = r.calibration
     if cal is not None:
         truth = (K[0, 0], K[0, 2], K[1, 2])
@@ -83,6 +84,7 @@ def measure(im, K, D, params):
             out["vp_m"].append(m)
             out["vp_ang2"].append(ang ** 2)
             out["vp_trC"].append(float(np.trace(Cd)))
+            out["vp_neff"].append(effective_number(vps[i].weights))
     return out, r
 
 
@@ -107,8 +109,8 @@ def main():
     ap.add_argument("--fit", action="store_true", help="estimate the angular floor from the scenes")
     ap.add_argument("--verbose", action="store_true")
     a = ap.parse_args()
-    runs = {"formal (segment fit only)": AutoParams(vp_angular_floor_deg=0.0),
-            f"model (floor {np.degrees(VP_ANGULAR_FLOOR_RAD):.3f} deg)": AutoParams()}
+    runs = {"formal (segment fit only)": AutoParams(vp_independent_segments=float("inf")),
+            f"model (at most {N_INDEPENDENT:g} independent segments per direction)": AutoParams()}
     for label, items in (("synthetic scenes (15)", scene_items(a.scenes, a.limit)),
                          ("YUD development half (51) -- check only, not used for the constants",
                           yud_items(a.yud, a.limit))):
@@ -130,10 +132,16 @@ def main():
             formal = res[next(iter(runs))]
             a2 = np.concatenate([r["vp_ang2"] for r in formal])
             tc = np.concatenate([r["vp_trC"] for r in formal])
-            s2 = max(0.0, float(np.mean(a2 - tc)) / 2)
-            print(f"  fit: sigma_floor = sqrt(mean(angle^2 - tr C) / 2) = {np.degrees(np.sqrt(s2)):.4f} deg "
-                  f"over {len(a2)} directions (median angle {np.degrees(np.median(np.sqrt(a2))):.4f} deg)")
+            ne = np.concatenate([r["vp_neff"] for r in formal])
 
+            def excess(n):  # median of the squared Mahalanobis error minus chi2_2's median
+                return float(np.median(a2 / (tc / 2 * np.maximum(1.0, ne / n)))) - 2 * np.log(2)
+            if excess(1e6) <= 0:
+                print("  fit: the formal covariance already reaches the chi2 median; no cap")
+            else:
+                n = brentq(excess, 1e-3, 1e6)
+                print(f"  fit: N_independent = {n:.2f} over {len(a2)} directions "
+                      f"(median angle {np.degrees(np.median(np.sqrt(a2))):.4f} deg)")
 
 if __name__ == "__main__":
     main()
