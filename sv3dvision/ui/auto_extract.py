@@ -1,10 +1,11 @@
 """Automatic line extraction in a worker thread, and its parameter panel.
 
 :func:`sv3dvision.core.auto.analyze_image` runs on a QThread (decoding the photo included),
-so the window stays responsive. The core offers no progress callback and no way to stop
-it midway, so progress is shown as a busy bar with the elapsed time, and Cancel *abandons*
-the run: the window is free at once and the result, when it comes (about a second later),
-is dropped. The parameters show the values the last run chose automatically; any of them
+so the window stays responsive. The core reports each finished stage through its
+``progress`` callback; the panel shows the fraction and what runs next. Cancel sets a flag
+the callback returns, so the worker stops at the next stage boundary (the longest stage,
+segment detection on a 3008x2000 photo, takes ~0.1 s) and its thread ends; its result is
+never applied, and the window is free at once. The parameters show the values the last run chose automatically; any of them
 can be set by hand and the extraction re-run (semi-automatic mode for cluttered scenes).
 """
 from __future__ import annotations
@@ -17,7 +18,12 @@ from PySide6.QtWidgets import (QCheckBox, QDoubleSpinBox, QFormLayout, QGroupBox
                                QLabel, QProgressBar, QPushButton, QVBoxLayout, QWidget)
 
 from ..core import AXES
-from ..core.auto import AutoParams, analyze_image
+from ..core.auto import STAGE_DONE, AutoParams, analyze_image
+
+# what runs once a stage has finished (the core names the finished stage)
+NEXT_STEP = {"segments": "Merging collinear segments", "merging": "Finding the three directions",
+             "clustering": "Estimating the lens distortion", "distortion": "Fitting the vanishing points",
+             "vps": "Calibrating the camera", "calibration": "Finishing", "done": "Done"}
 
 # (field, label, decimals, minimum, maximum, tooltip)
 PARAMETERS = (
@@ -32,34 +38,55 @@ PARAMETERS = (
     ("n_samples", "Triplet search samples", 0, 10.0, 10000.0, "Minimal samples of the orthogonal-triplet search"),
 )
 INTEGER_FIELDS = {"max_side", "n_samples"}
+PROGRESS_STEPS = 1000  # the bar's range: fraction done x this
 # only the ones the core still has (it is being tuned): a renamed field drops out, not the GUI
 PARAMETERS = tuple(p for p in PARAMETERS if p[0] in {f.name for f in fields(AutoParams)})
 
 
 class _AutoThread(QThread):
-    """One extraction: decode the photo, analyse it, hand the AutoResult back."""
+    """One extraction: decode the photo, analyse it, hand the AutoResult back.
+
+    request_stop() may be called from the GUI thread: the core's progress callback returns
+    False at its next stage boundary and the run ends with the problem ``cancelled``.
+    """
 
     result_ready = Signal(int, object)
+    progress_changed = Signal(int, str, float)
 
     def __init__(self, run_id: int, image_file, prior, params, parent=None):
         super().__init__(parent)
         self.run_id, self.image_file, self.prior, self.params = run_id, image_file, prior, params
+        # a plain attribute: written by the GUI thread, read by the worker (atomic under the GIL)
+        self.stop_requested = False
+        self.last_stage: str | None = None
+
+    def request_stop(self) -> None:
+        self.stop_requested = True
+
+    def _progress(self, stage: str, fraction: float) -> bool:
+        self.last_stage = stage
+        self.progress_changed.emit(self.run_id, stage, float(fraction))
+        return not self.stop_requested
 
     def run(self) -> None:
         try:
             gray = self.image_file.gray()
-            result = analyze_image(gray, self.prior, self.params)
+            if self.stop_requested:  # cancelled while the photo was decoded
+                return
+            result = analyze_image(gray, self.prior, self.params, progress=self._progress)
         except Exception as err:  # reported in the panel, never a crash of the window
             result = err
         self.result_ready.emit(self.run_id, result)
 
 
 class AutoExtractor(QObject):
-    """Runs extractions one at a time; finished(AutoResult | Exception) for the latest run."""
+    """Runs extractions one at a time; finished(AutoResult | Exception) for the latest run,
+    progress(stage, fraction) while it runs (stage: the one just finished, see the core)."""
 
     started = Signal()
     finished = Signal(object)
     cancelled = Signal()
+    progress = Signal(str, float)
 
     def __init__(self, parent=None):
         super().__init__(parent)
@@ -67,6 +94,11 @@ class AutoExtractor(QObject):
         self._active: int | None = None
         self._threads: list[_AutoThread] = []
         self.started_at = 0.0
+        # the window builds its panel before the extractor: show this one's progress there
+        # (until the window calls panel.follow(extractor) itself)
+        panel = getattr(parent, "auto_panel", None)
+        if isinstance(panel, AutoExtractPanel):
+            panel.follow(self)
 
     @property
     def running(self) -> bool:
@@ -78,15 +110,24 @@ class AutoExtractor(QObject):
         self.started_at = time.perf_counter()
         thread = _AutoThread(self._run_id, image_file, prior, params)
         thread.result_ready.connect(self._on_result)
+        thread.progress_changed.connect(self._on_progress)
         thread.finished.connect(lambda t=thread: self._reap(t))
         self._threads.append(thread)
         thread.start()
         self.started.emit()
 
     def cancel(self) -> None:
+        """Stop the current run at its next stage boundary; its result is never delivered."""
         if self._active is not None:
-            self._active = None  # its result will be dropped
+            for t in self._threads:
+                if t.run_id == self._active:
+                    t.request_stop()
+            self._active = None  # a result still in flight is dropped
             self.cancelled.emit()
+
+    def _on_progress(self, run_id: int, stage: str, fraction: float) -> None:
+        if run_id == self._active:
+            self.progress.emit(stage, fraction)
 
     def _on_result(self, run_id: int, result) -> None:
         if run_id != self._active:
@@ -100,8 +141,10 @@ class AutoExtractor(QObject):
         thread.deleteLater()
 
     def shutdown(self) -> None:
-        """Abandon the current run and wait for every thread to end (closing the window)."""
+        """Stop every run and wait for its thread to end (closing the window)."""
         self._active = None
+        for t in list(self._threads):
+            t.request_stop()
         for t in list(self._threads):
             t.wait()
             self._reap(t)
@@ -168,9 +211,12 @@ class AutoExtractPanel(QWidget):
         buttons.addWidget(self.run_button, 1)
         buttons.addWidget(self.cancel_button)
         self.progress = QProgressBar()
-        self.progress.setRange(0, 1)
+        self.progress.setRange(0, PROGRESS_STEPS)
         self.progress.setValue(0)
         self.progress.setTextVisible(False)
+        self.progress.setFormat("%p %")
+        self._step = ""
+        self._followed: set[int] = set()
         self.status = QLabel("Not run yet.")
         self.status.setWordWrap(True)
         self._timer = QTimer(self)
@@ -186,6 +232,22 @@ class AutoExtractPanel(QWidget):
         layout.addWidget(self.progress)
         layout.addWidget(self.status)
         layout.addStretch(1)
+
+    def follow(self, extractor: AutoExtractor) -> None:
+        """Show ``extractor``'s progress (once per extractor)."""
+        if id(extractor) not in self._followed:
+            self._followed.add(id(extractor))
+            extractor.progress.connect(self.show_progress)
+
+    def show_progress(self, stage: str, fraction: float) -> None:
+        """A stage has finished: the bar at ``fraction``, the label names what runs next."""
+        if not self.cancel_button.isEnabled():
+            return  # not running (a late report)
+        self.progress.setValue(int(round(PROGRESS_STEPS * min(1.0, max(0.0, fraction)))))
+        # the distortion stage reports each of its rounds, then its end
+        running_distortion = stage == "distortion" and fraction < STAGE_DONE["distortion"]
+        self._step = NEXT_STEP["clustering" if running_distortion else stage]
+        self._tick()
 
     def params(self) -> AutoParams:
         """The parameters to run with: the ticked ones as set, the others automatic."""
@@ -204,18 +266,18 @@ class AutoExtractPanel(QWidget):
     def set_running(self, running: bool) -> None:
         self.run_button.setEnabled(not running)
         self.cancel_button.setEnabled(running)
+        self.progress.setValue(0)
+        self.progress.setTextVisible(running)
         if running:
-            self.progress.setRange(0, 0)  # busy: the core reports no fractional progress
             self._started = time.perf_counter()
+            self._step = "Reading the photo and detecting segments"
             self._timer.start()
-            self.status.setText("Extracting…")
+            self._tick()
         else:
             self._timer.stop()
-            self.progress.setRange(0, 1)
-            self.progress.setValue(0)
 
     def _tick(self) -> None:
-        self.status.setText(f"Extracting… {time.perf_counter() - self._started:.1f} s")
+        self.status.setText(f"{self._step}… {time.perf_counter() - self._started:.1f} s")
 
     def show_result(self, result) -> None:
         """Show the automatic values a run used and what it found."""
