@@ -80,7 +80,11 @@ def main(path: str | None = None, *, screenshot: str | None = None, size: tuple[
         window.ask = lambda: "discard"  # a screenshot never saves
         window.resize(*size)
     window.show()
-    if path:
+    if screenshot:
+        window.guard.ask_locate = lambda missing: False  # a screenshot asks nothing
+        window.guard.ask_recovery = lambda rec: "later"
+    recovered = 0 if screenshot else window.guard.offer_recovery()
+    if path and not recovered:
         window.open_path(path)
     if not screenshot:
         return app.exec()

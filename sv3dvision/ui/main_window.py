@@ -165,6 +165,13 @@ class MainWindow(QMainWindow):
         self._update_actions()
 
     # --- construction --------------------------------------------------------------------
+        # autosave, crash recovery and the locate-a-moved-photo prompt (issue 7)
+        from .recovery import SessionGuard
+        self.guard = SessionGuard(self)
+        if QGuiApplication.platformName() == "offscreen":  # nobody to answer a dialog
+            self.guard.ask_locate = lambda missing: False
+            self.guard.ask_recovery = lambda rec: "later"
+
     def _build_measure_docks(self) -> None:
         """The docks of issue 5, made now (empty) so the View menu lists them and a saved
         layout places them; their widgets arrive with the first document."""
@@ -506,6 +513,7 @@ class MainWindow(QMainWindow):
             return False
         self._set_document(project, image_file, project_path, warnings)
         self._add_recent(path)
+        self.guard.document_opened()  # a missing photo: ask to locate it (SHA-256 checked)
         if (self.auto_extract_on_open and image_file is not None and missing_axes(project)):
             self.run_auto_extract(self.auto_panel.params(), missing_axes(project))
         return True
@@ -538,6 +546,22 @@ class MainWindow(QMainWindow):
         self.solver.set_controller(self.controller)
         self._update_title()
         self._update_actions()
+
+    def set_image_file(self, image_file) -> None:
+        """Show a photo located after the project was opened (the re-link is already an
+        undoable edit of the project; this only puts the pixels on screen)."""
+        self.image_file = image_file
+        self.load_warnings = [w for w in self.load_warnings if w.code != "image_missing"]
+        self.canvas.set_image(qimage_from_bgr(image_file.bgr()))
+        self.hint.setVisible(False)
+        self.canvas.setVisible(True)
+        self.banner.setText("\n".join("⚠ " + w.message for w in self.load_warnings))
+        self.banner.setVisible(bool(self.load_warnings))
+        self.evidence.show_image(image_file, self.project_path, self.load_warnings)
+        self._line_cache = {}
+        self._refresh_lines()
+        self._refresh_solution()
+        self._attach_measuring(image_file)
 
     @property
     def session_outliers(self) -> list[tuple]:
@@ -572,7 +596,7 @@ class MainWindow(QMainWindow):
             return False
         try:
             save_project(self.controller.project, path)
-        except (OSError, ValueError) as err:
+        except (OSError, ValueError, ProjectError) as err:
             self.show_error(f"Cannot save {path}: {err}")
             return False
         self.project_path = path.resolve()
@@ -612,6 +636,7 @@ class MainWindow(QMainWindow):
 
     def shutdown(self) -> None:
         """Stop the worker threads (the window is closing)."""
+        self.guard.close()  # a normal exit: no recovery offered next time
         if self._unsubscribe is not None:
             self._unsubscribe()
             self._unsubscribe = None

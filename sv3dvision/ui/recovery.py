@@ -81,7 +81,11 @@ class SessionGuard(QObject):
         return written
 
     def close(self) -> None:
-        """A normal exit: the window accepted closing (saved or deliberately discarded)."""
+        """A normal exit: the window accepted closing (saved or deliberately discarded).
+        Safe to call more than once (window close and application quit both call it)."""
+        if getattr(self, "_closed", False):
+            return
+        self._closed = True
         self.timer.stop()
         self.saver.close()
 
