@@ -4,8 +4,9 @@ Three finite, mutually orthogonal VPs ``v1, v2, v3`` (undistorted pixels):
     * the principal point ``p`` is the orthocentre of the VP triangle;
     * ``f^2 = -(v_i - p) . (v_j - p)`` for any pair (orthogonality of ``K^-1 v_i``).
 Two finite VPs (the third at or near infinity, e.g. a level camera):
-    * ``p`` is given, or the foot of the perpendicular from the image centre on the line
-      ``v1 v2`` (exact when the third VP is at infinity: ``p`` must lie on that line);
+    * ``p`` is given; or, when the third VP is exactly at infinity, the foot of the
+      perpendicular from the image centre on the line ``v1 v2`` (``p`` must lie on that
+      line); otherwise the image centre;
     * ``f^2 = -(v1 - p) . (v2 - p)``.
 Known intrinsics (EXIF, a calibration, the user) replace the estimated values; with ``f``
 known and ``p`` unknown in 2-VP mode, ``p`` is the point of the circle
@@ -245,7 +246,12 @@ def intrinsics_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prio
         pp = principal_point_on_circle(v1, v2, float(f_known), centre)
         return float(f_known), float(pp[0]), float(pp[1]), (a, b)
     else:
-        pp = foot_on_line(centre, v1, v2)
+        # p lies on the line v1 v2 only when the third VP is exactly at infinity; a third VP
+        # that is merely far (a slightly tilted camera) leaves p off that line, so then the
+        # assumed centre itself is used (its σ is propagated)
+        others = [x for x in hs if x not in (a, b)]
+        third_at_infinity = bool(others) and all(_pixel(hs[x]) is None for x in others)
+        pp = foot_on_line(centre, v1, v2) if third_at_infinity else centre
     if f_known is not None:
         return float(f_known), float(pp[0]), float(pp[1]), (a, b)
     try:
