@@ -151,6 +151,7 @@ class MainWindow(QMainWindow):
         self.solver = BackgroundSolver(self)
         self.solver.busy_changed.connect(self._solver_busy)
         self.extractor = AutoExtractor(self)
+        self.auto_panel.follow(self.extractor)  # the determinate progress bar of the stages
         # proposed faces follow accepted solves, merged, never each move of a drag
         self._scene_timer = QTimer(self)
         self._scene_timer.setSingleShot(True)
