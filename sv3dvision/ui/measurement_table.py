@@ -353,8 +353,8 @@ class MeasurementTable(QWidget):
         self.view.horizontalHeader().setSectionResizeMode(QHeaderView.Interactive)
         self.view.horizontalHeader().setStretchLastSection(False)
         self.view.setWordWrap(False)
-        self.model.modelReset.connect(self.view.resizeColumnsToContents)
-        self.view.resizeColumnsToContents()
+        self.model.modelReset.connect(self._fit_columns)
+        self._fit_columns()
         self.view.selectionModel().selectionChanged.connect(self._selection_changed)
         self.model.modelReset.connect(self._restore_selection)
         self._selected: list[str] = []
@@ -376,6 +376,16 @@ class MeasurementTable(QWidget):
         layout.addWidget(self.view)
         layout.addLayout(buttons)
         QShortcut(QKeySequence.Copy, self.view, self.copy_csv, context=Qt.WidgetShortcut)
+
+    # the point list of an area can be long: it is elided (the column stays resizable) so
+    # that value, σ and the 95 % interval stay in sight
+    POINTS_COLUMN_MAX_PX = 200
+
+    def _fit_columns(self) -> None:
+        self.view.resizeColumnsToContents()
+        c = COL["points"]
+        if self.view.columnWidth(c) > self.POINTS_COLUMN_MAX_PX:
+            self.view.setColumnWidth(c, self.POINTS_COLUMN_MAX_PX)
 
     def set_controller(self, controller: Controller) -> None:
         """Follow another controller (the main window makes one per opened document)."""
