@@ -37,11 +37,17 @@ class Problems:
 
     items: list[Problem] = field(default_factory=list)
 
+    def add(self, problem: Problem) -> None:
+        """Record ``problem`` once: a stage re-run (e.g. without a point that failed)
+        meets the same problems again."""
+        if problem not in self.items:
+            self.items.append(problem)
+
     def error(self, code: str, message: str, where: str | None = None) -> None:
-        self.items.append(Problem(code, message, where, "error"))
+        self.add(Problem(code, message, where, "error"))
 
     def warn(self, code: str, message: str, where: str | None = None) -> None:
-        self.items.append(Problem(code, message, where, "warning"))
+        self.add(Problem(code, message, where, "warning"))
 
     @property
     def errors(self) -> list[Problem]:

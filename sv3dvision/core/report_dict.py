@@ -12,22 +12,25 @@ from .propagation import sigmas
 
 
 def finite(x):
-    """Nested lists/floats with NaN/inf -> None; numpy -> Python."""
-    if x is None:
-        return None
-    if isinstance(x, dict):
-        return {k: finite(v) for k, v in x.items()}
-    if isinstance(x, np.ndarray):
-        return finite(x.tolist())
-    if isinstance(x, (list, tuple)):
-        return [finite(v) for v in x]
+    """JSON-ready copy of ``x``: numpy types -> Python, NaN/inf -> None, dict keys -> str.
+
+    Raises TypeError for anything JSON cannot hold (the one implementation; io writes
+    files with it too)."""
+    if x is None or isinstance(x, str):
+        return x
     if isinstance(x, (bool, np.bool_)):
         return bool(x)
     if isinstance(x, (int, np.integer)):
         return int(x)
     if isinstance(x, (float, np.floating)):
         return float(x) if math.isfinite(x) else None
-    return x
+    if isinstance(x, np.ndarray):
+        return finite(x.tolist())
+    if isinstance(x, dict):
+        return {str(k): finite(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [finite(v) for v in x]
+    raise TypeError(f"cannot write {type(x).__name__} as JSON")
 
 
 def solution_as_dict(sol) -> dict:

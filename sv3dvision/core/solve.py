@@ -19,7 +19,7 @@ because they do not depend on scale.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -32,7 +32,7 @@ from .points import dependency_order, ray_directions, reconstruct_points
 from .position import Adjustment, adjust_position
 from .problems import GeometryError, Problem, Problems
 from .propagation import numeric_jacobian, propagate, sigmas
-from .scene import SceneInputs
+from .scene import ReferenceSpec, SceneInputs
 from .statistics import ci95
 from .vanishing import VanishingPoint, homogeneous_pixel_vp, vanishing_point_from_segments
 
@@ -145,7 +145,7 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
                                                        start=prev[a].v if a in prev else None)
             except GeometryError as e:
                 if it == 0:
-                    probs.items.append(Problem(e.problem.code, f"direction {a}: {e.problem.message}", a))
+                    probs.add(Problem(e.problem.code, f"direction {a}: {e.problem.message}", a))
         if len(vps) < 2:
             if it == 0:
                 probs.error("too_few_vps", "at least two vanishing directions with two or more lines each "
@@ -157,7 +157,7 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
                 mode = select_mode(vps, W, H, prior)  # kept through the distortion iterations
             cam = camera_from_vps(hs, W, H, prior, mode)
         except GeometryError as e:
-            probs.items.append(e.problem)
+            probs.add(e.problem)
             return vps, None
         f_new, cx_new, cy_new = cam[0], cam[1], cam[2]
         delta = abs(f_new - f) / f + (abs(cx_new - cx) + abs(cy_new - cy)) / f
@@ -218,7 +218,7 @@ def solve_scene(inp: SceneInputs) -> Solution:
     try:
         _propagate_solution(inp, vps, mode, probs, sol)
     except GeometryError as e:  # a construction no check above foresaw: data, not a crash
-        probs.items.append(e.problem)
+        probs.add(e.problem)
     sol.problems = probs.items
     return sol
 
@@ -243,7 +243,7 @@ def _prune_points(inp: SceneInputs, probs: Problems):
     try:
         order = dependency_order(points)
     except GeometryError as e:
-        probs.items.append(e.problem)
+        probs.add(e.problem)
         return {}, []
     for pid in list(points):
         p = points[pid]
@@ -254,7 +254,9 @@ def _prune_points(inp: SceneInputs, probs: Problems):
 
 
 def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str,
-                        probs: Problems, sol: Solution) -> None:
+                        probs: Problems, sol: Solution, dropped: frozenset = frozenset()) -> None:
+    """Stages 3-4 with the propagation. ``dropped``: points already left out (each with its
+    problem); the solve is re-run without them when a construction turns out impossible."""
     W, H = inp.width, inp.height
     prior = inp.camera
     points, order = _prune_points(inp, probs)
@@ -315,7 +317,7 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
     for i, r in enumerate(refs):
         missing = [q for q in r.points if q not in points]
         if missing:
-            probs.error("missing_point", f'reference {i + 1} uses unknown point "{missing[0]}"', f"references[{i}]")
+            probs.error(*_missing_point_problem(f"reference {i + 1}", missing[0], dropped), f"references[{i}]")
         elif r.length <= 0:
             probs.error("zero_reference", f"reference {i + 1} has a length of {r.length} m; it must be positive",
                         f"references[{i}]")
@@ -372,7 +374,6 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
             dirs = ray_directions(und, K, R)
             uv = dict(zip(pids, und))
             rays = dict(zip(pids, dirs))
-        from .scene import ReferenceSpec
         rr = [ReferenceSpec(refs[i].points, refs[i].length + theta[lay.slices[f"ref:{i}"]][0], refs[i].sigma)
               for i in valid_refs]
         ctl = {pid: np.asarray(points[pid].xyz, float) + theta[lay.slices["ctl:" + pid]] for pid in controls}
@@ -396,9 +397,15 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
     for m in meas:
         bad = [q for q in m.points if q not in points]
         if bad:
-            probs.error("missing_point", f'measurement "{m.id}" uses unknown point "{bad[0]}"', m.id)
+            probs.error(*_missing_point_problem(f'measurement "{m.id}"', bad[0], dropped), m.id)
         elif len(m.points) not in N_POINTS.get(m.kind, ()):
             probs.error("bad_point_count", f'measurement "{m.id}" ({m.kind}) has {len(m.points)} points', m.id)
+
+    def rerun_without(bad: str) -> None:
+        """Solve again without point ``bad`` and the points constructed from it."""
+        drop = {bad} | _dependents(bad, points)
+        kept = {q: p for q, p in points.items() if q not in drop}
+        return _propagate_solution(replace(inp, points=kept), vps, mode, probs, sol, dropped | drop)
 
     theta0 = np.zeros(lay.n)
     K0 = np.zeros(3)
@@ -409,7 +416,7 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
             y0, adj, uv0, (f, cx, cy, R, k1, k2) = evaluate(theta0, want_adjustment=True)
             break
         except GeometryError as e:
-            probs.items.append(e.problem)
+            probs.add(e.problem)
             bad = e.problem.where
             if e.problem.code in ("no_scale", "zero_reference") or bad is None or bad not in points:
                 if scaled:
@@ -417,14 +424,7 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
                     continue
                 sol.camera = None
                 return
-            drop = {bad} | _dependents(bad, points)
-            for q in drop:
-                points.pop(q, None)
-            order = [q for q in order if q in points]
-            # rebuild layout without the dropped points
-            sub = SceneInputs(inp.width, inp.height, inp.lines, inp.line_weighting, inp.line_sigma_px,
-                              inp.camera, inp.point_sigma_px, points, inp.references, inp.measurements)
-            return _propagate_solution(sub, vps, mode, probs, sol)
+            return rerun_without(bad)
 
     try:
         J = numeric_jacobian(evaluate, theta0, steps)
@@ -433,17 +433,13 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
         # of its domain (e.g. a floor point at the horizon), so its position is undetermined
         bad = e.problem.where
         if bad is None or bad not in points:
-            probs.items.append(e.problem)
+            probs.add(e.problem)
             sol.camera = None
             return
         probs.error("point_undetermined",
                     f'point "{bad}" is (almost) at the horizon of its plane or parallel to it: '
                     "its position is undetermined and it is left out", bad)
-        for q in {bad} | _dependents(bad, points):
-            points.pop(q, None)
-        sub = SceneInputs(inp.width, inp.height, inp.lines, inp.line_weighting, inp.line_sigma_px,
-                          inp.camera, inp.point_sigma_px, points, inp.references, inp.measurements)
-        return _propagate_solution(sub, vps, mode, probs, sol)
+        return rerun_without(bad)
     cov = propagate(J, cov_in)
     sg = sigmas(cov)
     ang_vals = tuple(float(a) for a in y0[3:6])
@@ -470,6 +466,13 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
         if not scaled and m.kind != "angle":
             v, s = None, None
         sol.measurements.append(MeasurementResult(m.id, m.kind, list(m.points), v, s, UNITS[m.kind]))
+
+
+def _missing_point_problem(what: str, pid: str, dropped) -> tuple[str, str]:
+    """(code, message) for a reference or measurement whose point is absent."""
+    if pid in dropped:
+        return "point_left_out", f'{what} uses point "{pid}", which was left out (see its problem)'
+    return "missing_point", f'{what} uses unknown point "{pid}"'
 
 
 def _meas_ok(m, points) -> bool:

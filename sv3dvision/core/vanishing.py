@@ -25,6 +25,7 @@ import numpy as np
 
 from .frames import conditioning_matrix, tangent_basis, unit
 from .problems import GeometryError
+from .propagation import numeric_jacobian
 
 MIN_DOF_POSTERIORI = 5
 DANISH_C = 2.5
@@ -80,13 +81,13 @@ class VanishingPoint:
         """Pixel position, or None when the VP is at infinity."""
         if not self.finite:
             return None
-        h = np.linalg.solve(self.T, self.v)
+        h = pixel_from_conditioned(self.v, self.T)
         return h[:2] / h[2]
 
     @property
     def cov_h(self) -> np.ndarray:
         """(3, 3) covariance of :attr:`h` (rank 2)."""
-        J = _jac(lambda d: homogeneous_pixel_vp(unit(self.v + self.basis @ d), self.T), np.zeros(2))
+        J = numeric_jacobian(lambda d: homogeneous_pixel_vp(self.perturbed(d), self.T), np.zeros(2), 1e-7)
         return J @ self.cov_tangent @ J.T
 
     @property
@@ -96,10 +97,10 @@ class VanishingPoint:
             return None
 
         def xy_of(d):
-            h = np.linalg.solve(self.T, unit(self.v + self.basis @ d))
+            h = pixel_from_conditioned(self.perturbed(d), self.T)
             return h[:2] / h[2]
 
-        J = _jac(xy_of, np.zeros(2))
+        J = numeric_jacobian(xy_of, np.zeros(2), 1e-7)
         return J @ self.cov_tangent @ J.T
 
     def perturbed(self, d: np.ndarray) -> np.ndarray:
@@ -121,16 +122,6 @@ def homogeneous_pixel_vp(v_cond: np.ndarray, T: np.ndarray) -> np.ndarray:
     if h[2] < 0 or (h[2] == 0 and (h[0] < 0 or (h[0] == 0 and h[1] < 0))):
         h = -h
     return h
-
-
-def _jac(fun, x0: np.ndarray, eps: float = 1e-7) -> np.ndarray:
-    f0 = np.asarray(fun(x0))
-    J = np.empty((f0.size, x0.size))
-    for k in range(x0.size):
-        dx = np.zeros_like(x0)
-        dx[k] = eps
-        J[:, k] = (np.asarray(fun(x0 + dx)) - np.asarray(fun(x0 - dx))).ravel() / (2 * eps)
-    return J
 
 
 def danish_weight(u: np.ndarray, c: float = DANISH_C) -> np.ndarray:

@@ -11,7 +11,8 @@ from __future__ import annotations
 import json
 import math
 
-import numpy as np
+from ..core.report_dict import finite
+
 
 class JSONInputError(ValueError):
     """The text is not acceptable JSON; the message is one line."""
@@ -55,23 +56,9 @@ def loads_strict(text: str):
         raise JSONInputError("nested too deeply") from None
 
 
-def finite_json(obj):
-    """``obj`` with numpy types converted and every non-finite float replaced by None."""
-    if obj is None or isinstance(obj, str):
-        return obj
-    if isinstance(obj, (bool, np.bool_)):
-        return bool(obj)
-    if isinstance(obj, (int, np.integer)):
-        return int(obj)
-    if isinstance(obj, (float, np.floating)):
-        return float(obj) if math.isfinite(obj) else None
-    if isinstance(obj, np.ndarray):
-        return finite_json(obj.tolist())
-    if isinstance(obj, dict):
-        return {str(k): finite_json(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [finite_json(v) for v in obj]
-    raise TypeError(f"cannot write {type(obj).__name__} as JSON")
+# numpy types converted, every non-finite float replaced by None (one implementation, in core)
+finite_json = finite
+
 
 
 def _scalar(x) -> str:
