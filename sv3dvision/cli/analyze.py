@@ -29,7 +29,7 @@ from ..model.autolines import apply_auto_lines
 from ..model.project import Project, camera_prior
 from ..resources import ResourceError
 from ..version import program_version
-from .common import (EXIT_INPUT, EXIT_OK, EXIT_SOLVE, CommandError, audit, error,
+from .common import (EXIT_OK, EXIT_SOLVE, CommandError, audit, error,
                      refuse_overwrite, warning, write_json)
 
 NAME = "analyze"

@@ -56,6 +56,16 @@ def refuse_overwrite(out: str | None, option: str, **protected) -> None:
             raise CommandError(f"{option} {out}: refusing to overwrite the {what.replace('_', ' ')}")
 
 
+def checked_output_file(out: str, option: str, **protected) -> Path:
+    """The path of a file output: not one of the ``protected`` inputs, in a folder that
+    exists (said before any work is spent on it)."""
+    refuse_overwrite(out, option, **protected)
+    path = Path(out)
+    if not path.parent.is_dir():
+        raise CommandError(f"{option} {out}: the folder does not exist")
+    return path
+
+
 def write_json(data, out: str | None) -> None:
     """``data`` as JSON (finite numbers only) to the file ``out`` (atomically) or stdout."""
     text = dumps_finite(data)

@@ -9,7 +9,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from .common import EXIT_OK, CommandError, audit, refuse_overwrite, warning
+from .common import EXIT_OK, CommandError, audit, checked_output_file, warning
 
 NAME = "export"
 HELP = "export the solved scene (wrl, glb, gltf, obj, ply) or its tables (csv, json)"
@@ -43,10 +43,7 @@ def run(args: argparse.Namespace) -> int:
     from .solved import load_and_solve
     solved = load_and_solve(args.project, NAME, no_auto=args.no_auto)
     project = solved.loaded.project
-    refuse_overwrite(args.out, "OUT", project_file=solved.loaded.path, image=project.image.path)
-    out = Path(args.out)
-    if not out.parent.is_dir():
-        raise CommandError(f"OUT {args.out}: the folder does not exist")
+    out = checked_output_file(args.out, "OUT", project_file=solved.loaded.path, image=project.image.path)
     try:
         if fmt in ("csv", "json"):
             from ..io.export_tables import write_csv, write_json

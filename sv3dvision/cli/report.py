@@ -11,7 +11,7 @@ import os
 import sys
 from pathlib import Path
 
-from .common import EXIT_OK, CommandError, audit, refuse_overwrite
+from .common import EXIT_OK, CommandError, audit, checked_output_file
 
 NAME = "report"
 HELP = "write the measurement report of a project as PDF"
@@ -40,10 +40,7 @@ def run(args: argparse.Namespace) -> int:
     from .solved import load_and_solve
     solved = load_and_solve(args.project, NAME, no_auto=args.no_auto)
     project = solved.loaded.project
-    refuse_overwrite(args.out, "OUT.pdf", project_file=solved.loaded.path, image=project.image.path)
-    out = Path(args.out)
-    if not out.parent.is_dir():
-        raise CommandError(f"OUT.pdf {args.out}: the folder does not exist")
+    out = checked_output_file(args.out, "OUT.pdf", project_file=solved.loaded.path, image=project.image.path)
     _headless()
     from ..ui.report_pdf import printable_width_px, write_pdf
     img = solved.loaded.image

@@ -101,7 +101,7 @@ def vrml_text(scene: ExportScene, texture_urls: dict[str, str], title: str = "")
                 tex = f" texture ImageTexture {{ url {_string(url)} repeatS FALSE repeatT FALSE }}"
                 mat = "material Material { diffuseColor 1 1 1 }"
             idx = " ".join(f"{a} {b} {c} -1" for a, b, c in face.triangles)
-            geo = [f"      geometry IndexedFaceSet {{ solid FALSE ccw TRUE",
+            geo = ["      geometry IndexedFaceSet { solid FALSE ccw TRUE",
                    f"        coord Coordinate {{ point [ {_points(face.vertices)} ] }}",
                    f"        coordIndex [ {idx} ]"]
             if tex:

@@ -7,7 +7,6 @@ into a known one (``set_camera``), e.g. the focal length of a calibrated camera.
 """
 from __future__ import annotations
 
-import numpy as np
 from PySide6.QtCore import Qt, Signal
 from PySide6.QtGui import QColor
 from PySide6.QtWidgets import (QCheckBox, QComboBox, QDoubleSpinBox, QFormLayout, QGroupBox,

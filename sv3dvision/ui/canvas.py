@@ -12,7 +12,7 @@ In draw mode a left-drag draws a new line of the current direction.
 from __future__ import annotations
 
 import numpy as np
-from PySide6.QtCore import QPoint, QPointF, QRect, QRectF, Qt, Signal
+from PySide6.QtCore import QPoint, QPointF, QRectF, Qt, Signal
 from PySide6.QtGui import QColor, QImage, QPainter, QPen, QTransform
 from PySide6.QtWidgets import QFrame, QGraphicsLineItem, QGraphicsScene, QGraphicsView, QWidget
 
@@ -237,7 +237,6 @@ class ImageCanvas(QGraphicsView):
         self._fitted = False
         vp = self.viewport().rect()
         scale = min(vp.width() / rect.width(), vp.height() / rect.height()) * 0.95
-        r = self.image_rect
         # let the view scroll to the construction even when it reaches far off the photo
         self.scene().setSceneRect(self.scene().sceneRect().united(rect.adjusted(
             -0.1 * rect.width(), -0.1 * rect.height(), 0.1 * rect.width(), 0.1 * rect.height())))
