@@ -33,7 +33,7 @@ import numpy as np
 
 from . import AXES
 from .auto_uncertainty import N_INDEPENDENT, with_independence_cap
-from .calibration import Calibration, calibrate
+from .calibration import ASSUMED_PP_SIGMA_FRACTION, Calibration, calibrate
 from .clustering import ManhattanFrame, assign_segments, find_manhattan_frame
 from .distortion import DistortionEstimate, estimate_radial_distortion
 from .frames import conditioning_matrix, undistort_pixels, unit
@@ -75,7 +75,9 @@ class AutoParams:
     inlier_min_angle_deg : floor of the inlier angle threshold (default 0.5 deg).
     n_samples : random minimal samples added to the deterministic triplet search (default 0;
         each is tried over the 10 focal lengths of the grid).
-    pp_sigma_frac : σ of the principal-point prior, fraction of half the longer side (0.1).
+    pp_sigma_frac : σ of the principal-point prior, fraction of half the longer side (default
+        0.03, i.e. the 1.5 % of the longer side that the 2-VP calibration assumes, see
+        ``calibration.ASSUMED_PP_SIGMA_FRACTION``: one assumption about lenses, not two).
     support_length_px : a direction counts only with >= 2 segments at least this long
         (default 3 x min_length_px): short segments agree with any direction by chance.
     distortion : estimate k1 (default True); k2 : also k2 (default: when >= 40 lines).
@@ -164,7 +166,7 @@ def resolve_params(params: AutoParams | None, width: int, height: int) -> AutoPa
     p.inlier_sigma_px = p.inlier_sigma_px if p.inlier_sigma_px is not None else 0.5
     p.inlier_min_angle_deg = p.inlier_min_angle_deg if p.inlier_min_angle_deg is not None else 0.5
     p.n_samples = p.n_samples if p.n_samples is not None else 0
-    p.pp_sigma_frac = p.pp_sigma_frac if p.pp_sigma_frac is not None else 0.1
+    p.pp_sigma_frac = p.pp_sigma_frac if p.pp_sigma_frac is not None else 2.0 * ASSUMED_PP_SIGMA_FRACTION
     p.distortion = True if p.distortion is None else p.distortion
     p.support_length_px = p.support_length_px if p.support_length_px is not None else 3.0 * p.min_length_px
     p.vp_independent_segments = (p.vp_independent_segments if p.vp_independent_segments is not None
