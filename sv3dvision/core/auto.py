@@ -382,17 +382,23 @@ def _consistent_vp(vp: VanishingPoint, frame: ManhattanFrame, ax_i: int, segs, W
     while the joint frame, held by the two other directions, stayed within ~1 deg) the frame's
     direction is taken instead, with the covariance inflated so that its σ covers the
     disagreement (an honest σ, not the optimistic one of either fit).
+
+    Below that limit the own fit is kept, but its σ is widened in the same way to cover the
+    disagreement: two estimates of one direction that differ by more than their σ show an
+    error the segment fit cannot see (on YUD this moved the share of true directions inside
+    the 95 % region from 63 % to 66 %, on the synthetic scenes the median normalised error from
+    1.48 to 1.24; ``tests/benchmarks/bench_uncertainty.py``).
     """
     Ki = np.linalg.inv(np.array([[frame.f, 0, frame.cx], [0, frame.f, frame.cy], [0, 0, 1.0]]))
     a, b = unit(Ki @ vp.h), unit(Ki @ frame.vp_h(ax_i))
     dev = float(np.degrees(np.arccos(min(1.0, abs(a @ b)))))
-    if dev <= MAX_FRAME_DEVIATION_DEG:
-        return vp
     vj = unit(vp.T @ frame.vp_h(ax_i))
     vj = vj if vj @ vp.v >= 0 else -vj
     dev_c = float(np.arccos(min(1.0, abs(vj @ vp.v))))
     sig_c = float(np.sqrt(max(np.linalg.eigvalsh(vp.cov_tangent)[-1], 1e-300)))
     cov = vp.cov_tangent * max(1.0, (dev_c / sig_c) ** 2)
+    if dev <= MAX_FRAME_DEVIATION_DEG:
+        return replace(vp, cov_tangent=cov)
     res = geometric_residuals(vj, condition_segments(np.asarray(segs, float), vp.T), 1.0 / vp.T[0, 0])
     probs.warn("vp_from_frame", f"the lines of {ax} alone put its vanishing point {dev:.1f} deg away from "
                f"the direction orthogonal to the other two; the latter is used, with its σ widened", ax)

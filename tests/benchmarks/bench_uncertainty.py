@@ -49,7 +49,33 @@ def yud_items(root, limit):
     names = sorted(os.path.basename(d) for d in glob.glob(os.path.join(root, "P*")))
     for n in names[:limit or None]:
         im = cv2.imread(os.path.join(root, n, n + ".jpg"), cv2.IMREAD_GRAYSCALE)
-        yield n, im, K, load_gt(root, n)
+        yield n, im, K, load_gt(root, n), truth_covariances(root, n, K)
+
+
+def truth_covariances(root, name, K):
+    """(3, 3, 3): per ground-truth direction j, its own covariance (camera frame, rad^2).
+
+    YUD's directions are fits to hand-labelled segments, so they carry an error of their own
+    (our estimator and YUD's on the same segments differ by a median 0.35 deg, see
+    ``bench_yud.py --oracle``). An honest check compares an estimate with the truth through the
+    sum of both covariances. Here: the formal covariance of our estimator on the labelled
+    segments of each group (independent hand-drawn lines: no cap), lifted to 3-D as B C B^T.
+    """
+    import scipy.io as sio
+    from sv3dvision.core.vanishing import vanishing_point_from_segments
+    m = sio.loadmat(os.path.join(root, name, name + "LinesAndVP.mat"))
+    L = m["lines"] - 1.0
+    segs = np.column_stack([L[0::2], L[1::2]])
+    grp = m["vp_association"].ravel()
+    out = np.full((3, 3, 3), np.nan)
+    for j in range(3):
+        sel = grp == j + 1
+        if sel.sum() < 3:
+            continue
+        vp = vanishing_point_from_segments(segs[sel], 640, 480, weighting="length", robust=True, sigma_px=1.0)
+        _, B, C = direction_covariance(vp, K)
+        out[j] = B @ C @ B.T
+    return out
 
 
 def scene_items(root, limit):
@@ -59,13 +85,14 @@ def scene_items(root, limit):
         K = np.array(tr["camera"]["K"], float)
         D = np.array([tr["vanishing_points"][ax]["direction_cam"] for ax in "XYZ"], float).T
         im = cv2.imread(os.path.join(os.path.dirname(p), "image.jpg"), cv2.IMREAD_GRAYSCALE)
-        yield os.path.basename(os.path.dirname(p)), im, K, D / np.linalg.norm(D, axis=0)
+        yield os.path.basename(os.path.dirname(p)), im, K, D / np.linalg.norm(D, axis=0)  # exact truth
 
 
-def measure(im, K, D, params):
-    """Normalised errors of one image: dict of lists (f, cx, cy, vp_z, vp_m, vp_ang2, vp_trC)."""
+def measure(im, K, D, params, C_truth=None):
+    """Normalised errors of one image: dict of lists (f, cx, cy, vp_z, vp_m, vp_ang2, vp_trC;
+    vp_m_tc: the Mahalanobis distance with the truth's own covariance ``C_truth`` added)."""
     r = analyze_image(im, params=params)
-    out = {k: [] for k in ("f", "cx", "cy", "vp_z", "vp_m", "vp_ang2", "vp_trC", "vp_neff")}
+    out = {k: [] for k in ("f", "cx", "cy", "vp_z", "vp_m", "vp_ang2", "vp_trC", "vp_neff", "vp_m_tc")}
     cal = r.calibration
     if cal is not None:
         truth = (K[0, 0], K[0, 2], K[1, 2])
@@ -85,6 +112,13 @@ def measure(im, K, D, params):
             out["vp_ang2"].append(ang ** 2)
             out["vp_trC"].append(float(np.trace(Cd)))
             out["vp_neff"].append(effective_number(vps[i].weights))
+            if C_truth is not None and np.all(np.isfinite(C_truth[j])):
+                d, B, _ = direction_covariance(vps[i], K)
+                t = D[:, j] if D[:, j] @ d >= 0 else -D[:, j]
+                e = B.T @ (t - d)
+                e = e / max(np.linalg.norm(e), 1e-300) * ang
+                Ct = Cd + B.T @ C_truth[j] @ B
+                out["vp_m_tc"].append(float(np.sqrt(e @ np.linalg.solve(Ct, e))))
     return out, r
 
 
@@ -99,6 +133,10 @@ def summary(rows, title):
     m = np.concatenate([r["vp_m"] for r in rows])
     print(f"    {'vp_mahal':10s} {len(m):4d} {np.median(m):10.2f} {100 * np.mean(m ** 2 <= CHI2_2_95):11.1f}% "
           f"{m.max():9.1f}   (95 % region: m^2 <= 5.99)")
+    mt = np.concatenate([r["vp_m_tc"] for r in rows])
+    if len(mt):
+        print(f"    {'vp_mahal+':10s} {len(mt):4d} {np.median(mt):10.2f} {100 * np.mean(mt ** 2 <= CHI2_2_95):11.1f}% "
+              f"{mt.max():9.1f}   (with the truth's own σ added: hand-labelled YUD directions)")
 
 
 def main():
@@ -115,9 +153,9 @@ def main():
                          ("YUD development half (51) -- check only, not used for the constants",
                           yud_items(a.yud, a.limit))):
         res = {k: [] for k in runs}
-        for name, im, K, D in items:
+        for name, im, K, D, *rest in items:
             for k, p in runs.items():
-                o, r = measure(im, K, D, p)
+                o, r = measure(im, K, D, p, *rest)
                 res[k].append(o)
                 if a.verbose:
                     cal = r.calibration

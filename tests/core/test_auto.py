@@ -137,8 +137,19 @@ def test_stray_direction_falls_back_to_the_frame_with_a_widened_sigma():
     assert [p.code for p in probs.items] == ["vp_from_frame"]
     gap = np.arccos(abs(out.v @ vp.v))
     assert np.sqrt(np.linalg.eigvalsh(out.cov_tangent)[-1]) >= 0.999 * gap
-    # a consistent direction is left alone
+    # a consistent direction is left alone (same estimate, same σ, no warning)
     probs2 = Problems()
-    assert _consistent_vp(vp, ManhattanFrame(labels=np.zeros(0, int), dirs=np.column_stack(
-        [unit(tilt), R[:, 1], R[:, 2]]), f=500.0, cx=319.5, cy=239.5), 0, np.array(segs), 640, 480, probs2, "X") is vp
+    same = _consistent_vp(vp, ManhattanFrame(labels=np.zeros(0, int), dirs=np.column_stack(
+        [unit(tilt), R[:, 1], R[:, 2]]), f=500.0, cx=319.5, cy=239.5), 0, np.array(segs), 640, 480, probs2, "X")
+    assert np.allclose(same.v, vp.v, atol=1e-12) and np.allclose(same.cov_tangent, vp.cov_tangent, rtol=1e-6)
     assert not probs2.items
+    # a small disagreement (1 deg, below the fallback limit) keeps the own fit, without a
+    # warning, but its σ widens to cover the gap to the frame's direction
+    near = cv2.Rodrigues(np.radians(1.0) * R[:, 1])[0] @ unit(tilt)
+    probs3 = Problems()
+    kept = _consistent_vp(vp, ManhattanFrame(labels=np.zeros(0, int), dirs=np.column_stack(
+        [near, R[:, 1], R[:, 2]]), f=500.0, cx=319.5, cy=239.5), 0, np.array(segs), 640, 480, probs3, "X")
+    assert np.allclose(kept.v, vp.v, atol=1e-12) and not probs3.items
+    gap1 = np.arccos(abs(unit(vp.T @ K @ near) @ vp.v))
+    assert np.sqrt(np.linalg.eigvalsh(vp.cov_tangent)[-1]) < 0.5 * gap1  # the test needs a real gap
+    assert np.sqrt(np.linalg.eigvalsh(kept.cov_tangent)[-1]) >= 0.999 * gap1
