@@ -12,6 +12,7 @@ measurements' polygons).
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -129,10 +130,24 @@ def default_faces(project: Project, solution: Solution) -> list[Face]:
 def project_faces(project: Project, solution: Solution) -> list[Face]:
     """The project's recorded faces as core Faces (vertices: the solved points). ``kind``
     is read from the plane of the solved points when they are all solved, else "plane"
-    (the export then skips the face with a problem naming the missing point)."""
+    (the export then skips the face with a problem naming the missing point).
+
+    A recorded proposal (``proposal``: the floor, a wall) is today's proposal of that id,
+    see :func:`matching_proposal`; one with no counterpart any more is left out (its id is
+    None in :func:`recorded_proposals`)."""
     xyz = {k: p.xyz for k, p in solution.points.items() if p.xyz is not None}
     out = []
+    today = recorded_proposals(project, solution)
     for f in project.faces:
+        if f.proposal:
+            face = today.get(f.id)
+            if face is not None:
+                face = dataclasses.replace(face, texture=bool(f.texture),
+                                           transparency=0.0 if f.transparency is None else float(f.transparency))
+                if f.color is not None:
+                    face.color = tuple(float(c) for c in f.color)
+                out.append(face)
+            continue
         kind = "plane"
         if all(q in xyz for q in f.points):
             c, n, _ = fit_plane(np.array([xyz[q] for q in f.points], float))
@@ -142,6 +157,56 @@ def project_faces(project: Project, solution: Solution) -> list[Face]:
         if f.color is not None:
             face.color = tuple(float(c) for c in f.color)
         out.append(face)
+    return out
+
+
+def _safe_proposals(project: Project, solution: Solution) -> list[Face]:
+    try:
+        return default_faces(project, solution)
+    except (GeometryError, ValueError, np.linalg.LinAlgError):
+        return []
+
+
+def matching_proposal(fid: str, proposals: list[Face], taken: set[str] = frozenset()) -> Face | None:
+    """Today's proposal for a recorded proposal id.
+
+    The same id, else -- a wall's id carries its plane's offset ("wall_X=+3.000"), which
+    moves when its points are edited -- the proposal of the same kind whose offset is
+    nearest, among those not ``taken`` by another recorded face. None when there is none.
+    """
+    for p in proposals:
+        if p.id == fid:
+            return p
+    kind, sep, value = fid.partition("=")
+    if not sep:
+        return None
+    try:
+        want = float(value)
+    except ValueError:
+        return None
+    best, best_d = None, np.inf
+    for p in proposals:
+        k, s2, v = p.id.partition("=")
+        if not s2 or k != kind or p.id in taken:
+            continue
+        try:
+            d = abs(float(v) - want)
+        except ValueError:
+            continue
+        if d < best_d:
+            best, best_d = p, d
+    return best
+
+
+def recorded_proposals(project: Project, solution: Solution) -> dict[str, Face | None]:
+    """{recorded proposal id: today's proposal (:func:`matching_proposal`) or None}, in order."""
+    rec = [f.id for f in project.faces if f.proposal]
+    if not rec:
+        return {}
+    proposals = _safe_proposals(project, solution)
+    out: dict[str, Face | None] = {}
+    for fid in rec:
+        out[fid] = matching_proposal(fid, proposals, taken={f.id for f in out.values() if f is not None})
     return out
 
 
@@ -173,10 +238,15 @@ def build_export_scene(project: Project, solution: Solution, image_rgb: np.ndarr
     own_color = {f.id for f in project.faces if f.color is not None}
     if faces is None:
         faces = scene_faces(project, solution)
+        for fid, today in recorded_proposals(project, solution).items():
+            if today is None:
+                scene.problems.append(Problem("face_not_proposed", f'face skipped: the recorded face "{fid}" '
+                                              "is no longer proposed by the solution (its points moved or "
+                                              "were removed)", f"faces.{fid}", "warning"))
     for face in faces:
         try:
             out = _export_face(face, points, cam, image_rgb, level, px_per_m)
-            if face.id in own_color and face.points:
+            if face.id in own_color:
                 out.color = tuple(face.color)
             scene.faces.append(out)
         except GeometryError as err:

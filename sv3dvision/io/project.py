@@ -93,14 +93,16 @@ def _measurement(m: dict) -> Measurement:
 
 
 def _face(f: dict) -> FaceSpec:
-    return FaceSpec(id=f["id"], points=tuple(f["points"]), texture=bool(f.get("texture", True)),
+    return FaceSpec(id=f["id"], points=tuple(f.get("points", ())), texture=bool(f.get("texture", True)),
                     color=_tuple(f.get("color")),
-                    transparency=None if f.get("transparency") is None else float(f["transparency"]))
+                    transparency=None if f.get("transparency") is None else float(f["transparency"]),
+                    proposal=bool(f.get("proposal", False)))
 
 
 def _face_document(f: FaceSpec) -> dict:
-    """Optional keys only when set (texture only when false: true is the default)."""
-    out: dict = {"id": f.id, "points": list(f.points)}
+    """Optional keys only when set (texture only when false: true is the default); a
+    proposal is written as ``{"id": ..., "proposal": true}`` without points."""
+    out: dict = {"id": f.id, "proposal": True} if f.proposal else {"id": f.id, "points": list(f.points)}
     if not f.texture:
         out["texture"] = False
     if f.color is not None:

@@ -111,10 +111,14 @@ class Measurement:
 
 @dataclass
 class FaceSpec:
-    """A planar face of the scene the user confirmed: a polygon of named points, in order.
+    """A planar face of the scene the user confirmed: a polygon of named points, in order,
+    or one of the faces the program proposes (the floor, a wall), kept by its id.
 
     points : three or more point ids, all on one plane (the solved positions are the
-        vertices). texture : texture it from the photo by rectification; else it is drawn
+        vertices); empty for a proposal. proposal : the face is the proposal of this id
+        (``core.faces.propose_faces``: "floor", "wall_X=+3.000", ...), rebuilt from the
+        current solution at every export, since its extent follows the solved points.
+    texture : texture it from the photo by rectification; else it is drawn
         in ``color``. color : (r, g, b) in [0, 1], or None for the default (the photo's
         mean colour on the face). transparency : 0 (opaque) .. 1, or None for opaque.
     """
@@ -124,6 +128,7 @@ class FaceSpec:
     texture: bool = True
     color: tuple[float, float, float] | None = None
     transparency: float | None = None
+    proposal: bool = False
 
 
 @dataclass

@@ -291,7 +291,10 @@ def _check_faces(project: Project, out: list[Finding]) -> None:
         else:
             seen[f.id] = i
         points = tuple(f.points)
-        if len(points) < 3:
+        if getattr(f, "proposal", False):
+            if points:
+                out.append(Finding(f"{field}.points", "a proposed face is kept by its id and takes no points"))
+        elif len(points) < 3:
             out.append(Finding(f"{field}.points",
                                f"a face takes 3 or more points (a polygon in order), got {len(points)}"))
         elif len(set(points)) != len(points):

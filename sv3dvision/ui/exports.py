@@ -183,26 +183,24 @@ class FacesPanel(QWidget):
     the project) and the ones proposed from the solution (floor, main walls, area
     polygons), each with a tick box. Ticked faces are exported and drawn in 3-D.
 
-    While the project records no face, every proposal starts ticked (what the command line
-    exports) and an untick of the floor or a wall lasts for the session. Ticking or
-    unticking a face made of named points asks (:attr:`record`) to record the ticked faces
-    made of points in the project, an undoable edit saved with it. From then on the
-    exports write exactly the recorded faces; the floor and walls proposed from the photo's
-    extent are not polygons of points, so they cannot be recorded and are shown greyed.
+    While the project records no face, every proposal is ticked (what the command line
+    exports). Ticking or unticking any face records the ticked ones in the project, an
+    undoable edit saved with it: a polygon of points as its points, the floor or a wall
+    (bounded by the photo, not by points) as a proposal kept by its id and rebuilt from
+    the solution at each export. From then on the exports write exactly the recorded faces.
     """
 
     changed = Signal()
-    record = Signal(list)  # core.faces.Face of the faces to record (made of points)
+    record = Signal(list)  # core.faces.Face of the faces to record
 
     def __init__(self, parent=None):
         super().__init__(parent)
         self.faces: list = []
         self.recorded_ids: set[str] = set()
-        self.unticked: set[str] = set()
         self.list = QListWidget(self)
         self.list.setToolTip("Planar faces recorded in the project and proposed from the points "
                              "and the area measurements; tick or untick one to choose what is "
-                             "exported and shown in 3-D")
+                             "exported and shown in 3-D (recorded in the project, undoable)")
         self.caption = QLabel(self)
         self.caption.setWordWrap(True)
         self.caption.setStyleSheet("color: #aaa;")
@@ -229,12 +227,10 @@ class FacesPanel(QWidget):
             where = "recorded" if face.id in self.recorded_ids else "proposed"
             item = QListWidgetItem(f"{face.id}  ({face.kind}, {n} corners, {where})")
             item.setData(Qt.UserRole, face.id)
-            flags = Qt.ItemIsEnabled | Qt.ItemIsUserCheckable | Qt.ItemIsSelectable
-            if self.recorded_ids and not face.points:
-                flags = Qt.ItemIsSelectable  # bounded by the photo, not by points
-                item.setToolTip("bounded by the photo's extent, not by named points: it cannot "
-                                "be recorded in the project, which exports its recorded faces")
-            item.setFlags(flags)
+            item.setFlags(Qt.ItemIsEnabled | Qt.ItemIsUserCheckable | Qt.ItemIsSelectable)
+            if not face.points:
+                item.setToolTip("bounded by the photo's extent and the solved points; recorded "
+                                "by its id, its outline follows the solution")
             item.setCheckState(Qt.Checked if self._is_ticked(face) else Qt.Unchecked)
             self.list.addItem(item)
         self.list.blockSignals(False)
@@ -242,9 +238,7 @@ class FacesPanel(QWidget):
         self.changed.emit()
 
     def _is_ticked(self, face) -> bool:
-        if self.recorded_ids:
-            return face.id in self.recorded_ids
-        return face.id not in self.unticked
+        return face.id in self.recorded_ids if self.recorded_ids else True
 
     def confirmed(self) -> list:
         return [f for f in self.faces if self._is_ticked(f)]
@@ -256,19 +250,7 @@ class FacesPanel(QWidget):
                 item.setCheckState(Qt.Checked if on else Qt.Unchecked)
 
     def _ticked(self, item: QListWidgetItem) -> None:
-        fid = item.data(Qt.UserRole)
-        on = item.checkState() == Qt.Checked
-        face = next((f for f in self.faces if f.id == fid), None)
-        if face is not None and face.points:
-            # the choice of a face made of points is the project's: record it (undoable)
-            chosen = [f for f in self.faces if f.points
-                      and (f.id == fid and on or f.id != fid and self._is_ticked(f))]
-            self.record.emit(chosen)
-            return
-        if self.recorded_ids:
-            return  # not recordable (see the class doc); set_faces shows it greyed
-        if on:
-            self.unticked.discard(fid)
-        else:
-            self.unticked.add(fid)
-        self.changed.emit()
+        # the boxes as they are now (the project may not have caught up with earlier ticks)
+        on = {self.list.item(i).data(Qt.UserRole) for i in range(self.list.count())
+              if self.list.item(i).checkState() == Qt.Checked}
+        self.record.emit([f for f in self.faces if f.id in on])

@@ -230,7 +230,6 @@ class MainWindow(QMainWindow):
             self.table.set_controller(c)
             if self.view3d is not None:
                 self.view3d.set_controller(c, rgb)
-            self.faces_panel.unticked = set()
             self._schedule_scene()
             return
         self.measure_tools = tools = MeasureTools(c, self.canvas, self)
@@ -310,7 +309,8 @@ class MainWindow(QMainWindow):
         from ..model.project import FaceSpec
         c = self.controller
         old = {f.id: f for f in c.project.faces}
-        specs = [old.get(f.id) or FaceSpec(f.id, tuple(f.points)) for f in faces]
+        specs = [old.get(f.id) or (FaceSpec(f.id, tuple(f.points)) if f.points
+                                   else FaceSpec(f.id, (), proposal=True)) for f in faces]
         label = "Confirm faces" if specs else "Clear recorded faces"
         try:
             c.apply(confirm_faces(specs, label))
@@ -1017,8 +1017,6 @@ class MainWindow(QMainWindow):
         rgb = None
         if self.image_file is not None and fmt not in ("csv", "json") and level != "wireframe":
             rgb = np.ascontiguousarray(self.image_file.bgr()[..., ::-1])
-        unticked = set(self.faces_panel.unticked)
-        recorded = bool(project.faces)
         info = {"project": None if self.project_path is None else str(self.project_path),
                 "image": project.image.path, "image_sha256_recorded": project.image.sha256,
                 "image_sha256_found": None if self.image_file is None else self.image_file.sha256,
@@ -1026,13 +1024,9 @@ class MainWindow(QMainWindow):
                 "unsaved_changes": c.dirty}
 
         def work():
+            # faces None: the project's recorded faces, else the proposals -- exactly what the
+            # command line exports (the faces panel records every tick in the project)
             faces = None
-            if fmt not in ("csv", "json"):
-                from ..io.export_scene import default_faces, project_faces
-                if recorded:  # the project's faces, exactly as the command line exports them
-                    faces = project_faces(project, solution)
-                else:
-                    faces = [f for f in default_faces(project, solution) if f.id not in unticked]
             return exports.export_files(project, solution, rgb, fmt, level, out, faces, info,
                                         title=Path(project.image.path).name)
         self.settings.setValue("export_folder", str(out.parent))

@@ -13,6 +13,9 @@ Figures exactly as defined in the database's README (../shared/data/yud/README.m
 * time per image (median over runs of analyze_image, image already loaded), wall and CPU
   (process time: the machine is shared).
 
+``--given-camera`` gives the program the true f and principal point (the published real-time
+method the issue compares with was given them); the focal error is then 0 by construction.
+
 ``--oracle`` instead measures what is reachable: YUD's hand-labelled segments
 (``NAMELinesAndVP.mat``, 1-based -> 0-based) per ground-truth group through our estimator
 ``vanishing_point_from_segments``; the horizon from the estimated vertical VP with the TRUE K
@@ -37,6 +40,7 @@ from scipy.optimize import linear_sum_assignment
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", ".."))
 from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
+from sv3dvision.core.scene import CameraPrior  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "yud"))
@@ -150,6 +154,9 @@ def main():
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--limit", type=int, default=0)
     ap.add_argument("--oracle", action="store_true", help="what is reachable (see the docstring)")
+    ap.add_argument("--given-camera", action="store_true",
+                    help="give the program the TRUE focal length and principal point (as the "
+                         "published real-time method was given them): a like-for-like comparison")
     ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                     help="an AutoParams field (e.g. distortion=False, n_samples=400); repeatable")
     a = ap.parse_args()
@@ -157,6 +164,9 @@ def main():
     K = true_camera(a.root)
     f_true = K[0, 0]
     Kinv = np.linalg.inv(K)
+    prior = CameraPrior(focal_px=f_true, principal_point=(K[0, 2], K[1, 2])) if a.given_camera else CameraPrior()
+    if a.given_camera:
+        print("camera GIVEN: f and principal point of the database's calibration")
     names = sorted(os.path.basename(d) for d in glob.glob(os.path.join(a.root, "P*")))
     if a.limit:
         names = names[:a.limit]
@@ -171,7 +181,7 @@ def main():
         times, cpu = [], []
         for _ in range(a.runs):
             t, c = time.perf_counter(), time.process_time()
-            r = analyze_image(im, params=params)
+            r = analyze_image(im, prior, params=params)
             times.append(time.perf_counter() - t)
             cpu.append(time.process_time() - c)
         est = [Kinv @ vp.h for vp in r.vps.values()]

@@ -68,12 +68,30 @@ def test_faces_round_trip_with_defaults_and_options(workdir: Path):
     ({"id": "f", "points": ["A", "B", "C"], "color": [0, 2, 0]}, "faces[0].color[1]"),
     ({"id": "f", "points": ["A", "B", "C"], "transparency": -1}, "faces[0].transparency"),
     ({"points": ["A", "B", "C"]}, "faces[0]"),
+    ({"id": "floor"}, "faces[0]: a face takes either 3 or more point names, or"),
+    ({"id": "floor", "proposal": True, "points": ["A", "B", "C"]}, "faces[0]: a face takes either"),
+    ({"id": "floor", "proposal": False}, "faces[0]"),
 ])
 def test_bad_faces_are_refused_naming_the_field(workdir: Path, face, message):
     with pytest.raises(ProjectError) as err:
         load_project(_with_faces(workdir, [face]))
     assert message in str(err.value)
     assert "\n" not in str(err.value)
+
+
+def test_a_recorded_proposal_round_trips_without_points(workdir: Path):
+    faces = [{"id": "floor", "proposal": True}, {"id": "wall_X=+3.000", "proposal": True, "texture": False},
+             {"id": "panel", "points": ["A", "B", "W"]}]
+    p = load_project(_with_faces(workdir, faces)).project
+    assert p.faces[0] == FaceSpec("floor", (), proposal=True)
+    assert p.faces[1] == FaceSpec("wall_X=+3.000", (), texture=False, proposal=True)
+    assert check_project(p) == []
+    save_project(p, workdir / "again.json")
+    doc = json.loads((workdir / "again.json").read_text(encoding="utf-8"))
+    assert doc["faces"] == faces and schema_errors(doc, 1) == []
+    # the model refuses a proposal that also lists points (the file cannot say it)
+    p.faces[0] = FaceSpec("floor", ("A", "B", "C"), proposal=True)
+    assert [f.field for f in check_project(p)] == ["faces[0].points"]
 
 
 def test_duplicate_face_ids_are_refused(workdir: Path):

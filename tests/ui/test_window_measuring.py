@@ -160,22 +160,40 @@ def test_export_from_the_file_menu_writes_the_files(make_window, sample, tmp_pat
 
 def test_unticked_faces_are_left_out_of_the_export(make_window, sample, tmp_path):
     import trimesh
+    from sv3dvision.io.project import load_project
     w = open_window(make_window, sample)
     qtbot_wait(300)
     ids = [f.id for f in w.faces_panel.faces]
-    assert "floor" in ids
+    assert "floor" in ids and any(f.points for f in w.faces_panel.faces)  # a polygon of points too
+    poly = next(f.id for f in w.faces_panel.faces if f.points)
     counts = {}
-    for name, untick in (("all", []), ("no_floor", ["floor"])):
+    for name, untick in (("all", []), ("no_floor", ["floor"]), ("no_polygon", [poly])):
         for fid in ids:
             w.faces_panel.set_ticked(fid, fid not in untick)
-        assert [f.id for f in w.faces_panel.confirmed()] == [i for i in ids if i not in untick]
+        settle(w)  # the project records the ticks, solves again; the panel follows it
+        qtbot_wait(300)
+        assert sorted(f.id for f in w.faces_panel.confirmed()) == sorted(i for i in ids if i not in untick)
         out = tmp_path / f"{name}.glb"
         assert w.export_to(out, "glb", "textured")
         wait_job(w)
-        names = list(trimesh.load(out).geometry)
-        counts[name] = names
+        counts[name] = list(trimesh.load(out).geometry)
     assert any("floor" in n for n in counts["all"])
     assert not any("floor" in n for n in counts["no_floor"])
+    # unticking a polygon of points keeps the floor and the walls (they are recorded too)
+    assert any("floor" in n for n in counts["no_polygon"]) and not any(poly in n for n in counts["no_polygon"])
+    assert sum("wall" in n for n in counts["no_polygon"]) == sum("wall" in n for n in counts["all"])
+    # the choice is the project's: saved with it, and undoable
+    saved = tmp_path / "faces.project.json"
+    assert w.save_to(saved)
+    rec = load_project(saved).project.faces
+    assert {f.id for f in rec} == {i for i in ids if i != poly} and any(f.proposal for f in rec)
+    # undo reverts the loop's last tick: it re-ticks the polygon or unticks the floor,
+    # whichever of the two comes last in the panel
+    w.controller.undo()
+    settle(w)
+    qtbot_wait(300)
+    last = [i for i in ids if i in ("floor", poly)][-1]
+    assert (last in {f.id for f in w.faces_panel.confirmed()}) == (last == poly)
 
 
 def qtbot_wait(ms: int) -> None:
@@ -259,15 +277,18 @@ def test_a_ticked_face_is_recorded_in_the_project_and_survives_save_and_reload(m
     assert w.controller.project.faces == []
     polygons = [f.id for f in w.faces_panel.faces if f.points]
     assert len(polygons) >= 2, polygons  # the sample's area measurements are proposed
-    dropped, kept = polygons[0], polygons[1:]
+    everything = [f.id for f in w.faces_panel.faces]
+    assert "floor" in everything
+    dropped = polygons[0]
+    kept = [i for i in everything if i != dropped]
     w.faces_panel.set_ticked(dropped, False)  # the user's choice: recorded, undoable
     _faces_settled(w)
-    assert [f.id for f in w.controller.project.faces] == kept
-    assert [f.id for f in w.faces_panel.confirmed()] == kept
+    assert [f.id for f in w.controller.project.faces] == kept  # the floor and walls too
+    assert sorted(f.id for f in w.faces_panel.confirmed()) == sorted(kept)
     assert w.isWindowModified()
     w.faces_panel.set_ticked(dropped, True)
     _faces_settled(w)
-    assert sorted(f.id for f in w.controller.project.faces) == sorted(polygons)
+    assert sorted(f.id for f in w.controller.project.faces) == sorted(everything)
     w.act_undo.trigger()
     _faces_settled(w)
     assert [f.id for f in w.controller.project.faces] == kept
@@ -276,18 +297,19 @@ def test_a_ticked_face_is_recorded_in_the_project_and_survives_save_and_reload(m
     assert w.save_to(out)
     doc = json.loads(out.read_text(encoding="utf-8"))
     assert [f["id"] for f in doc["faces"]] == kept
+    assert {"id": "floor", "proposal": True} in doc["faces"]  # an outline kept by its id
     w2 = open_window(make_window, out)
     _faces_settled(w2)
     assert [f.id for f in w2.controller.project.faces] == kept
-    assert [f.id for f in w2.faces_panel.confirmed()] == kept  # ticked as saved
+    assert sorted(f.id for f in w2.faces_panel.confirmed()) == sorted(kept)  # ticked as saved
     floor = next(w2.faces_panel.list.item(i) for i in range(w2.faces_panel.list.count())
                  if w2.faces_panel.list.item(i).data(Qt.UserRole) == "floor")
-    assert floor.checkState() == Qt.Unchecked and not floor.flags() & Qt.ItemIsUserCheckable
+    assert floor.checkState() == Qt.Checked and floor.flags() & Qt.ItemIsUserCheckable
     # the window's export writes exactly the recorded faces, as the command line does
     import trimesh
     glb = tmp_path / "recorded.glb"
     assert w2.export_to(glb, "glb", "textured")
     wait_job(w2)
     names = [n for n, g in trimesh.load(glb).geometry.items() if isinstance(g, trimesh.Trimesh)]
-    assert sorted(names) == sorted(kept) or all(any(k in n for n in names) for k in kept), names
-    assert len(names) == len(kept)
+    assert all(any(k in n for n in names) for k in kept), names
+    assert len(names) == len(kept) and not any(dropped in n for n in names)
