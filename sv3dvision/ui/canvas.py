@@ -3,7 +3,9 @@
 Scene units are image pixels (centre of the top-left pixel at (0, 0), y down). The photo
 is painted in ``drawBackground`` with the view's background cache, so while a line is
 dragged only the overlays are redrawn over a cached bitmap of the photo. Segments are drawn
-per direction as one cached path each (:class:`~.overlays.SegmentLayer`).
+per direction as one cached path each (:class:`~.overlays.SegmentLayer`). The labels of
+points, measurements, VPs and the horizon are drawn last, in viewport pixels, placed so
+they do not overlap (:class:`~.overlays.LabelLayer`).
 
 Mouse: wheel zooms about the cursor; left-drag on an endpoint handle of the selected line
 moves it; left-click selects the nearest line; left-drag elsewhere (or middle-drag) pans.
@@ -17,8 +19,8 @@ from PySide6.QtGui import QColor, QImage, QPainter, QPen, QTransform
 from PySide6.QtWidgets import QFrame, QGraphicsLineItem, QGraphicsScene, QGraphicsView, QWidget
 
 from ..core import AXES
-from .overlays import (AXIS_COLORS, OUTLIER_COLOR, AnnotationItem, SegmentLayer, SelectionItem,
-                       cosmetic_pen)
+from .overlays import (AXIS_COLORS, OUTLIER_COLOR, AnnotationItem, LabelLayer, SegmentLayer,
+                       SelectionItem, cosmetic_pen)
 
 OUTLIER = "outlier"      # the group of lines left out of the solve
 HIT_TOLERANCE_PX = 6.0   # how near (screen px) a click must be to pick a line or a handle
@@ -130,6 +132,8 @@ class ImageCanvas(QGraphicsView):
             self.scene().addItem(item)
         self.annotations = AnnotationItem()
         self.scene().addItem(self.annotations)
+        self.labels = LabelLayer(self.annotations)
+        self.labels.set_font(self.font())
         self.selection_item = SelectionItem()
         self.scene().addItem(self.selection_item)
         self.rubber = QGraphicsLineItem()
@@ -284,6 +288,25 @@ class ImageCanvas(QGraphicsView):
         if self.image is not None:
             painter.setRenderHint(QPainter.SmoothPixmapTransform, self.current_scale() < 1.0)
             painter.drawImage(self.image_rect, self.image)
+
+    def drawForeground(self, painter: QPainter, rect: QRectF) -> None:
+        super().drawForeground(painter, rect)
+        vt = self.viewportTransform()
+        vp = self.viewport().rect()
+        exposed = vt.mapRect(rect)
+        if self.labels.layout(vt, vp.width(), vp.height()) and not exposed.contains(QRectF(vp)):
+            # labels moved: those outside this partial repaint must move too
+            self.viewport().update()
+        painter.save()
+        painter.resetTransform()
+        self.labels.paint(painter, exposed)
+        painter.restore()
+
+    def scrollContentsBy(self, dx: int, dy: int) -> None:
+        # the labels stay inside the viewport: a scroll moves them differently from the photo,
+        # so the scrolled pixels cannot be reused
+        super().scrollContentsBy(dx, dy)
+        self.viewport().update()
 
     # --- mouse ---------------------------------------------------------------------------
     def scene_point(self, view_pos: QPointF) -> QPointF:

@@ -4,6 +4,12 @@ Pixel convention (sv3dvision.core): pixel (i, j) has its centre at (i, j), so th
 covers ``[-0.5, W-0.5] x [-0.5, H-0.5]`` in the scene. Lines use cosmetic pens (a width in
 screen pixels whatever the zoom); markers and labels are drawn in device pixels by mapping
 their anchor through the painter's transform, so they keep their size when zooming.
+
+The labels of the points, measurements, VPs and horizon are not painted by
+:class:`AnnotationItem` itself: it lists them (:meth:`AnnotationItem.label_requests`) and
+:class:`LabelLayer` draws them over the view in device pixels, placed by
+:func:`sv3dvision.ui.label_layout.place_labels` so that they do not cover one another, the
+point markers or the viewport's edge.
 """
 from __future__ import annotations
 
@@ -11,16 +17,24 @@ import math
 
 import numpy as np
 from PySide6.QtCore import QPointF, QRectF, Qt
-from PySide6.QtGui import QColor, QFont, QPainter, QPainterPath, QPen, QPolygonF
+from PySide6.QtGui import QColor, QFont, QFontMetrics, QPainter, QPainterPath, QPen, QPolygonF
 from PySide6.QtWidgets import QGraphicsItem
 
 from ..core.frames import distort_pixels
 from .formatting import is_number, with_sigma
+from .label_layout import leader_end, place_labels
 
 AXIS_COLORS = {"X": QColor(235, 50, 45), "Y": QColor(40, 200, 70), "Z": QColor(60, 120, 255)}
 OUTLIER_COLOR = QColor(160, 160, 160)
 SELECTION_COLOR = QColor(255, 230, 0)
 POINT_COLOR = QColor(255, 255, 255)
+LABEL_BACKGROUND = QColor(0, 0, 0, 170)
+POINT_LABEL_COLOR = QColor(230, 230, 230)
+POINT_LABEL_BACKGROUND = QColor(0, 0, 0, 110)
+HORIZON_COLOR = QColor(255, 170, 0)
+LABEL_POINT_SIZE = 9.0
+POINT_MARKER_PX = 5.0  # half-size of the box labels keep off round a point marker (r 4 + pen)
+VP_MARKER_PX = 5.0  # the centre of a VP cross (its arms may be crossed)
 CHI2_2DOF_95 = 5.991464547107979  # 95 % quantile of chi-square with 2 dof: the VP ellipse
 
 
@@ -246,10 +260,8 @@ class AnnotationItem(QGraphicsItem):
         font.setPointSizeF(9)
         painter.setFont(font)
         if self.show_horizon and self.horizon_px is not None:
-            painter.setPen(cosmetic_pen(QColor(255, 170, 0), 2.0, Qt.DashLine))
+            painter.setPen(cosmetic_pen(HORIZON_COLOR, 2.0, Qt.DashLine))
             painter.drawPolyline(QPolygonF([QPointF(u, v) for u, v in self.horizon_px]))
-            u, v = self.horizon_px[len(self.horizon_px) // 8]
-            draw_label(painter, QPointF(u, v), "horizon", QColor(255, 170, 0))
         if self.show_points:
             self._paint_measurements(painter)
         if self.show_vps:
@@ -268,23 +280,37 @@ class AnnotationItem(QGraphicsItem):
                 painter.drawPolygon(poly)
             else:
                 painter.drawPolyline(poly)
-            c = np.mean(np.asarray(xy, float), axis=0)
-            draw_label(painter, QPointF(*c), label, QColor(255, 255, 255), offset=(6, 6))
         painter.setBrush(QColor(255, 255, 255, 60))
         for name, (u, v) in self.points.items():
             painter.setPen(cosmetic_pen(QColor(0, 0, 0), 3.0))
             painter.drawEllipse(QPointF(u, v), 4 * s, 4 * s)
             painter.setPen(cosmetic_pen(POINT_COLOR, 1.5))
             painter.drawEllipse(QPointF(u, v), 4 * s, 4 * s)
-        for name, (u, v) in self.points.items():
-            draw_label(painter, QPointF(u, v), name, QColor(230, 230, 230),
-                       offset=(6, -4), background=QColor(0, 0, 0, 110))
+
+    def _vp_arrow(self, axis: str, xy, h, s: float):
+        """The arrow at the photo's border towards a VP off the photo or at infinity:
+        (tip, unit direction, label) in scene px, or None (the VP is on the photo)."""
+        rect = self.image_rect
+        centre = np.array([rect.center().x(), rect.center().y()])
+        if xy is not None:
+            if rect.contains(QPointF(*xy)):
+                return None
+            direction = np.asarray(xy) - centre
+            text = f"VP {axis} off image ({xy[0]:.0f}, {xy[1]:.0f})"
+        else:
+            # at infinity the VP is a direction; point the arrow the way the lines converge
+            direction = np.asarray(h[:2], float)
+            text = f"VP {axis} at infinity"
+        inner = rect.adjusted(12 * s, 12 * s, -12 * s, -12 * s)
+        tip = border_point(inner, centre, direction)
+        if tip is None:
+            return None
+        return tip, direction / np.hypot(*direction), text
 
     def _paint_vp(self, painter: QPainter, axis: str, xy, ell, h) -> None:
         color = AXIS_COLORS.get(axis, OUTLIER_COLOR)
         s = 1.0 / view_scale(painter)
         rect = self.image_rect
-        centre = np.array([rect.center().x(), rect.center().y()])
         if xy is not None:
             # an ellipse far larger than the photo says "unknown direction", not a place
             if ell is not None and max(ell[0], ell[1]) < 20 * (rect.width() + rect.height()):
@@ -301,20 +327,10 @@ class AnnotationItem(QGraphicsItem):
             r = 7 * s
             painter.drawLine(p - QPointF(r, 0), p + QPointF(r, 0))
             painter.drawLine(p - QPointF(0, r), p + QPointF(0, r))
-            draw_label(painter, p, f"VP {axis}", color)
-            if rect.contains(p):
-                return
-            direction = np.asarray(xy) - centre
-            text = f"VP {axis} off image ({xy[0]:.0f}, {xy[1]:.0f})"
-        else:
-            direction = np.asarray(h[:2], float)
-            # at infinity the VP is a direction; point the arrow the way the lines converge
-            text = f"VP {axis} at infinity"
-        inner = rect.adjusted(12 * s, 12 * s, -12 * s, -12 * s)
-        tip = border_point(inner, centre, direction)
-        if tip is None:
+        arrow = self._vp_arrow(axis, xy, h, s)
+        if arrow is None:
             return
-        d = direction / np.hypot(*direction)
+        tip, d, _ = arrow
         n = np.array([-d[1], d[0]])
         L, W = 26 * s, 9 * s
         base = tip - L * d
@@ -325,8 +341,146 @@ class AnnotationItem(QGraphicsItem):
         painter.drawPolygon(head)
         painter.setPen(cosmetic_pen(color, 3.0))
         painter.drawLine(QPointF(*base), QPointF(*(base + 0.5 * L * d)))
-        draw_label(painter, QPointF(*base), text, color,
-                   offset=(-150 if d[0] > 0.3 else 8, 18 if d[1] < -0.3 else -8))
+
+    # --- labels (drawn by LabelLayer over the view) ------------------------------------------
+    def label_requests(self, scale: float) -> list[tuple]:
+        """The labels to show at view scale ``scale`` (device px per scene px), most
+        important first: ``(u, v, dx, dy, text, color, background)`` -- the anchor in scene
+        px, moved by ``(dx, dy)`` device px (the base of a VP's border arrow)."""
+        if not self.isVisible():
+            return []
+        out = []
+        s = 1.0 / max(scale, 1e-12)
+        if self.show_vps:
+            for axis, (xy, _, h) in self.vps.items():
+                color = AXIS_COLORS.get(axis, OUTLIER_COLOR)
+                if xy is not None:
+                    out.append((float(xy[0]), float(xy[1]), 0.0, 0.0, f"VP {axis}", color,
+                                LABEL_BACKGROUND))
+                arrow = self._vp_arrow(axis, xy, h, s)
+                if arrow is not None:
+                    tip, d, text = arrow
+                    out.append((float(tip[0]), float(tip[1]), -26.0 * d[0], -26.0 * d[1],
+                                text, color, LABEL_BACKGROUND))
+        if self.show_horizon and self.horizon_px is not None:
+            u, v = self.horizon_px[len(self.horizon_px) // 8]
+            out.append((float(u), float(v), 0.0, 0.0, "horizon", HORIZON_COLOR, LABEL_BACKGROUND))
+        if self.show_points:
+            white = QColor(255, 255, 255)
+            for label, xy, _ in self.measurements:
+                if len(xy) >= 2:
+                    c = np.mean(np.asarray(xy, float), axis=0)
+                    out.append((float(c[0]), float(c[1]), 0.0, 0.0, label, white, LABEL_BACKGROUND))
+            for name, (u, v) in self.points.items():
+                out.append((float(u), float(v), 0.0, 0.0, name, POINT_LABEL_COLOR,
+                            POINT_LABEL_BACKGROUND))
+        return out
+
+    def markers(self) -> list[tuple[float, float, float]]:
+        """``(u, v, half-size px)`` of the markers drawn (points, VP crosses): labels keep
+        off them."""
+        if not self.isVisible():
+            return []
+        out = []
+        if self.show_points:
+            out += [(float(u), float(v), POINT_MARKER_PX) for u, v in self.points.values()]
+        if self.show_vps:
+            out += [(float(xy[0]), float(xy[1]), VP_MARKER_PX)
+                    for xy, _, _ in self.vps.values() if xy is not None]
+        return out
+
+
+class LabelLayer:
+    """Draws :meth:`AnnotationItem.label_requests` over an ImageCanvas in device pixels
+    (``ImageCanvas.drawForeground``), without overlaps where there is room.
+
+    The placement depends on the view (zoom, scroll, size), so the canvas repaints its whole
+    viewport when it scrolls; it is recomputed only when a label, its anchor on screen or
+    the viewport changed (a line drag repaints the view without moving any label). Labels
+    whose anchor is off the viewport are not drawn.
+    """
+
+    def __init__(self, annotations: AnnotationItem):
+        self.annotations = annotations
+        self.font = QFont()
+        self.font.setPointSizeF(LABEL_POINT_SIZE)
+        self._metrics = QFontMetrics(self.font)
+        self._sizes: dict[str, tuple[float, float]] = {}
+        self._key = None
+        self.placed: list[tuple] = []  # (box (4,), leader, anchor (2,), text, color, background)
+
+    def set_font(self, font: QFont) -> None:
+        self.font = QFont(font)
+        self.font.setPointSizeF(LABEL_POINT_SIZE)
+        self._metrics = QFontMetrics(self.font)
+        self._sizes = {}
+        self._key = None
+
+    def _size(self, text: str) -> tuple[float, float]:
+        size = self._sizes.get(text)
+        if size is None:
+            r = self._metrics.boundingRect(text).adjusted(-3, -1, 3, 1)
+            size = self._sizes[text] = (float(r.width()), float(r.height()))
+        return size
+
+    def layout(self, transform, width: int, height: int) -> bool:
+        """Place the labels for the view transform (scene -> viewport px) and viewport size;
+        True when the placement changed."""
+        scale = math.hypot(transform.m11(), transform.m12()) or 1.0
+        requests = self.annotations.label_requests(scale)
+        markers = self.annotations.markers()
+        m11, m12, m21, m22, dx, dy = (transform.m11(), transform.m12(), transform.m21(),
+                                      transform.m22(), transform.dx(), transform.dy())
+        kept, anchors = [], []
+        for u, v, ox, oy, text, color, background in requests:
+            x = m11 * u + m21 * v + dx + ox
+            y = m12 * u + m22 * v + dy + oy
+            if -2.0 <= x <= width + 2.0 and -2.0 <= y <= height + 2.0:
+                kept.append((text, color, background))
+                anchors.append((x, y))
+        obstacles = []
+        for u, v, r in markers:
+            x, y = m11 * u + m21 * v + dx, m12 * u + m22 * v + dy
+            if -r <= x <= width + r and -r <= y <= height + r:
+                obstacles.append((x - r, y - r, x + r, y + r))
+        key = (width, height, tuple(np.round(np.asarray(anchors).ravel(), 1).tolist()),
+               tuple(k[0] for k in kept), tuple(np.round(np.asarray(obstacles).ravel(), 1).tolist()))
+        if key == self._key:
+            return False
+        self._key = key
+        self.placed = []
+        if kept:
+            sizes = [self._size(text) for text, _, _ in kept]
+            boxes, leader = place_labels(anchors, sizes, (1.0, 1.0, width - 1.0, height - 1.0),
+                                         obstacles)
+            self.placed = [(boxes[i], bool(leader[i]), anchors[i], *kept[i])
+                           for i in range(len(kept))]
+        return True
+
+    def paint(self, painter: QPainter, exposed: QRectF) -> None:
+        """Draw the placed labels that meet ``exposed`` (device px) on a painter in device
+        coordinates."""
+        painter.setFont(self.font)
+        painter.setRenderHint(QPainter.Antialiasing, True)
+        x0, y0, x1, y1 = exposed.left(), exposed.top(), exposed.right(), exposed.bottom()
+        for box, leader, anchor, text, color, background in self.placed:
+            bx0, by0, bx1, by1 = box
+            if leader:
+                ex, ey = leader_end(anchor, box)
+                bx0, by0 = min(bx0, anchor[0]), min(by0, anchor[1])
+                bx1, by1 = max(bx1, anchor[0]), max(by1, anchor[1])
+            if bx1 < x0 or bx0 > x1 or by1 < y0 or by0 > y1:
+                continue
+            if leader:
+                pen = QPen(QColor(color.red(), color.green(), color.blue(), 200), 1.0)
+                painter.setPen(pen)
+                painter.drawLine(QPointF(*anchor), QPointF(ex, ey))
+            rect = QRectF(box[0], box[1], box[2] - box[0], box[3] - box[1])
+            painter.setPen(Qt.NoPen)
+            painter.setBrush(background)
+            painter.drawRoundedRect(rect, 3, 3)
+            painter.setPen(color)
+            painter.drawText(rect, Qt.AlignCenter, text)
 
 
 def horizon_polyline(solution, rect: QRectF, samples: int = 65) -> np.ndarray | None:

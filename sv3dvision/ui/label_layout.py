@@ -1,0 +1,107 @@
+"""Where to put text labels so they do not cover one another (pure numpy, no Qt).
+
+Everything is in device pixels of the view (x right, y down), so labels keep their screen
+size at any zoom: an anchor is the device position of what a label names (a point, the
+middle of a measurement, a vanishing point), a size is the label's box ``(w, h)``, and a
+rectangle is ``(x0, y0, x1, y1)`` with ``x0 <= x1``, ``y0 <= y1``.
+
+:func:`place_labels` is a greedy placement: labels are placed one after the other (so
+earlier ones get the better places); each tries candidate boxes round its anchor -- beside
+it to the upper right (the usual place), lower right, upper left, lower left, above,
+below, right, left -- first touching the anchor, then further out on rings (those are drawn
+with a thin leader line back to the anchor). Each candidate is shifted inside the viewport.
+The first candidate that meets no box already placed, no obstacle (the point markers,
+so a label never hides a point it could avoid) and not its own anchor is taken; when every candidate collides,
+the one that covers the least area is. Cost: one vectorised overlap test of the candidates
+against the boxes placed so far per label, ~20 µs each for 100 labels.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+# (dx, dy) of the candidate directions, in order of preference: +1 right / below the
+# anchor, -1 left / above, 0 centred on it
+DIRECTIONS = ((1, -1), (1, 1), (-1, -1), (-1, 1), (0, -1), (0, 1), (1, 0), (-1, 0))
+RINGS_PX = (0.0, 16.0, 36.0, 64.0)  # extra distance of each ring of candidates
+
+
+def candidate_boxes(anchors, sizes, viewport, gap: float = 6.0,
+                    rings=RINGS_PX) -> tuple[np.ndarray, np.ndarray]:
+    """Candidate rectangles ``(N, K, 4)`` for labels of ``sizes`` (N, 2) at ``anchors``
+    (N, 2), in order of preference, shifted inside ``viewport`` ``(x0, y0, x1, y1)``, and
+    the ring index ``(K,)`` of each candidate (0: touching the anchor)."""
+    anchors = np.asarray(anchors, float).reshape(-1, 2)
+    sizes = np.asarray(sizes, float).reshape(-1, 2)
+    ax, ay = anchors[:, :1], anchors[:, 1:]
+    w, h = sizes[:, :1], sizes[:, 1:]
+    d = np.array(DIRECTIONS, float)
+    r = np.repeat(np.asarray(rings, float), len(d))[None, :]
+    dx, dy = np.tile(d[:, 0], len(rings))[None, :], np.tile(d[:, 1], len(rings))[None, :]
+    off = gap + r
+    x0 = np.where(dx > 0, ax + off, np.where(dx < 0, ax - off - w, ax - 0.5 * w))
+    y0 = np.where(dy > 0, ay + off, np.where(dy < 0, ay - off - h, ay - 0.5 * h))
+    vx0, vy0, vx1, vy1 = (float(v) for v in viewport)
+    # inside the viewport (a label wider than it starts at its left edge)
+    x0 = np.maximum(np.minimum(x0, vx1 - w), vx0)
+    y0 = np.maximum(np.minimum(y0, vy1 - h), vy0)
+    boxes = np.stack([x0, y0, x0 + w, y0 + h], axis=-1)
+    return boxes, np.repeat(np.arange(len(rings)), len(d))
+
+
+def overlap_area(boxes: np.ndarray, others: np.ndarray) -> np.ndarray:
+    """Total area ``(K,)`` of each of ``boxes`` (K, 4) covered by ``others`` (M, 4)."""
+    if not len(others):
+        return np.zeros(len(boxes))
+    w = np.minimum(boxes[:, None, 2], others[None, :, 2]) - np.maximum(boxes[:, None, 0], others[None, :, 0])
+    h = np.minimum(boxes[:, None, 3], others[None, :, 3]) - np.maximum(boxes[:, None, 1], others[None, :, 1])
+    return (np.clip(w, 0.0, None) * np.clip(h, 0.0, None)).sum(axis=1)
+
+
+def place_labels(anchors, sizes, viewport, obstacles=None, gap: float = 6.0,
+                 rings=RINGS_PX, pad: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+    """Boxes for labels ``sizes`` (N, 2) at ``anchors`` (N, 2) inside ``viewport``.
+
+    obstacles : (M, 4) rectangles no label should cover (point markers), or None.
+    gap : distance between an anchor and a label beside it. pad : space kept between labels.
+    Returns ``(boxes (N, 4), leader (N,) bool)``; ``leader`` marks the labels put away from
+    their anchor (draw a line back to it). Labels are placed in the order given.
+    """
+    anchors = np.asarray(anchors, float).reshape(-1, 2)
+    sizes = np.asarray(sizes, float).reshape(-1, 2)
+    obstacles = np.zeros((0, 4)) if obstacles is None else np.asarray(obstacles, float).reshape(-1, 4)
+    n = len(anchors)
+    cands, ring = candidate_boxes(anchors, sizes, viewport, gap, rings)
+    grown = cands + np.array([-pad, -pad, pad, pad])
+    # a candidate the viewport's edge pushed over its own anchor would hide what it names
+    r = max(gap - pad - 1.0, 0.5)
+    own = np.hstack([anchors - r, anchors + r])[:, None, :]
+    ow = np.minimum(grown[..., 2], own[..., 2]) - np.maximum(grown[..., 0], own[..., 0])
+    oh = np.minimum(grown[..., 3], own[..., 3]) - np.maximum(grown[..., 1], own[..., 1])
+    own_cost = np.clip(ow, 0.0, None) * np.clip(oh, 0.0, None)  # (N, K)
+    boxes = np.zeros((n, 4))
+    leader = np.zeros(n, bool)
+    taken = np.zeros((len(obstacles) + n, 4))
+    taken[:len(obstacles)] = obstacles
+    m = len(obstacles)
+    for i in range(n):
+        cost = overlap_area(grown[i], taken[:m]) + own_cost[i]
+        free = np.flatnonzero(cost <= 0.0)
+        k = int(free[0]) if len(free) else int(np.argmin(cost))
+        boxes[i] = cands[i, k]
+        # far from the anchor (an outer ring, or pushed there by the viewport's edge)
+        leader[i] = ring[k] > 0 or _distance(anchors[i], boxes[i]) > 2.0 * gap
+        taken[m] = boxes[i]
+        m += 1
+    return boxes, leader
+
+
+def _distance(p, box) -> float:
+    """Distance from point ``p`` to rectangle ``box`` (0 inside)."""
+    dx = max(box[0] - p[0], 0.0, p[0] - box[2])
+    dy = max(box[1] - p[1], 0.0, p[1] - box[3])
+    return float(np.hypot(dx, dy))
+
+
+def leader_end(p, box) -> tuple[float, float]:
+    """The point of ``box`` nearest to ``p`` (where a leader line from ``p`` meets it)."""
+    return (float(min(max(p[0], box[0]), box[2])), float(min(max(p[1], box[1]), box[3])))
