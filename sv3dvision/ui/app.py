@@ -99,6 +99,12 @@ def main(path: str | None = None, *, screenshot: str | None = None, size: tuple[
         window.select([(axis, int(index or 0))])
     for _ in range(5):
         app.processEvents(QEventLoop.AllEvents, 50)
+    # the faces follow the solve on a timer, and the 3-D view rebuilds on its own: wait for both
+    deadline = time.monotonic() + 10.0
+    while time.monotonic() < deadline and (
+            window._scene_timer.isActive()
+            or (window.view3d is not None and window.view3d._timer.isActive())):
+        app.processEvents(QEventLoop.AllEvents, 50)
     if not geometry:
         window.canvas.fit()
     app.processEvents()

@@ -403,24 +403,110 @@ def view_along_axis(plotter, axis: str, solution: Solution | None) -> None:
     plotter.reset_camera(bounds=(lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]))
 
 
-def view_overview(plotter, solution: Solution | None) -> None:
-    """An oblique view from behind and above the solved camera, framing the whole scene
-    (camera included): where the photo was taken from and what it shows, at a glance."""
+def scene_points(items: list[SceneItem]) -> np.ndarray:
+    """Every point of the scene's objects ``(N, 3)`` (vertices of the meshes and lines, the
+    anchors of the labels): what a view of the whole scene must show."""
+    pts = [np.asarray(data.points, float).reshape(-1, 3) for _, data, _ in items
+           if data is not None and data.n_points]
+    return np.vstack(pts) if pts else np.zeros((0, 3))
+
+
+def fit_view(plotter, points: np.ndarray, margin: float = 0.08) -> float:
+    """Move the plotter's (perspective) camera along and across its viewing direction, the
+    direction and the up vector kept, so that every one of ``points`` (N, 3) is seen inside
+    the render window with ``margin`` (a fraction of the half-width and half-height) to
+    spare, whatever the window's aspect ratio, and the scene is centred.
+
+    VTK's reset_camera fits a bounding sphere, which leaves a short wide window (the dock)
+    cropped or mostly empty; this fits the points themselves. The distance is solved in
+    closed form for a given centre (each point must satisfy |x| <= (D + z) tan(half-angle)),
+    the centre is moved so the extreme points are symmetric on screen, and the distance is
+    solved again, so the last step always leaves every point inside. Returns the distance
+    from the camera to the new focal point (the smaller, the larger the scene on screen)."""
+    P = np.asarray(points, float).reshape(-1, 3)
+    P = P[np.all(np.isfinite(P), axis=1)]
+    if not len(P):
+        return float("nan")
+    cam = plotter.camera
+    pos, fp = np.asarray(cam.position, float), np.asarray(cam.focal_point, float)
+    d = fp - pos
+    d = d / (np.linalg.norm(d) or 1.0)
+    up = np.asarray(cam.up, float)
+    up = up - (up @ d) * d
+    up = up / (np.linalg.norm(up) or 1.0)
+    right = np.cross(d, up)
+    aspect = float(plotter.renderer.GetTiledAspectRatio()) or 1.0
+    ty = np.tan(0.5 * np.radians(cam.view_angle)) * (1.0 - margin)
+    tx = np.tan(0.5 * np.radians(cam.view_angle)) * aspect * (1.0 - margin)
+    c = 0.5 * (P.min(axis=0) + P.max(axis=0))
+
+    def distance(c):
+        rel = P - c
+        x, y, z = rel @ right, rel @ up, rel @ d
+        return float(max(np.max(np.abs(x) / tx - z), np.max(np.abs(y) / ty - z))), x, y, z
+
+    def centred_shift(a, depth):
+        # s such that the extreme points of (a - s) / depth are symmetric about 0 (bisection:
+        # max((a - s) / depth) + min((a - s) / depth) decreases with s)
+        lo, hi = float(a.min()), float(a.max())
+        for _ in range(40):
+            s = 0.5 * (lo + hi)
+            t = (a - s) / depth
+            if t.max() + t.min() > 0:
+                lo = s
+            else:
+                hi = s
+        return 0.5 * (lo + hi)
+
+    for _ in range(3):
+        D, x, y, z = distance(c)
+        depth = np.maximum(D + z, 1e-9)
+        c = c + centred_shift(x, depth) * right + centred_shift(y, depth) * up
+    D, _, _, z = distance(c)
+    D = max(D, 1e-3 - float(z.min()))  # every point in front of the camera
+    cam.focal_point = tuple(c)
+    cam.position = tuple(c - D * d)
+    cam.up = tuple(up)
+    plotter.renderer.ResetCameraClippingRange()
+    return D
+
+
+def view_overview(plotter, solution: Solution | None, points: np.ndarray | None = None) -> None:
+    """An oblique view from behind and above the solved camera, framing the whole scene:
+    where the photo was taken from and what it shows, at a glance. ``points`` (N, 3) are
+    what must be seen (:func:`scene_points` of the scene shown); by default the solved
+    points and the camera centre.
+
+    In a short wide window (the dock at the bottom) a view from high above is limited by
+    the height; a lower one shows the scene larger: the highest of a few elevations that
+    shows it within 10 % of the largest is taken."""
     plotter.camera.parallel_projection = False
     lo, hi = scene_extent(solution)
     centre = 0.5 * (lo + hi)
     span = max(float(np.linalg.norm(hi - lo)), 1.0)
+    if points is None or not len(points):
+        points = np.array([[a, b, c] for a in (lo[0], hi[0]) for b in (lo[1], hi[1])
+                           for c in (lo[2], hi[2])])
     cam = solution.camera if solution is not None else None
     if cam is not None and cam.C is not None:
         back = np.asarray(cam.C, float) - centre
         back[2] = 0.0
         back = back / (np.linalg.norm(back) or 1.0)
         side = np.cross([0.0, 0.0, 1.0], back)
-        eye = centre + span * (1.1 * back + 0.35 * side + np.array([0.0, 0.0, 0.9]))
+        eyes = [centre + span * (1.1 * back + 0.35 * side + np.array([0.0, 0.0, up]))
+                for up in (0.9, 0.6, 0.4)]
     else:
-        eye = centre + span * np.array([-1.0, -1.0, 1.0])
-    plotter.camera.focal_point = tuple(centre)
-    plotter.camera.position = tuple(eye)
-    plotter.camera.up = (0.0, 0.0, 1.0)
-    plotter.reset_camera(bounds=(lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]))
-    plotter.camera.zoom(1.2)  # reset_camera fits a bounding sphere: leaves wide margins
+        eyes = [centre + span * np.array([-1.0, -1.0, 1.0])]
+    fits = []
+    for eye in eyes:
+        plotter.camera.focal_point = tuple(centre)
+        plotter.camera.position = tuple(eye)
+        plotter.camera.up = (0.0, 0.0, 1.0)
+        fits.append(fit_view(plotter, points))
+    best = min(fits)
+    chosen = next(k for k, D in enumerate(fits) if D <= 1.1 * best)
+    if chosen != len(eyes) - 1:
+        plotter.camera.focal_point = tuple(centre)
+        plotter.camera.position = tuple(eyes[chosen])
+        plotter.camera.up = (0.0, 0.0, 1.0)
+        fit_view(plotter, points)

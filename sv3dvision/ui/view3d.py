@@ -50,6 +50,7 @@ class View3D(QWidget):
         self._live_values = None
         self._first = True
         self._view = "overview"
+        self._looked = None  # the camera as look() left it (refit while the user has not moved it)
         self.hold = None  # callable -> True while a rebuild must wait (the main window's drag)
         self.faces = "propose"  # or the list of core.faces.Face confirmed by the user
         self._stale = False
@@ -180,6 +181,8 @@ class View3D(QWidget):
         if cam_state is None:
             self._first = False
             self.look(self._view)
+        elif self._untouched_overview():
+            self.look("overview")  # frame the scene as it is now (it was built before a solve)
         else:
             p.camera_position = cam_state
             self._camera_overlay()
@@ -202,11 +205,33 @@ class View3D(QWidget):
                 return
             scene3d.view_from_camera(self.plotter, sol)
         elif view == "overview":
-            scene3d.view_overview(self.plotter, sol)
+            scene3d.view_overview(self.plotter, sol, scene3d.scene_points(self.items))
         else:
             scene3d.view_along_axis(self.plotter, view, sol)
         self._camera_overlay()
+        self._looked = self._camera_state()
         self.plotter.render()
+
+    def _camera_state(self) -> np.ndarray:
+        c = self.plotter.camera
+        return np.concatenate([c.position, c.focal_point, c.up, [c.view_angle, c.parallel_scale]])
+
+    def resizeEvent(self, event) -> None:
+        super().resizeEvent(event)
+        # the dock is laid out after the first view was framed (and resized later): frame
+        # the overview again for the new shape, unless the user has moved the camera since
+        if self._untouched_overview():
+            QTimer.singleShot(0, self._refit_overview)
+
+    def _untouched_overview(self) -> bool:
+        """The overview as framed by :meth:`look`, not moved by the user since."""
+        looked = self._looked
+        return (self._view == "overview" and looked is not None
+                and np.allclose(self._camera_state(), looked))
+
+    def _refit_overview(self) -> None:
+        if self._untouched_overview():
+            self.look("overview")
 
     # --- picking -------------------------------------------------------------------------------
     def point_at(self, x: float, y: float) -> str | None:

@@ -138,3 +138,34 @@ def test_views_along_the_axes_use_parallel_projection(solved):
     (0.7531, None, "m^2", "0.753 m²"), (None, None, "m", "—")])
 def test_format_value(value, sigma, unit, text):
     assert scene3d.format_value(value, sigma, unit) == text
+
+
+@pytest.mark.parametrize("size", [(900, 220), (300, 600), (640, 480)])
+def test_overview_shows_the_whole_scene_in_any_window_shape(solved, size):
+    """The 3-D dock is short and wide at start: the overview must still show every point,
+    face and the camera frustum, with a margin, and fill the window along one side."""
+    project, solution, rgb = solved
+    W, H = size
+    plotter = pv.Plotter(off_screen=True, window_size=(W, H))
+    try:
+        items = scene3d.build_scene(project, solution, rgb, "textured", faces="propose")
+        assert any(n.startswith("face:") for n, _, _ in items)
+        scene3d.show_scene(plotter, items)
+        points = scene3d.scene_points(items)
+        assert len(points) > len(solution.points)
+        scene3d.view_overview(plotter, solution, points)
+        ren = plotter.renderer
+        xy = []
+        for X in points:
+            ren.SetWorldPoint(*X, 1.0)
+            ren.WorldToDisplay()
+            x, y, z = ren.GetDisplayPoint()
+            assert 0.0 < z < 1.0  # in front of the viewpoint, inside the clipping range
+            xy.append((x, y))
+        xy = np.array(xy)
+        assert np.all(xy >= 0.02 * np.array([W, H])) and np.all(xy <= 0.98 * np.array([W, H])), \
+            (xy.min(axis=0), xy.max(axis=0))
+        extent = (xy.max(axis=0) - xy.min(axis=0)) / np.array([W, H])
+        assert extent.max() > 0.8, extent  # framed, not lost in the middle
+    finally:
+        plotter.close()
