@@ -264,6 +264,9 @@ class MainWindow(QMainWindow):
             v.pointPicked.connect(self.constraint_editor.set_point)
         self.faces_panel.changed.connect(self._faces_changed)
         self.faces_panel.record.connect(self._record_faces)
+        # the Face tool: the first face drawn is recorded with the faces exported until then
+        tools.ticked_faces = lambda: self._face_specs(self.faces_panel.confirmed())
+        tools.face_ids = lambda: {f.id for f in self.faces_panel.faces}
         # one thing at a time on the canvas: a measuring tool ends line drawing, and back
         tools.toolChanged.connect(lambda t: t != "select" and self.act_draw.setChecked(False))
         if self._saved_state is not None:
@@ -303,14 +306,19 @@ class MainWindow(QMainWindow):
         from ..io.export_scene import project_faces
         return project_faces(c.project, sol)
 
+    def _face_specs(self, faces: list) -> list:
+        """FaceSpecs recording core Faces of the Faces panel: a recorded face as it is, a
+        polygon of points as its points, the floor or a wall as a proposal kept by its id."""
+        from ..model.project import FaceSpec
+        old = {f.id: f for f in self.controller.project.faces}
+        return [old.get(f.id) or (FaceSpec(f.id, tuple(f.points)) if f.points
+                                  else FaceSpec(f.id, (), proposal=True)) for f in faces]
+
     def _record_faces(self, faces: list) -> None:
         """Record the faces the user ticked in the project (one undoable edit)."""
         from ..model.commands import ModelError, confirm_faces
-        from ..model.project import FaceSpec
         c = self.controller
-        old = {f.id: f for f in c.project.faces}
-        specs = [old.get(f.id) or (FaceSpec(f.id, tuple(f.points)) if f.points
-                                   else FaceSpec(f.id, (), proposal=True)) for f in faces]
+        specs = self._face_specs(faces)
         label = "Confirm faces" if specs else "Clear recorded faces"
         try:
             c.apply(confirm_faces(specs, label))

@@ -32,10 +32,20 @@ wall       a point on the wall through two floor points (click both, then the po
 horizontal a point on the horizontal plane through a point (a table top)
 X, Y, Z    a point on the plane X, Y or Z = const through a point
 distance   two points (existing, or new floor points)
-area       a polygon: click its corners, close on the first corner or press Enter
+area       a polygon: click its corners, close on the first corner, press Enter or double-click
 angle      three points P, Q, R: the angle at Q
 reference  two points, then the known length and its σ
+face       a planar face of the scene (exported, shown in 3-D): click existing points in order,
+           close as an area, then name it (default ``face_N``); one undoable edit. While the
+           project records no face the exports write the proposed ones (floor, walls, area
+           polygons): the first face drawn is recorded together with those the Faces panel
+           ticks (``ticked_faces``), so none of them disappears. The status bar says when
+           the solved points of the new face are not on one plane (the export warns too).
 ========== =================================================================================
+
+The main window sets ``tools.ticked_faces`` (a callable returning the FaceSpecs the exports
+write now) and ``tools.face_ids`` (the ids in use, recorded or proposed);
+``tools.ask_face_name(default, taken)`` asks for the name (tests replace it).
 """
 from __future__ import annotations
 
@@ -45,14 +55,15 @@ import numpy as np
 from PySide6.QtCore import QEvent, QObject, QPointF, QRectF, Qt, Signal
 from PySide6.QtGui import QAction, QActionGroup, QColor, QKeySequence, QPainter, QPen, QPolygonF
 from PySide6.QtWidgets import (QComboBox, QDialog, QDialogButtonBox, QDoubleSpinBox, QFormLayout,
-                               QGraphicsObject, QLabel, QToolBar, QWidget)
+                               QGraphicsObject, QInputDialog, QLabel, QLineEdit, QToolBar, QWidget)
 
+from ..core.faces import PLANARITY_TOL, fit_plane
 from ..core.frames import distort_pixels, undistort_pixels
 from ..model import commands
 from ..model.commands import ModelError
 from ..model.controller import Controller
 from ..model.live import LiveEvaluator
-from ..model.project import Measurement, Point, Reference
+from ..model.project import FaceSpec, Measurement, Point, Reference
 
 # tool -> (label, shortcut, constraint of the point it creates, points to pick first)
 TOOLS = {
@@ -69,6 +80,7 @@ TOOLS = {
     "area": ("Area", "A", None, 0),
     "angle": ("Angle", "G", None, 0),
     "reference": ("Reference distance", "R", None, 0),
+    "face": ("Face", "P", None, 0),
 }
 PICK_RADIUS_PX = 8.0  # screen pixels within which a click picks an existing point
 HIGHLIGHT = QColor(224, 32, 224)
@@ -96,6 +108,28 @@ def vertical_snap(anchor_xy, cursor_xy, solution) -> tuple[float, float]:
     s = (c - a) @ d
     u = distort_pixels((a + s * d)[None, :], cam.f, cam.cx, cam.cy, cam.k1, cam.k2)[0]
     return (float(u[0]), float(u[1]))
+
+
+def face_planarity(solution, face_id: str, names) -> str | None:
+    """What is wrong with the plane of a face's solved points, in one line, or None.
+
+    The points must be solved (a solution with their 3-D positions), not collinear, and
+    within ``core.faces.PLANARITY_TOL`` of the size of the face from their best plane, the
+    test the export applies (it skips such a face with a warning)."""
+    pts = solution.points if solution is not None else {}
+    X = [pts[n].xyz for n in names if n in pts and pts[n].xyz is not None]
+    if len(X) < len(names):
+        return f"face {face_id}: not all its points are solved yet; its plane is checked at export"
+    X = np.asarray(X, float)
+    size = float(np.max(np.linalg.norm(X - X.mean(axis=0), axis=1)))
+    sv = np.linalg.svd(X - X.mean(axis=0), compute_uv=False)
+    if size <= 0 or sv[1] < 1e-9 * max(sv[0], 1e-12):
+        return f"face {face_id}: its points are on one line, not a face; the export will skip it"
+    _, _, dev = fit_plane(X)
+    if dev > PLANARITY_TOL * size:
+        return (f"face {face_id}: its points are not on one plane (one is {dev * 1000:.1f} mm "
+                f"off the best plane); the export will warn and skip it")
+    return None
 
 
 def unique_name(taken, prefix: str) -> str:
@@ -238,6 +272,9 @@ class MeasureTools(QObject):
         self.highlighted: set[str] = set()
         self.selected_point: str | None = None
         self.reference_dialog_factory = ReferenceDialog  # tests replace it
+        self.ask_face_name = self._face_name_dialog  # tests replace it: (default, taken) -> str | None
+        self.ticked_faces = None  # callable -> [FaceSpec] the exports write now (main window)
+        self.face_ids = None      # callable -> ids of the faces recorded or proposed
         self._drag: str | None = None
         self._gesture = 0
         self._evaluator: LiveEvaluator | None = None
@@ -306,7 +343,10 @@ class MeasureTools(QObject):
                 return f"click the point{'s' if needed > 1 else ''} the new point hangs off ({n}/{needed})"
             return "click the new point"
         if t == "area":
-            return "click the corners; click the first again or press Enter to close"
+            return "click the corners; click the first again, press Enter or double-click to close"
+        if t == "face":
+            return ("click the face's corners (existing points) in order; click the first again, "
+                    "press Enter or double-click to close")
         return {"select": "drag a point to move it", "floor": "click a point on the floor",
                 "distance": "click two points", "angle": "click P, Q (the vertex), R",
                 "reference": "click the two points of the known distance"}[t]
@@ -390,12 +430,16 @@ class MeasureTools(QObject):
             if ok:
                 self.select_point(name)
             return
-        # measurement tools: existing points, or new floor points
+        # measurement tools: existing points, or new floor points (a face: existing only)
         names = self.pending.names()
-        if tool == "area" and hit is not None and names and hit == names[0] and len(names) >= 3:
+        if tool in ("area", "face") and hit is not None and names and hit == names[0] and len(names) >= 3:
             return self.finish()
         if hit is not None and hit in names:
             self.message.emit(f"{hit} is already part of this {tool}")
+            return
+        if tool == "face" and hit is None:
+            self.message.emit("a face's corners are points of the project: click one (place a "
+                              "point first with a point tool)")
             return
         self.pending.picks.append(hit if hit is not None else
                                   (self._new_name(n for n in names), Point(xy=xy, on="floor")))
@@ -458,9 +502,12 @@ class MeasureTools(QObject):
         """Complete the measurement in progress (Enter; closes an area)."""
         tool, picks = self.tool, list(self.pending.picks)
         names = self.pending.names()
-        need = {"distance": 2, "reference": 2, "angle": 3, "area": 3}.get(tool)
+        need = {"distance": 2, "reference": 2, "angle": 3, "area": 3, "face": 3}.get(tool)
         if need is None or len(picks) < need:
             return
+        if tool == "face":
+            self.cancel()
+            return self._record_face(names)
         edits = [commands.add_point(p[0], p[1]) for p in picks if not isinstance(p, str)]
         self.cancel()
         if tool == "reference":
@@ -475,6 +522,41 @@ class MeasureTools(QObject):
         mid = self._new_measurement_id(tool)
         edits.append(commands.add_measurement(Measurement(mid, tool, tuple(names))))
         self._apply(commands.compound(f"Measure {tool} {mid}", edits))
+
+    # --- faces ---------------------------------------------------------------------------------
+    def _taken_face_ids(self) -> set[str]:
+        taken = {f.id for f in self.controller.project.faces}
+        if self.face_ids is not None:
+            taken |= set(self.face_ids())
+        return taken
+
+    def _face_name_dialog(self, default: str, taken: set[str]) -> str | None:
+        name, ok = QInputDialog.getText(self.view, "Face", "Name of the new face:",
+                                        QLineEdit.Normal, default)
+        return name.strip() if ok else None
+
+    def _record_face(self, names: list[str]) -> bool:
+        """Name the polygon ``names`` and record it as a face (one undoable edit)."""
+        taken = self._taken_face_ids()
+        name = self.ask_face_name(unique_name(taken, "face_"), taken)
+        if not name:
+            self.message.emit("no face recorded")
+            return False
+        if name in taken:
+            self.message.emit(f'there is already a face "{name}": choose another name')
+            return False
+        face = FaceSpec(name, tuple(names))
+        if not self.controller.project.faces and self.ticked_faces is not None:
+            # the first recorded face replaces the proposals in the exports: record the
+            # ones the user sees ticked with it
+            edit = commands.confirm_faces([*self.ticked_faces(), face], f"Add face {name}")
+        else:
+            edit = commands.add_face(face)
+        if not self._apply(edit):
+            return False
+        note = face_planarity(self.controller.solution, name, names)
+        self.message.emit(note or f"face {name} recorded ({len(names)} corners)")
+        return True
 
     # --- dragging a point (live update) --------------------------------------------------------
     def drag_start(self, name: str) -> None:
@@ -565,7 +647,7 @@ class MeasureTools(QObject):
         return hit_handle is not None and hit_handle(event.position()) is not None
 
     _FILTERED = (QEvent.KeyPress, QEvent.MouseButtonPress, QEvent.MouseMove,
-                 QEvent.MouseButtonRelease)
+                 QEvent.MouseButtonRelease, QEvent.MouseButtonDblClick)
 
     def eventFilter(self, obj, event) -> bool:
         # the event type first, before touching the view: a view being destroyed sends its
@@ -584,8 +666,18 @@ class MeasureTools(QObject):
             return False
         if obj is not self.view.viewport():
             return False
-        if et not in (QEvent.MouseButtonPress, QEvent.MouseMove, QEvent.MouseButtonRelease):
-            return False
+        if et == QEvent.MouseButtonDblClick:
+            if self.tool == "select":
+                return False
+            # a double-click closes a polygon on the corner under it (placed by the press
+            # before it, or now when that press did not come through)
+            if self.tool in ("area", "face") and event.button() == Qt.LeftButton:
+                pos = self.view.mapToScene(event.position().toPoint())
+                hit = self.hit_point((pos.x(), pos.y()))
+                if hit is not None and hit not in self.pending.names():
+                    self.click((pos.x(), pos.y()))
+                self.finish()
+            return True
         pos = self.view.mapToScene(event.position().toPoint())
         xy = (pos.x(), pos.y())
         if et == QEvent.MouseButtonPress and event.button() == Qt.LeftButton:

@@ -240,7 +240,7 @@ def test_tool_shortcuts_do_not_clash_with_the_windows(make_window, sample):
             text = key.toString(QKeySequence.PortableText)
             assert text not in seen or seen[text] is a, f"{text}: {seen.get(text).text()} and {a.text()}"
             seen[text] = a
-    for key in ("F", "H", "V", "W", "T", "D", "A", "G", "R", "Shift+X", "Shift+Y", "Shift+Z", "Esc"):
+    for key in ("F", "H", "V", "W", "T", "D", "A", "G", "R", "P", "Shift+X", "Shift+Y", "Shift+Z", "Esc"):
         assert key in seen, key
 
 
@@ -313,3 +313,82 @@ def test_a_ticked_face_is_recorded_in_the_project_and_survives_save_and_reload(m
     names = [n for n, g in trimesh.load(glb).geometry.items() if isinstance(g, trimesh.Trimesh)]
     assert all(any(k in n for n in names) for k in kept), names
     assert len(names) == len(kept) and not any(dropped in n for n in names)
+
+
+def _click_points(w, qtbot, names) -> None:
+    for name in names:
+        pos = w.canvas.mapFromScene(QPointF(*w.controller.project.points[name].xy))
+        qtbot.mouseClick(w.canvas.viewport(), Qt.LeftButton, pos=pos)
+
+
+DOOR = ["door_open_BL", "door_open_BR", "door_open_TR", "door_open_TL"]
+
+
+def test_the_face_tool_records_a_polygon_of_points_with_the_proposals_undoably(make_window, sample, tmp_path, qtbot):
+    import trimesh
+    w = open_window(make_window, sample)
+    _faces_settled(w)
+    assert w.controller.project.faces == []
+    before = sorted(f.id for f in w.faces_panel.confirmed())  # the proposals, exported now
+    assert "floor" in before
+    asked = []
+    w.measure_tools.ask_face_name = lambda default, taken: (asked.append((default, set(taken))), default)[1]
+    w.canvas.setFocus()
+    qtbot.keyClick(w.canvas, Qt.Key_P)
+    assert w.measure_tools.tool == "face"
+    n_points = len(w.controller.project.points)
+    # a click off every point adds nothing (a face's corners are existing points)
+    qtbot.mouseClick(w.canvas.viewport(), Qt.LeftButton, pos=w.canvas.mapFromScene(QPointF(40.0, 40.0)))
+    assert w.measure_tools.pending.picks == [] and "points of the project" in w.statusBar().currentMessage()
+    _click_points(w, qtbot, DOOR + DOOR[:1])  # back on the first corner closes it
+    assert len(w.controller.project.points) == n_points
+    assert asked and asked[0][0] == "face_1" and "floor" in asked[0][1]
+    faces = {f.id: f for f in w.controller.project.faces}
+    assert faces["face_1"].points == tuple(DOOR) and not faces["face_1"].proposal
+    # the faces exported until now are recorded with it: none disappears
+    assert sorted(faces) == sorted(before + ["face_1"])
+    assert "face_1 recorded" in w.statusBar().currentMessage()
+    _faces_settled(w)
+    item = next(w.faces_panel.list.item(i) for i in range(w.faces_panel.list.count())
+                if w.faces_panel.list.item(i).data(Qt.UserRole) == "face_1")
+    assert item.checkState() == Qt.Checked and "recorded" in item.text()
+    # the 3-D view draws the ticked faces (View3D.faces): the new one is among them
+    from sv3dvision.ui import scene3d
+    items = scene3d.build_scene(w.controller.project, w.controller.solution, None, "shaded",
+                                faces=w.faces_panel.confirmed())
+    assert "face:face_1" in [n for n, _, _ in items]
+    out = tmp_path / "with_face.glb"
+    assert w.export_to(out, "glb", "textured")
+    wait_job(w)
+    names = list(trimesh.load(out).geometry)
+    assert any("face_1" in n for n in names) and any("floor" in n for n in names), names
+    # one undo step: back to no recorded face, the proposals exported again
+    w.act_undo.trigger()
+    _faces_settled(w)
+    assert w.controller.project.faces == []
+    assert sorted(f.id for f in w.faces_panel.confirmed()) == before
+
+
+def test_a_face_off_one_plane_is_recorded_with_a_warning_and_closes_with_enter(make_window, sample, qtbot):
+    w = open_window(make_window, sample)
+    _faces_settled(w)
+    w.measure_tools.ask_face_name = lambda default, taken: "slanted"
+    w.measure_tools.set_tool("face")
+    w.canvas.setFocus()
+    _click_points(w, qtbot, ["rug_0", "rug_1", "person_head"])
+    assert w.controller.project.faces == []  # not closed yet
+    _click_points(w, qtbot, ["table_top_1"])
+    qtbot.keyClick(w.canvas, Qt.Key_Return)
+    faces = {f.id: f for f in w.controller.project.faces}
+    assert faces["slanted"].points == ("rug_0", "rug_1", "person_head", "table_top_1")
+    assert "not on one plane" in w.statusBar().currentMessage()
+    # a second face is added to the recorded ones; a double-click closes it; names are unique
+    w.measure_tools.ask_face_name = lambda default, taken: default
+    _click_points(w, qtbot, ["cabinet_front_BL", "cabinet_front_BR"])
+    pos = w.canvas.mapFromScene(QPointF(*w.controller.project.points["cabinet_front_TR"].xy))
+    qtbot.mouseDClick(w.canvas.viewport(), Qt.LeftButton, pos=pos)
+    new = [f for f in w.controller.project.faces if f.id not in faces]
+    assert [f.points for f in new] == [("cabinet_front_BL", "cabinet_front_BR", "cabinet_front_TR")]
+    assert "not on one plane" not in w.statusBar().currentMessage()
+    w.act_undo.trigger()
+    assert sorted(f.id for f in w.controller.project.faces) == sorted(faces)
