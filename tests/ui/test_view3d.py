@@ -35,6 +35,9 @@ def _command(extra: list[str]) -> list[str]:
 def report(tmp_path_factory) -> dict:
     shot = tmp_path_factory.mktemp("view3d") / "view3d.png"
     env = dict(os.environ, QT_QPA_PLATFORM="xcb")
+    # the child imports sv3dvision from this checkout, not from wherever it is installed
+    root = str(CHILD.parents[2])
+    env["PYTHONPATH"] = os.pathsep.join([root] + [p for p in [env.get("PYTHONPATH")] if p])
     proc = subprocess.run(_command([str(shot)]), capture_output=True, text=True, env=env,
                           timeout=300)
     if proc.returncode != 0 and "could not connect to display" in proc.stderr.lower():
@@ -75,3 +78,8 @@ def test_follows_the_controller_and_saves_a_screenshot(report):
 def test_no_rebuild_while_held_then_one_after(report):
     assert not report["rebuilt_while_held"] and report["rebuilt_after_hold"]
     assert report["shot"].stat().st_size > 10_000
+
+
+def test_the_overview_is_framed_again_when_the_dock_changes_shape(report):
+    assert report["overview_inside_short_wide"] == 1.0
+    assert report["overview_inside_tall_narrow"] == 1.0

@@ -20,6 +20,20 @@ from sv3dvision.resources import resource_path
 from sv3dvision.ui.view3d import REBUILD_DELAY_MS, View3D
 
 
+def _fraction_inside(view) -> float:
+    """Share of the scene's points seen inside the render window (display coordinates)."""
+    from sv3dvision.ui import scene3d
+    ren = view.plotter.renderer
+    w, h = view.plotter.render_window.GetSize()
+    inside = []
+    for X in scene3d.scene_points(view.items):
+        ren.SetWorldPoint(*X, 1.0)
+        ren.WorldToDisplay()
+        x, y, z = ren.GetDisplayPoint()
+        inside.append(0.0 <= x <= w and 0.0 <= y <= h and 0.0 < z < 1.0)
+    return float(np.mean(inside))
+
+
 def main() -> None:
     app = QApplication([])
     loaded = load_project(resource_path("samples", "room.project.json"))
@@ -78,6 +92,18 @@ def main() -> None:
     view.hold = None
     QTest.qWait(REBUILD_DELAY_MS + 300)
     out["rebuilt_after_hold"] = "measurement:held" in view.actors
+    # the dock at the bottom is short and wide: the overview is framed again for its shape
+    view.look("overview")
+    view.resize(900, 240)
+    QTest.qWait(300)
+    app.processEvents()
+    out["overview_inside_short_wide"] = _fraction_inside(view)
+    view.resize(320, 700)  # narrower: without framing again its sides would be cut off
+    QTest.qWait(300)
+    app.processEvents()
+    out["overview_inside_tall_narrow"] = _fraction_inside(view)
+    view.resize(1000, 700)
+    QTest.qWait(300)
     view.set_highlight(["person_height"])
     QTest.qWait(REBUILD_DELAY_MS + 300)
     if len(sys.argv) > 1:
