@@ -12,8 +12,8 @@ below, right, left -- first touching the anchor, then further out on rings (thos
 with a thin leader line back to the anchor). Each candidate is shifted inside the viewport.
 The first candidate that meets no box already placed, no obstacle (the point markers,
 so a label never hides a point it could avoid) and not its own anchor is taken; when every candidate collides,
-the one that covers the least area is. Cost: one vectorised overlap test of the candidates
-against the boxes placed so far per label, ~20 µs each for 100 labels.
+the one that covers the least area is. Cost: the candidates are tested in order against the
+boxes near them (a grid of cells), so a label costs a few µs unless every candidate collides.
 """
 from __future__ import annotations
 
@@ -83,16 +83,51 @@ def place_labels(anchors, sizes, viewport, obstacles=None, gap: float = 6.0,
     taken = np.zeros((len(obstacles) + n, 4))
     taken[:len(obstacles)] = obstacles
     m = len(obstacles)
+    grid = _Grid()
+    for j, b in enumerate(obstacles.tolist()):
+        grid.add(j, b)
+    taken_list = obstacles.tolist()
+    grown_list, own_free = grown.tolist(), (own_cost <= 0.0).tolist()
     for i in range(n):
-        cost = overlap_area(grown[i], taken[:m]) + own_cost[i]
-        free = np.flatnonzero(cost <= 0.0)
-        k = int(free[0]) if len(free) else int(np.argmin(cost))
+        # the first free candidate, tested in plain Python against the boxes near it (most
+        # labels find one among their first few); numpy only for the rare crowded label
+        k = next((k for k, g in enumerate(grown_list[i])
+                  if own_free[i][k] and not grid.hits(g, taken_list)), None)
+        if k is None:
+            k = int(np.argmin(overlap_area(grown[i], taken[:m]) + own_cost[i]))
         boxes[i] = cands[i, k]
         # far from the anchor (an outer ring, or pushed there by the viewport's edge)
         leader[i] = ring[k] > 0 or _distance(anchors[i], boxes[i]) > 2.0 * gap
         taken[m] = boxes[i]
+        box = boxes[i].tolist()
+        taken_list.append(box)
+        grid.add(m, box)
         m += 1
     return boxes, leader
+
+
+class _Grid:
+    """Boxes bucketed in horizontal bands of the viewport, to test a candidate against its
+    neighbours only (labels are wide and low: bands cut the list the most per test)."""
+
+    BAND = 24.0
+
+    def __init__(self):
+        self.bands: dict[int, list] = {}
+
+    def add(self, index: int, box) -> None:
+        for g in range(int(box[1] // self.BAND), int(box[3] // self.BAND) + 1):
+            self.bands.setdefault(g, []).append(box)
+
+    def hits(self, box, boxes=None) -> bool:
+        """Does ``box`` overlap (with a positive area) a box added?"""
+        x0, y0, x1, y1 = box
+        bands = self.bands
+        for g in range(int(y0 // self.BAND), int(y1 // self.BAND) + 1):
+            for b in bands.get(g, ()):
+                if x0 < b[2] and b[0] < x1 and y0 < b[3] and b[1] < y1:
+                    return True
+        return False
 
 
 def _distance(p, box) -> float:

@@ -22,6 +22,7 @@ import sys
 import time
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", ".."))  # this checkout's package
 
 import numpy as np  # noqa: E402
 from PySide6.QtWidgets import QApplication  # noqa: E402
@@ -87,17 +88,19 @@ def main(argv=None) -> int:
     print(f"{len(project.measurements)} measurements, {len(project.points)} points; dragging "
           f"reference point {name} over {args.moves} moves")
     tools.drag_start(name)
-    t_move, t_eval, t_canvas, t_total = [], [], [], []
+    t_move, t_eval, t_canvas, t_total, cpu_canvas, cpu_total = [], [], [], [], [], []
     for k in range(args.moves):
         xy = (x0 + 3.0 * np.sin(k / 10.0), y0 + 2.0 * np.cos(k / 13.0))
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         tools.drag_move(xy)
         t1 = time.perf_counter()
         app.processEvents()  # the table repaints its changed cells
-        t2 = time.perf_counter()
+        t2, c2 = time.perf_counter(), time.thread_time()
         canvas.set_solution(controller.solution, project)  # what MainWindow._on_change does
         canvas.viewport().repaint()
-        t3 = time.perf_counter()
+        t3, c3 = time.perf_counter(), time.thread_time()
+        cpu_canvas.append(1e3 * (c3 - c2))
+        cpu_total.append(1e3 * (c3 - c0))
         t_move.append(1e3 * (t1 - t0))
         t_eval.append(1e3 * (t2 - t1))
         t_canvas.append(1e3 * (t3 - t2))
@@ -110,6 +113,8 @@ def main(argv=None) -> int:
     print(f"  table repaint (processEvents):           {stats(t_eval)}")
     print(f"  canvas overlays and labels repaint:      {stats(t_canvas)}")
     print(f"  total per update:                        {stats(t_total)}   (target <= 16 ms)")
+    print(f"  GUI-thread CPU per update: canvas median {np.median(cpu_canvas):6.2f} ms, "
+          f"total median {np.median(cpu_total):6.2f} ms (less noisy than wall time)")
     print(f"  full solve with σ on release:            {t_solve:8.1f} ms (once per drag)")
     return 0 if np.median(t_total) <= 16.0 else 1
 
