@@ -11,7 +11,10 @@ Stages (timings in ``result.timings`` under these names):
 ``merging``    collinear pieces joined; mini-segments kept apart (:mod:`.merging`).
 ``clustering`` orthogonal triplet search + joint refinement (:mod:`.clustering`).
 ``distortion`` k1 (k2) from the assigned edges (:mod:`.distortion`); when applied, the
-               segments are undistorted and the clustering runs again (alternation).
+               segments are undistorted and the clustering runs again (alternation). A
+               correction is kept only if the new frame's score beats the old one's; when the
+               first frame's edges give no k1, the straightness of the longest edges alone
+               seeds one, kept only if the full estimate on the new frame confirms it.
 ``vps``        robust VP of each direction with covariance (:mod:`.vanishing`).
 ``calibration`` camera from the VPs (:mod:`.calibration`) and the horizon.
 
@@ -35,7 +38,7 @@ from . import AXES
 from .auto_uncertainty import N_INDEPENDENT, with_independence_cap
 from .calibration import ASSUMED_PP_SIGMA_FRACTION, Calibration, calibrate
 from .clustering import ManhattanFrame, assign_segments, find_manhattan_frame
-from .distortion import DistortionEstimate, estimate_radial_distortion
+from .distortion import DistortionEstimate, estimate_plumb_line, estimate_radial_distortion
 from .frames import conditioning_matrix, undistort_pixels, unit
 from .merging import default_tolerances, merge_collinear
 from .problems import GeometryError, Problem, Problems
@@ -55,6 +58,10 @@ MAX_FRAME_DEVIATION_DEG = 2.0
 DISTORTION_LABEL_WIDEN = 2.0
 # rounds of the distortion / directions alternation
 DISTORTION_ROUNDS = 2
+# when the first frame's labels give no k1, try the label-free plumb-line estimate
+PLUMB_SEED = True
+# |k1| / σ the full estimate needs on the seeded frame's lines to corroborate the seed
+PLUMB_CORROBORATION = 3.0
 # fraction of the run done when a stage has finished: rough shares of the wall time on the
 # synthetic scenes (640x480 .. 3008x2000: LSD ~40 %, distortion rounds up to 30 %)
 STAGE_DONE = {"segments": 0.40, "merging": 0.45, "clustering": 0.55, "distortion": 0.85,
@@ -293,13 +300,27 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
     if p.distortion and not (k1 or k2):
         # alternation: distortion from the current assignment, then the directions again
         L_merged = segment_lengths(merged)
+        start = (dist, und, frame)
+        seeded = False  # the current correction is the plumb-line seed, not yet corroborated
         for round_i in range(DISTORTION_ROUNDS):
             # labels with a wider threshold: edges curved by a strong distortion are what
             # measures it, and the frame's own threshold tends to leave them out
             lab_d = assign_segments(und, W, H, frame, sigma_px=DISTORTION_LABEL_WIDEN * p.inlier_sigma_px,
                                     min_angle_deg=DISTORTION_LABEL_WIDEN * p.inlier_min_angle_deg)
             d = estimate_radial_distortion(pts, lab_d, frame.f, frame.cx, frame.cy, lengths=L_merged,
-                                           with_k2=bool(p.k2) if p.k2 is not None else True)
+                                           with_k2=bool(p.k2) if p.k2 is not None else True,
+                                           significance=PLUMB_CORROBORATION if seeded else None)
+            if seeded and not d.applied:
+                break  # not corroborated: dropped below
+            seeded = False  # corroborated (or no seed)
+            seeded_now = False
+            if not d.applied and round_i == 0 and PLUMB_SEED:
+                # a strong distortion can spoil the first search (curved edges point to no common
+                # VP: room_unfavorable_3008, f +15 %), and then its labels cannot measure k1;
+                # the straightness of the longest edges needs no frame: a hypothesis to test
+                dp = estimate_plumb_line(pts, L_merged, frame.f, frame.cx, frame.cy, max(W, H))
+                if dp.applied:
+                    d, seeded_now = dp, True
             if not d.applied:
                 if dist.reason == "not estimated":
                     dist = d
@@ -310,11 +331,29 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
             # a new search, not a re-fit from the current frame: on YUD the re-fit kept a
             # wrong triplet once the distortion had been fitted to it (P1080032: f +50 %)
             frame_d = find_manhattan_frame(und_d, W, H, **kw)
-            # keep the correction only if the lines agree better with a Manhattan frame
-            dist, und, frame = d, und_d, frame_d
+            # keep the correction only if the lines agree better with a Manhattan frame (the
+            # search's score: explained length, same priors); a k1 fitted to wrongly assigned
+            # segments makes them agree less (YUD P1020845: k1 = +0.13, score -7 %)
+            if not frame_d.score > frame.score:
+                if not dist.applied:
+                    dist = replace(d, k1=0.0, k2=0.0, applied=False,
+                                   reason=f"k1 = {d.k1:.4g} (sigma {d.sigma_k1:.2g}) left at 0: the lines "
+                                          f"agree less with a Manhattan frame once corrected (score "
+                                          f"{frame.score:.4g} -> {frame_d.score:.4g})")
+                break
+            dist, und, frame, seeded = d, und_d, frame_d, seeded_now
             # each round is a new triplet search (the dearest part): a boundary of its own
             lo, hi = STAGE_DONE["clustering"], STAGE_DONE["distortion"]
             report("distortion", lo + (hi - lo) * (round_i + 1) / (DISTORTION_ROUNDS + 1))
+        if seeded:
+            # the frame the seed made possible does not show the distortion in its own lines
+            # (straightness and VP convergence together): the seed alone is too weak, dropped
+            # (YUD P1080023: a plumb-line k1 = -0.05 moved the search to a wrong triplet)
+            dist = replace(dist, k1=0.0, k2=0.0, applied=False,
+                           reason=f"the straightness of the longest edges suggested k1 = {dist.k1:.4g} "
+                                  f"(sigma {dist.sigma_k1:.2g}), but the lines of the frame found after "
+                                  f"that correction do not confirm it; left at 0")
+            und, frame = start[1], start[2]
     t = _tick(res, "distortion", t)
     report("distortion")
     res.distortion, res.frame = dist, frame

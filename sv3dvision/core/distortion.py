@@ -19,6 +19,12 @@ at least two directions, ``|k1| > 5 σ(k1)`` and a plausible size (see the const
 otherwise k1 = k2 = 0 with the reason. k2
 is estimated only when asked and when at least ``min_lines_k2`` segments are available; it is
 dropped when not significant.
+
+:func:`estimate_plumb_line` is the same fit with the straightness term alone, on the longest
+segments and without labels: weaker evidence (no VP), but it needs no Manhattan frame, so it
+can seed the frame search when the distortion is too strong for a first search on the
+uncorrected lines. The caller tests its result (see ``auto``): it is a hypothesis, not an
+estimate to apply as it stands.
 """
 from __future__ import annotations
 
@@ -39,6 +45,12 @@ MAX_SEGMENTS = 300
 SIGNIFICANCE = 5.0
 MAX_EDGE_BARREL = 0.25
 MAX_EDGE_PINCUSHION = 0.08
+# the label-free plumb-line seed (estimate_plumb_line): the longest segments, at least this
+# fraction of the longer image side (curvature shows on long edges only)
+PLUMB_MAX_SEGMENTS = 100
+PLUMB_MIN_LENGTH_FRAC = 0.1
+PLUMB_MIN_LINES = 8
+PLUMB_SIGNIFICANCE = 3.0
 
 
 @dataclass
@@ -65,13 +77,17 @@ def _subsample(points: np.ndarray, m: int) -> np.ndarray:
 def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, cx: float, cy: float,
                                *, lengths: np.ndarray | None = None, with_k2: bool = False,
                                min_lines: int = 12,
-                               min_lines_k2: int = 40) -> DistortionEstimate:
+                               min_lines_k2: int = 40, straightness_only: bool = False,
+                               significance: float | None = None) -> DistortionEstimate:
     """k1 (and k2) from edge points of direction-labelled segments.
 
     point_sets : list of N arrays (M_i, 2), distorted px, the edge points of each segment.
     labels : (N,) 0/1/2 direction, -1 for outliers (ignored).
     f, cx, cy : current camera (px); k1, k2 are on coordinates normalised by it.
     lengths : (N,) segment lengths; when given, only the longest MAX_SEGMENTS are used.
+    straightness_only : the plumb-line condition alone (each segment's points on a line of its
+        own, no common VP); labels then only select the segments (any value >= 0).
+    significance : |k1| / σ(k1) needed to apply k1 (default SIGNIFICANCE).
     """
     labels = np.asarray(labels)
     cand = np.flatnonzero(labels >= 0)
@@ -81,7 +97,7 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
     cand = [i for i in cand if len(sets[i]) >= 4][:MAX_SEGMENTS]
     out = DistortionEstimate(n_segments=len(cand))
     axes_used = {int(labels[i]) for i in cand}
-    if len(cand) < min_lines or len(axes_used) < 2:
+    if len(cand) < min_lines or (len(axes_used) < 2 and not straightness_only):
         out.reason = (f"too little evidence: {len(cand)} segments with edge points in "
                       f"{len(axes_used)} direction(s) (need {min_lines} in 2)")
         return out
@@ -95,8 +111,12 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
     n = len(pts)
     cnt = np.bincount(sid, minlength=n).astype(float)
     axis_sel = [np.flatnonzero(lab == a) for a in range(3)]
-    lone = np.concatenate([ia for ia in axis_sel if len(ia) < 2] or [np.zeros(0, int)])
-    lone_pt = np.isin(sid, lone)
+    if straightness_only:
+        axis_sel = []
+        lone_pt = np.ones(len(P), bool)
+    else:
+        lone = np.concatenate([ia for ia in axis_sel if len(ia) < 2] or [np.zeros(0, int)])
+        lone_pt = np.isin(sid, lone)
     ones = np.ones(len(P))
 
     def resid(x):
@@ -145,7 +165,8 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
     x, cov = solve(1)
     k1, sk1 = x[0] * scale, np.sqrt(cov[0, 0]) * scale
     k2, sk2 = 0.0, float("nan")
-    if with_k2 and len(cand) >= min_lines_k2 and abs(k1) > SIGNIFICANCE * sk1:
+    nsig = SIGNIFICANCE if significance is None else significance
+    if with_k2 and len(cand) >= min_lines_k2 and abs(k1) > nsig * sk1:
         x2, cov2 = solve(2)
         sk2_ = np.sqrt(cov2[1, 1]) * scale ** 2
         if abs(x2[1] * scale ** 2) > 3 * sk2_:
@@ -154,10 +175,37 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
     out.k1_fit, out.k2_fit, out.sigma_k1, out.sigma_k2 = float(k1), float(k2), float(sk1), float(sk2)
     r2_max = ((np.max(np.abs(P - np.array([cx, cy])), axis=0) ** 2).sum()) / f ** 2
     bound = MAX_EDGE_BARREL if k1 < 0 else MAX_EDGE_PINCUSHION
-    if abs(k1) > SIGNIFICANCE * sk1 and abs(k1) * r2_max <= bound:
+    if abs(k1) > nsig * sk1 and abs(k1) * r2_max <= bound:
         out.k1, out.k2, out.applied = float(k1), float(k2), True
         out.reason = "estimated"
     else:
         out.reason = (f"k1 = {k1:.4g} (sigma {sk1:.2g}) is not significant or implausible "
                       f"({100 * abs(k1) * r2_max:.1f} % at the image corner); left at 0")
     return out
+
+
+def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: float, cy: float,
+                        longer_side: float, *, max_segments: int = PLUMB_MAX_SEGMENTS,
+                        min_length_frac: float = PLUMB_MIN_LENGTH_FRAC,
+                        significance: float = PLUMB_SIGNIFICANCE) -> DistortionEstimate:
+    """k1 from the straightness of the longest segments alone (no directions needed).
+
+    point_sets : list of N arrays (M_i, 2), distorted px; lengths : (N,) segment lengths (px);
+    f, cx, cy : camera for the normalisation of k1; longer_side : of the image (px).
+    Uses the ``max_segments`` longest segments of at least ``min_length_frac`` x longer_side
+    (a short segment shows no curvature). Unlike :func:`estimate_radial_distortion` it needs
+    no Manhattan frame, so it can seed the frame search when the distortion is too strong
+    for a first search on uncorrected lines (curved edges break into pieces that point to no
+    common VP). Its evidence is weaker (no VP), so the estimate is a hypothesis for the
+    caller to test (``significance`` defaults to 3, not 5), not a result to apply blindly.
+    """
+    L = np.asarray(lengths, float)
+    order = np.argsort(-L)[:max_segments]
+    order = order[L[order] >= min_length_frac * longer_side]
+    labels = np.full(len(L), -1)
+    labels[order] = 0
+    d = estimate_radial_distortion(point_sets, labels, f, cx, cy, lengths=L, straightness_only=True,
+                                   min_lines=PLUMB_MIN_LINES, significance=significance)
+    if d.applied:
+        d.reason = "estimated from the straightness of the longest edges alone"
+    return d

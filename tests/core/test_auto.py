@@ -142,3 +142,59 @@ def test_stray_direction_falls_back_to_the_frame_with_a_widened_sigma():
     assert _consistent_vp(vp, ManhattanFrame(labels=np.zeros(0, int), dirs=np.column_stack(
         [unit(tilt), R[:, 1], R[:, 2]]), f=500.0, cx=319.5, cy=239.5), 0, np.array(segs), 640, 480, probs2, "X") is vp
     assert not probs2.items
+
+
+def _first_call_returns(monkeypatch, name, value):
+    """Make ``auto.<name>`` return ``value`` on its first call, then behave normally."""
+    import sv3dvision.core.auto as auto
+    real, calls = getattr(auto, name), []
+
+    def fake(*a, **k):
+        calls.append(1)
+        return value if len(calls) == 1 else real(*a, **k)
+    monkeypatch.setattr(auto, name, fake)
+    return calls
+
+
+def test_correction_that_makes_the_lines_agree_less_is_rejected(room, monkeypatch):
+    # a k1 fitted to wrongly assigned segments (YUD P1020845: +0.13 on a barrel lens): the
+    # frame found after undistorting with it scores lower than the one before, so it is dropped
+    from sv3dvision.core.distortion import DistortionEstimate
+    bogus = DistortionEstimate(k1=0.15, sigma_k1=0.01, k1_fit=0.15, applied=True, n_segments=50, reason="estimated")
+    _first_call_returns(monkeypatch, "estimate_radial_distortion", bogus)
+    r = analyze_image(room.image)
+    assert r.ok, r.problems
+    assert r.k1 == 0.0 and not r.distortion.applied
+    assert "agree less" in r.distortion.reason
+    assert abs(r.calibration.f - 520.0) / 520.0 < 0.005
+
+
+def test_plumb_line_seed_when_the_first_labels_measure_nothing(monkeypatch):
+    # the first frame's labels give no k1 (as on room_unfavorable_3008, where a strong barrel
+    # distortion spoilt the first search): the straightness of the longest edges seeds the
+    # correction, and the full estimate on the new frame's lines confirms and refines it
+    from sv3dvision.core.distortion import DistortionEstimate
+    rm = box_room.render(width=480, height=360, f=380.0, k1=-0.12, seed=2)
+    _first_call_returns(monkeypatch, "estimate_radial_distortion", DistortionEstimate(reason="nothing measured"))
+    r = analyze_image(rm.image)
+    assert r.ok, r.problems
+    assert r.distortion.applied and r.distortion.reason == "estimated"
+    assert r.k1 == pytest.approx(-0.12, abs=0.015)
+    assert abs(r.calibration.f - 380.0) / 380.0 < 0.02
+
+
+def test_plumb_line_seed_not_confirmed_is_dropped(room, monkeypatch):
+    # a seed the frame's own lines do not confirm (straight edges: the full estimate after the
+    # seeded search finds nothing significant) is not kept, although the seeded frame scored a
+    # little higher
+    import sv3dvision.core.auto as auto
+    from sv3dvision.core.distortion import DistortionEstimate
+    seed = DistortionEstimate(k1=-0.005, sigma_k1=0.002, k1_fit=-0.005, applied=True, n_segments=40,
+                              reason="estimated from the straightness of the longest edges alone")
+    _first_call_returns(monkeypatch, "estimate_radial_distortion", DistortionEstimate(reason="nothing measured"))
+    monkeypatch.setattr(auto, "estimate_plumb_line", lambda *a, **k: seed)
+    r = analyze_image(room.image)
+    assert r.ok, r.problems
+    assert r.k1 == 0.0 and not r.distortion.applied
+    assert "do not confirm" in r.distortion.reason
+    assert abs(r.calibration.f - 520.0) / 520.0 < 0.005

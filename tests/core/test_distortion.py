@@ -58,3 +58,24 @@ def test_weak_evidence_leaves_zero_with_reason():
     pts = [np.column_stack([np.linspace(0, 50, 10), np.full(10, 5.0 * i)]) for i in range(4)]
     d = estimate_radial_distortion(pts, np.array([0, 0, 1, 1]), 500.0, 320.0, 240.0)
     assert not d.applied and d.k1 == 0.0 and "too little evidence" in d.reason
+
+
+def test_plumb_line_k1_from_straightness_alone(barrel_room):
+    # no directions, no frame: the curvature of the longest edges measures k1 by itself
+    from sv3dvision.core.distortion import estimate_plumb_line
+    segs, pts = _evidence(barrel_room, 480, 360)
+    L = np.hypot(*(segs[:, 2:] - segs[:, :2]).T)
+    d = estimate_plumb_line(pts, L, 380.0, 239.5, 179.5, 480)
+    assert d.applied and "straightness" in d.reason
+    assert d.k1 == pytest.approx(-0.12, abs=0.02)
+    assert 0 < d.sigma_k1 < 0.01
+
+
+def test_plumb_line_leaves_straight_edges_alone():
+    from sv3dvision.core.distortion import estimate_plumb_line
+    room = box_room.render(width=480, height=360, f=380.0, k1=0.0, ss=3, seed=3)
+    segs, pts = _evidence(room, 480, 360)
+    L = np.hypot(*(segs[:, 2:] - segs[:, :2]).T)
+    d = estimate_plumb_line(pts, L, 380.0, 239.5, 179.5, 480)
+    assert abs(d.k1_fit) < 0.01
+    assert abs(d.k1) < 0.01
