@@ -312,8 +312,7 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
                                            significance=PLUMB_CORROBORATION if seeded else None)
             if seeded and not d.applied:
                 break  # not corroborated: dropped below
-            seeded = False  # corroborated (or no seed)
-            seeded_now = False
+            confirming, seeded, seeded_now = seeded, False, False  # corroborated (or no seed)
             if not d.applied and round_i == 0 and PLUMB_SEED:
                 # a strong distortion can spoil the first search (curved edges point to no common
                 # VP: room_unfavorable_3008, f +15 %), and then its labels cannot measure k1;
@@ -325,7 +324,7 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
                 if dist.reason == "not estimated":
                     dist = d
                 break
-            if dist.applied and abs(d.k1 - dist.k1) <= dist.sigma_k1 and abs(d.k2 - dist.k2) <= (dist.sigma_k2 if np.isfinite(dist.sigma_k2) else 0.0):
+            if dist.applied and not confirming and abs(d.k1 - dist.k1) <= dist.sigma_k1 and abs(d.k2 - dist.k2) <= (dist.sigma_k2 if np.isfinite(dist.sigma_k2) else 0.0):
                 break  # settled: the same correction again (within its σ) would not change the frame
             und_d = _undistort_segments(merged, W, H, frame, d.k1, d.k2)
             # a new search, not a re-fit from the current frame: on YUD the re-fit kept a
@@ -335,6 +334,8 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
             # search's score: explained length, same priors); a k1 fitted to wrongly assigned
             # segments makes them agree less (YUD P1020845: k1 = +0.13, score -7 %)
             if not frame_d.score > frame.score:
+                if confirming:
+                    dist = replace(dist, reason=dist.reason + ", confirmed by the frame's lines")
                 if not dist.applied:
                     dist = replace(d, k1=0.0, k2=0.0, applied=False,
                                    reason=f"k1 = {d.k1:.4g} (sigma {d.sigma_k1:.2g}) left at 0: the lines "

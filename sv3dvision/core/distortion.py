@@ -51,6 +51,9 @@ PLUMB_MAX_SEGMENTS = 100
 PLUMB_MIN_LENGTH_FRAC = 0.1
 PLUMB_MIN_LINES = 8
 PLUMB_SIGNIFICANCE = 3.0
+# the curvature of one segment is all the plumb line sees: more of its points than the full
+# fit takes (corridor_640, k1 = -0.05: -0.036 +- 0.017 from 10 points, -0.053 +- 0.011 from 20)
+PLUMB_POINTS_PER_SEGMENT = 20
 
 
 @dataclass
@@ -78,7 +81,8 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
                                *, lengths: np.ndarray | None = None, with_k2: bool = False,
                                min_lines: int = 12,
                                min_lines_k2: int = 40, straightness_only: bool = False,
-                               significance: float | None = None) -> DistortionEstimate:
+                               significance: float | None = None,
+                               max_points: int = MAX_POINTS_PER_SEGMENT) -> DistortionEstimate:
     """k1 (and k2) from edge points of direction-labelled segments.
 
     point_sets : list of N arrays (M_i, 2), distorted px, the edge points of each segment.
@@ -88,6 +92,7 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
     straightness_only : the plumb-line condition alone (each segment's points on a line of its
         own, no common VP); labels then only select the segments (any value >= 0).
     significance : |k1| / σ(k1) needed to apply k1 (default SIGNIFICANCE).
+    max_points : edge points used per segment (evenly subsampled).
     """
     labels = np.asarray(labels)
     cand = np.flatnonzero(labels >= 0)
@@ -101,7 +106,7 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
         out.reason = (f"too little evidence: {len(cand)} segments with edge points in "
                       f"{len(axes_used)} direction(s) (need {min_lines} in 2)")
         return out
-    pts = [_subsample(sets[i], MAX_POINTS_PER_SEGMENT) for i in cand]
+    pts = [_subsample(sets[i], max_points) for i in cand]
     P = np.vstack(pts)
     sid = np.repeat(np.arange(len(pts)), [len(p) for p in pts])
     lab = labels[cand]
@@ -205,7 +210,8 @@ def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: flo
     labels = np.full(len(L), -1)
     labels[order] = 0
     d = estimate_radial_distortion(point_sets, labels, f, cx, cy, lengths=L, straightness_only=True,
-                                   min_lines=PLUMB_MIN_LINES, significance=significance)
+                                   min_lines=PLUMB_MIN_LINES, significance=significance,
+                                   max_points=PLUMB_POINTS_PER_SEGMENT)
     if d.applied:
         d.reason = "estimated from the straightness of the longest edges alone"
     return d

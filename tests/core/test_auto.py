@@ -178,7 +178,7 @@ def test_plumb_line_seed_when_the_first_labels_measure_nothing(monkeypatch):
     _first_call_returns(monkeypatch, "estimate_radial_distortion", DistortionEstimate(reason="nothing measured"))
     r = analyze_image(rm.image)
     assert r.ok, r.problems
-    assert r.distortion.applied and r.distortion.reason == "estimated"
+    assert r.distortion.applied and r.distortion.reason.startswith("estimated")
     assert r.k1 == pytest.approx(-0.12, abs=0.015)
     assert abs(r.calibration.f - 380.0) / 380.0 < 0.02
 
