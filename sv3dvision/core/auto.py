@@ -317,14 +317,19 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
                 # a strong distortion can spoil the first search (curved edges point to no common
                 # VP: room_unfavorable_3008, f +15 %), and then its labels cannot measure k1;
                 # the straightness of the longest edges needs no frame: a hypothesis to test
+                # Barrel only: a distortion strong enough to spoil the search is a wide-angle
+                # lens's; mild pincushion is left to the full estimate (on YUD, a barrel lens,
+                # every pincushion seed lost the score test: 6 searches for nothing)
                 dp = estimate_plumb_line(pts, L_merged, frame.f, frame.cx, frame.cy, max(W, H))
-                if dp.applied:
+                if dp.applied and dp.k1 < 0:
                     d, seeded_now = dp, True
             if not d.applied:
                 if dist.reason == "not estimated":
                     dist = d
                 break
-            if dist.applied and not confirming and abs(d.k1 - dist.k1) <= dist.sigma_k1 and abs(d.k2 - dist.k2) <= (dist.sigma_k2 if np.isfinite(dist.sigma_k2) else 0.0):
+            if dist.applied and abs(d.k1 - dist.k1) <= dist.sigma_k1 and abs(d.k2 - dist.k2) <= (dist.sigma_k2 if np.isfinite(dist.sigma_k2) else 0.0):
+                if confirming:
+                    dist = replace(dist, reason=dist.reason + ", confirmed by the frame's lines")
                 break  # settled: the same correction again (within its σ) would not change the frame
             und_d = _undistort_segments(merged, W, H, frame, d.k1, d.k2)
             # a new search, not a re-fit from the current frame: on YUD the re-fit kept a

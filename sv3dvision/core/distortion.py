@@ -80,19 +80,15 @@ def _subsample(points: np.ndarray, m: int) -> np.ndarray:
 def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, cx: float, cy: float,
                                *, lengths: np.ndarray | None = None, with_k2: bool = False,
                                min_lines: int = 12,
-                               min_lines_k2: int = 40, straightness_only: bool = False,
-                               significance: float | None = None,
-                               max_points: int = MAX_POINTS_PER_SEGMENT) -> DistortionEstimate:
+                               min_lines_k2: int = 40,
+                               significance: float | None = None) -> DistortionEstimate:
     """k1 (and k2) from edge points of direction-labelled segments.
 
     point_sets : list of N arrays (M_i, 2), distorted px, the edge points of each segment.
     labels : (N,) 0/1/2 direction, -1 for outliers (ignored).
     f, cx, cy : current camera (px); k1, k2 are on coordinates normalised by it.
     lengths : (N,) segment lengths; when given, only the longest MAX_SEGMENTS are used.
-    straightness_only : the plumb-line condition alone (each segment's points on a line of its
-        own, no common VP); labels then only select the segments (any value >= 0).
     significance : |k1| / σ(k1) needed to apply k1 (default SIGNIFICANCE).
-    max_points : edge points used per segment (evenly subsampled).
     """
     labels = np.asarray(labels)
     cand = np.flatnonzero(labels >= 0)
@@ -102,11 +98,11 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
     cand = [i for i in cand if len(sets[i]) >= 4][:MAX_SEGMENTS]
     out = DistortionEstimate(n_segments=len(cand))
     axes_used = {int(labels[i]) for i in cand}
-    if len(cand) < min_lines or (len(axes_used) < 2 and not straightness_only):
+    if len(cand) < min_lines or len(axes_used) < 2:
         out.reason = (f"too little evidence: {len(cand)} segments with edge points in "
                       f"{len(axes_used)} direction(s) (need {min_lines} in 2)")
         return out
-    pts = [_subsample(sets[i], max_points) for i in cand]
+    pts = [_subsample(sets[i], MAX_POINTS_PER_SEGMENT) for i in cand]
     P = np.vstack(pts)
     sid = np.repeat(np.arange(len(pts)), [len(p) for p in pts])
     lab = labels[cand]
@@ -116,12 +112,8 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
     n = len(pts)
     cnt = np.bincount(sid, minlength=n).astype(float)
     axis_sel = [np.flatnonzero(lab == a) for a in range(3)]
-    if straightness_only:
-        axis_sel = []
-        lone_pt = np.ones(len(P), bool)
-    else:
-        lone = np.concatenate([ia for ia in axis_sel if len(ia) < 2] or [np.zeros(0, int)])
-        lone_pt = np.isin(sid, lone)
+    lone = np.concatenate([ia for ia in axis_sel if len(ia) < 2] or [np.zeros(0, int)])
+    lone_pt = np.isin(sid, lone)
     ones = np.ones(len(P))
 
     def resid(x):
@@ -206,12 +198,58 @@ def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: flo
     """
     L = np.asarray(lengths, float)
     order = np.argsort(-L)[:max_segments]
-    order = order[L[order] >= min_length_frac * longer_side]
-    labels = np.full(len(L), -1)
-    labels[order] = 0
-    d = estimate_radial_distortion(point_sets, labels, f, cx, cy, lengths=L, straightness_only=True,
-                                   min_lines=PLUMB_MIN_LINES, significance=significance,
-                                   max_points=PLUMB_POINTS_PER_SEGMENT)
-    if d.applied:
-        d.reason = "estimated from the straightness of the longest edges alone"
-    return d
+    order = [i for i in order[L[order] >= min_length_frac * longer_side] if len(point_sets[i]) >= 4]
+    out = DistortionEstimate(n_segments=len(order))
+    if len(order) < PLUMB_MIN_LINES:
+        out.reason = (f"too little evidence: {len(order)} long segments with edge points "
+                      f"(need {PLUMB_MIN_LINES})")
+        return out
+    pts = [_subsample(point_sets[i], PLUMB_POINTS_PER_SEGMENT) for i in order]
+    P = np.vstack(pts)
+    n = len(pts)
+    sid = np.repeat(np.arange(n), [len(q) for q in pts])
+    cnt = np.bincount(sid, minlength=n).astype(float)
+    s = 0.5 * max(np.ptp(P[:, 0]), np.ptp(P[:, 1]), 1.0)
+    scale = (f / s) ** 2  # x = k1 / scale: the radial displacement at the edge of the points ~ x
+
+    def resid(x):
+        """Distance (px) of each point to its own segment's TLS line, once undistorted."""
+        U = undistort_pixels(P, f, cx, cy, x * scale, 0.0) if x else P
+        c = np.column_stack([np.bincount(sid, U[:, 0], n), np.bincount(sid, U[:, 1], n)]) / cnt[:, None]
+        d = U - c[sid]
+        sxx = np.bincount(sid, d[:, 0] ** 2, n)
+        syy = np.bincount(sid, d[:, 1] ** 2, n)
+        sxy = np.bincount(sid, d[:, 0] * d[:, 1], n)
+        ang = 0.5 * np.arctan2(2 * sxy, sxx - syy)
+        return d[:, 1] * np.cos(ang)[sid] - d[:, 0] * np.sin(ang)[sid]
+
+    # one unknown and a nearly linear residual: reweighted (soft-L1, 1 px) Gauss-Newton with a
+    # forward-difference derivative converges in 2-3 steps (a tenth of least_squares' calls)
+    x, h = 0.0, 1e-4
+    for _ in range(8):
+        r = resid(x)
+        J = (resid(x + h) - r) / h
+        w = 1.0 / np.sqrt(1.0 + r ** 2)
+        step = -float(np.sum(w * J * r) / max(np.sum(w * J * J), 1e-300))
+        x_new = float(np.clip(x + step, -0.25, 0.25))
+        done = abs(x_new - x) < 1e-6
+        x = x_new
+        if done:
+            break
+    r = resid(x)
+    w = 1.0 / np.sqrt(1.0 + r ** 2)
+    dof = max(len(r) - 1 - 2 * n, 1)
+    sigma0 = np.sqrt(np.sum(w * r ** 2) / dof)
+    k1 = x * scale
+    sk1 = sigma0 / np.sqrt(max(np.sum(w * J * J), 1e-300)) * scale
+    out.k1_fit, out.sigma_k1 = float(k1), float(sk1)
+    r2_max = ((np.max(np.abs(P - np.array([cx, cy])), axis=0) ** 2).sum()) / f ** 2
+    bound = MAX_EDGE_BARREL if k1 < 0 else MAX_EDGE_PINCUSHION
+    if abs(k1) > significance * sk1 and abs(k1) * r2_max <= bound:
+        out.k1, out.applied = float(k1), True
+        out.reason = "estimated from the straightness of the longest edges alone"
+    else:
+        out.reason = (f"k1 = {k1:.4g} (sigma {sk1:.2g}) from the straightness of the longest edges "
+                      f"is not significant or implausible ({100 * abs(k1) * r2_max:.1f} % at the "
+                      f"image corner); left at 0")
+    return out
