@@ -56,8 +56,10 @@ VP_MAX_ITER = 10
 MAX_FRAME_DEVIATION_DEG = 2.0
 # the distortion step labels segments with the inlier threshold widened by this factor
 DISTORTION_LABEL_WIDEN = 2.0
-# rounds of the distortion / directions alternation
-DISTORTION_ROUNDS = 2
+# rounds of the distortion / directions alternation (each stops early once settled or when the
+# score does not improve; small_room_640, k1 -0.12, needs three: the first, fitted with the f
+# of the distorted lines (+16 %), overshoots)
+DISTORTION_ROUNDS = 3
 # when the first frame's labels give no k1, try the label-free plumb-line estimate
 PLUMB_SEED = True
 # |k1| / σ the full estimate needs on the seeded frame's lines to corroborate the seed
