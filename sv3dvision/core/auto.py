@@ -302,7 +302,7 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
     if p.distortion and not (k1 or k2):
         # alternation: distortion from the current assignment, then the directions again
         L_merged = segment_lengths(merged)
-        start = (dist, und, frame)
+        und0, frame0 = und, frame  # before any correction
         seeded = False  # the current correction is the plumb-line seed, not yet corroborated
         for round_i in range(DISTORTION_ROUNDS):
             # labels with a wider threshold: edges curved by a strong distortion are what
@@ -361,7 +361,7 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
                            reason=f"the straightness of the longest edges suggested k1 = {dist.k1:.4g} "
                                   f"(sigma {dist.sigma_k1:.2g}), but the lines of the frame found after "
                                   f"that correction do not confirm it; left at 0")
-            und, frame = start[1], start[2]
+            und, frame = und0, frame0
     t = _tick(res, "distortion", t)
     report("distortion")
     res.distortion, res.frame = dist, frame
