@@ -19,6 +19,12 @@ at least two directions, ``|k1| > 5 σ(k1)`` and a plausible size (see the const
 otherwise k1 = k2 = 0 with the reason. k2
 is estimated only when asked and when at least ``min_lines_k2`` segments are available; it is
 dropped when not significant.
+
+:func:`estimate_plumb_line` is the same fit with the straightness term alone, on the longest
+segments and without labels: weaker evidence (no VP), but it needs no Manhattan frame, so it
+can seed the frame search when the distortion is too strong for a first search on the
+uncorrected lines. The caller tests its result (see ``auto``): it is a hypothesis, not an
+estimate to apply as it stands.
 """
 from __future__ import annotations
 
@@ -39,6 +45,15 @@ MAX_SEGMENTS = 300
 SIGNIFICANCE = 5.0
 MAX_EDGE_BARREL = 0.25
 MAX_EDGE_PINCUSHION = 0.08
+# the label-free plumb-line seed (estimate_plumb_line): the longest segments, at least this
+# fraction of the longer image side (curvature shows on long edges only)
+PLUMB_MAX_SEGMENTS = 100
+PLUMB_MIN_LENGTH_FRAC = 0.1
+PLUMB_MIN_LINES = 8
+PLUMB_SIGNIFICANCE = 3.0
+# the curvature of one segment is all the plumb line sees: more of its points than the full
+# fit takes (corridor_640, k1 = -0.05: -0.036 +- 0.017 from 10 points, -0.053 +- 0.011 from 20)
+PLUMB_POINTS_PER_SEGMENT = 20
 
 
 @dataclass
@@ -65,13 +80,15 @@ def _subsample(points: np.ndarray, m: int) -> np.ndarray:
 def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, cx: float, cy: float,
                                *, lengths: np.ndarray | None = None, with_k2: bool = False,
                                min_lines: int = 12,
-                               min_lines_k2: int = 40) -> DistortionEstimate:
+                               min_lines_k2: int = 40,
+                               significance: float | None = None) -> DistortionEstimate:
     """k1 (and k2) from edge points of direction-labelled segments.
 
     point_sets : list of N arrays (M_i, 2), distorted px, the edge points of each segment.
     labels : (N,) 0/1/2 direction, -1 for outliers (ignored).
     f, cx, cy : current camera (px); k1, k2 are on coordinates normalised by it.
     lengths : (N,) segment lengths; when given, only the longest MAX_SEGMENTS are used.
+    significance : |k1| / σ(k1) needed to apply k1 (default SIGNIFICANCE).
     """
     labels = np.asarray(labels)
     cand = np.flatnonzero(labels >= 0)
@@ -145,7 +162,8 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
     x, cov = solve(1)
     k1, sk1 = x[0] * scale, np.sqrt(cov[0, 0]) * scale
     k2, sk2 = 0.0, float("nan")
-    if with_k2 and len(cand) >= min_lines_k2 and abs(k1) > SIGNIFICANCE * sk1:
+    nsig = SIGNIFICANCE if significance is None else significance
+    if with_k2 and len(cand) >= min_lines_k2 and abs(k1) > nsig * sk1:
         x2, cov2 = solve(2)
         sk2_ = np.sqrt(cov2[1, 1]) * scale ** 2
         if abs(x2[1] * scale ** 2) > 3 * sk2_:
@@ -154,10 +172,84 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
     out.k1_fit, out.k2_fit, out.sigma_k1, out.sigma_k2 = float(k1), float(k2), float(sk1), float(sk2)
     r2_max = ((np.max(np.abs(P - np.array([cx, cy])), axis=0) ** 2).sum()) / f ** 2
     bound = MAX_EDGE_BARREL if k1 < 0 else MAX_EDGE_PINCUSHION
-    if abs(k1) > SIGNIFICANCE * sk1 and abs(k1) * r2_max <= bound:
+    if abs(k1) > nsig * sk1 and abs(k1) * r2_max <= bound:
         out.k1, out.k2, out.applied = float(k1), float(k2), True
         out.reason = "estimated"
     else:
         out.reason = (f"k1 = {k1:.4g} (sigma {sk1:.2g}) is not significant or implausible "
                       f"({100 * abs(k1) * r2_max:.1f} % at the image corner); left at 0")
+    return out
+
+
+def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: float, cy: float,
+                        longer_side: float, *, max_segments: int = PLUMB_MAX_SEGMENTS,
+                        min_length_frac: float = PLUMB_MIN_LENGTH_FRAC,
+                        significance: float = PLUMB_SIGNIFICANCE) -> DistortionEstimate:
+    """k1 from the straightness of the longest segments alone (no directions needed).
+
+    point_sets : list of N arrays (M_i, 2), distorted px; lengths : (N,) segment lengths (px);
+    f, cx, cy : camera for the normalisation of k1; longer_side : of the image (px).
+    Uses the ``max_segments`` longest segments of at least ``min_length_frac`` x longer_side
+    (a short segment shows no curvature). Unlike :func:`estimate_radial_distortion` it needs
+    no Manhattan frame, so it can seed the frame search when the distortion is too strong
+    for a first search on uncorrected lines (curved edges break into pieces that point to no
+    common VP). Its evidence is weaker (no VP), so the estimate is a hypothesis for the
+    caller to test (``significance`` defaults to 3, not 5), not a result to apply blindly.
+    """
+    L = np.asarray(lengths, float)
+    order = np.argsort(-L)[:max_segments]
+    order = [i for i in order[L[order] >= min_length_frac * longer_side] if len(point_sets[i]) >= 4]
+    out = DistortionEstimate(n_segments=len(order))
+    if len(order) < PLUMB_MIN_LINES:
+        out.reason = (f"too little evidence: {len(order)} long segments with edge points "
+                      f"(need {PLUMB_MIN_LINES})")
+        return out
+    pts = [_subsample(point_sets[i], PLUMB_POINTS_PER_SEGMENT) for i in order]
+    P = np.vstack(pts)
+    n = len(pts)
+    sid = np.repeat(np.arange(n), [len(q) for q in pts])
+    cnt = np.bincount(sid, minlength=n).astype(float)
+    s = 0.5 * max(np.ptp(P[:, 0]), np.ptp(P[:, 1]), 1.0)
+    scale = (f / s) ** 2  # x = k1 / scale: the radial displacement at the edge of the points ~ x
+
+    def resid(x):
+        """Distance (px) of each point to its own segment's TLS line, once undistorted."""
+        U = undistort_pixels(P, f, cx, cy, x * scale, 0.0) if x else P
+        c = np.column_stack([np.bincount(sid, U[:, 0], n), np.bincount(sid, U[:, 1], n)]) / cnt[:, None]
+        d = U - c[sid]
+        sxx = np.bincount(sid, d[:, 0] ** 2, n)
+        syy = np.bincount(sid, d[:, 1] ** 2, n)
+        sxy = np.bincount(sid, d[:, 0] * d[:, 1], n)
+        ang = 0.5 * np.arctan2(2 * sxy, sxx - syy)
+        return d[:, 1] * np.cos(ang)[sid] - d[:, 0] * np.sin(ang)[sid]
+
+    # one unknown and a nearly linear residual: reweighted (soft-L1, 1 px) Gauss-Newton with a
+    # forward-difference derivative converges in 2-3 steps (a tenth of least_squares' calls)
+    x, h = 0.0, 1e-4
+    for _ in range(8):
+        r = resid(x)
+        J = (resid(x + h) - r) / h
+        w = 1.0 / np.sqrt(1.0 + r ** 2)
+        step = -float(np.sum(w * J * r) / max(np.sum(w * J * J), 1e-300))
+        x_new = float(np.clip(x + step, -0.25, 0.25))
+        done = abs(x_new - x) < 1e-6
+        x = x_new
+        if done:
+            break
+    r = resid(x)
+    w = 1.0 / np.sqrt(1.0 + r ** 2)
+    dof = max(len(r) - 1 - 2 * n, 1)
+    sigma0 = np.sqrt(np.sum(w * r ** 2) / dof)
+    k1 = x * scale
+    sk1 = sigma0 / np.sqrt(max(np.sum(w * J * J), 1e-300)) * scale
+    out.k1_fit, out.sigma_k1 = float(k1), float(sk1)
+    r2_max = ((np.max(np.abs(P - np.array([cx, cy])), axis=0) ** 2).sum()) / f ** 2
+    bound = MAX_EDGE_BARREL if k1 < 0 else MAX_EDGE_PINCUSHION
+    if abs(k1) > significance * sk1 and abs(k1) * r2_max <= bound:
+        out.k1, out.applied = float(k1), True
+        out.reason = "estimated from the straightness of the longest edges alone"
+    else:
+        out.reason = (f"k1 = {k1:.4g} (sigma {sk1:.2g}) from the straightness of the longest edges "
+                      f"is not significant or implausible ({100 * abs(k1) * r2_max:.1f} % at the "
+                      f"image corner); left at 0")
     return out
