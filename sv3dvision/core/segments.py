@@ -9,7 +9,12 @@ Method (chosen by measurement, see ``tests/benchmarks``):
    image it runs on a pyramid level whose longer side is at most ``max_side`` pixels: LSD's
    cost grows with the pixel count (0.47 s at 3008x2000 on the 2-core reference machine,
    0.06 s at half size) while the long segments that fix vanishing points survive the
-   down-sampling.
+   down-sampling. LSD runs on two overlapping horizontal bands of that level in two threads
+   (OpenCV releases the GIL: ~0.6x the time of one call on two cores); the segments of the
+   two bands that follow one edge through the overlap are stitched into one, all others are
+   clipped to the half their band owns (:func:`lsd_segments_banded`), so the result is that of
+   LSD on the whole image up to LSD's own precision at the seam. The number of bands is fixed
+   (not the machine's core count): a photo gives the same segments on every machine.
 2. Every segment is then refined on the *full-resolution* image: the intensity profile across
    the segment is sampled (bilinear) at stations along it, the gradient peak of each profile is
    located to sub-pixel precision (parabola through the three samples around the maximum), and
@@ -19,6 +24,8 @@ Method (chosen by measurement, see ``tests/benchmarks``):
 """
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 
 import cv2
@@ -32,6 +39,11 @@ STATION_SPACING = 4.0
 MAX_STATIONS = 48
 # LSD's internal Gaussian down-sampling (see detect_segments)
 LSD_SCALE = 0.8
+# LSD runs on this many overlapping horizontal bands in parallel threads (see
+# lsd_segments_banded), each at least MIN_BAND_PIXELS large, overlapping by BAND_MARGIN rows
+LSD_BANDS = 2
+MIN_BAND_PIXELS = 60_000
+BAND_MARGIN = 20
 
 
 @dataclass
@@ -91,6 +103,201 @@ def lsd_segments(gray_u8: np.ndarray, scale: float = 0.8) -> np.ndarray:
     return np.asarray(lines, np.float64).reshape(-1, 4)
 
 
+def lsd_grid_quantum(scale: float) -> int:
+    """Smallest row count q with ``q * scale`` an integer (5 for 0.8; 1 if none up to 64).
+
+    A band starting at a multiple of q is resampled by LSD on the same grid as the whole
+    image, so its segments away from the band's edges are the whole image's, bit for bit.
+    """
+    for q in range(1, 65):
+        if abs(q * scale - round(q * scale)) < 1e-9:
+            return q
+    return 1
+
+
+def band_layout(height: int, n_bands: int, margin: int, quantum: int = 1) -> list[tuple[int, int, float, float]]:
+    """Horizontal bands for a banded LSD: ``(row0, row1, own_lo, own_hi)`` per band.
+
+    Band k reads rows ``[row0, row1)`` and owns the segment parts with ``own_lo <= v <
+    own_hi`` (v in pixel-centre coordinates; the seams lie half-way between two rows). The
+    seams are multiples of ``quantum`` (see :func:`lsd_grid_quantum`); the bands overlap the
+    seams by ``margin`` rows (a multiple of ``quantum`` as well) on both sides.
+    """
+    m = int(np.ceil(margin / quantum)) * quantum
+    seams = [int(round(height * k / n_bands / quantum)) * quantum for k in range(1, n_bands)]
+    lo = [-np.inf] + [s - 0.5 for s in seams]
+    hi = [s - 0.5 for s in seams] + [np.inf]
+    rows0 = [0] + [max(0, s - m) for s in seams]
+    rows1 = [min(height, s + m) for s in seams] + [height]
+    return list(zip(rows0, rows1, lo, hi))
+
+
+def lsd_segments_banded(gray_u8: np.ndarray, scale: float = 0.8, n_bands: int = 2,
+                        margin: int = 20) -> np.ndarray:
+    """LSD on ``n_bands`` overlapping horizontal bands in parallel threads, stitched at the
+    seams into the segments of the whole image (``(N, 4)``, frame of ``gray_u8``).
+
+    OpenCV's LSD releases the GIL, so on two cores two bands take ~60 % of the time of the
+    whole image. Stitching (:func:`stitch_bands`): the segments of two neighbouring bands
+    that run along the same edge through their overlap are replaced by one segment spanning
+    both; every other segment is clipped to the part its band owns, so nothing is counted
+    twice. Away from the seams (more than ``margin`` rows) the segments are exactly those of
+    :func:`lsd_segments` on the whole image; across a seam they agree to LSD's own precision
+    (and the sub-pixel refinement then fits the whole edge).
+    """
+    H = gray_u8.shape[0]
+    layout = band_layout(H, n_bands, margin, lsd_grid_quantum(scale))
+    if len(layout) == 1:
+        return lsd_segments(gray_u8, scale)
+    jobs = [(gray_u8[r0:r1], scale) for r0, r1, _, _ in layout]
+    ex = _executor()
+    if ex is None:
+        raw = [lsd_segments(*j) for j in jobs]
+    else:
+        raw = list(ex.map(lambda j: lsd_segments(*j), jobs))
+    shifted = [r + np.array([0.0, r0, 0.0, r0]) for r, (r0, _, _, _) in zip(raw, layout)]
+    return stitch_bands(shifted, layout)
+
+
+_EXECUTOR = None
+
+
+def _executor():
+    """Module-wide pool of two worker threads (created on first use); None on one core."""
+    global _EXECUTOR
+    if _EXECUTOR is None and (os.cpu_count() or 1) >= 2:
+        _EXECUTOR = ThreadPoolExecutor(max_workers=2, thread_name_prefix="lsd-band")
+    return _EXECUTOR
+
+
+# Stitching tolerances (px of the LSD image): two segments of neighbouring bands are the same
+# edge when their parts inside the overlap share at least SEAM_OVERLAP_PX along the line, lie
+# within SEAM_DIST_PX of each other's line and differ by less than SEAM_ANGLE_DEG.
+SEAM_OVERLAP_PX = 2.0
+SEAM_DIST_PX = 1.5
+SEAM_ANGLE_DEG = 5.0
+
+
+def stitch_bands(band_segments: list[np.ndarray], layout) -> np.ndarray:
+    """Join the per-band segments (``(N_k, 4)`` each, whole-image frame) across the seams.
+
+    ``layout`` is :func:`band_layout`'s. Segments of bands k and k+1 are linked when their
+    parts inside the rows both bands read satisfy the SEAM_* tolerances; linked groups
+    (connected components) become the segment through the group's endpoints (length-weighted
+    total least squares, spanning their extreme projections); unlinked segments are clipped
+    to their band's own rows.
+    """
+    segs = np.vstack(band_segments) if band_segments else np.zeros((0, 4))
+    band = np.repeat(np.arange(len(band_segments)), [len(b) for b in band_segments])
+    n = len(segs)
+    ii_all, jj_all = [], []
+    for k in range(len(layout) - 1):
+        z0, z1 = layout[k + 1][0], layout[k][1] - 1  # rows read by both bands k and k+1
+        ia = np.flatnonzero(band == k)
+        ib = np.flatnonzero(band == k + 1)
+        ca, okA = _clip_rows(segs[ia], z0, z1)
+        cb, okB = _clip_rows(segs[ib], z0, z1)
+        ia, ca, ib, cb = ia[okA], ca[okA], ib[okB], cb[okB]
+        if len(ia) == 0 or len(ib) == 0:
+            continue
+        # candidates: bounding boxes of the overlap parts within SEAM_DIST_PX of each other
+        I, J = np.nonzero((np.minimum(ca[:, None, 0], ca[:, None, 2]) <= np.maximum(cb[None, :, 0], cb[None, :, 2]) + SEAM_DIST_PX)
+                          & (np.maximum(ca[:, None, 0], ca[:, None, 2]) >= np.minimum(cb[None, :, 0], cb[None, :, 2]) - SEAM_DIST_PX)
+                          & (np.minimum(ca[:, None, 1], ca[:, None, 3]) <= np.maximum(cb[None, :, 1], cb[None, :, 3]) + SEAM_DIST_PX)
+                          & (np.maximum(ca[:, None, 1], ca[:, None, 3]) >= np.minimum(cb[None, :, 1], cb[None, :, 3]) - SEAM_DIST_PX))
+        link = _same_edge(ca[I], cb[J])
+        ii_all.append(ia[I[link]])
+        jj_all.append(ib[J[link]])
+    ii = np.concatenate(ii_all) if ii_all else np.zeros(0, int)
+    jj = np.concatenate(jj_all) if jj_all else np.zeros(0, int)
+    linked = np.zeros(n, bool)
+    linked[ii] = linked[jj] = True
+    out = []
+    for k, (_, _, lo, hi) in enumerate(layout):
+        sel = np.flatnonzero((band == k) & ~linked)
+        c, ok = _clip_rows(segs[sel], lo, hi)
+        out.append(c[ok])
+    if len(ii):
+        from scipy.sparse import coo_matrix
+        from scipy.sparse.csgraph import connected_components
+        nodes = np.flatnonzero(linked)
+        pos = np.full(n, -1)
+        pos[nodes] = np.arange(len(nodes))
+        A = coo_matrix((np.ones(len(ii)), (pos[ii], pos[jj])), shape=(len(nodes), len(nodes)))
+        n_comp, comp = connected_components(A, directed=False)
+        out.append(span_segments(segs[nodes], comp, n_comp))
+    return np.vstack(out) if out else np.zeros((0, 4))
+
+
+def _clip_rows(segs: np.ndarray, lo: float, hi: float):
+    """Parts of segments ``(N, 4)`` with ``lo <= v <= hi``; returns (clipped (N, 4), nonempty)."""
+    s = np.asarray(segs, float).reshape(-1, 4)
+    v1, v2 = s[:, 1], s[:, 3]
+    dv = v2 - v1
+    flat = np.abs(dv) < 1e-12
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ta = np.where(flat, -np.inf, (lo - v1) / dv)
+        tb = np.where(flat, np.inf, (hi - v1) / dv)
+    t0 = np.clip(np.minimum(ta, tb), 0.0, 1.0)
+    t1 = np.clip(np.maximum(ta, tb), 0.0, 1.0)
+    # a horizontal segment lies wholly inside or wholly outside
+    inside_flat = flat & (v1 >= lo) & (v1 <= hi)
+    t0 = np.where(flat, 0.0, t0)
+    t1 = np.where(flat, np.where(inside_flat, 1.0, 0.0), t1)
+    d = s[:, 2:4] - s[:, 0:2]
+    out = np.column_stack([s[:, 0:2] + t0[:, None] * d, s[:, 0:2] + t1[:, None] * d])
+    return out, (t1 - t0) * np.hypot(d[:, 0], d[:, 1]) > 1e-9
+
+
+def _same_edge(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Pairwise test (rows of ``a`` against rows of ``b``) of the SEAM_* tolerances."""
+    da, db = a[:, 2:4] - a[:, 0:2], b[:, 2:4] - b[:, 0:2]
+    La, Lb = np.hypot(da[:, 0], da[:, 1]), np.hypot(db[:, 0], db[:, 1])
+    ta, tb = da / La[:, None], db / Lb[:, None]
+    cos = np.sum(ta * tb, axis=1)  # signed: LSD orients a segment by its gradient's polarity
+    na = np.column_stack([-ta[:, 1], ta[:, 0]])
+    nb = np.column_stack([-tb[:, 1], tb[:, 0]])
+    dist = np.maximum.reduce([np.abs(np.sum(na * (b[:, 0:2] - a[:, 0:2]), 1)),
+                              np.abs(np.sum(na * (b[:, 2:4] - a[:, 0:2]), 1)),
+                              np.abs(np.sum(nb * (a[:, 0:2] - b[:, 0:2]), 1)),
+                              np.abs(np.sum(nb * (a[:, 2:4] - b[:, 0:2]), 1))])
+    s0 = np.sum(ta * (b[:, 0:2] - a[:, 0:2]), 1)
+    s1 = np.sum(ta * (b[:, 2:4] - a[:, 0:2]), 1)
+    shared = np.minimum(La, np.maximum(s0, s1)) - np.maximum(0.0, np.minimum(s0, s1))
+    return (cos >= np.cos(np.radians(SEAM_ANGLE_DEG))) & (dist <= SEAM_DIST_PX) & (shared >= SEAM_OVERLAP_PX)
+
+
+def span_segments(pieces: np.ndarray, group: np.ndarray, n_groups: int) -> np.ndarray:
+    """One segment per group of pieces of one edge: ``(n_groups, 4)``.
+
+    pieces : (M, 4); group : (M,) group index in ``[0, n_groups)`` (every group non-empty).
+    Each group's segment lies on the length-weighted total-least-squares line through its
+    pieces' endpoints (principal axis of the 2x2 scatter, in closed form), spans their extreme
+    projections on it, and keeps the pieces' orientation (LSD's gradient polarity).
+    """
+    P = np.asarray(pieces, float).reshape(-1, 4)
+    g = np.asarray(group)
+    L = segment_lengths(P)
+    ws = np.maximum(np.bincount(g, 2.0 * L, n_groups), 1e-300)
+    cx = np.bincount(g, L * (P[:, 0] + P[:, 2]), n_groups) / ws
+    cy = np.bincount(g, L * (P[:, 1] + P[:, 3]), n_groups) / ws
+    a = P - np.column_stack([cx, cy, cx, cy])[g]  # endpoints about their group's centroid
+    sxx = np.bincount(g, L * (a[:, 0] ** 2 + a[:, 2] ** 2), n_groups)
+    syy = np.bincount(g, L * (a[:, 1] ** 2 + a[:, 3] ** 2), n_groups)
+    sxy = np.bincount(g, L * (a[:, 0] * a[:, 1] + a[:, 2] * a[:, 3]), n_groups)
+    ang = 0.5 * np.arctan2(2.0 * sxy, sxx - syy)
+    dx, dy = np.cos(ang), np.sin(ang)
+    flip = np.bincount(g, (P[:, 2] - P[:, 0]) * dx[g] + (P[:, 3] - P[:, 1]) * dy[g], n_groups) < 0
+    dx, dy = np.where(flip, -dx, dx), np.where(flip, -dy, dy)
+    s1 = a[:, 0] * dx[g] + a[:, 1] * dy[g]
+    s2 = a[:, 2] * dx[g] + a[:, 3] * dy[g]
+    lo = np.full(n_groups, np.inf)
+    hi = np.full(n_groups, -np.inf)
+    np.minimum.at(lo, g, np.minimum(s1, s2))
+    np.maximum.at(hi, g, np.maximum(s1, s2))
+    return np.column_stack([cx + lo * dx, cy + lo * dy, cx + hi * dx, cy + hi * dy])
+
+
 def pyramid_scale(width: int, height: int, max_side: int | None) -> float:
     """Power-of-two down-scaling factor (<= 1) that brings the longer side to <= max_side."""
     if not max_side:
@@ -102,7 +309,8 @@ def pyramid_scale(width: int, height: int, max_side: int | None) -> float:
 
 
 def detect_segments(gray: np.ndarray, *, min_length: float = 10.0, max_side: int | None = 1600,
-                    refine: bool = True, lsd_scale: float = LSD_SCALE) -> SegmentSet:
+                    refine: bool = True, lsd_scale: float = LSD_SCALE,
+                    n_bands: int | None = None) -> SegmentSet:
     """Segments of a grey image, sub-pixel, in full-resolution distorted pixels.
 
     gray : (H, W) uint8 or float image (float in [0, 1] or [0, 255]).
@@ -111,6 +319,8 @@ def detect_segments(gray: np.ndarray, *, min_length: float = 10.0, max_side: int
     refine : fit each segment to the full-resolution gradient (see module docstring).
     lsd_scale : LSD's internal down-sampling; 0.5 instead of OpenCV's 0.8 runs 2.4x faster
         and drops texture fragments, and the refinement restores the sub-pixel positions.
+    n_bands : horizontal bands LSD runs on in parallel (1 = the whole image at once); default
+        :data:`LSD_BANDS`, or 1 when the LSD image is small (see :func:`default_bands`).
     """
     g = to_gray_float(gray)
     H, W = g.shape
@@ -118,7 +328,8 @@ def detect_segments(gray: np.ndarray, *, min_length: float = 10.0, max_side: int
     g8 = np.clip(g + 0.5, 0, 255).astype(np.uint8)
     small = g8 if s == 1.0 else cv2.resize(g8, (max(1, round(W * s)), max(1, round(H * s))),
                                             interpolation=cv2.INTER_AREA)
-    raw = lsd_segments(small, lsd_scale)
+    nb = default_bands(*small.shape) if n_bands is None else int(n_bands)
+    raw = lsd_segments_banded(small, lsd_scale, nb, BAND_MARGIN) if nb > 1 else lsd_segments(small, lsd_scale)
     if s != 1.0 and len(raw):
         # pixel centres: full = (small + 0.5) / s - 0.5
         raw = (raw + 0.5) / s - 0.5
@@ -128,6 +339,15 @@ def detect_segments(gray: np.ndarray, *, min_length: float = 10.0, max_side: int
     segs, rms, pts = refine_segments(g, raw)
     keep = segment_lengths(segs) >= min_length
     return SegmentSet(segs[keep], rms[keep], [p for p, k in zip(pts, keep) if k], s)
+
+
+def default_bands(height: int, width: int) -> int:
+    """Bands for the LSD image ``(height, width)``: :data:`LSD_BANDS`, or 1 when a band would
+    hold fewer than :data:`MIN_BAND_PIXELS` (the threads' overhead would eat the gain).
+
+    Fixed, not the machine's core count, so that the segments of a photo are the same on
+    every machine."""
+    return LSD_BANDS if height * width >= LSD_BANDS * MIN_BAND_PIXELS and height >= 8 * BAND_MARGIN else 1
 
 
 def refine_segments(gray_f: np.ndarray, segments: np.ndarray):
