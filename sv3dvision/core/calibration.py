@@ -17,6 +17,7 @@ raises :class:`~sv3dvision.core.problems.GeometryError`; :func:`calibrate` turns
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -185,11 +186,13 @@ def choose_mode(hs: dict[str, np.ndarray], width: int, height: int, prior: Camer
 
 
 def intrinsics_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prior: CameraPrior,
-                        mode: str, centre_offset=None) -> tuple[float, float, float, tuple[str, ...]]:
+                        mode: str, centre_offset=None, check: bool = True
+                        ) -> tuple[float, float, float, tuple[str, ...]]:
     """(f, cx, cy, axes used) from homogeneous pixel VPs ``{"X": (3,), ...}``.
 
     ``centre_offset`` moves the assumed image centre (for propagating its uncertainty).
-    Raises GeometryError for degenerate geometry.
+    ``check=False`` skips :func:`check_distinct_vps` (the propagation's perturbed calls: the
+    VPs were checked once, unperturbed). Raises GeometryError for degenerate geometry.
     """
     centre = np.array([(width - 1) / 2.0, (height - 1) / 2.0])
     if centre_offset is not None:
@@ -197,9 +200,12 @@ def intrinsics_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prio
     f_known, pp_known = prior.focal_px, prior.principal_point
     if f_known is not None and pp_known is not None:
         return float(f_known), float(pp_known[0]), float(pp_known[1]), ()
-    check_distinct_vps(hs, width, height)
-    finite = {a: _pixel(h) for a, h in hs.items() if _pixel(h) is not None}
-    far = [a for a, p in finite.items() if np.linalg.norm(p - centre) > FAR_VP_FACTOR * max(width, height)]
+    if check:
+        check_distinct_vps(hs, width, height)
+    pix = {a: _pixel(h) for a, h in hs.items()}
+    finite = {a: p for a, p in pix.items() if p is not None}
+    far = [a for a, p in finite.items()
+           if math.hypot(p[0] - centre[0], p[1] - centre[1]) > FAR_VP_FACTOR * max(width, height)]
     if mode == "3vp":
         at_inf = [a for a in hs if a not in finite]
         if len(finite) < 3:
@@ -250,7 +256,7 @@ def intrinsics_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prio
         # that is merely far (a slightly tilted camera) leaves p off that line, so then the
         # assumed centre itself is used (its σ is propagated)
         others = [x for x in hs if x not in (a, b)]
-        third_at_infinity = bool(others) and all(_pixel(hs[x]) is None for x in others)
+        third_at_infinity = bool(others) and all(pix[x] is None for x in others)
         pp = foot_on_line(centre, v1, v2) if third_at_infinity else centre
     if f_known is not None:
         return float(f_known), float(pp[0]), float(pp[1]), (a, b)
@@ -271,20 +277,21 @@ def intrinsics_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prio
 
 
 def _two_most_finite(finite: dict[str, np.ndarray], ref: np.ndarray) -> tuple[str, str]:
-    order = sorted(finite, key=lambda a: np.linalg.norm(finite[a] - ref))
+    order = sorted(finite, key=lambda a: math.hypot(finite[a][0] - ref[0], finite[a][1] - ref[1]))
     a, b = order[0], order[1]
     return tuple(sorted((a, b), key="XYZ".index))  # type: ignore[return-value]
 
 
 def camera_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prior: CameraPrior,
-                    mode: str | None = None, centre_offset=None
+                    mode: str | None = None, centre_offset=None, check: bool = True
                     ) -> tuple[float, float, float, np.ndarray, str, tuple[str, ...]]:
     """Intrinsics and rotation from homogeneous pixel VPs; the function propagation differentiates.
 
-    Returns (f, cx, cy, R, mode, used_axes). Raises GeometryError.
+    Returns (f, cx, cy, R, mode, used_axes). Raises GeometryError. ``check``: see
+    :func:`intrinsics_from_vps`.
     """
     mode = mode or choose_mode(hs, width, height, prior)
-    f, cx, cy, used = intrinsics_from_vps(hs, width, height, prior, mode, centre_offset)
+    f, cx, cy, used = intrinsics_from_vps(hs, width, height, prior, mode, centre_offset, check)
     if not (np.isfinite(f) and f > 0):
         raise GeometryError("focal_invalid", "the focal length is not a positive number")
     Kinv = np.array([[1.0 / f, 0.0, -cx / f], [0.0, 1.0 / f, -cy / f], [0.0, 0.0, 1.0]])
@@ -314,10 +321,12 @@ def calibration_covariance(vps: dict[str, VanishingPoint], width: int, height: i
     n = 2 * len(axes) + (2 if assumed else 0)
     ref_angles = axis_tilt_swing(R)
 
+    h_of = [_perturbed_h(vps[a]) for a in axes]
+
     def fun(x):
-        hh = {a: _h_of(vps[a], x[2 * k:2 * k + 2]) for k, a in enumerate(axes)}
+        hh = {a: h_of[k](x[2 * k:2 * k + 2]) for k, a in enumerate(axes)}
         off = x[-2:] if assumed else None
-        f_, cx_, cy_, R_, _, _ = camera_from_vps(hh, width, height, prior, mode, off)
+        f_, cx_, cy_, R_, _, _ = camera_from_vps(hh, width, height, prior, mode, off, check=False)
         return np.array([f_, cx_, cy_, *_unwrap(axis_tilt_swing(R_), ref_angles)])
 
     steps = np.array([1e-6] * (2 * len(axes)) + ([1e-3, 1e-3] if assumed else []))
@@ -380,11 +389,16 @@ def calibrate(vps: dict[str, VanishingPoint], width: int, height: int,
         return e.problem
 
 
-def _h_of(vp: VanishingPoint, d: np.ndarray) -> np.ndarray:
+def _perturbed_h(vp: VanishingPoint):
+    """``d -> homogeneous_pixel_vp(vp.perturbed(d), vp.T)``, the tangent basis computed once."""
     from .vanishing import homogeneous_pixel_vp
-    return homogeneous_pixel_vp(vp.perturbed(d), vp.T)
+    v, B, T = vp.v, vp.basis, vp.T
+
+    def h_of(d):
+        return homogeneous_pixel_vp(unit(v + B @ d), T)
+    return h_of
 
 
 def _unwrap(angles, ref):
     """Angles (deg) moved by multiples of 360 next to ``ref`` (for finite differences)."""
-    return [a + 360.0 * np.round((r - a) / 360.0) for a, r in zip(angles, ref)]
+    return [a + 360.0 * round((r - a) / 360.0) for a, r in zip(angles, ref)]  # half to even, as np.round
