@@ -156,24 +156,53 @@ def geometric_residuals(v_cond: np.ndarray, segments_cond: np.ndarray, scale_px:
     With ``with_jacobian`` also returns ``dr/dv`` ``(N, 3)``. Uses
     ``(m x v) . p1 = v . (p1 x m)``; the line ``g = m x v`` has normal ``(g1, g2)``.
     """
-    x1, y1 = segments_cond[:, 0], segments_cond[:, 1]
-    mx = 0.5 * (segments_cond[:, 0] + segments_cond[:, 2])
-    my = 0.5 * (segments_cond[:, 1] + segments_cond[:, 3])
-    # n = p1 x m with p1 = (x1, y1, 1), m = (mx, my, 1)
-    n = np.column_stack([y1 - my, mx - x1, x1 * my - y1 * mx])
-    a = n @ v_cond
-    g1 = my * v_cond[2] - v_cond[1]
-    g2 = v_cond[0] - mx * v_cond[2]
-    b = np.sqrt(g1 * g1 + g2 * g2)
-    b = np.where(b < 1e-300, 1e-300, b)
-    r = a / b * scale_px
-    if not with_jacobian:
-        return r
-    dg1 = np.column_stack([np.zeros_like(my), -np.ones_like(my), my])
-    dg2 = np.column_stack([np.ones_like(mx), np.zeros_like(mx), -mx])
-    db = (g1[:, None] * dg1 + g2[:, None] * dg2) / b[:, None]
-    J = (n / b[:, None] - (a / (b * b))[:, None] * db) * scale_px
-    return r, J
+    return _SegmentGeometry(segments_cond).residuals(v_cond, scale_px, with_jacobian)
+
+
+class _SegmentGeometry:
+    """What :func:`geometric_residuals` needs of conditioned segments ``(N, 4)``, computed once
+    (the iterations of a fit only change ``v``)."""
+
+    def __init__(self, segments_cond: np.ndarray):
+        x1, y1 = segments_cond[:, 0], segments_cond[:, 1]
+        self.mx = 0.5 * (segments_cond[:, 0] + segments_cond[:, 2])
+        self.my = 0.5 * (segments_cond[:, 1] + segments_cond[:, 3])
+        # n = p1 x m with p1 = (x1, y1, 1), m = (mx, my, 1)
+        self.n = np.column_stack([y1 - self.my, self.mx - x1, x1 * self.my - y1 * self.mx])
+
+    def residuals(self, v_cond: np.ndarray, scale_px: float, with_jacobian: bool = False):
+        mx, my, n = self.mx, self.my, self.n
+        a = n @ v_cond
+        g1 = my * v_cond[2] - v_cond[1]
+        g2 = v_cond[0] - mx * v_cond[2]
+        b = np.sqrt(g1 * g1 + g2 * g2)
+        b = np.where(b < 1e-300, 1e-300, b)
+        r = a / b * scale_px
+        if not with_jacobian:
+            return r
+        # db/dv = (g1 dg1 + g2 dg2) / b with dg1 = (0, -1, my), dg2 = (1, 0, -mx)
+        db = np.column_stack([g2, -g1, g1 * my - g2 * mx]) / b[:, None]
+        J = (n / b[:, None] - (a / (b * b))[:, None] * db) * scale_px
+        return r, J
+
+
+def _solve2(N: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """``N^-1 g`` for a 2x2 ``N`` (Cramer's rule; np.linalg.solve costs ~10x more here).
+    Raises LinAlgError when N is singular."""
+    det = N[0, 0] * N[1, 1] - N[0, 1] * N[1, 0]
+    if det == 0.0 or not np.isfinite(det):
+        raise np.linalg.LinAlgError("singular matrix")
+    return np.array([N[1, 1] * g[0] - N[0, 1] * g[1], N[0, 0] * g[1] - N[1, 0] * g[0]]) / det
+
+
+def _median(a: np.ndarray) -> float:
+    """Median of a non-empty 1-D array (as np.median, without its generic overhead)."""
+    n = len(a)
+    h = n // 2
+    if n % 2:
+        return float(np.partition(a, h)[h])
+    p = np.partition(a, (h - 1, h))
+    return float((p[h - 1] + p[h]) / 2.0)
 
 
 def vanishing_point_linear(segments: np.ndarray, width: int, height: int,
@@ -233,18 +262,18 @@ def vanishing_point_from_segments(segments: np.ndarray, width: int, height: int,
     v = vanishing_point_linear(segs, width, height, w_base)
     if start is not None and abs(np.asarray(start) @ v) > 0.99:
         v = unit(np.asarray(start, float)) * np.sign(np.asarray(start) @ v)
-    sc = condition_segments(segs, T)
+    geo = _SegmentGeometry(condition_segments(segs, T))
     sigma_prior = sigma_px / np.sqrt(2.0)
     psi = np.ones(len(segs))
     for it in range(max_iter):
         W = w_base * psi
         B = tangent_basis(v)
-        r0, Jv = geometric_residuals(v, sc, scale_px, with_jacobian=True)
+        r0, Jv = geo.residuals(v, scale_px, with_jacobian=True)
         J = Jv @ B
         N = (J * W[:, None]).T @ J
         g = (J * W[:, None]).T @ r0
         try:
-            step = -np.linalg.solve(N, g)
+            step = -_solve2(N, g)
         except np.linalg.LinAlgError:
             raise GeometryError("collinear_lines", "the lines do not fix a vanishing point (singular normal equations)")
         v_new = unit(v + B @ step)
@@ -253,10 +282,10 @@ def vanishing_point_from_segments(segments: np.ndarray, width: int, height: int,
         moved = np.linalg.norm(v_new - v)
         v = v_new
         if robust and len(segs) > 3:
-            r = geometric_residuals(v, sc, scale_px)
+            r = geo.residuals(v, scale_px)
             z = r * np.sqrt(w_base)
             inl = psi > 0.5
-            mad = np.median(np.abs(z[inl])) * 1.4826 if inl.sum() >= 3 else sigma_prior
+            mad = _median(np.abs(z[inl])) * 1.4826 if inl.sum() >= 3 else sigma_prior
             scale = max(mad, 0.25 * sigma_prior, 1e-12)
             psi_new = danish_weight(z / scale)
             changed = np.max(np.abs(psi_new - psi))
@@ -266,7 +295,7 @@ def vanishing_point_from_segments(segments: np.ndarray, width: int, height: int,
         elif moved < 1e-12:
             break
     B = tangent_basis(v)
-    r, Jv = geometric_residuals(v, sc, scale_px, with_jacobian=True)
+    r, Jv = geo.residuals(v, scale_px, with_jacobian=True)
     W = w_base * psi
     J = Jv @ B
     N = (J * W[:, None]).T @ J
