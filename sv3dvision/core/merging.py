@@ -12,7 +12,8 @@ Two segments are joined when
 * the gap between them along the line is below ``gap_tol_px``.
 Compatible pairs are linked into connected components; each component becomes one segment,
 the total-least-squares line of the pieces' endpoints (weighted by piece length), spanning
-their extreme projections. Defaults adapt to the image size (see
+their extreme projections and oriented as its pieces
+(:func:`~sv3dvision.core.segments.span_segments`). Defaults adapt to the image size (see
 :func:`default_tolerances`).
 
 Pieces shorter than ``mini_length_px`` are not merged: they are returned apart (index list)
@@ -24,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .segments import segment_lengths
+from .segments import segment_lengths, span_segments
 
 
 @dataclass
@@ -95,24 +96,13 @@ def merge_collinear(segments: np.ndarray, *, angle_tol_deg: float, dist_tol_px: 
     ncomp, comp = connected_components(A, directed=False)
     order = np.argsort(comp, kind="stable")
     bounds = np.flatnonzero(np.diff(comp[order])) + 1
-    out, groups = [], []
-    for members in np.split(order, bounds):
-        if len(members) == 1:
-            out.append(S[members[0]])
-        else:
-            out.append(_fit(S[members], Ls[members]))
-        groups.append(idx[members])
-    return MergeResult(np.array(out), groups, mini)
-
-
-def _fit(pieces: np.ndarray, lengths: np.ndarray) -> np.ndarray:
-    """TLS line through the pieces' endpoints (weights = piece length), extreme extent."""
-    P = np.vstack([pieces[:, 0:2], pieces[:, 2:4]])
-    w = np.concatenate([lengths, lengths])
-    c = np.average(P, axis=0, weights=w)
-    Q = P - c
-    C = (Q * w[:, None]).T @ Q
-    _, V = np.linalg.eigh(C)
-    d = V[:, 1]
-    s = Q @ d
-    return np.concatenate([c + s.min() * d, c + s.max() * d])
+    # one TLS line per component (singletons stay as they are), all components at once
+    size = np.bincount(comp, minlength=ncomp)
+    out = S[order[np.r_[0, bounds]]].copy()  # each component's first piece
+    multi = size[comp] > 1
+    if multi.any():
+        gid = np.cumsum(size > 1) - 1  # component -> index among the multi-piece ones
+        fitted = span_segments(S[multi], gid[comp[multi]], int((size > 1).sum()))
+        out[size > 1] = fitted
+    groups = np.split(idx[order], bounds)
+    return MergeResult(out, groups, mini)

@@ -55,3 +55,13 @@ def test_tolerances_grow_with_image_size():
 def test_empty_input():
     res = merge_collinear(np.zeros((0, 4)), **TOL)
     assert res.segments.shape == (0, 4) and res.groups == []
+
+
+def test_merged_segment_keeps_the_pieces_orientation():
+    # pieces running right-to-left merge into one segment running right-to-left
+    s = np.array([[200.0, 10.0, 101.0, 10.5], [99.0, 10.5, 0.0, 11.0]])
+    res = merge_collinear(s, **TOL)
+    assert len(res.segments) == 1
+    m = res.segments[0]
+    assert m[0] > m[2]
+    np.testing.assert_allclose(m[[0, 2]], [200.0, 0.0], atol=0.01)
