@@ -104,5 +104,7 @@ def merge_collinear(segments: np.ndarray, *, angle_tol_deg: float, dist_tol_px: 
         gid = np.cumsum(size > 1) - 1  # component -> index among the multi-piece ones
         fitted = span_segments(S[multi], gid[comp[multi]], int((size > 1).sum()))
         out[size > 1] = fitted
-    groups = np.split(idx[order], bounds)
+    members = idx[order]
+    cut = [0] + bounds.tolist() + [len(members)]
+    groups = [members[a:b] for a, b in zip(cut[:-1], cut[1:])]  # slices: np.split is 10x slower
     return MergeResult(out, groups, mini)

@@ -85,7 +85,7 @@ def to_gray_float(image: np.ndarray) -> np.ndarray:
     a = a.astype(np.float32)
     if a.size and float(np.nanmax(a)) <= 1.0 + 1e-6:
         a = a * 255.0  # float images in [0, 1]
-    return np.nan_to_num(a)
+    return a if np.isfinite(a).all() else np.nan_to_num(a)
 
 
 def lsd_segments(gray_u8: np.ndarray, scale: float = 0.8) -> np.ndarray:
@@ -408,9 +408,10 @@ def refine_segments(gray_f: np.ndarray, segments: np.ndarray):
     out[good, 2:4] = (p2 - e2[:, None] * normal)[good]
     rms = np.where(good, np.sqrt(np.add.reduceat(w * res ** 2, start) / np.maximum(wsum, 1e-300)), np.nan)
     keep_pt = (w > 0) & good[seg_id]
-    bounds = np.concatenate([start, [seg_id.size]])
-    split = np.split(np.arange(seg_id.size), bounds[1:-1])
-    points = [pts_all[ix[keep_pt[ix]]] for ix in split]
+    # the kept points are in segment order: one split by their counts
+    P = pts_all[keep_pt]
+    ends = np.cumsum(np.bincount(seg_id[keep_pt], minlength=n)).tolist()
+    points = [P[a:b] for a, b in zip([0] + ends[:-1], ends)]  # slices: np.split is 10x slower
     return out, rms, points
 
 
