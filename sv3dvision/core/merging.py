@@ -79,10 +79,18 @@ def merge_collinear(segments: np.ndarray, *, angle_tol_deg: float, dist_tol_px: 
     jj = o2[start + k]
     keep = ii != jj
     ii, jj = ii[keep], jj[keep]
-    # orthogonal distance of j's endpoints to i's line and of i's endpoints to j's line
-    d_ij = np.maximum(np.abs(np.sum(nrm[ii] * S[jj, 0:2], 1) - off[ii]), np.abs(np.sum(nrm[ii] * S[jj, 2:4], 1) - off[ii]))
-    d_ji = np.maximum(np.abs(np.sum(nrm[jj] * S[ii, 0:2], 1) - off[jj]), np.abs(np.sum(nrm[jj] * S[ii, 2:4], 1) - off[jj]))
-    close = (d_ij < dist_tol_px) & (d_ji < dist_tol_px)
+    # orthogonal distance of j's endpoints to i's line, then (for the pairs still close) of
+    # i's endpoints to j's line; on 1-D coordinate arrays (gathers of 2-D rows cost 3x)
+    nx, ny = nrm[:, 0].copy(), nrm[:, 1].copy()
+    x1, y1, x2, y2 = (S[:, c].copy() for c in range(4))
+
+    def dist(a, b):  # largest distance of b's endpoints to a's line
+        na, ma, oa = nx[a], ny[a], off[a]
+        return np.maximum(np.abs(na * x1[b] + ma * y1[b] - oa), np.abs(na * x2[b] + ma * y2[b] - oa))
+
+    close = dist(ii, jj) < dist_tol_px
+    ii, jj = ii[close], jj[close]
+    close = dist(jj, ii) < dist_tol_px
     ii, jj = ii[close], jj[close]
     # gap along i's direction between the two intervals
     s0 = np.sum(t[ii] * (S[jj, 0:2] - S[ii, 0:2]), 1)
