@@ -61,13 +61,26 @@ def undistort_normalised(xy_d: np.ndarray, k1: float, k2: float, iterations: int
         return xy_d.copy()
     rd = np.sqrt(np.sum(xy_d * xy_d, axis=-1))
     r = rd.copy()
+    r2, g, dg = np.empty_like(r), np.empty_like(r), np.empty_like(r)
+    k1_3, k2_5 = 3.0 * k1, 5.0 * k2
     for _ in range(iterations):
-        r2 = r * r
-        g = r * (1.0 + k1 * r2 + k2 * r2 * r2) - rd
-        dg = 1.0 + 3.0 * k1 * r2 + 5.0 * k2 * r2 * r2
-        step = g / np.where(np.abs(dg) < 1e-12, 1e-12, dg)
-        r = r - step
-        if np.all(np.abs(step) < 1e-15):
+        # g = r (1 + k1 r^2 + k2 r^4) - rd and dg = g' = 1 + 3 k1 r^2 + 5 k2 r^4 in Horner
+        # form, in place (this runs inside the distortion fit's every residual evaluation)
+        np.multiply(r, r, out=r2)
+        np.multiply(r2, k2, out=g)
+        g += k1
+        g *= r2
+        g += 1.0
+        g *= r
+        g -= rd
+        np.multiply(r2, k2_5, out=dg)
+        dg += k1_3
+        dg *= r2
+        dg += 1.0
+        dg[np.abs(dg) < 1e-12] = 1e-12
+        g /= dg  # the Newton step
+        r -= g
+        if np.all(np.abs(g) < 1e-15):
             break
     scale = np.where(rd > 0, r / np.where(rd > 0, rd, 1.0), 1.0)
     return xy_d * scale[..., None]
