@@ -74,20 +74,22 @@ def principal_point_orthocentre(v1: np.ndarray, v2: np.ndarray, v3: np.ndarray) 
     >>> principal_point_orthocentre(np.array([0., 0.]), np.array([4., 0.]), np.array([1., 3.]))
     array([1., 1.])
     """
-    v1, v2, v3 = (np.asarray(v, float) for v in (v1, v2, v3))
-    A = np.array([v2 - v3, v1 - v3])
-    b = np.array([v1 @ (v2 - v3), v2 @ (v1 - v3)])
-    if abs(np.linalg.det(A)) < 1e-12 * (np.linalg.norm(A) ** 2 + 1e-300):
+    (x1, y1), (x2, y2), (x3, y3) = (map(float, v) for v in (v1, v2, v3))
+    # 2x2 system A p = b by Cramer's rule, in plain floats (it runs in every Jacobian column)
+    a00, a01, a10, a11 = x2 - x3, y2 - y3, x1 - x3, y1 - y3
+    b0, b1 = x1 * a00 + y1 * a01, x2 * a10 + y2 * a11
+    det = a00 * a11 - a01 * a10
+    if abs(det) < 1e-12 * (a00 * a00 + a01 * a01 + a10 * a10 + a11 * a11 + 1e-300):
         raise GeometryError("collinear_vps", "the three vanishing points are collinear")
-    return np.linalg.solve(A, b)
+    return np.array([(b0 * a11 - a01 * b1) / det, (a00 * b1 - b0 * a10) / det])
 
 
 def is_acute_triangle(v1: np.ndarray, v2: np.ndarray, v3: np.ndarray) -> bool:
     """True when every angle of the VP triangle is below 90 deg (required for 3 orthogonal VPs)."""
-    pts = [np.asarray(v, float) for v in (v1, v2, v3)]
+    pts = [tuple(map(float, v)) for v in (v1, v2, v3)]
     for i in range(3):
-        a, b, c = pts[i], pts[(i + 1) % 3], pts[(i + 2) % 3]
-        if (b - a) @ (c - a) <= 0:
+        (ax, ay), (bx, by), (cx, cy) = pts[i], pts[(i + 1) % 3], pts[(i + 2) % 3]
+        if (bx - ax) * (cx - ax) + (by - ay) * (cy - ay) <= 0:
             return False
     return True
 
@@ -230,7 +232,9 @@ def intrinsics_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prio
         if f_known is not None:
             return float(f_known), float(pp[0]), float(pp[1]), ("X", "Y", "Z")
         if pp_known is None:
-            f2 = [-(finite[a] - pp) @ (finite[b] - pp) for a, b in (("X", "Y"), ("Y", "Z"), ("X", "Z"))]
+            px, py = float(pp[0]), float(pp[1])
+            f2 = [-((finite[a][0] - px) * (finite[b][0] - px) + (finite[a][1] - py) * (finite[b][1] - py))
+                  for a, b in (("X", "Y"), ("Y", "Z"), ("X", "Z"))]
             if min(f2) <= 0:
                 raise GeometryError("focal_imaginary", "the vanishing points give an imaginary focal length")
             return float(np.sqrt(np.mean(f2))), float(pp[0]), float(pp[1]), ("X", "Y", "Z")

@@ -270,8 +270,9 @@ def vanishing_point_from_segments(segments: np.ndarray, width: int, height: int,
         B = tangent_basis(v)
         r0, Jv = geo.residuals(v, scale_px, with_jacobian=True)
         J = Jv @ B
-        N = (J * W[:, None]).T @ J
-        g = (J * W[:, None]).T @ r0
+        JW = (J * W[:, None]).T
+        N = JW @ J
+        g = JW @ r0
         try:
             step = -_solve2(N, g)
         except np.linalg.LinAlgError:
