@@ -176,6 +176,8 @@ def _executor():
 SEAM_OVERLAP_PX = 2.0
 SEAM_DIST_PX = 1.5
 SEAM_ANGLE_DEG = 5.0
+# LSD's Gaussian (~4 px at scale 0.8) and gradient reach this far from a band's cut rows
+BAND_EDGE_PX = 5.0
 
 
 def stitch_bands(band_segments: list[np.ndarray], layout) -> np.ndarray:
@@ -183,9 +185,10 @@ def stitch_bands(band_segments: list[np.ndarray], layout) -> np.ndarray:
 
     ``layout`` is :func:`band_layout`'s. Segments of bands k and k+1 are linked when their
     parts inside the rows both bands read satisfy the SEAM_* tolerances; linked groups
-    (connected components) become the segment through the group's endpoints (length-weighted
-    total least squares, spanning their extreme projections); unlinked segments are clipped
-    to their band's own rows.
+    (connected components) become the segment through the endpoints of the group's versions
+    (length-weighted total least squares, spanning their extreme projections) -- only of the
+    versions clear of their band's cut rows when there are such (:func:`_near_cut`); unlinked
+    segments are clipped to their band's own rows.
     """
     segs = np.vstack(band_segments) if band_segments else np.zeros((0, 4))
     band = np.repeat(np.arange(len(band_segments)), [len(b) for b in band_segments])
@@ -225,8 +228,23 @@ def stitch_bands(band_segments: list[np.ndarray], layout) -> np.ndarray:
         pos[nodes] = np.arange(len(nodes))
         A = coo_matrix((np.ones(len(ii)), (pos[ii], pos[jj])), shape=(len(nodes), len(nodes)))
         n_comp, comp = connected_components(A, directed=False)
-        out.append(span_segments(segs[nodes], comp, n_comp))
+        # a version that stays clear of its band's cut rows is LSD's on the whole image: the
+        # group is its clean versions when it has any (a version touching a cut may have grown
+        # differently), else all of them (the edge runs through the whole overlap)
+        clean = ~_near_cut(segs[nodes], band[nodes], layout)
+        use = clean | (np.bincount(comp, clean, n_comp)[comp] == 0)
+        out.append(span_segments(segs[nodes[use]], comp[use], n_comp))
     return np.vstack(out) if out else np.zeros((0, 4))
+
+
+def _near_cut(segs: np.ndarray, band: np.ndarray, layout) -> np.ndarray:
+    """(N,) bool: segment comes within BAND_EDGE_PX of a row where its band was cut out of the
+    image (not the image's own top and bottom)."""
+    r0 = np.array([b[0] for b in layout], float)[band]
+    r1 = np.array([b[1] for b in layout], float)[band]
+    vmin, vmax = np.minimum(segs[:, 1], segs[:, 3]), np.maximum(segs[:, 1], segs[:, 3])
+    return (((band > 0) & (vmin < r0 + BAND_EDGE_PX))
+            | ((band < len(layout) - 1) & (vmax > r1 - 1 - BAND_EDGE_PX)))
 
 
 def _clip_rows(segs: np.ndarray, lo: float, hi: float):

@@ -203,3 +203,14 @@ def test_span_segments_fits_each_group():
     out = span_segments(np.vstack([pieces_a, pieces_b]), np.array([0, 0, 0, 1, 1]), 2)
     np.testing.assert_allclose(out[0], np.r_[p + t[0] * (q - p), p + t[-1] * (q - p)], atol=1e-9)
     np.testing.assert_allclose(out[1], [400.0, 90.0, 400.0, 5.0], atol=1e-9)  # orientation kept
+
+
+def test_stitch_prefers_the_version_clear_of_a_band_cut():
+    lay = band_layout(200, 2, 20, 5)  # band rows [0, 120) and [80, 200)
+    # the top band's version reaches its cut row (119) and grew longer there; the bottom
+    # band sees the whole segment well inside its rows: that version is the untiled one
+    top = np.array([[200.0, 105.0, 260.0, 119.0]])
+    bottom = np.array([[200.0, 105.0, 240.0, 105.0 + 40.0 * 14.0 / 60.0]])
+    out = stitch_bands([top, bottom], lay)
+    assert len(out) == 1
+    np.testing.assert_allclose(out[0], bottom[0], atol=1e-9)
