@@ -7,7 +7,8 @@ as ``image_too_small``, ``blank_image``, ``too_few_lines``, ``no_orthogonal_trip
 
 Stages (timings in ``result.timings`` under these names):
 
-``segments``   LSD on a pyramid level + sub-pixel refinement (:mod:`.segments`).
+``segments``   LSD on a pyramid level (two overlapping bands in two threads, stitched) +
+               sub-pixel refinement (:mod:`.segments`).
 ``merging``    collinear pieces joined; mini-segments kept apart (:mod:`.merging`).
 ``clustering`` orthogonal triplet search + joint refinement (:mod:`.clustering`).
 ``distortion`` k1 (k2) from the assigned edges (:mod:`.distortion`); when applied, the
