@@ -10,11 +10,14 @@ Method (chosen by measurement, see ``tests/benchmarks``):
    cost grows with the pixel count (0.47 s at 3008x2000 on the 2-core reference machine,
    0.06 s at half size) while the long segments that fix vanishing points survive the
    down-sampling. LSD runs on two overlapping horizontal bands of that level in two threads
-   (OpenCV releases the GIL: ~0.6x the time of one call on two cores); the segments of the
-   two bands that follow one edge through the overlap are stitched into one, all others are
-   clipped to the half their band owns (:func:`lsd_segments_banded`), so the result is that of
-   LSD on the whole image up to LSD's own precision at the seam. The number of bands is fixed
-   (not the machine's core count): a photo gives the same segments on every machine.
+   (OpenCV releases the GIL: ~0.6x the time of one call on two cores). Away from the seam a
+   band's segments are the whole image's (the bands start on LSD's resampling grid); the
+   segments of the two bands that follow one edge through the overlap are stitched into one
+   (from the versions clear of a band's cut rows when there are such), all others are
+   clipped to the half their band owns (:func:`lsd_segments_banded`). Near the seam 98 % of
+   the whole-image segments are found again within 1.5 px (YUD). The number of bands is fixed
+   (not the machine's core count): a photo gives the same segments on every machine; small
+   images use one band.
 2. Every segment is then refined on the *full-resolution* image: the intensity profile across
    the segment is sampled (bilinear) at stations along it, the gradient peak of each profile is
    located to sub-pixel precision (parabola through the three samples around the maximum), and
@@ -140,10 +143,11 @@ def lsd_segments_banded(gray_u8: np.ndarray, scale: float = 0.8, n_bands: int = 
     OpenCV's LSD releases the GIL, so on two cores two bands take ~60 % of the time of the
     whole image. Stitching (:func:`stitch_bands`): the segments of two neighbouring bands
     that run along the same edge through their overlap are replaced by one segment spanning
-    both; every other segment is clipped to the part its band owns, so nothing is counted
-    twice. Away from the seams (more than ``margin`` rows) the segments are exactly those of
-    :func:`lsd_segments` on the whole image; across a seam they agree to LSD's own precision
-    (and the sub-pixel refinement then fits the whole edge).
+    them; every other segment is clipped to the part its band owns, so nothing is counted
+    twice. Away from the seams (more than ``margin`` rows) the segments are those of
+    :func:`lsd_segments` on the whole image (to its float32 output); across a seam they agree
+    to LSD's own precision, where LSD's region growing allows (the sub-pixel refinement then
+    fits the whole edge).
     """
     H = gray_u8.shape[0]
     layout = band_layout(H, n_bands, margin, lsd_grid_quantum(scale))
