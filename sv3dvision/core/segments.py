@@ -174,6 +174,15 @@ def _executor():
     return _EXECUTOR
 
 
+def _forget_executor():
+    global _EXECUTOR
+    _EXECUTOR = None  # a forked child has none of the parent's threads: it makes its own
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_forget_executor)
+
+
 # Stitching tolerances (px of the LSD image): two segments of neighbouring bands are the same
 # edge when their parts inside the overlap share at least SEAM_OVERLAP_PX along the line, lie
 # within SEAM_DIST_PX of each other's line and differ by less than SEAM_ANGLE_DEG.

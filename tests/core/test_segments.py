@@ -1,6 +1,7 @@
 """Segment extraction on exact synthetic edges."""
 import importlib.util
 import os
+import signal
 import sys
 
 import cv2
@@ -214,3 +215,20 @@ def test_stitch_prefers_the_version_clear_of_a_band_cut():
     out = stitch_bands([top, bottom], lay)
     assert len(out) == 1
     np.testing.assert_allclose(out[0], bottom[0], atol=1e-9)
+
+
+@pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")
+def test_banded_lsd_works_in_a_forked_child():
+    # the parent's worker threads do not exist in a forked child: it must not wait on them
+    img = edge_image(640, 480, 0.2, 1.0, -260.0, ss=2)
+    parent = detect_segments(img, max_side=None, n_bands=2).segments
+    pid = os.fork()
+    if pid == 0:  # child: exit 0 when the result is the parent's; killed if it hangs
+        signal.alarm(30)
+        try:
+            child = detect_segments(img, max_side=None, n_bands=2).segments
+            os._exit(0 if np.array_equal(child, parent) else 1)
+        except BaseException:
+            os._exit(2)
+    _, status = os.waitpid(pid, 0)
+    assert os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0
