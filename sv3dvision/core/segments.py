@@ -234,13 +234,10 @@ def stitch_bands(band_segments: list[np.ndarray], layout) -> np.ndarray:
         c, ok = _clip_rows(segs[sel], lo, hi)
         out.append(c[ok])
     if len(ii):
-        from scipy.sparse import coo_matrix
-        from scipy.sparse.csgraph import connected_components
         nodes = np.flatnonzero(linked)
         pos = np.full(n, -1)
         pos[nodes] = np.arange(len(nodes))
-        A = coo_matrix((np.ones(len(ii)), (pos[ii], pos[jj])), shape=(len(nodes), len(nodes)))
-        n_comp, comp = connected_components(A, directed=False)
+        n_comp, comp = _components(len(nodes), pos[ii], pos[jj])
         # a version that stays clear of its band's cut rows is LSD's on the whole image: the
         # group is its clean versions when it has any (a version touching a cut may have grown
         # differently), else all of them (the edge runs through the whole overlap)
@@ -248,6 +245,27 @@ def stitch_bands(band_segments: list[np.ndarray], layout) -> np.ndarray:
         use = clean | (np.bincount(comp, clean, n_comp)[comp] == 0)
         out.append(span_segments(segs[nodes[use]], comp[use], n_comp))
     return np.vstack(out) if out else np.zeros((0, 4))
+
+
+def _components(n: int, ii: np.ndarray, jj: np.ndarray) -> tuple[int, np.ndarray]:
+    """Connected components of the graph on n nodes with edges (ii, jj): (count, labels),
+    labelled in the order of their smallest node (as scipy's connected_components). A small
+    union-find: a seam links a few dozen pairs, for which scipy.sparse costs ~10x more."""
+    parent = list(range(n))
+
+    def root(x):
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    for a, b in zip(ii.tolist(), jj.tolist()):
+        ra, rb = root(a), root(b)
+        if ra != rb:
+            parent[max(ra, rb)] = min(ra, rb)  # the root is the component's smallest node
+    roots = np.array([root(x) for x in range(n)], int)
+    uniq, labels = np.unique(roots, return_inverse=True)
+    return len(uniq), labels.ravel()
 
 
 def _near_cut(segs: np.ndarray, band: np.ndarray, layout) -> np.ndarray:
