@@ -28,6 +28,7 @@ Method (chosen by measurement, see ``tests/benchmarks``):
 from __future__ import annotations
 
 import os
+import threading
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 
@@ -164,19 +165,23 @@ def lsd_segments_banded(gray_u8: np.ndarray, scale: float = 0.8, n_bands: int = 
 
 
 _EXECUTOR = None
+_EXECUTOR_LOCK = threading.Lock()
 
 
 def _executor():
     """Module-wide pool of two worker threads (created on first use); None on one core."""
     global _EXECUTOR
     if _EXECUTOR is None and (os.cpu_count() or 1) >= 2:
-        _EXECUTOR = ThreadPoolExecutor(max_workers=2, thread_name_prefix="lsd-band")
+        with _EXECUTOR_LOCK:  # two analyses started at once make one pool, not two
+            if _EXECUTOR is None:
+                _EXECUTOR = ThreadPoolExecutor(max_workers=2, thread_name_prefix="lsd-band")
     return _EXECUTOR
 
 
 def _forget_executor():
-    global _EXECUTOR
+    global _EXECUTOR, _EXECUTOR_LOCK
     _EXECUTOR = None  # a forked child has none of the parent's threads: it makes its own
+    _EXECUTOR_LOCK = threading.Lock()
 
 
 if hasattr(os, "register_at_fork"):
