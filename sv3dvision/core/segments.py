@@ -222,10 +222,11 @@ def stitch_bands(band_segments: list[np.ndarray], layout) -> np.ndarray:
         if len(ia) == 0 or len(ib) == 0:
             continue
         # candidates: bounding boxes of the overlap parts within SEAM_DIST_PX of each other
-        I, J = np.nonzero((np.minimum(ca[:, None, 0], ca[:, None, 2]) <= np.maximum(cb[None, :, 0], cb[None, :, 2]) + SEAM_DIST_PX)
-                          & (np.maximum(ca[:, None, 0], ca[:, None, 2]) >= np.minimum(cb[None, :, 0], cb[None, :, 2]) - SEAM_DIST_PX)
-                          & (np.minimum(ca[:, None, 1], ca[:, None, 3]) <= np.maximum(cb[None, :, 1], cb[None, :, 3]) + SEAM_DIST_PX)
-                          & (np.maximum(ca[:, None, 1], ca[:, None, 3]) >= np.minimum(cb[None, :, 1], cb[None, :, 3]) - SEAM_DIST_PX))
+        lo_a, hi_a = np.minimum(ca[:, 0:2], ca[:, 2:4]), np.maximum(ca[:, 0:2], ca[:, 2:4])
+        lo_b, hi_b = np.minimum(cb[:, 0:2], cb[:, 2:4]) - SEAM_DIST_PX, np.maximum(cb[:, 0:2], cb[:, 2:4]) + SEAM_DIST_PX
+        near = ((lo_a[:, None, 0] <= hi_b[None, :, 0]) & (hi_a[:, None, 0] >= lo_b[None, :, 0])
+                & (lo_a[:, None, 1] <= hi_b[None, :, 1]) & (hi_a[:, None, 1] >= lo_b[None, :, 1]))
+        I, J = np.nonzero(near)
         link = _same_edge(ca[I], cb[J])
         ii_all.append(ia[I[link]])
         jj_all.append(ib[J[link]])
