@@ -31,7 +31,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from .frames import undistort_pixels
 
@@ -146,25 +145,22 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
             r[lone_pt] = np.sum(d[lone_pt] * nrm[sid[lone_pt]], axis=1) * s
         return r
 
-    def solve(n_par):
-        """Robust (soft-L1, 1 px) trust-region fit in the scaled k; |k| <= 0.25 (a guard: ~25 %
-        radial displacement at the image edge, far beyond real lenses)."""
-        bnd = 0.25 * np.ones(n_par)
-        res = least_squares(resid, np.zeros(n_par), loss="soft_l1", f_scale=1.0, diff_step=1e-4,
-                            max_nfev=40, method="trf", bounds=(-bnd, bnd), ftol=1e-6, xtol=1e-6)
-        r, J = res.fun, res.jac
+    def solve(n_par, x0=None):
+        """Robust (soft-L1, 1 px) fit in the scaled k; |k| <= 0.25 (a guard: ~25 % radial
+        displacement at the image edge, far beyond real lenses)."""
+        x, r, J = _reweighted_gauss_newton(resid, n_par, x0=x0)
         rho_w = 1.0 / np.sqrt(1.0 + r ** 2)
         dof = max(len(r) - n_par - 2 * len(pts), 1)
         sigma0 = np.sqrt(np.sum(rho_w * r ** 2) / dof)
         cov = sigma0 ** 2 * np.linalg.pinv((J * rho_w[:, None]).T @ J)
-        return res.x, cov
+        return x, cov
 
     x, cov = solve(1)
     k1, sk1 = x[0] * scale, np.sqrt(cov[0, 0]) * scale
     k2, sk2 = 0.0, float("nan")
     nsig = SIGNIFICANCE if significance is None else significance
     if with_k2 and len(cand) >= min_lines_k2 and abs(k1) > nsig * sk1:
-        x2, cov2 = solve(2)
+        x2, cov2 = solve(2, x0=[x[0], 0.0])  # from the k1-only fit
         sk2_ = np.sqrt(cov2[1, 1]) * scale ** 2
         if abs(x2[1] * scale ** 2) > 3 * sk2_:
             k1, sk1 = x2[0] * scale, np.sqrt(cov2[0, 0]) * scale
@@ -179,6 +175,58 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
         out.reason = (f"k1 = {k1:.4g} (sigma {sk1:.2g}) is not significant or implausible "
                       f"({100 * abs(k1) * r2_max:.1f} % at the image corner); left at 0")
     return out
+
+
+def _reweighted_gauss_newton(resid, n_par: int, bound: float = 0.25, h: float = 1e-4,
+                             max_iter: int = 12, xtol: float = 1e-5, x0=None):
+    """Minimise the soft-L1 cost (scale 1) of ``resid(x)`` over ``x`` (n_par,), |x_i| <= bound.
+
+    The residuals are nearly linear in the (scaled) distortion coefficients, so Gauss-Newton
+    reweighted with the soft-L1 weights ``1 / sqrt(1 + r^2)`` and forward-difference
+    derivatives (step ``h``) converges linearly, gaining a digit a step. ``xtol`` (1e-5 in the
+    scaled k, i.e. 1e-5 of radial displacement at the image edge) is a small fraction of the
+    σ of any k1 that is applied (significance 5 at |k| >= ~0.005 means σ >= 1e-3).
+    ``x0`` : start (default 0). Returns ``(x, r, J)``: the solution, its residuals and the
+    Jacobian of the last step.
+    """
+    x = np.zeros(n_par) if x0 is None else np.clip(np.asarray(x0, float), -bound, bound)
+
+    def cost(res):  # soft-L1: sum 2 (sqrt(1 + r^2) - 1); NaN (a diverged undistortion) = inf
+        c = float(np.sum(np.sqrt(1.0 + res ** 2)))
+        return c if np.isfinite(c) else np.inf
+
+    r = resid(x)
+    c0 = cost(r)
+    J = np.zeros((len(r), n_par))
+    for _ in range(max_iter):
+        for j in range(n_par):
+            xj = x.copy()
+            xj[j] += h
+            J[:, j] = (resid(xj) - r) / h
+        w = 1.0 / np.sqrt(1.0 + r ** 2)
+        Jw = J * w[:, None]
+        try:
+            step = -np.linalg.solve(Jw.T @ J + 1e-300 * np.eye(n_par), Jw.T @ r)
+        except np.linalg.LinAlgError:
+            break
+        if not np.all(np.isfinite(step)):
+            break
+        # step halving: the weights change with x, and a far step can leave the region where
+        # the undistortion converges; the cost must not grow
+        for _ in range(8):
+            x_new = np.clip(x + step, -bound, bound)
+            r_new = resid(x_new)
+            c_new = cost(r_new)
+            if c_new <= c0 * (1 + 1e-12):
+                break
+            step = 0.5 * step
+        else:
+            break
+        done = np.max(np.abs(x_new - x)) < xtol
+        x, r, c0 = x_new, r_new, c_new
+        if done:
+            break
+    return x, r, J
 
 
 def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: float, cy: float,
@@ -214,6 +262,7 @@ def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: flo
 
     def resid(x):
         """Distance (px) of each point to its own segment's TLS line, once undistorted."""
+        x = float(x[0])
         U = undistort_pixels(P, f, cx, cy, x * scale, 0.0) if x else P
         c = np.column_stack([np.bincount(sid, U[:, 0], n), np.bincount(sid, U[:, 1], n)]) / cnt[:, None]
         d = U - c[sid]
@@ -223,20 +272,8 @@ def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: flo
         ang = 0.5 * np.arctan2(2 * sxy, sxx - syy)
         return d[:, 1] * np.cos(ang)[sid] - d[:, 0] * np.sin(ang)[sid]
 
-    # one unknown and a nearly linear residual: reweighted (soft-L1, 1 px) Gauss-Newton with a
-    # forward-difference derivative converges in 2-3 steps (a tenth of least_squares' calls)
-    x, h = 0.0, 1e-4
-    for _ in range(8):
-        r = resid(x)
-        J = (resid(x + h) - r) / h
-        w = 1.0 / np.sqrt(1.0 + r ** 2)
-        step = -float(np.sum(w * J * r) / max(np.sum(w * J * J), 1e-300))
-        x_new = float(np.clip(x + step, -0.25, 0.25))
-        done = abs(x_new - x) < 1e-6
-        x = x_new
-        if done:
-            break
-    r = resid(x)
+    x, r, J = _reweighted_gauss_newton(resid, 1)
+    x, J = float(x[0]), J[:, 0]
     w = 1.0 / np.sqrt(1.0 + r ** 2)
     dof = max(len(r) - 1 - 2 * n, 1)
     sigma0 = np.sqrt(np.sum(w * r ** 2) / dof)
