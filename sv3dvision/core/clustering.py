@@ -445,13 +445,7 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
     # segment geometry for the analytic residual derivative w.r.t. each VP (see
     # vanishing.geometric_residuals: r = (p1 x m) . V / |g_xy|, homogeneous of degree 0 in V)
     nvec = _cross(p1, mid)
-    ax_rows = [np.flatnonzero(lab == a) for a in range(3)]
     n_prior = (0 if fix_pp else 2) + (1 if (not fix_f and f_prior_sigma) else 0)
-
-    def vps_of(x):
-        fc, pp, R = unpack(x)
-        K = np.array([[fc, 0, pp[0]], [0, fc, pp[1]], [0, 0, 1.0]])
-        return fc, pp, K @ R  # columns = VPs
 
     def priors(fc, pp):
         out = []
@@ -464,9 +458,13 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
     def resid_jac(x, with_jac=True):
         """Residuals (segments then priors) and, optionally, their Jacobian (len, 6).
 
-        Segment rows by the chain rule: analytic dr/dV times dV/dx, the latter by forward
-        differences of the three 3-vectors V_a (cheap: no segment is touched)."""
-        fc, pp, V = vps_of(x)
+        Segment rows by the chain rule: analytic dr/dV times dV/dx. dV/dx is analytic for
+        log f and the principal point (V = K R, K linear in them) and a forward difference
+        for the rotation (three 3x3 products: no segment is touched); the priors' rows are
+        analytic."""
+        fc, pp, R = unpack(x)
+        K = np.array([[fc, 0, pp[0]], [0, fc, pp[1]], [0, 0, 1.0]])
+        V = K @ R  # columns = VPs
         Vr = V[:, lab].T  # (n, 3)
         a = np.sum(nvec * Vr, axis=1)
         g1 = mid[:, 1] * Vr[:, 2] - Vr[:, 1]
@@ -479,19 +477,27 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
         # dr/dV (n, 3): n / b - a / b^3 (g1 dg1 + g2 dg2)
         db = np.column_stack([g2, -g1, g1 * mid[:, 1] - g2 * mid[:, 0]]) / b[:, None]
         dr_dV = (nvec / b[:, None] - (a / (b * b))[:, None] * db) * k[:, None]
-        J = np.zeros((len(r), 6))
+        dV = np.zeros((6, 3, 3))  # dV / dx_j
+        if not fix_f:
+            dV[0, :2] = fc * R[:2]  # d K / d log fc = diag(fc, fc, 0)
+        if not fix_pp:
+            dV[1, 0] = R[2]  # K[0, 2] = pcx: row 0 of V gains pcx R[2]
+            dV[2, 1] = R[2]
         h = 1e-7
-        pr0 = priors(fc, pp)
-        for j in np.flatnonzero(free):
-            xj = x.copy()
-            xj[j] += h
-            fcj, ppj, Vj = vps_of(xj)
-            dV = (Vj - V) / h  # (3, 3): column a = dV_a / dx_j
-            for ax, rows in enumerate(ax_rows):
-                if len(rows):
-                    J[rows, j] = dr_dV[rows] @ dV[:, ax]
-            if n_prior:
-                J[n:, j] = (priors(fcj, ppj) - pr0) / h
+        for j in range(3):
+            wj = x[3:6].copy()
+            wj[j] += h
+            dV[3 + j] = K @ ((_rodrigues(wj) @ R0 - R) / h)
+        J = np.zeros((len(r), 6))
+        J[:n] = np.einsum("ik,jki->ij", dr_dV, dV[:, :, lab])
+        if n_prior:
+            row = n
+            if not fix_pp:
+                J[row, 1] = J[row + 1, 2] = 1.0 / pp_sigma
+                row += 2
+            if not fix_f and f_prior_sigma:
+                J[row, 0] = 1.0 / f_prior_sigma
+        J[:, ~free] = 0.0
         return r, J
 
     x = np.concatenate([[np.log(frame["fc"])], frame["pp"], np.zeros(3)])
