@@ -11,7 +11,7 @@ camera ``(f, cx, cy)`` (:func:`~sv3dvision.core.frames.undistort_pixels`); then
 Both are measured by a single residual: the distance (px) of every edge point to the line
 through its segment's centroid and the direction's VP, the VP itself re-fitted (linear
 least squares on the segments' lines) for each trial — a variable-projection problem in one
-or two unknowns, solved robustly (soft-L1, 1 px) by reweighted Gauss-Newton.
+or two unknowns, solved robustly (soft-L1, 1 px) by Newton steps (:func:`_robust_newton`).
 σ of k1, k2 comes from the Jacobian and the a-posteriori residual σ.
 
 The estimate is *applied* only when the data support it: at least ``min_lines`` segments in
@@ -148,7 +148,7 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
     def solve(n_par, x0=None):
         """Robust (soft-L1, 1 px) fit in the scaled k; |k| <= 0.25 (a guard: ~25 % radial
         displacement at the image edge, far beyond real lenses)."""
-        x, r, J = _reweighted_gauss_newton(resid, n_par, x0=x0)
+        x, r, J = _robust_newton(resid, n_par, x0=x0)
         rho_w = 1.0 / np.sqrt(1.0 + r ** 2)
         dof = max(len(r) - n_par - 2 * len(pts), 1)
         sigma0 = np.sqrt(np.sum(rho_w * r ** 2) / dof)
@@ -177,13 +177,13 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
     return out
 
 
-def _reweighted_gauss_newton(resid, n_par: int, bound: float = 0.25, h: float = 1e-4,
-                             max_iter: int = 12, xtol: float = 1e-5, x0=None):
+def _robust_newton(resid, n_par: int, bound: float = 0.25, h: float = 1e-4,
+                   max_iter: int = 12, xtol: float = 1e-5, x0=None):
     """Minimise the soft-L1 cost (scale 1) of ``resid(x)`` over ``x`` (n_par,), |x_i| <= bound.
 
-    The residuals are nearly linear in the (scaled) distortion coefficients, so Gauss-Newton
-    reweighted with the soft-L1 weights ``1 / sqrt(1 + r^2)`` and forward-difference
-    derivatives (step ``h``) converges linearly, gaining a digit a step. ``xtol`` (1e-5 in the
+    The residuals are nearly linear in the (scaled) distortion coefficients: Newton steps on
+    the robust cost with the Gauss-Newton model of ``r`` (forward-difference derivatives,
+    step ``h``), halved while the cost grows, converge in 2-4 steps. ``xtol`` (1e-5 in the
     scaled k, i.e. 1e-5 of radial displacement at the image edge) is a small fraction of the
     σ of any k1 that is applied (significance 5 at |k| >= ~0.005 means σ >= 1e-3).
     ``x0`` : start (default 0). Returns ``(x, r, J)``: the solution, its residuals and the
@@ -203,10 +203,12 @@ def _reweighted_gauss_newton(resid, n_par: int, bound: float = 0.25, h: float = 
             xj = x.copy()
             xj[j] += h
             J[:, j] = (resid(xj) - r) / h
+        # Newton on the soft-L1 cost with the Gauss-Newton model of r: gradient sum w r J,
+        # curvature sum w^3 J J^T (rho'' / 2 = w^3 with w = 1 / sqrt(1 + r^2)); quadratic
+        # convergence where plain reweighting (curvature sum w J J^T) gains a digit a step
         w = 1.0 / np.sqrt(1.0 + r ** 2)
-        Jw = J * w[:, None]
         try:
-            step = -np.linalg.solve(Jw.T @ J + 1e-300 * np.eye(n_par), Jw.T @ r)
+            step = -np.linalg.solve((J * (w ** 3)[:, None]).T @ J + 1e-300 * np.eye(n_par), (J * w[:, None]).T @ r)
         except np.linalg.LinAlgError:
             break
         if not np.all(np.isfinite(step)):
@@ -272,7 +274,7 @@ def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: flo
         ang = 0.5 * np.arctan2(2 * sxy, sxx - syy)
         return d[:, 1] * np.cos(ang)[sid] - d[:, 0] * np.sin(ang)[sid]
 
-    x, r, J = _reweighted_gauss_newton(resid, 1)
+    x, r, J = _robust_newton(resid, 1)
     x, J = float(x[0]), J[:, 0]
     w = 1.0 / np.sqrt(1.0 + r ** 2)
     dof = max(len(r) - 1 - 2 * n, 1)

@@ -81,11 +81,11 @@ def test_plumb_line_leaves_straight_edges_alone():
     assert abs(d.k1) < 0.01
 
 
-def test_reweighted_gauss_newton_matches_the_soft_l1_optimum_and_halves_bad_steps():
+def test_robust_newton_matches_the_soft_l1_optimum_and_halves_bad_steps():
     # a nearly linear residual with outliers: the same minimiser as scipy's soft-L1 solver;
     # a region where the residual is NaN (a diverged undistortion) is never stepped into
     from scipy.optimize import least_squares
-    from sv3dvision.core.distortion import _reweighted_gauss_newton
+    from sv3dvision.core.distortion import _robust_newton
     rng = np.random.default_rng(3)
     t = np.linspace(-1, 1, 400)
     y = 0.03 * t + 0.4 * t ** 2 * 0.03 ** 2 + rng.normal(0, 0.5, t.size) * 1e-3
@@ -95,11 +95,11 @@ def test_reweighted_gauss_newton_matches_the_soft_l1_optimum_and_halves_bad_step
         return (y - x[0] * t - x[1] * t ** 2) * 1e3
 
     ref = least_squares(resid, np.zeros(2), loss="soft_l1", f_scale=1.0, xtol=1e-12, ftol=1e-12).x
-    x, r, J = _reweighted_gauss_newton(resid, 2, xtol=1e-9, max_iter=60)
+    x, r, J = _robust_newton(resid, 2, xtol=1e-9, max_iter=60)
     assert np.allclose(x, ref, atol=1e-6) and np.allclose(r, resid(x))
 
     def resid_nan(x):  # undefined beyond 0.02: the first full step (to 0.03) lands there
         out = resid(x)
         return out if x[0] <= 0.02 else np.full_like(out, np.nan)
-    x2, r2, _ = _reweighted_gauss_newton(resid_nan, 2)
+    x2, r2, _ = _robust_newton(resid_nan, 2)
     assert np.all(np.isfinite(r2)) and x2[0] <= 0.02
