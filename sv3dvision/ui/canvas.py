@@ -132,6 +132,7 @@ class ImageCanvas(QGraphicsView):
             self.scene().addItem(item)
         self.annotations = AnnotationItem()
         self.scene().addItem(self.annotations)
+        self.scene().addItem(self.annotations.live_item)
         self.labels = LabelLayer(self.annotations)
         self.labels.set_font(self.font())
         self.selection_item = SelectionItem()
@@ -195,6 +196,11 @@ class ImageCanvas(QGraphicsView):
 
     def set_solution(self, solution, project) -> None:
         self.annotations.set_content(solution, project)
+
+    def set_live_values(self, values: dict) -> None:
+        """Measurement values of a live re-evaluation while a point is dragged
+        (``MeasureTools.liveValues``): the labels show them until the next solve."""
+        self.annotations.set_live_values(values)
 
     def segment(self, group: str, index: int) -> np.ndarray:
         return self._lines[group][index]

@@ -14,6 +14,8 @@ The first candidate that meets no box already placed, no obstacle (the point mar
 so a label never hides a point it could avoid) and not its own anchor is taken; when every candidate collides,
 the one that covers the least area is. Cost: the candidates are tested in order against the
 boxes near them (a grid of cells), so a label costs a few µs unless every candidate collides.
+:func:`replace_labels` updates a placement when only some anchors moved (a point dragged):
+the others keep their boxes.
 """
 from __future__ import annotations
 
@@ -103,6 +105,62 @@ def place_labels(anchors, sizes, viewport, obstacles=None, gap: float = 6.0,
         taken_list.append(box)
         grid.add(m, box)
         m += 1
+    return boxes, leader
+
+
+def replace_labels(anchors, sizes, viewport, obstacles=None, previous=None, gap: float = 6.0,
+                   rings=RINGS_PX, pad: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`place_labels` after a change that moved few anchors (a point dragged).
+
+    previous : for each label, ``(box (4,), leader)`` of its last placement when its anchor
+    has not moved since, else None. Such a label keeps its place, its box resized to its
+    size now on the same side of the anchor (a live value's text grows or shrinks), unless
+    it then leaves the viewport or meets an obstacle or a label kept before it; the other
+    labels are placed, in order, round the boxes kept (the kept ones do not move for them,
+    so labels do not jump about while one point moves). Same returns as place_labels.
+    """
+    anchors = np.asarray(anchors, float).reshape(-1, 2)
+    sizes = np.asarray(sizes, float).reshape(-1, 2)
+    obstacles = np.zeros((0, 4)) if obstacles is None else np.asarray(obstacles, float).reshape(-1, 4)
+    n = len(anchors)
+    previous = [None] * n if previous is None else list(previous)
+    boxes = np.zeros((n, 4))
+    leader = np.zeros(n, bool)
+    vx0, vy0, vx1, vy1 = (float(v) for v in viewport)
+    grid = _Grid()
+    for j, b in enumerate(obstacles.tolist()):
+        grid.add(j, b)
+    kept, rest = [], []
+    for i in range(n):
+        prev = previous[i]
+        if prev is None:
+            rest.append(i)
+            continue
+        (x0, y0, x1, y1), lead = prev
+        (ax, ay), (w, h) = anchors[i], sizes[i]
+        # the side of the anchor the box is on stays (left edge, right edge or centre)
+        if x0 >= ax:
+            nx0 = x0
+        elif x1 <= ax:
+            nx0 = x1 - w
+        else:
+            nx0 = 0.5 * (x0 + x1) - 0.5 * w
+        ny0 = y0 if y0 >= ay else (y1 - h if y1 <= ay else 0.5 * (y0 + y1) - 0.5 * h)
+        box = [nx0, ny0, nx0 + w, ny0 + h]
+        inside = box[0] >= vx0 - 1e-9 and box[1] >= vy0 - 1e-9 and box[2] <= vx1 + 1e-9 and box[3] <= vy1 + 1e-9
+        if not inside or grid.hits([box[0] - pad, box[1] - pad, box[2] + pad, box[3] + pad]):
+            rest.append(i)
+            continue
+        boxes[i] = box
+        leader[i] = bool(lead)
+        grid.add(len(obstacles) + len(kept), box)
+        kept.append(i)
+    if rest:
+        rest.sort()
+        fixed = np.vstack([obstacles, boxes[kept].reshape(-1, 4)])
+        b, lead = place_labels(anchors[rest], sizes[rest], viewport, fixed, gap, rings, pad)
+        boxes[rest] = b
+        leader[rest] = lead
     return boxes, leader
 
 

@@ -252,6 +252,7 @@ class MainWindow(QMainWindow):
             self._set_view3d_widget(self._placeholder(
                 "The 3-D view needs a display: it cannot render on Qt's offscreen platform."))
         tools.liveValues.connect(self.table.model.set_live_values)
+        tools.liveValues.connect(self.canvas.set_live_values)
         tools.message.connect(lambda text: self.statusBar().showMessage(text, 8000))
         self.table.measurementsSelected.connect(tools.set_highlighted)
         v = self.view3d
@@ -897,7 +898,7 @@ class MainWindow(QMainWindow):
 
     def _overlay(self, attribute: str, on: bool) -> None:
         setattr(self.canvas.annotations, attribute, on)
-        self.canvas.annotations.update()
+        self.canvas.annotations.update_all()
 
     def _toggle_loupe(self, on: bool) -> None:
         self.canvas.loupe.setVisible(on)
@@ -925,7 +926,7 @@ class MainWindow(QMainWindow):
         # the construction needs the room the point labels take
         self.canvas.annotations.show_points = self.act_show_points.isChecked() and not on
         self.canvas.annotations.show_vps = self.act_show_vps.isChecked() and not on
-        self.canvas.annotations.update()
+        self.canvas.annotations.update_all()
         if on:
             self.docks["geometry"].show()
             self.docks["geometry"].raise_()

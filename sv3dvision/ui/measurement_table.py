@@ -59,6 +59,7 @@ SORT_ROLE = int(Qt.UserRole.value) + 1
 ID_ROLE = int(Qt.UserRole.value) + 2
 _DISPLAY = int(Qt.DisplayRole.value)
 _TEXT_KEYS = frozenset(("label", "kind", "points", "unit"))
+_LIVE_KEYS = ("value", "ci95", "discrepancy")  # the columns live values change
 _RIGHT = int((Qt.AlignRight | Qt.AlignVCenter).value)
 
 
@@ -185,17 +186,25 @@ class MeasurementTableModel(QAbstractTableModel):
         """Show ``values`` (measurement id -> value) from a live re-evaluation; the 95 %
         interval is recentred on them with the last σ. Emits one dataChanged."""
         self.live = True
+        first = False  # the σ turn grey on the first live values
         for row in self.rows:
             if row.id in values:
                 row.value = values[row.id]
+                first = first or not row.live
                 row.live = True
-                row.texts = None
                 row.ci95 = (None if row.value is None or row.sigma is None
                             else (row.value - 1.959964 * row.sigma, row.value + 1.959964 * row.sigma))
+                if row.texts is not None:  # only the texts of the columns a drag changes
+                    for key in _LIVE_KEYS:
+                        row.texts[COL[key]] = row.text(key)
         if self.rows:
             # only the columns a drag changes: every cell repainted costs its data() calls
             last = len(self.rows) - 1
-            self.dataChanged.emit(self.index(0, COL["value"]), self.index(last, COL["ci95"]))
+            if first:
+                self.dataChanged.emit(self.index(0, COL["value"]), self.index(last, COL["ci95"]))
+            else:
+                for key in ("value", "ci95"):
+                    self.dataChanged.emit(self.index(0, COL[key]), self.index(last, COL[key]))
             if any(r.reference is not None for r in self.rows):
                 self.dataChanged.emit(self.index(0, COL["discrepancy"]),
                                       self.index(last, COL["discrepancy"]))

@@ -10,6 +10,12 @@ The labels of the points, measurements, VPs and horizon are not painted by
 :class:`LabelLayer` draws them over the view in device pixels, placed by
 :func:`sv3dvision.ui.label_layout.place_labels` so that they do not cover one another, the
 point markers or the viewport's edge.
+
+While a point is dragged only what depends on it changes on screen: its marker and the
+measurements through it (and the values of every label). Those are drawn by
+:class:`LiveAnnotationItem`, uncached, over the rest, which :class:`AnnotationItem` keeps in
+its device-pixel cache (redrawn only when something else changes, or on zoom); the labels
+of the points whose anchor did not move keep their place (:meth:`LabelLayer.layout`).
 """
 from __future__ import annotations
 
@@ -22,7 +28,7 @@ from PySide6.QtWidgets import QGraphicsItem
 
 from ..core.frames import distort_pixels
 from .formatting import is_number, with_sigma
-from .label_layout import leader_end, place_labels
+from .label_layout import leader_end, replace_labels
 
 AXIS_COLORS = {"X": QColor(235, 50, 45), "Y": QColor(40, 200, 70), "Z": QColor(60, 120, 255)}
 OUTLIER_COLOR = QColor(160, 160, 160)
@@ -191,7 +197,12 @@ def border_point(rect: QRectF, origin: np.ndarray, direction: np.ndarray) -> np.
 
 class AnnotationItem(QGraphicsItem):
     """VPs (marker, 95 % ellipse, border arrow when off the image), horizon, points and
-    measurements with their labels, from the latest Solution."""
+    measurements with their labels, from the latest Solution.
+
+    The points that moved in the last change (a drag) are *live*: they, and the measurements
+    through them, are drawn by :attr:`live_item` instead, so the cached drawing of the rest
+    stays valid while they move. The labels show the live values of a drag
+    (:meth:`set_live_values`) until the points move otherwise or a new solution comes."""
 
     def __init__(self):
         super().__init__()
@@ -201,19 +212,31 @@ class AnnotationItem(QGraphicsItem):
         self.vps: dict = {}          # axis -> VanishingPoint
         self.horizon_px: np.ndarray | None = None  # (M, 2) distorted px polyline
         self.points: dict = {}       # name -> (u, v)
-        self.measurements: list = []  # (label, [(u, v), ...], closed)
+        self.measurements: list = []  # (label, [(u, v), ...], closed, point names)
+        self.live_points: frozenset = frozenset()  # drawn by live_item, not cached
+        self.live_values: dict = {}  # measurement id -> value, while a point is dragged
+        self._live_at: dict | None = None  # the points the live values were computed for
         self.show_vps = True
         self.show_horizon = True
         self.show_points = True
         self._solution = None
+        self._project = None
         self._rect = QRectF()
+        self.live_item = LiveAnnotationItem(self)
 
     def set_image_rect(self, rect: QRectF) -> None:
         self._solution = None  # the horizon is clipped to the photo: recompute it
         self.prepareGeometryChange()
+        self.live_item.prepareGeometryChange()
         self.image_rect = QRectF(rect)
         self._rect = rect.adjusted(-rect.width(), -rect.height(), rect.width(), rect.height())
         self.update()
+        self.live_item.update()
+
+    def update_all(self) -> None:
+        """Redraw everything (after a change of what is shown, e.g. ``show_points``)."""
+        self.update()
+        self.live_item.update()
 
     def set_content(self, solution, project) -> None:
         # what each VP needs on screen, computed once per solution (cov_xy costs a Jacobian)
@@ -221,13 +244,39 @@ class AnnotationItem(QGraphicsItem):
             self._solution = solution
             self._set_vps(solution)
             self.horizon_px = horizon_polyline(solution, self.image_rect)
+            self.live_values, self._live_at = {}, None
             changed = True
         else:
             changed = False
-        before = (self.points, self.measurements)
+        self._project = project
+        old_points, old_geometry = self.points, [m[1:] for m in self.measurements]
         self._set_points(solution, project)
-        if changed or before != (self.points, self.measurements):
-            self.update()  # else keep the cached drawing (a line drag changes none of it)
+        if self._live_at is not None and self._live_at != self.points:
+            # the points moved since the live values were computed (an undo after a drag)
+            self.live_values, self._live_at = {}, None
+            self._set_points(solution, project)
+        geometry = [m[1:] for m in self.measurements]
+        if changed or old_points.keys() != self.points.keys() \
+                or [g[1:] for g in old_geometry] != [g[1:] for g in geometry]:
+            moved = None  # not (only) a move of points: everything is redrawn
+        else:
+            moved = frozenset(n for n, xy in self.points.items() if old_points[n] != xy)
+        if moved is None or (moved and not moved <= self.live_points):
+            # a new drag (or another change): the cache is redrawn once without the moving
+            # points, which are drawn live from now on (all of it cached again otherwise)
+            self.live_points = moved or frozenset()
+            self.update()
+            self.live_item.update()
+        elif moved:
+            self.live_item.update()  # the cached drawing of the rest stays valid
+
+    def set_live_values(self, values: dict) -> None:
+        """Values ``{measurement id: value}`` of a live re-evaluation for the points as they
+        are now; the labels show them (with the σ of the last solve)."""
+        self.live_values = dict(values)
+        self._live_at = dict(self.points)
+        self._set_points(self._solution, self._project)
+        self.live_item.update()
 
     def _set_vps(self, solution) -> None:
         self.vps = {}
@@ -244,12 +293,17 @@ class AnnotationItem(QGraphicsItem):
         self.measurements = []
         if project is not None:
             results = {m.id: m for m in solution.measurements} if solution is not None else {}
+            live = self.live_values
             for m in project.measurements:
-                xy = [project.points[n].xy for n in m.points if n in project.points]
+                names = tuple(n for n in m.points if n in project.points)
+                xy = [project.points[n].xy for n in names]
                 r = results.get(m.id)
-                value = with_sigma(r.value, r.sigma, 3 if r.unit != "deg" else 1,
-                                   r.unit) if r is not None else "—"
-                self.measurements.append((f"{m.id}: {value}", xy, m.kind == "area"))
+                if r is None:
+                    value = "—"
+                else:
+                    v = live.get(m.id, r.value) if live else r.value
+                    value = with_sigma(v, r.sigma, 3 if r.unit != "deg" else 1, r.unit)
+                self.measurements.append((f"{m.id}: {value}", xy, m.kind == "area", names))
 
     def boundingRect(self) -> QRectF:
         return self._rect
@@ -263,17 +317,27 @@ class AnnotationItem(QGraphicsItem):
             painter.setPen(cosmetic_pen(HORIZON_COLOR, 2.0, Qt.DashLine))
             painter.drawPolyline(QPolygonF([QPointF(u, v) for u, v in self.horizon_px]))
         if self.show_points:
-            self._paint_measurements(painter)
+            self._paint_measurements(painter, live=False)
         if self.show_vps:
             for axis, (xy, ell, h) in self.vps.items():
                 self._paint_vp(painter, axis, xy, ell, h)
 
-    def _paint_measurements(self, painter: QPainter) -> None:
+    def _paint_measurements(self, painter: QPainter, live: bool) -> None:
+        """The measurements and point markers: those of the live points (``live``) or the
+        others."""
         s = 1.0 / view_scale(painter)
         painter.setPen(cosmetic_pen(QColor(255, 255, 255, 220), 1.5))
-        for label, xy, closed in self.measurements:
-            if len(xy) < 2:
-                continue
+        moving = self.live_points
+        # the markers of the live measurements' points are drawn over their lines, live
+        markers = set(moving)
+        for label, xy, closed, names in self.measurements:
+            if moving.isdisjoint(names):
+                if live or len(xy) < 2:
+                    continue
+            else:
+                markers.update(names)
+                if not live or len(xy) < 2:
+                    continue
             poly = QPolygonF([QPointF(u, v) for u, v in xy])
             painter.setBrush(Qt.NoBrush)
             if closed:
@@ -281,11 +345,14 @@ class AnnotationItem(QGraphicsItem):
             else:
                 painter.drawPolyline(poly)
         painter.setBrush(QColor(255, 255, 255, 60))
+        dark, light, r = cosmetic_pen(QColor(0, 0, 0), 3.0), cosmetic_pen(POINT_COLOR, 1.5), 4 * s
         for name, (u, v) in self.points.items():
-            painter.setPen(cosmetic_pen(QColor(0, 0, 0), 3.0))
-            painter.drawEllipse(QPointF(u, v), 4 * s, 4 * s)
-            painter.setPen(cosmetic_pen(POINT_COLOR, 1.5))
-            painter.drawEllipse(QPointF(u, v), 4 * s, 4 * s)
+            if live != (name in markers):
+                continue
+            painter.setPen(dark)
+            painter.drawEllipse(QPointF(u, v), r, r)
+            painter.setPen(light)
+            painter.drawEllipse(QPointF(u, v), r, r)
 
     def _vp_arrow(self, axis: str, xy, h, s: float):
         """The arrow at the photo's border towards a VP off the photo or at infinity:
@@ -345,8 +412,9 @@ class AnnotationItem(QGraphicsItem):
     # --- labels (drawn by LabelLayer over the view) ------------------------------------------
     def label_requests(self, scale: float) -> list[tuple]:
         """The labels to show at view scale ``scale`` (device px per scene px), most
-        important first: ``(u, v, dx, dy, text, color, background)`` -- the anchor in scene
-        px, moved by ``(dx, dy)`` device px (the base of a VP's border arrow)."""
+        important first: ``(u, v, dx, dy, text, color, background, key)`` -- the anchor in
+        scene px, moved by ``(dx, dy)`` device px (the base of a VP's border arrow), and
+        what the label names (its text may change, e.g. a live value)."""
         if not self.isVisible():
             return []
         out = []
@@ -356,24 +424,28 @@ class AnnotationItem(QGraphicsItem):
                 color = AXIS_COLORS.get(axis, OUTLIER_COLOR)
                 if xy is not None:
                     out.append((float(xy[0]), float(xy[1]), 0.0, 0.0, f"VP {axis}", color,
-                                LABEL_BACKGROUND))
+                                LABEL_BACKGROUND, ("vp", axis)))
                 arrow = self._vp_arrow(axis, xy, h, s)
                 if arrow is not None:
                     tip, d, text = arrow
                     out.append((float(tip[0]), float(tip[1]), -26.0 * d[0], -26.0 * d[1],
-                                text, color, LABEL_BACKGROUND))
+                                text, color, LABEL_BACKGROUND, ("arrow", axis)))
         if self.show_horizon and self.horizon_px is not None:
             u, v = self.horizon_px[len(self.horizon_px) // 8]
-            out.append((float(u), float(v), 0.0, 0.0, "horizon", HORIZON_COLOR, LABEL_BACKGROUND))
+            out.append((float(u), float(v), 0.0, 0.0, "horizon", HORIZON_COLOR, LABEL_BACKGROUND,
+                        ("horizon",)))
         if self.show_points:
             white = QColor(255, 255, 255)
-            for label, xy, _ in self.measurements:
+            for k, (label, xy, _, _) in enumerate(self.measurements):
                 if len(xy) >= 2:
-                    c = np.mean(np.asarray(xy, float), axis=0)
-                    out.append((float(c[0]), float(c[1]), 0.0, 0.0, label, white, LABEL_BACKGROUND))
+                    n = len(xy)
+                    u = sum(p[0] for p in xy) / n
+                    v = sum(p[1] for p in xy) / n
+                    out.append((float(u), float(v), 0.0, 0.0, label, white, LABEL_BACKGROUND,
+                                ("m", k)))
             for name, (u, v) in self.points.items():
                 out.append((float(u), float(v), 0.0, 0.0, name, POINT_LABEL_COLOR,
-                            POINT_LABEL_BACKGROUND))
+                            POINT_LABEL_BACKGROUND, ("p", name)))
         return out
 
     def markers(self) -> list[tuple[float, float, float]]:
@@ -388,6 +460,25 @@ class AnnotationItem(QGraphicsItem):
             out += [(float(xy[0]), float(xy[1]), VP_MARKER_PX)
                     for xy, _, _ in self.vps.values() if xy is not None]
         return out
+
+
+class LiveAnnotationItem(QGraphicsItem):
+    """The live points of an :class:`AnnotationItem` (those being dragged) and the
+    measurements through them, drawn uncached over its cached drawing on every move."""
+
+    def __init__(self, annotations: AnnotationItem):
+        super().__init__()
+        self.annotations = annotations
+        self.setZValue(annotations.zValue() + 0.5)
+
+    def boundingRect(self) -> QRectF:
+        return self.annotations.boundingRect()
+
+    def paint(self, painter: QPainter, option, widget=None) -> None:
+        a = self.annotations
+        if a.live_points and a.show_points and a.isVisible():
+            painter.setRenderHint(QPainter.Antialiasing, True)
+            a._paint_measurements(painter, live=True)
 
 
 class LabelLayer:
@@ -407,7 +498,7 @@ class LabelLayer:
         self._metrics = QFontMetrics(self.font)
         self._sizes: dict[str, tuple[float, float]] = {}
         self._key = None
-        self.placed: list[tuple] = []  # (box (4,), leader, anchor (2,), text, color, background)
+        self.placed: list[tuple] = []  # (box [4], leader, anchor (2,), text, color, background, key)
 
     def set_font(self, font: QFont) -> None:
         self.font = QFont(font)
@@ -425,35 +516,41 @@ class LabelLayer:
 
     def layout(self, transform, width: int, height: int) -> bool:
         """Place the labels for the view transform (scene -> viewport px) and viewport size;
-        True when the placement changed."""
+        True when the placement changed. Labels whose anchor did not move on screen since
+        the last placement keep their place (:func:`~.label_layout.replace_labels`)."""
         scale = math.hypot(transform.m11(), transform.m12()) or 1.0
         requests = self.annotations.label_requests(scale)
         markers = self.annotations.markers()
         m11, m12, m21, m22, dx, dy = (transform.m11(), transform.m12(), transform.m21(),
                                       transform.m22(), transform.dx(), transform.dy())
         kept, anchors = [], []
-        for u, v, ox, oy, text, color, background in requests:
+        for u, v, ox, oy, text, color, background, key in requests:
             x = m11 * u + m21 * v + dx + ox
             y = m12 * u + m22 * v + dy + oy
             if -2.0 <= x <= width + 2.0 and -2.0 <= y <= height + 2.0:
-                kept.append((text, color, background))
-                anchors.append((x, y))
+                kept.append((text, color, background, key))
+                anchors.append((round(x, 2), round(y, 2)))
         obstacles = []
         for u, v, r in markers:
             x, y = m11 * u + m21 * v + dx, m12 * u + m22 * v + dy
             if -r <= x <= width + r and -r <= y <= height + r:
-                obstacles.append((x - r, y - r, x + r, y + r))
-        key = (width, height, tuple(np.round(np.asarray(anchors).ravel(), 1).tolist()),
-               tuple(k[0] for k in kept), tuple(np.round(np.asarray(obstacles).ravel(), 1).tolist()))
-        if key == self._key:
+                obstacles.append((round(x - r, 2), round(y - r, 2), round(x + r, 2), round(y + r, 2)))
+        state = (width, height, tuple(anchors), tuple(k[0] for k in kept), tuple(obstacles))
+        if state == self._key:
             return False
-        self._key = key
+        same_view = self._key is not None and self._key[:2] == (width, height)
+        self._key = state
+        before = {p[6]: p for p in self.placed} if same_view else {}
         self.placed = []
         if kept:
-            sizes = [self._size(text) for text, _, _ in kept]
-            boxes, leader = place_labels(anchors, sizes, (1.0, 1.0, width - 1.0, height - 1.0),
-                                         obstacles)
-            self.placed = [(boxes[i], bool(leader[i]), anchors[i], *kept[i])
+            sizes = [self._size(k[0]) for k in kept]
+            previous = []
+            for k, a in zip(kept, anchors):
+                p = before.get(k[3])
+                previous.append((p[0], p[1]) if p is not None and p[2] == a else None)
+            boxes, leader = replace_labels(anchors, sizes, (1.0, 1.0, width - 1.0, height - 1.0),
+                                           obstacles, previous)
+            self.placed = [(boxes[i].tolist(), bool(leader[i]), anchors[i], *kept[i])
                            for i in range(len(kept))]
         return True
 
@@ -463,7 +560,7 @@ class LabelLayer:
         painter.setFont(self.font)
         painter.setRenderHint(QPainter.Antialiasing, True)
         x0, y0, x1, y1 = exposed.left(), exposed.top(), exposed.right(), exposed.bottom()
-        for box, leader, anchor, text, color, background in self.placed:
+        for box, leader, anchor, text, color, background, _ in self.placed:
             bx0, by0, bx1, by1 = box
             if leader:
                 ex, ey = leader_end(anchor, box)
