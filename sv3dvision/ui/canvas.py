@@ -20,7 +20,7 @@ from PySide6.QtWidgets import QFrame, QGraphicsLineItem, QGraphicsScene, QGraphi
 
 from ..core import AXES
 from .overlays import (AXIS_COLORS, OUTLIER_COLOR, AnnotationItem, LabelLayer, SegmentLayer,
-                       SelectionItem, cosmetic_pen)
+                       SelectionItem, cosmetic_pen, draw_placed)
 
 OUTLIER = "outlier"      # the group of lines left out of the solve
 HIT_TOLERANCE_PX = 6.0   # how near (screen px) a click must be to pick a line or a handle
@@ -38,7 +38,9 @@ def point_segment_distance(p: np.ndarray, segs: np.ndarray) -> np.ndarray:
 class Loupe(QWidget):
     """A magnifier in the corner of the view: the pixels round the cursor, enlarged without
     smoothing (the pixel grid stays visible) with the overlays and a crosshair on the exact
-    sub-pixel position."""
+    sub-pixel position. The scene's render has no labels (the view draws them in its
+    foreground, placed for the whole viewport), so the loupe places the labels of what it
+    shows afresh in its own box, off the crosshair."""
 
     SIZE = 176
 
@@ -47,6 +49,7 @@ class Loupe(QWidget):
         self.canvas = canvas
         self.zoom = 8.0
         self.centre = QPointF(0, 0)
+        self.placed: list[tuple] = []
         self.resize(self.SIZE, self.SIZE)
         self.setAttribute(Qt.WA_TransparentForMouseEvents)
         self.hide()
@@ -58,6 +61,16 @@ class Loupe(QWidget):
         x = vp.width() - self.SIZE - 8 if view_pos.x() < vp.width() - self.SIZE - 40 or view_pos.y() > self.SIZE + 40 else 8
         self.move(x, 8)
         self.update()
+
+    def _paint_labels(self, painter: QPainter, scale: float, source: QRectF) -> None:
+        labels = self.canvas.labels
+        # scene px -> loupe px (the same mapping as scene().render(target, source) above)
+        t = QTransform(scale, 0, 0, scale, -source.left() * scale, -source.top() * scale)
+        c = self.SIZE / 2
+        placed = labels.place_in(labels.annotations.label_requests(scale), t, self.SIZE,
+                                 self.SIZE - 20, keep_off=[(c - 14, c - 14, c + 14, c + 14)])
+        self.placed = placed  # (as LabelLayer.placed; the tests read it)
+        draw_placed(painter, labels.font, placed, QRectF(0, 0, self.SIZE, self.SIZE))
 
     def paintEvent(self, event) -> None:
         image = self.canvas.image
@@ -73,6 +86,7 @@ class Loupe(QWidget):
         # image pixel (i, j) covers [i-0.5, i+0.5]: the image rect is the scene rect + 0.5
         p.drawImage(target, image, source.translated(0.5, 0.5))
         self.canvas.scene().render(p, target, source)
+        self._paint_labels(p, scale, source)
         p.setPen(QPen(QColor(255, 255, 255, 200), 1))
         c = self.SIZE / 2
         p.drawLine(QPointF(c - 12, c), QPointF(c - 3, c))

@@ -24,7 +24,7 @@ import csv
 import io
 from dataclasses import dataclass
 
-from PySide6.QtCore import (QAbstractTableModel, QItemSelectionModel, QModelIndex,
+from PySide6.QtCore import (QAbstractTableModel, QItemSelectionModel, QModelIndex, QRect,
                             QSortFilterProxyModel, Qt, Signal)
 from PySide6.QtGui import QBrush, QColor, QFont, QGuiApplication, QKeySequence, QShortcut
 from PySide6.QtWidgets import (QAbstractItemView, QHBoxLayout, QHeaderView, QInputDialog,
@@ -126,6 +126,21 @@ class Row:
 _GREY = QBrush(QColor("#888888"))
 _RED = QBrush(QColor("#aa3333"))
 _ITALIC: list = []  # the italic font, made once a QGuiApplication exists
+
+
+class _TableView(QTableView):
+    """A QTableView that repaints only the column a one-column dataChanged names (a live
+    value while a point is dragged): QAbstractItemView repaints its whole viewport for any
+    range, every cell of it costing its data() calls."""
+
+    def dataChanged(self, top_left, bottom_right, roles=()) -> None:
+        if (top_left.isValid() and bottom_right.isValid() and top_left != bottom_right
+                and top_left.column() == bottom_right.column()):
+            c = top_left.column()
+            vp = self.viewport()
+            vp.update(QRect(self.columnViewportPosition(c), 0, self.columnWidth(c), vp.height()))
+            return
+        super().dataChanged(top_left, bottom_right, roles)
 
 
 class MeasurementTableModel(QAbstractTableModel):
@@ -348,7 +363,7 @@ class MeasurementTable(QWidget):
         self.proxy = QSortFilterProxyModel(self)
         self.proxy.setSourceModel(self.model)
         self.proxy.setSortRole(SORT_ROLE)
-        self.view = QTableView(self)
+        self.view = _TableView(self)
         self.view.setModel(self.proxy)
         self.view.setSortingEnabled(True)
         self.view.sortByColumn(-1, Qt.AscendingOrder)  # project order until a header is clicked

@@ -28,7 +28,7 @@ from PySide6.QtWidgets import QGraphicsItem
 
 from ..core.frames import distort_pixels
 from .formatting import is_number, with_sigma
-from .label_layout import leader_end, replace_labels
+from .label_layout import leader_end, place_labels, replace_labels
 
 AXIS_COLORS = {"X": QColor(235, 50, 45), "Y": QColor(40, 200, 70), "Z": QColor(60, 120, 255)}
 OUTLIER_COLOR = QColor(160, 160, 160)
@@ -510,6 +510,8 @@ class LabelLayer:
     def _size(self, text: str) -> tuple[float, float]:
         size = self._sizes.get(text)
         if size is None:
+            if len(self._sizes) > 4096:  # live values make new texts on every move
+                self._sizes = {}
             r = self._metrics.boundingRect(text).adjusted(-3, -1, 3, 1)
             size = self._sizes[text] = (float(r.width()), float(r.height()))
         return size
@@ -557,27 +559,53 @@ class LabelLayer:
     def paint(self, painter: QPainter, exposed: QRectF) -> None:
         """Draw the placed labels that meet ``exposed`` (device px) on a painter in device
         coordinates."""
-        painter.setFont(self.font)
-        painter.setRenderHint(QPainter.Antialiasing, True)
-        x0, y0, x1, y1 = exposed.left(), exposed.top(), exposed.right(), exposed.bottom()
-        for box, leader, anchor, text, color, background, _ in self.placed:
-            bx0, by0, bx1, by1 = box
-            if leader:
-                ex, ey = leader_end(anchor, box)
-                bx0, by0 = min(bx0, anchor[0]), min(by0, anchor[1])
-                bx1, by1 = max(bx1, anchor[0]), max(by1, anchor[1])
-            if bx1 < x0 or bx0 > x1 or by1 < y0 or by0 > y1:
-                continue
-            if leader:
-                pen = QPen(QColor(color.red(), color.green(), color.blue(), 200), 1.0)
-                painter.setPen(pen)
-                painter.drawLine(QPointF(*anchor), QPointF(ex, ey))
-            rect = QRectF(box[0], box[1], box[2] - box[0], box[3] - box[1])
-            painter.setPen(Qt.NoPen)
-            painter.setBrush(background)
-            painter.drawRoundedRect(rect, 3, 3)
-            painter.setPen(color)
-            painter.drawText(rect, Qt.AlignCenter, text)
+        draw_placed(painter, self.font, self.placed, exposed)
+
+    def place_in(self, requests, transform, width: float, height: float,
+                 keep_off=()) -> list[tuple]:
+        """Labels of ``requests`` (:meth:`AnnotationItem.label_requests`) placed afresh for
+        another view of the scene (the loupe): ``transform`` maps scene px to its device
+        px, ``width`` x ``height``; ``keep_off`` boxes (device px) stay clear. Returns
+        placed labels as :attr:`placed`."""
+        kept, anchors = [], []
+        for u, v, ox, oy, text, color, background, key in requests:
+            pt = transform.map(QPointF(u, v))
+            x, y = pt.x() + ox, pt.y() + oy
+            if 0.0 <= x <= width and 0.0 <= y <= height:
+                kept.append((text, color, background, key))
+                anchors.append((x, y))
+        if not kept:
+            return []
+        boxes, leader = place_labels(anchors, [self._size(k[0]) for k in kept],
+                                     (1.0, 1.0, width - 1.0, height - 1.0), list(keep_off))
+        return [(boxes[i].tolist(), bool(leader[i]), anchors[i], *kept[i]) for i in range(len(kept))]
+
+
+def draw_placed(painter: QPainter, font: QFont, placed, exposed: QRectF) -> None:
+    """Draw placed labels (:attr:`LabelLayer.placed`) that meet ``exposed`` on a painter in
+    device coordinates: a rounded dark box with the text, a leader line to the anchor of a
+    label put away from it."""
+    painter.setFont(font)
+    painter.setRenderHint(QPainter.Antialiasing, True)
+    x0, y0, x1, y1 = exposed.left(), exposed.top(), exposed.right(), exposed.bottom()
+    for box, leader, anchor, text, color, background, _ in placed:
+        bx0, by0, bx1, by1 = box
+        if leader:
+            ex, ey = leader_end(anchor, box)
+            bx0, by0 = min(bx0, anchor[0]), min(by0, anchor[1])
+            bx1, by1 = max(bx1, anchor[0]), max(by1, anchor[1])
+        if bx1 < x0 or bx0 > x1 or by1 < y0 or by0 > y1:
+            continue
+        if leader:
+            pen = QPen(QColor(color.red(), color.green(), color.blue(), 200), 1.0)
+            painter.setPen(pen)
+            painter.drawLine(QPointF(*anchor), QPointF(ex, ey))
+        rect = QRectF(box[0], box[1], box[2] - box[0], box[3] - box[1])
+        painter.setPen(Qt.NoPen)
+        painter.setBrush(background)
+        painter.drawRoundedRect(rect, 3, 3)
+        painter.setPen(color)
+        painter.drawText(rect, Qt.AlignCenter, text)
 
 
 def horizon_polyline(solution, rect: QRectF, samples: int = 65) -> np.ndarray | None:

@@ -189,3 +189,24 @@ def test_replace_labels_keeps_unmoved_labels_and_places_the_moved_round_them():
                                [(boxes[i], leader[i]) for i in range(4)])
     assert not _intersect(boxes3[3], marker[0])
     np.testing.assert_allclose(boxes3[:3], boxes[:3])
+
+
+def test_the_loupe_shows_the_labels_of_what_it_magnifies(rig):
+    from PySide6.QtCore import QPoint
+    controller, canvas, tools, make = rig
+    name, point = next(iter(controller.project.points.items()))
+    u, v = point.xy
+    canvas.loupe.show()
+    canvas.loupe.follow(QPointF(u + 2.0, v + 1.0), QPoint(5, 500))
+    canvas.loupe.grab()
+    placed = canvas.loupe.placed
+    texts = [p[3] for p in placed]
+    assert name in texts
+    size, c = canvas.loupe.SIZE, canvas.loupe.SIZE / 2
+    for box, *_ in placed:
+        assert 0 <= box[0] and box[2] <= size and 0 <= box[1] and box[3] <= size
+        assert not _intersect(box, (c - 14, c - 14, c + 14, c + 14))
+    # far from every point and measurement: no label
+    canvas.loupe.follow(QPointF(-2000.0, -2000.0), QPoint(5, 500))
+    canvas.loupe.grab()
+    assert not [p for p in canvas.loupe.placed if p[6][0] in ("p", "m")]
