@@ -12,6 +12,7 @@ from PySide6.QtGui import QImage
 from sv3dvision.io.project import load_project
 from sv3dvision.model import commands
 from sv3dvision.model.controller import Controller
+from sv3dvision.model.project import Point
 from sv3dvision.resources import resource_path
 from sv3dvision.ui.canvas import ImageCanvas
 from sv3dvision.ui.label_layout import place_labels, replace_labels
@@ -157,6 +158,15 @@ def test_undo_redo_delete_zoom_and_scroll_after_a_drag_show_the_new_state(rig):
     controller.apply(commands.remove_measurement(mid))
     canvas.viewport().repaint()
     assert all(not p[3].startswith(f"{mid}:") for p in canvas.labels.placed)
+    _same_as_fresh(canvas, make, tools)
+    # a point added, then deleted: its marker and label come and go
+    controller.apply(commands.add_point("P_new", Point(xy=(u + 40.0, v + 30.0), on="floor")))
+    canvas.viewport().repaint()
+    assert ("p", "P_new") in _labels(canvas)
+    _same_as_fresh(canvas, make, tools)
+    controller.apply(commands.remove_point("P_new"))
+    canvas.viewport().repaint()
+    assert ("p", "P_new") not in _labels(canvas)
     _same_as_fresh(canvas, make, tools)
     canvas.zoom_by(2.0)
     canvas.viewport().repaint()
