@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 from PySide6.QtCore import QPointF, QRectF, Qt
-from PySide6.QtGui import QColor, QFont, QFontMetrics, QPainter, QPainterPath, QPen, QPolygonF
+from PySide6.QtGui import QColor, QFont, QFontMetrics, QPainter, QPainterPath, QPen, QPixmap, QPolygonF
 from PySide6.QtWidgets import QGraphicsItem
 
 from ..core.frames import distort_pixels
@@ -497,6 +497,7 @@ class LabelLayer:
         self.font.setPointSizeF(LABEL_POINT_SIZE)
         self._metrics = QFontMetrics(self.font)
         self._sizes: dict[str, tuple[float, float]] = {}
+        self._pixmaps: dict = {}  # labels drawn, see draw_placed
         self._key = None
         self.placed: list[tuple] = []  # (box [4], leader, anchor (2,), text, color, background, key)
 
@@ -506,6 +507,7 @@ class LabelLayer:
         self._metrics = QFontMetrics(self.font)
         self._sizes = {}
         self._key = None
+        self._pixmaps = {}
 
     def _size(self, text: str) -> tuple[float, float]:
         size = self._sizes.get(text)
@@ -559,7 +561,7 @@ class LabelLayer:
     def paint(self, painter: QPainter, exposed: QRectF) -> None:
         """Draw the placed labels that meet ``exposed`` (device px) on a painter in device
         coordinates."""
-        draw_placed(painter, self.font, self.placed, exposed)
+        draw_placed(painter, self.font, self.placed, exposed, self._pixmaps)
 
     def place_in(self, requests, transform, width: float, height: float,
                  keep_off=()) -> list[tuple]:
@@ -581,13 +583,45 @@ class LabelLayer:
         return [(boxes[i].tolist(), bool(leader[i]), anchors[i], *kept[i]) for i in range(len(kept))]
 
 
-def draw_placed(painter: QPainter, font: QFont, placed, exposed: QRectF) -> None:
+def _label_pixmap(font: QFont, text: str, color: QColor, background: QColor, w: float,
+                  h: float, ratio: float) -> QPixmap:
+    """A label's box and text drawn once (over the photo it composites exactly as drawn
+    directly: source-over is associative)."""
+    pm = QPixmap(math.ceil(w * ratio), math.ceil(h * ratio))
+    pm.setDevicePixelRatio(ratio)
+    pm.fill(Qt.transparent)
+    p = QPainter(pm)
+    p.setRenderHint(QPainter.Antialiasing, True)
+    p.setFont(font)
+    rect = QRectF(0, 0, w, h)
+    p.setPen(Qt.NoPen)
+    p.setBrush(background)
+    p.drawRoundedRect(rect, 3, 3)
+    p.setPen(color)
+    p.drawText(rect, Qt.AlignCenter, text)
+    p.end()
+    return pm
+
+
+def draw_placed(painter: QPainter, font: QFont, placed, exposed: QRectF,
+                pixmaps: dict | None = None) -> None:
     """Draw placed labels (:attr:`LabelLayer.placed`) that meet ``exposed`` on a painter in
     device coordinates: a rounded dark box with the text, a leader line to the anchor of a
-    label put away from it."""
+    label put away from it.
+
+    pixmaps : a cache of the labels drawn (text, colours -> QPixmap) kept by the caller:
+    a label whose text was drawn the previous time too is drawn from it (~10x cheaper than
+    laying out its text again); one new on each call (a live value) is drawn directly."""
     painter.setFont(font)
     painter.setRenderHint(QPainter.Antialiasing, True)
     x0, y0, x1, y1 = exposed.left(), exposed.top(), exposed.right(), exposed.bottom()
+    if pixmaps is not None:
+        seen = pixmaps.setdefault("seen", set())
+        now = set()
+        ratio = painter.device().devicePixelRatioF() if painter.device() is not None else 1.0
+        if len(pixmaps) > 1024:  # long sessions: drop the lot now and then
+            pixmaps.clear()
+            pixmaps["seen"] = seen
     for box, leader, anchor, text, color, background, _ in placed:
         bx0, by0, bx1, by1 = box
         if leader:
@@ -600,12 +634,25 @@ def draw_placed(painter: QPainter, font: QFont, placed, exposed: QRectF) -> None
             pen = QPen(QColor(color.red(), color.green(), color.blue(), 200), 1.0)
             painter.setPen(pen)
             painter.drawLine(QPointF(*anchor), QPointF(ex, ey))
-        rect = QRectF(box[0], box[1], box[2] - box[0], box[3] - box[1])
+        w, h = box[2] - box[0], box[3] - box[1]
+        if pixmaps is not None:
+            key = (text, color.rgba(), background.rgba(), w, h, ratio)
+            now.add(key)
+            pm = pixmaps.get(key)
+            if pm is None and key in seen:
+                pm = pixmaps[key] = _label_pixmap(font, text, color, background, w, h, ratio)
+            if pm is not None:
+                # on whole pixels: a blit, never resampled (the view smooths below 1:1)
+                painter.drawPixmap(QPointF(round(box[0]), round(box[1])), pm)
+                continue
+        rect = QRectF(box[0], box[1], w, h)
         painter.setPen(Qt.NoPen)
         painter.setBrush(background)
         painter.drawRoundedRect(rect, 3, 3)
         painter.setPen(color)
         painter.drawText(rect, Qt.AlignCenter, text)
+    if pixmaps is not None:
+        pixmaps["seen"] = now
 
 
 def horizon_polyline(solution, rect: QRectF, samples: int = 65) -> np.ndarray | None:
