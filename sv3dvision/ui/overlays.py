@@ -250,11 +250,12 @@ class AnnotationItem(QGraphicsItem):
             changed = False
         self._project = project
         old_points, old_geometry = self.points, [m[1:] for m in self.measurements]
-        self._set_points(solution, project)
-        if self._live_at is not None and self._live_at != self.points:
-            # the points moved since the live values were computed (an undo after a drag)
+        if self._live_at is not None and (project is None or self._live_at.keys() != project.points.keys()
+                                          or any(p.xy != self._live_at[n] for n, p in project.points.items())):
+            # the points moved since the live values were computed (the next move of a
+            # drag, whose values follow; an undo after a drag)
             self.live_values, self._live_at = {}, None
-            self._set_points(solution, project)
+        self._set_points(solution, project)
         geometry = [m[1:] for m in self.measurements]
         if changed or old_points.keys() != self.points.keys() \
                 or [g[1:] for g in old_geometry] != [g[1:] for g in geometry]:

@@ -1,12 +1,13 @@
 """Live update time while a point is dragged, with 50 measurements (target <= 16 ms).
 
 Run by hand (not collected by pytest):
-    xvfb-run -a python tests/benchmarks/bench_measure_gui.py [--moves 200] [--measurements 50]
+    xvfb-run -a python tests/benchmarks/bench_measure_gui.py [--moves 200] [--measurements 50] [--point NAME]
 
 The sample project gets measurements up to ``--measurements`` (distances, heights, areas and
 angles over its points; 7 = the sample's own). One update is what the GUI thread does per
 mouse move of a drag of a *reference* point (so the camera position and every value
-change): the undoable move command, the live re-evaluation (sv3dvision.model.live), the
+change; ``--point NAME`` drags another, whose move changes only the values through it;
+the first move, which redraws the cached overlays without the dragged point, is the max): the undoable move command, the live re-evaluation (sv3dvision.model.live), the
 table's model update and the canvas's content, as the main window does them on the change
 (``ImageCanvas.set_solution`` on the controller's notification, ``set_live_values`` on
 the tools' signal); then one pass of the event loop (processEvents) paints what changed,
@@ -82,6 +83,8 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--moves", type=int, default=200)
     ap.add_argument("--measurements", type=int, default=N_MEASUREMENTS)
+    ap.add_argument("--point", help="the point dragged (default: one of the first reference, "
+                    "so every value changes; another point changes only the values through it)")
     args = ap.parse_args(argv)
     app = QApplication.instance() or QApplication([])
     loaded = load_project(resource_path("samples", "room.project.json"))
@@ -108,10 +111,11 @@ def main(argv=None) -> int:
     app.processEvents()
     canvas.fit()
     app.processEvents()
-    name = project.references[0].points[1]
+    name = args.point or project.references[0].points[1]
     x0, y0 = project.points[name].xy
+    kind = "reference point" if any(name in r.points for r in project.references) else "point"
     print(f"{len(project.measurements)} measurements, {len(project.points)} points; dragging "
-          f"reference point {name} over {args.moves} moves")
+          f"{kind} {name} over {args.moves} moves")
     tools.drag_start(name)
     app.processEvents()
     t_move, t_table, t_canvas, t_total = [], [], [], []
