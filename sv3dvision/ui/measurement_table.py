@@ -24,7 +24,7 @@ import csv
 import io
 from dataclasses import dataclass
 
-from PySide6.QtCore import (QAbstractTableModel, QItemSelectionModel, QModelIndex,
+from PySide6.QtCore import (QAbstractTableModel, QItemSelectionModel, QModelIndex, QRect,
                             QSortFilterProxyModel, Qt, Signal)
 from PySide6.QtGui import QBrush, QColor, QFont, QGuiApplication, QKeySequence, QShortcut
 from PySide6.QtWidgets import (QAbstractItemView, QHBoxLayout, QHeaderView, QInputDialog,
@@ -59,6 +59,7 @@ SORT_ROLE = int(Qt.UserRole.value) + 1
 ID_ROLE = int(Qt.UserRole.value) + 2
 _DISPLAY = int(Qt.DisplayRole.value)
 _TEXT_KEYS = frozenset(("label", "kind", "points", "unit"))
+_LIVE_KEYS = ("value", "ci95", "discrepancy")  # the columns live values change
 _RIGHT = int((Qt.AlignRight | Qt.AlignVCenter).value)
 
 
@@ -127,6 +128,21 @@ _RED = QBrush(QColor("#aa3333"))
 _ITALIC: list = []  # the italic font, made once a QGuiApplication exists
 
 
+class _TableView(QTableView):
+    """A QTableView that repaints only the column a one-column dataChanged names (a live
+    value while a point is dragged): QAbstractItemView repaints its whole viewport for any
+    range, every cell of it costing its data() calls."""
+
+    def dataChanged(self, top_left, bottom_right, roles=()) -> None:
+        if (top_left.isValid() and bottom_right.isValid() and top_left != bottom_right
+                and top_left.column() == bottom_right.column()):
+            c = top_left.column()
+            vp = self.viewport()
+            vp.update(QRect(self.columnViewportPosition(c), 0, self.columnWidth(c), vp.height()))
+            return
+        super().dataChanged(top_left, bottom_right, roles)
+
+
 class MeasurementTableModel(QAbstractTableModel):
     """Rows of :class:`Row`, one per measurement of the controller's project, in project
     order (sort with a proxy; :data:`SORT_ROLE` gives numbers)."""
@@ -185,17 +201,25 @@ class MeasurementTableModel(QAbstractTableModel):
         """Show ``values`` (measurement id -> value) from a live re-evaluation; the 95 %
         interval is recentred on them with the last σ. Emits one dataChanged."""
         self.live = True
+        first = False  # the σ turn grey on the first live values
         for row in self.rows:
             if row.id in values:
                 row.value = values[row.id]
+                first = first or not row.live
                 row.live = True
-                row.texts = None
                 row.ci95 = (None if row.value is None or row.sigma is None
                             else (row.value - 1.959964 * row.sigma, row.value + 1.959964 * row.sigma))
+                if row.texts is not None:  # only the texts of the columns a drag changes
+                    for key in _LIVE_KEYS:
+                        row.texts[COL[key]] = row.text(key)
         if self.rows:
             # only the columns a drag changes: every cell repainted costs its data() calls
             last = len(self.rows) - 1
-            self.dataChanged.emit(self.index(0, COL["value"]), self.index(last, COL["ci95"]))
+            if first:
+                self.dataChanged.emit(self.index(0, COL["value"]), self.index(last, COL["ci95"]))
+            else:
+                for key in ("value", "ci95"):
+                    self.dataChanged.emit(self.index(0, COL[key]), self.index(last, COL[key]))
             if any(r.reference is not None for r in self.rows):
                 self.dataChanged.emit(self.index(0, COL["discrepancy"]),
                                       self.index(last, COL["discrepancy"]))
@@ -339,7 +363,7 @@ class MeasurementTable(QWidget):
         self.proxy = QSortFilterProxyModel(self)
         self.proxy.setSourceModel(self.model)
         self.proxy.setSortRole(SORT_ROLE)
-        self.view = QTableView(self)
+        self.view = _TableView(self)
         self.view.setModel(self.proxy)
         self.view.setSortingEnabled(True)
         self.view.sortByColumn(-1, Qt.AscendingOrder)  # project order until a header is clicked
