@@ -71,9 +71,13 @@ class DistortionEstimate:
 
 
 def _subsample(points: np.ndarray, m: int) -> np.ndarray:
-    if len(points) <= m:
+    """``m`` points evenly spread over ``points`` (all when fewer): the indices
+    ``round(i (n - 1) / (m - 1))``, as ``np.linspace(0, n - 1, m).round()`` without its
+    overhead (called once per segment)."""
+    n = len(points)
+    if n <= m:
         return points
-    return points[np.linspace(0, len(points) - 1, m).round().astype(int)]
+    return points[np.rint(np.arange(m) * ((n - 1) / (m - 1))).astype(np.intp)]
 
 
 def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, cx: float, cy: float,
