@@ -13,6 +13,10 @@ Figures exactly as defined in the database's README (../shared/data/yud/README.m
 * time per image (median over runs of analyze_image, image already loaded), wall and CPU
   (process time: the machine is shared).
 
+A diagnostic line compares the VPs with the truth refitted on its hand-labelled segments
+undistorted with our k1, k2 (:func:`gt_undistorted`): YUD's truth was fitted on the distorted
+photo, so a correct undistortion is otherwise scored as error.
+
 ``--given-camera`` gives the program the true f and principal point (the published real-time
 method the issue compares with was given them); the focal error is then 0 by construction.
 
@@ -76,6 +80,41 @@ def load_gt(root, name):
     gt = sio.loadmat(os.path.join(root, name, name + "GroundTruthVP_CamParams.mat"))["vp"]
     D = np.diag([1.0, -1.0, 1.0]) @ gt  # y-up -> y-down camera frame
     return D / np.linalg.norm(D, axis=0)
+
+
+def gt_undistorted(root, name, K, cam, k1, k2):
+    """The ground-truth directions (3, 3) refitted as YUD fits them (unweighted algebraic fit
+    of the calibrated normals through the true K) on its hand-labelled segments *undistorted
+    with our estimate* (k1, k2 on our camera ``cam`` = (f, cx, cy), as the pipeline undistorts
+    its own segments). YUD's truth was fitted on the distorted photo, so a correct undistortion
+    moves our directions away from it; this version of the truth is in our frame. Diagnostic
+    only: it uses our k1."""
+    from sv3dvision.core.frames import undistort_pixels
+    m = sio.loadmat(os.path.join(root, name, name + "LinesAndVP.mat"))
+    L = m["lines"] - 1.0
+    a = undistort_pixels(L[0::2], *cam, k1, k2)
+    b = undistort_pixels(L[1::2], *cam, k1, k2)
+    grp = m["vp_association"].ravel()
+    D = load_gt(root, name).copy()
+    for g in (1, 2, 3):
+        sel = grp == g
+        if sel.sum() < 2:
+            continue
+        nrm = (K.T @ np.cross(np.c_[a[sel], np.ones(sel.sum())], np.c_[b[sel], np.ones(sel.sum())]).T).T
+        nrm /= np.linalg.norm(nrm, axis=1)[:, None]
+        D[:, g - 1] = np.linalg.eigh(nrm.T @ nrm)[1][:, 0]
+    return D
+
+
+def matched_errors(est, D):
+    """Angles (deg) of unit directions ``est`` (list of (3,)) matched to the columns of D
+    (Hungarian, sign-free); a missing direction counts 90 deg."""
+    out = [90.0, 90.0, 90.0]
+    if est:
+        C = np.degrees(np.arccos(np.clip(np.abs(np.array(est) @ D), 0, 1)))
+        for i, j in zip(*linear_sum_assignment(C)):
+            out[j] = C[i, j]
+    return out
 
 
 def oracle(root, names):
@@ -206,8 +245,12 @@ def main():
         fe = abs(f - f_true) / f_true if cal is not None else np.inf
         notes = ";".join(p.code for p in r.problems)
         mode = cal.mode if cal is not None else "-"
+        vp_und = vp_err
+        if (r.k1 or r.k2) and r.frame is not None:
+            Du = gt_undistorted(a.root, n, K, (r.frame.f, r.frame.cx, r.frame.cy), r.k1, r.k2)
+            vp_und = matched_errors(est, Du)
         rows.append(dict(fe=fe, vp=vp_err, vpj=vp_err_joint, he=he, t=statistics.median(times), cpu=statistics.median(cpu),
-                         fm=abs(r.frame.f - f_true) / f_true if r.frame else np.inf))
+                         fm=abs(r.frame.f - f_true) / f_true if r.frame else np.inf, vpu=vp_und))
         print(f"{n:10s} {f:7.1f} {100 * fe:7.2f} {np.array2string(np.array(vp_err), precision=2):>22s} "
               f"{he:8.4f} {1000 * statistics.median(times):6.1f} {1000 * statistics.median(cpu):6.1f} {mode} k1={r.k1:+.3f} "
               f"fjoint_err={100 * rows[-1]['fm']:.2f}% "
@@ -226,6 +269,11 @@ def main():
     vpj = np.concatenate([r["vpj"] for r in rows])
     print(f"  joint-fit VP median / mean {np.median(vpj):.3f} / {np.mean(vpj):.3f} deg; AA@10 {auc(vpj, 10):.1f} %")
     print(f"AA@3 / AA@5 / AA@10          {auc(vp, 3):.1f} / {auc(vp, 5):.1f} / {auc(vp, 10):.1f} %")
+    vpu = np.concatenate([r["vpu"] for r in rows])
+    n_und = sum(1 for r in rows if r["vpu"] is not r["vp"])
+    print(f"  vs the truth refitted on its labelled segments undistorted with our k1, k2 ({n_und} images "
+          f"with k1 != 0; diagnostic): VP median / mean {np.median(vpu):.3f} / {np.mean(vpu):.3f} deg, "
+          f"AA@3/5/10 {auc(vpu, 3):.1f} / {auc(vpu, 5):.1f} / {auc(vpu, 10):.1f} %")
     print(f"horizon AUC (0.25)           {auc(he, 0.25):.2f} %")
     print(f"time per image median / max  {1000 * np.median(ts):.1f} / {1000 * ts.max():.1f} ms (wall)")
     cs = np.array([r["cpu"] for r in rows])
