@@ -44,6 +44,8 @@ def apply_auto_lines(project: Project, result: AutoResult) -> list[str]:
     d = result.distortion
     if filled and d.applied and not (project.camera.k1 or project.camera.k2):
         project.camera.k1, project.camera.k2 = float(d.k1), float(d.k2)
-        if np.isfinite(d.sigma_k1) and np.isfinite(d.sigma_k2):
-            project.camera.k_sigma = (float(d.sigma_k1), float(d.sigma_k2))
+        if np.isfinite(d.sigma_k1):
+            # k2 not estimated (too little evidence) is held at 0: no σ of its own
+            sk2 = float(d.sigma_k2) if np.isfinite(d.sigma_k2) else 0.0
+            project.camera.k_sigma = (float(d.sigma_k1), sk2)
     return filled

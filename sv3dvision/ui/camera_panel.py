@@ -87,8 +87,9 @@ class CameraPanel(QWidget):
         self.k1 = _spin(-2.0, 2.0, 5, 0.001)
         self.k2 = _spin(-2.0, 2.0, 5, 0.001)
         self.k_sigma = QLabel(UNKNOWN)
-        self.k1.valueChanged.connect(lambda v: self._emit(k1=float(v)))
-        self.k2.valueChanged.connect(lambda v: self._emit(k2=float(v)))
+        # a typed value is taken as exact: the σ of an estimate no longer applies
+        self.k1.valueChanged.connect(lambda v: self._emit(k1=float(v), k_sigma=None))
+        self.k2.valueChanged.connect(lambda v: self._emit(k2=float(v), k_sigma=None))
 
         self.angles = {k: _value_label() for k in ("axis", "tilt", "swing")}
         self.centre = {k: _value_label() for k in "XYZ"}
@@ -110,8 +111,8 @@ class CameraPanel(QWidget):
         row.addWidget(self.known_cx, 1)
         row.addWidget(self.known_cy, 1)
         f.addRow("Lock point", row)
-        f.addRow("k1 (known)", self.k1)
-        f.addRow("k2 (known)", self.k2)
+        f.addRow("k1", self.k1)
+        f.addRow("k2", self.k2)
         f.addRow("σ k1, k2", self.k_sigma)
 
         orient = QGroupBox("Orientation (degrees)")
@@ -242,7 +243,10 @@ class CameraPanel(QWidget):
             self.k1.setValue(cam_known.k1)
             self.k2.setValue(cam_known.k2)
             ks = cam_known.k_sigma
-            self.k_sigma.setText(f"{num(ks[0], 5)}, {num(ks[1], 5)}" if ks else "not estimated (taken as exact)")
+            # a σ means the values were estimated (from the lines) and are propagated; typed
+            # values have none and are taken as exact
+            self.k_sigma.setText(f"{num(ks[0], 5)}, {num(ks[1], 5)} (estimated, propagated)" if ks
+                                 else "none: typed values are taken as exact")
         self.known_focal.setEnabled(self.lock_focal.isChecked())
         self.known_cx.setEnabled(self.lock_pp.isChecked())
         self.known_cy.setEnabled(self.lock_pp.isChecked())

@@ -153,6 +153,22 @@ def test_lock_the_focal_length(make_window, sample, qtbot):
     assert w.controller.solution.camera.f == pytest.approx(solved)
 
 
+def test_a_typed_k1_drops_the_sigma_of_an_estimate(make_window, sample):
+    # an estimated k1 carries its σ (propagated); a value the user types is taken as exact
+    from sv3dvision.model.commands import set_camera
+    w = open_sample(make_window, sample)
+    panel = w.camera_panel
+    w.controller.apply(set_camera(k1=-0.031, k_sigma=(0.002, 0.0)))
+    settle(w)
+    assert "estimated, propagated" in panel.k_sigma.text()
+    panel.k1.setValue(-0.025)
+    assert w.controller.project.camera.k1 == -0.025 and w.controller.project.camera.k_sigma is None
+    settle(w)
+    assert "taken as exact" in panel.k_sigma.text()
+    w.controller.undo()  # one step back: the estimate and its σ again
+    assert w.controller.project.camera.k_sigma == (0.002, 0.0)
+
+
 def test_save_and_reload_gives_the_same_camera(make_window, sample, tmp_path):
     w = open_sample(make_window, sample)
     w.select([("X", 0)])

@@ -1,0 +1,46 @@
+"""The automatic extraction's result enters the project: lines of the axes left out, and a
+k1 it estimated, with its σ, so the solve propagates it (not "taken as exact")."""
+from __future__ import annotations
+
+import importlib.util
+import os
+import sys
+
+import numpy as np
+
+_spec = importlib.util.spec_from_file_location(
+    "box_room", os.path.join(os.path.dirname(__file__), "..", "fixtures", "auto", "box_room.py"))
+box_room = sys.modules.setdefault("box_room", importlib.util.module_from_spec(_spec))
+_spec.loader.exec_module(box_room)
+
+from sv3dvision.core.auto import analyze_image  # noqa: E402
+from sv3dvision.model.autolines import apply_auto_lines  # noqa: E402
+from sv3dvision.model.project import ImageRef, Project, scene_inputs  # noqa: E402
+
+
+def _distorted_room_result():
+    rm = box_room.render(width=640, height=480, f=420.0, k1=-0.1, seed=4)
+    r = analyze_image(rm.image)
+    assert r.ok and r.distortion.applied, r.distortion.reason
+    return r
+
+
+def test_an_estimated_k1_enters_the_project_with_its_sigma_even_without_k2():
+    r = _distorted_room_result()
+    p = Project(image=ImageRef("room.png", width=640, height=480))
+    filled = apply_auto_lines(p, r)
+    assert sorted(filled) == ["X", "Y", "Z"] and p.line_weighting == "length"
+    assert p.camera.k1 == r.distortion.k1 and p.camera.k2 == r.distortion.k2
+    sk1 = r.distortion.sigma_k1
+    assert p.camera.k_sigma is not None and p.camera.k_sigma[0] == sk1 > 0
+    expected_sk2 = r.distortion.sigma_k2 if np.isfinite(r.distortion.sigma_k2) else 0.0
+    assert p.camera.k_sigma[1] == expected_sk2
+    assert scene_inputs(p).camera.k_sigma == p.camera.k_sigma  # the solver is told
+
+
+def test_a_project_with_its_own_k1_keeps_it():
+    r = _distorted_room_result()
+    p = Project(image=ImageRef("room.png", width=640, height=480))
+    p.camera.k1 = -0.02
+    apply_auto_lines(p, r)
+    assert p.camera.k1 == -0.02 and p.camera.k_sigma is None
