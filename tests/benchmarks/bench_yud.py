@@ -17,6 +17,10 @@ A diagnostic line compares the VPs with the truth refitted on its hand-labelled 
 undistorted with our k1, k2 (:func:`gt_undistorted`): YUD's truth was fitted on the distorted
 photo, so a correct undistortion is otherwise scored as error.
 
+A second horizon figure uses another truth: the vanishing line through the two horizontal
+ground-truth VPs (free of K). The two truths differ because YUD's VPs are fitted one by one
+and are not orthogonal (``--oracle``: YUD's own horizontal VPs score 87 % against the first).
+
 ``--given-camera`` gives the program the true f and principal point (the published real-time
 method the issue compares with was given them); the focal error is then 0 by construction.
 
@@ -240,6 +244,8 @@ def main():
         h_true = Kinv.T @ D[:, 1]
         h_true = h_true / np.hypot(h_true[0], h_true[1])
         he = horizon_error(r.horizon, h_true, r.width, r.height)
+        # the horizon as the vanishing line through the two horizontal GT VPs (K-free)
+        he_xy = horizon_error(r.horizon, np.cross(K @ D[:, 0], K @ D[:, 2]), r.width, r.height)
         cal = r.calibration
         f = cal.f if cal is not None else np.nan
         fe = abs(f - f_true) / f_true if cal is not None else np.inf
@@ -250,7 +256,7 @@ def main():
             Du = gt_undistorted(a.root, n, K, (r.frame.f, r.frame.cx, r.frame.cy), r.k1, r.k2)
             vp_und = matched_errors(est, Du)
         rows.append(dict(fe=fe, vp=vp_err, vpj=vp_err_joint, he=he, t=statistics.median(times), cpu=statistics.median(cpu),
-                         fm=abs(r.frame.f - f_true) / f_true if r.frame else np.inf, vpu=vp_und))
+                         fm=abs(r.frame.f - f_true) / f_true if r.frame else np.inf, vpu=vp_und, he_xy=he_xy))
         print(f"{n:10s} {f:7.1f} {100 * fe:7.2f} {np.array2string(np.array(vp_err), precision=2):>22s} "
               f"{he:8.4f} {1000 * statistics.median(times):6.1f} {1000 * statistics.median(cpu):6.1f} {mode} k1={r.k1:+.3f} "
               f"fjoint_err={100 * rows[-1]['fm']:.2f}% "
@@ -275,6 +281,8 @@ def main():
           f"with k1 != 0; diagnostic): VP median / mean {np.median(vpu):.3f} / {np.mean(vpu):.3f} deg, "
           f"AA@3/5/10 {auc(vpu, 3):.1f} / {auc(vpu, 5):.1f} / {auc(vpu, 10):.1f} %")
     print(f"horizon AUC (0.25)           {auc(he, 0.25):.2f} %")
+    print(f"  vs the line through the two horizontal GT VPs (diagnostic): "
+          f"{auc(np.array([r['he_xy'] for r in rows]), 0.25):.2f} %")
     print(f"time per image median / max  {1000 * np.median(ts):.1f} / {1000 * ts.max():.1f} ms (wall)")
     cs = np.array([r["cpu"] for r in rows])
     print(f"CPU time per image median    {1000 * np.median(cs):.1f} ms (process time; the machine is shared)")
