@@ -28,6 +28,30 @@ import numpy as np
 from .segments import segment_lengths, span_segments
 
 
+def connected_components(n: int, ii: np.ndarray, jj: np.ndarray) -> tuple[int, np.ndarray]:
+    """Connected components of the undirected graph on ``n`` nodes with edges ``(ii, jj)``.
+
+    Returns ``(count, labels (n,))``, components numbered in the order of their smallest
+    node, as ``scipy.sparse.csgraph.connected_components`` numbers them. Minimum-label
+    propagation with pointer jumping (a few passes: merge chains are short), in numpy: the
+    pipeline runs on a worker thread of the GUI, where a first, lazy import of scipy.sparse
+    was seen to deadlock with the 3-D view's rendering on the main thread.
+    """
+    lab = np.arange(n)
+    ii, jj = np.asarray(ii, np.intp), np.asarray(jj, np.intp)
+    while len(ii):
+        m = np.minimum(lab[ii], lab[jj])
+        new = lab.copy()
+        np.minimum.at(new, ii, m)
+        np.minimum.at(new, jj, m)
+        new = new[new]  # pointer jumping: a label is a node of the same component, not larger
+        if np.array_equal(new, lab):
+            break
+        lab = new
+    uniq, comp = np.unique(lab, return_inverse=True)
+    return len(uniq), comp.reshape(-1)
+
+
 @dataclass
 class MergeResult:
     """segments : (M, 4) merged segments; groups : list of M index arrays into the input;
@@ -98,10 +122,7 @@ def merge_collinear(segments: np.ndarray, *, angle_tol_deg: float, dist_tol_px: 
     gap = np.maximum(np.minimum(s0, s1) - Ls[ii], -np.maximum(s0, s1))
     g = gap < gap_tol_px
     ii, jj = ii[g], jj[g]
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-    A = coo_matrix((np.ones(len(ii)), (ii, jj)), shape=(n, n))
-    ncomp, comp = connected_components(A, directed=False)
+    ncomp, comp = connected_components(n, ii, jj)
     order = np.argsort(comp, kind="stable")
     bounds = np.flatnonzero(np.diff(comp[order])) + 1
     # one TLS line per component (singletons stay as they are), all components at once

@@ -65,3 +65,19 @@ def test_merged_segment_keeps_the_pieces_orientation():
     m = res.segments[0]
     assert m[0] > m[2]
     np.testing.assert_allclose(m[[0, 2]], [200.0, 0.0], atol=0.01)
+
+
+def test_connected_components_match_scipy_on_random_graphs():
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components as cc_scipy
+
+    from sv3dvision.core.merging import connected_components
+    rng = np.random.default_rng(0)
+    for n, e in ((1, 0), (5, 0), (50, 30), (300, 250), (300, 600), (1000, 400)):
+        ii, jj = rng.integers(0, n, e), rng.integers(0, n, e)
+        k_ref, lab_ref = cc_scipy(coo_matrix((np.ones(e), (ii, jj)), shape=(n, n)), directed=False)
+        k, lab = connected_components(n, ii, jj)
+        assert k == k_ref and np.array_equal(lab, lab_ref)
+    # a long chain (the worst case of label propagation) is one component
+    k, lab = connected_components(200, np.arange(199), np.arange(1, 200))
+    assert k == 1 and not lab.any()
