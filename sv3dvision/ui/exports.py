@@ -118,6 +118,19 @@ def user_message(err: BaseException) -> str:
     return f"unexpected error ({type(err).__name__}: {err}); please report it"
 
 
+def _preload_job_modules() -> None:
+    """Import on the GUI thread what the export and report jobs import lazily.
+
+    A module's first import on a worker thread while the GUI thread renders the 3-D view was
+    seen to deadlock (the extraction's scipy.sparse import hung ``gui --screenshot`` in 3 runs
+    of 14); a job then only finds modules already loaded. scipy.stats (~0.3 s, once) is for
+    the Student quantiles of repeated takes in the report."""
+    from scipy import stats  # noqa: F401
+
+    from ..io import (export_gltf, export_mesh, export_scene, export_tables,  # noqa: F401
+                      export_vrml, report_content)
+
+
 class Job(QObject):
     """``Job(fn).start()`` runs ``fn()`` in a Python thread; ``done(result)`` is emitted on
     the GUI thread with its return value, or with the exception it raised."""
@@ -130,6 +143,7 @@ class Job(QObject):
         self._thread: threading.Thread | None = None
 
     def start(self) -> None:
+        _preload_job_modules()
         self._thread = threading.Thread(target=self._run, name="sv3dvision-export", daemon=True)
         self._thread.start()
 
