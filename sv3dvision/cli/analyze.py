@@ -22,7 +22,7 @@ import numpy as np
 
 from ..core import AXES
 from ..core.auto import AutoParams, AutoResult, analyze_image
-from ..core.report_dict import finite
+from ..core.report_dict import finite, vp_as_dict
 from ..io.image import ImageError, ImageFile
 from ..io.project import ProjectError, image_ref_for, load_project, save_project
 from ..model.autolines import apply_auto_lines
@@ -96,14 +96,6 @@ def expand_inputs(inputs: list[str]) -> list[Path]:
     return out
 
 
-def _vp_dict(vp) -> dict:
-    """The keys of `measure`'s vanishing_points."""
-    return {"h": vp.h, "xy": vp.xy, "cov": vp.cov_h, "cov_xy": vp.cov_xy,
-            "n_lines": int(len(vp.residuals_px)), "n_inliers": int(np.sum(vp.inliers)),
-            "residuals_px": vp.residuals_px, "rms_px": vp.rms_px,
-            "sigma0_px": vp.sigma0_px, "sigma_source": vp.sigma_source}
-
-
 def _camera_dict(result: AutoResult) -> dict | None:
     """The keys of `measure`'s camera; the position is unknown here (no reference)."""
     cal = result.calibration
@@ -145,7 +137,7 @@ def summary(result: AutoResult, image: ImageFile, filled: list[str], with_segmen
         "camera": _camera_dict(result),
         "distortion": {"k1": d.k1, "k2": d.k2, "sigma_k1": d.sigma_k1, "sigma_k2": d.sigma_k2,
                        "applied": d.applied, "reason": d.reason},
-        "vanishing_points": {a: _vp_dict(vp) for a, vp in result.vps.items()},
+        "vanishing_points": {a: vp_as_dict(vp) for a, vp in result.vps.items()},
         "horizon": result.horizon,
         "counts": result.counts,
         "axes_filled": filled,

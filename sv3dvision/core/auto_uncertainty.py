@@ -81,7 +81,7 @@ def with_independence_cap(vp: VanishingPoint, n_independent: float = N_INDEPENDE
         raise ValueError("n_independent must be positive")
     k = max(1.0, effective_number(vp.weights) / n_independent)
     cov = k * vp.cov_tangent
-    return replace(vp, cov_tangent=0.5 * (cov + cov.T))
+    return replace(vp, cov_tangent=0.5 * (cov + cov.T), n_independent=float(n_independent))
 
 
 def camera_direction_jacobian(vp: VanishingPoint, K: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -33,6 +33,17 @@ def finite(x):
     raise TypeError(f"cannot write {type(x).__name__} as JSON")
 
 
+def vp_as_dict(vp) -> dict:
+    """One vanishing point as `measure` and `analyze` print it. ``independent_segments``: the
+    number of independent segments its covariance is capped at (extracted lines, see
+    :mod:`.auto_uncertainty`), null for the formal covariance of independent lines."""
+    return {"h": vp.h, "xy": vp.xy, "cov": vp.cov_h, "cov_xy": vp.cov_xy,
+            "n_lines": int(len(vp.residuals_px)), "n_inliers": int(np.sum(vp.inliers)),
+            "residuals_px": vp.residuals_px, "rms_px": vp.rms_px,
+            "sigma0_px": vp.sigma0_px, "sigma_source": vp.sigma_source,
+            "independent_segments": vp.n_independent}
+
+
 def solution_as_dict(sol) -> dict:
     out: dict = {"ok": sol.ok, "image_size": [sol.width, sol.height]}
     cam = sol.camera
@@ -54,12 +65,7 @@ def solution_as_dict(sol) -> dict:
     else:
         out["camera"] = None
         out["horizon"] = None
-    out["vanishing_points"] = {
-        a: {"h": vp.h, "xy": vp.xy, "cov": vp.cov_h, "cov_xy": vp.cov_xy,
-            "n_lines": int(len(vp.residuals_px)), "n_inliers": int(np.sum(vp.inliers)),
-            "residuals_px": vp.residuals_px, "rms_px": vp.rms_px,
-            "sigma0_px": vp.sigma0_px, "sigma_source": vp.sigma_source}
-        for a, vp in sol.vanishing_points.items()}
+    out["vanishing_points"] = {a: vp_as_dict(vp) for a, vp in sol.vanishing_points.items()}
     out["points"] = {
         pid: {"xyz": p.xyz, "sigma": None if p.cov is None else sigmas(p.cov), "cov": p.cov,
               "undistorted_xy": p.undistorted_xy}

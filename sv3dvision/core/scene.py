@@ -90,6 +90,9 @@ class SceneInputs:
     lines : {"X"|"Y"|"Z": (N, 4) array of (u1, v1, u2, v2)} in distorted pixels.
     line_weighting : "uniform" (hand-drawn, every endpoint has σ = line_sigma_px) or
         "length" (extracted segments).
+    extracted_axes : axes whose lines came from the automatic extraction: their VP covariance
+        is capped at the information of ``auto_uncertainty.N_INDEPENDENT`` segments (extracted
+        segments share errors; hand-drawn lines are independent and keep the formal one).
     point_sigma_px : σ of a clicked point, pixels, each coordinate.
     """
 
@@ -98,6 +101,7 @@ class SceneInputs:
     lines: dict[str, np.ndarray] = field(default_factory=dict)
     line_weighting: str = "uniform"
     line_sigma_px: float = 1.0
+    extracted_axes: tuple[str, ...] = ()
     camera: CameraPrior = field(default_factory=CameraPrior)
     point_sigma_px: float = 1.0
     points: dict[str, PointSpec] = field(default_factory=dict)

@@ -34,6 +34,7 @@ from .problems import GeometryError, Problem, Problems
 from .propagation import numeric_jacobian, propagate, sigmas
 from .scene import ReferenceSpec, SceneInputs
 from .statistics import ci95
+from .auto_uncertainty import with_independence_cap
 from .vanishing import VanishingPoint, homogeneous_pixel_vp, vanishing_point_from_segments
 
 MAX_DISTORTION_ITERATIONS = 50
@@ -143,6 +144,8 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
                 vps[a] = vanishing_point_from_segments(segs, W, H, weighting=inp.line_weighting,
                                                        robust=True, sigma_px=inp.line_sigma_px,
                                                        start=prev[a].v if a in prev else None)
+                if a in inp.extracted_axes:  # shared errors of extracted segments
+                    vps[a] = with_independence_cap(vps[a])
             except GeometryError as e:
                 if it == 0:
                     probs.add(Problem(e.problem.code, f"direction {a}: {e.problem.message}", a))

@@ -62,6 +62,8 @@ class VanishingPoint:
     sigma_source: str = "a-priori"
     dof: int = 0
     rms_px: float = 0.0
+    # independent segments the covariance is capped at (auto_uncertainty), None: the formal one
+    n_independent: float | None = None
 
     @property
     def basis(self) -> np.ndarray:

@@ -151,6 +151,7 @@ def project_from_document(document, base_dir: Path) -> tuple[Project, list[int]]
                             k_sigma=_tuple(cam.get("k_sigma")), mode=cam.get("mode", "auto")),
         point_sigma_px=float(doc.get("point_sigma_px", DEFAULT_POINT_SIGMA_PX)),
         line_weighting=doc.get("line_weighting", "uniform"),
+        extracted_axes=list(doc.get("extracted_axes", [])),
         line_sigma_px=float(doc.get("line_sigma_px", DEFAULT_LINE_SIGMA_PX)),
         vanishing_lines={axis: [tuple(float(x) for x in seg) for seg in segs]
                          for axis, segs in doc.get("vanishing_lines", {}).items()},
@@ -241,6 +242,8 @@ def document_from_project(project: Project, project_path: Path) -> dict:
                        for r in project.references],
         "measurements": [_measurement_document(m) for m in project.measurements],
     }
+    if project.extracted_axes:  # optional key, like outlier_lines
+        doc["extracted_axes"] = list(project.extracted_axes)
     if project.outlier_lines:  # optional key: files without outliers stay as they were
         doc["outlier_lines"] = [list(seg) for seg in project.outlier_lines]
     if project.faces:  # optional key, likewise: files without faces stay as they were

@@ -41,6 +41,8 @@ def apply_auto_lines(project: Project, result: AutoResult) -> list[str]:
         filled.append(axis)
     if filled and len(filled) == len(AXES):
         project.line_weighting = "length"
+    # the solve caps these axes' VP covariance (their segments share errors)
+    project.extracted_axes = [a for a in AXES if a in filled or a in project.extracted_axes]
     d = result.distortion
     if filled and d.applied and not (project.camera.k1 or project.camera.k2):
         project.camera.k1, project.camera.k2 = float(d.k1), float(d.k2)

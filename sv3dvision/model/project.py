@@ -139,6 +139,8 @@ class Project:
         pixels. An axis absent from the dict means "extract automatically"; an empty list
         means "no lines for this axis".
     points : name -> Point, in insertion order (the order the user created them).
+    extracted_axes : axes whose lines the automatic extraction filled: the solve caps their
+        VP covariance (extracted segments share errors, see ``core.auto_uncertainty``).
     outlier_lines : segments ``(u1, v1, u2, v2)`` the user (or the automatic extraction)
         marked as outliers: kept so they stay visible and can be taken back, never solved.
     faces : the planar faces the user confirmed (exported instead of the proposals when
@@ -156,6 +158,7 @@ class Project:
     measurements: list[Measurement] = field(default_factory=list)
     outlier_lines: list[Segment] = field(default_factory=list)
     faces: list[FaceSpec] = field(default_factory=list)
+    extracted_axes: list[str] = field(default_factory=list)
 
     def copy(self) -> "Project":
         """A deep copy (undo snapshots, solving on a worker thread); see :func:`_copy`.
@@ -246,5 +249,6 @@ def scene_inputs(project: Project) -> SceneInputs:
                     for m in project.measurements]
     return SceneInputs(width=int(img.width), height=int(img.height), lines=lines,
                        line_weighting=project.line_weighting, line_sigma_px=project.line_sigma_px,
+                       extracted_axes=tuple(a for a in project.extracted_axes if a in lines),
                        camera=prior, point_sigma_px=project.point_sigma_px, points=points,
                        references=references, measurements=measurements)

@@ -142,3 +142,19 @@ def test_document_omits_faces_when_empty(workdir: Path):
     assert "faces" not in document_from_project(p, workdir / "x.json")
     p.faces = [FaceSpec("f", ("A", "B", "C"))]
     assert document_from_project(p, workdir / "x.json")["faces"] == [{"id": "f", "points": ["A", "B", "C"]}]
+
+
+def test_extracted_axes_round_trip_and_are_checked(workdir: Path):
+    doc = json.loads((workdir / "project.json").read_text(encoding="utf-8"))
+    doc["extracted_axes"] = ["X", "Z"]
+    path = workdir / "ext.json"
+    path.write_text(json.dumps(doc), encoding="utf-8")
+    p = load_project(path).project
+    assert p.extracted_axes == ["X", "Z"]
+    save_project(p, workdir / "again.json")
+    assert json.loads((workdir / "again.json").read_text(encoding="utf-8"))["extracted_axes"] == ["X", "Z"]
+    doc["extracted_axes"] = ["X", "W"]
+    path.write_text(json.dumps(doc), encoding="utf-8")
+    with pytest.raises(ProjectError) as err:
+        load_project(path)
+    assert "extracted_axes[1]" in str(err.value)
