@@ -245,8 +245,12 @@ class CameraPanel(QWidget):
             ks = cam_known.k_sigma
             # a σ means the values were estimated (from the lines) and are propagated; typed
             # values have none and are taken as exact
-            self.k_sigma.setText(f"{num(ks[0], 5)}, {num(ks[1], 5)} (estimated, propagated)" if ks
-                                 else "none: typed values are taken as exact")
+            if ks:
+                self.k_sigma.setText(f"{num(ks[0], 5)}, {num(ks[1], 5)} (estimated)")
+            else:
+                self.k_sigma.setText("— (entered: exact)" if (cam_known.k1 or cam_known.k2) else "— (no distortion)")
+            self.k_sigma.setToolTip("σ of k1, k2 when they were estimated from the lines (propagated into "
+                                    "every result); values typed in are taken as exact")
         self.known_focal.setEnabled(self.lock_focal.isChecked())
         self.known_cx.setEnabled(self.lock_pp.isChecked())
         self.known_cy.setEnabled(self.lock_pp.isChecked())

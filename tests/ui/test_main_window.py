@@ -160,11 +160,11 @@ def test_a_typed_k1_drops_the_sigma_of_an_estimate(make_window, sample):
     panel = w.camera_panel
     w.controller.apply(set_camera(k1=-0.031, k_sigma=(0.002, 0.0)))
     settle(w)
-    assert "estimated, propagated" in panel.k_sigma.text()
+    assert "(estimated)" in panel.k_sigma.text()
     panel.k1.setValue(-0.025)
     assert w.controller.project.camera.k1 == -0.025 and w.controller.project.camera.k_sigma is None
     settle(w)
-    assert "taken as exact" in panel.k_sigma.text()
+    assert "entered: exact" in panel.k_sigma.text()
     w.controller.undo()  # one step back: the estimate and its σ again
     assert w.controller.project.camera.k_sigma == (0.002, 0.0)
 
