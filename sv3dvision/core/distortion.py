@@ -80,6 +80,18 @@ def _subsample(points: np.ndarray, m: int) -> np.ndarray:
     return points[np.rint(np.arange(m) * ((n - 1) / (m - 1))).astype(np.intp)]
 
 
+def _segment_scatter(U: np.ndarray, sid: np.ndarray, n: int, cnt: np.ndarray):
+    """Per segment: centroid ``c`` (n, 2), each point's offset ``d`` from it (M, 2), the
+    scatter sums ``sxx``, ``syy`` (n,) and the TLS axis angle ``ang`` (n,), for points ``U``
+    (M, 2) of segment ``sid`` (M,), ``cnt`` (n,) points per segment."""
+    c = np.column_stack([np.bincount(sid, U[:, 0], n), np.bincount(sid, U[:, 1], n)]) / cnt[:, None]
+    d = U - c[sid]
+    sxx = np.bincount(sid, d[:, 0] ** 2, n)
+    syy = np.bincount(sid, d[:, 1] ** 2, n)
+    sxy = np.bincount(sid, d[:, 0] * d[:, 1], n)
+    return c, d, sxx, syy, 0.5 * np.arctan2(2 * sxy, sxx - syy)
+
+
 def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, cx: float, cy: float,
                                *, lengths: np.ndarray | None = None, with_k2: bool = False,
                                min_lines: int = 12,
@@ -124,12 +136,7 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
         k2 = (x[1] * scale ** 2) if len(x) > 1 else 0.0
         U = undistort_pixels(P, f, cx, cy, k1, k2)
         Uc = (U - np.array([cx, cy])) / s
-        c = np.column_stack([np.bincount(sid, Uc[:, 0], n), np.bincount(sid, Uc[:, 1], n)]) / cnt[:, None]
-        d = Uc - c[sid]
-        sxx = np.bincount(sid, d[:, 0] ** 2, n)
-        syy = np.bincount(sid, d[:, 1] ** 2, n)
-        sxy = np.bincount(sid, d[:, 0] * d[:, 1], n)
-        ang = 0.5 * np.arctan2(2 * sxy, sxx - syy)
+        c, d, sxx, syy, ang = _segment_scatter(Uc, sid, n, cnt)
         nrm = np.column_stack([-np.sin(ang), np.cos(ang)])
         # each segment's line scaled by its extent: long segments weigh more in the VP
         la = np.column_stack([nrm, -np.sum(nrm * c, axis=1)]) * np.sqrt(sxx + syy + 1e-300)[:, None]
@@ -270,12 +277,7 @@ def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: flo
         """Distance (px) of each point to its own segment's TLS line, once undistorted."""
         x = float(x[0])
         U = undistort_pixels(P, f, cx, cy, x * scale, 0.0) if x else P
-        c = np.column_stack([np.bincount(sid, U[:, 0], n), np.bincount(sid, U[:, 1], n)]) / cnt[:, None]
-        d = U - c[sid]
-        sxx = np.bincount(sid, d[:, 0] ** 2, n)
-        syy = np.bincount(sid, d[:, 1] ** 2, n)
-        sxy = np.bincount(sid, d[:, 0] * d[:, 1], n)
-        ang = 0.5 * np.arctan2(2 * sxy, sxx - syy)
+        _, d, _, _, ang = _segment_scatter(U, sid, n, cnt)
         return d[:, 1] * np.cos(ang)[sid] - d[:, 0] * np.sin(ang)[sid]
 
     x, r, J = _robust_newton(resid, 1)
