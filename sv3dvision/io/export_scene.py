@@ -127,17 +127,18 @@ def default_faces(project: Project, solution: Solution) -> list[Face]:
                          cam.k1, cam.k2, polys)
 
 
-def project_faces(project: Project, solution: Solution) -> list[Face]:
+def project_faces(project: Project, solution: Solution, proposals: list[Face] | None = None) -> list[Face]:
     """The project's recorded faces as core Faces (vertices: the solved points). ``kind``
     is read from the plane of the solved points when they are all solved, else "plane"
     (the export then skips the face with a problem naming the missing point).
 
     A recorded proposal (``proposal``: the floor, a wall) is today's proposal of that id,
     see :func:`matching_proposal`; one with no counterpart any more is left out (its id is
-    None in :func:`recorded_proposals`)."""
+    None in :func:`recorded_proposals`). ``proposals``: today's proposals when the caller
+    has them already (:func:`default_faces` costs a clipping of every floor and wall)."""
     xyz = {k: p.xyz for k, p in solution.points.items() if p.xyz is not None}
     out = []
-    today = recorded_proposals(project, solution)
+    today = recorded_proposals(project, solution, proposals)
     for f in project.faces:
         if f.proposal:
             face = today.get(f.id)
@@ -198,22 +199,19 @@ def matching_proposal(fid: str, proposals: list[Face], taken: set[str] = frozens
     return best
 
 
-def recorded_proposals(project: Project, solution: Solution) -> dict[str, Face | None]:
-    """{recorded proposal id: today's proposal (:func:`matching_proposal`) or None}, in order."""
+def recorded_proposals(project: Project, solution: Solution,
+                       proposals: list[Face] | None = None) -> dict[str, Face | None]:
+    """{recorded proposal id: today's proposal (:func:`matching_proposal`) or None}, in order.
+    ``proposals``: today's proposals, computed here when None."""
     rec = [f.id for f in project.faces if f.proposal]
     if not rec:
         return {}
-    proposals = _safe_proposals(project, solution)
+    if proposals is None:
+        proposals = _safe_proposals(project, solution)
     out: dict[str, Face | None] = {}
     for fid in rec:
         out[fid] = matching_proposal(fid, proposals, taken={f.id for f in out.values() if f is not None})
     return out
-
-
-def scene_faces(project: Project, solution: Solution) -> list[Face]:
-    """The faces an export writes by default: the project's own when it records any, else
-    the proposals (see :func:`default_faces`)."""
-    return project_faces(project, solution) if project.faces else default_faces(project, solution)
 
 
 def build_export_scene(project: Project, solution: Solution, image_rgb: np.ndarray | None,
@@ -236,9 +234,12 @@ def build_export_scene(project: Project, solution: Solution, image_rgb: np.ndarr
                         level=level)
     # a colour the project file gives a face is the user's: the photo's mean must not replace it
     own_color = {f.id for f in project.faces if f.color is not None}
-    if faces is None:
-        faces = scene_faces(project, solution)
-        for fid, today in recorded_proposals(project, solution).items():
+    if faces is None and not project.faces:
+        faces = default_faces(project, solution)
+    elif faces is None:  # the project's faces; today's proposals computed once for both uses
+        proposals = _safe_proposals(project, solution) if any(f.proposal for f in project.faces) else []
+        faces = project_faces(project, solution, proposals)
+        for fid, today in recorded_proposals(project, solution, proposals).items():
             if today is None:
                 scene.problems.append(Problem("face_not_proposed", f'face skipped: the recorded face "{fid}" '
                                               "is no longer proposed by the solution (its points moved or "

@@ -14,6 +14,7 @@ run on the current project and solution, the slow part off the GUI thread.
 """
 from __future__ import annotations
 
+import importlib
 import threading
 from pathlib import Path
 
@@ -125,10 +126,10 @@ def _preload_job_modules() -> None:
     seen to deadlock (the extraction's scipy.sparse import hung ``gui --screenshot`` in 3 runs
     of 14); a job then only finds modules already loaded. scipy.stats (~0.3 s, once) is for
     the Student quantiles of repeated takes in the report."""
-    from scipy import stats  # noqa: F401
-
-    from ..io import (export_gltf, export_mesh, export_scene, export_tables,  # noqa: F401
-                      export_vrml, report_content)
+    for name in ("scipy.stats", "sv3dvision.io.export_gltf", "sv3dvision.io.export_mesh",
+                 "sv3dvision.io.export_scene", "sv3dvision.io.export_tables",
+                 "sv3dvision.io.export_vrml", "sv3dvision.io.report_content"):
+        importlib.import_module(name)
 
 
 class Job(QObject):

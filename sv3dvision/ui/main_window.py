@@ -296,16 +296,18 @@ class MainWindow(QMainWindow):
         if self._interaction_busy():
             self._scene_timer.start()
             return
-        self.faces_panel.set_faces(*self._proposed_faces(), recorded=self._recorded_faces())
+        proposals, why = self._proposed_faces()
+        self.faces_panel.set_faces(proposals, why, recorded=self._recorded_faces(proposals))
 
-    def _recorded_faces(self) -> list:
-        """The project's own faces as core Faces (empty without a metric solution)."""
+    def _recorded_faces(self, proposals: list | None = None) -> list:
+        """The project's own faces as core Faces (empty without a metric solution);
+        ``proposals``: today's, when already computed."""
         c = self.controller
         sol = c.solution if c is not None else None
         if sol is None or not sol.ok or not c.project.faces:
             return []
         from ..io.export_scene import project_faces
-        return project_faces(c.project, sol)
+        return project_faces(c.project, sol, proposals)
 
     def _face_specs(self, faces: list) -> list:
         """FaceSpecs recording core Faces of the Faces panel: a recorded face as it is, a

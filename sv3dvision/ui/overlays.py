@@ -73,6 +73,17 @@ def draw_label(painter: QPainter, anchor: QPointF, text: str, color: QColor,
     painter.restore()
 
 
+def padded_bounds(segments: np.ndarray, frac: float, px: float) -> QRectF:
+    """Bounding rect of segments ``(N, 4)`` (scene px) grown on every side by ``frac`` of
+    its diagonal plus ``px``; empty for no segments."""
+    if not len(segments):
+        return QRectF()
+    pts = np.asarray(segments, float).reshape(-1, 2)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    m = frac * float(np.hypot(*(hi - lo))) + px
+    return QRectF(lo[0] - m, lo[1] - m, hi[0] - lo[0] + 2 * m, hi[1] - lo[1] + 2 * m)
+
+
 class SegmentLayer(QGraphicsItem):
     """Many segments as ONE cached QPainterPath stroked with a cosmetic pen.
 
@@ -102,13 +113,7 @@ class SegmentLayer(QGraphicsItem):
             line(u2, v2)
         self.segments = segments
         self._path = path
-        if len(segments):
-            lo = segments.reshape(-1, 2).min(axis=0)
-            hi = segments.reshape(-1, 2).max(axis=0)
-            m = 0.02 * float(np.hypot(*(hi - lo))) + 20.0  # room for the pen at any zoom
-            self._rect = QRectF(lo[0] - m, lo[1] - m, hi[0] - lo[0] + 2 * m, hi[1] - lo[1] + 2 * m)
-        else:
-            self._rect = QRectF()
+        self._rect = padded_bounds(segments, 0.02, 20.0)  # room for the pen at any zoom
         self.update()
 
     def boundingRect(self) -> QRectF:
@@ -137,13 +142,8 @@ class SelectionItem(QGraphicsItem):
         self.prepareGeometryChange()
         self.segments = np.asarray(segments, float).reshape(-1, 4)
         self.handles = handles
-        if len(self.segments):
-            pts = self.segments.reshape(-1, 2)
-            lo, hi = pts.min(axis=0), pts.max(axis=0)
-            m = 60.0  # handles are device-sized; this covers them down to 1/6 zoom
-            self._rect = QRectF(lo[0] - m, lo[1] - m, hi[0] - lo[0] + 2 * m, hi[1] - lo[1] + 2 * m)
-        else:
-            self._rect = QRectF()
+        # handles are device-sized; 60 px covers them down to 1/6 zoom
+        self._rect = padded_bounds(self.segments, 0.0, 60.0)
         self.update()
 
     def boundingRect(self) -> QRectF:

@@ -229,18 +229,10 @@ def main():
             cpu.append(time.process_time() - c)
         est = [Kinv @ vp.h for vp in r.vps.values()]
         est = [e / np.linalg.norm(e) for e in est]
-        vp_err = [90.0, 90.0, 90.0]
-        if est:
-            C = np.degrees(np.arccos(np.clip(np.abs(np.array(est) @ D), 0, 1)))
-            ri, ci = linear_sum_assignment(C)
-            for i, j in zip(ri, ci):
-                vp_err[j] = C[i, j]
+        vp_err = matched_errors(est, D)
         vp_err_joint = [90.0] * 3
         if r.frame is not None:
-            C = np.degrees(np.arccos(np.clip(np.abs((Kinv @ np.array([r.frame.vp_h(i) for i in range(3)]).T
-                                                      / np.linalg.norm(Kinv @ np.array([r.frame.vp_h(i) for i in range(3)]).T, axis=0)).T @ D), 0, 1)))
-            ri, ci = linear_sum_assignment(C)
-            vp_err_joint = [float(x) for x in C[ri, ci][np.argsort(ci)]]
+            vp_err_joint = matched_errors([unit3(Kinv @ r.frame.vp_h(i)) for i in range(3)], D)
         h_true = Kinv.T @ D[:, 1]
         h_true = h_true / np.hypot(h_true[0], h_true[1])
         he = horizon_error(r.horizon, h_true, r.width, r.height)

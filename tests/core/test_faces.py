@@ -1,7 +1,6 @@
 """Faces and rectification against a synthetic textured plane with known truth."""
 from __future__ import annotations
 
-import cv2
 import numpy as np
 import pytest
 

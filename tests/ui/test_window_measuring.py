@@ -17,7 +17,7 @@ from sv3dvision.ui.canvas import OUTLIER
 from sv3dvision.ui.measurement_table import COL
 
 from .conftest import settle
-from .test_measure_workflow import TypedReference, place_reference_height_and_area, px, truth_value, world
+from .test_measure_workflow import TypedReference, place_reference_height_and_area, truth_value, world
 
 
 @pytest.fixture
