@@ -413,6 +413,12 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
                             a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]])
 
 
+# [e_j]x for j = x, y, z: d exp([w]x) / dw_j at w = 0
+_GENERATORS = np.array([[[0, 0, 0], [0, 0, -1], [0, 1, 0]],
+                        [[0, 0, 1], [0, 0, 0], [-1, 0, 0]],
+                        [[0, -1, 0], [1, 0, 0], [0, 0, 0]]], float)
+
+
 def _rodrigues(w: np.ndarray) -> np.ndarray:
     th = np.linalg.norm(w)
     if th < 1e-15:
@@ -434,18 +440,17 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
     w = np.sqrt(Lc[m] / Lc[m].mean())
     p1 = np.column_stack([S[:, 0:2], np.ones(len(S))])
     mid = np.column_stack([0.5 * (S[:, 0:2] + S[:, 2:4]), np.ones(len(S))])
-    R0 = frame["R"]
-
-    def unpack(x):
-        fc = frame["fc"] if fix_f else np.exp(x[0])
-        pp = frame["pp"] if fix_pp else x[1:3]
-        R = _rodrigues(x[3:6]) @ R0
-        return fc, pp, R
+    # the rotation is R = exp([w]x) R0 with w = 0 at every linearisation: each step's rotation
+    # is folded into R0, so dR/dw_j = [e_j]x R0 exactly (no finite difference)
+    R0 = np.array(frame["R"], float)
 
     # segment geometry for the analytic residual derivative w.r.t. each VP (see
     # vanishing.geometric_residuals: r = (p1 x m) . V / |g_xy|, homogeneous of degree 0 in V)
     nvec = _cross(p1, mid)
     n_prior = (0 if fix_pp else 2) + (1 if (not fix_f and f_prior_sigma) else 0)
+    k = w * s / sigma_px
+    mx, my = mid[:, 0], mid[:, 1]
+    rows_n = np.arange(len(S))
 
     def priors(fc, pp):
         out = []
@@ -455,27 +460,26 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
             out.append((np.log(fc) - np.log(FOCAL_PRIOR_FC)) / f_prior_sigma)
         return np.asarray(out, float)
 
-    def resid_jac(x, with_jac=True):
-        """Residuals (segments then priors) and, optionally, their Jacobian (len, 6).
+    def resid_jac(x, R, with_jac=True):
+        """Residuals (segments then priors) and, optionally, their Jacobian (len, 6) at
+        (log fc, pp) = x[:3] and rotation R (the rotation parameters are 0 there).
 
-        Segment rows by the chain rule: analytic dr/dV times dV/dx. dV/dx is analytic for
-        log f and the principal point (V = K R, K linear in them) and a forward difference
-        for the rotation (three 3x3 products: no segment is touched); the priors' rows are
-        analytic."""
-        fc, pp, R = unpack(x)
+        Segment rows by the chain rule: analytic dr/dV times dV/dx, all analytic (V = K R, K
+        linear in log f's exponential and the principal point, dR/dw_j = [e_j]x R); the
+        priors' rows are analytic."""
+        fc = frame["fc"] if fix_f else np.exp(x[0])
+        pp = frame["pp"] if fix_pp else x[1:3]
         K = np.array([[fc, 0, pp[0]], [0, fc, pp[1]], [0, 0, 1.0]])
-        V = K @ R  # columns = VPs
-        Vr = V[:, lab].T  # (n, 3)
+        Vr = (K @ R)[:, lab].T  # (n, 3) the VP of each segment's direction
         a = np.sum(nvec * Vr, axis=1)
-        g1 = mid[:, 1] * Vr[:, 2] - Vr[:, 1]
-        g2 = Vr[:, 0] - mid[:, 0] * Vr[:, 2]
+        g1 = my * Vr[:, 2] - Vr[:, 1]
+        g2 = Vr[:, 0] - mx * Vr[:, 2]
         b = np.maximum(np.sqrt(g1 * g1 + g2 * g2), 1e-300)
-        k = w * s / sigma_px
         r = np.concatenate([a / b * k, priors(fc, pp)])
         if not with_jac:
             return r, None
         # dr/dV (n, 3): n / b - a / b^3 (g1 dg1 + g2 dg2)
-        db = np.column_stack([g2, -g1, g1 * mid[:, 1] - g2 * mid[:, 0]]) / b[:, None]
+        db = np.column_stack([g2, -g1, g1 * my - g2 * mx]) / b[:, None]
         dr_dV = (nvec / b[:, None] - (a / (b * b))[:, None] * db) * k[:, None]
         dV = np.zeros((6, 3, 3))  # dV / dx_j
         if not fix_f:
@@ -483,13 +487,11 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
         if not fix_pp:
             dV[1, 0] = R[2]  # K[0, 2] = pcx: row 0 of V gains pcx R[2]
             dV[2, 1] = R[2]
-        h = 1e-7
-        for j in range(3):
-            wj = x[3:6].copy()
-            wj[j] += h
-            dV[3 + j] = K @ ((_rodrigues(wj) @ R0 - R) / h)
+        dV[3:] = K @ (_GENERATORS @ R)
         J = np.zeros((len(r), 6))
-        J[:n] = np.einsum("ik,jki->ij", dr_dV, dV[:, :, lab])
+        # J[i, j] = dr_dV[i] . dV[j, :, lab_i]: one product for all (j, axis), then each row's axis
+        G = (dr_dV @ dV.transpose(1, 0, 2).reshape(3, 18)).reshape(-1, 6, 3)
+        J[:n] = G[rows_n, :, lab]
         if n_prior:
             row = n
             if not fix_pp:
@@ -506,12 +508,13 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
     # Gauss-Newton, iteratively reweighted with soft-L1 weights (c = 2.5 sigma) on the
     # segment residuals; the prior rows keep weight 1.
     for it in range(max_iter):
-        r, J = resid_jac(x)
+        r, J = resid_jac(x, R0)
         wr = np.ones(len(r))
         wr[:n] = 1.0 / np.sqrt(1.0 + (r[:n] / 2.5) ** 2)
         Jf = J[:, free]
-        N = (Jf * wr[:, None]).T @ Jf
-        g = (Jf * wr[:, None]).T @ r
+        Jw = Jf * wr[:, None]
+        N = Jw.T @ Jf
+        g = Jw.T @ r
         try:
             step = -np.linalg.solve(N + 1e-12 * np.eye(len(N)), g)
         except np.linalg.LinAlgError:
@@ -519,15 +522,19 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
         # damping: at most 0.3 in log f, 0.3 in pp and ~17 deg of rotation per step
         step = step * min(1.0, 0.3 / max(np.max(np.abs(step)), 1e-300))
         x[free] += step
-        x[0] = np.clip(x[0], np.log(FC_MIN), np.log(FC_MAX))
+        x[0] = min(max(x[0], np.log(FC_MIN)), np.log(FC_MAX))
+        R0 = _rodrigues(x[3:6]) @ R0
+        x[3:6] = 0.0
         if np.max(np.abs(step)) < 1e-7:  # 1e-7 rad ~ 6e-6 deg, 1e-7 relative in f
             break
     class _Res:  # noqa: D401 - minimal holder with least_squares' field names
         pass
     res = _Res()
-    res.x, res.fun = x, resid_jac(x, with_jac=False)[0]
+    res.x, res.fun = x, resid_jac(x, R0, with_jac=False)[0]
     res.jac = J * np.sqrt(wr)[:, None]
-    fc, pp, R = unpack(res.x)
+    fc = frame["fc"] if fix_f else float(np.exp(res.x[0]))
+    pp = frame["pp"] if fix_pp else res.x[1:3]
+    R = R0
     U, _, Vt = np.linalg.svd(R)
     R = U @ Vt
     J = res.jac
