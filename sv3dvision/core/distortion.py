@@ -226,7 +226,11 @@ def _robust_newton(resid, n_par: int, bound: float = 0.25, h: float = 1e-4,
             break
         # step halving: the weights change with x, and a far step can leave the region where
         # the undistortion converges; the cost must not grow
+        # (a step below xtol is convergence: the cost is flat there to rounding, and halving
+        # it further only spent residual evaluations, ~8 a fit on YUD)
         for _ in range(8):
+            if np.max(np.abs(step)) < xtol:
+                return x, r, J
             x_new = np.clip(x + step, -bound, bound)
             r_new = resid(x_new)
             c_new = cost(r_new)
