@@ -334,7 +334,9 @@ def calibration_covariance(vps: dict[str, VanishingPoint], width: int, height: i
         return np.array([f_, cx_, cy_, *_unwrap(axis_tilt_swing(R_), ref_angles)])
 
     steps = np.array([1e-6] * (2 * len(axes)) + ([1e-3, 1e-3] if assumed else []))
-    J = numeric_jacobian(fun, np.zeros(n), steps)
+    # forward differences (n + 1 calls, not 2 n): the steps are ~1e-6 of the scale of the VP
+    # directions, and this runs twice per automatic analysis (3-VP and 2-VP are compared)
+    J = numeric_jacobian(fun, np.zeros(n), steps, central=False)
     S = np.zeros((n, n))
     for k, a in enumerate(axes):
         S[2 * k:2 * k + 2, 2 * k:2 * k + 2] = vps[a].cov_tangent

@@ -1,6 +1,7 @@
 """Segment extraction on exact synthetic edges."""
 import importlib.util
 import os
+import time
 import signal
 import sys
 
@@ -222,6 +223,10 @@ def test_banded_lsd_works_in_a_forked_child():
     # the parent's worker threads do not exist in a forked child: it must not wait on them
     img = edge_image(640, 480, 0.2, 1.0, -260.0, ss=2)
     parent = detect_segments(img, max_side=None, n_bands=2).segments
+    # let OpenCV's own worker pool go idle first: a fork while one of its workers holds the
+    # pool's mutex (its active wait after a parallel_for) deadlocks the child inside OpenCV,
+    # not in our code (opencv/opencv#5150); seen once in a loaded full run
+    time.sleep(0.5)
     pid = os.fork()
     if pid == 0:  # child: exit 0 when the result is the parent's; killed if it hangs
         signal.alarm(30)
@@ -231,4 +236,6 @@ def test_banded_lsd_works_in_a_forked_child():
         except BaseException:
             os._exit(2)
     _, status = os.waitpid(pid, 0)
-    assert os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0
+    how = (f"exit {os.WEXITSTATUS(status)} (1: other segments, 2: an exception)" if os.WIFEXITED(status)
+           else f"killed by signal {os.WTERMSIG(status)} (14: hung for 30 s)")
+    assert os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0, how
