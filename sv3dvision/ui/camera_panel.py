@@ -245,7 +245,10 @@ class CameraPanel(QWidget):
             ks = cam_known.k_sigma
             # a σ means the values were estimated (from the lines) and are propagated; typed
             # values have none and are taken as exact
-            if ks:
+            if ks and ks[1] == 0.0 and cam_known.k2 == 0.0:
+                # σ k2 = 0 with k2 = 0: k2 was not estimated but held at 0 (too little evidence)
+                self.k_sigma.setText(f"{num(ks[0], 5)} (estimated); k2 held at 0")
+            elif ks:
                 self.k_sigma.setText(f"{num(ks[0], 5)}, {num(ks[1], 5)} (estimated)")
             else:
                 self.k_sigma.setText("— (entered: exact)" if (cam_known.k1 or cam_known.k2) else "— (no distortion)")

@@ -160,13 +160,16 @@ def test_a_typed_k1_drops_the_sigma_of_an_estimate(make_window, sample):
     panel = w.camera_panel
     w.controller.apply(set_camera(k1=-0.031, k_sigma=(0.002, 0.0)))
     settle(w)
-    assert "(estimated)" in panel.k_sigma.text()
+    assert "(estimated); k2 held at 0" in panel.k_sigma.text()  # σ k2 = 0: k2 not estimated
+    w.controller.apply(set_camera(k1=-0.031, k2=0.004, k_sigma=(0.002, 0.001)))
+    settle(w)
+    assert "0.00200, 0.00100 (estimated)" in panel.k_sigma.text()
     panel.k1.setValue(-0.025)
     assert w.controller.project.camera.k1 == -0.025 and w.controller.project.camera.k_sigma is None
     settle(w)
     assert "entered: exact" in panel.k_sigma.text()
     w.controller.undo()  # one step back: the estimate and its σ again
-    assert w.controller.project.camera.k_sigma == (0.002, 0.0)
+    assert w.controller.project.camera.k_sigma == (0.002, 0.001)
 
 
 def test_save_and_reload_gives_the_same_camera(make_window, sample, tmp_path):
