@@ -147,6 +147,16 @@ METHOD = (
     "interval is value ± 1.96 σ.")
 
 
+def _k_sigma_text(project: Project, i: int, value: float) -> str:
+    """The σ cell of k1 (i = 0) or k2 (i = 1): the σ of an estimate (it is propagated into every
+    result), "held at 0" for a k2 not estimated beside an estimated k1, "given (exact)" for a
+    typed value, "assumed 0" for no distortion entered."""
+    ks = project.camera.k_sigma
+    if ks:
+        return "held at 0" if (ks[i] == 0.0 and value == 0.0) else _num(ks[i], 4)
+    return "given (exact)" if value else "assumed 0"
+
+
 def report_html(project: Project, solution: Solution, image: ImageInfo, case: CaseInfo,
                 when: _dt.datetime | None = None, figure_width_px: int = 680) -> str:
     when = when or _dt.datetime.now().astimezone()
@@ -174,8 +184,8 @@ def report_html(project: Project, solution: Solution, image: ImageInfo, case: Ca
         rows = [("focal length f", _num(cam.f, 1), _num(d["focal_px_sigma"], 1), "px"),
                 ("principal point cx", _num(cam.cx, 1), _num(si[0], 1), "px"),
                 ("principal point cy", _num(cam.cy, 1), _num(si[1], 1), "px"),
-                ("radial distortion k1", _num(cam.k1, 4), "given", ""),
-                ("radial distortion k2", _num(cam.k2, 4), "given", ""),
+                ("radial distortion k1", _num(cam.k1, 4), _k_sigma_text(project, 0, cam.k1), ""),
+                ("radial distortion k2", _num(cam.k2, 4), _k_sigma_text(project, 1, cam.k2), ""),
                 ("axis", _num(d["axis_deg"], 2), _num(d["axis_deg_sigma"], 2), "°"),
                 ("tilt", _num(d["tilt_deg"], 2), _num(d["tilt_deg_sigma"], 2), "°"),
                 ("swing", _num(d["swing_deg"], 2), _num(d["swing_deg_sigma"], 2), "°")]

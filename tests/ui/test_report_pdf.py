@@ -93,3 +93,16 @@ def test_report_html_is_pure_and_names_the_figure():
     content = build_report(loaded.project, sol, loaded.image.bgr(), info, CaseInfo("C1"))
     assert f'src="{FIGURE_NAME}"' in content.html and content.images[FIGURE_NAME][:4] == b"\x89PNG"
     assert "WARNING: the image file differs" in content.html  # a wrong hash is said loudly
+
+
+def test_report_says_how_k1_k2_are_known():
+    # an estimated k1 is reported with its σ (it is propagated); a k2 not estimated beside it
+    # is "held at 0"; typed values are "given (exact)"; nothing entered is "assumed 0"
+    from dataclasses import replace
+    from sv3dvision.io.report_content import _k_sigma_text
+    from sv3dvision.io.project import load_project
+    p = load_project(SAMPLE).project
+    est = replace(p, camera=replace(p.camera, k1=-0.03, k2=0.0, k_sigma=(0.0012, 0.0)))
+    assert _k_sigma_text(est, 0, -0.03) == "0.0012" and _k_sigma_text(est, 1, 0.0) == "held at 0"
+    typed = replace(p, camera=replace(p.camera, k1=-0.03, k2=0.0, k_sigma=None))
+    assert _k_sigma_text(typed, 0, -0.03) == "given (exact)" and _k_sigma_text(typed, 1, 0.0) == "assumed 0"
