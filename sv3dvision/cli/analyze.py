@@ -22,7 +22,7 @@ import numpy as np
 
 from ..core import AXES
 from ..core.auto import AutoParams, AutoResult, analyze_image
-from ..core.report_dict import finite, vp_as_dict
+from ..core.report_dict import finite, horizon_edges_as_dict, vp_as_dict
 from ..io.image import ImageError, ImageFile
 from ..io.project import ProjectError, image_ref_for, load_project, save_project
 from ..model.autolines import apply_auto_lines
@@ -109,7 +109,9 @@ def _camera_dict(result: AutoResult) -> dict | None:
             "R": cal.R, "axis_deg": axis, "tilt_deg": tilt, "swing_deg": swing,
             "axis_deg_sigma": sa[0], "tilt_deg_sigma": sa[1], "swing_deg_sigma": sa[2],
             "center": None, "center_sigma": None, "center_cov": None,
-            "calibration_mode": cal.mode, "K": cal.K, "cov_intrinsics": cal.cov_intrinsics}
+            "calibration_mode": cal.mode, "K": cal.K, "cov_intrinsics": cal.cov_intrinsics,
+            # the heights of "horizon" (the joint frame's) with the calibration's covariance
+            "horizon_edges_px": horizon_edges_as_dict(result.horizon_edges)}
 
 
 def _segments_dict(result: AutoResult) -> list[dict]:

@@ -41,6 +41,7 @@ from .calibration import ASSUMED_PP_SIGMA_FRACTION, Calibration, calibrate
 from .clustering import ManhattanFrame, assign_segments, find_manhattan_frame
 from .distortion import DistortionEstimate, estimate_plumb_line, estimate_radial_distortion
 from .frames import conditioning_matrix, undistort_pixels, unit
+from .horizon import HorizonEdges, edge_values, horizon_edges, line_edge_heights
 from .merging import default_tolerances, merge_collinear
 from .problems import GeometryError, Problem, Problems
 from .scene import CameraPrior
@@ -127,7 +128,8 @@ class AutoResult:
     frame : ManhattanFrame of the joint fit (f, principal point, directions) or None.
     calibration : Calibration from ``vps`` (:func:`~sv3dvision.core.calibration.calibrate`) or None.
     horizon : (3,) homogeneous line (a, b, c), ``a u + b v + c = 0``, undistorted px,
-        ``(a, b)`` unit; None when unknown.
+        ``(a, b)`` unit; None when unknown. ``horizon_edges`` (a property): its heights at
+        the left and right edges with their covariance (:mod:`.horizon`, :func:`_horizon_edges`).
     timings : seconds per stage and ``total``.
     counts : numbers of segments (raw, merged, mini, per direction, outliers).
     params : the parameter values actually used.
@@ -152,6 +154,12 @@ class AutoResult:
     @property
     def ok(self) -> bool:
         return not any(p.severity == "error" for p in self.problems)
+
+    @property
+    def horizon_edges(self) -> HorizonEdges:
+        """The horizon's heights at u = 0 and u = W - 1 with their covariance (or the reason
+        there is none); computed when asked (a few µs), from the same sources as ``horizon``."""
+        return _horizon_edges(self)
 
     @property
     def k1(self) -> float:
@@ -501,3 +509,35 @@ def _horizon(res: AutoResult) -> np.ndarray | None:
         return None
     h = h / n
     return h if h[1] <= 0 else -h
+
+
+def _horizon_edges(res: AutoResult) -> HorizonEdges:
+    """Heights of ``res.horizon`` at u = 0 and u = W - 1 with their covariance.
+
+    The heights are those of the reported horizon (the joint frame's, or its fallbacks in
+    :func:`_horizon`). Their covariance is the one the calibration propagated from the VP
+    covariances (``Calibration.cov_horizon``, the same Jacobian as σ f and the angles): the
+    honest source here. The frame's own ``cov_intrinsics`` is the formal covariance of the
+    joint fit, which treats the hundreds of extracted segments as independent (on YUD such
+    σ were ~10x too small, see :mod:`.auto_uncertainty`) and has no rotation part; the VP
+    covariances are capped at the independent evidence and widened to cover the frame/own-
+    fit disagreement (:func:`_consistent_vp`), and the horizon is fixed by the same
+    segments. The σ of k1, k2 is not included (the segments are undistorted with the
+    estimate, as for σ f). Without a calibration there is no covariance (reason given).
+    """
+    W, H = res.width, res.height
+    cal = res.calibration
+    no_cal = "the camera could not be calibrated from the vanishing points, so no covariance is known"
+    if res.horizon is None:
+        return horizon_edges(None, None, W, H, "the horizon is unknown (too few directions found)")
+    if res.frame is not None:
+        fr = res.frame
+        values = edge_values(fr.f, fr.cx, fr.cy, fr.dirs, W)
+    elif cal is not None:
+        values = cal.horizon_values
+    else:  # the line through the X and Y VPs: heights only
+        v = line_edge_heights(res.horizon, W)  # None: vertical (d_y = 0 for horizon_edges)
+        values = np.array([np.nan, np.nan, 0.0]) if v is None else np.r_[v, 1.0]
+        return horizon_edges(values, None, W, H, no_cal)
+    cov = None if cal is None else cal.cov_horizon
+    return horizon_edges(values, cov, W, H, None if cal is not None else no_cal)

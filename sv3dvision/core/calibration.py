@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .frames import intrinsic_matrix, unit
+from .horizon import edge_values
 from .orientation import axis_tilt_swing, rotation_from_vanishing_points
 from .problems import GeometryError, Problem
 from .scene import CameraPrior
@@ -139,6 +140,9 @@ class Calibration:
     cov_intrinsics : (3, 3) covariance of (f, cx, cy), zeros for locked values.
     cov_angles : (3, 3) covariance of (axis, tilt, swing) in deg^2.
     used_axes : the VP axes used for the intrinsics.
+    horizon_values : (3,) the horizon's edge heights and denominator
+        (:func:`~sv3dvision.core.horizon.edge_values`) of this camera, or None;
+        cov_horizon : their (3, 3) covariance, propagated with the rest.
     """
 
     f: float
@@ -150,6 +154,8 @@ class Calibration:
     cov_intrinsics: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
     cov_angles: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
     problems: list[Problem] = field(default_factory=list)
+    horizon_values: np.ndarray | None = None
+    cov_horizon: np.ndarray | None = None
 
     @property
     def K(self) -> np.ndarray:
@@ -312,10 +318,13 @@ def pp_is_assumed(prior: CameraPrior, mode: str) -> bool:
 
 
 def calibration_covariance(vps: dict[str, VanishingPoint], width: int, height: int,
-                           prior: CameraPrior, mode: str):
+                           prior: CameraPrior, mode: str, with_horizon: bool = False):
     """Camera of ``mode`` and the (6, 6) covariance of (f, cx, cy, axis, tilt, swing) by
     first-order propagation of the VP covariances (and of the σ of an assumed principal
-    point in 2-VP mode). Returns ((f, cx, cy, R, mode, used), C). Raises GeometryError."""
+    point in 2-VP mode). Returns ((f, cx, cy, R, mode, used), C). Raises GeometryError.
+
+    ``with_horizon``: C is (9, 9), the last three being the horizon's edge heights and their
+    denominator, :func:`~sv3dvision.core.horizon.edge_values` (same Jacobian: no extra solve)."""
     from .propagation import numeric_jacobian  # local: propagation imports nothing from here
     hs = {a: vp.h for a, vp in vps.items()}
     cam = camera_from_vps(hs, width, height, prior, mode)
@@ -331,7 +340,10 @@ def calibration_covariance(vps: dict[str, VanishingPoint], width: int, height: i
         hh = {a: h_of[k](x[2 * k:2 * k + 2]) for k, a in enumerate(axes)}
         off = x[-2:] if assumed else None
         f_, cx_, cy_, R_, _, _ = camera_from_vps(hh, width, height, prior, mode, off, check=False)
-        return np.array([f_, cx_, cy_, *_unwrap(axis_tilt_swing(R_), ref_angles)])
+        out = [f_, cx_, cy_, *_unwrap(axis_tilt_swing(R_), ref_angles)]
+        if with_horizon:
+            out.extend(edge_values(f_, cx_, cy_, R_, width))
+        return np.array(out)
 
     steps = np.array([1e-6] * (2 * len(axes)) + ([1e-3, 1e-3] if assumed else []))
     J = numeric_jacobian(fun, np.zeros(n), steps)
@@ -357,11 +369,11 @@ def _select(vps, width, height, prior):
     if len(hs) < 3 or any(_pixel(h) is None for h in hs.values()) or prior.focal_px is not None:
         return choose_mode(hs, width, height, prior), None
     try:
-        r3 = calibration_covariance(vps, width, height, prior, "3vp")
+        r3 = calibration_covariance(vps, width, height, prior, "3vp", with_horizon=True)
     except GeometryError:
         return "2vp", None
     try:
-        r2 = calibration_covariance(vps, width, height, prior, "2vp")
+        r2 = calibration_covariance(vps, width, height, prior, "2vp", with_horizon=True)
     except GeometryError:
         return "3vp", r3
     return ("3vp", r3) if r3[1][0, 0] <= r2[1][0, 0] else ("2vp", r2)
@@ -381,8 +393,10 @@ def calibrate(vps: dict[str, VanishingPoint], width: int, height: int,
     prior = prior or CameraPrior()
     try:
         mode0, done = _select(vps, width, height, prior)
-        (f, cx, cy, R, mode, used), C = done or calibration_covariance(vps, width, height, prior, mode0)
-        cal = Calibration(f, cx, cy, R, mode, used, C[:3, :3], C[3:, 3:])
+        (f, cx, cy, R, mode, used), C = done or calibration_covariance(vps, width, height, prior, mode0,
+                                                                       with_horizon=True)
+        cal = Calibration(f, cx, cy, R, mode, used, C[:3, :3], C[3:6, 3:6],
+                          horizon_values=edge_values(f, cx, cy, R, width), cov_horizon=C[6:9, 6:9])
         if prior.mode == "auto" and mode == "2vp" and len(vps) == 3:
             cal.problems.append(Problem("vp_near_infinity",
                                         "one vanishing point is at or near infinity, or too uncertain for the "

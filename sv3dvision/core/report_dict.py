@@ -44,6 +44,15 @@ def vp_as_dict(vp) -> dict:
             "independent_segments": vp.n_independent}
 
 
+def horizon_edges_as_dict(edges) -> dict | None:
+    """``horizon_edges_px`` of the camera, as `measure` and `analyze` print it: the horizon's
+    heights ``v`` at the columns ``u = [0, W - 1]`` (undistorted px, origin at the centre of the
+    top-left pixel, v down), their covariance ``cov`` (px^2), ``sigma``, 95 % intervals
+    ``ci95`` (one [low, high] per edge), ``position`` relative to the image and ``reason``
+    when v or cov is null (:class:`~sv3dvision.core.horizon.HorizonEdges`)."""
+    return None if edges is None else edges.as_dict()
+
+
 def solution_as_dict(sol) -> dict:
     out: dict = {"ok": sol.ok, "image_size": [sol.width, sol.height]}
     cam = sol.camera
@@ -60,6 +69,7 @@ def solution_as_dict(sol) -> dict:
             "center_cov": cam.cov_C,
             "calibration_mode": cam.mode, "K": cam.K,
             "cov_intrinsics": cam.cov_intrinsics,
+            "horizon_edges_px": horizon_edges_as_dict(cam.horizon_edges),
         }
         out["horizon"] = cam.horizon
     else:

@@ -26,6 +26,7 @@ import numpy as np
 from . import AXES
 from .calibration import assumed_pp_sigma, camera_from_vps, pp_is_assumed, select_mode
 from .frames import intrinsic_matrix, undistort_pixels
+from .horizon import N_EDGE_VALUES, HorizonEdges, edge_values, horizon_edges
 from .measurements import N_POINTS, UNITS, measure
 from .orientation import axis_tilt_swing
 from .points import dependency_order, ray_directions, reconstruct_points
@@ -78,6 +79,8 @@ class CameraResult:
     cov_angles: np.ndarray
     C: np.ndarray | None = None
     cov_C: np.ndarray | None = None
+    # the horizon's heights at u = 0 and u = W - 1 with their covariance (core.horizon)
+    horizon_edges: HorizonEdges | None = None
 
     @property
     def K(self) -> np.ndarray:
@@ -392,7 +395,9 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
             vals.append(measure(m.kind, [X[q] for q in m.points]) if _meas_ok(m, points) else 0.0)
         out = np.concatenate([[f, cx, cy], axis_tilt_swing(R), C,
                               np.concatenate([X[p] for p in pids]) if pids else np.zeros(0),
-                              np.array(vals, float)])
+                              np.array(vals, float),
+                              # last: the horizon's edge heights and their denominator (core.horizon)
+                              edge_values(f, cx, cy, R, W)])
         if want_adjustment:
             return out, adj, uv, (f, cx, cy, R, k1, k2)
         return out
@@ -448,6 +453,8 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
     ang_vals = tuple(float(a) for a in y0[3:6])
     cam = CameraResult(f, cx, cy, R, k1, k2, "known" if (prior.focal_px and prior.principal_point) else mode,
                        cov[0:3, 0:3], ang_vals, cov[3:6, 3:6])
+    hz = slice(len(y0) - N_EDGE_VALUES, len(y0))
+    cam.horizon_edges = horizon_edges(y0[hz], cov[hz, hz], W, H)
     if scaled:
         cam.C, cam.cov_C = y0[6:9], cov[6:9, 6:9]
         sol.adjustment = adj

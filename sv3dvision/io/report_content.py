@@ -5,8 +5,9 @@ renders it to PDF with Qt (Qt lives in the ui layer only).
 
 Sections: case fields; the evidence image (file name, size, SHA-256 as recorded and as
 found, whether they agree); date and program version; the photo with the vanishing lines,
-points and measurements drawn; the method in short; the camera with σ; the reference
-distances; the measurements with σ and 95 % intervals; the repeated-measurement statistics
+points and measurements drawn; the method in short; the camera with σ, and the horizon's
+heights at the photo's edges with σ and 95 % intervals; the reference distances; the
+measurements with σ and 95 % intervals; the repeated-measurement statistics
 when a measurement has two or more takes; every warning and error of the solve.
 """
 from __future__ import annotations
@@ -147,6 +148,40 @@ METHOD = (
     "interval is value ± 1.96 σ.")
 
 
+def horizon_text(cam) -> list[str]:
+    """Sentences on the horizon's heights at the photo's edges, with σ and 95 % intervals,
+    in plain words (the court report; :class:`~sv3dvision.core.horizon.HorizonEdges`)."""
+    he = getattr(cam, "horizon_edges", None)
+    out = ["The horizon is the line in the photograph at the height of the camera's eye: scene points "
+           "on it are as high above the floor as the camera. Its position shows how the camera was "
+           "tilted, its slope how the camera was rolled. Heights are counted in pixels from the top "
+           "edge of the photograph downwards"
+           + (" in the photograph corrected for lens distortion." if (cam.k1 or cam.k2) else ".")]
+    if he is None or he.v is None:
+        out.append("The horizon's height at the edges of the photograph cannot be given: "
+                   + (he.reason if he is not None and he.reason else "the camera is not known") + ".")
+        return out
+    edges = (("left", he.u[0], he.v[0]), ("right", he.u[1], he.v[1]))
+    ci = he.ci95
+    for k, (side, u, v) in enumerate(edges):
+        if ci is None:
+            out.append(f"At the {side} edge (column {u:.0f}) the horizon is at a height of {v:.1f} px.")
+        else:
+            out.append(f"At the {side} edge (column {u:.0f}) the horizon is at a height of {v:.1f} px, with a "
+                       f"standard deviation of {he.sigma[k]:.1f} px: with 95 % confidence it lies between "
+                       f"{ci[k, 0]:.1f} px and {ci[k, 1]:.1f} px.")
+    if he.position != "crosses the image":
+        out.append(f"The horizon lies {he.position}: it is outside the photograph and was found by "
+                   "extending the lines of the scene.")
+    if ci is None:
+        out.append(f"No uncertainty can be given for these heights: {he.reason}.")
+    return out
+
+
+def horizon_html(cam) -> str:
+    return "<h3>Horizon</h3><p>" + " ".join(_e(t) for t in horizon_text(cam)) + "</p>"
+
+
 def report_html(project: Project, solution: Solution, image: ImageInfo, case: CaseInfo,
                 when: _dt.datetime | None = None, figure_width_px: int = 680) -> str:
     when = when or _dt.datetime.now().astimezone()
@@ -185,6 +220,7 @@ def report_html(project: Project, solution: Solution, image: ImageInfo, case: Ca
                          _num(cs[k], 3), "m"))
         parts.append(f"<h2>Camera ({_e(cam.mode)} calibration)</h2>"
                      + _table(("parameter", "value", "σ", "unit"), rows))
+        parts.append(horizon_html(cam))
     refs = [(f"{r.points[0]} – {r.points[1]}", _num(r.length, 4), _num(r.sigma, 4), "m")
             for r in project.references]
     parts.append("<h2>Reference distances</h2>" + (_table(("between", "length", "σ", "unit"), refs)

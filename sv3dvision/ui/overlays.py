@@ -38,6 +38,7 @@ LABEL_BACKGROUND = QColor(0, 0, 0, 170)
 POINT_LABEL_COLOR = QColor(230, 230, 230)
 POINT_LABEL_BACKGROUND = QColor(0, 0, 0, 110)
 HORIZON_COLOR = QColor(255, 170, 0)
+HORIZON_BAND_COLOR = QColor(255, 170, 0, 170)  # the horizon's 95 % band: the same hue, fainter
 LABEL_POINT_SIZE = 9.0
 POINT_MARKER_PX = 5.0  # half-size of the box labels keep off round a point marker (r 4 + pen)
 VP_MARKER_PX = 5.0  # the centre of a VP cross (its arms may be crossed)
@@ -211,6 +212,7 @@ class AnnotationItem(QGraphicsItem):
         self.image_rect = QRectF()
         self.vps: dict = {}          # axis -> VanishingPoint
         self.horizon_px: np.ndarray | None = None  # (M, 2) distorted px polyline
+        self.horizon_band_px: list = []  # polylines (distorted px) of its 95 % band's edges
         self.points: dict = {}       # name -> (u, v)
         self.measurements: list = []  # (label, [(u, v), ...], closed, point names)
         self.live_points: frozenset = frozenset()  # drawn by live_item, not cached
@@ -244,6 +246,7 @@ class AnnotationItem(QGraphicsItem):
             self._solution = solution
             self._set_vps(solution)
             self.horizon_px = horizon_polyline(solution, self.image_rect)
+            self.horizon_band_px = horizon_band_polylines(solution, self.image_rect)
             self.live_values, self._live_at = {}, None
             changed = True
         else:
@@ -314,6 +317,14 @@ class AnnotationItem(QGraphicsItem):
         font = QFont(painter.font())
         font.setPointSizeF(9)
         painter.setFont(font)
+        if self.show_horizon and self.horizon_band_px:
+            # the 95 % band: thin, fainter dots, clipped to the photo (it is about the photo)
+            painter.save()
+            painter.setClipRect(self.image_rect)
+            painter.setPen(cosmetic_pen(HORIZON_BAND_COLOR, 1.0, Qt.DotLine))
+            for line in self.horizon_band_px:
+                painter.drawPolyline(QPolygonF([QPointF(u, v) for u, v in line]))
+            painter.restore()
         if self.show_horizon and self.horizon_px is not None:
             painter.setPen(cosmetic_pen(HORIZON_COLOR, 2.0, Qt.DashLine))
             painter.drawPolyline(QPolygonF([QPointF(u, v) for u, v in self.horizon_px]))
@@ -685,3 +696,37 @@ def horizon_polyline(solution, rect: QRectF, samples: int = 65) -> np.ndarray | 
     if cam.k1 or cam.k2:
         und = distort_pixels(und, cam.f, cam.cx, cam.cy, cam.k1, cam.k2)
     return und if np.all(np.isfinite(und)) else None
+
+
+def horizon_band_polylines(solution, rect: QRectF, samples: int = 65) -> list[np.ndarray]:
+    """The edges of the horizon's pointwise 95 % band across the photo, in *distorted* px.
+
+    At each column u the band is ``v(u) ± 1.96 σ(u)``, with ``σ(u)`` interpolated exactly from
+    the covariance of the edge heights (:class:`~sv3dvision.core.horizon.HorizonEdges`): it
+    narrows where the horizon is best known. Each edge is sampled, cut to the rows of the
+    photo (with a margin, so the painter's clip makes the ends), then distorted with k1, k2
+    like the horizon itself. Empty when the camera, the heights or their σ are unknown."""
+    cam = None if solution is None else solution.camera
+    he = getattr(cam, "horizon_edges", None)
+    if he is None or rect.isEmpty():
+        return []
+    u = np.linspace(rect.left(), rect.right(), samples)
+    band = he.band(u)
+    if band is None:
+        return []
+    v, half = band
+    margin = 0.05 * rect.height()
+    out = []
+    for side in (v - half, v + half):
+        keep = (side >= rect.top() - margin) & (side <= rect.bottom() + margin) & np.isfinite(side)
+        # consecutive runs of kept samples (the edge may leave the photo and come back)
+        edges = np.flatnonzero(np.diff(np.r_[0, keep.astype(int), 0]))
+        for a, b in zip(edges[0::2], edges[1::2]):
+            if b - a < 2:
+                continue
+            pts = np.column_stack([u[a:b], side[a:b]])
+            if cam.k1 or cam.k2:
+                pts = distort_pixels(pts, cam.f, cam.cx, cam.cy, cam.k1, cam.k2)
+            if np.all(np.isfinite(pts)):
+                out.append(pts)
+    return out
