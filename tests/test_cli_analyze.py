@@ -69,6 +69,13 @@ def test_same_keys_as_measure_for_camera_vps_and_horizon(tmp_path, capsys):
     for axis in "XYZ":
         assert set(a["vanishing_points"][axis]) == set(m["vanishing_points"][axis])
     assert len(a["horizon"]) == 3 and a["image_size"] == m["image_size"]
+    # the horizon's edge heights: same keys, heights of "horizon" itself, finite σ
+    ha, hm = a["camera"]["horizon_edges_px"], m["camera"]["horizon_edges_px"]
+    assert set(ha) == set(hm) and ha["u"] == hm["u"] == [0.0, 639.0]
+    l = a["horizon"]
+    assert ha["v"] == pytest.approx([-(l[0] * u + l[2]) / l[1] for u in ha["u"]], abs=1e-6)
+    assert all(0 < s < 50 for s in ha["sigma"]) and ha["reason"] is None
+    assert ha["ci95"][0][0] < ha["v"][0] < ha["ci95"][0][1]
     assert a["image"]["sha256"] == TRUTH["image"]["sha256_jpeg"]
     for stage in ("segments", "merging", "clustering", "distortion", "vps", "calibration", "total"):
         assert a["timings_s"][stage] >= 0

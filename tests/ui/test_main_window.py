@@ -36,6 +36,8 @@ def test_open_sample_shows_lines_vps_and_camera(make_window, sample):
     assert sol is not None and sol.ok and sol.camera is not None
     assert set(w.canvas.annotations.vps) == set(AXES)
     assert w.canvas.annotations.horizon_px is not None
+    band = w.canvas.annotations.horizon_band_px  # the 95 % band: one line above, one below
+    assert len(band) == 2 and np.all(band[0][:, 1] < band[1][:, 1])
     # the panel shows the solved focal length with its σ, and never "nan"
     assert f"{sol.camera.f:.2f} ±" in w.camera_panel.focal.text()
     text = _all_text(w).lower()

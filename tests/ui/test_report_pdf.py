@@ -8,6 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
@@ -93,3 +94,23 @@ def test_report_html_is_pure_and_names_the_figure():
     content = build_report(loaded.project, sol, loaded.image.bgr(), info, CaseInfo("C1"))
     assert f'src="{FIGURE_NAME}"' in content.html and content.images[FIGURE_NAME][:4] == b"\x89PNG"
     assert "WARNING: the image file differs" in content.html  # a wrong hash is said loudly
+    # the horizon's heights at both edges, with σ and the 95 % interval, in words
+    he = sol.camera.horizon_edges
+    for k, side in enumerate(("left", "right")):
+        lo, hi = he.ci95[k]
+        assert (f"At the {side} edge (column {he.u[k]:.0f}) the horizon is at a height of {he.v[k]:.1f} px, "
+                f"with a standard deviation of {he.sigma[k]:.1f} px: with 95 % confidence it lies between "
+                f"{lo:.1f} px and {hi:.1f} px.") in content.html
+
+
+def test_report_says_why_the_horizon_has_no_heights():
+    from types import SimpleNamespace
+
+    from sv3dvision.core.horizon import horizon_edges
+    from sv3dvision.io.report_content import horizon_text
+    he = horizon_edges(np.array([np.nan, np.nan, 0.0]), None, 640, 480)
+    text = " ".join(horizon_text(SimpleNamespace(horizon_edges=he, k1=0.0, k2=0.0)))
+    assert "cannot be given" in text and "vertical" in text
+    he = horizon_edges(np.array([-900.0, -800.0, -0.5]), None, 640, 480, "no covariance is known")
+    text = " ".join(horizon_text(SimpleNamespace(horizon_edges=he, k1=-0.1, k2=0.0)))
+    assert "above the image" in text and "No uncertainty can be given" in text and "lens distortion" in text
