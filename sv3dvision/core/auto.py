@@ -516,14 +516,24 @@ def _horizon_edges(res: AutoResult) -> HorizonEdges:
 
     The heights are those of the reported horizon (the joint frame's, or its fallbacks in
     :func:`_horizon`). Their covariance is the one the calibration propagated from the VP
-    covariances (``Calibration.cov_horizon``, the same Jacobian as σ f and the angles): the
-    honest source here. The frame's own ``cov_intrinsics`` is the formal covariance of the
-    joint fit, which treats the hundreds of extracted segments as independent (on YUD such
-    σ were ~10x too small, see :mod:`.auto_uncertainty`) and has no rotation part; the VP
-    covariances are capped at the independent evidence and widened to cover the frame/own-
-    fit disagreement (:func:`_consistent_vp`), and the horizon is fixed by the same
-    segments. The σ of k1, k2 is not included (the segments are undistorted with the
-    estimate, as for σ f). Without a calibration there is no covariance (reason given).
+    covariances (``Calibration.cov_horizon``: the same Jacobian as σ f, tilt and swing, so
+    the horizon and the camera angles tell one story). Why this source:
+
+    * the frame's own ``cov_intrinsics`` is the formal covariance of the joint fit, which
+      treats the hundreds of extracted segments as independent (on YUD such σ were ~10x too
+      small, see :mod:`.auto_uncertainty`) and has no rotation part;
+    * the VP covariances are capped at the independent evidence and widened to cover the
+      frame / own-fit disagreement (:func:`_consistent_vp`);
+    * the frame's horizon is the line through its X and Y VPs, but those are tied to Z and
+      K by orthogonality; the line through the X and Y VPs alone, with their covariances,
+      leaves that out, and its σ were far too small on YUD (median 2.3 px against 6.1 px
+      here; 22 % against 58 % of true heights inside the 95 % intervals, same coverage as
+      this one on the synthetic scenes; ``tests/benchmarks/bench_uncertainty.py``).
+    In 2-VP mode the covariance holds the σ of the assumed principal point (1.5 % of the
+    side): on level cameras, whose horizon passes through the two VPs whatever K, it is
+    conservative (synthetic room_2vp_*: σ 14-23 px, errors below 1 px). The σ of k1, k2 is
+    not included (the segments are undistorted with the estimate, as for σ f). Without a
+    calibration there is no covariance (reason given).
     """
     W, H = res.width, res.height
     cal = res.calibration
@@ -538,6 +548,6 @@ def _horizon_edges(res: AutoResult) -> HorizonEdges:
     else:  # the line through the X and Y VPs: heights only
         v = line_edge_heights(res.horizon, W)  # None: vertical (d_y = 0 for horizon_edges)
         values = np.array([np.nan, np.nan, 0.0]) if v is None else np.r_[v, 1.0]
+    if cal is None:
         return horizon_edges(values, None, W, H, no_cal)
-    cov = None if cal is None else cal.cov_horizon
-    return horizon_edges(values, cov, W, H, None if cal is not None else no_cal)
+    return horizon_edges(values, cal.cov_horizon, W, H)

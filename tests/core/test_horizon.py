@@ -89,6 +89,22 @@ def test_band_interpolates_the_covariance_exactly():
     assert np.std(mid) == pytest.approx(half[1] / Z95, rel=0.03)
 
 
+def test_calibration_horizon_in_3vp_mode_is_the_line_through_the_x_and_y_vps():
+    # the orthocentre makes the frame exactly orthogonal, so K^-T R e_Z = h_X x h_Y (up to scale)
+    cam = default_camera(roll=7.0)
+    lines = make_lines(cam, 10, np.random.default_rng(12345), 0.0)
+    rng = np.random.default_rng(4)
+    vps = {a: vanishing_point_from_segments(x + rng.normal(0.0, 1.0, x.shape), cam.width, cam.height,
+                                            weighting="uniform", robust=True, sigma_px=1.0)
+           for a, x in lines.items()}
+    cal = calibrate(vps, cam.width, cam.height)
+    assert cal.mode == "3vp"
+    np.testing.assert_allclose(cal.horizon_values[:2],
+                               line_edge_heights(np.cross(vps["X"].h, vps["Y"].h), cam.width), atol=1e-6)
+    assert cal.horizon_values[2] == pytest.approx(cal.R[1, 2])
+    assert cal.cov_horizon.shape == (3, 3) and np.all(np.linalg.eigvalsh(cal.cov_horizon[:2, :2]) > 0)
+
+
 # --- degenerate cases: data, not exceptions --------------------------------------------
 
 def test_vertical_horizon_has_no_heights():
