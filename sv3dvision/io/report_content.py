@@ -154,8 +154,8 @@ def horizon_text(cam) -> list[str]:
     he = getattr(cam, "horizon_edges", None)
     out = ["The horizon is the line in the photograph at the height of the camera's eye: scene points "
            "on it are as high above the floor as the camera. Its position shows how the camera was "
-           "tilted, its slope how the camera was rolled. Heights are counted in pixels from the top "
-           "edge of the photograph downwards"
+           "tilted, its slope how the camera was rolled. Heights are counted in pixels downwards from "
+           "the top row of pixels of the photograph (row 0)"
            + (" in the photograph corrected for lens distortion." if (cam.k1 or cam.k2) else ".")]
     if he is None or he.v is None:
         out.append("The horizon's height at the edges of the photograph cannot be given: "
