@@ -214,3 +214,17 @@ def test_calibration_sigma_of_edge_heights_matches_monte_carlo():
         v.append(he.v)
         s.append(he.sigma)
     _mc_check(np.array(v), np.array(s), true_heights(cam), "calibration")
+
+
+def test_automatic_result_without_camera_gives_reasons_not_traces():
+    from sv3dvision.core.auto import AutoResult
+    r = AutoResult(width=640, height=480)
+    assert r.horizon_edges.v is None and "unknown" in r.horizon_edges.reason
+    r.horizon = np.array([1.0, 0.0, -300.0])  # a vertical line (the X-Y fallback, no camera)
+    he = r.horizon_edges
+    assert he.v is None and "vertical" in he.reason
+    r.horizon = np.array([0.0, -1.0, 200.0])
+    he = r.horizon_edges
+    np.testing.assert_allclose(he.v, [200.0, 200.0])
+    assert he.cov is None and "could not be calibrated" in he.reason
+    json.dumps(finite(he.as_dict()), allow_nan=False)
