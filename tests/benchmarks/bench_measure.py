@@ -75,17 +75,24 @@ class Trial:
 
 
 def run_trial(scene_dir: Path, noise_px: float, seed: int | None,
-              exact_reference: bool = False) -> tuple[Trial, dict, dict]:
+              exact_reference: bool = False, overlay: dict | None = None,
+              point_sigma_px: float | None = None) -> tuple[Trial, dict, dict]:
     """Convert, solve, compare. Returns (trial, truth values, conversion summary).
 
     exact_reference : leave the reference's two points without noise (diagnostic).
+    overlay : top-level project keys replacing the converted ones (e.g. automatic lines and
+        the camera they imply, see bench_measure_auto.py); None keeps the ground-truth lines.
+    point_sigma_px : the project's point σ (default: the noise, or 1 px without noise).
     """
     exclude = frozenset()
     if exact_reference:
         ref = t2p.load_truth(scene_dir / "truth.json")["reference"]
         exclude = frozenset((ref["p1"], ref["p2"]))
     conv = t2p.scene_to_project(scene_dir, noise_px=noise_px, seed=seed, noise_exclude=exclude,
-                                point_sigma_px=noise_px if noise_px > 0 else 1.0)
+                                point_sigma_px=point_sigma_px if point_sigma_px is not None
+                                else noise_px if noise_px > 0 else 1.0)
+    if overlay:
+        conv.project.update(json.loads(json.dumps(overlay)))  # a copy: jobs may share it
     trial = Trial()
     summary = {"skipped": conv.skipped, "helpers": conv.helpers,
                "n_points": len(conv.project["points"]),
@@ -105,13 +112,16 @@ def run_trial(scene_dir: Path, noise_px: float, seed: int | None,
         ci = m["ci95"]
         trial.inside[m["id"]] = None if ci is None else bool(ci[0] <= truth <= ci[1])
     summary["camera"] = out.get("camera") and {
-        k: out["camera"][k] for k in ("focal_px", "principal_point", "calibration_mode")}
+        k: out["camera"][k] for k in ("focal_px", "focal_px_sigma", "principal_point",
+                                      "principal_point_sigma", "k1", "k2", "R", "calibration_mode")}
     return trial, conv.truth_values, summary
 
 
 def _trial_job(args):
-    scene_dir, noise, seed, exact_reference = args
-    return run_trial(Path(scene_dir), noise, seed, exact_reference)
+    """run_trial of a picklable tuple (scene_dir, noise, seed, exact_reference[, overlay,
+    point_sigma_px])."""
+    scene_dir, *rest = args
+    return run_trial(Path(scene_dir), *rest)
 
 
 @dataclass
@@ -138,9 +148,9 @@ class SceneResult:
                 if s is not None and self.exact.values.get(mid)
                 and s <= DEGENERATE_REL_SIGMA * abs(self.exact.values[mid])}
 
-    def coverage(self, trials: list[Trial]) -> dict[str, tuple[int, int]]:
-        """(inside, counted) per measurement; σ ~ 0 measurements are not counted."""
-        skip = self.degenerate()
+    def coverage(self, trials: list[Trial], skip: set[str] | None = None) -> dict[str, tuple[int, int]]:
+        """(inside, counted) per measurement; σ ~ 0 measurements (or ``skip``) are not counted."""
+        skip = self.degenerate() if skip is None else skip
         out = {}
         for mid in self.truth:
             if mid in skip:
