@@ -252,7 +252,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter,
                                  epilog="Columns: noisy = median relative error with noisy clicks, "
-                                        "cover = 95 %% interval coverage, |z| = median |value - truth| / σ, "
+                                        "cover = 95 % interval coverage, |z| = median |value - truth| / σ, "
                                         "bias z = the same with exact clicks, cam z = with exact clicks "
                                         "and the camera-only σ, cam in = share of cam z < 1.96, click = "
                                         "points' spread / their σ (1 = honest).")
@@ -262,7 +262,7 @@ def main(argv=None) -> int:
     ap.add_argument("--noise", type=float, default=1.0, help="point noise σ, px (> 0)")
     ap.add_argument("--no-gt", action="store_true", help="skip the ground-truth-lines path")
     ap.add_argument("--no-variants", action="store_true", help="skip the diagnostic variants")
-    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worker processes")
     ap.add_argument("--json", type=Path, help="write the figures here")
     a = ap.parse_args(argv)
     if a.draws < 2 or a.noise <= 0:
