@@ -248,6 +248,17 @@ def print_table(title: str, rows: list[tuple[str, dict, dict | None]]) -> None:
               f"{fz(a['cam_z_median'])} {pc(a['cam_inside'], 0):>6s} {pc(a['cam_var_share'], 0):>6s} {fz(a['click_ratio'])}")
 
 
+def _finite(x):
+    """JSON-ready copy: NaN and inf (no figure) become null, tuples lists."""
+    if isinstance(x, dict):
+        return {k: _finite(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_finite(v) for v in x]
+    if isinstance(x, float) and not np.isfinite(x):
+        return None
+    return x
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter,
@@ -318,7 +329,7 @@ def main(argv=None) -> int:
                 if (n, path) in runs]
 
     # --- per scene: the automatic camera
-    print(f"\n== automatic camera per scene (solve of the exact-click project; errors against truth.json)")
+    print("\n== automatic camera per scene (solve of the exact-click project; errors against truth.json)")
     print(f"   {'scene':22s} {'mode':4s} {'relabel':10s} {'lines X/Y/Z':>11s} {'f err':>7s} {'f z':>5s} "
           f"{'pp px':>6s} {'VP°max':>6s} {'k1 est/true':>16s} {'k2 est/true':>15s} {'σk1':>8s} {'extr s':>6s}")
     cams = {}
@@ -391,7 +402,7 @@ def main(argv=None) -> int:
           f"({a.jobs} jobs)")
     if a.json:
         a.json.parent.mkdir(parents=True, exist_ok=True)
-        a.json.write_text(json.dumps(out_json, indent=1, default=str))
+        a.json.write_text(json.dumps(_finite(out_json), indent=1, default=str))
     return 0
 
 
