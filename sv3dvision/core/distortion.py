@@ -92,6 +92,21 @@ def _segment_scatter(U: np.ndarray, sid: np.ndarray, n: int, cnt: np.ndarray):
     return c, d, sxx, syy, 0.5 * np.arctan2(2 * sxy, sxx - syy)
 
 
+def _oriented(v: np.ndarray, ref: dict, key: str) -> np.ndarray:
+    """Rows of ``v`` with the sign of the first call's rows (stored in ``ref[key]``).
+
+    A TLS normal (``arctan2`` of the scatter jumps by 180 deg for a vertical segment) and an
+    SVD null vector (the VP of a direction) have no sign of their own; a sign that flips
+    between two nearby trial k flips the residuals of a whole segment or direction, and the
+    finite-difference Jacobian then sees a jump of 2 r / h (bedroom_1920: one flip gave
+    σ(k1) = 4e-6 instead of 6e-4, and a wrong k1). Rows whose reference is zero are kept."""
+    if key not in ref:
+        ref[key] = v.copy()
+        return v
+    flip = np.sum(v * ref[key], axis=1) < 0
+    return np.where(flip[:, None], -v, v)
+
+
 def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, cx: float, cy: float,
                                *, lengths: np.ndarray | None = None, with_k2: bool = False,
                                min_lines: int = 12,
@@ -131,13 +146,15 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
     lone_pt = np.isin(sid, lone)
     ones = np.ones(len(P))
 
+    ref = {}  # signs of the first evaluation (see _oriented)
+
     def resid(x):
         k1 = x[0] * scale
         k2 = (x[1] * scale ** 2) if len(x) > 1 else 0.0
         U = undistort_pixels(P, f, cx, cy, k1, k2)
         Uc = (U - np.array([cx, cy])) / s
         c, d, sxx, syy, ang = _segment_scatter(Uc, sid, n, cnt)
-        nrm = np.column_stack([-np.sin(ang), np.cos(ang)])
+        nrm = _oriented(np.column_stack([-np.sin(ang), np.cos(ang)]), ref, "nrm")
         # each segment's line scaled by its extent: long segments weigh more in the VP
         la = np.column_stack([nrm, -np.sum(nrm * c, axis=1)]) * np.sqrt(sxx + syy + 1e-300)[:, None]
         vps = np.zeros((n, 3))
@@ -145,6 +162,7 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
             if len(ia) >= 2:
                 _, _, Vt = np.linalg.svd(la[ia], full_matrices=False)
                 vps[ia] = Vt[-1]
+        vps = _oriented(vps, ref, "vps")
         # line through each point's segment centroid and its direction's VP: g = (c, 1) x v
         v = vps[sid]
         cs = c[sid]
@@ -277,12 +295,15 @@ def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: flo
     s = 0.5 * max(np.ptp(P[:, 0]), np.ptp(P[:, 1]), 1.0)
     scale = (f / s) ** 2  # x = k1 / scale: the radial displacement at the edge of the points ~ x
 
+    ref = {}  # signs of the first evaluation (see _oriented)
+
     def resid(x):
         """Distance (px) of each point to its own segment's TLS line, once undistorted."""
         x = float(x[0])
         U = undistort_pixels(P, f, cx, cy, x * scale, 0.0) if x else P
         _, d, _, _, ang = _segment_scatter(U, sid, n, cnt)
-        return d[:, 1] * np.cos(ang)[sid] - d[:, 0] * np.sin(ang)[sid]
+        nrm = _oriented(np.column_stack([-np.sin(ang), np.cos(ang)]), ref, "nrm")
+        return np.sum(d * nrm[sid], axis=1)
 
     x, r, J = _robust_newton(resid, 1)
     x, J = float(x[0]), J[:, 0]

@@ -103,3 +103,37 @@ def test_robust_newton_matches_the_soft_l1_optimum_and_halves_bad_steps():
         return out if x[0] <= 0.02 else np.full_like(out, np.nan)
     x2, r2, _ = _robust_newton(resid_nan, 2)
     assert np.all(np.isfinite(r2)) and x2[0] <= 0.02
+
+
+def test_k1_and_its_sigma_do_not_depend_on_arbitrary_signs(barrel_room, monkeypatch):
+    # an SVD null vector (a direction's VP) and a TLS normal have no sign of their own; a sign
+    # that flips between two trial k flipped a whole direction's residuals and the finite-
+    # difference Jacobian saw 2 r / h (bedroom_1920: σ(k1) 4e-6 instead of 6e-4, k1 -0.021
+    # instead of -0.025). Here the signs are flipped at random on every evaluation.
+    import sv3dvision.core.distortion as dist
+    room = barrel_room
+    segs, pts = _evidence(room, 480, 360)
+    fr = find_manhattan_frame(np.column_stack([undistort_pixels(segs[:, :2], 380, 239.5, 179.5, -0.12, 0),
+                                               undistort_pixels(segs[:, 2:], 380, 239.5, 179.5, -0.12, 0)]),
+                              480, 360, focal_px=380.0, principal_point=(239.5, 179.5))
+    L = np.hypot(*(segs[:, 2:] - segs[:, :2]).T)
+    ref = estimate_radial_distortion(pts, fr.labels, 380.0, 239.5, 179.5, lengths=L)
+    ref_p = dist.estimate_plumb_line(pts, L, 380.0, 239.5, 179.5, 480)
+    rng = np.random.default_rng(0)
+    svd, scatter = np.linalg.svd, dist._segment_scatter
+
+    def random_sign_svd(a, *args, **kw):
+        u, w, vt = svd(a, *args, **kw)
+        return u, w, vt * rng.choice([-1.0, 1.0], size=(len(vt), 1))
+
+    def random_sign_scatter(*args):
+        c, d, sxx, syy, ang = scatter(*args)
+        return c, d, sxx, syy, ang + np.pi * rng.integers(0, 2, size=ang.shape)  # the same lines
+
+    monkeypatch.setattr(dist.np.linalg, "svd", random_sign_svd)
+    monkeypatch.setattr(dist, "_segment_scatter", random_sign_scatter)
+    got = estimate_radial_distortion(pts, fr.labels, 380.0, 239.5, 179.5, lengths=L)
+    assert got.k1 == pytest.approx(ref.k1, abs=1e-6) and got.sigma_k1 == pytest.approx(ref.sigma_k1, rel=1e-3)
+    got_p = dist.estimate_plumb_line(pts, L, 380.0, 239.5, 179.5, 480)
+    assert got_p.k1_fit == pytest.approx(ref_p.k1_fit, abs=1e-6)
+    assert got_p.sigma_k1 == pytest.approx(ref_p.sigma_k1, rel=1e-3)
