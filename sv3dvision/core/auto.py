@@ -38,7 +38,7 @@ import numpy as np
 from . import AXES
 from .auto_uncertainty import N_INDEPENDENT, with_independence_cap
 from .calibration import ASSUMED_PP_SIGMA_FRACTION, Calibration, calibrate
-from .clustering import ManhattanFrame, assign_segments, find_manhattan_frame
+from .clustering import FOCAL_PRIOR_FC, ManhattanFrame, assign_segments, find_manhattan_frame
 from .distortion import DistortionEstimate, estimate_plumb_line, estimate_radial_distortion
 from .frames import conditioning_matrix, undistort_pixels, unit
 from .horizon import HorizonEdges, edge_values, horizon_edges, line_edge_heights
@@ -62,6 +62,10 @@ DISTORTION_LABEL_WIDEN = 2.0
 # score does not improve; small_room_640, k1 -0.12, needs three: the first, fitted with the f
 # of the distorted lines (+16 %), overshoots)
 DISTORTION_ROUNDS = 3
+# given k1, k2 with an unknown camera: re-undistort with the found camera at most this many
+# times, until f changes by less than GIVEN_K_SETTLED (in log f)
+GIVEN_K_ROUNDS = 3
+GIVEN_K_SETTLED = 0.002
 # when the first frame's labels give no k1, try the label-free plumb-line estimate
 PLUMB_SEED = True
 # |k1| / σ the full estimate needs on the seeded frame's lines to corroborate the seed
@@ -303,8 +307,21 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
               sigma_px=p.inlier_sigma_px, min_angle_deg=p.inlier_min_angle_deg,
               n_samples=p.n_samples, pp_sigma_frac=p.pp_sigma_frac, seed=p.seed)
     k1, k2 = float(prior.k1), float(prior.k2)
-    und = _undistort_segments(merged, W, H, None, k1, k2)
+    und = _undistort_segments(merged, W, H, _camera_guess(prior, W, H), k1, k2)
     frame = find_manhattan_frame(und, W, H, **kw)
+    if (k1 or k2) and not (prior.focal_px and prior.principal_point):
+        # given k1, k2 are on coordinates normalised by the TRUE camera: the first
+        # undistortion used a guess of it; undistort again with the camera found and re-fit
+        # that frame until f settles (small_room_640 with its true k given: f +9 % before).
+        # A re-fit, not a new search: on room_2vp_3008 new searches jumped between f = 1.0x
+        # and 1.5x the truth (a k1 2 % weaker already flips the search there)
+        for _ in range(GIVEN_K_ROUNDS):
+            und_g = _undistort_segments(merged, W, H, frame, k1, k2)
+            frame_g = find_manhattan_frame(und_g, W, H, init=frame, **kw)
+            settled = abs(np.log(frame_g.f / frame.f)) < GIVEN_K_SETTLED
+            und, frame = und_g, frame_g
+            if settled:
+                break
     t = _tick(res, "clustering", t)
     report("clustering")
     dist = DistortionEstimate(k1=k1, k2=k2, reason="given" if (k1 or k2) else "not estimated")
@@ -475,13 +492,19 @@ class _LazyPoints:
         return self.points[gr[0]] if len(gr) == 1 else np.vstack([self.points[j] for j in gr])
 
 
-def _undistort_segments(segs, W, H, frame: ManhattanFrame | None, k1, k2):
+def _camera_guess(prior: CameraPrior, W: int, H: int) -> tuple[float, float, float]:
+    """(f, cx, cy) before any search: the known values, else the clustering's focal prior
+    (a 60 deg field of view along the longer side) and the image centre."""
+    f = prior.focal_px or FOCAL_PRIOR_FC * 0.5 * max(W, H)
+    cx, cy = prior.principal_point or ((W - 1) / 2.0, (H - 1) / 2.0)
+    return float(f), float(cx), float(cy)
+
+
+def _undistort_segments(segs, W, H, cam: "ManhattanFrame | tuple[float, float, float]", k1, k2):
+    """Segments (N, 4) undistorted by k1, k2 on the camera of a frame or (f, cx, cy)."""
     if not (k1 or k2) or len(segs) == 0:
         return np.asarray(segs, float).copy()
-    if frame is None:
-        f, cx, cy = float(np.hypot(W, H)), (W - 1) / 2.0, (H - 1) / 2.0
-    else:
-        f, cx, cy = frame.f, frame.cx, frame.cy
+    f, cx, cy = (cam.f, cam.cx, cam.cy) if isinstance(cam, ManhattanFrame) else cam
     a = undistort_pixels(segs[:, 0:2], f, cx, cy, k1, k2)
     b = undistort_pixels(segs[:, 2:4], f, cx, cy, k1, k2)
     return np.column_stack([a, b])

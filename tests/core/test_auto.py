@@ -82,6 +82,16 @@ def test_barrel_distortion_estimated_and_removed():
     assert abs(r.calibration.f - 380.0) / 380.0 < 0.02
 
 
+def test_given_distortion_is_applied_with_the_camera_found():
+    # k1, k2 given (a calibration) but f unknown: k is on coordinates normalised by the true
+    # f, so the undistortion must use the camera found, not a first guess of it
+    rm = box_room.render(width=480, height=360, f=300.0, k1=-0.12, seed=2)
+    r = analyze_image(rm.image, CameraPrior(k1=-0.12))
+    assert r.ok, r.problems
+    assert r.k1 == -0.12 and r.distortion.reason == "given"
+    assert abs(r.calibration.f - 300.0) / 300.0 < 0.01
+
+
 @pytest.mark.parametrize("img,code", [
     (np.full((240, 320), 120, np.uint8), "blank_image"),
     (np.zeros((10, 12), np.uint8), "image_too_small"),
