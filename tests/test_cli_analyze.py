@@ -76,6 +76,12 @@ def test_same_keys_as_measure_for_camera_vps_and_horizon(tmp_path, capsys):
     assert ha["v"] == pytest.approx([-(l[0] * u + l[2]) / l[1] for u in ha["u"]], abs=1e-6)
     assert all(0 < s < 50 for s in ha["sigma"]) and ha["reason"] is None
     assert ha["ci95"][0][0] < ha["v"][0] < ha["ci95"][0][1]
+    # k1, k2: the σ of an estimate (the project carries it into measure), null when exact
+    d = a["distortion"]
+    ks = (a["camera"]["k1_sigma"], a["camera"]["k2_sigma"])
+    assert ks == ((d["sigma_k1"], None if d["k2"] == 0.0 else d["sigma_k2"]) if d["applied"] else (None, None))
+    assert (m["camera"]["k1_sigma"], m["camera"]["k2_sigma"]) == pytest.approx(ks) if d["applied"] else \
+        (m["camera"]["k1_sigma"], m["camera"]["k2_sigma"]) == (None, None)
     assert a["image"]["sha256"] == TRUTH["image"]["sha256_jpeg"]
     for stage in ("segments", "merging", "clustering", "distortion", "vps", "calibration", "total"):
         assert a["timings_s"][stage] >= 0

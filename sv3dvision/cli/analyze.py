@@ -22,7 +22,7 @@ import numpy as np
 
 from ..core import AXES
 from ..core.auto import AutoParams, AutoResult, analyze_image
-from ..core.report_dict import finite, horizon_edges_as_dict, vp_as_dict
+from ..core.report_dict import finite, horizon_edges_as_dict, k_sigmas, vp_as_dict
 from ..io.image import ImageError, ImageFile
 from ..io.project import ProjectError, image_ref_for, load_project, save_project
 from ..model.autolines import apply_auto_lines
@@ -98,7 +98,7 @@ def expand_inputs(inputs: list[str]) -> list[Path]:
 
 def _camera_dict(result: AutoResult) -> dict | None:
     """The keys of `measure`'s camera; the position is unknown here (no reference)."""
-    cal = result.calibration
+    cal, d = result.calibration, result.distortion
     if cal is None:
         return None
     sd = np.sqrt(np.clip(np.diag(cal.cov_intrinsics), 0.0, None))
@@ -106,6 +106,8 @@ def _camera_dict(result: AutoResult) -> dict | None:
     axis, tilt, swing = cal.angles_deg
     return {"focal_px": cal.f, "focal_px_sigma": sd[0], "principal_point": [cal.cx, cal.cy],
             "principal_point_sigma": [sd[1], sd[2]], "k1": result.k1, "k2": result.k2,
+            **k_sigmas((d.sigma_k1, d.sigma_k2 if np.isfinite(d.sigma_k2) else 0.0) if d.applied else None,
+                       result.k2),
             "R": cal.R, "axis_deg": axis, "tilt_deg": tilt, "swing_deg": swing,
             "axis_deg_sigma": sa[0], "tilt_deg_sigma": sa[1], "swing_deg_sigma": sa[2],
             "center": None, "center_sigma": None, "center_cov": None,

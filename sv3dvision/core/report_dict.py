@@ -53,6 +53,15 @@ def horizon_edges_as_dict(edges) -> dict | None:
     return None if edges is None else edges.as_dict()
 
 
+def k_sigmas(k_sigma, k2: float) -> dict:
+    """``k1_sigma``, ``k2_sigma`` of the camera dict: the σ of estimated k1, k2, null when a
+    value is exact (typed, or no distortion) or, for k2, held at 0 beside an estimated k1."""
+    if not k_sigma:
+        return {"k1_sigma": None, "k2_sigma": None}
+    s1, s2 = (float(x) for x in k_sigma)
+    return {"k1_sigma": s1, "k2_sigma": None if (s2 == 0.0 and k2 == 0.0) or not np.isfinite(s2) else s2}
+
+
 def solution_as_dict(sol) -> dict:
     out: dict = {"ok": sol.ok, "image_size": [sol.width, sol.height]}
     cam = sol.camera
@@ -62,7 +71,7 @@ def solution_as_dict(sol) -> dict:
         out["camera"] = {
             "focal_px": cam.f, "focal_px_sigma": si[0],
             "principal_point": [cam.cx, cam.cy], "principal_point_sigma": [si[1], si[2]],
-            "k1": cam.k1, "k2": cam.k2, "R": cam.R,
+            "k1": cam.k1, "k2": cam.k2, **k_sigmas(cam.k_sigma, cam.k2), "R": cam.R,
             "axis_deg": cam.angles[0], "tilt_deg": cam.angles[1], "swing_deg": cam.angles[2],
             "axis_deg_sigma": sa[0], "tilt_deg_sigma": sa[1], "swing_deg_sigma": sa[2],
             "center": cam.C, "center_sigma": None if cam.cov_C is None else sigmas(cam.cov_C),

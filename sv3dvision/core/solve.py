@@ -81,6 +81,8 @@ class CameraResult:
     cov_C: np.ndarray | None = None
     # the horizon's heights at u = 0 and u = W - 1 with their covariance (core.horizon)
     horizon_edges: HorizonEdges | None = None
+    # (σ k1, σ k2) when k1, k2 were estimated (propagated); None when given as exact
+    k_sigma: tuple[float, float] | None = None
 
     @property
     def K(self) -> np.ndarray:
@@ -455,6 +457,7 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
                        cov[0:3, 0:3], ang_vals, cov[3:6, 3:6])
     hz = slice(len(y0) - N_EDGE_VALUES, len(y0))
     cam.horizon_edges = horizon_edges(y0[hz], cov[hz, hz], W, H)
+    cam.k_sigma = tuple(prior.k_sigma) if prior.k_sigma else None
     if scaled:
         cam.C, cam.cov_C = y0[6:9], cov[6:9, 6:9]
         sol.adjustment = adj
