@@ -355,7 +355,7 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
                 if dist.reason == "not estimated":
                     dist = d
                 break
-            if dist.applied and abs(d.k1 - dist.k1) <= dist.sigma_k1 and abs(d.k2 - dist.k2) <= (dist.sigma_k2 if np.isfinite(dist.sigma_k2) else 0.0):
+            if dist.applied and abs(d.k1 - dist.k1) <= dist.sigma_k1_fit and abs(d.k2 - dist.k2) <= (dist.sigma_k2 if np.isfinite(dist.sigma_k2) else 0.0):
                 if confirming:
                     dist = replace(dist, reason=dist.reason + ", confirmed by the frame's lines")
                 break  # settled: the same correction again (within its σ) would not change the frame

@@ -68,6 +68,9 @@ class DistortionEstimate:
     applied: bool = False
     n_segments: int = 0
     reason: str = ""
+    # σ of k1 as the fit measured it (sigma_k1 also allows for a k2 held at 0): how precisely
+    # the lines fix k1, for tests of significance and of settling
+    sigma_k1_fit: float = float("nan")
 
 
 def _subsample(points: np.ndarray, m: int) -> np.ndarray:
@@ -186,7 +189,7 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
 
     x, cov = solve(1)
     k1, sk1 = x[0] * scale, np.sqrt(cov[0, 0]) * scale
-    k2, sk2 = 0.0, float("nan")
+    k2, sk2, k2_held, sk1_out = 0.0, float("nan"), 0.0, None
     nsig = SIGNIFICANCE if significance is None else significance
     if with_k2 and len(cand) >= min_lines_k2 and abs(k1) > nsig * sk1:
         x2, cov2 = solve(2, x0=[x[0], 0.0])  # from the k1-only fit
@@ -194,12 +197,25 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
         if abs(x2[1] * scale ** 2) > 3 * sk2_:
             k1, sk1 = x2[0] * scale, np.sqrt(cov2[0, 0]) * scale
             k2, sk2 = x2[1] * scale ** 2, sk2_
-    out.k1_fit, out.k2_fit, out.sigma_k1, out.sigma_k2 = float(k1), float(k2), float(sk1), float(sk2)
+        else:
+            # k2 is not told apart from 0: it is held at 0, but not as exact. The σ of the
+            # values kept is their root-mean-square error as estimates of the two-term fit's:
+            # its σ and the offset holding k2 at 0 makes (crime_scene_3008, true k2 = 0.005
+            # held at 0 as exact: 88 % of its measurements inside the camera-only interval)
+            # (the significance test below keeps the σ of the one-term fit: whether there is
+            # distortion at all is that fit's question)
+            k2_held = x2[1] * scale ** 2
+            sk1_out = float(np.hypot(np.sqrt(cov2[0, 0]) * scale, k1 - x2[0] * scale))
+            sk2 = float(np.hypot(sk2_, k2_held))
+    out.k1_fit, out.k2_fit, out.sigma_k1, out.sigma_k2 = float(k1), float(k2), float(sk1_out or sk1), float(sk2)
+    out.sigma_k1_fit = float(sk1)
     r2_max = ((np.max(np.abs(P - np.array([cx, cy])), axis=0) ** 2).sum()) / f ** 2
     bound = MAX_EDGE_BARREL if k1 < 0 else MAX_EDGE_PINCUSHION
     if abs(k1) > nsig * sk1 and abs(k1) * r2_max <= bound:
         out.k1, out.k2, out.applied = float(k1), float(k2), True
         out.reason = "estimated"
+        if k2 == 0.0 and np.isfinite(sk2):
+            out.reason += (f"; k2 = {k2_held:.2g} is not significant: held at 0, with sigma {sk2:.2g}")
     else:
         out.reason = (f"k1 = {k1:.4g} (sigma {sk1:.2g}) is not significant or implausible "
                       f"({100 * abs(k1) * r2_max:.1f} % at the image corner); left at 0")
@@ -312,7 +328,7 @@ def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: flo
     sigma0 = np.sqrt(np.sum(w * r ** 2) / dof)
     k1 = x * scale
     sk1 = sigma0 / np.sqrt(max(np.sum(w * J * J), 1e-300)) * scale
-    out.k1_fit, out.sigma_k1 = float(k1), float(sk1)
+    out.k1_fit, out.sigma_k1, out.sigma_k1_fit = float(k1), float(sk1), float(sk1)
     r2_max = ((np.max(np.abs(P - np.array([cx, cy])), axis=0) ** 2).sum()) / f ** 2
     bound = MAX_EDGE_BARREL if k1 < 0 else MAX_EDGE_PINCUSHION
     if abs(k1) > significance * sk1 and abs(k1) * r2_max <= bound:

@@ -137,3 +137,21 @@ def test_k1_and_its_sigma_do_not_depend_on_arbitrary_signs(barrel_room, monkeypa
     got_p = dist.estimate_plumb_line(pts, L, 380.0, 239.5, 179.5, 480)
     assert got_p.k1_fit == pytest.approx(ref_p.k1_fit, abs=1e-6)
     assert got_p.sigma_k1 == pytest.approx(ref_p.sigma_k1, rel=1e-3)
+
+
+def test_k2_held_at_0_keeps_an_honest_sigma(barrel_room):
+    # k2 not told apart from 0 is held at 0 but not as exact: σ(k2) covers the two-term fit's
+    # k2 and its σ, and σ(k1) the shift holding k2 makes; significance uses the one-term σ
+    room = barrel_room  # true k1 = -0.12, k2 = 0
+    segs, pts = _evidence(room, 480, 360)
+    fr = find_manhattan_frame(np.column_stack([undistort_pixels(segs[:, :2], 380, 239.5, 179.5, -0.12, 0),
+                                               undistort_pixels(segs[:, 2:], 380, 239.5, 179.5, -0.12, 0)]),
+                              480, 360, focal_px=380.0, principal_point=(239.5, 179.5))
+    L = np.hypot(*(segs[:, 2:] - segs[:, :2]).T)
+    one = estimate_radial_distortion(pts, fr.labels, 380.0, 239.5, 179.5, lengths=L, with_k2=False)
+    two = estimate_radial_distortion(pts, fr.labels, 380.0, 239.5, 179.5, lengths=L, with_k2=True, min_lines_k2=12)
+    assert two.applied and two.k2 == 0.0 and "held at 0" in two.reason
+    assert np.isfinite(two.sigma_k2) and two.sigma_k2 > 0
+    assert two.k1 == one.k1 and two.sigma_k1_fit == pytest.approx(one.sigma_k1)
+    assert two.sigma_k1 > one.sigma_k1  # the k1 kept is also uncertain by what k2 could be
+    assert abs(two.k1 + 0.12) < 2.5 * two.sigma_k1
