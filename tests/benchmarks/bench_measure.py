@@ -224,6 +224,17 @@ def report_scene(r: SceneResult, noise: float, verbose: bool) -> dict:
             "problems": r.exact.problems, "error": r.exact.error, "seconds": r.seconds}
 
 
+def scene_dirs(scenes: Path, only=None) -> list[Path]:
+    """The scene folders (with a truth.json) under ``scenes``, sorted, those named in ``only``
+    when given; says so on stderr when there are none."""
+    dirs = sorted(p for p in scenes.iterdir() if (p / "truth.json").is_file())
+    if only:
+        dirs = [d for d in dirs if d.name in only]
+    if not dirs:
+        print(f"no scenes in {scenes}", file=sys.stderr)
+    return dirs
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--scenes", type=Path, default=SCENES, help="folder of scene folders")
@@ -238,11 +249,8 @@ def main(argv=None) -> int:
     ap.add_argument("-v", "--verbose", action="store_true", help="print every measurement")
     a = ap.parse_args(argv)
 
-    dirs = sorted(p for p in a.scenes.iterdir() if (p / "truth.json").is_file())
-    if a.only:
-        dirs = [d for d in dirs if d.name in a.only]
+    dirs = scene_dirs(a.scenes, a.only)
     if not dirs:
-        print(f"no scenes in {a.scenes}", file=sys.stderr)
         return 2
     print(f"bench_measure: {len(dirs)} scenes from {a.scenes}, {a.draws} draws of {a.noise:g} px "
           f"point noise{' (reference points exact)' if a.exact_reference else ''}, "

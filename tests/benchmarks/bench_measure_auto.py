@@ -279,11 +279,8 @@ def main(argv=None) -> int:
     if a.draws < 2 or a.noise <= 0:
         ap.error("--draws must be >= 2 and --noise > 0")
 
-    dirs = sorted(p for p in a.scenes.iterdir() if (p / "truth.json").is_file())
-    if a.only:
-        dirs = [d for d in dirs if d.name in a.only]
+    dirs = bm.scene_dirs(a.scenes, a.only)
     if not dirs:
-        print(f"no scenes in {a.scenes}", file=sys.stderr)
         return 2
     print(f"bench_measure_auto: {len(dirs)} scenes from {a.scenes}, {a.draws} draws of {a.noise:g} px "
           f"click noise; auto = lines extracted by `measure`, k1/k2/f/pp unknown; reference exact")
