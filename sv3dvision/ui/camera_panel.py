@@ -41,6 +41,17 @@ def _value_label() -> QLabel:
     return label
 
 
+def horizon_text(edges) -> str:
+    """``"left 231.4 ± 3.2, right 235.0 ± 3.0 px"`` (heights at the photo's edges), or why not."""
+    if edges is None or edges.v is None:
+        return f"{UNKNOWN} ({edges.reason})" if edges is not None and edges.reason else UNKNOWN
+    sig = edges.sigma if edges.sigma is not None else (None, None)
+    text = (f"left {with_sigma(edges.v[0], sig[0], 1)}, right {with_sigma(edges.v[1], sig[1], 1)} px")
+    if edges.position != "crosses the image":
+        text += f" ({edges.position})"
+    return text
+
+
 class CameraPanel(QWidget):
     """camera_change_requested(dict) : keyword arguments for ``commands.set_camera``."""
 
@@ -92,6 +103,10 @@ class CameraPanel(QWidget):
         self.k2.valueChanged.connect(lambda v: self._emit(k2=float(v), k_sigma=None))
 
         self.angles = {k: _value_label() for k in ("axis", "tilt", "swing")}
+        self.horizon = _value_label()
+        self.horizon.setToolTip("Height of the horizon (the camera's eye level) where it crosses the "
+                                "photo's left and right edges, in undistorted pixels from the top "
+                                "row, with σ; the dotted lines on the photo are its 95 % band")
         self.centre = {k: _value_label() for k in "XYZ"}
 
         intr = QGroupBox("Intrinsics")
@@ -119,6 +134,7 @@ class CameraPanel(QWidget):
         f = QFormLayout(orient)
         for k, label in self.angles.items():
             f.addRow(k.capitalize(), label)
+        f.addRow("Horizon", self.horizon)
         pos = QGroupBox("Camera position (world metres, Z up)")
         f = QFormLayout(pos)
         for k, label in self.centre.items():
@@ -267,6 +283,7 @@ class CameraPanel(QWidget):
             self.pp.setText(f"{with_sigma(cam.cx, si[1], 2)}, {with_sigma(cam.cy, si[2], 2)} px")
             for (k, label), value, s in zip(self.angles.items(), cam.angles, sa):
                 label.setText(with_sigma(value, s, 3, "°"))
+            self.horizon.setText(horizon_text(cam.horizon_edges))
             if cam.C is not None:
                 sc = sigmas(cam.cov_C) if cam.cov_C is not None else [None] * 3
                 for (k, label), value, s in zip(self.centre.items(), cam.C, sc):
@@ -280,7 +297,7 @@ class CameraPanel(QWidget):
         else:
             self._solved_f = self._solved_pp = None
             self.mode_used.setText(UNKNOWN)
-            for label in (self.focal, self.pp, *self.angles.values(), *self.centre.values()):
+            for label in (self.focal, self.pp, *self.angles.values(), *self.centre.values(), self.horizon):
                 label.setText(UNKNOWN)
             self.position_note.setText("")
         # unlocked fields show the solved values, so a lock starts from them

@@ -40,6 +40,9 @@ def test_open_sample_shows_lines_vps_and_camera(make_window, sample):
     assert len(band) == 2 and np.all(band[0][:, 1] < band[1][:, 1])
     # the panel shows the solved focal length with its σ, and never "nan"
     assert f"{sol.camera.f:.2f} ±" in w.camera_panel.focal.text()
+    he = sol.camera.horizon_edges  # and the horizon's heights at both edges, with σ
+    assert w.camera_panel.horizon.text() == (f"left {he.v[0]:.1f} ± {he.sigma[0]:.1f}, "
+                                             f"right {he.v[1]:.1f} ± {he.sigma[1]:.1f} px")
     text = _all_text(w).lower()
     assert "nan" not in text and "inf " not in text
     assert "room.jpg" in w.evidence.fields["file"].text()
