@@ -36,7 +36,8 @@ from dataclasses import asdict, dataclass, field, replace
 import numpy as np
 
 from . import AXES
-from .auto_uncertainty import N_INDEPENDENT, with_independence_cap
+from . import auto_uncertainty
+from .auto_uncertainty import N_INDEPENDENT, with_independence_cap, with_sigma0_floor
 from .calibration import ASSUMED_PP_SIGMA_FRACTION, Calibration, calibrate
 from .clustering import FOCAL_PRIOR_FC, ManhattanFrame, assign_segments, find_manhattan_frame
 from .distortion import DistortionEstimate, estimate_plumb_line, estimate_radial_distortion
@@ -100,6 +101,9 @@ class AutoParams:
     vp_independent_segments : independent segments a VP direction's covariance is capped at
         (default :data:`~sv3dvision.core.auto_uncertainty.N_INDEPENDENT`; ``inf`` = the formal
         fit covariance only; see :mod:`.auto_uncertainty`).
+    vp_sigma0_floor : floor each VP fit's a-posteriori σ0 at its a-priori residual σ,
+        ``inlier_sigma_px / sqrt(2)``, before the cap (default
+        :data:`~sv3dvision.core.auto_uncertainty.SIGMA0_FLOOR`, False; see :mod:`.auto_uncertainty`).
     """
 
     min_length_px: float | None = None
@@ -117,6 +121,7 @@ class AutoParams:
     k2: bool | None = None
     seed: int = 0
     vp_independent_segments: float | None = None
+    vp_sigma0_floor: bool | None = None
 
 
 @dataclass
@@ -193,6 +198,9 @@ def resolve_params(params: AutoParams | None, width: int, height: int) -> AutoPa
     p.support_length_px = p.support_length_px if p.support_length_px is not None else 3.0 * p.min_length_px
     p.vp_independent_segments = (p.vp_independent_segments if p.vp_independent_segments is not None
                                  else N_INDEPENDENT)
+    # read at call time: a benchmark may switch the module default
+    p.vp_sigma0_floor = (bool(p.vp_sigma0_floor) if p.vp_sigma0_floor is not None
+                         else bool(auto_uncertainty.SIGMA0_FLOOR))
     return p
 
 
@@ -420,6 +428,8 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
                                                start=start / np.linalg.norm(start))
             # extracted segments share errors the fit's σ0 cannot see: cap the independent
             # evidence (auto_uncertainty) before the frame check, which widens σ from it
+            if p.vp_sigma0_floor:  # the scatter about the fit cannot beat the detector's σ
+                vp = with_sigma0_floor(vp, p.inlier_sigma_px / np.sqrt(2.0))
             vp = with_independence_cap(vp, p.vp_independent_segments)
             vps[ax] = _consistent_vp(vp, frame, ax_i, s_ax, W, H, probs, ax)
         except GeometryError as e:

@@ -47,6 +47,20 @@ that of chi2 with 2 dof (2 ln 2). The median, not the mean, so that a gross fail
 Manhattan frame: room_unfavorable_3008, 2-5 deg off) does not set it — such a blunder is not
 an uncertainty and no σ model covers it. The fit gave 3.08; we use 3. It was *not* tuned on
 the York Urban images; their coverage is reported as a check only.
+
+Option: a floor on σ0 (off by default)
+--------------------------------------
+``with_sigma0_floor`` (``AutoParams(vp_sigma0_floor=True)``, or :data:`SIGMA0_FLOOR` for all
+analyses) never lets the a-posteriori residual σ0 fall below the a-priori one the fit is given
+(``sigma_px / sqrt(2)``: the detector's endpoint σ that also sets the inlier threshold). Why
+(``tests/benchmarks/notes_vp_sigma.md``): on the synthetic scenes σ0 is 0.06-0.35 px (median
+0.12), but the few segments that carry most of a direction's error -- the long, high-leverage
+ones, often near the image border -- are 0.3-1.6 px off the true vanishing line at their
+endpoints; the fit absorbs those errors (a segment that pins a component of the VP has
+little residual), so the scatter about the fit cannot certify an endpoint accuracy better
+than the detector's own. With the floor and the same ``N_INDEPENDENT`` the 95 % regions
+of the scenes' directions hold 95.6 % of them instead of 77.8 % (median normalised error
+conservative: 0.43 against chi2's 1.18). No constant is fitted for it.
 """
 from __future__ import annotations
 
@@ -59,6 +73,9 @@ from .vanishing import VanishingPoint, pixel_from_conditioned
 
 # independent pieces of evidence per VP direction of extracted segments (module docstring)
 N_INDEPENDENT = 3.0
+# floor σ0 at the fit's a-priori residual σ by default? (module docstring: "Option"; off keeps
+# the model as fitted)
+SIGMA0_FLOOR = False
 
 
 def effective_number(weights: np.ndarray) -> float:
@@ -82,6 +99,20 @@ def with_independence_cap(vp: VanishingPoint, n_independent: float = N_INDEPENDE
     k = max(1.0, effective_number(vp.weights) / n_independent)
     cov = k * vp.cov_tangent
     return replace(vp, cov_tangent=0.5 * (cov + cov.T), n_independent=float(n_independent))
+
+
+def with_sigma0_floor(vp: VanishingPoint, floor_px: float) -> VanishingPoint:
+    """The VP with its covariance scaled by ``(max(sigma0, floor_px) / sigma0)^2``.
+
+    ``floor_px`` <= 0 (or a zero σ0) leaves it unchanged. The estimate and ``sigma0_px`` (the
+    fit's own a-posteriori value) are kept; only the covariance grows, so that it is the one of
+    a fit whose residual σ is ``max(sigma0, floor_px)``.
+    """
+    s0 = float(vp.sigma0_px)
+    if not floor_px > 0 or not s0 > 0 or s0 >= floor_px:
+        return vp
+    cov = (floor_px / s0) ** 2 * vp.cov_tangent
+    return replace(vp, cov_tangent=0.5 * (cov + cov.T))
 
 
 def camera_direction_jacobian(vp: VanishingPoint, K: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -118,3 +118,39 @@ def test_analyze_image_focal_interval_covers_truth(room):
     # the model widened the formal σ (many segments per direction here)
     formal = analyze_image(room.image, params=AutoParams(vp_independent_segments=float("inf")))
     assert s > 1.5 * np.sqrt(formal.calibration.cov_intrinsics[0, 0])
+
+
+def test_sigma0_floor_scales_only_below_the_floor():
+    from sv3dvision.core.auto_uncertainty import with_sigma0_floor
+    vp = fit(200, noise=0.05)  # clean segments: a-posteriori σ0 well below 0.35 px
+    assert 0 < vp.sigma0_px < 0.2
+    out = with_sigma0_floor(vp, 0.5 / np.sqrt(2))
+    np.testing.assert_allclose(out.cov_tangent, (0.5 / np.sqrt(2) / vp.sigma0_px) ** 2 * vp.cov_tangent,
+                               rtol=1e-12)
+    np.testing.assert_array_equal(out.v, vp.v)
+    assert out.sigma0_px == vp.sigma0_px
+    # at or above the floor, or with the floor off: unchanged
+    noisy = fit(200, noise=2.0)
+    assert noisy.sigma0_px > 0.5
+    np.testing.assert_array_equal(with_sigma0_floor(noisy, 0.5 / np.sqrt(2)).cov_tangent, noisy.cov_tangent)
+    np.testing.assert_array_equal(with_sigma0_floor(vp, 0.0).cov_tangent, vp.cov_tangent)
+
+
+def test_sigma0_floor_option_is_off_by_default_and_widens_when_on():
+    # a clean render: the a-posteriori σ0 of its edges falls below the 0.35 px floor
+    img = box_room.render(width=640, height=480, f=480.0, yaw=40.0, pitch=-18.0, roll=4.0,
+                          noise=0.0, seed=5).image
+    off = analyze_image(img)
+    on = analyze_image(img, params=AutoParams(vp_sigma0_floor=True))
+    assert off.params["vp_sigma0_floor"] is False and on.params["vp_sigma0_floor"] is True
+    assert set(off.vps) == set(on.vps) and len(off.vps) == 3
+    floor = 0.5 / np.sqrt(2)
+    widened = 0
+    for ax, vp in off.vps.items():
+        np.testing.assert_allclose(on.vps[ax].v, vp.v, atol=1e-12)  # estimate unchanged
+        if vp.sigma0_px < floor:
+            assert np.trace(on.vps[ax].cov_tangent) > np.trace(vp.cov_tangent) * 1.01
+            widened += 1
+        else:
+            np.testing.assert_allclose(on.vps[ax].cov_tangent, vp.cov_tangent, rtol=1e-9)
+    assert widened >= 1, [vp.sigma0_px for vp in off.vps.values()]
