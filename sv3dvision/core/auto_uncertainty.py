@@ -50,8 +50,8 @@ the York Urban images; their coverage is reported as a check only.
 
 Option: a floor on σ0 (off by default)
 --------------------------------------
-``with_sigma0_floor`` (``AutoParams(vp_sigma0_floor=True)``, or :data:`SIGMA0_FLOOR` for all
-analyses) never lets the a-posteriori residual σ0 fall below the a-priori one the fit is given
+``with_sigma0_floor`` (``AutoParams(vp_sigma0_floor=True)``, or :data:`SIGMA0_FLOOR` = True for all analyses
+and for the solve of a project's extracted axes, ``core.solve``, at :data:`SIGMA0_FLOOR_PX`) never lets the a-posteriori residual σ0 fall below the a-priori one the fit is given
 (``sigma_px / sqrt(2)``: the detector's endpoint σ that also sets the inlier threshold). Why
 (``tests/benchmarks/notes_vp_sigma.md``): on the synthetic scenes σ0 is 0.06-0.35 px (median
 0.12), but the few segments that carry most of a direction's error -- the long, high-leverage
@@ -76,6 +76,9 @@ N_INDEPENDENT = 3.0
 # floor σ0 at the fit's a-priori residual σ by default? (module docstring: "Option"; off keeps
 # the model as fitted)
 SIGMA0_FLOOR = False
+# the floor where the extraction's own a-priori σ is not at hand (the solve of a project's
+# extracted axes): AutoParams' default endpoint σ 0.5 px, as a residual σ (/ sqrt 2)
+SIGMA0_FLOOR_PX = 0.5 / np.sqrt(2.0)
 
 
 def effective_number(weights: np.ndarray) -> float:

@@ -2,7 +2,8 @@
 
 Run by hand (not collected by pytest):
     python tests/benchmarks/diag_vp_sigma.py [--scenes DIR] [--limit N] [--true-k]
-        [--param name=value ...] [--floor-px B] [--csv OUT]
+        [--true-camera] [--param name=value ...] [--sigma0-floor PX --n-cand N ...]
+        [--png-dir DIR] [--csv OUT]
 
 For every matched VP direction of the 15 synthetic scenes (exact truth; matched as in
 ``bench_uncertainty.py``, through the TRUE K, sign-free) it prints: the angular error and σ
@@ -14,18 +15,23 @@ length-weighted mean segment length, k1 estimated vs true, the calibration mode,
 frame's direction error. The internals are read by wrapping ``auto.with_independence_cap``
 and ``auto._consistent_vp`` (the pipeline itself is unchanged).
 
-Controlled re-fits of each direction, on the SAME segments (same labels, same subset):
+Per direction also (same segments, same labels, same subset as the pipeline's fit):
 
-* ``truek``: the segments re-distorted with the pipeline's camera and k1/k2 (exact inverse of
-  its undistortion) and undistorted with the TRUE K, k1, k2, then fitted again: the error
-  left without any distortion-correction error;
-* ``bias``: the length-weighted mean of the segments' signed residuals against the TRUE VP
-  (px at the endpoint) against their scatter: a shared offset that no 1/sqrt(N) averaging
-  removes.
+* ``rmsT`` / ``rmsF``: the weighted RMS residual (px) of the fitted segments at the TRUE VP
+  and at the fit: what the fit absorbs;
+* ``nM`` / ``errM``: the segments within 1.5 px and 1 deg of a ground-truth edge of the axis
+  (truth.json ``segments_gt``, undistorted) and the error of a fit on those alone;
+* ``hmax``: the largest leverage (hat value; they sum to 2) of one segment in the fit.
 
 Options: ``--true-k`` runs the pipeline with the true k1, k2 given (CameraPrior);
-``--param`` sets AutoParams fields; ``--floor-px B`` evaluates the candidate σ model with an
-endpoint-bias floor of B px (see notes_vp_sigma.md), computed here from the fitted segments.
+``--true-camera`` gives the true f, principal point, k1, k2 (the undistortion is exact);
+``--param`` sets AutoParams fields (``--param vp_sigma0_floor=1``: the optional σ0 floor);
+``--sigma0-floor PX --n-cand N ...`` evaluates, after the fact, σ0 floored at PX with caps N;
+``--png-dir DIR`` runs on lossless renders (``scenegen.py --preset NAME --out DIR/NAME``);
+``--influence SCENE AXIS`` prints the segments that carry that direction's error (linearised
+at the true VP: each segment's share of the VP step ``-N^-1 J^T W e``, ``e`` its residual at
+the truth). Also printed per run: the coverage with the Huber-White (HC) and leave-one-out
+(HC3) sandwich covariances in place of the formal one, and with the frame's direction.
 """
 from __future__ import annotations
 
@@ -42,8 +48,8 @@ from scipy.optimize import linear_sum_assignment
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", ".."))
 import sv3dvision.core.auto as auto  # noqa: E402
 from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
-from sv3dvision.core.auto_uncertainty import N_INDEPENDENT, angular_error, direction_covariance, effective_number  # noqa: E402
-from sv3dvision.core.frames import distort_pixels, undistort_pixels, unit  # noqa: E402
+from sv3dvision.core.auto_uncertainty import angular_error, direction_covariance, effective_number  # noqa: E402
+from sv3dvision.core.frames import unit  # noqa: E402
 from sv3dvision.core.scene import CameraPrior  # noqa: E402
 from sv3dvision.core.vanishing import condition_segments, geometric_residuals, vanishing_point_from_segments  # noqa: E402
 
@@ -75,10 +81,18 @@ def _install_wrappers():
     auto.with_independence_cap, auto._consistent_vp = cap, cons
 
 
-def scene_items(root, limit):
+def scene_items(root, limit, png_dir=None):
+    """(name, grey image, truth) per scene; with ``png_dir`` the lossless ``image.png`` that
+    ``scenegen.py --preset NAME --out png_dir/NAME`` rebuilds (same truth), where present."""
     for p in sorted(glob.glob(os.path.join(root, "*", "truth.json")))[:limit or None]:
         tr = json.load(open(p))
-        im = cv2.imread(os.path.join(os.path.dirname(p), "image.jpg"), cv2.IMREAD_GRAYSCALE)
+        name = os.path.basename(os.path.dirname(p))
+        src = os.path.join(os.path.dirname(p), "image.jpg")
+        if png_dir is not None:
+            src = os.path.join(png_dir, name, "image.png")
+            if not os.path.exists(src):
+                continue
+        im = cv2.imread(src, cv2.IMREAD_GRAYSCALE)
         yield os.path.basename(os.path.dirname(p)), im, tr
 
 
@@ -89,26 +103,6 @@ def sig_deg(vp, K):
 def with_cov(vp, cov):
     from dataclasses import replace
     return replace(vp, cov_tangent=0.5 * (cov + cov.T))
-
-
-def bias_floor_cov(vp, segs, W, H, b_px):
-    """Tangent covariance of a VP whose segments share one endpoint offset of σ b_px.
-
-    Each segment's residual (px at its first endpoint, relative to its midpoint) gets a common
-    error of b_px (all segments move alike, fully correlated); the VP step it causes is
-    ``-(J^T W J)^-1 J^T W 1 * b``. So the floor covariance is ``b^2 g g^T`` with
-    ``g = (J^T W J)^-1 J^T W 1``, plus the same with a common error that grows with the
-    distance from the image centre (a residual distortion's shape, sign along the radius).
-    """
-    from sv3dvision.core.vanishing import _SegmentGeometry, conditioning_matrix, tangent_basis
-    T = conditioning_matrix(W, H)
-    geo = _SegmentGeometry(condition_segments(segs, T))
-    r, Jv = geo.residuals(vp.v, 1.0 / T[0, 0], with_jacobian=True)
-    J = Jv @ tangent_basis(vp.v)
-    w = np.asarray(vp.weights, float)
-    N = (J * w[:, None]).T @ J
-    g = np.linalg.solve(N, (J * w[:, None]).T @ np.ones(len(w)))
-    return b_px ** 2 * np.outer(g, g)
 
 
 def ax_name(tr, d):
@@ -174,7 +168,7 @@ def refit(segs, W, H, params, start):
                                          start=start)
 
 
-def analyse_scene(name, im, tr, params, true_k, floor_px):
+def analyse_scene(name, im, tr, params, true_k):
     cam = tr["camera"]
     K = np.array(cam["K"], float)
     D = np.array([tr["vanishing_points"][ax]["direction_cam"] for ax in "XYZ"], float).T
@@ -199,7 +193,6 @@ def analyse_scene(name, im, tr, params, true_k, floor_px):
         ax, vp = vps[i]
         info = _log["dirs"][ax]
         ang, m = angular_error(vp, K, D[:, j])
-        d_est = direction_covariance(vp, K)[0]
         # frame's own direction (through the true K, as for the VP)
         hf = fr.vp_h(info["ax_i"])
         d_fr = unit(np.linalg.solve(K, hf))
@@ -223,47 +216,28 @@ def analyse_scene(name, im, tr, params, true_k, floor_px):
         rf = geometric_residuals(vp.v if not replaced else capped.v, sc, 1.0 / vp.T[0, 0])
         inl = w > 0
         wn = w / max(w.sum(), 1e-300)
-        # signed residual sign depends on endpoint order: orient each segment along the
-        # direction from the VP so that a shared rotation has one sign
-        mid = 0.5 * (segs[:, :2] + segs[:, 2:])
-        # truek: same raw segments through the true camera
-        f_est, cx_est, cy_est = fr.f, fr.cx, fr.cy
-        k1e, k2e = r.distortion.k1, r.distortion.k2
-        raw = np.column_stack([distort_pixels(segs[:, :2], f_est, cx_est, cy_est, k1e, k2e),
-                               distort_pixels(segs[:, 2:], f_est, cx_est, cy_est, k1e, k2e)])
-        und_t = np.column_stack([undistort_pixels(raw[:, :2], K[0, 0], K[0, 2], K[1, 2], cam["k1"], cam["k2"]),
-                                 undistort_pixels(raw[:, 2:], K[0, 0], K[0, 2], K[1, 2], cam["k1"], cam["k2"])])
-        try:
-            vpt = auto.with_independence_cap(refit(und_t, r.width, r.height, p, capped.v), p.vp_independent_segments)
-            ang_t, m_t = angular_error(vpt, K, D[:, j])
-        except Exception:
-            ang_t, m_t = np.nan, np.nan
-        # match each segment (true-camera undistortion) to a ground-truth edge of the axis
+        # match each segment (as the pipeline undistorted it) to a ground-truth edge of the axis
         gt = [np.array(g["undistorted_px"], float) for g in tr["segments_gt"][ax_name(tr, D[:, j])]]
-        off, matched = gt_offsets(und_t, gt)
+        off, matched = gt_offsets(segs, gt)
         try:
-            vpm = refit(und_t[matched], r.width, r.height, p, capped.v)
+            vpm = refit(segs[matched], r.width, r.height, p, capped.v)
             err_m = float(np.degrees(angular_error(vpm, K, D[:, j])[0]))
         except Exception:
             err_m = np.nan
         row = dict(scene=name, ax=ax, err=np.degrees(ang), sig=s_out, m=m, n=len(segs),
                    neff=effective_number(out.weights), cap=max(1.0, effective_number(out.weights) / p.vp_independent_segments),
                    widen=(s_out / s_cap) ** 2, replaced=replaced, oa=oa, Lw=wl, Lmed=float(np.median(L)),
-                   k1=k1e, k1t=cam["k1"], mode=mode, fr_err=fr_err, m_fr=m_fr,
+                   k1=r.distortion.k1, k1t=cam["k1"], mode=mode, fr_err=fr_err, m_fr=m_fr,
                    s_formal=s_formal, s_cap=s_cap, sigma0=out.sigma0_px, W=r.width,
-                   err_truek=np.degrees(ang_t), m_truek=m_t,
                    rms_true=float(np.sqrt((wn[inl] * rt[inl] ** 2).sum())),
                    rms_fit=float(np.sqrt((wn[inl] * rf[inl] ** 2).sum())), f_rel=fr.f / K[0, 0] - 1,
                    m_cap=angular_error(capped, K, D[:, j])[1], n_match=int(matched.sum()),
-                   off_rms=float(np.sqrt(np.mean(off[matched] ** 2))) if matched.any() else np.nan,
-                   off_med=float(np.median(np.abs(off[matched]))) if matched.any() else np.nan,
                    err_matched=err_m)
-        from dataclasses import replace as _r
         Chc, rr, ww, hh, C3 = sandwich_cov(formal, segs, r.width, r.height)
         row["h_max"] = float(hh.max())
         row["n_lev"] = float(2.0 / max(hh.max(), 1e-12))  # segments a direction's weakest component rests on
         kcap = max(1.0, effective_number(formal.weights) / p.vp_independent_segments)
-        for key, C in (("hc", Chc), ("hccap", Chc * kcap), ("hc3cap", C3 * kcap), ("maxcap", np.maximum(1, np.trace(Chc) / np.trace(formal.cov_tangent)) * formal.cov_tangent * kcap)):
+        for key, C in (("hc", Chc), ("hccap", Chc * kcap), ("hc3cap", C3 * kcap), ("hc3maxcap", np.maximum(1, np.linalg.eigvalsh(np.linalg.solve(formal.cov_tangent, C3))[-1]) * formal.cov_tangent * kcap), ("maxcap", np.maximum(1, np.trace(Chc) / np.trace(formal.cov_tangent)) * formal.cov_tangent * kcap)):
             v2 = auto._consistent_vp(_r(capped, cov_tangent=C), fr, info["ax_i"], segs, r.width, r.height,
                                      auto.Problems(), ax)
             row["m_" + key] = angular_error(v2, K, D[:, j])[1]
@@ -281,16 +255,41 @@ def analyse_scene(name, im, tr, params, true_k, floor_px):
             v2 = auto._consistent_vp(_r(capped, cov_tangent=formal.cov_tangent * kf * kc), fr, info["ax_i"], segs,
                                      r.width, r.height, auto.Problems(), ax)
             row[f"m_cand{nc:g}"] = angular_error(v2, K, D[:, j])[1]
-        if floor_px is not None:
-            base = capped if not replaced else capped
-            cf = bias_floor_cov(base, segs, r.width, r.height, floor_px)
-            from dataclasses import replace as _r
-            vpf = auto._consistent_vp(_r(capped, cov_tangent=capped.cov_tangent + cf), fr, info["ax_i"], segs,
-                                      r.width, r.height, auto.Problems(), ax)
-            row["m_floor"] = angular_error(vpf, K, D[:, j])[1]
-            row["sig_floor"] = sig_deg(vpf, K)
         rows.append(row)
     return rows
+
+
+def print_influence(root, name, axis, png_dir=None):
+    """The segments that carry the error of one direction of one scene (module docstring)."""
+    from sv3dvision.core.auto_uncertainty import camera_direction_jacobian
+    from sv3dvision.core.vanishing import _SegmentGeometry, tangent_basis
+    tr = json.load(open(os.path.join(root, name, "truth.json")))
+    src = os.path.join(png_dir, name, "image.png") if png_dir else os.path.join(root, name, "image.jpg")
+    K = np.array(tr["camera"]["K"], float)
+    D = np.array([tr["vanishing_points"][a]["direction_cam"] for a in "XYZ"], float).T
+    D = D / np.linalg.norm(D, axis=0)
+    _log.clear()
+    analyze_image(cv2.imread(src, cv2.IMREAD_GRAYSCALE))
+    info = _log["dirs"][axis]
+    vp, segs = info["formal"], info["segs"]
+    w = np.asarray(vp.weights, float)
+    j = int(np.argmax(np.abs(D.T @ direction_covariance(vp, K)[0])))
+    vt = unit(vp.T @ K @ D[:, j])
+    vt = vt if vt @ vp.v >= 0 else -vt
+    e, Jv = _SegmentGeometry(condition_segments(segs, vp.T)).residuals(vt, 1.0 / vp.T[0, 0], with_jacobian=True)
+    J = Jv @ tangent_basis(vt)
+    Ni = np.linalg.inv((J * w[:, None]).T @ J)
+    c = -(Ni @ (J * (w * e)[:, None]).T).T  # (N, 2): each segment's part of the step
+    tot = c.sum(0)
+    share = c @ tot / (tot @ tot)
+    h = w * np.einsum("ij,jk,ik->i", J, Ni, J)
+    lin = np.degrees(np.linalg.norm(camera_direction_jacobian(vp, K)[2] @ tot))
+    print(f"{name} {axis} ({os.path.basename(src)}): {len(segs)} segments, error (linearised) {lin:.4f} deg, "
+          f"sigma0 {vp.sigma0_px:.2f} px")
+    for i in np.argsort(-np.abs(share))[:8]:
+        s = segs[i]
+        print(f"  share {share[i]:+.2f}  leverage {h[i]:.2f}  w {w[i]:.2f}  L {np.hypot(*(s[2:] - s[:2])):5.0f}  "
+              f"({s[0]:.0f},{s[1]:.0f})-({s[2]:.0f},{s[3]:.0f})  residual at the truth {e[i]:+.2f} px")
 
 
 def main():
@@ -300,11 +299,16 @@ def main():
     ap.add_argument("--true-k", action="store_const", const="k", default=None)
     ap.add_argument("--true-camera", dest="true_k", action="store_const", const="camera")
     ap.add_argument("--param", action="append", default=[])
-    ap.add_argument("--floor-px", type=float, default=None)
     ap.add_argument("--csv", default=None)
+    ap.add_argument("--png-dir", default=None, help="use the lossless renders in DIR/NAME/image.png")
     ap.add_argument("--sigma0-floor", type=float, default=0.0, help="candidate: floor of σ0 (px)")
     ap.add_argument("--n-cand", type=float, action="append", default=None, help="candidate caps N")
+    ap.add_argument("--influence", nargs=2, metavar=("SCENE", "AXIS"), default=None)
     a = ap.parse_args()
+    if a.influence:
+        _install_wrappers()
+        print_influence(a.scenes, *a.influence, png_dir=a.png_dir)
+        return
     kw = {}
     for s in a.param:
         k, v = s.split("=")
@@ -315,24 +319,23 @@ def main():
     N_CAND = tuple(a.n_cand or (3.0,))
     _install_wrappers()
     rows = []
-    for name, im, tr in scene_items(a.scenes, a.limit):
-        rows.extend(analyse_scene(name, im, tr, params, a.true_k, a.floor_px))
+    for name, im, tr in scene_items(a.scenes, a.limit, a.png_dir):
+        rows.extend(analyse_scene(name, im, tr, params, a.true_k))
     hdr = (f"{'scene':22s} ax {'err°':>7s} {'σ°':>7s} {'m':>5s} {'n':>4s} {'neff':>6s} {'cap':>5s} {'widen':>6s} "
            f"{'rep':>3s} {'oa°':>5s} {'Lw':>6s} {'k1':>8s} {'k1true':>7s} {'mode':>4s} {'frErr°':>7s} {'m_fr':>5s} "
-           f"{'σ0px':>5s} {'rmsT':>5s} {'rmsF':>5s} {'errTK°':>7s} {'m_cap':>5s} {'m_TK':>5s} {'nM':>4s} {'offrms':>6s} {'errM°':>7s}" + (" m_flr σ_flr°" if a.floor_px is not None else ""))
+           f"{'σ0px':>5s} {'rmsT':>5s} {'rmsF':>5s} {'m_cap':>5s} {'nM':>4s} {'errM°':>7s} {'hmax':>5s}")
     print(hdr)
     for r in sorted(rows, key=lambda r: -r["m"]):
         print(f"{r['scene']:22s} {r['ax']:2s} {r['err']:7.4f} {r['sig']:7.4f} {r['m']:5.2f} {r['n']:4d} {r['neff']:6.1f} "
               f"{r['cap']:5.1f} {r['widen']:6.2f} {'Y' if r['replaced'] else '.':>3s} {r['oa']:5.1f} {r['Lw']:6.0f} "
               f"{r['k1']:8.4f} {r['k1t']:7.3f} {r['mode']:>4s} {r['fr_err']:7.4f} {r['m_fr']:5.2f} {r['sigma0']:5.2f} "
-              f"{r['rms_true']:5.2f} {r['rms_fit']:5.2f} {r['err_truek']:7.4f} {r['m_cap']:5.2f} {r['m_truek']:5.2f} {r['n_match']:4d} {r['off_rms']:6.2f} {r['err_matched']:7.4f}"
-              + (f" {r['m_floor']:5.2f} {r['sig_floor']:7.4f}" if a.floor_px is not None else ""))
+              f"{r['rms_true']:5.2f} {r['rms_fit']:5.2f} {r['m_cap']:5.2f} {r['n_match']:4d} {r['err_matched']:7.4f} {r['h_max']:5.2f}")
     m = np.array([r["m"] for r in rows])
     print(f"\n{len(m)} directions: inside 95 % {100 * np.mean(m <= M95):.1f} %, median m {np.median(m):.2f}, max {m.max():.2f}")
     print(f"  sandwich/formal σ ratio: median {np.median([r['hc_ratio'] for r in rows]):.2f}; slope of log|r| on log L: median {np.nanmedian([r['slope_rL'] for r in rows]):.2f} (model: -0.5)")
-    for key, lab in (("m_hc3cap", "HC3 (leave-one-out) sandwich x the same cap"), ("m_hc", "HC sandwich covariance, no cap"), ("m_hccap", "HC sandwich x the same cap"),
-                     ("m_maxcap", "cap x max(1, HC/formal)"), ("m_fr", "frame's direction, same σ"), ("m_truek", "own fit on the true-k undistortion"),
-                     ("m_floor", f"with the bias floor {a.floor_px} px")):
+    for key, lab in (("m_hc3cap", "HC3 (leave-one-out) sandwich x the same cap"),
+                     ("m_hc3maxcap", "formal x max(1, largest eigenvalue of HC3 / formal) x the same cap"), ("m_hc", "HC sandwich covariance, no cap"), ("m_hccap", "HC sandwich x the same cap"),
+                     ("m_maxcap", "cap x max(1, HC/formal)"), ("m_fr", "frame's direction, same σ"), ("m_truek", "own fit on the true-k undistortion")):
         if key in rows[0]:
             x = np.array([r[key] for r in rows], float)
             print(f"  {lab}: inside 95 % {100 * np.nanmean(x <= M95):.1f} %, median m {np.nanmedian(x):.2f}, max {np.nanmax(x):.2f}")
