@@ -213,6 +213,8 @@ class FacesPanel(QWidget):
         self.faces: list = []
         self.recorded_ids: set[str] = set()
         self.list = QListWidget(self)
+        self.list.setTextElideMode(Qt.ElideMiddle)  # a long name keeps its start and its end
+        self.list.setAlternatingRowColors(True)  # two lines an entry: where one ends reads at a glance
         self.list.setToolTip("Planar faces recorded in the project and proposed from the points "
                              "and the area measurements; tick or untick one to choose what is "
                              "exported and shown in 3-D (recorded in the project, undoable)")
@@ -240,12 +242,19 @@ class FacesPanel(QWidget):
         for face in self.faces:
             n = len(face.points) if face.points else len(face.vertices)
             where = "recorded" if face.id in self.recorded_ids else "proposed"
-            item = QListWidgetItem(f"{face.id}  ({face.kind}, {n} corners, {where})")
+            # the name on a line of its own, the details below it: the dock beside the 3-D
+            # view is narrow, and a name cut off is no use (the tooltip has it all)
+            details = f"{face.kind}, {n} corners, {where}"
+            item = QListWidgetItem(f"{face.id}\n{details}")
             item.setData(Qt.UserRole, face.id)
             item.setFlags(Qt.ItemIsEnabled | Qt.ItemIsUserCheckable | Qt.ItemIsSelectable)
+            tip = f"{face.id}: {details}"
             if not face.points:
-                item.setToolTip("bounded by the photo's extent and the solved points; recorded "
-                                "by its id, its outline follows the solution")
+                tip += ("\nbounded by the photo's extent and the solved points; recorded by its "
+                        "id, its outline follows the solution")
+            else:
+                tip += "\ncorners: " + ", ".join(face.points)
+            item.setToolTip(tip)
             item.setCheckState(Qt.Checked if self._is_ticked(face) else Qt.Unchecked)
             self.list.addItem(item)
         self.list.blockSignals(False)

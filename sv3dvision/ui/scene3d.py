@@ -32,11 +32,14 @@ from ..model.project import Project
 MODES = ("wireframe", "shaded", "textured")
 AXIS_COLORS = {"X": "#d62728", "Y": "#2ca02c", "Z": "#1f77b4"}
 POINT_COLOR = "#ffcc00"
+POINT_LABEL_COLOR = "#505050"  # the names, quieter than the values
 MEASURE_COLOR = "#ff7f0e"
 HIGHLIGHT_COLOR = "#e020e0"
 FRUSTUM_COLOR = "#303030"
 GRID_COLOR = "#9a9a9a"
 MAX_TEXTURE_SIDE = 1600  # texels; the photo is reduced for the GPU, never on disk
+OVERVIEW_BACK, OVERVIEW_SIDE = 1.1, 0.35
+MAX_SHRINK_FOR_LABELS = 1.6  # the overview keeps room for the values unless the model would be this much smaller
 UNIT_TEXT = {"m": "m", "m^2": "m²", "deg": "°"}
 
 
@@ -287,7 +290,10 @@ def build_scene(project: Project, solution: Solution | None, image: np.ndarray |
     items.insert(0, SceneItem("floor_grid", _grid(lo, hi, step),
                               dict(color=GRID_COLOR, line_width=1, opacity=0.6, pickable=False)))
     X = points_xyz if points_xyz is not None else solved_points(solution)
-    depth = 0.2 * float(np.linalg.norm(hi - lo)) or 0.5
+    # the photo's plane at a tenth of the model's size: it shows where the photo was taken
+    # from without hiding the model in front of which it stands
+    P = np.array(list(X.values())) if X else np.vstack([lo, hi])
+    depth = 0.1 * float(np.linalg.norm(np.ptp(P, axis=0))) or 0.5
     items += _camera_items(solution, image, mode, depth)
     try:
         face_list = _faces_for(faces, project, solution, X)
@@ -303,7 +309,7 @@ def build_scene(project: Project, solution: Solution | None, image: np.ndarray |
                                dict(color=POINT_COLOR, point_size=11, render_points_as_spheres=True,
                                     pickable=True)))
         items.append(SceneItem("labels:points", pv.PolyData(np.array([X[n] for n in names])),
-                               dict(labels=names, font_size=10, text_color="#202020",
+                               dict(labels=names, font_size=9, text_color=POINT_LABEL_COLOR,
                                     shape_opacity=0.0, show_points=False)))
         if selected_point in X:
             items.append(SceneItem("selected_point", pv.PolyData(X[selected_point][None, :]),
@@ -340,34 +346,269 @@ def build_scene(project: Project, solution: Solution | None, image: np.ndarray |
         label_pos.append(P.mean(axis=0) if m.kind != "height" else 0.5 * (P[0] + P[1]))
         label_text.append(f"{m.label or m.id}: {format_value(value, sigma, unit)}")
         label_ids.append(m.id)
-    # the label placer drops labels that overlap others: the highlighted ones get their
-    # own layer, so the selection's value is always readable
-    for layer, hot, shape in (("labels:measurements", False, "#fff3d6"),
-                              ("labels:highlight", True, "#f7c6f7")):
+    # the values are callouts beside the model (:class:`Callouts`); the highlighted ones are
+    # a layer of their own, placed first and drawn in the highlight colour
+    for layer, hot in (("labels:measurements", False), ("labels:highlight", True)):
         keep = [k for k, mid in enumerate(label_ids) if (mid in highlight) == hot]
         if keep:
             items.append(SceneItem(layer, pv.PolyData(np.array([label_pos[k] for k in keep])),
-                                   dict(labels=[label_text[k] for k in keep], font_size=12,
-                                        text_color="black", shape_color=shape, shape_opacity=0.85,
-                                        show_points=False, always_visible=True)))
+                                   dict(labels=[label_text[k] for k in keep], callout=True,
+                                        highlight=hot)))
     return items
+
+
+CALLOUT_FONT_SIZE = 11  # points at the render window's DPI, as the 2-D canvas's 9 pt labels
+CALLOUT_BACKGROUND = (0.0, 0.0, 0.0, 0.67)  # the 2-D canvas's label box: black, alpha 170
+CALLOUT_TEXT = {False: (1.0, 1.0, 1.0), True: (1.0, 0.62, 1.0)}  # highlighted: HIGHLIGHT_COLOR, lighter
+CALLOUT_GAP_PX = 14.0  # between the model's outline on screen and a column of callouts
+
+
+def _spread(y0: np.ndarray, h: np.ndarray, lo: float, hi: float, pad: float) -> np.ndarray:
+    """Tops ``y0`` of boxes of heights ``h`` stacked in one column (in the order given),
+    each as near its wish as can be without overlapping the others, inside ``[lo, hi]``
+    when they fit."""
+    y = np.array(y0, float)
+    for k in range(1, len(y)):  # down: no box above its predecessor's bottom
+        y[k] = max(y[k], y[k - 1] + h[k - 1] + pad)
+    if len(y):
+        y[-1] = min(y[-1], hi - h[-1])
+    for k in range(len(y) - 2, -1, -1):  # up from the bottom edge
+        y[k] = min(y[k], y[k + 1] - h[k] - pad)
+    if len(y) and y[0] < lo:  # too many to fit: from the top, overflowing at the bottom
+        y[0] = lo
+        for k in range(1, len(y)):
+            y[k] = max(y[k], y[k - 1] + h[k - 1] + pad)
+    return y
+
+
+def _balance(first: np.ndarray, offset: np.ndarray, length: np.ndarray, room_first: float,
+             room_second: float | None = None) -> np.ndarray:
+    """Move labels between the two sides (``first``: on the first side) while one side's
+    total ``length`` exceeds its room and the other has room to spare: the labels whose
+    anchors are nearest the middle (smallest ``|offset|``) move first."""
+    first = np.array(first, bool)
+    room = (room_first, room_first if room_second is None else room_second)
+    for _ in range(len(first)):
+        load = (length[first].sum(), length[~first].sum())
+        for side, other in ((0, 1), (1, 0)):
+            on = first if side == 0 else ~first
+            if load[side] > room[side] and on.any():
+                k = np.flatnonzero(on)[np.argmin(np.abs(offset[on]))]
+                if load[other] + length[k] <= room[other]:
+                    first[k] = not first[k]
+                    break
+        else:
+            return first
+    return first
+
+
+def callout_boxes(anchors, sizes, viewport, model_box, gap: float = CALLOUT_GAP_PX,
+                  pad: float = 2.0) -> np.ndarray:
+    """Boxes ``(N, 4)`` ``(x0, y0, x1, y1)`` for labels of ``sizes`` (N, 2) naming the
+    screen points ``anchors`` (N, 2), outside ``model_box`` (the model's outline on screen)
+    so they do not hide it. Device pixels, x right, y down (as :mod:`.label_layout`).
+
+    When the window is wider than the model (the short wide dock) the labels are two
+    columns, left and right of the model, each label on the side of its anchor unless only
+    the other side has room, in the vertical order of their anchors; else two rows of
+    stacked labels above and below it. A side without room for a label leaves it over the
+    edge of the model, inside the viewport. Draw a leader from each anchor to its box."""
+    anchors = np.asarray(anchors, float).reshape(-1, 2)
+    sizes = np.asarray(sizes, float).reshape(-1, 2)
+    vx0, vy0, vx1, vy1 = (float(v) for v in viewport)
+    mx0, my0, mx1, my1 = (float(v) for v in model_box)
+    n = len(anchors)
+    boxes = np.zeros((n, 4))
+    if not n:
+        return boxes
+    w, h = sizes[:, 0], sizes[:, 1]
+    room = {"left": mx0 - gap - vx0, "right": vx1 - mx1 - gap,
+            "top": my0 - gap - vy0, "bottom": vy1 - my1 - gap}
+    wide = max(room["left"], room["right"]) >= np.median(w) \
+        or max(room["left"], room["right"]) >= max(room["top"], room["bottom"])
+    if wide:
+        mid = 0.5 * (mx0 + mx1)
+        left = anchors[:, 0] < mid
+        left = np.where(left & (room["left"] < w) & (room["right"] >= w), False, left)
+        left = np.where(~left & (room["right"] < w) & (room["left"] >= w), True, left)
+        left = _balance(left, anchors[:, 0] - mid, h + pad, vy1 - vy0)
+        for side in (True, False):
+            idx = np.flatnonzero(left == side)
+            idx = idx[np.argsort(anchors[idx, 1], kind="stable")]
+            x0 = (mx0 - gap - w[idx]) if side else np.full(len(idx), mx1 + gap)
+            x0 = np.clip(x0, vx0, np.maximum(vx1 - w[idx], vx0))
+            y0 = _spread(anchors[idx, 1] - 0.5 * h[idx], h[idx], vy0, vy1, pad)
+            boxes[idx] = np.column_stack([x0, y0, x0 + w[idx], y0 + h[idx]])
+    else:
+        mid = 0.5 * (my0 + my1)
+        above = anchors[:, 1] < mid
+        above = np.where(above & (room["top"] < h) & (room["bottom"] >= h), False, above)
+        above = np.where(~above & (room["bottom"] < h) & (room["top"] >= h), True, above)
+        above = _balance(above, anchors[:, 1] - mid, h + pad,
+                         max(room["top"], 0.0), max(room["bottom"], 0.0))
+        for side in (True, False):
+            idx = np.flatnonzero(above == side)
+            # one label a line, the nearest to the model for the anchor nearest its edge
+            order = np.argsort(anchors[idx, 1], kind="stable")
+            idx = idx[order[::-1]] if side else idx[order]
+            x0 = np.clip(anchors[idx, 0] - 0.5 * w[idx], vx0, np.maximum(vx1 - w[idx], vx0))
+            step = np.concatenate([[0.0], np.cumsum(h[idx] + pad)[:-1]])
+            y0 = (my0 - gap - h[idx] - step) if side else (my1 + gap + step)
+            y0 = np.clip(y0, vy0, np.maximum(vy1 - h[idx], vy0))
+            boxes[idx] = np.column_stack([x0, y0, x0 + w[idx], y0 + h[idx]])
+    return boxes
+
+
+def leader_end(anchor: np.ndarray, box: np.ndarray) -> np.ndarray:
+    """The point of ``box`` (x0, y0, x1, y1) nearest ``anchor`` (x, y): where its leader ends."""
+    return np.array([np.clip(anchor[0], box[0], box[2]), np.clip(anchor[1], box[1], box[3])])
+
+
+def to_display(renderer, P: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Display coordinates ``(N, 2)`` (VTK: pixels from the bottom-left) of world points
+    ``P`` (N, 3) through ``renderer``'s camera, and ``(N,)`` whether each is in front of it."""
+    P = np.asarray(P, float).reshape(-1, 3)
+    w, h = renderer.GetSize()
+    x0, y0 = renderer.GetOrigin()
+    aspect = w / h if h else 1.0
+    M = renderer.GetActiveCamera().GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0)
+    M = np.array([[M.GetElement(i, j) for j in range(4)] for i in range(4)])
+    Q = np.column_stack([P, np.ones(len(P))]) @ M.T
+    front = Q[:, 3] > 1e-12
+    ndc = Q[:, :2] / np.where(front, Q[:, 3], 1.0)[:, None]
+    return np.column_stack([x0 + 0.5 * (ndc[:, 0] + 1.0) * w, y0 + 0.5 * (ndc[:, 1] + 1.0) * h]), front
+
+
+class Callouts:
+    """Text labels of 3-D points (the measurements' values) drawn beside the model, each
+    with a thin leader to the point it names, so they never hide the model: laid out again
+    (:func:`callout_boxes`) before every render, as the view moves or the window is
+    resized. Boxes as the 2-D canvas's labels: white text on translucent black; the
+    highlighted ones' text in the highlight colour.
+
+    The actors are the plotter's (``name`` ``callout:<k>`` and ``callout_leaders``), so
+    ``clear_actors`` removes them; the layout is run by one observer of the renderer's
+    start event, which lays out the plotter's latest Callouts."""
+
+    def __init__(self, plotter, anchors: np.ndarray, labels: list[str], hot: list[bool],
+                 model: np.ndarray):
+        import vtk
+        self.plotter = plotter
+        self.anchors = np.asarray(anchors, float).reshape(-1, 3)
+        self.labels = list(labels)
+        self.model = np.asarray(model, float).reshape(-1, 3)
+        self.texts = []
+        for k, (text, h) in enumerate(zip(self.labels, hot)):
+            actor = vtk.vtkTextActor()
+            # name above value: narrow boxes leave the short wide dock's width to the model
+            actor.SetInput(text.replace(": ", "\n", 1))
+            prop = actor.GetTextProperty()
+            prop.SetFontSize(CALLOUT_FONT_SIZE)
+            prop.SetColor(*CALLOUT_TEXT[bool(h)])
+            prop.SetBold(bool(h))
+            prop.SetBackgroundColor(*CALLOUT_BACKGROUND[:3])
+            prop.SetBackgroundOpacity(CALLOUT_BACKGROUND[3])
+            prop.SetJustificationToLeft()
+            prop.SetVerticalJustificationToBottom()
+            actor.SetPickable(False)
+            plotter.add_actor(actor, name=f"callout:{k}", reset_camera=False, render=False)
+            self.texts.append(actor)
+        self.leader_data = vtk.vtkPolyData()
+        mapper = vtk.vtkPolyDataMapper2D()
+        mapper.SetInputData(self.leader_data)
+        self.leaders = vtk.vtkActor2D()
+        self.leaders.SetMapper(mapper)
+        self.leaders.GetProperty().SetColor(0.25, 0.25, 0.25)
+        self.leaders.GetProperty().SetLineWidth(1.0)
+        self.leaders.SetPickable(False)
+        plotter.add_actor(self.leaders, name="callout_leaders", reset_camera=False, render=False)
+        self.boxes = np.zeros((len(self.labels), 4))
+        renderer = plotter.renderer
+        if not getattr(renderer, "_sv3d_callout_observer", False):
+            renderer.AddObserver("StartEvent", lambda ren, _event: _layout_callouts(ren))
+            renderer._sv3d_callout_observer = True
+        renderer._sv3d_callouts = self
+
+    def sizes(self) -> np.ndarray:
+        """``(N, 2)`` device pixels of each label's box."""
+        import vtk
+        dpi = self.plotter.render_window.GetDPI()
+        out = []
+        for actor in self.texts:
+            bb = [0, 0, 0, 0]
+            vtk.vtkTextRenderer.GetInstance().GetBoundingBox(actor.GetTextProperty(),
+                                                             actor.GetInput(), bb, dpi)
+            out.append((bb[1] - bb[0] + 1, bb[3] - bb[2] + 1))
+        return np.array(out, float).reshape(-1, 2)
+
+    def layout(self, renderer) -> None:
+        """Place the labels for the renderer's camera and size (display pixels)."""
+        import vtk
+        if not self.texts:
+            return
+        W, H = renderer.GetSize()
+        a, front = to_display(renderer, self.anchors)
+        m, mfront = to_display(renderer, self.model)
+        m = m[mfront] if mfront.any() else a[front] if front.any() else np.zeros((1, 2))
+        m = np.clip(m, [0.0, 0.0], [W, H])
+        # y down for the layout, as label_layout (and Qt)
+        flip = lambda xy: np.column_stack([xy[:, 0], H - xy[:, 1]])  # noqa: E731
+        a_dn, m_dn = flip(a), flip(m)
+        box = (m_dn[:, 0].min(), m_dn[:, 1].min(), m_dn[:, 0].max(), m_dn[:, 1].max())
+        self.boxes = callout_boxes(a_dn, self.sizes(), (2.0, 2.0, W - 2.0, H - 2.0), box)
+        pts, lines = vtk.vtkPoints(), vtk.vtkCellArray()
+        for k, actor in enumerate(self.texts):
+            x0, y0, x1, y1 = self.boxes[k]
+            actor.SetVisibility(bool(front[k]))
+            actor.SetDisplayPosition(int(round(x0)), int(round(H - y1)))
+            if not front[k]:
+                continue
+            end = leader_end(a_dn[k], self.boxes[k])
+            i = pts.InsertNextPoint(a[k, 0], a[k, 1], 0.0)
+            pts.InsertNextPoint(end[0], H - end[1], 0.0)
+            lines.InsertNextCell(2)
+            lines.InsertCellPoint(i)
+            lines.InsertCellPoint(i + 1)
+        self.leader_data.SetPoints(pts)
+        self.leader_data.SetLines(lines)
+        self.leader_data.Modified()
+
+
+def _layout_callouts(renderer) -> None:
+    callouts = getattr(renderer, "_sv3d_callouts", None)
+    if callouts is not None:
+        callouts.layout(renderer)
 
 
 def show_scene(plotter, items: list[SceneItem], mode: str = "textured") -> dict[str, object]:
     """Add ``items`` to ``plotter`` (pyvista Plotter or QtInteractor); returns {name: actor}.
 
     ``mode`` is that of :func:`build_scene`, which already drew what a mode needs (only
-    lines in wireframe mode). Labels are added as 2-D text anchored at their points.
+    lines in wireframe mode). Labels are added as 2-D text anchored at their points; the
+    measurements' values (items with ``callout``) as :class:`Callouts` beside the model.
     """
     actors = {}
+    callouts = []
     for name, data, kwargs in items:
         kw = dict(kwargs)
+        if kw.get("callout"):
+            callouts.append((name, data, kw))
+            continue
         if "labels" in kw:
             labels = kw.pop("labels")
             actors[name] = plotter.add_point_labels(data, labels, name=name, reset_camera=False,
                                                     render=False, **kw)
             continue
         actors[name] = plotter.add_mesh(data, name=name, reset_camera=False, render=False, **kw)
+    # highlighted first: placed first, they get the best places
+    callouts.sort(key=lambda c: not c[2].get("highlight"))
+    anchors = [np.asarray(d.points, float).reshape(-1, 3) for _, d, _ in callouts]
+    texts = [t for _, _, kw in callouts for t in kw["labels"]]
+    hot = [bool(kw.get("highlight")) for _, d, kw in callouts for _ in range(d.n_points)]
+    layer = Callouts(plotter, np.vstack(anchors) if anchors else np.zeros((0, 3)), texts, hot,
+                     model_points(items))
+    for name, _, _ in callouts:
+        actors[name] = layer
     return actors
 
 
@@ -403,6 +644,19 @@ def view_along_axis(plotter, axis: str, solution: Solution | None) -> None:
     plotter.reset_camera(bounds=(lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]))
 
 
+MODEL_ITEMS = ("points", "measurement:", "face:")  # what the photo shows, reconstructed
+
+
+def model_points(items: list[SceneItem]) -> np.ndarray:
+    """Every point of the reconstructed model ``(N, 3)``: the solved points, the measured
+    segments and polygons, the faces. Not the floor grid, the axes or the camera: the
+    overview frames the model so it fills the view (the camera is shown by its own view).
+    All of :func:`scene_points` when the scene has no model."""
+    pts = [np.asarray(data.points, float).reshape(-1, 3) for name, data, _ in items
+           if name.startswith(MODEL_ITEMS) and data is not None and data.n_points]
+    return np.vstack(pts) if pts else scene_points(items)
+
+
 def scene_points(items: list[SceneItem]) -> np.ndarray:
     """Every point of the scene's objects ``(N, 3)`` (vertices of the meshes and lines, the
     anchors of the labels): what a view of the whole scene must show."""
@@ -411,7 +665,8 @@ def scene_points(items: list[SceneItem]) -> np.ndarray:
     return np.vstack(pts) if pts else np.zeros((0, 3))
 
 
-def fit_view(plotter, points: np.ndarray, margin: float = 0.08) -> float:
+def fit_view(plotter, points: np.ndarray, margin: float = 0.08,
+             reserve_px: tuple[float, float] = (0.0, 0.0)) -> float:
     """Move the plotter's (perspective) camera along and across its viewing direction, the
     direction and the up vector kept, so that every one of ``points`` (N, 3) is seen inside
     the render window with ``margin`` (a fraction of the half-width and half-height) to
@@ -422,7 +677,9 @@ def fit_view(plotter, points: np.ndarray, margin: float = 0.08) -> float:
     closed form for a given centre (each point must satisfy |x| <= (D + z) tan(half-angle)),
     the centre is moved so the extreme points are symmetric on screen, and the distance is
     solved again, so the last step always leaves every point inside. Returns the distance
-    from the camera to the new focal point (the smaller, the larger the scene on screen)."""
+    from the camera to the new focal point (the smaller, the larger the scene on screen).
+    ``reserve_px`` (x, y): pixels kept free besides the margin at the left and right, and at
+    the top and bottom (room for :class:`Callouts`)."""
     P = np.asarray(points, float).reshape(-1, 3)
     P = P[np.all(np.isfinite(P), axis=1)]
     if not len(P):
@@ -436,8 +693,11 @@ def fit_view(plotter, points: np.ndarray, margin: float = 0.08) -> float:
     up = up / (np.linalg.norm(up) or 1.0)
     right = np.cross(d, up)
     aspect = float(plotter.renderer.GetTiledAspectRatio()) or 1.0
-    ty = np.tan(0.5 * np.radians(cam.view_angle)) * (1.0 - margin)
-    tx = np.tan(0.5 * np.radians(cam.view_angle)) * aspect * (1.0 - margin)
+    W, H = plotter.renderer.GetSize()
+    keep_x = max(1.0 - 2.0 * reserve_px[0] / W, 0.05) if W else 1.0
+    keep_y = max(1.0 - 2.0 * reserve_px[1] / H, 0.05) if H else 1.0
+    ty = np.tan(0.5 * np.radians(cam.view_angle)) * (1.0 - margin) * keep_y
+    tx = np.tan(0.5 * np.radians(cam.view_angle)) * aspect * (1.0 - margin) * keep_x
     c = 0.5 * (P.min(axis=0) + P.max(axis=0))
 
     def distance(c):
@@ -481,32 +741,49 @@ def view_overview(plotter, solution: Solution | None, points: np.ndarray | None 
     the height; a lower one shows the scene larger: the highest of a few elevations that
     shows it within 10 % of the largest is taken."""
     plotter.camera.parallel_projection = False
-    lo, hi = scene_extent(solution)
-    centre = 0.5 * (lo + hi)
-    span = max(float(np.linalg.norm(hi - lo)), 1.0)
     if points is None or not len(points):
+        lo, hi = scene_extent(solution)
         points = np.array([[a, b, c] for a in (lo[0], hi[0]) for b in (lo[1], hi[1])
                            for c in (lo[2], hi[2])])
+    points = np.asarray(points, float).reshape(-1, 3)
+    centre = 0.5 * (points.min(axis=0) + points.max(axis=0))
+    span = max(float(np.linalg.norm(np.ptp(points, axis=0))), 1.0)
     cam = solution.camera if solution is not None else None
     if cam is not None and cam.C is not None:
         back = np.asarray(cam.C, float) - centre
         back[2] = 0.0
         back = back / (np.linalg.norm(back) or 1.0)
         side = np.cross([0.0, 0.0, 1.0], back)
-        eyes = [centre + span * (1.1 * back + 0.35 * side + np.array([0.0, 0.0, up]))
+        eyes = [centre + span * (OVERVIEW_BACK * back + OVERVIEW_SIDE * side + np.array([0.0, 0.0, up]))
                 for up in (0.9, 0.6, 0.4)]
     else:
         eyes = [centre + span * np.array([-1.0, -1.0, 1.0])]
-    fits = []
-    for eye in eyes:
-        plotter.camera.focal_point = tuple(centre)
-        plotter.camera.position = tuple(eye)
-        plotter.camera.up = (0.0, 0.0, 1.0)
-        fits.append(fit_view(plotter, points))
-    best = min(fits)
-    chosen = next(k for k, D in enumerate(fits) if D <= 1.1 * best)
-    if chosen != len(eyes) - 1:
-        plotter.camera.focal_point = tuple(centre)
-        plotter.camera.position = tuple(eyes[chosen])
-        plotter.camera.up = (0.0, 0.0, 1.0)
-        fit_view(plotter, points)
+
+    def fits(reserve):
+        out = []
+        for eye in eyes:
+            plotter.camera.focal_point = tuple(centre)
+            plotter.camera.position = tuple(eye)
+            plotter.camera.up = (0.0, 0.0, 1.0)
+            out.append(fit_view(plotter, points, reserve_px=reserve))
+        return out
+
+    # room for the callouts beside the model (two columns) or above and below it (two
+    # stacks), whichever leaves the model larger; none when either would shrink it too much
+    reserves = [(0.0, 0.0)]
+    callouts = getattr(plotter.renderer, "_sv3d_callouts", None)
+    if callouts is not None and callouts.texts:
+        size = callouts.sizes()
+        rows = int(np.ceil(len(size) / 2))
+        reserves += [(float(size[:, 0].max()) + CALLOUT_GAP_PX, 0.0),
+                     (0.0, rows * float(size[:, 1].max() + 2.0) + CALLOUT_GAP_PX)]
+    tried = [(reserve, fits(reserve)) for reserve in reserves]
+    best_free = min(tried[0][1])
+    roomy = [t for t in tried[1:] if min(t[1]) <= MAX_SHRINK_FOR_LABELS * best_free]
+    reserve, D = min(roomy, key=lambda t: min(t[1])) if roomy else tried[0]
+    best = min(D)
+    chosen = next(k for k, d in enumerate(D) if d <= 1.1 * best)
+    plotter.camera.focal_point = tuple(centre)
+    plotter.camera.position = tuple(eyes[chosen])
+    plotter.camera.up = (0.0, 0.0, 1.0)
+    fit_view(plotter, points, reserve_px=reserve)

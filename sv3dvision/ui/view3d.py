@@ -205,7 +205,7 @@ class View3D(QWidget):
                 return
             scene3d.view_from_camera(self.plotter, sol)
         elif view == "overview":
-            scene3d.view_overview(self.plotter, sol, scene3d.scene_points(self.items))
+            scene3d.view_overview(self.plotter, sol, scene3d.model_points(self.items))
         else:
             scene3d.view_along_axis(self.plotter, view, sol)
         self._camera_overlay()

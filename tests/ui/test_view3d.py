@@ -80,6 +80,11 @@ def test_no_rebuild_while_held_then_one_after(report):
     assert report["shot"].stat().st_size > 10_000
 
 
-def test_the_overview_is_framed_again_when_the_dock_changes_shape(report):
-    assert report["overview_inside_short_wide"] == 1.0
-    assert report["overview_inside_tall_narrow"] == 1.0
+@pytest.mark.parametrize("shape", ["short_wide", "tall_narrow"])
+def test_the_overview_is_framed_again_when_the_dock_changes_shape(report, shape):
+    """The model fills the view whatever the dock's shape (the camera and the floor grid
+    need not be seen), with its value labels inside the view, none over another."""
+    seen = report[f"overview_{shape}"]
+    assert seen["inside"] == 1.0
+    assert seen["fill"] > 0.6, seen
+    assert seen["n_labels"] >= 6 and seen["labels_inside"] and not seen["labels_overlap"], seen

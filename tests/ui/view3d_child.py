@@ -20,18 +20,33 @@ from sv3dvision.resources import resource_path
 from sv3dvision.ui.view3d import REBUILD_DELAY_MS, View3D
 
 
-def _fraction_inside(view) -> float:
-    """Share of the scene's points seen inside the render window (display coordinates)."""
+def _overview(view) -> dict:
+    """How the overview shows the model (the solved points, measurements and faces; the
+    camera and the floor grid may be cut off): the share of its points inside the render
+    window, the largest share of the window's width or height it spans, and whether the
+    value labels lie inside the window without overlapping one another."""
     from sv3dvision.ui import scene3d
     ren = view.plotter.renderer
     w, h = view.plotter.render_window.GetSize()
-    inside = []
-    for X in scene3d.scene_points(view.items):
+    inside, xy = [], []
+    for X in scene3d.model_points(view.items):
         ren.SetWorldPoint(*X, 1.0)
         ren.WorldToDisplay()
         x, y, z = ren.GetDisplayPoint()
         inside.append(0.0 <= x <= w and 0.0 <= y <= h and 0.0 < z < 1.0)
-    return float(np.mean(inside))
+        xy.append((x, y))
+    xy = np.array(xy)
+    fill = float(np.max((xy.max(axis=0) - xy.min(axis=0)) / np.array([w, h])))
+    callouts = view.actors["labels:measurements"]
+    view.plotter.render()  # the labels are laid out before each render
+    b = callouts.boxes
+    labels_inside = bool(np.all(b[:, :2] >= 0) and np.all(b[:, 2] <= w) and np.all(b[:, 3] <= h))
+    ow = np.minimum(b[:, None, 2], b[None, :, 2]) - np.maximum(b[:, None, 0], b[None, :, 0])
+    oh = np.minimum(b[:, None, 3], b[None, :, 3]) - np.maximum(b[:, None, 1], b[None, :, 1])
+    overlap = (ow > 0) & (oh > 0)
+    np.fill_diagonal(overlap, False)
+    return {"inside": float(np.mean(inside)), "fill": fill, "n_labels": len(b),
+            "labels_inside": labels_inside, "labels_overlap": bool(overlap.any())}
 
 
 def main() -> None:
@@ -97,11 +112,11 @@ def main() -> None:
     view.resize(900, 240)
     QTest.qWait(300)
     app.processEvents()
-    out["overview_inside_short_wide"] = _fraction_inside(view)
+    out["overview_short_wide"] = _overview(view)
     view.resize(320, 700)  # narrower: without framing again its sides would be cut off
     QTest.qWait(300)
     app.processEvents()
-    out["overview_inside_tall_narrow"] = _fraction_inside(view)
+    out["overview_tall_narrow"] = _overview(view)
     view.resize(1000, 700)
     QTest.qWait(300)
     view.set_highlight(["person_height"])
