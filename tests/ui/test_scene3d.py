@@ -169,3 +169,83 @@ def test_overview_shows_the_whole_scene_in_any_window_shape(solved, size):
         assert extent.max() > 0.8, extent  # framed, not lost in the middle
     finally:
         plotter.close()
+
+
+def _overlaps(a, b):
+    """Area (px²) shared by rectangles ``a`` (N, 4) and ``b`` (M, 4), (N, M)."""
+    w = np.minimum(a[:, None, 2], b[None, :, 2]) - np.maximum(a[:, None, 0], b[None, :, 0])
+    h = np.minimum(a[:, None, 3], b[None, :, 3]) - np.maximum(a[:, None, 1], b[None, :, 1])
+    return np.clip(w, 0, None) * np.clip(h, 0, None)
+
+
+def test_callouts_are_columns_beside_the_model_in_a_wide_window():
+    model = (200.0, 20.0, 400.0, 180.0)
+    anchors = np.array([[220, 50], [380, 60], [390, 70], [230, 150], [300, 100], [385, 160]])
+    sizes = np.full((6, 2), (120.0, 30.0))
+    boxes = scene3d.callout_boxes(anchors, sizes, (0, 0, 600, 200), model)
+    assert np.allclose(boxes[:, 2:] - boxes[:, :2], sizes)
+    assert not _overlaps(boxes, np.array([model])).any()  # nothing over the model
+    over = _overlaps(boxes, boxes)
+    np.fill_diagonal(over, 0)
+    assert not over.any()
+    assert np.all(boxes[:, :2] >= 0) and np.all(boxes[:, 2] <= 600) and np.all(boxes[:, 3] <= 200)
+    left = boxes[:, 2] <= model[0]
+    assert list(left) == [True, False, False, True, False, False]  # each on its anchor's side
+    for side in (left, ~left):  # the vertical order of the anchors is kept: leaders do not cross
+        assert np.all(np.diff(boxes[side][np.argsort(anchors[side, 1]), 1]) > 0)
+    end = scene3d.leader_end(anchors[1], boxes[1])
+    assert end[0] == boxes[1, 0] and boxes[1, 1] <= end[1] <= boxes[1, 3]
+
+
+def test_callouts_move_to_the_other_column_when_one_is_full():
+    model = (200.0, 0.0, 400.0, 200.0)
+    anchors = np.array([[390, 20 + 30 * k] for k in range(6)], float)  # all on the right
+    anchors[2, 0] = 310  # the one nearest the middle moves first
+    boxes = scene3d.callout_boxes(anchors, np.full((6, 2), (120.0, 40.0)), (0, 0, 600, 200), model)
+    left = boxes[:, 2] <= model[0]
+    assert left.sum() == 2 and left[2]
+    assert np.all(boxes[:, 3] <= 200) and not _overlaps(boxes, np.array([model])).any()
+
+
+def test_callouts_are_stacked_above_and_below_the_model_in_a_tall_window():
+    model = (10.0, 200.0, 310.0, 400.0)
+    anchors = np.array([[50, 220], [250, 230], [100, 390], [200, 380]], float)
+    boxes = scene3d.callout_boxes(anchors, np.full((4, 2), (140.0, 30.0)), (0, 0, 320, 600), model)
+    assert not _overlaps(boxes, np.array([model])).any()
+    assert np.all(boxes[:2, 3] <= model[1]) and np.all(boxes[2:, 1] >= model[3])
+    over = _overlaps(boxes, boxes)
+    np.fill_diagonal(over, 0)
+    assert not over.any()
+
+
+@pytest.mark.parametrize("size, fill", [((567, 200), 0.85), ((900, 220), 0.85),
+                                        ((1000, 700), 0.65), ((320, 600), 0.85)])
+def test_overview_fills_the_view_with_the_model_and_keeps_its_values_off_it(solved, size, fill):
+    """The dock at the default window size (567 x 200 px of view) and resized: the model
+    (points, measurements, faces) spans most of the view along one side (framing the camera
+    and the floor grid too left it at 0.6 of the short wide dock), and every value label is
+    inside the view, beside the model's outline on screen, none over another."""
+    project, solution, rgb = solved
+    W, H = size
+    plotter = pv.Plotter(off_screen=True, window_size=size)
+    try:
+        items = scene3d.build_scene(project, solution, rgb, "textured", faces="propose")
+        actors = scene3d.show_scene(plotter, items)
+        model = scene3d.model_points(items)
+        scene3d.view_overview(plotter, solution, model)
+        plotter.screenshot(return_img=True)  # the labels are laid out before each render
+        xy, front = scene3d.to_display(plotter.renderer, model)
+        assert front.all()
+        assert np.all(xy >= 0) and np.all(xy <= [W, H])
+        extent = np.ptp(xy, axis=0) / np.array([W, H])
+        assert extent.max() > fill, extent
+        boxes = actors["labels:measurements"].boxes
+        assert len(boxes) == len(project.measurements)
+        outline = np.array([[xy[:, 0].min(), H - xy[:, 1].max(), xy[:, 0].max(), H - xy[:, 1].min()]])
+        assert not _overlaps(boxes, outline).any()
+        over = _overlaps(boxes, boxes)
+        np.fill_diagonal(over, 0)
+        assert not over.any()
+        assert np.all(boxes[:, :2] >= 0) and np.all(boxes[:, 2] <= W) and np.all(boxes[:, 3] <= H)
+    finally:
+        plotter.close()
