@@ -8,7 +8,13 @@ segments and polygons with their labels, and planar faces (:mod:`sv3dvision.core
 in tests, ``pyvistaqt.QtInteractor`` in the GUI).
 
 An item whose kwargs contain ``"labels"`` is a set of text labels at the dataset's points
-(``plotter.add_point_labels``); every other item is a mesh (``plotter.add_mesh``).
+(``plotter.add_point_labels``), or with ``"callout"`` too (the measurements' values) labels
+beside the model with a leader each (:class:`Callouts`, laid out again before every
+render); every other item is a mesh (``plotter.add_mesh``).
+
+The overview (:func:`view_overview`) frames the model (:func:`model_points`: the points,
+measurements and faces), not the floor grid or the camera, with room kept beside it for
+the values; the camera's own view shows where the photo was taken from.
 
 Frames: world metres, Z up (see :mod:`sv3dvision.core`). The image plane of the frustum is
 at ``depth`` metres in front of the centre along the optical axis; its corners are the rays
@@ -361,6 +367,7 @@ CALLOUT_FONT_SIZE = 11  # points at the render window's DPI, as the 2-D canvas's
 CALLOUT_BACKGROUND = (0.0, 0.0, 0.0, 0.67)  # the 2-D canvas's label box: black, alpha 170
 CALLOUT_TEXT = {False: (1.0, 1.0, 1.0), True: (1.0, 0.62, 1.0)}  # highlighted: HIGHLIGHT_COLOR, lighter
 CALLOUT_GAP_PX = 14.0  # between the model's outline on screen and a column of callouts
+MARKER_PX = 6.0  # half-size of the box a label keeps off round a point's sphere
 
 
 def _spread(y0: np.ndarray, h: np.ndarray, lo: float, hi: float, pad: float) -> np.ndarray:
@@ -403,7 +410,7 @@ def _balance(first: np.ndarray, offset: np.ndarray, length: np.ndarray, room_fir
 
 
 def callout_boxes(anchors, sizes, viewport, model_box, gap: float = CALLOUT_GAP_PX,
-                  pad: float = 2.0) -> np.ndarray:
+                  pad: float = 2.0, obstacles=None) -> np.ndarray:
     """Boxes ``(N, 4)`` ``(x0, y0, x1, y1)`` for labels of ``sizes`` (N, 2) naming the
     screen points ``anchors`` (N, 2), outside ``model_box`` (the model's outline on screen)
     so they do not hide it. Device pixels, x right, y down (as :mod:`.label_layout`).
@@ -412,7 +419,11 @@ def callout_boxes(anchors, sizes, viewport, model_box, gap: float = CALLOUT_GAP_
     columns, left and right of the model, each label on the side of its anchor unless only
     the other side has room, in the vertical order of their anchors; else two rows of
     stacked labels above and below it. A side without room for a label leaves it over the
-    edge of the model, inside the viewport. Draw a leader from each anchor to its box."""
+    edge of the model, inside the viewport. When the model fills the view there is no room
+    outside it: the labels are placed near their anchors by
+    :func:`sv3dvision.ui.label_layout.place_labels` (as on the 2-D canvas), off one another
+    and off ``obstacles`` (M, 4) (the point markers). Draw a leader from each anchor to its
+    box."""
     anchors = np.asarray(anchors, float).reshape(-1, 2)
     sizes = np.asarray(sizes, float).reshape(-1, 2)
     vx0, vy0, vx1, vy1 = (float(v) for v in viewport)
@@ -424,8 +435,13 @@ def callout_boxes(anchors, sizes, viewport, model_box, gap: float = CALLOUT_GAP_
     w, h = sizes[:, 0], sizes[:, 1]
     room = {"left": mx0 - gap - vx0, "right": vx1 - mx1 - gap,
             "top": my0 - gap - vy0, "bottom": vy1 - my1 - gap}
-    wide = max(room["left"], room["right"]) >= np.median(w) \
-        or max(room["left"], room["right"]) >= max(room["top"], room["bottom"])
+    side_room = max(room["left"], room["right"])
+    wide = side_room >= np.median(w) or side_room >= max(room["top"], room["bottom"])
+    if (side_room < 0.5 * np.median(w) and max(room["top"], room["bottom"]) < 2.0 * np.median(h)):
+        # the model fills the view (seen from the camera, zoomed in): the 2-D canvas's
+        # placement, each label near what it names, none over another or over a point
+        from .label_layout import place_labels
+        return place_labels(anchors, sizes, viewport, obstacles)[0]
     if wide:
         mid = 0.5 * (mx0 + mx1)
         left = anchors[:, 0] < mid
@@ -491,9 +507,10 @@ class Callouts:
     start event, which lays out the plotter's latest Callouts."""
 
     def __init__(self, plotter, anchors: np.ndarray, labels: list[str], hot: list[bool],
-                 model: np.ndarray):
+                 model: np.ndarray, markers: np.ndarray | None = None):
         import vtk
         self.plotter = plotter
+        self.markers = np.zeros((0, 3)) if markers is None else np.asarray(markers, float).reshape(-1, 3)
         self.anchors = np.asarray(anchors, float).reshape(-1, 3)
         self.labels = list(labels)
         self.model = np.asarray(model, float).reshape(-1, 3)
@@ -555,7 +572,9 @@ class Callouts:
         flip = lambda xy: np.column_stack([xy[:, 0], H - xy[:, 1]])  # noqa: E731
         a_dn, m_dn = flip(a), flip(m)
         box = (m_dn[:, 0].min(), m_dn[:, 1].min(), m_dn[:, 0].max(), m_dn[:, 1].max())
-        self.boxes = callout_boxes(a_dn, self.sizes(), (2.0, 2.0, W - 2.0, H - 2.0), box)
+        markers = flip(to_display(renderer, self.markers)[0]) if len(self.markers) else np.zeros((0, 2))
+        self.boxes = callout_boxes(a_dn, self.sizes(), (2.0, 2.0, W - 2.0, H - 2.0), box,
+                                   obstacles=np.hstack([markers - MARKER_PX, markers + MARKER_PX]))
         pts, lines = vtk.vtkPoints(), vtk.vtkCellArray()
         for k, actor in enumerate(self.texts):
             x0, y0, x1, y1 = self.boxes[k]
@@ -605,8 +624,9 @@ def show_scene(plotter, items: list[SceneItem], mode: str = "textured") -> dict[
     anchors = [np.asarray(d.points, float).reshape(-1, 3) for _, d, _ in callouts]
     texts = [t for _, _, kw in callouts for t in kw["labels"]]
     hot = [bool(kw.get("highlight")) for _, d, kw in callouts for _ in range(d.n_points)]
+    points = [d.points for n, d, _ in items if n == "points"]
     layer = Callouts(plotter, np.vstack(anchors) if anchors else np.zeros((0, 3)), texts, hot,
-                     model_points(items))
+                     model_points(items), np.asarray(points[0]) if points else None)
     for name, _, _ in callouts:
         actors[name] = layer
     return actors
