@@ -547,16 +547,19 @@ class Callouts:
         renderer._sv3d_callouts = self
 
     def sizes(self) -> np.ndarray:
-        """``(N, 2)`` device pixels of each label's box."""
+        """``(N, 2)`` device pixels of each label's box (kept while the DPI is the same)."""
         import vtk
         dpi = self.plotter.render_window.GetDPI()
+        if getattr(self, "_sizes", (None, None))[0] == dpi:
+            return self._sizes[1]
         out = []
         for actor in self.texts:
             bb = [0, 0, 0, 0]
             vtk.vtkTextRenderer.GetInstance().GetBoundingBox(actor.GetTextProperty(),
                                                              actor.GetInput(), bb, dpi)
             out.append((bb[1] - bb[0] + 1, bb[3] - bb[2] + 1))
-        return np.array(out, float).reshape(-1, 2)
+        self._sizes = (dpi, np.array(out, float).reshape(-1, 2))
+        return self._sizes[1]
 
     def layout(self, renderer) -> None:
         """Place the labels for the renderer's camera and size (display pixels)."""
