@@ -558,6 +558,8 @@ class Callouts:
             vtk.vtkTextRenderer.GetInstance().GetBoundingBox(actor.GetTextProperty(),
                                                              actor.GetInput(), bb, dpi)
             out.append((bb[1] - bb[0] + 1, bb[3] - bb[2] + 1))
+            # the box (with its background's margin) from the text's origin
+            actor._sv3d_origin = (-bb[0], -bb[2])
         self._sizes = (dpi, np.array(out, float).reshape(-1, 2))
         return self._sizes[1]
 
@@ -582,7 +584,8 @@ class Callouts:
         for k, actor in enumerate(self.texts):
             x0, y0, x1, y1 = self.boxes[k]
             actor.SetVisibility(bool(front[k]))
-            actor.SetDisplayPosition(int(round(x0)), int(round(H - y1)))
+            dx, dy = getattr(actor, "_sv3d_origin", (0, 0))
+            actor.SetDisplayPosition(int(round(x0 + dx)), int(round(H - y1 + dy)))
             if not front[k]:
                 continue
             end = leader_end(a_dn[k], self.boxes[k])
