@@ -214,7 +214,7 @@ class FacesPanel(QWidget):
         self.recorded_ids: set[str] = set()
         self.list = QListWidget(self)
         self.list.setTextElideMode(Qt.ElideMiddle)  # a long name keeps its start and its end
-        self.list.setAlternatingRowColors(True)  # two lines an entry: where one ends reads at a glance
+        self.list.setAlternatingRowColors(True)  # two lines an entry: where each ends shows
         self.list.setToolTip("Planar faces recorded in the project and proposed from the points "
                              "and the area measurements; tick or untick one to choose what is "
                              "exported and shown in 3-D (recorded in the project, undoable)")

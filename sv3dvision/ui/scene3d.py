@@ -44,8 +44,10 @@ HIGHLIGHT_COLOR = "#e020e0"
 FRUSTUM_COLOR = "#303030"
 GRID_COLOR = "#9a9a9a"
 MAX_TEXTURE_SIDE = 1600  # texels; the photo is reduced for the GPU, never on disk
+# the overview's eye: behind the solved camera (in units of the model's size), a little aside
 OVERVIEW_BACK, OVERVIEW_SIDE = 1.1, 0.35
-MAX_SHRINK_FOR_LABELS = 1.6  # the overview keeps room for the values unless the model would be this much smaller
+# the overview keeps room beside the model for the values unless that makes it this much smaller
+MAX_SHRINK_FOR_LABELS = 1.6
 UNIT_TEXT = {"m": "m", "m^2": "m²", "deg": "°"}
 
 
@@ -365,7 +367,8 @@ def build_scene(project: Project, solution: Solution | None, image: np.ndarray |
 
 CALLOUT_FONT_SIZE = 11  # points at the render window's DPI, as the 2-D canvas's 9 pt labels
 CALLOUT_BACKGROUND = (0.0, 0.0, 0.0, 0.67)  # the 2-D canvas's label box: black, alpha 170
-CALLOUT_TEXT = {False: (1.0, 1.0, 1.0), True: (1.0, 0.62, 1.0)}  # highlighted: HIGHLIGHT_COLOR, lighter
+# text colour; highlighted: HIGHLIGHT_COLOR made lighter, to read on the dark box
+CALLOUT_TEXT = {False: (1.0, 1.0, 1.0), True: (1.0, 0.62, 1.0)}
 CALLOUT_GAP_PX = 14.0  # between the model's outline on screen and a column of callouts
 MARKER_PX = 6.0  # half-size of the box a label keeps off round a point's sphere
 
@@ -492,7 +495,8 @@ def to_display(renderer, P: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     Q = np.column_stack([P, np.ones(len(P))]) @ M.T
     front = Q[:, 3] > 1e-12
     ndc = Q[:, :2] / np.where(front, Q[:, 3], 1.0)[:, None]
-    return np.column_stack([x0 + 0.5 * (ndc[:, 0] + 1.0) * w, y0 + 0.5 * (ndc[:, 1] + 1.0) * h]), front
+    xy = np.column_stack([x0 + 0.5 * (ndc[:, 0] + 1.0) * w, y0 + 0.5 * (ndc[:, 1] + 1.0) * h])
+    return xy, front
 
 
 class Callouts:
@@ -510,7 +514,8 @@ class Callouts:
                  model: np.ndarray, markers: np.ndarray | None = None):
         import vtk
         self.plotter = plotter
-        self.markers = np.zeros((0, 3)) if markers is None else np.asarray(markers, float).reshape(-1, 3)
+        self.markers = np.zeros((0, 3)) if markers is None \
+            else np.asarray(markers, float).reshape(-1, 3)
         self.anchors = np.asarray(anchors, float).reshape(-1, 3)
         self.labels = list(labels)
         self.model = np.asarray(model, float).reshape(-1, 3)
@@ -549,7 +554,8 @@ class Callouts:
     def sizes(self) -> np.ndarray:
         """``(N, 2)`` device pixels of each label's box (kept while the DPI is the same)."""
         import vtk
-        dpi = self.plotter.render_window.GetDPI()
+        window = self.plotter.render_window  # None once the plotter is closed
+        dpi = window.GetDPI() if window is not None else 72
         if getattr(self, "_sizes", (None, None))[0] == dpi:
             return self._sizes[1]
         out = []
@@ -577,7 +583,8 @@ class Callouts:
         flip = lambda xy: np.column_stack([xy[:, 0], H - xy[:, 1]])  # noqa: E731
         a_dn, m_dn = flip(a), flip(m)
         box = (m_dn[:, 0].min(), m_dn[:, 1].min(), m_dn[:, 0].max(), m_dn[:, 1].max())
-        markers = flip(to_display(renderer, self.markers)[0]) if len(self.markers) else np.zeros((0, 2))
+        markers = flip(to_display(renderer, self.markers)[0]) if len(self.markers) \
+            else np.zeros((0, 2))
         self.boxes = callout_boxes(a_dn, self.sizes(), (2.0, 2.0, W - 2.0, H - 2.0), box,
                                    obstacles=np.hstack([markers - MARKER_PX, markers + MARKER_PX]))
         pts, lines = vtk.vtkPoints(), vtk.vtkCellArray()
@@ -780,8 +787,8 @@ def view_overview(plotter, solution: Solution | None, points: np.ndarray | None 
         back[2] = 0.0
         back = back / (np.linalg.norm(back) or 1.0)
         side = np.cross([0.0, 0.0, 1.0], back)
-        eyes = [centre + span * (OVERVIEW_BACK * back + OVERVIEW_SIDE * side + np.array([0.0, 0.0, up]))
-                for up in (0.9, 0.6, 0.4)]
+        eyes = [centre + span * (OVERVIEW_BACK * back + OVERVIEW_SIDE * side
+                                 + np.array([0.0, 0.0, up])) for up in (0.9, 0.6, 0.4)]
     else:
         eyes = [centre + span * np.array([-1.0, -1.0, 1.0])]
 

@@ -241,7 +241,9 @@ def test_overview_fills_the_view_with_the_model_and_keeps_its_values_off_it(solv
         assert extent.max() > fill, extent
         boxes = actors["labels:measurements"].boxes
         assert len(boxes) == len(project.measurements)
-        outline = np.array([[xy[:, 0].min(), H - xy[:, 1].max(), xy[:, 0].max(), H - xy[:, 1].min()]])
+        # the model's outline on screen, y down as the label boxes
+        outline = np.array([[xy[:, 0].min(), H - xy[:, 1].max(),
+                             xy[:, 0].max(), H - xy[:, 1].min()]])
         assert not _overlaps(boxes, outline).any()
         over = _overlaps(boxes, boxes)
         np.fill_diagonal(over, 0)
