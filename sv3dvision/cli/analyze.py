@@ -106,8 +106,7 @@ def _camera_dict(result: AutoResult) -> dict | None:
     axis, tilt, swing = cal.angles_deg
     return {"focal_px": cal.f, "focal_px_sigma": sd[0], "principal_point": [cal.cx, cal.cy],
             "principal_point_sigma": [sd[1], sd[2]], "k1": result.k1, "k2": result.k2,
-            **k_sigmas((d.sigma_k1, d.sigma_k2 if np.isfinite(d.sigma_k2) else 0.0) if d.applied else None,
-                       result.k2),
+            **k_sigmas((d.sigma_k1, d.sigma_k2) if d.applied else None, result.k2),
             "R": cal.R, "axis_deg": axis, "tilt_deg": tilt, "swing_deg": swing,
             "axis_deg_sigma": sa[0], "tilt_deg_sigma": sa[1], "swing_deg_sigma": sa[2],
             "center": None, "center_sigma": None, "center_cov": None,

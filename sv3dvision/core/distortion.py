@@ -110,6 +110,11 @@ def _oriented(v: np.ndarray, ref: dict, key: str) -> np.ndarray:
     return np.where(flip[:, None], -v, v)
 
 
+def _normals(ang: np.ndarray, ref: dict) -> np.ndarray:
+    """(n, 2) unit normals of the TLS lines at angles ``ang``, signed as at the first call."""
+    return _oriented(np.column_stack([-np.sin(ang), np.cos(ang)]), ref, "nrm")
+
+
 def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, cx: float, cy: float,
                                *, lengths: np.ndarray | None = None, with_k2: bool = False,
                                min_lines: int = 12,
@@ -157,7 +162,7 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
         U = undistort_pixels(P, f, cx, cy, k1, k2)
         Uc = (U - np.array([cx, cy])) / s
         c, d, sxx, syy, ang = _segment_scatter(Uc, sid, n, cnt)
-        nrm = _oriented(np.column_stack([-np.sin(ang), np.cos(ang)]), ref, "nrm")
+        nrm = _normals(ang, ref)
         # each segment's line scaled by its extent: long segments weigh more in the VP
         la = np.column_stack([nrm, -np.sum(nrm * c, axis=1)]) * np.sqrt(sxx + syy + 1e-300)[:, None]
         vps = np.zeros((n, 3))
@@ -189,7 +194,7 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
 
     x, cov = solve(1)
     k1, sk1 = x[0] * scale, np.sqrt(cov[0, 0]) * scale
-    k2, sk2, k2_held, sk1_out = 0.0, float("nan"), 0.0, None
+    k2, sk2, k2_held, sk1_held = 0.0, float("nan"), 0.0, None
     nsig = SIGNIFICANCE if significance is None else significance
     if with_k2 and len(cand) >= min_lines_k2 and abs(k1) > nsig * sk1:
         x2, cov2 = solve(2, x0=[x[0], 0.0])  # from the k1-only fit
@@ -205,9 +210,10 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
             # (the significance test below keeps the σ of the one-term fit: whether there is
             # distortion at all is that fit's question)
             k2_held = x2[1] * scale ** 2
-            sk1_out = float(np.hypot(np.sqrt(cov2[0, 0]) * scale, k1 - x2[0] * scale))
+            sk1_held = float(np.hypot(np.sqrt(cov2[0, 0]) * scale, k1 - x2[0] * scale))
             sk2 = float(np.hypot(sk2_, k2_held))
-    out.k1_fit, out.k2_fit, out.sigma_k1, out.sigma_k2 = float(k1), float(k2), float(sk1_out or sk1), float(sk2)
+    out.k1_fit, out.k2_fit, out.sigma_k2 = float(k1), float(k2), float(sk2)
+    out.sigma_k1 = float(sk1 if sk1_held is None else sk1_held)
     out.sigma_k1_fit = float(sk1)
     r2_max = ((np.max(np.abs(P - np.array([cx, cy])), axis=0) ** 2).sum()) / f ** 2
     bound = MAX_EDGE_BARREL if k1 < 0 else MAX_EDGE_PINCUSHION
@@ -318,7 +324,7 @@ def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: flo
         x = float(x[0])
         U = undistort_pixels(P, f, cx, cy, x * scale, 0.0) if x else P
         _, d, _, _, ang = _segment_scatter(U, sid, n, cnt)
-        nrm = _oriented(np.column_stack([-np.sin(ang), np.cos(ang)]), ref, "nrm")
+        nrm = _normals(ang, ref)
         return np.sum(d * nrm[sid], axis=1)
 
     x, r, J = _robust_newton(resid, 1)

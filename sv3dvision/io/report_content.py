@@ -20,6 +20,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from ..core.report_dict import k_sigmas
 from ..core.solve import Solution, solve_scene
 from ..core.statistics import repeat_statistics
 from ..model.project import Project, scene_inputs
@@ -151,10 +152,11 @@ METHOD = (
 def _k_sigma_text(project: Project, i: int, value: float) -> str:
     """The σ cell of k1 (i = 0) or k2 (i = 1): the σ of an estimate (it is propagated into every
     result), "held at 0" for a k2 not estimated beside an estimated k1, "given (exact)" for a
-    typed value, "assumed 0" for no distortion entered."""
+    typed value, "assumed 0" for no distortion entered (:func:`~sv3dvision.core.report_dict.k_sigmas`)."""
     ks = project.camera.k_sigma
     if ks:
-        return "held at 0" if (ks[i] == 0.0 and value == 0.0) else _num(ks[i], 4)
+        s = k_sigmas(ks, project.camera.k2)[("k1_sigma", "k2_sigma")[i]]
+        return "held at 0" if s is None else _num(s, 4)
     return "given (exact)" if value else "assumed 0"
 
 

@@ -14,6 +14,7 @@ from PySide6.QtWidgets import (QCheckBox, QComboBox, QDoubleSpinBox, QFormLayout
                                QVBoxLayout, QWidget)
 
 from ..core.propagation import sigmas
+from ..core.report_dict import k_sigmas
 from .formatting import UNKNOWN, is_number, num, with_sigma
 
 MODES = (("auto", "Automatic", "3-VP when the three VPs are finite and well conditioned, else 2-VP"),
@@ -261,8 +262,8 @@ class CameraPanel(QWidget):
             ks = cam_known.k_sigma
             # a σ means the values were estimated (from the lines) and are propagated; typed
             # values have none and are taken as exact
-            if ks and ks[1] == 0.0 and cam_known.k2 == 0.0:
-                # σ k2 = 0 with k2 = 0: k2 was not estimated but held at 0 (too little evidence)
+            if ks and k_sigmas(ks, cam_known.k2)["k2_sigma"] is None:
+                # k2 was not estimated but held at 0 (too little evidence)
                 self.k_sigma.setText(f"{num(ks[0], 5)} (estimated); k2 held at 0")
             elif ks:
                 self.k_sigma.setText(f"{num(ks[0], 5)}, {num(ks[1], 5)} (estimated)")

@@ -66,12 +66,17 @@ def draw_label(painter: QPainter, anchor: QPointF, text: str, color: QColor,
     fm = painter.fontMetrics()
     rect = fm.boundingRect(text).adjusted(-3, -1, 3, 1)
     rect.moveBottomLeft((device + QPointF(*offset)).toPoint())
+    paint_label_box(painter, rect, text, color, background)
+    painter.restore()
+
+
+def paint_label_box(painter: QPainter, rect, text: str, color: QColor, background: QColor) -> None:
+    """A label: ``text`` centred on a rounded ``background`` box filling ``rect``."""
     painter.setPen(Qt.NoPen)
     painter.setBrush(background)
     painter.drawRoundedRect(rect, 3, 3)
     painter.setPen(color)
     painter.drawText(rect, Qt.AlignCenter, text)
-    painter.restore()
 
 
 def padded_bounds(segments: np.ndarray, frac: float, px: float) -> QRectF:
@@ -605,12 +610,7 @@ def _label_pixmap(font: QFont, text: str, color: QColor, background: QColor, w: 
     p = QPainter(pm)
     p.setRenderHint(QPainter.Antialiasing, True)
     p.setFont(font)
-    rect = QRectF(0, 0, w, h)
-    p.setPen(Qt.NoPen)
-    p.setBrush(background)
-    p.drawRoundedRect(rect, 3, 3)
-    p.setPen(color)
-    p.drawText(rect, Qt.AlignCenter, text)
+    paint_label_box(p, QRectF(0, 0, w, h), text, color, background)
     p.end()
     return pm
 
