@@ -114,6 +114,26 @@ def fit_plane(X: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
     return c, n, float(np.max(np.abs((X - c) @ n)))
 
 
+def planarity(X: np.ndarray) -> tuple[str, float]:
+    """Whether the ``(N, 3)`` points (m, N >= 3) make a face: ``("collinear", 0.0)`` when
+    they are on one line (or one point), ``("not_planar", dev)`` when a point is more than
+    :data:`PLANARITY_TOL` of the face's size (largest distance from the centroid) off their
+    best plane, else ``("planar", dev)``; ``dev`` is that largest distance, metres.
+
+    >>> planarity([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0.01]])[0]
+    'not_planar'
+    >>> planarity([[0, 0, 0], [1, 0, 0], [2, 0, 0]])
+    ('collinear', 0.0)
+    """
+    X = np.asarray(X, float)
+    size = float(np.max(np.linalg.norm(X - X.mean(axis=0), axis=1)))
+    sv = np.linalg.svd(X - X.mean(axis=0), compute_uv=False)
+    if size <= 0 or sv[1] < 1e-9 * max(sv[0], 1e-12):
+        return "collinear", 0.0
+    _, _, dev = fit_plane(X)
+    return ("not_planar" if dev > PLANARITY_TOL * size else "planar"), dev
+
+
 def plane_frame(X: np.ndarray, C: np.ndarray | None = None, *, check: bool = True,
                 name: str = "face") -> PlaneFrame:
     """The plane frame of the polygon ``X`` (N >= 3, (N, 3) world); origin at ``X[0]``.
@@ -124,12 +144,11 @@ def plane_frame(X: np.ndarray, C: np.ndarray | None = None, *, check: bool = Tru
     X = np.asarray(X, float)
     if len(X) < 3:
         raise GeometryError("face_too_small", f'face "{name}" needs at least 3 vertices', name)
-    size = float(np.max(np.linalg.norm(X - X.mean(axis=0), axis=1)))
-    c, n, dev = fit_plane(X)
-    sv = np.linalg.svd(X - c, compute_uv=False)
-    if size <= 0 or sv[1] < 1e-9 * max(sv[0], 1e-12):
+    c, n, _ = fit_plane(X)
+    shape, dev = planarity(X)
+    if shape == "collinear":
         raise GeometryError("face_degenerate", f'face "{name}": its vertices are collinear', name)
-    if check and dev > PLANARITY_TOL * size:
+    if check and shape == "not_planar":
         raise GeometryError("face_not_planar",
                             f'face "{name}": its vertices are not on one plane '
                             f"(a vertex is {dev * 1000:.1f} mm off the best plane)", name)

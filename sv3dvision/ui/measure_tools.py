@@ -57,8 +57,8 @@ from PySide6.QtGui import QAction, QActionGroup, QColor, QKeySequence, QPainter,
 from PySide6.QtWidgets import (QComboBox, QDialog, QDialogButtonBox, QDoubleSpinBox, QFormLayout,
                                QGraphicsObject, QInputDialog, QLabel, QLineEdit, QToolBar, QWidget)
 
-from ..core.faces import PLANARITY_TOL, fit_plane
-from ..core.frames import distort_pixels, undistort_pixels
+from ..core import image_geometry
+from ..core.faces import planarity
 from ..model import commands
 from ..model.commands import ModelError
 from ..model.controller import Controller
@@ -88,26 +88,11 @@ PREVIEW = QColor(255, 255, 255)
 
 
 def vertical_snap(anchor_xy, cursor_xy, solution) -> tuple[float, float]:
-    """The point of the image of the vertical line through ``anchor_xy`` nearest to
-    ``cursor_xy`` (both distorted pixels): the line joins the anchor and the vertical
-    vanishing point in the undistorted image (a VP at infinity is a direction), and the
-    result is distorted back. Without a calibrated camera and a Z vanishing point the
-    cursor is returned unchanged."""
+    """:func:`sv3dvision.core.image_geometry.vertical_snap` with the camera and the Z
+    vanishing point of ``solution`` (the cursor unchanged without them)."""
     cam = solution.camera if solution is not None else None
     vp = solution.vanishing_points.get("Z") if solution is not None else None
-    if cam is None or vp is None:
-        return (float(cursor_xy[0]), float(cursor_xy[1]))
-    a, c = undistort_pixels(np.array([anchor_xy, cursor_xy], float), cam.f, cam.cx, cam.cy,
-                            cam.k1, cam.k2)
-    h = np.asarray(vp.h, float)
-    d = h[:2] - h[2] * a  # direction anchor -> VP (homogeneous: valid at infinity too)
-    n = np.linalg.norm(d)
-    if n < 1e-12:
-        return (float(cursor_xy[0]), float(cursor_xy[1]))
-    d = d / n
-    s = (c - a) @ d
-    u = distort_pixels((a + s * d)[None, :], cam.f, cam.cx, cam.cy, cam.k1, cam.k2)[0]
-    return (float(u[0]), float(u[1]))
+    return image_geometry.vertical_snap(anchor_xy, cursor_xy, cam, None if vp is None else vp.h)
 
 
 def face_planarity(solution, face_id: str, names) -> str | None:
@@ -120,13 +105,10 @@ def face_planarity(solution, face_id: str, names) -> str | None:
     X = [pts[n].xyz for n in names if n in pts and pts[n].xyz is not None]
     if len(X) < len(names):
         return f"face {face_id}: not all its points are solved yet; its plane is checked at export"
-    X = np.asarray(X, float)
-    size = float(np.max(np.linalg.norm(X - X.mean(axis=0), axis=1)))
-    sv = np.linalg.svd(X - X.mean(axis=0), compute_uv=False)
-    if size <= 0 or sv[1] < 1e-9 * max(sv[0], 1e-12):
+    shape, dev = planarity(X)
+    if shape == "collinear":
         return f"face {face_id}: its points are on one line, not a face; the export will skip it"
-    _, _, dev = fit_plane(X)
-    if dev > PLANARITY_TOL * size:
+    if shape == "not_planar":
         return (f"face {face_id}: its points are not on one plane (one is {dev * 1000:.1f} mm "
                 f"off the best plane); the export will warn and skip it")
     return None

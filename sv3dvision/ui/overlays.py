@@ -26,8 +26,8 @@ from PySide6.QtCore import QPointF, QRectF, Qt
 from PySide6.QtGui import QColor, QFont, QFontMetrics, QPainter, QPainterPath, QPen, QPixmap, QPolygonF
 from PySide6.QtWidgets import QGraphicsItem
 
-from ..core.frames import distort_pixels
-from .formatting import is_number, with_sigma
+from ..core import image_geometry
+from .formatting import with_sigma
 from .label_layout import leader_end, place_labels, replace_labels
 
 AXIS_COLORS = {"X": QColor(235, 50, 45), "Y": QColor(40, 200, 70), "Z": QColor(60, 120, 255)}
@@ -174,31 +174,13 @@ class SelectionItem(QGraphicsItem):
                 painter.drawRect(QRectF(u - s, v - s, 2 * s, 2 * s))
 
 
-def _ellipse_axes(cov: np.ndarray) -> tuple[float, float, float] | None:
-    """(semi-major, semi-minor, angle deg) of the 95 % ellipse of a 2x2 covariance."""
-    cov = np.asarray(cov, float)
-    if cov.shape != (2, 2) or not np.all(np.isfinite(cov)):
-        return None
-    w, V = np.linalg.eigh(0.5 * (cov + cov.T))
-    w = np.clip(w, 0.0, None)
-    a, b = math.sqrt(CHI2_2DOF_95 * w[1]), math.sqrt(CHI2_2DOF_95 * w[0])
-    angle = math.degrees(math.atan2(V[1, 1], V[0, 1]))
-    return a, b, angle
+def _ltrb(rect: QRectF) -> tuple[float, float, float, float]:
+    """A QRectF as core.image_geometry's (left, top, right, bottom)."""
+    return (rect.left(), rect.top(), rect.right(), rect.bottom())
 
 
-def border_point(rect: QRectF, origin: np.ndarray, direction: np.ndarray) -> np.ndarray | None:
-    """Where the ray ``origin + t direction`` (t > 0) leaves ``rect``."""
-    d = np.asarray(direction, float)
-    if not np.all(np.isfinite(d)) or np.hypot(*d) == 0:
-        return None
-    ts = []
-    for lo, hi, o, di in ((rect.left(), rect.right(), origin[0], d[0]),
-                          (rect.top(), rect.bottom(), origin[1], d[1])):
-        if di > 0:
-            ts.append((hi - o) / di)
-        elif di < 0:
-            ts.append((lo - o) / di)
-    return origin + min(ts) * d if ts else None
+def _camera(solution):
+    return None if solution is None else solution.camera
 
 
 class AnnotationItem(QGraphicsItem):
@@ -250,8 +232,9 @@ class AnnotationItem(QGraphicsItem):
         if solution is not self._solution:
             self._solution = solution
             self._set_vps(solution)
-            self.horizon_px = horizon_polyline(solution, self.image_rect)
-            self.horizon_band_px = horizon_band_polylines(solution, self.image_rect)
+            cam, rect = _camera(solution), _ltrb(self.image_rect)
+            self.horizon_px = image_geometry.horizon_polyline(cam, rect)
+            self.horizon_band_px = image_geometry.horizon_band_polylines(cam, rect)
             self.live_values, self._live_at = {}, None
             changed = True
         else:
@@ -293,7 +276,8 @@ class AnnotationItem(QGraphicsItem):
             for axis, vp in solution.vanishing_points.items():
                 xy = vp.xy
                 finite = xy is not None and bool(np.all(np.isfinite(xy)))
-                ell = _ellipse_axes(vp.cov_xy) if finite and vp.cov_xy is not None else None
+                ell = (image_geometry.ellipse_axes(vp.cov_xy, CHI2_2DOF_95)
+                       if finite and vp.cov_xy is not None else None)
                 self.vps[axis] = (np.asarray(xy, float) if finite else None, ell,
                                   np.asarray(vp.h, float))
 
@@ -386,7 +370,7 @@ class AnnotationItem(QGraphicsItem):
             direction = np.asarray(h[:2], float)
             text = f"VP {axis} at infinity"
         inner = rect.adjusted(12 * s, 12 * s, -12 * s, -12 * s)
-        tip = border_point(inner, centre, direction)
+        tip = image_geometry.border_point(_ltrb(inner), centre, direction)
         if tip is None:
             return None
         return tip, direction / np.hypot(*direction), text
@@ -665,68 +649,3 @@ def draw_placed(painter: QPainter, font: QFont, placed, exposed: QRectF,
         painter.drawText(rect, Qt.AlignCenter, text)
     if pixmaps is not None:
         pixmaps["seen"] = now
-
-
-def horizon_polyline(solution, rect: QRectF, samples: int = 65) -> np.ndarray | None:
-    """The horizon across the photo in *distorted* pixels (a curve when k1, k2 != 0), or None.
-
-    ``camera.horizon`` is a line of the undistorted image; it is clipped to the photo,
-    sampled, and each sample distorted with k1, k2 so it lies on the photo's horizon."""
-    if solution is None or solution.camera is None or rect.isEmpty():
-        return None
-    cam = solution.camera
-    a, b, c = (float(x) for x in cam.horizon)
-    if not all(map(is_number, (a, b, c))):
-        return None
-    x0, x1, y0, y1 = rect.left(), rect.right(), rect.top(), rect.bottom()
-    pts = []
-    if abs(b) > 1e-12:
-        for x in (x0, x1):
-            pts.append((x, -(a * x + c) / b))
-    if abs(a) > 1e-12:
-        for y in (y0, y1):
-            pts.append((-(b * y + c) / a, y))
-    eps = 1e-6 * (rect.width() + rect.height())
-    inside = [p for p in pts if x0 - eps <= p[0] <= x1 + eps and y0 - eps <= p[1] <= y1 + eps]
-    if len(inside) < 2:
-        return None
-    p, q = np.asarray(inside[0]), np.asarray(max(inside, key=lambda r: np.hypot(*(np.asarray(r) - inside[0]))))
-    t = np.linspace(0.0, 1.0, samples)[:, None]
-    und = p + t * (q - p)
-    if cam.k1 or cam.k2:
-        und = distort_pixels(und, cam.f, cam.cx, cam.cy, cam.k1, cam.k2)
-    return und if np.all(np.isfinite(und)) else None
-
-
-def horizon_band_polylines(solution, rect: QRectF, samples: int = 65) -> list[np.ndarray]:
-    """The edges of the horizon's pointwise 95 % band across the photo, in *distorted* px.
-
-    At each column u the band is ``v(u) ± 1.96 σ(u)``, with ``σ(u)`` interpolated exactly from
-    the covariance of the edge heights (:class:`~sv3dvision.core.horizon.HorizonEdges`): it
-    narrows where the horizon is best known. Each edge is sampled, cut to the rows of the
-    photo (with a margin, so the painter's clip makes the ends), then distorted with k1, k2
-    like the horizon itself. Empty when the camera, the heights or their σ are unknown."""
-    cam = None if solution is None else solution.camera
-    he = getattr(cam, "horizon_edges", None)
-    if he is None or rect.isEmpty():
-        return []
-    u = np.linspace(rect.left(), rect.right(), samples)
-    band = he.band(u)
-    if band is None:
-        return []
-    v, half = band
-    margin = 0.05 * rect.height()
-    out = []
-    for side in (v - half, v + half):
-        keep = (side >= rect.top() - margin) & (side <= rect.bottom() + margin) & np.isfinite(side)
-        # consecutive runs of kept samples (the edge may leave the photo and come back)
-        edges = np.flatnonzero(np.diff(np.r_[0, keep.astype(int), 0]))
-        for a, b in zip(edges[0::2], edges[1::2]):
-            if b - a < 2:
-                continue
-            pts = np.column_stack([u[a:b], side[a:b]])
-            if cam.k1 or cam.k2:
-                pts = distort_pixels(pts, cam.f, cam.cx, cam.cy, cam.k1, cam.k2)
-            if np.all(np.isfinite(pts)):
-                out.append(pts)
-    return out

@@ -32,6 +32,7 @@ import pyvista as pv
 
 from ..core import faces as core_faces
 from ..core.problems import GeometryError
+from ..core.rays import image_corners_at_depth
 from ..core.solve import Solution
 from ..model.project import Project
 
@@ -160,11 +161,7 @@ def _camera_key(image, solution: Solution) -> tuple:
 def frustum_corners(solution: Solution, depth: float) -> np.ndarray:
     """World corners ``(4, 3)`` of the photo on the image plane at ``depth`` m: top-left,
     top-right, bottom-right, bottom-left (as the photo is displayed)."""
-    cam = solution.camera
-    W, H = solution.width, solution.height
-    uv = np.array([[-0.5, -0.5], [W - 0.5, -0.5], [W - 0.5, H - 0.5], [-0.5, H - 0.5]])
-    rays = np.linalg.solve(cam.K, np.column_stack([uv, np.ones(4)]).T)  # camera frame, z = 1
-    return (np.asarray(cam.C, float)[:, None] + depth * (cam.R.T @ rays)).T
+    return image_corners_at_depth(solution.camera, solution.width, solution.height, depth)
 
 
 def _camera_items(solution: Solution, image, mode: str, depth: float) -> list[SceneItem]:
