@@ -35,8 +35,11 @@ Subscriber = Callable[["Controller", Change], None]
 class Controller:
     """Project + undo stack + latest solution.
 
-    auto_solve : re-solve after every change (the GUI may turn it off while dragging and call
-        :meth:`solve` on release).
+    auto_solve : re-solve synchronously after every change, except inside a gesture
+        (:meth:`begin_gesture` .. :meth:`end_gesture`, a drag), which is solved once at its
+        end. The GUI turns it off: its solve scheduler (``ui.window.jobs``) solves in the
+        background instead, with :attr:`solver`.
+    solver : ``SceneInputs -> Solution`` (default :func:`~sv3dvision.core.solve.solve_scene`).
     """
 
     def __init__(self, project: Project, *, auto_solve: bool = True,
@@ -50,6 +53,7 @@ class Controller:
         # Problems of the inputs that stop a solve before the solver runs (unknown image size).
         self.input_problems: list[Problem] = []
         self._solution_stale = True
+        self._in_gesture = False
         # Bumped on every change of the project: a solution computed elsewhere (a worker
         # thread) is only accepted for the revision it was computed from.
         self.revision = 0
@@ -76,6 +80,11 @@ class Controller:
     def dirty(self) -> bool:
         """True when the project differs from what was last saved or loaded."""
         return not self.stack.is_clean()
+
+    @property
+    def solver(self) -> Callable:
+        """The solver this controller was made with (``SceneInputs -> Solution``)."""
+        return self._solver
 
     @property
     def solution_stale(self) -> bool:
@@ -105,7 +114,7 @@ class Controller:
         self._notify(kind, label)
         if self.dirty != was_dirty:
             self._notify("clean")
-        if self.auto_solve:
+        if self.auto_solve and not self._in_gesture:
             self.solve()
 
     def apply(self, command: Command) -> None:
@@ -115,9 +124,17 @@ class Controller:
         self.stack.push(command, self.project)
         self._changed("edit", command.label, was_dirty)
 
+    def begin_gesture(self) -> None:
+        """A drag starts: with :attr:`auto_solve`, its edits are solved once, at its end."""
+        self._in_gesture = True
+
     def end_gesture(self) -> None:
-        """The mouse was released: the next move starts a new undo step."""
+        """The mouse was released: the next move starts a new undo step; with
+        :attr:`auto_solve`, the gesture's edits are solved now."""
         self.stack.seal()
+        was_in_gesture, self._in_gesture = self._in_gesture, False
+        if was_in_gesture and self.auto_solve and self._solution_stale:
+            self.solve()
 
     def undo(self) -> str | None:
         was_dirty = self.dirty

@@ -11,7 +11,8 @@ from PySide6.QtCore import QCoreApplication, QEventLoop, QSettings
 from PySide6.QtGui import QColor, QPalette, QPixmapCache
 from PySide6.QtWidgets import QApplication
 
-from .main_window import MainWindow
+from .prompts import ScriptedPrompts
+from .window import MainWindow
 
 DOCKS = ("lines", "auto", "geometry", "camera", "evidence", "measurements", "view3d", "constraint")
 
@@ -72,17 +73,17 @@ def main(path: str | None = None, *, screenshot: str | None = None, size: tuple[
         settings = QSettings(str(Path(tmp.name) / "settings.ini"), QSettings.IniFormat)
     else:
         settings = None
-    window = MainWindow(settings)
-    errors: list[str] = []
+    prompts = None
     if screenshot:
-        window.show_error = lambda message: (errors.append(message),
-                                             print(f"sv3dvision gui: error: {message}", file=sys.stderr))
-        window.ask = lambda: "discard"  # a screenshot never saves
+        # a screenshot asks nothing: it never saves, never looks for a photo, and each
+        # error is one line on stderr
+        prompts = ScriptedPrompts(
+            unsaved_changes="discard",
+            error=lambda message: print(f"sv3dvision gui: error: {message}", file=sys.stderr))
+    window = MainWindow(settings, prompts=prompts)
+    if screenshot:
         window.resize(*size)
     window.show()
-    if screenshot:
-        window.guard.ask_locate = lambda missing: False  # a screenshot asks nothing
-        window.guard.ask_recovery = lambda rec: "later"
     recovered = 0 if screenshot else window.guard.offer_recovery()
     if path and not recovered:
         window.open_path(path)
@@ -101,14 +102,12 @@ def main(path: str | None = None, *, screenshot: str | None = None, size: tuple[
         app.processEvents(QEventLoop.AllEvents, 50)
     # the faces follow the solve on a timer, and the 3-D view rebuilds on its own: wait for both
     deadline = time.monotonic() + 10.0
-    while time.monotonic() < deadline and (
-            window._scene_timer.isActive()
-            or (window.view3d is not None and window.view3d._timer.isActive())):
+    while time.monotonic() < deadline and window.redraw_pending():
         app.processEvents(QEventLoop.AllEvents, 50)
     if not geometry:
         window.canvas.fit()
     app.processEvents()
-    ok = window.grab().save(screenshot) and not errors
+    ok = window.grab().save(screenshot) and not prompts.errors
     window.close()
     if screenshot:
         tmp.cleanup()

@@ -203,7 +203,7 @@ class AutoExtractPanel(QWidget):
         axes_row.addStretch(1)
 
         self.run_button = QPushButton("Extract lines automatically")
-        self.run_button.clicked.connect(self._run)
+        self.run_button.clicked.connect(self.run)
         self.cancel_button = QPushButton("Cancel")
         self.cancel_button.setEnabled(False)
         self.cancel_button.clicked.connect(self.cancel_requested.emit)
@@ -258,7 +258,9 @@ class AutoExtractPanel(QWidget):
                 setattr(p, name, int(round(value)) if name in INTEGER_FIELDS else float(value))
         return p
 
-    def _run(self) -> None:
+    def run(self) -> None:
+        """Ask for a run with the chosen directions and parameters (the Run button; the
+        window's Lines > Auto-extract)."""
         axes = [a for a, c in self.axes.items() if c.isChecked()]
         if axes:
             self.run_requested.emit(self.params(), axes)

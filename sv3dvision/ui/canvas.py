@@ -170,6 +170,11 @@ class ImageCanvas(QGraphicsView):
         self._gesture = 0
         self._fitted = True
 
+    @property
+    def dragging(self) -> bool:
+        """True while a line's endpoint is being dragged."""
+        return self._drag is not None
+
     # --- content -------------------------------------------------------------------------
     def set_image(self, image: QImage | None) -> None:
         """The photo (never modified); None clears the canvas."""

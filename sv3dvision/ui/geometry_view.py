@@ -291,6 +291,12 @@ class GeometryPanel(QWidget):
         layout.addWidget(self.caption)
         layout.addWidget(self.sphere, 1)
 
+    def set_shown(self, on: bool) -> None:
+        """Tick the switch without emitting shown_changed (the window's action moved)."""
+        self.show_box.blockSignals(True)
+        self.show_box.setChecked(on)
+        self.show_box.blockSignals(False)
+
     def set_caption(self, solution) -> None:
         cam = solution.camera if solution is not None else None
         if cam is None:

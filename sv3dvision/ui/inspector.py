@@ -281,6 +281,18 @@ class LineInspector(QWidget):
         if not self._syncing:
             self.selection_changed.emit(self.selected_refs())
 
+    @property
+    def drawing_axis(self) -> str:
+        """The direction a new line is drawn for."""
+        return self.draw_axis.currentText()
+
+    def set_drawing(self, on: bool) -> None:
+        """Show the draw mode as on or off without emitting draw_toggled (the window's
+        action switched it)."""
+        self.draw_button.blockSignals(True)
+        self.draw_button.setChecked(on)
+        self.draw_button.blockSignals(False)
+
     def select(self, refs: list[tuple[str, int]]) -> None:
         """Select ``refs`` without emitting selection_changed (the canvas picked them)."""
         self._syncing = True

@@ -44,8 +44,16 @@ face       a planar face of the scene (exported, shown in 3-D): click existing p
 ========== =================================================================================
 
 The main window sets ``tools.ticked_faces`` (a callable returning the FaceSpecs the exports
-write now) and ``tools.face_ids`` (the ids in use, recorded or proposed);
-``tools.ask_face_name(default, taken)`` asks for the name (tests replace it).
+write now) and ``tools.face_ids`` (the ids in use, recorded or proposed). The reference and
+the name of a face are asked through ``prompts`` (:class:`~sv3dvision.ui.prompts.Prompts`;
+Qt dialogs by default, tests pass a :class:`~sv3dvision.ui.prompts.ScriptedPrompts`).
+``tools.detach()`` lets go of the view and the controller (the window is closing).
+
+The tools never solve: a drag is one gesture of the controller
+(:meth:`~sv3dvision.model.controller.Controller.begin_gesture` ..
+:meth:`~sv3dvision.model.controller.Controller.end_gesture`), and whoever owns the
+controller decides when it is solved (the window's solve scheduler; a controller with
+``auto_solve`` solves at the end of the gesture).
 """
 from __future__ import annotations
 
@@ -55,7 +63,7 @@ import numpy as np
 from PySide6.QtCore import QEvent, QObject, QPointF, QRectF, Qt, Signal
 from PySide6.QtGui import QAction, QActionGroup, QColor, QKeySequence, QPainter, QPen, QPolygonF
 from PySide6.QtWidgets import (QComboBox, QDialog, QDialogButtonBox, QDoubleSpinBox, QFormLayout,
-                               QGraphicsObject, QInputDialog, QLabel, QLineEdit, QToolBar, QWidget)
+                               QGraphicsObject, QLabel, QToolBar, QWidget)
 
 from ..core import image_geometry
 from ..core.faces import planarity
@@ -64,6 +72,7 @@ from ..model.commands import ModelError
 from ..model.controller import Controller
 from ..model.live import LiveEvaluator
 from ..model.project import FaceSpec, Measurement, Point, Reference
+from .prompts import Prompts, QtPrompts
 
 # tool -> (label, shortcut, constraint of the point it creates, points to pick first)
 TOOLS = {
@@ -244,23 +253,23 @@ class MeasureTools(QObject):
     toolChanged = Signal(str)
     projectChanged = Signal(str)  # the controller's change kind: "undo", "redo", "project", ...
 
-    def __init__(self, controller: Controller, view=None, parent: QObject | None = None):
+    def __init__(self, controller: Controller, view=None, parent: QObject | None = None, *,
+                 prompts: Prompts | None = None):
         super().__init__(parent)
         self.controller = controller
         self.view = view
+        self.prompts: Prompts = prompts if prompts is not None else QtPrompts(view)
         self.tool = "select"
         self.pending = _Pending()
         self.preview: list[tuple[float, float]] = []
         self.highlighted: set[str] = set()
         self.selected_point: str | None = None
-        self.reference_dialog_factory = ReferenceDialog  # tests replace it
-        self.ask_face_name = self._face_name_dialog  # tests replace it: (default, taken) -> str | None
         self.ticked_faces = None  # callable -> [FaceSpec] the exports write now (main window)
         self.face_ids = None      # callable -> ids of the faces recorded or proposed
         self._drag: str | None = None
         self._gesture = 0
         self._evaluator: LiveEvaluator | None = None
-        self._auto_solve_before = controller.auto_solve
+        self.sigma_box: QDoubleSpinBox | None = None  # made by toolbar()
         self._unsubscribe = controller.subscribe(self._forward)
         self.overlay = MeasureOverlay(self)
         self.actions = QActionGroup(self)
@@ -296,7 +305,26 @@ class MeasureTools(QObject):
         self.selected_point = None
         self.highlighted = set()
         self.cancel()
+        if self.sigma_box is not None:
+            self.sigma_box.setValue(controller.project.point_sigma_px)
         self.projectChanged.emit("project")
+
+    @property
+    def dragging(self) -> bool:
+        """True while a point is being dragged."""
+        return self._drag is not None
+
+    def detach(self) -> None:
+        """Let go of the view (event filters, the overlay) and of the controller; the tools
+        do nothing afterwards. Needed before the view is destroyed: a Python event filter
+        still installed, or a Python-made item still in the scene, while Qt tears the view
+        down crashes the interpreter."""
+        if self.view is not None:
+            self.view.viewport().removeEventFilter(self)
+            self.view.removeEventFilter(self)
+        if self.overlay.scene() is not None:
+            self.overlay.scene().removeItem(self.overlay)
+        self._unsubscribe()
 
     # --- tool state -----------------------------------------------------------------------
     def set_tool(self, tool: str) -> None:
@@ -493,12 +521,12 @@ class MeasureTools(QObject):
         edits = [commands.add_point(p[0], p[1]) for p in picks if not isinstance(p, str)]
         self.cancel()
         if tool == "reference":
-            dialog = self.reference_dialog_factory(list(self.controller.project.points) +
-                                                   [p[0] for p in picks if not isinstance(p, str)],
-                                                   names[0], names[1])
-            if not dialog.exec():
+            reference = self.prompts.reference(
+                list(self.controller.project.points) + [p[0] for p in picks if not isinstance(p, str)],
+                names[0], names[1])
+            if reference is None:
                 return
-            edits.append(commands.add_reference(dialog.reference()))
+            edits.append(commands.add_reference(reference))
             self._apply(commands.compound(f"Add reference {'-'.join(names)}", edits))
             return
         mid = self._new_measurement_id(tool)
@@ -512,15 +540,10 @@ class MeasureTools(QObject):
             taken |= set(self.face_ids())
         return taken
 
-    def _face_name_dialog(self, default: str, taken: set[str]) -> str | None:
-        name, ok = QInputDialog.getText(self.view, "Face", "Name of the new face:",
-                                        QLineEdit.Normal, default)
-        return name.strip() if ok else None
-
     def _record_face(self, names: list[str]) -> bool:
         """Name the polygon ``names`` and record it as a face (one undoable edit)."""
         taken = self._taken_face_ids()
-        name = self.ask_face_name(unique_name(taken, "face_"), taken)
+        name = self.prompts.face_name(unique_name(taken, "face_"), taken)
         if not name:
             self.message.emit("no face recorded")
             return False
@@ -546,8 +569,7 @@ class MeasureTools(QObject):
         is re-evaluated on each move (see :mod:`sv3dvision.model.live`)."""
         self._drag = name
         self._gesture += 1
-        self._auto_solve_before = self.controller.auto_solve
-        self.controller.auto_solve = False
+        self.controller.begin_gesture()
         self._evaluator = LiveEvaluator(self.controller.solution)
         self.select_point(name)
         self.pointSelected.emit(name)
@@ -568,14 +590,12 @@ class MeasureTools(QObject):
         return result.values
 
     def drag_end(self) -> None:
-        """Release: one undo step for the whole drag, then a full solve (σ included)."""
+        """Release: one undo step for the whole drag; the controller's owner solves it
+        (σ included)."""
         if self._drag is None:
             return
         self._drag = None
         self.controller.end_gesture()
-        self.controller.auto_solve = self._auto_solve_before
-        if self.controller.auto_solve:
-            self.controller.solve()
 
     # --- settings -----------------------------------------------------------------------------
     def set_point_sigma(self, sigma_px: float) -> bool:
@@ -591,11 +611,10 @@ class MeasureTools(QObject):
                                                           xyz=p.xyz, sigma_xyz=p.sigma_xyz)))
 
     def open_reference_dialog(self, first: str | None = None, second: str | None = None) -> bool:
-        names = list(self.controller.project.points)
-        dialog = self.reference_dialog_factory(names, first, second)
-        if not dialog.exec():
+        reference = self.prompts.reference(list(self.controller.project.points), first, second)
+        if reference is None:
             return False
-        return self._apply(commands.add_reference(dialog.reference()))
+        return self._apply(commands.add_reference(reference))
 
     def toolbar(self, parent: QWidget | None = None) -> QToolBar:
         """A toolbar with the tools, the clicked-point σ and the reference dialog."""

@@ -1,10 +1,10 @@
 """No lost work in the GUI: autosave, the recovery prompt after a crash, and the prompt to
 locate a moved photo. The logic is in sv3dvision.io.autosave and sv3dvision.io.relink; this
-module only asks the user and drives a :class:`~sv3dvision.ui.main_window.MainWindow`
+module only asks the user and drives a :class:`~sv3dvision.ui.window.MainWindow`
 through its public API (``controller``, ``project_path``, ``open_path``, ``apply``,
-``statusBar``).
+``prompts``, ``statusBar``).
 
-Hook-up (one line each in main_window.py / app.py):
+Hook-up (one line each in ui/window/shell.py / app.py):
 
 - ``self.guard = SessionGuard(self)`` at the end of ``MainWindow.__init__``: autosaves the
   open project every :data:`~sv3dvision.io.autosave.DEFAULT_INTERVAL_S` s while it has
@@ -16,23 +16,20 @@ Hook-up (one line each in main_window.py / app.py):
 - optional, ``MainWindow.set_image_file(image_file)`` (show a located photo on the canvas
   and the evidence panel without resetting the undo history): used when present.
 
-The prompts are attributes (``ask_recovery``, ``ask_locate``, ``choose_file``,
-``confirm_different``) so tests and headless runs replace them, as MainWindow does with
-``ask``/``show_error``.
+The questions (recover an autosave? locate the photo? which file? use a file that is not
+verified?) go through a :class:`~sv3dvision.ui.prompts.Prompts`: the window's
+(``window.prompts``) unless one is given.
 """
 from __future__ import annotations
 
 from pathlib import Path
 
 from PySide6.QtCore import QCoreApplication, QObject, QTimer
-from PySide6.QtWidgets import QFileDialog, QMessageBox
 
 from ..io.autosave import (DEFAULT_INTERVAL_S, Autosaver, Recovery, discard_recovery,
                            find_recoveries, recovery_edit)
 from ..io.image import ImageError
 from ..io.relink import Candidate, check_candidate, relink_edit, suggest_locations
-
-APP_NAME = "sv3dvision"
 
 
 class SessionGuard(QObject):
@@ -41,19 +38,18 @@ class SessionGuard(QObject):
     folder : the autosave folder (default: the user's state folder).
     interval_s : seconds between checks; a snapshot is written only when the project
         changed since the last one, so a short interval costs nothing while idle.
+    prompts : the questions (default: the window's ``prompts``, looked up when asked).
     """
 
-    def __init__(self, window, *, folder=None, interval_s: float = DEFAULT_INTERVAL_S):
+    def __init__(self, window, *, folder=None, interval_s: float = DEFAULT_INTERVAL_S,
+                 prompts=None):
         super().__init__(window)
         self.window = window
         self.folder = folder
         self.saver = Autosaver(folder)
         self._controller = None
         self._located_for = None
-        self.ask_recovery = self._ask_recovery_dialog
-        self.ask_locate = self._ask_locate_dialog
-        self.choose_file = self._choose_file_dialog
-        self.confirm_different = self._confirm_different_dialog
+        self._prompts = prompts
         self.timer = QTimer(self)
         self.timer.setInterval(int(interval_s * 1000))
         self.timer.timeout.connect(self.tick)
@@ -61,6 +57,10 @@ class SessionGuard(QObject):
         app = QCoreApplication.instance()
         if app is not None:
             app.aboutToQuit.connect(self.close)
+
+    @property
+    def prompts(self):
+        return self._prompts if self._prompts is not None else self.window.prompts
 
     # --- autosave ------------------------------------------------------------------------------
     def tick(self) -> bool:
@@ -96,7 +96,7 @@ class SessionGuard(QObject):
         the others are kept for later unless the user deletes them."""
         recovered = 0
         for rec in find_recoveries(self.folder):
-            answer = self.ask_recovery(rec)  # "recover", "discard" or "later"
+            answer = self.prompts.recovery(rec)  # "recover", "discard" or "later"
             if answer == "discard":
                 discard_recovery(rec)
             elif answer == "recover" and recovered == 0 and rec.project is not None:
@@ -115,29 +115,6 @@ class SessionGuard(QObject):
         self.window.statusBar().showMessage("Recovered the autosaved changes: save to keep them", 10000)
         return True
 
-    def _ask_recovery_dialog(self, rec: Recovery) -> str:
-        if rec.project is None:
-            box = QMessageBox(QMessageBox.Warning, APP_NAME, "An autosave file cannot be read.",
-                              QMessageBox.Discard | QMessageBox.Ignore, self.window)
-            box.setInformativeText(f"{rec.error}\n\nDelete it, or keep it to look at later "
-                                   f"({rec.path})?")
-            return "discard" if box.exec() == QMessageBox.Discard else "later"
-        when = (rec.saved_at or "an unknown time").replace("T", " ")
-        text = f"sv3dvision ended without saving {rec.title}."
-        details = (f"Its changes were autosaved at {when} (UTC) on {rec.host or 'this computer'}."
-                   + ("\n\nThe project file was saved again after that: the autosave may be older "
-                      "than the file." if rec.project_newer else "")
-                   + "\n\nRecover them? They will be shown as unsaved changes (Undo returns to the file).")
-        box = QMessageBox(QMessageBox.Question, APP_NAME, text, QMessageBox.NoButton, self.window)
-        recover = box.addButton("Recover", QMessageBox.AcceptRole)
-        discard = box.addButton("Discard the changes", QMessageBox.DestructiveRole)
-        box.addButton("Later", QMessageBox.RejectRole)
-        box.setInformativeText(details)
-        box.setDefaultButton(recover)
-        box.exec()
-        clicked = box.clickedButton()
-        return "recover" if clicked is recover else "discard" if clicked is discard else "later"
-
     # --- a moved photo ------------------------------------------------------------------------
     def document_opened(self) -> Candidate | None:
         """After a project was opened: if its photo is missing, ask to locate it, check the
@@ -148,23 +125,25 @@ class SessionGuard(QObject):
             return None
         self._located_for = w.controller
         project = w.controller.project
-        if not self.ask_locate(Path(project.image.path)):
+        if not self.prompts.locate_photo(Path(project.image.path)):
             return None
         while True:
             suggestions = suggest_locations(project, w.project_path)
-            path = self.choose_file(suggestions[0] if suggestions else
-                                    (w.project_path.parent if w.project_path else None))
+            start = suggestions[0] if suggestions else (
+                w.project_path.parent if w.project_path else None)
+            path = self.prompts.photo_file(start)
             if not path:
                 return None
             try:
                 candidate = check_candidate(project, path)
             except ImageError as err:
-                w.show_error(str(err))
+                self.prompts.error(str(err))
                 continue
             if candidate.refused:
-                w.show_error(candidate.message)
+                self.prompts.error(candidate.message)
                 continue
-            if not candidate.acceptable_without_asking and not self.confirm_different(candidate):
+            if (not candidate.acceptable_without_asking
+                    and not self.prompts.use_different_photo(candidate)):
                 continue
             break
         if not w.apply(relink_edit(candidate)):
@@ -175,28 +154,3 @@ class SessionGuard(QObject):
         else:
             w.statusBar().showMessage(f"{candidate.message}. Save and reopen the project to show it.", 15000)
         return candidate
-
-    def _ask_locate_dialog(self, missing: Path) -> bool:
-        box = QMessageBox(QMessageBox.Warning, APP_NAME, f"The photo {missing.name} is not where the "
-                          "project says.", QMessageBox.Yes | QMessageBox.No, self.window)
-        box.setInformativeText(f"Expected at {missing}.\n\nLocate it? The file you choose is checked "
-                               "against the SHA-256 the project recorded.")
-        box.button(QMessageBox.Yes).setText("Locate…")
-        return box.exec() == QMessageBox.Yes
-
-    def _choose_file_dialog(self, start) -> str | None:
-        path, _ = QFileDialog.getOpenFileName(self.window, "Locate the photo", str(start or ""),
-                                              "Images (*.jpg *.jpeg *.png *.tif *.tiff *.bmp *.webp);;All files (*)")
-        return path or None
-
-    def _confirm_different_dialog(self, candidate: Candidate) -> bool:
-        box = QMessageBox(QMessageBox.Critical if candidate.verdict == "different" else QMessageBox.Warning,
-                          APP_NAME, "This file is not verified as the project's photo.",
-                          QMessageBox.NoButton, self.window)
-        box.setInformativeText(candidate.message + ".\n\nThe positions in the project may not fit it. "
-                               "Use it anyway? The project will then record this file's SHA-256.")
-        use = box.addButton("Use this file anyway", QMessageBox.DestructiveRole)
-        other = box.addButton("Choose another file", QMessageBox.RejectRole)
-        box.setDefaultButton(other)
-        box.exec()
-        return box.clickedButton() is use

@@ -8,9 +8,9 @@ rebuilds the scene after every solve). ``view.set_image(rgb)`` gives it the phot
 ``set_highlight(ids)`` (the table's selection), ``select_point(name)``,
 ``set_live(points, values)`` (positions and values while a point is dragged, from
 :class:`sv3dvision.ui.measure_tools.MeasureTools`' ``livePoints``/``liveValues``) and
-``set_mode("wireframe" | "shaded" | "textured")``. ``view.pointPicked(str)`` is emitted when a
-3-D point is clicked (select it in the table and on the canvas). Views: ``look("X" | "Y" |
-"Z" | "-X" | "-Y" | "camera" | "overview")``.
+``set_mode("wireframe" | "shaded" | "textured")``; ``detach()`` before the window closes.
+``view.pointPicked(str)`` is emitted when a 3-D point is clicked (select it in the table
+and on the canvas). Views: ``look("X" | "Y" | "Z" | "-X" | "-Y" | "camera" | "overview")``.
 
 QtInteractor needs a real (or virtual, Xvfb) X display; it does not render with
 ``QT_QPA_PLATFORM=offscreen``. The scene itself is built by :mod:`.scene3d`, which renders
@@ -101,6 +101,16 @@ class View3D(QWidget):
         """Rebuild soon: merged with other requests, deferred while ``hold()`` is true and
         while the view is hidden (a tabbed-away dock costs nothing)."""
         self._timer.start()
+
+    @property
+    def rebuild_pending(self) -> bool:
+        """A rebuild is waiting on its timer (merging a burst of requests)."""
+        return self._timer.isActive()
+
+    def detach(self) -> None:
+        """Stop following the controller and drop a pending rebuild (the window closes)."""
+        self._timer.stop()
+        self._unsubscribe()
 
     def _rebuild_when_idle(self) -> None:
         if self.hold is not None and self.hold():

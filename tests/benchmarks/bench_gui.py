@@ -32,9 +32,11 @@ CHILD = r"""
 import sys, time
 from PySide6.QtCore import QCoreApplication, QSettings
 from sv3dvision.ui.app import create_app
-from sv3dvision.ui.main_window import MainWindow
+from sv3dvision.ui.prompts import ScriptedPrompts
+from sv3dvision.ui.window import MainWindow
 app = create_app()
-w = MainWindow(QSettings(sys.argv[1], QSettings.IniFormat), auto_extract_on_open=False)
+w = MainWindow(QSettings(sys.argv[1], QSettings.IniFormat), auto_extract_on_open=False,
+               prompts=ScriptedPrompts(unsaved_changes="discard"))
 w.resize(1600, 1000)
 w.show()
 while not w.windowHandle() or not w.windowHandle().isExposed():
@@ -44,7 +46,7 @@ t_shown = time.time()
 if len(sys.argv) > 2:
     w.open_path(sys.argv[2]); w.solver.wait_idle(60); app.processEvents()
 t_loaded = time.time()
-w.ask = lambda: "discard"; w.close()
+w.close()
 print(t_shown, t_loaded)
 """
 
@@ -73,7 +75,8 @@ def drag_benchmark(image: str | None, n_segments: int, moves: int) -> None:
     from sv3dvision.core import AXES
     from sv3dvision.model.commands import set_lines
     from sv3dvision.ui.app import create_app
-    from sv3dvision.ui.main_window import MainWindow
+    from sv3dvision.ui.prompts import ScriptedPrompts
+    from sv3dvision.ui.window import MainWindow
 
     app = create_app()
     tmp = tempfile.TemporaryDirectory()
@@ -84,7 +87,8 @@ def drag_benchmark(image: str | None, n_segments: int, moves: int) -> None:
         rng = np.random.default_rng(0)
         image = str(Path(tmp.name) / "big.jpg")
         cv2.imwrite(image, (rng.random((2000, 3008, 3)) * 255).astype(np.uint8))
-    w = MainWindow(QSettings(str(Path(tmp.name) / "s.ini"), QSettings.IniFormat), auto_extract_on_open=False)
+    w = MainWindow(QSettings(str(Path(tmp.name) / "s.ini"), QSettings.IniFormat), auto_extract_on_open=False,
+                   prompts=ScriptedPrompts(unsaved_changes="discard"))
     w.resize(1600, 1000)
     w.show()
     app.processEvents()
@@ -135,7 +139,6 @@ def drag_benchmark(image: str | None, n_segments: int, moves: int) -> None:
               f"p95 {np.percentile(t, 95):.1f} ms, max {t.max():.1f} ms (target <= 16 ms); "
               f"GUI-thread CPU median {1000 * np.median(cpu):.1f} ms")
         w.solver.wait_idle(120)
-    w.ask = lambda: "discard"
     w.close()
     tmp.cleanup()
 

@@ -33,13 +33,17 @@ def make_window(qtbot, settings):
     from PySide6.QtWidgets import QApplication
 
     from sv3dvision.ui.app import create_app
-    from sv3dvision.ui.main_window import MainWindow
+    from sv3dvision.ui.prompts import ScriptedPrompts
+    from sv3dvision.ui.window import MainWindow
 
     create_app()
     made = []
 
     def make(**kwargs):
+        """A shown window; its questions are answered by a ScriptedPrompts (``w.prompts``),
+        which declines each one unless the test says otherwise."""
         kwargs.setdefault("auto_extract_on_open", False)
+        kwargs.setdefault("prompts", ScriptedPrompts())
         w = MainWindow(settings, **kwargs)
         w.resize(1400, 900)
         w.show()
@@ -50,7 +54,7 @@ def make_window(qtbot, settings):
     import shiboken6
     threads = []
     for w in made:
-        w.ask = lambda: "discard"
+        w.prompts = ScriptedPrompts(unsaved_changes="discard")
         threads.append(w.solver._thread)
         threads += list(w.extractor._threads)
         w.close()

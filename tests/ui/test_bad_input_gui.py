@@ -1,5 +1,5 @@
 """The window opens bad photos and projects through the same io functions as the command
-line: each is one clear message (show_error), the window stays usable, and an unusual but
+line: each is one clear message (prompts.error), the window stays usable, and an unusual but
 valid photo (rotated, 16-bit, CMYK) is shown as a viewer shows it."""
 from __future__ import annotations
 
@@ -27,8 +27,7 @@ def test_bad_files_are_one_message_and_the_window_stays_usable(make_window, samp
     path = tmp_path / name
     path.write_bytes(data)
     w = make_window()
-    errors = []
-    w.show_error = errors.append
+    errors = w.prompts.errors
     assert not w.open_path(path)
     assert len(errors) == 1 and words in errors[0] and "\n" not in errors[0]
     assert w.controller is None
@@ -44,8 +43,7 @@ def test_unusual_photos_are_shown_as_a_viewer_shows_them(make_window, tmp_path, 
     path = tmp_path / f"{kind}.img"
     path.write_bytes(data)
     w = make_window()
-    errors = []
-    w.show_error = errors.append
+    errors = w.prompts.errors
     assert w.open_path(path) and errors == []
     img = w.image_file
     # stored 160 x 120; orientation 8 (turn 90 degrees counter-clockwise) displays 120 x 160

@@ -203,10 +203,10 @@ def test_close_asks_before_discarding(make_window, sample):
     w = open_sample(make_window, sample)
     w.reassign([("X", 0)], "Z")
     asked = []
-    w.ask = lambda: asked.append(1) or "cancel"
+    w.prompts.set(unsaved_changes=lambda: asked.append(1) or "cancel")
     assert not w.close() and w.isVisible() and asked
     assert not w.open_path(sample)  # opening another file asks too
-    w.ask = lambda: "discard"
+    w.prompts.set(unsaved_changes="discard")
     assert w.close()
 
 

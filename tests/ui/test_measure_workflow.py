@@ -24,6 +24,7 @@ from sv3dvision.model.controller import Controller  # noqa: E402
 from sv3dvision.resources import resource_path  # noqa: E402
 from sv3dvision.ui.measure_tools import MeasureTools, ReferenceDialog, vertical_snap  # noqa: E402
 from sv3dvision.ui.measurement_table import COL, MeasurementTable, SORT_ROLE  # noqa: E402
+from sv3dvision.ui.prompts import ScriptedPrompts  # noqa: E402
 
 SAMPLE = resource_path("samples", "room.project.json")
 TRUTH = json.loads(resource_path("samples", "room.truth.json").read_text(encoding="utf-8"))
@@ -52,6 +53,12 @@ class TypedReference(ReferenceDialog):
         return 1
 
 
+def typed_reference(names, first=None, second=None):
+    """The answer of :class:`~sv3dvision.ui.prompts.Prompts.reference` a user gives:
+    the reference dialog filled in as :class:`TypedReference` fills it."""
+    return TypedReference(names, first, second).reference()
+
+
 @pytest.fixture
 def blank(qtbot):
     """The sample's photo, lines and camera knowns, with no points, references or
@@ -59,8 +66,7 @@ def blank(qtbot):
     project = load_project(SAMPLE, with_image=False).project
     project.points, project.references, project.measurements = {}, [], []
     controller = Controller(project)
-    tools = MeasureTools(controller)
-    tools.reference_dialog_factory = TypedReference
+    tools = MeasureTools(controller, prompts=ScriptedPrompts(reference=typed_reference))
     table = MeasurementTable(controller)
     qtbot.addWidget(table)
     return controller, tools, table

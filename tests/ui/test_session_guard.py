@@ -14,9 +14,12 @@ from .conftest import settle
 LINE = (100.0, 200.0, 400.0, 210.0)
 
 
-def _guard(window, folder):
+def _guard(window, folder, **answers):
+    """A guard of its own (the window's is left alone), asking a ScriptedPrompts."""
+    from sv3dvision.ui.prompts import ScriptedPrompts
     from sv3dvision.ui.recovery import SessionGuard
-    return SessionGuard(window, folder=folder, interval_s=3600)  # ticks are driven by the test
+    return SessionGuard(window, folder=folder, interval_s=3600,  # ticks are driven by the test
+                        prompts=ScriptedPrompts(**answers))
 
 
 def _edited(make_window, sample):
@@ -55,9 +58,8 @@ def test_a_crashed_sessions_changes_are_recovered_in_a_new_window(make_window, s
     g1.saver = type(g1.saver)(tmp_path / "elsewhere")  # w1's teardown must not delete it
 
     w2 = make_window()
-    g2 = _guard(w2, folder)
     asked = []
-    g2.ask_recovery = lambda rec: (asked.append(rec), "recover")[1]
+    g2 = _guard(w2, folder, recovery=lambda rec: (asked.append(rec), "recover")[1])
     assert g2.offer_recovery() == 1
     assert [r.title for r in asked] == [sample.name]
     settle(w2)
@@ -80,10 +82,9 @@ def test_declined_recovery_is_deleted_and_later_is_kept(make_window, sample, tmp
     g1.timer.stop()
     g1.saver = type(g1.saver)(tmp_path / "elsewhere")
     w2 = make_window()
-    g2 = _guard(w2, folder)
-    g2.ask_recovery = lambda rec: "later"
+    g2 = _guard(w2, folder, recovery="later")
     assert g2.offer_recovery() == 0 and len(find_recoveries(folder)) == 1
-    g2.ask_recovery = lambda rec: "discard"
+    g2.prompts.set(recovery="discard")
     assert g2.offer_recovery() == 0 and find_recoveries(folder) == []
     assert w2.controller is None
 
@@ -97,18 +98,17 @@ def test_a_moved_photo_is_located_and_checked(make_window, sample, tmp_path):
     import numpy as np
     h, w_ = cv2.imread(str(photos / "room.jpg")).shape[:2]
     cv2.imwrite(str(other), np.full((h, w_, 3), 90, np.uint8))  # same size, another photo
-    w = make_window()
-    if hasattr(w, "guard"):  # the window's own guard (once hooked up) must not ask here
-        w.guard.ask_locate = lambda missing: False
+    w = make_window()  # the window's own guard asks its ScriptedPrompts: it declines
     assert w.open_path(sample)
     settle(w)
     assert "image_missing" in [p.code for p in w.load_warnings]
-    guard = _guard(w, tmp_path / "autosave")
-    guard.ask_locate = lambda missing: missing.name == "room.jpg"
+    assert [q for q, _ in w.prompts.asked] == ["locate_photo"]
     offered = iter([str(other), str(photos / "room.jpg")])
-    guard.choose_file = lambda start: next(offered)
     confirmations = []
-    guard.confirm_different = lambda c: (confirmations.append(c.verdict), False)[1]
+    guard = _guard(w, tmp_path / "autosave",
+                   locate_photo=lambda missing: missing.name == "room.jpg",
+                   photo_file=lambda start: next(offered),
+                   use_different_photo=lambda c: (confirmations.append(c.verdict), False)[1])
     candidate = guard.document_opened()
     assert confirmations == ["different"]  # the wrong file was flagged and declined
     assert candidate is not None and candidate.verdict == "match"

@@ -17,7 +17,7 @@ from sv3dvision.ui.canvas import OUTLIER
 from sv3dvision.ui.measurement_table import COL
 
 from .conftest import settle
-from .test_measure_workflow import TypedReference, place_reference_height_and_area, truth_value, world
+from .test_measure_workflow import place_reference_height_and_area, truth_value, typed_reference, world
 
 
 @pytest.fixture
@@ -32,12 +32,10 @@ def blank_sample(sample) -> Path:
 
 def open_window(make_window, path):
     w = make_window()
-    errors = []
-    w.show_error = errors.append
-    w.errors = errors
+    w.errors = w.prompts.errors
     assert w.open_path(path)
     settle(w)
-    w.measure_tools.reference_dialog_factory = TypedReference
+    w.prompts.set(reference=typed_reference)
     return w
 
 
@@ -141,7 +139,7 @@ def test_export_from_the_file_menu_writes_the_files(make_window, sample, tmp_pat
     w = open_window(make_window, sample)
     asked = []
     out = tmp_path / f"scene{suffix}"
-    w.ask_save_path = lambda caption, suggestion, filt: (asked.append(suggestion), str(out))[1]
+    w.prompts.set(save_path=lambda caption, suggestion, filt: (asked.append(suggestion), str(out))[1])
     action = next(a for a in w.export_menu.actions() if a.text().startswith(label_start))
     assert action.isEnabled()
     action.trigger()
@@ -204,8 +202,8 @@ def qtbot_wait(ms: int) -> None:
 def test_report_from_the_file_menu_writes_a_pdf_with_the_case_fields(make_window, sample, tmp_path):
     w = open_window(make_window, sample)
     out = tmp_path / "case.report.pdf"
-    w.ask_report_fields = lambda: ("2024-0173", "Height in photo 12", "A. Examiner")
-    w.ask_save_path = lambda caption, suggestion, filt: str(out)
+    w.prompts.set(report_fields=("2024-0173", "Height in photo 12", "A. Examiner"),
+                  save_path=str(out))
     w.act_report.trigger()
     wait_job(w)
     assert w.errors == [] and out.read_bytes()[:5] == b"%PDF-"
@@ -256,7 +254,7 @@ def test_new_docks_are_in_the_view_menu_and_the_saved_layout(make_window, sample
     assert w.view3d is None
     assert "offscreen" in w.view3d_holder.findChildren(type(w.hint))[0].text()
     w.docks["measurements"].hide()
-    w.ask = lambda: "discard"
+    w.prompts.set(unsaved_changes="discard")
     w.close()
     w2 = make_window()
     assert w2.docks["measurements"].isHidden()
@@ -332,7 +330,7 @@ def test_the_face_tool_records_a_polygon_of_points_with_the_proposals_undoably(m
     before = sorted(f.id for f in w.faces_panel.confirmed())  # the proposals, exported now
     assert "floor" in before
     asked = []
-    w.measure_tools.ask_face_name = lambda default, taken: (asked.append((default, set(taken))), default)[1]
+    w.prompts.set(face_name=lambda default, taken: (asked.append((default, set(taken))), default)[1])
     w.canvas.setFocus()
     qtbot.keyClick(w.canvas, Qt.Key_P)
     assert w.measure_tools.tool == "face"
@@ -372,7 +370,7 @@ def test_the_face_tool_records_a_polygon_of_points_with_the_proposals_undoably(m
 def test_a_face_off_one_plane_is_recorded_with_a_warning_and_closes_with_enter(make_window, sample, qtbot):
     w = open_window(make_window, sample)
     _faces_settled(w)
-    w.measure_tools.ask_face_name = lambda default, taken: "slanted"
+    w.prompts.set(face_name="slanted")
     w.measure_tools.set_tool("face")
     w.canvas.setFocus()
     _click_points(w, qtbot, ["rug_0", "rug_1", "person_head"])
@@ -383,7 +381,7 @@ def test_a_face_off_one_plane_is_recorded_with_a_warning_and_closes_with_enter(m
     assert faces["slanted"].points == ("rug_0", "rug_1", "person_head", "table_top_1")
     assert "not on one plane" in w.statusBar().currentMessage()
     # a second face is added to the recorded ones; a double-click closes it; names are unique
-    w.measure_tools.ask_face_name = lambda default, taken: default
+    w.prompts.set(face_name=lambda default, taken: default)
     _click_points(w, qtbot, ["cabinet_front_BL", "cabinet_front_BR"])
     pos = w.canvas.mapFromScene(QPointF(*w.controller.project.points["cabinet_front_TR"].xy))
     qtbot.mouseDClick(w.canvas.viewport(), Qt.LeftButton, pos=pos)

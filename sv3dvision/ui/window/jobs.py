@@ -1,15 +1,22 @@
-"""Solving off the GUI thread.
+"""When the GUI solves: the one solve scheduler.
 
-A solve takes ~0.1–1 s, far too long for a mouse move. :class:`BackgroundSolver` runs
-:func:`sv3dvision.core.solve.solve_scene` on one worker QThread with the controller's
-snapshot of the inputs and hands the result back through
-:meth:`Controller.accept_solution`, which refuses a result computed for an older revision.
-Requests coalesce: while a solve runs, further requests only mark "dirty" and one new solve
-starts from the latest project when the running one ends, so a drag never queues work.
+How a solve is scheduled
+------------------------
+The window's controller has ``auto_solve`` off, so an edit only changes the project. The
+:class:`SolveScheduler` follows the controller: every change of the inputs (a new project,
+an edit, an undo or a redo) is a *request*. A request starts a solve at once when none is
+running; while one runs, further requests only mark the result stale, and when the running
+solve ends one new solve starts from the latest project (after a pause as long as the solve
+took, so a drag never queues work and redraws stay fluid). Each solve runs the controller's
+own solver (:attr:`Controller.solver <sv3dvision.model.controller.Controller.solver>`) on
+one worker thread, on a snapshot of the inputs, and hands the result back through
+:meth:`Controller.accept_solution <sv3dvision.model.controller.Controller.accept_solution>`,
+which refuses a result computed for an older revision. Nothing else in the GUI starts a
+solve: the measuring tools and the canvas only edit (a drag is one gesture), and the
+timers of the faces and of the 3-D view only redraw after a ``solved`` notification.
 
 Solving is mostly Python, so on the worker thread it competes with the GUI thread for the
-interpreter lock; a gap as long as the last solve between back-to-back solves (a drag)
-keeps redraws fluid.
+interpreter lock; the gap between back-to-back solves keeps redraws fluid.
 (A solver *process* was measured too: no gain on a 2-core machine, and a slower first solve.)
 """
 from __future__ import annotations
@@ -19,7 +26,10 @@ import traceback
 
 from PySide6.QtCore import QCoreApplication, QEventLoop, QObject, QThread, QTimer, Signal, Slot
 
-from ..core.problems import Problem
+from ...core.problems import Problem
+
+# the controller's changes that change the inputs of a solve
+INPUT_CHANGES = ("project", "edit", "undo", "redo")
 
 
 class _SolveWorker(QObject):
@@ -27,30 +37,32 @@ class _SolveWorker(QObject):
 
     done = Signal(int, object, object)  # revision, Solution | None, error text | None
 
-    @Slot(int, object)
-    def solve(self, revision: int, inputs) -> None:
-        from ..core.solve import solve_scene  # heavy (scipy.stats): first needed here
+    @Slot(int, object, object)
+    def solve(self, revision: int, inputs, solver) -> None:
         try:
-            self.done.emit(revision, solve_scene(inputs), None)
+            self.done.emit(revision, solver(inputs), None)
         except Exception:  # a bug in the solver must not take the window down
             self.done.emit(revision, None, traceback.format_exc(limit=3))
 
 
-class BackgroundSolver(QObject):
-    """Keeps the controller's solution up to date without blocking the GUI thread.
+class SolveScheduler(QObject):
+    """Keeps the controller's solution up to date without blocking the GUI thread (see the
+    module doc for when it solves).
 
     busy_changed(bool) : a solve started / everything is solved.
     """
 
     busy_changed = Signal(bool)
-    _request = Signal(int, object)
+    _request = Signal(int, object, object)
     RESOLVE_GAP_MS = 40
 
     def __init__(self, parent: QObject | None = None):
         super().__init__(parent)
         self.controller = None
+        self._unsubscribe = None
         self._busy = False
         self._pending = False
+        self._solving_for = None  # the controller of the running solve
         self.last_duration_s: float | None = None
         self._started_at = 0.0
         self._thread = QThread(self)
@@ -64,11 +76,26 @@ class BackgroundSolver(QObject):
 
     @property
     def busy(self) -> bool:
+        """A solve is running or will start (the solution shown is not the latest)."""
         return self._busy or self._pending
 
     def set_controller(self, controller) -> None:
+        """Follow ``controller`` (another document) and solve it."""
+        self.detach()
         self.controller = controller
+        self._unsubscribe = controller.subscribe(self._on_change)
         self.request()
+
+    def detach(self) -> None:
+        """Stop following the controller (a running solve's result is dropped)."""
+        if self._unsubscribe is not None:
+            self._unsubscribe()
+            self._unsubscribe = None
+        self.controller = None
+
+    def _on_change(self, controller, change) -> None:
+        if change.kind in INPUT_CHANGES:
+            self.request()
 
     def request(self) -> None:
         """The project changed: solve it (now, or as soon as the running solve ends)."""
@@ -88,9 +115,10 @@ class BackgroundSolver(QObject):
             return
         self._busy = True
         self._pending = False
+        self._solving_for = controller
         self._started_at = time.perf_counter()
         self.busy_changed.emit(True)
-        self._request.emit(revision, inputs)
+        self._request.emit(revision, inputs, controller.solver)
 
     @Slot(int, object, object)
     def _on_done(self, revision: int, solution, error: str | None) -> None:
@@ -99,8 +127,13 @@ class BackgroundSolver(QObject):
         controller = self.controller
         if controller is None:
             return
+        if self._solving_for is not controller:
+            # solved for the document open before: its revision numbers mean nothing here
+            self._pending = True
+            self._start_if_pending()
+            return
         if solution is None:
-            from ..core.solve import Solution
+            from ...core.solve import Solution
             solution = Solution(0, 0, problems=[Problem(
                 "internal_error", "the solver failed unexpectedly; please report this: "
                 + (error or "").strip().splitlines()[-1])])
@@ -130,7 +163,7 @@ class BackgroundSolver(QObject):
 
     def shutdown(self) -> None:
         """Stop the worker thread (waits for a running solve to end)."""
-        self.controller = None
+        self.detach()
         if self._thread.isRunning():
             self._thread.quit()
             self._thread.wait()

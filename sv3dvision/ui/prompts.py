@@ -1,0 +1,247 @@
+"""Every question the GUI asks the user, behind one protocol.
+
+The window (:mod:`sv3dvision.ui.window`), the measuring tools
+(:class:`~sv3dvision.ui.measure_tools.MeasureTools`) and the session guard
+(:class:`~sv3dvision.ui.recovery.SessionGuard`) never open a dialog themselves: they call a
+:class:`Prompts`. :class:`QtPrompts` asks with Qt dialogs; :class:`ScriptedPrompts` answers
+from a script and never blocks (tests, ``sv3dvision gui --screenshot``).
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Callable, Protocol
+
+APP_NAME = "sv3dvision"
+PHOTO_FILTER = "Images (*.jpg *.jpeg *.png *.tif *.tiff *.bmp *.webp);;All files (*)"
+
+
+class Prompts(Protocol):
+    """The questions; each returns the answer, or None / False / "cancel" when declined."""
+
+    def error(self, message: str) -> None:
+        """Tell the user why something was not done (one line)."""
+
+    def unsaved_changes(self) -> str:
+        """The project has unsaved changes: ``"save"``, ``"discard"`` or ``"cancel"``."""
+
+    def open_path(self, caption: str, start: str, file_filter: str) -> str | None:
+        """A file to open, or None."""
+
+    def save_path(self, caption: str, suggestion: str, file_filter: str) -> str | None:
+        """A file to write, or None."""
+
+    def report_fields(self, case: str, title: str,
+                      examiner: str) -> tuple[str, str, str] | None:
+        """The report's case, title and examiner (the last ones given as defaults), or None."""
+
+    def reference(self, point_names: list[str], first: str | None,
+                  second: str | None) -> Any:
+        """A :class:`~sv3dvision.model.project.Reference` (two points, length, σ), or None."""
+
+    def face_name(self, default: str, taken: set[str]) -> str | None:
+        """The name of a new face (``taken``: names in use), or None."""
+
+    def recovery(self, rec) -> str:
+        """A crashed session's autosave: ``"recover"``, ``"discard"`` or ``"later"``."""
+
+    def locate_photo(self, missing: Path) -> bool:
+        """The project's photo is not at ``missing``: look for it?"""
+
+    def photo_file(self, start) -> str | None:
+        """The photo chosen in a file dialog opened at ``start``, or None."""
+
+    def use_different_photo(self, candidate) -> bool:
+        """The chosen file is not verified as the project's photo: use it anyway?"""
+
+
+class QtPrompts:
+    """:class:`Prompts` as modal Qt dialogs over ``parent``.
+
+    On Qt's offscreen platform nobody can answer: the photo is not looked for and an
+    autosave is kept for later, without a dialog.
+    """
+
+    def __init__(self, parent=None):
+        self.parent = parent
+
+    @staticmethod
+    def _offscreen() -> bool:
+        from PySide6.QtGui import QGuiApplication
+        return QGuiApplication.platformName() == "offscreen"
+
+    def error(self, message: str) -> None:
+        from PySide6.QtWidgets import QMessageBox
+        QMessageBox.critical(self.parent, APP_NAME, message)
+
+    def unsaved_changes(self) -> str:
+        from PySide6.QtWidgets import QMessageBox
+        box = QMessageBox(QMessageBox.Warning, APP_NAME, "The project has unsaved changes.",
+                          QMessageBox.Save | QMessageBox.Discard | QMessageBox.Cancel,
+                          self.parent)
+        box.setInformativeText("Save them before closing it?")
+        answer = box.exec()
+        return {QMessageBox.Save: "save", QMessageBox.Discard: "discard"}.get(answer, "cancel")
+
+    def open_path(self, caption: str, start: str, file_filter: str) -> str | None:
+        from PySide6.QtWidgets import QFileDialog
+        path, _ = QFileDialog.getOpenFileName(self.parent, caption, start, file_filter)
+        return path or None
+
+    def save_path(self, caption: str, suggestion: str, file_filter: str) -> str | None:
+        from PySide6.QtWidgets import QFileDialog
+        path, _ = QFileDialog.getSaveFileName(self.parent, caption, suggestion, file_filter)
+        return path or None
+
+    def report_fields(self, case: str, title: str,
+                      examiner: str) -> tuple[str, str, str] | None:
+        from .exports import ReportDialog
+        dialog = ReportDialog(case, title, examiner, parent=self.parent)
+        return dialog.fields() if dialog.exec() else None
+
+    def reference(self, point_names: list[str], first: str | None, second: str | None):
+        from .measure_tools import ReferenceDialog
+        dialog = ReferenceDialog(point_names, first, second, parent=self.parent)
+        return dialog.reference() if dialog.exec() else None
+
+    def face_name(self, default: str, taken: set[str]) -> str | None:
+        from PySide6.QtWidgets import QInputDialog, QLineEdit
+        name, ok = QInputDialog.getText(self.parent, "Face", "Name of the new face:",
+                                        QLineEdit.Normal, default)
+        return name.strip() if ok else None
+
+    def recovery(self, rec) -> str:
+        if self._offscreen():
+            return "later"
+        from PySide6.QtWidgets import QMessageBox
+        if rec.project is None:
+            box = QMessageBox(QMessageBox.Warning, APP_NAME, "An autosave file cannot be read.",
+                              QMessageBox.Discard | QMessageBox.Ignore, self.parent)
+            box.setInformativeText(f"{rec.error}\n\nDelete it, or keep it to look at later "
+                                   f"({rec.path})?")
+            return "discard" if box.exec() == QMessageBox.Discard else "later"
+        when = (rec.saved_at or "an unknown time").replace("T", " ")
+        text = f"sv3dvision ended without saving {rec.title}."
+        details = (f"Its changes were autosaved at {when} (UTC) on "
+                   f"{rec.host or 'this computer'}."
+                   + ("\n\nThe project file was saved again after that: the autosave may be "
+                      "older than the file." if rec.project_newer else "")
+                   + "\n\nRecover them? They will be shown as unsaved changes (Undo returns "
+                     "to the file).")
+        box = QMessageBox(QMessageBox.Question, APP_NAME, text, QMessageBox.NoButton, self.parent)
+        recover = box.addButton("Recover", QMessageBox.AcceptRole)
+        discard = box.addButton("Discard the changes", QMessageBox.DestructiveRole)
+        box.addButton("Later", QMessageBox.RejectRole)
+        box.setInformativeText(details)
+        box.setDefaultButton(recover)
+        box.exec()
+        clicked = box.clickedButton()
+        return "recover" if clicked is recover else "discard" if clicked is discard else "later"
+
+    def locate_photo(self, missing: Path) -> bool:
+        if self._offscreen():
+            return False
+        from PySide6.QtWidgets import QMessageBox
+        box = QMessageBox(QMessageBox.Warning, APP_NAME, f"The photo {missing.name} is not "
+                          "where the project says.", QMessageBox.Yes | QMessageBox.No,
+                          self.parent)
+        box.setInformativeText(f"Expected at {missing}.\n\nLocate it? The file you choose is "
+                               "checked against the SHA-256 the project recorded.")
+        box.button(QMessageBox.Yes).setText("Locate…")
+        return box.exec() == QMessageBox.Yes
+
+    def photo_file(self, start) -> str | None:
+        return self.open_path("Locate the photo", str(start or ""), PHOTO_FILTER)
+
+    def use_different_photo(self, candidate) -> bool:
+        from PySide6.QtWidgets import QMessageBox
+        icon = QMessageBox.Critical if candidate.verdict == "different" else QMessageBox.Warning
+        box = QMessageBox(icon, APP_NAME, "This file is not verified as the project's photo.",
+                          QMessageBox.NoButton, self.parent)
+        box.setInformativeText(candidate.message + ".\n\nThe positions in the project may not "
+                               "fit it. Use it anyway? The project will then record this "
+                               "file's SHA-256.")
+        use = box.addButton("Use this file anyway", QMessageBox.DestructiveRole)
+        other = box.addButton("Choose another file", QMessageBox.RejectRole)
+        box.setDefaultButton(other)
+        box.exec()
+        return box.clickedButton() is use
+
+
+# What a ScriptedPrompts answers when the script says nothing: the user declines.
+DECLINED = {"unsaved_changes": "cancel", "open_path": None, "save_path": None,
+            "report_fields": None, "reference": None, "face_name": None, "recovery": "later",
+            "locate_photo": False, "photo_file": None, "use_different_photo": False}
+
+
+class ScriptedPrompts:
+    """:class:`Prompts` answered from a script; never opens a dialog.
+
+    ``answers`` maps a prompt's name (a method of :class:`Prompts`) to its answer, or to a
+    callable taking the prompt's arguments and returning it; a prompt the script does not
+    answer is declined (:data:`DECLINED`). :attr:`errors` collects the messages of
+    :meth:`error` (and ``answers["error"]``, when given, is called with each); :attr:`asked`
+    the ``(prompt, args)`` of every question, in order.
+
+    >>> p = ScriptedPrompts(unsaved_changes="discard", face_name=lambda default, taken: default)
+    >>> p.unsaved_changes(), p.face_name("face_1", set()), p.save_path("Save", "a.json", "")
+    ('discard', 'face_1', None)
+    >>> p.error("Cannot open x.jpg: not an image"); p.errors
+    ['Cannot open x.jpg: not an image']
+    """
+
+    def __init__(self, **answers):
+        unknown = set(answers) - set(DECLINED) - {"error"}
+        if unknown:
+            raise TypeError(f"no such prompt: {', '.join(sorted(unknown))}")
+        self.answers: dict[str, Any] = answers
+        self.errors: list[str] = []
+        self.asked: list[tuple[str, tuple]] = []
+
+    def set(self, **answers) -> "ScriptedPrompts":
+        """Change some answers (returns self)."""
+        unknown = set(answers) - set(DECLINED) - {"error"}
+        if unknown:
+            raise TypeError(f"no such prompt: {', '.join(sorted(unknown))}")
+        self.answers.update(answers)
+        return self
+
+    def _answer(self, prompt: str, *args):
+        self.asked.append((prompt, args))
+        answer = self.answers.get(prompt, DECLINED[prompt])
+        return answer(*args) if callable(answer) else answer
+
+    def error(self, message: str) -> None:
+        self.errors.append(message)
+        hook: Callable | None = self.answers.get("error")
+        if hook is not None:
+            hook(message)
+
+    def unsaved_changes(self) -> str:
+        return self._answer("unsaved_changes")
+
+    def open_path(self, caption, start, file_filter):
+        return self._answer("open_path", caption, start, file_filter)
+
+    def save_path(self, caption, suggestion, file_filter):
+        return self._answer("save_path", caption, suggestion, file_filter)
+
+    def report_fields(self, case, title, examiner):
+        return self._answer("report_fields", case, title, examiner)
+
+    def reference(self, point_names, first, second):
+        return self._answer("reference", point_names, first, second)
+
+    def face_name(self, default, taken):
+        return self._answer("face_name", default, taken)
+
+    def recovery(self, rec):
+        return self._answer("recovery", rec)
+
+    def locate_photo(self, missing):
+        return self._answer("locate_photo", missing)
+
+    def photo_file(self, start):
+        return self._answer("photo_file", start)
+
+    def use_different_photo(self, candidate):
+        return self._answer("use_different_photo", candidate)

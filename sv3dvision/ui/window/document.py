@@ -1,0 +1,162 @@
+"""Opening and saving: a photo or a project becomes the window's document (one
+:class:`~sv3dvision.model.controller.Controller`), and is written back atomically.
+
+All the window's open/save code is here, so that it can be switched to the use cases of
+``sv3dvision.app`` with a small diff. A mixin of
+:class:`~sv3dvision.ui.window.shell.MainWindow`.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from PySide6.QtGui import QImage
+
+from ...io.image import ImageError
+from ...io.project import ProjectError, load_project, new_project, save_project
+from ...model.autolines import missing_axes
+from ...resources import ResourceError
+
+IMAGE_FILTER = "Photos (*.jpg *.jpeg *.png *.tif *.tiff *.bmp *.webp)"
+PROJECT_FILTER = "Projects (*.json)"
+
+
+def qimage_from_bgr(bgr: np.ndarray) -> QImage:
+    """A QImage owning a copy of an (H, W, 3) uint8 BGR array."""
+    h, w = bgr.shape[:2]
+    bgr = np.ascontiguousarray(bgr)
+    return QImage(bgr.data, w, h, 3 * w, QImage.Format_BGR888).copy()
+
+
+class DocumentMixin:
+    """Open a photo or a project, show a located photo, save, ask before discarding."""
+
+    def open_dialog(self) -> None:
+        path = self.prompts.open_path("Open a photo or a project", self.last_folder(),
+                                      f"{IMAGE_FILTER};;{PROJECT_FILTER};;All files (*)")
+        if path:
+            self.open_path(path)
+
+    def open_path(self, path) -> bool:
+        """Open a project (.json) or a photo. Asks before discarding unsaved changes."""
+        path = Path(path)
+        if not self.maybe_discard():
+            return False
+        image_file, warnings = None, []
+        try:
+            if path.suffix.lower() == ".json":
+                loaded = load_project(path)
+                project, image_file = loaded.project, loaded.image
+                warnings = list(loaded.warnings)
+                project_path = path.resolve()
+            else:
+                project, image_file = new_project(path)
+                project_path = None
+        except (ProjectError, ImageError, ResourceError, OSError) as err:
+            self.prompts.error(f"Cannot open {path.name}: {err}")
+            return False
+        self._set_document(project, image_file, project_path, warnings)
+        self._add_recent(path)
+        self.guard.document_opened()  # a missing photo: ask to locate it (SHA-256 checked)
+        if (self.auto_extract_on_open and image_file is not None and missing_axes(project)):
+            self.run_auto_extract(self.auto_panel.params(), missing_axes(project))
+        return True
+
+    def _set_document(self, project, image_file, project_path, warnings) -> None:
+        # imported here, not at start-up: the solver pulls in scipy.stats (~0.7 s), which
+        # need not delay the window from appearing
+        from ...model.controller import Controller
+        if self._unsubscribe is not None:
+            self._unsubscribe()
+        self.extractor.cancel()
+        self.controller = Controller(project, auto_solve=False)
+        self._unsubscribe = self.controller.subscribe(self._on_change)
+        self.project_path = project_path
+        self.image_file = image_file
+        self.load_warnings = warnings
+        self._line_cache = {}
+        self.canvas.set_image(None if image_file is None else qimage_from_bgr(image_file.bgr()))
+        self.hint.setVisible(image_file is None)
+        self.canvas.setVisible(image_file is not None)
+        if image_file is None:
+            self.hint.setText("The photo of this project cannot be shown (see the warning above).")
+        self.banner.setText("\n".join("⚠ " + w.message for w in warnings))
+        self.banner.setVisible(bool(warnings))
+        self.evidence.show_image(image_file, project_path, warnings)
+        self.camera_panel.set_exif(image_file.exif if image_file else None,
+                                   project.image.width or 0)
+        self._refresh_lines()
+        self._refresh_solution()
+        self._attach_measuring(image_file)
+        self.solver.set_controller(self.controller)
+        self._update_title()
+        self._update_actions()
+
+    def set_image_file(self, image_file) -> None:
+        """Show a photo located after the project was opened (the re-link is already an
+        undoable edit of the project; this only puts the pixels on screen)."""
+        self.image_file = image_file
+        self.load_warnings = [w for w in self.load_warnings if w.code != "image_missing"]
+        self.canvas.set_image(qimage_from_bgr(image_file.bgr()))
+        self.hint.setVisible(False)
+        self.canvas.setVisible(True)
+        self.banner.setText("\n".join("⚠ " + w.message for w in self.load_warnings))
+        self.banner.setVisible(bool(self.load_warnings))
+        self.evidence.show_image(image_file, self.project_path, self.load_warnings)
+        self._line_cache = {}
+        self._refresh_lines()
+        self._refresh_solution()
+        self._attach_measuring(image_file)
+
+    @property
+    def session_outliers(self) -> list[tuple]:
+        """The outlier lines of the open project (saved with it)."""
+        return self.controller.project.outlier_lines if self.controller is not None else []
+
+    def save(self) -> bool:
+        if self.controller is None:
+            return False
+        if self.project_path is None:
+            return self.save_as()
+        return self.save_to(self.project_path)
+
+    def save_as(self) -> bool:
+        if self.controller is None:
+            return False
+        image = Path(self.controller.project.image.path)
+        suggestion = (self.project_path or image.with_name(image.stem + ".project.json"))
+        path = self.prompts.save_path("Save the project", str(suggestion), PROJECT_FILTER)
+        if not path:
+            return False
+        if not path.lower().endswith(".json"):
+            path += ".json"
+        return self.save_to(Path(path))
+
+    def save_to(self, path: Path) -> bool:
+        """Write the project atomically to ``path`` (never over the photo)."""
+        path = Path(path)
+        image = Path(self.controller.project.image.path)
+        if image.exists() and path.exists() and path.resolve() == image.resolve():
+            self.prompts.error("Refusing to write the project over the photo.")
+            return False
+        try:
+            save_project(self.controller.project, path)
+        except (OSError, ValueError, ProjectError) as err:
+            self.prompts.error(f"Cannot save {path}: {err}")
+            return False
+        self.project_path = path.resolve()
+        self.controller.mark_saved()
+        self.evidence.show_image(self.image_file, self.project_path, self.load_warnings)
+        self._add_recent(path)
+        self._update_title()
+        self.statusBar().showMessage(f"Saved {path}", 4000)
+        return True
+
+    def maybe_discard(self) -> bool:
+        """True when the current project may be closed (saved, discarded or clean)."""
+        if self.controller is None or not self.controller.dirty:
+            return True
+        answer = self.prompts.unsaved_changes()
+        if answer == "save":
+            return self.save()
+        return answer == "discard"

@@ -1,0 +1,181 @@
+"""File > Export and File > Report: ask where, refuse to write over the photo or the
+project, write in a worker thread, say in the status bar when it is done, and record what
+left the program in the audit log.
+
+A mixin of :class:`~sv3dvision.ui.window.shell.MainWindow`; what is written is what
+``sv3dvision export`` / ``sv3dvision report`` write (:mod:`sv3dvision.ui.exports`).
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from PySide6.QtCore import Qt
+from PySide6.QtWidgets import QApplication
+
+from .. import exports
+
+
+class OutputsMixin:
+    """Exports and the report."""
+
+    def _suggest(self, suffix: str) -> str:
+        if self.project_path is not None:
+            base = self.project_path
+            stem = base.name.removesuffix(".json").removesuffix(".project")
+        else:
+            base = Path(self.controller.project.image.path)
+            stem = base.stem
+        return str(Path(self.settings.value("export_folder", str(base.parent))) / f"{stem}{suffix}")
+
+    def _refuse_path(self, out: Path) -> str | None:
+        """Why ``out`` must not be written (the photo or the project file), or None."""
+        for name, other in (("the photo", Path(self.controller.project.image.path)),
+                            ("the project file", self.project_path)):
+            if other is not None and other.exists() and out.exists() and out.resolve() == other.resolve():
+                return f"refusing to write the export over {name}"
+        if not out.parent.is_dir():
+            return f"{out.parent}: the folder does not exist"
+        return None
+
+    def _busy_exporting(self) -> bool:
+        if self._export_job is not None and self._export_job.running:
+            self.statusBar().showMessage("An export is still being written; wait for it.", 6000)
+            return True
+        return False
+
+    def export_dialog(self, fmt: str, level: str | None, file_filter: str) -> bool:
+        """File > Export > …: ask where, then :meth:`export_to`."""
+        if self.controller is None or self._busy_exporting():
+            return False
+        suffix = f".{level}.wrl" if fmt == "wrl" and level != "textured" else f".{fmt}"
+        path = self.prompts.save_path(f"Export ({fmt})", self._suggest(suffix), file_filter)
+        if not path:
+            return False
+        out = Path(path)
+        if not out.suffix:
+            out = out.with_suffix("." + fmt)
+        return self.export_to(out, fmt, level)
+
+    def export_to(self, out: Path, fmt: str, level: str | None = None) -> bool:
+        """Write the export in a worker thread; the status bar says when it is done (or why
+        not). Returns False when refused at once."""
+        c = self.controller
+        out = Path(out)
+        why = self._refuse_path(out)
+        if why is None:
+            try:
+                exports.check_solution(c.solution, fmt)
+            except exports.ExportRefused as err:
+                why = str(err)
+        if why is not None:
+            self.prompts.error(f"Cannot export: {why}")
+            return False
+        project, solution = c.project.copy(), c.solution
+        rgb = None
+        if self.image_file is not None and fmt not in ("csv", "json") and level != "wireframe":
+            rgb = np.ascontiguousarray(self.image_file.bgr()[..., ::-1])
+        info = {"project": None if self.project_path is None else str(self.project_path),
+                "image": project.image.path, "image_sha256_recorded": project.image.sha256,
+                "image_sha256_found": None if self.image_file is None else self.image_file.sha256,
+                "image_verified": self.image_file is not None and self.image_file.sha256 == project.image.sha256,
+                "unsaved_changes": c.dirty}
+
+        def work():
+            # faces None: the project's recorded faces, else the proposals -- exactly what the
+            # command line exports (the faces panel records every tick in the project)
+            faces = None
+            return exports.export_files(project, solution, rgb, fmt, level, out, faces, info,
+                                        title=Path(project.image.path).name)
+        self.settings.setValue("export_folder", str(out.parent))
+        self._start_job(work, lambda result: self._export_done(out, fmt, result))
+        self.statusBar().showMessage(f"Exporting {out.name}…")
+        return True
+
+    def _start_job(self, work, done) -> None:
+        job = exports.Job(work, self)
+        job.done.connect(done)
+        self._export_job = job
+        QApplication.setOverrideCursor(Qt.BusyCursor)
+        job.start()
+
+    def _job_finished(self) -> None:
+        QApplication.restoreOverrideCursor()
+
+    def _export_done(self, out: Path, fmt: str, result) -> None:
+        self._job_finished()
+        if isinstance(result, BaseException):
+            self.statusBar().clearMessage()
+            self.prompts.error(f"Cannot export {out.name}: {exports.user_message(result)}")
+            return
+        files, warnings = result
+        self._audit("export", files, format=fmt)
+        tail = f" ({len(warnings)} warning(s): {warnings[0]})" if warnings else ""
+        self.statusBar().showMessage(f"Exported {len(files)} file(s): {out}{tail}", 10000)
+        self.last_export = (files, warnings)
+
+    def report_dialog(self) -> bool:
+        """File > Report: the case fields, then where to write the PDF."""
+        if self.controller is None or self._busy_exporting():
+            return False
+        fields = self.prompts.report_fields(*self.report_fields)
+        if fields is None:
+            return False
+        self.report_fields = fields
+        path = self.prompts.save_path("Write the report", self._suggest(".report.pdf"),
+                                      "PDF (*.pdf)")
+        if not path:
+            return False
+        out = Path(path)
+        if out.suffix.lower() != ".pdf":
+            out = out.with_name(out.name + ".pdf")
+        return self.report_to(out, *fields)
+
+    def report_to(self, out: Path, case: str = "", title: str = "", examiner: str = "") -> bool:
+        """The content is built in a worker thread (solving each repeated take again); the
+        PDF is laid out on the GUI thread (QTextDocument), well under a second."""
+        c = self.controller
+        out = Path(out)
+        why = self._refuse_path(out)
+        if why is None and c.solution is None:
+            why = "there is no solution yet (wait for the solve to finish)"
+        if why is not None:
+            self.prompts.error(f"Cannot write the report: {why}")
+            return False
+        from ..report_pdf import printable_width_px
+        project, solution, image_file = c.project.copy(), c.solution, self.image_file
+        width = printable_width_px()
+        self.settings.setValue("export_folder", str(out.parent))
+        self._start_job(lambda: exports.report_content(project, solution, image_file, case, title,
+                                                       examiner, width),
+                        lambda result: self._report_done(out, case, result))
+        self.statusBar().showMessage(f"Writing the report {out.name}…")
+        return True
+
+    def _report_done(self, out: Path, case: str, result) -> None:
+        from ..report_pdf import write_pdf
+        try:
+            if isinstance(result, BaseException):
+                raise result
+            write_pdf(result, out, footer=case or Path(self.controller.project.image.path).name)
+        except Exception as err:  # noqa: BLE001 - every failure is one message, not a crash
+            self._job_finished()
+            self.statusBar().clearMessage()
+            self.prompts.error(f"Cannot write the report {out.name}: {exports.user_message(err)}")
+            return
+        self._job_finished()
+        self._audit("report", [out], case=case)
+        self.statusBar().showMessage(f"Report written: {out}", 10000)
+
+    def _audit(self, event: str, outputs, **extra) -> None:
+        """What left the program, as the command line records it (never fails the export)."""
+        from ...io import audit_log
+        c = self.controller
+        problem = audit_log.record(
+            event, source="gui", outputs=[str(Path(f).resolve()) for f in outputs],
+            project_file=None if self.project_path is None else str(self.project_path),
+            unsaved_changes=c.dirty, inputs=audit_log.inputs_summary(c.project),
+            results=None if c.solution is None else audit_log.results_summary(c.solution.as_dict()),
+            **extra)
+        if problem:
+            self.statusBar().showMessage(f"⚠ {problem}", 8000)

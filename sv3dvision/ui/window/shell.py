@@ -1,0 +1,255 @@
+"""The main window: canvas in the middle, dockable panels round it, menus, status bar.
+
+Every edit goes through the :class:`~sv3dvision.model.controller.Controller` as an
+undoable command; the controller notifies the window (plain callbacks), and the window's
+:class:`~.jobs.SolveScheduler` (the one place the GUI starts a solve) solves in the
+background and hands the solution back, which the window shows when it arrives. Lines
+marked as outliers leave the solve and are kept in ``project.outlier_lines`` (saved with
+the project), so they stay visible in grey and can be given a direction again.
+
+Every question to the user goes through ``prompts``
+(:class:`~sv3dvision.ui.prompts.Prompts`: Qt dialogs unless one is given).
+
+This module is the shell: construction, closing, model notifications, undo/redo. The rest
+is in mixins, one per concern: :mod:`.actions` (menus, toolbar, status bar, wiring,
+settings), :mod:`.document` (open and save), :mod:`.lines` (vanishing lines and the
+automatic extraction), :mod:`.measuring` (the measuring docks and the 3-D view),
+:mod:`.faces` (proposed and recorded faces) and :mod:`.outputs` (exports and the report).
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from PySide6.QtCore import QSettings, Qt, QTimer
+from PySide6.QtWidgets import QDockWidget, QLabel, QMainWindow, QVBoxLayout, QWidget
+
+from ...model.commands import ModelError
+from ..auto_extract import AutoExtractor, AutoExtractPanel
+from ..camera_panel import CameraPanel
+from ..canvas import ImageCanvas
+from ..evidence_panel import EvidencePanel
+from ..geometry_view import GeometryItem, GeometryPanel
+from ..inspector import LineInspector
+from ..prompts import Prompts, QtPrompts
+from .actions import ActionsMixin
+from .document import DocumentMixin
+from .faces import FacesMixin
+from .jobs import SolveScheduler
+from .lines import LinesMixin
+from .measuring import MeasuringMixin
+from .outputs import OutputsMixin
+
+APP_NAME = "sv3dvision"
+
+
+class MainWindow(ActionsMixin, DocumentMixin, LinesMixin, MeasuringMixin, FacesMixin,
+                 OutputsMixin, QMainWindow):
+    """sv3dvision's window. ``settings`` defaults to the user's QSettings (tests pass one);
+    ``prompts`` to Qt dialogs (tests and headless runs pass a
+    :class:`~sv3dvision.ui.prompts.ScriptedPrompts`)."""
+
+    def __init__(self, settings: QSettings | None = None, *, auto_extract_on_open: bool = True,
+                 prompts: Prompts | None = None):
+        super().__init__()
+        self.prompts: Prompts = prompts if prompts is not None else QtPrompts(self)
+        self.settings = settings if settings is not None else QSettings(APP_NAME, APP_NAME)
+        self.auto_extract_on_open = auto_extract_on_open
+        self.controller = None  # model.controller.Controller once a file is open
+        self._unsubscribe = None
+        self.project_path: Path | None = None
+        self.image_file = None
+        self.load_warnings: list = []
+        self._line_cache: dict = {}
+        # issue 5: made on the first document (they need a controller), then re-pointed
+        self.measure_tools = None
+        self.table = None
+        self.constraint_editor = None
+        self.view3d = None
+        self._export_job = None
+        self.report_fields = ("", "", "")
+        self.setWindowTitle(APP_NAME)
+        self.resize(1500, 920)  # before the docks: a tab bar laid out at 640x480 lingers
+        self.setAcceptDrops(True)
+        self.setDockOptions(QMainWindow.AllowTabbedDocks | QMainWindow.AllowNestedDocks)
+
+        self.canvas = ImageCanvas()
+        self.geometry_item = GeometryItem()
+        self.canvas.scene().addItem(self.geometry_item)
+        self.banner = QLabel()
+        self.banner.setWordWrap(True)
+        self.banner.setStyleSheet("background: #7a2a1a; color: white; padding: 6px;")
+        self.banner.hide()
+        self.hint = QLabel("Open a photo or a project (Ctrl+O), or drop a file here.")
+        self.hint.setAlignment(Qt.AlignCenter)
+        self.hint.setStyleSheet("color: #bbb; font-size: 15px; background: #2d2d30;")
+        central = QWidget()
+        lay = QVBoxLayout(central)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.setSpacing(0)
+        lay.addWidget(self.banner)
+        lay.addWidget(self.hint, 1)
+        lay.addWidget(self.canvas, 1)
+        self.canvas.hide()
+        self.setCentralWidget(central)
+
+        self.inspector = LineInspector()
+        self.camera_panel = CameraPanel()
+        self.auto_panel = AutoExtractPanel()
+        self.geometry_panel = GeometryPanel()
+        self.evidence = EvidencePanel()
+        self.docks = {}
+        for key, title, widget, area in (
+                ("lines", "Vanishing lines", self.inspector, Qt.RightDockWidgetArea),
+                ("auto", "Auto-extract", self.auto_panel, Qt.RightDockWidgetArea),
+                ("geometry", "Geometry", self.geometry_panel, Qt.RightDockWidgetArea),
+                ("camera", "Camera", self.camera_panel, Qt.LeftDockWidgetArea),
+                ("evidence", "Evidence", self.evidence, Qt.LeftDockWidgetArea)):
+            dock = QDockWidget(title, self)
+            dock.setObjectName(f"dock_{key}")  # saveState needs names
+            # opaque: Qt's dock layout can leave a stale tab bar behind a transparent panel
+            widget.setAutoFillBackground(True)
+            dock.setWidget(widget)
+            self.addDockWidget(area, dock)
+            self.docks[key] = dock
+        self.tabifyDockWidget(self.docks["lines"], self.docks["auto"])
+        self.tabifyDockWidget(self.docks["auto"], self.docks["geometry"])
+        self.tabifyDockWidget(self.docks["camera"], self.docks["evidence"])
+        self._build_measure_docks()
+        self.docks["lines"].raise_()
+        self.docks["camera"].raise_()
+        self._docks_sized = False
+
+        self.solver = SolveScheduler(self)
+        self.solver.busy_changed.connect(self._solver_busy)
+        self.extractor = AutoExtractor(self)
+        self.auto_panel.follow(self.extractor)  # the determinate progress bar of the stages
+        # proposed faces follow accepted solves, merged, never each move of a drag
+        self._scene_timer = QTimer(self)
+        self._scene_timer.setSingleShot(True)
+        self._scene_timer.setInterval(150)
+        self._scene_timer.timeout.connect(self._scene_idle)
+        self._saved_state = None
+        self._build_actions()
+        self._build_status_bar()
+        self._connect()
+        self._restore_settings()
+        self._update_title()
+        self._update_actions()
+        # autosave, crash recovery and the locate-a-moved-photo prompt (issue 7)
+        from ..recovery import SessionGuard
+        self.guard = SessionGuard(self)
+
+    def closeEvent(self, event) -> None:
+        if not self.maybe_discard():
+            event.ignore()
+            return
+        self._save_settings()
+        self.shutdown()
+        event.accept()
+
+    def shutdown(self) -> None:
+        """Stop the worker threads (the window is closing)."""
+        self.guard.close()  # a normal exit: no recovery offered next time
+        if self._unsubscribe is not None:
+            self._unsubscribe()
+            self._unsubscribe = None
+        self.extractor.shutdown()
+        self.solver.shutdown()
+        self._scene_timer.stop()
+        if self.measure_tools is not None:
+            self.measure_tools.detach()  # before Qt tears the canvas down
+            self.table.model.detach()
+            if self.view3d is not None:
+                self.view3d.detach()
+        if self._export_job is not None:
+            self._export_job.wait(60.0)  # a half-written export must finish (atomic writes)
+
+    def showEvent(self, event) -> None:
+        super().showEvent(event)
+        if not self._docks_sized and self.settings.value("window/state") is None:
+            # first start: panels wide enough for their numbers, the rest to the photo
+            self.resizeDocks([self.docks["camera"], self.docks["lines"]], [340, 380],
+                             Qt.Horizontal)
+            # the table's numbers need the width more than the 3-D view does
+            w = max(600, self.width())
+            self.resizeDocks([self.docks["measurements"], self.docks["view3d"]],
+                             [int(0.5 * w), int(0.5 * w)], Qt.Horizontal)
+            self.resizeDocks([self.docks["measurements"]], [250], Qt.Vertical)
+            self.view3d_split.setSizes([int(0.36 * w), int(0.14 * w)])
+        self._docks_sized = True
+
+    def dragEnterEvent(self, event) -> None:
+        if event.mimeData().hasUrls():
+            event.acceptProposedAction()
+
+    def dropEvent(self, event) -> None:
+        paths = [u.toLocalFile() for u in event.mimeData().urls() if u.isLocalFile()]
+        if paths:
+            self.open_path(paths[0])
+
+    def _on_change(self, controller, change) -> None:
+        if change.kind in ("project", "edit", "undo", "redo"):
+            self._refresh_lines()
+            self.canvas.set_solution(controller.solution, controller.project)
+            self._update_actions()  # the scheduler, subscribed too, solves the change
+            if change.kind in ("undo", "redo"):
+                self.statusBar().showMessage(f"{change.kind.capitalize()}: {change.label}", 3000)
+        elif change.kind == "solved":
+            self._refresh_solution()
+            self._schedule_scene()
+        self._update_title()
+
+    def redraw_pending(self) -> bool:
+        """True while the faces or the 3-D view are still to follow the last solve."""
+        return self._scene_timer.isActive() or (
+            self.view3d is not None and self.view3d.rebuild_pending)
+
+    def _update_title(self) -> None:
+        if self.controller is None:
+            self.setWindowTitle(APP_NAME)
+            self.setWindowModified(False)
+            return
+        c = self.controller
+        name = self.project_path.name if self.project_path else Path(c.project.image.path).name
+        self.setWindowTitle(f"{name}[*] — {APP_NAME}")
+        self.setWindowModified(self.controller.dirty)
+
+    def _update_actions(self) -> None:
+        c = self.controller
+        has = c is not None
+        for a in (self.act_save, self.act_save_as, self.act_auto, self.act_draw, self.act_report,
+                  *self.export_actions):
+            a.setEnabled(has)
+        self.act_undo.setEnabled(has and c.stack.can_undo())
+        self.act_redo.setEnabled(has and c.stack.can_redo())
+        # the label goes in the tooltip: a toolbar button must not change width with it
+        self.act_undo.setToolTip(f"Undo {c.stack.undo_label()} (Ctrl+Z)"
+                                 if has and c.stack.can_undo() else "Undo")
+        self.act_redo.setToolTip(f"Redo {c.stack.redo_label()} (Ctrl+Shift+Z)"
+                                 if has and c.stack.can_redo() else "Redo")
+
+    def _solver_busy(self, busy: bool) -> None:
+        if busy:
+            self.solve_label.setText("solving…")
+        else:
+            d = self.solver.last_duration_s
+            self.solve_label.setText(f"solved in {1000 * d:.0f} ms" if d is not None else "")
+
+    def apply(self, command) -> bool:
+        """Push ``command``; a refused edit is shown in the status bar, nothing changes."""
+        if self.controller is None:
+            return False
+        try:
+            self.controller.apply(command)
+        except ModelError as err:
+            self.statusBar().showMessage(f"Not done: {err}", 6000)
+            return False
+        return True
+
+    def undo(self) -> None:
+        if self.controller is not None:
+            self.controller.undo()
+
+    def redo(self) -> None:
+        if self.controller is not None:
+            self.controller.redo()
