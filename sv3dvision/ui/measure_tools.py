@@ -49,21 +49,17 @@ the name of a face are asked through ``prompts`` (:class:`~sv3dvision.ui.prompts
 Qt dialogs by default, tests pass a :class:`~sv3dvision.ui.prompts.ScriptedPrompts`).
 ``tools.detach()`` lets go of the view and the controller (the window is closing).
 
-The tools never solve: a drag is one gesture of the controller
-(:meth:`~sv3dvision.model.controller.Controller.begin_gesture` ..
-:meth:`~sv3dvision.model.controller.Controller.end_gesture`), and whoever owns the
-controller decides when it is solved (the window's solve scheduler; a controller with
-``auto_solve`` solves at the end of the gesture).
+The tools never solve: a drag is one gesture of the controller (``begin_gesture`` ..
+``end_gesture``); the controller's owner decides when to solve (the window's scheduler).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
 import numpy as np
-from PySide6.QtCore import QEvent, QObject, QPointF, QRectF, Qt, Signal
-from PySide6.QtGui import QAction, QActionGroup, QColor, QKeySequence, QPainter, QPen, QPolygonF
-from PySide6.QtWidgets import (QComboBox, QDialog, QDialogButtonBox, QDoubleSpinBox, QFormLayout,
-                               QGraphicsObject, QLabel, QToolBar, QWidget)
+from PySide6.QtCore import QEvent, QObject, Qt, Signal
+from PySide6.QtGui import QAction, QActionGroup, QKeySequence
+from PySide6.QtWidgets import QDoubleSpinBox, QLabel, QToolBar, QWidget
 
 from ..core import image_geometry
 from ..core.faces import planarity
@@ -71,7 +67,8 @@ from ..model import commands
 from ..model.commands import ModelError
 from ..model.controller import Controller
 from ..model.live import LiveEvaluator
-from ..model.project import FaceSpec, Measurement, Point, Reference
+from ..model.project import FaceSpec, Measurement, Point
+from .measure_widgets import ConstraintEditor, MeasureOverlay, ReferenceDialog  # noqa: F401
 from .prompts import Prompts, QtPrompts
 
 # tool -> (label, shortcut, constraint of the point it creates, points to pick first)
@@ -92,8 +89,6 @@ TOOLS = {
     "face": ("Face", "P", None, 0),
 }
 PICK_RADIUS_PX = 8.0  # screen pixels within which a click picks an existing point
-HIGHLIGHT = QColor(224, 32, 224)
-PREVIEW = QColor(255, 255, 255)
 
 
 def vertical_snap(anchor_xy, cursor_xy, solution) -> tuple[float, float]:
@@ -139,108 +134,6 @@ class _Pending:
 
     def names(self) -> list[str]:
         return [p if isinstance(p, str) else p[0] for p in self.picks]
-
-
-class MeasureOverlay(QGraphicsObject):
-    """Tool feedback on the canvas: highlighted measurements, the constraint of the selected
-    point (dashed to the point(s) it hangs off) and the preview of the tool in progress.
-
-    A QGraphicsObject, not a plain QGraphicsItem: the scene deletes its items, and only a
-    QObject tells Python so; a plain item's wrapper, collected later, crashed the process."""
-
-    def __init__(self, tools: "MeasureTools"):
-        super().__init__()
-        self.tools = tools
-        self.setZValue(15)
-        self.setAcceptedMouseButtons(Qt.NoButton)
-
-    def boundingRect(self) -> QRectF:
-        img = self.tools.controller.project.image
-        w, h = (img.width or 1), (img.height or 1)
-        return QRectF(-w, -h, 3 * w, 3 * h)
-
-    def paint(self, painter: QPainter, option, widget=None) -> None:
-        project = self.tools.controller.project
-        painter.setRenderHint(QPainter.Antialiasing, True)
-
-        def pen(color, width, style=Qt.SolidLine):
-            p = QPen(color, width, style)
-            p.setCosmetic(True)
-            return p
-        scale = painter.worldTransform().m11() or 1.0
-        for m in project.measurements:
-            if m.id not in self.tools.highlighted:
-                continue
-            xy = [project.points[n].xy for n in m.points if n in project.points]
-            poly = QPolygonF([QPointF(u, v) for u, v in xy])
-            painter.setPen(pen(HIGHLIGHT, 4.0))
-            painter.setBrush(Qt.NoBrush)
-            painter.drawPolygon(poly) if m.kind == "area" else painter.drawPolyline(poly)
-        sel = self.tools.selected_point
-        if sel in project.points:
-            p = project.points[sel]
-            painter.setPen(pen(HIGHLIGHT, 2.0, Qt.DashLine))
-            for q in p.through_ids():
-                if q in project.points:
-                    painter.drawLine(QPointF(*p.xy), QPointF(*project.points[q].xy))
-            painter.setPen(pen(HIGHLIGHT, 2.5))
-            r = 7.0 / scale
-            painter.drawEllipse(QPointF(*p.xy), r, r)
-        preview = self.tools.preview
-        if preview:
-            painter.setPen(pen(PREVIEW, 1.5, Qt.DashLine))
-            painter.drawPolyline(QPolygonF([QPointF(u, v) for u, v in preview]))
-            painter.setPen(pen(HIGHLIGHT, 2.0))
-            r = 4.0 / scale
-            u, v = preview[-1]
-            painter.drawEllipse(QPointF(u, v), r, r)
-
-
-class ReferenceDialog(QDialog):
-    """Two points, the known length between them (m) and its σ (m)."""
-
-    def __init__(self, point_names: list[str], first: str | None = None, second: str | None = None,
-                 length: float = 1.0, sigma: float = 0.002, parent: QWidget | None = None):
-        super().__init__(parent)
-        self.setWindowTitle("Reference distance")
-        self.a, self.b = QComboBox(self), QComboBox(self)
-        for box, name in ((self.a, first), (self.b, second)):
-            box.addItems(point_names)
-            if name in point_names:
-                box.setCurrentText(name)
-        self.length = QDoubleSpinBox(self)
-        self.length.setRange(0.0001, 100000.0)
-        self.length.setDecimals(4)
-        self.length.setSuffix(" m")
-        self.length.setValue(length)
-        self.sigma = QDoubleSpinBox(self)
-        self.sigma.setRange(0.0, 1000.0)
-        self.sigma.setDecimals(4)
-        self.sigma.setSuffix(" m")
-        self.sigma.setValue(sigma)
-        self.sigma.setToolTip("standard deviation of the length (e.g. 0.002 m for a tape)")
-        self.error = QLabel(self)
-        self.error.setStyleSheet("color: #b00")
-        form = QFormLayout(self)
-        form.addRow("From point", self.a)
-        form.addRow("To point", self.b)
-        form.addRow("Length", self.length)
-        form.addRow("σ", self.sigma)
-        form.addRow(self.error)
-        buttons = QDialogButtonBox(QDialogButtonBox.Ok | QDialogButtonBox.Cancel, parent=self)
-        buttons.accepted.connect(self._accept)
-        buttons.rejected.connect(self.reject)
-        form.addRow(buttons)
-
-    def reference(self) -> Reference:
-        return Reference((self.a.currentText(), self.b.currentText()), float(self.length.value()),
-                         float(self.sigma.value()))
-
-    def _accept(self) -> None:
-        if self.a.currentText() == self.b.currentText():
-            self.error.setText("choose two different points")
-            return
-        self.accept()
 
 
 class MeasureTools(QObject):
@@ -703,82 +596,3 @@ class MeasureTools(QObject):
             self.drag_end()
             return True
         return self.tool != "select" and et == QEvent.MouseButtonRelease
-
-
-class ConstraintEditor(QWidget):
-    """Shows and edits the constraint of one point: what it lies on and the point(s) it hangs
-    off. Follow the selection with ``set_point(name)``; edits go through
-    :meth:`MeasureTools.set_constraint` (undoable; an inconsistent choice is refused and
-    the editor shows why)."""
-
-    def __init__(self, tools: MeasureTools, parent: QWidget | None = None):
-        super().__init__(parent)
-        from PySide6.QtWidgets import QPushButton
-        self.tools = tools
-        self.name: str | None = None
-        self.title = QLabel("no point selected", self)
-        self.on = QComboBox(self)
-        self.on.addItems(["floor", "vertical_line", "vertical", "horizontal", "X", "Y", "Z", "known"])
-        self.through = [QComboBox(self), QComboBox(self)]
-        self.apply_button = QPushButton("Apply", self)
-        self.apply_button.clicked.connect(self.apply)
-        self.error = QLabel(self)
-        self.error.setStyleSheet("color: #b00")
-        self.error.setWordWrap(True)
-        form = QFormLayout(self)
-        form.addRow(self.title)
-        form.addRow("lies on", self.on)
-        form.addRow("through", self.through[0])
-        form.addRow("and", self.through[1])
-        form.addRow(self.apply_button)
-        form.addRow(self.error)
-        self.on.currentTextChanged.connect(self._enable)
-        tools.pointSelected.connect(self.set_point)
-        tools.projectChanged.connect(lambda kind: self.set_point(self.name)
-                                     if kind in ("undo", "redo", "project") else None)
-        self.set_point(None)
-
-    def _enable(self, on: str) -> None:
-        n = {"floor": 0, "known": 0, "vertical": 2}.get(on, 1)
-        self.through[0].setEnabled(n >= 1)
-        self.through[1].setEnabled(n >= 2)
-
-    def set_point(self, name: str | None) -> None:
-        project = self.tools.controller.project
-        self.name = name if name in project.points else None
-        self.error.clear()
-        enabled = self.name is not None
-        for w in (self.on, *self.through, self.apply_button):
-            w.setEnabled(enabled)
-        if not enabled:
-            self.title.setText("no point selected")
-            return
-        p = project.points[self.name]
-        self.title.setText(f"point {self.name}")
-        others = [n for n in project.points if n != self.name]
-        ids = p.through_ids()
-        for k, box in enumerate(self.through):
-            box.blockSignals(True)
-            box.clear()
-            box.addItems(others)
-            if k < len(ids):
-                box.setCurrentText(ids[k])
-            box.blockSignals(False)
-        self.on.setCurrentText(p.on)
-        self._enable(p.on)
-
-    def apply(self) -> bool:
-        if self.name is None:
-            return False
-        on = self.on.currentText()
-        n = {"floor": 0, "known": 0, "vertical": 2}.get(on, 1)
-        through = (None if n == 0 else self.through[0].currentText() if n == 1
-                   else (self.through[0].currentText(), self.through[1].currentText()))
-        messages = []
-        self.tools.message.connect(messages.append)
-        try:
-            ok = self.tools.set_constraint(self.name, on, through)
-        finally:
-            self.tools.message.disconnect(messages.append)
-        self.error.setText("" if ok else (messages[-1] if messages else "refused"))
-        return ok

@@ -36,7 +36,7 @@ from sv3dvision.model.controller import Controller  # noqa: E402
 from sv3dvision.model.project import Measurement  # noqa: E402
 from sv3dvision.resources import resource_path  # noqa: E402
 from sv3dvision.ui.canvas import ImageCanvas  # noqa: E402
-from sv3dvision.ui.main_window import qimage_from_bgr  # noqa: E402
+from sv3dvision.ui.window.document import qimage_from_bgr  # noqa: E402
 from sv3dvision.ui.measure_tools import MeasureTools  # noqa: E402
 from sv3dvision.ui.measurement_table import MeasurementTable  # noqa: E402
 

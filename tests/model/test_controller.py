@@ -161,3 +161,34 @@ def test_background_solution_is_accepted_only_for_its_revision():
     assert inputs.points["A"].xy == inputs_points_before["A"].xy != (0.0, 0.0)
     assert c.accept_solution(revision, solve_scene(inputs)) is True
     assert c.solution is not None and not c.solution_stale
+
+
+def test_a_gesture_is_solved_once_at_its_end_with_auto_solve():
+    calls = []
+
+    def solver(inputs):
+        calls.append(inputs)
+        from sv3dvision.core.solve import solve_scene
+        return solve_scene(inputs)
+    c = Controller(golden_project(), solver=solver)
+    assert len(calls) == 1 and c.solver is solver
+    c.begin_gesture()
+    for k in range(3):  # a drag: several moves, one undo step
+        c.apply(cmd.move_point("A", (100.0 + k, 400.0), gesture=1))
+    assert len(calls) == 1 and c.solution_stale
+    c.end_gesture()
+    assert len(calls) == 2 and not c.solution_stale
+    assert calls[-1].points["A"].xy == (102.0, 400.0)
+    c.end_gesture()  # a release without a gesture (a line's endpoint) solves nothing more
+    assert len(calls) == 2
+    c.undo()  # the whole drag
+    assert len(calls) == 3 and c.project.points["A"].xy != (102.0, 400.0)
+
+
+def test_a_gesture_without_auto_solve_leaves_solving_to_the_owner():
+    calls = []
+    c = Controller(golden_project(), auto_solve=False, solver=lambda inputs: calls.append(1))
+    c.begin_gesture()
+    c.apply(cmd.move_point("A", (100.0, 400.0), gesture=1))
+    c.end_gesture()
+    assert calls == [] and c.solution_stale

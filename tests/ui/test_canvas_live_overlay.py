@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from PySide6.QtCore import QPointF
+from PySide6.QtCore import QPointF, Qt
 from PySide6.QtGui import QImage
 
 from sv3dvision.io.project import load_project
@@ -16,7 +16,7 @@ from sv3dvision.model.project import Point
 from sv3dvision.resources import resource_path
 from sv3dvision.ui.canvas import ImageCanvas
 from sv3dvision.ui.label_layout import place_labels, replace_labels
-from sv3dvision.ui.main_window import qimage_from_bgr
+from sv3dvision.ui.window.document import qimage_from_bgr
 from sv3dvision.ui.measure_tools import MeasureTools
 
 
@@ -220,3 +220,20 @@ def test_the_loupe_shows_the_labels_of_what_it_magnifies(rig):
     canvas.loupe.follow(QPointF(-2000.0, -2000.0), QPoint(5, 500))
     canvas.loupe.grab()
     assert not [p for p in canvas.loupe.placed if p[6][0] in ("p", "m")]
+
+
+def test_detached_tools_let_go_of_the_canvas_and_the_controller(rig, qtbot):
+    controller, canvas, tools, _ = rig
+    forwarded = []
+    tools.projectChanged.connect(forwarded.append)
+    assert tools.overlay.scene() is canvas.scene()
+    tools.detach()
+    assert tools.overlay.scene() is None
+    controller.apply(commands.move_point("person_head", (1000.0, 300.0)))
+    assert forwarded == []  # no longer subscribed
+    # a press on a point is the canvas's own again (the tools no longer filter it)
+    tools.set_tool("floor")
+    n = len(controller.project.points)
+    xy = controller.project.points["rug_0"].xy
+    qtbot.mouseClick(canvas.viewport(), Qt.LeftButton, pos=canvas.mapFromScene(QPointF(*xy)))
+    assert len(controller.project.points) == n and not tools.dragging
