@@ -175,6 +175,18 @@ class ImageCanvas(QGraphicsView):
         """True while a line's endpoint is being dragged."""
         return self._drag is not None
 
+    def show_annotations(self, **shown: bool) -> None:
+        """Switch parts of the annotations on or off (``show_points``, ``show_vps``,
+        ``show_horizon``) and redraw them."""
+        for name, on in shown.items():
+            if not hasattr(self.annotations, name):
+                raise AttributeError(f"the annotations have no {name!r}")
+            setattr(self.annotations, name, on)
+        self.annotations.update_all()
+
+    def set_loupe_visible(self, on: bool) -> None:
+        self.loupe.setVisible(on)
+
     # --- content -------------------------------------------------------------------------
     def set_image(self, image: QImage | None) -> None:
         """The photo (never modified); None clears the canvas."""

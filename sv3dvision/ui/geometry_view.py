@@ -291,6 +291,10 @@ class GeometryPanel(QWidget):
         layout.addWidget(self.caption)
         layout.addWidget(self.sphere, 1)
 
+    def set_sphere(self, solution, lines: dict, outliers, width: int, height: int) -> None:
+        """What the Gaussian sphere shows (:meth:`GaussianSphere.set_content`)."""
+        self.sphere.set_content(solution, lines, outliers, width, height)
+
     def set_shown(self, on: bool) -> None:
         """Tick the switch without emitting shown_changed (the window's action moved)."""
         self.show_box.blockSignals(True)

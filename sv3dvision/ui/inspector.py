@@ -281,6 +281,14 @@ class LineInspector(QWidget):
         if not self._syncing:
             self.selection_changed.emit(self.selected_refs())
 
+    def set_lines(self, lines: dict) -> None:
+        """The lines of each group (the axes and the outliers), ``(N, 4)`` pixels."""
+        self.model.set_lines(lines)
+
+    def set_residuals(self, residuals: dict, rejected: dict) -> None:
+        """Residuals (px) and rejected flags per axis from the last solve."""
+        self.model.set_residuals(residuals, rejected)
+
     @property
     def drawing_axis(self) -> str:
         """The direction a new line is drawn for."""

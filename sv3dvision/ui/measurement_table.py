@@ -417,6 +417,14 @@ class MeasurementTable(QWidget):
         self._selected = []
         self.model.set_controller(controller)
 
+    def detach(self) -> None:
+        """Stop following the controller (the window is closing)."""
+        self.model.detach()
+
+    def set_live_values(self, values: dict) -> None:
+        """Values shown while a point is dragged (:meth:`MeasurementTableModel.set_live_values`)."""
+        self.model.set_live_values(values)
+
     # --- selection -----------------------------------------------------------------------------
     def selected_ids(self) -> list[str]:
         rows = sorted({i.row() for i in self.view.selectionModel().selectedRows()})

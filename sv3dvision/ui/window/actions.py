@@ -187,11 +187,10 @@ class ActionsMixin:
         self.floor_label.setText("" if X is None else f"floor X {X[0]:.3f}  Y {X[1]:.3f} m")
 
     def _overlay(self, attribute: str, on: bool) -> None:
-        setattr(self.canvas.annotations, attribute, on)
-        self.canvas.annotations.update_all()
+        self.canvas.show_annotations(**{attribute: on})
 
     def _toggle_loupe(self, on: bool) -> None:
-        self.canvas.loupe.setVisible(on)
+        self.canvas.set_loupe_visible(on)
 
     def _set_draw_mode(self, on: bool) -> None:
         if on and self.measure_tools is not None and self.measure_tools.tool != "select":
@@ -210,9 +209,8 @@ class ActionsMixin:
         self.geometry_item.setVisible(on)
         self.geometry_panel.set_shown(on)
         # the construction needs the room the point labels take
-        self.canvas.annotations.show_points = self.act_show_points.isChecked() and not on
-        self.canvas.annotations.show_vps = self.act_show_vps.isChecked() and not on
-        self.canvas.annotations.update_all()
+        self.canvas.show_annotations(show_points=self.act_show_points.isChecked() and not on,
+                                     show_vps=self.act_show_vps.isChecked() and not on)
         if on:
             self.docks["geometry"].show()
             self.docks["geometry"].raise_()

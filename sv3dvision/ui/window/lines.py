@@ -68,8 +68,8 @@ class LinesMixin:
         self.canvas.set_lines(lines, outliers, rejected)
         group_lines = dict(lines)
         group_lines[OUTLIER] = outliers
-        self.inspector.model.set_lines(group_lines)
-        self.inspector.model.set_residuals(residuals, rejected)
+        self.inspector.set_lines(group_lines)
+        self.inspector.set_residuals(residuals, rejected)
         if self.inspector.selected_refs() != sorted(self.canvas.selected):
             self.inspector.select(self.canvas.selected)
 
@@ -80,7 +80,7 @@ class LinesMixin:
         sol = c.solution
         residuals, rejected = self._rejected()
         self.canvas.set_lines(self.line_arrays(), self.shown_outliers(), rejected)
-        self.inspector.model.set_residuals(residuals, rejected)
+        self.inspector.set_residuals(residuals, rejected)
         self.canvas.set_solution(sol, c.project)
         self.camera_panel.update_from(c.project, sol, c.input_problems)
         self.geometry_item.set_content(sol, self.current_lines(), self.canvas.image_rect)
@@ -93,8 +93,8 @@ class LinesMixin:
         if c is None:
             return
         img = c.project.image
-        self.geometry_panel.sphere.set_content(c.solution, self.current_lines(), self.shown_outliers(),
-                                               img.width or 0, img.height or 0)
+        self.geometry_panel.set_sphere(c.solution, self.current_lines(), self.shown_outliers(),
+                                       img.width or 0, img.height or 0)
 
     def _split(self, refs):
         in_project = [(g, i) for g, i in refs if g in AXES]
@@ -108,7 +108,8 @@ class LinesMixin:
         if moving:
             self.apply(line_edits.reassign_lines(moving, axis))
         if outliers:
-            self.apply(line_edits.use_outliers(axis, outliers, f"Use {len(outliers)} outlier line(s) as {axis}"))
+            self.apply(line_edits.use_outliers(
+                axis, outliers, f"Use {len(outliers)} outlier line(s) as {axis}"))
         n_after = len(self.controller.project.vanishing_lines.get(axis, []))
         keep = [r for r in in_project if r[0] == axis]
         self.select(keep + [(axis, i) for i in range(n_before, n_after)])
@@ -118,7 +119,8 @@ class LinesMixin:
         if not in_project:
             return
         n = len(in_project)
-        self.apply(line_edits.mark_outliers(in_project, f"Mark {n} line{'s' if n > 1 else ''} as outlier"))
+        self.apply(line_edits.mark_outliers(
+            in_project, f"Mark {n} line{'s' if n > 1 else ''} as outlier"))
         self.select([])
 
     def delete_lines(self, refs) -> None:
@@ -173,7 +175,8 @@ class LinesMixin:
             return
         labels = np.asarray(result.labels, dtype=object)
         segs = np.asarray(result.segments, float).reshape(-1, 4)
-        mini = np.asarray(result.is_mini, bool) if len(result.is_mini) == len(segs) else np.zeros(len(segs), bool)
+        mini = (np.asarray(result.is_mini, bool) if len(result.is_mini) == len(segs)
+                else np.zeros(len(segs), bool))
         use = line_edits.use_auto_lines(result, self._auto_axes)
         rejected = segs[(labels == "outlier") & ~mini]
         if len(rejected):  # one undo step: the lines and the outliers the extraction found

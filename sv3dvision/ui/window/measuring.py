@@ -96,7 +96,7 @@ class MeasuringMixin:
         else:
             self._set_view3d_widget(self._placeholder(
                 "The 3-D view needs a display: it cannot render on Qt's offscreen platform."))
-        tools.liveValues.connect(self.table.model.set_live_values)
+        tools.liveValues.connect(self.table.set_live_values)
         tools.liveValues.connect(self.canvas.set_live_values)
         tools.message.connect(lambda text: self.statusBar().showMessage(text, 8000))
         self.table.measurementsSelected.connect(tools.set_highlighted)

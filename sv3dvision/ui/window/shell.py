@@ -158,7 +158,7 @@ class MainWindow(ActionsMixin, DocumentMixin, LinesMixin, MeasuringMixin, FacesM
         self._scene_timer.stop()
         if self.measure_tools is not None:
             self.measure_tools.detach()  # before Qt tears the canvas down
-            self.table.model.detach()
+            self.table.detach()
             if self.view3d is not None:
                 self.view3d.detach()
         if self._export_job is not None:
