@@ -30,7 +30,7 @@ echo "== venv $VENV"
 "$PYTHON" -m venv --clear "$VENV"
 "$VENV/bin/pip" install "${pip_args[@]}" --upgrade pip
 # A regular (not editable) install: PyInstaller must see the package as installed files.
-"$VENV/bin/pip" install "${pip_args[@]}" "$ROOT" "pyinstaller>=6.6"
+"$VENV/bin/pip" install "${pip_args[@]}" "$ROOT[gui]" "pyinstaller>=6.6"
 
 echo "== pyinstaller"
 rm -rf "$ROOT/dist/sv3dvision"

@@ -28,7 +28,7 @@ pip_args=(-q)
 
 "$PYTHON" -m venv --clear "$VENV"
 "$VENV/bin/pip" install "${pip_args[@]}" --upgrade pip
-"$VENV/bin/pip" install "${pip_args[@]}" "$ROOT" "pyinstaller>=6.6"
+"$VENV/bin/pip" install "${pip_args[@]}" "$ROOT[gui]" "pyinstaller>=6.6"
 rm -rf "$ROOT/dist/sv3dvision" "$ROOT/dist/sv3dvision.app"
 "$VENV/bin/pyinstaller" --noconfirm --clean --log-level WARN \
   --distpath "$ROOT/dist" --workpath "$ROOT/build/pyinstaller" "$ROOT/installer/sv3dvision.spec"

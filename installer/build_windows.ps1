@@ -26,7 +26,7 @@ Invoke-Expression "$Python -m venv --clear `"$Venv`""
 $Py = Join-Path $Venv "Scripts\python.exe"
 & $Py -m pip install @PipArgs --upgrade pip
 if ($LASTEXITCODE) { throw "pip failed" }
-& $Py -m pip install @PipArgs "$Root" "pyinstaller>=6.6"
+& $Py -m pip install @PipArgs "$Root[gui]" "pyinstaller>=6.6"
 if ($LASTEXITCODE) { throw "pip failed" }
 
 Write-Host "== pyinstaller"

@@ -7,7 +7,7 @@ WHEELHOUSE=$(realpath "$1")
 VENV=${2:-/opt/sv3dvision-venv}
 PYTHON=${PYTHON:-python3}
 "$PYTHON" -m venv "$VENV"
-"$VENV/bin/pip" install -q --no-index --find-links "$WHEELHOUSE" sv3dvision
+"$VENV/bin/pip" install -q --no-index --find-links "$WHEELHOUSE" "sv3dvision[gui]"
 "$VENV/bin/sv3dvision" --version
 sample=$("$VENV/bin/python" -c "from sv3dvision.resources import resource_path; print(resource_path('samples', 'room.project.json'))")
 out=$(mktemp)

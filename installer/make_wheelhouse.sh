@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 DIR=${1:-dist/wheelhouse}
 PYTHON=${PYTHON:-python3}
 mkdir -p "$DIR"
-"$PYTHON" -m pip download -q --dest "$DIR" .
+"$PYTHON" -m pip download -q --dest "$DIR" ".[gui]"
 "$PYTHON" -m pip wheel -q --no-deps --wheel-dir "$DIR" .     # the project's own wheel
 if [[ ${2:-} == --with-pyinstaller ]]; then
   "$PYTHON" -m pip download -q --dest "$DIR" "pyinstaller>=6.6" pip   # to build the bundle offline too

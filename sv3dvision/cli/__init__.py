@@ -23,6 +23,9 @@ from .common import EXIT_INPUT, CommandError, error
 
 COMMANDS = ("measure", "analyze", "export", "report", "gui")
 
+# What `pip install sv3dvision` leaves out (the `gui` extra): gui and report need them.
+DESKTOP_MODULES = ("PySide6", "shiboken6", "pyvista", "pyvistaqt", "vtk", "vtkmodules")
+
 EPILOG = """exit codes: 0 success; 1 the solve reported errors (the JSON still says why);
 2 unusable input (bad project file, unreadable image, bad arguments)."""
 
@@ -51,6 +54,21 @@ def default_to_gui(argv: list[str]) -> list[str]:
     return list(argv)
 
 
+def missing_desktop_library(err: ImportError) -> str | None:
+    """The one-line message for an import of the desktop stack that failed, or None when
+    ``err`` is about something else (a bug, which must not be hidden)."""
+    name = (getattr(err, "name", None) or "").split(".")[0]
+    if isinstance(err, ModuleNotFoundError) and name in DESKTOP_MODULES:
+        return (f"this command needs the desktop libraries ({name} is not installed): "
+                "pip install 'sv3dvision[gui]'")
+    text = str(err)
+    if "cannot open shared object file" in text:
+        library = text.split(":")[0].strip()
+        return (f"the desktop libraries could not load ({library} is missing): on Debian or "
+                "Ubuntu run scripts/install-system-packages.sh --gui")
+    return None
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(default_to_gui(sys.argv[1:] if argv is None else argv))
@@ -62,6 +80,12 @@ def main(argv: list[str] | None = None) -> int:
     except CommandError as err:
         error(args.command, str(err))
         return err.exit_code
+    except ImportError as err:
+        message = missing_desktop_library(err)
+        if message is None:
+            raise
+        error(args.command, message)
+        return EXIT_INPUT
     except KeyboardInterrupt:
         error(args.command, "interrupted")
         return 130

@@ -62,6 +62,8 @@ def run(args) -> int:
     try:
         from ..ui.app import main  # Qt only here: the command line starts without it
     except ImportError as err:
-        raise CommandError(f"the desktop application cannot start: {err}") from None
+        from . import missing_desktop_library
+        reason = missing_desktop_library(err) or str(err)
+        raise CommandError(f"the desktop application cannot start: {reason}") from None
     return main(args.input, screenshot=args.screenshot, size=args.size, show=args.show,
                 geometry=args.geometry, select=args.select)
