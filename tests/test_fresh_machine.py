@@ -55,6 +55,7 @@ def minimal_debian(tmp_path_factory):
     print(f"\nfresh: debootstrap minbase + {BASE}: {time.monotonic() - t0:.0f} s, "
           f"{_du(target)}")
     shutil.copy("/etc/resolv.conf", target / "etc" / "resolv.conf")
+    _trust_this_network(target)
     mounts = [("proc", target / "proc", ["-t", "proc", "proc"]),
               ("sys", target / "sys", ["-t", "sysfs", "sysfs"]),
               ("dev", target / "dev", ["--rbind", "/dev"])]
@@ -69,6 +70,19 @@ def minimal_debian(tmp_path_factory):
             subprocess.run(["umount", "-R", "-l", str(where)], check=False)
         if not any(str(target) in line for line in Path("/proc/mounts").read_text().splitlines()):
             shutil.rmtree(target.parent, ignore_errors=True)
+
+
+def _trust_this_network(target: Path) -> None:
+    """Where this network intercepts TLS (the host's pip is told of an extra CA bundle), give
+    the new system the same trust, as any machine on the network needs: the host's CA bundle
+    and a pip.conf naming it. Nothing of the project is installed by this."""
+    cert = os.environ.get("PIP_CERT")
+    if not cert or not Path(cert).is_file():
+        return
+    inside = target / "etc" / "ssl" / "certs" / "host-network-ca.crt"
+    inside.parent.mkdir(parents=True, exist_ok=True)
+    shutil.copy(cert, inside)
+    (target / "etc" / "pip.conf").write_text(f"[global]\ncert = /{inside.relative_to(target)}\n")
 
 
 def _chroot(target: Path, command: str, timeout: float) -> tuple[int, float, str]:
@@ -88,16 +102,14 @@ def test_readme_commands_on_a_minimal_debian(minimal_debian):
 
     rc1, t1, out1 = _chroot(target, one, 1800)
     venv = target / "root" / "sv3dvision" / ".venv"
-    size1, cache1 = _du(venv), _du(target / "root" / ".cache" / "pip")
-    print(f"fresh: command 1 exit {rc1} in {t1:.0f} s; venv {size1}, downloads {cache1}")
+    print(f"fresh: command 1 exit {rc1} in {t1:.0f} s; venv {_du(venv)}")
     assert rc1 == 0, out1[-3000:]
     assert "1.8643" in out1   # the person's height in the sample, as the README says
 
     rc2, t2, out2 = _chroot(target, two, 3600)
     tail = [line for line in out2.splitlines() if " passed" in line or " failed" in line]
-    size2, cache2 = _du(venv), _du(target / "root" / ".cache" / "pip")
     print(f"fresh: command 2 exit {rc2} in {t2:.0f} s ({tail[-1] if tail else 'no summary'}); "
-          f"venv {size2}, downloads {cache2}")
+          f"venv {_du(venv)}")
     assert rc2 == 0, out2[-5000:]
 
     shot = "/tmp/fresh-gui.png"
