@@ -51,3 +51,12 @@ def test_no_dialog_is_opened_outside_the_prompts(module):
     for dialog in ("QFileDialog", "QMessageBox", "QInputDialog", ".exec("):
         assert dialog not in text, (module, dialog)
 
+
+
+def test_new_prompts_of_the_window_are_those_of_its_tools_and_guard(make_window):
+    from sv3dvision.resources import resource_path
+    w = make_window()
+    assert w.open_path(resource_path("samples", "room.project.json"))
+    other = ScriptedPrompts(face_name="wall")
+    w.prompts = other
+    assert w.measure_tools.prompts is other and w.guard.prompts is other

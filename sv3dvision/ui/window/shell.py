@@ -51,7 +51,7 @@ class MainWindow(ActionsMixin, DocumentMixin, LinesMixin, MeasuringMixin, FacesM
     def __init__(self, settings: QSettings | None = None, *, auto_extract_on_open: bool = True,
                  prompts: Prompts | None = None):
         super().__init__()
-        self.prompts: Prompts = prompts if prompts is not None else QtPrompts(self)
+        self.prompts = prompts if prompts is not None else QtPrompts(self)
         self.settings = settings if settings is not None else QSettings(APP_NAME, APP_NAME)
         self.auto_extract_on_open = auto_extract_on_open
         self.controller = None  # model.controller.Controller once a file is open
@@ -138,6 +138,17 @@ class MainWindow(ActionsMixin, DocumentMixin, LinesMixin, MeasuringMixin, FacesM
         # autosave, crash recovery and the locate-a-moved-photo prompt (issue 7)
         from ..recovery import SessionGuard
         self.guard = SessionGuard(self)
+
+    @property
+    def prompts(self) -> Prompts:
+        """Where the window, its measuring tools and its session guard ask the user."""
+        return self._prompts
+
+    @prompts.setter
+    def prompts(self, prompts: Prompts) -> None:
+        self._prompts = prompts
+        if getattr(self, "measure_tools", None) is not None:
+            self.measure_tools.prompts = prompts
 
     def closeEvent(self, event) -> None:
         if not self.maybe_discard():
