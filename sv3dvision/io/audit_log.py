@@ -19,7 +19,6 @@ can at worst start a new file early.
 from __future__ import annotations
 
 import getpass
-import hashlib
 import json
 import logging
 import logging.handlers
@@ -32,7 +31,9 @@ from pathlib import Path
 import platformdirs
 
 from ..version import program_version
+from .atomic import STREAM, OutputRefused, output_kind, resolved
 from .jsonio import finite_json
+from .reading import regular_file_sha256
 
 MAX_BYTES = 5 * 2**20
 BACKUPS = 20
@@ -53,15 +54,9 @@ def log_path() -> Path:
 
 
 def file_sha256(path) -> str | None:
-    """SHA-256 of a file's bytes, or None when it cannot be read."""
-    h = hashlib.sha256()
-    try:
-        with open(path, "rb") as f:
-            while block := f.read(1 << 20):
-                h.update(block)
-    except OSError:
-        return None
-    return h.hexdigest()
+    """SHA-256 of a regular file's bytes, or None when it cannot be read or is a device or
+    FIFO (``--json /dev/null``, a named pipe: never read back, a FIFO would block)."""
+    return regular_file_sha256(path)
 
 
 class _Handler(logging.handlers.RotatingFileHandler):
@@ -74,11 +69,10 @@ class _Handler(logging.handlers.RotatingFileHandler):
 
 def _get_handler(max_bytes: int, backups: int) -> _Handler:
     global _handler, _handler_path
-    path = log_path()
+    path = resolved(log_path())  # a link: the file it points to is appended and rotated
     if _handler is None or _handler_path != path or _handler.maxBytes != max_bytes:
         if _handler is not None:
             _handler.close()
-        path.parent.mkdir(parents=True, exist_ok=True)
         _handler = _Handler(path, maxBytes=max_bytes, backupCount=backups, encoding="utf-8",
                             delay=True)
         _handler.setFormatter(logging.Formatter("%(message)s"))
@@ -104,12 +98,28 @@ def record(event: str, *, max_bytes: int = MAX_BYTES, backups: int = BACKUPS, **
         return f"the audit log record could not be written ({err})"
     with _lock:
         try:
+            log_folder().mkdir(parents=True, exist_ok=True)
+            if output_kind(log_path()) == STREAM:  # /dev/null, a FIFO: in place, no rotation
+                _append_to_stream(log_path(), line)
+                return None
             handler = _get_handler(max_bytes, backups)
             handler.emit(logging.LogRecord("sv3dvision.audit", logging.INFO, __file__, 0, line,
                                            None, None))
+        except OutputRefused as err:
+            return f"cannot write the audit log: {err}"
         except OSError as err:
             return f"cannot write the audit log {log_path()} ({err.strerror or err})"
     return None
+
+
+def _append_to_stream(path: Path, line: str) -> None:
+    """One line to a character device or FIFO; a FIFO nobody reads is an error, not a hang
+    (O_NONBLOCK: opening it then fails with ENXIO)."""
+    fd = os.open(path, os.O_WRONLY | os.O_APPEND | getattr(os, "O_NONBLOCK", 0))
+    try:
+        os.write(fd, (line + "\n").encode("utf-8"))
+    finally:
+        os.close(fd)
 
 
 def record_computation(event: str, *, project_file=None, loaded=None, image=None, project=None,

@@ -42,7 +42,11 @@ import cv2
 import numpy as np
 from PIL import Image, UnidentifiedImageError
 
+from .reading import ReadRefused, read_regular_file
+
 MAX_PIXELS = 120_000_000
+# A 120-megapixel 16-bit RGBA TIFF without compression is 0.96 GB: nothing usable is larger.
+MAX_IMAGE_BYTES = 2**30
 # The diagonal of a 36 x 24 mm frame: "35 mm equivalent" focal lengths refer to it.
 FULL_FRAME_DIAGONAL_MM = math.hypot(36.0, 24.0)
 
@@ -207,17 +211,21 @@ def exif_info(pil_image: Image.Image) -> ExifInfo:
                     focal_length_35mm=f35, focal_plane_px_per_mm=plane, orientation=orientation)
 
 
-def read_image(path: str | Path, *, max_pixels: int = MAX_PIXELS) -> ImageFile:
+def read_image(path: str | Path, *, max_pixels: int = MAX_PIXELS,
+               max_bytes: int = MAX_IMAGE_BYTES) -> ImageFile:
     """Read the image at ``path`` (never writing it): bytes, SHA-256, displayed size, EXIF.
 
     The size is checked from the header before any pixel is decoded, so an oversized file is
     refused without allocating it; then the pixels are decoded once (see the module
-    docstring). Raises ImageError with a one-line message.
+    docstring). Only a regular file of at most ``max_bytes`` is read (a device or FIFO is
+    refused at once, see :mod:`sv3dvision.io.reading`). Raises ImageError with a one-line
+    message.
     """
     path = Path(path)
     try:
-        with open(path, "rb") as f:
-            data = f.read()
+        data = read_regular_file(path, max_bytes)
+    except ReadRefused as err:
+        raise ImageError(f"{path}: {err}; an image must be a regular file") from None
     except FileNotFoundError:
         raise ImageError(f"{path}: image file not found") from None
     except IsADirectoryError:

@@ -28,6 +28,7 @@ from .atomic import atomic_write_text
 from .image import ImageError, ImageFile, read_image
 from .jsonio import JSONInputError, dumps_finite, loads_strict
 from .migrations import CURRENT_VERSION, SCHEMA_NAME, MigrationError, migrate
+from .reading import ReadRefused, read_regular_file
 from .schema import schema_errors
 
 MAX_PROJECT_BYTES = 64 * 1024 * 1024
@@ -317,12 +318,9 @@ def load_project(path: str | os.PathLike, *, with_image: bool = True) -> LoadedP
     path = Path(path)
     source = str(path)
     try:
-        size = path.stat().st_size
-        if size > MAX_PROJECT_BYTES:
-            raise ProjectError(f"the file is {size / 2**20:.0f} MB, more than a project can be "
-                               f"({MAX_PROJECT_BYTES // 2**20} MB)", source)
-        with open(path, "rb") as f:
-            raw = f.read()
+        raw = read_regular_file(path, MAX_PROJECT_BYTES)
+    except ReadRefused as err:
+        raise ProjectError(f"{err}; a project must be a regular file", source) from None
     except FileNotFoundError:
         raise ProjectError("file not found", source) from None
     except IsADirectoryError:

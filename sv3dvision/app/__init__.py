@@ -1,0 +1,1 @@
+"""The use cases both shells (cli, ui) call: no Qt, no pyvista."""
