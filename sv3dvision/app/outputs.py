@@ -12,6 +12,8 @@ line), a path that
   symbolic or hard link), even with ``force``: evidence is never overwritten;
 * is written twice in one plan (two outputs, or a side file and the main one);
 * is a folder, a block device or a socket, or lies in a folder that does not exist;
+* is an existing project file, when the output is not a project (``keep_projects``), even
+  with ``force``: `analyze --out-dir` once replaced a project with a summary;
 * holds a regular file already, unless ``force`` (``--force``, or the window's
   confirmation naming the files): :class:`OutputExists`, whose ``outputs`` are the files
   that would be replaced.
@@ -28,6 +30,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..io.atomic import FILE, NEW, STREAM, OutputRefused, output_kind, resolved, write_files
+from ..io.project import is_project_file
 
 __all__ = ["FILE", "NEW", "STREAM", "Output", "OutputExists", "OutputRefused", "plan_outputs",
            "write_files"]
@@ -73,11 +76,13 @@ def _protected_items(protected) -> list[tuple[str, Path]]:
 
 
 def plan_outputs(paths: Iterable[str | os.PathLike], protected: Mapping | Iterable = (),
-                 force: bool = False) -> list[Output]:
+                 force: bool = False, keep_projects: bool = False) -> list[Output]:
     """The checked plan of ``paths`` (in order), or OutputRefused (see the module doc).
 
     protected : {label: path} (labels such as "image", "project file" name the input in the
-    message) or paths; None entries are ignored. Nothing is written here."""
+    message) or paths; None entries are ignored. keep_projects : an existing project file
+    is refused even with ``force`` (an output that is not a project -- a summary, an
+    export, a report -- never replaces one). Nothing is written here."""
     shields = _protected_items(protected)
     plan: list[Output] = []
     for p in paths:
@@ -91,6 +96,9 @@ def plan_outputs(paths: Iterable[str | os.PathLike], protected: Mapping | Iterab
             if kind != STREAM and _same_file(target, other.target):
                 raise OutputRefused(f"{path}: written twice by one command (also as "
                                     f"{other.path}); choose another name")
+        if keep_projects and kind == FILE and is_project_file(target):
+            raise OutputRefused(f"{path}: is a project file; this output never replaces one "
+                                "(choose another name)")
         plan.append(Output(path, target, kind))
     existing = [o for o in plan if o.replaces]
     if existing and not force:

@@ -18,6 +18,7 @@ import argparse
 import importlib
 import sys
 
+from ..io.atomic import OutputRefused
 from ..version import program_version
 from .common import EXIT_INPUT, CommandError, error
 
@@ -62,6 +63,9 @@ def main(argv: list[str] | None = None) -> int:
     except CommandError as err:
         error(args.command, str(err))
         return err.exit_code
+    except OutputRefused as err:  # the output rule, from wherever a file is written
+        error(args.command, str(err))
+        return EXIT_INPUT
     except KeyboardInterrupt:
         error(args.command, "interrupted")
         return 130

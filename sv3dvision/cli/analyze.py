@@ -29,7 +29,9 @@ from ..model.autolines import apply_auto_lines
 from ..model.project import Project, camera_prior
 from ..resources import ResourceError
 from ..version import program_version
-from .common import (EXIT_OK, EXIT_SOLVE, CommandError, audit, error,
+from ..io.atomic import resolved
+from ..io.project import is_project_file
+from .common import (EXIT_OK, EXIT_SOLVE, CommandError, add_force_argument, audit, error,
                      refuse_overwrite, warning, write_json)
 
 NAME = "analyze"
@@ -61,6 +63,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--exif-focal", action="store_true",
                         help="take the focal length estimated from the image's EXIF as known")
     parser.add_argument("--seed", type=int, default=0, help="random seed of the search (default 0)")
+    add_force_argument(parser)
 
 
 def _open(path: Path) -> tuple[Project, ImageFile, list[str]]:
@@ -180,8 +183,12 @@ def analyze_one(path: Path, args, *, json_out: str | None, project_out: str | No
     for an unusable input (the caller reports it)."""
     project, image, notes = _open(path)
     source = path if path.suffix.lower() == ".json" else None
-    refuse_overwrite(json_out, "--json", project_file=source, image=image.path)
-    refuse_overwrite(project_out, "--project", image=image.path)
+    force = args.force
+    refuse_overwrite(json_out, "--json", force, project_file=source, image=image.path)
+    refuse_overwrite(project_out, "--project", force, keep_projects=False, project_file=source,
+                     image=image.path)
+    if json_out and project_out and json_out != "-":
+        refuse_overwrite(project_out, "--project", True, keep_projects=False, json_output=json_out)
     notes_out.extend(notes)
     focal_px, pp, focal_mm = _known_camera(args)
     prior = camera_prior(project)
@@ -244,14 +251,49 @@ def summary_line(name: str, out: dict | None, reason: str | None = None) -> str:
             f"tilt {cam['tilt_deg']:.2f} deg, swing {cam['swing_deg']:.2f} deg; {lines}; {ms}")
 
 
-def _out_name(path: Path, taken: set[str]) -> str:
-    stem, k = path.stem, 1
-    name = f"{stem}.json"
-    while name in taken:  # two images with one name in different folders
+def _out_name(path: Path, taken: set[str], out_dir: Path | None = None,
+              keep: frozenset | set = frozenset()) -> str:
+    """``NAME.json`` for the image ``path`` in the batch folder, unique in the batch
+    (``NAME-2.json``... for two images of one name). A name that is a project file in
+    ``out_dir`` or one of the inputs (``keep``, resolved) is never used: the summary then
+    goes to ``NAME.analysis.json`` (the caller says so)."""
+    def free_on_disk(name):
+        if out_dir is None:
+            return True
+        target = resolved(out_dir / name)
+        return target not in keep and not is_project_file(target)
+    k = 1
+    while True:
+        base = path.stem if k == 1 else f"{path.stem}-{k}"
+        for name in (f"{base}.json", f"{base}.analysis.json"):
+            if name in taken:
+                break
+            if free_on_disk(name):
+                taken.add(name)
+                return name
         k += 1
-        name = f"{stem}-{k}.json"
-    taken.add(name)
-    return name
+
+
+def _batch_targets(paths: list[Path], out_dir: Path, force: bool) -> list[Path]:
+    """The JSON file of each image in ``out_dir``, planned and checked before anything is
+    written (sv3dvision.app.outputs): none is a project file or an input; an existing
+    summary is replaced only with --force."""
+    from ..app.outputs import OutputRefused, plan_outputs
+    keep = {resolved(p) for p in paths}
+    taken: set[str] = set()
+    targets = []
+    for path in paths:
+        target = out_dir / _out_name(path, taken, out_dir, keep)
+        if target.name.endswith(".analysis.json"):
+            plain = target.with_name(target.name.removesuffix(".analysis.json") + ".json")
+            warning(NAME, f"{plain} is a project file or an input, not replaced: the summary "
+                          f"of {path.name} goes to {target}")
+        targets.append(target)
+    try:
+        plan_outputs(targets, paths, force=force, keep_projects=True)
+    except OutputRefused as err:
+        raise CommandError(f"--out-dir {err}") from None
+    return targets
 
 
 def run(args: argparse.Namespace) -> int:
@@ -282,12 +324,11 @@ def run(args: argparse.Namespace) -> int:
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as err:
         raise CommandError(f"{out_dir}: cannot create the output folder ({err.strerror or err})") from None
-    worst, taken = EXIT_OK, set()
-    for path in paths:
-        target = out_dir / _out_name(path, taken)
+    worst = EXIT_OK
+    for path, target in zip(paths, _batch_targets(paths, out_dir, args.force)):
         notes = []
         try:
-            out, code, _ = analyze_one(path, args, json_out=str(target), project_out=None, notes_out=notes)
+            out, code, _ = analyze_one(path, args, json_out=None, project_out=None, notes_out=notes)
         except CommandError as err:
             code, reason, problem = err.exit_code, str(err), "input_unusable"
         except Exception as err:  # noqa: BLE001 - a batch never stops on one image: reported

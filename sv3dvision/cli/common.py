@@ -4,7 +4,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from ..io.atomic import atomic_write_text
+from ..io.atomic import OutputRefused, atomic_write_text
 from ..io.jsonio import dumps_finite
 
 EXIT_OK = 0
@@ -45,25 +45,34 @@ def warning(command: str | None, message: str) -> None:
     _say(command, "warning", message)
 
 
-def refuse_overwrite(out: str | None, option: str, **protected) -> None:
-    """Refuse an output path that is one of the ``protected`` files (the project read, the
-    evidence image): a typo must not destroy an input."""
+def refuse_overwrite(out: str | None, option: str, force: bool = False, *,
+                     keep_projects: bool = True, **protected) -> None:
+    """Check the output path ``out`` by the output rule (sv3dvision.app.outputs): never one
+    of the ``protected`` files (the project read, the evidence image), a folder or a
+    missing folder, nor (``keep_projects``, for every output that is not a project) an
+    existing project file; an existing file only with ``force`` (--force). Raises
+    CommandError."""
     if out is None or out == "-":
         return
-    target = Path(out).resolve()
-    for what, path in protected.items():
-        if path is not None and target == Path(path).resolve():
-            raise CommandError(f"{option} {out}: refusing to overwrite the {what.replace('_', ' ')}")
+    from ..app.outputs import OutputRefused, plan_outputs
+    shields = {what.replace("_", " "): path for what, path in protected.items()}
+    try:
+        plan_outputs([out], shields, force=force, keep_projects=keep_projects)
+    except OutputRefused as err:
+        raise CommandError(f"{option} {err}") from None
 
 
-def checked_output_file(out: str, option: str, **protected) -> Path:
-    """The path of a file output: not one of the ``protected`` inputs, in a folder that
-    exists (said before any work is spent on it)."""
-    refuse_overwrite(out, option, **protected)
-    path = Path(out)
-    if not path.parent.is_dir():
-        raise CommandError(f"{option} {out}: the folder does not exist")
-    return path
+def checked_output_file(out: str, option: str, force: bool = False, **protected) -> Path:
+    """The path of a file output, checked by :func:`refuse_overwrite` before any work is
+    spent on it."""
+    refuse_overwrite(out, option, force, **protected)
+    return Path(out)
+
+
+def add_force_argument(parser) -> None:
+    parser.add_argument("--force", action="store_true",
+                        help="replace output files that exist already (never the photo or "
+                             "the project read)")
 
 
 def write_json(data, out: str | None) -> None:
@@ -78,6 +87,8 @@ def write_json(data, out: str | None) -> None:
         return
     try:
         atomic_write_text(Path(out), text)
+    except OutputRefused as err:
+        raise CommandError(str(err)) from None
     except OSError as err:
         raise CommandError(f"{out}: cannot write the output ({err.strerror or err})") from None
 

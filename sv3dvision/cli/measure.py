@@ -16,8 +16,8 @@ from ..model.controller import Controller
 from ..model.project import camera_prior
 from ..resources import ResourceError
 from ..version import program_version
-from .common import (EXIT_OK, EXIT_SOLVE, CommandError, audit, error, refuse_overwrite,
-                     solve_guarded, warning, write_json)
+from .common import (EXIT_OK, EXIT_SOLVE, CommandError, add_force_argument, audit, error,
+                     refuse_overwrite, solve_guarded, warning, write_json)
 
 NAME = "measure"
 HELP = "solve a project file and print its measurements as JSON"
@@ -33,6 +33,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--strict", action="store_true",
                         help="refuse to measure when the image is missing or differs from the "
                              "one the project was made with (default: warn)")
+    add_force_argument(parser)
 
 
 def extract_missing_lines(project, image) -> tuple[list[str], list[Problem]]:
@@ -67,7 +68,8 @@ def run(args: argparse.Namespace) -> int:
     except ResourceError as err:
         raise CommandError(str(err)) from None
     project = loaded.project
-    refuse_overwrite(args.out, "--json", project_file=loaded.path, image=project.image.path)
+    refuse_overwrite(args.out, "--json", args.force, project_file=loaded.path,
+                     image=project.image.path)
     for w in loaded.warnings:
         warning(NAME, f"{w.where}: {w.message}" if w.where else w.message)
     if args.strict and loaded.warnings:

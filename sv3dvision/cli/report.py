@@ -11,7 +11,7 @@ import os
 import sys
 from pathlib import Path
 
-from .common import EXIT_OK, CommandError, audit, checked_output_file
+from .common import EXIT_OK, CommandError, add_force_argument, audit, checked_output_file
 
 NAME = "report"
 HELP = "write the measurement report of a project as PDF"
@@ -25,6 +25,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--examiner", default="", metavar="NAME", help="examiner's name")
     parser.add_argument("--no-auto", action="store_true",
                         help="do not extract missing vanishing lines automatically")
+    add_force_argument(parser)
 
 
 def _headless() -> None:
@@ -40,7 +41,8 @@ def run(args: argparse.Namespace) -> int:
     from .solved import load_and_solve
     solved = load_and_solve(args.project, NAME, no_auto=args.no_auto)
     project = solved.loaded.project
-    out = checked_output_file(args.out, "OUT.pdf", project_file=solved.loaded.path, image=project.image.path)
+    out = checked_output_file(args.out, "OUT.pdf", args.force, project_file=solved.loaded.path,
+                              image=project.image.path)
     _headless()
     from ..ui.report_pdf import printable_width_px, write_pdf
     img = solved.loaded.image

@@ -65,7 +65,7 @@ def output_kind(path: str | os.PathLike) -> str:
     except FileNotFoundError:
         target = resolved(path)
         if not target.parent.is_dir():
-            raise OutputRefused(f"{path}: the folder {target.parent} does not exist") from None
+            raise OutputRefused(f"{path}: the folder does not exist ({target.parent})") from None
         return NEW
     except OSError as err:  # a name too long, a folder without permission, a loop of links
         raise OutputRefused(f"{path}: cannot be written ({err.strerror or err})") from None
@@ -99,12 +99,38 @@ def write_files(files) -> list[Path]:
     (a full disk) leaves every destination as it was. Character devices and FIFOs are
     written in place after the moves. Returns the paths as given."""
     plan = [(Path(p), resolved(p), output_kind(p), data) for p, data in files]
+    regular = [(target, data) for _, target, kind, data in plan if kind != STREAM]
+    if len(regular) == 1:  # one file: its temporary file beside it, as every save
+        _write_one(*regular[0])
+    elif regular:
+        _write_set(regular)
+    for path, _, kind, data in plan:
+        if kind == STREAM:
+            _write_stream(path, data)
+    return [p for p, _, _, _ in plan]
+
+
+def _write_one(target: Path, data: bytes) -> None:
+    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        _write_new(Path(tmp), data, _mode_for(target), exists_ok=True)
+        os.replace(tmp, target)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
+    _fsync_folder(target.parent)
+
+
+def _write_set(files: list[tuple[Path, bytes]]) -> None:
+    """Several files: all complete in a temporary folder beside each destination first."""
     staging: dict[Path, Path] = {}
     moves: list[tuple[Path, Path]] = []
     try:
-        for path, target, kind, data in plan:
-            if kind == STREAM:
-                continue
+        for target, data in files:
             folder = target.parent
             if folder not in staging:
                 staging[folder] = Path(tempfile.mkdtemp(dir=folder, prefix=".sv3dvision-"))
@@ -118,12 +144,6 @@ def write_files(files) -> list[Path]:
             shutil.rmtree(folder, ignore_errors=True)
     for folder in staging:
         _fsync_folder(folder)
-    for path, _, kind, data in plan:
-        if kind == STREAM:
-            _write_stream(path, data)
-    return [p for p, _, _, _ in plan]
-
-
 def _mode_for(target: Path) -> int:
     """The permissions of the file being replaced, else what a new file gets."""
     try:
@@ -134,8 +154,9 @@ def _mode_for(target: Path) -> int:
         return 0o666 & ~umask
 
 
-def _write_new(tmp: Path, data: bytes, mode: int) -> None:
-    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_BINARY", 0), 0o600)
+def _write_new(tmp: Path, data: bytes, mode: int, exists_ok: bool = False) -> None:
+    excl = 0 if exists_ok else os.O_EXCL  # mkstemp made it (0600, empty)
+    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | excl | getattr(os, "O_BINARY", 0), 0o600)
     with os.fdopen(fd, "wb") as f:
         f.write(data)
         f.flush()

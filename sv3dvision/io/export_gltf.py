@@ -33,7 +33,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from ..version import program_version
-from .atomic import atomic_write_bytes, atomic_write_text
+from .atomic import write_files
 from .export_scene import ExportScene
 from .export_vrml import LINE_COLOR, POINT_COLOR, png_bytes
 
@@ -180,14 +180,16 @@ def gltf_text(scene: ExportScene) -> str:
     return json.dumps(doc, indent=1)
 
 
-def write_gltf(scene: ExportScene, path: str | os.PathLike, binary: bool | None = None) -> list[Path]:
-    """Write a binary ``.glb`` or a text ``.gltf`` (``binary``; default: by the file's
-    suffix), atomically."""
+def gltf_files(scene: ExportScene, path: str | os.PathLike,
+               binary: bool | None = None) -> list[tuple[Path, bytes]]:
+    """The one file of a glTF export (buffers embedded): a binary ``.glb`` or a text
+    ``.gltf`` (``binary``; default: by the file's suffix)."""
     path = Path(path)
     if binary is None:
         binary = path.suffix.lower() != ".gltf"
-    if not binary:
-        atomic_write_text(path, gltf_text(scene))
-    else:
-        atomic_write_bytes(path, glb_bytes(scene))
-    return [path]
+    return [(path, glb_bytes(scene) if binary else gltf_text(scene).encode("utf-8"))]
+
+
+def write_gltf(scene: ExportScene, path: str | os.PathLike, binary: bool | None = None) -> list[Path]:
+    """Write :func:`gltf_files` (atomically, or in place to a device or FIFO)."""
+    return write_files(gltf_files(scene, path, binary))

@@ -17,9 +17,9 @@ import os
 from pathlib import Path
 
 from ..version import program_version
-from .atomic import atomic_write_bytes, atomic_write_text
+from .atomic import write_files
 from .export_scene import ExportScene
-from .export_vrml import png_bytes, vrml_name
+from .export_vrml import png_bytes, texture_file_names, unique_names
 
 HEADER = "sv3dvision {v}: world frame, metres, Z up (floor Z = 0)"
 
@@ -28,16 +28,17 @@ def _f(x: float) -> str:
     return f"{float(x):.6f}"
 
 
-def obj_texts(scene: ExportScene, mtl_name: str, texture_names: dict[str, str]) -> tuple[str, str]:
-    """(OBJ text, MTL text)."""
+def obj_texts(scene: ExportScene, mtl_name: str, texture_names: dict[str, str] | list) -> tuple[str, str]:
+    """(OBJ text, MTL text). ``texture_names``: each face's texture file (a list parallel to
+    ``scene.faces``, None for none; or {face id: name})."""
+    if isinstance(texture_names, dict):
+        texture_names = [texture_names.get(f.id) for f in scene.faces]
     obj = [f"# {HEADER.format(v=program_version())}", f"mtllib {mtl_name}"]
     mtl = [f"# {HEADER.format(v=program_version())}"]
     nv = nt = nn = 0
-    for face in scene.faces:
-        name = vrml_name(face.id)
+    for face, name, tex in zip(scene.faces, unique_names(f.id for f in scene.faces), texture_names):
         mtl += [f"newmtl {name}", "Ka 0 0 0", "Ks 0 0 0", "illum 1",
                 "Kd " + " ".join(_f(c) for c in face.color), f"d {_f(1.0 - face.transparency)}"]
-        tex = texture_names.get(face.id)
         if tex:
             mtl[-2] = "Kd 1 1 1"
             mtl.append(f"map_Kd {tex}")
@@ -58,24 +59,26 @@ def obj_texts(scene: ExportScene, mtl_name: str, texture_names: dict[str, str]) 
     return "\n".join(obj) + "\n", "\n".join(mtl) + "\n"
 
 
-def write_obj(scene: ExportScene, path: str | os.PathLike) -> list[Path]:
-    """Write ``path`` (.obj), the .mtl beside it and (textured level) one PNG per textured
-    face; atomically, the .obj last."""
+def obj_files(scene: ExportScene, path: str | os.PathLike) -> list[tuple[Path, bytes]]:
+    """The files of an OBJ export, (path, bytes) each: (textured level) one PNG per textured
+    face (unique names), the .mtl beside the .obj, the .obj last."""
     path = Path(path)
-    written = []
-    names = {}
+    files: list[tuple[Path, bytes]] = []
+    names: list[str | None] = [None] * len(scene.faces)
     if scene.level == "textured":
-        for face in scene.faces:
+        unique = texture_file_names(path, [f.id for f in scene.faces])
+        for k, (face, name) in enumerate(zip(scene.faces, unique)):
             if face.texture is not None:
-                name = f"{path.stem}_{vrml_name(face.id)}.png"
-                atomic_write_bytes(path.parent / name, png_bytes(face.texture))
-                names[face.id] = name
-                written.append(path.parent / name)
+                files.append((path.parent / name, png_bytes(face.texture)))
+                names[k] = name
     mtl_path = path.with_suffix(".mtl")
     obj, mtl = obj_texts(scene, mtl_path.name, names)
-    atomic_write_text(mtl_path, mtl)
-    atomic_write_text(path, obj)
-    return written + [mtl_path, path]
+    return files + [(mtl_path, mtl.encode("utf-8")), (path, obj.encode("utf-8"))]
+
+
+def write_obj(scene: ExportScene, path: str | os.PathLike) -> list[Path]:
+    """Write :func:`obj_files` as one set (all or nothing, the .obj last)."""
+    return write_files(obj_files(scene, path))
 
 
 def ply_text(scene: ExportScene) -> str:
@@ -94,7 +97,9 @@ def ply_text(scene: ExportScene) -> str:
     return "\n".join(head + verts + faces) + "\n"
 
 
+def ply_files(scene: ExportScene, path: str | os.PathLike) -> list[tuple[Path, bytes]]:
+    return [(Path(path), ply_text(scene).encode("utf-8"))]
+
+
 def write_ply(scene: ExportScene, path: str | os.PathLike) -> list[Path]:
-    path = Path(path)
-    atomic_write_text(path, ply_text(scene))
-    return [path]
+    return write_files(ply_files(scene, path))

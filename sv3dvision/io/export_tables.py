@@ -5,6 +5,13 @@ decimal separator whatever the locale): ``id, kind, points, value, sigma, ci95_l
 ci95_high, unit``; ``points`` joins the point ids with ``;``; unknown values are empty.
 Full precision (repr of the float): rounding is for the reader, not for the file.
 
+Formula injection: a spreadsheet runs a cell that starts with ``=``, ``+``, ``-``, ``@``,
+a tab or a carriage return as a formula (``=HYPERLINK(...)`` as a point name). Every *text*
+cell (ids, labels, point names, kinds, units) starting with one of them is written with a
+single quote in front, as OWASP's "CSV Injection" page recommends (the quote shows, and
+says the cell was changed); numbers are written as numbers, a negative one included.
+:func:`csv_table` is the one writer of CSV text: the file export and the window's Copy CSV.
+
 JSON: :meth:`Solution.as_dict` (the fixed keys of ``sv3dvision measure``) plus an ``input``
 block (project, image and its SHA-256 as recorded and as found, program version).
 """
@@ -17,25 +24,56 @@ from pathlib import Path
 
 from ..core.solve import Solution
 from ..version import program_version
-from .atomic import atomic_write_text
+from .atomic import write_files
 from .jsonio import dumps_finite
 
 CSV_COLUMNS = ("id", "kind", "points", "value", "sigma", "ci95_low", "ci95_high", "unit")
 
 
-def _num(x) -> str:
-    return "" if x is None else repr(float(x))
+FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
+
+
+def neutralise_cell(text: str) -> str:
+    """A text cell a spreadsheet will not run as a formula (see the module doc)."""
+    return "'" + text if text.startswith(FORMULA_STARTS) else text
+
+
+def _cell(x) -> str:
+    if x is None:
+        return ""
+    if isinstance(x, bool):  # before int: a bool is an int
+        return str(x).lower()
+    if isinstance(x, int):
+        return str(x)
+    if isinstance(x, float):
+        return repr(x)
+    if not isinstance(x, str) and hasattr(x, "__float__"):  # numpy scalars
+        return repr(float(x))
+    return neutralise_cell(str(x))
+
+
+def csv_table(header, rows, lineterminator: str = "\r\n") -> str:
+    """CSV text (RFC 4180 quoting) of ``header`` and ``rows``: numbers in full precision,
+    None empty, text cells neutralised against formula injection (:func:`neutralise_cell`)."""
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator=lineterminator)
+    w.writerow([_cell(h) for h in header])
+    for row in rows:
+        w.writerow([_cell(c) for c in row])
+    return buf.getvalue()
+
+
+def _float(x) -> float | None:
+    return None if x is None else float(x)
 
 
 def measurements_csv(solution: Solution) -> str:
-    buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\r\n")
-    w.writerow(CSV_COLUMNS)
+    rows = []
     for m in solution.measurements:
         lo, hi = m.ci95 if m.ci95 is not None else (None, None)
-        w.writerow([m.id, m.kind, ";".join(m.points), _num(m.value), _num(m.sigma), _num(lo),
-                    _num(hi), m.unit])
-    return buf.getvalue()
+        rows.append([m.id, m.kind, ";".join(m.points), _float(m.value), _float(m.sigma),
+                     _float(lo), _float(hi), m.unit])
+    return csv_table(CSV_COLUMNS, rows)
 
 
 def solution_json(solution: Solution, input_info: dict | None = None) -> str:
@@ -45,11 +83,18 @@ def solution_json(solution: Solution, input_info: dict | None = None) -> str:
     return dumps_finite(out)
 
 
+def csv_files(solution: Solution, path: str | os.PathLike) -> list[tuple[Path, bytes]]:
+    return [(Path(path), measurements_csv(solution).encode("utf-8"))]
+
+
+def json_files(solution: Solution, path: str | os.PathLike,
+               input_info: dict | None = None) -> list[tuple[Path, bytes]]:
+    return [(Path(path), solution_json(solution, input_info).encode("utf-8"))]
+
+
 def write_csv(solution: Solution, path: str | os.PathLike) -> list[Path]:
-    atomic_write_text(Path(path), measurements_csv(solution))
-    return [Path(path)]
+    return write_files(csv_files(solution, path))
 
 
 def write_json(solution: Solution, path: str | os.PathLike, input_info: dict | None = None) -> list[Path]:
-    atomic_write_text(Path(path), solution_json(solution, input_info))
-    return [Path(path)]
+    return write_files(json_files(solution, path, input_info))

@@ -31,7 +31,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from ..version import program_version
-from .atomic import atomic_write_bytes, atomic_write_text
+from .atomic import write_files
 from .export_scene import ExportScene
 
 POINT_COLOR = (1.0, 0.85, 0.0)
@@ -46,8 +46,33 @@ def vrml_name(text: str) -> str:
     return name if name and not name[0].isdigit() else f"_{name}"
 
 
+def unique_names(ids, make=vrml_name) -> list[str]:
+    """``make(id)`` for each id, made unique (``_2``, ``_3``... appended in order) and unique
+    without regard to case too (a case-insensitive file system): ids ``face-A`` and
+    ``face_A`` must not become one texture file or one DEF name."""
+    out, taken = [], set()
+    for i in ids:
+        base = make(i)
+        name, k = base, 1
+        while name.casefold() in taken:
+            k += 1
+            name = f"{base}_{k}"
+        taken.add(name.casefold())
+        out.append(name)
+    return out
+
+
 def texture_file_name(wrl_path: Path, face_id: str) -> str:
-    return f"{wrl_path.stem}_{vrml_name(face_id)}.png"
+    """The texture file of one face when no other face's id gives the same name (see
+    :func:`texture_file_names` for a whole scene)."""
+    return f"{Path(wrl_path).stem}_{vrml_name(face_id)}.png"
+
+
+def texture_file_names(out_path: Path, face_ids) -> list[str]:
+    """The texture file names beside ``out_path`` of faces with ``face_ids``, unique:
+    ``<stem>_<name>.png``."""
+    stem = Path(out_path).stem
+    return [f"{stem}_{n}.png" for n in unique_names(face_ids)]
 
 
 def viewpoint_orientation(R: np.ndarray) -> tuple[np.ndarray, float]:
@@ -75,8 +100,11 @@ def _string(s: str) -> str:
     return '"' + str(s).replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
-def vrml_text(scene: ExportScene, texture_urls: dict[str, str], title: str = "") -> str:
-    """The ``.wrl`` text. ``texture_urls`` : {face id: relative URL} of the written textures."""
+def vrml_text(scene: ExportScene, texture_urls: dict[str, str] | list, title: str = "") -> str:
+    """The ``.wrl`` text. ``texture_urls`` : the relative URL of each face's written
+    texture (a list parallel to ``scene.faces``, None for none; or {face id: URL})."""
+    if isinstance(texture_urls, dict):
+        texture_urls = [texture_urls.get(f.id) for f in scene.faces]
     cam = scene.camera
     axis, angle = viewpoint_orientation(cam.R)
     out = ["#VRML V2.0 utf8",
@@ -90,12 +118,10 @@ def vrml_text(scene: ExportScene, texture_urls: dict[str, str], title: str = "")
            "  children [",
            f"    DEF photo_camera Viewpoint {{ position {_vec(cam.C)} orientation {_vec(axis)} {_f(angle)}"
            f" fieldOfView {_f(cam.min_fov)} description \"solved camera (photo viewpoint)\" }}"]
-    for face in scene.faces:
-        name = vrml_name(face.id)
+    for face, name, url in zip(scene.faces, unique_names(f.id for f in scene.faces), texture_urls):
         if scene.level != "wireframe":
             mat = (f"material Material {{ diffuseColor {_vec(face.color)} "
                    f"transparency {_f(face.transparency)} }}")
-            url = texture_urls.get(face.id)
             tex = ""
             if url is not None and face.uv is not None:
                 tex = f" texture ImageTexture {{ url {_string(url)} repeatS FALSE repeatT FALSE }}"
@@ -139,21 +165,24 @@ def png_bytes(rgb: np.ndarray) -> bytes:
     return buf.tobytes()
 
 
-def write_vrml(scene: ExportScene, path: str | os.PathLike, title: str = "") -> list[Path]:
-    """Write ``path`` (.wrl) and, at the textured level, one PNG per textured face beside it
-    (all atomically; the textures first, so the .wrl never points to a missing file).
-    Returns the files written."""
+def vrml_files(scene: ExportScene, path: str | os.PathLike, title: str = "") -> list[tuple[Path, bytes]]:
+    """The files of a VRML export, (path, bytes) each: at the textured level one PNG per
+    textured face beside ``path`` (unique names, :func:`texture_file_names`), then the
+    ``.wrl`` itself, last."""
     path = Path(path)
-    written = []
-    urls: dict[str, str] = {}
+    files: list[tuple[Path, bytes]] = []
+    urls: list[str | None] = [None] * len(scene.faces)
     if scene.level == "textured":
-        for face in scene.faces:
-            if face.texture is None:
-                continue
-            name = texture_file_name(path, face.id)
-            atomic_write_bytes(path.parent / name, png_bytes(face.texture))
-            urls[face.id] = name
-            written.append(path.parent / name)
-    atomic_write_text(path, vrml_text(scene, urls, title))
-    written.append(path)
-    return written
+        names = texture_file_names(path, [f.id for f in scene.faces])
+        for k, (face, name) in enumerate(zip(scene.faces, names)):
+            if face.texture is not None:
+                files.append((path.parent / name, png_bytes(face.texture)))
+                urls[k] = name
+    files.append((path, vrml_text(scene, urls, title).encode("utf-8")))
+    return files
+
+
+def write_vrml(scene: ExportScene, path: str | os.PathLike, title: str = "") -> list[Path]:
+    """Write :func:`vrml_files` as one set (:func:`sv3dvision.io.atomic.write_files`: all
+    or nothing, the .wrl last). Returns the files written."""
+    return write_files(vrml_files(scene, path, title))

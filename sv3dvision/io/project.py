@@ -341,6 +341,17 @@ def load_project(path: str | os.PathLike, *, with_image: bool = True) -> LoadedP
     return loaded
 
 
+def is_project_file(path: str | os.PathLike) -> bool:
+    """Whether ``path`` is a regular file holding a project document (any schema version),
+    so that no summary or export is ever written over it."""
+    try:
+        raw = read_regular_file(path, MAX_PROJECT_BYTES)
+        doc = loads_strict(raw.decode("utf-8-sig"))
+    except (OSError, ValueError, JSONInputError, RecursionError):
+        return False
+    return isinstance(doc, dict) and (doc.get("schema") == SCHEMA_NAME or "schema_version" in doc)
+
+
 def image_ref_for(image_path: str | os.PathLike) -> tuple[ImageRef, ImageFile]:
     """Read the image at ``image_path`` and describe it as a project's image (absolute path,
     SHA-256, size). Raises ImageError when the image cannot be used.

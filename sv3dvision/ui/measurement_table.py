@@ -20,8 +20,6 @@ controller as undoable commands.
 """
 from __future__ import annotations
 
-import csv
-import io
 from dataclasses import dataclass
 
 from PySide6.QtCore import (QAbstractTableModel, QItemSelectionModel, QModelIndex, QRect,
@@ -30,6 +28,7 @@ from PySide6.QtGui import QBrush, QColor, QFont, QGuiApplication, QKeySequence, 
 from PySide6.QtWidgets import (QAbstractItemView, QHBoxLayout, QHeaderView, QInputDialog,
                                QLabel, QPushButton, QTableView, QVBoxLayout, QWidget)
 
+from ..io.export_tables import csv_table
 from ..model import commands
 from ..model.controller import Change, Controller
 from ..model.live import LiveEvaluator, TakeSummary
@@ -332,23 +331,24 @@ class MeasurementTableModel(QAbstractTableModel):
 
     # --- export --------------------------------------------------------------------------------
     def csv_text(self, rows: list[int] | None = None) -> str:
-        """The rows (all by default) as CSV with a header, numbers unrounded, the id first."""
-        out = io.StringIO()
-        w = csv.writer(out, lineterminator="\n")
-        w.writerow(["id", "label", "kind", "points", "value", "sigma", "ci95_low", "ci95_high",
-                    "unit", "takes", "mean", "S", "t_half_width", "reference", "discrepancy"])
+        """The rows (all by default) as CSV with a header, numbers unrounded, the id first;
+        text cells neutralised against formula injection (io.export_tables.csv_table)."""
+        header = ["id", "label", "kind", "points", "value", "sigma", "ci95_low", "ci95_high",
+                  "unit", "takes", "mean", "S", "t_half_width", "reference", "discrepancy"]
 
         def num(x):
-            return "" if x is None else repr(float(x))
+            return None if x is None else float(x)
+        table = []
         for i in (range(len(self.rows)) if rows is None else rows):
             r = self.rows[i]
             st = r.takes.statistics if r.takes else None
-            w.writerow([r.id, r.label or "", r.kind, " ".join(r.points), num(r.value), num(r.sigma),
-                        num(r.ci95[0] if r.ci95 else None), num(r.ci95[1] if r.ci95 else None),
-                        r.unit, len(r.takes.values) if r.takes else 0,
-                        num(st.mean if st else None), num(st.S if st else None),
-                        num(st.half_width if st else None), num(r.reference), num(r.discrepancy)])
-        return out.getvalue()
+            table.append([r.id, r.label or "", r.kind, " ".join(r.points), num(r.value),
+                          num(r.sigma), num(r.ci95[0] if r.ci95 else None),
+                          num(r.ci95[1] if r.ci95 else None), r.unit,
+                          len(r.takes.values) if r.takes else 0, num(st.mean if st else None),
+                          num(st.S if st else None), num(st.half_width if st else None),
+                          num(r.reference), num(r.discrepancy)])
+        return csv_table(header, table, lineterminator="\n")
 
 
 class MeasurementTable(QWidget):
