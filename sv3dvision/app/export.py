@@ -43,7 +43,8 @@ def check_solution(solution, fmt: str) -> None:
         raise ExportRefused("there is no solution yet (wait for the solve to finish)")
     if not solution.ok:
         first = next((p for p in solution.problems if p.severity == "error"), None)
-        why = f"{first.where + ': ' if first and first.where else ''}{first.message if first else ''}"
+        where = f"{first.where}: " if first and first.where else ""
+        why = f"{where}{first.message if first else ''}"
         raise ExportRefused(f"the project does not solve: {why}")
     if fmt not in TABLE_FORMATS and (solution.camera is None or solution.camera.C is None):
         raise ExportRefused("the solution has no camera position (add a reference distance): "
@@ -53,7 +54,8 @@ def check_solution(solution, fmt: str) -> None:
 def export_contents(project, solution, image_rgb: np.ndarray | None, fmt: str,
                     level: str | None, out: str | Path, *, faces=None,
                     input_info: dict | None = None, title: str = "",
-                    px_per_m: float | str | None = "auto") -> tuple[list[tuple[Path, bytes]], list[str]]:
+                    px_per_m: float | str | None = "auto",
+                    ) -> tuple[list[tuple[Path, bytes]], list[str]]:
     """Every file of the export ``fmt`` of ``solution`` to ``out`` as (path, bytes), the
     model last, and the warnings (faces skipped). Writes nothing.
 
@@ -65,7 +67,8 @@ def export_contents(project, solution, image_rgb: np.ndarray | None, fmt: str,
     base = Path(out) if stream else resolved(out)  # side files beside what a link points to
     if fmt in TABLE_FORMATS:
         from ..io.export_tables import csv_files, json_files
-        files = csv_files(solution, base) if fmt == "csv" else json_files(solution, base, input_info)
+        files = (csv_files(solution, base) if fmt == "csv"
+                 else json_files(solution, base, input_info))
         return files, []
     level = level or "textured"
     if level not in LEVELS:
@@ -101,10 +104,11 @@ def export_contents(project, solution, image_rgb: np.ndarray | None, fmt: str,
 
 
 def write_export(files: list[tuple[Path, bytes]], protected=(), force: bool = False) -> list[Path]:
-    """Check the plan of ``files`` (:func:`plan_outputs`) and write them as one set. Raises
+    """Check the plan of ``files`` (:func:`plan_outputs`; an export never replaces a project
+    file) and write them as one set. Raises
     OutputRefused / OutputExists before anything is written, OSError when writing fails
     (then nothing of the set is in place)."""
-    plan_outputs([p for p, _ in files], protected, force)
+    plan_outputs([p for p, _ in files], protected, force, keep_projects=True)
     return write_files(files)
 
 

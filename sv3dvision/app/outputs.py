@@ -57,7 +57,8 @@ class OutputExists(OutputRefused):
     def __init__(self, outputs: list[Output]):
         self.outputs = list(outputs)
         first = self.outputs[0].path
-        more = f" (and {len(self.outputs) - 1} more file(s) of this output)" if len(self.outputs) > 1 else ""
+        n = len(self.outputs) - 1
+        more = f" (and {n} more file(s) of this output)" if n else ""
         super().__init__(f"{first}: the file exists{more}; use --force to replace it")
 
 
@@ -71,7 +72,8 @@ def _same_file(a: Path, b: Path) -> bool:
 
 
 def _protected_items(protected) -> list[tuple[str, Path]]:
-    items = protected.items() if isinstance(protected, Mapping) else (("input", p) for p in protected)
+    items = (protected.items() if isinstance(protected, Mapping)
+             else (("input", p) for p in protected))
     return [(label, resolved(p)) for label, p in items if p is not None and str(p) not in ("", "-")]
 
 

@@ -23,14 +23,13 @@ import numpy as np
 from ..core import AXES
 from ..core.auto import AutoParams, AutoResult, analyze_image
 from ..core.report_dict import finite, horizon_edges_as_dict, k_sigmas, vp_as_dict
+from ..io.atomic import resolved
 from ..io.image import ImageError, ImageFile
-from ..io.project import ProjectError, image_ref_for, load_project, save_project
+from ..io.project import ProjectError, image_ref_for, is_project_file, load_project, save_project
 from ..model.autolines import apply_auto_lines
 from ..model.project import Project, camera_prior
 from ..resources import ResourceError
 from ..version import program_version
-from ..io.atomic import resolved
-from ..io.project import is_project_file
 from .common import (EXIT_OK, EXIT_SOLVE, CommandError, add_force_argument, audit, error,
                      refuse_overwrite, warning, write_json)
 

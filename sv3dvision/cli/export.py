@@ -11,8 +11,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from .common import (EXIT_OK, CommandError, add_force_argument, audit, checked_output_file,
-                     warning)
+from .common import EXIT_OK, CommandError, add_force_argument, audit, checked_output_file, warning
 
 NAME = "export"
 HELP = "export the solved scene (wrl, glb, gltf, obj, ply) or its tables (csv, json)"

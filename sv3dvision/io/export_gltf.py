@@ -190,6 +190,7 @@ def gltf_files(scene: ExportScene, path: str | os.PathLike,
     return [(path, glb_bytes(scene) if binary else gltf_text(scene).encode("utf-8"))]
 
 
-def write_gltf(scene: ExportScene, path: str | os.PathLike, binary: bool | None = None) -> list[Path]:
+def write_gltf(scene: ExportScene, path: str | os.PathLike,
+               binary: bool | None = None) -> list[Path]:
     """Write :func:`gltf_files` (atomically, or in place to a device or FIFO)."""
     return write_files(gltf_files(scene, path, binary))

@@ -28,7 +28,8 @@ def _f(x: float) -> str:
     return f"{float(x):.6f}"
 
 
-def obj_texts(scene: ExportScene, mtl_name: str, texture_names: dict[str, str] | list) -> tuple[str, str]:
+def obj_texts(scene: ExportScene, mtl_name: str,
+              texture_names: dict[str, str] | list) -> tuple[str, str]:
     """(OBJ text, MTL text). ``texture_names``: each face's texture file (a list parallel to
     ``scene.faces``, None for none; or {face id: name})."""
     if isinstance(texture_names, dict):

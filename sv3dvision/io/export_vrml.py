@@ -165,7 +165,8 @@ def png_bytes(rgb: np.ndarray) -> bytes:
     return buf.tobytes()
 
 
-def vrml_files(scene: ExportScene, path: str | os.PathLike, title: str = "") -> list[tuple[Path, bytes]]:
+def vrml_files(scene: ExportScene, path: str | os.PathLike,
+               title: str = "") -> list[tuple[Path, bytes]]:
     """The files of a VRML export, (path, bytes) each: at the textured level one PNG per
     textured face beside ``path`` (unique names, :func:`texture_file_names`), then the
     ``.wrl`` itself, last."""

@@ -95,4 +95,3 @@ def is_regular_file(path: str | os.PathLike) -> bool:
         return False
 
 
-__all__ = ["ReadRefused", "read_regular_file", "regular_file_sha256", "is_regular_file"]

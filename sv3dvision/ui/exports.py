@@ -3,7 +3,10 @@
 run on the current project and solution, the slow part off the GUI thread.
 
 * :data:`EXPORTS` — the menu entries: (label, format, level, file filter).
-* :func:`export_files` — writes one export (thread-safe: numpy/cv2/trimesh only, no Qt).
+* :func:`export_files` — builds one export in memory (thread-safe: numpy/cv2 only, no Qt);
+  :func:`write_confirmed` writes it on the GUI thread by the output rule
+  (sv3dvision.app.outputs), after :func:`confirm_replace_dialog` named every existing file
+  it replaces (never the photo or the project file).
 * :func:`report_content` — the report's HTML and figures (thread-safe); the PDF itself is
   laid out by :func:`sv3dvision.ui.report_pdf.write_pdf` on the GUI thread (QTextDocument).
 * :class:`Job` — runs a function in a Python thread and delivers its result (or the
@@ -23,6 +26,10 @@ from PySide6.QtCore import QObject, Qt, Signal
 from PySide6.QtWidgets import (QDialog, QDialogButtonBox, QFormLayout, QLabel, QLineEdit,
                                QListWidget, QListWidgetItem, QVBoxLayout, QWidget)
 
+# ExportRefused, check_solution: used by the window as exports.*
+from ..app.export import ExportRefused, check_solution, export_contents, write_export  # noqa: F401
+from ..app.outputs import FILE, OutputRefused, plan_outputs
+from ..io.atomic import output_kind, resolved
 from ..io.export_scene import ExportError
 
 # (menu label, format, level, file-dialog filter)
@@ -39,62 +46,65 @@ EXPORTS = (
 )
 
 
-class ExportRefused(Exception):
-    """The export cannot be made (one line for the user)."""
+def protected_inputs(project, project_path) -> dict:
+    """What no export, report or Save As may write over: {label: path}."""
+    return {"photo": project.image.path, "project file": project_path}
 
 
-def check_solution(solution, fmt: str) -> None:
-    """Refuse (ExportRefused) what has nothing to export: no solve, a failed solve, or a 3-D
-    format without a metric camera."""
-    if solution is None:
-        raise ExportRefused("there is no solution yet (wait for the solve to finish)")
-    if not solution.ok:
-        first = next((p for p in solution.problems if p.severity == "error"), None)
-        why = f"{first.where + ': ' if first and first.where else ''}{first.message if first else ''}"
-        raise ExportRefused(f"the project does not solve: {why}")
-    if fmt not in ("csv", "json") and (solution.camera is None or solution.camera.C is None):
-        raise ExportRefused("the solution has no camera position (add a reference distance): "
-                            "there is no metric scene to export")
+def refusal(out: Path, protected: dict) -> str | None:
+    """Why ``out`` cannot be written at all (the photo, the project file, a folder, a
+    missing folder), or None. An existing file is not refused here: it is confirmed."""
+    try:
+        plan_outputs([out], protected, force=True, keep_projects=True)
+    except OutputRefused as err:
+        return str(err)
+    return None
+
+
+def existing_files(paths) -> list[Path]:
+    """The paths that hold a regular file already (replacing them needs a confirmation)."""
+    return [Path(p) for p in paths if output_kind(p) == FILE]
+
+
+def confirm_replace_dialog(parent, paths: list[Path]) -> bool:
+    """Ask before replacing existing files, naming each (a modal question)."""
+    from PySide6.QtWidgets import QMessageBox
+    names = "\n".join(str(p) for p in paths[:12]) + (f"\n… and {len(paths) - 12} more"
+                                                    if len(paths) > 12 else "")
+    box = QMessageBox(QMessageBox.Warning, "sv3dvision",
+                      f"Replace {len(paths)} existing file(s)?" if len(paths) > 1
+                      else f"Replace the existing file {Path(paths[0]).name}?",
+                      QMessageBox.Yes | QMessageBox.Cancel, parent)
+    box.setInformativeText(names)
+    box.button(QMessageBox.Yes).setText("Replace")
+    box.setDefaultButton(QMessageBox.Cancel)
+    return box.exec() == QMessageBox.Yes
+
+
+def write_confirmed(files: list[tuple[Path, bytes]], protected: dict, confirm,
+                    confirmed=()) -> list[Path] | None:
+    """Write an export's ``files`` (from :func:`export_files`) as one set, by the output
+    rule. Existing files not already ``confirmed`` are named to ``confirm(paths) -> bool``
+    first; None when it declines (nothing written). Raises OutputRefused / OSError."""
+    done = {resolved(p) for p in confirmed}
+    ask = [p for p in existing_files(p for p, _ in files) if resolved(p) not in done]
+    if ask and not confirm(ask):
+        return None
+    return write_export(files, protected, force=True)
 
 
 def export_files(project, solution, image_rgb: np.ndarray | None, fmt: str, level: str | None,
                  out: Path, faces=None, input_info: dict | None = None,
-                 title: str = "") -> tuple[list[Path], list[str]]:
-    """Write the export ``fmt`` of ``solution`` to ``out``; returns (files written, warnings).
+                 title: str = "") -> tuple[list[tuple[Path, bytes]], list[str]]:
+    """The export ``fmt`` of ``solution`` to ``out``, built in memory, not written: (every
+    file as (path, bytes), the model last; warnings). See :func:`write_confirmed`.
 
     project : a copy (the GUI keeps editing its own). image_rgb : (H, W, 3) uint8 RGB photo
     as displayed, or None. faces : list of core.faces.Face (the ticked ones), or None for
-    the proposed ones (as the command line does). Raises ExportRefused / ExportError / OSError.
+    the project's or the proposed ones (as the command line does). Raises ExportRefused.
     """
-    check_solution(solution, fmt)
-    out = Path(out)
-    if fmt in ("csv", "json"):
-        from ..io.export_tables import write_csv, write_json
-        files = write_csv(solution, out) if fmt == "csv" else write_json(solution, out, input_info)
-        return [Path(f) for f in files], []
-    level = level or "textured"
-    image = image_rgb if level != "wireframe" else None
-    if level == "textured" and image is None:
-        raise ExportRefused("a textured export needs the photo, which cannot be read "
-                            "(export it shaded or as wireframe)")
-    from ..io.export_scene import build_export_scene
-    scene = build_export_scene(project, solution, image, faces=faces, level=level)
-    warnings = [f"{p.where}: {p.message}" for p in scene.problems]
-    if fmt == "wrl":
-        from ..io.export_vrml import write_vrml
-        files = write_vrml(scene, out, title=title)
-    elif fmt in ("glb", "gltf"):
-        from ..io.export_gltf import write_gltf
-        files = write_gltf(scene, out, binary=fmt == "glb")
-    elif fmt == "obj":
-        from ..io.export_mesh import write_obj
-        files = write_obj(scene, out)
-    elif fmt == "ply":
-        from ..io.export_mesh import write_ply
-        files = write_ply(scene, out)
-    else:
-        raise ExportRefused(f"unknown format {fmt!r}")
-    return [Path(f) for f in files], warnings
+    return export_contents(project, solution, image_rgb, fmt, level, out, faces=faces,
+                           input_info=input_info, title=title)
 
 
 def report_content(project, solution, image_file, case: str, title: str, examiner: str,
@@ -112,6 +122,8 @@ def report_content(project, solution, image_file, case: str, title: str, examine
 
 def user_message(err: BaseException) -> str:
     """One line for the status bar / error box."""
+    if isinstance(err, OutputRefused):
+        return str(err)
     if isinstance(err, OSError):
         return f"cannot write {err.filename or ''} ({err.strerror or err})".replace(" ()", "")
     if isinstance(err, (ExportRefused, ExportError)):

@@ -96,6 +96,8 @@ class MainWindow(QMainWindow):
         self.ask_report_fields = self._report_fields_dialog
         self.ask = self._ask_dialog  # tests replace it: returns "save", "discard" or "cancel"
         self.show_error = self._error_dialog  # headless runs replace it (no modal dialog)
+        # before replacing existing files: the list of paths -> True to replace (tests fake it)
+        self.confirm_replace = lambda paths: exports.confirm_replace_dialog(self, paths)
         self.setWindowTitle(APP_NAME)
         self.resize(1500, 920)  # before the docks: a tab bar laid out at 640x480 lingers
         self.setAcceptDrops(True)
@@ -592,11 +594,18 @@ class MainWindow(QMainWindow):
             return False
         image = Path(self.controller.project.image.path)
         suggestion = (self.project_path or image.with_name(image.stem + ".project.json"))
-        path, _ = QFileDialog.getSaveFileName(self, "Save the project", str(suggestion), PROJECT_FILTER)
+        # the replacement is confirmed below, naming the file (also when ".json" was added)
+        path, _ = QFileDialog.getSaveFileName(self, "Save the project", str(suggestion),
+                                              PROJECT_FILTER,
+                                              options=QFileDialog.DontConfirmOverwrite)
         if not path:
             return False
         if not path.lower().endswith(".json"):
             path += ".json"
+        own = (self.project_path is not None
+               and Path(path).resolve() == Path(self.project_path).resolve())
+        if not own and exports.existing_files([path]) and not self.confirm_replace([Path(path)]):
+            return False
         return self.save_to(Path(path))
 
     def save_to(self, path: Path) -> bool:
@@ -965,8 +974,9 @@ class MainWindow(QMainWindow):
 
     # --- exports and the report (issue 6) ------------------------------------------------
     def _save_path_dialog(self, caption: str, suggestion: str, file_filter: str) -> str | None:
-        path, _ = QFileDialog.getSaveFileName(self, caption, suggestion, file_filter)
-        return path or None
+        path, _ = QFileDialog.getSaveFileName(self, caption, suggestion, file_filter,
+                                              options=QFileDialog.DontConfirmOverwrite)
+        return path or None  # an existing file is confirmed by export_to / report_to
 
     def _report_fields_dialog(self) -> tuple[str, str, str] | None:
         dialog = exports.ReportDialog(*self.report_fields, parent=self)
@@ -982,14 +992,11 @@ class MainWindow(QMainWindow):
         return str(Path(self.settings.value("export_folder", str(base.parent))) / f"{stem}{suffix}")
 
     def _refuse_path(self, out: Path) -> str | None:
-        """Why ``out`` must not be written (the photo or the project file), or None."""
-        for name, other in (("the photo", Path(self.controller.project.image.path)),
-                            ("the project file", self.project_path)):
-            if other is not None and other.exists() and out.exists() and out.resolve() == other.resolve():
-                return f"refusing to write the export over {name}"
-        if not out.parent.is_dir():
-            return f"{out.parent}: the folder does not exist"
-        return None
+        """Why ``out`` must not be written (the photo, the project file, a folder), or None."""
+        return exports.refusal(out, self._protected())
+
+    def _protected(self) -> dict:
+        return exports.protected_inputs(self.controller.project, self.project_path)
 
     def _busy_exporting(self) -> bool:
         if self._export_job is not None and self._export_job.running:
@@ -1024,6 +1031,8 @@ class MainWindow(QMainWindow):
         if why is not None:
             self.show_error(f"Cannot export: {why}")
             return False
+        if exports.existing_files([out]) and not self.confirm_replace([out]):
+            return False
         project, solution = c.project.copy(), c.solution
         rgb = None
         if self.image_file is not None and fmt not in ("csv", "json") and level != "wireframe":
@@ -1041,7 +1050,7 @@ class MainWindow(QMainWindow):
             return exports.export_files(project, solution, rgb, fmt, level, out, faces, info,
                                         title=Path(project.image.path).name)
         self.settings.setValue("export_folder", str(out.parent))
-        self._start_job(work, lambda result: self._export_done(out, fmt, result))
+        self._start_job(work, lambda result: self._export_done(out, fmt, result, confirmed=[out]))
         self.statusBar().showMessage(f"Exporting {out.name}…")
         return True
 
@@ -1055,13 +1064,24 @@ class MainWindow(QMainWindow):
     def _job_finished(self) -> None:
         QApplication.restoreOverrideCursor()
 
-    def _export_done(self, out: Path, fmt: str, result) -> None:
+    def _export_done(self, out: Path, fmt: str, result, confirmed=()) -> None:
         self._job_finished()
+        if not isinstance(result, BaseException):
+            contents, warnings = result
+            try:  # the whole set by the output rule; side files that exist are confirmed
+                files = exports.write_confirmed(contents, self._protected(), self.confirm_replace,
+                                                confirmed)
+            except Exception as err:  # noqa: BLE001 - every failure is one message
+                result = err
+            else:
+                if files is None:
+                    self.statusBar().showMessage(
+                        f"Export of {out.name} cancelled: nothing written", 6000)
+                    return
         if isinstance(result, BaseException):
             self.statusBar().clearMessage()
             self.show_error(f"Cannot export {out.name}: {exports.user_message(result)}")
             return
-        files, warnings = result
         self._audit("export", files, format=fmt)
         tail = f" ({len(warnings)} warning(s): {warnings[0]})" if warnings else ""
         self.statusBar().showMessage(f"Exported {len(files)} file(s): {out}{tail}", 10000)
@@ -1093,6 +1113,8 @@ class MainWindow(QMainWindow):
             why = "there is no solution yet (wait for the solve to finish)"
         if why is not None:
             self.show_error(f"Cannot write the report: {why}")
+            return False
+        if exports.existing_files([out]) and not self.confirm_replace([out]):
             return False
         from .report_pdf import printable_width_px
         project, solution, image_file = c.project.copy(), c.solution, self.image_file
