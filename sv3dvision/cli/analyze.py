@@ -8,8 +8,9 @@ One input: the JSON summary (camera, vanishing points and horizon with the keys 
 image size and SHA-256, segment counts, distortion, time per stage, problems) goes to stdout
 or --json OUT; --project OUT also writes a project holding the automatic lines, ready for
 `measure`. Several inputs or a folder (a batch: one start-up for all): --out-dir DIR is
-required, one JSON per image is written there (NAME.json) and one summary line per image is
-printed on stdout. Every image ends with a result or a reason; the exit code is the worst of
+required, one JSON per image is written there (NAME.json, or NAME.analysis.json where
+NAME.json is a project file: a summary never replaces a project) and one summary line per
+image is printed on stdout. Existing files are replaced only with --force. Every image ends with a result or a reason; the exit code is the worst of
 the images' (0 all solved, 1 some analysis failed, 2 some input unusable).
 """
 from __future__ import annotations
@@ -186,8 +187,12 @@ def analyze_one(path: Path, args, *, json_out: str | None, project_out: str | No
     refuse_overwrite(json_out, "--json", force, project_file=source, image=image.path)
     refuse_overwrite(project_out, "--project", force, keep_projects=False, project_file=source,
                      image=image.path)
-    if json_out and project_out and json_out != "-":
-        refuse_overwrite(project_out, "--project", True, keep_projects=False, json_output=json_out)
+    if json_out and project_out and json_out != "-":  # the two outputs checked together
+        from ..app.outputs import OutputRefused, plan_outputs
+        try:
+            plan_outputs([json_out, project_out], force=True)
+        except OutputRefused as err:
+            raise CommandError(f"--project {err}") from None
     notes_out.extend(notes)
     focal_px, pp, focal_mm = _known_camera(args)
     prior = camera_prior(project)

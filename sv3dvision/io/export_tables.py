@@ -19,8 +19,11 @@ from __future__ import annotations
 
 import csv
 import io
+import numbers
 import os
 from pathlib import Path
+
+import numpy as np
 
 from ..core.solve import Solution
 from ..version import program_version
@@ -41,13 +44,13 @@ def neutralise_cell(text: str) -> str:
 def _cell(x) -> str:
     if x is None:
         return ""
-    if isinstance(x, bool):  # before int: a bool is an int
-        return str(x).lower()
-    if isinstance(x, int):
-        return str(x)
-    if isinstance(x, float):
-        return repr(x)
-    if not isinstance(x, str) and hasattr(x, "__float__"):  # numpy scalars
+    if isinstance(x, str):
+        return neutralise_cell(x)
+    if isinstance(x, (bool, np.bool_)):  # before Integral: a bool is an int
+        return str(bool(x)).lower()
+    if isinstance(x, numbers.Integral):
+        return str(int(x))
+    if isinstance(x, numbers.Real):  # numpy scalars too; repr(np.float64) is not the number
         return repr(float(x))
     return neutralise_cell(str(x))
 
