@@ -314,8 +314,8 @@ def test_a_failed_export_leaves_none_of_its_files(tmp_path):
     out.mkdir()
     r = sv3dvision("export", case.project, out / "scene.wrl", preexec_fn=limit_file_size)
     assert r.returncode == 2, r.stderr.decode()
-    assert "nothing was written" in r.stderr.decode()
     assert list(out.iterdir()) == [], "a failed export left files behind"
+    assert "nothing was written" in r.stderr.decode()
     assert case.inputs_intact()
 
 

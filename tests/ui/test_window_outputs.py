@@ -94,3 +94,19 @@ def test_copy_csv_neutralises_formulas(make_window, tmp_path):
     w = open_window(make_window, project)
     text = w.table.copy_csv()
     assert "'=HYPERLINK" in text and "\n=HYPERLINK" not in text
+
+
+def test_opening_a_fifo_says_why_at_once_and_does_not_freeze(make_window, tmp_path):
+    import os
+
+    import pytest
+    if os.name != "posix":
+        pytest.skip("FIFOs are POSIX")
+    w = make_window()
+    errors = []
+    w.show_error = errors.append
+    for name in ("photo.jpg", "case.json"):
+        fifo = tmp_path / name
+        os.mkfifo(fifo)  # no writer: a plain open() would block the GUI thread for ever
+        assert not w.open_path(fifo)
+        assert "FIFO" in errors[-1] and "\n" not in errors[-1]
