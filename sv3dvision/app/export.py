@@ -10,6 +10,7 @@ hold wherever a link points.
 """
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -64,7 +65,9 @@ def export_contents(project, solution, image_rgb: np.ndarray | None, fmt: str,
     only (the side files would land beside /dev/null). Raises ExportRefused."""
     check_solution(solution, fmt)
     stream = output_kind(out) == STREAM
-    base = Path(out) if stream else resolved(out)  # side files beside what a link points to
+    # side files beside what a link points to (else OUT as given: the names printed are the
+    # user's)
+    base = resolved(out) if not stream and os.path.islink(out) else Path(out)
     if fmt in TABLE_FORMATS:
         from ..io.export_tables import csv_files, json_files
         files = (csv_files(solution, base) if fmt == "csv"

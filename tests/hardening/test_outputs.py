@@ -364,3 +364,17 @@ def test_dev_zero_as_project_or_photo_is_refused_at_once():
     for command in ("measure", "analyze"):
         r = sv3dvision(command, "/dev/zero", timeout=60, preexec_fn=_at_most_4_gb)
         one_line_error(r, "character device")
+
+
+@posix_only
+def test_an_export_through_a_link_writes_its_textures_beside_the_target(case, tmp_path):
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    link = tmp_path / "scene.obj"
+    link.symlink_to(elsewhere / "real.obj")  # dangling: the export creates real.obj
+    r = sv3dvision("export", case.project, link)
+    assert r.returncode == 0, r.stderr.decode()
+    assert link.is_symlink() and (elsewhere / "real.obj").is_file()
+    mtl = (elsewhere / "real.mtl").read_text()
+    assert "map_Kd real_floor.png" in mtl and (elsewhere / "real_floor.png").is_file()
+    assert not list(tmp_path.glob("scene_*.png")) and case.inputs_intact()
