@@ -110,3 +110,17 @@ def test_opening_a_fifo_says_why_at_once_and_does_not_freeze(make_window, tmp_pa
         os.mkfifo(fifo)  # no writer: a plain open() would block the GUI thread for ever
         assert not w.open_path(fifo)
         assert "FIFO" in errors[-1] and "\n" not in errors[-1]
+
+
+def test_a_report_replaces_an_existing_pdf_only_after_the_confirmation(make_window, sample,
+                                                                       tmp_path):
+    w = open_window(make_window, sample)
+    out = tmp_path / "case.pdf"
+    out.write_bytes(b"an earlier report")
+    asked = _fake_confirm(w, False)
+    assert not w.report_to(out, "2024-0173")
+    assert asked == [["case.pdf"]] and out.read_bytes() == b"an earlier report"
+    asked = _fake_confirm(w, True)
+    assert w.report_to(out, "2024-0173")
+    wait_job(w)
+    assert asked == [["case.pdf"]] and out.read_bytes()[:5] == b"%PDF-" and w.errors == []
