@@ -1,11 +1,12 @@
-"""The layer rule ``ui -> io -> model -> core``, proved two ways.
+"""The layer rule ``ui, cli -> app -> io -> model -> core``, proved two ways.
 
-1. At run time: every module of core, model, io (and the command line, which must work on a
-   machine with no display) imports in a fresh interpreter in which Qt, pyvista and VTK
+1. At run time: every module of core, model, io, app (and the command line, which must work
+   on a machine with no display) imports in a fresh interpreter in which Qt, pyvista and VTK
    cannot be imported at all.
 2. Statically: the imports written in each module (parsed with ast, relative imports
    resolved) point downward only; core imports only the standard library, numpy, scipy and
-   OpenCV, and does no file I/O.
+   OpenCV, and does no file I/O; the two shells, ui and cli, do not import each other (but
+   for the named exceptions below).
 """
 from __future__ import annotations
 
@@ -102,24 +103,56 @@ def test_core_never_opens_files():
     assert bad == []
 
 
-def test_model_imports_no_io_ui_or_gui():
+def test_model_imports_no_io_app_ui_or_gui():
     def forbidden(target: str) -> str | None:
-        if _within(target, "sv3dvision.io", "sv3dvision.ui", "sv3dvision.cli"):
-            return "model sits below io and ui"
+        if _within(target, "sv3dvision.io", "sv3dvision.app", "sv3dvision.ui", "sv3dvision.cli"):
+            return "model sits below io, app and the shells"
         if target.split(".")[0] in GUI_ROOTS:
             return "model has no GUI"
         return None
     assert _violations("model", forbidden) == []
 
 
-def test_io_imports_no_ui_or_gui():
+def test_io_imports_no_app_ui_or_gui():
     def forbidden(target: str) -> str | None:
-        if _within(target, "sv3dvision.ui", "sv3dvision.cli"):
-            return "io sits below ui"
+        if _within(target, "sv3dvision.app", "sv3dvision.ui", "sv3dvision.cli"):
+            return "io sits below app and the shells"
         if target.split(".")[0] in GUI_ROOTS:
             return "io has no GUI"
         return None
     assert _violations("io", forbidden) == []
+
+
+def test_app_imports_no_shell_or_gui():
+    def forbidden(target: str) -> str | None:
+        if _within(target, "sv3dvision.ui", "sv3dvision.cli"):
+            return "app sits below the shells (ui, cli)"
+        if target.split(".")[0] in GUI_ROOTS:
+            return "app has no GUI"
+        return None
+    assert _violations("app", forbidden) == []
+
+
+# The command line reaches into ui only here, each for a reason; an entry whose import is gone
+# must be removed (test_the_shell_exceptions_are_all_still_needed), so the list only shrinks.
+CLI_UI_EXCEPTIONS = {
+    ("sv3dvision/cli/gui.py", "sv3dvision.ui.app"),  # the `gui` command starts the window
+    ("sv3dvision/cli/report.py", "sv3dvision.ui.report_pdf"),  # the PDF is laid out by Qt
+}
+
+
+def _shell_imports(layer: str, other: str) -> set[tuple[str, str]]:
+    return {(path.relative_to(REPO).as_posix(), target) for path in _modules(layer)
+            for target, _ in _imports(path) if _within(target, f"sv3dvision.{other}")}
+
+
+def test_the_shells_do_not_import_each_other():
+    assert _shell_imports("ui", "cli") == set()
+    assert _shell_imports("cli", "ui") <= CLI_UI_EXCEPTIONS
+
+
+def test_the_shell_exceptions_are_all_still_needed():
+    assert CLI_UI_EXCEPTIONS <= _shell_imports("cli", "ui")
 
 
 def test_the_static_check_resolves_and_catches_bad_imports(tmp_path):
@@ -155,7 +188,7 @@ BLOCKER = textwrap.dedent(f"""
 
     import sv3dvision
     names = []
-    for layer in ("core", "model", "io", "cli"):
+    for layer in ("core", "model", "io", "app", "cli"):
         pkg = importlib.import_module(f"sv3dvision.{{layer}}")
         names.append(pkg.__name__)
         for info in pkgutil.walk_packages(pkg.__path__, prefix=pkg.__name__ + "."):
@@ -169,7 +202,7 @@ BLOCKER = textwrap.dedent(f"""
 """)
 
 
-def test_core_model_io_cli_import_with_qt_pyvista_vtk_blocked():
+def test_core_model_io_app_cli_import_with_qt_pyvista_vtk_blocked():
     r = subprocess.run([sys.executable, "-c", BLOCKER], capture_output=True, text=True,
                        cwd=REPO, timeout=300)
     assert r.returncode == 0, r.stderr

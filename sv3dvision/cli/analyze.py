@@ -18,23 +18,13 @@ import argparse
 import math
 from pathlib import Path
 
-import numpy as np
-
-from ..core import AXES
-from ..core.auto import AutoParams, AutoResult, analyze_image
-from ..core.report_dict import finite, horizon_edges_as_dict, k_sigmas, vp_as_dict
-from ..io.image import ImageError, ImageFile
-from ..io.project import ProjectError, image_ref_for, load_project, save_project
-from ..model.autolines import apply_auto_lines
-from ..model.project import Project, camera_prior
-from ..resources import ResourceError
+from ..app.analysis import Analysis, AnalyzeOptions, analyze_photo
+from ..app.document import IMAGE_SUFFIXES
 from ..version import program_version
-from .common import (EXIT_OK, EXIT_SOLVE, CommandError, audit, error,
-                     refuse_overwrite, warning, write_json)
+from .common import EXIT_INPUT, EXIT_OK, EXIT_SOLVE, CommandError, say_problems, warning, write_json
 
 NAME = "analyze"
 HELP = "find the vanishing lines of photos automatically and calibrate the camera"
-IMAGE_SUFFIXES = (".jpg", ".jpeg", ".png", ".tif", ".tiff", ".bmp", ".webp")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -63,24 +53,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=0, help="random seed of the search (default 0)")
 
 
-def _open(path: Path) -> tuple[Project, ImageFile, list[str]]:
-    """The project to analyse (loaded, or new for an image), its image, and warnings."""
-    if path.suffix.lower() == ".json":
-        try:
-            loaded = load_project(path)
-        except (ProjectError, ResourceError) as err:
-            raise CommandError(str(err)) from None
-        notes = [f"{w.where}: {w.message}" for w in loaded.warnings]
-        if loaded.image is None:
-            raise CommandError(notes[0] if notes else f"{path}: the image cannot be read")
-        return loaded.project, loaded.image, notes
-    try:
-        ref, image = image_ref_for(path)
-    except ImageError as err:
-        raise CommandError(str(err)) from None
-    return Project(image=ref), image, []
-
-
 def expand_inputs(inputs: list[str]) -> list[Path]:
     """Files as given, folders replaced by their image files (sorted by name, not recursive)."""
     out: list[Path] = []
@@ -96,66 +68,8 @@ def expand_inputs(inputs: list[str]) -> list[Path]:
     return out
 
 
-def _camera_dict(result: AutoResult) -> dict | None:
-    """The keys of `measure`'s camera; the position is unknown here (no reference)."""
-    cal, d = result.calibration, result.distortion
-    if cal is None:
-        return None
-    sd = np.sqrt(np.clip(np.diag(cal.cov_intrinsics), 0.0, None))
-    sa = np.sqrt(np.clip(np.diag(cal.cov_angles), 0.0, None))
-    axis, tilt, swing = cal.angles_deg
-    return {"focal_px": cal.f, "focal_px_sigma": sd[0], "principal_point": [cal.cx, cal.cy],
-            "principal_point_sigma": [sd[1], sd[2]], "k1": result.k1, "k2": result.k2,
-            **k_sigmas((d.sigma_k1, d.sigma_k2) if d.applied else None, result.k2),
-            "R": cal.R, "axis_deg": axis, "tilt_deg": tilt, "swing_deg": swing,
-            "axis_deg_sigma": sa[0], "tilt_deg_sigma": sa[1], "swing_deg_sigma": sa[2],
-            "center": None, "center_sigma": None, "center_cov": None,
-            "calibration_mode": cal.mode, "K": cal.K, "cov_intrinsics": cal.cov_intrinsics,
-            # the heights of "horizon" (the joint frame's) with the calibration's covariance
-            "horizon_edges_px": horizon_edges_as_dict(result.horizon_edges)}
-
-
-def _segments_dict(result: AutoResult) -> list[dict]:
-    segs = np.asarray(result.segments, float).reshape(-1, 4)
-    mini = np.asarray(result.is_mini, bool)
-    return [{"xy": seg, "axis": lab, "mini": bool(m)}
-            for seg, lab, m in zip(segs, result.labels, mini)]
-
-
-def summary(result: AutoResult, image: ImageFile, filled: list[str], with_segments: bool = False) -> dict:
-    """The JSON summary of an analysis (finite numbers are enforced by the writer)."""
-    d = result.distortion
-    exif = image.exif
-    estimate = exif.focal_px_estimate(image.width, image.height)
-    out = {
-        "ok": result.ok,
-        "image_size": [image.width, image.height],
-        "image": {"path": str(image.path), "sha256": image.sha256,
-                  "width": image.width, "height": image.height},
-        "exif": {"camera_model": exif.camera_model, "lens_model": exif.lens_model,
-                 "focal_length_mm": exif.focal_length_mm,
-                 "focal_length_35mm": exif.focal_length_35mm,
-                 "focal_px_estimate": None if estimate is None else estimate[0],
-                 "focal_px_estimate_source": None if estimate is None else estimate[1]},
-        "camera": _camera_dict(result),
-        "distortion": {"k1": d.k1, "k2": d.k2, "sigma_k1": d.sigma_k1, "sigma_k2": d.sigma_k2,
-                       "applied": d.applied, "reason": d.reason},
-        "vanishing_points": {a: vp_as_dict(vp) for a, vp in result.vps.items()},
-        "horizon": result.horizon,
-        "counts": result.counts,
-        "axes_filled": filled,
-        "timings_s": result.timings,
-        "params": result.params,
-        "problems": [p.as_dict() for p in result.problems],
-        "program": f"sv3dvision {program_version()}",
-    }
-    if with_segments:
-        out["segments"] = _segments_dict(result)
-    return finite(out)
-
-
-def _known_camera(args) -> tuple[float | None, tuple[float, float] | None, float | None]:
-    """(focal px or None, principal point or None, focal mm or None) from the options."""
+def options_from(args) -> AnalyzeOptions:
+    """The analysis options from the command line; CommandError for a bad one."""
     def positive(value, option):
         if value is not None and not (math.isfinite(value) and value > 0):
             raise CommandError(f"{option}: must be a positive number, got {value}")
@@ -171,56 +85,18 @@ def _known_camera(args) -> tuple[float | None, tuple[float, float] | None, float
         if not all(math.isfinite(v) for v in args.principal_point):
             raise CommandError("--principal-point: must be two finite numbers (pixels)")
         pp = (float(args.principal_point[0]), float(args.principal_point[1]))
-    return args.focal_px, pp, args.focal_mm
+    return AnalyzeOptions(focal_px=args.focal_px, focal_mm=args.focal_mm, sensor_mm=args.sensor_mm,
+                          principal_point=pp, exif_focal=args.exif_focal, seed=args.seed,
+                          with_segments=args.segments)
 
 
-def analyze_one(path: Path, args, *, json_out: str | None, project_out: str | None,
-                notes_out: list[str]) -> tuple[dict, int, AutoResult]:
-    """Analyse one input; returns its JSON summary, exit code and result. Raises CommandError
-    for an unusable input (the caller reports it)."""
-    project, image, notes = _open(path)
-    source = path if path.suffix.lower() == ".json" else None
-    refuse_overwrite(json_out, "--json", project_file=source, image=image.path)
-    refuse_overwrite(project_out, "--project", image=image.path)
-    notes_out.extend(notes)
-    focal_px, pp, focal_mm = _known_camera(args)
-    prior = camera_prior(project)
-    if args.exif_focal:
-        estimate = image.exif.focal_px_estimate(image.width, image.height)
-        if estimate is None:
-            raise CommandError(f"{image.path}: --exif-focal: the image's EXIF gives no focal length")
-        prior.focal_px = estimate[0]
-    if focal_mm is not None:
-        # the sensor width is taken along the image's longer side (the usual datasheet value)
-        focal_px = focal_mm / args.sensor_mm * max(image.width, image.height)
-    if focal_px is not None:
-        prior.focal_px = float(focal_px)
-    if pp is not None:
-        prior.principal_point = pp
-    try:
-        gray = image.gray()
-    except ImageError as err:
-        raise CommandError(str(err)) from None
-    result = analyze_image(gray, prior, AutoParams(seed=args.seed))
-    drawn = [a for a in AXES if a in project.vanishing_lines]
-    filled = apply_auto_lines(project, result)
-    if filled and drawn:
-        notes_out.append(f"axes {', '.join(drawn)} keep the lines of the project; "
-                         f"{', '.join(filled)} are automatic")
-    if focal_px is not None or args.exif_focal:
-        project.camera.focal_px = prior.focal_px
-    if pp is not None:
-        project.camera.principal_point = pp
-    out = summary(result, image, filled, with_segments=args.segments)
-    if project_out:
-        try:
-            save_project(project, project_out)
-        except ProjectError as err:
-            raise CommandError(str(err)) from None
-    audit(NAME, project_file=source, image=image, project=project, solution=out,
-          automatic_axes=filled, seed=args.seed,
-          outputs=[project_out] if project_out else [])
-    return out, (EXIT_OK if result.ok else EXIT_SOLVE), result
+def analyze_one(path: Path, options: AnalyzeOptions, *, json_out: str | None,
+                project_out: str | None) -> Analysis:
+    """:func:`~sv3dvision.app.analysis.analyze_photo`, with the audit log's problem said."""
+    analysis = analyze_photo(path, options, json_out=json_out, project_out=project_out)
+    if analysis.audit_problem:
+        warning(NAME, analysis.audit_problem)
+    return analysis
 
 
 def summary_line(name: str, out: dict | None, reason: str | None = None) -> str:
@@ -254,24 +130,27 @@ def _out_name(path: Path, taken: set[str]) -> str:
     return name
 
 
+def _exit_code(analysis: Analysis) -> int:
+    if analysis.unusable is not None:
+        return EXIT_INPUT
+    return EXIT_OK if analysis.ok else EXIT_SOLVE
+
+
 def run(args: argparse.Namespace) -> int:
-    _known_camera(args)  # option errors before any work
+    options = options_from(args)  # option errors before any work
     paths = expand_inputs(args.inputs)
     batch = len(paths) > 1 or args.out_dir is not None or any(Path(i).is_dir() for i in args.inputs)
     if not batch:
-        notes: list[str] = []
-        out, code, result = analyze_one(paths[0], args, json_out=args.out, project_out=args.project_out,
-                                        notes_out=notes)
-        for note in notes:
+        analysis = analyze_one(paths[0], options, json_out=args.out, project_out=args.project_out)
+        if analysis.unusable is not None:
+            raise CommandError(analysis.unusable)
+        for note in analysis.notes:
             warning(NAME, note)
-        write_json(out, args.out)
-        if code != EXIT_OK:
-            first = next(p for p in result.problems if p.severity == "error")
-            error(NAME, (f"{first.where}: " if first.where else "") + first.message)
-            return code
-        for p in result.problems:
-            if p.severity == "warning":
-                warning(NAME, (f"{p.where}: " if p.where else "") + p.message)
+        write_json(analysis.summary, args.out)
+        if not analysis.ok:
+            say_problems(NAME, [next(p for p in analysis.problems if p.severity == "error")])
+            return EXIT_SOLVE
+        say_problems(NAME, [p for p in analysis.problems if p.severity == "warning"])
         return EXIT_OK
     if args.out_dir is None:
         raise CommandError("several images: give --out-dir DIR for their JSON files")
@@ -285,15 +164,14 @@ def run(args: argparse.Namespace) -> int:
     worst, taken = EXIT_OK, set()
     for path in paths:
         target = out_dir / _out_name(path, taken)
-        notes = []
         try:
-            out, code, _ = analyze_one(path, args, json_out=str(target), project_out=None, notes_out=notes)
-        except CommandError as err:
-            code, reason, problem = err.exit_code, str(err), "input_unusable"
+            analysis = analyze_one(path, options, json_out=str(target), project_out=None)
         except Exception as err:  # noqa: BLE001 - a batch never stops on one image: reported
-            code, reason, problem = EXIT_SOLVE, f"internal error ({type(err).__name__}: {err})", "internal_error"
+            analysis = Analysis(unusable=f"internal error ({type(err).__name__}: {err})")
+            code, problem = EXIT_SOLVE, "internal_error"
         else:
-            reason = None
+            code, problem = _exit_code(analysis), "input_unusable"
+        reason = analysis.unusable
         if reason is not None:
             line = summary_line(path.name, None, reason)
             write_json({"ok": False, "image": {"path": str(path)},
@@ -301,9 +179,9 @@ def run(args: argparse.Namespace) -> int:
                                       "where": "image", "severity": "error"}],
                         "program": f"sv3dvision {program_version()}"}, str(target))
         else:
-            write_json(out, str(target))
-            line = summary_line(path.name, out)
-        for note in notes:
+            write_json(analysis.summary, str(target))
+            line = summary_line(path.name, analysis.summary)
+        for note in analysis.notes:
             warning(NAME, f"{path.name}: {note}")
         print(" ".join(line.split()), flush=True)
         worst = max(worst, code)

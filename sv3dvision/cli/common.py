@@ -1,9 +1,13 @@
-"""What every command shares: exit codes, one-line messages, writing JSON output."""
+"""What every command shares: exit codes, one-line messages, writing JSON output, the
+app layer's errors as exit codes."""
 from __future__ import annotations
 
 import sys
+from contextlib import contextmanager
 from pathlib import Path
 
+from ..app import audit as app_audit
+from ..app import document
 from ..io.atomic import atomic_write_text
 from ..io.jsonio import dumps_finite
 
@@ -12,24 +16,23 @@ EXIT_SOLVE = 1
 EXIT_INPUT = 2
 
 
-def solve_guarded(controller_factory):
-    """``controller_factory()`` (which solves), with a geometry error that escaped the solver
-    turned into a one-line CommandError (exit 1): the solver is meant to return such cases as
-    problems, so this is a program error to report, but the user gets words, not a traceback."""
-    from ..core.problems import GeometryError
-    try:
-        return controller_factory()
-    except GeometryError as err:
-        raise CommandError(f"the solver stopped on a case it does not handle ({err}); nothing was "
-                           "measured. Please report this with the project file", EXIT_SOLVE) from None
-
-
 class CommandError(Exception):
     """A user error: printed as one line, no traceback."""
 
     def __init__(self, message: str, exit_code: int = EXIT_INPUT):
         super().__init__(" ".join(message.split()))  # one line, whatever the message held
         self.exit_code = exit_code
+
+
+@contextmanager
+def app_errors():
+    """An app DocumentError raised inside becomes a CommandError (exit 1 when the solver
+    stopped, 2 for an unusable input)."""
+    try:
+        yield
+    except document.DocumentError as err:
+        raise CommandError(str(err), EXIT_SOLVE if err.kind == document.SOLVE
+                           else EXIT_INPUT) from None
 
 
 def _say(command: str | None, level: str, message: str) -> None:
@@ -45,15 +48,18 @@ def warning(command: str | None, message: str) -> None:
     _say(command, "warning", message)
 
 
+def say_problems(command: str | None, problems) -> None:
+    """Each problem (core.problems.Problem) as one line, "WHERE: MESSAGE", at its severity."""
+    for p in problems:
+        (error if p.severity == "error" else warning)(
+            command, (f"{p.where}: " if p.where else "") + p.message)
+
+
 def refuse_overwrite(out: str | None, option: str, **protected) -> None:
     """Refuse an output path that is one of the ``protected`` files (the project read, the
-    evidence image): a typo must not destroy an input."""
-    if out is None or out == "-":
-        return
-    target = Path(out).resolve()
-    for what, path in protected.items():
-        if path is not None and target == Path(path).resolve():
-            raise CommandError(f"{option} {out}: refusing to overwrite the {what.replace('_', ' ')}")
+    evidence image): a typo must not destroy an input (app.document.refuse_overwrite)."""
+    with app_errors():
+        document.refuse_overwrite(out, option, **protected)
 
 
 def checked_output_file(out: str, option: str, **protected) -> Path:
@@ -84,9 +90,8 @@ def write_json(data, out: str | None) -> None:
 
 def audit(command: str, **fields) -> None:
     """Append what ``command`` computed to the audit log
-    (:func:`sv3dvision.io.audit_log.record_computation`, same keywords). A log that cannot
+    (:func:`sv3dvision.app.audit.record_command`, same keywords). A log that cannot
     be written is a warning, never a failure of the command."""
-    from ..io import audit_log
-    problem = audit_log.record_computation(command, argv=sys.argv[1:], **fields)
+    problem = app_audit.record_command(command, **fields)
     if problem:
         warning(command, problem)

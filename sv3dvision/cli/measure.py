@@ -7,17 +7,8 @@ from __future__ import annotations
 
 import argparse
 
-from ..core.auto import AutoParams, analyze_image
-from ..core.problems import Problem
-from ..io.image import ImageError
-from ..io.project import ProjectError, load_project
-from ..model.autolines import apply_auto_lines, missing_axes
-from ..model.controller import Controller
-from ..model.project import camera_prior
-from ..resources import ResourceError
-from ..version import program_version
-from .common import (EXIT_OK, EXIT_SOLVE, CommandError, audit, error, refuse_overwrite,
-                     solve_guarded, warning, write_json)
+from .common import EXIT_OK, EXIT_SOLVE, audit, error, say_problems, write_json
+from .solved import load_and_solve
 
 NAME = "measure"
 HELP = "solve a project file and print its measurements as JSON"
@@ -35,78 +26,21 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "one the project was made with (default: warn)")
 
 
-def extract_missing_lines(project, image) -> tuple[list[str], list[Problem]]:
-    """Fill the axes the project leaves out with automatic lines (core.auto, seed 0, so the
-    result is reproducible). Returns the axes filled and the problems to report."""
-    missing = missing_axes(project)
-    if image is None:
-        return [], [Problem("auto_lines_unavailable",
-                            f"no lines for {', '.join(missing)} and the image cannot be read to "
-                            "extract them", "vanishing_lines", "warning")]
-    try:
-        gray = image.gray()
-    except ImageError as err:
-        return [], [Problem("auto_lines_unavailable", str(err), "vanishing_lines", "warning")]
-    result = analyze_image(gray, camera_prior(project), AutoParams(seed=0))
-    filled = apply_auto_lines(project, result)
-    problems = [Problem(p.code, f"automatic lines: {p.message}", p.where, "warning")
-                for p in result.problems]
-    left = [a for a in missing if a not in filled]
-    if left:
-        problems.append(Problem("auto_lines_missing",
-                                f"no lines found automatically for {', '.join(left)}",
-                                "vanishing_lines", "warning"))
-    return filled, problems
-
-
 def run(args: argparse.Namespace) -> int:
-    try:
-        loaded = load_project(args.project)
-    except ProjectError as err:
-        raise CommandError(str(err)) from None
-    except ResourceError as err:
-        raise CommandError(str(err)) from None
-    project = loaded.project
-    refuse_overwrite(args.out, "--json", project_file=loaded.path, image=project.image.path)
-    for w in loaded.warnings:
-        warning(NAME, f"{w.where}: {w.message}" if w.where else w.message)
-    if args.strict and loaded.warnings:
-        raise CommandError(f"--strict: {loaded.warnings[0].where}: {loaded.warnings[0].message}")
-    if not project.image.width or not project.image.height:
-        raise CommandError("image.path: the image cannot be read and the project does not record "
-                           "its size (image.width, image.height), so nothing can be measured")
-    automatic, auto_problems = [], []
-    if missing_axes(project) and not args.no_auto:
-        automatic, auto_problems = extract_missing_lines(project, loaded.image)
-        for p in auto_problems:
-            (error if p.severity == "error" else warning)(
-                NAME, (f"{p.where}: " if p.where else "") + p.message)
-    controller = solve_guarded(lambda: Controller(project))
-    solution = controller.solution
+    solved = load_and_solve(args.project, NAME, no_auto=args.no_auto, strict=args.strict,
+                            output=(args.out, "--json"), require_ok=False)
+    solution = solved.solution
     out = solution.as_dict()
-    out["problems"] = ([w.as_dict() for w in loaded.warnings] + [p.as_dict() for p in auto_problems]
-                       + list(out.get("problems", [])))
-    image = loaded.image
-    out["input"] = {
-        "project": str(loaded.path),
-        "image": project.image.path,
-        "image_sha256_recorded": project.image.sha256,
-        "image_sha256_found": None if image is None else image.sha256,
-        "image_verified": image is not None and image.sha256 == project.image.sha256,
-        "migrated_from_schema_versions": loaded.migrated_from,
-        "automatic_axes": automatic,
-        "program": f"sv3dvision {program_version()}",
-    }
+    out["problems"] = [p.as_dict() for p in solved.problems] + list(out.get("problems", []))
+    out["input"] = solved.input_info(schema_history=True)
     write_json(out, args.out)
-    audit(NAME, loaded=loaded, solution=out, automatic_axes=automatic,
+    audit(NAME, loaded=solved.loaded, solution=out, automatic_axes=solved.automatic_axes,
           outputs=[args.out] if args.out and args.out != "-" else [])
     if not solution.ok:
         errors = [p for p in solution.problems if p.severity == "error"]
-        first = errors[0]
         more = f" (and {len(errors) - 1} more; see \"problems\" in the JSON)" if len(errors) > 1 else ""
+        first = errors[0]
         error(NAME, (f"{first.where}: " if first.where else "") + first.message + more)
         return EXIT_SOLVE
-    for p in solution.problems:
-        if p.severity == "warning":
-            warning(NAME, (f"{p.where}: " if p.where else "") + p.message)
+    say_problems(NAME, [p for p in solution.problems if p.severity == "warning"])
     return EXIT_OK
