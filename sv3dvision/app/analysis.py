@@ -22,8 +22,14 @@ from ..model.autolines import apply_auto_lines
 from ..model.project import camera_prior
 from ..version import program_version
 from . import audit
-from .document import (PROJECT_SUFFIX, Document, DocumentError, open_document,
-                       refuse_overwrite, save_project_file)
+from .document import (
+    PROJECT_SUFFIX,
+    Document,
+    DocumentError,
+    open_document,
+    refuse_overwrite,
+    save_project_file,
+)
 
 
 @dataclass(frozen=True)

@@ -21,7 +21,8 @@ from pathlib import Path
 from ..app.analysis import Analysis, AnalyzeOptions, analyze_photo
 from ..app.document import IMAGE_SUFFIXES
 from ..version import program_version
-from .common import EXIT_INPUT, EXIT_OK, EXIT_SOLVE, CommandError, say_problems, warning, write_json
+from .common import (EXIT_INPUT, EXIT_OK, EXIT_SOLVE, CommandError, say_problems, warning,
+                     write_json)
 
 NAME = "analyze"
 HELP = "find the vanishing lines of photos automatically and calibrate the camera"
@@ -77,16 +78,18 @@ def options_from(args) -> AnalyzeOptions:
     positive(args.focal_mm, "--focal-mm")
     positive(args.sensor_mm, "--sensor-mm")
     if (args.focal_mm is None) != (args.sensor_mm is None):
-        raise CommandError("--focal-mm and --sensor-mm go together (focal length and sensor width, mm)")
+        raise CommandError("--focal-mm and --sensor-mm go together "
+                           "(focal length and sensor width, mm)")
     if args.exif_focal and (args.focal_px is not None or args.focal_mm is not None):
-        raise CommandError("--exif-focal: give either the EXIF focal length or a known one, not both")
+        raise CommandError("--exif-focal: give either the EXIF focal length or a known one, "
+                           "not both")
     pp = None
     if args.principal_point is not None:
         if not all(math.isfinite(v) for v in args.principal_point):
             raise CommandError("--principal-point: must be two finite numbers (pixels)")
         pp = (float(args.principal_point[0]), float(args.principal_point[1]))
-    return AnalyzeOptions(focal_px=args.focal_px, focal_mm=args.focal_mm, sensor_mm=args.sensor_mm,
-                          principal_point=pp, exif_focal=args.exif_focal, seed=args.seed,
+    return AnalyzeOptions(focal_px=args.focal_px, focal_mm=args.focal_mm,
+                          sensor_mm=args.sensor_mm, principal_point=pp, exif_focal=args.exif_focal, seed=args.seed,
                           with_segments=args.segments)
 
 
@@ -139,7 +142,8 @@ def _exit_code(analysis: Analysis) -> int:
 def run(args: argparse.Namespace) -> int:
     options = options_from(args)  # option errors before any work
     paths = expand_inputs(args.inputs)
-    batch = len(paths) > 1 or args.out_dir is not None or any(Path(i).is_dir() for i in args.inputs)
+    batch = (len(paths) > 1 or args.out_dir is not None
+             or any(Path(i).is_dir() for i in args.inputs))
     if not batch:
         analysis = analyze_one(paths[0], options, json_out=args.out, project_out=args.project_out)
         if analysis.unusable is not None:
@@ -160,7 +164,8 @@ def run(args: argparse.Namespace) -> int:
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as err:
-        raise CommandError(f"{out_dir}: cannot create the output folder ({err.strerror or err})") from None
+        raise CommandError(f"{out_dir}: cannot create the output folder "
+                           f"({err.strerror or err})") from None
     worst, taken = EXIT_OK, set()
     for path in paths:
         target = out_dir / _out_name(path, taken)

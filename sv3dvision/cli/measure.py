@@ -38,8 +38,9 @@ def run(args: argparse.Namespace) -> int:
           outputs=[args.out] if args.out and args.out != "-" else [])
     if not solution.ok:
         errors = [p for p in solution.problems if p.severity == "error"]
-        more = f" (and {len(errors) - 1} more; see \"problems\" in the JSON)" if len(errors) > 1 else ""
-        first = errors[0]
+        first, more = errors[0], ""
+        if len(errors) > 1:
+            more = f" (and {len(errors) - 1} more; see \"problems\" in the JSON)"
         error(NAME, (f"{first.where}: " if first.where else "") + first.message + more)
         return EXIT_SOLVE
     say_problems(NAME, [p for p in solution.problems if p.severity == "warning"])

@@ -9,7 +9,7 @@ The forensic case of issue 3: one photo from an unknown camera. Per scene the pr
 as in :mod:`bench_measure` (:mod:`truth_to_project`: the clicked points with their constraints,
 the reference distance with σ = 0, the measurements), but WITHOUT vanishing lines and with
 k1, k2 unknown (0). The lines are then filled exactly as ``sv3dvision measure`` fills a project
-that has none (:func:`sv3dvision.cli.measure.extract_missing_lines`: ``core.auto.analyze_image``
+that has none (:func:`sv3dvision.app.document.fill_missing_lines`: ``core.auto.analyze_image``
 with the project's camera prior, seed 0, then ``model.autolines.apply_auto_lines``, the code
 the GUI's "Auto-extract lines" and ``analyze --project`` use too): the labelled segments,
 length weighting, the extracted axes (whose VP covariance the solve caps, see
@@ -64,7 +64,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import bench_measure as bm  # noqa: E402  (puts the repository on sys.path)
 import truth_to_project as t2p  # noqa: E402
-from sv3dvision.cli.measure import extract_missing_lines  # noqa: E402
+from sv3dvision.app.document import fill_missing_lines  # noqa: E402
 from sv3dvision.io.project import check_image, document_from_project, project_from_document  # noqa: E402
 
 # σ of the clicked points for the camera-only σ (0 is refused by the schema; 1e-6 px adds ~0)
@@ -90,7 +90,7 @@ def auto_overlay(scene_dir: Path, truth: dict, variant: str = "auto") -> tuple[d
     project, _ = project_from_document(doc, scene_dir)
     image, _ = check_image(project)
     t0 = time.perf_counter()
-    filled, problems = extract_missing_lines(project, image)
+    filled, problems = fill_missing_lines(project, image)
     info = {"filled": filled, "seconds": time.perf_counter() - t0,
             "problems": [p.code for p in problems],
             "n_lines": {a: len(v) for a, v in project.vanishing_lines.items()},
