@@ -12,7 +12,7 @@ import os
 import sys
 from pathlib import Path
 
-from .common import CommandError
+from .common import CommandError, refuse_overwrite
 
 NAME = "gui"
 HELP = "open the desktop application (optionally on an image or a project)"
@@ -52,8 +52,7 @@ def run(args) -> int:
         out = Path(args.screenshot)
         if out.suffix.lower() != ".png":
             raise CommandError(f"--screenshot {args.screenshot}: the picture is written as PNG; name it .png")
-        if args.input is not None and out.resolve() == Path(args.input).resolve():
-            raise CommandError(f"--screenshot {args.screenshot}: refusing to overwrite the input")
+        refuse_overwrite(args.screenshot, "--screenshot", input=args.input)
     if not _has_display():
         if not args.screenshot:
             raise CommandError("no display: run it in a desktop session or under xvfb-run "

@@ -152,3 +152,13 @@ def test_a_save_that_cannot_be_written_is_one_line(case, tmp_path):
     with pytest.raises(DocumentError, match="cannot write") as err:
         document.save_project_file(doc.project, tmp_path / "no folder" / "p.json")
     assert "\n" not in str(err.value)
+
+
+def test_gui_screenshot_never_replaces_the_input(case, capsys):
+    from sv3dvision.cli import main
+    photo = case.parent / "project_v1.png"
+    before = photo.read_bytes()
+    assert main(["gui", str(photo), "--screenshot", str(photo)]) == 2
+    err = capsys.readouterr().err
+    assert err == f"sv3dvision gui: error: --screenshot {photo}: refusing to overwrite the input\n"
+    assert photo.read_bytes() == before
