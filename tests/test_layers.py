@@ -16,6 +16,7 @@ import sys
 import textwrap
 from pathlib import Path
 
+import pytest
 
 REPO = Path(__file__).resolve().parent.parent
 PACKAGE = REPO / "sv3dvision"
@@ -103,34 +104,21 @@ def test_core_never_opens_files():
     assert bad == []
 
 
-def test_model_imports_no_io_app_ui_or_gui():
+# The layers each layer sits below, which it must not import (core: the stricter test above).
+ABOVE = {"model": ("io", "app", "ui", "cli"), "io": ("app", "ui", "cli"), "app": ("ui", "cli")}
+
+
+@pytest.mark.parametrize("layer", ABOVE)
+def test_a_layer_imports_nothing_above_it_and_no_gui(layer):
+    above = tuple(f"sv3dvision.{name}" for name in ABOVE[layer])
+
     def forbidden(target: str) -> str | None:
-        if _within(target, "sv3dvision.io", "sv3dvision.app", "sv3dvision.ui", "sv3dvision.cli"):
-            return "model sits below io, app and the shells"
+        if _within(target, *above):
+            return f"{layer} sits below {', '.join(ABOVE[layer])}"
         if target.split(".")[0] in GUI_ROOTS:
-            return "model has no GUI"
+            return f"{layer} has no GUI"
         return None
-    assert _violations("model", forbidden) == []
-
-
-def test_io_imports_no_app_ui_or_gui():
-    def forbidden(target: str) -> str | None:
-        if _within(target, "sv3dvision.app", "sv3dvision.ui", "sv3dvision.cli"):
-            return "io sits below app and the shells"
-        if target.split(".")[0] in GUI_ROOTS:
-            return "io has no GUI"
-        return None
-    assert _violations("io", forbidden) == []
-
-
-def test_app_imports_no_shell_or_gui():
-    def forbidden(target: str) -> str | None:
-        if _within(target, "sv3dvision.ui", "sv3dvision.cli"):
-            return "app sits below the shells (ui, cli)"
-        if target.split(".")[0] in GUI_ROOTS:
-            return "app has no GUI"
-        return None
-    assert _violations("app", forbidden) == []
+    assert _violations(layer, forbidden) == []
 
 
 # The command line reaches into ui only here, each for a reason; an entry whose import is gone

@@ -2,9 +2,7 @@
 pool can run it), a bad input as data; app.audit: the records of both shells."""
 from __future__ import annotations
 
-import json
 import pickle
-import shutil
 from pathlib import Path
 
 import pytest
@@ -14,15 +12,7 @@ from sv3dvision.app.analysis import Analysis, AnalyzeOptions, analyze_photo
 from sv3dvision.app.document import open_project, solve_document
 from sv3dvision.io import audit_log
 
-DATA = Path(__file__).resolve().parents[1] / "io" / "data"
-GOLDEN = json.loads((DATA / "project_v1.json").read_text())
-
-
-@pytest.fixture
-def case(tmp_path: Path) -> Path:
-    shutil.copy(DATA / "project_v1.json", tmp_path / "case.json")
-    shutil.copy(DATA / "project_v1.png", tmp_path / "project_v1.png")
-    return tmp_path / "case.json"
+from .golden import GOLDEN
 
 
 def test_a_photo_is_analysed_recorded_and_the_result_pickles(case, tmp_path):

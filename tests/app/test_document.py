@@ -2,8 +2,6 @@
 save -- the use cases both shells call, tested without either shell."""
 from __future__ import annotations
 
-import json
-import shutil
 from pathlib import Path
 
 import pytest
@@ -12,15 +10,7 @@ from sv3dvision.app import document
 from sv3dvision.app.document import DocumentError
 from sv3dvision.core.problems import GeometryError
 
-DATA = Path(__file__).resolve().parents[1] / "io" / "data"
-GOLDEN = json.loads((DATA / "project_v1.json").read_text())
-
-
-@pytest.fixture
-def case(tmp_path: Path) -> Path:
-    shutil.copy(DATA / "project_v1.json", tmp_path / "case.json")
-    shutil.copy(DATA / "project_v1.png", tmp_path / "project_v1.png")
-    return tmp_path / "case.json"
+from .golden import GOLDEN
 
 
 def test_open_document_tells_a_project_from_a_photo(case):
