@@ -10,6 +10,7 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -17,6 +18,7 @@ from ..core import AXES
 from ..core.auto import AutoParams, AutoResult, analyze_image
 from ..core.problems import Problem
 from ..core.report_dict import finite, horizon_edges_as_dict, k_sigmas, vp_as_dict
+from ..core.scene import CameraPrior
 from ..io.image import ImageError, ImageFile
 from ..model.autolines import apply_auto_lines
 from ..model.project import camera_prior
@@ -67,7 +69,7 @@ class Analysis:
     audit_problem : why the audit log could not be written, or None.
     """
 
-    summary: dict | None = None
+    summary: dict[str, Any] | None = None
     ok: bool = False
     problems: list[Problem] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
@@ -75,7 +77,7 @@ class Analysis:
     audit_problem: str | None = None
 
 
-def _camera_dict(result: AutoResult) -> dict | None:
+def _camera_dict(result: AutoResult) -> dict[str, Any] | None:
     """The keys of `measure`'s camera; the position is unknown here (no reference)."""
     cal, d = result.calibration, result.distortion
     if cal is None:
@@ -94,7 +96,7 @@ def _camera_dict(result: AutoResult) -> dict | None:
             "horizon_edges_px": horizon_edges_as_dict(result.horizon_edges)}
 
 
-def _segments_dict(result: AutoResult) -> list[dict]:
+def _segments_dict(result: AutoResult) -> list[dict[str, Any]]:
     segs = np.asarray(result.segments, float).reshape(-1, 4)
     mini = np.asarray(result.is_mini, bool)
     return [{"xy": seg, "axis": lab, "mini": bool(m)}
@@ -102,7 +104,7 @@ def _segments_dict(result: AutoResult) -> list[dict]:
 
 
 def summary(result: AutoResult, image: ImageFile, filled: list[str],
-            with_segments: bool = False) -> dict:
+            with_segments: bool = False) -> dict[str, Any]:
     """The JSON summary of an analysis (finite numbers are enforced by the writer)."""
     d = result.distortion
     exif = image.exif
@@ -131,19 +133,21 @@ def summary(result: AutoResult, image: ImageFile, filled: list[str],
     }
     if with_segments:
         out["segments"] = _segments_dict(result)
-    return finite(out)
+    json_ready: dict[str, Any] = finite(out)  # type: ignore[no-untyped-call]
+    return json_ready
 
 
-def _open_with_photo(path: Path) -> Document:
-    """The document to analyse; a project whose photo cannot be read is unusable here."""
+def _open_with_photo(path: Path) -> tuple[Document, ImageFile]:
+    """The document to analyse and its photo; a project whose photo cannot be read is
+    unusable here."""
     doc = open_document(path)
     if doc.image is None:
         notes = [f"{w.where}: {w.message}" for w in doc.warnings]
         raise DocumentError(notes[0] if notes else f"{path}: the image cannot be read")
-    return doc
+    return doc, doc.image
 
 
-def _set_known_focal(prior, options: AnalyzeOptions, image: ImageFile) -> bool:
+def _set_known_focal(prior: CameraPrior, options: AnalyzeOptions, image: ImageFile) -> bool:
     """Put the focal length the options make known into ``prior`` (pixels); True when they
     make one known."""
     if options.exif_focal:
@@ -161,7 +165,7 @@ def _set_known_focal(prior, options: AnalyzeOptions, image: ImageFile) -> bool:
     return focal is not None or options.exif_focal
 
 
-def analyze_photo(path: str | os.PathLike, options: AnalyzeOptions, *,
+def analyze_photo(path: str | os.PathLike[str], options: AnalyzeOptions, *,
                   json_out: str | None = None, project_out: str | None = None) -> Analysis:
     """Analyse one photo or project file: open it (:func:`~.document.open_document`), find
     its vanishing lines and camera (core.auto with ``options``), fill the axes the project
@@ -182,8 +186,8 @@ def analyze_photo(path: str | os.PathLike, options: AnalyzeOptions, *,
 
 def _analyze(path: Path, options: AnalyzeOptions, json_out: str | None,
              project_out: str | None, analysis: Analysis) -> None:
-    doc = _open_with_photo(path)
-    project, image = doc.project, doc.image
+    doc, image = _open_with_photo(path)
+    project = doc.project
     source = path if path.suffix.lower() == PROJECT_SUFFIX else None
     refuse_overwrite(json_out, "--json", project_file=source, image=image.path)
     refuse_overwrite(project_out, "--project", image=image.path)

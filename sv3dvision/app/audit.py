@@ -9,7 +9,7 @@ import os
 import sys
 from collections.abc import Iterable
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from ..io import audit_log
 
@@ -18,7 +18,7 @@ if TYPE_CHECKING:
     from ..model.project import Project
 
 
-def record_command(command: str, *, argv: list[str] | None = None, **fields) -> str | None:
+def record_command(command: str, *, argv: list[str] | None = None, **fields: Any) -> str | None:
     """What a command (``measure``, ``analyze``, ``export``, ``report``) computed: the input
     files with their SHA-256, the inputs, the results, the outputs with their SHA-256, and
     the command line (``argv``, default ``sys.argv[1:]``). ``fields`` are those of
@@ -29,8 +29,8 @@ def record_command(command: str, *, argv: list[str] | None = None, **fields) -> 
 
 
 def record_window(event: str, project: Project, solution: Solution | None, *,
-                  project_path: str | os.PathLike | None, unsaved_changes: bool,
-                  outputs: Iterable[str | os.PathLike], **extra) -> str | None:
+                  project_path: str | os.PathLike[str] | None, unsaved_changes: bool,
+                  outputs: Iterable[str | os.PathLike[str]], **extra: Any) -> str | None:
     """What left the window (``export``, ``report``): the files written (absolute paths),
     the project file (None: not saved yet), whether the project had unsaved changes, a
     summary of the inputs and of the results, and ``extra`` (e.g. ``format=``, ``case=``);

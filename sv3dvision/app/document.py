@@ -19,7 +19,7 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -73,7 +73,7 @@ class Document:
 
 # --- open ------------------------------------------------------------------------------
 
-def open_project(path: str | os.PathLike) -> Document:
+def open_project(path: str | os.PathLike[str]) -> Document:
     """The project file at ``path``, with its photo read and checked against the SHA-256 it
     records (a photo missing or changed is a warning, not an error).
 
@@ -87,7 +87,7 @@ def open_project(path: str | os.PathLike) -> Document:
                     list(loaded.migrated_from))
 
 
-def open_photo(path: str | os.PathLike) -> Document:
+def open_photo(path: str | os.PathLike[str]) -> Document:
     """A new project for the photo at ``path`` (its absolute path, SHA-256 and size recorded).
 
     Raises DocumentError: the photo cannot be read or decoded."""
@@ -98,7 +98,7 @@ def open_photo(path: str | os.PathLike) -> Document:
     return Document(project, None, image)
 
 
-def open_document(path: str | os.PathLike) -> Document:
+def open_document(path: str | os.PathLike[str]) -> Document:
     """A project file (``.json``, :func:`open_project`) or a photo (anything else,
     :func:`open_photo`): "open a photo or a project" of the window and ``analyze``.
 
@@ -143,16 +143,21 @@ def solve(project: Project) -> Solution:
     """The solution of ``project`` as it stands (what the window's controller computes);
     the solver's own failures are in ``Solution.problems`` (``ok`` False).
 
-    Raises DocumentError (kind SOLVE) when a geometry error escapes the solver: it is meant to
-    return such cases as problems, so this is a program error to report, in words."""
+    Raises DocumentError: the inputs cannot be solved at all (no image size; kind INPUT), or
+    a geometry error escaped the solver (kind SOLVE): it is meant to return such cases as
+    problems, so this is a program error to report, in words."""
     # imported here: the solver pulls in scipy.stats (~0.7 s), which need not delay a window
     from ..model.controller import Controller
     try:
-        return Controller(project).solution
+        controller = Controller(project)
     except GeometryError as err:
         raise DocumentError(f"the solver stopped on a case it does not handle ({err}); nothing "
                             "was measured. Please report this with the project file",
                             SOLVE) from None
+    if controller.solution is None:  # the inputs stop it before the solver (no image size)
+        first = controller.input_problems[0]
+        raise DocumentError(f"{first.where}: {first.message}" if first.where else first.message)
+    return controller.solution
 
 
 @dataclass
@@ -182,7 +187,7 @@ class Solved:
             return None
         return np.ascontiguousarray(self.loaded.image.bgr()[..., ::-1])
 
-    def input_info(self, *, schema_history: bool = False) -> dict:
+    def input_info(self, *, schema_history: bool = False) -> dict[str, Any]:
         """The ``"input"`` block of this solve (:func:`input_block`); ``schema_history`` adds
         the schema versions the file was upgraded from (``measure``'s JSON has them)."""
         doc = self.loaded
@@ -213,9 +218,10 @@ def solve_document(document: Document, *, auto: bool = True) -> Solved:
 
 # --- provenance --------------------------------------------------------------------------
 
-def input_block(project: Project, image: ImageFile | None, project_path: str | os.PathLike | None,
-                *, migrated_from: list[int] | None = None, automatic_axes: list[str] | None = None,
-                unsaved_changes: bool | None = None) -> dict:
+def input_block(project: Project, image: ImageFile | None,
+                project_path: str | os.PathLike[str] | None, *,
+                migrated_from: list[int] | None = None, automatic_axes: list[str] | None = None,
+                unsaved_changes: bool | None = None) -> dict[str, Any]:
     """Where the numbers came from: the JSON's ``"input"`` block (measure, the JSON export,
     the window's exports).
 
@@ -225,13 +231,15 @@ def input_block(project: Project, image: ImageFile | None, project_path: str | o
     equal to the recorded one); then, each only when given, ``migrated_from_schema_versions``,
     ``automatic_axes``, ``unsaved_changes``; last ``program`` (name and version)."""
     found = None if image is None else image.sha256
-    out = {"project": None if project_path is None else str(project_path),
-           "image": project.image.path,
-           "image_sha256_recorded": project.image.sha256,
-           "image_sha256_found": found,
-           "image_verified": found is not None and found == project.image.sha256}
-    for key, value in (("migrated_from_schema_versions", migrated_from),
-                       ("automatic_axes", automatic_axes), ("unsaved_changes", unsaved_changes)):
+    out: dict[str, Any] = {"project": None if project_path is None else str(project_path),
+                           "image": project.image.path,
+                           "image_sha256_recorded": project.image.sha256,
+                           "image_sha256_found": found,
+                           "image_verified": found is not None and found == project.image.sha256}
+    optional: tuple[tuple[str, Any], ...] = (
+        ("migrated_from_schema_versions", migrated_from), ("automatic_axes", automatic_axes),
+        ("unsaved_changes", unsaved_changes))
+    for key, value in optional:
         if value is not None:
             out[key] = value
     out["program"] = f"sv3dvision {program_version()}"
@@ -240,7 +248,8 @@ def input_block(project: Project, image: ImageFile | None, project_path: str | o
 
 # --- save --------------------------------------------------------------------------------
 
-def refuse_overwrite(out: str | os.PathLike | None, option: str | None, **protected) -> None:
+def refuse_overwrite(out: str | os.PathLike[str] | None, option: str | None,
+                     **protected: str | os.PathLike[str] | None) -> None:
     """THE OVERWRITE RULE, temporary home: an output path that is one of the ``protected``
     inputs (``project_file=``, ``image=``; None ones are skipped) is refused, so a typo
     cannot destroy the evidence. ``out`` None or "-" (stdout) is never refused.
@@ -258,7 +267,7 @@ def refuse_overwrite(out: str | os.PathLike | None, option: str | None, **protec
             raise DocumentError(f"{named}: refusing to overwrite the {what.replace('_', ' ')}")
 
 
-def save_project_file(project: Project, path: str | os.PathLike,
+def save_project_file(project: Project, path: str | os.PathLike[str],
                       *, option: str | None = None) -> Path:
     """Write ``project`` to ``path`` atomically (a project that would not load again is
     refused, so a file on disk is always valid); never over its photo. ``option`` names

@@ -166,7 +166,7 @@ def run(args: argparse.Namespace) -> int:
     except OSError as err:
         raise CommandError(f"{out_dir}: cannot create the output folder "
                            f"({err.strerror or err})") from None
-    worst, taken = EXIT_OK, set()
+    worst, taken = EXIT_OK, set[str]()
     for path in paths:
         target = out_dir / _out_name(path, taken)
         try:

@@ -3,7 +3,6 @@ pool can run it), a bad input as data; app.audit: the records of both shells."""
 from __future__ import annotations
 
 import pickle
-from pathlib import Path
 
 import pytest
 

@@ -152,3 +152,11 @@ def test_gui_screenshot_never_replaces_the_input(case, capsys):
     err = capsys.readouterr().err
     assert err == f"sv3dvision gui: error: --screenshot {photo}: refusing to overwrite the input\n"
     assert photo.read_bytes() == before
+
+
+def test_solve_without_an_image_size_is_one_line(case):
+    project = document.open_project(case).project
+    project.image.height = None
+    with pytest.raises(DocumentError, match="^image") as err:
+        document.solve(project)
+    assert err.value.kind == document.INPUT
