@@ -2,14 +2,15 @@
 photo alone, or from a project's photo with what the project knows of the camera.
 
 :func:`analyze_photo` is one call per image whose inputs (a path, :class:`AnalyzeOptions`,
-output paths) and result (:class:`Analysis`) are plain picklable data, so a process pool can
-run it; it never raises for a bad input: the reason is :attr:`Analysis.unusable`.
+the project to write) and result (:class:`Analysis`) are plain picklable data, so a process
+pool can run it; it never raises for a bad input: the reason is :attr:`Analysis.unusable`.
+A shell that must check its outputs against the opened inputs first (the photo a project
+names) calls its two halves, :func:`open_for_analysis` and :func:`analyze_document`.
 """
 from __future__ import annotations
 
 import os
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -24,14 +25,7 @@ from ..model.autolines import apply_auto_lines
 from ..model.project import camera_prior
 from ..version import program_version
 from . import audit
-from .document import (
-    PROJECT_SUFFIX,
-    Document,
-    DocumentError,
-    open_document,
-    refuse_overwrite,
-    save_project_file,
-)
+from .document import Document, DocumentError, open_document, save_project_file
 
 
 @dataclass(frozen=True)
@@ -137,14 +131,15 @@ def summary(result: AutoResult, image: ImageFile, filled: list[str],
     return json_ready
 
 
-def _open_with_photo(path: Path) -> tuple[Document, ImageFile]:
-    """The document to analyse and its photo; a project whose photo cannot be read is
-    unusable here."""
+def open_for_analysis(path: str | os.PathLike[str]) -> Document:
+    """The photo or project file at ``path`` (:func:`~.document.open_document`), which must
+    have a readable photo. Raises DocumentError: unusable, or a project whose photo cannot
+    be read (the first load warning says why)."""
     doc = open_document(path)
     if doc.image is None:
         notes = [f"{w.where}: {w.message}" for w in doc.warnings]
         raise DocumentError(notes[0] if notes else f"{path}: the image cannot be read")
-    return doc, doc.image
+    return doc
 
 
 def _set_known_focal(prior: CameraPrior, options: AnalyzeOptions, image: ImageFile) -> bool:
@@ -166,32 +161,38 @@ def _set_known_focal(prior: CameraPrior, options: AnalyzeOptions, image: ImageFi
 
 
 def analyze_photo(path: str | os.PathLike[str], options: AnalyzeOptions, *,
-                  json_out: str | None = None, project_out: str | None = None) -> Analysis:
-    """Analyse one photo or project file: open it (:func:`~.document.open_document`), find
-    its vanishing lines and camera (core.auto with ``options``), fill the axes the project
-    leaves out (lines the user drew are kept), write a project with them to ``project_out``
-    when given, and record the computation in the audit log.
-
-    ``json_out`` is where the caller will write the summary: refused (like ``project_out``)
-    when it is one of the inputs, before any work. Never raises for a bad input: the reason
-    is ``Analysis.unusable`` (notes gathered until then are kept)."""
-    path = Path(path)
-    analysis = Analysis()
+                  project_out: str | None = None) -> Analysis:
+    """:func:`open_for_analysis` then :func:`analyze_document`: one input, start to end, for
+    a batch or a process pool. Never raises for a bad input (``Analysis.unusable``)."""
     try:
-        _analyze(path, options, json_out, project_out, analysis)
+        doc = open_for_analysis(path)
+    except DocumentError as err:
+        return Analysis(unusable=str(err))
+    return analyze_document(doc, options, project_out=project_out)
+
+
+def analyze_document(document: Document, options: AnalyzeOptions, *,
+                     project_out: str | None = None) -> Analysis:
+    """Find the vanishing lines and camera of an opened document (:func:`open_for_analysis`;
+    core.auto with ``options``), fill the axes its project leaves out (lines the user drew
+    are kept), write the project with them to ``project_out`` when given (the caller has
+    checked that path by the output rule), and record the computation in the audit log.
+
+    Never raises for a bad input: the reason is ``Analysis.unusable``, with the notes
+    gathered until then (the document's warnings first)."""
+    analysis = Analysis(notes=[f"{w.where}: {w.message}" for w in document.warnings])
+    try:
+        _analyze(document, options, project_out, analysis)
     except DocumentError as err:
         analysis.summary, analysis.ok, analysis.unusable = None, False, str(err)
     return analysis
 
 
-def _analyze(path: Path, options: AnalyzeOptions, json_out: str | None,
-             project_out: str | None, analysis: Analysis) -> None:
-    doc, image = _open_with_photo(path)
-    project = doc.project
-    source = path if path.suffix.lower() == PROJECT_SUFFIX else None
-    refuse_overwrite(json_out, "--json", project_file=source, image=image.path)
-    refuse_overwrite(project_out, "--project", image=image.path)
-    analysis.notes.extend(f"{w.where}: {w.message}" for w in doc.warnings)
+def _analyze(doc: Document, options: AnalyzeOptions, project_out: str | None,
+             analysis: Analysis) -> None:
+    project, image = doc.project, doc.image
+    if image is None:  # not opened by open_for_analysis
+        raise DocumentError(f"{project.image.path}: the image cannot be read")
     prior = camera_prior(project)
     known_focal = _set_known_focal(prior, options, image)
     if options.principal_point is not None:
@@ -215,5 +216,5 @@ def _analyze(path: Path, options: AnalyzeOptions, json_out: str | None,
         save_project_file(project, project_out, option="--project")
     analysis.summary, analysis.ok, analysis.problems = out, result.ok, list(result.problems)
     analysis.audit_problem = audit.record_command(
-        "analyze", project_file=source, image=image, project=project, solution=out,
+        "analyze", project_file=doc.path, image=image, project=project, solution=out,
         automatic_axes=filled, seed=options.seed, outputs=[project_out] if project_out else [])

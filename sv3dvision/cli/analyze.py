@@ -18,11 +18,11 @@ import argparse
 import math
 from pathlib import Path
 
-from ..app.analysis import Analysis, AnalyzeOptions, analyze_photo
-from ..app.document import IMAGE_SUFFIXES
+from ..app.analysis import Analysis, AnalyzeOptions, analyze_document, open_for_analysis
+from ..app.document import IMAGE_SUFFIXES, DocumentError
 from ..version import program_version
-from .common import (EXIT_INPUT, EXIT_OK, EXIT_SOLVE, CommandError, say_problems, warning,
-                     write_json)
+from .common import (EXIT_INPUT, EXIT_OK, EXIT_SOLVE, CommandError, refuse_overwrite,
+                     say_problems, warning, write_json)
 
 NAME = "analyze"
 HELP = "find the vanishing lines of photos automatically and calibrate the camera"
@@ -95,8 +95,17 @@ def options_from(args) -> AnalyzeOptions:
 
 def analyze_one(path: Path, options: AnalyzeOptions, *, json_out: str | None,
                 project_out: str | None) -> Analysis:
-    """:func:`~sv3dvision.app.analysis.analyze_photo`, with the audit log's problem said."""
-    analysis = analyze_photo(path, options, json_out=json_out, project_out=project_out)
+    """Open ``path``, refuse the outputs that are its inputs (the project file, its photo),
+    then analyse it (:mod:`sv3dvision.app.analysis`); the audit log's problem is said. A bad
+    input or output is ``Analysis.unusable``."""
+    try:
+        doc = open_for_analysis(path)
+        image = doc.image.path if doc.image is not None else None
+        refuse_overwrite(json_out, "--json", project_file=doc.path, image=image)
+        refuse_overwrite(project_out, "--project", image=image)
+    except (DocumentError, CommandError) as err:
+        return Analysis(unusable=str(err))
+    analysis = analyze_document(doc, options, project_out=project_out)
     if analysis.audit_problem:
         warning(NAME, analysis.audit_problem)
     return analysis

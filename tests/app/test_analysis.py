@@ -49,12 +49,21 @@ def test_an_unusable_input_is_data_and_keeps_the_notes_gathered(case):
     assert audit_log.log_path().exists() is False  # nothing computed, nothing recorded
 
 
-def test_an_output_over_an_input_is_refused_before_any_work(case):
-    analysis = analyze_photo(case, AnalyzeOptions(), json_out=str(case))
-    assert analysis.unusable == f"--json {case}: refusing to overwrite the project file"
-    photo = case.parent / "project_v1.png"
-    analysis = analyze_photo(photo, AnalyzeOptions(), project_out=str(photo))
-    assert analysis.unusable == f"--project {photo}: refusing to overwrite the image"
+def test_the_halves_open_then_analyse(case):
+    from sv3dvision.app.analysis import analyze_document, open_for_analysis
+    doc = open_for_analysis(case)
+    del doc.project.vanishing_lines["Z"]
+    analysis = analyze_document(doc, AnalyzeOptions())
+    assert analysis.ok and analysis.summary["axes_filled"] == ["Z"]
+    assert analysis.notes == ["axes X, Y keep the lines of the project; Z are automatic"]
+    (rec,) = audit_log.read_records()
+    assert rec["project_file"]["path"] == str(case.resolve())
+
+
+def test_a_project_whose_photo_is_missing_cannot_be_analysed(case):
+    (case.parent / "project_v1.png").unlink()
+    analysis = analyze_photo(case, AnalyzeOptions())
+    assert analysis.unusable.startswith("image.path: ") and "not found" in analysis.unusable
 
 
 def test_a_missing_file_is_unusable(tmp_path):
