@@ -89,8 +89,8 @@ def options_from(args) -> AnalyzeOptions:
             raise CommandError("--principal-point: must be two finite numbers (pixels)")
         pp = (float(args.principal_point[0]), float(args.principal_point[1]))
     return AnalyzeOptions(focal_px=args.focal_px, focal_mm=args.focal_mm,
-                          sensor_mm=args.sensor_mm, principal_point=pp, exif_focal=args.exif_focal, seed=args.seed,
-                          with_segments=args.segments)
+                          sensor_mm=args.sensor_mm, principal_point=pp,
+                          exif_focal=args.exif_focal, seed=args.seed, with_segments=args.segments)
 
 
 def analyze_one(path: Path, options: AnalyzeOptions, *, json_out: str | None,
