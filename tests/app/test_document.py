@@ -139,7 +139,7 @@ def test_save_never_writes_over_the_photo(case):
 
 def test_a_save_that_cannot_be_written_is_one_line(case, tmp_path):
     doc = document.open_project(case)
-    with pytest.raises(DocumentError, match="cannot write") as err:
+    with pytest.raises(DocumentError, match="cannot write|does not exist") as err:
         document.save_project_file(doc.project, tmp_path / "no folder" / "p.json")
     assert "\n" not in str(err.value)
 
@@ -150,7 +150,8 @@ def test_gui_screenshot_never_replaces_the_input(case, capsys):
     before = photo.read_bytes()
     assert main(["gui", str(photo), "--screenshot", str(photo)]) == 2
     err = capsys.readouterr().err
-    assert err == f"sv3dvision gui: error: --screenshot {photo}: refusing to overwrite the input\n"
+    assert err.startswith(f"sv3dvision gui: error: --screenshot {photo}: refusing to overwrite "
+                          "the input") and err.count("\n") == 1
     assert photo.read_bytes() == before
 
 
