@@ -28,7 +28,10 @@ class Prompts(Protocol):
         """A file to open, or None."""
 
     def save_path(self, caption: str, suggestion: str, file_filter: str) -> str | None:
-        """A file to write, or None."""
+        """A file to write, or None (an existing one is confirmed by :meth:`confirm_replace`)."""
+
+    def confirm_replace(self, paths: list[Path]) -> bool:
+        """Replace these existing files (each named)?"""
 
     def report_fields(self, case: str, title: str,
                       examiner: str) -> tuple[str, str, str] | None:
@@ -89,8 +92,13 @@ class QtPrompts:
 
     def save_path(self, caption: str, suggestion: str, file_filter: str) -> str | None:
         from PySide6.QtWidgets import QFileDialog
-        path, _ = QFileDialog.getSaveFileName(self.parent, caption, suggestion, file_filter)
-        return path or None
+        path, _ = QFileDialog.getSaveFileName(self.parent, caption, suggestion, file_filter,
+                                              options=QFileDialog.DontConfirmOverwrite)
+        return path or None  # an existing file is confirmed by confirm_replace
+
+    def confirm_replace(self, paths: list[Path]) -> bool:
+        from .exports import confirm_replace_dialog
+        return confirm_replace_dialog(self.parent, paths)
 
     def report_fields(self, case: str, title: str,
                       examiner: str) -> tuple[str, str, str] | None:
@@ -169,6 +177,7 @@ class QtPrompts:
 
 # What a ScriptedPrompts answers when the script says nothing: the user declines.
 DECLINED = {"unsaved_changes": "cancel", "open_path": None, "save_path": None,
+            "confirm_replace": False,
             "report_fields": None, "reference": None, "face_name": None, "recovery": "later",
             "locate_photo": False, "photo_file": None, "use_different_photo": False}
 
@@ -224,6 +233,9 @@ class ScriptedPrompts:
 
     def save_path(self, caption, suggestion, file_filter):
         return self._answer("save_path", caption, suggestion, file_filter)
+
+    def confirm_replace(self, paths):
+        return self._answer("confirm_replace", paths)
 
     def report_fields(self, case, title, examiner):
         return self._answer("report_fields", case, title, examiner)

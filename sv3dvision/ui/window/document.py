@@ -16,6 +16,7 @@ from ...io.image import ImageError
 from ...io.project import ProjectError, load_project, new_project, save_project
 from ...model.autolines import missing_axes
 from ...resources import ResourceError
+from .. import exports
 
 IMAGE_FILTER = "Photos (*.jpg *.jpeg *.png *.tif *.tiff *.bmp *.webp)"
 PROJECT_FILTER = "Projects (*.json)"
@@ -125,11 +126,17 @@ class DocumentMixin:
             return False
         image = Path(self.controller.project.image.path)
         suggestion = (self.project_path or image.with_name(image.stem + ".project.json"))
+        # the replacement is confirmed below, naming the file (also when ".json" was added)
         path = self.prompts.save_path("Save the project", str(suggestion), PROJECT_FILTER)
         if not path:
             return False
         if not path.lower().endswith(".json"):
             path += ".json"
+        own = (self.project_path is not None
+               and Path(path).resolve() == Path(self.project_path).resolve())
+        if (not own and exports.existing_files([path])
+                and not self.prompts.confirm_replace([Path(path)])):
+            return False
         return self.save_to(Path(path))
 
     def save_to(self, path: Path) -> bool:

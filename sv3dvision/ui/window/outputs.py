@@ -29,14 +29,11 @@ class OutputsMixin:
         return str(Path(self.settings.value("export_folder", str(base.parent))) / f"{stem}{suffix}")
 
     def _refuse_path(self, out: Path) -> str | None:
-        """Why ``out`` must not be written (the photo or the project file), or None."""
-        for name, other in (("the photo", Path(self.controller.project.image.path)),
-                            ("the project file", self.project_path)):
-            if other is not None and other.exists() and out.exists() and out.resolve() == other.resolve():
-                return f"refusing to write the export over {name}"
-        if not out.parent.is_dir():
-            return f"{out.parent}: the folder does not exist"
-        return None
+        """Why ``out`` must not be written (the photo, the project file, a folder), or None."""
+        return exports.refusal(out, self._protected())
+
+    def _protected(self) -> dict:
+        return exports.protected_inputs(self.controller.project, self.project_path)
 
     def _busy_exporting(self) -> bool:
         if self._export_job is not None and self._export_job.running:
@@ -71,6 +68,8 @@ class OutputsMixin:
         if why is not None:
             self.prompts.error(f"Cannot export: {why}")
             return False
+        if exports.existing_files([out]) and not self.prompts.confirm_replace([out]):
+            return False
         project, solution = c.project.copy(), c.solution
         rgb = None
         if self.image_file is not None and fmt not in ("csv", "json") and level != "wireframe":
@@ -88,7 +87,7 @@ class OutputsMixin:
             return exports.export_files(project, solution, rgb, fmt, level, out, faces, info,
                                         title=Path(project.image.path).name)
         self.settings.setValue("export_folder", str(out.parent))
-        self._start_job(work, lambda result: self._export_done(out, fmt, result))
+        self._start_job(work, lambda result: self._export_done(out, fmt, result, confirmed=[out]))
         self.statusBar().showMessage(f"Exporting {out.name}…")
         return True
 
@@ -102,13 +101,24 @@ class OutputsMixin:
     def _job_finished(self) -> None:
         QApplication.restoreOverrideCursor()
 
-    def _export_done(self, out: Path, fmt: str, result) -> None:
+    def _export_done(self, out: Path, fmt: str, result, confirmed=()) -> None:
         self._job_finished()
+        if not isinstance(result, BaseException):
+            contents, warnings = result
+            try:  # the whole set by the output rule; side files that exist are confirmed
+                files = exports.write_confirmed(contents, self._protected(),
+                                                self.prompts.confirm_replace, confirmed)
+            except Exception as err:  # noqa: BLE001 - every failure is one message
+                result = err
+            else:
+                if files is None:
+                    self.statusBar().showMessage(
+                        f"Export of {out.name} cancelled: nothing written", 6000)
+                    return
         if isinstance(result, BaseException):
             self.statusBar().clearMessage()
             self.prompts.error(f"Cannot export {out.name}: {exports.user_message(result)}")
             return
-        files, warnings = result
         self._audit("export", files, format=fmt)
         tail = f" ({len(warnings)} warning(s): {warnings[0]})" if warnings else ""
         self.statusBar().showMessage(f"Exported {len(files)} file(s): {out}{tail}", 10000)
@@ -141,6 +151,8 @@ class OutputsMixin:
             why = "there is no solution yet (wait for the solve to finish)"
         if why is not None:
             self.prompts.error(f"Cannot write the report: {why}")
+            return False
+        if exports.existing_files([out]) and not self.prompts.confirm_replace([out]):
             return False
         from ..report_pdf import printable_width_px
         project, solution, image_file = c.project.copy(), c.solution, self.image_file
