@@ -9,7 +9,7 @@ import numpy as np
 
 from ..core import AXES
 from ..core.auto import AutoResult
-from .project import Project
+from .project import Project, as_segment
 
 
 def missing_axes(project: Project) -> list[str]:
@@ -37,7 +37,7 @@ def apply_auto_lines(project: Project, result: AutoResult) -> list[str]:
         if axis not in result.vps:
             continue
         sel = (labels == axis) & ~mini
-        project.vanishing_lines[axis] = [tuple(float(x) for x in s) for s in segments[sel]]
+        project.vanishing_lines[axis] = [as_segment(s) for s in segments[sel]]
         filled.append(axis)
     if filled and len(filled) == len(AXES):
         project.line_weighting = "length"

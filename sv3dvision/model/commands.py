@@ -15,10 +15,12 @@ from __future__ import annotations
 
 import copy
 from dataclasses import fields, replace
-from typing import Callable, Hashable
+from collections.abc import Callable, Hashable
+from typing import Any
 
 from ..core import AXES
-from .project import FaceSpec, Measurement, Point, Project, Reference, Segment, Take
+from .project import (FaceSpec, Measurement, Point, Project, Reference, Segment, Take,
+                      as_pair, as_segment)
 from .validate import Finding, check_project
 
 
@@ -262,9 +264,9 @@ def rename_point(old: str, new: str) -> Edit:
             if isinstance(p.through, str):
                 p.through = sub(p.through)
             elif p.through is not None:
-                p.through = tuple(sub(n) for n in p.through)
+                p.through = as_pair(tuple(sub(n) for n in p.through))
         for r in project.references:
-            r.points = tuple(sub(n) for n in r.points)
+            r.points = as_pair(tuple(sub(n) for n in r.points))
         for m in project.measurements:
             m.points = tuple(sub(n) for n in m.points)
         for f in project.faces:
@@ -280,7 +282,7 @@ def _require_axis(axis: str) -> None:
 def add_line(axis: str, segment: Segment) -> Edit:
     def mutate(project: Project) -> None:
         _require_axis(axis)
-        project.vanishing_lines.setdefault(axis, []).append(tuple(map(float, segment)))
+        project.vanishing_lines.setdefault(axis, []).append(as_segment(segment))
     return Edit(f"Add {axis} line", mutate)
 
 
@@ -291,7 +293,7 @@ def move_line(axis: str, index: int, segment: Segment, gesture: Hashable = None)
         lines = project.vanishing_lines.get(axis, [])
         if not 0 <= index < len(lines):
             raise ModelError([Finding(f"vanishing_lines.{axis}[{index}]", "no such line")])
-        lines[index] = tuple(map(float, segment))
+        lines[index] = as_segment(segment)
     return Edit(f"Move {axis} line", mutate, merge_key=("move_line", axis, index, gesture))
 
 
@@ -313,11 +315,11 @@ def set_lines(axis: str, segments: list[Segment] | None, label: str | None = Non
         if segments is None:
             project.vanishing_lines.pop(axis, None)
         else:
-            project.vanishing_lines[axis] = [tuple(map(float, s)) for s in segments]
+            project.vanishing_lines[axis] = [as_segment(s) for s in segments]
     return Edit(label or f"Set {axis} lines", mutate)
 
 
-def set_camera(**changes) -> Edit:
+def set_camera(**changes: Any) -> Edit:
     """Change what is known of the camera: focal_px, principal_point, k1, k2, k_sigma, mode."""
     def mutate(project: Project) -> None:
         try:
@@ -327,7 +329,7 @@ def set_camera(**changes) -> Edit:
     return Edit("Change camera", mutate)
 
 
-def set_settings(**changes) -> Edit:
+def set_settings(**changes: Any) -> Edit:
     """Change point_sigma_px, line_sigma_px or line_weighting."""
     allowed = {"point_sigma_px", "line_sigma_px", "line_weighting"}
 
@@ -409,7 +411,7 @@ def add_take(mid: str, take: Take | None = None, operator: str | None = None) ->
         if take is not None:
             new = copy.deepcopy(take)
         else:
-            new = Take(xy={q: tuple(_require_point(project, q).xy) for q in m.points},
+            new = Take(xy={q: as_pair(_require_point(project, q).xy) for q in m.points},
                        operator=operator)
         m.takes.append(new)
     return Edit(f"Record take of {mid}", mutate)

@@ -9,9 +9,10 @@ files is not done here: io loads a Project and hands it over (:meth:`Controller.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable
+from collections.abc import Callable
 
 from ..core.problems import Problem
+from ..core.scene import SceneInputs
 from ..core.solve import Solution, solve_scene
 from .commands import Command, CommandStack
 from .project import Project, scene_inputs
@@ -40,7 +41,7 @@ class Controller:
     """
 
     def __init__(self, project: Project, *, auto_solve: bool = True,
-                 solver: Callable = solve_scene):
+                 solver: Callable[[SceneInputs], Solution] = solve_scene):
         self.project = project
         self.stack = CommandStack()
         self.auto_solve = auto_solve
@@ -134,7 +135,7 @@ class Controller:
         return label
 
     # --- solving -------------------------------------------------------------------------
-    def inputs_for_background_solve(self):
+    def inputs_for_background_solve(self) -> tuple[int, SceneInputs]:
         """``(revision, SceneInputs)`` of the current project, independent of later edits, for
         solving off the GUI thread; hand the result to :meth:`accept_solution`. Raises
         ValueError when the image size is unknown."""

@@ -6,11 +6,13 @@ one undo step however many lines it touches. A line is named by ``(axis, index)`
 """
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 from ..core import AXES
 from ..core.auto import AutoResult
 from .autolines import apply_auto_lines
 from .commands import Edit, ModelError
-from .project import Project, Segment
+from .project import Project, Segment, as_segment
 from .validate import Finding
 
 LineRef = tuple[str, int]
@@ -63,7 +65,7 @@ def remove_lines(selection: list[LineRef], label: str | None = None) -> Edit:
 
 def add_lines(axis: str, segments: list[Segment], label: str | None = None) -> Edit:
     """Append ``segments`` (distorted px ``(u1, v1, u2, v2)``) to direction ``axis``."""
-    segs = [tuple(float(x) for x in s) for s in segments]
+    segs = [as_segment(s) for s in segments]
 
     def mutate(project: Project) -> None:
         _check_axis(axis)
@@ -91,8 +93,8 @@ def use_auto_lines(result: AutoResult, axes: list[str]) -> Edit:
 
 # --- outliers: kept in project.outlier_lines (saved), never solved ---------------------------
 
-def _segments(segments) -> list[Segment]:
-    return [tuple(float(x) for x in s) for s in segments]
+def _segments(segments: Iterable[Iterable[float]]) -> list[Segment]:
+    return [as_segment(s) for s in segments]
 
 
 def mark_outliers(selection: list[LineRef], label: str | None = None) -> Edit:
@@ -104,7 +106,7 @@ def mark_outliers(selection: list[LineRef], label: str | None = None) -> Edit:
     return Edit(label or f"Mark {_plural(len(selection))} as outlier", mutate)
 
 
-def add_outliers(segments, label: str | None = None) -> Edit:
+def add_outliers(segments: Iterable[Iterable[float]], label: str | None = None) -> Edit:
     """Record ``segments`` as outliers (e.g. those the automatic extraction rejected)."""
     segs = _segments(segments)
 
@@ -119,7 +121,7 @@ def _drop_outliers(project: Project, segs: list[Segment]) -> None:
     project.outlier_lines = [s for s in project.outlier_lines if tuple(s) not in drop]
 
 
-def forget_outliers(segments, label: str | None = None) -> Edit:
+def forget_outliers(segments: Iterable[Iterable[float]], label: str | None = None) -> Edit:
     """Delete outlier lines (they are not solved either way; this forgets them)."""
     segs = _segments(segments)
 
@@ -128,7 +130,8 @@ def forget_outliers(segments, label: str | None = None) -> Edit:
     return Edit(label or f"Delete {_plural(len(segs))} (outliers)", mutate)
 
 
-def use_outliers(axis: str, segments, label: str | None = None) -> Edit:
+def use_outliers(axis: str, segments: Iterable[Iterable[float]],
+                 label: str | None = None) -> Edit:
     """Give outlier lines the direction ``axis`` again (appended to its lines)."""
     segs = _segments(segments)
 

@@ -26,7 +26,7 @@ from ..core.problems import GeometryError
 from ..core.scene import PointSpec, ReferenceSpec
 from ..core.solve import Solution
 from ..core.statistics import RepeatStatistics, repeat_statistics
-from .project import Measurement, Project
+from .project import Measurement, Project, as_pair
 
 XY = tuple[float, float]
 
@@ -72,7 +72,7 @@ class LiveEvaluator:
     def __init__(self, solution: Solution | None):
         cam = solution.camera if solution is not None else None
         self.usable = cam is not None
-        if self.usable:
+        if cam is not None:
             self.f, self.cx, self.cy = cam.f, cam.cx, cam.cy
             self.k1, self.k2 = cam.k1, cam.k2
             self.R = np.asarray(cam.R, float)
@@ -83,7 +83,7 @@ class LiveEvaluator:
         """Evaluate ``measurements`` (default: all of the project) with the image positions
         of ``project`` except those in ``overrides`` (name -> distorted pixel)."""
         measurements = project.measurements if measurements is None else measurements
-        empty = {m.id: None for m in measurements}
+        empty: dict[str, float | None] = {m.id: None for m in measurements}
         if not self.usable:
             return LiveResult(None, {}, empty, "the camera is not calibrated")
         specs = _point_specs(project, overrides)
@@ -98,7 +98,7 @@ class LiveEvaluator:
             und = undistort_pixels(xy, self.f, self.cx, self.cy, self.k1, self.k2)
             dirs = ray_directions(und, self.K, self.R)
             rays, uv = dict(zip(names, dirs)), dict(zip(names, und))
-        refs = [ReferenceSpec(tuple(r.points), r.length, r.sigma) for r in project.references
+        refs = [ReferenceSpec(as_pair(r.points), r.length, r.sigma) for r in project.references
                 if all(q in specs for q in r.points) and r.length > 0]
         controls = {n: np.asarray(s.xyz, float) for n, s in specs.items()
                     if s.on == "known" and s.xyz is not None}

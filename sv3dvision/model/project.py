@@ -9,7 +9,9 @@ the top-left pixel, y down); lengths are metres. Reading and writing files is do
 from __future__ import annotations
 
 import copy
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, fields, is_dataclass
+from typing import Any, TypeVar, cast
 
 import numpy as np
 
@@ -22,6 +24,12 @@ DEFAULT_POINT_SIGMA_PX = 1.0
 DEFAULT_LINE_SIGMA_PX = 1.0
 
 Segment = tuple[float, float, float, float]
+_T = TypeVar("_T")
+
+
+def as_segment(values: Iterable[Any]) -> Segment:
+    """A line ``(u1, v1, u2, v2)`` as the tuple of four floats the project stores."""
+    return cast(Segment, tuple(float(x) for x in values))
 
 
 @dataclass
@@ -168,12 +176,14 @@ class Project:
         lines, outliers = self.vanishing_lines, self.outlier_lines
         self.vanishing_lines, self.outlier_lines = {}, []
         try:
-            new = _copy(self)
+            new: Project = _copy(self)
         finally:
             self.vanishing_lines, self.outlier_lines = lines, outliers
-        new.vanishing_lines = {a: [s if type(s) is tuple else tuple(s) for s in segs]
+        new.vanishing_lines = {a: [s if type(s) is tuple else cast(Segment, tuple(s))
+                                   for s in segs]
                                for a, segs in lines.items()}
-        new.outlier_lines = [s if type(s) is tuple else tuple(s) for s in outliers]
+        new.outlier_lines = [s if type(s) is tuple else cast(Segment, tuple(s))
+                             for s in outliers]
         return new
 
     def dependents(self, name: str) -> list[str]:
@@ -190,7 +200,7 @@ class Project:
 _ATOMS = (str, int, float, bool, type(None))
 
 
-def _copy(obj):
+def _copy(obj: Any) -> Any:
     """Deep copy specialised for project state, ~10x faster than copy.deepcopy (an undo
     snapshot is taken on every mouse move of a drag). Tuples of plain values are immutable
     and shared; lists, dicts and dataclasses are copied; anything else falls back to
@@ -213,14 +223,24 @@ def _copy(obj):
     return copy.deepcopy(obj)
 
 
+def as_pair(values: Sequence[_T]) -> tuple[_T, _T]:
+    """``tuple(values)`` typed as a pair (the file's arrays were checked by the schema)."""
+    return cast("tuple[_T, _T]", tuple(values))
+
+
+def as_triple(values: Sequence[_T]) -> tuple[_T, _T, _T]:
+    """``tuple(values)`` typed as a triple (the file's arrays were checked by the schema)."""
+    return cast("tuple[_T, _T, _T]", tuple(values))
+
+
 def camera_prior(project: Project) -> CameraPrior:
     """What the project knows of the camera, as the solver's CameraPrior (a new object)."""
     cam = project.camera
     return CameraPrior(
         focal_px=cam.focal_px,
-        principal_point=None if cam.principal_point is None else tuple(cam.principal_point),
+        principal_point=None if cam.principal_point is None else as_pair(cam.principal_point),
         k1=cam.k1, k2=cam.k2,
-        k_sigma=None if cam.k_sigma is None else tuple(cam.k_sigma),
+        k_sigma=None if cam.k_sigma is None else as_pair(cam.k_sigma),
         mode=cam.mode)
 
 
@@ -240,10 +260,10 @@ def scene_inputs(project: Project) -> SceneInputs:
     points = {}
     for name, p in project.points.items():
         through = p.through if (p.through is None or isinstance(p.through, str)) else list(p.through)
-        points[name] = PointSpec(id=name, xy=tuple(p.xy), on=p.on, through=through,
-                                 xyz=None if p.xyz is None else tuple(p.xyz),
-                                 sigma_xyz=None if p.sigma_xyz is None else tuple(p.sigma_xyz))
-    references = [ReferenceSpec(points=tuple(r.points), length=r.length, sigma=r.sigma)
+        points[name] = PointSpec(id=name, xy=as_pair(p.xy), on=p.on, through=through,
+                                 xyz=None if p.xyz is None else as_triple(p.xyz),
+                                 sigma_xyz=None if p.sigma_xyz is None else as_triple(p.sigma_xyz))
+    references = [ReferenceSpec(points=as_pair(r.points), length=r.length, sigma=r.sigma)
                   for r in project.references]
     measurements = [MeasurementSpec(id=m.id, kind=m.kind, points=list(m.points))
                     for m in project.measurements]

@@ -8,13 +8,15 @@ in the GUI (the controller refuses an edit that breaks them).
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from ..core import AXES
 from ..core.scene import CALIBRATION_MODES, CONSTRAINTS, MEASUREMENT_KINDS
-from .project import LINE_WEIGHTINGS, Project
+from .project import LINE_WEIGHTINGS, Measurement, Project
 
 # Constraints that hang off exactly one other point / exactly two / none.
 ONE_THROUGH = ("vertical_line", "horizontal", "X", "Y", "Z")
@@ -35,7 +37,7 @@ class Finding:
         return f"{self.field}: {self.message}"
 
 
-def _bad_number(x) -> str | None:
+def _bad_number(x: object) -> str | None:
     if isinstance(x, bool) or not isinstance(x, (int, float)):
         return f"expected a number, got {x!r}"
     if not math.isfinite(x):
@@ -45,7 +47,8 @@ def _bad_number(x) -> str | None:
     return None
 
 
-def _check_numbers(out: list[Finding], field: str, values, n: int | None, *, minimum=None) -> None:
+def _check_numbers(out: list[Finding], field: str, values: Iterable[Any], n: int | None, *,
+                   minimum: float | None = None) -> None:
     values = tuple(values)
     if n is not None and len(values) != n:
         out.append(Finding(field, f"expected {n} numbers, got {len(values)}"))
@@ -58,7 +61,7 @@ def _check_numbers(out: list[Finding], field: str, values, n: int | None, *, min
             out.append(Finding(f"{field}[{i}]" if n != 1 else field, bad))
 
 
-def _segments_fine(segs) -> bool:
+def _segments_fine(segs: Sequence[Any]) -> bool:
     """True when every segment is 4 plain finite numbers within range with distinct ends."""
     if len(segs) == 0:
         return True
@@ -246,7 +249,7 @@ def _check_measurements(project: Project, out: list[Finding]) -> None:
         _check_measurement_extras(m, field, out)
 
 
-def _printable_problem(text) -> str | None:
+def _printable_problem(text: object) -> str | None:
     if not isinstance(text, str):
         return f"expected text, got {text!r}"
     if any(not c.isprintable() and c != " " for c in text):
@@ -254,7 +257,7 @@ def _printable_problem(text) -> str | None:
     return None
 
 
-def _check_measurement_extras(m, field: str, out: list[Finding]) -> None:
+def _check_measurement_extras(m: Measurement, field: str, out: list[Finding]) -> None:
     """Label, reference value and repeated takes (issue 5)."""
     if m.label is not None:
         bad = _printable_problem(m.label)
