@@ -26,20 +26,27 @@ import logging.handlers
 import os
 import socket
 import threading
+from collections.abc import Iterable
 from datetime import datetime, timezone
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import platformdirs
 
 from ..version import program_version
 from .jsonio import finite_json
 
+if TYPE_CHECKING:
+    from ..model.project import Project
+    from .image import ImageFile
+    from .project import LoadedProject
+
 MAX_BYTES = 5 * 2**20
 BACKUPS = 20
 LOG_NAME = "audit.log"
 
 _lock = threading.Lock()
-_handler = None
+_handler: _Handler | None = None
 _handler_path: Path | None = None
 
 
@@ -52,7 +59,7 @@ def log_path() -> Path:
     return log_folder() / LOG_NAME
 
 
-def file_sha256(path) -> str | None:
+def file_sha256(path: str | os.PathLike[str]) -> str | None:
     """SHA-256 of a file's bytes, or None when it cannot be read."""
     h = hashlib.sha256()
     try:
@@ -68,7 +75,7 @@ class _Handler(logging.handlers.RotatingFileHandler):
     """Rotating file handler whose errors reach the caller (logging's default prints a
     traceback to stderr and goes on, which would hide a log that is not being written)."""
 
-    def handleError(self, record) -> None:  # noqa: N802 - logging's name
+    def handleError(self, record: logging.LogRecord) -> None:  # noqa: N802 - logging's name
         raise  # called inside emit's except block: re-raises the error being handled
 
 
@@ -93,7 +100,8 @@ def _user() -> str | None:
         return None
 
 
-def record(event: str, *, max_bytes: int = MAX_BYTES, backups: int = BACKUPS, **fields) -> str | None:
+def record(event: str, *, max_bytes: int = MAX_BYTES, backups: int = BACKUPS,
+           **fields: Any) -> str | None:
     """Append one record; returns None, or a one-line message when it could not be written."""
     entry = {"time": datetime.now(timezone.utc).isoformat(timespec="milliseconds"),
              "event": event, "program": f"sv3dvision {program_version()}",
@@ -112,14 +120,18 @@ def record(event: str, *, max_bytes: int = MAX_BYTES, backups: int = BACKUPS, **
     return None
 
 
-def record_computation(event: str, *, project_file=None, loaded=None, image=None, project=None,
-                       solution: dict | None = None, outputs=(), **extra) -> str | None:
+def record_computation(event: str, *, project_file: str | os.PathLike[str] | None = None,
+                       loaded: LoadedProject | None = None, image: ImageFile | None = None,
+                       project: Project | None = None,
+                       solution: dict[str, Any] | None = None,
+                       outputs: Iterable[str | os.PathLike[str]] = (),
+                       **extra: Any) -> str | None:
     """Record a computation: the input files with their SHA-256, the inputs and the results.
     For the command line (cli.common.audit) and the GUI (a solve the user accepts, a save,
     an export). ``loaded`` is a LoadedProject (gives project_file, image and project),
     ``image`` an ImageFile, ``solution`` the dict of ``Solution.as_dict()``, ``outputs`` the
     files written. Returns None, or a one-line message when the log could not be written."""
-    fields: dict = {}
+    fields: dict[str, Any] = {}
     if loaded is not None:
         project_file = project_file or loaded.path
         image = image if image is not None else loaded.image
@@ -148,7 +160,7 @@ def record_computation(event: str, *, project_file=None, loaded=None, image=None
     return record(event, **fields)
 
 
-def read_records(path: str | os.PathLike | None = None) -> list[dict]:
+def read_records(path: str | os.PathLike[str] | None = None) -> list[dict[str, Any]]:
     """The records of one log file (the current one by default), oldest first."""
     path = Path(path) if path is not None else log_path()
     with open(path, encoding="utf-8") as f:
@@ -157,7 +169,7 @@ def read_records(path: str | os.PathLike | None = None) -> list[dict]:
 
 # --- summaries --------------------------------------------------------------------------------
 
-def inputs_summary(project) -> dict:
+def inputs_summary(project: Project) -> dict[str, Any]:
     """What the computation started from (a :class:`~sv3dvision.model.project.Project`)."""
     cam = project.camera
     return {
@@ -173,7 +185,7 @@ def inputs_summary(project) -> dict:
     }
 
 
-def results_summary(solution_dict: dict) -> dict:
+def results_summary(solution_dict: dict[str, Any]) -> dict[str, Any]:
     """The results of a solve (the dict of ``Solution.as_dict``), without the bulk."""
     cam = solution_dict.get("camera") or {}
     keep = ("focal_px", "focal_px_sigma", "principal_point", "k1", "k2", "calibration_mode",

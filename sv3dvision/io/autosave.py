@@ -29,10 +29,12 @@ from __future__ import annotations
 import copy
 import os
 import socket
+import sys
 import uuid
 from dataclasses import dataclass, fields
 from datetime import datetime, timezone
 from pathlib import Path
+from typing import IO, Any
 
 import platformdirs
 
@@ -63,12 +65,12 @@ class _Lock:
 
     def __init__(self, path: Path):
         self.path = path
-        self._file = None
+        self._file: IO[bytes] | None = None
 
     def acquire(self) -> bool:
         f = open(self.path, "a+b")
         try:
-            if os.name == "nt":
+            if sys.platform == "win32":  # (os.name "nt"; a test mypy understands)
                 import msvcrt
                 f.seek(0)
                 msvcrt.locking(f.fileno(), msvcrt.LK_NBLCK, 1)
@@ -85,7 +87,7 @@ class _Lock:
         if self._file is None:
             return
         try:
-            if os.name == "nt":
+            if sys.platform == "win32":  # (os.name "nt"; a test mypy understands)
                 import msvcrt
                 self._file.seek(0)
                 msvcrt.locking(self._file.fileno(), msvcrt.LK_UNLCK, 1)
@@ -112,7 +114,7 @@ def _now() -> str:
     return datetime.now(timezone.utc).isoformat(timespec="seconds")
 
 
-def snapshot_document(project: Project, project_path: Path | None) -> dict:
+def snapshot_document(project: Project, project_path: Path | None) -> dict[str, Any]:
     """The autosave document of ``project``: the project document with the image path made
     absolute (the snapshot lives elsewhere than the project) and the recovery details."""
     where = Path(project_path) if project_path else Path(os.path.abspath(project.image.path)).parent / "untitled.json"
@@ -133,7 +135,7 @@ class Autosaver:
     folder : the autosave folder (default :func:`autosave_folder`).
     """
 
-    def __init__(self, folder: str | os.PathLike | None = None, session_id: str | None = None):
+    def __init__(self, folder: str | os.PathLike[str] | None = None, session_id: str | None = None):
         self.folder = Path(folder) if folder is not None else autosave_folder()
         self.session_id = session_id or uuid.uuid4().hex
         self.path = self.folder / f"{self.session_id}{SUFFIX}"
@@ -149,7 +151,7 @@ class Autosaver:
                 raise OSError(f"the autosave lock {self._lock.path} is held by another process")
             self._locked = True
 
-    def snapshot(self, project: Project, project_path: str | os.PathLike | None,
+    def snapshot(self, project: Project, project_path: str | os.PathLike[str] | None,
                  revision: object = None) -> bool:
         """Write a snapshot (atomically). With ``revision`` (e.g. Controller.revision), a
         snapshot of the same revision as the last one is skipped. Returns True when written.
@@ -244,7 +246,7 @@ def _read_recovery(path: Path) -> Recovery:
     return rec
 
 
-def find_recoveries(folder: str | os.PathLike | None = None) -> list[Recovery]:
+def find_recoveries(folder: str | os.PathLike[str] | None = None) -> list[Recovery]:
     """Snapshots of sessions that ended without saving or discarding, newest first.
     Snapshots of sessions still running are left alone."""
     folder = Path(folder) if folder is not None else autosave_folder()

@@ -28,13 +28,14 @@ import json
 import os
 import struct
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from scipy.spatial.transform import Rotation
 
 from ..version import program_version
 from .atomic import atomic_write_bytes, atomic_write_text
-from .export_scene import ExportScene
+from .export_scene import ExportError, ExportScene
 from .export_vrml import LINE_COLOR, POINT_COLOR, png_bytes
 
 A_GLTF = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
@@ -46,9 +47,10 @@ POINTS, LINES, TRIANGLES = 0, 1, 4
 class _Builder:
     """Accumulates the binary buffer and the JSON arrays."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         self.bin = bytearray()
-        self.doc = {"asset": {"version": "2.0", "generator": f"sv3dvision {program_version()}"},
+        self.doc: dict[str, Any] = {
+                    "asset": {"version": "2.0", "generator": f"sv3dvision {program_version()}"},
                     "scene": 0, "scenes": [{"nodes": []}], "nodes": [], "meshes": [],
                     "materials": [], "accessors": [], "bufferViews": [], "buffers": [],
                     "extensionsUsed": ["KHR_materials_unlit"]}
@@ -56,7 +58,7 @@ class _Builder:
     def view(self, data: bytes, target: int | None = None) -> int:
         while len(self.bin) % 4:
             self.bin.append(0)
-        bv = {"buffer": 0, "byteOffset": len(self.bin), "byteLength": len(data)}
+        bv: dict[str, Any] = {"buffer": 0, "byteOffset": len(self.bin), "byteLength": len(data)}
         if target is not None:
             bv["target"] = target
         self.bin.extend(data)
@@ -66,16 +68,17 @@ class _Builder:
     def accessor(self, arr: np.ndarray, kind: str, target: int | None, minmax: bool = False) -> int:
         ctype = UINT32 if arr.dtype.kind in "iu" else FLOAT
         arr = np.ascontiguousarray(arr, dtype=np.uint32 if ctype == UINT32 else np.float32)
-        acc = {"bufferView": self.view(arr.tobytes(), target), "componentType": ctype,
-               "count": int(arr.shape[0]), "type": kind}
+        acc: dict[str, Any] = {"bufferView": self.view(arr.tobytes(), target),
+                               "componentType": ctype, "count": int(arr.shape[0]), "type": kind}
         if minmax:
             acc["min"] = [float(x) for x in arr.min(axis=0)]
             acc["max"] = [float(x) for x in arr.max(axis=0)]
         self.doc["accessors"].append(acc)
         return len(self.doc["accessors"]) - 1
 
-    def material(self, name, color, alpha, texture: bytes | None) -> int:
-        pbr = {"baseColorFactor": [float(c) for c in color] + [float(alpha)],
+    def material(self, name: str, color: tuple[float, float, float], alpha: float,
+                 texture: bytes | None) -> int:
+        pbr: dict[str, Any] = {"baseColorFactor": [float(c) for c in color] + [float(alpha)],
                "metallicFactor": 0.0, "roughnessFactor": 1.0}
         if texture is not None:
             img = self.view(texture)
@@ -87,22 +90,24 @@ class _Builder:
                 {"sampler": 0, "source": len(self.doc["images"]) - 1})
             pbr["baseColorTexture"] = {"index": len(self.doc["textures"]) - 1}
             pbr["baseColorFactor"] = [1.0, 1.0, 1.0, 1.0]
-        mat = {"name": name, "pbrMetallicRoughness": pbr, "doubleSided": True,
+        mat: dict[str, Any] = {"name": name, "pbrMetallicRoughness": pbr, "doubleSided": True,
                "extensions": {"KHR_materials_unlit": {}}}
         if alpha < 1.0 and texture is None:
             mat["alphaMode"] = "BLEND"
         self.doc["materials"].append(mat)
         return len(self.doc["materials"]) - 1
 
-    def mesh_node(self, name: str, primitive: dict) -> None:
+    def mesh_node(self, name: str, primitive: dict[str, Any]) -> None:
         self.doc["meshes"].append({"name": name, "primitives": [primitive]})
         self.doc["nodes"].append({"name": name, "mesh": len(self.doc["meshes"]) - 1})
         self.doc["scenes"][0]["nodes"].append(len(self.doc["nodes"]) - 1)
 
 
-def camera_node(scene: ExportScene) -> tuple[dict, dict]:
+def camera_node(scene: ExportScene) -> tuple[dict[str, Any], dict[str, Any]]:
     """(camera, node) JSON of the solved camera (see the module doc)."""
     cam = scene.camera
+    if cam is None:
+        raise ExportError("the scene has no camera")
     M = A_GLTF @ cam.cam_to_world_gl()
     q = Rotation.from_matrix(M).as_quat()  # x, y, z, w (glTF's order)
     camera = {"name": "photo_camera", "type": "perspective",
@@ -113,7 +118,7 @@ def camera_node(scene: ExportScene) -> tuple[dict, dict]:
     return camera, node
 
 
-def gltf_document(scene: ExportScene) -> tuple[dict, bytes]:
+def gltf_document(scene: ExportScene) -> tuple[dict[str, Any], bytes]:
     """The glTF JSON (without ``buffers``) and its binary buffer."""
     b = _Builder()
     for face in scene.faces:
@@ -180,7 +185,8 @@ def gltf_text(scene: ExportScene) -> str:
     return json.dumps(doc, indent=1)
 
 
-def write_gltf(scene: ExportScene, path: str | os.PathLike, binary: bool | None = None) -> list[Path]:
+def write_gltf(scene: ExportScene, path: str | os.PathLike[str],
+               binary: bool | None = None) -> list[Path]:
     """Write a binary ``.glb`` or a text ``.gltf`` (``binary``; default: by the file's
     suffix), atomically."""
     path = Path(path)

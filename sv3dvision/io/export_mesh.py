@@ -44,7 +44,7 @@ def obj_texts(scene: ExportScene, mtl_name: str, texture_names: dict[str, str]) 
         obj += [f"o {name}", f"usemtl {name}"]
         obj += [f"v {_f(x)} {_f(y)} {_f(z)}" for x, y, z in face.vertices]
         has_uv = tex is not None and face.uv is not None
-        if has_uv:
+        if has_uv and face.uv is not None:  # (has_uv says so; mypy needs it spelt out)
             obj += [f"vt {_f(s)} {_f(t)}" for s, t in face.uv]
         obj.append("vn " + " ".join(_f(c) for c in face.normal))
         for tri in face.triangles:
@@ -58,7 +58,7 @@ def obj_texts(scene: ExportScene, mtl_name: str, texture_names: dict[str, str]) 
     return "\n".join(obj) + "\n", "\n".join(mtl) + "\n"
 
 
-def write_obj(scene: ExportScene, path: str | os.PathLike) -> list[Path]:
+def write_obj(scene: ExportScene, path: str | os.PathLike[str]) -> list[Path]:
     """Write ``path`` (.obj), the .mtl beside it and (textured level) one PNG per textured
     face; atomically, the .obj last."""
     path = Path(path)
@@ -79,7 +79,8 @@ def write_obj(scene: ExportScene, path: str | os.PathLike) -> list[Path]:
 
 
 def ply_text(scene: ExportScene) -> str:
-    verts, faces = [], []
+    verts: list[str] = []
+    faces: list[str] = []
     for face in scene.faces:
         base = len(verts)
         rgb = [int(round(255 * min(max(c, 0.0), 1.0))) for c in face.color]
@@ -94,7 +95,7 @@ def ply_text(scene: ExportScene) -> str:
     return "\n".join(head + verts + faces) + "\n"
 
 
-def write_ply(scene: ExportScene, path: str | os.PathLike) -> list[Path]:
+def write_ply(scene: ExportScene, path: str | os.PathLike[str]) -> list[Path]:
     path = Path(path)
     atomic_write_text(path, ply_text(scene))
     return [path]

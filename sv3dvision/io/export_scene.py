@@ -13,14 +13,16 @@ measurements' polygons).
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Set
 from dataclasses import dataclass, field
+from typing import Any, cast
 
 import numpy as np
 
 from ..core.faces import (Face, RectifiedFace, classify_normal, face_polygon, fit_plane,
                           plane_frame, propose_faces, rectify_face, triangulate_polygon)
 from ..core.problems import GeometryError, Problem
-from ..core.solve import Solution
+from ..core.solve import CameraResult, Solution
 from ..model.project import Project, scene_inputs
 
 LEVELS = ("wireframe", "shaded", "textured")
@@ -90,11 +92,12 @@ class ExportScene:
     problems: list[Problem] = field(default_factory=list)
 
 
-def measurement_segments(project: Project, points: dict[str, np.ndarray]):
+def measurement_segments(project: Project, points: dict[str, np.ndarray]
+                         ) -> list[tuple[str, np.ndarray, np.ndarray]]:
     """The 3-D segments that show the measurements and references: (label, a, b)."""
-    out = []
+    out: list[tuple[str, np.ndarray, np.ndarray]] = []
 
-    def seg(label, p, q):
+    def seg(label: str, p: str, q: str) -> None:
         if p in points and q in points:
             out.append((label, points[p], points[q]))
 
@@ -118,8 +121,11 @@ def measurement_segments(project: Project, points: dict[str, np.ndarray]):
 
 
 def default_faces(project: Project, solution: Solution) -> list[Face]:
-    """Proposed faces (see :func:`sv3dvision.core.faces.propose_faces`)."""
+    """Proposed faces (see :func:`sv3dvision.core.faces.propose_faces`). Raises ValueError
+    when the solution has no camera position."""
     cam = solution.camera
+    if cam is None or cam.C is None:
+        raise ValueError("no camera position: add a reference distance")
     xyz = {k: p.xyz for k, p in solution.points.items() if p.xyz is not None}
     specs = scene_inputs(project).points
     polys = {m.id: list(m.points) for m in project.measurements if m.kind == "area"}
@@ -146,7 +152,7 @@ def project_faces(project: Project, solution: Solution, proposals: list[Face] | 
                 face = dataclasses.replace(face, texture=bool(f.texture),
                                            transparency=0.0 if f.transparency is None else float(f.transparency))
                 if f.color is not None:
-                    face.color = tuple(float(c) for c in f.color)
+                    face.color = _rgb(f.color)
                 out.append(face)
             continue
         kind = "plane"
@@ -156,9 +162,14 @@ def project_faces(project: Project, solution: Solution, proposals: list[Face] | 
         face = Face(f.id, kind, points=tuple(f.points), texture=bool(f.texture),
                     transparency=0.0 if f.transparency is None else float(f.transparency))
         if f.color is not None:
-            face.color = tuple(float(c) for c in f.color)
+            face.color = _rgb(f.color)
         out.append(face)
     return out
+
+
+def _rgb(color: Any) -> tuple[float, float, float]:
+    """(r, g, b) as three floats."""
+    return cast("tuple[float, float, float]", tuple(float(c) for c in color))
 
 
 def _safe_proposals(project: Project, solution: Solution) -> list[Face]:
@@ -168,7 +179,8 @@ def _safe_proposals(project: Project, solution: Solution) -> list[Face]:
         return []
 
 
-def matching_proposal(fid: str, proposals: list[Face], taken: set[str] = frozenset()) -> Face | None:
+def matching_proposal(fid: str, proposals: list[Face],
+                      taken: Set[str] = frozenset()) -> Face | None:
     """Today's proposal for a recorded proposal id.
 
     The same id, else -- a wall's id carries its plane's offset ("wall_X=+3.000"), which
@@ -248,7 +260,7 @@ def build_export_scene(project: Project, solution: Solution, image_rgb: np.ndarr
         try:
             out = _export_face(face, points, cam, image_rgb, level, px_per_m)
             if face.id in own_color:
-                out.color = tuple(face.color)
+                out.color = _rgb(face.color)
             scene.faces.append(out)
         except GeometryError as err:
             scene.problems.append(Problem(err.problem.code, f"face skipped: {err}",
@@ -256,18 +268,21 @@ def build_export_scene(project: Project, solution: Solution, image_rgb: np.ndarr
     return scene
 
 
-def _export_face(face: Face, points, cam, image_rgb, level, px_per_m) -> ExportFace:
+def _export_face(face: Face, points: dict[str, np.ndarray], cam: CameraResult,
+                 image_rgb: np.ndarray | None, level: str,
+                 px_per_m: float | str | None) -> ExportFace:
+    assert cam.C is not None  # build_export_scene refuses a camera without a position
     X = face_polygon(face, points)
     frame = plane_frame(X, cam.C, name=face.id)
     tris = triangulate_polygon(frame.to_plane(X))
-    out = ExportFace(face.id, face.kind, X, tris, frame.n, color=tuple(face.color),
+    out = ExportFace(face.id, face.kind, X, tris, frame.n, color=_rgb(face.color),
                      transparency=float(face.transparency))
     if image_rgb is not None and (face.texture or level == "shaded"):
         rect: RectifiedFace = rectify_face(image_rgb, X, cam.K, cam.R, cam.C, cam.k1, cam.k2,
                                            px_per_m=px_per_m, name=face.id)
         inside = _polygon_mask(rect, X)
         if np.any(inside):
-            out.color = tuple(float(c) / 255.0 for c in rect.texture[inside].mean(axis=0))
+            out.color = _rgb(float(c) / 255.0 for c in rect.texture[inside].mean(axis=0))
         if face.texture and level == "textured":
             out.uv, out.texture, out.px_per_m = rect.uv, rect.texture, rect.px_per_m
     return out
@@ -280,4 +295,5 @@ def _polygon_mask(rect: RectifiedFace, X: np.ndarray) -> np.ndarray:
     px = np.column_stack([rect.uv[:, 0] * w - 0.5, (1.0 - rect.uv[:, 1]) * h - 0.5])
     mask = np.zeros((h, w), np.uint8)
     cv2.fillPoly(mask, [np.round(px * 16).astype(np.int32)], 1, shift=4)
-    return (mask > 0) & rect.valid
+    inside: np.ndarray = (mask > 0) & rect.valid
+    return inside

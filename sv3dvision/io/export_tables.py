@@ -14,6 +14,7 @@ import csv
 import io
 import os
 from pathlib import Path
+from typing import Any
 
 from ..core.solve import Solution
 from ..version import program_version
@@ -23,7 +24,7 @@ from .jsonio import dumps_finite
 CSV_COLUMNS = ("id", "kind", "points", "value", "sigma", "ci95_low", "ci95_high", "unit")
 
 
-def _num(x) -> str:
+def _num(x: float | None) -> str:
     return "" if x is None else repr(float(x))
 
 
@@ -38,18 +39,19 @@ def measurements_csv(solution: Solution) -> str:
     return buf.getvalue()
 
 
-def solution_json(solution: Solution, input_info: dict | None = None) -> str:
+def solution_json(solution: Solution, input_info: dict[str, Any] | None = None) -> str:
     out = solution.as_dict()
     out["input"] = dict(input_info or {})
     out["input"].setdefault("program", f"sv3dvision {program_version()}")
     return dumps_finite(out)
 
 
-def write_csv(solution: Solution, path: str | os.PathLike) -> list[Path]:
+def write_csv(solution: Solution, path: str | os.PathLike[str]) -> list[Path]:
     atomic_write_text(Path(path), measurements_csv(solution))
     return [Path(path)]
 
 
-def write_json(solution: Solution, path: str | os.PathLike, input_info: dict | None = None) -> list[Path]:
+def write_json(solution: Solution, path: str | os.PathLike[str],
+               input_info: dict[str, Any] | None = None) -> list[Path]:
     atomic_write_text(Path(path), solution_json(solution, input_info))
     return [Path(path)]

@@ -24,6 +24,7 @@ from __future__ import annotations
 import math
 import os
 import re
+from collections.abc import Iterable
 from pathlib import Path
 
 import cv2
@@ -32,7 +33,7 @@ from scipy.spatial.transform import Rotation
 
 from ..version import program_version
 from .atomic import atomic_write_bytes, atomic_write_text
-from .export_scene import ExportScene
+from .export_scene import ExportError, ExportScene
 
 POINT_COLOR = (1.0, 0.85, 0.0)
 LINE_COLOR = (1.0, 0.1, 0.1)
@@ -63,11 +64,11 @@ def _f(x: float) -> str:
     return f"{x:.6f}".rstrip("0").rstrip(".") if abs(x) >= 1e-7 else "0"
 
 
-def _vec(v) -> str:
+def _vec(v: Iterable[float]) -> str:
     return " ".join(_f(float(x)) for x in v)
 
 
-def _points(X) -> str:
+def _points(X: Iterable[Iterable[float]]) -> str:
     return ", ".join(_vec(x) for x in X)
 
 
@@ -78,6 +79,8 @@ def _string(s: str) -> str:
 def vrml_text(scene: ExportScene, texture_urls: dict[str, str], title: str = "") -> str:
     """The ``.wrl`` text. ``texture_urls`` : {face id: relative URL} of the written textures."""
     cam = scene.camera
+    if cam is None:
+        raise ExportError("the scene has no camera")
     axis, angle = viewpoint_orientation(cam.R)
     out = ["#VRML V2.0 utf8",
            f"# sv3dvision {program_version()}: scene reconstructed from a single photograph",
@@ -104,7 +107,7 @@ def vrml_text(scene: ExportScene, texture_urls: dict[str, str], title: str = "")
             geo = ["      geometry IndexedFaceSet { solid FALSE ccw TRUE",
                    f"        coord Coordinate {{ point [ {_points(face.vertices)} ] }}",
                    f"        coordIndex [ {idx} ]"]
-            if tex:
+            if tex and face.uv is not None:  # (tex implies uv; spelt out for mypy)
                 geo.append(f"        texCoord TextureCoordinate {{ point [ {_points(face.uv)} ] }}")
                 geo.append(f"        texCoordIndex [ {idx} ]")
             geo.append("      }")
@@ -139,7 +142,7 @@ def png_bytes(rgb: np.ndarray) -> bytes:
     return buf.tobytes()
 
 
-def write_vrml(scene: ExportScene, path: str | os.PathLike, title: str = "") -> list[Path]:
+def write_vrml(scene: ExportScene, path: str | os.PathLike[str], title: str = "") -> list[Path]:
     """Write ``path`` (.wrl) and, at the textured level, one PNG per textured face beside it
     (all atomically; the textures first, so the .wrl never points to a missing file).
     Returns the files written."""

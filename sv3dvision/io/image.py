@@ -34,9 +34,11 @@ from __future__ import annotations
 import hashlib
 import io
 import math
+import os
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import cv2
 import numpy as np
@@ -135,7 +137,8 @@ class ImageFile:
         return self._decode(cv2.IMREAD_COLOR)
 
 
-def decode_displayed(data: bytes, flags: int, size: tuple[int, int] | None, path) -> np.ndarray:
+def decode_displayed(data: bytes, flags: int, size: tuple[int, int] | None,
+                     path: str | os.PathLike[str]) -> np.ndarray:
     """Decode ``data`` with cv2 ``flags`` (IMREAD_COLOR: 8-bit BGR, the EXIF orientation
     applied by the decoder); when ``size`` = (width, height) is given, check the raster has
     it. Raises ImageError naming ``path``."""
@@ -166,7 +169,7 @@ def sha256_file(path: str | Path, chunk: int = 1 << 20) -> str:
     return h.hexdigest()
 
 
-def _text(value) -> str | None:
+def _text(value: object) -> str | None:
     if value is None:
         return None
     if isinstance(value, bytes):
@@ -175,7 +178,7 @@ def _text(value) -> str | None:
     return value or None
 
 
-def _positive(value) -> float | None:
+def _positive(value: Any) -> float | None:
     try:
         x = float(value)
     except (TypeError, ValueError, ZeroDivisionError):
@@ -191,7 +194,7 @@ def exif_info(pil_image: Image.Image) -> ExifInfo:
     except Exception:  # a malformed EXIF block must not stop the image from loading
         return ExifInfo()
 
-    def tag(name):
+    def tag(name: str) -> Any:
         key = _TAG[name]
         return sub.get(key, exif.get(key))
 
@@ -207,7 +210,7 @@ def exif_info(pil_image: Image.Image) -> ExifInfo:
                     focal_length_35mm=f35, focal_plane_px_per_mm=plane, orientation=orientation)
 
 
-def read_image(path: str | Path, *, max_pixels: int = MAX_PIXELS) -> ImageFile:
+def read_image(path: str | os.PathLike[str], *, max_pixels: int = MAX_PIXELS) -> ImageFile:
     """Read the image at ``path`` (never writing it): bytes, SHA-256, displayed size, EXIF.
 
     The size is checked from the header before any pixel is decoded, so an oversized file is

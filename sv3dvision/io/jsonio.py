@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Callable, Iterable
+from typing import Any, NoReturn
 
 from ..core.report_dict import finite
 
@@ -18,12 +20,12 @@ class JSONInputError(ValueError):
     """The text is not acceptable JSON; the message is one line."""
 
 
-def _no_constants(name: str):
+def _no_constants(name: str) -> NoReturn:
     raise JSONInputError(f"{name} is not allowed (numbers must be finite)")
 
 
-def _pairs_no_duplicates(pairs):
-    out = {}
+def _pairs_no_duplicates(pairs: Iterable[tuple[str, Any]]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
     for key, value in pairs:
         if key in out:
             raise JSONInputError(f'duplicate key "{key}"')
@@ -45,7 +47,7 @@ def _parse_int(text: str) -> int:
     return int(text)
 
 
-def loads_strict(text: str):
+def loads_strict(text: str) -> Any:
     """Parse JSON text; raises JSONInputError with a one-line message (line and column)."""
     try:
         return json.loads(text, parse_constant=_no_constants, object_pairs_hook=_pairs_no_duplicates,
@@ -57,15 +59,15 @@ def loads_strict(text: str):
 
 
 # numpy types converted, every non-finite float replaced by None (one implementation, in core)
-finite_json = finite
+finite_json: Callable[[object], Any] = finite
 
 
 
-def _scalar(x) -> str:
+def _scalar(x: object) -> str:
     return json.dumps(x, allow_nan=False, ensure_ascii=False)
 
 
-def _emit(obj, indent: int, level: int) -> str:
+def _emit(obj: object, indent: int, level: int) -> str:
     """Indented JSON, with lists of plain values (coordinates, matrix rows) on one line."""
     pad, inner = " " * (indent * level), " " * (indent * (level + 1))
     if isinstance(obj, dict):
@@ -81,7 +83,7 @@ def _emit(obj, indent: int, level: int) -> str:
     return _scalar(obj)
 
 
-def dumps_finite(obj, indent: int | None = 2) -> str:
+def dumps_finite(obj: object, indent: int | None = 2) -> str:
     """JSON text of ``obj`` with finite numbers only (see :func:`finite_json`); lists of
     plain values are kept on one line so coordinates and matrices stay readable."""
     data = finite_json(obj)

@@ -9,12 +9,13 @@ version 1. To change the format: write ``project-<n+1>.schema.json``, add
 from __future__ import annotations
 
 import copy
-from typing import Callable
+from collections.abc import Callable
+from typing import Any
 
 SCHEMA_NAME = "sv3dvision.project"
 CURRENT_VERSION = 1
 
-Migration = Callable[[dict], dict]
+Migration = Callable[[dict[str, Any]], dict[str, Any]]
 MIGRATIONS: dict[int, Migration] = {
     # Version 1 is the first; the first upgrade will be registered here as 1: _v1_to_v2.
 }
@@ -24,7 +25,7 @@ class MigrationError(ValueError):
     """The document cannot be brought to the current version (message is one line)."""
 
 
-def document_version(document) -> int:
+def document_version(document: object) -> int:
     """The ``schema_version`` of a raw document, after checking its ``schema`` name."""
     if not isinstance(document, dict):
         raise MigrationError("project: expected a JSON object at the top level")
@@ -38,8 +39,9 @@ def document_version(document) -> int:
     return version
 
 
-def migrate(document: dict, *, current: int = CURRENT_VERSION,
-            registry: dict[int, Migration] | None = None) -> tuple[dict, list[int]]:
+def migrate(document: dict[str, Any], *, current: int = CURRENT_VERSION,
+            registry: dict[int, Migration] | None = None
+            ) -> tuple[dict[str, Any], list[int]]:
     """``document`` brought to version ``current``; also the versions it passed through.
 
     Never modifies its argument. Raises MigrationError for a version that is newer than this

@@ -17,11 +17,12 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from ..core.problems import Problem
 from ..model.project import (DEFAULT_LINE_SIGMA_PX, DEFAULT_POINT_SIGMA_PX, CameraKnowns,
                              FaceSpec, ImageRef, Measurement, Point, Project, Reference,
-                             Take)
+                             Take, as_segment)
 from ..model.validate import check_project
 from ..version import program_version
 from .atomic import atomic_write_text
@@ -72,17 +73,18 @@ class LoadedProject:
 
 # --- document -> Project ---------------------------------------------------------------
 
-def _tuple(value):
+def _tuple(value: Any) -> Any:
+    # Any: a pair or a triple of floats, the arity the schema checked for the key.
     return None if value is None else tuple(float(x) for x in value)
 
 
-def _through(value):
+def _through(value: Any) -> str | tuple[str, str] | None:
     if value is None or isinstance(value, str):
         return value
     return tuple(value)
 
 
-def _measurement(m: dict) -> Measurement:
+def _measurement(m: dict[str, Any]) -> Measurement:
     value = m.get("reference_value")
     return Measurement(id=m["id"], kind=m["kind"], points=tuple(m["points"]),
                        label=m.get("label"),
@@ -92,17 +94,18 @@ def _measurement(m: dict) -> Measurement:
                               for t in m.get("takes", [])])
 
 
-def _face(f: dict) -> FaceSpec:
+def _face(f: dict[str, Any]) -> FaceSpec:
     return FaceSpec(id=f["id"], points=tuple(f.get("points", ())), texture=bool(f.get("texture", True)),
                     color=_tuple(f.get("color")),
                     transparency=None if f.get("transparency") is None else float(f["transparency"]),
                     proposal=bool(f.get("proposal", False)))
 
 
-def _face_document(f: FaceSpec) -> dict:
+def _face_document(f: FaceSpec) -> dict[str, Any]:
     """Optional keys only when set (texture only when false: true is the default); a
     proposal is written as ``{"id": ..., "proposal": true}`` without points."""
-    out: dict = {"id": f.id, "proposal": True} if f.proposal else {"id": f.id, "points": list(f.points)}
+    out: dict[str, Any] = ({"id": f.id, "proposal": True} if f.proposal
+                           else {"id": f.id, "points": list(f.points)})
     if not f.texture:
         out["texture"] = False
     if f.color is not None:
@@ -123,7 +126,7 @@ def resolve_image_path(stored: str, base_dir: Path) -> Path:
 MIN_REFERENCE_LENGTH_M = 1e-6
 
 
-def _range_errors(doc: dict) -> list[str]:
+def _range_errors(doc: dict[str, Any]) -> list[str]:
     """Checks the JSON Schema cannot state (the schema only says "> 0")."""
     return [f"references[{i}].length: {r['length']:g} m is shorter than a micrometre "
             f"({MIN_REFERENCE_LENGTH_M:g} m); is the unit right?"
@@ -131,7 +134,7 @@ def _range_errors(doc: dict) -> list[str]:
             if r["length"] < MIN_REFERENCE_LENGTH_M]
 
 
-def project_from_document(document, base_dir: Path) -> tuple[Project, list[int]]:
+def project_from_document(document: Any, base_dir: Path) -> tuple[Project, list[int]]:
     """A Project from a parsed document of any supported version; raises ProjectError."""
     try:
         doc, migrated = migrate(document)
@@ -153,7 +156,7 @@ def project_from_document(document, base_dir: Path) -> tuple[Project, list[int]]
         line_weighting=doc.get("line_weighting", "uniform"),
         extracted_axes=list(doc.get("extracted_axes", [])),
         line_sigma_px=float(doc.get("line_sigma_px", DEFAULT_LINE_SIGMA_PX)),
-        vanishing_lines={axis: [tuple(float(x) for x in seg) for seg in segs]
+        vanishing_lines={axis: [as_segment(seg) for seg in segs]
                          for axis, segs in doc.get("vanishing_lines", {}).items()},
         points={name: Point(xy=_tuple(p["xy"]), on=p["on"], through=_through(p.get("through")),
                             xyz=_tuple(p.get("xyz")), sigma_xyz=_tuple(p.get("sigma_xyz")))
@@ -162,7 +165,7 @@ def project_from_document(document, base_dir: Path) -> tuple[Project, list[int]]
                               sigma=float(r.get("sigma", 0.0)))
                     for r in doc.get("references", [])],
         measurements=[_measurement(m) for m in doc.get("measurements", [])],
-        outlier_lines=[tuple(float(x) for x in seg) for seg in doc.get("outlier_lines", [])],
+        outlier_lines=[as_segment(seg) for seg in doc.get("outlier_lines", [])],
         faces=[_face(f) for f in doc.get("faces", [])],
     )
     findings = check_project(project)
@@ -193,8 +196,8 @@ def _stored_image_path(image_path: str, project_path: Path) -> str:
         return image.as_posix()
 
 
-def _point_document(p: Point) -> dict:
-    out: dict = {"xy": list(p.xy), "on": p.on}
+def _point_document(p: Point) -> dict[str, Any]:
+    out: dict[str, Any] = {"xy": list(p.xy), "on": p.on}
     if p.through is not None:
         out["through"] = p.through if isinstance(p.through, str) else list(p.through)
     if p.xyz is not None:
@@ -204,9 +207,9 @@ def _point_document(p: Point) -> dict:
     return out
 
 
-def _measurement_document(m: Measurement) -> dict:
+def _measurement_document(m: Measurement) -> dict[str, Any]:
     """Optional keys only when set, so a project without them stays a plain version 1 file."""
-    out: dict = {"id": m.id, "kind": m.kind, "points": list(m.points)}
+    out: dict[str, Any] = {"id": m.id, "kind": m.kind, "points": list(m.points)}
     if m.label is not None:
         out["label"] = m.label
     if m.reference_value is not None:
@@ -217,7 +220,7 @@ def _measurement_document(m: Measurement) -> dict:
     return out
 
 
-def document_from_project(project: Project, project_path: Path) -> dict:
+def document_from_project(project: Project, project_path: Path) -> dict[str, Any]:
     """The JSON document of ``project`` saved at ``project_path`` (current version)."""
     cam = project.camera
     doc = {
@@ -251,7 +254,7 @@ def document_from_project(project: Project, project_path: Path) -> dict:
     return doc
 
 
-def save_project(project: Project, path: str | os.PathLike) -> None:
+def save_project(project: Project, path: str | os.PathLike[str]) -> None:
     """Write ``project`` to ``path`` atomically. Refuses (ProjectError) a project that would
     not load again, so a file on disk is always valid. Never touches the image."""
     path = Path(path)
@@ -311,7 +314,7 @@ def check_image(project: Project) -> tuple[ImageFile | None, list[Problem]]:
     return image, warnings
 
 
-def load_project(path: str | os.PathLike, *, with_image: bool = True) -> LoadedProject:
+def load_project(path: str | os.PathLike[str], *, with_image: bool = True) -> LoadedProject:
     """Load the project file at ``path``; raises ProjectError (message names the file and
     the field). With ``with_image``, the image is read and checked (see check_image)."""
     path = Path(path)
@@ -343,7 +346,7 @@ def load_project(path: str | os.PathLike, *, with_image: bool = True) -> LoadedP
     return loaded
 
 
-def image_ref_for(image_path: str | os.PathLike) -> tuple[ImageRef, ImageFile]:
+def image_ref_for(image_path: str | os.PathLike[str]) -> tuple[ImageRef, ImageFile]:
     """Read the image at ``image_path`` and describe it as a project's image (absolute path,
     SHA-256, size). Raises ImageError when the image cannot be used.
 
@@ -355,7 +358,7 @@ def image_ref_for(image_path: str | os.PathLike) -> tuple[ImageRef, ImageFile]:
     return ref, image
 
 
-def new_project(image_path: str | os.PathLike) -> tuple[Project, ImageFile]:
+def new_project(image_path: str | os.PathLike[str]) -> tuple[Project, ImageFile]:
     """A fresh project for the image at ``image_path``. Raises ImageError."""
     ref, image = image_ref_for(image_path)
     return Project(image=ref), image

@@ -48,7 +48,7 @@ class Candidate:
         return self.verdict == "size_differs"
 
 
-def check_candidate(project: Project, path: str | os.PathLike) -> Candidate:
+def check_candidate(project: Project, path: str | os.PathLike[str]) -> Candidate:
     """Read ``path`` and compare it with ``project.image``. Raises ImageError when the file
     is not a usable image."""
     path = Path(os.path.abspath(path))
@@ -71,7 +71,7 @@ def check_candidate(project: Project, path: str | os.PathLike) -> Candidate:
                      f"{image.sha256}, the project recorded {ref.sha256}")
 
 
-def suggest_locations(project: Project, project_path: str | os.PathLike | None) -> list[Path]:
+def suggest_locations(project: Project, project_path: str | os.PathLike[str] | None) -> list[Path]:
     """Files that may be the moved photo, to offer first: a file of the photo's name beside
     the project file or in its folder's subfolders (one level), existing ones only."""
     if project_path is None:

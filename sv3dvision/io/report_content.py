@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import datetime as _dt
 import html
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -21,7 +22,7 @@ import cv2
 import numpy as np
 
 from ..core.report_dict import k_sigmas
-from ..core.solve import Solution, solve_scene
+from ..core.solve import CameraResult, Solution, solve_scene
 from ..core.statistics import repeat_statistics
 from ..model.project import Project, scene_inputs
 from ..version import program_version
@@ -65,11 +66,11 @@ class ReportContent:
     title: str = ""
 
 
-def _e(x) -> str:
+def _e(x: object) -> str:
     return html.escape(str(x))
 
 
-def _num(x, digits=4) -> str:
+def _num(x: float | None, digits: int = 4) -> str:
     if x is None or not np.isfinite(x):
         return "unknown"
     return f"{x:.{digits}f}"
@@ -84,7 +85,7 @@ def overlay_png(image_bgr: np.ndarray, project: Project, solution: Solution | No
     img = cv2.resize(image_bgr, None, fx=s, fy=s, interpolation=cv2.INTER_AREA) if s < 1 else image_bgr.copy()
     thick = max(1, int(round(2 * s * image_bgr.shape[1] / 1600)))
 
-    def P(xy):
+    def P(xy: Sequence[float]) -> tuple[int, int]:
         return (int(round((xy[0] + 0.5) * s - 0.5)), int(round((xy[1] + 0.5) * s - 0.5)))
 
     for axis, segs in project.vanishing_lines.items():
@@ -107,7 +108,7 @@ def overlay_png(image_bgr: np.ndarray, project: Project, solution: Solution | No
     return buf.tobytes()
 
 
-def _label(img, text, org, scale):
+def _label(img: np.ndarray, text: str, org: tuple[int, int], scale: float) -> None:
     cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, scale, (0, 0, 0), 4, cv2.LINE_AA)
     cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, scale, (255, 255, 255), 1, cv2.LINE_AA)
 
@@ -129,7 +130,7 @@ def take_values(project: Project, measurement_id: str) -> list[float]:
     return values
 
 
-def _table(header, rows) -> str:
+def _table(header: Sequence[object], rows: Iterable[Sequence[object]]) -> str:
     h = "".join(f"<th>{_e(x)}</th>" for x in header)
     body = "".join("<tr>" + "".join(f"<td>{_e(x)}</td>" for x in r) + "</tr>" for r in rows)
     return (f'<table border="1" cellspacing="0" cellpadding="3" width="100%">'
@@ -160,7 +161,7 @@ def _k_sigma_text(project: Project, i: int, value: float) -> str:
     return "given (exact)" if value else "assumed 0"
 
 
-def horizon_text(cam) -> list[str]:
+def horizon_text(cam: CameraResult) -> list[str]:
     """Sentences on the horizon's heights at the photo's edges, with σ and 95 % intervals,
     in plain words (the court report; :class:`~sv3dvision.core.horizon.HorizonEdges`)."""
     he = getattr(cam, "horizon_edges", None)
@@ -190,7 +191,7 @@ def horizon_text(cam) -> list[str]:
     return out
 
 
-def horizon_html(cam) -> str:
+def horizon_html(cam: CameraResult) -> str:
     return "<h3>Horizon</h3><p>" + " ".join(_e(t) for t in horizon_text(cam)) + "</p>"
 
 
@@ -218,7 +219,8 @@ def report_html(project: Project, solution: Solution, image: ImageInfo, case: Ca
     if cam is not None:
         d = solution.as_dict()["camera"]
         si = d["principal_point_sigma"] or [None, None]
-        rows = [("focal length f", _num(cam.f, 1), _num(d["focal_px_sigma"], 1), "px"),
+        rows: list[tuple[str, ...]] = [
+                ("focal length f", _num(cam.f, 1), _num(d["focal_px_sigma"], 1), "px"),
                 ("principal point cx", _num(cam.cx, 1), _num(si[0], 1), "px"),
                 ("principal point cy", _num(cam.cy, 1), _num(si[1], 1), "px"),
                 ("radial distortion k1", _num(cam.k1, 4), _k_sigma_text(project, 0, cam.k1), ""),
@@ -246,13 +248,13 @@ def report_html(project: Project, solution: Solution, image: ImageInfo, case: Ca
     parts.append("<h2>Measurements</h2>" + (_table(("id", "kind", "value", "σ", "95 % interval", "unit"),
                                                    rows) if rows else "<p>None.</p>"))
     stats_rows = []
-    for m in project.measurements:
-        if len(getattr(m, "takes", []) or []) >= 2:
-            vals = take_values(project, m.id)
+    for asked in project.measurements:
+        if len(getattr(asked, "takes", []) or []) >= 2:
+            vals = take_values(project, asked.id)
             if len(vals) >= 2:
-                st = repeat_statistics(vals, getattr(m, "reference_value", None))
+                st = repeat_statistics(vals, getattr(asked, "reference_value", None))
                 disc = st.discrepancy
-                stats_rows.append((m.id, st.n, _num(st.mean), _num(st.S), _num(st.t, 4),
+                stats_rows.append((asked.id, st.n, _num(st.mean), _num(st.S), _num(st.t, 4),
                                    f"± {_num(st.half_width)}", "—" if disc is None else _num(disc)))
     if stats_rows:
         parts.append("<h2>Repeated measurements</h2><p>Mean, standard deviation S, Student "

@@ -8,6 +8,8 @@ from __future__ import annotations
 import functools
 import json
 import re
+from collections.abc import Iterable
+from typing import Any
 
 import jsonschema
 from jsonschema import Draft202012Validator
@@ -19,7 +21,7 @@ _JSON_TYPES = {dict: "an object", list: "a list", str: "a string", bool: "true/f
                int: "a number", float: "a number", type(None): "null"}
 
 
-def field_path(parts) -> str:
+def field_path(parts: Iterable[str | int]) -> str:
     """``("points", "H", "xy", 1)`` -> ``points.H.xy[1]``; the root is ``project``."""
     out = ""
     for part in parts:
@@ -33,9 +35,10 @@ def field_path(parts) -> str:
 
 
 @functools.lru_cache(maxsize=None)
-def schema_for(version: int) -> dict:
+def schema_for(version: int) -> dict[str, Any]:
     with open(resource_path("schema", f"project-{version}.schema.json"), encoding="utf-8") as f:
-        return json.load(f)
+        schema: dict[str, Any] = json.load(f)
+    return schema
 
 
 @functools.lru_cache(maxsize=None)
@@ -45,13 +48,13 @@ def _validator(version: int) -> Draft202012Validator:
     return Draft202012Validator(schema)
 
 
-def _show(value) -> str:
+def _show(value: object) -> str:
     text = json.dumps(value, ensure_ascii=False) if not isinstance(value, (dict, list)) else \
         _JSON_TYPES[type(value)]
     return text if len(text) <= 60 else text[:57] + "..."
 
 
-def _describe_type(value) -> str:
+def _describe_type(value: object) -> str:
     if isinstance(value, bool):
         return json.dumps(value)
     kind = _JSON_TYPES.get(type(value), type(value).__name__)
@@ -60,7 +63,7 @@ def _describe_type(value) -> str:
     return f"{kind} {_show(value)}" if value is not None else "null"
 
 
-def _type_names(expected) -> str:
+def _type_names(expected: str | list[str]) -> str:
     names = {"object": "an object", "array": "a list", "string": "a string",
              "number": "a number", "integer": "a whole number", "boolean": "true/false",
              "null": "null"}
@@ -71,7 +74,11 @@ def _type_names(expected) -> str:
 def format_error(error: jsonschema.ValidationError) -> str:
     """One line naming the field and saying what is wrong."""
     path = field_path(error.absolute_path)
-    v, val, inst, schema = error.validator, error.validator_value, error.instance, error.schema
+    # The validator's own values are plain JSON (Any); the stubs' Unset never reaches here.
+    v: Any = error.validator
+    val: Any = error.validator_value
+    inst: Any = error.instance
+    schema: Any = error.schema
     custom = schema.get("x-message") if isinstance(schema, dict) else None
     if v == "additionalProperties" and val is False:
         allowed = set(schema.get("properties", {}))
@@ -102,12 +109,12 @@ def format_error(error: jsonschema.ValidationError) -> str:
     return f"{path}: {custom or error.message}"
 
 
-def _error_order(error: jsonschema.ValidationError):
+def _error_order(error: jsonschema.ValidationError) -> tuple[int, list[str]]:
     # Report the shallowest problem first: a wrong container explains the errors inside it.
     return (len(error.absolute_path), [str(p) for p in error.absolute_path])
 
 
-def schema_errors(document: dict, version: int) -> list[str]:
+def schema_errors(document: dict[str, Any], version: int) -> list[str]:
     """Every schema violation of ``document`` as a one-line message, shallowest first."""
     errors = sorted(_validator(version).iter_errors(document), key=_error_order)
     return [format_error(e) for e in errors]
