@@ -1,18 +1,11 @@
 """The whole automatic pipeline on a rendered room, and bad images."""
-import importlib.util
-import os
-import sys
 
 import numpy as np
 import pytest
 
-_spec = importlib.util.spec_from_file_location(
-    "box_room", os.path.join(os.path.dirname(__file__), "..", "fixtures", "auto", "box_room.py"))
-box_room = sys.modules.setdefault("box_room", importlib.util.module_from_spec(_spec))
-_spec.loader.exec_module(box_room)
-
-from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
-from sv3dvision.core.scene import CameraPrior  # noqa: E402
+from sv3dvision.core.auto import AutoParams, analyze_image
+from sv3dvision.core.scene import CameraPrior
+from tests.fixtures.auto import box_room
 
 
 @pytest.fixture(scope="module")

@@ -1,17 +1,10 @@
 """Progress reports and cancelling of analyze_image (a plain callback, no Qt)."""
-import importlib.util
-import os
-import sys
 
 import numpy as np
 import pytest
 
-_spec = importlib.util.spec_from_file_location(
-    "box_room", os.path.join(os.path.dirname(__file__), "..", "fixtures", "auto", "box_room.py"))
-box_room = sys.modules.setdefault("box_room", importlib.util.module_from_spec(_spec))
-_spec.loader.exec_module(box_room)
-
-from sv3dvision.core.auto import STAGE_DONE, analyze_image  # noqa: E402
+from sv3dvision.core.auto import STAGE_DONE, analyze_image
+from tests.fixtures.auto import box_room
 
 STAGE_ORDER = ["segments", "merging", "clustering", "distortion", "vps", "calibration", "done"]
 

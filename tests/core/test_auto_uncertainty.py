@@ -1,21 +1,13 @@
 """The uncertainty model of automatically found VPs (sv3dvision.core.auto_uncertainty)."""
-import importlib.util
-import os
-import sys
 
 import numpy as np
 import pytest
 
+from sv3dvision.core.auto import AutoParams, analyze_image
 from sv3dvision.core.auto_uncertainty import (N_INDEPENDENT, angular_error, direction_covariance,
                                               effective_number, with_independence_cap)
 from sv3dvision.core.vanishing import vanishing_point_from_segments
-
-_spec = importlib.util.spec_from_file_location(
-    "box_room", os.path.join(os.path.dirname(__file__), "..", "fixtures", "auto", "box_room.py"))
-box_room = sys.modules.setdefault("box_room", importlib.util.module_from_spec(_spec))
-_spec.loader.exec_module(box_room)
-
-from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
+from tests.fixtures.auto import box_room
 
 W, H = 1600, 1200
 K = np.array([[1400.0, 0, 799.5], [0, 1400.0, 599.5], [0, 0, 1.0]])

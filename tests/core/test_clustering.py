@@ -1,19 +1,12 @@
 """Manhattan-frame clustering on exact synthetic segments and a rendered room."""
-import importlib.util
-import os
-import sys
 
 import numpy as np
 import pytest
 
-_spec = importlib.util.spec_from_file_location(
-    "box_room", os.path.join(os.path.dirname(__file__), "..", "fixtures", "auto", "box_room.py"))
-box_room = sys.modules.setdefault("box_room", importlib.util.module_from_spec(_spec))
-_spec.loader.exec_module(box_room)
-
 from sv3dvision.core.clustering import assign_segments, find_manhattan_frame
 from sv3dvision.core.problems import GeometryError
 from sv3dvision.core.segments import detect_segments
+from tests.fixtures.auto import box_room
 
 
 def synthetic_segments(K, R, n_per_axis=25, n_out=15, noise=0.2, seed=0, W=640, H=480):

@@ -1,21 +1,14 @@
 """Radial distortion from the straight edges of a rendered room."""
-import importlib.util
-import os
-import sys
 
 import numpy as np
 import pytest
-
-_spec = importlib.util.spec_from_file_location(
-    "box_room", os.path.join(os.path.dirname(__file__), "..", "fixtures", "auto", "box_room.py"))
-box_room = sys.modules.setdefault("box_room", importlib.util.module_from_spec(_spec))
-_spec.loader.exec_module(box_room)
 
 from sv3dvision.core.clustering import find_manhattan_frame
 from sv3dvision.core.distortion import estimate_radial_distortion
 from sv3dvision.core.frames import undistort_pixels
 from sv3dvision.core.merging import default_tolerances, merge_collinear
 from sv3dvision.core.segments import detect_segments
+from tests.fixtures.auto import box_room
 
 
 def _evidence(room, W, H):

@@ -1,20 +1,14 @@
 """Segment extraction on exact synthetic edges."""
-import importlib.util
 import os
 import time
 import signal
-import sys
 
 import cv2
 import numpy as np
 import pytest
 
 from sv3dvision.core.segments import detect_segments, lsd_segments, pyramid_scale
-
-_spec = importlib.util.spec_from_file_location(
-    "box_room", os.path.join(os.path.dirname(__file__), "..", "fixtures", "auto", "box_room.py"))
-box_room = sys.modules.setdefault("box_room", importlib.util.module_from_spec(_spec))
-_spec.loader.exec_module(box_room)
+from tests.fixtures.auto import box_room
 
 
 def edge_image(W, H, a, b, c, ss=8, noise=1.0, seed=0):

@@ -2,20 +2,12 @@
 k1 it estimated, with its σ, so the solve propagates it (not "taken as exact")."""
 from __future__ import annotations
 
-import importlib.util
-import os
-import sys
-
 import numpy as np
 
-_spec = importlib.util.spec_from_file_location(
-    "box_room", os.path.join(os.path.dirname(__file__), "..", "fixtures", "auto", "box_room.py"))
-box_room = sys.modules.setdefault("box_room", importlib.util.module_from_spec(_spec))
-_spec.loader.exec_module(box_room)
-
-from sv3dvision.core.auto import analyze_image  # noqa: E402
-from sv3dvision.model.autolines import apply_auto_lines  # noqa: E402
-from sv3dvision.model.project import ImageRef, Project, scene_inputs  # noqa: E402
+from sv3dvision.core.auto import analyze_image
+from sv3dvision.model.autolines import apply_auto_lines
+from sv3dvision.model.project import ImageRef, Project, scene_inputs
+from tests.fixtures.auto import box_room
 
 
 def _distorted_room_result():
