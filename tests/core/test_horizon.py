@@ -177,6 +177,7 @@ def _mc_check(v, s, truth, what):
     return ratio, inside.mean(axis=0)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("kw,trials,n_lines", [(dict(roll=10.0, pitch=20.0), TRIALS, N_LINES),
                                                (dict(k1=-0.05), 250, 25)],  # the undistortion is dear
                          ids=["rolled", "distorted"])
@@ -198,6 +199,7 @@ def test_solve_sigma_of_edge_heights_matches_monte_carlo(kw, trials, n_lines):
     assert 0.90 <= joint <= 0.98, joint
 
 
+@pytest.mark.slow
 def test_calibration_sigma_of_edge_heights_matches_monte_carlo():
     """The automatic pipeline's source: VPs fitted to noisy segments -> calibrate()."""
     cam = default_camera(roll=-6.0, pitch=25.0, yaw=35.0)

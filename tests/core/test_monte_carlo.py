@@ -10,6 +10,10 @@ from sv3dvision.core.solve import solve_scene
 
 from .synthetic import default_camera, make_scene, truth_value
 
+# A Monte-Carlo run per case (a module fixture of a few minutes under load): deselect with
+# -m "not slow" while editing; CI runs it.
+pytestmark = pytest.mark.slow
+
 TRIALS = 300
 
 

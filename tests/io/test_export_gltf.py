@@ -7,12 +7,11 @@ import struct
 
 import numpy as np
 import pytest
+import trimesh
 
 from sv3dvision.io.export_gltf import A_GLTF, write_gltf
 
 from .sample_scene import projected, sample_scene, solved_sample
-
-trimesh = pytest.importorskip("trimesh")
 
 
 @pytest.fixture(scope="module", params=["glb", "gltf"])

@@ -2,13 +2,11 @@
 from __future__ import annotations
 
 import numpy as np
-import pytest
+import trimesh
 
 from sv3dvision.io.export_mesh import write_obj, write_ply
 
 from .sample_scene import sample_scene
-
-trimesh = pytest.importorskip("trimesh")
 
 
 def test_obj_with_mtl_and_textures(tmp_path):

@@ -12,12 +12,11 @@ import re
 
 import numpy as np
 import pytest
+import vtk
 
 from sv3dvision.io.export_vrml import texture_file_name, viewpoint_orientation, write_vrml
 
 from .sample_scene import projected, sample_scene, solved_sample
-
-vtk = pytest.importorskip("vtk")
 
 
 def _import(path):

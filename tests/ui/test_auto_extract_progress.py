@@ -5,6 +5,8 @@ from __future__ import annotations
 import threading
 from dataclasses import asdict
 
+from PySide6.QtCore import QCoreApplication
+
 from sv3dvision.core import AXES
 from sv3dvision.ui import auto_extract
 
@@ -93,5 +95,8 @@ def test_cancel_right_after_start_leaves_the_project_unchanged(make_window, samp
         assert t.wait(10000)
         assert t.stop_requested and t.last_stage != "done"
     settle(w)
-    qtbot.wait(50)  # any result still queued to the GUI thread is delivered (and dropped)
+    # the threads have ended: any result they queued for the GUI thread is posted already;
+    # deliver it now (it must be dropped)
+    QCoreApplication.sendPostedEvents()
+    QCoreApplication.processEvents()
     assert _snapshot(w) == before and not w.isWindowModified()

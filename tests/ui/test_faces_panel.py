@@ -2,14 +2,10 @@
 from __future__ import annotations
 
 import numpy as np
-import pytest
+from PySide6.QtCore import Qt
 
-pytest.importorskip("PySide6")
-
-from PySide6.QtCore import Qt  # noqa: E402
-
-from sv3dvision.core.faces import Face  # noqa: E402
-from sv3dvision.ui.exports import FacesPanel  # noqa: E402
+from sv3dvision.core.faces import Face
+from sv3dvision.ui.exports import FacesPanel
 
 
 def test_each_entry_shows_the_whole_name_on_its_own_line_and_all_in_its_tooltip(qtbot):

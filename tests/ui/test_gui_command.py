@@ -5,6 +5,7 @@ import os
 import subprocess
 import sys
 
+import pytest
 from PySide6.QtGui import QImage
 
 
@@ -37,6 +38,7 @@ def test_user_errors_are_one_line(tmp_path):
     assert r.returncode == 2 and "Traceback" not in r.stderr and "bad.json" in r.stderr
 
 
+@pytest.mark.slow
 def test_a_file_without_a_command_opens_the_gui(sample, tmp_path):
     """`sv3dvision PROJECT` is `sv3dvision gui PROJECT` (issue 4); --help and --version stay."""
     from sv3dvision.cli import default_to_gui

@@ -288,6 +288,7 @@ def test_many_segments_on_a_big_image(make_window, tmp_path):
     settle(w)
 
 
+@pytest.mark.slow
 def test_loupe_and_zoom(make_window, sample, qtbot):
     w = open_sample(make_window, sample)
     w.act_1to1.trigger()

@@ -10,8 +10,6 @@ os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
-pytest.importorskip("pytestqt")
-
 from PySide6.QtCore import QPoint, Qt  # noqa: E402
 from PySide6.QtGui import QGuiApplication  # noqa: E402
 from PySide6.QtWidgets import QGraphicsScene, QGraphicsView  # noqa: E402
@@ -121,6 +119,7 @@ def test_vertical_snap_lands_on_the_image_of_the_vertical_line(blank):
     assert abs(snapped[0] - feet[0]) < 30 and np.hypot(*np.subtract(snapped, feet)) < 30 * 0.2
 
 
+@pytest.mark.slow
 def test_every_measurement_action_undoes_and_redoes(blank):
     controller, tools, table = blank
     place_reference_height_and_area(tools)
@@ -210,6 +209,7 @@ def test_save_and_reload_keeps_every_measurement(blank, tmp_path):
     assert loaded.measurements[0].takes == controller.project.measurements[0].takes
 
 
+@pytest.mark.slow
 def test_repeated_takes_give_mean_S_student_t_and_discrepancy(blank):
     controller, tools, table = blank
     place_reference_height_and_area(tools)

@@ -3,14 +3,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import pyvista as pv
 
-pv = pytest.importorskip("pyvista")
-
-from sv3dvision.core.points import project_points  # noqa: E402
-from sv3dvision.io.project import load_project  # noqa: E402
-from sv3dvision.model.controller import Controller  # noqa: E402
-from sv3dvision.resources import resource_path  # noqa: E402
-from sv3dvision.ui import scene3d  # noqa: E402
+from sv3dvision.core.points import project_points
+from sv3dvision.io.project import load_project
+from sv3dvision.model.controller import Controller
+from sv3dvision.resources import resource_path
+from sv3dvision.ui import scene3d
 
 
 @pytest.fixture(scope="module")

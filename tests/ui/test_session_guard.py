@@ -6,6 +6,8 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
+import pytest
+
 from sv3dvision.io.autosave import find_recoveries
 from sv3dvision.model.commands import add_line
 
@@ -44,6 +46,7 @@ def test_autosave_while_dirty_and_cleanup_on_save(make_window, sample, tmp_path)
     assert list((tmp_path / "autosave").iterdir()) == []
 
 
+@pytest.mark.slow
 def test_a_crashed_sessions_changes_are_recovered_in_a_new_window(make_window, sample, tmp_path):
     folder = tmp_path / "autosave"
     w1 = _edited(make_window, sample)

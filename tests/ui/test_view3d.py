@@ -48,6 +48,7 @@ def report(tmp_path_factory) -> dict:
     return data
 
 
+@pytest.mark.slow
 def test_runs_on_a_real_x_display(report):
     assert report["platform"] == "xcb"
 

@@ -135,6 +135,7 @@ def test_save_and_reload_keeps_measurements_and_outlier_lines(make_window, sampl
     assert w2.controller.project.outlier_lines == [seg]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("label_start,suffix", [("VRML 2.0, textured", ".wrl"), ("glTF binary", ".glb"),
                                                 ("Measurements as CSV", ".csv"), ("PLY", ".ply")])
 def test_export_from_the_file_menu_writes_the_files(make_window, sample, tmp_path, label_start, suffix):
@@ -158,11 +159,12 @@ def test_export_from_the_file_menu_writes_the_files(make_window, sample, tmp_pat
         assert len(scene.geometry) >= 1 and scene.camera is not None
 
 
-def test_unticked_faces_are_left_out_of_the_export(make_window, sample, tmp_path):
+@pytest.mark.slow
+def test_unticked_faces_are_left_out_of_the_export(make_window, sample, tmp_path, qtbot):
     import trimesh
     from sv3dvision.io.project import load_project
     w = open_window(make_window, sample)
-    qtbot_wait(300)
+    _faces_settled(w, qtbot)
     ids = [f.id for f in w.faces_panel.faces]
     assert "floor" in ids and any(f.points for f in w.faces_panel.faces)  # a polygon of points too
     poly = next(f.id for f in w.faces_panel.faces if f.points)
@@ -170,8 +172,7 @@ def test_unticked_faces_are_left_out_of_the_export(make_window, sample, tmp_path
     for name, untick in (("all", []), ("no_floor", ["floor"]), ("no_polygon", [poly])):
         for fid in ids:
             w.faces_panel.set_ticked(fid, fid not in untick)
-        settle(w)  # the project records the ticks, solves again; the panel follows it
-        qtbot_wait(300)
+        _faces_settled(w, qtbot)  # the project records the ticks, solves again; the panel follows
         assert sorted(f.id for f in w.faces_panel.confirmed()) == sorted(i for i in ids if i not in untick)
         out = tmp_path / f"{name}.glb"
         assert w.export_to(out, "glb", "textured")
@@ -190,15 +191,9 @@ def test_unticked_faces_are_left_out_of_the_export(make_window, sample, tmp_path
     # undo reverts the loop's last tick: it re-ticks the polygon or unticks the floor,
     # whichever of the two comes last in the panel
     w.controller.undo()
-    settle(w)
-    qtbot_wait(300)
+    _faces_settled(w, qtbot)
     last = [i for i in ids if i in ("floor", poly)][-1]
     assert (last in {f.id for f in w.faces_panel.confirmed()}) == (last == poly)
-
-
-def qtbot_wait(ms: int) -> None:
-    from PySide6.QtTest import QTest
-    QTest.qWait(ms)
 
 
 def test_report_from_the_file_menu_writes_a_pdf_with_the_case_fields(make_window, sample, tmp_path):
@@ -265,15 +260,19 @@ def test_new_docks_are_in_the_view_menu_and_the_saved_layout(make_window, sample
     assert w2.docks["measurements"].isHidden() and w2.measure_toolbar is not None
 
 
-def _faces_settled(w) -> None:
+def _faces_settled(w, qtbot) -> None:
+    """Wait for the solve, then for the faces panel, which follows an accepted solve on a
+    150 ms timer (started before the solver reports idle)."""
     settle(w)
-    qtbot_wait(400)  # the faces follow the accepted solve on a 150 ms timer
+    qtbot.waitUntil(lambda: not w._scene_timer.isActive(), timeout=10000)
     settle(w)
 
 
-def test_a_ticked_face_is_recorded_in_the_project_and_survives_save_and_reload(make_window, sample, tmp_path):
+@pytest.mark.slow
+def test_a_ticked_face_is_recorded_in_the_project_and_survives_save_and_reload(
+        make_window, sample, tmp_path, qtbot):
     w = open_window(make_window, sample)
-    _faces_settled(w)
+    _faces_settled(w, qtbot)
     assert w.controller.project.faces == []
     polygons = [f.id for f in w.faces_panel.faces if f.points]
     assert len(polygons) >= 2, polygons  # the sample's area measurements are proposed
@@ -282,15 +281,15 @@ def test_a_ticked_face_is_recorded_in_the_project_and_survives_save_and_reload(m
     dropped = polygons[0]
     kept = [i for i in everything if i != dropped]
     w.faces_panel.set_ticked(dropped, False)  # the user's choice: recorded, undoable
-    _faces_settled(w)
+    _faces_settled(w, qtbot)
     assert [f.id for f in w.controller.project.faces] == kept  # the floor and walls too
     assert sorted(f.id for f in w.faces_panel.confirmed()) == sorted(kept)
     assert w.isWindowModified()
     w.faces_panel.set_ticked(dropped, True)
-    _faces_settled(w)
+    _faces_settled(w, qtbot)
     assert sorted(f.id for f in w.controller.project.faces) == sorted(everything)
     w.act_undo.trigger()
-    _faces_settled(w)
+    _faces_settled(w, qtbot)
     assert [f.id for f in w.controller.project.faces] == kept
 
     out = tmp_path / "faces.project.json"
@@ -299,7 +298,7 @@ def test_a_ticked_face_is_recorded_in_the_project_and_survives_save_and_reload(m
     assert [f["id"] for f in doc["faces"]] == kept
     assert {"id": "floor", "proposal": True} in doc["faces"]  # an outline kept by its id
     w2 = open_window(make_window, out)
-    _faces_settled(w2)
+    _faces_settled(w2, qtbot)
     assert [f.id for f in w2.controller.project.faces] == kept
     assert sorted(f.id for f in w2.faces_panel.confirmed()) == sorted(kept)  # ticked as saved
     floor = next(w2.faces_panel.list.item(i) for i in range(w2.faces_panel.list.count())
@@ -324,10 +323,11 @@ def _click_points(w, qtbot, names) -> None:
 DOOR = ["door_open_BL", "door_open_BR", "door_open_TR", "door_open_TL"]
 
 
+@pytest.mark.slow
 def test_the_face_tool_records_a_polygon_of_points_with_the_proposals_undoably(make_window, sample, tmp_path, qtbot):
     import trimesh
     w = open_window(make_window, sample)
-    _faces_settled(w)
+    _faces_settled(w, qtbot)
     assert w.controller.project.faces == []
     before = sorted(f.id for f in w.faces_panel.confirmed())  # the proposals, exported now
     assert "floor" in before
@@ -348,7 +348,7 @@ def test_the_face_tool_records_a_polygon_of_points_with_the_proposals_undoably(m
     # the faces exported until now are recorded with it: none disappears
     assert sorted(faces) == sorted(before + ["face_1"])
     assert "face_1 recorded" in w.statusBar().currentMessage()
-    _faces_settled(w)
+    _faces_settled(w, qtbot)
     item = next(w.faces_panel.list.item(i) for i in range(w.faces_panel.list.count())
                 if w.faces_panel.list.item(i).data(Qt.UserRole) == "face_1")
     assert item.checkState() == Qt.Checked and "recorded" in item.text()
@@ -364,14 +364,14 @@ def test_the_face_tool_records_a_polygon_of_points_with_the_proposals_undoably(m
     assert any("face_1" in n for n in names) and any("floor" in n for n in names), names
     # one undo step: back to no recorded face, the proposals exported again
     w.act_undo.trigger()
-    _faces_settled(w)
+    _faces_settled(w, qtbot)
     assert w.controller.project.faces == []
     assert sorted(f.id for f in w.faces_panel.confirmed()) == before
 
 
 def test_a_face_off_one_plane_is_recorded_with_a_warning_and_closes_with_enter(make_window, sample, qtbot):
     w = open_window(make_window, sample)
-    _faces_settled(w)
+    _faces_settled(w, qtbot)
     w.measure_tools.ask_face_name = lambda default, taken: "slanted"
     w.measure_tools.set_tool("face")
     w.canvas.setFocus()
