@@ -21,7 +21,7 @@ def result(room):
 def test_vps_camera_and_horizon_match_truth(room, result):
     assert result.ok, result.problems
     Kinv = np.linalg.inv(room.K)
-    for ax, i in (("X", None), ("Y", None), ("Z", 2)):
+    for ax in ("X", "Y", "Z"):
         d = Kinv @ result.vps[ax].h
         err = min(box_room.angle_deg(d, room.R[:, b]) for b in range(3))
         assert err < 0.05, (ax, err)

@@ -75,7 +75,7 @@ def _same_as_fresh(canvas, make, tools=None) -> None:
     y = np.frombuffer(ref.constBits(), np.uint8).reshape(ref.height(), -1, 4)[:, :ref.width()]
     mask = np.ones(x.shape[:2], bool)
     for c in (canvas, fresh):
-        for box, leader, anchor, *_ in c.labels.placed:
+        for box, _leader, anchor, *_ in c.labels.placed:
             x0, y0 = int(min(box[0], anchor[0])) - 2, int(min(box[1], anchor[1])) - 2
             x1, y1 = int(max(box[2], anchor[0])) + 3, int(max(box[3], anchor[1])) + 3
             mask[max(y0, 0):max(y1, 0), max(x0, 0):max(x1, 0)] = False
@@ -104,7 +104,7 @@ def test_a_drag_draws_the_moving_point_live_and_keeps_the_rest_cached(rig):
     # the labels show the live values of the drag (σ of the last solve), not the solve's
     texts = _labels(canvas)
     solved = {m.id: m.value for m in controller.solution.measurements}
-    for k, (label, _, _, names) in enumerate(a.measurements):
+    for k, (label, _, _, _names) in enumerate(a.measurements):
         mid = label.split(":")[0]
         if values.get(mid) is not None and abs(values[mid] - solved[mid]) > 1e-3:
             assert f"{values[mid]:.3f}"[:4] in texts[("m", k)]

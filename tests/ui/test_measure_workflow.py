@@ -170,10 +170,10 @@ def test_every_measurement_action_undoes_and_redoes(blank):
         tools.drag_end()
     act("drag (one step)", drag)
 
-    for label, before, after in reversed(actions):
+    for label, before, _after in reversed(actions):
         controller.undo()
         assert snapshot() == before, f"undo {label}"
-    for label, before, after in actions:
+    for label, _before, after in actions:
         controller.redo()
         assert snapshot() == after, f"redo {label}"
     # the table follows undo: after undoing everything added, its values are back
