@@ -1,7 +1,7 @@
 # The checks of scripts/check.sh on every commit: `pip install -e ".[dev]"`, then
-# `pre-commit install`. The hooks run the ruff and mypy of the project's environment
-# (language: system), so their versions and mypy's view of the installed packages are
-# those of CI; settings are in pyproject.toml.
+# `pre-commit install`, and commit with the venv active. The hooks run the ruff and mypy of
+# the project's environment (language: system), so their versions and mypy's view of the
+# installed packages are those of CI; settings are in pyproject.toml.
 repos:
   - repo: local
     hooks:
