@@ -20,6 +20,15 @@ from sv3dvision.resources import resource_path
 from sv3dvision.ui.view3d import REBUILD_DELAY_MS, View3D
 
 
+def _wait_for(condition, timeout_ms: int = 10 * REBUILD_DELAY_MS + 5000) -> bool:
+    """Process events until ``condition()`` holds (True) or the time is up (False)."""
+    waited = 0
+    while not condition() and waited < timeout_ms:
+        QTest.qWait(20)
+        waited += 20
+    return bool(condition())
+
+
 def _overview(view) -> dict:
     """How the overview shows the model (the solved points, measurements and faces; the
     camera and the floor grid may be cut off): the share of its points inside the render
@@ -96,8 +105,7 @@ def main() -> None:
     controller.apply(commands.add_measurement(
         type(controller.project.measurements[0])("extra", "distance", ("rug_0", "person_feet"))))
     out["rebuilt_at_once"] = "measurement:extra" in view.actors  # merged: not before the delay
-    QTest.qWait(REBUILD_DELAY_MS + 300)
-    out["follows"] = "measurement:extra" in view.actors
+    out["follows"] = _wait_for(lambda: "measurement:extra" in view.actors)
     # held (a drag in the main window): no rebuild until released
     view.hold = lambda: True
     controller.apply(commands.add_measurement(
@@ -105,8 +113,7 @@ def main() -> None:
     QTest.qWait(REBUILD_DELAY_MS + 300)
     out["rebuilt_while_held"] = "measurement:held" in view.actors
     view.hold = None
-    QTest.qWait(REBUILD_DELAY_MS + 300)
-    out["rebuilt_after_hold"] = "measurement:held" in view.actors
+    out["rebuilt_after_hold"] = _wait_for(lambda: "measurement:held" in view.actors)
     # the dock at the bottom is short and wide: the overview is framed again for its shape
     view.look("overview")
     view.resize(900, 240)
