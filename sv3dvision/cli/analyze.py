@@ -10,8 +10,9 @@ or --json OUT; --project OUT also writes a project holding the automatic lines, 
 `measure`. Several inputs or a folder (a batch: one start-up for all): --out-dir DIR is
 required, one JSON per image is written there (NAME.json, or NAME.analysis.json where
 NAME.json is a project file: a summary never replaces a project) and one summary line per
-image is printed on stdout. Existing files are replaced only with --force. Every image ends with a result or a reason; the exit code is the worst of
-the images' (0 all solved, 1 some analysis failed, 2 some input unusable).
+image is printed on stdout. Existing files are replaced only with --force. Every image ends
+with a result or a reason; the exit code is the worst of the images' (0 all solved, 1 some
+analysis failed, 2 some input unusable).
 """
 from __future__ import annotations
 
