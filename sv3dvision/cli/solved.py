@@ -14,7 +14,8 @@ def load_and_solve(path: str, command: str, *, no_auto: bool = False, strict: bo
     Prints the load warnings (``strict``: the first one is an error instead) and the
     automatic lines' problems. ``output`` (path, option) is refused before any work when it
     is one of the inputs (or exists, without ``force``). With ``require_ok``, a solution with
-    errors is a CommandError (exit 1) naming the first. Raises CommandError (one line) for unusable input."""
+    errors is a CommandError (exit 1) naming the first. Raises CommandError (one line) for
+    unusable input."""
     with app_errors():
         loaded = open_project(path)
         if output is not None:
