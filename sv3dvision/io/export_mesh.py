@@ -29,7 +29,7 @@ def _f(x: float) -> str:
 
 
 def obj_texts(scene: ExportScene, mtl_name: str,
-              texture_names: dict[str, str] | list) -> tuple[str, str]:
+              texture_names: dict[str, str] | list[str | None]) -> tuple[str, str]:
     """(OBJ text, MTL text). ``texture_names``: each face's texture file (a list parallel to
     ``scene.faces``, None for none; or {face id: name})."""
     if isinstance(texture_names, dict):
@@ -46,7 +46,7 @@ def obj_texts(scene: ExportScene, mtl_name: str,
         obj += [f"o {name}", f"usemtl {name}"]
         obj += [f"v {_f(x)} {_f(y)} {_f(z)}" for x, y, z in face.vertices]
         has_uv = tex is not None and face.uv is not None
-        if has_uv:
+        if has_uv and face.uv is not None:  # (has_uv says so; mypy needs it spelt out)
             obj += [f"vt {_f(s)} {_f(t)}" for s, t in face.uv]
         obj.append("vn " + " ".join(_f(c) for c in face.normal))
         for tri in face.triangles:
@@ -60,7 +60,7 @@ def obj_texts(scene: ExportScene, mtl_name: str,
     return "\n".join(obj) + "\n", "\n".join(mtl) + "\n"
 
 
-def obj_files(scene: ExportScene, path: str | os.PathLike) -> list[tuple[Path, bytes]]:
+def obj_files(scene: ExportScene, path: str | os.PathLike[str]) -> list[tuple[Path, bytes]]:
     """The files of an OBJ export, (path, bytes) each: (textured level) one PNG per textured
     face (unique names), the .mtl beside the .obj, the .obj last."""
     path = Path(path)
@@ -77,13 +77,14 @@ def obj_files(scene: ExportScene, path: str | os.PathLike) -> list[tuple[Path, b
     return files + [(mtl_path, mtl.encode("utf-8")), (path, obj.encode("utf-8"))]
 
 
-def write_obj(scene: ExportScene, path: str | os.PathLike) -> list[Path]:
+def write_obj(scene: ExportScene, path: str | os.PathLike[str]) -> list[Path]:
     """Write :func:`obj_files` as one set (all or nothing, the .obj last)."""
     return write_files(obj_files(scene, path))
 
 
 def ply_text(scene: ExportScene) -> str:
-    verts, faces = [], []
+    verts: list[str] = []
+    faces: list[str] = []
     for face in scene.faces:
         base = len(verts)
         rgb = [int(round(255 * min(max(c, 0.0), 1.0))) for c in face.color]
@@ -98,9 +99,9 @@ def ply_text(scene: ExportScene) -> str:
     return "\n".join(head + verts + faces) + "\n"
 
 
-def ply_files(scene: ExportScene, path: str | os.PathLike) -> list[tuple[Path, bytes]]:
+def ply_files(scene: ExportScene, path: str | os.PathLike[str]) -> list[tuple[Path, bytes]]:
     return [(Path(path), ply_text(scene).encode("utf-8"))]
 
 
-def write_ply(scene: ExportScene, path: str | os.PathLike) -> list[Path]:
+def write_ply(scene: ExportScene, path: str | os.PathLike[str]) -> list[Path]:
     return write_files(ply_files(scene, path))
