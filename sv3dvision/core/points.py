@@ -15,6 +15,8 @@ frame, ``x`` the undistorted homogeneous pixel). One constraint picks the point 
 """
 from __future__ import annotations
 
+from collections import ChainMap
+
 import numpy as np
 
 from .problems import GeometryError
@@ -91,14 +93,17 @@ def point_on_vertical_line(C: np.ndarray, d: np.ndarray, q: np.ndarray, pid: str
 
 
 def reconstruct_points(C: np.ndarray, rays: dict[str, np.ndarray], points: dict[str, PointSpec],
-                       order: list[str], known_xyz: dict[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
-    """World positions of all points for a camera centre ``C``.
+                       order: list[str], known_xyz: dict[str, np.ndarray] | None = None,
+                       base: dict[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
+    """World positions of the points ``order`` for a camera centre ``C``.
 
     rays : {id: (3,) world ray direction}; known_xyz : positions of ``known`` points
-    (defaults to their spec). Raises GeometryError for impossible constructions.
+    (defaults to their spec). base : positions of the points those in ``order`` are
+    constructed from, when ``order`` rebuilds a few points only (not copied); then only
+    the points of ``order`` are returned. Raises GeometryError for impossible constructions.
     """
     known_xyz = known_xyz or {}
-    X: dict[str, np.ndarray] = {}
+    X = {} if base is None else ChainMap({}, base)
     for pid in order:
         p = points[pid]
         d = rays[pid]
@@ -128,7 +133,7 @@ def reconstruct_points(C: np.ndarray, rays: dict[str, np.ndarray], points: dict[
             X[pid] = intersect_plane(C, d, np.array([0.0, 1.0, 0.0]), q[1], pid)
         else:
             raise GeometryError("bad_constraint", f'point "{pid}": unknown constraint "{on}"', pid)
-    return X
+    return X if base is None else X.maps[0]
 
 
 def project_points(X: np.ndarray, K: np.ndarray, R: np.ndarray, C: np.ndarray) -> np.ndarray:

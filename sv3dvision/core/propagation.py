@@ -43,3 +43,49 @@ def propagate(J: np.ndarray, cov_in: np.ndarray) -> np.ndarray:
 def sigmas(cov: np.ndarray) -> np.ndarray:
     """Standard deviations: square roots of the (clipped) diagonal."""
     return np.sqrt(np.clip(np.diag(cov), 0.0, None))
+
+
+class Layout:
+    """Named blocks of a parameter (or output) vector, so that no code counts offsets.
+
+    Each block has a hashable name (e.g. ``("click", "A")``) and a size; blocks take
+    consecutive slices in the order they are added. One layout describes both the vector
+    and any matrix indexed by it (a covariance, the rows or columns of a Jacobian).
+
+    >>> lay = Layout()
+    >>> lay.add(("vp", "X"), 2), lay.add(("click", "A"), 2), lay.size
+    (slice(0, 2, None), slice(2, 4, None), 4)
+    >>> float(lay.block(np.arange(4.0), ("click", "A"))[1])
+    3.0
+    """
+
+    def __init__(self) -> None:
+        self.size = 0
+        self._slices: dict = {}
+
+    def add(self, name, size: int) -> slice:
+        """Append block ``name`` of ``size`` entries; returns its slice."""
+        if name in self._slices:
+            raise ValueError(f"block {name!r} is already in the layout")
+        s = slice(self.size, self.size + size)
+        self._slices[name] = s
+        self.size += size
+        return s
+
+    def __getitem__(self, name) -> slice:
+        return self._slices[name]
+
+    def __contains__(self, name) -> bool:
+        return name in self._slices
+
+    def __iter__(self):
+        return iter(self._slices)
+
+    def block(self, vector: np.ndarray, name) -> np.ndarray:
+        """The entries of block ``name`` of ``vector`` (a view)."""
+        return vector[self._slices[name]]
+
+    def indices(self, names) -> np.ndarray:
+        """Integer indices of the blocks ``names``, concatenated in that order."""
+        idx = [np.arange(self._slices[n].start, self._slices[n].stop) for n in names]
+        return np.concatenate(idx).astype(int) if idx else np.zeros(0, int)

@@ -32,9 +32,10 @@ from .orientation import axis_tilt_swing
 from .points import dependency_order, ray_directions, reconstruct_points
 from .position import Adjustment, adjust_position
 from .problems import GeometryError, Problem, Problems
-from .propagation import numeric_jacobian, propagate, sigmas
+from .propagation import numeric_jacobian
 from .scene import ReferenceSpec, SceneInputs
 from .statistics import ci95
+from .uncertainty import InputBlocks, SceneFunction
 from . import auto_uncertainty
 from .auto_uncertainty import with_independence_cap, with_sigma0_floor
 from .vanishing import VanishingPoint, homogeneous_pixel_vp, vanishing_point_from_segments
@@ -127,7 +128,8 @@ def _undistort_lines(lines: dict[str, np.ndarray], f, cx, cy, k1, k2) -> dict[st
 
 
 def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
-    """Stage 1–2. Returns (vps, (f, cx, cy, R, mode, used)) or (vps, None) on failure."""
+    """Stage 1–2. Returns ``(vps, (f, cx, cy, R, mode, used), sensitivity)`` or ``(vps, None,
+    {})`` on failure; ``sensitivity``: see :func:`undistortion_sensitivity`."""
     W, H = inp.width, inp.height
     prior = inp.camera
     lines = {a: np.asarray(inp.lines[a], float).reshape(-1, 4) for a in AXES
@@ -161,7 +163,7 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
             if it == 0:
                 probs.error("too_few_vps", "at least two vanishing directions with two or more lines each "
                                            "are needed to calibrate the camera")
-            return vps, None
+            return vps, None, {}
         try:
             hs = {a: vp.h for a, vp in vps.items()}
             if it == 0:
@@ -169,23 +171,23 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
             cam = camera_from_vps(hs, W, H, prior, mode)
         except GeometryError as e:
             probs.add(e.problem)
-            return vps, None
+            return vps, None, {}
         f_new, cx_new, cy_new = cam[0], cam[1], cam[2]
         delta = abs(f_new - f) / f + (abs(cx_new - cx) + abs(cy_new - cy)) / f
         f, cx, cy = f_new, cx_new, cy_new
         if delta < 1e-11:
             break
-    if distorted and cam is not None:
-        _attach_undistortion_sensitivity(vps, lines, inp, cam)
-    return vps, cam
+    sensitivity = undistortion_sensitivity(vps, lines, inp, cam) if distorted and cam else {}
+    return vps, cam, sensitivity
 
 
-def _attach_undistortion_sensitivity(vps, lines, inp: SceneInputs, cam) -> None:
-    """``vp.G``: d(tangent parameters)/d(f, cx, cy, k1, k2) at fixed lines.
+def undistortion_sensitivity(vps, lines, inp: SceneInputs, cam) -> dict[str, np.ndarray]:
+    """{axis: (2, 5) d(tangent parameters of its VP) / d(f, cx, cy, k1, k2)} at fixed lines.
 
     With distortion the lines are undistorted with K, so the VPs depend on K; the
     propagation solves the resulting fixed point K = h(VP(lines, K)) to first order."""
     f, cx, cy = cam[0], cam[1], cam[2]
+    out = {}
     x0 = np.array([f, cx, cy, inp.camera.k1, inp.camera.k2])
     steps = np.array([1e-4 * f, 1e-3, 1e-3, 1e-6, 1e-6])
     W, H = inp.width, inp.height
@@ -197,7 +199,8 @@ def _attach_undistortion_sensitivity(vps, lines, inp: SceneInputs, cam) -> None:
             v = vanishing_point_from_segments(und, W, H, weighting=inp.line_weighting, robust=True,
                                               sigma_px=inp.line_sigma_px, start=vp.v).v
             return B.T @ (v * np.sign(v @ vp.v) - vp.v)
-        vp.G = numeric_jacobian(tang, x0, steps)
+        out[a] = numeric_jacobian(tang, x0, steps)
+    return out
 
 
 def solve_scene(inp: SceneInputs) -> Solution:
@@ -208,7 +211,7 @@ def solve_scene(inp: SceneInputs) -> Solution:
         probs.error("bad_image_size", "the image size must be positive")
         sol.problems = probs.items
         return sol
-    vps, cam = solve_vanishing_and_camera(inp, probs)
+    vps, cam, sensitivity = solve_vanishing_and_camera(inp, probs)
     sol.vanishing_points = vps
     for a, vp in vps.items():
         if vp.sigma_source == "a-posteriori" and vp.sigma0_px > 3.0 * inp.line_sigma_px / np.sqrt(2):
@@ -227,25 +230,11 @@ def solve_scene(inp: SceneInputs) -> Solution:
                                        "the principal point assumed on the line of the other two, nearest "
                                        "the image centre")
     try:
-        _propagate_solution(inp, vps, mode, probs, sol)
+        _propagate_solution(inp, vps, mode, sensitivity, probs, sol)
     except GeometryError as e:  # a construction no check above foresaw: data, not a crash
         probs.add(e.problem)
     sol.problems = probs.items
     return sol
-
-
-class _Layout:
-    """Index bookkeeping of the parameter vector theta and the output vector."""
-
-    def __init__(self):
-        self.n = 0
-        self.slices: dict[str, slice] = {}
-
-    def add(self, key: str, size: int) -> slice:
-        s = slice(self.n, self.n + size)
-        self.slices[key] = s
-        self.n += size
-        return s
 
 
 def _prune_points(inp: SceneInputs, probs: Problems):
@@ -264,8 +253,104 @@ def _prune_points(inp: SceneInputs, probs: Problems):
     return points, [q for q in order if q in points]
 
 
+def _input_blocks(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str,
+                  points: dict, controls: list[str]) -> InputBlocks:
+    """The uncertain inputs theta (:class:`~sv3dvision.core.uncertainty.InputBlocks`): camera
+    blocks first (VPs, k1/k2 with σ, an assumed principal point), then each click, each
+    reference length and each control point's xyz, with their covariances and steps."""
+    prior = inp.camera
+    blocks = InputBlocks()
+    for a in vps:
+        blocks.add(("vp", a), vps[a].cov_tangent, 1e-7)
+    if _k_uncertain(prior):
+        blocks.add(("k",), np.diag(np.square(prior.k_sigma)), 1e-7)
+    if pp_is_assumed(prior, mode):
+        blocks.add(("pp",), np.eye(2) * assumed_pp_sigma(inp.width, inp.height) ** 2, 1e-3)
+    for pid in points:
+        blocks.add(("click", pid), np.eye(2) * inp.point_sigma_px ** 2, 1e-4)
+    for i, r in enumerate(inp.references):
+        blocks.add(("length", i), [[r.sigma ** 2]], 1e-6 * max(abs(r.length), 1e-3))
+    for pid in controls:
+        sx = points[pid].sigma_xyz or (0.0, 0.0, 0.0)
+        blocks.add(("control", pid), np.diag(np.square(sx)), 1e-6)
+    return blocks
+
+
+def _k_uncertain(prior) -> bool:
+    return prior.k_sigma is not None and any(s > 0 for s in prior.k_sigma)
+
+
+def _camera_function(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str,
+                     sensitivity: dict[str, np.ndarray], lay):
+    """``theta -> (f, cx, cy, R, k1, k2)``: the camera of the camera inputs of ``theta``
+    (cached: the other inputs' columns reuse it)."""
+    W, H, prior = inp.width, inp.height, inp.camera
+    axes = list(vps)
+    K0 = np.array(camera_from_vps({a: vps[a].h for a in axes}, W, H, prior, mode)[:3])
+    cam_index = lay.indices([n for n in lay if n[0] in ("vp", "k", "pp")])
+    cache: dict = {}
+
+    def camera(theta):
+        k1, k2 = prior.k1, prior.k2
+        dk = np.zeros(2)
+        if ("k",) in lay:
+            dk = lay.block(theta, ("k",))
+            k1, k2 = k1 + dk[0], k2 + dk[1]
+        dK = np.zeros(3)
+        for _ in range(8):  # fixed point K = h(VP(K)) when lines were undistorted with K
+            hs = {}
+            for a in axes:
+                d = lay.block(theta, ("vp", a))
+                G = sensitivity.get(a)
+                if G is not None:
+                    d = d + G[:, :3] @ dK + G[:, 3:] @ dk
+                hs[a] = homogeneous_pixel_vp(vps[a].perturbed(d), vps[a].T)
+            off = lay.block(theta, ("pp",)) if ("pp",) in lay else None
+            f, cx, cy, R, _, _ = camera_from_vps(hs, W, H, prior, mode, off)
+            new = np.array([f, cx, cy]) - K0
+            if not sensitivity or np.max(np.abs(new - dK)) < 1e-12 * K0[0]:
+                break
+            dK = new
+        return f, cx, cy, R, k1, k2
+
+    def camera_of(theta):
+        key = theta[cam_index].tobytes()
+        if key not in cache:
+            if len(cache) > 4:
+                cache.clear()
+            cache[key] = camera(theta)
+        return cache[key]
+    return camera_of
+
+
+def _scene_function(inp: SceneInputs, vps, mode, sensitivity, points, order, valid_refs,
+                    controls, scaled) -> SceneFunction:
+    W = inp.width
+    inputs = _input_blocks(inp, vps, mode, points, controls)
+
+    def rays_of(cam, xy):
+        f, cx, cy, R, k1, k2 = cam
+        und = undistort_pixels(xy, f, cx, cy, k1, k2)
+        return und, ray_directions(und, intrinsic_matrix(f, cx, cy), R)
+
+    def adjust(rays, pts, order_, refs, ctl, cam, uv):
+        f, cx, cy, R = cam[:4]
+        return adjust_position(rays, pts, order_, refs, ctl, intrinsic_matrix(f, cx, cy), R,
+                               inp.point_sigma_px, uv)
+
+    meas = list(inp.measurements)
+    fn = SceneFunction(inputs, points, order, list(inp.references), valid_refs, controls, meas,
+                       [_meas_ok(m, points) for m in meas], scaled,
+                       _camera_function(inp, vps, mode, sensitivity, inputs.layout), rays_of,
+                       adjust, reconstruct_points, measure,
+                       lambda cam: edge_values(cam[0], cam[1], cam[2], cam[3], W), N_EDGE_VALUES)
+    fn.angles = axis_tilt_swing
+    return fn
+
+
 def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str,
-                        probs: Problems, sol: Solution, dropped: frozenset = frozenset()) -> None:
+                        sensitivity: dict[str, np.ndarray], probs: Problems, sol: Solution,
+                        dropped: frozenset = frozenset()) -> None:
     """Stages 3-4 with the propagation. ``dropped``: points already left out (each with its
     problem); the solve is re-run without them when a construction turns out impossible."""
     W, H = inp.width, inp.height
@@ -273,55 +358,7 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
     points, order = _prune_points(inp, probs)
     refs = list(inp.references)
     meas = list(inp.measurements)
-
-    # --- parameter layout and input covariance
-    lay = _Layout()
-    axes = list(vps)
-    for a in axes:
-        lay.add("vp:" + a, 2)
-    k_unc = prior.k_sigma is not None and any(s > 0 for s in prior.k_sigma)
-    if k_unc:
-        lay.add("k", 2)
-    pp_assumed = pp_is_assumed(prior, mode)
-    if pp_assumed:
-        lay.add("pp", 2)
-    pids = list(points)
-    for pid in pids:
-        lay.add("pt:" + pid, 2)
-    for i, _ in enumerate(refs):
-        lay.add(f"ref:{i}", 1)
-    controls = [pid for pid in pids if points[pid].on == "known"]
-    for pid in controls:
-        lay.add("ctl:" + pid, 3)
-    pt_index = np.concatenate([np.arange(lay.slices["pt:" + p].start, lay.slices["pt:" + p].stop)
-                               for p in pids]) if pids else np.zeros(0, int)
-    cov_in = np.zeros((lay.n, lay.n))
-    steps = np.ones(lay.n)
-    for a in axes:
-        s = lay.slices["vp:" + a]
-        cov_in[s, s] = vps[a].cov_tangent
-        steps[s] = 1e-7
-    if k_unc:
-        s = lay.slices["k"]
-        cov_in[s, s] = np.diag(np.square(prior.k_sigma))
-        steps[s] = 1e-7
-    if pp_assumed:
-        s = lay.slices["pp"]
-        cov_in[s, s] = np.eye(2) * assumed_pp_sigma(W, H) ** 2
-        steps[s] = 1e-3
-    for pid in pids:
-        s = lay.slices["pt:" + pid]
-        cov_in[s, s] = np.eye(2) * inp.point_sigma_px ** 2
-        steps[s] = 1e-4
-    for i, r in enumerate(refs):
-        s = lay.slices[f"ref:{i}"]
-        cov_in[s, s] = r.sigma ** 2
-        steps[s] = 1e-6 * max(abs(r.length), 1e-3)
-    for pid in controls:
-        s = lay.slices["ctl:" + pid]
-        sx = points[pid].sigma_xyz or (0.0, 0.0, 0.0)
-        cov_in[s, s] = np.diag(np.square(sx))
-        steps[s] = 1e-6
+    controls = [pid for pid in points if points[pid].on == "known"]
 
     # which references and measurements can be evaluated
     valid_refs = []
@@ -335,78 +372,6 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
         else:
             valid_refs.append(i)
     scaled = bool(valid_refs) or len(controls) >= 2
-
-    cam_index = np.concatenate([np.arange(lay.slices[k].start, lay.slices[k].stop)
-                                for k in lay.slices if k.startswith("vp:") or k in ("k", "pp")]).astype(int) \
-        if lay.n else np.zeros(0, int)
-    camera_cache: dict = {}
-
-    def camera_of(theta):
-        """Intrinsics and rotation; depend on the VP and k parameters only (cached)."""
-        key = theta[cam_index].tobytes()
-        if key not in camera_cache:
-            if len(camera_cache) > 4:
-                camera_cache.clear()
-            camera_cache[key] = _camera(theta)
-        return camera_cache[key]
-
-    def _camera(theta):
-        k1, k2 = prior.k1, prior.k2
-        dk = np.zeros(2)
-        if k_unc:
-            dk = theta[lay.slices["k"]]
-            k1, k2 = k1 + dk[0], k2 + dk[1]
-        dK = np.zeros(3)
-        for _ in range(8):  # fixed point K = h(VP(K)) when lines were undistorted with K
-            hs = {}
-            for a in axes:
-                d = theta[lay.slices["vp:" + a]]
-                G = getattr(vps[a], "G", None)
-                if G is not None:
-                    d = d + G[:, :3] @ dK + G[:, 3:] @ dk
-                hs[a] = homogeneous_pixel_vp(vps[a].perturbed(d), vps[a].T)
-            off = theta[lay.slices["pp"]] if pp_assumed else None
-            f, cx, cy, R, _, _ = camera_from_vps(hs, W, H, prior, mode, off)
-            new = np.array([f, cx, cy]) - K0
-            if not any(getattr(vps[a], "G", None) is not None for a in axes) or \
-                    np.max(np.abs(new - dK)) < 1e-12 * K0[0]:
-                break
-            dK = new
-        return f, cx, cy, R, k1, k2
-
-    def evaluate(theta: np.ndarray, *, want_adjustment: bool = False):
-        f, cx, cy, R, k1, k2 = camera_of(theta)
-        K = intrinsic_matrix(f, cx, cy)
-        uv, rays = {}, {}
-        if pids:
-            xy = np.array([points[pid].xy for pid in pids], float)
-            xy = xy + theta[pt_index].reshape(-1, 2)
-            und = undistort_pixels(xy, f, cx, cy, k1, k2)
-            dirs = ray_directions(und, K, R)
-            uv = dict(zip(pids, und))
-            rays = dict(zip(pids, dirs))
-        rr = [ReferenceSpec(refs[i].points, refs[i].length + theta[lay.slices[f"ref:{i}"]][0], refs[i].sigma)
-              for i in valid_refs]
-        ctl = {pid: np.asarray(points[pid].xyz, float) + theta[lay.slices["ctl:" + pid]] for pid in controls}
-        adj = None
-        if scaled:
-            adj = adjust_position(rays, points, order, rr, ctl, K, R, inp.point_sigma_px, uv)
-            C = adj.C
-        else:
-            C = np.array([0.0, 0.0, 1.0])
-        X = reconstruct_points(C, rays, points, order, ctl)
-        vals = []
-        for m in meas:
-            vals.append(measure(m.kind, [X[q] for q in m.points]) if _meas_ok(m, points) else 0.0)
-        out = np.concatenate([[f, cx, cy], axis_tilt_swing(R), C,
-                              np.concatenate([X[p] for p in pids]) if pids else np.zeros(0),
-                              np.array(vals, float),
-                              # last: the horizon's edge heights and their denominator (core.horizon)
-                              edge_values(f, cx, cy, R, W)])
-        if want_adjustment:
-            return out, adj, uv, (f, cx, cy, R, k1, k2)
-        return out
-
     for m in meas:
         bad = [q for q in m.points if q not in points]
         if bad:
@@ -418,29 +383,29 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
         """Solve again without point ``bad`` and the points constructed from it."""
         drop = {bad} | _dependents(bad, points)
         kept = {q: p for q, p in points.items() if q not in drop}
-        return _propagate_solution(replace(inp, points=kept), vps, mode, probs, sol, dropped | drop)
+        return _propagate_solution(replace(inp, points=kept), vps, mode, sensitivity, probs, sol,
+                                   dropped | drop)
 
-    theta0 = np.zeros(lay.n)
-    K0 = np.zeros(3)
-    K0[:] = camera_from_vps({a: vps[a].h for a in axes}, W, H, prior, mode)[:3]
+    fn = _scene_function(inp, vps, mode, sensitivity, points, order, valid_refs, controls, scaled)
+    theta0 = np.zeros(fn.inputs.layout.size)
     # prune points whose construction fails at the nominal camera
     while True:
         try:
-            y0, adj, uv0, (f, cx, cy, R, k1, k2) = evaluate(theta0, want_adjustment=True)
+            y0, state0 = fn.evaluate(theta0)
             break
         except GeometryError as e:
             probs.add(e.problem)
             bad = e.problem.where
             if e.problem.code in ("no_scale", "zero_reference") or bad is None or bad not in points:
                 if scaled:
-                    scaled = False
+                    scaled = fn.scaled = False
                     continue
                 sol.camera = None
                 return
             return rerun_without(bad)
 
     try:
-        J = numeric_jacobian(evaluate, theta0, steps)
+        cov = fn.propagate(theta0, state0)
     except GeometryError as e:
         # a tiny step of an input makes a construction impossible: the point is on the edge
         # of its domain (e.g. a floor point at the horizon), so its position is undetermined
@@ -453,32 +418,30 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
                     f'point "{bad}" is (almost) at the horizon of its plane or parallel to it: '
                     "its position is undetermined and it is left out", bad)
         return rerun_without(bad)
-    cov = propagate(J, cov_in)
-    sg = sigmas(cov)
-    ang_vals = tuple(float(a) for a in y0[3:6])
+    out = fn.out
+    f, cx, cy, R, k1, k2 = state0["cam"]
+    ang_vals = tuple(float(a) for a in y0[out[("angles",)]])
     cam = CameraResult(f, cx, cy, R, k1, k2, "known" if (prior.focal_px and prior.principal_point) else mode,
-                       cov[0:3, 0:3], ang_vals, cov[3:6, 3:6])
-    hz = slice(len(y0) - N_EDGE_VALUES, len(y0))
-    cam.horizon_edges = horizon_edges(y0[hz], cov[hz, hz], W, H)
+                       cov.cov_intrinsics, ang_vals, cov.cov_angles)
+    cam.horizon_edges = horizon_edges(y0[out[("horizon",)]], cov.cov_horizon, W, H)
     cam.k_sigma = tuple(prior.k_sigma) if prior.k_sigma else None
     if scaled:
-        cam.C, cam.cov_C = y0[6:9], cov[6:9, 6:9]
-        sol.adjustment = adj
+        cam.C, cam.cov_C = y0[out[("C",)]], cov.cov_C
+        sol.adjustment = state0["adjustment"]
     else:
         probs.warn("no_scale", "no reference distance: the camera position, the points and all lengths, "
                                "heights and areas are unknown (angles are still measured)")
     sol.camera = cam
-    base = 9
-    for k, pid in enumerate(pids):
-        s = slice(base + 3 * k, base + 3 * k + 3)
-        sol.points[pid] = PointResult(pid, y0[s] if scaled else None, cov[s, s] if scaled else None, uv0[pid])
-    base += 3 * len(pids)
+    uv0 = state0["uv"]
+    for pid in points:
+        sol.points[pid] = PointResult(pid, y0[out[("point", pid)]] if scaled else None,
+                                      cov.cov_points[pid] if scaled else None, uv0[pid])
     for k, m in enumerate(meas):
         if not _meas_ok(m, points):
             sol.measurements.append(MeasurementResult(m.id, m.kind, list(m.points), None, None,
                                                       UNITS.get(m.kind, "")))
             continue
-        v, s = float(y0[base + k]), float(sg[base + k])
+        v, s = float(y0[out[("measurement", k)]][0]), cov.sigma_measurements[k]
         if not scaled and m.kind != "angle":
             v, s = None, None
         sol.measurements.append(MeasurementResult(m.id, m.kind, list(m.points), v, s, UNITS[m.kind]))
