@@ -5,6 +5,8 @@ Values in metres, square metres and degrees. Their σ comes from
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .problems import GeometryError
@@ -15,7 +17,8 @@ N_POINTS = {"distance": (2,), "height": (2,), "area": tuple(range(3, 1000)), "an
 
 def distance(a: np.ndarray, b: np.ndarray) -> float:
     """Euclidean distance |b - a|."""
-    return float(np.linalg.norm(np.asarray(b, float) - np.asarray(a, float)))
+    e = np.asarray(b, float) - np.asarray(a, float)
+    return math.sqrt(e @ e) if e.ndim == 1 else float(np.linalg.norm(e))  # = norm, faster
 
 
 def height(foot: np.ndarray, top: np.ndarray) -> float:

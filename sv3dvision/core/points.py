@@ -15,6 +15,7 @@ frame, ``x`` the undistorted homogeneous pixel). One constraint picks the point 
 """
 from __future__ import annotations
 
+import math
 from collections import ChainMap
 
 import numpy as np
@@ -24,6 +25,8 @@ from .scene import PointSpec
 
 # a ray closer than this (sine of the angle) to being parallel to its plane is refused
 PARALLEL_EPS = 1e-6
+# the normals of the planes X, Y, Z = const (shared: never written to)
+_EX, _EY, _EZ = np.eye(3)
 
 
 def ray_directions(uv_undistorted: np.ndarray, K: np.ndarray, R: np.ndarray) -> np.ndarray:
@@ -70,7 +73,7 @@ def _through(p: PointSpec) -> list[str]:
 def intersect_plane(C: np.ndarray, d: np.ndarray, n: np.ndarray, offset: float, pid: str) -> np.ndarray:
     """Ray ``C + t d`` with the plane ``n . X = offset``; refuses parallel or behind-camera hits."""
     den = n @ d
-    if abs(den) < PARALLEL_EPS * np.linalg.norm(n):
+    if abs(den) < PARALLEL_EPS * math.sqrt(n @ n):
         raise GeometryError("ray_parallel", f'the ray of point "{pid}" is parallel to its plane', pid)
     t = (offset - n @ C) / den
     if t <= 0:
@@ -109,7 +112,7 @@ def reconstruct_points(C: np.ndarray, rays: dict[str, np.ndarray], points: dict[
         d = rays[pid]
         on = p.on
         if on == "floor":
-            X[pid] = intersect_plane(C, d, np.array([0.0, 0.0, 1.0]), 0.0, pid)
+            X[pid] = intersect_plane(C, d, _EZ, 0.0, pid)
         elif on == "known":
             X[pid] = np.asarray(known_xyz.get(pid, p.xyz), float)
         elif on == "vertical_line":
@@ -124,13 +127,13 @@ def reconstruct_points(C: np.ndarray, rays: dict[str, np.ndarray], points: dict[
             X[pid] = intersect_plane(C, d, n, n @ a, pid)
         elif on in ("horizontal", "Z"):
             q = X[_through(p)[0]]
-            X[pid] = intersect_plane(C, d, np.array([0.0, 0.0, 1.0]), q[2], pid)
+            X[pid] = intersect_plane(C, d, _EZ, q[2], pid)
         elif on == "X":
             q = X[_through(p)[0]]
-            X[pid] = intersect_plane(C, d, np.array([1.0, 0.0, 0.0]), q[0], pid)
+            X[pid] = intersect_plane(C, d, _EX, q[0], pid)
         elif on == "Y":
             q = X[_through(p)[0]]
-            X[pid] = intersect_plane(C, d, np.array([0.0, 1.0, 0.0]), q[1], pid)
+            X[pid] = intersect_plane(C, d, _EY, q[1], pid)
         else:
             raise GeometryError("bad_constraint", f'point "{pid}": unknown constraint "{on}"', pid)
     return X if base is None else X.maps[0]

@@ -11,9 +11,13 @@ Stages (each a function of its own module):
 Uncertainty: one function ``F(theta)`` maps the uncertain inputs ``theta`` — the tangent
 parameters of each VP (covariance from its line fit), k1/k2 when their σ is known, every
 clicked point (σ = ``point_sigma_px`` per coordinate, distorted pixels), every reference
-length and every control-point coordinate — to all outputs. Its central-difference
-Jacobian J gives ``C_out = J C_in J^T`` (first-order propagation), hence every σ and
-95 % interval. Without any scale (no reference, fewer than two control points) the
+length and every control-point coordinate — to all outputs, both vectors described by
+named layouts (:class:`~sv3dvision.core.uncertainty.InputBlocks`,
+:class:`~sv3dvision.core.uncertainty.OutputLayout`). Its Jacobian J, by central
+differences, gives ``C_out = J C_in J^T`` (first-order propagation), hence every σ and
+95 % interval; J is block-sparse (a click moves its own point, and the others only through
+the camera centre) and is never formed whole (:mod:`.uncertainty`), so the cost is linear
+in the number of points, references and measurements. Without any scale (no reference, fewer than two control points) the
 camera position, points and metric values are unknown (None); angles are still given,
 because they do not depend on scale.
 """

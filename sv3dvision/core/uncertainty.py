@@ -426,7 +426,7 @@ class SceneFunction:
 
         rank = {pid: k for k, pid in enumerate(self.order)}
 
-        def block_cov(T_row, D_row, local: dict, ids, value, direct: bool = True):
+        def block_cov(T_row, D_row, local: dict, ids, value, direct: bool):
             """Covariance of outputs ``value(X)`` of the points ``ids``: rows T_row (camera
             inputs), D_row (d/dC) and the local blocks {block: J at fixed C, by the chain
             rule}. With ``direct`` (and always for a block that also moves C) a block's
@@ -435,7 +435,7 @@ class SceneFunction:
             centre. The parts through C and through the points nearly cancel for what the
             references fix (a reference's own points), where a sum of separately rounded
             differences would lose digits; a direct column costs what the output's points
-            cost, so it is used for points and for measurements of at most 4 points."""
+            cost, so it is used for measurements of at most 4 points."""
             c = T_row @ S_cam @ T_row.T
             chain = None
             if D_row is not None:
@@ -448,14 +448,15 @@ class SceneFunction:
                 if b in self.moves and (direct or (D_row is not None and b in JC)):
                     if chain is None:
                         chain = sorted(ancestors(self.points, ids), key=rank.__getitem__)
-                    J = self._total_column(b, chain, value, rays0, ctl0)
+                    J = self._total_column(b, chain, value, rays0, ctl0, X0)
                 c = c + J @ inputs.cov[b] @ J.T
             return symmetric(c)
 
         cov_points = {}
         for pid in self.pids:
+            # a point's column at fixed C is its direct difference already (L)
             cov_points[pid] = block_cov(T[out[("point", pid)], :], D.get(pid), dict(L[pid]),
-                                        [pid], lambda X, pid=pid: X[pid])
+                                        [pid], lambda X, pid=pid: X[pid], direct=False)
         sig = []
         for k, m in enumerate(self.measurements):
             if not self.measurable[k] or (not self.scaled and m.kind != "angle"):
@@ -485,15 +486,19 @@ class SceneFunction:
         return Propagated(cam_cov(("intrinsics",)), cam_cov(("angles",)), cam_cov(("horizon",)),
                           cov_C, cov_points, sig)
 
-    def _total_column(self, b, chain, value, rays0, ctl0) -> np.ndarray:
-        """d value / d block ``b`` (a block that moves C), by central differences of the
-        points ``chain`` rebuilt at the perturbed input and centre."""
+    def _total_column(self, b, chain, value, rays0, ctl0, X0) -> np.ndarray:
+        """d value / d block ``b`` by central differences of ``value`` of the points
+        ``chain`` rebuilt at the perturbed input and centre (for a block that leaves C
+        alone, the points its column rebuilt already)."""
         cols = []
         for h, plus, minus in self.moves[b]:
             v = []
-            for C, rays, xyz in (plus, minus):
-                X = self.reconstruct(C, Overlay(rays0, rays), self.points, chain,
-                                     {**ctl0, **xyz} if xyz else ctl0)
+            for C, rays, xyz, local in (plus, minus):
+                if local is not None:
+                    X = Overlay(X0, local)
+                else:
+                    X = self.reconstruct(C, Overlay(rays0, rays), self.points, chain,
+                                         {**ctl0, **xyz} if xyz else ctl0)
                 v.append(np.asarray(value(X), float))
             cols.append((v[0] - v[1]) / (2.0 * h))
         return np.stack(cols, axis=1)
@@ -546,8 +551,9 @@ class SceneFunction:
                 if in_adj:
                     Jb[:, c] = (res[1.0][1] - res[-1.0][1]) / h2
                 Cp, Cm = (res[1.0][1], res[-1.0][1]) if in_adj else (C0, C0)
+                local = (None, None) if in_adj else (res[1.0][0], res[-1.0][0])
                 self.moves.setdefault(b, []).append(
-                    (st[i, c], (Cp, res[1.0][2], {}), (Cm, res[-1.0][2], {})))
+                    (st[i, c], (Cp, res[1.0][2], {}, local[0]), (Cm, res[-1.0][2], {}, local[1])))
             for q in aff:
                 L[q].append((b, Lb[q]))
             if in_adj:
@@ -582,7 +588,8 @@ class SceneFunction:
                     Lb[q][:, c] = (res[1.0][0][q] - res[-1.0][0][q]) / (2.0 * hs[c])
                 Jb[:, c] = (res[1.0][1] - res[-1.0][1]) / (2.0 * hs[c])
                 self.moves.setdefault(b, []).append(
-                    (hs[c], (res[1.0][1], {}, {pid: res[1.0][2]}), (res[-1.0][1], {}, {pid: res[-1.0][2]})))
+                    (hs[c], (res[1.0][1], {}, {pid: res[1.0][2]}, None),
+                     (res[-1.0][1], {}, {pid: res[-1.0][2]}, None)))
             for q in aff:
                 L[q].append((b, Lb[q]))
             JC[b] = Jb

@@ -24,6 +24,7 @@ cases: 1,000 points with 1,000 measurements (target <= 2 s) and 100,000 lines on
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
@@ -105,12 +106,14 @@ def scene(kind: str, n: int) -> SceneInputs:
     return inp
 
 
-def time_solve(inp: SceneInputs, repeat: int) -> float:
-    best = float("inf")
+def time_solve(inp: SceneInputs, repeat: int) -> tuple[float, float]:
+    """(wall, CPU) seconds of the best of ``repeat`` solves (CPU time is the steadier
+    figure on a loaded machine: the solve is single-threaded)."""
+    best = (float("inf"), float("inf"))
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         sol = solve_scene(inp)
-        best = min(best, time.perf_counter() - t0)
+        best = min(best, (time.perf_counter() - t0, time.process_time() - c0))
         if not sol.ok:
             raise SystemExit(f"the benchmark scene did not solve: {sol.problems[:2]}")
     return best
@@ -130,20 +133,23 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     sweeps = QUICK if args.quick else SWEEPS
     only = set(args.only) if args.only else set(sweeps) | {"headline"}
-    print(f"{'sweep':<11} {'N':>7} {'time s':>9}")
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs")
+    print(f"{'sweep':<11} {'N':>7} {'wall s':>9} {'CPU s':>9}")
     for kind, sizes in sweeps.items():
         if kind not in only:
             continue
         times = []
         for n in sizes:
             times.append(time_solve(scene(kind, n), args.repeat))
-            print(f"{kind:<11} {n:>7} {times[-1]:>9.4f}", flush=True)
-        print(f"{kind:<11} exponent b = {fitted_exponent(sizes, times):.2f} (target <= 1.1)\n")
+            print(f"{kind:<11} {n:>7} {times[-1][0]:>9.4f} {times[-1][1]:>9.4f}", flush=True)
+        wall, cpu = (fitted_exponent(sizes, [t[i] for t in times]) for i in (0, 1))
+        print(f"{kind:<11} exponent b = {wall:.2f} wall, {cpu:.2f} CPU (target <= 1.1)\n")
     if "headline" in only and not args.quick:
         t = time_solve(scene("points", 1000), 1)
-        print(f"1,000 points with 1,000 measurements: {t:.2f} s (target <= 2 s)")
+        print(f"1,000 points with 1,000 measurements: {t[0]:.2f} s wall, {t[1]:.2f} s CPU "
+              "(target <= 2 s)")
         t = time_solve(scene("lines", 100_000), 1)
-        print(f"100,000 lines on one axis: {t:.2f} s (target <= 3 s)")
+        print(f"100,000 lines on one axis: {t[0]:.2f} s wall, {t[1]:.2f} s CPU (target <= 3 s)")
     return 0
 
 
