@@ -94,6 +94,8 @@ class SceneInputs:
         is capped at the information of ``auto_uncertainty.N_INDEPENDENT`` segments (extracted
         segments share errors; hand-drawn lines are independent and keep the formal one).
     point_sigma_px : σ of a clicked point, pixels, each coordinate.
+    vp_sigma0_floor_px : optional floor (px) of the residual σ0 of the extracted axes' VP
+        fits (``auto_uncertainty.with_sigma0_floor``; e.g. ``SIGMA0_FLOOR_PX``), None: none.
     """
 
     width: int
@@ -107,3 +109,4 @@ class SceneInputs:
     points: dict[str, PointSpec] = field(default_factory=dict)
     references: list[ReferenceSpec] = field(default_factory=list)
     measurements: list[MeasurementSpec] = field(default_factory=list)
+    vp_sigma0_floor_px: float | None = None

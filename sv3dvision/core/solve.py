@@ -40,7 +40,6 @@ from .propagation import numeric_jacobian
 from .scene import ReferenceSpec, SceneInputs
 from .statistics import ci95
 from .uncertainty import InputBlocks, SceneFunction
-from . import auto_uncertainty
 from .auto_uncertainty import with_independence_cap, with_sigma0_floor
 from .vanishing import VanishingPoint, homogeneous_pixel_vp, vanishing_point_from_segments
 
@@ -157,8 +156,8 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
                                                        robust=True, sigma_px=inp.line_sigma_px,
                                                        start=prev[a].v if a in prev else None)
                 if a in inp.extracted_axes:  # shared errors of extracted segments
-                    if auto_uncertainty.SIGMA0_FLOOR:  # optional, as in core.auto
-                        vps[a] = with_sigma0_floor(vps[a], auto_uncertainty.SIGMA0_FLOOR_PX)
+                    if inp.vp_sigma0_floor_px:  # optional, as in core.auto
+                        vps[a] = with_sigma0_floor(vps[a], inp.vp_sigma0_floor_px)
                     vps[a] = with_independence_cap(vps[a])
             except GeometryError as e:
                 if it == 0:

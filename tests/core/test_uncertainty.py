@@ -82,3 +82,15 @@ def test_the_propagation_rebuilds_each_point_a_bounded_number_of_times(monkeypat
         assert sol.ok and all(m.sigma > 0 for m in sol.measurements)
         per_point[n] = counts[-1] / (n + 13)
     assert per_point[80] < 1.2 * per_point[10]
+
+
+def test_the_sigma0_floor_of_extracted_axes_is_a_parameter_of_the_solve():
+    from sv3dvision.core.auto_uncertainty import SIGMA0_FLOOR_PX
+    inp = make_scene(default_camera(), rng=np.random.default_rng(2), line_noise=0.05)
+    inp.line_weighting, inp.extracted_axes = "length", ("X", "Y", "Z")
+    plain = solve_scene(inp)
+    inp.vp_sigma0_floor_px = SIGMA0_FLOOR_PX
+    floored = solve_scene(inp)
+    for a in "XYZ":  # lines fitted far better than 0.35 px: the floor widens every VP
+        assert np.trace(floored.vanishing_points[a].cov_tangent) > \
+            1.5 * np.trace(plain.vanishing_points[a].cov_tangent)
