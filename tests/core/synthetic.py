@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from sv3dvision.core.frames import distort_pixels, intrinsic_matrix
+from sv3dvision.core.camera import Camera
 from sv3dvision.core.scene import (CameraPrior, MeasurementSpec, PointSpec, ReferenceSpec,
                                    SceneInputs)
 
@@ -22,37 +22,13 @@ def look_rotation(yaw_deg: float, pitch_deg: float, roll_deg: float = 0.0) -> np
     return Rr @ R0
 
 
-class Camera:
-    def __init__(self, f, cx, cy, R, C, k1=0.0, k2=0.0, width=1600, height=1200):
-        self.f, self.cx, self.cy = f, cx, cy
-        self.R, self.C = np.asarray(R, float), np.asarray(C, float)
-        self.k1, self.k2 = k1, k2
-        self.width, self.height = width, height
-
-    @property
-    def K(self):
-        return intrinsic_matrix(self.f, self.cx, self.cy)
-
-    def project(self, X, distorted=True):
-        X = np.atleast_2d(X)
-        x = self.K @ (self.R @ (X - self.C).T)
-        uv = (x[:2] / x[2]).T
-        if distorted:
-            uv = distort_pixels(uv, self.f, self.cx, self.cy, self.k1, self.k2)
-        return uv
-
-    def vp(self, axis):
-        e = np.eye(3)["XYZ".index(axis)]
-        h = self.K @ self.R @ e
-        return h
-
-
 def default_camera(**kw) -> Camera:
     opts = dict(f=1400.0, cx=812.0, cy=590.0, yaw=40.0, pitch=15.0, roll=2.0,
                 C=(0.6, 0.5, 1.6), k1=0.0, k2=0.0, width=1600, height=1200)
     opts.update(kw)
     R = look_rotation(opts["yaw"], opts["pitch"], opts["roll"])
-    return Camera(opts["f"], opts["cx"], opts["cy"], R, opts["C"], opts["k1"], opts["k2"],
+    return Camera(opts["f"], opts["cx"], opts["cy"], R, np.asarray(opts["C"], float),
+                  opts["k1"], opts["k2"],
                   opts["width"], opts["height"])
 
 

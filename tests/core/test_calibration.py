@@ -12,7 +12,7 @@ from .synthetic import default_camera, look_rotation
 
 
 def vps_of(cam):
-    return {a: cam.vp(a) / np.linalg.norm(cam.vp(a)) for a in "XYZ"}
+    return {a: cam.vanishing_point(a) / np.linalg.norm(cam.vanishing_point(a)) for a in "XYZ"}
 
 
 @pytest.mark.parametrize("yaw,pitch,roll", [(40, 15, 2), (30, 25, -5), (55, 10, 8), (20, 35, 0)])
