@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .camera import Camera
 from .frames import intrinsic_matrix, unit
 from .horizon import edge_values
 from .orientation import axis_tilt_swing, rotation_from_vanishing_points
@@ -162,6 +163,11 @@ class Calibration:
         return intrinsic_matrix(self.f, self.cx, self.cy)
 
     @property
+    def camera(self) -> Camera:
+        """The calibrated :class:`~sv3dvision.core.camera.Camera` (no centre: no scale)."""
+        return Camera(self.f, self.cx, self.cy, self.R)
+
+    @property
     def angles_deg(self) -> tuple[float, float, float]:
         return axis_tilt_swing(self.R)
 
@@ -294,11 +300,20 @@ def _two_most_finite(finite: dict[str, np.ndarray], ref: np.ndarray) -> tuple[st
 
 def camera_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prior: CameraPrior,
                     mode: str | None = None, centre_offset=None, check: bool = True
-                    ) -> tuple[float, float, float, np.ndarray, str, tuple[str, ...]]:
+                    ) -> VpCamera:
     """Intrinsics and rotation from homogeneous pixel VPs; the function propagation differentiates.
 
-    Returns (f, cx, cy, R, mode, used_axes). Raises GeometryError. ``check``: see
-    :func:`intrinsics_from_vps`.
+    Args:
+        hs: {axis: (3,) homogeneous undistorted pixel VP}, two or three axes.
+        width, height: image size (px). prior: what is known of the camera.
+        mode: "3vp", "2vp" or None (chosen by :func:`choose_mode`).
+        centre_offset: (2,) shift of the assumed image centre (px), for its propagation.
+        check: see :func:`intrinsics_from_vps`.
+
+    Returns:
+        :class:`VpCamera`: the camera (f, cx, cy, R; no centre, no distortion), the mode
+        ("known" when f and the principal point were given) and the axes used.
+        Raises GeometryError.
     """
     mode = mode or choose_mode(hs, width, height, prior)
     f, cx, cy, used = intrinsics_from_vps(hs, width, height, prior, mode, centre_offset, check)
@@ -309,7 +324,17 @@ def camera_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prior: C
     R = rotation_from_vanishing_points(dirs)
     if prior.focal_px is not None and prior.principal_point is not None:
         mode = "known"
-    return f, cx, cy, R, mode, used
+    return VpCamera(Camera(f, cx, cy, R), mode, used)
+
+
+@dataclass(frozen=True)
+class VpCamera:
+    """What :func:`camera_from_vps` returns: ``camera`` (intrinsics and rotation), the
+    calibration ``mode`` and the VP axes ``used`` for the intrinsics."""
+
+    camera: Camera
+    mode: str
+    used: tuple[str, ...]
 
 
 def pp_is_assumed(prior: CameraPrior, mode: str) -> bool:
@@ -321,14 +346,14 @@ def calibration_covariance(vps: dict[str, VanishingPoint], width: int, height: i
                            prior: CameraPrior, mode: str, with_horizon: bool = False):
     """Camera of ``mode`` and the (6, 6) covariance of (f, cx, cy, axis, tilt, swing) by
     first-order propagation of the VP covariances (and of the σ of an assumed principal
-    point in 2-VP mode). Returns ((f, cx, cy, R, mode, used), C). Raises GeometryError.
+    point in 2-VP mode). Returns (:class:`VpCamera`, C). Raises GeometryError.
 
     ``with_horizon``: C is (9, 9), the last three being the horizon's edge heights and their
     denominator, :func:`~sv3dvision.core.horizon.edge_values` (same Jacobian: no extra solve)."""
     from .propagation import numeric_jacobian  # local: propagation imports nothing from here
     hs = {a: vp.h for a, vp in vps.items()}
     cam = camera_from_vps(hs, width, height, prior, mode)
-    R = cam[3]
+    R = cam.camera.R
     axes = list(vps)
     assumed = pp_is_assumed(prior, mode)
     n = 2 * len(axes) + (2 if assumed else 0)
@@ -339,10 +364,10 @@ def calibration_covariance(vps: dict[str, VanishingPoint], width: int, height: i
     def fun(x):
         hh = {a: h_of[k](x[2 * k:2 * k + 2]) for k, a in enumerate(axes)}
         off = x[-2:] if assumed else None
-        f_, cx_, cy_, R_, _, _ = camera_from_vps(hh, width, height, prior, mode, off, check=False)
-        out = [f_, cx_, cy_, *_unwrap(axis_tilt_swing(R_), ref_angles)]
+        c = camera_from_vps(hh, width, height, prior, mode, off, check=False).camera
+        out = [c.f, c.cx, c.cy, *_unwrap(axis_tilt_swing(c.R), ref_angles)]
         if with_horizon:
-            out.extend(edge_values(f_, cx_, cy_, R_, width))
+            out.extend(edge_values(c.f, c.cx, c.cy, c.R, width))
         return np.array(out)
 
     steps = np.array([1e-6] * (2 * len(axes)) + ([1e-3, 1e-3] if assumed else []))
@@ -395,8 +420,8 @@ def calibrate(vps: dict[str, VanishingPoint], width: int, height: int,
     prior = prior or CameraPrior()
     try:
         mode0, done = _select(vps, width, height, prior)
-        (f, cx, cy, R, mode, used), C = done or calibration_covariance(vps, width, height, prior, mode0,
-                                                                       with_horizon=True)
+        vc, C = done or calibration_covariance(vps, width, height, prior, mode0, with_horizon=True)
+        (f, cx, cy, R), mode, used = (vc.camera.f, vc.camera.cx, vc.camera.cy, vc.camera.R), vc.mode, vc.used
         cal = Calibration(f, cx, cy, R, mode, used, C[:3, :3], C[3:6, 3:6],
                           horizon_values=edge_values(f, cx, cy, R, width), cov_horizon=C[6:9, 6:9])
         if prior.mode == "auto" and mode == "2vp" and len(vps) == 3:

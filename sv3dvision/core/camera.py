@@ -33,6 +33,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from .frames import distort_pixels, intrinsic_matrix, undistort_pixels
+from .points import ray_directions
 
 
 @dataclass(frozen=True, eq=False)
@@ -189,7 +190,6 @@ class Camera:
         >>> Camera(100.0, 50.0, 40.0).ray_directions(np.array([[50.0, 40.0]]))
         array([[0., 0., 1.]])
         """
-        from .points import ray_directions
         return ray_directions(uv, self.K, self.R)
 
     def vanishing_point(self, axis: str) -> np.ndarray:

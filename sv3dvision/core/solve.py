@@ -28,12 +28,13 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from . import AXES
+from .camera import Camera
 from .calibration import assumed_pp_sigma, camera_from_vps, pp_is_assumed, select_mode
 from .frames import intrinsic_matrix, undistort_pixels
 from .horizon import N_EDGE_VALUES, HorizonEdges, edge_values, horizon_edges
 from .measurements import N_POINTS, UNITS, measure
 from .orientation import axis_tilt_swing
-from .points import dependency_order, ray_directions, reconstruct_points
+from .points import dependency_order, reconstruct_points
 from .position import Adjustment, adjust_position
 from .problems import GeometryError, Problem, Problems
 from .propagation import numeric_jacobian
@@ -94,6 +95,11 @@ class CameraResult:
         return intrinsic_matrix(self.f, self.cx, self.cy)
 
     @property
+    def camera(self) -> Camera:
+        """The solved :class:`~sv3dvision.core.camera.Camera` (C None without a scale)."""
+        return Camera(self.f, self.cx, self.cy, self.R, self.C, self.k1, self.k2)
+
+    @property
     def horizon(self) -> np.ndarray:
         """Horizon ``l = K^-T R e_Z`` (undistorted pixels), scaled so (a, b) is a unit vector."""
         l = np.linalg.solve(self.K.T, self.R[:, 2])
@@ -131,8 +137,8 @@ def _undistort_lines(lines: dict[str, np.ndarray], f, cx, cy, k1, k2) -> dict[st
 
 
 def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
-    """Stage 1–2. Returns ``(vps, (f, cx, cy, R, mode, used), sensitivity)`` or ``(vps, None,
-    {})`` on failure; ``sensitivity``: see :func:`undistortion_sensitivity`."""
+    """Stage 1–2. Returns ``(vps, VpCamera, sensitivity)`` (:class:`~.calibration.VpCamera`)
+    or ``(vps, None, {})`` on failure; ``sensitivity``: see :func:`undistortion_sensitivity`."""
     W, H = inp.width, inp.height
     prior = inp.camera
     lines = {a: np.asarray(inp.lines[a], float).reshape(-1, 4) for a in AXES
@@ -175,21 +181,22 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
         except GeometryError as e:
             probs.add(e.problem)
             return vps, None, {}
-        f_new, cx_new, cy_new = cam[0], cam[1], cam[2]
+        f_new, cx_new, cy_new = cam.camera.f, cam.camera.cx, cam.camera.cy
         delta = abs(f_new - f) / f + (abs(cx_new - cx) + abs(cy_new - cy)) / f
         f, cx, cy = f_new, cx_new, cy_new
         if delta < 1e-11:
             break
-    sensitivity = undistortion_sensitivity(vps, lines, inp, cam) if distorted and cam else {}
+    sensitivity = (undistortion_sensitivity(vps, lines, inp, cam.camera)
+                   if distorted and cam is not None else {})
     return vps, cam, sensitivity
 
 
-def undistortion_sensitivity(vps, lines, inp: SceneInputs, cam) -> dict[str, np.ndarray]:
+def undistortion_sensitivity(vps, lines, inp: SceneInputs, cam: Camera) -> dict[str, np.ndarray]:
     """{axis: (2, 5) d(tangent parameters of its VP) / d(f, cx, cy, k1, k2)} at fixed lines.
 
     With distortion the lines are undistorted with K, so the VPs depend on K; the
     propagation solves the resulting fixed point K = h(VP(lines, K)) to first order."""
-    f, cx, cy = cam[0], cam[1], cam[2]
+    f, cx, cy = cam.f, cam.cx, cam.cy
     out = {}
     x0 = np.array([f, cx, cy, inp.camera.k1, inp.camera.k2])
     steps = np.array([1e-4 * f, 1e-3, 1e-3, 1e-6, 1e-6])
@@ -227,7 +234,7 @@ def solve_scene(inp: SceneInputs) -> Solution:
     if cam is None:
         sol.problems = probs.items
         return sol
-    _, _, _, _, mode, _ = cam
+    mode = cam.mode
     if inp.camera.mode == "auto" and mode == "2vp" and len(vps) == 3:
         probs.warn("vp_near_infinity", "one vanishing point is at or near infinity: 2-VP calibration with "
                                        "the principal point assumed on the line of the other two, nearest "
@@ -285,11 +292,12 @@ def _k_uncertain(prior) -> bool:
 
 def _camera_function(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str,
                      sensitivity: dict[str, np.ndarray], lay):
-    """``theta -> (f, cx, cy, R, k1, k2)``: the camera of the camera inputs of ``theta``
-    (cached: the other inputs' columns reuse it)."""
+    """``theta -> Camera`` (f, cx, cy, R, k1, k2; no centre): the camera of the camera
+    inputs of ``theta`` (cached: the other inputs' columns reuse it)."""
     W, H, prior = inp.width, inp.height, inp.camera
     axes = list(vps)
-    K0 = np.array(camera_from_vps({a: vps[a].h for a in axes}, W, H, prior, mode)[:3])
+    c0 = camera_from_vps({a: vps[a].h for a in axes}, W, H, prior, mode).camera
+    K0 = np.array([c0.f, c0.cx, c0.cy])
     cam_index = lay.indices([n for n in lay if n[0] in ("vp", "k", "pp")])
     cache: dict = {}
 
@@ -309,12 +317,12 @@ def _camera_function(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str
                     d = d + G[:, :3] @ dK + G[:, 3:] @ dk
                 hs[a] = homogeneous_pixel_vp(vps[a].perturbed(d), vps[a].T)
             off = lay.block(theta, ("pp",)) if ("pp",) in lay else None
-            f, cx, cy, R, _, _ = camera_from_vps(hs, W, H, prior, mode, off)
-            new = np.array([f, cx, cy]) - K0
+            c = camera_from_vps(hs, W, H, prior, mode, off).camera
+            new = np.array([c.f, c.cx, c.cy]) - K0
             if not sensitivity or np.max(np.abs(new - dK)) < 1e-12 * K0[0]:
                 break
             dK = new
-        return f, cx, cy, R, k1, k2
+        return replace(c, k1=k1, k2=k2)
 
     def camera_of(theta):
         key = theta[cam_index].tobytes()
@@ -331,22 +339,19 @@ def _scene_function(inp: SceneInputs, vps, mode, sensitivity, points, order, val
     W = inp.width
     inputs = _input_blocks(inp, vps, mode, points, controls)
 
-    def rays_of(cam, xy):
-        f, cx, cy, R, k1, k2 = cam
-        und = undistort_pixels(xy, f, cx, cy, k1, k2)
-        return und, ray_directions(und, intrinsic_matrix(f, cx, cy), R)
+    def rays_of(cam: Camera, xy):
+        und = cam.undistort(xy)
+        return und, cam.ray_directions(und)
 
-    def adjust(rays, pts, order_, refs, ctl, cam, uv):
-        f, cx, cy, R = cam[:4]
-        return adjust_position(rays, pts, order_, refs, ctl, intrinsic_matrix(f, cx, cy), R,
-                               inp.point_sigma_px, uv)
+    def adjust(rays, pts, order_, refs, ctl, cam: Camera, uv):
+        return adjust_position(rays, pts, order_, refs, ctl, cam.K, cam.R, inp.point_sigma_px, uv)
 
     meas = list(inp.measurements)
     fn = SceneFunction(inputs, points, order, list(inp.references), valid_refs, controls, meas,
                        [_meas_ok(m, points) for m in meas], scaled,
                        _camera_function(inp, vps, mode, sensitivity, inputs.layout), rays_of,
                        adjust, reconstruct_points, measure,
-                       lambda cam: edge_values(cam[0], cam[1], cam[2], cam[3], W), N_EDGE_VALUES)
+                       lambda cam: edge_values(cam.f, cam.cx, cam.cy, cam.R, W), N_EDGE_VALUES)
     fn.angles = axis_tilt_swing
     return fn
 
@@ -422,7 +427,8 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
                     "its position is undetermined and it is left out", bad)
         return rerun_without(bad)
     out = fn.out
-    f, cx, cy, R, k1, k2 = state0["cam"]
+    c = state0["cam"]
+    f, cx, cy, R, k1, k2 = c.f, c.cx, c.cy, c.R, c.k1, c.k2
     ang_vals = tuple(float(a) for a in y0[out[("angles",)]])
     cam = CameraResult(f, cx, cy, R, k1, k2, "known" if (prior.focal_px and prior.principal_point) else mode,
                        cov.cov_intrinsics, ang_vals, cov.cov_angles)

@@ -299,8 +299,10 @@ class SceneFunction:
     stages (camera, rays, adjustment, constructions, measurements) that the block-sparse
     Jacobian differentiates separately (module docstring).
 
-    camera_of : ``theta -> (f, cx, cy, R, k1, k2)``, depending on the camera inputs only.
-    adjust : ``(rays, points, order, references, controls, uv) -> Adjustment``.
+    camera_of : ``theta -> Camera`` (:class:`~sv3dvision.core.camera.Camera`, no centre),
+        depending on the camera inputs only. rays_of : ``(camera, distorted px (N, 2)) ->
+        (undistorted px, world rays)``. adjust : ``(rays, points, order, references,
+        controls, camera, uv) -> Adjustment``.
     """
 
     def __init__(self, inputs: InputBlocks, points: dict[str, PointSpec], order: list[str],
@@ -363,9 +365,8 @@ class SceneFunction:
         X = self.reconstruct(C, rays, self.points, self.order, ctl)
         out = self.out
         y = np.zeros(out.size)
-        f, cx, cy, R = cam[:4]
-        y[out[("intrinsics",)]] = (f, cx, cy)
-        y[out[("angles",)]] = self.angles(R)
+        y[out[("intrinsics",)]] = (cam.f, cam.cx, cam.cy)
+        y[out[("angles",)]] = self.angles(cam.R)
         y[out[("C",)]] = C
         for pid in self.pids:
             y[out[("point", pid)]] = X[pid]

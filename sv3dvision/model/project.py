@@ -36,16 +36,9 @@ class ImageRef:
     height: int | None = None
 
 
-@dataclass
-class CameraKnowns:
-    """What the user knows of the camera; None means "estimate it" (see CameraPrior)."""
-
-    focal_px: float | None = None
-    principal_point: tuple[float, float] | None = None
-    k1: float = 0.0
-    k2: float = 0.0
-    k_sigma: tuple[float, float] | None = None
-    mode: str = "auto"
+# What the user knows of the camera (None: "estimate it") is the solver's own type: one
+# definition of the fields, in core (the name is kept for the project's readers).
+CameraKnowns = CameraPrior
 
 
 @dataclass
@@ -148,7 +141,7 @@ class Project:
     """
 
     image: ImageRef
-    camera: CameraKnowns = field(default_factory=CameraKnowns)
+    camera: CameraPrior = field(default_factory=CameraPrior)
     point_sigma_px: float = DEFAULT_POINT_SIGMA_PX
     line_weighting: str = "uniform"
     line_sigma_px: float = DEFAULT_LINE_SIGMA_PX

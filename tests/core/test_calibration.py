@@ -18,28 +18,31 @@ def vps_of(cam):
 @pytest.mark.parametrize("yaw,pitch,roll", [(40, 15, 2), (30, 25, -5), (55, 10, 8), (20, 35, 0)])
 def test_three_vp_recovers_K_and_R_exactly(yaw, pitch, roll):
     cam = default_camera(yaw=yaw, pitch=pitch, roll=roll, f=1300.0, cx=790.0, cy=615.0)
-    f, cx, cy, R, mode, used = camera_from_vps(vps_of(cam), 1600, 1200, CameraPrior())
+    vc = camera_from_vps(vps_of(cam), 1600, 1200, CameraPrior())
+    c, mode = vc.camera, vc.mode
     assert mode == "3vp"
-    assert abs(f - 1300.0) < 1e-6 * 1300 and abs(cx - 790) < 1e-6 and abs(cy - 615) < 1e-6
-    assert np.allclose(R, cam.R, atol=1e-9)
+    assert abs(c.f - 1300.0) < 1e-6 * 1300 and abs(c.cx - 790) < 1e-6 and abs(c.cy - 615) < 1e-6
+    assert np.allclose(c.R, cam.R, atol=1e-9)
 
 
 def test_two_vp_level_camera_with_vertical_vp_at_infinity():
     cam = default_camera(yaw=35, pitch=0, roll=0, f=1500.0, cx=799.5, cy=599.5)
     hs = vps_of(cam)
     assert abs(hs["Z"][2]) < 1e-12
-    f, cx, cy, R, mode, _ = camera_from_vps(hs, 1600, 1200, CameraPrior())
+    vc = camera_from_vps(hs, 1600, 1200, CameraPrior())
+    c, mode = vc.camera, vc.mode
     assert mode == "2vp"
-    assert abs(f - 1500) < 1e-6 and abs(cx - 799.5) < 1e-6 and abs(cy - 599.5) < 1e-6
-    assert np.allclose(R, cam.R, atol=1e-9)
+    assert abs(c.f - 1500) < 1e-6 and abs(c.cx - 799.5) < 1e-6 and abs(c.cy - 599.5) < 1e-6
+    assert np.allclose(c.R, cam.R, atol=1e-9)
 
 
 def test_two_vp_uses_only_x_and_y():
     cam = default_camera(yaw=35, pitch=0, roll=0, f=1500.0, cx=799.5, cy=599.5)
     hs = vps_of(cam)
     del hs["Z"]
-    f, cx, cy, R, mode, _ = camera_from_vps(hs, 1600, 1200, CameraPrior())
-    assert abs(f - 1500) < 1e-6 and np.allclose(R, cam.R, atol=1e-9)
+    vc = camera_from_vps(hs, 1600, 1200, CameraPrior())
+    c, mode = vc.camera, vc.mode
+    assert abs(c.f - 1500) < 1e-6 and np.allclose(c.R, cam.R, atol=1e-9)
 
 
 def test_known_camera_needs_only_rotation():
@@ -47,15 +50,17 @@ def test_known_camera_needs_only_rotation():
     prior = CameraPrior(focal_px=cam.f, principal_point=(cam.cx, cam.cy))
     hs = vps_of(cam)
     del hs["Y"]
-    f, cx, cy, R, mode, _ = camera_from_vps(hs, 1600, 1200, prior)
-    assert mode == "known" and np.allclose(R, cam.R, atol=1e-9)
+    vc = camera_from_vps(hs, 1600, 1200, prior)
+    c, mode = vc.camera, vc.mode
+    assert mode == "known" and np.allclose(c.R, cam.R, atol=1e-9)
 
 
 def test_known_focal_two_vp_puts_principal_point_on_the_circle():
     cam = default_camera(yaw=35, pitch=0, roll=0, f=1500.0, cx=799.5, cy=599.5)
     prior = CameraPrior(focal_px=1500.0, mode="2vp")
-    f, cx, cy, R, mode, _ = camera_from_vps(vps_of(cam), 1600, 1200, prior)
-    assert abs(cx - 799.5) < 1e-6 and abs(cy - 599.5) < 1e-6
+    vc = camera_from_vps(vps_of(cam), 1600, 1200, prior)
+    c, mode = vc.camera, vc.mode
+    assert abs(c.cx - 799.5) < 1e-6 and abs(c.cy - 599.5) < 1e-6
 
 
 def test_orthocentre_and_focal_closed_forms():
