@@ -421,7 +421,8 @@ def calibrate(vps: dict[str, VanishingPoint], width: int, height: int,
     try:
         mode0, done = _select(vps, width, height, prior)
         vc, C = done or calibration_covariance(vps, width, height, prior, mode0, with_horizon=True)
-        (f, cx, cy, R), mode, used = (vc.camera.f, vc.camera.cx, vc.camera.cy, vc.camera.R), vc.mode, vc.used
+        c, mode, used = vc.camera, vc.mode, vc.used
+        f, cx, cy, R = c.f, c.cx, c.cy, c.R
         cal = Calibration(f, cx, cy, R, mode, used, C[:3, :3], C[3:6, 3:6],
                           horizon_values=edge_values(f, cx, cy, R, width), cov_horizon=C[6:9, 6:9])
         if prior.mode == "auto" and mode == "2vp" and len(vps) == 3:

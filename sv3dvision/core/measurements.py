@@ -68,3 +68,52 @@ def measure(kind: str, P: list[np.ndarray]) -> float:
     if kind == "angle":
         return angle_measure(P)
     raise GeometryError("bad_kind", f"unknown measurement kind {kind!r}")
+
+
+def measurement_gradient(kind: str, P: list[np.ndarray]) -> list[np.ndarray]:
+    """d value / d P_k, one (3,) per point of ``P`` (a repeated point gets one per place).
+
+    Analytic for distance, height, area and angle (:mod:`.measurements`); central
+    differences where the analytic form is singular (zero area, zero or straight angle).
+    """
+    if kind == "distance":
+        e = P[1] - P[0]
+        n = float(np.sqrt(e @ e))
+        if n > 0:
+            return [-e / n, e / n]
+    elif kind == "height":
+        z = np.array([0.0, 0.0, 1.0])
+        return [-z, z]
+    elif kind == "area":
+        A = np.asarray(P, float)
+        Q = A - A[0]
+        s = np.sum(np.cross(Q[1:-1], Q[2:]), axis=0)
+        n = float(np.sqrt(s @ s))
+        if n > 1e-12 * max(float(np.max(np.abs(Q))) ** 2, 1e-300):
+            g = 0.5 * np.cross(np.roll(A, -1, axis=0) - np.roll(A, 1, axis=0), s / n)
+            return list(g)
+    elif kind == "angle" and len(P) in (3, 4):
+        u, v = (P[0] - P[1], P[2] - P[1]) if len(P) == 3 else (P[1] - P[0], P[3] - P[2])
+        w = np.cross(u, v)
+        s, c = float(np.sqrt(w @ w)), float(u @ v)
+        if s > 1e-9 * np.sqrt((u @ u) * (v @ v)):
+            k = np.degrees(1.0) / (s * s + c * c)
+            du = k * (c * np.cross(v, w / s) - s * v)
+            dv = k * (c * np.cross(w / s, u) - s * u)
+            return [du, -du - dv, dv] if len(P) == 3 else [-du, du, -dv, dv]
+    return _numeric_gradient(kind, P)
+
+
+def _numeric_gradient(kind: str, P: list[np.ndarray]) -> list[np.ndarray]:
+    A = np.array(P, float)
+    h = 1e-6 * max(float(np.max(np.abs(A - A.mean(axis=0)))), 1e-9)
+    out = []
+    for k in range(len(A)):
+        g = np.zeros(3)
+        for i in range(3):
+            Ap, Am = A.copy(), A.copy()
+            Ap[k, i] += h
+            Am[k, i] -= h
+            g[i] = (measure(kind, list(Ap)) - measure(kind, list(Am))) / (2.0 * h)
+        out.append(g)
+    return out

@@ -64,6 +64,36 @@ def dependency_order(points: dict[str, PointSpec]) -> list[str]:
     return order
 
 
+def descendants(points: dict[str, PointSpec], order: list[str]) -> dict[str, list[str]]:
+    """{id: the id and every point constructed from it, directly or not, in ``order``}."""
+    children: dict[str, list[str]] = {pid: [] for pid in points}
+    for pid in order:
+        for q in _through(points[pid]):
+            children[q].append(pid)
+    rank = {pid: i for i, pid in enumerate(order)}
+    out = {}
+    for pid in order:
+        seen, stack = {pid}, [pid]
+        while stack:
+            for c in children[stack.pop()]:
+                if c not in seen:
+                    seen.add(c)
+                    stack.append(c)
+        out[pid] = sorted(seen, key=rank.__getitem__)
+    return out
+
+
+def ancestors(points: dict[str, PointSpec], ids) -> set[str]:
+    """``ids`` and every point they are constructed from, directly or not."""
+    out, stack = set(), list(ids)
+    while stack:
+        q = stack.pop()
+        if q not in out:
+            out.add(q)
+            stack.extend(_through(points[q]))
+    return out
+
+
 def _through(p: PointSpec) -> list[str]:
     if p.through is None:
         return []

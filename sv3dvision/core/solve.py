@@ -17,9 +17,9 @@ named layouts (:class:`~sv3dvision.core.uncertainty.InputBlocks`,
 differences, gives ``C_out = J C_in J^T`` (first-order propagation), hence every σ and
 95 % interval; J is block-sparse (a click moves its own point, and the others only through
 the camera centre) and is never formed whole (:mod:`.uncertainty`), so the cost is linear
-in the number of points, references and measurements. Without any scale (no reference, fewer than two control points) the
-camera position, points and metric values are unknown (None); angles are still given,
-because they do not depend on scale.
+in the number of points, references and measurements. Without any scale (no reference, fewer
+than two control points) the camera position, points and metric values are unknown (None);
+angles are still given, because they do not depend on scale.
 """
 from __future__ import annotations
 
@@ -38,7 +38,7 @@ from .points import dependency_order, reconstruct_points
 from .position import Adjustment, adjust_position
 from .problems import GeometryError, Problem, Problems
 from .propagation import numeric_jacobian
-from .scene import ReferenceSpec, SceneInputs
+from .scene import SceneInputs
 from .statistics import ci95
 from .uncertainty import InputBlocks, SceneFunction
 from .auto_uncertainty import with_independence_cap, with_sigma0_floor

@@ -31,9 +31,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .measurements import measure
-from .points import reconstruct_points
-from .position import _ref_weight
+from .centre_model import CentreModel, Overlay
+from .measurements import measurement_gradient
+from .points import ancestors, descendants
 from .propagation import Layout
 from .scene import PointSpec, ReferenceSpec
 
@@ -96,180 +96,6 @@ class OutputLayout(Layout):
         for k in range(n_measurements):
             self.add(("measurement", k), 1)
         self.add(("horizon",), n_horizon)
-
-
-def descendants(points: dict[str, PointSpec], order: list[str]) -> dict[str, list[str]]:
-    """{id: the id and every point constructed from it, directly or not, in ``order``}."""
-    children: dict[str, list[str]] = {pid: [] for pid in points}
-    for pid in order:
-        for q in _through(points[pid]):
-            children[q].append(pid)
-    rank = {pid: i for i, pid in enumerate(order)}
-    out = {}
-    for pid in order:
-        seen, stack = {pid}, [pid]
-        while stack:
-            for c in children[stack.pop()]:
-                if c not in seen:
-                    seen.add(c)
-                    stack.append(c)
-        out[pid] = sorted(seen, key=rank.__getitem__)
-    return out
-
-
-def ancestors(points: dict[str, PointSpec], ids) -> set[str]:
-    """``ids`` and every point they are constructed from, directly or not."""
-    out, stack = set(), list(ids)
-    while stack:
-        q = stack.pop()
-        if q not in out:
-            out.add(q)
-            stack.extend(_through(points[q]))
-    return out
-
-
-def _through(p: PointSpec) -> list[str]:
-    if p.through is None:
-        return []
-    return [p.through] if isinstance(p.through, str) else list(p.through)
-
-
-def measurement_gradient(kind: str, P: list[np.ndarray]) -> list[np.ndarray]:
-    """d value / d P_k, one (3,) per point of ``P`` (a repeated point gets one per place).
-
-    Analytic for distance, height, area and angle (:mod:`.measurements`); central
-    differences where the analytic form is singular (zero area, zero or straight angle).
-    """
-    if kind == "distance":
-        e = P[1] - P[0]
-        n = float(np.sqrt(e @ e))
-        if n > 0:
-            return [-e / n, e / n]
-    elif kind == "height":
-        z = np.array([0.0, 0.0, 1.0])
-        return [-z, z]
-    elif kind == "area":
-        A = np.asarray(P, float)
-        Q = A - A[0]
-        s = np.sum(np.cross(Q[1:-1], Q[2:]), axis=0)
-        n = float(np.sqrt(s @ s))
-        if n > 1e-12 * max(float(np.max(np.abs(Q))) ** 2, 1e-300):
-            g = 0.5 * np.cross(np.roll(A, -1, axis=0) - np.roll(A, 1, axis=0), s / n)
-            return list(g)
-    elif kind == "angle" and len(P) in (3, 4):
-        u, v = (P[0] - P[1], P[2] - P[1]) if len(P) == 3 else (P[1] - P[0], P[3] - P[2])
-        w = np.cross(u, v)
-        s, c = float(np.sqrt(w @ w)), float(u @ v)
-        if s > 1e-9 * np.sqrt((u @ u) * (v @ v)):
-            k = np.degrees(1.0) / (s * s + c * c)
-            du = k * (c * np.cross(v, w / s) - s * v)
-            dv = k * (c * np.cross(w / s, u) - s * u)
-            return [du, -du - dv, dv] if len(P) == 3 else [-du, du, -dv, dv]
-    return _numeric_gradient(kind, P)
-
-
-def _numeric_gradient(kind: str, P: list[np.ndarray]) -> list[np.ndarray]:
-    A = np.array(P, float)
-    h = 1e-6 * max(float(np.max(np.abs(A - A.mean(axis=0)))), 1e-9)
-    out = []
-    for k in range(len(A)):
-        g = np.zeros(3)
-        for i in range(3):
-            Ap, Am = A.copy(), A.copy()
-            Ap[k, i] += h
-            Am[k, i] -= h
-            g[i] = (measure(kind, list(Ap)) - measure(kind, list(Am))) / (2.0 * h)
-        out.append(g)
-    return out
-
-
-@dataclass
-class CentreModel:
-    """The camera centre as a function of the adjustment's inputs, at a fixed camera.
-
-    Without control points the adjustment is the closed form of
-    :func:`~sv3dvision.core.position.adjust_position` (``C = h (c_x, c_y, 1)``, ``h = sum w L d
-    / sum w d^2`` over the references, ``d`` a reference's length in the unit world
-    ``C0 = (0, 0, 1)``), so a change of a few points changes a few terms of the two sums:
-    each column costs what those points cost. With control points ``adjust(**changes)``
-    re-runs the adjustment on the points it uses only.
-    """
-
-    points: dict[str, PointSpec]
-    order: list[str]
-    rays: dict[str, np.ndarray]
-    refs: list[ReferenceSpec]
-    controls: dict[str, np.ndarray]
-    adjust: object  # (rays, refs, controls, uv) -> C, the adjustment on the points it uses
-    uv: dict[str, np.ndarray]
-
-    def __post_init__(self):
-        self.datum = not self.controls
-        if self.datum:
-            self.C0 = np.array([0.0, 0.0, 1.0])
-            self.X1 = reconstruct_points(self.C0, self.rays, self.points, self.order)
-            self.first = self.refs[0].points[0]
-            self.terms = [self._terms(r, self.X1) for r in self.refs]
-            w = np.array([t[0] for t in self.terms])
-            L = np.array([t[1] for t in self.terms])
-            d1 = np.array([t[2] for t in self.terms])
-            self.A, self.B = float(np.sum(w * L * d1)), float(np.sum(w * d1 * d1))
-            self.refs_of: dict[str, list[int]] = {}
-            for i, r in enumerate(self.refs):
-                for q in set(r.points):
-                    self.refs_of.setdefault(q, []).append(i)
-
-    @staticmethod
-    def _terms(r: ReferenceSpec, X1) -> tuple[float, float, float]:
-        d1 = float(np.linalg.norm(X1[r.points[1]] - X1[r.points[0]]))
-        return _ref_weight(r) ** 2, r.length, d1
-
-    def centre(self, moved_rays: dict | None = None, affected: list[str] = (),
-               length: tuple[int, float] | None = None, controls: dict | None = None,
-               uv: dict | None = None) -> np.ndarray:
-        """C with some inputs changed: ``moved_rays`` {id: ray} and the points ``affected``
-        by them (in order), a reference ``length`` (index, new length), ``controls`` {id:
-        xyz}, ``uv`` {id: undistorted px} of control points."""
-        if not self.datum:
-            rays = Overlay(self.rays, moved_rays or {})
-            refs = list(self.refs)
-            if length is not None:
-                i, L = length
-                refs[i] = ReferenceSpec(refs[i].points, L, refs[i].sigma)
-            return self.adjust(rays, refs, {**self.controls, **(controls or {})},
-                               {**self.uv, **(uv or {})})
-        A, B = self.A, self.B
-        X1 = self.X1
-        touched: set[int] = set()
-        if moved_rays:
-            X1 = Overlay(self.X1, reconstruct_points(self.C0, Overlay(self.rays, moved_rays),
-                                                     self.points, affected, base=self.X1))
-            for q in affected:
-                touched.update(self.refs_of.get(q, ()))
-        if length is not None:
-            touched.add(length[0])
-        for i in touched:
-            r = self.refs[i]
-            if length is not None and length[0] == i:
-                r = ReferenceSpec(r.points, length[1], r.sigma)
-            w0, L0, d0 = self.terms[i]
-            w, L, d = self._terms(r, X1)
-            A += w * L * d - w0 * L0 * d0
-            B += w * d * d - w0 * d0 * d0
-        Xf = X1[self.first]
-        return (A / B) * np.array([-Xf[0], -Xf[1], 1.0])
-
-
-class Overlay(dict):
-    """``changes`` over ``base`` without copying ``base`` (a column changes a few points of
-    thousands). Only ``[]`` falls back to ``base``."""
-
-    def __init__(self, base: dict, changes: dict):
-        super().__init__(changes)
-        self.base = base
-
-    def __missing__(self, key):
-        return self.base[key]
 
 
 def symmetric(C: np.ndarray) -> np.ndarray:
@@ -538,8 +364,10 @@ class SceneFunction:
                 for sign in (1.0, -1.0):
                     uv_s, rays_s = moved[c, sign]
                     ray = {pid: rays_s[pid]}
-                    Xs = self.reconstruct(C0, Overlay(rays0, ray), self.points, aff, ctl0, base=X0) \
-                        if aff else {}
+                    Xs = {}
+                    if aff:
+                        Xs = self.reconstruct(C0, Overlay(rays0, ray), self.points, aff, ctl0,
+                                              base=X0)
                     Cs = None
                     if in_adj:
                         Cs = centre.centre(moved_rays=ray,

@@ -38,7 +38,8 @@ def _box_640():
     from sv3dvision.io.project import project_from_document
     from sv3dvision.model.project import scene_inputs
     box = REPO / "tests" / "fixtures" / "box_640"
-    conv = t2p.truth_to_project(t2p.load_truth(box / "truth.json"), "image.jpg", noise_px=1.0, seed=3)
+    conv = t2p.truth_to_project(t2p.load_truth(box / "truth.json"), "image.jpg", noise_px=1.0,
+                                seed=3)
     project, _ = project_from_document(conv.project, box)
     return scene_inputs(project)
 

@@ -41,7 +41,7 @@ def test_two_vp_uses_only_x_and_y():
     hs = vps_of(cam)
     del hs["Z"]
     vc = camera_from_vps(hs, 1600, 1200, CameraPrior())
-    c, mode = vc.camera, vc.mode
+    c = vc.camera
     assert abs(c.f - 1500) < 1e-6 and np.allclose(c.R, cam.R, atol=1e-9)
 
 
@@ -59,7 +59,7 @@ def test_known_focal_two_vp_puts_principal_point_on_the_circle():
     cam = default_camera(yaw=35, pitch=0, roll=0, f=1500.0, cx=799.5, cy=599.5)
     prior = CameraPrior(focal_px=1500.0, mode="2vp")
     vc = camera_from_vps(vps_of(cam), 1600, 1200, prior)
-    c, mode = vc.camera, vc.mode
+    c = vc.camera
     assert abs(c.cx - 799.5) < 1e-6 and abs(c.cy - 599.5) < 1e-6
 
 

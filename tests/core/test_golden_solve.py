@@ -75,12 +75,18 @@ def _compare(got, want, path: str, scale: float, errors: list[str]) -> None:
             return
         tol = RTOL * max(abs(want), scale) + 1e-300
         if not math.isclose(got, want, rel_tol=0.0, abs_tol=tol):
-            errors.append(f"{path}: {got!r} != {want!r} (relative {abs(got - want) / (abs(want) or 1):.1e})")
+            rel = abs(got - want) / (abs(want) or 1)
+            errors.append(f"{path}: {got!r} != {want!r} (relative {rel:.1e})")
+
+
+def _square(x):
+    return None if x is None or isinstance(x, (bool, str, list)) else x * x
 
 
 def _compare_section(got, want, path: str, errors: list[str]) -> None:
     if not isinstance(got, dict) or set(got) != set(want):
-        errors.append(f"{path}: {sorted(got) if isinstance(got, dict) else got!r} != {sorted(want)}")
+        shown = sorted(got) if isinstance(got, dict) else got
+        errors.append(f"{path}: {shown!r} != {sorted(want)}")
         return
     scales = _section_scales(want)
     for pid, w in want.items():
@@ -91,8 +97,7 @@ def _compare_section(got, want, path: str, errors: list[str]) -> None:
         for k in w:
             where = f"{path}.{pid}.{k}"
             if k == "sigma" and isinstance(w[k], list) and isinstance(g[k], list):
-                sq = [lambda x: None if x is None else x * x][0]
-                _compare([sq(x) for x in g[k]], [sq(x) for x in w[k]], where + "^2",
+                _compare([_square(x) for x in g[k]], [_square(x) for x in w[k]], where + "^2",
                          scales.get(k, 0.0), errors)
             else:
                 _compare(g[k], w[k], where, scales.get(k, 0.0), errors)

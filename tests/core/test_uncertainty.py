@@ -4,12 +4,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from sv3dvision.core import uncertainty
-from sv3dvision.core.measurements import measure
+from sv3dvision.core import centre_model
+from sv3dvision.core.measurements import _numeric_gradient, measure, measurement_gradient
 from sv3dvision.core.propagation import Layout
 from sv3dvision.core.scene import MeasurementSpec, PointSpec
 from sv3dvision.core.solve import solve_scene
-from sv3dvision.core.uncertainty import _numeric_gradient, ancestors, descendants, measurement_gradient
+from sv3dvision.core.points import ancestors, descendants
 
 from .synthetic import POINT_SPECS, default_camera, make_scene
 
@@ -67,7 +67,7 @@ def test_the_propagation_rebuilds_each_point_a_bounded_number_of_times(monkeypat
     """The dense Jacobian re-solved every point for every input (work ~ N^2); the
     block-sparse one rebuilds each point a number of times that does not grow with N."""
     counts = []
-    real = uncertainty.reconstruct_points
+    real = centre_model.reconstruct_points
 
     def counting(C, rays, points, order, *a, **kw):
         counts[-1] += len(order)
@@ -77,7 +77,7 @@ def test_the_propagation_rebuilds_each_point_a_bounded_number_of_times(monkeypat
     for n in (10, 80):
         counts.append(0)
         monkeypatch.setattr("sv3dvision.core.solve.reconstruct_points", counting)
-        monkeypatch.setattr("sv3dvision.core.uncertainty.reconstruct_points", counting)
+        monkeypatch.setattr("sv3dvision.core.centre_model.reconstruct_points", counting)
         sol = solve_scene(_with_points(n))
         assert sol.ok and all(m.sigma > 0 for m in sol.measurements)
         per_point[n] = counts[-1] / (n + 13)
