@@ -5,6 +5,7 @@ Run by hand (pytest does not collect tests/benchmarks), from the repository root
     python tests/benchmarks/bench_scale.py            # sweeps and the two headline cases
     python tests/benchmarks/bench_scale.py --quick    # smaller sweeps, no headline cases
     python tests/benchmarks/bench_scale.py --only points references
+    python tests/benchmarks/bench_scale.py --scale 4 --only points references area
 
 Every scene is synthetic (:mod:`tests.core.synthetic`'s camera, 1600 x 1200 px, exact
 vanishing lines with 0.5 px noise, 8 lines per axis, one 0.9 m reference) and is solved by
@@ -130,8 +131,10 @@ def main(argv=None) -> int:
     ap.add_argument("--only", nargs="*", default=None,
                     help="sweeps to run (points references area lines headline)")
     ap.add_argument("--repeat", type=int, default=3, help="runs per size (best is kept)")
+    ap.add_argument("--scale", type=int, default=1,
+                    help="multiply the sweeps' sizes (a fit away from the fixed cost of a solve)")
     args = ap.parse_args(argv)
-    sweeps = QUICK if args.quick else SWEEPS
+    sweeps = {k: [n * args.scale for n in v] for k, v in (QUICK if args.quick else SWEEPS).items()}
     only = set(args.only) if args.only else set(sweeps) | {"headline"}
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs")
     print(f"{'sweep':<11} {'N':>7} {'wall s':>9} {'CPU s':>9}")
