@@ -30,7 +30,7 @@ import numpy as np
 from . import AXES
 from .camera import Camera
 from .calibration import assumed_pp_sigma, camera_from_vps, pp_is_assumed, select_mode
-from .frames import intrinsic_matrix, undistort_pixels
+from .frames import intrinsic_matrix
 from .horizon import N_EDGE_VALUES, HorizonEdges, edge_values, horizon_edges
 from .measurements import N_POINTS, UNITS, measure
 from .orientation import axis_tilt_swing
@@ -128,10 +128,11 @@ class Solution:
         return solution_as_dict(self)
 
 
-def _undistort_lines(lines: dict[str, np.ndarray], f, cx, cy, k1, k2) -> dict[str, np.ndarray]:
+def _undistort_lines(lines: dict[str, np.ndarray], camera: Camera) -> dict[str, np.ndarray]:
+    """{axis: (N, 4) segments} in distorted px -> the same in undistorted px."""
     out = {}
     for a, s in lines.items():
-        pts = undistort_pixels(s.reshape(-1, 2), f, cx, cy, k1, k2)
+        pts = camera.undistort(s.reshape(-1, 2))
         out[a] = pts.reshape(-1, 4)
     return out
 
@@ -154,7 +155,8 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
     vps: dict[str, VanishingPoint] = {}
     cam = None
     for it in range(MAX_DISTORTION_ITERATIONS if distorted else 1):
-        und = _undistort_lines(lines, f, cx, cy, prior.k1, prior.k2) if distorted else lines
+        und = (_undistort_lines(lines, Camera(f, cx, cy, k1=prior.k1, k2=prior.k2))
+               if distorted else lines)
         prev, vps = vps, {}
         for a, segs in und.items():
             try:
@@ -205,7 +207,7 @@ def undistortion_sensitivity(vps, lines, inp: SceneInputs, cam: Camera) -> dict[
         B = vp.basis
 
         def tang(x):
-            und = _undistort_lines({a: lines[a]}, x[0], x[1], x[2], x[3], x[4])[a]
+            und = _undistort_lines({a: lines[a]}, Camera(x[0], x[1], x[2], k1=x[3], k2=x[4]))[a]
             v = vanishing_point_from_segments(und, W, H, weighting=inp.line_weighting, robust=True,
                                               sigma_px=inp.line_sigma_px, start=vp.v).v
             return B.T @ (v * np.sign(v @ vp.v) - vp.v)

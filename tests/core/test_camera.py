@@ -72,3 +72,13 @@ def test_the_project_and_the_solver_share_one_camera_type():
     from sv3dvision.model.project import CameraKnowns, ImageRef, Project
     assert CameraKnowns is CameraPrior
     assert isinstance(Project(ImageRef("x.jpg")).camera, CameraPrior)
+
+
+def test_a_calibration_gives_its_camera():
+    from sv3dvision.core.calibration import calibrate
+    from sv3dvision.core.solve import solve_scene
+    cam = default_camera()
+    sol = solve_scene(make_scene(cam))
+    cal = calibrate(sol.vanishing_points, cam.width, cam.height)
+    assert isinstance(cal.camera, Camera) and cal.camera.C is None
+    assert np.allclose(cal.camera.K, cam.K, rtol=1e-7) and np.allclose(cal.camera.R, cam.R, atol=1e-7)
