@@ -34,6 +34,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
+from sv3dvision.core.measurements import N_POINTS  # noqa: E402
 from sv3dvision.core.scene import (MeasurementSpec, PointSpec, ReferenceSpec,  # noqa: E402
                                    SceneInputs)
 from sv3dvision.core.solve import solve_scene  # noqa: E402
@@ -135,6 +136,8 @@ def main(argv=None) -> int:
                     help="multiply the sweeps' sizes (a fit away from the fixed cost of a solve)")
     args = ap.parse_args(argv)
     sweeps = {k: [n * args.scale for n in v] for k, v in (QUICK if args.quick else SWEEPS).items()}
+    # an area has at most max(N_POINTS["area"]) vertices (the solve refuses more)
+    sweeps["area"] = sorted({min(n, max(N_POINTS["area"])) for n in sweeps["area"]})
     only = set(args.only) if args.only else set(sweeps) | {"headline"}
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs")
     print(f"{'sweep':<11} {'N':>7} {'wall s':>9} {'CPU s':>9}")
