@@ -15,22 +15,32 @@ camera (``core.solve.CameraResult``) today.
 from __future__ import annotations
 
 import math
+from typing import Any, Protocol
 
 import numpy as np
 
 from .frames import distort_pixels, undistort_pixels
+from .rays import PinholeLike
+
+
+class HorizonCamera(PinholeLike, Protocol):
+    """A camera that knows its horizon (see the module doc)."""
+
+    @property
+    def horizon(self) -> np.ndarray: ...
 
 Rect = tuple[float, float, float, float]  # left, top, right, bottom (pixels)
 
 
-def _finite(x) -> bool:
+def _finite(x: Any) -> bool:
     try:
         return x is not None and math.isfinite(float(x))
     except (TypeError, ValueError):
         return False
 
 
-def vertical_snap(anchor_xy, cursor_xy, camera, vp_z) -> tuple[float, float]:
+def vertical_snap(anchor_xy: Any, cursor_xy: Any, camera: PinholeLike | None,
+                  vp_z: Any) -> tuple[float, float]:
     """The point of the image of the vertical line through ``anchor_xy`` nearest to
     ``cursor_xy`` (both distorted pixels), in distorted pixels.
 
@@ -61,7 +71,7 @@ def vertical_snap(anchor_xy, cursor_xy, camera, vp_z) -> tuple[float, float]:
     return (float(u[0]), float(u[1]))
 
 
-def ellipse_axes(cov, chi2: float) -> tuple[float, float, float] | None:
+def ellipse_axes(cov: Any, chi2: float) -> tuple[float, float, float] | None:
     """``(semi-major, semi-minor, angle)`` of the ellipse ``x^T cov^-1 x = chi2`` of a (2, 2)
     covariance (pixels², so the axes are in pixels); the angle of the major axis in degrees
     from +u towards +v. None when ``cov`` is not a finite (2, 2) matrix.
@@ -79,7 +89,7 @@ def ellipse_axes(cov, chi2: float) -> tuple[float, float, float] | None:
     return a, b, angle
 
 
-def border_point(rect: Rect, origin, direction) -> np.ndarray | None:
+def border_point(rect: Rect, origin: np.ndarray, direction: Any) -> np.ndarray | None:
     """Where the ray ``origin + t direction`` (t > 0, pixels) leaves ``rect``, ``(2,)``; None
     for a zero or non-finite direction.
 
@@ -99,7 +109,8 @@ def border_point(rect: Rect, origin, direction) -> np.ndarray | None:
     return origin + min(ts) * d if ts else None
 
 
-def horizon_polyline(camera, rect: Rect, samples: int = 65) -> np.ndarray | None:
+def horizon_polyline(camera: HorizonCamera | None, rect: Rect,
+                     samples: int = 65) -> np.ndarray | None:
     """The horizon across ``rect`` as ``(samples, 2)`` *distorted* pixels (a curve when
     k1, k2 != 0), or None when it does not cross the rectangle.
 
@@ -133,7 +144,7 @@ def horizon_polyline(camera, rect: Rect, samples: int = 65) -> np.ndarray | None
     return und if np.all(np.isfinite(und)) else None
 
 
-def horizon_band_polylines(camera, rect: Rect, samples: int = 65) -> list[np.ndarray]:
+def horizon_band_polylines(camera: Any, rect: Rect, samples: int = 65) -> list[np.ndarray]:
     """The edges of the horizon's pointwise 95 % band across ``rect``, each ``(n, 2)``
     *distorted* pixels.
 

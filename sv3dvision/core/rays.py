@@ -11,13 +11,33 @@ or None while the scale is unknown): a solved camera (``core.solve.CameraResult`
 from __future__ import annotations
 
 import math
+from typing import Protocol
 
 import numpy as np
 
 from .frames import intrinsic_matrix, undistort_pixels
 
 
-def ray_from_pixel(camera, u: float, v: float) -> np.ndarray:
+class PinholeLike(Protocol):
+    """What these functions read of a camera (pixels, metres; see the module doc)."""
+
+    @property
+    def f(self) -> float: ...
+    @property
+    def cx(self) -> float: ...
+    @property
+    def cy(self) -> float: ...
+    @property
+    def k1(self) -> float: ...
+    @property
+    def k2(self) -> float: ...
+    @property
+    def R(self) -> np.ndarray: ...
+    @property
+    def C(self) -> np.ndarray | None: ...
+
+
+def ray_from_pixel(camera: PinholeLike, u: float, v: float) -> np.ndarray:
     """World direction ``(3,)`` (not normalised, positive depth) of the ray through the
     *distorted* pixel ``(u, v)``: the pixel is undistorted with k1, k2, then
     ``d = R^T K^-1 (u', v', 1)``.
@@ -33,7 +53,7 @@ def ray_from_pixel(camera, u: float, v: float) -> np.ndarray:
     return np.asarray(camera.R, float).T @ np.linalg.solve(K, np.array([und[0], und[1], 1.0]))
 
 
-def floor_point(camera, u: float, v: float) -> np.ndarray | None:
+def floor_point(camera: PinholeLike | None, u: float, v: float) -> np.ndarray | None:
     """World point ``(3,)`` (m) on the floor ``Z = 0`` seen at the distorted pixel ``(u, v)``.
 
     None when ``camera`` or its centre ``C`` is unknown, or when the ray does not reach the
@@ -56,10 +76,12 @@ def floor_point(camera, u: float, v: float) -> np.ndarray | None:
     t = -C[2] / ray[2]
     if not (t > 0 and math.isfinite(t)):
         return None
-    return C + t * ray
+    point: np.ndarray = C + t * ray
+    return point
 
 
-def image_corners_at_depth(camera, width: int, height: int, depth: float) -> np.ndarray:
+def image_corners_at_depth(camera: PinholeLike, width: int, height: int,
+                           depth: float) -> np.ndarray:
     """World corners ``(4, 3)`` (m) of the photo's ideal (undistorted) image placed in front
     of the camera at ``depth`` m along the optical axis: top-left, top-right, bottom-right,
     bottom-left as the photo is displayed. The photo spans ``[-0.5, W - 0.5] x [-0.5, H - 0.5]``
@@ -75,4 +97,5 @@ def image_corners_at_depth(camera, width: int, height: int, depth: float) -> np.
     K = intrinsic_matrix(camera.f, camera.cx, camera.cy)
     rays = np.linalg.solve(K, np.column_stack([uv, np.ones(4)]).T)  # camera frame, z = 1
     R = np.asarray(camera.R, float)
-    return (np.asarray(camera.C, float)[:, None] + depth * (R.T @ rays)).T
+    corners: np.ndarray = (np.asarray(camera.C, float)[:, None] + depth * (R.T @ rays)).T
+    return corners

@@ -83,7 +83,7 @@ class Controller:
         return not self.stack.is_clean()
 
     @property
-    def solver(self) -> Callable:
+    def solver(self) -> Callable[[SceneInputs], Solution]:
         """The solver this controller was made with (``SceneInputs -> Solution``)."""
         return self._solver
 

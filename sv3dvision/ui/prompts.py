@@ -8,8 +8,9 @@ from a script and never blocks (tests, ``sv3dvision gui --screenshot``).
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable, Protocol
+from typing import Any, Protocol
 
 APP_NAME = "sv3dvision"
 PHOTO_FILTER = "Images (*.jpg *.jpeg *.png *.tif *.tiff *.bmp *.webp);;All files (*)"
@@ -206,7 +207,7 @@ class ScriptedPrompts:
         self.errors: list[str] = []
         self.asked: list[tuple[str, tuple]] = []
 
-    def set(self, **answers) -> "ScriptedPrompts":
+    def set(self, **answers) -> ScriptedPrompts:
         """Change some answers (returns self)."""
         unknown = set(answers) - set(DECLINED) - {"error"}
         if unknown:

@@ -3,7 +3,7 @@ export's refusal use it)."""
 import numpy as np
 import pytest
 
-from sv3dvision.core.faces import PLANARITY_TOL, plane_frame, planarity
+from sv3dvision.core.faces import PLANARITY_TOL, planarity, plane_frame
 from sv3dvision.core.problems import GeometryError
 
 

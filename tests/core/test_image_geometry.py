@@ -9,11 +9,21 @@ import pytest
 
 from sv3dvision.core.frames import undistort_pixels
 from sv3dvision.core.horizon import HorizonEdges
-from sv3dvision.core.image_geometry import (border_point, ellipse_axes, horizon_band_polylines,
-                                            horizon_polyline, vertical_snap)
+from sv3dvision.core.image_geometry import (
+    border_point,
+    ellipse_axes,
+    horizon_band_polylines,
+    horizon_polyline,
+    vertical_snap,
+)
 from sv3dvision.core.rays import ray_from_pixel
 
 from .synthetic import default_camera
+
+
+def _vp_z(cam) -> np.ndarray:
+    """The vertical vanishing point ``K R e_Z`` (homogeneous, undistorted pixels)."""
+    return cam.K @ cam.R[:, 2]
 
 
 def _with_horizon(cam, horizon_edges=None):
@@ -30,9 +40,9 @@ def test_vertical_snap_lands_on_the_image_of_the_vertical_line():
     anchor = cam.project(foot)[0]
     head = cam.project(foot + [0, 0, 1.8])[0]
     # on the line already: unchanged
-    np.testing.assert_allclose(vertical_snap(anchor, head, cam, cam.vp("Z")), head, atol=1e-6)
+    np.testing.assert_allclose(vertical_snap(anchor, head, cam, _vp_z(cam)), head, atol=1e-6)
     # off the line: the result is the image of a point straight above the foot
-    snapped = vertical_snap(anchor, head + [25.0, 3.0], cam, cam.vp("Z"))
+    snapped = vertical_snap(anchor, head + [25.0, 3.0], cam, _vp_z(cam))
     d = ray_from_pixel(cam, *snapped)
     # the vertical plane through the camera and the foot contains the ray
     n = np.cross(foot - cam.C, [0.0, 0.0, 1.0])
@@ -41,9 +51,9 @@ def test_vertical_snap_lands_on_the_image_of_the_vertical_line():
 
 def test_vertical_snap_without_a_camera_or_a_vertical_vp_keeps_the_cursor():
     cam = default_camera()
-    assert vertical_snap((1.0, 2.0), (3.0, 4.0), None, cam.vp("Z")) == (3.0, 4.0)
+    assert vertical_snap((1.0, 2.0), (3.0, 4.0), None, _vp_z(cam)) == (3.0, 4.0)
     assert vertical_snap((1.0, 2.0), (3.0, 4.0), cam, None) == (3.0, 4.0)
-    vp = cam.vp("Z")
+    vp = _vp_z(cam)
     at_vp = vp[:2] / vp[2]
     assert vertical_snap(at_vp, (3.0, 4.0), cam, vp) == (3.0, 4.0)
 

@@ -9,8 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...core import AXES
-from ...model import commands
-from ...model import line_edits
+from ...model import commands, line_edits
 from ...model.project import camera_prior
 from ..canvas import OUTLIER
 

@@ -77,7 +77,8 @@ class OutputsMixin:
         info = {"project": None if self.project_path is None else str(self.project_path),
                 "image": project.image.path, "image_sha256_recorded": project.image.sha256,
                 "image_sha256_found": None if self.image_file is None else self.image_file.sha256,
-                "image_verified": self.image_file is not None and self.image_file.sha256 == project.image.sha256,
+                "image_verified": (self.image_file is not None
+                                   and self.image_file.sha256 == project.image.sha256),
                 "unsaved_changes": c.dirty}
 
         def work():
