@@ -44,26 +44,32 @@ face       a planar face of the scene (exported, shown in 3-D): click existing p
 ========== =================================================================================
 
 The main window sets ``tools.ticked_faces`` (a callable returning the FaceSpecs the exports
-write now) and ``tools.face_ids`` (the ids in use, recorded or proposed);
-``tools.ask_face_name(default, taken)`` asks for the name (tests replace it).
+write now) and ``tools.face_ids`` (the ids in use, recorded or proposed). The reference and
+the name of a face are asked through ``prompts`` (:class:`~sv3dvision.ui.prompts.Prompts`;
+Qt dialogs by default, tests pass a :class:`~sv3dvision.ui.prompts.ScriptedPrompts`).
+``tools.detach()`` lets go of the view and the controller (the window is closing).
+
+The tools never solve: a drag is one gesture of the controller (``begin_gesture`` ..
+``end_gesture``); the controller's owner decides when to solve (the window's scheduler).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
 import numpy as np
-from PySide6.QtCore import QEvent, QObject, QPointF, QRectF, Qt, Signal
-from PySide6.QtGui import QAction, QActionGroup, QColor, QKeySequence, QPainter, QPen, QPolygonF
-from PySide6.QtWidgets import (QComboBox, QDialog, QDialogButtonBox, QDoubleSpinBox, QFormLayout,
-                               QGraphicsObject, QInputDialog, QLabel, QLineEdit, QToolBar, QWidget)
+from PySide6.QtCore import QEvent, QObject, Qt, Signal
+from PySide6.QtGui import QAction, QActionGroup, QKeySequence
+from PySide6.QtWidgets import QDoubleSpinBox, QLabel, QToolBar, QWidget
 
-from ..core.faces import PLANARITY_TOL, fit_plane
-from ..core.frames import distort_pixels, undistort_pixels
+from ..core import image_geometry
+from ..core.faces import planarity
 from ..model import commands
 from ..model.commands import ModelError
 from ..model.controller import Controller
 from ..model.live import LiveEvaluator
-from ..model.project import FaceSpec, Measurement, Point, Reference
+from ..model.project import FaceSpec, Measurement, Point
+from .measure_widgets import ConstraintEditor, MeasureOverlay, ReferenceDialog  # noqa: F401
+from .prompts import Prompts, QtPrompts
 
 # tool -> (label, shortcut, constraint of the point it creates, points to pick first)
 TOOLS = {
@@ -83,31 +89,14 @@ TOOLS = {
     "face": ("Face", "P", None, 0),
 }
 PICK_RADIUS_PX = 8.0  # screen pixels within which a click picks an existing point
-HIGHLIGHT = QColor(224, 32, 224)
-PREVIEW = QColor(255, 255, 255)
 
 
 def vertical_snap(anchor_xy, cursor_xy, solution) -> tuple[float, float]:
-    """The point of the image of the vertical line through ``anchor_xy`` nearest to
-    ``cursor_xy`` (both distorted pixels): the line joins the anchor and the vertical
-    vanishing point in the undistorted image (a VP at infinity is a direction), and the
-    result is distorted back. Without a calibrated camera and a Z vanishing point the
-    cursor is returned unchanged."""
+    """:func:`sv3dvision.core.image_geometry.vertical_snap` with the camera and the Z
+    vanishing point of ``solution`` (the cursor unchanged without them)."""
     cam = solution.camera if solution is not None else None
     vp = solution.vanishing_points.get("Z") if solution is not None else None
-    if cam is None or vp is None:
-        return (float(cursor_xy[0]), float(cursor_xy[1]))
-    a, c = undistort_pixels(np.array([anchor_xy, cursor_xy], float), cam.f, cam.cx, cam.cy,
-                            cam.k1, cam.k2)
-    h = np.asarray(vp.h, float)
-    d = h[:2] - h[2] * a  # direction anchor -> VP (homogeneous: valid at infinity too)
-    n = np.linalg.norm(d)
-    if n < 1e-12:
-        return (float(cursor_xy[0]), float(cursor_xy[1]))
-    d = d / n
-    s = (c - a) @ d
-    u = distort_pixels((a + s * d)[None, :], cam.f, cam.cx, cam.cy, cam.k1, cam.k2)[0]
-    return (float(u[0]), float(u[1]))
+    return image_geometry.vertical_snap(anchor_xy, cursor_xy, cam, None if vp is None else vp.h)
 
 
 def face_planarity(solution, face_id: str, names) -> str | None:
@@ -120,13 +109,10 @@ def face_planarity(solution, face_id: str, names) -> str | None:
     X = [pts[n].xyz for n in names if n in pts and pts[n].xyz is not None]
     if len(X) < len(names):
         return f"face {face_id}: not all its points are solved yet; its plane is checked at export"
-    X = np.asarray(X, float)
-    size = float(np.max(np.linalg.norm(X - X.mean(axis=0), axis=1)))
-    sv = np.linalg.svd(X - X.mean(axis=0), compute_uv=False)
-    if size <= 0 or sv[1] < 1e-9 * max(sv[0], 1e-12):
+    shape, dev = planarity(X)
+    if shape == "collinear":
         return f"face {face_id}: its points are on one line, not a face; the export will skip it"
-    _, _, dev = fit_plane(X)
-    if dev > PLANARITY_TOL * size:
+    if shape == "not_planar":
         return (f"face {face_id}: its points are not on one plane (one is {dev * 1000:.1f} mm "
                 f"off the best plane); the export will warn and skip it")
     return None
@@ -150,108 +136,6 @@ class _Pending:
         return [p if isinstance(p, str) else p[0] for p in self.picks]
 
 
-class MeasureOverlay(QGraphicsObject):
-    """Tool feedback on the canvas: highlighted measurements, the constraint of the selected
-    point (dashed to the point(s) it hangs off) and the preview of the tool in progress.
-
-    A QGraphicsObject, not a plain QGraphicsItem: the scene deletes its items, and only a
-    QObject tells Python so; a plain item's wrapper, collected later, crashed the process."""
-
-    def __init__(self, tools: "MeasureTools"):
-        super().__init__()
-        self.tools = tools
-        self.setZValue(15)
-        self.setAcceptedMouseButtons(Qt.NoButton)
-
-    def boundingRect(self) -> QRectF:
-        img = self.tools.controller.project.image
-        w, h = (img.width or 1), (img.height or 1)
-        return QRectF(-w, -h, 3 * w, 3 * h)
-
-    def paint(self, painter: QPainter, option, widget=None) -> None:
-        project = self.tools.controller.project
-        painter.setRenderHint(QPainter.Antialiasing, True)
-
-        def pen(color, width, style=Qt.SolidLine):
-            p = QPen(color, width, style)
-            p.setCosmetic(True)
-            return p
-        scale = painter.worldTransform().m11() or 1.0
-        for m in project.measurements:
-            if m.id not in self.tools.highlighted:
-                continue
-            xy = [project.points[n].xy for n in m.points if n in project.points]
-            poly = QPolygonF([QPointF(u, v) for u, v in xy])
-            painter.setPen(pen(HIGHLIGHT, 4.0))
-            painter.setBrush(Qt.NoBrush)
-            painter.drawPolygon(poly) if m.kind == "area" else painter.drawPolyline(poly)
-        sel = self.tools.selected_point
-        if sel in project.points:
-            p = project.points[sel]
-            painter.setPen(pen(HIGHLIGHT, 2.0, Qt.DashLine))
-            for q in p.through_ids():
-                if q in project.points:
-                    painter.drawLine(QPointF(*p.xy), QPointF(*project.points[q].xy))
-            painter.setPen(pen(HIGHLIGHT, 2.5))
-            r = 7.0 / scale
-            painter.drawEllipse(QPointF(*p.xy), r, r)
-        preview = self.tools.preview
-        if preview:
-            painter.setPen(pen(PREVIEW, 1.5, Qt.DashLine))
-            painter.drawPolyline(QPolygonF([QPointF(u, v) for u, v in preview]))
-            painter.setPen(pen(HIGHLIGHT, 2.0))
-            r = 4.0 / scale
-            u, v = preview[-1]
-            painter.drawEllipse(QPointF(u, v), r, r)
-
-
-class ReferenceDialog(QDialog):
-    """Two points, the known length between them (m) and its σ (m)."""
-
-    def __init__(self, point_names: list[str], first: str | None = None, second: str | None = None,
-                 length: float = 1.0, sigma: float = 0.002, parent: QWidget | None = None):
-        super().__init__(parent)
-        self.setWindowTitle("Reference distance")
-        self.a, self.b = QComboBox(self), QComboBox(self)
-        for box, name in ((self.a, first), (self.b, second)):
-            box.addItems(point_names)
-            if name in point_names:
-                box.setCurrentText(name)
-        self.length = QDoubleSpinBox(self)
-        self.length.setRange(0.0001, 100000.0)
-        self.length.setDecimals(4)
-        self.length.setSuffix(" m")
-        self.length.setValue(length)
-        self.sigma = QDoubleSpinBox(self)
-        self.sigma.setRange(0.0, 1000.0)
-        self.sigma.setDecimals(4)
-        self.sigma.setSuffix(" m")
-        self.sigma.setValue(sigma)
-        self.sigma.setToolTip("standard deviation of the length (e.g. 0.002 m for a tape)")
-        self.error = QLabel(self)
-        self.error.setStyleSheet("color: #b00")
-        form = QFormLayout(self)
-        form.addRow("From point", self.a)
-        form.addRow("To point", self.b)
-        form.addRow("Length", self.length)
-        form.addRow("σ", self.sigma)
-        form.addRow(self.error)
-        buttons = QDialogButtonBox(QDialogButtonBox.Ok | QDialogButtonBox.Cancel, parent=self)
-        buttons.accepted.connect(self._accept)
-        buttons.rejected.connect(self.reject)
-        form.addRow(buttons)
-
-    def reference(self) -> Reference:
-        return Reference((self.a.currentText(), self.b.currentText()), float(self.length.value()),
-                         float(self.sigma.value()))
-
-    def _accept(self) -> None:
-        if self.a.currentText() == self.b.currentText():
-            self.error.setText("choose two different points")
-            return
-        self.accept()
-
-
 class MeasureTools(QObject):
     """The measuring tools on a canvas (see the module doc for the integration API)."""
 
@@ -262,23 +146,23 @@ class MeasureTools(QObject):
     toolChanged = Signal(str)
     projectChanged = Signal(str)  # the controller's change kind: "undo", "redo", "project", ...
 
-    def __init__(self, controller: Controller, view=None, parent: QObject | None = None):
+    def __init__(self, controller: Controller, view=None, parent: QObject | None = None, *,
+                 prompts: Prompts | None = None):
         super().__init__(parent)
         self.controller = controller
         self.view = view
+        self.prompts: Prompts = prompts if prompts is not None else QtPrompts(view)
         self.tool = "select"
         self.pending = _Pending()
         self.preview: list[tuple[float, float]] = []
         self.highlighted: set[str] = set()
         self.selected_point: str | None = None
-        self.reference_dialog_factory = ReferenceDialog  # tests replace it
-        self.ask_face_name = self._face_name_dialog  # tests replace it: (default, taken) -> str | None
         self.ticked_faces = None  # callable -> [FaceSpec] the exports write now (main window)
         self.face_ids = None      # callable -> ids of the faces recorded or proposed
         self._drag: str | None = None
         self._gesture = 0
         self._evaluator: LiveEvaluator | None = None
-        self._auto_solve_before = controller.auto_solve
+        self.sigma_box: QDoubleSpinBox | None = None  # made by toolbar()
         self._unsubscribe = controller.subscribe(self._forward)
         self.overlay = MeasureOverlay(self)
         self.actions = QActionGroup(self)
@@ -314,7 +198,26 @@ class MeasureTools(QObject):
         self.selected_point = None
         self.highlighted = set()
         self.cancel()
+        if self.sigma_box is not None:
+            self.sigma_box.setValue(controller.project.point_sigma_px)
         self.projectChanged.emit("project")
+
+    @property
+    def dragging(self) -> bool:
+        """True while a point is being dragged."""
+        return self._drag is not None
+
+    def detach(self) -> None:
+        """Let go of the view (event filters, the overlay) and of the controller; the tools
+        do nothing afterwards. Needed before the view is destroyed: a Python event filter
+        still installed, or a Python-made item still in the scene, while Qt tears the view
+        down crashes the interpreter."""
+        if self.view is not None:
+            self.view.viewport().removeEventFilter(self)
+            self.view.removeEventFilter(self)
+        if self.overlay.scene() is not None:
+            self.overlay.scene().removeItem(self.overlay)
+        self._unsubscribe()
 
     # --- tool state -----------------------------------------------------------------------
     def set_tool(self, tool: str) -> None:
@@ -511,12 +414,12 @@ class MeasureTools(QObject):
         edits = [commands.add_point(p[0], p[1]) for p in picks if not isinstance(p, str)]
         self.cancel()
         if tool == "reference":
-            dialog = self.reference_dialog_factory(list(self.controller.project.points) +
-                                                   [p[0] for p in picks if not isinstance(p, str)],
-                                                   names[0], names[1])
-            if not dialog.exec():
+            reference = self.prompts.reference(
+                list(self.controller.project.points) + [p[0] for p in picks if not isinstance(p, str)],
+                names[0], names[1])
+            if reference is None:
                 return
-            edits.append(commands.add_reference(dialog.reference()))
+            edits.append(commands.add_reference(reference))
             self._apply(commands.compound(f"Add reference {'-'.join(names)}", edits))
             return
         mid = self._new_measurement_id(tool)
@@ -530,15 +433,10 @@ class MeasureTools(QObject):
             taken |= set(self.face_ids())
         return taken
 
-    def _face_name_dialog(self, default: str, taken: set[str]) -> str | None:
-        name, ok = QInputDialog.getText(self.view, "Face", "Name of the new face:",
-                                        QLineEdit.Normal, default)
-        return name.strip() if ok else None
-
     def _record_face(self, names: list[str]) -> bool:
         """Name the polygon ``names`` and record it as a face (one undoable edit)."""
         taken = self._taken_face_ids()
-        name = self.ask_face_name(unique_name(taken, "face_"), taken)
+        name = self.prompts.face_name(unique_name(taken, "face_"), taken)
         if not name:
             self.message.emit("no face recorded")
             return False
@@ -564,8 +462,7 @@ class MeasureTools(QObject):
         is re-evaluated on each move (see :mod:`sv3dvision.model.live`)."""
         self._drag = name
         self._gesture += 1
-        self._auto_solve_before = self.controller.auto_solve
-        self.controller.auto_solve = False
+        self.controller.begin_gesture()
         self._evaluator = LiveEvaluator(self.controller.solution)
         self.select_point(name)
         self.pointSelected.emit(name)
@@ -586,14 +483,12 @@ class MeasureTools(QObject):
         return result.values
 
     def drag_end(self) -> None:
-        """Release: one undo step for the whole drag, then a full solve (σ included)."""
+        """Release: one undo step for the whole drag; the controller's owner solves it
+        (σ included)."""
         if self._drag is None:
             return
         self._drag = None
         self.controller.end_gesture()
-        self.controller.auto_solve = self._auto_solve_before
-        if self.controller.auto_solve:
-            self.controller.solve()
 
     # --- settings -----------------------------------------------------------------------------
     def set_point_sigma(self, sigma_px: float) -> bool:
@@ -609,11 +504,10 @@ class MeasureTools(QObject):
                                                           xyz=p.xyz, sigma_xyz=p.sigma_xyz)))
 
     def open_reference_dialog(self, first: str | None = None, second: str | None = None) -> bool:
-        names = list(self.controller.project.points)
-        dialog = self.reference_dialog_factory(names, first, second)
-        if not dialog.exec():
+        reference = self.prompts.reference(list(self.controller.project.points), first, second)
+        if reference is None:
             return False
-        return self._apply(commands.add_reference(dialog.reference()))
+        return self._apply(commands.add_reference(reference))
 
     def toolbar(self, parent: QWidget | None = None) -> QToolBar:
         """A toolbar with the tools, the clicked-point σ and the reference dialog."""
@@ -702,82 +596,3 @@ class MeasureTools(QObject):
             self.drag_end()
             return True
         return self.tool != "select" and et == QEvent.MouseButtonRelease
-
-
-class ConstraintEditor(QWidget):
-    """Shows and edits the constraint of one point: what it lies on and the point(s) it hangs
-    off. Follow the selection with ``set_point(name)``; edits go through
-    :meth:`MeasureTools.set_constraint` (undoable; an inconsistent choice is refused and
-    the editor shows why)."""
-
-    def __init__(self, tools: MeasureTools, parent: QWidget | None = None):
-        super().__init__(parent)
-        from PySide6.QtWidgets import QPushButton
-        self.tools = tools
-        self.name: str | None = None
-        self.title = QLabel("no point selected", self)
-        self.on = QComboBox(self)
-        self.on.addItems(["floor", "vertical_line", "vertical", "horizontal", "X", "Y", "Z", "known"])
-        self.through = [QComboBox(self), QComboBox(self)]
-        self.apply_button = QPushButton("Apply", self)
-        self.apply_button.clicked.connect(self.apply)
-        self.error = QLabel(self)
-        self.error.setStyleSheet("color: #b00")
-        self.error.setWordWrap(True)
-        form = QFormLayout(self)
-        form.addRow(self.title)
-        form.addRow("lies on", self.on)
-        form.addRow("through", self.through[0])
-        form.addRow("and", self.through[1])
-        form.addRow(self.apply_button)
-        form.addRow(self.error)
-        self.on.currentTextChanged.connect(self._enable)
-        tools.pointSelected.connect(self.set_point)
-        tools.projectChanged.connect(lambda kind: self.set_point(self.name)
-                                     if kind in ("undo", "redo", "project") else None)
-        self.set_point(None)
-
-    def _enable(self, on: str) -> None:
-        n = {"floor": 0, "known": 0, "vertical": 2}.get(on, 1)
-        self.through[0].setEnabled(n >= 1)
-        self.through[1].setEnabled(n >= 2)
-
-    def set_point(self, name: str | None) -> None:
-        project = self.tools.controller.project
-        self.name = name if name in project.points else None
-        self.error.clear()
-        enabled = self.name is not None
-        for w in (self.on, *self.through, self.apply_button):
-            w.setEnabled(enabled)
-        if not enabled:
-            self.title.setText("no point selected")
-            return
-        p = project.points[self.name]
-        self.title.setText(f"point {self.name}")
-        others = [n for n in project.points if n != self.name]
-        ids = p.through_ids()
-        for k, box in enumerate(self.through):
-            box.blockSignals(True)
-            box.clear()
-            box.addItems(others)
-            if k < len(ids):
-                box.setCurrentText(ids[k])
-            box.blockSignals(False)
-        self.on.setCurrentText(p.on)
-        self._enable(p.on)
-
-    def apply(self) -> bool:
-        if self.name is None:
-            return False
-        on = self.on.currentText()
-        n = {"floor": 0, "known": 0, "vertical": 2}.get(on, 1)
-        through = (None if n == 0 else self.through[0].currentText() if n == 1
-                   else (self.through[0].currentText(), self.through[1].currentText()))
-        messages = []
-        self.tools.message.connect(messages.append)
-        try:
-            ok = self.tools.set_constraint(self.name, on, through)
-        finally:
-            self.tools.message.disconnect(messages.append)
-        self.error.setText("" if ok else (messages[-1] if messages else "refused"))
-        return ok
