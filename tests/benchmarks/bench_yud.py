@@ -8,8 +8,13 @@ Figures exactly as defined in the database's README (../shared/data/yud/README.m
   K, matched one-to-one to the ground-truth directions (``vp``, y-up frame flipped to the
   y-down pixel frame) by the Hungarian method, sign-invariant; median, mean and AA@3/5/10
   (area under the cumulative error curve up to 3/5/10 deg, %). A missing VP counts as 90 deg;
-* horizon error: max vertical distance at x = 0 and x = W between estimated and true horizon
-  (``h = K^-T d_vertical``, true K and direction) over H; AUC of its cumulative curve to 0.25;
+* horizon error (the headline, the published YUD protocol of Lezama et al. 2014 / Zhai et
+  al. 2016, :func:`protocol_horizon`): the true horizon is the line through the two horizontal
+  ground-truth VPs (columns 0 and 2 of the non-orthogonal ``vp``) projected with f = 1.08 W and
+  YUD's principal point; the error is the larger vertical distance at the left and right edges
+  (Matlab x = 1 and x = W, i.e. 0-based u = 0 and W - 1) over H; AUC of its sorted-error curve
+  capped at 0.25, divided by 0.25. Two other truths are printed as diagnostics: ``K^-T
+  d_vertical`` (true K) and the line through the horizontal GT VPs through the true K;
 * time per image (median over runs of analyze_image, image already loaded), wall and CPU
   (process time: the machine is shared).
 
@@ -17,9 +22,9 @@ A diagnostic line compares the VPs with the truth refitted on its hand-labelled 
 undistorted with our k1, k2 (:func:`gt_undistorted`): YUD's truth was fitted on the distorted
 photo, so a correct undistortion is otherwise scored as error.
 
-A second horizon figure uses another truth: the vanishing line through the two horizontal
-ground-truth VPs (free of K). The two truths differ because YUD's VPs are fitted one by one
-and are not orthogonal (``--oracle``: YUD's own horizontal VPs score 87 % against the first).
+Two fixed halves: the 51 images sorted by name, A = even positions, B = odd positions
+(:func:`halves`). Every figure is printed on A, on B and on all. Any constant chosen on these
+data is chosen on A and checked on B.
 
 ``--given-camera`` gives the program the true f and principal point (the published real-time
 method the issue compares with was given them); the focal error is then 0 by construction.
@@ -77,6 +82,34 @@ def horizon_error(h_est, h_true, W, H):
     if h_est is None:
         return np.inf
     return max(abs(y_at(h_est, x) - y_at(h_true, x)) for x in (0.0, float(W))) / H
+
+
+def protocol_horizon(root, name, W):
+    """The true horizon of the published YUD protocol (the database README): the line through
+    the two horizontal GT VPs (columns 0 and 2 of the non-orthogonal ``vp``) projected with
+    f = 1.08 W and YUD's principal point, as (3,) homogeneous line in 0-based pixels (so that
+    the protocol's Matlab x = 1 and x = W are u = 0 and W - 1)."""
+    cp = sio.loadmat(os.path.join(root, "cameraParameters.mat"))
+    pp = cp["pp"].ravel() - 1.0
+    f = 1.08 * W
+    Kp = np.array([[f, 0, pp[0]], [0, f, pp[1]], [0, 0, 1.0]])
+    D = load_gt(root, name)
+    return np.cross(Kp @ D[:, 0], Kp @ D[:, 2])
+
+
+def protocol_horizon_error(h_est, h_true, W, H):
+    """Larger vertical distance between two horizons at u = 0 and u = W - 1, over H."""
+    def y_at(h, x):
+        return -(h[0] * x + h[2]) / h[1] if abs(h[1]) > 1e-12 else np.inf
+    if h_est is None:
+        return np.inf
+    return max(abs(y_at(h_est, x) - y_at(h_true, x)) for x in (0.0, float(W - 1))) / H
+
+
+def halves(names):
+    """The two fixed halves (A, B) of a name list: sorted, even and odd positions."""
+    names = sorted(names)
+    return names[0::2], names[1::2]
 
 
 def load_gt(root, name):
@@ -202,6 +235,7 @@ def main():
                          "published real-time method was given them): a like-for-like comparison")
     ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                     help="an AutoParams field (e.g. distortion=False, n_samples=400); repeatable")
+    ap.add_argument("--save", metavar="JSON", help="write the per-image figures to this file")
     a = ap.parse_args()
     params = AutoParams(**{k: eval(v, {}) for k, v in (kv.split("=", 1) for kv in a.param)})
     K = true_camera(a.root)
@@ -217,7 +251,7 @@ def main():
         oracle(a.root, names)
         return
     rows = []
-    print(f"{'image':10s} {'f':>7s} {'f_err%':>7s} {'vp_err_deg (matched)':>22s} {'hor_err':>8s} {'ms':>6s} {'cpu_ms':>6s} notes")
+    print(f"{'image':10s} {'f':>7s} {'f_err%':>7s} {'vp_err_deg (matched)':>22s} {'hor_pub':>8s} {'ms':>6s} {'cpu_ms':>6s} notes")
     for n in names:
         im = cv2.imread(os.path.join(a.root, n, n + ".jpg"), cv2.IMREAD_GRAYSCALE)
         D = load_gt(a.root, n)
@@ -247,19 +281,35 @@ def main():
         if (r.k1 or r.k2) and r.frame is not None:
             Du = gt_undistorted(a.root, n, K, (r.frame.f, r.frame.cx, r.frame.cy), r.k1, r.k2)
             vp_und = matched_errors(est, Du)
-        rows.append(dict(fe=fe, vp=vp_err, vpj=vp_err_joint, he=he, t=statistics.median(times), cpu=statistics.median(cpu),
+        hp = protocol_horizon_error(r.horizon, protocol_horizon(a.root, n, r.width), r.width, r.height)
+        rows.append(dict(name=n, hp=hp, fe=fe, vp=vp_err, vpj=vp_err_joint, he=he, t=statistics.median(times), cpu=statistics.median(cpu),
                          fm=abs(r.frame.f - f_true) / f_true if r.frame else np.inf, vpu=vp_und, he_xy=he_xy))
         print(f"{n:10s} {f:7.1f} {100 * fe:7.2f} {np.array2string(np.array(vp_err), precision=2):>22s} "
-              f"{he:8.4f} {1000 * statistics.median(times):6.1f} {1000 * statistics.median(cpu):6.1f} {mode} k1={r.k1:+.3f} "
+              f"{hp:8.4f} {1000 * statistics.median(times):6.1f} {1000 * statistics.median(cpu):6.1f} {mode} k1={r.k1:+.3f} "
               f"fjoint_err={100 * rows[-1]['fm']:.2f}% "
               f"joint={np.array2string(np.array(vp_err_joint), precision=2)} {notes}")
+    if a.save:
+        import json
+        with open(a.save, "w") as fh:
+            json.dump([{k: (np.asarray(v).tolist() if k in ("vp", "vpj", "vpu") else v)
+                        for k, v in r.items()} for r in rows], fh, indent=1, default=float)
+    A, B = halves(names)
+    for label, part in (("half A", set(A)), ("half B", set(B)), ("all", set(names))):
+        summary([r for r in rows if r["name"] in part], label)
+
+
+def summary(rows, label):
+    """The figures over ``rows`` (one per image), headed by ``label``."""
+    if not rows:
+        return
     fe = np.array([r["fe"] for r in rows])
     fm = np.array([r["fm"] for r in rows])
     vp = np.concatenate([r["vp"] for r in rows])
     he = np.array([r["he"] for r in rows])
+    hp = np.array([r["hp"] for r in rows])
     ts = np.array([r["t"] for r in rows])
     print()
-    print(f"images                       {len(rows)}")
+    print(f"== {label}: {len(rows)} images")
     print(f"focal error median / mean    {100 * np.median(fe):.2f} % / {100 * np.mean(fe[np.isfinite(fe)]):.2f} % "
           f"(failed: {np.sum(~np.isfinite(fe))})")
     print(f"  joint-fit focal median     {100 * np.median(fm):.2f} %")
@@ -272,9 +322,9 @@ def main():
     print(f"  vs the truth refitted on its labelled segments undistorted with our k1, k2 ({n_und} images "
           f"with k1 != 0; diagnostic): VP median / mean {np.median(vpu):.3f} / {np.mean(vpu):.3f} deg, "
           f"AA@3/5/10 {auc(vpu, 3):.1f} / {auc(vpu, 5):.1f} / {auc(vpu, 10):.1f} %")
-    print(f"horizon AUC (0.25)           {auc(he, 0.25):.2f} %")
-    print(f"  vs the line through the two horizontal GT VPs (diagnostic): "
-          f"{auc(np.array([r['he_xy'] for r in rows]), 0.25):.2f} %")
+    print(f"horizon AUC (0.25), published protocol  {auc(hp, 0.25):.2f} %  (median error {np.median(hp):.4f})")
+    print(f"  diagnostic truths: K^-T d_vertical {auc(he, 0.25):.2f} %; line through the two horizontal "
+          f"GT VPs, true K {auc(np.array([r['he_xy'] for r in rows]), 0.25):.2f} %")
     print(f"time per image median / max  {1000 * np.median(ts):.1f} / {1000 * ts.max():.1f} ms (wall)")
     cs = np.array([r["cpu"] for r in rows])
     print(f"CPU time per image median    {1000 * np.median(cs):.1f} ms (process time; the machine is shared)")

@@ -1,0 +1,97 @@
+"""Benchmark of the automatic horizon on the Eurasian Cities Dataset (development half).
+
+Run by hand (not collected by pytest):  python tests/benchmarks/bench_ecd.py [ECD_DIR] [--limit N]
+
+The figure as defined in the dataset's README (../shared/data/ecd/README.md): the horizon
+error of a photo is the larger vertical distance between the estimated and the true horizon
+(``NNNhor.mat``, Matlab 1-based pixels, moved to 0-based: ``c' = c + a + b``) at the photo's
+left and right edges (0-based u = 0 and W - 1), over the photo's height; the horizon AUC is
+the area under its sorted-error curve capped at 0.25, divided by 0.25 (%), with the median
+error. No camera is given (none is known). A failed photo counts as an infinite error.
+
+Two fixed halves: the photos sorted by name, A = even positions, B = odd positions (as in
+``bench_yud.py``). Every figure is printed on A, on B and on all. Any constant chosen on these
+data is chosen on A and checked on B.
+
+Per photo: the error, the number of horizontal directions the result reports (the Manhattan
+pair plus the extra ones of an Atlanta world) against the ground truth's count, the time.
+``--save JSON`` writes the per-photo figures (to compare two runs photo by photo).
+"""
+from __future__ import annotations
+
+import argparse
+import glob
+import json
+import os
+import sys
+import time
+
+import cv2
+import numpy as np
+import scipy.io as sio
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", ".."))
+from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
+from bench_yud import auc, halves, protocol_horizon_error  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DEFAULT = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "ecd"))
+
+
+def true_horizon(root, name):
+    """(3,) the ground-truth horizon ``a u + b v + c = 0`` in 0-based pixels."""
+    a, b, c = sio.loadmat(os.path.join(root, name + "hor.mat"))["horizon"].ravel()
+    return np.array([a, b, c + a + b])
+
+
+def n_true_horizontal(root, name):
+    return len(sio.loadmat(os.path.join(root, name + "VP.mat"))["hor_points"])
+
+
+def summary(rows, label):
+    if not rows:
+        return
+    he = np.array([r["he"] for r in rows])
+    ts = np.array([r["t"] for r in rows])
+    print(f"== {label}: {len(rows)} photos: horizon AUC (0.25) {auc(he, 0.25):.2f} %, median error "
+          f"{np.median(he):.4f}, failed {int(np.sum(~np.isfinite(he)))}; time median "
+          f"{1000 * np.median(ts):.0f} ms")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("root", nargs="?", default=DEFAULT)
+    ap.add_argument("--limit", type=int, default=0)
+    ap.add_argument("--save", metavar="JSON", help="write the per-photo figures to this file")
+    ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                    help="an AutoParams field (e.g. n_samples=400); repeatable")
+    a = ap.parse_args()
+    params = AutoParams(**{k: eval(v, {}) for k, v in (kv.split("=", 1) for kv in a.param)})
+    names = sorted(os.path.basename(p)[:-4] for p in glob.glob(os.path.join(a.root, "[0-9]*.jpg")))
+    if a.limit:
+        names = names[:a.limit]
+    rows = []
+    print(f"{'photo':6s} {'WxH':>9s} {'hor_err':>8s} {'n_hor':>5s} {'gt':>3s} {'f':>7s} {'ms':>6s} notes")
+    for n in names:
+        im = cv2.imread(os.path.join(a.root, n + ".jpg"), cv2.IMREAD_GRAYSCALE)
+        t = time.perf_counter()
+        r = analyze_image(im, params=params)
+        dt = time.perf_counter() - t
+        he = protocol_horizon_error(r.horizon, true_horizon(a.root, n), r.width, r.height)
+        n_hor = sum(1 for ax in ("X", "Y") if ax in r.vps) + len(getattr(r, "extra_vps", []) or [])
+        f = r.frame.f if r.frame is not None else float("nan")
+        notes = ";".join(p.code for p in r.problems)
+        rows.append(dict(name=n, he=he, t=dt, n_hor=n_hor, f=f))
+        print(f"{n:6s} {r.width:4d}x{r.height:<4d} {he:8.4f} {n_hor:5d} {n_true_horizontal(a.root, n):3d} "
+              f"{f:7.1f} {1000 * dt:6.0f} {notes}")
+    if a.save:
+        with open(a.save, "w") as fh:
+            json.dump(rows, fh, indent=1, default=float)
+    A, B = halves(names)
+    print()
+    for label, part in (("half A", set(A)), ("half B", set(B)), ("all", set(names))):
+        summary([r for r in rows if r["name"] in part], label)
+
+
+if __name__ == "__main__":
+    main()
