@@ -111,7 +111,7 @@ def _camera_dict(result: AutoResult) -> dict | None:
             "axis_deg_sigma": sa[0], "tilt_deg_sigma": sa[1], "swing_deg_sigma": sa[2],
             "center": None, "center_sigma": None, "center_cov": None,
             "calibration_mode": cal.mode, "K": cal.K, "cov_intrinsics": cal.cov_intrinsics,
-            # the heights of "horizon" (the joint frame's) with the calibration's covariance
+            # the heights of "horizon" (fitted to all horizontal VPs) with their covariance
             "horizon_edges_px": horizon_edges_as_dict(result.horizon_edges)}
 
 
@@ -141,6 +141,8 @@ def summary(result: AutoResult, image: ImageFile, filled: list[str], with_segmen
         "distortion": {"k1": d.k1, "k2": d.k2, "sigma_k1": d.sigma_k1, "sigma_k2": d.sigma_k2,
                        "applied": d.applied, "reason": d.reason},
         "vanishing_points": {a: vp_as_dict(vp) for a, vp in result.vps.items()},
+        # an Atlanta world's other horizontal directions (core.atlanta), strongest first
+        "extra_horizontal_vps": [e.as_dict() for e in result.extra_vps],
         "horizon": result.horizon,
         "counts": result.counts,
         "axes_filled": filled,

@@ -37,6 +37,7 @@ import numpy as np
 
 from . import AXES
 from . import auto_uncertainty
+from .atlanta import HorizontalDirection, find_horizontal_directions, fit_horizon
 from .auto_uncertainty import N_INDEPENDENT, with_independence_cap, with_sigma0_floor
 from .calibration import ASSUMED_PP_SIGMA_FRACTION, Calibration, calibrate
 from .clustering import FOCAL_PRIOR_FC, ManhattanFrame, assign_segments, find_manhattan_frame
@@ -45,6 +46,7 @@ from .frames import conditioning_matrix, undistort_pixels, unit
 from .horizon import HorizonEdges, edge_values, horizon_edges, line_edge_heights
 from .merging import default_tolerances, merge_collinear
 from .problems import GeometryError, Problem, Problems
+from .propagation import numeric_jacobian
 from .scene import CameraPrior
 from .segments import detect_segments, segment_lengths, to_gray_float
 from .vanishing import VanishingPoint, condition_segments, geometric_residuals, vanishing_point_from_segments
@@ -71,6 +73,10 @@ GIVEN_K_SETTLED = 0.002
 PLUMB_SEED = True
 # |k1| / σ the full estimate needs on the seeded frame's lines to corroborate the seed
 PLUMB_CORROBORATION = 3.0
+# an extra horizontal direction is kept when its VP is within this many σ of the horizon of
+# X and Y given Z (chosen on YUD's and ECD's half A among 2 and 3: 95.63 / 87.33 % against
+# 95.63 / 87.25 %, a small margin; tests/benchmarks/bench_yud.py --half A --const ...)
+EXTRA_ON_HORIZON_SIGMA = 2.0
 # fraction of the run done when a stage has finished: rough shares of the wall time on the
 # synthetic scenes (640x480 .. 3008x2000: LSD ~40 %, distortion rounds up to 30 %)
 STAGE_DONE = {"segments": 0.40, "merging": 0.45, "clustering": 0.55, "distortion": 0.85,
@@ -136,6 +142,9 @@ class AutoResult:
     distortion : DistortionEstimate (k1, k2 applied and their σ).
     frame : ManhattanFrame of the joint fit (f, principal point, directions) or None.
     calibration : Calibration from ``vps`` (:func:`~sv3dvision.core.calibration.calibrate`) or None.
+    extra_vps : [HorizontalDirection] the horizontal directions besides X and Y (an Atlanta
+        world's other streets, :mod:`.atlanta`), strongest first; ``segments`` index
+        ``segments`` above (merged ones come first).
     horizon : (3,) homogeneous line (a, b, c), ``a u + b v + c = 0``, undistorted px,
         ``(a, b)`` unit; None when unknown. ``horizon_edges`` (a property): its heights at
         the left and right edges with their covariance (:mod:`.horizon`, :func:`_horizon_edges`).
@@ -154,6 +163,7 @@ class AutoResult:
     distortion: DistortionEstimate = field(default_factory=DistortionEstimate)
     frame: ManhattanFrame | None = None
     calibration: Calibration | None = None
+    extra_vps: list = field(default_factory=list)
     horizon: np.ndarray | None = None
     timings: dict = field(default_factory=dict)
     counts: dict = field(default_factory=dict)
@@ -435,6 +445,12 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
         except GeometryError as e:
             probs.warn(e.problem.code, e.problem.message, ax)
     res.vps = vps
+    if "Z" in vps:
+        extra = find_horizontal_directions(
+            und, W, H, frame, frame.labels, sigma_px=p.inlier_sigma_px,
+            min_angle_deg=p.inlier_min_angle_deg, support_length_px=p.support_length_px,
+            independent_cap=lambda v: with_independence_cap(v, p.vp_independent_segments))
+        res.extra_vps = _on_horizon(extra, vps, np.array([frame.cx, frame.cy]))
     res.counts.update({ax: int(np.sum(labels == i)) for i, ax in enumerate(AXES)})
     res.counts["outlier"] = int(np.sum(labels < 0))
     t = _tick(res, "vps", t)
@@ -453,6 +469,29 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
     res.horizon = _horizon(res)
     _tick(res, "calibration", t)
     report("calibration")
+
+
+def _on_horizon(extra: list, vps: dict, pp: np.ndarray) -> list:
+    """The extra directions whose VP lies on the horizon of X and Y given Z within
+    :data:`EXTRA_ON_HORIZON_SIGMA` of its σ (VP and that horizon's): the others are not
+    horizontal (sloping roofs, stairs, clutter; on YUD, Manhattan scenes, such spurious
+    directions moved the fitted horizon by up to 4 % of the height)."""
+    base = [vps[a] for a in ("X", "Y") if a in vps]
+    if not extra or not base:
+        return extra
+    try:
+        l, _ = fit_horizon(vps["Z"].h, pp, [v.h for v in base], [v.cov_h for v in base])
+    except GeometryError:
+        return extra
+    # the base horizon's own variance along the normal, from its VPs (offset only)
+    var_c = 1.0 / sum((v.h[2] ** 2) / max(float(l @ v.cov_h @ l), 1e-300) for v in base)
+    keep = []
+    for e in extra:
+        h = unit(e.vp.h)
+        var = float(l @ e.vp.cov_h @ l) + var_c * h[2] ** 2
+        if abs(float(l @ h)) <= EXTRA_ON_HORIZON_SIGMA * np.sqrt(max(var, 1e-300)):
+            keep.append(e)
+    return keep
 
 
 def _consistent_vp(vp: VanishingPoint, frame: ManhattanFrame, ax_i: int, segs, W, H,
@@ -520,13 +559,47 @@ def _undistort_segments(segs, W, H, cam: "ManhattanFrame | tuple[float, float, f
     return np.column_stack([a, b])
 
 
-def _horizon(res: AutoResult) -> np.ndarray | None:
-    """Image of the horizontal planes' line at infinity, ``K^-T d_Z`` (px, (a, b) unit, b <= 0).
+def horizontal_vps(res: AutoResult, extra: bool = True) -> list[VanishingPoint]:
+    """The horizontal VPs of a result: X, Y (those found) and, with ``extra``, the Atlanta
+    world's other directions."""
+    out = [res.vps[a] for a in ("X", "Y") if a in res.vps]
+    return out + ([e.vp for e in res.extra_vps] if extra else [])
 
-    Taken from the joint Manhattan fit (orthogonality enforced, all three directions used):
-    on the benchmarks it beats both the line through the X and Y VPs and the 2-VP
-    calibration, whose principal point is only assumed. Falls back to those when absent.
+
+def _principal_point(res: AutoResult) -> np.ndarray | None:
+    src = res.calibration if res.calibration is not None else res.frame
+    return None if src is None else np.array([src.cx, src.cy])
+
+
+def fitted_horizon(res: AutoResult, extra: bool = True) -> np.ndarray | None:
+    """The horizon fitted to the horizontal VPs given the vertical one and the principal point
+    (:func:`~sv3dvision.core.atlanta.fit_horizon`; px, (a, b) unit, b <= 0), or None without
+    a vertical VP, a principal point or a horizontal VP that fixes its height."""
+    hv = horizontal_vps(res, extra)
+    pp = _principal_point(res)
+    if "Z" not in res.vps or pp is None or not hv:
+        return None
+    try:
+        return fit_horizon(res.vps["Z"].h, pp, [v.h for v in hv], [v.cov_h for v in hv])[0]
+    except GeometryError:
+        return None
+
+
+def _horizon(res: AutoResult) -> np.ndarray | None:
+    """The horizon (px, (a, b) unit, b <= 0): the line that best fits all the horizontal VPs
+    (X, Y and the Atlanta world's others) given the vertical VP and the principal point,
+    weighted by their covariances (:func:`fitted_horizon`).
+
+    Chosen on YUD's and ECD's half A against the published truths (the line through the
+    horizontal VPs): 95.6 / 87.3 % against 94.0 / 86.9 % for the joint Manhattan frame's
+    ``K^-T d_Z``, whose height rests on f, i.e. on X and Y being orthogonal; checked on the
+    halves B (tests/benchmarks/bench_yud.py, bench_ecd.py). Falls back to ``K^-T d_Z`` of
+    the frame, of the calibration, or the line through the X and Y VPs when the fit has no
+    vertical VP or no horizontal VP that fixes its height.
     """
+    h = fitted_horizon(res)
+    if h is not None:
+        return h
     if res.frame is not None:
         fr = res.frame
         K = np.array([[fr.f, 0, fr.cx], [0, fr.f, fr.cy], [0, 0, 1.0]])
@@ -542,6 +615,39 @@ def _horizon(res: AutoResult) -> np.ndarray | None:
         return None
     h = h / n
     return h if h[1] <= 0 else -h
+
+
+def _fitted_edges_cov(res: AutoResult) -> np.ndarray | None:
+    """(2, 2) covariance of the fitted horizon's edge heights, first order, from the VP
+    covariances (vertical and horizontal, as capped and widened by the pipeline) and the
+    principal point's (the calibration's: estimated, assumed in 2-VP mode, 0 when given)."""
+    hv = horizontal_vps(res)
+    pp = _principal_point(res)
+    if "Z" not in res.vps or pp is None or not hv:
+        return None
+    vz = res.vps["Z"]
+    try:
+        _, w = fit_horizon(vz.h, pp, [v.h for v in hv], [v.cov_h for v in hv])
+    except GeometryError:
+        return None
+    src = res.calibration if res.calibration is not None else res.frame
+    cov_pp = np.asarray(src.cov_intrinsics, float)[1:3, 1:3]
+    vps = [vz] + hv
+    n = 2 * len(vps) + 2
+
+    def heights(x):
+        hs = [np.linalg.inv(v.T) @ v.perturbed(x[2 * k:2 * k + 2]) for k, v in enumerate(vps)]
+        line, _ = fit_horizon(hs[0], pp + x[-2:], hs[1:], [v.cov_h for v in hv], weights=w)
+        v = line_edge_heights(line, res.width)
+        return np.full(2, np.nan) if v is None else v
+
+    J = numeric_jacobian(heights, np.zeros(n), np.r_[np.full(n - 2, 1e-7), 1e-3, 1e-3])
+    S = np.zeros((n, n))
+    for k, v in enumerate(vps):
+        S[2 * k:2 * k + 2, 2 * k:2 * k + 2] = v.cov_tangent
+    S[-2:, -2:] = cov_pp if np.all(np.isfinite(cov_pp)) else 0.0
+    C = J @ S @ J.T
+    return C if np.all(np.isfinite(C)) else None
 
 
 def _horizon_edges(res: AutoResult) -> HorizonEdges:
@@ -583,4 +689,13 @@ def _horizon_edges(res: AutoResult) -> HorizonEdges:
         values = np.array([np.nan, np.nan, 0.0]) if v is None else np.r_[v, 1.0]
     if cal is None:
         return horizon_edges(values, None, W, H, no_cal)
-    return horizon_edges(values, cal.cov_horizon, W, H)
+    cov = cal.cov_horizon
+    v_fit = line_edge_heights(res.horizon, W)
+    c_fit = _fitted_edges_cov(res) if v_fit is not None else None
+    if c_fit is not None and cov is not None:
+        # the fitted horizon's heights and covariance; d_y (the check that the horizon is
+        # not vertical or at infinity within its σ) stays the calibration's
+        values = np.r_[v_fit, values[2]]
+        cov = np.array(cov, float)
+        cov[:2, :2], cov[:2, 2], cov[2, :2] = c_fit, 0.0, 0.0
+    return horizon_edges(values, cov, W, H)

@@ -32,7 +32,7 @@ import scipy.io as sio
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", ".."))
 from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
-from bench_yud import auc, halves, protocol_horizon_error  # noqa: E402
+from bench_yud import auc, halves, horizon_variants, protocol_horizon_error, set_constants  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "ecd"))
@@ -56,6 +56,9 @@ def summary(rows, label):
     print(f"== {label}: {len(rows)} photos: horizon AUC (0.25) {auc(he, 0.25):.2f} %, median error "
           f"{np.median(he):.4f}, failed {int(np.sum(~np.isfinite(he)))}; time median "
           f"{1000 * np.median(ts):.0f} ms")
+    for k in rows[0]["hv"]:
+        e = np.array([r["hv"][k] for r in rows])
+        print(f"     variant {k:24s} {auc(e, 0.25):6.2f} %  (median {np.median(e):.4f})")
 
 
 def main():
@@ -65,11 +68,19 @@ def main():
     ap.add_argument("--save", metavar="JSON", help="write the per-photo figures to this file")
     ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                     help="an AutoParams field (e.g. n_samples=400); repeatable")
+    ap.add_argument("--half", choices=("A", "B"), help="run on one half only")
+    ap.add_argument("--const", action="append", default=[], metavar="MODULE.NAME=VALUE",
+                    help="set a module constant of sv3dvision.core (e.g. atlanta.MIN_SEGMENTS=8); "
+                         "for choosing it on half A; repeatable")
     a = ap.parse_args()
+    set_constants(a.const)
     params = AutoParams(**{k: eval(v, {}) for k, v in (kv.split("=", 1) for kv in a.param)})
     names = sorted(os.path.basename(p)[:-4] for p in glob.glob(os.path.join(a.root, "[0-9]*.jpg")))
     if a.limit:
         names = names[:a.limit]
+    A, B = halves(names)
+    if a.half:
+        names = A if a.half == "A" else B
     rows = []
     print(f"{'photo':6s} {'WxH':>9s} {'hor_err':>8s} {'n_hor':>5s} {'gt':>3s} {'f':>7s} {'ms':>6s} notes")
     for n in names:
@@ -78,16 +89,18 @@ def main():
         r = analyze_image(im, params=params)
         dt = time.perf_counter() - t
         he = protocol_horizon_error(r.horizon, true_horizon(a.root, n), r.width, r.height)
-        n_hor = sum(1 for ax in ("X", "Y") if ax in r.vps) + len(getattr(r, "extra_vps", []) or [])
+        n_hor = sum(1 for ax in ("X", "Y") if ax in r.vps) + len(r.extra_vps)
         f = r.frame.f if r.frame is not None else float("nan")
         notes = ";".join(p.code for p in r.problems)
-        rows.append(dict(name=n, he=he, t=dt, n_hor=n_hor, f=f))
+        h_true = true_horizon(a.root, n)
+        hv = {k: protocol_horizon_error(h, h_true, r.width, r.height)
+              for k, h in horizon_variants(r).items()}
+        rows.append(dict(name=n, he=he, t=dt, n_hor=n_hor, f=f, hv=hv))
         print(f"{n:6s} {r.width:4d}x{r.height:<4d} {he:8.4f} {n_hor:5d} {n_true_horizontal(a.root, n):3d} "
               f"{f:7.1f} {1000 * dt:6.0f} {notes}")
     if a.save:
         with open(a.save, "w") as fh:
             json.dump(rows, fh, indent=1, default=float)
-    A, B = halves(names)
     print()
     for label, part in (("half A", set(A)), ("half B", set(B)), ("all", set(names))):
         summary([r for r in rows if r["name"] in part], label)

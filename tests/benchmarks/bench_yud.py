@@ -52,7 +52,7 @@ import scipy.io as sio
 from scipy.optimize import linear_sum_assignment
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", ".."))
-from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
+from sv3dvision.core.auto import AutoParams, analyze_image, fitted_horizon  # noqa: E402
 from sv3dvision.core.scene import CameraPrior  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -104,6 +104,32 @@ def protocol_horizon_error(h_est, h_true, W, H):
     if h_est is None:
         return np.inf
     return max(abs(y_at(h_est, x) - y_at(h_true, x)) for x in (0.0, float(W - 1))) / H
+
+
+def horizon_variants(r):
+    """Other horizons of one result (diagnostics: each is scored by the same protocol)."""
+    Kf = None
+    if r.frame is not None:
+        fr = r.frame
+        Kf = np.array([[fr.f, 0, fr.cx], [0, fr.f, fr.cy], [0, 0, 1.0]])
+    return {"frame K^-T d_Z": None if Kf is None else np.linalg.inv(Kf).T @ fr.dirs[:, 2],
+            "line X-Y VPs": (np.cross(r.vps["X"].h, r.vps["Y"].h)
+                             if "X" in r.vps and "Y" in r.vps else None),
+            "fit X, Y | Z": fitted_horizon(r, extra=False),
+            "fit all horizontal | Z": fitted_horizon(r, extra=True)}
+
+
+def set_constants(settings):
+    """``MODULE.NAME=VALUE`` -> sv3dvision.core.MODULE.NAME = eval(VALUE) (benchmark only)."""
+    import importlib
+    for kv in settings:
+        name, value = kv.split("=", 1)
+        mod, attr = name.rsplit(".", 1)
+        m = importlib.import_module("sv3dvision.core." + mod)
+        if not hasattr(m, attr):
+            raise SystemExit(f"no constant {name}")
+        setattr(m, attr, eval(value, {}))
+        print(f"constant {name} = {getattr(m, attr)!r}")
 
 
 def halves(names):
@@ -236,7 +262,12 @@ def main():
     ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                     help="an AutoParams field (e.g. distortion=False, n_samples=400); repeatable")
     ap.add_argument("--save", metavar="JSON", help="write the per-image figures to this file")
+    ap.add_argument("--half", choices=("A", "B"), help="run on one half only")
+    ap.add_argument("--const", action="append", default=[], metavar="MODULE.NAME=VALUE",
+                    help="set a module constant of sv3dvision.core (e.g. atlanta.MIN_SEGMENTS=8); "
+                         "for choosing it on half A; repeatable")
     a = ap.parse_args()
+    set_constants(a.const)
     params = AutoParams(**{k: eval(v, {}) for k, v in (kv.split("=", 1) for kv in a.param)})
     K = true_camera(a.root)
     f_true = K[0, 0]
@@ -247,6 +278,9 @@ def main():
     names = sorted(os.path.basename(d) for d in glob.glob(os.path.join(a.root, "P*")))
     if a.limit:
         names = names[:a.limit]
+    A, B = halves(names)
+    if a.half:
+        names = A if a.half == "A" else B
     if a.oracle:
         oracle(a.root, names)
         return
@@ -281,8 +315,11 @@ def main():
         if (r.k1 or r.k2) and r.frame is not None:
             Du = gt_undistorted(a.root, n, K, (r.frame.f, r.frame.cx, r.frame.cy), r.k1, r.k2)
             vp_und = matched_errors(est, Du)
-        hp = protocol_horizon_error(r.horizon, protocol_horizon(a.root, n, r.width), r.width, r.height)
-        rows.append(dict(name=n, hp=hp, fe=fe, vp=vp_err, vpj=vp_err_joint, he=he, t=statistics.median(times), cpu=statistics.median(cpu),
+        h_pub = protocol_horizon(a.root, n, r.width)
+        hp = protocol_horizon_error(r.horizon, h_pub, r.width, r.height)
+        variants = {k: protocol_horizon_error(h, h_pub, r.width, r.height)
+                    for k, h in horizon_variants(r).items()}
+        rows.append(dict(name=n, hp=hp, hv=variants, n_extra=len(r.extra_vps), fe=fe, vp=vp_err, vpj=vp_err_joint, he=he, t=statistics.median(times), cpu=statistics.median(cpu),
                          fm=abs(r.frame.f - f_true) / f_true if r.frame else np.inf, vpu=vp_und, he_xy=he_xy))
         print(f"{n:10s} {f:7.1f} {100 * fe:7.2f} {np.array2string(np.array(vp_err), precision=2):>22s} "
               f"{hp:8.4f} {1000 * statistics.median(times):6.1f} {1000 * statistics.median(cpu):6.1f} {mode} k1={r.k1:+.3f} "
@@ -293,7 +330,6 @@ def main():
         with open(a.save, "w") as fh:
             json.dump([{k: (np.asarray(v).tolist() if k in ("vp", "vpj", "vpu") else v)
                         for k, v in r.items()} for r in rows], fh, indent=1, default=float)
-    A, B = halves(names)
     for label, part in (("half A", set(A)), ("half B", set(B)), ("all", set(names))):
         summary([r for r in rows if r["name"] in part], label)
 
@@ -325,6 +361,11 @@ def summary(rows, label):
     print(f"horizon AUC (0.25), published protocol  {auc(hp, 0.25):.2f} %  (median error {np.median(hp):.4f})")
     print(f"  diagnostic truths: K^-T d_vertical {auc(he, 0.25):.2f} %; line through the two horizontal "
           f"GT VPs, true K {auc(np.array([r['he_xy'] for r in rows]), 0.25):.2f} %")
+    for k in rows[0]["hv"]:
+        e = np.array([r["hv"][k] for r in rows])
+        print(f"  variant {k:24s} {auc(e, 0.25):6.2f} %  (median {np.median(e):.4f})")
+    print(f"  extra horizontal directions found: {sum(r['n_extra'] for r in rows)} in "
+          f"{sum(1 for r in rows if r['n_extra'])} images")
     print(f"time per image median / max  {1000 * np.median(ts):.1f} / {1000 * ts.max():.1f} ms (wall)")
     cs = np.array([r["cpu"] for r in rows])
     print(f"CPU time per image median    {1000 * np.median(cs):.1f} ms (process time; the machine is shared)")
