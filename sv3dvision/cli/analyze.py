@@ -143,6 +143,8 @@ def summary(result: AutoResult, image: ImageFile, filled: list[str], with_segmen
         "vanishing_points": {a: vp_as_dict(vp) for a, vp in result.vps.items()},
         # an Atlanta world's other horizontal directions (core.atlanta), strongest first
         "extra_horizontal_vps": [e.as_dict() for e in result.extra_vps],
+        # agreement of the camera's horizon and the fitted one (AutoResult.confidence)
+        "frame_confidence": result.confidence,
         "horizon": result.horizon,
         "counts": result.counts,
         "axes_filled": filled,

@@ -30,6 +30,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.special import gammaincc
 
 from .clustering import ManhattanFrame, angle_thresholds, vp_angle_errors
 from .frames import conditioning_matrix, intrinsic_matrix, unit
@@ -236,3 +237,28 @@ def fit_horizon(vz_h: np.ndarray, pp: np.ndarray, vps_h: list[np.ndarray],
         if done:
             break
     return np.r_[nrm, c], hub
+
+
+def chi2_sf(x: float, dof: int) -> float:
+    """P(chi-square with ``dof`` degrees of freedom > x)."""
+    return float(gammaincc(0.5 * dof, 0.5 * x)) if dof > 0 else 1.0
+
+
+def horizon_scatter(line: np.ndarray, vps_h: list[np.ndarray],
+                    covs_h: list[np.ndarray]) -> tuple[np.ndarray, int, float]:
+    """How well horizontal VPs lie on a horizon fitted to them given the vertical (one free
+    parameter): ``(z2, dof, p)``, the squared normalised distance of each VP from ``line``,
+    ``n - 1`` and the chi-square probability of their sum (1.0 with a single VP)."""
+    l = np.asarray(line, float)
+    z2 = np.array([float(l @ unit(np.asarray(h, float))) ** 2 / max(float(l @ C @ l), 1e-300)
+                   for h, C in zip(vps_h, covs_h)])
+    dof = len(z2) - 1
+    return z2, dof, chi2_sf(float(z2.sum()), dof)
+
+
+def heights_agreement(v1: np.ndarray, c1: np.ndarray, v2: np.ndarray, c2: np.ndarray) -> tuple[float, float]:
+    """``(m2, p)``: squared Mahalanobis distance of two horizons' edge heights (2,) under the
+    sum of their (2, 2) covariances, and its chi-square (2 dof) probability."""
+    d = np.asarray(v1, float) - np.asarray(v2, float)
+    m2 = float(d @ np.linalg.solve(np.asarray(c1, float) + np.asarray(c2, float), d))
+    return m2, chi2_sf(m2, 2)

@@ -37,7 +37,8 @@ import numpy as np
 
 from . import AXES
 from . import auto_uncertainty
-from .atlanta import HorizontalDirection, find_horizontal_directions, fit_horizon
+from .atlanta import (HorizontalDirection, find_horizontal_directions, fit_horizon, heights_agreement,
+                      horizon_scatter)
 from .auto_uncertainty import N_INDEPENDENT, with_independence_cap, with_sigma0_floor
 from .calibration import ASSUMED_PP_SIGMA_FRACTION, Calibration, calibrate
 from .clustering import FOCAL_PRIOR_FC, ManhattanFrame, assign_segments, find_manhattan_frame
@@ -77,6 +78,9 @@ PLUMB_CORROBORATION = 3.0
 # X and Y given Z (chosen on YUD's and ECD's half A among 2 and 3: 95.63 / 87.33 % against
 # 95.63 / 87.25 %, a small margin; tests/benchmarks/bench_yud.py --half A --const ...)
 EXTRA_ON_HORIZON_SIGMA = 2.0
+# below this agreement of the camera's horizon and the fitted one, the frame is flagged
+# (AutoResult.confidence; a significance level, 1 %, not fitted on data)
+MIN_CONFIDENCE = 0.01
 # fraction of the run done when a stage has finished: rough shares of the wall time on the
 # synthetic scenes (640x480 .. 3008x2000: LSD ~40 %, distortion rounds up to 30 %)
 STAGE_DONE = {"segments": 0.40, "merging": 0.45, "clustering": 0.55, "distortion": 0.85,
@@ -148,6 +152,14 @@ class AutoResult:
     horizon : (3,) homogeneous line (a, b, c), ``a u + b v + c = 0``, undistorted px,
         ``(a, b)`` unit; None when unknown. ``horizon_edges`` (a property): its heights at
         the left and right edges with their covariance (:mod:`.horizon`, :func:`_horizon_edges`).
+    confidence : how far the frame can be trusted within its σ (0..1), the smaller of two
+        chi-square probabilities (:func:`_frame_check`): (1) the agreement of two horizons
+        that rest on different assumptions, the camera's ``K^-T d_Z`` (its f from X and Y
+        being orthogonal) and the one fitted to the horizontal VPs given the vertical (no
+        orthogonality); below :data:`MIN_CONFIDENCE` the warning ``frame_inconsistent``;
+        (2) the scatter of the horizontal VPs about the fitted horizon; below it the warning
+        ``horizon_scatter``. The horizon's covariance is widened to cover either
+        (``horizon_widen``). None when unknown (no calibration or no fitted horizon).
     timings : seconds per stage and ``total``.
     counts : numbers of segments (raw, merged, mini, per direction, outliers).
     params : the parameter values actually used.
@@ -165,6 +177,9 @@ class AutoResult:
     calibration: Calibration | None = None
     extra_vps: list = field(default_factory=list)
     horizon: np.ndarray | None = None
+    confidence: float | None = None
+    # factor (>= 1) on the fitted horizon's covariance covering that disagreement
+    horizon_widen: float = 1.0
     timings: dict = field(default_factory=dict)
     counts: dict = field(default_factory=dict)
     params: dict = field(default_factory=dict)
@@ -467,6 +482,7 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
     else:
         probs.error("too_few_directions", "fewer than two directions were found; the camera cannot be calibrated")
     res.horizon = _horizon(res)
+    _frame_check(res, probs)
     _tick(res, "calibration", t)
     report("calibration")
 
@@ -650,6 +666,55 @@ def _fitted_edges_cov(res: AutoResult) -> np.ndarray | None:
     return C if np.all(np.isfinite(C)) else None
 
 
+def _frame_check(res: AutoResult, probs: Problems) -> None:
+    """``res.confidence``, ``res.horizon_widen`` and the warnings ``frame_inconsistent`` and
+    ``horizon_scatter`` (AutoResult docstring).
+
+    The sum of the two covariances ignores that both horizons share VPs (positively
+    correlated errors make the difference's true variance smaller): the test errs towards
+    not flagging."""
+    cal = res.calibration
+    if cal is None or cal.horizon_values is None or cal.cov_horizon is None or res.horizon is None:
+        return
+    v_cam = np.asarray(cal.horizon_values, float)[:2]
+    v_fit = line_edge_heights(res.horizon, res.width)
+    c_fit = _fitted_edges_cov(res)
+    if v_fit is None or c_fit is None or not np.all(np.isfinite(v_cam)):
+        return
+    d = v_fit - v_cam
+    try:
+        m2, p_frame = heights_agreement(v_fit, c_fit, v_cam, np.asarray(cal.cov_horizon, float)[:2, :2])
+    except np.linalg.LinAlgError:
+        return
+    if not np.isfinite(m2):
+        return
+    # the horizontal VPs' scatter about the fitted line (it has one free parameter given
+    # the vertical): a VP off it (a sloping road's markings, a wrong direction) shows here
+    # even when the camera's horizon agrees
+    hv = horizontal_vps(res)
+    z2, dof, p_fit = horizon_scatter(res.horizon, [v.h for v in hv], [v.cov_h for v in hv])
+    res.confidence = min(p_frame, p_fit)
+    res.horizon_widen = max(1.0, m2 / 2.0, z2.sum() / dof if dof > 0 else 1.0)
+    if p_fit < MIN_CONFIDENCE:
+        worst = int(np.argmax(z2))
+        names = [a for a in ("X", "Y") if a in res.vps] + [f"H{k + 1}" for k in range(len(res.extra_vps))]
+        name = names[worst]
+        probs.warn("horizon_scatter",
+                   f"the horizontal vanishing points do not lie on one horizon within their σ "
+                   f"(confidence {p_fit:.2g}; the furthest, {name}, is {np.sqrt(z2[worst]):.0f} σ "
+                   f"off): some lines taken as horizontal are not (a sloping road or roof, a "
+                   f"wrong direction); the horizon's interval has been widened to cover the scatter")
+    if p_frame < MIN_CONFIDENCE:
+        probs.warn("frame_inconsistent",
+                   f"the camera's horizon (from its focal length, which assumes X and Y are "
+                   f"orthogonal) and the line through the horizontal vanishing points given the "
+                   f"vertical disagree by {np.max(np.abs(d)):.0f} px at the photo's edges "
+                   f"(confidence {res.confidence:.2g}): the streets or walls taken as X and Y may "
+                   f"not be at right angles, or a direction is wrong; the focal length and the "
+                   f"camera angles rest on that assumption, and the horizon's interval has been "
+                   f"widened to cover the disagreement")
+
+
 def _horizon_edges(res: AutoResult) -> HorizonEdges:
     """Heights of ``res.horizon`` at u = 0 and u = W - 1 with their covariance.
 
@@ -697,5 +762,6 @@ def _horizon_edges(res: AutoResult) -> HorizonEdges:
         # not vertical or at infinity within its σ) stays the calibration's
         values = np.r_[v_fit, values[2]]
         cov = np.array(cov, float)
-        cov[:2, :2], cov[:2, 2], cov[2, :2] = c_fit, 0.0, 0.0
+        # widened to cover a disagreement with the camera's horizon (_frame_check)
+        cov[:2, :2], cov[:2, 2], cov[2, :2] = c_fit * res.horizon_widen, 0.0, 0.0
     return horizon_edges(values, cov, W, H)

@@ -32,7 +32,8 @@ import scipy.io as sio
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", ".."))
 from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
-from bench_yud import auc, halves, horizon_variants, protocol_horizon_error, set_constants  # noqa: E402
+from bench_yud import (FLAG_CODES, auc, coverage_line, halves, horizon_mahalanobis,  # noqa: E402
+                       horizon_variants, protocol_horizon_error, set_constants)  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "ecd"))
@@ -56,6 +57,7 @@ def summary(rows, label):
     print(f"== {label}: {len(rows)} photos: horizon AUC (0.25) {auc(he, 0.25):.2f} %, median error "
           f"{np.median(he):.4f}, failed {int(np.sum(~np.isfinite(he)))}; time median "
           f"{1000 * np.median(ts):.0f} ms")
+    print("     " + coverage_line(rows))
     for k in rows[0]["hv"]:
         e = np.array([r["hv"][k] for r in rows])
         print(f"     variant {k:24s} {auc(e, 0.25):6.2f} %  (median {np.median(e):.4f})")
@@ -95,8 +97,10 @@ def main():
         h_true = true_horizon(a.root, n)
         hv = {k: protocol_horizon_error(h, h_true, r.width, r.height)
               for k, h in horizon_variants(r).items()}
-        rows.append(dict(name=n, he=he, t=dt, n_hor=n_hor, f=f, hv=hv))
-        print(f"{n:6s} {r.width:4d}x{r.height:<4d} {he:8.4f} {n_hor:5d} {n_true_horizontal(a.root, n):3d} "
+        m2 = horizon_mahalanobis(r, h_true)
+        flagged = any(p.code in FLAG_CODES for p in r.problems)
+        rows.append(dict(name=n, he=he, t=dt, n_hor=n_hor, f=f, hv=hv, m2=m2, flagged=flagged))
+        print(f"{n:6s} {r.width:4d}x{r.height:<4d} {he:8.4f} m2={m2:7.1f} {n_hor:5d} {n_true_horizontal(a.root, n):3d} "
               f"{f:7.1f} {1000 * dt:6.0f} {notes}")
     if a.save:
         with open(a.save, "w") as fh:

@@ -55,6 +55,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", ".."))
 from sv3dvision.core.auto import AutoParams, analyze_image, fitted_horizon  # noqa: E402
 from sv3dvision.core.scene import CameraPrior  # noqa: E402
 
+# problem codes that say a frame is not to be trusted (sv3dvision.core.auto)
+FLAG_CODES = ("frame_inconsistent", "horizon_scatter")
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "yud"))
 
@@ -130,6 +132,33 @@ def set_constants(settings):
             raise SystemExit(f"no constant {name}")
         setattr(m, attr, eval(value, {}))
         print(f"constant {name} = {getattr(m, attr)!r}")
+
+
+def horizon_mahalanobis(r, h_true):
+    """Squared Mahalanobis distance (2 dof) of the true edge heights from the reported ones
+    (``r.horizon_edges``: heights and covariance at u = 0, W - 1), or nan without a covariance."""
+    e = r.horizon_edges
+    if e.v is None or e.cov is None or abs(h_true[1]) < 1e-12:
+        return float("nan")
+    t = np.array([-(h_true[0] * u + h_true[2]) / h_true[1] for u in e.u])
+    d = e.v - t
+    try:
+        return float(d @ np.linalg.solve(e.cov, d))
+    except np.linalg.LinAlgError:
+        return float("nan")
+
+
+def coverage_line(rows):
+    """Share of images whose true horizon is inside the reported 95 % ellipse, and the flags."""
+    m2 = np.array([r["m2"] for r in rows], float)
+    ok = np.isfinite(m2)
+    flagged = np.array([r.get("flagged", False) for r in rows])
+    out = (f"horizon 95 % ellipse covers the truth in {100 * np.mean(m2[ok] <= 5.991):.0f} % of "
+           f"{ok.sum()} images with a covariance")
+    bad = ok & (m2 > 5.991)
+    out += (f"; outside: {bad.sum()}, of which flagged {int(np.sum(bad & flagged))}; flagged inside: "
+            f"{int(np.sum(~bad & flagged))}")
+    return out
 
 
 def halves(names):
@@ -317,12 +346,14 @@ def main():
             vp_und = matched_errors(est, Du)
         h_pub = protocol_horizon(a.root, n, r.width)
         hp = protocol_horizon_error(r.horizon, h_pub, r.width, r.height)
+        m2 = horizon_mahalanobis(r, h_pub)
         variants = {k: protocol_horizon_error(h, h_pub, r.width, r.height)
                     for k, h in horizon_variants(r).items()}
-        rows.append(dict(name=n, hp=hp, hv=variants, n_extra=len(r.extra_vps), fe=fe, vp=vp_err, vpj=vp_err_joint, he=he, t=statistics.median(times), cpu=statistics.median(cpu),
+        flagged = any(p.code in FLAG_CODES for p in r.problems)
+        rows.append(dict(name=n, hp=hp, hv=variants, m2=m2, flagged=flagged, n_extra=len(r.extra_vps), fe=fe, vp=vp_err, vpj=vp_err_joint, he=he, t=statistics.median(times), cpu=statistics.median(cpu),
                          fm=abs(r.frame.f - f_true) / f_true if r.frame else np.inf, vpu=vp_und, he_xy=he_xy))
         print(f"{n:10s} {f:7.1f} {100 * fe:7.2f} {np.array2string(np.array(vp_err), precision=2):>22s} "
-              f"{hp:8.4f} {1000 * statistics.median(times):6.1f} {1000 * statistics.median(cpu):6.1f} {mode} k1={r.k1:+.3f} "
+              f"{hp:8.4f} m2={m2:7.1f} {1000 * statistics.median(times):6.1f} {1000 * statistics.median(cpu):6.1f} {mode} k1={r.k1:+.3f} "
               f"fjoint_err={100 * rows[-1]['fm']:.2f}% "
               f"joint={np.array2string(np.array(vp_err_joint), precision=2)} {notes}")
     if a.save:
@@ -364,6 +395,7 @@ def summary(rows, label):
     for k in rows[0]["hv"]:
         e = np.array([r["hv"][k] for r in rows])
         print(f"  variant {k:24s} {auc(e, 0.25):6.2f} %  (median {np.median(e):.4f})")
+    print("  " + coverage_line(rows))
     print(f"  extra horizontal directions found: {sum(r['n_extra'] for r in rows)} in "
           f"{sum(1 for r in rows if r['n_extra'])} images")
     print(f"time per image median / max  {1000 * np.median(ts):.1f} / {1000 * ts.max():.1f} ms (wall)")

@@ -8,7 +8,8 @@ import cv2
 import numpy as np
 import pytest
 
-from sv3dvision.core.atlanta import find_horizontal_directions, fit_horizon, plane_angle_deg
+from sv3dvision.core.atlanta import (find_horizontal_directions, fit_horizon, heights_agreement,
+                                     horizon_scatter, plane_angle_deg)
 from sv3dvision.core.auto import analyze_image
 from sv3dvision.core.clustering import find_manhattan_frame
 from sv3dvision.core.problems import GeometryError
@@ -72,8 +73,11 @@ def test_fit_horizon_exact_vps_give_the_exact_horizon():
 
 
 def _px_cov(p, sigma_px):
-    """Covariance of the unit homogeneous h of a finite pixel VP p with an isotropic σ (px)."""
-    return np.eye(3) * (sigma_px / np.linalg.norm(p)) ** 2
+    """Covariance of the unit homogeneous h = p / |p| of a finite pixel VP p = (x, y, 1) with an
+    isotropic σ (px): a pixel step moves p by (dx, dy, 0), h by its part orthogonal to h, / |p|."""
+    h = p / np.linalg.norm(p)
+    P = (np.eye(3) - np.outer(h, h)) @ np.diag([1.0, 1.0, 0.0])
+    return P @ P.T * (sigma_px / np.linalg.norm(p)) ** 2
 
 
 def test_fit_horizon_weights_by_covariance_and_ignores_a_vp_along_it():
@@ -152,3 +156,37 @@ def test_rendered_atlanta_room_directions_and_horizon(atlanta_room):
     assert len(r.extra_vps) >= 1 and len(set(found)) == len(found) >= 3
     us = (0.0, r.width - 1.0)
     np.testing.assert_allclose(_heights(r.horizon, us), _heights(_true_horizon(K, R), us), atol=0.5)
+
+
+def test_horizon_scatter_and_agreement_flag_a_vp_off_the_horizon():
+    K, R = _camera()
+    vz = K @ R[:, 2]
+    nrm = _true_horizon(K, R)[:2]
+    ps = [K @ R @ _horizontal(a) for a in (10.0, 80.0, 130.0)]
+    ps = [p / p[2] for p in ps]
+    covs = [_px_cov(p, 2.0) for p in ps]
+    hs = [p / np.linalg.norm(p) for p in ps]
+    line, _ = fit_horizon(vz, K[:2, 2], hs, covs)
+    z2, dof, p = horizon_scatter(line, hs, covs)
+    assert dof == 2 and p > 0.99 and np.all(z2 < 1e-6)
+    # the third VP 40 px (20 σ) off the horizon: the scatter says so
+    moved = ps[2] + np.r_[40.0 * nrm, 0.0]
+    hs2 = hs[:2] + [moved / np.linalg.norm(moved)]
+    line2, _ = fit_horizon(vz, K[:2, 2], hs2, covs[:2] + [_px_cov(moved, 2.0)])
+    z2, dof, p = horizon_scatter(line2, hs2, covs[:2] + [_px_cov(moved, 2.0)])
+    assert p < 1e-6 and int(np.argmax(z2)) == 2
+    # two horizons' heights: 1 px apart under σ 3 px agree, 30 px apart do not
+    C = np.eye(2) * 9.0
+    assert heights_agreement(np.array([100.0, 120.0]), C, np.array([101.0, 121.0]), C)[1] > 0.9
+    assert heights_agreement(np.array([100.0, 120.0]), C, np.array([130.0, 150.0]), C)[1] < 1e-6
+
+
+def test_rendered_atlanta_room_is_not_flagged_and_its_horizon_interval_covers_the_truth(atlanta_room):
+    img, K, R, _ = atlanta_room
+    r = analyze_image(img)
+    assert r.confidence is not None and r.confidence > 0.01
+    assert not {"frame_inconsistent", "horizon_scatter"} & {p.code for p in r.problems}
+    e = r.horizon_edges
+    assert e.cov is not None
+    d = e.v - _heights(_true_horizon(K, R), e.u)
+    assert float(d @ np.linalg.solve(e.cov, d)) < 5.99  # inside the 95 % ellipse
