@@ -146,3 +146,26 @@ def test_no_traceback_from_the_real_command(folder, tmp_path):
     assert r.returncode == 2 and "Traceback" not in r.stderr + r.stdout
     assert len(r.stdout.splitlines()) == 3
     assert "image file not found" in r.stdout
+
+
+def test_jobs_give_the_same_results_with_progress_and_a_summary(folder, tmp_path, capsys):
+    """--jobs 2 (a process pool) and --jobs 1 write the same JSON and the same lines, in the
+    inputs' order; each image is reported on stderr as it finishes, then a summary."""
+    outs = {}
+    for jobs in ("1", "2"):
+        out = tmp_path / f"out{jobs}"
+        code = main(["analyze", str(folder), "--out-dir", str(out), "--jobs", jobs])
+        cap = capsys.readouterr()
+        assert code == 2
+        err = cap.err.splitlines()
+        progress = [ln for ln in err if ln.startswith("analyze: [")]
+        assert sorted(ln.split("] ")[1] for ln in progress) == ["blank.png", "junk.jpg", "room.jpg"]
+        assert [ln.split("]")[0] for ln in progress] == ["analyze: [1/3", "analyze: [2/3", "analyze: [3/3"]
+        assert any(ln.startswith("analyze: 3 images in ") and ln.endswith("ok 1, not ok 2") for ln in err)
+        assert [ln.split(":")[0] for ln in cap.out.splitlines()] == ["blank.png", "junk.jpg", "room.jpg"]
+        room = _strict_json((out / "room.json").read_text())
+        room.pop("timings_s")
+        outs[jobs] = room
+    assert outs["1"] == outs["2"]
+    assert main(["analyze", str(folder), "--out-dir", str(tmp_path / "o0"), "--jobs", "0"]) == 2
+    assert "--jobs 0" in capsys.readouterr().err

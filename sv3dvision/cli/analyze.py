@@ -16,6 +16,10 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 import numpy as np
@@ -61,6 +65,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--exif-focal", action="store_true",
                         help="take the focal length estimated from the image's EXIF as known")
     parser.add_argument("--seed", type=int, default=0, help="random seed of the search (default 0)")
+    parser.add_argument("--jobs", type=int, metavar="N",
+                        help="with several images: analyse N at a time in separate processes "
+                             "(default: the number of cores; 1: one after the other)")
 
 
 def _open(path: Path) -> tuple[Project, ImageFile, list[str]]:
@@ -286,29 +293,65 @@ def run(args: argparse.Namespace) -> int:
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as err:
         raise CommandError(f"{out_dir}: cannot create the output folder ({err.strerror or err})") from None
-    worst, taken = EXIT_OK, set()
-    for path in paths:
-        target = out_dir / _out_name(path, taken)
-        notes = []
-        try:
-            out, code, _ = analyze_one(path, args, json_out=str(target), project_out=None, notes_out=notes)
-        except CommandError as err:
-            code, reason, problem = err.exit_code, str(err), "input_unusable"
-        except Exception as err:  # noqa: BLE001 - a batch never stops on one image: reported
-            code, reason, problem = EXIT_SOLVE, f"internal error ({type(err).__name__}: {err})", "internal_error"
-        else:
-            reason = None
+    jobs = args.jobs if args.jobs is not None else (os.cpu_count() or 1)
+    if jobs < 1:
+        raise CommandError(f"--jobs {jobs}: give at least 1")
+    taken: set[str] = set()
+    items = [(path, str(out_dir / _out_name(path, taken))) for path in paths]
+    t0 = time.perf_counter()
+    results: list = [None] * len(items)
+    if jobs == 1 or len(items) == 1:
+        done = ((k, _batch_item(path, args, target)) for k, (path, target) in enumerate(items))
+        results = _collect(done, items, results)
+    else:
+        with ProcessPoolExecutor(max_workers=min(jobs, len(items))) as pool:
+            futures = {pool.submit(_batch_item, path, args, target): k
+                       for k, (path, target) in enumerate(items)}
+            results = _collect(((futures[f], f.result()) for f in as_completed(futures)), items, results)
+    worst = EXIT_OK
+    for (path, _), (line, notes, code) in zip(items, results):
+        for note in notes:
+            warning(NAME, f"{path.name}: {note}")
+        print(" ".join(line.split()), flush=True)
+        worst = max(worst, code)
+    codes = [r[2] for r in results]
+    wall = time.perf_counter() - t0
+    print(f"{NAME}: {len(items)} images in {wall:.1f} s ({len(items) / max(wall, 1e-9):.2f} per s, "
+          f"{min(jobs, len(items))} at a time): ok {codes.count(EXIT_OK)}, "
+          f"not ok {len(codes) - codes.count(EXIT_OK)}", file=sys.stderr, flush=True)
+    return worst
+
+
+def _collect(done, items, results) -> list:
+    """Fill ``results`` from ``(index, result)`` pairs as they finish; progress on stderr."""
+    for n, (k, res) in enumerate(done, 1):
+        results[k] = res
+        print(f"{NAME}: [{n}/{len(items)}] {items[k][0].name}", file=sys.stderr, flush=True)
+    return results
+
+
+def _batch_item(path: Path, args, target: str) -> tuple[str, list[str], int]:
+    """One image of a batch, written to ``target``: (summary line, notes, exit code). Never
+    raises (runs in a worker process)."""
+    notes: list[str] = []
+    try:
+        out, code, _ = analyze_one(path, args, json_out=target, project_out=None, notes_out=notes)
+    except CommandError as err:
+        code, reason, problem = err.exit_code, str(err), "input_unusable"
+    except Exception as err:  # noqa: BLE001 - a batch never stops on one image: reported
+        code, reason, problem = EXIT_SOLVE, f"internal error ({type(err).__name__}: {err})", "internal_error"
+    else:
+        reason = None
+    try:
         if reason is not None:
             line = summary_line(path.name, None, reason)
             write_json({"ok": False, "image": {"path": str(path)},
                         "problems": [{"code": problem, "message": " ".join(reason.split()),
                                       "where": "image", "severity": "error"}],
-                        "program": f"sv3dvision {program_version()}"}, str(target))
+                        "program": f"sv3dvision {program_version()}"}, target)
         else:
-            write_json(out, str(target))
+            write_json(out, target)
             line = summary_line(path.name, out)
-        for note in notes:
-            warning(NAME, f"{path.name}: {note}")
-        print(" ".join(line.split()), flush=True)
-        worst = max(worst, code)
-    return worst
+    except CommandError as err:
+        line, code = summary_line(path.name, None, str(err)), max(code, err.exit_code)
+    return line, notes, code

@@ -108,6 +108,44 @@ def protocol_horizon_error(h_est, h_true, W, H):
     return max(abs(y_at(h_est, x) - y_at(h_true, x)) for x in (0.0, float(W - 1))) / H
 
 
+def photo_horizon(r, h=None):
+    """The horizon ``h`` (default ``r.horizon``, undistorted px) carried into the photo's own
+    (distorted) pixels with the result's k1, k2: the line through the points where the curved
+    image of the horizon crosses the edge columns u = 0 and W - 1 (the truths were labelled on
+    the distorted photos). ``h`` itself when no distortion was applied."""
+    from sv3dvision.core.frames import distort_pixels
+    h = r.horizon if h is None else h
+    if h is None or not (r.k1 or r.k2) or r.frame is None or abs(h[1]) < 1e-12:
+        return h
+    fr = r.frame
+    u = np.linspace(-0.3 * r.width, 1.3 * r.width, 801)
+    pts = distort_pixels(np.column_stack([u, -(h[0] * u + h[2]) / h[1]]), fr.f, fr.cx, fr.cy, r.k1, r.k2)
+    ud, vd = pts[:, 0], pts[:, 1]
+    if not (np.all(np.diff(ud) > 0) and ud[0] < 0 and ud[-1] > r.width - 1):
+        return h  # the model folds over this range: left undistorted
+    p0 = np.array([0.0, np.interp(0.0, ud, vd), 1.0])
+    p1 = np.array([r.width - 1.0, np.interp(r.width - 1.0, ud, vd), 1.0])
+    return np.cross(p0, p1)
+
+
+def free_line_fit(r):
+    """The line through all the horizontal VPs of a result, weighted by their covariances,
+    *without* the vertical (slope free): ``argmin sum (l . h)^2 / (l^T C l)`` (diagnostic)."""
+    from sv3dvision.core.auto import horizontal_vps
+    hv = horizontal_vps(r)
+    if len(hv) < 2:
+        return None
+    H = np.array([v.h for v in hv])
+    C = [v.cov_h for v in hv]
+    w = np.ones(len(hv))
+    l = None
+    for _ in range(10):
+        M = (H * w[:, None]).T @ H
+        l = np.linalg.eigh(M)[1][:, 0]
+        w = 1.0 / np.maximum([l @ c @ l for c in C], 1e-300)
+    return l
+
+
 def horizon_variants(r):
     """Other horizons of one result (diagnostics: each is scored by the same protocol)."""
     Kf = None
@@ -118,7 +156,9 @@ def horizon_variants(r):
             "line X-Y VPs": (np.cross(r.vps["X"].h, r.vps["Y"].h)
                              if "X" in r.vps and "Y" in r.vps else None),
             "fit X, Y | Z": fitted_horizon(r, extra=False),
-            "fit all horizontal | Z": fitted_horizon(r, extra=True)}
+            "fit all horizontal | Z": fitted_horizon(r, extra=True),
+            "reported, in photo pixels": photo_horizon(r),
+            "free line, all horizontal": free_line_fit(r)}
 
 
 def set_constants(settings):
