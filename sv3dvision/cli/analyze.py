@@ -307,7 +307,8 @@ def run(args: argparse.Namespace) -> int:
         with ProcessPoolExecutor(max_workers=min(jobs, len(items))) as pool:
             futures = {pool.submit(_batch_item, path, args, target): k
                        for k, (path, target) in enumerate(items)}
-            results = _collect(((futures[f], f.result()) for f in as_completed(futures)), items, results)
+            done = ((futures[f], f.result()) for f in as_completed(futures))
+            results = _collect(done, items, results)
     worst = EXIT_OK
     for (path, _), (line, notes, code) in zip(items, results):
         for note in notes:
@@ -339,7 +340,8 @@ def _batch_item(path: Path, args, target: str) -> tuple[str, list[str], int]:
     except CommandError as err:
         code, reason, problem = err.exit_code, str(err), "input_unusable"
     except Exception as err:  # noqa: BLE001 - a batch never stops on one image: reported
-        code, reason, problem = EXIT_SOLVE, f"internal error ({type(err).__name__}: {err})", "internal_error"
+        code, problem = EXIT_SOLVE, "internal_error"
+        reason = f"internal error ({type(err).__name__}: {err})"
     else:
         reason = None
     try:

@@ -159,13 +159,15 @@ def find_horizontal_directions(segments: np.ndarray, width: int, height: int,
         w = np.where(free, L * s, 0.0)
         hist = np.bincount(np.minimum(theta.astype(int), 179), w, 180)
         sm = hist + np.roll(hist, 1) + np.roll(hist, -1)
-        far = _circ_dist(np.arange(180) + 0.5, np.array(taken)[:, None]).min(axis=0) >= MIN_SEPARATION_DEG
+        gap = _circ_dist(np.arange(180) + 0.5, np.array(taken)[:, None]).min(axis=0)
+        far = gap >= MIN_SEPARATION_DEG
         sm = np.where(far, sm, 0.0)
         if not sm.max() > 0:
             break
         pk = int(np.argmax(sm))
         near = free & (_circ_dist(theta, pk + 0.5) <= 1.5)
-        th = float(np.degrees(np.angle(np.sum(w[near] * np.exp(2j * np.radians(theta[near]))))) / 2.0) % 180.0
+        z = np.sum(w[near] * np.exp(2j * np.radians(theta[near])))  # mean of an axis, mod 180
+        th = float(np.degrees(np.angle(z)) / 2.0) % 180.0
         dh = np.cos(np.radians(th)) * e1 + np.sin(np.radians(th)) * e2
         inl = free & (errors(dh) < np.sin(thr))
         taken.append(th)  # tried: never proposed again, kept or not
@@ -217,8 +219,8 @@ def fit_horizon(vz_h: np.ndarray, pp: np.ndarray, vps_h: list[np.ndarray],
     a = H[:, :2] @ nrm  # l . h = a_i + c h3_i
     b = H[:, 2]
     if not np.any(np.abs(b) > 1e-12):
-        raise GeometryError("horizon_undetermined", "every horizontal vanishing point is at infinity "
-                            "along the horizon: its height is not fixed")
+        raise GeometryError("horizon_undetermined", "every horizontal vanishing point is at "
+                            "infinity along the horizon: its height is not fixed")
     # first guess: unweighted fit of the finite ones
     c = -float(a @ b / (b @ b))
     hub = np.ones(len(H)) if weights is None else np.asarray(weights, float)
@@ -256,7 +258,8 @@ def horizon_scatter(line: np.ndarray, vps_h: list[np.ndarray],
     return z2, dof, chi2_sf(float(z2.sum()), dof)
 
 
-def heights_agreement(v1: np.ndarray, c1: np.ndarray, v2: np.ndarray, c2: np.ndarray) -> tuple[float, float]:
+def heights_agreement(v1: np.ndarray, c1: np.ndarray, v2: np.ndarray,
+                      c2: np.ndarray) -> tuple[float, float]:
     """``(m2, p)``: squared Mahalanobis distance of two horizons' edge heights (2,) under the
     sum of their (2, 2) covariances, and its chi-square (2 dof) probability."""
     d = np.asarray(v1, float) - np.asarray(v2, float)

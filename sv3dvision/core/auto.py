@@ -37,10 +37,9 @@ import numpy as np
 
 from . import AXES
 from . import auto_uncertainty
-from .atlanta import (HorizontalDirection, find_horizontal_directions, fit_horizon, heights_agreement,
-                      horizon_scatter)
+from .atlanta import find_horizontal_directions, fit_horizon, heights_agreement, horizon_scatter
 from .auto_uncertainty import N_INDEPENDENT, with_independence_cap, with_sigma0_floor
-from .calibration import ASSUMED_PP_SIGMA_FRACTION, Calibration, calibrate
+from .calibration import ASSUMED_PP_SIGMA_FRACTION, Calibration, assumed_pp_sigma, calibrate
 from .clustering import FOCAL_PRIOR_FC, ManhattanFrame, assign_segments, find_manhattan_frame
 from .distortion import DistortionEstimate, estimate_plumb_line, estimate_radial_distortion
 from .frames import conditioning_matrix, undistort_pixels, unit
@@ -465,7 +464,9 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
             und, W, H, frame, frame.labels, sigma_px=p.inlier_sigma_px,
             min_angle_deg=p.inlier_min_angle_deg, support_length_px=p.support_length_px,
             independent_cap=lambda v: with_independence_cap(v, p.vp_independent_segments))
-        res.extra_vps = _on_horizon(extra, vps, np.array([frame.cx, frame.cy]))
+        # the principal point of the horizon's fit (_principal_point): known, or the centre
+        pp_h = prior.principal_point or ((W - 1) / 2.0, (H - 1) / 2.0)
+        res.extra_vps = _on_horizon(extra, vps, np.asarray(pp_h, float))
     res.counts.update({ax: int(np.sum(labels == i)) for i, ax in enumerate(AXES)})
     res.counts["outlier"] = int(np.sum(labels < 0))
     t = _tick(res, "vps", t)
@@ -582,9 +583,19 @@ def horizontal_vps(res: AutoResult, extra: bool = True) -> list[VanishingPoint]:
     return out + ([e.vp for e in res.extra_vps] if extra else [])
 
 
-def _principal_point(res: AutoResult) -> np.ndarray | None:
-    src = res.calibration if res.calibration is not None else res.frame
-    return None if src is None else np.array([src.cx, src.cy])
+def _principal_point(res: AutoResult) -> tuple[np.ndarray, np.ndarray] | None:
+    """The principal point the horizon is fitted with, and its (2, 2) covariance: a known one
+    (the calibration's, held exact) or the image centre with the σ the 2-VP calibration
+    assumes. Not the 3-VP calibration's estimate: on YUD's and ECD's half A the centre gave
+    95.73 / 87.52 % against 95.63 / 87.33 % (the orthocentre is the least certain part of a
+    3-VP calibration; the fit needs only the direction from it to the vertical VP)."""
+    cal = res.calibration
+    if cal is not None and not np.any(np.asarray(cal.cov_intrinsics, float)[1:3, 1:3]):
+        return np.array([cal.cx, cal.cy]), np.zeros((2, 2))  # given, or locked
+    if cal is None and res.frame is None:
+        return None
+    s = assumed_pp_sigma(res.width, res.height)
+    return np.array([(res.width - 1) / 2.0, (res.height - 1) / 2.0]), np.eye(2) * s * s
 
 
 def fitted_horizon(res: AutoResult, extra: bool = True) -> np.ndarray | None:
@@ -596,7 +607,7 @@ def fitted_horizon(res: AutoResult, extra: bool = True) -> np.ndarray | None:
     if "Z" not in res.vps or pp is None or not hv:
         return None
     try:
-        return fit_horizon(res.vps["Z"].h, pp, [v.h for v in hv], [v.cov_h for v in hv])[0]
+        return fit_horizon(res.vps["Z"].h, pp[0], [v.h for v in hv], [v.cov_h for v in hv])[0]
     except GeometryError:
         return None
 
@@ -607,9 +618,10 @@ def _horizon(res: AutoResult) -> np.ndarray | None:
     weighted by their covariances (:func:`fitted_horizon`).
 
     Chosen on YUD's and ECD's half A against the published truths (the line through the
-    horizontal VPs): 95.6 / 87.3 % against 94.0 / 86.9 % for the joint Manhattan frame's
-    ``K^-T d_Z``, whose height rests on f, i.e. on X and Y being orthogonal; checked on the
-    halves B (tests/benchmarks/bench_yud.py, bench_ecd.py). Falls back to ``K^-T d_Z`` of
+    horizontal VPs): horizon AUC 95.7 / 87.5 % against 94.0 / 86.9 % for the joint Manhattan
+    frame's ``K^-T d_Z``, whose height rests on f, i.e. on X and Y being orthogonal; checked
+    on the halves B: 97.5 / 87.6 % against 96.9 / 87.4 % (tests/benchmarks/bench_yud.py,
+    bench_ecd.py). Falls back to ``K^-T d_Z`` of
     the frame, of the calibration, or the line through the X and Y VPs when the fit has no
     vertical VP or no horizontal VP that fixes its height.
     """
@@ -638,16 +650,15 @@ def _fitted_edges_cov(res: AutoResult) -> np.ndarray | None:
     covariances (vertical and horizontal, as capped and widened by the pipeline) and the
     principal point's (the calibration's: estimated, assumed in 2-VP mode, 0 when given)."""
     hv = horizontal_vps(res)
-    pp = _principal_point(res)
-    if "Z" not in res.vps or pp is None or not hv:
+    pp_cov = _principal_point(res)
+    if "Z" not in res.vps or pp_cov is None or not hv:
         return None
+    pp, cov_pp = pp_cov
     vz = res.vps["Z"]
     try:
         _, w = fit_horizon(vz.h, pp, [v.h for v in hv], [v.cov_h for v in hv])
     except GeometryError:
         return None
-    src = res.calibration if res.calibration is not None else res.frame
-    cov_pp = np.asarray(src.cov_intrinsics, float)[1:3, 1:3]
     vps = [vz] + hv
     n = 2 * len(vps) + 2
 
@@ -683,7 +694,8 @@ def _frame_check(res: AutoResult, probs: Problems) -> None:
         return
     d = v_fit - v_cam
     try:
-        m2, p_frame = heights_agreement(v_fit, c_fit, v_cam, np.asarray(cal.cov_horizon, float)[:2, :2])
+        c_cam = np.asarray(cal.cov_horizon, float)[:2, :2]
+        m2, p_frame = heights_agreement(v_fit, c_fit, v_cam, c_cam)
     except np.linalg.LinAlgError:
         return
     if not np.isfinite(m2):
@@ -697,13 +709,15 @@ def _frame_check(res: AutoResult, probs: Problems) -> None:
     res.horizon_widen = max(1.0, m2 / 2.0, z2.sum() / dof if dof > 0 else 1.0)
     if p_fit < MIN_CONFIDENCE:
         worst = int(np.argmax(z2))
-        names = [a for a in ("X", "Y") if a in res.vps] + [f"H{k + 1}" for k in range(len(res.extra_vps))]
+        names = ([a for a in ("X", "Y") if a in res.vps]
+                 + [f"H{k + 1}" for k in range(len(res.extra_vps))])
         name = names[worst]
         probs.warn("horizon_scatter",
                    f"the horizontal vanishing points do not lie on one horizon within their σ "
                    f"(confidence {p_fit:.2g}; the furthest, {name}, is {np.sqrt(z2[worst]):.0f} σ "
                    f"off): some lines taken as horizontal are not (a sloping road or roof, a "
-                   f"wrong direction); the horizon's interval has been widened to cover the scatter")
+                   f"wrong direction); the horizon's interval has been widened to cover the "
+                   f"scatter")
     if p_frame < MIN_CONFIDENCE:
         probs.warn("frame_inconsistent",
                    f"the camera's horizon (from its focal length, which assumes X and Y are "

@@ -146,6 +146,17 @@ def free_line_fit(r):
     return l
 
 
+def centre_pp_fit(r):
+    """The reported fit with the principal point at the image centre (diagnostic)."""
+    from sv3dvision.core.atlanta import fit_horizon
+    from sv3dvision.core.auto import horizontal_vps
+    hv = horizontal_vps(r)
+    if "Z" not in r.vps or not hv:
+        return None
+    pp = np.array([(r.width - 1) / 2.0, (r.height - 1) / 2.0])
+    return fit_horizon(r.vps["Z"].h, pp, [v.h for v in hv], [v.cov_h for v in hv])[0]
+
+
 def horizon_variants(r):
     """Other horizons of one result (diagnostics: each is scored by the same protocol)."""
     Kf = None
@@ -158,7 +169,8 @@ def horizon_variants(r):
             "fit X, Y | Z": fitted_horizon(r, extra=False),
             "fit all horizontal | Z": fitted_horizon(r, extra=True),
             "reported, in photo pixels": photo_horizon(r),
-            "free line, all horizontal": free_line_fit(r)}
+            "free line, all horizontal": free_line_fit(r),
+            "fit all | Z, pp at centre": centre_pp_fit(r)}
 
 
 def set_constants(settings):

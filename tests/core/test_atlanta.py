@@ -67,8 +67,8 @@ def test_fit_horizon_exact_vps_give_the_exact_horizon():
     vps = [K @ R @ _horizontal(a) for a in (0.0, 70.0, 115.0, 160.0)]
     covs = [np.eye(3) * 1e-8 * s for s in (1.0, 4.0, 0.5, 2.0)]
     line, w = fit_horizon(vz, K[:2, 2], vps, covs)
-    np.testing.assert_allclose(_heights(line, (0.0, 1299.0)), _heights(_true_horizon(K, R), (0.0, 1299.0)),
-                               atol=1e-6)
+    us = (0.0, 1299.0)
+    np.testing.assert_allclose(_heights(line, us), _heights(_true_horizon(K, R), us), atol=1e-6)
     assert np.all(w == 1.0)
 
 
@@ -181,7 +181,7 @@ def test_horizon_scatter_and_agreement_flag_a_vp_off_the_horizon():
     assert heights_agreement(np.array([100.0, 120.0]), C, np.array([130.0, 150.0]), C)[1] < 1e-6
 
 
-def test_rendered_atlanta_room_is_not_flagged_and_its_horizon_interval_covers_the_truth(atlanta_room):
+def test_rendered_atlanta_room_not_flagged_and_its_horizon_interval_covers_truth(atlanta_room):
     img, K, R, _ = atlanta_room
     r = analyze_image(img)
     assert r.confidence is not None and r.confidence > 0.01
