@@ -317,7 +317,7 @@ def run(args: argparse.Namespace) -> int:
         worst = max(worst, code)
     codes = [r[2] for r in results]
     wall = time.perf_counter() - t0
-    print(f"{NAME}: {len(items)} images in {wall:.1f} s ({len(items) / max(wall, 1e-9):.2f} per s, "
+    print(f"sv3dvision {NAME}: {len(items)} images in {wall:.1f} s ({len(items) / max(wall, 1e-9):.2f} per s, "
           f"{min(jobs, len(items))} at a time): ok {codes.count(EXIT_OK)}, "
           f"not ok {len(codes) - codes.count(EXIT_OK)}", file=sys.stderr, flush=True)
     return worst
@@ -327,7 +327,8 @@ def _collect(done, items, results) -> list:
     """Fill ``results`` from ``(index, result)`` pairs as they finish; progress on stderr."""
     for n, (k, res) in enumerate(done, 1):
         results[k] = res
-        print(f"{NAME}: [{n}/{len(items)}] {items[k][0].name}", file=sys.stderr, flush=True)
+        print(f"sv3dvision {NAME}: [{n}/{len(items)}] {items[k][0].name}", file=sys.stderr,
+              flush=True)
     return results
 
 

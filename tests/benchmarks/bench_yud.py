@@ -24,7 +24,15 @@ photo, so a correct undistortion is otherwise scored as error.
 
 Two fixed halves: the 51 images sorted by name, A = even positions, B = odd positions
 (:func:`halves`). Every figure is printed on A, on B and on all. Any constant chosen on these
-data is chosen on A and checked on B.
+data is chosen on A and checked on B (``--half A`` runs one half, ``--const MODULE.NAME=V``
+sets a module constant of sv3dvision.core for such a choice).
+
+Diagnostics of the horizon (each scored by the published protocol): other horizons of the
+same result (:func:`horizon_variants`: the frame's ``K^-T d_Z``, the line through the X and Y
+VPs, the fit without the extra directions, a free line through all horizontal VPs, the
+reported one carried into the photo's distorted pixels); the share of images whose true
+edge heights fall inside the reported 95 % ellipse (``horizon_edges``), and how many of those
+outside carry a warning that the frame is not to be trusted (:data:`FLAG_CODES`).
 
 ``--given-camera`` gives the program the true f and principal point (the published real-time
 method the issue compares with was given them); the focal error is then 0 by construction.
