@@ -49,6 +49,8 @@ VERTICAL_EXCLUSION_DEG = 3.0
 # are support-long (AutoParams.support_length_px) ...
 MIN_SEGMENTS = 5
 # ... and their total length at least this fraction of the weaker Manhattan direction's
+# (the constants of this module are set a priori; only 0.3 was also tried here, on YUD's and
+# ECD's half A: horizon AUC 95.58 / 87.19 % against 95.63 / 87.33 %)
 MIN_LENGTH_FRACTION = 0.15
 # at most this many extra directions
 MAX_EXTRA = 4
