@@ -1,27 +1,19 @@
-"""What every command shares: exit codes, one-line messages, writing JSON output."""
+"""What every command shares: exit codes, one-line messages, writing JSON output, the
+app layer's errors as exit codes."""
 from __future__ import annotations
 
 import sys
+from contextlib import contextmanager
 from pathlib import Path
 
-from ..io.atomic import atomic_write_text
+from ..app import audit as app_audit
+from ..app import document
+from ..io.atomic import OutputRefused, atomic_write_text
 from ..io.jsonio import dumps_finite
 
 EXIT_OK = 0
 EXIT_SOLVE = 1
 EXIT_INPUT = 2
-
-
-def solve_guarded(controller_factory):
-    """``controller_factory()`` (which solves), with a geometry error that escaped the solver
-    turned into a one-line CommandError (exit 1): the solver is meant to return such cases as
-    problems, so this is a program error to report, but the user gets words, not a traceback."""
-    from ..core.problems import GeometryError
-    try:
-        return controller_factory()
-    except GeometryError as err:
-        raise CommandError(f"the solver stopped on a case it does not handle ({err}); nothing was "
-                           "measured. Please report this with the project file", EXIT_SOLVE) from None
 
 
 class CommandError(Exception):
@@ -30,6 +22,17 @@ class CommandError(Exception):
     def __init__(self, message: str, exit_code: int = EXIT_INPUT):
         super().__init__(" ".join(message.split()))  # one line, whatever the message held
         self.exit_code = exit_code
+
+
+@contextmanager
+def app_errors():
+    """An app DocumentError raised inside becomes a CommandError (exit 1 when the solver
+    stopped, 2 for an unusable input)."""
+    try:
+        yield
+    except document.DocumentError as err:
+        raise CommandError(str(err), EXIT_SOLVE if err.kind == document.SOLVE
+                           else EXIT_INPUT) from None
 
 
 def _say(command: str | None, level: str, message: str) -> None:
@@ -45,25 +48,41 @@ def warning(command: str | None, message: str) -> None:
     _say(command, "warning", message)
 
 
-def refuse_overwrite(out: str | None, option: str, **protected) -> None:
-    """Refuse an output path that is one of the ``protected`` files (the project read, the
-    evidence image): a typo must not destroy an input."""
+def say_problems(command: str | None, problems) -> None:
+    """Each problem (core.problems.Problem) as one line, "WHERE: MESSAGE", at its severity."""
+    for p in problems:
+        (error if p.severity == "error" else warning)(
+            command, (f"{p.where}: " if p.where else "") + p.message)
+
+
+def refuse_overwrite(out: str | None, option: str, force: bool = False, *,
+                     keep_projects: bool = True, **protected) -> None:
+    """Check the output path ``out`` by the output rule (sv3dvision.app.outputs): never one
+    of the ``protected`` files (the project read, the evidence image), a folder or a
+    missing folder, nor (``keep_projects``, for every output that is not a project) an
+    existing project file; an existing file only with ``force`` (--force). Raises
+    CommandError."""
     if out is None or out == "-":
         return
-    target = Path(out).resolve()
-    for what, path in protected.items():
-        if path is not None and target == Path(path).resolve():
-            raise CommandError(f"{option} {out}: refusing to overwrite the {what.replace('_', ' ')}")
+    from ..app.outputs import OutputRefused, plan_outputs
+    shields = {what.replace("_", " "): path for what, path in protected.items()}
+    try:
+        plan_outputs([out], shields, force=force, keep_projects=keep_projects)
+    except OutputRefused as err:
+        raise CommandError(f"{option} {err}") from None
 
 
-def checked_output_file(out: str, option: str, **protected) -> Path:
-    """The path of a file output: not one of the ``protected`` inputs, in a folder that
-    exists (said before any work is spent on it)."""
-    refuse_overwrite(out, option, **protected)
-    path = Path(out)
-    if not path.parent.is_dir():
-        raise CommandError(f"{option} {out}: the folder does not exist")
-    return path
+def checked_output_file(out: str, option: str, force: bool = False, **protected) -> Path:
+    """The path of a file output, checked by :func:`refuse_overwrite` before any work is
+    spent on it."""
+    refuse_overwrite(out, option, force, **protected)
+    return Path(out)
+
+
+def add_force_argument(parser) -> None:
+    parser.add_argument("--force", action="store_true",
+                        help="replace output files that exist already (never the photo or "
+                             "the project read)")
 
 
 def write_json(data, out: str | None) -> None:
@@ -78,15 +97,16 @@ def write_json(data, out: str | None) -> None:
         return
     try:
         atomic_write_text(Path(out), text)
+    except OutputRefused as err:
+        raise CommandError(str(err)) from None
     except OSError as err:
         raise CommandError(f"{out}: cannot write the output ({err.strerror or err})") from None
 
 
 def audit(command: str, **fields) -> None:
     """Append what ``command`` computed to the audit log
-    (:func:`sv3dvision.io.audit_log.record_computation`, same keywords). A log that cannot
+    (:func:`sv3dvision.app.audit.record_command`, same keywords). A log that cannot
     be written is a warning, never a failure of the command."""
-    from ..io import audit_log
-    problem = audit_log.record_computation(command, argv=sys.argv[1:], **fields)
+    problem = app_audit.record_command(command, **fields)
     if problem:
         warning(command, problem)
