@@ -162,8 +162,8 @@ def test_jobs_give_the_same_results_with_progress_and_a_summary(folder, tmp_path
         assert sorted(ln.split("] ")[1] for ln in progress) == ["blank.png", "junk.jpg", "room.jpg"]
         assert [ln.split("]")[0] for ln in progress] == [f"sv3dvision analyze: [{k}/3"
                                                          for k in (1, 2, 3)]
-        assert any(ln.startswith("sv3dvision analyze: 3 images in ") and ln.endswith("ok 1, not ok 2")
-                   for ln in err)
+        summary = [ln for ln in err if ln.startswith("sv3dvision analyze: 3 images in ")]
+        assert len(summary) == 1 and summary[0].endswith("ok 1, not ok 2")
         names = [ln.split(":")[0] for ln in cap.out.splitlines()]
         assert names == ["blank.png", "junk.jpg", "room.jpg"]
         room = _strict_json((out / "room.json").read_text())

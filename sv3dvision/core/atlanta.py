@@ -25,9 +25,12 @@ orthogonal to the vertical. Inputs are *undistorted* segments ``(N, 4)`` in pixe
 
 Pure numpy; no file I/O.
 """
+
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy.special import gammaincc
@@ -75,13 +78,17 @@ class HorizontalDirection:
     sigma_angle_deg: float
     length_px: float
 
-    def as_dict(self) -> dict:
+    def as_dict(self) -> dict[str, Any]:
         """The JSON form (``extra_horizontal_vps`` of ``analyze``): the VP's keys of
         ``vanishing_points`` plus ``angle_deg``, ``angle_deg_sigma``, ``length_px`` and
         ``segments`` (indices into ``segments``)."""
-        return {**vp_as_dict(self.vp), "angle_deg": self.angle_deg,
-                "angle_deg_sigma": self.sigma_angle_deg, "length_px": self.length_px,
-                "segments": [int(i) for i in self.segments]}
+        return {
+            **vp_as_dict(self.vp),
+            "angle_deg": self.angle_deg,
+            "angle_deg_sigma": self.sigma_angle_deg,
+            "length_px": self.length_px,
+            "segments": [int(i) for i in self.segments],
+        }
 
 
 def _plane_basis(frame: ManhattanFrame) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -102,24 +109,37 @@ def _angle_sigma(vp: VanishingPoint, frame: ManhattanFrame) -> float:
     K = intrinsic_matrix(frame.f, frame.cx, frame.cy)
     Ki = np.linalg.inv(K)
 
-    def ang(t):
+    def ang(t: np.ndarray) -> float:
         h = np.linalg.inv(vp.T) @ vp.perturbed(t)
-        return np.radians(plane_angle_deg(unit(Ki @ h), frame))
+        return float(np.radians(plane_angle_deg(unit(Ki @ h), frame)))
 
     a0 = ang(np.zeros(2))
-    J = numeric_jacobian(lambda t: np.array([(ang(t) - a0 + np.pi / 2) % np.pi - np.pi / 2]),
-                         np.zeros(2), 1e-7)
+    J = numeric_jacobian(
+        lambda t: np.array([(ang(t) - a0 + np.pi / 2) % np.pi - np.pi / 2]), np.zeros(2), 1e-7
+    )
     return float(np.degrees(np.sqrt(max(float((J @ vp.cov_tangent @ J.T)[0, 0]), 0.0))))
 
 
-def _circ_dist(a, b):
+# a function applied to each fitted VP (the pipeline's independence cap)
+_Cap = Callable[[VanishingPoint], VanishingPoint]
+
+
+def _circ_dist(a: np.ndarray | float, b: np.ndarray | float) -> np.ndarray:
     return np.abs((np.asarray(a) - b + 90.0) % 180.0 - 90.0)
 
 
-def find_horizontal_directions(segments: np.ndarray, width: int, height: int,
-                               frame: ManhattanFrame, labels: np.ndarray, *,
-                               sigma_px: float, min_angle_deg: float, support_length_px: float,
-                               independent_cap=None) -> list[HorizontalDirection]:
+def find_horizontal_directions(
+    segments: np.ndarray,
+    width: int,
+    height: int,
+    frame: ManhattanFrame,
+    labels: np.ndarray,
+    *,
+    sigma_px: float,
+    min_angle_deg: float,
+    support_length_px: float,
+    independent_cap: _Cap | None = None,
+) -> list[HorizontalDirection]:
     """The horizontal directions besides X and Y that the outlier segments support.
 
     segments : (N, 4) undistorted px; labels : (N,) the frame's labels (0, 1, 2, -1 outlier).
@@ -143,8 +163,11 @@ def find_horizontal_directions(segments: np.ndarray, width: int, height: int,
     tdir = tdir / np.maximum(np.linalg.norm(tdir, axis=1), 1e-300)[:, None]
     Kc = T @ K
 
-    def errors(d):  # sine of the angle between each segment and the direction to K d
-        return vp_angle_errors((Kc @ d)[:, None], mids, tdir)[0]
+    def errors(
+        d: np.ndarray,
+    ) -> np.ndarray:  # sine of the angle between each segment and the direction to K d
+        e: np.ndarray = vp_angle_errors((Kc @ d)[:, None], mids, tdir)[0]
+        return e
 
     manh_len = [float(L[labels == i].sum()) for i in (0, 1)]
     min_len = MIN_LENGTH_FRACTION * max(min(manh_len), 1e-9)
@@ -173,14 +196,24 @@ def find_horizontal_directions(segments: np.ndarray, width: int, height: int,
         dh = np.cos(np.radians(th)) * e1 + np.sin(np.radians(th)) * e2
         inl = free & (errors(dh) < np.sin(thr))
         taken.append(th)  # tried: never proposed again, kept or not
-        if (inl.sum() < MIN_SEGMENTS or np.sum(inl & (L >= support_length_px)) < 2
-                or L[inl].sum() < min_len):
+        if (
+            inl.sum() < MIN_SEGMENTS
+            or np.sum(inl & (L >= support_length_px)) < 2
+            or L[inl].sum() < min_len
+        ):
             continue
         idx = np.flatnonzero(inl)
         try:
             start = unit(Kc @ dh)
-            vp = vanishing_point_from_segments(segs[idx], width, height, weighting="length",
-                                               robust=True, sigma_px=sigma_px, start=start)
+            vp = vanishing_point_from_segments(
+                segs[idx],
+                width,
+                height,
+                weighting="length",
+                robust=True,
+                sigma_px=sigma_px,
+                start=start,
+            )
         except GeometryError:
             continue
         if independent_cap is not None:
@@ -190,9 +223,15 @@ def find_horizontal_directions(segments: np.ndarray, width: int, height: int,
         if _circ_dist(ang, np.array(taken[:-1])).min() < MIN_SEPARATION_DEG:
             continue  # the free fit slid onto a direction already taken
         free &= ~inl
-        out.append(HorizontalDirection(vp=vp, segments=idx, angle_deg=ang,
-                                       sigma_angle_deg=_angle_sigma(vp, frame),
-                                       length_px=float(L[idx].sum())))
+        out.append(
+            HorizontalDirection(
+                vp=vp,
+                segments=idx,
+                angle_deg=ang,
+                sigma_angle_deg=_angle_sigma(vp, frame),
+                length_px=float(L[idx].sum()),
+            )
+        )
     return out
 
 
@@ -204,9 +243,15 @@ def _vertical_normal(vz_h: np.ndarray, pp: np.ndarray) -> np.ndarray:
     return nv if nv[1] <= 0 else -nv
 
 
-def fit_horizon(vz_h: np.ndarray, pp: np.ndarray, vps_h: list[np.ndarray],
-                covs_h: list[np.ndarray], *, robust: bool = True,
-                weights: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+def fit_horizon(
+    vz_h: np.ndarray,
+    pp: np.ndarray,
+    vps_h: list[np.ndarray],
+    covs_h: list[np.ndarray],
+    *,
+    robust: bool = True,
+    weights: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
     """The horizon ``(a, b, c)`` (px, (a, b) unit, b <= 0) that best fits the horizontal VPs
     ``vps_h`` (unit homogeneous (3,) each, covariance ``covs_h`` (3, 3)) given the vertical VP
     ``vz_h`` and the principal point ``pp``, and the final weights of the VPs (0..1, Huber).
@@ -221,8 +266,11 @@ def fit_horizon(vz_h: np.ndarray, pp: np.ndarray, vps_h: list[np.ndarray],
     a = H[:, :2] @ nrm  # l . h = a_i + c h3_i
     b = H[:, 2]
     if not np.any(np.abs(b) > 1e-12):
-        raise GeometryError("horizon_undetermined", "every horizontal vanishing point is at "
-                            "infinity along the horizon: its height is not fixed")
+        raise GeometryError(
+            "horizon_undetermined",
+            "every horizontal vanishing point is at "
+            "infinity along the horizon: its height is not fixed",
+        )
     # first guess: unweighted fit of the finite ones
     c = -float(a @ b / (b @ b))
     hub = np.ones(len(H)) if weights is None else np.asarray(weights, float)
@@ -248,20 +296,26 @@ def chi2_sf(x: float, dof: int) -> float:
     return float(gammaincc(0.5 * dof, 0.5 * x)) if dof > 0 else 1.0
 
 
-def horizon_scatter(line: np.ndarray, vps_h: list[np.ndarray],
-                    covs_h: list[np.ndarray]) -> tuple[np.ndarray, int, float]:
+def horizon_scatter(
+    line: np.ndarray, vps_h: list[np.ndarray], covs_h: list[np.ndarray]
+) -> tuple[np.ndarray, int, float]:
     """How well horizontal VPs lie on a horizon fitted to them given the vertical (one free
     parameter): ``(z2, dof, p)``, the squared normalised distance of each VP from ``line``,
     ``n - 1`` and the chi-square probability of their sum (1.0 with a single VP)."""
     l = np.asarray(line, float)
-    z2 = np.array([float(l @ unit(np.asarray(h, float))) ** 2 / max(float(l @ C @ l), 1e-300)
-                   for h, C in zip(vps_h, covs_h)])
+    z2 = np.array(
+        [
+            float(l @ unit(np.asarray(h, float))) ** 2 / max(float(l @ C @ l), 1e-300)
+            for h, C in zip(vps_h, covs_h)
+        ]
+    )
     dof = len(z2) - 1
     return z2, dof, chi2_sf(float(z2.sum()), dof)
 
 
-def heights_agreement(v1: np.ndarray, c1: np.ndarray, v2: np.ndarray,
-                      c2: np.ndarray) -> tuple[float, float]:
+def heights_agreement(
+    v1: np.ndarray, c1: np.ndarray, v2: np.ndarray, c2: np.ndarray
+) -> tuple[float, float]:
     """``(m2, p)``: squared Mahalanobis distance of two horizons' edge heights (2,) under the
     sum of their (2, 2) covariances, and its chi-square (2 dof) probability."""
     d = np.asarray(v1, float) - np.asarray(v2, float)

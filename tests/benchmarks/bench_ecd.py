@@ -17,6 +17,7 @@ Per photo: the error, the number of horizontal directions the result reports (th
 pair plus the extra ones of an Atlanta world) against the ground truth's count, the time.
 ``--save JSON`` writes the per-photo figures (to compare two runs photo by photo).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -31,9 +32,18 @@ import numpy as np
 import scipy.io as sio
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", ".."))
+from bench_yud import (  # noqa: E402
+    FLAG_CODES,
+    auc,
+    coverage_line,
+    halves,
+    horizon_mahalanobis,
+    horizon_variants,
+    protocol_horizon_error,
+    set_constants,
+)
+
 from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
-from bench_yud import (FLAG_CODES, auc, coverage_line, halves, horizon_mahalanobis,  # noqa: E402
-                       horizon_variants, protocol_horizon_error, set_constants)  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "ecd"))
@@ -54,9 +64,11 @@ def summary(rows, label):
         return
     he = np.array([r["he"] for r in rows])
     ts = np.array([r["t"] for r in rows])
-    print(f"== {label}: {len(rows)} photos: horizon AUC (0.25) {auc(he, 0.25):.2f} %, median error "
-          f"{np.median(he):.4f}, failed {int(np.sum(~np.isfinite(he)))}; time median "
-          f"{1000 * np.median(ts):.0f} ms")
+    print(
+        f"== {label}: {len(rows)} photos: horizon AUC (0.25) {auc(he, 0.25):.2f} %, median error "
+        f"{np.median(he):.4f}, failed {int(np.sum(~np.isfinite(he)))}; time median "
+        f"{1000 * np.median(ts):.0f} ms"
+    )
     print("     " + coverage_line(rows))
     for k in rows[0]["hv"]:
         e = np.array([r["hv"][k] for r in rows])
@@ -68,23 +80,36 @@ def main():
     ap.add_argument("root", nargs="?", default=DEFAULT)
     ap.add_argument("--limit", type=int, default=0)
     ap.add_argument("--save", metavar="JSON", help="write the per-photo figures to this file")
-    ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
-                    help="an AutoParams field (e.g. n_samples=400); repeatable")
+    ap.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="an AutoParams field (e.g. n_samples=400); repeatable",
+    )
     ap.add_argument("--half", choices=("A", "B"), help="run on one half only")
-    ap.add_argument("--const", action="append", default=[], metavar="MODULE.NAME=VALUE",
-                    help="set a module constant of sv3dvision.core (e.g. atlanta.MIN_SEGMENTS=8); "
-                         "for choosing it on half A; repeatable")
+    ap.add_argument(
+        "--const",
+        action="append",
+        default=[],
+        metavar="MODULE.NAME=VALUE",
+        help="set a module constant of sv3dvision.core (e.g. atlanta.MIN_SEGMENTS=8); "
+        "for choosing it on half A; repeatable",
+    )
     a = ap.parse_args()
     set_constants(a.const)
     params = AutoParams(**{k: eval(v, {}) for k, v in (kv.split("=", 1) for kv in a.param)})
     names = sorted(os.path.basename(p)[:-4] for p in glob.glob(os.path.join(a.root, "[0-9]*.jpg")))
     if a.limit:
-        names = names[:a.limit]
+        names = names[: a.limit]
     A, B = halves(names)
     if a.half:
         names = A if a.half == "A" else B
     rows = []
-    print(f"{'photo':6s} {'WxH':>9s} {'hor_err':>8s} {'n_hor':>5s} {'gt':>3s} {'f':>7s} {'ms':>6s} notes")
+    print(
+        f"{'photo':6s} {'WxH':>9s} {'hor_err':>8s} {'m2':>10s} {'n_hor':>5s} {'gt':>3s} "
+        f"{'f':>7s} {'ms':>6s} notes"
+    )
     for n in names:
         im = cv2.imread(os.path.join(a.root, n + ".jpg"), cv2.IMREAD_GRAYSCALE)
         t = time.perf_counter()
@@ -95,13 +120,18 @@ def main():
         f = r.frame.f if r.frame is not None else float("nan")
         notes = ";".join(p.code for p in r.problems)
         h_true = true_horizon(a.root, n)
-        hv = {k: protocol_horizon_error(h, h_true, r.width, r.height)
-              for k, h in horizon_variants(r).items()}
+        hv = {
+            k: protocol_horizon_error(h, h_true, r.width, r.height)
+            for k, h in horizon_variants(r).items()
+        }
         m2 = horizon_mahalanobis(r, h_true)
         flagged = any(p.code in FLAG_CODES for p in r.problems)
         rows.append(dict(name=n, he=he, t=dt, n_hor=n_hor, f=f, hv=hv, m2=m2, flagged=flagged))
-        print(f"{n:6s} {r.width:4d}x{r.height:<4d} {he:8.4f} m2={m2:7.1f} {n_hor:5d} {n_true_horizontal(a.root, n):3d} "
-              f"{f:7.1f} {1000 * dt:6.0f} {notes}")
+        print(
+            f"{n:6s} {r.width:4d}x{r.height:<4d} {he:8.4f} m2={m2:7.1f} {n_hor:5d} "
+            f"{n_true_horizontal(a.root, n):3d} "
+            f"{f:7.1f} {1000 * dt:6.0f} {notes}"
+        )
     if a.save:
         with open(a.save, "w") as fh:
             json.dump(rows, fh, indent=1, default=float)

@@ -1,6 +1,7 @@
 """Atlanta world: extra horizontal directions and the horizon fitted to all horizontal VPs,
 checked on exact truth (synthetic segments, and a rendered room whose floor tiles are turned
 by 60 deg: horizontal directions at 0, 60, 90 and 150 deg)."""
+
 import json
 import os
 
@@ -8,8 +9,13 @@ import cv2
 import numpy as np
 import pytest
 
-from sv3dvision.core.atlanta import (find_horizontal_directions, fit_horizon, heights_agreement,
-                                     horizon_scatter, plane_angle_deg)
+from sv3dvision.core.atlanta import (
+    find_horizontal_directions,
+    fit_horizon,
+    heights_agreement,
+    horizon_scatter,
+    plane_angle_deg,
+)
 from sv3dvision.core.auto import analyze_image
 from sv3dvision.core.clustering import find_manhattan_frame
 from sv3dvision.core.problems import GeometryError
@@ -90,8 +96,13 @@ def test_fit_horizon_weights_by_covariance_and_ignores_a_vp_along_it():
     # (weights 1 / σ^2), not by the 10 px of an unweighted mean
     off = K @ R @ _horizontal(100.0)
     off = off / off[2] + np.r_[20.0 * nrm, 0.0]
-    line, _ = fit_horizon(vz, K[:2, 2], [good / np.linalg.norm(good), off / np.linalg.norm(off)],
-                          [_px_cov(good, 1.0), _px_cov(off, 10.0)], robust=False)
+    line, _ = fit_horizon(
+        vz,
+        K[:2, 2],
+        [good / np.linalg.norm(good), off / np.linalg.norm(off)],
+        [_px_cov(good, 1.0), _px_cov(off, 10.0)],
+        robust=False,
+    )
     us = (0.0, 1299.0)
     shift = np.abs(_heights(line, us) - _heights(_true_horizon(K, R), us))
     assert np.all((shift > 0.05) & (shift < 0.5)), shift
@@ -100,8 +111,9 @@ def test_fit_horizon_weights_by_covariance_and_ignores_a_vp_along_it():
     with pytest.raises(GeometryError):
         fit_horizon(vz, K[:2, 2], [along], [np.eye(3) * 1e-6])
     # ... and beside a finite one it changes nothing
-    line2, _ = fit_horizon(vz, K[:2, 2], [good / np.linalg.norm(good), along],
-                           [_px_cov(good, 1.0), np.eye(3) * 1e-6])
+    line2, _ = fit_horizon(
+        vz, K[:2, 2], [good / np.linalg.norm(good), along], [_px_cov(good, 1.0), np.eye(3) * 1e-6]
+    )
     np.testing.assert_allclose(_heights(line2, us), _heights(_true_horizon(K, R), us), atol=1e-6)
 
 
@@ -113,10 +125,12 @@ def test_extra_street_direction_found_on_synthetic_segments(extra_deg):
     K, R = _camera()
     dirs = [np.eye(3)[0], np.eye(3)[1], np.eye(3)[2], _horizontal(extra_deg)]
     S = _segments(K, R, dirs, 30, rng, noise_px=0.3)
-    frame = find_manhattan_frame(S, 1300, 950, focal_px=900.0, principal_point=(652.0, 470.0),
-                                 sigma_px=0.5)
-    extra = find_horizontal_directions(S, 1300, 950, frame, frame.labels, sigma_px=0.5,
-                                       min_angle_deg=0.5, support_length_px=60.0)
+    frame = find_manhattan_frame(
+        S, 1300, 950, focal_px=900.0, principal_point=(652.0, 470.0), sigma_px=0.5
+    )
+    extra = find_horizontal_directions(
+        S, 1300, 950, frame, frame.labels, sigma_px=0.5, min_angle_deg=0.5, support_length_px=60.0
+    )
     assert len(extra) == 1
     d = np.linalg.solve(K, extra[0].vp.h)
     d_true = R @ _horizontal(extra_deg)
