@@ -86,7 +86,7 @@ def _camera_dict(result: AutoResult) -> dict[str, Any] | None:
             "axis_deg_sigma": sa[0], "tilt_deg_sigma": sa[1], "swing_deg_sigma": sa[2],
             "center": None, "center_sigma": None, "center_cov": None,
             "calibration_mode": cal.mode, "K": cal.K, "cov_intrinsics": cal.cov_intrinsics,
-            # the heights of "horizon" (the joint frame's) with the calibration's covariance
+            # the heights of "horizon" (fitted to all horizontal VPs) with their covariance
             "horizon_edges_px": horizon_edges_as_dict(result.horizon_edges)}
 
 
@@ -117,6 +117,10 @@ def summary(result: AutoResult, image: ImageFile, filled: list[str],
         "distortion": {"k1": d.k1, "k2": d.k2, "sigma_k1": d.sigma_k1, "sigma_k2": d.sigma_k2,
                        "applied": d.applied, "reason": d.reason},
         "vanishing_points": {a: vp_as_dict(vp) for a, vp in result.vps.items()},
+        # an Atlanta world's other horizontal directions (core.atlanta), strongest first
+        "extra_horizontal_vps": [e.as_dict() for e in result.extra_vps],
+        # agreement of the camera's horizon and the fitted one (AutoResult.confidence)
+        "frame_confidence": result.confidence,
         "horizon": result.horizon,
         "counts": result.counts,
         "axes_filled": filled,
