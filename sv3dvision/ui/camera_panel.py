@@ -47,7 +47,8 @@ def horizon_text(edges) -> str:
     if edges is None or edges.v is None:
         return f"{UNKNOWN} ({edges.reason})" if edges is not None and edges.reason else UNKNOWN
     sig = edges.sigma if edges.sigma is not None else (None, None)
-    text = (f"left {with_sigma(edges.v[0], sig[0], 1)}, right {with_sigma(edges.v[1], sig[1], 1)} px")
+    left, right = (with_sigma(edges.v[k], sig[k], digits=1) for k in (0, 1))
+    text = f"left {left}, right {right} px"
     if edges.position != "crosses the image":
         text += f" ({edges.position})"
     return text
@@ -280,15 +281,16 @@ class CameraPanel(QWidget):
             self._solved_f = cam.f
             self._solved_pp = (cam.cx, cam.cy)
             self.mode_used.setText(MODE_USED.get(cam.mode, cam.mode))
-            self.focal.setText(with_sigma(cam.f, si[0], 2, "px"))
-            self.pp.setText(f"{with_sigma(cam.cx, si[1], 2)}, {with_sigma(cam.cy, si[2], 2)} px")
+            self.focal.setText(with_sigma(cam.f, si[0], "px"))
+            cx, cy = with_sigma(cam.cx, si[1], digits=1), with_sigma(cam.cy, si[2], digits=1)
+            self.pp.setText(f"{cx}, {cy} px")
             for (k, label), value, s in zip(self.angles.items(), cam.angles, sa):
-                label.setText(with_sigma(value, s, 3, "°"))
+                label.setText(with_sigma(value, s, "deg"))
             self.horizon.setText(horizon_text(cam.horizon_edges))
             if cam.C is not None:
                 sc = sigmas(cam.cov_C) if cam.cov_C is not None else [None] * 3
                 for (k, label), value, s in zip(self.centre.items(), cam.C, sc):
-                    label.setText(with_sigma(value, s, 3, "m"))
+                    label.setText(with_sigma(value, s, "m"))
                 self.position_note.setText("")
             else:
                 for label in self.centre.values():

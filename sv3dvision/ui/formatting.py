@@ -1,31 +1,18 @@
-"""Numbers for people: never "nan", never "inf"; unknown values are an em dash."""
+"""Numbers for people on screen: the one formatter of :mod:`sv3dvision.app.presentation`
+(σ to two significant digits, the value at the same decimal; unknown is an em dash, never
+"nan" or "inf"), plus file sizes."""
 from __future__ import annotations
 
-import math
+from ..app.presentation import (UNKNOWN, fixed, interval_text, is_number, unit_symbol,
+                                value_sigma_texts, with_sigma)
 
-UNKNOWN = "—"
-
-
-def is_number(x) -> bool:
-    try:
-        return x is not None and math.isfinite(float(x))
-    except (TypeError, ValueError):
-        return False
+__all__ = ["UNKNOWN", "fixed", "interval_text", "is_number", "unit_symbol", "value_sigma_texts",
+           "with_sigma", "num", "file_size"]
 
 
 def num(x, digits: int = 2) -> str:
-    """``x`` with ``digits`` decimals, or an em dash when unknown or not finite."""
-    return f"{float(x):.{digits}f}" if is_number(x) else UNKNOWN
-
-
-def with_sigma(x, sigma, digits: int = 2, unit: str = "") -> str:
-    """``"1321.33 ± 4.10 px"``; the σ part is left out when σ is unknown."""
-    if not is_number(x):
-        return UNKNOWN
-    text = num(x, digits)
-    if is_number(sigma):
-        text += f" ± {num(sigma, digits)}"
-    return text + (f" {unit}" if unit else "")
+    """``x`` with ``digits`` decimals (a number without σ), or an em dash when unknown."""
+    return fixed(x, digits)
 
 
 def file_size(n: int) -> str:

@@ -34,7 +34,7 @@ from ..model import commands
 from ..model.controller import Change, Controller
 from ..model.live import LiveEvaluator, TakeSummary
 from ..model.commands import ModelError
-from .scene3d import UNIT_TEXT
+from ..app.presentation import ci95, fixed, interval_text, unit_symbol, value_sigma_texts
 
 # (key, header, tooltip)
 COLUMNS = (
@@ -43,7 +43,7 @@ COLUMNS = (
     ("points", "Points", "The points measured, in order"),
     ("value", "Value", "Value from the solve (live while a point is dragged)"),
     ("sigma", "σ", "Standard deviation by first-order propagation"),
-    ("ci95", "95 % interval", "value ± 1.96 σ"),
+    ("ci95", "95 % interval", "value ± 1.96 σ (σ to two significant digits)"),
     ("unit", "Unit", ""),
     ("n", "Takes", "Number of repeated takes of this measurement"),
     ("mean", "Mean", "Mean of the takes"),
@@ -61,10 +61,6 @@ _DISPLAY = int(Qt.DisplayRole.value)
 _TEXT_KEYS = frozenset(("label", "kind", "points", "unit"))
 _LIVE_KEYS = ("value", "ci95", "discrepancy")  # the columns live values change
 _RIGHT = int((Qt.AlignRight | Qt.AlignVCenter).value)
-
-
-def _digits(unit: str) -> int:
-    return 1 if unit == "deg" else 4
 
 
 @dataclass
@@ -99,7 +95,7 @@ class Row:
             "label": self.label or self.id, "kind": self.kind, "points": " – ".join(self.points),
             "value": self.value, "sigma": self.sigma,
             "ci95": None if self.ci95 is None else self.ci95[0],
-            "unit": UNIT_TEXT.get(self.unit, self.unit),
+            "unit": unit_symbol(self.unit),
             "n": len(self.takes.values) if self.takes else 0,
             "mean": st.mean if st else None, "S": st.S if st else None,
             "t_interval": st.half_width if st else None,
@@ -107,19 +103,34 @@ class Row:
         }[key]
 
     def text(self, key: str) -> str:
-        d = _digits(self.unit)
+        """The cell's text by the one formatter (:mod:`sv3dvision.app.presentation`): σ to two
+        significant digits and the value, interval and discrepancy at σ's decimal."""
         v = self.cell(key)
+        u = self.unit
+        if key in ("value", "sigma"):
+            return value_sigma_texts(self.value, self.sigma, u)[0 if key == "value" else 1]
         if key == "ci95":
-            return "" if self.ci95 is None else f"[{self.ci95[0]:.{d}f}, {self.ci95[1]:.{d}f}]"
+            return "" if self.ci95 is None else interval_text(self.value, self.sigma, u)
+        st = self.takes.statistics if self.takes else None
+        if key in ("mean", "S"):
+            return "" if st is None else value_sigma_texts(st.mean, st.S, u)[0 if key == "mean" else 1]
         if key == "t_interval":
-            st = self.takes.statistics if self.takes else None
-            return "" if st is None else f"±{st.half_width:.{d}f}  [{st.interval[0]:.{d}f}, {st.interval[1]:.{d}f}]"
+            if st is None:
+                return ""
+            hw = value_sigma_texts(st.half_width, st.half_width, u)[0]
+            lo, hi = (value_sigma_texts(x, st.half_width, u)[0] for x in st.interval)
+            return f"±{hw}  [{lo}, {hi}]"
         if key == "n":
             return str(v) if v else ""
-        if key == "value" and v is None:
-            return "—"
+        if key == "reference":
+            return "" if v is None else f"{v:.10g}"  # as typed
+        if key == "discrepancy":
+            if v is None:
+                return ""
+            sigma = st.half_width if st is not None else self.sigma
+            return value_sigma_texts(v, sigma, u, signed=True)[0]
         if isinstance(v, float):
-            return f"{v:+.{d}f}" if key == "discrepancy" else f"{v:.{d}f}"
+            return fixed(v, 4)
         return "" if v is None else str(v)
 
 
@@ -208,7 +219,7 @@ class MeasurementTableModel(QAbstractTableModel):
                 first = first or not row.live
                 row.live = True
                 row.ci95 = (None if row.value is None or row.sigma is None
-                            else (row.value - 1.959964 * row.sigma, row.value + 1.959964 * row.sigma))
+                            else ci95(row.value, row.sigma))
                 if row.texts is not None:  # only the texts of the columns a drag changes
                     for key in _LIVE_KEYS:
                         row.texts[COL[key]] = row.text(key)
@@ -299,7 +310,9 @@ class MeasurementTableModel(QAbstractTableModel):
         if row.live and key in ("value", "sigma", "ci95"):
             return "live value while dragging; σ from the last full solve"
         if key == "n" and row.takes is not None:
-            return "takes: " + ", ".join("—" if v is None else f"{v:.{_digits(row.unit)}f}"
+            st = row.takes.statistics
+            s = st.S if st is not None else row.sigma
+            return "takes: " + ", ".join(value_sigma_texts(v, s, row.unit)[0]
                                          for v in row.takes.values)
         return None
 

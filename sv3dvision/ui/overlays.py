@@ -27,10 +27,11 @@ from PySide6.QtGui import QColor, QFont, QFontMetrics, QPainter, QPainterPath, Q
 from PySide6.QtWidgets import QGraphicsItem
 
 from ..core.frames import distort_pixels
+from ..app.presentation import AXIS_RGB
 from .formatting import is_number, with_sigma
 from .label_layout import leader_end, place_labels, replace_labels
 
-AXIS_COLORS = {"X": QColor(235, 50, 45), "Y": QColor(40, 200, 70), "Z": QColor(60, 120, 255)}
+AXIS_COLORS = {a: QColor(*rgb) for a, rgb in AXIS_RGB.items()}  # app.presentation: one map
 OUTLIER_COLOR = QColor(160, 160, 160)
 SELECTION_COLOR = QColor(255, 230, 0)
 POINT_COLOR = QColor(255, 255, 255)
@@ -311,7 +312,7 @@ class AnnotationItem(QGraphicsItem):
                     value = "—"
                 else:
                     v = live.get(m.id, r.value) if live else r.value
-                    value = with_sigma(v, r.sigma, 3 if r.unit != "deg" else 1, r.unit)
+                    value = with_sigma(v, r.sigma, r.unit)
                 self.measurements.append((f"{m.id}: {value}", xy, m.kind == "area", names))
 
     def boundingRect(self) -> QRectF:

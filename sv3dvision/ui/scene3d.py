@@ -30,13 +30,14 @@ from typing import Iterable, NamedTuple
 import numpy as np
 import pyvista as pv
 
+from ..app.presentation import AXIS_RGB, UNIT_SYMBOLS, axis_hex, with_sigma
 from ..core import faces as core_faces
 from ..core.problems import GeometryError
 from ..core.solve import Solution
 from ..model.project import Project
 
 MODES = ("wireframe", "shaded", "textured")
-AXIS_COLORS = {"X": "#d62728", "Y": "#2ca02c", "Z": "#1f77b4"}
+AXIS_COLORS = {a: axis_hex(a) for a in AXIS_RGB}
 POINT_COLOR = "#ffcc00"
 POINT_LABEL_COLOR = "#505050"  # the names, quieter than the values
 MEASURE_COLOR = "#ff7f0e"
@@ -48,7 +49,7 @@ MAX_TEXTURE_SIDE = 1600  # texels; the photo is reduced for the GPU, never on di
 OVERVIEW_BACK, OVERVIEW_SIDE = 1.1, 0.35
 # the overview keeps room beside the model for the values unless that makes it this much smaller
 MAX_SHRINK_FOR_LABELS = 1.6
-UNIT_TEXT = {"m": "m", "m^2": "m²", "deg": "°"}
+UNIT_TEXT = UNIT_SYMBOLS
 
 
 class SceneItem(NamedTuple):
@@ -76,14 +77,8 @@ def _segments(pairs: np.ndarray) -> pv.PolyData:
 
 
 def format_value(value: float | None, sigma: float | None, unit: str) -> str:
-    """``1.864 ± 0.027 m`` (3 decimals for metric values, 1 for degrees)."""
-    if value is None:
-        return "—"
-    digits = 1 if unit == "deg" else 3
-    text = f"{value:.{digits}f}"
-    if sigma is not None:
-        text += f" ± {sigma:.{digits}f}"
-    return f"{text} {UNIT_TEXT.get(unit, unit)}"
+    """``1.864 ± 0.027 m``: the one formatter (:func:`sv3dvision.app.presentation.with_sigma`)."""
+    return with_sigma(value, sigma, unit)
 
 
 def solved_points(solution: Solution | None) -> dict[str, np.ndarray]:

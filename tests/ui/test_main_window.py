@@ -39,10 +39,14 @@ def test_open_sample_shows_lines_vps_and_camera(make_window, sample):
     band = w.canvas.annotations.horizon_band_px  # the 95 % band: one line above, one below
     assert len(band) == 2 and np.all(band[0][:, 1] < band[1][:, 1])
     # the panel shows the solved focal length with its σ, and never "nan"
-    assert f"{sol.camera.f:.2f} ±" in w.camera_panel.focal.text()
+    # (by the one formatter: σ to two significant digits, the value at the same decimal)
+    from sv3dvision.app.presentation import with_sigma
+    f_sigma = float(np.sqrt(sol.camera.cov_intrinsics[0, 0]))
+    assert w.camera_panel.focal.text() == with_sigma(sol.camera.f, f_sigma, "px")
+    assert " ± " in w.camera_panel.focal.text()
     he = sol.camera.horizon_edges  # and the horizon's heights at both edges, with σ
-    assert w.camera_panel.horizon.text() == (f"left {he.v[0]:.1f} ± {he.sigma[0]:.1f}, "
-                                             f"right {he.v[1]:.1f} ± {he.sigma[1]:.1f} px")
+    assert w.camera_panel.horizon.text() == (f"left {with_sigma(he.v[0], he.sigma[0])}, "
+                                             f"right {with_sigma(he.v[1], he.sigma[1])} px")
     text = _all_text(w).lower()
     assert "nan" not in text and "inf " not in text
     assert "room.jpg" in w.evidence.fields["file"].text()
@@ -151,7 +155,7 @@ def test_lock_the_focal_length(make_window, sample, qtbot):
     assert w.controller.project.camera.focal_px == 1400.0
     settle(w)
     assert w.controller.solution.camera.f == pytest.approx(1400.0)
-    assert "1400.00" in panel.focal.text()
+    assert panel.focal.text() == "1400.0 px"  # given: exact, no "± 0"
     qtbot.mouseClick(panel.lock_focal, Qt.LeftButton)  # unlock: estimated again
     assert w.controller.project.camera.focal_px is None
     settle(w)

@@ -16,6 +16,7 @@ from PySide6.QtCore import QPoint, Qt  # noqa: E402
 from PySide6.QtGui import QGuiApplication  # noqa: E402
 from PySide6.QtWidgets import QGraphicsScene, QGraphicsView  # noqa: E402
 
+from sv3dvision.app.presentation import value_sigma_texts  # noqa: E402
 from sv3dvision.core.measurements import polygon_area  # noqa: E402
 from sv3dvision.core.statistics import repeat_statistics  # noqa: E402
 from sv3dvision.io.project import load_project, save_project  # noqa: E402
@@ -101,7 +102,8 @@ def test_reference_height_and_area_read_from_the_table_match_the_truth(blank):
         assert lo < truth < hi
         # what the user reads is what the model holds
         text = table.model.index(table.model.row_of(row.id), COL["value"]).data()
-        assert text == f"{row.value:.4f}"
+        # (σ to two significant digits, the value at the same decimal: app.presentation)
+        assert text == value_sigma_texts(row.value, row.sigma, row.unit)[0]
     # the foot snapped onto the image of the vertical through the head (the truth foot is
     # on it); only the along-line part of the sloppy click remains
     foot = np.array(controller.project.points[controller.project.measurements[0].points[0]].xy)
@@ -235,7 +237,9 @@ def test_repeated_takes_give_mean_S_student_t_and_discrepancy(blank):
         full = next(m for m in controller.solution.measurements if m.id == h.id).value
         assert value == pytest.approx(full, abs=1e-9)
     text = table.model.index(table.model.row_of(h.id), COL["t_interval"]).data()
-    assert text.startswith(f"±{expect.half_width:.4f}")
+    from sv3dvision.app.presentation import value_sigma_texts
+    hw = value_sigma_texts(expect.half_width, expect.half_width, "m")[0]
+    assert text.startswith(f"±{hw}  [") and len(hw.split(".")[1]) >= 2  # 2 significant digits
     # the discrepancy is small against the prediction interval (the paper's validation)
     assert abs(row.discrepancy) < 3 * st.half_width + 3 * row.sigma
 

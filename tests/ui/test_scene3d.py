@@ -134,7 +134,7 @@ def test_views_along_the_axes_use_parallel_projection(solved):
 
 
 @pytest.mark.parametrize("value, sigma, unit, text", [
-    (1.86431, 0.02737, "m", "1.864 ± 0.027 m"), (108.78, 0.63, "deg", "108.8 ± 0.6 °"),
+    (1.86431, 0.02737, "m", "1.864 ± 0.027 m"), (108.78, 0.63, "deg", "108.78 ± 0.63°"),
     (0.7531, None, "m^2", "0.753 m²"), (None, None, "m", "—")])
 def test_format_value(value, sigma, unit, text):
     assert scene3d.format_value(value, sigma, unit) == text

@@ -11,6 +11,7 @@ import pytest
 from PySide6.QtCore import QCoreApplication, QEventLoop, QPointF, Qt
 from PySide6.QtGui import QKeySequence
 
+from sv3dvision.app.presentation import value_sigma_texts
 from sv3dvision.core.measurements import polygon_area
 from sv3dvision.io.project import load_project, save_project
 from sv3dvision.ui.canvas import OUTLIER
@@ -65,7 +66,8 @@ def test_reference_height_and_area_measured_in_the_window_read_from_its_table(ma
         # what the user reads in the table's cells is the value
         col = COL["value"]
         text = w.table.model.index(w.table.model.row_of(row.id), col).data()
-        assert text == f"{row.value:.4f}"
+        # (σ to two significant digits, the value at the same decimal: app.presentation)
+        assert text == value_sigma_texts(row.value, row.sigma, row.unit)[0]
     assert w.isWindowModified()
 
     # undo/redo from the window's Edit menu, one step per measuring action

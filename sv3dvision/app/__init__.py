@@ -1,0 +1,1 @@
+"""The use cases the command line and the GUI share (no Qt, no pyvista)."""

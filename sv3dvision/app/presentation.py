@@ -1,0 +1,171 @@
+"""How numbers, units and axes are shown to people, on screen and in the report (no Qt).
+
+Numbers: a value with a standard deviation σ is shown with σ to two significant digits
+and the value rounded to the same decimal (``2.4372 ± 0.2048`` -> ``2.44 ± 0.20``; GUM
+7.2.6). A value without σ (unknown, or exactly given) gets the unit's default decimals.
+Unknown or non-finite numbers are an em dash, never "nan" or "inf". Exports (CSV, JSON)
+keep full precision and do not use this module.
+
+Units: the solver's unit codes (``m``, ``m^2``, ``deg``, ``px``) are shown as the symbols
+m, m², °, px; :class:`UnitIntroducer` adds the unit's name in words the first time a
+document uses it ("m (metres)").
+
+Axes: one colour per scene axis (X red, Y green, Z blue), as RGB 0-255, for the canvas,
+the 3-D view and the report figures.
+
+The 95 % factor is :data:`sv3dvision.core.statistics.Z95` (re-exported here as ``Z95``).
+"""
+from __future__ import annotations
+
+import math
+
+from ..core.statistics import Z95, ci95
+from .translate import tr
+
+__all__ = ["UNKNOWN", "Z95", "ci95", "AXIS_RGB", "is_number", "sigma_decimals",
+           "fixed", "value_sigma_texts", "with_sigma", "interval_text", "unit_symbol",
+           "unit_words", "UnitIntroducer", "axis_hex", "axis_bgr"]
+
+UNKNOWN = "—"
+
+# the solver's unit codes -> the symbols shown
+UNIT_SYMBOLS = {"m": "m", "m^2": "m²", "m2": "m²", "m²": "m²", "deg": "°", "°": "°",
+                "px": "px", "": ""}
+# decimals for a value shown without σ (unknown or exact), by symbol
+DEFAULT_DECIMALS = {"m": 3, "m²": 3, "°": 1, "px": 1, "": 4}
+SIGNIFICANT_DIGITS = 2  # of σ
+
+# X red, Y green, Z blue (the canvas' colours; light enough on a dark photo)
+AXIS_RGB = {"X": (235, 50, 45), "Y": (40, 200, 70), "Z": (60, 120, 255)}
+OTHER_RGB = (160, 160, 160)  # lines of no axis (outliers)
+
+
+def _unit_names() -> dict[str, tuple[str, str]]:
+    """symbol -> (singular, plural) in words, translated at call time."""
+    return {"m": (tr("units", "metre"), tr("units", "metres")),
+            "m²": (tr("units", "square metre"), tr("units", "square metres")),
+            "°": (tr("units", "degree"), tr("units", "degrees")),
+            "px": (tr("units", "pixel"), tr("units", "pixels"))}
+
+
+def is_number(x) -> bool:
+    """True for a finite real number (not None, nan, inf, or text)."""
+    try:
+        return x is not None and not isinstance(x, bool) and math.isfinite(float(x))
+    except (TypeError, ValueError):
+        return False
+
+
+def sigma_decimals(sigma) -> int | None:
+    """The decimal place at which ``sigma`` has two significant digits: 2 for 0.2048
+    (0.20), 1 for 4.1, 0 for 12.3, -1 for 123 (120). None for an unknown or zero σ.
+
+    >>> [sigma_decimals(s) for s in (0.2048, 4.1, 12.3, 123.0, 0.00996)]
+    [2, 1, 0, -1, 3]
+    """
+    if not is_number(sigma) or float(sigma) == 0.0:
+        return None
+    s = abs(float(sigma))
+    d = SIGNIFICANT_DIGITS - 1 - math.floor(math.log10(s))
+    if round(s, d) >= 10.0 ** (SIGNIFICANT_DIGITS - d):  # 0.0996 rounds up to 0.10
+        d -= 1
+    return d
+
+
+def fixed(x, decimals: int, signed: bool = False) -> str:
+    """``x`` rounded at ``decimals`` (negative: tens, hundreds...), or an em dash.
+    ``signed`` writes a + before positive numbers (a discrepancy); "-0.00" is "0.00"."""
+    if not is_number(x):
+        return UNKNOWN
+    x = round(float(x), decimals) + 0.0  # + 0.0: no "-0"
+    text = f"{x:.{max(decimals, 0)}f}"
+    if text.lstrip("-").strip("0.") == "":
+        text = text.lstrip("-")
+    return ("+" + text) if signed and x > 0 else text
+
+
+def _decimals(sigma, unit: str, digits: int | None) -> int:
+    d = sigma_decimals(sigma)
+    if d is not None:
+        return d
+    if digits is not None:
+        return digits
+    return DEFAULT_DECIMALS.get(unit_symbol(unit), DEFAULT_DECIMALS[""])
+
+
+def value_sigma_texts(value, sigma, unit: str = "", digits: int | None = None,
+                      signed: bool = False) -> tuple[str, str]:
+    """The value and σ as two texts for two table columns: σ to two significant
+    digits, the value at the same decimal. Without σ the value has ``digits``
+    decimals (default: the unit's) and the σ text is an em dash."""
+    d = _decimals(sigma, unit, digits)
+    s = fixed(sigma, d) if sigma_decimals(sigma) is not None else (
+        fixed(0.0, d) if is_number(sigma) else UNKNOWN)
+    return fixed(value, d, signed), s
+
+
+def _join_unit(text: str, unit: str) -> str:
+    sym = unit_symbol(unit)
+    if not sym or text == UNKNOWN:
+        return text
+    return f"{text}{sym}" if sym == "°" else f"{text} {sym}"
+
+
+def with_sigma(value, sigma=None, unit: str = "", digits: int | None = None) -> str:
+    """``"2.44 ± 0.20 m"``; without a known σ just the value (``digits`` decimals, by
+    default the unit's); an unknown value is an em dash."""
+    if not is_number(value):
+        return UNKNOWN
+    v, s = value_sigma_texts(value, sigma, unit, digits)
+    return _join_unit(v if sigma_decimals(sigma) is None else f"{v} ± {s}", unit)
+
+
+def interval_text(value, sigma, unit: str = "", digits: int | None = None) -> str:
+    """The 95 % interval ``[value − Z95 σ, value + Z95 σ]`` at σ's decimals, e.g.
+    ``"[2.04, 2.84]"``; an em dash when value or σ is unknown."""
+    if not (is_number(value) and is_number(sigma)):
+        return UNKNOWN
+    lo, hi = ci95(float(value), float(sigma))
+    d = _decimals(sigma, unit, digits)
+    return f"[{fixed(lo, d)}, {fixed(hi, d)}]"
+
+
+def unit_symbol(unit: str | None) -> str:
+    """The symbol shown for a unit code: ``m^2`` -> m², ``deg`` -> °."""
+    if not unit:
+        return ""
+    return UNIT_SYMBOLS.get(unit, unit)
+
+
+def unit_words(unit: str | None) -> str:
+    """The unit's name in words, plural ("metres"); the symbol itself when unnamed."""
+    sym = unit_symbol(unit)
+    return _unit_names().get(sym, (sym, sym))[1]
+
+
+class UnitIntroducer:
+    """Says each unit in words the first time a document uses it: ``m (metres)``, then
+    ``m``. One per document (report, table), in reading order."""
+
+    def __init__(self) -> None:
+        self.seen: set[str] = set()
+
+    def __call__(self, unit: str | None) -> str:
+        sym = unit_symbol(unit)
+        if not sym or sym in self.seen:
+            return sym
+        self.seen.add(sym)
+        words = unit_words(sym)
+        return sym if words == sym else f"{sym} ({words})"
+
+
+def axis_hex(axis: str) -> str:
+    """``"#eb322d"`` for X; grey for anything else."""
+    r, g, b = AXIS_RGB.get(axis, OTHER_RGB)
+    return f"#{r:02x}{g:02x}{b:02x}"
+
+
+def axis_bgr(axis: str) -> tuple[int, int, int]:
+    """The axis colour in OpenCV's BGR order."""
+    r, g, b = AXIS_RGB.get(axis, OTHER_RGB)
+    return (b, g, r)
