@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from sv3dvision.ui.label_layout import leader_end, place_labels
+from sv3dvision.core.label_layout import leader_end, place_labels
 
 
 def _intersect(a, b) -> bool:
