@@ -33,6 +33,9 @@ UNIT_SYMBOLS = {"m": "m", "m^2": "m²", "m2": "m²", "m²": "m²", "deg": "°", 
                 "px": "px", "": ""}
 # decimals for a value shown without σ (unknown or exact), by symbol
 DEFAULT_DECIMALS = {"m": 3, "m²": 3, "°": 1, "px": 1, "": 4}
+# the finest decimal shown, by symbol (0.1 mm, 0.001°, 0.01 px): a σ far below it (a point
+# fixed by its construction, σ ~ 1e-12 m) says "exact", not 14 decimals
+MAX_DECIMALS = {"m": 4, "m²": 4, "°": 3, "px": 2, "": 6}
 SIGNIFICANT_DIGITS = 2  # of σ
 
 # X red, Y green, Z blue (the canvas' colours; light enough on a dark photo)
@@ -84,10 +87,19 @@ def fixed(x, decimals: int, signed: bool = False) -> str:
     return ("+" + text) if signed and x > 0 else text
 
 
+def is_exact(sigma, unit: str = "") -> bool:
+    """σ is 0, or so small that it rounds to 0 at the finest decimal shown for the unit
+    (a coordinate fixed by its construction, σ ~ 1e-12 m): the value is shown as exact."""
+    if not is_number(sigma):
+        return False
+    return round(abs(float(sigma)), MAX_DECIMALS.get(unit_symbol(unit), MAX_DECIMALS[""])) == 0.0
+
+
 def _decimals(sigma, unit: str, digits: int | None) -> int:
-    d = sigma_decimals(sigma)
-    if d is not None:
-        return d
+    if not is_exact(sigma, unit):
+        d = sigma_decimals(sigma)
+        if d is not None:
+            return min(d, MAX_DECIMALS.get(unit_symbol(unit), MAX_DECIMALS[""]))
     if digits is not None:
         return digits
     return DEFAULT_DECIMALS.get(unit_symbol(unit), DEFAULT_DECIMALS[""])
@@ -97,10 +109,15 @@ def value_sigma_texts(value, sigma, unit: str = "", digits: int | None = None,
                       signed: bool = False) -> tuple[str, str]:
     """The value and σ as two texts for two table columns: σ to two significant
     digits, the value at the same decimal. Without σ the value has ``digits``
-    decimals (default: the unit's) and the σ text is an em dash."""
+    decimals (default: the unit's) and the σ text is an em dash; an exact σ
+    (:func:`is_exact`) is "0"."""
     d = _decimals(sigma, unit, digits)
-    s = fixed(sigma, d) if sigma_decimals(sigma) is not None else (
-        fixed(0.0, d) if is_number(sigma) else UNKNOWN)
+    if not is_number(sigma):
+        s = UNKNOWN
+    elif is_exact(sigma, unit):
+        s = "0"
+    else:
+        s = fixed(sigma, d)
     return fixed(value, d, signed), s
 
 
@@ -117,7 +134,8 @@ def with_sigma(value, sigma=None, unit: str = "", digits: int | None = None) -> 
     if not is_number(value):
         return UNKNOWN
     v, s = value_sigma_texts(value, sigma, unit, digits)
-    return _join_unit(v if sigma_decimals(sigma) is None else f"{v} ± {s}", unit)
+    exact = not is_number(sigma) or is_exact(sigma, unit)
+    return _join_unit(v if exact else f"{v} ± {s}", unit)
 
 
 def interval_text(value, sigma, unit: str = "", digits: int | None = None) -> str:

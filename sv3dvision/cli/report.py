@@ -1,15 +1,16 @@
-"""Write the court report of a project as PDF: case fields, the image's name, size and
-SHA-256, date and program version, the photo with the lines and measurements drawn, the
-method, the camera with σ, the references, the measurements with σ and 95 % intervals, the
-repeated-measurement statistics and every warning.
+"""Write the court report of a project as PDF (content: :mod:`sv3dvision.app.report`;
+layout: :mod:`sv3dvision.ui.report_pdf`, the one module of ``ui`` the command line uses,
+because the PDF is laid out by Qt's QTextDocument).
 
-Runs without a display (Qt's offscreen platform is used when no display is set)."""
+``--strict`` refuses (exit 2, one line) when the photo is missing or is not the file the
+project was made with, as ``measure --strict`` does. Runs without a display (Qt's offscreen
+platform is used when no display is set)."""
 from __future__ import annotations
 
 import argparse
+import datetime as _dt
 import os
 import sys
-from pathlib import Path
 
 from .common import EXIT_OK, CommandError, audit, checked_output_file
 
@@ -23,37 +24,48 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--case", default="", metavar="ID", help="case identifier")
     parser.add_argument("--title", default="", metavar="T", help="report title")
     parser.add_argument("--examiner", default="", metavar="NAME", help="examiner's name")
+    parser.add_argument("--organisation", default="", metavar="ORG",
+                        help="the examiner's organisation (laboratory, unit)")
     parser.add_argument("--no-auto", action="store_true",
                         help="do not extract missing vanishing lines automatically")
+    parser.add_argument("--strict", action="store_true",
+                        help="refuse to write the report when the image is missing or differs "
+                             "from the one the project was made with (default: a boxed warning "
+                             "on page 1)")
 
 
 def _headless() -> None:
     """Qt needs a platform plugin; without a display use the offscreen one."""
     if os.environ.get("QT_QPA_PLATFORM"):
         return
-    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY")
+                                                 or os.environ.get("WAYLAND_DISPLAY")):
         os.environ["QT_QPA_PLATFORM"] = "offscreen"
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..io.report_content import CaseInfo, ImageInfo, build_report
+    from ..app.report import CaseInfo, audit_entry_id, report_of_loaded, strict_refusal
     from .solved import load_and_solve
     solved = load_and_solve(args.project, NAME, no_auto=args.no_auto)
     project = solved.loaded.project
-    out = checked_output_file(args.out, "OUT.pdf", project_file=solved.loaded.path, image=project.image.path)
+    out = checked_output_file(args.out, "OUT.pdf", project_file=solved.loaded.path,
+                              image=project.image.path)
+    if args.strict and (why := strict_refusal(solved.problems)):
+        raise CommandError(why)
     _headless()
     from ..ui.report_pdf import printable_width_px, write_pdf
-    img = solved.loaded.image
-    info = ImageInfo(Path(project.image.path).name, int(project.image.width), int(project.image.height),
-                     project.image.sha256, None if img is None else img.sha256)
-    content = build_report(project, solved.solution, None if img is None else img.bgr(), info,
-                           CaseInfo(args.case, args.title, args.examiner),
-                           figure_width_px=printable_width_px())
+    when = _dt.datetime.now().astimezone()
+    content = report_of_loaded(solved.loaded, solved.solution,
+                               CaseInfo(args.case, args.title, args.examiner, args.organisation),
+                               problems=solved.problems, no_auto=args.no_auto,
+                               automatic_axes=solved.automatic_axes, when=when,
+                               figure_width_px=printable_width_px())
     try:
-        write_pdf(content, out, footer=args.case or info.file_name)
+        write_pdf(content, out)
     except OSError as err:
         raise CommandError(f"{args.out}: cannot write ({err.strerror or err})") from None
     print(out)
     audit(NAME, loaded=solved.loaded, solution=solved.solution.as_dict(), outputs=[out],
-          case=args.case, examiner=args.examiner, automatic_axes=solved.automatic_axes)
+          case=args.case, examiner=args.examiner, organisation=args.organisation,
+          automatic_axes=solved.automatic_axes, entry_id=audit_entry_id(when))
     return EXIT_OK

@@ -100,7 +100,7 @@ def export_files(project, solution, image_rgb: np.ndarray | None, fmt: str, leve
 def report_content(project, solution, image_file, case: str, title: str, examiner: str,
                    figure_width_px: int):
     """The report of ``solution`` (HTML + figures), as ``sv3dvision report`` builds it."""
-    from ..io.report_content import CaseInfo, ImageInfo, build_report
+    from ..app.report import CaseInfo, ImageInfo, build_report
     if solution is None:
         raise ExportRefused("there is no solution yet (wait for the solve to finish)")
     info = ImageInfo(Path(project.image.path).name, int(project.image.width or 0),
@@ -128,7 +128,7 @@ def _preload_job_modules() -> None:
     the Student quantiles of repeated takes in the report."""
     for name in ("scipy.stats", "sv3dvision.io.export_gltf", "sv3dvision.io.export_mesh",
                  "sv3dvision.io.export_scene", "sv3dvision.io.export_tables",
-                 "sv3dvision.io.export_vrml", "sv3dvision.io.report_content"):
+                 "sv3dvision.io.export_vrml", "sv3dvision.app.report"):
         importlib.import_module(name)
 
 

@@ -1,25 +1,42 @@
-"""Render a :class:`~sv3dvision.io.report_content.ReportContent` to PDF with Qt.
+"""Render a :class:`~sv3dvision.app.report.ReportContent` to PDF with Qt.
 
 QTextDocument lays the HTML out on A4 pages (15 mm margins) and QPdfWriter paints them;
-each page gets a footer "case · page i of n". The PDF is made in memory and written
-atomically (:mod:`sv3dvision.io.atomic`). Works without a display with
-``QT_QPA_PLATFORM=offscreen``.
+each page gets the footer ``content.page_text`` ("case · page n of N"). Tables repeat their
+header row on every page they span (``<thead>`` sets QTextTableFormat.headerRowCount).
+
+Text that can be checked: ligatures are switched off (OpenType features liga, clig, dlig
+and hlig = 0), so every hash and number in the PDF's text layer is exactly the characters
+printed -- by default Qt would turn the "ff", "fi", "fl" of a SHA-256 into U+FB00-FB02.
+
+PDF/A: Qt's writer produces PDF/A-1b here (``PdfVersion_A1b``: fonts embedded, XMP metadata
+with ``pdfaid:part=1``, an sRGB output intent, no transparency). It has not been checked
+with a validator (veraPDF is not available offline). Metadata: Title, Author (the
+examiner), Creator (program and version) and CreationDate by Qt; Subject (the case) is not
+offered by QPdfWriter, so it is added by a standard incremental update of the Info
+dictionary and the XMP packet (``dc:description``) after Qt has written the file.
+
+The PDF is made in memory and written atomically (:mod:`sv3dvision.io.atomic`). Works
+without a display with ``QT_QPA_PLATFORM=offscreen``.
 """
 from __future__ import annotations
 
 import os
+import re
+from dataclasses import replace
 from pathlib import Path
+from xml.sax.saxutils import escape
 
 from PySide6.QtCore import QBuffer, QByteArray, QIODevice, QMarginsF, QRectF, QSizeF, Qt, QUrl
-from PySide6.QtGui import (QFont, QGuiApplication, QImage, QPageLayout, QPageSize, QPainter,
-                           QPdfWriter, QTextDocument)
+from PySide6.QtGui import (QFont, QGuiApplication, QImage, QPagedPaintDevice, QPageLayout,
+                           QPageSize, QPainter, QPdfWriter, QTextDocument)
 
+from ..app.report import ReportContent
 from ..io.atomic import atomic_write_bytes
-from ..io.report_content import ReportContent
 
 RESOLUTION_DPI = 96  # layout units = CSS-like pixels; images keep their own resolution
 MARGIN_MM = 15.0
 FOOTER_PX = 28
+NO_LIGATURES = ("liga", "clig", "dlig", "hlig")
 
 
 def printable_width_px() -> int:
@@ -31,20 +48,32 @@ def _app():
     return QGuiApplication.instance() or QGuiApplication([])
 
 
-def pdf_bytes(content: ReportContent, footer: str = "") -> bytes:
+def without_ligatures(font: QFont) -> QFont:
+    """A copy of ``font`` whose text is drawn letter by letter (no ligature glyphs)."""
+    font = QFont(font)
+    for tag in NO_LIGATURES:
+        font.setFeature(QFont.Tag(tag), 0)
+    return font
+
+
+def pdf_bytes(content: ReportContent) -> bytes:
     _app()
     data = QByteArray()
     buf = QBuffer(data)
     buf.open(QIODevice.OpenModeFlag.WriteOnly)
     writer = QPdfWriter(buf)
+    writer.setPdfVersion(QPagedPaintDevice.PdfVersion.PdfVersion_A1b)
     writer.setResolution(RESOLUTION_DPI)
     writer.setPageLayout(QPageLayout(QPageSize(QPageSize.PageSizeId.A4), QPageLayout.Orientation.Portrait,
                                      QMarginsF(MARGIN_MM, MARGIN_MM, MARGIN_MM, MARGIN_MM),
                                      QPageLayout.Unit.Millimeter))
     writer.setTitle(content.title)
-    writer.setCreator("sv3dvision")
+    writer.setAuthor(content.author)
+    writer.setCreator(content.creator or "sv3dvision")
     doc = QTextDocument()
     doc.documentLayout().setPaintDevice(writer)
+    doc.setDocumentMargin(0)  # the figures are as wide as the text area (printable_width_px)
+    doc.setDefaultFont(without_ligatures(doc.defaultFont()))
     for name, png in content.images.items():
         doc.addResource(QTextDocument.ResourceType.ImageResource, QUrl(name), QImage.fromData(png))
     doc.setHtml(content.html)
@@ -54,7 +83,7 @@ def pdf_bytes(content: ReportContent, footer: str = "") -> bytes:
     n = doc.pageCount()
     painter = QPainter(writer)
     try:
-        font = QFont(painter.font())
+        font = without_ligatures(painter.font())
         font.setPointSizeF(8.0)
         for i in range(n):
             if i:
@@ -64,15 +93,78 @@ def pdf_bytes(content: ReportContent, footer: str = "") -> bytes:
             doc.drawContents(painter, QRectF(0, i * h, w, h))
             painter.restore()
             painter.setFont(font)
-            text = (f"{footer} · " if footer else "") + f"page {i + 1} of {n}"
+            text = content.page_text.replace("{n}", str(i + 1)).replace("{total}", str(n))
             painter.drawText(QRectF(0, h + 6, w, FOOTER_PX - 6), int(Qt.AlignmentFlag.AlignHCenter), text)
     finally:
         painter.end()
     buf.close()
-    return bytes(data.data())
+    pdf = bytes(data.data())
+    return add_subject(pdf, content.subject) if content.subject else pdf
 
 
-def write_pdf(content: ReportContent, path: str | os.PathLike, footer: str = "") -> Path:
+def _pdf_text(s: str) -> bytes:
+    """A PDF text string: UTF-16BE with its byte-order mark, ( ) \\ escaped."""
+    raw = b"\xfe\xff" + s.encode("utf-16-be")
+    return b"(" + raw.replace(b"\\", b"\\\\").replace(b"(", b"\\(").replace(b")", b"\\)") + b")"
+
+
+def add_subject(pdf: bytes, subject: str) -> bytes:
+    """``pdf`` with ``/Subject`` in its Info dictionary and ``dc:description`` in its XMP
+    packet (PDF/A keeps the two in agreement), appended as an incremental update: the bytes
+    Qt wrote are kept unchanged, a new Info object, metadata stream, xref section and
+    trailer (``/Prev`` pointing at Qt's) follow them. Returns ``pdf`` unchanged when its
+    trailer is not the simple one Qt writes."""
+    trailer = re.search(rb"trailer\s*<<(.*?)>>\s*startxref\s*(\d+)\s*%%EOF\s*$", pdf, re.S)
+    if trailer is None:
+        return pdf
+    body, prev = trailer.group(1), int(trailer.group(2))
+    info_ref = re.search(rb"/Info\s+(\d+)\s+0\s+R", body)
+    root_ref = re.search(rb"/Root\s+(\d+)\s+0\s+R", body)
+    size = re.search(rb"/Size\s+(\d+)", body)
+    ids = re.search(rb"/ID\s*\[[^\]]*\]", body)
+    if not (info_ref and root_ref and size):
+        return pdf
+    info_num = int(info_ref.group(1))
+    info = re.search(rb"\n%d 0 obj\s*<<(.*?)>>\s*endobj" % info_num, pdf, re.S)
+    if info is None:
+        return pdf
+    entries = re.sub(rb"/Subject\s*\((?:\\.|[^\\)])*\)\s*", b"", info.group(1))
+    objects = [(info_num, b"<<" + entries.rstrip() + b"\n/Subject " + _pdf_text(subject)
+                + b"\n>>")]
+    catalog = re.search(rb"\n%d 0 obj\s*<<(.*?)>>\s*endobj" % int(root_ref.group(1)), pdf, re.S)
+    meta_ref = catalog and re.search(rb"/Metadata\s+(\d+)\s+0\s+R", catalog.group(1))
+    if meta_ref:
+        meta_num = int(meta_ref.group(1))
+        xmp = re.search(rb"\n%d 0 obj\s*<<[^>]*>>\s*stream\r?\n(.*?)\r?\nendstream" % meta_num,
+                        pdf, re.S)
+        if xmp and b"</dc:creator>" in xmp.group(1):
+            desc = ('<dc:description><rdf:Alt><rdf:li xml:lang="x-default">'
+                    f"{escape(subject)}</rdf:li></rdf:Alt></dc:description>").encode("utf-8")
+            packet = xmp.group(1).replace(b"</dc:creator>", b"</dc:creator>" + desc, 1)
+            objects.append((meta_num, b"<<\n/Type /Metadata /Subtype /XML\n/Length %d\n>>\n"
+                            b"stream\n" % len(packet) + packet + b"\nendstream"))
+    out = bytearray(pdf if pdf.endswith(b"\n") else pdf + b"\n")
+    offsets = []
+    for num, obj in objects:
+        offsets.append((num, len(out)))
+        out += b"%d 0 obj\n" % num + obj + b"\nendobj\n"
+    xref = len(out)
+    out += b"xref\n"
+    for num, off in sorted(offsets):
+        out += b"%d 1\n%010d 00000 n \n" % (num, off)
+    out += (b"trailer\n<<\n/Size " + size.group(1) + b"\n/Info %d 0 R\n/Root " % info_num
+            + root_ref.group(1) + b" 0 R\n" + (ids.group(0) + b"\n" if ids else b"")
+            + b"/Prev %d\n>>\nstartxref\n%d\n%%%%EOF\n" % (prev, xref))
+    return bytes(out)
+
+
+def write_pdf(content: ReportContent, path: str | os.PathLike, footer: str | None = None) -> Path:
+    """Write the PDF atomically. ``footer`` (older callers) replaces the text before the page
+    number; by default the content's own footer (the case, else the image's name) is used."""
     path = Path(path)
-    atomic_write_bytes(path, pdf_bytes(content, footer))
+    if footer is not None:
+        from ..app.translate import tr
+        content = replace(content, page_text=tr("report", "{footer} · page {n} of {total}")
+                          .replace("{footer}", footer) if footer else content.page_text)
+    atomic_write_bytes(path, pdf_bytes(content))
     return path

@@ -50,7 +50,12 @@ def test_interval_uses_z95_at_the_sigma_decimals():
 
 def test_value_and_sigma_columns():
     assert pr.value_sigma_texts(2.4372, 0.2048, "m") == ("2.44", "0.20")
-    assert pr.value_sigma_texts(0.031, 0.0, "") == ("0.0310", "0.0000")
+    assert pr.value_sigma_texts(0.031, 0.0, "") == ("0.0310", "0")
+    # a σ below the finest decimal shown (0.1 mm) is exact, not 14 decimals
+    assert pr.value_sigma_texts(1.0e-15, 2.6e-11, "m") == ("0.000", "0")
+    assert pr.with_sigma(2.0, 3e-12, "m") == "2.000 m" and pr.is_exact(3e-12, "m")
+    assert pr.with_sigma(2.0, 4e-5, "m") == "2.000 m"  # 0.0000 at 0.1 mm: exact
+    assert pr.with_sigma(2.0, 6e-5, "m") == "2.0000 ± 0.0001 m"  # at the finest decimal
     assert pr.value_sigma_texts(0.012, 0.004, "m", signed=True) == ("+0.0120", "0.0040")
 
 

@@ -1,0 +1,513 @@
+"""The court report's content, assembled once for ``sv3dvision report`` and the GUI (no Qt).
+
+:func:`build_report` returns a :class:`ReportContent`: HTML in the subset Qt's QTextDocument
+renders, the figures as PNG bytes, the PDF metadata and the page-footer text.
+:mod:`sv3dvision.ui.report_pdf` lays it out on A4 pages with Qt.
+
+Order (what a reader must see first comes first): title; a boxed warning on page 1 when the
+photo's integrity check failed; case and evidence fields; every warning and problem, the
+integrity findings first (:mod:`sv3dvision.app.findings`); the measurements; the photo with
+what was used; a zoomed crop per measurement; references, 3-D points, camera, horizon,
+vanishing points, repeated-measurement statistics; the method and this photo's assumptions;
+the reproducibility block; the attestation with a signature line; an appendix figure and
+residual table per vanishing direction.
+
+Every user-visible string goes through :func:`sv3dvision.app.translate.tr` (context
+``"report"``), sentences with ``{placeholders}``; numbers through
+:mod:`sv3dvision.app.presentation`.
+"""
+from __future__ import annotations
+
+import datetime as _dt
+import html
+import shlex
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..core.problems import Problem
+from ..core.solve import Solution, solve_scene
+from ..model.project import Project, scene_inputs
+from ..version import program_version
+from . import report_figures as figures
+from . import report_tables as tables
+from .findings import integrity_failures, integrity_problem, warning_list
+from .presentation import UnitIntroducer, fixed, with_sigma
+from .translate import tr
+
+FIGURE_NAME = "overview.png"
+DEFAULT_FIGURE_WIDTH_PX = 680
+
+
+def _t(text: str) -> str:
+    return tr("report", text)
+
+
+@dataclass
+class CaseInfo:
+    """Free-text case fields printed at the top of the report and in the attestation."""
+
+    case_id: str = ""
+    title: str = ""
+    examiner: str = ""
+    organisation: str = ""
+
+
+@dataclass
+class ImageInfo:
+    """The evidence image as found when the report was made."""
+
+    file_name: str
+    width: int
+    height: int
+    sha256_recorded: str | None
+    sha256_found: str | None
+
+    @property
+    def verified(self) -> bool:
+        return self.sha256_found is not None and self.sha256_found == self.sha256_recorded
+
+
+@dataclass
+class Reproduction:
+    """What a second examiner needs to reproduce the numbers: the project file as reported
+    (name and SHA-256), the command, and the audit-log entry of this report."""
+
+    project_file: str = ""
+    project_sha256: str | None = None
+    no_auto: bool = False
+    automatic_axes: tuple[str, ...] = ()
+    audit_entry_id: str | None = None
+
+    @property
+    def command(self) -> str:
+        args = ["sv3dvision", "measure", self.project_file or "PROJECT"]
+        if self.no_auto:
+            args.append("--no-auto")
+        return shlex.join(args)
+
+
+@dataclass
+class ReportContent:
+    """``html`` refers to the images in ``images`` ({name: PNG bytes}) by name.
+    ``page_text`` is the footer with ``{n}`` and ``{total}`` to fill per page."""
+
+    html: str
+    images: dict[str, bytes] = field(default_factory=dict)
+    title: str = ""
+    author: str = ""
+    subject: str = ""
+    creator: str = ""
+    page_text: str = "page {n} of {total}"
+
+
+def audit_entry_id(when: _dt.datetime) -> str:
+    """The id under which the report's audit-log record is written: its UTC time to the
+    millisecond (the log also records host and process), e.g. ``report-20261218T145615.123Z``."""
+    t = when.astimezone(_dt.timezone.utc)
+    return f"report-{t:%Y%m%dT%H%M%S}.{t.microsecond // 1000:03d}Z"
+
+
+def format_when(when: _dt.datetime) -> str:
+    """``2026-12-18 15:56:15 CET (UTC+01:00)``: local time with its zone and offset."""
+    off = when.utcoffset() or _dt.timedelta(0)
+    sign = "+" if off >= _dt.timedelta(0) else "-"
+    minutes = abs(int(off.total_seconds())) // 60
+    zone = when.tzname() or ""
+    return f"{when:%Y-%m-%d %H:%M:%S} {zone} (UTC{sign}{minutes // 60:02d}:{minutes % 60:02d})".replace(
+        "  ", " ")
+
+
+def _e(x) -> str:
+    return html.escape(str(x))
+
+
+def take_values(project: Project, measurement_id: str) -> list[float]:
+    """The value of a measurement for each of its repeated takes: the project solved again
+    with the take's image positions (a take moves only the points it lists)."""
+    m = next(x for x in project.measurements if x.id == measurement_id)
+    values = []
+    for take in m.takes or []:
+        p = project.copy()
+        for pid, xy in take.xy.items():
+            if pid in p.points:
+                p.points[pid].xy = tuple(xy)
+        sol = solve_scene(scene_inputs(p))
+        r = next((x for x in sol.measurements if x.id == measurement_id), None)
+        if r is not None and r.value is not None:
+            values.append(float(r.value))
+    return values
+
+
+# --- text ------------------------------------------------------------------------------------
+
+CROPS_NOTE = ("Each point of a measurement in a window of 96 × 96 pixels of the photograph, "
+              "enlarged three times without smoothing: the thin cross is the exact position "
+              "where the point was placed, the orange lines the measurement's segments.")
+
+METHOD = (
+    "Single-image photogrammetry. Three families of parallel scene edges give three vanishing "
+    "points (weighted least squares on homogeneous lines, robust reweighting); the camera's "
+    "focal length and principal point follow from the vanishing points (self-calibration), "
+    "its orientation from their directions. The camera position and the scale come from the "
+    "reference distance(s) by Gauss–Markov least squares. Each measured point is the "
+    "intersection of its image ray with a known plane or line (floor, wall, vertical through "
+    "a point). Lens distortion is modelled by OpenCV's radial k1, k2. The standard deviation "
+    "σ of every result is propagated to first order from the uncertainties of the vanishing "
+    "points, the clicked points (σ = {sigma_px} px) and the reference lengths; the 95 % "
+    "interval is value ± 1.96 σ. Values are given with σ to two significant digits and "
+    "rounded to the same decimal.")
+
+
+def assumptions(project: Project, solution: Solution) -> list[str]:
+    """This photo's assumptions, in sentences: directions, planes, lens, principal point."""
+    out = [_t("The scene's three edge directions X, Y (horizontal) and Z (vertical) are taken "
+              "as mutually perpendicular (a Manhattan scene); the floor is the plane Z = 0.")]
+    kinds = sorted({p.on for p in project.points.values()})
+    if kinds:
+        names = "; ".join(_t(tables.KIND_TEXT.get(k, k)) for k in kinds)
+        out.append(tr("report", "The points are constrained as: {kinds}. Each constraint is an "
+                      "assumption about the scene (for example that a point lies on the floor)."
+                      ).format(kinds=names))
+    cam, known = solution.camera, project.camera
+    if known.principal_point is not None:
+        out.append(_t("The principal point was given by the user and held fixed."))
+    elif cam is not None and cam.mode == "2vp":
+        out.append(_t("Only two vanishing points were usable: the principal point is assumed "
+                      "at the centre of the image."))
+    else:
+        out.append(_t("The principal point was estimated as the orthocentre of the "
+                      "vanishing-point triangle; the pixels are assumed square, without skew."))
+    if known.focal_px is not None:
+        out.append(tr("report", "The focal length was given: {f} px.").format(
+            f=fixed(known.focal_px, 1)))
+    if known.k_sigma:
+        out.append(tr("report", "The radial distortion was estimated from the lines: "
+                      "k1 = {k1}, k2 = {k2}.").format(k1=fixed(known.k1, 4), k2=fixed(known.k2, 4)))
+    elif known.k1 or known.k2:
+        out.append(tr("report", "The radial distortion was given and taken as exact: "
+                      "k1 = {k1}, k2 = {k2}.").format(k1=fixed(known.k1, 4), k2=fixed(known.k2, 4)))
+    else:
+        out.append(_t("No lens distortion was entered: the lens is assumed free of distortion "
+                      "(k1 = k2 = 0)."))
+    return out
+
+
+HORIZON = (
+    "The horizon is the line in the photograph at the height of the camera's eye: scene points "
+    "on it are as high above the floor as the camera. Its position shows how the camera was "
+    "tilted, its slope how the camera was rolled. Heights are counted in pixels downwards from "
+    "the top row of pixels of the photograph (row 0).")
+HORIZON_CORRECTED = (
+    "The horizon is the line in the photograph at the height of the camera's eye: scene points "
+    "on it are as high above the floor as the camera. Its position shows how the camera was "
+    "tilted, its slope how the camera was rolled. Heights are counted in pixels downwards from "
+    "the top row of pixels of the photograph (row 0) in the photograph corrected for lens "
+    "distortion.")
+
+
+def horizon_text(cam) -> list[str]:
+    """Sentences on the horizon's heights at the photo's edges, with σ and 95 % intervals,
+    in plain words (:class:`~sv3dvision.core.horizon.HorizonEdges`)."""
+    he = getattr(cam, "horizon_edges", None)
+    corrected = bool(cam.k1 or cam.k2)
+    out = [_t(HORIZON_CORRECTED if corrected else HORIZON)]
+    if he is None or he.v is None:
+        reason = he.reason if he is not None and he.reason else _t("the camera is not known")
+        out.append(tr("report", "The horizon's height at the edges of the photograph cannot be "
+                      "given: {reason}.").format(reason=reason))
+        return out
+    ci = he.ci95
+    for k, side in enumerate((_t("left"), _t("right"))):
+        u, v = he.u[k], he.v[k]
+        if ci is None:
+            out.append(tr("report", "At the {side} edge (column {u}) the horizon is at a height "
+                          "of {v} px.").format(side=side, u=fixed(u, 0), v=fixed(v, 1)))
+        else:
+            out.append(tr("report", "At the {side} edge (column {u}) the horizon is at a height "
+                          "of {v} px, with a standard deviation of {s} px: with 95 % confidence "
+                          "it lies between {lo} px and {hi} px.").format(
+                side=side, u=fixed(u, 0), v=fixed(v, 1), s=fixed(he.sigma[k], 1),
+                lo=fixed(ci[k, 0], 1), hi=fixed(ci[k, 1], 1)))
+    if he.position != "crosses the image":
+        out.append(tr("report", "The horizon lies {position}: it is outside the photograph and "
+                      "was found by extending the lines of the scene.").format(position=he.position))
+    if ci is None:
+        out.append(tr("report", "No uncertainty can be given for these heights: {reason}.").format(
+            reason=he.reason))
+    return out
+
+
+# --- html ------------------------------------------------------------------------------------
+
+def _cell(text) -> str:
+    """A cell; numbers ("2.44 ± 0.20", "[1.9, 2.1]") are never broken across lines."""
+    text = str(text)
+    if text and not any(c.isalpha() for c in text):
+        return f"<td>{_e(text).replace(' ', '&nbsp;')}</td>"  # Qt ignores nowrap
+    return f"<td>{_e(text)}</td>"
+
+
+def _table(header, rows, units: UnitIntroducer | None = None, widths=None) -> str:
+    """A data table; ``<thead>`` makes Qt repeat the header row on every page it spans.
+    ``units`` says the unit column's units in words on first use; ``widths`` in %."""
+    unit_col = header.index(_t("unit")) if _t("unit") in header else None
+    ws = list(widths) if widths is not None else [None] * len(header)
+    h = "".join((f'<th width="{w}%">' if w else "<th>") + f"{_e(x)}</th>"
+                for x, w in zip(header, ws))
+    body = []
+    for r in rows:
+        cells = list(r)
+        if units is not None and unit_col is not None:
+            cells[unit_col] = units(cells[unit_col])
+        body.append("<tr>" + "".join(_cell(x) for x in cells) + "</tr>")
+    return ('<table border="1" cellspacing="0" cellpadding="2" width="100%" '
+            f'style="font-size: 8pt;"><thead><tr>{h}</tr></thead>{"".join(body)}</table>')
+
+
+def _problem_html(p: Problem) -> str:
+    where = tr("report", "{where}: ").format(where=p.where) if p.where else ""
+    sev = _t("integrity") if p.code.startswith("image_") else _t(p.severity)
+    return f"<li><b>{_e(sev)}</b>: {_e(where)}{_e(p.message)}</li>"
+
+
+def _integrity_box(failures: list[Problem]) -> str:
+    lines = "".join(f"<p>{_e(p.message)}</p>" for p in failures)
+    head = _t("INTEGRITY CHECK FAILED")
+    tail = _t("The results below must not be relied on until the photograph is verified "
+              "against its recorded SHA-256.")
+    return ('<table border="2" cellspacing="0" cellpadding="8" width="100%" '
+            'style="border-color: #b00000;"><tr><td bgcolor="#fde8e8">'
+            f'<p><b><font color="#b00000">{_e(head)}</font></b></p>{lines}<p><b>{_e(tail)}</b></p>'
+            "</td></tr></table>")
+
+
+def _section(title: str, new_page: bool = False) -> str:
+    style = ' style="page-break-before: always;"' if new_page else ""
+    return f"<h2{style}>{_e(title)}</h2>"
+
+
+def _figure(name: str, width: int, caption: str) -> str:
+    return (f'<p><img src="{name}" width="{width}"></p>'
+            f"<p><small>{_e(caption)}</small></p>")
+
+
+def _legend() -> str:
+    from .presentation import axis_hex
+    items = [(axis_hex("X"), _t("X lines")), (axis_hex("Y"), _t("Y lines")),
+             (axis_hex("Z"), _t("Z lines")), ("#ff9600", _t("measurement")),
+             ("#dc28dc", _t("reference (dashed)")), ("#000000", _t("point (white ring)"))]
+    cells = "".join(f'<td bgcolor="{c}" width="14">&nbsp;</td><td>{_e(t)}&nbsp;&nbsp;</td>'
+                    for c, t in items)
+    return (f'<table cellspacing="2" cellpadding="1"><tr><td><b>{_e(_t("Legend:"))}</b></td>'
+            f"{cells}</tr></table>")
+
+
+def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | None,
+                 image: ImageInfo, case: CaseInfo, *, problems: list[Problem] | None = None,
+                 reproduction: Reproduction | None = None, when: _dt.datetime | None = None,
+                 figure_width_px: int = DEFAULT_FIGURE_WIDTH_PX) -> ReportContent:
+    """The report's HTML, figures and metadata.
+
+    problems : the load and automatic-line findings to put with the solve's (the one list of
+        :func:`~sv3dvision.app.findings.warning_list`; the integrity finding is added from
+        ``image`` when they do not carry one).
+    reproduction : the project file and command for the reproducibility block.
+    when : the report's date and time (default now, local time with its zone).
+    figure_width_px : the printable width of the page in layout pixels.
+    Without the photo (unreadable) the figures are grey placeholders that say so.
+    """
+    when = when or _dt.datetime.now().astimezone()
+    rep = reproduction or Reproduction()
+    if rep.audit_entry_id is None:
+        rep = Reproduction(rep.project_file, rep.project_sha256, rep.no_auto, rep.automatic_axes,
+                           audit_entry_id(when))
+    findings = warning_list(problems or [], solution.problems,
+                            integrity=integrity_problem(image.file_name, image.sha256_recorded,
+                                                        image.sha256_found))
+    failures = integrity_failures(findings)
+    units = UnitIntroducer()
+    title = case.title or _t("Photogrammetric measurement report")
+    images: dict[str, bytes] = {}
+    parts = [f"<h1>{_e(title)}</h1>"]
+    if failures:
+        parts.append(_integrity_box(failures))
+    integrity = (_t("the image file is the one the project was made with") if not failures
+                 else _t("FAILED: see the box above and the warnings"))
+    info = [(_t("Case"), case.case_id or "—"), (_t("Examiner"), case.examiner or "—"),
+            (_t("Organisation"), case.organisation or "—"),
+            (_t("Date and time"), format_when(when)),
+            (_t("Program"), f"sv3dvision {program_version()}"),
+            (_t("Image file"), image.file_name),
+            (_t("Image size"), tr("report", "{w} × {h} px").format(w=image.width, h=image.height)),
+            (_t("SHA-256 (recorded)"), image.sha256_recorded or _t("not recorded")),
+            (_t("SHA-256 (found)"), image.sha256_found or _t("image not readable")),
+            (_t("Integrity"), integrity)]
+    parts.append('<table cellspacing="0" cellpadding="2">' + "".join(
+        f"<tr><td><b>{_e(k)}</b></td><td>{_e(v)}</td></tr>" for k, v in info) + "</table>")
+
+    parts.append(_section(_t("Warnings and problems")))
+    if findings:
+        parts.append("<ul>" + "".join(_problem_html(p) for p in findings) + "</ul>")
+    else:
+        parts.append(f"<p>{_e(_t('None: the photograph was verified and the solve reported no warnings or problems.'))}</p>")
+
+    parts.append(_section(_t("Measurements")))
+    h, rows = tables.measurements_table(project, solution, findings)
+    parts.append(_table(h, rows, units, tables.WIDTHS['measurements']) if rows
+                 else f"<p>{_e(_t('None.'))}</p>")
+
+    kept = {a: np.asarray(vp.inliers, bool) for a, vp in solution.vanishing_points.items()}
+    ref_labels = [tr("report", "reference {length}").format(length=with_sigma(r.length, r.sigma, "m"))
+                  for r in project.references]
+    if image_bgr is None:
+        images[FIGURE_NAME] = figures.placeholder_png(_t("image not available"))
+        left_out: list[str] = []
+    else:
+        images[FIGURE_NAME], left_out = figures.overview_png(
+            image_bgr, project, kept, tables.measurement_label_text(project, solution), ref_labels)
+    parts.append(_section(_t("Figure 1. The photograph with what was used"), new_page=True))
+    parts.append(_legend())
+    n_lines = sum(len(s) for s in project.vanishing_lines.values())
+    n_kept = sum(int(np.sum(k)) for k in kept.values())
+    caption = tr("report", "Drawn where they were placed on the photograph. Only the vanishing "
+                 "lines kept by the fit are drawn ({kept} of {total}); every line, with its "
+                 "residual, is in the appendix.").format(kept=n_kept, total=n_lines)
+    if left_out:
+        caption += " " + tr("report", "Labels left out to avoid overlaps: {names}.").format(
+            names=", ".join(left_out))
+    parts.append(_figure(FIGURE_NAME, figure_width_px, caption))
+
+    if image_bgr is not None and project.measurements:
+        parts.append(_section(_t("Figure 2. The points of each measurement, zoomed")))
+        parts.append(f"<p><small>{_e(_t(CROPS_NOTE))}</small></p>")
+        label_text = tables.measurement_label_text(project, solution)
+        tile_px = 150  # each point's tile on the page (layout pixels)
+        for m in project.measurements:
+            crop = figures.crop_png(image_bgr, project, m.id)
+            if crop is None:
+                continue
+            png, n = crop
+            name = f"crop_{m.id}.png"
+            images[name] = png
+            width = min(figure_width_px, n * tile_px + (n - 1) * 2)
+            parts.append(f"<p><b>{_e(label_text[m.id])}</b><br>"
+                         f'<img src="{_e(name)}" width="{width}"></p>')
+
+    parts.append(_section(_t("Reference distances")))
+    h, rows = tables.references_table(project)
+    parts.append(_table(h, rows, units, tables.WIDTHS["references"]) if rows else f"<p>{_e(_t('None.'))}</p>")
+
+    parts.append(_section(_t("3-D points")))
+    h, rows = tables.points_table(project, solution)
+    parts.append(f"<p><small>{_e(_t('u, v: image position in pixels; X, Y, Z and their σ in metres (world frame, Z up, floor Z = 0).'))}</small></p>")
+    parts.append(_table(h, rows, None, tables.WIDTHS["points"]) if rows
+                 else f"<p>{_e(_t('None.'))}</p>")
+
+    cam = solution.camera
+    if cam is not None:
+        mode = {"3vp": _t("3-VP"), "2vp": _t("2-VP"), "known": _t("known intrinsics")}.get(
+            cam.mode, cam.mode)
+        parts.append(_section(tr("report", "Camera ({mode} calibration)").format(mode=mode)))
+        h, rows = tables.camera_table(project, solution)
+        parts.append(_table(h, rows, units, tables.WIDTHS["camera"]))
+        parts.append(f"<h3>{_e(_t('Horizon'))}</h3><p>"
+                     + " ".join(_e(t) for t in horizon_text(cam)) + "</p>")
+    if solution.vanishing_points:
+        parts.append(_section(_t("Vanishing points")))
+        h, rows = tables.vanishing_points_table(solution)
+        parts.append(_table(h, rows))
+        cov = tables.vanishing_point_covariance_text(solution)
+        parts.append(f"<p><small>{_e(_t('Position in undistorted pixels with the σ and correlation of its 2 × 2 covariance. Covariance of each homogeneous unit vector (3 × 3, rows):'))}<br>"
+                     + "<br>".join(_e(c) for c in cov) + "</small></p>")
+    h, rows = tables.repeats_table(project, take_values)
+    if rows:
+        parts.append(_section(_t("Repeated measurements")))
+        parts.append(f"<p>{_e(_t('Mean, standard deviation S, Student quantile t(n−1, 0.975) and the prediction half-width (1 + 1/n)^½ S t of the repeated takes; discrepancy = mean − reference value.'))}</p>")
+        parts.append(_table(h, rows))
+
+    parts.append(_section(_t("Method and assumptions")))
+    parts.append(f"<p>{_e(_t(METHOD).format(sigma_px=fixed(project.point_sigma_px, 2)))}</p>")
+    parts.append("<ul>" + "".join(f"<li>{_e(a)}</li>" for a in assumptions(project, solution))
+                 + "</ul>")
+
+    parts.append(_section(_t("Reproducibility")))
+    repro = [(_t("Program"), f"sv3dvision {program_version()}"),
+             (_t("Project file"), rep.project_file or "—"),
+             (_t("SHA-256 of the project file"), rep.project_sha256 or _t("not known")),
+             (_t("Command that reproduces the numbers"), rep.command),
+             (_t("Audit-log entry"), rep.audit_entry_id or "—")]
+    if rep.automatic_axes:
+        repro.append((_t("Lines extracted automatically"), tr(
+            "report", "{axes} (the same on every run: fixed seed)").format(
+                axes=", ".join(rep.automatic_axes))))
+    parts.append('<table cellspacing="0" cellpadding="2">' + "".join(
+        f"<tr><td><b>{_e(k)}</b></td><td>{_e(v)}</td></tr>" for k, v in repro) + "</table>")
+
+    parts.append(_section(_t("Attestation")))
+    parts.append(f"<p>{_e(_t('I made the measurements in this report with the program, the photograph and the project file identified above, by the method and under the assumptions stated. The numbers can be reproduced with the command above.'))}</p>")
+    att = [(_t("Examiner"), case.examiner or "—"), (_t("Organisation"), case.organisation or "—"),
+           (_t("Case"), case.case_id or "—"), (_t("Date and time"), format_when(when))]
+    parts.append('<table cellspacing="0" cellpadding="3">' + "".join(
+        f"<tr><td><b>{_e(k)}</b></td><td>{_e(v)}</td></tr>" for k, v in att) + "</table>")
+    sig, date = _t("Signature"), _t("Date")
+    parts.append(f'<p><br><br>{_e(sig)}: ________________________________'
+                 f'&nbsp;&nbsp;&nbsp;&nbsp;{_e(date)}: ________________</p>')
+
+    if project.vanishing_lines and image_bgr is not None:
+        parts.append(_section(_t("Appendix. Vanishing directions"), new_page=True))
+        for a in sorted(project.vanishing_lines):
+            segs = project.vanishing_lines[a]
+            vp = solution.vanishing_points.get(a)
+            name = f"direction_{a}.png"
+            images[name] = figures.direction_png(image_bgr, segs, a,
+                                                 None if vp is None else vp.inliers)
+            brk = ' style="page-break-before: always;"' if a != sorted(project.vanishing_lines)[0] else ""
+            parts.append(f"<h3{brk}>{_e(tr('report', 'Direction {axis}').format(axis=a))}</h3>")
+            parts.append(_figure(name, figure_width_px, tr(
+                "report", "All {n} lines of direction {axis}, numbered as in the table; kept "
+                "lines in colour, rejected ones dashed grey.").format(n=len(segs), axis=a)))
+            h, rows = tables.residuals_table(segs, vp)
+            parts.append(_table(h, rows))
+
+    style = ("<style>body { font-family: sans-serif; font-size: 9.5pt; } "
+             "h1 { font-size: 16pt; } h2 { font-size: 12pt; margin-top: 12px; } "
+             "h3 { font-size: 10pt; } th { background-color: #e0e0e0; }</style>")
+    footer = case.case_id or image.file_name
+    page_text = tr("report", "{footer} · page {n} of {total}").replace("{footer}", footer) \
+        if footer else _t("page {n} of {total}")
+    return ReportContent(f"<html><head>{style}</head><body>{''.join(parts)}</body></html>",
+                         images, title, case.examiner, case.case_id,
+                         f"sv3dvision {program_version()}", page_text)
+
+
+def strict_refusal(problems: list[Problem]) -> str | None:
+    """The one line ``report --strict`` (like ``measure --strict``) refuses with when the
+    photo's integrity is not established, else None."""
+    failures = integrity_failures(warning_list(problems))
+    if not failures:
+        return None
+    p = failures[0]
+    return tr("report", "--strict: {where}: {message}").format(where=p.where or "image",
+                                                               message=p.message)
+
+
+def report_of_loaded(loaded, solution: Solution, case: CaseInfo, *, problems=(),
+                     no_auto: bool = False, automatic_axes=(), when: _dt.datetime | None = None,
+                     figure_width_px: int = DEFAULT_FIGURE_WIDTH_PX) -> ReportContent:
+    """The report of a project loaded from its file (:class:`~sv3dvision.io.project.LoadedProject`)
+    and solved: the image's hashes, the project file's SHA-256 and the reproducing command
+    are taken from it. ``problems``: the load and automatic-line findings."""
+    from pathlib import Path
+
+    from ..io.audit_log import file_sha256
+    project, img = loaded.project, loaded.image
+    info = ImageInfo(Path(project.image.path).name, int(project.image.width or 0),
+                     int(project.image.height or 0), project.image.sha256,
+                     None if img is None else img.sha256)
+    when = when or _dt.datetime.now().astimezone()
+    rep = Reproduction(Path(loaded.path).name, file_sha256(loaded.path), no_auto,
+                       tuple(automatic_axes), audit_entry_id(when))
+    return build_report(project, solution, None if img is None else img.bgr(), info, case,
+                        problems=list(problems), reproduction=rep, when=when,
+                        figure_width_px=figure_width_px)

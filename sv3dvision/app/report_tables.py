@@ -1,0 +1,258 @@
+"""The report's tables as text: a header and rows of cells, every number through the one
+formatter (:mod:`sv3dvision.app.presentation`), every word through :func:`tr`.
+
+Each function returns ``(header, rows)``; the caller lays them out (HTML for the PDF).
+Units in the cells are symbols; the report says each unit in words the first time.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..core.problems import Problem
+from ..core.report_dict import k_sigmas
+from ..core.solve import Solution
+from ..core.statistics import repeat_statistics
+from ..model.project import Project
+from .presentation import (UNKNOWN, fixed, interval_text, is_number, unit_symbol,
+                           value_sigma_texts, with_sigma)
+from .translate import tr
+
+Table = tuple[tuple[str, ...], list[tuple[str, ...]]]
+
+
+def _c(text: str) -> str:
+    return tr("report", text)
+
+
+def display_label(label: str | None, ident: str) -> str:
+    """What the user typed, else the id."""
+    return label.strip() if label and label.strip() else ident
+
+
+def measurement_label_text(project: Project, solution: Solution) -> dict[str, str]:
+    """{id: "label: value ± σ unit"} for the figures."""
+    results = {m.id: m for m in solution.measurements}
+    out = {}
+    for m in project.measurements:
+        r = results.get(m.id)
+        value = UNKNOWN if r is None else with_sigma(r.value, r.sigma, r.unit)
+        out[m.id] = f"{display_label(m.label, m.id)}: {value}"
+    return out
+
+
+def _sigma_of(cov, i: int):
+    if cov is None:
+        return None
+    c = np.asarray(cov, float)
+    return float(np.sqrt(max(c[i, i], 0.0))) if np.isfinite(c[i, i]) else None
+
+
+def problems_about(problems: list[Problem], ids) -> list[Problem]:
+    ids = set(ids)
+    return [p for p in problems if p.where in ids]
+
+
+def measurements_table(project: Project, solution: Solution, problems: list[Problem]) -> Table:
+    header = tuple(_c(h) for h in ("label", "id", "kind", "value", "σ", "95 % interval", "unit",
+                                   "warnings"))
+    results = {m.id: m for m in solution.measurements}
+    rows = []
+    for m in project.measurements:
+        r = results.get(m.id)
+        unit = r.unit if r is not None else ""
+        v, s = value_sigma_texts(None if r is None else r.value, None if r is None else r.sigma, unit)
+        ci = interval_text(None if r is None else r.value, None if r is None else r.sigma, unit)
+        notes = "; ".join(p.message for p in problems_about(problems, (m.id, *m.points)))
+        if r is None and not notes:
+            notes = _c("not computed (see the warnings)")
+        rows.append((display_label(m.label, m.id), m.id, _c(m.kind), v, s, ci,
+                     unit_symbol(unit), notes))
+    return header, rows
+
+
+CONSTRAINT_TEXT = {
+    "floor": "floor (Z = 0)",
+    "known": "known coordinates",
+    "vertical_line": "vertical through {through}",
+    "vertical": "vertical plane through {through}",
+    "horizontal": "horizontal plane through {through}",
+    "X": "X as {through}",
+    "Y": "Y as {through}",
+    "Z": "Z as {through}",
+}
+# relative column widths (%) of the wide tables
+WIDTHS = {
+    "measurements": (17, 16, 8, 9, 8, 15, 12, 15),
+    "points": (14, 17, 15, 18, 18, 18),
+    "references": (34, 12, 10, 8, 36),
+    "camera": (26, 16, 14, 16, 28),
+}
+
+
+KIND_TEXT = {
+    "floor": "on the floor",
+    "known": "at known coordinates",
+    "vertical_line": "on a vertical line through another point",
+    "vertical": "on a vertical plane through two points",
+    "horizontal": "on a horizontal plane through another point",
+    "X": "at the X of another point",
+    "Y": "at the Y of another point",
+    "Z": "at the height Z of another point",
+}
+
+
+def constraint_text(on: str, through) -> str:
+    names = (" – ".join(through) if isinstance(through, (tuple, list)) else (through or ""))
+    return tr("report", CONSTRAINT_TEXT.get(on, on)).format(through=names)
+
+
+def points_table(project: Project, solution: Solution) -> Table:
+    """Each point: its constraint, image position and world X, Y, Z each with its σ."""
+    header = tuple(_c(h) for h in ("point", "constraint", "image u, v (px)", "X ± σ (m)",
+                                   "Y ± σ (m)", "Z ± σ (m)"))
+    rows = []
+    for pid, p in project.points.items():
+        r = solution.points.get(pid)
+        cells = []
+        for k in range(3):
+            x = None if r is None or r.xyz is None else float(r.xyz[k])
+            sig = _sigma_of(None if r is None else r.cov, k)
+            v, sv = value_sigma_texts(x, sig, "m")
+            exact = sv == "0"  # fixed by its construction (σ below 0.1 mm)
+            cells.append(f"{v} ± {sv}" if x is not None and is_number(sig) and not exact else v)
+        rows.append((pid, constraint_text(p.on, p.through),
+                     f"{fixed(p.xy[0], 1)}, {fixed(p.xy[1], 1)}", *cells))
+    return header, rows
+
+
+def references_table(project: Project) -> Table:
+    header = tuple(_c(h) for h in ("between", "length", "σ", "unit", "source"))
+    rows = []
+    for r in project.references:
+        v, s = value_sigma_texts(r.length, r.sigma, "m")
+        source = getattr(r, "source", None) or _c("not recorded in the project")
+        rows.append((f"{r.points[0]} – {r.points[1]}", v, s, "m", source))
+    return header, rows
+
+
+def _how(given: bool, held: bool = False) -> str:
+    return _c("given") if given else (_c("held") if held else _c("estimated"))
+
+
+def camera_table(project: Project, solution: Solution) -> Table:
+    """f, principal point, k1, k2, axis/tilt/swing, centre: value, σ, unit and how obtained
+    (estimated from the photo, given by the user, or held at an assumed value)."""
+    cam = solution.camera
+    header = tuple(_c(h) for h in ("parameter", "value", "σ", "unit", "how obtained"))
+    if cam is None:
+        return header, []
+    d = solution.as_dict()["camera"]
+    known = project.camera
+    pp_given = known.principal_point is not None
+    pp_held = not pp_given and cam.mode == "2vp"
+    f_given = known.focal_px is not None
+    si = d.get("principal_point_sigma") or [None, None]
+    rows = [(_c("focal length f"), *value_sigma_texts(cam.f, 0.0 if f_given else d["focal_px_sigma"],
+                                                      "px"), "px", _how(f_given))]
+    for k, name in enumerate(("principal point cx", "principal point cy")):
+        value = cam.cx if k == 0 else cam.cy
+        sig = 0.0 if pp_given else si[k]
+        how = _how(pp_given, pp_held)
+        if pp_held:
+            how = _c("held at the image centre")
+        rows.append((_c(name), *value_sigma_texts(value, sig, "px"), "px", how))
+    ks = known.k_sigma
+    for i, name in enumerate(("radial distortion k1", "radial distortion k2")):
+        value = cam.k1 if i == 0 else cam.k2
+        if ks:
+            s = k_sigmas(ks, known.k2)[("k1_sigma", "k2_sigma")[i]]
+            how = _c("held at 0") if s is None else _c("estimated")
+            v_text, s_text = value_sigma_texts(value, s, "", digits=4)
+            if s is None:
+                s_text = UNKNOWN
+        else:
+            how = _c("given (exact)") if value else _c("assumed 0")
+            v_text, s_text = fixed(value, 4), UNKNOWN
+        rows.append((_c(name), v_text, s_text, "", how))
+    for key, name in (("axis_deg", "axis"), ("tilt_deg", "tilt"), ("swing_deg", "swing")):
+        rows.append((_c(name), *value_sigma_texts(d[key], d[f"{key}_sigma"], "deg"), "°",
+                     _c("estimated")))
+    cs = d.get("center_sigma") or [None] * 3
+    for k, a in enumerate("XYZ"):
+        value = None if cam.C is None else float(cam.C[k])
+        how = _c("estimated") if value is not None else _c("unknown: no scale")
+        rows.append((tr("report", "camera centre {axis}").format(axis=a),
+                     *value_sigma_texts(value, cs[k], "m"), "m", how))
+    return header, rows
+
+
+def vanishing_points_table(solution: Solution) -> Table:
+    """Each VP's pixel position (undistorted) with its 2 × 2 covariance, the lines kept
+    and the residual σ₀."""
+    header = tuple(_c(h) for h in ("direction", "x", "y", "σ x", "σ y", "correlation",
+                                   "lines kept", "σ₀ (px)"))
+    rows = []
+    for a, vp in sorted(solution.vanishing_points.items()):
+        xy, cov = vp.xy, vp.cov_xy
+        if xy is None or cov is None or not np.all(np.isfinite(xy)):
+            x = y = sx = sy = corr = _c("at infinity")
+        else:
+            c = np.asarray(cov, float)
+            sxv, syv = float(np.sqrt(max(c[0, 0], 0))), float(np.sqrt(max(c[1, 1], 0)))
+            x, sx = value_sigma_texts(xy[0], sxv, "px")
+            y, sy = value_sigma_texts(xy[1], syv, "px")
+            corr = fixed(c[0, 1] / (sxv * syv), 2) if sxv > 0 and syv > 0 else UNKNOWN
+        n_in = int(np.sum(vp.inliers))
+        rows.append((a, x, y, sx, sy, corr, f"{n_in} / {len(vp.residuals_px)}",
+                     fixed(vp.sigma0_px, 2)))
+    return header, rows
+
+
+def vanishing_point_covariance_text(solution: Solution) -> list[str]:
+    """The full 3 × 3 covariance of each VP's homogeneous unit vector, one line each."""
+    out = []
+    for a, vp in sorted(solution.vanishing_points.items()):
+        cov = getattr(vp, "cov_h", None)
+        if cov is None:
+            continue
+        c = np.asarray(cov, float)
+        cells = "; ".join(" ".join(f"{x:.3e}" for x in row) for row in c)
+        out.append(tr("report", "{axis}: [{cells}]").format(axis=a, cells=cells))
+    return out
+
+
+def residuals_table(segments, vp) -> Table:
+    header = tuple(_c(h) for h in ("line", "length (px)", "residual (px)", "weight", "used"))
+    rows = []
+    res = getattr(vp, "residuals_px", None)
+    w = getattr(vp, "weights", None)
+    inl = getattr(vp, "inliers", None)
+    for k, (u1, v1, u2, v2) in enumerate(segments):
+        r = res[k] if res is not None and k < len(res) else None
+        rows.append((str(k + 1), fixed(np.hypot(u2 - u1, v2 - v1), 1),
+                     fixed(r, 2, signed=True) if is_number(r) else UNKNOWN,
+                     fixed(w[k], 2) if w is not None and k < len(w) else UNKNOWN,
+                     (_c("yes") if inl[k] else _c("rejected")) if inl is not None and k < len(inl)
+                     else UNKNOWN))
+    return header, rows
+
+
+def repeats_table(project: Project, take_values) -> Table:
+    """Mean, S, t, prediction half-width and discrepancy of each measurement with two or
+    more takes; ``take_values(project, id)`` gives the values of the takes."""
+    header = tuple(_c(h) for h in ("measurement", "n", "mean", "S", "t", "half-width",
+                                   "discrepancy"))
+    rows = []
+    for m in project.measurements:
+        if len(m.takes or []) < 2:
+            continue
+        vals = take_values(project, m.id)
+        if len(vals) < 2:
+            continue
+        st = repeat_statistics(vals, m.reference_value)
+        mean, S = value_sigma_texts(st.mean, st.S)
+        hw = value_sigma_texts(st.half_width, st.half_width)[0]
+        disc = st.discrepancy
+        rows.append((display_label(m.label, m.id), str(st.n), mean, S, fixed(st.t, 3), f"± {hw}",
+                     UNKNOWN if disc is None else value_sigma_texts(disc, st.S, signed=True)[0]))
+    return header, rows
