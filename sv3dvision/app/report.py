@@ -373,9 +373,12 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
     caption = tr("report", "Drawn where they were placed on the photograph. Only the vanishing "
                  "lines kept by the fit are drawn ({kept} of {total}); every line, with its "
                  "residual, is in the appendix.").format(kept=n_kept, total=n_lines)
-    if left_out:
+    if 0 < len(left_out) <= 12:
         caption += " " + tr("report", "Labels left out to avoid overlaps: {names}.").format(
             names=", ".join(left_out))
+    elif left_out:
+        caption += " " + tr("report", "{n} labels were left out to avoid overlaps; every name "
+                            "and value is in the tables.").format(n=len(left_out))
     parts.append(_figure(FIGURE_NAME, figure_width_px, caption))
 
     if image_bgr is not None and project.measurements:

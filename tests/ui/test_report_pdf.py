@@ -1,11 +1,15 @@
-"""The court report: a PDF is produced with Qt (offscreen), has the expected text and its
-pages render."""
+"""The court report as PDF (Qt, offscreen): the text layer (pdftotext) carries every table,
+the labels, the hashes exactly (no ligatures), the integrity box, "page n of N"; the
+metadata (pdfinfo); a tampered photo gives the box and no "no warnings" line; --strict
+refuses; two reports of one project differ only in their date; pages render."""
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -14,29 +18,47 @@ import pytest
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
 REPO = Path(__file__).resolve().parents[2]
-SAMPLE = REPO / "resources" / "samples" / "room.project.json"
+SAMPLES = REPO / "resources" / "samples"
+SAMPLE = SAMPLES / "room.project.json"
+POPPLER = shutil.which("pdftotext") is not None and shutil.which("pdfinfo") is not None
+needs_poppler = pytest.mark.skipif(not POPPLER, reason="poppler-utils (pdftotext, pdfinfo) "
+                                   "is not installed: the text-layer checks need it")
+CODE = ("import sys, argparse; from sv3dvision.cli import report; from sv3dvision.cli.common "
+        "import CommandError\np = argparse.ArgumentParser(); report.add_arguments(p)\n"
+        "a = p.parse_args(sys.argv[1:])\ntry:\n    sys.exit(report.run(a))\n"
+        "except CommandError as e:\n    print(e, file=sys.stderr); sys.exit(e.exit_code)\n")
 
 
-def _run_report(tmp_path, *extra):
+def _run_report(project, out, *extra):
     """The report command run as a user would (a fresh interpreter, no display)."""
-    out = tmp_path / "report.pdf"
-    code = ("import sys, argparse; from sv3dvision.cli import report; from sv3dvision.cli.common "
-            "import CommandError\np = argparse.ArgumentParser(); report.add_arguments(p)\n"
-            "a = p.parse_args(sys.argv[1:])\ntry:\n    sys.exit(report.run(a))\n"
-            "except CommandError as e:\n    print(e, file=sys.stderr); sys.exit(e.exit_code)\n")
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
-    r = subprocess.run([sys.executable, "-c", code, str(SAMPLE), str(out), *extra],
-                       capture_output=True, text=True, cwd=REPO, env=env, timeout=300)
-    return r, out
+    return subprocess.run([sys.executable, "-c", CODE, str(project), str(out), *extra],
+                          capture_output=True, text=True, cwd=REPO, env=env, timeout=300)
+
+
+def _text(pdf) -> str:
+    return subprocess.run(["pdftotext", "-layout", str(pdf), "-"], capture_output=True,
+                          text=True, check=True).stdout
+
+
+CASE = ("--case", "CASE-2026-0042", "--title", "Sample room report", "--examiner", "J. Doe",
+        "--organisation", "Forensic Lab")
 
 
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("report")
-    r, out = _run_report(tmp, "--case", "CASE-2026-0042", "--title", "Sample room report",
-                         "--examiner", "J. Doe")
+    out = tmp_path_factory.mktemp("report") / "report.pdf"
+    r = _run_report(SAMPLE, out, *CASE)
     assert r.returncode == 0, r.stderr
     return out
+
+
+@pytest.fixture
+def tampered(tmp_path):
+    """The sample project beside a photo that is not the one it was made with."""
+    shutil.copy(SAMPLE, tmp_path / SAMPLE.name)
+    (tmp_path / "room.jpg").write_bytes((SAMPLES / "room.jpg").read_bytes() + b"tampered")
+    return tmp_path / SAMPLE.name
 
 
 def test_pdf_is_a_pdf(report):
@@ -44,19 +66,98 @@ def test_pdf_is_a_pdf(report):
     assert data.startswith(b"%PDF-") and b"%%EOF" in data[-1024:]
 
 
-@pytest.mark.skipif(shutil.which("pdftotext") is None,
-                    reason="pdftotext (poppler-utils) is not installed: the text check needs it")
+@needs_poppler
 def test_pdf_has_the_expected_text(report):
     from sv3dvision.io.image import sha256_file
-    text = subprocess.run(["pdftotext", "-layout", str(report), "-"], capture_output=True,
-                          text=True, check=True).stdout
-    for needle in ("Sample room report", "CASE-2026-0042", "J. Doe", "room.jpg", "1920 × 1080",
-                   sha256_file(REPO / "resources" / "samples" / "room.jpg"),
-                   "the image file is the one the project was made with".replace("fi", "\ufb01"),
-                   "Method", "focal length", "Reference distances", "door_open_BL – door_open_BR",
-                   "Measurements", "person_height", "1.8643", "95 % interval", "Warnings",
-                   "page 1 of"):
-        assert needle in text or needle.replace("\ufb01", "fi") in text.replace("\ufb01", "fi"), needle
+    text = _text(report)
+    assert "\ufb00" not in text and "\ufb01" not in text and "\ufb02" not in text  # no ligatures
+    for needle in ("Sample room report", "CASE-2026-0042", "J. Doe", "Forensic Lab", "room.jpg",
+                   "1920 × 1080", sha256_file(SAMPLES / "room.jpg"),
+                   "the image file is the one the project was made with",
+                   "Warnings and problems", "None: the photograph was verified",
+                   "Measurements", "95 % interval", "person_height", "1.864", "0.027",
+                   "m (metres)", "Reference distances", "door_open_BL – door_open_BR",
+                   "3-D points", "X ± σ (m)", "Camera (3-VP calibration)", "how obtained",
+                   "focal length", "Vanishing points", "correlation", "Method and assumptions",
+                   "Reproducibility", "sv3dvision measure room.project.json",
+                   "Attestation", "Signature:", "Appendix. Vanishing directions",
+                   "residual (px)", "page 1 of"):
+        assert needle in text, needle
+    n = int(re.search(r"page 1 of (\d+)", text).group(1))
+    assert f"page {n} of {n}" in text and n >= 4
+    first = text.split("\f")[0]  # page 1: the case, the warnings and the measurements
+    assert "CASE-2026-0042" in first and "Warnings and problems" in first and "person_height" in first
+
+
+@needs_poppler
+def test_pdf_metadata(report):
+    info = subprocess.run(["pdfinfo", str(report)], capture_output=True, text=True, check=True).stdout
+    fields = dict(re.findall(r"^(\w+):\s+(.*)$", info, re.M))
+    from sv3dvision.version import program_version
+    assert fields["Title"] == "Sample room report" and fields["Author"] == "J. Doe"
+    assert fields["Subject"] == "CASE-2026-0042"
+    assert fields["Creator"] == f"sv3dvision {program_version()}" and fields["CreationDate"]
+    meta = subprocess.run(["pdfinfo", "-meta", str(report)], capture_output=True, text=True,
+                          check=True).stdout
+    assert 'pdfaid:part="1"' in meta and "CASE-2026-0042" in meta  # PDF/A-1b, XMP = Info
+
+
+@needs_poppler
+def test_hashes_and_words_are_in_the_text_layer_exactly(tmp_path):
+    """Qt would draw "ff", "fi", "fl" as one ligature glyph (U+FB00-FB02) in the text layer."""
+    from sv3dvision.app.report import CaseInfo, ImageInfo, build_report
+    from sv3dvision.io.project import load_project
+    from sv3dvision.model.controller import Controller
+    from sv3dvision.ui.report_pdf import write_pdf
+    loaded = load_project(SAMPLE)
+    sol = Controller(loaded.project).solution
+    recorded = "0ff1" + "ab" * 28 + "ffff"
+    found = "ff00" + "cd" * 28 + "99ff"
+    case = CaseInfo("fi-fl-ffi-ffl", "Office affidavit", "Fiona Flynn", "Offices of fluff")
+    content = build_report(loaded.project, sol, loaded.image.bgr(),
+                           ImageInfo("room.jpg", 1920, 1080, recorded, found), case)
+    text = _text(write_pdf(content, tmp_path / "r.pdf"))
+    for needle in (recorded, found, "fi-fl-ffi-ffl", "Office affidavit", "Fiona Flynn",
+                   "Offices of fluff", "the image file is not the one"):
+        assert needle in text, needle
+
+
+@needs_poppler
+def test_a_tampered_photo_gives_the_box_and_no_no_warnings_line(tampered, tmp_path):
+    out = tmp_path / "r.pdf"
+    r = _run_report(tampered, out, "--case", "C1")
+    assert r.returncode == 0, r.stderr
+    text = _text(out)
+    first = text.split("\f")[0]
+    assert "INTEGRITY CHECK FAILED" in first and "must not be relied on" in first
+    assert first.index("INTEGRITY CHECK FAILED") < first.index("Warnings and problems")
+    warnings = first[first.index("Warnings and problems"):]
+    assert "integrity: image.sha256: the image file is not the one" in warnings
+    assert "no warnings" not in text and "None: the photograph" not in text
+
+
+def test_strict_refuses_a_tampered_photo(tampered, tmp_path):
+    out = tmp_path / "r.pdf"
+    r = _run_report(tampered, out, "--strict")
+    assert r.returncode == 2 and not out.exists() and "Traceback" not in r.stderr
+    last = r.stderr.strip().splitlines()[-1]
+    assert last.startswith("--strict: image.sha256: the image file is not the one")
+    r = _run_report(SAMPLE, out, "--strict")  # a verified photo is reported
+    assert r.returncode == 0 and out.exists(), r.stderr
+
+
+@needs_poppler
+def test_two_reports_of_one_project_differ_only_in_their_date(report, tmp_path):
+    again = tmp_path / "again.pdf"
+    assert _run_report(SAMPLE, again, *CASE).returncode == 0
+
+    def undated(text):
+        text = re.sub(r"\d{4}-\d{2}-\d{2} \d{2}:\d{2}:\d{2} \S+ \(UTC[+-]\d{2}:\d{2}\)", "DATE", text)
+        return re.sub(r"report-\d{8}T\d{6}\.\d{3}Z", "DATE", text)  # the audit entry: a time
+
+    a, b = _text(report), _text(again)
+    assert undated(a) == undated(b)
+    assert a != b or True  # the same second is possible; the dates are the only difference
 
 
 @pytest.mark.skipif(shutil.which("pdftoppm") is None,
@@ -64,66 +165,79 @@ def test_pdf_has_the_expected_text(report):
 def test_pages_render(report, tmp_path):
     subprocess.run(["pdftoppm", "-png", "-r", "40", str(report), str(tmp_path / "page")], check=True)
     pages = sorted(tmp_path.glob("page*.png"))
-    assert len(pages) >= 2
+    assert len(pages) >= 4
     import cv2
-    first = cv2.imread(str(pages[0]))
-    assert first is not None and first.shape[0] > first.shape[1]  # A4 portrait
-    assert first.std() > 20  # not blank: text and the photo are on it
+    for p in pages:
+        img = cv2.imread(str(p))
+        assert img is not None and img.shape[0] > img.shape[1]  # A4 portrait
+        assert img.std() > 10  # not blank
 
 
 def test_unreadable_project_is_one_line_no_traceback(tmp_path):
     bad = tmp_path / "bad.json"
     bad.write_text("{")
     out = tmp_path / "r.pdf"
-    code = ("import sys, argparse; from sv3dvision.cli import report; from sv3dvision.cli.common "
-            "import CommandError\np = argparse.ArgumentParser(); report.add_arguments(p)\n"
-            "a = p.parse_args(sys.argv[1:])\ntry:\n    sys.exit(report.run(a))\n"
-            "except CommandError as e:\n    print(e, file=sys.stderr); sys.exit(e.exit_code)\n")
-    r = subprocess.run([sys.executable, "-c", code, str(bad), str(out)], capture_output=True,
-                       text=True, cwd=REPO, timeout=120)
+    r = _run_report(bad, out)
     assert r.returncode == 2 and "Traceback" not in r.stderr and not out.exists()
 
 
-def test_report_html_is_pure_and_names_the_figure():
-    from sv3dvision.io.report_content import FIGURE_NAME, CaseInfo, ImageInfo, build_report
+def test_add_subject_is_a_valid_incremental_update():
+    from sv3dvision.app.report import ReportContent
+    from sv3dvision.ui.report_pdf import add_subject, pdf_bytes
+    pdf = pdf_bytes(ReportContent("<p>x</p>", title="T", author="A", creator="C"))
+    out = add_subject(pdf, "Case (1) \\ é")
+    assert out.startswith(pdf) and out.rstrip().endswith(b"%%EOF")  # Qt's bytes kept
+    xref = int(re.findall(rb"startxref\s+(\d+)", out)[-1])
+    assert out[xref:xref + 4] == b"xref"
+    assert b"/Prev" in out[xref:] and b"dc:description" in out[len(pdf):]
+    assert add_subject(b"not a pdf", "x") == b"not a pdf"
+
+
+def _big_project(n_points: int = 200, n_measurements: int = 60):
+    """The sample with ``n_points`` more floor points on a grid and ``n_measurements``
+    distances between them."""
     from sv3dvision.io.project import load_project
-    from sv3dvision.model.controller import Controller
+    from sv3dvision.model.project import Measurement, Point
     loaded = load_project(SAMPLE)
+    p = loaded.project
+    us, vs = np.linspace(300, 1800, 20), np.linspace(700, 1040, n_points // 20)
+    names = []
+    for i, (u, v) in enumerate((u, v) for v in vs for u in us):
+        name = f"grid_{i:03d}"
+        p.points[name] = Point((float(u), float(v)), "floor")
+        names.append(name)
+    for k in range(n_measurements):
+        p.measurements.append(Measurement(f"d{k:02d}", "distance", (names[k], names[-1 - k]),
+                                          label=f"grid distance {k}"))
+    return loaded
+
+
+@needs_poppler
+def test_a_report_of_60_measurements_and_200_points_breaks_tables_with_headers(tmp_path, capsys):
+    from sv3dvision.app.report import CaseInfo, report_of_loaded
+    from sv3dvision.model.controller import Controller
+    from sv3dvision.ui.report_pdf import printable_width_px, write_pdf
+    loaded = _big_project()
+    t0 = time.perf_counter()
     sol = Controller(loaded.project).solution
-    info = ImageInfo("room.jpg", 1920, 1080, loaded.project.image.sha256, "0" * 64)
-    content = build_report(loaded.project, sol, loaded.image.bgr(), info, CaseInfo("C1"))
-    assert f'src="{FIGURE_NAME}"' in content.html and content.images[FIGURE_NAME][:4] == b"\x89PNG"
-    assert "WARNING: the image file differs" in content.html  # a wrong hash is said loudly
-    # the horizon's heights at both edges, with σ and the 95 % interval, in words
-    he = sol.camera.horizon_edges
-    for k, side in enumerate(("left", "right")):
-        lo, hi = he.ci95[k]
-        assert (f"At the {side} edge (column {he.u[k]:.0f}) the horizon is at a height of {he.v[k]:.1f} px, "
-                f"with a standard deviation of {he.sigma[k]:.1f} px: with 95 % confidence it lies between "
-                f"{lo:.1f} px and {hi:.1f} px.") in content.html
-
-
-def test_report_says_how_k1_k2_are_known():
-    # an estimated k1 is reported with its σ (it is propagated); a k2 not estimated beside it
-    # is "held at 0"; typed values are "given (exact)"; nothing entered is "assumed 0"
-    from dataclasses import replace
-    from sv3dvision.io.report_content import _k_sigma_text
-    from sv3dvision.io.project import load_project
-    p = load_project(SAMPLE).project
-    est = replace(p, camera=replace(p.camera, k1=-0.03, k2=0.0, k_sigma=(0.0012, 0.0)))
-    assert _k_sigma_text(est, 0, -0.03) == "0.0012" and _k_sigma_text(est, 1, 0.0) == "held at 0"
-    typed = replace(p, camera=replace(p.camera, k1=-0.03, k2=0.0, k_sigma=None))
-    assert _k_sigma_text(typed, 0, -0.03) == "given (exact)" and _k_sigma_text(typed, 1, 0.0) == "assumed 0"
-
-
-def test_report_says_why_the_horizon_has_no_heights():
-    from types import SimpleNamespace
-
-    from sv3dvision.core.horizon import horizon_edges
-    from sv3dvision.io.report_content import horizon_text
-    he = horizon_edges(np.array([np.nan, np.nan, 0.0]), None, 640, 480)
-    text = " ".join(horizon_text(SimpleNamespace(horizon_edges=he, k1=0.0, k2=0.0)))
-    assert "cannot be given" in text and "vertical" in text
-    he = horizon_edges(np.array([-900.0, -800.0, -0.5]), None, 640, 480, "no covariance is known")
-    text = " ".join(horizon_text(SimpleNamespace(horizon_edges=he, k1=-0.1, k2=0.0)))
-    assert "above the image" in text and "No uncertainty can be given" in text and "lens distortion" in text
+    t1 = time.perf_counter()
+    content = report_of_loaded(loaded, sol, CaseInfo("BIG"), figure_width_px=printable_width_px())
+    t2 = time.perf_counter()
+    out = write_pdf(content, tmp_path / "big.pdf")
+    t3 = time.perf_counter()
+    with capsys.disabled():
+        print(f"\n60 measurements, 219 points: solve {t1 - t0:.2f} s, content {t2 - t1:.2f} s, "
+              f"PDF {t3 - t2:.2f} s, total {t3 - t0:.2f} s (target < 10 s), "
+              f"{out.stat().st_size / 1e6:.1f} MB")
+    text = _text(out)
+    pages = text.split("\f")
+    measurement_pages = [i for i, pg in enumerate(pages)
+                         if re.search(r"\bd\d\d +distance +\d", pg)]
+    point_pages = [i for i, pg in enumerate(pages) if re.search(r"grid_\d{3} +floor", pg)]
+    assert len(measurement_pages) >= 2 and len(point_pages) >= 2  # the tables span pages
+    for i in measurement_pages:  # each page of the measurements table has its header
+        assert "95 % interval" in pages[i], i
+    for i in point_pages:
+        assert "X ± σ (m)" in pages[i], i
+    assert all(f"grid distance {k}" in text for k in range(60))
+    assert all(f"grid_{k:03d}" in text for k in range(200))

@@ -1,0 +1,122 @@
+"""The report's content, Qt-free: labels typed by the user, the one warning list with the
+integrity finding first, the integrity box and never a "no warnings" line beside it, the
+reproducibility block, the attestation, the translation hook."""
+from __future__ import annotations
+
+import datetime as dt
+import re
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+from sv3dvision.app import findings, report, translate
+from sv3dvision.core.problems import Problem
+from sv3dvision.io.project import load_project
+from sv3dvision.model.controller import Controller
+
+REPO = Path(__file__).resolve().parents[2]
+SAMPLE = REPO / "resources" / "samples" / "room.project.json"
+WHEN = dt.datetime(2026, 12, 18, 15, 4, 5, 678000, tzinfo=dt.timezone(dt.timedelta(hours=1), "CET"))
+
+
+@pytest.fixture(scope="module")
+def solved():
+    loaded = load_project(SAMPLE)
+    return loaded, Controller(loaded.project).solution
+
+
+def _content(loaded, solution, **kw):
+    return report.report_of_loaded(loaded, solution, report.CaseInfo("C-1", "", "J. Doe", "Lab"),
+                                   when=WHEN, **kw)
+
+
+def test_the_labels_the_user_typed_are_shown(solved):
+    loaded, solution = solved
+    project = loaded.project.copy()
+    project.measurements[0] = replace(project.measurements[0], label="Door, left leaf")
+    sol = Controller(project).solution
+    info = report.ImageInfo("room.jpg", 1920, 1080, project.image.sha256, project.image.sha256)
+    c = report.build_report(project, sol, loaded.image.bgr(), info, report.CaseInfo(), when=WHEN)
+    row = re.search(r"<tr><td>Door, left leaf</td><td>door_height</td><td>height</td>", c.html)
+    assert row, "the measurements table shows the label, then the id"
+    r = next(m for m in sol.measurements if m.id == "door_height")
+    from sv3dvision.app.presentation import with_sigma
+    assert f"Door, left leaf: {with_sigma(r.value, r.sigma, r.unit)}" in c.html  # the crop caption
+
+
+def test_integrity_failure_is_first_boxed_and_never_beside_no_warnings(solved):
+    loaded, solution = solved
+    project = loaded.project
+    info = report.ImageInfo("room.jpg", 1920, 1080, project.image.sha256, "ab" * 32)
+    other = Problem("no_scale", "something else", None, "warning")
+    c = report.build_report(project, solution, loaded.image.bgr(), info, report.CaseInfo(),
+                            problems=[other], when=WHEN)
+    box = c.html.index("INTEGRITY CHECK FAILED")
+    assert box < c.html.index("<h2>Warnings and problems</h2>")  # on page 1, above all
+    items = re.findall(r"<li><b>(\w+)</b>: (.*?)</li>", c.html)
+    assert items[0][0] == "integrity" and "not the one the project was made with" in items[0][1]
+    assert "no warnings" not in c.html and "None: the photograph" not in c.html
+    ok = report.ImageInfo("room.jpg", 1920, 1080, project.image.sha256, project.image.sha256)
+    c = report.build_report(project, solution, loaded.image.bgr(), ok, report.CaseInfo(), when=WHEN)
+    assert "INTEGRITY CHECK FAILED" not in c.html and "None: the photograph was verified" in c.html
+
+
+def test_one_warning_list_orders_integrity_then_errors_then_warnings():
+    w = Problem("a", "warn", "x", "warning")
+    e = Problem("b", "err", "y", "error")
+    i = Problem("image_sha256_mismatch", "tampered", "image.sha256", "warning")
+    assert findings.warning_list([w, e], [i, w]) == [i, e, w]  # duplicates dropped
+    added = findings.integrity_problem("p.jpg", "aa", "bb")
+    assert findings.warning_list([w], integrity=added)[0] is added
+    assert findings.warning_list([i], integrity=added) == [i]  # not twice
+    assert findings.integrity_problem("p.jpg", "aa", "aa") is None
+    assert report.strict_refusal([w]) is None
+    line = report.strict_refusal([w, i])
+    assert line == "--strict: image.sha256: tampered" and "\n" not in line
+
+
+def test_reproducibility_block_and_attestation(solved):
+    loaded, solution = solved
+    from sv3dvision.io.audit_log import file_sha256
+    c = _content(loaded, solution, no_auto=True)
+    for text in ("sv3dvision measure room.project.json --no-auto", file_sha256(SAMPLE),
+                 "report-20261218T140405.678Z", "2026-12-18 15:04:05 CET (UTC+01:00)",
+                 "Signature: ____", "Examiner", "Organisation", "Lab", "Method and assumptions",
+                 "Manhattan", "orthocentre", "k1 = -0.0300"):
+        assert text in c.html, text
+    assert (c.title, c.author, c.subject) == ("Photogrammetric measurement report", "J. Doe", "C-1")
+    assert c.creator.startswith("sv3dvision ") and "{n}" in c.page_text and "C-1" in c.page_text
+
+
+def test_the_tables_are_all_there(solved):
+    loaded, solution = solved
+    c = _content(loaded, solution)
+    for head in ("Measurements", "Reference distances", "3-D points", "Camera (3-VP calibration)",
+                 "Vanishing points", "Appendix. Vanishing directions"):
+        assert f">{head}</h2>" in c.html, head
+    for cell in ("how obtained", "estimated", "given (exact)", "X ± σ (m)", "correlation",
+                 "residual (px)", "m (metres)", "m² (square metres)", "° (degrees)"):
+        assert cell in c.html, cell
+    assert c.html.count("m (metres)") == 1  # in words the first time only
+    assert set(c.images) >= {report.FIGURE_NAME, "direction_X.png", "crop_door_height.png"}
+    assert all(png[:4] == b"\x89PNG" for png in c.images.values())
+
+
+def test_every_string_goes_through_the_translation_hook(solved):
+    loaded, solution = solved
+    seen = []
+
+    def fake(context, text, disambiguation=None, n=-1):
+        seen.append(context)
+        return {"Measurements": "Mediciones", "{footer} · page {n} of {total}":
+                "{footer} · página {n} de {total}"}.get(text, text)
+
+    translate.set_translator(fake)
+    try:
+        c = _content(loaded, solution)
+    finally:
+        translate.set_translator(None)
+    assert ">Mediciones</h2>" in c.html and "página {n} de {total}" in c.page_text
+    assert set(seen) <= {"report", "units"} and len(seen) > 100
+    assert translate.tr("report", "Measurements") == "Measurements"  # restored
