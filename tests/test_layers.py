@@ -155,7 +155,7 @@ BLOCKER = textwrap.dedent(f"""
 
     import sv3dvision
     names = []
-    for layer in ("core", "model", "io", "cli"):
+    for layer in ("core", "model", "io", "app", "cli"):
         pkg = importlib.import_module(f"sv3dvision.{{layer}}")
         names.append(pkg.__name__)
         for info in pkgutil.walk_packages(pkg.__path__, prefix=pkg.__name__ + "."):
@@ -167,6 +167,38 @@ BLOCKER = textwrap.dedent(f"""
     assert not loaded, loaded
     print(len(names))
 """)
+
+
+# The one place the command line uses ui: the report's PDF is laid out by Qt's QTextDocument
+# (sv3dvision.ui.report_pdf), imported inside cli.report.run only, after the content was
+# built by sv3dvision.app.report without Qt. (``gui`` is the command that starts the GUI.)
+CLI_UI_EXCEPTIONS = {("sv3dvision.cli.report", "sv3dvision.ui.report_pdf"),
+                     ("sv3dvision.cli.gui", "sv3dvision.ui.app")}
+
+
+def test_app_imports_no_ui_cli_or_gui():
+    def forbidden(target: str) -> str | None:
+        if _within(target, "sv3dvision.ui", "sv3dvision.cli"):
+            return "app sits below ui and cli"
+        if target.split(".")[0] in GUI_ROOTS:
+            return "app has no GUI"
+        return None
+    assert _violations("app", forbidden) == []
+
+
+def test_cli_imports_ui_only_for_the_report_pdf():
+    bad = []
+    for path in _modules("cli"):
+        name = _module_name(path)
+        for target, line in _imports(path):
+            if _within(target, "sv3dvision.ui") and (name, target) not in CLI_UI_EXCEPTIONS:
+                bad.append(f"{path.relative_to(REPO)}:{line}: imports {target}")
+    assert bad == []
+    # the exception is real (else this list goes stale) and only inside a function
+    tree = ast.parse((PACKAGE / "cli" / "report.py").read_text(encoding="utf-8"))
+    top = [n for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom))]
+    assert not any("ui" in (n.module or "") for n in top if isinstance(n, ast.ImportFrom))
+    assert ("sv3dvision.ui.report_pdf" in dict(_imports(PACKAGE / "cli" / "report.py")))
 
 
 def test_core_model_io_cli_import_with_qt_pyvista_vtk_blocked():
