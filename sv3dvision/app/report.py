@@ -37,6 +37,8 @@ from .translate import tr
 
 FIGURE_NAME = "overview.png"
 DEFAULT_FIGURE_WIDTH_PX = 680
+NEW_PAGE = "<!-- new page -->"  # the PDF writer starts a new page here
+PAGE_BUDGET_PX = 900  # of the ~980 layout pixels of an A4 page's text area, kept for figures
 
 
 def _t(text: str) -> str:
@@ -283,8 +285,7 @@ def _integrity_box(failures: list[Problem]) -> str:
 
 
 def _section(title: str, new_page: bool = False) -> str:
-    style = ' style="page-break-before: always;"' if new_page else ""
-    return f"<h2{style}>{_e(title)}</h2>"
+    return (NEW_PAGE if new_page else "") + f"<h2>{_e(title)}</h2>"
 
 
 def _figure(name: str, width: int, caption: str) -> str:
@@ -382,10 +383,13 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
     parts.append(_figure(FIGURE_NAME, figure_width_px, caption))
 
     if image_bgr is not None and project.measurements:
-        parts.append(_section(_t("Figure 2. The points of each measurement, zoomed")))
+        # on pages of their own, packed so that no image straddles a page break (Qt would
+        # draw its first rows at the bottom of the page before)
+        parts.append(_section(_t("Figure 2. The points of each measurement, zoomed"), True))
         parts.append(f"<p><small>{_e(_t(CROPS_NOTE))}</small></p>")
         label_text = tables.measurement_label_text(project, solution)
         tile_px = 150  # each point's tile on the page (layout pixels)
+        used = 90.0  # the heading and the note
         for m in project.measurements:
             crop = figures.crop_png(image_bgr, project, m.id)
             if crop is None:
@@ -394,6 +398,11 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
             name = f"crop_{m.id}.png"
             images[name] = png
             width = min(figure_width_px, n * tile_px + (n - 1) * 2)
+            height = width / (n * tile_px + (n - 1) * 2) * tile_px + 40  # + the caption
+            if used + height > PAGE_BUDGET_PX:
+                parts.append(NEW_PAGE)
+                used = 0.0
+            used += height
             parts.append(f"<p><b>{_e(label_text[m.id])}</b><br>"
                          f'<img src="{_e(name)}" width="{width}"></p>')
 
@@ -465,13 +474,16 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
             name = f"direction_{a}.png"
             images[name] = figures.direction_png(image_bgr, segs, a,
                                                  None if vp is None else vp.inliers)
-            brk = ' style="page-break-before: always;"' if a != sorted(project.vanishing_lines)[0] else ""
-            parts.append(f"<h3{brk}>{_e(tr('report', 'Direction {axis}').format(axis=a))}</h3>")
+            brk = NEW_PAGE if a != sorted(project.vanishing_lines)[0] else ""
+            parts.append(f"{brk}<h3>{_e(tr('report', 'Direction {axis}').format(axis=a))}</h3>")
             parts.append(_figure(name, figure_width_px, tr(
                 "report", "All {n} lines of direction {axis}, numbered as in the table; kept "
-                "lines in colour, rejected ones dashed grey.").format(n=len(segs), axis=a)))
+                "lines in colour, rejected ones dashed grey. Lengths and residuals (the distance "
+                "of a line from the vanishing point's direction) in pixels; the weight is the "
+                "line's weight in the final fit.").format(n=len(segs), axis=a)))
             h, rows = tables.residuals_table(segs, vp)
-            parts.append(_table(h, rows))
+            parts.append(_table(h, rows, None, tables.WIDTHS["residuals"]
+                                if len(h) == len(tables.WIDTHS["residuals"]) else None))
 
     style = ("<style>body { font-family: sans-serif; font-size: 9.5pt; } "
              "h1 { font-size: 16pt; } h2 { font-size: 12pt; margin-top: 12px; } "

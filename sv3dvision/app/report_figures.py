@@ -50,11 +50,14 @@ def _png(img: np.ndarray) -> bytes:
     return buf.tobytes()
 
 
-def _scaled(image_bgr: np.ndarray, max_width: int) -> tuple[np.ndarray, float]:
-    s = min(1.0, max_width / image_bgr.shape[1])
-    if s < 1.0:
-        return cv2.resize(image_bgr, None, fx=s, fy=s, interpolation=cv2.INTER_AREA), s
-    return image_bgr.copy(), 1.0
+def _scaled(image_bgr: np.ndarray, width: int) -> tuple[np.ndarray, float]:
+    """The photo at ``width`` pixels (a small photo enlarged, so that lines and labels are
+    as fine on it as on a large one) and the scale."""
+    s = width / image_bgr.shape[1]
+    if abs(s - 1.0) < 1e-9:
+        return image_bgr.copy(), 1.0
+    interp = cv2.INTER_AREA if s < 1 else cv2.INTER_CUBIC
+    return cv2.resize(image_bgr, None, fx=s, fy=s, interpolation=interp), s
 
 
 def _to_fig(xy, s: float, origin=(0.0, 0.0)) -> tuple[float, float]:
@@ -162,7 +165,7 @@ def overview_png(image_bgr: np.ndarray, project: Project, kept: dict[str, np.nda
             p, q = _ip(_to_fig((u1, v1), s)), _ip(_to_fig((u2, v2), s))
             cv2.line(lines, p, q, axis_bgr(axis), max(1, thick - 1), cv2.LINE_AA)
             cv2.line(mask, p, q, 255, max(1, thick - 1), cv2.LINE_AA)
-    a = (mask.astype(np.float32) / 255.0 * 0.55)[..., None]  # faint: 55 % at most
+    a = (mask.astype(np.float32) / 255.0 * 0.6)[..., None]  # faint: 60 % at most
     img = (img * (1 - a) + lines * a).astype(np.uint8)
     pts = {k: _to_fig(p.xy, s) for k, p in project.points.items()}
     labels: list[Label] = []

@@ -86,6 +86,7 @@ WIDTHS = {
     "points": (14, 17, 15, 18, 18, 18),
     "references": (34, 12, 10, 8, 36),
     "camera": (26, 16, 14, 16, 28),
+    "residuals": (6, 10, 11, 10, 13) * 2,
 }
 
 
@@ -221,20 +222,31 @@ def vanishing_point_covariance_text(solution: Solution) -> list[str]:
     return out
 
 
-def residuals_table(segments, vp) -> Table:
-    header = tuple(_c(h) for h in ("line", "length (px)", "residual (px)", "weight", "used"))
-    rows = []
+def residuals_table(segments, vp, blocks: int = 2) -> Table:
+    """Each line of a direction: number, length, residual, weight, used; ``blocks`` lines
+    side by side per row (line k in block k // rows), so hundreds of lines take few pages."""
+    one = tuple(_c(h) for h in ("line", "length", "residual", "weight", "used"))
     res = getattr(vp, "residuals_px", None)
     w = getattr(vp, "weights", None)
     inl = getattr(vp, "inliers", None)
+    cells = []
     for k, (u1, v1, u2, v2) in enumerate(segments):
         r = res[k] if res is not None and k < len(res) else None
-        rows.append((str(k + 1), fixed(np.hypot(u2 - u1, v2 - v1), 1),
-                     fixed(r, 2, signed=True) if is_number(r) else UNKNOWN,
-                     fixed(w[k], 2) if w is not None and k < len(w) else UNKNOWN,
-                     (_c("yes") if inl[k] else _c("rejected")) if inl is not None and k < len(inl)
-                     else UNKNOWN))
-    return header, rows
+        cells.append((str(k + 1), fixed(np.hypot(u2 - u1, v2 - v1), 1),
+                      fixed(r, 2, signed=True) if is_number(r) else UNKNOWN,
+                      fixed(w[k], 2) if w is not None and k < len(w) else UNKNOWN,
+                      (_c("yes") if inl[k] else _c("rejected")) if inl is not None and k < len(inl)
+                      else UNKNOWN))
+    blocks = max(1, min(blocks, len(cells)))
+    n_rows = -(-len(cells) // blocks)
+    rows = []
+    for i in range(n_rows):
+        row: tuple[str, ...] = ()
+        for b in range(blocks):
+            k = b * n_rows + i
+            row += cells[k] if k < len(cells) else ("",) * len(one)
+        rows.append(row)
+    return one * blocks, rows
 
 
 def repeats_table(project: Project, take_values) -> Table:

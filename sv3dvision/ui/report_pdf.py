@@ -30,7 +30,7 @@ from PySide6.QtCore import QBuffer, QByteArray, QIODevice, QMarginsF, QRectF, QS
 from PySide6.QtGui import (QFont, QGuiApplication, QImage, QPagedPaintDevice, QPageLayout,
                            QPageSize, QPainter, QPdfWriter, QTextDocument)
 
-from ..app.report import ReportContent
+from ..app.report import NEW_PAGE, ReportContent
 from ..io.atomic import atomic_write_bytes
 
 RESOLUTION_DPI = 96  # layout units = CSS-like pixels; images keep their own resolution
@@ -56,6 +56,33 @@ def without_ligatures(font: QFont) -> QFont:
     return font
 
 
+def split_pages(html: str) -> list[str]:
+    """The report's HTML cut at each :data:`~sv3dvision.app.report.NEW_PAGE` marker into
+    documents of their own (each with the head and its style), so that a section starts on
+    a new page. (CSS page-break-before makes Qt draw the moved block also at the bottom of
+    the previous page, invisibly clipped but present in the PDF's text layer.)"""
+    chunks = html.split(NEW_PAGE)
+    if len(chunks) == 1 or "<body>" not in html:
+        return [html.replace(NEW_PAGE, "")]
+    head, tail = html[:html.index("<body>") + len("<body>")], "</body></html>"
+    return [c if c.endswith(tail) else c + tail for c in
+            [chunks[0]] + [head + c for c in chunks[1:]]]
+
+
+def _document(writer: QPdfWriter, content: ReportContent, html: str, size: QSizeF) -> QTextDocument:
+    doc = QTextDocument()
+    doc.documentLayout().setPaintDevice(writer)
+    doc.setDocumentMargin(0)  # the figures are as wide as the text area (printable_width_px)
+    doc.setDefaultFont(without_ligatures(doc.defaultFont()))
+    for name, png in content.images.items():
+        if name in html:
+            doc.addResource(QTextDocument.ResourceType.ImageResource, QUrl(name),
+                            QImage.fromData(png))
+    doc.setHtml(html)
+    doc.setPageSize(size)
+    return doc
+
+
 def pdf_bytes(content: ReportContent) -> bytes:
     _app()
     data = QByteArray()
@@ -70,31 +97,31 @@ def pdf_bytes(content: ReportContent) -> bytes:
     writer.setTitle(content.title)
     writer.setAuthor(content.author)
     writer.setCreator(content.creator or "sv3dvision")
-    doc = QTextDocument()
-    doc.documentLayout().setPaintDevice(writer)
-    doc.setDocumentMargin(0)  # the figures are as wide as the text area (printable_width_px)
-    doc.setDefaultFont(without_ligatures(doc.defaultFont()))
-    for name, png in content.images.items():
-        doc.addResource(QTextDocument.ResourceType.ImageResource, QUrl(name), QImage.fromData(png))
-    doc.setHtml(content.html)
     page = writer.pageLayout().paintRectPixels(RESOLUTION_DPI)
     w, h = float(page.width()), float(page.height() - FOOTER_PX)
-    doc.setPageSize(QSizeF(w, h))
-    n = doc.pageCount()
+    docs = [_document(writer, content, part, QSizeF(w, h)) for part in split_pages(content.html)]
+    total = sum(d.pageCount() for d in docs)
     painter = QPainter(writer)
     try:
         font = without_ligatures(painter.font())
         font.setPointSizeF(8.0)
-        for i in range(n):
-            if i:
-                writer.newPage()
-            painter.save()
-            painter.translate(0, -i * h)
-            doc.drawContents(painter, QRectF(0, i * h, w, h))
-            painter.restore()
-            painter.setFont(font)
-            text = content.page_text.replace("{n}", str(i + 1)).replace("{total}", str(n))
-            painter.drawText(QRectF(0, h + 6, w, FOOTER_PX - 6), int(Qt.AlignmentFlag.AlignHCenter), text)
+        n = 0
+        for doc in docs:
+            for i in range(doc.pageCount()):
+                if n:
+                    writer.newPage()
+                n += 1
+                painter.save()
+                # an image moved to the next page is drawn from its block's top: keep it
+                # off this page's bottom and footer
+                painter.setClipRect(QRectF(0, 0, w, h))
+                painter.translate(0, -i * h)
+                doc.drawContents(painter, QRectF(0, i * h, w, h))
+                painter.restore()
+                painter.setFont(font)
+                text = content.page_text.replace("{n}", str(n)).replace("{total}", str(total))
+                painter.drawText(QRectF(0, h + 6, w, FOOTER_PX - 6),
+                                 int(Qt.AlignmentFlag.AlignHCenter), text)
     finally:
         painter.end()
     buf.close()

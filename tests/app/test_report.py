@@ -96,7 +96,7 @@ def test_the_tables_are_all_there(solved):
                  "Vanishing points", "Appendix. Vanishing directions"):
         assert f">{head}</h2>" in c.html, head
     for cell in ("how obtained", "estimated", "given (exact)", "X ± σ (m)", "correlation",
-                 "residual (px)", "m (metres)", "m² (square metres)", "° (degrees)"):
+                 "residual", "m (metres)", "m² (square metres)", "° (degrees)"):
         assert cell in c.html, cell
     assert c.html.count("m (metres)") == 1  # in words the first time only
     assert set(c.images) >= {report.FIGURE_NAME, "direction_X.png", "crop_door_height.png"}

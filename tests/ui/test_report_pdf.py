@@ -81,7 +81,7 @@ def test_pdf_has_the_expected_text(report):
                    "focal length", "Vanishing points", "correlation", "Method and assumptions",
                    "Reproducibility", "sv3dvision measure room.project.json",
                    "Attestation", "Signature:", "Appendix. Vanishing directions",
-                   "residual (px)", "page 1 of"):
+                   "residual", "page 1 of"):
         assert needle in text, needle
     n = int(re.search(r"page 1 of (\d+)", text).group(1))
     assert f"page {n} of {n}" in text and n >= 4
