@@ -82,7 +82,7 @@ CONSTRAINT_TEXT = {
 }
 # relative column widths (%) of the wide tables
 WIDTHS = {
-    "measurements": (16, 13, 10, 8, 7, 17, 12, 17),
+    "measurements": (17, 17, 9, 8, 7, 17, 13, 12),
     "points": (14, 17, 15, 18, 18, 18),
     "references": (34, 12, 10, 8, 36),
     "camera": (26, 16, 14, 16, 28),
