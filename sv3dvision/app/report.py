@@ -116,8 +116,8 @@ def format_when(when: _dt.datetime) -> str:
     sign = "+" if off >= _dt.timedelta(0) else "-"
     minutes = abs(int(off.total_seconds())) // 60
     zone = when.tzname() or ""
-    return f"{when:%Y-%m-%d %H:%M:%S} {zone} (UTC{sign}{minutes // 60:02d}:{minutes % 60:02d})".replace(
-        "  ", " ")
+    offset = f"UTC{sign}{minutes // 60:02d}:{minutes % 60:02d}"
+    return f"{when:%Y-%m-%d %H:%M:%S} {zone} ({offset})".replace("  ", " ")
 
 
 def _e(x) -> str:
@@ -146,6 +146,18 @@ def take_values(project: Project, measurement_id: str) -> list[float]:
 CROPS_NOTE = ("Each point of a measurement in a window of 96 × 96 pixels of the photograph, "
               "enlarged three times without smoothing: the thin cross is the exact position "
               "where the point was placed, the orange lines the measurement's segments.")
+
+NO_WARNINGS = "None: the photograph was verified and the solve reported no warnings or problems."
+POINTS_NOTE = ("u, v: image position in pixels; X, Y, Z and their σ in metres (world frame, "
+               "Z up, floor Z = 0).")
+VP_NOTE = ("Position in undistorted pixels with the σ and correlation of its 2 × 2 covariance. "
+           "Covariance of each homogeneous unit vector (3 × 3, rows):")
+REPEATS_NOTE = ("Mean, standard deviation S, Student quantile t(n−1, 0.975) and the prediction "
+                "half-width (1 + 1/n)^½ S t of the repeated takes; discrepancy = mean − "
+                "reference value.")
+ATTESTATION = ("I made the measurements in this report with the program, the photograph and the "
+               "project file identified above, by the method and under the assumptions stated. "
+               "The numbers can be reproduced with the command above.")
 
 METHOD = (
     "Single-image photogrammetry. Three families of parallel scene edges give three vanishing "
@@ -233,7 +245,8 @@ def horizon_text(cam) -> list[str]:
                 lo=fixed(ci[k, 0], 1), hi=fixed(ci[k, 1], 1)))
     if he.position != "crosses the image":
         out.append(tr("report", "The horizon lies {position}: it is outside the photograph and "
-                      "was found by extending the lines of the scene.").format(position=he.position))
+                      "was found by extending the lines of the scene.").format(
+            position=he.position))
     if ci is None:
         out.append(tr("report", "No uncertainty can be given for these heights: {reason}.").format(
             reason=he.reason))
@@ -282,6 +295,12 @@ def _integrity_box(failures: list[Problem]) -> str:
             'style="border-color: #b00000;"><tr><td bgcolor="#fde8e8">'
             f'<p><b><font color="#b00000">{_e(head)}</font></b></p>{lines}<p><b>{_e(tail)}</b></p>'
             "</td></tr></table>")
+
+
+def _para(text: str, small: bool = False) -> str:
+    """A paragraph of the English source ``text``, translated and escaped."""
+    body = _e(_t(text))
+    return f"<p><small>{body}</small></p>" if small else f"<p>{body}</p>"
 
 
 def _section(title: str, new_page: bool = False) -> str:
@@ -351,16 +370,16 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
     if findings:
         parts.append("<ul>" + "".join(_problem_html(p) for p in findings) + "</ul>")
     else:
-        parts.append(f"<p>{_e(_t('None: the photograph was verified and the solve reported no warnings or problems.'))}</p>")
+        parts.append(_para(NO_WARNINGS))
 
     parts.append(_section(_t("Measurements")))
     h, rows = tables.measurements_table(project, solution, findings)
-    parts.append(_table(h, rows, units, tables.WIDTHS['measurements']) if rows
-                 else f"<p>{_e(_t('None.'))}</p>")
+    parts.append(_table(h, rows, units, tables.WIDTHS["measurements"]) if rows
+                 else _para("None."))
 
     kept = {a: np.asarray(vp.inliers, bool) for a, vp in solution.vanishing_points.items()}
-    ref_labels = [tr("report", "reference {length}").format(length=with_sigma(r.length, r.sigma, "m"))
-                  for r in project.references]
+    ref_labels = [tr("report", "reference {length}").format(
+        length=with_sigma(r.length, r.sigma, "m")) for r in project.references]
     if image_bgr is None:
         images[FIGURE_NAME] = figures.placeholder_png(_t("image not available"))
         left_out: list[str] = []
@@ -386,7 +405,7 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
         # on pages of their own, packed so that no image straddles a page break (Qt would
         # draw its first rows at the bottom of the page before)
         parts.append(_section(_t("Figure 2. The points of each measurement, zoomed"), True))
-        parts.append(f"<p><small>{_e(_t(CROPS_NOTE))}</small></p>")
+        parts.append(_para(CROPS_NOTE, small=True))
         label_text = tables.measurement_label_text(project, solution)
         tile_px = 150  # each point's tile on the page (layout pixels)
         used = 90.0  # the heading and the note
@@ -408,13 +427,14 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
 
     parts.append(_section(_t("Reference distances")))
     h, rows = tables.references_table(project)
-    parts.append(_table(h, rows, units, tables.WIDTHS["references"]) if rows else f"<p>{_e(_t('None.'))}</p>")
+    parts.append(_table(h, rows, units, tables.WIDTHS["references"]) if rows
+                 else _para("None."))
 
     parts.append(_section(_t("3-D points")))
     h, rows = tables.points_table(project, solution)
-    parts.append(f"<p><small>{_e(_t('u, v: image position in pixels; X, Y, Z and their σ in metres (world frame, Z up, floor Z = 0).'))}</small></p>")
+    parts.append(_para(POINTS_NOTE, small=True))
     parts.append(_table(h, rows, None, tables.WIDTHS["points"]) if rows
-                 else f"<p>{_e(_t('None.'))}</p>")
+                 else _para("None."))
 
     cam = solution.camera
     if cam is not None:
@@ -430,12 +450,12 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
         h, rows = tables.vanishing_points_table(solution)
         parts.append(_table(h, rows))
         cov = tables.vanishing_point_covariance_text(solution)
-        parts.append(f"<p><small>{_e(_t('Position in undistorted pixels with the σ and correlation of its 2 × 2 covariance. Covariance of each homogeneous unit vector (3 × 3, rows):'))}<br>"
+        parts.append(f"<p><small>{_e(_t(VP_NOTE))}<br>"
                      + "<br>".join(_e(c) for c in cov) + "</small></p>")
     h, rows = tables.repeats_table(project, take_values)
     if rows:
         parts.append(_section(_t("Repeated measurements")))
-        parts.append(f"<p>{_e(_t('Mean, standard deviation S, Student quantile t(n−1, 0.975) and the prediction half-width (1 + 1/n)^½ S t of the repeated takes; discrepancy = mean − reference value.'))}</p>")
+        parts.append(_para(REPEATS_NOTE))
         parts.append(_table(h, rows))
 
     parts.append(_section(_t("Method and assumptions")))
@@ -457,8 +477,9 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
         f"<tr><td><b>{_e(k)}</b></td><td>{_e(v)}</td></tr>" for k, v in repro) + "</table>")
 
     parts.append(_section(_t("Attestation")))
-    parts.append(f"<p>{_e(_t('I made the measurements in this report with the program, the photograph and the project file identified above, by the method and under the assumptions stated. The numbers can be reproduced with the command above.'))}</p>")
-    att = [(_t("Examiner"), case.examiner or "—"), (_t("Organisation"), case.organisation or "—"),
+    parts.append(_para(ATTESTATION))
+    att = [(_t("Examiner"), case.examiner or "—"),
+           (_t("Organisation"), case.organisation or "—"),
            (_t("Case"), case.case_id or "—"), (_t("Date and time"), format_when(when))]
     parts.append('<table cellspacing="0" cellpadding="3">' + "".join(
         f"<tr><td><b>{_e(k)}</b></td><td>{_e(v)}</td></tr>" for k, v in att) + "</table>")

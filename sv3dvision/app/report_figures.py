@@ -217,7 +217,8 @@ def point_tile(image_bgr: np.ndarray, project: Project, pid: str, segments, half
     if sx1 > sx0 and sy1 > sy0:
         tile[sy0 - y0:sy1 - y0, sx0 - x0:sx1 - x0] = image_bgr[sy0:sy1, sx0:sx1]
     tile = cv2.resize(tile, None, fx=zoom, fy=zoom, interpolation=cv2.INTER_NEAREST)
-    pts = {k: _to_fig(project.points[k].xy, zoom, (x0, y0)) for k in {q for s in segments for q in s}}
+    ends = {q for seg in segments for q in seg}
+    pts = {k: _to_fig(project.points[k].xy, zoom, (x0, y0)) for k in ends}
     pts[pid] = _to_fig((u, v), zoom, (x0, y0))
     for a, b in segments:
         cv2.line(tile, _ip(pts[a]), _ip(pts[b]), MEASURE_BGR, 1, cv2.LINE_AA)
@@ -254,7 +255,8 @@ def crop_png(image_bgr: np.ndarray, project: Project, measurement_id: str,
     return _png(np.hstack(row)), len(dict.fromkeys(ids))
 
 
-def direction_png(image_bgr: np.ndarray, segments, axis: str, inliers, max_width: int = 1400) -> bytes:
+def direction_png(image_bgr: np.ndarray, segments, axis: str, inliers,
+                  max_width: int = 1400) -> bytes:
     """All lines of one vanishing direction on the photo (greyed): kept lines in the axis
     colour, rejected ones dashed grey, numbered 1..N as in the residual table."""
     img, s = _scaled(image_bgr, max_width)

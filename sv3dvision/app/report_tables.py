@@ -60,8 +60,9 @@ def measurements_table(project: Project, solution: Solution, problems: list[Prob
     for m in project.measurements:
         r = results.get(m.id)
         unit = r.unit if r is not None else ""
-        v, s = value_sigma_texts(None if r is None else r.value, None if r is None else r.sigma, unit)
-        ci = interval_text(None if r is None else r.value, None if r is None else r.sigma, unit)
+        value, sigma = (None, None) if r is None else (r.value, r.sigma)
+        v, s = value_sigma_texts(value, sigma, unit)
+        ci = interval_text(value, sigma, unit)
         notes = "; ".join(p.message for p in problems_about(problems, (m.id, *m.points)))
         if r is None and not notes:
             notes = _c("not computed (see the warnings)")
@@ -153,8 +154,8 @@ def camera_table(project: Project, solution: Solution) -> Table:
     pp_held = not pp_given and cam.mode == "2vp"
     f_given = known.focal_px is not None
     si = d.get("principal_point_sigma") or [None, None]
-    rows = [(_c("focal length f"), *value_sigma_texts(cam.f, 0.0 if f_given else d["focal_px_sigma"],
-                                                      "px"), "px", _how(f_given))]
+    f_sigma = 0.0 if f_given else d["focal_px_sigma"]
+    rows = [(_c("focal length f"), *value_sigma_texts(cam.f, f_sigma, "px"), "px", _how(f_given))]
     for k, name in enumerate(("principal point cx", "principal point cy")):
         value = cam.cx if k == 0 else cam.cy
         sig = 0.0 if pp_given else si[k]

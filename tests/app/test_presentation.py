@@ -60,7 +60,8 @@ def test_value_and_sigma_columns():
 
 
 def test_unit_symbols_and_words_on_first_use():
-    assert [pr.unit_symbol(u) for u in ("m", "m^2", "deg", "px", "")] == ["m", "m²", "°", "px", ""]
+    symbols = [pr.unit_symbol(u) for u in ("m", "m^2", "deg", "px", "")]
+    assert symbols == ["m", "m²", "°", "px", ""]
     say = pr.UnitIntroducer()
     assert [say(u) for u in ("m", "m", "m^2", "deg", "deg", "px")] == [
         "m (metres)", "m", "m² (square metres)", "° (degrees)", "°", "px (pixels)"]

@@ -31,7 +31,8 @@ CODE = ("import sys, argparse; from sv3dvision.cli import report; from sv3dvisio
 
 def _run_report(project, out, *extra):
     """The report command run as a user would (a fresh interpreter, no display)."""
-    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
     return subprocess.run([sys.executable, "-c", CODE, str(project), str(out), *extra],
                           capture_output=True, text=True, cwd=REPO, env=env, timeout=300)
 
@@ -86,12 +87,14 @@ def test_pdf_has_the_expected_text(report):
     n = int(re.search(r"page 1 of (\d+)", text).group(1))
     assert f"page {n} of {n}" in text and n >= 4
     first = text.split("\f")[0]  # page 1: the case, the warnings and the measurements
-    assert "CASE-2026-0042" in first and "Warnings and problems" in first and "person_height" in first
+    assert "CASE-2026-0042" in first and "Warnings and problems" in first
+    assert "person_height" in first
 
 
 @needs_poppler
 def test_pdf_metadata(report):
-    info = subprocess.run(["pdfinfo", str(report)], capture_output=True, text=True, check=True).stdout
+    info = subprocess.run(["pdfinfo", str(report)], capture_output=True, text=True,
+                          check=True).stdout
     fields = dict(re.findall(r"^(\w+):\s+(.*)$", info, re.M))
     from sv3dvision.version import program_version
     assert fields["Title"] == "Sample room report" and fields["Author"] == "J. Doe"
@@ -152,18 +155,19 @@ def test_two_reports_of_one_project_differ_only_in_their_date(report, tmp_path):
     assert _run_report(SAMPLE, again, *CASE).returncode == 0
 
     def undated(text):
-        text = re.sub(r"\d{4}-\d{2}-\d{2} \d{2}:\d{2}:\d{2} \S+ \(UTC[+-]\d{2}:\d{2}\)", "DATE", text)
+        stamp = r"\d{4}-\d{2}-\d{2} \d{2}:\d{2}:\d{2} \S+ \(UTC[+-]\d{2}:\d{2}\)"
+        text = re.sub(stamp, "DATE", text)
         return re.sub(r"report-\d{8}T\d{6}\.\d{3}Z", "DATE", text)  # the audit entry: a time
 
     a, b = _text(report), _text(again)
     assert undated(a) == undated(b)
-    assert a != b or True  # the same second is possible; the dates are the only difference
 
 
 @pytest.mark.skipif(shutil.which("pdftoppm") is None,
                     reason="pdftoppm (poppler-utils) is not installed: page rendering needs it")
 def test_pages_render(report, tmp_path):
-    subprocess.run(["pdftoppm", "-png", "-r", "40", str(report), str(tmp_path / "page")], check=True)
+    subprocess.run(["pdftoppm", "-png", "-r", "40", str(report), str(tmp_path / "page")],
+                   check=True)
     pages = sorted(tmp_path.glob("page*.png"))
     assert len(pages) >= 4
     import cv2
