@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 
+from ..app.findings import warning_list
 from ..core.auto import AutoParams, analyze_image
 from ..core.problems import Problem
 from ..io.image import ImageError
@@ -84,8 +85,9 @@ def run(args: argparse.Namespace) -> int:
     controller = solve_guarded(lambda: Controller(project))
     solution = controller.solution
     out = solution.as_dict()
-    out["problems"] = ([w.as_dict() for w in loaded.warnings] + [p.as_dict() for p in auto_problems]
-                       + list(out.get("problems", [])))
+    # the one list (app.findings): integrity first, then errors, then warnings
+    out["problems"] = [p.as_dict() for p in warning_list(loaded.warnings, auto_problems,
+                                                         solution.problems)]
     image = loaded.image
     out["input"] = {
         "project": str(loaded.path),

@@ -120,3 +120,24 @@ def test_every_string_goes_through_the_translation_hook(solved):
     assert ">Mediciones</h2>" in c.html and "página {n} de {total}" in c.page_text
     assert set(seen) <= {"report", "units"} and len(seen) > 100
     assert translate.tr("report", "Measurements") == "Measurements"  # restored
+
+
+def test_measure_uses_the_one_list_integrity_first(tmp_path, capsys):
+    """`measure` prints its problems in the report's order: the failed integrity check
+    first, then errors, then warnings (a solve error and a tampered photo here)."""
+    import json
+    import shutil
+
+    from sv3dvision.cli import main
+    data = REPO / "tests" / "io" / "data"
+    shutil.copy(data / "project_v1.json", tmp_path / "case.json")
+    (tmp_path / "project_v1.png").write_bytes((data / "project_v1.png").read_bytes() + b"\0")
+    doc = json.loads((tmp_path / "case.json").read_text())
+    doc["references"] = []  # no scale: a warning of the solve
+    (tmp_path / "case.json").write_text(json.dumps(doc))
+    main(["measure", str(tmp_path / "case.json")])
+    out = json.loads(capsys.readouterr().out)
+    codes = [p["code"] for p in out["problems"]]
+    assert codes[0] == "image_sha256_mismatch" and len(codes) >= 2, codes
+    sev = [p["severity"] for p in out["problems"][1:]]
+    assert sev == sorted(sev, key=lambda s: s != "error")  # errors before warnings
