@@ -414,7 +414,7 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
             if crop is None:
                 continue
             png, n = crop
-            name = f"crop_{m.id}.png"
+            name = f"crop_{len(images)}.png"  # not the id: any text may be an id
             images[name] = png
             width = min(figure_width_px, n * tile_px + (n - 1) * 2)
             height = width / (n * tile_px + (n - 1) * 2) * tile_px + 40  # + the caption

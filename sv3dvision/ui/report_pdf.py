@@ -75,7 +75,7 @@ def _document(writer: QPdfWriter, content: ReportContent, html: str, size: QSize
     doc.setDocumentMargin(0)  # the figures are as wide as the text area (printable_width_px)
     doc.setDefaultFont(without_ligatures(doc.defaultFont()))
     for name, png in content.images.items():
-        if name in html:
+        if f'"{name}"' in html:
             doc.addResource(QTextDocument.ResourceType.ImageResource, QUrl(name),
                             QImage.fromData(png))
     doc.setHtml(html)

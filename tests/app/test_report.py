@@ -99,7 +99,7 @@ def test_the_tables_are_all_there(solved):
                  "residual", "m (metres)", "m² (square metres)", "° (degrees)"):
         assert cell in c.html, cell
     assert c.html.count("m (metres)") == 1  # in words the first time only
-    assert set(c.images) >= {report.FIGURE_NAME, "direction_X.png", "crop_door_height.png"}
+    assert set(c.images) >= {report.FIGURE_NAME, "direction_X.png", "crop_1.png"}
     assert all(png[:4] == b"\x89PNG" for png in c.images.values())
 
 
@@ -141,3 +141,13 @@ def test_measure_uses_the_one_list_integrity_first(tmp_path, capsys):
     assert codes[0] == "image_sha256_mismatch" and len(codes) >= 2, codes
     sev = [p["severity"] for p in out["problems"][1:]]
     assert sev == sorted(sev, key=lambda s: s != "error")  # errors before warnings
+
+
+def test_a_missing_photo_gives_a_placeholder_and_the_box(solved):
+    loaded, solution = solved
+    project = loaded.project
+    info = report.ImageInfo("room.jpg", 1920, 1080, project.image.sha256, None)
+    c = report.build_report(project, solution, None, info, report.CaseInfo(), when=WHEN)
+    assert "INTEGRITY CHECK FAILED" in c.html and "cannot be read" in c.html
+    assert set(c.images) == {report.FIGURE_NAME}  # no crops, no appendix figures
+    assert c.images[report.FIGURE_NAME][:4] == b"\x89PNG"
