@@ -463,7 +463,7 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
     parts.append("<ul>" + "".join(f"<li>{_e(a)}</li>" for a in assumptions(project, solution))
                  + "</ul>")
 
-    parts.append(_section(_t("Reproducibility")))
+    parts.append(_section(_t("Reproducibility"), new_page=True))  # with the attestation
     repro = [(_t("Program"), f"sv3dvision {program_version()}"),
              (_t("Project file"), rep.project_file or "—"),
              (_t("SHA-256 of the project file"), rep.project_sha256 or _t("not known")),

@@ -151,3 +151,20 @@ def test_a_missing_photo_gives_a_placeholder_and_the_box(solved):
     assert "INTEGRITY CHECK FAILED" in c.html and "cannot be read" in c.html
     assert set(c.images) == {report.FIGURE_NAME}  # no crops, no appendix figures
     assert c.images[report.FIGURE_NAME][:4] == b"\x89PNG"
+
+
+def test_repeated_takes_give_the_statistics_table(solved):
+    from sv3dvision.model.project import Take
+    loaded, _ = solved
+    project = loaded.project.copy()
+    m = project.measurements[-2]  # person_height: feet and head
+    head = m.points[1]
+    x, y = project.points[head].xy
+    project.measurements[-2] = replace(m, label="Person", reference_value=1.8643, takes=[
+        Take({head: (x, y + d)}) for d in (-1.0, 0.0, 1.0)])
+    sol = Controller(project).solution
+    info = report.ImageInfo("room.jpg", 1920, 1080, project.image.sha256, project.image.sha256)
+    c = report.build_report(project, sol, loaded.image.bgr(), info, report.CaseInfo(), when=WHEN)
+    assert ">Repeated measurements</h2>" in c.html
+    row = re.search(r"<tr><td>Person</td><td>3</td><td>([\d.]+)</td>", c.html)
+    assert row and abs(float(row.group(1)) - 1.864) < 0.01
