@@ -30,9 +30,11 @@ CODE = ("import sys, argparse; from sv3dvision.cli import report; from sv3dvisio
 
 
 def _run_report(project, out, *extra):
-    """The report command run as a user would (a fresh interpreter, no display)."""
+    """The report command run as a user would (a fresh interpreter, no display); its audit
+    log goes to ``log/`` beside ``out``."""
     env = {k: v for k, v in os.environ.items()
            if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
+    env["SV3DVISION_LOG_DIR"] = str(Path(out).parent / "log")
     return subprocess.run([sys.executable, "-c", CODE, str(project), str(out), *extra],
                           capture_output=True, text=True, cwd=REPO, env=env, timeout=300)
 
@@ -89,6 +91,15 @@ def test_pdf_has_the_expected_text(report):
     first = text.split("\f")[0]  # page 1: the case, the warnings and the measurements
     assert "CASE-2026-0042" in first and "Warnings and problems" in first
     assert "person_height" in first
+
+
+@needs_poppler
+def test_the_audit_log_entry_named_in_the_report_exists(report):
+    from sv3dvision.io.audit_log import read_records
+    entry = re.search(r"Audit-log entry +(report-\d{8}T\d{6}\.\d{3}Z)", _text(report)).group(1)
+    records = read_records(report.parent / "log" / "audit.log")
+    rec = next(r for r in records if r.get("entry_id") == entry)
+    assert rec["event"] == "report" and rec["outputs"][0]["path"] == str(report.resolve())
 
 
 @needs_poppler
