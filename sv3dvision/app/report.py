@@ -404,11 +404,14 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
     if image_bgr is not None and project.measurements:
         # on pages of their own, packed so that no image straddles a page break (Qt would
         # draw its first rows at the bottom of the page before)
-        parts.append(_section(_t("Figure 2. The points of each measurement, zoomed"), True))
+        # Figure 1's page: its heading, legend and caption, and the photo at the page's width
+        used = 130.0 + figure_width_px * image_bgr.shape[0] / image_bgr.shape[1]
+        tile_px = 150  # each point's tile on the page (layout pixels)
+        new_page = used + 90.0 + tile_px + 40 > PAGE_BUDGET_PX
+        parts.append(_section(_t("Figure 2. The points of each measurement, zoomed"), new_page))
         parts.append(_para(CROPS_NOTE, small=True))
         label_text = tables.measurement_label_text(project, solution)
-        tile_px = 150  # each point's tile on the page (layout pixels)
-        used = 90.0  # the heading and the note
+        used = (0.0 if new_page else used) + 90.0  # the heading and the note
         for m in project.measurements:
             crop = figures.crop_png(image_bgr, project, m.id)
             if crop is None:
