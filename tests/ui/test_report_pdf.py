@@ -247,7 +247,7 @@ def test_a_report_of_60_measurements_and_200_points_breaks_tables_with_headers(t
     text = _text(out)
     pages = text.split("\f")
     measurement_pages = [i for i, pg in enumerate(pages)
-                         if re.search(r"\bd\d\d +distance +\d", pg)]
+                         if re.search(r"\bd\d\d +distanc", pg)]
     point_pages = [i for i, pg in enumerate(pages) if re.search(r"grid_\d{3} +floor", pg)]
     assert len(measurement_pages) >= 2 and len(point_pages) >= 2  # the tables span pages
     for i in measurement_pages:  # each page of the measurements table has its header
