@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 
 from ..core.statistics import Z95, ci95
-from .translate import tr
+from .translate import translate
 
 __all__ = ["UNKNOWN", "Z95", "ci95", "AXIS_RGB", "is_number", "sigma_decimals",
            "fixed", "value_sigma_texts", "with_sigma", "interval_text", "unit_symbol",
@@ -45,10 +45,10 @@ OTHER_RGB = (160, 160, 160)  # lines of no axis (outliers)
 
 def _unit_names() -> dict[str, tuple[str, str]]:
     """symbol -> (singular, plural) in words, translated at call time."""
-    return {"m": (tr("units", "metre"), tr("units", "metres")),
-            "m²": (tr("units", "square metre"), tr("units", "square metres")),
-            "°": (tr("units", "degree"), tr("units", "degrees")),
-            "px": (tr("units", "pixel"), tr("units", "pixels"))}
+    return {"m": (translate("units", "metre"), translate("units", "metres")),
+            "m²": (translate("units", "square metre"), translate("units", "square metres")),
+            "°": (translate("units", "degree"), translate("units", "degrees")),
+            "px": (translate("units", "pixel"), translate("units", "pixels"))}
 
 
 def is_number(x) -> bool:

@@ -12,7 +12,7 @@ vanishing points, repeated-measurement statistics; the method and this photo's a
 the reproducibility block; the attestation with a signature line; an appendix figure and
 residual table per vanishing direction.
 
-Every user-visible string goes through :func:`sv3dvision.app.translate.tr` (context
+Every user-visible string goes through :func:`sv3dvision.app.translate.translate` (context
 ``"report"``), sentences with ``{placeholders}``; numbers through
 :mod:`sv3dvision.app.presentation`.
 """
@@ -33,7 +33,7 @@ from . import report_figures as figures
 from . import report_tables as tables
 from .findings import integrity_failures, integrity_problem, warning_list
 from .presentation import UnitIntroducer, fixed, with_sigma
-from .translate import tr
+from .translate import translate
 
 FIGURE_NAME = "overview.png"
 DEFAULT_FIGURE_WIDTH_PX = 680
@@ -42,7 +42,7 @@ PAGE_BUDGET_PX = 900  # of the ~980 layout pixels of an A4 page's text area, kep
 
 
 def _t(text: str) -> str:
-    return tr("report", text)
+    return translate("report", text)
 
 
 @dataclass
@@ -180,7 +180,8 @@ def assumptions(project: Project, solution: Solution) -> list[str]:
     kinds = sorted({p.on for p in project.points.values()})
     if kinds:
         names = "; ".join(_t(tables.KIND_TEXT.get(k, k)) for k in kinds)
-        out.append(tr("report", "The points are constrained as: {kinds}. Each constraint is an "
+        out.append(translate(
+            "report", "The points are constrained as: {kinds}. Each constraint is an "
                       "assumption about the scene (for example that a point lies on the floor)."
                       ).format(kinds=names))
     cam, known = solution.camera, project.camera
@@ -193,13 +194,13 @@ def assumptions(project: Project, solution: Solution) -> list[str]:
         out.append(_t("The principal point was estimated as the orthocentre of the "
                       "vanishing-point triangle; the pixels are assumed square, without skew."))
     if known.focal_px is not None:
-        out.append(tr("report", "The focal length was given: {f} px.").format(
+        out.append(translate("report", "The focal length was given: {f} px.").format(
             f=fixed(known.focal_px, 1)))
     if known.k_sigma:
-        out.append(tr("report", "The radial distortion was estimated from the lines: "
+        out.append(translate("report", "The radial distortion was estimated from the lines: "
                       "k1 = {k1}, k2 = {k2}.").format(k1=fixed(known.k1, 4), k2=fixed(known.k2, 4)))
     elif known.k1 or known.k2:
-        out.append(tr("report", "The radial distortion was given and taken as exact: "
+        out.append(translate("report", "The radial distortion was given and taken as exact: "
                       "k1 = {k1}, k2 = {k2}.").format(k1=fixed(known.k1, 4), k2=fixed(known.k2, 4)))
     else:
         out.append(_t("No lens distortion was entered: the lens is assumed free of distortion "
@@ -228,27 +229,32 @@ def horizon_text(cam) -> list[str]:
     out = [_t(HORIZON_CORRECTED if corrected else HORIZON)]
     if he is None or he.v is None:
         reason = he.reason if he is not None and he.reason else _t("the camera is not known")
-        out.append(tr("report", "The horizon's height at the edges of the photograph cannot be "
+        out.append(translate(
+            "report", "The horizon's height at the edges of the photograph cannot be "
                       "given: {reason}.").format(reason=reason))
         return out
     ci = he.ci95
     for k, side in enumerate((_t("left"), _t("right"))):
         u, v = he.u[k], he.v[k]
         if ci is None:
-            out.append(tr("report", "At the {side} edge (column {u}) the horizon is at a height "
+            out.append(translate(
+                "report", "At the {side} edge (column {u}) the horizon is at a height "
                           "of {v} px.").format(side=side, u=fixed(u, 0), v=fixed(v, 1)))
         else:
-            out.append(tr("report", "At the {side} edge (column {u}) the horizon is at a height "
+            out.append(translate(
+                "report", "At the {side} edge (column {u}) the horizon is at a height "
                           "of {v} px, with a standard deviation of {s} px: with 95 % confidence "
                           "it lies between {lo} px and {hi} px.").format(
                 side=side, u=fixed(u, 0), v=fixed(v, 1), s=fixed(he.sigma[k], 1),
                 lo=fixed(ci[k, 0], 1), hi=fixed(ci[k, 1], 1)))
     if he.position != "crosses the image":
-        out.append(tr("report", "The horizon lies {position}: it is outside the photograph and "
+        out.append(translate(
+            "report", "The horizon lies {position}: it is outside the photograph and "
                       "was found by extending the lines of the scene.").format(
             position=he.position))
     if ci is None:
-        out.append(tr("report", "No uncertainty can be given for these heights: {reason}.").format(
+        out.append(translate(
+            "report", "No uncertainty can be given for these heights: {reason}.").format(
             reason=he.reason))
     return out
 
@@ -281,7 +287,7 @@ def _table(header, rows, units: UnitIntroducer | None = None, widths=None) -> st
 
 
 def _problem_html(p: Problem) -> str:
-    where = tr("report", "{where}: ").format(where=p.where) if p.where else ""
+    where = translate("report", "{where}: ").format(where=p.where) if p.where else ""
     sev = _t("integrity") if p.code.startswith("image_") else _t(p.severity)
     return f"<li><b>{_e(sev)}</b>: {_e(where)}{_e(p.message)}</li>"
 
@@ -359,7 +365,8 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
             (_t("Date and time"), format_when(when)),
             (_t("Program"), f"sv3dvision {program_version()}"),
             (_t("Image file"), image.file_name),
-            (_t("Image size"), tr("report", "{w} × {h} px").format(w=image.width, h=image.height)),
+            (_t("Image size"), translate(
+                "report", "{w} × {h} px").format(w=image.width, h=image.height)),
             (_t("SHA-256 (recorded)"), image.sha256_recorded or _t("not recorded")),
             (_t("SHA-256 (found)"), image.sha256_found or _t("image not readable")),
             (_t("Integrity"), integrity)]
@@ -378,7 +385,7 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
                  else _para("None."))
 
     kept = {a: np.asarray(vp.inliers, bool) for a, vp in solution.vanishing_points.items()}
-    ref_labels = [tr("report", "reference {length}").format(
+    ref_labels = [translate("report", "reference {length}").format(
         length=with_sigma(r.length, r.sigma, "m")) for r in project.references]
     if image_bgr is None:
         images[FIGURE_NAME] = figures.placeholder_png(_t("image not available"))
@@ -390,14 +397,16 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
     parts.append(_legend())
     n_lines = sum(len(s) for s in project.vanishing_lines.values())
     n_kept = sum(int(np.sum(k)) for k in kept.values())
-    caption = tr("report", "Drawn where they were placed on the photograph. Only the vanishing "
+    caption = translate(
+        "report", "Drawn where they were placed on the photograph. Only the vanishing "
                  "lines kept by the fit are drawn ({kept} of {total}); every line, with its "
                  "residual, is in the appendix.").format(kept=n_kept, total=n_lines)
     if 0 < len(left_out) <= 12:
-        caption += " " + tr("report", "Labels left out to avoid overlaps: {names}.").format(
+        caption += " " + translate("report", "Labels left out to avoid overlaps: {names}.").format(
             names=", ".join(left_out))
     elif left_out:
-        caption += " " + tr("report", "{n} labels were left out to avoid overlaps; every name "
+        caption += " " + translate(
+            "report", "{n} labels were left out to avoid overlaps; every name "
                             "and value is in the tables.").format(n=len(left_out))
     parts.append(_figure(FIGURE_NAME, figure_width_px, caption))
 
@@ -443,7 +452,7 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
     if cam is not None:
         mode = {"3vp": _t("3-VP"), "2vp": _t("2-VP"), "known": _t("known intrinsics")}.get(
             cam.mode, cam.mode)
-        parts.append(_section(tr("report", "Camera ({mode} calibration)").format(mode=mode)))
+        parts.append(_section(translate("report", "Camera ({mode} calibration)").format(mode=mode)))
         h, rows = tables.camera_table(project, solution)
         parts.append(_table(h, rows, units, tables.WIDTHS["camera"]))
         parts.append(f"<h3>{_e(_t('Horizon'))}</h3><p>"
@@ -473,7 +482,7 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
              (_t("Command that reproduces the numbers"), rep.command),
              (_t("Audit-log entry"), rep.audit_entry_id or "—")]
     if rep.automatic_axes:
-        repro.append((_t("Lines extracted automatically"), tr(
+        repro.append((_t("Lines extracted automatically"), translate(
             "report", "{axes} (the same on every run: fixed seed)").format(
                 axes=", ".join(rep.automatic_axes))))
     parts.append('<table cellspacing="0" cellpadding="2">' + "".join(
@@ -499,8 +508,9 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
             images[name] = figures.direction_png(image_bgr, segs, a,
                                                  None if vp is None else vp.inliers)
             brk = NEW_PAGE if a != sorted(project.vanishing_lines)[0] else ""
-            parts.append(f"{brk}<h3>{_e(tr('report', 'Direction {axis}').format(axis=a))}</h3>")
-            parts.append(_figure(name, figure_width_px, tr(
+            heading = translate("report", "Direction {axis}").format(axis=a)
+            parts.append(f"{brk}<h3>{_e(heading)}</h3>")
+            parts.append(_figure(name, figure_width_px, translate(
                 "report", "All {n} lines of direction {axis}, numbered as in the table; kept "
                 "lines in colour, rejected ones dashed grey. Lengths and residuals (the distance "
                 "of a line from the vanishing point's direction) in pixels; the weight is the "
@@ -513,7 +523,7 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
              "h1 { font-size: 16pt; } h2 { font-size: 12pt; margin-top: 12px; } "
              "h3 { font-size: 10pt; } th { background-color: #e0e0e0; }</style>")
     footer = case.case_id or image.file_name
-    page_text = tr("report", "{footer} · page {n} of {total}").replace("{footer}", footer) \
+    page_text = translate("report", "{footer} · page {n} of {total}").replace("{footer}", footer) \
         if footer else _t("page {n} of {total}")
     return ReportContent(f"<html><head>{style}</head><body>{''.join(parts)}</body></html>",
                          images, title, case.examiner, case.case_id,
@@ -527,7 +537,7 @@ def strict_refusal(problems: list[Problem]) -> str | None:
     if not failures:
         return None
     p = failures[0]
-    return tr("report", "--strict: {where}: {message}").format(where=p.where or "image",
+    return translate("report", "--strict: {where}: {message}").format(where=p.where or "image",
                                                                message=p.message)
 
 

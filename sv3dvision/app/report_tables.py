@@ -15,13 +15,13 @@ from ..core.statistics import repeat_statistics
 from ..model.project import Project
 from .presentation import (UNKNOWN, fixed, interval_text, is_number, unit_symbol,
                            value_sigma_texts, with_sigma)
-from .translate import tr
+from .translate import translate
 
 Table = tuple[tuple[str, ...], list[tuple[str, ...]]]
 
 
 def _c(text: str) -> str:
-    return tr("report", text)
+    return translate("report", text)
 
 
 def display_label(label: str | None, ident: str) -> str:
@@ -105,7 +105,7 @@ KIND_TEXT = {
 
 def constraint_text(on: str, through) -> str:
     names = (" – ".join(through) if isinstance(through, (tuple, list)) else (through or ""))
-    return tr("report", CONSTRAINT_TEXT.get(on, on)).format(through=names)
+    return translate("report", CONSTRAINT_TEXT.get(on, on)).format(through=names)
 
 
 def points_table(project: Project, solution: Solution) -> Table:
@@ -183,7 +183,7 @@ def camera_table(project: Project, solution: Solution) -> Table:
     for k, a in enumerate("XYZ"):
         value = None if cam.C is None else float(cam.C[k])
         how = _c("estimated") if value is not None else _c("unknown: no scale")
-        rows.append((tr("report", "camera centre {axis}").format(axis=a),
+        rows.append((translate("report", "camera centre {axis}").format(axis=a),
                      *value_sigma_texts(value, cs[k], "m"), "m", how))
     return header, rows
 
@@ -219,7 +219,7 @@ def vanishing_point_covariance_text(solution: Solution) -> list[str]:
             continue
         c = np.asarray(cov, float)
         cells = "; ".join(" ".join(f"{x:.3e}" for x in row) for row in c)
-        out.append(tr("report", "{axis}: [{cells}]").format(axis=a, cells=cells))
+        out.append(translate("report", "{axis}: [{cells}]").format(axis=a, cells=cells))
     return out
 
 

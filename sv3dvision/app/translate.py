@@ -1,20 +1,26 @@
-"""The translation hook of the Qt-free layers: ``tr(context, text)``.
+"""The translation hook of the Qt-free layers: ``translate(context, text)`` (alias ``tr``).
 
 The report and the presentation module are Qt-free, so they cannot call
 ``QCoreApplication.translate`` themselves. Every user-visible string they produce goes
-through :func:`tr` instead; by default it returns the English source text. The GUI (or
-``report --lang``) connects Qt's translator once, at start-up::
+through :func:`translate` instead; by default it returns the English source text. The GUI
+(or ``report --lang``) connects Qt's translator once, at start-up::
 
     from PySide6.QtCore import QCoreApplication
-    from sv3dvision.app import translate
-    translate.set_translator(QCoreApplication.translate)
+    from sv3dvision.app.translate import set_translator
+    set_translator(QCoreApplication.translate)
 
-``context`` is the Qt translation context (one per module or section, e.g. ``"report"``);
-``text`` is the English source string, a *whole* sentence with ``{name}`` placeholders,
-filled in after translation (``tr("report", "Page {n} of {total}").format(n=1, total=3)``)
-so that a translation can reorder the parts -- never build a sentence by concatenation.
-``pyside6-lupdate`` finds the calls because the function is named ``tr`` with the
-context as its first, literal argument.
+``context`` is the Qt translation context (``"report"``, ``"units"``); ``text`` is the
+English source string, a *whole* sentence with ``{name}`` placeholders filled in after
+translation (``translate("report", "{footer} · page {n} of {total}")``), so that a
+translation can reorder the parts -- never build a sentence by concatenation.
+
+Extraction: ``pyside6-lupdate`` (PySide6 6.12.1, checked) finds ``translate("ctx", "text")``
+calls and ``QT_TRANSLATE_NOOP("ctx", "text")`` markers with their context; it reads a bare
+``tr(a, b)`` as ``tr(source, disambiguation)`` (the QObject method), which is why the calls
+are written ``translate(...)``. Strings kept in constants and passed through a helper
+(``_t(METHOD)`` in :mod:`.report`, the table headers in :mod:`.report_tables`) are looked
+up at run time the same way but must be marked with :func:`QT_TRANSLATE_NOOP` for
+``lupdate`` to see them (left to the Spanish issue).
 """
 from __future__ import annotations
 
@@ -32,12 +38,12 @@ _translator: Translator = _identity
 
 def set_translator(fn: Translator | None) -> None:
     """Use ``fn(context, text, disambiguation, n)`` (the signature of
-    ``QCoreApplication.translate``) for every :func:`tr`; None restores English."""
+    ``QCoreApplication.translate``) for every :func:`translate`; None restores English."""
     global _translator
     _translator = fn or _identity
 
 
-def tr(context: str, text: str, disambiguation: str | None = None, n: int = -1) -> str:
+def translate(context: str, text: str, disambiguation: str | None = None, n: int = -1) -> str:
     """``text`` in the user's language (the English source when no translator is set, or
     when the translator fails or has no translation)."""
     try:
@@ -45,3 +51,12 @@ def tr(context: str, text: str, disambiguation: str | None = None, n: int = -1) 
     except Exception:  # noqa: BLE001 - a broken translation must never lose the report
         return text
     return out if isinstance(out, str) and out else text
+
+
+tr = translate  # the name the brief gave the hook; prefer translate() (see above)
+
+
+def QT_TRANSLATE_NOOP(context: str, text: str) -> str:  # noqa: N802 - Qt's name, for lupdate
+    """Marks ``text`` for extraction under ``context``; returns it unchanged (translate it
+    later with :func:`translate`)."""
+    return text

@@ -191,8 +191,8 @@ def write_pdf(content: ReportContent, path: str | os.PathLike, footer: str | Non
     number; by default the content's own footer (the case, else the image's name) is used."""
     path = Path(path)
     if footer is not None:
-        from ..app.translate import tr
-        content = replace(content, page_text=tr("report", "{footer} · page {n} of {total}")
+        from ..app.translate import translate
+        content = replace(content, page_text=translate("report", "{footer} · page {n} of {total}")
                           .replace("{footer}", footer) if footer else content.page_text)
     atomic_write_bytes(path, pdf_bytes(content))
     return path

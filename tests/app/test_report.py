@@ -119,7 +119,7 @@ def test_every_string_goes_through_the_translation_hook(solved):
         translate.set_translator(None)
     assert ">Mediciones</h2>" in c.html and "página {n} de {total}" in c.page_text
     assert set(seen) <= {"report", "units"} and len(seen) > 100
-    assert translate.tr("report", "Measurements") == "Measurements"  # restored
+    assert translate.translate("report", "Measurements") == "Measurements"  # restored
 
 
 def test_measure_uses_the_one_list_integrity_first(tmp_path, capsys):
