@@ -33,7 +33,7 @@ from . import report_figures as figures
 from . import report_tables as tables
 from .findings import integrity_failures, integrity_problem, warning_list
 from .presentation import UnitIntroducer, fixed, with_sigma
-from .translate import translate
+from .translate import QT_TRANSLATE_NOOP, translate
 
 FIGURE_NAME = "overview.png"
 DEFAULT_FIGURE_WIDTH_PX = 680
@@ -103,6 +103,86 @@ class ReportContent:
     page_text: str = "page {n} of {total}"
 
 
+# The texts this module translates at run time through _t(...),
+# written out for pyside6-lupdate, which sees only literal calls (tests/app/test_report.py
+# checks that this list is complete).
+_FOR_LUPDATE = (
+    QT_TRANSLATE_NOOP("report", "INTEGRITY CHECK FAILED"),
+    QT_TRANSLATE_NOOP("report",
+                      "The results below must not be relied on until the photograph is "
+                      "verified against its recorded SHA-256."),
+    QT_TRANSLATE_NOOP("report",
+                      "The scene's three edge directions X, Y (horizontal) and Z (vertical) "
+                      "are taken as mutually perpendicular (a Manhattan scene); the floor is "
+                      "the plane Z = 0."),
+    QT_TRANSLATE_NOOP("report", "integrity"),
+    QT_TRANSLATE_NOOP("report", "Photogrammetric measurement report"),
+    QT_TRANSLATE_NOOP("report", "the image file is the one the project was made with"),
+    QT_TRANSLATE_NOOP("report", "FAILED: see the box above and the warnings"),
+    QT_TRANSLATE_NOOP("report", "Signature"),
+    QT_TRANSLATE_NOOP("report", "Date"),
+    QT_TRANSLATE_NOOP("report", "page {n} of {total}"),
+    QT_TRANSLATE_NOOP("report", "The principal point was given by the user and held fixed."),
+    QT_TRANSLATE_NOOP("report", "the camera is not known"),
+    QT_TRANSLATE_NOOP("report", "left"),
+    QT_TRANSLATE_NOOP("report", "right"),
+    QT_TRANSLATE_NOOP("report", "unit"),
+    QT_TRANSLATE_NOOP("report", "error"),
+    QT_TRANSLATE_NOOP("report", "warning"),
+    QT_TRANSLATE_NOOP("report", "X lines"),
+    QT_TRANSLATE_NOOP("report", "Y lines"),
+    QT_TRANSLATE_NOOP("report", "Z lines"),
+    QT_TRANSLATE_NOOP("report", "measurement"),
+    QT_TRANSLATE_NOOP("report", "reference (dashed)"),
+    QT_TRANSLATE_NOOP("report", "point (white ring)"),
+    QT_TRANSLATE_NOOP("report", "Case"),
+    QT_TRANSLATE_NOOP("report", "Examiner"),
+    QT_TRANSLATE_NOOP("report", "Organisation"),
+    QT_TRANSLATE_NOOP("report", "Date and time"),
+    QT_TRANSLATE_NOOP("report", "Program"),
+    QT_TRANSLATE_NOOP("report", "Image file"),
+    QT_TRANSLATE_NOOP("report", "Image size"),
+    QT_TRANSLATE_NOOP("report", "SHA-256 (recorded)"),
+    QT_TRANSLATE_NOOP("report", "SHA-256 (found)"),
+    QT_TRANSLATE_NOOP("report", "Integrity"),
+    QT_TRANSLATE_NOOP("report", "Warnings and problems"),
+    QT_TRANSLATE_NOOP("report", "Measurements"),
+    QT_TRANSLATE_NOOP("report", "image not available"),
+    QT_TRANSLATE_NOOP("report", "Figure 1. The photograph with what was used"),
+    QT_TRANSLATE_NOOP("report", "Reference distances"),
+    QT_TRANSLATE_NOOP("report", "3-D points"),
+    QT_TRANSLATE_NOOP("report", "Method and assumptions"),
+    QT_TRANSLATE_NOOP("report", "Reproducibility"),
+    QT_TRANSLATE_NOOP("report", "Project file"),
+    QT_TRANSLATE_NOOP("report", "SHA-256 of the project file"),
+    QT_TRANSLATE_NOOP("report", "Command that reproduces the numbers"),
+    QT_TRANSLATE_NOOP("report", "Audit-log entry"),
+    QT_TRANSLATE_NOOP("report", "Attestation"),
+    QT_TRANSLATE_NOOP("report",
+                      "Only two vanishing points were usable: the principal point is assumed "
+                      "at the centre of the image."),
+    QT_TRANSLATE_NOOP("report",
+                      "The principal point was estimated as the orthocentre of the "
+                      "vanishing-point triangle; the pixels are assumed square, without skew."),
+    QT_TRANSLATE_NOOP("report",
+                      "No lens distortion was entered: the lens is assumed free of "
+                      "distortion (k1 = k2 = 0)."),
+    QT_TRANSLATE_NOOP("report", "Legend:"),
+    QT_TRANSLATE_NOOP("report", "not recorded"),
+    QT_TRANSLATE_NOOP("report", "image not readable"),
+    QT_TRANSLATE_NOOP("report", "Figure 2. The points of each measurement, zoomed"),
+    QT_TRANSLATE_NOOP("report", "Vanishing points"),
+    QT_TRANSLATE_NOOP("report", "Repeated measurements"),
+    QT_TRANSLATE_NOOP("report", "not known"),
+    QT_TRANSLATE_NOOP("report", "Lines extracted automatically"),
+    QT_TRANSLATE_NOOP("report", "Appendix. Vanishing directions"),
+    QT_TRANSLATE_NOOP("report", "3-VP"),
+    QT_TRANSLATE_NOOP("report", "2-VP"),
+    QT_TRANSLATE_NOOP("report", "known intrinsics"),
+    QT_TRANSLATE_NOOP("report", "Horizon"),
+)
+
+
 def audit_entry_id(when: _dt.datetime) -> str:
     """The id under which the report's audit-log record is written: its UTC time to the
     millisecond (the log also records host and process), e.g. ``report-20261218T145615.123Z``."""
@@ -143,23 +223,35 @@ def take_values(project: Project, measurement_id: str) -> list[float]:
 
 # --- text ------------------------------------------------------------------------------------
 
-CROPS_NOTE = ("Each point of a measurement in a window of 96 × 96 pixels of the photograph, "
+CROPS_NOTE = QT_TRANSLATE_NOOP(
+    "report",
+    "Each point of a measurement in a window of 96 × 96 pixels of the photograph, "
               "enlarged three times without smoothing: the thin cross is the exact position "
               "where the point was placed, the orange lines the measurement's segments.")
 
-NO_WARNINGS = "None: the photograph was verified and the solve reported no warnings or problems."
-POINTS_NOTE = ("u, v: image position in pixels; X, Y, Z and their σ in metres (world frame, "
+NO_WARNINGS = QT_TRANSLATE_NOOP(
+    "report", "None: the photograph was verified and the solve reported no warnings or problems.")
+POINTS_NOTE = QT_TRANSLATE_NOOP(
+    "report",
+    "u, v: image position in pixels; X, Y, Z and their σ in metres (world frame, "
                "Z up, floor Z = 0).")
-VP_NOTE = ("Position in undistorted pixels with the σ and correlation of its 2 × 2 covariance. "
+VP_NOTE = QT_TRANSLATE_NOOP(
+    "report",
+    "Position in undistorted pixels with the σ and correlation of its 2 × 2 covariance. "
            "Covariance of each homogeneous unit vector (3 × 3, rows):")
-REPEATS_NOTE = ("Mean, standard deviation S, Student quantile t(n−1, 0.975) and the prediction "
+REPEATS_NOTE = QT_TRANSLATE_NOOP(
+    "report",
+    "Mean, standard deviation S, Student quantile t(n−1, 0.975) and the prediction "
                 "half-width (1 + 1/n)^½ S t of the repeated takes; discrepancy = mean − "
                 "reference value.")
-ATTESTATION = ("I made the measurements in this report with the program, the photograph and the "
+ATTESTATION = QT_TRANSLATE_NOOP(
+    "report",
+    "I made the measurements in this report with the program, the photograph and the "
                "project file identified above, by the method and under the assumptions stated. "
                "The numbers can be reproduced with the command above.")
 
-METHOD = (
+METHOD = QT_TRANSLATE_NOOP(
+    "report",
     "Single-image photogrammetry. Three families of parallel scene edges give three vanishing "
     "points (weighted least squares on homogeneous lines, robust reweighting); the camera's "
     "focal length and principal point follow from the vanishing points (self-calibration), "
@@ -208,12 +300,14 @@ def assumptions(project: Project, solution: Solution) -> list[str]:
     return out
 
 
-HORIZON = (
+HORIZON = QT_TRANSLATE_NOOP(
+    "report",
     "The horizon is the line in the photograph at the height of the camera's eye: scene points "
     "on it are as high above the floor as the camera. Its position shows how the camera was "
     "tilted, its slope how the camera was rolled. Heights are counted in pixels downwards from "
     "the top row of pixels of the photograph (row 0).")
-HORIZON_CORRECTED = (
+HORIZON_CORRECTED = QT_TRANSLATE_NOOP(
+    "report",
     "The horizon is the line in the photograph at the height of the camera's eye: scene points "
     "on it are as high above the floor as the camera. Its position shows how the camera was "
     "tilted, its slope how the camera was rolled. Heights are counted in pixels downwards from "
@@ -288,7 +382,8 @@ def _table(header, rows, units: UnitIntroducer | None = None, widths=None) -> st
 
 def _problem_html(p: Problem) -> str:
     where = translate("report", "{where}: ").format(where=p.where) if p.where else ""
-    sev = _t("integrity") if p.code.startswith("image_") else _t(p.severity)
+    sev = (_t("integrity") if p.code.startswith("image_")
+           else _t("error") if p.severity == "error" else _t("warning"))
     return f"<li><b>{_e(sev)}</b>: {_e(where)}{_e(p.message)}</li>"
 
 

@@ -15,7 +15,7 @@ from ..core.statistics import repeat_statistics
 from ..model.project import Project
 from .presentation import (UNKNOWN, fixed, interval_text, is_number, unit_symbol,
                            value_sigma_texts, with_sigma)
-from .translate import translate
+from .translate import QT_TRANSLATE_NOOP, translate
 
 Table = tuple[tuple[str, ...], list[tuple[str, ...]]]
 
@@ -101,6 +101,85 @@ KIND_TEXT = {
     "Y": "at the Y of another point",
     "Z": "at the height Z of another point",
 }
+
+
+# The words this module translates at run time through _c(...) and the dictionaries above,
+# written out for pyside6-lupdate, which sees only literal calls (tests/app/test_report.py
+# checks that this list is complete).
+_FOR_LUPDATE = (
+    QT_TRANSLATE_NOOP("report", "label"),
+    QT_TRANSLATE_NOOP("report", "id"),
+    QT_TRANSLATE_NOOP("report", "kind"),
+    QT_TRANSLATE_NOOP("report", "value"),
+    QT_TRANSLATE_NOOP("report", "σ"),
+    QT_TRANSLATE_NOOP("report", "95 % interval"),
+    QT_TRANSLATE_NOOP("report", "unit"),
+    QT_TRANSLATE_NOOP("report", "warnings"),
+    QT_TRANSLATE_NOOP("report", "point"),
+    QT_TRANSLATE_NOOP("report", "constraint"),
+    QT_TRANSLATE_NOOP("report", "image u, v (px)"),
+    QT_TRANSLATE_NOOP("report", "X ± σ (m)"),
+    QT_TRANSLATE_NOOP("report", "Y ± σ (m)"),
+    QT_TRANSLATE_NOOP("report", "Z ± σ (m)"),
+    QT_TRANSLATE_NOOP("report", "between"),
+    QT_TRANSLATE_NOOP("report", "length"),
+    QT_TRANSLATE_NOOP("report", "source"),
+    QT_TRANSLATE_NOOP("report", "given"),
+    QT_TRANSLATE_NOOP("report", "parameter"),
+    QT_TRANSLATE_NOOP("report", "how obtained"),
+    QT_TRANSLATE_NOOP("report", "direction"),
+    QT_TRANSLATE_NOOP("report", "x"),
+    QT_TRANSLATE_NOOP("report", "y"),
+    QT_TRANSLATE_NOOP("report", "σ x"),
+    QT_TRANSLATE_NOOP("report", "σ y"),
+    QT_TRANSLATE_NOOP("report", "correlation"),
+    QT_TRANSLATE_NOOP("report", "lines kept"),
+    QT_TRANSLATE_NOOP("report", "σ₀ (px)"),
+    QT_TRANSLATE_NOOP("report", "line"),
+    QT_TRANSLATE_NOOP("report", "residual"),
+    QT_TRANSLATE_NOOP("report", "weight"),
+    QT_TRANSLATE_NOOP("report", "used"),
+    QT_TRANSLATE_NOOP("report", "measurement"),
+    QT_TRANSLATE_NOOP("report", "n"),
+    QT_TRANSLATE_NOOP("report", "mean"),
+    QT_TRANSLATE_NOOP("report", "S"),
+    QT_TRANSLATE_NOOP("report", "t"),
+    QT_TRANSLATE_NOOP("report", "half-width"),
+    QT_TRANSLATE_NOOP("report", "discrepancy"),
+    QT_TRANSLATE_NOOP("report", "not computed (see the warnings)"),
+    QT_TRANSLATE_NOOP("report", "not recorded in the project"),
+    QT_TRANSLATE_NOOP("report", "held"),
+    QT_TRANSLATE_NOOP("report", "estimated"),
+    QT_TRANSLATE_NOOP("report", "focal length f"),
+    QT_TRANSLATE_NOOP("report", "held at the image centre"),
+    QT_TRANSLATE_NOOP("report", "unknown: no scale"),
+    QT_TRANSLATE_NOOP("report", "at infinity"),
+    QT_TRANSLATE_NOOP("report", "held at 0"),
+    QT_TRANSLATE_NOOP("report", "given (exact)"),
+    QT_TRANSLATE_NOOP("report", "assumed 0"),
+    QT_TRANSLATE_NOOP("report", "yes"),
+    QT_TRANSLATE_NOOP("report", "rejected"),
+    QT_TRANSLATE_NOOP("report", "floor (Z = 0)"),
+    QT_TRANSLATE_NOOP("report", "known coordinates"),
+    QT_TRANSLATE_NOOP("report", "vertical through {through}"),
+    QT_TRANSLATE_NOOP("report", "vertical plane through {through}"),
+    QT_TRANSLATE_NOOP("report", "horizontal plane through {through}"),
+    QT_TRANSLATE_NOOP("report", "X as {through}"),
+    QT_TRANSLATE_NOOP("report", "Y as {through}"),
+    QT_TRANSLATE_NOOP("report", "Z as {through}"),
+    QT_TRANSLATE_NOOP("report", "on the floor"),
+    QT_TRANSLATE_NOOP("report", "at known coordinates"),
+    QT_TRANSLATE_NOOP("report", "on a vertical line through another point"),
+    QT_TRANSLATE_NOOP("report", "on a vertical plane through two points"),
+    QT_TRANSLATE_NOOP("report", "on a horizontal plane through another point"),
+    QT_TRANSLATE_NOOP("report", "at the X of another point"),
+    QT_TRANSLATE_NOOP("report", "at the Y of another point"),
+    QT_TRANSLATE_NOOP("report", "at the height Z of another point"),
+    QT_TRANSLATE_NOOP("report", "distance"),
+    QT_TRANSLATE_NOOP("report", "height"),
+    QT_TRANSLATE_NOOP("report", "area"),
+    QT_TRANSLATE_NOOP("report", "angle"),
+)
 
 
 def constraint_text(on: str, through) -> str:

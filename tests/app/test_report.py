@@ -168,3 +168,35 @@ def test_repeated_takes_give_the_statistics_table(solved):
     assert ">Repeated measurements</h2>" in c.html
     row = re.search(r"<tr><td>Person</td><td>3</td><td>([\d.]+)</td>", c.html)
     assert row and abs(float(row.group(1)) - 1.864) < 0.01
+
+
+def _literal_texts(path: Path) -> tuple[set[str], set[str]]:
+    """(texts looked up at run time through _t/_c or a dictionary of texts, texts marked for
+    pyside6-lupdate by a literal translate(ctx, ...) or QT_TRANSLATE_NOOP(ctx, ...) call)."""
+    import ast
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    looked_up, marked = set(), set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Call):
+            name = getattr(node.func, "id", "")
+            args = node.args
+            if name in ("_t", "_c") and args and isinstance(args[0], ast.Constant):
+                looked_up.add(args[0].value)
+            if (name in ("translate", "QT_TRANSLATE_NOOP") and len(args) >= 2
+                    and isinstance(args[1], ast.Constant)):
+                marked.add(args[1].value)
+        if (isinstance(node, ast.GeneratorExp) and isinstance(node.elt, ast.Call)
+                and getattr(node.elt.func, "id", "") in ("_t", "_c")
+                and isinstance(node.generators[0].iter, ast.Tuple)):
+            looked_up |= {e.value for e in node.generators[0].iter.elts}
+        if (isinstance(node, ast.Assign) and isinstance(node.value, ast.Dict)
+                and getattr(node.targets[0], "id", "").endswith("_TEXT")):
+            looked_up |= {v.value for v in node.value.values if isinstance(v, ast.Constant)}
+    return looked_up, marked
+
+
+@pytest.mark.parametrize("module", ["report.py", "report_tables.py"])
+def test_every_report_text_is_visible_to_lupdate(module):
+    looked_up, marked = _literal_texts(REPO / "sv3dvision" / "app" / module)
+    assert len(looked_up) > 20
+    assert looked_up - marked == set()
