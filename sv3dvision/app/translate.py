@@ -17,10 +17,11 @@ translation can reorder the parts -- never build a sentence by concatenation.
 Extraction: ``pyside6-lupdate`` (PySide6 6.12.1, checked) finds ``translate("ctx", "text")``
 calls and ``QT_TRANSLATE_NOOP("ctx", "text")`` markers with their context; it reads a bare
 ``tr(a, b)`` as ``tr(source, disambiguation)`` (the QObject method), which is why the calls
-are written ``translate(...)``. Strings kept in constants and passed through a helper
-(``_t(METHOD)`` in :mod:`.report`, the table headers in :mod:`.report_tables`) are looked
-up at run time the same way but must be marked with :func:`QT_TRANSLATE_NOOP` for
-``lupdate`` to see them (left to the Spanish issue).
+are written ``translate(...)``. Texts kept in constants, or passed through a short helper
+(``_t("Case")`` in :mod:`.report`, the table headers in :mod:`.report_tables`), are marked
+with :func:`QT_TRANSLATE_NOOP` (the constants themselves, and one ``_FOR_LUPDATE`` list per
+module; ``tests/app/test_report.py`` fails when a text is missing from it). lupdate over
+``sv3dvision/app`` finds 172 texts in the contexts ``report`` and ``units``.
 """
 from __future__ import annotations
 
