@@ -12,7 +12,7 @@ import datetime as _dt
 import os
 import sys
 
-from .common import EXIT_OK, CommandError, audit, checked_output_file
+from .common import EXIT_OK, CommandError, add_force_argument, audit, checked_output_file
 
 NAME = "report"
 HELP = "write the measurement report of a project as PDF"
@@ -32,6 +32,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="refuse to write the report when the image is missing or differs "
                              "from the one the project was made with (default: a boxed warning "
                              "on page 1)")
+    add_force_argument(parser)
 
 
 def _headless() -> None:
@@ -48,7 +49,7 @@ def run(args: argparse.Namespace) -> int:
     from .solved import load_and_solve
     solved = load_and_solve(args.project, NAME, no_auto=args.no_auto)
     project = solved.loaded.project
-    out = checked_output_file(args.out, "OUT.pdf", project_file=solved.loaded.path,
+    out = checked_output_file(args.out, "OUT.pdf", args.force, project_file=solved.loaded.path,
                               image=project.image.path)
     if args.strict and (why := strict_refusal(solved.problems)):
         raise CommandError(why)
