@@ -45,7 +45,10 @@ def printable_width_px() -> int:
 
 
 def _app():
-    return QGuiApplication.instance() or QGuiApplication([])
+    """The running application, else a QApplication (not a QGuiApplication: a later widget in
+    the same process, e.g. the GUI's tests after a report, needs the widget kind)."""
+    from PySide6.QtWidgets import QApplication
+    return QGuiApplication.instance() or QApplication([])
 
 
 def without_ligatures(font: QFont) -> QFont:
