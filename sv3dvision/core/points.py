@@ -15,6 +15,9 @@ frame, ``x`` the undistorted homogeneous pixel). One constraint picks the point 
 """
 from __future__ import annotations
 
+import math
+from collections import ChainMap
+
 import numpy as np
 
 from .problems import GeometryError
@@ -22,6 +25,8 @@ from .scene import PointSpec
 
 # a ray closer than this (sine of the angle) to being parallel to its plane is refused
 PARALLEL_EPS = 1e-6
+# the normals of the planes X, Y, Z = const (shared: never written to)
+_EX, _EY, _EZ = np.eye(3)
 
 
 def ray_directions(uv_undistorted: np.ndarray, K: np.ndarray, R: np.ndarray) -> np.ndarray:
@@ -59,6 +64,36 @@ def dependency_order(points: dict[str, PointSpec]) -> list[str]:
     return order
 
 
+def descendants(points: dict[str, PointSpec], order: list[str]) -> dict[str, list[str]]:
+    """{id: the id and every point constructed from it, directly or not, in ``order``}."""
+    children: dict[str, list[str]] = {pid: [] for pid in points}
+    for pid in order:
+        for q in _through(points[pid]):
+            children[q].append(pid)
+    rank = {pid: i for i, pid in enumerate(order)}
+    out = {}
+    for pid in order:
+        seen, stack = {pid}, [pid]
+        while stack:
+            for c in children[stack.pop()]:
+                if c not in seen:
+                    seen.add(c)
+                    stack.append(c)
+        out[pid] = sorted(seen, key=rank.__getitem__)
+    return out
+
+
+def ancestors(points: dict[str, PointSpec], ids) -> set[str]:
+    """``ids`` and every point they are constructed from, directly or not."""
+    out, stack = set(), list(ids)
+    while stack:
+        q = stack.pop()
+        if q not in out:
+            out.add(q)
+            stack.extend(_through(points[q]))
+    return out
+
+
 def _through(p: PointSpec) -> list[str]:
     if p.through is None:
         return []
@@ -68,7 +103,7 @@ def _through(p: PointSpec) -> list[str]:
 def intersect_plane(C: np.ndarray, d: np.ndarray, n: np.ndarray, offset: float, pid: str) -> np.ndarray:
     """Ray ``C + t d`` with the plane ``n . X = offset``; refuses parallel or behind-camera hits."""
     den = n @ d
-    if abs(den) < PARALLEL_EPS * np.linalg.norm(n):
+    if abs(den) < PARALLEL_EPS * math.sqrt(n @ n):
         raise GeometryError("ray_parallel", f'the ray of point "{pid}" is parallel to its plane', pid)
     t = (offset - n @ C) / den
     if t <= 0:
@@ -91,20 +126,23 @@ def point_on_vertical_line(C: np.ndarray, d: np.ndarray, q: np.ndarray, pid: str
 
 
 def reconstruct_points(C: np.ndarray, rays: dict[str, np.ndarray], points: dict[str, PointSpec],
-                       order: list[str], known_xyz: dict[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
-    """World positions of all points for a camera centre ``C``.
+                       order: list[str], known_xyz: dict[str, np.ndarray] | None = None,
+                       base: dict[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
+    """World positions of the points ``order`` for a camera centre ``C``.
 
     rays : {id: (3,) world ray direction}; known_xyz : positions of ``known`` points
-    (defaults to their spec). Raises GeometryError for impossible constructions.
+    (defaults to their spec). base : positions of the points those in ``order`` are
+    constructed from, when ``order`` rebuilds a few points only (not copied); then only
+    the points of ``order`` are returned. Raises GeometryError for impossible constructions.
     """
     known_xyz = known_xyz or {}
-    X: dict[str, np.ndarray] = {}
+    X = {} if base is None else ChainMap({}, base)
     for pid in order:
         p = points[pid]
         d = rays[pid]
         on = p.on
         if on == "floor":
-            X[pid] = intersect_plane(C, d, np.array([0.0, 0.0, 1.0]), 0.0, pid)
+            X[pid] = intersect_plane(C, d, _EZ, 0.0, pid)
         elif on == "known":
             X[pid] = np.asarray(known_xyz.get(pid, p.xyz), float)
         elif on == "vertical_line":
@@ -119,16 +157,16 @@ def reconstruct_points(C: np.ndarray, rays: dict[str, np.ndarray], points: dict[
             X[pid] = intersect_plane(C, d, n, n @ a, pid)
         elif on in ("horizontal", "Z"):
             q = X[_through(p)[0]]
-            X[pid] = intersect_plane(C, d, np.array([0.0, 0.0, 1.0]), q[2], pid)
+            X[pid] = intersect_plane(C, d, _EZ, q[2], pid)
         elif on == "X":
             q = X[_through(p)[0]]
-            X[pid] = intersect_plane(C, d, np.array([1.0, 0.0, 0.0]), q[0], pid)
+            X[pid] = intersect_plane(C, d, _EX, q[0], pid)
         elif on == "Y":
             q = X[_through(p)[0]]
-            X[pid] = intersect_plane(C, d, np.array([0.0, 1.0, 0.0]), q[1], pid)
+            X[pid] = intersect_plane(C, d, _EY, q[1], pid)
         else:
             raise GeometryError("bad_constraint", f'point "{pid}": unknown constraint "{on}"', pid)
-    return X
+    return X if base is None else X.maps[0]
 
 
 def project_points(X: np.ndarray, K: np.ndarray, R: np.ndarray, C: np.ndarray) -> np.ndarray:

@@ -21,6 +21,8 @@ import csv
 import io
 import numbers
 import os
+from collections.abc import Iterable, Sequence
+from typing import Any
 from pathlib import Path
 
 import numpy as np
@@ -41,7 +43,7 @@ def neutralise_cell(text: str) -> str:
     return "'" + text if text.startswith(FORMULA_STARTS) else text
 
 
-def _cell(x) -> str:
+def _cell(x: object) -> str:
     if x is None:
         return ""
     if isinstance(x, str):
@@ -55,7 +57,8 @@ def _cell(x) -> str:
     return neutralise_cell(str(x))
 
 
-def csv_table(header, rows, lineterminator: str = "\r\n") -> str:
+def csv_table(header: Sequence[object], rows: Iterable[Sequence[object]],
+              lineterminator: str = "\r\n") -> str:
     """CSV text (RFC 4180 quoting) of ``header`` and ``rows``: numbers in full precision,
     None empty, text cells neutralised against formula injection (:func:`neutralise_cell`)."""
     buf = io.StringIO()
@@ -66,7 +69,7 @@ def csv_table(header, rows, lineterminator: str = "\r\n") -> str:
     return buf.getvalue()
 
 
-def _float(x) -> float | None:
+def _float(x: float | None) -> float | None:
     return None if x is None else float(x)
 
 
@@ -79,25 +82,26 @@ def measurements_csv(solution: Solution) -> str:
     return csv_table(CSV_COLUMNS, rows)
 
 
-def solution_json(solution: Solution, input_info: dict | None = None) -> str:
+def solution_json(solution: Solution, input_info: dict[str, Any] | None = None) -> str:
     out = solution.as_dict()
     out["input"] = dict(input_info or {})
     out["input"].setdefault("program", f"sv3dvision {program_version()}")
     return dumps_finite(out)
 
 
-def csv_files(solution: Solution, path: str | os.PathLike) -> list[tuple[Path, bytes]]:
+def csv_files(solution: Solution, path: str | os.PathLike[str]) -> list[tuple[Path, bytes]]:
     return [(Path(path), measurements_csv(solution).encode("utf-8"))]
 
 
-def json_files(solution: Solution, path: str | os.PathLike,
-               input_info: dict | None = None) -> list[tuple[Path, bytes]]:
+def json_files(solution: Solution, path: str | os.PathLike[str],
+               input_info: dict[str, Any] | None = None) -> list[tuple[Path, bytes]]:
     return [(Path(path), solution_json(solution, input_info).encode("utf-8"))]
 
 
-def write_csv(solution: Solution, path: str | os.PathLike) -> list[Path]:
+def write_csv(solution: Solution, path: str | os.PathLike[str]) -> list[Path]:
     return write_files(csv_files(solution, path))
 
 
-def write_json(solution: Solution, path: str | os.PathLike, input_info: dict | None = None) -> list[Path]:
+def write_json(solution: Solution, path: str | os.PathLike[str],
+               input_info: dict[str, Any] | None = None) -> list[Path]:
     return write_files(json_files(solution, path, input_info))

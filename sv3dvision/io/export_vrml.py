@@ -24,6 +24,8 @@ from __future__ import annotations
 import math
 import os
 import re
+from collections.abc import Callable, Iterable
+from collections.abc import Iterable
 from pathlib import Path
 
 import cv2
@@ -32,7 +34,7 @@ from scipy.spatial.transform import Rotation
 
 from ..version import program_version
 from .atomic import write_files
-from .export_scene import ExportScene
+from .export_scene import ExportError, ExportScene
 
 POINT_COLOR = (1.0, 0.85, 0.0)
 LINE_COLOR = (1.0, 0.1, 0.1)
@@ -46,7 +48,7 @@ def vrml_name(text: str) -> str:
     return name if name and not name[0].isdigit() else f"_{name}"
 
 
-def unique_names(ids, make=vrml_name) -> list[str]:
+def unique_names(ids: Iterable[str], make: Callable[[str], str] = vrml_name) -> list[str]:
     """``make(id)`` for each id, made unique (``_2``, ``_3``... appended in order) and unique
     without regard to case too (a case-insensitive file system): ids ``face-A`` and
     ``face_A`` must not become one texture file or one DEF name."""
@@ -68,7 +70,7 @@ def texture_file_name(wrl_path: Path, face_id: str) -> str:
     return f"{Path(wrl_path).stem}_{vrml_name(face_id)}.png"
 
 
-def texture_file_names(out_path: Path, face_ids) -> list[str]:
+def texture_file_names(out_path: Path, face_ids: Iterable[str]) -> list[str]:
     """The texture file names beside ``out_path`` of faces with ``face_ids``, unique:
     ``<stem>_<name>.png``."""
     stem = Path(out_path).stem
@@ -88,11 +90,11 @@ def _f(x: float) -> str:
     return f"{x:.6f}".rstrip("0").rstrip(".") if abs(x) >= 1e-7 else "0"
 
 
-def _vec(v) -> str:
+def _vec(v: Iterable[float]) -> str:
     return " ".join(_f(float(x)) for x in v)
 
 
-def _points(X) -> str:
+def _points(X: Iterable[Iterable[float]]) -> str:
     return ", ".join(_vec(x) for x in X)
 
 
@@ -100,12 +102,15 @@ def _string(s: str) -> str:
     return '"' + str(s).replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
-def vrml_text(scene: ExportScene, texture_urls: dict[str, str] | list, title: str = "") -> str:
+def vrml_text(scene: ExportScene, texture_urls: dict[str, str] | list[str | None],
+              title: str = "") -> str:
     """The ``.wrl`` text. ``texture_urls`` : the relative URL of each face's written
     texture (a list parallel to ``scene.faces``, None for none; or {face id: URL})."""
     if isinstance(texture_urls, dict):
         texture_urls = [texture_urls.get(f.id) for f in scene.faces]
     cam = scene.camera
+    if cam is None:
+        raise ExportError("the scene has no camera")
     axis, angle = viewpoint_orientation(cam.R)
     out = ["#VRML V2.0 utf8",
            f"# sv3dvision {program_version()}: scene reconstructed from a single photograph",
@@ -130,7 +135,7 @@ def vrml_text(scene: ExportScene, texture_urls: dict[str, str] | list, title: st
             geo = ["      geometry IndexedFaceSet { solid FALSE ccw TRUE",
                    f"        coord Coordinate {{ point [ {_points(face.vertices)} ] }}",
                    f"        coordIndex [ {idx} ]"]
-            if tex:
+            if tex and face.uv is not None:  # (tex implies uv; spelt out for mypy)
                 geo.append(f"        texCoord TextureCoordinate {{ point [ {_points(face.uv)} ] }}")
                 geo.append(f"        texCoordIndex [ {idx} ]")
             geo.append("      }")
@@ -165,7 +170,7 @@ def png_bytes(rgb: np.ndarray) -> bytes:
     return buf.tobytes()
 
 
-def vrml_files(scene: ExportScene, path: str | os.PathLike,
+def vrml_files(scene: ExportScene, path: str | os.PathLike[str],
                title: str = "") -> list[tuple[Path, bytes]]:
     """The files of a VRML export, (path, bytes) each: at the textured level one PNG per
     textured face beside ``path`` (unique names, :func:`texture_file_names`), then the
@@ -183,7 +188,7 @@ def vrml_files(scene: ExportScene, path: str | os.PathLike,
     return files
 
 
-def write_vrml(scene: ExportScene, path: str | os.PathLike, title: str = "") -> list[Path]:
+def write_vrml(scene: ExportScene, path: str | os.PathLike[str], title: str = "") -> list[Path]:
     """Write :func:`vrml_files` as one set (:func:`sv3dvision.io.atomic.write_files`: all
     or nothing, the .wrl last). Returns the files written."""
     return write_files(vrml_files(scene, path, title))
