@@ -8,7 +8,7 @@ place and message) are dropped.
 """
 from __future__ import annotations
 
-from typing import Iterable
+from collections.abc import Iterable
 
 from ..core.problems import Problem
 

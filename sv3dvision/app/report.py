@@ -186,7 +186,7 @@ _FOR_LUPDATE = (
 def audit_entry_id(when: _dt.datetime) -> str:
     """The id under which the report's audit-log record is written: its UTC time to the
     millisecond (the log also records host and process), e.g. ``report-20261218T145615.123Z``."""
-    t = when.astimezone(_dt.timezone.utc)
+    t = when.astimezone(_dt.UTC)
     return f"report-{t:%Y%m%dT%H%M%S}.{t.microsecond // 1000:03d}Z"
 
 

@@ -13,8 +13,15 @@ from ..core.report_dict import k_sigmas
 from ..core.solve import Solution
 from ..core.statistics import repeat_statistics
 from ..model.project import Project
-from .presentation import (UNKNOWN, fixed, interval_text, is_number, unit_symbol,
-                           value_sigma_texts, with_sigma)
+from .presentation import (
+    UNKNOWN,
+    fixed,
+    interval_text,
+    is_number,
+    unit_symbol,
+    value_sigma_texts,
+    with_sigma,
+)
 from .translate import QT_TRANSLATE_NOOP, translate
 
 Table = tuple[tuple[str, ...], list[tuple[str, ...]]]

@@ -25,7 +25,7 @@ module; ``tests/app/test_report.py`` fails when a text is missing from it). lupd
 """
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 Translator = Callable[..., str]
 

@@ -3,8 +3,15 @@
 "nan" or "inf"), plus file sizes."""
 from __future__ import annotations
 
-from ..app.presentation import (UNKNOWN, fixed, interval_text, is_number, unit_symbol,
-                                value_sigma_texts, with_sigma)
+from ..app.presentation import (
+    UNKNOWN,
+    fixed,
+    interval_text,
+    is_number,
+    unit_symbol,
+    value_sigma_texts,
+    with_sigma,
+)
 
 __all__ = ["UNKNOWN", "fixed", "interval_text", "is_number", "unit_symbol", "value_sigma_texts",
            "with_sigma", "num", "file_size"]

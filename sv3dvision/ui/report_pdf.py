@@ -27,8 +27,17 @@ from pathlib import Path
 from xml.sax.saxutils import escape
 
 from PySide6.QtCore import QBuffer, QByteArray, QIODevice, QMarginsF, QRectF, QSizeF, Qt, QUrl
-from PySide6.QtGui import (QFont, QGuiApplication, QImage, QPagedPaintDevice, QPageLayout,
-                           QPageSize, QPainter, QPdfWriter, QTextDocument)
+from PySide6.QtGui import (
+    QFont,
+    QGuiApplication,
+    QImage,
+    QPagedPaintDevice,
+    QPageLayout,
+    QPageSize,
+    QPainter,
+    QPdfWriter,
+    QTextDocument,
+)
 
 from ..app.report import NEW_PAGE, ReportContent
 from ..io.atomic import atomic_write_bytes
@@ -170,7 +179,7 @@ def add_subject(pdf: bytes, subject: str) -> bytes:
                         pdf, re.S)
         if xmp and b"</dc:creator>" in xmp.group(1):
             desc = ('<dc:description><rdf:Alt><rdf:li xml:lang="x-default">'
-                    f"{escape(subject)}</rdf:li></rdf:Alt></dc:description>").encode("utf-8")
+                    f"{escape(subject)}</rdf:li></rdf:Alt></dc:description>").encode()
             packet = xmp.group(1).replace(b"</dc:creator>", b"</dc:creator>" + desc, 1)
             objects.append((meta_num, b"<<\n/Type /Metadata /Subtype /XML\n/Length %d\n>>\n"
                             b"stream\n" % len(packet) + packet + b"\nendstream"))
