@@ -43,7 +43,7 @@ def warning_list(*groups: Iterable[Problem], integrity: Problem | None = None) -
     problems, ...) in the one order: integrity first, then errors, then warnings.
     ``integrity`` is added when no group already reports the image's integrity."""
     items: list[Problem] = []
-    seen: set[tuple] = set()
+    seen: set[tuple[str, str | None, str]] = set()
     for p in [p for g in groups for p in g]:
         key = (p.code, p.where, p.message)
         if key not in seen:

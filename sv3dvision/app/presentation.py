@@ -18,6 +18,7 @@ The 95 % factor is :data:`sv3dvision.core.statistics.Z95` (re-exported here as `
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from ..core.statistics import Z95, ci95
 from .translate import translate
@@ -51,7 +52,7 @@ def _unit_names() -> dict[str, tuple[str, str]]:
             "px": (translate("units", "pixel"), translate("units", "pixels"))}
 
 
-def is_number(x) -> bool:
+def is_number(x: Any) -> bool:
     """True for a finite real number (not None, nan, inf, or text)."""
     try:
         return x is not None and not isinstance(x, bool) and math.isfinite(float(x))
@@ -59,7 +60,7 @@ def is_number(x) -> bool:
         return False
 
 
-def sigma_decimals(sigma) -> int | None:
+def sigma_decimals(sigma: Any) -> int | None:
     """The decimal place at which ``sigma`` has two significant digits: 2 for 0.2048
     (0.20), 1 for 4.1, 0 for 12.3, -1 for 123 (120). None for an unknown or zero σ.
 
@@ -75,7 +76,7 @@ def sigma_decimals(sigma) -> int | None:
     return d
 
 
-def fixed(x, decimals: int, signed: bool = False) -> str:
+def fixed(x: Any, decimals: int, signed: bool = False) -> str:
     """``x`` rounded at ``decimals`` (negative: tens, hundreds...), or an em dash.
     ``signed`` writes a + before positive numbers (a discrepancy); "-0.00" is "0.00"."""
     if not is_number(x):
@@ -87,7 +88,7 @@ def fixed(x, decimals: int, signed: bool = False) -> str:
     return ("+" + text) if signed and x > 0 else text
 
 
-def is_exact(sigma, unit: str = "") -> bool:
+def is_exact(sigma: Any, unit: str = "") -> bool:
     """σ is 0, or so small that it rounds to 0 at the finest decimal shown for the unit
     (a coordinate fixed by its construction, σ ~ 1e-12 m): the value is shown as exact."""
     if not is_number(sigma):
@@ -95,7 +96,7 @@ def is_exact(sigma, unit: str = "") -> bool:
     return round(abs(float(sigma)), MAX_DECIMALS.get(unit_symbol(unit), MAX_DECIMALS[""])) == 0.0
 
 
-def _decimals(sigma, unit: str, digits: int | None) -> int:
+def _decimals(sigma: Any, unit: str, digits: int | None) -> int:
     if not is_exact(sigma, unit):
         d = sigma_decimals(sigma)
         if d is not None:
@@ -105,7 +106,7 @@ def _decimals(sigma, unit: str, digits: int | None) -> int:
     return DEFAULT_DECIMALS.get(unit_symbol(unit), DEFAULT_DECIMALS[""])
 
 
-def value_sigma_texts(value, sigma, unit: str = "", digits: int | None = None,
+def value_sigma_texts(value: Any, sigma: Any, unit: str = "", digits: int | None = None,
                       signed: bool = False) -> tuple[str, str]:
     """The value and σ as two texts for two table columns: σ to two significant
     digits, the value at the same decimal. Without σ the value has ``digits``
@@ -128,7 +129,8 @@ def _join_unit(text: str, unit: str) -> str:
     return f"{text}{sym}" if sym == "°" else f"{text} {sym}"
 
 
-def with_sigma(value, sigma=None, unit: str = "", digits: int | None = None) -> str:
+def with_sigma(value: Any, sigma: Any = None, unit: str = "",
+               digits: int | None = None) -> str:
     """``"2.44 ± 0.20 m"``; without a known σ just the value (``digits`` decimals, by
     default the unit's); an unknown value is an em dash."""
     if not is_number(value):
@@ -138,7 +140,8 @@ def with_sigma(value, sigma=None, unit: str = "", digits: int | None = None) -> 
     return _join_unit(v if exact else f"{v} ± {s}", unit)
 
 
-def interval_text(value, sigma, unit: str = "", digits: int | None = None) -> str:
+def interval_text(value: Any, sigma: Any, unit: str = "",
+                  digits: int | None = None) -> str:
     """The 95 % interval ``[value − Z95 σ, value + Z95 σ]`` at σ's decimals, e.g.
     ``"[2.04, 2.84]"``; an em dash when value or σ is unknown."""
     if not (is_number(value) and is_number(sigma)):
