@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 
+from ..app.findings import warning_list
 from .common import (EXIT_OK, EXIT_SOLVE, add_force_argument, audit, error, say_problems,
                      write_json)
 from .solved import load_and_solve
@@ -34,7 +35,8 @@ def run(args: argparse.Namespace) -> int:
                             require_ok=False)
     solution = solved.solution
     out = solution.as_dict()
-    out["problems"] = [p.as_dict() for p in solved.problems] + list(out.get("problems", []))
+    # the one list (app.findings): integrity first, then errors, then warnings
+    out["problems"] = [p.as_dict() for p in warning_list(solved.problems, solution.problems)]
     out["input"] = solved.input_info(schema_history=True)
     write_json(out, args.out)
     audit(NAME, loaded=solved.loaded, solution=out, automatic_axes=solved.automatic_axes,
