@@ -18,6 +18,10 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 from ..app.analysis import Analysis, AnalyzeOptions, analyze_document, open_for_analysis
@@ -56,6 +60,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--exif-focal", action="store_true",
                         help="take the focal length estimated from the image's EXIF as known")
     parser.add_argument("--seed", type=int, default=0, help="random seed of the search (default 0)")
+    parser.add_argument("--jobs", type=int, metavar="N",
+                        help="with several images: analyse N at a time in separate processes "
+                             "(default: the number of cores; 1: one after the other)")
     add_force_argument(parser)
 
 
@@ -223,16 +230,57 @@ def run(args: argparse.Namespace) -> int:
     except OSError as err:
         raise CommandError(f"{out_dir}: cannot create the output folder "
                            f"({err.strerror or err})") from None
+    jobs = args.jobs if args.jobs is not None else (os.cpu_count() or 1)
+    if jobs < 1:
+        raise CommandError(f"--jobs {jobs}: give at least 1")
+    items = list(zip(paths, _batch_targets(paths, out_dir, args.force)))
+    t0 = time.perf_counter()
+    results: list = [None] * len(items)
+    if jobs == 1 or len(items) == 1:
+        done = ((k, _batch_item(path, options, target)) for k, (path, target) in enumerate(items))
+        results = _collect(done, items, results)
+    else:
+        with ProcessPoolExecutor(max_workers=min(jobs, len(items))) as pool:
+            futures = {pool.submit(_batch_item, path, options, target): k
+                       for k, (path, target) in enumerate(items)}
+            done = ((futures[f], f.result()) for f in as_completed(futures))
+            results = _collect(done, items, results)
     worst = EXIT_OK
-    for path, target in zip(paths, _batch_targets(paths, out_dir, args.force)):
-        try:
-            analysis = analyze_one(path, options, json_out=None, project_out=None)  # planned
-        except Exception as err:  # noqa: BLE001 - a batch never stops on one image: reported
-            analysis = Analysis(unusable=f"internal error ({type(err).__name__}: {err})")
-            code, problem = EXIT_SOLVE, "internal_error"
-        else:
-            code, problem = _exit_code(analysis), "input_unusable"
-        reason = analysis.unusable
+    for (path, _), (line, notes, code) in zip(items, results):
+        for note in notes:
+            warning(NAME, f"{path.name}: {note}")
+        print(" ".join(line.split()), flush=True)
+        worst = max(worst, code)
+    codes = [r[2] for r in results]
+    wall = time.perf_counter() - t0
+    print(f"sv3dvision {NAME}: {len(items)} images in {wall:.1f} s "
+          f"({len(items) / max(wall, 1e-9):.2f} per s, {min(jobs, len(items))} at a time): "
+          f"ok {codes.count(EXIT_OK)}, not ok {len(codes) - codes.count(EXIT_OK)}",
+          file=sys.stderr, flush=True)
+    return worst
+
+
+def _collect(done, items, results) -> list:
+    """Fill ``results`` from ``(index, result)`` pairs as they finish; progress on stderr."""
+    for n, (k, res) in enumerate(done, 1):
+        results[k] = res
+        print(f"sv3dvision {NAME}: [{n}/{len(items)}] {items[k][0].name}", file=sys.stderr,
+              flush=True)
+    return results
+
+
+def _batch_item(path: Path, options: AnalyzeOptions, target: Path) -> tuple[str, list[str], int]:
+    """One image of a batch, its JSON written to ``target`` (planned): (summary line, notes,
+    exit code). Never raises (it may run in a worker process)."""
+    try:
+        analysis = analyze_one(path, options, json_out=None, project_out=None)  # planned
+    except Exception as err:  # noqa: BLE001 - a batch never stops on one image: reported
+        analysis = Analysis(unusable=f"internal error ({type(err).__name__}: {err})")
+        code, problem = EXIT_SOLVE, "internal_error"
+    else:
+        code, problem = _exit_code(analysis), "input_unusable"
+    reason = analysis.unusable
+    try:
         if reason is not None:
             line = summary_line(path.name, None, reason)
             write_json({"ok": False, "image": {"path": str(path)},
@@ -242,8 +290,6 @@ def run(args: argparse.Namespace) -> int:
         else:
             write_json(analysis.summary, str(target))
             line = summary_line(path.name, analysis.summary)
-        for note in analysis.notes:
-            warning(NAME, f"{path.name}: {note}")
-        print(" ".join(line.split()), flush=True)
-        worst = max(worst, code)
-    return worst
+    except CommandError as err:
+        line, code = summary_line(path.name, None, str(err)), max(code, err.exit_code)
+    return line, list(analysis.notes), code

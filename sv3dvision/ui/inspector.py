@@ -281,6 +281,26 @@ class LineInspector(QWidget):
         if not self._syncing:
             self.selection_changed.emit(self.selected_refs())
 
+    def set_lines(self, lines: dict) -> None:
+        """The lines of each group (the axes and the outliers), ``(N, 4)`` pixels."""
+        self.model.set_lines(lines)
+
+    def set_residuals(self, residuals: dict, rejected: dict) -> None:
+        """Residuals (px) and rejected flags per axis from the last solve."""
+        self.model.set_residuals(residuals, rejected)
+
+    @property
+    def drawing_axis(self) -> str:
+        """The direction a new line is drawn for."""
+        return self.draw_axis.currentText()
+
+    def set_drawing(self, on: bool) -> None:
+        """Show the draw mode as on or off without emitting draw_toggled (the window's
+        action switched it)."""
+        self.draw_button.blockSignals(True)
+        self.draw_button.setChecked(on)
+        self.draw_button.blockSignals(False)
+
     def select(self, refs: list[tuple[str, int]]) -> None:
         """Select ``refs`` without emitting selection_changed (the canvas picked them)."""
         self._syncing = True

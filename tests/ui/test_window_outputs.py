@@ -1,6 +1,6 @@
 """The output rule in the window (issue 20, issue 12 D1, D7): exports, reports and Save As
 never write over the photo, replace an existing file only after a confirmation naming it
-(``confirm_replace``, faked here), and the table's Copy CSV is neutralised."""
+(``prompts.confirm_replace``, scripted here), and the table's Copy CSV is neutralised."""
 from __future__ import annotations
 
 import hashlib
@@ -16,7 +16,8 @@ def _sha(path: Path) -> str:
 
 def _fake_confirm(w, answer: bool) -> list:
     asked = []
-    w.confirm_replace = lambda paths: (asked.append([Path(p).name for p in paths]), answer)[1]
+    w.prompts.set(confirm_replace=lambda paths: (asked.append([Path(p).name for p in paths]),
+                                                 answer)[1])
     return asked
 
 
@@ -67,13 +68,11 @@ def test_an_export_never_writes_a_texture_over_the_photo(make_window, tmp_path):
 
 
 def test_save_as_onto_another_file_asks_and_save_onto_its_own_does_not(make_window, sample,
-                                                                      tmp_path, monkeypatch):
-    from PySide6.QtWidgets import QFileDialog
+                                                                      tmp_path):
     w = open_window(make_window, sample)
     other = tmp_path / "other.project.json"
     other.write_text("{}")
-    monkeypatch.setattr(QFileDialog, "getSaveFileName",
-                        staticmethod(lambda *a, **k: (str(other), "")))
+    w.prompts.set(save_path=str(other))
     asked = _fake_confirm(w, False)
     assert not w.save_as()
     assert asked == [["other.project.json"]] and other.read_text() == "{}"
@@ -103,8 +102,7 @@ def test_opening_a_fifo_says_why_at_once_and_does_not_freeze(make_window, tmp_pa
     if os.name != "posix":
         pytest.skip("FIFOs are POSIX")
     w = make_window()
-    errors = []
-    w.show_error = errors.append
+    errors = w.prompts.errors
     for name in ("photo.jpg", "case.json"):
         fifo = tmp_path / name
         os.mkfifo(fifo)  # no writer: a plain open() would block the GUI thread for ever
