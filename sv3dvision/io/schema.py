@@ -111,3 +111,17 @@ def schema_errors(document: dict, version: int) -> list[str]:
     """Every schema violation of ``document`` as a one-line message, shallowest first."""
     errors = sorted(_validator(version).iter_errors(document), key=_error_order)
     return [format_error(e) for e in errors]
+
+
+@functools.lru_cache(maxsize=None)
+def _named_validator(filename: str) -> Draft202012Validator:
+    with open(resource_path("schema", filename), encoding="utf-8") as f:
+        schema = json.load(f)
+    Draft202012Validator.check_schema(schema)
+    return Draft202012Validator(schema)
+
+
+def named_schema_errors(document, filename: str) -> list[str]:
+    """Like :func:`schema_errors` for another format's schema (``camera-1.schema.json``)."""
+    errors = sorted(_named_validator(filename).iter_errors(document), key=_error_order)
+    return [format_error(e) for e in errors]

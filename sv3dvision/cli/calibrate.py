@@ -1,0 +1,118 @@
+"""Calibrate a camera from photos of a chessboard and write a camera profile.
+
+sv3dvision calibrate PHOTOS... --board 9x6 --square 25mm --out CAMERA.json
+
+The board is given by its inner corners (columns x rows) and the side of a square with its
+unit (mm, cm or m). Every photo must show the whole board and have the same size; a photo
+where the board is not found is listed in the profile as not used. The profile holds the
+focal length, principal point, k1, k2 and their covariance, the RMS of the corners, the
+board and the photos with their SHA-256 (resources/docs/camera-profile.md). A summary is
+printed on stdout.
+"""
+from __future__ import annotations
+
+import argparse
+import re
+from pathlib import Path
+
+import numpy as np
+
+from ..core.chessboard import BoardView, calibrate_from_views, find_chessboard
+from ..core.problems import GeometryError
+from ..io.camera_profile import ProfilePhoto, profile_from_estimate, save_camera_profile
+from ..io.image import ImageError, read_image
+from .common import EXIT_OK, CommandError, audit, checked_output_file, warning
+
+NAME = "calibrate"
+HELP = "calibrate a camera from chessboard photos and write a camera profile"
+UNITS_M = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
+# a photo whose corners fit this many times worse than the median is named in a warning
+VIEW_RMS_WARNING_RATIO = 2.0
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("photos", nargs="+", metavar="PHOTO", help="photos of the board")
+    parser.add_argument("--board", required=True, metavar="COLSxROWS",
+                        help="inner corners of the chessboard, e.g. 9x6")
+    parser.add_argument("--square", required=True, metavar="SIZE",
+                        help="side of a square with its unit, e.g. 25mm, 2.5cm, 0.025m")
+    parser.add_argument("--out", required=True, metavar="CAMERA.json",
+                        help="the camera profile to write")
+
+
+def parse_board(text: str) -> tuple[int, int]:
+    """``"9x6"`` -> (9, 6): inner corners (columns, rows), each at least 2."""
+    m = re.fullmatch(r"\s*(\d+)\s*[xX×]\s*(\d+)\s*", text)
+    if not m or int(m[1]) < 2 or int(m[2]) < 2:
+        raise CommandError(f"--board {text}: expected inner corners as COLSxROWS, e.g. 9x6")
+    return int(m[1]), int(m[2])
+
+
+def parse_square(text: str) -> float:
+    """``"25mm"`` -> 0.025 (metres). The unit is required: a bare number is ambiguous."""
+    m = re.fullmatch(r"\s*([0-9]*\.?[0-9]+(?:[eE][-+]?\d+)?)\s*(mm|cm|m)\s*", text)
+    if not m:
+        raise CommandError(f"--square {text}: expected a length with its unit, e.g. 25mm")
+    value = float(m[1]) * UNITS_M[m[2]]
+    if not value > 0:
+        raise CommandError(f"--square {text}: must be positive")
+    return value
+
+
+def run(args: argparse.Namespace) -> int:
+    pattern = parse_board(args.board)
+    square = parse_square(args.square)
+    paths = [Path(p) for p in args.photos]
+    out = checked_output_file(args.out, "--out", **{f"photo {p}": p for p in paths})
+    views, photos, sizes = [], [], set()
+    for path in paths:
+        try:
+            image = read_image(path)
+        except ImageError as err:
+            raise CommandError(str(err)) from None
+        view = find_chessboard(np.ascontiguousarray(image.gray()), pattern)
+        if view is None:
+            photos.append(ProfilePhoto(str(path.resolve()), image.sha256, False, None,
+                                       f"the {pattern[0]}x{pattern[1]} board was not found whole"))
+            warning(NAME, f"{path}: the {pattern[0]}x{pattern[1]} board was not found whole; "
+                          "photo not used")
+            continue
+        sizes.add((view.width, view.height))
+        views.append(view)
+        photos.append(ProfilePhoto(str(path.resolve()), image.sha256, True))
+    if len(sizes) > 1:
+        raise CommandError("the photos have different sizes "
+                           f"({', '.join(f'{w}x{h}' for w, h in sorted(sizes))}); "
+                           "a profile is for one size")
+    if len(views) < 3:
+        raise CommandError(f"the board was found on {len(views)} photo(s); a calibration needs "
+                           "at least 3 (better 10 or more, at various angles)")
+    try:
+        estimate = calibrate_from_views(views, pattern, square)
+    except GeometryError as err:
+        raise CommandError(str(err)) from None
+    used = [p for p in photos if p.used]
+    for p, rms in zip(used, estimate.view_rms_px):
+        p.rms_px = rms
+    median = float(np.median(estimate.view_rms_px))
+    for p in used:
+        if p.rms_px > VIEW_RMS_WARNING_RATIO * median:
+            warning(NAME, f"{p.path}: its corners fit {p.rms_px:.2f} px RMS against a median of "
+                          f"{median:.2f} px; check the photo (blur, a bent board)")
+    width, height = sizes.pop()
+    board = {"kind": "chessboard", "inner_corners": list(pattern), "square_m": square}
+    profile = profile_from_estimate(estimate, width, height, board, photos)
+    try:
+        save_camera_profile(profile, out)
+    except OSError as err:
+        raise CommandError(f"{out}: cannot write the profile ({err.strerror or err})") from None
+    s = profile.sigmas
+    print(f"{len(used)} of {len(photos)} photos used, {width}x{height}, RMS {profile.rms_px:.3f} px\n"
+          f"f  = {profile.focal_px:.2f} ± {s[0]:.2f} px\n"
+          f"cx = {profile.principal_point[0]:.2f} ± {s[1]:.2f} px, "
+          f"cy = {profile.principal_point[1]:.2f} ± {s[2]:.2f} px\n"
+          f"k1 = {profile.k1:.5f} ± {s[3]:.5f}, k2 = {profile.k2:.5f} ± {s[4]:.5f}\n"
+          f"written to {out}")
+    audit(NAME, outputs=[str(out)], photos=[{"path": p.path, "sha256": p.sha256, "used": p.used}
+                                             for p in photos])
+    return EXIT_OK
