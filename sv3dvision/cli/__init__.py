@@ -21,7 +21,7 @@ import sys
 from ..version import program_version
 from .common import EXIT_INPUT, CommandError, error
 
-COMMANDS = ("measure", "analyze", "export", "report", "gui")
+COMMANDS = ("measure", "analyze", "calibrate", "export", "report", "gui")
 
 # What `pip install sv3dvision` leaves out (the `gui` extra): gui and report need them.
 DESKTOP_MODULES = ("PySide6", "shiboken6", "pyvista", "pyvistaqt", "vtk", "vtkmodules")

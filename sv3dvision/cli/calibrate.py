@@ -27,7 +27,7 @@ NAME = "calibrate"
 HELP = "calibrate a camera from chessboard photos and write a camera profile"
 UNITS_M = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
 # a photo whose corners fit this many times worse than the median is named in a warning
-VIEW_RMS_WARNING_RATIO = 2.0
+VIEW_RMS_WARNING_RATIO = 3.0
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

@@ -42,7 +42,7 @@ class BoardView:
 @dataclass
 class CalibrationEstimate:
     """A calibration: ``K`` (3, 3), k1, k2, ``cov`` (5, 5) of :data:`INTRINSIC_NAMES`
-    (px², px·1, 1), ``rms_px`` the RMS reprojection error over all corners,
+    (px², px·1, 1), ``rms_px`` the RMS of the corners' 2-D reprojection errors (OpenCV's),
     ``view_rms_px`` per view, the views' poses ``rvecs``/``tvecs`` (board frame to camera,
     the board's unit is the square's side in metres)."""
 

@@ -1,0 +1,65 @@
+"""`sv3dvision calibrate`: rendered chessboard photos -> a camera profile; one-line errors."""
+from __future__ import annotations
+
+import cv2
+import numpy as np
+import pytest
+
+from sv3dvision.cli import main
+from sv3dvision.io.camera_profile import load_camera_profile
+from sv3dvision.io.image import sha256_file
+
+from .core import chessboard_synthetic as cs
+
+
+@pytest.fixture(scope="module")
+def photos(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("board")
+    paths = []
+    for k, (r, t) in enumerate(cs.poses(6, seed=5)):
+        path = folder / f"board{k}.png"
+        cv2.imwrite(str(path), cs.render_board(r, t))
+        paths.append(path)
+    blank = folder / "blank.png"
+    cv2.imwrite(str(blank), np.full((480, 640), 128, np.uint8))
+    return paths, blank
+
+
+def test_calibrate_writes_a_profile(photos, tmp_path, capsys):
+    paths, blank = photos
+    out = tmp_path / "cam.json"
+    code = main(["calibrate", *map(str, paths), str(blank), "--board", "9x6", "--square", "25mm",
+                 "--out", str(out)])
+    assert code == 0
+    profile = load_camera_profile(out)
+    assert abs(profile.focal_px / cs.K_TRUE[0, 0] - 1) < 0.02
+    assert abs(profile.k1 - cs.K1_TRUE) < 0.05
+    assert (profile.width, profile.height) == cs.SIZE and profile.board["square_m"] == 0.025
+    used = [p for p in profile.photos if p.used]
+    assert len(used) == 6 and used[0].sha256 == sha256_file(paths[0])
+    assert [p.reason for p in profile.photos if not p.used] == ["the 9x6 board was not found whole"]
+    captured = capsys.readouterr()
+    assert "f  = " in captured.out and "blank.png" in captured.err
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--board", "9", "--square", "25mm"], "--board 9: expected"),
+    (["--board", "9x6", "--square", "25"], "--square 25: expected a length with its unit"),
+    (["--board", "9x6", "--square", "0mm"], "must be positive"),
+])
+def test_bad_options_are_one_line_errors(photos, tmp_path, capsys, args, message):
+    paths, _ = photos
+    assert main(["calibrate", str(paths[0]), *args, "--out", str(tmp_path / "c.json")]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1
+
+
+def test_too_few_boards_and_overwriting_a_photo_are_refused(photos, tmp_path, capsys):
+    paths, blank = photos
+    assert main(["calibrate", str(paths[0]), str(blank), "--board", "9x6", "--square", "25mm",
+                 "--out", str(tmp_path / "c.json")]) == 2
+    assert "found on 1 photo(s)" in capsys.readouterr().err
+    assert not (tmp_path / "c.json").exists()
+    assert main(["calibrate", *map(str, paths), "--board", "9x6", "--square", "25mm",
+                 "--out", str(paths[0])]) == 2
+    assert "refusing to overwrite" in capsys.readouterr().err
