@@ -32,6 +32,10 @@ class CameraPrior:
     k_sigma : optional (σk1, σk2) of k1, k2 when they were estimated; propagated.
     mode : "auto" (3-VP when the three VPs are finite and well conditioned, else 2-VP),
         "3vp" or "2vp".
+    focal_sigma_px : σ of a known ``focal_px`` that is a prior (EXIF); None: exact.
+    intrinsics_cov : (5, 5) covariance (nested tuples) of (f, cx, cy, k1, k2) of a
+        calibrated camera (a camera profile: focal_px, principal_point, k1, k2 are its
+        values); None: none.
     """
 
     focal_px: float | None = None
@@ -40,6 +44,8 @@ class CameraPrior:
     k2: float = 0.0
     k_sigma: tuple[float, float] | None = None
     mode: str = "auto"
+    focal_sigma_px: float | None = None
+    intrinsics_cov: tuple[tuple[float, ...], ...] | None = None
 
 
 @dataclass

@@ -3,7 +3,8 @@
 ``MIGRATIONS[n]`` turns a version-n document into a version-(n+1) document. A file is
 upgraded in memory on load (the file on disk is untouched until the user saves), so every
 file ever written keeps loading: ``tests/io/data/project_v1.json`` is the golden file of
-version 1. To change the format: write ``project-<n+1>.schema.json``, add
+version 1, ``project_v2.json`` (and ``project_v2_profile.json``) those of version 2. To
+change the format: write ``project-<n+1>.schema.json``, add
 ``MIGRATIONS[n]``, bump :data:`CURRENT_VERSION`, and add a golden file of the new version.
 """
 from __future__ import annotations
@@ -12,12 +13,20 @@ import copy
 from typing import Callable
 
 SCHEMA_NAME = "sv3dvision.project"
-CURRENT_VERSION = 1
+CURRENT_VERSION = 2
 
 Migration = Callable[[dict], dict]
-MIGRATIONS: dict[int, Migration] = {
-    # Version 1 is the first; the first upgrade will be registered here as 1: _v1_to_v2.
-}
+
+
+def _v1_to_v2(doc: dict) -> dict:
+    """Version 2 adds optional camera keys (``focal_sigma_px``, ``focal_source``,
+    ``profile``); their absence means what version 1 meant (a given focal length is exact,
+    no profile), so a version-1 document only changes its number."""
+    doc["schema_version"] = 2
+    return doc
+
+
+MIGRATIONS: dict[int, Migration] = {1: _v1_to_v2}
 
 
 class MigrationError(ValueError):

@@ -20,12 +20,12 @@ from pathlib import Path
 
 from ..core.problems import Problem
 from ..model.project import (DEFAULT_LINE_SIGMA_PX, DEFAULT_POINT_SIGMA_PX, CameraKnowns,
-                             FaceSpec, ImageRef, Measurement, Point, Project, Reference,
-                             Take)
+                             CameraProfileRef, FaceSpec, ImageRef, Measurement, Point, Project,
+                             Reference, Take)
 from ..model.validate import check_project
 from ..version import program_version
 from .atomic import atomic_write_text
-from .image import ImageError, ImageFile, read_image
+from .image import ImageError, ImageFile, read_image, sha256_file
 from .jsonio import JSONInputError, dumps_finite, loads_strict
 from .migrations import CURRENT_VERSION, SCHEMA_NAME, MigrationError, migrate
 from .schema import schema_errors
@@ -131,13 +131,62 @@ def _range_errors(doc: dict) -> list[str]:
             if r["length"] < MIN_REFERENCE_LENGTH_M]
 
 
+def _camera_errors(doc: dict) -> list[str]:
+    """A profile replaces the typed camera values: both at once would be ambiguous."""
+    cam = doc.get("camera") or {}
+    errors = []
+    if cam.get("profile") is not None:
+        for key in ("focal_px", "principal_point", "k_sigma", "focal_sigma_px"):
+            if cam.get(key) is not None:
+                errors.append(f"camera.{key}: must be null when camera.profile is given "
+                              "(the profile's value is used)")
+        for key in ("k1", "k2"):
+            if cam.get(key, 0.0) != 0.0:
+                errors.append(f"camera.{key}: must be 0 when camera.profile is given "
+                              "(the profile's value is used)")
+        cov = cam["profile"]["covariance"]
+        if any(abs(cov[i][j] - cov[j][i]) > 1e-9 * max(abs(cov[i][j]), abs(cov[j][i]), 1e-300)
+               for i in range(5) for j in range(i)) or any(cov[i][i] < 0 for i in range(5)):
+            errors.append("camera.profile.covariance: must be symmetric with a non-negative "
+                          "diagonal")
+        size = tuple(cam["profile"]["image_size"])
+        img = doc["image"]
+        if img.get("width") and img.get("height") and size != (img["width"], img["height"]):
+            errors.append(f"camera.profile: the profile is for {size[0]}x{size[1]} photos, the "
+                          f"image is {img['width']}x{img['height']}")
+    if cam.get("focal_sigma_px") is not None and cam.get("focal_px") is None:
+        errors.append("camera.focal_sigma_px: needs camera.focal_px (the σ of which value?)")
+    return errors
+
+
+def _profile_ref(p: dict | None, base_dir: Path) -> CameraProfileRef | None:
+    if p is None:
+        return None
+    return CameraProfileRef(
+        path=str(resolve_image_path(p["path"], base_dir)), sha256=p["sha256"],
+        image_size=(int(p["image_size"][0]), int(p["image_size"][1])),
+        focal_px=float(p["focal_px"]),
+        principal_point=(float(p["principal_point"][0]), float(p["principal_point"][1])),
+        k1=float(p["k1"]), k2=float(p["k2"]),
+        covariance=tuple(tuple(float(x) for x in row) for row in p["covariance"]),
+        rms_px=None if p.get("rms_px") is None else float(p["rms_px"]))
+
+
+def profile_ref_document(ref: CameraProfileRef, project_path: Path) -> dict:
+    """The ``camera.profile`` block of a project saved at ``project_path``."""
+    return {"path": _stored_image_path(ref.path, project_path), "sha256": ref.sha256,
+            "image_size": list(ref.image_size), "focal_px": ref.focal_px,
+            "principal_point": list(ref.principal_point), "k1": ref.k1, "k2": ref.k2,
+            "covariance": [list(row) for row in ref.covariance], "rms_px": ref.rms_px}
+
+
 def project_from_document(document, base_dir: Path) -> tuple[Project, list[int]]:
     """A Project from a parsed document of any supported version; raises ProjectError."""
     try:
         doc, migrated = migrate(document)
     except MigrationError as err:
         raise ProjectError(str(err)) from None
-    errors = schema_errors(doc, CURRENT_VERSION) or _range_errors(doc)
+    errors = schema_errors(doc, CURRENT_VERSION) or _range_errors(doc) or _camera_errors(doc)
     if errors:
         raise ProjectError(errors)
     img = doc["image"]
@@ -148,7 +197,10 @@ def project_from_document(document, base_dir: Path) -> tuple[Project, list[int]]
         camera=CameraKnowns(focal_px=cam.get("focal_px"),
                             principal_point=_tuple(cam.get("principal_point")),
                             k1=float(cam.get("k1", 0.0)), k2=float(cam.get("k2", 0.0)),
-                            k_sigma=_tuple(cam.get("k_sigma")), mode=cam.get("mode", "auto")),
+                            k_sigma=_tuple(cam.get("k_sigma")), mode=cam.get("mode", "auto"),
+                            focal_sigma_px=cam.get("focal_sigma_px"),
+                            focal_source=cam.get("focal_source"),
+                            profile=_profile_ref(cam.get("profile"), base_dir)),
         point_sigma_px=float(doc.get("point_sigma_px", DEFAULT_POINT_SIGMA_PX)),
         line_weighting=doc.get("line_weighting", "uniform"),
         extracted_axes=list(doc.get("extracted_axes", [])),
@@ -242,6 +294,13 @@ def document_from_project(project: Project, project_path: Path) -> dict:
                        for r in project.references],
         "measurements": [_measurement_document(m) for m in project.measurements],
     }
+    # version 2's camera keys only when set, so a project without them keeps its old keys
+    if cam.focal_sigma_px is not None:
+        doc["camera"]["focal_sigma_px"] = cam.focal_sigma_px
+    if cam.focal_source is not None:
+        doc["camera"]["focal_source"] = cam.focal_source
+    if cam.profile is not None:
+        doc["camera"]["profile"] = profile_ref_document(cam.profile, project_path)
     if project.extracted_axes:  # optional key, like outlier_lines
         doc["extracted_axes"] = list(project.extracted_axes)
     if project.outlier_lines:  # optional key: files without outliers stay as they were
@@ -311,6 +370,26 @@ def check_image(project: Project) -> tuple[ImageFile | None, list[Problem]]:
     return image, warnings
 
 
+def check_profile(project: Project) -> list[Problem]:
+    """Warnings about the camera profile the project names: its file is gone or is not the
+    one recorded. The values recorded in the project are used either way."""
+    ref = project.camera.profile
+    if ref is None:
+        return []
+    try:
+        found = sha256_file(ref.path)
+    except OSError:
+        return [Problem("camera_profile_missing",
+                        f"the camera profile {ref.path} is not found; the values recorded in the "
+                        "project are used", "camera.profile.path", "warning")]
+    if found != ref.sha256:
+        return [Problem("camera_profile_changed",
+                        f"the camera profile {ref.path} is not the one the project was made with "
+                        f"(SHA-256 {found} found, {ref.sha256} recorded); the values recorded in "
+                        "the project are used", "camera.profile.sha256", "warning")]
+    return []
+
+
 def load_project(path: str | os.PathLike, *, with_image: bool = True) -> LoadedProject:
     """Load the project file at ``path``; raises ProjectError (message names the file and
     the field). With ``with_image``, the image is read and checked (see check_image)."""
@@ -340,6 +419,7 @@ def load_project(path: str | os.PathLike, *, with_image: bool = True) -> LoadedP
     loaded = LoadedProject(project=project, path=path, migrated_from=migrated)
     if with_image:
         loaded.image, loaded.warnings = check_image(project)
+    loaded.warnings += check_profile(project)
     return loaded
 
 

@@ -37,8 +37,32 @@ class ImageRef:
 
 
 @dataclass
+class CameraProfileRef:
+    """A camera profile the project uses (``sv3dvision calibrate``): its file (absolute in
+    memory) and SHA-256, and a copy of its values: the photo size it is for, f and the
+    principal point (px), k1, k2 and the (5, 5) covariance of (f, cx, cy, k1, k2) as nested
+    tuples (px², px, 1)."""
+
+    path: str
+    sha256: str
+    image_size: tuple[int, int]
+    focal_px: float
+    principal_point: tuple[float, float]
+    k1: float
+    k2: float
+    covariance: tuple[tuple[float, ...], ...]
+    rms_px: float | None = None
+
+
+@dataclass
 class CameraKnowns:
-    """What the user knows of the camera; None means "estimate it" (see CameraPrior)."""
+    """What the user knows of the camera; None means "estimate it" (see CameraPrior).
+
+    focal_sigma_px : σ of ``focal_px`` when it is a prior (EXIF), None when exact.
+    focal_source : "typed", "exif" or None (said in the report).
+    profile : a calibrated camera; then its values replace focal_px, principal_point, k1,
+        k2 and k_sigma (which stay None / 0).
+    """
 
     focal_px: float | None = None
     principal_point: tuple[float, float] | None = None
@@ -46,6 +70,9 @@ class CameraKnowns:
     k2: float = 0.0
     k_sigma: tuple[float, float] | None = None
     mode: str = "auto"
+    focal_sigma_px: float | None = None
+    focal_source: str | None = None
+    profile: CameraProfileRef | None = None
 
 
 @dataclass
@@ -216,12 +243,20 @@ def _copy(obj):
 def camera_prior(project: Project) -> CameraPrior:
     """What the project knows of the camera, as the solver's CameraPrior (a new object)."""
     cam = project.camera
+    if cam.profile is not None:  # the calibrated camera with its covariance
+        prof = cam.profile
+        cov = np.array(prof.covariance, float)
+        sk = np.sqrt(np.clip(np.diag(cov)[3:5], 0.0, None))
+        return CameraPrior(focal_px=prof.focal_px, principal_point=tuple(prof.principal_point),
+                           k1=prof.k1, k2=prof.k2, k_sigma=(float(sk[0]), float(sk[1])),
+                           mode=cam.mode, intrinsics_cov=prof.covariance)
     return CameraPrior(
         focal_px=cam.focal_px,
         principal_point=None if cam.principal_point is None else tuple(cam.principal_point),
         k1=cam.k1, k2=cam.k2,
         k_sigma=None if cam.k_sigma is None else tuple(cam.k_sigma),
-        mode=cam.mode)
+        mode=cam.mode,
+        focal_sigma_px=cam.focal_sigma_px if cam.focal_px is not None else None)
 
 
 def scene_inputs(project: Project) -> SceneInputs:

@@ -140,7 +140,7 @@ def test_truncated_project_file(case, capsys):
     assert "not valid JSON" in err[0] and "line 1" in err[0] and str(path) in err[0]
 
 
-@pytest.mark.parametrize("version, words", [(2, "newer than this program"),
+@pytest.mark.parametrize("version, words", [(3, "newer than this program"),
                                             (0, "not a valid version"),
                                             ("1", "expected a whole number")])
 def test_wrong_schema_version_is_refused_clearly(case, capsys, version, words):

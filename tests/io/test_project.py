@@ -43,7 +43,7 @@ def test_golden_v1_loads_with_every_field():
     loaded = load_project(GOLDEN)
     p = loaded.project
     assert loaded.warnings == []
-    assert loaded.migrated_from == []
+    assert loaded.migrated_from == [1]  # upgraded in memory to version 2
     assert Path(p.image.path) == GOLDEN_IMAGE.resolve()
     assert (p.image.width, p.image.height) == (640, 480)
     assert p.image.sha256 == hashlib.sha256(GOLDEN_IMAGE.read_bytes()).hexdigest()
@@ -77,7 +77,7 @@ def test_save_then_load_gives_the_same_project(workdir: Path):
     assert again.warnings == []
     doc = json.loads(out.read_text(encoding="utf-8"))
     assert doc["image"]["path"] == "project_v1.png"
-    assert doc["schema"] == "sv3dvision.project" and doc["schema_version"] == 1
+    assert doc["schema"] == "sv3dvision.project" and doc["schema_version"] == 2
 
 
 def test_save_never_writes_the_image(workdir: Path):
@@ -225,7 +225,7 @@ CASES = [
     (_set(["vanishing_lines", "X", 0], [1, 2, 3]), "vanishing_lines.X[0]: expected 4 values, got 3"),
     (_set(["vanishing_lines", "X", 0], [5, 5, 5, 5]), "vanishing_lines.X[0]: the two endpoints are the same"),
     (_set(["image", "sha256"], "abc"), 'image.sha256: "abc": must be 64 lower-case hexadecimal digits'),
-    (_set(["schema_version"], 2), "schema_version: this file is version 2, newer than this program"),
+    (_set(["schema_version"], 3), "schema_version: this file is version 3, newer than this program"),
     (_set(["schema_version"], "1"), "schema_version: expected a whole number"),
     (_set(["schema"], "other.format"), 'schema: expected "sv3dvision.project"'),
     (_set(["points", "A", "through"], "B"), 'points.A.through: not allowed with "on": "floor"'),

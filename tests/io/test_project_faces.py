@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 
 from sv3dvision.io.project import ProjectError, document_from_project, load_project, save_project
+from sv3dvision.io.migrations import CURRENT_VERSION
 from sv3dvision.io.schema import schema_errors
 from sv3dvision.model import commands as cmd
 from sv3dvision.model.commands import CommandStack, ModelError
@@ -42,6 +43,7 @@ def test_golden_file_has_no_faces_and_saves_without_the_key(workdir: Path):
     assert "faces" not in doc
     golden = json.loads(GOLDEN.read_text(encoding="utf-8"))
     doc.pop("generator"), golden.pop("generator", None)
+    golden["schema_version"] = CURRENT_VERSION  # version 2 only added optional keys
     assert doc == golden  # the re-saved golden file is the golden file
 
 
@@ -58,7 +60,7 @@ def test_faces_round_trip_with_defaults_and_options(workdir: Path):
     doc = json.loads((workdir / "again.json").read_text(encoding="utf-8"))
     assert doc["faces"] == faces  # defaults are not written out
     assert load_project(workdir / "again.json").project == p
-    assert schema_errors(doc, 1) == []
+    assert schema_errors(doc, CURRENT_VERSION) == []
 
 
 @pytest.mark.parametrize("face, message", [
@@ -88,7 +90,7 @@ def test_a_recorded_proposal_round_trips_without_points(workdir: Path):
     assert check_project(p) == []
     save_project(p, workdir / "again.json")
     doc = json.loads((workdir / "again.json").read_text(encoding="utf-8"))
-    assert doc["faces"] == faces and schema_errors(doc, 1) == []
+    assert doc["faces"] == faces and schema_errors(doc, CURRENT_VERSION) == []
     # the model refuses a proposal that also lists points (the file cannot say it)
     p.faces[0] = FaceSpec("floor", ("A", "B", "C"), proposal=True)
     assert [f.field for f in check_project(p)] == ["faces[0].points"]
