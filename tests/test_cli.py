@@ -240,3 +240,18 @@ def test_outputs_never_overwrite_the_inputs(case, capsys):
     assert main(["analyze", str(image), "--project", str(image)]) == 2
     assert "refusing to overwrite the image" in capsys.readouterr().err
     assert case.read_bytes() == original and image.read_bytes() == (DATA / "project_v1.png").read_bytes()
+
+
+def test_analyze_exif_focal_writes_a_prior_with_its_sigma(tmp_path, capsys):
+    """--exif-focal: the project gets the EXIF focal length with focal_sigma_px, not as exact."""
+    from PIL import Image
+    exif = Image.Exif()
+    exif.get_ifd(0x8769)[0xA405] = 28  # FocalLengthIn35mmFilm
+    photo = tmp_path / "box_exif.jpg"
+    Image.open(BOX / "image.jpg").save(photo, "JPEG", exif=exif.tobytes(), quality=95)
+    out = tmp_path / "p.json"
+    assert main(["analyze", str(photo), "--exif-focal", "--project", str(out)]) in (0, 1)
+    capsys.readouterr()
+    cam = json.loads(out.read_text())["camera"]
+    assert cam["focal_source"] == "exif"
+    assert cam["focal_sigma_px"] == pytest.approx(0.0333 * cam["focal_px"], rel=0.05)

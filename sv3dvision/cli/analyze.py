@@ -59,7 +59,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--segments", action="store_true",
                         help="include the assigned segments (distorted px) in the JSON")
     parser.add_argument("--exif-focal", action="store_true",
-                        help="take the focal length estimated from the image's EXIF as known")
+                        help="use the focal length estimated from the image's EXIF as a prior "
+                             "with its sigma (written to --project as focal_sigma_px)")
     parser.add_argument("--seed", type=int, default=0, help="random seed of the search (default 0)")
 
 
@@ -185,11 +186,12 @@ def analyze_one(path: Path, args, *, json_out: str | None, project_out: str | No
     notes_out.extend(notes)
     focal_px, pp, focal_mm = _known_camera(args)
     prior = camera_prior(project)
+    exif_prior = None
     if args.exif_focal:
-        estimate = image.exif.focal_px_estimate(image.width, image.height)
-        if estimate is None:
+        exif_prior = image.exif.focal_prior(image.width, image.height)
+        if exif_prior is None:
             raise CommandError(f"{image.path}: --exif-focal: the image's EXIF gives no focal length")
-        prior.focal_px = estimate[0]
+        prior.focal_px = exif_prior.focal_px
     if focal_mm is not None:
         # the sensor width is taken along the image's longer side (the usual datasheet value)
         focal_px = focal_mm / args.sensor_mm * max(image.width, image.height)
@@ -209,6 +211,9 @@ def analyze_one(path: Path, args, *, json_out: str | None, project_out: str | No
                          f"{', '.join(filled)} are automatic")
     if focal_px is not None or args.exif_focal:
         project.camera.focal_px = prior.focal_px
+        # an EXIF focal length is a prior with its σ (core.focal_prior), a typed one exact
+        project.camera.focal_sigma_px = exif_prior.sigma_px if exif_prior else None
+        project.camera.focal_source = "exif" if exif_prior else "typed"
     if pp is not None:
         project.camera.principal_point = pp
     out = summary(result, image, filled, with_segments=args.segments)

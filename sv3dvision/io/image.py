@@ -103,6 +103,17 @@ class ExifInfo:
                        f"{px_per_mm:g} px/mm (valid only for the camera's unresized image)")
         return None
 
+    def focal_prior(self, width: int, height: int):
+        """The focal length of :meth:`focal_px_estimate` as a prior with its σ
+        (:mod:`sv3dvision.core.focal_prior`), or None."""
+        from ..core.focal_prior import focal_prior_35mm, focal_prior_mm
+        estimate = self.focal_px_estimate(width, height)
+        if estimate is None:
+            return None
+        if self.focal_length_35mm:
+            return focal_prior_35mm(self.focal_length_35mm, width, height)
+        return focal_prior_mm(self.focal_length_mm, self.focal_plane_px_per_mm[0], estimate[1])
+
 
 @dataclass
 class ImageFile:

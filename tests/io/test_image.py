@@ -148,3 +148,21 @@ def test_corrupt_pixel_data_is_reported_when_the_file_is_opened(tmp_path: Path):
     path.write_bytes(_png_header_only(64, 48))  # valid header, no real pixel data
     with pytest.raises(ImageError, match="cannot be decoded"):
         read_image(path)
+
+
+def test_exif_focal_is_a_prior_with_the_budgeted_sigma(tmp_path: Path):
+    """The EXIF focal length comes with σ (core.focal_prior), never as an exact value."""
+    from sv3dvision.core.focal_prior import focal_relative_sigma
+    path = tmp_path / "exif.jpg"
+    path.write_bytes(_jpeg_with_exif(300, 200, focal_length=4.2, focal_35mm=28))
+    img = read_image(path)
+    prior = img.exif.focal_prior(img.width, img.height)
+    assert prior.focal_px == pytest.approx(img.exif.focal_px_estimate(300, 200)[0])
+    assert prior.relative_sigma == pytest.approx(focal_relative_sigma(focal_35mm=28))
+    assert 0.03 < prior.relative_sigma < 0.04
+    fp = tmp_path / "fp.jpg"
+    fp.write_bytes(_jpeg_with_exif(300, 200, focal_length=4.0, fp_xres=250.0, fp_yres=250.0,
+                                   fp_unit=4))
+    prior = read_image(fp).exif.focal_prior(300, 200)
+    assert prior.focal_px == pytest.approx(1000.0) and "unresized" in prior.source
+    assert prior.relative_sigma == pytest.approx(focal_relative_sigma(focal_mm=4.0))
