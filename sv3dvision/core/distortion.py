@@ -345,3 +345,85 @@ def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: flo
                       f"is not significant or implausible ({100 * abs(k1) * r2_max:.1f} % at the "
                       f"image corner); left at 0")
     return out
+
+
+def intrinsics_fixed_point(g, x0: np.ndarray, *, tol: float = 1e-11, max_iter: int = 50,
+                           first: np.ndarray | None = None):
+    """Solve ``x = g(x)`` for the intrinsics ``x = (f, cx, cy)`` (px) when the lines are
+    undistorted with the K they calibrate (given k1, k2): ``g`` undistorts with ``x``, fits
+    the VPs and calibrates.
+
+    Plain iteration first, as long as it contracts; its convergence test is the relative
+    change ``|Δf| / f + (|Δcx| + |Δcy|) / f < tol``. A far vanishing point can make
+    ``g``'s slope exceed 1 in size (chessboard photos with k1 = -0.28: f 500 -> 781 -> 386
+    -> ...), and then the iteration diverges: Newton steps on ``r(x) = g(x) - x`` with a
+    forward-difference Jacobian take over from the best iterate, halved while ``g`` fails
+    (raises) or ``|r|`` grows. ``first``: ``g(x0)`` when already computed.
+
+    Returns ``(x, gx, converged)`` with ``gx = g(x)`` the last calibration (whatever ``g``
+    returns; ``g(x)[0]`` must be ``(f, cx, cy)``-like: indexable by 0, 1, 2). Exceptions of
+    ``g`` at ``x0`` propagate.
+    """
+    def xs(out) -> np.ndarray:
+        return np.array([out[0], out[1], out[2]], float)
+
+    def change(a, b) -> float:
+        return abs(a[0] - b[0]) / abs(a[0]) + (abs(a[1] - b[1]) + abs(a[2] - b[2])) / abs(a[0])
+
+    x = np.asarray(x0, float)
+    out = g(x) if first is None else first
+    best = (change(xs(out), x), x, out)
+    prev_delta = np.inf
+    for _ in range(max_iter):
+        nxt = xs(out)
+        delta = change(nxt, x)
+        if delta < best[0]:
+            best = (delta, x, out)
+        if delta < tol:
+            return nxt, out, True
+        if delta > 0.9 * prev_delta:  # not contracting: Newton from the best iterate
+            break
+        prev_delta = delta
+        x = nxt
+        try:
+            out = g(x)
+        except Exception:  # noqa: BLE001 - a step out of the domain of g: Newton decides
+            break
+    return _newton_fixed_point(g, best[1], best[2], tol, max_iter)
+
+
+def _newton_fixed_point(g, x, out, tol: float, max_iter: int):
+    x = np.asarray(x, float)
+
+    def xs(o) -> np.ndarray:
+        return np.array([o[0], o[1], o[2]], float)
+
+    r = xs(out) - x
+    for _ in range(max_iter):
+        scale = abs(x[0])
+        if (abs(r[0]) + abs(r[1]) + abs(r[2])) / scale < tol:
+            return x + r, out, True
+        h = np.array([1e-6 * scale, 1e-4, 1e-4])
+        J = np.empty((3, 3))
+        try:
+            for k in range(3):
+                dx = np.zeros(3)
+                dx[k] = h[k]
+                J[:, k] = (xs(g(x + dx)) - (x + dx) - r) / h[k]
+            step = -np.linalg.lstsq(J, r, rcond=None)[0]
+        except Exception:  # noqa: BLE001 - g fails next to x: stop at the best point
+            return x + r, out, False
+        t = 1.0
+        while t > 1e-4:
+            try:
+                o_new = g(x + t * step)
+                r_new = xs(o_new) - (x + t * step)
+                if np.abs(r_new).sum() < np.abs(r).sum():
+                    x, out, r = x + t * step, o_new, r_new
+                    break
+            except Exception:  # noqa: BLE001 - out of g's domain: a shorter step
+                pass
+            t *= 0.5
+        else:
+            return x + r, out, False
+    return x + r, out, False
