@@ -86,6 +86,52 @@ class CameraProfile:
                 f"{width}x{height} (a resized, cropped or turned photo needs its own calibration)")
 
 
+def turned_profile(profile: CameraProfile, quarter_turns: int) -> CameraProfile:
+    """The profile of the same camera for its photos turned by ``quarter_turns`` x 90°
+    counter-clockwise (``np.rot90``): a pixel (u, v) of a W x H photo goes to
+    (v, W - 1 - u); the principal point and its covariance follow, f, k1, k2 do not change."""
+    p = profile
+    W, H = p.width, p.height
+    (cx, cy), cov = p.principal_point, np.asarray(p.cov, float)
+    for _ in range(quarter_turns % 4):
+        T = np.eye(5)
+        T[1:3, 1:3] = [[0.0, 1.0], [-1.0, 0.0]]
+        cx, cy = cy, W - 1 - cx
+        cov = T @ cov @ T.T
+        W, H = H, W
+    return CameraProfile(W, H, p.focal_px, (float(cx), float(cy)), p.k1, p.k2, cov, p.rms_px,
+                         dict(p.board), list(p.photos), p.n_corners, p.generator, p.created)
+
+
+def profile_ref(profile: CameraProfile, path: str | os.PathLike, sha256: str):
+    """The project's record (:class:`~sv3dvision.model.project.CameraProfileRef`) of
+    ``profile`` read from ``path`` whose bytes have ``sha256``."""
+    from ..model.project import CameraProfileRef
+    return CameraProfileRef(
+        path=os.path.abspath(path), sha256=sha256, image_size=(profile.width, profile.height),
+        focal_px=profile.focal_px, principal_point=tuple(profile.principal_point),
+        k1=profile.k1, k2=profile.k2,
+        covariance=tuple(tuple(float(x) for x in row) for row in np.asarray(profile.cov)),
+        rms_px=profile.rms_px)
+
+
+def use_camera_profile(project, path: str | os.PathLike) -> None:
+    """Make ``project`` use the camera profile at ``path`` (GUI "Use calibration…", the
+    command line): the typed camera values are replaced by the profile's (the mode is
+    kept). Raises CameraProfileError when the profile is unusable or is for photos of
+    another size than the project's image."""
+    from ..model.project import CameraKnowns
+    from .image import sha256_file
+    profile = load_camera_profile(path)
+    img = project.image
+    if img.width and img.height:
+        problem = profile.size_problem(img.width, img.height)
+        if problem:
+            raise CameraProfileError(f"{path}: {problem}")
+    ref = profile_ref(profile, path, sha256_file(path))
+    project.camera = CameraKnowns(mode=project.camera.mode, profile=ref)
+
+
 def profile_from_estimate(estimate, width: int, height: int, board: dict,
                           photos: list[ProfilePhoto]) -> CameraProfile:
     """A profile from a :class:`sv3dvision.core.chessboard.CalibrationEstimate`."""

@@ -22,8 +22,8 @@ angles. The cases:
 
 * ``given``: k1, k2 of the calibration given (exact), f and the principal point from the lines;
 * ``lens0``: the lens left out (k1 = k2 = 0), what an operator who does not know it gets;
-* ``loo``: the camera of a calibration from the *other* photos (leave-one-out) given: K, k1, k2
-  and their σ;
+* ``loo``: the project names the camera profile of a calibration from the *other* photos
+  (leave-one-out; ``camera.profile``: K, k1, k2 and their covariance);
 * ``analyze``: the photo alone through the automatic analysis (`sv3dvision analyze`): f and
   its 95 % interval against the calibration's f.
 
@@ -53,6 +53,10 @@ from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
 from sv3dvision.core.chessboard import (CalibrationEstimate, board_points,  # noqa: E402
                                         calibrate_from_views, find_chessboard)
 from sv3dvision.core.scene import CameraPrior  # noqa: E402
+from sv3dvision.io.camera_profile import (profile_from_estimate, profile_ref,  # noqa: E402
+                                          turned_profile)
+from sv3dvision.io.migrations import CURRENT_VERSION  # noqa: E402
+from sv3dvision.io.project import profile_ref_document  # noqa: E402
 from sv3dvision.io.project import ProjectError, project_from_document  # noqa: E402
 from sv3dvision.model.controller import Controller  # noqa: E402
 
@@ -66,6 +70,7 @@ SQUARE_M = 0.025
 HALVES = {"dev": ["right01", "right03", "right05", "right07", "right09", "right12", "right14"],
           "test": ["right02", "right04", "right06", "right08", "right11", "right13"]}
 CASES = ("given", "lens0", "loo")
+BOARD = {"kind": "chessboard", "inner_corners": list(PATTERN), "square_m": SQUARE_M}
 
 
 def corner(i: int, j: int) -> str:
@@ -167,7 +172,7 @@ def project_document(photo: Photo, turn: int, camera: dict, noise_px: float,
     points = {corner(i, j): {"xy": [float(clicked[j, i, 0]), float(clicked[j, i, 1])],
                              "on": "floor"} for i, j in sorted(used)}
     return {
-        "schema": "sv3dvision.project", "schema_version": 1,
+        "schema": "sv3dvision.project", "schema_version": CURRENT_VERSION,
         "generator": "tests/benchmarks/bench_chessboard.py",
         "image": {"path": f"{photo.name}_turned{turn}.png", "width": w, "height": h},
         "camera": camera, "point_sigma_px": 1.0, "line_weighting": "uniform",
@@ -186,11 +191,12 @@ def camera_of_case(case: str, cal: CalibrationEstimate, turn: int, photo: Photo)
         return {"k1": 0.0, "k2": 0.0, "mode": "auto"}
     if case == "given":
         return {"k1": cal.k1, "k2": cal.k2, "mode": "auto"}
-    if case == "loo":
-        pp = turn_points(np.array([[cal.K[0, 2], cal.K[1, 2]]]), turn, photo.width, photo.height)[0]
-        s = cal.sigmas
-        return {"focal_px": cal.f, "principal_point": [float(pp[0]), float(pp[1])],
-                "k1": cal.k1, "k2": cal.k2, "k_sigma": [float(s[3]), float(s[4])], "mode": "auto"}
+    if case == "loo":  # the project names the profile of the other photos, turned with it
+        profile = turned_profile(profile_from_estimate(cal, photo.width, photo.height, BOARD, []),
+                                 turn)
+        block = profile_ref_document(profile_ref(profile, f"loo_{photo.name}.json", "0" * 64),
+                                     REPO / "project.json")
+        return {"k1": 0.0, "k2": 0.0, "mode": "auto", "profile": block}
     raise ValueError(case)
 
 

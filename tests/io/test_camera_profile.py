@@ -8,7 +8,8 @@ import pytest
 
 from sv3dvision.io.camera_profile import (CameraProfile, CameraProfileError, ProfilePhoto,
                                           document_from_profile, load_camera_profile,
-                                          profile_from_document, save_camera_profile)
+                                          profile_from_document, save_camera_profile,
+                                          turned_profile, use_camera_profile)
 
 
 def _profile() -> CameraProfile:
@@ -65,3 +66,34 @@ def test_size_problem():
     p = _profile()
     assert p.size_problem(640, 480) is None
     assert "640x480" in p.size_problem(480, 640)
+
+
+def test_a_turned_profile_moves_the_principal_point_and_its_covariance():
+    p = _profile()
+    t = turned_profile(p, 1)
+    assert (t.width, t.height) == (480, 640)
+    assert t.principal_point == (247.2, 640 - 1 - 327.3)
+    assert t.cov[1, 1] == p.cov[2, 2] and t.cov[2, 2] == p.cov[1, 1]
+    assert t.cov[0, 2] == -p.cov[0, 1]  # cy' = W - 1 - cx
+    back = turned_profile(t, 3)
+    assert back.principal_point == pytest.approx(p.principal_point)
+    assert np.allclose(back.cov, p.cov)
+
+
+def test_use_camera_profile_replaces_the_typed_camera(tmp_path):
+    from sv3dvision.io.image import sha256_file
+    from sv3dvision.model.project import CameraKnowns, ImageRef, Project, camera_prior
+    path = tmp_path / "cam.json"
+    save_camera_profile(_profile(), path)
+    project = Project(image=ImageRef("/x/photo.jpg", None, 640, 480),
+                      camera=CameraKnowns(focal_px=700.0, k1=-0.1, mode="2vp"))
+    use_camera_profile(project, path)
+    cam = project.camera
+    assert cam.focal_px is None and cam.k1 == 0.0 and cam.mode == "2vp"
+    assert cam.profile.sha256 == sha256_file(path) and cam.profile.focal_px == 541.0
+    prior = camera_prior(project)
+    assert prior.focal_px == 541.0 and prior.k_sigma == pytest.approx((np.sqrt(1e-5),
+                                                                       np.sqrt(5e-5)))
+    project.image.width, project.image.height = 480, 640
+    with pytest.raises(CameraProfileError, match="640x480 photos"):
+        use_camera_profile(project, path)
