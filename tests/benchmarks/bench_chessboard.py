@@ -22,6 +22,8 @@ angles. The cases:
 
 * ``given``: k1, k2 of the calibration given (exact), f and the principal point from the lines;
 * ``lens0``: the lens left out (k1 = k2 = 0), what an operator who does not know it gets;
+* ``photo_lens``: the lens not given, k1 (k2) estimated with σ from the photo's own segments
+  along the drawn lines (``core.distortion.lens_from_photo_segments``) and propagated;
 * ``loo``: the project names the camera profile of a calibration from the *other* photos
   (leave-one-out; ``camera.profile``: K, k1, k2 and their covariance);
 * ``analyze``: the photo alone through the automatic analysis (`sv3dvision analyze`): f and
@@ -52,7 +54,10 @@ sys.path.insert(0, str(REPO))
 from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
 from sv3dvision.core.chessboard import (CalibrationEstimate, board_points,  # noqa: E402
                                         calibrate_from_views, find_chessboard)
+from sv3dvision.core.distortion import (UNKNOWN_LENS_SIGMA_K1,  # noqa: E402
+                                        lens_from_photo_segments)
 from sv3dvision.core.scene import CameraPrior  # noqa: E402
+from sv3dvision.core.segments import detect_segments  # noqa: E402
 from sv3dvision.io.camera_profile import (profile_from_estimate, profile_ref,  # noqa: E402
                                           turned_profile)
 from sv3dvision.io.migrations import CURRENT_VERSION  # noqa: E402
@@ -69,7 +74,7 @@ SQUARE_M = 0.025
 # Two fixed halves (every other photo in name order): tune on dev, report test.
 HALVES = {"dev": ["right01", "right03", "right05", "right07", "right09", "right12", "right14"],
           "test": ["right02", "right04", "right06", "right08", "right11", "right13"]}
-CASES = ("given", "lens0", "loo")
+CASES = ("given", "lens0", "photo_lens", "loo")
 BOARD = {"kind": "chessboard", "inner_corners": list(PATTERN), "square_m": SQUARE_M}
 
 
@@ -200,6 +205,31 @@ def camera_of_case(case: str, cal: CalibrationEstimate, turn: int, photo: Photo)
     raise ValueError(case)
 
 
+def photo_lens_camera(photo: Photo, turn: int, rounds: int = 2) -> tuple[dict, str]:
+    """The camera block of the ``photo_lens`` case: k1 (k2) of the unknown lens estimated
+    from the photo's own segments along the drawn lines
+    (:func:`sv3dvision.core.distortion.lens_from_photo_segments`), with σ, the focal length
+    it is normalised by taken from a solve (with the lens at 0 first, then with the
+    estimate). Returns (camera block, the estimate's reason)."""
+    doc = project_document(photo, turn, {"k1": 0.0, "k2": 0.0, "mode": "auto"}, 0.0, None)
+    W, H = doc["image"]["width"], doc["image"]["height"]
+    gray = np.ascontiguousarray(np.rot90(photo.gray, turn))
+    ss = detect_segments(gray, min_length=4.0)
+    lines = {a: np.asarray(v, float) for a, v in doc["vanishing_lines"].items()}
+    camera, reason = {"k1": 0.0, "k2": 0.0, "mode": "auto"}, "not estimated"
+    for _ in range(rounds):
+        doc["camera"] = camera
+        cam = solve(doc).get("camera") or {}
+        f = cam.get("focal_px") or 0.9 * max(W, H)
+        cx, cy = cam.get("principal_point") or ((W - 1) / 2, (H - 1) / 2)
+        est = lens_from_photo_segments(ss.segments, ss.points, lines, f, cx, cy, max(W, H))
+        sk1 = est.sigma_k1 if np.isfinite(est.sigma_k1) else UNKNOWN_LENS_SIGMA_K1
+        sk2 = est.sigma_k2 if np.isfinite(est.sigma_k2) else 0.0
+        camera = {"k1": est.k1, "k2": est.k2, "k_sigma": [sk1, sk2], "mode": "auto"}
+        reason = est.reason
+    return camera, reason
+
+
 def solve(document: dict) -> dict:
     project, _ = project_from_document(json.loads(json.dumps(document)), REPO)
     controller = Controller(project, auto_solve=False)
@@ -218,6 +248,7 @@ class CaseResult:
     warnings: list[str] = field(default_factory=list)
     focal: float | None = None
     error: str | None = None
+    lens: str | None = None  # photo_lens: the estimate's reason
 
     def rel_errors(self, kinds=("distance",)) -> list[float]:
         out = []
@@ -235,7 +266,11 @@ def run_case(photo: Photo, case: str, cal: CalibrationEstimate, turn: int, noise
              rng) -> CaseResult:
     res = CaseResult(photo.name)
     try:
-        out = solve(project_document(photo, turn, camera_of_case(case, cal, turn, photo), noise, rng))
+        if case == "photo_lens":
+            camera, res.lens = photo_lens_camera(photo, turn)
+        else:
+            camera = camera_of_case(case, cal, turn, photo)
+        out = solve(project_document(photo, turn, camera, noise, rng))
     except ProjectError as err:
         res.error = f"project rejected: {err}"
         return res
@@ -298,6 +333,7 @@ def summarise(name: str, results: list[CaseResult], verbose: bool) -> dict:
             bad = [mid for (mid, *_), b in zip(MEASUREMENTS, r.inside()) if not b]
             print(f"      {r.photo}: f {r.focal or float('nan'):.1f}, median {pct(np.median(e))},"
                   f" max {pct(max(e))}, outside {len(bad)}: {' '.join(bad) or '-'}"
+                  + (f"; lens: {r.lens[:70]}" if r.lens else "")
                   + (f"; warnings {' '.join(sorted(set(r.warnings)))}" if r.warnings else "")
                   + (f"; ERROR {r.error}" if r.error else ""))
     return fig
