@@ -429,101 +429,11 @@ def _newton_fixed_point(g, x, out, tol: float, max_iter: int):
     return x + r, out, False
 
 
-# The lens of a photo whose lines were drawn by hand and whose lens is not given
-# (lens_from_drawn_lines): k1 must be told apart from 0 by this many σ to be called
-# "estimated" in the result's reason; it is propagated with its σ either way.
-DRAWN_SIGNIFICANCE = 3.0
-# The prior of an unknown lens when the drawn lines cannot tell k1: k1 = 0 ± this. Lenses of
-# photographs span k1 ~ -0.4 (wide-angle surveillance and action cameras: the chessboard
-# camera here is -0.28) to +0.05 (mild pincushion of long zooms); phones correct theirs in
-# the camera to |k1| < 0.05. 0.1 covers most of that range at 2 σ... except the strongest
-# wide-angle lenses, which the lines then show (their k1 is estimated).
+# The prior of an unknown lens when the photo cannot tell k1 (lens_for_drawn_lines): k1 = 0
+# ± this. Lenses of photographs span k1 ~ -0.4 (wide-angle surveillance and action cameras:
+# the chessboard camera of the benchmark is -0.28) to +0.05 (mild pincushion of long zooms);
+# phones correct theirs in the camera to |k1| < 0.05. A stated assumption, not a fit.
 UNKNOWN_LENS_SIGMA_K1 = 0.1
-# fewer lines of a direction than this tell nothing of k1 (two lines always meet)
-DRAWN_MIN_LINES = 3
-
-
-def _drawn_residuals(segs: dict, k1: float, f: float, cx: float, cy: float) -> np.ndarray:
-    """Per drawn line: its angle (rad) off the direction's VP, times its half length (px),
-    after undistortion with k1; the VP of each direction is the least-squares point of its
-    lines (each weighted by its length)."""
-    out = []
-    for s in segs.values():
-        P = undistort_pixels(s.reshape(-1, 2), f, cx, cy, k1, 0.0).reshape(-1, 4)
-        p1 = np.column_stack([P[:, :2], np.ones(len(P))])
-        p2 = np.column_stack([P[:, 2:], np.ones(len(P))])
-        lines = np.cross(p1, p2)
-        length = np.hypot(P[:, 2] - P[:, 0], P[:, 3] - P[:, 1])
-        lines = lines / np.maximum(np.hypot(lines[:, 0], lines[:, 1]), 1e-300)[:, None]
-        sc = np.array([1.0, 1.0, max(f, 1.0)])  # conditioning: pixels / f
-        _, _, Vt = np.linalg.svd(lines * sc * length[:, None], full_matrices=False)
-        v = Vt[-1] * sc
-        mid = 0.5 * (p1 + p2)
-        g = np.cross(mid, np.broadcast_to(v, mid.shape))  # line through midpoint and VP
-        g = g / np.maximum(np.hypot(g[:, 0], g[:, 1]), 1e-300)[:, None]
-        out.append(np.sum(g * p1, axis=1))  # distance of one endpoint (the other is opposite)
-    return np.concatenate(out) if out else np.zeros(0)
-
-
-def lens_from_drawn_lines(lines: dict, f: float, cx: float, cy: float,
-                          sigma_px: float) -> DistortionEstimate:
-    """k1 of an unknown lens from hand-drawn two-point lines (distorted px), k2 held at 0.
-
-    Drawn lines of one direction meet in one VP only once undistorted with the right k1:
-    the distortion moves each endpoint radially by its own amount. The residual of a line
-    is its endpoints' distance to the line through its midpoint and the direction's VP
-    (``_drawn_residuals``); k1 minimises their sum of squares (Gauss-Newton in one unknown).
-    σ(k1) from the Jacobian with the larger of the stated endpoint σ (``sigma_px`` per
-    coordinate: a line's endpoint distance has σ ``sigma_px / √2``... of two endpoints moving
-    independently, ``sigma_px / √2`` each) and the a-posteriori σ0. ``f, cx, cy``: the
-    camera the undistortion is normalised by (px).
-
-    Directions with fewer than :data:`DRAWN_MIN_LINES` lines carry no evidence. With none
-    at all (or a fit that fails), k1 = 0 with the unknown-lens prior σ
-    :data:`UNKNOWN_LENS_SIGMA_K1`, never 0 as exact: ``reason`` says which.
-    """
-    segs = {a: np.asarray(s, float).reshape(-1, 4) for a, s in lines.items()
-            if len(s) >= DRAWN_MIN_LINES}
-    dof = sum(len(s) - 2 for s in segs.values()) - 1
-    out = DistortionEstimate(n_segments=sum(len(s) for s in segs.values()))
-    prior = (f"k1 unknown: the drawn lines cannot tell it (need {DRAWN_MIN_LINES} or more lines "
-             f"in a direction); k1 = 0 with the σ {UNKNOWN_LENS_SIGMA_K1:g} of an unknown lens")
-    if dof < 1:
-        out.sigma_k1, out.sigma_k2, out.reason = UNKNOWN_LENS_SIGMA_K1, 0.0, prior
-        return out
-    r2 = max(((s.reshape(-1, 2) - [cx, cy]) ** 2).sum(axis=1).max() for s in segs.values()) / f ** 2
-    h = 1e-4 / max(r2, 1e-6)  # a step of ~1e-4 in k1 r²
-    k1 = 0.0
-    J = None
-    for _ in range(20):
-        r = _drawn_residuals(segs, k1, f, cx, cy)
-        J = (_drawn_residuals(segs, k1 + h, f, cx, cy) - _drawn_residuals(segs, k1 - h, f, cx, cy)) / (2 * h)
-        jj = float(J @ J)
-        if not np.isfinite(jj) or jj <= 0:
-            break
-        step = -float(J @ r) / jj
-        bound = MAX_EDGE_BARREL / max(r2, 1e-6)
-        k1_new = float(np.clip(k1 + step, -bound, bound))
-        done = abs(k1_new - k1) * r2 < 1e-9
-        k1 = k1_new
-        if done:
-            break
-    if J is None or not np.isfinite(k1) or float(J @ J) <= 0:
-        out.sigma_k1, out.sigma_k2, out.reason = UNKNOWN_LENS_SIGMA_K1, 0.0, prior
-        return out
-    r = _drawn_residuals(segs, k1, f, cx, cy)
-    sigma0 = float(np.sqrt(r @ r / dof))
-    sigma = max(sigma_px / np.sqrt(2.0), sigma0)
-    sk1 = float(sigma / np.sqrt(J @ J))
-    out.k1_fit, out.sigma_k1, out.sigma_k1_fit, out.sigma_k2 = k1, sk1, sk1, 0.0
-    if sk1 >= UNKNOWN_LENS_SIGMA_K1:  # the lines know less than the prior
-        out.sigma_k1, out.reason = UNKNOWN_LENS_SIGMA_K1, prior
-        return out
-    out.k1, out.applied = k1, True
-    told = "estimated" if abs(k1) > DRAWN_SIGNIFICANCE * sk1 else "not told apart from 0"
-    out.reason = (f"k1 = {k1:.4g} ± {sk1:.2g} from the drawn lines ({told}; k2 held at 0; "
-                  f"line σ0 {sigma0:.2g} px)")
-    return out
 
 
 # segments of the photo along a drawn line: midpoint within this fraction of the image's
@@ -565,15 +475,44 @@ def segments_along_drawn_lines(segments: np.ndarray, lines: dict, axes: list,
 
 def lens_from_photo_segments(segments: np.ndarray, points: list, lines: dict, f: float,
                              cx: float, cy: float, max_side: int) -> DistortionEstimate:
-    """k1 (and k2 when significant) of an unknown lens from the photo's own segments along
-    the hand-drawn lines (``segments`` (N, 4) and their sub-pixel edge ``points``, from
+    """k1 of an unknown lens from the photo's own segments along the hand-drawn lines
+    (``segments`` (N, 4) and their sub-pixel edge ``points``, from
     :func:`sv3dvision.core.segments.detect_segments`): the plumb-line and vanishing-point
-    fit of :func:`estimate_radial_distortion` on the segments of the drawn directions.
+    fit of :func:`estimate_radial_distortion` on the segments of the drawn directions, k1
+    alone (k2 = 0: over the part of the photo the lines cover, the one-term fit is the
+    distortion the measurements there see), applied whatever its significance when plausible
+    (the user's lines pick the segments, so the wrong assignments the significance test
+    guards the automatic path against are not the risk here).
     ``lines``: {axis: (n, 4)} drawn lines, distorted px; ``f, cx, cy`` the current camera.
     """
     axes = [a for a in lines if len(lines[a]) >= 2]
-    labels = segments_along_drawn_lines(segments, lines, axes, max_side)
-    lengths = np.hypot(*(np.asarray(segments, float).reshape(-1, 4)[:, 2:]
-                         - np.asarray(segments, float).reshape(-1, 4)[:, :2]).T)
+    segs = np.asarray(segments, float).reshape(-1, 4)
+    labels = segments_along_drawn_lines(segs, lines, axes, max_side)
+    lengths = np.hypot(segs[:, 2] - segs[:, 0], segs[:, 3] - segs[:, 1])
     labels[lengths < PHOTO_MIN_SEGMENT_PX] = -1
-    return estimate_radial_distortion(points, labels, f, cx, cy, lengths=lengths, with_k2=True)
+    return estimate_radial_distortion(points, labels, f, cx, cy, lengths=lengths,
+                                      with_k2=False, significance=0.0)
+
+
+def lens_for_drawn_lines(segments: np.ndarray, points: list, lines: dict, f: float, cx: float,
+                         cy: float, max_side: int) -> DistortionEstimate:
+    """The lens to solve hand-drawn lines with when the user gave none: never 0 as exact.
+
+    The estimate of :func:`lens_from_photo_segments` with its σ, or, when the photo cannot
+    tell k1 (too few segments along the lines, an implausible fit, or a σ larger than the
+    prior's), k1 = 0 ± :data:`UNKNOWN_LENS_SIGMA_K1`, the prior of an unknown lens.
+    ``reason`` says which, for the report; ``sigma_k1`` is always finite, k2 = 0 ± 0.
+    """
+    est = lens_from_photo_segments(segments, points, lines, f, cx, cy, max_side)
+    sk1 = est.sigma_k1
+    if est.applied and np.isfinite(sk1) and sk1 < UNKNOWN_LENS_SIGMA_K1:
+        told = "significant" if abs(est.k1) > 3.0 * sk1 else "not told apart from 0"
+        est.sigma_k2 = 0.0
+        est.reason = (f"k1 = {est.k1:.4g} ± {sk1:.2g} ({told}) from {est.n_segments} segments "
+                      "of the photo along the drawn lines; k2 = 0")
+        return est
+    why = est.reason if not est.applied else f"k1 = {est.k1:.4g} ± {sk1:.2g}"
+    return DistortionEstimate(0.0, 0.0, UNKNOWN_LENS_SIGMA_K1, 0.0, est.k1_fit, 0.0, True,
+                              est.n_segments,
+                              f"the lens is unknown and the photo cannot tell it ({why}): k1 = 0 "
+                              f"with the sigma {UNKNOWN_LENS_SIGMA_K1:g} of an unknown lens", sk1)

@@ -23,7 +23,7 @@ angles. The cases:
 * ``given``: k1, k2 of the calibration given (exact), f and the principal point from the lines;
 * ``lens0``: the lens left out (k1 = k2 = 0), what an operator who does not know it gets;
 * ``photo_lens``: the lens not given, k1 (k2) estimated with σ from the photo's own segments
-  along the drawn lines (``core.distortion.lens_from_photo_segments``) and propagated;
+  along the drawn lines (``core.distortion.lens_for_drawn_lines``) and propagated;
 * ``loo``: the project names the camera profile of a calibration from the *other* photos
   (leave-one-out; ``camera.profile``: K, k1, k2 and their covariance);
 * ``analyze``: the photo alone through the automatic analysis (`sv3dvision analyze`): f and
@@ -54,8 +54,7 @@ sys.path.insert(0, str(REPO))
 from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
 from sv3dvision.core.chessboard import (CalibrationEstimate, board_points,  # noqa: E402
                                         calibrate_from_views, find_chessboard)
-from sv3dvision.core.distortion import (UNKNOWN_LENS_SIGMA_K1,  # noqa: E402
-                                        lens_from_photo_segments)
+from sv3dvision.core.distortion import lens_for_drawn_lines  # noqa: E402
 from sv3dvision.core.scene import CameraPrior  # noqa: E402
 from sv3dvision.core.segments import detect_segments  # noqa: E402
 from sv3dvision.io.camera_profile import (profile_from_estimate, profile_ref,  # noqa: E402
@@ -208,7 +207,7 @@ def camera_of_case(case: str, cal: CalibrationEstimate, turn: int, photo: Photo)
 def photo_lens_camera(photo: Photo, turn: int, rounds: int = 2) -> tuple[dict, str]:
     """The camera block of the ``photo_lens`` case: k1 (k2) of the unknown lens estimated
     from the photo's own segments along the drawn lines
-    (:func:`sv3dvision.core.distortion.lens_from_photo_segments`), with σ, the focal length
+    (:func:`sv3dvision.core.distortion.lens_for_drawn_lines`), with σ, the focal length
     it is normalised by taken from a solve (with the lens at 0 first, then with the
     estimate). Returns (camera block, the estimate's reason)."""
     doc = project_document(photo, turn, {"k1": 0.0, "k2": 0.0, "mode": "auto"}, 0.0, None)
@@ -222,10 +221,9 @@ def photo_lens_camera(photo: Photo, turn: int, rounds: int = 2) -> tuple[dict, s
         cam = solve(doc).get("camera") or {}
         f = cam.get("focal_px") or 0.9 * max(W, H)
         cx, cy = cam.get("principal_point") or ((W - 1) / 2, (H - 1) / 2)
-        est = lens_from_photo_segments(ss.segments, ss.points, lines, f, cx, cy, max(W, H))
-        sk1 = est.sigma_k1 if np.isfinite(est.sigma_k1) else UNKNOWN_LENS_SIGMA_K1
-        sk2 = est.sigma_k2 if np.isfinite(est.sigma_k2) else 0.0
-        camera = {"k1": est.k1, "k2": est.k2, "k_sigma": [sk1, sk2], "mode": "auto"}
+        est = lens_for_drawn_lines(ss.segments, ss.points, lines, f, cx, cy, max(W, H))
+        camera = {"k1": est.k1, "k2": est.k2, "k_sigma": [est.sigma_k1, est.sigma_k2],
+                  "mode": "auto"}
         reason = est.reason
     return camera, reason
 
