@@ -1,10 +1,14 @@
 """Calibrate a camera from photos of a chessboard and write a camera profile.
 
 sv3dvision calibrate PHOTOS... --board 9x6 --square 25mm --out CAMERA.json
+sv3dvision calibrate PHOTOS... --board charuco:7x5 --square 30mm --marker 22mm --out CAMERA.json
 
-The board is given by its inner corners (columns x rows) and the side of a square with its
-unit (mm, cm or m). Every photo must show the whole board and have the same size; a photo
-where the board is not found is listed in the profile as not used. The profile holds the
+A chessboard is given by its inner corners (columns x rows), a ChArUco board by its squares
+(columns x rows, OpenCV's layout) with the side of a marker and the ArUco dictionary
+(--dictionary, default DICT_4X4_50); both with the side of a square with its unit (mm, cm or
+m). Every photo must have the same size and show the whole chessboard (a ChArUco board may
+be seen in part); a photo where the board is not found is listed in the profile as not
+used. The profile holds the
 focal length, principal point, k1, k2 and their covariance, the RMS of the corners, the
 board and the photos with their SHA-256 (resources/docs/camera-profile.md). A summary is
 printed on stdout.
@@ -15,9 +19,10 @@ import argparse
 import re
 from pathlib import Path
 
+import cv2
 import numpy as np
 
-from ..core.chessboard import BoardView, calibrate_from_views, find_chessboard
+from ..core.chessboard import calibrate_from_views, find_charuco, find_chessboard
 from ..core.problems import GeometryError
 from ..io.camera_profile import ProfilePhoto, profile_from_estimate, save_camera_profile
 from ..io.image import ImageError, read_image
@@ -33,35 +38,63 @@ VIEW_RMS_WARNING_RATIO = 3.0
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("photos", nargs="+", metavar="PHOTO", help="photos of the board")
     parser.add_argument("--board", required=True, metavar="COLSxROWS",
-                        help="inner corners of the chessboard, e.g. 9x6")
+                        help="inner corners of a chessboard, e.g. 9x6, or charuco:COLSxROWS "
+                             "(squares of a ChArUco board)")
     parser.add_argument("--square", required=True, metavar="SIZE",
                         help="side of a square with its unit, e.g. 25mm, 2.5cm, 0.025m")
+    parser.add_argument("--marker", metavar="SIZE", help="ChArUco: side of a marker, e.g. 22mm")
+    parser.add_argument("--dictionary", default="DICT_4X4_50",
+                        help="ChArUco: OpenCV's ArUco dictionary (default DICT_4X4_50)")
     parser.add_argument("--out", required=True, metavar="CAMERA.json",
                         help="the camera profile to write")
 
 
-def parse_board(text: str) -> tuple[int, int]:
-    """``"9x6"`` -> (9, 6): inner corners (columns, rows), each at least 2."""
-    m = re.fullmatch(r"\s*(\d+)\s*[xX×]\s*(\d+)\s*", text)
-    if not m or int(m[1]) < 2 or int(m[2]) < 2:
-        raise CommandError(f"--board {text}: expected inner corners as COLSxROWS, e.g. 9x6")
-    return int(m[1]), int(m[2])
+def parse_board(text: str) -> tuple[str, tuple[int, int]]:
+    """``"9x6"`` -> ("chessboard", (9, 6)) inner corners; ``"charuco:7x5"`` -> ("charuco",
+    (7, 5)) squares; each at least 2."""
+    m = re.fullmatch(r"\s*(charuco:)?\s*(\d+)\s*[xX×]\s*(\d+)\s*", text)
+    if not m or int(m[2]) < 2 or int(m[3]) < 2:
+        raise CommandError(f"--board {text}: expected COLSxROWS (inner corners, e.g. 9x6) or "
+                           "charuco:COLSxROWS (squares)")
+    return ("charuco" if m[1] else "chessboard"), (int(m[2]), int(m[3]))
 
 
-def parse_square(text: str) -> float:
+def parse_square(text: str, option: str = "--square") -> float:
     """``"25mm"`` -> 0.025 (metres). The unit is required: a bare number is ambiguous."""
     m = re.fullmatch(r"\s*([0-9]*\.?[0-9]+(?:[eE][-+]?\d+)?)\s*(mm|cm|m)\s*", text)
     if not m:
-        raise CommandError(f"--square {text}: expected a length with its unit, e.g. 25mm")
+        raise CommandError(f"{option} {text}: expected a length with its unit, e.g. 25mm")
     value = float(m[1]) * UNITS_M[m[2]]
     if not value > 0:
-        raise CommandError(f"--square {text}: must be positive")
+        raise CommandError(f"{option} {text}: must be positive")
     return value
 
 
-def run(args: argparse.Namespace) -> int:
-    pattern = parse_board(args.board)
+def _board(args) -> tuple[dict, callable]:
+    """The profile's ``board`` and the detector of one grey photo for the options."""
+    kind, size = parse_board(args.board)
     square = parse_square(args.square)
+    if kind == "chessboard":
+        if args.marker is not None:
+            raise CommandError("--marker: only for a ChArUco board (--board charuco:COLSxROWS)")
+        return ({"kind": kind, "inner_corners": list(size), "square_m": square},
+                lambda gray: find_chessboard(gray, size))
+    if args.marker is None:
+        raise CommandError("--board charuco: needs --marker (the side of a marker, e.g. 22mm)")
+    marker = parse_square(args.marker, "--marker")
+    if marker >= square:
+        raise CommandError("--marker: a marker must be smaller than a square")
+    if not re.fullmatch(r"DICT_[A-Z0-9_]+", args.dictionary) or \
+            not isinstance(getattr(cv2.aruco, args.dictionary, None), int):
+        raise CommandError(f"--dictionary {args.dictionary}: not an OpenCV ArUco dictionary "
+                           "(e.g. DICT_4X4_50, DICT_5X5_100)")
+    return ({"kind": kind, "squares": list(size), "square_m": square, "marker_m": marker,
+             "dictionary": args.dictionary},
+            lambda gray: find_charuco(gray, size, square, marker, args.dictionary))
+
+
+def run(args: argparse.Namespace) -> int:
+    board, find = _board(args)
     paths = [Path(p) for p in args.photos]
     out = checked_output_file(args.out, "--out", **{f"photo {p}": p for p in paths})
     views, photos, sizes = [], [], set()
@@ -70,12 +103,12 @@ def run(args: argparse.Namespace) -> int:
             image = read_image(path)
         except ImageError as err:
             raise CommandError(str(err)) from None
-        view = find_chessboard(np.ascontiguousarray(image.gray()), pattern)
+        view = find(np.ascontiguousarray(image.gray()))
         if view is None:
-            photos.append(ProfilePhoto(str(path.resolve()), image.sha256, False, None,
-                                       f"the {pattern[0]}x{pattern[1]} board was not found whole"))
-            warning(NAME, f"{path}: the {pattern[0]}x{pattern[1]} board was not found whole; "
-                          "photo not used")
+            why = f"the {args.board} board was not found" + \
+                (" whole" if board["kind"] == "chessboard" else "")
+            photos.append(ProfilePhoto(str(path.resolve()), image.sha256, False, None, why))
+            warning(NAME, f"{path}: {why}; photo not used")
             continue
         sizes.add((view.width, view.height))
         views.append(view)
@@ -88,7 +121,7 @@ def run(args: argparse.Namespace) -> int:
         raise CommandError(f"the board was found on {len(views)} photo(s); a calibration needs "
                            "at least 3 (better 10 or more, at various angles)")
     try:
-        estimate = calibrate_from_views(views, pattern, square)
+        estimate = calibrate_from_views(views, board.get("inner_corners"), board["square_m"])
     except GeometryError as err:
         raise CommandError(str(err)) from None
     used = [p for p in photos if p.used]
@@ -100,14 +133,14 @@ def run(args: argparse.Namespace) -> int:
             warning(NAME, f"{p.path}: its corners fit {p.rms_px:.2f} px RMS against a median of "
                           f"{median:.2f} px; check the photo (blur, a bent board)")
     width, height = sizes.pop()
-    board = {"kind": "chessboard", "inner_corners": list(pattern), "square_m": square}
     profile = profile_from_estimate(estimate, width, height, board, photos)
     try:
         save_camera_profile(profile, out)
     except OSError as err:
         raise CommandError(f"{out}: cannot write the profile ({err.strerror or err})") from None
     s = profile.sigmas
-    print(f"{len(used)} of {len(photos)} photos used, {width}x{height}, RMS {profile.rms_px:.3f} px\n"
+    print(f"{len(used)} of {len(photos)} photos used, {width}x{height}, "
+          f"RMS {profile.rms_px:.3f} px\n"
           f"f  = {profile.focal_px:.2f} ± {s[0]:.2f} px\n"
           f"cx = {profile.principal_point[0]:.2f} ± {s[1]:.2f} px, "
           f"cy = {profile.principal_point[1]:.2f} ± {s[2]:.2f} px\n"

@@ -31,12 +31,14 @@ _SUBPIX_CRITERIA = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 50, 1e-4
 
 @dataclass
 class BoardView:
-    """The inner corners found on one photo: ``corners`` (N, 2) pixels, row-major in the
-    board's order (``board_points`` gives their board coordinates)."""
+    """The corners found on one photo: ``corners`` (N, 2) pixels and ``object_points``
+    (N, 3) their board coordinates (metres, Z = 0); None for a whole chessboard, whose
+    corners are row-major in the board's order (``board_points``)."""
 
     corners: np.ndarray
     width: int
     height: int
+    object_points: np.ndarray | None = None
 
 
 @dataclass
@@ -93,15 +95,41 @@ def find_chessboard(gray: np.ndarray, pattern: tuple[int, int]) -> BoardView | N
     return BoardView(np.asarray(corners, float).reshape(-1, 2), g.shape[1], g.shape[0])
 
 
+CHARUCO_MIN_CORNERS = 8
+
+
+def find_charuco(gray: np.ndarray, squares: tuple[int, int], square_m: float, marker_m: float,
+                 dictionary: str = "DICT_4X4_50") -> BoardView | None:
+    """The chessboard corners of a ChArUco board (``squares`` = (columns, rows) of squares,
+    OpenCV's layout) identified by its ArUco markers, with their board coordinates; a board
+    seen in part is fine. None when fewer than :data:`CHARUCO_MIN_CORNERS` corners are found.
+    ``dictionary``: an OpenCV predefined dictionary name (``DICT_4X4_50``, ...)."""
+    g = np.asarray(gray)
+    if g.ndim != 2 or g.dtype != np.uint8:
+        raise ValueError("find_charuco: expected an (H, W) uint8 grey image")
+    code = getattr(cv2.aruco, dictionary, None)
+    if not isinstance(code, int):
+        raise ValueError(f"unknown ArUco dictionary {dictionary!r}")
+    board = cv2.aruco.CharucoBoard(tuple(squares), float(square_m), float(marker_m),
+                                   cv2.aruco.getPredefinedDictionary(code))
+    corners, ids, _, _ = cv2.aruco.CharucoDetector(board).detectBoard(g)
+    if corners is None or ids is None or len(ids) < CHARUCO_MIN_CORNERS:
+        return None
+    corners = cv2.cornerSubPix(g, corners.astype(np.float32), (5, 5), (-1, -1), _SUBPIX_CRITERIA)
+    obj = np.asarray(board.getChessboardCorners(), float)[np.asarray(ids).ravel()]
+    return BoardView(np.asarray(corners, float).reshape(-1, 2), g.shape[1], g.shape[0], obj)
+
+
 def _pack(f, cx, cy, k1, k2) -> tuple[np.ndarray, np.ndarray]:
     K = np.array([[f, 0.0, cx], [0.0, f, cy], [0.0, 0.0, 1.0]])
     return K, np.array([k1, k2, 0.0, 0.0, 0.0])
 
 
-def calibrate_from_views(views: list[BoardView], pattern: tuple[int, int],
+def calibrate_from_views(views: list[BoardView], pattern: tuple[int, int] | None,
                          square_m: float) -> CalibrationEstimate:
     """Calibrate from two or more views of the same board; raises GeometryError when the
-    views cannot determine the camera (too few, different sizes, degenerate)."""
+    views cannot determine the camera (too few, different sizes, degenerate). ``pattern``
+    and ``square_m`` give the board coordinates of views without ``object_points``."""
     if len(views) < 2:
         raise GeometryError("too_few_views", "a calibration needs the board on at least "
                                     f"two photos, got {len(views)}")
@@ -110,11 +138,11 @@ def calibrate_from_views(views: list[BoardView], pattern: tuple[int, int],
         raise GeometryError("mixed_sizes", "the photos of a calibration must all have "
                                     f"one size, got {sorted(sizes)}")
     width, height = sizes.pop()
-    obj = board_points(pattern, square_m).astype(np.float32)
-    objs = [obj] * len(views)
+    objs = [(v.object_points if v.object_points is not None
+             else board_points(pattern, square_m)).astype(np.float32) for v in views]
     imgs = [v.corners.astype(np.float32).reshape(-1, 1, 2) for v in views]
-    K0 = np.array([[max(width, height), 0, (width - 1) / 2], [0, max(width, height), (height - 1) / 2],
-                   [0, 0, 1]], float)
+    f0 = max(width, height)
+    K0 = np.array([[f0, 0, (width - 1) / 2], [0, f0, (height - 1) / 2], [0, 0, 1]], float)
     try:
         rms, K, dist, rvecs, tvecs = cv2.calibrateCamera(
             objs, imgs, (width, height), K0, np.zeros(5),
@@ -124,7 +152,7 @@ def calibrate_from_views(views: list[BoardView], pattern: tuple[int, int],
                                     f"({str(e).strip().splitlines()[-1]})") from None
     f = 0.5 * (K[0, 0] + K[1, 1])
     dist = np.asarray(dist, float).ravel()
-    cov, view_rms, n = intrinsic_covariance(obj, [v.corners for v in views], rvecs, tvecs,
+    cov, view_rms, n = intrinsic_covariance(objs, [v.corners for v in views], rvecs, tvecs,
                                             f, K[0, 2], K[1, 2], dist[0], dist[1])
     Kq, _ = _pack(f, K[0, 2], K[1, 2], 0, 0)
     return CalibrationEstimate(Kq, float(dist[0]), float(dist[1]), cov, float(rms),
@@ -132,16 +160,17 @@ def calibrate_from_views(views: list[BoardView], pattern: tuple[int, int],
                                [np.asarray(t, float).ravel() for t in tvecs], n)
 
 
-def intrinsic_covariance(obj: np.ndarray, corners: list[np.ndarray], rvecs, tvecs,
+def intrinsic_covariance(objs: list[np.ndarray], corners: list[np.ndarray], rvecs, tvecs,
                          f, cx, cy, k1, k2) -> tuple[np.ndarray, list[float], int]:
     """``σ0² (JᵀJ)⁻¹`` restricted to ``(f, cx, cy, k1, k2)``, the poses eliminated; also the
-    RMS per view and the number of corners. ``σ0² = Σ r² / (2N - p)``."""
+    RMS per view and the number of corners. ``σ0² = Σ r² / (2N - p)``; ``objs`` the board
+    coordinates (N_i, 3) of each view's corners."""
     K, dist = _pack(f, cx, cy, k1, k2)
     n_views = len(corners)
     p = 5 + 6 * n_views
     rows, res, view_rms = [], [], []
-    for k, (c, rv, tv) in enumerate(zip(corners, rvecs, tvecs)):
-        proj, jac = cv2.projectPoints(obj.astype(np.float64), np.asarray(rv, float),
+    for k, (obj, c, rv, tv) in enumerate(zip(objs, corners, rvecs, tvecs)):
+        proj, jac = cv2.projectPoints(np.asarray(obj, np.float64), np.asarray(rv, float),
                                       np.asarray(tv, float), K, dist)
         r = (np.asarray(c, float).reshape(-1, 2) - proj.reshape(-1, 2)).ravel()
         res.append(r)

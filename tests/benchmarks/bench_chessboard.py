@@ -52,7 +52,7 @@ HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
 sys.path.insert(0, str(REPO))
 from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
-from sv3dvision.core.chessboard import (CalibrationEstimate, board_points,  # noqa: E402
+from sv3dvision.core.chessboard import (CalibrationEstimate,  # noqa: E402
                                         calibrate_from_views, find_chessboard)
 from sv3dvision.core.distortion import lens_for_drawn_lines  # noqa: E402
 from sv3dvision.core.scene import CameraPrior  # noqa: E402
@@ -346,7 +346,8 @@ def summarise_analyze(results: list[AnalyzeResult], f_true: float, verbose: bool
           f"interval on {pct(fig['inside'])} of {len(results)} photos")
     if verbose:
         for r, e, b in zip(results, errs, inside):
-            text = "no camera" if r.f is None else f"f {r.f:.1f} ± {r.sigma:.1f} px (k1 {r.k1:+.3f})"
+            text = "no camera" if r.f is None else \
+                f"f {r.f:.1f} ± {r.sigma:.1f} px (k1 {r.k1:+.3f})"
             print(f"      {r.photo}: {text}, error {pct(e)}, {'inside' if b else 'OUTSIDE'}"
                   + (f"; {' '.join(sorted(set(r.warnings)))}" if r.warnings else ""))
     return fig
@@ -369,7 +370,8 @@ def main(argv=None) -> int:
         return 2
     photos = {p.name: p for p in load_photos(args.data)}
     cal_all = calibrate(list(photos.values()))
-    print(f"calibration from all {len(photos)} photos: f {cal_all.f:.2f} ± {cal_all.sigmas[0]:.2f} px,"
+    print(f"calibration from all {len(photos)} photos: "
+          f"f {cal_all.f:.2f} ± {cal_all.sigmas[0]:.2f} px,"
           f" pp ({cal_all.K[0, 2]:.1f}, {cal_all.K[1, 2]:.1f}), k1 {cal_all.k1:.4f} ± "
           f"{cal_all.sigmas[3]:.4f}, k2 {cal_all.k2:.4f} ± {cal_all.sigmas[4]:.4f}, "
           f"RMS {cal_all.rms_px:.3f} px")

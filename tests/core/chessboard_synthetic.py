@@ -48,7 +48,8 @@ def _undistorted_positions(K, k1, k2, size) -> np.ndarray:
             g = ru * (1 + k1 * ru**2 + k2 * ru**4) - rd
             ru = ru - g / (1 + 3 * k1 * ru**2 + 5 * k2 * ru**4)
         scale = np.divide(ru, rd, out=np.ones_like(rd), where=rd > 0)
-        _MAPS[key] = np.stack([cx + f * xd * scale, cy + f * yd * scale], axis=-1).astype(np.float32)
+        pos = np.stack([cx + f * xd * scale, cy + f * yd * scale], axis=-1)
+        _MAPS[key] = pos.astype(np.float32)
     return _MAPS[key]
 
 
@@ -68,9 +69,27 @@ def _texture() -> tuple[np.ndarray, float]:
 def render_board(rvec, tvec, K=K_TRUE, k1=K1_TRUE, k2=K2_TRUE, size=SIZE) -> np.ndarray:
     """The (H, W) uint8 photo of the board from pose (rvec, tvec) on a grey background."""
     tex, x0 = _texture()
+    return render_plane(tex, SQUARE / TEXTURE_PX, x0, rvec, tvec, K, k1, k2, size)
+
+
+def charuco_texture(squares=(7, 5), square_m=0.03, marker_m=0.022,
+                    dictionary=cv2.aruco.DICT_4X4_50) -> tuple[np.ndarray, float, float]:
+    """OpenCV's ChArUco board image with a one-square white margin: (image, metres per
+    texel, board x (= y) of texel 0's edge)."""
+    board = cv2.aruco.CharucoBoard(squares, square_m, marker_m,
+                                   cv2.aruco.getPredefinedDictionary(dictionary))
+    n = TEXTURE_PX
+    img = board.generateImage((squares[0] * n, squares[1] * n), marginSize=0)
+    return cv2.copyMakeBorder(img, n, n, n, n, cv2.BORDER_CONSTANT, value=255), square_m / n, \
+        -square_m
+
+
+def render_plane(tex, texel_m, x0, rvec, tvec, K=K_TRUE, k1=K1_TRUE, k2=K2_TRUE,
+                 size=SIZE) -> np.ndarray:
+    """The photo of the planar texture ``tex`` (texel (a, b) covers board x in
+    [x0 + a texel_m, x0 + (a + 1) texel_m], likewise y) seen from pose (rvec, tvec)."""
     R, _ = cv2.Rodrigues(np.asarray(rvec, float))
-    # texel (a, b) -> board (x0 + a s, x0 + b s) with s = SQUARE / TEXTURE_PX (texel centres)
-    s = SQUARE / TEXTURE_PX
+    s = texel_m
     A = np.array([[s, 0, x0 + 0.5 * s], [0, s, x0 + 0.5 * s], [0, 0, 1.0]])
     Hm = K @ np.column_stack([R[:, 0], R[:, 1], np.asarray(tvec, float)]) @ A
     W, H = size

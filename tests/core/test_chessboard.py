@@ -74,3 +74,24 @@ def test_too_few_views_and_mixed_sizes_are_errors():
     with pytest.raises(GeometryError, match="one size"):
         calibrate_from_views([BoardView(clean[0], 640, 480), BoardView(clean[1], 480, 640)],
                              cs.PATTERN, cs.SQUARE)
+
+
+def test_charuco_corners_and_a_calibration_from_partial_boards():
+    from sv3dvision.core.chessboard import find_charuco
+    tex, texel, x0 = cs.charuco_texture()
+    centre = np.array([0.105, 0.075, 0.0])
+    views = []
+    rng = np.random.default_rng(4)
+    for k in range(6):
+        R, _ = cv2.Rodrigues(rng.uniform(-0.5, 0.5, 3) * [1, 1, 0.3])
+        t = np.array([rng.uniform(-0.04, 0.04), rng.uniform(-0.03, 0.03), 0.33]) - R @ centre
+        img = cs.render_plane(tex, texel, x0, cv2.Rodrigues(R)[0], t)
+        v = find_charuco(img, (7, 5), 0.03, 0.022)
+        assert v is not None and len(v.corners) >= 8
+        truth = cv2.projectPoints(v.object_points, cv2.Rodrigues(R)[0], t, cs.K_TRUE, DIST)[0]
+        assert np.sqrt(np.mean((v.corners - truth.reshape(-1, 2)) ** 2)) < 0.15
+        views.append(v)
+    e = calibrate_from_views(views, None, 0.03)
+    assert abs(e.f / cs.K_TRUE[0, 0] - 1) < 0.02 and abs(e.k1 - cs.K1_TRUE) < 0.05
+    with pytest.raises(ValueError, match="unknown ArUco dictionary"):
+        find_charuco(img, (7, 5), 0.03, 0.022, "DICT_NONE")

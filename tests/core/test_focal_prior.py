@@ -30,7 +30,8 @@ def test_the_one_calibrated_exif_camera_is_inside_its_interval():
 
 def test_focal_mm_path_and_bad_input():
     p = focal_prior_mm(4.0, 250.0, "test")
-    assert p.focal_px == 1000.0 and p.sigma_px == pytest.approx(1000 * focal_relative_sigma(focal_mm=4.0))
+    assert p.focal_px == 1000.0
+    assert p.sigma_px == pytest.approx(1000 * focal_relative_sigma(focal_mm=4.0))
     with pytest.raises(ValueError):
         focal_relative_sigma()
     with pytest.raises(ValueError):
