@@ -23,7 +23,7 @@ angles. The cases:
 * ``given``: k1, k2 of the calibration given (exact), f and the principal point from the lines;
 * ``lens0``: the lens left out (k1 = k2 = 0), what an operator who does not know it gets;
 * ``photo_lens``: the lens not given, k1 (k2) estimated with σ from the photo's own segments
-  along the drawn lines (``core.distortion.lens_for_drawn_lines``) and propagated;
+  along the drawn lines (``model.lens.estimate_project_lens``) and propagated;
 * ``loo``: the project names the camera profile of a calibration from the *other* photos
   (leave-one-out; ``camera.profile``: K, k1, k2 and their covariance);
 * ``analyze``: the photo alone through the automatic analysis (`sv3dvision analyze`): f and
@@ -54,15 +54,14 @@ sys.path.insert(0, str(REPO))
 from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
 from sv3dvision.core.chessboard import (CalibrationEstimate,  # noqa: E402
                                         calibrate_from_views, find_chessboard)
-from sv3dvision.core.distortion import lens_for_drawn_lines  # noqa: E402
 from sv3dvision.core.scene import CameraPrior  # noqa: E402
-from sv3dvision.core.segments import detect_segments  # noqa: E402
 from sv3dvision.io.camera_profile import (profile_from_estimate, profile_ref,  # noqa: E402
                                           turned_profile)
 from sv3dvision.io.migrations import CURRENT_VERSION  # noqa: E402
 from sv3dvision.io.project import profile_ref_document  # noqa: E402
 from sv3dvision.io.project import ProjectError, project_from_document  # noqa: E402
 from sv3dvision.model.controller import Controller  # noqa: E402
+from sv3dvision.model.lens import estimate_project_lens  # noqa: E402
 
 # beside the repository (../shared) or beside the worktrees' folder (../../shared)
 DATA = next((d for d in (REPO.parent / "shared" / "data" / "chessboard",
@@ -204,28 +203,16 @@ def camera_of_case(case: str, cal: CalibrationEstimate, turn: int, photo: Photo)
     raise ValueError(case)
 
 
-def photo_lens_camera(photo: Photo, turn: int, rounds: int = 2) -> tuple[dict, str]:
-    """The camera block of the ``photo_lens`` case: k1 (k2) of the unknown lens estimated
-    from the photo's own segments along the drawn lines
-    (:func:`sv3dvision.core.distortion.lens_for_drawn_lines`), with σ, the focal length
-    it is normalised by taken from a solve (with the lens at 0 first, then with the
-    estimate). Returns (camera block, the estimate's reason)."""
+def photo_lens_camera(photo: Photo, turn: int) -> tuple[dict, str]:
+    """The camera block of the ``photo_lens`` case: the lens estimated as the program does
+    for hand-drawn lines with no lens given (:func:`sv3dvision.model.lens.estimate_project_lens`:
+    k1 from the photo's own segments along the drawn lines, with σ, or the unknown-lens
+    prior). Returns (camera block, the estimate's reason)."""
     doc = project_document(photo, turn, {"k1": 0.0, "k2": 0.0, "mode": "auto"}, 0.0, None)
-    W, H = doc["image"]["width"], doc["image"]["height"]
-    gray = np.ascontiguousarray(np.rot90(photo.gray, turn))
-    ss = detect_segments(gray, min_length=4.0)
-    lines = {a: np.asarray(v, float) for a, v in doc["vanishing_lines"].items()}
-    camera, reason = {"k1": 0.0, "k2": 0.0, "mode": "auto"}, "not estimated"
-    for _ in range(rounds):
-        doc["camera"] = camera
-        cam = solve(doc).get("camera") or {}
-        f = cam.get("focal_px") or 0.9 * max(W, H)
-        cx, cy = cam.get("principal_point") or ((W - 1) / 2, (H - 1) / 2)
-        est = lens_for_drawn_lines(ss.segments, ss.points, lines, f, cx, cy, max(W, H))
-        camera = {"k1": est.k1, "k2": est.k2, "k_sigma": [est.sigma_k1, est.sigma_k2],
-                  "mode": "auto"}
-        reason = est.reason
-    return camera, reason
+    project, _ = project_from_document(doc, REPO)
+    est = estimate_project_lens(project, np.ascontiguousarray(np.rot90(photo.gray, turn)))
+    return {"k1": est.k1, "k2": est.k2, "k_sigma": [est.sigma_k1, est.sigma_k2],
+            "mode": "auto"}, est.reason
 
 
 def solve(document: dict) -> dict:
