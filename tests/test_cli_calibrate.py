@@ -89,3 +89,13 @@ def test_calibrate_from_charuco_photos(tmp_path, capsys):
     assert main(["calibrate", str(paths[0]), "--board", "charuco:7x5", "--square", "30mm",
                  "--marker", "22mm", "--dictionary", "DICT_NOPE", "--out", str(out)]) == 2
     assert "not an OpenCV ArUco dictionary" in capsys.readouterr().err
+
+
+def test_an_existing_profile_is_replaced_only_with_force(photos, tmp_path, capsys):
+    paths, _ = photos
+    out = tmp_path / "cam.json"
+    out.write_text("old")
+    args = ["calibrate", *map(str, paths), "--board", "9x6", "--square", "25mm", "--out", str(out)]
+    assert main(args) == 2 and out.read_text() == "old"
+    assert "--force" in capsys.readouterr().err
+    assert main(args + ["--force"]) == 0 and load_camera_profile(out).focal_px > 0

@@ -26,7 +26,8 @@ from ..core.chessboard import calibrate_from_views, find_charuco, find_chessboar
 from ..core.problems import GeometryError
 from ..io.camera_profile import ProfilePhoto, profile_from_estimate, save_camera_profile
 from ..io.image import ImageError, read_image
-from .common import EXIT_OK, CommandError, audit, checked_output_file, warning
+from .common import (EXIT_OK, CommandError, add_force_argument, audit, checked_output_file,
+                     warning)
 
 NAME = "calibrate"
 HELP = "calibrate a camera from chessboard photos and write a camera profile"
@@ -47,6 +48,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="ChArUco: OpenCV's ArUco dictionary (default DICT_4X4_50)")
     parser.add_argument("--out", required=True, metavar="CAMERA.json",
                         help="the camera profile to write")
+    add_force_argument(parser)
 
 
 def parse_board(text: str) -> tuple[str, tuple[int, int]]:
@@ -96,7 +98,8 @@ def _board(args) -> tuple[dict, callable]:
 def run(args: argparse.Namespace) -> int:
     board, find = _board(args)
     paths = [Path(p) for p in args.photos]
-    out = checked_output_file(args.out, "--out", **{f"photo {p}": p for p in paths})
+    # the output rule (app.outputs): never a photo, an existing file only with --force
+    out = checked_output_file(args.out, "--out", args.force, **{f"photo {p}": p for p in paths})
     views, photos, sizes = [], [], set()
     for path in paths:
         try:
