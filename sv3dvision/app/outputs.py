@@ -71,13 +71,18 @@ def _same_file(a: Path, b: Path) -> bool:
         return False
 
 
-def _protected_items(protected) -> list[tuple[str, Path]]:
+# What must not be written over: {label: path} or paths (labelled "input"); None is skipped.
+_MaybePath = str | os.PathLike[str] | None
+Protected = Mapping[str, _MaybePath] | Iterable[_MaybePath]
+
+
+def _protected_items(protected: Protected) -> list[tuple[str, Path]]:
     items = (protected.items() if isinstance(protected, Mapping)
              else (("input", p) for p in protected))
     return [(label, resolved(p)) for label, p in items if p is not None and str(p) not in ("", "-")]
 
 
-def plan_outputs(paths: Iterable[str | os.PathLike], protected: Mapping | Iterable = (),
+def plan_outputs(paths: Iterable[str | os.PathLike[str]], protected: Protected = (),
                  force: bool = False, keep_projects: bool = False) -> list[Output]:
     """The checked plan of ``paths`` (in order), or OutputRefused (see the module doc).
 

@@ -22,6 +22,24 @@ CALIBRATION_MODES = ("auto", "3vp", "2vp")
 
 
 @dataclass
+class CameraProfileRef:
+    """A camera profile a project uses (``sv3dvision calibrate``): its file (absolute in
+    memory) and SHA-256, and a copy of its values: the photo size it is for, f and the
+    principal point (px), k1, k2 and the (5, 5) covariance of (f, cx, cy, k1, k2) as nested
+    tuples (px², px, 1)."""
+
+    path: str
+    sha256: str
+    image_size: tuple[int, int]
+    focal_px: float
+    principal_point: tuple[float, float]
+    k1: float
+    k2: float
+    covariance: tuple[tuple[float, ...], ...]
+    rms_px: float | None = None
+
+
+@dataclass
 class CameraPrior:
     """What is known of the camera before the solve. ``None`` means "estimate it".
 
@@ -33,8 +51,12 @@ class CameraPrior:
     mode : "auto" (3-VP when the three VPs are finite and well conditioned, else 2-VP),
         "3vp" or "2vp".
     focal_sigma_px : σ of a known ``focal_px`` that is a prior (EXIF); None: exact.
+    focal_source : "typed", "exif" or None: where ``focal_px`` comes from (the report).
+    profile : a camera profile the project uses (:class:`CameraProfileRef`); in a project
+        its values replace focal_px, principal_point, k1, k2, k_sigma (None / 0 there);
+        ``model.project.camera_prior`` expands it for the solve.
     intrinsics_cov : (5, 5) covariance (nested tuples) of (f, cx, cy, k1, k2) of a
-        calibrated camera (a camera profile: focal_px, principal_point, k1, k2 are its
+        calibrated camera (a profile expanded: focal_px, principal_point, k1, k2 are its
         values); None: none.
     """
 
@@ -46,6 +68,8 @@ class CameraPrior:
     mode: str = "auto"
     focal_sigma_px: float | None = None
     intrinsics_cov: tuple[tuple[float, ...], ...] | None = None
+    focal_source: str | None = None
+    profile: CameraProfileRef | None = None
 
 
 @dataclass
@@ -100,6 +124,8 @@ class SceneInputs:
         is capped at the information of ``auto_uncertainty.N_INDEPENDENT`` segments (extracted
         segments share errors; hand-drawn lines are independent and keep the formal one).
     point_sigma_px : σ of a clicked point, pixels, each coordinate.
+    vp_sigma0_floor_px : optional floor (px) of the residual σ0 of the extracted axes' VP
+        fits (``auto_uncertainty.with_sigma0_floor``; e.g. ``SIGMA0_FLOOR_PX``), None: none.
     """
 
     width: int
@@ -113,3 +139,4 @@ class SceneInputs:
     points: dict[str, PointSpec] = field(default_factory=dict)
     references: list[ReferenceSpec] = field(default_factory=list)
     measurements: list[MeasurementSpec] = field(default_factory=list)
+    vp_sigma0_floor_px: float | None = None

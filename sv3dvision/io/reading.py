@@ -33,7 +33,7 @@ def _kind(mode: int) -> str:
             else "a socket" if stat.S_ISSOCK(mode) else "not a regular file")
 
 
-def read_regular_file(path: str | os.PathLike, max_bytes: int) -> bytes:
+def read_regular_file(path: str | os.PathLike[str], max_bytes: int) -> bytes:
     """The bytes of the regular file at ``path`` (symbolic links followed), at most
     ``max_bytes``. Raises ReadRefused for anything that is not a regular file or is larger
     than the limit, FileNotFoundError / IsADirectoryError / OSError as ``open`` does."""
@@ -59,7 +59,7 @@ def read_regular_file(path: str | os.PathLike, max_bytes: int) -> bytes:
         os.close(fd)
 
 
-def regular_file_sha256(path: str | os.PathLike) -> str | None:
+def regular_file_sha256(path: str | os.PathLike[str]) -> str | None:
     """SHA-256 of a regular file's bytes, or None when it is not one or cannot be read (a
     device or FIFO output is never read back: /dev/zero never ends, a FIFO blocks)."""
     import hashlib
@@ -82,13 +82,13 @@ def regular_file_sha256(path: str | os.PathLike) -> str | None:
 
 
 def _too_big(size: int | None, limit: int) -> str:
-    def mb(n):
+    def mb(n: int) -> str:
         return f"{n / 2**20:.0f} MB"
     got = f"is {mb(size)}, " if size is not None else ""
     return f"the file {got}more than the limit of {mb(limit)}"
 
 
-def is_regular_file(path: str | os.PathLike) -> bool:
+def is_regular_file(path: str | os.PathLike[str]) -> bool:
     try:
         return stat.S_ISREG(os.stat(path).st_mode)
     except OSError:

@@ -9,11 +9,14 @@ the top-left pixel, y down); lengths are metres. Reading and writing files is do
 from __future__ import annotations
 
 import copy
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, fields, is_dataclass
+from typing import Any, TypeVar, cast
 
 import numpy as np
 
 from ..core import AXES
+from ..core.scene import CameraProfileRef  # noqa: F401 - the project's type of it
 from ..core.scene import (CameraPrior, MeasurementSpec, PointSpec, ReferenceSpec,
                           SceneInputs)
 
@@ -22,6 +25,12 @@ DEFAULT_POINT_SIGMA_PX = 1.0
 DEFAULT_LINE_SIGMA_PX = 1.0
 
 Segment = tuple[float, float, float, float]
+_T = TypeVar("_T")
+
+
+def as_segment(values: Iterable[Any]) -> Segment:
+    """A line ``(u1, v1, u2, v2)`` as the tuple of four floats the project stores."""
+    return cast(Segment, tuple(float(x) for x in values))
 
 
 @dataclass
@@ -36,43 +45,9 @@ class ImageRef:
     height: int | None = None
 
 
-@dataclass
-class CameraProfileRef:
-    """A camera profile the project uses (``sv3dvision calibrate``): its file (absolute in
-    memory) and SHA-256, and a copy of its values: the photo size it is for, f and the
-    principal point (px), k1, k2 and the (5, 5) covariance of (f, cx, cy, k1, k2) as nested
-    tuples (px², px, 1)."""
-
-    path: str
-    sha256: str
-    image_size: tuple[int, int]
-    focal_px: float
-    principal_point: tuple[float, float]
-    k1: float
-    k2: float
-    covariance: tuple[tuple[float, ...], ...]
-    rms_px: float | None = None
-
-
-@dataclass
-class CameraKnowns:
-    """What the user knows of the camera; None means "estimate it" (see CameraPrior).
-
-    focal_sigma_px : σ of ``focal_px`` when it is a prior (EXIF), None when exact.
-    focal_source : "typed", "exif" or None (said in the report).
-    profile : a calibrated camera; then its values replace focal_px, principal_point, k1,
-        k2 and k_sigma (which stay None / 0).
-    """
-
-    focal_px: float | None = None
-    principal_point: tuple[float, float] | None = None
-    k1: float = 0.0
-    k2: float = 0.0
-    k_sigma: tuple[float, float] | None = None
-    mode: str = "auto"
-    focal_sigma_px: float | None = None
-    focal_source: str | None = None
-    profile: CameraProfileRef | None = None
+# What the user knows of the camera (None: "estimate it") is the solver's own type: one
+# definition of the fields, in core (the name is kept for the project's readers).
+CameraKnowns = CameraPrior
 
 
 @dataclass
@@ -175,7 +150,7 @@ class Project:
     """
 
     image: ImageRef
-    camera: CameraKnowns = field(default_factory=CameraKnowns)
+    camera: CameraPrior = field(default_factory=CameraPrior)
     point_sigma_px: float = DEFAULT_POINT_SIGMA_PX
     line_weighting: str = "uniform"
     line_sigma_px: float = DEFAULT_LINE_SIGMA_PX
@@ -195,12 +170,14 @@ class Project:
         lines, outliers = self.vanishing_lines, self.outlier_lines
         self.vanishing_lines, self.outlier_lines = {}, []
         try:
-            new = _copy(self)
+            new: Project = _copy(self)
         finally:
             self.vanishing_lines, self.outlier_lines = lines, outliers
-        new.vanishing_lines = {a: [s if type(s) is tuple else tuple(s) for s in segs]
+        new.vanishing_lines = {a: [s if type(s) is tuple else cast(Segment, tuple(s))
+                                   for s in segs]
                                for a, segs in lines.items()}
-        new.outlier_lines = [s if type(s) is tuple else tuple(s) for s in outliers]
+        new.outlier_lines = [s if type(s) is tuple else cast(Segment, tuple(s))
+                             for s in outliers]
         return new
 
     def dependents(self, name: str) -> list[str]:
@@ -217,7 +194,7 @@ class Project:
 _ATOMS = (str, int, float, bool, type(None))
 
 
-def _copy(obj):
+def _copy(obj: Any) -> Any:
     """Deep copy specialised for project state, ~10x faster than copy.deepcopy (an undo
     snapshot is taken on every mouse move of a drag). Tuples of plain values are immutable
     and shared; lists, dicts and dataclasses are copied; anything else falls back to
@@ -240,6 +217,16 @@ def _copy(obj):
     return copy.deepcopy(obj)
 
 
+def as_pair(values: Sequence[_T]) -> tuple[_T, _T]:
+    """``tuple(values)`` typed as a pair (the file's arrays were checked by the schema)."""
+    return cast("tuple[_T, _T]", tuple(values))
+
+
+def as_triple(values: Sequence[_T]) -> tuple[_T, _T, _T]:
+    """``tuple(values)`` typed as a triple (the file's arrays were checked by the schema)."""
+    return cast("tuple[_T, _T, _T]", tuple(values))
+
+
 def camera_prior(project: Project) -> CameraPrior:
     """What the project knows of the camera, as the solver's CameraPrior (a new object)."""
     cam = project.camera
@@ -247,15 +234,15 @@ def camera_prior(project: Project) -> CameraPrior:
         prof = cam.profile
         cov = np.array(prof.covariance, float)
         sk = np.sqrt(np.clip(np.diag(cov)[3:5], 0.0, None))
-        return CameraPrior(focal_px=prof.focal_px, principal_point=tuple(prof.principal_point),
-                           k1=prof.k1, k2=prof.k2, k_sigma=(float(sk[0]), float(sk[1])),
-                           mode=cam.mode, intrinsics_cov=prof.covariance)
+        return CameraPrior(focal_px=prof.focal_px,
+                           principal_point=as_pair(prof.principal_point), k1=prof.k1,
+                           k2=prof.k2, k_sigma=(float(sk[0]), float(sk[1])), mode=cam.mode, intrinsics_cov=prof.covariance, profile=prof)
     return CameraPrior(
         focal_px=cam.focal_px,
-        principal_point=None if cam.principal_point is None else tuple(cam.principal_point),
+        principal_point=None if cam.principal_point is None else as_pair(cam.principal_point),
         k1=cam.k1, k2=cam.k2,
-        k_sigma=None if cam.k_sigma is None else tuple(cam.k_sigma),
-        mode=cam.mode,
+        k_sigma=None if cam.k_sigma is None else as_pair(cam.k_sigma),
+        mode=cam.mode, focal_source=cam.focal_source,
         focal_sigma_px=cam.focal_sigma_px if cam.focal_px is not None else None)
 
 
@@ -275,10 +262,10 @@ def scene_inputs(project: Project) -> SceneInputs:
     points = {}
     for name, p in project.points.items():
         through = p.through if (p.through is None or isinstance(p.through, str)) else list(p.through)
-        points[name] = PointSpec(id=name, xy=tuple(p.xy), on=p.on, through=through,
-                                 xyz=None if p.xyz is None else tuple(p.xyz),
-                                 sigma_xyz=None if p.sigma_xyz is None else tuple(p.sigma_xyz))
-    references = [ReferenceSpec(points=tuple(r.points), length=r.length, sigma=r.sigma)
+        points[name] = PointSpec(id=name, xy=as_pair(p.xy), on=p.on, through=through,
+                                 xyz=None if p.xyz is None else as_triple(p.xyz),
+                                 sigma_xyz=None if p.sigma_xyz is None else as_triple(p.sigma_xyz))
+    references = [ReferenceSpec(points=as_pair(r.points), length=r.length, sigma=r.sigma)
                   for r in project.references]
     measurements = [MeasurementSpec(id=m.id, kind=m.kind, points=list(m.points))
                     for m in project.measurements]
