@@ -40,7 +40,7 @@ from .problems import GeometryError, Problem, Problems
 from .propagation import numeric_jacobian
 from .scene import SceneInputs
 from .statistics import ci95
-from .uncertainty import InputBlocks, SceneFunction
+from .uncertainty import CAMERA_BLOCKS, InputBlocks, SceneFunction
 from .auto_uncertainty import with_independence_cap, with_sigma0_floor
 from .vanishing import VanishingPoint, homogeneous_pixel_vp, vanishing_point_from_segments
 
@@ -274,8 +274,14 @@ def _input_blocks(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str,
     blocks = InputBlocks()
     for a in vps:
         blocks.add(("vp", a), vps[a].cov_tangent, 1e-7)
-    if _k_uncertain(prior):
+    if _intrinsics_factor(prior) is not None:
+        # a calibrated camera (a profile): (f, cx, cy, k1, k2) with their full covariance,
+        # whitened (theta = L^-1 delta, cov I) so that one step suits px and k alike
+        blocks.add(("intrinsics",), np.eye(5), 1e-3)
+    elif _k_uncertain(prior):
         blocks.add(("k",), np.diag(np.square(prior.k_sigma)), 1e-7)
+    if _focal_uncertain(prior):  # a focal length that is a prior (EXIF), with its σ
+        blocks.add(("focal",), [[prior.focal_sigma_px ** 2]], 1e-4 * prior.focal_px)
     if pp_is_assumed(prior, mode):
         blocks.add(("pp",), np.eye(2) * assumed_pp_sigma(inp.width, inp.height) ** 2, 1e-3)
     for pid in points:
@@ -292,6 +298,35 @@ def _k_uncertain(prior) -> bool:
     return prior.k_sigma is not None and any(s > 0 for s in prior.k_sigma)
 
 
+def _focal_uncertain(prior) -> bool:
+    return (prior.intrinsics_cov is None and prior.focal_px is not None
+            and bool(prior.focal_sigma_px))
+
+
+def _intrinsics_factor(prior) -> np.ndarray | None:
+    """L with L L^T = the given camera's (5, 5) covariance of (f, cx, cy, k1, k2) (a
+    profile's), or None. A symmetric square root: it also takes a singular covariance."""
+    if prior.intrinsics_cov is None or prior.focal_px is None or prior.principal_point is None:
+        return None
+    C = np.asarray(prior.intrinsics_cov, float)
+    w, V = np.linalg.eigh(0.5 * (C + C.T))
+    return (V * np.sqrt(np.clip(w, 0.0, None))) @ V.T
+
+
+def _given_camera(prior, lay, theta):
+    """The prior with the given camera's values moved by the ``("intrinsics",)`` or
+    ``("focal",)`` block of ``theta``, and the shift of (k1, k2) (zero without a profile)."""
+    dk = np.zeros(2)
+    if ("intrinsics",) in lay:
+        d = _intrinsics_factor(prior) @ lay.block(theta, ("intrinsics",))
+        cx, cy = prior.principal_point
+        return replace(prior, focal_px=prior.focal_px + d[0],
+                       principal_point=(cx + d[1], cy + d[2])), d[3:5]
+    if ("focal",) in lay:
+        return replace(prior, focal_px=prior.focal_px + lay.block(theta, ("focal",))[0]), dk
+    return prior, dk
+
+
 def _camera_function(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str,
                      sensitivity: dict[str, np.ndarray], lay):
     """``theta -> Camera`` (f, cx, cy, R, k1, k2; no centre): the camera of the camera
@@ -300,15 +335,14 @@ def _camera_function(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str
     axes = list(vps)
     c0 = camera_from_vps({a: vps[a].h for a in axes}, W, H, prior, mode).camera
     K0 = np.array([c0.f, c0.cx, c0.cy])
-    cam_index = lay.indices([n for n in lay if n[0] in ("vp", "k", "pp")])
+    cam_index = lay.indices([n for n in lay if n[0] in CAMERA_BLOCKS])
     cache: dict = {}
 
     def camera(theta):
-        k1, k2 = prior.k1, prior.k2
-        dk = np.zeros(2)
+        given, dk = _given_camera(prior, lay, theta)
         if ("k",) in lay:
             dk = lay.block(theta, ("k",))
-            k1, k2 = k1 + dk[0], k2 + dk[1]
+        k1, k2 = prior.k1 + dk[0], prior.k2 + dk[1]
         dK = np.zeros(3)
         for _ in range(8):  # fixed point K = h(VP(K)) when lines were undistorted with K
             hs = {}
@@ -319,7 +353,7 @@ def _camera_function(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str
                     d = d + G[:, :3] @ dK + G[:, 3:] @ dk
                 hs[a] = homogeneous_pixel_vp(vps[a].perturbed(d), vps[a].T)
             off = lay.block(theta, ("pp",)) if ("pp",) in lay else None
-            c = camera_from_vps(hs, W, H, prior, mode, off).camera
+            c = camera_from_vps(hs, W, H, given, mode, off).camera
             new = np.array([c.f, c.cx, c.cy]) - K0
             if not sensitivity or np.max(np.abs(new - dK)) < 1e-12 * K0[0]:
                 break

@@ -40,7 +40,7 @@ from .scene import PointSpec, ReferenceSpec
 # measurements of at most this many points get direct columns (SceneFunction.propagate)
 DIRECT_MAX_POINTS = 4
 # the block names of the camera inputs (their columns of T are central differences of F)
-CAMERA_BLOCKS = ("vp", "k", "pp")
+CAMERA_BLOCKS = ("vp", "k", "pp", "intrinsics", "focal")
 
 
 @dataclass
@@ -49,7 +49,9 @@ class InputBlocks:
 
     layout : :class:`~sv3dvision.core.propagation.Layout` of ``theta``; block names are
         ``("vp", axis)`` (2), ``("k",)`` (2), ``("pp",)`` (2), ``("click", id)`` (2, distorted
-        px), ``("length", i)`` (1, m, reference i), ``("control", id)`` (3, m).
+        px), ``("length", i)`` (1, m, reference i), ``("control", id)`` (3, m),
+        ``("intrinsics",)`` (5, a given camera's whitened (f, cx, cy, k1, k2)), ``("focal",)``
+        (1, px, a focal length prior).
     cov : {block name: (size, size) covariance}; the blocks are independent.
     steps : (layout.size,) central-difference step of every parameter.
     """
