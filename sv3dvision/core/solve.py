@@ -30,6 +30,7 @@ import numpy as np
 from . import AXES
 from .camera import Camera
 from .calibration import assumed_pp_sigma, camera_from_vps, pp_is_assumed, select_mode
+from .distortion import intrinsics_fixed_point
 from .frames import intrinsic_matrix
 from .horizon import N_EDGE_VALUES, HorizonEdges, edge_values, horizon_edges
 from .measurements import N_POINTS, UNITS, measure
@@ -154,40 +155,74 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
     cx, cy = prior.principal_point or ((W - 1) / 2.0, (H - 1) / 2.0)
     vps: dict[str, VanishingPoint] = {}
     cam = None
-    for it in range(MAX_DISTORTION_ITERATIONS if distorted else 1):
-        und = (_undistort_lines(lines, Camera(f, cx, cy, k1=prior.k1, k2=prior.k2))
-               if distorted else lines)
-        prev, vps = vps, {}
+
+    def fit(und, prev, it):
+        out = {}
         for a, segs in und.items():
             try:
-                vps[a] = vanishing_point_from_segments(segs, W, H, weighting=inp.line_weighting,
+                out[a] = vanishing_point_from_segments(segs, W, H, weighting=inp.line_weighting,
                                                        robust=True, sigma_px=inp.line_sigma_px,
                                                        start=prev[a].v if a in prev else None)
                 if a in inp.extracted_axes:  # shared errors of extracted segments
                     if inp.vp_sigma0_floor_px:  # optional, as in core.auto
-                        vps[a] = with_sigma0_floor(vps[a], inp.vp_sigma0_floor_px)
-                    vps[a] = with_independence_cap(vps[a])
+                        out[a] = with_sigma0_floor(out[a], inp.vp_sigma0_floor_px)
+                    out[a] = with_independence_cap(out[a])
             except GeometryError as e:
                 if it == 0:
                     probs.add(Problem(e.problem.code, f"direction {a}: {e.problem.message}", a))
+        return out
+
+    def calibrated(x):
+        """The VPs and camera of the lines undistorted with intrinsics x = (f, cx, cy)."""
+        vx = fit(_undistort_lines(lines, Camera(x[0], x[1], x[2], k1=prior.k1, k2=prior.k2)),
+                 {}, 1)
+        if len(vx) < 2:
+            raise GeometryError("too_few_vps", "the lines lost a vanishing point")
+        c = camera_from_vps({a: vp.h for a, vp in vx.items()}, W, H, prior, mode)
+        return c.camera.f, c.camera.cx, c.camera.cy, vx, c
+
+    x0 = np.array([f, cx, cy])
+    converged, fail = not distorted, None
+    for it in range(MAX_DISTORTION_ITERATIONS if distorted else 1):
+        und = (_undistort_lines(lines, Camera(f, cx, cy, k1=prior.k1, k2=prior.k2))
+               if distorted else lines)
+        prev, vps = vps, fit(und, vps, it)
         if len(vps) < 2:
             if it == 0:
                 probs.error("too_few_vps", "at least two vanishing directions with two or more lines each "
                                            "are needed to calibrate the camera")
-            return vps, None, {}
+                return vps, None, {}
+            vps = prev
+            break  # the iteration lost a direction: the fixed point below decides
         try:
             hs = {a: vp.h for a, vp in vps.items()}
             if it == 0:
                 mode = select_mode(vps, W, H, prior)  # kept through the distortion iterations
             cam = camera_from_vps(hs, W, H, prior, mode)
         except GeometryError as e:
-            probs.add(e.problem)
-            return vps, None, {}
+            if it == 0:
+                probs.add(e.problem)
+                return vps, None, {}
+            vps, fail = prev, e.problem
+            break  # the iteration left the domain (diverging): the fixed point below decides
         f_new, cx_new, cy_new = cam.camera.f, cam.camera.cx, cam.camera.cy
         delta = abs(f_new - f) / f + (abs(cx_new - cx) + abs(cy_new - cy)) / f
         f, cx, cy = f_new, cx_new, cy_new
         if delta < 1e-11:
+            converged = True
             break
+    if not converged:
+        # a far VP can make the plain iteration K <- h(VP(K)) diverge (a slope beyond 1):
+        # the fixed point by Newton steps from the first guess (core.distortion)
+        try:
+            _, (_, _, _, vps_n, cam_n), ok = intrinsics_fixed_point(calibrated, x0)
+        except GeometryError:
+            ok = False
+        if ok:
+            vps, cam = vps_n, cam_n
+        elif fail is not None:
+            probs.add(fail)
+            return vps, None, {}
     sensitivity = (undistortion_sensitivity(vps, lines, inp, cam.camera)
                    if distorted and cam is not None else {})
     return vps, cam, sensitivity
