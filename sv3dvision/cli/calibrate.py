@@ -17,7 +17,9 @@ from __future__ import annotations
 
 import argparse
 import re
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import cv2
 import numpy as np
@@ -26,8 +28,7 @@ from ..core.chessboard import calibrate_from_views, find_charuco, find_chessboar
 from ..core.problems import GeometryError
 from ..io.camera_profile import ProfilePhoto, profile_from_estimate, save_camera_profile
 from ..io.image import ImageError, read_image
-from .common import (EXIT_OK, CommandError, add_force_argument, audit, checked_output_file,
-                     warning)
+from .common import EXIT_OK, CommandError, add_force_argument, audit, checked_output_file, warning
 
 NAME = "calibrate"
 HELP = "calibrate a camera from chessboard photos and write a camera profile"
@@ -72,7 +73,7 @@ def parse_square(text: str, option: str = "--square") -> float:
     return value
 
 
-def _board(args) -> tuple[dict, callable]:
+def _board(args: argparse.Namespace) -> tuple[dict[str, Any], Callable[[Any], Any]]:
     """The profile's ``board`` and the detector of one grey photo for the options."""
     kind, size = parse_board(args.board)
     square = parse_square(args.square)
@@ -132,7 +133,7 @@ def run(args: argparse.Namespace) -> int:
         p.rms_px = rms
     median = float(np.median(estimate.view_rms_px))
     for p in used:
-        if p.rms_px > VIEW_RMS_WARNING_RATIO * median:
+        if p.rms_px is not None and p.rms_px > VIEW_RMS_WARNING_RATIO * median:
             warning(NAME, f"{p.path}: its corners fit {p.rms_px:.2f} px RMS against a median of "
                           f"{median:.2f} px; check the photo (blur, a bent board)")
     width, height = sizes.pop()

@@ -15,6 +15,7 @@ strongly correlated. No file I/O here: the callers read the photos.
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import cv2
@@ -64,7 +65,7 @@ class CalibrationEstimate:
 
     @property
     def sigmas(self) -> np.ndarray:
-        return np.sqrt(np.clip(np.diag(self.cov), 0.0, None))
+        return np.asarray(np.sqrt(np.clip(np.diag(self.cov), 0.0, None)))
 
 
 def board_points(pattern: tuple[int, int], square_m: float) -> np.ndarray:
@@ -120,7 +121,8 @@ def find_charuco(gray: np.ndarray, squares: tuple[int, int], square_m: float, ma
     return BoardView(np.asarray(corners, float).reshape(-1, 2), g.shape[1], g.shape[0], obj)
 
 
-def _pack(f, cx, cy, k1, k2) -> tuple[np.ndarray, np.ndarray]:
+def _pack(f: float, cx: float, cy: float, k1: float,
+          k2: float) -> tuple[np.ndarray, np.ndarray]:
     K = np.array([[f, 0.0, cx], [0.0, f, cy], [0.0, 0.0, 1.0]])
     return K, np.array([k1, k2, 0.0, 0.0, 0.0])
 
@@ -138,8 +140,10 @@ def calibrate_from_views(views: list[BoardView], pattern: tuple[int, int] | None
         raise GeometryError("mixed_sizes", "the photos of a calibration must all have "
                                     f"one size, got {sorted(sizes)}")
     width, height = sizes.pop()
+    if pattern is None and any(v.object_points is None for v in views):
+        raise ValueError("calibrate_from_views: a chessboard view needs its pattern")
     objs = [(v.object_points if v.object_points is not None
-             else board_points(pattern, square_m)).astype(np.float32) for v in views]
+             else board_points(pattern or (0, 0), square_m)).astype(np.float32) for v in views]
     imgs = [v.corners.astype(np.float32).reshape(-1, 1, 2) for v in views]
     f0 = max(width, height)
     K0 = np.array([[f0, 0, (width - 1) / 2], [0, f0, (height - 1) / 2], [0, 0, 1]], float)
@@ -160,8 +164,10 @@ def calibrate_from_views(views: list[BoardView], pattern: tuple[int, int] | None
                                [np.asarray(t, float).ravel() for t in tvecs], n)
 
 
-def intrinsic_covariance(objs: list[np.ndarray], corners: list[np.ndarray], rvecs, tvecs,
-                         f, cx, cy, k1, k2) -> tuple[np.ndarray, list[float], int]:
+def intrinsic_covariance(objs: list[np.ndarray], corners: list[np.ndarray],
+                         rvecs: Sequence[np.ndarray], tvecs: Sequence[np.ndarray], f: float,
+                         cx: float, cy: float, k1: float,
+                         k2: float) -> tuple[np.ndarray, list[float], int]:
     """``σ0² (JᵀJ)⁻¹`` restricted to ``(f, cx, cy, k1, k2)``, the poses eliminated; also the
     RMS per view and the number of corners. ``σ0² = Σ r² / (2N - p)``; ``objs`` the board
     coordinates (N_i, 3) of each view's corners."""

@@ -14,13 +14,19 @@ import datetime as _dt
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ..core.scene import CameraProfileRef
 from ..version import program_version
 from .atomic import atomic_write_text
 from .jsonio import JSONInputError, dumps_finite, loads_strict
 from .schema import named_schema_errors
+
+if TYPE_CHECKING:
+    from ..core.chessboard import CalibrationEstimate
+    from ..model.project import Project
 
 SCHEMA_NAME = "sv3dvision.camera"
 CURRENT_VERSION = 1
@@ -62,7 +68,7 @@ class CameraProfile:
     k2: float
     cov: np.ndarray
     rms_px: float
-    board: dict
+    board: dict[str, Any]
     photos: list[ProfilePhoto] = field(default_factory=list)
     n_corners: int = 0
     generator: str | None = None
@@ -76,7 +82,7 @@ class CameraProfile:
     @property
     def sigmas(self) -> np.ndarray:
         """σ of :data:`PARAMETERS`."""
-        return np.sqrt(np.clip(np.diag(self.cov), 0.0, None))
+        return np.asarray(np.sqrt(np.clip(np.diag(self.cov), 0.0, None)))
 
     def size_problem(self, width: int, height: int) -> str | None:
         """Why the profile does not apply to a photo of this size, or None."""
@@ -103,19 +109,20 @@ def turned_profile(profile: CameraProfile, quarter_turns: int) -> CameraProfile:
                          dict(p.board), list(p.photos), p.n_corners, p.generator, p.created)
 
 
-def profile_ref(profile: CameraProfile, path: str | os.PathLike, sha256: str):
+def profile_ref(profile: CameraProfile, path: str | os.PathLike[str],
+                sha256: str) -> CameraProfileRef:
     """The project's record (:class:`~sv3dvision.model.project.CameraProfileRef`) of
     ``profile`` read from ``path`` whose bytes have ``sha256``."""
-    from ..model.project import CameraProfileRef
     return CameraProfileRef(
         path=os.path.abspath(path), sha256=sha256, image_size=(profile.width, profile.height),
-        focal_px=profile.focal_px, principal_point=tuple(profile.principal_point),
+        focal_px=profile.focal_px,
+        principal_point=(profile.principal_point[0], profile.principal_point[1]),
         k1=profile.k1, k2=profile.k2,
         covariance=tuple(tuple(float(x) for x in row) for row in np.asarray(profile.cov)),
         rms_px=profile.rms_px)
 
 
-def use_camera_profile(project, path: str | os.PathLike) -> None:
+def use_camera_profile(project: Project, path: str | os.PathLike[str]) -> None:
     """Make ``project`` use the camera profile at ``path`` (GUI "Use calibration…", the
     command line): the typed camera values are replaced by the profile's (the mode is
     kept). Raises CameraProfileError when the profile is unusable or is for photos of
@@ -128,11 +135,12 @@ def use_camera_profile(project, path: str | os.PathLike) -> None:
         problem = profile.size_problem(img.width, img.height)
         if problem:
             raise CameraProfileError(f"{path}: {problem}")
-    ref = profile_ref(profile, path, sha256_file(path))
+    ref = profile_ref(profile, path, sha256_file(os.fspath(path)))
     project.camera = CameraKnowns(mode=project.camera.mode, profile=ref)
 
 
-def profile_from_estimate(estimate, width: int, height: int, board: dict,
+def profile_from_estimate(estimate: CalibrationEstimate, width: int, height: int,
+                          board: dict[str, Any],
                           photos: list[ProfilePhoto]) -> CameraProfile:
     """A profile from a :class:`sv3dvision.core.chessboard.CalibrationEstimate`."""
     return CameraProfile(width=int(width), height=int(height), focal_px=float(estimate.f),
@@ -141,10 +149,10 @@ def profile_from_estimate(estimate, width: int, height: int, board: dict,
                          cov=np.asarray(estimate.cov, float), rms_px=float(estimate.rms_px),
                          board=dict(board), photos=list(photos), n_corners=int(estimate.n_corners),
                          generator=f"sv3dvision {program_version()} calibrate",
-                         created=_dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"))
+                         created=_dt.datetime.now(_dt.UTC).isoformat(timespec="seconds"))
 
 
-def document_from_profile(profile: CameraProfile) -> dict:
+def document_from_profile(profile: CameraProfile) -> dict[str, Any]:
     """The JSON document of ``profile`` (schema version 1)."""
     return {
         "schema": SCHEMA_NAME, "schema_version": CURRENT_VERSION,
@@ -160,7 +168,7 @@ def document_from_profile(profile: CameraProfile) -> dict:
     }
 
 
-def _consistency_errors(doc: dict) -> list[str]:
+def _consistency_errors(doc: dict[str, Any]) -> list[str]:
     errors = []
     cov = np.asarray(doc["covariance"], float)
     if not np.all(np.isfinite(cov)):
@@ -181,7 +189,7 @@ def _consistency_errors(doc: dict) -> list[str]:
     return errors
 
 
-def profile_from_document(document) -> CameraProfile:
+def profile_from_document(document: Any) -> CameraProfile:
     """A CameraProfile from a parsed document; raises CameraProfileError."""
     if not isinstance(document, dict):
         raise CameraProfileError("camera profile: expected a JSON object at the top level")
@@ -209,7 +217,7 @@ def profile_from_document(document) -> CameraProfile:
         created=d.get("created"))
 
 
-def load_camera_profile(path: str | os.PathLike) -> CameraProfile:
+def load_camera_profile(path: str | os.PathLike[str]) -> CameraProfile:
     """Read and check a profile file; raises CameraProfileError (one line, names the file)."""
     path = Path(path)
     try:
@@ -231,6 +239,6 @@ def load_camera_profile(path: str | os.PathLike) -> CameraProfile:
         raise CameraProfileError(f"{path}: {err}") from None
 
 
-def save_camera_profile(profile: CameraProfile, path: str | os.PathLike) -> None:
+def save_camera_profile(profile: CameraProfile, path: str | os.PathLike[str]) -> None:
     """Write ``profile`` to ``path`` atomically (finite numbers only)."""
     atomic_write_text(Path(path), dumps_finite(document_from_profile(profile)))

@@ -38,13 +38,16 @@ import os
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import cv2
 import numpy as np
 from PIL import Image, UnidentifiedImageError
 
 from .reading import ReadRefused, read_regular_file
+
+if TYPE_CHECKING:
+    from ..core.focal_prior import FocalPrior
 
 MAX_PIXELS = 120_000_000
 # A 120-megapixel 16-bit RGBA TIFF without compression is 0.96 GB: nothing usable is larger.
@@ -109,7 +112,7 @@ class ExifInfo:
                        f"{px_per_mm:g} px/mm (valid only for the camera's unresized image)")
         return None
 
-    def focal_prior(self, width: int, height: int):
+    def focal_prior(self, width: int, height: int) -> FocalPrior | None:
         """The focal length of :meth:`focal_px_estimate` as a prior with its σ
         (:mod:`sv3dvision.core.focal_prior`), or None."""
         from ..core.focal_prior import focal_prior_35mm, focal_prior_mm
@@ -118,6 +121,7 @@ class ExifInfo:
             return None
         if self.focal_length_35mm:
             return focal_prior_35mm(self.focal_length_35mm, width, height)
+        assert self.focal_length_mm and self.focal_plane_px_per_mm  # the estimate's other path
         return focal_prior_mm(self.focal_length_mm, self.focal_plane_px_per_mm[0], estimate[1])
 
 

@@ -20,8 +20,9 @@ from pathlib import Path
 from typing import Any
 
 from ..core.problems import Problem
+from ..core.scene import CameraProfileRef
 from ..model.project import (DEFAULT_LINE_SIGMA_PX, DEFAULT_POINT_SIGMA_PX, CameraKnowns,
-                             CameraProfileRef, FaceSpec, ImageRef, Measurement, Point, Project,
+                             FaceSpec, ImageRef, Measurement, Point, Project,
                              Reference, Take, as_segment)
 from ..model.validate import check_project
 from ..version import program_version
@@ -163,7 +164,7 @@ def _camera_errors(doc: dict[str, Any]) -> list[str]:
     return errors
 
 
-def _profile_ref(p: dict | None, base_dir: Path) -> CameraProfileRef | None:
+def _profile_ref(p: dict[str, Any] | None, base_dir: Path) -> CameraProfileRef | None:
     if p is None:
         return None
     return CameraProfileRef(
@@ -176,7 +177,7 @@ def _profile_ref(p: dict | None, base_dir: Path) -> CameraProfileRef | None:
         rms_px=None if p.get("rms_px") is None else float(p["rms_px"]))
 
 
-def profile_ref_document(ref: CameraProfileRef, project_path: Path) -> dict:
+def profile_ref_document(ref: CameraProfileRef, project_path: Path) -> dict[str, Any]:
     """The ``camera.profile`` block of a project saved at ``project_path``."""
     return {"path": _stored_image_path(ref.path, project_path), "sha256": ref.sha256,
             "image_size": list(ref.image_size), "focal_px": ref.focal_px,
@@ -299,12 +300,13 @@ def document_from_project(project: Project, project_path: Path) -> dict[str, Any
         "measurements": [_measurement_document(m) for m in project.measurements],
     }
     # version 2's camera keys only when set, so a project without them keeps its old keys
+    camera: dict[str, Any] = doc["camera"]  # type: ignore[assignment]
     if cam.focal_sigma_px is not None:
-        doc["camera"]["focal_sigma_px"] = cam.focal_sigma_px
+        camera["focal_sigma_px"] = cam.focal_sigma_px
     if cam.focal_source is not None:
-        doc["camera"]["focal_source"] = cam.focal_source
+        camera["focal_source"] = cam.focal_source
     if cam.profile is not None:
-        doc["camera"]["profile"] = profile_ref_document(cam.profile, project_path)
+        camera["profile"] = profile_ref_document(cam.profile, project_path)
     if project.extracted_axes:  # optional key, like outlier_lines
         doc["extracted_axes"] = list(project.extracted_axes)
     if project.outlier_lines:  # optional key: files without outliers stay as they were

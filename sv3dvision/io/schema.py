@@ -128,7 +128,7 @@ def _named_validator(filename: str) -> Draft202012Validator:
     return Draft202012Validator(schema)
 
 
-def named_schema_errors(document, filename: str) -> list[str]:
+def named_schema_errors(document: Any, filename: str) -> list[str]:
     """Like :func:`schema_errors` for another format's schema (``camera-1.schema.json``)."""
     errors = sorted(_named_validator(filename).iter_errors(document), key=_error_order)
     return [format_error(e) for e in errors]

@@ -35,11 +35,11 @@ def estimate_project_lens(project: Project, gray: np.ndarray) -> DistortionEstim
     """The lens of ``project``'s hand-drawn lines from the photo ``gray`` ((H, W) grey
     image of the photo as displayed). Does not change ``project``."""
     work = project.copy()
-    W, H = int(work.image.width), int(work.image.height)
+    W, H = int(work.image.width or 0), int(work.image.height or 0)
     lines = {a: np.asarray(s, float).reshape(-1, 4) for a, s in work.vanishing_lines.items()
              if len(s) >= 2}
     ss = detect_segments(gray, min_length=4.0)
-    est = None
+    est = DistortionEstimate()
     for _ in range(ROUNDS):
         sol = solve_scene(scene_inputs(work))
         cam = sol.camera

@@ -52,14 +52,15 @@ HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
 sys.path.insert(0, str(REPO))
 from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
-from sv3dvision.core.chessboard import (CalibrationEstimate,  # noqa: E402
-                                        calibrate_from_views, find_chessboard)
+from sv3dvision.core.chessboard import CalibrationEstimate, calibrate_from_views, find_chessboard  # noqa: E402
 from sv3dvision.core.scene import CameraPrior  # noqa: E402
-from sv3dvision.io.camera_profile import (profile_from_estimate, profile_ref,  # noqa: E402
-                                          turned_profile)
+from sv3dvision.io.camera_profile import profile_from_estimate, profile_ref, turned_profile  # noqa: E402
 from sv3dvision.io.migrations import CURRENT_VERSION  # noqa: E402
-from sv3dvision.io.project import profile_ref_document  # noqa: E402
-from sv3dvision.io.project import ProjectError, project_from_document  # noqa: E402
+from sv3dvision.io.project import (  # noqa: E402
+    ProjectError,
+    profile_ref_document,  # noqa: E402
+    project_from_document,
+)
 from sv3dvision.model.controller import Controller  # noqa: E402
 from sv3dvision.model.lens import estimate_project_lens  # noqa: E402
 

@@ -6,8 +6,12 @@ import cv2
 import numpy as np
 import pytest
 
-from sv3dvision.core.chessboard import (BoardView, board_points, calibrate_from_views,
-                                        find_chessboard)
+from sv3dvision.core.chessboard import (
+    BoardView,
+    board_points,
+    calibrate_from_views,
+    find_chessboard,
+)
 from sv3dvision.core.problems import GeometryError
 
 from . import chessboard_synthetic as cs
@@ -82,7 +86,7 @@ def test_charuco_corners_and_a_calibration_from_partial_boards():
     centre = np.array([0.105, 0.075, 0.0])
     views = []
     rng = np.random.default_rng(4)
-    for k in range(6):
+    for _ in range(6):
         R, _ = cv2.Rodrigues(rng.uniform(-0.5, 0.5, 3) * [1, 1, 0.3])
         t = np.array([rng.uniform(-0.04, 0.04), rng.uniform(-0.03, 0.03), 0.33]) - R @ centre
         img = cs.render_plane(tex, texel, x0, cv2.Rodrigues(R)[0], t)

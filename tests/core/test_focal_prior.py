@@ -5,8 +5,7 @@ import math
 
 import pytest
 
-from sv3dvision.core.focal_prior import (focal_prior_35mm, focal_prior_mm,
-                                         focal_relative_sigma)
+from sv3dvision.core.focal_prior import focal_prior_35mm, focal_prior_mm, focal_relative_sigma
 
 YUD_TRUE_F = 674.918  # the York Urban Database's laboratory calibration, 640 x 480
 

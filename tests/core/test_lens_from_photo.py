@@ -6,12 +6,14 @@ import numpy as np
 import pytest
 
 from sv3dvision.core.chessboard import board_points
-from sv3dvision.core.distortion import (UNKNOWN_LENS_SIGMA_K1, lens_for_drawn_lines,
-                                        segments_along_drawn_lines)
+from sv3dvision.core.distortion import (
+    UNKNOWN_LENS_SIGMA_K1,
+    lens_for_drawn_lines,
+    segments_along_drawn_lines,
+)
 from sv3dvision.core.segments import detect_segments
 
 from . import chessboard_synthetic as cs
-
 
 # the board large in the photo and off its centre, tilted: where a lens shows
 POSE = (np.array([0.35, -0.25, 0.1]), np.array([-0.07, -0.06, 0.32]))

@@ -6,10 +6,17 @@ import json
 import numpy as np
 import pytest
 
-from sv3dvision.io.camera_profile import (CameraProfile, CameraProfileError, ProfilePhoto,
-                                          document_from_profile, load_camera_profile,
-                                          profile_from_document, save_camera_profile,
-                                          turned_profile, use_camera_profile)
+from sv3dvision.io.camera_profile import (
+    CameraProfile,
+    CameraProfileError,
+    ProfilePhoto,
+    document_from_profile,
+    load_camera_profile,
+    profile_from_document,
+    save_camera_profile,
+    turned_profile,
+    use_camera_profile,
+)
 
 
 def _profile() -> CameraProfile:
