@@ -8,8 +8,13 @@ Figures exactly as defined in the database's README (../shared/data/yud/README.m
   K, matched one-to-one to the ground-truth directions (``vp``, y-up frame flipped to the
   y-down pixel frame) by the Hungarian method, sign-invariant; median, mean and AA@3/5/10
   (area under the cumulative error curve up to 3/5/10 deg, %). A missing VP counts as 90 deg;
-* horizon error: max vertical distance at x = 0 and x = W between estimated and true horizon
-  (``h = K^-T d_vertical``, true K and direction) over H; AUC of its cumulative curve to 0.25;
+* horizon error (the headline, the published YUD protocol of Lezama et al. 2014 / Zhai et
+  al. 2016, :func:`protocol_horizon`): the true horizon is the line through the two horizontal
+  ground-truth VPs (columns 0 and 2 of the non-orthogonal ``vp``) projected with f = 1.08 W and
+  YUD's principal point; the error is the larger vertical distance at the left and right edges
+  (Matlab x = 1 and x = W, i.e. 0-based u = 0 and W - 1) over H; AUC of its sorted-error curve
+  capped at 0.25, divided by 0.25. Two other truths are printed as diagnostics: ``K^-T
+  d_vertical`` (true K) and the line through the horizontal GT VPs through the true K;
 * time per image (median over runs of analyze_image, image already loaded), wall and CPU
   (process time: the machine is shared).
 
@@ -17,9 +22,17 @@ A diagnostic line compares the VPs with the truth refitted on its hand-labelled 
 undistorted with our k1, k2 (:func:`gt_undistorted`): YUD's truth was fitted on the distorted
 photo, so a correct undistortion is otherwise scored as error.
 
-A second horizon figure uses another truth: the vanishing line through the two horizontal
-ground-truth VPs (free of K). The two truths differ because YUD's VPs are fitted one by one
-and are not orthogonal (``--oracle``: YUD's own horizontal VPs score 87 % against the first).
+Two fixed halves: the 51 images sorted by name, A = even positions, B = odd positions
+(:func:`halves`). Every figure is printed on A, on B and on all. Any constant chosen on these
+data is chosen on A and checked on B (``--half A`` runs one half, ``--const MODULE.NAME=V``
+sets a module constant of sv3dvision.core for such a choice).
+
+Diagnostics of the horizon (each scored by the published protocol): other horizons of the
+same result (:func:`horizon_variants`: the frame's ``K^-T d_Z``, the line through the X and Y
+VPs, the fit without the extra directions, a free line through all horizontal VPs, the
+reported one carried into the photo's distorted pixels); the share of images whose true
+edge heights fall inside the reported 95 % ellipse (``horizon_edges``), and how many of those
+outside carry a warning that the frame is not to be trusted (:data:`FLAG_CODES`).
 
 ``--given-camera`` gives the program the true f and principal point (the published real-time
 method the issue compares with was given them); the focal error is then 0 by construction.
@@ -47,9 +60,11 @@ import scipy.io as sio
 from scipy.optimize import linear_sum_assignment
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", ".."))
-from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
+from sv3dvision.core.auto import AutoParams, analyze_image, fitted_horizon  # noqa: E402
 from sv3dvision.core.scene import CameraPrior  # noqa: E402
 
+# problem codes that say a frame is not to be trusted (sv3dvision.core.auto)
+FLAG_CODES = ("frame_inconsistent", "horizon_scatter")
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "yud"))
 
@@ -77,6 +92,139 @@ def horizon_error(h_est, h_true, W, H):
     if h_est is None:
         return np.inf
     return max(abs(y_at(h_est, x) - y_at(h_true, x)) for x in (0.0, float(W))) / H
+
+
+def protocol_horizon(root, name, W):
+    """The true horizon of the published YUD protocol (the database README): the line through
+    the two horizontal GT VPs (columns 0 and 2 of the non-orthogonal ``vp``) projected with
+    f = 1.08 W and YUD's principal point, as (3,) homogeneous line in 0-based pixels (so that
+    the protocol's Matlab x = 1 and x = W are u = 0 and W - 1)."""
+    cp = sio.loadmat(os.path.join(root, "cameraParameters.mat"))
+    pp = cp["pp"].ravel() - 1.0
+    f = 1.08 * W
+    Kp = np.array([[f, 0, pp[0]], [0, f, pp[1]], [0, 0, 1.0]])
+    D = load_gt(root, name)
+    return np.cross(Kp @ D[:, 0], Kp @ D[:, 2])
+
+
+def protocol_horizon_error(h_est, h_true, W, H):
+    """Larger vertical distance between two horizons at u = 0 and u = W - 1, over H."""
+    def y_at(h, x):
+        return -(h[0] * x + h[2]) / h[1] if abs(h[1]) > 1e-12 else np.inf
+    if h_est is None:
+        return np.inf
+    return max(abs(y_at(h_est, x) - y_at(h_true, x)) for x in (0.0, float(W - 1))) / H
+
+
+def photo_horizon(r, h=None):
+    """The horizon ``h`` (default ``r.horizon``, undistorted px) carried into the photo's own
+    (distorted) pixels with the result's k1, k2: the line through the points where the curved
+    image of the horizon crosses the edge columns u = 0 and W - 1 (the truths were labelled on
+    the distorted photos). ``h`` itself when no distortion was applied."""
+    from sv3dvision.core.frames import distort_pixels
+    h = r.horizon if h is None else h
+    if h is None or not (r.k1 or r.k2) or r.frame is None or abs(h[1]) < 1e-12:
+        return h
+    fr = r.frame
+    u = np.linspace(-0.3 * r.width, 1.3 * r.width, 801)
+    pts = distort_pixels(np.column_stack([u, -(h[0] * u + h[2]) / h[1]]), fr.f, fr.cx, fr.cy, r.k1, r.k2)
+    ud, vd = pts[:, 0], pts[:, 1]
+    if not (np.all(np.diff(ud) > 0) and ud[0] < 0 and ud[-1] > r.width - 1):
+        return h  # the model folds over this range: left undistorted
+    p0 = np.array([0.0, np.interp(0.0, ud, vd), 1.0])
+    p1 = np.array([r.width - 1.0, np.interp(r.width - 1.0, ud, vd), 1.0])
+    return np.cross(p0, p1)
+
+
+def free_line_fit(r):
+    """The line through all the horizontal VPs of a result, weighted by their covariances,
+    *without* the vertical (slope free): ``argmin sum (l . h)^2 / (l^T C l)`` (diagnostic)."""
+    from sv3dvision.core.auto import horizontal_vps
+    hv = horizontal_vps(r)
+    if len(hv) < 2:
+        return None
+    H = np.array([v.h for v in hv])
+    C = [v.cov_h for v in hv]
+    w = np.ones(len(hv))
+    l = None
+    for _ in range(10):
+        M = (H * w[:, None]).T @ H
+        l = np.linalg.eigh(M)[1][:, 0]
+        w = 1.0 / np.maximum([l @ c @ l for c in C], 1e-300)
+    return l
+
+
+def centre_pp_fit(r):
+    """The reported fit with the principal point at the image centre (diagnostic)."""
+    from sv3dvision.core.atlanta import fit_horizon
+    from sv3dvision.core.auto import horizontal_vps
+    hv = horizontal_vps(r)
+    if "Z" not in r.vps or not hv:
+        return None
+    pp = np.array([(r.width - 1) / 2.0, (r.height - 1) / 2.0])
+    return fit_horizon(r.vps["Z"].h, pp, [v.h for v in hv], [v.cov_h for v in hv])[0]
+
+
+def horizon_variants(r):
+    """Other horizons of one result (diagnostics: each is scored by the same protocol)."""
+    Kf = None
+    if r.frame is not None:
+        fr = r.frame
+        Kf = np.array([[fr.f, 0, fr.cx], [0, fr.f, fr.cy], [0, 0, 1.0]])
+    return {"frame K^-T d_Z": None if Kf is None else np.linalg.inv(Kf).T @ fr.dirs[:, 2],
+            "line X-Y VPs": (np.cross(r.vps["X"].h, r.vps["Y"].h)
+                             if "X" in r.vps and "Y" in r.vps else None),
+            "fit X, Y | Z": fitted_horizon(r, extra=False),
+            "fit all horizontal | Z": fitted_horizon(r, extra=True),
+            "reported, in photo pixels": photo_horizon(r),
+            "free line, all horizontal": free_line_fit(r),
+            "fit all | Z, pp at centre": centre_pp_fit(r)}
+
+
+def set_constants(settings):
+    """``MODULE.NAME=VALUE`` -> sv3dvision.core.MODULE.NAME = eval(VALUE) (benchmark only)."""
+    import importlib
+    for kv in settings:
+        name, value = kv.split("=", 1)
+        mod, attr = name.rsplit(".", 1)
+        m = importlib.import_module("sv3dvision.core." + mod)
+        if not hasattr(m, attr):
+            raise SystemExit(f"no constant {name}")
+        setattr(m, attr, eval(value, {}))
+        print(f"constant {name} = {getattr(m, attr)!r}")
+
+
+def horizon_mahalanobis(r, h_true):
+    """Squared Mahalanobis distance (2 dof) of the true edge heights from the reported ones
+    (``r.horizon_edges``: heights and covariance at u = 0, W - 1), or nan without a covariance."""
+    e = r.horizon_edges
+    if e.v is None or e.cov is None or abs(h_true[1]) < 1e-12:
+        return float("nan")
+    t = np.array([-(h_true[0] * u + h_true[2]) / h_true[1] for u in e.u])
+    d = e.v - t
+    try:
+        return float(d @ np.linalg.solve(e.cov, d))
+    except np.linalg.LinAlgError:
+        return float("nan")
+
+
+def coverage_line(rows):
+    """Share of images whose true horizon is inside the reported 95 % ellipse, and the flags."""
+    m2 = np.array([r["m2"] for r in rows], float)
+    ok = np.isfinite(m2)
+    flagged = np.array([r.get("flagged", False) for r in rows])
+    out = (f"horizon 95 % ellipse covers the truth in {100 * np.mean(m2[ok] <= 5.991):.0f} % of "
+           f"{ok.sum()} images with a covariance")
+    bad = ok & (m2 > 5.991)
+    out += (f"; outside: {bad.sum()}, of which flagged {int(np.sum(bad & flagged))}; flagged inside: "
+            f"{int(np.sum(~bad & flagged))}")
+    return out
+
+
+def halves(names):
+    """The two fixed halves (A, B) of a name list: sorted, even and odd positions."""
+    names = sorted(names)
+    return names[0::2], names[1::2]
 
 
 def load_gt(root, name):
@@ -202,7 +350,13 @@ def main():
                          "published real-time method was given them): a like-for-like comparison")
     ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                     help="an AutoParams field (e.g. distortion=False, n_samples=400); repeatable")
+    ap.add_argument("--save", metavar="JSON", help="write the per-image figures to this file")
+    ap.add_argument("--half", choices=("A", "B"), help="run on one half only")
+    ap.add_argument("--const", action="append", default=[], metavar="MODULE.NAME=VALUE",
+                    help="set a module constant of sv3dvision.core (e.g. atlanta.MIN_SEGMENTS=8); "
+                         "for choosing it on half A; repeatable")
     a = ap.parse_args()
+    set_constants(a.const)
     params = AutoParams(**{k: eval(v, {}) for k, v in (kv.split("=", 1) for kv in a.param)})
     K = true_camera(a.root)
     f_true = K[0, 0]
@@ -213,11 +367,14 @@ def main():
     names = sorted(os.path.basename(d) for d in glob.glob(os.path.join(a.root, "P*")))
     if a.limit:
         names = names[:a.limit]
+    A, B = halves(names)
+    if a.half:
+        names = A if a.half == "A" else B
     if a.oracle:
         oracle(a.root, names)
         return
     rows = []
-    print(f"{'image':10s} {'f':>7s} {'f_err%':>7s} {'vp_err_deg (matched)':>22s} {'hor_err':>8s} {'ms':>6s} {'cpu_ms':>6s} notes")
+    print(f"{'image':10s} {'f':>7s} {'f_err%':>7s} {'vp_err_deg (matched)':>22s} {'hor_pub':>8s} {'ms':>6s} {'cpu_ms':>6s} notes")
     for n in names:
         im = cv2.imread(os.path.join(a.root, n, n + ".jpg"), cv2.IMREAD_GRAYSCALE)
         D = load_gt(a.root, n)
@@ -247,19 +404,39 @@ def main():
         if (r.k1 or r.k2) and r.frame is not None:
             Du = gt_undistorted(a.root, n, K, (r.frame.f, r.frame.cx, r.frame.cy), r.k1, r.k2)
             vp_und = matched_errors(est, Du)
-        rows.append(dict(fe=fe, vp=vp_err, vpj=vp_err_joint, he=he, t=statistics.median(times), cpu=statistics.median(cpu),
+        h_pub = protocol_horizon(a.root, n, r.width)
+        hp = protocol_horizon_error(r.horizon, h_pub, r.width, r.height)
+        m2 = horizon_mahalanobis(r, h_pub)
+        variants = {k: protocol_horizon_error(h, h_pub, r.width, r.height)
+                    for k, h in horizon_variants(r).items()}
+        flagged = any(p.code in FLAG_CODES for p in r.problems)
+        rows.append(dict(name=n, hp=hp, hv=variants, m2=m2, flagged=flagged, n_extra=len(r.extra_vps), fe=fe, vp=vp_err, vpj=vp_err_joint, he=he, t=statistics.median(times), cpu=statistics.median(cpu),
                          fm=abs(r.frame.f - f_true) / f_true if r.frame else np.inf, vpu=vp_und, he_xy=he_xy))
         print(f"{n:10s} {f:7.1f} {100 * fe:7.2f} {np.array2string(np.array(vp_err), precision=2):>22s} "
-              f"{he:8.4f} {1000 * statistics.median(times):6.1f} {1000 * statistics.median(cpu):6.1f} {mode} k1={r.k1:+.3f} "
+              f"{hp:8.4f} m2={m2:7.1f} {1000 * statistics.median(times):6.1f} {1000 * statistics.median(cpu):6.1f} {mode} k1={r.k1:+.3f} "
               f"fjoint_err={100 * rows[-1]['fm']:.2f}% "
               f"joint={np.array2string(np.array(vp_err_joint), precision=2)} {notes}")
+    if a.save:
+        import json
+        with open(a.save, "w") as fh:
+            json.dump([{k: (np.asarray(v).tolist() if k in ("vp", "vpj", "vpu") else v)
+                        for k, v in r.items()} for r in rows], fh, indent=1, default=float)
+    for label, part in (("half A", set(A)), ("half B", set(B)), ("all", set(names))):
+        summary([r for r in rows if r["name"] in part], label)
+
+
+def summary(rows, label):
+    """The figures over ``rows`` (one per image), headed by ``label``."""
+    if not rows:
+        return
     fe = np.array([r["fe"] for r in rows])
     fm = np.array([r["fm"] for r in rows])
     vp = np.concatenate([r["vp"] for r in rows])
     he = np.array([r["he"] for r in rows])
+    hp = np.array([r["hp"] for r in rows])
     ts = np.array([r["t"] for r in rows])
     print()
-    print(f"images                       {len(rows)}")
+    print(f"== {label}: {len(rows)} images")
     print(f"focal error median / mean    {100 * np.median(fe):.2f} % / {100 * np.mean(fe[np.isfinite(fe)]):.2f} % "
           f"(failed: {np.sum(~np.isfinite(fe))})")
     print(f"  joint-fit focal median     {100 * np.median(fm):.2f} %")
@@ -272,9 +449,15 @@ def main():
     print(f"  vs the truth refitted on its labelled segments undistorted with our k1, k2 ({n_und} images "
           f"with k1 != 0; diagnostic): VP median / mean {np.median(vpu):.3f} / {np.mean(vpu):.3f} deg, "
           f"AA@3/5/10 {auc(vpu, 3):.1f} / {auc(vpu, 5):.1f} / {auc(vpu, 10):.1f} %")
-    print(f"horizon AUC (0.25)           {auc(he, 0.25):.2f} %")
-    print(f"  vs the line through the two horizontal GT VPs (diagnostic): "
-          f"{auc(np.array([r['he_xy'] for r in rows]), 0.25):.2f} %")
+    print(f"horizon AUC (0.25), published protocol  {auc(hp, 0.25):.2f} %  (median error {np.median(hp):.4f})")
+    print(f"  diagnostic truths: K^-T d_vertical {auc(he, 0.25):.2f} %; line through the two horizontal "
+          f"GT VPs, true K {auc(np.array([r['he_xy'] for r in rows]), 0.25):.2f} %")
+    for k in rows[0]["hv"]:
+        e = np.array([r["hv"][k] for r in rows])
+        print(f"  variant {k:24s} {auc(e, 0.25):6.2f} %  (median {np.median(e):.4f})")
+    print("  " + coverage_line(rows))
+    print(f"  extra horizontal directions found: {sum(r['n_extra'] for r in rows)} in "
+          f"{sum(1 for r in rows if r['n_extra'])} images")
     print(f"time per image median / max  {1000 * np.median(ts):.1f} / {1000 * ts.max():.1f} ms (wall)")
     cs = np.array([r["cpu"] for r in rows])
     print(f"CPU time per image median    {1000 * np.median(cs):.1f} ms (process time; the machine is shared)")
