@@ -36,7 +36,7 @@ class AnalyzeOptions:
     focal_mm, sensor_mm : known focal length and the sensor width along the image's longer
         side, both mm; given together, instead of ``focal_px``.
     principal_point : known (x, y), pixels (0-based, centre of the top-left pixel).
-    exif_focal : take the focal length estimated from the photo's EXIF as known.
+    exif_focal : use the focal length estimated from the photo's EXIF as a prior with σ.
     seed : random seed of the search.
     with_segments : put the assigned segments (distorted px) in the summary.
     """
@@ -148,19 +148,20 @@ def open_for_analysis(path: str | os.PathLike[str]) -> Document:
 
 def _set_known_focal(prior: CameraPrior, options: AnalyzeOptions, image: ImageFile) -> bool:
     """Put the focal length the options make known into ``prior`` (pixels); True when they
-    make one known."""
+    make one known. An EXIF focal length is a prior with its σ (``prior.focal_sigma_px``,
+    :mod:`sv3dvision.core.focal_prior`), a typed one exact."""
     if options.exif_focal:
-        estimate = image.exif.focal_px_estimate(image.width, image.height)
+        estimate = image.exif.focal_prior(image.width, image.height)
         if estimate is None:
             raise DocumentError(f"{image.path}: --exif-focal: the image's EXIF gives no focal "
                                 "length")
-        prior.focal_px = estimate[0]
+        prior.focal_px, prior.focal_sigma_px = estimate.focal_px, estimate.sigma_px
     focal = options.focal_px
     if options.focal_mm is not None and options.sensor_mm is not None:
         # the sensor width is taken along the image's longer side (the usual datasheet value)
         focal = options.focal_mm / options.sensor_mm * max(image.width, image.height)
     if focal is not None:
-        prior.focal_px = float(focal)
+        prior.focal_px, prior.focal_sigma_px = float(focal), None
     return focal is not None or options.exif_focal
 
 
@@ -213,6 +214,8 @@ def _analyze(doc: Document, options: AnalyzeOptions, project_out: str | None,
                               f"{', '.join(filled)} are automatic")
     if known_focal:
         project.camera.focal_px = prior.focal_px
+        project.camera.focal_sigma_px = prior.focal_sigma_px
+        project.camera.focal_source = "typed" if prior.focal_sigma_px is None else "exif"
     if options.principal_point is not None:
         project.camera.principal_point = options.principal_point
     out = summary(result, image, filled, with_segments=options.with_segments)

@@ -58,7 +58,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--segments", action="store_true",
                         help="include the assigned segments (distorted px) in the JSON")
     parser.add_argument("--exif-focal", action="store_true",
-                        help="take the focal length estimated from the image's EXIF as known")
+                        help="use the focal length estimated from the image's EXIF as a prior "
+                             "with its sigma (written to --project as focal_sigma_px)")
     parser.add_argument("--seed", type=int, default=0, help="random seed of the search (default 0)")
     parser.add_argument("--jobs", type=int, metavar="N",
                         help="with several images: analyse N at a time in separate processes "

@@ -345,3 +345,174 @@ def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: flo
                       f"is not significant or implausible ({100 * abs(k1) * r2_max:.1f} % at the "
                       f"image corner); left at 0")
     return out
+
+
+def intrinsics_fixed_point(g, x0: np.ndarray, *, tol: float = 1e-11, max_iter: int = 50,
+                           first: np.ndarray | None = None):
+    """Solve ``x = g(x)`` for the intrinsics ``x = (f, cx, cy)`` (px) when the lines are
+    undistorted with the K they calibrate (given k1, k2): ``g`` undistorts with ``x``, fits
+    the VPs and calibrates.
+
+    Plain iteration first, as long as it contracts; its convergence test is the relative
+    change ``|Δf| / f + (|Δcx| + |Δcy|) / f < tol``. A far vanishing point can make
+    ``g``'s slope exceed 1 in size (chessboard photos with k1 = -0.28: f 500 -> 781 -> 386
+    -> ...), and then the iteration diverges: Newton steps on ``r(x) = g(x) - x`` with a
+    forward-difference Jacobian take over from the best iterate, halved while ``g`` fails
+    (raises) or ``|r|`` grows. ``first``: ``g(x0)`` when already computed.
+
+    Returns ``(x, gx, converged)`` with ``gx = g(x)`` the last calibration (whatever ``g``
+    returns; ``g(x)[0]`` must be ``(f, cx, cy)``-like: indexable by 0, 1, 2). Exceptions of
+    ``g`` at ``x0`` propagate.
+    """
+    def xs(out) -> np.ndarray:
+        return np.array([out[0], out[1], out[2]], float)
+
+    def change(a, b) -> float:
+        return abs(a[0] - b[0]) / abs(a[0]) + (abs(a[1] - b[1]) + abs(a[2] - b[2])) / abs(a[0])
+
+    x = np.asarray(x0, float)
+    out = g(x) if first is None else first
+    best = (change(xs(out), x), x, out)
+    prev_delta = np.inf
+    for _ in range(max_iter):
+        nxt = xs(out)
+        delta = change(nxt, x)
+        if delta < best[0]:
+            best = (delta, x, out)
+        if delta < tol:
+            return nxt, out, True
+        if delta > 0.9 * prev_delta:  # not contracting: Newton from the best iterate
+            break
+        prev_delta = delta
+        x = nxt
+        try:
+            out = g(x)
+        except Exception:  # noqa: BLE001 - a step out of the domain of g: Newton decides
+            break
+    return _newton_fixed_point(g, best[1], best[2], tol, max_iter)
+
+
+def _newton_fixed_point(g, x, out, tol: float, max_iter: int):
+    x = np.asarray(x, float)
+
+    def xs(o) -> np.ndarray:
+        return np.array([o[0], o[1], o[2]], float)
+
+    r = xs(out) - x
+    for _ in range(max_iter):
+        scale = abs(x[0])
+        if (abs(r[0]) + abs(r[1]) + abs(r[2])) / scale < tol:
+            return x + r, out, True
+        h = np.array([1e-6 * scale, 1e-4, 1e-4])
+        J = np.empty((3, 3))
+        try:
+            for k in range(3):
+                dx = np.zeros(3)
+                dx[k] = h[k]
+                J[:, k] = (xs(g(x + dx)) - (x + dx) - r) / h[k]
+            step = -np.linalg.lstsq(J, r, rcond=None)[0]
+        except Exception:  # noqa: BLE001 - g fails next to x: stop at the best point
+            return x + r, out, False
+        t = 1.0
+        while t > 1e-4:
+            try:
+                o_new = g(x + t * step)
+                r_new = xs(o_new) - (x + t * step)
+                if np.abs(r_new).sum() < np.abs(r).sum():
+                    x, out, r = x + t * step, o_new, r_new
+                    break
+            except Exception:  # noqa: BLE001 - out of g's domain: a shorter step
+                pass
+            t *= 0.5
+        else:
+            return x + r, out, False
+    return x + r, out, False
+
+
+# The prior of an unknown lens when the photo cannot tell k1 (lens_for_drawn_lines): k1 = 0
+# ± this. Lenses of photographs span k1 ~ -0.4 (wide-angle surveillance and action cameras:
+# the chessboard camera of the benchmark is -0.28) to +0.05 (mild pincushion of long zooms);
+# phones correct theirs in the camera to |k1| < 0.05. A stated assumption, not a fit.
+UNKNOWN_LENS_SIGMA_K1 = 0.1
+
+
+# segments of the photo along a drawn line: midpoint within this fraction of the image's
+# longer side of the line, direction within PHOTO_LINE_ANGLE_DEG of it, inside its extent
+PHOTO_LINE_DISTANCE_FRAC = 0.012
+PHOTO_LINE_ANGLE_DEG = 4.0
+PHOTO_MIN_SEGMENT_PX = 6.0
+
+
+def segments_along_drawn_lines(segments: np.ndarray, lines: dict, axes: list,
+                               max_side: int) -> np.ndarray:
+    """The label (index into ``axes``, -1 for none) of each detected segment (N, 4),
+    distorted px: the axis of the drawn line it runs along (see the constants above)."""
+    segs = np.asarray(segments, float).reshape(-1, 4)
+    labels = np.full(len(segs), -1)
+    if not len(segs):
+        return labels
+    mid = 0.5 * (segs[:, :2] + segs[:, 2:])
+    d = segs[:, 2:] - segs[:, :2]
+    ang = np.arctan2(d[:, 1], d[:, 0])
+    tol = PHOTO_LINE_DISTANCE_FRAC * max_side
+    best = np.full(len(segs), np.inf)
+    for k, a in enumerate(axes):
+        for u1, v1, u2, v2 in np.asarray(lines[a], float).reshape(-1, 4):
+            e = np.array([u2 - u1, v2 - v1])
+            L = np.hypot(*e)
+            if L <= 0:
+                continue
+            e /= L
+            rel = mid - [u1, v1]
+            along = rel @ e
+            dist = np.abs(rel @ np.array([-e[1], e[0]]))
+            dang = np.abs((ang - np.arctan2(e[1], e[0]) + np.pi / 2) % np.pi - np.pi / 2)
+            ok = (dist < tol) & (along > -tol) & (along < L + tol) & \
+                (dang < np.radians(PHOTO_LINE_ANGLE_DEG)) & (dist < best)
+            labels[ok], best[ok] = k, dist[ok]
+    return labels
+
+
+def lens_from_photo_segments(segments: np.ndarray, points: list, lines: dict, f: float,
+                             cx: float, cy: float, max_side: int) -> DistortionEstimate:
+    """k1 of an unknown lens from the photo's own segments along the hand-drawn lines
+    (``segments`` (N, 4) and their sub-pixel edge ``points``, from
+    :func:`sv3dvision.core.segments.detect_segments`): the plumb-line and vanishing-point
+    fit of :func:`estimate_radial_distortion` on the segments of the drawn directions, k1
+    alone (k2 = 0: over the part of the photo the lines cover, the one-term fit is the
+    distortion the measurements there see), applied whatever its significance when plausible
+    (the user's lines pick the segments, so the wrong assignments the significance test
+    guards the automatic path against are not the risk here).
+    ``lines``: {axis: (n, 4)} drawn lines, distorted px; ``f, cx, cy`` the current camera.
+    """
+    axes = [a for a in lines if len(lines[a]) >= 2]
+    segs = np.asarray(segments, float).reshape(-1, 4)
+    labels = segments_along_drawn_lines(segs, lines, axes, max_side)
+    lengths = np.hypot(segs[:, 2] - segs[:, 0], segs[:, 3] - segs[:, 1])
+    labels[lengths < PHOTO_MIN_SEGMENT_PX] = -1
+    return estimate_radial_distortion(points, labels, f, cx, cy, lengths=lengths,
+                                      with_k2=False, significance=0.0)
+
+
+def lens_for_drawn_lines(segments: np.ndarray, points: list, lines: dict, f: float, cx: float,
+                         cy: float, max_side: int) -> DistortionEstimate:
+    """The lens to solve hand-drawn lines with when the user gave none: never 0 as exact.
+
+    The estimate of :func:`lens_from_photo_segments` with its σ, or, when the photo cannot
+    tell k1 (too few segments along the lines, an implausible fit, or a σ larger than the
+    prior's), k1 = 0 ± :data:`UNKNOWN_LENS_SIGMA_K1`, the prior of an unknown lens.
+    ``reason`` says which, for the report; ``sigma_k1`` is always finite, k2 = 0 ± 0.
+    """
+    est = lens_from_photo_segments(segments, points, lines, f, cx, cy, max_side)
+    sk1 = est.sigma_k1
+    if est.applied and np.isfinite(sk1) and sk1 < UNKNOWN_LENS_SIGMA_K1:
+        told = "significant" if abs(est.k1) > 3.0 * sk1 else "not told apart from 0"
+        est.sigma_k2 = 0.0
+        est.reason = (f"k1 = {est.k1:.4g} ± {sk1:.2g} ({told}) from {est.n_segments} segments "
+                      "of the photo along the drawn lines; k2 = 0")
+        return est
+    why = est.reason if not est.applied else f"k1 = {est.k1:.4g} ± {sk1:.2g}"
+    return DistortionEstimate(0.0, 0.0, UNKNOWN_LENS_SIGMA_K1, 0.0, est.k1_fit, 0.0, True,
+                              est.n_segments,
+                              f"the lens is unknown and the photo cannot tell it ({why}): k1 = 0 "
+                              f"with the sigma {UNKNOWN_LENS_SIGMA_K1:g} of an unknown lens", sk1)

@@ -30,6 +30,7 @@ import numpy as np
 from . import AXES
 from .camera import Camera
 from .calibration import assumed_pp_sigma, camera_from_vps, pp_is_assumed, select_mode
+from .distortion import intrinsics_fixed_point
 from .frames import intrinsic_matrix
 from .horizon import N_EDGE_VALUES, HorizonEdges, edge_values, horizon_edges
 from .measurements import N_POINTS, UNITS, measure
@@ -40,7 +41,7 @@ from .problems import GeometryError, Problem, Problems
 from .propagation import numeric_jacobian
 from .scene import SceneInputs
 from .statistics import ci95
-from .uncertainty import InputBlocks, SceneFunction
+from .uncertainty import CAMERA_BLOCKS, InputBlocks, SceneFunction
 from .auto_uncertainty import with_independence_cap, with_sigma0_floor
 from .vanishing import VanishingPoint, homogeneous_pixel_vp, vanishing_point_from_segments
 
@@ -154,40 +155,74 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
     cx, cy = prior.principal_point or ((W - 1) / 2.0, (H - 1) / 2.0)
     vps: dict[str, VanishingPoint] = {}
     cam = None
-    for it in range(MAX_DISTORTION_ITERATIONS if distorted else 1):
-        und = (_undistort_lines(lines, Camera(f, cx, cy, k1=prior.k1, k2=prior.k2))
-               if distorted else lines)
-        prev, vps = vps, {}
+
+    def fit(und, prev, it):
+        out = {}
         for a, segs in und.items():
             try:
-                vps[a] = vanishing_point_from_segments(segs, W, H, weighting=inp.line_weighting,
+                out[a] = vanishing_point_from_segments(segs, W, H, weighting=inp.line_weighting,
                                                        robust=True, sigma_px=inp.line_sigma_px,
                                                        start=prev[a].v if a in prev else None)
                 if a in inp.extracted_axes:  # shared errors of extracted segments
                     if inp.vp_sigma0_floor_px:  # optional, as in core.auto
-                        vps[a] = with_sigma0_floor(vps[a], inp.vp_sigma0_floor_px)
-                    vps[a] = with_independence_cap(vps[a])
+                        out[a] = with_sigma0_floor(out[a], inp.vp_sigma0_floor_px)
+                    out[a] = with_independence_cap(out[a])
             except GeometryError as e:
                 if it == 0:
                     probs.add(Problem(e.problem.code, f"direction {a}: {e.problem.message}", a))
+        return out
+
+    def calibrated(x):
+        """The VPs and camera of the lines undistorted with intrinsics x = (f, cx, cy)."""
+        vx = fit(_undistort_lines(lines, Camera(x[0], x[1], x[2], k1=prior.k1, k2=prior.k2)),
+                 {}, 1)
+        if len(vx) < 2:
+            raise GeometryError("too_few_vps", "the lines lost a vanishing point")
+        c = camera_from_vps({a: vp.h for a, vp in vx.items()}, W, H, prior, mode)
+        return c.camera.f, c.camera.cx, c.camera.cy, vx, c
+
+    x0 = np.array([f, cx, cy])
+    converged, fail = not distorted, None
+    for it in range(MAX_DISTORTION_ITERATIONS if distorted else 1):
+        und = (_undistort_lines(lines, Camera(f, cx, cy, k1=prior.k1, k2=prior.k2))
+               if distorted else lines)
+        prev, vps = vps, fit(und, vps, it)
         if len(vps) < 2:
             if it == 0:
                 probs.error("too_few_vps", "at least two vanishing directions with two or more lines each "
                                            "are needed to calibrate the camera")
-            return vps, None, {}
+                return vps, None, {}
+            vps = prev
+            break  # the iteration lost a direction: the fixed point below decides
         try:
             hs = {a: vp.h for a, vp in vps.items()}
             if it == 0:
                 mode = select_mode(vps, W, H, prior)  # kept through the distortion iterations
             cam = camera_from_vps(hs, W, H, prior, mode)
         except GeometryError as e:
-            probs.add(e.problem)
-            return vps, None, {}
+            if it == 0:
+                probs.add(e.problem)
+                return vps, None, {}
+            vps, fail = prev, e.problem
+            break  # the iteration left the domain (diverging): the fixed point below decides
         f_new, cx_new, cy_new = cam.camera.f, cam.camera.cx, cam.camera.cy
         delta = abs(f_new - f) / f + (abs(cx_new - cx) + abs(cy_new - cy)) / f
         f, cx, cy = f_new, cx_new, cy_new
         if delta < 1e-11:
+            converged = True
             break
+    if not converged:
+        # a far VP can make the plain iteration K <- h(VP(K)) diverge (a slope beyond 1):
+        # the fixed point by Newton steps from the first guess (core.distortion)
+        try:
+            _, (_, _, _, vps_n, cam_n), ok = intrinsics_fixed_point(calibrated, x0)
+        except GeometryError:
+            ok = False
+        if ok:
+            vps, cam = vps_n, cam_n
+        elif fail is not None:
+            probs.add(fail)
+            return vps, None, {}
     sensitivity = (undistortion_sensitivity(vps, lines, inp, cam.camera)
                    if distorted and cam is not None else {})
     return vps, cam, sensitivity
@@ -274,8 +309,14 @@ def _input_blocks(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str,
     blocks = InputBlocks()
     for a in vps:
         blocks.add(("vp", a), vps[a].cov_tangent, 1e-7)
-    if _k_uncertain(prior):
+    if _intrinsics_factor(prior) is not None:
+        # a calibrated camera (a profile): (f, cx, cy, k1, k2) with their full covariance,
+        # whitened (theta = L^-1 delta, cov I) so that one step suits px and k alike
+        blocks.add(("intrinsics",), np.eye(5), 1e-3)
+    elif _k_uncertain(prior):
         blocks.add(("k",), np.diag(np.square(prior.k_sigma)), 1e-7)
+    if _focal_uncertain(prior):  # a focal length that is a prior (EXIF), with its σ
+        blocks.add(("focal",), [[prior.focal_sigma_px ** 2]], 1e-4 * prior.focal_px)
     if pp_is_assumed(prior, mode):
         blocks.add(("pp",), np.eye(2) * assumed_pp_sigma(inp.width, inp.height) ** 2, 1e-3)
     for pid in points:
@@ -292,6 +333,35 @@ def _k_uncertain(prior) -> bool:
     return prior.k_sigma is not None and any(s > 0 for s in prior.k_sigma)
 
 
+def _focal_uncertain(prior) -> bool:
+    return (prior.intrinsics_cov is None and prior.focal_px is not None
+            and bool(prior.focal_sigma_px))
+
+
+def _intrinsics_factor(prior) -> np.ndarray | None:
+    """L with L L^T = the given camera's (5, 5) covariance of (f, cx, cy, k1, k2) (a
+    profile's), or None. A symmetric square root: it also takes a singular covariance."""
+    if prior.intrinsics_cov is None or prior.focal_px is None or prior.principal_point is None:
+        return None
+    C = np.asarray(prior.intrinsics_cov, float)
+    w, V = np.linalg.eigh(0.5 * (C + C.T))
+    return (V * np.sqrt(np.clip(w, 0.0, None))) @ V.T
+
+
+def _given_camera(prior, lay, theta):
+    """The prior with the given camera's values moved by the ``("intrinsics",)`` or
+    ``("focal",)`` block of ``theta``, and the shift of (k1, k2) (zero without a profile)."""
+    dk = np.zeros(2)
+    if ("intrinsics",) in lay:
+        d = _intrinsics_factor(prior) @ lay.block(theta, ("intrinsics",))
+        cx, cy = prior.principal_point
+        return replace(prior, focal_px=prior.focal_px + d[0],
+                       principal_point=(cx + d[1], cy + d[2])), d[3:5]
+    if ("focal",) in lay:
+        return replace(prior, focal_px=prior.focal_px + lay.block(theta, ("focal",))[0]), dk
+    return prior, dk
+
+
 def _camera_function(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str,
                      sensitivity: dict[str, np.ndarray], lay):
     """``theta -> Camera`` (f, cx, cy, R, k1, k2; no centre): the camera of the camera
@@ -300,15 +370,14 @@ def _camera_function(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str
     axes = list(vps)
     c0 = camera_from_vps({a: vps[a].h for a in axes}, W, H, prior, mode).camera
     K0 = np.array([c0.f, c0.cx, c0.cy])
-    cam_index = lay.indices([n for n in lay if n[0] in ("vp", "k", "pp")])
+    cam_index = lay.indices([n for n in lay if n[0] in CAMERA_BLOCKS])
     cache: dict = {}
 
     def camera(theta):
-        k1, k2 = prior.k1, prior.k2
-        dk = np.zeros(2)
+        given, dk = _given_camera(prior, lay, theta)
         if ("k",) in lay:
             dk = lay.block(theta, ("k",))
-            k1, k2 = k1 + dk[0], k2 + dk[1]
+        k1, k2 = prior.k1 + dk[0], prior.k2 + dk[1]
         dK = np.zeros(3)
         for _ in range(8):  # fixed point K = h(VP(K)) when lines were undistorted with K
             hs = {}
@@ -319,7 +388,7 @@ def _camera_function(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str
                     d = d + G[:, :3] @ dK + G[:, 3:] @ dk
                 hs[a] = homogeneous_pixel_vp(vps[a].perturbed(d), vps[a].T)
             off = lay.block(theta, ("pp",)) if ("pp",) in lay else None
-            c = camera_from_vps(hs, W, H, prior, mode, off).camera
+            c = camera_from_vps(hs, W, H, given, mode, off).camera
             new = np.array([c.f, c.cx, c.cy]) - K0
             if not sensitivity or np.max(np.abs(new - dK)) < 1e-12 * K0[0]:
                 break

@@ -16,6 +16,7 @@ from typing import Any, TypeVar, cast
 import numpy as np
 
 from ..core import AXES
+from ..core.scene import CameraProfileRef  # noqa: F401 - the project's type of it
 from ..core.scene import (CameraPrior, MeasurementSpec, PointSpec, ReferenceSpec,
                           SceneInputs)
 
@@ -229,12 +230,20 @@ def as_triple(values: Sequence[_T]) -> tuple[_T, _T, _T]:
 def camera_prior(project: Project) -> CameraPrior:
     """What the project knows of the camera, as the solver's CameraPrior (a new object)."""
     cam = project.camera
+    if cam.profile is not None:  # the calibrated camera with its covariance
+        prof = cam.profile
+        cov = np.array(prof.covariance, float)
+        sk = np.sqrt(np.clip(np.diag(cov)[3:5], 0.0, None))
+        return CameraPrior(focal_px=prof.focal_px,
+                           principal_point=as_pair(prof.principal_point), k1=prof.k1,
+                           k2=prof.k2, k_sigma=(float(sk[0]), float(sk[1])), mode=cam.mode, intrinsics_cov=prof.covariance, profile=prof)
     return CameraPrior(
         focal_px=cam.focal_px,
         principal_point=None if cam.principal_point is None else as_pair(cam.principal_point),
         k1=cam.k1, k2=cam.k2,
         k_sigma=None if cam.k_sigma is None else as_pair(cam.k_sigma),
-        mode=cam.mode)
+        mode=cam.mode, focal_source=cam.focal_source,
+        focal_sigma_px=cam.focal_sigma_px if cam.focal_px is not None else None)
 
 
 def scene_inputs(project: Project) -> SceneInputs:
