@@ -12,10 +12,9 @@ from pathlib import Path
 import numpy as np
 from PySide6.QtGui import QImage
 
-from ...io.image import ImageError
-from ...io.project import ProjectError, load_project, new_project, save_project
+from ...app import document
+from ...io.project import ProjectError, save_project
 from ...model.autolines import missing_axes
-from ...resources import ResourceError
 from .. import exports
 
 IMAGE_FILTER = "Photos (*.jpg *.jpeg *.png *.tif *.tiff *.bmp *.webp)"
@@ -43,19 +42,13 @@ class DocumentMixin:
         path = Path(path)
         if not self.maybe_discard():
             return False
-        image_file, warnings = None, []
         try:
-            if path.suffix.lower() == ".json":
-                loaded = load_project(path)
-                project, image_file = loaded.project, loaded.image
-                warnings = list(loaded.warnings)
-                project_path = path.resolve()
-            else:
-                project, image_file = new_project(path)
-                project_path = None
-        except (ProjectError, ImageError, ResourceError, OSError) as err:
+            doc = document.open_document(path)   # the one "open a photo or a project"
+        except (document.DocumentError, OSError) as err:
             self.prompts.error(f"Cannot open {path.name}: {err}")
             return False
+        project, image_file, warnings = doc.project, doc.image, doc.warnings
+        project_path = None if doc.path is None else doc.path.resolve()
         self._set_document(project, image_file, project_path, warnings)
         self._add_recent(path)
         self.guard.document_opened()  # a missing photo: ask to locate it (SHA-256 checked)

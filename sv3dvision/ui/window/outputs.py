@@ -13,6 +13,7 @@ import numpy as np
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QApplication
 
+from ...app import document
 from .. import exports
 
 
@@ -74,12 +75,8 @@ class OutputsMixin:
         rgb = None
         if self.image_file is not None and fmt not in ("csv", "json") and level != "wireframe":
             rgb = np.ascontiguousarray(self.image_file.bgr()[..., ::-1])
-        info = {"project": None if self.project_path is None else str(self.project_path),
-                "image": project.image.path, "image_sha256_recorded": project.image.sha256,
-                "image_sha256_found": None if self.image_file is None else self.image_file.sha256,
-                "image_verified": (self.image_file is not None
-                                   and self.image_file.sha256 == project.image.sha256),
-                "unsaved_changes": c.dirty}
+        info = document.input_block(project, self.image_file, self.project_path,
+                                    unsaved_changes=c.dirty)
 
         def work():
             # faces None: the project's recorded faces, else the proposals -- exactly what the
