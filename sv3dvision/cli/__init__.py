@@ -70,7 +70,21 @@ def missing_desktop_library(err: ImportError) -> str | None:
     return None
 
 
+def safe_streams() -> None:
+    """stdout and stderr write any text: a file name that is not UTF-8 (seized media) reaches
+    Python as lone surrogates, which the strict encoder of stdout refuses with a traceback;
+    written as backslash escapes (stderr's own default) the line stays one line of text."""
+    for stream in (sys.stdout, sys.stderr):
+        reconfigure = getattr(stream, "reconfigure", None)
+        if reconfigure is not None:
+            try:
+                reconfigure(errors="backslashreplace")
+            except (ValueError, OSError):  # a closed or detached stream: leave it
+                pass
+
+
 def main(argv: list[str] | None = None) -> int:
+    safe_streams()
     parser = build_parser()
     args = parser.parse_args(default_to_gui(sys.argv[1:] if argv is None else argv))
     if not getattr(args, "run", None):

@@ -94,6 +94,8 @@ def record(event: str, *, max_bytes: int = MAX_BYTES, backups: int = BACKUPS, **
              "user": _user(), "host": socket.gethostname(), "pid": os.getpid(), **fields}
     try:
         line = json.dumps(finite_json(entry), ensure_ascii=False, allow_nan=False)
+        # a file name that is not UTF-8 (lone surrogates): its JSON escape, valid UTF-8
+        line = line.encode("utf-8", "backslashreplace").decode("utf-8")
     except (TypeError, ValueError) as err:
         return f"the audit log record could not be written ({err})"
     with _lock:

@@ -74,7 +74,9 @@ def obj_files(scene: ExportScene, path: str | os.PathLike) -> list[tuple[Path, b
                 names[k] = name
     mtl_path = path.with_suffix(".mtl")
     obj, mtl = obj_texts(scene, mtl_path.name, names)
-    return files + [(mtl_path, mtl.encode("utf-8")), (path, obj.encode("utf-8"))]
+    # file names that are not UTF-8 are written as their own bytes, so the links resolve
+    return files + [(mtl_path, mtl.encode("utf-8", "surrogateescape")),
+                    (path, obj.encode("utf-8", "surrogateescape"))]
 
 
 def write_obj(scene: ExportScene, path: str | os.PathLike) -> list[Path]:

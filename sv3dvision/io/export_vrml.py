@@ -179,7 +179,7 @@ def vrml_files(scene: ExportScene, path: str | os.PathLike,
             if face.texture is not None:
                 files.append((path.parent / name, png_bytes(face.texture)))
                 urls[k] = name
-    files.append((path, vrml_text(scene, urls, title).encode("utf-8")))
+    files.append((path, vrml_text(scene, urls, title).encode("utf-8", "surrogateescape")))
     return files
 
 

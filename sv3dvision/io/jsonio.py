@@ -86,5 +86,9 @@ def dumps_finite(obj, indent: int | None = 2) -> str:
     plain values are kept on one line so coordinates and matrices stay readable."""
     data = finite_json(obj)
     if indent is None:
-        return json.dumps(data, allow_nan=False, ensure_ascii=False) + "\n"
-    return _emit(data, indent, 0) + "\n"
+        text = json.dumps(data, allow_nan=False, ensure_ascii=False) + "\n"
+    else:
+        text = _emit(data, indent, 0) + "\n"
+    # A lone surrogate (a file name that is not UTF-8, decoded by Python as \udcff) can only
+    # sit inside a JSON string: written as its escape it stays valid JSON and valid UTF-8.
+    return text.encode("utf-8", "backslashreplace").decode("utf-8")

@@ -132,8 +132,67 @@ def _range_errors(doc: dict) -> list[str]:
             if r["length"] < MIN_REFERENCE_LENGTH_M]
 
 
+# A project nests 6 levels at most (measurements[i].takes[k].xy.NAME[j]); anything far deeper
+# is hostile and would exhaust the recursion of every later step (deepcopy, the schema).
+MAX_NESTING = 32
+
+
+def _field_name(path: tuple) -> str:
+    out = ""
+    for key in path:
+        out += f"[{key}]" if isinstance(key, int) else (f".{key}" if out else str(key))
+    return one_line(out.encode("utf-8", "backslashreplace").decode("utf-8")) or "project"
+
+
+def _has_lone_surrogate(text: str) -> bool:
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        return True
+    return False
+
+
+def _is_file_name_bytes(text: str) -> bool:
+    """Whether every lone surrogate of ``text`` is a byte of a file name that is not UTF-8
+    (U+DC80..U+DCFF, Python's surrogateescape), so the name is the file's own bytes."""
+    try:
+        os.fsencode(text)
+    except UnicodeEncodeError:
+        return False
+    return True
+
+
+def structure_errors(document) -> list[str]:
+    """What no later step can survive, found by one iterative walk: nesting deeper than
+    :data:`MAX_NESTING` and text with a lone surrogate (``"\\ud800"`` is valid JSON but no
+    character: it can be neither printed nor saved as UTF-8). One message, naming the field."""
+    stack = [((), document)]
+    while stack:
+        path, value = stack.pop()
+        if len(path) > MAX_NESTING:
+            return [f"{_field_name(path[:1])}: nested more than {MAX_NESTING} levels deep "
+                    "(a project file nests 6 at most)"]
+        if isinstance(value, str):
+            if _has_lone_surrogate(value) and not (path == ("image", "path")
+                                                   and _is_file_name_bytes(value)):
+                return [f"{_field_name(path)}: the text holds a lone surrogate (an escape such as "
+                        "\\ud800 that is not a character)"]
+        elif isinstance(value, dict):
+            for key, item in value.items():
+                if _has_lone_surrogate(key):
+                    return [f"{_field_name(path + (key,))}: the name holds a lone surrogate (an "
+                            "escape such as \\ud800 that is not a character)"]
+            stack.extend((path + (key,), item) for key, item in reversed(value.items()))
+        elif isinstance(value, list):
+            stack.extend((path + (i,), item) for i, item in reversed(list(enumerate(value))))
+    return []
+
+
 def project_from_document(document, base_dir: Path) -> tuple[Project, list[int]]:
     """A Project from a parsed document of any supported version; raises ProjectError."""
+    errors = structure_errors(document)
+    if errors:
+        raise ProjectError(errors)
     try:
         doc, migrated = migrate(document)
     except MigrationError as err:

@@ -8,6 +8,7 @@ in the GUI (the controller refuses an edit that breaks them).
 from __future__ import annotations
 
 import math
+import unicodedata
 from dataclasses import dataclass
 
 import numpy as np
@@ -24,6 +25,11 @@ NO_THROUGH = ("floor", "known")
 # Largest magnitude accepted for any coordinate (pixels or metres): beyond it the value is a
 # typo or garbage and would wreck the conditioning of the solve.
 MAX_ABS = 1e6
+# Smallest plausible values: below them the number is a typo or garbage, and the solve
+# squares or inverts it (1/sigma**2 overflows below 1e-154; f below 1e-300 breaks the
+# eigen-decomposition of the vanishing points). A reference sigma of 0 means "not given".
+MIN_FOCAL_PX = 1.0
+MIN_REFERENCE_SIGMA_M = 1e-9
 
 
 @dataclass(frozen=True)
@@ -78,6 +84,9 @@ def _check_scalars(project: Project, out: list[Finding]) -> None:
         _check_numbers(out, "camera.focal_px", (cam.focal_px,), 1)
         if not _bad_number(cam.focal_px) and cam.focal_px <= 0:
             out.append(Finding("camera.focal_px", f"must be > 0, got {cam.focal_px!r}"))
+        elif not _bad_number(cam.focal_px) and cam.focal_px < MIN_FOCAL_PX:
+            out.append(Finding("camera.focal_px", f"{cam.focal_px!r} px is not a focal length "
+                               f"(the smallest accepted is {MIN_FOCAL_PX:g} px)"))
     if cam.principal_point is not None:
         _check_numbers(out, "camera.principal_point", cam.principal_point, 2)
     _check_numbers(out, "camera.k1", (cam.k1,), 1)
@@ -194,6 +203,9 @@ def _check_references(project: Project, out: list[Finding]) -> None:
         if bad:
             out.append(Finding(f"{field}.length", bad))
         bad = _bad_number(r.sigma) or (None if r.sigma >= 0 else f"must be >= 0, got {r.sigma!r}")
+        if bad is None and 0 < r.sigma < MIN_REFERENCE_SIGMA_M:
+            bad = (f"{r.sigma!r} m is below a nanometre ({MIN_REFERENCE_SIGMA_M:g} m), not a "
+                   "standard deviation of a measured length; is the unit right? (0: not given)")
         if bad:
             out.append(Finding(f"{field}.sigma", bad))
 
@@ -228,8 +240,8 @@ def _check_measurements(project: Project, out: list[Finding]) -> None:
         field = f"measurements[{i}]"
         if not m.id:
             out.append(Finding(f"{field}.id", "must not be empty"))
-        elif any(not c.isprintable() and c != " " for c in m.id):
-            out.append(Finding(f"{field}.id", "must not contain control characters (line breaks, tabs)"))
+        elif _unprintable(m.id):
+            out.append(Finding(f"{field}.id", _unprintable_message(_unprintable(m.id))))
         elif m.id in seen:
             out.append(Finding(f"{field}.id", f'"{m.id}" is already used by measurements[{seen[m.id]}]'))
         else:
@@ -246,12 +258,26 @@ def _check_measurements(project: Project, out: list[Finding]) -> None:
         _check_measurement_extras(m, field, out)
 
 
+def _unprintable(text: str) -> str | None:
+    """The first character of ``text`` that is not printed as itself (a line break, a tab,
+    another control or format character), or None. Every space (no-break, ideographic) is
+    text."""
+    for c in text:
+        if not c.isprintable() and unicodedata.category(c) != "Zs":
+            return c
+    return None
+
+
+def _unprintable_message(c: str) -> str:
+    name = unicodedata.name(c, "a control character")
+    return f"must not contain control characters (line breaks, tabs): U+{ord(c):04X} ({name})"
+
+
 def _printable_problem(text) -> str | None:
     if not isinstance(text, str):
         return f"expected text, got {text!r}"
-    if any(not c.isprintable() and c != " " for c in text):
-        return "must not contain control characters (line breaks, tabs)"
-    return None
+    bad = _unprintable(text)
+    return None if bad is None else _unprintable_message(bad)
 
 
 def _check_measurement_extras(m, field: str, out: list[Finding]) -> None:
@@ -318,6 +344,8 @@ def _check_faces(project: Project, out: list[Finding]) -> None:
 def check_project(project: Project) -> list[Finding]:
     """All consistency problems of ``project`` (empty list: consistent)."""
     out: list[Finding] = []
+    if "\x00" in str(project.image.path):
+        out.append(Finding("image.path", "contains a NUL character, which no file name can hold"))
     if project.image.width is not None and project.image.width < 1:
         out.append(Finding("image.width", "must be >= 1"))
     if project.image.height is not None and project.image.height < 1:

@@ -1,0 +1,180 @@
+"""Issue 12 D3, D4, D10, D11, D14: hostile project files and file names through the real
+executable; every refusal is exactly one line of stderr (bytes) with exit 2, and every solve
+keeps the invariant of cli_run.assert_honest_result."""
+from __future__ import annotations
+
+import copy
+import json
+import os
+import shutil
+from pathlib import Path
+
+import pytest
+
+from .cli_run import assert_honest_result, assert_one_line_error, run_cli, strict_json
+
+DATA = Path(__file__).resolve().parents[1] / "io" / "data"
+GOLDEN = json.loads((DATA / "project_v1.json").read_text(encoding="utf-8"))
+
+
+@pytest.fixture
+def variant(tmp_path: Path):
+    """Writes a changed copy of the golden project beside a copy of its photo."""
+    shutil.copy(DATA / "project_v1.png", tmp_path / "project_v1.png")
+
+    def write(change=None, text: str | None = None, name="case.json") -> Path:
+        doc = copy.deepcopy(GOLDEN)
+        if change:
+            change(doc)
+        path = tmp_path / name
+        path.write_text(json.dumps(doc) if text is None else text, encoding="utf-8")
+        return path
+    return write
+
+
+@pytest.mark.parametrize("depth", [40, 500, 980])
+def test_deep_nesting_in_any_field_is_refused_in_one_line(variant, depth):
+    # 500-980 levels parsed, then deepcopy in io/migrations.py hit the recursion limit.
+    # (The text is built by hand: json.dumps itself cannot nest that deep.)
+    for field in ("generator", "measurements"):
+        doc = copy.deepcopy(GOLDEN)
+        doc[field] = "NEST"
+        text = json.dumps(doc).replace('"NEST"', "[" * depth + "1" + "]" * depth)
+        r = run_cli("measure", variant(text=text))
+        assert_one_line_error(r, f"{field}: nested more than 32")
+
+
+def test_a_nul_in_the_image_path_is_refused_in_one_line(variant):
+    path = variant(lambda d: d["image"].__setitem__("path", "project\x00v1.png"))
+    assert_one_line_error(run_cli("measure", path), "image.path", "NUL")
+
+
+def test_a_lone_surrogate_as_a_point_name_is_refused_in_one_line(variant):
+    text = json.dumps(GOLDEN).replace('"A"', '"\\ud800"')
+    r = run_cli("measure", variant(text=text))
+    assert_one_line_error(r, "points.\\ud800", "lone surrogate")
+    assert r.out == b""
+
+
+@pytest.mark.parametrize("sigma", [1e-160, 1e-200, 1e-300, 5e-324, 1e-10])
+def test_an_implausibly_small_reference_sigma_is_refused_naming_the_field(variant, sigma):
+    # 1e-160..1e-300: OverflowError in core/position.py; 5e-324: exit 0, "ok": true and
+    # every measurement null (D4).
+    path = variant(lambda d: d["references"][0].__setitem__("sigma", sigma))
+    assert_one_line_error(run_cli("measure", path), "references[0].sigma", "nanometre")
+
+
+def test_a_reference_sigma_of_a_nanometre_or_zero_still_solves(variant):
+    for sigma in (1e-9, 0.0):
+        path = variant(lambda d: d["references"][0].__setitem__("sigma", sigma))
+        r = run_cli("measure", path)
+        assert r.code == 0, r.err
+        result = strict_json(r.out)
+        assert_honest_result(result)
+        assert all(m["value"] is not None for m in result["measurements"])
+
+
+@pytest.mark.parametrize("focal", [1e-301, 1e-320, 0.5])
+@pytest.mark.parametrize("mode", ["auto", "2vp", "3vp"])
+def test_an_implausible_focal_length_is_refused_naming_the_field(variant, focal, mode):
+    # <= 1e-300: LinAlgError in core/vanishing.py
+    def change(d):
+        d["camera"].update(focal_px=focal, mode=mode)
+    assert_one_line_error(run_cli("measure", variant(change)), "camera.focal_px")
+
+
+def test_the_invariant_catches_a_result_ok_with_values_missing_and_no_reason():
+    bad = {"ok": True, "problems": [],
+           "measurements": [{"id": "m", "kind": "distance", "points": ["A", "B"],
+                             "value": None, "sigma": None}]}
+    with pytest.raises(AssertionError):
+        assert_honest_result(bad)
+    bad["problems"] = [{"code": "x", "message": "m: cannot", "where": "measurements[0]",
+                        "severity": "warning"}]
+    assert_honest_result(bad)
+
+
+@pytest.mark.parametrize("space", ["\u00a0", "\u3000", "\u2009"])
+def test_a_no_break_or_ideographic_space_in_a_label_is_text(variant, space):
+    def change(d):
+        d["measurements"][0]["label"] = f"Pole{space}height"
+        d["measurements"][0]["takes"] = [{"operator": f"J.{space}Doe", "xy": {}}]
+    r = run_cli("measure", variant(change))
+    assert r.code == 0, r.err
+    assert_honest_result(strict_json(r.out))
+
+
+def test_a_control_character_in_a_label_is_named(variant):
+    path = variant(lambda d: d["measurements"][0].__setitem__("label", "a\u200eb"))
+    assert_one_line_error(run_cli("measure", path), "measurements[0].label", "U+200E",
+                          "LEFT-TO-RIGHT MARK")
+
+
+# --- D10: file names that are not UTF-8 -----------------------------------------------------
+
+@pytest.fixture
+def bytes_names(tmp_path: Path):
+    """The golden project as b'\\xfe.json' with its photo b'\\xff.png' (as on seized media)."""
+    folder = os.fsencode(tmp_path)
+    shutil.copy(DATA / "project_v1.png", os.path.join(folder, b"\xff.png"))
+    doc = copy.deepcopy(GOLDEN)
+    doc["image"]["path"] = os.fsdecode(b"\xff.png")
+    project = os.path.join(folder, b"\xfe.json")
+    with open(project, "w", encoding="utf-8") as f:
+        json.dump(doc, f)  # the name's bytes as JSON escapes (\udcff), as a save writes them
+    return folder, project
+
+
+def _audit_records(tmp_path_factory_env) -> list[dict]:
+    path = Path(os.environ["SV3DVISION_LOG_DIR"]) / "audit.log"
+    return [json.loads(line) for line in path.read_text(encoding="utf-8").splitlines()]
+
+
+def test_measure_with_file_names_that_are_not_utf8(bytes_names):
+    folder, project = bytes_names
+    out = os.path.join(folder, b"\xfd.json")
+    for args in (("measure", project), ("measure", project, "--json", out)):
+        r = run_cli(*args)
+        assert r.code == 0 and r.err == b"", r.err
+    printed = strict_json(r.out) if r.out else None
+    assert printed is None
+    result = strict_json(open(out, "rb").read())
+    assert_honest_result(result)
+    assert os.fsencode(result["input"]["image"]).endswith(b"/\xff.png")
+    assert result["input"]["image_verified"] is True
+
+
+@pytest.mark.parametrize("fmt", ["obj", "wrl", "glb", "gltf", "ply", "csv", "json"])
+def test_export_with_file_names_that_are_not_utf8_writes_and_records(bytes_names, fmt):
+    folder, project = bytes_names
+    out = os.path.join(folder, b"\xfd." + fmt.encode())
+    r = run_cli("export", project, out)
+    assert r.code == 0, r.err
+    assert os.path.getsize(out) > 0
+    records = _audit_records(None)
+    assert records[-1]["event"] == "export"
+    assert os.fsencode(records[-1]["outputs"][-1]["path"]).endswith(b"\xfd." + fmt.encode())
+    if fmt == "obj":  # the model names its material file by the file's own bytes
+        assert b"mtllib \xfd.mtl" in open(out, "rb").read()
+
+
+def test_analyze_with_file_names_that_are_not_utf8(bytes_names):
+    folder, _ = bytes_names
+    photo = os.path.join(folder, b"\xff.png")
+    r = run_cli("analyze", photo, "--project", os.path.join(folder, b"\xfb.json"))
+    assert r.code == 0, r.err
+    strict_json(r.out)
+    r = run_cli("measure", os.path.join(folder, b"\xfb.json"))
+    assert r.code == 0, r.err
+
+
+# --- D11: an output path over 4096 characters -----------------------------------------------
+
+@pytest.mark.parametrize("command,suffix", [("export", ".obj"), ("export", ".csv"),
+                                            ("report", ".pdf")])
+def test_an_output_path_over_4096_characters_is_refused_in_one_line(variant, command, suffix):
+    path = variant()
+    long_out = path.parent / ("/".join(["d" * 200] * 21) + suffix)
+    assert len(str(long_out)) > 4096
+    r = run_cli(command, path, long_out)
+    assert_one_line_error(r)
