@@ -20,7 +20,8 @@ import sys
 
 from ..io.atomic import OutputRefused
 from ..version import program_version
-from .common import EXIT_INPUT, CommandError, error
+from .common import EXIT_INPUT, CommandError, error, warning
+from .streams import library_output_captured, quiet_libraries, safe_streams
 
 COMMANDS = ("measure", "analyze", "export", "report", "gui")
 
@@ -70,19 +71,6 @@ def missing_desktop_library(err: ImportError) -> str | None:
     return None
 
 
-def safe_streams() -> None:
-    """stdout and stderr write any text: a file name that is not UTF-8 (seized media) reaches
-    Python as lone surrogates, which the strict encoder of stdout refuses with a traceback;
-    written as backslash escapes (stderr's own default) the line stays one line of text."""
-    for stream in (sys.stdout, sys.stderr):
-        reconfigure = getattr(stream, "reconfigure", None)
-        if reconfigure is not None:
-            try:
-                reconfigure(errors="backslashreplace")
-            except (ValueError, OSError):  # a closed or detached stream: leave it
-                pass
-
-
 def main(argv: list[str] | None = None) -> int:
     safe_streams()
     parser = build_parser()
@@ -90,6 +78,18 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "run", None):
         parser.print_help(sys.stderr)
         return EXIT_INPUT
+    if args.command == "gui":  # the window runs for hours and shows its own messages
+        return run_command(args)
+    quiet_libraries()
+    with library_output_captured() as chatter:
+        code = run_command(args)
+    if chatter and code != EXIT_INPUT:  # after an error its line stays the only one
+        warning(args.command, chatter[0])
+    return code
+
+
+def run_command(args) -> int:
+    """``args.run(args)`` with every user error as one line and its exit code."""
     try:
         return args.run(args)
     except CommandError as err:

@@ -30,6 +30,10 @@ MAX_ABS = 1e6
 # eigen-decomposition of the vanishing points). A reference sigma of 0 means "not given".
 MIN_FOCAL_PX = 1.0
 MIN_REFERENCE_SIGMA_M = 1e-9
+# Most points a project may hold: today's uncertainty propagation builds a dense Jacobian
+# of (2 x points) x (3 x points) and re-solves per input, so 10,000 points asked for 3 GB
+# and hours; 2,000 is far beyond a scene clicked by hand and stays under 200 MB.
+MAX_POINTS = 2000
 
 
 @dataclass(frozen=True)
@@ -351,6 +355,10 @@ def check_project(project: Project) -> list[Finding]:
     if project.image.height is not None and project.image.height < 1:
         out.append(Finding("image.height", "must be >= 1"))
     _check_scalars(project, out)
+    if len(project.points) > MAX_POINTS:
+        out.append(Finding("points", f"{len(project.points)} points, more than the {MAX_POINTS} "
+                           "a project may hold (resources/docs/robustness.md)"))
+        return out  # checking each of them would take as long as the solve
     for name in project.points:
         if not name or any(ch.isspace() for ch in name):
             out.append(Finding(f"points.{name}", "a point name must be non-empty with no spaces"))

@@ -73,3 +73,13 @@ def png16(height: int = 60, width: int = 80) -> tuple[bytes, np.ndarray]:
     ok, buf = cv2.imencode(".png", v)
     assert ok
     return buf.tobytes(), v
+
+
+def corrupt_jpeg(rgb: np.ndarray | None = None) -> bytes:
+    """A JPEG that decodes, but with damaged entropy-coded data: libjpeg writes "Corrupt JPEG
+    data: premature end of data segment" to descriptor 2 while decoding it."""
+    rgb = scene(240, 320) if rgb is None else rgb
+    data = bytearray(jpeg(rgb))
+    for k in range(len(data) // 2, len(data) // 2 + 40, 3):
+        data[k] = 0xFF if data[k] != 0xFF else 0
+    return bytes(data)

@@ -178,3 +178,12 @@ def test_an_output_path_over_4096_characters_is_refused_in_one_line(variant, com
     assert len(str(long_out)) > 4096
     r = run_cli(command, path, long_out)
     assert_one_line_error(r)
+
+
+def test_more_points_than_the_limit_are_refused_at_once(variant):
+    # 10,000 points built a 3 GB matrix in the uncertainty propagation
+    def change(d):
+        for k in range(10_000):
+            d["points"][f"P{k}"] = {"xy": [100 + k % 400, 100 + k // 400], "on": "floor"}
+    r = run_cli("measure", variant(change), timeout=60)
+    assert_one_line_error(r, "points: 10008 points, more than the 2000")
