@@ -66,8 +66,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_force_argument(parser)
 
 
-def _open(path: Path) -> tuple[Project, ImageFile, list[str]]:
-    """The project to analyse (loaded, or new for an image), its image, and warnings."""
+def _open(path: Path) -> tuple[Project, ImageFile, list[str], dict | None, list]:
+    """The project to analyse (loaded, or new for an image), its image, the warnings as
+    lines, the JSON's "input" block (None for an image: nothing recorded to verify against)
+    and the warnings as problems (the photo changed: they go into the JSON too, as measure's)."""
     if path.suffix.lower() == ".json":
         try:
             loaded = load_project(path)
@@ -76,12 +78,17 @@ def _open(path: Path) -> tuple[Project, ImageFile, list[str]]:
         notes = [f"{w.where}: {w.message}" for w in loaded.warnings]
         if loaded.image is None:
             raise CommandError(notes[0] if notes else f"{path}: the image cannot be read")
-        return loaded.project, loaded.image, notes
+        recorded = loaded.project.image.sha256
+        verified = {"project": str(loaded.path), "image": loaded.project.image.path,
+                    "image_sha256_recorded": recorded,
+                    "image_sha256_found": loaded.image.sha256,
+                    "image_verified": loaded.image.sha256 == recorded}
+        return loaded.project, loaded.image, notes, verified, list(loaded.warnings)
     try:
         ref, image = image_ref_for(path)
     except ImageError as err:
         raise CommandError(str(err)) from None
-    return Project(image=ref), image, []
+    return Project(image=ref), image, [], None, []
 
 
 def expand_inputs(inputs: list[str]) -> list[Path]:
@@ -181,7 +188,7 @@ def analyze_one(path: Path, args, *, json_out: str | None, project_out: str | No
                 notes_out: list[str]) -> tuple[dict, int, AutoResult]:
     """Analyse one input; returns its JSON summary, exit code and result. Raises CommandError
     for an unusable input (the caller reports it)."""
-    project, image, notes = _open(path)
+    project, image, notes, verified, load_problems = _open(path)
     source = path if path.suffix.lower() == ".json" else None
     force = args.force
     refuse_overwrite(json_out, "--json", force, project_file=source, image=image.path)
@@ -223,6 +230,9 @@ def analyze_one(path: Path, args, *, json_out: str | None, project_out: str | No
     if pp is not None:
         project.camera.principal_point = pp
     out = summary(result, image, filled, with_segments=args.segments)
+    if verified is not None:  # a project: whether its photo is the one it was made with
+        out["problems"] = [w.as_dict() for w in load_problems] + out["problems"]
+        out["input"] = verified
     if project_out:
         try:
             save_project(project, project_out)

@@ -187,3 +187,34 @@ def test_more_points_than_the_limit_are_refused_at_once(variant):
             d["points"][f"P{k}"] = {"xy": [100 + k % 400, 100 + k // 400], "on": "floor"}
     r = run_cli("measure", variant(change), timeout=60)
     assert_one_line_error(r, "points: 10008 points, more than the 2000")
+
+
+# --- D9: analyze on a project whose photo changed -------------------------------------------
+
+def test_analyze_a_project_whose_photo_changed_says_so_in_its_json_and_project(variant):
+    path = variant()
+    photo = path.parent / "project_v1.png"
+    import cv2
+    img = cv2.imread(str(photo))
+    img[0, 0] = 255 - img[0, 0]  # one pixel: another file
+    cv2.imwrite(str(photo), img)
+    written = path.parent / "again.json"
+    r = run_cli("analyze", path, "--project", written)
+    assert r.code in (0, 1), r.err
+    out = strict_json(r.out)
+    assert out["input"]["image_verified"] is False
+    assert out["input"]["image_sha256_recorded"] == GOLDEN["image"]["sha256"]
+    assert "image_sha256_mismatch" in [p["code"] for p in out["problems"]]
+    # the project written keeps the recorded SHA-256, so every later use warns again
+    assert json.loads(written.read_text())["image"]["sha256"] == GOLDEN["image"]["sha256"]
+    r = run_cli("measure", written)
+    result = strict_json(r.out)
+    assert result["input"]["image_verified"] is False
+    assert "image_sha256_mismatch" in [p["code"] for p in result["problems"]]
+
+
+def test_analyze_a_project_whose_photo_is_unchanged_is_verified(variant):
+    r = run_cli("analyze", variant())
+    assert r.code in (0, 1), r.err
+    out = strict_json(r.out)
+    assert out["input"]["image_verified"] is True
