@@ -162,13 +162,67 @@ def _is_file_name_bytes(text: str) -> bool:
     return True
 
 
-def structure_errors(document) -> list[str]:
+# Longest lists the schema allows (its maxItems): a segment list, and every other list or
+# object. Longer ones are refused before the schema, which would spend minutes listing
+# every item of a 10^6-item list.
+MAX_SEGMENTS = 100_000
+MAX_ITEMS = 10_000
+_NUMBER = (int, float)
+
+
+def _segment_lists(document) -> list[tuple[tuple, list]]:
+    """The (path, list) of the document's segment lists: vanishing_lines.X/Y/Z, outlier_lines."""
+    out = []
+    if isinstance(document, dict):
+        lines = document.get("vanishing_lines")
+        if isinstance(lines, dict):
+            out += [(("vanishing_lines", k), v) for k, v in lines.items() if isinstance(v, list)]
+        if isinstance(document.get("outlier_lines"), list):
+            out.append((("outlier_lines",), document["outlier_lines"]))
+    return out
+
+
+def _plain_segments(segs: list) -> bool:
+    """Whether every item is 4 plain numbers within the schema's range: such a list (100,000
+    extracted lines) needs no item-by-item walk nor schema check."""
+    return len(segs) <= MAX_SEGMENTS and all(
+        type(s) is list and len(s) == 4
+        and all(type(x) in _NUMBER and -1e6 <= x <= 1e6 for x in s) for s in segs)
+
+
+def _schema_view(document, plain: list[tuple]) -> dict:
+    """``document`` with each plain segment list cut to its first item, for the schema."""
+    if not plain:
+        return document
+    view = dict(document)
+    for path in plain:
+        if path[0] == "vanishing_lines":
+            view["vanishing_lines"] = dict(view["vanishing_lines"])
+            view["vanishing_lines"][path[1]] = document["vanishing_lines"][path[1]][:1]
+        else:
+            view[path[0]] = document[path[0]][:1]
+    return view
+
+
+def structure_errors(document, plain: list[tuple] | None = None) -> list[str]:
     """What no later step can survive, found by one iterative walk: nesting deeper than
     :data:`MAX_NESTING` and text with a lone surrogate (``"\\ud800"`` is valid JSON but no
     character: it can be neither printed nor saved as UTF-8). One message, naming the field."""
+    from ..model.validate import MAX_POINTS
+    skip = set(plain or ())
+    segment_paths = {p for p, _ in _segment_lists(document)}
     stack = [((), document)]
     while stack:
         path, value = stack.pop()
+        if path in skip:
+            continue
+        if isinstance(value, (list, dict)):
+            limit = (MAX_SEGMENTS if path in segment_paths
+                     else MAX_POINTS if path == ("points",) else MAX_ITEMS)
+            if len(value) > limit:
+                what = "points" if path == ("points",) else "items"
+                return [f"{_field_name(path)}: {len(value)} {what}, more than the {limit} a "
+                        "project may hold"]
         if len(path) > MAX_NESTING:
             return [f"{_field_name(path[:1])}: nested more than {MAX_NESTING} levels deep "
                     "(a project file nests 6 at most)"]
@@ -190,14 +244,17 @@ def structure_errors(document) -> list[str]:
 
 def project_from_document(document, base_dir: Path) -> tuple[Project, list[int]]:
     """A Project from a parsed document of any supported version; raises ProjectError."""
-    errors = structure_errors(document)
+    plain = [path for path, segs in _segment_lists(document) if _plain_segments(segs)]
+    errors = structure_errors(document, plain)
     if errors:
         raise ProjectError(errors)
     try:
         doc, migrated = migrate(document)
     except MigrationError as err:
         raise ProjectError(str(err)) from None
-    errors = schema_errors(doc, CURRENT_VERSION) or _range_errors(doc)
+    if migrated:  # an upgrade may have moved things: the new document is checked in full
+        plain = []
+    errors = schema_errors(_schema_view(doc, plain), CURRENT_VERSION) or _range_errors(doc)
     if errors:
         raise ProjectError(errors)
     img = doc["image"]

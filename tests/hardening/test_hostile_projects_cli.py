@@ -218,3 +218,46 @@ def test_analyze_a_project_whose_photo_is_unchanged_is_verified(variant):
     assert r.code in (0, 1), r.err
     out = strict_json(r.out)
     assert out["input"]["image_verified"] is True
+
+
+# --- huge arrays (found by the fuzzer: the JSON Schema took 25-30 s over 100,000 items) -----
+
+def _many_lines(n: int) -> list[list[float]]:
+    return [[10.0 + k % 600, 20.0, 30.0 + k % 600, 400.0] for k in range(n)]
+
+
+@pytest.mark.parametrize("where", ["X", "outlier_lines"])
+def test_a_hundred_thousand_plain_segments_load_without_the_item_by_item_schema(where):
+    import time
+
+    from sv3dvision.io.project import ProjectError, project_from_document
+    doc = copy.deepcopy(GOLDEN)
+    if where == "X":
+        doc["vanishing_lines"]["X"] = _many_lines(100_000)
+    else:
+        doc["outlier_lines"] = _many_lines(100_000)
+    start = time.process_time()
+    project, _ = project_from_document(doc, DATA)
+    assert time.process_time() - start < 10  # was 25-30 s in the schema alone
+    # a boolean among them is still refused by name (it is not a number)
+    bad = doc["vanishing_lines"]["X"] if where == "X" else doc["outlier_lines"]
+    bad[77_777] = [1.0, 2.0, True, 4.0]
+    with pytest.raises(ProjectError, match=r"\[77777\]\[2\]"):
+        project_from_document(doc, DATA)
+
+
+@pytest.mark.parametrize("field,n,words", [
+    ("lines", 100_001, "vanishing_lines.X: 100001 items, more than the 100000"),
+    ("points", 100_000, "points: 100008 points, more than the 2000"),
+    ("measurement", 200_000, "measurements[0].points: 200000 items, more than the 10000")])
+def test_huge_arrays_are_refused_in_one_line_at_once(variant, field, n, words):
+    def change(d):
+        if field == "lines":
+            d["vanishing_lines"]["X"] = _many_lines(n)
+        elif field == "points":
+            for k in range(n):
+                d["points"][f"F{k}"] = {"xy": [1.0, 2.0], "on": "floor"}
+        else:
+            d["measurements"][0]["points"] = ["A"] * n
+    r = run_cli("measure", variant(change), timeout=30)
+    assert_one_line_error(r, words)

@@ -267,12 +267,13 @@ def test_constraint_cycle_is_named():
 
 def test_long_constraint_chain_is_not_a_recursion_problem():
     doc = golden_doc()
-    for i in range(5000):
+    # 1,990 points: longer than the recursion limit (1,000), within MAX_POINTS (2,000)
+    for i in range(1990):
         doc["points"][f"P{i}"] = {"xy": [1, 2], "on": "horizontal",
                                   "through": f"P{i - 1}" if i else "H"}
     project, _ = project_from_document(doc, Path("."))
-    assert len(project.points) == 5008
-    doc["points"]["H"]["through"] = "P4999"  # closes a 5002-long cycle
+    assert len(project.points) == 1998
+    doc["points"]["H"]["through"] = "P1989"  # closes a 1992-long cycle
     with pytest.raises(ProjectError, match="constraint cycle"):
         project_from_document(doc, Path("."))
 
