@@ -199,7 +199,9 @@ def exif_info(pil_image: Image.Image) -> ExifInfo:
         key = _TAG[name]
         return sub.get(key, exif.get(key))
 
-    orientation = tag("orientation")
+    # Only IFD0's tag turns the photo (in every decoder and viewer: libjpeg, OpenCV,
+    # Pillow's exif_transpose); one in the Exif sub-IFD is not applied, so not reported.
+    orientation = exif.get(_TAG["orientation"])
     orientation = int(orientation) if isinstance(orientation, int) and 1 <= orientation <= 8 else 1
     f35 = _positive(tag("focal_35mm"))
     xres, yres = _positive(tag("focal_plane_xres")), _positive(tag("focal_plane_yres"))

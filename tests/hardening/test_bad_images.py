@@ -202,3 +202,16 @@ def test_a_point_marked_on_the_displayed_photo_is_where_the_viewer_shows_it(tmp_
     g = img.gray()
     v, u = np.unravel_index(np.argmax(cv2.GaussianBlur(g, (5, 5), 0)), g.shape)
     assert (u, v) == (90 - 1 - y, x)
+
+
+def test_an_orientation_tag_in_the_exif_sub_ifd_is_not_reported_as_applied(tmp_path):
+    # issue 12 D14: decoders apply IFD0's orientation only; the one in the Exif sub-IFD
+    # was reported ("EXIF orientation 6") although the pixels were not turned
+    from PIL import Image
+    exif = Image.Exif()
+    exif.get_ifd(0x8769)[0x0112] = 6
+    stored = scene(120, 160)
+    data = encode(stored, "JPEG", quality=95, exif=exif.tobytes())
+    img = read_image(_write(tmp_path, "sub_ifd.jpg", data))
+    assert (img.width, img.height) == (160, 120)  # not turned by the decoder
+    assert img.exif.orientation == 1
