@@ -12,12 +12,18 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from ..io.atomic import STREAM, output_kind, resolved
 from ..io.export_scene import ExportError
-from .outputs import OutputRefused, plan_outputs, write_files
+from .outputs import OutputRefused, Protected, plan_outputs, write_files
+
+if TYPE_CHECKING:
+    from ..core.faces import Face
+    from ..core.solve import Solution
+    from ..model.project import Project
 
 FORMATS = ("wrl", "glb", "gltf", "obj", "ply", "csv", "json")
 TABLE_FORMATS = ("csv", "json")
@@ -37,7 +43,7 @@ def format_of(out: str | Path, fmt: str | None = None) -> str:
     return fmt
 
 
-def check_solution(solution, fmt: str) -> None:
+def check_solution(solution: Solution | None, fmt: str) -> None:
     """Refuse (ExportRefused) what has nothing to export: no solve, a failed solve, or a 3-D
     format without a metric camera."""
     if solution is None:
@@ -52,9 +58,10 @@ def check_solution(solution, fmt: str) -> None:
                             "there is no metric scene to export")
 
 
-def export_contents(project, solution, image_rgb: np.ndarray | None, fmt: str,
-                    level: str | None, out: str | Path, *, faces=None,
-                    input_info: dict | None = None, title: str = "",
+def export_contents(project: Project, solution: Solution, image_rgb: np.ndarray | None,
+                    fmt: str, level: str | None, out: str | Path, *,
+                    faces: list[Face] | None = None,
+                    input_info: dict[str, Any] | None = None, title: str = "",
                     px_per_m: float | str | None = "auto",
                     ) -> tuple[list[tuple[Path, bytes]], list[str]]:
     """Every file of the export ``fmt`` of ``solution`` to ``out`` as (path, bytes), the
@@ -106,7 +113,8 @@ def export_contents(project, solution, image_rgb: np.ndarray | None, fmt: str,
     return files, warnings
 
 
-def write_export(files: list[tuple[Path, bytes]], protected=(), force: bool = False) -> list[Path]:
+def write_export(files: list[tuple[Path, bytes]], protected: Protected = (),
+                 force: bool = False) -> list[Path]:
     """Check the plan of ``files`` (:func:`plan_outputs`; an export never replaces a project
     file) and write them as one set. Raises
     OutputRefused / OutputExists before anything is written, OSError when writing fails

@@ -25,6 +25,7 @@ import re
 import shutil
 import stat
 import tempfile
+from collections.abc import Iterable
 from pathlib import Path
 
 NEW, FILE, STREAM = "new", "file", "stream"
@@ -40,7 +41,7 @@ class OutputRefused(OSError):
         return str(self.args[0])
 
 
-def resolved(path: str | os.PathLike) -> Path:
+def resolved(path: str | os.PathLike[str]) -> Path:
     """``path`` with every symbolic link followed (absolute); a dangling link gives the
     path it names."""
     return Path(os.path.realpath(os.fspath(path)))
@@ -52,7 +53,7 @@ FD_ALIASES = re.compile(r"^/(dev/(stdout|stderr|fd/\d+)|proc/(self|\d+)/fd/\d+)$
 _STD_FD = {"/dev/stdout": 1, "/dev/stderr": 2}
 
 
-def output_kind(path: str | os.PathLike) -> str:
+def output_kind(path: str | os.PathLike[str]) -> str:
     """How ``path`` is written: :data:`NEW` (nothing there), :data:`FILE` (a regular file,
     replaced atomically) or :data:`STREAM` (a character device or FIFO, or one of the
     process's streams such as ``/dev/stdout``: written in place). Symbolic links are
@@ -80,17 +81,17 @@ def output_kind(path: str | os.PathLike) -> str:
                         "device or FIFO such as /dev/null)")
 
 
-def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
+def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
     """Write ``data`` to ``path`` by the rule of this module: a new path or a regular file
     atomically (replacing the file), a character device or FIFO in place."""
     write_files([(path, data)])
 
 
-def atomic_write_text(path: str | os.PathLike, text: str, encoding: str = "utf-8") -> None:
+def atomic_write_text(path: str | os.PathLike[str], text: str, encoding: str = "utf-8") -> None:
     atomic_write_bytes(path, text.encode(encoding))
 
 
-def write_files(files) -> list[Path]:
+def write_files(files: Iterable[tuple[str | os.PathLike[str], bytes]]) -> list[Path]:
     """Write a set of files, all or nothing: ``files`` is a sequence of (path, bytes).
 
     Every regular file (or new path) is first written in full to a temporary folder beside

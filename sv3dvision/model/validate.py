@@ -9,13 +9,15 @@ from __future__ import annotations
 
 import math
 import unicodedata
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from ..core import AXES
 from ..core.scene import CALIBRATION_MODES, CONSTRAINTS, MEASUREMENT_KINDS
-from .project import LINE_WEIGHTINGS, Project
+from .project import LINE_WEIGHTINGS, Measurement, Project
 
 # Constraints that hang off exactly one other point / exactly two / none.
 ONE_THROUGH = ("vertical_line", "horizontal", "X", "Y", "Z")
@@ -45,7 +47,7 @@ class Finding:
         return f"{self.field}: {self.message}"
 
 
-def _bad_number(x) -> str | None:
+def _bad_number(x: object) -> str | None:
     if isinstance(x, bool) or not isinstance(x, (int, float)):
         return f"expected a number, got {x!r}"
     if not math.isfinite(x):
@@ -55,7 +57,8 @@ def _bad_number(x) -> str | None:
     return None
 
 
-def _check_numbers(out: list[Finding], field: str, values, n: int | None, *, minimum=None) -> None:
+def _check_numbers(out: list[Finding], field: str, values: Iterable[Any], n: int | None, *,
+                   minimum: float | None = None) -> None:
     values = tuple(values)
     if n is not None and len(values) != n:
         out.append(Finding(field, f"expected {n} numbers, got {len(values)}"))
@@ -68,7 +71,7 @@ def _check_numbers(out: list[Finding], field: str, values, n: int | None, *, min
             out.append(Finding(f"{field}[{i}]" if n != 1 else field, bad))
 
 
-def _segments_fine(segs) -> bool:
+def _segments_fine(segs: Sequence[Any]) -> bool:
     """True when every segment is 4 plain finite numbers within range with distinct ends."""
     if len(segs) == 0:
         return True
@@ -277,14 +280,14 @@ def _unprintable_message(c: str) -> str:
     return f"must not contain control characters (line breaks, tabs): U+{ord(c):04X} ({name})"
 
 
-def _printable_problem(text) -> str | None:
+def _printable_problem(text: object) -> str | None:
     if not isinstance(text, str):
         return f"expected text, got {text!r}"
     bad = _unprintable(text)
     return None if bad is None else _unprintable_message(bad)
 
 
-def _check_measurement_extras(m, field: str, out: list[Finding]) -> None:
+def _check_measurement_extras(m: Measurement, field: str, out: list[Finding]) -> None:
     """Label, reference value and repeated takes (issue 5)."""
     if m.label is not None:
         bad = _printable_problem(m.label)
