@@ -6,9 +6,9 @@ Invariants: exit 0, 1 or 2 only; on exit 2 exactly one line on stderr and nothin
 every stderr line ours, never a traceback; an answer within 30 s; strict JSON with no NaN or
 infinity; ``ok`` true exactly on exit 0, and every missing value explained by a problem.
 
-Fast tier: FAST_CASES cases (seed 0) in the normal suite. Long tier: ``pytest -m slow``
-runs SLOW_CASES more with other seeds (``SV3DVISION_FUZZ_SEED`` picks the first one, to
-hunt for new cases; keep what they find as regressions in FAST_REGRESSIONS below)."""
+Fast tier: FAST_CASES cases (seed 0) in the normal suite. Long tier: only with ``-m slow``,
+SLOW_CASES more with other seeds (``SV3DVISION_FUZZ_SEED`` picks the first one, to hunt for
+new cases; keep what they find as tests in test_hostile_projects_cli.py)."""
 from __future__ import annotations
 
 import os
@@ -55,7 +55,10 @@ def test_the_forked_runner_gives_what_the_real_executable_gives(tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("part", range(SLOW_CASES // SLOW_BATCH))
-def test_long_tier_of_hostile_projects(tmp_path, part):
+def test_long_tier_of_hostile_projects(tmp_path, part, request):
+    # slow tests run by default in this suite; 5,000 cases (~15 min) only when asked
+    if "slow" not in (request.config.getoption("markexpr") or "").replace("not slow", ""):
+        pytest.skip("the fuzzer's long tier runs with -m slow")
     seed = int(os.environ.get("SV3DVISION_FUZZ_SEED", "1")) + part
     batch = cases(seed, SLOW_BATCH)
     failures = _failures(batch, tmp_path)
