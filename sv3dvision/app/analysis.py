@@ -25,7 +25,8 @@ from ..model.autolines import apply_auto_lines
 from ..model.project import camera_prior
 from ..version import program_version
 from . import audit
-from .document import Document, DocumentError, open_document, save_project_file
+from .document import (Document, DocumentError, input_block, open_document,
+                       save_project_file)
 
 
 @dataclass(frozen=True)
@@ -219,6 +220,10 @@ def _analyze(doc: Document, options: AnalyzeOptions, project_out: str | None,
     if options.principal_point is not None:
         project.camera.principal_point = options.principal_point
     out = summary(result, image, filled, with_segments=options.with_segments)
+    if doc.path is not None:  # a project: whether its photo is the one it was made with, as
+        # measure says it (issue 12 D9): the load warnings in the problems, the input block
+        out["problems"] = [w.as_dict() for w in doc.warnings] + out["problems"]
+        out["input"] = input_block(project, image, doc.path)
     if project_out:
         save_project_file(project, project_out, option="--project")
     analysis.summary, analysis.ok, analysis.problems = out, result.ok, list(result.problems)

@@ -20,7 +20,8 @@ import sys
 
 from ..io.atomic import OutputRefused
 from ..version import program_version
-from .common import EXIT_INPUT, CommandError, error
+from .common import EXIT_INPUT, CommandError, error, warning
+from .streams import library_output_captured, quiet_libraries, safe_streams
 
 COMMANDS = ("measure", "analyze", "calibrate", "export", "report", "gui")
 
@@ -71,11 +72,24 @@ def missing_desktop_library(err: ImportError) -> str | None:
 
 
 def main(argv: list[str] | None = None) -> int:
+    safe_streams()
     parser = build_parser()
     args = parser.parse_args(default_to_gui(sys.argv[1:] if argv is None else argv))
     if not getattr(args, "run", None):
         parser.print_help(sys.stderr)
         return EXIT_INPUT
+    if args.command == "gui":  # the window runs for hours and shows its own messages
+        return run_command(args)
+    quiet_libraries()
+    with library_output_captured() as chatter:
+        code = run_command(args)
+    if chatter and code != EXIT_INPUT:  # after an error its line stays the only one
+        warning(args.command, chatter[0])
+    return code
+
+
+def run_command(args) -> int:
+    """``args.run(args)`` with every user error as one line and its exit code."""
     try:
         return args.run(args)
     except CommandError as err:
