@@ -305,12 +305,10 @@ def project_from_document(document: Any, base_dir: Path) -> tuple[Project, list[
         doc, migrated = migrate(document)
     except MigrationError as err:
         raise ProjectError(str(err)) from None
-    errors = schema_errors(doc, CURRENT_VERSION) or _range_errors(doc) or _camera_errors(doc)
-
-
     if migrated:  # an upgrade may have moved things: the new document is checked in full
         plain = []
-    errors = schema_errors(_schema_view(doc, plain), CURRENT_VERSION) or _range_errors(doc)
+    errors = (schema_errors(_schema_view(doc, plain), CURRENT_VERSION) or _range_errors(doc)
+              or _camera_errors(doc))
     if errors:
         raise ProjectError(errors)
     img = doc["image"]
