@@ -4,6 +4,7 @@ PyInstaller starts from a script, not from a console-script entry point. Running
 with no arguments opens the desktop application (double-click from a file manager); with
 arguments it is the full command line (``sv3dvision measure ...``, ``sv3dvision gui ...``).
 """
+
 import multiprocessing
 import sys
 
@@ -14,7 +15,10 @@ if __name__ == "__main__":
     argv = sys.argv[1:]
     if not argv:
         argv = ["gui"]
-    elif len(argv) == 1 and not argv[0].startswith("-") and argv[0] not in (
-            "measure", "analyze", "export", "report", "gui"):
+    elif (
+        len(argv) == 1
+        and not argv[0].startswith("-")
+        and argv[0] not in ("measure", "analyze", "export", "report", "gui")
+    ):
         argv = ["gui", argv[0]]  # a file dropped on the program or "Open with"
     sys.exit(main(argv))

@@ -6,6 +6,7 @@
 what the README prints is what is run: the commands cannot drift from the README.
 Standard library only: it runs before any venv exists.
 """
+
 from __future__ import annotations
 
 import re
@@ -22,8 +23,13 @@ def quick_start_commands(text: str) -> list[str]:
     if section is None:
         raise ValueError("README.md has no '## Quick start' section")
     blocks = re.findall(r"^([ \t]*)```sh\n(.*?)^[ \t]*```", section.group(1), re.S | re.M)
-    return ["\n".join(line[len(indent):] if line.startswith(indent) else line
-                      for line in body.rstrip("\n").split("\n")) for indent, body in blocks]
+    return [
+        "\n".join(
+            line[len(indent) :] if line.startswith(indent) else line
+            for line in body.rstrip("\n").split("\n")
+        )
+        for indent, body in blocks
+    ]
 
 
 def main(argv: list[str]) -> int:
@@ -33,8 +39,10 @@ def main(argv: list[str]) -> int:
     commands = quick_start_commands(README.read_text(encoding="utf-8"))
     n = int(argv[0])
     if not 1 <= n <= len(commands):
-        print(f"readme_commands: README's Quick start has {len(commands)} commands, not {n}",
-              file=sys.stderr)
+        print(
+            f"readme_commands: README's Quick start has {len(commands)} commands, not {n}",
+            file=sys.stderr,
+        )
         return 2
     print(commands[n - 1])
     return 0

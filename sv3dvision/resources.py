@@ -4,6 +4,7 @@ In a source checkout or an editable install they live in the repository's top-le
 ``resources/`` folder, beside the ``sv3dvision`` package. An installed copy (wheel, installer)
 puts them under ``<sys.prefix>/share/sv3dvision``. The first folder that exists wins.
 """
+
 from __future__ import annotations
 
 import sys
@@ -31,5 +32,7 @@ def resource_path(*parts: str) -> Path:
         if candidate.exists():
             return candidate
         tried.append(str(candidate))
-    raise ResourceError(f"resource {'/'.join(parts)} not found (looked in: {', '.join(tried)}); "
-                        "the installation is incomplete")
+    raise ResourceError(
+        f"resource {'/'.join(parts)} not found (looked in: {', '.join(tried)}); "
+        "the installation is incomplete"
+    )

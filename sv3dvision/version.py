@@ -1,5 +1,6 @@
 """The program's version, from the installed distribution or, in a source checkout that is
 not installed, from the ``pyproject.toml`` beside the package."""
+
 from __future__ import annotations
 
 import functools
@@ -8,7 +9,7 @@ from importlib import metadata
 from pathlib import Path
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def program_version() -> str:
     try:
         return metadata.version("sv3dvision")

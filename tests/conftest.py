@@ -1,5 +1,6 @@
 """Every test writes the audit log and autosaves into its own temporary folders, never into
 the user's (sv3dvision.io.audit_log, sv3dvision.io.autosave read these variables)."""
+
 import pytest
 
 

@@ -1,4 +1,5 @@
 """The command line: `sv3dvision measure`, exit codes, messages, the fixed JSON keys."""
+
 from __future__ import annotations
 
 import json
@@ -19,6 +20,7 @@ REPO = Path(__file__).resolve().parent.parent
 def _strict_json(text: str):
     def refuse(name):
         raise AssertionError(f"{name} in the output")
+
     return json.loads(text, parse_constant=refuse)
 
 
@@ -42,8 +44,20 @@ def test_measure_prints_the_fixed_keys_and_true_values(case, capsys):
     assert captured.err == ""
     out = _strict_json(captured.out)
     cam = out["camera"]
-    for key in ("focal_px", "focal_px_sigma", "principal_point", "principal_point_sigma", "k1",
-                "k2", "R", "axis_deg", "tilt_deg", "swing_deg", "center", "center_sigma"):
+    for key in (
+        "focal_px",
+        "focal_px_sigma",
+        "principal_point",
+        "principal_point_sigma",
+        "k1",
+        "k2",
+        "R",
+        "axis_deg",
+        "tilt_deg",
+        "swing_deg",
+        "center",
+        "center_sigma",
+    ):
         assert key in cam, key
     assert cam["focal_px"] == pytest.approx(TRUTH["camera"]["focal_px"], rel=1e-6)
     assert cam["principal_point"] == pytest.approx(TRUTH["camera"]["principal_point"], rel=1e-6)
@@ -61,7 +75,9 @@ def test_measure_prints_the_fixed_keys_and_true_values(case, capsys):
         assert m["value"] == pytest.approx(TRUTH["measurements"][m["id"]], rel=1e-6)
         lo, hi = m["ci95"]
         assert lo < m["value"] < hi and m["sigma"] > 0
-        assert m["unit"] == {"distance": "m", "height": "m", "area": "m^2", "angle": "deg"}[m["kind"]]
+        assert (
+            m["unit"] == {"distance": "m", "height": "m", "area": "m^2", "angle": "deg"}[m["kind"]]
+        )
     assert out["ok"] is True and out["problems"] == []
     assert out["input"]["image_verified"] is True
 
@@ -79,7 +95,9 @@ def test_bad_project_is_one_line_exit_2(case, capsys):
     assert main(["measure", str(case)]) == 2
     captured = capsys.readouterr()
     assert captured.out == ""
-    assert captured.err == f'sv3dvision measure: error: {case}: points.H.through: no point named "Z"\n'
+    assert (
+        captured.err == f'sv3dvision measure: error: {case}: points.H.through: no point named "Z"\n'
+    )
 
 
 def test_changed_image_warns_and_strict_refuses(case, capsys):
@@ -87,7 +105,10 @@ def test_changed_image_warns_and_strict_refuses(case, capsys):
     image.write_bytes(image.read_bytes() + b"\0")
     assert main(["measure", str(case)]) == 0
     captured = capsys.readouterr()
-    assert "warning: image.sha256: the image file is not the one the project was made with" in captured.err
+    assert (
+        "warning: image.sha256: the image file is not the one the project was made with"
+        in captured.err
+    )
     out = _strict_json(captured.out)
     assert [p["code"] for p in out["problems"]] == ["image_sha256_mismatch"]
     assert out["input"]["image_verified"] is False
@@ -114,6 +135,7 @@ def test_missing_image_without_size_is_exit_2(case, capsys):
 def test_lines_only_gives_camera_and_unknown_position(case, capsys):
     def lines_only(doc):
         doc["points"], doc["references"], doc["measurements"] = {}, [], []
+
     _edit(case, lines_only)
     assert main(["measure", str(case)]) == 0
     out = _strict_json(capsys.readouterr().out)
@@ -125,6 +147,7 @@ def test_lines_only_gives_camera_and_unknown_position(case, capsys):
 def test_solve_failure_writes_the_json_and_exits_1(case, capsys):
     def one_line_each(doc):
         doc["vanishing_lines"] = {a: segs[:1] for a, segs in doc["vanishing_lines"].items()}
+
     _edit(case, one_line_each)
     assert main(["measure", str(case)]) == 1
     captured = capsys.readouterr()
@@ -140,8 +163,13 @@ def test_no_command_prints_help_exit_2(capsys):
 
 
 def _run(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "sv3dvision", *args], capture_output=True,
-                          text=True, cwd=REPO, timeout=120)
+    return subprocess.run(
+        [sys.executable, "-m", "sv3dvision", *args],
+        capture_output=True,
+        text=True,
+        cwd=REPO,
+        timeout=120,
+    )
 
 
 def test_python_m_version_and_user_errors_without_traceback(tmp_path):
@@ -205,6 +233,7 @@ def test_analyze_errors(tmp_path, capsys):
     blank = tmp_path / "blank.png"
     import cv2
     import numpy as np
+
     cv2.imwrite(str(blank), np.full((100, 120), 128, np.uint8))
     assert main(["analyze", str(blank)]) == 1
     captured = capsys.readouterr()
@@ -239,12 +268,16 @@ def test_outputs_never_overwrite_the_inputs(case, capsys):
     assert main(["measure", str(case), "--json", str(image)]) == 2
     assert main(["analyze", str(image), "--project", str(image)]) == 2
     assert "refusing to overwrite the image" in capsys.readouterr().err
-    assert case.read_bytes() == original and image.read_bytes() == (DATA / "project_v1.png").read_bytes()
+    assert (
+        case.read_bytes() == original
+        and image.read_bytes() == (DATA / "project_v1.png").read_bytes()
+    )
 
 
 def test_analyze_exif_focal_writes_a_prior_with_its_sigma(tmp_path, capsys):
     """--exif-focal: the project gets the EXIF focal length with focal_sigma_px, not as exact."""
     from PIL import Image
+
     exif = Image.Exif()
     exif.get_ifd(0x8769)[0xA405] = 28  # FocalLengthIn35mmFilm
     photo = tmp_path / "box_exif.jpg"

@@ -1,5 +1,6 @@
 """`sv3dvision analyze`: batches (folders, --out-dir), the known-camera options, --segments,
 the keys shared with `measure`, and that every image ends with a result or a reason."""
+
 from __future__ import annotations
 
 import contextlib
@@ -23,6 +24,7 @@ TRUTH = json.loads((BOX / "truth.json").read_text())
 def _strict_json(text: str):
     def refuse(name):
         raise AssertionError(f"{name} in the output")
+
     return json.loads(text, parse_constant=refuse)
 
 
@@ -79,9 +81,14 @@ def test_same_keys_as_measure_for_camera_vps_and_horizon(tmp_path, capsys):
     # k1, k2: the σ of an estimate (the project carries it into measure), null when exact
     d = a["distortion"]
     ks = (a["camera"]["k1_sigma"], a["camera"]["k2_sigma"])
-    assert ks == ((d["sigma_k1"], None if d["k2"] == 0.0 else d["sigma_k2"]) if d["applied"] else (None, None))
-    assert (m["camera"]["k1_sigma"], m["camera"]["k2_sigma"]) == pytest.approx(ks) if d["applied"] else \
-        (m["camera"]["k1_sigma"], m["camera"]["k2_sigma"]) == (None, None)
+    assert ks == (
+        (d["sigma_k1"], None if d["k2"] == 0.0 else d["sigma_k2"]) if d["applied"] else (None, None)
+    )
+    assert (
+        (m["camera"]["k1_sigma"], m["camera"]["k2_sigma"]) == pytest.approx(ks)
+        if d["applied"]
+        else (m["camera"]["k1_sigma"], m["camera"]["k2_sigma"]) == (None, None)
+    )
     assert a["image"]["sha256"] == TRUTH["image"]["sha256_jpeg"]
     for stage in ("segments", "merging", "clustering", "distortion", "vps", "calibration", "total"):
         assert a["timings_s"][stage] >= 0
@@ -93,8 +100,22 @@ def test_known_focal_in_mm_and_principal_point_are_used(capsys):
     f_px = TRUTH["camera"]["f_px"]
     sensor_mm = 6.4
     f_mm = f_px * sensor_mm / 640  # the sensor's longer side maps to the image's (640 px)
-    assert main(["analyze", str(BOX / "image.jpg"), "--focal-mm", str(f_mm), "--sensor-mm",
-                 str(sensor_mm), "--principal-point", "319.5", "239.5"]) == 0
+    assert (
+        main(
+            [
+                "analyze",
+                str(BOX / "image.jpg"),
+                "--focal-mm",
+                str(f_mm),
+                "--sensor-mm",
+                str(sensor_mm),
+                "--principal-point",
+                "319.5",
+                "239.5",
+            ]
+        )
+        == 0
+    )
     cam = _strict_json(capsys.readouterr().out)["camera"]
     assert cam["focal_px"] == pytest.approx(f_px, rel=1e-9)
     assert cam["principal_point"] == pytest.approx([319.5, 239.5], abs=1e-9)
@@ -113,12 +134,15 @@ def test_segments_option_lists_the_assigned_segments(capsys):
     assert "segments" not in _strict_json(capsys.readouterr().out)
 
 
-@pytest.mark.parametrize("args, message", [
-    (["--focal-mm", "5"], "--focal-mm and --sensor-mm go together"),
-    (["--focal-mm", "5", "--sensor-mm", "0"], "--sensor-mm: must be a positive number"),
-    (["--focal-px", "500", "--focal-mm", "5"], "not allowed with argument"),
-    (["--principal-point", "nan", "3"], "--principal-point: must be two finite numbers"),
-])
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--focal-mm", "5"], "--focal-mm and --sensor-mm go together"),
+        (["--focal-mm", "5", "--sensor-mm", "0"], "--sensor-mm: must be a positive number"),
+        (["--focal-px", "500", "--focal-mm", "5"], "not allowed with argument"),
+        (["--principal-point", "nan", "3"], "--principal-point: must be two finite numbers"),
+    ],
+)
 def test_option_errors_are_one_line(args, message, capsys):
     with pytest.raises(SystemExit) if "not allowed" in message else contextlib.nullcontext():
         code = main(["analyze", str(BOX / "image.jpg"), *args])
@@ -139,10 +163,23 @@ def test_several_images_need_out_dir_and_refuse_single_outputs(folder, tmp_path,
 
 
 def test_no_traceback_from_the_real_command(folder, tmp_path):
-    r = subprocess.run([sys.executable, "-m", "sv3dvision", "analyze", str(folder / "junk.jpg"),
-                        str(folder / "blank.png"), str(tmp_path / "missing.jpg"),
-                        "--out-dir", str(tmp_path / "o")],
-                       capture_output=True, text=True, cwd=REPO, timeout=120)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "sv3dvision",
+            "analyze",
+            str(folder / "junk.jpg"),
+            str(folder / "blank.png"),
+            str(tmp_path / "missing.jpg"),
+            "--out-dir",
+            str(tmp_path / "o"),
+        ],
+        capture_output=True,
+        text=True,
+        cwd=REPO,
+        timeout=120,
+    )
     assert r.returncode == 2 and "Traceback" not in r.stderr + r.stdout
     assert len(r.stdout.splitlines()) == 3
     assert "image file not found" in r.stdout
@@ -160,8 +197,9 @@ def test_jobs_give_the_same_results_with_progress_and_a_summary(folder, tmp_path
         err = cap.err.splitlines()
         progress = [ln for ln in err if ln.startswith("sv3dvision analyze: [")]
         assert sorted(ln.split("] ")[1] for ln in progress) == ["blank.png", "junk.jpg", "room.jpg"]
-        assert [ln.split("]")[0] for ln in progress] == [f"sv3dvision analyze: [{k}/3"
-                                                         for k in (1, 2, 3)]
+        assert [ln.split("]")[0] for ln in progress] == [
+            f"sv3dvision analyze: [{k}/3" for k in (1, 2, 3)
+        ]
         summary = [ln for ln in err if ln.startswith("sv3dvision analyze: 3 images in ")]
         assert len(summary) == 1 and summary[0].endswith("ok 1, not ok 2")
         names = [ln.split(":")[0] for ln in cap.out.splitlines()]

@@ -1,4 +1,5 @@
 """`sv3dvision calibrate`: rendered chessboard photos -> a camera profile; one-line errors."""
+
 from __future__ import annotations
 
 import cv2
@@ -28,8 +29,19 @@ def photos(tmp_path_factory):
 def test_calibrate_writes_a_profile(photos, tmp_path, capsys):
     paths, blank = photos
     out = tmp_path / "cam.json"
-    code = main(["calibrate", *map(str, paths), str(blank), "--board", "9x6", "--square", "25mm",
-                 "--out", str(out)])
+    code = main(
+        [
+            "calibrate",
+            *map(str, paths),
+            str(blank),
+            "--board",
+            "9x6",
+            "--square",
+            "25mm",
+            "--out",
+            str(out),
+        ]
+    )
     assert code == 0
     profile = load_camera_profile(out)
     assert abs(profile.focal_px / cs.K_TRUE[0, 0] - 1) < 0.02
@@ -42,11 +54,14 @@ def test_calibrate_writes_a_profile(photos, tmp_path, capsys):
     assert "f  = " in captured.out and "blank.png" in captured.err
 
 
-@pytest.mark.parametrize("args, message", [
-    (["--board", "9", "--square", "25mm"], "--board 9: expected"),
-    (["--board", "9x6", "--square", "25"], "--square 25: expected a length with its unit"),
-    (["--board", "9x6", "--square", "0mm"], "must be positive"),
-])
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--board", "9", "--square", "25mm"], "--board 9: expected"),
+        (["--board", "9x6", "--square", "25"], "--square 25: expected a length with its unit"),
+        (["--board", "9x6", "--square", "0mm"], "must be positive"),
+    ],
+)
 def test_bad_options_are_one_line_errors(photos, tmp_path, capsys, args, message):
     paths, _ = photos
     assert main(["calibrate", str(paths[0]), *args, "--out", str(tmp_path / "c.json")]) == 2
@@ -56,38 +71,117 @@ def test_bad_options_are_one_line_errors(photos, tmp_path, capsys, args, message
 
 def test_too_few_boards_and_overwriting_a_photo_are_refused(photos, tmp_path, capsys):
     paths, blank = photos
-    assert main(["calibrate", str(paths[0]), str(blank), "--board", "9x6", "--square", "25mm",
-                 "--out", str(tmp_path / "c.json")]) == 2
+    assert (
+        main(
+            [
+                "calibrate",
+                str(paths[0]),
+                str(blank),
+                "--board",
+                "9x6",
+                "--square",
+                "25mm",
+                "--out",
+                str(tmp_path / "c.json"),
+            ]
+        )
+        == 2
+    )
     assert "found on 1 photo(s)" in capsys.readouterr().err
     assert not (tmp_path / "c.json").exists()
-    assert main(["calibrate", *map(str, paths), "--board", "9x6", "--square", "25mm",
-                 "--out", str(paths[0])]) == 2
+    assert (
+        main(
+            [
+                "calibrate",
+                *map(str, paths),
+                "--board",
+                "9x6",
+                "--square",
+                "25mm",
+                "--out",
+                str(paths[0]),
+            ]
+        )
+        == 2
+    )
     assert "refusing to overwrite" in capsys.readouterr().err
 
 
 def test_calibrate_from_charuco_photos(tmp_path, capsys):
     import cv2 as _cv2
+
     tex, texel, x0 = cs.charuco_texture()
     rng = np.random.default_rng(4)
     paths = []
     for k in range(5):
         R, _ = _cv2.Rodrigues(rng.uniform(-0.5, 0.5, 3) * [1, 1, 0.3])
-        t = np.array([rng.uniform(-0.04, 0.04), rng.uniform(-0.03, 0.03), 0.33]) \
-            - R @ np.array([0.105, 0.075, 0.0])
+        t = np.array([rng.uniform(-0.04, 0.04), rng.uniform(-0.03, 0.03), 0.33]) - R @ np.array(
+            [0.105, 0.075, 0.0]
+        )
         paths.append(tmp_path / f"ch{k}.png")
         _cv2.imwrite(str(paths[-1]), cs.render_plane(tex, texel, x0, _cv2.Rodrigues(R)[0], t))
     out = tmp_path / "cam.json"
-    assert main(["calibrate", *map(str, paths), "--board", "charuco:7x5", "--square", "30mm",
-                 "--marker", "22mm", "--out", str(out)]) == 0
+    assert (
+        main(
+            [
+                "calibrate",
+                *map(str, paths),
+                "--board",
+                "charuco:7x5",
+                "--square",
+                "30mm",
+                "--marker",
+                "22mm",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
     profile = load_camera_profile(out)
-    assert profile.board == {"kind": "charuco", "squares": [7, 5], "square_m": 0.03,
-                             "marker_m": 0.022, "dictionary": "DICT_4X4_50"}
+    assert profile.board == {
+        "kind": "charuco",
+        "squares": [7, 5],
+        "square_m": 0.03,
+        "marker_m": 0.022,
+        "dictionary": "DICT_4X4_50",
+    }
     assert abs(profile.focal_px / cs.K_TRUE[0, 0] - 1) < 0.02
-    assert main(["calibrate", str(paths[0]), "--board", "charuco:7x5", "--square", "30mm",
-                 "--out", str(out)]) == 2
+    assert (
+        main(
+            [
+                "calibrate",
+                str(paths[0]),
+                "--board",
+                "charuco:7x5",
+                "--square",
+                "30mm",
+                "--out",
+                str(out),
+            ]
+        )
+        == 2
+    )
     assert "needs --marker" in capsys.readouterr().err
-    assert main(["calibrate", str(paths[0]), "--board", "charuco:7x5", "--square", "30mm",
-                 "--marker", "22mm", "--dictionary", "DICT_NOPE", "--out", str(out)]) == 2
+    assert (
+        main(
+            [
+                "calibrate",
+                str(paths[0]),
+                "--board",
+                "charuco:7x5",
+                "--square",
+                "30mm",
+                "--marker",
+                "22mm",
+                "--dictionary",
+                "DICT_NOPE",
+                "--out",
+                str(out),
+            ]
+        )
+        == 2
+    )
     assert "not an OpenCV ArUco dictionary" in capsys.readouterr().err
 
 

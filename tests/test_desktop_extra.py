@@ -1,5 +1,6 @@
 """Without the `gui` extra (no PySide6, pyvista, VTK) the command line still measures, and
 the commands that need the desktop stack say in one line what to install (issue 21)."""
+
 from __future__ import annotations
 
 import json
@@ -20,8 +21,9 @@ sys.exit(main(sys.argv[1:]))
 
 
 def _run(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-c", WITHOUT_DESKTOP, *args], capture_output=True,
-                          text=True, timeout=120)
+    return subprocess.run(
+        [sys.executable, "-c", WITHOUT_DESKTOP, *args], capture_output=True, text=True, timeout=120
+    )
 
 
 def test_measure_works_without_the_desktop_stack(tmp_path):
@@ -32,8 +34,10 @@ def test_measure_works_without_the_desktop_stack(tmp_path):
 
 
 def test_report_and_gui_name_the_extra_in_one_line(tmp_path):
-    for args in (("report", str(SAMPLE), str(tmp_path / "r.pdf")),
-                 ("gui", str(SAMPLE), "--screenshot", str(tmp_path / "s.png"))):
+    for args in (
+        ("report", str(SAMPLE), str(tmp_path / "r.pdf")),
+        ("gui", str(SAMPLE), "--screenshot", str(tmp_path / "s.png")),
+    ):
         r = _run(*args)
         assert r.returncode == 2, (args, r.stderr)
         assert r.stderr.count("\n") == 1 and "sv3dvision[gui]" in r.stderr, r.stderr

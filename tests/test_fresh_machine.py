@@ -12,6 +12,7 @@ command 2 (system packages, test extras, the whole suite), then the desktop comm
 ``--screenshot``. It prints each one's exit code and time and the sizes the README quotes.
 Not run by default (``tests/conftest.py`` deselects it unless ``-m fresh`` is given).
 """
+
 from __future__ import annotations
 
 import os
@@ -28,8 +29,12 @@ ROOT = Path(__file__).resolve().parent.parent
 MIRROR = "http://deb.debian.org/debian"
 BASE = "python3,python3-venv,git,ca-certificates"
 # A clean environment: nothing of this machine's pip configuration or PATH leaks in.
-CHROOT_ENV = {"PATH": "/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin",
-              "HOME": "/root", "LANG": "C.UTF-8", "TERM": "dumb"}
+CHROOT_ENV = {
+    "PATH": "/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin",
+    "HOME": "/root",
+    "LANG": "C.UTF-8",
+    "TERM": "dumb",
+}
 
 pytestmark = pytest.mark.fresh
 
@@ -47,18 +52,24 @@ def _du(path: Path) -> str:
 @pytest.fixture()
 def minimal_debian(tmp_path_factory):
     _need(os.geteuid() == 0, "needs root (debootstrap, chroot, mounts)")
-    _need(shutil.which("debootstrap") is not None, "needs debootstrap (apt-get install debootstrap)")
+    _need(
+        shutil.which("debootstrap") is not None, "needs debootstrap (apt-get install debootstrap)"
+    )
     target = tmp_path_factory.mktemp("debian") / "root"
     t0 = time.monotonic()
-    subprocess.run(["debootstrap", "--variant=minbase", f"--include={BASE}", "bookworm",
-                    str(target), MIRROR], check=True, capture_output=True)
-    print(f"\nfresh: debootstrap minbase + {BASE}: {time.monotonic() - t0:.0f} s, "
-          f"{_du(target)}")
+    subprocess.run(
+        ["debootstrap", "--variant=minbase", f"--include={BASE}", "bookworm", str(target), MIRROR],
+        check=True,
+        capture_output=True,
+    )
+    print(f"\nfresh: debootstrap minbase + {BASE}: {time.monotonic() - t0:.0f} s, {_du(target)}")
     shutil.copy("/etc/resolv.conf", target / "etc" / "resolv.conf")
     _trust_this_network(target)
-    mounts = [("proc", target / "proc", ["-t", "proc", "proc"]),
-              ("sys", target / "sys", ["-t", "sysfs", "sysfs"]),
-              ("dev", target / "dev", ["--rbind", "/dev"])]
+    mounts = [
+        ("proc", target / "proc", ["-t", "proc", "proc"]),
+        ("sys", target / "sys", ["-t", "sysfs", "sysfs"]),
+        ("dev", target / "dev", ["--rbind", "/dev"]),
+    ]
     done = []
     try:
         for _name, where, how in mounts:
@@ -87,16 +98,22 @@ def _trust_this_network(target: Path) -> None:
 
 def _chroot(target: Path, command: str, timeout: float) -> tuple[int, float, str]:
     t0 = time.monotonic()
-    r = subprocess.run(["chroot", str(target), "/bin/bash", "-c",
-                        f"cd /root/sv3dvision && {command}"],
-                       env=CHROOT_ENV, capture_output=True, text=True, timeout=timeout)
+    r = subprocess.run(
+        ["chroot", str(target), "/bin/bash", "-c", f"cd /root/sv3dvision && {command}"],
+        env=CHROOT_ENV,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
     return r.returncode, time.monotonic() - t0, r.stdout + r.stderr
 
 
 def test_readme_commands_on_a_minimal_debian(minimal_debian):
     target = minimal_debian
-    subprocess.run(["git", "clone", "-q", "--no-local", str(ROOT),
-                    str(target / "root" / "sv3dvision")], check=True)
+    subprocess.run(
+        ["git", "clone", "-q", "--no-local", str(ROOT), str(target / "root" / "sv3dvision")],
+        check=True,
+    )
     commands = quick_start_commands((ROOT / "README.md").read_text(encoding="utf-8"))
     one, two, desktop = commands[0], commands[1], commands[2]
 
@@ -104,17 +121,20 @@ def test_readme_commands_on_a_minimal_debian(minimal_debian):
     venv = target / "root" / "sv3dvision" / ".venv"
     print(f"fresh: command 1 exit {rc1} in {t1:.0f} s; venv {_du(venv)}")
     assert rc1 == 0, out1[-3000:]
-    assert "1.8643" in out1   # the person's height in the sample, as the README says
+    assert "1.8643" in out1  # the person's height in the sample, as the README says
 
     rc2, t2, out2 = _chroot(target, two, 3600)
     tail = [line for line in out2.splitlines() if " passed" in line or " failed" in line]
-    print(f"fresh: command 2 exit {rc2} in {t2:.0f} s ({tail[-1] if tail else 'no summary'}); "
-          f"venv {_du(venv)}")
+    print(
+        f"fresh: command 2 exit {rc2} in {t2:.0f} s ({tail[-1] if tail else 'no summary'}); "
+        f"venv {_du(venv)}"
+    )
     assert rc2 == 0, out2[-5000:]
 
     shot = "/tmp/fresh-gui.png"
-    gui = f"{desktop} --screenshot {shot}".replace(".venv/bin/sv3dvision gui",
-                                                  "xvfb-run -a .venv/bin/sv3dvision gui")
+    gui = f"{desktop} --screenshot {shot}".replace(
+        ".venv/bin/sv3dvision gui", "xvfb-run -a .venv/bin/sv3dvision gui"
+    )
     rc3, t3, out3 = _chroot(target, gui, 900)
     print(f"fresh: desktop command (under xvfb-run, --screenshot) exit {rc3} in {t3:.0f} s")
     assert rc3 == 0, out3[-3000:]

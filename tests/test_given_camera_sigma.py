@@ -1,5 +1,6 @@
 """A calibrated camera (a profile) and an EXIF focal length are propagated with their σ, not
 taken as exact (issue 16 items 2-3): the golden version-2 projects through `measure`."""
+
 from __future__ import annotations
 
 import json
@@ -16,8 +17,7 @@ DATA = Path(__file__).parent / "io" / "data"
 
 @pytest.fixture
 def workdir(tmp_path: Path) -> Path:
-    for name in ("project_v1.png", "project_v2.json", "project_v2_profile.json",
-                 "camera_v1.json"):
+    for name in ("project_v1.png", "project_v2.json", "project_v2_profile.json", "camera_v1.json"):
         shutil.copy(DATA / name, tmp_path / name)
     return tmp_path
 
@@ -45,8 +45,10 @@ def test_the_profile_s_covariance_is_propagated(workdir, capsys):
 
     def exact(c):
         p = c.pop("profile")
-        c.update(focal_px=p["focal_px"], principal_point=p["principal_point"], k1=p["k1"],
-                 k2=p["k2"])
+        c.update(
+            focal_px=p["focal_px"], principal_point=p["principal_point"], k1=p["k1"], k2=p["k2"]
+        )
+
     same = _measure(_exact_copy(workdir, "project_v2_profile.json", exact), capsys)
     assert same["camera"]["focal_px_sigma"] == pytest.approx(0.0, abs=1e-9)
     s_profile = np.array([m["sigma"] for m in out["measurements"]])
@@ -58,6 +60,7 @@ def test_the_profile_s_covariance_is_propagated(workdir, capsys):
 def test_an_exif_focal_length_is_a_prior_with_its_sigma(workdir, capsys):
     out = _measure(workdir / "project_v2.json", capsys)
     assert out["camera"]["focal_px_sigma"] == pytest.approx(0.038 * 520.0, rel=0.05)
-    exact = _measure(_exact_copy(workdir, "project_v2.json",
-                                 lambda c: c.update(focal_sigma_px=None)), capsys)
+    exact = _measure(
+        _exact_copy(workdir, "project_v2.json", lambda c: c.update(focal_sigma_px=None)), capsys
+    )
     assert exact["camera"]["focal_px_sigma"] < 0.5 * out["camera"]["focal_px_sigma"]

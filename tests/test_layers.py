@@ -8,6 +8,7 @@
    OpenCV, and does no file I/O; the two shells, ui and cli, do not import each other (but
    for the named exceptions below).
 """
+
 from __future__ import annotations
 
 import ast
@@ -82,12 +83,15 @@ def test_core_imports_only_stdlib_numpy_scipy_cv2_and_no_file_io():
     def forbidden(target: str) -> str | None:
         root = target.split(".")[0]
         if root == "sv3dvision":
-            return None if _within(target, "sv3dvision.core") else "core must not import other layers"
+            return (
+                None if _within(target, "sv3dvision.core") else "core must not import other layers"
+            )
         if root in FILE_IO_MODULES:
             return "core does no file I/O"
         if root in CORE_THIRD_PARTY or root in sys.stdlib_module_names or root == "__future__":
             return None
         return "core may use only numpy, scipy and cv2"
+
     assert _violations("core", forbidden) == []
 
 
@@ -97,9 +101,28 @@ def test_core_never_opens_files():
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
             if isinstance(node, ast.Call):
                 f = node.func
-                name = f.id if isinstance(f, ast.Name) else f.attr if isinstance(f, ast.Attribute) else ""
-                if name in ("open", "imread", "imwrite", "imdecode", "imencode", "load", "save",
-                            "loadtxt", "savetxt", "savez", "savez_compressed", "fromfile", "tofile"):
+                name = (
+                    f.id
+                    if isinstance(f, ast.Name)
+                    else f.attr
+                    if isinstance(f, ast.Attribute)
+                    else ""
+                )
+                if name in (
+                    "open",
+                    "imread",
+                    "imwrite",
+                    "imdecode",
+                    "imencode",
+                    "load",
+                    "save",
+                    "loadtxt",
+                    "savetxt",
+                    "savez",
+                    "savez_compressed",
+                    "fromfile",
+                    "tofile",
+                ):
                     bad.append(f"{path.relative_to(REPO)}:{node.lineno}: calls {name}()")
     assert bad == []
 
@@ -118,6 +141,7 @@ def test_a_layer_imports_nothing_above_it_and_no_gui(layer):
         if target.split(".")[0] in GUI_ROOTS:
             return f"{layer} has no GUI"
         return None
+
     assert _violations(layer, forbidden) == []
 
 
@@ -130,8 +154,12 @@ CLI_UI_EXCEPTIONS = {
 
 
 def _shell_imports(layer: str, other: str) -> set[tuple[str, str]]:
-    return {(path.relative_to(REPO).as_posix(), target) for path in _modules(layer)
-            for target, _ in _imports(path) if _within(target, f"sv3dvision.{other}")}
+    return {
+        (path.relative_to(REPO).as_posix(), target)
+        for path in _modules(layer)
+        for target, _ in _imports(path)
+        if _within(target, f"sv3dvision.{other}")
+    }
 
 
 def test_the_shells_do_not_import_each_other():
@@ -147,10 +175,14 @@ def test_the_static_check_resolves_and_catches_bad_imports(tmp_path):
     resolved = dict(_imports(PACKAGE / "model" / "controller.py"))
     assert "sv3dvision.core.solve" in resolved and "sv3dvision.model.commands" in resolved
     bad = tmp_path / "bad.py"
-    bad.write_text("from ..io import project\nfrom . import frames\n"
-                   "def f():\n    import PySide6.QtCore\n")
+    bad.write_text(
+        "from ..io import project\nfrom . import frames\ndef f():\n    import PySide6.QtCore\n"
+    )
     assert _imports(bad, "sv3dvision.core.bad") == [
-        ("sv3dvision.io", 1), ("sv3dvision.core.frames", 2), ("PySide6.QtCore", 4)]
+        ("sv3dvision.io", 1),
+        ("sv3dvision.core.frames", 2),
+        ("PySide6.QtCore", 4),
+    ]
 
 
 BLOCKER = textwrap.dedent(f"""
@@ -191,7 +223,8 @@ BLOCKER = textwrap.dedent(f"""
 
 
 def test_core_model_io_app_cli_import_with_qt_pyvista_vtk_blocked():
-    r = subprocess.run([sys.executable, "-c", BLOCKER], capture_output=True, text=True,
-                       cwd=REPO, timeout=300)
+    r = subprocess.run(
+        [sys.executable, "-c", BLOCKER], capture_output=True, text=True, cwd=REPO, timeout=300
+    )
     assert r.returncode == 0, r.stderr
     assert int(r.stdout.strip()) >= 15  # every module was really imported

@@ -1,4 +1,5 @@
 """Locating the shipped resources (schema, docs), in a checkout and in an installed prefix."""
+
 from __future__ import annotations
 
 import sys
@@ -13,7 +14,10 @@ REPO = Path(__file__).resolve().parent.parent
 
 
 def test_checkout_resources_are_found():
-    assert resource_path("schema", "project-1.schema.json") == REPO / "resources" / "schema" / "project-1.schema.json"
+    assert (
+        resource_path("schema", "project-1.schema.json")
+        == REPO / "resources" / "schema" / "project-1.schema.json"
+    )
     assert resource_path("docs", "project-file.md").is_file()
 
 

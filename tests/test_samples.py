@@ -7,6 +7,7 @@
   only writes constraints that hold exactly in the truth's 3-D points, and the project it
   makes from the box_640 fixture solves to the truth (exact points: 1e-6 relative).
 """
+
 from __future__ import annotations
 
 import json
@@ -27,9 +28,12 @@ import truth_to_project as t2p  # noqa: E402
 
 # Sample measurement ids -> the truth's descriptions (see resources/samples/make_sample.py).
 SAMPLE_TRUTH = {
-    "person_height": "person height", "door_height": "door opening height (left)",
-    "door_area": "door opening area", "rug_length": "rug length",
-    "rug_diagonals_angle": "angle between rug diagonals", "table_top_area": "table top area",
+    "person_height": "person height",
+    "door_height": "door opening height (left)",
+    "door_area": "door opening area",
+    "rug_length": "rug length",
+    "rug_diagonals_angle": "angle between rug diagonals",
+    "table_top_area": "table top area",
     "cabinet_front_area": "cabinet front face area",
 }
 

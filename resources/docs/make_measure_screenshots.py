@@ -7,6 +7,7 @@ re-clicked with 1 px Gaussian scatter, fixed seed) and the true values typed as 
 (from room.truth.json), so the table shows the validation statistics; the person's height is
 selected (highlighted in 3-D).
 """
+
 from __future__ import annotations
 
 import json
@@ -25,10 +26,15 @@ from sv3dvision.resources import resource_path
 from sv3dvision.ui.measurement_table import MeasurementTable
 from sv3dvision.ui.view3d import View3D
 
-TRUE_VALUES = {"door_height": "door opening height (left)", "door_area": "door opening area",
-               "rug_diagonals_angle": "angle between rug diagonals", "rug_length": "rug length",
-               "table_top_area": "table top area", "person_height": "person height",
-               "cabinet_front_area": "cabinet front face area"}
+TRUE_VALUES = {
+    "door_height": "door opening height (left)",
+    "door_area": "door opening area",
+    "rug_diagonals_angle": "angle between rug diagonals",
+    "rug_length": "rug length",
+    "table_top_area": "table top area",
+    "person_height": "person height",
+    "cabinet_front_area": "cabinet front face area",
+}
 
 
 def main(out: Path) -> None:
@@ -42,8 +48,7 @@ def main(out: Path) -> None:
     rng = np.random.default_rng(2024)
     for m in project.measurements:
         for k in range(5):
-            xy = {q: tuple(np.add(project.points[q].xy, rng.normal(0.0, 1.0, 2)))
-                  for q in m.points}
+            xy = {q: tuple(np.add(project.points[q].xy, rng.normal(0.0, 1.0, 2))) for q in m.points}
             controller.apply(commands.add_take(m.id, Take(xy=xy, operator=f"op{k + 1}")))
         if m.id in TRUE_VALUES:
             controller.apply(commands.set_reference_value(m.id, by_description[TRUE_VALUES[m.id]]))

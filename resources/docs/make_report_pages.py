@@ -3,6 +3,7 @@ sample's court report, rendered by poppler's pdftoppm at 80 dpi.
 
     python resources/docs/make_report_pages.py
 """
+
 import subprocess
 import sys
 import tempfile
@@ -13,13 +14,30 @@ DOCS = REPO / "resources" / "docs"
 
 with tempfile.TemporaryDirectory() as tmp:
     pdf = Path(tmp) / "report.pdf"
-    subprocess.run([sys.executable, "-m", "sv3dvision", "report",
-                    str(REPO / "resources" / "samples" / "room.project.json"), str(pdf),
-                    "--case", "CASE-2026-0042", "--title", "Sample room report",
-                    "--examiner", "J. Doe", "--organisation", "Forensic Lab"],
-                   check=True, cwd=REPO)
-    subprocess.run(["pdftoppm", "-png", "-r", "80", "-f", "1", "-l", "2", str(pdf),
-                    str(Path(tmp) / "page")], check=True)
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "sv3dvision",
+            "report",
+            str(REPO / "resources" / "samples" / "room.project.json"),
+            str(pdf),
+            "--case",
+            "CASE-2026-0042",
+            "--title",
+            "Sample room report",
+            "--examiner",
+            "J. Doe",
+            "--organisation",
+            "Forensic Lab",
+        ],
+        check=True,
+        cwd=REPO,
+    )
+    subprocess.run(
+        ["pdftoppm", "-png", "-r", "80", "-f", "1", "-l", "2", str(pdf), str(Path(tmp) / "page")],
+        check=True,
+    )
     # pdftoppm pads the page number to the width of the page count (page-1 or page-01)
     for k, png in enumerate(sorted(Path(tmp).glob("page-*.png")), start=1):
         (DOCS / f"report-page{k}.png").write_bytes(png.read_bytes())

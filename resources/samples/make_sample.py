@@ -30,6 +30,7 @@ Usage (from anywhere; needs numpy, scipy, opencv-python-headless)::
     python resources/samples/make_sample.py --only sample
     python resources/samples/make_sample.py --only fixture
 """
+
 from __future__ import annotations
 
 import argparse
@@ -51,15 +52,41 @@ DEFAULT_SCENEGEN = REPO.parent / "shared" / "tools" / "scenegen" / "scenegen.py"
 # The sample room. Seed 7 gives a layout where the person, door, table, rug and cabinet are
 # all fully visible and clear (checked below through the truth's measurement list).
 ROOM_CONFIG = {
-    "name": "sv3dvision_sample_room", "seed": 7,
-    "image": {"width": 1920, "height": 1080, "jpeg_quality": 90, "noise_sigma": 1.5,
-              "blur_sigma": 0.7},
-    "camera": {"C": [0.7, 0.65, 1.6], "yaw_deg": 40.0, "pitch_deg": 15.0, "hfov_deg": 72.0,
-               "k1": -0.03, "k2": 0.0},
-    "room": {"W": 5.2, "D": 4.4, "H": 2.6, "floor_kind": "tiles", "tile": 0.5,
-             "wall_kind": "paint"},
-    "layout": {"door": True, "window": True, "pictures": 1, "cabinet": True, "rug": True,
-               "table": True, "person": True, "body": False},
+    "name": "sv3dvision_sample_room",
+    "seed": 7,
+    "image": {
+        "width": 1920,
+        "height": 1080,
+        "jpeg_quality": 90,
+        "noise_sigma": 1.5,
+        "blur_sigma": 0.7,
+    },
+    "camera": {
+        "C": [0.7, 0.65, 1.6],
+        "yaw_deg": 40.0,
+        "pitch_deg": 15.0,
+        "hfov_deg": 72.0,
+        "k1": -0.03,
+        "k2": 0.0,
+    },
+    "room": {
+        "W": 5.2,
+        "D": 4.4,
+        "H": 2.6,
+        "floor_kind": "tiles",
+        "tile": 0.5,
+        "wall_kind": "paint",
+    },
+    "layout": {
+        "door": True,
+        "window": True,
+        "pictures": 1,
+        "cabinet": True,
+        "rug": True,
+        "table": True,
+        "person": True,
+        "body": False,
+    },
 }
 # Truth measurements put into the sample project, by description (ids depend on the layout).
 SAMPLE_MEASUREMENTS = {
@@ -74,17 +101,44 @@ SAMPLE_MEASUREMENTS = {
 
 # The unit-test fixture: a small plain room (a "box") with a door, a table and a rug.
 BOX_CONFIG = {
-    "name": "sv3dvision_box_640", "seed": 11,
+    "name": "sv3dvision_box_640",
+    "seed": 11,
     "image": {"width": 640, "height": 480, "jpeg_quality": 90, "noise_sigma": 1.5},
-    "camera": {"C": [0.6, 0.55, 1.55], "yaw_deg": 42.0, "pitch_deg": 17.0, "hfov_deg": 70.0,
-               "k1": -0.04, "k2": 0.0},
+    "camera": {
+        "C": [0.6, 0.55, 1.55],
+        "yaw_deg": 42.0,
+        "pitch_deg": 17.0,
+        "hfov_deg": 70.0,
+        "k1": -0.04,
+        "k2": 0.0,
+    },
     "room": {"W": 4.4, "D": 3.8, "H": 2.5, "floor_kind": "tiles", "tile": 0.5},
-    "layout": {"door": True, "window": False, "pictures": 0, "cabinet": True, "rug": True,
-               "table": True, "person": True, "body": False},
+    "layout": {
+        "door": True,
+        "window": False,
+        "pictures": 0,
+        "cabinet": True,
+        "rug": True,
+        "table": True,
+        "person": True,
+        "body": False,
+    },
 }
 
-KEEP = ("format", "generator", "conventions", "image", "camera", "room", "vanishing_points",
-        "horizon_line", "points", "reference", "measurements", "segments_gt")
+KEEP = (
+    "format",
+    "generator",
+    "conventions",
+    "image",
+    "camera",
+    "room",
+    "vanishing_points",
+    "horizon_line",
+    "points",
+    "reference",
+    "measurements",
+    "segments_gt",
+)
 
 
 def render(scenegen: Path, config: dict, out: Path) -> dict:
@@ -92,8 +146,11 @@ def render(scenegen: Path, config: dict, out: Path) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     cfg = out / "scene.json"
     cfg.write_text(json.dumps(config, indent=1))
-    subprocess.run([sys.executable, str(scenegen), "--config", str(cfg), "--out", str(out)],
-                   check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(
+        [sys.executable, str(scenegen), "--config", str(cfg), "--out", str(out)],
+        check=True,
+        stdout=subprocess.DEVNULL,
+    )
     return t2p.load_truth(out / "truth.json")
 
 
@@ -130,8 +187,14 @@ def make_sample(scenegen: Path, tmp: Path) -> None:
 
     ids = [by_desc[d]["id"] for d in SAMPLE_MEASUREMENTS]
     conv = t2p.truth_to_project(
-        truth, "room.jpg", t2p.sha256_file(jpg), lines=t2p.long_distinct_lines(truth, per_axis=6),
-        measurement_ids=ids, point_sigma_px=1.0, reference_sigma=0.002)
+        truth,
+        "room.jpg",
+        t2p.sha256_file(jpg),
+        lines=t2p.long_distinct_lines(truth, per_axis=6),
+        measurement_ids=ids,
+        point_sigma_px=1.0,
+        reference_sigma=0.002,
+    )
     if conv.skipped:
         sys.exit(f"sample measurements could not be chained to the floor: {conv.skipped}")
     project = conv.project
@@ -141,8 +204,10 @@ def make_sample(scenegen: Path, tmp: Path) -> None:
     # And a cabinet corner on the plane X = const of the cabinet's front through its foot
     # corner: shows a plane constraint (the converter would take the vertical line through
     # cabinet_front_BR). Both hold exactly in the truth; checked here.
-    overrides = {"door_open_TR": ("vertical", ["door_open_BL", "door_open_BR"], "X"),
-                 "cabinet_front_TR": ("X", "cabinet_front_BL", "X")}
+    overrides = {
+        "door_open_TR": ("vertical", ["door_open_BL", "door_open_BR"], "X"),
+        "cabinet_front_TR": ("X", "cabinet_front_BL", "X"),
+    }
     for name, (on, through, axis) in overrides.items():
         i = t2p.AXIS_INDEX[axis]
         for q in [through] if isinstance(through, str) else through:
@@ -155,9 +220,11 @@ def make_sample(scenegen: Path, tmp: Path) -> None:
     write_json(SAMPLES / "room.project.json", project)
 
     kinds = sorted({p["on"] for p in project["points"].values()})
-    print(f"sample: {jpg.stat().st_size / 1e6:.2f} MB jpg, {len(project['points'])} points "
-          f"({', '.join(kinds)}), lines "
-          + " ".join(f"{a}:{len(v)}" for a, v in project["vanishing_lines"].items()))
+    print(
+        f"sample: {jpg.stat().st_size / 1e6:.2f} MB jpg, {len(project['points'])} points "
+        f"({', '.join(kinds)}), lines "
+        + " ".join(f"{a}:{len(v)}" for a, v in project["vanishing_lines"].items())
+    )
     for m in project["measurements"]:
         old = next(k for k, v in rename.items() if v == m["id"])
         print(f"  {m['id']:20s} {conv.truth_values[old]:.4f} {conv.units[old]}")
@@ -175,7 +242,9 @@ def make_fixture(scenegen: Path, tmp: Path) -> None:
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description="Regenerate resources/samples and tests/fixtures/box_640.")
+    ap = argparse.ArgumentParser(
+        description="Regenerate resources/samples and tests/fixtures/box_640."
+    )
     ap.add_argument("--scenegen", type=Path, default=DEFAULT_SCENEGEN)
     ap.add_argument("--only", choices=("sample", "fixture"))
     a = ap.parse_args()

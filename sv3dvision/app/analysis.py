@@ -7,6 +7,7 @@ pool can run it; it never raises for a bad input: the reason is :attr:`Analysis.
 A shell that must check its outputs against the opened inputs first (the photo a project
 names) calls its two halves, :func:`open_for_analysis` and :func:`analyze_document`.
 """
+
 from __future__ import annotations
 
 import os
@@ -25,8 +26,7 @@ from ..model.autolines import apply_auto_lines
 from ..model.project import camera_prior
 from ..version import program_version
 from . import audit
-from .document import (Document, DocumentError, input_block, open_document,
-                       save_project_file)
+from .document import Document, DocumentError, input_block, open_document, save_project_file
 
 
 @dataclass(frozen=True)
@@ -80,26 +80,43 @@ def _camera_dict(result: AutoResult) -> dict[str, Any] | None:
     sd = np.sqrt(np.clip(np.diag(cal.cov_intrinsics), 0.0, None))
     sa = np.sqrt(np.clip(np.diag(cal.cov_angles), 0.0, None))
     axis, tilt, swing = cal.angles_deg
-    return {"focal_px": cal.f, "focal_px_sigma": sd[0], "principal_point": [cal.cx, cal.cy],
-            "principal_point_sigma": [sd[1], sd[2]], "k1": result.k1, "k2": result.k2,
-            **k_sigmas((d.sigma_k1, d.sigma_k2) if d.applied else None, result.k2),
-            "R": cal.R, "axis_deg": axis, "tilt_deg": tilt, "swing_deg": swing,
-            "axis_deg_sigma": sa[0], "tilt_deg_sigma": sa[1], "swing_deg_sigma": sa[2],
-            "center": None, "center_sigma": None, "center_cov": None,
-            "calibration_mode": cal.mode, "K": cal.K, "cov_intrinsics": cal.cov_intrinsics,
-            # the heights of "horizon" (fitted to all horizontal VPs) with their covariance
-            "horizon_edges_px": horizon_edges_as_dict(result.horizon_edges)}
+    return {
+        "focal_px": cal.f,
+        "focal_px_sigma": sd[0],
+        "principal_point": [cal.cx, cal.cy],
+        "principal_point_sigma": [sd[1], sd[2]],
+        "k1": result.k1,
+        "k2": result.k2,
+        **k_sigmas((d.sigma_k1, d.sigma_k2) if d.applied else None, result.k2),
+        "R": cal.R,
+        "axis_deg": axis,
+        "tilt_deg": tilt,
+        "swing_deg": swing,
+        "axis_deg_sigma": sa[0],
+        "tilt_deg_sigma": sa[1],
+        "swing_deg_sigma": sa[2],
+        "center": None,
+        "center_sigma": None,
+        "center_cov": None,
+        "calibration_mode": cal.mode,
+        "K": cal.K,
+        "cov_intrinsics": cal.cov_intrinsics,
+        # the heights of "horizon" (fitted to all horizontal VPs) with their covariance
+        "horizon_edges_px": horizon_edges_as_dict(result.horizon_edges),
+    }
 
 
 def _segments_dict(result: AutoResult) -> list[dict[str, Any]]:
     segs = np.asarray(result.segments, float).reshape(-1, 4)
     mini = np.asarray(result.is_mini, bool)
-    return [{"xy": seg, "axis": lab, "mini": bool(m)}
-            for seg, lab, m in zip(segs, result.labels, mini)]
+    return [
+        {"xy": seg, "axis": lab, "mini": bool(m)} for seg, lab, m in zip(segs, result.labels, mini)
+    ]
 
 
-def summary(result: AutoResult, image: ImageFile, filled: list[str],
-            with_segments: bool = False) -> dict[str, Any]:
+def summary(
+    result: AutoResult, image: ImageFile, filled: list[str], with_segments: bool = False
+) -> dict[str, Any]:
     """The JSON summary of an analysis (finite numbers are enforced by the writer)."""
     d = result.distortion
     exif = image.exif
@@ -107,16 +124,29 @@ def summary(result: AutoResult, image: ImageFile, filled: list[str],
     out = {
         "ok": result.ok,
         "image_size": [image.width, image.height],
-        "image": {"path": str(image.path), "sha256": image.sha256,
-                  "width": image.width, "height": image.height},
-        "exif": {"camera_model": exif.camera_model, "lens_model": exif.lens_model,
-                 "focal_length_mm": exif.focal_length_mm,
-                 "focal_length_35mm": exif.focal_length_35mm,
-                 "focal_px_estimate": None if estimate is None else estimate[0],
-                 "focal_px_estimate_source": None if estimate is None else estimate[1]},
+        "image": {
+            "path": str(image.path),
+            "sha256": image.sha256,
+            "width": image.width,
+            "height": image.height,
+        },
+        "exif": {
+            "camera_model": exif.camera_model,
+            "lens_model": exif.lens_model,
+            "focal_length_mm": exif.focal_length_mm,
+            "focal_length_35mm": exif.focal_length_35mm,
+            "focal_px_estimate": None if estimate is None else estimate[0],
+            "focal_px_estimate_source": None if estimate is None else estimate[1],
+        },
         "camera": _camera_dict(result),
-        "distortion": {"k1": d.k1, "k2": d.k2, "sigma_k1": d.sigma_k1, "sigma_k2": d.sigma_k2,
-                       "applied": d.applied, "reason": d.reason},
+        "distortion": {
+            "k1": d.k1,
+            "k2": d.k2,
+            "sigma_k1": d.sigma_k1,
+            "sigma_k2": d.sigma_k2,
+            "applied": d.applied,
+            "reason": d.reason,
+        },
         "vanishing_points": {a: vp_as_dict(vp) for a, vp in result.vps.items()},
         # an Atlanta world's other horizontal directions (core.atlanta), strongest first
         "extra_horizontal_vps": [e.as_dict() for e in result.extra_vps],
@@ -154,8 +184,9 @@ def _set_known_focal(prior: CameraPrior, options: AnalyzeOptions, image: ImageFi
     if options.exif_focal:
         estimate = image.exif.focal_prior(image.width, image.height)
         if estimate is None:
-            raise DocumentError(f"{image.path}: --exif-focal: the image's EXIF gives no focal "
-                                "length")
+            raise DocumentError(
+                f"{image.path}: --exif-focal: the image's EXIF gives no focal length"
+            )
         prior.focal_px, prior.focal_sigma_px = estimate.focal_px, estimate.sigma_px
     focal = options.focal_px
     if options.focal_mm is not None and options.sensor_mm is not None:
@@ -166,8 +197,9 @@ def _set_known_focal(prior: CameraPrior, options: AnalyzeOptions, image: ImageFi
     return focal is not None or options.exif_focal
 
 
-def analyze_photo(path: str | os.PathLike[str], options: AnalyzeOptions, *,
-                  project_out: str | None = None) -> Analysis:
+def analyze_photo(
+    path: str | os.PathLike[str], options: AnalyzeOptions, *, project_out: str | None = None
+) -> Analysis:
     """:func:`open_for_analysis` then :func:`analyze_document`: one input, start to end, for
     a batch or a process pool. Never raises for a bad input (``Analysis.unusable``)."""
     try:
@@ -177,8 +209,9 @@ def analyze_photo(path: str | os.PathLike[str], options: AnalyzeOptions, *,
     return analyze_document(doc, options, project_out=project_out)
 
 
-def analyze_document(document: Document, options: AnalyzeOptions, *,
-                     project_out: str | None = None) -> Analysis:
+def analyze_document(
+    document: Document, options: AnalyzeOptions, *, project_out: str | None = None
+) -> Analysis:
     """Find the vanishing lines and camera of an opened document (:func:`open_for_analysis`;
     core.auto with ``options``), fill the axes its project leaves out (lines the user drew
     are kept), write the project with them to ``project_out`` when given (the caller has
@@ -194,8 +227,9 @@ def analyze_document(document: Document, options: AnalyzeOptions, *,
     return analysis
 
 
-def _analyze(doc: Document, options: AnalyzeOptions, project_out: str | None,
-             analysis: Analysis) -> None:
+def _analyze(
+    doc: Document, options: AnalyzeOptions, project_out: str | None, analysis: Analysis
+) -> None:
     project, image = doc.project, doc.image
     if image is None:  # not opened by open_for_analysis
         raise DocumentError(f"{project.image.path}: the image cannot be read")
@@ -211,8 +245,10 @@ def _analyze(doc: Document, options: AnalyzeOptions, project_out: str | None,
     drawn = [a for a in AXES if a in project.vanishing_lines]
     filled = apply_auto_lines(project, result)
     if filled and drawn:
-        analysis.notes.append(f"axes {', '.join(drawn)} keep the lines of the project; "
-                              f"{', '.join(filled)} are automatic")
+        analysis.notes.append(
+            f"axes {', '.join(drawn)} keep the lines of the project; "
+            f"{', '.join(filled)} are automatic"
+        )
     if known_focal:
         project.camera.focal_px = prior.focal_px
         project.camera.focal_sigma_px = prior.focal_sigma_px
@@ -228,5 +264,12 @@ def _analyze(doc: Document, options: AnalyzeOptions, project_out: str | None,
         save_project_file(project, project_out, option="--project")
     analysis.summary, analysis.ok, analysis.problems = out, result.ok, list(result.problems)
     analysis.audit_problem = audit.record_command(
-        "analyze", project_file=doc.path, image=image, project=project, solution=out,
-        automatic_axes=filled, seed=options.seed, outputs=[project_out] if project_out else [])
+        "analyze",
+        project_file=doc.path,
+        image=image,
+        project=project,
+        solution=out,
+        automatic_axes=filled,
+        seed=options.seed,
+        outputs=[project_out] if project_out else [],
+    )

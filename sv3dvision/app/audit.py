@@ -3,6 +3,7 @@
 A record never stops the work: each function returns None, or a one-line message saying
 why the log could not be written, for the shell to show as a warning.
 """
+
 from __future__ import annotations
 
 import os
@@ -24,20 +25,32 @@ def record_command(command: str, *, argv: list[str] | None = None, **fields: Any
     the command line (``argv``, default ``sys.argv[1:]``). ``fields`` are those of
     :func:`~sv3dvision.io.audit_log.record_computation` (``loaded=`` takes a
     :class:`~sv3dvision.app.document.Document`)."""
-    return audit_log.record_computation(command, argv=sys.argv[1:] if argv is None else argv,
-                                        **fields)
+    return audit_log.record_computation(
+        command, argv=sys.argv[1:] if argv is None else argv, **fields
+    )
 
 
-def record_window(event: str, project: Project, solution: Solution | None, *,
-                  project_path: str | os.PathLike[str] | None, unsaved_changes: bool,
-                  outputs: Iterable[str | os.PathLike[str]], **extra: Any) -> str | None:
+def record_window(
+    event: str,
+    project: Project,
+    solution: Solution | None,
+    *,
+    project_path: str | os.PathLike[str] | None,
+    unsaved_changes: bool,
+    outputs: Iterable[str | os.PathLike[str]],
+    **extra: Any,
+) -> str | None:
     """What left the window (``export``, ``report``): the files written (absolute paths),
     the project file (None: not saved yet), whether the project had unsaved changes, a
     summary of the inputs and of the results, and ``extra`` (e.g. ``format=``, ``case=``);
     ``source`` is "gui"."""
     return audit_log.record(
-        event, source="gui", outputs=[str(Path(f).resolve()) for f in outputs],
+        event,
+        source="gui",
+        outputs=[str(Path(f).resolve()) for f in outputs],
         project_file=None if project_path is None else str(project_path),
-        unsaved_changes=unsaved_changes, inputs=audit_log.inputs_summary(project),
+        unsaved_changes=unsaved_changes,
+        inputs=audit_log.inputs_summary(project),
         results=None if solution is None else audit_log.results_summary(solution.as_dict()),
-        **extra)
+        **extra,
+    )

@@ -14,6 +14,7 @@ solver that stopped) raises :class:`DocumentError` with a one-line message namin
 the field. Everything else the user must see is data: :attr:`Document.warnings` (the photo
 is missing, changed or unreadable), :attr:`Solved.problems`.
 """
+
 from __future__ import annotations
 
 import os
@@ -73,6 +74,7 @@ class Document:
 
 # --- open ------------------------------------------------------------------------------
 
+
 def open_project(path: str | os.PathLike[str]) -> Document:
     """The project file at ``path``, with its photo read and checked against the SHA-256 it
     records (a photo missing or changed is a warning, not an error).
@@ -83,8 +85,9 @@ def open_project(path: str | os.PathLike[str]) -> Document:
         loaded = load_project(path)
     except (ProjectError, ResourceError) as err:
         raise DocumentError(str(err)) from None
-    return Document(loaded.project, loaded.path, loaded.image, list(loaded.warnings),
-                    list(loaded.migrated_from))
+    return Document(
+        loaded.project, loaded.path, loaded.image, list(loaded.warnings), list(loaded.migrated_from)
+    )
 
 
 def open_photo(path: str | os.PathLike[str]) -> Document:
@@ -110,8 +113,10 @@ def open_document(path: str | os.PathLike[str]) -> Document:
 
 # --- fill the missing lines, solve -----------------------------------------------------
 
-def fill_missing_lines(project: Project, image: ImageFile | None,
-                       *, seed: int = 0) -> tuple[list[str], list[Problem]]:
+
+def fill_missing_lines(
+    project: Project, image: ImageFile | None, *, seed: int = 0
+) -> tuple[list[str], list[Problem]]:
     """Fill the axes ``project`` leaves out of its vanishing lines with automatic lines
     (core.auto, seed 0 by default, so the result is reproducible); lines the user drew are
     never replaced. Edits ``project`` in place.
@@ -120,22 +125,34 @@ def fill_missing_lines(project: Project, image: ImageFile | None,
     the extraction's own problems, axes for which nothing was found). Never raises."""
     missing = missing_axes(project)
     if image is None:
-        return [], [Problem("auto_lines_unavailable",
-                            f"no lines for {', '.join(missing)} and the image cannot be read to "
-                            "extract them", "vanishing_lines", "warning")]
+        return [], [
+            Problem(
+                "auto_lines_unavailable",
+                f"no lines for {', '.join(missing)} and the image cannot be read to extract them",
+                "vanishing_lines",
+                "warning",
+            )
+        ]
     try:
         gray = image.gray()
     except ImageError as err:
         return [], [Problem("auto_lines_unavailable", str(err), "vanishing_lines", "warning")]
     result = analyze_image(gray, camera_prior(project), AutoParams(seed=seed))
     filled = apply_auto_lines(project, result)
-    problems = [Problem(p.code, f"automatic lines: {p.message}", p.where, "warning")
-                for p in result.problems]
+    problems = [
+        Problem(p.code, f"automatic lines: {p.message}", p.where, "warning")
+        for p in result.problems
+    ]
     left = [a for a in missing if a not in filled]
     if left:
-        problems.append(Problem("auto_lines_missing",
-                                f"no lines found automatically for {', '.join(left)}",
-                                "vanishing_lines", "warning"))
+        problems.append(
+            Problem(
+                "auto_lines_missing",
+                f"no lines found automatically for {', '.join(left)}",
+                "vanishing_lines",
+                "warning",
+            )
+        )
     return filled, problems
 
 
@@ -148,12 +165,15 @@ def solve(project: Project) -> Solution:
     problems, so this is a program error to report, in words."""
     # imported here: the solver pulls in scipy.stats (~0.7 s), which need not delay a window
     from ..model.controller import Controller
+
     try:
         controller = Controller(project)
     except GeometryError as err:
-        raise DocumentError(f"the solver stopped on a case it does not handle ({err}); nothing "
-                            "was measured. Please report this with the project file",
-                            SOLVE) from None
+        raise DocumentError(
+            f"the solver stopped on a case it does not handle ({err}); nothing "
+            "was measured. Please report this with the project file",
+            SOLVE,
+        ) from None
     if controller.solution is None:  # the inputs stop it before the solver (no image size)
         first = controller.input_problems[0]
         raise DocumentError(f"{first.where}: {first.message}" if first.where else first.message)
@@ -191,13 +211,19 @@ class Solved:
         """The ``"input"`` block of this solve (:func:`input_block`); ``schema_history`` adds
         the schema versions the file was upgraded from (``measure``'s JSON has them)."""
         doc = self.loaded
-        return input_block(doc.project, doc.image, doc.path,
-                           migrated_from=doc.migrated_from if schema_history else None,
-                           automatic_axes=self.automatic_axes)
+        return input_block(
+            doc.project,
+            doc.image,
+            doc.path,
+            migrated_from=doc.migrated_from if schema_history else None,
+            automatic_axes=self.automatic_axes,
+        )
 
 
-NO_SIZE = ("image.path: the image cannot be read and the project does not record its size "
-           "(image.width, image.height), so nothing can be measured")
+NO_SIZE = (
+    "image.path: the image cannot be read and the project does not record its size "
+    "(image.width, image.height), so nothing can be measured"
+)
 
 
 def solve_document(document: Document, *, auto: bool = True) -> Solved:
@@ -218,10 +244,16 @@ def solve_document(document: Document, *, auto: bool = True) -> Solved:
 
 # --- provenance --------------------------------------------------------------------------
 
-def input_block(project: Project, image: ImageFile | None,
-                project_path: str | os.PathLike[str] | None, *,
-                migrated_from: list[int] | None = None, automatic_axes: list[str] | None = None,
-                unsaved_changes: bool | None = None) -> dict[str, Any]:
+
+def input_block(
+    project: Project,
+    image: ImageFile | None,
+    project_path: str | os.PathLike[str] | None,
+    *,
+    migrated_from: list[int] | None = None,
+    automatic_axes: list[str] | None = None,
+    unsaved_changes: bool | None = None,
+) -> dict[str, Any]:
     """Where the numbers came from: the JSON's ``"input"`` block (measure, the JSON export,
     the window's exports).
 
@@ -231,14 +263,18 @@ def input_block(project: Project, image: ImageFile | None,
     equal to the recorded one); then, each only when given, ``migrated_from_schema_versions``,
     ``automatic_axes``, ``unsaved_changes``; last ``program`` (name and version)."""
     found = None if image is None else image.sha256
-    out: dict[str, Any] = {"project": None if project_path is None else str(project_path),
-                           "image": project.image.path,
-                           "image_sha256_recorded": project.image.sha256,
-                           "image_sha256_found": found,
-                           "image_verified": found is not None and found == project.image.sha256}
+    out: dict[str, Any] = {
+        "project": None if project_path is None else str(project_path),
+        "image": project.image.path,
+        "image_sha256_recorded": project.image.sha256,
+        "image_sha256_found": found,
+        "image_verified": found is not None and found == project.image.sha256,
+    }
     optional: tuple[tuple[str, Any], ...] = (
-        ("migrated_from_schema_versions", migrated_from), ("automatic_axes", automatic_axes),
-        ("unsaved_changes", unsaved_changes))
+        ("migrated_from_schema_versions", migrated_from),
+        ("automatic_axes", automatic_axes),
+        ("unsaved_changes", unsaved_changes),
+    )
     for key, value in optional:
         if value is not None:
             out[key] = value
@@ -248,8 +284,12 @@ def input_block(project: Project, image: ImageFile | None,
 
 # --- save --------------------------------------------------------------------------------
 
-def refuse_overwrite(out: str | os.PathLike[str] | None, option: str | None,
-                     **protected: str | os.PathLike[str] | None) -> None:
+
+def refuse_overwrite(
+    out: str | os.PathLike[str] | None,
+    option: str | None,
+    **protected: str | os.PathLike[str] | None,
+) -> None:
     """The output rule (:func:`sv3dvision.app.outputs.plan_outputs`) for one output that may
     replace a file (a save): never one of the ``protected`` inputs (``image=``, ...), a
     folder or a missing folder. ``out`` None or "-" (stdout) is never refused.
@@ -258,6 +298,7 @@ def refuse_overwrite(out: str | os.PathLike[str] | None, option: str | None,
     if out is None or str(out) == "-":
         return
     from .outputs import OutputRefused, plan_outputs
+
     shields = {what.replace("_", " "): path for what, path in protected.items()}
     try:
         plan_outputs([out], shields, force=True)
@@ -265,8 +306,9 @@ def refuse_overwrite(out: str | os.PathLike[str] | None, option: str | None,
         raise DocumentError(f"{option} {err}" if option else str(err)) from None
 
 
-def save_project_file(project: Project, path: str | os.PathLike[str],
-                      *, option: str | None = None) -> Path:
+def save_project_file(
+    project: Project, path: str | os.PathLike[str], *, option: str | None = None
+) -> Path:
     """Write ``project`` to ``path`` atomically (a project that would not load again is
     refused, so a file on disk is always valid); never over its photo. ``option`` names
     the path in the refusal (``--project``). Returns the path.

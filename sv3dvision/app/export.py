@@ -8,6 +8,7 @@ one set (:func:`sv3dvision.io.atomic.write_files`: all or nothing). Side files (
 the .mtl) go beside OUT with symbolic links followed, so a model's relative texture URLs
 hold wherever a link points.
 """
+
 from __future__ import annotations
 
 import os
@@ -38,8 +39,9 @@ def format_of(out: str | Path, fmt: str | None = None) -> str:
     """``fmt``, else OUT's suffix; ExportRefused when it is not one of :data:`FORMATS`."""
     fmt = fmt or Path(out).suffix.lower().lstrip(".")
     if fmt not in FORMATS:
-        raise ExportRefused(f"OUT {out}: unknown format {fmt!r}; use --format "
-                            f"({', '.join(FORMATS)})")
+        raise ExportRefused(
+            f"OUT {out}: unknown format {fmt!r}; use --format ({', '.join(FORMATS)})"
+        )
     return fmt
 
 
@@ -54,16 +56,25 @@ def check_solution(solution: Solution | None, fmt: str) -> None:
         why = f"{where}{first.message if first else ''}"
         raise ExportRefused(f"the project does not solve: {why}")
     if fmt not in TABLE_FORMATS and (solution.camera is None or solution.camera.C is None):
-        raise ExportRefused("the solution has no camera position (add a reference distance): "
-                            "there is no metric scene to export")
+        raise ExportRefused(
+            "the solution has no camera position (add a reference distance): "
+            "there is no metric scene to export"
+        )
 
 
-def export_contents(project: Project, solution: Solution, image_rgb: np.ndarray | None,
-                    fmt: str, level: str | None, out: str | Path, *,
-                    faces: list[Face] | None = None,
-                    input_info: dict[str, Any] | None = None, title: str = "",
-                    px_per_m: float | str | None = "auto",
-                    ) -> tuple[list[tuple[Path, bytes]], list[str]]:
+def export_contents(
+    project: Project,
+    solution: Solution,
+    image_rgb: np.ndarray | None,
+    fmt: str,
+    level: str | None,
+    out: str | Path,
+    *,
+    faces: list[Face] | None = None,
+    input_info: dict[str, Any] | None = None,
+    title: str = "",
+    px_per_m: float | str | None = "auto",
+) -> tuple[list[tuple[Path, bytes]], list[str]]:
     """Every file of the export ``fmt`` of ``solution`` to ``out`` as (path, bytes), the
     model last, and the warnings (faces skipped). Writes nothing.
 
@@ -77,44 +88,57 @@ def export_contents(project: Project, solution: Solution, image_rgb: np.ndarray 
     base = resolved(out) if not stream and os.path.islink(out) else Path(out)
     if fmt in TABLE_FORMATS:
         from ..io.export_tables import csv_files, json_files
-        files = (csv_files(solution, base) if fmt == "csv"
-                 else json_files(solution, base, input_info))
+
+        files = (
+            csv_files(solution, base) if fmt == "csv" else json_files(solution, base, input_info)
+        )
         return files, []
     level = level or "textured"
     if level not in LEVELS:
         raise ExportRefused(f"level {level!r}: must be one of {', '.join(LEVELS)}")
     image = image_rgb if level != "wireframe" else None
     if level == "textured" and image is None:
-        raise ExportRefused("a textured export needs the photo, which cannot be read "
-                            "(use the shaded or wireframe level)")
+        raise ExportRefused(
+            "a textured export needs the photo, which cannot be read "
+            "(use the shaded or wireframe level)"
+        )
     from ..io.export_scene import build_export_scene
+
     try:
-        scene = build_export_scene(project, solution, image, faces=faces, level=level,
-                                   px_per_m=px_per_m)
+        scene = build_export_scene(
+            project, solution, image, faces=faces, level=level, px_per_m=px_per_m
+        )
     except ExportError as err:
         raise ExportRefused(str(err)) from None
     warnings = [f"{p.where}: {p.message}" for p in scene.problems]
     if fmt == "wrl":
         from ..io.export_vrml import vrml_files
+
         files = vrml_files(scene, base, title=title)
     elif fmt in ("glb", "gltf"):
         from ..io.export_gltf import gltf_files
+
         files = gltf_files(scene, base, binary=fmt == "glb")
     elif fmt == "obj":
         from ..io.export_mesh import obj_files
+
         files = obj_files(scene, base)
     else:
         from ..io.export_mesh import ply_files
+
         files = ply_files(scene, base)
     if stream and len(files) > 1:
-        raise ExportRefused(f"{out}: is a device or FIFO, and this export writes "
-                            f"{len(files) - 1} file(s) beside it ({files[0][0].name}); "
-                            "give a file name")
+        raise ExportRefused(
+            f"{out}: is a device or FIFO, and this export writes "
+            f"{len(files) - 1} file(s) beside it ({files[0][0].name}); "
+            "give a file name"
+        )
     return files, warnings
 
 
-def write_export(files: list[tuple[Path, bytes]], protected: Protected = (),
-                 force: bool = False) -> list[Path]:
+def write_export(
+    files: list[tuple[Path, bytes]], protected: Protected = (), force: bool = False
+) -> list[Path]:
     """Check the plan of ``files`` (:func:`plan_outputs`; an export never replaces a project
     file) and write them as one set. Raises
     OutputRefused / OutputExists before anything is written, OSError when writing fails
@@ -123,5 +147,14 @@ def write_export(files: list[tuple[Path, bytes]], protected: Protected = (),
     return write_files(files)
 
 
-__all__ = ["FORMATS", "LEVELS", "TABLE_FORMATS", "ExportRefused", "OutputRefused",
-           "check_solution", "export_contents", "format_of", "write_export"]
+__all__ = [
+    "FORMATS",
+    "LEVELS",
+    "TABLE_FORMATS",
+    "ExportRefused",
+    "OutputRefused",
+    "check_solution",
+    "export_contents",
+    "format_of",
+    "write_export",
+]

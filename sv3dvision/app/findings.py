@@ -6,6 +6,7 @@ the project was made with: nothing else can be relied on until that is settled),
 other errors, then the other warnings, each group in the order found. Duplicates (same code,
 place and message) are dropped.
 """
+
 from __future__ import annotations
 
 from collections.abc import Iterable
@@ -13,24 +14,42 @@ from collections.abc import Iterable
 from ..core.problems import Problem
 
 # the image is not the one recorded, or cannot be checked against it
-INTEGRITY_CODES = ("image_sha256_mismatch", "image_missing", "image_unreadable",
-                   "image_sha256_missing", "image_size_mismatch")
+INTEGRITY_CODES = (
+    "image_sha256_mismatch",
+    "image_missing",
+    "image_unreadable",
+    "image_sha256_missing",
+    "image_size_mismatch",
+)
 
 
 def integrity_problem(file_name: str, recorded: str | None, found: str | None) -> Problem | None:
     """The integrity finding from the two hashes alone (for callers that have no load
     warnings, e.g. a report of the GUI's state), or None when they agree."""
     if found is None:
-        return Problem("image_unreadable", f"{file_name}: the image file cannot be read, so the "
-                       "measurements cannot be checked against the photo", "image.path", "warning")
+        return Problem(
+            "image_unreadable",
+            f"{file_name}: the image file cannot be read, so the "
+            "measurements cannot be checked against the photo",
+            "image.path",
+            "warning",
+        )
     if recorded is None:
-        return Problem("image_sha256_missing", "no SHA-256 is recorded for the image, so it "
-                       f"cannot be verified (the file's SHA-256 is {found})", "image.sha256",
-                       "warning")
+        return Problem(
+            "image_sha256_missing",
+            "no SHA-256 is recorded for the image, so it "
+            f"cannot be verified (the file's SHA-256 is {found})",
+            "image.sha256",
+            "warning",
+        )
     if recorded != found:
-        return Problem("image_sha256_mismatch", "the image file is not the one the project was "
-                       f"made with: SHA-256 {found} found, {recorded} recorded", "image.sha256",
-                       "warning")
+        return Problem(
+            "image_sha256_mismatch",
+            "the image file is not the one the project was "
+            f"made with: SHA-256 {found} found, {recorded} recorded",
+            "image.sha256",
+            "warning",
+        )
     return None
 
 

@@ -22,6 +22,7 @@ A character device or FIFO (``/dev/null``, ``/dev/stdout``, a named pipe) is wri
 place and never counts as "existing". Symbolic links are followed and the rule applied to
 their target (see :mod:`sv3dvision.io.atomic` and resources/docs/robustness.md).
 """
+
 from __future__ import annotations
 
 import os
@@ -32,8 +33,16 @@ from pathlib import Path
 from ..io.atomic import FILE, NEW, STREAM, OutputRefused, output_kind, resolved, write_files
 from ..io.project import is_project_file
 
-__all__ = ["FILE", "NEW", "STREAM", "Output", "OutputExists", "OutputRefused", "plan_outputs",
-           "write_files"]
+__all__ = [
+    "FILE",
+    "NEW",
+    "STREAM",
+    "Output",
+    "OutputExists",
+    "OutputRefused",
+    "plan_outputs",
+    "write_files",
+]
 
 
 @dataclass(frozen=True)
@@ -77,13 +86,18 @@ Protected = Mapping[str, _MaybePath] | Iterable[_MaybePath]
 
 
 def _protected_items(protected: Protected) -> list[tuple[str, Path]]:
-    items = (protected.items() if isinstance(protected, Mapping)
-             else (("input", p) for p in protected))
+    items = (
+        protected.items() if isinstance(protected, Mapping) else (("input", p) for p in protected)
+    )
     return [(label, resolved(p)) for label, p in items if p is not None and str(p) not in ("", "-")]
 
 
-def plan_outputs(paths: Iterable[str | os.PathLike[str]], protected: Protected = (),
-                 force: bool = False, keep_projects: bool = False) -> list[Output]:
+def plan_outputs(
+    paths: Iterable[str | os.PathLike[str]],
+    protected: Protected = (),
+    force: bool = False,
+    keep_projects: bool = False,
+) -> list[Output]:
     """The checked plan of ``paths`` (in order), or OutputRefused (see the module doc).
 
     protected : {label: path} (labels such as "image", "project file" name the input in the
@@ -101,11 +115,14 @@ def plan_outputs(paths: Iterable[str | os.PathLike[str]], protected: Protected =
                 raise OutputRefused(f"{path}: refusing to overwrite the {label} ({shield})")
         for other in plan:
             if kind != STREAM and _same_file(target, other.target):
-                raise OutputRefused(f"{path}: written twice by one command (also as "
-                                    f"{other.path}); choose another name")
+                raise OutputRefused(
+                    f"{path}: written twice by one command (also as "
+                    f"{other.path}); choose another name"
+                )
         if keep_projects and kind == FILE and is_project_file(target):
-            raise OutputRefused(f"{path}: is a project file; this output never replaces one "
-                                "(choose another name)")
+            raise OutputRefused(
+                f"{path}: is a project file; this output never replaces one (choose another name)"
+            )
         plan.append(Output(path, target, kind))
     existing = [o for o in plan if o.replaces]
     if existing and not force:

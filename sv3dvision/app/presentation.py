@@ -15,6 +15,7 @@ the 3-D view and the report figures.
 
 The 95 % factor is :data:`sv3dvision.core.statistics.Z95` (re-exported here as ``Z95``).
 """
+
 from __future__ import annotations
 
 import math
@@ -23,15 +24,37 @@ from typing import Any
 from ..core.statistics import Z95, ci95
 from .translate import translate
 
-__all__ = ["UNKNOWN", "Z95", "ci95", "AXIS_RGB", "is_number", "sigma_decimals",
-           "fixed", "value_sigma_texts", "with_sigma", "interval_text", "unit_symbol",
-           "unit_words", "UnitIntroducer", "axis_hex", "axis_bgr"]
+__all__ = [
+    "UNKNOWN",
+    "Z95",
+    "ci95",
+    "AXIS_RGB",
+    "is_number",
+    "sigma_decimals",
+    "fixed",
+    "value_sigma_texts",
+    "with_sigma",
+    "interval_text",
+    "unit_symbol",
+    "unit_words",
+    "UnitIntroducer",
+    "axis_hex",
+    "axis_bgr",
+]
 
 UNKNOWN = "—"
 
 # the solver's unit codes -> the symbols shown
-UNIT_SYMBOLS = {"m": "m", "m^2": "m²", "m2": "m²", "m²": "m²", "deg": "°", "°": "°",
-                "px": "px", "": ""}
+UNIT_SYMBOLS = {
+    "m": "m",
+    "m^2": "m²",
+    "m2": "m²",
+    "m²": "m²",
+    "deg": "°",
+    "°": "°",
+    "px": "px",
+    "": "",
+}
 # decimals for a value shown without σ (unknown or exact), by symbol
 DEFAULT_DECIMALS = {"m": 3, "m²": 3, "°": 1, "px": 1, "": 4}
 # the finest decimal shown, by symbol (0.1 mm, 0.001°, 0.01 px): a σ far below it (a point
@@ -46,10 +69,12 @@ OTHER_RGB = (160, 160, 160)  # lines of no axis (outliers)
 
 def _unit_names() -> dict[str, tuple[str, str]]:
     """symbol -> (singular, plural) in words, translated at call time."""
-    return {"m": (translate("units", "metre"), translate("units", "metres")),
-            "m²": (translate("units", "square metre"), translate("units", "square metres")),
-            "°": (translate("units", "degree"), translate("units", "degrees")),
-            "px": (translate("units", "pixel"), translate("units", "pixels"))}
+    return {
+        "m": (translate("units", "metre"), translate("units", "metres")),
+        "m²": (translate("units", "square metre"), translate("units", "square metres")),
+        "°": (translate("units", "degree"), translate("units", "degrees")),
+        "px": (translate("units", "pixel"), translate("units", "pixels")),
+    }
 
 
 def is_number(x: Any) -> bool:
@@ -106,8 +131,9 @@ def _decimals(sigma: Any, unit: str, digits: int | None) -> int:
     return DEFAULT_DECIMALS.get(unit_symbol(unit), DEFAULT_DECIMALS[""])
 
 
-def value_sigma_texts(value: Any, sigma: Any, unit: str = "", digits: int | None = None,
-                      signed: bool = False) -> tuple[str, str]:
+def value_sigma_texts(
+    value: Any, sigma: Any, unit: str = "", digits: int | None = None, signed: bool = False
+) -> tuple[str, str]:
     """The value and σ as two texts for two table columns: σ to two significant
     digits, the value at the same decimal. Without σ the value has ``digits``
     decimals (default: the unit's) and the σ text is an em dash; an exact σ
@@ -129,8 +155,7 @@ def _join_unit(text: str, unit: str) -> str:
     return f"{text}{sym}" if sym == "°" else f"{text} {sym}"
 
 
-def with_sigma(value: Any, sigma: Any = None, unit: str = "",
-               digits: int | None = None) -> str:
+def with_sigma(value: Any, sigma: Any = None, unit: str = "", digits: int | None = None) -> str:
     """``"2.44 ± 0.20 m"``; without a known σ just the value (``digits`` decimals, by
     default the unit's); an unknown value is an em dash."""
     if not is_number(value):
@@ -140,8 +165,7 @@ def with_sigma(value: Any, sigma: Any = None, unit: str = "",
     return _join_unit(v if exact else f"{v} ± {s}", unit)
 
 
-def interval_text(value: Any, sigma: Any, unit: str = "",
-                  digits: int | None = None) -> str:
+def interval_text(value: Any, sigma: Any, unit: str = "", digits: int | None = None) -> str:
     """The 95 % interval ``[value − Z95 σ, value + Z95 σ]`` at σ's decimals, e.g.
     ``"[2.04, 2.84]"``; an em dash when value or σ is unknown."""
     if not (is_number(value) and is_number(sigma)):

@@ -16,6 +16,7 @@ Every user-visible string goes through :func:`sv3dvision.app.translate.translate
 ``"report"``), sentences with ``{placeholders}``; numbers through
 :mod:`sv3dvision.app.presentation`.
 """
+
 from __future__ import annotations
 
 import datetime as _dt
@@ -108,13 +109,17 @@ class ReportContent:
 # checks that this list is complete).
 _FOR_LUPDATE = (
     QT_TRANSLATE_NOOP("report", "INTEGRITY CHECK FAILED"),
-    QT_TRANSLATE_NOOP("report",
-                      "The results below must not be relied on until the photograph is "
-                      "verified against its recorded SHA-256."),
-    QT_TRANSLATE_NOOP("report",
-                      "The scene's three edge directions X, Y (horizontal) and Z (vertical) "
-                      "are taken as mutually perpendicular (a Manhattan scene); the floor is "
-                      "the plane Z = 0."),
+    QT_TRANSLATE_NOOP(
+        "report",
+        "The results below must not be relied on until the photograph is "
+        "verified against its recorded SHA-256.",
+    ),
+    QT_TRANSLATE_NOOP(
+        "report",
+        "The scene's three edge directions X, Y (horizontal) and Z (vertical) "
+        "are taken as mutually perpendicular (a Manhattan scene); the floor is "
+        "the plane Z = 0.",
+    ),
     QT_TRANSLATE_NOOP("report", "integrity"),
     QT_TRANSLATE_NOOP("report", "Photogrammetric measurement report"),
     QT_TRANSLATE_NOOP("report", "the image file is the one the project was made with"),
@@ -158,15 +163,20 @@ _FOR_LUPDATE = (
     QT_TRANSLATE_NOOP("report", "Command that reproduces the numbers"),
     QT_TRANSLATE_NOOP("report", "Audit-log entry"),
     QT_TRANSLATE_NOOP("report", "Attestation"),
-    QT_TRANSLATE_NOOP("report",
-                      "Only two vanishing points were usable: the principal point is assumed "
-                      "at the centre of the image."),
-    QT_TRANSLATE_NOOP("report",
-                      "The principal point was estimated as the orthocentre of the "
-                      "vanishing-point triangle; the pixels are assumed square, without skew."),
-    QT_TRANSLATE_NOOP("report",
-                      "No lens distortion was entered: the lens is assumed free of "
-                      "distortion (k1 = k2 = 0)."),
+    QT_TRANSLATE_NOOP(
+        "report",
+        "Only two vanishing points were usable: the principal point is assumed "
+        "at the centre of the image.",
+    ),
+    QT_TRANSLATE_NOOP(
+        "report",
+        "The principal point was estimated as the orthocentre of the "
+        "vanishing-point triangle; the pixels are assumed square, without skew.",
+    ),
+    QT_TRANSLATE_NOOP(
+        "report",
+        "No lens distortion was entered: the lens is assumed free of distortion (k1 = k2 = 0).",
+    ),
     QT_TRANSLATE_NOOP("report", "Legend:"),
     QT_TRANSLATE_NOOP("report", "not recorded"),
     QT_TRANSLATE_NOOP("report", "image not readable"),
@@ -226,29 +236,35 @@ def take_values(project: Project, measurement_id: str) -> list[float]:
 CROPS_NOTE = QT_TRANSLATE_NOOP(
     "report",
     "Each point of a measurement in a window of 96 × 96 pixels of the photograph, "
-              "enlarged three times without smoothing: the thin cross is the exact position "
-              "where the point was placed, the orange lines the measurement's segments.")
+    "enlarged three times without smoothing: the thin cross is the exact position "
+    "where the point was placed, the orange lines the measurement's segments.",
+)
 
 NO_WARNINGS = QT_TRANSLATE_NOOP(
-    "report", "None: the photograph was verified and the solve reported no warnings or problems.")
+    "report", "None: the photograph was verified and the solve reported no warnings or problems."
+)
 POINTS_NOTE = QT_TRANSLATE_NOOP(
     "report",
     "u, v: image position in pixels; X, Y, Z and their σ in metres (world frame, "
-               "Z up, floor Z = 0).")
+    "Z up, floor Z = 0).",
+)
 VP_NOTE = QT_TRANSLATE_NOOP(
     "report",
     "Position in undistorted pixels with the σ and correlation of its 2 × 2 covariance. "
-           "Covariance of each homogeneous unit vector (3 × 3, rows):")
+    "Covariance of each homogeneous unit vector (3 × 3, rows):",
+)
 REPEATS_NOTE = QT_TRANSLATE_NOOP(
     "report",
     "Mean, standard deviation S, Student quantile t(n−1, 0.975) and the prediction "
-                "half-width (1 + 1/n)^½ S t of the repeated takes; discrepancy = mean − "
-                "reference value.")
+    "half-width (1 + 1/n)^½ S t of the repeated takes; discrepancy = mean − "
+    "reference value.",
+)
 ATTESTATION = QT_TRANSLATE_NOOP(
     "report",
     "I made the measurements in this report with the program, the photograph and the "
-               "project file identified above, by the method and under the assumptions stated. "
-               "The numbers can be reproduced with the command above.")
+    "project file identified above, by the method and under the assumptions stated. "
+    "The numbers can be reproduced with the command above.",
+)
 
 METHOD = QT_TRANSLATE_NOOP(
     "report",
@@ -262,41 +278,72 @@ METHOD = QT_TRANSLATE_NOOP(
     "σ of every result is propagated to first order from the uncertainties of the vanishing "
     "points, the clicked points (σ = {sigma_px} px) and the reference lengths; the 95 % "
     "interval is value ± 1.96 σ. Values are given with σ to two significant digits and "
-    "rounded to the same decimal.")
+    "rounded to the same decimal.",
+)
 
 
 def assumptions(project: Project, solution: Solution) -> list[str]:
     """This photo's assumptions, in sentences: directions, planes, lens, principal point."""
-    out = [_t("The scene's three edge directions X, Y (horizontal) and Z (vertical) are taken "
-              "as mutually perpendicular (a Manhattan scene); the floor is the plane Z = 0.")]
+    out = [
+        _t(
+            "The scene's three edge directions X, Y (horizontal) and Z (vertical) are taken "
+            "as mutually perpendicular (a Manhattan scene); the floor is the plane Z = 0."
+        )
+    ]
     kinds = sorted({p.on for p in project.points.values()})
     if kinds:
         names = "; ".join(_t(tables.KIND_TEXT.get(k, k)) for k in kinds)
-        out.append(translate(
-            "report", "The points are constrained as: {kinds}. Each constraint is an "
-                      "assumption about the scene (for example that a point lies on the floor)."
-                      ).format(kinds=names))
+        out.append(
+            translate(
+                "report",
+                "The points are constrained as: {kinds}. Each constraint is an "
+                "assumption about the scene (for example that a point lies on the floor).",
+            ).format(kinds=names)
+        )
     cam, known = solution.camera, project.camera
     if known.principal_point is not None:
         out.append(_t("The principal point was given by the user and held fixed."))
     elif cam is not None and cam.mode == "2vp":
-        out.append(_t("Only two vanishing points were usable: the principal point is assumed "
-                      "at the centre of the image."))
+        out.append(
+            _t(
+                "Only two vanishing points were usable: the principal point is assumed "
+                "at the centre of the image."
+            )
+        )
     else:
-        out.append(_t("The principal point was estimated as the orthocentre of the "
-                      "vanishing-point triangle; the pixels are assumed square, without skew."))
+        out.append(
+            _t(
+                "The principal point was estimated as the orthocentre of the "
+                "vanishing-point triangle; the pixels are assumed square, without skew."
+            )
+        )
     if known.focal_px is not None:
-        out.append(translate("report", "The focal length was given: {f} px.").format(
-            f=fixed(known.focal_px, 1)))
+        out.append(
+            translate("report", "The focal length was given: {f} px.").format(
+                f=fixed(known.focal_px, 1)
+            )
+        )
     if known.k_sigma:
-        out.append(translate("report", "The radial distortion was estimated from the lines: "
-                      "k1 = {k1}, k2 = {k2}.").format(k1=fixed(known.k1, 4), k2=fixed(known.k2, 4)))
+        out.append(
+            translate(
+                "report",
+                "The radial distortion was estimated from the lines: k1 = {k1}, k2 = {k2}.",
+            ).format(k1=fixed(known.k1, 4), k2=fixed(known.k2, 4))
+        )
     elif known.k1 or known.k2:
-        out.append(translate("report", "The radial distortion was given and taken as exact: "
-                      "k1 = {k1}, k2 = {k2}.").format(k1=fixed(known.k1, 4), k2=fixed(known.k2, 4)))
+        out.append(
+            translate(
+                "report",
+                "The radial distortion was given and taken as exact: k1 = {k1}, k2 = {k2}.",
+            ).format(k1=fixed(known.k1, 4), k2=fixed(known.k2, 4))
+        )
     else:
-        out.append(_t("No lens distortion was entered: the lens is assumed free of distortion "
-                      "(k1 = k2 = 0)."))
+        out.append(
+            _t(
+                "No lens distortion was entered: the lens is assumed free of distortion "
+                "(k1 = k2 = 0)."
+            )
+        )
     return out
 
 
@@ -305,14 +352,16 @@ HORIZON = QT_TRANSLATE_NOOP(
     "The horizon is the line in the photograph at the height of the camera's eye: scene points "
     "on it are as high above the floor as the camera. Its position shows how the camera was "
     "tilted, its slope how the camera was rolled. Heights are counted in pixels downwards from "
-    "the top row of pixels of the photograph (row 0).")
+    "the top row of pixels of the photograph (row 0).",
+)
 HORIZON_CORRECTED = QT_TRANSLATE_NOOP(
     "report",
     "The horizon is the line in the photograph at the height of the camera's eye: scene points "
     "on it are as high above the floor as the camera. Its position shows how the camera was "
     "tilted, its slope how the camera was rolled. Heights are counted in pixels downwards from "
     "the top row of pixels of the photograph (row 0) in the photograph corrected for lens "
-    "distortion.")
+    "distortion.",
+)
 
 
 def horizon_text(cam) -> list[str]:
@@ -323,37 +372,58 @@ def horizon_text(cam) -> list[str]:
     out = [_t(HORIZON_CORRECTED if corrected else HORIZON)]
     if he is None or he.v is None:
         reason = he.reason if he is not None and he.reason else _t("the camera is not known")
-        out.append(translate(
-            "report", "The horizon's height at the edges of the photograph cannot be "
-                      "given: {reason}.").format(reason=reason))
+        out.append(
+            translate(
+                "report",
+                "The horizon's height at the edges of the photograph cannot be given: {reason}.",
+            ).format(reason=reason)
+        )
         return out
     ci = he.ci95
     for k, side in enumerate((_t("left"), _t("right"))):
         u, v = he.u[k], he.v[k]
         if ci is None:
-            out.append(translate(
-                "report", "At the {side} edge (column {u}) the horizon is at a height "
-                          "of {v} px.").format(side=side, u=fixed(u, 0), v=fixed(v, 1)))
+            out.append(
+                translate(
+                    "report",
+                    "At the {side} edge (column {u}) the horizon is at a height of {v} px.",
+                ).format(side=side, u=fixed(u, 0), v=fixed(v, 1))
+            )
         else:
-            out.append(translate(
-                "report", "At the {side} edge (column {u}) the horizon is at a height "
-                          "of {v} px, with a standard deviation of {s} px: with 95 % confidence "
-                          "it lies between {lo} px and {hi} px.").format(
-                side=side, u=fixed(u, 0), v=fixed(v, 1), s=fixed(he.sigma[k], 1),
-                lo=fixed(ci[k, 0], 1), hi=fixed(ci[k, 1], 1)))
+            out.append(
+                translate(
+                    "report",
+                    "At the {side} edge (column {u}) the horizon is at a height "
+                    "of {v} px, with a standard deviation of {s} px: with 95 % confidence "
+                    "it lies between {lo} px and {hi} px.",
+                ).format(
+                    side=side,
+                    u=fixed(u, 0),
+                    v=fixed(v, 1),
+                    s=fixed(he.sigma[k], 1),
+                    lo=fixed(ci[k, 0], 1),
+                    hi=fixed(ci[k, 1], 1),
+                )
+            )
     if he.position != "crosses the image":
-        out.append(translate(
-            "report", "The horizon lies {position}: it is outside the photograph and "
-                      "was found by extending the lines of the scene.").format(
-            position=he.position))
+        out.append(
+            translate(
+                "report",
+                "The horizon lies {position}: it is outside the photograph and "
+                "was found by extending the lines of the scene.",
+            ).format(position=he.position)
+        )
     if ci is None:
-        out.append(translate(
-            "report", "No uncertainty can be given for these heights: {reason}.").format(
-            reason=he.reason))
+        out.append(
+            translate("report", "No uncertainty can be given for these heights: {reason}.").format(
+                reason=he.reason
+            )
+        )
     return out
 
 
 # --- html ------------------------------------------------------------------------------------
+
 
 def _cell(text) -> str:
     """A cell; numbers ("2.44 ± 0.20", "[1.9, 2.1]") are never broken across lines."""
@@ -368,34 +438,46 @@ def _table(header, rows, units: UnitIntroducer | None = None, widths=None) -> st
     ``units`` says the unit column's units in words on first use; ``widths`` in %."""
     unit_col = header.index(_t("unit")) if _t("unit") in header else None
     ws = list(widths) if widths is not None else [None] * len(header)
-    h = "".join((f'<th width="{w}%">' if w else "<th>") + f"{_e(x)}</th>"
-                for x, w in zip(header, ws))
+    h = "".join(
+        (f'<th width="{w}%">' if w else "<th>") + f"{_e(x)}</th>" for x, w in zip(header, ws)
+    )
     body = []
     for r in rows:
         cells = list(r)
         if units is not None and unit_col is not None:
             cells[unit_col] = units(cells[unit_col])
         body.append("<tr>" + "".join(_cell(x) for x in cells) + "</tr>")
-    return ('<table border="1" cellspacing="0" cellpadding="2" width="100%" '
-            f'style="font-size: 8pt;"><thead><tr>{h}</tr></thead>{"".join(body)}</table>')
+    return (
+        '<table border="1" cellspacing="0" cellpadding="2" width="100%" '
+        f'style="font-size: 8pt;"><thead><tr>{h}</tr></thead>{"".join(body)}</table>'
+    )
 
 
 def _problem_html(p: Problem) -> str:
     where = translate("report", "{where}: ").format(where=p.where) if p.where else ""
-    sev = (_t("integrity") if p.code.startswith("image_")
-           else _t("error") if p.severity == "error" else _t("warning"))
+    sev = (
+        _t("integrity")
+        if p.code.startswith("image_")
+        else _t("error")
+        if p.severity == "error"
+        else _t("warning")
+    )
     return f"<li><b>{_e(sev)}</b>: {_e(where)}{_e(p.message)}</li>"
 
 
 def _integrity_box(failures: list[Problem]) -> str:
     lines = "".join(f"<p>{_e(p.message)}</p>" for p in failures)
     head = _t("INTEGRITY CHECK FAILED")
-    tail = _t("The results below must not be relied on until the photograph is verified "
-              "against its recorded SHA-256.")
-    return ('<table border="2" cellspacing="0" cellpadding="8" width="100%" '
-            'style="border-color: #b00000;"><tr><td bgcolor="#fde8e8">'
-            f'<p><b><font color="#b00000">{_e(head)}</font></b></p>{lines}<p><b>{_e(tail)}</b></p>'
-            "</td></tr></table>")
+    tail = _t(
+        "The results below must not be relied on until the photograph is verified "
+        "against its recorded SHA-256."
+    )
+    return (
+        '<table border="2" cellspacing="0" cellpadding="8" width="100%" '
+        'style="border-color: #b00000;"><tr><td bgcolor="#fde8e8">'
+        f'<p><b><font color="#b00000">{_e(head)}</font></b></p>{lines}<p><b>{_e(tail)}</b></p>'
+        "</td></tr></table>"
+    )
 
 
 def _para(text: str, small: bool = False) -> str:
@@ -409,25 +491,41 @@ def _section(title: str, new_page: bool = False) -> str:
 
 
 def _figure(name: str, width: int, caption: str) -> str:
-    return (f'<p><img src="{name}" width="{width}"></p>'
-            f"<p><small>{_e(caption)}</small></p>")
+    return f'<p><img src="{name}" width="{width}"></p><p><small>{_e(caption)}</small></p>'
 
 
 def _legend() -> str:
     from .presentation import axis_hex
-    items = [(axis_hex("X"), _t("X lines")), (axis_hex("Y"), _t("Y lines")),
-             (axis_hex("Z"), _t("Z lines")), ("#ff9600", _t("measurement")),
-             ("#dc28dc", _t("reference (dashed)")), ("#000000", _t("point (white ring)"))]
-    cells = "".join(f'<td bgcolor="{c}" width="14">&nbsp;</td><td>{_e(t)}&nbsp;&nbsp;</td>'
-                    for c, t in items)
-    return (f'<table cellspacing="2" cellpadding="1"><tr><td><b>{_e(_t("Legend:"))}</b></td>'
-            f"{cells}</tr></table>")
+
+    items = [
+        (axis_hex("X"), _t("X lines")),
+        (axis_hex("Y"), _t("Y lines")),
+        (axis_hex("Z"), _t("Z lines")),
+        ("#ff9600", _t("measurement")),
+        ("#dc28dc", _t("reference (dashed)")),
+        ("#000000", _t("point (white ring)")),
+    ]
+    cells = "".join(
+        f'<td bgcolor="{c}" width="14">&nbsp;</td><td>{_e(t)}&nbsp;&nbsp;</td>' for c, t in items
+    )
+    return (
+        f'<table cellspacing="2" cellpadding="1"><tr><td><b>{_e(_t("Legend:"))}</b></td>'
+        f"{cells}</tr></table>"
+    )
 
 
-def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | None,
-                 image: ImageInfo, case: CaseInfo, *, problems: list[Problem] | None = None,
-                 reproduction: Reproduction | None = None, when: _dt.datetime | None = None,
-                 figure_width_px: int = DEFAULT_FIGURE_WIDTH_PX) -> ReportContent:
+def build_report(
+    project: Project,
+    solution: Solution,
+    image_bgr: np.ndarray | None,
+    image: ImageInfo,
+    case: CaseInfo,
+    *,
+    problems: list[Problem] | None = None,
+    reproduction: Reproduction | None = None,
+    when: _dt.datetime | None = None,
+    figure_width_px: int = DEFAULT_FIGURE_WIDTH_PX,
+) -> ReportContent:
     """The report's HTML, figures and metadata.
 
     problems : the load and automatic-line findings to put with the solve's (the one list of
@@ -441,11 +539,18 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
     when = when or _dt.datetime.now().astimezone()
     rep = reproduction or Reproduction()
     if rep.audit_entry_id is None:
-        rep = Reproduction(rep.project_file, rep.project_sha256, rep.no_auto, rep.automatic_axes,
-                           audit_entry_id(when))
-    findings = warning_list(problems or [], solution.problems,
-                            integrity=integrity_problem(image.file_name, image.sha256_recorded,
-                                                        image.sha256_found))
+        rep = Reproduction(
+            rep.project_file,
+            rep.project_sha256,
+            rep.no_auto,
+            rep.automatic_axes,
+            audit_entry_id(when),
+        )
+    findings = warning_list(
+        problems or [],
+        solution.problems,
+        integrity=integrity_problem(image.file_name, image.sha256_recorded, image.sha256_found),
+    )
     failures = integrity_failures(findings)
     units = UnitIntroducer()
     title = case.title or _t("Photogrammetric measurement report")
@@ -453,20 +558,31 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
     parts = [f"<h1>{_e(title)}</h1>"]
     if failures:
         parts.append(_integrity_box(failures))
-    integrity = (_t("the image file is the one the project was made with") if not failures
-                 else _t("FAILED: see the box above and the warnings"))
-    info = [(_t("Case"), case.case_id or "—"), (_t("Examiner"), case.examiner or "—"),
-            (_t("Organisation"), case.organisation or "—"),
-            (_t("Date and time"), format_when(when)),
-            (_t("Program"), f"sv3dvision {program_version()}"),
-            (_t("Image file"), image.file_name),
-            (_t("Image size"), translate(
-                "report", "{w} × {h} px").format(w=image.width, h=image.height)),
-            (_t("SHA-256 (recorded)"), image.sha256_recorded or _t("not recorded")),
-            (_t("SHA-256 (found)"), image.sha256_found or _t("image not readable")),
-            (_t("Integrity"), integrity)]
-    parts.append('<table cellspacing="0" cellpadding="2">' + "".join(
-        f"<tr><td><b>{_e(k)}</b></td><td>{_e(v)}</td></tr>" for k, v in info) + "</table>")
+    integrity = (
+        _t("the image file is the one the project was made with")
+        if not failures
+        else _t("FAILED: see the box above and the warnings")
+    )
+    info = [
+        (_t("Case"), case.case_id or "—"),
+        (_t("Examiner"), case.examiner or "—"),
+        (_t("Organisation"), case.organisation or "—"),
+        (_t("Date and time"), format_when(when)),
+        (_t("Program"), f"sv3dvision {program_version()}"),
+        (_t("Image file"), image.file_name),
+        (
+            _t("Image size"),
+            translate("report", "{w} × {h} px").format(w=image.width, h=image.height),
+        ),
+        (_t("SHA-256 (recorded)"), image.sha256_recorded or _t("not recorded")),
+        (_t("SHA-256 (found)"), image.sha256_found or _t("image not readable")),
+        (_t("Integrity"), integrity),
+    ]
+    parts.append(
+        '<table cellspacing="0" cellpadding="2">'
+        + "".join(f"<tr><td><b>{_e(k)}</b></td><td>{_e(v)}</td></tr>" for k, v in info)
+        + "</table>"
+    )
 
     parts.append(_section(_t("Warnings and problems")))
     if findings:
@@ -476,33 +592,39 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
 
     parts.append(_section(_t("Measurements")))
     h, rows = tables.measurements_table(project, solution, findings)
-    parts.append(_table(h, rows, units, tables.WIDTHS["measurements"]) if rows
-                 else _para("None."))
+    parts.append(_table(h, rows, units, tables.WIDTHS["measurements"]) if rows else _para("None."))
 
     kept = {a: np.asarray(vp.inliers, bool) for a, vp in solution.vanishing_points.items()}
-    ref_labels = [translate("report", "reference {length}").format(
-        length=with_sigma(r.length, r.sigma, "m")) for r in project.references]
+    ref_labels = [
+        translate("report", "reference {length}").format(length=with_sigma(r.length, r.sigma, "m"))
+        for r in project.references
+    ]
     if image_bgr is None:
         images[FIGURE_NAME] = figures.placeholder_png(_t("image not available"))
         left_out: list[str] = []
     else:
         images[FIGURE_NAME], left_out = figures.overview_png(
-            image_bgr, project, kept, tables.measurement_label_text(project, solution), ref_labels)
+            image_bgr, project, kept, tables.measurement_label_text(project, solution), ref_labels
+        )
     parts.append(_section(_t("Figure 1. The photograph with what was used"), new_page=True))
     parts.append(_legend())
     n_lines = sum(len(s) for s in project.vanishing_lines.values())
     n_kept = sum(int(np.sum(k)) for k in kept.values())
     caption = translate(
-        "report", "Drawn where they were placed on the photograph. Only the vanishing "
-                 "lines kept by the fit are drawn ({kept} of {total}); every line, with its "
-                 "residual, is in the appendix.").format(kept=n_kept, total=n_lines)
+        "report",
+        "Drawn where they were placed on the photograph. Only the vanishing "
+        "lines kept by the fit are drawn ({kept} of {total}); every line, with its "
+        "residual, is in the appendix.",
+    ).format(kept=n_kept, total=n_lines)
     if 0 < len(left_out) <= 12:
         caption += " " + translate("report", "Labels left out to avoid overlaps: {names}.").format(
-            names=", ".join(left_out))
+            names=", ".join(left_out)
+        )
     elif left_out:
         caption += " " + translate(
-            "report", "{n} labels were left out to avoid overlaps; every name "
-                            "and value is in the tables.").format(n=len(left_out))
+            "report",
+            "{n} labels were left out to avoid overlaps; every name and value is in the tables.",
+        ).format(n=len(left_out))
     parts.append(_figure(FIGURE_NAME, figure_width_px, caption))
 
     if image_bgr is not None and project.measurements:
@@ -529,36 +651,38 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
                 parts.append(NEW_PAGE)
                 used = 0.0
             used += height
-            parts.append(f"<p><b>{_e(label_text[m.id])}</b><br>"
-                         f'<img src="{_e(name)}" width="{width}"></p>')
+            parts.append(
+                f'<p><b>{_e(label_text[m.id])}</b><br><img src="{_e(name)}" width="{width}"></p>'
+            )
 
     parts.append(_section(_t("Reference distances")))
     h, rows = tables.references_table(project)
-    parts.append(_table(h, rows, units, tables.WIDTHS["references"]) if rows
-                 else _para("None."))
+    parts.append(_table(h, rows, units, tables.WIDTHS["references"]) if rows else _para("None."))
 
     parts.append(_section(_t("3-D points")))
     h, rows = tables.points_table(project, solution)
     parts.append(_para(POINTS_NOTE, small=True))
-    parts.append(_table(h, rows, None, tables.WIDTHS["points"]) if rows
-                 else _para("None."))
+    parts.append(_table(h, rows, None, tables.WIDTHS["points"]) if rows else _para("None."))
 
     cam = solution.camera
     if cam is not None:
         mode = {"3vp": _t("3-VP"), "2vp": _t("2-VP"), "known": _t("known intrinsics")}.get(
-            cam.mode, cam.mode)
+            cam.mode, cam.mode
+        )
         parts.append(_section(translate("report", "Camera ({mode} calibration)").format(mode=mode)))
         h, rows = tables.camera_table(project, solution)
         parts.append(_table(h, rows, units, tables.WIDTHS["camera"]))
-        parts.append(f"<h3>{_e(_t('Horizon'))}</h3><p>"
-                     + " ".join(_e(t) for t in horizon_text(cam)) + "</p>")
+        parts.append(
+            f"<h3>{_e(_t('Horizon'))}</h3><p>" + " ".join(_e(t) for t in horizon_text(cam)) + "</p>"
+        )
     if solution.vanishing_points:
         parts.append(_section(_t("Vanishing points")))
         h, rows = tables.vanishing_points_table(solution)
         parts.append(_table(h, rows))
         cov = tables.vanishing_point_covariance_text(solution)
-        parts.append(f"<p><small>{_e(_t(VP_NOTE))}<br>"
-                     + "<br>".join(_e(c) for c in cov) + "</small></p>")
+        parts.append(
+            f"<p><small>{_e(_t(VP_NOTE))}<br>" + "<br>".join(_e(c) for c in cov) + "</small></p>"
+        )
     h, rows = tables.repeats_table(project, take_values)
     if rows:
         parts.append(_section(_t("Repeated measurements")))
@@ -567,32 +691,51 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
 
     parts.append(_section(_t("Method and assumptions")))
     parts.append(f"<p>{_e(_t(METHOD).format(sigma_px=fixed(project.point_sigma_px, 2)))}</p>")
-    parts.append("<ul>" + "".join(f"<li>{_e(a)}</li>" for a in assumptions(project, solution))
-                 + "</ul>")
+    parts.append(
+        "<ul>" + "".join(f"<li>{_e(a)}</li>" for a in assumptions(project, solution)) + "</ul>"
+    )
 
     parts.append(_section(_t("Reproducibility"), new_page=True))  # with the attestation
-    repro = [(_t("Program"), f"sv3dvision {program_version()}"),
-             (_t("Project file"), rep.project_file or "—"),
-             (_t("SHA-256 of the project file"), rep.project_sha256 or _t("not known")),
-             (_t("Command that reproduces the numbers"), rep.command),
-             (_t("Audit-log entry"), rep.audit_entry_id or "—")]
+    repro = [
+        (_t("Program"), f"sv3dvision {program_version()}"),
+        (_t("Project file"), rep.project_file or "—"),
+        (_t("SHA-256 of the project file"), rep.project_sha256 or _t("not known")),
+        (_t("Command that reproduces the numbers"), rep.command),
+        (_t("Audit-log entry"), rep.audit_entry_id or "—"),
+    ]
     if rep.automatic_axes:
-        repro.append((_t("Lines extracted automatically"), translate(
-            "report", "{axes} (the same on every run: fixed seed)").format(
-                axes=", ".join(rep.automatic_axes))))
-    parts.append('<table cellspacing="0" cellpadding="2">' + "".join(
-        f"<tr><td><b>{_e(k)}</b></td><td>{_e(v)}</td></tr>" for k, v in repro) + "</table>")
+        repro.append(
+            (
+                _t("Lines extracted automatically"),
+                translate("report", "{axes} (the same on every run: fixed seed)").format(
+                    axes=", ".join(rep.automatic_axes)
+                ),
+            )
+        )
+    parts.append(
+        '<table cellspacing="0" cellpadding="2">'
+        + "".join(f"<tr><td><b>{_e(k)}</b></td><td>{_e(v)}</td></tr>" for k, v in repro)
+        + "</table>"
+    )
 
     parts.append(_section(_t("Attestation")))
     parts.append(_para(ATTESTATION))
-    att = [(_t("Examiner"), case.examiner or "—"),
-           (_t("Organisation"), case.organisation or "—"),
-           (_t("Case"), case.case_id or "—"), (_t("Date and time"), format_when(when))]
-    parts.append('<table cellspacing="0" cellpadding="3">' + "".join(
-        f"<tr><td><b>{_e(k)}</b></td><td>{_e(v)}</td></tr>" for k, v in att) + "</table>")
+    att = [
+        (_t("Examiner"), case.examiner or "—"),
+        (_t("Organisation"), case.organisation or "—"),
+        (_t("Case"), case.case_id or "—"),
+        (_t("Date and time"), format_when(when)),
+    ]
+    parts.append(
+        '<table cellspacing="0" cellpadding="3">'
+        + "".join(f"<tr><td><b>{_e(k)}</b></td><td>{_e(v)}</td></tr>" for k, v in att)
+        + "</table>"
+    )
     sig, date = _t("Signature"), _t("Date")
-    parts.append(f'<p><br><br>{_e(sig)}: ________________________________'
-                 f'&nbsp;&nbsp;&nbsp;&nbsp;{_e(date)}: ________________</p>')
+    parts.append(
+        f"<p><br><br>{_e(sig)}: ________________________________"
+        f"&nbsp;&nbsp;&nbsp;&nbsp;{_e(date)}: ________________</p>"
+    )
 
     if project.vanishing_lines and image_bgr is not None:
         parts.append(_section(_t("Appendix. Vanishing directions"), new_page=True))
@@ -600,29 +743,57 @@ def build_report(project: Project, solution: Solution, image_bgr: np.ndarray | N
             segs = project.vanishing_lines[a]
             vp = solution.vanishing_points.get(a)
             name = f"direction_{a}.png"
-            images[name] = figures.direction_png(image_bgr, segs, a,
-                                                 None if vp is None else vp.inliers)
+            images[name] = figures.direction_png(
+                image_bgr, segs, a, None if vp is None else vp.inliers
+            )
             brk = NEW_PAGE if a != sorted(project.vanishing_lines)[0] else ""
             heading = translate("report", "Direction {axis}").format(axis=a)
             parts.append(f"{brk}<h3>{_e(heading)}</h3>")
-            parts.append(_figure(name, figure_width_px, translate(
-                "report", "All {n} lines of direction {axis}, numbered as in the table; kept "
-                "lines in colour, rejected ones dashed grey. Lengths and residuals (the distance "
-                "of a line from the vanishing point's direction) in pixels; the weight is the "
-                "line's weight in the final fit.").format(n=len(segs), axis=a)))
+            parts.append(
+                _figure(
+                    name,
+                    figure_width_px,
+                    translate(
+                        "report",
+                        "All {n} lines of direction {axis}, numbered as in the table; kept "
+                        "lines in colour, rejected ones dashed grey. Lengths and residuals "
+                        "(the distance of a line from the vanishing point's direction) in "
+                        "pixels; the weight is the line's weight in the final fit.",
+                    ).format(n=len(segs), axis=a),
+                )
+            )
             h, rows = tables.residuals_table(segs, vp)
-            parts.append(_table(h, rows, None, tables.WIDTHS["residuals"]
-                                if len(h) == len(tables.WIDTHS["residuals"]) else None))
+            parts.append(
+                _table(
+                    h,
+                    rows,
+                    None,
+                    tables.WIDTHS["residuals"]
+                    if len(h) == len(tables.WIDTHS["residuals"])
+                    else None,
+                )
+            )
 
-    style = ("<style>body { font-family: sans-serif; font-size: 9.5pt; } "
-             "h1 { font-size: 16pt; } h2 { font-size: 12pt; margin-top: 12px; } "
-             "h3 { font-size: 10pt; } th { background-color: #e0e0e0; }</style>")
+    style = (
+        "<style>body { font-family: sans-serif; font-size: 9.5pt; } "
+        "h1 { font-size: 16pt; } h2 { font-size: 12pt; margin-top: 12px; } "
+        "h3 { font-size: 10pt; } th { background-color: #e0e0e0; }</style>"
+    )
     footer = case.case_id or image.file_name
-    page_text = translate("report", "{footer} · page {n} of {total}").replace("{footer}", footer) \
-        if footer else _t("page {n} of {total}")
-    return ReportContent(f"<html><head>{style}</head><body>{''.join(parts)}</body></html>",
-                         images, title, case.examiner, case.case_id,
-                         f"sv3dvision {program_version()}", page_text)
+    page_text = (
+        translate("report", "{footer} · page {n} of {total}").replace("{footer}", footer)
+        if footer
+        else _t("page {n} of {total}")
+    )
+    return ReportContent(
+        f"<html><head>{style}</head><body>{''.join(parts)}</body></html>",
+        images,
+        title,
+        case.examiner,
+        case.case_id,
+        f"sv3dvision {program_version()}",
+        page_text,
+    )
 
 
 def strict_refusal(problems: list[Problem]) -> str | None:
@@ -632,26 +803,53 @@ def strict_refusal(problems: list[Problem]) -> str | None:
     if not failures:
         return None
     p = failures[0]
-    return translate("report", "--strict: {where}: {message}").format(where=p.where or "image",
-                                                               message=p.message)
+    return translate("report", "--strict: {where}: {message}").format(
+        where=p.where or "image", message=p.message
+    )
 
 
-def report_of_loaded(loaded, solution: Solution, case: CaseInfo, *, problems=(),
-                     no_auto: bool = False, automatic_axes=(), when: _dt.datetime | None = None,
-                     figure_width_px: int = DEFAULT_FIGURE_WIDTH_PX) -> ReportContent:
+def report_of_loaded(
+    loaded,
+    solution: Solution,
+    case: CaseInfo,
+    *,
+    problems=(),
+    no_auto: bool = False,
+    automatic_axes=(),
+    when: _dt.datetime | None = None,
+    figure_width_px: int = DEFAULT_FIGURE_WIDTH_PX,
+) -> ReportContent:
     """The report of a project loaded from its file (:class:`~sv3dvision.io.project.LoadedProject`)
     and solved: the image's hashes, the project file's SHA-256 and the reproducing command
     are taken from it. ``problems``: the load and automatic-line findings."""
     from pathlib import Path
 
     from ..io.audit_log import file_sha256
+
     project, img = loaded.project, loaded.image
-    info = ImageInfo(Path(project.image.path).name, int(project.image.width or 0),
-                     int(project.image.height or 0), project.image.sha256,
-                     None if img is None else img.sha256)
+    info = ImageInfo(
+        Path(project.image.path).name,
+        int(project.image.width or 0),
+        int(project.image.height or 0),
+        project.image.sha256,
+        None if img is None else img.sha256,
+    )
     when = when or _dt.datetime.now().astimezone()
-    rep = Reproduction(Path(loaded.path).name, file_sha256(loaded.path), no_auto,
-                       tuple(automatic_axes), audit_entry_id(when))
-    return build_report(project, solution, None if img is None else img.bgr(), info, case,
-                        problems=list(problems), reproduction=rep, when=when,
-                        figure_width_px=figure_width_px)
+    rep = Reproduction(
+        Path(loaded.path).name,
+        file_sha256(loaded.path),
+        no_auto,
+        tuple(automatic_axes),
+        audit_entry_id(when),
+    )
+    return build_report(
+        project,
+        solution,
+        None if img is None else img.bgr(),
+        info,
+        case,
+        problems=list(problems),
+        reproduction=rep,
+        when=when,
+        figure_width_px=figure_width_px,
+    )

@@ -16,6 +16,7 @@ point is left out (its name is in the tables), so none overlaps anything.
 Coordinates: pixels of the photo as displayed (distorted, origin at the centre of the
 top-left pixel, y down), scaled by ``s`` into the figure.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -27,8 +28,8 @@ from ..core.label_layout import leader_end, place_labels
 from ..model.project import Project
 from .presentation import axis_bgr
 
-MEASURE_BGR = (0, 150, 255)      # orange
-REFERENCE_BGR = (220, 40, 220)   # magenta
+MEASURE_BGR = (0, 150, 255)  # orange
+REFERENCE_BGR = (220, 40, 220)  # magenta
 POINT_BGR = (255, 255, 255)
 REJECTED_BGR = (150, 150, 150)
 FONT = cv2.FONT_HERSHEY_DUPLEX
@@ -87,8 +88,14 @@ def draw_labels(img: np.ndarray, labels: list[Label], obstacles: list, scale: fl
         sizes.append((w + 2 * pad, h + base + 2 * pad))
     H, W = img.shape[:2]
     obst = np.asarray(obstacles, float).reshape(-1, 4)
-    boxes, leader = place_labels([lab.anchor for lab in labels], sizes, (0, 0, W, H), obst,
-                                 gap=6.0 * scale, rings=tuple(r * scale for r in (0, 16, 36, 64)))
+    boxes, leader = place_labels(
+        [lab.anchor for lab in labels],
+        sizes,
+        (0, 0, W, H),
+        obst,
+        gap=6.0 * scale,
+        rings=tuple(r * scale for r in (0, 16, 36, 64)),
+    )
     kept: list[np.ndarray] = []
     left_out = []
     for lab, box, lead in zip(labels, boxes, leader):
@@ -102,12 +109,13 @@ def draw_labels(img: np.ndarray, labels: list[Label], obstacles: list, scale: fl
             end = leader_end(lab.anchor, box)
             cv2.line(img, _ip(lab.anchor), _ip(end), (0, 0, 0), thick + 2, cv2.LINE_AA)
             cv2.line(img, _ip(lab.anchor), _ip(end), lab.color, max(1, thick - 1), cv2.LINE_AA)
-        roi = img[max(y0, 0):max(y1, 0), max(x0, 0):max(x1, 0)]
+        roi = img[max(y0, 0) : max(y1, 0), max(x0, 0) : max(x1, 0)]
         if roi.size:
             roi[:] = (roi.astype(np.float32) * 0.25).astype(np.uint8)  # a dark box, see-through
         _, h, base = _text_size(lab.text, scale, thick)
-        cv2.putText(img, lab.text, (x0 + pad, y0 + pad + h), FONT, scale, lab.color, thick,
-                    cv2.LINE_AA)
+        cv2.putText(
+            img, lab.text, (x0 + pad, y0 + pad + h), FONT, scale, lab.color, thick, cv2.LINE_AA
+        )
     return left_out
 
 
@@ -145,9 +153,14 @@ def _point_marker(img, p, r: int, thick: int) -> list[float]:
     return [p[0] - r - thick, p[1] - r - thick, p[0] + r + thick, p[1] + r + thick]
 
 
-def overview_png(image_bgr: np.ndarray, project: Project, kept: dict[str, np.ndarray],
-                 measurement_labels: dict[str, str], reference_labels: list[str],
-                 max_width: int = 1600) -> tuple[bytes, list[str]]:
+def overview_png(
+    image_bgr: np.ndarray,
+    project: Project,
+    kept: dict[str, np.ndarray],
+    measurement_labels: dict[str, str],
+    reference_labels: list[str],
+    max_width: int = 1600,
+) -> tuple[bytes, list[str]]:
     """The photo with the kept vanishing lines (faint), the references, the measurements and
     the points used, labelled. ``kept`` is {axis: (N,) bool} per line of
     ``project.vanishing_lines`` (absent: all kept); ``measurement_labels`` {id: text};
@@ -202,8 +215,9 @@ def _used_points(project: Project) -> list[str]:
     return order
 
 
-def point_tile(image_bgr: np.ndarray, project: Project, pid: str, segments, half: int = 48,
-               zoom: int = 3) -> np.ndarray:
+def point_tile(
+    image_bgr: np.ndarray, project: Project, pid: str, segments, half: int = 48, zoom: int = 3
+) -> np.ndarray:
     """A ``2 half`` × ``2 half`` pixel window of the photo round point ``pid``, enlarged
     ``zoom`` times (pixels kept square: nearest neighbour, so the placement can be judged
     against the photo's own pixels), the measurement's ``segments`` [(a, b), ...] thin, the
@@ -215,7 +229,7 @@ def point_tile(image_bgr: np.ndarray, project: Project, pid: str, segments, half
     tile = np.zeros((2 * half, 2 * half, 3), np.uint8)
     sx0, sy0, sx1, sy1 = max(x0, 0), max(y0, 0), min(x0 + 2 * half, W), min(y0 + 2 * half, H)
     if sx1 > sx0 and sy1 > sy0:
-        tile[sy0 - y0:sy1 - y0, sx0 - x0:sx1 - x0] = image_bgr[sy0:sy1, sx0:sx1]
+        tile[sy0 - y0 : sy1 - y0, sx0 - x0 : sx1 - x0] = image_bgr[sy0:sy1, sx0:sx1]
     tile = cv2.resize(tile, None, fx=zoom, fy=zoom, interpolation=cv2.INTER_NEAREST)
     ends = {q for seg in segments for q in seg}
     pts = {k: _to_fig(project.points[k].xy, zoom, (x0, y0)) for k in ends}
@@ -235,8 +249,9 @@ def point_tile(image_bgr: np.ndarray, project: Project, pid: str, segments, half
     return tile
 
 
-def crop_png(image_bgr: np.ndarray, project: Project, measurement_id: str,
-             half: int = 48, zoom: int = 3) -> tuple[bytes, int] | None:
+def crop_png(
+    image_bgr: np.ndarray, project: Project, measurement_id: str, half: int = 48, zoom: int = 3
+) -> tuple[bytes, int] | None:
     """A zoomed view of each point of one measurement, side by side (see
     :func:`point_tile`), as PNG with the number of tiles; None when none of its points
     exists. Tiles rather than one crop: the points of a door's height are a photo apart,
@@ -255,8 +270,9 @@ def crop_png(image_bgr: np.ndarray, project: Project, measurement_id: str,
     return _png(np.hstack(row)), len(dict.fromkeys(ids))
 
 
-def direction_png(image_bgr: np.ndarray, segments, axis: str, inliers,
-                  max_width: int = 1400) -> bytes:
+def direction_png(
+    image_bgr: np.ndarray, segments, axis: str, inliers, max_width: int = 1400
+) -> bytes:
     """All lines of one vanishing direction on the photo (greyed): kept lines in the axis
     colour, rejected ones dashed grey, numbered 1..N as in the residual table."""
     img, s = _scaled(image_bgr, max_width)
@@ -272,8 +288,9 @@ def direction_png(image_bgr: np.ndarray, segments, axis: str, inliers,
         else:
             _dashed(img, p, q, REJECTED_BGR, thick, 6 * thick)
         mid = 0.5 * (np.asarray(p) + np.asarray(q))
-        labels.append(Label(f"{axis}{k + 1}", (mid[0], mid[1]),
-                            axis_bgr(axis) if ok else REJECTED_BGR))
+        labels.append(
+            Label(f"{axis}{k + 1}", (mid[0], mid[1]), axis_bgr(axis) if ok else REJECTED_BGR)
+        )
     draw_labels(img, labels, [], max(0.5, img.shape[1] / 1400 * 0.8))
     return _png(img)
 

@@ -4,6 +4,7 @@ formatter (:mod:`sv3dvision.app.presentation`), every word through :func:`tr`.
 Each function returns ``(header, rows)``; the caller lays them out (HTML for the PDF).
 Units in the cells are symbols; the report says each unit in words the first time.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -60,8 +61,9 @@ def problems_about(problems: list[Problem], ids) -> list[Problem]:
 
 
 def measurements_table(project: Project, solution: Solution, problems: list[Problem]) -> Table:
-    header = tuple(_c(h) for h in ("label", "id", "kind", "value", "σ", "95 % interval", "unit",
-                                   "warnings"))
+    header = tuple(
+        _c(h) for h in ("label", "id", "kind", "value", "σ", "95 % interval", "unit", "warnings")
+    )
     results = {m.id: m for m in solution.measurements}
     rows = []
     for m in project.measurements:
@@ -73,8 +75,9 @@ def measurements_table(project: Project, solution: Solution, problems: list[Prob
         notes = "; ".join(p.message for p in problems_about(problems, (m.id, *m.points)))
         if r is None and not notes:
             notes = _c("not computed (see the warnings)")
-        rows.append((display_label(m.label, m.id), m.id, _c(m.kind), v, s, ci,
-                     unit_symbol(unit), notes))
+        rows.append(
+            (display_label(m.label, m.id), m.id, _c(m.kind), v, s, ci, unit_symbol(unit), notes)
+        )
     return header, rows
 
 
@@ -190,14 +193,16 @@ _FOR_LUPDATE = (
 
 
 def constraint_text(on: str, through) -> str:
-    names = (" – ".join(through) if isinstance(through, (tuple, list)) else (through or ""))
+    names = " – ".join(through) if isinstance(through, (tuple, list)) else (through or "")
     return translate("report", CONSTRAINT_TEXT.get(on, on)).format(through=names)
 
 
 def points_table(project: Project, solution: Solution) -> Table:
     """Each point: its constraint, image position and world X, Y, Z each with its σ."""
-    header = tuple(_c(h) for h in ("point", "constraint", "image u, v (px)", "X ± σ (m)",
-                                   "Y ± σ (m)", "Z ± σ (m)"))
+    header = tuple(
+        _c(h)
+        for h in ("point", "constraint", "image u, v (px)", "X ± σ (m)", "Y ± σ (m)", "Z ± σ (m)")
+    )
     rows = []
     for pid, p in project.points.items():
         r = solution.points.get(pid)
@@ -208,8 +213,14 @@ def points_table(project: Project, solution: Solution) -> Table:
             v, sv = value_sigma_texts(x, sig, "m")
             exact = sv == "0"  # fixed by its construction (σ below 0.1 mm)
             cells.append(f"{v} ± {sv}" if x is not None and is_number(sig) and not exact else v)
-        rows.append((pid, constraint_text(p.on, p.through),
-                     f"{fixed(p.xy[0], 1)}, {fixed(p.xy[1], 1)}", *cells))
+        rows.append(
+            (
+                pid,
+                constraint_text(p.on, p.through),
+                f"{fixed(p.xy[0], 1)}, {fixed(p.xy[1], 1)}",
+                *cells,
+            )
+        )
     return header, rows
 
 
@@ -263,22 +274,30 @@ def camera_table(project: Project, solution: Solution) -> Table:
             v_text, s_text = fixed(value, 4), UNKNOWN
         rows.append((_c(name), v_text, s_text, "", how))
     for key, name in (("axis_deg", "axis"), ("tilt_deg", "tilt"), ("swing_deg", "swing")):
-        rows.append((_c(name), *value_sigma_texts(d[key], d[f"{key}_sigma"], "deg"), "°",
-                     _c("estimated")))
+        rows.append(
+            (_c(name), *value_sigma_texts(d[key], d[f"{key}_sigma"], "deg"), "°", _c("estimated"))
+        )
     cs = d.get("center_sigma") or [None] * 3
     for k, a in enumerate("XYZ"):
         value = None if cam.C is None else float(cam.C[k])
         how = _c("estimated") if value is not None else _c("unknown: no scale")
-        rows.append((translate("report", "camera centre {axis}").format(axis=a),
-                     *value_sigma_texts(value, cs[k], "m"), "m", how))
+        rows.append(
+            (
+                translate("report", "camera centre {axis}").format(axis=a),
+                *value_sigma_texts(value, cs[k], "m"),
+                "m",
+                how,
+            )
+        )
     return header, rows
 
 
 def vanishing_points_table(solution: Solution) -> Table:
     """Each VP's pixel position (undistorted) with its 2 × 2 covariance, the lines kept
     and the residual σ₀."""
-    header = tuple(_c(h) for h in ("direction", "x", "y", "σ x", "σ y", "correlation",
-                                   "lines kept", "σ₀ (px)"))
+    header = tuple(
+        _c(h) for h in ("direction", "x", "y", "σ x", "σ y", "correlation", "lines kept", "σ₀ (px)")
+    )
     rows = []
     for a, vp in sorted(solution.vanishing_points.items()):
         xy, cov = vp.xy, vp.cov_xy
@@ -291,8 +310,9 @@ def vanishing_points_table(solution: Solution) -> Table:
             y, sy = value_sigma_texts(xy[1], syv, "px")
             corr = fixed(c[0, 1] / (sxv * syv), 2) if sxv > 0 and syv > 0 else UNKNOWN
         n_in = int(np.sum(vp.inliers))
-        rows.append((a, x, y, sx, sy, corr, f"{n_in} / {len(vp.residuals_px)}",
-                     fixed(vp.sigma0_px, 2)))
+        rows.append(
+            (a, x, y, sx, sy, corr, f"{n_in} / {len(vp.residuals_px)}", fixed(vp.sigma0_px, 2))
+        )
     return header, rows
 
 
@@ -319,11 +339,17 @@ def residuals_table(segments, vp, blocks: int = 2) -> Table:
     cells = []
     for k, (u1, v1, u2, v2) in enumerate(segments):
         r = res[k] if res is not None and k < len(res) else None
-        cells.append((str(k + 1), fixed(np.hypot(u2 - u1, v2 - v1), 1),
-                      fixed(r, 2, signed=True) if is_number(r) else UNKNOWN,
-                      fixed(w[k], 2) if w is not None and k < len(w) else UNKNOWN,
-                      (_c("yes") if inl[k] else _c("rejected")) if inl is not None and k < len(inl)
-                      else UNKNOWN))
+        cells.append(
+            (
+                str(k + 1),
+                fixed(np.hypot(u2 - u1, v2 - v1), 1),
+                fixed(r, 2, signed=True) if is_number(r) else UNKNOWN,
+                fixed(w[k], 2) if w is not None and k < len(w) else UNKNOWN,
+                (_c("yes") if inl[k] else _c("rejected"))
+                if inl is not None and k < len(inl)
+                else UNKNOWN,
+            )
+        )
     blocks = max(1, min(blocks, len(cells)))
     n_rows = -(-len(cells) // blocks)
     rows = []
@@ -339,8 +365,9 @@ def residuals_table(segments, vp, blocks: int = 2) -> Table:
 def repeats_table(project: Project, take_values) -> Table:
     """Mean, S, t, prediction half-width and discrepancy of each measurement with two or
     more takes; ``take_values(project, id)`` gives the values of the takes."""
-    header = tuple(_c(h) for h in ("measurement", "n", "mean", "S", "t", "half-width",
-                                   "discrepancy"))
+    header = tuple(
+        _c(h) for h in ("measurement", "n", "mean", "S", "t", "half-width", "discrepancy")
+    )
     rows = []
     for m in project.measurements:
         if len(m.takes or []) < 2:
@@ -352,6 +379,15 @@ def repeats_table(project: Project, take_values) -> Table:
         mean, S = value_sigma_texts(st.mean, st.S)
         hw = value_sigma_texts(st.half_width, st.half_width)[0]
         disc = st.discrepancy
-        rows.append((display_label(m.label, m.id), str(st.n), mean, S, fixed(st.t, 3), f"± {hw}",
-                     UNKNOWN if disc is None else value_sigma_texts(disc, st.S, signed=True)[0]))
+        rows.append(
+            (
+                display_label(m.label, m.id),
+                str(st.n),
+                mean,
+                S,
+                fixed(st.t, 3),
+                f"± {hw}",
+                UNKNOWN if disc is None else value_sigma_texts(disc, st.S, signed=True)[0],
+            )
+        )
     return header, rows

@@ -23,6 +23,7 @@ with :func:`QT_TRANSLATE_NOOP` (the constants themselves, and one ``_FOR_LUPDATE
 module; ``tests/app/test_report.py`` fails when a text is missing from it). lupdate over
 ``sv3dvision/app`` finds 172 texts in the contexts ``report`` and ``units``.
 """
+
 from __future__ import annotations
 
 from collections.abc import Callable

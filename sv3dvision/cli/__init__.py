@@ -12,6 +12,7 @@ Exit codes: 0 success; 1 the solve reported errors (the JSON is still written, i
 "problems" say why); 2 unusable input (bad project file, unreadable image, bad arguments).
 A user error is one line on stderr, never a Python traceback.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -36,13 +37,20 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="sv3dvision",
         description="Metric analysis of a scene from a single photograph.",
-        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+        epilog=EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     parser.add_argument("--version", action="version", version=f"sv3dvision {program_version()}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMANDS:
         module = importlib.import_module(f"{__name__}.{name}")
-        p = sub.add_parser(module.NAME, help=module.HELP, description=module.__doc__,
-                           epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+        p = sub.add_parser(
+            module.NAME,
+            help=module.HELP,
+            description=module.__doc__,
+            epilog=EPILOG,
+            formatter_class=argparse.RawDescriptionHelpFormatter,
+        )
         module.add_arguments(p)
         p.set_defaults(run=module.run)
     return parser
@@ -61,13 +69,17 @@ def missing_desktop_library(err: ImportError) -> str | None:
     ``err`` is about something else (a bug, which must not be hidden)."""
     name = (getattr(err, "name", None) or "").split(".")[0]
     if isinstance(err, ModuleNotFoundError) and name in DESKTOP_MODULES:
-        return (f"this command needs the desktop libraries ({name} is not installed): "
-                "pip install 'sv3dvision[gui]'")
+        return (
+            f"this command needs the desktop libraries ({name} is not installed): "
+            "pip install 'sv3dvision[gui]'"
+        )
     text = str(err)
     if "cannot open shared object file" in text:
         library = text.split(":")[0].strip()
-        return (f"the desktop libraries could not load ({library} is missing): on Debian or "
-                "Ubuntu run scripts/install-system-packages.sh --gui")
+        return (
+            f"the desktop libraries could not load ({library} is missing): on Debian or "
+            "Ubuntu run scripts/install-system-packages.sh --gui"
+        )
     return None
 
 

@@ -13,6 +13,7 @@ focal length, principal point, k1, k2 and their covariance, the RMS of the corne
 board and the photos with their SHA-256 (resources/docs/camera-profile.md). A summary is
 printed on stdout.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -39,16 +40,28 @@ VIEW_RMS_WARNING_RATIO = 3.0
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("photos", nargs="+", metavar="PHOTO", help="photos of the board")
-    parser.add_argument("--board", required=True, metavar="COLSxROWS",
-                        help="inner corners of a chessboard, e.g. 9x6, or charuco:COLSxROWS "
-                             "(squares of a ChArUco board)")
-    parser.add_argument("--square", required=True, metavar="SIZE",
-                        help="side of a square with its unit, e.g. 25mm, 2.5cm, 0.025m")
+    parser.add_argument(
+        "--board",
+        required=True,
+        metavar="COLSxROWS",
+        help="inner corners of a chessboard, e.g. 9x6, or charuco:COLSxROWS "
+        "(squares of a ChArUco board)",
+    )
+    parser.add_argument(
+        "--square",
+        required=True,
+        metavar="SIZE",
+        help="side of a square with its unit, e.g. 25mm, 2.5cm, 0.025m",
+    )
     parser.add_argument("--marker", metavar="SIZE", help="ChArUco: side of a marker, e.g. 22mm")
-    parser.add_argument("--dictionary", default="DICT_4X4_50",
-                        help="ChArUco: OpenCV's ArUco dictionary (default DICT_4X4_50)")
-    parser.add_argument("--out", required=True, metavar="CAMERA.json",
-                        help="the camera profile to write")
+    parser.add_argument(
+        "--dictionary",
+        default="DICT_4X4_50",
+        help="ChArUco: OpenCV's ArUco dictionary (default DICT_4X4_50)",
+    )
+    parser.add_argument(
+        "--out", required=True, metavar="CAMERA.json", help="the camera profile to write"
+    )
     add_force_argument(parser)
 
 
@@ -57,8 +70,10 @@ def parse_board(text: str) -> tuple[str, tuple[int, int]]:
     (7, 5)) squares; each at least 2."""
     m = re.fullmatch(r"\s*(charuco:)?\s*(\d+)\s*[xX×]\s*(\d+)\s*", text)
     if not m or int(m[2]) < 2 or int(m[3]) < 2:
-        raise CommandError(f"--board {text}: expected COLSxROWS (inner corners, e.g. 9x6) or "
-                           "charuco:COLSxROWS (squares)")
+        raise CommandError(
+            f"--board {text}: expected COLSxROWS (inner corners, e.g. 9x6) or "
+            "charuco:COLSxROWS (squares)"
+        )
     return ("charuco" if m[1] else "chessboard"), (int(m[2]), int(m[3]))
 
 
@@ -80,20 +95,32 @@ def _board(args: argparse.Namespace) -> tuple[dict[str, Any], Callable[[Any], An
     if kind == "chessboard":
         if args.marker is not None:
             raise CommandError("--marker: only for a ChArUco board (--board charuco:COLSxROWS)")
-        return ({"kind": kind, "inner_corners": list(size), "square_m": square},
-                lambda gray: find_chessboard(gray, size))
+        return (
+            {"kind": kind, "inner_corners": list(size), "square_m": square},
+            lambda gray: find_chessboard(gray, size),
+        )
     if args.marker is None:
         raise CommandError("--board charuco: needs --marker (the side of a marker, e.g. 22mm)")
     marker = parse_square(args.marker, "--marker")
     if marker >= square:
         raise CommandError("--marker: a marker must be smaller than a square")
-    if not re.fullmatch(r"DICT_[A-Z0-9_]+", args.dictionary) or \
-            not isinstance(getattr(cv2.aruco, args.dictionary, None), int):
-        raise CommandError(f"--dictionary {args.dictionary}: not an OpenCV ArUco dictionary "
-                           "(e.g. DICT_4X4_50, DICT_5X5_100)")
-    return ({"kind": kind, "squares": list(size), "square_m": square, "marker_m": marker,
-             "dictionary": args.dictionary},
-            lambda gray: find_charuco(gray, size, square, marker, args.dictionary))
+    if not re.fullmatch(r"DICT_[A-Z0-9_]+", args.dictionary) or not isinstance(
+        getattr(cv2.aruco, args.dictionary, None), int
+    ):
+        raise CommandError(
+            f"--dictionary {args.dictionary}: not an OpenCV ArUco dictionary "
+            "(e.g. DICT_4X4_50, DICT_5X5_100)"
+        )
+    return (
+        {
+            "kind": kind,
+            "squares": list(size),
+            "square_m": square,
+            "marker_m": marker,
+            "dictionary": args.dictionary,
+        },
+        lambda gray: find_charuco(gray, size, square, marker, args.dictionary),
+    )
 
 
 def run(args: argparse.Namespace) -> int:
@@ -109,8 +136,9 @@ def run(args: argparse.Namespace) -> int:
             raise CommandError(str(err)) from None
         view = find(np.ascontiguousarray(image.gray()))
         if view is None:
-            why = f"the {args.board} board was not found" + \
-                (" whole" if board["kind"] == "chessboard" else "")
+            why = f"the {args.board} board was not found" + (
+                " whole" if board["kind"] == "chessboard" else ""
+            )
             photos.append(ProfilePhoto(str(path.resolve()), image.sha256, False, None, why))
             warning(NAME, f"{path}: {why}; photo not used")
             continue
@@ -118,12 +146,16 @@ def run(args: argparse.Namespace) -> int:
         views.append(view)
         photos.append(ProfilePhoto(str(path.resolve()), image.sha256, True))
     if len(sizes) > 1:
-        raise CommandError("the photos have different sizes "
-                           f"({', '.join(f'{w}x{h}' for w, h in sorted(sizes))}); "
-                           "a profile is for one size")
+        raise CommandError(
+            "the photos have different sizes "
+            f"({', '.join(f'{w}x{h}' for w, h in sorted(sizes))}); "
+            "a profile is for one size"
+        )
     if len(views) < 3:
-        raise CommandError(f"the board was found on {len(views)} photo(s); a calibration needs "
-                           "at least 3 (better 10 or more, at various angles)")
+        raise CommandError(
+            f"the board was found on {len(views)} photo(s); a calibration needs "
+            "at least 3 (better 10 or more, at various angles)"
+        )
     try:
         estimate = calibrate_from_views(views, board.get("inner_corners"), board["square_m"])
     except GeometryError as err:
@@ -134,8 +166,11 @@ def run(args: argparse.Namespace) -> int:
     median = float(np.median(estimate.view_rms_px))
     for p in used:
         if p.rms_px is not None and p.rms_px > VIEW_RMS_WARNING_RATIO * median:
-            warning(NAME, f"{p.path}: its corners fit {p.rms_px:.2f} px RMS against a median of "
-                          f"{median:.2f} px; check the photo (blur, a bent board)")
+            warning(
+                NAME,
+                f"{p.path}: its corners fit {p.rms_px:.2f} px RMS against a median of "
+                f"{median:.2f} px; check the photo (blur, a bent board)",
+            )
     width, height = sizes.pop()
     profile = profile_from_estimate(estimate, width, height, board, photos)
     try:
@@ -143,13 +178,18 @@ def run(args: argparse.Namespace) -> int:
     except OSError as err:
         raise CommandError(f"{out}: cannot write the profile ({err.strerror or err})") from None
     s = profile.sigmas
-    print(f"{len(used)} of {len(photos)} photos used, {width}x{height}, "
-          f"RMS {profile.rms_px:.3f} px\n"
-          f"f  = {profile.focal_px:.2f} ± {s[0]:.2f} px\n"
-          f"cx = {profile.principal_point[0]:.2f} ± {s[1]:.2f} px, "
-          f"cy = {profile.principal_point[1]:.2f} ± {s[2]:.2f} px\n"
-          f"k1 = {profile.k1:.5f} ± {s[3]:.5f}, k2 = {profile.k2:.5f} ± {s[4]:.5f}\n"
-          f"written to {out}")
-    audit(NAME, outputs=[str(out)], photos=[{"path": p.path, "sha256": p.sha256, "used": p.used}
-                                             for p in photos])
+    print(
+        f"{len(used)} of {len(photos)} photos used, {width}x{height}, "
+        f"RMS {profile.rms_px:.3f} px\n"
+        f"f  = {profile.focal_px:.2f} ± {s[0]:.2f} px\n"
+        f"cx = {profile.principal_point[0]:.2f} ± {s[1]:.2f} px, "
+        f"cy = {profile.principal_point[1]:.2f} ± {s[2]:.2f} px\n"
+        f"k1 = {profile.k1:.5f} ± {s[3]:.5f}, k2 = {profile.k2:.5f} ± {s[4]:.5f}\n"
+        f"written to {out}"
+    )
+    audit(
+        NAME,
+        outputs=[str(out)],
+        photos=[{"path": p.path, "sha256": p.sha256, "used": p.used} for p in photos],
+    )
     return EXIT_OK

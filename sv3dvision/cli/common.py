@@ -1,5 +1,6 @@
 """What every command shares: exit codes, one-line messages, writing JSON output, the
 app layer's errors as exit codes."""
+
 from __future__ import annotations
 
 import sys
@@ -31,8 +32,9 @@ def app_errors():
     try:
         yield
     except document.DocumentError as err:
-        raise CommandError(str(err), EXIT_SOLVE if err.kind == document.SOLVE
-                           else EXIT_INPUT) from None
+        raise CommandError(
+            str(err), EXIT_SOLVE if err.kind == document.SOLVE else EXIT_INPUT
+        ) from None
 
 
 def _say(command: str | None, level: str, message: str) -> None:
@@ -52,11 +54,13 @@ def say_problems(command: str | None, problems) -> None:
     """Each problem (core.problems.Problem) as one line, "WHERE: MESSAGE", at its severity."""
     for p in problems:
         (error if p.severity == "error" else warning)(
-            command, (f"{p.where}: " if p.where else "") + p.message)
+            command, (f"{p.where}: " if p.where else "") + p.message
+        )
 
 
-def refuse_overwrite(out: str | None, option: str, force: bool = False, *,
-                     keep_projects: bool = True, **protected) -> None:
+def refuse_overwrite(
+    out: str | None, option: str, force: bool = False, *, keep_projects: bool = True, **protected
+) -> None:
     """Check the output path ``out`` by the output rule (sv3dvision.app.outputs): never one
     of the ``protected`` files (the project read, the evidence image), a folder or a
     missing folder, nor (``keep_projects``, for every output that is not a project) an
@@ -65,6 +69,7 @@ def refuse_overwrite(out: str | None, option: str, force: bool = False, *,
     if out is None or out == "-":
         return
     from ..app.outputs import OutputRefused, plan_outputs
+
     shields = {what.replace("_", " "): path for what, path in protected.items()}
     try:
         plan_outputs([out], shields, force=force, keep_projects=keep_projects)
@@ -80,9 +85,11 @@ def checked_output_file(out: str, option: str, force: bool = False, **protected)
 
 
 def add_force_argument(parser) -> None:
-    parser.add_argument("--force", action="store_true",
-                        help="replace output files that exist already (never the photo or "
-                             "the project read)")
+    parser.add_argument(
+        "--force",
+        action="store_true",
+        help="replace output files that exist already (never the photo or the project read)",
+    )
 
 
 def write_json(data, out: str | None) -> None:

@@ -1,14 +1,22 @@
 """Open a project, fill missing vanishing lines automatically and solve (app.document), with
 the warnings on stderr: what ``measure``, ``export`` and ``report`` share."""
+
 from __future__ import annotations
 
 from ..app.document import Solved, open_project, solve_document
 from .common import CommandError, app_errors, refuse_overwrite, say_problems
 
 
-def load_and_solve(path: str, command: str, *, no_auto: bool = False, strict: bool = False,
-                   output: tuple[str | None, str] | None = None, force: bool = False,
-                   require_ok: bool = True) -> Solved:
+def load_and_solve(
+    path: str,
+    command: str,
+    *,
+    no_auto: bool = False,
+    strict: bool = False,
+    output: tuple[str | None, str] | None = None,
+    force: bool = False,
+    require_ok: bool = True,
+) -> Solved:
     """The project at ``path`` solved (:func:`~sv3dvision.app.document.solve_document`).
 
     Prints the load warnings (``strict``: the first one is an error instead) and the
@@ -19,8 +27,13 @@ def load_and_solve(path: str, command: str, *, no_auto: bool = False, strict: bo
     with app_errors():
         loaded = open_project(path)
         if output is not None:
-            refuse_overwrite(output[0], output[1], force, project_file=loaded.path,
-                             image=loaded.project.image.path)
+            refuse_overwrite(
+                output[0],
+                output[1],
+                force,
+                project_file=loaded.path,
+                image=loaded.project.image.path,
+            )
         say_problems(command, loaded.warnings)
         if strict and loaded.warnings:
             first = loaded.warnings[0]

@@ -9,6 +9,7 @@ at a temporary file while the command runs and Python's own stderr at the real o
 end what the libraries wrote is given as one warning line (not after an error, whose line
 must stay the only one). Qt's chatter about its platform plugin is dropped. NumPy's
 RuntimeWarnings are silenced here: every output is checked for finite numbers instead."""
+
 from __future__ import annotations
 
 import contextlib
@@ -77,8 +78,14 @@ def library_output_captured():
         on_fd2 = original.fileno() == 2
     except (OSError, ValueError, AttributeError):  # replaced (a test's capture): leave it
         on_fd2 = False
-    ours = open(saved, "w", encoding=getattr(original, "encoding", None) or "utf-8",
-                errors="backslashreplace", buffering=1, closefd=False)
+    ours = open(
+        saved,
+        "w",
+        encoding=getattr(original, "encoding", None) or "utf-8",
+        errors="backslashreplace",
+        buffering=1,
+        closefd=False,
+    )
     os.dup2(capture.fileno(), 2)
     if on_fd2:
         sys.stderr = ours

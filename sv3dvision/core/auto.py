@@ -27,6 +27,7 @@ boundary and returns an AutoResult without lines, VPs or camera whose problems h
 ``cancelled`` -- never an exception. The callback runs on the caller's thread; it is a plain
 function (no Qt here), so a GUI passes one that reads a flag its Cancel button sets.
 """
+
 from __future__ import annotations
 
 import time
@@ -35,8 +36,7 @@ from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
-from . import AXES
-from . import auto_uncertainty
+from . import AXES, auto_uncertainty
 from .atlanta import find_horizontal_directions, fit_horizon, heights_agreement, horizon_scatter
 from .auto_uncertainty import N_INDEPENDENT, with_independence_cap, with_sigma0_floor
 from .calibration import ASSUMED_PP_SIGMA_FRACTION, Calibration, assumed_pp_sigma, calibrate
@@ -49,7 +49,12 @@ from .problems import GeometryError, Problem, Problems
 from .propagation import numeric_jacobian
 from .scene import CameraPrior
 from .segments import detect_segments, segment_lengths, to_gray_float
-from .vanishing import VanishingPoint, condition_segments, geometric_residuals, vanishing_point_from_segments
+from .vanishing import (
+    VanishingPoint,
+    condition_segments,
+    geometric_residuals,
+    vanishing_point_from_segments,
+)
 
 MIN_IMAGE_SIDE = 32
 # the final VP fit of a direction uses at most this many (the longest) segments
@@ -82,8 +87,15 @@ EXTRA_ON_HORIZON_SIGMA = 2.0
 MIN_CONFIDENCE = 0.01
 # fraction of the run done when a stage has finished: rough shares of the wall time on the
 # synthetic scenes (640x480 .. 3008x2000: LSD ~40 %, distortion rounds up to 30 %)
-STAGE_DONE = {"segments": 0.40, "merging": 0.45, "clustering": 0.55, "distortion": 0.85,
-              "vps": 0.90, "calibration": 0.97, "done": 1.0}
+STAGE_DONE = {
+    "segments": 0.40,
+    "merging": 0.45,
+    "clustering": 0.55,
+    "distortion": 0.85,
+    "vps": 0.90,
+    "calibration": 0.97,
+    "done": 1.0,
+}
 # (stage, fraction done) -> keep going?  (False stops the run at that stage boundary)
 ProgressCallback = Callable[[str, float], bool]
 
@@ -217,27 +229,43 @@ def resolve_params(params: AutoParams | None, width: int, height: int) -> AutoPa
     p.inlier_sigma_px = p.inlier_sigma_px if p.inlier_sigma_px is not None else 0.5
     p.inlier_min_angle_deg = p.inlier_min_angle_deg if p.inlier_min_angle_deg is not None else 0.5
     p.n_samples = p.n_samples if p.n_samples is not None else 0
-    p.pp_sigma_frac = p.pp_sigma_frac if p.pp_sigma_frac is not None else 2.0 * ASSUMED_PP_SIGMA_FRACTION
+    p.pp_sigma_frac = (
+        p.pp_sigma_frac if p.pp_sigma_frac is not None else 2.0 * ASSUMED_PP_SIGMA_FRACTION
+    )
     p.distortion = True if p.distortion is None else p.distortion
-    p.support_length_px = p.support_length_px if p.support_length_px is not None else 3.0 * p.min_length_px
-    p.vp_independent_segments = (p.vp_independent_segments if p.vp_independent_segments is not None
-                                 else N_INDEPENDENT)
+    p.support_length_px = (
+        p.support_length_px if p.support_length_px is not None else 3.0 * p.min_length_px
+    )
+    p.vp_independent_segments = (
+        p.vp_independent_segments if p.vp_independent_segments is not None else N_INDEPENDENT
+    )
     # read at call time: a benchmark may switch the module default
-    p.vp_sigma0_floor = (bool(p.vp_sigma0_floor) if p.vp_sigma0_floor is not None
-                         else bool(auto_uncertainty.SIGMA0_FLOOR))
+    p.vp_sigma0_floor = (
+        bool(p.vp_sigma0_floor)
+        if p.vp_sigma0_floor is not None
+        else bool(auto_uncertainty.SIGMA0_FLOOR)
+    )
     return p
 
 
 def _check_image(gray) -> tuple[np.ndarray | None, Problem | None]:
     a = np.asarray(gray)
     if a.ndim not in (2, 3) or a.size == 0:
-        return None, Problem("bad_image", f"expected a (H, W) grey image, got an array of shape {a.shape}", "image")
+        return None, Problem(
+            "bad_image", f"expected a (H, W) grey image, got an array of shape {a.shape}", "image"
+        )
     g = to_gray_float(a)
     H, W = g.shape
     if min(H, W) < MIN_IMAGE_SIDE:
-        return None, Problem("image_too_small", f"the image is {W}x{H} px; at least {MIN_IMAGE_SIDE} px a side is needed", "image")
+        return None, Problem(
+            "image_too_small",
+            f"the image is {W}x{H} px; at least {MIN_IMAGE_SIDE} px a side is needed",
+            "image",
+        )
     if float(g.std()) < 1.0:
-        return None, Problem("blank_image", "the image is (nearly) uniform: there are no edges to find", "image")
+        return None, Problem(
+            "blank_image", "the image is (nearly) uniform: there are no edges to find", "image"
+        )
     return g, None
 
 
@@ -260,9 +288,13 @@ class _Progress:
             raise _Cancelled(stage)
 
 
-def analyze_image(gray: np.ndarray, prior: CameraPrior | None = None,
-                  params: AutoParams | None = None, *,
-                  progress: ProgressCallback | None = None) -> AutoResult:
+def analyze_image(
+    gray: np.ndarray,
+    prior: CameraPrior | None = None,
+    params: AutoParams | None = None,
+    *,
+    progress: ProgressCallback | None = None,
+) -> AutoResult:
     """Find the vanishing lines of a photo and calibrate the camera from them.
 
     gray : (H, W) uint8 or float grey image (colour (H, W, 3) BGR is converted).
@@ -274,7 +306,7 @@ def analyze_image(gray: np.ndarray, prior: CameraPrior | None = None,
     t_all = time.perf_counter()
     prior = prior or CameraPrior()
     a = np.asarray(gray)
-    H, W = (a.shape[:2] if a.ndim >= 2 else (0, 0))
+    H, W = a.shape[:2] if a.ndim >= 2 else (0, 0)
     res = AutoResult(width=int(W), height=int(H))
     probs = Problems()
     report = _Progress(progress)
@@ -289,7 +321,9 @@ def analyze_image(gray: np.ndarray, prior: CameraPrior | None = None,
         probs.items.append(e.problem)
     except (np.linalg.LinAlgError, ValueError, FloatingPointError, ZeroDivisionError) as e:
         # numerical breakdown on a pathological image: reported, never a trace
-        probs.error("numerical_failure", f"the analysis broke down numerically ({type(e).__name__}: {e})")
+        probs.error(
+            "numerical_failure", f"the analysis broke down numerically ({type(e).__name__}: {e})"
+        )
     res.problems = probs.items
     res.timings["total"] = time.perf_counter() - t_all
     if progress is not None and not any(p.code == "cancelled" for p in res.problems):
@@ -302,8 +336,9 @@ def _tick(res, name, t0):
     return time.perf_counter()
 
 
-def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
-         report: _Progress) -> None:
+def _run(
+    a, prior: CameraPrior, params, res: AutoResult, probs: Problems, report: _Progress
+) -> None:
     g, bad = _check_image(a)
     if bad is not None:
         probs.items.append(bad)
@@ -313,12 +348,18 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
     res.params = asdict(p)
     t = time.perf_counter()
     # detect down to half the mini-segment length: the short pieces are distortion evidence
-    ss = detect_segments(g, min_length=max(4.0, 0.5 * min(p.mini_length_px, p.min_length_px)),
-                         max_side=p.max_side)
+    ss = detect_segments(
+        g, min_length=max(4.0, 0.5 * min(p.mini_length_px, p.min_length_px)), max_side=p.max_side
+    )
     t = _tick(res, "segments", t)
     report("segments")
-    mr = merge_collinear(ss.segments, angle_tol_deg=p.merge_angle_deg, dist_tol_px=p.merge_dist_px,
-                         gap_tol_px=p.merge_gap_px, mini_length_px=p.mini_length_px)
+    mr = merge_collinear(
+        ss.segments,
+        angle_tol_deg=p.merge_angle_deg,
+        dist_tol_px=p.merge_dist_px,
+        gap_tol_px=p.merge_gap_px,
+        mini_length_px=p.mini_length_px,
+    )
     keep = segment_lengths(mr.segments) >= p.min_length_px
     merged = mr.segments[keep]
     groups = [gr for gr, k in zip(mr.groups, keep) if k]
@@ -326,18 +367,32 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
     mini = ss.segments[mr.mini]
     t = _tick(res, "merging", t)
     report("merging")
-    res.counts = {"raw": len(ss), "merged": int(len(merged)), "mini": int(len(mini)),
-                  "pyramid_scale": ss.scale}
+    res.counts = {
+        "raw": len(ss),
+        "merged": int(len(merged)),
+        "mini": int(len(mini)),
+        "pyramid_scale": ss.scale,
+    }
     res.segments = np.vstack([merged, mini]) if len(mini) else merged
     res.is_mini = np.r_[np.zeros(len(merged), bool), np.ones(len(mini), bool)]
     res.labels = ["outlier"] * len(res.segments)
     if len(merged) < 6:
-        probs.error("too_few_lines", f"only {len(merged)} straight segments longer than "
-                    f"{p.min_length_px:.0f} px were found; at least 6 are needed", "segments")
+        probs.error(
+            "too_few_lines",
+            f"only {len(merged)} straight segments longer than "
+            f"{p.min_length_px:.0f} px were found; at least 6 are needed",
+            "segments",
+        )
         return
-    kw = dict(focal_px=prior.focal_px, principal_point=prior.principal_point,
-              sigma_px=p.inlier_sigma_px, min_angle_deg=p.inlier_min_angle_deg,
-              n_samples=p.n_samples, pp_sigma_frac=p.pp_sigma_frac, seed=p.seed)
+    kw = dict(
+        focal_px=prior.focal_px,
+        principal_point=prior.principal_point,
+        sigma_px=p.inlier_sigma_px,
+        min_angle_deg=p.inlier_min_angle_deg,
+        n_samples=p.n_samples,
+        pp_sigma_frac=p.pp_sigma_frac,
+        seed=p.seed,
+    )
     k1, k2 = float(prior.k1), float(prior.k2)
     und = _undistort_segments(merged, W, H, _camera_guess(prior, W, H), k1, k2)
     frame = find_manhattan_frame(und, W, H, **kw)
@@ -365,11 +420,24 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
         for round_i in range(DISTORTION_ROUNDS):
             # labels with a wider threshold: edges curved by a strong distortion are what
             # measures it, and the frame's own threshold tends to leave them out
-            lab_d = assign_segments(und, W, H, frame, sigma_px=DISTORTION_LABEL_WIDEN * p.inlier_sigma_px,
-                                    min_angle_deg=DISTORTION_LABEL_WIDEN * p.inlier_min_angle_deg)
-            d = estimate_radial_distortion(pts, lab_d, frame.f, frame.cx, frame.cy, lengths=L_merged,
-                                           with_k2=bool(p.k2) if p.k2 is not None else True,
-                                           significance=PLUMB_CORROBORATION if seeded else None)
+            lab_d = assign_segments(
+                und,
+                W,
+                H,
+                frame,
+                sigma_px=DISTORTION_LABEL_WIDEN * p.inlier_sigma_px,
+                min_angle_deg=DISTORTION_LABEL_WIDEN * p.inlier_min_angle_deg,
+            )
+            d = estimate_radial_distortion(
+                pts,
+                lab_d,
+                frame.f,
+                frame.cx,
+                frame.cy,
+                lengths=L_merged,
+                with_k2=bool(p.k2) if p.k2 is not None else True,
+                significance=PLUMB_CORROBORATION if seeded else None,
+            )
             if seeded and not d.applied:
                 break  # not corroborated: dropped below
             confirming, seeded, seeded_now = seeded, False, False  # corroborated (or no seed)
@@ -387,7 +455,11 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
                 if dist.reason == "not estimated":
                     dist = d
                 break
-            if dist.applied and abs(d.k1 - dist.k1) <= dist.sigma_k1_fit and abs(d.k2 - dist.k2) <= (dist.sigma_k2 if np.isfinite(dist.sigma_k2) else 0.0):
+            if (
+                dist.applied
+                and abs(d.k1 - dist.k1) <= dist.sigma_k1_fit
+                and abs(d.k2 - dist.k2) <= (dist.sigma_k2 if np.isfinite(dist.sigma_k2) else 0.0)
+            ):
                 if confirming:
                     dist = replace(dist, reason=dist.reason + ", confirmed by the frame's lines")
                 break  # settled: the same correction again (within its σ) would not change the frame
@@ -402,10 +474,15 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
                 if confirming:
                     dist = replace(dist, reason=dist.reason + ", confirmed by the frame's lines")
                 if not dist.applied:
-                    dist = replace(d, k1=0.0, k2=0.0, applied=False,
-                                   reason=f"k1 = {d.k1:.4g} (sigma {d.sigma_k1:.2g}) left at 0: the lines "
-                                          f"agree less with a Manhattan frame once corrected (score "
-                                          f"{frame.score:.4g} -> {frame_d.score:.4g})")
+                    dist = replace(
+                        d,
+                        k1=0.0,
+                        k2=0.0,
+                        applied=False,
+                        reason=f"k1 = {d.k1:.4g} (sigma {d.sigma_k1:.2g}) left at 0: the lines "
+                        f"agree less with a Manhattan frame once corrected (score "
+                        f"{frame.score:.4g} -> {frame_d.score:.4g})",
+                    )
                 break
             dist, und, frame, seeded = d, und_d, frame_d, seeded_now
             # each round is a new triplet search (the dearest part): a boundary of its own
@@ -415,25 +492,35 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
             # the frame the seed made possible does not show the distortion in its own lines
             # (straightness and VP convergence together): the seed alone is too weak, dropped
             # (YUD P1080023: a plumb-line k1 = -0.05 moved the search to a wrong triplet)
-            dist = replace(dist, k1=0.0, k2=0.0, applied=False,
-                           reason=f"the straightness of the longest edges suggested k1 = {dist.k1:.4g} "
-                                  f"(sigma {dist.sigma_k1:.2g}), but the lines of the frame found after "
-                                  f"that correction do not confirm it; left at 0")
+            dist = replace(
+                dist,
+                k1=0.0,
+                k2=0.0,
+                applied=False,
+                reason=f"the straightness of the longest edges suggested k1 = {dist.k1:.4g} "
+                f"(sigma {dist.sigma_k1:.2g}), but the lines of the frame found after "
+                f"that correction do not confirm it; left at 0",
+            )
             und, frame = und0, frame0
     t = _tick(res, "distortion", t)
     report("distortion")
     res.distortion, res.frame = dist, frame
     mini_und = _undistort_segments(mini, W, H, frame, dist.k1, dist.k2)
-    mini_lab = assign_segments(mini_und, W, H, frame, sigma_px=p.inlier_sigma_px,
-                               min_angle_deg=p.inlier_min_angle_deg)
+    mini_lab = assign_segments(
+        mini_und, W, H, frame, sigma_px=p.inlier_sigma_px, min_angle_deg=p.inlier_min_angle_deg
+    )
     labels = np.r_[frame.labels, mini_lab]
     res.labels = [AXES[l] if l >= 0 else "outlier" for l in labels]
     L_all = segment_lengths(merged)
-    supported = [int(np.sum((frame.labels == i) & (L_all >= p.support_length_px))) >= 2 for i in range(3)]
+    supported = [
+        int(np.sum((frame.labels == i) & (L_all >= p.support_length_px))) >= 2 for i in range(3)
+    ]
     if sum(supported) < 2:
-        probs.error("no_orthogonal_triplet",
-                    f"fewer than two directions are supported by at least 2 segments of "
-                    f"{p.support_length_px:.0f} px or more; the lines found do not fix a camera")
+        probs.error(
+            "no_orthogonal_triplet",
+            f"fewer than two directions are supported by at least 2 segments of "
+            f"{p.support_length_px:.0f} px or more; the lines found do not fix a camera",
+        )
         return
     vps = {}
     for ax_i, ax in enumerate(AXES):
@@ -447,9 +534,16 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
                 s_ax = s_ax[np.argsort(-segment_lengths(s_ax))[:MAX_VP_SEGMENTS]]
             # start from the joint fit's VP (conditioned frame): converges in a few steps
             start = conditioning_matrix(W, H) @ frame.vp_h(ax_i)
-            vp = vanishing_point_from_segments(s_ax, W, H, weighting="length", robust=True,
-                                               sigma_px=p.inlier_sigma_px, max_iter=VP_MAX_ITER,
-                                               start=start / np.linalg.norm(start))
+            vp = vanishing_point_from_segments(
+                s_ax,
+                W,
+                H,
+                weighting="length",
+                robust=True,
+                sigma_px=p.inlier_sigma_px,
+                max_iter=VP_MAX_ITER,
+                start=start / np.linalg.norm(start),
+            )
             # extracted segments share errors the fit's σ0 cannot see: cap the independent
             # evidence (auto_uncertainty) before the frame check, which widens σ from it
             if p.vp_sigma0_floor:  # the scatter about the fit cannot beat the detector's σ
@@ -461,9 +555,16 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
     res.vps = vps
     if "Z" in vps:
         extra = find_horizontal_directions(
-            und, W, H, frame, frame.labels, sigma_px=p.inlier_sigma_px,
-            min_angle_deg=p.inlier_min_angle_deg, support_length_px=p.support_length_px,
-            independent_cap=lambda v: with_independence_cap(v, p.vp_independent_segments))
+            und,
+            W,
+            H,
+            frame,
+            frame.labels,
+            sigma_px=p.inlier_sigma_px,
+            min_angle_deg=p.inlier_min_angle_deg,
+            support_length_px=p.support_length_px,
+            independent_cap=lambda v: with_independence_cap(v, p.vp_independent_segments),
+        )
         # the principal point of the horizon's fit (_principal_point): known, or the centre
         pp_h = prior.principal_point or ((W - 1) / 2.0, (H - 1) / 2.0)
         res.extra_vps = _on_horizon(extra, vps, np.asarray(pp_h, float))
@@ -474,14 +575,20 @@ def _run(a, prior: CameraPrior, params, res: AutoResult, probs: Problems,
     if len(vps) >= 2:
         cal = calibrate(vps, W, H, prior)
         if isinstance(cal, Problem):
-            probs.error("calibration_failed", f"calibration from the vanishing points failed: {cal.message}",
-                        cal.where)
+            probs.error(
+                "calibration_failed",
+                f"calibration from the vanishing points failed: {cal.message}",
+                cal.where,
+            )
         else:
             res.calibration = cal
             for pr in cal.problems:
                 probs.items.append(pr)
     else:
-        probs.error("too_few_directions", "fewer than two directions were found; the camera cannot be calibrated")
+        probs.error(
+            "too_few_directions",
+            "fewer than two directions were found; the camera cannot be calibrated",
+        )
     res.horizon = _horizon(res)
     _frame_check(res, probs)
     _tick(res, "calibration", t)
@@ -511,8 +618,9 @@ def _on_horizon(extra: list, vps: dict, pp: np.ndarray) -> list:
     return keep
 
 
-def _consistent_vp(vp: VanishingPoint, frame: ManhattanFrame, ax_i: int, segs, W, H,
-                   probs: Problems, ax: str) -> VanishingPoint:
+def _consistent_vp(
+    vp: VanishingPoint, frame: ManhattanFrame, ax_i: int, segs, W, H, probs: Problems, ax: str
+) -> VanishingPoint:
     """The direction's own VP, or the joint frame's when the two disagree by more than
     ``MAX_FRAME_DEVIATION_DEG`` (through the frame's K).
 
@@ -538,9 +646,15 @@ def _consistent_vp(vp: VanishingPoint, frame: ManhattanFrame, ax_i: int, segs, W
     cov = vp.cov_tangent * max(1.0, (dev_c / sig_c) ** 2)
     if dev <= MAX_FRAME_DEVIATION_DEG:
         return replace(vp, cov_tangent=cov)
-    res = geometric_residuals(vj, condition_segments(np.asarray(segs, float), vp.T), 1.0 / vp.T[0, 0])
-    probs.warn("vp_from_frame", f"the lines of {ax} alone put its vanishing point {dev:.1f} deg away from "
-               f"the direction orthogonal to the other two; the latter is used, with its σ widened", ax)
+    res = geometric_residuals(
+        vj, condition_segments(np.asarray(segs, float), vp.T), 1.0 / vp.T[0, 0]
+    )
+    probs.warn(
+        "vp_from_frame",
+        f"the lines of {ax} alone put its vanishing point {dev:.1f} deg away from "
+        f"the direction orthogonal to the other two; the latter is used, with its σ widened",
+        ax,
+    )
     return replace(vp, v=vj, cov_tangent=cov, residuals_px=res)
 
 
@@ -566,7 +680,7 @@ def _camera_guess(prior: CameraPrior, W: int, H: int) -> tuple[float, float, flo
     return float(f), float(cx), float(cy)
 
 
-def _undistort_segments(segs, W, H, cam: "ManhattanFrame | tuple[float, float, float]", k1, k2):
+def _undistort_segments(segs, W, H, cam: ManhattanFrame | tuple[float, float, float], k1, k2):
     """Segments (N, 4) undistorted by k1, k2 on the camera of a frame or (f, cx, cy)."""
     if not (k1 or k2) or len(segs) == 0:
         return np.asarray(segs, float).copy()
@@ -663,7 +777,7 @@ def _fitted_edges_cov(res: AutoResult) -> np.ndarray | None:
     n = 2 * len(vps) + 2
 
     def heights(x):
-        hs = [np.linalg.inv(v.T) @ v.perturbed(x[2 * k:2 * k + 2]) for k, v in enumerate(vps)]
+        hs = [np.linalg.inv(v.T) @ v.perturbed(x[2 * k : 2 * k + 2]) for k, v in enumerate(vps)]
         line, _ = fit_horizon(hs[0], pp + x[-2:], hs[1:], [v.cov_h for v in hv], weights=w)
         v = line_edge_heights(line, res.width)
         return np.full(2, np.nan) if v is None else v
@@ -671,7 +785,7 @@ def _fitted_edges_cov(res: AutoResult) -> np.ndarray | None:
     J = numeric_jacobian(heights, np.zeros(n), np.r_[np.full(n - 2, 1e-7), 1e-3, 1e-3])
     S = np.zeros((n, n))
     for k, v in enumerate(vps):
-        S[2 * k:2 * k + 2, 2 * k:2 * k + 2] = v.cov_tangent
+        S[2 * k : 2 * k + 2, 2 * k : 2 * k + 2] = v.cov_tangent
     S[-2:, -2:] = cov_pp if np.all(np.isfinite(cov_pp)) else 0.0
     C = J @ S @ J.T
     return C if np.all(np.isfinite(C)) else None
@@ -709,24 +823,29 @@ def _frame_check(res: AutoResult, probs: Problems) -> None:
     res.horizon_widen = max(1.0, m2 / 2.0, z2.sum() / dof if dof > 0 else 1.0)
     if p_fit < MIN_CONFIDENCE:
         worst = int(np.argmax(z2))
-        names = ([a for a in ("X", "Y") if a in res.vps]
-                 + [f"H{k + 1}" for k in range(len(res.extra_vps))])
+        names = [a for a in ("X", "Y") if a in res.vps] + [
+            f"H{k + 1}" for k in range(len(res.extra_vps))
+        ]
         name = names[worst]
-        probs.warn("horizon_scatter",
-                   f"the horizontal vanishing points do not lie on one horizon within their σ "
-                   f"(confidence {p_fit:.2g}; the furthest, {name}, is {np.sqrt(z2[worst]):.0f} σ "
-                   f"off): some lines taken as horizontal are not (a sloping road or roof, a "
-                   f"wrong direction); the horizon's interval has been widened to cover the "
-                   f"scatter")
+        probs.warn(
+            "horizon_scatter",
+            f"the horizontal vanishing points do not lie on one horizon within their σ "
+            f"(confidence {p_fit:.2g}; the furthest, {name}, is {np.sqrt(z2[worst]):.0f} σ "
+            f"off): some lines taken as horizontal are not (a sloping road or roof, a "
+            f"wrong direction); the horizon's interval has been widened to cover the "
+            f"scatter",
+        )
     if p_frame < MIN_CONFIDENCE:
-        probs.warn("frame_inconsistent",
-                   f"the camera's horizon (from its focal length, which assumes X and Y are "
-                   f"orthogonal) and the line through the horizontal vanishing points given the "
-                   f"vertical disagree by {np.max(np.abs(d)):.0f} px at the photo's edges "
-                   f"(confidence {res.confidence:.2g}): the streets or walls taken as X and Y may "
-                   f"not be at right angles, or a direction is wrong; the focal length and the "
-                   f"camera angles rest on that assumption, and the horizon's interval has been "
-                   f"widened to cover the disagreement")
+        probs.warn(
+            "frame_inconsistent",
+            f"the camera's horizon (from its focal length, which assumes X and Y are "
+            f"orthogonal) and the line through the horizontal vanishing points given the "
+            f"vertical disagree by {np.max(np.abs(d)):.0f} px at the photo's edges "
+            f"(confidence {res.confidence:.2g}): the streets or walls taken as X and Y may "
+            f"not be at right angles, or a direction is wrong; the focal length and the "
+            f"camera angles rest on that assumption, and the horizon's interval has been "
+            f"widened to cover the disagreement",
+        )
 
 
 def _horizon_edges(res: AutoResult) -> HorizonEdges:
@@ -755,7 +874,9 @@ def _horizon_edges(res: AutoResult) -> HorizonEdges:
     """
     W, H = res.width, res.height
     cal = res.calibration
-    no_cal = "the camera could not be calibrated from the vanishing points, so no covariance is known"
+    no_cal = (
+        "the camera could not be calibrated from the vanishing points, so no covariance is known"
+    )
     if res.horizon is None:
         return horizon_edges(None, None, W, H, "the horizon is unknown (too few directions found)")
     if res.frame is not None:

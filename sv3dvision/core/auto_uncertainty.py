@@ -62,6 +62,7 @@ than the detector's own. With the floor and the same ``N_INDEPENDENT`` the 95 % 
 of the scenes' directions hold 95.6 % of them instead of 77.8 % (median normalised error
 conservative: 0.43 against chi2's 1.18). No constant is fitted for it.
 """
+
 from __future__ import annotations
 
 from dataclasses import replace
@@ -88,7 +89,9 @@ def effective_number(weights: np.ndarray) -> float:
     return float(w.sum()) ** 2 / s2 if s2 > 0 else 0.0
 
 
-def with_independence_cap(vp: VanishingPoint, n_independent: float = N_INDEPENDENT) -> VanishingPoint:
+def with_independence_cap(
+    vp: VanishingPoint, n_independent: float = N_INDEPENDENT
+) -> VanishingPoint:
     """The VP with its covariance scaled by ``max(1, n_eff / n_independent)``.
 
     ``n_eff`` is :func:`effective_number` of ``vp.weights``. ``n_independent = inf`` keeps the
@@ -118,7 +121,9 @@ def with_sigma0_floor(vp: VanishingPoint, floor_px: float) -> VanishingPoint:
     return replace(vp, cov_tangent=0.5 * (cov + cov.T))
 
 
-def camera_direction_jacobian(vp: VanishingPoint, K: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def camera_direction_jacobian(
+    vp: VanishingPoint, K: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Camera-frame direction of a VP and the Jacobian of its tangent parameters.
 
     Returns ``(d, B_cam, J)``: ``d`` (3,) unit direction ``K^-1 T^-1 v`` (sign of ``v``),
@@ -138,7 +143,9 @@ def camera_direction_jacobian(vp: VanishingPoint, K: np.ndarray) -> tuple[np.nda
     return d, B_cam, J
 
 
-def direction_covariance(vp: VanishingPoint, K: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def direction_covariance(
+    vp: VanishingPoint, K: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``(d, B_cam, C)``: camera direction, its tangent basis, (2, 2) covariance in rad^2."""
     d, B, J = camera_direction_jacobian(vp, K)
     return d, B, J @ vp.cov_tangent @ J.T

@@ -15,6 +15,7 @@ known and ``p`` unknown in 2-VP mode, ``p`` is the point of the circle
 Degenerate geometry (obtuse triangle, imaginary focal length, VPs too few or at infinity)
 raises :class:`~sv3dvision.core.problems.GeometryError`; :func:`calibrate` turns it into data.
 """
+
 from __future__ import annotations
 
 import math
@@ -50,17 +51,20 @@ def check_distinct_vps(hs: dict[str, np.ndarray], width: int, height: int) -> No
     """Raise GeometryError("vps_coincide") when two VPs are (nearly) the same point, i.e. the
     lines of two directions point the same way (usually lines assigned to the wrong axis)."""
     from .frames import conditioning_matrix
+
     T = conditioning_matrix(width, height)
     us = {a: unit(T @ h) for a, h in hs.items()}
     axes = list(us)
     for i, a in enumerate(axes):
-        for b in axes[i + 1:]:
+        for b in axes[i + 1 :]:
             ang = np.degrees(np.arccos(min(1.0, abs(float(us[a] @ us[b])))))
             if ang < COINCIDENT_VP_DEG:
-                raise GeometryError("vps_coincide",
-                                    f"the {a} and {b} vanishing points (nearly) coincide: the lines of the two "
-                                    "directions are parallel in the image; check which direction each line "
-                                    "belongs to")
+                raise GeometryError(
+                    "vps_coincide",
+                    f"the {a} and {b} vanishing points (nearly) coincide: the lines of the two "
+                    "directions are parallel in the image; check which direction each line "
+                    "belongs to",
+                )
 
 
 def assumed_pp_sigma(width: int, height: int) -> float:
@@ -107,9 +111,11 @@ def focal_from_vanishing_points(v1: np.ndarray, v2: np.ndarray, pp: np.ndarray) 
     """
     q = -(np.asarray(v1, float) - pp) @ (np.asarray(v2, float) - pp)
     if not q > 0:
-        raise GeometryError("focal_imaginary",
-                            "the vanishing points give an imaginary focal length "
-                            "(they are not images of orthogonal directions for this principal point)")
+        raise GeometryError(
+            "focal_imaginary",
+            "the vanishing points give an imaginary focal length "
+            "(they are not images of orthogonal directions for this principal point)",
+        )
     return float(np.sqrt(q))
 
 
@@ -119,13 +125,17 @@ def foot_on_line(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return a + d * ((p - a) @ d) / (d @ d)
 
 
-def principal_point_on_circle(v1: np.ndarray, v2: np.ndarray, f: float, centre: np.ndarray) -> np.ndarray:
+def principal_point_on_circle(
+    v1: np.ndarray, v2: np.ndarray, f: float, centre: np.ndarray
+) -> np.ndarray:
     """Point p nearest ``centre`` with ``(v1 - p).(v2 - p) = -f^2`` (known f, 2 VPs)."""
     m = 0.5 * (v1 + v2)
     rho2 = 0.25 * (v2 - v1) @ (v2 - v1) - f * f
     if rho2 < 0:
-        raise GeometryError("focal_inconsistent",
-                            "the known focal length is too long for these two vanishing points")
+        raise GeometryError(
+            "focal_inconsistent",
+            "the known focal length is too long for these two vanishing points",
+        )
     d = centre - m
     n = np.linalg.norm(d)
     u = d / n if n > 1e-12 else unit(np.array([-(v2 - v1)[1], (v2 - v1)[0]]))
@@ -199,9 +209,15 @@ def choose_mode(hs: dict[str, np.ndarray], width: int, height: int, prior: Camer
     return "3vp"
 
 
-def intrinsics_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prior: CameraPrior,
-                        mode: str, centre_offset=None, check: bool = True
-                        ) -> tuple[float, float, float, tuple[str, ...]]:
+def intrinsics_from_vps(
+    hs: dict[str, np.ndarray],
+    width: int,
+    height: int,
+    prior: CameraPrior,
+    mode: str,
+    centre_offset=None,
+    check: bool = True,
+) -> tuple[float, float, float, tuple[str, ...]]:
     """(f, cx, cy, axes used) from homogeneous pixel VPs ``{"X": (3,), ...}``.
 
     ``centre_offset`` moves the assumed image centre (for propagating its uncertainty).
@@ -218,25 +234,34 @@ def intrinsics_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prio
         check_distinct_vps(hs, width, height)
     pix = {a: _pixel(h) for a, h in hs.items()}
     finite = {a: p for a, p in pix.items() if p is not None}
-    far = [a for a, p in finite.items()
-           if math.hypot(p[0] - centre[0], p[1] - centre[1]) > FAR_VP_FACTOR * max(width, height)]
+    far = [
+        a
+        for a, p in finite.items()
+        if math.hypot(p[0] - centre[0], p[1] - centre[1]) > FAR_VP_FACTOR * max(width, height)
+    ]
     if mode == "3vp":
         at_inf = [a for a in hs if a not in finite]
         if len(finite) < 3:
-            raise GeometryError("vp_at_infinity",
-                                f"the {' and '.join(at_inf) or 'third'} vanishing point is at infinity (its lines "
-                                "are parallel in the image): 3-VP calibration needs three finite vanishing "
-                                "points; use 2-VP mode")
+            raise GeometryError(
+                "vp_at_infinity",
+                f"the {' and '.join(at_inf) or 'third'} vanishing point is at infinity (its lines "
+                "are parallel in the image): 3-VP calibration needs three finite vanishing "
+                "points; use 2-VP mode",
+            )
         v1, v2, v3 = finite["X"], finite["Y"], finite["Z"]
         if not is_acute_triangle(v1, v2, v3):
             if far:
-                raise GeometryError("vp_at_infinity",
-                                    f"the {' and '.join(far)} vanishing point is at or near infinity (its lines are "
-                                    "parallel in the image), so the vanishing-point triangle is degenerate; "
-                                    "use 2-VP mode")
-            raise GeometryError("obtuse_triangle",
-                                "the vanishing-point triangle is not acute, so the three directions "
-                                "cannot be orthogonal; check the line assignment")
+                raise GeometryError(
+                    "vp_at_infinity",
+                    f"the {' and '.join(far)} vanishing point is at or near infinity (its lines are "
+                    "parallel in the image), so the vanishing-point triangle is degenerate; "
+                    "use 2-VP mode",
+                )
+            raise GeometryError(
+                "obtuse_triangle",
+                "the vanishing-point triangle is not acute, so the three directions "
+                "cannot be orthogonal; check the line assignment",
+            )
         if pp_known is not None:
             pp = np.asarray(pp_known, float)
         else:
@@ -245,20 +270,34 @@ def intrinsics_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prio
             return float(f_known), float(pp[0]), float(pp[1]), ("X", "Y", "Z")
         if pp_known is None:
             px, py = float(pp[0]), float(pp[1])
-            f2 = [-((finite[a][0] - px) * (finite[b][0] - px) + (finite[a][1] - py) * (finite[b][1] - py))
-                  for a, b in (("X", "Y"), ("Y", "Z"), ("X", "Z"))]
+            f2 = [
+                -(
+                    (finite[a][0] - px) * (finite[b][0] - px)
+                    + (finite[a][1] - py) * (finite[b][1] - py)
+                )
+                for a, b in (("X", "Y"), ("Y", "Z"), ("X", "Z"))
+            ]
             if min(f2) <= 0:
-                raise GeometryError("focal_imaginary", "the vanishing points give an imaginary focal length")
+                raise GeometryError(
+                    "focal_imaginary", "the vanishing points give an imaginary focal length"
+                )
             return float(np.sqrt(np.mean(f2))), float(pp[0]), float(pp[1]), ("X", "Y", "Z")
         a, b = _two_most_finite(finite, pp)
-        return focal_from_vanishing_points(finite[a], finite[b], pp), float(pp[0]), float(pp[1]), (a, b)
+        return (
+            focal_from_vanishing_points(finite[a], finite[b], pp),
+            float(pp[0]),
+            float(pp[1]),
+            (a, b),
+        )
     # 2-VP
     if len(finite) < 2:
         at_inf = [a for a in hs if a not in finite]
-        raise GeometryError("too_few_finite_vps",
-                            f"the {' and '.join(at_inf)} vanishing points are at infinity (their lines are "
-                            "parallel in the image): the focal length needs at least two finite vanishing "
-                            "points")
+        raise GeometryError(
+            "too_few_finite_vps",
+            f"the {' and '.join(at_inf)} vanishing points are at infinity (their lines are "
+            "parallel in the image): the focal length needs at least two finite vanishing "
+            "points",
+        )
     ref = np.asarray(pp_known, float) if pp_known is not None else centre
     a, b = _two_most_finite(finite, ref)
     v1, v2 = finite[a], finite[b]
@@ -281,14 +320,18 @@ def intrinsics_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prio
     except GeometryError:
         used_far = [x for x in (a, b) if x in far]
         if used_far:
-            raise GeometryError("vp_at_infinity",
-                                f"the {' and '.join(used_far)} vanishing point is at or near infinity (its lines "
-                                "are parallel in the image): the focal length cannot be found from it") from None
-        raise GeometryError("focal_imaginary",
-                            f"the {a} and {b} vanishing points give an imaginary focal length: seen from the "
-                            "principal point they lie on the same side, which orthogonal directions never do; "
-                            "usually the lines of one direction are nearly parallel in the image (a vanishing "
-                            "point near infinity) or assigned to the wrong direction") from None
+            raise GeometryError(
+                "vp_at_infinity",
+                f"the {' and '.join(used_far)} vanishing point is at or near infinity (its lines "
+                "are parallel in the image): the focal length cannot be found from it",
+            ) from None
+        raise GeometryError(
+            "focal_imaginary",
+            f"the {a} and {b} vanishing points give an imaginary focal length: seen from the "
+            "principal point they lie on the same side, which orthogonal directions never do; "
+            "usually the lines of one direction are nearly parallel in the image (a vanishing "
+            "point near infinity) or assigned to the wrong direction",
+        ) from None
     return float(f), float(pp[0]), float(pp[1]), (a, b)
 
 
@@ -298,9 +341,15 @@ def _two_most_finite(finite: dict[str, np.ndarray], ref: np.ndarray) -> tuple[st
     return tuple(sorted((a, b), key="XYZ".index))  # type: ignore[return-value]
 
 
-def camera_from_vps(hs: dict[str, np.ndarray], width: int, height: int, prior: CameraPrior,
-                    mode: str | None = None, centre_offset=None, check: bool = True
-                    ) -> VpCamera:
+def camera_from_vps(
+    hs: dict[str, np.ndarray],
+    width: int,
+    height: int,
+    prior: CameraPrior,
+    mode: str | None = None,
+    centre_offset=None,
+    check: bool = True,
+) -> VpCamera:
     """Intrinsics and rotation from homogeneous pixel VPs; the function propagation differentiates.
 
     Args:
@@ -342,8 +391,14 @@ def pp_is_assumed(prior: CameraPrior, mode: str) -> bool:
     return mode == "2vp" and prior.principal_point is None
 
 
-def calibration_covariance(vps: dict[str, VanishingPoint], width: int, height: int,
-                           prior: CameraPrior, mode: str, with_horizon: bool = False):
+def calibration_covariance(
+    vps: dict[str, VanishingPoint],
+    width: int,
+    height: int,
+    prior: CameraPrior,
+    mode: str,
+    with_horizon: bool = False,
+):
     """Camera of ``mode`` and the (6, 6) covariance of (f, cx, cy, axis, tilt, swing) by
     first-order propagation of the VP covariances (and of the σ of an assumed principal
     point in 2-VP mode). Returns (:class:`VpCamera`, C). Raises GeometryError.
@@ -351,6 +406,7 @@ def calibration_covariance(vps: dict[str, VanishingPoint], width: int, height: i
     ``with_horizon``: C is (9, 9), the last three being the horizon's edge heights and their
     denominator, :func:`~sv3dvision.core.horizon.edge_values` (same Jacobian: no extra solve)."""
     from .propagation import numeric_jacobian  # local: propagation imports nothing from here
+
     hs = {a: vp.h for a, vp in vps.items()}
     cam = camera_from_vps(hs, width, height, prior, mode)
     R = cam.camera.R
@@ -362,7 +418,7 @@ def calibration_covariance(vps: dict[str, VanishingPoint], width: int, height: i
     h_of = [_perturbed_h(vps[a]) for a in axes]
 
     def fun(x):
-        hh = {a: h_of[k](x[2 * k:2 * k + 2]) for k, a in enumerate(axes)}
+        hh = {a: h_of[k](x[2 * k : 2 * k + 2]) for k, a in enumerate(axes)}
         off = x[-2:] if assumed else None
         c = camera_from_vps(hh, width, height, prior, mode, off, check=False).camera
         out = [c.f, c.cx, c.cy, *_unwrap(axis_tilt_swing(c.R), ref_angles)]
@@ -376,14 +432,15 @@ def calibration_covariance(vps: dict[str, VanishingPoint], width: int, height: i
     J = numeric_jacobian(fun, np.zeros(n), steps, central=False)
     S = np.zeros((n, n))
     for k, a in enumerate(axes):
-        S[2 * k:2 * k + 2, 2 * k:2 * k + 2] = vps[a].cov_tangent
+        S[2 * k : 2 * k + 2, 2 * k : 2 * k + 2] = vps[a].cov_tangent
     if assumed:
         S[-2:, -2:] = np.eye(2) * assumed_pp_sigma(width, height) ** 2
     return cam, J @ S @ J.T
 
 
-def focal_sigma(vps: dict[str, VanishingPoint], width: int, height: int, prior: CameraPrior,
-                mode: str) -> float:
+def focal_sigma(
+    vps: dict[str, VanishingPoint], width: int, height: int, prior: CameraPrior, mode: str
+) -> float:
     """σ (px) of the focal length of ``mode``. Raises GeometryError when the mode fails."""
     return float(np.sqrt(calibration_covariance(vps, width, height, prior, mode)[1][0, 0]))
 
@@ -413,8 +470,9 @@ def select_mode(vps: dict[str, VanishingPoint], width: int, height: int, prior: 
     return _select(vps, width, height, prior)[0]
 
 
-def calibrate(vps: dict[str, VanishingPoint], width: int, height: int,
-              prior: CameraPrior | None = None) -> Calibration | Problem:
+def calibrate(
+    vps: dict[str, VanishingPoint], width: int, height: int, prior: CameraPrior | None = None
+) -> Calibration | Problem:
     """Calibrate the camera from estimated VPs; covariances by first-order propagation of
     the VP covariances. Returns a :class:`Calibration` or, for degenerate input, a Problem."""
     prior = prior or CameraPrior()
@@ -423,13 +481,28 @@ def calibrate(vps: dict[str, VanishingPoint], width: int, height: int,
         vc, C = done or calibration_covariance(vps, width, height, prior, mode0, with_horizon=True)
         c, mode, used = vc.camera, vc.mode, vc.used
         f, cx, cy, R = c.f, c.cx, c.cy, c.R
-        cal = Calibration(f, cx, cy, R, mode, used, C[:3, :3], C[3:6, 3:6],
-                          horizon_values=edge_values(f, cx, cy, R, width), cov_horizon=C[6:9, 6:9])
+        cal = Calibration(
+            f,
+            cx,
+            cy,
+            R,
+            mode,
+            used,
+            C[:3, :3],
+            C[3:6, 3:6],
+            horizon_values=edge_values(f, cx, cy, R, width),
+            cov_horizon=C[6:9, 6:9],
+        )
         if prior.mode == "auto" and mode == "2vp" and len(vps) == 3:
-            cal.problems.append(Problem("vp_near_infinity",
-                                        "one vanishing point is at or near infinity, or too uncertain for the "
-                                        "3-VP construction; the principal point is assumed (2-VP calibration)",
-                                        None, "warning"))
+            cal.problems.append(
+                Problem(
+                    "vp_near_infinity",
+                    "one vanishing point is at or near infinity, or too uncertain for the "
+                    "3-VP construction; the principal point is assumed (2-VP calibration)",
+                    None,
+                    "warning",
+                )
+            )
         return cal
     except GeometryError as e:
         return e.problem
@@ -438,13 +511,17 @@ def calibrate(vps: dict[str, VanishingPoint], width: int, height: int,
 def _perturbed_h(vp: VanishingPoint):
     """``d -> homogeneous_pixel_vp(vp.perturbed(d), vp.T)``, the tangent basis computed once."""
     from .vanishing import homogeneous_pixel_vp
+
     v, B, T = vp.v, vp.basis, vp.T
 
     def h_of(d):
         return homogeneous_pixel_vp(unit(v + B @ d), T)
+
     return h_of
 
 
 def _unwrap(angles, ref):
     """Angles (deg) moved by multiples of 360 next to ``ref`` (for finite differences)."""
-    return [a + 360.0 * round((r - a) / 360.0) for a, r in zip(angles, ref)]  # half to even, as np.round
+    return [
+        a + 360.0 * round((r - a) / 360.0) for a, r in zip(angles, ref)
+    ]  # half to even, as np.round

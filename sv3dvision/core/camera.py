@@ -26,6 +26,7 @@ array([[0., 0., 5.]])
 array([[640., 360.],
        [840., 560.]])
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
@@ -78,7 +79,7 @@ class Camera:
         """True when k1 or k2 is not zero."""
         return self.k1 != 0.0 or self.k2 != 0.0
 
-    def with_centre(self, C: np.ndarray | None) -> "Camera":
+    def with_centre(self, C: np.ndarray | None) -> Camera:
         """A copy with the centre ``C`` (3,) in the world (m)."""
         return replace(self, C=None if C is None else np.asarray(C, float))
 

@@ -2,6 +2,7 @@
 block-sparse propagation (:mod:`.uncertainty`): a change of a few points changes a few
 terms of the adjustment, so each column of the Jacobian costs what those points cost.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -54,9 +55,14 @@ class CentreModel:
         d1 = float(np.linalg.norm(X1[r.points[1]] - X1[r.points[0]]))
         return _ref_weight(r) ** 2, r.length, d1
 
-    def centre(self, moved_rays: dict | None = None, affected: list[str] = (),
-               length: tuple[int, float] | None = None, controls: dict | None = None,
-               uv: dict | None = None) -> np.ndarray:
+    def centre(
+        self,
+        moved_rays: dict | None = None,
+        affected: list[str] = (),
+        length: tuple[int, float] | None = None,
+        controls: dict | None = None,
+        uv: dict | None = None,
+    ) -> np.ndarray:
         """C with some inputs changed: ``moved_rays`` {id: ray} and the points ``affected``
         by them (in order), a reference ``length`` (index, new length), ``controls`` {id:
         xyz}, ``uv`` {id: undistorted px} of control points."""
@@ -66,14 +72,19 @@ class CentreModel:
             if length is not None:
                 i, L = length
                 refs[i] = ReferenceSpec(refs[i].points, L, refs[i].sigma)
-            return self.adjust(rays, refs, {**self.controls, **(controls or {})},
-                               {**self.uv, **(uv or {})})
+            return self.adjust(
+                rays, refs, {**self.controls, **(controls or {})}, {**self.uv, **(uv or {})}
+            )
         A, B = self.A, self.B
         X1 = self.X1
         touched: set[int] = set()
         if moved_rays:
-            X1 = Overlay(self.X1, reconstruct_points(self.C0, Overlay(self.rays, moved_rays),
-                                                     self.points, affected, base=self.X1))
+            X1 = Overlay(
+                self.X1,
+                reconstruct_points(
+                    self.C0, Overlay(self.rays, moved_rays), self.points, affected, base=self.X1
+                ),
+            )
             for q in affected:
                 touched.update(self.refs_of.get(q, ()))
         if length is not None:

@@ -13,6 +13,7 @@ of the corners (redundancy-corrected), then the intrinsic block. OpenCV's
 ``stdDeviationsIntrinsics`` gives the same diagonal but no correlations, and f, k1, k2 are
 strongly correlated. No file I/O here: the callers read the photos.
 """
+
 from __future__ import annotations
 
 from collections.abc import Sequence
@@ -25,8 +26,7 @@ from .problems import GeometryError
 
 INTRINSIC_NAMES = ("f", "cx", "cy", "k1", "k2")
 # OpenCV's flags for the model above
-CALIBRATION_FLAGS = (cv2.CALIB_FIX_ASPECT_RATIO | cv2.CALIB_ZERO_TANGENT_DIST
-                     | cv2.CALIB_FIX_K3)
+CALIBRATION_FLAGS = cv2.CALIB_FIX_ASPECT_RATIO | cv2.CALIB_ZERO_TANGENT_DIST | cv2.CALIB_FIX_K3
 _SUBPIX_CRITERIA = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 50, 1e-4)
 
 
@@ -74,8 +74,9 @@ def board_points(pattern: tuple[int, int], square_m: float) -> np.ndarray:
     at ``(i * square, j * square, 0)``."""
     cols, rows = pattern
     j, i = np.mgrid[0:rows, 0:cols]
-    return np.stack([i.ravel() * square_m, j.ravel() * square_m,
-                     np.zeros(cols * rows)], axis=1).astype(np.float64)
+    return np.stack(
+        [i.ravel() * square_m, j.ravel() * square_m, np.zeros(cols * rows)], axis=1
+    ).astype(np.float64)
 
 
 def find_chessboard(gray: np.ndarray, pattern: tuple[int, int]) -> BoardView | None:
@@ -99,8 +100,13 @@ def find_chessboard(gray: np.ndarray, pattern: tuple[int, int]) -> BoardView | N
 CHARUCO_MIN_CORNERS = 8
 
 
-def find_charuco(gray: np.ndarray, squares: tuple[int, int], square_m: float, marker_m: float,
-                 dictionary: str = "DICT_4X4_50") -> BoardView | None:
+def find_charuco(
+    gray: np.ndarray,
+    squares: tuple[int, int],
+    square_m: float,
+    marker_m: float,
+    dictionary: str = "DICT_4X4_50",
+) -> BoardView | None:
     """The chessboard corners of a ChArUco board (``squares`` = (columns, rows) of squares,
     OpenCV's layout) identified by its ArUco markers, with their board coordinates; a board
     seen in part is fine. None when fewer than :data:`CHARUCO_MIN_CORNERS` corners are found.
@@ -111,8 +117,9 @@ def find_charuco(gray: np.ndarray, squares: tuple[int, int], square_m: float, ma
     code = getattr(cv2.aruco, dictionary, None)
     if not isinstance(code, int):
         raise ValueError(f"unknown ArUco dictionary {dictionary!r}")
-    board = cv2.aruco.CharucoBoard(tuple(squares), float(square_m), float(marker_m),
-                                   cv2.aruco.getPredefinedDictionary(code))
+    board = cv2.aruco.CharucoBoard(
+        tuple(squares), float(square_m), float(marker_m), cv2.aruco.getPredefinedDictionary(code)
+    )
     corners, ids, _, _ = cv2.aruco.CharucoDetector(board).detectBoard(g)
     if corners is None or ids is None or len(ids) < CHARUCO_MIN_CORNERS:
         return None
@@ -121,53 +128,86 @@ def find_charuco(gray: np.ndarray, squares: tuple[int, int], square_m: float, ma
     return BoardView(np.asarray(corners, float).reshape(-1, 2), g.shape[1], g.shape[0], obj)
 
 
-def _pack(f: float, cx: float, cy: float, k1: float,
-          k2: float) -> tuple[np.ndarray, np.ndarray]:
+def _pack(f: float, cx: float, cy: float, k1: float, k2: float) -> tuple[np.ndarray, np.ndarray]:
     K = np.array([[f, 0.0, cx], [0.0, f, cy], [0.0, 0.0, 1.0]])
     return K, np.array([k1, k2, 0.0, 0.0, 0.0])
 
 
-def calibrate_from_views(views: list[BoardView], pattern: tuple[int, int] | None,
-                         square_m: float) -> CalibrationEstimate:
+def calibrate_from_views(
+    views: list[BoardView], pattern: tuple[int, int] | None, square_m: float
+) -> CalibrationEstimate:
     """Calibrate from two or more views of the same board; raises GeometryError when the
     views cannot determine the camera (too few, different sizes, degenerate). ``pattern``
     and ``square_m`` give the board coordinates of views without ``object_points``."""
     if len(views) < 2:
-        raise GeometryError("too_few_views", "a calibration needs the board on at least "
-                                    f"two photos, got {len(views)}")
+        raise GeometryError(
+            "too_few_views",
+            f"a calibration needs the board on at least two photos, got {len(views)}",
+        )
     sizes = {(v.width, v.height) for v in views}
     if len(sizes) != 1:
-        raise GeometryError("mixed_sizes", "the photos of a calibration must all have "
-                                    f"one size, got {sorted(sizes)}")
+        raise GeometryError(
+            "mixed_sizes",
+            f"the photos of a calibration must all have one size, got {sorted(sizes)}",
+        )
     width, height = sizes.pop()
     if pattern is None and any(v.object_points is None for v in views):
         raise ValueError("calibrate_from_views: a chessboard view needs its pattern")
-    objs = [(v.object_points if v.object_points is not None
-             else board_points(pattern or (0, 0), square_m)).astype(np.float32) for v in views]
+    objs = [
+        (
+            v.object_points
+            if v.object_points is not None
+            else board_points(pattern or (0, 0), square_m)
+        ).astype(np.float32)
+        for v in views
+    ]
     imgs = [v.corners.astype(np.float32).reshape(-1, 1, 2) for v in views]
     f0 = max(width, height)
     K0 = np.array([[f0, 0, (width - 1) / 2], [0, f0, (height - 1) / 2], [0, 0, 1]], float)
     try:
         rms, K, dist, rvecs, tvecs = cv2.calibrateCamera(
-            objs, imgs, (width, height), K0, np.zeros(5),
-            flags=CALIBRATION_FLAGS | cv2.CALIB_USE_INTRINSIC_GUESS)[:5]
+            objs,
+            imgs,
+            (width, height),
+            K0,
+            np.zeros(5),
+            flags=CALIBRATION_FLAGS | cv2.CALIB_USE_INTRINSIC_GUESS,
+        )[:5]
     except cv2.error as e:
-        raise GeometryError("calibration_failed", "the calibration did not converge "
-                                    f"({str(e).strip().splitlines()[-1]})") from None
+        raise GeometryError(
+            "calibration_failed",
+            f"the calibration did not converge ({str(e).strip().splitlines()[-1]})",
+        ) from None
     f = 0.5 * (K[0, 0] + K[1, 1])
     dist = np.asarray(dist, float).ravel()
-    cov, view_rms, n = intrinsic_covariance(objs, [v.corners for v in views], rvecs, tvecs,
-                                            f, K[0, 2], K[1, 2], dist[0], dist[1])
+    cov, view_rms, n = intrinsic_covariance(
+        objs, [v.corners for v in views], rvecs, tvecs, f, K[0, 2], K[1, 2], dist[0], dist[1]
+    )
     Kq, _ = _pack(f, K[0, 2], K[1, 2], 0, 0)
-    return CalibrationEstimate(Kq, float(dist[0]), float(dist[1]), cov, float(rms),
-                               view_rms, [np.asarray(r, float).ravel() for r in rvecs],
-                               [np.asarray(t, float).ravel() for t in tvecs], n)
+    return CalibrationEstimate(
+        Kq,
+        float(dist[0]),
+        float(dist[1]),
+        cov,
+        float(rms),
+        view_rms,
+        [np.asarray(r, float).ravel() for r in rvecs],
+        [np.asarray(t, float).ravel() for t in tvecs],
+        n,
+    )
 
 
-def intrinsic_covariance(objs: list[np.ndarray], corners: list[np.ndarray],
-                         rvecs: Sequence[np.ndarray], tvecs: Sequence[np.ndarray], f: float,
-                         cx: float, cy: float, k1: float,
-                         k2: float) -> tuple[np.ndarray, list[float], int]:
+def intrinsic_covariance(
+    objs: list[np.ndarray],
+    corners: list[np.ndarray],
+    rvecs: Sequence[np.ndarray],
+    tvecs: Sequence[np.ndarray],
+    f: float,
+    cx: float,
+    cy: float,
+    k1: float,
+    k2: float,
+) -> tuple[np.ndarray, list[float], int]:
     """``σ0² (JᵀJ)⁻¹`` restricted to ``(f, cx, cy, k1, k2)``, the poses eliminated; also the
     RMS per view and the number of corners. ``σ0² = Σ r² / (2N - p)``; ``objs`` the board
     coordinates (N_i, 3) of each view's corners."""
@@ -176,8 +216,9 @@ def intrinsic_covariance(objs: list[np.ndarray], corners: list[np.ndarray],
     p = 5 + 6 * n_views
     rows, res, view_rms = [], [], []
     for k, (obj, c, rv, tv) in enumerate(zip(objs, corners, rvecs, tvecs)):
-        proj, jac = cv2.projectPoints(np.asarray(obj, np.float64), np.asarray(rv, float),
-                                      np.asarray(tv, float), K, dist)
+        proj, jac = cv2.projectPoints(
+            np.asarray(obj, np.float64), np.asarray(rv, float), np.asarray(tv, float), K, dist
+        )
         r = (np.asarray(c, float).reshape(-1, 2) - proj.reshape(-1, 2)).ravel()
         res.append(r)
         view_rms.append(float(np.sqrt(np.mean(r.reshape(-1, 2) ** 2) * 2)))
@@ -186,18 +227,19 @@ def intrinsic_covariance(objs: list[np.ndarray], corners: list[np.ndarray],
         block[:, 0] = jac[:, 6] + jac[:, 7]  # square pixels: fx = fy = f
         block[:, 1:3] = jac[:, 8:10]
         block[:, 3:5] = jac[:, 10:12]
-        block[:, 5 + 6 * k: 11 + 6 * k] = jac[:, 0:6]
+        block[:, 5 + 6 * k : 11 + 6 * k] = jac[:, 0:6]
         rows.append(block)
     J = np.vstack(rows)
     r = np.concatenate(res)
     dof = r.size - p
     if dof <= 0:
-        raise GeometryError("too_few_corners", "too few corners for the calibration's "
-                                    "unknowns")
+        raise GeometryError("too_few_corners", "too few corners for the calibration's unknowns")
     s0sq = float(r @ r) / dof
     try:
         cov = s0sq * np.linalg.inv(J.T @ J)[:5, :5]
     except np.linalg.LinAlgError:
-        raise GeometryError("calibration_degenerate", "the board's poses do not determine "
-                                    "the camera (all views alike?)") from None
+        raise GeometryError(
+            "calibration_degenerate",
+            "the board's poses do not determine the camera (all views alike?)",
+        ) from None
     return 0.5 * (cov + cov.T), view_rms, r.size // 2

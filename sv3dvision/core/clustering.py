@@ -26,6 +26,7 @@ with ``fc = f / s``.
    frame); X and Y are the other two, X the one further to the right once both point away
    from the camera.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -42,7 +43,9 @@ FC_MIN, FC_MAX = 0.1, 100.0
 # the joint refinement uses at most this many (the longest) assigned segments
 MAX_REFINE = 300
 # focal grid (fc = f / half longer side): horizontal fields of view from ~20 to ~110 deg
-FOCAL_GRID_FC = tuple(1.0 / np.tan(np.radians(np.array([100, 88, 78, 70, 63, 57, 51, 45, 39, 33])) / 2))
+FOCAL_GRID_FC = tuple(
+    1.0 / np.tan(np.radians(np.array([100, 88, 78, 70, 63, 57, 51, 45, 39, 33])) / 2)
+)
 # weak log-normal prior on the focal length (consumer cameras): centre at a 60 deg field of
 # view along the longer side, sigma 0.35 in log f (+-42 %); it decides only where the lines
 # do not (a VP at infinity, few lines), and keeps wrong triplets from running to telephoto.
@@ -91,7 +94,9 @@ def angle_thresholds(lengths: np.ndarray, sigma_px: float, min_deg: float) -> np
     An endpoint error σ perpendicular to a segment of length L turns its direction by about
     σ / (L / 2); 3 σ keeps ~all true inliers.
     """
-    return np.maximum(np.radians(min_deg), np.arctan(3.0 * sigma_px / (0.5 * np.maximum(lengths, 1e-9))))
+    return np.maximum(
+        np.radians(min_deg), np.arctan(3.0 * sigma_px / (0.5 * np.maximum(lengths, 1e-9)))
+    )
 
 
 def vp_angle_errors(vps_c: np.ndarray, mids_c: np.ndarray, tdir: np.ndarray) -> np.ndarray:
@@ -107,24 +112,27 @@ def vp_angle_errors(vps_c: np.ndarray, mids_c: np.ndarray, tdir: np.ndarray) -> 
     V = np.swapaxes(vps_c, -1, -2)  # (..., 3 VPs, 3 coords)
     shp = V.shape[:-1]
     V2 = V.reshape(-1, 3)  # one GEMM for all hypotheses (a batched 3x3 matmul is far slower)
-    lin = np.column_stack([-tdir[:, 1], tdir[:, 0], tdir[:, 1] * mids_c[:, 0] - tdir[:, 0] * mids_c[:, 1]])
+    lin = np.column_stack(
+        [-tdir[:, 1], tdir[:, 0], tdir[:, 1] * mids_c[:, 0] - tdir[:, 0] * mids_c[:, 1]]
+    )
     cr = np.abs(V2 @ lin.T)
     P = V2[:, :2] @ mids_c.T  # m . v_xy
     vw = V2[:, 2:3]
     a = np.sum(V2[:, :2] ** 2, axis=-1, keepdims=True)
-    w2 = a - 2.0 * vw * P + vw ** 2 * np.sum(mids_c ** 2, axis=1)
+    w2 = a - 2.0 * vw * P + vw**2 * np.sum(mids_c**2, axis=1)
     out = cr / np.sqrt(np.maximum(w2, 1e-30))
     return out.reshape(*shp, len(mids_c))
 
 
 def _msac(sin_err: np.ndarray, thr: np.ndarray, lengths: np.ndarray) -> np.ndarray:
     inv_t2 = 1.0 / np.sin(thr) ** 2
-    q = np.clip(1.0 - sin_err ** 2 * inv_t2, 0.0, None).max(axis=-2)
+    q = np.clip(1.0 - sin_err**2 * inv_t2, 0.0, None).max(axis=-2)
     return q @ lengths
 
 
-def hypotheses(n_c: np.ndarray, lengths: np.ndarray, fcs: np.ndarray, n_samples: int,
-               rng: np.random.Generator) -> np.ndarray:
+def hypotheses(
+    n_c: np.ndarray, lengths: np.ndarray, fcs: np.ndarray, n_samples: int, rng: np.random.Generator
+) -> np.ndarray:
     """Orthogonal triplets ``(H, 3, 3)`` (columns d1, d2, d3, camera frame) and their fc ``(H,)``.
 
     n_c : (N, 3) unit lines in the conditioned frame (principal point assumed at 0).
@@ -148,9 +156,18 @@ def hypotheses(n_c: np.ndarray, lengths: np.ndarray, fcs: np.ndarray, n_samples:
     return np.concatenate(D), np.concatenate(F)
 
 
-def minimal_hypotheses(n_c: np.ndarray, lengths: np.ndarray, vps_score, fcs: np.ndarray, *,
-                       n_pairs: int = 24, n_first: int = 8, n_peaks: int = 4,
-                       min_sep_deg: float = 2.0, bin_deg=(2.0,)):
+def minimal_hypotheses(
+    n_c: np.ndarray,
+    lengths: np.ndarray,
+    vps_score,
+    fcs: np.ndarray,
+    *,
+    n_pairs: int = 24,
+    n_first: int = 8,
+    n_peaks: int = 4,
+    min_sep_deg: float = 2.0,
+    bin_deg=(2.0,),
+):
     """Deterministic orthogonal triplets ``(H, 3, 3)`` and their fc ``(H,)`` (a minimal
     Manhattan search, made affordable for an unknown focal length).
 
@@ -203,14 +220,19 @@ def minimal_hypotheses(n_c: np.ndarray, lengths: np.ndarray, vps_score, fcs: np.
     nk = unit(n_c[None] * sc_f[:, None, :])  # (F, N, 3)
     d2 = np.cross(nk[None], d1[:, :, None, :])  # (A, F, N, 3), |d2| = sin(n_k, d1)
     w = lengths[None, None] * np.linalg.norm(d2, axis=-1) * (~inl[kept])[:, None, :]
-    th = np.mod(np.arctan2(np.einsum("afnk,afk->afn", d2, e2), np.einsum("afnk,afk->afn", d2, e1)), np.pi / 2)
+    th = np.mod(
+        np.arctan2(np.einsum("afnk,afk->afn", d2, e2), np.einsum("afnk,afk->afn", d2, e1)),
+        np.pi / 2,
+    )
     rows = A * Fn
     w, th = w.reshape(rows, -1), th.reshape(rows, -1)
     e1, e2, d1r = e1.reshape(rows, 3), e2.reshape(rows, 3), d1.reshape(rows, 3)
     D, F = [], []
     for nb in [int(round(90.0 / b)) for b in np.atleast_1d(bin_deg)]:
         k = np.minimum((th / (np.pi / 2) * nb).astype(int), nb - 1)
-        hist = np.bincount((k + nb * np.arange(rows)[:, None]).ravel(), w.ravel(), rows * nb).reshape(rows, nb)
+        hist = np.bincount(
+            (k + nb * np.arange(rows)[:, None]).ravel(), w.ravel(), rows * nb
+        ).reshape(rows, nb)
         sm = hist + np.roll(hist, 1, axis=1) + np.roll(hist, -1, axis=1)
         # peaks: local maxima of the smoothed histogram, strongest first
         is_pk = (sm >= np.roll(sm, 1, axis=1)) & (sm > np.roll(sm, -1, axis=1)) & (sm > 0)
@@ -218,7 +240,9 @@ def minimal_hypotheses(n_c: np.ndarray, lengths: np.ndarray, vps_score, fcs: np.
         valid = np.take_along_axis(is_pk, pk, axis=1)
         # the votes of a peak: its bin and its neighbours (circular); weighted circular mean
         # of theta with period 90 deg
-        dk = np.abs(((k[:, None, :] - pk[:, :, None] + nb // 2) % nb) - nb // 2) <= 1  # (rows, P, N)
+        dk = (
+            np.abs(((k[:, None, :] - pk[:, :, None] + nb // 2) % nb) - nb // 2) <= 1
+        )  # (rows, P, N)
         z = np.einsum("rpn,rn->rp", dk * w[:, None, :], np.exp(4j * th))
         t = np.angle(z) / 4.0
         c2 = np.cos(t)[..., None] * e1[:, None] + np.sin(t)[..., None] * e2[:, None]  # (rows, P, 3)
@@ -236,13 +260,24 @@ def _seg_geometry(segs_c: np.ndarray):
     return mids, d / np.maximum(L, 1e-300)[:, None], L
 
 
-def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
-                         focal_px: float | None = None, principal_point=None,
-                         sigma_px: float = 1.0, min_angle_deg: float = 0.5,
-                         n_samples: int = 160, n_score: int = 150, pp_sigma_frac: float = 0.1,
-                         focal_sigma_log: float | None = FOCAL_PRIOR_SIGMA_LOG,
-                         refine_rounds: int = 3, seed: int = 0, n_refine: int = 4,
-                         init: "ManhattanFrame | None" = None) -> ManhattanFrame:
+def find_manhattan_frame(
+    segments: np.ndarray,
+    width: int,
+    height: int,
+    *,
+    focal_px: float | None = None,
+    principal_point=None,
+    sigma_px: float = 1.0,
+    min_angle_deg: float = 0.5,
+    n_samples: int = 160,
+    n_score: int = 150,
+    pp_sigma_frac: float = 0.1,
+    focal_sigma_log: float | None = FOCAL_PRIOR_SIGMA_LOG,
+    refine_rounds: int = 3,
+    seed: int = 0,
+    n_refine: int = 4,
+    init: ManhattanFrame | None = None,
+) -> ManhattanFrame:
     """Cluster segments ``(N, 4)`` (undistorted px) into three orthogonal directions.
 
     focal_px, principal_point : known values (fixed) or None (estimated).
@@ -258,7 +293,9 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
     """
     segs = np.asarray(segments, float).reshape(-1, 4)
     if len(segs) < 6:
-        raise GeometryError("too_few_lines", f"only {len(segs)} straight segments were found; at least 6 are needed")
+        raise GeometryError(
+            "too_few_lines", f"only {len(segs)} straight segments were found; at least 6 are needed"
+        )
     T = conditioning_matrix(width, height)
     s = 1.0 / T[0, 0]
     sc = condition_segments(segs, T)
@@ -269,7 +306,9 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
     if init is not None:
         # start from a frame found before (e.g. before undistortion): no new search
         pp_i = (T @ np.array([init.cx, init.cy, 1.0]))[:2]
-        frame = dict(fc=init.f / s, pp=pp_i if principal_point is None else pp_c, R=init.dirs.copy())
+        frame = dict(
+            fc=init.f / s, pp=pp_i if principal_point is None else pp_c, R=init.dirs.copy()
+        )
         n_hyp, best_score = 0, init.score
     else:
         rng = np.random.default_rng(seed)
@@ -285,10 +324,17 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
             return np.clip(1.0 - (e / sin_t) ** 2, 0.0, None) @ Lo, e < sin_t
 
         Dd, Fd = minimal_hypotheses(lines, Lo, vps_score, fcs)
-        D, F = hypotheses(lines, L[order], fcs, n_samples, rng) if n_samples > 0 else (np.zeros((0, 3, 3)), np.zeros(0))
+        D, F = (
+            hypotheses(lines, L[order], fcs, n_samples, rng)
+            if n_samples > 0
+            else (np.zeros((0, 3, 3)), np.zeros(0))
+        )
         D, F = np.concatenate([Dd, D]), np.concatenate([Fd, F])
         if len(D) == 0:
-            raise GeometryError("no_orthogonal_triplet", "no three orthogonal directions could be formed from the segments")
+            raise GeometryError(
+                "no_orthogonal_triplet",
+                "no three orthogonal directions could be formed from the segments",
+            )
         Kc = np.zeros((len(D), 3, 3))
         Kc[:, 0, 0] = F
         Kc[:, 1, 1] = F
@@ -300,10 +346,18 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
         err = vp_angle_errors(V.astype(f32), mids[order].astype(f32), tdir[order].astype(f32))
         scores = _msac(err, thr[order].astype(f32), L[order].astype(f32)).astype(float)
         n_hyp = len(D)
-    rkw = dict(fix_f=focal_px is not None, fix_pp=principal_point is not None, pp_prior=pp_c,
-               pp_sigma=pp_sigma_frac, sigma_px=sigma_px, f_prior_sigma=focal_sigma_log)
+    rkw = dict(
+        fix_f=focal_px is not None,
+        fix_pp=principal_point is not None,
+        pp_prior=pp_c,
+        pp_sigma=pp_sigma_frac,
+        sigma_px=sigma_px,
+        f_prior_sigma=focal_sigma_log,
+    )
     if init is not None:
-        frame, labels, cov, rms = _refine_rounds(frame, sc, mids, tdir, thr, Lc, s, refine_rounds, rkw)
+        frame, labels, cov, rms = _refine_rounds(
+            frame, sc, mids, tdir, thr, Lc, s, refine_rounds, rkw
+        )
     else:
         # local optimisation of the few best distinct hypotheses: the best raw score is not
         # always the best frame once refined (on YUD the right triplet is often only second
@@ -311,7 +365,9 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
         best, seen = None, []
         for h in _distinct_best(scores, D, F, n_refine):
             fr0 = dict(fc=float(F[h]), pp=pp_c.copy(), R=D[h])
-            cand = _refine_rounds(fr0, sc, mids, tdir, thr, Lc, s, LO_ROUNDS, dict(rkw, max_iter=LO_ITER))
+            cand = _refine_rounds(
+                fr0, sc, mids, tdir, thr, Lc, s, LO_ROUNDS, dict(rkw, max_iter=LO_ITER)
+            )
             # a candidate that converged into the basin of a better-ranked one adds nothing
             # (and would win only by absorbing a few more outliers)
             if any(_same_frame(cand[0], o) for o in seen):
@@ -319,17 +375,32 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
             seen.append(cand[0])
             sc_ref = frame_score(cand[0], mids[order], tdir[order], thr[order], L[order])
             if SCORE_FOCAL_SIGMA_LOG and focal_px is None:
-                sc_ref *= np.exp(-0.5 * (np.log(cand[0]["fc"] / FOCAL_PRIOR_FC) / SCORE_FOCAL_SIGMA_LOG) ** 2)
+                sc_ref *= np.exp(
+                    -0.5 * (np.log(cand[0]["fc"] / FOCAL_PRIOR_FC) / SCORE_FOCAL_SIGMA_LOG) ** 2
+                )
             if best is None or sc_ref > best[0]:
                 best = (sc_ref, cand)
         best_score, (frame, labels, cov, rms) = best
         if refine_rounds > LO_ROUNDS:  # the winner only: the remaining rounds
-            frame, labels, cov, rms = _refine_rounds(frame, sc, mids, tdir, thr, Lc, s,
-                                                     refine_rounds - LO_ROUNDS, rkw, labels=labels, cov=cov, rms=rms)
+            frame, labels, cov, rms = _refine_rounds(
+                frame,
+                sc,
+                mids,
+                tdir,
+                thr,
+                Lc,
+                s,
+                refine_rounds - LO_ROUNDS,
+                rkw,
+                labels=labels,
+                cov=cov,
+                rms=rms,
+            )
     counts = np.bincount(labels[labels >= 0], minlength=3)
     if np.sum(counts >= 2) < 2:
-        raise GeometryError("no_orthogonal_triplet",
-                            "the segments do not show two or more orthogonal directions")
+        raise GeometryError(
+            "no_orthogonal_triplet", "the segments do not show two or more orthogonal directions"
+        )
     dirs = frame["R"]
     # axis naming: Z nearest the image vertical, X the more rightward of the rest
     iz = int(np.argmax(np.abs(dirs[1])))
@@ -341,11 +412,20 @@ def find_manhattan_frame(segments: np.ndarray, width: int, height: int, *,
     labels = np.array([remap.get(int(l), -1) for l in labels])
     dirs = dirs[:, perm]
     f = frame["fc"] * s
-    cx, cy = (frame["pp"] * s + np.array([(width - 1) / 2.0, (height - 1) / 2.0]))
+    cx, cy = frame["pp"] * s + np.array([(width - 1) / 2.0, (height - 1) / 2.0])
     J = np.diag([s, s, s])
-    return ManhattanFrame(labels=labels, dirs=dirs, f=float(f), cx=float(cx), cy=float(cy),
-                          cov_intrinsics=J @ cov @ J.T, threshold_deg=np.degrees(thr),
-                          score=best_score, n_hypotheses=n_hyp, rms_px=rms)
+    return ManhattanFrame(
+        labels=labels,
+        dirs=dirs,
+        f=float(f),
+        cx=float(cx),
+        cy=float(cy),
+        cov_intrinsics=J @ cov @ J.T,
+        threshold_deg=np.degrees(thr),
+        score=best_score,
+        n_hypotheses=n_hyp,
+        rms_px=rms,
+    )
 
 
 def frame_score(frame: dict, mids, tdir, thr, lengths) -> float:
@@ -379,7 +459,9 @@ def _same_frame(a: dict, b: dict, max_deg: float = 1.0, max_log_f: float = 0.05)
     return bool(near.all() and abs(np.log(a["fc"] / b["fc"])) < max_log_f)
 
 
-def _refine_rounds(frame, sc, mids, tdir, thr, Lc, s, rounds, rkw, labels=None, cov=None, rms=float("nan")):
+def _refine_rounds(
+    frame, sc, mids, tdir, thr, Lc, s, rounds, rkw, labels=None, cov=None, rms=float("nan")
+):
     """Assign, refine, re-assign until the labels settle; returns (frame, labels, cov, rms)."""
     labels = _assign(frame, mids, tdir, thr) if labels is None else labels
     cov = np.full((3, 3), np.nan) if cov is None else cov
@@ -408,15 +490,24 @@ def _assign(frame, mids, tdir, thr) -> np.ndarray:
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Row-wise cross product of (n, 3) arrays (np.cross is slow on small arrays)."""
-    return np.column_stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
-                            a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
-                            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]])
+    return np.column_stack(
+        [
+            a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
+            a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0],
+        ]
+    )
 
 
 # [e_j]x for j = x, y, z: d exp([w]x) / dw_j at w = 0
-_GENERATORS = np.array([[[0, 0, 0], [0, 0, -1], [0, 1, 0]],
-                        [[0, 0, 1], [0, 0, 0], [-1, 0, 0]],
-                        [[0, -1, 0], [1, 0, 0], [0, 0, 0]]], float)
+_GENERATORS = np.array(
+    [
+        [[0, 0, 0], [0, 0, -1], [0, 1, 0]],
+        [[0, 0, 1], [0, 0, 0], [-1, 0, 0]],
+        [[0, -1, 0], [1, 0, 0], [0, 0, 0]],
+    ],
+    float,
+)
 
 
 def _rodrigues(w: np.ndarray) -> np.ndarray:
@@ -428,8 +519,21 @@ def _rodrigues(w: np.ndarray) -> np.ndarray:
     return np.eye(3) + np.sin(th) * Kx + (1 - np.cos(th)) * Kx @ Kx
 
 
-def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigma_px,
-            f_prior_sigma=FOCAL_PRIOR_SIGMA_LOG, max_iter=8):
+def _refine(
+    frame,
+    sc,
+    labels,
+    Lc,
+    s,
+    *,
+    fix_f,
+    fix_pp,
+    pp_prior,
+    pp_sigma,
+    sigma_px,
+    f_prior_sigma=FOCAL_PRIOR_SIGMA_LOG,
+    max_iter=8,
+):
     """Joint robust fit of (log fc, pp, rotation) to the assigned segments; returns the new
     frame, the covariance of (fc, pcx, pcy) in conditioned units, and the residual RMS (px)."""
     m = labels >= 0
@@ -527,8 +631,10 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
         x[3:6] = 0.0
         if np.max(np.abs(step)) < 1e-7:  # 1e-7 rad ~ 6e-6 deg, 1e-7 relative in f
             break
+
     class _Res:  # noqa: D401 - minimal holder with least_squares' field names
         pass
+
     res = _Res()
     res.x, res.fun = x, resid_jac(x, R0, with_jac=False)[0]
     res.jac = J * np.sqrt(wr)[:, None]
@@ -540,9 +646,9 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
     J = res.jac
     r = res.fun[:n]
     dof = max(n - 6, 1)
-    sigma0 = np.sqrt(np.sum(np.minimum(r ** 2, 25.0)) / dof)
+    sigma0 = np.sqrt(np.sum(np.minimum(r**2, 25.0)) / dof)
     try:
-        C = sigma0 ** 2 * np.linalg.pinv(J.T @ J)
+        C = sigma0**2 * np.linalg.pinv(J.T @ J)
     except np.linalg.LinAlgError:
         C = np.full((6, 6), np.nan)
     Jf = np.diag([fc, 1.0, 1.0])  # d fc / d log fc
@@ -556,8 +662,15 @@ def _refine(frame, sc, labels, Lc, s, *, fix_f, fix_pp, pp_prior, pp_sigma, sigm
     return dict(fc=float(fc), pp=np.asarray(pp, float), R=R), cov, rms
 
 
-def assign_segments(segments: np.ndarray, width: int, height: int, frame: ManhattanFrame, *,
-                    sigma_px: float = 1.0, min_angle_deg: float = 0.5) -> np.ndarray:
+def assign_segments(
+    segments: np.ndarray,
+    width: int,
+    height: int,
+    frame: ManhattanFrame,
+    *,
+    sigma_px: float = 1.0,
+    min_angle_deg: float = 0.5,
+) -> np.ndarray:
     """Labels (N,) 0/1/2 or -1 of undistorted segments ``(N, 4)`` against a found frame."""
     segs = np.asarray(segments, float).reshape(-1, 4)
     if len(segs) == 0:

@@ -26,6 +26,7 @@ can seed the frame search when the distortion is too strong for a first search o
 uncorrected lines. The caller tests its result (see ``auto``): it is a hypothesis, not an
 estimate to apply as it stands.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -115,11 +116,19 @@ def _normals(ang: np.ndarray, ref: dict) -> np.ndarray:
     return _oriented(np.column_stack([-np.sin(ang), np.cos(ang)]), ref, "nrm")
 
 
-def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, cx: float, cy: float,
-                               *, lengths: np.ndarray | None = None, with_k2: bool = False,
-                               min_lines: int = 12,
-                               min_lines_k2: int = 40,
-                               significance: float | None = None) -> DistortionEstimate:
+def estimate_radial_distortion(
+    point_sets: list,
+    labels: np.ndarray,
+    f: float,
+    cx: float,
+    cy: float,
+    *,
+    lengths: np.ndarray | None = None,
+    with_k2: bool = False,
+    min_lines: int = 12,
+    min_lines_k2: int = 40,
+    significance: float | None = None,
+) -> DistortionEstimate:
     """k1 (and k2) from edge points of direction-labelled segments.
 
     point_sets : list of N arrays (M_i, 2), distorted px, the edge points of each segment.
@@ -137,8 +146,10 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
     out = DistortionEstimate(n_segments=len(cand))
     axes_used = {int(labels[i]) for i in cand}
     if len(cand) < min_lines or len(axes_used) < 2:
-        out.reason = (f"too little evidence: {len(cand)} segments with edge points in "
-                      f"{len(axes_used)} direction(s) (need {min_lines} in 2)")
+        out.reason = (
+            f"too little evidence: {len(cand)} segments with edge points in "
+            f"{len(axes_used)} direction(s) (need {min_lines} in 2)"
+        )
         return out
     pts = [_subsample(sets[i], MAX_POINTS_PER_SEGMENT) for i in cand]
     P = np.vstack(pts)
@@ -158,7 +169,7 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
 
     def resid(x):
         k1 = x[0] * scale
-        k2 = (x[1] * scale ** 2) if len(x) > 1 else 0.0
+        k2 = (x[1] * scale**2) if len(x) > 1 else 0.0
         U = undistort_pixels(P, f, cx, cy, k1, k2)
         Uc = (U - np.array([cx, cy])) / s
         c, d, sxx, syy, ang = _segment_scatter(Uc, sid, n, cnt)
@@ -174,8 +185,13 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
         # line through each point's segment centroid and its direction's VP: g = (c, 1) x v
         v = vps[sid]
         cs = c[sid]
-        g = np.column_stack([cs[:, 1] * v[:, 2] - v[:, 1], v[:, 0] - cs[:, 0] * v[:, 2],
-                             cs[:, 0] * v[:, 1] - cs[:, 1] * v[:, 0]])
+        g = np.column_stack(
+            [
+                cs[:, 1] * v[:, 2] - v[:, 1],
+                v[:, 0] - cs[:, 0] * v[:, 2],
+                cs[:, 0] * v[:, 1] - cs[:, 1] * v[:, 0],
+            ]
+        )
         gn = np.maximum(np.hypot(g[:, 0], g[:, 1]), 1e-300)
         r = (g[:, 0] * Uc[:, 0] + g[:, 1] * Uc[:, 1] + g[:, 2] * ones) / gn * s
         if lone_pt.any():  # a lone segment of its direction: straightness only
@@ -186,10 +202,10 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
         """Robust (soft-L1, 1 px) fit in the scaled k; |k| <= 0.25 (a guard: ~25 % radial
         displacement at the image edge, far beyond real lenses)."""
         x, r, J = _robust_newton(resid, n_par, x0=x0)
-        rho_w = 1.0 / np.sqrt(1.0 + r ** 2)
+        rho_w = 1.0 / np.sqrt(1.0 + r**2)
         dof = max(len(r) - n_par - 2 * len(pts), 1)
-        sigma0 = np.sqrt(np.sum(rho_w * r ** 2) / dof)
-        cov = sigma0 ** 2 * np.linalg.pinv((J * rho_w[:, None]).T @ J)
+        sigma0 = np.sqrt(np.sum(rho_w * r**2) / dof)
+        cov = sigma0**2 * np.linalg.pinv((J * rho_w[:, None]).T @ J)
         return x, cov
 
     x, cov = solve(1)
@@ -198,10 +214,10 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
     nsig = SIGNIFICANCE if significance is None else significance
     if with_k2 and len(cand) >= min_lines_k2 and abs(k1) > nsig * sk1:
         x2, cov2 = solve(2, x0=[x[0], 0.0])  # from the k1-only fit
-        sk2_ = np.sqrt(cov2[1, 1]) * scale ** 2
-        if abs(x2[1] * scale ** 2) > 3 * sk2_:
+        sk2_ = np.sqrt(cov2[1, 1]) * scale**2
+        if abs(x2[1] * scale**2) > 3 * sk2_:
             k1, sk1 = x2[0] * scale, np.sqrt(cov2[0, 0]) * scale
-            k2, sk2 = x2[1] * scale ** 2, sk2_
+            k2, sk2 = x2[1] * scale**2, sk2_
         else:
             # k2 is not told apart from 0: it is held at 0, but not as exact. The σ of the
             # values kept is their root-mean-square error as estimates of the two-term fit's:
@@ -209,27 +225,38 @@ def estimate_radial_distortion(point_sets: list, labels: np.ndarray, f: float, c
             # held at 0 as exact: 88 % of its measurements inside the camera-only interval)
             # (the significance test below keeps the σ of the one-term fit: whether there is
             # distortion at all is that fit's question)
-            k2_held = x2[1] * scale ** 2
+            k2_held = x2[1] * scale**2
             sk1_held = float(np.hypot(np.sqrt(cov2[0, 0]) * scale, k1 - x2[0] * scale))
             sk2 = float(np.hypot(sk2_, k2_held))
     out.k1_fit, out.k2_fit, out.sigma_k2 = float(k1), float(k2), float(sk2)
     out.sigma_k1 = float(sk1 if sk1_held is None else sk1_held)
     out.sigma_k1_fit = float(sk1)
-    r2_max = ((np.max(np.abs(P - np.array([cx, cy])), axis=0) ** 2).sum()) / f ** 2
+    r2_max = ((np.max(np.abs(P - np.array([cx, cy])), axis=0) ** 2).sum()) / f**2
     bound = MAX_EDGE_BARREL if k1 < 0 else MAX_EDGE_PINCUSHION
     if abs(k1) > nsig * sk1 and abs(k1) * r2_max <= bound:
         out.k1, out.k2, out.applied = float(k1), float(k2), True
         out.reason = "estimated"
         if k2 == 0.0 and np.isfinite(sk2):
-            out.reason += (f"; k2 = {k2_held:.2g} is not significant: held at 0, with sigma {sk2:.2g}")
+            out.reason += (
+                f"; k2 = {k2_held:.2g} is not significant: held at 0, with sigma {sk2:.2g}"
+            )
     else:
-        out.reason = (f"k1 = {k1:.4g} (sigma {sk1:.2g}) is not significant or implausible "
-                      f"({100 * abs(k1) * r2_max:.1f} % at the image corner); left at 0")
+        out.reason = (
+            f"k1 = {k1:.4g} (sigma {sk1:.2g}) is not significant or implausible "
+            f"({100 * abs(k1) * r2_max:.1f} % at the image corner); left at 0"
+        )
     return out
 
 
-def _robust_newton(resid, n_par: int, bound: float = 0.25, h: float = 1e-4,
-                   max_iter: int = 12, xtol: float = 1e-5, x0=None):
+def _robust_newton(
+    resid,
+    n_par: int,
+    bound: float = 0.25,
+    h: float = 1e-4,
+    max_iter: int = 12,
+    xtol: float = 1e-5,
+    x0=None,
+):
     """Minimise the soft-L1 cost (scale 1) of ``resid(x)`` over ``x`` (n_par,), |x_i| <= bound.
 
     The residuals are nearly linear in the (scaled) distortion coefficients: Newton steps on
@@ -243,7 +270,7 @@ def _robust_newton(resid, n_par: int, bound: float = 0.25, h: float = 1e-4,
     x = np.zeros(n_par) if x0 is None else np.clip(np.asarray(x0, float), -bound, bound)
 
     def cost(res):  # soft-L1: sum 2 (sqrt(1 + r^2) - 1); NaN (a diverged undistortion) = inf
-        c = float(np.sum(np.sqrt(1.0 + res ** 2)))
+        c = float(np.sum(np.sqrt(1.0 + res**2)))
         return c if np.isfinite(c) else np.inf
 
     r = resid(x)
@@ -257,9 +284,11 @@ def _robust_newton(resid, n_par: int, bound: float = 0.25, h: float = 1e-4,
         # Newton on the soft-L1 cost with the Gauss-Newton model of r: gradient sum w r J,
         # curvature sum w^3 J J^T (rho'' / 2 = w^3 with w = 1 / sqrt(1 + r^2)); quadratic
         # convergence where plain reweighting (curvature sum w J J^T) gains a digit a step
-        w = 1.0 / np.sqrt(1.0 + r ** 2)
+        w = 1.0 / np.sqrt(1.0 + r**2)
         try:
-            step = -np.linalg.solve((J * (w ** 3)[:, None]).T @ J + 1e-300 * np.eye(n_par), (J * w[:, None]).T @ r)
+            step = -np.linalg.solve(
+                (J * (w**3)[:, None]).T @ J + 1e-300 * np.eye(n_par), (J * w[:, None]).T @ r
+            )
         except np.linalg.LinAlgError:
             break
         if not np.all(np.isfinite(step)):
@@ -286,10 +315,18 @@ def _robust_newton(resid, n_par: int, bound: float = 0.25, h: float = 1e-4,
     return x, r, J
 
 
-def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: float, cy: float,
-                        longer_side: float, *, max_segments: int = PLUMB_MAX_SEGMENTS,
-                        min_length_frac: float = PLUMB_MIN_LENGTH_FRAC,
-                        significance: float = PLUMB_SIGNIFICANCE) -> DistortionEstimate:
+def estimate_plumb_line(
+    point_sets: list,
+    lengths: np.ndarray,
+    f: float,
+    cx: float,
+    cy: float,
+    longer_side: float,
+    *,
+    max_segments: int = PLUMB_MAX_SEGMENTS,
+    min_length_frac: float = PLUMB_MIN_LENGTH_FRAC,
+    significance: float = PLUMB_SIGNIFICANCE,
+) -> DistortionEstimate:
     """k1 from the straightness of the longest segments alone (no directions needed).
 
     point_sets : list of N arrays (M_i, 2), distorted px; lengths : (N,) segment lengths (px);
@@ -306,8 +343,10 @@ def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: flo
     order = [i for i in order[L[order] >= min_length_frac * longer_side] if len(point_sets[i]) >= 4]
     out = DistortionEstimate(n_segments=len(order))
     if len(order) < PLUMB_MIN_LINES:
-        out.reason = (f"too little evidence: {len(order)} long segments with edge points "
-                      f"(need {PLUMB_MIN_LINES})")
+        out.reason = (
+            f"too little evidence: {len(order)} long segments with edge points "
+            f"(need {PLUMB_MIN_LINES})"
+        )
         return out
     pts = [_subsample(point_sets[i], PLUMB_POINTS_PER_SEGMENT) for i in order]
     P = np.vstack(pts)
@@ -329,26 +368,29 @@ def estimate_plumb_line(point_sets: list, lengths: np.ndarray, f: float, cx: flo
 
     x, r, J = _robust_newton(resid, 1)
     x, J = float(x[0]), J[:, 0]
-    w = 1.0 / np.sqrt(1.0 + r ** 2)
+    w = 1.0 / np.sqrt(1.0 + r**2)
     dof = max(len(r) - 1 - 2 * n, 1)
-    sigma0 = np.sqrt(np.sum(w * r ** 2) / dof)
+    sigma0 = np.sqrt(np.sum(w * r**2) / dof)
     k1 = x * scale
     sk1 = sigma0 / np.sqrt(max(np.sum(w * J * J), 1e-300)) * scale
     out.k1_fit, out.sigma_k1, out.sigma_k1_fit = float(k1), float(sk1), float(sk1)
-    r2_max = ((np.max(np.abs(P - np.array([cx, cy])), axis=0) ** 2).sum()) / f ** 2
+    r2_max = ((np.max(np.abs(P - np.array([cx, cy])), axis=0) ** 2).sum()) / f**2
     bound = MAX_EDGE_BARREL if k1 < 0 else MAX_EDGE_PINCUSHION
     if abs(k1) > significance * sk1 and abs(k1) * r2_max <= bound:
         out.k1, out.applied = float(k1), True
         out.reason = "estimated from the straightness of the longest edges alone"
     else:
-        out.reason = (f"k1 = {k1:.4g} (sigma {sk1:.2g}) from the straightness of the longest edges "
-                      f"is not significant or implausible ({100 * abs(k1) * r2_max:.1f} % at the "
-                      f"image corner); left at 0")
+        out.reason = (
+            f"k1 = {k1:.4g} (sigma {sk1:.2g}) from the straightness of the longest edges "
+            f"is not significant or implausible ({100 * abs(k1) * r2_max:.1f} % at the "
+            f"image corner); left at 0"
+        )
     return out
 
 
-def intrinsics_fixed_point(g, x0: np.ndarray, *, tol: float = 1e-11, max_iter: int = 50,
-                           first: np.ndarray | None = None):
+def intrinsics_fixed_point(
+    g, x0: np.ndarray, *, tol: float = 1e-11, max_iter: int = 50, first: np.ndarray | None = None
+):
     """Solve ``x = g(x)`` for the intrinsics ``x = (f, cx, cy)`` (px) when the lines are
     undistorted with the K they calibrate (given k1, k2): ``g`` undistorts with ``x``, fits
     the VPs and calibrates.
@@ -364,6 +406,7 @@ def intrinsics_fixed_point(g, x0: np.ndarray, *, tol: float = 1e-11, max_iter: i
     returns; ``g(x)[0]`` must be ``(f, cx, cy)``-like: indexable by 0, 1, 2). Exceptions of
     ``g`` at ``x0`` propagate.
     """
+
     def xs(out) -> np.ndarray:
         return np.array([out[0], out[1], out[2]], float)
 
@@ -443,8 +486,9 @@ PHOTO_LINE_ANGLE_DEG = 4.0
 PHOTO_MIN_SEGMENT_PX = 6.0
 
 
-def segments_along_drawn_lines(segments: np.ndarray, lines: dict, axes: list,
-                               max_side: int) -> np.ndarray:
+def segments_along_drawn_lines(
+    segments: np.ndarray, lines: dict, axes: list, max_side: int
+) -> np.ndarray:
     """The label (index into ``axes``, -1 for none) of each detected segment (N, 4),
     distorted px: the axis of the drawn line it runs along (see the constants above)."""
     segs = np.asarray(segments, float).reshape(-1, 4)
@@ -467,14 +511,20 @@ def segments_along_drawn_lines(segments: np.ndarray, lines: dict, axes: list,
             along = rel @ e
             dist = np.abs(rel @ np.array([-e[1], e[0]]))
             dang = np.abs((ang - np.arctan2(e[1], e[0]) + np.pi / 2) % np.pi - np.pi / 2)
-            ok = (dist < tol) & (along > -tol) & (along < L + tol) & \
-                (dang < np.radians(PHOTO_LINE_ANGLE_DEG)) & (dist < best)
+            ok = (
+                (dist < tol)
+                & (along > -tol)
+                & (along < L + tol)
+                & (dang < np.radians(PHOTO_LINE_ANGLE_DEG))
+                & (dist < best)
+            )
             labels[ok], best[ok] = k, dist[ok]
     return labels
 
 
-def lens_from_photo_segments(segments: np.ndarray, points: list, lines: dict, f: float,
-                             cx: float, cy: float, max_side: int) -> DistortionEstimate:
+def lens_from_photo_segments(
+    segments: np.ndarray, points: list, lines: dict, f: float, cx: float, cy: float, max_side: int
+) -> DistortionEstimate:
     """k1 of an unknown lens from the photo's own segments along the hand-drawn lines
     (``segments`` (N, 4) and their sub-pixel edge ``points``, from
     :func:`sv3dvision.core.segments.detect_segments`): the plumb-line and vanishing-point
@@ -490,12 +540,14 @@ def lens_from_photo_segments(segments: np.ndarray, points: list, lines: dict, f:
     labels = segments_along_drawn_lines(segs, lines, axes, max_side)
     lengths = np.hypot(segs[:, 2] - segs[:, 0], segs[:, 3] - segs[:, 1])
     labels[lengths < PHOTO_MIN_SEGMENT_PX] = -1
-    return estimate_radial_distortion(points, labels, f, cx, cy, lengths=lengths,
-                                      with_k2=False, significance=0.0)
+    return estimate_radial_distortion(
+        points, labels, f, cx, cy, lengths=lengths, with_k2=False, significance=0.0
+    )
 
 
-def lens_for_drawn_lines(segments: np.ndarray, points: list, lines: dict, f: float, cx: float,
-                         cy: float, max_side: int) -> DistortionEstimate:
+def lens_for_drawn_lines(
+    segments: np.ndarray, points: list, lines: dict, f: float, cx: float, cy: float, max_side: int
+) -> DistortionEstimate:
     """The lens to solve hand-drawn lines with when the user gave none: never 0 as exact.
 
     The estimate of :func:`lens_from_photo_segments` with its σ, or, when the photo cannot
@@ -508,11 +560,22 @@ def lens_for_drawn_lines(segments: np.ndarray, points: list, lines: dict, f: flo
     if est.applied and np.isfinite(sk1) and sk1 < UNKNOWN_LENS_SIGMA_K1:
         told = "significant" if abs(est.k1) > 3.0 * sk1 else "not told apart from 0"
         est.sigma_k2 = 0.0
-        est.reason = (f"k1 = {est.k1:.4g} ± {sk1:.2g} ({told}) from {est.n_segments} segments "
-                      "of the photo along the drawn lines; k2 = 0")
+        est.reason = (
+            f"k1 = {est.k1:.4g} ± {sk1:.2g} ({told}) from {est.n_segments} segments "
+            "of the photo along the drawn lines; k2 = 0"
+        )
         return est
     why = est.reason if not est.applied else f"k1 = {est.k1:.4g} ± {sk1:.2g}"
-    return DistortionEstimate(0.0, 0.0, UNKNOWN_LENS_SIGMA_K1, 0.0, est.k1_fit, 0.0, True,
-                              est.n_segments,
-                              f"the lens is unknown and the photo cannot tell it ({why}): k1 = 0 "
-                              f"with the sigma {UNKNOWN_LENS_SIGMA_K1:g} of an unknown lens", sk1)
+    return DistortionEstimate(
+        0.0,
+        0.0,
+        UNKNOWN_LENS_SIGMA_K1,
+        0.0,
+        est.k1_fit,
+        0.0,
+        True,
+        est.n_segments,
+        f"the lens is unknown and the photo cannot tell it ({why}): k1 = 0 "
+        f"with the sigma {UNKNOWN_LENS_SIGMA_K1:g} of an unknown lens",
+        sk1,
+    )

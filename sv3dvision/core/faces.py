@@ -20,6 +20,7 @@ Texture
     coordinates are OpenGL/VRML style: ``(0, 0)`` the bottom-left corner of the texture image,
     ``(1, 1)`` the top-right.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -97,7 +98,9 @@ class RectifiedFace:
     px_per_m: float
     frame: PlaneFrame
     H: np.ndarray
-    extent: tuple[float, float, float, float] = field(default=(0.0, 0.0, 0.0, 0.0))  # u0, u1, v0, v1
+    extent: tuple[float, float, float, float] = field(
+        default=(0.0, 0.0, 0.0, 0.0)
+    )  # u0, u1, v0, v1
 
 
 def _unit(v):
@@ -134,8 +137,9 @@ def planarity(X: np.ndarray) -> tuple[str, float]:
     return ("not_planar" if dev > PLANARITY_TOL * size else "planar"), dev
 
 
-def plane_frame(X: np.ndarray, C: np.ndarray | None = None, *, check: bool = True,
-                name: str = "face") -> PlaneFrame:
+def plane_frame(
+    X: np.ndarray, C: np.ndarray | None = None, *, check: bool = True, name: str = "face"
+) -> PlaneFrame:
     """The plane frame of the polygon ``X`` (N >= 3, (N, 3) world); origin at ``X[0]``.
 
     ``n`` is turned towards the camera centre ``C`` when given (else up / towards +X).
@@ -149,9 +153,12 @@ def plane_frame(X: np.ndarray, C: np.ndarray | None = None, *, check: bool = Tru
     if shape == "collinear":
         raise GeometryError("face_degenerate", f'face "{name}": its vertices are collinear', name)
     if check and shape == "not_planar":
-        raise GeometryError("face_not_planar",
-                            f'face "{name}": its vertices are not on one plane '
-                            f"(a vertex is {dev * 1000:.1f} mm off the best plane)", name)
+        raise GeometryError(
+            "face_not_planar",
+            f'face "{name}": its vertices are not on one plane '
+            f"(a vertex is {dev * 1000:.1f} mm off the best plane)",
+            name,
+        )
     if C is not None:
         if n @ (np.asarray(C, float) - c) < 0:
             n = -n
@@ -200,8 +207,11 @@ def face_polygon(face: Face, points_xyz: dict[str, np.ndarray]) -> np.ndarray:
     for pid in face.points:
         X = points_xyz.get(pid)
         if X is None:
-            raise GeometryError("face_point_unknown",
-                                f'face "{face.id}": point "{pid}" has no 3-D position', face.id)
+            raise GeometryError(
+                "face_point_unknown",
+                f'face "{face.id}": point "{pid}" has no 3-D position',
+                face.id,
+            )
         out.append(np.asarray(X, float))
     return np.array(out)
 
@@ -229,10 +239,18 @@ def homography_scale(H: np.ndarray, uv: np.ndarray) -> np.ndarray:
     return np.array(out)
 
 
-def rectify_face(image: np.ndarray, polygon: np.ndarray, K: np.ndarray, R: np.ndarray,
-                 C: np.ndarray, k1: float = 0.0, k2: float = 0.0,
-                 px_per_m: float | str | None = "auto",
-                 max_side: int = DEFAULT_MAX_TEXTURE_SIDE, name: str = "face") -> RectifiedFace:
+def rectify_face(
+    image: np.ndarray,
+    polygon: np.ndarray,
+    K: np.ndarray,
+    R: np.ndarray,
+    C: np.ndarray,
+    k1: float = 0.0,
+    k2: float = 0.0,
+    px_per_m: float | str | None = "auto",
+    max_side: int = DEFAULT_MAX_TEXTURE_SIDE,
+    name: str = "face",
+) -> RectifiedFace:
     """The texture of the planar ``polygon`` ((N, 3) world) seen square-on, sampled from the
     photo ``image`` ((H, W, 3) uint8, distorted as taken) through the camera (K, R, C, k1, k2).
 
@@ -251,8 +269,9 @@ def rectify_face(image: np.ndarray, polygon: np.ndarray, K: np.ndarray, R: np.nd
     uv_poly = frame.to_plane(polygon)
     depth = (H @ np.vstack([uv_poly.T, np.ones(len(uv_poly))]))[2]
     if np.any(depth < NEAR_M):
-        raise GeometryError("face_behind_camera",
-                            f'face "{name}" is not entirely in front of the camera', name)
+        raise GeometryError(
+            "face_behind_camera", f'face "{name}" is not entirely in front of the camera', name
+        )
     u0, v0 = uv_poly.min(axis=0)
     u1, v1 = uv_poly.max(axis=0)
     if px_per_m in (None, "auto"):
@@ -273,8 +292,9 @@ def rectify_face(image: np.ndarray, polygon: np.ndarray, K: np.ndarray, R: np.nd
     f, cx, cy = K[0, 0], K[0, 2], K[1, 2]
     dist = distort_pixels(und, f, cx, cy, k1, k2).reshape(h, w, 2).astype(np.float32)
     mx, my = dist[..., 0], dist[..., 1]
-    tex = cv2.remap(image, mx, my, interpolation=cv2.INTER_LINEAR,
-                    borderMode=cv2.BORDER_CONSTANT, borderValue=0)
+    tex = cv2.remap(
+        image, mx, my, interpolation=cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT, borderValue=0
+    )
     Hh, Ww = image.shape[:2]
     valid = (mx >= -0.5) & (mx <= Ww - 0.5) & (my >= -0.5) & (my <= Hh - 0.5)
     uv = np.column_stack([(uv_poly[:, 0] - u0) * s / w, (uv_poly[:, 1] - (v1 - h / s)) * s / h])
@@ -282,6 +302,7 @@ def rectify_face(image: np.ndarray, polygon: np.ndarray, K: np.ndarray, R: np.nd
 
 
 # --- triangulation ----------------------------------------------------------------------
+
 
 def triangulate_polygon(uv: np.ndarray) -> np.ndarray:
     """Triangles ``(N - 2, 3)`` (vertex indices, counter-clockwise in ``uv``) of a simple
@@ -328,6 +349,7 @@ def triangulate_polygon(uv: np.ndarray) -> np.ndarray:
 
 # --- clipping a plane to what the photo shows -------------------------------------------
 
+
 def clip_polygon(poly: np.ndarray, a: np.ndarray, b: float) -> np.ndarray:
     """Sutherland–Hodgman: the part of the polygon ``(N, 2)`` where ``a . x + b >= 0``."""
     out = []
@@ -343,9 +365,18 @@ def clip_polygon(poly: np.ndarray, a: np.ndarray, b: float) -> np.ndarray:
     return np.array(out).reshape(-1, 2)
 
 
-def visible_polygon(frame: PlaneFrame, bounds_uv: np.ndarray, K: np.ndarray, R: np.ndarray,
-                    C: np.ndarray, width: int, height: int, k1: float = 0.0,
-                    k2: float = 0.0, near: float = NEAR_M) -> np.ndarray:
+def visible_polygon(
+    frame: PlaneFrame,
+    bounds_uv: np.ndarray,
+    K: np.ndarray,
+    R: np.ndarray,
+    C: np.ndarray,
+    width: int,
+    height: int,
+    k1: float = 0.0,
+    k2: float = 0.0,
+    near: float = NEAR_M,
+) -> np.ndarray:
     """The part of the convex region ``bounds_uv`` ((N, 2) plane coordinates) of a plane that
     is in front of the camera and inside the photo; ``(M, 2)`` plane coordinates (M may be 0).
 
@@ -361,8 +392,12 @@ def visible_polygon(frame: PlaneFrame, bounds_uv: np.ndarray, K: np.ndarray, R: 
     f, cx, cy = K[0, 0], K[0, 2], K[1, 2]
     mids = np.array([[-0.5, cy], [width - 0.5, cy], [cx, -0.5], [cx, height - 0.5]])
     m = undistort_pixels(mids, f, cx, cy, k1, k2)
-    lines = [np.array([1.0, 0.0, -m[0, 0]]), np.array([-1.0, 0.0, m[1, 0]]),
-             np.array([0.0, 1.0, -m[2, 1]]), np.array([0.0, -1.0, m[3, 1]])]
+    lines = [
+        np.array([1.0, 0.0, -m[0, 0]]),
+        np.array([-1.0, 0.0, m[1, 0]]),
+        np.array([0.0, 1.0, -m[2, 1]]),
+        np.array([0.0, -1.0, m[3, 1]]),
+    ]
     for l in lines:
         if len(poly) == 0:
             break
@@ -373,14 +408,18 @@ def visible_polygon(frame: PlaneFrame, bounds_uv: np.ndarray, K: np.ndarray, R: 
 
 # --- proposals ----------------------------------------------------------------------------
 
+
 def _vertical_planes(specs, xyz) -> list[tuple[np.ndarray, float, list[str]]]:
     """Vertical planes the user's constraints name: (unit horizontal normal, offset, ids)."""
     planes = []
     for pid, p in specs.items():
         if pid not in xyz:
             continue
-        through = [] if p.through is None else ([p.through] if isinstance(p.through, str)
-                                                else list(p.through))
+        through = (
+            []
+            if p.through is None
+            else ([p.through] if isinstance(p.through, str) else list(p.through))
+        )
         if any(q not in xyz for q in through):
             continue
         if p.on == "vertical":
@@ -424,9 +463,18 @@ def _line_in_box(p: np.ndarray, t: np.ndarray, lo: np.ndarray, hi: np.ndarray):
     return p + s0 * t, p + s1 * t
 
 
-def propose_faces(points_xyz: dict[str, np.ndarray], specs: dict, K: np.ndarray, R: np.ndarray,
-                  C: np.ndarray, width: int, height: int, k1: float = 0.0, k2: float = 0.0,
-                  polygons: dict[str, list[str]] | None = None) -> list[Face]:
+def propose_faces(
+    points_xyz: dict[str, np.ndarray],
+    specs: dict,
+    K: np.ndarray,
+    R: np.ndarray,
+    C: np.ndarray,
+    width: int,
+    height: int,
+    k1: float = 0.0,
+    k2: float = 0.0,
+    polygons: dict[str, list[str]] | None = None,
+) -> list[Face]:
     """Proposed faces for the user to confirm: the floor, the main walls and the planar
     polygons the user already measured (area measurements), from the solved points.
 
@@ -462,8 +510,12 @@ def propose_faces(points_xyz: dict[str, np.ndarray], specs: dict, K: np.ndarray,
 
     floor_pts = [k for k, s in specs.items() if getattr(s, "on", None) == "floor" and k in xyz]
     if floor_pts and C[2] > 0:
-        frame = PlaneFrame(np.array([lo[0], lo[1], 0.0]), np.array([1.0, 0, 0]),
-                           np.array([0, 1.0, 0]), np.array([0, 0, 1.0]))
+        frame = PlaneFrame(
+            np.array([lo[0], lo[1], 0.0]),
+            np.array([1.0, 0, 0]),
+            np.array([0, 1.0, 0]),
+            np.array([0, 0, 1.0]),
+        )
         poly = visible_polygon(frame, box - lo, K, R, C, width, height, k1, k2)
         if len(poly) >= 3:
             faces.append(Face("floor", "floor", vertices=frame.to_world(poly)))
@@ -511,8 +563,12 @@ def propose_faces(points_xyz: dict[str, np.ndarray], specs: dict, K: np.ndarray,
         if size <= 0 or dev > PLANARITY_TOL * size:
             continue
         d = float(n @ c)
-        if any(abs(n @ n2) > np.cos(AXIS_SINE) and abs(np.sign(n @ n2) * d - d2) < 0.02
-               for n2, d2 in planes_done):
+        if any(
+            abs(n @ n2) > np.cos(AXIS_SINE) and abs(np.sign(n @ n2) * d - d2) < 0.02
+            for n2, d2 in planes_done
+        ):
             continue  # already part of a floor or wall face
-        faces.append(Face(pid, classify_normal(n, d if abs(n[2]) > 0.9 else None), points=tuple(ids)))
+        faces.append(
+            Face(pid, classify_normal(n, d if abs(n[2]) > 0.9 else None), points=tuple(ids))
+        )
     return faces

@@ -25,18 +25,19 @@ the laboratory calibration 674.9 px, -4.1 %): the budget gives σ 3.2 %, so that
 1.3 σ, inside its 95 % interval. One camera cannot show that the budget is not too wide;
 a calibration (``sv3dvision calibrate``) replaces it whenever the camera is available.
 """
+
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
 
 SQRT12 = math.sqrt(12.0)
-DESIGNATION_BOUND = 0.05       # ± relative
-EQUIVALENCE_BOUND = 0.02       # ± relative, 35 mm equivalent only
-SENSOR_WIDTH_BOUND = 0.025     # ± relative, typed sensor width or focal-plane tags
-FOCUS_WIDTH = 0.01             # 0 .. +1 % (a width, not a ± bound)
-STEP_35MM = 1.0                # mm
-STEP_FOCAL_MM = 0.1            # mm
+DESIGNATION_BOUND = 0.05  # ± relative
+EQUIVALENCE_BOUND = 0.02  # ± relative, 35 mm equivalent only
+SENSOR_WIDTH_BOUND = 0.025  # ± relative, typed sensor width or focal-plane tags
+FOCUS_WIDTH = 0.01  # 0 .. +1 % (a width, not a ± bound)
+STEP_35MM = 1.0  # mm
+STEP_FOCAL_MM = 0.1  # mm
 
 
 @dataclass(frozen=True)
@@ -52,8 +53,9 @@ class FocalPrior:
         return self.sigma_px / self.focal_px
 
 
-def focal_relative_sigma(*, focal_35mm: float | None = None,
-                         focal_mm: float | None = None) -> float:
+def focal_relative_sigma(
+    *, focal_35mm: float | None = None, focal_mm: float | None = None
+) -> float:
     """Relative σ of a focal length from the 35 mm equivalent ``focal_35mm`` (mm), or from
     ``focal_mm`` with a sensor width (typed, or EXIF focal-plane tags); see the module text.
 
@@ -77,8 +79,11 @@ def focal_relative_sigma(*, focal_35mm: float | None = None,
 def focal_prior_35mm(focal_35mm: float, width: int, height: int) -> FocalPrior:
     """The prior from a 35 mm-equivalent focal length (on the diagonal, 43.27 mm)."""
     f = focal_35mm / math.hypot(36.0, 24.0) * math.hypot(width, height)
-    return FocalPrior(f, f * focal_relative_sigma(focal_35mm=focal_35mm),
-                      f"EXIF 35 mm-equivalent focal length {focal_35mm:g} mm")
+    return FocalPrior(
+        f,
+        f * focal_relative_sigma(focal_35mm=focal_35mm),
+        f"EXIF 35 mm-equivalent focal length {focal_35mm:g} mm",
+    )
 
 
 def focal_prior_mm(focal_mm: float, px_per_mm: float, source: str) -> FocalPrior:

@@ -3,6 +3,7 @@
 Conventions are those of :mod:`sv3dvision.core`. Arrays of points have shape ``(N, 2)``
 (pixel or normalised) or ``(N, 3)`` (homogeneous).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -49,7 +50,9 @@ def distort_normalised(xy: np.ndarray, k1: float, k2: float) -> np.ndarray:
     return xy * (1.0 + k1 * r2 + k2 * r2 * r2)
 
 
-def undistort_normalised(xy_d: np.ndarray, k1: float, k2: float, iterations: int = 50) -> np.ndarray:
+def undistort_normalised(
+    xy_d: np.ndarray, k1: float, k2: float, iterations: int = 50
+) -> np.ndarray:
     """Invert :func:`distort_normalised` by Newton's method on the radius.
 
     The radial model maps radius ``r`` to ``r_d = r (1 + k1 r^2 + k2 r^4)``; the direction is
@@ -86,7 +89,9 @@ def undistort_normalised(xy_d: np.ndarray, k1: float, k2: float, iterations: int
     return xy_d * scale[..., None]
 
 
-def undistort_pixels(uv_d: np.ndarray, f: float, cx: float, cy: float, k1: float, k2: float) -> np.ndarray:
+def undistort_pixels(
+    uv_d: np.ndarray, f: float, cx: float, cy: float, k1: float, k2: float
+) -> np.ndarray:
     """Distorted pixels (as in the photo) -> undistorted pixels, same K."""
     if k1 == 0.0 and k2 == 0.0:
         return np.asarray(uv_d, dtype=float).copy()
@@ -94,7 +99,9 @@ def undistort_pixels(uv_d: np.ndarray, f: float, cx: float, cy: float, k1: float
     return pixel_from_normalised(xn, f, cx, cy)
 
 
-def distort_pixels(uv: np.ndarray, f: float, cx: float, cy: float, k1: float, k2: float) -> np.ndarray:
+def distort_pixels(
+    uv: np.ndarray, f: float, cx: float, cy: float, k1: float, k2: float
+) -> np.ndarray:
     """Undistorted pixels -> distorted pixels (where the point appears in the photo)."""
     if k1 == 0.0 and k2 == 0.0:
         return np.asarray(uv, dtype=float).copy()
@@ -112,7 +119,9 @@ def unit(v: np.ndarray) -> np.ndarray:
 
 def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Cross product of two 3-vectors (np.cross is slow for single vectors)."""
-    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+    return np.array(
+        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    )
 
 
 def tangent_basis(v: np.ndarray) -> np.ndarray:

@@ -24,6 +24,7 @@ the heights are not normally distributed (a ratio near a pole) and a σ would mi
 Pure numpy; nothing here raises for degenerate geometry: what cannot be given is None with a
 reason (:class:`HorizonEdges`).
 """
+
 from __future__ import annotations
 
 import math
@@ -118,14 +119,25 @@ class HorizonEdges:
     def as_dict(self) -> dict:
         """The JSON form (``horizon_edges_px`` of ``measure`` and ``analyze``)."""
         ci = self.ci95
-        return {"u": list(self.u), "v": None if self.v is None else list(self.v),
-                "cov": self.cov, "sigma": self.sigma, "ci95": ci,
-                "position": self.position, "reason": self.reason,
-                "pixels": "undistorted, origin at the centre of the top-left pixel, v down"}
+        return {
+            "u": list(self.u),
+            "v": None if self.v is None else list(self.v),
+            "cov": self.cov,
+            "sigma": self.sigma,
+            "ci95": ci,
+            "position": self.position,
+            "reason": self.reason,
+            "pixels": "undistorted, origin at the centre of the top-left pixel, v down",
+        }
 
 
-def horizon_edges(values: np.ndarray | None, cov: np.ndarray | None, width: int, height: int,
-                  no_cov_reason: str | None = None) -> HorizonEdges:
+def horizon_edges(
+    values: np.ndarray | None,
+    cov: np.ndarray | None,
+    width: int,
+    height: int,
+    no_cov_reason: str | None = None,
+) -> HorizonEdges:
     """:class:`HorizonEdges` from ``(v_L, v_R, d_y)`` (:func:`edge_values`) and their (3, 3)
     covariance (None when unknown: ``no_cov_reason`` says why).
 
@@ -139,12 +151,20 @@ def horizon_edges(values: np.ndarray | None, cov: np.ndarray | None, width: int,
     values = np.asarray(values, float)
     v, dy = values[:2], float(values[2])
     if not (np.all(np.isfinite(v)) and abs(dy) >= MIN_DY):
-        return HorizonEdges(u, reason="the horizon is (nearly) vertical in the photo or at infinity (the camera "
-                                      "is rolled by about 90 degrees or looks straight up or down): it does not "
-                                      "cross the left and right edges at a defined height")
+        return HorizonEdges(
+            u,
+            reason="the horizon is (nearly) vertical in the photo or at infinity (the camera "
+            "is rolled by about 90 degrees or looks straight up or down): it does not "
+            "cross the left and right edges at a defined height",
+        )
     lo, hi = float(np.min(v)), float(np.max(v))
-    position = ("above the image" if hi < -0.5 else "below the image" if lo > height - 0.5
-                else "crosses the image")
+    position = (
+        "above the image"
+        if hi < -0.5
+        else "below the image"
+        if lo > height - 0.5
+        else "crosses the image"
+    )
     out = HorizonEdges(u, v=v.copy(), position=position)
     if cov is None:
         out.reason = no_cov_reason or "no covariance is known"
@@ -155,9 +175,11 @@ def horizon_edges(values: np.ndarray | None, cov: np.ndarray | None, width: int,
         return out
     s_dy = math.sqrt(max(float(cov[2, 2]), 0.0))
     if s_dy > MAX_RELATIVE_SIGMA_DY * abs(dy):
-        out.reason = (f"within its uncertainty the horizon could be vertical in the photo or at infinity "
-                      f"(σ of the cosine between the image's vertical and the scene's is {100 * s_dy / abs(dy):.0f} % "
-                      f"of its value): a first-order σ of its heights would mislead")
+        out.reason = (
+            f"within its uncertainty the horizon could be vertical in the photo or at infinity "
+            f"(σ of the cosine between the image's vertical and the scene's is {100 * s_dy / abs(dy):.0f} % "
+            f"of its value): a first-order σ of its heights would mislead"
+        )
         return out
     c = cov[:2, :2]
     out.cov = 0.5 * (c + c.T)

@@ -12,6 +12,7 @@ horizon, ``horizon`` (the line ``(a, b, c)`` of the undistorted image) and
 ``horizon_edges`` (a :class:`~sv3dvision.core.horizon.HorizonEdges` or None): a solved
 camera (``core.solve.CameraResult``) today.
 """
+
 from __future__ import annotations
 
 import math
@@ -29,6 +30,7 @@ class HorizonCamera(PinholeLike, Protocol):
     @property
     def horizon(self) -> np.ndarray: ...
 
+
 Rect = tuple[float, float, float, float]  # left, top, right, bottom (pixels)
 
 
@@ -39,8 +41,9 @@ def _finite(x: Any) -> bool:
         return False
 
 
-def vertical_snap(anchor_xy: Any, cursor_xy: Any, camera: PinholeLike | None,
-                  vp_z: Any) -> tuple[float, float]:
+def vertical_snap(
+    anchor_xy: Any, cursor_xy: Any, camera: PinholeLike | None, vp_z: Any
+) -> tuple[float, float]:
     """The point of the image of the vertical line through ``anchor_xy`` nearest to
     ``cursor_xy`` (both distorted pixels), in distorted pixels.
 
@@ -57,8 +60,14 @@ def vertical_snap(anchor_xy: Any, cursor_xy: Any, camera: PinholeLike | None,
     """
     if camera is None or vp_z is None:
         return (float(cursor_xy[0]), float(cursor_xy[1]))
-    a, c = undistort_pixels(np.array([anchor_xy, cursor_xy], float), camera.f, camera.cx,
-                            camera.cy, camera.k1, camera.k2)
+    a, c = undistort_pixels(
+        np.array([anchor_xy, cursor_xy], float),
+        camera.f,
+        camera.cx,
+        camera.cy,
+        camera.k1,
+        camera.k2,
+    )
     h = np.asarray(vp_z, float)
     d = h[:2] - h[2] * a  # direction anchor -> VP (homogeneous: valid at infinity too)
     n = np.linalg.norm(d)
@@ -66,8 +75,9 @@ def vertical_snap(anchor_xy: Any, cursor_xy: Any, camera: PinholeLike | None,
         return (float(cursor_xy[0]), float(cursor_xy[1]))
     d = d / n
     s = (c - a) @ d
-    u = distort_pixels((a + s * d)[None, :], camera.f, camera.cx, camera.cy, camera.k1,
-                       camera.k2)[0]
+    u = distort_pixels((a + s * d)[None, :], camera.f, camera.cx, camera.cy, camera.k1, camera.k2)[
+        0
+    ]
     return (float(u[0]), float(u[1]))
 
 
@@ -109,8 +119,9 @@ def border_point(rect: Rect, origin: np.ndarray, direction: Any) -> np.ndarray |
     return origin + min(ts) * d if ts else None
 
 
-def horizon_polyline(camera: HorizonCamera | None, rect: Rect,
-                     samples: int = 65) -> np.ndarray | None:
+def horizon_polyline(
+    camera: HorizonCamera | None, rect: Rect, samples: int = 65
+) -> np.ndarray | None:
     """The horizon across ``rect`` as ``(samples, 2)`` *distorted* pixels (a curve when
     k1, k2 != 0), or None when it does not cross the rectangle.
 

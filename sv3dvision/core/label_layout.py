@@ -11,12 +11,14 @@ it to the upper right (the usual place), lower right, upper left, lower left, ab
 below, right, left -- first touching the anchor, then further out on rings (those are drawn
 with a thin leader line back to the anchor). Each candidate is shifted inside the viewport.
 The first candidate that meets no box already placed, no obstacle (the point markers,
-so a label never hides a point it could avoid) and not its own anchor is taken; when every candidate collides,
-the one that covers the least area is. Cost: the candidates are tested in order against the
-boxes near them (a grid of cells), so a label costs a few µs unless every candidate collides.
+so a label never hides a point it could avoid) and not its own anchor is taken; when every
+candidate collides, the one that covers the least area is. Cost: the candidates are tested
+in order against the boxes near them (a grid of cells), so a label costs a few µs unless
+every candidate collides.
 :func:`replace_labels` updates a placement when only some anchors moved (a point dragged):
 the others keep their boxes.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -27,8 +29,9 @@ DIRECTIONS = ((1, -1), (1, 1), (-1, -1), (-1, 1), (0, -1), (0, 1), (1, 0), (-1, 
 RINGS_PX = (0.0, 16.0, 36.0, 64.0)  # extra distance of each ring of candidates
 
 
-def candidate_boxes(anchors, sizes, viewport, gap: float = 6.0,
-                    rings=RINGS_PX) -> tuple[np.ndarray, np.ndarray]:
+def candidate_boxes(
+    anchors, sizes, viewport, gap: float = 6.0, rings=RINGS_PX
+) -> tuple[np.ndarray, np.ndarray]:
     """Candidate rectangles ``(N, K, 4)`` for labels of ``sizes`` (N, 2) at ``anchors``
     (N, 2), in order of preference, shifted inside ``viewport`` ``(x0, y0, x1, y1)``, and
     the ring index ``(K,)`` of each candidate (0: touching the anchor)."""
@@ -54,13 +57,18 @@ def overlap_area(boxes: np.ndarray, others: np.ndarray) -> np.ndarray:
     """Total area ``(K,)`` of each of ``boxes`` (K, 4) covered by ``others`` (M, 4)."""
     if not len(others):
         return np.zeros(len(boxes))
-    w = np.minimum(boxes[:, None, 2], others[None, :, 2]) - np.maximum(boxes[:, None, 0], others[None, :, 0])
-    h = np.minimum(boxes[:, None, 3], others[None, :, 3]) - np.maximum(boxes[:, None, 1], others[None, :, 1])
+    w = np.minimum(boxes[:, None, 2], others[None, :, 2]) - np.maximum(
+        boxes[:, None, 0], others[None, :, 0]
+    )
+    h = np.minimum(boxes[:, None, 3], others[None, :, 3]) - np.maximum(
+        boxes[:, None, 1], others[None, :, 1]
+    )
     return (np.clip(w, 0.0, None) * np.clip(h, 0.0, None)).sum(axis=1)
 
 
-def place_labels(anchors, sizes, viewport, obstacles=None, gap: float = 6.0,
-                 rings=RINGS_PX, pad: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+def place_labels(
+    anchors, sizes, viewport, obstacles=None, gap: float = 6.0, rings=RINGS_PX, pad: float = 1.0
+) -> tuple[np.ndarray, np.ndarray]:
     """Boxes for labels ``sizes`` (N, 2) at ``anchors`` (N, 2) inside ``viewport``.
 
     obstacles : (M, 4) rectangles no label should cover (point markers), or None.
@@ -70,7 +78,9 @@ def place_labels(anchors, sizes, viewport, obstacles=None, gap: float = 6.0,
     """
     anchors = np.asarray(anchors, float).reshape(-1, 2)
     sizes = np.asarray(sizes, float).reshape(-1, 2)
-    obstacles = np.zeros((0, 4)) if obstacles is None else np.asarray(obstacles, float).reshape(-1, 4)
+    obstacles = (
+        np.zeros((0, 4)) if obstacles is None else np.asarray(obstacles, float).reshape(-1, 4)
+    )
     n = len(anchors)
     cands, ring = candidate_boxes(anchors, sizes, viewport, gap, rings)
     grown = cands + np.array([-pad, -pad, pad, pad])
@@ -83,7 +93,7 @@ def place_labels(anchors, sizes, viewport, obstacles=None, gap: float = 6.0,
     boxes = np.zeros((n, 4))
     leader = np.zeros(n, bool)
     taken = np.zeros((len(obstacles) + n, 4))
-    taken[:len(obstacles)] = obstacles
+    taken[: len(obstacles)] = obstacles
     m = len(obstacles)
     grid = _Grid()
     for j, b in enumerate(obstacles.tolist()):
@@ -93,8 +103,14 @@ def place_labels(anchors, sizes, viewport, obstacles=None, gap: float = 6.0,
     for i in range(n):
         # the first free candidate, tested in plain Python against the boxes near it (most
         # labels find one among their first few); numpy only for the rare crowded label
-        k = next((k for k, g in enumerate(grown_list[i])
-                  if own_free[i][k] and not grid.hits(g, taken_list)), None)
+        k = next(
+            (
+                k
+                for k, g in enumerate(grown_list[i])
+                if own_free[i][k] and not grid.hits(g, taken_list)
+            ),
+            None,
+        )
         if k is None:
             k = int(np.argmin(overlap_area(grown[i], taken[:m]) + own_cost[i]))
         boxes[i] = cands[i, k]
@@ -108,8 +124,16 @@ def place_labels(anchors, sizes, viewport, obstacles=None, gap: float = 6.0,
     return boxes, leader
 
 
-def replace_labels(anchors, sizes, viewport, obstacles=None, previous=None, gap: float = 6.0,
-                   rings=RINGS_PX, pad: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+def replace_labels(
+    anchors,
+    sizes,
+    viewport,
+    obstacles=None,
+    previous=None,
+    gap: float = 6.0,
+    rings=RINGS_PX,
+    pad: float = 1.0,
+) -> tuple[np.ndarray, np.ndarray]:
     """:func:`place_labels` after a change that moved few anchors (a point dragged).
 
     previous : for each label, ``(box (4,), leader)`` of its last placement when its anchor
@@ -121,7 +145,9 @@ def replace_labels(anchors, sizes, viewport, obstacles=None, previous=None, gap:
     """
     anchors = np.asarray(anchors, float).reshape(-1, 2)
     sizes = np.asarray(sizes, float).reshape(-1, 2)
-    obstacles = np.zeros((0, 4)) if obstacles is None else np.asarray(obstacles, float).reshape(-1, 4)
+    obstacles = (
+        np.zeros((0, 4)) if obstacles is None else np.asarray(obstacles, float).reshape(-1, 4)
+    )
     n = len(anchors)
     previous = [None] * n if previous is None else list(previous)
     boxes = np.zeros((n, 4))
@@ -147,7 +173,12 @@ def replace_labels(anchors, sizes, viewport, obstacles=None, previous=None, gap:
             nx0 = 0.5 * (x0 + x1) - 0.5 * w
         ny0 = y0 if y0 >= ay else (y1 - h if y1 <= ay else 0.5 * (y0 + y1) - 0.5 * h)
         box = [nx0, ny0, nx0 + w, ny0 + h]
-        inside = box[0] >= vx0 - 1e-9 and box[1] >= vy0 - 1e-9 and box[2] <= vx1 + 1e-9 and box[3] <= vy1 + 1e-9
+        inside = (
+            box[0] >= vx0 - 1e-9
+            and box[1] >= vy0 - 1e-9
+            and box[2] <= vx1 + 1e-9
+            and box[3] <= vy1 + 1e-9
+        )
         if not inside or grid.hits([box[0] - pad, box[1] - pad, box[2] + pad, box[3] + pad]):
             rest.append(i)
             continue

@@ -3,6 +3,7 @@
 Values in metres, square metres and degrees. Their σ comes from
 :mod:`sv3dvision.core.propagation` applied to exactly these functions.
 """
+
 from __future__ import annotations
 
 import math
@@ -54,7 +55,9 @@ def angle_measure(P: list[np.ndarray]) -> float:
         return angle_between(P[0] - P[1], P[2] - P[1])
     if len(P) == 4:
         return angle_between(P[1] - P[0], P[3] - P[2])
-    raise GeometryError("bad_point_count", "an angle takes 3 points (vertex in the middle) or 4 (two segments)")
+    raise GeometryError(
+        "bad_point_count", "an angle takes 3 points (vertex in the middle) or 4 (two segments)"
+    )
 
 
 def measure(kind: str, P: list[np.ndarray]) -> float:

@@ -19,6 +19,7 @@ their extreme projections and oriented as its pieces
 Pieces shorter than ``mini_length_px`` are not merged: they are returned apart (index list)
 for the distortion step, where many short straight pieces of a curved edge are the evidence.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -67,12 +68,22 @@ def default_tolerances(width: int, height: int) -> dict:
     distance (>= 1 px), 2 % for gaps, 1 deg of direction, mini-segments < 1 % of the
     diagonal (>= 8 px)."""
     diag = float(np.hypot(width, height))
-    return {"angle_tol_deg": 1.0, "dist_tol_px": max(1.0, 0.001 * diag),
-            "gap_tol_px": max(5.0, 0.02 * diag), "mini_length_px": max(8.0, 0.01 * diag)}
+    return {
+        "angle_tol_deg": 1.0,
+        "dist_tol_px": max(1.0, 0.001 * diag),
+        "gap_tol_px": max(5.0, 0.02 * diag),
+        "mini_length_px": max(8.0, 0.01 * diag),
+    }
 
 
-def merge_collinear(segments: np.ndarray, *, angle_tol_deg: float, dist_tol_px: float,
-                    gap_tol_px: float, mini_length_px: float) -> MergeResult:
+def merge_collinear(
+    segments: np.ndarray,
+    *,
+    angle_tol_deg: float,
+    dist_tol_px: float,
+    gap_tol_px: float,
+    mini_length_px: float,
+) -> MergeResult:
     """Join compatible pairs (see the module docstring) into groups (connected components),
     each fitted by one TLS line. Pair tests are vectorised over all pairs of candidate
     segments (a few thousand at most, after the length filter)."""
@@ -110,7 +121,9 @@ def merge_collinear(segments: np.ndarray, *, angle_tol_deg: float, dist_tol_px: 
 
     def dist(a, b):  # largest distance of b's endpoints to a's line
         na, ma, oa = nx[a], ny[a], off[a]
-        return np.maximum(np.abs(na * x1[b] + ma * y1[b] - oa), np.abs(na * x2[b] + ma * y2[b] - oa))
+        return np.maximum(
+            np.abs(na * x1[b] + ma * y1[b] - oa), np.abs(na * x2[b] + ma * y2[b] - oa)
+        )
 
     close = dist(ii, jj) < dist_tol_px
     ii, jj = ii[close], jj[close]

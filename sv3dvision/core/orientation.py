@@ -18,6 +18,7 @@ photogrammetry, the paper's Eq. 4–5):
     * swing ``s`` in [0, 360): angle in the image plane, clockwise from the photo's +y axis
       (up in the picture) to the direction of the nadir; 180 deg is an upright photo.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -102,11 +103,13 @@ def rotation_from_axis_tilt_swing(axis_deg: float, tilt_deg: float, swing_deg: f
         horiz = np.array([np.sin(a), np.cos(a), 0.0])
         # "down" in the image of an upright camera (swing 180) is the projection of the nadir
         down_img = np.array([0.0, 0.0, -1.0]) - forward * (-forward[2])
-        down_img = down_img / np.linalg.norm(down_img) if np.linalg.norm(down_img) > _SMALL else -horiz
+        down_img = (
+            down_img / np.linalg.norm(down_img) if np.linalg.norm(down_img) > _SMALL else -horiz
+        )
     else:
         down_img = np.array([-np.sin(a), -np.cos(a), 0.0])
-    y_cam = down_img                     # image y (down) for swing = 180
-    x_cam = np.cross(y_cam, forward)     # right-handed: x = y x z
+    y_cam = down_img  # image y (down) for swing = 180
+    x_cam = np.cross(y_cam, forward)  # right-handed: x = y x z
     R_upright = np.stack([x_cam, y_cam, forward])  # rows: camera axes in the world
     # rotating the upright camera about its z axis by phi gives swing = 180 deg - phi
     phi = np.pi - s

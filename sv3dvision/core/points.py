@@ -13,6 +13,7 @@ frame, ``x`` the undistorted homogeneous pixel). One constraint picks the point 
 ``X`` / ``Y`` (Q)          the plane X = Q_x / Y = Q_y
 ========================  ==============================================================
 """
+
 from __future__ import annotations
 
 import math
@@ -49,12 +50,16 @@ def dependency_order(points: dict[str, PointSpec]) -> list[str]:
         if state.get(pid) == 2:
             return
         if state.get(pid) == 1:
-            cyc = " -> ".join(chain[chain.index(pid):] + [pid])
-            raise GeometryError("constraint_cycle", f"the point constraints form a cycle: {cyc}", pid)
+            cyc = " -> ".join(chain[chain.index(pid) :] + [pid])
+            raise GeometryError(
+                "constraint_cycle", f"the point constraints form a cycle: {cyc}", pid
+            )
         state[pid] = 1
         for q in _through(points[pid]):
             if q not in points:
-                raise GeometryError("missing_point", f'point "{pid}" refers to an unknown point "{q}"', pid)
+                raise GeometryError(
+                    "missing_point", f'point "{pid}" refers to an unknown point "{q}"', pid
+                )
             visit(q, chain + [pid])
         state[pid] = 2
         order.append(pid)
@@ -100,16 +105,23 @@ def _through(p: PointSpec) -> list[str]:
     return [p.through] if isinstance(p.through, str) else list(p.through)
 
 
-def intersect_plane(C: np.ndarray, d: np.ndarray, n: np.ndarray, offset: float, pid: str) -> np.ndarray:
+def intersect_plane(
+    C: np.ndarray, d: np.ndarray, n: np.ndarray, offset: float, pid: str
+) -> np.ndarray:
     """Ray ``C + t d`` with the plane ``n . X = offset``; refuses parallel or behind-camera hits."""
     den = n @ d
     if abs(den) < PARALLEL_EPS * math.sqrt(n @ n):
-        raise GeometryError("ray_parallel", f'the ray of point "{pid}" is parallel to its plane', pid)
+        raise GeometryError(
+            "ray_parallel", f'the ray of point "{pid}" is parallel to its plane', pid
+        )
     t = (offset - n @ C) / den
     if t <= 0:
-        raise GeometryError("behind_camera",
-                            f'point "{pid}" would lie behind the camera on its plane '
-                            "(for a floor point: it is above the horizon)", pid)
+        raise GeometryError(
+            "behind_camera",
+            f'point "{pid}" would lie behind the camera on its plane '
+            "(for a floor point: it is above the horizon)",
+            pid,
+        )
     return C + t * d
 
 
@@ -117,17 +129,24 @@ def point_on_vertical_line(C: np.ndarray, d: np.ndarray, q: np.ndarray, pid: str
     """Point of the vertical line through ``q`` at the ray's horizontally nearest approach."""
     dh = d[:2]
     nh = dh @ dh
-    if nh < PARALLEL_EPS ** 2:
-        raise GeometryError("ray_parallel", f'the ray of point "{pid}" is vertical: no height can be read', pid)
+    if nh < PARALLEL_EPS**2:
+        raise GeometryError(
+            "ray_parallel", f'the ray of point "{pid}" is vertical: no height can be read', pid
+        )
     t = ((q[:2] - C[:2]) @ dh) / nh
     if t <= 0:
         raise GeometryError("behind_camera", f'point "{pid}" would lie behind the camera', pid)
     return np.array([q[0], q[1], C[2] + t * d[2]])
 
 
-def reconstruct_points(C: np.ndarray, rays: dict[str, np.ndarray], points: dict[str, PointSpec],
-                       order: list[str], known_xyz: dict[str, np.ndarray] | None = None,
-                       base: dict[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
+def reconstruct_points(
+    C: np.ndarray,
+    rays: dict[str, np.ndarray],
+    points: dict[str, PointSpec],
+    order: list[str],
+    known_xyz: dict[str, np.ndarray] | None = None,
+    base: dict[str, np.ndarray] | None = None,
+) -> dict[str, np.ndarray]:
     """World positions of the points ``order`` for a camera centre ``C``.
 
     rays : {id: (3,) world ray direction}; known_xyz : positions of ``known`` points
@@ -151,8 +170,11 @@ def reconstruct_points(C: np.ndarray, rays: dict[str, np.ndarray], points: dict[
             a, b = (X[q] for q in _through(p))
             e = b[:2] - a[:2]
             if np.hypot(*e) < 1e-12:
-                raise GeometryError("degenerate_wall",
-                                    f'point "{pid}": the two points of its wall are on one vertical line', pid)
+                raise GeometryError(
+                    "degenerate_wall",
+                    f'point "{pid}": the two points of its wall are on one vertical line',
+                    pid,
+                )
             n = np.array([-e[1], e[0], 0.0])
             X[pid] = intersect_plane(C, d, n, n @ a, pid)
         elif on in ("horizontal", "Z"):
@@ -171,6 +193,6 @@ def reconstruct_points(C: np.ndarray, rays: dict[str, np.ndarray], points: dict[
 
 def project_points(X: np.ndarray, K: np.ndarray, R: np.ndarray, C: np.ndarray) -> np.ndarray:
     """Undistorted pixels ``(N, 2)`` of world points ``(N, 3)``."""
-    Xc = (R @ (np.atleast_2d(X) - C).T)
+    Xc = R @ (np.atleast_2d(X) - C).T
     x = K @ Xc
     return (x[:2] / x[2]).T

@@ -15,6 +15,7 @@ control points all three coordinates of ``C`` are adjusted.
 The adjustment is solved by Gauss–Newton with numerical derivatives (3 unknowns at most),
 and reports residuals, the a-posteriori ``σ0`` (unit weight) and the redundancy.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -46,17 +47,28 @@ def _ref_weight(ref: ReferenceSpec) -> float:
     return 1.0 / s
 
 
-def adjust_position(rays: dict[str, np.ndarray], points: dict[str, PointSpec], order: list[str],
-                    references: list[ReferenceSpec], controls: dict[str, np.ndarray],
-                    K: np.ndarray, R: np.ndarray, point_sigma_px: float,
-                    control_uv: dict[str, np.ndarray]) -> Adjustment:
+def adjust_position(
+    rays: dict[str, np.ndarray],
+    points: dict[str, PointSpec],
+    order: list[str],
+    references: list[ReferenceSpec],
+    controls: dict[str, np.ndarray],
+    K: np.ndarray,
+    R: np.ndarray,
+    point_sigma_px: float,
+    control_uv: dict[str, np.ndarray],
+) -> Adjustment:
     """Camera centre from references and control points (see module doc)."""
     if not references and len(controls) < 2:
-        raise GeometryError("no_scale",
-                            "no reference distance (or two control points): position and scale are unknown")
+        raise GeometryError(
+            "no_scale",
+            "no reference distance (or two control points): position and scale are unknown",
+        )
     if controls:
+
         def camera(p):
             return np.asarray(p, float)
+
         p0 = _initial_centre(rays, points, order, references, controls, K, R)
     else:
         # datum: first reference's first point at X = Y = 0
@@ -66,19 +78,25 @@ def adjust_position(rays: dict[str, np.ndarray], points: dict[str, PointSpec], o
 
         def camera(p):
             return p[0] * c_tilde
+
         # closed form in the unit world: distance scales with the height
         d1 = [np.linalg.norm(X1[r.points[1]] - X1[r.points[0]]) for r in references]
         w = np.array([_ref_weight(r) ** 2 for r in references])
         L = np.array([r.length for r in references])
         d1 = np.array(d1)
         if np.any(d1 < 1e-12):
-            raise GeometryError("zero_reference", "a reference distance joins two coincident points")
+            raise GeometryError(
+                "zero_reference", "a reference distance joins two coincident points"
+            )
         p0 = np.array([np.sum(w * L * d1) / np.sum(w * d1 * d1)])
 
     def residuals(p):
         C = camera(p)
         X = reconstruct_points(C, rays, points, order, controls)
-        res = [(np.linalg.norm(X[r.points[1]] - X[r.points[0]]) - r.length) * _ref_weight(r) for r in references]
+        res = [
+            (np.linalg.norm(X[r.points[1]] - X[r.points[0]]) - r.length) * _ref_weight(r)
+            for r in references
+        ]
         for pid, xyz in controls.items():
             uv = project_points(xyz[None, :], K, R, C)[0]
             res.extend((uv - control_uv[pid]) / point_sigma_px)
@@ -94,7 +112,9 @@ def adjust_position(rays: dict[str, np.ndarray], points: dict[str, PointSpec], o
         if np.linalg.norm(step) < 1e-12 * max(1.0, np.linalg.norm(p)):
             break
     if controls and np.linalg.matrix_rank(J, tol=1e-9 * max(1.0, np.abs(J).max())) < len(p):
-        raise GeometryError("no_scale", "the references and control points do not fix the camera position")
+        raise GeometryError(
+            "no_scale", "the references and control points do not fix the camera position"
+        )
     C = camera(p)
     r = residuals(p)
     n, u = len(r), len(p)
@@ -103,11 +123,20 @@ def adjust_position(rays: dict[str, np.ndarray], points: dict[str, PointSpec], o
     out = []
     for ref in references:
         comp = float(np.linalg.norm(X[ref.points[1]] - X[ref.points[0]]))
-        out.append({"kind": "reference", "points": list(ref.points), "given": ref.length,
-                    "computed": comp, "residual": comp - ref.length})
+        out.append(
+            {
+                "kind": "reference",
+                "points": list(ref.points),
+                "given": ref.length,
+                "computed": comp,
+                "residual": comp - ref.length,
+            }
+        )
     for pid, xyz in controls.items():
         uv = project_points(xyz[None, :], K, R, C)[0]
-        out.append({"kind": "control", "point": pid, "residual_px": (uv - control_uv[pid]).tolist()})
+        out.append(
+            {"kind": "control", "point": pid, "residual_px": (uv - control_uv[pid]).tolist()}
+        )
     sigma0 = float(np.sqrt(r @ r / dof)) if dof > 0 else None
     return Adjustment(C=C, residuals=out, sigma0=sigma0, dof=dof)
 
@@ -115,7 +144,11 @@ def adjust_position(rays: dict[str, np.ndarray], points: dict[str, PointSpec], o
 def _initial_centre(rays, points, order, references, controls, K, R) -> np.ndarray:
     """Start for the control-point adjustment: scale from references (or two controls),
     translation from the first control point."""
-    X1 = reconstruct_points(np.array([0.0, 0.0, 1.0]), rays, points, order, {})  if not _uses_controls(points) else None
+    X1 = (
+        reconstruct_points(np.array([0.0, 0.0, 1.0]), rays, points, order, {})
+        if not _uses_controls(points)
+        else None
+    )
     ids = list(controls)
     d0 = rays[ids[0]]
     if references and X1 is not None:

@@ -1,4 +1,5 @@
 """Errors and warnings as data (the solver never raises for bad user input)."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -19,8 +20,12 @@ class Problem:
     severity: str = "error"  # "error" | "warning"
 
     def as_dict(self) -> dict:
-        return {"code": self.code, "message": self.message, "where": self.where,
-                "severity": self.severity}
+        return {
+            "code": self.code,
+            "message": self.message,
+            "where": self.where,
+            "severity": self.severity,
+        }
 
 
 class GeometryError(Exception):

@@ -3,15 +3,20 @@
 Jacobians are taken by central (or forward) differences, so every derived value (camera, points,
 measurements) gets its σ from exactly the function that computes it.
 """
+
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 
 
-def numeric_jacobian(fun: Callable[[np.ndarray], np.ndarray], x0: np.ndarray,
-                     step: float | np.ndarray = 1e-6, central: bool = True) -> np.ndarray:
+def numeric_jacobian(
+    fun: Callable[[np.ndarray], np.ndarray],
+    x0: np.ndarray,
+    step: float | np.ndarray = 1e-6,
+    central: bool = True,
+) -> np.ndarray:
     """Central-difference Jacobian ``(M, N)`` of ``fun: R^N -> R^M`` at ``x0``.
 
     ``central=False``: forward differences, N + 1 calls instead of 2 N, accuracy ~ step * f''
@@ -26,7 +31,10 @@ def numeric_jacobian(fun: Callable[[np.ndarray], np.ndarray], x0: np.ndarray,
         dx = np.zeros_like(x0)
         dx[k] = steps[k]
         if central:
-            cols.append((np.asarray(fun(x0 + dx), float) - np.asarray(fun(x0 - dx), float)) / (2.0 * steps[k]))
+            cols.append(
+                (np.asarray(fun(x0 + dx), float) - np.asarray(fun(x0 - dx), float))
+                / (2.0 * steps[k])
+            )
         else:
             cols.append((np.asarray(fun(x0 + dx), float) - f0) / steps[k])
     if not cols:

@@ -8,6 +8,7 @@ pixel, v down; ``X_cam = R (X_world - C)``; world in metres, Z up, floor ``Z = 0
 (radial distortion), ``R`` ((3, 3) world-to-camera) and ``C`` ((3,) camera centre, metres,
 or None while the scale is unknown): a solved camera (``core.solve.CameraResult``) today.
 """
+
 from __future__ import annotations
 
 import math
@@ -47,8 +48,9 @@ def ray_from_pixel(camera: PinholeLike, u: float, v: float) -> np.ndarray:
     >>> ray_from_pixel(cam, 150.0, 40.0).tolist()
     [1.0, 0.0, 1.0]
     """
-    und = undistort_pixels(np.array([[u, v]], float), camera.f, camera.cx, camera.cy,
-                           camera.k1, camera.k2)[0]
+    und = undistort_pixels(
+        np.array([[u, v]], float), camera.f, camera.cx, camera.cy, camera.k1, camera.k2
+    )[0]
     K = intrinsic_matrix(camera.f, camera.cx, camera.cy)
     return np.asarray(camera.R, float).T @ np.linalg.solve(K, np.array([und[0], und[1], 1.0]))
 
@@ -80,8 +82,9 @@ def floor_point(camera: PinholeLike | None, u: float, v: float) -> np.ndarray | 
     return point
 
 
-def image_corners_at_depth(camera: PinholeLike, width: int, height: int,
-                           depth: float) -> np.ndarray:
+def image_corners_at_depth(
+    camera: PinholeLike, width: int, height: int, depth: float
+) -> np.ndarray:
     """World corners ``(4, 3)`` (m) of the photo's ideal (undistorted) image placed in front
     of the camera at ``depth`` m along the optical axis: top-left, top-right, bottom-right,
     bottom-left as the photo is displayed. The photo spans ``[-0.5, W - 0.5] x [-0.5, H - 0.5]``

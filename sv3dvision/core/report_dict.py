@@ -2,6 +2,7 @@
 
 Only finite numbers leave this module: anything unknown or non-finite becomes None.
 """
+
 from __future__ import annotations
 
 import math
@@ -37,11 +38,19 @@ def vp_as_dict(vp) -> dict:
     """One vanishing point as `measure` and `analyze` print it. ``independent_segments``: the
     number of independent segments its covariance is capped at (extracted lines, see
     :mod:`.auto_uncertainty`), null for the formal covariance of independent lines."""
-    return {"h": vp.h, "xy": vp.xy, "cov": vp.cov_h, "cov_xy": vp.cov_xy,
-            "n_lines": int(len(vp.residuals_px)), "n_inliers": int(np.sum(vp.inliers)),
-            "residuals_px": vp.residuals_px, "rms_px": vp.rms_px,
-            "sigma0_px": vp.sigma0_px, "sigma_source": vp.sigma_source,
-            "independent_segments": vp.n_independent}
+    return {
+        "h": vp.h,
+        "xy": vp.xy,
+        "cov": vp.cov_h,
+        "cov_xy": vp.cov_xy,
+        "n_lines": int(len(vp.residuals_px)),
+        "n_inliers": int(np.sum(vp.inliers)),
+        "residuals_px": vp.residuals_px,
+        "rms_px": vp.rms_px,
+        "sigma0_px": vp.sigma0_px,
+        "sigma_source": vp.sigma_source,
+        "independent_segments": vp.n_independent,
+    }
 
 
 def horizon_edges_as_dict(edges) -> dict | None:
@@ -59,7 +68,10 @@ def k_sigmas(k_sigma, k2: float) -> dict:
     if not k_sigma:
         return {"k1_sigma": None, "k2_sigma": None}
     s1, s2 = (float(x) for x in k_sigma)
-    return {"k1_sigma": s1, "k2_sigma": None if (s2 == 0.0 and k2 == 0.0) or not np.isfinite(s2) else s2}
+    return {
+        "k1_sigma": s1,
+        "k2_sigma": None if (s2 == 0.0 and k2 == 0.0) or not np.isfinite(s2) else s2,
+    }
 
 
 def solution_as_dict(sol) -> dict:
@@ -69,14 +81,25 @@ def solution_as_dict(sol) -> dict:
         si = sigmas(cam.cov_intrinsics)
         sa = sigmas(cam.cov_angles)
         out["camera"] = {
-            "focal_px": cam.f, "focal_px_sigma": si[0],
-            "principal_point": [cam.cx, cam.cy], "principal_point_sigma": [si[1], si[2]],
-            "k1": cam.k1, "k2": cam.k2, **k_sigmas(cam.k_sigma, cam.k2), "R": cam.R,
-            "axis_deg": cam.angles[0], "tilt_deg": cam.angles[1], "swing_deg": cam.angles[2],
-            "axis_deg_sigma": sa[0], "tilt_deg_sigma": sa[1], "swing_deg_sigma": sa[2],
-            "center": cam.C, "center_sigma": None if cam.cov_C is None else sigmas(cam.cov_C),
+            "focal_px": cam.f,
+            "focal_px_sigma": si[0],
+            "principal_point": [cam.cx, cam.cy],
+            "principal_point_sigma": [si[1], si[2]],
+            "k1": cam.k1,
+            "k2": cam.k2,
+            **k_sigmas(cam.k_sigma, cam.k2),
+            "R": cam.R,
+            "axis_deg": cam.angles[0],
+            "tilt_deg": cam.angles[1],
+            "swing_deg": cam.angles[2],
+            "axis_deg_sigma": sa[0],
+            "tilt_deg_sigma": sa[1],
+            "swing_deg_sigma": sa[2],
+            "center": cam.C,
+            "center_sigma": None if cam.cov_C is None else sigmas(cam.cov_C),
             "center_cov": cam.cov_C,
-            "calibration_mode": cam.mode, "K": cam.K,
+            "calibration_mode": cam.mode,
+            "K": cam.K,
             "cov_intrinsics": cam.cov_intrinsics,
             "horizon_edges_px": horizon_edges_as_dict(cam.horizon_edges),
         }
@@ -86,15 +109,29 @@ def solution_as_dict(sol) -> dict:
         out["horizon"] = None
     out["vanishing_points"] = {a: vp_as_dict(vp) for a, vp in sol.vanishing_points.items()}
     out["points"] = {
-        pid: {"xyz": p.xyz, "sigma": None if p.cov is None else sigmas(p.cov), "cov": p.cov,
-              "undistorted_xy": p.undistorted_xy}
-        for pid, p in sol.points.items()}
+        pid: {
+            "xyz": p.xyz,
+            "sigma": None if p.cov is None else sigmas(p.cov),
+            "cov": p.cov,
+            "undistorted_xy": p.undistorted_xy,
+        }
+        for pid, p in sol.points.items()
+    }
     out["measurements"] = [
-        {"id": m.id, "kind": m.kind, "points": m.points, "value": m.value, "sigma": m.sigma,
-         "ci95": None if m.ci95 is None else list(m.ci95), "unit": m.unit}
-        for m in sol.measurements]
+        {
+            "id": m.id,
+            "kind": m.kind,
+            "points": m.points,
+            "value": m.value,
+            "sigma": m.sigma,
+            "ci95": None if m.ci95 is None else list(m.ci95),
+            "unit": m.unit,
+        }
+        for m in sol.measurements
+    ]
     adj = sol.adjustment
-    out["adjustment"] = None if adj is None else {
-        "residuals": adj.residuals, "sigma0": adj.sigma0, "dof": adj.dof}
+    out["adjustment"] = (
+        None if adj is None else {"residuals": adj.residuals, "sigma0": adj.sigma0, "dof": adj.dof}
+    )
     out["problems"] = [p.as_dict() for p in sol.problems]
     return finite(out)

@@ -3,6 +3,7 @@
 All image positions are *distorted* pixels, as they appear in the photo (see the
 conventions in :mod:`sv3dvision.core`); the solver undistorts them with k1, k2.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field

@@ -25,6 +25,7 @@ Method (chosen by measurement, see ``tests/benchmarks``):
    ~0.15 px bias and the pyramid's quantisation. The edge points are kept: they are the
    evidence for the straightness (plumb-line) distortion estimate.
 """
+
 from __future__ import annotations
 
 import os
@@ -119,7 +120,9 @@ def lsd_grid_quantum(scale: float) -> int:
     return 1
 
 
-def band_layout(height: int, n_bands: int, margin: int, quantum: int = 1) -> list[tuple[int, int, float, float]]:
+def band_layout(
+    height: int, n_bands: int, margin: int, quantum: int = 1
+) -> list[tuple[int, int, float, float]]:
     """Horizontal bands for a banded LSD: ``(row0, row1, own_lo, own_hi)`` per band.
 
     Band k reads rows ``[row0, row1)`` and owns the segment parts with ``own_lo <= v <
@@ -136,8 +139,9 @@ def band_layout(height: int, n_bands: int, margin: int, quantum: int = 1) -> lis
     return list(zip(rows0, rows1, lo, hi))
 
 
-def lsd_segments_banded(gray_u8: np.ndarray, scale: float = 0.8, n_bands: int = 2,
-                        margin: int = 20) -> np.ndarray:
+def lsd_segments_banded(
+    gray_u8: np.ndarray, scale: float = 0.8, n_bands: int = 2, margin: int = 20
+) -> np.ndarray:
     """LSD on ``n_bands`` overlapping horizontal bands in parallel threads, stitched at the
     seams into the segments of the whole image (``(N, 4)``, frame of ``gray_u8``).
 
@@ -223,9 +227,16 @@ def stitch_bands(band_segments: list[np.ndarray], layout) -> np.ndarray:
             continue
         # candidates: bounding boxes of the overlap parts within SEAM_DIST_PX of each other
         lo_a, hi_a = np.minimum(ca[:, 0:2], ca[:, 2:4]), np.maximum(ca[:, 0:2], ca[:, 2:4])
-        lo_b, hi_b = np.minimum(cb[:, 0:2], cb[:, 2:4]) - SEAM_DIST_PX, np.maximum(cb[:, 0:2], cb[:, 2:4]) + SEAM_DIST_PX
-        near = ((lo_a[:, None, 0] <= hi_b[None, :, 0]) & (hi_a[:, None, 0] >= lo_b[None, :, 0])
-                & (lo_a[:, None, 1] <= hi_b[None, :, 1]) & (hi_a[:, None, 1] >= lo_b[None, :, 1]))
+        lo_b, hi_b = (
+            np.minimum(cb[:, 0:2], cb[:, 2:4]) - SEAM_DIST_PX,
+            np.maximum(cb[:, 0:2], cb[:, 2:4]) + SEAM_DIST_PX,
+        )
+        near = (
+            (lo_a[:, None, 0] <= hi_b[None, :, 0])
+            & (hi_a[:, None, 0] >= lo_b[None, :, 0])
+            & (lo_a[:, None, 1] <= hi_b[None, :, 1])
+            & (hi_a[:, None, 1] >= lo_b[None, :, 1])
+        )
         I, J = np.nonzero(near)
         link = _same_edge(ca[I], cb[J])
         ii_all.append(ia[I[link]])
@@ -280,8 +291,9 @@ def _near_cut(segs: np.ndarray, band: np.ndarray, layout) -> np.ndarray:
     r0 = np.array([b[0] for b in layout], float)[band]
     r1 = np.array([b[1] for b in layout], float)[band]
     vmin, vmax = np.minimum(segs[:, 1], segs[:, 3]), np.maximum(segs[:, 1], segs[:, 3])
-    return (((band > 0) & (vmin < r0 + BAND_EDGE_PX))
-            | ((band < len(layout) - 1) & (vmax > r1 - 1 - BAND_EDGE_PX)))
+    return ((band > 0) & (vmin < r0 + BAND_EDGE_PX)) | (
+        (band < len(layout) - 1) & (vmax > r1 - 1 - BAND_EDGE_PX)
+    )
 
 
 def _clip_rows(segs: np.ndarray, lo: float, hi: float):
@@ -312,14 +324,22 @@ def _same_edge(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     cos = np.sum(ta * tb, axis=1)  # signed: LSD orients a segment by its gradient's polarity
     na = np.column_stack([-ta[:, 1], ta[:, 0]])
     nb = np.column_stack([-tb[:, 1], tb[:, 0]])
-    dist = np.maximum.reduce([np.abs(np.sum(na * (b[:, 0:2] - a[:, 0:2]), 1)),
-                              np.abs(np.sum(na * (b[:, 2:4] - a[:, 0:2]), 1)),
-                              np.abs(np.sum(nb * (a[:, 0:2] - b[:, 0:2]), 1)),
-                              np.abs(np.sum(nb * (a[:, 2:4] - b[:, 0:2]), 1))])
+    dist = np.maximum.reduce(
+        [
+            np.abs(np.sum(na * (b[:, 0:2] - a[:, 0:2]), 1)),
+            np.abs(np.sum(na * (b[:, 2:4] - a[:, 0:2]), 1)),
+            np.abs(np.sum(nb * (a[:, 0:2] - b[:, 0:2]), 1)),
+            np.abs(np.sum(nb * (a[:, 2:4] - b[:, 0:2]), 1)),
+        ]
+    )
     s0 = np.sum(ta * (b[:, 0:2] - a[:, 0:2]), 1)
     s1 = np.sum(ta * (b[:, 2:4] - a[:, 0:2]), 1)
     shared = np.minimum(La, np.maximum(s0, s1)) - np.maximum(0.0, np.minimum(s0, s1))
-    return (cos >= np.cos(np.radians(SEAM_ANGLE_DEG))) & (dist <= SEAM_DIST_PX) & (shared >= SEAM_OVERLAP_PX)
+    return (
+        (cos >= np.cos(np.radians(SEAM_ANGLE_DEG)))
+        & (dist <= SEAM_DIST_PX)
+        & (shared >= SEAM_OVERLAP_PX)
+    )
 
 
 def span_segments(pieces: np.ndarray, group: np.ndarray, n_groups: int) -> np.ndarray:
@@ -363,9 +383,15 @@ def pyramid_scale(width: int, height: int, max_side: int | None) -> float:
     return s
 
 
-def detect_segments(gray: np.ndarray, *, min_length: float = 10.0, max_side: int | None = 1600,
-                    refine: bool = True, lsd_scale: float = LSD_SCALE,
-                    n_bands: int | None = None) -> SegmentSet:
+def detect_segments(
+    gray: np.ndarray,
+    *,
+    min_length: float = 10.0,
+    max_side: int | None = 1600,
+    refine: bool = True,
+    lsd_scale: float = LSD_SCALE,
+    n_bands: int | None = None,
+) -> SegmentSet:
     """Segments of a grey image, sub-pixel, in full-resolution distorted pixels.
 
     gray : (H, W) uint8 or float image (float in [0, 1] or [0, 255]).
@@ -381,10 +407,19 @@ def detect_segments(gray: np.ndarray, *, min_length: float = 10.0, max_side: int
     H, W = g.shape
     s = pyramid_scale(W, H, max_side)
     g8 = np.clip(g + 0.5, 0, 255).astype(np.uint8)
-    small = g8 if s == 1.0 else cv2.resize(g8, (max(1, round(W * s)), max(1, round(H * s))),
-                                            interpolation=cv2.INTER_AREA)
+    small = (
+        g8
+        if s == 1.0
+        else cv2.resize(
+            g8, (max(1, round(W * s)), max(1, round(H * s))), interpolation=cv2.INTER_AREA
+        )
+    )
     nb = default_bands(*small.shape) if n_bands is None else int(n_bands)
-    raw = lsd_segments_banded(small, lsd_scale, nb, BAND_MARGIN) if nb > 1 else lsd_segments(small, lsd_scale)
+    raw = (
+        lsd_segments_banded(small, lsd_scale, nb, BAND_MARGIN)
+        if nb > 1
+        else lsd_segments(small, lsd_scale)
+    )
     if s != 1.0 and len(raw):
         # pixel centres: full = (small + 0.5) / s - 0.5
         raw = (raw + 0.5) / s - 0.5
@@ -402,7 +437,11 @@ def default_bands(height: int, width: int) -> int:
 
     Fixed, not the machine's core count, so that the segments of a photo are the same on
     every machine."""
-    return LSD_BANDS if height * width >= LSD_BANDS * MIN_BAND_PIXELS and height >= 8 * BAND_MARGIN else 1
+    return (
+        LSD_BANDS
+        if height * width >= LSD_BANDS * MIN_BAND_PIXELS and height >= 8 * BAND_MARGIN
+        else 1
+    )
 
 
 def refine_segments(gray_f: np.ndarray, segments: np.ndarray):
@@ -437,7 +476,9 @@ def refine_segments(gray_f: np.ndarray, segments: np.ndarray):
     jc = np.clip(j, 1, der.shape[1] - 2)
     ym, y0, yp = der[rows, jc - 1], der[rows, jc], der[rows, jc + 1]
     den = ym - 2 * y0 + yp
-    sub = np.where(np.abs(den) > 1e-9, 0.5 * (ym - yp) / np.where(np.abs(den) > 1e-9, den, 1.0), 0.0)
+    sub = np.where(
+        np.abs(den) > 1e-9, 0.5 * (ym - yp) / np.where(np.abs(den) > 1e-9, den, 1.0), 0.0
+    )
     sub = np.clip(sub, -0.5, 0.5)
     pos = offs[0] + PROFILE_STEP * (jc + 0.5 + sub)
     peak = y0
@@ -448,7 +489,7 @@ def refine_segments(gray_f: np.ndarray, segments: np.ndarray):
     w = np.where(ok, peak, 0.0)
     c, dirv, res, wsum = _tls_lines_grouped(pts_all, w, start, n)
     # robust second pass: drop edge points more than 3 weighted-RMS off the line
-    r_rms = np.sqrt(np.add.reduceat(w * res ** 2, start) / np.maximum(wsum, 1e-300))
+    r_rms = np.sqrt(np.add.reduceat(w * res**2, start) / np.maximum(wsum, 1e-300))
     w = np.where(np.abs(res) <= 3.0 * r_rms[seg_id] + 0.1, w, 0.0)
     c, dirv, res, wsum = _tls_lines_grouped(pts_all, w, start, n)
     n_ok = np.add.reduceat((w > 0).astype(float), start)
@@ -461,7 +502,9 @@ def refine_segments(gray_f: np.ndarray, segments: np.ndarray):
     out = segs.copy()
     out[good, 0:2] = (p1 - e1[:, None] * normal)[good]
     out[good, 2:4] = (p2 - e2[:, None] * normal)[good]
-    rms = np.where(good, np.sqrt(np.add.reduceat(w * res ** 2, start) / np.maximum(wsum, 1e-300)), np.nan)
+    rms = np.where(
+        good, np.sqrt(np.add.reduceat(w * res**2, start) / np.maximum(wsum, 1e-300)), np.nan
+    )
     keep_pt = (w > 0) & good[seg_id]
     # the kept points are in segment order: one split by their counts
     P = pts_all[keep_pt]
@@ -504,6 +547,11 @@ def _remap_rows(img: np.ndarray, mapx: np.ndarray, mapy: np.ndarray) -> np.ndarr
     out = np.empty(mapx.shape, np.float32)
     step = 30000
     for a in range(0, mapx.shape[0], step):
-        out[a:a + step] = cv2.remap(img, mapx[a:a + step], mapy[a:a + step], cv2.INTER_LINEAR,
-                                    borderMode=cv2.BORDER_REPLICATE)
+        out[a : a + step] = cv2.remap(
+            img,
+            mapx[a : a + step],
+            mapy[a : a + step],
+            cv2.INTER_LINEAR,
+            borderMode=cv2.BORDER_REPLICATE,
+        )
     return out.astype(np.float64)

@@ -21,6 +21,7 @@ in the number of points, references and measurements. Without any scale (no refe
 than two control points) the camera position, points and metric values are unknown (None);
 angles are still given, because they do not depend on scale.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
@@ -28,8 +29,9 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from . import AXES
-from .camera import Camera
+from .auto_uncertainty import with_independence_cap, with_sigma0_floor
 from .calibration import assumed_pp_sigma, camera_from_vps, pp_is_assumed, select_mode
+from .camera import Camera
 from .distortion import intrinsics_fixed_point
 from .frames import intrinsic_matrix
 from .horizon import N_EDGE_VALUES, HorizonEdges, edge_values, horizon_edges
@@ -42,7 +44,6 @@ from .propagation import numeric_jacobian
 from .scene import SceneInputs
 from .statistics import ci95
 from .uncertainty import CAMERA_BLOCKS, InputBlocks, SceneFunction
-from .auto_uncertainty import with_independence_cap, with_sigma0_floor
 from .vanishing import VanishingPoint, homogeneous_pixel_vp, vanishing_point_from_segments
 
 MAX_DISTORTION_ITERATIONS = 50
@@ -126,6 +127,7 @@ class Solution:
 
     def as_dict(self) -> dict:
         from .report_dict import solution_as_dict
+
         return solution_as_dict(self)
 
 
@@ -143,12 +145,17 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
     or ``(vps, None, {})`` on failure; ``sensitivity``: see :func:`undistortion_sensitivity`."""
     W, H = inp.width, inp.height
     prior = inp.camera
-    lines = {a: np.asarray(inp.lines[a], float).reshape(-1, 4) for a in AXES
-             if a in inp.lines and len(inp.lines[a]) > 0}
+    lines = {
+        a: np.asarray(inp.lines[a], float).reshape(-1, 4)
+        for a in AXES
+        if a in inp.lines and len(inp.lines[a]) > 0
+    }
     for a in AXES:
         n = len(lines.get(a, ()))
         if n == 1:
-            probs.error("too_few_lines", f"direction {a} has only one line; a vanishing point needs two", a)
+            probs.error(
+                "too_few_lines", f"direction {a} has only one line; a vanishing point needs two", a
+            )
             lines.pop(a)
     distorted = prior.k1 != 0.0 or prior.k2 != 0.0
     f = prior.focal_px or 0.9 * max(W, H)
@@ -160,9 +167,15 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
         out = {}
         for a, segs in und.items():
             try:
-                out[a] = vanishing_point_from_segments(segs, W, H, weighting=inp.line_weighting,
-                                                       robust=True, sigma_px=inp.line_sigma_px,
-                                                       start=prev[a].v if a in prev else None)
+                out[a] = vanishing_point_from_segments(
+                    segs,
+                    W,
+                    H,
+                    weighting=inp.line_weighting,
+                    robust=True,
+                    sigma_px=inp.line_sigma_px,
+                    start=prev[a].v if a in prev else None,
+                )
                 if a in inp.extracted_axes:  # shared errors of extracted segments
                     if inp.vp_sigma0_floor_px:  # optional, as in core.auto
                         out[a] = with_sigma0_floor(out[a], inp.vp_sigma0_floor_px)
@@ -174,8 +187,7 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
 
     def calibrated(x):
         """The VPs and camera of the lines undistorted with intrinsics x = (f, cx, cy)."""
-        vx = fit(_undistort_lines(lines, Camera(x[0], x[1], x[2], k1=prior.k1, k2=prior.k2)),
-                 {}, 1)
+        vx = fit(_undistort_lines(lines, Camera(x[0], x[1], x[2], k1=prior.k1, k2=prior.k2)), {}, 1)
         if len(vx) < 2:
             raise GeometryError("too_few_vps", "the lines lost a vanishing point")
         c = camera_from_vps({a: vp.h for a, vp in vx.items()}, W, H, prior, mode)
@@ -184,13 +196,19 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
     x0 = np.array([f, cx, cy])
     converged, fail = not distorted, None
     for it in range(MAX_DISTORTION_ITERATIONS if distorted else 1):
-        und = (_undistort_lines(lines, Camera(f, cx, cy, k1=prior.k1, k2=prior.k2))
-               if distorted else lines)
+        und = (
+            _undistort_lines(lines, Camera(f, cx, cy, k1=prior.k1, k2=prior.k2))
+            if distorted
+            else lines
+        )
         prev, vps = vps, fit(und, vps, it)
         if len(vps) < 2:
             if it == 0:
-                probs.error("too_few_vps", "at least two vanishing directions with two or more lines each "
-                                           "are needed to calibrate the camera")
+                probs.error(
+                    "too_few_vps",
+                    "at least two vanishing directions with two or more lines each "
+                    "are needed to calibrate the camera",
+                )
                 return vps, None, {}
             vps = prev
             break  # the iteration lost a direction: the fixed point below decides
@@ -223,8 +241,11 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
         elif fail is not None:
             probs.add(fail)
             return vps, None, {}
-    sensitivity = (undistortion_sensitivity(vps, lines, inp, cam.camera)
-                   if distorted and cam is not None else {})
+    sensitivity = (
+        undistortion_sensitivity(vps, lines, inp, cam.camera)
+        if distorted and cam is not None
+        else {}
+    )
     return vps, cam, sensitivity
 
 
@@ -243,9 +264,17 @@ def undistortion_sensitivity(vps, lines, inp: SceneInputs, cam: Camera) -> dict[
 
         def tang(x):
             und = _undistort_lines({a: lines[a]}, Camera(x[0], x[1], x[2], k1=x[3], k2=x[4]))[a]
-            v = vanishing_point_from_segments(und, W, H, weighting=inp.line_weighting, robust=True,
-                                              sigma_px=inp.line_sigma_px, start=vp.v).v
+            v = vanishing_point_from_segments(
+                und,
+                W,
+                H,
+                weighting=inp.line_weighting,
+                robust=True,
+                sigma_px=inp.line_sigma_px,
+                start=vp.v,
+            ).v
             return B.T @ (v * np.sign(v @ vp.v) - vp.v)
+
         out[a] = numeric_jacobian(tang, x0, steps)
     return out
 
@@ -261,21 +290,31 @@ def solve_scene(inp: SceneInputs) -> Solution:
     vps, cam, sensitivity = solve_vanishing_and_camera(inp, probs)
     sol.vanishing_points = vps
     for a, vp in vps.items():
-        if vp.sigma_source == "a-posteriori" and vp.sigma0_px > 3.0 * inp.line_sigma_px / np.sqrt(2):
-            probs.warn("lines_inconsistent",
-                       f"the lines of direction {a} disagree by {vp.rms_px:.1f} px RMS around their "
-                       f"vanishing point; check for lines of another direction", a)
+        if vp.sigma_source == "a-posteriori" and vp.sigma0_px > 3.0 * inp.line_sigma_px / np.sqrt(
+            2
+        ):
+            probs.warn(
+                "lines_inconsistent",
+                f"the lines of direction {a} disagree by {vp.rms_px:.1f} px RMS around their "
+                f"vanishing point; check for lines of another direction",
+                a,
+            )
         n_out = int(np.sum(~vp.inliers))
         if n_out:
-            probs.warn("line_outliers", f"{n_out} line(s) of direction {a} were rejected as outliers", a)
+            probs.warn(
+                "line_outliers", f"{n_out} line(s) of direction {a} were rejected as outliers", a
+            )
     if cam is None:
         sol.problems = probs.items
         return sol
     mode = cam.mode
     if inp.camera.mode == "auto" and mode == "2vp" and len(vps) == 3:
-        probs.warn("vp_near_infinity", "one vanishing point is at or near infinity: 2-VP calibration with "
-                                       "the principal point assumed on the line of the other two, nearest "
-                                       "the image centre")
+        probs.warn(
+            "vp_near_infinity",
+            "one vanishing point is at or near infinity: 2-VP calibration with "
+            "the principal point assumed on the line of the other two, nearest "
+            "the image centre",
+        )
     try:
         _propagate_solution(inp, vps, mode, sensitivity, probs, sol)
     except GeometryError as e:  # a construction no check above foresaw: data, not a crash
@@ -300,8 +339,9 @@ def _prune_points(inp: SceneInputs, probs: Problems):
     return points, [q for q in order if q in points]
 
 
-def _input_blocks(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str,
-                  points: dict, controls: list[str]) -> InputBlocks:
+def _input_blocks(
+    inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str, points: dict, controls: list[str]
+) -> InputBlocks:
     """The uncertain inputs theta (:class:`~sv3dvision.core.uncertainty.InputBlocks`): camera
     blocks first (VPs, k1/k2 with σ, an assumed principal point), then each click, each
     reference length and each control point's xyz, with their covariances and steps."""
@@ -316,13 +356,13 @@ def _input_blocks(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str,
     elif _k_uncertain(prior):
         blocks.add(("k",), np.diag(np.square(prior.k_sigma)), 1e-7)
     if _focal_uncertain(prior):  # a focal length that is a prior (EXIF), with its σ
-        blocks.add(("focal",), [[prior.focal_sigma_px ** 2]], 1e-4 * prior.focal_px)
+        blocks.add(("focal",), [[prior.focal_sigma_px**2]], 1e-4 * prior.focal_px)
     if pp_is_assumed(prior, mode):
         blocks.add(("pp",), np.eye(2) * assumed_pp_sigma(inp.width, inp.height) ** 2, 1e-3)
     for pid in points:
-        blocks.add(("click", pid), np.eye(2) * inp.point_sigma_px ** 2, 1e-4)
+        blocks.add(("click", pid), np.eye(2) * inp.point_sigma_px**2, 1e-4)
     for i, r in enumerate(inp.references):
-        blocks.add(("length", i), [[r.sigma ** 2]], 1e-6 * max(abs(r.length), 1e-3))
+        blocks.add(("length", i), [[r.sigma**2]], 1e-6 * max(abs(r.length), 1e-3))
     for pid in controls:
         sx = points[pid].sigma_xyz or (0.0, 0.0, 0.0)
         blocks.add(("control", pid), np.diag(np.square(sx)), 1e-6)
@@ -334,8 +374,9 @@ def _k_uncertain(prior) -> bool:
 
 
 def _focal_uncertain(prior) -> bool:
-    return (prior.intrinsics_cov is None and prior.focal_px is not None
-            and bool(prior.focal_sigma_px))
+    return (
+        prior.intrinsics_cov is None and prior.focal_px is not None and bool(prior.focal_sigma_px)
+    )
 
 
 def _intrinsics_factor(prior) -> np.ndarray | None:
@@ -355,15 +396,21 @@ def _given_camera(prior, lay, theta):
     if ("intrinsics",) in lay:
         d = _intrinsics_factor(prior) @ lay.block(theta, ("intrinsics",))
         cx, cy = prior.principal_point
-        return replace(prior, focal_px=prior.focal_px + d[0],
-                       principal_point=(cx + d[1], cy + d[2])), d[3:5]
+        return replace(
+            prior, focal_px=prior.focal_px + d[0], principal_point=(cx + d[1], cy + d[2])
+        ), d[3:5]
     if ("focal",) in lay:
         return replace(prior, focal_px=prior.focal_px + lay.block(theta, ("focal",))[0]), dk
     return prior, dk
 
 
-def _camera_function(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str,
-                     sensitivity: dict[str, np.ndarray], lay):
+def _camera_function(
+    inp: SceneInputs,
+    vps: dict[str, VanishingPoint],
+    mode: str,
+    sensitivity: dict[str, np.ndarray],
+    lay,
+):
     """``theta -> Camera`` (f, cx, cy, R, k1, k2; no centre): the camera of the camera
     inputs of ``theta`` (cached: the other inputs' columns reuse it)."""
     W, H, prior = inp.width, inp.height, inp.camera
@@ -402,11 +449,13 @@ def _camera_function(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str
                 cache.clear()
             cache[key] = camera(theta)
         return cache[key]
+
     return camera_of
 
 
-def _scene_function(inp: SceneInputs, vps, mode, sensitivity, points, order, valid_refs,
-                    controls, scaled) -> SceneFunction:
+def _scene_function(
+    inp: SceneInputs, vps, mode, sensitivity, points, order, valid_refs, controls, scaled
+) -> SceneFunction:
     W = inp.width
     inputs = _input_blocks(inp, vps, mode, points, controls)
 
@@ -418,18 +467,37 @@ def _scene_function(inp: SceneInputs, vps, mode, sensitivity, points, order, val
         return adjust_position(rays, pts, order_, refs, ctl, cam.K, cam.R, inp.point_sigma_px, uv)
 
     meas = list(inp.measurements)
-    fn = SceneFunction(inputs, points, order, list(inp.references), valid_refs, controls, meas,
-                       [_meas_ok(m, points) for m in meas], scaled,
-                       _camera_function(inp, vps, mode, sensitivity, inputs.layout), rays_of,
-                       adjust, reconstruct_points, measure,
-                       lambda cam: edge_values(cam.f, cam.cx, cam.cy, cam.R, W), N_EDGE_VALUES)
+    fn = SceneFunction(
+        inputs,
+        points,
+        order,
+        list(inp.references),
+        valid_refs,
+        controls,
+        meas,
+        [_meas_ok(m, points) for m in meas],
+        scaled,
+        _camera_function(inp, vps, mode, sensitivity, inputs.layout),
+        rays_of,
+        adjust,
+        reconstruct_points,
+        measure,
+        lambda cam: edge_values(cam.f, cam.cx, cam.cy, cam.R, W),
+        N_EDGE_VALUES,
+    )
     fn.angles = axis_tilt_swing
     return fn
 
 
-def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str,
-                        sensitivity: dict[str, np.ndarray], probs: Problems, sol: Solution,
-                        dropped: frozenset = frozenset()) -> None:
+def _propagate_solution(
+    inp: SceneInputs,
+    vps: dict[str, VanishingPoint],
+    mode: str,
+    sensitivity: dict[str, np.ndarray],
+    probs: Problems,
+    sol: Solution,
+    dropped: frozenset = frozenset(),
+) -> None:
     """Stages 3-4 with the propagation. ``dropped``: points already left out (each with its
     problem); the solve is re-run without them when a construction turns out impossible."""
     W, H = inp.width, inp.height
@@ -444,10 +512,16 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
     for i, r in enumerate(refs):
         missing = [q for q in r.points if q not in points]
         if missing:
-            probs.error(*_missing_point_problem(f"reference {i + 1}", missing[0], dropped), f"references[{i}]")
+            probs.error(
+                *_missing_point_problem(f"reference {i + 1}", missing[0], dropped),
+                f"references[{i}]",
+            )
         elif r.length <= 0:
-            probs.error("zero_reference", f"reference {i + 1} has a length of {r.length} m; it must be positive",
-                        f"references[{i}]")
+            probs.error(
+                "zero_reference",
+                f"reference {i + 1} has a length of {r.length} m; it must be positive",
+                f"references[{i}]",
+            )
         else:
             valid_refs.append(i)
     scaled = bool(valid_refs) or len(controls) >= 2
@@ -456,14 +530,19 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
         if bad:
             probs.error(*_missing_point_problem(f'measurement "{m.id}"', bad[0], dropped), m.id)
         elif len(m.points) not in N_POINTS.get(m.kind, ()):
-            probs.error("bad_point_count", f'measurement "{m.id}" ({m.kind}) has {len(m.points)} points', m.id)
+            probs.error(
+                "bad_point_count",
+                f'measurement "{m.id}" ({m.kind}) has {len(m.points)} points',
+                m.id,
+            )
 
     def rerun_without(bad: str) -> None:
         """Solve again without point ``bad`` and the points constructed from it."""
         drop = {bad} | _dependents(bad, points)
         kept = {q: p for q, p in points.items() if q not in drop}
-        return _propagate_solution(replace(inp, points=kept), vps, mode, sensitivity, probs, sol,
-                                   dropped | drop)
+        return _propagate_solution(
+            replace(inp, points=kept), vps, mode, sensitivity, probs, sol, dropped | drop
+        )
 
     fn = _scene_function(inp, vps, mode, sensitivity, points, order, valid_refs, controls, scaled)
     theta0 = np.zeros(fn.inputs.layout.size)
@@ -493,38 +572,61 @@ def _propagate_solution(inp: SceneInputs, vps: dict[str, VanishingPoint], mode: 
             probs.add(e.problem)
             sol.camera = None
             return
-        probs.error("point_undetermined",
-                    f'point "{bad}" is (almost) at the horizon of its plane or parallel to it: '
-                    "its position is undetermined and it is left out", bad)
+        probs.error(
+            "point_undetermined",
+            f'point "{bad}" is (almost) at the horizon of its plane or parallel to it: '
+            "its position is undetermined and it is left out",
+            bad,
+        )
         return rerun_without(bad)
     out = fn.out
     c = state0["cam"]
     f, cx, cy, R, k1, k2 = c.f, c.cx, c.cy, c.R, c.k1, c.k2
     ang_vals = tuple(float(a) for a in y0[out[("angles",)]])
-    cam = CameraResult(f, cx, cy, R, k1, k2, "known" if (prior.focal_px and prior.principal_point) else mode,
-                       cov.cov_intrinsics, ang_vals, cov.cov_angles)
+    cam = CameraResult(
+        f,
+        cx,
+        cy,
+        R,
+        k1,
+        k2,
+        "known" if (prior.focal_px and prior.principal_point) else mode,
+        cov.cov_intrinsics,
+        ang_vals,
+        cov.cov_angles,
+    )
     cam.horizon_edges = horizon_edges(y0[out[("horizon",)]], cov.cov_horizon, W, H)
     cam.k_sigma = tuple(prior.k_sigma) if prior.k_sigma else None
     if scaled:
         cam.C, cam.cov_C = y0[out[("C",)]], cov.cov_C
         sol.adjustment = state0["adjustment"]
     else:
-        probs.warn("no_scale", "no reference distance: the camera position, the points and all lengths, "
-                               "heights and areas are unknown (angles are still measured)")
+        probs.warn(
+            "no_scale",
+            "no reference distance: the camera position, the points and all lengths, "
+            "heights and areas are unknown (angles are still measured)",
+        )
     sol.camera = cam
     uv0 = state0["uv"]
     for pid in points:
-        sol.points[pid] = PointResult(pid, y0[out[("point", pid)]] if scaled else None,
-                                      cov.cov_points[pid] if scaled else None, uv0[pid])
+        sol.points[pid] = PointResult(
+            pid,
+            y0[out[("point", pid)]] if scaled else None,
+            cov.cov_points[pid] if scaled else None,
+            uv0[pid],
+        )
     for k, m in enumerate(meas):
         if not _meas_ok(m, points):
-            sol.measurements.append(MeasurementResult(m.id, m.kind, list(m.points), None, None,
-                                                      UNITS.get(m.kind, "")))
+            sol.measurements.append(
+                MeasurementResult(m.id, m.kind, list(m.points), None, None, UNITS.get(m.kind, ""))
+            )
             continue
         v, s = float(y0[out[("measurement", k)]][0]), cov.sigma_measurements[k]
         if not scaled and m.kind != "angle":
             v, s = None, None
-        sol.measurements.append(MeasurementResult(m.id, m.kind, list(m.points), v, s, UNITS[m.kind]))
+        sol.measurements.append(
+            MeasurementResult(m.id, m.kind, list(m.points), v, s, UNITS[m.kind])
+        )
 
 
 def _missing_point_problem(what: str, pid: str, dropped) -> tuple[str, str]:
@@ -544,7 +646,11 @@ def _dependents(pid: str, points) -> set[str]:
     while changed:
         changed = False
         for q, p in points.items():
-            th = [] if p.through is None else ([p.through] if isinstance(p.through, str) else list(p.through))
+            th = (
+                []
+                if p.through is None
+                else ([p.through] if isinstance(p.through, str) else list(p.through))
+            )
             if q not in out and any(t == pid or t in out for t in th):
                 out.add(q)
                 changed = True

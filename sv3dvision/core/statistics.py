@@ -1,4 +1,5 @@
 """Confidence intervals and the validation statistics of repeated measurements (paper Eq. 12)."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -11,6 +12,7 @@ Z95 = 1.959963984540054
 
 def _t975(dof: int) -> float:
     from scipy import stats  # lazy: see Z95
+
     return float(stats.t.ppf(0.975, dof))
 
 

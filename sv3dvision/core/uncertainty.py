@@ -25,6 +25,7 @@ propagation is linear in points, references, area vertices and measurements.
 Steps and the central differences are those the dense Jacobian used, so values and σ agree
 with it to rounding (``tests/core/test_golden_solve.py``).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -77,7 +78,7 @@ class InputBlocks:
         out, k = np.zeros((n, n)), 0
         for b in names:
             m = len(self.cov[b])
-            out[k:k + m, k:k + m] = self.cov[b]
+            out[k : k + m, k : k + m] = self.cov[b]
             k += m
         return out
 
@@ -133,10 +134,25 @@ class SceneFunction:
         controls, camera, uv) -> Adjustment``.
     """
 
-    def __init__(self, inputs: InputBlocks, points: dict[str, PointSpec], order: list[str],
-                 refs: list[ReferenceSpec], valid_refs: list[int], controls: list[str],
-                 measurements: list, measurable: list[bool], scaled: bool, camera_of,
-                 rays_of, adjust, constructions, measure_fn, edge_values_fn, n_horizon: int):
+    def __init__(
+        self,
+        inputs: InputBlocks,
+        points: dict[str, PointSpec],
+        order: list[str],
+        refs: list[ReferenceSpec],
+        valid_refs: list[int],
+        controls: list[str],
+        measurements: list,
+        measurable: list[bool],
+        scaled: bool,
+        camera_of,
+        rays_of,
+        adjust,
+        constructions,
+        measure_fn,
+        edge_values_fn,
+        n_horizon: int,
+    ):
         self.inputs, self.points, self.order = inputs, points, order
         self.pids = list(points)
         self.refs, self.valid_refs, self.controls = refs, valid_refs, controls
@@ -163,14 +179,21 @@ class SceneFunction:
 
     def _references(self, theta) -> list[ReferenceSpec]:
         lay = self.inputs.layout
-        return [ReferenceSpec(self.refs[i].points,
-                              self.refs[i].length + lay.block(theta, ("length", i))[0],
-                              self.refs[i].sigma) for i in self.valid_refs]
+        return [
+            ReferenceSpec(
+                self.refs[i].points,
+                self.refs[i].length + lay.block(theta, ("length", i))[0],
+                self.refs[i].sigma,
+            )
+            for i in self.valid_refs
+        ]
 
     def _controls(self, theta) -> dict[str, np.ndarray]:
         lay = self.inputs.layout
-        return {pid: np.asarray(self.points[pid].xyz, float) + lay.block(theta, ("control", pid))
-                for pid in self.controls}
+        return {
+            pid: np.asarray(self.points[pid].xyz, float) + lay.block(theta, ("control", pid))
+            for pid in self.controls
+        }
 
     def evaluate(self, theta: np.ndarray, *, restricted: bool = False):
         """``(y, state)``: the outputs (:class:`OutputLayout`) and what they were made of
@@ -199,11 +222,13 @@ class SceneFunction:
         for pid in self.pids:
             y[out[("point", pid)]] = X[pid]
         for k, m in enumerate(self.measurements):
-            y[out[("measurement", k)]] = (self.measure(m.kind, [X[q] for q in m.points])
-                                          if self.measurable[k] else 0.0)
+            y[out[("measurement", k)]] = (
+                self.measure(m.kind, [X[q] for q in m.points]) if self.measurable[k] else 0.0
+            )
         y[out[("horizon",)]] = self.edge_values(cam)
-        state = dict(cam=cam, uv=uv, rays=rays, refs=rr, controls=ctl, adjustment=adj, C=C, X=X,
-                     xy=xy)
+        state = dict(
+            cam=cam, uv=uv, rays=rays, refs=rr, controls=ctl, adjustment=adj, C=C, X=X, xy=xy
+        )
         return y, state
 
     angles = None  # set by the solver: R -> (axis, tilt, swing)
@@ -217,8 +242,10 @@ class SceneFunction:
         for j, k in enumerate(cam_idx):
             dx = np.zeros(lay.size)
             dx[k] = steps[k]
-            T[:, j] = (self.evaluate(theta0 + dx, restricted=True)[0]
-                       - self.evaluate(theta0 - dx, restricted=True)[0]) / (2.0 * steps[k])
+            T[:, j] = (
+                self.evaluate(theta0 + dx, restricted=True)[0]
+                - self.evaluate(theta0 - dx, restricted=True)[0]
+            ) / (2.0 * steps[k])
         S_cam = inputs.camera_cov()
 
         def cam_cov(name):
@@ -235,8 +262,15 @@ class SceneFunction:
         # clicks and control points, with the centre it gives (C0 outside the adjustment)
         self.moves: dict = {}
         if self.scaled:
-            centre = CentreModel(self.adjusted_points, self.adjusted_order, rays0, state0["refs"],
-                                 ctl0, self._centre_of_adjustment(cam), uv0)
+            centre = CentreModel(
+                self.adjusted_points,
+                self.adjusted_order,
+                rays0,
+                state0["refs"],
+                ctl0,
+                self._centre_of_adjustment(cam),
+                uv0,
+            )
             h = 1e-5 * max(1.0, float(np.max(np.abs(C0))))
             for i in range(3):
                 e = np.zeros(3)
@@ -284,8 +318,14 @@ class SceneFunction:
         cov_points = {}
         for pid in self.pids:
             # a point's column at fixed C is its direct difference already (L)
-            cov_points[pid] = block_cov(T[out[("point", pid)], :], D.get(pid), dict(L[pid]),
-                                        [pid], lambda X, pid=pid: X[pid], direct=False)
+            cov_points[pid] = block_cov(
+                T[out[("point", pid)], :],
+                D.get(pid),
+                dict(L[pid]),
+                [pid],
+                lambda X, pid=pid: X[pid],
+                direct=False,
+            )
         sig = []
         for k, m in enumerate(self.measurements):
             if not self.measurable[k] or (not self.scaled and m.kind != "angle"):
@@ -308,12 +348,25 @@ class SceneFunction:
 
             def value(X, m=m):
                 return np.array([self.measure(m.kind, [X[q] for q in m.points])])
-            var = block_cov(T[out[("measurement", k)], :], D_row, local, list(g), value,
-                            direct=len(m.points) <= DIRECT_MAX_POINTS)
+
+            var = block_cov(
+                T[out[("measurement", k)], :],
+                D_row,
+                local,
+                list(g),
+                value,
+                direct=len(m.points) <= DIRECT_MAX_POINTS,
+            )
             sig.append(float(np.sqrt(max(var[0, 0], 0.0))))
         cov_C = cam_cov(("C",)) + symmetric(S_C)
-        return Propagated(cam_cov(("intrinsics",)), cam_cov(("angles",)), cam_cov(("horizon",)),
-                          cov_C, cov_points, sig)
+        return Propagated(
+            cam_cov(("intrinsics",)),
+            cam_cov(("angles",)),
+            cam_cov(("horizon",)),
+            cov_C,
+            cov_points,
+            sig,
+        )
 
     def _total_column(self, b, chain, value, rays0, ctl0, X0) -> np.ndarray:
         """d value / d block ``b`` by central differences of ``value`` of the points
@@ -326,16 +379,23 @@ class SceneFunction:
                 if local is not None:
                     X = Overlay(X0, local)
                 else:
-                    X = self.reconstruct(C, Overlay(rays0, rays), self.points, chain,
-                                         {**ctl0, **xyz} if xyz else ctl0)
+                    X = self.reconstruct(
+                        C,
+                        Overlay(rays0, rays),
+                        self.points,
+                        chain,
+                        {**ctl0, **xyz} if xyz else ctl0,
+                    )
                 v.append(np.asarray(value(X), float))
             cols.append((v[0] - v[1]) / (2.0 * h))
         return np.stack(cols, axis=1)
 
     def _centre_of_adjustment(self, cam):
         def adjust(rays, refs, controls, uv):
-            return self.adjust(rays, self.adjusted_points, self.adjusted_order, refs, controls,
-                               cam, uv).C
+            return self.adjust(
+                rays, self.adjusted_points, self.adjusted_order, refs, controls, cam, uv
+            ).C
+
         return adjust
 
     def _click_columns(self, theta0, state0, steps, desc, L, JC, centre) -> None:
@@ -368,13 +428,16 @@ class SceneFunction:
                     ray = {pid: rays_s[pid]}
                     Xs = {}
                     if aff:
-                        Xs = self.reconstruct(C0, Overlay(rays0, ray), self.points, aff, ctl0,
-                                              base=X0)
+                        Xs = self.reconstruct(
+                            C0, Overlay(rays0, ray), self.points, aff, ctl0, base=X0
+                        )
                     Cs = None
                     if in_adj:
-                        Cs = centre.centre(moved_rays=ray,
-                                           affected=[q for q in aff if q in self.adjusted],
-                                           uv={pid: uv_s[pid]})
+                        Cs = centre.centre(
+                            moved_rays=ray,
+                            affected=[q for q in aff if q in self.adjusted],
+                            uv={pid: uv_s[pid]},
+                        )
                     res[sign] = (Xs, Cs, ray)
                 h2 = 2.0 * st[i, c]
                 for q in aff:
@@ -384,7 +447,8 @@ class SceneFunction:
                 Cp, Cm = (res[1.0][1], res[-1.0][1]) if in_adj else (C0, C0)
                 local = (None, None) if in_adj else (res[1.0][0], res[-1.0][0])
                 self.moves.setdefault(b, []).append(
-                    (st[i, c], (Cp, res[1.0][2], {}, local[0]), (Cm, res[-1.0][2], {}, local[1])))
+                    (st[i, c], (Cp, res[1.0][2], {}, local[0]), (Cm, res[-1.0][2], {}, local[1]))
+                )
             for q in aff:
                 L[q].append((b, Lb[q]))
             if in_adj:
@@ -419,8 +483,12 @@ class SceneFunction:
                     Lb[q][:, c] = (res[1.0][0][q] - res[-1.0][0][q]) / (2.0 * hs[c])
                 Jb[:, c] = (res[1.0][1] - res[-1.0][1]) / (2.0 * hs[c])
                 self.moves.setdefault(b, []).append(
-                    (hs[c], (res[1.0][1], {}, {pid: res[1.0][2]}, None),
-                     (res[-1.0][1], {}, {pid: res[-1.0][2]}, None)))
+                    (
+                        hs[c],
+                        (res[1.0][1], {}, {pid: res[1.0][2]}, None),
+                        (res[-1.0][1], {}, {pid: res[-1.0][2]}, None),
+                    )
+                )
             for q in aff:
                 L[q].append((b, Lb[q]))
             JC[b] = Jb

@@ -17,6 +17,7 @@ divides by a small number.
    is the a-posteriori value when there are at least :data:`MIN_DOF_POSTERIORI` degrees of
    freedom, else the a-priori residual σ of the segments.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -89,7 +90,9 @@ class VanishingPoint:
     @property
     def cov_h(self) -> np.ndarray:
         """(3, 3) covariance of :attr:`h` (rank 2)."""
-        J = numeric_jacobian(lambda d: homogeneous_pixel_vp(self.perturbed(d), self.T), np.zeros(2), 1e-7)
+        J = numeric_jacobian(
+            lambda d: homogeneous_pixel_vp(self.perturbed(d), self.T), np.zeros(2), 1e-7
+        )
         return J @ self.cov_tangent @ J.T
 
     @property
@@ -113,8 +116,13 @@ class VanishingPoint:
 def pixel_from_conditioned(v_cond: np.ndarray, T: np.ndarray) -> np.ndarray:
     """``T^-1 v`` for the conditioning similarity T (written out: it is called very often)."""
     s = 1.0 / T[0, 0]
-    return np.array([s * v_cond[0] - T[0, 2] * s * v_cond[2],
-                     s * v_cond[1] - T[1, 2] * s * v_cond[2], v_cond[2]])
+    return np.array(
+        [
+            s * v_cond[0] - T[0, 2] * s * v_cond[2],
+            s * v_cond[1] - T[1, 2] * s * v_cond[2],
+            v_cond[2],
+        ]
+    )
 
 
 def homogeneous_pixel_vp(v_cond: np.ndarray, T: np.ndarray) -> np.ndarray:
@@ -150,8 +158,9 @@ def condition_segments(segments: np.ndarray, T: np.ndarray) -> np.ndarray:
     return np.column_stack([a, b])
 
 
-def geometric_residuals(v_cond: np.ndarray, segments_cond: np.ndarray, scale_px: float,
-                        with_jacobian: bool = False):
+def geometric_residuals(
+    v_cond: np.ndarray, segments_cond: np.ndarray, scale_px: float, with_jacobian: bool = False
+):
     """Signed distance (pixels) from each segment's first endpoint to the line joining its
     midpoint and the VP. Works unchanged for a VP at infinity (``v[2] == 0``).
 
@@ -207,8 +216,9 @@ def _median(a: np.ndarray) -> float:
     return float((p[h - 1] + p[h]) / 2.0)
 
 
-def vanishing_point_linear(segments: np.ndarray, width: int, height: int,
-                           weights: np.ndarray | None = None) -> np.ndarray:
+def vanishing_point_linear(
+    segments: np.ndarray, width: int, height: int, weights: np.ndarray | None = None
+) -> np.ndarray:
     """Weighted linear least-squares VP (conditioned unit vector) of segments ``(N, 4)``.
 
     Minimises ``sum w_i (n_i . v)^2``, ``|v| = 1``; weights default to segment length.
@@ -217,26 +227,39 @@ def vanishing_point_linear(segments: np.ndarray, width: int, height: int,
     """
     segs = np.asarray(segments, float).reshape(-1, 4)
     if len(segs) < 2:
-        raise GeometryError("too_few_lines", f"a vanishing point needs at least 2 lines, got {len(segs)}")
+        raise GeometryError(
+            "too_few_lines", f"a vanishing point needs at least 2 lines, got {len(segs)}"
+        )
     T = conditioning_matrix(width, height)
     sc = condition_segments(segs, T)
     lengths = np.hypot(segs[:, 2] - segs[:, 0], segs[:, 3] - segs[:, 1])
     if np.any(lengths < 1e-9):
-        raise GeometryError("zero_length_line", "a line has zero length (both endpoints at the same place)")
+        raise GeometryError(
+            "zero_length_line", "a line has zero length (both endpoints at the same place)"
+        )
     n = segment_lines(sc)
     w = lengths / lengths.mean() if weights is None else np.asarray(weights, float)
     M = (n * w[:, None]).T @ n
     evals, evecs = np.linalg.eigh(M)
     if evals[1] < 1e-10 * max(evals[2], 1e-300):
-        raise GeometryError("collinear_lines",
-                            "all lines of this direction lie on one image line; the vanishing point is undetermined")
+        raise GeometryError(
+            "collinear_lines",
+            "all lines of this direction lie on one image line; the vanishing point is undetermined",
+        )
     return unit(evecs[:, 0])
 
 
-def vanishing_point_from_segments(segments: np.ndarray, width: int, height: int, *,
-                                  weighting: str = "length", robust: bool = True,
-                                  sigma_px: float = 1.0, max_iter: int = 30,
-                                  start: np.ndarray | None = None) -> VanishingPoint:
+def vanishing_point_from_segments(
+    segments: np.ndarray,
+    width: int,
+    height: int,
+    *,
+    weighting: str = "length",
+    robust: bool = True,
+    sigma_px: float = 1.0,
+    max_iter: int = 30,
+    start: np.ndarray | None = None,
+) -> VanishingPoint:
     """Vanishing point of segments ``(N, 4)`` (undistorted px) with its covariance.
 
     ``start``: optional conditioned unit vector to start from (skips the linear solution).
@@ -278,7 +301,10 @@ def vanishing_point_from_segments(segments: np.ndarray, width: int, height: int,
         try:
             step = -_solve2(N, g)
         except np.linalg.LinAlgError:
-            raise GeometryError("collinear_lines", "the lines do not fix a vanishing point (singular normal equations)")
+            raise GeometryError(
+                "collinear_lines",
+                "the lines do not fix a vanishing point (singular normal equations)",
+            )
         v_new = unit(v + B @ step)
         if v_new @ v < 0:
             v_new = -v_new
@@ -308,15 +334,25 @@ def vanishing_point_from_segments(segments: np.ndarray, width: int, height: int,
     wsum = max(W[inliers].sum(), 1e-300)
     rms = float(np.sqrt(np.sum(W[inliers] * r[inliers] ** 2) / wsum))
     if dof >= MIN_DOF_POSTERIORI:
-        sigma0 = float(np.sqrt(np.sum(W * r ** 2) / dof))
+        sigma0 = float(np.sqrt(np.sum(W * r**2) / dof))
         source = "a-posteriori"
     else:
         # base weights are normalised to mean 1, so sigma_prior is the σ of a mean segment
         sigma0 = sigma_prior
         source = "a-priori"
     try:
-        cov = sigma0 ** 2 * np.linalg.inv(N)
+        cov = sigma0**2 * np.linalg.inv(N)
     except np.linalg.LinAlgError:
         raise GeometryError("collinear_lines", "the lines do not fix a vanishing point")
-    return VanishingPoint(v=v, T=T, cov_tangent=cov, residuals_px=r, weights=W, inliers=inliers,
-                          sigma0_px=sigma0, sigma_source=source, dof=max(dof, 0), rms_px=rms)
+    return VanishingPoint(
+        v=v,
+        T=T,
+        cov_tangent=cov,
+        residuals_px=r,
+        weights=W,
+        inliers=inliers,
+        sigma0_px=sigma0,
+        sigma_source=source,
+        dof=max(dof, 0),
+        rms_px=rms,
+    )

@@ -18,6 +18,7 @@ names), so a link keeps pointing where it did:
 it arrives or none of it: every regular file goes to a temporary folder beside its
 destination and is moved in only when all are complete.
 """
+
 from __future__ import annotations
 
 import os
@@ -75,10 +76,19 @@ def output_kind(path: str | os.PathLike[str]) -> str:
         return FILE
     if stat.S_ISCHR(mode) or stat.S_ISFIFO(mode):
         return STREAM
-    what = ("a folder" if stat.S_ISDIR(mode) else "a block device" if stat.S_ISBLK(mode)
-            else "a socket" if stat.S_ISSOCK(mode) else "not a regular file")
-    raise OutputRefused(f"{path}: is {what}; an output must be a file (or a character "
-                        "device or FIFO such as /dev/null)")
+    what = (
+        "a folder"
+        if stat.S_ISDIR(mode)
+        else "a block device"
+        if stat.S_ISBLK(mode)
+        else "a socket"
+        if stat.S_ISSOCK(mode)
+        else "not a regular file"
+    )
+    raise OutputRefused(
+        f"{path}: is {what}; an output must be a file (or a character "
+        "device or FIFO such as /dev/null)"
+    )
 
 
 def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
@@ -145,6 +155,8 @@ def _write_set(files: list[tuple[Path, bytes]]) -> None:
             shutil.rmtree(folder, ignore_errors=True)
     for folder in staging:
         _fsync_folder(folder)
+
+
 def _mode_for(target: Path) -> int:
     """The permissions of the file being replaced, else what a new file gets."""
     try:
@@ -172,6 +184,7 @@ def _write_stream(path: Path, data: bytes) -> None:
     own = _own_fd(path)
     if own is not None:  # the open descriptor itself: keeps its offset (a `>>` redirection)
         import sys
+
         for stream in (sys.stdout, sys.stderr):
             if stream is not None:
                 stream.flush()
@@ -189,7 +202,7 @@ def _write_stream(path: Path, data: bytes) -> None:
 def _write_all(fd: int, data: bytes) -> None:
     view = memoryview(data)
     while view:
-        view = view[os.write(fd, view):]
+        view = view[os.write(fd, view) :]
 
 
 def _own_fd(path: Path) -> int | None:

@@ -16,6 +16,7 @@ Several processes may append at once: each record is one ``write`` of one line t
 opened for appending, which POSIX and Windows keep whole; a rotation racing another process
 can at worst start a new file early.
 """
+
 from __future__ import annotations
 
 import getpass
@@ -26,7 +27,7 @@ import os
 import socket
 import threading
 from collections.abc import Iterable
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -80,8 +81,9 @@ def _get_handler(max_bytes: int, backups: int) -> _Handler:
     if _handler is None or _handler_path != path or _handler.maxBytes != max_bytes:
         if _handler is not None:
             _handler.close()
-        _handler = _Handler(path, maxBytes=max_bytes, backupCount=backups, encoding="utf-8",
-                            delay=True)
+        _handler = _Handler(
+            path, maxBytes=max_bytes, backupCount=backups, encoding="utf-8", delay=True
+        )
         _handler.setFormatter(logging.Formatter("%(message)s"))
         _handler_path = path
     return _handler
@@ -94,12 +96,19 @@ def _user() -> str | None:
         return None
 
 
-def record(event: str, *, max_bytes: int = MAX_BYTES, backups: int = BACKUPS,
-           **fields: Any) -> str | None:
+def record(
+    event: str, *, max_bytes: int = MAX_BYTES, backups: int = BACKUPS, **fields: Any
+) -> str | None:
     """Append one record; returns None, or a one-line message when it could not be written."""
-    entry = {"time": datetime.now(timezone.utc).isoformat(timespec="milliseconds"),
-             "event": event, "program": f"sv3dvision {program_version()}",
-             "user": _user(), "host": socket.gethostname(), "pid": os.getpid(), **fields}
+    entry = {
+        "time": datetime.now(UTC).isoformat(timespec="milliseconds"),
+        "event": event,
+        "program": f"sv3dvision {program_version()}",
+        "user": _user(),
+        "host": socket.gethostname(),
+        "pid": os.getpid(),
+        **fields,
+    }
     try:
         line = json.dumps(finite_json(entry), ensure_ascii=False, allow_nan=False)
         # a file name that is not UTF-8 (lone surrogates): its JSON escape, valid UTF-8
@@ -113,8 +122,9 @@ def record(event: str, *, max_bytes: int = MAX_BYTES, backups: int = BACKUPS,
                 _append_to_stream(log_path(), line)
                 return None
             handler = _get_handler(max_bytes, backups)
-            handler.emit(logging.LogRecord("sv3dvision.audit", logging.INFO, __file__, 0, line,
-                                           None, None))
+            handler.emit(
+                logging.LogRecord("sv3dvision.audit", logging.INFO, __file__, 0, line, None, None)
+            )
         except OutputRefused as err:
             return f"cannot write the audit log: {err}"
         except OSError as err:
@@ -132,12 +142,17 @@ def _append_to_stream(path: Path, line: str) -> None:
         os.close(fd)
 
 
-def record_computation(event: str, *, project_file: str | os.PathLike[str] | None = None,
-                       loaded: LoadedProject | None = None, image: ImageFile | None = None,
-                       project: Project | None = None,
-                       solution: dict[str, Any] | None = None,
-                       outputs: Iterable[str | os.PathLike[str]] = (),
-                       **extra: Any) -> str | None:
+def record_computation(
+    event: str,
+    *,
+    project_file: str | os.PathLike[str] | None = None,
+    loaded: LoadedProject | None = None,
+    image: ImageFile | None = None,
+    project: Project | None = None,
+    solution: dict[str, Any] | None = None,
+    outputs: Iterable[str | os.PathLike[str]] = (),
+    **extra: Any,
+) -> str | None:
     """Record a computation: the input files with their SHA-256, the inputs and the results.
     For the command line (cli.common.audit) and the GUI (a solve the user accepts, a save,
     an export). ``loaded`` is a LoadedProject (gives project_file, image and project),
@@ -151,11 +166,17 @@ def record_computation(event: str, *, project_file: str | os.PathLike[str] | Non
         fields["migrated_from_schema_versions"] = loaded.migrated_from
         fields["load_warnings"] = [w.as_dict() for w in loaded.warnings]
     if project_file is not None:
-        fields["project_file"] = {"path": str(Path(project_file).resolve()),
-                                  "sha256": file_sha256(project_file)}
+        fields["project_file"] = {
+            "path": str(Path(project_file).resolve()),
+            "sha256": file_sha256(project_file),
+        }
     if image is not None:
-        fields["image_found"] = {"path": str(image.path), "sha256": image.sha256,
-                                 "width": image.width, "height": image.height}
+        fields["image_found"] = {
+            "path": str(image.path),
+            "sha256": image.sha256,
+            "width": image.width,
+            "height": image.height,
+        }
         if project is not None:
             fields["image_verified"] = image.sha256 == project.image.sha256
     elif project is not None:
@@ -166,8 +187,9 @@ def record_computation(event: str, *, project_file: str | os.PathLike[str] | Non
     if solution is not None:
         fields["results"] = results_summary(solution)
     if outputs:
-        fields["outputs"] = [{"path": str(Path(o).resolve()), "sha256": file_sha256(o)}
-                             for o in outputs]
+        fields["outputs"] = [
+            {"path": str(Path(o).resolve()), "sha256": file_sha256(o)} for o in outputs
+        ]
     fields.update(extra)
     return record(event, **fields)
 
@@ -181,18 +203,30 @@ def read_records(path: str | os.PathLike[str] | None = None) -> list[dict[str, A
 
 # --- summaries --------------------------------------------------------------------------------
 
+
 def inputs_summary(project: Project) -> dict[str, Any]:
     """What the computation started from (a :class:`~sv3dvision.model.project.Project`)."""
     cam = project.camera
     return {
-        "image": {"path": project.image.path, "sha256_recorded": project.image.sha256,
-                  "width": project.image.width, "height": project.image.height},
-        "camera_knowns": {"focal_px": cam.focal_px, "principal_point": cam.principal_point,
-                          "k1": cam.k1, "k2": cam.k2, "mode": cam.mode},
+        "image": {
+            "path": project.image.path,
+            "sha256_recorded": project.image.sha256,
+            "width": project.image.width,
+            "height": project.image.height,
+        },
+        "camera_knowns": {
+            "focal_px": cam.focal_px,
+            "principal_point": cam.principal_point,
+            "k1": cam.k1,
+            "k2": cam.k2,
+            "mode": cam.mode,
+        },
         "lines": {axis: len(segs) for axis, segs in project.vanishing_lines.items()},
         "points": len(project.points),
-        "references": [{"points": list(r.points), "length": r.length, "sigma": r.sigma}
-                       for r in project.references],
+        "references": [
+            {"points": list(r.points), "length": r.length, "sigma": r.sigma}
+            for r in project.references
+        ],
         "measurements": [m.id for m in project.measurements],
     }
 
@@ -200,13 +234,27 @@ def inputs_summary(project: Project) -> dict[str, Any]:
 def results_summary(solution_dict: dict[str, Any]) -> dict[str, Any]:
     """The results of a solve (the dict of ``Solution.as_dict``), without the bulk."""
     cam = solution_dict.get("camera") or {}
-    keep = ("focal_px", "focal_px_sigma", "principal_point", "k1", "k2", "calibration_mode",
-            "tilt_deg", "swing_deg", "center", "center_sigma")
+    keep = (
+        "focal_px",
+        "focal_px_sigma",
+        "principal_point",
+        "k1",
+        "k2",
+        "calibration_mode",
+        "tilt_deg",
+        "swing_deg",
+        "center",
+        "center_sigma",
+    )
     return {
         "ok": solution_dict.get("ok"),
         "camera": {k: cam.get(k) for k in keep if k in cam} or None,
-        "measurements": [{k: m.get(k) for k in ("id", "kind", "value", "sigma", "ci95", "unit")}
-                         for m in solution_dict.get("measurements", [])],
-        "problems": [{k: p.get(k) for k in ("severity", "code", "where", "message")}
-                     for p in solution_dict.get("problems", [])],
+        "measurements": [
+            {k: m.get(k) for k in ("id", "kind", "value", "sigma", "ci95", "unit")}
+            for m in solution_dict.get("measurements", [])
+        ],
+        "problems": [
+            {k: p.get(k) for k in ("severity", "code", "where", "message")}
+            for p in solution_dict.get("problems", [])
+        ],
     }

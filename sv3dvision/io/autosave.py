@@ -24,6 +24,7 @@ Recovering: :func:`recovery_edit` turns a snapshot into one undoable edit applie
 the project as last saved (or a new project on the same image), so the window shows unsaved
 changes and Undo goes back to the file.
 """
+
 from __future__ import annotations
 
 import copy
@@ -32,7 +33,7 @@ import socket
 import sys
 import uuid
 from dataclasses import dataclass, fields
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import IO, Any
 
@@ -55,10 +56,13 @@ def autosave_folder() -> Path:
     """The user's autosave folder (created on first snapshot). ``SV3DVISION_AUTOSAVE_DIR``
     overrides it (tests; a station that wants it on a local disk)."""
     override = os.environ.get("SV3DVISION_AUTOSAVE_DIR")
-    return Path(override) if override else Path(platformdirs.user_state_dir("sv3dvision")) / "autosave"
+    return (
+        Path(override) if override else Path(platformdirs.user_state_dir("sv3dvision")) / "autosave"
+    )
 
 
 # --- the session lock -------------------------------------------------------------------------
+
 
 class _Lock:
     """An exclusive, non-blocking lock on a file, released by the OS when the process dies."""
@@ -72,10 +76,12 @@ class _Lock:
         try:
             if sys.platform == "win32":  # (os.name "nt"; a test mypy understands)
                 import msvcrt
+
                 f.seek(0)
                 msvcrt.locking(f.fileno(), msvcrt.LK_NBLCK, 1)
             else:
                 import fcntl
+
                 fcntl.flock(f.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
         except OSError:
             f.close()
@@ -89,6 +95,7 @@ class _Lock:
         try:
             if sys.platform == "win32":  # (os.name "nt"; a test mypy understands)
                 import msvcrt
+
                 self._file.seek(0)
                 msvcrt.locking(self._file.fileno(), msvcrt.LK_UNLCK, 1)
         except OSError:
@@ -110,21 +117,31 @@ def _session_alive(lock_path: Path) -> bool:
 
 # --- writing ------------------------------------------------------------------------------------
 
+
 def _now() -> str:
-    return datetime.now(timezone.utc).isoformat(timespec="seconds")
+    return datetime.now(UTC).isoformat(timespec="seconds")
 
 
 def snapshot_document(project: Project, project_path: Path | None) -> dict[str, Any]:
     """The autosave document of ``project``: the project document with the image path made
     absolute (the snapshot lives elsewhere than the project) and the recovery details."""
-    where = Path(project_path) if project_path else Path(os.path.abspath(project.image.path)).parent / "untitled.json"
+    where = (
+        Path(project_path)
+        if project_path
+        else Path(os.path.abspath(project.image.path)).parent / "untitled.json"
+    )
     doc = document_from_project(project, where)
     doc["image"]["path"] = Path(os.path.abspath(project.image.path)).as_posix()
-    return {"format": FORMAT, "format_version": FORMAT_VERSION,
-            "saved_at": _now(), "host": socket.gethostname(), "pid": os.getpid(),
-            "program": f"sv3dvision {program_version()}",
-            "project_path": None if project_path is None else os.path.abspath(project_path),
-            "project": doc}
+    return {
+        "format": FORMAT,
+        "format_version": FORMAT_VERSION,
+        "saved_at": _now(),
+        "host": socket.gethostname(),
+        "pid": os.getpid(),
+        "program": f"sv3dvision {program_version()}",
+        "project_path": None if project_path is None else os.path.abspath(project_path),
+        "project": doc,
+    }
 
 
 class Autosaver:
@@ -151,8 +168,9 @@ class Autosaver:
                 raise OSError(f"the autosave lock {self._lock.path} is held by another process")
             self._locked = True
 
-    def snapshot(self, project: Project, project_path: str | os.PathLike[str] | None,
-                 revision: object = None) -> bool:
+    def snapshot(
+        self, project: Project, project_path: str | os.PathLike[str] | None, revision: object = None
+    ) -> bool:
         """Write a snapshot (atomically). With ``revision`` (e.g. Controller.revision), a
         snapshot of the same revision as the last one is skipped. Returns True when written.
         A failure (disk full, folder not writable) never raises: it is kept in
@@ -161,11 +179,15 @@ class Autosaver:
             return False
         try:
             self._ensure_lock()
-            text = dumps_finite(snapshot_document(project, None if project_path is None else Path(project_path)))
+            text = dumps_finite(
+                snapshot_document(project, None if project_path is None else Path(project_path))
+            )
             atomic_write_text(self.path, text)
         except (OSError, ValueError, TypeError) as err:
-            self.last_error = f"autosave failed ({getattr(err, 'strerror', None) or err}); " \
-                              f"save the project to keep the changes"
+            self.last_error = (
+                f"autosave failed ({getattr(err, 'strerror', None) or err}); "
+                f"save the project to keep the changes"
+            )
             return False
         self._last_revision = revision
         self.last_error = None
@@ -192,6 +214,7 @@ class Autosaver:
 
 # --- finding and recovering --------------------------------------------------------------------
 
+
 @dataclass
 class Recovery:
     """An orphaned snapshot: its session ended without saving or discarding.
@@ -217,7 +240,11 @@ class Recovery:
         """Which document it is, for the prompt."""
         if self.project_path:
             return Path(self.project_path).name
-        return f"unsaved project on {Path(self.image_path).name}" if self.image_path else "unsaved project"
+        return (
+            f"unsaved project on {Path(self.image_path).name}"
+            if self.image_path
+            else "unsaved project"
+        )
 
 
 def _read_recovery(path: Path) -> Recovery:
@@ -231,8 +258,15 @@ def _read_recovery(path: Path) -> Recovery:
         return Recovery(path, None, None, None, None, None, None, error=f"{path.name}: {err}")
     doc = wrapper.get("project")
     image_path = doc.get("image", {}).get("path") if isinstance(doc, dict) else None
-    rec = Recovery(path, wrapper.get("saved_at"), wrapper.get("project_path"), image_path,
-                   wrapper.get("host"), wrapper.get("program"), None)
+    rec = Recovery(
+        path,
+        wrapper.get("saved_at"),
+        wrapper.get("project_path"),
+        image_path,
+        wrapper.get("host"),
+        wrapper.get("program"),
+        None,
+    )
     try:
         rec.project, _ = project_from_document(doc, path.parent)
     except ProjectError as err:
@@ -279,4 +313,5 @@ def recovery_edit(recovered: Project) -> Edit:
     def restore(project: Project) -> None:
         for f in fields(Project):
             setattr(project, f.name, copy.deepcopy(getattr(snapshot, f.name)))
+
     return Edit("Recover autosaved changes", restore)

@@ -8,6 +8,7 @@ with their SHA-256. Load = strict JSON -> schema -> consistency (K agrees with f
 principal point, the covariance is symmetric and positive semi-definite); every failure is a
 :class:`CameraProfileError` with one line naming the field. Save is atomic.
 """
+
 from __future__ import annotations
 
 import datetime as _dt
@@ -31,9 +32,11 @@ if TYPE_CHECKING:
 SCHEMA_NAME = "sv3dvision.camera"
 CURRENT_VERSION = 1
 PARAMETERS = ("focal_px", "cx", "cy", "k1", "k2")
-MODEL = ("pinhole, square pixels, zero skew, radial distortion k1, k2 (OpenCV's model on "
-         "normalised undistorted coordinates, p1 = p2 = k3 = 0); pixel origin at the centre of "
-         "the top-left pixel, y down")
+MODEL = (
+    "pinhole, square pixels, zero skew, radial distortion k1, k2 (OpenCV's model on "
+    "normalised undistorted coordinates, p1 = p2 = k3 = 0); pixel origin at the centre of "
+    "the top-left pixel, y down"
+)
 MAX_PROFILE_BYTES = 16 * 1024 * 1024
 
 
@@ -88,8 +91,10 @@ class CameraProfile:
         """Why the profile does not apply to a photo of this size, or None."""
         if (width, height) == (self.width, self.height):
             return None
-        return (f"the camera profile is for {self.width}x{self.height} photos, this photo is "
-                f"{width}x{height} (a resized, cropped or turned photo needs its own calibration)")
+        return (
+            f"the camera profile is for {self.width}x{self.height} photos, this photo is "
+            f"{width}x{height} (a resized, cropped or turned photo needs its own calibration)"
+        )
 
 
 def turned_profile(profile: CameraProfile, quarter_turns: int) -> CameraProfile:
@@ -105,21 +110,39 @@ def turned_profile(profile: CameraProfile, quarter_turns: int) -> CameraProfile:
         cx, cy = cy, W - 1 - cx
         cov = T @ cov @ T.T
         W, H = H, W
-    return CameraProfile(W, H, p.focal_px, (float(cx), float(cy)), p.k1, p.k2, cov, p.rms_px,
-                         dict(p.board), list(p.photos), p.n_corners, p.generator, p.created)
+    return CameraProfile(
+        W,
+        H,
+        p.focal_px,
+        (float(cx), float(cy)),
+        p.k1,
+        p.k2,
+        cov,
+        p.rms_px,
+        dict(p.board),
+        list(p.photos),
+        p.n_corners,
+        p.generator,
+        p.created,
+    )
 
 
-def profile_ref(profile: CameraProfile, path: str | os.PathLike[str],
-                sha256: str) -> CameraProfileRef:
+def profile_ref(
+    profile: CameraProfile, path: str | os.PathLike[str], sha256: str
+) -> CameraProfileRef:
     """The project's record (:class:`~sv3dvision.model.project.CameraProfileRef`) of
     ``profile`` read from ``path`` whose bytes have ``sha256``."""
     return CameraProfileRef(
-        path=os.path.abspath(path), sha256=sha256, image_size=(profile.width, profile.height),
+        path=os.path.abspath(path),
+        sha256=sha256,
+        image_size=(profile.width, profile.height),
         focal_px=profile.focal_px,
         principal_point=(profile.principal_point[0], profile.principal_point[1]),
-        k1=profile.k1, k2=profile.k2,
+        k1=profile.k1,
+        k2=profile.k2,
         covariance=tuple(tuple(float(x) for x in row) for row in np.asarray(profile.cov)),
-        rms_px=profile.rms_px)
+        rms_px=profile.rms_px,
+    )
 
 
 def use_camera_profile(project: Project, path: str | os.PathLike[str]) -> None:
@@ -129,6 +152,7 @@ def use_camera_profile(project: Project, path: str | os.PathLike[str]) -> None:
     another size than the project's image."""
     from ..model.project import CameraKnowns
     from .image import sha256_file
+
     profile = load_camera_profile(path)
     img = project.image
     if img.width and img.height:
@@ -139,32 +163,60 @@ def use_camera_profile(project: Project, path: str | os.PathLike[str]) -> None:
     project.camera = CameraKnowns(mode=project.camera.mode, profile=ref)
 
 
-def profile_from_estimate(estimate: CalibrationEstimate, width: int, height: int,
-                          board: dict[str, Any],
-                          photos: list[ProfilePhoto]) -> CameraProfile:
+def profile_from_estimate(
+    estimate: CalibrationEstimate,
+    width: int,
+    height: int,
+    board: dict[str, Any],
+    photos: list[ProfilePhoto],
+) -> CameraProfile:
     """A profile from a :class:`sv3dvision.core.chessboard.CalibrationEstimate`."""
-    return CameraProfile(width=int(width), height=int(height), focal_px=float(estimate.f),
-                         principal_point=(float(estimate.K[0, 2]), float(estimate.K[1, 2])),
-                         k1=float(estimate.k1), k2=float(estimate.k2),
-                         cov=np.asarray(estimate.cov, float), rms_px=float(estimate.rms_px),
-                         board=dict(board), photos=list(photos), n_corners=int(estimate.n_corners),
-                         generator=f"sv3dvision {program_version()} calibrate",
-                         created=_dt.datetime.now(_dt.UTC).isoformat(timespec="seconds"))
+    return CameraProfile(
+        width=int(width),
+        height=int(height),
+        focal_px=float(estimate.f),
+        principal_point=(float(estimate.K[0, 2]), float(estimate.K[1, 2])),
+        k1=float(estimate.k1),
+        k2=float(estimate.k2),
+        cov=np.asarray(estimate.cov, float),
+        rms_px=float(estimate.rms_px),
+        board=dict(board),
+        photos=list(photos),
+        n_corners=int(estimate.n_corners),
+        generator=f"sv3dvision {program_version()} calibrate",
+        created=_dt.datetime.now(_dt.UTC).isoformat(timespec="seconds"),
+    )
 
 
 def document_from_profile(profile: CameraProfile) -> dict[str, Any]:
     """The JSON document of ``profile`` (schema version 1)."""
     return {
-        "schema": SCHEMA_NAME, "schema_version": CURRENT_VERSION,
+        "schema": SCHEMA_NAME,
+        "schema_version": CURRENT_VERSION,
         "generator": profile.generator or f"sv3dvision {program_version()}",
-        "created": profile.created, "model": MODEL,
+        "created": profile.created,
+        "model": MODEL,
         "image_size": [profile.width, profile.height],
-        "focal_px": profile.focal_px, "principal_point": list(profile.principal_point),
-        "k1": profile.k1, "k2": profile.k2, "K": profile.K.tolist(),
-        "parameters": list(PARAMETERS), "covariance": np.asarray(profile.cov).tolist(),
-        "rms_px": profile.rms_px, "n_corners": profile.n_corners, "board": profile.board,
-        "photos": [{"path": p.path, "sha256": p.sha256, "used": p.used, "rms_px": p.rms_px,
-                    "reason": p.reason} for p in profile.photos],
+        "focal_px": profile.focal_px,
+        "principal_point": list(profile.principal_point),
+        "k1": profile.k1,
+        "k2": profile.k2,
+        "K": profile.K.tolist(),
+        "parameters": list(PARAMETERS),
+        "covariance": np.asarray(profile.cov).tolist(),
+        "rms_px": profile.rms_px,
+        "n_corners": profile.n_corners,
+        "board": profile.board,
+        "photos": [
+            {
+                "path": p.path,
+                "sha256": p.sha256,
+                "used": p.used,
+                "rms_px": p.rms_px,
+                "reason": p.reason,
+            }
+            for p in profile.photos
+        ],
     }
 
 
@@ -194,12 +246,16 @@ def profile_from_document(document: Any) -> CameraProfile:
     if not isinstance(document, dict):
         raise CameraProfileError("camera profile: expected a JSON object at the top level")
     if document.get("schema") != SCHEMA_NAME:
-        raise CameraProfileError(f'schema: expected "{SCHEMA_NAME}", got '
-                                 f'{document.get("schema")!r} (this is not a camera profile)')
+        raise CameraProfileError(
+            f'schema: expected "{SCHEMA_NAME}", got '
+            f"{document.get('schema')!r} (this is not a camera profile)"
+        )
     version = document.get("schema_version")
     if isinstance(version, int) and not isinstance(version, bool) and version > CURRENT_VERSION:
-        raise CameraProfileError(f"schema_version: this profile is version {version}, newer than "
-                                 f"this program understands ({CURRENT_VERSION})")
+        raise CameraProfileError(
+            f"schema_version: this profile is version {version}, newer than "
+            f"this program understands ({CURRENT_VERSION})"
+        )
     errors = named_schema_errors(document, f"camera-{CURRENT_VERSION}.schema.json")
     errors = errors or _consistency_errors(document)
     if errors:
@@ -207,14 +263,23 @@ def profile_from_document(document: Any) -> CameraProfile:
         raise CameraProfileError(errors[0] + more)
     d = document
     return CameraProfile(
-        width=d["image_size"][0], height=d["image_size"][1], focal_px=float(d["focal_px"]),
+        width=d["image_size"][0],
+        height=d["image_size"][1],
+        focal_px=float(d["focal_px"]),
         principal_point=(float(d["principal_point"][0]), float(d["principal_point"][1])),
-        k1=float(d["k1"]), k2=float(d["k2"]), cov=np.asarray(d["covariance"], float),
-        rms_px=float(d["rms_px"]), board=dict(d["board"]),
-        photos=[ProfilePhoto(p["path"], p["sha256"], bool(p["used"]), p.get("rms_px"),
-                             p.get("reason")) for p in d["photos"]],
-        n_corners=int(d.get("n_corners", 0)), generator=d.get("generator"),
-        created=d.get("created"))
+        k1=float(d["k1"]),
+        k2=float(d["k2"]),
+        cov=np.asarray(d["covariance"], float),
+        rms_px=float(d["rms_px"]),
+        board=dict(d["board"]),
+        photos=[
+            ProfilePhoto(p["path"], p["sha256"], bool(p["used"]), p.get("rms_px"), p.get("reason"))
+            for p in d["photos"]
+        ],
+        n_corners=int(d.get("n_corners", 0)),
+        generator=d.get("generator"),
+        created=d.get("created"),
+    )
 
 
 def load_camera_profile(path: str | os.PathLike[str]) -> CameraProfile:
@@ -222,8 +287,9 @@ def load_camera_profile(path: str | os.PathLike[str]) -> CameraProfile:
     path = Path(path)
     try:
         if path.stat().st_size > MAX_PROFILE_BYTES:
-            raise CameraProfileError(f"{path}: larger than {MAX_PROFILE_BYTES >> 20} MB, "
-                                     "not a camera profile")
+            raise CameraProfileError(
+                f"{path}: larger than {MAX_PROFILE_BYTES >> 20} MB, not a camera profile"
+            )
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise CameraProfileError(f"{path}: no such camera profile") from None

@@ -21,6 +21,7 @@ Content
     glTF texture coordinates have their origin at the top-left of the image, so v is
     written as 1 - v.
 """
+
 from __future__ import annotations
 
 import base64
@@ -50,10 +51,17 @@ class _Builder:
     def __init__(self) -> None:
         self.bin = bytearray()
         self.doc: dict[str, Any] = {
-                    "asset": {"version": "2.0", "generator": f"sv3dvision {program_version()}"},
-                    "scene": 0, "scenes": [{"nodes": []}], "nodes": [], "meshes": [],
-                    "materials": [], "accessors": [], "bufferViews": [], "buffers": [],
-                    "extensionsUsed": ["KHR_materials_unlit"]}
+            "asset": {"version": "2.0", "generator": f"sv3dvision {program_version()}"},
+            "scene": 0,
+            "scenes": [{"nodes": []}],
+            "nodes": [],
+            "meshes": [],
+            "materials": [],
+            "accessors": [],
+            "bufferViews": [],
+            "buffers": [],
+            "extensionsUsed": ["KHR_materials_unlit"],
+        }
 
     def view(self, data: bytes, target: int | None = None) -> int:
         while len(self.bin) % 4:
@@ -68,30 +76,45 @@ class _Builder:
     def accessor(self, arr: np.ndarray, kind: str, target: int | None, minmax: bool = False) -> int:
         ctype = UINT32 if arr.dtype.kind in "iu" else FLOAT
         arr = np.ascontiguousarray(arr, dtype=np.uint32 if ctype == UINT32 else np.float32)
-        acc: dict[str, Any] = {"bufferView": self.view(arr.tobytes(), target),
-                               "componentType": ctype, "count": int(arr.shape[0]), "type": kind}
+        acc: dict[str, Any] = {
+            "bufferView": self.view(arr.tobytes(), target),
+            "componentType": ctype,
+            "count": int(arr.shape[0]),
+            "type": kind,
+        }
         if minmax:
             acc["min"] = [float(x) for x in arr.min(axis=0)]
             acc["max"] = [float(x) for x in arr.max(axis=0)]
         self.doc["accessors"].append(acc)
         return len(self.doc["accessors"]) - 1
 
-    def material(self, name: str, color: tuple[float, float, float], alpha: float,
-                 texture: bytes | None) -> int:
-        pbr: dict[str, Any] = {"baseColorFactor": [float(c) for c in color] + [float(alpha)],
-               "metallicFactor": 0.0, "roughnessFactor": 1.0}
+    def material(
+        self, name: str, color: tuple[float, float, float], alpha: float, texture: bytes | None
+    ) -> int:
+        pbr: dict[str, Any] = {
+            "baseColorFactor": [float(c) for c in color] + [float(alpha)],
+            "metallicFactor": 0.0,
+            "roughnessFactor": 1.0,
+        }
         if texture is not None:
             img = self.view(texture)
-            self.doc.setdefault("images", []).append({"bufferView": img, "mimeType": "image/png",
-                                                      "name": name})
-            self.doc.setdefault("samplers", [{"magFilter": 9729, "minFilter": 9987,
-                                              "wrapS": 33071, "wrapT": 33071}])
+            self.doc.setdefault("images", []).append(
+                {"bufferView": img, "mimeType": "image/png", "name": name}
+            )
+            self.doc.setdefault(
+                "samplers", [{"magFilter": 9729, "minFilter": 9987, "wrapS": 33071, "wrapT": 33071}]
+            )
             self.doc.setdefault("textures", []).append(
-                {"sampler": 0, "source": len(self.doc["images"]) - 1})
+                {"sampler": 0, "source": len(self.doc["images"]) - 1}
+            )
             pbr["baseColorTexture"] = {"index": len(self.doc["textures"]) - 1}
             pbr["baseColorFactor"] = [1.0, 1.0, 1.0, 1.0]
-        mat: dict[str, Any] = {"name": name, "pbrMetallicRoughness": pbr, "doubleSided": True,
-               "extensions": {"KHR_materials_unlit": {}}}
+        mat: dict[str, Any] = {
+            "name": name,
+            "pbrMetallicRoughness": pbr,
+            "doubleSided": True,
+            "extensions": {"KHR_materials_unlit": {}},
+        }
         if alpha < 1.0 and texture is None:
             mat["alphaMode"] = "BLEND"
         self.doc["materials"].append(mat)
@@ -110,11 +133,17 @@ def camera_node(scene: ExportScene) -> tuple[dict[str, Any], dict[str, Any]]:
         raise ExportError("the scene has no camera")
     M = A_GLTF @ cam.cam_to_world_gl()
     q = Rotation.from_matrix(M).as_quat()  # x, y, z, w (glTF's order)
-    camera = {"name": "photo_camera", "type": "perspective",
-              "perspective": {"yfov": cam.yfov, "aspectRatio": cam.width / cam.height,
-                              "znear": 0.01}}
-    node = {"name": "photo_camera", "camera": 0, "rotation": [float(x) for x in q],
-            "translation": [float(x) for x in A_GLTF @ cam.C]}
+    camera = {
+        "name": "photo_camera",
+        "type": "perspective",
+        "perspective": {"yfov": cam.yfov, "aspectRatio": cam.width / cam.height, "znear": 0.01},
+    }
+    node = {
+        "name": "photo_camera",
+        "camera": 0,
+        "rotation": [float(x) for x in q],
+        "translation": [float(x) for x in A_GLTF @ cam.C],
+    }
     return camera, node
 
 
@@ -124,37 +153,57 @@ def gltf_document(scene: ExportScene) -> tuple[dict[str, Any], bytes]:
     for face in scene.faces:
         if scene.level == "wireframe":
             ring = np.array([[i, (i + 1) % len(face.vertices)] for i in range(len(face.vertices))])
-            prim = {"attributes": {"POSITION": b.accessor((A_GLTF @ face.vertices.T).T, "VEC3",
-                                                          ARRAY_BUFFER, True)},
-                    "indices": b.accessor(ring.reshape(-1), "SCALAR", ELEMENT_ARRAY_BUFFER),
-                    "mode": LINES, "material": b.material(f"outline_{face.id}", (0.1, 0.3, 1.0), 1.0, None)}
+            prim = {
+                "attributes": {
+                    "POSITION": b.accessor((A_GLTF @ face.vertices.T).T, "VEC3", ARRAY_BUFFER, True)
+                },
+                "indices": b.accessor(ring.reshape(-1), "SCALAR", ELEMENT_ARRAY_BUFFER),
+                "mode": LINES,
+                "material": b.material(f"outline_{face.id}", (0.1, 0.3, 1.0), 1.0, None),
+            }
             b.mesh_node(f"outline_{face.id}", prim)
             continue
         P = (A_GLTF @ face.vertices.T).T
         N = np.tile(A_GLTF @ face.normal, (len(P), 1))
-        attrs = {"POSITION": b.accessor(P, "VEC3", ARRAY_BUFFER, True),
-                 "NORMAL": b.accessor(N, "VEC3", ARRAY_BUFFER)}
+        attrs = {
+            "POSITION": b.accessor(P, "VEC3", ARRAY_BUFFER, True),
+            "NORMAL": b.accessor(N, "VEC3", ARRAY_BUFFER),
+        }
         tex = None
         if face.texture is not None and face.uv is not None:
             uv = np.column_stack([face.uv[:, 0], 1.0 - face.uv[:, 1]])
             attrs["TEXCOORD_0"] = b.accessor(uv, "VEC2", ARRAY_BUFFER)
             tex = png_bytes(face.texture)
-        prim = {"attributes": attrs,
-                "indices": b.accessor(face.triangles.reshape(-1), "SCALAR", ELEMENT_ARRAY_BUFFER),
-                "mode": TRIANGLES,
-                "material": b.material(face.id, face.color, 1.0 - face.transparency, tex)}
+        prim = {
+            "attributes": attrs,
+            "indices": b.accessor(face.triangles.reshape(-1), "SCALAR", ELEMENT_ARRAY_BUFFER),
+            "mode": TRIANGLES,
+            "material": b.material(face.id, face.color, 1.0 - face.transparency, tex),
+        }
         b.mesh_node(face.id, prim)
     if scene.points:
         P = (A_GLTF @ np.array(list(scene.points.values())).T).T
-        b.mesh_node("measured_points", {
-            "attributes": {"POSITION": b.accessor(P, "VEC3", ARRAY_BUFFER, True)},
-            "mode": POINTS, "material": b.material("points", POINT_COLOR, 1.0, None)})
+        b.mesh_node(
+            "measured_points",
+            {
+                "attributes": {"POSITION": b.accessor(P, "VEC3", ARRAY_BUFFER, True)},
+                "mode": POINTS,
+                "material": b.material("points", POINT_COLOR, 1.0, None),
+            },
+        )
         b.doc["nodes"][-1]["extras"] = {"point_ids": list(scene.points)}
     if scene.lines:
         P = np.array([p for _, a, c in scene.lines for p in (a, c)])
-        b.mesh_node("measurement_lines", {
-            "attributes": {"POSITION": b.accessor((A_GLTF @ P.T).T, "VEC3", ARRAY_BUFFER, True)},
-            "mode": LINES, "material": b.material("lines", LINE_COLOR, 1.0, None)})
+        b.mesh_node(
+            "measurement_lines",
+            {
+                "attributes": {
+                    "POSITION": b.accessor((A_GLTF @ P.T).T, "VEC3", ARRAY_BUFFER, True)
+                },
+                "mode": LINES,
+                "material": b.material("lines", LINE_COLOR, 1.0, None),
+            },
+        )
         b.doc["nodes"][-1]["extras"] = {"labels": [label for label, _, _ in scene.lines]}
     camera, node = camera_node(scene)
     b.doc["cameras"] = [camera]
@@ -173,20 +222,31 @@ def glb_bytes(scene: ExportScene) -> bytes:
     js = json.dumps(doc, separators=(",", ":")).encode("utf-8")
     js += b" " * (-len(js) % 4)
     total = 12 + 8 + len(js) + 8 + len(binary)
-    return (struct.pack("<4sII", b"glTF", 2, total) + struct.pack("<I4s", len(js), b"JSON") + js
-            + struct.pack("<I4s", len(binary), b"BIN\x00") + binary)
+    return (
+        struct.pack("<4sII", b"glTF", 2, total)
+        + struct.pack("<I4s", len(js), b"JSON")
+        + js
+        + struct.pack("<I4s", len(binary), b"BIN\x00")
+        + binary
+    )
 
 
 def gltf_text(scene: ExportScene) -> str:
     """The scene as a single self-contained ``.gltf`` (buffer as a base64 data URI)."""
     doc, binary = gltf_document(scene)
-    doc["buffers"] = [{"byteLength": len(binary), "uri": "data:application/octet-stream;base64,"
-                       + base64.b64encode(binary).decode("ascii")}]
+    doc["buffers"] = [
+        {
+            "byteLength": len(binary),
+            "uri": "data:application/octet-stream;base64,"
+            + base64.b64encode(binary).decode("ascii"),
+        }
+    ]
     return json.dumps(doc, indent=1)
 
 
-def gltf_files(scene: ExportScene, path: str | os.PathLike[str],
-               binary: bool | None = None) -> list[tuple[Path, bytes]]:
+def gltf_files(
+    scene: ExportScene, path: str | os.PathLike[str], binary: bool | None = None
+) -> list[tuple[Path, bytes]]:
     """The one file of a glTF export (buffers embedded): a binary ``.glb`` or a text
     ``.gltf`` (``binary``; default: by the file's suffix)."""
     path = Path(path)
@@ -195,7 +255,8 @@ def gltf_files(scene: ExportScene, path: str | os.PathLike[str],
     return [(path, glb_bytes(scene) if binary else gltf_text(scene).encode("utf-8"))]
 
 
-def write_gltf(scene: ExportScene, path: str | os.PathLike[str],
-               binary: bool | None = None) -> list[Path]:
+def write_gltf(
+    scene: ExportScene, path: str | os.PathLike[str], binary: bool | None = None
+) -> list[Path]:
     """Write :func:`gltf_files` (atomically, or in place to a device or FIFO)."""
     return write_files(gltf_files(scene, path, binary))

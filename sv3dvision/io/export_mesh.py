@@ -11,6 +11,7 @@ PLY
     ASCII, one vertex list (x, y, z, red, green, blue: the face's mean colour) and one face
     list (vertex_indices, triangles); each face has its own vertices so colours stay per face.
 """
+
 from __future__ import annotations
 
 import os
@@ -28,8 +29,9 @@ def _f(x: float) -> str:
     return f"{float(x):.6f}"
 
 
-def obj_texts(scene: ExportScene, mtl_name: str,
-              texture_names: dict[str, str] | list[str | None]) -> tuple[str, str]:
+def obj_texts(
+    scene: ExportScene, mtl_name: str, texture_names: dict[str, str] | list[str | None]
+) -> tuple[str, str]:
     """(OBJ text, MTL text). ``texture_names``: each face's texture file (a list parallel to
     ``scene.faces``, None for none; or {face id: name})."""
     if isinstance(texture_names, dict):
@@ -38,8 +40,14 @@ def obj_texts(scene: ExportScene, mtl_name: str,
     mtl = [f"# {HEADER.format(v=program_version())}"]
     nv = nt = nn = 0
     for face, name, tex in zip(scene.faces, unique_names(f.id for f in scene.faces), texture_names):
-        mtl += [f"newmtl {name}", "Ka 0 0 0", "Ks 0 0 0", "illum 1",
-                "Kd " + " ".join(_f(c) for c in face.color), f"d {_f(1.0 - face.transparency)}"]
+        mtl += [
+            f"newmtl {name}",
+            "Ka 0 0 0",
+            "Ks 0 0 0",
+            "illum 1",
+            "Kd " + " ".join(_f(c) for c in face.color),
+            f"d {_f(1.0 - face.transparency)}",
+        ]
         if tex:
             mtl[-2] = "Kd 1 1 1"
             mtl.append(f"map_Kd {tex}")
@@ -75,8 +83,10 @@ def obj_files(scene: ExportScene, path: str | os.PathLike[str]) -> list[tuple[Pa
     mtl_path = path.with_suffix(".mtl")
     obj, mtl = obj_texts(scene, mtl_path.name, names)
     # file names that are not UTF-8 are written as their own bytes, so the links resolve
-    return files + [(mtl_path, mtl.encode("utf-8", "surrogateescape")),
-                    (path, obj.encode("utf-8", "surrogateescape"))]
+    return files + [
+        (mtl_path, mtl.encode("utf-8", "surrogateescape")),
+        (path, obj.encode("utf-8", "surrogateescape")),
+    ]
 
 
 def write_obj(scene: ExportScene, path: str | os.PathLike[str]) -> list[Path]:
@@ -90,14 +100,26 @@ def ply_text(scene: ExportScene) -> str:
     for face in scene.faces:
         base = len(verts)
         rgb = [int(round(255 * min(max(c, 0.0), 1.0))) for c in face.color]
-        verts += [f"{_f(x)} {_f(y)} {_f(z)} {rgb[0]} {rgb[1]} {rgb[2]}" for x, y, z in face.vertices]
+        verts += [
+            f"{_f(x)} {_f(y)} {_f(z)} {rgb[0]} {rgb[1]} {rgb[2]}" for x, y, z in face.vertices
+        ]
         faces += [f"3 {base + a} {base + b} {base + c}" for a, b, c in face.triangles]
-    head = ["ply", "format ascii 1.0", f"comment {HEADER.format(v=program_version())}",
-            f"comment faces: {', '.join(f.id for f in scene.faces)}",
-            f"element vertex {len(verts)}", "property float x", "property float y",
-            "property float z", "property uchar red", "property uchar green",
-            "property uchar blue", f"element face {len(faces)}",
-            "property list uchar int vertex_indices", "end_header"]
+    head = [
+        "ply",
+        "format ascii 1.0",
+        f"comment {HEADER.format(v=program_version())}",
+        f"comment faces: {', '.join(f.id for f in scene.faces)}",
+        f"element vertex {len(verts)}",
+        "property float x",
+        "property float y",
+        "property float z",
+        "property uchar red",
+        "property uchar green",
+        "property uchar blue",
+        f"element face {len(faces)}",
+        "property list uchar int vertex_indices",
+        "end_header",
+    ]
     return "\n".join(head + verts + faces) + "\n"
 
 

@@ -10,6 +10,7 @@ are given, from the project file's ``faces`` (the ones the user confirmed) when 
 else from :func:`sv3dvision.core.faces.propose_faces` (floor, main walls, the area
 measurements' polygons).
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -19,8 +20,17 @@ from typing import Any, cast
 
 import numpy as np
 
-from ..core.faces import (Face, RectifiedFace, classify_normal, face_polygon, fit_plane,
-                          plane_frame, propose_faces, rectify_face, triangulate_polygon)
+from ..core.faces import (
+    Face,
+    RectifiedFace,
+    classify_normal,
+    face_polygon,
+    fit_plane,
+    plane_frame,
+    propose_faces,
+    rectify_face,
+    triangulate_polygon,
+)
 from ..core.problems import GeometryError, Problem
 from ..core.solve import CameraResult, Solution
 from ..model.project import Project, scene_inputs
@@ -92,8 +102,9 @@ class ExportScene:
     problems: list[Problem] = field(default_factory=list)
 
 
-def measurement_segments(project: Project, points: dict[str, np.ndarray]
-                         ) -> list[tuple[str, np.ndarray, np.ndarray]]:
+def measurement_segments(
+    project: Project, points: dict[str, np.ndarray]
+) -> list[tuple[str, np.ndarray, np.ndarray]]:
     """The 3-D segments that show the measurements and references: (label, a, b)."""
     out: list[tuple[str, np.ndarray, np.ndarray]] = []
 
@@ -129,11 +140,14 @@ def default_faces(project: Project, solution: Solution) -> list[Face]:
     xyz = {k: p.xyz for k, p in solution.points.items() if p.xyz is not None}
     specs = scene_inputs(project).points
     polys = {m.id: list(m.points) for m in project.measurements if m.kind == "area"}
-    return propose_faces(xyz, specs, cam.K, cam.R, cam.C, solution.width, solution.height,
-                         cam.k1, cam.k2, polys)
+    return propose_faces(
+        xyz, specs, cam.K, cam.R, cam.C, solution.width, solution.height, cam.k1, cam.k2, polys
+    )
 
 
-def project_faces(project: Project, solution: Solution, proposals: list[Face] | None = None) -> list[Face]:
+def project_faces(
+    project: Project, solution: Solution, proposals: list[Face] | None = None
+) -> list[Face]:
     """The project's recorded faces as core Faces (vertices: the solved points). ``kind``
     is read from the plane of the solved points when they are all solved, else "plane"
     (the export then skips the face with a problem naming the missing point).
@@ -149,8 +163,11 @@ def project_faces(project: Project, solution: Solution, proposals: list[Face] | 
         if f.proposal:
             face = today.get(f.id)
             if face is not None:
-                face = dataclasses.replace(face, texture=bool(f.texture),
-                                           transparency=0.0 if f.transparency is None else float(f.transparency))
+                face = dataclasses.replace(
+                    face,
+                    texture=bool(f.texture),
+                    transparency=0.0 if f.transparency is None else float(f.transparency),
+                )
                 if f.color is not None:
                     face.color = _rgb(f.color)
                 out.append(face)
@@ -159,8 +176,13 @@ def project_faces(project: Project, solution: Solution, proposals: list[Face] | 
         if all(q in xyz for q in f.points):
             c, n, _ = fit_plane(np.array([xyz[q] for q in f.points], float))
             kind = classify_normal(n, float(n @ c) if abs(n[2]) > 0.9 else None)
-        face = Face(f.id, kind, points=tuple(f.points), texture=bool(f.texture),
-                    transparency=0.0 if f.transparency is None else float(f.transparency))
+        face = Face(
+            f.id,
+            kind,
+            points=tuple(f.points),
+            texture=bool(f.texture),
+            transparency=0.0 if f.transparency is None else float(f.transparency),
+        )
         if f.color is not None:
             face.color = _rgb(f.color)
         out.append(face)
@@ -179,8 +201,9 @@ def _safe_proposals(project: Project, solution: Solution) -> list[Face]:
         return []
 
 
-def matching_proposal(fid: str, proposals: list[Face],
-                      taken: Set[str] = frozenset()) -> Face | None:
+def matching_proposal(
+    fid: str, proposals: list[Face], taken: Set[str] = frozenset()
+) -> Face | None:
     """Today's proposal for a recorded proposal id.
 
     The same id, else -- a wall's id carries its plane's offset ("wall_X=+3.000"), which
@@ -211,8 +234,9 @@ def matching_proposal(fid: str, proposals: list[Face],
     return best
 
 
-def recorded_proposals(project: Project, solution: Solution,
-                       proposals: list[Face] | None = None) -> dict[str, Face | None]:
+def recorded_proposals(
+    project: Project, solution: Solution, proposals: list[Face] | None = None
+) -> dict[str, Face | None]:
     """{recorded proposal id: today's proposal (:func:`matching_proposal`) or None}, in order.
     ``proposals``: today's proposals, computed here when None."""
     rec = [f.id for f in project.faces if f.proposal]
@@ -222,40 +246,68 @@ def recorded_proposals(project: Project, solution: Solution,
         proposals = _safe_proposals(project, solution)
     out: dict[str, Face | None] = {}
     for fid in rec:
-        out[fid] = matching_proposal(fid, proposals, taken={f.id for f in out.values() if f is not None})
+        out[fid] = matching_proposal(
+            fid, proposals, taken={f.id for f in out.values() if f is not None}
+        )
     return out
 
 
-def build_export_scene(project: Project, solution: Solution, image_rgb: np.ndarray | None,
-                       faces: list[Face] | None = None, level: str = "textured",
-                       px_per_m: float | str | None = "auto") -> ExportScene:
+def build_export_scene(
+    project: Project,
+    solution: Solution,
+    image_rgb: np.ndarray | None,
+    faces: list[Face] | None = None,
+    level: str = "textured",
+    px_per_m: float | str | None = "auto",
+) -> ExportScene:
     """The scene to export. ``image_rgb`` (H, W, 3) uint8 is needed for "textured" (and for
     the photo colours of "shaded"); faces that cannot be built are skipped with a problem."""
     if level not in LEVELS:
         raise ExportError(f"level {level!r}: must be one of {', '.join(LEVELS)}")
     cam = solution.camera
     if cam is None or cam.C is None:
-        raise ExportError("the solution has no camera position (no reference distance or "
-                          "control points): there is no metric scene to export")
+        raise ExportError(
+            "the solution has no camera position (no reference distance or "
+            "control points): there is no metric scene to export"
+        )
     if level == "textured" and image_rgb is None:
         raise ExportError("a textured export needs the photo, which cannot be read")
     points = {k: np.asarray(p.xyz, float) for k, p in solution.points.items() if p.xyz is not None}
-    scene = ExportScene(points=points, lines=measurement_segments(project, points),
-                        camera=ExportCamera(np.asarray(cam.R, float), np.asarray(cam.C, float),
-                                            cam.f, cam.cx, cam.cy, solution.width, solution.height),
-                        level=level)
+    scene = ExportScene(
+        points=points,
+        lines=measurement_segments(project, points),
+        camera=ExportCamera(
+            np.asarray(cam.R, float),
+            np.asarray(cam.C, float),
+            cam.f,
+            cam.cx,
+            cam.cy,
+            solution.width,
+            solution.height,
+        ),
+        level=level,
+    )
     # a colour the project file gives a face is the user's: the photo's mean must not replace it
     own_color = {f.id for f in project.faces if f.color is not None}
     if faces is None and not project.faces:
         faces = default_faces(project, solution)
     elif faces is None:  # the project's faces; today's proposals computed once for both uses
-        proposals = _safe_proposals(project, solution) if any(f.proposal for f in project.faces) else []
+        proposals = (
+            _safe_proposals(project, solution) if any(f.proposal for f in project.faces) else []
+        )
         faces = project_faces(project, solution, proposals)
         for fid, today in recorded_proposals(project, solution, proposals).items():
             if today is None:
-                scene.problems.append(Problem("face_not_proposed", f'face skipped: the recorded face "{fid}" '
-                                              "is no longer proposed by the solution (its points moved or "
-                                              "were removed)", f"faces.{fid}", "warning"))
+                scene.problems.append(
+                    Problem(
+                        "face_not_proposed",
+                        f'face skipped: the recorded face "{fid}" '
+                        "is no longer proposed by the solution (its points moved or "
+                        "were removed)",
+                        f"faces.{fid}",
+                        "warning",
+                    )
+                )
     for face in faces:
         try:
             out = _export_face(face, points, cam, image_rgb, level, px_per_m)
@@ -263,23 +315,37 @@ def build_export_scene(project: Project, solution: Solution, image_rgb: np.ndarr
                 out.color = _rgb(face.color)
             scene.faces.append(out)
         except GeometryError as err:
-            scene.problems.append(Problem(err.problem.code, f"face skipped: {err}",
-                                          f"faces.{face.id}", "warning"))
+            scene.problems.append(
+                Problem(err.problem.code, f"face skipped: {err}", f"faces.{face.id}", "warning")
+            )
     return scene
 
 
-def _export_face(face: Face, points: dict[str, np.ndarray], cam: CameraResult,
-                 image_rgb: np.ndarray | None, level: str,
-                 px_per_m: float | str | None) -> ExportFace:
+def _export_face(
+    face: Face,
+    points: dict[str, np.ndarray],
+    cam: CameraResult,
+    image_rgb: np.ndarray | None,
+    level: str,
+    px_per_m: float | str | None,
+) -> ExportFace:
     assert cam.C is not None  # build_export_scene refuses a camera without a position
     X = face_polygon(face, points)
     frame = plane_frame(X, cam.C, name=face.id)
     tris = triangulate_polygon(frame.to_plane(X))
-    out = ExportFace(face.id, face.kind, X, tris, frame.n, color=_rgb(face.color),
-                     transparency=float(face.transparency))
+    out = ExportFace(
+        face.id,
+        face.kind,
+        X,
+        tris,
+        frame.n,
+        color=_rgb(face.color),
+        transparency=float(face.transparency),
+    )
     if image_rgb is not None and (face.texture or level == "shaded"):
-        rect: RectifiedFace = rectify_face(image_rgb, X, cam.K, cam.R, cam.C, cam.k1, cam.k2,
-                                           px_per_m=px_per_m, name=face.id)
+        rect: RectifiedFace = rectify_face(
+            image_rgb, X, cam.K, cam.R, cam.C, cam.k1, cam.k2, px_per_m=px_per_m, name=face.id
+        )
         inside = _polygon_mask(rect, X)
         if np.any(inside):
             out.color = _rgb(float(c) / 255.0 for c in rect.texture[inside].mean(axis=0))
@@ -291,6 +357,7 @@ def _export_face(face: Face, points: dict[str, np.ndarray], cam: CameraResult,
 def _polygon_mask(rect: RectifiedFace, X: np.ndarray) -> np.ndarray:
     """Texels inside the face polygon and inside the photo (for the face's mean colour)."""
     import cv2
+
     h, w = rect.valid.shape
     px = np.column_stack([rect.uv[:, 0] * w - 0.5, (1.0 - rect.uv[:, 1]) * h - 0.5])
     mask = np.zeros((h, w), np.uint8)

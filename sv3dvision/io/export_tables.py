@@ -15,6 +15,7 @@ says the cell was changed); numbers are written as numbers, a negative one inclu
 JSON: :meth:`Solution.as_dict` (the fixed keys of ``sv3dvision measure``) plus an ``input``
 block (project, image and its SHA-256 as recorded and as found, program version).
 """
+
 from __future__ import annotations
 
 import csv
@@ -22,8 +23,8 @@ import io
 import numbers
 import os
 from collections.abc import Iterable, Sequence
-from typing import Any
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -57,8 +58,9 @@ def _cell(x: object) -> str:
     return neutralise_cell(str(x))
 
 
-def csv_table(header: Sequence[object], rows: Iterable[Sequence[object]],
-              lineterminator: str = "\r\n") -> str:
+def csv_table(
+    header: Sequence[object], rows: Iterable[Sequence[object]], lineterminator: str = "\r\n"
+) -> str:
     """CSV text (RFC 4180 quoting) of ``header`` and ``rows``: numbers in full precision,
     None empty, text cells neutralised against formula injection (:func:`neutralise_cell`)."""
     buf = io.StringIO()
@@ -77,8 +79,18 @@ def measurements_csv(solution: Solution) -> str:
     rows = []
     for m in solution.measurements:
         lo, hi = m.ci95 if m.ci95 is not None else (None, None)
-        rows.append([m.id, m.kind, ";".join(m.points), _float(m.value), _float(m.sigma),
-                     _float(lo), _float(hi), m.unit])
+        rows.append(
+            [
+                m.id,
+                m.kind,
+                ";".join(m.points),
+                _float(m.value),
+                _float(m.sigma),
+                _float(lo),
+                _float(hi),
+                m.unit,
+            ]
+        )
     return csv_table(CSV_COLUMNS, rows)
 
 
@@ -93,8 +105,9 @@ def csv_files(solution: Solution, path: str | os.PathLike[str]) -> list[tuple[Pa
     return [(Path(path), measurements_csv(solution).encode("utf-8"))]
 
 
-def json_files(solution: Solution, path: str | os.PathLike[str],
-               input_info: dict[str, Any] | None = None) -> list[tuple[Path, bytes]]:
+def json_files(
+    solution: Solution, path: str | os.PathLike[str], input_info: dict[str, Any] | None = None
+) -> list[tuple[Path, bytes]]:
     return [(Path(path), solution_json(solution, input_info).encode("utf-8"))]
 
 
@@ -102,6 +115,7 @@ def write_csv(solution: Solution, path: str | os.PathLike[str]) -> list[Path]:
     return write_files(csv_files(solution, path))
 
 
-def write_json(solution: Solution, path: str | os.PathLike[str],
-               input_info: dict[str, Any] | None = None) -> list[Path]:
+def write_json(
+    solution: Solution, path: str | os.PathLike[str], input_info: dict[str, Any] | None = None
+) -> list[Path]:
     return write_files(json_files(solution, path, input_info))

@@ -19,13 +19,13 @@ Frames
     express a principal point away from the image centre or lens distortion: the view
     matches the photo exactly only for a centred principal point (the undistorted photo).
 """
+
 from __future__ import annotations
 
 import math
 import os
 import re
 from collections.abc import Callable, Iterable
-from collections.abc import Iterable
 from pathlib import Path
 
 import cv2
@@ -102,8 +102,9 @@ def _string(s: str) -> str:
     return '"' + str(s).replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
-def vrml_text(scene: ExportScene, texture_urls: dict[str, str] | list[str | None],
-              title: str = "") -> str:
+def vrml_text(
+    scene: ExportScene, texture_urls: dict[str, str] | list[str | None], title: str = ""
+) -> str:
     """The ``.wrl`` text. ``texture_urls`` : the relative URL of each face's written
     texture (a list parallel to ``scene.faces``, None for none; or {face id: URL})."""
     if isinstance(texture_urls, dict):
@@ -112,53 +113,68 @@ def vrml_text(scene: ExportScene, texture_urls: dict[str, str] | list[str | None
     if cam is None:
         raise ExportError("the scene has no camera")
     axis, angle = viewpoint_orientation(cam.R)
-    out = ["#VRML V2.0 utf8",
-           f"# sv3dvision {program_version()}: scene reconstructed from a single photograph",
-           "# coordinates: metres, world Z up (the top Transform turns Z up into VRML's Y up)",
-           f"WorldInfo {{ title {_string(title or 'sv3dvision scene')} "
-           f"info [ {_string('level: ' + scene.level)} {_string('sv3dvision ' + program_version())} ] }}",
-           'NavigationInfo { type [ "EXAMINE", "ANY" ] headlight TRUE }',
-           "Transform {",
-           f"  rotation 1 0 0 {_f(-math.pi / 2)}",
-           "  children [",
-           f"    DEF photo_camera Viewpoint {{ position {_vec(cam.C)} orientation {_vec(axis)} {_f(angle)}"
-           f" fieldOfView {_f(cam.min_fov)} description \"solved camera (photo viewpoint)\" }}"]
+    out = [
+        "#VRML V2.0 utf8",
+        f"# sv3dvision {program_version()}: scene reconstructed from a single photograph",
+        "# coordinates: metres, world Z up (the top Transform turns Z up into VRML's Y up)",
+        f"WorldInfo {{ title {_string(title or 'sv3dvision scene')} "
+        f"info [ {_string('level: ' + scene.level)} {_string('sv3dvision ' + program_version())} ] }}",
+        'NavigationInfo { type [ "EXAMINE", "ANY" ] headlight TRUE }',
+        "Transform {",
+        f"  rotation 1 0 0 {_f(-math.pi / 2)}",
+        "  children [",
+        f"    DEF photo_camera Viewpoint {{ position {_vec(cam.C)} orientation {_vec(axis)} {_f(angle)}"
+        f' fieldOfView {_f(cam.min_fov)} description "solved camera (photo viewpoint)" }}',
+    ]
     for face, name, url in zip(scene.faces, unique_names(f.id for f in scene.faces), texture_urls):
         if scene.level != "wireframe":
-            mat = (f"material Material {{ diffuseColor {_vec(face.color)} "
-                   f"transparency {_f(face.transparency)} }}")
+            mat = (
+                f"material Material {{ diffuseColor {_vec(face.color)} "
+                f"transparency {_f(face.transparency)} }}"
+            )
             tex = ""
             if url is not None and face.uv is not None:
                 tex = f" texture ImageTexture {{ url {_string(url)} repeatS FALSE repeatT FALSE }}"
                 mat = "material Material { diffuseColor 1 1 1 }"
             idx = " ".join(f"{a} {b} {c} -1" for a, b, c in face.triangles)
-            geo = ["      geometry IndexedFaceSet { solid FALSE ccw TRUE",
-                   f"        coord Coordinate {{ point [ {_points(face.vertices)} ] }}",
-                   f"        coordIndex [ {idx} ]"]
+            geo = [
+                "      geometry IndexedFaceSet { solid FALSE ccw TRUE",
+                f"        coord Coordinate {{ point [ {_points(face.vertices)} ] }}",
+                f"        coordIndex [ {idx} ]",
+            ]
             if tex and face.uv is not None:  # (tex implies uv; spelt out for mypy)
                 geo.append(f"        texCoord TextureCoordinate {{ point [ {_points(face.uv)} ] }}")
                 geo.append(f"        texCoordIndex [ {idx} ]")
             geo.append("      }")
-            out += [f"    DEF face_{name} Shape {{",
-                    f"      appearance Appearance {{ {mat}{tex} }}"] + geo + ["    }"]
+            out += (
+                [f"    DEF face_{name} Shape {{", f"      appearance Appearance {{ {mat}{tex} }}"]
+                + geo
+                + ["    }"]
+            )
         ring = " ".join(str(i) for i in range(len(face.vertices)))
-        out.append(f"    DEF outline_{name} Shape {{ appearance Appearance {{ material Material "
-                   f"{{ emissiveColor {_vec(OUTLINE_COLOR)} diffuseColor 0 0 0 }} }} "
-                   f"geometry IndexedLineSet {{ coord Coordinate {{ point [ {_points(face.vertices)} ] }} "
-                   f"coordIndex [ {ring} 0 -1 ] }} }}")
+        out.append(
+            f"    DEF outline_{name} Shape {{ appearance Appearance {{ material Material "
+            f"{{ emissiveColor {_vec(OUTLINE_COLOR)} diffuseColor 0 0 0 }} }} "
+            f"geometry IndexedLineSet {{ coord Coordinate {{ point [ {_points(face.vertices)} ] }} "
+            f"coordIndex [ {ring} 0 -1 ] }} }}"
+        )
     if scene.points:
         ids = list(scene.points)
         out.append(f"    # points: {', '.join(ids)}")
-        out.append(f"    DEF measured_points Shape {{ appearance Appearance {{ material Material "
-                   f"{{ emissiveColor {_vec(POINT_COLOR)} }} }} geometry PointSet {{ coord Coordinate "
-                   f"{{ point [ {_points([scene.points[i] for i in ids])} ] }} }} }}")
+        out.append(
+            f"    DEF measured_points Shape {{ appearance Appearance {{ material Material "
+            f"{{ emissiveColor {_vec(POINT_COLOR)} }} }} geometry PointSet {{ coord Coordinate "
+            f"{{ point [ {_points([scene.points[i] for i in ids])} ] }} }} }}"
+        )
     if scene.lines:
         pts = [p for _, a, b in scene.lines for p in (a, b)]
         idx = " ".join(f"{2 * k} {2 * k + 1} -1" for k in range(len(scene.lines)))
         out.append(f"    # lines: {', '.join(label for label, _, _ in scene.lines)}")
-        out.append(f"    DEF measurement_lines Shape {{ appearance Appearance {{ material Material "
-                   f"{{ emissiveColor {_vec(LINE_COLOR)} }} }} geometry IndexedLineSet {{ coord "
-                   f"Coordinate {{ point [ {_points(pts)} ] }} coordIndex [ {idx} ] }} }}")
+        out.append(
+            f"    DEF measurement_lines Shape {{ appearance Appearance {{ material Material "
+            f"{{ emissiveColor {_vec(LINE_COLOR)} }} }} geometry IndexedLineSet {{ coord "
+            f"Coordinate {{ point [ {_points(pts)} ] }} coordIndex [ {idx} ] }} }}"
+        )
     out += ["  ]", "}", ""]
     return "\n".join(out)
 
@@ -170,8 +186,9 @@ def png_bytes(rgb: np.ndarray) -> bytes:
     return buf.tobytes()
 
 
-def vrml_files(scene: ExportScene, path: str | os.PathLike[str],
-               title: str = "") -> list[tuple[Path, bytes]]:
+def vrml_files(
+    scene: ExportScene, path: str | os.PathLike[str], title: str = ""
+) -> list[tuple[Path, bytes]]:
     """The files of a VRML export, (path, bytes) each: at the textured level one PNG per
     textured face beside ``path`` (unique names, :func:`texture_file_names`), then the
     ``.wrl`` itself, last."""

@@ -29,6 +29,7 @@ here (plus 3 bytes/pixel transiently for the colour raster the canvas asks for).
 
 EXIF is read with Pillow, which only parses the header (no pixels are decoded for it).
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -56,9 +57,17 @@ MAX_IMAGE_BYTES = 2**30
 FULL_FRAME_DIAGONAL_MM = math.hypot(36.0, 24.0)
 
 _EXIF_IFD = 0x8769
-_TAG = {"make": 0x010F, "model": 0x0110, "orientation": 0x0112, "focal_length": 0x920A,
-        "focal_35mm": 0xA405, "focal_plane_xres": 0xA20E, "focal_plane_yres": 0xA20F,
-        "focal_plane_unit": 0xA210, "lens_model": 0xA434}
+_TAG = {
+    "make": 0x010F,
+    "model": 0x0110,
+    "orientation": 0x0112,
+    "focal_length": 0x920A,
+    "focal_35mm": 0xA405,
+    "focal_plane_xres": 0xA20E,
+    "focal_plane_yres": 0xA20F,
+    "focal_plane_unit": 0xA210,
+    "lens_model": 0xA434,
+}
 # EXIF FocalPlaneResolutionUnit -> millimetres per unit.
 _UNIT_MM = {2: 25.4, 3: 10.0, 4: 1.0, 5: 0.001}
 
@@ -108,14 +117,17 @@ class ExifInfo:
         if self.focal_length_mm and self.focal_plane_px_per_mm:
             px_per_mm = self.focal_plane_px_per_mm[0]
             f = self.focal_length_mm * px_per_mm
-            return f, (f"EXIF focal length {self.focal_length_mm:g} mm x focal-plane resolution "
-                       f"{px_per_mm:g} px/mm (valid only for the camera's unresized image)")
+            return f, (
+                f"EXIF focal length {self.focal_length_mm:g} mm x focal-plane resolution "
+                f"{px_per_mm:g} px/mm (valid only for the camera's unresized image)"
+            )
         return None
 
     def focal_prior(self, width: int, height: int) -> FocalPrior | None:
         """The focal length of :meth:`focal_px_estimate` as a prior with its σ
         (:mod:`sv3dvision.core.focal_prior`), or None."""
         from ..core.focal_prior import focal_prior_35mm, focal_prior_mm
+
         estimate = self.focal_px_estimate(width, height)
         if estimate is None:
             return None
@@ -156,8 +168,9 @@ class ImageFile:
         return self._decode(cv2.IMREAD_COLOR)
 
 
-def decode_displayed(data: bytes, flags: int, size: tuple[int, int] | None,
-                     path: str | os.PathLike[str]) -> np.ndarray:
+def decode_displayed(
+    data: bytes, flags: int, size: tuple[int, int] | None, path: str | os.PathLike[str]
+) -> np.ndarray:
     """Decode ``data`` with cv2 ``flags`` (IMREAD_COLOR: 8-bit BGR, the EXIF orientation
     applied by the decoder); when ``size`` = (width, height) is given, check the raster has
     it. Raises ImageError naming ``path``."""
@@ -167,11 +180,15 @@ def decode_displayed(data: bytes, flags: int, size: tuple[int, int] | None,
     except cv2.error:
         img = None
     if img is None or img.size == 0:
-        raise ImageError(f"{path}: the image data cannot be decoded: the file is truncated or "
-                         "corrupt, or its pixel format is not supported (e.g. floating-point TIFF)")
+        raise ImageError(
+            f"{path}: the image data cannot be decoded: the file is truncated or "
+            "corrupt, or its pixel format is not supported (e.g. floating-point TIFF)"
+        )
     if size is not None and img.shape[:2] != (size[1], size[0]):
-        raise ImageError(f"{path}: decoded size {img.shape[1]}x{img.shape[0]} differs from "
-                         f"{size[0]}x{size[1]} decoded before")
+        raise ImageError(
+            f"{path}: decoded size {img.shape[1]}x{img.shape[0]} differs from "
+            f"{size[0]}x{size[1]} decoded before"
+        )
     return img
 
 
@@ -225,14 +242,20 @@ def exif_info(pil_image: Image.Image) -> ExifInfo:
     xres, yres = _positive(tag("focal_plane_xres")), _positive(tag("focal_plane_yres"))
     unit_mm = _UNIT_MM.get(tag("focal_plane_unit") or 2)
     plane = (xres / unit_mm, (yres or xres) / unit_mm) if xres and unit_mm else None
-    return ExifInfo(make=_text(tag("make")), model=_text(tag("model")),
-                    lens_model=_text(tag("lens_model")),
-                    focal_length_mm=_positive(tag("focal_length")),
-                    focal_length_35mm=f35, focal_plane_px_per_mm=plane, orientation=orientation)
+    return ExifInfo(
+        make=_text(tag("make")),
+        model=_text(tag("model")),
+        lens_model=_text(tag("lens_model")),
+        focal_length_mm=_positive(tag("focal_length")),
+        focal_length_35mm=f35,
+        focal_plane_px_per_mm=plane,
+        orientation=orientation,
+    )
 
 
-def read_image(path: str | os.PathLike[str], *, max_pixels: int = MAX_PIXELS,
-               max_bytes: int = MAX_IMAGE_BYTES) -> ImageFile:
+def read_image(
+    path: str | os.PathLike[str], *, max_pixels: int = MAX_PIXELS, max_bytes: int = MAX_IMAGE_BYTES
+) -> ImageFile:
     """Read the image at ``path`` (never writing it): bytes, SHA-256, displayed size, EXIF.
 
     The size is checked from the header before any pixel is decoded, so an oversized file is
@@ -263,24 +286,31 @@ def read_image(path: str | os.PathLike[str], *, max_pixels: int = MAX_PIXELS,
                 raw_w, raw_h = im.size
                 exif = exif_info(im)
         except Image.DecompressionBombError:
-            raise ImageError(f"{path}: the image is larger than {max_pixels / 1e6:g} megapixels") from None
+            raise ImageError(
+                f"{path}: the image is larger than {max_pixels / 1e6:g} megapixels"
+            ) from None
         except (UnidentifiedImageError, OSError, ValueError, SyntaxError):
-            raise ImageError(f"{path}: not an image file (or a format that cannot be read)") from None
+            raise ImageError(
+                f"{path}: not an image file (or a format that cannot be read)"
+            ) from None
         except Exception:  # noqa: BLE001 - a malformed header may raise anything in a parser
             raise ImageError(f"{path}: not an image file (its header is malformed)") from None
     if raw_w <= 0 or raw_h <= 0:
         raise ImageError(f"{path}: the image has no pixels")
     if raw_w * raw_h > max_pixels:  # the count does not depend on the orientation
-        raise ImageError(f"{path}: the image is {raw_w}x{raw_h} = {raw_w * raw_h / 1e6:.1f} "
-                         f"megapixels, more than the limit of {max_pixels / 1e6:g} megapixels")
+        raise ImageError(
+            f"{path}: the image is {raw_w}x{raw_h} = {raw_w * raw_h / 1e6:.1f} "
+            f"megapixels, more than the limit of {max_pixels / 1e6:g} megapixels"
+        )
     # Decode now, so a truncated or corrupt file is refused when it is opened. The displayed
     # size is the decoded raster's: whether a reader reports the stored or the displayed
     # size for a rotated photo differs between formats (Pillow's TIFF reader turns it).
     bgr = decode_displayed(data, cv2.IMREAD_COLOR, None, path)
     height, width = bgr.shape[:2]
     if sorted((width, height)) != sorted((raw_w, raw_h)):
-        raise ImageError(f"{path}: decoded size {width}x{height} differs from the header's "
-                         f"{raw_w}x{raw_h}")
+        raise ImageError(
+            f"{path}: decoded size {width}x{height} differs from the header's {raw_w}x{raw_h}"
+        )
     image = ImageFile(path=path, data=data, sha256=digest, width=width, height=height, exif=exif)
     image._gray = cv2.cvtColor(bgr, cv2.COLOR_BGR2GRAY)
     image._gray.flags.writeable = False

@@ -6,6 +6,7 @@ win without a word) and absurd nesting. Writing emits finite numbers only: NaN/i
 null (unknown), numpy types become plain Python, and ``allow_nan=False`` makes any miss an
 error rather than an invalid file.
 """
+
 from __future__ import annotations
 
 import json
@@ -50,17 +51,23 @@ def _parse_int(text: str) -> int:
 def loads_strict(text: str) -> Any:
     """Parse JSON text; raises JSONInputError with a one-line message (line and column)."""
     try:
-        return json.loads(text, parse_constant=_no_constants, object_pairs_hook=_pairs_no_duplicates,
-                          parse_float=_parse_float, parse_int=_parse_int)
+        return json.loads(
+            text,
+            parse_constant=_no_constants,
+            object_pairs_hook=_pairs_no_duplicates,
+            parse_float=_parse_float,
+            parse_int=_parse_int,
+        )
     except json.JSONDecodeError as err:
-        raise JSONInputError(f"not valid JSON: {err.msg} (line {err.lineno}, column {err.colno})") from None
+        raise JSONInputError(
+            f"not valid JSON: {err.msg} (line {err.lineno}, column {err.colno})"
+        ) from None
     except RecursionError:
         raise JSONInputError("nested too deeply") from None
 
 
 # numpy types converted, every non-finite float replaced by None (one implementation, in core)
 finite_json: Callable[[object], Any] = finite
-
 
 
 def _scalar(x: object) -> str:

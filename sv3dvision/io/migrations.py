@@ -7,6 +7,7 @@ version 1, ``project_v2.json`` (and ``project_v2_profile.json``) those of versio
 change the format: write ``project-<n+1>.schema.json``, add
 ``MIGRATIONS[n]``, bump :data:`CURRENT_VERSION`, and add a golden file of the new version.
 """
+
 from __future__ import annotations
 
 import copy
@@ -40,17 +41,22 @@ def document_version(document: object) -> int:
         raise MigrationError("project: expected a JSON object at the top level")
     name = document.get("schema")
     if name != SCHEMA_NAME:
-        raise MigrationError(f'schema: expected "{SCHEMA_NAME}", got {name!r} '
-                             "(this is not an sv3dvision project file)")
+        raise MigrationError(
+            f'schema: expected "{SCHEMA_NAME}", got {name!r} '
+            "(this is not an sv3dvision project file)"
+        )
     version = document.get("schema_version")
     if isinstance(version, bool) or not isinstance(version, int):
         raise MigrationError(f"schema_version: expected a whole number, got {version!r}")
     return version
 
 
-def migrate(document: dict[str, Any], *, current: int = CURRENT_VERSION,
-            registry: dict[int, Migration] | None = None
-            ) -> tuple[dict[str, Any], list[int]]:
+def migrate(
+    document: dict[str, Any],
+    *,
+    current: int = CURRENT_VERSION,
+    registry: dict[int, Migration] | None = None,
+) -> tuple[dict[str, Any], list[int]]:
     """``document`` brought to version ``current``; also the versions it passed through.
 
     Never modifies its argument. Raises MigrationError for a version that is newer than this
@@ -59,16 +65,22 @@ def migrate(document: dict[str, Any], *, current: int = CURRENT_VERSION,
     registry = MIGRATIONS if registry is None else registry
     version = document_version(document)
     if version > current:
-        raise MigrationError(f"schema_version: this file is version {version}, newer than this "
-                             f"program understands ({current}); install a newer sv3dvision")
+        raise MigrationError(
+            f"schema_version: this file is version {version}, newer than this "
+            f"program understands ({current}); install a newer sv3dvision"
+        )
     if version < 1:
-        raise MigrationError(f"schema_version: {version} is not a valid version (versions start at 1)")
+        raise MigrationError(
+            f"schema_version: {version} is not a valid version (versions start at 1)"
+        )
     doc = copy.deepcopy(document)
     passed = []
     while version < current:
         step = registry.get(version)
         if step is None:
-            raise MigrationError(f"schema_version: no upgrade from version {version} to {version + 1}")
+            raise MigrationError(
+                f"schema_version: no upgrade from version {version} to {version + 1}"
+            )
         doc = step(doc)
         passed.append(version)
         version += 1

@@ -12,6 +12,7 @@ JSON; the GUI shows a banner).
 Save: atomic (:mod:`.atomic`), image path relative to the project file's folder, finite
 numbers only. The image itself is never written.
 """
+
 from __future__ import annotations
 
 import os
@@ -21,9 +22,19 @@ from typing import Any
 
 from ..core.problems import Problem
 from ..core.scene import CameraProfileRef
-from ..model.project import (DEFAULT_LINE_SIGMA_PX, DEFAULT_POINT_SIGMA_PX, CameraKnowns,
-                             FaceSpec, ImageRef, Measurement, Point, Project,
-                             Reference, Take, as_segment)
+from ..model.project import (
+    DEFAULT_LINE_SIGMA_PX,
+    DEFAULT_POINT_SIGMA_PX,
+    CameraKnowns,
+    FaceSpec,
+    ImageRef,
+    Measurement,
+    Point,
+    Project,
+    Reference,
+    Take,
+    as_segment,
+)
 from ..model.validate import check_project
 from ..version import program_version
 from .atomic import atomic_write_text
@@ -75,6 +86,7 @@ class LoadedProject:
 
 # --- document -> Project ---------------------------------------------------------------
 
+
 def _tuple(value: Any) -> Any:
     # Any: a pair or a triple of floats, the arity the schema checked for the key.
     return None if value is None else tuple(float(x) for x in value)
@@ -88,26 +100,36 @@ def _through(value: Any) -> str | tuple[str, str] | None:
 
 def _measurement(m: dict[str, Any]) -> Measurement:
     value = m.get("reference_value")
-    return Measurement(id=m["id"], kind=m["kind"], points=tuple(m["points"]),
-                       label=m.get("label"),
-                       reference_value=None if value is None else float(value),
-                       takes=[Take(xy={name: _tuple(xy) for name, xy in t["xy"].items()},
-                                   operator=t.get("operator"))
-                              for t in m.get("takes", [])])
+    return Measurement(
+        id=m["id"],
+        kind=m["kind"],
+        points=tuple(m["points"]),
+        label=m.get("label"),
+        reference_value=None if value is None else float(value),
+        takes=[
+            Take(xy={name: _tuple(xy) for name, xy in t["xy"].items()}, operator=t.get("operator"))
+            for t in m.get("takes", [])
+        ],
+    )
 
 
 def _face(f: dict[str, Any]) -> FaceSpec:
-    return FaceSpec(id=f["id"], points=tuple(f.get("points", ())), texture=bool(f.get("texture", True)),
-                    color=_tuple(f.get("color")),
-                    transparency=None if f.get("transparency") is None else float(f["transparency"]),
-                    proposal=bool(f.get("proposal", False)))
+    return FaceSpec(
+        id=f["id"],
+        points=tuple(f.get("points", ())),
+        texture=bool(f.get("texture", True)),
+        color=_tuple(f.get("color")),
+        transparency=None if f.get("transparency") is None else float(f["transparency"]),
+        proposal=bool(f.get("proposal", False)),
+    )
 
 
 def _face_document(f: FaceSpec) -> dict[str, Any]:
     """Optional keys only when set (texture only when false: true is the default); a
     proposal is written as ``{"id": ..., "proposal": true}`` without points."""
-    out: dict[str, Any] = ({"id": f.id, "proposal": True} if f.proposal
-                           else {"id": f.id, "points": list(f.points)})
+    out: dict[str, Any] = (
+        {"id": f.id, "proposal": True} if f.proposal else {"id": f.id, "points": list(f.points)}
+    )
     if not f.texture:
         out["texture"] = False
     if f.color is not None:
@@ -130,10 +152,12 @@ MIN_REFERENCE_LENGTH_M = 1e-6
 
 def _range_errors(doc: dict[str, Any]) -> list[str]:
     """Checks the JSON Schema cannot state (the schema only says "> 0")."""
-    return [f"references[{i}].length: {r['length']:g} m is shorter than a micrometre "
-            f"({MIN_REFERENCE_LENGTH_M:g} m); is the unit right?"
-            for i, r in enumerate(doc.get("references", []))
-            if r["length"] < MIN_REFERENCE_LENGTH_M]
+    return [
+        f"references[{i}].length: {r['length']:g} m is shorter than a micrometre "
+        f"({MIN_REFERENCE_LENGTH_M:g} m); is the unit right?"
+        for i, r in enumerate(doc.get("references", []))
+        if r["length"] < MIN_REFERENCE_LENGTH_M
+    ]
 
 
 def _camera_errors(doc: dict[str, Any]) -> list[str]:
@@ -143,22 +167,32 @@ def _camera_errors(doc: dict[str, Any]) -> list[str]:
     if cam.get("profile") is not None:
         for key in ("focal_px", "principal_point", "k_sigma", "focal_sigma_px"):
             if cam.get(key) is not None:
-                errors.append(f"camera.{key}: must be null when camera.profile is given "
-                              "(the profile's value is used)")
+                errors.append(
+                    f"camera.{key}: must be null when camera.profile is given "
+                    "(the profile's value is used)"
+                )
         for key in ("k1", "k2"):
             if cam.get(key, 0.0) != 0.0:
-                errors.append(f"camera.{key}: must be 0 when camera.profile is given "
-                              "(the profile's value is used)")
+                errors.append(
+                    f"camera.{key}: must be 0 when camera.profile is given "
+                    "(the profile's value is used)"
+                )
         cov = cam["profile"]["covariance"]
-        if any(abs(cov[i][j] - cov[j][i]) > 1e-9 * max(abs(cov[i][j]), abs(cov[j][i]), 1e-300)
-               for i in range(5) for j in range(i)) or any(cov[i][i] < 0 for i in range(5)):
-            errors.append("camera.profile.covariance: must be symmetric with a non-negative "
-                          "diagonal")
+        if any(
+            abs(cov[i][j] - cov[j][i]) > 1e-9 * max(abs(cov[i][j]), abs(cov[j][i]), 1e-300)
+            for i in range(5)
+            for j in range(i)
+        ) or any(cov[i][i] < 0 for i in range(5)):
+            errors.append(
+                "camera.profile.covariance: must be symmetric with a non-negative diagonal"
+            )
         size = tuple(cam["profile"]["image_size"])
         img = doc["image"]
         if img.get("width") and img.get("height") and size != (img["width"], img["height"]):
-            errors.append(f"camera.profile: the profile is for {size[0]}x{size[1]} photos, the "
-                          f"image is {img['width']}x{img['height']}")
+            errors.append(
+                f"camera.profile: the profile is for {size[0]}x{size[1]} photos, the "
+                f"image is {img['width']}x{img['height']}"
+            )
     if cam.get("focal_sigma_px") is not None and cam.get("focal_px") is None:
         errors.append("camera.focal_sigma_px: needs camera.focal_px (the σ of which value?)")
     return errors
@@ -168,21 +202,31 @@ def _profile_ref(p: dict[str, Any] | None, base_dir: Path) -> CameraProfileRef |
     if p is None:
         return None
     return CameraProfileRef(
-        path=str(resolve_image_path(p["path"], base_dir)), sha256=p["sha256"],
+        path=str(resolve_image_path(p["path"], base_dir)),
+        sha256=p["sha256"],
         image_size=(int(p["image_size"][0]), int(p["image_size"][1])),
         focal_px=float(p["focal_px"]),
         principal_point=(float(p["principal_point"][0]), float(p["principal_point"][1])),
-        k1=float(p["k1"]), k2=float(p["k2"]),
+        k1=float(p["k1"]),
+        k2=float(p["k2"]),
         covariance=tuple(tuple(float(x) for x in row) for row in p["covariance"]),
-        rms_px=None if p.get("rms_px") is None else float(p["rms_px"]))
+        rms_px=None if p.get("rms_px") is None else float(p["rms_px"]),
+    )
 
 
 def profile_ref_document(ref: CameraProfileRef, project_path: Path) -> dict[str, Any]:
     """The ``camera.profile`` block of a project saved at ``project_path``."""
-    return {"path": _stored_image_path(ref.path, project_path), "sha256": ref.sha256,
-            "image_size": list(ref.image_size), "focal_px": ref.focal_px,
-            "principal_point": list(ref.principal_point), "k1": ref.k1, "k2": ref.k2,
-            "covariance": [list(row) for row in ref.covariance], "rms_px": ref.rms_px}
+    return {
+        "path": _stored_image_path(ref.path, project_path),
+        "sha256": ref.sha256,
+        "image_size": list(ref.image_size),
+        "focal_px": ref.focal_px,
+        "principal_point": list(ref.principal_point),
+        "k1": ref.k1,
+        "k2": ref.k2,
+        "covariance": [list(row) for row in ref.covariance],
+        "rms_px": ref.rms_px,
+    }
 
 
 # A project nests 6 levels at most (measurements[i].takes[k].xy.NAME[j]); anything far deeper
@@ -239,8 +283,9 @@ def _plain_segments(segs: list) -> bool:
     """Whether every item is 4 plain numbers within the schema's range: such a list (100,000
     extracted lines) needs no item-by-item walk nor schema check."""
     return len(segs) <= MAX_SEGMENTS and all(
-        type(s) is list and len(s) == 4
-        and all(type(x) in _NUMBER and -1e6 <= x <= 1e6 for x in s) for s in segs)
+        type(s) is list and len(s) == 4 and all(type(x) in _NUMBER and -1e6 <= x <= 1e6 for x in s)
+        for s in segs
+    )
 
 
 def _schema_view(document, plain: list[tuple]) -> dict:
@@ -262,6 +307,7 @@ def structure_errors(document, plain: list[tuple] | None = None) -> list[str]:
     :data:`MAX_NESTING` and text with a lone surrogate (``"\\ud800"`` is valid JSON but no
     character: it can be neither printed nor saved as UTF-8). One message, naming the field."""
     from ..model.validate import MAX_POINTS
+
     skip = set(plain or ())
     segment_paths = {p for p, _ in _segment_lists(document)}
     stack = [((), document)]
@@ -270,25 +316,39 @@ def structure_errors(document, plain: list[tuple] | None = None) -> list[str]:
         if path in skip:
             continue
         if isinstance(value, (list, dict)):
-            limit = (MAX_SEGMENTS if path in segment_paths
-                     else MAX_POINTS if path == ("points",) else MAX_ITEMS)
+            limit = (
+                MAX_SEGMENTS
+                if path in segment_paths
+                else MAX_POINTS
+                if path == ("points",)
+                else MAX_ITEMS
+            )
             if len(value) > limit:
                 what = "points" if path == ("points",) else "items"
-                return [f"{_field_name(path)}: {len(value)} {what}, more than the {limit} a "
-                        "project may hold"]
+                return [
+                    f"{_field_name(path)}: {len(value)} {what}, more than the {limit} a "
+                    "project may hold"
+                ]
         if len(path) > MAX_NESTING:
-            return [f"{_field_name(path[:1])}: nested more than {MAX_NESTING} levels deep "
-                    "(a project file nests 6 at most)"]
+            return [
+                f"{_field_name(path[:1])}: nested more than {MAX_NESTING} levels deep "
+                "(a project file nests 6 at most)"
+            ]
         if isinstance(value, str):
-            if _has_lone_surrogate(value) and not (path == ("image", "path")
-                                                   and _is_file_name_bytes(value)):
-                return [f"{_field_name(path)}: the text holds a lone surrogate (an escape such as "
-                        "\\ud800 that is not a character)"]
+            if _has_lone_surrogate(value) and not (
+                path == ("image", "path") and _is_file_name_bytes(value)
+            ):
+                return [
+                    f"{_field_name(path)}: the text holds a lone surrogate (an escape such as "
+                    "\\ud800 that is not a character)"
+                ]
         elif isinstance(value, dict):
-            for key, item in value.items():
+            for key in value:
                 if _has_lone_surrogate(key):
-                    return [f"{_field_name(path + (key,))}: the name holds a lone surrogate (an "
-                            "escape such as \\ud800 that is not a character)"]
+                    return [
+                        f"{_field_name(path + (key,))}: the name holds a lone surrogate (an "
+                        "escape such as \\ud800 that is not a character)"
+                    ]
             stack.extend((path + (key,), item) for key, item in reversed(value.items()))
         elif isinstance(value, list):
             stack.extend((path + (i,), item) for i, item in reversed(list(enumerate(value))))
@@ -307,34 +367,59 @@ def project_from_document(document: Any, base_dir: Path) -> tuple[Project, list[
         raise ProjectError(str(err)) from None
     if migrated:  # an upgrade may have moved things: the new document is checked in full
         plain = []
-    errors = (schema_errors(_schema_view(doc, plain), CURRENT_VERSION) or _range_errors(doc)
-              or _camera_errors(doc))
+    errors = (
+        schema_errors(_schema_view(doc, plain), CURRENT_VERSION)
+        or _range_errors(doc)
+        or _camera_errors(doc)
+    )
     if errors:
         raise ProjectError(errors)
     img = doc["image"]
     cam = doc.get("camera", {})
     project = Project(
-        image=ImageRef(path=str(resolve_image_path(img["path"], base_dir)),
-                       sha256=img.get("sha256"), width=img.get("width"), height=img.get("height")),
-        camera=CameraKnowns(focal_px=cam.get("focal_px"),
-                            principal_point=_tuple(cam.get("principal_point")),
-                            k1=float(cam.get("k1", 0.0)), k2=float(cam.get("k2", 0.0)),
-                            k_sigma=_tuple(cam.get("k_sigma")), mode=cam.get("mode", "auto"),
-                            focal_sigma_px=cam.get("focal_sigma_px"),
-                            focal_source=cam.get("focal_source"),
-                            profile=_profile_ref(cam.get("profile"), base_dir)),
+        image=ImageRef(
+            path=str(resolve_image_path(img["path"], base_dir)),
+            sha256=img.get("sha256"),
+            width=img.get("width"),
+            height=img.get("height"),
+        ),
+        camera=CameraKnowns(
+            focal_px=cam.get("focal_px"),
+            principal_point=_tuple(cam.get("principal_point")),
+            k1=float(cam.get("k1", 0.0)),
+            k2=float(cam.get("k2", 0.0)),
+            k_sigma=_tuple(cam.get("k_sigma")),
+            mode=cam.get("mode", "auto"),
+            focal_sigma_px=cam.get("focal_sigma_px"),
+            focal_source=cam.get("focal_source"),
+            profile=_profile_ref(cam.get("profile"), base_dir),
+        ),
         point_sigma_px=float(doc.get("point_sigma_px", DEFAULT_POINT_SIGMA_PX)),
         line_weighting=doc.get("line_weighting", "uniform"),
         extracted_axes=list(doc.get("extracted_axes", [])),
         line_sigma_px=float(doc.get("line_sigma_px", DEFAULT_LINE_SIGMA_PX)),
-        vanishing_lines={axis: [as_segment(seg) for seg in segs]
-                         for axis, segs in doc.get("vanishing_lines", {}).items()},
-        points={name: Point(xy=_tuple(p["xy"]), on=p["on"], through=_through(p.get("through")),
-                            xyz=_tuple(p.get("xyz")), sigma_xyz=_tuple(p.get("sigma_xyz")))
-                for name, p in doc.get("points", {}).items()},
-        references=[Reference(points=tuple(r["points"]), length=float(r["length"]),
-                              sigma=float(r.get("sigma", 0.0)))
-                    for r in doc.get("references", [])],
+        vanishing_lines={
+            axis: [as_segment(seg) for seg in segs]
+            for axis, segs in doc.get("vanishing_lines", {}).items()
+        },
+        points={
+            name: Point(
+                xy=_tuple(p["xy"]),
+                on=p["on"],
+                through=_through(p.get("through")),
+                xyz=_tuple(p.get("xyz")),
+                sigma_xyz=_tuple(p.get("sigma_xyz")),
+            )
+            for name, p in doc.get("points", {}).items()
+        },
+        references=[
+            Reference(
+                points=tuple(r["points"]),
+                length=float(r["length"]),
+                sigma=float(r.get("sigma", 0.0)),
+            )
+            for r in doc.get("references", [])
+        ],
         measurements=[_measurement(m) for m in doc.get("measurements", [])],
         outlier_lines=[as_segment(seg) for seg in doc.get("outlier_lines", [])],
         faces=[_face(f) for f in doc.get("faces", [])],
@@ -355,6 +440,7 @@ def parse_project_text(text: str, base_dir: Path) -> tuple[Project, list[int]]:
 
 
 # --- Project -> document ---------------------------------------------------------------
+
 
 def _stored_image_path(image_path: str, project_path: Path) -> str:
     """The image path as written in a project file at ``project_path``: relative to its
@@ -386,8 +472,13 @@ def _measurement_document(m: Measurement) -> dict[str, Any]:
     if m.reference_value is not None:
         out["reference_value"] = m.reference_value
     if m.takes:
-        out["takes"] = [{**({"operator": t.operator} if t.operator is not None else {}),
-                         "xy": {name: list(xy) for name, xy in t.xy.items()}} for t in m.takes]
+        out["takes"] = [
+            {
+                **({"operator": t.operator} if t.operator is not None else {}),
+                "xy": {name: list(xy) for name, xy in t.xy.items()},
+            }
+            for t in m.takes
+        ]
     return out
 
 
@@ -398,22 +489,31 @@ def document_from_project(project: Project, project_path: Path) -> dict[str, Any
         "schema": SCHEMA_NAME,
         "schema_version": CURRENT_VERSION,
         "generator": f"sv3dvision {program_version()}",
-        "image": {"path": _stored_image_path(project.image.path, project_path),
-                  "sha256": project.image.sha256,
-                  "width": project.image.width, "height": project.image.height},
-        "camera": {"focal_px": cam.focal_px,
-                   "principal_point": None if cam.principal_point is None else list(cam.principal_point),
-                   "k1": cam.k1, "k2": cam.k2,
-                   "k_sigma": None if cam.k_sigma is None else list(cam.k_sigma),
-                   "mode": cam.mode},
+        "image": {
+            "path": _stored_image_path(project.image.path, project_path),
+            "sha256": project.image.sha256,
+            "width": project.image.width,
+            "height": project.image.height,
+        },
+        "camera": {
+            "focal_px": cam.focal_px,
+            "principal_point": None if cam.principal_point is None else list(cam.principal_point),
+            "k1": cam.k1,
+            "k2": cam.k2,
+            "k_sigma": None if cam.k_sigma is None else list(cam.k_sigma),
+            "mode": cam.mode,
+        },
         "point_sigma_px": project.point_sigma_px,
         "line_weighting": project.line_weighting,
         "line_sigma_px": project.line_sigma_px,
-        "vanishing_lines": {axis: [list(seg) for seg in segs]
-                            for axis, segs in project.vanishing_lines.items()},
+        "vanishing_lines": {
+            axis: [list(seg) for seg in segs] for axis, segs in project.vanishing_lines.items()
+        },
         "points": {name: _point_document(p) for name, p in project.points.items()},
-        "references": [{"points": list(r.points), "length": r.length, "sigma": r.sigma}
-                       for r in project.references],
+        "references": [
+            {"points": list(r.points), "length": r.length, "sigma": r.sigma}
+            for r in project.references
+        ],
         "measurements": [_measurement_document(m) for m in project.measurements],
     }
     # version 2's camera keys only when set, so a project without them keeps its old keys
@@ -444,7 +544,9 @@ def save_project(project: Project, path: str | os.PathLike[str]) -> None:
     try:
         text = dumps_finite(document)
     except (TypeError, ValueError) as err:
-        raise ProjectError(f"project: cannot be written as JSON ({err})", source=str(path)) from None
+        raise ProjectError(
+            f"project: cannot be written as JSON ({err})", source=str(path)
+        ) from None
     errors = schema_errors(loads_strict(text), CURRENT_VERSION)
     if errors:
         raise ProjectError(errors, source=str(path))
@@ -453,10 +555,13 @@ def save_project(project: Project, path: str | os.PathLike[str]) -> None:
     try:
         atomic_write_text(path, text)
     except OSError as err:
-        raise ProjectError(f"cannot write the file ({err.strerror or err})", source=str(path)) from None
+        raise ProjectError(
+            f"cannot write the file ({err.strerror or err})", source=str(path)
+        ) from None
 
 
 # --- the image ---------------------------------------------------------------------------
+
 
 def check_image(project: Project) -> tuple[ImageFile | None, list[Problem]]:
     """Read the project's image and compare it with what the project recorded.
@@ -471,23 +576,48 @@ def check_image(project: Project) -> tuple[ImageFile | None, list[Problem]]:
         image = read_image(ref.path)
     except ImageError as err:
         code = "image_missing" if "not found" in str(err) else "image_unreadable"
-        warnings.append(Problem(code, f"{err}; the measurements cannot be checked against the photo",
-                                "image.path", "warning"))
+        warnings.append(
+            Problem(
+                code,
+                f"{err}; the measurements cannot be checked against the photo",
+                "image.path",
+                "warning",
+            )
+        )
         return None, warnings
     if ref.sha256 is None:
-        warnings.append(Problem("image_sha256_missing",
-                                f"no SHA-256 is recorded for the image, so it cannot be verified "
-                                f"(the file's SHA-256 is {image.sha256})", "image.sha256", "warning"))
+        warnings.append(
+            Problem(
+                "image_sha256_missing",
+                f"no SHA-256 is recorded for the image, so it cannot be verified "
+                f"(the file's SHA-256 is {image.sha256})",
+                "image.sha256",
+                "warning",
+            )
+        )
     elif image.sha256 != ref.sha256:
-        warnings.append(Problem("image_sha256_mismatch",
-                                f"the image file is not the one the project was made with: SHA-256 "
-                                f"{image.sha256} found, {ref.sha256} recorded", "image.sha256",
-                                "warning"))
-    if (ref.width, ref.height) != (None, None) and (ref.width, ref.height) != (image.width, image.height):
-        warnings.append(Problem("image_size_mismatch",
-                                f"the image is {image.width}x{image.height} pixels but the project "
-                                f"recorded {ref.width}x{ref.height}; the recorded size is used",
-                                "image.width", "warning"))
+        warnings.append(
+            Problem(
+                "image_sha256_mismatch",
+                f"the image file is not the one the project was made with: SHA-256 "
+                f"{image.sha256} found, {ref.sha256} recorded",
+                "image.sha256",
+                "warning",
+            )
+        )
+    if (ref.width, ref.height) != (None, None) and (ref.width, ref.height) != (
+        image.width,
+        image.height,
+    ):
+        warnings.append(
+            Problem(
+                "image_size_mismatch",
+                f"the image is {image.width}x{image.height} pixels but the project "
+                f"recorded {ref.width}x{ref.height}; the recorded size is used",
+                "image.width",
+                "warning",
+            )
+        )
     if ref.width is None or ref.height is None:
         ref.width, ref.height = image.width, image.height
     return image, warnings
@@ -502,14 +632,26 @@ def check_profile(project: Project) -> list[Problem]:
     try:
         found = sha256_file(ref.path)
     except OSError:
-        return [Problem("camera_profile_missing",
-                        f"the camera profile {ref.path} is not found; the values recorded in the "
-                        "project are used", "camera.profile.path", "warning")]
+        return [
+            Problem(
+                "camera_profile_missing",
+                f"the camera profile {ref.path} is not found; the values recorded in the "
+                "project are used",
+                "camera.profile.path",
+                "warning",
+            )
+        ]
     if found != ref.sha256:
-        return [Problem("camera_profile_changed",
-                        f"the camera profile {ref.path} is not the one the project was made with "
-                        f"(SHA-256 {found} found, {ref.sha256} recorded); the values recorded in "
-                        "the project are used", "camera.profile.sha256", "warning")]
+        return [
+            Problem(
+                "camera_profile_changed",
+                f"the camera profile {ref.path} is not the one the project was made with "
+                f"(SHA-256 {found} found, {ref.sha256} recorded); the values recorded in "
+                "the project are used",
+                "camera.profile.sha256",
+                "warning",
+            )
+        ]
     return []
 
 
@@ -531,7 +673,9 @@ def load_project(path: str | os.PathLike[str], *, with_image: bool = True) -> Lo
     try:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as err:
-        raise ProjectError(f"not UTF-8 text (byte {err.start}); is this a project file?", source) from None
+        raise ProjectError(
+            f"not UTF-8 text (byte {err.start}); is this a project file?", source
+        ) from None
     try:
         project, migrated = parse_project_text(text, Path(os.path.abspath(path)).parent)
     except ProjectError as err:
@@ -561,8 +705,12 @@ def image_ref_for(image_path: str | os.PathLike[str]) -> tuple[ImageRef, ImageFi
     Also how a moved or re-exported image is re-linked: the caller applies the new ImageRef
     as an undoable edit, an explicit user decision that is never made implicitly."""
     image = read_image(image_path)
-    ref = ImageRef(path=os.path.abspath(image_path), sha256=image.sha256,
-                   width=image.width, height=image.height)
+    ref = ImageRef(
+        path=os.path.abspath(image_path),
+        sha256=image.sha256,
+        width=image.width,
+        height=image.height,
+    )
     return ref, image
 
 

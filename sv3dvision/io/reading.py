@@ -7,6 +7,7 @@ without blocking (``O_NONBLOCK``: opening a FIFO then returns at once), what was
 checked to be a regular file, and the bytes are counted as they are read: a file that grows
 past the limit while being read is refused too.
 """
+
 from __future__ import annotations
 
 import os
@@ -27,10 +28,19 @@ class ReadRefused(OSError):
 
 
 def _kind(mode: int) -> str:
-    return ("a folder" if stat.S_ISDIR(mode) else "a FIFO (named pipe)" if stat.S_ISFIFO(mode)
-            else "a character device" if stat.S_ISCHR(mode)
-            else "a block device" if stat.S_ISBLK(mode)
-            else "a socket" if stat.S_ISSOCK(mode) else "not a regular file")
+    return (
+        "a folder"
+        if stat.S_ISDIR(mode)
+        else "a FIFO (named pipe)"
+        if stat.S_ISFIFO(mode)
+        else "a character device"
+        if stat.S_ISCHR(mode)
+        else "a block device"
+        if stat.S_ISBLK(mode)
+        else "a socket"
+        if stat.S_ISSOCK(mode)
+        else "not a regular file"
+    )
 
 
 def read_regular_file(path: str | os.PathLike[str], max_bytes: int) -> bytes:
@@ -63,9 +73,11 @@ def regular_file_sha256(path: str | os.PathLike[str]) -> str | None:
     """SHA-256 of a regular file's bytes, or None when it is not one or cannot be read (a
     device or FIFO output is never read back: /dev/zero never ends, a FIFO blocks)."""
     import hashlib
+
     try:
-        fd = os.open(os.fspath(path), os.O_RDONLY | getattr(os, "O_NONBLOCK", 0)
-                     | getattr(os, "O_BINARY", 0))
+        fd = os.open(
+            os.fspath(path), os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0)
+        )
     except OSError:
         return None
     h = hashlib.sha256()
@@ -84,6 +96,7 @@ def regular_file_sha256(path: str | os.PathLike[str]) -> str | None:
 def _too_big(size: int | None, limit: int) -> str:
     def mb(n: int) -> str:
         return f"{n / 2**20:.0f} MB"
+
     got = f"is {mb(size)}, " if size is not None else ""
     return f"the file {got}more than the limit of {mb(limit)}"
 
@@ -93,5 +106,3 @@ def is_regular_file(path: str | os.PathLike[str]) -> bool:
         return stat.S_ISREG(os.stat(path).st_mode)
     except OSError:
         return False
-
-

@@ -15,6 +15,7 @@ Re-linking is one undoable edit (:func:`relink_edit`) that changes only the imag
 the SHA-256/size when the user accepted a different file), so it is saved with the project
 and listed in Undo like any other change. Nothing is ever re-linked implicitly.
 """
+
 from __future__ import annotations
 
 import os
@@ -56,19 +57,35 @@ def check_candidate(project: Project, path: str | os.PathLike[str]) -> Candidate
     ref = project.image
     same_size = (ref.width, ref.height) in ((None, None), (image.width, image.height))
     if ref.sha256 is not None and image.sha256 == ref.sha256:
-        return Candidate(path, image, "match",
-                         f"{path.name} is the project's photo (SHA-256 {image.sha256} as recorded)")
+        return Candidate(
+            path,
+            image,
+            "match",
+            f"{path.name} is the project's photo (SHA-256 {image.sha256} as recorded)",
+        )
     if not same_size:
-        return Candidate(path, image, "size_differs",
-                         f"{path.name} is {image.width}x{image.height} pixels but the project's photo "
-                         f"was {ref.width}x{ref.height}: the positions in the project cannot fit it")
+        return Candidate(
+            path,
+            image,
+            "size_differs",
+            f"{path.name} is {image.width}x{image.height} pixels but the project's photo "
+            f"was {ref.width}x{ref.height}: the positions in the project cannot fit it",
+        )
     if ref.sha256 is None:
-        return Candidate(path, image, "unverified",
-                         f"the project recorded no SHA-256, so {path.name} cannot be checked "
-                         f"(its SHA-256 is {image.sha256})")
-    return Candidate(path, image, "different",
-                     f"{path.name} is NOT the photo the project was made with: its SHA-256 is "
-                     f"{image.sha256}, the project recorded {ref.sha256}")
+        return Candidate(
+            path,
+            image,
+            "unverified",
+            f"the project recorded no SHA-256, so {path.name} cannot be checked "
+            f"(its SHA-256 is {image.sha256})",
+        )
+    return Candidate(
+        path,
+        image,
+        "different",
+        f"{path.name} is NOT the photo the project was made with: its SHA-256 is "
+        f"{image.sha256}, the project recorded {ref.sha256}",
+    )
 
 
 def suggest_locations(project: Project, project_path: str | os.PathLike[str] | None) -> list[Path]:
@@ -94,8 +111,13 @@ def relink_edit(candidate: Candidate) -> Edit:
         if candidate.verdict == "match":
             project.image = replace(project.image, path=str(candidate.path))
         else:
-            project.image = ImageRef(path=str(candidate.path), sha256=image.sha256,
-                                     width=image.width, height=image.height)
+            project.image = ImageRef(
+                path=str(candidate.path),
+                sha256=image.sha256,
+                width=image.width,
+                height=image.height,
+            )
+
     return Edit(f"Locate the photo ({candidate.path.name})", relink)
 
 

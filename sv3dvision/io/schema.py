@@ -3,6 +3,7 @@
 Errors are turned into one-line messages that name the field in the dotted form used
 everywhere (``points.H.xy[1]: expected a number, got "abc"``).
 """
+
 from __future__ import annotations
 
 import functools
@@ -17,8 +18,15 @@ from jsonschema import Draft202012Validator
 from ..resources import resource_path
 
 _IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
-_JSON_TYPES = {dict: "an object", list: "a list", str: "a string", bool: "true/false",
-               int: "a number", float: "a number", type(None): "null"}
+_JSON_TYPES = {
+    dict: "an object",
+    list: "a list",
+    str: "a string",
+    bool: "true/false",
+    int: "a number",
+    float: "a number",
+    type(None): "null",
+}
 
 
 def field_path(parts: Iterable[str | int]) -> str:
@@ -34,14 +42,14 @@ def field_path(parts: Iterable[str | int]) -> str:
     return out or "project"
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def schema_for(version: int) -> dict[str, Any]:
     with open(resource_path("schema", f"project-{version}.schema.json"), encoding="utf-8") as f:
         schema: dict[str, Any] = json.load(f)
     return schema
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _validator(version: int) -> Draft202012Validator:
     schema = schema_for(version)
     Draft202012Validator.check_schema(schema)
@@ -49,8 +57,11 @@ def _validator(version: int) -> Draft202012Validator:
 
 
 def _show(value: object) -> str:
-    text = json.dumps(value, ensure_ascii=False) if not isinstance(value, (dict, list)) else \
-        _JSON_TYPES[type(value)]
+    text = (
+        json.dumps(value, ensure_ascii=False)
+        if not isinstance(value, (dict, list))
+        else _JSON_TYPES[type(value)]
+    )
     return text if len(text) <= 60 else text[:57] + "..."
 
 
@@ -64,9 +75,15 @@ def _describe_type(value: object) -> str:
 
 
 def _type_names(expected: str | list[str]) -> str:
-    names = {"object": "an object", "array": "a list", "string": "a string",
-             "number": "a number", "integer": "a whole number", "boolean": "true/false",
-             "null": "null"}
+    names = {
+        "object": "an object",
+        "array": "a list",
+        "string": "a string",
+        "number": "a number",
+        "integer": "a whole number",
+        "boolean": "true/false",
+        "null": "null",
+    }
     expected = [expected] if isinstance(expected, str) else expected
     return " or ".join(names.get(t, t) for t in expected)
 
@@ -84,7 +101,8 @@ def format_error(error: jsonschema.ValidationError) -> str:
         allowed = set(schema.get("properties", {}))
         extra = sorted(k for k in inst if k not in allowed)
         return f"{path}: unknown key {json.dumps(extra[0], ensure_ascii=False)}" + (
-            f" (known keys: {', '.join(sorted(allowed))})" if allowed else "")
+            f" (known keys: {', '.join(sorted(allowed))})" if allowed else ""
+        )
     if v == "required":
         missing = [k for k in val if k not in inst]
         return f'{path}: missing key "{missing[0]}"'
@@ -120,7 +138,7 @@ def schema_errors(document: dict[str, Any], version: int) -> list[str]:
     return [format_error(e) for e in errors]
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _named_validator(filename: str) -> Draft202012Validator:
     with open(resource_path("schema", filename), encoding="utf-8") as f:
         schema = json.load(f)

@@ -3,6 +3,7 @@
 An axis absent from ``project.vanishing_lines`` means "extract automatically"; lines the
 user drew are never replaced.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -30,8 +31,11 @@ def apply_auto_lines(project: Project, result: AutoResult) -> list[str]:
         return []
     segments = np.asarray(result.segments, float).reshape(-1, 4)
     labels = np.asarray(result.labels, dtype=object)
-    mini = (np.asarray(result.is_mini, bool) if len(result.is_mini) == len(segments)
-            else np.zeros(len(segments), bool))
+    mini = (
+        np.asarray(result.is_mini, bool)
+        if len(result.is_mini) == len(segments)
+        else np.zeros(len(segments), bool)
+    )
     filled = []
     for axis in missing_axes(project):
         if axis not in result.vps:

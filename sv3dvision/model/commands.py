@@ -11,16 +11,26 @@ An edit that would leave the project inconsistent (a 'through' naming a missing 
 cycle, a measurement with the wrong number of points) is refused with :class:`ModelError`
 and the project is left as it was.
 """
+
 from __future__ import annotations
 
 import copy
-from dataclasses import fields, replace
 from collections.abc import Callable, Hashable
+from dataclasses import fields, replace
 from typing import Any
 
 from ..core import AXES
-from .project import (FaceSpec, Measurement, Point, Project, Reference, Segment, Take,
-                      as_pair, as_segment)
+from .project import (
+    FaceSpec,
+    Measurement,
+    Point,
+    Project,
+    Reference,
+    Segment,
+    Take,
+    as_pair,
+    as_segment,
+)
 from .validate import Finding, check_project
 
 
@@ -57,7 +67,7 @@ class Command:
     def undo(self, project: Project) -> None:
         raise NotImplementedError
 
-    def merge(self, other: "Command") -> bool:
+    def merge(self, other: Command) -> bool:
         """Absorb ``other`` (already done, right after self) into self; True if absorbed."""
         return False
 
@@ -70,8 +80,14 @@ class Edit(Command):
     validate : check the project after the change and refuse (ModelError) if inconsistent.
     """
 
-    def __init__(self, label: str, mutate: Callable[[Project], None], *,
-                 merge_key: Hashable | None = None, validate: bool = True):
+    def __init__(
+        self,
+        label: str,
+        mutate: Callable[[Project], None],
+        *,
+        merge_key: Hashable | None = None,
+        validate: bool = True,
+    ):
         self.label = label
         self.merge_key = merge_key
         self._mutate = mutate
@@ -101,8 +117,12 @@ class Edit(Command):
         _restore(project, self._before)
 
     def merge(self, other: Command) -> bool:
-        if (self.merge_key is None or not isinstance(other, Edit)
-                or other.merge_key != self.merge_key or other._after is None):
+        if (
+            self.merge_key is None
+            or not isinstance(other, Edit)
+            or other.merge_key != self.merge_key
+            or other._after is None
+        ):
             return False
         self._after = other._after
         return True
@@ -167,7 +187,7 @@ class CommandStack:
         previous command. If ``do`` raises, nothing is recorded (and the command must leave
         the project unchanged, as :class:`Edit` does)."""
         command.do(project)
-        del self._commands[self._index:]
+        del self._commands[self._index :]
         if self._clean is not None and self._clean > self._index:
             self._clean = None  # the saved state was in the discarded redo history
         top = self._commands[-1] if self._commands else None
@@ -208,6 +228,7 @@ class CommandStack:
 
 # --- the edits the program offers --------------------------------------------------------
 
+
 def _require_point(project: Project, name: str) -> Point:
     if name not in project.points:
         raise ModelError([Finding(f"points.{name}", f'no point named "{name}"')])
@@ -219,39 +240,47 @@ def add_point(name: str, point: Point) -> Edit:
         if name in project.points:
             raise ModelError([Finding(f"points.{name}", f'a point named "{name}" already exists')])
         project.points[name] = copy.deepcopy(point)
+
     return Edit(f"Add point {name}", mutate)
 
 
 def move_point(name: str, xy: tuple[float, float], gesture: Hashable = None) -> Edit:
     """Move a point's image position; consecutive moves of the same point merge (pass a
     ``gesture`` id, e.g. a press counter, to keep separate drags apart)."""
+
     def mutate(project: Project) -> None:
         _require_point(project, name).xy = (float(xy[0]), float(xy[1]))
+
     return Edit(f"Move point {name}", mutate, merge_key=("move_point", name, gesture))
 
 
 def set_point(name: str, point: Point) -> Edit:
     """Replace a point (constraint, through, known xyz)."""
+
     def mutate(project: Project) -> None:
         _require_point(project, name)
         project.points[name] = copy.deepcopy(point)
+
     return Edit(f"Change point {name}", mutate)
 
 
 def remove_point(name: str) -> Edit:
     """Remove a point. Refused while other points, references or measurements use it: the
     user removes those first, so nothing disappears without being seen."""
+
     def mutate(project: Project) -> None:
         _require_point(project, name)
         users = project.dependents(name)
         if users:
-            raise ModelError([Finding(f"points.{name}", f'still used by {", ".join(users)}')])
+            raise ModelError([Finding(f"points.{name}", f"still used by {', '.join(users)}")])
         del project.points[name]
+
     return Edit(f"Remove point {name}", mutate)
 
 
 def rename_point(old: str, new: str) -> Edit:
     """Rename a point and every reference to it, keeping the point order."""
+
     def mutate(project: Project) -> None:
         _require_point(project, old)
         if new in project.points:
@@ -259,6 +288,7 @@ def rename_point(old: str, new: str) -> Edit:
 
         def sub(n: str) -> str:
             return new if n == old else n
+
         project.points = {sub(k): v for k, v in project.points.items()}
         for p in project.points.values():
             if isinstance(p.through, str):
@@ -271,29 +301,35 @@ def rename_point(old: str, new: str) -> Edit:
             m.points = tuple(sub(n) for n in m.points)
         for f in project.faces:
             f.points = tuple(sub(n) for n in f.points)
+
     return Edit(f"Rename point {old} to {new}", mutate)
 
 
 def _require_axis(axis: str) -> None:
     if axis not in AXES:
-        raise ModelError([Finding("vanishing_lines", f'unknown axis "{axis}" (expected X, Y or Z)')])
+        raise ModelError(
+            [Finding("vanishing_lines", f'unknown axis "{axis}" (expected X, Y or Z)')]
+        )
 
 
 def add_line(axis: str, segment: Segment) -> Edit:
     def mutate(project: Project) -> None:
         _require_axis(axis)
         project.vanishing_lines.setdefault(axis, []).append(as_segment(segment))
+
     return Edit(f"Add {axis} line", mutate)
 
 
 def move_line(axis: str, index: int, segment: Segment, gesture: Hashable = None) -> Edit:
     """Move a line (or one endpoint); consecutive moves of the same line merge."""
+
     def mutate(project: Project) -> None:
         _require_axis(axis)
         lines = project.vanishing_lines.get(axis, [])
         if not 0 <= index < len(lines):
             raise ModelError([Finding(f"vanishing_lines.{axis}[{index}]", "no such line")])
         lines[index] = as_segment(segment)
+
     return Edit(f"Move {axis} line", mutate, merge_key=("move_line", axis, index, gesture))
 
 
@@ -304,28 +340,33 @@ def remove_line(axis: str, index: int) -> Edit:
         if not 0 <= index < len(lines):
             raise ModelError([Finding(f"vanishing_lines.{axis}[{index}]", "no such line")])
         del lines[index]
+
     return Edit(f"Remove {axis} line", mutate)
 
 
 def set_lines(axis: str, segments: list[Segment] | None, label: str | None = None) -> Edit:
     """Replace all lines of an axis (e.g. with automatically extracted ones); None removes
     the axis, which means "extract automatically"."""
+
     def mutate(project: Project) -> None:
         _require_axis(axis)
         if segments is None:
             project.vanishing_lines.pop(axis, None)
         else:
             project.vanishing_lines[axis] = [as_segment(s) for s in segments]
+
     return Edit(label or f"Set {axis} lines", mutate)
 
 
 def set_camera(**changes: Any) -> Edit:
     """Change what is known of the camera: focal_px, principal_point, k1, k2, k_sigma, mode."""
+
     def mutate(project: Project) -> None:
         try:
             project.camera = replace(project.camera, **changes)
         except TypeError as err:
             raise ModelError([Finding("camera", str(err))]) from None
+
     return Edit("Change camera", mutate)
 
 
@@ -338,12 +379,14 @@ def set_settings(**changes: Any) -> Edit:
             if key not in allowed:
                 raise ModelError([Finding(key, "not a setting")])
             setattr(project, key, value)
+
     return Edit("Change settings", mutate)
 
 
 def add_reference(reference: Reference) -> Edit:
     def mutate(project: Project) -> None:
         project.references.append(copy.deepcopy(reference))
+
     return Edit(f"Add reference {'-'.join(reference.points)}", mutate)
 
 
@@ -352,6 +395,7 @@ def set_reference(index: int, reference: Reference) -> Edit:
         if not 0 <= index < len(project.references):
             raise ModelError([Finding(f"references[{index}]", "no such reference")])
         project.references[index] = copy.deepcopy(reference)
+
     return Edit(f"Change reference {'-'.join(reference.points)}", mutate)
 
 
@@ -360,6 +404,7 @@ def remove_reference(index: int) -> Edit:
         if not 0 <= index < len(project.references):
             raise ModelError([Finding(f"references[{index}]", "no such reference")])
         del project.references[index]
+
     return Edit("Remove reference", mutate)
 
 
@@ -373,47 +418,58 @@ def _measurement_index(project: Project, mid: str) -> int:
 def add_measurement(measurement: Measurement) -> Edit:
     def mutate(project: Project) -> None:
         project.measurements.append(copy.deepcopy(measurement))
+
     return Edit(f"Add measurement {measurement.id}", mutate)
 
 
 def set_measurement(mid: str, measurement: Measurement) -> Edit:
     def mutate(project: Project) -> None:
         project.measurements[_measurement_index(project, mid)] = copy.deepcopy(measurement)
+
     return Edit(f"Change measurement {mid}", mutate)
 
 
 def remove_measurement(mid: str) -> Edit:
     def mutate(project: Project) -> None:
         del project.measurements[_measurement_index(project, mid)]
+
     return Edit(f"Remove measurement {mid}", mutate)
 
 
 def set_measurement_label(mid: str, label: str | None) -> Edit:
     """Give a measurement a display label (None or empty: show its id)."""
+
     def mutate(project: Project) -> None:
         project.measurements[_measurement_index(project, mid)].label = label or None
+
     return Edit(f"Label measurement {mid}", mutate)
 
 
 def set_reference_value(mid: str, value: float | None) -> Edit:
     """Type the true value of a measurement (None: unknown)."""
+
     def mutate(project: Project) -> None:
         project.measurements[_measurement_index(project, mid)].reference_value = (
-            None if value is None else float(value))
+            None if value is None else float(value)
+        )
+
     return Edit(f"Set reference value of {mid}", mutate)
 
 
 def add_take(mid: str, take: Take | None = None, operator: str | None = None) -> Edit:
     """Record a repeated taking of measurement ``mid``. Without ``take``, the current image
     positions of its points are recorded (the operator has just placed them)."""
+
     def mutate(project: Project) -> None:
         m = project.measurements[_measurement_index(project, mid)]
         if take is not None:
             new = copy.deepcopy(take)
         else:
-            new = Take(xy={q: as_pair(_require_point(project, q).xy) for q in m.points},
-                       operator=operator)
+            new = Take(
+                xy={q: as_pair(_require_point(project, q).xy) for q in m.points}, operator=operator
+            )
         m.takes.append(new)
+
     return Edit(f"Record take of {mid}", mutate)
 
 
@@ -423,6 +479,7 @@ def remove_take(mid: str, index: int) -> Edit:
         if not 0 <= index < len(m.takes):
             raise ModelError([Finding(f"measurements.{mid}.takes[{index}]", "no such take")])
         del m.takes[index]
+
     return Edit(f"Remove take of {mid}", mutate)
 
 
@@ -436,14 +493,17 @@ def _face_index(project: Project, fid: str) -> int:
 def add_face(face: FaceSpec) -> Edit:
     """Record a planar face (a proposal the user ticked, or a polygon of their own). A face
     whose id is already recorded is refused (validation names the duplicate)."""
+
     def mutate(project: Project) -> None:
         project.faces.append(copy.deepcopy(face))
+
     return Edit(f"Add face {face.id}", mutate)
 
 
 def remove_face(fid: str) -> Edit:
     def mutate(project: Project) -> None:
         del project.faces[_face_index(project, fid)]
+
     return Edit(f"Remove face {fid}", mutate)
 
 
@@ -454,6 +514,7 @@ def confirm_faces(faces: list[FaceSpec], label: str = "Confirm faces") -> Edit:
 
     def mutate(project: Project) -> None:
         project.faces = copy.deepcopy(chosen)
+
     return Edit(label, mutate)
 
 
@@ -465,4 +526,5 @@ def compound(label: str, edits: list[Edit]) -> Edit:
     def mutate(project: Project) -> None:
         for e in parts:
             e._mutate(project)
+
     return Edit(label, mutate)

@@ -6,10 +6,11 @@ It owns the :class:`~sv3dvision.model.project.Project`, pushes edits through the
 plain callbacks (no Qt signals, so it runs and is tested without a GUI). Reading and writing
 files is not done here: io loads a Project and hands it over (:meth:`Controller.replace`).
 """
+
 from __future__ import annotations
 
-from dataclasses import dataclass
 from collections.abc import Callable
+from dataclasses import dataclass
 
 from ..core.problems import Problem
 from ..core.scene import SceneInputs
@@ -43,8 +44,13 @@ class Controller:
     solver : ``SceneInputs -> Solution`` (default :func:`~sv3dvision.core.solve.solve_scene`).
     """
 
-    def __init__(self, project: Project, *, auto_solve: bool = True,
-                 solver: Callable[[SceneInputs], Solution] = solve_scene):
+    def __init__(
+        self,
+        project: Project,
+        *,
+        auto_solve: bool = True,
+        solver: Callable[[SceneInputs], Solution] = solve_scene,
+    ):
         self.project = project
         self.stack = CommandStack()
         self.auto_solve = auto_solve
@@ -69,6 +75,7 @@ class Controller:
         def unsubscribe() -> None:
             if callback in self._subscribers:
                 self._subscribers.remove(callback)
+
         return unsubscribe
 
     def _notify(self, kind: str, label: str | None = None) -> None:

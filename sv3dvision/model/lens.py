@@ -10,6 +10,7 @@ the project as k1, k2 with ``k_sigma``, so the solve propagates it and the proje
 The caller reads the photo (no file I/O here) and decides when to run it (a project without
 ``k1``, ``k2``, ``k_sigma`` or a profile).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -27,8 +28,12 @@ ROUNDS = 2
 def lens_unknown(project: Project) -> bool:
     """True when nothing is known of the lens: k1 = k2 = 0 without a σ and no profile."""
     cam = project.camera
-    return (cam.k1 == 0.0 and cam.k2 == 0.0 and cam.k_sigma is None
-            and getattr(cam, "profile", None) is None)
+    return (
+        cam.k1 == 0.0
+        and cam.k2 == 0.0
+        and cam.k_sigma is None
+        and getattr(cam, "profile", None) is None
+    )
 
 
 def estimate_project_lens(project: Project, gray: np.ndarray) -> DistortionEstimate:
@@ -36,8 +41,11 @@ def estimate_project_lens(project: Project, gray: np.ndarray) -> DistortionEstim
     image of the photo as displayed). Does not change ``project``."""
     work = project.copy()
     W, H = int(work.image.width or 0), int(work.image.height or 0)
-    lines = {a: np.asarray(s, float).reshape(-1, 4) for a, s in work.vanishing_lines.items()
-             if len(s) >= 2}
+    lines = {
+        a: np.asarray(s, float).reshape(-1, 4)
+        for a, s in work.vanishing_lines.items()
+        if len(s) >= 2
+    }
     ss = detect_segments(gray, min_length=4.0)
     est = DistortionEstimate()
     for _ in range(ROUNDS):

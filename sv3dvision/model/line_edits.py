@@ -4,6 +4,7 @@ Built on :class:`~sv3dvision.model.commands.Edit` (snapshot undo, validation), s
 one undo step however many lines it touches. A line is named by ``(axis, index)`` into
 ``project.vanishing_lines[axis]``; indices refer to the project *before* the edit.
 """
+
 from __future__ import annotations
 
 from collections.abc import Iterable
@@ -20,7 +21,9 @@ LineRef = tuple[str, int]
 
 def _check_axis(axis: str) -> None:
     if axis not in AXES:
-        raise ModelError([Finding("vanishing_lines", f'unknown axis "{axis}" (expected X, Y or Z)')])
+        raise ModelError(
+            [Finding("vanishing_lines", f'unknown axis "{axis}" (expected X, Y or Z)')]
+        )
 
 
 def _take(project: Project, selection: list[LineRef]) -> list[Segment]:
@@ -51,6 +54,7 @@ def reassign_lines(selection: list[LineRef], to_axis: str) -> Edit:
         moving = [r for r in selection if r[0] != to_axis]
         segs = _take(project, moving)
         project.vanishing_lines.setdefault(to_axis, []).extend(segs)
+
     return Edit(f"Reassign {_plural(len(selection))} to {to_axis}", mutate)
 
 
@@ -60,6 +64,7 @@ def remove_lines(selection: list[LineRef], label: str | None = None) -> Edit:
 
     def mutate(project: Project) -> None:
         _take(project, selection)
+
     return Edit(label or f"Delete {_plural(len(selection))}", mutate)
 
 
@@ -70,6 +75,7 @@ def add_lines(axis: str, segments: list[Segment], label: str | None = None) -> E
     def mutate(project: Project) -> None:
         _check_axis(axis)
         project.vanishing_lines.setdefault(axis, []).extend(segs)
+
     return Edit(label or f"Add {_plural(len(segs))} to {axis}", mutate)
 
 
@@ -88,10 +94,12 @@ def use_auto_lines(result: AutoResult, axes: list[str]) -> Edit:
         for a in axes:
             if a not in filled:  # the extraction found no such direction: say so, keep none
                 project.vanishing_lines[a] = []
+
     return Edit(f"Automatic lines ({', '.join(axes)})", mutate)
 
 
 # --- outliers: kept in project.outlier_lines (saved), never solved ---------------------------
+
 
 def _segments(segments: Iterable[Iterable[float]]) -> list[Segment]:
     return [as_segment(s) for s in segments]
@@ -103,6 +111,7 @@ def mark_outliers(selection: list[LineRef], label: str | None = None) -> Edit:
 
     def mutate(project: Project) -> None:
         project.outlier_lines.extend(_take(project, selection))
+
     return Edit(label or f"Mark {_plural(len(selection))} as outlier", mutate)
 
 
@@ -113,6 +122,7 @@ def add_outliers(segments: Iterable[Iterable[float]], label: str | None = None) 
     def mutate(project: Project) -> None:
         known = set(project.outlier_lines)  # a re-run of the extraction finds them again
         project.outlier_lines.extend(s for s in dict.fromkeys(segs) if s not in known)
+
     return Edit(label or f"Add {_plural(len(segs))} as outliers", mutate)
 
 
@@ -127,11 +137,11 @@ def forget_outliers(segments: Iterable[Iterable[float]], label: str | None = Non
 
     def mutate(project: Project) -> None:
         _drop_outliers(project, segs)
+
     return Edit(label or f"Delete {_plural(len(segs))} (outliers)", mutate)
 
 
-def use_outliers(axis: str, segments: Iterable[Iterable[float]],
-                 label: str | None = None) -> Edit:
+def use_outliers(axis: str, segments: Iterable[Iterable[float]], label: str | None = None) -> Edit:
     """Give outlier lines the direction ``axis`` again (appended to its lines)."""
     segs = _segments(segments)
 
@@ -139,4 +149,5 @@ def use_outliers(axis: str, segments: Iterable[Iterable[float]],
         _check_axis(axis)
         _drop_outliers(project, segs)
         project.vanishing_lines.setdefault(axis, []).extend(segs)
+
     return Edit(label or f"Use {_plural(len(segs))} (outliers) as {axis}", mutate)

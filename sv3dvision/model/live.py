@@ -12,6 +12,7 @@ those of the last full solve; the caller re-solves when the gesture ends.
 The same evaluation gives the value of every repeated *take* of a measurement (the take's
 image positions substituted for the current ones) and their validation statistics.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -57,8 +58,12 @@ def _point_specs(project: Project, overrides: dict[str, XY] | None) -> dict[str,
     specs = {}
     for name, p in project.points.items():
         xy = overrides.get(name, p.xy) if overrides else p.xy
-        through = p.through if (p.through is None or isinstance(p.through, str)) else list(p.through)
-        specs[name] = PointSpec(name, (float(xy[0]), float(xy[1])), p.on, through, p.xyz, p.sigma_xyz)
+        through = (
+            p.through if (p.through is None or isinstance(p.through, str)) else list(p.through)
+        )
+        specs[name] = PointSpec(
+            name, (float(xy[0]), float(xy[1])), p.on, through, p.xyz, p.sigma_xyz
+        )
     return specs
 
 
@@ -78,8 +83,12 @@ class LiveEvaluator:
             self.R = np.asarray(cam.R, float)
             self.K = cam.K
 
-    def evaluate(self, project: Project, overrides: dict[str, XY] | None = None,
-                 measurements: list[Measurement] | None = None) -> LiveResult:
+    def evaluate(
+        self,
+        project: Project,
+        overrides: dict[str, XY] | None = None,
+        measurements: list[Measurement] | None = None,
+    ) -> LiveResult:
         """Evaluate ``measurements`` (default: all of the project) with the image positions
         of ``project`` except those in ``overrides`` (name -> distorted pixel)."""
         measurements = project.measurements if measurements is None else measurements
@@ -98,15 +107,22 @@ class LiveEvaluator:
             und = undistort_pixels(xy, self.f, self.cx, self.cy, self.k1, self.k2)
             dirs = ray_directions(und, self.K, self.R)
             rays, uv = dict(zip(names, dirs)), dict(zip(names, und))
-        refs = [ReferenceSpec(as_pair(r.points), r.length, r.sigma) for r in project.references
-                if all(q in specs for q in r.points) and r.length > 0]
-        controls = {n: np.asarray(s.xyz, float) for n, s in specs.items()
-                    if s.on == "known" and s.xyz is not None}
+        refs = [
+            ReferenceSpec(as_pair(r.points), r.length, r.sigma)
+            for r in project.references
+            if all(q in specs for q in r.points) and r.length > 0
+        ]
+        controls = {
+            n: np.asarray(s.xyz, float)
+            for n, s in specs.items()
+            if s.on == "known" and s.xyz is not None
+        }
         if not refs and len(controls) < 2:
             return LiveResult(None, {}, empty, "no reference distance: no scale")
         try:
-            C = adjust_position(rays, specs, order, refs, controls, self.K, self.R,
-                                project.point_sigma_px, uv).C
+            C = adjust_position(
+                rays, specs, order, refs, controls, self.K, self.R, project.point_sigma_px, uv
+            ).C
             X = reconstruct_points(C, rays, specs, order, controls)
         except GeometryError as err:
             return LiveResult(None, {}, empty, err.problem.message)
@@ -135,6 +151,5 @@ class LiveEvaluator:
             return None
         values = self.take_values(project, measurement)
         finite = [v for v in values if v is not None]
-        stats = (repeat_statistics(finite, measurement.reference_value)
-                 if len(finite) >= 2 else None)
+        stats = repeat_statistics(finite, measurement.reference_value) if len(finite) >= 2 else None
         return TakeSummary(values, stats)

@@ -6,6 +6,7 @@ the top-left pixel, y down); lengths are metres. Reading and writing files is do
 :mod:`sv3dvision.io.project`; this module only holds the state and turns it into the solver's
 :class:`~sv3dvision.core.scene.SceneInputs`.
 """
+
 from __future__ import annotations
 
 import copy
@@ -16,9 +17,14 @@ from typing import Any, TypeVar, cast
 import numpy as np
 
 from ..core import AXES
-from ..core.scene import CameraProfileRef  # noqa: F401 - the project's type of it
-from ..core.scene import (CameraPrior, MeasurementSpec, PointSpec, ReferenceSpec,
-                          SceneInputs)
+from ..core.scene import (
+    CameraPrior,
+    CameraProfileRef,  # noqa: F401 - the project's type of it
+    MeasurementSpec,
+    PointSpec,
+    ReferenceSpec,
+    SceneInputs,
+)
 
 LINE_WEIGHTINGS = ("uniform", "length")
 DEFAULT_POINT_SIGMA_PX = 1.0
@@ -162,7 +168,7 @@ class Project:
     faces: list[FaceSpec] = field(default_factory=list)
     extracted_axes: list[str] = field(default_factory=list)
 
-    def copy(self) -> "Project":
+    def copy(self) -> Project:
         """A deep copy (undo snapshots, solving on a worker thread); see :func:`_copy`.
 
         Segments are tuples of floats (immutable), so the line lists are copied shallowly:
@@ -173,20 +179,20 @@ class Project:
             new: Project = _copy(self)
         finally:
             self.vanishing_lines, self.outlier_lines = lines, outliers
-        new.vanishing_lines = {a: [s if type(s) is tuple else cast(Segment, tuple(s))
-                                   for s in segs]
-                               for a, segs in lines.items()}
-        new.outlier_lines = [s if type(s) is tuple else cast(Segment, tuple(s))
-                             for s in outliers]
+        new.vanishing_lines = {
+            a: [s if type(s) is tuple else cast(Segment, tuple(s)) for s in segs]
+            for a, segs in lines.items()
+        }
+        new.outlier_lines = [s if type(s) is tuple else cast(Segment, tuple(s)) for s in outliers]
         return new
 
     def dependents(self, name: str) -> list[str]:
         """Fields that refer to point ``name`` (e.g. ``points.H.through``, ``references[0]``)."""
-        found = [f"points.{other}.through" for other, p in self.points.items()
-                 if name in p.through_ids()]
+        found = [
+            f"points.{other}.through" for other, p in self.points.items() if name in p.through_ids()
+        ]
         found += [f"references[{i}]" for i, r in enumerate(self.references) if name in r.points]
-        found += [f"measurements[{i}]" for i, m in enumerate(self.measurements)
-                  if name in m.points]
+        found += [f"measurements[{i}]" for i, m in enumerate(self.measurements) if name in m.points]
         found += [f"faces[{i}]" for i, f in enumerate(self.faces) if name in f.points]
         return found
 
@@ -234,16 +240,26 @@ def camera_prior(project: Project) -> CameraPrior:
         prof = cam.profile
         cov = np.array(prof.covariance, float)
         sk = np.sqrt(np.clip(np.diag(cov)[3:5], 0.0, None))
-        return CameraPrior(focal_px=prof.focal_px,
-                           principal_point=as_pair(prof.principal_point), k1=prof.k1,
-                           k2=prof.k2, k_sigma=(float(sk[0]), float(sk[1])), mode=cam.mode, intrinsics_cov=prof.covariance, profile=prof)
+        return CameraPrior(
+            focal_px=prof.focal_px,
+            principal_point=as_pair(prof.principal_point),
+            k1=prof.k1,
+            k2=prof.k2,
+            k_sigma=(float(sk[0]), float(sk[1])),
+            mode=cam.mode,
+            intrinsics_cov=prof.covariance,
+            profile=prof,
+        )
     return CameraPrior(
         focal_px=cam.focal_px,
         principal_point=None if cam.principal_point is None else as_pair(cam.principal_point),
-        k1=cam.k1, k2=cam.k2,
+        k1=cam.k1,
+        k2=cam.k2,
         k_sigma=None if cam.k_sigma is None else as_pair(cam.k_sigma),
-        mode=cam.mode, focal_source=cam.focal_source,
-        focal_sigma_px=cam.focal_sigma_px if cam.focal_px is not None else None)
+        mode=cam.mode,
+        focal_source=cam.focal_source,
+        focal_sigma_px=cam.focal_sigma_px if cam.focal_px is not None else None,
+    )
 
 
 def scene_inputs(project: Project) -> SceneInputs:
@@ -257,20 +273,41 @@ def scene_inputs(project: Project) -> SceneInputs:
     if not img.width or not img.height:
         raise ValueError("image.width/height: the image size is unknown (the image was not read)")
     prior = camera_prior(project)
-    lines = {axis: np.asarray(project.vanishing_lines[axis], dtype=float).reshape(-1, 4)
-             for axis in AXES if axis in project.vanishing_lines}
+    lines = {
+        axis: np.asarray(project.vanishing_lines[axis], dtype=float).reshape(-1, 4)
+        for axis in AXES
+        if axis in project.vanishing_lines
+    }
     points = {}
     for name, p in project.points.items():
-        through = p.through if (p.through is None or isinstance(p.through, str)) else list(p.through)
-        points[name] = PointSpec(id=name, xy=as_pair(p.xy), on=p.on, through=through,
-                                 xyz=None if p.xyz is None else as_triple(p.xyz),
-                                 sigma_xyz=None if p.sigma_xyz is None else as_triple(p.sigma_xyz))
-    references = [ReferenceSpec(points=as_pair(r.points), length=r.length, sigma=r.sigma)
-                  for r in project.references]
-    measurements = [MeasurementSpec(id=m.id, kind=m.kind, points=list(m.points))
-                    for m in project.measurements]
-    return SceneInputs(width=int(img.width), height=int(img.height), lines=lines,
-                       line_weighting=project.line_weighting, line_sigma_px=project.line_sigma_px,
-                       extracted_axes=tuple(a for a in project.extracted_axes if a in lines),
-                       camera=prior, point_sigma_px=project.point_sigma_px, points=points,
-                       references=references, measurements=measurements)
+        through = (
+            p.through if (p.through is None or isinstance(p.through, str)) else list(p.through)
+        )
+        points[name] = PointSpec(
+            id=name,
+            xy=as_pair(p.xy),
+            on=p.on,
+            through=through,
+            xyz=None if p.xyz is None else as_triple(p.xyz),
+            sigma_xyz=None if p.sigma_xyz is None else as_triple(p.sigma_xyz),
+        )
+    references = [
+        ReferenceSpec(points=as_pair(r.points), length=r.length, sigma=r.sigma)
+        for r in project.references
+    ]
+    measurements = [
+        MeasurementSpec(id=m.id, kind=m.kind, points=list(m.points)) for m in project.measurements
+    ]
+    return SceneInputs(
+        width=int(img.width),
+        height=int(img.height),
+        lines=lines,
+        line_weighting=project.line_weighting,
+        line_sigma_px=project.line_sigma_px,
+        extracted_axes=tuple(a for a in project.extracted_axes if a in lines),
+        camera=prior,
+        point_sigma_px=project.point_sigma_px,
+        points=points,
+        references=references,
+        measurements=measurements,
+    )

@@ -5,6 +5,7 @@ file (``points.H.through``, ``measurements[2].points``) so that a message can be
 ``points.H.through: no point named "Z"``. The same checks guard files on load (io) and edits
 in the GUI (the controller refuses an edit that breaks them).
 """
+
 from __future__ import annotations
 
 import math
@@ -57,8 +58,14 @@ def _bad_number(x: object) -> str | None:
     return None
 
 
-def _check_numbers(out: list[Finding], field: str, values: Iterable[Any], n: int | None, *,
-                   minimum: float | None = None) -> None:
+def _check_numbers(
+    out: list[Finding],
+    field: str,
+    values: Iterable[Any],
+    n: int | None,
+    *,
+    minimum: float | None = None,
+) -> None:
     values = tuple(values)
     if n is not None and len(values) != n:
         out.append(Finding(field, f"expected {n} numbers, got {len(values)}"))
@@ -81,8 +88,11 @@ def _segments_fine(segs: Sequence[Any]) -> bool:
         return False
     if a.ndim != 2 or a.shape[1] != 4 or a.dtype.kind not in "fiu":
         return False  # wrong shape or not numbers: the slow path names the culprit
-    return bool(np.all(np.isfinite(a)) and np.all(np.abs(a) <= MAX_ABS)
-                and not np.any((a[:, 0] == a[:, 2]) & (a[:, 1] == a[:, 3])))
+    return bool(
+        np.all(np.isfinite(a))
+        and np.all(np.abs(a) <= MAX_ABS)
+        and not np.any((a[:, 0] == a[:, 2]) & (a[:, 1] == a[:, 3]))
+    )
 
 
 def _check_scalars(project: Project, out: list[Finding]) -> None:
@@ -92,8 +102,13 @@ def _check_scalars(project: Project, out: list[Finding]) -> None:
         if not _bad_number(cam.focal_px) and cam.focal_px <= 0:
             out.append(Finding("camera.focal_px", f"must be > 0, got {cam.focal_px!r}"))
         elif not _bad_number(cam.focal_px) and cam.focal_px < MIN_FOCAL_PX:
-            out.append(Finding("camera.focal_px", f"{cam.focal_px!r} px is not a focal length "
-                               f"(the smallest accepted is {MIN_FOCAL_PX:g} px)"))
+            out.append(
+                Finding(
+                    "camera.focal_px",
+                    f"{cam.focal_px!r} px is not a focal length "
+                    f"(the smallest accepted is {MIN_FOCAL_PX:g} px)",
+                )
+            )
     if cam.principal_point is not None:
         _check_numbers(out, "camera.principal_point", cam.principal_point, 2)
     _check_numbers(out, "camera.k1", (cam.k1,), 1)
@@ -101,15 +116,21 @@ def _check_scalars(project: Project, out: list[Finding]) -> None:
     if cam.k_sigma is not None:
         _check_numbers(out, "camera.k_sigma", cam.k_sigma, 2, minimum=0)
     if cam.mode not in CALIBRATION_MODES:
-        out.append(Finding("camera.mode", f"{cam.mode!r} is not one of {', '.join(CALIBRATION_MODES)}"))
+        out.append(
+            Finding("camera.mode", f"{cam.mode!r} is not one of {', '.join(CALIBRATION_MODES)}")
+        )
     for name in ("point_sigma_px", "line_sigma_px"):
         value = getattr(project, name)
         bad = _bad_number(value) or (None if value > 0 else f"must be > 0, got {value!r}")
         if bad:
             out.append(Finding(name, bad))
     if project.line_weighting not in LINE_WEIGHTINGS:
-        out.append(Finding("line_weighting",
-                           f"{project.line_weighting!r} is not one of {', '.join(LINE_WEIGHTINGS)}"))
+        out.append(
+            Finding(
+                "line_weighting",
+                f"{project.line_weighting!r} is not one of {', '.join(LINE_WEIGHTINGS)}",
+            )
+        )
     for axis, segs in project.vanishing_lines.items():
         if axis not in AXES:
             out.append(Finding("vanishing_lines", f'unknown axis "{axis}" (expected X, Y or Z)'))
@@ -119,8 +140,12 @@ def _check_scalars(project: Project, out: list[Finding]) -> None:
         for i, seg in enumerate(segs):
             _check_numbers(out, f"vanishing_lines.{axis}[{i}]", seg, 4)
             if len(seg) == 4 and seg[0] == seg[2] and seg[1] == seg[3]:
-                out.append(Finding(f"vanishing_lines.{axis}[{i}]",
-                                   "the two endpoints are the same (a segment needs a length)"))
+                out.append(
+                    Finding(
+                        f"vanishing_lines.{axis}[{i}]",
+                        "the two endpoints are the same (a segment needs a length)",
+                    )
+                )
 
 
 def _check_point(project: Project, name: str, out: list[Finding]) -> None:
@@ -134,11 +159,17 @@ def _check_point(project: Project, name: str, out: list[Finding]) -> None:
     if p.on in NO_THROUGH and p.through is not None:
         out.append(Finding(f"{field}.through", f'not allowed with "on": "{p.on}"'))
     if p.on in ONE_THROUGH and not isinstance(p.through, str):
-        out.append(Finding(f"{field}.through", f'"on": "{p.on}" needs "through": the name of one point'))
+        out.append(
+            Finding(f"{field}.through", f'"on": "{p.on}" needs "through": the name of one point')
+        )
     if p.on in TWO_THROUGH:
         if isinstance(p.through, str) or len(through) != 2:
-            out.append(Finding(f"{field}.through",
-                               '"on": "vertical" needs "through": a list of two point names'))
+            out.append(
+                Finding(
+                    f"{field}.through",
+                    '"on": "vertical" needs "through": a list of two point names',
+                )
+            )
         elif through[0] == through[1]:
             out.append(Finding(f"{field}.through", "the two points must differ"))
     for other in through:
@@ -148,7 +179,9 @@ def _check_point(project: Project, name: str, out: list[Finding]) -> None:
             out.append(Finding(f"{field}.through", f'no point named "{other}"'))
     if p.on == "known":
         if p.xyz is None:
-            out.append(Finding(f"{field}.xyz", 'missing: "on": "known" needs the world position [X, Y, Z]'))
+            out.append(
+                Finding(f"{field}.xyz", 'missing: "on": "known" needs the world position [X, Y, Z]')
+            )
         else:
             _check_numbers(out, f"{field}.xyz", p.xyz, 3)
         if p.sigma_xyz is not None:
@@ -156,7 +189,9 @@ def _check_point(project: Project, name: str, out: list[Finding]) -> None:
     else:
         for key in ("xyz", "sigma_xyz"):
             if getattr(p, key) is not None:
-                out.append(Finding(f"{field}.{key}", f'only allowed with "on": "known", not "{p.on}"'))
+                out.append(
+                    Finding(f"{field}.{key}", f'only allowed with "on": "known", not "{p.on}"')
+                )
 
 
 def constraint_cycle(project: Project) -> list[str] | None:
@@ -181,7 +216,7 @@ def constraint_cycle(project: Project) -> list[str] | None:
             if other not in project.points or other in done:
                 continue
             if other in on_path:
-                return path[path.index(other):] + [other]
+                return path[path.index(other) :] + [other]
             path.append(other)
             on_path.add(other)
             stack.append(iter(project.points[other].through_ids()))
@@ -191,9 +226,14 @@ def constraint_cycle(project: Project) -> list[str] | None:
 def _check_graph(project: Project, out: list[Finding]) -> None:
     cycle = constraint_cycle(project)
     if cycle:
-        out.append(Finding(f"points.{cycle[0]}.through",
-                           "constraint cycle " + " -> ".join(cycle)
-                           + " (each point must hang off points that do not depend on it)"))
+        out.append(
+            Finding(
+                f"points.{cycle[0]}.through",
+                "constraint cycle "
+                + " -> ".join(cycle)
+                + " (each point must hang off points that do not depend on it)",
+            )
+        )
 
 
 def _check_references(project: Project, out: list[Finding]) -> None:
@@ -211,8 +251,10 @@ def _check_references(project: Project, out: list[Finding]) -> None:
             out.append(Finding(f"{field}.length", bad))
         bad = _bad_number(r.sigma) or (None if r.sigma >= 0 else f"must be >= 0, got {r.sigma!r}")
         if bad is None and 0 < r.sigma < MIN_REFERENCE_SIGMA_M:
-            bad = (f"{r.sigma!r} m is below a nanometre ({MIN_REFERENCE_SIGMA_M:g} m), not a "
-                   "standard deviation of a measured length; is the unit right? (0: not given)")
+            bad = (
+                f"{r.sigma!r} m is below a nanometre ({MIN_REFERENCE_SIGMA_M:g} m), not a "
+                "standard deviation of a measured length; is the unit right? (0: not given)"
+            )
         if bad:
             out.append(Finding(f"{field}.sigma", bad))
 
@@ -250,11 +292,15 @@ def _check_measurements(project: Project, out: list[Finding]) -> None:
         elif _unprintable(m.id):
             out.append(Finding(f"{field}.id", _unprintable_message(_unprintable(m.id))))
         elif m.id in seen:
-            out.append(Finding(f"{field}.id", f'"{m.id}" is already used by measurements[{seen[m.id]}]'))
+            out.append(
+                Finding(f"{field}.id", f'"{m.id}" is already used by measurements[{seen[m.id]}]')
+            )
         else:
             seen[m.id] = i
         if m.kind not in MEASUREMENT_KINDS:
-            out.append(Finding(f"{field}.kind", f"{m.kind!r} is not one of {', '.join(MEASUREMENT_KINDS)}"))
+            out.append(
+                Finding(f"{field}.kind", f"{m.kind!r} is not one of {', '.join(MEASUREMENT_KINDS)}")
+            )
             continue
         problem = _measurement_count_problem(m.kind, tuple(m.points))
         if problem:
@@ -326,10 +372,18 @@ def _check_faces(project: Project, out: list[Finding]) -> None:
         points = tuple(f.points)
         if getattr(f, "proposal", False):
             if points:
-                out.append(Finding(f"{field}.points", "a proposed face is kept by its id and takes no points"))
+                out.append(
+                    Finding(
+                        f"{field}.points", "a proposed face is kept by its id and takes no points"
+                    )
+                )
         elif len(points) < 3:
-            out.append(Finding(f"{field}.points",
-                               f"a face takes 3 or more points (a polygon in order), got {len(points)}"))
+            out.append(
+                Finding(
+                    f"{field}.points",
+                    f"a face takes 3 or more points (a polygon in order), got {len(points)}",
+                )
+            )
         elif len(set(points)) != len(points):
             out.append(Finding(f"{field}.points", "a polygon cannot visit the same point twice"))
         for name in points:
@@ -359,8 +413,13 @@ def check_project(project: Project) -> list[Finding]:
         out.append(Finding("image.height", "must be >= 1"))
     _check_scalars(project, out)
     if len(project.points) > MAX_POINTS:
-        out.append(Finding("points", f"{len(project.points)} points, more than the {MAX_POINTS} "
-                           "a project may hold (resources/docs/robustness.md)"))
+        out.append(
+            Finding(
+                "points",
+                f"{len(project.points)} points, more than the {MAX_POINTS} "
+                "a project may hold (resources/docs/robustness.md)",
+            )
+        )
         return out  # checking each of them would take as long as the solve
     for name in project.points:
         if not name or any(ch.isspace() for ch in name):

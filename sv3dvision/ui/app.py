@@ -1,4 +1,5 @@
 """Application setup and the entry point of ``sv3dvision gui``."""
+
 from __future__ import annotations
 
 import gc
@@ -21,12 +22,20 @@ def dark_palette() -> QPalette:
     """A neutral dark palette: a photo is judged best on grey, not on white."""
     p = QPalette()
     base, window, text = QColor(37, 37, 40), QColor(50, 50, 54), QColor(222, 222, 222)
-    for role, color in ((QPalette.Window, window), (QPalette.WindowText, text), (QPalette.Base, base),
-                        (QPalette.AlternateBase, QColor(44, 44, 48)), (QPalette.Text, text),
-                        (QPalette.Button, window), (QPalette.ButtonText, text),
-                        (QPalette.ToolTipBase, QColor(60, 60, 64)), (QPalette.ToolTipText, text),
-                        (QPalette.Highlight, QColor(60, 110, 180)), (QPalette.HighlightedText, QColor(255, 255, 255)),
-                        (QPalette.PlaceholderText, QColor(140, 140, 140))):
+    for role, color in (
+        (QPalette.Window, window),
+        (QPalette.WindowText, text),
+        (QPalette.Base, base),
+        (QPalette.AlternateBase, QColor(44, 44, 48)),
+        (QPalette.Text, text),
+        (QPalette.Button, window),
+        (QPalette.ButtonText, text),
+        (QPalette.ToolTipBase, QColor(60, 60, 64)),
+        (QPalette.ToolTipText, text),
+        (QPalette.Highlight, QColor(60, 110, 180)),
+        (QPalette.HighlightedText, QColor(255, 255, 255)),
+        (QPalette.PlaceholderText, QColor(140, 140, 140)),
+    ):
         p.setColor(role, color)
     for role in (QPalette.WindowText, QPalette.Text, QPalette.ButtonText):
         p.setColor(QPalette.Disabled, role, QColor(120, 120, 120))
@@ -62,8 +71,15 @@ def settle(window: MainWindow, timeout_s: float = 120.0) -> None:
             break
 
 
-def main(path: str | None = None, *, screenshot: str | None = None, size: tuple[int, int] = (1600, 1000),
-         show: str | None = None, geometry: bool = False, select: str | None = None) -> int:
+def main(
+    path: str | None = None,
+    *,
+    screenshot: str | None = None,
+    size: tuple[int, int] = (1600, 1000),
+    show: str | None = None,
+    geometry: bool = False,
+    select: str | None = None,
+) -> int:
     """Run the window. With ``screenshot``: open ``path``, lay out, render, save a PNG of the
     whole window and exit (0 when written). A fresh default layout is used then, so the
     picture does not depend on the user's saved settings."""
@@ -79,7 +95,8 @@ def main(path: str | None = None, *, screenshot: str | None = None, size: tuple[
         # error is one line on stderr
         prompts = ScriptedPrompts(
             unsaved_changes="discard",
-            error=lambda message: print(f"sv3dvision gui: error: {message}", file=sys.stderr))
+            error=lambda message: print(f"sv3dvision gui: error: {message}", file=sys.stderr),
+        )
     window = MainWindow(settings, prompts=prompts)
     if screenshot:
         window.resize(*size)

@@ -8,34 +8,107 @@ segment detection on a 3008x2000 photo, takes ~0.1 s) and its thread ends; its r
 never applied, and the window is free at once. The parameters show the values the last run chose automatically; any of them
 can be set by hand and the extraction re-run (semi-automatic mode for cluttered scenes).
 """
+
 from __future__ import annotations
 
 import time
 from dataclasses import fields
 
 from PySide6.QtCore import QObject, QThread, QTimer, Signal
-from PySide6.QtWidgets import (QCheckBox, QDoubleSpinBox, QFormLayout, QGroupBox, QHBoxLayout,
-                               QLabel, QProgressBar, QPushButton, QVBoxLayout, QWidget)
+from PySide6.QtWidgets import (
+    QCheckBox,
+    QDoubleSpinBox,
+    QFormLayout,
+    QGroupBox,
+    QHBoxLayout,
+    QLabel,
+    QProgressBar,
+    QPushButton,
+    QVBoxLayout,
+    QWidget,
+)
 
 from ..core import AXES
 from ..core.auto import STAGE_DONE, AutoParams, analyze_image
 
 # what runs once a stage has finished (the core names the finished stage)
-NEXT_STEP = {"segments": "Merging collinear segments", "merging": "Finding the three directions",
-             "clustering": "Estimating the lens distortion", "distortion": "Fitting the vanishing points",
-             "vps": "Calibrating the camera", "calibration": "Finishing", "done": "Done"}
+NEXT_STEP = {
+    "segments": "Merging collinear segments",
+    "merging": "Finding the three directions",
+    "clustering": "Estimating the lens distortion",
+    "distortion": "Fitting the vanishing points",
+    "vps": "Calibrating the camera",
+    "calibration": "Finishing",
+    "done": "Done",
+}
 
 # (field, label, decimals, minimum, maximum, tooltip)
 PARAMETERS = (
-    ("min_length_px", "Minimum segment length", 1, 2.0, 1000.0, "Shorter segments are ignored (px)"),
-    ("merge_angle_deg", "Merge: slope tolerance", 2, 0.01, 20.0, "Collinear pieces are joined within this angle (°)"),
-    ("merge_dist_px", "Merge: orthogonal distance", 2, 0.01, 50.0, "… and this distance from each other's line (px)"),
+    (
+        "min_length_px",
+        "Minimum segment length",
+        1,
+        2.0,
+        1000.0,
+        "Shorter segments are ignored (px)",
+    ),
+    (
+        "merge_angle_deg",
+        "Merge: slope tolerance",
+        2,
+        0.01,
+        20.0,
+        "Collinear pieces are joined within this angle (°)",
+    ),
+    (
+        "merge_dist_px",
+        "Merge: orthogonal distance",
+        2,
+        0.01,
+        50.0,
+        "… and this distance from each other's line (px)",
+    ),
     ("merge_gap_px", "Merge: largest gap", 1, 0.0, 1000.0, "… and this gap along the line (px)"),
-    ("inlier_sigma_px", "Clustering: endpoint σ", 2, 0.01, 20.0, "Endpoint σ behind the adaptive inlier threshold (px)"),
-    ("inlier_min_angle_deg", "Clustering: min. inlier angle", 2, 0.01, 20.0, "Floor of the inlier angle threshold (°)"),
-    ("support_length_px", "Direction support length", 1, 1.0, 5000.0, "A direction needs two segments at least this long (px)"),
-    ("max_side", "Detection resolution", 0, 200.0, 20000.0, "Segments are detected on the pyramid level whose longer side is at most this (px)"),
-    ("n_samples", "Triplet search samples", 0, 10.0, 10000.0, "Minimal samples of the orthogonal-triplet search"),
+    (
+        "inlier_sigma_px",
+        "Clustering: endpoint σ",
+        2,
+        0.01,
+        20.0,
+        "Endpoint σ behind the adaptive inlier threshold (px)",
+    ),
+    (
+        "inlier_min_angle_deg",
+        "Clustering: min. inlier angle",
+        2,
+        0.01,
+        20.0,
+        "Floor of the inlier angle threshold (°)",
+    ),
+    (
+        "support_length_px",
+        "Direction support length",
+        1,
+        1.0,
+        5000.0,
+        "A direction needs two segments at least this long (px)",
+    ),
+    (
+        "max_side",
+        "Detection resolution",
+        0,
+        200.0,
+        20000.0,
+        "Segments are detected on the pyramid level whose longer side is at most this (px)",
+    ),
+    (
+        "n_samples",
+        "Triplet search samples",
+        0,
+        10.0,
+        10000.0,
+        "Minimal samples of the orthogonal-triplet search",
+    ),
 )
 INTEGER_FIELDS = {"max_side", "n_samples"}
 PROGRESS_STEPS = 1000  # the bar's range: fraction done x this
@@ -151,6 +224,7 @@ class AutoExtractor(QObject):
 
     def wait(self, timeout_s: float = 60.0) -> bool:
         from PySide6.QtCore import QCoreApplication
+
         end = time.perf_counter() + timeout_s
         while self.running and time.perf_counter() < end:
             QCoreApplication.processEvents()
@@ -293,8 +367,10 @@ class AutoExtractPanel(QWidget):
                 spin.setValue(float(value))
         c = result.counts or {}
         per = ", ".join(f"{a} {c.get(a, 0)}" for a in AXES)
-        lines = [f"Found {per}; outliers {c.get('outlier', c.get('outliers', 0))} "
-                 f"(of {c.get('merged', c.get('raw', 0))} segments) in {result.timings.get('total', 0):.2f} s."]
+        lines = [
+            f"Found {per}; outliers {c.get('outlier', c.get('outliers', 0))} "
+            f"(of {c.get('merged', c.get('raw', 0))} segments) in {result.timings.get('total', 0):.2f} s."
+        ]
         for p in result.problems:
             lines.append(("✖ " if p.severity == "error" else "⚠ ") + p.message)
         self.status.setText("\n".join(lines))

@@ -5,23 +5,40 @@ Values come from the latest Solution (camera frame and angles as in sv3dvision.c
 axis/tilt/swing in degrees, centre in world metres, Z up). A lock turns an estimated value
 into a known one (``set_camera``), e.g. the focal length of a calibrated camera.
 """
+
 from __future__ import annotations
 
 from PySide6.QtCore import Qt, Signal
 from PySide6.QtGui import QColor
-from PySide6.QtWidgets import (QCheckBox, QComboBox, QDoubleSpinBox, QFormLayout, QGroupBox,
-                               QHBoxLayout, QLabel, QListWidget, QListWidgetItem, QScrollArea,
-                               QVBoxLayout, QWidget)
+from PySide6.QtWidgets import (
+    QCheckBox,
+    QComboBox,
+    QDoubleSpinBox,
+    QFormLayout,
+    QGroupBox,
+    QHBoxLayout,
+    QLabel,
+    QListWidget,
+    QListWidgetItem,
+    QScrollArea,
+    QVBoxLayout,
+    QWidget,
+)
 
 from ..core.propagation import sigmas
 from ..core.report_dict import k_sigmas
 from .formatting import UNKNOWN, is_number, num, with_sigma
 
-MODES = (("auto", "Automatic", "3-VP when the three VPs are finite and well conditioned, else 2-VP"),
-         ("3vp", "3-VP", "Principal point = orthocentre of the VP triangle"),
-         ("2vp", "2-VP", "Principal point at the image centre (or the locked one); focal from two VPs"))
-MODE_USED = {"3vp": "3-VP (orthocentre of the VP triangle)", "2vp": "2-VP (principal point assumed)",
-             "known": "known intrinsics (locked)"}
+MODES = (
+    ("auto", "Automatic", "3-VP when the three VPs are finite and well conditioned, else 2-VP"),
+    ("3vp", "3-VP", "Principal point = orthocentre of the VP triangle"),
+    ("2vp", "2-VP", "Principal point at the image centre (or the locked one); focal from two VPs"),
+)
+MODE_USED = {
+    "3vp": "3-VP (orthocentre of the VP triangle)",
+    "2vp": "2-VP (principal point assumed)",
+    "known": "known intrinsics (locked)",
+}
 
 
 def _spin(lo: float, hi: float, decimals: int, step: float) -> QDoubleSpinBox:
@@ -106,9 +123,11 @@ class CameraPanel(QWidget):
 
         self.angles = {k: _value_label() for k in ("axis", "tilt", "swing")}
         self.horizon = _value_label()
-        self.horizon.setToolTip("Height of the horizon (the camera's eye level) where it crosses the "
-                                "photo's left and right edges, in undistorted pixels from the top "
-                                "row, with σ; the dotted lines on the photo are its 95 % band")
+        self.horizon.setToolTip(
+            "Height of the horizon (the camera's eye level) where it crosses the "
+            "photo's left and right edges, in undistorted pixels from the top "
+            "row, with σ; the dotted lines on the photo are its 95 % band"
+        )
         self.centre = {k: _value_label() for k in "XYZ"}
 
         intr = QGroupBox("Intrinsics")
@@ -232,7 +251,9 @@ class CameraPanel(QWidget):
             self.focal_mm.setText(UNKNOWN)
             return
         if self.sensor_mm.value() > 0 and self._width:
-            self.focal_mm.setText(f"{f * self.sensor_mm.value() / self._width:.2f} mm (sensor width)")
+            self.focal_mm.setText(
+                f"{f * self.sensor_mm.value() / self._width:.2f} mm (sensor width)"
+            )
         elif self._px_per_mm_exif:
             self.focal_mm.setText(f"{f / self._px_per_mm_exif:.2f} mm (EXIF focal plane)")
         else:
@@ -269,9 +290,13 @@ class CameraPanel(QWidget):
             elif ks:
                 self.k_sigma.setText(f"{num(ks[0], 5)}, {num(ks[1], 5)} (estimated)")
             else:
-                self.k_sigma.setText("— (entered: exact)" if (cam_known.k1 or cam_known.k2) else "— (no distortion)")
-            self.k_sigma.setToolTip("σ of k1, k2 when they were estimated from the lines (propagated into "
-                                    "every result); values typed in are taken as exact")
+                self.k_sigma.setText(
+                    "— (entered: exact)" if (cam_known.k1 or cam_known.k2) else "— (no distortion)"
+                )
+            self.k_sigma.setToolTip(
+                "σ of k1, k2 when they were estimated from the lines (propagated into "
+                "every result); values typed in are taken as exact"
+            )
         self.known_focal.setEnabled(self.lock_focal.isChecked())
         self.known_cx.setEnabled(self.lock_pp.isChecked())
         self.known_cy.setEnabled(self.lock_pp.isChecked())
@@ -295,12 +320,19 @@ class CameraPanel(QWidget):
             else:
                 for label in self.centre.values():
                     label.setText(UNKNOWN)
-                self.position_note.setText("Unknown until a reference distance (or two known "
-                                           "points) gives the scale.")
+                self.position_note.setText(
+                    "Unknown until a reference distance (or two known points) gives the scale."
+                )
         else:
             self._solved_f = self._solved_pp = None
             self.mode_used.setText(UNKNOWN)
-            for label in (self.focal, self.pp, *self.angles.values(), *self.centre.values(), self.horizon):
+            for label in (
+                self.focal,
+                self.pp,
+                *self.angles.values(),
+                *self.centre.values(),
+                self.horizon,
+            ):
                 label.setText(UNKNOWN)
             self.position_note.setText("")
         # unlocked fields show the solved values, so a lock starts from them
@@ -319,6 +351,8 @@ class CameraPanel(QWidget):
         for p in problems:
             icon = "✖" if p.severity == "error" else "⚠"
             item = QListWidgetItem(f"{icon} {p.message}")
-            item.setForeground(QColor(210, 60, 50) if p.severity == "error" else QColor(200, 140, 0))
+            item.setForeground(
+                QColor(210, 60, 50) if p.severity == "error" else QColor(200, 140, 0)
+            )
             item.setToolTip(f"{p.code}" + (f" ({p.where})" if p.where else ""))
             self.problems.addItem(item)

@@ -11,6 +11,7 @@ Mouse: wheel zooms about the cursor; left-drag on an endpoint handle of the sele
 moves it; left-click selects the nearest line; left-drag elsewhere (or middle-drag) pans.
 In draw mode a left-drag draws a new line of the current direction.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -19,11 +20,19 @@ from PySide6.QtGui import QColor, QImage, QPainter, QPen, QTransform
 from PySide6.QtWidgets import QFrame, QGraphicsLineItem, QGraphicsScene, QGraphicsView, QWidget
 
 from ..core import AXES
-from .overlays import (AXIS_COLORS, OUTLIER_COLOR, AnnotationItem, LabelLayer, SegmentLayer,
-                       SelectionItem, cosmetic_pen, draw_placed)
+from .overlays import (
+    AXIS_COLORS,
+    OUTLIER_COLOR,
+    AnnotationItem,
+    LabelLayer,
+    SegmentLayer,
+    SelectionItem,
+    cosmetic_pen,
+    draw_placed,
+)
 
-OUTLIER = "outlier"      # the group of lines left out of the solve
-HIT_TOLERANCE_PX = 6.0   # how near (screen px) a click must be to pick a line or a handle
+OUTLIER = "outlier"  # the group of lines left out of the solve
+HIT_TOLERANCE_PX = 6.0  # how near (screen px) a click must be to pick a line or a handle
 MAX_SCALE = 64.0
 
 
@@ -31,7 +40,9 @@ def point_segment_distance(p: np.ndarray, segs: np.ndarray) -> np.ndarray:
     """Distance from point ``p`` (2,) to each segment of ``segs`` (N, 4)."""
     a, b = segs[:, 0:2], segs[:, 2:4]
     ab = b - a
-    t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-12), 0, 1)
+    t = np.clip(
+        np.einsum("ij,ij->i", p - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-12), 0, 1
+    )
     return np.hypot(*(a + t[:, None] * ab - p).T)
 
 
@@ -44,7 +55,7 @@ class Loupe(QWidget):
 
     SIZE = 176
 
-    def __init__(self, canvas: "ImageCanvas"):
+    def __init__(self, canvas: ImageCanvas):
         super().__init__(canvas.viewport())
         self.canvas = canvas
         self.zoom = 8.0
@@ -58,7 +69,11 @@ class Loupe(QWidget):
         self.centre = scene_pos
         vp = self.parentWidget().rect()
         # keep out from under the cursor: top-right corner, or top-left when the cursor is there
-        x = vp.width() - self.SIZE - 8 if view_pos.x() < vp.width() - self.SIZE - 40 or view_pos.y() > self.SIZE + 40 else 8
+        x = (
+            vp.width() - self.SIZE - 8
+            if view_pos.x() < vp.width() - self.SIZE - 40 or view_pos.y() > self.SIZE + 40
+            else 8
+        )
         self.move(x, 8)
         self.update()
 
@@ -67,8 +82,13 @@ class Loupe(QWidget):
         # scene px -> loupe px (the same mapping as scene().render(target, source) above)
         t = QTransform(scale, 0, 0, scale, -source.left() * scale, -source.top() * scale)
         c = self.SIZE / 2
-        placed = labels.place_in(labels.annotations.label_requests(scale), t, self.SIZE,
-                                 self.SIZE - 20, keep_off=[(c - 14, c - 14, c + 14, c + 14)])
+        placed = labels.place_in(
+            labels.annotations.label_requests(scale),
+            t,
+            self.SIZE,
+            self.SIZE - 20,
+            keep_off=[(c - 14, c - 14, c + 14, c + 14)],
+        )
         self.placed = placed  # (as LabelLayer.placed; the tests read it)
         draw_placed(painter, labels.font, placed, QRectF(0, 0, self.SIZE, self.SIZE))
 
@@ -94,8 +114,11 @@ class Loupe(QWidget):
         p.drawLine(QPointF(c, c - 12), QPointF(c, c - 3))
         p.drawLine(QPointF(c, c + 3), QPointF(c, c + 12))
         p.setPen(QColor(255, 255, 255))
-        p.drawText(QRectF(4, self.SIZE - 18, self.SIZE - 8, 16), Qt.AlignLeft,
-                   f"{self.centre.x():.1f}, {self.centre.y():.1f} px  ×{scale:.0f}")
+        p.drawText(
+            QRectF(4, self.SIZE - 18, self.SIZE - 8, 16),
+            Qt.AlignLeft,
+            f"{self.centre.x():.1f}, {self.centre.y():.1f} px  ×{scale:.0f}",
+        )
         p.setPen(QPen(QColor(0, 0, 0), 2))
         p.setBrush(Qt.NoBrush)
         p.drawRect(target.adjusted(1, 1, -1, -1))
@@ -214,7 +237,9 @@ class ImageCanvas(QGraphicsView):
             r = np.asarray(rejected.get(a, ()), bool)
             rej[a] = r if len(r) == len(new[a]) else np.zeros(len(new[a]), bool)
         changed = [g for g in new if not np.array_equal(new[g], self._lines[g])]
-        changed += [a for a in AXES if a not in changed and not np.array_equal(rej[a], self._rejected[a])]
+        changed += [
+            a for a in AXES if a not in changed and not np.array_equal(rej[a], self._rejected[a])
+        ]
         self._lines, self._rejected = new, rej
         for a in AXES:
             if a in changed:
@@ -279,8 +304,18 @@ class ImageCanvas(QGraphicsView):
         vp = self.viewport().rect()
         scale = min(vp.width() / rect.width(), vp.height() / rect.height()) * 0.95
         # let the view scroll to the construction even when it reaches far off the photo
-        self.scene().setSceneRect(self.scene().sceneRect().united(rect.adjusted(
-            -0.1 * rect.width(), -0.1 * rect.height(), 0.1 * rect.width(), 0.1 * rect.height())))
+        self.scene().setSceneRect(
+            self.scene()
+            .sceneRect()
+            .united(
+                rect.adjusted(
+                    -0.1 * rect.width(),
+                    -0.1 * rect.height(),
+                    0.1 * rect.width(),
+                    0.1 * rect.height(),
+                )
+            )
+        )
         self.setTransform(QTransform.fromScale(scale, scale))
         self.centerOn(rect.center())
         self._set_smoothing()
@@ -292,7 +327,9 @@ class ImageCanvas(QGraphicsView):
 
     def zoom_by(self, factor: float) -> None:
         self._fitted = False
-        self._apply_scale(self.current_scale() * factor, self.mapToScene(self.viewport().rect().center()))
+        self._apply_scale(
+            self.current_scale() * factor, self.mapToScene(self.viewport().rect().center())
+        )
 
     def _set_smoothing(self) -> None:
         # below 1:1 smooth the photo; at 1:1 and beyond show the real pixels
@@ -310,7 +347,7 @@ class ImageCanvas(QGraphicsView):
             return
         self._fitted = False
         old = self.current_scale()
-        new = float(np.clip(old * 1.25 ** steps, min(self._fit_scale() / 4, 1.0), MAX_SCALE))
+        new = float(np.clip(old * 1.25**steps, min(self._fit_scale() / 4, 1.0), MAX_SCALE))
         # snap to 1:1 when crossing it, so the real pixels are one wheel step away
         if (old < 1.0 < new) or (old > 1.0 > new):
             new = 1.0
@@ -428,8 +465,9 @@ class ImageCanvas(QGraphicsView):
             self._fitted = False
             return
         hover = self.hit_handle(pos) is not None
-        self.viewport().setCursor(Qt.OpenHandCursor if hover else
-                                  (Qt.CrossCursor if self.draw_mode else Qt.ArrowCursor))
+        self.viewport().setCursor(
+            Qt.OpenHandCursor if hover else (Qt.CrossCursor if self.draw_mode else Qt.ArrowCursor)
+        )
 
     def move_endpoint(self, scene_pos: QPointF) -> None:
         """Move the dragged endpoint to ``scene_pos`` (emits endpoint_dragged)."""
@@ -455,8 +493,9 @@ class ImageCanvas(QGraphicsView):
             if np.hypot(a.x() - scene_pos.x(), a.y() - scene_pos.y()) * self.current_scale() >= 4:
                 self.line_drawn.emit(self.draw_axis, (a.x(), a.y(), scene_pos.x(), scene_pos.y()))
             return
-        clicked = (self._press_pos is not None
-                   and (pos.toPoint() - self._press_pos).manhattanLength() < 4)
+        clicked = (
+            self._press_pos is not None and (pos.toPoint() - self._press_pos).manhattanLength() < 4
+        )
         self._pan_from = None
         self._press_pos = None
         if clicked and event.button() == Qt.LeftButton:

@@ -4,6 +4,7 @@ The SHA-256 is the one io computed over the exact file bytes the pixels were dec
 the photo is only ever read. Warnings from loading (image missing, changed since the
 project was made) are shown here in red too.
 """
+
 from __future__ import annotations
 
 from PySide6.QtCore import Qt
@@ -22,14 +23,35 @@ def _label(text: str = UNKNOWN) -> QLabel:
 class EvidencePanel(QWidget):
     def __init__(self, parent=None):
         super().__init__(parent)
-        self.fields = {k: _label() for k in ("file", "folder", "size", "pixels", "camera", "lens",
-                                              "focal", "sha256", "project", "warnings")}
+        self.fields = {
+            k: _label()
+            for k in (
+                "file",
+                "folder",
+                "size",
+                "pixels",
+                "camera",
+                "lens",
+                "focal",
+                "sha256",
+                "project",
+                "warnings",
+            )
+        }
         self.fields["sha256"].setStyleSheet("font-family: monospace;")
         form = QFormLayout(self)
-        for key, title in (("file", "File"), ("folder", "Folder"), ("size", "File size"),
-                           ("pixels", "Image"), ("camera", "Camera (EXIF)"), ("lens", "Lens"),
-                           ("focal", "Focal (EXIF)"), ("sha256", "SHA-256"),
-                           ("project", "Project"), ("warnings", "Warnings")):
+        for key, title in (
+            ("file", "File"),
+            ("folder", "Folder"),
+            ("size", "File size"),
+            ("pixels", "Image"),
+            ("camera", "Camera (EXIF)"),
+            ("lens", "Lens"),
+            ("focal", "Focal (EXIF)"),
+            ("sha256", "SHA-256"),
+            ("project", "Project"),
+            ("warnings", "Warnings"),
+        ):
             form.addRow(title, self.fields[key])
 
     def show_image(self, image_file, project_path=None, warnings=()) -> None:
@@ -42,8 +64,10 @@ class EvidencePanel(QWidget):
             f["file"].setText(image_file.path.name)
             f["folder"].setText(str(image_file.path.parent))
             f["size"].setText(file_size(len(image_file.data)))
-            f["pixels"].setText(f"{image_file.width} × {image_file.height} px"
-                                + (f", EXIF orientation {ex.orientation}" if ex.orientation != 1 else ""))
+            f["pixels"].setText(
+                f"{image_file.width} × {image_file.height} px"
+                + (f", EXIF orientation {ex.orientation}" if ex.orientation != 1 else "")
+            )
             f["camera"].setText(ex.camera_model or "not recorded")
             f["lens"].setText(ex.lens_model or "not recorded")
             parts = []

@@ -15,6 +15,7 @@ run on the current project and solution, the slow part off the GUI thread.
 * :class:`FacesPanel` — the proposed faces with a tick box each; ticked faces are exported
   and shown in 3-D.
 """
+
 from __future__ import annotations
 
 import importlib
@@ -23,8 +24,17 @@ from pathlib import Path
 
 import numpy as np
 from PySide6.QtCore import QObject, Qt, Signal
-from PySide6.QtWidgets import (QDialog, QDialogButtonBox, QFormLayout, QLabel, QLineEdit,
-                               QListWidget, QListWidgetItem, QVBoxLayout, QWidget)
+from PySide6.QtWidgets import (
+    QDialog,
+    QDialogButtonBox,
+    QFormLayout,
+    QLabel,
+    QLineEdit,
+    QListWidget,
+    QListWidgetItem,
+    QVBoxLayout,
+    QWidget,
+)
 
 # ExportRefused, check_solution: used by the window as exports.*
 from ..app.export import ExportRefused, check_solution, export_contents, write_export  # noqa: F401
@@ -69,20 +79,28 @@ def existing_files(paths) -> list[Path]:
 def confirm_replace_dialog(parent, paths: list[Path]) -> bool:
     """Ask before replacing existing files, naming each (a modal question)."""
     from PySide6.QtWidgets import QMessageBox
-    names = "\n".join(str(p) for p in paths[:12]) + (f"\n… and {len(paths) - 12} more"
-                                                    if len(paths) > 12 else "")
-    box = QMessageBox(QMessageBox.Warning, "sv3dvision",
-                      f"Replace {len(paths)} existing file(s)?" if len(paths) > 1
-                      else f"Replace the existing file {Path(paths[0]).name}?",
-                      QMessageBox.Yes | QMessageBox.Cancel, parent)
+
+    names = "\n".join(str(p) for p in paths[:12]) + (
+        f"\n… and {len(paths) - 12} more" if len(paths) > 12 else ""
+    )
+    box = QMessageBox(
+        QMessageBox.Warning,
+        "sv3dvision",
+        f"Replace {len(paths)} existing file(s)?"
+        if len(paths) > 1
+        else f"Replace the existing file {Path(paths[0]).name}?",
+        QMessageBox.Yes | QMessageBox.Cancel,
+        parent,
+    )
     box.setInformativeText(names)
     box.button(QMessageBox.Yes).setText("Replace")
     box.setDefaultButton(QMessageBox.Cancel)
     return box.exec() == QMessageBox.Yes
 
 
-def write_confirmed(files: list[tuple[Path, bytes]], protected: dict, confirm,
-                    confirmed=()) -> list[Path] | None:
+def write_confirmed(
+    files: list[tuple[Path, bytes]], protected: dict, confirm, confirmed=()
+) -> list[Path] | None:
     """Write an export's ``files`` (from :func:`export_files`) as one set, by the output
     rule. Existing files not already ``confirmed`` are named to ``confirm(paths) -> bool``
     first; None when it declines (nothing written). Raises OutputRefused / OSError."""
@@ -93,9 +111,17 @@ def write_confirmed(files: list[tuple[Path, bytes]], protected: dict, confirm,
     return write_export(files, protected, force=True)
 
 
-def export_files(project, solution, image_rgb: np.ndarray | None, fmt: str, level: str | None,
-                 out: Path, faces=None, input_info: dict | None = None,
-                 title: str = "") -> tuple[list[tuple[Path, bytes]], list[str]]:
+def export_files(
+    project,
+    solution,
+    image_rgb: np.ndarray | None,
+    fmt: str,
+    level: str | None,
+    out: Path,
+    faces=None,
+    input_info: dict | None = None,
+    title: str = "",
+) -> tuple[list[tuple[Path, bytes]], list[str]]:
     """The export ``fmt`` of ``solution`` to ``out``, built in memory, not written: (every
     file as (path, bytes), the model last; warnings). See :func:`write_confirmed`.
 
@@ -103,21 +129,42 @@ def export_files(project, solution, image_rgb: np.ndarray | None, fmt: str, leve
     as displayed, or None. faces : list of core.faces.Face (the ticked ones), or None for
     the project's or the proposed ones (as the command line does). Raises ExportRefused.
     """
-    return export_contents(project, solution, image_rgb, fmt, level, out, faces=faces,
-                           input_info=input_info, title=title)
+    return export_contents(
+        project,
+        solution,
+        image_rgb,
+        fmt,
+        level,
+        out,
+        faces=faces,
+        input_info=input_info,
+        title=title,
+    )
 
 
-def report_content(project, solution, image_file, case: str, title: str, examiner: str,
-                   figure_width_px: int):
+def report_content(
+    project, solution, image_file, case: str, title: str, examiner: str, figure_width_px: int
+):
     """The report of ``solution`` (HTML + figures), as ``sv3dvision report`` builds it."""
     from ..app.report import CaseInfo, ImageInfo, build_report
+
     if solution is None:
         raise ExportRefused("there is no solution yet (wait for the solve to finish)")
-    info = ImageInfo(Path(project.image.path).name, int(project.image.width or 0),
-                     int(project.image.height or 0), project.image.sha256,
-                     None if image_file is None else image_file.sha256)
-    return build_report(project, solution, None if image_file is None else image_file.bgr(), info,
-                        CaseInfo(case, title, examiner), figure_width_px=figure_width_px)
+    info = ImageInfo(
+        Path(project.image.path).name,
+        int(project.image.width or 0),
+        int(project.image.height or 0),
+        project.image.sha256,
+        None if image_file is None else image_file.sha256,
+    )
+    return build_report(
+        project,
+        solution,
+        None if image_file is None else image_file.bgr(),
+        info,
+        CaseInfo(case, title, examiner),
+        figure_width_px=figure_width_px,
+    )
 
 
 def user_message(err: BaseException) -> str:
@@ -138,9 +185,15 @@ def _preload_job_modules() -> None:
     seen to deadlock (the extraction's scipy.sparse import hung ``gui --screenshot`` in 3 runs
     of 14); a job then only finds modules already loaded. scipy.stats (~0.3 s, once) is for
     the Student quantiles of repeated takes in the report."""
-    for name in ("scipy.stats", "sv3dvision.io.export_gltf", "sv3dvision.io.export_mesh",
-                 "sv3dvision.io.export_scene", "sv3dvision.io.export_tables",
-                 "sv3dvision.io.export_vrml", "sv3dvision.app.report"):
+    for name in (
+        "scipy.stats",
+        "sv3dvision.io.export_gltf",
+        "sv3dvision.io.export_mesh",
+        "sv3dvision.io.export_scene",
+        "sv3dvision.io.export_tables",
+        "sv3dvision.io.export_vrml",
+        "sv3dvision.app.report",
+    ):
         importlib.import_module(name)
 
 
@@ -227,9 +280,11 @@ class FacesPanel(QWidget):
         self.list = QListWidget(self)
         self.list.setTextElideMode(Qt.ElideMiddle)  # a long name keeps its start and its end
         self.list.setAlternatingRowColors(True)  # two lines an entry: where each ends shows
-        self.list.setToolTip("Planar faces recorded in the project and proposed from the points "
-                             "and the area measurements; tick or untick one to choose what is "
-                             "exported and shown in 3-D (recorded in the project, undoable)")
+        self.list.setToolTip(
+            "Planar faces recorded in the project and proposed from the points "
+            "and the area measurements; tick or untick one to choose what is "
+            "exported and shown in 3-D (recorded in the project, undoable)"
+        )
         self.caption = QLabel(self)
         self.caption.setWordWrap(True)
         self.caption.setStyleSheet("color: #aaa;")
@@ -262,8 +317,10 @@ class FacesPanel(QWidget):
             item.setFlags(Qt.ItemIsEnabled | Qt.ItemIsUserCheckable | Qt.ItemIsSelectable)
             tip = f"{face.id}: {details}"
             if not face.points:
-                tip += ("\nbounded by the photo's extent and the solved points; recorded by its "
-                        "id, its outline follows the solution")
+                tip += (
+                    "\nbounded by the photo's extent and the solved points; recorded by its "
+                    "id, its outline follows the solution"
+                )
             else:
                 tip += "\ncorners: " + ", ".join(face.points)
             item.setToolTip(tip)
@@ -287,6 +344,9 @@ class FacesPanel(QWidget):
 
     def _ticked(self, item: QListWidgetItem) -> None:
         # the boxes as they are now (the project may not have caught up with earlier ticks)
-        on = {self.list.item(i).data(Qt.UserRole) for i in range(self.list.count())
-              if self.list.item(i).checkState() == Qt.Checked}
+        on = {
+            self.list.item(i).data(Qt.UserRole)
+            for i in range(self.list.count())
+            if self.list.item(i).checkState() == Qt.Checked
+        }
         self.record.emit([f for f in self.faces if f.id in on])

@@ -1,6 +1,7 @@
 """Numbers for people on screen: the one formatter of :mod:`sv3dvision.app.presentation`
 (σ to two significant digits, the value at the same decimal; unknown is an em dash, never
 "nan" or "inf"), plus file sizes."""
+
 from __future__ import annotations
 
 from ..app.presentation import (
@@ -13,8 +14,17 @@ from ..app.presentation import (
     with_sigma,
 )
 
-__all__ = ["UNKNOWN", "fixed", "interval_text", "is_number", "unit_symbol", "value_sigma_texts",
-           "with_sigma", "num", "file_size"]
+__all__ = [
+    "UNKNOWN",
+    "fixed",
+    "interval_text",
+    "is_number",
+    "unit_symbol",
+    "value_sigma_texts",
+    "with_sigma",
+    "num",
+    "file_size",
+]
 
 
 def num(x, digits: int = 2) -> str:

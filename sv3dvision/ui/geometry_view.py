@@ -11,6 +11,7 @@ Beside it (:class:`GaussianSphere`): each line's interpretation-plane normal
 direction lie on the great circle orthogonal to that direction (its VP), which is what the
 clustering finds.
 """
+
 from __future__ import annotations
 
 import math
@@ -73,15 +74,20 @@ class GeometryItem(QGraphicsItem):
         for a, xy in self.vps.items():
             segs = np.asarray(lines.get(a, ()), float).reshape(-1, 4)
             if cam is not None and (cam.k1 or cam.k2) and len(segs):
-                segs = undistort_pixels(segs.reshape(-1, 2), cam.f, cam.cx, cam.cy,
-                                        cam.k1, cam.k2).reshape(-1, 4)
+                segs = undistort_pixels(
+                    segs.reshape(-1, 2), cam.f, cam.cx, cam.cy, cam.k1, cam.k2
+                ).reshape(-1, 4)
             if len(segs) > MAX_RAYS_PER_AXIS:
                 length = np.hypot(segs[:, 2] - segs[:, 0], segs[:, 3] - segs[:, 1])
                 segs = segs[np.argsort(-length)[:MAX_RAYS_PER_AXIS]]
             path = QPainterPath()
             for u1, v1, u2, v2 in segs.tolist():
                 # from the endpoint farther from the VP, through the segment, to the VP
-                far = (u1, v1) if math.hypot(u1 - xy[0], v1 - xy[1]) > math.hypot(u2 - xy[0], v2 - xy[1]) else (u2, v2)
+                far = (
+                    (u1, v1)
+                    if math.hypot(u1 - xy[0], v1 - xy[1]) > math.hypot(u2 - xy[0], v2 - xy[1])
+                    else (u2, v2)
+                )
                 path.moveTo(*far)
                 path.lineTo(*xy)
             self.rays[a] = path
@@ -95,8 +101,12 @@ class GeometryItem(QGraphicsItem):
     def construction_rect(self, image_rect: QRectF, limit: float = 6.0) -> QRectF:
         """The photo and the finite VPs within ``limit`` photo sizes of it: what to show."""
         rect = QRectF(image_rect)
-        reach = image_rect.adjusted(-limit * image_rect.width(), -limit * image_rect.height(),
-                                    limit * image_rect.width(), limit * image_rect.height())
+        reach = image_rect.adjusted(
+            -limit * image_rect.width(),
+            -limit * image_rect.height(),
+            limit * image_rect.width(),
+            limit * image_rect.height(),
+        )
         for xy in self.vps.values():
             if reach.contains(QPointF(*xy)):
                 rect = rect.united(QRectF(xy[0] - 1, xy[1] - 1, 2, 2))
@@ -146,8 +156,14 @@ class GeometryItem(QGraphicsItem):
             painter.drawEllipse(p, r, r)
             painter.drawLine(p - QPointF(r, r), p + QPointF(r, r))
             painter.drawLine(p - QPointF(r, -r), p + QPointF(r, -r))
-            what = "principal point (orthocentre)" if self.mode == "3vp" else "principal point (assumed)"
-            draw_label(painter, p, f"{what} ({self.pp[0]:.1f}, {self.pp[1]:.1f})", QColor(255, 120, 255))
+            what = (
+                "principal point (orthocentre)"
+                if self.mode == "3vp"
+                else "principal point (assumed)"
+            )
+            draw_label(
+                painter, p, f"{what} ({self.pp[0]:.1f}, {self.pp[1]:.1f})", QColor(255, 120, 255)
+            )
         if self._shown(4) and self.horizon is not None:
             a, b, c = self.horizon
             rect = self._rect
@@ -166,8 +182,13 @@ class GeometryItem(QGraphicsItem):
             # the radius up and to the left, away from the principal point's label
             end = self.pp + self.f * np.array([-math.sqrt(0.5), -math.sqrt(0.5)])
             painter.drawLine(QPointF(*self.pp), QPointF(*end))
-            draw_label(painter, QPointF(*end), f"radius f = {self.f:.1f} px", QColor(0, 230, 230),
-                       offset=(-60, -6))
+            draw_label(
+                painter,
+                QPointF(*end),
+                f"radius f = {self.f:.1f} px",
+                QColor(0, 230, 230),
+                offset=(-60, -6),
+            )
         for a, xy in self.vps.items():
             painter.setPen(cosmetic_pen(AXIS_COLORS[a], 2.0))
             painter.setBrush(AXIS_COLORS[a])
@@ -217,7 +238,9 @@ class GaussianSphere(QWidget):
             if not len(segs):
                 continue
             if k1 or k2:
-                segs = undistort_pixels(segs.reshape(-1, 2), K[0, 0], K[0, 2], K[1, 2], k1, k2).reshape(-1, 4)
+                segs = undistort_pixels(
+                    segs.reshape(-1, 2), K[0, 0], K[0, 2], K[1, 2], k1, k2
+                ).reshape(-1, 4)
             self.normals[g] = interpretation_normals(segs, K)
         self.update()
 
@@ -262,8 +285,11 @@ class GaussianSphere(QWidget):
             p.setPen(AXIS_COLORS[a])
             p.drawText(q + QPointF(6, -4), a)
         p.setPen(QColor(200, 200, 200))
-        p.drawText(QRectF(4, 2, self.width() - 8, 16), Qt.AlignLeft,
-                   "Gaussian sphere: line normals; ■ directions")
+        p.drawText(
+            QRectF(4, 2, self.width() - 8, 16),
+            Qt.AlignLeft,
+            "Gaussian sphere: line normals; ■ directions",
+        )
         p.drawText(QRectF(4, self.height() - 16, self.width() - 8, 16), Qt.AlignLeft, self.note)
         p.end()
 
@@ -304,9 +330,18 @@ class GeometryPanel(QWidget):
     def set_caption(self, solution) -> None:
         cam = solution.camera if solution is not None else None
         if cam is None:
-            self.caption.setText("No camera yet: at least two directions with two lines each are needed.")
+            self.caption.setText(
+                "No camera yet: at least two directions with two lines each are needed."
+            )
             return
-        how = ("the orthocentre of the VP triangle" if cam.mode == "3vp" else
-               "assumed (2-VP mode)" if cam.mode == "2vp" else "known (locked)")
-        self.caption.setText(f"Principal point ({cam.cx:.1f}, {cam.cy:.1f}) px is {how}; "
-                             f"focal length f = {cam.f:.1f} px, the radius of the sphere of view.")
+        how = (
+            "the orthocentre of the VP triangle"
+            if cam.mode == "3vp"
+            else "assumed (2-VP mode)"
+            if cam.mode == "2vp"
+            else "known (locked)"
+        )
+        self.caption.setText(
+            f"Principal point ({cam.cx:.1f}, {cam.cy:.1f}) px is {how}; "
+            f"focal length f = {cam.f:.1f} px, the radius of the sphere of view."
+        )

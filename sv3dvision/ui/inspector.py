@@ -5,13 +5,31 @@ shows; 2000+ lines cost nothing until scrolled into view. Residuals come from th
 solution: the geometric distance (px) of the line to its direction's vanishing point, and
 whether the robust fit rejected it. Lines marked as outliers are not in the solve.
 """
+
 from __future__ import annotations
 
 import numpy as np
-from PySide6.QtCore import QAbstractItemModel, QItemSelection, QItemSelectionModel, QModelIndex, Qt, Signal
+from PySide6.QtCore import (
+    QAbstractItemModel,
+    QItemSelection,
+    QItemSelectionModel,
+    QModelIndex,
+    Qt,
+    Signal,
+)
 from PySide6.QtGui import QBrush, QColor, QKeySequence, QShortcut
-from PySide6.QtWidgets import (QAbstractItemView, QComboBox, QHBoxLayout, QHeaderView, QLabel,
-                               QPushButton, QToolButton, QTreeView, QVBoxLayout, QWidget)
+from PySide6.QtWidgets import (
+    QAbstractItemView,
+    QComboBox,
+    QHBoxLayout,
+    QHeaderView,
+    QLabel,
+    QPushButton,
+    QToolButton,
+    QTreeView,
+    QVBoxLayout,
+    QWidget,
+)
 
 from ..core import AXES
 from .canvas import OUTLIER
@@ -134,7 +152,7 @@ class LineTreeModel(QAbstractItemModel):
                 r = self.residuals[g][used]
                 k = int((~used).sum())
                 if len(r):
-                    text += f", RMS {np.sqrt(np.mean(r ** 2)):.2f} px"
+                    text += f", RMS {np.sqrt(np.mean(r**2)):.2f} px"
                 text += f", {k} rejected by the fit" if k else ", all used"
             return text
         if role == Qt.ForegroundRole and column == 0:
@@ -158,14 +176,19 @@ class LineTreeModel(QAbstractItemModel):
                 return "outlier" if column == 3 else None
             r, j = self.residuals[g], self.rejected[g]
             if column == 2:
-                return UNKNOWN if r is None or not np.isfinite(r[i]) else f"{round(float(r[i]), 2) + 0.0:+.2f}"
+                return (
+                    UNKNOWN
+                    if r is None or not np.isfinite(r[i])
+                    else f"{round(float(r[i]), 2) + 0.0:+.2f}"
+                )
             if column == 3:
                 return UNKNOWN if j is None else ("rejected" if j[i] else "used")
         if role == Qt.ToolTipRole and g in AXES:
             r, j = self.residuals[g], self.rejected[g]
             if r is not None and j is not None:
-                return (f"{g}{i + 1}: {abs(r[i]):.2f} px from the vanishing point of {g}; "
-                        + ("rejected by the robust fit (not used)" if j[i] else "used in the fit"))
+                return f"{g}{i + 1}: {abs(r[i]):.2f} px from the vanishing point of {g}; " + (
+                    "rejected by the robust fit (not used)" if j[i] else "used in the fit"
+                )
         if role == Qt.ForegroundRole:
             if g == OUTLIER or (self.rejected.get(g) is not None and self.rejected[g][i]):
                 return QBrush(QColor(150, 150, 150))
@@ -213,12 +236,17 @@ class LineInspector(QWidget):
 
         self.draw_button = QPushButton("Draw line")
         self.draw_button.setCheckable(True)
-        self.draw_button.setToolTip("Drag on the photo to draw a new line of the chosen direction (L)")
+        self.draw_button.setToolTip(
+            "Drag on the photo to draw a new line of the chosen direction (L)"
+        )
         self.draw_axis = QComboBox()
         self.draw_axis.addItems(list(AXES))
-        self.draw_button.toggled.connect(lambda on: self.draw_toggled.emit(on, self.draw_axis.currentText()))
+        self.draw_button.toggled.connect(
+            lambda on: self.draw_toggled.emit(on, self.draw_axis.currentText())
+        )
         self.draw_axis.currentTextChanged.connect(
-            lambda a: self.draw_toggled.emit(self.draw_button.isChecked(), a))
+            lambda a: self.draw_toggled.emit(self.draw_button.isChecked(), a)
+        )
         top = QHBoxLayout()
         top.addWidget(self.draw_button)
         top.addWidget(QLabel("direction"))
@@ -246,7 +274,9 @@ class LineInspector(QWidget):
         actions.addWidget(self.outlier_button)
         actions.addWidget(self.delete_button)
         actions.addStretch(1)
-        QShortcut(QKeySequence.Delete, self.tree, activated=lambda: self._emit(self.delete_requested))
+        QShortcut(
+            QKeySequence.Delete, self.tree, activated=lambda: self._emit(self.delete_requested)
+        )
 
         layout = QVBoxLayout(self)
         layout.setContentsMargins(4, 4, 4, 4)

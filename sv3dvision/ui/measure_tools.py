@@ -52,6 +52,7 @@ Qt dialogs by default, tests pass a :class:`~sv3dvision.ui.prompts.ScriptedPromp
 The tools never solve: a drag is one gesture of the controller (``begin_gesture`` ..
 ``end_gesture``); the controller's owner decides when to solve (the window's scheduler).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -113,8 +114,10 @@ def face_planarity(solution, face_id: str, names) -> str | None:
     if shape == "collinear":
         return f"face {face_id}: its points are on one line, not a face; the export will skip it"
     if shape == "not_planar":
-        return (f"face {face_id}: its points are not on one plane (one is {dev * 1000:.1f} mm "
-                f"off the best plane); the export will warn and skip it")
+        return (
+            f"face {face_id}: its points are not on one plane (one is {dev * 1000:.1f} mm "
+            f"off the best plane); the export will warn and skip it"
+        )
     return None
 
 
@@ -146,8 +149,14 @@ class MeasureTools(QObject):
     toolChanged = Signal(str)
     projectChanged = Signal(str)  # the controller's change kind: "undo", "redo", "project", ...
 
-    def __init__(self, controller: Controller, view=None, parent: QObject | None = None, *,
-                 prompts: Prompts | None = None):
+    def __init__(
+        self,
+        controller: Controller,
+        view=None,
+        parent: QObject | None = None,
+        *,
+        prompts: Prompts | None = None,
+    ):
         super().__init__(parent)
         self.controller = controller
         self.view = view
@@ -158,7 +167,7 @@ class MeasureTools(QObject):
         self.highlighted: set[str] = set()
         self.selected_point: str | None = None
         self.ticked_faces = None  # callable -> [FaceSpec] the exports write now (main window)
-        self.face_ids = None      # callable -> ids of the faces recorded or proposed
+        self.face_ids = None  # callable -> ids of the faces recorded or proposed
         self._drag: str | None = None
         self._gesture = 0
         self._evaluator: LiveEvaluator | None = None
@@ -239,7 +248,11 @@ class MeasureTools(QObject):
         n = len(self.pending.picks)
         t = self.tool
         if t == "height":
-            return "click the top (e.g. the head)" if n == 0 else "click the foot: it snaps below the top"
+            return (
+                "click the top (e.g. the head)"
+                if n == 0
+                else "click the foot: it snaps below the top"
+            )
         needed = TOOLS[t][3]
         if needed:
             if n < needed:
@@ -248,11 +261,17 @@ class MeasureTools(QObject):
         if t == "area":
             return "click the corners; click the first again, press Enter or double-click to close"
         if t == "face":
-            return ("click the face's corners (existing points) in order; click the first again, "
-                    "press Enter or double-click to close")
-        return {"select": "drag a point to move it", "floor": "click a point on the floor",
-                "distance": "click two points", "angle": "click P, Q (the vertex), R",
-                "reference": "click the two points of the known distance"}[t]
+            return (
+                "click the face's corners (existing points) in order; click the first again, "
+                "press Enter or double-click to close"
+            )
+        return {
+            "select": "drag a point to move it",
+            "floor": "click a point on the floor",
+            "distance": "click two points",
+            "angle": "click P, Q (the vertex), R",
+            "reference": "click the two points of the known distance",
+        }[t]
 
     def set_highlighted(self, measurement_ids) -> None:
         """Measurements to highlight (the table's selection)."""
@@ -335,17 +354,26 @@ class MeasureTools(QObject):
             return
         # measurement tools: existing points, or new floor points (a face: existing only)
         names = self.pending.names()
-        if tool in ("area", "face") and hit is not None and names and hit == names[0] and len(names) >= 3:
+        if (
+            tool in ("area", "face")
+            and hit is not None
+            and names
+            and hit == names[0]
+            and len(names) >= 3
+        ):
             return self.finish()
         if hit is not None and hit in names:
             self.message.emit(f"{hit} is already part of this {tool}")
             return
         if tool == "face" and hit is None:
-            self.message.emit("a face's corners are points of the project: click one (place a "
-                              "point first with a point tool)")
+            self.message.emit(
+                "a face's corners are points of the project: click one (place a "
+                "point first with a point tool)"
+            )
             return
-        self.pending.picks.append(hit if hit is not None else
-                                  (self._new_name(n for n in names), Point(xy=xy, on="floor")))
+        self.pending.picks.append(
+            hit if hit is not None else (self._new_name(n for n in names), Point(xy=xy, on="floor"))
+        )
         n = len(self.pending.picks)
         if (tool in ("distance", "reference") and n == 2) or (tool == "angle" and n == 3):
             return self.finish()
@@ -354,7 +382,9 @@ class MeasureTools(QObject):
         self.message.emit(self._hint())
 
     def _xy_of(self, pick) -> tuple[float, float]:
-        return tuple(self.controller.project.points[pick].xy) if isinstance(pick, str) else pick[1].xy
+        return (
+            tuple(self.controller.project.points[pick].xy) if isinstance(pick, str) else pick[1].xy
+        )
 
     def _height_click(self, xy, hit) -> None:
         if not self.pending.picks:
@@ -362,8 +392,9 @@ class MeasureTools(QObject):
                 self.pending.picks.append(("foot", hit))
             else:
                 self.pending.picks.append(("top", xy))
-            self.message.emit("click the top: it snaps above the foot" if hit is not None
-                              else self._hint())
+            self.message.emit(
+                "click the top: it snaps above the foot" if hit is not None else self._hint()
+            )
             return
         kind, first = self.pending.picks[0]
         project = self.controller.project
@@ -374,8 +405,9 @@ class MeasureTools(QObject):
             top_xy = vertical_snap(project.points[foot].xy, xy, solution)
         else:
             foot = self._new_name()
-            edits.append(commands.add_point(foot, Point(xy=vertical_snap(first, xy, solution),
-                                                        on="floor")))
+            edits.append(
+                commands.add_point(foot, Point(xy=vertical_snap(first, xy, solution), on="floor"))
+            )
             top_xy = first
         top = self._new_name([foot])
         edits.append(commands.add_point(top, Point(xy=top_xy, on="vertical_line", through=foot)))
@@ -396,7 +428,10 @@ class MeasureTools(QObject):
             anchor = self.controller.project.points[first].xy if kind == "foot" else first
             self.preview = [tuple(anchor), vertical_snap(anchor, xy, self.controller.solution)]
         elif TOOLS[self.tool][2] is not None:
-            self.preview = [tuple(self.controller.project.points[self.pending.names()[-1]].xy), tuple(xy)]
+            self.preview = [
+                tuple(self.controller.project.points[self.pending.names()[-1]].xy),
+                tuple(xy),
+            ]
         else:
             self.preview = [self._xy_of(p) for p in self.pending.picks] + [tuple(xy)]
         self._update()
@@ -415,8 +450,11 @@ class MeasureTools(QObject):
         self.cancel()
         if tool == "reference":
             reference = self.prompts.reference(
-                list(self.controller.project.points) + [p[0] for p in picks if not isinstance(p, str)],
-                names[0], names[1])
+                list(self.controller.project.points)
+                + [p[0] for p in picks if not isinstance(p, str)],
+                names[0],
+                names[1],
+            )
             if reference is None:
                 return
             edits.append(commands.add_reference(reference))
@@ -473,8 +511,9 @@ class MeasureTools(QObject):
             return {}
         p = self.controller.project.points[self._drag]
         if p.on == "vertical_line" and p.through in self.controller.project.points:
-            xy = vertical_snap(self.controller.project.points[p.through].xy, xy,
-                               self.controller.solution)
+            xy = vertical_snap(
+                self.controller.project.points[p.through].xy, xy, self.controller.solution
+            )
         self.controller.apply(commands.move_point(self._drag, xy, gesture=self._gesture))
         result = self._evaluator.evaluate(self.controller.project)
         self.liveValues.emit(result.values)
@@ -500,8 +539,11 @@ class MeasureTools(QObject):
     def set_constraint(self, name: str, on: str, through=None) -> bool:
         """Change the constraint of point ``name`` (undoable; refused if inconsistent)."""
         p = self.controller.project.points[name]
-        return self._apply(commands.set_point(name, Point(xy=p.xy, on=on, through=through,
-                                                          xyz=p.xyz, sigma_xyz=p.sigma_xyz)))
+        return self._apply(
+            commands.set_point(
+                name, Point(xy=p.xy, on=on, through=through, xyz=p.xyz, sigma_xyz=p.sigma_xyz)
+            )
+        )
 
     def open_reference_dialog(self, first: str | None = None, second: str | None = None) -> bool:
         reference = self.prompts.reference(list(self.controller.project.points), first, second)
@@ -523,8 +565,10 @@ class MeasureTools(QObject):
         spin.setSingleStep(0.1)
         spin.setSuffix(" px")
         spin.setValue(self.controller.project.point_sigma_px)
-        spin.setToolTip("σ of a clicked point, pixels (each coordinate); use the loupe to "
-                        "place to sub-pixel and lower it")
+        spin.setToolTip(
+            "σ of a clicked point, pixels (each coordinate); use the loupe to "
+            "place to sub-pixel and lower it"
+        )
         spin.editingFinished.connect(lambda: self.set_point_sigma(spin.value()))
         self.sigma_box = spin
         bar.addWidget(spin)
@@ -540,8 +584,13 @@ class MeasureTools(QObject):
         hit_handle = getattr(self.view, "hit_handle", None)
         return hit_handle is not None and hit_handle(event.position()) is not None
 
-    _FILTERED = (QEvent.KeyPress, QEvent.MouseButtonPress, QEvent.MouseMove,
-                 QEvent.MouseButtonRelease, QEvent.MouseButtonDblClick)
+    _FILTERED = (
+        QEvent.KeyPress,
+        QEvent.MouseButtonPress,
+        QEvent.MouseMove,
+        QEvent.MouseButtonRelease,
+        QEvent.MouseButtonDblClick,
+    )
 
     def eventFilter(self, obj, event) -> bool:
         # the event type first, before touching the view: a view being destroyed sends its

@@ -1,6 +1,7 @@
 """The widgets of the measuring tools (:class:`~sv3dvision.ui.measure_tools.MeasureTools`
 drives them): the tool feedback drawn on the canvas, the reference distance dialog and the
 point constraint editor."""
+
 from __future__ import annotations
 
 from typing import TYPE_CHECKING
@@ -54,6 +55,7 @@ class MeasureOverlay(QGraphicsObject):
             p = QPen(color, width, style)
             p.setCosmetic(True)
             return p
+
         scale = painter.worldTransform().m11() or 1.0
         for m in project.measurements:
             if m.id not in self.tools.highlighted:
@@ -86,8 +88,15 @@ class MeasureOverlay(QGraphicsObject):
 class ReferenceDialog(QDialog):
     """Two points, the known length between them (m) and its σ (m)."""
 
-    def __init__(self, point_names: list[str], first: str | None = None, second: str | None = None,
-                 length: float = 1.0, sigma: float = 0.002, parent: QWidget | None = None):
+    def __init__(
+        self,
+        point_names: list[str],
+        first: str | None = None,
+        second: str | None = None,
+        length: float = 1.0,
+        sigma: float = 0.002,
+        parent: QWidget | None = None,
+    ):
         super().__init__(parent)
         self.setWindowTitle("Reference distance")
         self.a, self.b = QComboBox(self), QComboBox(self)
@@ -120,8 +129,11 @@ class ReferenceDialog(QDialog):
         form.addRow(buttons)
 
     def reference(self) -> Reference:
-        return Reference((self.a.currentText(), self.b.currentText()), float(self.length.value()),
-                         float(self.sigma.value()))
+        return Reference(
+            (self.a.currentText(), self.b.currentText()),
+            float(self.length.value()),
+            float(self.sigma.value()),
+        )
 
     def _accept(self) -> None:
         if self.a.currentText() == self.b.currentText():
@@ -142,7 +154,9 @@ class ConstraintEditor(QWidget):
         self.name: str | None = None
         self.title = QLabel("no point selected", self)
         self.on = QComboBox(self)
-        self.on.addItems(["floor", "vertical_line", "vertical", "horizontal", "X", "Y", "Z", "known"])
+        self.on.addItems(
+            ["floor", "vertical_line", "vertical", "horizontal", "X", "Y", "Z", "known"]
+        )
         self.through = [QComboBox(self), QComboBox(self)]
         self.apply_button = QPushButton("Apply", self)
         self.apply_button.clicked.connect(self.apply)
@@ -158,8 +172,9 @@ class ConstraintEditor(QWidget):
         form.addRow(self.error)
         self.on.currentTextChanged.connect(self._enable)
         tools.pointSelected.connect(self.set_point)
-        tools.projectChanged.connect(lambda kind: self.set_point(self.name)
-                                     if kind in ("undo", "redo", "project") else None)
+        tools.projectChanged.connect(
+            lambda kind: self.set_point(self.name) if kind in ("undo", "redo", "project") else None
+        )
         self.set_point(None)
 
     def _enable(self, on: str) -> None:
@@ -196,8 +211,13 @@ class ConstraintEditor(QWidget):
             return False
         on = self.on.currentText()
         n = {"floor": 0, "known": 0, "vertical": 2}.get(on, 1)
-        through = (None if n == 0 else self.through[0].currentText() if n == 1
-                   else (self.through[0].currentText(), self.through[1].currentText()))
+        through = (
+            None
+            if n == 0
+            else self.through[0].currentText()
+            if n == 1
+            else (self.through[0].currentText(), self.through[1].currentText())
+        )
         messages = []
         self.tools.message.connect(messages.append)
         try:

@@ -18,22 +18,39 @@ the controller by itself (subscribes to its changes). Signals and slots:
 Labels and reference values are edited in place (double-click) and go through the
 controller as undoable commands.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from PySide6.QtCore import (QAbstractTableModel, QItemSelectionModel, QModelIndex, QRect,
-                            QSortFilterProxyModel, Qt, Signal)
+from PySide6.QtCore import (
+    QAbstractTableModel,
+    QItemSelectionModel,
+    QModelIndex,
+    QRect,
+    QSortFilterProxyModel,
+    Qt,
+    Signal,
+)
 from PySide6.QtGui import QBrush, QColor, QFont, QGuiApplication, QKeySequence, QShortcut
-from PySide6.QtWidgets import (QAbstractItemView, QHBoxLayout, QHeaderView, QInputDialog,
-                               QLabel, QPushButton, QTableView, QVBoxLayout, QWidget)
+from PySide6.QtWidgets import (
+    QAbstractItemView,
+    QHBoxLayout,
+    QHeaderView,
+    QInputDialog,
+    QLabel,
+    QPushButton,
+    QTableView,
+    QVBoxLayout,
+    QWidget,
+)
 
+from ..app.presentation import ci95, fixed, interval_text, unit_symbol, value_sigma_texts
 from ..io.export_tables import csv_table
 from ..model import commands
+from ..model.commands import ModelError
 from ..model.controller import Change, Controller
 from ..model.live import LiveEvaluator, TakeSummary
-from ..model.commands import ModelError
-from ..app.presentation import ci95, fixed, interval_text, unit_symbol, value_sigma_texts
 
 # (key, header, tooltip)
 COLUMNS = (
@@ -91,14 +108,19 @@ class Row:
         """The raw value of column ``key`` (numbers for sorting, text otherwise)."""
         st = self.takes.statistics if self.takes else None
         return {
-            "label": self.label or self.id, "kind": self.kind, "points": " – ".join(self.points),
-            "value": self.value, "sigma": self.sigma,
+            "label": self.label or self.id,
+            "kind": self.kind,
+            "points": " – ".join(self.points),
+            "value": self.value,
+            "sigma": self.sigma,
             "ci95": None if self.ci95 is None else self.ci95[0],
             "unit": unit_symbol(self.unit),
             "n": len(self.takes.values) if self.takes else 0,
-            "mean": st.mean if st else None, "S": st.S if st else None,
+            "mean": st.mean if st else None,
+            "S": st.S if st else None,
             "t_interval": st.half_width if st else None,
-            "reference": self.reference, "discrepancy": self.discrepancy,
+            "reference": self.reference,
+            "discrepancy": self.discrepancy,
         }[key]
 
     def text(self, key: str) -> str:
@@ -112,7 +134,9 @@ class Row:
             return "" if self.ci95 is None else interval_text(self.value, self.sigma, u)
         st = self.takes.statistics if self.takes else None
         if key in ("mean", "S"):
-            return "" if st is None else value_sigma_texts(st.mean, st.S, u)[0 if key == "mean" else 1]
+            return (
+                "" if st is None else value_sigma_texts(st.mean, st.S, u)[0 if key == "mean" else 1]
+            )
         if key == "t_interval":
             if st is None:
                 return ""
@@ -144,8 +168,12 @@ class _TableView(QTableView):
     range, every cell of it costing its data() calls."""
 
     def dataChanged(self, top_left, bottom_right, roles=()) -> None:
-        if (top_left.isValid() and bottom_right.isValid() and top_left != bottom_right
-                and top_left.column() == bottom_right.column()):
+        if (
+            top_left.isValid()
+            and bottom_right.isValid()
+            and top_left != bottom_right
+            and top_left.column() == bottom_right.column()
+        ):
             c = top_left.column()
             vp = self.viewport()
             vp.update(QRect(self.columnViewportPosition(c), 0, self.columnWidth(c), vp.height()))
@@ -162,12 +190,16 @@ class MeasurementTableModel(QAbstractTableModel):
         self.controller = controller
         self.rows: list[Row] = []
         self.live = False  # a drag is in progress: values are live, structure unchanged
-        self._roles = {_DISPLAY: self._display, int(Qt.EditRole.value): self._edit,
-                       SORT_ROLE: self._sort, ID_ROLE: lambda row, col: row.id,
-                       int(Qt.TextAlignmentRole.value): self._align,
-                       int(Qt.ForegroundRole.value): self._foreground,
-                       int(Qt.FontRole.value): self._font,
-                       int(Qt.ToolTipRole.value): self._tooltip}
+        self._roles = {
+            _DISPLAY: self._display,
+            int(Qt.EditRole.value): self._edit,
+            SORT_ROLE: self._sort,
+            ID_ROLE: lambda row, col: row.id,
+            int(Qt.TextAlignmentRole.value): self._align,
+            int(Qt.ForegroundRole.value): self._foreground,
+            int(Qt.FontRole.value): self._font,
+            int(Qt.ToolTipRole.value): self._tooltip,
+        }
         self._unsubscribe = controller.subscribe(self._on_change)
         self.refresh()
 
@@ -198,10 +230,20 @@ class MeasurementTableModel(QAbstractTableModel):
         for m in project.measurements:
             r = results.get(m.id)
             summary = evaluator.take_summary(project, m) if (evaluator and m.takes) else None
-            rows.append(Row(m.id, m.label, m.kind, tuple(m.points),
-                            r.value if r else None, r.sigma if r else None,
-                            r.ci95 if r else None, r.unit if r else "", summary,
-                            m.reference_value))
+            rows.append(
+                Row(
+                    m.id,
+                    m.label,
+                    m.kind,
+                    tuple(m.points),
+                    r.value if r else None,
+                    r.sigma if r else None,
+                    r.ci95 if r else None,
+                    r.unit if r else "",
+                    summary,
+                    m.reference_value,
+                )
+            )
         self.beginResetModel()
         self.rows = rows
         self.live = False
@@ -217,8 +259,9 @@ class MeasurementTableModel(QAbstractTableModel):
                 row.value = values[row.id]
                 first = first or not row.live
                 row.live = True
-                row.ci95 = (None if row.value is None or row.sigma is None
-                            else ci95(row.value, row.sigma))
+                row.ci95 = (
+                    None if row.value is None or row.sigma is None else ci95(row.value, row.sigma)
+                )
                 if row.texts is not None:  # only the texts of the columns a drag changes
                     for key in _LIVE_KEYS:
                         row.texts[COL[key]] = row.text(key)
@@ -231,8 +274,9 @@ class MeasurementTableModel(QAbstractTableModel):
                 for key in ("value", "ci95"):
                     self.dataChanged.emit(self.index(0, COL[key]), self.index(last, COL[key]))
             if any(r.reference is not None for r in self.rows):
-                self.dataChanged.emit(self.index(0, COL["discrepancy"]),
-                                      self.index(last, COL["discrepancy"]))
+                self.dataChanged.emit(
+                    self.index(0, COL["discrepancy"]), self.index(last, COL["discrepancy"])
+                )
 
     def row_of(self, mid: str) -> int:
         for i, r in enumerate(self.rows):
@@ -311,8 +355,9 @@ class MeasurementTableModel(QAbstractTableModel):
         if key == "n" and row.takes is not None:
             st = row.takes.statistics
             s = st.S if st is not None else row.sigma
-            return "takes: " + ", ".join(value_sigma_texts(v, s, row.unit)[0]
-                                         for v in row.takes.values)
+            return "takes: " + ", ".join(
+                value_sigma_texts(v, s, row.unit)[0] for v in row.takes.values
+            )
         return None
 
     def flags(self, index: QModelIndex):
@@ -346,21 +391,50 @@ class MeasurementTableModel(QAbstractTableModel):
     def csv_text(self, rows: list[int] | None = None) -> str:
         """The rows (all by default) as CSV with a header, numbers unrounded, the id first;
         text cells neutralised against formula injection (io.export_tables.csv_table)."""
-        header = ["id", "label", "kind", "points", "value", "sigma", "ci95_low", "ci95_high",
-                  "unit", "takes", "mean", "S", "t_half_width", "reference", "discrepancy"]
+        header = [
+            "id",
+            "label",
+            "kind",
+            "points",
+            "value",
+            "sigma",
+            "ci95_low",
+            "ci95_high",
+            "unit",
+            "takes",
+            "mean",
+            "S",
+            "t_half_width",
+            "reference",
+            "discrepancy",
+        ]
 
         def num(x):
             return None if x is None else float(x)
+
         table = []
-        for i in (range(len(self.rows)) if rows is None else rows):
+        for i in range(len(self.rows)) if rows is None else rows:
             r = self.rows[i]
             st = r.takes.statistics if r.takes else None
-            table.append([r.id, r.label or "", r.kind, " ".join(r.points), num(r.value),
-                          num(r.sigma), num(r.ci95[0] if r.ci95 else None),
-                          num(r.ci95[1] if r.ci95 else None), r.unit,
-                          len(r.takes.values) if r.takes else 0, num(st.mean if st else None),
-                          num(st.S if st else None), num(st.half_width if st else None),
-                          num(r.reference), num(r.discrepancy)])
+            table.append(
+                [
+                    r.id,
+                    r.label or "",
+                    r.kind,
+                    " ".join(r.points),
+                    num(r.value),
+                    num(r.sigma),
+                    num(r.ci95[0] if r.ci95 else None),
+                    num(r.ci95[1] if r.ci95 else None),
+                    r.unit,
+                    len(r.takes.values) if r.takes else 0,
+                    num(st.mean if st else None),
+                    num(st.S if st else None),
+                    num(st.half_width if st else None),
+                    num(r.reference),
+                    num(r.discrepancy),
+                ]
+            )
         return csv_table(header, table, lineterminator="\n")
 
 
@@ -382,7 +456,9 @@ class MeasurementTable(QWidget):
         self.view.sortByColumn(-1, Qt.AscendingOrder)  # project order until a header is clicked
         self.view.setSelectionBehavior(QAbstractItemView.SelectRows)
         self.view.setSelectionMode(QAbstractItemView.ExtendedSelection)
-        self.view.setEditTriggers(QAbstractItemView.DoubleClicked | QAbstractItemView.EditKeyPressed)
+        self.view.setEditTriggers(
+            QAbstractItemView.DoubleClicked | QAbstractItemView.EditKeyPressed
+        )
         self.view.setAlternatingRowColors(True)
         self.view.verticalHeader().setVisible(False)
         # columns are fitted to their contents on a full refresh only: ResizeToContents
@@ -399,8 +475,10 @@ class MeasurementTable(QWidget):
         self.copy_button = QPushButton("Copy CSV", self)
         self.copy_button.clicked.connect(self.copy_csv)
         self.take_button = QPushButton("Record take", self)
-        self.take_button.setToolTip("Record the current positions of the selected measurement's "
-                                    "points as one more take (e.g. another operator's)")
+        self.take_button.setToolTip(
+            "Record the current positions of the selected measurement's "
+            "points as one more take (e.g. another operator's)"
+        )
         self.take_button.clicked.connect(self.record_take)
         self.status = QLabel(self)
         buttons = QHBoxLayout()
@@ -455,8 +533,9 @@ class MeasurementTable(QWidget):
         sm = self.view.selectionModel()
         for mid in keep:
             src = self.model.index(self.model.row_of(mid), 0)
-            sm.select(self.proxy.mapFromSource(src),
-                      QItemSelectionModel.Select | QItemSelectionModel.Rows)
+            sm.select(
+                self.proxy.mapFromSource(src), QItemSelectionModel.Select | QItemSelectionModel.Rows
+            )
         self._selection_changed()
 
     def select_measurement(self, mid: str | None) -> None:

@@ -17,13 +17,23 @@ measurements through it (and the values of every label). Those are drawn by
 its device-pixel cache (redrawn only when something else changes, or on zoom); the labels
 of the points whose anchor did not move keep their place (:meth:`LabelLayer.layout`).
 """
+
 from __future__ import annotations
 
 import math
 
 import numpy as np
 from PySide6.QtCore import QPointF, QRectF, Qt
-from PySide6.QtGui import QColor, QFont, QFontMetrics, QPainter, QPainterPath, QPen, QPixmap, QPolygonF
+from PySide6.QtGui import (
+    QColor,
+    QFont,
+    QFontMetrics,
+    QPainter,
+    QPainterPath,
+    QPen,
+    QPixmap,
+    QPolygonF,
+)
 from PySide6.QtWidgets import QGraphicsItem
 
 from ..app.presentation import AXIS_RGB
@@ -58,8 +68,14 @@ def view_scale(painter: QPainter) -> float:
     return math.hypot(t.m11(), t.m12()) or 1.0
 
 
-def draw_label(painter: QPainter, anchor: QPointF, text: str, color: QColor,
-               offset=(8, -8), background=QColor(0, 0, 0, 170)) -> None:
+def draw_label(
+    painter: QPainter,
+    anchor: QPointF,
+    text: str,
+    color: QColor,
+    offset=(8, -8),
+    background=QColor(0, 0, 0, 170),
+) -> None:
     """Text at ``anchor`` (scene) + ``offset`` (device px), on a dark box for legibility."""
     device = painter.worldTransform().map(anchor)
     painter.save()
@@ -198,10 +214,10 @@ class AnnotationItem(QGraphicsItem):
         self.setZValue(5)
         self.setCacheMode(QGraphicsItem.DeviceCoordinateCache)
         self.image_rect = QRectF()
-        self.vps: dict = {}          # axis -> VanishingPoint
+        self.vps: dict = {}  # axis -> VanishingPoint
         self.horizon_px: np.ndarray | None = None  # (M, 2) distorted px polyline
         self.horizon_band_px: list = []  # polylines (distorted px) of its 95 % band's edges
-        self.points: dict = {}       # name -> (u, v)
+        self.points: dict = {}  # name -> (u, v)
         self.measurements: list = []  # (label, [(u, v), ...], closed, point names)
         self.live_points: frozenset = frozenset()  # drawn by live_item, not cached
         self.live_values: dict = {}  # measurement id -> value, while a point is dragged
@@ -242,15 +258,21 @@ class AnnotationItem(QGraphicsItem):
             changed = False
         self._project = project
         old_points, old_geometry = self.points, [m[1:] for m in self.measurements]
-        if self._live_at is not None and (project is None or self._live_at.keys() != project.points.keys()
-                                          or any(p.xy != self._live_at[n] for n, p in project.points.items())):
+        if self._live_at is not None and (
+            project is None
+            or self._live_at.keys() != project.points.keys()
+            or any(p.xy != self._live_at[n] for n, p in project.points.items())
+        ):
             # the points moved since the live values were computed (the next move of a
             # drag, whose values follow; an undo after a drag)
             self.live_values, self._live_at = {}, None
         self._set_points(solution, project)
         geometry = [m[1:] for m in self.measurements]
-        if changed or old_points.keys() != self.points.keys() \
-                or [g[1:] for g in old_geometry] != [g[1:] for g in geometry]:
+        if (
+            changed
+            or old_points.keys() != self.points.keys()
+            or [g[1:] for g in old_geometry] != [g[1:] for g in geometry]
+        ):
             moved = None  # not (only) a move of points: everything is redrawn
         else:
             moved = frozenset(n for n, xy in self.points.items() if old_points[n] != xy)
@@ -277,10 +299,16 @@ class AnnotationItem(QGraphicsItem):
             for axis, vp in solution.vanishing_points.items():
                 xy = vp.xy
                 finite = xy is not None and bool(np.all(np.isfinite(xy)))
-                ell = (image_geometry.ellipse_axes(vp.cov_xy, CHI2_2DOF_95)
-                       if finite and vp.cov_xy is not None else None)
-                self.vps[axis] = (np.asarray(xy, float) if finite else None, ell,
-                                  np.asarray(vp.h, float))
+                ell = (
+                    image_geometry.ellipse_axes(vp.cov_xy, CHI2_2DOF_95)
+                    if finite and vp.cov_xy is not None
+                    else None
+                )
+                self.vps[axis] = (
+                    np.asarray(xy, float) if finite else None,
+                    ell,
+                    np.asarray(vp.h, float),
+                )
 
     def _set_points(self, solution, project) -> None:
         self.points = {n: p.xy for n, p in project.points.items()} if project is not None else {}
@@ -403,8 +431,13 @@ class AnnotationItem(QGraphicsItem):
         n = np.array([-d[1], d[0]])
         L, W = 26 * s, 9 * s
         base = tip - L * d
-        head = QPolygonF([QPointF(*tip), QPointF(*(base + 0.45 * L * d + W * n)),
-                          QPointF(*(base + 0.45 * L * d - W * n))])
+        head = QPolygonF(
+            [
+                QPointF(*tip),
+                QPointF(*(base + 0.45 * L * d + W * n)),
+                QPointF(*(base + 0.45 * L * d - W * n)),
+            ]
+        )
         painter.setPen(cosmetic_pen(QColor(0, 0, 0), 1.0))
         painter.setBrush(color)
         painter.drawPolygon(head)
@@ -425,17 +458,47 @@ class AnnotationItem(QGraphicsItem):
             for axis, (xy, _, h) in self.vps.items():
                 color = AXIS_COLORS.get(axis, OUTLIER_COLOR)
                 if xy is not None:
-                    out.append((float(xy[0]), float(xy[1]), 0.0, 0.0, f"VP {axis}", color,
-                                LABEL_BACKGROUND, ("vp", axis)))
+                    out.append(
+                        (
+                            float(xy[0]),
+                            float(xy[1]),
+                            0.0,
+                            0.0,
+                            f"VP {axis}",
+                            color,
+                            LABEL_BACKGROUND,
+                            ("vp", axis),
+                        )
+                    )
                 arrow = self._vp_arrow(axis, xy, h, s)
                 if arrow is not None:
                     tip, d, text = arrow
-                    out.append((float(tip[0]), float(tip[1]), -26.0 * d[0], -26.0 * d[1],
-                                text, color, LABEL_BACKGROUND, ("arrow", axis)))
+                    out.append(
+                        (
+                            float(tip[0]),
+                            float(tip[1]),
+                            -26.0 * d[0],
+                            -26.0 * d[1],
+                            text,
+                            color,
+                            LABEL_BACKGROUND,
+                            ("arrow", axis),
+                        )
+                    )
         if self.show_horizon and self.horizon_px is not None:
             u, v = self.horizon_px[len(self.horizon_px) // 8]
-            out.append((float(u), float(v), 0.0, 0.0, "horizon", HORIZON_COLOR, LABEL_BACKGROUND,
-                        ("horizon",)))
+            out.append(
+                (
+                    float(u),
+                    float(v),
+                    0.0,
+                    0.0,
+                    "horizon",
+                    HORIZON_COLOR,
+                    LABEL_BACKGROUND,
+                    ("horizon",),
+                )
+            )
         if self.show_points:
             white = QColor(255, 255, 255)
             for k, (label, xy, _, _) in enumerate(self.measurements):
@@ -443,11 +506,22 @@ class AnnotationItem(QGraphicsItem):
                     n = len(xy)
                     u = sum(p[0] for p in xy) / n
                     v = sum(p[1] for p in xy) / n
-                    out.append((float(u), float(v), 0.0, 0.0, label, white, LABEL_BACKGROUND,
-                                ("m", k)))
+                    out.append(
+                        (float(u), float(v), 0.0, 0.0, label, white, LABEL_BACKGROUND, ("m", k))
+                    )
             for name, (u, v) in self.points.items():
-                out.append((float(u), float(v), 0.0, 0.0, name, POINT_LABEL_COLOR,
-                            POINT_LABEL_BACKGROUND, ("p", name)))
+                out.append(
+                    (
+                        float(u),
+                        float(v),
+                        0.0,
+                        0.0,
+                        name,
+                        POINT_LABEL_COLOR,
+                        POINT_LABEL_BACKGROUND,
+                        ("p", name),
+                    )
+                )
         return out
 
     def markers(self) -> list[tuple[float, float, float]]:
@@ -459,8 +533,11 @@ class AnnotationItem(QGraphicsItem):
         if self.show_points:
             out += [(float(u), float(v), POINT_MARKER_PX) for u, v in self.points.values()]
         if self.show_vps:
-            out += [(float(xy[0]), float(xy[1]), VP_MARKER_PX)
-                    for xy, _, _ in self.vps.values() if xy is not None]
+            out += [
+                (float(xy[0]), float(xy[1]), VP_MARKER_PX)
+                for xy, _, _ in self.vps.values()
+                if xy is not None
+            ]
         return out
 
 
@@ -501,7 +578,9 @@ class LabelLayer:
         self._sizes: dict[str, tuple[float, float]] = {}
         self._pixmaps: dict = {}  # labels drawn, see draw_placed
         self._key = None
-        self.placed: list[tuple] = []  # (box [4], leader, anchor (2,), text, color, background, key)
+        self.placed: list[
+            tuple
+        ] = []  # (box [4], leader, anchor (2,), text, color, background, key)
 
     def set_font(self, font: QFont) -> None:
         self.font = QFont(font)
@@ -527,8 +606,14 @@ class LabelLayer:
         scale = math.hypot(transform.m11(), transform.m12()) or 1.0
         requests = self.annotations.label_requests(scale)
         markers = self.annotations.markers()
-        m11, m12, m21, m22, dx, dy = (transform.m11(), transform.m12(), transform.m21(),
-                                      transform.m22(), transform.dx(), transform.dy())
+        m11, m12, m21, m22, dx, dy = (
+            transform.m11(),
+            transform.m12(),
+            transform.m21(),
+            transform.m22(),
+            transform.dx(),
+            transform.dy(),
+        )
         kept, anchors = [], []
         for u, v, ox, oy, text, color, background, key in requests:
             x = m11 * u + m21 * v + dx + ox
@@ -540,7 +625,9 @@ class LabelLayer:
         for u, v, r in markers:
             x, y = m11 * u + m21 * v + dx, m12 * u + m22 * v + dy
             if -r <= x <= width + r and -r <= y <= height + r:
-                obstacles.append((round(x - r, 2), round(y - r, 2), round(x + r, 2), round(y + r, 2)))
+                obstacles.append(
+                    (round(x - r, 2), round(y - r, 2), round(x + r, 2), round(y + r, 2))
+                )
         state = (width, height, tuple(anchors), tuple(k[0] for k in kept), tuple(obstacles))
         if state == self._key:
             return False
@@ -554,10 +641,12 @@ class LabelLayer:
             for k, a in zip(kept, anchors):
                 p = before.get(k[3])
                 previous.append((p[0], p[1]) if p is not None and p[2] == a else None)
-            boxes, leader = replace_labels(anchors, sizes, (1.0, 1.0, width - 1.0, height - 1.0),
-                                           obstacles, previous)
-            self.placed = [(boxes[i].tolist(), bool(leader[i]), anchors[i], *kept[i])
-                           for i in range(len(kept))]
+            boxes, leader = replace_labels(
+                anchors, sizes, (1.0, 1.0, width - 1.0, height - 1.0), obstacles, previous
+            )
+            self.placed = [
+                (boxes[i].tolist(), bool(leader[i]), anchors[i], *kept[i]) for i in range(len(kept))
+            ]
         return True
 
     def paint(self, painter: QPainter, exposed: QRectF) -> None:
@@ -565,8 +654,9 @@ class LabelLayer:
         coordinates."""
         draw_placed(painter, self.font, self.placed, exposed, self._pixmaps)
 
-    def place_in(self, requests, transform, width: float, height: float,
-                 keep_off=()) -> list[tuple]:
+    def place_in(
+        self, requests, transform, width: float, height: float, keep_off=()
+    ) -> list[tuple]:
         """Labels of ``requests`` (:meth:`AnnotationItem.label_requests`) placed afresh for
         another view of the scene (the loupe): ``transform`` maps scene px to its device
         px, ``width`` x ``height``; ``keep_off`` boxes (device px) stay clear. Returns
@@ -580,13 +670,20 @@ class LabelLayer:
                 anchors.append((x, y))
         if not kept:
             return []
-        boxes, leader = place_labels(anchors, [self._size(k[0]) for k in kept],
-                                     (1.0, 1.0, width - 1.0, height - 1.0), list(keep_off))
-        return [(boxes[i].tolist(), bool(leader[i]), anchors[i], *kept[i]) for i in range(len(kept))]
+        boxes, leader = place_labels(
+            anchors,
+            [self._size(k[0]) for k in kept],
+            (1.0, 1.0, width - 1.0, height - 1.0),
+            list(keep_off),
+        )
+        return [
+            (boxes[i].tolist(), bool(leader[i]), anchors[i], *kept[i]) for i in range(len(kept))
+        ]
 
 
-def _label_pixmap(font: QFont, text: str, color: QColor, background: QColor, w: float,
-                  h: float, ratio: float) -> QPixmap:
+def _label_pixmap(
+    font: QFont, text: str, color: QColor, background: QColor, w: float, h: float, ratio: float
+) -> QPixmap:
     """A label's box and text drawn once (over the photo it composites exactly as drawn
     directly: source-over is associative)."""
     pm = QPixmap(math.ceil(w * ratio), math.ceil(h * ratio))
@@ -600,8 +697,9 @@ def _label_pixmap(font: QFont, text: str, color: QColor, background: QColor, w: 
     return pm
 
 
-def draw_placed(painter: QPainter, font: QFont, placed, exposed: QRectF,
-                pixmaps: dict | None = None) -> None:
+def draw_placed(
+    painter: QPainter, font: QFont, placed, exposed: QRectF, pixmaps: dict | None = None
+) -> None:
     """Draw placed labels (:attr:`LabelLayer.placed`) that meet ``exposed`` on a painter in
     device coordinates: a rounded dark box with the text, a leader line to the anchor of a
     label put away from it.

@@ -6,6 +6,7 @@ The window (:mod:`sv3dvision.ui.window`), the measuring tools
 :class:`Prompts`. :class:`QtPrompts` asks with Qt dialogs; :class:`ScriptedPrompts` answers
 from a script and never blocks (tests, ``sv3dvision gui --screenshot``).
 """
+
 from __future__ import annotations
 
 from collections.abc import Callable
@@ -34,12 +35,10 @@ class Prompts(Protocol):
     def confirm_replace(self, paths: list[Path]) -> bool:
         """Replace these existing files (each named)?"""
 
-    def report_fields(self, case: str, title: str,
-                      examiner: str) -> tuple[str, str, str] | None:
+    def report_fields(self, case: str, title: str, examiner: str) -> tuple[str, str, str] | None:
         """The report's case, title and examiner (the last ones given as defaults), or None."""
 
-    def reference(self, point_names: list[str], first: str | None,
-                  second: str | None) -> Any:
+    def reference(self, point_names: list[str], first: str | None, second: str | None) -> Any:
         """A :class:`~sv3dvision.model.project.Reference` (two points, length, σ), or None."""
 
     def face_name(self, default: str, taken: set[str]) -> str | None:
@@ -71,71 +70,98 @@ class QtPrompts:
     @staticmethod
     def _offscreen() -> bool:
         from PySide6.QtGui import QGuiApplication
+
         return QGuiApplication.platformName() == "offscreen"
 
     def error(self, message: str) -> None:
         from PySide6.QtWidgets import QMessageBox
+
         QMessageBox.critical(self.parent, APP_NAME, message)
 
     def unsaved_changes(self) -> str:
         from PySide6.QtWidgets import QMessageBox
-        box = QMessageBox(QMessageBox.Warning, APP_NAME, "The project has unsaved changes.",
-                          QMessageBox.Save | QMessageBox.Discard | QMessageBox.Cancel,
-                          self.parent)
+
+        box = QMessageBox(
+            QMessageBox.Warning,
+            APP_NAME,
+            "The project has unsaved changes.",
+            QMessageBox.Save | QMessageBox.Discard | QMessageBox.Cancel,
+            self.parent,
+        )
         box.setInformativeText("Save them before closing it?")
         answer = box.exec()
         return {QMessageBox.Save: "save", QMessageBox.Discard: "discard"}.get(answer, "cancel")
 
     def open_path(self, caption: str, start: str, file_filter: str) -> str | None:
         from PySide6.QtWidgets import QFileDialog
+
         path, _ = QFileDialog.getOpenFileName(self.parent, caption, start, file_filter)
         return path or None
 
     def save_path(self, caption: str, suggestion: str, file_filter: str) -> str | None:
         from PySide6.QtWidgets import QFileDialog
-        path, _ = QFileDialog.getSaveFileName(self.parent, caption, suggestion, file_filter,
-                                              options=QFileDialog.DontConfirmOverwrite)
+
+        path, _ = QFileDialog.getSaveFileName(
+            self.parent, caption, suggestion, file_filter, options=QFileDialog.DontConfirmOverwrite
+        )
         return path or None  # an existing file is confirmed by confirm_replace
 
     def confirm_replace(self, paths: list[Path]) -> bool:
         from .exports import confirm_replace_dialog
+
         return confirm_replace_dialog(self.parent, paths)
 
-    def report_fields(self, case: str, title: str,
-                      examiner: str) -> tuple[str, str, str] | None:
+    def report_fields(self, case: str, title: str, examiner: str) -> tuple[str, str, str] | None:
         from .exports import ReportDialog
+
         dialog = ReportDialog(case, title, examiner, parent=self.parent)
         return dialog.fields() if dialog.exec() else None
 
     def reference(self, point_names: list[str], first: str | None, second: str | None):
         from .measure_tools import ReferenceDialog
+
         dialog = ReferenceDialog(point_names, first, second, parent=self.parent)
         return dialog.reference() if dialog.exec() else None
 
     def face_name(self, default: str, taken: set[str]) -> str | None:
         from PySide6.QtWidgets import QInputDialog, QLineEdit
-        name, ok = QInputDialog.getText(self.parent, "Face", "Name of the new face:",
-                                        QLineEdit.Normal, default)
+
+        name, ok = QInputDialog.getText(
+            self.parent, "Face", "Name of the new face:", QLineEdit.Normal, default
+        )
         return name.strip() if ok else None
 
     def recovery(self, rec) -> str:
         if self._offscreen():
             return "later"
         from PySide6.QtWidgets import QMessageBox
+
         if rec.project is None:
-            box = QMessageBox(QMessageBox.Warning, APP_NAME, "An autosave file cannot be read.",
-                              QMessageBox.Discard | QMessageBox.Ignore, self.parent)
-            box.setInformativeText(f"{rec.error}\n\nDelete it, or keep it to look at later "
-                                   f"({rec.path})?")
+            box = QMessageBox(
+                QMessageBox.Warning,
+                APP_NAME,
+                "An autosave file cannot be read.",
+                QMessageBox.Discard | QMessageBox.Ignore,
+                self.parent,
+            )
+            box.setInformativeText(
+                f"{rec.error}\n\nDelete it, or keep it to look at later ({rec.path})?"
+            )
             return "discard" if box.exec() == QMessageBox.Discard else "later"
         when = (rec.saved_at or "an unknown time").replace("T", " ")
         text = f"sv3dvision ended without saving {rec.title}."
-        details = (f"Its changes were autosaved at {when} (UTC) on "
-                   f"{rec.host or 'this computer'}."
-                   + ("\n\nThe project file was saved again after that: the autosave may be "
-                      "older than the file." if rec.project_newer else "")
-                   + "\n\nRecover them? They will be shown as unsaved changes (Undo returns "
-                     "to the file).")
+        details = (
+            f"Its changes were autosaved at {when} (UTC) on "
+            f"{rec.host or 'this computer'}."
+            + (
+                "\n\nThe project file was saved again after that: the autosave may be "
+                "older than the file."
+                if rec.project_newer
+                else ""
+            )
+            + "\n\nRecover them? They will be shown as unsaved changes (Undo returns "
+            "to the file)."
+        )
         box = QMessageBox(QMessageBox.Question, APP_NAME, text, QMessageBox.NoButton, self.parent)
         recover = box.addButton("Recover", QMessageBox.AcceptRole)
         discard = box.addButton("Discard the changes", QMessageBox.DestructiveRole)
@@ -150,11 +176,18 @@ class QtPrompts:
         if self._offscreen():
             return False
         from PySide6.QtWidgets import QMessageBox
-        box = QMessageBox(QMessageBox.Warning, APP_NAME, f"The photo {missing.name} is not "
-                          "where the project says.", QMessageBox.Yes | QMessageBox.No,
-                          self.parent)
-        box.setInformativeText(f"Expected at {missing}.\n\nLocate it? The file you choose is "
-                               "checked against the SHA-256 the project recorded.")
+
+        box = QMessageBox(
+            QMessageBox.Warning,
+            APP_NAME,
+            f"The photo {missing.name} is not where the project says.",
+            QMessageBox.Yes | QMessageBox.No,
+            self.parent,
+        )
+        box.setInformativeText(
+            f"Expected at {missing}.\n\nLocate it? The file you choose is "
+            "checked against the SHA-256 the project recorded."
+        )
         box.button(QMessageBox.Yes).setText("Locate…")
         return box.exec() == QMessageBox.Yes
 
@@ -163,12 +196,20 @@ class QtPrompts:
 
     def use_different_photo(self, candidate) -> bool:
         from PySide6.QtWidgets import QMessageBox
+
         icon = QMessageBox.Critical if candidate.verdict == "different" else QMessageBox.Warning
-        box = QMessageBox(icon, APP_NAME, "This file is not verified as the project's photo.",
-                          QMessageBox.NoButton, self.parent)
-        box.setInformativeText(candidate.message + ".\n\nThe positions in the project may not "
-                               "fit it. Use it anyway? The project will then record this "
-                               "file's SHA-256.")
+        box = QMessageBox(
+            icon,
+            APP_NAME,
+            "This file is not verified as the project's photo.",
+            QMessageBox.NoButton,
+            self.parent,
+        )
+        box.setInformativeText(
+            candidate.message + ".\n\nThe positions in the project may not "
+            "fit it. Use it anyway? The project will then record this "
+            "file's SHA-256."
+        )
         use = box.addButton("Use this file anyway", QMessageBox.DestructiveRole)
         other = box.addButton("Choose another file", QMessageBox.RejectRole)
         box.setDefaultButton(other)
@@ -177,10 +218,19 @@ class QtPrompts:
 
 
 # What a ScriptedPrompts answers when the script says nothing: the user declines.
-DECLINED = {"unsaved_changes": "cancel", "open_path": None, "save_path": None,
-            "confirm_replace": False,
-            "report_fields": None, "reference": None, "face_name": None, "recovery": "later",
-            "locate_photo": False, "photo_file": None, "use_different_photo": False}
+DECLINED = {
+    "unsaved_changes": "cancel",
+    "open_path": None,
+    "save_path": None,
+    "confirm_replace": False,
+    "report_fields": None,
+    "reference": None,
+    "face_name": None,
+    "recovery": "later",
+    "locate_photo": False,
+    "photo_file": None,
+    "use_different_photo": False,
+}
 
 
 class ScriptedPrompts:

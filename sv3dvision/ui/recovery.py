@@ -20,14 +20,21 @@ The questions (recover an autosave? locate the photo? which file? use a file tha
 verified?) go through a :class:`~sv3dvision.ui.prompts.Prompts`: the window's
 (``window.prompts``) unless one is given.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
 
 from PySide6.QtCore import QCoreApplication, QObject, QTimer
 
-from ..io.autosave import (DEFAULT_INTERVAL_S, Autosaver, Recovery, discard_recovery,
-                           find_recoveries, recovery_edit)
+from ..io.autosave import (
+    DEFAULT_INTERVAL_S,
+    Autosaver,
+    Recovery,
+    discard_recovery,
+    find_recoveries,
+    recovery_edit,
+)
 from ..io.image import ImageError
 from ..io.relink import Candidate, check_candidate, relink_edit, suggest_locations
 
@@ -41,8 +48,9 @@ class SessionGuard(QObject):
     prompts : the questions (default: the window's ``prompts``, looked up when asked).
     """
 
-    def __init__(self, window, *, folder=None, interval_s: float = DEFAULT_INTERVAL_S,
-                 prompts=None):
+    def __init__(
+        self, window, *, folder=None, interval_s: float = DEFAULT_INTERVAL_S, prompts=None
+    ):
         super().__init__(window)
         self.window = window
         self.folder = folder
@@ -105,14 +113,20 @@ class SessionGuard(QObject):
         return recovered
 
     def _recover(self, rec: Recovery) -> bool:
-        base = rec.project_path if rec.project_path and Path(rec.project_path).exists() else rec.image_path
+        base = (
+            rec.project_path
+            if rec.project_path and Path(rec.project_path).exists()
+            else rec.image_path
+        )
         if base is None or not self.window.open_path(base):
             return False
         if not self.window.apply(recovery_edit(rec.project)):
             return False
         self.tick()  # this session's own snapshot first, then the old one may go
         discard_recovery(rec)
-        self.window.statusBar().showMessage("Recovered the autosaved changes: save to keep them", 10000)
+        self.window.statusBar().showMessage(
+            "Recovered the autosaved changes: save to keep them", 10000
+        )
         return True
 
     # --- a moved photo ------------------------------------------------------------------------
@@ -129,8 +143,11 @@ class SessionGuard(QObject):
             return None
         while True:
             suggestions = suggest_locations(project, w.project_path)
-            start = suggestions[0] if suggestions else (
-                w.project_path.parent if w.project_path else None)
+            start = (
+                suggestions[0]
+                if suggestions
+                else (w.project_path.parent if w.project_path else None)
+            )
             path = self.prompts.photo_file(start)
             if not path:
                 return None
@@ -142,8 +159,9 @@ class SessionGuard(QObject):
             if candidate.refused:
                 self.prompts.error(candidate.message)
                 continue
-            if (not candidate.acceptable_without_asking
-                    and not self.prompts.use_different_photo(candidate)):
+            if not candidate.acceptable_without_asking and not self.prompts.use_different_photo(
+                candidate
+            ):
                 continue
             break
         if not w.apply(relink_edit(candidate)):
@@ -152,5 +170,7 @@ class SessionGuard(QObject):
             w.set_image_file(candidate.image)
             w.statusBar().showMessage(candidate.message, 10000)
         else:
-            w.statusBar().showMessage(f"{candidate.message}. Save and reopen the project to show it.", 15000)
+            w.statusBar().showMessage(
+                f"{candidate.message}. Save and reopen the project to show it.", 15000
+            )
         return candidate

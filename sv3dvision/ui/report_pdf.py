@@ -18,6 +18,7 @@ dictionary and the XMP packet (``dc:description``) after Qt has written the file
 The PDF is made in memory and written atomically (:mod:`sv3dvision.io.atomic`). Works
 without a display with ``QT_QPA_PLATFORM=offscreen``.
 """
+
 from __future__ import annotations
 
 import os
@@ -57,6 +58,7 @@ def _app():
     """The running application, else a QApplication (not a QGuiApplication: a later widget in
     the same process, e.g. the GUI's tests after a report, needs the widget kind)."""
     from PySide6.QtWidgets import QApplication
+
     return QGuiApplication.instance() or QApplication([])
 
 
@@ -76,9 +78,10 @@ def split_pages(html: str) -> list[str]:
     chunks = html.split(NEW_PAGE)
     if len(chunks) == 1 or "<body>" not in html:
         return [html.replace(NEW_PAGE, "")]
-    head, tail = html[:html.index("<body>") + len("<body>")], "</body></html>"
-    return [c if c.endswith(tail) else c + tail for c in
-            [chunks[0]] + [head + c for c in chunks[1:]]]
+    head, tail = html[: html.index("<body>") + len("<body>")], "</body></html>"
+    return [
+        c if c.endswith(tail) else c + tail for c in [chunks[0]] + [head + c for c in chunks[1:]]
+    ]
 
 
 def _document(writer: QPdfWriter, content: ReportContent, html: str, size: QSizeF) -> QTextDocument:
@@ -88,8 +91,9 @@ def _document(writer: QPdfWriter, content: ReportContent, html: str, size: QSize
     doc.setDefaultFont(without_ligatures(doc.defaultFont()))
     for name, png in content.images.items():
         if f'"{name}"' in html:
-            doc.addResource(QTextDocument.ResourceType.ImageResource, QUrl(name),
-                            QImage.fromData(png))
+            doc.addResource(
+                QTextDocument.ResourceType.ImageResource, QUrl(name), QImage.fromData(png)
+            )
     doc.setHtml(html)
     doc.setPageSize(size)
     return doc
@@ -103,10 +107,14 @@ def pdf_bytes(content: ReportContent) -> bytes:
     writer = QPdfWriter(buf)
     writer.setPdfVersion(QPagedPaintDevice.PdfVersion.PdfVersion_A1b)
     writer.setResolution(RESOLUTION_DPI)
-    writer.setPageLayout(QPageLayout(QPageSize(QPageSize.PageSizeId.A4),
-                                     QPageLayout.Orientation.Portrait,
-                                     QMarginsF(MARGIN_MM, MARGIN_MM, MARGIN_MM, MARGIN_MM),
-                                     QPageLayout.Unit.Millimeter))
+    writer.setPageLayout(
+        QPageLayout(
+            QPageSize(QPageSize.PageSizeId.A4),
+            QPageLayout.Orientation.Portrait,
+            QMarginsF(MARGIN_MM, MARGIN_MM, MARGIN_MM, MARGIN_MM),
+            QPageLayout.Unit.Millimeter,
+        )
+    )
     writer.setTitle(content.title)
     writer.setAuthor(content.author)
     writer.setCreator(content.creator or "sv3dvision")
@@ -133,8 +141,9 @@ def pdf_bytes(content: ReportContent) -> bytes:
                 painter.restore()
                 painter.setFont(font)
                 text = content.page_text.replace("{n}", str(n)).replace("{total}", str(total))
-                painter.drawText(QRectF(0, h + 6, w, FOOTER_PX - 6),
-                                 int(Qt.AlignmentFlag.AlignHCenter), text)
+                painter.drawText(
+                    QRectF(0, h + 6, w, FOOTER_PX - 6), int(Qt.AlignmentFlag.AlignHCenter), text
+                )
     finally:
         painter.end()
     buf.close()
@@ -169,20 +178,27 @@ def add_subject(pdf: bytes, subject: str) -> bytes:
     if info is None:
         return pdf
     entries = re.sub(rb"/Subject\s*\((?:\\.|[^\\)])*\)\s*", b"", info.group(1))
-    objects = [(info_num, b"<<" + entries.rstrip() + b"\n/Subject " + _pdf_text(subject)
-                + b"\n>>")]
+    objects = [(info_num, b"<<" + entries.rstrip() + b"\n/Subject " + _pdf_text(subject) + b"\n>>")]
     catalog = re.search(rb"\n%d 0 obj\s*<<(.*?)>>\s*endobj" % int(root_ref.group(1)), pdf, re.S)
     meta_ref = catalog and re.search(rb"/Metadata\s+(\d+)\s+0\s+R", catalog.group(1))
     if meta_ref:
         meta_num = int(meta_ref.group(1))
-        xmp = re.search(rb"\n%d 0 obj\s*<<[^>]*>>\s*stream\r?\n(.*?)\r?\nendstream" % meta_num,
-                        pdf, re.S)
+        xmp = re.search(
+            rb"\n%d 0 obj\s*<<[^>]*>>\s*stream\r?\n(.*?)\r?\nendstream" % meta_num, pdf, re.S
+        )
         if xmp and b"</dc:creator>" in xmp.group(1):
-            desc = ('<dc:description><rdf:Alt><rdf:li xml:lang="x-default">'
-                    f"{escape(subject)}</rdf:li></rdf:Alt></dc:description>").encode()
+            desc = (
+                '<dc:description><rdf:Alt><rdf:li xml:lang="x-default">'
+                f"{escape(subject)}</rdf:li></rdf:Alt></dc:description>"
+            ).encode()
             packet = xmp.group(1).replace(b"</dc:creator>", b"</dc:creator>" + desc, 1)
-            objects.append((meta_num, b"<<\n/Type /Metadata /Subtype /XML\n/Length %d\n>>\n"
-                            b"stream\n" % len(packet) + packet + b"\nendstream"))
+            objects.append(
+                (
+                    meta_num,
+                    b"<<\n/Type /Metadata /Subtype /XML\n/Length %d\n>>\n"
+                    b"stream\n" % len(packet) + packet + b"\nendstream",
+                )
+            )
     out = bytearray(pdf if pdf.endswith(b"\n") else pdf + b"\n")
     offsets = []
     for num, obj in objects:
@@ -192,9 +208,15 @@ def add_subject(pdf: bytes, subject: str) -> bytes:
     out += b"xref\n"
     for num, off in sorted(offsets):
         out += b"%d 1\n%010d 00000 n \n" % (num, off)
-    out += (b"trailer\n<<\n/Size " + size.group(1) + b"\n/Info %d 0 R\n/Root " % info_num
-            + root_ref.group(1) + b" 0 R\n" + (ids.group(0) + b"\n" if ids else b"")
-            + b"/Prev %d\n>>\nstartxref\n%d\n%%%%EOF\n" % (prev, xref))
+    out += (
+        b"trailer\n<<\n/Size "
+        + size.group(1)
+        + b"\n/Info %d 0 R\n/Root " % info_num
+        + root_ref.group(1)
+        + b" 0 R\n"
+        + (ids.group(0) + b"\n" if ids else b"")
+        + b"/Prev %d\n>>\nstartxref\n%d\n%%%%EOF\n" % (prev, xref)
+    )
     return bytes(out)
 
 
@@ -204,7 +226,14 @@ def write_pdf(content: ReportContent, path: str | os.PathLike, footer: str | Non
     path = Path(path)
     if footer is not None:
         from ..app.translate import translate
-        content = replace(content, page_text=translate("report", "{footer} · page {n} of {total}")
-                          .replace("{footer}", footer) if footer else content.page_text)
+
+        content = replace(
+            content,
+            page_text=translate("report", "{footer} · page {n} of {total}").replace(
+                "{footer}", footer
+            )
+            if footer
+            else content.page_text,
+        )
     atomic_write_bytes(path, pdf_bytes(content))
     return path

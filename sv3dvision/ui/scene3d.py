@@ -23,9 +23,11 @@ photo is undistorted (cv2.undistort with the solved K, k1, k2) before it is put 
 every ray from the centre through a 3-D point crosses the image plane where that point is
 seen in the photo.
 """
+
 from __future__ import annotations
 
-from typing import Iterable, NamedTuple
+from collections.abc import Iterable
+from typing import NamedTuple
 
 import numpy as np
 import pyvista as pv
@@ -86,7 +88,9 @@ def solved_points(solution: Solution | None) -> dict[str, np.ndarray]:
     """``{id: (3,) world}`` of the points the solution placed in 3-D."""
     if solution is None:
         return {}
-    return {pid: np.asarray(p.xyz, float) for pid, p in solution.points.items() if p.xyz is not None}
+    return {
+        pid: np.asarray(p.xyz, float) for pid, p in solution.points.items() if p.xyz is not None
+    }
 
 
 def scene_extent(solution: Solution | None) -> tuple[np.ndarray, np.ndarray]:
@@ -123,14 +127,18 @@ def undistorted_photo(image: np.ndarray, solution: Solution) -> np.ndarray:
     """The photo as the ideal pinhole camera of the solution would have taken it (same K),
     reduced to at most :data:`MAX_TEXTURE_SIDE` pixels; ``(h, w, 3)`` uint8, RGB in, RGB out."""
     import cv2
+
     cam = solution.camera
     img = np.ascontiguousarray(image[..., :3])
     if cam.k1 or cam.k2:
         img = cv2.undistort(img, cam.K, np.array([cam.k1, cam.k2, 0.0, 0.0, 0.0]))
     scale = MAX_TEXTURE_SIDE / max(img.shape[:2])
     if scale < 1.0:
-        img = cv2.resize(img, (round(img.shape[1] * scale), round(img.shape[0] * scale)),
-                         interpolation=cv2.INTER_AREA)
+        img = cv2.resize(
+            img,
+            (round(img.shape[1] * scale), round(img.shape[0] * scale)),
+            interpolation=cv2.INTER_AREA,
+        )
     return img
 
 
@@ -149,8 +157,16 @@ def _cached(key, make):
 
 def _camera_key(image, solution: Solution) -> tuple:
     cam = solution.camera
-    return (id(image), np.shape(image), cam.f, cam.cx, cam.cy, cam.k1, cam.k2,
-            np.asarray(cam.R).tobytes())
+    return (
+        id(image),
+        np.shape(image),
+        cam.f,
+        cam.cx,
+        cam.cy,
+        cam.k1,
+        cam.k2,
+        np.asarray(cam.R).tobytes(),
+    )
 
 
 def frustum_corners(solution: Solution, depth: float) -> np.ndarray:
@@ -162,36 +178,68 @@ def frustum_corners(solution: Solution, depth: float) -> np.ndarray:
 def _camera_items(solution: Solution, image, mode: str, depth: float) -> list[SceneItem]:
     C = np.asarray(solution.camera.C, float)
     corners = frustum_corners(solution, depth)
-    edges = np.array([[C, c] for c in corners] + [[corners[i], corners[(i + 1) % 4]] for i in range(4)])
-    items = [SceneItem("camera_frustum", _segments(edges),
-                       dict(color=FRUSTUM_COLOR, line_width=2, pickable=False))]
+    edges = np.array(
+        [[C, c] for c in corners] + [[corners[i], corners[(i + 1) % 4]] for i in range(4)]
+    )
+    items = [
+        SceneItem(
+            "camera_frustum",
+            _segments(edges),
+            dict(color=FRUSTUM_COLOR, line_width=2, pickable=False),
+        )
+    ]
     # "up" tick on the top edge, so the frustum's orientation reads at a glance
     top_mid = 0.5 * (corners[0] + corners[1])
     up = top_mid + 0.15 * (top_mid - 0.5 * (corners[2] + corners[3]))
-    items.append(SceneItem("camera_up", _polyline(np.array([corners[0], up, corners[1]])),
-                           dict(color=FRUSTUM_COLOR, line_width=2, pickable=False)))
+    items.append(
+        SceneItem(
+            "camera_up",
+            _polyline(np.array([corners[0], up, corners[1]])),
+            dict(color=FRUSTUM_COLOR, line_width=2, pickable=False),
+        )
+    )
     plane = pv.PolyData(corners, faces=np.array([4, 0, 1, 2, 3]))
     # texture coordinates: (0, 0) bottom-left of the photo as displayed (OpenGL convention)
     plane.active_texture_coordinates = np.array([[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]])
     if mode == "textured" and image is not None:
-        tex = _cached(("photo",) + _camera_key(image, solution),
-                      lambda: pv.Texture(undistorted_photo(np.asarray(image), solution)))
-        items.append(SceneItem("camera_image", plane,
-                               dict(texture=tex, lighting=False, pickable=False)))
+        tex = _cached(
+            ("photo",) + _camera_key(image, solution),
+            lambda: pv.Texture(undistorted_photo(np.asarray(image), solution)),
+        )
+        items.append(
+            SceneItem("camera_image", plane, dict(texture=tex, lighting=False, pickable=False))
+        )
     elif mode == "shaded":
-        items.append(SceneItem("camera_image", plane,
-                               dict(color="#dddddd", opacity=0.5, pickable=False)))
-    items.append(SceneItem("camera_center", pv.PolyData(C[None, :]),
-                           dict(color=FRUSTUM_COLOR, point_size=10,
-                                render_points_as_spheres=True, pickable=False)))
-    items.append(SceneItem("labels:camera", pv.PolyData(C[None, :]),
-                           dict(labels=["camera"], font_size=12, text_color="black",
-                                shape_opacity=0.3, show_points=False, always_visible=True)))
+        items.append(
+            SceneItem("camera_image", plane, dict(color="#dddddd", opacity=0.5, pickable=False))
+        )
+    items.append(
+        SceneItem(
+            "camera_center",
+            pv.PolyData(C[None, :]),
+            dict(color=FRUSTUM_COLOR, point_size=10, render_points_as_spheres=True, pickable=False),
+        )
+    )
+    items.append(
+        SceneItem(
+            "labels:camera",
+            pv.PolyData(C[None, :]),
+            dict(
+                labels=["camera"],
+                font_size=12,
+                text_color="black",
+                shape_opacity=0.3,
+                show_points=False,
+                always_visible=True,
+            ),
+        )
+    )
     return items
 
 
-def _face_items(faces, project: Project, solution: Solution, image, mode: str,
-                X: dict[str, np.ndarray]) -> list[SceneItem]:
+def _face_items(
+    faces, project: Project, solution: Solution, image, mode: str, X: dict[str, np.ndarray]
+) -> list[SceneItem]:
     cam = solution.camera
     items = []
     for face in faces:
@@ -203,8 +251,13 @@ def _face_items(faces, project: Project, solution: Solution, image, mode: str,
             continue
         name = f"face:{face.id}"
         if mode == "wireframe":
-            items.append(SceneItem(name, _polyline(poly, closed=True),
-                                   dict(color=GRID_COLOR, line_width=1, pickable=False)))
+            items.append(
+                SceneItem(
+                    name,
+                    _polyline(poly, closed=True),
+                    dict(color=GRID_COLOR, line_width=1, pickable=False),
+                )
+            )
             continue
         try:
             frame = core_faces.plane_frame(poly, cam.C, check=False, name=face.id)
@@ -214,16 +267,30 @@ def _face_items(faces, project: Project, solution: Solution, image, mode: str,
         mesh = pv.PolyData(poly, faces=np.column_stack([np.full(len(tri), 3), tri]).ravel())
         kwargs = dict(pickable=False, opacity=1.0 - face.transparency)
         if mode == "textured" and face.texture and image is not None:
+
             def make(poly=poly, face=face):
                 try:
-                    rect = core_faces.rectify_face(np.asarray(image)[..., :3], poly, cam.K, cam.R,
-                                                   cam.C, cam.k1, cam.k2, max_side=1024,
-                                                   name=face.id)
+                    rect = core_faces.rectify_face(
+                        np.asarray(image)[..., :3],
+                        poly,
+                        cam.K,
+                        cam.R,
+                        cam.C,
+                        cam.k1,
+                        cam.k2,
+                        max_side=1024,
+                        name=face.id,
+                    )
                 except (GeometryError, ValueError):
                     return None
                 return rect.uv, pv.Texture(rect.texture)
-            key = ("face", face.id, np.round(poly, 6).tobytes(), np.asarray(cam.C).tobytes()) \
-                + _camera_key(image, solution)
+
+            key = (
+                "face",
+                face.id,
+                np.round(poly, 6).tobytes(),
+                np.asarray(cam.C).tobytes(),
+            ) + _camera_key(image, solution)
             rect = _cached(key, make)
             if rect is not None:
                 mesh.active_texture_coordinates = rect[0]
@@ -239,18 +306,27 @@ def _faces_for(faces, project: Project, solution: Solution, X) -> list:
     if faces != "propose":
         return list(faces or [])
     from ..model.project import scene_inputs
+
     cam = solution.camera
     specs = scene_inputs(project).points
     polygons = {m.id: list(m.points) for m in project.measurements if m.kind == "area"}
-    return core_faces.propose_faces(X, specs, cam.K, cam.R, cam.C, solution.width, solution.height,
-                                    cam.k1, cam.k2, polygons)
+    return core_faces.propose_faces(
+        X, specs, cam.K, cam.R, cam.C, solution.width, solution.height, cam.k1, cam.k2, polygons
+    )
 
 
-def build_scene(project: Project, solution: Solution | None, image: np.ndarray | None = None,
-                mode: str = "textured", *, highlight: Iterable[str] = (),
-                selected_point: str | None = None, faces=None,
-                values: dict[str, float | None] | None = None,
-                points_xyz: dict[str, np.ndarray] | None = None) -> list[SceneItem]:
+def build_scene(
+    project: Project,
+    solution: Solution | None,
+    image: np.ndarray | None = None,
+    mode: str = "textured",
+    *,
+    highlight: Iterable[str] = (),
+    selected_point: str | None = None,
+    faces=None,
+    values: dict[str, float | None] | None = None,
+    points_xyz: dict[str, np.ndarray] | None = None,
+) -> list[SceneItem]:
     """The scene of ``project`` as solved in ``solution``.
 
     image : the photo ``(H, W, 3)`` uint8 RGB as displayed (distorted), or None (no texture).
@@ -275,20 +351,45 @@ def build_scene(project: Project, solution: Solution | None, image: np.ndarray |
     for k, axis in enumerate("XYZ"):
         e = np.zeros(3)
         e[k] = 1.0
-        arrow = pv.Arrow(start=(0, 0, 0), direction=e, scale=axis_len, tip_length=0.12,
-                         tip_radius=0.04, shaft_radius=0.012)
-        items.append(SceneItem(f"axis_{axis}", arrow, dict(color=AXIS_COLORS[axis], pickable=False)))
+        arrow = pv.Arrow(
+            start=(0, 0, 0),
+            direction=e,
+            scale=axis_len,
+            tip_length=0.12,
+            tip_radius=0.04,
+            shaft_radius=0.012,
+        )
+        items.append(
+            SceneItem(f"axis_{axis}", arrow, dict(color=AXIS_COLORS[axis], pickable=False))
+        )
     tips = np.eye(3) * axis_len * 1.08
-    items.append(SceneItem("labels:axes", pv.PolyData(tips),
-                           dict(labels=["X", "Y", "Z"], font_size=14, text_color="black",
-                                shape_opacity=0.0, show_points=False, always_visible=True)))
+    items.append(
+        SceneItem(
+            "labels:axes",
+            pv.PolyData(tips),
+            dict(
+                labels=["X", "Y", "Z"],
+                font_size=14,
+                text_color="black",
+                shape_opacity=0.0,
+                show_points=False,
+                always_visible=True,
+            ),
+        )
+    )
     cam = solution.camera if solution is not None else None
     if cam is None or cam.C is None:
         return items
 
     step = _nice_step(float(np.max(hi[:2] - lo[:2])))
-    items.insert(0, SceneItem("floor_grid", _grid(lo, hi, step),
-                              dict(color=GRID_COLOR, line_width=1, opacity=0.6, pickable=False)))
+    items.insert(
+        0,
+        SceneItem(
+            "floor_grid",
+            _grid(lo, hi, step),
+            dict(color=GRID_COLOR, line_width=1, opacity=0.6, pickable=False),
+        ),
+    )
     X = points_xyz if points_xyz is not None else solved_points(solution)
     # the photo's plane at a tenth of the model's size: it shows where the photo was taken
     # from without hiding the model in front of which it stands
@@ -305,16 +406,41 @@ def build_scene(project: Project, solution: Solution | None, image: np.ndarray |
         names = list(X)
         cloud = pv.PolyData(np.array([X[n] for n in names]))
         cloud.point_data["point_index"] = np.arange(len(names))
-        items.append(SceneItem("points", cloud,
-                               dict(color=POINT_COLOR, point_size=11, render_points_as_spheres=True,
-                                    pickable=True)))
-        items.append(SceneItem("labels:points", pv.PolyData(np.array([X[n] for n in names])),
-                               dict(labels=names, font_size=9, text_color=POINT_LABEL_COLOR,
-                                    shape_opacity=0.0, show_points=False)))
+        items.append(
+            SceneItem(
+                "points",
+                cloud,
+                dict(
+                    color=POINT_COLOR, point_size=11, render_points_as_spheres=True, pickable=True
+                ),
+            )
+        )
+        items.append(
+            SceneItem(
+                "labels:points",
+                pv.PolyData(np.array([X[n] for n in names])),
+                dict(
+                    labels=names,
+                    font_size=9,
+                    text_color=POINT_LABEL_COLOR,
+                    shape_opacity=0.0,
+                    show_points=False,
+                ),
+            )
+        )
         if selected_point in X:
-            items.append(SceneItem("selected_point", pv.PolyData(X[selected_point][None, :]),
-                                   dict(color=HIGHLIGHT_COLOR, point_size=20,
-                                        render_points_as_spheres=True, pickable=False)))
+            items.append(
+                SceneItem(
+                    "selected_point",
+                    pv.PolyData(X[selected_point][None, :]),
+                    dict(
+                        color=HIGHLIGHT_COLOR,
+                        point_size=20,
+                        render_points_as_spheres=True,
+                        pickable=False,
+                    ),
+                )
+            )
 
     results = {m.id: m for m in solution.measurements}
     label_pos, label_text, label_ids = [], [], []
@@ -327,18 +453,30 @@ def build_scene(project: Project, solution: Solution | None, image: np.ndarray |
         width = 6 if hot else 3
         name = f"measurement:{m.id}"
         if m.kind == "area":
-            items.append(SceneItem(name, _polyline(P, closed=True),
-                                   dict(color=color, line_width=width, pickable=False)))
+            items.append(
+                SceneItem(
+                    name,
+                    _polyline(P, closed=True),
+                    dict(color=color, line_width=width, pickable=False),
+                )
+            )
             if mode != "wireframe":
                 fill = pv.PolyData(P, faces=np.array([len(P)] + list(range(len(P))))).triangulate()
-                items.append(SceneItem(name + ":fill", fill,
-                                       dict(color=color, opacity=0.35, pickable=False)))
+                items.append(
+                    SceneItem(name + ":fill", fill, dict(color=color, opacity=0.35, pickable=False))
+                )
         elif m.kind == "angle" and len(P) == 4:
-            items.append(SceneItem(name, _segments(np.array([[P[0], P[1]], [P[2], P[3]]])),
-                                   dict(color=color, line_width=width, pickable=False)))
+            items.append(
+                SceneItem(
+                    name,
+                    _segments(np.array([[P[0], P[1]], [P[2], P[3]]])),
+                    dict(color=color, line_width=width, pickable=False),
+                )
+            )
         else:
-            items.append(SceneItem(name, _polyline(P),
-                                   dict(color=color, line_width=width, pickable=False)))
+            items.append(
+                SceneItem(name, _polyline(P), dict(color=color, line_width=width, pickable=False))
+            )
         r = results.get(m.id)
         value = values.get(m.id) if values is not None else (r.value if r else None)
         sigma = r.sigma if r else None
@@ -351,9 +489,13 @@ def build_scene(project: Project, solution: Solution | None, image: np.ndarray |
     for layer, hot in (("labels:measurements", False), ("labels:highlight", True)):
         keep = [k for k, mid in enumerate(label_ids) if (mid in highlight) == hot]
         if keep:
-            items.append(SceneItem(layer, pv.PolyData(np.array([label_pos[k] for k in keep])),
-                                   dict(labels=[label_text[k] for k in keep], callout=True,
-                                        highlight=hot)))
+            items.append(
+                SceneItem(
+                    layer,
+                    pv.PolyData(np.array([label_pos[k] for k in keep])),
+                    dict(labels=[label_text[k] for k in keep], callout=True, highlight=hot),
+                )
+            )
     return items
 
 
@@ -383,8 +525,13 @@ def _spread(y0: np.ndarray, h: np.ndarray, lo: float, hi: float, pad: float) -> 
     return y
 
 
-def _balance(first: np.ndarray, offset: np.ndarray, length: np.ndarray, room_first: float,
-             room_second: float | None = None) -> np.ndarray:
+def _balance(
+    first: np.ndarray,
+    offset: np.ndarray,
+    length: np.ndarray,
+    room_first: float,
+    room_second: float | None = None,
+) -> np.ndarray:
     """Move labels between the two sides (``first``: on the first side) while one side's
     total ``length`` exceeds its room and the other has room to spare: the labels whose
     anchors are nearest the middle (smallest ``|offset|``) move first."""
@@ -404,8 +551,15 @@ def _balance(first: np.ndarray, offset: np.ndarray, length: np.ndarray, room_fir
     return first
 
 
-def callout_boxes(anchors, sizes, viewport, model_box, gap: float = CALLOUT_GAP_PX,
-                  pad: float = 2.0, obstacles=None) -> np.ndarray:
+def callout_boxes(
+    anchors,
+    sizes,
+    viewport,
+    model_box,
+    gap: float = CALLOUT_GAP_PX,
+    pad: float = 2.0,
+    obstacles=None,
+) -> np.ndarray:
     """Boxes ``(N, 4)`` ``(x0, y0, x1, y1)`` for labels of ``sizes`` (N, 2) naming the
     screen points ``anchors`` (N, 2), outside ``model_box`` (the model's outline on screen)
     so they do not hide it. Device pixels, x right, y down (as :mod:`.label_layout`).
@@ -428,14 +582,19 @@ def callout_boxes(anchors, sizes, viewport, model_box, gap: float = CALLOUT_GAP_
     if not n:
         return boxes
     w, h = sizes[:, 0], sizes[:, 1]
-    room = {"left": mx0 - gap - vx0, "right": vx1 - mx1 - gap,
-            "top": my0 - gap - vy0, "bottom": vy1 - my1 - gap}
+    room = {
+        "left": mx0 - gap - vx0,
+        "right": vx1 - mx1 - gap,
+        "top": my0 - gap - vy0,
+        "bottom": vy1 - my1 - gap,
+    }
     side_room = max(room["left"], room["right"])
     wide = side_room >= np.median(w) or side_room >= max(room["top"], room["bottom"])
-    if (side_room < 0.5 * np.median(w) and max(room["top"], room["bottom"]) < 2.0 * np.median(h)):
+    if side_room < 0.5 * np.median(w) and max(room["top"], room["bottom"]) < 2.0 * np.median(h):
         # the model fills the view (seen from the camera, zoomed in): the 2-D canvas's
         # placement, each label near what it names, none over another or over a point
         from .label_layout import place_labels
+
         return place_labels(anchors, sizes, viewport, obstacles)[0]
     if wide:
         mid = 0.5 * (mx0 + mx1)
@@ -455,8 +614,9 @@ def callout_boxes(anchors, sizes, viewport, model_box, gap: float = CALLOUT_GAP_
         above = anchors[:, 1] < mid
         above = np.where(above & (room["top"] < h) & (room["bottom"] >= h), False, above)
         above = np.where(~above & (room["bottom"] < h) & (room["top"] >= h), True, above)
-        above = _balance(above, anchors[:, 1] - mid, h + pad,
-                         max(room["top"], 0.0), max(room["bottom"], 0.0))
+        above = _balance(
+            above, anchors[:, 1] - mid, h + pad, max(room["top"], 0.0), max(room["bottom"], 0.0)
+        )
         for side in (True, False):
             idx = np.flatnonzero(above == side)
             # one label a line, the nearest to the model for the anchor nearest its edge
@@ -502,12 +662,21 @@ class Callouts:
     ``clear_actors`` removes them; the layout is run by one observer of the renderer's
     start event, which lays out the plotter's latest Callouts."""
 
-    def __init__(self, plotter, anchors: np.ndarray, labels: list[str], hot: list[bool],
-                 model: np.ndarray, markers: np.ndarray | None = None):
+    def __init__(
+        self,
+        plotter,
+        anchors: np.ndarray,
+        labels: list[str],
+        hot: list[bool],
+        model: np.ndarray,
+        markers: np.ndarray | None = None,
+    ):
         import vtk
+
         self.plotter = plotter
-        self.markers = np.zeros((0, 3)) if markers is None \
-            else np.asarray(markers, float).reshape(-1, 3)
+        self.markers = (
+            np.zeros((0, 3)) if markers is None else np.asarray(markers, float).reshape(-1, 3)
+        )
         self.anchors = np.asarray(anchors, float).reshape(-1, 3)
         self.labels = list(labels)
         self.model = np.asarray(model, float).reshape(-1, 3)
@@ -546,6 +715,7 @@ class Callouts:
     def sizes(self) -> np.ndarray:
         """``(N, 2)`` device pixels of each label's box (kept while the DPI is the same)."""
         import vtk
+
         window = self.plotter.render_window  # None once the plotter is closed
         dpi = window.GetDPI() if window is not None else 72
         if getattr(self, "_sizes", (None, None))[0] == dpi:
@@ -553,8 +723,9 @@ class Callouts:
         out = []
         for actor in self.texts:
             bb = [0, 0, 0, 0]
-            vtk.vtkTextRenderer.GetInstance().GetBoundingBox(actor.GetTextProperty(),
-                                                             actor.GetInput(), bb, dpi)
+            vtk.vtkTextRenderer.GetInstance().GetBoundingBox(
+                actor.GetTextProperty(), actor.GetInput(), bb, dpi
+            )
             out.append((bb[1] - bb[0] + 1, bb[3] - bb[2] + 1))
             # the box (with its background's margin) from the text's origin
             actor._sv3d_origin = (-bb[0], -bb[2])
@@ -564,6 +735,7 @@ class Callouts:
     def layout(self, renderer) -> None:
         """Place the labels for the renderer's camera and size (display pixels)."""
         import vtk
+
         if not self.texts:
             return
         W, H = renderer.GetSize()
@@ -575,10 +747,16 @@ class Callouts:
         flip = lambda xy: np.column_stack([xy[:, 0], H - xy[:, 1]])  # noqa: E731
         a_dn, m_dn = flip(a), flip(m)
         box = (m_dn[:, 0].min(), m_dn[:, 1].min(), m_dn[:, 0].max(), m_dn[:, 1].max())
-        markers = flip(to_display(renderer, self.markers)[0]) if len(self.markers) \
-            else np.zeros((0, 2))
-        self.boxes = callout_boxes(a_dn, self.sizes(), (2.0, 2.0, W - 2.0, H - 2.0), box,
-                                   obstacles=np.hstack([markers - MARKER_PX, markers + MARKER_PX]))
+        markers = (
+            flip(to_display(renderer, self.markers)[0]) if len(self.markers) else np.zeros((0, 2))
+        )
+        self.boxes = callout_boxes(
+            a_dn,
+            self.sizes(),
+            (2.0, 2.0, W - 2.0, H - 2.0),
+            box,
+            obstacles=np.hstack([markers - MARKER_PX, markers + MARKER_PX]),
+        )
         pts, lines = vtk.vtkPoints(), vtk.vtkCellArray()
         for k, actor in enumerate(self.texts):
             x0, y0, x1, y1 = self.boxes[k]
@@ -620,8 +798,9 @@ def show_scene(plotter, items: list[SceneItem], mode: str = "textured") -> dict[
             continue
         if "labels" in kw:
             labels = kw.pop("labels")
-            actors[name] = plotter.add_point_labels(data, labels, name=name, reset_camera=False,
-                                                    render=False, **kw)
+            actors[name] = plotter.add_point_labels(
+                data, labels, name=name, reset_camera=False, render=False, **kw
+            )
             continue
         actors[name] = plotter.add_mesh(data, name=name, reset_camera=False, render=False, **kw)
     # highlighted first: placed first, they get the best places
@@ -630,8 +809,14 @@ def show_scene(plotter, items: list[SceneItem], mode: str = "textured") -> dict[
     texts = [t for _, _, kw in callouts for t in kw["labels"]]
     hot = [bool(kw.get("highlight")) for _, d, kw in callouts for _ in range(d.n_points)]
     points = [d.points for n, d, _ in items if n == "points"]
-    layer = Callouts(plotter, np.vstack(anchors) if anchors else np.zeros((0, 3)), texts, hot,
-                     model_points(items), np.asarray(points[0]) if points else None)
+    layer = Callouts(
+        plotter,
+        np.vstack(anchors) if anchors else np.zeros((0, 3)),
+        texts,
+        hot,
+        model_points(items),
+        np.asarray(points[0]) if points else None,
+    )
     for name, _, _ in callouts:
         actors[name] = layer
     return actors
@@ -677,21 +862,28 @@ def model_points(items: list[SceneItem]) -> np.ndarray:
     segments and polygons, the faces. Not the floor grid, the axes or the camera: the
     overview frames the model so it fills the view (the camera is shown by its own view).
     All of :func:`scene_points` when the scene has no model."""
-    pts = [np.asarray(data.points, float).reshape(-1, 3) for name, data, _ in items
-           if name.startswith(MODEL_ITEMS) and data is not None and data.n_points]
+    pts = [
+        np.asarray(data.points, float).reshape(-1, 3)
+        for name, data, _ in items
+        if name.startswith(MODEL_ITEMS) and data is not None and data.n_points
+    ]
     return np.vstack(pts) if pts else scene_points(items)
 
 
 def scene_points(items: list[SceneItem]) -> np.ndarray:
     """Every point of the scene's objects ``(N, 3)`` (vertices of the meshes and lines, the
     anchors of the labels): what a view of the whole scene must show."""
-    pts = [np.asarray(data.points, float).reshape(-1, 3) for _, data, _ in items
-           if data is not None and data.n_points]
+    pts = [
+        np.asarray(data.points, float).reshape(-1, 3)
+        for _, data, _ in items
+        if data is not None and data.n_points
+    ]
     return np.vstack(pts) if pts else np.zeros((0, 3))
 
 
-def fit_view(plotter, points: np.ndarray, margin: float = 0.08,
-             reserve_px: tuple[float, float] = (0.0, 0.0)) -> float:
+def fit_view(
+    plotter, points: np.ndarray, margin: float = 0.08, reserve_px: tuple[float, float] = (0.0, 0.0)
+) -> float:
     """Move the plotter's (perspective) camera along and across its viewing direction, the
     direction and the up vector kept, so that every one of ``points`` (N, 3) is seen inside
     the render window with ``margin`` (a fraction of the half-width and half-height) to
@@ -768,8 +960,9 @@ def view_overview(plotter, solution: Solution | None, points: np.ndarray | None 
     plotter.camera.parallel_projection = False
     if points is None or not len(points):
         lo, hi = scene_extent(solution)
-        points = np.array([[a, b, c] for a in (lo[0], hi[0]) for b in (lo[1], hi[1])
-                           for c in (lo[2], hi[2])])
+        points = np.array(
+            [[a, b, c] for a in (lo[0], hi[0]) for b in (lo[1], hi[1]) for c in (lo[2], hi[2])]
+        )
     points = np.asarray(points, float).reshape(-1, 3)
     centre = 0.5 * (points.min(axis=0) + points.max(axis=0))
     span = max(float(np.linalg.norm(np.ptp(points, axis=0))), 1.0)
@@ -779,8 +972,10 @@ def view_overview(plotter, solution: Solution | None, points: np.ndarray | None 
         back[2] = 0.0
         back = back / (np.linalg.norm(back) or 1.0)
         side = np.cross([0.0, 0.0, 1.0], back)
-        eyes = [centre + span * (OVERVIEW_BACK * back + OVERVIEW_SIDE * side
-                                 + np.array([0.0, 0.0, up])) for up in (0.9, 0.6, 0.4)]
+        eyes = [
+            centre + span * (OVERVIEW_BACK * back + OVERVIEW_SIDE * side + np.array([0.0, 0.0, up]))
+            for up in (0.9, 0.6, 0.4)
+        ]
     else:
         eyes = [centre + span * np.array([-1.0, -1.0, 1.0])]
 
@@ -800,8 +995,10 @@ def view_overview(plotter, solution: Solution | None, points: np.ndarray | None 
     if callouts is not None and callouts.texts:
         size = callouts.sizes()
         rows = int(np.ceil(len(size) / 2))
-        reserves += [(float(size[:, 0].max()) + CALLOUT_GAP_PX, 0.0),
-                     (0.0, rows * float(size[:, 1].max() + 2.0) + CALLOUT_GAP_PX)]
+        reserves += [
+            (float(size[:, 0].max()) + CALLOUT_GAP_PX, 0.0),
+            (0.0, rows * float(size[:, 1].max() + 2.0) + CALLOUT_GAP_PX),
+        ]
     tried = [(reserve, fits(reserve)) for reserve in reserves]
     best_free = min(tried[0][1])
     roomy = [t for t in tried[1:] if min(t[1]) <= MAX_SHRINK_FOR_LABELS * best_free]

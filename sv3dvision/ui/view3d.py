@@ -16,12 +16,20 @@ QtInteractor needs a real (or virtual, Xvfb) X display; it does not render with
 ``QT_QPA_PLATFORM=offscreen``. The scene itself is built by :mod:`.scene3d`, which renders
 anywhere.
 """
+
 from __future__ import annotations
 
 import numpy as np
 from PySide6.QtCore import QTimer, Signal
-from PySide6.QtWidgets import (QCheckBox, QComboBox, QHBoxLayout, QLabel, QToolButton,
-                               QVBoxLayout, QWidget)
+from PySide6.QtWidgets import (
+    QCheckBox,
+    QComboBox,
+    QHBoxLayout,
+    QLabel,
+    QToolButton,
+    QVBoxLayout,
+    QWidget,
+)
 
 from ..model.controller import Change, Controller
 from . import scene3d
@@ -40,6 +48,7 @@ class View3D(QWidget):
     def __init__(self, controller: Controller, image: np.ndarray | None = None, parent=None):
         super().__init__(parent)
         from pyvistaqt import QtInteractor  # imported here: needs a display
+
         self.controller = controller
         self.image = image
         self.mode = "textured"
@@ -67,9 +76,13 @@ class View3D(QWidget):
         bar.addWidget(QLabel("Mode", self))
         bar.addWidget(self.mode_box)
         self.buttons = {}
-        for name, tip in (("overview", "From behind the camera"), ("camera", "From the camera: the "
-                          "photo lines up with the 3-D scene"), ("X", "Along X"), ("Y", "Along Y"),
-                          ("Z", "From above")):
+        for name, tip in (
+            ("overview", "From behind the camera"),
+            ("camera", "From the camera: the photo lines up with the 3-D scene"),
+            ("X", "Along X"),
+            ("Y", "Along Y"),
+            ("Z", "From above"),
+        ):
             b = QToolButton(self)
             b.setText(name.capitalize() if len(name) > 1 else name)
             b.setToolTip(tip)
@@ -182,12 +195,20 @@ class View3D(QWidget):
         p.remove_all_lights() if hasattr(p, "remove_all_lights") else None
         p.enable_lightkit()
         self.items = scene3d.build_scene(
-            self.controller.project, self.controller.solution, self.image, self.mode,
-            highlight=self.highlight, selected_point=self.selected_point,
+            self.controller.project,
+            self.controller.solution,
+            self.image,
+            self.mode,
+            highlight=self.highlight,
+            selected_point=self.selected_point,
             faces=self.faces if self.show_faces else None,
-            values=self._live_values, points_xyz=self._live_points)
+            values=self._live_values,
+            points_xyz=self._live_points,
+        )
         self.actors = scene3d.show_scene(p, self.items, self.mode)
-        self._point_names = list(self._live_points or scene3d.solved_points(self.controller.solution))
+        self._point_names = list(
+            self._live_points or scene3d.solved_points(self.controller.solution)
+        )
         if cam_state is None:
             self._first = False
             self.look(self._view)
@@ -236,8 +257,11 @@ class View3D(QWidget):
     def _untouched_overview(self) -> bool:
         """The overview as framed by :meth:`look`, not moved by the user since."""
         looked = self._looked
-        return (self._view == "overview" and looked is not None
-                and np.allclose(self._camera_state(), looked))
+        return (
+            self._view == "overview"
+            and looked is not None
+            and np.allclose(self._camera_state(), looked)
+        )
 
     def _refit_overview(self) -> None:
         if self._untouched_overview():

@@ -1,4 +1,5 @@
 """The golden project v1 copied into a temporary folder for each test."""
+
 from __future__ import annotations
 
 import shutil

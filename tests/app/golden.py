@@ -1,4 +1,5 @@
 """The golden project v1 (tests/io/data): its folder and its document."""
+
 from __future__ import annotations
 
 import json

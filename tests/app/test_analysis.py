@@ -1,5 +1,6 @@
 """app.analysis: one photo analysed per call, with picklable inputs and result (a process
 pool can run it), a bad input as data; app.audit: the records of both shells."""
+
 from __future__ import annotations
 
 import pickle
@@ -16,8 +17,9 @@ from .golden import GOLDEN
 
 def test_a_photo_is_analysed_recorded_and_the_result_pickles(case, tmp_path):
     options = AnalyzeOptions(focal_px=None, seed=0)
-    analysis = analyze_photo(case.parent / "project_v1.png", options,
-                             project_out=str(tmp_path / "auto.json"))
+    analysis = analyze_photo(
+        case.parent / "project_v1.png", options, project_out=str(tmp_path / "auto.json")
+    )
     assert analysis.unusable is None and analysis.ok and analysis.notes == []
     assert analysis.summary["image"]["sha256"] == GOLDEN["image"]["sha256"]
     assert set(analysis.summary["axes_filled"]) == {"X", "Y", "Z"}
@@ -30,9 +32,11 @@ def test_a_photo_is_analysed_recorded_and_the_result_pickles(case, tmp_path):
 
 
 def test_a_known_focal_length_is_kept_in_the_project(case, tmp_path):
-    analysis = analyze_photo(case.parent / "project_v1.png",
-                             AnalyzeOptions(focal_mm=35.0, sensor_mm=36.0),
-                             project_out=str(tmp_path / "auto.json"))
+    analysis = analyze_photo(
+        case.parent / "project_v1.png",
+        AnalyzeOptions(focal_mm=35.0, sensor_mm=36.0),
+        project_out=str(tmp_path / "auto.json"),
+    )
     assert analysis.unusable is None
     width, height = GOLDEN["image"]["width"], GOLDEN["image"]["height"]
     saved = open_project(tmp_path / "auto.json").project
@@ -51,6 +55,7 @@ def test_an_unusable_input_is_data_and_keeps_the_notes_gathered(case):
 
 def test_the_halves_open_then_analyse(case):
     from sv3dvision.app.analysis import analyze_document, open_for_analysis
+
     doc = open_for_analysis(case)
     del doc.project.vanishing_lines["Z"]
     analysis = analyze_document(doc, AnalyzeOptions())
@@ -75,9 +80,18 @@ def test_the_window_record_says_what_left_it(case, tmp_path):
     solved = solve_document(open_project(case))
     out = tmp_path / "table.csv"
     out.write_text("x")
-    assert audit.record_window("export", solved.loaded.project, solved.solution,
-                               project_path=case.resolve(), unsaved_changes=True,
-                               outputs=[out], format="csv") is None
+    assert (
+        audit.record_window(
+            "export",
+            solved.loaded.project,
+            solved.solution,
+            project_path=case.resolve(),
+            unsaved_changes=True,
+            outputs=[out],
+            format="csv",
+        )
+        is None
+    )
     (rec,) = audit_log.read_records()
     assert rec["event"] == "export" and rec["source"] == "gui" and rec["format"] == "csv"
     assert rec["outputs"] == [str(out.resolve())] and rec["project_file"] == str(case.resolve())

@@ -1,5 +1,6 @@
 """app.document: open a photo or a project, fill the missing lines, solve, the input block,
 save -- the use cases both shells call, tested without either shell."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -23,8 +24,15 @@ def test_open_document_tells_a_project_from_a_photo(case):
     assert photo_doc.project.vanishing_lines == {}
 
 
-@pytest.mark.parametrize("name, content", [("bad.json", "{ not json"), ("bad.png", "not a png"),
-                                           ("missing.json", None), ("missing.jpg", None)])
+@pytest.mark.parametrize(
+    "name, content",
+    [
+        ("bad.json", "{ not json"),
+        ("bad.png", "not a png"),
+        ("missing.json", None),
+        ("missing.jpg", None),
+    ],
+)
 def test_an_unusable_file_is_one_line_naming_it(tmp_path, name, content):
     path = tmp_path / name
     if content is not None:
@@ -64,8 +72,9 @@ def test_fill_missing_lines_without_a_photo_is_a_warning(case):
     doc = document.open_project(case)
     del doc.project.vanishing_lines["Y"]
     filled, problems = document.fill_missing_lines(doc.project, None)
-    assert filled == [] and [(p.code, p.severity) for p in problems] == \
-        [("auto_lines_unavailable", "warning")]
+    assert filled == [] and [(p.code, p.severity) for p in problems] == [
+        ("auto_lines_unavailable", "warning")
+    ]
 
 
 def test_no_photo_and_no_recorded_size_cannot_be_measured(case):
@@ -85,6 +94,7 @@ class _BrokenController:
 
 def test_a_geometry_error_escaping_the_solver_is_a_solve_error(case, monkeypatch):
     from sv3dvision.model import controller
+
     monkeypatch.setattr(controller, "Controller", _BrokenController)
     with pytest.raises(DocumentError, match="Please report this") as err:
         document.solve(document.open_project(case).project)
@@ -94,6 +104,7 @@ def test_a_geometry_error_escaping_the_solver_is_a_solve_error(case, monkeypatch
 def test_measure_says_a_solver_that_stopped_in_one_line_exit_1(case, monkeypatch, capsys):
     from sv3dvision.cli import main
     from sv3dvision.model import controller
+
     monkeypatch.setattr(controller, "Controller", _BrokenController)
     assert main(["measure", str(case)]) == 1
     captured = capsys.readouterr()
@@ -103,15 +114,30 @@ def test_measure_says_a_solver_that_stopped_in_one_line_exit_1(case, monkeypatch
 
 def test_the_input_block_has_its_keys_in_order(case):
     doc = document.open_project(case)
-    block = document.input_block(doc.project, doc.image, doc.path, migrated_from=[],
-                                 automatic_axes=["Z"])
-    assert list(block) == ["project", "image", "image_sha256_recorded", "image_sha256_found",
-                           "image_verified", "migrated_from_schema_versions", "automatic_axes",
-                           "program"]
+    block = document.input_block(
+        doc.project, doc.image, doc.path, migrated_from=[], automatic_axes=["Z"]
+    )
+    assert list(block) == [
+        "project",
+        "image",
+        "image_sha256_recorded",
+        "image_sha256_found",
+        "image_verified",
+        "migrated_from_schema_versions",
+        "automatic_axes",
+        "program",
+    ]
     assert block["image_verified"] and block["project"] == str(case)
     unsaved = document.input_block(doc.project, None, None, unsaved_changes=True)
-    assert list(unsaved) == ["project", "image", "image_sha256_recorded", "image_sha256_found",
-                             "image_verified", "unsaved_changes", "program"]
+    assert list(unsaved) == [
+        "project",
+        "image",
+        "image_sha256_recorded",
+        "image_sha256_found",
+        "image_verified",
+        "unsaved_changes",
+        "program",
+    ]
     assert unsaved["project"] is None and unsaved["image_sha256_found"] is None
     assert unsaved["image_verified"] is False
 
@@ -146,12 +172,17 @@ def test_a_save_that_cannot_be_written_is_one_line(case, tmp_path):
 
 def test_gui_screenshot_never_replaces_the_input(case, capsys):
     from sv3dvision.cli import main
+
     photo = case.parent / "project_v1.png"
     before = photo.read_bytes()
     assert main(["gui", str(photo), "--screenshot", str(photo)]) == 2
     err = capsys.readouterr().err
-    assert err.startswith(f"sv3dvision gui: error: --screenshot {photo}: refusing to overwrite "
-                          "the input") and err.count("\n") == 1
+    assert (
+        err.startswith(
+            f"sv3dvision gui: error: --screenshot {photo}: refusing to overwrite the input"
+        )
+        and err.count("\n") == 1
+    )
     assert photo.read_bytes() == before
 
 

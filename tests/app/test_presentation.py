@@ -1,5 +1,6 @@
 """The one number formatter: σ to two significant digits, the value at the same decimal,
 unknown as an em dash, unit symbols and words, one axis-colour map, the 95 % factor."""
+
 from __future__ import annotations
 
 import math
@@ -14,24 +15,27 @@ from sv3dvision.core.statistics import Z95
 REPO = Path(__file__).resolve().parents[2]
 
 
-@pytest.mark.parametrize("value, sigma, unit, text", [
-    (2.4372, 0.2048, "m", "2.44 ± 0.20 m"),          # the issue's example
-    (1.86431, 0.01234, "m", "1.864 ± 0.012 m"),
-    (1321.334, 4.1, "px", "1321.3 ± 4.1 px"),
-    (1321.334, 12.3, "px", "1321 ± 12 px"),
-    (15234.0, 123.0, "px", "15230 ± 120 px"),
-    (0.5, 0.0996, "m", "0.50 ± 0.10 m"),             # σ rounding up to 0.10 keeps 2 digits
-    (89.9712, 0.3456, "deg", "89.97 ± 0.35°"),
-    (3.2, 0.04, "m^2", "3.200 ± 0.040 m²"),
-    (-0.0004, 0.002, "m", "-0.0004 ± 0.0020 m"),
-])
+@pytest.mark.parametrize(
+    "value, sigma, unit, text",
+    [
+        (2.4372, 0.2048, "m", "2.44 ± 0.20 m"),  # the issue's example
+        (1.86431, 0.01234, "m", "1.864 ± 0.012 m"),
+        (1321.334, 4.1, "px", "1321.3 ± 4.1 px"),
+        (1321.334, 12.3, "px", "1321 ± 12 px"),
+        (15234.0, 123.0, "px", "15230 ± 120 px"),
+        (0.5, 0.0996, "m", "0.50 ± 0.10 m"),  # σ rounding up to 0.10 keeps 2 digits
+        (89.9712, 0.3456, "deg", "89.97 ± 0.35°"),
+        (3.2, 0.04, "m^2", "3.200 ± 0.040 m²"),
+        (-0.0004, 0.002, "m", "-0.0004 ± 0.0020 m"),
+    ],
+)
 def test_sigma_drives_the_digits(value, sigma, unit, text):
     assert pr.with_sigma(value, sigma, unit) == text
 
 
 def test_without_sigma_the_unit_default_and_never_nan_or_inf():
     assert pr.with_sigma(2.43721, None, "m") == "2.437 m"
-    assert pr.with_sigma(2.43721, 0.0, "m") == "2.437 m"   # exact: no "± 0"
+    assert pr.with_sigma(2.43721, 0.0, "m") == "2.437 m"  # exact: no "± 0"
     assert pr.with_sigma(12.0, None, "deg") == "12.0°"
     for bad in (None, math.nan, math.inf, -math.inf, "x"):
         assert pr.with_sigma(bad, 0.1, "m") == pr.UNKNOWN
@@ -64,7 +68,13 @@ def test_unit_symbols_and_words_on_first_use():
     assert symbols == ["m", "m²", "°", "px", ""]
     say = pr.UnitIntroducer()
     assert [say(u) for u in ("m", "m", "m^2", "deg", "deg", "px")] == [
-        "m (metres)", "m", "m² (square metres)", "° (degrees)", "°", "px (pixels)"]
+        "m (metres)",
+        "m",
+        "m² (square metres)",
+        "° (degrees)",
+        "°",
+        "px (pixels)",
+    ]
 
 
 def test_one_axis_colour_map():
@@ -74,6 +84,10 @@ def test_one_axis_colour_map():
 
 def test_the_95_factor_is_typed_once():
     # 1.959964 (the 95 % factor) is written out only in core.statistics
-    r = subprocess.run(["grep", "-rln", "--include=*.py", "1.95996", "sv3dvision"], cwd=REPO,
-                       capture_output=True, text=True)
+    r = subprocess.run(
+        ["grep", "-rln", "--include=*.py", "1.95996", "sv3dvision"],
+        cwd=REPO,
+        capture_output=True,
+        text=True,
+    )
     assert r.stdout.split() == ["sv3dvision/core/statistics.py"]

@@ -1,6 +1,7 @@
 """The report's content, Qt-free: labels typed by the user, the one warning list with the
 integrity finding first, the integrity box and never a "no warnings" line beside it, the
 reproducibility block, the attestation, the translation hook."""
+
 from __future__ import annotations
 
 import datetime as dt
@@ -27,8 +28,9 @@ def solved():
 
 
 def _content(loaded, solution, **kw):
-    return report.report_of_loaded(loaded, solution, report.CaseInfo("C-1", "", "J. Doe", "Lab"),
-                                   when=WHEN, **kw)
+    return report.report_of_loaded(
+        loaded, solution, report.CaseInfo("C-1", "", "J. Doe", "Lab"), when=WHEN, **kw
+    )
 
 
 def test_the_labels_the_user_typed_are_shown(solved):
@@ -42,6 +44,7 @@ def test_the_labels_the_user_typed_are_shown(solved):
     assert row, "the measurements table shows the label, then the id"
     r = next(m for m in sol.measurements if m.id == "door_height")
     from sv3dvision.app.presentation import with_sigma
+
     assert f"Door, left leaf: {with_sigma(r.value, r.sigma, r.unit)}" in c.html  # the crop caption
 
 
@@ -50,8 +53,9 @@ def test_integrity_failure_is_first_boxed_and_never_beside_no_warnings(solved):
     project = loaded.project
     info = report.ImageInfo("room.jpg", 1920, 1080, project.image.sha256, "ab" * 32)
     other = Problem("no_scale", "something else", None, "warning")
-    c = report.build_report(project, solution, loaded.image.bgr(), info, report.CaseInfo(),
-                            problems=[other], when=WHEN)
+    c = report.build_report(
+        project, solution, loaded.image.bgr(), info, report.CaseInfo(), problems=[other], when=WHEN
+    )
     box = c.html.index("INTEGRITY CHECK FAILED")
     assert box < c.html.index("<h2>Warnings and problems</h2>")  # on page 1, above all
     items = re.findall(r"<li><b>(\w+)</b>: (.*?)</li>", c.html)
@@ -79,11 +83,22 @@ def test_one_warning_list_orders_integrity_then_errors_then_warnings():
 def test_reproducibility_block_and_attestation(solved):
     loaded, solution = solved
     from sv3dvision.io.audit_log import file_sha256
+
     c = _content(loaded, solution, no_auto=True)
-    for text in ("sv3dvision measure room.project.json --no-auto", file_sha256(SAMPLE),
-                 "report-20261218T140405.678Z", "2026-12-18 15:04:05 CET (UTC+01:00)",
-                 "Signature: ____", "Examiner", "Organisation", "Lab", "Method and assumptions",
-                 "Manhattan", "orthocentre", "k1 = -0.0300"):
+    for text in (
+        "sv3dvision measure room.project.json --no-auto",
+        file_sha256(SAMPLE),
+        "report-20261218T140405.678Z",
+        "2026-12-18 15:04:05 CET (UTC+01:00)",
+        "Signature: ____",
+        "Examiner",
+        "Organisation",
+        "Lab",
+        "Method and assumptions",
+        "Manhattan",
+        "orthocentre",
+        "k1 = -0.0300",
+    ):
         assert text in c.html, text
     assert (c.title, c.author, c.subject) == ("Photogrammetric measurement report", "J. Doe", "C-1")
     assert c.creator.startswith("sv3dvision ") and "{n}" in c.page_text and "C-1" in c.page_text
@@ -92,11 +107,26 @@ def test_reproducibility_block_and_attestation(solved):
 def test_the_tables_are_all_there(solved):
     loaded, solution = solved
     c = _content(loaded, solution)
-    for head in ("Measurements", "Reference distances", "3-D points", "Camera (3-VP calibration)",
-                 "Vanishing points", "Appendix. Vanishing directions"):
+    for head in (
+        "Measurements",
+        "Reference distances",
+        "3-D points",
+        "Camera (3-VP calibration)",
+        "Vanishing points",
+        "Appendix. Vanishing directions",
+    ):
         assert f">{head}</h2>" in c.html, head
-    for cell in ("how obtained", "estimated", "given (exact)", "X ± σ (m)", "correlation",
-                 "residual", "m (metres)", "m² (square metres)", "° (degrees)"):
+    for cell in (
+        "how obtained",
+        "estimated",
+        "given (exact)",
+        "X ± σ (m)",
+        "correlation",
+        "residual",
+        "m (metres)",
+        "m² (square metres)",
+        "° (degrees)",
+    ):
         assert cell in c.html, cell
     assert c.html.count("m (metres)") == 1  # in words the first time only
     assert set(c.images) >= {report.FIGURE_NAME, "direction_X.png", "crop_1.png"}
@@ -109,8 +139,10 @@ def test_every_string_goes_through_the_translation_hook(solved):
 
     def fake(context, text, disambiguation=None, n=-1):
         seen.append(context)
-        return {"Measurements": "Mediciones", "{footer} · page {n} of {total}":
-                "{footer} · página {n} de {total}"}.get(text, text)
+        return {
+            "Measurements": "Mediciones",
+            "{footer} · page {n} of {total}": "{footer} · página {n} de {total}",
+        }.get(text, text)
 
     translate.set_translator(fake)
     try:
@@ -129,6 +161,7 @@ def test_measure_uses_the_one_list_integrity_first(tmp_path, capsys):
     import shutil
 
     from sv3dvision.cli import main
+
     data = REPO / "tests" / "io" / "data"
     shutil.copy(data / "project_v1.json", tmp_path / "case.json")
     (tmp_path / "project_v1.png").write_bytes((data / "project_v1.png").read_bytes() + b"\0")
@@ -155,13 +188,18 @@ def test_a_missing_photo_gives_a_placeholder_and_the_box(solved):
 
 def test_repeated_takes_give_the_statistics_table(solved):
     from sv3dvision.model.project import Take
+
     loaded, _ = solved
     project = loaded.project.copy()
     m = project.measurements[-2]  # person_height: feet and head
     head = m.points[1]
     x, y = project.points[head].xy
-    project.measurements[-2] = replace(m, label="Person", reference_value=1.8643, takes=[
-        Take({head: (x, y + d)}) for d in (-1.0, 0.0, 1.0)])
+    project.measurements[-2] = replace(
+        m,
+        label="Person",
+        reference_value=1.8643,
+        takes=[Take({head: (x, y + d)}) for d in (-1.0, 0.0, 1.0)],
+    )
     sol = Controller(project).solution
     info = report.ImageInfo("room.jpg", 1920, 1080, project.image.sha256, project.image.sha256)
     c = report.build_report(project, sol, loaded.image.bgr(), info, report.CaseInfo(), when=WHEN)
@@ -174,6 +212,7 @@ def _literal_texts(path: Path) -> tuple[set[str], set[str]]:
     """(texts looked up at run time through _t/_c or a dictionary of texts, texts marked for
     pyside6-lupdate by a literal translate(ctx, ...) or QT_TRANSLATE_NOOP(ctx, ...) call)."""
     import ast
+
     tree = ast.parse(path.read_text(encoding="utf-8"))
     looked_up, marked = set(), set()
     for node in ast.walk(tree):
@@ -182,15 +221,24 @@ def _literal_texts(path: Path) -> tuple[set[str], set[str]]:
             args = node.args
             if name in ("_t", "_c") and args and isinstance(args[0], ast.Constant):
                 looked_up.add(args[0].value)
-            if (name in ("translate", "QT_TRANSLATE_NOOP") and len(args) >= 2
-                    and isinstance(args[1], ast.Constant)):
+            if (
+                name in ("translate", "QT_TRANSLATE_NOOP")
+                and len(args) >= 2
+                and isinstance(args[1], ast.Constant)
+            ):
                 marked.add(args[1].value)
-        if (isinstance(node, ast.GeneratorExp) and isinstance(node.elt, ast.Call)
-                and getattr(node.elt.func, "id", "") in ("_t", "_c")
-                and isinstance(node.generators[0].iter, ast.Tuple)):
+        if (
+            isinstance(node, ast.GeneratorExp)
+            and isinstance(node.elt, ast.Call)
+            and getattr(node.elt.func, "id", "") in ("_t", "_c")
+            and isinstance(node.generators[0].iter, ast.Tuple)
+        ):
             looked_up |= {e.value for e in node.generators[0].iter.elts}
-        if (isinstance(node, ast.Assign) and isinstance(node.value, ast.Dict)
-                and getattr(node.targets[0], "id", "").endswith("_TEXT")):
+        if (
+            isinstance(node, ast.Assign)
+            and isinstance(node.value, ast.Dict)
+            and getattr(node.targets[0], "id", "").endswith("_TEXT")
+        ):
             looked_up |= {v.value for v in node.value.values if isinstance(v, ast.Constant)}
     return looked_up, marked
 

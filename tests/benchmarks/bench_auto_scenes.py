@@ -8,6 +8,7 @@ focal relative error, principal-point error (px), k1 error, horizon error (max v
 distance at u = 0 and u = W between estimated and true horizon, over H), time per image
 (median over runs, image already loaded). Nothing about the camera is given to the program.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -32,6 +33,7 @@ DEFAULT = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "scene
 def horizon_error(h_est, h_true, W, H):
     def y_at(h, x):
         return -(h[0] * x + h[2]) / h[1] if abs(h[1]) > 1e-12 else np.inf
+
     if h_est is None:
         return np.inf
     return max(abs(y_at(h_est, x) - y_at(h_true, x)) for x in (0.0, float(W - 1))) / H
@@ -43,8 +45,10 @@ def main():
     ap.add_argument("--runs", type=int, default=3)
     a = ap.parse_args()
     rows = []
-    print(f"{'scene':24s} {'size':>10s} {'vp_err_deg X/Y/Z':>20s} {'f_err%':>7s} {'pp_err':>7s} "
-          f"{'k1':>7s} {'k1_true':>7s} {'hor_err':>8s} {'ms':>7s} mode/problems")
+    print(
+        f"{'scene':24s} {'size':>10s} {'vp_err_deg X/Y/Z':>20s} {'f_err%':>7s} {'pp_err':>7s} "
+        f"{'k1':>7s} {'k1_true':>7s} {'hor_err':>8s} {'ms':>7s} mode/problems"
+    )
     for d in sorted(glob.glob(os.path.join(a.root, "*", "truth.json"))):
         name = os.path.basename(os.path.dirname(d))
         tr = json.load(open(d))
@@ -73,26 +77,51 @@ def main():
         pe = float(np.hypot(cal.cx - cam["cx"], cal.cy - cam["cy"])) if cal else np.inf
         he = horizon_error(r.horizon, np.array(tr["horizon_line"]["homogeneous"], float), W, H)
         ke = abs(r.k1 - cam["k1"])
-        rows.append(dict(size=f"{W}x{H}", vp=vp_err, fe=fe, pe=pe, he=he, ke=ke, t=statistics.median(times), cpu=statistics.median(cpu)))
+        rows.append(
+            dict(
+                size=f"{W}x{H}",
+                vp=vp_err,
+                fe=fe,
+                pe=pe,
+                he=he,
+                ke=ke,
+                t=statistics.median(times),
+                cpu=statistics.median(cpu),
+            )
+        )
         notes = (cal.mode if cal else "-") + " " + ";".join(p.code for p in r.problems)
-        print(f"{name:24s} {W:>5d}x{H:<4d} {np.array2string(np.array(vp_err), precision=3):>20s} "
-              f"{100 * fe:7.3f} {pe:7.2f} {r.k1:+7.4f} {cam['k1']:+7.4f} {he:8.5f} "
-              f"{1000 * statistics.median(times):7.1f} {notes}")
+        print(
+            f"{name:24s} {W:>5d}x{H:<4d} {np.array2string(np.array(vp_err), precision=3):>20s} "
+            f"{100 * fe:7.3f} {pe:7.2f} {r.k1:+7.4f} {cam['k1']:+7.4f} {he:8.5f} "
+            f"{1000 * statistics.median(times):7.1f} {notes}"
+        )
     vp = np.concatenate([r["vp"] for r in rows])
     col = lambda k: np.array([r[k] for r in rows])  # noqa: E731
     print()
     print(f"scenes {len(rows)}")
-    print(f"VP error median / mean / max   {np.median(vp):.4f} / {np.mean(vp):.4f} / {np.max(vp):.4f} deg")
-    print(f"focal error median / max      {100 * np.median(col('fe')):.3f} / {100 * np.max(col('fe')):.3f} %")
+    print(
+        f"VP error median / mean / max   {np.median(vp):.4f} / {np.mean(vp):.4f} / {np.max(vp):.4f} deg"
+    )
+    print(
+        f"focal error median / max      {100 * np.median(col('fe')):.3f} / {100 * np.max(col('fe')):.3f} %"
+    )
     print(f"principal point err median    {np.median(col('pe')):.2f} px")
     print(f"k1 error median / max         {np.median(col('ke')):.4f} / {np.max(col('ke')):.4f}")
-    print(f"horizon error median / max    {np.median(col('he')):.5f} / {np.max(col('he')):.5f} (fraction of H)")
-    print(f"time median / max             {1000 * np.median(col('t')):.1f} / {1000 * np.max(col('t')):.1f} ms (wall)")
-    print(f"CPU time median / max         {1000 * np.median(col('cpu')):.1f} / {1000 * np.max(col('cpu')):.1f} ms")
+    print(
+        f"horizon error median / max    {np.median(col('he')):.5f} / {np.max(col('he')):.5f} (fraction of H)"
+    )
+    print(
+        f"time median / max             {1000 * np.median(col('t')):.1f} / {1000 * np.max(col('t')):.1f} ms (wall)"
+    )
+    print(
+        f"CPU time median / max         {1000 * np.median(col('cpu')):.1f} / {1000 * np.max(col('cpu')):.1f} ms"
+    )
     for size in sorted({r["size"] for r in rows}):
         sel = [r for r in rows if r["size"] == size]
-        print(f"  {size:>10s}: wall median {1000 * np.median([r['t'] for r in sel]):.1f} ms, "
-              f"CPU median {1000 * np.median([r['cpu'] for r in sel]):.1f} ms ({len(sel)} scenes)")
+        print(
+            f"  {size:>10s}: wall median {1000 * np.median([r['t'] for r in sel]):.1f} ms, "
+            f"CPU median {1000 * np.median([r['cpu'] for r in sel]):.1f} ms ({len(sel)} scenes)"
+        )
 
 
 if __name__ == "__main__":

@@ -7,6 +7,7 @@ the peak resident memory (ru_maxrss) of each stage is its own.
 
 The photo is the bundled sample room scaled up to the size asked (JPEG, quality 90).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -20,7 +21,7 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
 
-STAGE = r'''
+STAGE = r"""
 import json, resource, sys, time
 sys.path.insert(0, {repo!r})
 from sv3dvision.io.image import read_image
@@ -37,7 +38,7 @@ elif {stage!r} == "auto":
     out["auto_ok"] = r.ok
 out["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 print(json.dumps(out))
-'''
+"""
 
 
 def main() -> int:
@@ -46,6 +47,7 @@ def main() -> int:
     ap.add_argument("--keep", action="store_true", help="keep the generated photo")
     args = ap.parse_args()
     import cv2
+
     src = cv2.imread(str(REPO / "resources" / "samples" / "room.jpg"))
     h, w = src.shape[:2]
     s = math.sqrt(args.megapixels * 1e6 / (w * h))
@@ -54,19 +56,26 @@ def main() -> int:
     path = folder / "big.jpg"
     cv2.imwrite(str(path), big, [cv2.IMWRITE_JPEG_QUALITY, 90])
     del big
-    print(f"photo {path}: {path.stat().st_size / 2**20:.1f} MB on disk, "
-          f"{round(w * s)}x{round(h * s)} = {round(w * s) * round(h * s) / 1e6:.1f} MP")
+    print(
+        f"photo {path}: {path.stat().st_size / 2**20:.1f} MB on disk, "
+        f"{round(w * s)}x{round(h * s)} = {round(w * s) * round(h * s) / 1e6:.1f} MP"
+    )
     for stage in ("read", "bgr", "auto"):
         t = time.perf_counter()
-        proc = subprocess.run([sys.executable, "-c", STAGE.format(repo=str(REPO), path=str(path), stage=stage)],
-                              capture_output=True, text=True)
+        proc = subprocess.run(
+            [sys.executable, "-c", STAGE.format(repo=str(REPO), path=str(path), stage=stage)],
+            capture_output=True,
+            text=True,
+        )
         if proc.returncode:
             print(f"{stage}: failed\n{proc.stderr}")
             return 1
         res = json.loads(proc.stdout.strip().splitlines()[-1])
-        print(f"{stage:5s}: peak RSS {res['peak_rss_mb']:.0f} MB; "
-              + ", ".join(f"{k} {v:.2f}" for k, v in res.items() if k.endswith("_s"))
-              + f" (process {time.perf_counter() - t:.1f} s)")
+        print(
+            f"{stage:5s}: peak RSS {res['peak_rss_mb']:.0f} MB; "
+            + ", ".join(f"{k} {v:.2f}" for k, v in res.items() if k.endswith("_s"))
+            + f" (process {time.perf_counter() - t:.1f} s)"
+        )
     if not args.keep:
         path.unlink()
         folder.rmdir()

@@ -37,6 +37,7 @@ are printed. Targets (issue 16): ``given`` distance error <= 0.3 % and 93-97 % i
 ``lens0`` 93-97 % inside; ``analyze`` focal error <= 5 % and 90-97 % inside; ``loo`` distance
 error <= 0.25 % and 93-97 % inside.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -65,14 +66,24 @@ from sv3dvision.model.controller import Controller  # noqa: E402
 from sv3dvision.model.lens import estimate_project_lens  # noqa: E402
 
 # beside the repository (../shared) or beside the worktrees' folder (../../shared)
-DATA = next((d for d in (REPO.parent / "shared" / "data" / "chessboard",
-                         REPO.parents[1] / "shared" / "data" / "chessboard") if d.is_dir()),
-            REPO.parent / "shared" / "data" / "chessboard")
+DATA = next(
+    (
+        d
+        for d in (
+            REPO.parent / "shared" / "data" / "chessboard",
+            REPO.parents[1] / "shared" / "data" / "chessboard",
+        )
+        if d.is_dir()
+    ),
+    REPO.parent / "shared" / "data" / "chessboard",
+)
 PATTERN = (9, 6)
 SQUARE_M = 0.025
 # Two fixed halves (every other photo in name order): tune on dev, report test.
-HALVES = {"dev": ["right01", "right03", "right05", "right07", "right09", "right12", "right14"],
-          "test": ["right02", "right04", "right06", "right08", "right11", "right13"]}
+HALVES = {
+    "dev": ["right01", "right03", "right05", "right07", "right09", "right12", "right14"],
+    "test": ["right02", "right04", "right06", "right08", "right11", "right13"],
+}
 CASES = ("given", "lens0", "photo_lens", "loo")
 BOARD = {"kind": "chessboard", "inner_corners": list(PATTERN), "square_m": SQUARE_M}
 
@@ -107,6 +118,7 @@ REFERENCE = ((0, 0), (PATTERN[0] - 1, 0), (PATTERN[0] - 1) * SQUARE_M)
 
 
 # --- the photos, turned so that the board is a floor ---------------------------------------
+
 
 def turn_points(xy: np.ndarray, k: int, width: int, height: int) -> np.ndarray:
     """Pixel positions (N, 2) of an image ``width`` x ``height`` after ``np.rot90(image, k)``
@@ -156,35 +168,55 @@ def load_photos(folder: Path) -> list[Photo]:
 
 def calibrate(photos: list[Photo]) -> CalibrationEstimate:
     from sv3dvision.core.chessboard import BoardView
-    return calibrate_from_views([BoardView(p.corners, p.width, p.height) for p in photos],
-                                PATTERN, SQUARE_M)
+
+    return calibrate_from_views(
+        [BoardView(p.corners, p.width, p.height) for p in photos], PATTERN, SQUARE_M
+    )
 
 
 # --- projects -------------------------------------------------------------------------------
 
-def project_document(photo: Photo, turn: int, camera: dict, noise_px: float,
-                     rng: np.random.Generator | None) -> dict:
+
+def project_document(
+    photo: Photo, turn: int, camera: dict, noise_px: float, rng: np.random.Generator | None
+) -> dict:
     """A hand-built project of ``photo`` turned by ``turn`` quarter turns."""
     cols, rows = PATTERN
     w, h = (photo.width, photo.height) if turn % 2 == 0 else (photo.height, photo.width)
     xy = turn_points(photo.corners, turn, photo.width, photo.height)
     grid = xy.reshape(rows, cols, 2)
     clicked = grid + (rng.normal(0.0, noise_px, grid.shape) if noise_px > 0 else 0.0)
-    lines = {"X": [list(map(float, (*clicked[j, 0], *clicked[j, -1]))) for j in range(rows)],
-             "Y": [list(map(float, (*clicked[0, i], *clicked[-1, i]))) for i in range(cols)]}
+    lines = {
+        "X": [list(map(float, (*clicked[j, 0], *clicked[j, -1]))) for j in range(rows)],
+        "Y": [list(map(float, (*clicked[0, i], *clicked[-1, i]))) for i in range(cols)],
+    }
     used = {REFERENCE[0], REFERENCE[1]} | {q for m in MEASUREMENTS for q in m[2]}
-    points = {corner(i, j): {"xy": [float(clicked[j, i, 0]), float(clicked[j, i, 1])],
-                             "on": "floor"} for i, j in sorted(used)}
+    points = {
+        corner(i, j): {"xy": [float(clicked[j, i, 0]), float(clicked[j, i, 1])], "on": "floor"}
+        for i, j in sorted(used)
+    }
     return {
-        "schema": "sv3dvision.project", "schema_version": CURRENT_VERSION,
+        "schema": "sv3dvision.project",
+        "schema_version": CURRENT_VERSION,
         "generator": "tests/benchmarks/bench_chessboard.py",
         "image": {"path": f"{photo.name}_turned{turn}.png", "width": w, "height": h},
-        "camera": camera, "point_sigma_px": 1.0, "line_weighting": "uniform",
-        "line_sigma_px": 1.0, "vanishing_lines": lines, "points": points,
-        "references": [{"points": [corner(*REFERENCE[0]), corner(*REFERENCE[1])],
-                        "length": REFERENCE[2], "sigma": 0.0}],
-        "measurements": [{"id": mid, "kind": kind, "points": [corner(*q) for q in pts]}
-                         for mid, kind, pts, _ in MEASUREMENTS],
+        "camera": camera,
+        "point_sigma_px": 1.0,
+        "line_weighting": "uniform",
+        "line_sigma_px": 1.0,
+        "vanishing_lines": lines,
+        "points": points,
+        "references": [
+            {
+                "points": [corner(*REFERENCE[0]), corner(*REFERENCE[1])],
+                "length": REFERENCE[2],
+                "sigma": 0.0,
+            }
+        ],
+        "measurements": [
+            {"id": mid, "kind": kind, "points": [corner(*q) for q in pts]}
+            for mid, kind, pts, _ in MEASUREMENTS
+        ],
     }
 
 
@@ -196,10 +228,12 @@ def camera_of_case(case: str, cal: CalibrationEstimate, turn: int, photo: Photo)
     if case == "given":
         return {"k1": cal.k1, "k2": cal.k2, "mode": "auto"}
     if case == "loo":  # the project names the profile of the other photos, turned with it
-        profile = turned_profile(profile_from_estimate(cal, photo.width, photo.height, BOARD, []),
-                                 turn)
-        block = profile_ref_document(profile_ref(profile, f"loo_{photo.name}.json", "0" * 64),
-                                     REPO / "project.json")
+        profile = turned_profile(
+            profile_from_estimate(cal, photo.width, photo.height, BOARD, []), turn
+        )
+        block = profile_ref_document(
+            profile_ref(profile, f"loo_{photo.name}.json", "0" * 64), REPO / "project.json"
+        )
         return {"k1": 0.0, "k2": 0.0, "mode": "auto", "profile": block}
     raise ValueError(case)
 
@@ -212,8 +246,12 @@ def photo_lens_camera(photo: Photo, turn: int) -> tuple[dict, str]:
     doc = project_document(photo, turn, {"k1": 0.0, "k2": 0.0, "mode": "auto"}, 0.0, None)
     project, _ = project_from_document(doc, REPO)
     est = estimate_project_lens(project, np.ascontiguousarray(np.rot90(photo.gray, turn)))
-    return {"k1": est.k1, "k2": est.k2, "k_sigma": [est.sigma_k1, est.sigma_k2],
-            "mode": "auto"}, est.reason
+    return {
+        "k1": est.k1,
+        "k2": est.k2,
+        "k_sigma": [est.sigma_k1, est.sigma_k2],
+        "mode": "auto",
+    }, est.reason
 
 
 def solve(document: dict) -> dict:
@@ -248,8 +286,9 @@ class CaseResult:
         return [bool(self.values.get(mid, (None, None, False))[2]) for mid, *_ in MEASUREMENTS]
 
 
-def run_case(photo: Photo, case: str, cal: CalibrationEstimate, turn: int, noise: float,
-             rng) -> CaseResult:
+def run_case(
+    photo: Photo, case: str, cal: CalibrationEstimate, turn: int, noise: float, rng
+) -> CaseResult:
     res = CaseResult(photo.name)
     try:
         if case == "photo_lens":
@@ -268,8 +307,11 @@ def run_case(photo: Photo, case: str, cal: CalibrationEstimate, turn: int, noise
     truth = {mid: t for mid, _, _, t in MEASUREMENTS}
     for m in out["measurements"]:
         ci = m["ci95"]
-        res.values[m["id"]] = (m["value"], m["sigma"],
-                               None if ci is None else bool(ci[0] <= truth[m["id"]] <= ci[1]))
+        res.values[m["id"]] = (
+            m["value"],
+            m["sigma"],
+            None if ci is None else bool(ci[0] <= truth[m["id"]] <= ci[1]),
+        )
     return res
 
 
@@ -282,8 +324,11 @@ class AnalyzeResult:
     warnings: list[str]
 
     def inside(self, f_true: float) -> bool:
-        return self.f is not None and self.sigma is not None and \
-            abs(self.f - f_true) <= 1.959964 * self.sigma
+        return (
+            self.f is not None
+            and self.sigma is not None
+            and abs(self.f - f_true) <= 1.959964 * self.sigma
+        )
 
 
 def run_analyze(photo: Photo) -> AnalyzeResult:
@@ -292,11 +337,17 @@ def run_analyze(photo: Photo) -> AnalyzeResult:
     warnings = [p.code for p in result.problems]
     if cal is None:
         return AnalyzeResult(photo.name, None, None, None, warnings)
-    return AnalyzeResult(photo.name, float(cal.f), float(np.sqrt(cal.cov_intrinsics[0, 0])),
-                         float(result.k1), warnings)
+    return AnalyzeResult(
+        photo.name,
+        float(cal.f),
+        float(np.sqrt(cal.cov_intrinsics[0, 0])),
+        float(result.k1),
+        warnings,
+    )
 
 
 # --- the report -------------------------------------------------------------------------
+
 
 def pct(x: float) -> str:
     return "inf" if not np.isfinite(x) else f"{100 * x:.2f} %"
@@ -306,48 +357,69 @@ def summarise(name: str, results: list[CaseResult], verbose: bool) -> dict:
     errs = [e for r in results for e in r.rel_errors()]
     inside = [b for r in results for b in r.inside()]
     warned = sum(1 for r in results if r.warnings)
-    fig = {"distance_error_median": float(np.median(errs)) if errs else None,
-           "distance_error_max": float(max(errs)) if errs else None,
-           "inside": float(np.mean(inside)) if inside else None,
-           "n": len(inside), "photos_warned": warned, "photos": len(results)}
-    print(f"  {name:7s} distance error median {pct(fig['distance_error_median'])}"
-          f" (max {pct(fig['distance_error_max'])}), inside {pct(fig['inside'])}"
-          f" of {fig['n']}, photos with warnings {warned}/{len(results)}")
+    fig = {
+        "distance_error_median": float(np.median(errs)) if errs else None,
+        "distance_error_max": float(max(errs)) if errs else None,
+        "inside": float(np.mean(inside)) if inside else None,
+        "n": len(inside),
+        "photos_warned": warned,
+        "photos": len(results),
+    }
+    print(
+        f"  {name:7s} distance error median {pct(fig['distance_error_median'])}"
+        f" (max {pct(fig['distance_error_max'])}), inside {pct(fig['inside'])}"
+        f" of {fig['n']}, photos with warnings {warned}/{len(results)}"
+    )
     if verbose:
         for r in results:
             e = r.rel_errors()
             bad = [mid for (mid, *_), b in zip(MEASUREMENTS, r.inside()) if not b]
-            print(f"      {r.photo}: f {r.focal or float('nan'):.1f}, median {pct(np.median(e))},"
-                  f" max {pct(max(e))}, outside {len(bad)}: {' '.join(bad) or '-'}"
-                  + (f"; lens: {r.lens[:70]}" if r.lens else "")
-                  + (f"; warnings {' '.join(sorted(set(r.warnings)))}" if r.warnings else "")
-                  + (f"; ERROR {r.error}" if r.error else ""))
+            print(
+                f"      {r.photo}: f {r.focal or float('nan'):.1f}, median {pct(np.median(e))},"
+                f" max {pct(max(e))}, outside {len(bad)}: {' '.join(bad) or '-'}"
+                + (f"; lens: {r.lens[:70]}" if r.lens else "")
+                + (f"; warnings {' '.join(sorted(set(r.warnings)))}" if r.warnings else "")
+                + (f"; ERROR {r.error}" if r.error else "")
+            )
     return fig
 
 
 def summarise_analyze(results: list[AnalyzeResult], f_true: float, verbose: bool) -> dict:
     errs = [float("inf") if r.f is None else abs(r.f - f_true) / f_true for r in results]
     inside = [r.inside(f_true) for r in results]
-    fig = {"focal_error_median": float(np.median(errs)), "inside": float(np.mean(inside)),
-           "photos": len(results)}
-    print(f"  analyze focal error median {pct(fig['focal_error_median'])}, f inside its "
-          f"interval on {pct(fig['inside'])} of {len(results)} photos")
+    fig = {
+        "focal_error_median": float(np.median(errs)),
+        "inside": float(np.mean(inside)),
+        "photos": len(results),
+    }
+    print(
+        f"  analyze focal error median {pct(fig['focal_error_median'])}, f inside its "
+        f"interval on {pct(fig['inside'])} of {len(results)} photos"
+    )
     if verbose:
         for r, e, b in zip(results, errs, inside):
-            text = "no camera" if r.f is None else \
-                f"f {r.f:.1f} ± {r.sigma:.1f} px (k1 {r.k1:+.3f})"
-            print(f"      {r.photo}: {text}, error {pct(e)}, {'inside' if b else 'OUTSIDE'}"
-                  + (f"; {' '.join(sorted(set(r.warnings)))}" if r.warnings else ""))
+            text = (
+                "no camera" if r.f is None else f"f {r.f:.1f} ± {r.sigma:.1f} px (k1 {r.k1:+.3f})"
+            )
+            print(
+                f"      {r.photo}: {text}, error {pct(e)}, {'inside' if b else 'OUTSIDE'}"
+                + (f"; {' '.join(sorted(set(r.warnings)))}" if r.warnings else "")
+            )
     return fig
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--noise", type=float, default=0.0,
-                    help="extra Gaussian noise (px) on the detected corners (default 0)")
+    ap.add_argument(
+        "--noise",
+        type=float,
+        default=0.0,
+        help="extra Gaussian noise (px) on the detected corners (default 0)",
+    )
     ap.add_argument("--draws", type=int, default=1, help="noise draws per photo (with --noise)")
-    ap.add_argument("--cases", nargs="+", default=list(CASES) + ["analyze"],
-                    choices=list(CASES) + ["analyze"])
+    ap.add_argument(
+        "--cases", nargs="+", default=list(CASES) + ["analyze"], choices=list(CASES) + ["analyze"]
+    )
     ap.add_argument("--halves", nargs="+", default=list(HALVES), choices=list(HALVES))
     ap.add_argument("--data", type=Path, default=DATA, help=f"the photos (default {DATA})")
     ap.add_argument("--verbose", "-v", action="store_true")
@@ -358,11 +430,13 @@ def main(argv=None) -> int:
         return 2
     photos = {p.name: p for p in load_photos(args.data)}
     cal_all = calibrate(list(photos.values()))
-    print(f"calibration from all {len(photos)} photos: "
-          f"f {cal_all.f:.2f} ± {cal_all.sigmas[0]:.2f} px,"
-          f" pp ({cal_all.K[0, 2]:.1f}, {cal_all.K[1, 2]:.1f}), k1 {cal_all.k1:.4f} ± "
-          f"{cal_all.sigmas[3]:.4f}, k2 {cal_all.k2:.4f} ± {cal_all.sigmas[4]:.4f}, "
-          f"RMS {cal_all.rms_px:.3f} px")
+    print(
+        f"calibration from all {len(photos)} photos: "
+        f"f {cal_all.f:.2f} ± {cal_all.sigmas[0]:.2f} px,"
+        f" pp ({cal_all.K[0, 2]:.1f}, {cal_all.K[1, 2]:.1f}), k1 {cal_all.k1:.4f} ± "
+        f"{cal_all.sigmas[3]:.4f}, k2 {cal_all.k2:.4f} ± {cal_all.sigmas[4]:.4f}, "
+        f"RMS {cal_all.rms_px:.3f} px"
+    )
     names = list(photos)
     turns = {n: board_up_turn(cal_all.rvecs[k], cal_all.tvecs[k]) for k, n in enumerate(names)}
     loo = {}
@@ -371,13 +445,16 @@ def main(argv=None) -> int:
     figures: dict = {"noise_px": args.noise, "draws": args.draws}
     for half in args.halves:
         members = [photos[n] for n in HALVES[half] if n in photos]
-        print(f"\n== {half} half ({len(members)} photos: {' '.join(p.name for p in members)})"
-              + (f", {args.noise:g} px noise, {args.draws} draws" if args.noise else ""))
+        print(
+            f"\n== {half} half ({len(members)} photos: {' '.join(p.name for p in members)})"
+            + (f", {args.noise:g} px noise, {args.draws} draws" if args.noise else "")
+        )
         figures[half] = {}
         for case in args.cases:
             if case == "analyze":
-                figures[half][case] = summarise_analyze([run_analyze(p) for p in members],
-                                                        cal_all.f, args.verbose)
+                figures[half][case] = summarise_analyze(
+                    [run_analyze(p) for p in members], cal_all.f, args.verbose
+                )
                 continue
             results = []
             for p in members:

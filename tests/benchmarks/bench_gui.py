@@ -14,6 +14,7 @@
 
 Uses the display if there is one (run under xvfb-run for X11), else Qt's offscreen platform.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -57,14 +58,22 @@ def launch_times(n: int = 3) -> None:
         for _ in range(n):
             with tempfile.TemporaryDirectory() as tmp:
                 t0 = time.time()
-                out = subprocess.run([sys.executable, "-c", CHILD, str(Path(tmp) / "s.ini"), *extra],
-                                     capture_output=True, text=True, check=True, cwd=REPO)
+                out = subprocess.run(
+                    [sys.executable, "-c", CHILD, str(Path(tmp) / "s.ini"), *extra],
+                    capture_output=True,
+                    text=True,
+                    check=True,
+                    cwd=REPO,
+                )
                 t_shown, t_loaded = map(float, out.stdout.split()[-2:])
                 shown.append((t_shown - t0, t_loaded - t0))
         best = min(shown)
-        print(f"launch -> window shown ({label}): {best[0] * 1000:.0f} ms shown, "
-              f"{best[1] * 1000:.0f} ms loaded (best of {n}; all: "
-              + ", ".join(f"{a * 1000:.0f}/{b * 1000:.0f}" for a, b in shown) + ")")
+        print(
+            f"launch -> window shown ({label}): {best[0] * 1000:.0f} ms shown, "
+            f"{best[1] * 1000:.0f} ms loaded (best of {n}; all: "
+            + ", ".join(f"{a * 1000:.0f}/{b * 1000:.0f}" for a, b in shown)
+            + ")"
+        )
 
 
 def drag_benchmark(image: str | None, n_segments: int, moves: int) -> None:
@@ -87,8 +96,11 @@ def drag_benchmark(image: str | None, n_segments: int, moves: int) -> None:
         rng = np.random.default_rng(0)
         image = str(Path(tmp.name) / "big.jpg")
         cv2.imwrite(image, (rng.random((2000, 3008, 3)) * 255).astype(np.uint8))
-    w = MainWindow(QSettings(str(Path(tmp.name) / "s.ini"), QSettings.IniFormat), auto_extract_on_open=False,
-                   prompts=ScriptedPrompts(unsaved_changes="discard"))
+    w = MainWindow(
+        QSettings(str(Path(tmp.name) / "s.ini"), QSettings.IniFormat),
+        auto_extract_on_open=False,
+        prompts=ScriptedPrompts(unsaved_changes="discard"),
+    )
     w.resize(1600, 1000)
     w.show()
     app.processEvents()
@@ -107,11 +119,17 @@ def drag_benchmark(image: str | None, n_segments: int, moves: int) -> None:
         w.apply(set_lines(a, [tuple(s) for s in segs]))
     shown = sum(len(w.canvas.layers[g].segments) for g in w.canvas.layers)
     w.solver.wait_idle(120)
-    print(f"image {W}x{H} ({Path(image).name}), {shown} segments shown; "
-          f"one background solve of them takes {1000 * (w.solver.last_duration_s or 0):.0f} ms")
+    print(
+        f"image {W}x{H} ({Path(image).name}), {shown} segments shown; "
+        f"one background solve of them takes {1000 * (w.solver.last_duration_s or 0):.0f} ms"
+    )
     live_request = w.solver.request
-    for zoom_name, zoom, live in (("fit", w.canvas.fit, True), ("1:1", w.canvas.zoom_1to1, True),
-                                  ("fit", w.canvas.fit, False), ("1:1", w.canvas.zoom_1to1, False)):
+    for zoom_name, zoom, live in (
+        ("fit", w.canvas.fit, True),
+        ("1:1", w.canvas.zoom_1to1, True),
+        ("fit", w.canvas.fit, False),
+        ("1:1", w.canvas.zoom_1to1, False),
+    ):
         # live: the background solver runs as in real use (it competes for the CPU and
         # the interpreter); paused: the GUI's own cost alone (a diagnostic)
         w.solver.request = live_request if live else (lambda: None)
@@ -135,9 +153,11 @@ def drag_benchmark(image: str | None, n_segments: int, moves: int) -> None:
         w.controller.end_gesture()
         t = np.array(times) * 1000
         what = "solving live" if live else "solver paused"
-        print(f"drag redraw at {zoom_name} zoom, {what} ({moves} updates): median {np.median(t):.1f} ms, "
-              f"p95 {np.percentile(t, 95):.1f} ms, max {t.max():.1f} ms (target <= 16 ms); "
-              f"GUI-thread CPU median {1000 * np.median(cpu):.1f} ms")
+        print(
+            f"drag redraw at {zoom_name} zoom, {what} ({moves} updates): median {np.median(t):.1f} ms, "
+            f"p95 {np.percentile(t, 95):.1f} ms, max {t.max():.1f} ms (target <= 16 ms); "
+            f"GUI-thread CPU median {1000 * np.median(cpu):.1f} ms"
+        )
         w.solver.wait_idle(120)
     w.close()
     tmp.cleanup()
@@ -145,14 +165,18 @@ def drag_benchmark(image: str | None, n_segments: int, moves: int) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--image", help="a big photo (default: ../shared/scenes/*_3008, else generated)")
+    ap.add_argument(
+        "--image", help="a big photo (default: ../shared/scenes/*_3008, else generated)"
+    )
     ap.add_argument("--segments", type=int, default=2000)
     ap.add_argument("--moves", type=int, default=200)
     ap.add_argument("--no-launch", action="store_true", help="skip the launch timings")
     args = ap.parse_args()
     if not (os.environ.get("DISPLAY") or os.environ.get("QT_QPA_PLATFORM")):
         os.environ["QT_QPA_PLATFORM"] = "offscreen"
-    print(f"platform: {os.environ.get('QT_QPA_PLATFORM') or 'xcb (DISPLAY=' + os.environ.get('DISPLAY', '') + ')'}")
+    print(
+        f"platform: {os.environ.get('QT_QPA_PLATFORM') or 'xcb (DISPLAY=' + os.environ.get('DISPLAY', '') + ')'}"
+    )
     if not args.no_launch:
         launch_times()
     drag_benchmark(args.image, args.segments, args.moves)

@@ -46,6 +46,7 @@ Diagnostics (why a σ is too small), all from exact clicks:
 
 Relative errors are dimensionless; angles compared in degrees, areas in m².
 """
+
 from __future__ import annotations
 
 import argparse
@@ -64,6 +65,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import bench_measure as bm  # noqa: E402  (puts the repository on sys.path)
 import truth_to_project as t2p  # noqa: E402
+
 from sv3dvision.app.document import fill_missing_lines  # noqa: E402
 from sv3dvision.io.project import check_image, document_from_project, project_from_document  # noqa: E402
 
@@ -74,6 +76,7 @@ VARIANTS = ("k true", "formal", "k given")
 
 
 # ----------------------------------------------------------------------------- automatic lines
+
 
 def auto_overlay(scene_dir: Path, truth: dict, variant: str = "auto") -> tuple[dict | None, dict]:
     """The project keys ``measure`` fills into this scene's project built without lines.
@@ -91,10 +94,15 @@ def auto_overlay(scene_dir: Path, truth: dict, variant: str = "auto") -> tuple[d
     image, _ = check_image(project)
     t0 = time.perf_counter()
     filled, problems = fill_missing_lines(project, image)
-    info = {"filled": filled, "seconds": time.perf_counter() - t0,
-            "problems": [p.code for p in problems],
-            "n_lines": {a: len(v) for a, v in project.vanishing_lines.items()},
-            "k1": project.camera.k1, "k2": project.camera.k2, "k_sigma": project.camera.k_sigma}
+    info = {
+        "filled": filled,
+        "seconds": time.perf_counter() - t0,
+        "problems": [p.code for p in problems],
+        "n_lines": {a: len(v) for a, v in project.vanishing_lines.items()},
+        "k1": project.camera.k1,
+        "k2": project.camera.k2,
+        "k_sigma": project.camera.k_sigma,
+    }
     if len(filled) < 2:
         return None, info
     full = document_from_project(project, scene_dir / "bench_measure_auto.json")
@@ -108,7 +116,9 @@ def same_lines_variant(overlay: dict, truth: dict, variant: str) -> dict:
     "formal" (no extracted axes: the solve keeps the formal VP covariance)."""
     out = json.loads(json.dumps(overlay))
     if variant == "k true":
-        out["camera"].update(k1=float(truth["camera"]["k1"]), k2=float(truth["camera"]["k2"]), k_sigma=None)
+        out["camera"].update(
+            k1=float(truth["camera"]["k1"]), k2=float(truth["camera"]["k2"]), k_sigma=None
+        )
     else:
         out["extracted_axes"] = []
     return out
@@ -159,6 +169,7 @@ def prepare_scene(scene_dir: str, with_variants: bool) -> dict:
 
 # ----------------------------------------------------------------------------- statistics
 
+
 def z_scores(trials: list[bm.Trial], truth: dict[str, float], mids) -> list[float]:
     """(value - truth) / σ over trials and measurements (inf for a failed value or σ = 0)."""
     out = []
@@ -194,20 +205,35 @@ def figures(runs: list[tuple[bm.SceneResult, bm.Trial, set[str]]], kind: str | N
         ze += z_scores([r.exact], r.truth, counted)
         zc += z_scores([cam], r.truth, counted)
         cr += [click_ratio(r, cam, m) for m in counted]
-        vs += [(cam.sigmas[m] / r.exact.sigmas[m]) ** 2 for m in counted
-               if cam.sigmas.get(m) is not None and r.exact.sigmas.get(m)]
+        vs += [
+            (cam.sigmas[m] / r.exact.sigmas[m]) ** 2
+            for m in counted
+            if cam.sigmas.get(m) is not None and r.exact.sigmas.get(m)
+        ]
+
     def med(x):
         return float(np.median(x)) if len(x) else float("nan")
+
     def share(z):
         return float(np.mean(np.asarray(z) < 1.959964)) if len(z) else float("nan")
+
     cr = [c for c in cr if np.isfinite(c)]
-    return {"n": len(ex), "exact_median": med(ex), "exact_max": max(ex) if ex else float("nan"),
-            "noisy_median": med(nz), "noisy_p90": float(np.percentile(nz, 90)) if nz else float("nan"),
-            "coverage": n_in / n_cov if n_cov else float("nan"),
-            "z_median": med(zn), "z_share": share(zn),
-            "bias_z_median": med(ze), "bias_inside": share(ze),
-            "cam_z_median": med(zc), "cam_inside": share(zc), "click_ratio": med(cr),
-            "cam_var_share": med(vs)}
+    return {
+        "n": len(ex),
+        "exact_median": med(ex),
+        "exact_max": max(ex) if ex else float("nan"),
+        "noisy_median": med(nz),
+        "noisy_p90": float(np.percentile(nz, 90)) if nz else float("nan"),
+        "coverage": n_in / n_cov if n_cov else float("nan"),
+        "z_median": med(zn),
+        "z_share": share(zn),
+        "bias_z_median": med(ze),
+        "bias_inside": share(ze),
+        "cam_z_median": med(zc),
+        "cam_inside": share(zc),
+        "click_ratio": med(cr),
+        "cam_var_share": med(vs),
+    }
 
 
 def camera_errors(summary: dict, truth: dict) -> dict:
@@ -218,13 +244,23 @@ def camera_errors(summary: dict, truth: dict) -> dict:
     R, Rt = np.asarray(c["R"]), np.asarray(t["R_world_to_cam"])
     cosines = np.clip(np.abs(np.sum(R * Rt, axis=0)), 0.0, 1.0)
     df = c["focal_px"] - t["f_px"]
-    return {"f_rel": df / t["f_px"], "f_z": df / c["focal_px_sigma"] if c.get("focal_px_sigma") else float("inf"),
-            "pp_px": float(np.hypot(c["principal_point"][0] - t["cx"], c["principal_point"][1] - t["cy"])),
-            "vp_deg": float(np.degrees(np.arccos(cosines)).max()), "k1": c["k1"], "k1_true": t["k1"],
-            "k2": c["k2"], "k2_true": t["k2"], "mode": c["calibration_mode"]}
+    return {
+        "f_rel": df / t["f_px"],
+        "f_z": df / c["focal_px_sigma"] if c.get("focal_px_sigma") else float("inf"),
+        "pp_px": float(
+            np.hypot(c["principal_point"][0] - t["cx"], c["principal_point"][1] - t["cy"])
+        ),
+        "vp_deg": float(np.degrees(np.arccos(cosines)).max()),
+        "k1": c["k1"],
+        "k1_true": t["k1"],
+        "k2": c["k2"],
+        "k2_true": t["k2"],
+        "mode": c["calibration_mode"],
+    }
 
 
 # ----------------------------------------------------------------------------- printing
+
 
 def pc(x: float, d: int = 2) -> str:
     return "     -" if not np.isfinite(x) else f"{100 * x:5.{d}f}%"
@@ -237,15 +273,22 @@ def fz(x: float) -> str:
 def print_table(title: str, rows: list[tuple[str, dict, dict | None]]) -> None:
     """rows: (label, auto figures, gt figures or None)."""
     print(f"\n== {title}")
-    print(f"   {'':22s} {'n':>3s} | {'gt: noisy':>9s} {'cover':>6s} {'|z|':>5s} | {'auto: exact':>11s} "
-          f"{'noisy':>6s} {'p90':>6s} {'cover':>6s} {'|z|':>5s} {'bias z':>6s} {'cam z':>5s} "
-          f"{'cam in':>6s} {'cam σ²':>6s} {'click':>5s}")
+    print(
+        f"   {'':22s} {'n':>3s} | {'gt: noisy':>9s} {'cover':>6s} {'|z|':>5s} | {'auto: exact':>11s} "
+        f"{'noisy':>6s} {'p90':>6s} {'cover':>6s} {'|z|':>5s} {'bias z':>6s} {'cam z':>5s} "
+        f"{'cam in':>6s} {'cam σ²':>6s} {'click':>5s}"
+    )
     for label, a, g in rows:
-        gt = (f"{pc(g['noisy_median']):>9s} {pc(g['coverage'], 1):>6s} {fz(g['z_median'])}" if g
-              else f"{'-':>9s} {'-':>6s} {'-':>5s}")
-        print(f"   {label:22s} {a['n']:3d} | {gt} | {pc(a['exact_median']):>11s} {pc(a['noisy_median'])} "
-              f"{pc(a['noisy_p90'])} {pc(a['coverage'], 1)} {fz(a['z_median'])} {fz(a['bias_z_median']):>6s} "
-              f"{fz(a['cam_z_median'])} {pc(a['cam_inside'], 0):>6s} {pc(a['cam_var_share'], 0):>6s} {fz(a['click_ratio'])}")
+        gt = (
+            f"{pc(g['noisy_median']):>9s} {pc(g['coverage'], 1):>6s} {fz(g['z_median'])}"
+            if g
+            else f"{'-':>9s} {'-':>6s} {'-':>5s}"
+        )
+        print(
+            f"   {label:22s} {a['n']:3d} | {gt} | {pc(a['exact_median']):>11s} {pc(a['noisy_median'])} "
+            f"{pc(a['noisy_p90'])} {pc(a['coverage'], 1)} {fz(a['z_median'])} {fz(a['bias_z_median']):>6s} "
+            f"{fz(a['cam_z_median'])} {pc(a['cam_inside'], 0):>6s} {pc(a['cam_var_share'], 0):>6s} {fz(a['click_ratio'])}"
+        )
 
 
 def _finite(x):
@@ -260,13 +303,15 @@ def _finite(x):
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                 formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 epilog="Columns: noisy = median relative error with noisy clicks, "
-                                        "cover = 95 % interval coverage, |z| = median |value - truth| / σ, "
-                                        "bias z = the same with exact clicks, cam z = with exact clicks "
-                                        "and the camera-only σ, cam in = share of cam z < 1.96, click = "
-                                        "points' spread / their σ (1 = honest).")
+    ap = argparse.ArgumentParser(
+        description=__doc__.split("\n\n")[0],
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="Columns: noisy = median relative error with noisy clicks, "
+        "cover = 95 % interval coverage, |z| = median |value - truth| / σ, "
+        "bias z = the same with exact clicks, cam z = with exact clicks "
+        "and the camera-only σ, cam in = share of cam z < 1.96, click = "
+        "points' spread / their σ (1 = honest).",
+    )
     ap.add_argument("--scenes", type=Path, default=bm.SCENES, help="folder of scene folders")
     ap.add_argument("--only", nargs="*", help="scene names to run")
     ap.add_argument("--draws", type=int, default=20, help="noise draws per scene (>= 2)")
@@ -282,29 +327,41 @@ def main(argv=None) -> int:
     dirs = bm.scene_dirs(a.scenes, a.only)
     if not dirs:
         return 2
-    print(f"bench_measure_auto: {len(dirs)} scenes from {a.scenes}, {a.draws} draws of {a.noise:g} px "
-          f"click noise; auto = lines extracted by `measure`, k1/k2/f/pp unknown; reference exact")
+    print(
+        f"bench_measure_auto: {len(dirs)} scenes from {a.scenes}, {a.draws} draws of {a.noise:g} px "
+        f"click noise; auto = lines extracted by `measure`, k1/k2/f/pp unknown; reference exact"
+    )
     t_start = time.time()
     pool = ProcessPoolExecutor(a.jobs) if a.jobs > 1 else None
     pmap = pool.map if pool else map
     try:
-        prep = dict(zip((d.name for d in dirs),
-                        pmap(prepare_scene, [str(d) for d in dirs], [not a.no_variants] * len(dirs))))
+        prep = dict(
+            zip(
+                (d.name for d in dirs),
+                pmap(prepare_scene, [str(d) for d in dirs], [not a.no_variants] * len(dirs)),
+            )
+        )
         # (scene, path) -> overlay; "gt" has none. Every job: exact, camera-only, the draws.
         # gt always runs its exact solve: it tells which measurements have σ ≈ 0 (see below)
         paths = ["gt", "auto"] + ([] if a.no_variants else list(VARIANTS))
         keys, jobs = [], []
         for d in dirs:
-            base = int.from_bytes(d.name.encode()[:8].ljust(8, b"\0"), "little") % (2**31)  # as bench_measure
+            base = int.from_bytes(d.name.encode()[:8].ljust(8, b"\0"), "little") % (
+                2**31
+            )  # as bench_measure
             for path in paths:
                 overlay = None if path == "gt" else prep[d.name]["overlays"][path]
                 if path != "gt" and overlay is None:
                     continue
                 n_draws = a.draws if path == "auto" or (path == "gt" and not a.no_gt) else 0
                 keys.append((d.name, path, n_draws))
-                jobs += [(str(d), 0.0, None, False, overlay, a.noise),
-                         (str(d), 0.0, None, False, overlay, CAMERA_ONLY_SIGMA_PX)]
-                jobs += [(str(d), a.noise, base + i, False, overlay, a.noise) for i in range(n_draws)]
+                jobs += [
+                    (str(d), 0.0, None, False, overlay, a.noise),
+                    (str(d), 0.0, None, False, overlay, CAMERA_ONLY_SIGMA_PX),
+                ]
+                jobs += [
+                    (str(d), a.noise, base + i, False, overlay, a.noise) for i in range(n_draws)
+                ]
         results = list(pmap(bm._trial_job, jobs, chunksize=4) if pool else map(bm._trial_job, jobs))
     finally:
         if pool:
@@ -313,22 +370,32 @@ def main(argv=None) -> int:
     runs: dict[tuple[str, str], tuple[bm.SceneResult, bm.Trial]] = {}
     i = 0
     for name, path, n in keys:
-        chunk = results[i:i + 2 + n]
+        chunk = results[i : i + 2 + n]
         i += 2 + n
         (exact, truth, summary), (cam, _, _) = chunk[0], chunk[1]
-        runs[(name, path)] = (bm.SceneResult(name, truth, summary, exact, [c[0] for c in chunk[2:]], 0.0), cam)
+        runs[(name, path)] = (
+            bm.SceneResult(name, truth, summary, exact, [c[0] for c in chunk[2:]], 0.0),
+            cam,
+        )
     # the measurements fixed exactly by the constraints and the reference (σ ≈ 0 with ground-truth
     # lines, e.g. the reference itself) are left out of coverage and z on both paths
     skip = {d.name: runs[(d.name, "gt")][0].degenerate() for d in dirs}
 
     def sel(path, names=None):
-        return [(runs[(n, path)][0], runs[(n, path)][1], skip[n]) for n in (names or [d.name for d in dirs])
-                if (n, path) in runs]
+        return [
+            (runs[(n, path)][0], runs[(n, path)][1], skip[n])
+            for n in (names or [d.name for d in dirs])
+            if (n, path) in runs
+        ]
 
     # --- per scene: the automatic camera
-    print("\n== automatic camera per scene (solve of the exact-click project; errors against truth.json)")
-    print(f"   {'scene':22s} {'mode':4s} {'relabel':10s} {'lines X/Y/Z':>11s} {'f err':>7s} {'f z':>5s} "
-          f"{'pp px':>6s} {'VP°max':>6s} {'k1 est/true':>16s} {'k2 est/true':>15s} {'σk1':>8s} {'extr s':>6s}")
+    print(
+        "\n== automatic camera per scene (solve of the exact-click project; errors against truth.json)"
+    )
+    print(
+        f"   {'scene':22s} {'mode':4s} {'relabel':10s} {'lines X/Y/Z':>11s} {'f err':>7s} {'f z':>5s} "
+        f"{'pp px':>6s} {'VP°max':>6s} {'k1 est/true':>16s} {'k2 est/true':>15s} {'σk1':>8s} {'extr s':>6s}"
+    )
     cams = {}
     for d in dirs:
         info = prep[d.name]["info"]["auto"]
@@ -340,9 +407,11 @@ def main(argv=None) -> int:
         ce = cams[d.name] = camera_errors(r.summary, truth)
         sk = info["k_sigma"][0] if info["k_sigma"] else float("nan")
         nl = "/".join(str(info["n_lines"].get(ax, 0)) for ax in "XYZ")
-        print(f"   {d.name:22s} {ce['mode']:4s} {info.get('relabel') or '-':10s} {nl:>11s} {pc(ce['f_rel']):>7s} "
-              f"{fz(abs(ce['f_z']))} {ce['pp_px']:6.1f} {ce['vp_deg']:6.3f} {ce['k1']:+7.4f}/{ce['k1_true']:+7.4f} "
-              f"{ce['k2']:+6.4f}/{ce['k2_true']:+6.4f} {sk:8.1e} {info['seconds']:6.2f}")
+        print(
+            f"   {d.name:22s} {ce['mode']:4s} {info.get('relabel') or '-':10s} {nl:>11s} {pc(ce['f_rel']):>7s} "
+            f"{fz(abs(ce['f_z']))} {ce['pp_px']:6.1f} {ce['vp_deg']:6.3f} {ce['k1']:+7.4f}/{ce['k1_true']:+7.4f} "
+            f"{ce['k2']:+6.4f}/{ce['k2_true']:+6.4f} {sk:8.1e} {info['seconds']:6.2f}"
+        )
 
     # --- per scene, per kind, pooled
     rows, out_json = [], {"scenes": {}, "kinds": {}, "variants": {}}
@@ -352,8 +421,12 @@ def main(argv=None) -> int:
         fa = figures(sel("auto", names=[d.name]))
         fg = None if a.no_gt else figures(sel("gt", names=[d.name]))
         rows.append((d.name, fa, fg))
-        out_json["scenes"][d.name] = {"auto": fa, "gt": fg, "camera": cams.get(d.name),
-                                      "extraction": prep[d.name]["info"]["auto"]}
+        out_json["scenes"][d.name] = {
+            "auto": fa,
+            "gt": fg,
+            "camera": cams.get(d.name),
+            "extraction": prep[d.name]["info"]["auto"],
+        }
     print_table("per scene (auto: one camera per scene, shared by its draws)", rows)
     per_scene_cov = [fa["coverage"] for _, fa, _ in rows]
     rows = []
@@ -367,15 +440,19 @@ def main(argv=None) -> int:
     out_json["pooled"] = {"auto": fa, "gt": fg}
     print_table("per kind and pooled", rows)
     if per_scene_cov:
-        print(f"   auto coverage per scene: median {pc(float(np.median(per_scene_cov)), 1)}, "
-              f"min {pc(min(per_scene_cov), 1)}, scenes below 90 %: "
-              f"{sum(c < 0.9 for c in per_scene_cov)} of {len(per_scene_cov)}")
+        print(
+            f"   auto coverage per scene: median {pc(float(np.median(per_scene_cov)), 1)}, "
+            f"min {pc(min(per_scene_cov), 1)}, scenes below 90 %: "
+            f"{sum(c < 0.9 for c in per_scene_cov)} of {len(per_scene_cov)}"
+        )
 
     # --- variants of the automatic camera (exact clicks only)
     if not a.no_variants:
-        print("\n== variants of the automatic camera, exact clicks: share of measurements whose "
-              "interval holds the truth\n   with the user's σ | with the camera-only σ, median "
-              "exact error, largest VP direction error (°)")
+        print(
+            "\n== variants of the automatic camera, exact clicks: share of measurements whose "
+            "interval holds the truth\n   with the user's σ | with the camera-only σ, median "
+            "exact error, largest VP direction error (°)"
+        )
         print(f"   {'scene':22s} " + " ".join(f"{v:>27s}" for v in ("auto",) + VARIANTS))
         for d in dirs:
             cells = []
@@ -385,18 +462,24 @@ def main(argv=None) -> int:
                     continue
                 f = figures(sel(v, names=[d.name]))
                 ce = camera_errors(runs[(d.name, v)][0].summary, t2p.load_truth(d / "truth.json"))
-                cells.append(f"{pc(f['bias_inside'], 0):>5s} |{pc(f['cam_inside'], 0):>5s} "
-                             f"{pc(f['exact_median'])} {ce.get('vp_deg', float('nan')):5.2f}")
+                cells.append(
+                    f"{pc(f['bias_inside'], 0):>5s} |{pc(f['cam_inside'], 0):>5s} "
+                    f"{pc(f['exact_median'])} {ce.get('vp_deg', float('nan')):5.2f}"
+                )
             print(f"   {d.name:22s} " + " ".join(f"{c:>27s}" for c in cells))
         cells = []
         for v in ("auto",) + VARIANTS:
             f = figures(sel(v))
             out_json["variants"][v] = f
-            cells.append(f"{pc(f['bias_inside'], 0):>5s} |{pc(f['cam_inside'], 0):>5s} {pc(f['exact_median'])}      ")
+            cells.append(
+                f"{pc(f['bias_inside'], 0):>5s} |{pc(f['cam_inside'], 0):>5s} {pc(f['exact_median'])}      "
+            )
         print(f"   {'pooled':22s} " + " ".join(f"{c:>27s}" for c in cells))
     ru = [resource.getrusage(w) for w in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)]
-    print(f"\n   {time.time() - t_start:.0f} s wall, {sum(r.ru_utime + r.ru_stime for r in ru):.0f} s CPU "
-          f"({a.jobs} jobs)")
+    print(
+        f"\n   {time.time() - t_start:.0f} s wall, {sum(r.ru_utime + r.ru_stime for r in ru):.0f} s CPU "
+        f"({a.jobs} jobs)"
+    )
     if a.json:
         a.json.parent.mkdir(parents=True, exist_ok=True)
         a.json.write_text(json.dumps(_finite(out_json), indent=1, default=str))

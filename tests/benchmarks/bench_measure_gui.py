@@ -17,6 +17,7 @@ and their labels placed so they do not overlap. The canvas's share is timed insi
 paintEvent. Printed: per-stage and total times (median, 95th percentile, max), wall and
 GUI-thread CPU, and the time of the full solve run once on release.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -36,9 +37,9 @@ from sv3dvision.model.controller import Controller  # noqa: E402
 from sv3dvision.model.project import Measurement  # noqa: E402
 from sv3dvision.resources import resource_path  # noqa: E402
 from sv3dvision.ui.canvas import ImageCanvas  # noqa: E402
-from sv3dvision.ui.window.document import qimage_from_bgr  # noqa: E402
 from sv3dvision.ui.measure_tools import MeasureTools  # noqa: E402
 from sv3dvision.ui.measurement_table import MeasurementTable  # noqa: E402
+from sv3dvision.ui.window.document import qimage_from_bgr  # noqa: E402
 
 N_MEASUREMENTS = 50
 
@@ -53,8 +54,8 @@ def with_measurements(project, n: int) -> None:
     for t in tops:
         extra.append(Measurement(f"h_{t}", "height", (project.points[t].through, t)))
     for k in range(0, len(floor) - 2, 1):
-        extra.append(Measurement(f"area_{k}", "area", tuple(floor[k:k + 3])))
-        extra.append(Measurement(f"angle_{k}", "angle", tuple(floor[k:k + 3])))
+        extra.append(Measurement(f"area_{k}", "area", tuple(floor[k : k + 3])))
+        extra.append(Measurement(f"angle_{k}", "angle", tuple(floor[k : k + 3])))
     extra = extra[::3] + extra[1::3]
     while len(project.measurements) < n and extra:
         project.measurements.append(extra.pop())
@@ -83,8 +84,11 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--moves", type=int, default=200)
     ap.add_argument("--measurements", type=int, default=N_MEASUREMENTS)
-    ap.add_argument("--point", help="the point dragged (default: one of the first reference, "
-                    "so every value changes; another point changes only the values through it)")
+    ap.add_argument(
+        "--point",
+        help="the point dragged (default: one of the first reference, "
+        "so every value changes; another point changes only the values through it)",
+    )
     args = ap.parse_args(argv)
     app = QApplication.instance() or QApplication([])
     loaded = load_project(resource_path("samples", "room.project.json"))
@@ -103,6 +107,7 @@ def main(argv=None) -> int:
     def on_change(c, change):  # what MainWindow._on_change does for the canvas
         if change.kind in ("project", "edit", "undo", "redo"):
             canvas.set_solution(c.solution, c.project)
+
     controller.subscribe(on_change)
     tools = MeasureTools(controller, canvas)
     tools.liveValues.connect(table.model.set_live_values)
@@ -114,8 +119,10 @@ def main(argv=None) -> int:
     name = args.point or project.references[0].points[1]
     x0, y0 = project.points[name].xy
     kind = "reference point" if any(name in r.points for r in project.references) else "point"
-    print(f"{len(project.measurements)} measurements, {len(project.points)} points; dragging "
-          f"{kind} {name} over {args.moves} moves")
+    print(
+        f"{len(project.measurements)} measurements, {len(project.points)} points; dragging "
+        f"{kind} {name} over {args.moves} moves"
+    )
     tools.drag_start(name)
     app.processEvents()
     t_move, t_table, t_canvas, t_total = [], [], [], []
@@ -140,10 +147,12 @@ def main(argv=None) -> int:
     tools.drag_end()
     t_solve = 1e3 * (time.perf_counter() - t0)
     assert not table.model.live and len(table.model.rows) == len(project.measurements)
-    for title, wall, cpu in (("move + live values + table model + canvas content", t_move, c_move),
-                             ("table repaint (rest of the event loop)", t_table, c_table),
-                             ("canvas repaint (overlays and labels)", t_canvas, c_canvas),
-                             ("total per update (target <= 16 ms)", t_total, c_total)):
+    for title, wall, cpu in (
+        ("move + live values + table model + canvas content", t_move, c_move),
+        ("table repaint (rest of the event loop)", t_table, c_table),
+        ("canvas repaint (overlays and labels)", t_canvas, c_canvas),
+        ("total per update (target <= 16 ms)", t_total, c_total),
+    ):
         print(f"  {title}")
         print(f"      wall {stats(wall)}")
         print(f"      CPU  {stats(cpu)}")

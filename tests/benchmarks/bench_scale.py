@@ -22,6 +22,7 @@ the least-squares fit ``t = a N^b`` over the sizes (target: b <= 1.1). Then the 
 cases: 1,000 points with 1,000 measurements (target <= 2 s) and 100,000 lines on one axis
 (target <= 3 s). Timings are noisy on a shared machine: compare runs made together.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -35,8 +36,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
 from sv3dvision.core.measurements import N_POINTS  # noqa: E402
-from sv3dvision.core.scene import (MeasurementSpec, PointSpec, ReferenceSpec,  # noqa: E402
-                                   SceneInputs)
+from sv3dvision.core.scene import MeasurementSpec, PointSpec, ReferenceSpec, SceneInputs  # noqa: E402
 from sv3dvision.core.solve import solve_scene  # noqa: E402
 from tests.core.synthetic import default_camera, make_lines  # noqa: E402
 
@@ -87,8 +87,9 @@ def scene(kind: str, n: int) -> SceneInputs:
         inp.references.append(ReferenceSpec((ref[0], ref[1]), 0.9, 0.005))
     if kind == "points":
         ids = add_floor_points(inp, floor_grid(n, rng), "p", rng)
-        inp.measurements = [MeasurementSpec(f"d{i}", "distance", [ids[i], ids[(i + 1) % n]])
-                            for i in range(n)]
+        inp.measurements = [
+            MeasurementSpec(f"d{i}", "distance", [ids[i], ids[(i + 1) % n]]) for i in range(n)
+        ]
     elif kind == "references":
         X = floor_grid(2 * n, rng)
         ids = add_floor_points(inp, X, "r", rng)
@@ -129,11 +130,19 @@ def fitted_exponent(sizes, times) -> float:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="smaller sweeps, no headline cases")
-    ap.add_argument("--only", nargs="*", default=None,
-                    help="sweeps to run (points references area lines headline)")
+    ap.add_argument(
+        "--only",
+        nargs="*",
+        default=None,
+        help="sweeps to run (points references area lines headline)",
+    )
     ap.add_argument("--repeat", type=int, default=3, help="runs per size (best is kept)")
-    ap.add_argument("--scale", type=int, default=1,
-                    help="multiply the sweeps' sizes (a fit away from the fixed cost of a solve)")
+    ap.add_argument(
+        "--scale",
+        type=int,
+        default=1,
+        help="multiply the sweeps' sizes (a fit away from the fixed cost of a solve)",
+    )
     args = ap.parse_args(argv)
     sweeps = {k: [n * args.scale for n in v] for k, v in (QUICK if args.quick else SWEEPS).items()}
     # an area has at most max(N_POINTS["area"]) vertices (the solve refuses more)
@@ -152,8 +161,10 @@ def main(argv=None) -> int:
         print(f"{kind:<11} exponent b = {wall:.2f} wall, {cpu:.2f} CPU (target <= 1.1)\n")
     if "headline" in only and not args.quick:
         t = time_solve(scene("points", 1000), 1)
-        print(f"1,000 points with 1,000 measurements: {t[0]:.2f} s wall, {t[1]:.2f} s CPU "
-              "(target <= 2 s)")
+        print(
+            f"1,000 points with 1,000 measurements: {t[0]:.2f} s wall, {t[1]:.2f} s CPU "
+            "(target <= 2 s)"
+        )
         t = time_solve(scene("lines", 100_000), 1)
         print(f"100,000 lines on one axis: {t[0]:.2f} s wall, {t[1]:.2f} s CPU (target <= 3 s)")
     return 0

@@ -33,6 +33,7 @@ number of independent segments per direction: the N for which the median over di
 ``angle^2 / (tr C / 2 * max(1, n_eff / N))`` is 2 ln 2 (the median of chi2, 2 dof) — how
 the constant ``N_INDEPENDENT`` was chosen (YUD is not used for it).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -50,14 +51,26 @@ from scipy.optimize import brentq, linear_sum_assignment
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.dirname(__file__))
 from bench_yud import load_gt, true_camera  # noqa: E402
+
 from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
-from sv3dvision.core.auto_uncertainty import N_INDEPENDENT, angular_error, direction_covariance, effective_number  # noqa: E402
+from sv3dvision.core.auto_uncertainty import (  # noqa: E402
+    N_INDEPENDENT,
+    angular_error,
+    direction_covariance,
+    effective_number,
+)
 from sv3dvision.core.calibration import calibration_covariance  # noqa: E402
 from sv3dvision.core.frames import cross3  # noqa: E402
-from sv3dvision.core.horizon import MIN_DY, edge_columns, edge_values, horizon_edges, line_edge_heights  # noqa: E402
-from sv3dvision.core.vanishing import pixel_from_conditioned  # noqa: E402
+from sv3dvision.core.horizon import (  # noqa: E402
+    MIN_DY,
+    edge_columns,
+    edge_values,
+    horizon_edges,
+    line_edge_heights,
+)
 from sv3dvision.core.scene import CameraPrior  # noqa: E402
 from sv3dvision.core.statistics import Z95  # noqa: E402
+from sv3dvision.core.vanishing import pixel_from_conditioned  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SHARED = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared"))
@@ -67,7 +80,7 @@ CHI2_2_95 = 5.991  # chi2 quantile, 2 dof, 0.95
 def yud_items(root, limit):
     K = true_camera(root)
     names = sorted(os.path.basename(d) for d in glob.glob(os.path.join(root, "P*")))
-    for n in names[:limit or None]:
+    for n in names[: limit or None]:
         im = cv2.imread(os.path.join(root, n, n + ".jpg"), cv2.IMREAD_GRAYSCALE)
         yield n, im, K, load_gt(root, n), truth_covariances(root, n, K)
 
@@ -82,7 +95,9 @@ def truth_covariances(root, name, K):
     segments of each group (independent hand-drawn lines: no cap), lifted to 3-D as B C B^T.
     """
     import scipy.io as sio
+
     from sv3dvision.core.vanishing import vanishing_point_from_segments
+
     m = sio.loadmat(os.path.join(root, name, name + "LinesAndVP.mat"))
     L = m["lines"] - 1.0
     segs = np.column_stack([L[0::2], L[1::2]])
@@ -92,7 +107,9 @@ def truth_covariances(root, name, K):
         sel = grp == j + 1
         if sel.sum() < 3:
             continue
-        vp = vanishing_point_from_segments(segs[sel], 640, 480, weighting="length", robust=True, sigma_px=1.0)
+        vp = vanishing_point_from_segments(
+            segs[sel], 640, 480, weighting="length", robust=True, sigma_px=1.0
+        )
         _, B, C = direction_covariance(vp, K)
         out[j] = B @ C @ B.T
     return out
@@ -100,12 +117,17 @@ def truth_covariances(root, name, K):
 
 def scene_items(root, limit):
     paths = sorted(glob.glob(os.path.join(root, "*", "truth.json")))
-    for p in paths[:limit or None]:
+    for p in paths[: limit or None]:
         tr = json.load(open(p))
         K = np.array(tr["camera"]["K"], float)
         D = np.array([tr["vanishing_points"][ax]["direction_cam"] for ax in "XYZ"], float).T
         im = cv2.imread(os.path.join(os.path.dirname(p), "image.jpg"), cv2.IMREAD_GRAYSCALE)
-        yield os.path.basename(os.path.dirname(p)), im, K, D / np.linalg.norm(D, axis=0)  # exact truth
+        yield (
+            os.path.basename(os.path.dirname(p)),
+            im,
+            K,
+            D / np.linalg.norm(D, axis=0),
+        )  # exact truth
 
 
 def line_edge_values(line: np.ndarray, K: np.ndarray, width: int) -> np.ndarray:
@@ -136,8 +158,9 @@ def xy_line_edge_covariance(vp_x, vp_y, K: np.ndarray, width: int) -> tuple[np.n
     Ax = np.column_stack([pixel_from_conditioned(b, vp_x.T) for b in vp_x.basis.T])  # T^-1 B
     Ay = np.column_stack([pixel_from_conditioned(b, vp_y.T) for b in vp_y.basis.T])
     l = cross3(hx, hy)
-    L = np.column_stack([cross3(Ax[:, 0], hy), cross3(Ax[:, 1], hy),
-                         cross3(hx, Ay[:, 0]), cross3(hx, Ay[:, 1])])  # dl / dt, (3, 4)
+    L = np.column_stack(
+        [cross3(Ax[:, 0], hy), cross3(Ax[:, 1], hy), cross3(hx, Ay[:, 0]), cross3(hx, Ay[:, 1])]
+    )  # dl / dt, (3, 4)
     values = line_edge_values(l, K, width)
     if not np.all(np.isfinite(values)):
         return values, np.full((3, 3), np.nan)
@@ -205,7 +228,9 @@ def horizon_added_time(r, reps=10, best_of=5):
             for _ in range(reps):
                 for m in modes:
                     try:
-                        calibration_covariance(r.vps, r.width, r.height, CameraPrior(), m, with_horizon=wh)
+                        calibration_covariance(
+                            r.vps, r.width, r.height, CameraPrior(), m, with_horizon=wh
+                        )
                     except Exception:  # a mode that fails fails in both
                         pass
                 if wh:
@@ -220,8 +245,21 @@ def measure(im, K, D, params, C_truth=None, vertical=2, timing=False):
     hz_* / hzcal_*: the reported / the calibration's horizon, see the module docstring).
     ``vertical``: the column of D that is the vertical direction."""
     r = analyze_image(im, params=params)
-    out = {k: [] for k in ("f", "cx", "cy", "vp_z", "vp_m", "vp_ang2", "vp_trC", "vp_neff", "vp_m_tc",
-                           "time")}
+    out = {
+        k: []
+        for k in (
+            "f",
+            "cx",
+            "cy",
+            "vp_z",
+            "vp_m",
+            "vp_ang2",
+            "vp_trC",
+            "vp_neff",
+            "vp_m_tc",
+            "time",
+        )
+    }
     out["truths_px"] = []
     for key in ("hz", "hzxyline", "hzcal", "hzxy"):
         for k in ("_z", "_px", "_sig", "_m", "_m_tc", "_z_tc", "_none"):
@@ -243,12 +281,22 @@ def measure(im, K, D, params, C_truth=None, vertical=2, timing=False):
         fr = r.frame
         Kf = np.array([[fr.f, 0, fr.cx], [0, fr.f, fr.cy], [0, 0, 1.0]])
         cov = xy_line_edge_covariance(r.vps["X"], r.vps["Y"], Kf, W)[1]
-        horizon_errors(horizon_edges(edge_values(fr.f, fr.cx, fr.cy, fr.dirs, W), cov, W, r.height), v_true,
-                       out, "hzxyline", C_hz_true)
+        horizon_errors(
+            horizon_edges(edge_values(fr.f, fr.cx, fr.cy, fr.dirs, W), cov, W, r.height),
+            v_true,
+            out,
+            "hzxyline",
+            C_hz_true,
+        )
     if r.calibration is not None:
         cal = r.calibration
-        horizon_errors(horizon_edges(cal.horizon_values, cal.cov_horizon, W, r.height), v_true, out,
-                       "hzcal", C_hz_true)
+        horizon_errors(
+            horizon_edges(cal.horizon_values, cal.cov_horizon, W, r.height),
+            v_true,
+            out,
+            "hzcal",
+            C_hz_true,
+        )
     if timing:
         dt = horizon_added_time(r)
         if dt is not None:
@@ -269,7 +317,7 @@ def measure(im, K, D, params, C_truth=None, vertical=2, timing=False):
             Cd = direction_covariance(vps[i], K)[2]
             out["vp_z"].append(ang / np.sqrt(np.trace(Cd) / 2))
             out["vp_m"].append(m)
-            out["vp_ang2"].append(ang ** 2)
+            out["vp_ang2"].append(ang**2)
             out["vp_trC"].append(float(np.trace(Cd)))
             out["vp_neff"].append(effective_number(vps[i].weights))
             if C_truth is not None and np.all(np.isfinite(C_truth[j])):
@@ -289,22 +337,32 @@ def summary(rows, title):
         z = np.abs(np.concatenate([r[k] for r in rows])) if rows else np.zeros(0)
         if len(z) == 0:
             continue
-        print(f"    {k:10s} {len(z):4d} {np.median(z):10.2f} {100 * np.mean(z <= 1.96):11.1f}% {z.max():9.1f}")
+        print(
+            f"    {k:10s} {len(z):4d} {np.median(z):10.2f} {100 * np.mean(z <= 1.96):11.1f}% {z.max():9.1f}"
+        )
     m = np.concatenate([r["vp_m"] for r in rows])
-    print(f"    {'vp_mahal':10s} {len(m):4d} {np.median(m):10.2f} {100 * np.mean(m ** 2 <= CHI2_2_95):11.1f}% "
-          f"{m.max():9.1f}   (95 % region: m^2 <= 5.99)")
+    print(
+        f"    {'vp_mahal':10s} {len(m):4d} {np.median(m):10.2f} {100 * np.mean(m**2 <= CHI2_2_95):11.1f}% "
+        f"{m.max():9.1f}   (95 % region: m^2 <= 5.99)"
+    )
     mt = np.concatenate([r["vp_m_tc"] for r in rows])
     if len(mt):
-        print(f"    {'vp_mahal+':10s} {len(mt):4d} {np.median(mt):10.2f} {100 * np.mean(mt ** 2 <= CHI2_2_95):11.1f}% "
-              f"{mt.max():9.1f}   (with the truth's own σ added: hand-labelled YUD directions)")
+        print(
+            f"    {'vp_mahal+':10s} {len(mt):4d} {np.median(mt):10.2f} {100 * np.mean(mt**2 <= CHI2_2_95):11.1f}% "
+            f"{mt.max():9.1f}   (with the truth's own σ added: hand-labelled YUD directions)"
+        )
     tp = np.array([x for r in rows for x in r["truths_px"]])
     if len(tp):
-        print(f"    the two YUD horizon truths (K^-T d_vertical; line through the horizontal VPs) differ by "
-              f"a median {np.median(tp):.2f} px per edge (p90 {np.percentile(tp, 90):.1f} px)")
-    for key, what in (("hz", "horizon as reported (frame heights, calibration's covariance)"),
-                      ("hzxyline", "frame heights with the covariance of the X-Y VP line (K-free; diagnostic)"),
-                      ("hzcal", "calibration's own horizon with its covariance (diagnostic)"),
-                      ("hzxy", "horizon as reported, against the line through the two horizontal truth VPs")):
+        print(
+            f"    the two YUD horizon truths (K^-T d_vertical; line through the horizontal VPs) differ by "
+            f"a median {np.median(tp):.2f} px per edge (p90 {np.percentile(tp, 90):.1f} px)"
+        )
+    for key, what in (
+        ("hz", "horizon as reported (frame heights, calibration's covariance)"),
+        ("hzxyline", "frame heights with the covariance of the X-Y VP line (K-free; diagnostic)"),
+        ("hzcal", "calibration's own horizon with its covariance (diagnostic)"),
+        ("hzxy", "horizon as reported, against the line through the two horizontal truth VPs"),
+    ):
         z = np.abs(np.concatenate([r[key + "_z"] for r in rows]))
         m = np.array([x for r in rows for x in r[key + "_m"]])
         none = [x for r in rows for x in r[key + "_none"]]
@@ -312,25 +370,37 @@ def summary(rows, title):
             continue
         px = np.concatenate([r[key + "_px"] for r in rows])
         sg = np.concatenate([r[key + "_sig"] for r in rows])
-        print(f"    {what}: {len(m)} images, {len(none)} without σ; |error| median {np.median(px):.2f} px, "
-              f"σ median {np.median(sg):.2f} px")
-        print(f"      {'edge z':10s} {len(z):4d} {np.median(z):10.2f} {100 * np.mean(z <= Z95):11.1f}% {z.max():9.1f}"
-              f"   (true heights inside the 95 % intervals)")
-        print(f"      {'joint m':10s} {len(m):4d} {np.median(m):10.2f} {100 * np.mean(m ** 2 <= CHI2_2_95):11.1f}% "
-              f"{m.max():9.1f}   (both heights, 95 % region m^2 <= 5.99)")
+        print(
+            f"    {what}: {len(m)} images, {len(none)} without σ; |error| median {np.median(px):.2f} px, "
+            f"σ median {np.median(sg):.2f} px"
+        )
+        print(
+            f"      {'edge z':10s} {len(z):4d} {np.median(z):10.2f} {100 * np.mean(z <= Z95):11.1f}% {z.max():9.1f}"
+            f"   (true heights inside the 95 % intervals)"
+        )
+        print(
+            f"      {'joint m':10s} {len(m):4d} {np.median(m):10.2f} {100 * np.mean(m**2 <= CHI2_2_95):11.1f}% "
+            f"{m.max():9.1f}   (both heights, 95 % region m^2 <= 5.99)"
+        )
         zt = np.abs(np.concatenate([r[key + "_z_tc"] for r in rows]))
         mt = np.array([x for r in rows for x in r[key + "_m_tc"]])
         if len(zt):
-            print(f"      {'edge z+':10s} {len(zt):4d} {np.median(zt):10.2f} {100 * np.mean(zt <= Z95):11.1f}% "
-                  f"{zt.max():9.1f}   (with the truth's own σ added)")
-            print(f"      {'joint m+':10s} {len(mt):4d} {np.median(mt):10.2f} {100 * np.mean(mt ** 2 <= CHI2_2_95):11.1f}% "
-                  f"{mt.max():9.1f}")
+            print(
+                f"      {'edge z+':10s} {len(zt):4d} {np.median(zt):10.2f} {100 * np.mean(zt <= Z95):11.1f}% "
+                f"{zt.max():9.1f}   (with the truth's own σ added)"
+            )
+            print(
+                f"      {'joint m+':10s} {len(mt):4d} {np.median(mt):10.2f} {100 * np.mean(mt**2 <= CHI2_2_95):11.1f}% "
+                f"{mt.max():9.1f}"
+            )
         if none:
             print(f"      without σ: {sorted(set(none))}")
     t = np.array([x for r in rows for x in r["time"]])
     if len(t):
-        print(f"    added CPU time of the horizon's σ per image: median {1e3 * np.median(t):.3f} ms, "
-              f"max {1e3 * t.max():.3f} ms (best of 5, A/B)")
+        print(
+            f"    added CPU time of the horizon's σ per image: median {1e3 * np.median(t):.3f} ms, "
+            f"max {1e3 * t.max():.3f} ms (best of 5, A/B)"
+        )
 
 
 def main():
@@ -340,31 +410,45 @@ def main():
     ap.add_argument("--limit", type=int, default=0)
     ap.add_argument("--fit", action="store_true", help="estimate the angular floor from the scenes")
     ap.add_argument("--verbose", action="store_true")
-    ap.add_argument("--timing", action="store_true", help="measure the CPU time the horizon's σ adds")
+    ap.add_argument(
+        "--timing", action="store_true", help="measure the CPU time the horizon's σ adds"
+    )
     a = ap.parse_args()
     runs_model = AutoParams()
-    runs = {"formal (segment fit only)": AutoParams(vp_independent_segments=float("inf")),
-            f"model (at most {N_INDEPENDENT:g} independent segments per direction)": runs_model}
-    for label, items in (("synthetic scenes (15)", scene_items(a.scenes, a.limit)),
-                         ("YUD development half (51) -- check only, not used for the constants",
-                          yud_items(a.yud, a.limit))):
+    runs = {
+        "formal (segment fit only)": AutoParams(vp_independent_segments=float("inf")),
+        f"model (at most {N_INDEPENDENT:g} independent segments per direction)": runs_model,
+    }
+    for label, items in (
+        ("synthetic scenes (15)", scene_items(a.scenes, a.limit)),
+        (
+            "YUD development half (51) -- check only, not used for the constants",
+            yud_items(a.yud, a.limit),
+        ),
+    ):
         res = {k: [] for k in runs}
         vertical = 2 if label.startswith("synthetic") else 1  # YUD's vertical is its column 1
         for name, im, K, D, *rest in items:
             for k, p in runs.items():
-                o, r = measure(im, K, D, p, *rest, vertical=vertical, timing=a.timing and p is runs_model)
+                o, r = measure(
+                    im, K, D, p, *rest, vertical=vertical, timing=a.timing and p is runs_model
+                )
                 res[k].append(o)
                 if a.verbose and r.horizon_edges.sigma is not None:
                     he = r.horizon_edges
                     vt = true_edge_heights(K, D[:, vertical], r.width)
-                    print(f"    {name:22s} {k[:6]} horizon v={he.v.round(1)} ± {he.sigma.round(1)} "
-                          f"(true {vt.round(1)}) z={((he.v - vt) / he.sigma).round(2)}")
+                    print(
+                        f"    {name:22s} {k[:6]} horizon v={he.v.round(1)} ± {he.sigma.round(1)} "
+                        f"(true {vt.round(1)}) z={((he.v - vt) / he.sigma).round(2)}"
+                    )
                 if a.verbose:
                     cal = r.calibration
                     sf = np.sqrt(cal.cov_intrinsics[0, 0]) if cal else np.nan
-                    print(f"    {name:22s} {k[:6]} f={cal.f if cal else np.nan:8.1f} ± {sf:6.1f} "
-                          f"(true {K[0, 0]:.1f}) vp_deg={np.degrees(np.sqrt(o['vp_ang2'])).round(2)} "
-                          f"vp_sig_deg={np.degrees(np.sqrt(np.array(o['vp_trC']) / 2)).round(3)}")
+                    print(
+                        f"    {name:22s} {k[:6]} f={cal.f if cal else np.nan:8.1f} ± {sf:6.1f} "
+                        f"(true {K[0, 0]:.1f}) vp_deg={np.degrees(np.sqrt(o['vp_ang2'])).round(2)} "
+                        f"vp_sig_deg={np.degrees(np.sqrt(np.array(o['vp_trC']) / 2)).round(3)}"
+                    )
         print(label)
         for k in runs:
             summary(res[k], k)
@@ -376,12 +460,16 @@ def main():
 
             def excess(n):  # median of the squared Mahalanobis error minus chi2_2's median
                 return float(np.median(a2 / (tc / 2 * np.maximum(1.0, ne / n)))) - 2 * np.log(2)
+
             if excess(1e6) <= 0:
                 print("  fit: the formal covariance already reaches the chi2 median; no cap")
             else:
                 n = brentq(excess, 1e-3, 1e6)
-                print(f"  fit: N_independent = {n:.2f} over {len(a2)} directions "
-                      f"(median angle {np.degrees(np.median(np.sqrt(a2))):.4f} deg)")
+                print(
+                    f"  fit: N_independent = {n:.2f} over {len(a2)} directions "
+                    f"(median angle {np.degrees(np.median(np.sqrt(a2))):.4f} deg)"
+                )
+
 
 if __name__ == "__main__":
     main()

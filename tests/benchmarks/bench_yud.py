@@ -45,6 +45,7 @@ truth itself (its orthogonalised frame; the line through its two horizontal VPs)
 checks that the ground truth is the *unweighted algebraic* fit (smallest eigenvector of the
 sum of n n^T, n the unit calibrated normals K^T l) of those segments.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -89,6 +90,7 @@ def true_camera(root):
 def horizon_error(h_est, h_true, W, H):
     def y_at(h, x):
         return -(h[0] * x + h[2]) / h[1] if abs(h[1]) > 1e-12 else np.inf
+
     if h_est is None:
         return np.inf
     return max(abs(y_at(h_est, x) - y_at(h_true, x)) for x in (0.0, float(W))) / H
@@ -109,8 +111,10 @@ def protocol_horizon(root, name, W):
 
 def protocol_horizon_error(h_est, h_true, W, H):
     """Larger vertical distance between two horizons at u = 0 and u = W - 1, over H."""
+
     def y_at(h, x):
         return -(h[0] * x + h[2]) / h[1] if abs(h[1]) > 1e-12 else np.inf
+
     if h_est is None:
         return np.inf
     return max(abs(y_at(h_est, x) - y_at(h_true, x)) for x in (0.0, float(W - 1))) / H
@@ -122,12 +126,15 @@ def photo_horizon(r, h=None):
     image of the horizon crosses the edge columns u = 0 and W - 1 (the truths were labelled on
     the distorted photos). ``h`` itself when no distortion was applied."""
     from sv3dvision.core.frames import distort_pixels
+
     h = r.horizon if h is None else h
     if h is None or not (r.k1 or r.k2) or r.frame is None or abs(h[1]) < 1e-12:
         return h
     fr = r.frame
     u = np.linspace(-0.3 * r.width, 1.3 * r.width, 801)
-    pts = distort_pixels(np.column_stack([u, -(h[0] * u + h[2]) / h[1]]), fr.f, fr.cx, fr.cy, r.k1, r.k2)
+    pts = distort_pixels(
+        np.column_stack([u, -(h[0] * u + h[2]) / h[1]]), fr.f, fr.cx, fr.cy, r.k1, r.k2
+    )
     ud, vd = pts[:, 0], pts[:, 1]
     if not (np.all(np.diff(ud) > 0) and ud[0] < 0 and ud[-1] > r.width - 1):
         return h  # the model folds over this range: left undistorted
@@ -140,6 +147,7 @@ def free_line_fit(r):
     """The line through all the horizontal VPs of a result, weighted by their covariances,
     *without* the vertical (slope free): ``argmin sum (l . h)^2 / (l^T C l)`` (diagnostic)."""
     from sv3dvision.core.auto import horizontal_vps
+
     hv = horizontal_vps(r)
     if len(hv) < 2:
         return None
@@ -158,6 +166,7 @@ def centre_pp_fit(r):
     """The reported fit with the principal point at the image centre (diagnostic)."""
     from sv3dvision.core.atlanta import fit_horizon
     from sv3dvision.core.auto import horizontal_vps
+
     hv = horizontal_vps(r)
     if "Z" not in r.vps or not hv:
         return None
@@ -171,19 +180,23 @@ def horizon_variants(r):
     if r.frame is not None:
         fr = r.frame
         Kf = np.array([[fr.f, 0, fr.cx], [0, fr.f, fr.cy], [0, 0, 1.0]])
-    return {"frame K^-T d_Z": None if Kf is None else np.linalg.inv(Kf).T @ fr.dirs[:, 2],
-            "line X-Y VPs": (np.cross(r.vps["X"].h, r.vps["Y"].h)
-                             if "X" in r.vps and "Y" in r.vps else None),
-            "fit X, Y | Z": fitted_horizon(r, extra=False),
-            "fit all horizontal | Z": fitted_horizon(r, extra=True),
-            "reported, in photo pixels": photo_horizon(r),
-            "free line, all horizontal": free_line_fit(r),
-            "fit all | Z, pp at centre": centre_pp_fit(r)}
+    return {
+        "frame K^-T d_Z": None if Kf is None else np.linalg.inv(Kf).T @ fr.dirs[:, 2],
+        "line X-Y VPs": (
+            np.cross(r.vps["X"].h, r.vps["Y"].h) if "X" in r.vps and "Y" in r.vps else None
+        ),
+        "fit X, Y | Z": fitted_horizon(r, extra=False),
+        "fit all horizontal | Z": fitted_horizon(r, extra=True),
+        "reported, in photo pixels": photo_horizon(r),
+        "free line, all horizontal": free_line_fit(r),
+        "fit all | Z, pp at centre": centre_pp_fit(r),
+    }
 
 
 def set_constants(settings):
     """``MODULE.NAME=VALUE`` -> sv3dvision.core.MODULE.NAME = eval(VALUE) (benchmark only)."""
     import importlib
+
     for kv in settings:
         name, value = kv.split("=", 1)
         mod, attr = name.rsplit(".", 1)
@@ -213,11 +226,15 @@ def coverage_line(rows):
     m2 = np.array([r["m2"] for r in rows], float)
     ok = np.isfinite(m2)
     flagged = np.array([r.get("flagged", False) for r in rows])
-    out = (f"horizon 95 % ellipse covers the truth in {100 * np.mean(m2[ok] <= 5.991):.0f} % of "
-           f"{ok.sum()} images with a covariance")
+    out = (
+        f"horizon 95 % ellipse covers the truth in {100 * np.mean(m2[ok] <= 5.991):.0f} % of "
+        f"{ok.sum()} images with a covariance"
+    )
     bad = ok & (m2 > 5.991)
-    out += (f"; outside: {bad.sum()}, of which flagged {int(np.sum(bad & flagged))}; flagged inside: "
-            f"{int(np.sum(~bad & flagged))}")
+    out += (
+        f"; outside: {bad.sum()}, of which flagged {int(np.sum(bad & flagged))}; flagged inside: "
+        f"{int(np.sum(~bad & flagged))}"
+    )
     return out
 
 
@@ -242,6 +259,7 @@ def gt_undistorted(root, name, K, cam, k1, k2):
     moves our directions away from it; this version of the truth is in our frame. Diagnostic
     only: it uses our k1."""
     from sv3dvision.core.frames import undistort_pixels
+
     m = sio.loadmat(os.path.join(root, name, name + "LinesAndVP.mat"))
     L = m["lines"] - 1.0
     a = undistort_pixels(L[0::2], *cam, k1, k2)
@@ -252,7 +270,9 @@ def gt_undistorted(root, name, K, cam, k1, k2):
         sel = grp == g
         if sel.sum() < 2:
             continue
-        nrm = (K.T @ np.cross(np.c_[a[sel], np.ones(sel.sum())], np.c_[b[sel], np.ones(sel.sum())]).T).T
+        nrm = (
+            K.T @ np.cross(np.c_[a[sel], np.ones(sel.sum())], np.c_[b[sel], np.ones(sel.sum())]).T
+        ).T
         nrm /= np.linalg.norm(nrm, axis=1)[:, None]
         D[:, g - 1] = np.linalg.eigh(nrm.T @ nrm)[1][:, 0]
     return D
@@ -273,6 +293,7 @@ def oracle(root, names):
     from sv3dvision.core.calibration import calibrate
     from sv3dvision.core.scene import CameraPrior
     from sv3dvision.core.vanishing import vanishing_point_from_segments
+
     K = true_camera(root)
     Ki = np.linalg.inv(K)
     keys = ("true_K", "self_K", "self_K_R", "xy_line", "gt_orthogonal", "gt_xy_line")
@@ -284,7 +305,9 @@ def oracle(root, names):
         segs = np.column_stack([L[0::2], L[1::2]])
         grp = m["vp_association"].ravel()
         D = load_gt(root, n)
-        go = sio.loadmat(os.path.join(root, n, n + "GroundTruthVP_Orthogonal_CamParams.mat"))["vp_orthogonal"]
+        go = sio.loadmat(os.path.join(root, n, n + "GroundTruthVP_Orthogonal_CamParams.mat"))[
+            "vp_orthogonal"
+        ]
         Do = np.diag([1.0, -1.0, 1.0]) @ go
         ht = Ki.T @ D[:, 1]
         vps = {}
@@ -292,7 +315,9 @@ def oracle(root, names):
             sel = grp == g
             if sel.sum() < 2:
                 continue
-            vps[g] = vanishing_point_from_segments(segs[sel], 640, 480, weighting="length", robust=True, sigma_px=1.0)
+            vps[g] = vanishing_point_from_segments(
+                segs[sel], 640, 480, weighting="length", robust=True, sigma_px=1.0
+            )
             d = unit3(Ki @ vps[g].h)
             vp_err.append(np.degrees(np.arccos(min(1.0, abs(d @ D[:, g - 1])))))
             p1 = np.column_stack([segs[sel, :2], np.ones(sel.sum())])
@@ -303,12 +328,19 @@ def oracle(root, names):
             alg_err.append(np.degrees(np.arccos(min(1.0, abs(d_alg @ D[:, g - 1])))))
         vz = vps[2].h if 2 in vps else None
         he["true_K"].append(horizon_error(None if vz is None else Ki.T @ Ki @ vz, ht, 640, 480))
-        he["xy_line"].append(horizon_error(np.cross(vps[1].h, vps[3].h) if 1 in vps and 3 in vps else None,
-                                           ht, 640, 480))
+        he["xy_line"].append(
+            horizon_error(
+                np.cross(vps[1].h, vps[3].h) if 1 in vps and 3 in vps else None, ht, 640, 480
+            )
+        )
         he["gt_orthogonal"].append(horizon_error(Ki.T @ Do[:, 1], ht, 640, 480))
         he["gt_xy_line"].append(horizon_error(np.cross(K @ D[:, 0], K @ D[:, 2]), ht, 640, 480))
-        cal = calibrate({ax: vps[g] for ax, g in (("X", 1), ("Z", 2), ("Y", 3)) if g in vps}, 640, 480,
-                        CameraPrior())
+        cal = calibrate(
+            {ax: vps[g] for ax, g in (("X", 1), ("Z", 2), ("Y", 3)) if g in vps},
+            640,
+            480,
+            CameraPrior(),
+        )
         if hasattr(cal, "K") and vz is not None:
             Kei = np.linalg.inv(cal.K)
             he["self_K"].append(horizon_error(Kei.T @ Kei @ vz, ht, 640, 480))
@@ -319,20 +351,30 @@ def oracle(root, names):
             he["self_K_R"].append(np.inf)
             fe.append(np.inf)
     print(f"oracle over {len(names)} images (hand-labelled segments, our VP estimator)")
-    print(f"  ground truth = unweighted algebraic fit: median / max deviation "
-          f"{np.median(alg_err):.4f} / {np.max(alg_err):.3f} deg")
-    print(f"  VP error median / mean {np.median(vp_err):.3f} / {np.mean(vp_err):.3f} deg; "
-          f"AA@3/5/10 {auc(vp_err, 3):.1f} / {auc(vp_err, 5):.1f} / {auc(vp_err, 10):.1f} %")
-    print(f"  self-calibrated focal error median / mean {100 * np.median(fe):.2f} / "
-          f"{100 * np.mean(np.array(fe)[np.isfinite(fe)]):.2f} %")
-    labels = {"true_K": "vertical VP, TRUE K (K^-T K^-1 v_z)",
-              "self_K": "vertical VP, self-calibrated K",
-              "self_K_R": "self-calibrated K^-T R e_Z",
-              "xy_line": "line through the two horizontal VPs",
-              "gt_orthogonal": "GT's own orthogonalised frame",
-              "gt_xy_line": "GT's own two horizontal VPs"}
+    print(
+        f"  ground truth = unweighted algebraic fit: median / max deviation "
+        f"{np.median(alg_err):.4f} / {np.max(alg_err):.3f} deg"
+    )
+    print(
+        f"  VP error median / mean {np.median(vp_err):.3f} / {np.mean(vp_err):.3f} deg; "
+        f"AA@3/5/10 {auc(vp_err, 3):.1f} / {auc(vp_err, 5):.1f} / {auc(vp_err, 10):.1f} %"
+    )
+    print(
+        f"  self-calibrated focal error median / mean {100 * np.median(fe):.2f} / "
+        f"{100 * np.mean(np.array(fe)[np.isfinite(fe)]):.2f} %"
+    )
+    labels = {
+        "true_K": "vertical VP, TRUE K (K^-T K^-1 v_z)",
+        "self_K": "vertical VP, self-calibrated K",
+        "self_K_R": "self-calibrated K^-T R e_Z",
+        "xy_line": "line through the two horizontal VPs",
+        "gt_orthogonal": "GT's own orthogonalised frame",
+        "gt_xy_line": "GT's own two horizontal VPs",
+    }
     for k in keys:
-        print(f"  horizon AUC {auc(he[k], 0.25):6.2f} %  median {np.median(he[k]):.4f}  {labels[k]}")
+        print(
+            f"  horizon AUC {auc(he[k], 0.25):6.2f} %  median {np.median(he[k]):.4f}  {labels[k]}"
+        )
 
 
 def unit3(v):
@@ -345,28 +387,45 @@ def main():
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--limit", type=int, default=0)
     ap.add_argument("--oracle", action="store_true", help="what is reachable (see the docstring)")
-    ap.add_argument("--given-camera", action="store_true",
-                    help="give the program the TRUE focal length and principal point (as the "
-                         "published real-time method was given them): a like-for-like comparison")
-    ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
-                    help="an AutoParams field (e.g. distortion=False, n_samples=400); repeatable")
+    ap.add_argument(
+        "--given-camera",
+        action="store_true",
+        help="give the program the TRUE focal length and principal point (as the "
+        "published real-time method was given them): a like-for-like comparison",
+    )
+    ap.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="an AutoParams field (e.g. distortion=False, n_samples=400); repeatable",
+    )
     ap.add_argument("--save", metavar="JSON", help="write the per-image figures to this file")
     ap.add_argument("--half", choices=("A", "B"), help="run on one half only")
-    ap.add_argument("--const", action="append", default=[], metavar="MODULE.NAME=VALUE",
-                    help="set a module constant of sv3dvision.core (e.g. atlanta.MIN_SEGMENTS=8); "
-                         "for choosing it on half A; repeatable")
+    ap.add_argument(
+        "--const",
+        action="append",
+        default=[],
+        metavar="MODULE.NAME=VALUE",
+        help="set a module constant of sv3dvision.core (e.g. atlanta.MIN_SEGMENTS=8); "
+        "for choosing it on half A; repeatable",
+    )
     a = ap.parse_args()
     set_constants(a.const)
     params = AutoParams(**{k: eval(v, {}) for k, v in (kv.split("=", 1) for kv in a.param)})
     K = true_camera(a.root)
     f_true = K[0, 0]
     Kinv = np.linalg.inv(K)
-    prior = CameraPrior(focal_px=f_true, principal_point=(K[0, 2], K[1, 2])) if a.given_camera else CameraPrior()
+    prior = (
+        CameraPrior(focal_px=f_true, principal_point=(K[0, 2], K[1, 2]))
+        if a.given_camera
+        else CameraPrior()
+    )
     if a.given_camera:
         print("camera GIVEN: f and principal point of the database's calibration")
     names = sorted(os.path.basename(d) for d in glob.glob(os.path.join(a.root, "P*")))
     if a.limit:
-        names = names[:a.limit]
+        names = names[: a.limit]
     A, B = halves(names)
     if a.half:
         names = A if a.half == "A" else B
@@ -374,7 +433,9 @@ def main():
         oracle(a.root, names)
         return
     rows = []
-    print(f"{'image':10s} {'f':>7s} {'f_err%':>7s} {'vp_err_deg (matched)':>22s} {'hor_pub':>8s} {'ms':>6s} {'cpu_ms':>6s} notes")
+    print(
+        f"{'image':10s} {'f':>7s} {'f_err%':>7s} {'vp_err_deg (matched)':>22s} {'hor_pub':>8s} {'ms':>6s} {'cpu_ms':>6s} notes"
+    )
     for n in names:
         im = cv2.imread(os.path.join(a.root, n, n + ".jpg"), cv2.IMREAD_GRAYSCALE)
         D = load_gt(a.root, n)
@@ -407,20 +468,52 @@ def main():
         h_pub = protocol_horizon(a.root, n, r.width)
         hp = protocol_horizon_error(r.horizon, h_pub, r.width, r.height)
         m2 = horizon_mahalanobis(r, h_pub)
-        variants = {k: protocol_horizon_error(h, h_pub, r.width, r.height)
-                    for k, h in horizon_variants(r).items()}
+        variants = {
+            k: protocol_horizon_error(h, h_pub, r.width, r.height)
+            for k, h in horizon_variants(r).items()
+        }
         flagged = any(p.code in FLAG_CODES for p in r.problems)
-        rows.append(dict(name=n, hp=hp, hv=variants, m2=m2, flagged=flagged, n_extra=len(r.extra_vps), fe=fe, vp=vp_err, vpj=vp_err_joint, he=he, t=statistics.median(times), cpu=statistics.median(cpu),
-                         fm=abs(r.frame.f - f_true) / f_true if r.frame else np.inf, vpu=vp_und, he_xy=he_xy))
-        print(f"{n:10s} {f:7.1f} {100 * fe:7.2f} {np.array2string(np.array(vp_err), precision=2):>22s} "
-              f"{hp:8.4f} m2={m2:7.1f} {1000 * statistics.median(times):6.1f} {1000 * statistics.median(cpu):6.1f} {mode} k1={r.k1:+.3f} "
-              f"fjoint_err={100 * rows[-1]['fm']:.2f}% "
-              f"joint={np.array2string(np.array(vp_err_joint), precision=2)} {notes}")
+        rows.append(
+            dict(
+                name=n,
+                hp=hp,
+                hv=variants,
+                m2=m2,
+                flagged=flagged,
+                n_extra=len(r.extra_vps),
+                fe=fe,
+                vp=vp_err,
+                vpj=vp_err_joint,
+                he=he,
+                t=statistics.median(times),
+                cpu=statistics.median(cpu),
+                fm=abs(r.frame.f - f_true) / f_true if r.frame else np.inf,
+                vpu=vp_und,
+                he_xy=he_xy,
+            )
+        )
+        print(
+            f"{n:10s} {f:7.1f} {100 * fe:7.2f} {np.array2string(np.array(vp_err), precision=2):>22s} "
+            f"{hp:8.4f} m2={m2:7.1f} {1000 * statistics.median(times):6.1f} {1000 * statistics.median(cpu):6.1f} {mode} k1={r.k1:+.3f} "
+            f"fjoint_err={100 * rows[-1]['fm']:.2f}% "
+            f"joint={np.array2string(np.array(vp_err_joint), precision=2)} {notes}"
+        )
     if a.save:
         import json
+
         with open(a.save, "w") as fh:
-            json.dump([{k: (np.asarray(v).tolist() if k in ("vp", "vpj", "vpu") else v)
-                        for k, v in r.items()} for r in rows], fh, indent=1, default=float)
+            json.dump(
+                [
+                    {
+                        k: (np.asarray(v).tolist() if k in ("vp", "vpj", "vpu") else v)
+                        for k, v in r.items()
+                    }
+                    for r in rows
+                ],
+                fh,
+                indent=1,
+                default=float,
+            )
     for label, part in (("half A", set(A)), ("half B", set(B)), ("all", set(names))):
         summary([r for r in rows if r["name"] in part], label)
 
@@ -437,30 +530,46 @@ def summary(rows, label):
     ts = np.array([r["t"] for r in rows])
     print()
     print(f"== {label}: {len(rows)} images")
-    print(f"focal error median / mean    {100 * np.median(fe):.2f} % / {100 * np.mean(fe[np.isfinite(fe)]):.2f} % "
-          f"(failed: {np.sum(~np.isfinite(fe))})")
+    print(
+        f"focal error median / mean    {100 * np.median(fe):.2f} % / {100 * np.mean(fe[np.isfinite(fe)]):.2f} % "
+        f"(failed: {np.sum(~np.isfinite(fe))})"
+    )
     print(f"  joint-fit focal median     {100 * np.median(fm):.2f} %")
     print(f"VP error median / mean       {np.median(vp):.3f} / {np.mean(vp):.3f} deg")
     vpj = np.concatenate([r["vpj"] for r in rows])
-    print(f"  joint-fit VP median / mean {np.median(vpj):.3f} / {np.mean(vpj):.3f} deg; AA@10 {auc(vpj, 10):.1f} %")
+    print(
+        f"  joint-fit VP median / mean {np.median(vpj):.3f} / {np.mean(vpj):.3f} deg; AA@10 {auc(vpj, 10):.1f} %"
+    )
     print(f"AA@3 / AA@5 / AA@10          {auc(vp, 3):.1f} / {auc(vp, 5):.1f} / {auc(vp, 10):.1f} %")
     vpu = np.concatenate([r["vpu"] for r in rows])
     n_und = sum(1 for r in rows if r["vpu"] is not r["vp"])
-    print(f"  vs the truth refitted on its labelled segments undistorted with our k1, k2 ({n_und} images "
-          f"with k1 != 0; diagnostic): VP median / mean {np.median(vpu):.3f} / {np.mean(vpu):.3f} deg, "
-          f"AA@3/5/10 {auc(vpu, 3):.1f} / {auc(vpu, 5):.1f} / {auc(vpu, 10):.1f} %")
-    print(f"horizon AUC (0.25), published protocol  {auc(hp, 0.25):.2f} %  (median error {np.median(hp):.4f})")
-    print(f"  diagnostic truths: K^-T d_vertical {auc(he, 0.25):.2f} %; line through the two horizontal "
-          f"GT VPs, true K {auc(np.array([r['he_xy'] for r in rows]), 0.25):.2f} %")
+    print(
+        f"  vs the truth refitted on its labelled segments undistorted with our k1, k2 ({n_und} images "
+        f"with k1 != 0; diagnostic): VP median / mean {np.median(vpu):.3f} / {np.mean(vpu):.3f} deg, "
+        f"AA@3/5/10 {auc(vpu, 3):.1f} / {auc(vpu, 5):.1f} / {auc(vpu, 10):.1f} %"
+    )
+    print(
+        f"horizon AUC (0.25), published protocol  {auc(hp, 0.25):.2f} %  (median error {np.median(hp):.4f})"
+    )
+    print(
+        f"  diagnostic truths: K^-T d_vertical {auc(he, 0.25):.2f} %; line through the two horizontal "
+        f"GT VPs, true K {auc(np.array([r['he_xy'] for r in rows]), 0.25):.2f} %"
+    )
     for k in rows[0]["hv"]:
         e = np.array([r["hv"][k] for r in rows])
         print(f"  variant {k:24s} {auc(e, 0.25):6.2f} %  (median {np.median(e):.4f})")
     print("  " + coverage_line(rows))
-    print(f"  extra horizontal directions found: {sum(r['n_extra'] for r in rows)} in "
-          f"{sum(1 for r in rows if r['n_extra'])} images")
-    print(f"time per image median / max  {1000 * np.median(ts):.1f} / {1000 * ts.max():.1f} ms (wall)")
+    print(
+        f"  extra horizontal directions found: {sum(r['n_extra'] for r in rows)} in "
+        f"{sum(1 for r in rows if r['n_extra'])} images"
+    )
+    print(
+        f"time per image median / max  {1000 * np.median(ts):.1f} / {1000 * ts.max():.1f} ms (wall)"
+    )
     cs = np.array([r["cpu"] for r in rows])
-    print(f"CPU time per image median    {1000 * np.median(cs):.1f} ms (process time; the machine is shared)")
+    print(
+        f"CPU time per image median    {1000 * np.median(cs):.1f} ms (process time; the machine is shared)"
+    )
 
 
 if __name__ == "__main__":

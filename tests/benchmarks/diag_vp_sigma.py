@@ -33,6 +33,7 @@ at the true VP: each segment's share of the VP step ``-N^-1 J^T W e``, ``e`` its
 the truth). Also printed per run: the coverage with the Huber-White (HC) and leave-one-out
 (HC3) sandwich covariances in place of the formal one, and with the frame's direction.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -51,7 +52,11 @@ from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
 from sv3dvision.core.auto_uncertainty import angular_error, direction_covariance, effective_number  # noqa: E402
 from sv3dvision.core.frames import unit  # noqa: E402
 from sv3dvision.core.scene import CameraPrior  # noqa: E402
-from sv3dvision.core.vanishing import condition_segments, geometric_residuals, vanishing_point_from_segments  # noqa: E402
+from sv3dvision.core.vanishing import (  # noqa: E402
+    condition_segments,
+    geometric_residuals,
+    vanishing_point_from_segments,
+)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SHARED = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared"))
@@ -74,8 +79,9 @@ def _install_wrappers():
     def cons(vp, frame, ax_i, segs, W, H, probs, ax):
         out = cons0(vp, frame, ax_i, segs, W, H, probs, ax)
         formal = _log.get("formal", {}).get(id(vp))
-        _log.setdefault("dirs", {})[ax] = dict(capped=vp, formal=formal, out=out, segs=np.array(segs),
-                                              frame=frame, ax_i=ax_i)
+        _log.setdefault("dirs", {})[ax] = dict(
+            capped=vp, formal=formal, out=out, segs=np.array(segs), frame=frame, ax_i=ax_i
+        )
         return out
 
     auto.with_independence_cap, auto._consistent_vp = cap, cons
@@ -84,7 +90,7 @@ def _install_wrappers():
 def scene_items(root, limit, png_dir=None):
     """(name, grey image, truth) per scene; with ``png_dir`` the lossless ``image.png`` that
     ``scenegen.py --preset NAME --out png_dir/NAME`` rebuilds (same truth), where present."""
-    for p in sorted(glob.glob(os.path.join(root, "*", "truth.json")))[:limit or None]:
+    for p in sorted(glob.glob(os.path.join(root, "*", "truth.json")))[: limit or None]:
         tr = json.load(open(p))
         name = os.path.basename(os.path.dirname(p))
         src = os.path.join(os.path.dirname(p), "image.jpg")
@@ -102,12 +108,16 @@ def sig_deg(vp, K):
 
 def with_cov(vp, cov):
     from dataclasses import replace
+
     return replace(vp, cov_tangent=0.5 * (cov + cov.T))
 
 
 def ax_name(tr, d):
     """The truth's axis name whose direction is d."""
-    best = max("XYZ", key=lambda a: abs(unit(np.array(tr["vanishing_points"][a]["direction_cam"], float)) @ d))
+    best = max(
+        "XYZ",
+        key=lambda a: abs(unit(np.array(tr["vanishing_points"][a]["direction_cam"], float)) @ d),
+    )
     return best
 
 
@@ -147,6 +157,7 @@ def sandwich_cov(vp, segs, W, H):
     and residuals ``r``: honest for the estimate whatever the true variance of each segment
     (the formal ``sigma0^2 N^-1`` assumes var r_i = sigma0^2 / w_i, i.e. falling with length)."""
     from sv3dvision.core.vanishing import _SegmentGeometry, conditioning_matrix, tangent_basis
+
     T = conditioning_matrix(W, H)
     geo = _SegmentGeometry(condition_segments(np.asarray(segs, float), T))
     r, Jv = geo.residuals(vp.v, 1.0 / T[0, 0], with_jacobian=True)
@@ -163,9 +174,16 @@ def sandwich_cov(vp, segs, W, H):
 
 
 def refit(segs, W, H, params, start):
-    return vanishing_point_from_segments(segs, W, H, weighting="length", robust=True,
-                                         sigma_px=params.inlier_sigma_px, max_iter=auto.VP_MAX_ITER,
-                                         start=start)
+    return vanishing_point_from_segments(
+        segs,
+        W,
+        H,
+        weighting="length",
+        robust=True,
+        sigma_px=params.inlier_sigma_px,
+        max_iter=auto.VP_MAX_ITER,
+        start=start,
+    )
 
 
 def analyse_scene(name, im, tr, params, true_k):
@@ -177,7 +195,9 @@ def analyse_scene(name, im, tr, params, true_k):
     if true_k == "k":
         prior = CameraPrior(k1=cam["k1"], k2=cam["k2"])
     elif true_k == "camera":  # undistortion exact: only the segments' own errors are left
-        prior = CameraPrior(focal_px=cam["f_px"], principal_point=(cam["cx"], cam["cy"]), k1=cam["k1"], k2=cam["k2"])
+        prior = CameraPrior(
+            focal_px=cam["f_px"], principal_point=(cam["cx"], cam["cy"]), k1=cam["k1"], k2=cam["k2"]
+        )
     _log.clear()
     r = analyze_image(im, prior=prior, params=params)
     p = auto.resolve_params(params, r.width, r.height)
@@ -199,6 +219,7 @@ def analyse_scene(name, im, tr, params, true_k):
         fr_err = float(np.degrees(np.arccos(min(1.0, abs(d_fr @ D[:, j])))))
         vfr = unit(vp.T @ hf)
         from dataclasses import replace as _r
+
         _, m_fr = angular_error(_r(vp, v=vfr if vfr @ vp.v >= 0 else -vfr), K, D[:, j])
         segs = info["segs"]
         L = np.hypot(segs[:, 2] - segs[:, 0], segs[:, 3] - segs[:, 1])
@@ -224,36 +245,95 @@ def analyse_scene(name, im, tr, params, true_k):
             err_m = float(np.degrees(angular_error(vpm, K, D[:, j])[0]))
         except Exception:
             err_m = np.nan
-        row = dict(scene=name, ax=ax, err=np.degrees(ang), sig=s_out, m=m, n=len(segs),
-                   neff=effective_number(out.weights), cap=max(1.0, effective_number(out.weights) / p.vp_independent_segments),
-                   widen=(s_out / s_cap) ** 2, replaced=replaced, oa=oa, Lw=wl, Lmed=float(np.median(L)),
-                   k1=r.distortion.k1, k1t=cam["k1"], mode=mode, fr_err=fr_err, m_fr=m_fr,
-                   s_formal=s_formal, s_cap=s_cap, sigma0=out.sigma0_px, W=r.width,
-                   rms_true=float(np.sqrt((wn[inl] * rt[inl] ** 2).sum())),
-                   rms_fit=float(np.sqrt((wn[inl] * rf[inl] ** 2).sum())), f_rel=fr.f / K[0, 0] - 1,
-                   m_cap=angular_error(capped, K, D[:, j])[1], n_match=int(matched.sum()),
-                   err_matched=err_m)
+        row = dict(
+            scene=name,
+            ax=ax,
+            err=np.degrees(ang),
+            sig=s_out,
+            m=m,
+            n=len(segs),
+            neff=effective_number(out.weights),
+            cap=max(1.0, effective_number(out.weights) / p.vp_independent_segments),
+            widen=(s_out / s_cap) ** 2,
+            replaced=replaced,
+            oa=oa,
+            Lw=wl,
+            Lmed=float(np.median(L)),
+            k1=r.distortion.k1,
+            k1t=cam["k1"],
+            mode=mode,
+            fr_err=fr_err,
+            m_fr=m_fr,
+            s_formal=s_formal,
+            s_cap=s_cap,
+            sigma0=out.sigma0_px,
+            W=r.width,
+            rms_true=float(np.sqrt((wn[inl] * rt[inl] ** 2).sum())),
+            rms_fit=float(np.sqrt((wn[inl] * rf[inl] ** 2).sum())),
+            f_rel=fr.f / K[0, 0] - 1,
+            m_cap=angular_error(capped, K, D[:, j])[1],
+            n_match=int(matched.sum()),
+            err_matched=err_m,
+        )
         Chc, rr, ww, hh, C3 = sandwich_cov(formal, segs, r.width, r.height)
         row["h_max"] = float(hh.max())
-        row["n_lev"] = float(2.0 / max(hh.max(), 1e-12))  # segments a direction's weakest component rests on
+        row["n_lev"] = float(
+            2.0 / max(hh.max(), 1e-12)
+        )  # segments a direction's weakest component rests on
         kcap = max(1.0, effective_number(formal.weights) / p.vp_independent_segments)
-        for key, C in (("hc", Chc), ("hccap", Chc * kcap), ("hc3cap", C3 * kcap), ("hc3maxcap", np.maximum(1, np.linalg.eigvalsh(np.linalg.solve(formal.cov_tangent, C3))[-1]) * formal.cov_tangent * kcap), ("maxcap", np.maximum(1, np.trace(Chc) / np.trace(formal.cov_tangent)) * formal.cov_tangent * kcap)):
-            v2 = auto._consistent_vp(_r(capped, cov_tangent=C), fr, info["ax_i"], segs, r.width, r.height,
-                                     auto.Problems(), ax)
+        for key, C in (
+            ("hc", Chc),
+            ("hccap", Chc * kcap),
+            ("hc3cap", C3 * kcap),
+            (
+                "hc3maxcap",
+                np.maximum(1, np.linalg.eigvalsh(np.linalg.solve(formal.cov_tangent, C3))[-1])
+                * formal.cov_tangent
+                * kcap,
+            ),
+            (
+                "maxcap",
+                np.maximum(1, np.trace(Chc) / np.trace(formal.cov_tangent))
+                * formal.cov_tangent
+                * kcap,
+            ),
+        ):
+            v2 = auto._consistent_vp(
+                _r(capped, cov_tangent=C),
+                fr,
+                info["ax_i"],
+                segs,
+                r.width,
+                r.height,
+                auto.Problems(),
+                ax,
+            )
             row["m_" + key] = angular_error(v2, K, D[:, j])[1]
             row["sig_" + key] = sig_deg(v2, K)
         row["hc_ratio"] = float(np.sqrt(np.trace(Chc) / np.trace(formal.cov_tangent)))
         good = (ww > 0) & (np.abs(rr) > 0)
-        row["slope_rL"] = float(np.polyfit(np.log(L[good]), np.log(np.abs(rr[good])), 1)[0]) if good.sum() > 5 else np.nan
+        row["slope_rL"] = (
+            float(np.polyfit(np.log(L[good]), np.log(np.abs(rr[good])), 1)[0])
+            if good.sum() > 5
+            else np.nan
+        )
         # candidate: a-posteriori σ0 floored at FLOOR_S0 px, cap at N_CAND independent segments
         kf = (max(formal.sigma0_px, FLOOR_S0) / max(formal.sigma0_px, 1e-300)) ** 2
         row["kfloor"] = kf
-        row["ang2"] = float(ang ** 2)
+        row["ang2"] = float(ang**2)
         row["trC_formal"] = float(np.trace(direction_covariance(formal, K)[2]))
         for nc in N_CAND:
             kc = max(1.0, effective_number(formal.weights) / nc)
-            v2 = auto._consistent_vp(_r(capped, cov_tangent=formal.cov_tangent * kf * kc), fr, info["ax_i"], segs,
-                                     r.width, r.height, auto.Problems(), ax)
+            v2 = auto._consistent_vp(
+                _r(capped, cov_tangent=formal.cov_tangent * kf * kc),
+                fr,
+                info["ax_i"],
+                segs,
+                r.width,
+                r.height,
+                auto.Problems(),
+                ax,
+            )
             row[f"m_cand{nc:g}"] = angular_error(v2, K, D[:, j])[1]
         rows.append(row)
     return rows
@@ -263,8 +343,13 @@ def print_influence(root, name, axis, png_dir=None):
     """The segments that carry the error of one direction of one scene (module docstring)."""
     from sv3dvision.core.auto_uncertainty import camera_direction_jacobian
     from sv3dvision.core.vanishing import _SegmentGeometry, tangent_basis
+
     tr = json.load(open(os.path.join(root, name, "truth.json")))
-    src = os.path.join(png_dir, name, "image.png") if png_dir else os.path.join(root, name, "image.jpg")
+    src = (
+        os.path.join(png_dir, name, "image.png")
+        if png_dir
+        else os.path.join(root, name, "image.jpg")
+    )
     K = np.array(tr["camera"]["K"], float)
     D = np.array([tr["vanishing_points"][a]["direction_cam"] for a in "XYZ"], float).T
     D = D / np.linalg.norm(D, axis=0)
@@ -276,7 +361,9 @@ def print_influence(root, name, axis, png_dir=None):
     j = int(np.argmax(np.abs(D.T @ direction_covariance(vp, K)[0])))
     vt = unit(vp.T @ K @ D[:, j])
     vt = vt if vt @ vp.v >= 0 else -vt
-    e, Jv = _SegmentGeometry(condition_segments(segs, vp.T)).residuals(vt, 1.0 / vp.T[0, 0], with_jacobian=True)
+    e, Jv = _SegmentGeometry(condition_segments(segs, vp.T)).residuals(
+        vt, 1.0 / vp.T[0, 0], with_jacobian=True
+    )
     J = Jv @ tangent_basis(vt)
     Ni = np.linalg.inv((J * w[:, None]).T @ J)
     c = -(Ni @ (J * (w * e)[:, None]).T).T  # (N, 2): each segment's part of the step
@@ -284,12 +371,16 @@ def print_influence(root, name, axis, png_dir=None):
     share = c @ tot / (tot @ tot)
     h = w * np.einsum("ij,jk,ik->i", J, Ni, J)
     lin = np.degrees(np.linalg.norm(camera_direction_jacobian(vp, K)[2] @ tot))
-    print(f"{name} {axis} ({os.path.basename(src)}): {len(segs)} segments, error (linearised) {lin:.4f} deg, "
-          f"sigma0 {vp.sigma0_px:.2f} px")
+    print(
+        f"{name} {axis} ({os.path.basename(src)}): {len(segs)} segments, error (linearised) {lin:.4f} deg, "
+        f"sigma0 {vp.sigma0_px:.2f} px"
+    )
     for i in np.argsort(-np.abs(share))[:8]:
         s = segs[i]
-        print(f"  share {share[i]:+.2f}  leverage {h[i]:.2f}  w {w[i]:.2f}  L {np.hypot(*(s[2:] - s[:2])):5.0f}  "
-              f"({s[0]:.0f},{s[1]:.0f})-({s[2]:.0f},{s[3]:.0f})  residual at the truth {e[i]:+.2f} px")
+        print(
+            f"  share {share[i]:+.2f}  leverage {h[i]:.2f}  w {w[i]:.2f}  L {np.hypot(*(s[2:] - s[:2])):5.0f}  "
+            f"({s[0]:.0f},{s[1]:.0f})-({s[2]:.0f},{s[3]:.0f})  residual at the truth {e[i]:+.2f} px"
+        )
 
 
 def main():
@@ -300,7 +391,9 @@ def main():
     ap.add_argument("--true-camera", dest="true_k", action="store_const", const="camera")
     ap.add_argument("--param", action="append", default=[])
     ap.add_argument("--csv", default=None)
-    ap.add_argument("--png-dir", default=None, help="use the lossless renders in DIR/NAME/image.png")
+    ap.add_argument(
+        "--png-dir", default=None, help="use the lossless renders in DIR/NAME/image.png"
+    )
     ap.add_argument("--sigma0-floor", type=float, default=0.0, help="candidate: floor of σ0 (px)")
     ap.add_argument("--n-cand", type=float, action="append", default=None, help="candidate caps N")
     ap.add_argument("--influence", nargs=2, metavar=("SCENE", "AXIS"), default=None)
@@ -321,31 +414,51 @@ def main():
     rows = []
     for name, im, tr in scene_items(a.scenes, a.limit, a.png_dir):
         rows.extend(analyse_scene(name, im, tr, params, a.true_k))
-    hdr = (f"{'scene':22s} ax {'err°':>7s} {'σ°':>7s} {'m':>5s} {'n':>4s} {'neff':>6s} {'cap':>5s} {'widen':>6s} "
-           f"{'rep':>3s} {'oa°':>5s} {'Lw':>6s} {'k1':>8s} {'k1true':>7s} {'mode':>4s} {'frErr°':>7s} {'m_fr':>5s} "
-           f"{'σ0px':>5s} {'rmsT':>5s} {'rmsF':>5s} {'m_cap':>5s} {'nM':>4s} {'errM°':>7s} {'hmax':>5s}")
+    hdr = (
+        f"{'scene':22s} ax {'err°':>7s} {'σ°':>7s} {'m':>5s} {'n':>4s} {'neff':>6s} {'cap':>5s} {'widen':>6s} "
+        f"{'rep':>3s} {'oa°':>5s} {'Lw':>6s} {'k1':>8s} {'k1true':>7s} {'mode':>4s} {'frErr°':>7s} {'m_fr':>5s} "
+        f"{'σ0px':>5s} {'rmsT':>5s} {'rmsF':>5s} {'m_cap':>5s} {'nM':>4s} {'errM°':>7s} {'hmax':>5s}"
+    )
     print(hdr)
     for r in sorted(rows, key=lambda r: -r["m"]):
-        print(f"{r['scene']:22s} {r['ax']:2s} {r['err']:7.4f} {r['sig']:7.4f} {r['m']:5.2f} {r['n']:4d} {r['neff']:6.1f} "
-              f"{r['cap']:5.1f} {r['widen']:6.2f} {'Y' if r['replaced'] else '.':>3s} {r['oa']:5.1f} {r['Lw']:6.0f} "
-              f"{r['k1']:8.4f} {r['k1t']:7.3f} {r['mode']:>4s} {r['fr_err']:7.4f} {r['m_fr']:5.2f} {r['sigma0']:5.2f} "
-              f"{r['rms_true']:5.2f} {r['rms_fit']:5.2f} {r['m_cap']:5.2f} {r['n_match']:4d} {r['err_matched']:7.4f} {r['h_max']:5.2f}")
+        print(
+            f"{r['scene']:22s} {r['ax']:2s} {r['err']:7.4f} {r['sig']:7.4f} {r['m']:5.2f} {r['n']:4d} {r['neff']:6.1f} "
+            f"{r['cap']:5.1f} {r['widen']:6.2f} {'Y' if r['replaced'] else '.':>3s} {r['oa']:5.1f} {r['Lw']:6.0f} "
+            f"{r['k1']:8.4f} {r['k1t']:7.3f} {r['mode']:>4s} {r['fr_err']:7.4f} {r['m_fr']:5.2f} {r['sigma0']:5.2f} "
+            f"{r['rms_true']:5.2f} {r['rms_fit']:5.2f} {r['m_cap']:5.2f} {r['n_match']:4d} {r['err_matched']:7.4f} {r['h_max']:5.2f}"
+        )
     m = np.array([r["m"] for r in rows])
-    print(f"\n{len(m)} directions: inside 95 % {100 * np.mean(m <= M95):.1f} %, median m {np.median(m):.2f}, max {m.max():.2f}")
-    print(f"  sandwich/formal σ ratio: median {np.median([r['hc_ratio'] for r in rows]):.2f}; slope of log|r| on log L: median {np.nanmedian([r['slope_rL'] for r in rows]):.2f} (model: -0.5)")
-    for key, lab in (("m_hc3cap", "HC3 (leave-one-out) sandwich x the same cap"),
-                     ("m_hc3maxcap", "formal x max(1, largest eigenvalue of HC3 / formal) x the same cap"), ("m_hc", "HC sandwich covariance, no cap"), ("m_hccap", "HC sandwich x the same cap"),
-                     ("m_maxcap", "cap x max(1, HC/formal)"), ("m_fr", "frame's direction, same σ"), ("m_truek", "own fit on the true-k undistortion")):
+    print(
+        f"\n{len(m)} directions: inside 95 % {100 * np.mean(m <= M95):.1f} %, median m {np.median(m):.2f}, max {m.max():.2f}"
+    )
+    print(
+        f"  sandwich/formal σ ratio: median {np.median([r['hc_ratio'] for r in rows]):.2f}; slope of log|r| on log L: median {np.nanmedian([r['slope_rL'] for r in rows]):.2f} (model: -0.5)"
+    )
+    for key, lab in (
+        ("m_hc3cap", "HC3 (leave-one-out) sandwich x the same cap"),
+        ("m_hc3maxcap", "formal x max(1, largest eigenvalue of HC3 / formal) x the same cap"),
+        ("m_hc", "HC sandwich covariance, no cap"),
+        ("m_hccap", "HC sandwich x the same cap"),
+        ("m_maxcap", "cap x max(1, HC/formal)"),
+        ("m_fr", "frame's direction, same σ"),
+        ("m_truek", "own fit on the true-k undistortion"),
+    ):
         if key in rows[0]:
             x = np.array([r[key] for r in rows], float)
-            print(f"  {lab}: inside 95 % {100 * np.nanmean(x <= M95):.1f} %, median m {np.nanmedian(x):.2f}, max {np.nanmax(x):.2f}")
+            print(
+                f"  {lab}: inside 95 % {100 * np.nanmean(x <= M95):.1f} %, median m {np.nanmedian(x):.2f}, max {np.nanmax(x):.2f}"
+            )
     for nc in N_CAND:
         x = np.array([r[f"m_cand{nc:g}"] for r in rows])
-        print(f"  candidate σ0 floor {FLOOR_S0:g} px, cap N={nc:g}: inside 95 % {100 * np.mean(x <= M95):.1f} %, "
-              f"median m {np.median(x):.2f} (chi2_2: 1.18), max {x.max():.2f}")
+        print(
+            f"  candidate σ0 floor {FLOOR_S0:g} px, cap N={nc:g}: inside 95 % {100 * np.mean(x <= M95):.1f} %, "
+            f"median m {np.median(x):.2f} (chi2_2: 1.18), max {x.max():.2f}"
+        )
     # the median rule of bench_uncertainty --fit applied to the floored formal covariance
     from scipy.optimize import brentq
-    a2 = np.array([r["ang2"] for r in rows]); tc = np.array([r["trC_formal"] * r["kfloor"] for r in rows])
+
+    a2 = np.array([r["ang2"] for r in rows])
+    tc = np.array([r["trC_formal"] * r["kfloor"] for r in rows])
     ne = np.array([r["neff"] for r in rows])
     ex = lambda n: float(np.median(a2 / (tc / 2 * np.maximum(1.0, ne / n)))) - 2 * np.log(2)
     if ex(1e6) > 0 and ex(1e-3) < 0:
@@ -354,6 +467,7 @@ def main():
         print(f"  median rule with this floor: no N in range (excess at N=1e6: {ex(1e6):.2f})")
     if a.csv:
         import csv
+
         with open(a.csv, "w", newline="") as fh:
             wr = csv.DictWriter(fh, fieldnames=list(rows[0]))
             wr.writeheader()

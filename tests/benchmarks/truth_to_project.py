@@ -23,6 +23,7 @@ Usage as a script (prints the project JSON and a summary on stderr)::
 
     python tests/benchmarks/truth_to_project.py ../shared/scenes/bedroom_1920/truth.json
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -75,6 +76,7 @@ def sha256_file(path: str | Path) -> str:
 
 # ----------------------------------------------------------------------------- lines
 
+
 def segment_xyxy(seg: dict) -> list[float]:
     """[u1, v1, u2, v2] of a ground-truth segment, distorted pixels."""
     (u1, v1), (u2, v2) = seg["distorted_px"]
@@ -93,8 +95,9 @@ def gt_lines(truth: dict, min_length_px: float = 20.0) -> dict[str, list[list[fl
     return out
 
 
-def long_distinct_lines(truth: dict, per_axis: int = 6, min_gap_px: float = 60.0,
-                        min_length_px: float = 150.0) -> dict[str, list[list[float]]]:
+def long_distinct_lines(
+    truth: dict, per_axis: int = 6, min_gap_px: float = 60.0, min_length_px: float = 150.0
+) -> dict[str, list[list[float]]]:
     """A few long, well-separated segments per axis: what a user would draw by hand.
 
     Greedy by length; a segment is kept when its midpoint is at least ``min_gap_px`` from the
@@ -126,6 +129,7 @@ def _point_line_distance(p: np.ndarray, seg: list[float]) -> float:
 
 # ----------------------------------------------------------------------------- points
 
+
 def _planes_of(tp: dict) -> set[str]:
     """Axes ("X", "Y", "Z") of the principal planes a truth point physically lies on."""
     return {lab.split("=")[0] for lab in tp.get("planes", []) if lab[:1] in AXIS_INDEX}
@@ -133,9 +137,13 @@ def _planes_of(tp: dict) -> set[str]:
 
 def _clickable(tp: dict | None) -> bool:
     """A user can click it: clear, in frame, away from the border, with a pixel position."""
-    return (tp is not None and tp.get("clear") and tp.get("in_frame")
-            and tp.get("distorted_px") is not None
-            and (tp.get("border_margin_px") or 0.0) >= MIN_BORDER_PX)
+    return (
+        tp is not None
+        and tp.get("clear")
+        and tp.get("in_frame")
+        and tp.get("distorted_px") is not None
+        and (tp.get("border_margin_px") or 0.0) >= MIN_BORDER_PX
+    )
 
 
 def _same(a: dict, b: dict, axis: str) -> bool:
@@ -164,9 +172,14 @@ def _plane_options(tp: dict, axis: str, resolved: dict[str, dict], truth_pts: di
             yield (0 if _on_floor(qp) else 1), {"on": axis, "through": q}
 
 
-def _constraint_for(tp: dict, planes: set[str], main_planes: set[str],
-                    resolved: dict[str, dict], truth_pts: dict,
-                    height_foot: str | None) -> tuple[int, dict] | None:
+def _constraint_for(
+    tp: dict,
+    planes: set[str],
+    main_planes: set[str],
+    resolved: dict[str, dict],
+    truth_pts: dict,
+    height_foot: str | None,
+) -> tuple[int, dict] | None:
     """The best constraint for a point given the already chained points, as (rank, dict).
 
     tp : the truth point; planes : axes of all principal planes it lies on; main_planes :
@@ -199,8 +212,9 @@ def _constraint_for(tp: dict, planes: set[str], main_planes: set[str],
     return best
 
 
-def _helper_for(tp: dict, planes: set[str], truth_pts: dict, taken: set[str],
-                resolved: dict[str, dict]) -> tuple[str, dict] | None:
+def _helper_for(
+    tp: dict, planes: set[str], truth_pts: dict, taken: set[str], resolved: dict[str, dict]
+) -> tuple[str, dict] | None:
     """A clickable truth point that can be chained now and would let ``tp`` be chained.
 
     Preference: a floor point directly below ``tp``; a floor point at the foot of its wall;
@@ -225,8 +239,9 @@ def _helper_for(tp: dict, planes: set[str], truth_pts: dict, taken: set[str],
     return None if best is None else (best[1], best[2])
 
 
-def assign_constraints(truth: dict, names: list[str], height_feet: dict[str, str],
-                       extra_planes: dict[str, set[str]]) -> tuple[dict[str, dict], list[str]]:
+def assign_constraints(
+    truth: dict, names: list[str], height_feet: dict[str, str], extra_planes: dict[str, set[str]]
+) -> tuple[dict[str, dict], list[str]]:
     """Give every point in ``names`` a constraint that chains it to the floor.
 
     names : points wanted, in order of preference (reference first).
@@ -247,8 +262,14 @@ def assign_constraints(truth: dict, names: list[str], height_feet: dict[str, str
         best = None
         for n in pending:
             main = extra_planes.get(n, set())
-            c = _constraint_for(truth_pts[n], _planes_of(truth_pts[n]) | main, main,
-                                resolved, truth_pts, height_feet.get(n))
+            c = _constraint_for(
+                truth_pts[n],
+                _planes_of(truth_pts[n]) | main,
+                main,
+                resolved,
+                truth_pts,
+                height_feet.get(n),
+            )
             if c is not None and (best is None or c[0] < best[0]):
                 best = (c[0], n, c[1])
         if best is not None:
@@ -297,13 +318,21 @@ def _plane_axis(m: dict) -> str | None:
 
 # ----------------------------------------------------------------------------- project
 
-def truth_to_project(truth: dict, image_path: str, image_sha256: str | None = None, *,
-                     lines: dict[str, list[list[float]]] | None = None,
-                     measurement_ids: list[str] | None = None,
-                     point_sigma_px: float = 1.0, reference_sigma: float = 0.0,
-                     noise_px: float = 0.0, seed: int | None = None,
-                     noise_exclude: set[str] | frozenset = frozenset(),
-                     line_weighting: str = "uniform") -> Conversion:
+
+def truth_to_project(
+    truth: dict,
+    image_path: str,
+    image_sha256: str | None = None,
+    *,
+    lines: dict[str, list[list[float]]] | None = None,
+    measurement_ids: list[str] | None = None,
+    point_sigma_px: float = 1.0,
+    reference_sigma: float = 0.0,
+    noise_px: float = 0.0,
+    seed: int | None = None,
+    noise_exclude: set[str] | frozenset = frozenset(),
+    line_weighting: str = "uniform",
+) -> Conversion:
     """Build a project dict from a scene truth.
 
     image_path : as written into the project (relative to the project file, or absolute).
@@ -317,8 +346,9 @@ def truth_to_project(truth: dict, image_path: str, image_sha256: str | None = No
     if lines is None:
         lines = gt_lines(truth)
     ref = truth["reference"]
-    wanted = [m for m in truth["measurements"]
-              if measurement_ids is None or m["id"] in measurement_ids]
+    wanted = [
+        m for m in truth["measurements"] if measurement_ids is None or m["id"] in measurement_ids
+    ]
 
     names = [ref["p1"], ref["p2"]]
     height_feet: dict[str, str] = {}
@@ -377,16 +407,32 @@ def truth_to_project(truth: dict, image_path: str, image_sha256: str | None = No
         "schema": "sv3dvision.project",
         "schema_version": 1,
         "generator": "tests/benchmarks/truth_to_project.py",
-        "image": {"path": image_path, "sha256": image_sha256,
-                  "width": int(truth["image"]["width"]), "height": int(truth["image"]["height"])},
-        "camera": {"focal_px": None, "principal_point": None,
-                   "k1": float(cam["k1"]), "k2": float(cam["k2"]), "mode": "auto"},
+        "image": {
+            "path": image_path,
+            "sha256": image_sha256,
+            "width": int(truth["image"]["width"]),
+            "height": int(truth["image"]["height"]),
+        },
+        "camera": {
+            "focal_px": None,
+            "principal_point": None,
+            "k1": float(cam["k1"]),
+            "k2": float(cam["k2"]),
+            "mode": "auto",
+        },
         "point_sigma_px": float(point_sigma_px),
         "line_weighting": line_weighting,
-        "vanishing_lines": {a: [list(map(float, s)) for s in lines.get(a, [])] for a in ("X", "Y", "Z")},
+        "vanishing_lines": {
+            a: [list(map(float, s)) for s in lines.get(a, [])] for a in ("X", "Y", "Z")
+        },
         "points": points,
-        "references": [{"points": [ref["p1"], ref["p2"]], "length": float(ref["value"]),
-                        "sigma": float(reference_sigma)}],
+        "references": [
+            {
+                "points": [ref["p1"], ref["p2"]],
+                "length": float(ref["value"]),
+                "sigma": float(reference_sigma),
+            }
+        ],
         "measurements": measurements,
     }
     return conv
@@ -403,6 +449,7 @@ def scene_to_project(scene_dir: str | Path, **kw) -> Conversion:
 
 def _main(argv: list[str]) -> int:
     import argparse
+
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("truth", help="a scene's truth.json (image.jpg beside it)")
     ap.add_argument("--noise", type=float, default=0.0, help="pixel noise σ on the points")
@@ -412,9 +459,12 @@ def _main(argv: list[str]) -> int:
     json.dump(conv.project, sys.stdout, indent=1)
     print(file=sys.stdout)
     p = conv.project
-    print(f"{len(p['points'])} points ({len(conv.helpers)} helpers), "
-          f"{len(p['measurements'])} measurements, {len(conv.skipped)} skipped, lines "
-          + " ".join(f"{k}:{len(v)}" for k, v in p["vanishing_lines"].items()), file=sys.stderr)
+    print(
+        f"{len(p['points'])} points ({len(conv.helpers)} helpers), "
+        f"{len(p['measurements'])} measurements, {len(conv.skipped)} skipped, lines "
+        + " ".join(f"{k}:{len(v)}" for k, v in p["vanishing_lines"].items()),
+        file=sys.stderr,
+    )
     for mid, why in conv.skipped:
         print(f"  skipped {mid}: {why}", file=sys.stderr)
     return 0

@@ -5,6 +5,7 @@
 undistorted photo by its homography, then resampled at the undistorted position of every
 distorted pixel (Newton on the radial model, computed once per camera).
 """
+
 from __future__ import annotations
 
 import cv2
@@ -62,7 +63,9 @@ def _texture() -> tuple[np.ndarray, float]:
     for j in range(rows):
         for i in range(cols):
             if (i + j) % 2 == 0:
-                tex[margin + j * n: margin + (j + 1) * n, margin + i * n: margin + (i + 1) * n] = 30
+                tex[
+                    margin + j * n : margin + (j + 1) * n, margin + i * n : margin + (i + 1) * n
+                ] = 30
     return tex, -(SQUARE + margin * SQUARE / n)
 
 
@@ -72,20 +75,26 @@ def render_board(rvec, tvec, K=K_TRUE, k1=K1_TRUE, k2=K2_TRUE, size=SIZE) -> np.
     return render_plane(tex, SQUARE / TEXTURE_PX, x0, rvec, tvec, K, k1, k2, size)
 
 
-def charuco_texture(squares=(7, 5), square_m=0.03, marker_m=0.022,
-                    dictionary=cv2.aruco.DICT_4X4_50) -> tuple[np.ndarray, float, float]:
+def charuco_texture(
+    squares=(7, 5), square_m=0.03, marker_m=0.022, dictionary=cv2.aruco.DICT_4X4_50
+) -> tuple[np.ndarray, float, float]:
     """OpenCV's ChArUco board image with a one-square white margin: (image, metres per
     texel, board x (= y) of texel 0's edge)."""
-    board = cv2.aruco.CharucoBoard(squares, square_m, marker_m,
-                                   cv2.aruco.getPredefinedDictionary(dictionary))
+    board = cv2.aruco.CharucoBoard(
+        squares, square_m, marker_m, cv2.aruco.getPredefinedDictionary(dictionary)
+    )
     n = TEXTURE_PX
     img = board.generateImage((squares[0] * n, squares[1] * n), marginSize=0)
-    return cv2.copyMakeBorder(img, n, n, n, n, cv2.BORDER_CONSTANT, value=255), square_m / n, \
-        -square_m
+    return (
+        cv2.copyMakeBorder(img, n, n, n, n, cv2.BORDER_CONSTANT, value=255),
+        square_m / n,
+        -square_m,
+    )
 
 
-def render_plane(tex, texel_m, x0, rvec, tvec, K=K_TRUE, k1=K1_TRUE, k2=K2_TRUE,
-                 size=SIZE) -> np.ndarray:
+def render_plane(
+    tex, texel_m, x0, rvec, tvec, K=K_TRUE, k1=K1_TRUE, k2=K2_TRUE, size=SIZE
+) -> np.ndarray:
     """The photo of the planar texture ``tex`` (texel (a, b) covers board x in
     [x0 + a texel_m, x0 + (a + 1) texel_m], likewise y) seen from pose (rvec, tvec)."""
     R, _ = cv2.Rodrigues(np.asarray(rvec, float))

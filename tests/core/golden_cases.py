@@ -9,6 +9,7 @@ references, control points, no scale, a point left out, extracted axes.
 ``python -m tests.core.golden_cases`` rewrites the golden files from the current code (do
 it only when a change of the figures is the point, and say so in the commit).
 """
+
 from __future__ import annotations
 
 import json
@@ -29,35 +30,49 @@ GOLDEN = REPO / "tests" / "fixtures" / "golden_solve"
 def _project_inputs(path: Path):
     from sv3dvision.io.project import load_project
     from sv3dvision.model.project import scene_inputs
+
     return scene_inputs(load_project(path).project)
 
 
 def _box_640():
     sys.path.insert(0, str(REPO / "tests" / "benchmarks"))
     import truth_to_project as t2p
+
     from sv3dvision.io.project import project_from_document
     from sv3dvision.model.project import scene_inputs
+
     box = REPO / "tests" / "fixtures" / "box_640"
-    conv = t2p.truth_to_project(t2p.load_truth(box / "truth.json"), "image.jpg", noise_px=1.0,
-                                seed=3)
+    conv = t2p.truth_to_project(
+        t2p.load_truth(box / "truth.json"), "image.jpg", noise_px=1.0, seed=3
+    )
     project, _ = project_from_document(conv.project, box)
     return scene_inputs(project)
 
 
 def _noisy(**kw):
-    return make_scene(default_camera(**kw.pop("cam", {})), rng=np.random.default_rng(7),
-                      line_noise=0.5, point_noise=0.7, ref_sigma=0.003, **kw)
+    return make_scene(
+        default_camera(**kw.pop("cam", {})),
+        rng=np.random.default_rng(7),
+        line_noise=0.5,
+        point_noise=0.7,
+        ref_sigma=0.003,
+        **kw,
+    )
 
 
 def _distorted_k_sigma():
     cam = default_camera(k1=-0.06, k2=0.008)
-    return make_scene(cam, rng=np.random.default_rng(8), line_noise=0.5, point_noise=0.7,
-                      prior=CameraPrior(k1=-0.06, k2=0.008, k_sigma=(0.003, 0.001)))
+    return make_scene(
+        cam,
+        rng=np.random.default_rng(8),
+        line_noise=0.5,
+        point_noise=0.7,
+        prior=CameraPrior(k1=-0.06, k2=0.008, k_sigma=(0.003, 0.001)),
+    )
 
 
 def _two_vp():
-    return _noisy(cam=dict(pitch=0.0, roll=0.0, cx=799.5, cy=599.5),
-                  prior=CameraPrior(mode="2vp"))
+    return _noisy(cam=dict(pitch=0.0, roll=0.0, cx=799.5, cy=599.5), prior=CameraPrior(mode="2vp"))
 
 
 def _redundant_references():
@@ -72,8 +87,9 @@ def _controls():
     inp = _noisy()
     for pid in ("A", "W1", "T1"):
         p = inp.points[pid]
-        inp.points[pid] = PointSpec(pid, p.xy, on="known", xyz=WORLD[pid],
-                                    sigma_xyz=(0.002, 0.003, 0.001))
+        inp.points[pid] = PointSpec(
+            pid, p.xy, on="known", xyz=WORLD[pid], sigma_xyz=(0.002, 0.003, 0.001)
+        )
     return inp
 
 
@@ -124,8 +140,15 @@ def main() -> int:
     for name in CASES:
         out = solve_case(name)
         (GOLDEN / f"{name}.json").write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
-        print(name, "ok" if out["ok"] else "errors", len(out["points"]), "points",
-              len(out["measurements"]), "measurements", [p["code"] for p in out["problems"]])
+        print(
+            name,
+            "ok" if out["ok"] else "errors",
+            len(out["points"]),
+            "points",
+            len(out["measurements"]),
+            "measurements",
+            [p["code"] for p in out["problems"]],
+        )
     return 0
 
 

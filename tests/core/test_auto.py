@@ -50,7 +50,10 @@ def test_result_bookkeeping(result):
         assert result.timings[stage] >= 0.0
     # every automatic choice is reported
     p = result.params
-    assert all(p[k] is not None for k in ("min_length_px", "merge_dist_px", "inlier_sigma_px", "mini_length_px"))
+    assert all(
+        p[k] is not None
+        for k in ("min_length_px", "merge_dist_px", "inlier_sigma_px", "mini_length_px")
+    )
 
 
 def test_hand_set_params_are_used(room):
@@ -85,11 +88,14 @@ def test_given_distortion_is_applied_with_the_camera_found():
     assert abs(r.calibration.f - 300.0) / 300.0 < 0.01
 
 
-@pytest.mark.parametrize("img,code", [
-    (np.full((240, 320), 120, np.uint8), "blank_image"),
-    (np.zeros((10, 12), np.uint8), "image_too_small"),
-    (np.zeros((0,), np.uint8), "bad_image"),
-])
+@pytest.mark.parametrize(
+    "img,code",
+    [
+        (np.full((240, 320), 120, np.uint8), "blank_image"),
+        (np.zeros((10, 12), np.uint8), "image_too_small"),
+        (np.zeros((0,), np.uint8), "bad_image"),
+    ],
+)
 def test_bad_images_give_clear_problems(img, code):
     r = analyze_image(img)
     assert not r.ok
@@ -100,14 +106,18 @@ def test_noise_only_image_ends_with_a_reason():
     noise = np.random.default_rng(0).integers(0, 256, (240, 320)).astype(np.uint8)
     r = analyze_image(noise)
     assert not r.ok
-    assert {p.code for p in r.problems} & {"too_few_lines", "no_orthogonal_triplet", "calibration_failed",
-                                           "too_few_directions"}
+    assert {p.code for p in r.problems} & {
+        "too_few_lines",
+        "no_orthogonal_triplet",
+        "calibration_failed",
+        "too_few_directions",
+    }
 
 
 def test_one_direction_only_is_an_error_not_an_exception():
     img = np.full((240, 320), 60, np.uint8)
     for x in range(20, 300, 25):
-        img[:, x:x + 10] = 200  # vertical stripes only
+        img[:, x : x + 10] = 200  # vertical stripes only
     r = analyze_image(img)
     assert not r.ok
     assert r.problems and all(p.message for p in r.problems)
@@ -121,10 +131,12 @@ def test_stray_direction_falls_back_to_the_frame_with_a_widened_sigma():
     from sv3dvision.core.frames import unit
     from sv3dvision.core.problems import Problems
     from sv3dvision.core.vanishing import vanishing_point_from_segments
+
     K = np.array([[500.0, 0, 319.5], [0, 500.0, 239.5], [0, 0, 1]])
     R = box_room.rotation(30, -20)
     fr = ManhattanFrame(labels=np.zeros(0, int), dirs=R.copy(), f=500.0, cx=319.5, cy=239.5)
     import cv2
+
     tilt = cv2.Rodrigues(np.radians(5.0) * R[:, 1])[0] @ R[:, 0]  # the X lines: 5 deg off the frame
     rng = np.random.default_rng(0)
     segs = []
@@ -142,16 +154,46 @@ def test_stray_direction_falls_back_to_the_frame_with_a_widened_sigma():
     assert np.sqrt(np.linalg.eigvalsh(out.cov_tangent)[-1]) >= 0.999 * gap
     # a consistent direction is left alone (same estimate, same σ, no warning)
     probs2 = Problems()
-    same = _consistent_vp(vp, ManhattanFrame(labels=np.zeros(0, int), dirs=np.column_stack(
-        [unit(tilt), R[:, 1], R[:, 2]]), f=500.0, cx=319.5, cy=239.5), 0, np.array(segs), 640, 480, probs2, "X")
-    assert np.allclose(same.v, vp.v, atol=1e-12) and np.allclose(same.cov_tangent, vp.cov_tangent, rtol=1e-6)
+    same = _consistent_vp(
+        vp,
+        ManhattanFrame(
+            labels=np.zeros(0, int),
+            dirs=np.column_stack([unit(tilt), R[:, 1], R[:, 2]]),
+            f=500.0,
+            cx=319.5,
+            cy=239.5,
+        ),
+        0,
+        np.array(segs),
+        640,
+        480,
+        probs2,
+        "X",
+    )
+    assert np.allclose(same.v, vp.v, atol=1e-12) and np.allclose(
+        same.cov_tangent, vp.cov_tangent, rtol=1e-6
+    )
     assert not probs2.items
     # a small disagreement (1 deg, below the fallback limit) keeps the own fit, without a
     # warning, but its σ widens to cover the gap to the frame's direction
     near = cv2.Rodrigues(np.radians(1.0) * R[:, 1])[0] @ unit(tilt)
     probs3 = Problems()
-    kept = _consistent_vp(vp, ManhattanFrame(labels=np.zeros(0, int), dirs=np.column_stack(
-        [near, R[:, 1], R[:, 2]]), f=500.0, cx=319.5, cy=239.5), 0, np.array(segs), 640, 480, probs3, "X")
+    kept = _consistent_vp(
+        vp,
+        ManhattanFrame(
+            labels=np.zeros(0, int),
+            dirs=np.column_stack([near, R[:, 1], R[:, 2]]),
+            f=500.0,
+            cx=319.5,
+            cy=239.5,
+        ),
+        0,
+        np.array(segs),
+        640,
+        480,
+        probs3,
+        "X",
+    )
     assert np.allclose(kept.v, vp.v, atol=1e-12) and not probs3.items
     gap1 = np.arccos(abs(unit(vp.T @ K @ near) @ vp.v))
     assert np.sqrt(np.linalg.eigvalsh(vp.cov_tangent)[-1]) < 0.5 * gap1  # the test needs a real gap
@@ -161,11 +203,13 @@ def test_stray_direction_falls_back_to_the_frame_with_a_widened_sigma():
 def _first_call_returns(monkeypatch, name, value):
     """Make ``auto.<name>`` return ``value`` on its first call, then behave normally."""
     import sv3dvision.core.auto as auto
+
     real, calls = getattr(auto, name), []
 
     def fake(*a, **k):
         calls.append(1)
         return value if len(calls) == 1 else real(*a, **k)
+
     monkeypatch.setattr(auto, name, fake)
     return calls
 
@@ -174,7 +218,10 @@ def test_correction_that_makes_the_lines_agree_less_is_rejected(room, monkeypatc
     # a k1 fitted to wrongly assigned segments (YUD P1020845: +0.13 on a barrel lens): the
     # frame found after undistorting with it scores lower than the one before, so it is dropped
     from sv3dvision.core.distortion import DistortionEstimate
-    bogus = DistortionEstimate(k1=0.15, sigma_k1=0.01, k1_fit=0.15, applied=True, n_segments=50, reason="estimated")
+
+    bogus = DistortionEstimate(
+        k1=0.15, sigma_k1=0.01, k1_fit=0.15, applied=True, n_segments=50, reason="estimated"
+    )
     _first_call_returns(monkeypatch, "estimate_radial_distortion", bogus)
     r = analyze_image(room.image)
     assert r.ok, r.problems
@@ -188,8 +235,11 @@ def test_plumb_line_seed_when_the_first_labels_measure_nothing(monkeypatch):
     # distortion spoilt the first search): the straightness of the longest edges seeds the
     # correction, and the full estimate on the new frame's lines confirms and refines it
     from sv3dvision.core.distortion import DistortionEstimate
+
     rm = box_room.render(width=480, height=360, f=380.0, k1=-0.12, seed=2)
-    _first_call_returns(monkeypatch, "estimate_radial_distortion", DistortionEstimate(reason="nothing measured"))
+    _first_call_returns(
+        monkeypatch, "estimate_radial_distortion", DistortionEstimate(reason="nothing measured")
+    )
     r = analyze_image(rm.image)
     assert r.ok, r.problems
     assert r.distortion.applied and r.distortion.reason.startswith("estimated")
@@ -203,9 +253,18 @@ def test_plumb_line_seed_not_confirmed_is_dropped(room, monkeypatch):
     # little higher
     import sv3dvision.core.auto as auto
     from sv3dvision.core.distortion import DistortionEstimate
-    seed = DistortionEstimate(k1=-0.005, sigma_k1=0.002, k1_fit=-0.005, applied=True, n_segments=40,
-                              reason="estimated from the straightness of the longest edges alone")
-    _first_call_returns(monkeypatch, "estimate_radial_distortion", DistortionEstimate(reason="nothing measured"))
+
+    seed = DistortionEstimate(
+        k1=-0.005,
+        sigma_k1=0.002,
+        k1_fit=-0.005,
+        applied=True,
+        n_segments=40,
+        reason="estimated from the straightness of the longest edges alone",
+    )
+    _first_call_returns(
+        monkeypatch, "estimate_radial_distortion", DistortionEstimate(reason="nothing measured")
+    )
     monkeypatch.setattr(auto, "estimate_plumb_line", lambda *a, **k: seed)
     r = analyze_image(room.image)
     assert r.ok, r.problems

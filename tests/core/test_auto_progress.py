@@ -12,8 +12,10 @@ STAGE_ORDER = ["segments", "merging", "clustering", "distortion", "vps", "calibr
 @pytest.fixture(scope="module")
 def rooms():
     # the plain room, and a distorted one whose alternation runs rounds of its own
-    return {"plain": box_room.render().image,
-            "distorted": box_room.render(width=480, height=360, f=380.0, k1=-0.12, seed=2).image}
+    return {
+        "plain": box_room.render().image,
+        "distorted": box_room.render(width=480, height=360, f=380.0, k1=-0.12, seed=2).image,
+    }
 
 
 def _record(image, stop_at=None):
@@ -28,9 +30,15 @@ def _record(image, stop_at=None):
 
 
 def _figures(r):
-    return (r.segments.tolist(), r.labels, {a: v.h.tolist() for a, v in r.vps.items()},
-            r.k1, r.k2, None if r.calibration is None else r.calibration.K.tolist(),
-            [(p.code, p.message) for p in r.problems])
+    return (
+        r.segments.tolist(),
+        r.labels,
+        {a: v.h.tolist() for a, v in r.vps.items()},
+        r.k1,
+        r.k2,
+        None if r.calibration is None else r.calibration.K.tolist(),
+        [(p.code, p.message) for p in r.problems],
+    )
 
 
 @pytest.mark.parametrize("name", ["plain", "distorted"])
@@ -93,6 +101,8 @@ def test_callback_returning_none_goes_on(rooms):
 
 def test_early_error_still_ends_at_done():
     calls = []
-    r = analyze_image(np.full((100, 100), 128, np.uint8), progress=lambda s, f: calls.append((s, f)) or True)
+    r = analyze_image(
+        np.full((100, 100), 128, np.uint8), progress=lambda s, f: calls.append((s, f)) or True
+    )
     assert [p.code for p in r.problems] == ["blank_image"]
     assert calls == [("done", 1.0)]

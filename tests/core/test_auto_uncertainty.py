@@ -4,8 +4,13 @@ import numpy as np
 import pytest
 
 from sv3dvision.core.auto import AutoParams, analyze_image
-from sv3dvision.core.auto_uncertainty import (N_INDEPENDENT, angular_error, direction_covariance,
-                                              effective_number, with_independence_cap)
+from sv3dvision.core.auto_uncertainty import (
+    N_INDEPENDENT,
+    angular_error,
+    direction_covariance,
+    effective_number,
+    with_independence_cap,
+)
 from sv3dvision.core.vanishing import vanishing_point_from_segments
 from tests.fixtures.auto import box_room
 
@@ -25,8 +30,14 @@ def segments_through(vp_xy, n, rng, noise):
 
 def fit(n, seed=0, noise=0.7, vp_xy=(2600.0, 400.0)):
     rng = np.random.default_rng(seed)
-    return vanishing_point_from_segments(segments_through(np.array(vp_xy), n, rng, noise), W, H,
-                                         weighting="length", robust=True, sigma_px=0.5)
+    return vanishing_point_from_segments(
+        segments_through(np.array(vp_xy), n, rng, noise),
+        W,
+        H,
+        weighting="length",
+        robust=True,
+        sigma_px=0.5,
+    )
 
 
 def sigma_deg(vp):
@@ -96,8 +107,9 @@ def test_angular_error_of_the_truth_is_zero_and_scales():
 @pytest.fixture(scope="module")
 def room():
     # an off-centre camera, pitched and rolled: all three VPs finite (3-VP calibration)
-    return box_room.render(width=640, height=480, f=480.0, yaw=40.0, pitch=-18.0, roll=4.0,
-                           noise=2.0, seed=5)
+    return box_room.render(
+        width=640, height=480, f=480.0, yaw=40.0, pitch=-18.0, roll=4.0, noise=2.0, seed=5
+    )
 
 
 def test_analyze_image_focal_interval_covers_truth(room):
@@ -114,24 +126,29 @@ def test_analyze_image_focal_interval_covers_truth(room):
 
 def test_sigma0_floor_scales_only_below_the_floor():
     from sv3dvision.core.auto_uncertainty import with_sigma0_floor
+
     vp = fit(200, noise=0.05)  # clean segments: a-posteriori σ0 well below 0.35 px
     assert 0 < vp.sigma0_px < 0.2
     out = with_sigma0_floor(vp, 0.5 / np.sqrt(2))
-    np.testing.assert_allclose(out.cov_tangent, (0.5 / np.sqrt(2) / vp.sigma0_px) ** 2 * vp.cov_tangent,
-                               rtol=1e-12)
+    np.testing.assert_allclose(
+        out.cov_tangent, (0.5 / np.sqrt(2) / vp.sigma0_px) ** 2 * vp.cov_tangent, rtol=1e-12
+    )
     np.testing.assert_array_equal(out.v, vp.v)
     assert out.sigma0_px == vp.sigma0_px
     # at or above the floor, or with the floor off: unchanged
     noisy = fit(200, noise=2.0)
     assert noisy.sigma0_px > 0.5
-    np.testing.assert_array_equal(with_sigma0_floor(noisy, 0.5 / np.sqrt(2)).cov_tangent, noisy.cov_tangent)
+    np.testing.assert_array_equal(
+        with_sigma0_floor(noisy, 0.5 / np.sqrt(2)).cov_tangent, noisy.cov_tangent
+    )
     np.testing.assert_array_equal(with_sigma0_floor(vp, 0.0).cov_tangent, vp.cov_tangent)
 
 
 def test_sigma0_floor_option_is_off_by_default_and_widens_when_on():
     # a clean render: the a-posteriori σ0 of its edges falls below the 0.35 px floor
-    img = box_room.render(width=640, height=480, f=480.0, yaw=40.0, pitch=-18.0, roll=4.0,
-                          noise=0.0, seed=5).image
+    img = box_room.render(
+        width=640, height=480, f=480.0, yaw=40.0, pitch=-18.0, roll=4.0, noise=0.0, seed=5
+    ).image
     off = analyze_image(img)
     on = analyze_image(img, params=AutoParams(vp_sigma0_floor=True))
     assert off.params["vp_sigma0_floor"] is False and on.params["vp_sigma0_floor"] is True

@@ -1,10 +1,17 @@
 import numpy as np
 import pytest
 
-from sv3dvision.core.calibration import (camera_from_vps, focal_from_vanishing_points, is_acute_triangle,
-                                         principal_point_orthocentre)
-from sv3dvision.core.orientation import (axis_tilt_swing, rotation_from_axis_tilt_swing,
-                                         rotation_from_vanishing_points)
+from sv3dvision.core.calibration import (
+    camera_from_vps,
+    focal_from_vanishing_points,
+    is_acute_triangle,
+    principal_point_orthocentre,
+)
+from sv3dvision.core.orientation import (
+    axis_tilt_swing,
+    rotation_from_axis_tilt_swing,
+    rotation_from_vanishing_points,
+)
 from sv3dvision.core.problems import GeometryError
 from sv3dvision.core.scene import CameraPrior
 
@@ -64,22 +71,32 @@ def test_known_focal_two_vp_puts_principal_point_on_the_circle():
 
 
 def test_orthocentre_and_focal_closed_forms():
-    p = principal_point_orthocentre(np.array([0., 0.]), np.array([4., 0.]), np.array([1., 3.]))
+    p = principal_point_orthocentre(
+        np.array([0.0, 0.0]), np.array([4.0, 0.0]), np.array([1.0, 3.0])
+    )
     assert np.allclose(p, [1, 1])
-    assert focal_from_vanishing_points(np.array([-1000., 0.]), np.array([1000., 0.]), np.zeros(2)) == pytest.approx(1000)
+    assert focal_from_vanishing_points(
+        np.array([-1000.0, 0.0]), np.array([1000.0, 0.0]), np.zeros(2)
+    ) == pytest.approx(1000)
 
 
 def test_degenerate_geometry_is_reported():
     with pytest.raises(GeometryError) as e:
-        focal_from_vanishing_points(np.array([100., 0.]), np.array([300., 0.]), np.zeros(2))
+        focal_from_vanishing_points(np.array([100.0, 0.0]), np.array([300.0, 0.0]), np.zeros(2))
     assert e.value.problem.code == "focal_imaginary"
-    obtuse = {"X": np.array([0., 0., 1.]), "Y": np.array([1000., 0., 1.]), "Z": np.array([500., 50., 1.])}
+    obtuse = {
+        "X": np.array([0.0, 0.0, 1.0]),
+        "Y": np.array([1000.0, 0.0, 1.0]),
+        "Z": np.array([500.0, 50.0, 1.0]),
+    }
     with pytest.raises(GeometryError) as e:
         camera_from_vps(obtuse, 1000, 800, CameraPrior(mode="3vp"))
     assert e.value.problem.code == "obtuse_triangle"
     assert not is_acute_triangle(*(v[:2] for v in obtuse.values()))
     with pytest.raises(GeometryError) as e:
-        principal_point_orthocentre(np.array([0., 0.]), np.array([1., 1.]), np.array([2., 2.]))
+        principal_point_orthocentre(
+            np.array([0.0, 0.0]), np.array([1.0, 1.0]), np.array([2.0, 2.0])
+        )
     assert e.value.problem.code == "collinear_vps"
 
 
@@ -88,16 +105,18 @@ def test_rotation_axis_signs_are_right_handed_z_up():
     dirs = {a: (-1) ** k * R[:, k] for k, a in enumerate("XYZ")}  # arbitrary signs
     Rs = rotation_from_vanishing_points(dirs)
     assert np.isclose(np.linalg.det(Rs), 1.0)
-    assert Rs[1, 2] < 0        # Z up: negative camera y
-    assert Rs[2, 0] > 0        # X away from camera
+    assert Rs[1, 2] < 0  # Z up: negative camera y
+    assert Rs[2, 0] > 0  # X away from camera
 
 
-@pytest.mark.parametrize("yaw,pitch,roll", [(40, 15, 2), (130, -10, -20), (300, 60, 45), (10, 0, 0)])
+@pytest.mark.parametrize(
+    "yaw,pitch,roll", [(40, 15, 2), (130, -10, -20), (300, 60, 45), (10, 0, 0)]
+)
 def test_axis_tilt_swing_round_trip_and_meaning(yaw, pitch, roll):
     R = look_rotation(yaw, pitch, roll)
     a, t, s = axis_tilt_swing(R)
-    assert t == pytest.approx(90 - pitch)          # tilt from the nadir
-    assert a == pytest.approx((90 - yaw) % 360)    # clockwise from +Y
+    assert t == pytest.approx(90 - pitch)  # tilt from the nadir
+    assert a == pytest.approx((90 - yaw) % 360)  # clockwise from +Y
     assert np.allclose(rotation_from_axis_tilt_swing(a, t, s), R, atol=1e-9)
 
 
@@ -113,7 +132,10 @@ def test_auto_mode_prefers_the_more_precise_focal_length():
     from sv3dvision.core.solve import solve_scene
 
     from .synthetic import make_scene
-    oblique = solve_scene(make_scene(default_camera(), line_noise=1.0, rng=np.random.default_rng(3)))
+
+    oblique = solve_scene(
+        make_scene(default_camera(), line_noise=1.0, rng=np.random.default_rng(3))
+    )
     assert oblique.camera.mode == "3vp"
     frontal_cam = default_camera(yaw=89.4, pitch=12.0, roll=0.0, cx=799.5, cy=599.5)
     frontal = solve_scene(make_scene(frontal_cam, line_noise=1.0, rng=np.random.default_rng(3)))

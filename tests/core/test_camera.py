@@ -1,4 +1,5 @@
 """core.camera: the one Camera type, its conventions and its doctests."""
+
 from __future__ import annotations
 
 import doctest
@@ -57,6 +58,7 @@ def test_a_camera_without_centre_says_so():
 
 def test_the_solve_produces_the_camera_it_was_given():
     from sv3dvision.core.solve import solve_scene
+
     cam = default_camera(k1=-0.05)
     sol = solve_scene(make_scene(cam))
     got = sol.camera.camera
@@ -70,6 +72,7 @@ def test_the_solve_produces_the_camera_it_was_given():
 def test_the_project_and_the_solver_share_one_camera_type():
     from sv3dvision.core.scene import CameraPrior
     from sv3dvision.model.project import CameraKnowns, ImageRef, Project
+
     assert CameraKnowns is CameraPrior
     assert isinstance(Project(ImageRef("x.jpg")).camera, CameraPrior)
 
@@ -77,8 +80,11 @@ def test_the_project_and_the_solver_share_one_camera_type():
 def test_a_calibration_gives_its_camera():
     from sv3dvision.core.calibration import calibrate
     from sv3dvision.core.solve import solve_scene
+
     cam = default_camera()
     sol = solve_scene(make_scene(cam))
     cal = calibrate(sol.vanishing_points, cam.width, cam.height)
     assert isinstance(cal.camera, Camera) and cal.camera.C is None
-    assert np.allclose(cal.camera.K, cam.K, rtol=1e-7) and np.allclose(cal.camera.R, cam.R, atol=1e-7)
+    assert np.allclose(cal.camera.K, cam.K, rtol=1e-7) and np.allclose(
+        cal.camera.R, cam.R, atol=1e-7
+    )

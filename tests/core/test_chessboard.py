@@ -1,5 +1,6 @@
 """Chessboard calibration (core.chessboard): corners on rendered photos, the calibration and
 its covariance against a Monte-Carlo spread."""
+
 from __future__ import annotations
 
 import cv2
@@ -31,13 +32,13 @@ def test_board_points_are_row_major_in_metres():
 
 
 def test_corners_found_on_a_rendered_photo_to_a_tenth_of_a_pixel_rms():
-    (r, t), = cs.poses(1, seed=3)
+    ((r, t),) = cs.poses(1, seed=3)
     view = find_chessboard(cs.render_board(r, t), cs.PATTERN)
     assert view is not None and view.corners.shape == (54, 2)
     truth = _projected([(r, t)])[0]
     # OpenCV may start from either end of the board (a 180-degree symmetric pattern)
     d = min((view.corners - truth, view.corners[::-1] - truth), key=lambda d: np.abs(d).sum())
-    assert np.sqrt(np.mean(d ** 2)) < 0.1 and np.abs(d).max() < 0.35
+    assert np.sqrt(np.mean(d**2)) < 0.1 and np.abs(d).max() < 0.35
 
 
 def test_no_board_is_none():
@@ -63,8 +64,10 @@ def test_calibration_recovers_the_camera_and_its_sigma_matches_the_spread():
 
 def test_the_covariance_has_the_correlations_opencv_leaves_out():
     views = [BoardView(p, *cs.SIZE) for p in _projected(cs.poses(8))]
-    views = [BoardView(v.corners + np.random.default_rng(1).normal(0, 0.2, v.corners.shape),
-                       *cs.SIZE) for v in views]
+    views = [
+        BoardView(v.corners + np.random.default_rng(1).normal(0, 0.2, v.corners.shape), *cs.SIZE)
+        for v in views
+    ]
     e = calibrate_from_views(views, cs.PATTERN, cs.SQUARE)
     corr = e.cov / np.outer(e.sigmas, e.sigmas)
     assert abs(corr[3, 4]) > 0.5  # k1 and k2 are strongly (anti-)correlated
@@ -76,12 +79,14 @@ def test_too_few_views_and_mixed_sizes_are_errors():
     with pytest.raises(GeometryError, match="at least two"):
         calibrate_from_views([BoardView(clean[0], *cs.SIZE)], cs.PATTERN, cs.SQUARE)
     with pytest.raises(GeometryError, match="one size"):
-        calibrate_from_views([BoardView(clean[0], 640, 480), BoardView(clean[1], 480, 640)],
-                             cs.PATTERN, cs.SQUARE)
+        calibrate_from_views(
+            [BoardView(clean[0], 640, 480), BoardView(clean[1], 480, 640)], cs.PATTERN, cs.SQUARE
+        )
 
 
 def test_charuco_corners_and_a_calibration_from_partial_boards():
     from sv3dvision.core.chessboard import find_charuco
+
     tex, texel, x0 = cs.charuco_texture()
     centre = np.array([0.105, 0.075, 0.0])
     views = []

@@ -23,7 +23,9 @@ def synthetic_segments(K, R, n_per_axis=25, n_out=15, noise=0.2, seed=0, W=640, 
             if p[2] <= 0 or q[2] <= 0:
                 continue
             s = np.r_[p[:2] / p[2], q[:2] / q[2]]
-            if np.hypot(*(s[2:] - s[:2])) < 25 or not (0 <= s.min() and s[[0, 2]].max() < W and s[[1, 3]].max() < H):
+            if np.hypot(*(s[2:] - s[:2])) < 25 or not (
+                0 <= s.min() and s[[0, 2]].max() < W and s[[1, 3]].max() < H
+            ):
                 continue
             segs.append(s + rng.normal(0, noise, 4))
             labels.append(a)
@@ -110,6 +112,7 @@ def test_minimal_hypotheses_contain_the_true_triplet():
     from sv3dvision.core.clustering import _seg_geometry, minimal_hypotheses, vp_angle_errors
     from sv3dvision.core.frames import conditioning_matrix
     from sv3dvision.core.vanishing import condition_segments, segment_lines
+
     R = box_room.rotation(35, -15, 0)
     segs, _ = synthetic_segments(K0, R, n_out=0, noise=0.0, seed=11)
     T = conditioning_matrix(640, 480)
@@ -125,13 +128,18 @@ def test_minimal_hypotheses_contain_the_true_triplet():
         return np.clip(1 - (e / np.sin(thr)) ** 2, 0, None) @ (Lc[order] * s), e < np.sin(thr)
 
     fc_true = 500.0 / s
-    D, F = minimal_hypotheses(lines, Lc[order] * s, vps_score, np.array([0.8 * fc_true, fc_true, 1.25 * fc_true]))
+    D, F = minimal_hypotheses(
+        lines, Lc[order] * s, vps_score, np.array([0.8 * fc_true, fc_true, 1.25 * fc_true])
+    )
     assert len(D) > 0 and D.shape[1:] == (3, 3)
     # every hypothesis is orthonormal
     assert np.allclose(np.einsum("hji,hjk->hik", D, D), np.eye(3), atol=1e-9)
     at_true = D[np.isclose(F, fc_true)]
     # worst axis error (sign- and permutation-invariant) of the best hypothesis
-    err = [np.degrees(np.arccos(np.clip(np.min(np.max(np.abs(d.T @ R), axis=0)), 0, 1))) for d in at_true]
+    err = [
+        np.degrees(np.arccos(np.clip(np.min(np.max(np.abs(d.T @ R), axis=0)), 0, 1)))
+        for d in at_true
+    ]
     assert min(err) < 1.0
 
 

@@ -1,4 +1,5 @@
 """Bad geometry ends with a clear problem, never an exception or a NaN."""
+
 import json
 
 import numpy as np

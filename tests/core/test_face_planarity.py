@@ -1,5 +1,6 @@
 """core.faces.planarity: the one test of a face's plane (the Face tool's note and the
 export's refusal use it)."""
+
 import numpy as np
 import pytest
 

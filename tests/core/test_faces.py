@@ -1,12 +1,21 @@
 """Faces and rectification against a synthetic textured plane with known truth."""
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from sv3dvision.core.faces import (Face, apply_homography, face_polygon, plane_frame,
-                                   plane_homography, propose_faces, rectify_face,
-                                   triangulate_polygon, visible_polygon)
+from sv3dvision.core.faces import (
+    Face,
+    apply_homography,
+    face_polygon,
+    plane_frame,
+    plane_homography,
+    propose_faces,
+    rectify_face,
+    triangulate_polygon,
+    visible_polygon,
+)
 from sv3dvision.core.frames import distort_pixels, intrinsic_matrix, undistort_pixels
 from sv3dvision.core.points import project_points
 from sv3dvision.core.problems import GeometryError
@@ -49,7 +58,7 @@ def render_checkerboard():
             t = -C[2] / rays[:, 2]
             X = C + t[:, None] * rays
             inside = (t > 0) & (X[:, 0] >= 0) & (X[:, 0] < 1.2) & (X[:, 1] >= 0) & (X[:, 1] < 1.2)
-            black = ((np.floor(X[:, 0] / SQUARE) + np.floor(X[:, 1] / SQUARE)) % 2 == 0)
+            black = (np.floor(X[:, 0] / SQUARE) + np.floor(X[:, 1] / SQUARE)) % 2 == 0
             acc += np.where(inside, np.where(black, 20.0, 235.0), 128.0)
     img = np.round(acc / 9).astype(np.uint8).reshape(H, W)
     return np.dstack([img, img, img])
@@ -119,9 +128,14 @@ def test_auto_resolution_matches_the_photo():
     rect = rectify_face(img, BOARD, K, R, C, K1, K2)  # auto
     # the nearest corner of the board is the finest: no more texels than photo pixels there
     from sv3dvision.core.faces import homography_scale
+
     s = homography_scale(rect.H, rect.frame.to_plane(BOARD))
-    assert rect.px_per_m == pytest.approx(max(s.max(), homography_scale(
-        rect.H, rect.frame.to_plane(BOARD).mean(axis=0, keepdims=True))[0]))
+    assert rect.px_per_m == pytest.approx(
+        max(
+            s.max(),
+            homography_scale(rect.H, rect.frame.to_plane(BOARD).mean(axis=0, keepdims=True))[0],
+        )
+    )
     assert 100 < rect.px_per_m < 2000
 
 
@@ -154,8 +168,9 @@ def test_visible_polygon_stays_inside_the_photo():
     big = np.array([[-20, -20], [20, -20], [20, 20], [-20, 20]], float)
     poly = visible_polygon(frame, big, K, R, C, W, H, K1, K2)
     assert len(poly) >= 3
-    px = distort_pixels(apply_homography(plane_homography(frame, K, R, C), poly),
-                        K[0, 0], K[0, 2], K[1, 2], K1, K2)
+    px = distort_pixels(
+        apply_homography(plane_homography(frame, K, R, C), poly), K[0, 0], K[0, 2], K[1, 2], K1, K2
+    )
     assert np.all(px >= -0.5 - 1e-6) and np.all(px[:, 0] <= W - 0.5 + 1e-6)
     assert np.all(px[:, 1] <= H - 0.5 + 1e-6)
 
@@ -163,18 +178,40 @@ def test_visible_polygon_stays_inside_the_photo():
 def test_proposals_floor_wall_and_polygons():
     """A room corner: floor points, a wall X = 2 named by a vertical constraint, a nearer
     parallel cabinet front X = 1.5, and a table-top polygon."""
-    pts = {"A": [2.0, 0.0, 0.0], "B": [2.0, 1.0, 0.0], "T": [2.0, 1.0, 1.8],
-           "c": [1.5, 0.4, 0.0], "ct": [1.5, 0.4, 0.8],
-           "t0": [0.5, 0.5, 0.7], "t1": [1.0, 0.5, 0.7], "t2": [1.0, 1.0, 0.7], "t3": [0.5, 1.0, 0.7]}
+    pts = {
+        "A": [2.0, 0.0, 0.0],
+        "B": [2.0, 1.0, 0.0],
+        "T": [2.0, 1.0, 1.8],
+        "c": [1.5, 0.4, 0.0],
+        "ct": [1.5, 0.4, 0.8],
+        "t0": [0.5, 0.5, 0.7],
+        "t1": [1.0, 0.5, 0.7],
+        "t2": [1.0, 1.0, 0.7],
+        "t3": [0.5, 1.0, 0.7],
+    }
     pts = {k: np.array(v) for k, v in pts.items()}
-    specs = {"A": PointSpec("A", (0, 0), "floor"), "B": PointSpec("B", (0, 0), "floor"),
-             "T": PointSpec("T", (0, 0), "vertical", ["A", "B"]),
-             "c": PointSpec("c", (0, 0), "floor"), "ct": PointSpec("ct", (0, 0), "X", "c"),
-             **{k: PointSpec(k, (0, 0), "horizontal", "t0") for k in ("t0", "t1", "t2", "t3")}}
+    specs = {
+        "A": PointSpec("A", (0, 0), "floor"),
+        "B": PointSpec("B", (0, 0), "floor"),
+        "T": PointSpec("T", (0, 0), "vertical", ["A", "B"]),
+        "c": PointSpec("c", (0, 0), "floor"),
+        "ct": PointSpec("ct", (0, 0), "X", "c"),
+        **{k: PointSpec(k, (0, 0), "horizontal", "t0") for k in ("t0", "t1", "t2", "t3")},
+    }
     Cr = np.array([-1.0, 0.5, 1.5])
     Rr = look_at(Cr, np.array([2.0, 0.5, 0.8]))
-    faces = propose_faces(pts, specs, K, Rr, Cr, W, H, 0.0, 0.0,
-                          {"table": ["t0", "t1", "t2", "t3"], "door": ["A", "B", "T"]})
+    faces = propose_faces(
+        pts,
+        specs,
+        K,
+        Rr,
+        Cr,
+        W,
+        H,
+        0.0,
+        0.0,
+        {"table": ["t0", "t1", "t2", "t3"], "door": ["A", "B", "T"]},
+    )
     ids = [f.id for f in faces]
     assert ids[0] == "floor" and "wall_X=+2.000" in ids and "table" in ids
     assert "door" not in ids  # coplanar with the wall proposed

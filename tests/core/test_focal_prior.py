@@ -1,4 +1,5 @@
 """The σ budget of an EXIF focal length (core.focal_prior)."""
+
 from __future__ import annotations
 
 import math
@@ -12,8 +13,12 @@ YUD_TRUE_F = 674.918  # the York Urban Database's laboratory calibration, 640 x 
 
 def test_the_budget_adds_its_parts_in_quadrature():
     s = focal_relative_sigma(focal_35mm=35.0)
-    parts = [0.1 / math.sqrt(12), 0.01 / math.sqrt(12), (1 / 35) / math.sqrt(12),
-             0.04 / math.sqrt(12)]
+    parts = [
+        0.1 / math.sqrt(12),
+        0.01 / math.sqrt(12),
+        (1 / 35) / math.sqrt(12),
+        0.04 / math.sqrt(12),
+    ]
     assert s == pytest.approx(math.sqrt(sum(p * p for p in parts)))
     # the rounding of a short 35 mm equivalent weighs more
     assert focal_relative_sigma(focal_35mm=14.0) > s

@@ -9,6 +9,7 @@ construction (the datum point's, at the world origin) is rounding noise in both 
 covariances are compared at 1e-9 of the largest entry of that key over all points (or all
 vanishing points), and a point's σ through its square, σ², on the same footing.
 """
+
 from __future__ import annotations
 
 import json
@@ -51,8 +52,9 @@ def _section_scales(entries: dict) -> dict[str, float]:
 def _compare(got, want, path: str, scale: float, errors: list[str]) -> None:
     if isinstance(want, dict):
         if not isinstance(got, dict) or set(got) != set(want):
-            errors.append(f"{path}: keys {sorted(got) if isinstance(got, dict) else got!r} "
-                          f"!= {sorted(want)}")
+            errors.append(
+                f"{path}: keys {sorted(got) if isinstance(got, dict) else got!r} != {sorted(want)}"
+            )
             return
         for k in want:
             if path.count(".") == 0 and k in ("points", "vanishing_points"):
@@ -97,8 +99,13 @@ def _compare_section(got, want, path: str, errors: list[str]) -> None:
         for k in w:
             where = f"{path}.{pid}.{k}"
             if k == "sigma" and isinstance(w[k], list) and isinstance(g[k], list):
-                _compare([_square(x) for x in g[k]], [_square(x) for x in w[k]], where + "^2",
-                         scales.get(k, 0.0), errors)
+                _compare(
+                    [_square(x) for x in g[k]],
+                    [_square(x) for x in w[k]],
+                    where + "^2",
+                    scales.get(k, 0.0),
+                    errors,
+                )
             else:
                 _compare(g[k], w[k], where, scales.get(k, 0.0), errors)
 

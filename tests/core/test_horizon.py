@@ -17,14 +17,21 @@ noise gives 0.71 px), so its σ is ~5 % small (here σ f: ratio 0.95, 94 % cover
 coverage bounds below (pooled >= 91 %, each edge >= 90 %) allow for that and still fail for
 a σ 15 % too small.
 """
+
 import json
 
 import numpy as np
 import pytest
 
 from sv3dvision.core.calibration import calibrate
-from sv3dvision.core.horizon import (MAX_RELATIVE_SIGMA_DY, HorizonEdges, edge_columns, edge_values,
-                                     horizon_edges, line_edge_heights)
+from sv3dvision.core.horizon import (
+    MAX_RELATIVE_SIGMA_DY,
+    HorizonEdges,
+    edge_columns,
+    edge_values,
+    horizon_edges,
+    line_edge_heights,
+)
 from sv3dvision.core.report_dict import finite
 from sv3dvision.core.solve import solve_scene
 from sv3dvision.core.statistics import Z95
@@ -44,13 +51,16 @@ def true_heights(cam):
 
 # --- exact values ------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("yaw,pitch,roll", [(40, 15, 2), (10, -20, -12), (70, 60, 35), (0, 0, 0)])
 def test_edge_heights_lie_on_the_horizon_line(yaw, pitch, roll):
     cam = default_camera(yaw=yaw, pitch=pitch, roll=roll)
     v = true_heights(cam)
     l = np.linalg.solve(cam.K.T, cam.R[:, 2])  # K^-T R e_Z, the horizon of CameraResult
     for u, vv in zip(edge_columns(cam.width), v):
-        assert l @ np.array([u, vv, 1.0]) == pytest.approx(0.0, abs=1e-9 * np.linalg.norm(l) * cam.width)
+        assert l @ np.array([u, vv, 1.0]) == pytest.approx(
+            0.0, abs=1e-9 * np.linalg.norm(l) * cam.width
+        )
     np.testing.assert_allclose(line_edge_heights(l, cam.width), v, rtol=1e-12, atol=1e-9)
     # a point at the camera's height, far away, projects onto the horizon
     X = cam.C + 1e6 * np.array([np.cos(np.radians(yaw)), np.sin(np.radians(yaw)), 0.0])
@@ -79,7 +89,9 @@ def test_solve_reports_the_edge_heights_of_its_horizon():
 
 
 def test_band_interpolates_the_covariance_exactly():
-    he = HorizonEdges((0.0, 99.0), v=np.array([10.0, 30.0]), cov=np.array([[4.0, -3.0], [-3.0, 9.0]]))
+    he = HorizonEdges(
+        (0.0, 99.0), v=np.array([10.0, 30.0]), cov=np.array([[4.0, -3.0], [-3.0, 9.0]])
+    )
     v, half = he.band(np.array([0.0, 49.5, 99.0]))
     np.testing.assert_allclose(v, [10.0, 20.0, 30.0])
     np.testing.assert_allclose(half, Z95 * np.sqrt([4.0, 0.25 * (4 - 6 + 9), 9.0]))
@@ -94,18 +106,32 @@ def test_calibration_horizon_in_3vp_mode_is_the_line_through_the_x_and_y_vps():
     cam = default_camera(roll=7.0)
     lines = make_lines(cam, 10, np.random.default_rng(12345), 0.0)
     rng = np.random.default_rng(4)
-    vps = {a: vanishing_point_from_segments(x + rng.normal(0.0, 1.0, x.shape), cam.width, cam.height,
-                                            weighting="uniform", robust=True, sigma_px=1.0)
-           for a, x in lines.items()}
+    vps = {
+        a: vanishing_point_from_segments(
+            x + rng.normal(0.0, 1.0, x.shape),
+            cam.width,
+            cam.height,
+            weighting="uniform",
+            robust=True,
+            sigma_px=1.0,
+        )
+        for a, x in lines.items()
+    }
     cal = calibrate(vps, cam.width, cam.height)
     assert cal.mode == "3vp"
-    np.testing.assert_allclose(cal.horizon_values[:2],
-                               line_edge_heights(np.cross(vps["X"].h, vps["Y"].h), cam.width), atol=1e-6)
+    np.testing.assert_allclose(
+        cal.horizon_values[:2],
+        line_edge_heights(np.cross(vps["X"].h, vps["Y"].h), cam.width),
+        atol=1e-6,
+    )
     assert cal.horizon_values[2] == pytest.approx(cal.R[1, 2])
-    assert cal.cov_horizon.shape == (3, 3) and np.all(np.linalg.eigvalsh(cal.cov_horizon[:2, :2]) > 0)
+    assert cal.cov_horizon.shape == (3, 3) and np.all(
+        np.linalg.eigvalsh(cal.cov_horizon[:2, :2]) > 0
+    )
 
 
 # --- degenerate cases: data, not exceptions --------------------------------------------
+
 
 def test_vertical_horizon_has_no_heights():
     # the camera rolled by 90 deg: the horizon is a vertical line of the photo
@@ -139,7 +165,9 @@ def test_nearly_vertical_horizon_within_its_uncertainty_gets_no_sigma():
     he = horizon_edges(vals, cov, 640, 480)
     np.testing.assert_allclose(he.v, vals[:2])
     assert he.cov is None and he.sigma is None and "could be vertical" in he.reason
-    ok = horizon_edges(vals, np.diag([100.0, 100.0, (0.5 * MAX_RELATIVE_SIGMA_DY * 0.01) ** 2]), 640, 480)
+    ok = horizon_edges(
+        vals, np.diag([100.0, 100.0, (0.5 * MAX_RELATIVE_SIGMA_DY * 0.01) ** 2]), 640, 480
+    )
     assert ok.cov is not None and ok.reason is None
 
 
@@ -163,10 +191,11 @@ def test_non_finite_or_missing_covariance_is_a_reason():
 
 # --- Monte Carlo: propagated σ against the scatter of repeated noisy solves -------------
 
+
 def _mc_check(v, s, truth, what):
     """v, s: (TRIALS, 2) heights and σ; ``s2`` below: the reported σ's RMS over the trials."""
     mc = v.std(axis=0, ddof=1)
-    reported = np.sqrt(np.mean(s ** 2, axis=0))
+    reported = np.sqrt(np.mean(s**2, axis=0))
     ratio = reported / mc
     assert np.all((ratio > 0.85) & (ratio < 1.15)), (what, ratio.round(3))
     inside = np.abs(v - truth) <= Z95 * s
@@ -178,16 +207,29 @@ def _mc_check(v, s, truth, what):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("kw,trials,n_lines", [(dict(roll=10.0, pitch=20.0), TRIALS, N_LINES),
-                                               (dict(k1=-0.05), 250, 25)],  # the undistortion is dear
-                         ids=["rolled", "distorted"])
+@pytest.mark.parametrize(
+    "kw,trials,n_lines",
+    [
+        (dict(roll=10.0, pitch=20.0), TRIALS, N_LINES),
+        (dict(k1=-0.05), 250, 25),
+    ],  # the undistortion is dear
+    ids=["rolled", "distorted"],
+)
 def test_solve_sigma_of_edge_heights_matches_monte_carlo(kw, trials, n_lines):
     cam = default_camera(**kw)
     rng = np.random.default_rng(2026)
     v, s, m2 = [], [], []
     for _ in range(trials):
-        sol = solve_scene(make_scene(cam, rng=rng, line_noise=1.0, n_lines=n_lines,
-                                     point_specs=FLOOR_ONLY, measurements=[]))
+        sol = solve_scene(
+            make_scene(
+                cam,
+                rng=rng,
+                line_noise=1.0,
+                n_lines=n_lines,
+                point_specs=FLOOR_ONLY,
+                measurements=[],
+            )
+        )
         he = sol.camera.horizon_edges
         v.append(he.v)
         s.append(he.sigma)
@@ -207,9 +249,17 @@ def test_calibration_sigma_of_edge_heights_matches_monte_carlo():
     rng = np.random.default_rng(7)
     v, s = [], []
     for _ in range(TRIALS):
-        vps = {a: vanishing_point_from_segments(x + rng.normal(0.0, 1.0, x.shape), cam.width, cam.height,
-                                                weighting="uniform", robust=True, sigma_px=1.0)
-               for a, x in lines.items()}
+        vps = {
+            a: vanishing_point_from_segments(
+                x + rng.normal(0.0, 1.0, x.shape),
+                cam.width,
+                cam.height,
+                weighting="uniform",
+                robust=True,
+                sigma_px=1.0,
+            )
+            for a, x in lines.items()
+        }
         cal = calibrate(vps, cam.width, cam.height)
         assert cal.mode == "3vp"
         he = horizon_edges(cal.horizon_values, cal.cov_horizon, cam.width, cam.height)
@@ -220,6 +270,7 @@ def test_calibration_sigma_of_edge_heights_matches_monte_carlo():
 
 def test_automatic_result_without_camera_gives_reasons_not_traces():
     from sv3dvision.core.auto import AutoResult
+
     r = AutoResult(width=640, height=480)
     assert r.horizon_edges.v is None and "unknown" in r.horizon_edges.reason
     r.horizon = np.array([1.0, 0.0, -300.0])  # a vertical line (the X-Y fallback, no camera)

@@ -1,6 +1,7 @@
 """core.image_geometry: curves and points drawn over the photo, checked against a known
 camera (tests/core/synthetic.py): the horizon is the image of the horizontal directions,
 a snapped point lies on the image of a vertical line."""
+
 import math
 from types import SimpleNamespace
 
@@ -29,9 +30,17 @@ def _vp_z(cam) -> np.ndarray:
 def _with_horizon(cam, horizon_edges=None):
     """The synthetic camera with the solver's horizon line K^-T R e_Z (undistorted px)."""
     line = np.linalg.solve(cam.K.T, cam.R[:, 2])
-    return SimpleNamespace(f=cam.f, cx=cam.cx, cy=cam.cy, k1=cam.k1, k2=cam.k2, R=cam.R,
-                           C=cam.C, horizon=line / np.hypot(line[0], line[1]),
-                           horizon_edges=horizon_edges)
+    return SimpleNamespace(
+        f=cam.f,
+        cx=cam.cx,
+        cy=cam.cy,
+        k1=cam.k1,
+        k2=cam.k2,
+        R=cam.R,
+        C=cam.C,
+        horizon=line / np.hypot(line[0], line[1]),
+        horizon_edges=horizon_edges,
+    )
 
 
 def test_vertical_snap_lands_on_the_image_of_the_vertical_line():
@@ -72,10 +81,12 @@ def test_ellipse_axes_of_a_rotated_covariance():
 
 def test_border_point():
     rect = (-0.5, -0.5, 99.5, 59.5)
-    np.testing.assert_allclose(border_point(rect, np.array([50.0, 30.0]), np.array([1.0, 1.0])),
-                               [79.5, 59.5])
-    np.testing.assert_allclose(border_point(rect, np.array([50.0, 30.0]), np.array([0.0, -2.0])),
-                               [50.0, -0.5])
+    np.testing.assert_allclose(
+        border_point(rect, np.array([50.0, 30.0]), np.array([1.0, 1.0])), [79.5, 59.5]
+    )
+    np.testing.assert_allclose(
+        border_point(rect, np.array([50.0, 30.0]), np.array([0.0, -2.0])), [50.0, -0.5]
+    )
     assert border_point(rect, np.array([50.0, 30.0]), np.array([0.0, 0.0])) is None
     assert border_point(rect, np.array([50.0, 30.0]), np.array([np.inf, 0.0])) is None
 
@@ -101,8 +112,9 @@ def test_horizon_polyline_off_the_photo_is_none():
 
 
 def test_horizon_band_edges_are_v_plus_minus_1_96_sigma():
-    edges = HorizonEdges(u=(0.0, 1599.0), v=np.array([500.0, 520.0]),
-                         cov=np.array([[16.0, 4.0], [4.0, 9.0]]))
+    edges = HorizonEdges(
+        u=(0.0, 1599.0), v=np.array([500.0, 520.0]), cov=np.array([[16.0, 4.0], [4.0, 9.0]])
+    )
     cam = _with_horizon(default_camera(), edges)
     lines = horizon_band_polylines(cam, (-0.5, -0.5, 1599.5, 1199.5), samples=5)
     assert len(lines) == 2
@@ -111,7 +123,7 @@ def test_horizon_band_edges_are_v_plus_minus_1_96_sigma():
     np.testing.assert_allclose(low[:, 0], u)
     t = (u - 0.0) / 1599.0
     v = 500.0 + 20.0 * t
-    sigma = np.sqrt((1 - t) ** 2 * 16.0 + 2 * t * (1 - t) * 4.0 + t ** 2 * 9.0)
+    sigma = np.sqrt((1 - t) ** 2 * 16.0 + 2 * t * (1 - t) * 4.0 + t**2 * 9.0)
     np.testing.assert_allclose(low[:, 1], v - 1.959963984540054 * sigma, rtol=1e-6)
     np.testing.assert_allclose(high[:, 1], v + 1.959963984540054 * sigma, rtol=1e-6)
     assert horizon_band_polylines(_with_horizon(default_camera()), (0, 0, 10, 10)) == []

@@ -1,4 +1,5 @@
 """Label placement on the canvas (pure function: anchors and sizes in, boxes out)."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -1,4 +1,5 @@
 """The lens of hand-drawn lines from the photo's own segments (core.distortion)."""
+
 from __future__ import annotations
 
 import cv2
@@ -24,10 +25,13 @@ def _photo(k1: float):
     gray = cs.render_board(r, t, k1=k1, k2=0.0)
     obj = board_points(cs.PATTERN, cs.SQUARE)
     xy = cv2.projectPoints(obj, r, t, cs.K_TRUE, np.array([k1, 0, 0, 0, 0.0]))[0].reshape(
-        cs.PATTERN[1], cs.PATTERN[0], 2)
+        cs.PATTERN[1], cs.PATTERN[0], 2
+    )
     # two-point lines through the end corners of every row and column, as drawn by hand
-    lines = {"X": np.array([[*xy[j, 0], *xy[j, -1]] for j in range(cs.PATTERN[1])]),
-             "Y": np.array([[*xy[0, i], *xy[-1, i]] for i in range(cs.PATTERN[0])])}
+    lines = {
+        "X": np.array([[*xy[j, 0], *xy[j, -1]] for j in range(cs.PATTERN[1])]),
+        "Y": np.array([[*xy[0, i], *xy[-1, i]] for i in range(cs.PATTERN[0])]),
+    }
     return gray, lines
 
 
@@ -35,17 +39,26 @@ def _estimate(k1: float):
     gray, lines = _photo(k1)
     ss = detect_segments(gray, min_length=4.0)
     K = cs.K_TRUE
-    return lens_for_drawn_lines(ss.segments, ss.points, lines, K[0, 0], K[0, 2], K[1, 2],
-                                max(cs.SIZE)), ss, lines
+    return (
+        lens_for_drawn_lines(
+            ss.segments, ss.points, lines, K[0, 0], K[0, 2], K[1, 2], max(cs.SIZE)
+        ),
+        ss,
+        lines,
+    )
 
 
 def test_segments_along_the_drawn_lines_are_labelled_by_their_axis():
     lines = {"X": np.array([[0.0, 100.0, 300.0, 100.0]]), "Y": np.array([[50.0, 0.0, 50.0, 200.0]])}
-    segs = np.array([[100.0, 101.0, 140.0, 101.5],   # along X
-                     [49.0, 60.0, 49.5, 90.0],      # along Y
-                     [100.0, 150.0, 140.0, 150.0],  # parallel to X but far from it
-                     [100.0, 100.0, 120.0, 120.0],  # on X's line, 45 degrees off
-                     [400.0, 100.0, 440.0, 100.0]])  # beyond X's end
+    segs = np.array(
+        [
+            [100.0, 101.0, 140.0, 101.5],  # along X
+            [49.0, 60.0, 49.5, 90.0],  # along Y
+            [100.0, 150.0, 140.0, 150.0],  # parallel to X but far from it
+            [100.0, 100.0, 120.0, 120.0],  # on X's line, 45 degrees off
+            [400.0, 100.0, 440.0, 100.0],
+        ]
+    )  # beyond X's end
     assert segments_along_drawn_lines(segs, lines, ["X", "Y"], 640).tolist() == [0, 1, -1, -1, -1]
 
 

@@ -1,4 +1,5 @@
 """Collinear merging."""
+
 import numpy as np
 
 from sv3dvision.core.merging import default_tolerances, merge_collinear
@@ -27,13 +28,21 @@ def test_pieces_of_one_edge_are_joined():
     assert len(res.segments) == 2
     assert sorted(len(g) for g in res.groups) == [4, 5]
     L = np.hypot(res.segments[:, 2] - res.segments[:, 0], res.segments[:, 3] - res.segments[:, 1])
-    assert np.allclose(sorted(L), sorted([np.hypot(400, 20) - 8.0, np.hypot(400, 100) - 6.0]), atol=1.0)
+    assert np.allclose(
+        sorted(L), sorted([np.hypot(400, 20) - 8.0, np.hypot(400, 100) - 6.0]), atol=1.0
+    )
 
 
 def test_parallel_neighbours_and_far_gaps_stay_apart():
-    s = np.array([[0, 0, 100, 0], [0, 3.0, 100, 3.0],      # parallel, 3 px apart
-                  [150, 0, 250, 0],                          # collinear but 50 px gap
-                  [0, 50, 100, 50], [100, 50, 200, 53.5]])   # 2 deg kink
+    s = np.array(
+        [
+            [0, 0, 100, 0],
+            [0, 3.0, 100, 3.0],  # parallel, 3 px apart
+            [150, 0, 250, 0],  # collinear but 50 px gap
+            [0, 50, 100, 50],
+            [100, 50, 200, 53.5],
+        ]
+    )  # 2 deg kink
     res = merge_collinear(s, **TOL)
     assert len(res.segments) == 5
 
@@ -72,6 +81,7 @@ def test_connected_components_match_scipy_on_random_graphs():
     from scipy.sparse.csgraph import connected_components as cc_scipy
 
     from sv3dvision.core.merging import connected_components
+
     rng = np.random.default_rng(0)
     for n, e in ((1, 0), (5, 0), (50, 30), (300, 250), (300, 600), (1000, 400)):
         ii, jj = rng.integers(0, n, e), rng.integers(0, n, e)

@@ -3,6 +3,7 @@
 Seeded, so the figures are reproducible; the bounds leave room for the sampling error of
 300 trials (σ of a coverage near 95 % over 2400 pooled intervals: 0.45 %).
 """
+
 import numpy as np
 import pytest
 
@@ -37,7 +38,7 @@ def trials():
 def test_reported_sigma_matches_monte_carlo_spread(trials):
     names, vals, sig, truth = trials
     mc = vals.std(axis=0, ddof=1)
-    reported = np.sqrt(np.mean(sig ** 2, axis=0))
+    reported = np.sqrt(np.mean(sig**2, axis=0))
     ratio = reported / mc
     assert np.all((ratio > 0.8) & (ratio < 1.2)), dict(zip(names, ratio.round(3)))
 

@@ -1,5 +1,6 @@
 """core.rays: a pixel's ray, its floor point and the photo's corners in the scene, checked
 against a known camera (tests/core/synthetic.py) that projects world points."""
+
 from types import SimpleNamespace
 
 import numpy as np

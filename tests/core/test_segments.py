@@ -1,7 +1,8 @@
 """Segment extraction on exact synthetic edges."""
+
 import os
-import time
 import signal
+import time
 
 import cv2
 import numpy as np
@@ -13,7 +14,7 @@ from tests.fixtures.auto import box_room
 
 def edge_image(W, H, a, b, c, ss=8, noise=1.0, seed=0):
     """Anti-aliased step edge along the line a u + b v + c = 0 (pixel centres at integers)."""
-    yy, xx = np.mgrid[0:H * ss, 0:W * ss]
+    yy, xx = np.mgrid[0 : H * ss, 0 : W * ss]
     u = (xx + 0.5) / ss - 0.5
     v = (yy + 0.5) / ss - 0.5
     img = (((a * u + b * v + c) > 0) * 150.0 + 50.0).reshape(H, ss, W, ss).mean(axis=(1, 3))
@@ -91,8 +92,13 @@ def test_float_and_colour_input():
 
 # --- LSD on overlapping bands (two threads), stitched at the seams -------------------------
 
-from sv3dvision.core.segments import (band_layout, lsd_grid_quantum, segment_lengths,  # noqa: E402
-                                      span_segments, stitch_bands)
+from sv3dvision.core.segments import (  # noqa: E402
+    band_layout,
+    lsd_grid_quantum,
+    segment_lengths,
+    span_segments,
+    stitch_bands,
+)
 
 
 def test_lsd_grid_quantum():
@@ -154,7 +160,9 @@ def test_banded_room_matches_the_untiled_segments():
     long1 = one.segments[one.lengths > 40]
     # every long untiled segment is found again; those away from the seam as they were (to
     # LSD's float32 output: a band's origin is shifted)
-    far = (np.minimum(long1[:, 1], long1[:, 3]) > seam + 25) | (np.maximum(long1[:, 1], long1[:, 3]) < seam - 25)
+    far = (np.minimum(long1[:, 1], long1[:, 3]) > seam + 25) | (
+        np.maximum(long1[:, 1], long1[:, 3]) < seam - 25
+    )
     d = np.array([min(_endpoint_distance(s, t) for t in two.segments) for s in long1])
     assert far.sum() > 10 and (~far).sum() >= 3
     assert np.all(d[far] < 1e-3)
@@ -174,13 +182,21 @@ def test_banded_room_matches_the_untiled_segments():
 
 def test_stitch_joins_pieces_clips_the_rest_and_keeps_orientation():
     lay = band_layout(200, 2, 20, 5)  # seam at v = 99.5, band rows [0, 120) and [80, 200)
-    top = np.array([[50.0, 10.0, 60.0, 119.0],      # crosses the seam, cut at the band's end
-                    [10.0, 90.0, 40.0, 90.0],       # horizontal, in the overlap, own half
-                    [150.0, 95.0, 150.0, 110.0]])   # a stub the bottom band does not see
+    top = np.array(
+        [
+            [50.0, 10.0, 60.0, 119.0],  # crosses the seam, cut at the band's end
+            [10.0, 90.0, 40.0, 90.0],  # horizontal, in the overlap, own half
+            [150.0, 95.0, 150.0, 110.0],
+        ]
+    )  # a stub the bottom band does not see
     x_at = lambda v: 50.0 + 10.0 * (v - 10.0) / 109.0  # noqa: E731  (the first segment's line)
-    bottom = np.array([[x_at(81.0), 81.0, x_at(199.0), 199.0],  # its continuation, from row 80
-                       [10.0, 90.0, 40.0, 90.0],    # the same horizontal segment
-                       [300.0, 150.0, 300.0, 190.0]])
+    bottom = np.array(
+        [
+            [x_at(81.0), 81.0, x_at(199.0), 199.0],  # its continuation, from row 80
+            [10.0, 90.0, 40.0, 90.0],  # the same horizontal segment
+            [300.0, 150.0, 300.0, 190.0],
+        ]
+    )
     out = stitch_bands([top, bottom], lay)
     assert len(out) == 4
     joined = out[np.argmax(segment_lengths(out))]
@@ -230,6 +246,9 @@ def test_banded_lsd_works_in_a_forked_child():
         except BaseException:
             os._exit(2)
     _, status = os.waitpid(pid, 0)
-    how = (f"exit {os.WEXITSTATUS(status)} (1: other segments, 2: an exception)" if os.WIFEXITED(status)
-           else f"killed by signal {os.WTERMSIG(status)} (14: hung for 30 s)")
+    how = (
+        f"exit {os.WEXITSTATUS(status)} (1: other segments, 2: an exception)"
+        if os.WIFEXITED(status)
+        else f"killed by signal {os.WTERMSIG(status)} (14: hung for 30 s)"
+    )
     assert os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0, how

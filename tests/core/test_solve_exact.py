@@ -1,4 +1,5 @@
 """Exact synthetic data: everything recovered to 1e-6 relative (issue 2, "Done means")."""
+
 import numpy as np
 import pytest
 
@@ -23,7 +24,9 @@ def test_exact_points_give_exact_camera_and_measurements(name):
     assert sol.ok, sol.problems
     c = sol.camera
     assert c.f == pytest.approx(cam.f, rel=1e-6)
-    assert c.cx == pytest.approx(cam.cx, abs=1e-6 * cam.f) and c.cy == pytest.approx(cam.cy, abs=1e-6 * cam.f)
+    assert c.cx == pytest.approx(cam.cx, abs=1e-6 * cam.f) and c.cy == pytest.approx(
+        cam.cy, abs=1e-6 * cam.f
+    )
     assert np.allclose(c.R, cam.R, atol=1e-6)
     # datum: origin at the first reference point A
     assert np.allclose(c.C, cam.C - np.array(WORLD["A"]), atol=1e-6)

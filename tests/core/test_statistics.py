@@ -23,9 +23,12 @@ def test_repeat_statistics_and_discrepancy():
 
 def test_ci95_is_196_sigma():
     lo, hi = ci95(10.0, 1.0)
-    assert hi - 10.0 == pytest.approx(1.959964, rel=1e-6) and Z95 == pytest.approx(1.959964, rel=1e-6)
+    assert hi - 10.0 == pytest.approx(1.959964, rel=1e-6) and Z95 == pytest.approx(
+        1.959964, rel=1e-6
+    )
 
 
 def test_z95_constant_is_the_normal_quantile():
     from scipy import stats
+
     assert Z95 == pytest.approx(stats.norm.ppf(0.975), rel=1e-15)

@@ -1,4 +1,5 @@
 """The block-sparse propagation (core.uncertainty): its pieces and that its work is linear."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -6,10 +7,10 @@ import pytest
 
 from sv3dvision.core import centre_model
 from sv3dvision.core.measurements import _numeric_gradient, measure, measurement_gradient
+from sv3dvision.core.points import ancestors, descendants
 from sv3dvision.core.propagation import Layout
 from sv3dvision.core.scene import MeasurementSpec, PointSpec
 from sv3dvision.core.solve import solve_scene
-from sv3dvision.core.points import ancestors, descendants
 
 from .synthetic import POINT_SPECS, default_camera, make_scene
 
@@ -24,15 +25,18 @@ def test_layout_names_blocks_and_refuses_a_duplicate():
         lay.add(("vp", "X"), 2)
 
 
-@pytest.mark.parametrize("kind, pts", [
-    ("distance", [[0, 0, 0], [1.0, 2.0, 0.5]]),
-    ("height", [[0.3, 0.1, 0.2], [0.5, 0.2, 1.9]]),
-    ("area", [[0, 0, 0], [2, 0, 0.1], [2.2, 1, 0.2], [0.1, 1.3, 0]]),
-    ("area", [[3 + np.cos(t), 2 + np.sin(t), 0.0] for t in np.linspace(0, 6, 9)]),
-    ("angle", [[1, 0, 0], [0, 0, 0], [0.3, 1, 0.2]]),
-    ("angle", [[0, 0, 0], [1, 0.2, 0], [0, 1, 0], [0.4, 2, 0.3]]),
-    ("angle", [[0, 0, 0], [1, 0.2, 0], [0, 0, 0], [0, 1, 0]]),  # a point used twice
-])
+@pytest.mark.parametrize(
+    "kind, pts",
+    [
+        ("distance", [[0, 0, 0], [1.0, 2.0, 0.5]]),
+        ("height", [[0.3, 0.1, 0.2], [0.5, 0.2, 1.9]]),
+        ("area", [[0, 0, 0], [2, 0, 0.1], [2.2, 1, 0.2], [0.1, 1.3, 0]]),
+        ("area", [[3 + np.cos(t), 2 + np.sin(t), 0.0] for t in np.linspace(0, 6, 9)]),
+        ("angle", [[1, 0, 0], [0, 0, 0], [0.3, 1, 0.2]]),
+        ("angle", [[0, 0, 0], [1, 0.2, 0], [0, 1, 0], [0.4, 2, 0.3]]),
+        ("angle", [[0, 0, 0], [1, 0.2, 0], [0, 0, 0], [0, 1, 0]]),  # a point used twice
+    ],
+)
 def test_measurement_gradients_are_the_derivatives_of_the_measurements(kind, pts):
     P = [np.array(p, float) for p in pts]
     analytic = measurement_gradient(kind, P)
@@ -86,11 +90,13 @@ def test_the_propagation_rebuilds_each_point_a_bounded_number_of_times(monkeypat
 
 def test_the_sigma0_floor_of_extracted_axes_is_a_parameter_of_the_solve():
     from sv3dvision.core.auto_uncertainty import SIGMA0_FLOOR_PX
+
     inp = make_scene(default_camera(), rng=np.random.default_rng(2), line_noise=0.05)
     inp.line_weighting, inp.extracted_axes = "length", ("X", "Y", "Z")
     plain = solve_scene(inp)
     inp.vp_sigma0_floor_px = SIGMA0_FLOOR_PX
     floored = solve_scene(inp)
     for a in "XYZ":  # lines fitted far better than 0.35 px: the floor widens every VP
-        assert np.trace(floored.vanishing_points[a].cov_tangent) > \
-            1.5 * np.trace(plain.vanishing_points[a].cov_tangent)
+        assert np.trace(floored.vanishing_points[a].cov_tangent) > 1.5 * np.trace(
+            plain.vanishing_points[a].cov_tangent
+        )

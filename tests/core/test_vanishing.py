@@ -24,8 +24,15 @@ def segments_through(vp_h, n, rng, noise=0.0, length=(150, 500)):
     return s + rng.normal(0, noise, s.shape) if noise else s
 
 
-@pytest.mark.parametrize("vp", [np.array([2500.0, 300.0, 1.0]), np.array([-900.0, 8000.0, 1.0]),
-                                np.array([1.0, 0.2, 0.0]), np.array([0.0, 1.0, 0.0])])
+@pytest.mark.parametrize(
+    "vp",
+    [
+        np.array([2500.0, 300.0, 1.0]),
+        np.array([-900.0, 8000.0, 1.0]),
+        np.array([1.0, 0.2, 0.0]),
+        np.array([0.0, 1.0, 0.0]),
+    ],
+)
 def test_exact_segments_give_exact_vp(vp):
     rng = np.random.default_rng(0)
     s = segments_through(vp, 10, rng)
@@ -43,7 +50,9 @@ def test_outlier_is_rejected_by_danish_irls():
     vp = np.array([2600.0, 250.0, 1.0])
     s = segments_through(vp, 20, rng, noise=0.5)
     bad = np.array([[200.0, 200.0, 600.0, 900.0], [1200.0, 100.0, 1100.0, 900.0]])
-    est = vanishing_point_from_segments(np.vstack([s, bad]), W, H, weighting="uniform", sigma_px=0.5)
+    est = vanishing_point_from_segments(
+        np.vstack([s, bad]), W, H, weighting="uniform", sigma_px=0.5
+    )
     assert not est.inliers[-1] and not est.inliers[-2]
     assert est.inliers[:20].sum() >= 18
     assert np.linalg.norm(est.xy - vp[:2]) < 30
@@ -56,8 +65,14 @@ def test_covariance_matches_monte_carlo_spread():
     rng = np.random.default_rng(11)
     xs, covs = [], []
     for _ in range(400):
-        est = vanishing_point_from_segments(base + rng.normal(0, 1.0, base.shape), W, H,
-                                            weighting="uniform", sigma_px=1.0, robust=False)
+        est = vanishing_point_from_segments(
+            base + rng.normal(0, 1.0, base.shape),
+            W,
+            H,
+            weighting="uniform",
+            sigma_px=1.0,
+            robust=False,
+        )
         xs.append(est.xy)
         covs.append(est.cov_xy)
     xs = np.array(xs)

@@ -5,6 +5,7 @@ stderr as the user sees them (``capsys`` misses whatever C libraries write to de
 ``assert_one_line_error`` is the promise for unusable input; ``assert_honest_result`` the one
 for a solve: no NaN or infinity, and a result with ``ok`` true has every asked-for value or a
 problem naming why it is missing. Every CLI test that reads a solve's JSON should call it."""
+
 from __future__ import annotations
 
 import json
@@ -36,10 +37,13 @@ def cli_env(**extra) -> dict:
 
 def run_cli(*args, cwd=None, timeout: float = 120, env=None) -> Run:
     """``sv3dvision ARGS`` (str or bytes arguments: a file name that is not UTF-8 is bytes)."""
-    argv = [sys.executable, "-m", "sv3dvision",
-            *(a if isinstance(a, bytes) else str(a) for a in args)]
-    r = subprocess.run(argv, cwd=cwd, capture_output=True, timeout=timeout,
-                       env=env or cli_env())
+    argv = [
+        sys.executable,
+        "-m",
+        "sv3dvision",
+        *(a if isinstance(a, bytes) else str(a) for a in args),
+    ]
+    r = subprocess.run(argv, cwd=cwd, capture_output=True, timeout=timeout, env=env or cli_env())
     return Run(r.returncode, r.stdout, r.stderr)
 
 
@@ -89,7 +93,9 @@ def _explains(problem: dict, index: int, measurement: dict) -> bool:
     if not where:
         return True
     names = [measurement["id"], f"measurements[{index}]", *measurement.get("points", [])]
-    return any(n and n in where for n in names) or where.split(".")[0].split("[")[0] in GLOBAL_FIELDS
+    return (
+        any(n and n in where for n in names) or where.split(".")[0].split("[")[0] in GLOBAL_FIELDS
+    )
 
 
 def assert_honest_result(result: dict) -> None:
@@ -105,6 +111,8 @@ def assert_honest_result(result: dict) -> None:
     for i, m in enumerate(result.get("measurements", [])):
         if m.get("value") is None:
             assert any(_explains(p, i, m) for p in problems), (
-                f"measurement {m['id']!r} has no value and no problem says why", problems)
+                f"measurement {m['id']!r} has no value and no problem says why",
+                problems,
+            )
         elif m.get("sigma") is not None:
             assert m["sigma"] >= 0, m

@@ -1,12 +1,13 @@
 """Child processes the crash tests kill with SIGKILL (run as a script, not collected).
 
-  crash_child.py autosave PROJECT FOLDER     load, edit through the Controller, autosave,
-                                             print "autosaved", then wait to be killed
-  crash_child.py save PROJECT STAGE          save the project with a changed point, pausing
-                                             at STAGE ("write" = after the temp file is
-                                             written, before fsync; "replace" = before the
-                                             rename) after printing "paused"
+crash_child.py autosave PROJECT FOLDER     load, edit through the Controller, autosave,
+                                           print "autosaved", then wait to be killed
+crash_child.py save PROJECT STAGE          save the project with a changed point, pausing
+                                           at STAGE ("write" = after the temp file is
+                                           written, before fsync; "replace" = before the
+                                           rename) after printing "paused"
 """
+
 import sys
 import time
 from pathlib import Path
@@ -41,12 +42,16 @@ def main():
             time.sleep(60)
     stage = sys.argv[3]
     if stage == "write":
+
         def fsync(fd):  # the temp file is written and not yet flushed to disk
             pause_forever()
+
         atomic.os.fsync = fsync
     else:
+
         def replace(src, dst):
             pause_forever()
+
         atomic.os.replace = replace
     save_project(controller.project, project_path)
 

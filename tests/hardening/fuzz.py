@@ -13,6 +13,7 @@ program once and forks one child per case: the child is what ``python -m sv3dvis
 own stdout and stderr files at descriptors 1 and 2, so the exit code and the bytes of
 stderr are the real command's. A child over the time limit is killed and reported as a
 hang. ``check_case`` states the invariants."""
+
 from __future__ import annotations
 
 import copy
@@ -28,14 +29,58 @@ DATA = HERE.parent / "io" / "data"
 GOLDEN = json.loads((DATA / "project_v1.json").read_text(encoding="utf-8"))
 HANG_S = 30.0
 
-EXTREMES = [0.0, -0.0, 5e-324, 1e-320, 1e-310, 1e-300, 2.2e-308, 1e-200, 1e-160, 1e-100,
-            1e-12, 1e-9, -1.0, 0.5, 1.0, 1e6, 1e6 + 1, 1e15, 2.0 ** 53 + 1, 1e100, 1e300,
-            1e308, -1e308, 1.7976931348623157e308, 9007199254740993, 10 ** 18]
+EXTREMES = [
+    0.0,
+    -0.0,
+    5e-324,
+    1e-320,
+    1e-310,
+    1e-300,
+    2.2e-308,
+    1e-200,
+    1e-160,
+    1e-100,
+    1e-12,
+    1e-9,
+    -1.0,
+    0.5,
+    1.0,
+    1e6,
+    1e6 + 1,
+    1e15,
+    2.0**53 + 1,
+    1e100,
+    1e300,
+    1e308,
+    -1e308,
+    1.7976931348623157e308,
+    9007199254740993,
+    10**18,
+]
 NON_FINITE = ["NaN", "Infinity", "-Infinity", "1e999", "-1e999", "1" + "0" * 400]
-TEXTS = ["\ud800", "a\udfffb", "\u202eevil", "\u200f\u05d0\u05d1", "nul\u0000x", "\u0000",
-         "no\u00a0break", "ideo\u3000graphic", "\U0001F4A9", "e\u0301", "", " ", "tab\tx",
-         "line\nbreak", "=cmd|' /C calc'!A0", "../../../etc/passwd", "x" * 5000,
-         "\ufeffbom", "\u2028sep", "C:\\\\evidence\\\\photo.png", "\udcff.png"]
+TEXTS = [
+    "\ud800",
+    "a\udfffb",
+    "\u202eevil",
+    "\u200f\u05d0\u05d1",
+    "nul\u0000x",
+    "\u0000",
+    "no\u00a0break",
+    "ideo\u3000graphic",
+    "\U0001f4a9",
+    "e\u0301",
+    "",
+    " ",
+    "tab\tx",
+    "line\nbreak",
+    "=cmd|' /C calc'!A0",
+    "../../../etc/passwd",
+    "x" * 5000,
+    "\ufeffbom",
+    "\u2028sep",
+    "C:\\\\evidence\\\\photo.png",
+    "\udcff.png",
+]
 SWAPS = [None, True, False, 0, 1.5, -7, "", "text", [], [1, 2], {}, {"k": 1}, [[1, 2, 3, 4]]]
 
 
@@ -84,8 +129,7 @@ class _Mutator:
         return token
 
     def pick(self, want=None):
-        paths = [p for p in _paths(self.doc)
-                 if p and (want is None or want(_get(self.doc, p)))]
+        paths = [p for p in _paths(self.doc) if p and (want is None or want(_get(self.doc, p)))]
         return self.rng.choice(paths) if paths else None
 
     def numbers(self):
@@ -114,8 +158,9 @@ class _Mutator:
         path = self.pick()
         depth = self.rng.choice([8, 33, 100, 500, 900, 980, 990, 5000])
         kind = self.rng.choice(["[]", "{}"])
-        text = ("[" * depth + "1" + "]" * depth if kind == "[]"
-                else '{"a":' * depth + "1" + "}" * depth)
+        text = (
+            "[" * depth + "1" + "]" * depth if kind == "[]" else '{"a":' * depth + "1" + "}" * depth
+        )
         self.doc = _set(self.doc, path, self.placeholder(text))
         return f"nesting {path} depth {depth} {kind}"
 
@@ -140,7 +185,9 @@ class _Mutator:
         if where == "point name" and isinstance(doc.get("points"), dict) and doc["points"]:
             old = self.rng.choice(list(doc["points"]))
             doc["points"][text] = doc["points"].pop(old)
-            for m in doc.get("measurements", []) if isinstance(doc.get("measurements"), list) else []:
+            for m in (
+                doc.get("measurements", []) if isinstance(doc.get("measurements"), list) else []
+            ):
                 if isinstance(m, dict) and isinstance(m.get("points"), list):
                     m["points"] = [text if p == old else p for p in m["points"]]
         elif where == "id" and isinstance(doc.get("measurements"), list) and doc["measurements"]:
@@ -164,16 +211,20 @@ class _Mutator:
         n = rng.choice([2_001, 5_000, 20_000, 100_000])
         kind = rng.choice(["lines", "points", "measurement points", "outliers", "list"])
         if kind == "lines" and isinstance(doc.get("vanishing_lines"), dict):
-            doc["vanishing_lines"]["X"] = [[rng.uniform(0, 640), rng.uniform(0, 480),
-                                            rng.uniform(0, 640), rng.uniform(0, 480)]
-                                           for _ in range(n)]
+            doc["vanishing_lines"]["X"] = [
+                [rng.uniform(0, 640), rng.uniform(0, 480), rng.uniform(0, 640), rng.uniform(0, 480)]
+                for _ in range(n)
+            ]
         elif kind == "points" and isinstance(doc.get("points"), dict):
             for k in range(n):
-                doc["points"][f"F{k}"] = {"xy": [rng.uniform(0, 640), rng.uniform(240, 480)],
-                                          "on": "floor"}
+                doc["points"][f"F{k}"] = {
+                    "xy": [rng.uniform(0, 640), rng.uniform(240, 480)],
+                    "on": "floor",
+                }
         elif kind == "measurement points" and isinstance(doc.get("measurements"), list):
-            doc["measurements"].append({"id": "huge", "kind": "area",
-                                        "points": [f"N{k}" for k in range(n)]})
+            doc["measurements"].append(
+                {"id": "huge", "kind": "area", "points": [f"N{k}" for k in range(n)]}
+            )
         elif kind == "outliers":
             doc["outlier_lines"] = [[1.0, 2.0, 3.0, 4.0]] * n
         else:
@@ -190,9 +241,19 @@ class _Mutator:
             parent.pop(path[-1])
         return f"drop {path}"
 
-    OPS = ("type_swap", "extreme_number", "extreme_number", "non_finite", "deep_nesting",
-           "duplicate_key", "unknown_key", "hostile_text", "hostile_text", "huge_array",
-           "drop_key")
+    OPS = (
+        "type_swap",
+        "extreme_number",
+        "extreme_number",
+        "non_finite",
+        "deep_nesting",
+        "duplicate_key",
+        "unknown_key",
+        "hostile_text",
+        "hostile_text",
+        "huge_array",
+        "drop_key",
+    )
 
     def text(self) -> str:
         out = json.dumps(self.doc)
@@ -219,6 +280,7 @@ def cases(seed: int, n: int) -> list[Case]:
 
 
 # --- running ---------------------------------------------------------------------------------
+
 
 @dataclass
 class Result:
@@ -256,8 +318,9 @@ def runner_main(argv: list[str]) -> None:
                 for fd, name in ((1, "stdout"), (2, "stderr")):
                     os.dup2(os.open(folder / name, os.O_WRONLY | os.O_CREAT | os.O_TRUNC), fd)
                 sys.stdout = open(1, "w", encoding="utf-8", closefd=False)
-                sys.stderr = open(2, "w", encoding="utf-8", errors="backslashreplace",
-                                  closefd=False)
+                sys.stderr = open(
+                    2, "w", encoding="utf-8", errors="backslashreplace", closefd=False
+                )
                 sys.argv = ["sv3dvision", *job["argv"]]
                 try:
                     code = main(job["argv"])
@@ -273,8 +336,10 @@ def runner_main(argv: list[str]) -> None:
         running[pid] = (job, time.monotonic())
 
     def report(job, code, started):
-        print(json.dumps({"name": job["name"], "code": code,
-                          "seconds": time.monotonic() - started}), flush=True)
+        print(
+            json.dumps({"name": job["name"], "code": code, "seconds": time.monotonic() - started}),
+            flush=True,
+        )
 
     queue = list(jobs)
     while queue or running:
@@ -296,12 +361,14 @@ def runner_main(argv: list[str]) -> None:
         report(job, code, started)
 
 
-def run_cases(batch: list[Case], folder: Path, *, parallel: int = 2, env=None,
-              timeout: float | None = None) -> list[Result]:
+def run_cases(
+    batch: list[Case], folder: Path, *, parallel: int = 2, env=None, timeout: float | None = None
+) -> list[Result]:
     """Each case's project beside a copy of the photo in its own folder, through
     ``sv3dvision measure PROJECT`` in a forked child of one runner process."""
     import shutil
     import subprocess
+
     jobs = []
     for case in batch:
         sub = folder / case.name
@@ -311,15 +378,26 @@ def run_cases(batch: list[Case], folder: Path, *, parallel: int = 2, env=None,
         jobs.append({"name": case.name, "folder": str(sub), "argv": ["measure", "case.json"]})
     (folder / "jobs.json").write_text(json.dumps(jobs), encoding="utf-8")
     budget = timeout or (HANG_S + 5) * (len(jobs) / parallel + 2)
-    r = subprocess.run([sys.executable, str(HERE / "fuzz.py"), str(folder / "jobs.json"),
-                        str(parallel)], capture_output=True, timeout=budget, env=env)
+    r = subprocess.run(
+        [sys.executable, str(HERE / "fuzz.py"), str(folder / "jobs.json"), str(parallel)],
+        capture_output=True,
+        timeout=budget,
+        env=env,
+    )
     assert r.returncode == 0, r.stderr.decode("utf-8", "replace")[-3000:]
     results = []
     for line in r.stdout.decode().splitlines():
         d = json.loads(line)
         sub = folder / d["name"]
-        results.append(Result(d["name"], d["code"], (sub / "stdout").read_bytes(),
-                              (sub / "stderr").read_bytes(), d["seconds"]))
+        results.append(
+            Result(
+                d["name"],
+                d["code"],
+                (sub / "stdout").read_bytes(),
+                (sub / "stderr").read_bytes(),
+                d["seconds"],
+            )
+        )
     assert len(results) == len(jobs), (len(results), len(jobs))
     order = {case.name: k for k, case in enumerate(batch)}
     return sorted(results, key=lambda r: order[r.name])  # finished in any order
@@ -332,6 +410,7 @@ def check_case(result: Result, case: Case) -> str | None:
     def fail(why):
         tail = result.err.decode("utf-8", "backslashreplace")[-600:]
         return f"{case.name} [{case.what}]: {why}; stderr: {tail!r}"
+
     if result.code is None:
         return fail(f"no answer in {HANG_S:g} s (a hang)")
     if result.code not in (0, 1, 2):

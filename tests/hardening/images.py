@@ -1,4 +1,5 @@
 """Bad and unusual image files, generated in the test (no fixtures on disk)."""
+
 from __future__ import annotations
 
 import io
@@ -14,8 +15,10 @@ def scene(height: int = 120, width: int = 160) -> np.ndarray:
     """(H, W, 3) uint8 RGB with an asymmetric pattern (a bright block at the top left, a
     colour ramp) so that any flip, rotation or channel swap shows."""
     y, x = np.mgrid[0:height, 0:width]
-    rgb = np.stack([(x * 255 // max(1, width - 1)), (y * 255 // max(1, height - 1)),
-                    np.full_like(x, 60)], axis=-1).astype(np.uint8)
+    rgb = np.stack(
+        [(x * 255 // max(1, width - 1)), (y * 255 // max(1, height - 1)), np.full_like(x, 60)],
+        axis=-1,
+    ).astype(np.uint8)
     rgb[: height // 5, : width // 4] = (250, 250, 250)
     return rgb
 
@@ -39,7 +42,12 @@ def jpeg(rgb: np.ndarray | None = None, *, orientation: int | None = None, **kw)
 
 
 def png_chunk(kind: bytes, data: bytes) -> bytes:
-    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+    return (
+        struct.pack(">I", len(data))
+        + kind
+        + data
+        + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+    )
 
 
 def png_bomb(width: int, height: int, *, real_data: bool) -> bytes:
@@ -53,8 +61,12 @@ def png_bomb(width: int, height: int, *, real_data: bool) -> bytes:
         idat = b"".join(comp.compress(row) for _ in range(height)) + comp.flush()
     else:
         idat = zlib.compress(b"\0")
-    return (b"\x89PNG\r\n\x1a\n" + png_chunk(b"IHDR", ihdr) + png_chunk(b"IDAT", idat)
-            + png_chunk(b"IEND", b""))
+    return (
+        b"\x89PNG\r\n\x1a\n"
+        + png_chunk(b"IHDR", ihdr)
+        + png_chunk(b"IDAT", idat)
+        + png_chunk(b"IEND", b"")
+    )
 
 
 def jpeg_declaring(width: int, height: int) -> bytes:

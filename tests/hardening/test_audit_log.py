@@ -1,5 +1,6 @@
 """The audit log: one JSON line per computation with the files' SHA-256, the inputs, the
 results and the program version; rotating; a log that cannot be written never stops work."""
+
 from __future__ import annotations
 
 import hashlib
@@ -27,6 +28,7 @@ def case(tmp_path: Path) -> Path:
 
 def test_the_default_folder_is_the_platform_log_folder(monkeypatch):
     import platformdirs
+
     monkeypatch.delenv("SV3DVISION_LOG_DIR")
     assert audit_log.log_path() == Path(platformdirs.user_log_dir("sv3dvision")) / "audit.log"
 
@@ -35,17 +37,23 @@ def test_measure_records_files_inputs_results_and_version(case, tmp_path, capsys
     assert main(["measure", str(case), "--json", str(tmp_path / "out.json")]) == 0
     (rec,) = audit_log.read_records()
     assert rec["event"] == "measure" and rec["program"] == f"sv3dvision {program_version()}"
-    assert rec["project_file"] == {"path": str(case.resolve()),
-                                   "sha256": hashlib.sha256(case.read_bytes()).hexdigest()}
+    assert rec["project_file"] == {
+        "path": str(case.resolve()),
+        "sha256": hashlib.sha256(case.read_bytes()).hexdigest(),
+    }
     assert rec["image_found"]["sha256"] == GOLDEN["image"]["sha256"] and rec["image_verified"]
     assert rec["inputs"]["lines"] == {"X": 4, "Y": 4, "Z": 4}
     assert rec["inputs"]["references"] == [{"points": ["A", "B"], "length": 2.0, "sigma": 0.002}]
     out = json.loads((tmp_path / "out.json").read_text())
     assert rec["results"]["ok"] is True
     assert rec["results"]["camera"]["focal_px"] == out["camera"]["focal_px"]
-    assert [(m["id"], m["value"], m["sigma"]) for m in rec["results"]["measurements"]] == \
-        [(m["id"], m["value"], m["sigma"]) for m in out["measurements"]]
-    assert rec["outputs"][0]["sha256"] == hashlib.sha256((tmp_path / "out.json").read_bytes()).hexdigest()
+    assert [(m["id"], m["value"], m["sigma"]) for m in rec["results"]["measurements"]] == [
+        (m["id"], m["value"], m["sigma"]) for m in out["measurements"]
+    ]
+    assert (
+        rec["outputs"][0]["sha256"]
+        == hashlib.sha256((tmp_path / "out.json").read_bytes()).hexdigest()
+    )
     assert rec["time"].endswith("+00:00") and rec["pid"] == os.getpid()
 
 
@@ -84,7 +92,9 @@ def test_the_log_rotates_and_keeps_a_bounded_number_of_files():
     assert all(os.path.getsize(audit_log.log_folder() / f) <= 2000 + 400 for f in files)
 
 
-def test_an_unwritable_log_is_a_warning_and_the_command_still_works(case, tmp_path, monkeypatch, capsys):
+def test_an_unwritable_log_is_a_warning_and_the_command_still_works(
+    case, tmp_path, monkeypatch, capsys
+):
     blocker = tmp_path / "blocked"
     blocker.write_text("a file where the log folder should be")
     monkeypatch.setenv("SV3DVISION_LOG_DIR", str(blocker / "log"))
@@ -103,10 +113,13 @@ def test_non_finite_values_are_written_as_null():
 def test_record_computation_for_the_gui_without_the_command_line(case):
     from sv3dvision.io.project import load_project
     from sv3dvision.model.controller import Controller
+
     loaded = load_project(case)
     solution = Controller(loaded.project).solution.as_dict()
-    assert audit_log.record_computation("gui_save", loaded=loaded, solution=solution,
-                                        outputs=[case]) is None
+    assert (
+        audit_log.record_computation("gui_save", loaded=loaded, solution=solution, outputs=[case])
+        is None
+    )
     (rec,) = audit_log.read_records()
     assert rec["event"] == "gui_save" and "argv" not in rec
     assert rec["image_verified"] and rec["results"]["ok"]

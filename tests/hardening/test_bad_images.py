@@ -7,6 +7,7 @@ Decision on very large photos: up to MAX_PIXELS = 120 megapixels is accepted (10
 format cameras exist); the size is checked from the header first, so anything larger, and
 any decompression bomb, is refused before a pixel is allocated.
 """
+
 from __future__ import annotations
 
 import io
@@ -47,6 +48,7 @@ def _viewer_bgr(data: bytes) -> np.ndarray:
 
 # --- refused ------------------------------------------------------------------------------
 
+
 def test_zero_bytes(tmp_path):
     _refused(_write(tmp_path, "empty.jpg", b""), "empty")
 
@@ -64,7 +66,9 @@ def test_truncated_png_is_refused_when_opened(tmp_path):
 
 
 def test_text_renamed_jpg(tmp_path):
-    _refused(_write(tmp_path, "notes.jpg", b"Statement of witness A, page 1\n" * 20), "not an image file")
+    _refused(
+        _write(tmp_path, "notes.jpg", b"Statement of witness A, page 1\n" * 20), "not an image file"
+    )
 
 
 @pytest.mark.parametrize("width, height", [(50_000, 50_000), (11_000, 11_000)])
@@ -77,7 +81,7 @@ def test_png_declaring_a_huge_size_is_refused_from_the_header(tmp_path, width, h
 def test_png_decompression_bomb_with_valid_data_is_refused(tmp_path):
     # 16000 x 16000 zero pixels: 256 MB decoded from a file of a few hundred kB.
     path = _write(tmp_path, "bomb.png", png_bomb(16_000, 16_000, real_data=True))
-    assert path.stat().st_size < 2_000_000 and 16_000 ** 2 > MAX_PIXELS
+    assert path.stat().st_size < 2_000_000 and 16_000**2 > MAX_PIXELS
     _refused(path, "megapixels")
 
 
@@ -92,6 +96,7 @@ def test_float_tiff_is_refused_with_the_reason(tmp_path):
 
 
 # --- works, with the pixels a viewer shows ---------------------------------------------------
+
 
 def test_100_megapixel_image_is_accepted_and_decoded(tmp_path):
     width, height = 12_500, 8_000  # 100 MP, a medium-format frame
@@ -148,18 +153,21 @@ def test_cmyk_jpeg_shows_the_colours_a_viewer_shows(tmp_path):
     assert diff.mean() < 3 and img.bgr().shape == (120, 160, 3)
 
 
-@pytest.mark.parametrize("mode, extra", [("RGB", {}), ("RGB", {"compression": "tiff_lzw"}),
-                                         ("L", {}), ("I;16", {})])
+@pytest.mark.parametrize(
+    "mode, extra", [("RGB", {}), ("RGB", {"compression": "tiff_lzw"}), ("L", {}), ("I;16", {})]
+)
 def test_tiff(tmp_path, mode, extra):
     rgb = scene()
-    src = (cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY).astype(np.uint16) * 257 if mode == "I;16"
-           else rgb)
+    src = cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY).astype(np.uint16) * 257 if mode == "I;16" else rgb
     data = encode(src, "TIFF", mode=None if mode == "I;16" else mode, **extra)
     img = read_image(_write(tmp_path, "photo.tif", data))
     assert (img.width, img.height) == (160, 120)
-    expected = cv2.cvtColor(_viewer_bgr(data) if mode != "I;16" else
-                            cv2.cvtColor((src >> 8).astype(np.uint8), cv2.COLOR_GRAY2BGR),
-                            cv2.COLOR_BGR2GRAY)
+    expected = cv2.cvtColor(
+        _viewer_bgr(data)
+        if mode != "I;16"
+        else cv2.cvtColor((src >> 8).astype(np.uint8), cv2.COLOR_GRAY2BGR),
+        cv2.COLOR_BGR2GRAY,
+    )
     assert np.abs(img.gray().astype(int) - expected.astype(int)).max() <= 2
 
 
@@ -173,6 +181,7 @@ def test_multi_page_tiff_uses_the_first_page(tmp_path):
 
 # --- EXIF orientation: the coordinates are those of the displayed photo --------------------
 
+
 @pytest.mark.parametrize("fmt", ["JPEG", "PNG", "TIFF", "WEBP"])
 @pytest.mark.parametrize("orientation", range(1, 9))
 def test_exif_orientation_pixels_are_what_a_viewer_shows(tmp_path, fmt, orientation):
@@ -185,7 +194,10 @@ def test_exif_orientation_pixels_are_what_a_viewer_shows(tmp_path, fmt, orientat
     assert img.exif.orientation == orientation
     assert (img.height, img.width) == shown.shape[:2]
     assert np.abs(img.bgr().astype(int) - shown.astype(int)).max() <= 3
-    assert np.abs(img.gray().astype(int) - cv2.cvtColor(shown, cv2.COLOR_BGR2GRAY).astype(int)).max() <= 3
+    assert (
+        np.abs(img.gray().astype(int) - cv2.cvtColor(shown, cv2.COLOR_BGR2GRAY).astype(int)).max()
+        <= 3
+    )
 
 
 def test_a_point_marked_on_the_displayed_photo_is_where_the_viewer_shows_it(tmp_path):
@@ -195,7 +207,7 @@ def test_a_point_marked_on_the_displayed_photo_is_where_the_viewer_shows_it(tmp_
     (size, pixels) is in displayed coordinates."""
     stored = np.zeros((90, 160, 3), np.uint8)  # landscape raster, H=90, W=160
     x, y = 120, 20
-    stored[y - 2:y + 3, x - 2:x + 3] = 255
+    stored[y - 2 : y + 3, x - 2 : x + 3] = 255
     data = jpeg(stored, orientation=6)
     img = read_image(_write(tmp_path, "portrait.jpg", data))
     assert (img.width, img.height) == (90, 160)  # portrait as displayed
@@ -208,6 +220,7 @@ def test_an_orientation_tag_in_the_exif_sub_ifd_is_not_reported_as_applied(tmp_p
     # issue 12 D14: decoders apply IFD0's orientation only; the one in the Exif sub-IFD
     # was reported ("EXIF orientation 6") although the pixels were not turned
     from PIL import Image
+
     exif = Image.Exif()
     exif.get_ifd(0x8769)[0x0112] = 6
     stored = scene(120, 160)

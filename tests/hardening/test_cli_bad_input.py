@@ -2,6 +2,7 @@
 degenerate geometry each end with a one-line message on stderr (no traceback), the exit
 code of cli/__init__.py (2 unusable input, 1 the solve failed), and, where JSON is written,
 no NaN or infinity in it and problems in plain words."""
+
 from __future__ import annotations
 
 import copy
@@ -25,6 +26,7 @@ GOLDEN = json.loads((DATA / "project_v1.json").read_text(encoding="utf-8"))
 def _strict(text: str):
     def refuse(name):
         raise AssertionError(f"{name} in the output")
+
     return json.loads(text, parse_constant=refuse)
 
 
@@ -58,6 +60,7 @@ def case(tmp_path: Path):
         path = tmp_path / name
         path.write_text(json.dumps(doc))
         return path
+
     return variant
 
 
@@ -118,7 +121,7 @@ def test_analyze_accepts_unusual_but_valid_images(tmp_path, capsys, kind):
 
 def test_measure_with_a_truncated_image_warns_and_measures_from_the_drawn_lines(case, capsys):
     project = case()
-    png = (project.parent / "project_v1.png")
+    png = project.parent / "project_v1.png"
     png.write_bytes(png.read_bytes()[:2000])
     code, out, err = _cli(capsys, "measure", project)
     assert code == 0  # every axis has drawn lines and the size is recorded
@@ -132,6 +135,7 @@ def test_measure_with_a_truncated_image_warns_and_measures_from_the_drawn_lines(
 
 # --- bad projects ---------------------------------------------------------------------------
 
+
 def test_truncated_project_file(case, capsys):
     path = case()
     path.write_text(path.read_text()[:500])
@@ -140,9 +144,10 @@ def test_truncated_project_file(case, capsys):
     assert "not valid JSON" in err[0] and "line 1" in err[0] and str(path) in err[0]
 
 
-@pytest.mark.parametrize("version, words", [(3, "newer than this program"),
-                                            (0, "not a valid version"),
-                                            ("1", "expected a whole number")])
+@pytest.mark.parametrize(
+    "version, words",
+    [(3, "newer than this program"), (0, "not a valid version"), ("1", "expected a whole number")],
+)
 def test_wrong_schema_version_is_refused_clearly(case, capsys, version, words):
     path = case(lambda d: d.__setitem__("schema_version", version))
     code, out, err = _cli(capsys, "measure", path)
@@ -156,7 +161,9 @@ def test_moved_image_is_reported_and_measure_still_uses_the_recorded_size(case, 
     assert code == 0 and any("image file not found" in ln for ln in err)
     result = _strict(out)
     assert "image_missing" in [p["code"] for p in result["problems"]]
-    assert result["input"]["image_verified"] is False and result["input"]["image_sha256_found"] is None
+    assert (
+        result["input"]["image_verified"] is False and result["input"]["image_sha256_found"] is None
+    )
 
 
 def test_changed_image_is_a_loud_warning_with_both_hashes(case, capsys):
@@ -171,9 +178,14 @@ def test_changed_image_is_a_loud_warning_with_both_hashes(case, capsys):
     assert result["input"]["image_sha256_found"] != result["input"]["image_sha256_recorded"]
 
 
-@pytest.mark.parametrize("text", ['{"schema": "sv3dvision.project", "schema_version": 1, "x": NaN}',
-                                  '{"schema": "sv3dvision.project", "schema_version": 1e400}',
-                                  '[' * 100_000])
+@pytest.mark.parametrize(
+    "text",
+    [
+        '{"schema": "sv3dvision.project", "schema_version": 1, "x": NaN}',
+        '{"schema": "sv3dvision.project", "schema_version": 1e400}',
+        "[" * 100_000,
+    ],
+)
 def test_hostile_json_is_one_line(tmp_path, capsys, text):
     path = tmp_path / "hostile.json"
     path.write_text(text)
@@ -183,12 +195,16 @@ def test_hostile_json_is_one_line(tmp_path, capsys, text):
 
 def test_constraint_cycle_is_named_on_the_command_line(case, capsys):
     def cycle(d):
-        d["points"]["H"]["through"] = "T"  # H is on the vertical through T, T on the horizontal through H
+        d["points"]["H"]["through"] = (
+            "T"  # H is on the vertical through T, T on the horizontal through H
+        )
+
     code, out, err = _cli(capsys, "measure", case(cycle))
     assert code == 2 and len(err) == 1 and "constraint cycle" in err[0]
 
 
 # --- degenerate geometry --------------------------------------------------------------------
+
 
 def _parallel_x(d):
     d["vanishing_lines"]["X"] = [[100, 100 + 40 * i, 500, 100 + 40 * i] for i in range(4)]
@@ -200,13 +216,16 @@ def _parallel_xy(d):
 
 
 def _near_parallel_vps(d):  # the Y lines almost on the X lines: two VPs nearly coincide
-    d["vanishing_lines"]["Y"] = [[a + 0.3, b, c + 0.3, e + 0.2] for a, b, c, e in d["vanishing_lines"]["X"]]
+    d["vanishing_lines"]["Y"] = [
+        [a + 0.3, b, c + 0.3, e + 0.2] for a, b, c, e in d["vanishing_lines"]["X"]
+    ]
 
 
 def _auto(change):
     def both(d):
         change(d)
         d["camera"]["mode"] = "auto"
+
     return both
 
 
@@ -224,10 +243,17 @@ def test_vp_at_infinity_in_auto_mode_falls_back_to_2vp_with_a_warning(case, caps
     assert result["camera"]["calibration_mode"] == "2vp"
 
 
-@pytest.mark.parametrize("change", [_parallel_x, _parallel_xy, _near_parallel_vps,
-                                    _auto(_parallel_xy), _auto(_near_parallel_vps)],
-                         ids=["3vp-one-at-infinity", "3vp-two-at-infinity", "3vp-near-parallel",
-                              "auto-two-at-infinity", "auto-near-parallel"])
+@pytest.mark.parametrize(
+    "change",
+    [_parallel_x, _parallel_xy, _near_parallel_vps, _auto(_parallel_xy), _auto(_near_parallel_vps)],
+    ids=[
+        "3vp-one-at-infinity",
+        "3vp-two-at-infinity",
+        "3vp-near-parallel",
+        "auto-two-at-infinity",
+        "auto-near-parallel",
+    ],
+)
 def test_degenerate_vps_fail_in_plain_words_without_nan(case, capsys, change):
     code, result, err = _degenerate_run(case, capsys, change)
     assert code == 1 and not result["ok"] and result["camera"] is None
@@ -235,8 +261,9 @@ def test_degenerate_vps_fail_in_plain_words_without_nan(case, capsys, change):
 
 
 def test_one_line_in_a_direction(case, capsys):
-    code, result, err = _degenerate_run(case, capsys,
-                                        lambda d: d["vanishing_lines"].__setitem__("X", d["vanishing_lines"]["X"][:1]))
+    code, result, err = _degenerate_run(
+        case, capsys, lambda d: d["vanishing_lines"].__setitem__("X", d["vanishing_lines"]["X"][:1])
+    )
     assert code == 1 and "only one line" in err[-1]
     assert "too_few_lines" in [p["code"] for p in result["problems"]]
 
@@ -247,13 +274,16 @@ def test_no_line_in_a_direction_without_auto(case, capsys):
 
 
 def test_zero_length_reference_is_refused_by_the_loader(case, capsys):
-    code, out, err = _cli(capsys, "measure", case(lambda d: d["references"][0].__setitem__("length", 0)))
+    code, out, err = _cli(
+        capsys, "measure", case(lambda d: d["references"][0].__setitem__("length", 0))
+    )
     assert code == 2 and "references[0].length" in err[0]
 
 
 def test_reference_between_coincident_image_points(case, capsys):
-    code, result, err = _degenerate_run(case, capsys,
-                                        lambda d: d["points"]["B"].__setitem__("xy", d["points"]["A"]["xy"]))
+    code, result, err = _degenerate_run(
+        case, capsys, lambda d: d["points"]["B"].__setitem__("xy", d["points"]["A"]["xy"])
+    )
     assert code == 1
     assert "zero_reference" in [p["code"] for p in result["problems"]]
 
@@ -283,7 +313,12 @@ def test_real_process_prints_no_traceback(tmp_path):
     broken = tmp_path / "broken.json"
     broken.write_text('{"schema": ')
     for args in (["analyze", str(bad)], ["measure", str(broken)]):
-        proc = subprocess.run([sys.executable, "-m", "sv3dvision", *args], capture_output=True,
-                              text=True, cwd=REPO, timeout=120)
+        proc = subprocess.run(
+            [sys.executable, "-m", "sv3dvision", *args],
+            capture_output=True,
+            text=True,
+            cwd=REPO,
+            timeout=120,
+        )
         assert proc.returncode == 2 and "Traceback" not in proc.stderr
         assert len([ln for ln in proc.stderr.splitlines() if ln.startswith("sv3dvision")]) == 1

@@ -1,6 +1,7 @@
 """No lost work: a process killed (SIGKILL) in the middle of a save leaves the old project
 file intact; a process killed after an autosave leaves a snapshot the next session finds
 and recovers; a running session's snapshot is not offered; a normal close cleans up."""
+
 from __future__ import annotations
 
 import json
@@ -13,8 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from sv3dvision.io.autosave import (Autosaver, discard_recovery, find_recoveries,
-                                    recovery_edit)
+from sv3dvision.io.autosave import Autosaver, discard_recovery, find_recoveries, recovery_edit
 from sv3dvision.io.project import load_project, save_project
 from sv3dvision.model.commands import move_point
 from sv3dvision.model.controller import Controller
@@ -34,8 +34,12 @@ def project(tmp_path: Path) -> Path:
 
 
 def _start(*args) -> subprocess.Popen:
-    proc = subprocess.Popen([sys.executable, str(CHILD), *map(str, args)], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(
+        [sys.executable, str(CHILD), *map(str, args)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     line = proc.stdout.readline().strip()
     if not line:
         proc.kill()
@@ -112,6 +116,7 @@ def test_normal_save_and_close_leave_nothing_to_recover(project, tmp_path):
 
 def test_an_unsaved_new_project_is_recovered_with_its_image(tmp_path):
     from sv3dvision.io.project import new_project
+
     shutil.copy(DATA / "project_v1.png", tmp_path / "photo.png")
     project, _ = new_project(tmp_path / "photo.png")
     project.vanishing_lines["X"] = [(10.0, 10.0, 200.0, 30.0), (10.0, 300.0, 200.0, 280.0)]

@@ -9,6 +9,7 @@ infinity; ``ok`` true exactly on exit 0, and every missing value explained by a 
 Fast tier: FAST_CASES cases (seed 0) in the normal suite. Long tier: only with ``-m slow``,
 SLOW_CASES more with other seeds (``SV3DVISION_FUZZ_SEED`` picks the first one, to hunt for
 new cases; keep what they find as tests in test_hostile_projects_cli.py)."""
+
 from __future__ import annotations
 
 import os
@@ -34,14 +35,24 @@ def test_the_generator_is_reproducible_and_varied():
     assert [c.text for c in a] == [c.text for c in b]
     assert [c.text for c in cases(1, 40)] != [c.text for c in a]
     kinds = {w.split(" ")[0] for c in cases(0, FAST_CASES) for w in c.what.split("; ")}
-    assert {"type", "number", "literal", "nesting", "duplicate", "unknown", "text", "huge",
-            "drop"} <= kinds, kinds
+    assert {
+        "type",
+        "number",
+        "literal",
+        "nesting",
+        "duplicate",
+        "unknown",
+        "text",
+        "huge",
+        "drop",
+    } <= kinds, kinds
 
 
 def test_fast_tier_of_hostile_projects_through_the_real_command(tmp_path):
     failures = _failures(cases(0, FAST_CASES), tmp_path)
-    assert not failures, f"{len(failures)} of {FAST_CASES} cases broke an invariant:\n" + \
-        "\n".join(failures[:15])
+    assert not failures, f"{len(failures)} of {FAST_CASES} cases broke an invariant:\n" + "\n".join(
+        failures[:15]
+    )
 
 
 def test_the_forked_runner_gives_what_the_real_executable_gives(tmp_path):
@@ -62,5 +73,6 @@ def test_long_tier_of_hostile_projects(tmp_path, part, request):
     seed = int(os.environ.get("SV3DVISION_FUZZ_SEED", "1")) + part
     batch = cases(seed, SLOW_BATCH)
     failures = _failures(batch, tmp_path)
-    assert not failures, f"seed {seed}: {len(failures)} of {SLOW_BATCH} cases:\n" + \
-        "\n".join(failures[:15])
+    assert not failures, f"seed {seed}: {len(failures)} of {SLOW_BATCH} cases:\n" + "\n".join(
+        failures[:15]
+    )

@@ -7,6 +7,7 @@ to extremes, build constraint graphs with cycles, and run the solver on what loa
 The fuzzers are derandomized (the same examples every run) so CI is reproducible; to hunt
 for new cases run them with another seed, e.g. ``pytest --hypothesis-seed=N`` after
 removing ``derandomize``, and keep what they find as regressions below."""
+
 from __future__ import annotations
 
 import copy
@@ -40,10 +41,25 @@ def _numeric_paths(doc, prefix=()):
 NUMERIC_PATHS = list(_numeric_paths(GOLDEN))
 # Numbers a file may hold that are valid JSON but absurd: huge, tiny, negative, subnormal,
 # exact zero; and values near the legitimate ones, which must keep working.
-HOSTILE = (st.sampled_from([0.0, -0.0, 1e308, -1e308, 1e-308, 5e-324, 1e15, -1e15, 1e-12,
-                            2.0 ** 53 + 1, 9_007_199_254_740_993])
-           | st.floats(allow_nan=False, allow_infinity=False)
-           | st.floats(-1e4, 1e4))
+HOSTILE = (
+    st.sampled_from(
+        [
+            0.0,
+            -0.0,
+            1e308,
+            -1e308,
+            1e-308,
+            5e-324,
+            1e15,
+            -1e15,
+            1e-12,
+            2.0**53 + 1,
+            9_007_199_254_740_993,
+        ]
+    )
+    | st.floats(allow_nan=False, allow_infinity=False)
+    | st.floats(-1e4, 1e4)
+)
 
 
 def _set(doc, path, value):
@@ -80,8 +96,13 @@ def _load_solve(doc) -> None:
     _solution_is_honest(project)
 
 
-@settings(max_examples=60, deadline=None, database=None, derandomize=True,
-          suppress_health_check=[HealthCheck.too_slow])
+@settings(
+    max_examples=60,
+    deadline=None,
+    database=None,
+    derandomize=True,
+    suppress_health_check=[HealthCheck.too_slow],
+)
 @given(st.lists(st.tuples(st.sampled_from(NUMERIC_PATHS), HOSTILE), min_size=1, max_size=3))
 def test_extreme_numbers_are_refused_or_solved_honestly(changes):
     doc = copy.deepcopy(GOLDEN)
@@ -93,11 +114,23 @@ def test_extreme_numbers_are_refused_or_solved_honestly(changes):
 POINTS = sorted(GOLDEN["points"])
 
 
-@settings(max_examples=40, deadline=None, database=None, derandomize=True,
-          suppress_health_check=[HealthCheck.too_slow])
-@given(st.dictionaries(st.sampled_from(POINTS),
-                       st.tuples(st.sampled_from(["vertical_line", "horizontal", "X", "Y", "Z"]),
-                                 st.sampled_from(POINTS)), min_size=1, max_size=5))
+@settings(
+    max_examples=40,
+    deadline=None,
+    database=None,
+    derandomize=True,
+    suppress_health_check=[HealthCheck.too_slow],
+)
+@given(
+    st.dictionaries(
+        st.sampled_from(POINTS),
+        st.tuples(
+            st.sampled_from(["vertical_line", "horizontal", "X", "Y", "Z"]), st.sampled_from(POINTS)
+        ),
+        min_size=1,
+        max_size=5,
+    )
+)
 def test_constraint_graphs_with_cycles_are_refused_naming_the_cycle(links):
     doc = copy.deepcopy(GOLDEN)
     for name, (on, through) in links.items():
@@ -132,13 +165,15 @@ def test_a_two_point_cycle_is_named():
 
 def test_regressions_of_the_number_fuzzer():
     # Values the fuzzer found interesting, kept so they are tried on every run.
-    for path, value in (((("vanishing_lines", "X", 0, 0)), 1e308),
-                        (("points", "A", "xy", 0), -1e308),
-                        (("references", 0, "length"), 5e-324),
-                        (("references", 0, "sigma"), 1e308),
-                        (("camera", "k1"), 1e15),
-                        (("point_sigma_px",), 1e-308),
-                        (("line_sigma_px",), 1e308)):
+    for path, value in (
+        ((("vanishing_lines", "X", 0, 0)), 1e308),
+        (("points", "A", "xy", 0), -1e308),
+        (("references", 0, "length"), 5e-324),
+        (("references", 0, "sigma"), 1e308),
+        (("camera", "k1"), 1e15),
+        (("point_sigma_px",), 1e-308),
+        (("line_sigma_px",), 1e308),
+    ):
         doc = copy.deepcopy(GOLDEN)
         _set(doc, path, value)
         _load_solve(doc)
@@ -160,7 +195,6 @@ def test_a_reference_shorter_than_a_micrometre_is_refused():
     assert Controller(project).solution.ok
 
 
-
 def _point_near_the_horizon(doc):
     # Found by the number fuzzer: the nominal solve places H, but a step of the numerical
     # Jacobian (uncertainty propagation) puts it behind the camera.
@@ -179,6 +213,7 @@ def test_the_command_line_reports_a_point_at_the_horizon_in_one_line(tmp_path, c
     import shutil
 
     from sv3dvision.cli import main
+
     doc = copy.deepcopy(GOLDEN)
     _point_near_the_horizon(doc)
     shutil.copy(DATA / "project_v1.png", tmp_path / "project_v1.png")

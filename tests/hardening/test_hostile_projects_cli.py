@@ -1,6 +1,7 @@
 """Issue 12 D3, D4, D10, D11, D14: hostile project files and file names through the real
 executable; every refusal is exactly one line of stderr (bytes) with exit 2, and every solve
 keeps the invariant of cli_run.assert_honest_result."""
+
 from __future__ import annotations
 
 import copy
@@ -29,6 +30,7 @@ def variant(tmp_path: Path):
         path = tmp_path / name
         path.write_text(json.dumps(doc) if text is None else text, encoding="utf-8")
         return path
+
     return write
 
 
@@ -66,7 +68,7 @@ def test_an_implausibly_small_reference_sigma_is_refused_naming_the_field(varian
 
 def test_a_reference_sigma_of_a_nanometre_or_zero_still_solves(variant):
     for sigma in (1e-9, 0.0):
-        path = variant(lambda d: d["references"][0].__setitem__("sigma", sigma))
+        path = variant(lambda d, s=sigma: d["references"][0].__setitem__("sigma", s))
         r = run_cli("measure", path)
         assert r.code == 0, r.err
         result = strict_json(r.out)
@@ -80,17 +82,23 @@ def test_an_implausible_focal_length_is_refused_naming_the_field(variant, focal,
     # <= 1e-300: LinAlgError in core/vanishing.py
     def change(d):
         d["camera"].update(focal_px=focal, mode=mode)
+
     assert_one_line_error(run_cli("measure", variant(change)), "camera.focal_px")
 
 
 def test_the_invariant_catches_a_result_ok_with_values_missing_and_no_reason():
-    bad = {"ok": True, "problems": [],
-           "measurements": [{"id": "m", "kind": "distance", "points": ["A", "B"],
-                             "value": None, "sigma": None}]}
+    bad = {
+        "ok": True,
+        "problems": [],
+        "measurements": [
+            {"id": "m", "kind": "distance", "points": ["A", "B"], "value": None, "sigma": None}
+        ],
+    }
     with pytest.raises(AssertionError):
         assert_honest_result(bad)
-    bad["problems"] = [{"code": "x", "message": "m: cannot", "where": "measurements[0]",
-                        "severity": "warning"}]
+    bad["problems"] = [
+        {"code": "x", "message": "m: cannot", "where": "measurements[0]", "severity": "warning"}
+    ]
     assert_honest_result(bad)
 
 
@@ -99,6 +107,7 @@ def test_a_no_break_or_ideographic_space_in_a_label_is_text(variant, space):
     def change(d):
         d["measurements"][0]["label"] = f"Pole{space}height"
         d["measurements"][0]["takes"] = [{"operator": f"J.{space}Doe", "xy": {}}]
+
     r = run_cli("measure", variant(change))
     assert r.code == 0, r.err
     assert_honest_result(strict_json(r.out))
@@ -106,11 +115,13 @@ def test_a_no_break_or_ideographic_space_in_a_label_is_text(variant, space):
 
 def test_a_control_character_in_a_label_is_named(variant):
     path = variant(lambda d: d["measurements"][0].__setitem__("label", "a\u200eb"))
-    assert_one_line_error(run_cli("measure", path), "measurements[0].label", "U+200E",
-                          "LEFT-TO-RIGHT MARK")
+    assert_one_line_error(
+        run_cli("measure", path), "measurements[0].label", "U+200E", "LEFT-TO-RIGHT MARK"
+    )
 
 
 # --- D10: file names that are not UTF-8 -----------------------------------------------------
+
 
 @pytest.fixture
 def bytes_names(tmp_path: Path):
@@ -170,8 +181,10 @@ def test_analyze_with_file_names_that_are_not_utf8(bytes_names):
 
 # --- D11: an output path over 4096 characters -----------------------------------------------
 
-@pytest.mark.parametrize("command,suffix", [("export", ".obj"), ("export", ".csv"),
-                                            ("report", ".pdf")])
+
+@pytest.mark.parametrize(
+    "command,suffix", [("export", ".obj"), ("export", ".csv"), ("report", ".pdf")]
+)
 def test_an_output_path_over_4096_characters_is_refused_in_one_line(variant, command, suffix):
     path = variant()
     long_out = path.parent / ("/".join(["d" * 200] * 21) + suffix)
@@ -185,16 +198,19 @@ def test_more_points_than_the_limit_are_refused_at_once(variant):
     def change(d):
         for k in range(10_000):
             d["points"][f"P{k}"] = {"xy": [100 + k % 400, 100 + k // 400], "on": "floor"}
+
     r = run_cli("measure", variant(change), timeout=60)
     assert_one_line_error(r, "points: 10008 points, more than the 2000")
 
 
 # --- D9: analyze on a project whose photo changed -------------------------------------------
 
+
 def test_analyze_a_project_whose_photo_changed_says_so_in_its_json_and_project(variant):
     path = variant()
     photo = path.parent / "project_v1.png"
     import cv2
+
     img = cv2.imread(str(photo))
     img[0, 0] = 255 - img[0, 0]  # one pixel: another file
     cv2.imwrite(str(photo), img)
@@ -222,6 +238,7 @@ def test_analyze_a_project_whose_photo_is_unchanged_is_verified(variant):
 
 # --- huge arrays (found by the fuzzer: the JSON Schema took 25-30 s over 100,000 items) -----
 
+
 def _many_lines(n: int) -> list[list[float]]:
     return [[10.0 + k % 600, 20.0, 30.0 + k % 600, 400.0] for k in range(n)]
 
@@ -231,6 +248,7 @@ def test_a_hundred_thousand_plain_segments_load_without_the_item_by_item_schema(
     import time
 
     from sv3dvision.io.project import ProjectError, project_from_document
+
     doc = copy.deepcopy(GOLDEN)
     if where == "X":
         doc["vanishing_lines"]["X"] = _many_lines(100_000)
@@ -246,10 +264,14 @@ def test_a_hundred_thousand_plain_segments_load_without_the_item_by_item_schema(
         project_from_document(doc, DATA)
 
 
-@pytest.mark.parametrize("field,n,words", [
-    ("lines", 100_001, "vanishing_lines.X: 100001 items, more than the 100000"),
-    ("points", 100_000, "points: 100008 points, more than the 2000"),
-    ("measurement", 200_000, "measurements[0].points: 200000 items, more than the 10000")])
+@pytest.mark.parametrize(
+    "field,n,words",
+    [
+        ("lines", 100_001, "vanishing_lines.X: 100001 items, more than the 100000"),
+        ("points", 100_000, "points: 100008 points, more than the 2000"),
+        ("measurement", 200_000, "measurements[0].points: 200000 items, more than the 10000"),
+    ],
+)
 def test_huge_arrays_are_refused_in_one_line_at_once(variant, field, n, words):
     def change(d):
         if field == "lines":
@@ -259,5 +281,6 @@ def test_huge_arrays_are_refused_in_one_line_at_once(variant, field, n, words):
                 d["points"][f"F{k}"] = {"xy": [1.0, 2.0], "on": "floor"}
         else:
             d["measurements"][0]["points"] = ["A"] * n
+
     r = run_cli("measure", variant(change), timeout=30)
     assert_one_line_error(r, words)

@@ -5,6 +5,7 @@ sample in the test's own folder, and checks the photo's SHA-256 before and after
 device nodes are made by the test in its folder (``mknod``, the null device's numbers): no
 test writes to the real /dev/null, nor anything outside its temporary folder.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -27,8 +28,13 @@ NULL_DEV = (1, 3)
 
 
 def sv3dvision(*args, cwd=None, timeout=180, preexec_fn=None) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "sv3dvision", *map(str, args)], cwd=cwd,
-                          capture_output=True, timeout=timeout, preexec_fn=preexec_fn)
+    return subprocess.run(
+        [sys.executable, "-m", "sv3dvision", *map(str, args)],
+        cwd=cwd,
+        capture_output=True,
+        timeout=timeout,
+        preexec_fn=preexec_fn,
+    )
 
 
 def sha256(path: Path) -> str:
@@ -78,8 +84,9 @@ def make_null_node(path: Path) -> Path:
     try:
         os.mknod(path, stat.S_IFCHR | 0o666, os.makedev(*NULL_DEV))
     except (PermissionError, OSError) as err:
-        pytest.skip(f"this test cannot make a character device node ({err}); needs root or "
-                    "CAP_MKNOD")
+        pytest.skip(
+            f"this test cannot make a character device node ({err}); needs root or CAP_MKNOD"
+        )
     return path
 
 
@@ -121,6 +128,7 @@ COMMANDS = {
 
 
 # --- issue 20: devices and FIFOs are written in place, never replaced ------------------------
+
 
 @posix_only
 @pytest.mark.parametrize("command", list(COMMANDS))
@@ -206,14 +214,17 @@ def test_a_symlink_is_followed_and_stays_a_link(case, tmp_path):
     # a link to the photo is the photo
     to_photo = tmp_path / "photo.json"
     to_photo.symlink_to(case.photo)
-    one_line_error(sv3dvision("measure", case.project, "--json", to_photo, "--force"),
-                   "refusing to overwrite the image")
+    one_line_error(
+        sv3dvision("measure", case.project, "--json", to_photo, "--force"),
+        "refusing to overwrite the image",
+    )
     assert case.inputs_intact()
 
 
 @posix_only
-def test_an_audit_log_that_is_a_fifo_nobody_reads_is_a_warning_not_a_hang(case, tmp_path,
-                                                                          monkeypatch):
+def test_an_audit_log_that_is_a_fifo_nobody_reads_is_a_warning_not_a_hang(
+    case, tmp_path, monkeypatch
+):
     log = tmp_path / "log"
     log.mkdir()
     os.mkfifo(log / "audit.log")
@@ -225,6 +236,7 @@ def test_an_audit_log_that_is_a_fifo_nobody_reads_is_a_warning_not_a_hang(case, 
 
 
 # --- issue 12 D1: no output, side files included, over the photo or an existing file ------
+
 
 @pytest.mark.parametrize("fmt", ["wrl", "obj"])
 def test_an_export_never_writes_its_texture_over_the_photo(tmp_path, fmt):
@@ -265,6 +277,7 @@ def test_analyze_json_and_project_on_one_file_are_refused(case):
 
 # --- D6: a summary never replaces a project ------------------------------------------------
 
+
 def test_analyze_out_dir_never_replaces_a_project_file(tmp_path):
     case = Case(tmp_path / "case")
     project = case.folder / "room.json"  # the project of room.jpg, named as its summary would be
@@ -291,25 +304,34 @@ def test_measure_json_never_replaces_a_project_file_even_with_force(case):
 
 # --- D15: a failed export leaves nothing behind ----------------------------------------------
 
+
 @posix_only
 def test_a_failed_export_leaves_none_of_its_files(tmp_path):
     import resource
     import signal
+
     # two textured faces: the table top's small texture, then the floor's large one
-    faces = [{"id": "table_top_area", "points": ["table_top_0", "table_top_1", "table_top_2",
-                                                 "table_top_3"]},
-             {"id": "floor", "proposal": True}]
+    faces = [
+        {
+            "id": "table_top_area",
+            "points": ["table_top_0", "table_top_1", "table_top_2", "table_top_3"],
+        },
+        {"id": "floor", "proposal": True},
+    ]
     case = Case(tmp_path / "case", faces=faces)
     ref = sv3dvision("export", case.project, tmp_path / "ref.wrl")
     assert ref.returncode == 0, ref.stderr.decode()
-    small, large = (tmp_path / "ref_table_top_area.png").stat().st_size, \
-        (tmp_path / "ref_floor.png").stat().st_size
+    small, large = (
+        (tmp_path / "ref_table_top_area.png").stat().st_size,
+        (tmp_path / "ref_floor.png").stat().st_size,
+    )
     assert small < large
     limit = (small + large) // 2  # the first texture fits, the second does not: "disk full"
 
     def limit_file_size():
         signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # EFBIG instead of a kill
         resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+
     out = tmp_path / "out"
     out.mkdir()
     r = sv3dvision("export", case.project, out / "scene.wrl", preexec_fn=limit_file_size)
@@ -321,11 +343,20 @@ def test_a_failed_export_leaves_none_of_its_files(tmp_path):
 
 # --- D16: names made from ids are unique ---------------------------------------------------
 
+
 def test_faces_whose_ids_map_to_one_name_get_their_own_textures(tmp_path):
-    faces = [{"id": "face-A", "points": ["table_top_0", "table_top_1", "table_top_2",
-                                         "table_top_3"]},
-             {"id": "face_A", "points": ["cabinet_front_BL", "cabinet_front_BR",
-                                         "cabinet_front_TR", "cabinet_front_TL"]}]
+    faces = [
+        {"id": "face-A", "points": ["table_top_0", "table_top_1", "table_top_2", "table_top_3"]},
+        {
+            "id": "face_A",
+            "points": [
+                "cabinet_front_BL",
+                "cabinet_front_BR",
+                "cabinet_front_TR",
+                "cabinet_front_TL",
+            ],
+        },
+    ]
     case = Case(tmp_path / "case", faces=faces)
     r = sv3dvision("export", case.project, case.folder / "X.wrl")
     assert r.returncode == 0, r.stderr.decode()
@@ -341,6 +372,7 @@ def test_faces_whose_ids_map_to_one_name_get_their_own_textures(tmp_path):
 
 # --- D2: only regular files are read ---------------------------------------------------------
 
+
 @posix_only
 def test_a_fifo_as_project_or_photo_is_refused_at_once(tmp_path):
     fifo = tmp_path / "input.json"
@@ -354,6 +386,7 @@ def test_a_fifo_as_project_or_photo_is_refused_at_once(tmp_path):
 def _at_most_4_gb():
     # a reader that does not stop at /dev/zero's end (it has none) fails here, not the machine
     import resource
+
     resource.setrlimit(resource.RLIMIT_AS, (4 << 30, 4 << 30))
 
 

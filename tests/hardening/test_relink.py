@@ -1,5 +1,6 @@
 """A moved photo: the loader reports it, the file the user locates is checked by SHA-256,
 and re-linking is one undoable edit that is saved with the project."""
+
 from __future__ import annotations
 
 import shutil
@@ -53,7 +54,10 @@ def test_a_different_file_is_flagged_loudly_with_both_hashes(moved):
     candidate = check_candidate(loaded.project, other)
     assert candidate.verdict == "different" and not candidate.acceptable_without_asking
     assert "NOT the photo" in candidate.message
-    assert loaded.project.image.sha256 in candidate.message and candidate.image.sha256 in candidate.message
+    assert (
+        loaded.project.image.sha256 in candidate.message
+        and candidate.image.sha256 in candidate.message
+    )
     # Accepted by the user: the project then records the new file's hash, not the old one.
     controller = Controller(loaded.project)
     controller.apply(relink_edit(candidate))

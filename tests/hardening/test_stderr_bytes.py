@@ -1,6 +1,7 @@
 """Issue 12 D12: the promise "one line on stderr" holds for the bytes the process writes,
 including what C libraries (libjpeg, OpenCV, Qt) and NumPy write behind Python's back;
 capsys would not see them, so these run the real executable."""
+
 from __future__ import annotations
 
 import subprocess
@@ -30,18 +31,22 @@ def test_a_corrupt_jpeg_is_one_warning_line_of_ours(tmp_path):
 def _main_with(body: str, *args: str) -> subprocess.CompletedProcess:
     """The real entry point in a subprocess, with the measure command replaced by ``body``
     (which writes to descriptor 2 the way a C library does)."""
-    code = "\n".join([
-        "import os, sys, warnings",
-        "import numpy as np",
-        "import sv3dvision.cli.measure as measure",
-        "from sv3dvision.cli.common import CommandError",
-        "def run(args):",
-        textwrap.indent(textwrap.dedent(body), "    "),
-        "measure.run = run",
-        "from sv3dvision.cli import main",
-        f"sys.exit(main(['measure', 'x.json', *{list(args)!r}]))"])
-    return subprocess.run([sys.executable, "-c", code], capture_output=True, timeout=120,
-                          env=cli_env())
+    code = "\n".join(
+        [
+            "import os, sys, warnings",
+            "import numpy as np",
+            "import sv3dvision.cli.measure as measure",
+            "from sv3dvision.cli.common import CommandError",
+            "def run(args):",
+            textwrap.indent(textwrap.dedent(body), "    "),
+            "measure.run = run",
+            "from sv3dvision.cli import main",
+            f"sys.exit(main(['measure', 'x.json', *{list(args)!r}]))",
+        ]
+    )
+    return subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, timeout=120, env=cli_env()
+    )
 
 
 LIBRARIES = """\

@@ -1,4 +1,5 @@
 """The bundled sample room, solved once per test session, for the export tests."""
+
 from __future__ import annotations
 
 import functools
@@ -12,10 +13,11 @@ from sv3dvision.model.controller import Controller
 SAMPLE = "resources/samples/room.project.json"
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def solved_sample():
     """(loaded project, solution, photo as RGB) of the bundled sample."""
     from pathlib import Path
+
     path = Path(__file__).resolve().parents[2] / SAMPLE
     loaded = load_project(path)
     solution = Controller(loaded.project).solution
@@ -24,9 +26,10 @@ def solved_sample():
     return loaded, solution, rgb
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def sample_scene(level: str = "textured", px_per_m: float = 150.0):
     from sv3dvision.io.export_scene import build_export_scene
+
     loaded, solution, rgb = solved_sample()
     return build_export_scene(loaded.project, solution, rgb, level=level, px_per_m=px_per_m)
 
@@ -34,5 +37,6 @@ def sample_scene(level: str = "textured", px_per_m: float = 150.0):
 def projected(solution, X: np.ndarray) -> np.ndarray:
     """Undistorted pixels of world points under the solved camera."""
     from sv3dvision.core.points import project_points
+
     cam = solution.camera
     return project_points(np.asarray(X, float), cam.K, cam.R, cam.C)

@@ -1,4 +1,5 @@
 """The export command (run through its module, as the command registry will run it)."""
+
 from __future__ import annotations
 
 import argparse

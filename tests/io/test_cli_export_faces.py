@@ -1,5 +1,6 @@
 """`sv3dvision export` writes the project's own faces when the file records any, else the
 proposals."""
+
 from __future__ import annotations
 
 import argparse
@@ -57,8 +58,18 @@ def test_without_faces_the_proposals_are_exported(tmp_path):
 
 
 def test_an_untextured_face_keeps_its_colour(tmp_path):
-    project = _sample_with(tmp_path, [{"id": "door", "points": DOOR, "texture": False,
-                                       "color": [0.1, 0.2, 0.9], "transparency": 0.5}])
+    project = _sample_with(
+        tmp_path,
+        [
+            {
+                "id": "door",
+                "points": DOOR,
+                "texture": False,
+                "color": [0.1, 0.2, 0.9],
+                "transparency": 0.5,
+            }
+        ],
+    )
     assert _run(project, tmp_path / "scene.obj", "--px-per-m", "40") == 0
     mtl = (tmp_path / "scene.mtl").read_text()
     kd = [np.array(line.split()[1:], float) for line in mtl.splitlines() if line.startswith("Kd")]
@@ -69,7 +80,9 @@ def test_an_untextured_face_keeps_its_colour(tmp_path):
 def test_a_recorded_floor_proposal_is_exported_beside_a_face_of_points(tmp_path):
     # recording a face used to drop the floor and walls (outlines, not polygons of points):
     # a recorded proposal keeps them, rebuilt from the solution
-    project = _sample_with(tmp_path, [{"id": "door", "points": DOOR}, {"id": "floor", "proposal": True}])
+    project = _sample_with(
+        tmp_path, [{"id": "door", "points": DOOR}, {"id": "floor", "proposal": True}]
+    )
     assert _run(project, tmp_path / "scene.obj", "--px-per-m", "40") == 0
     faces = [o for o in _obj_objects(tmp_path / "scene.obj") if not o.startswith(("point", "line"))]
     assert sorted(faces) == ["door", "floor"]
@@ -78,20 +91,31 @@ def test_a_recorded_floor_proposal_is_exported_beside_a_face_of_points(tmp_path)
 def test_a_wall_proposal_follows_its_plane_when_the_offset_moved(tmp_path):
     from sv3dvision.core.faces import Face
     from sv3dvision.io.export_scene import matching_proposal
-    props = [Face("floor", "floor"), Face("wall_X=+3.012", "wall_X"), Face("wall_X=-1.500", "wall_X"),
-             Face("wall_Y=+4.000", "wall_Y")]
+
+    props = [
+        Face("floor", "floor"),
+        Face("wall_X=+3.012", "wall_X"),
+        Face("wall_X=-1.500", "wall_X"),
+        Face("wall_Y=+4.000", "wall_Y"),
+    ]
     assert matching_proposal("wall_X=+3.000", props).id == "wall_X=+3.012"
     assert matching_proposal("wall_X=-1.400", props).id == "wall_X=-1.500"
     assert matching_proposal("wall_X=+3.000", props, taken={"wall_X=+3.012"}).id == "wall_X=-1.500"
     assert matching_proposal("floor", props).id == "floor"
-    assert matching_proposal("wall_Z=+1.000", props) is None and matching_proposal("table", props) is None
+    assert (
+        matching_proposal("wall_Z=+1.000", props) is None
+        and matching_proposal("table", props) is None
+    )
 
 
 def test_a_recorded_proposal_that_is_gone_is_skipped_with_a_warning(tmp_path):
     from sv3dvision.io.export_scene import build_export_scene
     from sv3dvision.io.project import load_project
     from sv3dvision.model.controller import Controller
-    project = _sample_with(tmp_path, [{"id": "door", "points": DOOR}, {"id": "ceiling", "proposal": True}])
+
+    project = _sample_with(
+        tmp_path, [{"id": "door", "points": DOOR}, {"id": "ceiling", "proposal": True}]
+    )
     p = load_project(project).project
     c = Controller(p)
     sol = c.solve()

@@ -1,5 +1,6 @@
 """glTF 2.0 / GLB export of the sample room, read back with trimesh: meshes, texture
 coordinates, textures and the camera node where the solved camera is."""
+
 from __future__ import annotations
 
 import json
@@ -59,8 +60,9 @@ def test_camera_node_is_the_solved_camera(loaded):
     T = tm.camera_transform
     assert np.allclose(T[:3, 3], A_GLTF @ cam.C, atol=1e-6)
     assert np.allclose(T[:3, :3], A_GLTF @ cam.R.T @ np.diag([1, -1, -1]), atol=1e-6)
-    assert tm.camera.fov[1] == pytest.approx(np.degrees(2 * np.arctan(solution.height / (2 * cam.f))),
-                                             abs=1e-6)
+    assert tm.camera.fov[1] == pytest.approx(
+        np.degrees(2 * np.arctan(solution.height / (2 * cam.f))), abs=1e-6
+    )
     # the glTF camera (looking down -Z, +Y up) projects the faces where the photo shows them
     W, H = solution.width, solution.height
     f = (H / 2) / np.tan(np.radians(tm.camera.fov[1]) / 2)
@@ -79,8 +81,8 @@ def test_glb_container_is_valid(tmp_path):
     assert (magic, version, length) == (b"glTF", 2, len(data))
     jlen, jtype = struct.unpack("<I4s", data[12:20])
     assert jtype == b"JSON" and jlen % 4 == 0
-    doc = json.loads(data[20:20 + jlen])
-    blen, btype = struct.unpack("<I4s", data[20 + jlen:28 + jlen])
+    doc = json.loads(data[20 : 20 + jlen])
+    blen, btype = struct.unpack("<I4s", data[20 + jlen : 28 + jlen])
     assert btype == b"BIN\x00" and blen == doc["buffers"][0]["byteLength"]
     for bv in doc["bufferViews"]:
         assert bv["byteOffset"] % 4 == 0 and bv["byteOffset"] + bv["byteLength"] <= blen

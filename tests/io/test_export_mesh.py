@@ -1,4 +1,5 @@
 """OBJ+MTL and PLY export of the sample room, read back with trimesh."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -25,8 +26,12 @@ def test_obj_with_mtl_and_textures(tmp_path):
     assert d.min(axis=1).max() < 2e-6 and d.min(axis=0).max() < 2e-6  # world frame, Z up
     for g in geoms:  # textured, with the texture image of the right size
         assert g.visual.kind == "texture" and len(g.visual.uv) == len(g.vertices)
-        face = next(f for f in scene.faces if len(f.vertices) == len(g.vertices)
-                    and np.allclose(np.sort(f.vertices, axis=0), np.sort(g.vertices, axis=0), atol=2e-6))
+        face = next(
+            f
+            for f in scene.faces
+            if len(f.vertices) == len(g.vertices)
+            and np.allclose(np.sort(f.vertices, axis=0), np.sort(g.vertices, axis=0), atol=2e-6)
+        )
         assert np.asarray(g.visual.material.image).shape[:2] == face.texture.shape[:2]
 
 

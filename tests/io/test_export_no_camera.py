@@ -1,5 +1,6 @@
 """A scene or a solution without a camera is refused with the module's own error, not an
 AttributeError on None (found when typing io/ for mypy --strict)."""
+
 import pytest
 
 from sv3dvision.core.solve import Solution

@@ -1,4 +1,5 @@
 """CSV of the measurements and JSON of the whole solution."""
+
 from __future__ import annotations
 
 import csv
@@ -30,5 +31,7 @@ def test_json_is_the_solution_with_input(tmp_path):
     doc = json.loads((tmp_path / "s.json").read_text())
     assert doc["camera"]["focal_px"] == pytest.approx(solution.camera.f)
     assert set(doc["points"]) == set(solution.points)
-    assert doc["input"]["image_sha256_found"] == "abc" and doc["input"]["program"].startswith("sv3dvision")
+    assert doc["input"]["image_sha256_found"] == "abc" and doc["input"]["program"].startswith(
+        "sv3dvision"
+    )
     assert doc["measurements"][0]["ci95"] == pytest.approx(list(solution.measurements[0].ci95))

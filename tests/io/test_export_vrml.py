@@ -6,6 +6,7 @@ ImageTexture nodes, so the Viewpoint is read from the file text and turned into 
 whose projection is compared with the solved camera's, and the texture files are checked
 beside the .wrl.
 """
+
 from __future__ import annotations
 
 import re
@@ -37,9 +38,21 @@ def _import(path):
         M = np.array([[a.GetMatrix().GetElement(i, j) for j in range(4)] for i in range(4)])
         P = np.array([pd.GetPoint(k) for k in range(pd.GetNumberOfPoints())])
         tc = pd.GetPointData().GetTCoords()
-        T = None if tc is None else np.array([tc.GetTuple2(k) for k in range(tc.GetNumberOfTuples())])
-        out.append({"M": M, "P": P, "polys": pd.GetNumberOfPolys(), "lines": pd.GetNumberOfLines(),
-                    "verts": pd.GetNumberOfVerts(), "tcoords": T})
+        T = (
+            None
+            if tc is None
+            else np.array([tc.GetTuple2(k) for k in range(tc.GetNumberOfTuples())])
+        )
+        out.append(
+            {
+                "M": M,
+                "P": P,
+                "polys": pd.GetNumberOfPolys(),
+                "lines": pd.GetNumberOfLines(),
+                "verts": pd.GetNumberOfVerts(),
+                "tcoords": T,
+            }
+        )
     return out
 
 
@@ -50,8 +63,11 @@ def _same_set(A, B, tol):
 
 
 def _viewpoint(text):
-    m = re.search(r"Viewpoint \{ position (\S+) (\S+) (\S+) orientation (\S+) (\S+) (\S+) (\S+) "
-                  r"fieldOfView (\S+)", text)
+    m = re.search(
+        r"Viewpoint \{ position (\S+) (\S+) (\S+) orientation (\S+) (\S+) (\S+) (\S+) "
+        r"fieldOfView (\S+)",
+        text,
+    )
     assert m, "no Viewpoint in the file"
     v = [float(x) for x in m.groups()]
     return np.array(v[:3]), np.array(v[3:6]), v[6], v[7]
@@ -114,11 +130,18 @@ def test_viewpoint_reproduces_the_photo_in_vtk(exported):
     vc.SetViewUp(*(T @ Mv @ [0, 1, 0]))
     vc.SetViewAngle(np.degrees(fov))  # VTK's view angle is vertical; H is the shorter side
     vc.SetClippingRange(0.01, 100)
-    P = np.array([[vc.GetCompositeProjectionTransformMatrix(W / H, -1, 1).GetElement(i, j)
-                   for j in range(4)] for i in range(4)])
+    P = np.array(
+        [
+            [
+                vc.GetCompositeProjectionTransformMatrix(W / H, -1, 1).GetElement(i, j)
+                for j in range(4)
+            ]
+            for i in range(4)
+        ]
+    )
     X = np.vstack([f.vertices for f in scene.faces])
     Xv = np.column_stack([(T @ X.T).T, np.ones(len(X))])
-    ndc = (P @ Xv.T)
+    ndc = P @ Xv.T
     ndc = ndc[:2] / ndc[3]
     px = np.column_stack([(ndc[0] + 1) / 2 * W - 0.5, (1 - ndc[1]) / 2 * H - 0.5])
     want = projected(solution, X)
@@ -133,6 +156,7 @@ def test_viewpoint_orientation_of_a_level_camera_looking_along_plus_x():
     R = np.array([[0, -1, 0], [0, 0, -1], [1, 0, 0]], float)
     axis, angle = viewpoint_orientation(R)
     from scipy.spatial.transform import Rotation
+
     M = Rotation.from_rotvec(axis * angle).as_matrix()
     assert np.allclose(M @ [0, 0, -1], [1, 0, 0])  # looks along +X
     assert np.allclose(M @ [0, 1, 0], [0, 0, 1])  # +Y of the view is world up

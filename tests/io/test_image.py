@@ -1,4 +1,5 @@
 """Reading images: hash, size, orientation, EXIF, clear errors."""
+
 from __future__ import annotations
 
 import hashlib
@@ -29,12 +30,22 @@ def _png(width: int, height: int) -> bytes:
 def _png_header_only(width: int, height: int) -> bytes:
     """A PNG whose header claims width x height, with (almost) no pixel data: reading its
     size must not need to decode it."""
+
     def chunk(kind: bytes, data: bytes) -> bytes:
-        return (struct.pack(">I", len(data)) + kind + data
-                + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF))
+        return (
+            struct.pack(">I", len(data))
+            + kind
+            + data
+            + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+        )
+
     ihdr = struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", zlib.compress(b"\0"))
-            + chunk(b"IEND", b""))
+    return (
+        b"\x89PNG\r\n\x1a\n"
+        + chunk(b"IHDR", ihdr)
+        + chunk(b"IDAT", zlib.compress(b"\0"))
+        + chunk(b"IEND", b"")
+    )
 
 
 def _jpeg_with_exif(width: int, height: int, **tags) -> bytes:
@@ -47,8 +58,15 @@ def _jpeg_with_exif(width: int, height: int, **tags) -> bytes:
         if code:
             exif[code] = value
         else:
-            sub[{"focal_length": 0x920A, "focal_35mm": 0xA405, "fp_xres": 0xA20E,
-                 "fp_yres": 0xA20F, "fp_unit": 0xA210}[key]] = value
+            sub[
+                {
+                    "focal_length": 0x920A,
+                    "focal_35mm": 0xA405,
+                    "fp_xres": 0xA20E,
+                    "fp_yres": 0xA20F,
+                    "fp_unit": 0xA210,
+                }[key]
+            ] = value
     buf = io.BytesIO()
     Image.fromarray(arr).save(buf, "JPEG", exif=exif.tobytes(), quality=95)
     return buf.getvalue()
@@ -85,8 +103,9 @@ def test_exif_orientation_gives_the_displayed_size(tmp_path: Path):
 
 def test_exif_focal_length_and_camera_model(tmp_path: Path):
     path = tmp_path / "exif.jpg"
-    path.write_bytes(_jpeg_with_exif(300, 200, make="ACME", model="Shooter 9",
-                                     focal_length=4.2, focal_35mm=28))
+    path.write_bytes(
+        _jpeg_with_exif(300, 200, make="ACME", model="Shooter 9", focal_length=4.2, focal_35mm=28)
+    )
     img = read_image(path)
     assert img.exif.camera_model == "ACME Shooter 9"
     assert img.exif.focal_length_mm == pytest.approx(4.2)
@@ -99,18 +118,22 @@ def test_exif_focal_length_and_camera_model(tmp_path: Path):
 def test_exif_focal_plane_resolution(tmp_path: Path):
     path = tmp_path / "fp.jpg"
     # 4 mm lens, 250 px/mm on the sensor (unit 4 = millimetre) -> 1000 px.
-    path.write_bytes(_jpeg_with_exif(300, 200, focal_length=4.0, fp_xres=250.0, fp_yres=250.0,
-                                     fp_unit=4))
+    path.write_bytes(
+        _jpeg_with_exif(300, 200, focal_length=4.0, fp_xres=250.0, fp_yres=250.0, fp_unit=4)
+    )
     f, source = read_image(path).exif.focal_px_estimate(300, 200)
     assert f == pytest.approx(1000.0)
     assert "unresized" in source
 
 
-@pytest.mark.parametrize("content, message", [
-    (b"", "the file is empty"),
-    (b"hello, I am text\n", "not an image file"),
-    (b"\x89PNG\r\n\x1a\n" + b"\0" * 50, "not an image file"),
-])
+@pytest.mark.parametrize(
+    "content, message",
+    [
+        (b"", "the file is empty"),
+        (b"hello, I am text\n", "not an image file"),
+        (b"\x89PNG\r\n\x1a\n" + b"\0" * 50, "not an image file"),
+    ],
+)
 def test_unusable_files(tmp_path: Path, content, message):
     path = tmp_path / "x.png"
     path.write_bytes(content)
@@ -153,6 +176,7 @@ def test_corrupt_pixel_data_is_reported_when_the_file_is_opened(tmp_path: Path):
 def test_exif_focal_is_a_prior_with_the_budgeted_sigma(tmp_path: Path):
     """The EXIF focal length comes with σ (core.focal_prior), never as an exact value."""
     from sv3dvision.core.focal_prior import focal_relative_sigma
+
     path = tmp_path / "exif.jpg"
     path.write_bytes(_jpeg_with_exif(300, 200, focal_length=4.2, focal_35mm=28))
     img = read_image(path)
@@ -161,8 +185,9 @@ def test_exif_focal_is_a_prior_with_the_budgeted_sigma(tmp_path: Path):
     assert prior.relative_sigma == pytest.approx(focal_relative_sigma(focal_35mm=28))
     assert 0.03 < prior.relative_sigma < 0.04
     fp = tmp_path / "fp.jpg"
-    fp.write_bytes(_jpeg_with_exif(300, 200, focal_length=4.0, fp_xres=250.0, fp_yres=250.0,
-                                   fp_unit=4))
+    fp.write_bytes(
+        _jpeg_with_exif(300, 200, focal_length=4.0, fp_xres=250.0, fp_yres=250.0, fp_unit=4)
+    )
     prior = read_image(fp).exif.focal_prior(300, 200)
     assert prior.focal_px == pytest.approx(1000.0) and "unresized" in prior.source
     assert prior.relative_sigma == pytest.approx(focal_relative_sigma(focal_mm=4.0))

@@ -2,6 +2,7 @@
 ids, CSV formula injection, regular-file reads with limits, autosave by the rule.
 
 The device nodes are made in the test's folder (never /dev/null by path)."""
+
 from __future__ import annotations
 
 import csv
@@ -16,8 +17,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from sv3dvision.app.outputs import (FILE, NEW, STREAM, OutputExists, OutputRefused,
-                                    plan_outputs)
+from sv3dvision.app.outputs import FILE, NEW, STREAM, OutputExists, OutputRefused, plan_outputs
 from sv3dvision.io import atomic
 from sv3dvision.io.atomic import output_kind, write_files
 from sv3dvision.io.export_mesh import obj_texts
@@ -39,6 +39,7 @@ def null_node(path: Path) -> Path:
 
 
 # --- plan_outputs ----------------------------------------------------------------------------
+
 
 def test_plan_kinds_and_existing_files(tmp_path):
     new, old = tmp_path / "new.json", tmp_path / "old.json"
@@ -78,6 +79,7 @@ def test_plan_refuses_one_file_written_twice(tmp_path):
 
 def test_plan_keeps_project_files_when_asked(tmp_path):
     from shutil import copyfile
+
     samples = Path(__file__).resolve().parents[2] / "resources" / "samples"
     project = tmp_path / "p.json"
     copyfile(samples / "room.project.json", project)
@@ -97,6 +99,7 @@ def test_devices_and_fifos_are_streams_never_existing_files(tmp_path):
 
 # --- write_files -----------------------------------------------------------------------------
 
+
 @posix_only
 def test_write_files_writes_a_device_in_place_and_a_fifo_to_its_reader(tmp_path):
     node = null_node(tmp_path / "null")
@@ -107,6 +110,7 @@ def test_write_files_writes_a_device_in_place_and_a_fifo_to_its_reader(tmp_path)
     def read():
         with open(fifo, "rb") as f:
             got["data"] = f.read()
+
     t = threading.Thread(target=read, daemon=True)
     t.start()
     write_files([(node, b"gone"), (tmp_path / "a.txt", b"A"), (fifo, b"through the pipe")])
@@ -127,9 +131,13 @@ def test_a_set_that_fails_midway_leaves_every_destination_as_it_was(tmp_path, mo
         if len(calls) == 2:
             raise OSError(errno.ENOSPC, "No space left on device")
         real(tmp, data, mode, exists_ok)
+
     monkeypatch.setattr(atomic, "_write_new", disk_full_on_the_second)
-    files = [(tmp_path / "scene_wall.png", b"wall"), (kept, b"new floor"),
-             (tmp_path / "scene.wrl", b"#VRML")]
+    files = [
+        (tmp_path / "scene_wall.png", b"wall"),
+        (kept, b"new floor"),
+        (tmp_path / "scene.wrl", b"#VRML"),
+    ]
     with pytest.raises(OSError, match="No space"):
         write_files(files)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["scene_floor.png"]  # no stray folder
@@ -152,6 +160,7 @@ def test_a_replaced_file_keeps_its_permissions(tmp_path):
 def test_autosave_follows_the_rule(tmp_path):
     from sv3dvision.io.autosave import Autosaver
     from sv3dvision.model.project import ImageRef, Project
+
     saver = Autosaver(tmp_path / "autosave", session_id="s")
     saver.folder.mkdir()
     null_node(saver.path)
@@ -162,12 +171,15 @@ def test_autosave_follows_the_rule(tmp_path):
 
 # --- D16: unique names -----------------------------------------------------------------------
 
+
 def test_names_from_ids_are_unique_also_without_case():
     names = unique_names(["face-A", "face_A", "Face_a", "face_A_2", "1st"])
     assert names == ["face_A", "face_A_2", "Face_a_3", "face_A_2_2", "_1st"]
     assert len({n.casefold() for n in names}) == len(names)
-    assert texture_file_names(Path("x/out.obj"), ["face-A", "face_A"]) == ["out_face_A.png",
-                                                                          "out_face_A_2.png"]
+    assert texture_file_names(Path("x/out.obj"), ["face-A", "face_A"]) == [
+        "out_face_A.png",
+        "out_face_A_2.png",
+    ]
 
 
 def _scene(ids) -> ExportScene:
@@ -175,8 +187,17 @@ def _scene(ids) -> ExportScene:
     for k, fid in enumerate(ids):
         V = np.array([[0, 0, k], [1, 0, k], [1, 1, k]], float)
         tex = np.full((2, 2, 3), 40 * (k + 1), np.uint8)
-        faces.append(ExportFace(fid, "floor", V, np.array([[0, 1, 2]]), np.array([0, 0, 1.0]),
-                                uv=np.array([[0, 0], [1, 0], [1, 1]], float), texture=tex))
+        faces.append(
+            ExportFace(
+                fid,
+                "floor",
+                V,
+                np.array([[0, 1, 2]]),
+                np.array([0, 0, 1.0]),
+                uv=np.array([[0, 0], [1, 0], [1, 1]], float),
+                texture=tex,
+            )
+        )
     cam = ExportCamera(np.eye(3), np.array([0, 0, 5.0]), 1000.0, 320.0, 240.0, 640, 480)
     return ExportScene(faces=faces, camera=cam, level="textured")
 
@@ -195,12 +216,20 @@ def test_vrml_and_obj_of_colliding_ids_have_one_texture_and_name_each(tmp_path):
 
 # --- D7: CSV formula injection ---------------------------------------------------------------
 
+
 @pytest.mark.parametrize("start", ["=", "+", "-", "@", "\t", "\r"])
 def test_a_text_cell_starting_a_formula_is_neutralised(start):
-    text = start + "HYPERLINK(\"http://x\")"
+    text = start + 'HYPERLINK("http://x")'
     assert neutralise_cell(text) == "'" + text
-    m = SimpleNamespace(id=text, kind="distance", points=(start + "p", "q"), value=-1.5,
-                        sigma=0.01, ci95=(-1.52, -1.48), unit="m")
+    m = SimpleNamespace(
+        id=text,
+        kind="distance",
+        points=(start + "p", "q"),
+        value=-1.5,
+        sigma=0.01,
+        ci95=(-1.52, -1.48),
+        unit="m",
+    )
     text_csv = measurements_csv(SimpleNamespace(measurements=[m]))
     row = list(csv.reader(io.StringIO(text_csv, newline="")))[1]
     assert row[0] == "'" + text and row[2] == "'" + start + "p;q"
@@ -213,6 +242,7 @@ def test_csv_table_keeps_numbers_and_plain_text():
 
 
 # --- D2: reads of regular files only, limits while reading --------------------------------------
+
 
 def test_reads_are_limited_in_size(tmp_path):
     big = tmp_path / "big.jpg"

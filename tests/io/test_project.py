@@ -1,4 +1,5 @@
 """Project files: the golden v1 file, round trips, atomic saves, image checks, messages."""
+
 from __future__ import annotations
 
 import copy
@@ -14,9 +15,15 @@ from hypothesis import strategies as st
 
 from sv3dvision.io import migrations
 from sv3dvision.io.migrations import MigrationError, migrate
-from sv3dvision.io.project import (ProjectError, document_from_project, load_project,
-                                   new_project, parse_project_text, project_from_document,
-                                   save_project)
+from sv3dvision.io.project import (
+    ProjectError,
+    document_from_project,
+    load_project,
+    new_project,
+    parse_project_text,
+    project_from_document,
+    save_project,
+)
 from sv3dvision.io.schema import schema_errors
 from sv3dvision.model.project import Point
 
@@ -38,6 +45,7 @@ def workdir(tmp_path: Path) -> Path:
 
 
 # --- the golden file ---------------------------------------------------------------------
+
 
 def test_golden_v1_loads_with_every_field():
     loaded = load_project(GOLDEN)
@@ -67,6 +75,7 @@ def test_golden_file_is_valid_against_the_schema():
 
 
 # --- round trip, relative paths, atomic save ----------------------------------------------
+
 
 def test_save_then_load_gives_the_same_project(workdir: Path):
     loaded = load_project(workdir / "project.json")
@@ -113,6 +122,7 @@ def test_failed_save_leaves_the_old_file_and_no_temp_file(workdir: Path, monkeyp
 
     def boom(src, dst):
         raise OSError(28, "No space left on device")
+
     monkeypatch.setattr(os, "replace", boom)
     with pytest.raises(ProjectError, match="No space left"):
         save_project(loaded.project, target)
@@ -146,6 +156,7 @@ def test_new_project_records_hash_and_size(workdir: Path):
 
 # --- the image check ---------------------------------------------------------------------
 
+
 def test_changed_image_is_reported(workdir: Path):
     image = workdir / "project_v1.png"
     image.write_bytes(image.read_bytes() + b"\0")  # same pixels, different file
@@ -154,7 +165,9 @@ def test_changed_image_is_reported(workdir: Path):
     assert loaded.warnings[0].where == "image.sha256" and loaded.warnings[0].severity == "warning"
     # The recorded hash is kept: saving must not silently accept the changed image.
     save_project(loaded.project, workdir / "project.json")
-    assert [w.code for w in load_project(workdir / "project.json").warnings] == ["image_sha256_mismatch"]
+    assert [w.code for w in load_project(workdir / "project.json").warnings] == [
+        "image_sha256_mismatch"
+    ]
 
 
 def test_missing_image_is_reported_and_the_recorded_size_kept(workdir: Path):
@@ -183,6 +196,7 @@ def test_project_without_hash_warns_and_size_is_filled_in(workdir: Path):
 
 # --- messages naming the field -----------------------------------------------------------
 
+
 def _mutated(change) -> dict:
     doc = golden_doc()
     change(doc)
@@ -195,6 +209,7 @@ def _set(path, value):
         for key in path[:-1]:
             target = target[key]
         target[path[-1]] = value
+
     return change
 
 
@@ -204,6 +219,7 @@ def _delete(path):
         for key in path[:-1]:
             target = target[key]
         del target[path[-1]]
+
     return change
 
 
@@ -222,30 +238,83 @@ CASES = [
     (_set(["camera", "mode"], "4vp"), 'camera.mode: "4vp" is not one of: auto, 3vp, 2vp'),
     (_set(["line_weighting"], "heavy"), 'line_weighting: "heavy" is not one of: uniform, length'),
     (_set(["vanishing_lines", "W"], []), 'vanishing_lines: unknown key "W"'),
-    (_set(["vanishing_lines", "X", 0], [1, 2, 3]), "vanishing_lines.X[0]: expected 4 values, got 3"),
-    (_set(["vanishing_lines", "X", 0], [5, 5, 5, 5]), "vanishing_lines.X[0]: the two endpoints are the same"),
-    (_set(["image", "sha256"], "abc"), 'image.sha256: "abc": must be 64 lower-case hexadecimal digits'),
-    (_set(["schema_version"], 3),
-     "schema_version: this file is version 3, newer than this program"),
+    (
+        _set(["vanishing_lines", "X", 0], [1, 2, 3]),
+        "vanishing_lines.X[0]: expected 4 values, got 3",
+    ),
+    (
+        _set(["vanishing_lines", "X", 0], [5, 5, 5, 5]),
+        "vanishing_lines.X[0]: the two endpoints are the same",
+    ),
+    (
+        _set(["image", "sha256"], "abc"),
+        'image.sha256: "abc": must be 64 lower-case hexadecimal digits',
+    ),
+    (
+        _set(["schema_version"], 3),
+        "schema_version: this file is version 3, newer than this program",
+    ),
     (_set(["schema_version"], "1"), "schema_version: expected a whole number"),
     (_set(["schema"], "other.format"), 'schema: expected "sv3dvision.project"'),
     (_set(["points", "A", "through"], "B"), 'points.A.through: not allowed with "on": "floor"'),
-    (_set(["points", "H", "through"], ["A", "B"]), 'points.H.through: "on": "vertical_line" needs "through": the name of one point'),
-    (_set(["points", "W", "through"], "A"), 'points.W.through: "on": "vertical" needs "through": a list of two point names'),
+    (
+        _set(["points", "H", "through"], ["A", "B"]),
+        'points.H.through: "on": "vertical_line" needs "through": the name of one point',
+    ),
+    (
+        _set(["points", "W", "through"], "A"),
+        'points.W.through: "on": "vertical" needs "through": a list of two point names',
+    ),
     (_set(["points", "W", "through"], ["A", "A"]), "points.W.through: the two points must differ"),
-    (_set(["points", "H", "through"], "H"), "points.H.through: a point cannot be constrained through itself"),
-    (_set(["points", "A", "on"], "known"), 'points.A.xyz: missing: "on": "known" needs the world position'),
-    (_set(["points", "A", "xyz"], [0, 0, 0]), 'points.A.xyz: only allowed with "on": "known", not "floor"'),
-    (_set(["points", "bad name"], {"xy": [1, 2], "on": "floor"}), 'points: "bad name": a point name is 1 to 64 characters'),
-    (_set(["references", 0, "points"], ["A", "Nobody"]), 'references[0].points: no point named "Nobody"'),
-    (_set(["references", 0, "points"], ["A", "A"]), "references[0].points: the two points must differ"),
+    (
+        _set(["points", "H", "through"], "H"),
+        "points.H.through: a point cannot be constrained through itself",
+    ),
+    (
+        _set(["points", "A", "on"], "known"),
+        'points.A.xyz: missing: "on": "known" needs the world position',
+    ),
+    (
+        _set(["points", "A", "xyz"], [0, 0, 0]),
+        'points.A.xyz: only allowed with "on": "known", not "floor"',
+    ),
+    (
+        _set(["points", "bad name"], {"xy": [1, 2], "on": "floor"}),
+        'points: "bad name": a point name is 1 to 64 characters',
+    ),
+    (
+        _set(["references", 0, "points"], ["A", "Nobody"]),
+        'references[0].points: no point named "Nobody"',
+    ),
+    (
+        _set(["references", 0, "points"], ["A", "A"]),
+        "references[0].points: the two points must differ",
+    ),
     (_set(["references", 0, "length"], -1), "references[0].length: must be > 0, got -1"),
-    (_set(["measurements", 0, "points"], ["A", "Nobody"]), 'measurements[0].points: no point named "Nobody"'),
-    (_set(["measurements", 3, "points"], ["A", "B"]), 'measurements[3].points: "angle" takes 3 points (P, Q, R: angle at Q) or 4'),
-    (_set(["measurements", 2, "points"], ["A", "B"]), 'measurements[2].points: "area" takes 3 or more points'),
-    (_set(["measurements", 1, "points"], ["A", "B", "C"]), 'measurements[1].points: "distance" takes 2 points, got 3'),
-    (_set(["measurements", 1, "id"], "pole"), 'measurements[1].id: "pole" is already used by measurements[0]'),
-    (_set(["measurements", 0, "kind"], "volume"), 'measurements[0].kind: "volume" is not one of: distance, height, area, angle'),
+    (
+        _set(["measurements", 0, "points"], ["A", "Nobody"]),
+        'measurements[0].points: no point named "Nobody"',
+    ),
+    (
+        _set(["measurements", 3, "points"], ["A", "B"]),
+        'measurements[3].points: "angle" takes 3 points (P, Q, R: angle at Q) or 4',
+    ),
+    (
+        _set(["measurements", 2, "points"], ["A", "B"]),
+        'measurements[2].points: "area" takes 3 or more points',
+    ),
+    (
+        _set(["measurements", 1, "points"], ["A", "B", "C"]),
+        'measurements[1].points: "distance" takes 2 points, got 3',
+    ),
+    (
+        _set(["measurements", 1, "id"], "pole"),
+        'measurements[1].id: "pole" is already used by measurements[0]',
+    ),
+    (
+        _set(["measurements", 0, "kind"], "volume"),
+        'measurements[0].kind: "volume" is not one of: distance, height, area, angle',
+    ),
     (_set(["measurements"], {}), "measurements: expected a list, got an object"),
 ]
 
@@ -262,6 +331,7 @@ def test_bad_field_gives_a_one_line_message_naming_it(change, message, tmp_path)
 def test_constraint_cycle_is_named():
     def change(doc):
         doc["points"]["A"] = {"xy": [1, 2], "on": "vertical_line", "through": "T"}
+
     with pytest.raises(ProjectError, match=r"points.A.through: constraint cycle A -> T -> H -> A"):
         project_from_document(_mutated(change), Path("."))
 
@@ -270,8 +340,11 @@ def test_long_constraint_chain_is_not_a_recursion_problem():
     doc = golden_doc()
     # 1,990 points: longer than the recursion limit (1,000), within MAX_POINTS (2,000)
     for i in range(1990):
-        doc["points"][f"P{i}"] = {"xy": [1, 2], "on": "horizontal",
-                                  "through": f"P{i - 1}" if i else "H"}
+        doc["points"][f"P{i}"] = {
+            "xy": [1, 2],
+            "on": "horizontal",
+            "through": f"P{i - 1}" if i else "H",
+        }
     project, _ = project_from_document(doc, Path("."))
     assert len(project.points) == 1998
     doc["points"]["H"]["through"] = "P1989"  # closes a 1992-long cycle
@@ -283,24 +356,39 @@ def test_all_errors_are_kept_and_the_count_shown():
     def change(doc):
         doc["points"]["H"]["through"] = "Z1"
         doc["references"][0]["points"] = ["A", "Z2"]
+
     with pytest.raises(ProjectError) as info:
         project_from_document(_mutated(change), Path("."))
-    assert info.value.errors == ['points.H.through: no point named "Z1"',
-                                 'references[0].points: no point named "Z2"']
+    assert info.value.errors == [
+        'points.H.through: no point named "Z1"',
+        'references[0].points: no point named "Z2"',
+    ]
     assert str(info.value).endswith("(and 1 more problem)")
 
 
-@pytest.mark.parametrize("text, message", [
-    ('{"schema": "sv3dvision.project", "schema_version": 1, "point_sigma_px": NaN}', "NaN is not allowed"),
-    ('{"schema": "sv3dvision.project", "schema_version": 1, "point_sigma_px": Infinity}', "Infinity is not allowed"),
-    ('{"schema": "sv3dvision.project", "schema_version": 1, "point_sigma_px": 1e400}', "number 1e400 is too large"),
-    ('{"schema_version": 1' + ', "x": ' + "9" * 40 + "}", "too large"),
-    ('{"schema": "a", "schema": "b"}', 'duplicate key "schema"'),
-    ('{"schema": ', "not valid JSON: Expecting value (line 1, column 12)"),
-    ("", "not valid JSON"),
-    ("[" * 100000 + "]" * 100000, "nested too deeply"),
-    ("[1, 2]", "project: expected a JSON object at the top level"),
-])
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        (
+            '{"schema": "sv3dvision.project", "schema_version": 1, "point_sigma_px": NaN}',
+            "NaN is not allowed",
+        ),
+        (
+            '{"schema": "sv3dvision.project", "schema_version": 1, "point_sigma_px": Infinity}',
+            "Infinity is not allowed",
+        ),
+        (
+            '{"schema": "sv3dvision.project", "schema_version": 1, "point_sigma_px": 1e400}',
+            "number 1e400 is too large",
+        ),
+        ('{"schema_version": 1' + ', "x": ' + "9" * 40 + "}", "too large"),
+        ('{"schema": "a", "schema": "b"}', 'duplicate key "schema"'),
+        ('{"schema": ', "not valid JSON: Expecting value (line 1, column 12)"),
+        ("", "not valid JSON"),
+        ("[" * 100000 + "]" * 100000, "nested too deeply"),
+        ("[1, 2]", "project: expected a JSON object at the top level"),
+    ],
+)
 def test_bad_json_text(text, message):
     with pytest.raises(ProjectError, match=message.replace("(", r"\(").replace(")", r"\)")):
         parse_project_text(text, Path("."))
@@ -330,6 +418,7 @@ def test_utf8_bom_is_accepted(workdir: Path):
 
 
 # --- migrations --------------------------------------------------------------------------
+
 
 def test_migration_chain_runs_each_step_in_order_and_leaves_the_input_alone():
     calls = []
@@ -371,10 +460,16 @@ def test_version_zero_is_refused():
 # --- fuzzing -----------------------------------------------------------------------------
 
 JSON_VALUES = st.recursive(
-    st.none() | st.booleans() | st.integers(-10**20, 10**20)
-    | st.floats(allow_nan=True, allow_infinity=True) | st.text(max_size=8),
-    lambda children: st.lists(children, max_size=4) | st.dictionaries(st.text(max_size=5), children, max_size=4),
-    max_leaves=12)
+    st.none()
+    | st.booleans()
+    | st.integers(-(10**20), 10**20)
+    | st.floats(allow_nan=True, allow_infinity=True)
+    | st.text(max_size=8),
+    lambda children: (
+        st.lists(children, max_size=4) | st.dictionaries(st.text(max_size=5), children, max_size=4)
+    ),
+    max_leaves=12,
+)
 
 
 def _paths(doc, prefix=()):
@@ -397,9 +492,14 @@ def _load_or_project_error(text: str) -> None:
         assert str(err) and "\n" not in str(err)
 
 
-@settings(max_examples=300, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
-@given(changes=st.lists(st.tuples(st.sampled_from(GOLDEN_PATHS), JSON_VALUES, st.booleans()),
-                        min_size=1, max_size=4))
+@settings(
+    max_examples=300, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow]
+)
+@given(
+    changes=st.lists(
+        st.tuples(st.sampled_from(GOLDEN_PATHS), JSON_VALUES, st.booleans()), min_size=1, max_size=4
+    )
+)
 def test_fuzz_fields_of_the_golden_file(changes):
     doc = golden_doc()
     for path, value, delete in changes:
@@ -447,6 +547,7 @@ def test_document_round_trip_is_stable():
 
 def test_the_documented_example_is_a_valid_project():
     from sv3dvision.resources import resource_path
+
     text = resource_path("docs", "project-file.md").read_text(encoding="utf-8")
     block = text.split("```json", 1)[1].split("```", 1)[0]
     doc = json.loads(block)
@@ -458,6 +559,7 @@ def test_the_documented_example_is_a_valid_project():
 
 def test_atomic_write_keeps_the_permissions_of_the_replaced_file(tmp_path: Path):
     from sv3dvision.io.atomic import atomic_write_text
+
     target = tmp_path / "p.json"
     target.write_text("old")
     os.chmod(target, 0o640)

@@ -1,4 +1,5 @@
 """Labels, reference values and repeated takes of measurements (issue 5) in the project file."""
+
 from __future__ import annotations
 
 import json
@@ -22,8 +23,10 @@ def test_label_reference_value_and_takes_survive_save_and_reload(tmp_path: Path)
     m = project.measurements[0]
     m.label = "door height (left)"
     m.reference_value = 2.0333
-    m.takes = [Take(xy={m.points[1]: (1107.0, 71.5)}, operator="op1"),
-               Take(xy={m.points[0]: (1093.0, 574.0), m.points[1]: (1107.3, 70.9)})]
+    m.takes = [
+        Take(xy={m.points[1]: (1107.0, 71.5)}, operator="op1"),
+        Take(xy={m.points[0]: (1093.0, 574.0), m.points[1]: (1107.3, 70.9)}),
+    ]
     out = tmp_path / "p.json"
     save_project(project, out)
     again = load_project(out, with_image=False).project
@@ -43,8 +46,10 @@ def test_a_take_naming_a_point_outside_its_measurement_is_refused(tmp_path: Path
         load_project(path, with_image=False)
 
 
-@pytest.mark.parametrize("key, value", [("label", "two\nlines"), ("reference_value", "tall"),
-                                        ("takes", [{"operator": "x"}])])
+@pytest.mark.parametrize(
+    "key, value",
+    [("label", "two\nlines"), ("reference_value", "tall"), ("takes", [{"operator": "x"}])],
+)
 def test_bad_optional_measurement_keys_are_refused_naming_the_field(tmp_path: Path, key, value):
     doc = _sample_document()
     doc["measurements"][0][key] = value

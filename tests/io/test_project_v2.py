@@ -1,5 +1,6 @@
 """Schema version 2: the migration from 1, the golden files of both versions, the camera
 profile a project names and the focal length prior (``focal_sigma_px``)."""
+
 from __future__ import annotations
 
 import json
@@ -23,8 +24,13 @@ def _doc(name: str) -> dict:
 
 @pytest.fixture
 def workdir(tmp_path: Path) -> Path:
-    for name in ("project_v1.json", "project_v1.png", "project_v2.json",
-                 "project_v2_profile.json", "camera_v1.json"):
+    for name in (
+        "project_v1.json",
+        "project_v1.png",
+        "project_v2.json",
+        "project_v2_profile.json",
+        "camera_v1.json",
+    ):
         shutil.copy(DATA / name, tmp_path / name)
     return tmp_path
 
@@ -69,8 +75,9 @@ def test_the_exif_prior_golden_file():
     cam = load_project(DATA / "project_v2.json").project.camera
     assert (cam.focal_px, cam.focal_source) == (520.0, "exif")
     assert cam.focal_sigma_px == pytest.approx(0.038 * 520.0)
-    assert camera_prior(load_project(DATA / "project_v2.json").project).focal_sigma_px == \
-        pytest.approx(19.76)
+    assert camera_prior(
+        load_project(DATA / "project_v2.json").project
+    ).focal_sigma_px == pytest.approx(19.76)
 
 
 def test_a_named_profile_gives_the_prior_its_values_and_covariance():
@@ -101,16 +108,21 @@ def _with_camera(change) -> dict:
     return doc
 
 
-@pytest.mark.parametrize("change, message", [
-    (lambda c: c.update(focal_px=500.0), "camera.focal_px: must be null when camera.profile"),
-    (lambda c: c.update(k1=-0.1), "camera.k1: must be 0 when camera.profile"),
-    (lambda c: c["profile"].update(image_size=[480, 640]), "the profile is for 480x640 photos"),
-    (lambda c: c["profile"]["covariance"][0].__setitem__(1, 3.0), "must be symmetric"),
-    (lambda c: c["profile"].pop("covariance"), 'camera.profile: missing key "covariance"'),
-    (lambda c: (c.pop("profile"), c.update(focal_sigma_px=3.0)),
-     "camera.focal_sigma_px: needs camera.focal_px"),
-    (lambda c: c.update(focal_source="guess"), "camera.focal_source"),
-])
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        (lambda c: c.update(focal_px=500.0), "camera.focal_px: must be null when camera.profile"),
+        (lambda c: c.update(k1=-0.1), "camera.k1: must be 0 when camera.profile"),
+        (lambda c: c["profile"].update(image_size=[480, 640]), "the profile is for 480x640 photos"),
+        (lambda c: c["profile"]["covariance"][0].__setitem__(1, 3.0), "must be symmetric"),
+        (lambda c: c["profile"].pop("covariance"), 'camera.profile: missing key "covariance"'),
+        (
+            lambda c: (c.pop("profile"), c.update(focal_sigma_px=3.0)),
+            "camera.focal_sigma_px: needs camera.focal_px",
+        ),
+        (lambda c: c.update(focal_source="guess"), "camera.focal_source"),
+    ],
+)
 def test_inconsistent_camera_blocks_are_refused(change, message):
     with pytest.raises(ProjectError, match=message):
         project_from_document(_with_camera(change), DATA)

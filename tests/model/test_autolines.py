@@ -1,5 +1,6 @@
 """The automatic extraction's result enters the project: lines of the axes left out, and a
 k1 it estimated, with its σ, so the solve propagates it (not "taken as exact")."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -45,9 +46,12 @@ def test_extracted_axes_are_recorded_and_their_vp_sigma_is_capped_in_the_solve()
 
     from sv3dvision.core.auto_uncertainty import N_INDEPENDENT, effective_number
     from sv3dvision.core.solve import solve_scene
+
     r = _distorted_room_result()
     p = Project(image=ImageRef("room.png", width=640, height=480))
-    p.vanishing_lines["Z"] = [tuple(s) for s in np.asarray(r.segments)[np.asarray(r.labels) == "Z"][:6]]
+    p.vanishing_lines["Z"] = [
+        tuple(s) for s in np.asarray(r.segments)[np.asarray(r.labels) == "Z"][:6]
+    ]
     filled = apply_auto_lines(p, r)
     assert filled == ["X", "Y"] and p.extracted_axes == ["X", "Y"]
     inp = scene_inputs(p)
@@ -59,4 +63,7 @@ def test_extracted_axes_are_recorded_and_their_vp_sigma_is_capped_in_the_solve()
         assert k > 2  # many segments: the cap bites
         assert np.allclose(capped[a].cov_tangent, k * formal[a].cov_tangent, rtol=1e-9)
         assert capped[a].n_independent == N_INDEPENDENT and formal[a].n_independent is None
-    assert np.allclose(capped["Z"].cov_tangent, formal["Z"].cov_tangent) and capped["Z"].n_independent is None
+    assert (
+        np.allclose(capped["Z"].cov_tangent, formal["Z"].cov_tangent)
+        and capped["Z"].n_independent is None
+    )

@@ -1,4 +1,5 @@
 """The undo stack: do/undo/redo, labels, clean state, merged drags, refused edits."""
+
 from __future__ import annotations
 
 import pytest
@@ -127,7 +128,10 @@ def test_remove_point_in_use_is_refused_and_names_the_users():
     p, stack = make_project(), CommandStack()
     with pytest.raises(ModelError) as info:
         stack.push(cmd.remove_point("A"), p)
-    assert str(info.value) == "points.A: still used by points.H.through, references[0], measurements[0]"
+    assert (
+        str(info.value)
+        == "points.A: still used by points.H.through, references[0], measurements[0]"
+    )
     stack.push(cmd.remove_measurement("pole"), p)
     stack.push(cmd.remove_point("H"), p)
     assert "H" not in p.points
@@ -186,7 +190,9 @@ def test_reference_and_measurement_edits():
     p, stack = make_project(), CommandStack()
     stack.push(cmd.set_reference(0, Reference(points=("A", "B"), length=2.5, sigma=0.0)), p)
     stack.push(cmd.add_reference(Reference(points=("A", "H"), length=1.8)), p)
-    stack.push(cmd.set_measurement("pole", Measurement(id="pole", kind="distance", points=("A", "H"))), p)
+    stack.push(
+        cmd.set_measurement("pole", Measurement(id="pole", kind="distance", points=("A", "H"))), p
+    )
     with pytest.raises(ModelError, match='no measurement "nope"'):
         stack.push(cmd.remove_measurement("nope"), p)
     with pytest.raises(ModelError, match=r"references\[5\]: no such reference"):

@@ -1,4 +1,5 @@
 """The controller: edits, re-solves, notifications; and Project -> SceneInputs."""
+
 from __future__ import annotations
 
 import json
@@ -119,7 +120,9 @@ def test_auto_solve_off_leaves_the_solution_stale_until_solve():
     def solver(inputs):
         calls.append(inputs)
         from sv3dvision.core.solve import solve_scene
+
         return solve_scene(inputs)
+
     c = Controller(golden_project(), auto_solve=False, solver=solver)
     assert c.solution is None and c.solution_stale and calls == []
     c.apply(cmd.move_point("A", (100.0, 400.0)))
@@ -150,6 +153,7 @@ def test_replace_starts_a_clean_history():
 
 def test_background_solution_is_accepted_only_for_its_revision():
     from sv3dvision.core.solve import solve_scene
+
     c = Controller(golden_project(), auto_solve=False)
     revision, inputs = c.inputs_for_background_solve()
     c.apply(cmd.move_point("H", (300.0, 100.0)))  # the user edits while the worker runs
@@ -169,7 +173,9 @@ def test_a_gesture_is_solved_once_at_its_end_with_auto_solve():
     def solver(inputs):
         calls.append(inputs)
         from sv3dvision.core.solve import solve_scene
+
         return solve_scene(inputs)
+
     c = Controller(golden_project(), solver=solver)
     assert len(calls) == 1 and c.solver is solver
     c.begin_gesture()

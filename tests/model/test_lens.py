@@ -1,4 +1,5 @@
 """model.lens: the lens of hand-drawn lines when none was given (never 0 as exact)."""
+
 from __future__ import annotations
 
 from sv3dvision.model.lens import apply_lens_estimate, estimate_project_lens, lens_unknown
@@ -9,8 +10,10 @@ from ..core.test_lens_from_photo import _photo
 
 
 def _project(lines) -> Project:
-    return Project(image=ImageRef("/nowhere/board.png", None, *cs.SIZE),
-                   vanishing_lines={a: [tuple(map(float, s)) for s in v] for a, v in lines.items()})
+    return Project(
+        image=ImageRef("/nowhere/board.png", None, *cs.SIZE),
+        vanishing_lines={a: [tuple(map(float, s)) for s in v] for a, v in lines.items()},
+    )
 
 
 def test_the_lens_of_drawn_lines_is_measured_on_the_photo():

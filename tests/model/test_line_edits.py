@@ -1,4 +1,5 @@
 """Edits of several vanishing lines at once (model.line_edits): one undo step each."""
+
 from __future__ import annotations
 
 import pytest

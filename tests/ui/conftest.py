@@ -1,4 +1,5 @@
 """GUI tests run headless: Qt's offscreen platform, chosen before Qt is imported."""
+
 import os
 
 os.environ["QT_QPA_PLATFORM"] = "offscreen"
@@ -22,6 +23,7 @@ def sample(tmp_path) -> Path:
 @pytest.fixture
 def settings(tmp_path):
     from PySide6.QtCore import QSettings
+
     return QSettings(str(tmp_path / "settings.ini"), QSettings.IniFormat)
 
 
@@ -52,6 +54,7 @@ def make_window(qtbot, settings):
 
     yield make
     import shiboken6
+
     threads = []
     for w in made:
         w.prompts = ScriptedPrompts(unsaved_changes="discard")
@@ -86,7 +89,9 @@ def _collect_qt_garbage():
     (a wrapper finalised late can touch a C++ object that is gone)."""
     yield
     import gc
+
     from PySide6.QtCore import QCoreApplication, QEvent
+
     if QCoreApplication.instance() is not None:
         QCoreApplication.sendPostedEvents(None, QEvent.DeferredDelete)
         QCoreApplication.processEvents()

@@ -1,5 +1,6 @@
 """Auto-extract on the sample with a determinate progress bar, and Cancel that stops the
 worker thread at the next stage boundary (pytest-qt, offscreen)."""
+
 from __future__ import annotations
 
 import threading
@@ -29,7 +30,9 @@ def _snapshot(w):
 def test_progress_bar_follows_the_stages(make_window, sample, qtbot):
     w = _open(make_window, sample)
     seen, bar = [], []
-    w.extractor.progress.connect(lambda s, f: (seen.append((s, f)), bar.append(w.auto_panel.progress.value())))
+    w.extractor.progress.connect(
+        lambda s, f: (seen.append((s, f)), bar.append(w.auto_panel.progress.value()))
+    )
     w.run_auto_extract(w.auto_panel.params(), list(AXES))
     assert w.auto_panel.progress.maximum() > w.auto_panel.progress.minimum()  # determinate
     settle(w)

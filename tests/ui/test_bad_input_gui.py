@@ -1,6 +1,7 @@
 """The window opens bad photos and projects through the same io functions as the command
 line: each is one clear message (prompts.error), the window stays usable, and an unusual but
 valid photo (rotated, 16-bit, CMYK) is shown as a viewer shows it."""
+
 from __future__ import annotations
 
 import json
@@ -16,8 +17,10 @@ BAD = {
     "text.jpg": (b"a text file renamed\n" * 10, "not an image file"),
     "bomb.png": (png_bomb(40_000, 40_000, real_data=False), "megapixels"),
     "broken.json": (b'{"schema": "sv3dvision.project", "schema_', "not valid JSON"),
-    "future.json": (json.dumps({"schema": "sv3dvision.project", "schema_version": 99}).encode(),
-                    "newer than this program"),
+    "future.json": (
+        json.dumps({"schema": "sv3dvision.project", "schema_version": 99}).encode(),
+        "newer than this program",
+    ),
 }
 
 
@@ -37,9 +40,11 @@ def test_bad_files_are_one_message_and_the_window_stays_usable(make_window, samp
 @pytest.mark.parametrize("kind", ["rotated", "png16", "cmyk"])
 def test_unusual_photos_are_shown_as_a_viewer_shows_them(make_window, tmp_path, kind):
     rgb = scene(120, 160)
-    data = {"rotated": lambda: jpeg(rgb, orientation=8),
-            "png16": lambda: png16(120, 160)[0],
-            "cmyk": lambda: encode(rgb, "JPEG", mode="CMYK", quality=95)}[kind]()
+    data = {
+        "rotated": lambda: jpeg(rgb, orientation=8),
+        "png16": lambda: png16(120, 160)[0],
+        "cmyk": lambda: encode(rgb, "JPEG", mode="CMYK", quality=95),
+    }[kind]()
     path = tmp_path / f"{kind}.img"
     path.write_bytes(data)
     w = make_window()
@@ -48,7 +53,10 @@ def test_unusual_photos_are_shown_as_a_viewer_shows_them(make_window, tmp_path, 
     img = w.image_file
     # stored 160 x 120; orientation 8 (turn 90 degrees counter-clockwise) displays 120 x 160
     assert (img.width, img.height) == ((120, 160) if kind == "rotated" else (160, 120))
-    assert (w.controller.project.image.width, w.controller.project.image.height) == (img.width, img.height)
+    assert (w.controller.project.image.width, w.controller.project.image.height) == (
+        img.width,
+        img.height,
+    )
     shown = w.canvas.image  # the QImage on the canvas: the displayed raster, pixel for pixel
     assert (shown.width(), shown.height()) == (img.width, img.height)
     px = shown.pixelColor(2, img.height - 3)

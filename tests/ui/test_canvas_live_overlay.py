@@ -2,6 +2,7 @@
 rest from the cache, and nothing shown is stale after zoom, scroll, undo/redo, moves and
 deletions (the drawn pixels and the placed labels are compared with a canvas built afresh
 on the same state)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -16,8 +17,8 @@ from sv3dvision.model.project import Point
 from sv3dvision.resources import resource_path
 from sv3dvision.ui.canvas import ImageCanvas
 from sv3dvision.ui.label_layout import place_labels, replace_labels
-from sv3dvision.ui.window.document import qimage_from_bgr
 from sv3dvision.ui.measure_tools import MeasureTools
+from sv3dvision.ui.window.document import qimage_from_bgr
 
 
 def _intersect(a, b) -> bool:
@@ -38,9 +39,15 @@ def rig(qtbot):
         canvas.set_image(image)
         canvas.set_solution(controller.solution, controller.project)
         return canvas
+
     canvas = make()
-    controller.subscribe(lambda c, ch: canvas.set_solution(c.solution, c.project)
-                         if ch.kind in ("project", "edit", "undo", "redo", "solved") else None)
+    controller.subscribe(
+        lambda c, ch: (
+            canvas.set_solution(c.solution, c.project)
+            if ch.kind in ("project", "edit", "undo", "redo", "solved")
+            else None
+        )
+    )
     tools = MeasureTools(controller, canvas)
     tools.liveValues.connect(canvas.set_live_values)
     return controller, canvas, tools, make
@@ -71,14 +78,14 @@ def _same_as_fresh(canvas, make, tools=None) -> None:
     img, ref = _frame(canvas), _frame(fresh)
     assert _labels(canvas) == _labels(fresh)
     # the overlays (markers and lines), away from every label box of either canvas
-    x = np.frombuffer(img.constBits(), np.uint8).reshape(img.height(), -1, 4)[:, :img.width()]
-    y = np.frombuffer(ref.constBits(), np.uint8).reshape(ref.height(), -1, 4)[:, :ref.width()]
+    x = np.frombuffer(img.constBits(), np.uint8).reshape(img.height(), -1, 4)[:, : img.width()]
+    y = np.frombuffer(ref.constBits(), np.uint8).reshape(ref.height(), -1, 4)[:, : ref.width()]
     mask = np.ones(x.shape[:2], bool)
     for c in (canvas, fresh):
         for box, _leader, anchor, *_ in c.labels.placed:
             x0, y0 = int(min(box[0], anchor[0])) - 2, int(min(box[1], anchor[1])) - 2
             x1, y1 = int(max(box[2], anchor[0])) + 3, int(max(box[3], anchor[1])) + 3
-            mask[max(y0, 0):max(y1, 0), max(x0, 0):max(x1, 0)] = False
+            mask[max(y0, 0) : max(y1, 0), max(x0, 0) : max(x1, 0)] = False
     diff = np.abs(x.astype(int) - y.astype(int)).max(axis=2)
     assert mask.mean() > 0.5
     bad = np.argwhere((diff > 40) & mask)
@@ -110,16 +117,20 @@ def test_a_drag_draws_the_moving_point_live_and_keeps_the_rest_cached(rig):
             assert f"{values[mid]:.3f}"[:4] in texts[("m", k)]
     _same_as_fresh(canvas, make, tools)
     # a later move: only the live item changes; the static labels keep their boxes
-    static = {p[6]: p[0] for p in canvas.labels.placed if p[6] != ("p", name)
-              and not (p[6][0] == "m" and set(a.measurements[p[6][1]][3]) & {name})}
+    static = {
+        p[6]: p[0]
+        for p in canvas.labels.placed
+        if p[6] != ("p", name) and not (p[6][0] == "m" and set(a.measurements[p[6][1]][3]) & {name})
+    }
     tools.drag_move((x0 + 9.0, y0 + 5.0))
     canvas.viewport().repaint()
     moved = {p[6]: p[0] for p in canvas.labels.placed if p[6] in static}
     same = sum(np.allclose(static[k][1::2], moved[k][1::2]) for k in static)
     assert same >= 0.8 * len(static)
     boxes = [p[0] for p in canvas.labels.placed]
-    assert not any(_intersect(boxes[i], boxes[j])
-                   for i in range(len(boxes)) for j in range(i + 1, len(boxes)))
+    assert not any(
+        _intersect(boxes[i], boxes[j]) for i in range(len(boxes)) for j in range(i + 1, len(boxes))
+    )
     _same_as_fresh(canvas, make, tools)
     tools.drag_end()  # re-solves: everything drawn again, cached, from the new solution
     canvas.viewport().repaint()
@@ -131,8 +142,7 @@ def test_undo_redo_delete_zoom_and_scroll_after_a_drag_show_the_new_state(rig):
     controller, canvas, tools, make = rig
     controller.auto_solve = False  # the live values stay until something else moves
     project = controller.project
-    name = next(n for n in project.points
-                if any(n in m.points for m in project.measurements))
+    name = next(n for n in project.points if any(n in m.points for m in project.measurements))
     x0, y0 = project.points[name].xy
     tools.drag_start(name)
     tools.drag_move((x0 + 6.0, y0 + 2.0))
@@ -195,14 +205,16 @@ def test_replace_labels_keeps_unmoved_labels_and_places_the_moved_round_them():
     assert not any(_intersect(boxes2[i], boxes2[j]) for i in range(4) for j in range(i + 1, 4))
     # a kept box that now covers an obstacle (the dragged marker) is placed again
     marker = np.array([[boxes[3][0] + 5, boxes[3][1] + 2, boxes[3][0] + 15, boxes[3][1] + 12]])
-    boxes3, _ = replace_labels(anchors, sizes, viewport, marker,
-                               [(boxes[i], leader[i]) for i in range(4)])
+    boxes3, _ = replace_labels(
+        anchors, sizes, viewport, marker, [(boxes[i], leader[i]) for i in range(4)]
+    )
     assert not _intersect(boxes3[3], marker[0])
     np.testing.assert_allclose(boxes3[:3], boxes[:3])
 
 
 def test_the_loupe_shows_the_labels_of_what_it_magnifies(rig):
     from PySide6.QtCore import QPoint
+
     controller, canvas, tools, make = rig
     name, point = next(iter(controller.project.points.items()))
     u, v = point.xy

@@ -1,4 +1,5 @@
 """The Faces panel beside the 3-D view: entries that can be read in its narrow dock."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -18,7 +19,8 @@ def test_each_entry_shows_the_whole_name_on_its_own_line_and_all_in_its_tooltip(
     assert [it.data(Qt.UserRole) for it in items] == ["cabinet_front_area", "floor"]
     assert [it.text().splitlines() for it in items] == [
         ["cabinet_front_area", "wall_X, 4 corners, recorded"],
-        ["floor", "floor, 6 corners, proposed"]]
+        ["floor", "floor, 6 corners, proposed"],
+    ]
     assert items[0].toolTip().startswith("cabinet_front_area: wall_X, 4 corners, recorded")
     assert "c_TL, c_TR, c_BR, c_BL" in items[0].toolTip()
     assert "bounded by the photo" in items[1].toolTip()

@@ -1,4 +1,5 @@
 """`sv3dvision gui` from the command line: the screenshot mode, and user errors."""
+
 from __future__ import annotations
 
 import os
@@ -11,8 +12,13 @@ from PySide6.QtGui import QImage
 
 def _run(*args, env_extra=None):
     env = dict(os.environ, QT_QPA_PLATFORM="offscreen", **(env_extra or {}))
-    return subprocess.run([sys.executable, "-m", "sv3dvision", "gui", *args],
-                          capture_output=True, text=True, env=env, timeout=120)
+    return subprocess.run(
+        [sys.executable, "-m", "sv3dvision", "gui", *args],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=120,
+    )
 
 
 def test_screenshot_of_the_sample(sample, tmp_path):
@@ -42,22 +48,55 @@ def test_user_errors_are_one_line(tmp_path):
 def test_a_file_without_a_command_opens_the_gui(sample, tmp_path):
     """`sv3dvision PROJECT` is `sv3dvision gui PROJECT` (issue 4); --help and --version stay."""
     from sv3dvision.cli import default_to_gui
+
     assert default_to_gui([str(sample)]) == ["gui", str(sample)]
-    assert default_to_gui(["photo.jpg", "--screenshot", "x.png"]) == ["gui", "photo.jpg", "--screenshot", "x.png"]
+    assert default_to_gui(["photo.jpg", "--screenshot", "x.png"]) == [
+        "gui",
+        "photo.jpg",
+        "--screenshot",
+        "x.png",
+    ]
     for argv in (["--help"], ["--version"], ["export", "p.json", "o.glb"], ["gui"], []):
         assert default_to_gui(argv) == argv
     env = dict(os.environ, QT_QPA_PLATFORM="offscreen")
     out = tmp_path / "shot.png"
-    r = subprocess.run([sys.executable, "-m", "sv3dvision", str(sample), "--screenshot", str(out),
-                        "--size", "1000x700", "--show", "measurements"],
-                       capture_output=True, text=True, env=env, timeout=120)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "sv3dvision",
+            str(sample),
+            "--screenshot",
+            str(out),
+            "--size",
+            "1000x700",
+            "--show",
+            "measurements",
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=120,
+    )
     assert r.returncode == 0, r.stderr
     assert QImage(str(out)).width() == 1000
-    r = subprocess.run([sys.executable, "-m", "sv3dvision", "--version"], capture_output=True, text=True, timeout=60)
+    r = subprocess.run(
+        [sys.executable, "-m", "sv3dvision", "--version"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert r.returncode == 0 and r.stdout.startswith("sv3dvision ")
-    r = subprocess.run([sys.executable, "-m", "sv3dvision", "--help"], capture_output=True, text=True, timeout=60)
+    r = subprocess.run(
+        [sys.executable, "-m", "sv3dvision", "--help"], capture_output=True, text=True, timeout=60
+    )
     assert r.returncode == 0 and "export" in r.stdout
     # a missing file is still one line, now through the gui command
-    r = subprocess.run([sys.executable, "-m", "sv3dvision", str(tmp_path / "missing.json")],
-                       capture_output=True, text=True, env=env, timeout=60)
+    r = subprocess.run(
+        [sys.executable, "-m", "sv3dvision", str(tmp_path / "missing.json")],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=60,
+    )
     assert r.returncode == 2 and "no such file" in r.stderr and "Traceback" not in r.stderr

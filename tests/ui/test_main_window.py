@@ -1,4 +1,5 @@
 """The window driven through its real widgets (pytest-qt, offscreen)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -41,12 +42,14 @@ def test_open_sample_shows_lines_vps_and_camera(make_window, sample):
     # the panel shows the solved focal length with its σ, and never "nan"
     # (by the one formatter: σ to two significant digits, the value at the same decimal)
     from sv3dvision.app.presentation import with_sigma
+
     f_sigma = float(np.sqrt(sol.camera.cov_intrinsics[0, 0]))
     assert w.camera_panel.focal.text() == with_sigma(sol.camera.f, f_sigma, "px")
     assert " ± " in w.camera_panel.focal.text()
     he = sol.camera.horizon_edges  # and the horizon's heights at both edges, with σ
-    assert w.camera_panel.horizon.text() == (f"left {with_sigma(he.v[0], he.sigma[0])}, "
-                                             f"right {with_sigma(he.v[1], he.sigma[1])} px")
+    assert w.camera_panel.horizon.text() == (
+        f"left {with_sigma(he.v[0], he.sigma[0])}, right {with_sigma(he.v[1], he.sigma[1])} px"
+    )
     text = _all_text(w).lower()
     assert "nan" not in text and "inf " not in text
     assert "room.jpg" in w.evidence.fields["file"].text()
@@ -165,6 +168,7 @@ def test_lock_the_focal_length(make_window, sample, qtbot):
 def test_a_typed_k1_drops_the_sigma_of_an_estimate(make_window, sample):
     # an estimated k1 carries its σ (propagated); a value the user types is taken as exact
     from sv3dvision.model.commands import set_camera
+
     w = open_sample(make_window, sample)
     panel = w.camera_panel
     w.controller.apply(set_camera(k1=-0.031, k_sigma=(0.002, 0.0)))
@@ -234,6 +238,7 @@ def test_geometry_view_shows_the_construction(make_window, sample):
 def test_problems_in_plain_words_and_no_nan(make_window, sample):
     w = open_sample(make_window, sample)
     from sv3dvision.model.line_edits import remove_lines
+
     w.apply(remove_lines([("X", i) for i in range(5)] + [("Y", i) for i in range(5)]))
     settle(w)
     sol = w.controller.solution
@@ -255,7 +260,9 @@ def test_open_a_photo_extracts_lines_automatically(make_window, sample):
     # the extraction's outliers stay visible, grey, in their own group
     auto = w.controller.project.vanishing_lines
     assert counts[OUTLIER] > 0 and len(w.canvas.layers[OUTLIER].segments) >= counts[OUTLIER]
-    assert not set(map(tuple, w.canvas._lines[OUTLIER].tolist())) & {s for a in AXES for s in auto[a]}
+    assert not set(map(tuple, w.canvas._lines[OUTLIER].tolist())) & {
+        s for a in AXES for s in auto[a]
+    }
     w.act_undo.trigger()
     assert all(_counts(w)[a] == 0 for a in AXES)
 
@@ -275,7 +282,9 @@ def test_cancel_auto_extract_changes_nothing(make_window, sample):
 
 def test_many_segments_on_a_big_image(make_window, tmp_path):
     import cv2
+
     from sv3dvision.model.commands import set_lines
+
     rng = np.random.default_rng(1)
     img = (rng.random((2000, 3008, 3)) * 255).astype(np.uint8)
     path = tmp_path / "big.png"
@@ -285,7 +294,11 @@ def test_many_segments_on_a_big_image(make_window, tmp_path):
     segs = {a: [tuple(s) for s in rng.uniform(0, 2000, (700, 4))] for a in AXES}
     for a in AXES:
         w.apply(set_lines(a, segs[a]))
-    assert sum(len(w.canvas.layers[a].segments) + 0 for a in AXES) + len(w.canvas.layers[OUTLIER].segments) == 2100
+    assert (
+        sum(len(w.canvas.layers[a].segments) + 0 for a in AXES)
+        + len(w.canvas.layers[OUTLIER].segments)
+        == 2100
+    )
     u1, v1, u2, v2 = segs["Y"][10]
     hit = w.canvas.hit_line(QPointF((u1 + u2) / 2, (v1 + v2) / 2))
     assert hit is not None and hit[0] in AXES
@@ -310,6 +323,7 @@ def test_loupe_and_zoom(make_window, sample, qtbot):
 def test_drop_a_file_opens_it(make_window, sample):
     from PySide6.QtCore import QMimeData, QUrl
     from PySide6.QtGui import QDropEvent
+
     w = make_window()
     mime = QMimeData()
     mime.setUrls([QUrl.fromLocalFile(str(sample))])
@@ -323,10 +337,14 @@ def test_drop_a_file_opens_it(make_window, sample):
 
 def test_picking_a_row_highlights_the_line(make_window, sample):
     from PySide6.QtCore import QItemSelectionModel
+
     w = open_sample(make_window, sample)
     tree, model = w.inspector.tree, w.inspector.model
-    tree.selectionModel().select(model.line_index("Y", 4),
-                                 QItemSelectionModel.ClearAndSelect | QItemSelectionModel.Rows)
+    tree.selectionModel().select(
+        model.line_index("Y", 4), QItemSelectionModel.ClearAndSelect | QItemSelectionModel.Rows
+    )
     assert w.canvas.selected == [("Y", 4)]
-    np.testing.assert_allclose(w.canvas.selection_item.segments[0], w.controller.project.vanishing_lines["Y"][4])
+    np.testing.assert_allclose(
+        w.canvas.selection_item.segments[0], w.controller.project.vanishing_lines["Y"][4]
+    )
     assert w.canvas.selection_item.handles

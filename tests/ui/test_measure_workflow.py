@@ -1,5 +1,6 @@
 """The measurement workflow on the shipped sample: tools, reference, table, undo/redo,
 save/reload, repeated takes (pytest-qt, QT_QPA_PLATFORM=offscreen)."""
+
 from __future__ import annotations
 
 import json
@@ -9,7 +10,6 @@ os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-
 from PySide6.QtCore import QPoint, Qt  # noqa: E402
 from PySide6.QtGui import QGuiApplication  # noqa: E402
 from PySide6.QtWidgets import QGraphicsScene, QGraphicsView  # noqa: E402
@@ -22,7 +22,7 @@ from sv3dvision.model import commands  # noqa: E402
 from sv3dvision.model.controller import Controller  # noqa: E402
 from sv3dvision.resources import resource_path  # noqa: E402
 from sv3dvision.ui.measure_tools import MeasureTools, ReferenceDialog, vertical_snap  # noqa: E402
-from sv3dvision.ui.measurement_table import COL, MeasurementTable, SORT_ROLE  # noqa: E402
+from sv3dvision.ui.measurement_table import COL, SORT_ROLE, MeasurementTable  # noqa: E402
 from sv3dvision.ui.prompts import ScriptedPrompts  # noqa: E402
 
 SAMPLE = resource_path("samples", "room.project.json")
@@ -146,23 +146,62 @@ def test_every_measurement_action_undoes_and_redoes(blank):
         actions.append((label, before, after))
 
     act("floor point", lambda: (tools.set_tool("floor"), tools.click((700.0, 900.0))))
-    act("vertical line", lambda: (tools.set_tool("vertical_line"), tools.click(px("rug_0")),
-                                  tools.click((919.0, 700.0))))
-    act("wall", lambda: (tools.set_tool("vertical"), tools.click(px("door_open_BL")),
-                         tools.click(px("door_open_BR")), tools.click(px("door_open_TR"))))
-    act("horizontal", lambda: (tools.set_tool("horizontal"), tools.click((919.0, 700.0)),
-                               tools.click((980.0, 690.0))))
-    act("X plane", lambda: (tools.set_tool("X"), tools.click(px("door_open_BL")),
-                            tools.click(px("door_open_TL"))))
-    act("distance", lambda: (tools.set_tool("distance"), tools.click(px("rug_0")),
-                             tools.click(px("rug_1"))))
-    act("angle", lambda: (tools.set_tool("angle"), tools.click(px("rug_0")),
-                          tools.click(px("rug_2")), tools.click(px("rug_1"))))
-    act("reference", lambda: (tools.set_tool("reference"), tools.click(px("rug_0")),
-                              tools.click(px("rug_1"))))
+    act(
+        "vertical line",
+        lambda: (
+            tools.set_tool("vertical_line"),
+            tools.click(px("rug_0")),
+            tools.click((919.0, 700.0)),
+        ),
+    )
+    act(
+        "wall",
+        lambda: (
+            tools.set_tool("vertical"),
+            tools.click(px("door_open_BL")),
+            tools.click(px("door_open_BR")),
+            tools.click(px("door_open_TR")),
+        ),
+    )
+    act(
+        "horizontal",
+        lambda: (
+            tools.set_tool("horizontal"),
+            tools.click((919.0, 700.0)),
+            tools.click((980.0, 690.0)),
+        ),
+    )
+    act(
+        "X plane",
+        lambda: (
+            tools.set_tool("X"),
+            tools.click(px("door_open_BL")),
+            tools.click(px("door_open_TL")),
+        ),
+    )
+    act(
+        "distance",
+        lambda: (tools.set_tool("distance"), tools.click(px("rug_0")), tools.click(px("rug_1"))),
+    )
+    act(
+        "angle",
+        lambda: (
+            tools.set_tool("angle"),
+            tools.click(px("rug_0")),
+            tools.click(px("rug_2")),
+            tools.click(px("rug_1")),
+        ),
+    )
+    act(
+        "reference",
+        lambda: (tools.set_tool("reference"), tools.click(px("rug_0")), tools.click(px("rug_1"))),
+    )
     mid = project.measurements[0].id
     act("label", lambda: table.model.setData(table.model.index(0, COL["label"]), "person"))
-    act("reference value", lambda: table.model.setData(table.model.index(0, COL["reference"]), "1.8643"))
+    act(
+        "reference value",
+        lambda: table.model.setData(table.model.index(0, COL["reference"]), "1.8643"),
+    )
     act("take", lambda: (table.select_measurement(mid), table.record_take("op1")))
     act("point sigma", lambda: tools.set_point_sigma(0.5))
     floor = next(n for n, p in project.points.items() if p.on == "floor")
@@ -176,6 +215,7 @@ def test_every_measurement_action_undoes_and_redoes(blank):
         for k in range(5):
             tools.drag_move((x + k, y + 0.5 * k))
         tools.drag_end()
+
     act("drag (one step)", drag)
 
     for label, before, _after in reversed(actions):
@@ -190,7 +230,9 @@ def test_every_measurement_action_undoes_and_redoes(blank):
 
 def load_json(controller) -> str:
     from pathlib import Path
+
     from sv3dvision.io.project import document_from_project
+
     return json.dumps(document_from_project(controller.project, Path(SAMPLE)), sort_keys=True)
 
 
@@ -204,13 +246,17 @@ def test_save_and_reload_keeps_every_measurement(blank, tmp_path):
     table.model.setData(table.model.index(0, COL["reference"]), "1.8643")
     table.select_measurement(table.model.rows[0].id)
     assert table.record_take("op1")
-    before = [(r.id, r.label, r.kind, r.points, r.value, r.sigma, r.reference) for r in table.model.rows]
+    before = [
+        (r.id, r.label, r.kind, r.points, r.value, r.sigma, r.reference) for r in table.model.rows
+    ]
     path = tmp_path / "room.project.json"
     save_project(controller.project, path)
     loaded = load_project(path, with_image=False).project
     again = Controller(loaded)
     table2 = MeasurementTable(again)
-    after = [(r.id, r.label, r.kind, r.points, r.value, r.sigma, r.reference) for r in table2.model.rows]
+    after = [
+        (r.id, r.label, r.kind, r.points, r.value, r.sigma, r.reference) for r in table2.model.rows
+    ]
     assert [a[:4] + (a[6],) for a in after] == [b[:4] + (b[6],) for b in before]
     np.testing.assert_allclose([a[4] for a in after], [b[4] for b in before], rtol=1e-9)
     np.testing.assert_allclose([a[5] for a in after], [b[5] for b in before], rtol=1e-6)
@@ -235,7 +281,9 @@ def test_repeated_takes_give_mean_S_student_t_and_discrepancy(blank):
     assert len(values) == 5 and len(set(np.round(values, 9))) == 5
     expect = repeat_statistics(values, 1.8643)
     st = row.takes.statistics
-    assert (st.mean, st.S, st.half_width) == pytest.approx((expect.mean, expect.S, expect.half_width))
+    assert (st.mean, st.S, st.half_width) == pytest.approx(
+        (expect.mean, expect.S, expect.half_width)
+    )
     assert row.discrepancy == pytest.approx(expect.mean - 1.8643)
     # each take is the value the full solve gives for that take's positions
     for take, value in zip(controller.project.measurements[0].takes, values):
@@ -244,6 +292,7 @@ def test_repeated_takes_give_mean_S_student_t_and_discrepancy(blank):
         assert value == pytest.approx(full, abs=1e-9)
     text = table.model.index(table.model.row_of(h.id), COL["t_interval"]).data()
     from sv3dvision.app.presentation import value_sigma_texts
+
     hw = value_sigma_texts(expect.half_width, expect.half_width, "m")[0]
     assert text.startswith(f"±{hw}  [") and len(hw.split(".")[1]) >= 2  # 2 significant digits
     # the discrepancy is small against the prediction interval (the paper's validation)
@@ -257,7 +306,9 @@ def test_sorting_csv_copy_and_selection_signal(blank, qtbot):
     tools.click(px("rug_0"))
     tools.click(px("rug_1"))
     table.view.sortByColumn(COL["value"], Qt.DescendingOrder)
-    values = [table.proxy.index(r, COL["value"]).data(SORT_ROLE) for r in range(table.proxy.rowCount())]
+    values = [
+        table.proxy.index(r, COL["value"]).data(SORT_ROLE) for r in range(table.proxy.rowCount())
+    ]
     assert values == sorted(values, reverse=True)
     with qtbot.waitSignal(table.measurementsSelected) as sig:
         table.select_measurement("area1")
@@ -309,6 +360,7 @@ def test_tools_on_a_graphics_view_with_real_mouse_events(qtbot):
 
     def vp(xy):
         return view.mapFromScene(*xy)
+
     tools.set_tool("floor")
     qtbot.mouseClick(view.viewport(), Qt.LeftButton, pos=vp((700.0, 900.0)))
     assert len(controller.project.points) == n_points + 1
@@ -327,6 +379,7 @@ def test_tools_on_a_graphics_view_with_real_mouse_events(qtbot):
 
 def test_constraint_editor_shows_and_changes_a_points_constraint(blank, qtbot):
     from sv3dvision.ui.measure_tools import ConstraintEditor
+
     controller, tools, table = blank
     place_reference_height_and_area(tools)
     editor = ConstraintEditor(tools)

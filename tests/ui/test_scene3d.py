@@ -1,4 +1,5 @@
 """The 3-D scene builder (pure pyvista, rendered off screen: no X needed)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -27,8 +28,16 @@ def _items(items):
 def test_textured_scene_has_axes_grid_frustum_photo_points_and_labels(solved):
     project, solution, rgb = solved
     items = _items(scene3d.build_scene(project, solution, rgb, "textured"))
-    for name in ("axis_X", "axis_Y", "axis_Z", "floor_grid", "camera_frustum", "camera_image",
-                 "points", "labels:measurements"):
+    for name in (
+        "axis_X",
+        "axis_Y",
+        "axis_Z",
+        "floor_grid",
+        "camera_frustum",
+        "camera_image",
+        "points",
+        "labels:measurements",
+    ):
         assert name in items, name
     photo, kw = items["camera_image"]
     assert isinstance(kw["texture"], pv.Texture)
@@ -132,9 +141,15 @@ def test_views_along_the_axes_use_parallel_projection(solved):
         plotter.close()
 
 
-@pytest.mark.parametrize("value, sigma, unit, text", [
-    (1.86431, 0.02737, "m", "1.864 ± 0.027 m"), (108.78, 0.63, "deg", "108.78 ± 0.63°"),
-    (0.7531, None, "m^2", "0.753 m²"), (None, None, "m", "—")])
+@pytest.mark.parametrize(
+    "value, sigma, unit, text",
+    [
+        (1.86431, 0.02737, "m", "1.864 ± 0.027 m"),
+        (108.78, 0.63, "deg", "108.78 ± 0.63°"),
+        (0.7531, None, "m^2", "0.753 m²"),
+        (None, None, "m", "—"),
+    ],
+)
 def test_format_value(value, sigma, unit, text):
     assert scene3d.format_value(value, sigma, unit) == text
 
@@ -162,8 +177,10 @@ def test_overview_shows_the_whole_scene_in_any_window_shape(solved, size):
             assert 0.0 < z < 1.0  # in front of the viewpoint, inside the clipping range
             xy.append((x, y))
         xy = np.array(xy)
-        assert np.all(xy >= 0.02 * np.array([W, H])) and np.all(xy <= 0.98 * np.array([W, H])), \
-            (xy.min(axis=0), xy.max(axis=0))
+        assert np.all(xy >= 0.02 * np.array([W, H])) and np.all(xy <= 0.98 * np.array([W, H])), (
+            xy.min(axis=0),
+            xy.max(axis=0),
+        )
         extent = (xy.max(axis=0) - xy.min(axis=0)) / np.array([W, H])
         assert extent.max() > 0.8, extent  # framed, not lost in the middle
     finally:
@@ -217,8 +234,9 @@ def test_callouts_are_stacked_above_and_below_the_model_in_a_tall_window():
     assert not over.any()
 
 
-@pytest.mark.parametrize("size, fill", [((567, 200), 0.85), ((900, 220), 0.85),
-                                        ((1000, 700), 0.65), ((320, 600), 0.85)])
+@pytest.mark.parametrize(
+    "size, fill", [((567, 200), 0.85), ((900, 220), 0.85), ((1000, 700), 0.65), ((320, 600), 0.85)]
+)
 def test_overview_fills_the_view_with_the_model_and_keeps_its_values_off_it(solved, size, fill):
     """The dock at the default window size (567 x 200 px of view) and resized: the model
     (points, measurements, faces) spans most of the view along one side (framing the camera
@@ -241,8 +259,9 @@ def test_overview_fills_the_view_with_the_model_and_keeps_its_values_off_it(solv
         boxes = actors["labels:measurements"].boxes
         assert len(boxes) == len(project.measurements)
         # the model's outline on screen, y down as the label boxes
-        outline = np.array([[xy[:, 0].min(), H - xy[:, 1].max(),
-                             xy[:, 0].max(), H - xy[:, 1].min()]])
+        outline = np.array(
+            [[xy[:, 0].min(), H - xy[:, 1].max(), xy[:, 0].max(), H - xy[:, 1].min()]]
+        )
         assert not _overlaps(boxes, outline).any()
         over = _overlaps(boxes, boxes)
         np.fill_diagonal(over, 0)

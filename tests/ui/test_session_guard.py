@@ -1,6 +1,7 @@
 """sv3dvision.ui.recovery driving a real window (offscreen): autosave while there are unsaved
 changes, cleanup on save, recovery of a crashed session's snapshot in a new window, and
 locating a moved photo with its SHA-256 checked."""
+
 from __future__ import annotations
 
 import shutil
@@ -20,8 +21,13 @@ def _guard(window, folder, **answers):
     """A guard of its own (the window's is left alone), asking a ScriptedPrompts."""
     from sv3dvision.ui.prompts import ScriptedPrompts
     from sv3dvision.ui.recovery import SessionGuard
-    return SessionGuard(window, folder=folder, interval_s=3600,  # ticks are driven by the test
-                        prompts=ScriptedPrompts(**answers))
+
+    return SessionGuard(
+        window,
+        folder=folder,
+        interval_s=3600,  # ticks are driven by the test
+        prompts=ScriptedPrompts(**answers),
+    )
 
 
 def _edited(make_window, sample):
@@ -41,6 +47,7 @@ def test_autosave_while_dirty_and_cleanup_on_save(make_window, sample, tmp_path)
     # What MainWindow.save_to does for the guard (write, mark saved). Calling w.save_to here
     # made the window's teardown segfault in a full tests/ui run (3 of 3 runs; reported).
     from sv3dvision.io.project import save_project
+
     save_project(w.controller.project, sample)
     w.controller.mark_saved()
     guard.tick()
@@ -99,6 +106,7 @@ def test_a_moved_photo_is_located_and_checked(make_window, sample, tmp_path):
     other = tmp_path / "other.jpg"
     import cv2
     import numpy as np
+
     h, w_ = cv2.imread(str(photos / "room.jpg")).shape[:2]
     cv2.imwrite(str(other), np.full((h, w_, 3), 90, np.uint8))  # same size, another photo
     w = make_window()  # the window's own guard asks its ScriptedPrompts: it declines
@@ -108,10 +116,13 @@ def test_a_moved_photo_is_located_and_checked(make_window, sample, tmp_path):
     assert [q for q, _ in w.prompts.asked] == ["locate_photo"]
     offered = iter([str(other), str(photos / "room.jpg")])
     confirmations = []
-    guard = _guard(w, tmp_path / "autosave",
-                   locate_photo=lambda missing: missing.name == "room.jpg",
-                   photo_file=lambda start: next(offered),
-                   use_different_photo=lambda c: (confirmations.append(c.verdict), False)[1])
+    guard = _guard(
+        w,
+        tmp_path / "autosave",
+        locate_photo=lambda missing: missing.name == "room.jpg",
+        photo_file=lambda start: next(offered),
+        use_different_photo=lambda c: (confirmations.append(c.verdict), False)[1],
+    )
     candidate = guard.document_opened()
     assert confirmations == ["different"]  # the wrong file was flagged and declined
     assert candidate is not None and candidate.verdict == "match"

@@ -1,6 +1,7 @@
 """ui.window.jobs.SolveScheduler, the one place the GUI starts a solve: it runs the
 controller's own solver off the GUI thread, follows the controller's edits, coalesces a
 burst into one more solve, and never shows a result computed for another document."""
+
 from __future__ import annotations
 
 import threading
@@ -102,6 +103,7 @@ def test_a_result_for_the_previous_document_is_never_shown(scheduler, qtbot):
 
 def test_the_window_solves_only_through_its_scheduler(make_window, qtbot):
     from .conftest import settle
+
     w = make_window()
     assert w.open_path(SAMPLE)
     settle(w)

@@ -6,6 +6,7 @@ platform (tests/ui/view3d_child.py): on $DISPLAY when there is one (CI runs the 
 xvfb-run), else under a private ``xvfb-run -a``. Skipped, with the reason, only when no X
 display can be had at all.
 """
+
 from __future__ import annotations
 
 import json
@@ -26,8 +27,10 @@ def _command(extra: list[str]) -> list[str]:
         return base
     xvfb = shutil.which("xvfb-run")
     if xvfb is None:
-        pytest.skip("no X display: $DISPLAY is not set and xvfb-run is not installed "
-                    "(apt-get install xvfb xauth); the QtInteractor 3-D view needs X")
+        pytest.skip(
+            "no X display: $DISPLAY is not set and xvfb-run is not installed "
+            "(apt-get install xvfb xauth); the QtInteractor 3-D view needs X"
+        )
     return [xvfb, "-a", "-s", "-screen 0 1280x1024x24", *base]
 
 
@@ -38,8 +41,9 @@ def report(tmp_path_factory) -> dict:
     # the child imports sv3dvision from this checkout, not from wherever it is installed
     root = str(CHILD.parents[2])
     env["PYTHONPATH"] = os.pathsep.join([root] + [p for p in [env.get("PYTHONPATH")] if p])
-    proc = subprocess.run(_command([str(shot)]), capture_output=True, text=True, env=env,
-                          timeout=300)
+    proc = subprocess.run(
+        _command([str(shot)]), capture_output=True, text=True, env=env, timeout=300
+    )
     if proc.returncode != 0 and "could not connect to display" in proc.stderr.lower():
         pytest.skip(f"no X display could be started: {proc.stderr.strip().splitlines()[-1]}")
     assert proc.returncode == 0, proc.stderr[-3000:]
@@ -55,8 +59,14 @@ def test_runs_on_a_real_x_display(report):
 
 def test_camera_frustum_is_textured_with_the_photo(report):
     assert report["textured"]
-    for name in ("camera_frustum", "camera_image", "points", "floor_grid", "axis_Z",
-                 "measurement:person_height"):
+    for name in (
+        "camera_frustum",
+        "camera_image",
+        "points",
+        "floor_grid",
+        "axis_Z",
+        "measurement:person_height",
+    ):
         assert name in report["actors"], name
 
 

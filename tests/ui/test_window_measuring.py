@@ -1,6 +1,7 @@
 """Issues 5 and 6 through the MAIN WINDOW (pytest-qt, offscreen): measuring on the sample and
 reading the table, undo/redo, save/reload of measurements and outlier lines, File > Export
 and File > Report, the shortcuts, the View menu and the saved layout."""
+
 from __future__ import annotations
 
 import json
@@ -18,7 +19,12 @@ from sv3dvision.ui.canvas import OUTLIER
 from sv3dvision.ui.measurement_table import COL
 
 from .conftest import settle
-from .test_measure_workflow import place_reference_height_and_area, truth_value, typed_reference, world
+from .test_measure_workflow import (
+    place_reference_height_and_area,
+    truth_value,
+    typed_reference,
+    world,
+)
 
 
 @pytest.fixture
@@ -50,7 +56,9 @@ def rows_by_kind(w) -> dict:
     return {r.kind: r for r in w.table.model.rows}
 
 
-def test_reference_height_and_area_measured_in_the_window_read_from_its_table(make_window, blank_sample, qtbot):
+def test_reference_height_and_area_measured_in_the_window_read_from_its_table(
+    make_window, blank_sample, qtbot
+):
     w = open_window(make_window, blank_sample)
     assert w.table.model.rowCount() == 0
     place_reference_height_and_area(w.measure_tools)
@@ -80,10 +88,14 @@ def test_reference_height_and_area_measured_in_the_window_read_from_its_table(ma
     for _ in range(3):
         w.act_redo.trigger()
     settle(w)
-    assert set(rows_by_kind(w)) == {"height", "area"} and len(w.controller.project.points) == n_points
+    assert (
+        set(rows_by_kind(w)) == {"height", "area"} and len(w.controller.project.points) == n_points
+    )
 
 
-def test_a_real_click_with_the_floor_key_adds_a_point_and_selecting_a_row_highlights(make_window, sample, qtbot):
+def test_a_real_click_with_the_floor_key_adds_a_point_and_selecting_a_row_highlights(
+    make_window, sample, qtbot
+):
     w = open_window(make_window, sample)
     n = len(w.controller.project.points)
     w.canvas.setFocus()
@@ -136,13 +148,24 @@ def test_save_and_reload_keeps_measurements_and_outlier_lines(make_window, sampl
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("label_start,suffix", [("VRML 2.0, textured", ".wrl"), ("glTF binary", ".glb"),
-                                                ("Measurements as CSV", ".csv"), ("PLY", ".ply")])
-def test_export_from_the_file_menu_writes_the_files(make_window, sample, tmp_path, label_start, suffix):
+@pytest.mark.parametrize(
+    "label_start,suffix",
+    [
+        ("VRML 2.0, textured", ".wrl"),
+        ("glTF binary", ".glb"),
+        ("Measurements as CSV", ".csv"),
+        ("PLY", ".ply"),
+    ],
+)
+def test_export_from_the_file_menu_writes_the_files(
+    make_window, sample, tmp_path, label_start, suffix
+):
     w = open_window(make_window, sample)
     asked = []
     out = tmp_path / f"scene{suffix}"
-    w.prompts.set(save_path=lambda caption, suggestion, filt: (asked.append(suggestion), str(out))[1])
+    w.prompts.set(
+        save_path=lambda caption, suggestion, filt: (asked.append(suggestion), str(out))[1]
+    )
     action = next(a for a in w.export_menu.actions() if a.text().startswith(label_start))
     assert action.isEnabled()
     action.trigger()
@@ -155,6 +178,7 @@ def test_export_from_the_file_menu_writes_the_files(make_window, sample, tmp_pat
         assert all(m.id in text for m in w.controller.project.measurements)
     if suffix == ".glb":
         import trimesh
+
         scene = trimesh.load(out)
         assert len(scene.geometry) >= 1 and scene.camera is not None
 
@@ -162,7 +186,9 @@ def test_export_from_the_file_menu_writes_the_files(make_window, sample, tmp_pat
 @pytest.mark.slow
 def test_unticked_faces_are_left_out_of_the_export(make_window, sample, tmp_path, qtbot):
     import trimesh
+
     from sv3dvision.io.project import load_project
+
     w = open_window(make_window, sample)
     _faces_settled(w, qtbot)
     ids = [f.id for f in w.faces_panel.faces]
@@ -173,7 +199,9 @@ def test_unticked_faces_are_left_out_of_the_export(make_window, sample, tmp_path
         for fid in ids:
             w.faces_panel.set_ticked(fid, fid not in untick)
         _faces_settled(w, qtbot)  # the project records the ticks, solves again; the panel follows
-        assert sorted(f.id for f in w.faces_panel.confirmed()) == sorted(i for i in ids if i not in untick)
+        assert sorted(f.id for f in w.faces_panel.confirmed()) == sorted(
+            i for i in ids if i not in untick
+        )
         out = tmp_path / f"{name}.glb"
         assert w.export_to(out, "glb", "textured")
         wait_job(w)
@@ -181,7 +209,9 @@ def test_unticked_faces_are_left_out_of_the_export(make_window, sample, tmp_path
     assert any("floor" in n for n in counts["all"])
     assert not any("floor" in n for n in counts["no_floor"])
     # unticking a polygon of points keeps the floor and the walls (they are recorded too)
-    assert any("floor" in n for n in counts["no_polygon"]) and not any(poly in n for n in counts["no_polygon"])
+    assert any("floor" in n for n in counts["no_polygon"]) and not any(
+        poly in n for n in counts["no_polygon"]
+    )
     assert sum("wall" in n for n in counts["no_polygon"]) == sum("wall" in n for n in counts["all"])
     # the choice is the project's: saved with it, and undoable
     saved = tmp_path / "faces.project.json"
@@ -199,16 +229,22 @@ def test_unticked_faces_are_left_out_of_the_export(make_window, sample, tmp_path
 def test_report_from_the_file_menu_writes_a_pdf_with_the_case_fields(make_window, sample, tmp_path):
     w = open_window(make_window, sample)
     out = tmp_path / "case.report.pdf"
-    w.prompts.set(report_fields=("2024-0173", "Height in photo 12", "A. Examiner"),
-                  save_path=str(out))
+    w.prompts.set(
+        report_fields=("2024-0173", "Height in photo 12", "A. Examiner"), save_path=str(out)
+    )
     w.act_report.trigger()
     wait_job(w)
     assert w.errors == [] and out.read_bytes()[:5] == b"%PDF-"
     import shutil
     import subprocess
+
     if shutil.which("pdftotext"):
         text = subprocess.run(["pdftotext", str(out), "-"], capture_output=True, text=True).stdout
-        assert "2024-0173" in text and "A. Examiner" in text and w.image_file.sha256[:16] in text.replace("\n", "")
+        assert (
+            "2024-0173" in text
+            and "A. Examiner" in text
+            and w.image_file.sha256[:16] in text.replace("\n", "")
+        )
 
 
 def test_export_failures_are_one_message(make_window, blank_sample, tmp_path):
@@ -233,9 +269,26 @@ def test_tool_shortcuts_do_not_clash_with_the_windows(make_window, sample):
     for a in actions:
         for key in a.shortcuts():
             text = key.toString(QKeySequence.PortableText)
-            assert text not in seen or seen[text] is a, f"{text}: {seen.get(text).text()} and {a.text()}"
+            assert text not in seen or seen[text] is a, (
+                f"{text}: {seen.get(text).text()} and {a.text()}"
+            )
             seen[text] = a
-    for key in ("F", "H", "V", "W", "T", "D", "A", "G", "R", "P", "Shift+X", "Shift+Y", "Shift+Z", "Esc"):
+    for key in (
+        "F",
+        "H",
+        "V",
+        "W",
+        "T",
+        "D",
+        "A",
+        "G",
+        "R",
+        "P",
+        "Shift+X",
+        "Shift+Y",
+        "Shift+Z",
+        "Esc",
+    ):
         assert key in seen, key
 
 
@@ -270,7 +323,8 @@ def _faces_settled(w, qtbot) -> None:
 
 @pytest.mark.slow
 def test_a_ticked_face_is_recorded_in_the_project_and_survives_save_and_reload(
-        make_window, sample, tmp_path, qtbot):
+    make_window, sample, tmp_path, qtbot
+):
     w = open_window(make_window, sample)
     _faces_settled(w, qtbot)
     assert w.controller.project.faces == []
@@ -301,11 +355,15 @@ def test_a_ticked_face_is_recorded_in_the_project_and_survives_save_and_reload(
     _faces_settled(w2, qtbot)
     assert [f.id for f in w2.controller.project.faces] == kept
     assert sorted(f.id for f in w2.faces_panel.confirmed()) == sorted(kept)  # ticked as saved
-    floor = next(w2.faces_panel.list.item(i) for i in range(w2.faces_panel.list.count())
-                 if w2.faces_panel.list.item(i).data(Qt.UserRole) == "floor")
+    floor = next(
+        w2.faces_panel.list.item(i)
+        for i in range(w2.faces_panel.list.count())
+        if w2.faces_panel.list.item(i).data(Qt.UserRole) == "floor"
+    )
     assert floor.checkState() == Qt.Checked and floor.flags() & Qt.ItemIsUserCheckable
     # the window's export writes exactly the recorded faces, as the command line does
     import trimesh
+
     glb = tmp_path / "recorded.glb"
     assert w2.export_to(glb, "glb", "textured")
     wait_job(w2)
@@ -324,22 +382,32 @@ DOOR = ["door_open_BL", "door_open_BR", "door_open_TR", "door_open_TL"]
 
 
 @pytest.mark.slow
-def test_the_face_tool_records_a_polygon_of_points_with_the_proposals_undoably(make_window, sample, tmp_path, qtbot):
+def test_the_face_tool_records_a_polygon_of_points_with_the_proposals_undoably(
+    make_window, sample, tmp_path, qtbot
+):
     import trimesh
+
     w = open_window(make_window, sample)
     _faces_settled(w, qtbot)
     assert w.controller.project.faces == []
     before = sorted(f.id for f in w.faces_panel.confirmed())  # the proposals, exported now
     assert "floor" in before
     asked = []
-    w.prompts.set(face_name=lambda default, taken: (asked.append((default, set(taken))), default)[1])
+    w.prompts.set(
+        face_name=lambda default, taken: (asked.append((default, set(taken))), default)[1]
+    )
     w.canvas.setFocus()
     qtbot.keyClick(w.canvas, Qt.Key_P)
     assert w.measure_tools.tool == "face"
     n_points = len(w.controller.project.points)
     # a click off every point adds nothing (a face's corners are existing points)
-    qtbot.mouseClick(w.canvas.viewport(), Qt.LeftButton, pos=w.canvas.mapFromScene(QPointF(40.0, 40.0)))
-    assert w.measure_tools.pending.picks == [] and "points of the project" in w.statusBar().currentMessage()
+    qtbot.mouseClick(
+        w.canvas.viewport(), Qt.LeftButton, pos=w.canvas.mapFromScene(QPointF(40.0, 40.0))
+    )
+    assert (
+        w.measure_tools.pending.picks == []
+        and "points of the project" in w.statusBar().currentMessage()
+    )
     _click_points(w, qtbot, DOOR + DOOR[:1])  # back on the first corner closes it
     assert len(w.controller.project.points) == n_points
     assert asked and asked[0][0] == "face_1" and "floor" in asked[0][1]
@@ -349,13 +417,18 @@ def test_the_face_tool_records_a_polygon_of_points_with_the_proposals_undoably(m
     assert sorted(faces) == sorted(before + ["face_1"])
     assert "face_1 recorded" in w.statusBar().currentMessage()
     _faces_settled(w, qtbot)
-    item = next(w.faces_panel.list.item(i) for i in range(w.faces_panel.list.count())
-                if w.faces_panel.list.item(i).data(Qt.UserRole) == "face_1")
+    item = next(
+        w.faces_panel.list.item(i)
+        for i in range(w.faces_panel.list.count())
+        if w.faces_panel.list.item(i).data(Qt.UserRole) == "face_1"
+    )
     assert item.checkState() == Qt.Checked and "recorded" in item.text()
     # the 3-D view draws the ticked faces (View3D.faces): the new one is among them
     from sv3dvision.ui import scene3d
-    items = scene3d.build_scene(w.controller.project, w.controller.solution, None, "shaded",
-                                faces=w.faces_panel.confirmed())
+
+    items = scene3d.build_scene(
+        w.controller.project, w.controller.solution, None, "shaded", faces=w.faces_panel.confirmed()
+    )
     assert "face:face_1" in [n for n, _, _ in items]
     out = tmp_path / "with_face.glb"
     assert w.export_to(out, "glb", "textured")
@@ -369,7 +442,9 @@ def test_the_face_tool_records_a_polygon_of_points_with_the_proposals_undoably(m
     assert sorted(f.id for f in w.faces_panel.confirmed()) == before
 
 
-def test_a_face_off_one_plane_is_recorded_with_a_warning_and_closes_with_enter(make_window, sample, qtbot):
+def test_a_face_off_one_plane_is_recorded_with_a_warning_and_closes_with_enter(
+    make_window, sample, qtbot
+):
     w = open_window(make_window, sample)
     _faces_settled(w, qtbot)
     w.prompts.set(face_name="slanted")

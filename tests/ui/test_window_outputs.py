@@ -1,6 +1,7 @@
 """The output rule in the window (issue 20, issue 12 D1, D7): exports, reports and Save As
 never write over the photo, replace an existing file only after a confirmation naming it
 (``prompts.confirm_replace``, scripted here), and the table's Copy CSV is neutralised."""
+
 from __future__ import annotations
 
 import hashlib
@@ -16,13 +17,15 @@ def _sha(path: Path) -> str:
 
 def _fake_confirm(w, answer: bool) -> list:
     asked = []
-    w.prompts.set(confirm_replace=lambda paths: (asked.append([Path(p).name for p in paths]),
-                                                 answer)[1])
+    w.prompts.set(
+        confirm_replace=lambda paths: (asked.append([Path(p).name for p in paths]), answer)[1]
+    )
     return asked
 
 
-def test_an_export_replaces_an_existing_file_only_after_the_confirmation(make_window, sample,
-                                                                        tmp_path):
+def test_an_export_replaces_an_existing_file_only_after_the_confirmation(
+    make_window, sample, tmp_path
+):
     w = open_window(make_window, sample)
     out = tmp_path / "scene.csv"
     out.write_text("keep me")
@@ -49,6 +52,7 @@ def test_an_existing_texture_is_named_in_the_confirmation(make_window, sample, t
 
 def test_an_export_never_writes_a_texture_over_the_photo(make_window, tmp_path):
     from .conftest import SAMPLES
+
     photo = tmp_path / "X_floor.png"
     photo.write_bytes((SAMPLES / "room.jpg").read_bytes())
     doc = json.loads((SAMPLES / "room.project.json").read_text(encoding="utf-8"))
@@ -61,14 +65,17 @@ def test_an_export_never_writes_a_texture_over_the_photo(make_window, tmp_path):
     for fmt in ("wrl", "obj"):
         assert w.export_to(tmp_path / f"X.{fmt}", fmt, "textured")
         wait_job(w)
-        assert "refusing to overwrite the photo" in w.errors[-1] and "Exported" not in \
-            w.statusBar().currentMessage()
+        assert (
+            "refusing to overwrite the photo" in w.errors[-1]
+            and "Exported" not in w.statusBar().currentMessage()
+        )
         assert not (tmp_path / f"X.{fmt}").exists()
     assert _sha(photo) == before
 
 
-def test_save_as_onto_another_file_asks_and_save_onto_its_own_does_not(make_window, sample,
-                                                                      tmp_path):
+def test_save_as_onto_another_file_asks_and_save_onto_its_own_does_not(
+    make_window, sample, tmp_path
+):
     w = open_window(make_window, sample)
     other = tmp_path / "other.project.json"
     other.write_text("{}")
@@ -85,8 +92,9 @@ def test_save_as_onto_another_file_asks_and_save_onto_its_own_does_not(make_wind
 
 def test_copy_csv_neutralises_formulas(make_window, tmp_path):
     from .conftest import SAMPLES
+
     doc = json.loads((SAMPLES / "room.project.json").read_text(encoding="utf-8"))
-    doc["measurements"][0]["id"] = "=HYPERLINK(\"http://x\")"
+    doc["measurements"][0]["id"] = '=HYPERLINK("http://x")'
     (tmp_path / "room.jpg").write_bytes((SAMPLES / "room.jpg").read_bytes())
     project = tmp_path / "room.project.json"
     project.write_text(json.dumps(doc), encoding="utf-8")
@@ -99,6 +107,7 @@ def test_opening_a_fifo_says_why_at_once_and_does_not_freeze(make_window, tmp_pa
     import os
 
     import pytest
+
     if os.name != "posix":
         pytest.skip("FIFOs are POSIX")
     w = make_window()
@@ -110,8 +119,9 @@ def test_opening_a_fifo_says_why_at_once_and_does_not_freeze(make_window, tmp_pa
         assert "FIFO" in errors[-1] and "\n" not in errors[-1]
 
 
-def test_a_report_replaces_an_existing_pdf_only_after_the_confirmation(make_window, sample,
-                                                                       tmp_path):
+def test_a_report_replaces_an_existing_pdf_only_after_the_confirmation(
+    make_window, sample, tmp_path
+):
     w = open_window(make_window, sample)
     out = tmp_path / "case.pdf"
     out.write_bytes(b"an earlier report")

@@ -3,6 +3,7 @@ QtInteractor-based View3D on the sample and prints a JSON report on the last lin
 
 Usage: python view3d_child.py [SCREENSHOT.png]
 """
+
 from __future__ import annotations
 
 import json
@@ -35,6 +36,7 @@ def _overview(view) -> dict:
     window, the largest share of the window's width or height it spans, and whether the
     value labels lie inside the window without overlapping one another."""
     from sv3dvision.ui import scene3d
+
     ren = view.plotter.renderer
     w, h = view.plotter.render_window.GetSize()
     inside, xy = [], []
@@ -54,8 +56,13 @@ def _overview(view) -> dict:
     oh = np.minimum(b[:, None, 3], b[None, :, 3]) - np.maximum(b[:, None, 1], b[None, :, 1])
     overlap = (ow > 0) & (oh > 0)
     np.fill_diagonal(overlap, False)
-    return {"inside": float(np.mean(inside)), "fill": fill, "n_labels": len(b),
-            "labels_inside": labels_inside, "labels_overlap": bool(overlap.any())}
+    return {
+        "inside": float(np.mean(inside)),
+        "fill": fill,
+        "n_labels": len(b),
+        "labels_inside": labels_inside,
+        "labels_overlap": bool(overlap.any()),
+    }
 
 
 def main() -> None:
@@ -95,21 +102,28 @@ def main() -> None:
     view.look("Z")
     out["z_parallel"] = bool(view.plotter.camera.parallel_projection)
     view.look("camera")
-    out["camera_distance"] = float(np.linalg.norm(np.subtract(view.plotter.camera.position,
-                                                              controller.solution.camera.C)))
+    out["camera_distance"] = float(
+        np.linalg.norm(np.subtract(view.plotter.camera.position, controller.solution.camera.C))
+    )
     view.look("overview")
     for mode in ("wireframe", "shaded", "textured"):
         view.set_mode(mode)
         app.processEvents()
     # follows the controller: a new measurement appears after the solve
-    controller.apply(commands.add_measurement(
-        type(controller.project.measurements[0])("extra", "distance", ("rug_0", "person_feet"))))
+    controller.apply(
+        commands.add_measurement(
+            type(controller.project.measurements[0])("extra", "distance", ("rug_0", "person_feet"))
+        )
+    )
     out["rebuilt_at_once"] = "measurement:extra" in view.actors  # merged: not before the delay
     out["follows"] = _wait_for(lambda: "measurement:extra" in view.actors)
     # held (a drag in the main window): no rebuild until released
     view.hold = lambda: True
-    controller.apply(commands.add_measurement(
-        type(controller.project.measurements[0])("held", "distance", ("rug_1", "person_feet"))))
+    controller.apply(
+        commands.add_measurement(
+            type(controller.project.measurements[0])("held", "distance", ("rug_1", "person_feet"))
+        )
+    )
     QTest.qWait(REBUILD_DELAY_MS + 300)
     out["rebuilt_while_held"] = "measurement:held" in view.actors
     view.hold = None

@@ -5,6 +5,7 @@ A mixin of :class:`~sv3dvision.ui.window.shell.MainWindow`: it reads the window'
 ``canvas``, ``inspector``, ``geometry_panel``, ``geometry_item``, ``docks``,
 ``measure_tools``, ``settings`` and ``controller``.
 """
+
 from __future__ import annotations
 
 import os
@@ -41,29 +42,51 @@ class ActionsMixin:
         self.act_save_as = A("Save &As…", self.save_as, QKeySequence("Ctrl+Shift+S"))
         self.act_quit = A("&Quit", self.close, QKeySequence.Quit)
         self.act_undo = A("&Undo", self.undo, QKeySequence("Ctrl+Z"))
-        self.act_redo = A("&Redo", self.redo, [QKeySequence("Ctrl+Shift+Z"),
-                                                QKeySequence("Ctrl+Y")])
-        self.act_zoom_in = A("Zoom &in", lambda: self.canvas.zoom_by(1.25),
-                             [QKeySequence.ZoomIn, QKeySequence("Ctrl+=")])
+        self.act_redo = A(
+            "&Redo", self.redo, [QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")]
+        )
+        self.act_zoom_in = A(
+            "Zoom &in",
+            lambda: self.canvas.zoom_by(1.25),
+            [QKeySequence.ZoomIn, QKeySequence("Ctrl+=")],
+        )
         self.act_zoom_out = A("Zoom &out", lambda: self.canvas.zoom_by(0.8), QKeySequence.ZoomOut)
         # no plain "F": it is the floor-point tool's key (measure_tools.TOOLS)
         self.act_fit = A("&Fit to window", self.canvas.fit, QKeySequence("Ctrl+0"))
         self.act_1to1 = A("&Actual pixels (1:1)", self.canvas.zoom_1to1, QKeySequence("Ctrl+1"))
-        self.act_loupe = A("&Loupe", self._toggle_loupe, QKeySequence("M"), checkable=True,
-                           tip="A magnifier for sub-pixel placement")
-        self.act_draw = A("&Draw line", self._set_draw_mode, QKeySequence("L"), checkable=True,
-                          tip="Drag on the photo to draw a new line of the chosen direction")
+        self.act_loupe = A(
+            "&Loupe",
+            self._toggle_loupe,
+            QKeySequence("M"),
+            checkable=True,
+            tip="A magnifier for sub-pixel placement",
+        )
+        self.act_draw = A(
+            "&Draw line",
+            self._set_draw_mode,
+            QKeySequence("L"),
+            checkable=True,
+            tip="Drag on the photo to draw a new line of the chosen direction",
+        )
         self.act_auto = A("&Auto-extract lines", self._auto_run_from_menu, QKeySequence("Ctrl+E"))
-        self.act_geometry = A("Show the &geometry", self._show_geometry, QKeySequence("Ctrl+G"),
-                              checkable=True)
-        self.act_show_points = A("Points and &measurements",
-                                 lambda on: self._overlay("show_points", on), checkable=True)
-        self.act_show_vps = A("&Vanishing points", lambda on: self._overlay("show_vps", on),
-                              checkable=True)
-        self.act_show_horizon = A("&Horizon", lambda on: self._overlay("show_horizon", on),
-                                  checkable=True)
-        self.act_report = A("&Report (PDF)…", self.report_dialog, QKeySequence("Ctrl+P"),
-                            tip="The court report: camera, references, measurements with σ")
+        self.act_geometry = A(
+            "Show the &geometry", self._show_geometry, QKeySequence("Ctrl+G"), checkable=True
+        )
+        self.act_show_points = A(
+            "Points and &measurements", lambda on: self._overlay("show_points", on), checkable=True
+        )
+        self.act_show_vps = A(
+            "&Vanishing points", lambda on: self._overlay("show_vps", on), checkable=True
+        )
+        self.act_show_horizon = A(
+            "&Horizon", lambda on: self._overlay("show_horizon", on), checkable=True
+        )
+        self.act_report = A(
+            "&Report (PDF)…",
+            self.report_dialog,
+            QKeySequence("Ctrl+P"),
+            tip="The court report: camera, references, measurements with σ",
+        )
         self.export_actions = []
         for label, fmt, level, filt in exports.EXPORTS:
             a = A(label, lambda _=False, f=fmt, lv=level, fl=filt: self.export_dialog(f, lv, fl))
@@ -91,8 +114,12 @@ class ActionsMixin:
         for a in (self.act_zoom_in, self.act_zoom_out, self.act_fit, self.act_1to1, self.act_loupe):
             menu.addAction(a)
         menu.addSeparator()
-        for a in (self.act_show_points, self.act_show_vps, self.act_show_horizon,
-                  self.act_geometry):
+        for a in (
+            self.act_show_points,
+            self.act_show_vps,
+            self.act_show_horizon,
+            self.act_geometry,
+        ):
             menu.addAction(a)
         menu.addSeparator()
         for dock in self.docks.values():
@@ -102,9 +129,21 @@ class ActionsMixin:
         menu.addAction(self.act_auto)
         tb = self.addToolBar("Main")
         tb.setObjectName("toolbar_main")
-        for a in (self.act_open, self.act_save, None, self.act_undo, self.act_redo, None,
-                  self.act_fit, self.act_1to1, self.act_loupe, None, self.act_draw, self.act_auto,
-                  self.act_geometry):
+        for a in (
+            self.act_open,
+            self.act_save,
+            None,
+            self.act_undo,
+            self.act_redo,
+            None,
+            self.act_fit,
+            self.act_1to1,
+            self.act_loupe,
+            None,
+            self.act_draw,
+            self.act_auto,
+            self.act_geometry,
+        ):
             tb.addSeparator() if a is None else tb.addAction(a)
 
     def _build_status_bar(self) -> None:
@@ -209,8 +248,10 @@ class ActionsMixin:
         self.geometry_item.setVisible(on)
         self.geometry_panel.set_shown(on)
         # the construction needs the room the point labels take
-        self.canvas.show_annotations(show_points=self.act_show_points.isChecked() and not on,
-                                     show_vps=self.act_show_vps.isChecked() and not on)
+        self.canvas.show_annotations(
+            show_points=self.act_show_points.isChecked() and not on,
+            show_vps=self.act_show_vps.isChecked() and not on,
+        )
         if on:
             self.docks["geometry"].show()
             self.docks["geometry"].raise_()

@@ -5,6 +5,7 @@ All the window's open/save code is here, so that it can be switched to the use c
 ``sv3dvision.app`` with a small diff. A mixin of
 :class:`~sv3dvision.ui.window.shell.MainWindow`.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -32,8 +33,11 @@ class DocumentMixin:
     """Open a photo or a project, show a located photo, save, ask before discarding."""
 
     def open_dialog(self) -> None:
-        path = self.prompts.open_path("Open a photo or a project", self.last_folder(),
-                                      f"{IMAGE_FILTER};;{PROJECT_FILTER};;All files (*)")
+        path = self.prompts.open_path(
+            "Open a photo or a project",
+            self.last_folder(),
+            f"{IMAGE_FILTER};;{PROJECT_FILTER};;All files (*)",
+        )
         if path:
             self.open_path(path)
 
@@ -43,7 +47,7 @@ class DocumentMixin:
         if not self.maybe_discard():
             return False
         try:
-            doc = document.open_document(path)   # the one "open a photo or a project"
+            doc = document.open_document(path)  # the one "open a photo or a project"
         except (document.DocumentError, OSError) as err:
             self.prompts.error(f"Cannot open {path.name}: {err}")
             return False
@@ -52,7 +56,7 @@ class DocumentMixin:
         self._set_document(project, image_file, project_path, warnings)
         self._add_recent(path)
         self.guard.document_opened()  # a missing photo: ask to locate it (SHA-256 checked)
-        if (self.auto_extract_on_open and image_file is not None and missing_axes(project)):
+        if self.auto_extract_on_open and image_file is not None and missing_axes(project):
             self.run_auto_extract(self.auto_panel.params(), missing_axes(project))
         return True
 
@@ -60,6 +64,7 @@ class DocumentMixin:
         # imported here, not at start-up: the solver pulls in scipy.stats (~0.7 s), which
         # need not delay the window from appearing
         from ...model.controller import Controller
+
         if self._unsubscribe is not None:
             self._unsubscribe()
         self.extractor.cancel()
@@ -77,8 +82,9 @@ class DocumentMixin:
         self.banner.setText("\n".join("⚠ " + w.message for w in warnings))
         self.banner.setVisible(bool(warnings))
         self.evidence.show_image(image_file, project_path, warnings)
-        self.camera_panel.set_exif(image_file.exif if image_file else None,
-                                   project.image.width or 0)
+        self.camera_panel.set_exif(
+            image_file.exif if image_file else None, project.image.width or 0
+        )
         self._refresh_lines()
         self._refresh_solution()
         self._attach_measuring(image_file)
@@ -118,17 +124,22 @@ class DocumentMixin:
         if self.controller is None:
             return False
         image = Path(self.controller.project.image.path)
-        suggestion = (self.project_path or image.with_name(image.stem + ".project.json"))
+        suggestion = self.project_path or image.with_name(image.stem + ".project.json")
         # the replacement is confirmed below, naming the file (also when ".json" was added)
         path = self.prompts.save_path("Save the project", str(suggestion), PROJECT_FILTER)
         if not path:
             return False
         if not path.lower().endswith(".json"):
             path += ".json"
-        own = (self.project_path is not None
-               and Path(path).resolve() == Path(self.project_path).resolve())
-        if (not own and exports.existing_files([path])
-                and not self.prompts.confirm_replace([Path(path)])):
+        own = (
+            self.project_path is not None
+            and Path(path).resolve() == Path(self.project_path).resolve()
+        )
+        if (
+            not own
+            and exports.existing_files([path])
+            and not self.prompts.confirm_replace([Path(path)])
+        ):
             return False
         return self.save_to(Path(path))
 

@@ -4,6 +4,7 @@ and handed to the 3-D view.
 
 A mixin of :class:`~sv3dvision.ui.window.shell.MainWindow`.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -32,19 +33,25 @@ class FacesMixin:
         if sol is None or not sol.ok or not c.project.faces:
             return []
         from ...io.export_scene import project_faces
+
         return project_faces(c.project, sol, proposals)
 
     def _face_specs(self, faces: list) -> list:
         """FaceSpecs recording core Faces of the Faces panel: a recorded face as it is, a
         polygon of points as its points, the floor or a wall as a proposal kept by its id."""
         from ...model.project import FaceSpec
+
         old = {f.id: f for f in self.controller.project.faces}
-        return [old.get(f.id) or (FaceSpec(f.id, tuple(f.points)) if f.points
-                                  else FaceSpec(f.id, (), proposal=True)) for f in faces]
+        return [
+            old.get(f.id)
+            or (FaceSpec(f.id, tuple(f.points)) if f.points else FaceSpec(f.id, (), proposal=True))
+            for f in faces
+        ]
 
     def _record_faces(self, faces: list) -> None:
         """Record the faces the user ticked in the project (one undoable edit)."""
         from ...model.commands import ModelError, confirm_faces
+
         c = self.controller
         specs = self._face_specs(faces)
         label = "Confirm faces" if specs else "Clear recorded faces"
@@ -63,6 +70,7 @@ class FacesMixin:
             return [], "no camera position yet: add a reference distance"
         from ...core.problems import GeometryError
         from ...io.export_scene import default_faces
+
         try:
             return default_faces(c.project, sol), ""
         except (GeometryError, ValueError, np.linalg.LinAlgError) as err:

@@ -19,6 +19,7 @@ Solving is mostly Python, so on the worker thread it competes with the GUI threa
 interpreter lock; the gap between back-to-back solves keeps redraws fluid.
 (A solver *process* was measured too: no gain on a 2-core machine, and a slower first solve.)
 """
+
 from __future__ import annotations
 
 import time
@@ -134,9 +135,18 @@ class SolveScheduler(QObject):
             return
         if solution is None:
             from ...core.solve import Solution
-            solution = Solution(0, 0, problems=[Problem(
-                "internal_error", "the solver failed unexpectedly; please report this: "
-                + (error or "").strip().splitlines()[-1])])
+
+            solution = Solution(
+                0,
+                0,
+                problems=[
+                    Problem(
+                        "internal_error",
+                        "the solver failed unexpectedly; please report this: "
+                        + (error or "").strip().splitlines()[-1],
+                    )
+                ],
+            )
         controller.accept_solution(revision, solution)
         if self._pending or revision != controller.revision:
             # a breath between back-to-back solves (a drag), as long as the solve took: the

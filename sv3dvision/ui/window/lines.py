@@ -4,6 +4,7 @@ and the rejections of the last solve), the edits on them, and the automatic extr
 A mixin of :class:`~sv3dvision.ui.window.shell.MainWindow`; every edit is an undoable
 command through :meth:`~sv3dvision.ui.window.shell.MainWindow.apply`.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -92,8 +93,9 @@ class LinesMixin:
         if c is None:
             return
         img = c.project.image
-        self.geometry_panel.set_sphere(c.solution, self.current_lines(), self.shown_outliers(),
-                                       img.width or 0, img.height or 0)
+        self.geometry_panel.set_sphere(
+            c.solution, self.current_lines(), self.shown_outliers(), img.width or 0, img.height or 0
+        )
 
     def _split(self, refs):
         in_project = [(g, i) for g, i in refs if g in AXES]
@@ -107,8 +109,11 @@ class LinesMixin:
         if moving:
             self.apply(line_edits.reassign_lines(moving, axis))
         if outliers:
-            self.apply(line_edits.use_outliers(
-                axis, outliers, f"Use {len(outliers)} outlier line(s) as {axis}"))
+            self.apply(
+                line_edits.use_outliers(
+                    axis, outliers, f"Use {len(outliers)} outlier line(s) as {axis}"
+                )
+            )
         n_after = len(self.controller.project.vanishing_lines.get(axis, []))
         keep = [r for r in in_project if r[0] == axis]
         self.select(keep + [(axis, i) for i in range(n_before, n_after)])
@@ -118,8 +123,9 @@ class LinesMixin:
         if not in_project:
             return
         n = len(in_project)
-        self.apply(line_edits.mark_outliers(
-            in_project, f"Mark {n} line{'s' if n > 1 else ''} as outlier"))
+        self.apply(
+            line_edits.mark_outliers(in_project, f"Mark {n} line{'s' if n > 1 else ''} as outlier")
+        )
         self.select([])
 
     def delete_lines(self, refs) -> None:
@@ -174,8 +180,11 @@ class LinesMixin:
             return
         labels = np.asarray(result.labels, dtype=object)
         segs = np.asarray(result.segments, float).reshape(-1, 4)
-        mini = (np.asarray(result.is_mini, bool) if len(result.is_mini) == len(segs)
-                else np.zeros(len(segs), bool))
+        mini = (
+            np.asarray(result.is_mini, bool)
+            if len(result.is_mini) == len(segs)
+            else np.zeros(len(segs), bool)
+        )
         use = line_edits.use_auto_lines(result, self._auto_axes)
         rejected = segs[(labels == "outlier") & ~mini]
         if len(rejected):  # one undo step: the lines and the outliers the extraction found

@@ -4,6 +4,7 @@ pointed at each new one after.
 
 A mixin of :class:`~sv3dvision.ui.window.shell.MainWindow`.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -30,12 +31,20 @@ class MeasuringMixin:
         self.view3d_split.setStretchFactor(1, 0)
         self.view3d_split.setSizes([700, 230])
         for key, title, widget, area in (
-                ("measurements", "Measurements",
-                 self._placeholder("Open a photo or a project to measure."),
-                 Qt.BottomDockWidgetArea),
-                ("view3d", "3-D view", self.view3d_split, Qt.BottomDockWidgetArea),
-                ("constraint", "Point constraint", self._placeholder("Open a photo or a project."),
-                 Qt.LeftDockWidgetArea)):
+            (
+                "measurements",
+                "Measurements",
+                self._placeholder("Open a photo or a project to measure."),
+                Qt.BottomDockWidgetArea,
+            ),
+            ("view3d", "3-D view", self.view3d_split, Qt.BottomDockWidgetArea),
+            (
+                "constraint",
+                "Point constraint",
+                self._placeholder("Open a photo or a project."),
+                Qt.LeftDockWidgetArea,
+            ),
+        ):
             dock = QDockWidget(title, self)
             dock.setObjectName(f"dock_{key}")
             widget.setAutoFillBackground(True)
@@ -45,7 +54,8 @@ class MeasuringMixin:
         self.splitDockWidget(self.docks["measurements"], self.docks["view3d"], Qt.Horizontal)
         self.tabifyDockWidget(self.docks["evidence"], self.docks["constraint"])
         self._set_view3d_widget(
-            self._placeholder("The 3-D view appears with the first solved document."))
+            self._placeholder("The 3-D view appears with the first solved document.")
+        )
 
     @staticmethod
     def _placeholder(text: str) -> QLabel:
@@ -68,6 +78,7 @@ class MeasuringMixin:
         """Point the issue-5 tools at the new controller (made on the first document)."""
         from ..measure_tools import ConstraintEditor, MeasureTools
         from ..measurement_table import MeasurementTable
+
         c = self.controller
         rgb = None if image_file is None else np.ascontiguousarray(image_file.bgr()[..., ::-1])
         if self.measure_tools is not None:
@@ -89,13 +100,17 @@ class MeasuringMixin:
         self._replace_dock_widget("constraint", self.constraint_editor)
         if QGuiApplication.platformName() != "offscreen":
             from ..view3d import View3D
+
             self.view3d = View3D(c, rgb)
             self.view3d.hold = self._interaction_busy
             self.view3d.faces = self.faces_panel.confirmed()
             self._set_view3d_widget(self.view3d)
         else:
-            self._set_view3d_widget(self._placeholder(
-                "The 3-D view needs a display: it cannot render on Qt's offscreen platform."))
+            self._set_view3d_widget(
+                self._placeholder(
+                    "The 3-D view needs a display: it cannot render on Qt's offscreen platform."
+                )
+            )
         tools.liveValues.connect(self.table.set_live_values)
         tools.liveValues.connect(self.canvas.set_live_values)
         tools.message.connect(lambda text: self.statusBar().showMessage(text, 8000))

@@ -5,6 +5,7 @@ left the program in the audit log.
 A mixin of :class:`~sv3dvision.ui.window.shell.MainWindow`; what is written is what
 ``sv3dvision export`` / ``sv3dvision report`` write (:mod:`sv3dvision.ui.exports`).
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -75,15 +76,26 @@ class OutputsMixin:
         rgb = None
         if self.image_file is not None and fmt not in ("csv", "json") and level != "wireframe":
             rgb = np.ascontiguousarray(self.image_file.bgr()[..., ::-1])
-        info = document.input_block(project, self.image_file, self.project_path,
-                                    unsaved_changes=c.dirty)
+        info = document.input_block(
+            project, self.image_file, self.project_path, unsaved_changes=c.dirty
+        )
 
         def work():
             # faces None: the project's recorded faces, else the proposals -- exactly what the
             # command line exports (the faces panel records every tick in the project)
             faces = None
-            return exports.export_files(project, solution, rgb, fmt, level, out, faces, info,
-                                        title=Path(project.image.path).name)
+            return exports.export_files(
+                project,
+                solution,
+                rgb,
+                fmt,
+                level,
+                out,
+                faces,
+                info,
+                title=Path(project.image.path).name,
+            )
+
         self.settings.setValue("export_folder", str(out.parent))
         self._start_job(work, lambda result: self._export_done(out, fmt, result, confirmed=[out]))
         self.statusBar().showMessage(f"Exporting {out.name}…")
@@ -104,14 +116,16 @@ class OutputsMixin:
         if not isinstance(result, BaseException):
             contents, warnings = result
             try:  # the whole set by the output rule; side files that exist are confirmed
-                files = exports.write_confirmed(contents, self._protected(),
-                                                self.prompts.confirm_replace, confirmed)
+                files = exports.write_confirmed(
+                    contents, self._protected(), self.prompts.confirm_replace, confirmed
+                )
             except Exception as err:  # noqa: BLE001 - every failure is one message
                 result = err
             else:
                 if files is None:
                     self.statusBar().showMessage(
-                        f"Export of {out.name} cancelled: nothing written", 6000)
+                        f"Export of {out.name} cancelled: nothing written", 6000
+                    )
                     return
         if isinstance(result, BaseException):
             self.statusBar().clearMessage()
@@ -130,8 +144,9 @@ class OutputsMixin:
         if fields is None:
             return False
         self.report_fields = fields
-        path = self.prompts.save_path("Write the report", self._suggest(".report.pdf"),
-                                      "PDF (*.pdf)")
+        path = self.prompts.save_path(
+            "Write the report", self._suggest(".report.pdf"), "PDF (*.pdf)"
+        )
         if not path:
             return False
         out = Path(path)
@@ -153,17 +168,22 @@ class OutputsMixin:
         if exports.existing_files([out]) and not self.prompts.confirm_replace([out]):
             return False
         from ..report_pdf import printable_width_px
+
         project, solution, image_file = c.project.copy(), c.solution, self.image_file
         width = printable_width_px()
         self.settings.setValue("export_folder", str(out.parent))
-        self._start_job(lambda: exports.report_content(project, solution, image_file, case, title,
-                                                       examiner, width),
-                        lambda result: self._report_done(out, case, result))
+        self._start_job(
+            lambda: exports.report_content(
+                project, solution, image_file, case, title, examiner, width
+            ),
+            lambda result: self._report_done(out, case, result),
+        )
         self.statusBar().showMessage(f"Writing the report {out.name}…")
         return True
 
     def _report_done(self, out: Path, case: str, result) -> None:
         from ..report_pdf import write_pdf
+
         try:
             if isinstance(result, BaseException):
                 raise result
@@ -180,12 +200,17 @@ class OutputsMixin:
     def _audit(self, event: str, outputs, **extra) -> None:
         """What left the program, as the command line records it (never fails the export)."""
         from ...io import audit_log
+
         c = self.controller
         problem = audit_log.record(
-            event, source="gui", outputs=[str(Path(f).resolve()) for f in outputs],
+            event,
+            source="gui",
+            outputs=[str(Path(f).resolve()) for f in outputs],
             project_file=None if self.project_path is None else str(self.project_path),
-            unsaved_changes=c.dirty, inputs=audit_log.inputs_summary(c.project),
+            unsaved_changes=c.dirty,
+            inputs=audit_log.inputs_summary(c.project),
             results=None if c.solution is None else audit_log.results_summary(c.solution.as_dict()),
-            **extra)
+            **extra,
+        )
         if problem:
             self.statusBar().showMessage(f"⚠ {problem}", 8000)

@@ -16,6 +16,7 @@ settings), :mod:`.document` (open and save), :mod:`.lines` (vanishing lines and 
 automatic extraction), :mod:`.measuring` (the measuring docks and the 3-D view),
 :mod:`.faces` (proposed and recorded faces) and :mod:`.outputs` (exports and the report).
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -42,14 +43,20 @@ from .outputs import OutputsMixin
 APP_NAME = "sv3dvision"
 
 
-class MainWindow(ActionsMixin, DocumentMixin, LinesMixin, MeasuringMixin, FacesMixin,
-                 OutputsMixin, QMainWindow):
+class MainWindow(
+    ActionsMixin, DocumentMixin, LinesMixin, MeasuringMixin, FacesMixin, OutputsMixin, QMainWindow
+):
     """sv3dvision's window. ``settings`` defaults to the user's QSettings (tests pass one);
     ``prompts`` to Qt dialogs (tests and headless runs pass a
     :class:`~sv3dvision.ui.prompts.ScriptedPrompts`)."""
 
-    def __init__(self, settings: QSettings | None = None, *, auto_extract_on_open: bool = True,
-                 prompts: Prompts | None = None):
+    def __init__(
+        self,
+        settings: QSettings | None = None,
+        *,
+        auto_extract_on_open: bool = True,
+        prompts: Prompts | None = None,
+    ):
         super().__init__()
         self.prompts = prompts if prompts is not None else QtPrompts(self)
         self.settings = settings if settings is not None else QSettings(APP_NAME, APP_NAME)
@@ -99,11 +106,12 @@ class MainWindow(ActionsMixin, DocumentMixin, LinesMixin, MeasuringMixin, FacesM
         self.evidence = EvidencePanel()
         self.docks = {}
         for key, title, widget, area in (
-                ("lines", "Vanishing lines", self.inspector, Qt.RightDockWidgetArea),
-                ("auto", "Auto-extract", self.auto_panel, Qt.RightDockWidgetArea),
-                ("geometry", "Geometry", self.geometry_panel, Qt.RightDockWidgetArea),
-                ("camera", "Camera", self.camera_panel, Qt.LeftDockWidgetArea),
-                ("evidence", "Evidence", self.evidence, Qt.LeftDockWidgetArea)):
+            ("lines", "Vanishing lines", self.inspector, Qt.RightDockWidgetArea),
+            ("auto", "Auto-extract", self.auto_panel, Qt.RightDockWidgetArea),
+            ("geometry", "Geometry", self.geometry_panel, Qt.RightDockWidgetArea),
+            ("camera", "Camera", self.camera_panel, Qt.LeftDockWidgetArea),
+            ("evidence", "Evidence", self.evidence, Qt.LeftDockWidgetArea),
+        ):
             dock = QDockWidget(title, self)
             dock.setObjectName(f"dock_{key}")  # saveState needs names
             # opaque: Qt's dock layout can leave a stale tab bar behind a transparent panel
@@ -137,6 +145,7 @@ class MainWindow(ActionsMixin, DocumentMixin, LinesMixin, MeasuringMixin, FacesM
         self._update_actions()
         # autosave, crash recovery and the locate-a-moved-photo prompt (issue 7)
         from ..recovery import SessionGuard
+
         self.guard = SessionGuard(self)
 
     @property
@@ -179,12 +188,14 @@ class MainWindow(ActionsMixin, DocumentMixin, LinesMixin, MeasuringMixin, FacesM
         super().showEvent(event)
         if not self._docks_sized and self.settings.value("window/state") is None:
             # first start: panels wide enough for their numbers, the rest to the photo
-            self.resizeDocks([self.docks["camera"], self.docks["lines"]], [340, 380],
-                             Qt.Horizontal)
+            self.resizeDocks([self.docks["camera"], self.docks["lines"]], [340, 380], Qt.Horizontal)
             # the table's numbers need the width more than the 3-D view does
             w = max(600, self.width())
-            self.resizeDocks([self.docks["measurements"], self.docks["view3d"]],
-                             [int(0.5 * w), int(0.5 * w)], Qt.Horizontal)
+            self.resizeDocks(
+                [self.docks["measurements"], self.docks["view3d"]],
+                [int(0.5 * w), int(0.5 * w)],
+                Qt.Horizontal,
+            )
             self.resizeDocks([self.docks["measurements"]], [250], Qt.Vertical)
             self.view3d_split.setSizes([int(0.36 * w), int(0.14 * w)])
         self._docks_sized = True
@@ -213,7 +224,8 @@ class MainWindow(ActionsMixin, DocumentMixin, LinesMixin, MeasuringMixin, FacesM
     def redraw_pending(self) -> bool:
         """True while the faces or the 3-D view are still to follow the last solve."""
         return self._scene_timer.isActive() or (
-            self.view3d is not None and self.view3d.rebuild_pending)
+            self.view3d is not None and self.view3d.rebuild_pending
+        )
 
     def _update_title(self) -> None:
         if self.controller is None:
@@ -228,16 +240,24 @@ class MainWindow(ActionsMixin, DocumentMixin, LinesMixin, MeasuringMixin, FacesM
     def _update_actions(self) -> None:
         c = self.controller
         has = c is not None
-        for a in (self.act_save, self.act_save_as, self.act_auto, self.act_draw, self.act_report,
-                  *self.export_actions):
+        for a in (
+            self.act_save,
+            self.act_save_as,
+            self.act_auto,
+            self.act_draw,
+            self.act_report,
+            *self.export_actions,
+        ):
             a.setEnabled(has)
         self.act_undo.setEnabled(has and c.stack.can_undo())
         self.act_redo.setEnabled(has and c.stack.can_redo())
         # the label goes in the tooltip: a toolbar button must not change width with it
-        self.act_undo.setToolTip(f"Undo {c.stack.undo_label()} (Ctrl+Z)"
-                                 if has and c.stack.can_undo() else "Undo")
-        self.act_redo.setToolTip(f"Redo {c.stack.redo_label()} (Ctrl+Shift+Z)"
-                                 if has and c.stack.can_redo() else "Redo")
+        self.act_undo.setToolTip(
+            f"Undo {c.stack.undo_label()} (Ctrl+Z)" if has and c.stack.can_undo() else "Undo"
+        )
+        self.act_redo.setToolTip(
+            f"Redo {c.stack.redo_label()} (Ctrl+Shift+Z)" if has and c.stack.can_redo() else "Redo"
+        )
 
     def _solver_busy(self, busy: bool) -> None:
         if busy:

@@ -9,6 +9,7 @@ vanishing points are finite. Image positions are exact projections (cv2.projectP
 OpenCV k1/k2 model the program uses); ``project_v1.truth.json`` holds the camera and the
 true value of every measurement.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -50,14 +51,20 @@ def project(X: np.ndarray) -> np.ndarray:
 
 
 WORLD = {
-    "A": (0.0, 0.0, 0.0), "B": (2.0, 0.0, 0.0), "C": (2.0, 1.5, 0.0), "D": (0.0, 1.5, 0.0),
-    "H": (0.0, 0.0, 1.8),     # top of a pole standing on A
-    "W": (1.0, 0.0, 1.2),     # on the wall through A and B
-    "T": (0.6, 0.9, 1.8),     # on the horizontal plane through H
-    "Q": (0.0, 1.0, 0.7),     # on the plane X = 0 through A
+    "A": (0.0, 0.0, 0.0),
+    "B": (2.0, 0.0, 0.0),
+    "C": (2.0, 1.5, 0.0),
+    "D": (0.0, 1.5, 0.0),
+    "H": (0.0, 0.0, 1.8),  # top of a pole standing on A
+    "W": (1.0, 0.0, 1.2),  # on the wall through A and B
+    "T": (0.6, 0.9, 1.8),  # on the horizontal plane through H
+    "Q": (0.0, 1.0, 0.7),  # on the plane X = 0 through A
 }
 SPECS = {
-    "A": {"on": "floor"}, "B": {"on": "floor"}, "C": {"on": "floor"}, "D": {"on": "floor"},
+    "A": {"on": "floor"},
+    "B": {"on": "floor"},
+    "C": {"on": "floor"},
+    "D": {"on": "floor"},
     "H": {"on": "vertical_line", "through": "A"},
     "W": {"on": "vertical", "through": ["A", "B"]},
     "T": {"on": "horizontal", "through": "H"},
@@ -72,9 +79,15 @@ MEASUREMENTS = [
     {"id": "table_reach", "kind": "distance", "points": ["H", "T"]},
     {"id": "q_height", "kind": "height", "points": ["A", "Q"]},
 ]
-TRUTH = {"pole": 1.8, "diagonal": 2.5, "floor_area": 3.0, "corner": 90.0,
-         "wall_slope": math.degrees(math.atan2(1.2, 1.0)),
-         "table_reach": math.hypot(0.6, 0.9), "q_height": 0.7}
+TRUTH = {
+    "pole": 1.8,
+    "diagonal": 2.5,
+    "floor_area": 3.0,
+    "corner": 90.0,
+    "wall_slope": math.degrees(math.atan2(1.2, 1.0)),
+    "table_reach": math.hypot(0.6, 0.9),
+    "q_height": 0.7,
+}
 
 
 def box_edges() -> dict[str, list[tuple[np.ndarray, np.ndarray]]]:
@@ -115,24 +128,43 @@ def main() -> None:
         u, v = project(np.array(WORLD[name]))[0]
         points[name] = {"xy": [round(float(u), 6), round(float(v), 6)], **spec}
     doc = {
-        "schema": "sv3dvision.project", "schema_version": 1,
+        "schema": "sv3dvision.project",
+        "schema_version": 1,
         "generator": "tests/io/data/make_project_v1.py",
         "image": {"path": "project_v1.png", "sha256": sha, "width": W, "height": H},
-        "camera": {"focal_px": None, "principal_point": None, "k1": K1, "k2": K2,
-                   "k_sigma": None, "mode": "3vp"},
-        "point_sigma_px": 1.0, "line_weighting": "uniform", "line_sigma_px": 1.0,
+        "camera": {
+            "focal_px": None,
+            "principal_point": None,
+            "k1": K1,
+            "k2": K2,
+            "k_sigma": None,
+            "mode": "3vp",
+        },
+        "point_sigma_px": 1.0,
+        "line_weighting": "uniform",
+        "line_sigma_px": 1.0,
         "vanishing_lines": lines,
         "points": points,
         "references": [{"points": ["A", "B"], "length": 2.0, "sigma": 0.002}],
         "measurements": MEASUREMENTS,
     }
     (HERE / "project_v1.json").write_text(json.dumps(doc, indent=2) + "\n", encoding="utf-8")
-    truth = {"camera": {"focal_px": F, "principal_point": [CX, CY], "k1": K1, "k2": K2,
-                        "R": R.tolist(), "center": C.tolist()},
-             "points": {k: list(v) for k, v in WORLD.items()},
-             "measurements": TRUTH,
-             "note": "6 decimal rounding of the image positions limits agreement to ~1e-6 px"}
-    (HERE / "project_v1.truth.json").write_text(json.dumps(truth, indent=2) + "\n", encoding="utf-8")
+    truth = {
+        "camera": {
+            "focal_px": F,
+            "principal_point": [CX, CY],
+            "k1": K1,
+            "k2": K2,
+            "R": R.tolist(),
+            "center": C.tolist(),
+        },
+        "points": {k: list(v) for k, v in WORLD.items()},
+        "measurements": TRUTH,
+        "note": "6 decimal rounding of the image positions limits agreement to ~1e-6 px",
+    }
+    (HERE / "project_v1.truth.json").write_text(
+        json.dumps(truth, indent=2) + "\n", encoding="utf-8"
+    )
 
 
 if __name__ == "__main__":
