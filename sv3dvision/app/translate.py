@@ -3,18 +3,16 @@
 The report and the presentation module are Qt-free, so they cannot call
 ``QCoreApplication.translate`` themselves. Every user-visible string they produce goes
 through :func:`translate` instead; by default it returns the English source text. The GUI
-(or ``report --lang``) connects Qt's translator once, at start-up::
-
-    from PySide6.QtCore import QCoreApplication
-    from sv3dvision.app.translate import set_translator
-    set_translator(QCoreApplication.translate)
+(or ``report --lang``) connects Qt's translator once, at start-up, with
+``set_translator(QCoreApplication.translate)`` (a ``ui`` module does it: this layer never
+imports Qt).
 
 ``context`` is the Qt translation context (``"report"``, ``"units"``); ``text`` is the
 English source string, a *whole* sentence with ``{name}`` placeholders filled in after
 translation (``translate("report", "{footer} · page {n} of {total}")``), so that a
 translation can reorder the parts -- never build a sentence by concatenation.
 
-Extraction: ``pyside6-lupdate`` (PySide6 6.12.1, checked) finds ``translate("ctx", "text")``
+Extraction: ``pyside6-lupdate`` (Qt for Python 6.12.1, checked) finds ``translate("ctx", "text")``
 calls and ``QT_TRANSLATE_NOOP("ctx", "text")`` markers with their context; it reads a bare
 ``tr(a, b)`` as ``tr(source, disambiguation)`` (the QObject method), which is why the calls
 are written ``translate(...)``. Texts kept in constants, or passed through a short helper

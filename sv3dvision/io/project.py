@@ -233,8 +233,11 @@ def profile_ref_document(ref: CameraProfileRef, project_path: Path) -> dict[str,
 # is hostile and would exhaust the recursion of every later step (deepcopy, the schema).
 MAX_NESTING = 32
 
+# Where a value sits in the document: its keys and indices from the top.
+FieldPath = tuple[str | int, ...]
 
-def _field_name(path: tuple) -> str:
+
+def _field_name(path: FieldPath) -> str:
     out = ""
     for key in path:
         out += f"[{key}]" if isinstance(key, int) else (f".{key}" if out else str(key))
@@ -267,9 +270,9 @@ MAX_ITEMS = 10_000
 _NUMBER = (int, float)
 
 
-def _segment_lists(document) -> list[tuple[tuple, list]]:
+def _segment_lists(document: Any) -> list[tuple[FieldPath, list[Any]]]:
     """The (path, list) of the document's segment lists: vanishing_lines.X/Y/Z, outlier_lines."""
-    out = []
+    out: list[tuple[FieldPath, list[Any]]] = []
     if isinstance(document, dict):
         lines = document.get("vanishing_lines")
         if isinstance(lines, dict):
@@ -279,7 +282,7 @@ def _segment_lists(document) -> list[tuple[tuple, list]]:
     return out
 
 
-def _plain_segments(segs: list) -> bool:
+def _plain_segments(segs: list[Any]) -> bool:
     """Whether every item is 4 plain numbers within the schema's range: such a list (100,000
     extracted lines) needs no item-by-item walk nor schema check."""
     return len(segs) <= MAX_SEGMENTS and all(
@@ -288,7 +291,7 @@ def _plain_segments(segs: list) -> bool:
     )
 
 
-def _schema_view(document, plain: list[tuple]) -> dict:
+def _schema_view(document: Any, plain: list[FieldPath]) -> Any:
     """``document`` with each plain segment list cut to its first item, for the schema."""
     if not plain:
         return document
@@ -302,7 +305,7 @@ def _schema_view(document, plain: list[tuple]) -> dict:
     return view
 
 
-def structure_errors(document, plain: list[tuple] | None = None) -> list[str]:
+def structure_errors(document: Any, plain: list[FieldPath] | None = None) -> list[str]:
     """What no later step can survive, found by one iterative walk: nesting deeper than
     :data:`MAX_NESTING` and text with a lone surrogate (``"\\ud800"`` is valid JSON but no
     character: it can be neither printed nor saved as UTF-8). One message, naming the field."""
@@ -310,7 +313,7 @@ def structure_errors(document, plain: list[tuple] | None = None) -> list[str]:
 
     skip = set(plain or ())
     segment_paths = {p for p, _ in _segment_lists(document)}
-    stack = [((), document)]
+    stack: list[tuple[FieldPath, Any]] = [((), document)]
     while stack:
         path, value = stack.pop()
         if path in skip:

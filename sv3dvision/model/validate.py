@@ -289,8 +289,8 @@ def _check_measurements(project: Project, out: list[Finding]) -> None:
         field = f"measurements[{i}]"
         if not m.id:
             out.append(Finding(f"{field}.id", "must not be empty"))
-        elif _unprintable(m.id):
-            out.append(Finding(f"{field}.id", _unprintable_message(_unprintable(m.id))))
+        elif (bad := _unprintable(m.id)) is not None:
+            out.append(Finding(f"{field}.id", _unprintable_message(bad)))
         elif m.id in seen:
             out.append(
                 Finding(f"{field}.id", f'"{m.id}" is already used by measurements[{seen[m.id]}]')
