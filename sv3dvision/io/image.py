@@ -73,7 +73,12 @@ _UNIT_MM = {2: 25.4, 3: 10.0, 4: 1.0, 5: 0.001}
 
 
 class ImageError(Exception):
-    """The image cannot be used; the message is one line and names the file."""
+    """The image cannot be used; the message is one line and names the file (control
+    characters of a file name, such as a line break, are escaped: found by the fuzzer)."""
+
+    def __init__(self, message: object = "") -> None:
+        text = str(message)
+        super().__init__("".join(c if c.isprintable() or c == " " else repr(c)[1:-1] for c in text))
 
 
 @dataclass

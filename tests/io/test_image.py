@@ -191,3 +191,14 @@ def test_exif_focal_is_a_prior_with_the_budgeted_sigma(tmp_path: Path):
     prior = read_image(fp).exif.focal_prior(300, 200)
     assert prior.focal_px == pytest.approx(1000.0) and "unresized" in prior.source
     assert prior.relative_sigma == pytest.approx(focal_relative_sigma(focal_mm=4.0))
+
+
+def test_an_image_error_is_one_line_whatever_the_file_name(tmp_path):
+    """The fuzzer's long tier: a photo path holding a line break gave a two-line problem."""
+    import pytest
+
+    from sv3dvision.io.image import ImageError, read_image
+
+    with pytest.raises(ImageError) as err:
+        read_image(tmp_path / "line\nbreak.jpg")
+    assert "\n" not in str(err.value) and "line\\nbreak.jpg" in str(err.value)
