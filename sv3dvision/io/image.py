@@ -45,7 +45,7 @@ import cv2
 import numpy as np
 from PIL import Image, UnidentifiedImageError
 
-from .reading import ReadRefused, read_regular_file
+from .reading import ReadRefused, one_line, read_regular_file
 
 if TYPE_CHECKING:
     from ..core.focal_prior import FocalPrior
@@ -78,7 +78,7 @@ class ImageError(Exception):
 
     def __init__(self, message: object = "") -> None:
         text = str(message)
-        super().__init__("".join(c if c.isprintable() or c == " " else repr(c)[1:-1] for c in text))
+        super().__init__(one_line(text))
 
 
 @dataclass

@@ -41,16 +41,10 @@ from .atomic import atomic_write_text
 from .image import ImageError, ImageFile, read_image, sha256_file
 from .jsonio import JSONInputError, dumps_finite, loads_strict
 from .migrations import CURRENT_VERSION, SCHEMA_NAME, MigrationError, migrate
-from .reading import ReadRefused, read_regular_file
+from .reading import ReadRefused, one_line, read_regular_file
 from .schema import schema_errors
 
 MAX_PROJECT_BYTES = 64 * 1024 * 1024
-
-
-def one_line(text: str) -> str:
-    """``text`` with control characters (newlines from a key or id in the file) escaped, so
-    a message is always exactly one line."""
-    return "".join(c if c.isprintable() or c == " " else repr(c)[1:-1] for c in str(text))
 
 
 class ProjectError(Exception):

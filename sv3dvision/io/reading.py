@@ -106,3 +106,9 @@ def is_regular_file(path: str | os.PathLike[str]) -> bool:
         return stat.S_ISREG(os.stat(path).st_mode)
     except OSError:
         return False
+
+
+def one_line(text: str) -> str:
+    """``text`` with control characters (newlines from a key or id in the file) escaped, so
+    a message is always exactly one line."""
+    return "".join(c if c.isprintable() or c == " " else repr(c)[1:-1] for c in str(text))
