@@ -3,7 +3,8 @@
 ``MIGRATIONS[n]`` turns a version-n document into a version-(n+1) document. A file is
 upgraded in memory on load (the file on disk is untouched until the user saves), so every
 file ever written keeps loading: ``tests/io/data/project_v1.json`` is the golden file of
-version 1, ``project_v2.json`` (and ``project_v2_profile.json``) those of version 2. To
+version 1, ``project_v2.json`` (and ``project_v2_profile.json``) those of version 2,
+``project_v3.json`` that of version 3. To
 change the format: write ``project-<n+1>.schema.json``, add
 ``MIGRATIONS[n]``, bump :data:`CURRENT_VERSION`, and add a golden file of the new version.
 """
@@ -15,7 +16,7 @@ from collections.abc import Callable
 from typing import Any
 
 SCHEMA_NAME = "sv3dvision.project"
-CURRENT_VERSION = 2
+CURRENT_VERSION = 3
 
 Migration = Callable[[dict[str, Any]], dict[str, Any]]
 
@@ -28,7 +29,15 @@ def _v1_to_v2(doc: dict[str, Any]) -> dict[str, Any]:
     return doc
 
 
-MIGRATIONS: dict[int, Migration] = {1: _v1_to_v2}
+def _v2_to_v3(doc: dict[str, Any]) -> dict[str, Any]:
+    """Version 3 adds the optional ``source`` of a reference (where its length comes from,
+    for the report); its absence means "not stated", so a version-2 document only changes
+    its number."""
+    doc["schema_version"] = 3
+    return doc
+
+
+MIGRATIONS: dict[int, Migration] = {1: _v1_to_v2, 2: _v2_to_v3}
 
 
 class MigrationError(ValueError):

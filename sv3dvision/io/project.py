@@ -414,6 +414,7 @@ def project_from_document(document: Any, base_dir: Path) -> tuple[Project, list[
                 points=tuple(r["points"]),
                 length=float(r["length"]),
                 sigma=float(r.get("sigma", 0.0)),
+                source=str(r.get("source", "")),
             )
             for r in doc.get("references", [])
         ],
@@ -448,6 +449,15 @@ def _stored_image_path(image_path: str, project_path: Path) -> str:
         return Path(os.path.relpath(image, folder)).as_posix()
     except ValueError:
         return image.as_posix()
+
+
+def _reference_document(r: Reference) -> dict[str, Any]:
+    """A reference's JSON; version 3's ``source`` only when stated, so an unsourced
+    reference keeps its old keys."""
+    doc: dict[str, Any] = {"points": list(r.points), "length": r.length, "sigma": r.sigma}
+    if r.source:
+        doc["source"] = r.source
+    return doc
 
 
 def _point_document(p: Point) -> dict[str, Any]:
@@ -507,10 +517,7 @@ def document_from_project(project: Project, project_path: Path) -> dict[str, Any
             axis: [list(seg) for seg in segs] for axis, segs in project.vanishing_lines.items()
         },
         "points": {name: _point_document(p) for name, p in project.points.items()},
-        "references": [
-            {"points": list(r.points), "length": r.length, "sigma": r.sigma}
-            for r in project.references
-        ],
+        "references": [_reference_document(r) for r in project.references],
         "measurements": [_measurement_document(m) for m in project.measurements],
     }
     # version 2's camera keys only when set, so a project without them keeps its old keys

@@ -81,11 +81,16 @@ class Point:
 
 @dataclass
 class Reference:
-    """A known distance ``length`` ± ``sigma`` metres between two named points."""
+    """A known distance ``length`` ± ``sigma`` metres between two named points.
+
+    source : where the length comes from, in the user's words ("tape measure on site",
+        "manufacturer's specification"), shown in the report; "" when not stated.
+    """
 
     points: tuple[str, str]
     length: float
     sigma: float = 0.0
+    source: str = ""
 
 
 @dataclass

@@ -146,7 +146,7 @@ def test_truncated_project_file(case, capsys):
 
 @pytest.mark.parametrize(
     "version, words",
-    [(3, "newer than this program"), (0, "not a valid version"), ("1", "expected a whole number")],
+    [(4, "newer than this program"), (0, "not a valid version"), ("1", "expected a whole number")],
 )
 def test_wrong_schema_version_is_refused_clearly(case, capsys, version, words):
     path = case(lambda d: d.__setitem__("schema_version", version))

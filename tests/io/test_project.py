@@ -51,7 +51,7 @@ def test_golden_v1_loads_with_every_field():
     loaded = load_project(GOLDEN)
     p = loaded.project
     assert loaded.warnings == []
-    assert loaded.migrated_from == [1]  # upgraded in memory to version 2
+    assert loaded.migrated_from == [1, 2]  # upgraded in memory to version 3
     assert Path(p.image.path) == GOLDEN_IMAGE.resolve()
     assert (p.image.width, p.image.height) == (640, 480)
     assert p.image.sha256 == hashlib.sha256(GOLDEN_IMAGE.read_bytes()).hexdigest()
@@ -86,7 +86,7 @@ def test_save_then_load_gives_the_same_project(workdir: Path):
     assert again.warnings == []
     doc = json.loads(out.read_text(encoding="utf-8"))
     assert doc["image"]["path"] == "project_v1.png"
-    assert doc["schema"] == "sv3dvision.project" and doc["schema_version"] == 2
+    assert doc["schema"] == "sv3dvision.project" and doc["schema_version"] == 3
 
 
 def test_save_never_writes_the_image(workdir: Path):
@@ -251,8 +251,8 @@ CASES = [
         'image.sha256: "abc": must be 64 lower-case hexadecimal digits',
     ),
     (
-        _set(["schema_version"], 3),
-        "schema_version: this file is version 3, newer than this program",
+        _set(["schema_version"], 4),
+        "schema_version: this file is version 4, newer than this program",
     ),
     (_set(["schema_version"], "1"), "schema_version: expected a whole number"),
     (_set(["schema"], "other.format"), 'schema: expected "sv3dvision.project"'),

@@ -29,23 +29,27 @@ def workdir(tmp_path: Path) -> Path:
         "project_v1.png",
         "project_v2.json",
         "project_v2_profile.json",
+        "project_v3.json",
         "camera_v1.json",
     ):
         shutil.copy(DATA / name, tmp_path / name)
     return tmp_path
 
 
-def test_current_version_is_2():
-    assert CURRENT_VERSION == 2
+def test_current_version_is_3():
+    assert CURRENT_VERSION == 3
 
 
-def test_the_migration_only_changes_the_number():
-    v1 = _doc("project_v1.json")
-    doc, passed = migrate(v1)
-    assert passed == [1] and doc["schema_version"] == 2 and v1["schema_version"] == 1
-    doc["schema_version"] = 1
-    assert doc == v1
-    assert schema_errors(migrate(v1)[0], 2) == []
+@pytest.mark.parametrize("name", ["project_v1.json", "project_v2.json"])
+def test_the_migrations_only_change_the_number(name):
+    old = _doc(name)
+    version = old["schema_version"]
+    doc, passed = migrate(old)
+    assert passed == list(range(version, 3)) and doc["schema_version"] == 3
+    assert old["schema_version"] == version
+    doc["schema_version"] = version
+    assert doc == old
+    assert schema_errors(migrate(old)[0], 3) == []
 
 
 def test_a_v1_file_loads_unchanged():
@@ -53,22 +57,35 @@ def test_a_v1_file_loads_unchanged():
     focal length is exact, no profile)."""
     loaded = load_project(DATA / "project_v1.json")
     cam = loaded.project.camera
-    assert loaded.migrated_from == [1] and loaded.warnings == []
+    assert loaded.migrated_from == [1, 2] and loaded.warnings == []
     assert cam == CameraKnowns(k1=-0.05, mode="3vp")
     prior = camera_prior(loaded.project)
     assert prior.focal_sigma_px is None and prior.intrinsics_cov is None
 
 
-@pytest.mark.parametrize("name", ["project_v2.json", "project_v2_profile.json"])
-def test_v2_golden_files_are_valid_and_resave_as_themselves(workdir, name):
-    assert schema_errors(_doc(name), 2) == []
+@pytest.mark.parametrize(
+    "name", ["project_v2.json", "project_v2_profile.json", "project_v3.json"]
+)
+def test_golden_files_are_valid_and_resave_as_themselves(workdir, name):
+    """A version-2 file resaves as itself but for its number (version 3 only adds an
+    optional key); the version-3 golden file resaves exactly."""
+    golden = _doc(name)
+    version = golden["schema_version"]
+    assert schema_errors(golden, version) == []
     loaded = load_project(workdir / name)
-    assert loaded.migrated_from == [] and loaded.warnings == []
+    assert loaded.migrated_from == list(range(version, 3)) and loaded.warnings == []
     save_project(loaded.project, workdir / "again.json")
     again = json.loads((workdir / "again.json").read_text(encoding="utf-8"))
-    golden = _doc(name)
     again.pop("generator"), golden.pop("generator")
+    golden["schema_version"] = 3
     assert again == golden
+
+
+def test_a_reference_keeps_its_source(workdir):
+    project = load_project(workdir / "project_v3.json").project
+    assert project.references[0].source.startswith("tape measure on site")
+    # an unsourced reference is written without the key (its version-2 form)
+    assert load_project(workdir / "project_v2.json").project.references[0].source == ""
 
 
 def test_the_exif_prior_golden_file():
