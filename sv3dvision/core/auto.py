@@ -36,17 +36,25 @@ from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
-from . import AXES, auto_uncertainty
-from .atlanta import find_horizontal_directions, fit_horizon, heights_agreement, horizon_scatter
-from .auto_uncertainty import N_INDEPENDENT, with_independence_cap, with_sigma0_floor
-from .calibration import ASSUMED_PP_SIGMA_FRACTION, Calibration, assumed_pp_sigma, calibrate
+from . import AXES
+from .atlanta import find_horizontal_directions
+from .auto_horizon import (  # noqa: F401 (fitted_horizon, horizontal_vps: public)
+    extra_on_horizon,
+    fitted_horizon,
+    frame_check,
+    horizontal_vps,
+    reported_horizon,
+    result_horizon_edges,
+)
+from .auto_params import AutoParams, resolve_params  # noqa: F401 (public)
+from .auto_uncertainty import with_independence_cap, with_sigma0_floor
+from .calibration import Calibration, calibrate
 from .clustering import FOCAL_PRIOR_FC, ManhattanFrame, assign_segments, find_manhattan_frame
 from .distortion import DistortionEstimate, estimate_plumb_line, estimate_radial_distortion
 from .frames import conditioning_matrix, undistort_pixels, unit
-from .horizon import HorizonEdges, edge_values, horizon_edges, line_edge_heights
-from .merging import default_tolerances, merge_collinear
+from .horizon import HorizonEdges
+from .merging import merge_collinear
 from .problems import GeometryError, Problem, Problems
-from .propagation import numeric_jacobian
 from .scene import CameraPrior
 from .segments import detect_segments, segment_lengths, to_gray_float
 from .vanishing import (
@@ -78,13 +86,6 @@ GIVEN_K_SETTLED = 0.002
 PLUMB_SEED = True
 # |k1| / σ the full estimate needs on the seeded frame's lines to corroborate the seed
 PLUMB_CORROBORATION = 3.0
-# an extra horizontal direction is kept when its VP is within this many σ of the horizon of
-# X and Y given Z (chosen on YUD's and ECD's half A among 2 and 3: 95.63 / 87.33 % against
-# 95.63 / 87.25 %, a small margin; tests/benchmarks/bench_yud.py --half A --const ...)
-EXTRA_ON_HORIZON_SIGMA = 2.0
-# below this agreement of the camera's horizon and the fitted one, the frame is flagged
-# (AutoResult.confidence; a significance level, 1 %, not fitted on data)
-MIN_CONFIDENCE = 0.01
 # fraction of the run done when a stage has finished: rough shares of the wall time on the
 # synthetic scenes (640x480 .. 3008x2000: LSD ~40 %, distortion rounds up to 30 %)
 STAGE_DONE = {
@@ -98,51 +99,6 @@ STAGE_DONE = {
 }
 # (stage, fraction done) -> keep going?  (False stops the run at that stage boundary)
 ProgressCallback = Callable[[str, float], bool]
-
-
-@dataclass
-class AutoParams:
-    """Thresholds of the pipeline; ``None`` = choose automatically (see ``AutoResult.params``).
-
-    min_length_px : shortest segment kept (default 1 % of the image diagonal, >= 10 px).
-    max_side : LSD runs on the pyramid level whose longer side is <= this (default 1600).
-    merge_angle_deg, merge_dist_px, merge_gap_px, mini_length_px : merging tolerances
-        (default :func:`~sv3dvision.core.merging.default_tolerances`).
-    inlier_sigma_px : endpoint σ behind the adaptive inlier threshold (default 0.5 px).
-    inlier_min_angle_deg : floor of the inlier angle threshold (default 0.5 deg).
-    n_samples : random minimal samples added to the deterministic triplet search (default 0;
-        each is tried over the 10 focal lengths of the grid).
-    pp_sigma_frac : σ of the principal-point prior, fraction of half the longer side (default
-        0.03, i.e. the 1.5 % of the longer side that the 2-VP calibration assumes, see
-        ``calibration.ASSUMED_PP_SIGMA_FRACTION``: one assumption about lenses, not two).
-    support_length_px : a direction counts only with >= 2 segments at least this long
-        (default 3 x min_length_px): short segments agree with any direction by chance.
-    distortion : estimate k1 (default True); k2 : also k2 (default: when >= 40 lines).
-    seed : random seed of the extra samples (the default search is deterministic).
-    vp_independent_segments : independent segments a VP direction's covariance is capped at
-        (default :data:`~sv3dvision.core.auto_uncertainty.N_INDEPENDENT`; ``inf`` = the formal
-        fit covariance only; see :mod:`.auto_uncertainty`).
-    vp_sigma0_floor : floor each VP fit's a-posteriori σ0 at its a-priori residual σ,
-        ``inlier_sigma_px / sqrt(2)``, before the cap (default
-        :data:`~sv3dvision.core.auto_uncertainty.SIGMA0_FLOOR`, False; see :mod:`.auto_uncertainty`).
-    """
-
-    min_length_px: float | None = None
-    max_side: int | None = None
-    merge_angle_deg: float | None = None
-    merge_dist_px: float | None = None
-    merge_gap_px: float | None = None
-    mini_length_px: float | None = None
-    inlier_sigma_px: float | None = None
-    inlier_min_angle_deg: float | None = None
-    n_samples: int | None = None
-    pp_sigma_frac: float | None = None
-    support_length_px: float | None = None
-    distortion: bool | None = None
-    k2: bool | None = None
-    seed: int = 0
-    vp_independent_segments: float | None = None
-    vp_sigma0_floor: bool | None = None
 
 
 @dataclass
@@ -162,9 +118,9 @@ class AutoResult:
         ``segments`` above (merged ones come first).
     horizon : (3,) homogeneous line (a, b, c), ``a u + b v + c = 0``, undistorted px,
         ``(a, b)`` unit; None when unknown. ``horizon_edges`` (a property): its heights at
-        the left and right edges with their covariance (:mod:`.horizon`, :func:`_horizon_edges`).
+        the left and right edges with their covariance (:mod:`.horizon`, :func:`result_horizon_edges`).
     confidence : how far the frame can be trusted within its σ (0..1), the smaller of two
-        chi-square probabilities (:func:`_frame_check`): (1) the agreement of two horizons
+        chi-square probabilities (:func:`frame_check`): (1) the agreement of two horizons
         that rest on different assumptions, the camera's ``K^-T d_Z`` (its f from X and Y
         being orthogonal) and the one fitted to the horizontal VPs given the vertical (no
         orthogonality); below :data:`MIN_CONFIDENCE` the warning ``frame_inconsistent``;
@@ -204,7 +160,7 @@ class AutoResult:
     def horizon_edges(self) -> HorizonEdges:
         """The horizon's heights at u = 0 and u = W - 1 with their covariance (or the reason
         there is none); computed when asked (a few µs), from the same sources as ``horizon``."""
-        return _horizon_edges(self)
+        return result_horizon_edges(self)
 
     @property
     def k1(self) -> float:
@@ -213,39 +169,6 @@ class AutoResult:
     @property
     def k2(self) -> float:
         return self.distortion.k2
-
-
-def resolve_params(params: AutoParams | None, width: int, height: int) -> AutoParams:
-    """Fill the ``None`` fields of ``params`` with the automatic choices for this image size."""
-    p = AutoParams(**asdict(params)) if params is not None else AutoParams()
-    diag = float(np.hypot(width, height))
-    tol = default_tolerances(width, height)
-    p.min_length_px = p.min_length_px if p.min_length_px is not None else max(10.0, 0.01 * diag)
-    p.max_side = p.max_side if p.max_side is not None else 1600
-    p.merge_angle_deg = p.merge_angle_deg if p.merge_angle_deg is not None else tol["angle_tol_deg"]
-    p.merge_dist_px = p.merge_dist_px if p.merge_dist_px is not None else tol["dist_tol_px"]
-    p.merge_gap_px = p.merge_gap_px if p.merge_gap_px is not None else tol["gap_tol_px"]
-    p.mini_length_px = p.mini_length_px if p.mini_length_px is not None else tol["mini_length_px"]
-    p.inlier_sigma_px = p.inlier_sigma_px if p.inlier_sigma_px is not None else 0.5
-    p.inlier_min_angle_deg = p.inlier_min_angle_deg if p.inlier_min_angle_deg is not None else 0.5
-    p.n_samples = p.n_samples if p.n_samples is not None else 0
-    p.pp_sigma_frac = (
-        p.pp_sigma_frac if p.pp_sigma_frac is not None else 2.0 * ASSUMED_PP_SIGMA_FRACTION
-    )
-    p.distortion = True if p.distortion is None else p.distortion
-    p.support_length_px = (
-        p.support_length_px if p.support_length_px is not None else 3.0 * p.min_length_px
-    )
-    p.vp_independent_segments = (
-        p.vp_independent_segments if p.vp_independent_segments is not None else N_INDEPENDENT
-    )
-    # read at call time: a benchmark may switch the module default
-    p.vp_sigma0_floor = (
-        bool(p.vp_sigma0_floor)
-        if p.vp_sigma0_floor is not None
-        else bool(auto_uncertainty.SIGMA0_FLOOR)
-    )
-    return p
 
 
 def _check_image(gray) -> tuple[np.ndarray | None, Problem | None]:
@@ -565,9 +488,9 @@ def _run(
             support_length_px=p.support_length_px,
             independent_cap=lambda v: with_independence_cap(v, p.vp_independent_segments),
         )
-        # the principal point of the horizon's fit (_principal_point): known, or the centre
+        # the principal point of the horizon's fit (fit_principal_point): known, or the centre
         pp_h = prior.principal_point or ((W - 1) / 2.0, (H - 1) / 2.0)
-        res.extra_vps = _on_horizon(extra, vps, np.asarray(pp_h, float))
+        res.extra_vps = extra_on_horizon(extra, vps, np.asarray(pp_h, float))
     res.counts.update({ax: int(np.sum(labels == i)) for i, ax in enumerate(AXES)})
     res.counts["outlier"] = int(np.sum(labels < 0))
     t = _tick(res, "vps", t)
@@ -589,33 +512,10 @@ def _run(
             "too_few_directions",
             "fewer than two directions were found; the camera cannot be calibrated",
         )
-    res.horizon = _horizon(res)
-    _frame_check(res, probs)
+    res.horizon = reported_horizon(res)
+    frame_check(res, probs)
     _tick(res, "calibration", t)
     report("calibration")
-
-
-def _on_horizon(extra: list, vps: dict, pp: np.ndarray) -> list:
-    """The extra directions whose VP lies on the horizon of X and Y given Z within
-    :data:`EXTRA_ON_HORIZON_SIGMA` of its σ (VP and that horizon's): the others are not
-    horizontal (sloping roofs, stairs, clutter; on YUD, Manhattan scenes, such spurious
-    directions moved the fitted horizon by up to 4 % of the height)."""
-    base = [vps[a] for a in ("X", "Y") if a in vps]
-    if not extra or not base:
-        return extra
-    try:
-        l, _ = fit_horizon(vps["Z"].h, pp, [v.h for v in base], [v.cov_h for v in base])
-    except GeometryError:
-        return extra
-    # the base horizon's own variance along the normal, from its VPs (offset only)
-    var_c = 1.0 / sum((v.h[2] ** 2) / max(float(l @ v.cov_h @ l), 1e-300) for v in base)
-    keep = []
-    for e in extra:
-        h = unit(e.vp.h)
-        var = float(l @ e.vp.cov_h @ l) + var_c * h[2] ** 2
-        if abs(float(l @ h)) <= EXTRA_ON_HORIZON_SIGMA * np.sqrt(max(var, 1e-300)):
-            keep.append(e)
-    return keep
 
 
 def _consistent_vp(
@@ -688,215 +588,3 @@ def _undistort_segments(segs, W, H, cam: ManhattanFrame | tuple[float, float, fl
     a = undistort_pixels(segs[:, 0:2], f, cx, cy, k1, k2)
     b = undistort_pixels(segs[:, 2:4], f, cx, cy, k1, k2)
     return np.column_stack([a, b])
-
-
-def horizontal_vps(res: AutoResult, extra: bool = True) -> list[VanishingPoint]:
-    """The horizontal VPs of a result: X, Y (those found) and, with ``extra``, the Atlanta
-    world's other directions."""
-    out = [res.vps[a] for a in ("X", "Y") if a in res.vps]
-    return out + ([e.vp for e in res.extra_vps] if extra else [])
-
-
-def _principal_point(res: AutoResult) -> tuple[np.ndarray, np.ndarray] | None:
-    """The principal point the horizon is fitted with, and its (2, 2) covariance: a known one
-    (the calibration's, held exact) or the image centre with the σ the 2-VP calibration
-    assumes. Not the 3-VP calibration's estimate: on YUD's and ECD's half A the centre gave
-    95.73 / 87.52 % against 95.63 / 87.33 % (the orthocentre is the least certain part of a
-    3-VP calibration; the fit needs only the direction from it to the vertical VP)."""
-    cal = res.calibration
-    if cal is not None and not np.any(np.asarray(cal.cov_intrinsics, float)[1:3, 1:3]):
-        return np.array([cal.cx, cal.cy]), np.zeros((2, 2))  # given, or locked
-    if cal is None and res.frame is None:
-        return None
-    s = assumed_pp_sigma(res.width, res.height)
-    return np.array([(res.width - 1) / 2.0, (res.height - 1) / 2.0]), np.eye(2) * s * s
-
-
-def fitted_horizon(res: AutoResult, extra: bool = True) -> np.ndarray | None:
-    """The horizon fitted to the horizontal VPs given the vertical one and the principal point
-    (:func:`~sv3dvision.core.atlanta.fit_horizon`; px, (a, b) unit, b <= 0), or None without
-    a vertical VP, a principal point or a horizontal VP that fixes its height."""
-    hv = horizontal_vps(res, extra)
-    pp = _principal_point(res)
-    if "Z" not in res.vps or pp is None or not hv:
-        return None
-    try:
-        return fit_horizon(res.vps["Z"].h, pp[0], [v.h for v in hv], [v.cov_h for v in hv])[0]
-    except GeometryError:
-        return None
-
-
-def _horizon(res: AutoResult) -> np.ndarray | None:
-    """The horizon (px, (a, b) unit, b <= 0): the line that best fits all the horizontal VPs
-    (X, Y and the Atlanta world's others) given the vertical VP and the principal point,
-    weighted by their covariances (:func:`fitted_horizon`).
-
-    Chosen on YUD's and ECD's half A against the published truths (the line through the
-    horizontal VPs): horizon AUC 95.7 / 87.5 % against 94.0 / 86.9 % for the joint Manhattan
-    frame's ``K^-T d_Z``, whose height rests on f, i.e. on X and Y being orthogonal; checked
-    on the halves B: 97.5 / 87.6 % against 96.9 / 87.4 % (tests/benchmarks/bench_yud.py,
-    bench_ecd.py). Falls back to ``K^-T d_Z`` of
-    the frame, of the calibration, or the line through the X and Y VPs when the fit has no
-    vertical VP or no horizontal VP that fixes its height.
-    """
-    h = fitted_horizon(res)
-    if h is not None:
-        return h
-    if res.frame is not None:
-        fr = res.frame
-        K = np.array([[fr.f, 0, fr.cx], [0, fr.f, fr.cy], [0, 0, 1.0]])
-        h = np.linalg.inv(K).T @ fr.dirs[:, 2]
-    elif res.calibration is not None:
-        h = np.linalg.inv(res.calibration.K).T @ res.calibration.R[:, 2]
-    elif "X" in res.vps and "Y" in res.vps:
-        h = np.cross(res.vps["X"].h, res.vps["Y"].h)
-    else:
-        return None
-    n = np.hypot(h[0], h[1])
-    if n < 1e-300:
-        return None
-    h = h / n
-    return h if h[1] <= 0 else -h
-
-
-def _fitted_edges_cov(res: AutoResult) -> np.ndarray | None:
-    """(2, 2) covariance of the fitted horizon's edge heights, first order, from the VP
-    covariances (vertical and horizontal, as capped and widened by the pipeline) and the
-    principal point's (the calibration's: estimated, assumed in 2-VP mode, 0 when given)."""
-    hv = horizontal_vps(res)
-    pp_cov = _principal_point(res)
-    if "Z" not in res.vps or pp_cov is None or not hv:
-        return None
-    pp, cov_pp = pp_cov
-    vz = res.vps["Z"]
-    try:
-        _, w = fit_horizon(vz.h, pp, [v.h for v in hv], [v.cov_h for v in hv])
-    except GeometryError:
-        return None
-    vps = [vz] + hv
-    n = 2 * len(vps) + 2
-
-    def heights(x):
-        hs = [np.linalg.inv(v.T) @ v.perturbed(x[2 * k : 2 * k + 2]) for k, v in enumerate(vps)]
-        line, _ = fit_horizon(hs[0], pp + x[-2:], hs[1:], [v.cov_h for v in hv], weights=w)
-        v = line_edge_heights(line, res.width)
-        return np.full(2, np.nan) if v is None else v
-
-    J = numeric_jacobian(heights, np.zeros(n), np.r_[np.full(n - 2, 1e-7), 1e-3, 1e-3])
-    S = np.zeros((n, n))
-    for k, v in enumerate(vps):
-        S[2 * k : 2 * k + 2, 2 * k : 2 * k + 2] = v.cov_tangent
-    S[-2:, -2:] = cov_pp if np.all(np.isfinite(cov_pp)) else 0.0
-    C = J @ S @ J.T
-    return C if np.all(np.isfinite(C)) else None
-
-
-def _frame_check(res: AutoResult, probs: Problems) -> None:
-    """``res.confidence``, ``res.horizon_widen`` and the warnings ``frame_inconsistent`` and
-    ``horizon_scatter`` (AutoResult docstring).
-
-    The sum of the two covariances ignores that both horizons share VPs (positively
-    correlated errors make the difference's true variance smaller): the test errs towards
-    not flagging."""
-    cal = res.calibration
-    if cal is None or cal.horizon_values is None or cal.cov_horizon is None or res.horizon is None:
-        return
-    v_cam = np.asarray(cal.horizon_values, float)[:2]
-    v_fit = line_edge_heights(res.horizon, res.width)
-    c_fit = _fitted_edges_cov(res)
-    if v_fit is None or c_fit is None or not np.all(np.isfinite(v_cam)):
-        return
-    d = v_fit - v_cam
-    try:
-        c_cam = np.asarray(cal.cov_horizon, float)[:2, :2]
-        m2, p_frame = heights_agreement(v_fit, c_fit, v_cam, c_cam)
-    except np.linalg.LinAlgError:
-        return
-    if not np.isfinite(m2):
-        return
-    # the horizontal VPs' scatter about the fitted line (it has one free parameter given
-    # the vertical): a VP off it (a sloping road's markings, a wrong direction) shows here
-    # even when the camera's horizon agrees
-    hv = horizontal_vps(res)
-    z2, dof, p_fit = horizon_scatter(res.horizon, [v.h for v in hv], [v.cov_h for v in hv])
-    res.confidence = min(p_frame, p_fit)
-    res.horizon_widen = max(1.0, m2 / 2.0, z2.sum() / dof if dof > 0 else 1.0)
-    if p_fit < MIN_CONFIDENCE:
-        worst = int(np.argmax(z2))
-        names = [a for a in ("X", "Y") if a in res.vps] + [
-            f"H{k + 1}" for k in range(len(res.extra_vps))
-        ]
-        name = names[worst]
-        probs.warn(
-            "horizon_scatter",
-            f"the horizontal vanishing points do not lie on one horizon within their σ "
-            f"(confidence {p_fit:.2g}; the furthest, {name}, is {np.sqrt(z2[worst]):.0f} σ "
-            f"off): some lines taken as horizontal are not (a sloping road or roof, a "
-            f"wrong direction); the horizon's interval has been widened to cover the "
-            f"scatter",
-        )
-    if p_frame < MIN_CONFIDENCE:
-        probs.warn(
-            "frame_inconsistent",
-            f"the camera's horizon (from its focal length, which assumes X and Y are "
-            f"orthogonal) and the line through the horizontal vanishing points given the "
-            f"vertical disagree by {np.max(np.abs(d)):.0f} px at the photo's edges "
-            f"(confidence {res.confidence:.2g}): the streets or walls taken as X and Y may "
-            f"not be at right angles, or a direction is wrong; the focal length and the "
-            f"camera angles rest on that assumption, and the horizon's interval has been "
-            f"widened to cover the disagreement",
-        )
-
-
-def _horizon_edges(res: AutoResult) -> HorizonEdges:
-    """Heights of ``res.horizon`` at u = 0 and u = W - 1 with their covariance.
-
-    The heights are those of the reported horizon (the joint frame's, or its fallbacks in
-    :func:`_horizon`). Their covariance is the one the calibration propagated from the VP
-    covariances (``Calibration.cov_horizon``: the same Jacobian as σ f, tilt and swing, so
-    the horizon and the camera angles tell one story). Why this source:
-
-    * the frame's own ``cov_intrinsics`` is the formal covariance of the joint fit, which
-      treats the hundreds of extracted segments as independent (on YUD such σ were ~10x too
-      small, see :mod:`.auto_uncertainty`) and has no rotation part;
-    * the VP covariances are capped at the independent evidence and widened to cover the
-      frame / own-fit disagreement (:func:`_consistent_vp`);
-    * the frame's horizon is the line through its X and Y VPs, but those are tied to Z and
-      K by orthogonality; the line through the X and Y VPs alone, with their covariances,
-      leaves that out, and its σ were far too small on YUD (median 2.3 px against 6.1 px
-      here; 22 % against 58 % of true heights inside the 95 % intervals, same coverage as
-      this one on the synthetic scenes; ``tests/benchmarks/bench_uncertainty.py``).
-    In 2-VP mode the covariance holds the σ of the assumed principal point (1.5 % of the
-    side): on level cameras, whose horizon passes through the two VPs whatever K, it is
-    conservative (synthetic room_2vp_*: σ 14-23 px, errors below 1 px). The σ of k1, k2 is
-    not included (the segments are undistorted with the estimate, as for σ f). Without a
-    calibration there is no covariance (reason given).
-    """
-    W, H = res.width, res.height
-    cal = res.calibration
-    no_cal = (
-        "the camera could not be calibrated from the vanishing points, so no covariance is known"
-    )
-    if res.horizon is None:
-        return horizon_edges(None, None, W, H, "the horizon is unknown (too few directions found)")
-    if res.frame is not None:
-        fr = res.frame
-        values = edge_values(fr.f, fr.cx, fr.cy, fr.dirs, W)
-    elif cal is not None:
-        values = cal.horizon_values
-    else:  # the line through the X and Y VPs: heights only
-        v = line_edge_heights(res.horizon, W)  # None: vertical (d_y = 0 for horizon_edges)
-        values = np.array([np.nan, np.nan, 0.0]) if v is None else np.r_[v, 1.0]
-    if cal is None:
-        return horizon_edges(values, None, W, H, no_cal)
-    cov = cal.cov_horizon
-    v_fit = line_edge_heights(res.horizon, W)
-    c_fit = _fitted_edges_cov(res) if v_fit is not None else None
-    if c_fit is not None and cov is not None:
-        # the fitted horizon's heights and covariance; d_y (the check that the horizon is
-        # not vertical or at infinity within its σ) stays the calibration's
-        values = np.r_[v_fit, values[2]]
-        cov = np.array(cov, float)
-        # widened to cover a disagreement with the camera's horizon (_frame_check)
-        cov[:2, :2], cov[:2, 2], cov[2, :2] = c_fit * res.horizon_widen, 0.0, 0.0
-    return horizon_edges(values, cov, W, H)
