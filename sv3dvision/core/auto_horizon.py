@@ -32,6 +32,19 @@ EXTRA_ON_HORIZON_SIGMA = 2.0
 # below this agreement of the camera's horizon and the fitted one, the frame is flagged
 # (AutoResult.confidence; a significance level, 1 %, not fitted on data)
 MIN_CONFIDENCE = 0.01
+# Model errors of the horizon (deg), in its covariance only (not in the fit's weights: that
+# moved ECD's half A horizon AUC from 87.52 to 87.50 %). A horizontal direction is level only
+# to HORIZONTAL_ELEVATION_SIGMA_DEG (streets and pavements slope, courses of brick and rows of
+# windows are level to the builder's care, a direction is fitted to several buildings' edges);
+# the vertical one is plumb only to VERTICAL_SIGMA_DEG about any axis (it alone sets the
+# horizon's slope). Chosen on ECD's half A among (0.25 .. 2) x (0.1 .. 1): the smallest pair
+# whose 95 % ellipse holds the true horizon, with the truth's own σ added, on about 95 % of
+# the photos (96 %; without them 73 %; 81 % against the truth as is, whose labelled VPs
+# scatter 30 px about it; 19 % without them); checked on ECD's and YUD's halves B
+# (tests/benchmarks/bench_ecd.py, bench_yud.py). On YUD's half A the ellipse then holds the
+# truth on 100 % of the photos (65 % without): conservative on indoor Manhattan scenes.
+HORIZONTAL_ELEVATION_SIGMA_DEG = 1.0
+VERTICAL_SIGMA_DEG = 0.5
 
 
 def extra_on_horizon(extra: list, vps: dict, pp: np.ndarray) -> list:
@@ -79,6 +92,63 @@ def fit_principal_point(res: AutoResult) -> tuple[np.ndarray, np.ndarray] | None
     return np.array([(res.width - 1) / 2.0, (res.height - 1) / 2.0]), np.eye(2) * s * s
 
 
+def fit_focal(res: AutoResult) -> float | None:
+    """The focal length (px) that turns VPs into directions for the horizon's model error: the
+    calibration's, else the joint frame's, else None."""
+    if res.calibration is not None:
+        return float(res.calibration.f)
+    return float(res.frame.f) if res.frame is not None else None
+
+
+def elevation_jacobians(
+    res: AutoResult, vps: list[VanishingPoint], pp: np.ndarray
+) -> list[np.ndarray]:
+    """(3,) derivative of each horizontal VP's unit homogeneous ``h`` with respect to its
+    direction's elevation (rad) towards the vertical, ``d -> d + e d_Z`` through the camera
+    ``K(f, pp)`` (:func:`fit_focal`); zeros without a focal length or a vertical VP."""
+    f = fit_focal(res)
+    if f is None or "Z" not in res.vps or not np.isfinite(f) or f <= 0:
+        return [np.zeros(3) for _ in vps]
+    K = np.array([[f, 0.0, pp[0]], [0.0, f, pp[1]], [0.0, 0.0, 1.0]])
+    Ki = np.linalg.inv(K)
+    q = K @ unit(Ki @ res.vps["Z"].h)
+    out = []
+    for v in vps:
+        h = unit(v.h)
+        p = K @ unit(Ki @ h)
+        g = unit(p)
+        J = (q - (g @ q) * g) / np.linalg.norm(p)
+        out.append(J if g @ h >= 0 else -J)
+    return out
+
+
+def lean_jacobians(res: AutoResult, pp: np.ndarray) -> np.ndarray:
+    """(3, 2) derivative of the vertical VP's unit homogeneous ``h`` with respect to the lean
+    (rad) of the vertical direction about two axes orthogonal to it, through ``K(f, pp)``
+    (:func:`fit_focal`); zeros without a focal length or a vertical VP."""
+    f = fit_focal(res)
+    if f is None or "Z" not in res.vps or not np.isfinite(f) or f <= 0:
+        return np.zeros((3, 2))
+    K = np.array([[f, 0.0, pp[0]], [0.0, f, pp[1]], [0.0, 0.0, 1.0]])
+    h = unit(res.vps["Z"].h)
+    d = unit(np.linalg.inv(K) @ h)
+    e1 = unit(np.cross(d, [0.0, 0.0, 1.0] if abs(d[2]) < 0.9 else [1.0, 0.0, 0.0]))
+    e2 = np.cross(d, e1)
+    p = K @ d
+    g = unit(p)
+    J = np.column_stack([(q - (g @ q) * g) / np.linalg.norm(p) for q in (K @ e1, K @ e2)])
+    return J if g @ h >= 0 else -J
+
+
+def horizontal_covs(res: AutoResult, vps: list[VanishingPoint], pp: np.ndarray) -> list:
+    """(3, 3) covariances of the horizontal VPs' ``h`` with the elevation model error
+    (:data:`HORIZONTAL_ELEVATION_SIGMA_DEG`) added."""
+    s2 = np.radians(HORIZONTAL_ELEVATION_SIGMA_DEG) ** 2
+    if not s2:
+        return [v.cov_h for v in vps]
+    return [v.cov_h + s2 * np.outer(J, J) for v, J in zip(vps, elevation_jacobians(res, vps, pp))]
+
+
 def fitted_horizon(res: AutoResult, extra: bool = True) -> np.ndarray | None:
     """The horizon fitted to the horizontal VPs given the vertical one and the principal point
     (:func:`~sv3dvision.core.atlanta.fit_horizon`; px, (a, b) unit, b <= 0), or None without
@@ -88,7 +158,8 @@ def fitted_horizon(res: AutoResult, extra: bool = True) -> np.ndarray | None:
     if "Z" not in res.vps or pp is None or not hv:
         return None
     try:
-        return fit_horizon(res.vps["Z"].h, pp[0], [v.h for v in hv], [v.cov_h for v in hv])[0]
+        covs = [v.cov_h for v in hv]
+        return fit_horizon(res.vps["Z"].h, pp[0], [v.h for v in hv], covs)[0]
     except GeometryError:
         return None
 
@@ -136,23 +207,38 @@ def fitted_edges_cov(res: AutoResult) -> np.ndarray | None:
         return None
     pp, cov_pp = pp_cov
     vz = res.vps["Z"]
+    covs = [v.cov_h for v in hv]
     try:
-        _, w = fit_horizon(vz.h, pp, [v.h for v in hv], [v.cov_h for v in hv])
+        _, w = fit_horizon(vz.h, pp, [v.h for v in hv], covs)
     except GeometryError:
         return None
     vps = [vz] + hv
-    n = 2 * len(vps) + 2
+    # parameters: 2 tangent ones per VP, the elevation of each horizontal one, the lean of
+    # the vertical (2), the pp (2)
+    n_t, n_e = 2 * len(vps), len(hv)
+    n = n_t + n_e + 4
+    Je = elevation_jacobians(res, hv, pp)
+    Jz = lean_jacobians(res, pp)
 
     def heights(x):
         hs = [np.linalg.inv(v.T) @ v.perturbed(x[2 * k : 2 * k + 2]) for k, v in enumerate(vps)]
-        line, _ = fit_horizon(hs[0], pp + x[-2:], hs[1:], [v.cov_h for v in hv], weights=w)
+        hs[1:] = [unit(h) + x[n_t + k] * J for k, (h, J) in enumerate(zip(hs[1:], Je))]
+        hs[0] = unit(hs[0]) + Jz @ x[n_t + n_e : n_t + n_e + 2]
+        line, _ = fit_horizon(hs[0], pp + x[-2:], hs[1:], covs, weights=w)
         v = line_edge_heights(line, res.width)
         return np.full(2, np.nan) if v is None else v
 
-    J = numeric_jacobian(heights, np.zeros(n), np.r_[np.full(n - 2, 1e-7), 1e-3, 1e-3])
+    steps = np.r_[np.full(n - 2, 1e-7), 1e-3, 1e-3]
+    J = numeric_jacobian(heights, np.zeros(n), steps)
     S = np.zeros((n, n))
     for k, v in enumerate(vps):
         S[2 * k : 2 * k + 2, 2 * k : 2 * k + 2] = v.cov_tangent
+    S[n_t : n_t + n_e, n_t : n_t + n_e] = (
+        np.eye(n_e) * np.radians(HORIZONTAL_ELEVATION_SIGMA_DEG) ** 2
+    )
+    S[n_t + n_e : n_t + n_e + 2, n_t + n_e : n_t + n_e + 2] = (
+        np.eye(2) * np.radians(VERTICAL_SIGMA_DEG) ** 2
+    )
     S[-2:, -2:] = cov_pp if np.all(np.isfinite(cov_pp)) else 0.0
     C = J @ S @ J.T
     return C if np.all(np.isfinite(C)) else None
@@ -185,7 +271,9 @@ def frame_check(res: AutoResult, probs: Problems) -> None:
     # the vertical): a VP off it (a sloping road's markings, a wrong direction) shows here
     # even when the camera's horizon agrees
     hv = horizontal_vps(res)
-    z2, dof, p_fit = horizon_scatter(res.horizon, [v.h for v in hv], [v.cov_h for v in hv])
+    pp = fit_principal_point(res)
+    covs = [v.cov_h for v in hv] if pp is None else horizontal_covs(res, hv, pp[0])
+    z2, dof, p_fit = horizon_scatter(res.horizon, [v.h for v in hv], covs)
     res.confidence = min(p_frame, p_fit)
     res.horizon_widen = max(1.0, m2 / 2.0, z2.sum() / dof if dof > 0 else 1.0)
     if p_fit < MIN_CONFIDENCE:

@@ -55,6 +55,39 @@ def true_horizon(root, name):
     return np.array([a, b, c + a + b])
 
 
+def truth_points(root, name):
+    """((m-1, 2) the ground-truth horizontal VPs in 0-based pixels."""
+    return sio.loadmat(os.path.join(root, name + "VP.mat"))["hor_points"] - 1.0
+
+
+def truth_scatter(rows_points, lines):
+    """Pooled variance (px^2) of the ground-truth horizontal VPs about their horizons, over
+    the photos with at least three (m - 3 dof each: the truth is their total-least-squares
+    line, README)."""
+    ss, dof = 0.0, 0
+    for P, h in zip(rows_points, lines):
+        if len(P) >= 3:
+            r = (P @ h[:2] + h[2]) / np.hypot(h[0], h[1])
+            ss, dof = ss + float(r @ r), dof + len(P) - 2
+    return ss / dof if dof else float("nan")
+
+
+def truth_edges_cov(P, h, W, s2):
+    """(2, 2) covariance of the true horizon's heights at u = 0, W - 1: the least-squares line
+    through the hand-labelled VPs ``P`` (the README: the horizon is estimated from them) with
+    their scatter ``s2`` (px^2) about it: ``s2 (1/m + (u - u_mean)^2 / S_uu) / cos^2`` along
+    the line. With two VPs the line passes through both and the pooled ``s2`` is used."""
+    t = np.array([-h[1], h[0]]) / np.hypot(h[0], h[1])
+    t = t if t[0] >= 0 else -t
+    c = P.mean(axis=0)
+    s = (P - c) @ t
+    s_uu = max(float(s @ s), 1e-9)
+    # along-line coordinate of the edge columns, and the normal's vertical component
+    cos = abs(t[0])
+    X = np.array([[1.0, (u - c[0]) / cos] for u in (0.0, W - 1.0)])
+    return s2 * X @ np.diag([1.0 / len(P), 1.0 / s_uu]) @ X.T / cos**2
+
+
 def n_true_horizontal(root, name):
     return len(sio.loadmat(os.path.join(root, name + "VP.mat"))["hor_points"])
 
@@ -70,6 +103,7 @@ def summary(rows, label):
         f"{1000 * np.median(ts):.0f} ms"
     )
     print("     " + coverage_line(rows))
+    print("     with the truth's own σ added: " + coverage_line(rows, "m2t"))
     for k in rows[0]["hv"]:
         e = np.array([r["hv"][k] for r in rows])
         print(f"     variant {k:24s} {auc(e, 0.25):6.2f} %  (median {np.median(e):.4f})")
@@ -105,6 +139,10 @@ def main():
     A, B = halves(names)
     if a.half:
         names = A if a.half == "A" else B
+    s2_truth = truth_scatter(
+        [truth_points(a.root, n) for n in names], [true_horizon(a.root, n) for n in names]
+    )
+    print(f"truth: the labelled VPs scatter about their horizon by {np.sqrt(s2_truth):.1f} px")
     rows = []
     print(
         f"{'photo':6s} {'WxH':>9s} {'hor_err':>8s} {'m2':>10s} {'n_hor':>5s} {'gt':>3s} "
@@ -125,10 +163,14 @@ def main():
             for k, h in horizon_variants(r).items()
         }
         m2 = horizon_mahalanobis(r, h_true)
+        P = truth_points(a.root, n)
+        m2t = horizon_mahalanobis(r, h_true, truth_edges_cov(P, h_true, r.width, s2_truth))
         flagged = any(p.code in FLAG_CODES for p in r.problems)
-        rows.append(dict(name=n, he=he, t=dt, n_hor=n_hor, f=f, hv=hv, m2=m2, flagged=flagged))
+        rows.append(
+            dict(name=n, he=he, t=dt, n_hor=n_hor, f=f, hv=hv, m2=m2, m2t=m2t, flagged=flagged)
+        )
         print(
-            f"{n:6s} {r.width:4d}x{r.height:<4d} {he:8.4f} m2={m2:7.1f} {n_hor:5d} "
+            f"{n:6s} {r.width:4d}x{r.height:<4d} {he:8.4f} m2={m2:7.1f} m2t={m2t:6.1f} {n_hor:5d} "
             f"{n_true_horizontal(a.root, n):3d} "
             f"{f:7.1f} {1000 * dt:6.0f} {notes}"
         )

@@ -207,23 +207,26 @@ def set_constants(settings):
         print(f"constant {name} = {getattr(m, attr)!r}")
 
 
-def horizon_mahalanobis(r, h_true):
+def horizon_mahalanobis(r, h_true, cov_true=None):
     """Squared Mahalanobis distance (2 dof) of the true edge heights from the reported ones
-    (``r.horizon_edges``: heights and covariance at u = 0, W - 1), or nan without a covariance."""
+    (``r.horizon_edges``: heights and covariance at u = 0, W - 1), or nan without a covariance.
+    ``cov_true``: the truth's own (2, 2) covariance of those heights, added."""
     e = r.horizon_edges
     if e.v is None or e.cov is None or abs(h_true[1]) < 1e-12:
         return float("nan")
     t = np.array([-(h_true[0] * u + h_true[2]) / h_true[1] for u in e.u])
     d = e.v - t
+    C = e.cov if cov_true is None else e.cov + cov_true
     try:
-        return float(d @ np.linalg.solve(e.cov, d))
+        return float(d @ np.linalg.solve(C, d))
     except np.linalg.LinAlgError:
         return float("nan")
 
 
-def coverage_line(rows):
-    """Share of images whose true horizon is inside the reported 95 % ellipse, and the flags."""
-    m2 = np.array([r["m2"] for r in rows], float)
+def coverage_line(rows, key="m2"):
+    """Share of images whose true horizon is inside the reported 95 % ellipse, and the flags
+    (``key``: the row's squared Mahalanobis distance)."""
+    m2 = np.array([r[key] for r in rows], float)
     ok = np.isfinite(m2)
     flagged = np.array([r.get("flagged", False) for r in rows])
     out = (
