@@ -32,18 +32,16 @@ import numpy as np
 import scipy.io as sio
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", ".."))
+from bench_common import add_tuning_arguments, auc, halves, tuned_params  # noqa: E402
 from bench_yud import (  # noqa: E402
     FLAG_CODES,
-    auc,
     coverage_line,
-    halves,
     horizon_mahalanobis,
     horizon_variants,
     protocol_horizon_error,
-    set_constants,
 )
 
-from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
+from sv3dvision.core.auto import analyze_image  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "ecd"))
@@ -76,7 +74,8 @@ def truth_edges_cov(P, h, W, s2):
     """(2, 2) covariance of the true horizon's heights at u = 0, W - 1: the least-squares line
     through the hand-labelled VPs ``P`` (the README: the horizon is estimated from them) with
     their scatter ``s2`` (px^2) about it: ``s2 (1/m + (u - u_mean)^2 / S_uu) / cos^2`` along
-    the line. With two VPs the line passes through both and the pooled ``s2`` is used."""
+    the line. ``s2`` is pooled over the photos (:func:`truth_scatter`): a photo's own has one
+    degree of freedom with three VPs and none with two."""
     t = np.array([-h[1], h[0]]) / np.hypot(h[0], h[1])
     t = t if t[0] >= 0 else -t
     c = P.mean(axis=0)
@@ -114,25 +113,9 @@ def main():
     ap.add_argument("root", nargs="?", default=DEFAULT)
     ap.add_argument("--limit", type=int, default=0)
     ap.add_argument("--save", metavar="JSON", help="write the per-photo figures to this file")
-    ap.add_argument(
-        "--param",
-        action="append",
-        default=[],
-        metavar="NAME=VALUE",
-        help="an AutoParams field (e.g. n_samples=400); repeatable",
-    )
-    ap.add_argument("--half", choices=("A", "B"), help="run on one half only")
-    ap.add_argument(
-        "--const",
-        action="append",
-        default=[],
-        metavar="MODULE.NAME=VALUE",
-        help="set a module constant of sv3dvision.core (e.g. atlanta.MIN_SEGMENTS=8); "
-        "for choosing it on half A; repeatable",
-    )
+    add_tuning_arguments(ap)
     a = ap.parse_args()
-    set_constants(a.const)
-    params = AutoParams(**{k: eval(v, {}) for k, v in (kv.split("=", 1) for kv in a.param)})
+    params = tuned_params(a)
     names = sorted(os.path.basename(p)[:-4] for p in glob.glob(os.path.join(a.root, "[0-9]*.jpg")))
     if a.limit:
         names = names[: a.limit]

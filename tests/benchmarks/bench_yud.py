@@ -61,23 +61,21 @@ import scipy.io as sio
 from scipy.optimize import linear_sum_assignment
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", ".."))
-from sv3dvision.core.auto import AutoParams, analyze_image, fitted_horizon  # noqa: E402
+from bench_common import (  # noqa: E402, F401 (auc, halves, set_constants: for bench_ecd)
+    add_tuning_arguments,
+    auc,
+    halves,
+    set_constants,
+    tuned_params,
+)
+
+from sv3dvision.core.auto import analyze_image, fitted_horizon  # noqa: E402
 from sv3dvision.core.scene import CameraPrior  # noqa: E402
 
 # problem codes that say a frame is not to be trusted (sv3dvision.core.auto)
 FLAG_CODES = ("frame_inconsistent", "horizon_scatter")
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "yud"))
-
-
-def auc(errors, limit):
-    """Area under the cumulative error curve on [0, limit], normalised to 1 (in %)."""
-    e = np.sort(np.minimum(np.asarray(errors, float), limit))
-    n = len(e)
-    xs = np.concatenate([[0.0], e, [limit]])
-    ys = np.concatenate([[0.0], np.arange(1, n + 1) / n, [1.0]])
-    area = np.sum(np.diff(xs) * ys[:-1])
-    return 100.0 * area / limit
 
 
 def true_camera(root):
@@ -193,20 +191,6 @@ def horizon_variants(r):
     }
 
 
-def set_constants(settings):
-    """``MODULE.NAME=VALUE`` -> sv3dvision.core.MODULE.NAME = eval(VALUE) (benchmark only)."""
-    import importlib
-
-    for kv in settings:
-        name, value = kv.split("=", 1)
-        mod, attr = name.rsplit(".", 1)
-        m = importlib.import_module("sv3dvision.core." + mod)
-        if not hasattr(m, attr):
-            raise SystemExit(f"no constant {name}")
-        setattr(m, attr, eval(value, {}))
-        print(f"constant {name} = {getattr(m, attr)!r}")
-
-
 def horizon_mahalanobis(r, h_true, cov_true=None):
     """Squared Mahalanobis distance (2 dof) of the true edge heights from the reported ones
     (``r.horizon_edges``: heights and covariance at u = 0, W - 1), or nan without a covariance.
@@ -239,12 +223,6 @@ def coverage_line(rows, key="m2"):
         f"{int(np.sum(~bad & flagged))}"
     )
     return out
-
-
-def halves(names):
-    """The two fixed halves (A, B) of a name list: sorted, even and odd positions."""
-    names = sorted(names)
-    return names[0::2], names[1::2]
 
 
 def load_gt(root, name):
@@ -396,26 +374,10 @@ def main():
         help="give the program the TRUE focal length and principal point (as the "
         "published real-time method was given them): a like-for-like comparison",
     )
-    ap.add_argument(
-        "--param",
-        action="append",
-        default=[],
-        metavar="NAME=VALUE",
-        help="an AutoParams field (e.g. distortion=False, n_samples=400); repeatable",
-    )
     ap.add_argument("--save", metavar="JSON", help="write the per-image figures to this file")
-    ap.add_argument("--half", choices=("A", "B"), help="run on one half only")
-    ap.add_argument(
-        "--const",
-        action="append",
-        default=[],
-        metavar="MODULE.NAME=VALUE",
-        help="set a module constant of sv3dvision.core (e.g. atlanta.MIN_SEGMENTS=8); "
-        "for choosing it on half A; repeatable",
-    )
+    add_tuning_arguments(ap)
     a = ap.parse_args()
-    set_constants(a.const)
-    params = AutoParams(**{k: eval(v, {}) for k, v in (kv.split("=", 1) for kv in a.param)})
+    params = tuned_params(a)
     K = true_camera(a.root)
     f_true = K[0, 0]
     Kinv = np.linalg.inv(K)
