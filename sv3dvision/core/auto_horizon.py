@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .atlanta import fit_horizon, heights_agreement, horizon_scatter
+from .atlanta import HorizontalDirection, fit_horizon, heights_agreement, horizon_scatter
 from .calibration import assumed_pp_sigma
 from .frames import unit
 from .horizon import HorizonEdges, edge_values, horizon_edges, line_edge_heights
@@ -47,7 +47,9 @@ HORIZONTAL_ELEVATION_SIGMA_DEG = 1.0
 VERTICAL_SIGMA_DEG = 0.5
 
 
-def extra_on_horizon(extra: list, vps: dict, pp: np.ndarray) -> list:
+def extra_on_horizon(
+    extra: list[HorizontalDirection], vps: dict[str, VanishingPoint], pp: np.ndarray
+) -> list[HorizontalDirection]:
     """The extra directions whose VP lies on the horizon of X and Y given Z within
     :data:`EXTRA_ON_HORIZON_SIGMA` of its σ (VP and that horizon's): the others are not
     horizontal (sloping roofs, stairs, clutter; on YUD, Manhattan scenes, such spurious
@@ -140,7 +142,7 @@ def lean_jacobians(res: AutoResult, pp: np.ndarray) -> np.ndarray:
     return J if g @ h >= 0 else -J
 
 
-def horizontal_covs(res: AutoResult, vps: list[VanishingPoint], pp: np.ndarray) -> list:
+def horizontal_covs(res: AutoResult, vps: list[VanishingPoint], pp: np.ndarray) -> list[np.ndarray]:
     """(3, 3) covariances of the horizontal VPs' ``h`` with the elevation model error
     (:data:`HORIZONTAL_ELEVATION_SIGMA_DEG`) added."""
     s2 = np.radians(HORIZONTAL_ELEVATION_SIGMA_DEG) ** 2
@@ -193,7 +195,7 @@ def reported_horizon(res: AutoResult) -> np.ndarray | None:
     n = np.hypot(h[0], h[1])
     if n < 1e-300:
         return None
-    h = h / n
+    h = np.asarray(h / n, float)
     return h if h[1] <= 0 else -h
 
 
@@ -220,7 +222,7 @@ def fitted_edges_cov(res: AutoResult) -> np.ndarray | None:
     Je = elevation_jacobians(res, hv, pp)
     Jz = lean_jacobians(res, pp)
 
-    def heights(x):
+    def heights(x: np.ndarray) -> np.ndarray:
         hs = [np.linalg.inv(v.T) @ v.perturbed(x[2 * k : 2 * k + 2]) for k, v in enumerate(vps)]
         hs[1:] = [unit(h) + x[n_t + k] * J for k, (h, J) in enumerate(zip(hs[1:], Je))]
         hs[0] = unit(hs[0]) + Jz @ x[n_t + n_e : n_t + n_e + 2]
@@ -334,6 +336,7 @@ def result_horizon_edges(res: AutoResult) -> HorizonEdges:
     )
     if res.horizon is None:
         return horizon_edges(None, None, W, H, "the horizon is unknown (too few directions found)")
+    values: np.ndarray | None
     if res.frame is not None:
         fr = res.frame
         values = edge_values(fr.f, fr.cx, fr.cy, fr.dirs, W)
@@ -347,7 +350,7 @@ def result_horizon_edges(res: AutoResult) -> HorizonEdges:
     cov = cal.cov_horizon
     v_fit = line_edge_heights(res.horizon, W)
     c_fit = fitted_edges_cov(res) if v_fit is not None else None
-    if c_fit is not None and cov is not None:
+    if c_fit is not None and cov is not None and values is not None:
         # the fitted horizon's heights and covariance; d_y (the check that the horizon is
         # not vertical or at infinity within its σ) stays the calibration's
         values = np.r_[v_fit, values[2]]

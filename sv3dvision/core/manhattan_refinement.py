@@ -11,6 +11,8 @@ principal point relative to the image centre over ``s``. Pure numpy.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 # range of the focal length in the joint refinement (fc = f / half longer side: fields of
@@ -48,31 +50,37 @@ _GENERATORS = np.array(
 
 
 def _rodrigues(w: np.ndarray) -> np.ndarray:
-    th = np.linalg.norm(w)
+    """The rotation ``exp([w]x)`` (Rodrigues' formula), (3,) -> (3, 3)."""
+    th = float(np.linalg.norm(w))
     if th < 1e-15:
         return np.eye(3)
     k = w / th
     Kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    return np.eye(3) + np.sin(th) * Kx + (1 - np.cos(th)) * Kx @ Kx
+    return np.asarray(np.eye(3) + np.sin(th) * Kx + (1 - np.cos(th)) * Kx @ Kx, float)
 
 
 def refine_frame(
-    frame,
-    sc,
-    labels,
-    Lc,
-    s,
+    frame: dict[str, Any],
+    sc: np.ndarray,
+    labels: np.ndarray,
+    Lc: np.ndarray,
+    s: float,
     *,
-    fix_f,
-    fix_pp,
-    pp_prior,
-    pp_sigma,
-    sigma_px,
-    f_prior_sigma=FOCAL_PRIOR_SIGMA_LOG,
-    max_iter=8,
-):
+    fix_f: bool,
+    fix_pp: bool,
+    pp_prior: np.ndarray,
+    pp_sigma: float,
+    sigma_px: float,
+    f_prior_sigma: float = FOCAL_PRIOR_SIGMA_LOG,
+    max_iter: int = 8,
+) -> tuple[dict[str, Any], np.ndarray, float]:
     """Joint robust fit of (log fc, pp, rotation) to the assigned segments; returns the new
-    frame, the covariance of (fc, pcx, pcy) in conditioned units, and the residual RMS (px)."""
+    frame, the covariance of (fc, pcx, pcy) in conditioned units, and the residual RMS (px).
+
+    frame : ``{"fc", "pp" (2,), "R" (3, 3) columns = directions}`` (conditioned); sc : (N, 4)
+    conditioned segments; labels : (N,) direction 0..2 or -1; Lc : (N,) their lengths
+    (conditioned); s : the conditioning scale (px per unit); pp_prior, pp_sigma : the
+    principal point's Gaussian prior (conditioned); sigma_px : the residual σ (px)."""
     m = labels >= 0
     if m.sum() > MAX_REFINE:
         m &= Lc >= np.sort(Lc[m])[-MAX_REFINE]
@@ -93,7 +101,7 @@ def refine_frame(
     mx, my = mid[:, 0], mid[:, 1]
     rows_n = np.arange(len(S))
 
-    def priors(fc, pp):
+    def priors(fc: float, pp: np.ndarray) -> np.ndarray:
         out = []
         if not fix_pp:
             out.extend((pp - pp_prior) / pp_sigma)
@@ -101,7 +109,9 @@ def refine_frame(
             out.append((np.log(fc) - np.log(FOCAL_PRIOR_FC)) / f_prior_sigma)
         return np.asarray(out, float)
 
-    def resid_jac(x, R, with_jac=True):
+    def resid_jac(
+        x: np.ndarray, R: np.ndarray, with_jac: bool = True
+    ) -> tuple[np.ndarray, np.ndarray | None]:
         """Residuals (segments then priors) and, optionally, their Jacobian (len, 6) at
         (log fc, pp) = x[:3] and rotation R (the rotation parameters are 0 there).
 
@@ -148,8 +158,12 @@ def refine_frame(
     n = int(np.sum(m))
     # Gauss-Newton, iteratively reweighted with soft-L1 weights (c = 2.5 sigma) on the
     # segment residuals; the prior rows keep weight 1.
+    J = np.zeros((0, 6))
+    wr = np.ones(0)
     for _ in range(max_iter):
-        r, J = resid_jac(x, R0)
+        r, Jo = resid_jac(x, R0)
+        assert Jo is not None  # with_jac
+        J = Jo
         wr = np.ones(len(r))
         wr[:n] = 1.0 / np.sqrt(1.0 + (r[:n] / 2.5) ** 2)
         Jf = J[:, free]
@@ -169,19 +183,13 @@ def refine_frame(
         if np.max(np.abs(step)) < 1e-7:  # 1e-7 rad ~ 6e-6 deg, 1e-7 relative in f
             break
 
-    class _Res:  # noqa: D401 - minimal holder with least_squares' field names
-        pass
-
-    res = _Res()
-    res.x, res.fun = x, resid_jac(x, R0, with_jac=False)[0]
-    res.jac = J * np.sqrt(wr)[:, None]
-    fc = frame["fc"] if fix_f else float(np.exp(res.x[0]))
-    pp = frame["pp"] if fix_pp else res.x[1:3]
-    R = R0
-    U, _, Vt = np.linalg.svd(R)
+    fun = resid_jac(x, R0, with_jac=False)[0]
+    fc = frame["fc"] if fix_f else float(np.exp(x[0]))
+    pp = frame["pp"] if fix_pp else x[1:3]
+    U, _, Vt = np.linalg.svd(R0)
     R = U @ Vt
-    J = res.jac
-    r = res.fun[:n]
+    J = J * np.sqrt(wr)[:, None]
+    r = fun[:n]
     dof = max(n - 6, 1)
     sigma0 = np.sqrt(np.sum(np.minimum(r**2, 25.0)) / dof)
     try:
