@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -95,7 +96,7 @@ class HorizonEdges:
         """(2,) standard deviations of the heights (px), or None."""
         if self.cov is None:
             return None
-        return np.sqrt(np.clip(np.diag(self.cov), 0.0, None))
+        return np.asarray(np.sqrt(np.clip(np.diag(self.cov), 0.0, None)), float)
 
     @property
     def ci95(self) -> np.ndarray | None:
@@ -116,7 +117,7 @@ class HorizonEdges:
         var = np.einsum("...i,ij,...j->...", w, self.cov, w)
         return w @ self.v, z * np.sqrt(np.clip(var, 0.0, None))
 
-    def as_dict(self) -> dict:
+    def as_dict(self) -> dict[str, Any]:
         """The JSON form (``horizon_edges_px`` of ``measure`` and ``analyze``)."""
         ci = self.ci95
         return {

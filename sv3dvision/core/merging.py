@@ -59,11 +59,11 @@ class MergeResult:
     mini : indices of the input pieces kept apart as mini-segments (not in ``segments``)."""
 
     segments: np.ndarray
-    groups: list
+    groups: list[np.ndarray]
     mini: np.ndarray
 
 
-def default_tolerances(width: int, height: int) -> dict:
+def default_tolerances(width: int, height: int) -> dict[str, float]:
     """Tolerances that scale with the image: ~0.1 % of the diagonal for the orthogonal
     distance (>= 1 px), 2 % for gaps, 1 deg of direction, mini-segments < 1 % of the
     diagonal (>= 8 px)."""
@@ -119,11 +119,11 @@ def merge_collinear(
     nx, ny = nrm[:, 0].copy(), nrm[:, 1].copy()
     x1, y1, x2, y2 = (S[:, c].copy() for c in range(4))
 
-    def dist(a, b):  # largest distance of b's endpoints to a's line
+    def dist(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Largest distance of b's endpoints to a's line."""
         na, ma, oa = nx[a], ny[a], off[a]
-        return np.maximum(
-            np.abs(na * x1[b] + ma * y1[b] - oa), np.abs(na * x2[b] + ma * y2[b] - oa)
-        )
+        d1, d2 = np.abs(na * x1[b] + ma * y1[b] - oa), np.abs(na * x2[b] + ma * y2[b] - oa)
+        return np.asarray(np.maximum(d1, d2))
 
     close = dist(ii, jj) < dist_tol_px
     ii, jj = ii[close], jj[close]

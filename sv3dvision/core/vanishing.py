@@ -21,6 +21,7 @@ divides by a small number.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -77,7 +78,7 @@ class VanishingPoint:
 
     @property
     def finite(self) -> bool:
-        return abs(self.v[2]) > INFINITY_EPS
+        return bool(abs(self.v[2]) > INFINITY_EPS)
 
     @property
     def xy(self) -> np.ndarray | None:
@@ -85,7 +86,7 @@ class VanishingPoint:
         if not self.finite:
             return None
         h = pixel_from_conditioned(self.v, self.T)
-        return h[:2] / h[2]
+        return np.asarray(h[:2] / h[2], float)
 
     @property
     def cov_h(self) -> np.ndarray:
@@ -93,7 +94,7 @@ class VanishingPoint:
         J = numeric_jacobian(
             lambda d: homogeneous_pixel_vp(self.perturbed(d), self.T), np.zeros(2), 1e-7
         )
-        return J @ self.cov_tangent @ J.T
+        return np.asarray(J @ self.cov_tangent @ J.T, float)
 
     @property
     def cov_xy(self) -> np.ndarray | None:
@@ -101,12 +102,12 @@ class VanishingPoint:
         if not self.finite:
             return None
 
-        def xy_of(d):
+        def xy_of(d: np.ndarray) -> np.ndarray:
             h = pixel_from_conditioned(self.perturbed(d), self.T)
-            return h[:2] / h[2]
+            return np.asarray(h[:2] / h[2], float)
 
         J = numeric_jacobian(xy_of, np.zeros(2), 1e-7)
-        return J @ self.cov_tangent @ J.T
+        return np.asarray(J @ self.cov_tangent @ J.T, float)
 
     def perturbed(self, d: np.ndarray) -> np.ndarray:
         """Conditioned unit vector moved by tangent parameters ``d`` (for propagation)."""
@@ -131,7 +132,7 @@ def homogeneous_pixel_vp(v_cond: np.ndarray, T: np.ndarray) -> np.ndarray:
     h = h / np.sqrt(h @ h)
     if h[2] < 0 or (h[2] == 0 and (h[0] < 0 or (h[0] == 0 and h[1] < 0))):
         h = -h
-    return h
+    return np.asarray(h, float)
 
 
 def danish_weight(u: np.ndarray, c: float = DANISH_C) -> np.ndarray:
@@ -160,7 +161,7 @@ def condition_segments(segments: np.ndarray, T: np.ndarray) -> np.ndarray:
 
 def geometric_residuals(
     v_cond: np.ndarray, segments_cond: np.ndarray, scale_px: float, with_jacobian: bool = False
-):
+) -> Any:
     """Signed distance (pixels) from each segment's first endpoint to the line joining its
     midpoint and the VP. Works unchanged for a VP at infinity (``v[2] == 0``).
 
@@ -181,7 +182,9 @@ class _SegmentGeometry:
         # n = p1 x m with p1 = (x1, y1, 1), m = (mx, my, 1)
         self.n = np.column_stack([y1 - self.my, self.mx - x1, x1 * self.my - y1 * self.mx])
 
-    def residuals(self, v_cond: np.ndarray, scale_px: float, with_jacobian: bool = False):
+    def residuals(
+        self, v_cond: np.ndarray, scale_px: float, with_jacobian: bool = False
+    ) -> Any:  # r (N,), or (r, dr/dv (N, 3)) with_jacobian
         mx, my, n = self.mx, self.my, self.n
         a = n @ v_cond
         g1 = my * v_cond[2] - v_cond[1]
@@ -203,7 +206,7 @@ def _solve2(N: np.ndarray, g: np.ndarray) -> np.ndarray:
     det = N[0, 0] * N[1, 1] - N[0, 1] * N[1, 0]
     if det == 0.0 or not np.isfinite(det):
         raise np.linalg.LinAlgError("singular matrix")
-    return np.array([N[1, 1] * g[0] - N[0, 1] * g[1], N[0, 0] * g[1] - N[1, 0] * g[0]]) / det
+    return np.array([N[1, 1] * g[0] - N[0, 1] * g[1], N[0, 0] * g[1] - N[1, 0] * g[0]]) / float(det)
 
 
 def _median(a: np.ndarray) -> float:
