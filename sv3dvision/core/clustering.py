@@ -29,7 +29,9 @@ with ``fc = f / s``.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -44,6 +46,9 @@ from .manhattan_refinement import (  # noqa: F401 (FC_MIN, FC_MAX, MAX_REFINE: p
 )
 from .problems import GeometryError
 from .vanishing import condition_segments, segment_lines
+
+# (frame, labels, cov, rms) of a refinement (_refine_rounds)
+_Refined = tuple[dict[str, Any], np.ndarray, np.ndarray, float]
 
 # focal grid (fc = f / half longer side): horizontal fields of view from ~20 to ~110 deg
 FOCAL_GRID_FC = tuple(
@@ -92,7 +97,7 @@ def angle_thresholds(lengths: np.ndarray, sigma_px: float, min_deg: float) -> np
     An endpoint error σ perpendicular to a segment of length L turns its direction by about
     σ / (L / 2); 3 σ keeps ~all true inliers.
     """
-    return np.maximum(
+    return np.maximum(  # type: ignore[no-any-return]
         np.radians(min_deg), np.arctan(3.0 * sigma_px / (0.5 * np.maximum(lengths, 1e-9)))
     )
 
@@ -119,18 +124,18 @@ def vp_angle_errors(vps_c: np.ndarray, mids_c: np.ndarray, tdir: np.ndarray) -> 
     a = np.sum(V2[:, :2] ** 2, axis=-1, keepdims=True)
     w2 = a - 2.0 * vw * P + vw**2 * np.sum(mids_c**2, axis=1)
     out = cr / np.sqrt(np.maximum(w2, 1e-30))
-    return out.reshape(*shp, len(mids_c))
+    return np.asarray(out.reshape(*shp, len(mids_c)), float)
 
 
 def _msac(sin_err: np.ndarray, thr: np.ndarray, lengths: np.ndarray) -> np.ndarray:
     inv_t2 = 1.0 / np.sin(thr) ** 2
     q = np.clip(1.0 - sin_err**2 * inv_t2, 0.0, None).max(axis=-2)
-    return q @ lengths
+    return np.asarray(q @ lengths, float)
 
 
 def hypotheses(
     n_c: np.ndarray, lengths: np.ndarray, fcs: np.ndarray, n_samples: int, rng: np.random.Generator
-) -> np.ndarray:
+) -> tuple[np.ndarray, np.ndarray]:
     """Orthogonal triplets ``(H, 3, 3)`` (columns d1, d2, d3, camera frame) and their fc ``(H,)``.
 
     n_c : (N, 3) unit lines in the conditioned frame (principal point assumed at 0).
@@ -157,15 +162,15 @@ def hypotheses(
 def minimal_hypotheses(
     n_c: np.ndarray,
     lengths: np.ndarray,
-    vps_score,
+    vps_score: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]],
     fcs: np.ndarray,
     *,
     n_pairs: int = 24,
     n_first: int = 8,
     n_peaks: int = 4,
     min_sep_deg: float = 2.0,
-    bin_deg=(2.0,),
-):
+    bin_deg: tuple[float, ...] = (2.0,),
+) -> tuple[np.ndarray, np.ndarray]:
     """Deterministic orthogonal triplets ``(H, 3, 3)`` and their fc ``(H,)`` (a minimal
     Manhattan search, made affordable for an unknown focal length).
 
@@ -197,7 +202,7 @@ def minimal_hypotheses(
     if len(v1) == 0:
         return np.zeros((0, 3, 3)), np.zeros(0)
     sc, inl = vps_score(v1)
-    kept = []
+    kept: list[int] = []
     cos_sep = np.cos(np.radians(min_sep_deg))
     fmid = float(np.median(fcs))
     dirs = unit(v1 / np.array([fmid, fmid, 1.0]))
@@ -251,7 +256,8 @@ def minimal_hypotheses(
     return np.concatenate(D), np.concatenate(F)
 
 
-def _seg_geometry(segs_c: np.ndarray):
+def _seg_geometry(segs_c: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Midpoints (N, 2), unit directions (N, 2) and lengths (N,) of conditioned segments."""
     mids = 0.5 * (segs_c[:, 0:2] + segs_c[:, 2:4])
     d = segs_c[:, 2:4] - segs_c[:, 0:2]
     L = np.hypot(d[:, 0], d[:, 1])
@@ -264,7 +270,7 @@ def find_manhattan_frame(
     height: int,
     *,
     focal_px: float | None = None,
-    principal_point=None,
+    principal_point: tuple[float, float] | np.ndarray | None = None,
     sigma_px: float = 1.0,
     min_angle_deg: float = 0.5,
     n_samples: int = 160,
@@ -316,7 +322,11 @@ def find_manhattan_frame(
         mo, to, tho, Lo = mids[order], tdir[order], thr[order], L[order]
         sin_t = np.sin(tho)
 
-        def vps_score(v):  # single VPs relative to pp -> absolute conditioned coordinates
+        def vps_score(
+            v: np.ndarray,
+        ) -> tuple[
+            np.ndarray, np.ndarray
+        ]:  # single VPs relative to pp -> absolute conditioned coordinates
             va = v + np.outer(v[:, 2], [pp_c[0], pp_c[1], 0.0])
             e = vp_angle_errors(va.T[None], mo, to)[0]  # (P, N)
             return np.clip(1.0 - (e / sin_t) ** 2, 0.0, None) @ Lo, e < sin_t
@@ -360,7 +370,8 @@ def find_manhattan_frame(
         # local optimisation of the few best distinct hypotheses: the best raw score is not
         # always the best frame once refined (on YUD the right triplet is often only second
         # or third before refinement); they are then compared by the score of the refined frame
-        best, seen = None, []
+        best: tuple[float, _Refined] | None = None
+        seen: list[dict[str, Any]] = []
         for h in _distinct_best(scores, D, F, n_refine):
             fr0 = dict(fc=float(F[h]), pp=pp_c.copy(), R=D[h])
             cand = _refine_rounds(
@@ -378,6 +389,11 @@ def find_manhattan_frame(
                 )
             if best is None or sc_ref > best[0]:
                 best = (sc_ref, cand)
+        if best is None:  # no candidate at all (the first one is never a duplicate)
+            raise GeometryError(
+                "no_orthogonal_triplet",
+                "no three orthogonal directions could be formed from the segments",
+            )
         best_score, (frame, labels, cov, rms) = best
         if refine_rounds > LO_ROUNDS:  # the winner only: the remaining rounds
             frame, labels, cov, rms = _refine_rounds(
@@ -426,16 +442,25 @@ def find_manhattan_frame(
     )
 
 
-def frame_score(frame: dict, mids, tdir, thr, lengths) -> float:
+def frame_score(
+    frame: dict[str, Any], mids: np.ndarray, tdir: np.ndarray, thr: np.ndarray, lengths: np.ndarray
+) -> float:
     """MSAC score (length-weighted) of a frame dict (fc, pp, R) on segments."""
     err = vp_angle_errors(_vps_c(frame), mids, tdir)
     return float(_msac(err, thr, lengths))
 
 
-def _distinct_best(scores, D, F, k, min_deg: float = 3.0, min_log_f: float = 0.1) -> list:
+def _distinct_best(
+    scores: np.ndarray,
+    D: np.ndarray,
+    F: np.ndarray,
+    k: int,
+    min_deg: float = 3.0,
+    min_log_f: float = 0.1,
+) -> list[int]:
     """Indices of the ``k`` best-scoring hypotheses that differ (a direction more than
     ``min_deg`` from every direction of a kept one, or the focal length by > 10 %)."""
-    out = []
+    out: list[int] = []
     cmin = np.cos(np.radians(min_deg))
     for h in np.argsort(-scores)[: 50 * k]:
         same = False
@@ -451,15 +476,28 @@ def _distinct_best(scores, D, F, k, min_deg: float = 3.0, min_log_f: float = 0.1
     return out
 
 
-def _same_frame(a: dict, b: dict, max_deg: float = 1.0, max_log_f: float = 0.05) -> bool:
+def _same_frame(
+    a: dict[str, Any], b: dict[str, Any], max_deg: float = 1.0, max_log_f: float = 0.05
+) -> bool:
     """Whether two frame dicts agree (every direction within ``max_deg``, f within 5 %)."""
     near = np.max(np.abs(a["R"].T @ b["R"]), axis=1) > np.cos(np.radians(max_deg))
     return bool(near.all() and abs(np.log(a["fc"] / b["fc"])) < max_log_f)
 
 
 def _refine_rounds(
-    frame, sc, mids, tdir, thr, Lc, s, rounds, rkw, labels=None, cov=None, rms=float("nan")
-):
+    frame: dict[str, Any],
+    sc: np.ndarray,
+    mids: np.ndarray,
+    tdir: np.ndarray,
+    thr: np.ndarray,
+    Lc: np.ndarray,
+    s: float,
+    rounds: int,
+    rkw: dict[str, Any],
+    labels: np.ndarray | None = None,
+    cov: np.ndarray | None = None,
+    rms: float = float("nan"),
+) -> _Refined:
     """Assign, refine, re-assign until the labels settle; returns (frame, labels, cov, rms)."""
     labels = _assign(frame, mids, tdir, thr) if labels is None else labels
     cov = np.full((3, 3), np.nan) if cov is None else cov
@@ -474,12 +512,14 @@ def _refine_rounds(
     return frame, labels, cov, rms
 
 
-def _vps_c(frame: dict) -> np.ndarray:
+def _vps_c(frame: dict[str, Any]) -> np.ndarray:
     K = np.array([[frame["fc"], 0, frame["pp"][0]], [0, frame["fc"], frame["pp"][1]], [0, 0, 1.0]])
-    return K @ frame["R"]
+    return np.asarray(K @ frame["R"], float)
 
 
-def _assign(frame, mids, tdir, thr) -> np.ndarray:
+def _assign(
+    frame: dict[str, Any], mids: np.ndarray, tdir: np.ndarray, thr: np.ndarray
+) -> np.ndarray:
     err = vp_angle_errors(_vps_c(frame), mids, tdir).T
     a = np.argmin(err, axis=1)
     ok = err[np.arange(len(a)), a] < np.sin(thr)
