@@ -64,7 +64,7 @@ class SegmentSet:
 
     segments: np.ndarray
     rms_px: np.ndarray
-    points: list = field(default_factory=list)
+    points: list[np.ndarray] = field(default_factory=list)
     scale: float = 1.0
 
     def __len__(self) -> int:
@@ -77,7 +77,7 @@ class SegmentSet:
 
 def segment_lengths(segments: np.ndarray) -> np.ndarray:
     s = np.asarray(segments, float).reshape(-1, 4)
-    return np.hypot(s[:, 2] - s[:, 0], s[:, 3] - s[:, 1])
+    return np.asarray(np.hypot(s[:, 2] - s[:, 0], s[:, 3] - s[:, 1]), float)
 
 
 def to_gray_float(image: np.ndarray) -> np.ndarray:
@@ -172,7 +172,7 @@ _EXECUTOR = None
 _EXECUTOR_LOCK = threading.Lock()
 
 
-def _executor():
+def _executor() -> ThreadPoolExecutor | None:
     """Module-wide pool of two worker threads (created on first use); None on one core."""
     global _EXECUTOR
     if _EXECUTOR is None and (os.cpu_count() or 1) >= 2:
@@ -182,7 +182,7 @@ def _executor():
     return _EXECUTOR
 
 
-def _forget_executor():
+def _forget_executor() -> None:
     global _EXECUTOR, _EXECUTOR_LOCK
     _EXECUTOR = None  # a forked child has none of the parent's threads: it makes its own
     _EXECUTOR_LOCK = threading.Lock()
@@ -202,7 +202,9 @@ SEAM_ANGLE_DEG = 5.0
 BAND_EDGE_PX = 5.0
 
 
-def stitch_bands(band_segments: list[np.ndarray], layout) -> np.ndarray:
+def stitch_bands(
+    band_segments: list[np.ndarray], layout: list[tuple[int, int, float, float]]
+) -> np.ndarray:
     """Join the per-band segments (``(N_k, 4)`` each, whole-image frame) across the seams.
 
     ``layout`` is :func:`band_layout`'s. Segments of bands k and k+1 are linked when their
@@ -270,7 +272,7 @@ def _components(n: int, ii: np.ndarray, jj: np.ndarray) -> tuple[int, np.ndarray
     union-find: a seam links a few dozen pairs, for which scipy.sparse costs ~10x more."""
     parent = list(range(n))
 
-    def root(x):
+    def root(x: int) -> int:
         while parent[x] != x:
             parent[x] = parent[parent[x]]
             x = parent[x]
@@ -280,23 +282,26 @@ def _components(n: int, ii: np.ndarray, jj: np.ndarray) -> tuple[int, np.ndarray
         ra, rb = root(a), root(b)
         if ra != rb:
             parent[max(ra, rb)] = min(ra, rb)  # the root is the component's smallest node
-    roots = np.array([root(x) for x in range(n)], int)
+    roots = np.array([root(x) for x in range(n)], np.int64)
     uniq, labels = np.unique(roots, return_inverse=True)
     return len(uniq), labels.ravel()
 
 
-def _near_cut(segs: np.ndarray, band: np.ndarray, layout) -> np.ndarray:
+def _near_cut(
+    segs: np.ndarray, band: np.ndarray, layout: list[tuple[int, int, float, float]]
+) -> np.ndarray:
     """(N,) bool: segment comes within BAND_EDGE_PX of a row where its band was cut out of the
     image (not the image's own top and bottom)."""
     r0 = np.array([b[0] for b in layout], float)[band]
     r1 = np.array([b[1] for b in layout], float)[band]
     vmin, vmax = np.minimum(segs[:, 1], segs[:, 3]), np.maximum(segs[:, 1], segs[:, 3])
-    return ((band > 0) & (vmin < r0 + BAND_EDGE_PX)) | (
+    near = ((band > 0) & (vmin < r0 + BAND_EDGE_PX)) | (
         (band < len(layout) - 1) & (vmax > r1 - 1 - BAND_EDGE_PX)
     )
+    return np.asarray(near, bool)
 
 
-def _clip_rows(segs: np.ndarray, lo: float, hi: float):
+def _clip_rows(segs: np.ndarray, lo: float, hi: float) -> tuple[np.ndarray, np.ndarray]:
     """Parts of segments ``(N, 4)`` with ``lo <= v <= hi``; returns (clipped (N, 4), nonempty)."""
     s = np.asarray(segs, float).reshape(-1, 4)
     v1, v2 = s[:, 1], s[:, 3]
@@ -335,11 +340,12 @@ def _same_edge(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     s0 = np.sum(ta * (b[:, 0:2] - a[:, 0:2]), 1)
     s1 = np.sum(ta * (b[:, 2:4] - a[:, 0:2]), 1)
     shared = np.minimum(La, np.maximum(s0, s1)) - np.maximum(0.0, np.minimum(s0, s1))
-    return (
+    same = (
         (cos >= np.cos(np.radians(SEAM_ANGLE_DEG)))
         & (dist <= SEAM_DIST_PX)
         & (shared >= SEAM_OVERLAP_PX)
     )
+    return np.asarray(same, bool)
 
 
 def span_segments(pieces: np.ndarray, group: np.ndarray, n_groups: int) -> np.ndarray:
@@ -444,7 +450,9 @@ def default_bands(height: int, width: int) -> int:
     )
 
 
-def refine_segments(gray_f: np.ndarray, segments: np.ndarray):
+def refine_segments(
+    gray_f: np.ndarray, segments: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, list[np.ndarray]]:
     """Refine segments on the gradient of the full-resolution image.
 
     Returns ``(segments (N, 4), rms_px (N,), points list of (M_i, 2))``. A segment whose
@@ -521,7 +529,9 @@ def _row_medians(a: np.ndarray) -> np.ndarray:
     return srt[:, k // 2] if k % 2 else (srt[:, k // 2 - 1] + srt[:, k // 2]) / 2.0
 
 
-def _tls_lines_grouped(P: np.ndarray, w: np.ndarray, start: np.ndarray, n: int):
+def _tls_lines_grouped(
+    P: np.ndarray, w: np.ndarray, start: np.ndarray, n: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Weighted TLS line of each group of consecutive points (groups begin at ``start``).
 
     Returns centroids (n, 2), unit directions (n, 2), per-point residuals, weight sums (n,).
