@@ -32,27 +32,29 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, replace
+from typing import Any, cast
 
 import numpy as np
 
 from . import AXES
 from .atlanta import find_horizontal_directions
-from .auto_horizon import (  # noqa: F401 (fitted_horizon, horizontal_vps: public)
+from .auto_horizon import (
     extra_on_horizon,
-    fitted_horizon,
     frame_check,
-    horizontal_vps,
     reported_horizon,
-    result_horizon_edges,
 )
-from .auto_params import AutoParams, resolve_params  # noqa: F401 (public)
+from .auto_horizon import fitted_horizon as fitted_horizon  # public, re-exported
+from .auto_horizon import horizontal_vps as horizontal_vps  # public, re-exported
+from .auto_params import AutoParams as AutoParams  # public, re-exported
+from .auto_params import resolve_params as resolve_params  # public, re-exported
+from .auto_result import AutoResult as AutoResult  # public, re-exported
 from .auto_uncertainty import with_independence_cap, with_sigma0_floor
-from .calibration import Calibration, calibrate
-from .clustering import FOCAL_PRIOR_FC, ManhattanFrame, assign_segments, find_manhattan_frame
+from .calibration import calibrate
+from .clustering import ManhattanFrame, assign_segments, find_manhattan_frame
 from .distortion import DistortionEstimate, estimate_plumb_line, estimate_radial_distortion
 from .frames import conditioning_matrix, undistort_pixels, unit
-from .horizon import HorizonEdges
+from .manhattan_refinement import FOCAL_PRIOR_FC
 from .merging import merge_collinear
 from .problems import GeometryError, Problem, Problems
 from .scene import CameraPrior
@@ -101,77 +103,7 @@ STAGE_DONE = {
 ProgressCallback = Callable[[str, float], bool]
 
 
-@dataclass
-class AutoResult:
-    """Everything found in one image.
-
-    width, height : image size px.
-    segments : (N, 4) all segments (merged ones, then mini-segments), distorted px.
-    labels : (N,) "X", "Y", "Z" or "outlier".
-    is_mini : (N,) bool, mini-segments (kept apart from merging, used for distortion).
-    vps : {"X"|"Y"|"Z": VanishingPoint} of the undistorted segments of each direction.
-    distortion : DistortionEstimate (k1, k2 applied and their σ).
-    frame : ManhattanFrame of the joint fit (f, principal point, directions) or None.
-    calibration : Calibration from ``vps`` (:func:`~sv3dvision.core.calibration.calibrate`) or None.
-    extra_vps : [HorizontalDirection] the horizontal directions besides X and Y (an Atlanta
-        world's other streets, :mod:`.atlanta`), strongest first; ``segments`` index
-        ``segments`` above (merged ones come first).
-    horizon : (3,) homogeneous line (a, b, c), ``a u + b v + c = 0``, undistorted px,
-        ``(a, b)`` unit; None when unknown. ``horizon_edges`` (a property): its heights at
-        the left and right edges with their covariance (:mod:`.horizon`, :func:`result_horizon_edges`).
-    confidence : how far the frame can be trusted within its σ (0..1), the smaller of two
-        chi-square probabilities (:func:`frame_check`): (1) the agreement of two horizons
-        that rest on different assumptions, the camera's ``K^-T d_Z`` (its f from X and Y
-        being orthogonal) and the one fitted to the horizontal VPs given the vertical (no
-        orthogonality); below :data:`MIN_CONFIDENCE` the warning ``frame_inconsistent``;
-        (2) the scatter of the horizontal VPs about the fitted horizon; below it the warning
-        ``horizon_scatter``. The horizon's covariance is widened to cover either
-        (``horizon_widen``). None when unknown (no calibration or no fitted horizon).
-    timings : seconds per stage and ``total``.
-    counts : numbers of segments (raw, merged, mini, per direction, outliers).
-    params : the parameter values actually used.
-    problems : list of Problem (errors and warnings).
-    """
-
-    width: int
-    height: int
-    segments: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)))
-    labels: list = field(default_factory=list)
-    is_mini: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))
-    vps: dict = field(default_factory=dict)
-    distortion: DistortionEstimate = field(default_factory=DistortionEstimate)
-    frame: ManhattanFrame | None = None
-    calibration: Calibration | None = None
-    extra_vps: list = field(default_factory=list)
-    horizon: np.ndarray | None = None
-    confidence: float | None = None
-    # factor (>= 1) on the fitted horizon's covariance covering that disagreement
-    horizon_widen: float = 1.0
-    timings: dict = field(default_factory=dict)
-    counts: dict = field(default_factory=dict)
-    params: dict = field(default_factory=dict)
-    problems: list = field(default_factory=list)
-
-    @property
-    def ok(self) -> bool:
-        return not any(p.severity == "error" for p in self.problems)
-
-    @property
-    def horizon_edges(self) -> HorizonEdges:
-        """The horizon's heights at u = 0 and u = W - 1 with their covariance (or the reason
-        there is none); computed when asked (a few µs), from the same sources as ``horizon``."""
-        return result_horizon_edges(self)
-
-    @property
-    def k1(self) -> float:
-        return self.distortion.k1
-
-    @property
-    def k2(self) -> float:
-        return self.distortion.k2
-
-
-def _check_image(gray) -> tuple[np.ndarray | None, Problem | None]:
+def _check_image(gray: np.ndarray) -> tuple[np.ndarray | None, Problem | None]:
     a = np.asarray(gray)
     if a.ndim not in (2, 3) or a.size == 0:
         return None, Problem(
@@ -254,17 +186,22 @@ def analyze_image(
     return res
 
 
-def _tick(res, name, t0):
+def _tick(res: AutoResult, name: str, t0: float) -> float:
     res.timings[name] = time.perf_counter() - t0
     return time.perf_counter()
 
 
 def _run(
-    a, prior: CameraPrior, params, res: AutoResult, probs: Problems, report: _Progress
+    a: np.ndarray,
+    prior: CameraPrior,
+    params: AutoParams | None,
+    res: AutoResult,
+    probs: Problems,
+    report: _Progress,
 ) -> None:
     g, bad = _check_image(a)
-    if bad is not None:
-        probs.items.append(bad)
+    if bad is not None or g is None:
+        probs.items.append(bad or Problem("bad_image", "the image could not be read", "image"))
         return
     H, W = g.shape
     p = resolve_params(params, W, H)
@@ -286,7 +223,8 @@ def _run(
     keep = segment_lengths(mr.segments) >= p.min_length_px
     merged = mr.segments[keep]
     groups = [gr for gr, k in zip(mr.groups, keep) if k]
-    pts = _LazyPoints(ss.points, groups)
+    # a lazy sequence: the distortion fits only count and index it
+    pts = cast(list[np.ndarray], _LazyPoints(ss.points, groups))
     mini = ss.segments[mr.mini]
     t = _tick(res, "merging", t)
     report("merging")
@@ -307,7 +245,7 @@ def _run(
             "segments",
         )
         return
-    kw = dict(
+    kw: dict[str, Any] = dict(
         focal_px=prior.focal_px,
         principal_point=prior.principal_point,
         sigma_px=p.inlier_sigma_px,
@@ -519,7 +457,14 @@ def _run(
 
 
 def _consistent_vp(
-    vp: VanishingPoint, frame: ManhattanFrame, ax_i: int, segs, W, H, probs: Problems, ax: str
+    vp: VanishingPoint,
+    frame: ManhattanFrame,
+    ax_i: int,
+    segs: np.ndarray,
+    W: int,
+    H: int,
+    probs: Problems,
+    ax: str,
 ) -> VanishingPoint:
     """The direction's own VP, or the joint frame's when the two disagree by more than
     ``MAX_FRAME_DEVIATION_DEG`` (through the frame's K).
@@ -561,13 +506,13 @@ def _consistent_vp(
 class _LazyPoints:
     """Edge points of merged segments, stacked from their pieces only when asked for."""
 
-    def __init__(self, points, groups):
+    def __init__(self, points: list[np.ndarray], groups: list[np.ndarray]):
         self.points, self.groups = points, groups
 
-    def __len__(self):
+    def __len__(self) -> int:
         return len(self.groups)
 
-    def __getitem__(self, i):
+    def __getitem__(self, i: int) -> np.ndarray:
         gr = self.groups[i]
         return self.points[gr[0]] if len(gr) == 1 else np.vstack([self.points[j] for j in gr])
 
@@ -580,7 +525,14 @@ def _camera_guess(prior: CameraPrior, W: int, H: int) -> tuple[float, float, flo
     return float(f), float(cx), float(cy)
 
 
-def _undistort_segments(segs, W, H, cam: ManhattanFrame | tuple[float, float, float], k1, k2):
+def _undistort_segments(
+    segs: np.ndarray,
+    W: int,
+    H: int,
+    cam: ManhattanFrame | tuple[float, float, float],
+    k1: float,
+    k2: float,
+) -> np.ndarray:
     """Segments (N, 4) undistorted by k1, k2 on the camera of a frame or (f, cx, cy)."""
     if not (k1 or k2) or len(segs) == 0:
         return np.asarray(segs, float).copy()

@@ -23,7 +23,7 @@ from .propagation import numeric_jacobian
 from .vanishing import VanishingPoint
 
 if TYPE_CHECKING:
-    from .auto import AutoResult
+    from .auto_result import AutoResult
 
 # an extra horizontal direction is kept when its VP is within this many σ of the horizon of
 # X and Y given Z (chosen on YUD's and ECD's half A among 2 and 3: 95.63 / 87.33 % against

@@ -60,7 +60,30 @@ class AutoParams:
     vp_sigma0_floor: bool | None = None
 
 
-def resolve_params(params: AutoParams | None, width: int, height: int) -> AutoParams:
+@dataclass
+class ResolvedParams:
+    """:class:`AutoParams` with every automatic choice made (:func:`resolve_params`): the
+    same fields, none left ``None`` but ``k2`` (decided by the number of lines)."""
+
+    min_length_px: float
+    max_side: int
+    merge_angle_deg: float
+    merge_dist_px: float
+    merge_gap_px: float
+    mini_length_px: float
+    inlier_sigma_px: float
+    inlier_min_angle_deg: float
+    n_samples: int
+    pp_sigma_frac: float
+    support_length_px: float
+    distortion: bool
+    k2: bool | None
+    seed: int
+    vp_independent_segments: float
+    vp_sigma0_floor: bool
+
+
+def resolve_params(params: AutoParams | None, width: int, height: int) -> ResolvedParams:
     """Fill the ``None`` fields of ``params`` with the automatic choices for this image size."""
     p = AutoParams(**asdict(params)) if params is not None else AutoParams()
     diag = float(np.hypot(width, height))
@@ -90,4 +113,4 @@ def resolve_params(params: AutoParams | None, width: int, height: int) -> AutoPa
         if p.vp_sigma0_floor is not None
         else bool(auto_uncertainty.SIGMA0_FLOOR)
     )
-    return p
+    return ResolvedParams(**asdict(p))

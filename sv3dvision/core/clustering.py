@@ -36,14 +36,12 @@ from typing import Any
 import numpy as np
 
 from .frames import conditioning_matrix, unit
-from .manhattan_refinement import (  # noqa: F401 (FC_MIN, FC_MAX, MAX_REFINE: public)
-    FC_MAX,
-    FC_MIN,
-    FOCAL_PRIOR_FC,
-    FOCAL_PRIOR_SIGMA_LOG,
-    MAX_REFINE,
-    refine_frame,
-)
+from .manhattan_refinement import FC_MAX as FC_MAX  # re-exported (benchmarks, old imports)
+from .manhattan_refinement import FC_MIN as FC_MIN
+from .manhattan_refinement import FOCAL_PRIOR_FC as FOCAL_PRIOR_FC
+from .manhattan_refinement import FOCAL_PRIOR_SIGMA_LOG as FOCAL_PRIOR_SIGMA_LOG
+from .manhattan_refinement import MAX_REFINE as MAX_REFINE
+from .manhattan_refinement import refine_frame
 from .problems import GeometryError
 from .vanishing import condition_segments, segment_lines
 
