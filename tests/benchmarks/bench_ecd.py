@@ -122,10 +122,17 @@ def main():
     A, B = halves(names)
     if a.half:
         names = A if a.half == "A" else B
-    s2_truth = truth_scatter(
-        [truth_points(a.root, n) for n in names], [true_horizon(a.root, n) for n in names]
-    )
-    print(f"truth: the labelled VPs scatter about their horizon by {np.sqrt(s2_truth):.1f} px")
+    # the truth's scatter, pooled over each half (a property of the labels, the same whether
+    # one half or both are run)
+    s2_half = {}
+    for half, part in (("A", A), ("B", B)):
+        s2 = truth_scatter(
+            [truth_points(a.root, n) for n in part], [true_horizon(a.root, n) for n in part]
+        )
+        s2_half.update({n: s2 for n in part})
+        print(
+            f"truth, half {half}: its labelled VPs scatter {np.sqrt(s2):.1f} px about its horizon"
+        )
     rows = []
     print(
         f"{'photo':6s} {'WxH':>9s} {'hor_err':>8s} {'m2':>10s} {'n_hor':>5s} {'gt':>3s} "
@@ -147,7 +154,7 @@ def main():
         }
         m2 = horizon_mahalanobis(r, h_true)
         P = truth_points(a.root, n)
-        m2t = horizon_mahalanobis(r, h_true, truth_edges_cov(P, h_true, r.width, s2_truth))
+        m2t = horizon_mahalanobis(r, h_true, truth_edges_cov(P, h_true, r.width, s2_half[n]))
         flagged = any(p.code in FLAG_CODES for p in r.problems)
         rows.append(
             dict(name=n, he=he, t=dt, n_hor=n_hor, f=f, hv=hv, m2=m2, m2t=m2t, flagged=flagged)
