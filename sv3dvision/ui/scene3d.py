@@ -10,11 +10,12 @@ in tests, ``pyvistaqt.QtInteractor`` in the GUI).
 An item whose kwargs contain ``"labels"`` is a set of text labels at the dataset's points
 (``plotter.add_point_labels``), or with ``"callout"`` too (the measurements' values) labels
 beside the model with a leader each (:class:`Callouts`, laid out again before every
-render); every other item is a mesh (``plotter.add_mesh``).
+render; :mod:`sv3dvision.ui.callouts`); every other item is a mesh (``plotter.add_mesh``).
 
 The overview (:func:`view_overview`) frames the model (:func:`model_points`: the points,
 measurements and faces), not the floor grid or the camera, with room kept beside it for
-the values; the camera's own view shows where the photo was taken from.
+the values; the camera's own view shows where the photo was taken from (both in
+:mod:`sv3dvision.ui.scene_views`, re-exported here with the callouts' names).
 
 Frames: world metres, Z up (see :mod:`sv3dvision.core`). The image plane of the frustum is
 at ``depth`` metres in front of the centre along the optical axis; its corners are the rays
@@ -38,6 +39,17 @@ from ..core.problems import GeometryError
 from ..core.rays import image_corners_at_depth
 from ..core.solve import Solution
 from ..model.project import Project
+from .callouts import CALLOUT_GAP_PX, Callouts, callout_boxes, leader_end, to_display
+from .scene_views import (
+    fit_view,
+    model_points,
+    scene_extent,
+    scene_points,
+    solved_points,
+    view_along_axis,
+    view_from_camera,
+    view_overview,
+)
 
 MODES = ("wireframe", "shaded", "textured")
 AXIS_COLORS = {a: axis_hex(a) for a in AXIS_RGB}
@@ -48,10 +60,6 @@ HIGHLIGHT_COLOR = "#e020e0"
 FRUSTUM_COLOR = "#303030"
 GRID_COLOR = "#9a9a9a"
 MAX_TEXTURE_SIDE = 1600  # texels; the photo is reduced for the GPU, never on disk
-# the overview's eye: behind the solved camera (in units of the model's size), a little aside
-OVERVIEW_BACK, OVERVIEW_SIDE = 1.1, 0.35
-# the overview keeps room beside the model for the values unless that makes it this much smaller
-MAX_SHRINK_FOR_LABELS = 1.6
 UNIT_TEXT = UNIT_SYMBOLS
 
 
@@ -82,26 +90,6 @@ def _segments(pairs: np.ndarray) -> pv.PolyData:
 def format_value(value: float | None, sigma: float | None, unit: str) -> str:
     """``1.864 ± 0.027 m``: the one formatter (:func:`sv3dvision.app.presentation.with_sigma`)."""
     return with_sigma(value, sigma, unit)
-
-
-def solved_points(solution: Solution | None) -> dict[str, np.ndarray]:
-    """``{id: (3,) world}`` of the points the solution placed in 3-D."""
-    if solution is None:
-        return {}
-    return {
-        pid: np.asarray(p.xyz, float) for pid, p in solution.points.items() if p.xyz is not None
-    }
-
-
-def scene_extent(solution: Solution | None) -> tuple[np.ndarray, np.ndarray]:
-    """Lower and upper world corners (m) of the points and the camera centre."""
-    pts = list(solved_points(solution).values())
-    if solution is not None and solution.camera is not None and solution.camera.C is not None:
-        pts.append(np.asarray(solution.camera.C, float))
-    if not pts:
-        return np.array([-1.0, -1.0, 0.0]), np.array([1.0, 1.0, 1.0])
-    P = np.array(pts)
-    return P.min(axis=0), P.max(axis=0)
 
 
 def _grid(lo: np.ndarray, hi: np.ndarray, step: float) -> pv.PolyData:
@@ -499,289 +487,6 @@ def build_scene(
     return items
 
 
-CALLOUT_FONT_SIZE = 11  # points at the render window's DPI, as the 2-D canvas's 9 pt labels
-CALLOUT_BACKGROUND = (0.0, 0.0, 0.0, 0.67)  # the 2-D canvas's label box: black, alpha 170
-# text colour; highlighted: HIGHLIGHT_COLOR made lighter, to read on the dark box
-CALLOUT_TEXT = {False: (1.0, 1.0, 1.0), True: (1.0, 0.62, 1.0)}
-CALLOUT_GAP_PX = 14.0  # between the model's outline on screen and a column of callouts
-MARKER_PX = 6.0  # half-size of the box a label keeps off round a point's sphere
-
-
-def _spread(y0: np.ndarray, h: np.ndarray, lo: float, hi: float, pad: float) -> np.ndarray:
-    """Tops ``y0`` of boxes of heights ``h`` stacked in one column (in the order given),
-    each as near its wish as can be without overlapping the others, inside ``[lo, hi]``
-    when they fit."""
-    y = np.array(y0, float)
-    for k in range(1, len(y)):  # down: no box above its predecessor's bottom
-        y[k] = max(y[k], y[k - 1] + h[k - 1] + pad)
-    if len(y):
-        y[-1] = min(y[-1], hi - h[-1])
-    for k in range(len(y) - 2, -1, -1):  # up from the bottom edge
-        y[k] = min(y[k], y[k + 1] - h[k] - pad)
-    if len(y) and y[0] < lo:  # too many to fit: from the top, overflowing at the bottom
-        y[0] = lo
-        for k in range(1, len(y)):
-            y[k] = max(y[k], y[k - 1] + h[k - 1] + pad)
-    return y
-
-
-def _balance(
-    first: np.ndarray,
-    offset: np.ndarray,
-    length: np.ndarray,
-    room_first: float,
-    room_second: float | None = None,
-) -> np.ndarray:
-    """Move labels between the two sides (``first``: on the first side) while one side's
-    total ``length`` exceeds its room and the other has room to spare: the labels whose
-    anchors are nearest the middle (smallest ``|offset|``) move first."""
-    first = np.array(first, bool)
-    room = (room_first, room_first if room_second is None else room_second)
-    for _ in range(len(first)):
-        load = (length[first].sum(), length[~first].sum())
-        for side, other in ((0, 1), (1, 0)):
-            on = first if side == 0 else ~first
-            if load[side] > room[side] and on.any():
-                k = np.flatnonzero(on)[np.argmin(np.abs(offset[on]))]
-                if load[other] + length[k] <= room[other]:
-                    first[k] = not first[k]
-                    break
-        else:
-            return first
-    return first
-
-
-def callout_boxes(
-    anchors,
-    sizes,
-    viewport,
-    model_box,
-    gap: float = CALLOUT_GAP_PX,
-    pad: float = 2.0,
-    obstacles=None,
-) -> np.ndarray:
-    """Boxes ``(N, 4)`` ``(x0, y0, x1, y1)`` for labels of ``sizes`` (N, 2) naming the
-    screen points ``anchors`` (N, 2), outside ``model_box`` (the model's outline on screen)
-    so they do not hide it. Device pixels, x right, y down (as :mod:`.label_layout`).
-
-    When the window is wider than the model (the short wide dock) the labels are two
-    columns, left and right of the model, each label on the side of its anchor unless only
-    the other side has room, in the vertical order of their anchors; else two rows of
-    stacked labels above and below it. A side without room for a label leaves it over the
-    edge of the model, inside the viewport. When the model fills the view there is no room
-    outside it: the labels are placed near their anchors by
-    :func:`sv3dvision.ui.label_layout.place_labels` (as on the 2-D canvas), off one another
-    and off ``obstacles`` (M, 4) (the point markers). Draw a leader from each anchor to its
-    box."""
-    anchors = np.asarray(anchors, float).reshape(-1, 2)
-    sizes = np.asarray(sizes, float).reshape(-1, 2)
-    vx0, vy0, vx1, vy1 = (float(v) for v in viewport)
-    mx0, my0, mx1, my1 = (float(v) for v in model_box)
-    n = len(anchors)
-    boxes = np.zeros((n, 4))
-    if not n:
-        return boxes
-    w, h = sizes[:, 0], sizes[:, 1]
-    room = {
-        "left": mx0 - gap - vx0,
-        "right": vx1 - mx1 - gap,
-        "top": my0 - gap - vy0,
-        "bottom": vy1 - my1 - gap,
-    }
-    side_room = max(room["left"], room["right"])
-    wide = side_room >= np.median(w) or side_room >= max(room["top"], room["bottom"])
-    if side_room < 0.5 * np.median(w) and max(room["top"], room["bottom"]) < 2.0 * np.median(h):
-        # the model fills the view (seen from the camera, zoomed in): the 2-D canvas's
-        # placement, each label near what it names, none over another or over a point
-        from .label_layout import place_labels
-
-        return place_labels(anchors, sizes, viewport, obstacles)[0]
-    if wide:
-        mid = 0.5 * (mx0 + mx1)
-        left = anchors[:, 0] < mid
-        left = np.where(left & (room["left"] < w) & (room["right"] >= w), False, left)
-        left = np.where(~left & (room["right"] < w) & (room["left"] >= w), True, left)
-        left = _balance(left, anchors[:, 0] - mid, h + pad, vy1 - vy0)
-        for side in (True, False):
-            idx = np.flatnonzero(left == side)
-            idx = idx[np.argsort(anchors[idx, 1], kind="stable")]
-            x0 = (mx0 - gap - w[idx]) if side else np.full(len(idx), mx1 + gap)
-            x0 = np.clip(x0, vx0, np.maximum(vx1 - w[idx], vx0))
-            y0 = _spread(anchors[idx, 1] - 0.5 * h[idx], h[idx], vy0, vy1, pad)
-            boxes[idx] = np.column_stack([x0, y0, x0 + w[idx], y0 + h[idx]])
-    else:
-        mid = 0.5 * (my0 + my1)
-        above = anchors[:, 1] < mid
-        above = np.where(above & (room["top"] < h) & (room["bottom"] >= h), False, above)
-        above = np.where(~above & (room["bottom"] < h) & (room["top"] >= h), True, above)
-        above = _balance(
-            above, anchors[:, 1] - mid, h + pad, max(room["top"], 0.0), max(room["bottom"], 0.0)
-        )
-        for side in (True, False):
-            idx = np.flatnonzero(above == side)
-            # one label a line, the nearest to the model for the anchor nearest its edge
-            order = np.argsort(anchors[idx, 1], kind="stable")
-            idx = idx[order[::-1]] if side else idx[order]
-            x0 = np.clip(anchors[idx, 0] - 0.5 * w[idx], vx0, np.maximum(vx1 - w[idx], vx0))
-            step = np.concatenate([[0.0], np.cumsum(h[idx] + pad)[:-1]])
-            y0 = (my0 - gap - h[idx] - step) if side else (my1 + gap + step)
-            y0 = np.clip(y0, vy0, np.maximum(vy1 - h[idx], vy0))
-            boxes[idx] = np.column_stack([x0, y0, x0 + w[idx], y0 + h[idx]])
-    return boxes
-
-
-def leader_end(anchor: np.ndarray, box: np.ndarray) -> np.ndarray:
-    """The point of ``box`` (x0, y0, x1, y1) nearest ``anchor`` (x, y): where its leader ends."""
-    return np.array([np.clip(anchor[0], box[0], box[2]), np.clip(anchor[1], box[1], box[3])])
-
-
-def to_display(renderer, P: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Display coordinates ``(N, 2)`` (VTK: pixels from the bottom-left) of world points
-    ``P`` (N, 3) through ``renderer``'s camera, and ``(N,)`` whether each is in front of it."""
-    P = np.asarray(P, float).reshape(-1, 3)
-    w, h = renderer.GetSize()
-    x0, y0 = renderer.GetOrigin()
-    aspect = w / h if h else 1.0
-    M = renderer.GetActiveCamera().GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0)
-    M = np.array([[M.GetElement(i, j) for j in range(4)] for i in range(4)])
-    Q = np.column_stack([P, np.ones(len(P))]) @ M.T
-    front = Q[:, 3] > 1e-12
-    ndc = Q[:, :2] / np.where(front, Q[:, 3], 1.0)[:, None]
-    xy = np.column_stack([x0 + 0.5 * (ndc[:, 0] + 1.0) * w, y0 + 0.5 * (ndc[:, 1] + 1.0) * h])
-    return xy, front
-
-
-class Callouts:
-    """Text labels of 3-D points (the measurements' values) drawn beside the model, each
-    with a thin leader to the point it names, so they never hide the model: laid out again
-    (:func:`callout_boxes`) before every render, as the view moves or the window is
-    resized. Boxes as the 2-D canvas's labels: white text on translucent black; the
-    highlighted ones' text in the highlight colour.
-
-    The actors are the plotter's (``name`` ``callout:<k>`` and ``callout_leaders``), so
-    ``clear_actors`` removes them; the layout is run by one observer of the renderer's
-    start event, which lays out the plotter's latest Callouts."""
-
-    def __init__(
-        self,
-        plotter,
-        anchors: np.ndarray,
-        labels: list[str],
-        hot: list[bool],
-        model: np.ndarray,
-        markers: np.ndarray | None = None,
-    ):
-        import vtk
-
-        self.plotter = plotter
-        self.markers = (
-            np.zeros((0, 3)) if markers is None else np.asarray(markers, float).reshape(-1, 3)
-        )
-        self.anchors = np.asarray(anchors, float).reshape(-1, 3)
-        self.labels = list(labels)
-        self.model = np.asarray(model, float).reshape(-1, 3)
-        self.texts = []
-        for k, (text, h) in enumerate(zip(self.labels, hot)):
-            actor = vtk.vtkTextActor()
-            # name above value: narrow boxes leave the short wide dock's width to the model
-            actor.SetInput(text.replace(": ", "\n", 1))
-            prop = actor.GetTextProperty()
-            prop.SetFontSize(CALLOUT_FONT_SIZE)
-            prop.SetColor(*CALLOUT_TEXT[bool(h)])
-            prop.SetBold(bool(h))
-            prop.SetBackgroundColor(*CALLOUT_BACKGROUND[:3])
-            prop.SetBackgroundOpacity(CALLOUT_BACKGROUND[3])
-            prop.SetJustificationToLeft()
-            prop.SetVerticalJustificationToBottom()
-            actor.SetPickable(False)
-            plotter.add_actor(actor, name=f"callout:{k}", reset_camera=False, render=False)
-            self.texts.append(actor)
-        self.leader_data = vtk.vtkPolyData()
-        mapper = vtk.vtkPolyDataMapper2D()
-        mapper.SetInputData(self.leader_data)
-        self.leaders = vtk.vtkActor2D()
-        self.leaders.SetMapper(mapper)
-        self.leaders.GetProperty().SetColor(0.25, 0.25, 0.25)
-        self.leaders.GetProperty().SetLineWidth(1.0)
-        self.leaders.SetPickable(False)
-        plotter.add_actor(self.leaders, name="callout_leaders", reset_camera=False, render=False)
-        self.boxes = np.zeros((len(self.labels), 4))
-        renderer = plotter.renderer
-        if not getattr(renderer, "_sv3d_callout_observer", False):
-            renderer.AddObserver("StartEvent", lambda ren, _event: _layout_callouts(ren))
-            renderer._sv3d_callout_observer = True
-        renderer._sv3d_callouts = self
-
-    def sizes(self) -> np.ndarray:
-        """``(N, 2)`` device pixels of each label's box (kept while the DPI is the same)."""
-        import vtk
-
-        window = self.plotter.render_window  # None once the plotter is closed
-        dpi = window.GetDPI() if window is not None else 72
-        if getattr(self, "_sizes", (None, None))[0] == dpi:
-            return self._sizes[1]
-        out = []
-        for actor in self.texts:
-            bb = [0, 0, 0, 0]
-            vtk.vtkTextRenderer.GetInstance().GetBoundingBox(
-                actor.GetTextProperty(), actor.GetInput(), bb, dpi
-            )
-            out.append((bb[1] - bb[0] + 1, bb[3] - bb[2] + 1))
-            # the box (with its background's margin) from the text's origin
-            actor._sv3d_origin = (-bb[0], -bb[2])
-        self._sizes = (dpi, np.array(out, float).reshape(-1, 2))
-        return self._sizes[1]
-
-    def layout(self, renderer) -> None:
-        """Place the labels for the renderer's camera and size (display pixels)."""
-        import vtk
-
-        if not self.texts:
-            return
-        W, H = renderer.GetSize()
-        a, front = to_display(renderer, self.anchors)
-        m, mfront = to_display(renderer, self.model)
-        m = m[mfront] if mfront.any() else a[front] if front.any() else np.zeros((1, 2))
-        m = np.clip(m, [0.0, 0.0], [W, H])
-        # y down for the layout, as label_layout (and Qt)
-        flip = lambda xy: np.column_stack([xy[:, 0], H - xy[:, 1]])  # noqa: E731
-        a_dn, m_dn = flip(a), flip(m)
-        box = (m_dn[:, 0].min(), m_dn[:, 1].min(), m_dn[:, 0].max(), m_dn[:, 1].max())
-        markers = (
-            flip(to_display(renderer, self.markers)[0]) if len(self.markers) else np.zeros((0, 2))
-        )
-        self.boxes = callout_boxes(
-            a_dn,
-            self.sizes(),
-            (2.0, 2.0, W - 2.0, H - 2.0),
-            box,
-            obstacles=np.hstack([markers - MARKER_PX, markers + MARKER_PX]),
-        )
-        pts, lines = vtk.vtkPoints(), vtk.vtkCellArray()
-        for k, actor in enumerate(self.texts):
-            x0, y0, x1, y1 = self.boxes[k]
-            actor.SetVisibility(bool(front[k]))
-            dx, dy = getattr(actor, "_sv3d_origin", (0, 0))
-            actor.SetDisplayPosition(int(round(x0 + dx)), int(round(H - y1 + dy)))
-            if not front[k]:
-                continue
-            end = leader_end(a_dn[k], self.boxes[k])
-            i = pts.InsertNextPoint(a[k, 0], a[k, 1], 0.0)
-            pts.InsertNextPoint(end[0], H - end[1], 0.0)
-            lines.InsertNextCell(2)
-            lines.InsertCellPoint(i)
-            lines.InsertCellPoint(i + 1)
-        self.leader_data.SetPoints(pts)
-        self.leader_data.SetLines(lines)
-        self.leader_data.Modified()
-
-
-def _layout_callouts(renderer) -> None:
-    callouts = getattr(renderer, "_sv3d_callouts", None)
-    if callouts is not None:
-        callouts.layout(renderer)
-
-
 def show_scene(plotter, items: list[SceneItem], mode: str = "textured") -> dict[str, object]:
     """Add ``items`` to ``plotter`` (pyvista Plotter or QtInteractor); returns {name: actor}.
 
@@ -822,190 +527,22 @@ def show_scene(plotter, items: list[SceneItem], mode: str = "textured") -> dict[
     return actors
 
 
-def view_from_camera(plotter, solution: Solution) -> None:
-    """Put the plotter's camera at the solved camera: same centre, optical axis, image up
-    and vertical field of view, so the 3-D scene lines up with the photo."""
-    cam = solution.camera
-    C = np.asarray(cam.C, float)
-    forward = cam.R.T @ np.array([0.0, 0.0, 1.0])
-    up = -(cam.R.T @ np.array([0.0, 1.0, 0.0]))  # image y is down
-    plotter.camera.parallel_projection = False
-    plotter.camera.position = tuple(C)
-    plotter.camera.focal_point = tuple(C + forward)
-    plotter.camera.up = tuple(up)
-    plotter.camera.view_angle = float(np.degrees(2 * np.arctan(0.5 * solution.height / cam.f)))
-    plotter.camera.clipping_range = (0.01, 1000.0)
-
-
-def view_along_axis(plotter, axis: str, solution: Solution | None) -> None:
-    """Look along world ``axis`` ("X", "Y", "Z" from above, or "-X" ... from the other side)
-    at the whole scene, in parallel projection (true proportions, verticals stay vertical)."""
-    sign = -1.0 if axis.startswith("-") else 1.0
-    k = "XYZ".index(axis[-1])
-    lo, hi = scene_extent(solution)
-    centre = 0.5 * (lo + hi)
-    dist = 3.0 * max(float(np.max(hi - lo)), 1.0)
-    d = np.zeros(3)
-    d[k] = sign
-    plotter.camera.focal_point = tuple(centre)
-    plotter.camera.position = tuple(centre - dist * d) if k != 2 else tuple(centre + dist * d)
-    plotter.camera.up = (0.0, 1.0, 0.0) if k == 2 else (0.0, 0.0, 1.0)
-    plotter.camera.parallel_projection = True
-    plotter.reset_camera(bounds=(lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]))
-
-
-MODEL_ITEMS = ("points", "measurement:", "face:")  # what the photo shows, reconstructed
-
-
-def model_points(items: list[SceneItem]) -> np.ndarray:
-    """Every point of the reconstructed model ``(N, 3)``: the solved points, the measured
-    segments and polygons, the faces. Not the floor grid, the axes or the camera: the
-    overview frames the model so it fills the view (the camera is shown by its own view).
-    All of :func:`scene_points` when the scene has no model."""
-    pts = [
-        np.asarray(data.points, float).reshape(-1, 3)
-        for name, data, _ in items
-        if name.startswith(MODEL_ITEMS) and data is not None and data.n_points
-    ]
-    return np.vstack(pts) if pts else scene_points(items)
-
-
-def scene_points(items: list[SceneItem]) -> np.ndarray:
-    """Every point of the scene's objects ``(N, 3)`` (vertices of the meshes and lines, the
-    anchors of the labels): what a view of the whole scene must show."""
-    pts = [
-        np.asarray(data.points, float).reshape(-1, 3)
-        for _, data, _ in items
-        if data is not None and data.n_points
-    ]
-    return np.vstack(pts) if pts else np.zeros((0, 3))
-
-
-def fit_view(
-    plotter, points: np.ndarray, margin: float = 0.08, reserve_px: tuple[float, float] = (0.0, 0.0)
-) -> float:
-    """Move the plotter's (perspective) camera along and across its viewing direction, the
-    direction and the up vector kept, so that every one of ``points`` (N, 3) is seen inside
-    the render window with ``margin`` (a fraction of the half-width and half-height) to
-    spare, whatever the window's aspect ratio, and the scene is centred.
-
-    VTK's reset_camera fits a bounding sphere, which leaves a short wide window (the dock)
-    cropped or mostly empty; this fits the points themselves. The distance is solved in
-    closed form for a given centre (each point must satisfy |x| <= (D + z) tan(half-angle)),
-    the centre is moved so the extreme points are symmetric on screen, and the distance is
-    solved again, so the last step always leaves every point inside. Returns the distance
-    from the camera to the new focal point (the smaller, the larger the scene on screen).
-    ``reserve_px`` (x, y): pixels kept free besides the margin at the left and right, and at
-    the top and bottom (room for :class:`Callouts`)."""
-    P = np.asarray(points, float).reshape(-1, 3)
-    P = P[np.all(np.isfinite(P), axis=1)]
-    if not len(P):
-        return float("nan")
-    cam = plotter.camera
-    pos, fp = np.asarray(cam.position, float), np.asarray(cam.focal_point, float)
-    d = fp - pos
-    d = d / (np.linalg.norm(d) or 1.0)
-    up = np.asarray(cam.up, float)
-    up = up - (up @ d) * d
-    up = up / (np.linalg.norm(up) or 1.0)
-    right = np.cross(d, up)
-    aspect = float(plotter.renderer.GetTiledAspectRatio()) or 1.0
-    W, H = plotter.renderer.GetSize()
-    keep_x = max(1.0 - 2.0 * reserve_px[0] / W, 0.05) if W else 1.0
-    keep_y = max(1.0 - 2.0 * reserve_px[1] / H, 0.05) if H else 1.0
-    ty = np.tan(0.5 * np.radians(cam.view_angle)) * (1.0 - margin) * keep_y
-    tx = np.tan(0.5 * np.radians(cam.view_angle)) * aspect * (1.0 - margin) * keep_x
-    c = 0.5 * (P.min(axis=0) + P.max(axis=0))
-
-    def distance(c):
-        rel = P - c
-        x, y, z = rel @ right, rel @ up, rel @ d
-        return float(max(np.max(np.abs(x) / tx - z), np.max(np.abs(y) / ty - z))), x, y, z
-
-    def centred_shift(a, depth):
-        # s such that the extreme points of (a - s) / depth are symmetric about 0 (bisection:
-        # max((a - s) / depth) + min((a - s) / depth) decreases with s)
-        lo, hi = float(a.min()), float(a.max())
-        for _ in range(40):
-            s = 0.5 * (lo + hi)
-            t = (a - s) / depth
-            if t.max() + t.min() > 0:
-                lo = s
-            else:
-                hi = s
-        return 0.5 * (lo + hi)
-
-    for _ in range(3):
-        D, x, y, z = distance(c)
-        depth = np.maximum(D + z, 1e-9)
-        c = c + centred_shift(x, depth) * right + centred_shift(y, depth) * up
-    D, _, _, z = distance(c)
-    D = max(D, 1e-3 - float(z.min()))  # every point in front of the camera
-    cam.focal_point = tuple(c)
-    cam.position = tuple(c - D * d)
-    cam.up = tuple(up)
-    plotter.renderer.ResetCameraClippingRange()
-    return D
-
-
-def view_overview(plotter, solution: Solution | None, points: np.ndarray | None = None) -> None:
-    """An oblique view from behind and above the solved camera, framing the whole scene:
-    where the photo was taken from and what it shows, at a glance. ``points`` (N, 3) are
-    what must be seen (:func:`scene_points` of the scene shown); by default the solved
-    points and the camera centre.
-
-    In a short wide window (the dock at the bottom) a view from high above is limited by
-    the height; a lower one shows the scene larger: the highest of a few elevations that
-    shows it within 10 % of the largest is taken."""
-    plotter.camera.parallel_projection = False
-    if points is None or not len(points):
-        lo, hi = scene_extent(solution)
-        points = np.array(
-            [[a, b, c] for a in (lo[0], hi[0]) for b in (lo[1], hi[1]) for c in (lo[2], hi[2])]
-        )
-    points = np.asarray(points, float).reshape(-1, 3)
-    centre = 0.5 * (points.min(axis=0) + points.max(axis=0))
-    span = max(float(np.linalg.norm(np.ptp(points, axis=0))), 1.0)
-    cam = solution.camera if solution is not None else None
-    if cam is not None and cam.C is not None:
-        back = np.asarray(cam.C, float) - centre
-        back[2] = 0.0
-        back = back / (np.linalg.norm(back) or 1.0)
-        side = np.cross([0.0, 0.0, 1.0], back)
-        eyes = [
-            centre + span * (OVERVIEW_BACK * back + OVERVIEW_SIDE * side + np.array([0.0, 0.0, up]))
-            for up in (0.9, 0.6, 0.4)
-        ]
-    else:
-        eyes = [centre + span * np.array([-1.0, -1.0, 1.0])]
-
-    def fits(reserve):
-        out = []
-        for eye in eyes:
-            plotter.camera.focal_point = tuple(centre)
-            plotter.camera.position = tuple(eye)
-            plotter.camera.up = (0.0, 0.0, 1.0)
-            out.append(fit_view(plotter, points, reserve_px=reserve))
-        return out
-
-    # room for the callouts beside the model (two columns) or above and below it (two
-    # stacks), whichever leaves the model larger; none when either would shrink it too much
-    reserves = [(0.0, 0.0)]
-    callouts = getattr(plotter.renderer, "_sv3d_callouts", None)
-    if callouts is not None and callouts.texts:
-        size = callouts.sizes()
-        rows = int(np.ceil(len(size) / 2))
-        reserves += [
-            (float(size[:, 0].max()) + CALLOUT_GAP_PX, 0.0),
-            (0.0, rows * float(size[:, 1].max() + 2.0) + CALLOUT_GAP_PX),
-        ]
-    tried = [(reserve, fits(reserve)) for reserve in reserves]
-    best_free = min(tried[0][1])
-    roomy = [t for t in tried[1:] if min(t[1]) <= MAX_SHRINK_FOR_LABELS * best_free]
-    reserve, D = min(roomy, key=lambda t: min(t[1])) if roomy else tried[0]
-    best = min(D)
-    chosen = next(k for k, d in enumerate(D) if d <= 1.1 * best)
-    plotter.camera.focal_point = tuple(centre)
-    plotter.camera.position = tuple(eyes[chosen])
-    plotter.camera.up = (0.0, 0.0, 1.0)
-    fit_view(plotter, points, reserve_px=reserve)
+__all__ = [
+    "CALLOUT_GAP_PX",
+    "Callouts",
+    "SceneItem",
+    "build_scene",
+    "callout_boxes",
+    "fit_view",
+    "format_value",
+    "leader_end",
+    "model_points",
+    "scene_extent",
+    "scene_points",
+    "show_scene",
+    "solved_points",
+    "to_display",
+    "view_along_axis",
+    "view_from_camera",
+    "view_overview",
+]
