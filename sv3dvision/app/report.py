@@ -20,7 +20,6 @@ Every user-visible string goes through :func:`sv3dvision.app.translate.translate
 from __future__ import annotations
 
 import datetime as _dt
-import html
 import shlex
 from dataclasses import dataclass, field
 
@@ -34,11 +33,30 @@ from . import report_figures as figures
 from . import report_tables as tables
 from .findings import integrity_failures, integrity_problem, warning_list
 from .presentation import UnitIntroducer, fixed, with_sigma
+from .report_html import NEW_PAGE
+from .report_html import escape as _e
+from .report_html import figure as _figure
+from .report_html import integrity_box as _integrity_box
+from .report_html import legend as _legend
+from .report_html import para as _para
+from .report_html import problem_item as _problem_html
+from .report_html import section as _section
+from .report_html import table as _table
+from .report_text import (
+    ATTESTATION,
+    CROPS_NOTE,
+    METHOD,
+    NO_WARNINGS,
+    POINTS_NOTE,
+    REPEATS_NOTE,
+    VP_NOTE,
+    assumptions,
+    horizon_text,
+)
 from .translate import QT_TRANSLATE_NOOP, translate
 
 FIGURE_NAME = "overview.png"
 DEFAULT_FIGURE_WIDTH_PX = 680
-NEW_PAGE = "<!-- new page -->"  # the PDF writer starts a new page here
 PAGE_BUDGET_PX = 900  # of the ~980 layout pixels of an A4 page's text area, kept for figures
 
 
@@ -108,38 +126,12 @@ class ReportContent:
 # written out for pyside6-lupdate, which sees only literal calls (tests/app/test_report.py
 # checks that this list is complete).
 _FOR_LUPDATE = (
-    QT_TRANSLATE_NOOP("report", "INTEGRITY CHECK FAILED"),
-    QT_TRANSLATE_NOOP(
-        "report",
-        "The results below must not be relied on until the photograph is "
-        "verified against its recorded SHA-256.",
-    ),
-    QT_TRANSLATE_NOOP(
-        "report",
-        "The scene's three edge directions X, Y (horizontal) and Z (vertical) "
-        "are taken as mutually perpendicular (a Manhattan scene); the floor is "
-        "the plane Z = 0.",
-    ),
-    QT_TRANSLATE_NOOP("report", "integrity"),
     QT_TRANSLATE_NOOP("report", "Photogrammetric measurement report"),
     QT_TRANSLATE_NOOP("report", "the image file is the one the project was made with"),
     QT_TRANSLATE_NOOP("report", "FAILED: see the box above and the warnings"),
     QT_TRANSLATE_NOOP("report", "Signature"),
     QT_TRANSLATE_NOOP("report", "Date"),
     QT_TRANSLATE_NOOP("report", "page {n} of {total}"),
-    QT_TRANSLATE_NOOP("report", "The principal point was given by the user and held fixed."),
-    QT_TRANSLATE_NOOP("report", "the camera is not known"),
-    QT_TRANSLATE_NOOP("report", "left"),
-    QT_TRANSLATE_NOOP("report", "right"),
-    QT_TRANSLATE_NOOP("report", "unit"),
-    QT_TRANSLATE_NOOP("report", "error"),
-    QT_TRANSLATE_NOOP("report", "warning"),
-    QT_TRANSLATE_NOOP("report", "X lines"),
-    QT_TRANSLATE_NOOP("report", "Y lines"),
-    QT_TRANSLATE_NOOP("report", "Z lines"),
-    QT_TRANSLATE_NOOP("report", "measurement"),
-    QT_TRANSLATE_NOOP("report", "reference (dashed)"),
-    QT_TRANSLATE_NOOP("report", "point (white ring)"),
     QT_TRANSLATE_NOOP("report", "Case"),
     QT_TRANSLATE_NOOP("report", "Examiner"),
     QT_TRANSLATE_NOOP("report", "Organisation"),
@@ -163,21 +155,6 @@ _FOR_LUPDATE = (
     QT_TRANSLATE_NOOP("report", "Command that reproduces the numbers"),
     QT_TRANSLATE_NOOP("report", "Audit-log entry"),
     QT_TRANSLATE_NOOP("report", "Attestation"),
-    QT_TRANSLATE_NOOP(
-        "report",
-        "Only two vanishing points were usable: the principal point is assumed "
-        "at the centre of the image.",
-    ),
-    QT_TRANSLATE_NOOP(
-        "report",
-        "The principal point was estimated as the orthocentre of the "
-        "vanishing-point triangle; the pixels are assumed square, without skew.",
-    ),
-    QT_TRANSLATE_NOOP(
-        "report",
-        "No lens distortion was entered: the lens is assumed free of distortion (k1 = k2 = 0).",
-    ),
-    QT_TRANSLATE_NOOP("report", "Legend:"),
     QT_TRANSLATE_NOOP("report", "not recorded"),
     QT_TRANSLATE_NOOP("report", "image not readable"),
     QT_TRANSLATE_NOOP("report", "Figure 2. The points of each measurement, zoomed"),
@@ -210,10 +187,6 @@ def format_when(when: _dt.datetime) -> str:
     return f"{when:%Y-%m-%d %H:%M:%S} {zone} ({offset})".replace("  ", " ")
 
 
-def _e(x) -> str:
-    return html.escape(str(x))
-
-
 def take_values(project: Project, measurement_id: str) -> list[float]:
     """The value of a measurement for each of its repeated takes: the project solved again
     with the take's image positions (a take moves only the points it lists)."""
@@ -229,289 +202,6 @@ def take_values(project: Project, measurement_id: str) -> list[float]:
         if r is not None and r.value is not None:
             values.append(float(r.value))
     return values
-
-
-# --- text ------------------------------------------------------------------------------------
-
-CROPS_NOTE = QT_TRANSLATE_NOOP(
-    "report",
-    "Each point of a measurement in a window of 96 × 96 pixels of the photograph, "
-    "enlarged three times without smoothing: the thin cross is the exact position "
-    "where the point was placed, the orange lines the measurement's segments.",
-)
-
-NO_WARNINGS = QT_TRANSLATE_NOOP(
-    "report", "None: the photograph was verified and the solve reported no warnings or problems."
-)
-POINTS_NOTE = QT_TRANSLATE_NOOP(
-    "report",
-    "u, v: image position in pixels; X, Y, Z and their σ in metres (world frame, "
-    "Z up, floor Z = 0).",
-)
-VP_NOTE = QT_TRANSLATE_NOOP(
-    "report",
-    "Position in undistorted pixels with the σ and correlation of its 2 × 2 covariance. "
-    "Covariance of each homogeneous unit vector (3 × 3, rows):",
-)
-REPEATS_NOTE = QT_TRANSLATE_NOOP(
-    "report",
-    "Mean, standard deviation S, Student quantile t(n−1, 0.975) and the prediction "
-    "half-width (1 + 1/n)^½ S t of the repeated takes; discrepancy = mean − "
-    "reference value.",
-)
-ATTESTATION = QT_TRANSLATE_NOOP(
-    "report",
-    "I made the measurements in this report with the program, the photograph and the "
-    "project file identified above, by the method and under the assumptions stated. "
-    "The numbers can be reproduced with the command above.",
-)
-
-METHOD = QT_TRANSLATE_NOOP(
-    "report",
-    "Single-image photogrammetry. Three families of parallel scene edges give three vanishing "
-    "points (weighted least squares on homogeneous lines, robust reweighting); the camera's "
-    "focal length and principal point follow from the vanishing points (self-calibration), "
-    "its orientation from their directions. The camera position and the scale come from the "
-    "reference distance(s) by Gauss–Markov least squares. Each measured point is the "
-    "intersection of its image ray with a known plane or line (floor, wall, vertical through "
-    "a point). Lens distortion is modelled by OpenCV's radial k1, k2. The standard deviation "
-    "σ of every result is propagated to first order from the uncertainties of the vanishing "
-    "points, the clicked points (σ = {sigma_px} px) and the reference lengths; the 95 % "
-    "interval is value ± 1.96 σ. Values are given with σ to two significant digits and "
-    "rounded to the same decimal.",
-)
-
-
-def assumptions(project: Project, solution: Solution) -> list[str]:
-    """This photo's assumptions, in sentences: directions, planes, lens, principal point."""
-    out = [
-        _t(
-            "The scene's three edge directions X, Y (horizontal) and Z (vertical) are taken "
-            "as mutually perpendicular (a Manhattan scene); the floor is the plane Z = 0."
-        )
-    ]
-    kinds = sorted({p.on for p in project.points.values()})
-    if kinds:
-        names = "; ".join(_t(tables.KIND_TEXT.get(k, k)) for k in kinds)
-        out.append(
-            translate(
-                "report",
-                "The points are constrained as: {kinds}. Each constraint is an "
-                "assumption about the scene (for example that a point lies on the floor).",
-            ).format(kinds=names)
-        )
-    cam, known = solution.camera, project.camera
-    if known.principal_point is not None:
-        out.append(_t("The principal point was given by the user and held fixed."))
-    elif cam is not None and cam.mode == "2vp":
-        out.append(
-            _t(
-                "Only two vanishing points were usable: the principal point is assumed "
-                "at the centre of the image."
-            )
-        )
-    else:
-        out.append(
-            _t(
-                "The principal point was estimated as the orthocentre of the "
-                "vanishing-point triangle; the pixels are assumed square, without skew."
-            )
-        )
-    if known.focal_px is not None:
-        out.append(
-            translate("report", "The focal length was given: {f} px.").format(
-                f=fixed(known.focal_px, 1)
-            )
-        )
-    if known.k_sigma:
-        out.append(
-            translate(
-                "report",
-                "The radial distortion was estimated from the lines: k1 = {k1}, k2 = {k2}.",
-            ).format(k1=fixed(known.k1, 4), k2=fixed(known.k2, 4))
-        )
-    elif known.k1 or known.k2:
-        out.append(
-            translate(
-                "report",
-                "The radial distortion was given and taken as exact: k1 = {k1}, k2 = {k2}.",
-            ).format(k1=fixed(known.k1, 4), k2=fixed(known.k2, 4))
-        )
-    else:
-        out.append(
-            _t(
-                "No lens distortion was entered: the lens is assumed free of distortion "
-                "(k1 = k2 = 0)."
-            )
-        )
-    return out
-
-
-HORIZON = QT_TRANSLATE_NOOP(
-    "report",
-    "The horizon is the line in the photograph at the height of the camera's eye: scene points "
-    "on it are as high above the floor as the camera. Its position shows how the camera was "
-    "tilted, its slope how the camera was rolled. Heights are counted in pixels downwards from "
-    "the top row of pixels of the photograph (row 0).",
-)
-HORIZON_CORRECTED = QT_TRANSLATE_NOOP(
-    "report",
-    "The horizon is the line in the photograph at the height of the camera's eye: scene points "
-    "on it are as high above the floor as the camera. Its position shows how the camera was "
-    "tilted, its slope how the camera was rolled. Heights are counted in pixels downwards from "
-    "the top row of pixels of the photograph (row 0) in the photograph corrected for lens "
-    "distortion.",
-)
-
-
-def horizon_text(cam) -> list[str]:
-    """Sentences on the horizon's heights at the photo's edges, with σ and 95 % intervals,
-    in plain words (:class:`~sv3dvision.core.horizon.HorizonEdges`)."""
-    he = getattr(cam, "horizon_edges", None)
-    corrected = bool(cam.k1 or cam.k2)
-    out = [_t(HORIZON_CORRECTED if corrected else HORIZON)]
-    if he is None or he.v is None:
-        reason = he.reason if he is not None and he.reason else _t("the camera is not known")
-        out.append(
-            translate(
-                "report",
-                "The horizon's height at the edges of the photograph cannot be given: {reason}.",
-            ).format(reason=reason)
-        )
-        return out
-    ci = he.ci95
-    for k, side in enumerate((_t("left"), _t("right"))):
-        u, v = he.u[k], he.v[k]
-        if ci is None:
-            out.append(
-                translate(
-                    "report",
-                    "At the {side} edge (column {u}) the horizon is at a height of {v} px.",
-                ).format(side=side, u=fixed(u, 0), v=fixed(v, 1))
-            )
-        else:
-            out.append(
-                translate(
-                    "report",
-                    "At the {side} edge (column {u}) the horizon is at a height "
-                    "of {v} px, with a standard deviation of {s} px: with 95 % confidence "
-                    "it lies between {lo} px and {hi} px.",
-                ).format(
-                    side=side,
-                    u=fixed(u, 0),
-                    v=fixed(v, 1),
-                    s=fixed(he.sigma[k], 1),
-                    lo=fixed(ci[k, 0], 1),
-                    hi=fixed(ci[k, 1], 1),
-                )
-            )
-    if he.position != "crosses the image":
-        out.append(
-            translate(
-                "report",
-                "The horizon lies {position}: it is outside the photograph and "
-                "was found by extending the lines of the scene.",
-            ).format(position=he.position)
-        )
-    if ci is None:
-        out.append(
-            translate("report", "No uncertainty can be given for these heights: {reason}.").format(
-                reason=he.reason
-            )
-        )
-    return out
-
-
-# --- html ------------------------------------------------------------------------------------
-
-
-def _cell(text) -> str:
-    """A cell; numbers ("2.44 ± 0.20", "[1.9, 2.1]") are never broken across lines."""
-    text = str(text)
-    if text and not any(c.isalpha() for c in text):
-        return f"<td>{_e(text).replace(' ', '&nbsp;')}</td>"  # Qt ignores nowrap
-    return f"<td>{_e(text)}</td>"
-
-
-def _table(header, rows, units: UnitIntroducer | None = None, widths=None) -> str:
-    """A data table; ``<thead>`` makes Qt repeat the header row on every page it spans.
-    ``units`` says the unit column's units in words on first use; ``widths`` in %."""
-    unit_col = header.index(_t("unit")) if _t("unit") in header else None
-    ws = list(widths) if widths is not None else [None] * len(header)
-    h = "".join(
-        (f'<th width="{w}%">' if w else "<th>") + f"{_e(x)}</th>" for x, w in zip(header, ws)
-    )
-    body = []
-    for r in rows:
-        cells = list(r)
-        if units is not None and unit_col is not None:
-            cells[unit_col] = units(cells[unit_col])
-        body.append("<tr>" + "".join(_cell(x) for x in cells) + "</tr>")
-    return (
-        '<table border="1" cellspacing="0" cellpadding="2" width="100%" '
-        f'style="font-size: 8pt;"><thead><tr>{h}</tr></thead>{"".join(body)}</table>'
-    )
-
-
-def _problem_html(p: Problem) -> str:
-    where = translate("report", "{where}: ").format(where=p.where) if p.where else ""
-    sev = (
-        _t("integrity")
-        if p.code.startswith("image_")
-        else _t("error")
-        if p.severity == "error"
-        else _t("warning")
-    )
-    return f"<li><b>{_e(sev)}</b>: {_e(where)}{_e(p.message)}</li>"
-
-
-def _integrity_box(failures: list[Problem]) -> str:
-    lines = "".join(f"<p>{_e(p.message)}</p>" for p in failures)
-    head = _t("INTEGRITY CHECK FAILED")
-    tail = _t(
-        "The results below must not be relied on until the photograph is verified "
-        "against its recorded SHA-256."
-    )
-    return (
-        '<table border="2" cellspacing="0" cellpadding="8" width="100%" '
-        'style="border-color: #b00000;"><tr><td bgcolor="#fde8e8">'
-        f'<p><b><font color="#b00000">{_e(head)}</font></b></p>{lines}<p><b>{_e(tail)}</b></p>'
-        "</td></tr></table>"
-    )
-
-
-def _para(text: str, small: bool = False) -> str:
-    """A paragraph of the English source ``text``, translated and escaped."""
-    body = _e(_t(text))
-    return f"<p><small>{body}</small></p>" if small else f"<p>{body}</p>"
-
-
-def _section(title: str, new_page: bool = False) -> str:
-    return (NEW_PAGE if new_page else "") + f"<h2>{_e(title)}</h2>"
-
-
-def _figure(name: str, width: int, caption: str) -> str:
-    return f'<p><img src="{name}" width="{width}"></p><p><small>{_e(caption)}</small></p>'
-
-
-def _legend() -> str:
-    from .presentation import axis_hex
-
-    items = [
-        (axis_hex("X"), _t("X lines")),
-        (axis_hex("Y"), _t("Y lines")),
-        (axis_hex("Z"), _t("Z lines")),
-        ("#ff9600", _t("measurement")),
-        ("#dc28dc", _t("reference (dashed)")),
-        ("#000000", _t("point (white ring)")),
-    ]
-    cells = "".join(
-        f'<td bgcolor="{c}" width="14">&nbsp;</td><td>{_e(t)}&nbsp;&nbsp;</td>' for c, t in items
-    )
-    return (
-        f'<table cellspacing="2" cellpadding="1"><tr><td><b>{_e(_t("Legend:"))}</b></td>'
-        f"{cells}</tr></table>"
-    )
 
 
 def build_report(

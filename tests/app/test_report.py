@@ -243,8 +243,11 @@ def _literal_texts(path: Path) -> tuple[set[str], set[str]]:
     return looked_up, marked
 
 
-@pytest.mark.parametrize("module", ["report.py", "report_tables.py"])
-def test_every_report_text_is_visible_to_lupdate(module):
+@pytest.mark.parametrize(
+    ("module", "at_least"),
+    [("report.py", 20), ("report_tables.py", 20), ("report_text.py", 5), ("report_html.py", 10)],
+)
+def test_every_report_text_is_visible_to_lupdate(module, at_least):
     looked_up, marked = _literal_texts(REPO / "sv3dvision" / "app" / module)
-    assert len(looked_up) > 20
+    assert len(looked_up) > at_least
     assert looked_up - marked == set()
