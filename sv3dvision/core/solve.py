@@ -30,7 +30,7 @@ import numpy as np
 
 from . import AXES
 from .auto_uncertainty import with_independence_cap, with_sigma0_floor
-from .calibration import assumed_pp_sigma, camera_from_vps, pp_is_assumed, select_mode
+from .calibration import camera_from_vps, select_mode
 from .camera import Camera
 from .distortion import intrinsics_fixed_point
 from .frames import intrinsic_matrix
@@ -43,8 +43,9 @@ from .problems import GeometryError, Problem, Problems
 from .propagation import numeric_jacobian
 from .scene import SceneInputs
 from .statistics import ci95
-from .uncertainty import CAMERA_BLOCKS, InputBlocks, SceneFunction
-from .vanishing import VanishingPoint, homogeneous_pixel_vp, vanishing_point_from_segments
+from .uncertain_inputs import camera_function, input_blocks
+from .uncertainty import SceneFunction
+from .vanishing import VanishingPoint, vanishing_point_from_segments
 
 MAX_DISTORTION_ITERATIONS = 50
 
@@ -339,125 +340,11 @@ def _prune_points(inp: SceneInputs, probs: Problems):
     return points, [q for q in order if q in points]
 
 
-def _input_blocks(
-    inp: SceneInputs, vps: dict[str, VanishingPoint], mode: str, points: dict, controls: list[str]
-) -> InputBlocks:
-    """The uncertain inputs theta (:class:`~sv3dvision.core.uncertainty.InputBlocks`): camera
-    blocks first (VPs, k1/k2 with σ, an assumed principal point), then each click, each
-    reference length and each control point's xyz, with their covariances and steps."""
-    prior = inp.camera
-    blocks = InputBlocks()
-    for a in vps:
-        blocks.add(("vp", a), vps[a].cov_tangent, 1e-7)
-    if _intrinsics_factor(prior) is not None:
-        # a calibrated camera (a profile): (f, cx, cy, k1, k2) with their full covariance,
-        # whitened (theta = L^-1 delta, cov I) so that one step suits px and k alike
-        blocks.add(("intrinsics",), np.eye(5), 1e-3)
-    elif _k_uncertain(prior):
-        blocks.add(("k",), np.diag(np.square(prior.k_sigma)), 1e-7)
-    if _focal_uncertain(prior):  # a focal length that is a prior (EXIF), with its σ
-        blocks.add(("focal",), [[prior.focal_sigma_px**2]], 1e-4 * prior.focal_px)
-    if pp_is_assumed(prior, mode):
-        blocks.add(("pp",), np.eye(2) * assumed_pp_sigma(inp.width, inp.height) ** 2, 1e-3)
-    for pid in points:
-        blocks.add(("click", pid), np.eye(2) * inp.point_sigma_px**2, 1e-4)
-    for i, r in enumerate(inp.references):
-        blocks.add(("length", i), [[r.sigma**2]], 1e-6 * max(abs(r.length), 1e-3))
-    for pid in controls:
-        sx = points[pid].sigma_xyz or (0.0, 0.0, 0.0)
-        blocks.add(("control", pid), np.diag(np.square(sx)), 1e-6)
-    return blocks
-
-
-def _k_uncertain(prior) -> bool:
-    return prior.k_sigma is not None and any(s > 0 for s in prior.k_sigma)
-
-
-def _focal_uncertain(prior) -> bool:
-    return (
-        prior.intrinsics_cov is None and prior.focal_px is not None and bool(prior.focal_sigma_px)
-    )
-
-
-def _intrinsics_factor(prior) -> np.ndarray | None:
-    """L with L L^T = the given camera's (5, 5) covariance of (f, cx, cy, k1, k2) (a
-    profile's), or None. A symmetric square root: it also takes a singular covariance."""
-    if prior.intrinsics_cov is None or prior.focal_px is None or prior.principal_point is None:
-        return None
-    C = np.asarray(prior.intrinsics_cov, float)
-    w, V = np.linalg.eigh(0.5 * (C + C.T))
-    return (V * np.sqrt(np.clip(w, 0.0, None))) @ V.T
-
-
-def _given_camera(prior, lay, theta):
-    """The prior with the given camera's values moved by the ``("intrinsics",)`` or
-    ``("focal",)`` block of ``theta``, and the shift of (k1, k2) (zero without a profile)."""
-    dk = np.zeros(2)
-    if ("intrinsics",) in lay:
-        d = _intrinsics_factor(prior) @ lay.block(theta, ("intrinsics",))
-        cx, cy = prior.principal_point
-        return replace(
-            prior, focal_px=prior.focal_px + d[0], principal_point=(cx + d[1], cy + d[2])
-        ), d[3:5]
-    if ("focal",) in lay:
-        return replace(prior, focal_px=prior.focal_px + lay.block(theta, ("focal",))[0]), dk
-    return prior, dk
-
-
-def _camera_function(
-    inp: SceneInputs,
-    vps: dict[str, VanishingPoint],
-    mode: str,
-    sensitivity: dict[str, np.ndarray],
-    lay,
-):
-    """``theta -> Camera`` (f, cx, cy, R, k1, k2; no centre): the camera of the camera
-    inputs of ``theta`` (cached: the other inputs' columns reuse it)."""
-    W, H, prior = inp.width, inp.height, inp.camera
-    axes = list(vps)
-    c0 = camera_from_vps({a: vps[a].h for a in axes}, W, H, prior, mode).camera
-    K0 = np.array([c0.f, c0.cx, c0.cy])
-    cam_index = lay.indices([n for n in lay if n[0] in CAMERA_BLOCKS])
-    cache: dict = {}
-
-    def camera(theta):
-        given, dk = _given_camera(prior, lay, theta)
-        if ("k",) in lay:
-            dk = lay.block(theta, ("k",))
-        k1, k2 = prior.k1 + dk[0], prior.k2 + dk[1]
-        dK = np.zeros(3)
-        for _ in range(8):  # fixed point K = h(VP(K)) when lines were undistorted with K
-            hs = {}
-            for a in axes:
-                d = lay.block(theta, ("vp", a))
-                G = sensitivity.get(a)
-                if G is not None:
-                    d = d + G[:, :3] @ dK + G[:, 3:] @ dk
-                hs[a] = homogeneous_pixel_vp(vps[a].perturbed(d), vps[a].T)
-            off = lay.block(theta, ("pp",)) if ("pp",) in lay else None
-            c = camera_from_vps(hs, W, H, given, mode, off).camera
-            new = np.array([c.f, c.cx, c.cy]) - K0
-            if not sensitivity or np.max(np.abs(new - dK)) < 1e-12 * K0[0]:
-                break
-            dK = new
-        return replace(c, k1=k1, k2=k2)
-
-    def camera_of(theta):
-        key = theta[cam_index].tobytes()
-        if key not in cache:
-            if len(cache) > 4:
-                cache.clear()
-            cache[key] = camera(theta)
-        return cache[key]
-
-    return camera_of
-
-
 def _scene_function(
     inp: SceneInputs, vps, mode, sensitivity, points, order, valid_refs, controls, scaled
 ) -> SceneFunction:
     W = inp.width
-    inputs = _input_blocks(inp, vps, mode, points, controls)
+    inputs = input_blocks(inp, vps, mode, points, controls)
 
     def rays_of(cam: Camera, xy):
         und = cam.undistort(xy)
@@ -477,7 +364,7 @@ def _scene_function(
         meas,
         [_meas_ok(m, points) for m in meas],
         scaled,
-        _camera_function(inp, vps, mode, sensitivity, inputs.layout),
+        camera_function(inp, vps, mode, sensitivity, inputs.layout),
         rays_of,
         adjust,
         reconstruct_points,
