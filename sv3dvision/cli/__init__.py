@@ -21,7 +21,15 @@ import sys
 
 from ..io.atomic import OutputRefused
 from ..version import program_version
-from .common import EXIT_INPUT, CommandError, error, warning
+from .common import (
+    EXIT_INPUT,
+    EXIT_SOLVE,
+    CommandError,
+    error,
+    give_held_lines,
+    lines_held,
+    warning,
+)
 from .streams import library_output_captured, quiet_libraries, safe_streams
 
 COMMANDS = ("measure", "analyze", "calibrate", "export", "report", "gui")
@@ -93,8 +101,14 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "gui":  # the window runs for hours and shows its own messages
         return run_command(args)
     quiet_libraries()
-    with library_output_captured() as chatter:
-        code = run_command(args)
+    with lines_held() as held:
+        try:
+            with library_output_captured() as chatter:
+                code = run_command(args)
+        except BaseException:  # a program error: what was said before its traceback
+            give_held_lines(held, EXIT_SOLVE)
+            raise
+        give_held_lines(held, code)
     if chatter and code != EXIT_INPUT:  # after an error its line stays the only one
         warning(args.command, chatter[0])
     return code

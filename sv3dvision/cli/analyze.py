@@ -38,6 +38,7 @@ from .common import (
     add_force_argument,
     refuse_overwrite,
     say_problems,
+    stop_holding_lines,
     warning,
     write_json,
 )
@@ -319,6 +320,7 @@ def run(args: argparse.Namespace) -> int:
     if jobs < 1:
         raise CommandError(f"--jobs {jobs}: give at least 1")
     items = list(zip(paths, _batch_targets(paths, out_dir, args.force)))
+    stop_holding_lines()  # planned: from here a batch reports each image as it goes
     t0 = time.perf_counter()
     results: list = [None] * len(items)
     if jobs == 1 or len(items) == 1:

@@ -4,6 +4,7 @@ app layer's errors as exit codes."""
 from __future__ import annotations
 
 import sys
+from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -37,9 +38,52 @@ def app_errors():
         ) from None
 
 
+# While a command runs (cli.main) its lines are held, in order, and given when it ends: all
+# of them, or only the error when it ends with an unusable input (exit 2), whose one line
+# must stay the only one ("image file not found" before "nothing can be measured" was two).
+_held: list[tuple[str, str]] | None = None
+
+
 def _say(command: str | None, level: str, message: str) -> None:
     prefix = f"sv3dvision {command}" if command else "sv3dvision"
-    print(f"{prefix}: {level}: {' '.join(str(message).split())}", file=sys.stderr)
+    line = f"{prefix}: {level}: {' '.join(str(message).split())}"
+    if _held is not None:
+        _held.append((level, line))
+    else:
+        print(line, file=sys.stderr)
+
+
+@contextmanager
+def lines_held() -> Iterator[list[tuple[str, str]]]:
+    """Hold the lines :func:`error` and :func:`warning` print during the block; yields the
+    list of ``(level, line)`` for :func:`give_held_lines`."""
+    global _held
+    outer, _held = _held, []
+    try:
+        yield _held
+    finally:
+        _held = outer
+
+
+def give_held_lines(held: list[tuple[str, str]], exit_code: int) -> None:
+    """Print the held lines: every one, or on exit 2 only the last error (the one line)."""
+    if exit_code == EXIT_INPUT:
+        errors = [line for level, line in held if level == "error"]
+        held = [("error", errors[-1])] if errors else []
+    for _, line in held:
+        print(line, file=sys.stderr)
+    held.clear()
+
+
+def stop_holding_lines() -> None:
+    """Print what is held and print the next lines at once: for a batch, whose lines report
+    each input as it goes and are not one command's one line."""
+    global _held
+    if _held is not None:
+        for _, line in _held:
+            print(line, file=sys.stderr)
+        _held.clear()
+    _held = None
 
 
 def error(command: str | None, message: str) -> None:

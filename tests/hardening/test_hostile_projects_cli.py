@@ -284,3 +284,38 @@ def test_huge_arrays_are_refused_in_one_line_at_once(variant, field, n, words):
 
     r = run_cli("measure", variant(change), timeout=30)
     assert_one_line_error(r, words)
+
+
+def _no_photo_and_no_size(path: str):
+    def change(doc):
+        doc["image"]["path"] = path
+        del doc["image"]["height"]
+
+    return change
+
+
+@pytest.mark.parametrize("name", ["ideo\u3000graphic.png", "missing.png", "line\nbreak.png"])
+def test_a_missing_photo_without_a_recorded_size_is_one_line(variant, name):
+    # found by the fuzzer's long tier: the load warning "image file not found" came before
+    # the error "nothing can be measured": two lines on exit 2
+    r = run_cli("measure", variant(_no_photo_and_no_size(name)))
+    assert_one_line_error(r, "image.path", "does not record its size")
+    assert r.out == b""
+
+
+def test_an_export_refused_after_the_load_warnings_is_one_line(variant, tmp_path):
+    # the photo is missing (a warning) and the output exists without --force (exit 2)
+    path = variant(lambda d: d["image"].__setitem__("path", "elsewhere.png"))
+    (tmp_path / "out.csv").write_text("keep\n", encoding="utf-8")
+    r = run_cli("export", path, tmp_path / "out.csv")
+    assert_one_line_error(r, "out.csv")
+    assert (tmp_path / "out.csv").read_text(encoding="utf-8") == "keep\n"
+
+
+def test_the_warnings_of_a_command_that_ends_well_are_all_given_in_order(variant):
+    # the lines are held while the command runs; on exit 0 or 1 every one is given
+    r = run_cli("measure", variant(lambda d: d["image"].__setitem__("path", "elsewhere.png")))
+    assert r.code in (0, 1), r.err
+    lines = r.err_lines()
+    assert lines and b"image file not found" in lines[0], r.err
+    assert all(ln.startswith(b"sv3dvision measure: ") for ln in lines), r.err
