@@ -21,7 +21,9 @@ authors' evaluation was). Decoding is outside both timings.
 Printed per photo and per half (A = even, B = odd positions of the sorted names, as in
 bench_yud.py): both times, their ratio, both VP errors (deg, through the true K, matched
 one-to-one as in bench_yud.py). The headline ``ratio`` is the median of ours over the median
-of the peer's; the median of the per-photo ratios is printed beside it.
+of the peer's; the median of the per-photo ratios is printed beside it, and the ratio of
+the CPU times (process time; ours runs LSD in two threads, so on idle cores its wall time is
+below its CPU time).
 """
 
 from __future__ import annotations
@@ -48,16 +50,17 @@ def worker(runs: int) -> None:
     for line in sys.stdin:
         job = json.loads(line)
         img = cv2.imread(job["path"], cv2.IMREAD_COLOR)
-        times, vps = [], None
+        times, cpus, vps = [], [], None
         for _ in range(runs):
             vpd = VPDetection(
                 length_thresh=30, principal_point=tuple(job["pp"]), focal_length=job["f"], seed=0
             )
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.process_time()
             vpd.find_vps(img)
             times.append(time.perf_counter() - t)
+            cpus.append(time.process_time() - c)
             vps = np.asarray(vpd.vps, float)
-        out = {"t": statistics.median(times), "vps": vps.tolist()}
+        out = {"t": statistics.median(times), "cpu": statistics.median(cpus), "vps": vps.tolist()}
         sys.stdout.write(json.dumps(out) + "\n")
         sys.stdout.flush()
 
@@ -98,12 +101,13 @@ def main() -> None:
         path = os.path.join(a.root, n, n + ".jpg")
         gray = cv2.imread(path, cv2.IMREAD_GRAYSCALE)
         D = load_gt(a.root, n)
-        ts = []
+        ts, cs = [], []
         for _ in range(a.runs):
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.process_time()
             r = analyze_image(gray)
             ts.append(time.perf_counter() - t)
-        ours = statistics.median(ts)
+            cs.append(time.process_time() - c)
+        ours, ours_cpu = statistics.median(ts), statistics.median(cs)
         job = {"path": path, "f": float(K[0, 0]), "pp": [float(K[0, 2]), float(K[1, 2])]}
         peer.stdin.write(json.dumps(job) + "\n")
         peer.stdin.flush()
@@ -112,7 +116,17 @@ def main() -> None:
         e_ours = matched_errors([e / np.linalg.norm(e) for e in est], D)
         # the peer's directions: camera frame, x right, y down (its 2-D VPs are K times them)
         e_lu = matched_errors([np.asarray(v) / np.linalg.norm(v) for v in ans["vps"]], D)
-        rows.append(dict(name=n, ours=ours, lu=ans["t"], e_ours=e_ours, e_lu=e_lu))
+        rows.append(
+            dict(
+                name=n,
+                ours=ours,
+                lu=ans["t"],
+                c_ours=ours_cpu,
+                c_lu=ans["cpu"],
+                e_ours=e_ours,
+                e_lu=e_lu,
+            )
+        )
         print(
             f"{n:10s} {1000 * ours:8.1f} {1000 * ans['t']:8.1f} {ours / ans['t']:6.2f}  "
             f"{np.median(e_ours):5.2f} / {np.median(e_lu):5.2f}"
@@ -133,6 +147,12 @@ def main() -> None:
             f"lu-vp-detect {1000 * t_l:.1f} ms (true camera given): ratio {t_o / t_l:.2f} "
             f"(median of per-photo ratios {per:.2f}); VP error median ours {np.median(eo):.3f} "
             f"deg, lu-vp-detect {np.median(el):.3f} deg"
+        )
+        c_o = statistics.median(r["c_ours"] for r in rs)
+        c_l = statistics.median(r["c_lu"] for r in rs)
+        print(
+            f"   CPU time (both threads of ours): ours {1000 * c_o:.1f} ms, lu-vp-detect "
+            f"{1000 * c_l:.1f} ms: ratio {c_o / c_l:.2f} (less hit by a loaded host than wall)"
         )
 
 
