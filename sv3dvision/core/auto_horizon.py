@@ -20,7 +20,7 @@ from .frames import unit
 from .horizon import HorizonEdges, edge_values, horizon_edges, line_edge_heights
 from .problems import GeometryError, Problems
 from .propagation import numeric_jacobian
-from .vanishing import VanishingPoint
+from .vanishing import VanishingPoint, pixel_from_conditioned
 
 if TYPE_CHECKING:
     from .auto_result import AutoResult
@@ -223,7 +223,10 @@ def fitted_edges_cov(res: AutoResult) -> np.ndarray | None:
     Jz = lean_jacobians(res, pp)
 
     def heights(x: np.ndarray) -> np.ndarray:
-        hs = [np.linalg.inv(v.T) @ v.perturbed(x[2 * k : 2 * k + 2]) for k, v in enumerate(vps)]
+        hs = [
+            pixel_from_conditioned(v.perturbed(x[2 * k : 2 * k + 2]), v.T)
+            for k, v in enumerate(vps)
+        ]
         hs[1:] = [unit(h) + x[n_t + k] * J for k, (h, J) in enumerate(zip(hs[1:], Je))]
         hs[0] = unit(hs[0]) + Jz @ x[n_t + n_e : n_t + n_e + 2]
         line, _ = fit_horizon(hs[0], pp + x[-2:], hs[1:], covs, weights=w)
@@ -231,7 +234,8 @@ def fitted_edges_cov(res: AutoResult) -> np.ndarray | None:
         return np.full(2, np.nan) if v is None else v
 
     steps = np.r_[np.full(n - 2, 1e-7), 1e-3, 1e-3]
-    J = numeric_jacobian(heights, np.zeros(n), steps)
+    # forward differences (n + 1 fits, not 2 n): the heights are smooth at these steps
+    J = numeric_jacobian(heights, np.zeros(n), steps, central=False)
     S = np.zeros((n, n))
     for k, v in enumerate(vps):
         S[2 * k : 2 * k + 2, 2 * k : 2 * k + 2] = v.cov_tangent
