@@ -33,10 +33,11 @@ MAX_ABS = 1e6
 # eigen-decomposition of the vanishing points). A reference sigma of 0 means "not given".
 MIN_FOCAL_PX = 1.0
 MIN_REFERENCE_SIGMA_M = 1e-9
-# Most points a project may hold: today's uncertainty propagation builds a dense Jacobian
-# of (2 x points) x (3 x points) and re-solves per input, so 10,000 points asked for 3 GB
-# and hours; 2,000 is far beyond a scene clicked by hand and stays under 200 MB.
-MAX_POINTS = 2000
+# Most points a project may hold, set from `tests/benchmarks/bench_scale.py --only limit`
+# (the block-sparse propagation is linear, 0.3 ms of CPU a point): 5,000 points with 5,000
+# distances solve in 1.5 s of CPU and 76 MB, 10,000 in 3.1 s. Far beyond a scene clicked by
+# hand; a bound on what a small hostile file can make the program do (robustness.md).
+MAX_POINTS = 5_000
 
 
 @dataclass(frozen=True)

@@ -21,6 +21,11 @@ For each it prints the time of every size (best of ``--repeat`` runs) and the ex
 the least-squares fit ``t = a N^b`` over the sizes (target: b <= 1.1). Then the headline
 cases: 1,000 points with 1,000 measurements (target <= 2 s) and 100,000 lines on one axis
 (target <= 3 s). Timings are noisy on a shared machine: compare runs made together.
+
+``--only limit`` measures what sets ``model.validate.MAX_POINTS``: the ``points`` scene at
+2,000 to 40,000 points, each solved once in a fresh process, with its wall and CPU time and
+the process's peak memory (``ru_maxrss``, including the interpreter and libraries, about
+0.1 GB before the solve).
 """
 
 from __future__ import annotations
@@ -127,6 +132,38 @@ def fitted_exponent(sizes, times) -> float:
     return float(np.polyfit(np.log(sizes), np.log(times), 1)[0])
 
 
+LIMIT_SIZES = [2_000, 5_000, 10_000, 20_000, 40_000]
+
+
+def solve_in_child(n: int) -> None:
+    """Solve the ``points`` scene of ``n`` points and print ``wall cpu peak_MB``."""
+    import resource
+
+    inp = scene("points", n)
+    t0, c0 = time.perf_counter(), time.process_time()
+    sol = solve_scene(inp)
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    if not sol.ok:
+        raise SystemExit(f"the benchmark scene did not solve: {sol.problems[:2]}")
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # kB on Linux
+    print(f"{wall:.3f} {cpu:.3f} {peak:.0f}")
+
+
+def limit_sweep() -> None:
+    import subprocess
+
+    print(f"{'points':>7} {'wall s':>9} {'CPU s':>9} {'peak MB':>9}")
+    for n in LIMIT_SIZES:
+        r = subprocess.run(
+            [sys.executable, __file__, "--solve-child", str(n)], capture_output=True, text=True
+        )
+        if r.returncode != 0:
+            print(f"{n:>7} failed: {r.stderr.strip()[-200:]}")
+            continue
+        wall, cpu, peak = r.stdout.split()
+        print(f"{n:>7} {float(wall):>9.2f} {float(cpu):>9.2f} {float(peak):>9.0f}", flush=True)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="smaller sweeps, no headline cases")
@@ -134,7 +171,7 @@ def main(argv=None) -> int:
         "--only",
         nargs="*",
         default=None,
-        help="sweeps to run (points references area lines headline)",
+        help="sweeps to run (points references area lines headline), or limit alone",
     )
     ap.add_argument("--repeat", type=int, default=3, help="runs per size (best is kept)")
     ap.add_argument(
@@ -143,7 +180,14 @@ def main(argv=None) -> int:
         default=1,
         help="multiply the sweeps' sizes (a fit away from the fixed cost of a solve)",
     )
+    ap.add_argument("--solve-child", type=int, default=None, help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
+    if args.solve_child is not None:
+        solve_in_child(args.solve_child)
+        return 0
+    if args.only == ["limit"]:
+        limit_sweep()
+        return 0
     sweeps = {k: [n * args.scale for n in v] for k, v in (QUICK if args.quick else SWEEPS).items()}
     # an area has at most max(N_POINTS["area"]) vertices (the solve refuses more)
     sweeps["area"] = sorted({min(n, max(N_POINTS["area"])) for n in sweeps["area"]})

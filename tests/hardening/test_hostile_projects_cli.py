@@ -200,7 +200,22 @@ def test_more_points_than_the_limit_are_refused_at_once(variant):
             d["points"][f"P{k}"] = {"xy": [100 + k % 400, 100 + k // 400], "on": "floor"}
 
     r = run_cli("measure", variant(change), timeout=60)
-    assert_one_line_error(r, "points: 10008 points, more than the 2000")
+    assert_one_line_error(r, "points: 10008 points, more than the 5000")
+
+
+def test_three_thousand_points_solve_under_the_limit_set_from_the_benchmark(variant):
+    # MAX_POINTS was a temporary 2,000 while the propagation was dense; the block-sparse one
+    # solves 5,000 points with 5,000 distances in 1.5 s of CPU (bench_scale.py --only limit)
+    def change(d):
+        for k in range(3_000):
+            d["points"][f"P{k}"] = {"xy": [100 + k % 400, 300 + (k // 400) * 10], "on": "floor"}
+        d["measurements"].append({"id": "far", "kind": "distance", "points": ["P0", "P2999"]})
+
+    r = run_cli("measure", variant(change), timeout=120)
+    assert r.code == 0, r.err
+    out = strict_json(r.out)
+    assert_honest_result(out)
+    assert len(out["points"]) == 3_008
 
 
 # --- D9: analyze on a project whose photo changed -------------------------------------------
@@ -268,7 +283,7 @@ def test_a_hundred_thousand_plain_segments_load_without_the_item_by_item_schema(
     "field,n,words",
     [
         ("lines", 100_001, "vanishing_lines.X: 100001 items, more than the 100000"),
-        ("points", 100_000, "points: 100008 points, more than the 2000"),
+        ("points", 100_000, "points: 100008 points, more than the 5000"),
         ("measurement", 200_000, "measurements[0].points: 200000 items, more than the 10000"),
     ],
 )
