@@ -93,7 +93,7 @@ def main(argv=None) -> int:
         start = canvas.mapFromScene(QPointF(x, y))
         QTest.mousePress(vp, Qt.LeftButton, Qt.NoModifier, start)
         assert w.measure_tools.dragging, "the press did not start a drag of the point"
-        frames = []
+        frames, cpu = [], []
         profiler = None
         if args.profile:
             import cProfile
@@ -102,11 +102,12 @@ def main(argv=None) -> int:
             profiler.enable()
         for k in range(1, args.moves + 1):
             pos = start + QPoint(k % 7, k % 5)
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.process_time()
             QTest.mouseMove(vp, pos)
             vp.repaint()
             QCoreApplication.processEvents()
             frames.append(1e3 * (time.perf_counter() - t))
+            cpu.append(1e3 * (time.process_time() - c))
         if profiler is not None:
             import pstats
 
@@ -123,13 +124,17 @@ def main(argv=None) -> int:
         w.prompts = ScriptedPrompts(unsaved_changes="discard")
         w.close()
         QCoreApplication.processEvents()
-    f = np.array(frames)
+    f, c = np.array(frames), np.array(cpu)
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs")
     print(f"{n} points, {len(sol.measurements)} measurements; opened and solved in {opened:.1f} s")
     print(
         f"drag of {DRAGGED}, {len(f)} frames: median {np.median(f):.1f} ms, "
         f"95th percentile {np.percentile(f, 95):.1f} ms, worst {f.max():.1f} ms "
         "(target <= 16 ms)"
+    )
+    print(
+        f"CPU per frame (steadier on a loaded machine; Qt's threads included): median "
+        f"{np.median(c):.1f} ms, 95th percentile {np.percentile(c, 95):.1f} ms"
     )
     print(f"solve after the release (background): {solve_after:.2f} s")
     return 0
