@@ -45,7 +45,18 @@ class View3D(QWidget):
 
     pointPicked = Signal(str)
 
-    def __init__(self, controller: Controller, image: np.ndarray | None = None, parent=None):
+    def __init__(
+        self,
+        controller: Controller,
+        image: np.ndarray | None = None,
+        parent=None,
+        *,
+        after_solve: bool = True,
+    ):
+        """``after_solve``: rebuild by itself after each solve (and a new project). The main
+        window passes False: its faces step, which runs after every accepted solve, asks for
+        the one rebuild with the faces proposed for that solve (two rebuilds otherwise, and a
+        third of the scene not solved yet at start-up)."""
         super().__init__(parent)
         from pyvistaqt import QtInteractor  # imported here: needs a display
 
@@ -63,6 +74,11 @@ class View3D(QWidget):
         self.hold = None  # callable -> True while a rebuild must wait (the main window's drag)
         self.faces = "propose"  # or the list of core.faces.Face confirmed by the user
         self._stale = False
+        self.after_solve = after_solve
+        self.builds = 0  # scenes built (a start-up builds one: tests count them)
+        self.items: list = []
+        self.actors: dict = {}
+        self._point_names: list = []
         self.plotter = QtInteractor(self)
         self.plotter.set_background("white")
         self.plotter.enable_anti_aliasing("fxaa")  # cheap: SSAA costs 0.4 s a frame in software GL
@@ -107,7 +123,7 @@ class View3D(QWidget):
         self._timer.setSingleShot(True)
         self._timer.setInterval(REBUILD_DELAY_MS)
         self._timer.timeout.connect(self._rebuild_when_idle)
-        self.rebuild()
+        self._first_scene()
 
     # --- inputs ------------------------------------------------------------------------------
     def request_rebuild(self) -> None:
@@ -142,7 +158,19 @@ class View3D(QWidget):
     def _on_change(self, controller: Controller, change: Change) -> None:
         if change.kind in ("solved", "project"):
             self._live_points = self._live_values = None
+            if self.after_solve:
+                self._timer.start()
+
+    def _first_scene(self) -> None:
+        """The scene of a new document: built now when it is solved; else after its solve
+        (by the owner when ``after_solve`` is False; the view is empty meanwhile)."""
+        if not self.controller.solution_stale:
+            self.rebuild()
+        elif self.after_solve:
             self._timer.start()
+        else:
+            self.plotter.clear_actors()
+            self.items, self.actors, self._point_names = [], {}, []
 
     def set_controller(self, controller: Controller, image: np.ndarray | None = None) -> None:
         """Show another document (the main window makes one controller per document)."""
@@ -153,7 +181,7 @@ class View3D(QWidget):
         self.highlight, self.selected_point = set(), None
         self._live_points = self._live_values = None
         self._first = True
-        self.rebuild()
+        self._first_scene()
 
     def set_image(self, image: np.ndarray | None) -> None:
         self.image = image
@@ -194,6 +222,7 @@ class View3D(QWidget):
         p.clear_actors()
         p.remove_all_lights() if hasattr(p, "remove_all_lights") else None
         p.enable_lightkit()
+        self.builds += 1
         self.items = scene3d.build_scene(
             self.controller.project,
             self.controller.solution,

@@ -101,7 +101,7 @@ class MeasuringMixin:
         if QGuiApplication.platformName() != "offscreen":
             from ..view3d import View3D
 
-            self.view3d = View3D(c, rgb)
+            self.view3d = View3D(c, rgb, after_solve=False)  # the faces step asks
             self.view3d.hold = self._interaction_busy
             self.view3d.faces = self.faces_panel.confirmed()
             self._set_view3d_widget(self.view3d)
