@@ -21,7 +21,9 @@ from __future__ import annotations
 
 import datetime as _dt
 import shlex
+from collections.abc import Iterable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -54,6 +56,9 @@ from .report_text import (
     horizon_text,
 )
 from .translate import QT_TRANSLATE_NOOP, translate
+
+if TYPE_CHECKING:
+    from ..io.project import LoadedProject
 
 FIGURE_NAME = "overview.png"
 DEFAULT_FIGURE_WIDTH_PX = 680
@@ -196,7 +201,7 @@ def take_values(project: Project, measurement_id: str) -> list[float]:
         p = project.copy()
         for pid, xy in take.xy.items():
             if pid in p.points:
-                p.points[pid].xy = tuple(xy)
+                p.points[pid].xy = (float(xy[0]), float(xy[1]))
         sol = solve_scene(scene_inputs(p))
         r = next((x for x in sol.measurements if x.id == measurement_id), None)
         if r is not None and r.value is not None:
@@ -499,13 +504,13 @@ def strict_refusal(problems: list[Problem]) -> str | None:
 
 
 def report_of_loaded(
-    loaded,
+    loaded: LoadedProject,
     solution: Solution,
     case: CaseInfo,
     *,
-    problems=(),
+    problems: Iterable[Problem] = (),
     no_auto: bool = False,
-    automatic_axes=(),
+    automatic_axes: Iterable[str] = (),
     when: _dt.datetime | None = None,
     figure_width_px: int = DEFAULT_FIGURE_WIDTH_PX,
 ) -> ReportContent:

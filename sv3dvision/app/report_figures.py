@@ -19,6 +19,7 @@ top-left pixel, y down), scaled by ``s`` into the figure.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import cv2
@@ -33,6 +34,7 @@ REFERENCE_BGR = (220, 40, 220)  # magenta
 POINT_BGR = (255, 255, 255)
 REJECTED_BGR = (150, 150, 150)
 FONT = cv2.FONT_HERSHEY_DUPLEX
+BGR = tuple[int, int, int]
 
 
 @dataclass
@@ -61,12 +63,14 @@ def _scaled(image_bgr: np.ndarray, width: int) -> tuple[np.ndarray, float]:
     return cv2.resize(image_bgr, None, fx=s, fy=s, interpolation=interp), s
 
 
-def _to_fig(xy, s: float, origin=(0.0, 0.0)) -> tuple[float, float]:
+def _to_fig(
+    xy: Sequence[float], s: float, origin: Sequence[float] = (0.0, 0.0)
+) -> tuple[float, float]:
     """Photo pixel -> figure pixel (pixel centres kept: (x + 0.5) s - 0.5)."""
     return ((xy[0] - origin[0] + 0.5) * s - 0.5, (xy[1] - origin[1] + 0.5) * s - 0.5)
 
 
-def _ip(p) -> tuple[int, int]:
+def _ip(p: Sequence[float] | np.ndarray) -> tuple[int, int]:
     return (int(round(p[0])), int(round(p[1])))
 
 
@@ -75,7 +79,9 @@ def _text_size(text: str, scale: float, thick: int) -> tuple[int, int, int]:
     return w, h, base
 
 
-def draw_labels(img: np.ndarray, labels: list[Label], obstacles: list, scale: float) -> list[str]:
+def draw_labels(
+    img: np.ndarray, labels: list[Label], obstacles: list[list[float]], scale: float
+) -> list[str]:
     """Place and draw ``labels`` on ``img`` (each on a dark box, with a leader line when put
     away from its anchor); returns the texts left out because every place overlapped."""
     if not labels:
@@ -119,12 +125,14 @@ def draw_labels(img: np.ndarray, labels: list[Label], obstacles: list, scale: fl
     return left_out
 
 
-def _overlap(a, b) -> bool:
-    return min(a[2], b[2]) > max(a[0], b[0]) and min(a[3], b[3]) > max(a[1], b[1])
+def _overlap(a: Sequence[float] | np.ndarray, b: Sequence[float] | np.ndarray) -> bool:
+    return bool(min(a[2], b[2]) > max(a[0], b[0]) and min(a[3], b[3]) > max(a[1], b[1]))
 
 
-def _dashed(img, p, q, color, thick, dash: float) -> None:
-    p, q = np.asarray(p, float), np.asarray(q, float)
+def _dashed(
+    img: np.ndarray, p0: Sequence[float], q0: Sequence[float], color: BGR, thick: int, dash: float
+) -> None:
+    p, q = np.asarray(p0, float), np.asarray(q0, float)
     n = max(1, int(np.linalg.norm(q - p) / dash))
     for k in range(0, n, 2):
         a, b = p + (q - p) * k / n, p + (q - p) * min(k + 1, n) / n
@@ -141,13 +149,15 @@ def measurement_pairs(kind: str, ids: list[str]) -> list[tuple[str, str]]:
     return list(zip(ids[:-1], ids[1:]))
 
 
-def _faint_line(img, p, q, color, alpha: float, thick: int) -> None:
+def _faint_line(
+    img: np.ndarray, p: Sequence[float], q: Sequence[float], color: BGR, alpha: float, thick: int
+) -> None:
     layer = img.copy()
     cv2.line(layer, _ip(p), _ip(q), color, thick, cv2.LINE_AA)
     cv2.addWeighted(layer, alpha, img, 1.0 - alpha, 0.0, dst=img)
 
 
-def _point_marker(img, p, r: int, thick: int) -> list[float]:
+def _point_marker(img: np.ndarray, p: Sequence[float], r: int, thick: int) -> list[float]:
     cv2.circle(img, _ip(p), r, (0, 0, 0), thick + 2, cv2.LINE_AA)
     cv2.circle(img, _ip(p), r, POINT_BGR, thick, cv2.LINE_AA)
     return [p[0] - r - thick, p[1] - r - thick, p[0] + r + thick, p[1] + r + thick]
@@ -175,11 +185,11 @@ def overview_png(
         for i, (u1, v1, u2, v2) in enumerate(segs):
             if keep is not None and i < len(keep) and not keep[i]:
                 continue
-            p, q = _ip(_to_fig((u1, v1), s)), _ip(_to_fig((u2, v2), s))
-            cv2.line(lines, p, q, axis_bgr(axis), max(1, thick - 1), cv2.LINE_AA)
-            cv2.line(mask, p, q, 255, max(1, thick - 1), cv2.LINE_AA)
-    a = (mask.astype(np.float32) / 255.0 * 0.6)[..., None]  # faint: 60 % at most
-    img = (img * (1 - a) + lines * a).astype(np.uint8)
+            a, b = _ip(_to_fig((u1, v1), s)), _ip(_to_fig((u2, v2), s))
+            cv2.line(lines, a, b, axis_bgr(axis), max(1, thick - 1), cv2.LINE_AA)
+            cv2.line(mask, a, b, 255, max(1, thick - 1), cv2.LINE_AA)
+    alpha = (mask.astype(np.float32) / 255.0 * 0.6)[..., None]  # faint: 60 % at most
+    img = np.asarray(img * (1 - alpha) + lines * alpha).astype(np.uint8)
     pts = {k: _to_fig(p.xy, s) for k, p in project.points.items()}
     labels: list[Label] = []
     for m in project.measurements:
@@ -192,10 +202,10 @@ def overview_png(
             labels.append(Label(measurement_labels.get(m.id, m.id), (c[0], c[1]), MEASURE_BGR))
     for r, text in zip(project.references, reference_labels):
         if all(i in pts for i in r.points):
-            p, q = pts[r.points[0]], pts[r.points[1]]
-            _dashed(img, p, q, (0, 0, 0), thick + 4, 10 * thick)
-            _dashed(img, p, q, REFERENCE_BGR, thick + 2, 10 * thick)
-            c = 0.5 * (np.asarray(p) + np.asarray(q))
+            ra, rb = pts[r.points[0]], pts[r.points[1]]
+            _dashed(img, ra, rb, (0, 0, 0), thick + 4, 10 * thick)
+            _dashed(img, ra, rb, REFERENCE_BGR, thick + 2, 10 * thick)
+            c = 0.5 * (np.asarray(ra) + np.asarray(rb))
             labels.append(Label(text, (c[0], c[1]), REFERENCE_BGR))
     used = _used_points(project)
     obstacles = [_point_marker(img, pts[k], thick + 3, thick) for k in used if k in pts]
@@ -216,7 +226,12 @@ def _used_points(project: Project) -> list[str]:
 
 
 def point_tile(
-    image_bgr: np.ndarray, project: Project, pid: str, segments, half: int = 48, zoom: int = 3
+    image_bgr: np.ndarray,
+    project: Project,
+    pid: str,
+    segments: Sequence[tuple[str, str]],
+    half: int = 48,
+    zoom: int = 3,
 ) -> np.ndarray:
     """A ``2 half`` × ``2 half`` pixel window of the photo round point ``pid``, enlarged
     ``zoom`` times (pixels kept square: nearest neighbour, so the placement can be judged
@@ -226,11 +241,13 @@ def point_tile(
     H, W = image_bgr.shape[:2]
     u, v = project.points[pid].xy
     x0, y0 = int(np.floor(u)) - half, int(np.floor(v)) - half
-    tile = np.zeros((2 * half, 2 * half, 3), np.uint8)
+    tile: np.ndarray = np.zeros((2 * half, 2 * half, 3), np.uint8)
     sx0, sy0, sx1, sy1 = max(x0, 0), max(y0, 0), min(x0 + 2 * half, W), min(y0 + 2 * half, H)
     if sx1 > sx0 and sy1 > sy0:
         tile[sy0 - y0 : sy1 - y0, sx0 - x0 : sx1 - x0] = image_bgr[sy0:sy1, sx0:sx1]
-    tile = cv2.resize(tile, None, fx=zoom, fy=zoom, interpolation=cv2.INTER_NEAREST)
+    tile = np.asarray(
+        cv2.resize(tile, None, fx=zoom, fy=zoom, interpolation=cv2.INTER_NEAREST), np.uint8
+    )
     ends = {q for seg in segments for q in seg}
     pts = {k: _to_fig(project.points[k].xy, zoom, (x0, y0)) for k in ends}
     pts[pid] = _to_fig((u, v), zoom, (x0, y0))
@@ -271,7 +288,11 @@ def crop_png(
 
 
 def direction_png(
-    image_bgr: np.ndarray, segments, axis: str, inliers, max_width: int = 1400
+    image_bgr: np.ndarray,
+    segments: Sequence[Sequence[float]],
+    axis: str,
+    inliers: Sequence[bool] | np.ndarray | None,
+    max_width: int = 1400,
 ) -> bytes:
     """All lines of one vanishing direction on the photo (greyed): kept lines in the axis
     colour, rejected ones dashed grey, numbered 1..N as in the residual table."""

@@ -7,6 +7,8 @@ Units in the cells are symbols; the report says each unit in words the first tim
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable, Sequence
+
 import numpy as np
 
 from ..core.problems import Problem
@@ -48,16 +50,16 @@ def measurement_label_text(project: Project, solution: Solution) -> dict[str, st
     return out
 
 
-def _sigma_of(cov, i: int):
+def _sigma_of(cov: object, i: int) -> float | None:
     if cov is None:
         return None
     c = np.asarray(cov, float)
     return float(np.sqrt(max(c[i, i], 0.0))) if np.isfinite(c[i, i]) else None
 
 
-def problems_about(problems: list[Problem], ids) -> list[Problem]:
-    ids = set(ids)
-    return [p for p in problems if p.where in ids]
+def problems_about(problems: list[Problem], ids: Iterable[str]) -> list[Problem]:
+    wanted = set(ids)
+    return [p for p in problems if p.where in wanted]
 
 
 def measurements_table(project: Project, solution: Solution, problems: list[Problem]) -> Table:
@@ -65,7 +67,7 @@ def measurements_table(project: Project, solution: Solution, problems: list[Prob
         _c(h) for h in ("label", "id", "kind", "value", "σ", "95 % interval", "unit", "warnings")
     )
     results = {m.id: m for m in solution.measurements}
-    rows = []
+    rows: list[tuple[str, ...]] = []
     for m in project.measurements:
         r = results.get(m.id)
         unit = r.unit if r is not None else ""
@@ -192,7 +194,7 @@ _FOR_LUPDATE = (
 )
 
 
-def constraint_text(on: str, through) -> str:
+def constraint_text(on: str, through: str | Sequence[str] | None) -> str:
     names = " – ".join(through) if isinstance(through, (tuple, list)) else (through or "")
     return translate("report", CONSTRAINT_TEXT.get(on, on)).format(through=names)
 
@@ -203,7 +205,7 @@ def points_table(project: Project, solution: Solution) -> Table:
         _c(h)
         for h in ("point", "constraint", "image u, v (px)", "X ± σ (m)", "Y ± σ (m)", "Z ± σ (m)")
     )
-    rows = []
+    rows: list[tuple[str, ...]] = []
     for pid, p in project.points.items():
         r = solution.points.get(pid)
         cells = []
@@ -226,7 +228,7 @@ def points_table(project: Project, solution: Solution) -> Table:
 
 def references_table(project: Project) -> Table:
     header = tuple(_c(h) for h in ("between", "length", "σ", "unit", "source"))
-    rows = []
+    rows: list[tuple[str, ...]] = []
     for r in project.references:
         v, s = value_sigma_texts(r.length, r.sigma, "m")
         source = getattr(r, "source", None) or _c("not recorded in the project")
@@ -252,7 +254,9 @@ def camera_table(project: Project, solution: Solution) -> Table:
     f_given = known.focal_px is not None
     si = d.get("principal_point_sigma") or [None, None]
     f_sigma = 0.0 if f_given else d["focal_px_sigma"]
-    rows = [(_c("focal length f"), *value_sigma_texts(cam.f, f_sigma, "px"), "px", _how(f_given))]
+    rows: list[tuple[str, ...]] = [
+        (_c("focal length f"), *value_sigma_texts(cam.f, f_sigma, "px"), "px", _how(f_given))
+    ]
     for k, name in enumerate(("principal point cx", "principal point cy")):
         value = cam.cx if k == 0 else cam.cy
         sig = 0.0 if pp_given else si[k]
@@ -279,12 +283,12 @@ def camera_table(project: Project, solution: Solution) -> Table:
         )
     cs = d.get("center_sigma") or [None] * 3
     for k, a in enumerate("XYZ"):
-        value = None if cam.C is None else float(cam.C[k])
-        how = _c("estimated") if value is not None else _c("unknown: no scale")
+        centre = None if cam.C is None else float(cam.C[k])
+        how = _c("estimated") if centre is not None else _c("unknown: no scale")
         rows.append(
             (
                 translate("report", "camera centre {axis}").format(axis=a),
-                *value_sigma_texts(value, cs[k], "m"),
+                *value_sigma_texts(centre, cs[k], "m"),
                 "m",
                 how,
             )
@@ -298,7 +302,7 @@ def vanishing_points_table(solution: Solution) -> Table:
     header = tuple(
         _c(h) for h in ("direction", "x", "y", "σ x", "σ y", "correlation", "lines kept", "σ₀ (px)")
     )
-    rows = []
+    rows: list[tuple[str, ...]] = []
     for a, vp in sorted(solution.vanishing_points.items()):
         xy, cov = vp.xy, vp.cov_xy
         if xy is None or cov is None or not np.all(np.isfinite(xy)):
@@ -329,7 +333,7 @@ def vanishing_point_covariance_text(solution: Solution) -> list[str]:
     return out
 
 
-def residuals_table(segments, vp, blocks: int = 2) -> Table:
+def residuals_table(segments: Sequence[Sequence[float]], vp: object, blocks: int = 2) -> Table:
     """Each line of a direction: number, length, residual, weight, used; ``blocks`` lines
     side by side per row (line k in block k // rows), so hundreds of lines take few pages."""
     one = tuple(_c(h) for h in ("line", "length", "residual", "weight", "used"))
@@ -352,7 +356,7 @@ def residuals_table(segments, vp, blocks: int = 2) -> Table:
         )
     blocks = max(1, min(blocks, len(cells)))
     n_rows = -(-len(cells) // blocks)
-    rows = []
+    rows: list[tuple[str, ...]] = []
     for i in range(n_rows):
         row: tuple[str, ...] = ()
         for b in range(blocks):
@@ -362,13 +366,13 @@ def residuals_table(segments, vp, blocks: int = 2) -> Table:
     return one * blocks, rows
 
 
-def repeats_table(project: Project, take_values) -> Table:
+def repeats_table(project: Project, take_values: Callable[[Project, str], list[float]]) -> Table:
     """Mean, S, t, prediction half-width and discrepancy of each measurement with two or
     more takes; ``take_values(project, id)`` gives the values of the takes."""
     header = tuple(
         _c(h) for h in ("measurement", "n", "mean", "S", "t", "half-width", "discrepancy")
     )
-    rows = []
+    rows: list[tuple[str, ...]] = []
     for m in project.measurements:
         if len(m.takes or []) < 2:
             continue
