@@ -72,7 +72,8 @@ class Camera:
         >>> Camera(1.0, 0.0, 0.0, C=np.array([1.0, 2.0, 3.0])).t
         array([-1., -2., -3.])
         """
-        return -self.R @ self._centre()
+        out: np.ndarray = -self.R @ self._centre()
+        return out
 
     @property
     def distorted(self) -> bool:
@@ -102,7 +103,8 @@ class Camera:
         array([[ 0.,  0., -2.]])
         """
         X = np.atleast_2d(np.asarray(X, float))
-        return (self.R @ (X - self._centre()).T).T
+        out: np.ndarray = (self.R @ (X - self._centre()).T).T
+        return out
 
     def world_from_camera(self, X_cam: np.ndarray) -> np.ndarray:
         """World coordinates of camera-frame points, the inverse of :meth:`camera_from_world`.
@@ -118,7 +120,8 @@ class Camera:
         array([[4., 5., 6.]])
         """
         X_cam = np.atleast_2d(np.asarray(X_cam, float))
-        return X_cam @ self.R + self._centre()
+        out: np.ndarray = X_cam @ self.R + self._centre()
+        return out
 
     # --- camera frame <-> pixels
     def pixel_from_camera(self, X_cam: np.ndarray, distorted: bool = True) -> np.ndarray:
@@ -196,4 +199,5 @@ class Camera:
     def vanishing_point(self, axis: str) -> np.ndarray:
         """Homogeneous undistorted pixel ``K R e_a`` (3,) of world axis ``"X"``, ``"Y"`` or
         ``"Z"`` (not normalised; at infinity when its third component is 0)."""
-        return self.K @ self.R[:, "XYZ".index(axis)]
+        out: np.ndarray = self.K @ self.R[:, "XYZ".index(axis)]
+        return out

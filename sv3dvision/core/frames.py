@@ -47,7 +47,8 @@ def distort_normalised(xy: np.ndarray, k1: float, k2: float) -> np.ndarray:
     """OpenCV radial model: ``x_d = x_n (1 + k1 r^2 + k2 r^4)``."""
     xy = np.asarray(xy, dtype=float)
     r2 = np.sum(xy * xy, axis=-1, keepdims=True)
-    return xy * (1.0 + k1 * r2 + k2 * r2 * r2)
+    out: np.ndarray = xy * (1.0 + k1 * r2 + k2 * r2 * r2)
+    return out
 
 
 def undistort_normalised(
@@ -113,8 +114,10 @@ def unit(v: np.ndarray) -> np.ndarray:
     """``v / |v|`` along the last axis (the 1-D case written out: it is in every hot loop)."""
     v = np.asarray(v, dtype=float)
     if v.ndim == 1:
-        return v / np.sqrt(v @ v)
-    return v / np.linalg.norm(v, axis=-1, keepdims=True)
+        one: np.ndarray = v / np.sqrt(v @ v)
+        return one
+    out: np.ndarray = v / np.linalg.norm(v, axis=-1, keepdims=True)
+    return out
 
 
 def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -74,7 +74,8 @@ def rotation_from_vanishing_points(dirs: dict[str, np.ndarray]) -> np.ndarray:
             M[:, k] = d[a]
     U, _, Vt = np.linalg.svd(M)
     D = np.diag([1.0, 1.0, np.sign(np.linalg.det(U @ Vt)) or 1.0])
-    return U @ D @ Vt
+    out: np.ndarray = U @ D @ Vt
+    return out
 
 
 def axis_tilt_swing(R: np.ndarray) -> tuple[float, float, float]:
@@ -115,4 +116,5 @@ def rotation_from_axis_tilt_swing(axis_deg: float, tilt_deg: float, swing_deg: f
     phi = np.pi - s
     c, sn = np.cos(phi), np.sin(phi)
     Rz = np.array([[c, sn, 0.0], [-sn, c, 0.0], [0.0, 0.0, 1.0]])
-    return Rz @ R_upright
+    out: np.ndarray = Rz @ R_upright
+    return out

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from collections import ChainMap
+from collections.abc import Iterable, MutableMapping
 
 import numpy as np
 
@@ -35,7 +36,8 @@ def ray_directions(uv_undistorted: np.ndarray, K: np.ndarray, R: np.ndarray) -> 
     uv = np.atleast_2d(np.asarray(uv_undistorted, float))
     xh = np.column_stack([uv, np.ones(len(uv))])
     d = (R.T @ np.linalg.solve(K, xh.T)).T
-    return d / np.linalg.norm(d, axis=1, keepdims=True)
+    out: np.ndarray = d / np.linalg.norm(d, axis=1, keepdims=True)
+    return out
 
 
 def dependency_order(points: dict[str, PointSpec]) -> list[str]:
@@ -46,7 +48,7 @@ def dependency_order(points: dict[str, PointSpec]) -> list[str]:
     order: list[str] = []
     state: dict[str, int] = {}
 
-    def visit(pid: str, chain: list[str]):
+    def visit(pid: str, chain: list[str]) -> None:
         if state.get(pid) == 2:
             return
         if state.get(pid) == 1:
@@ -88,9 +90,10 @@ def descendants(points: dict[str, PointSpec], order: list[str]) -> dict[str, lis
     return out
 
 
-def ancestors(points: dict[str, PointSpec], ids) -> set[str]:
+def ancestors(points: dict[str, PointSpec], ids: Iterable[str]) -> set[str]:
     """``ids`` and every point they are constructed from, directly or not."""
-    out, stack = set(), list(ids)
+    out: set[str] = set()
+    stack = list(ids)
     while stack:
         q = stack.pop()
         if q not in out:
@@ -122,7 +125,8 @@ def intersect_plane(
             "(for a floor point: it is above the horizon)",
             pid,
         )
-    return C + t * d
+    out: np.ndarray = C + t * d
+    return out
 
 
 def point_on_vertical_line(C: np.ndarray, d: np.ndarray, q: np.ndarray, pid: str) -> np.ndarray:
@@ -155,7 +159,8 @@ def reconstruct_points(
     the points of ``order`` are returned. Raises GeometryError for impossible constructions.
     """
     known_xyz = known_xyz or {}
-    X = {} if base is None else ChainMap({}, base)
+    built: dict[str, np.ndarray] = {}  # what this call constructs (writes land here)
+    X: MutableMapping[str, np.ndarray] = built if base is None else ChainMap(built, base)
     for pid in order:
         p = points[pid]
         d = rays[pid]
@@ -188,11 +193,12 @@ def reconstruct_points(
             X[pid] = intersect_plane(C, d, _EY, q[1], pid)
         else:
             raise GeometryError("bad_constraint", f'point "{pid}": unknown constraint "{on}"', pid)
-    return X if base is None else X.maps[0]
+    return built
 
 
 def project_points(X: np.ndarray, K: np.ndarray, R: np.ndarray, C: np.ndarray) -> np.ndarray:
     """Undistorted pixels ``(N, 2)`` of world points ``(N, 3)``."""
     Xc = R @ (np.atleast_2d(X) - C).T
     x = K @ Xc
-    return (x[:2] / x[2]).T
+    out: np.ndarray = (x[:2] / x[2]).T
+    return out

@@ -19,7 +19,7 @@ class Problem:
     where: str | None = None
     severity: str = "error"  # "error" | "warning"
 
-    def as_dict(self) -> dict:
+    def as_dict(self) -> dict[str, str | None]:
         return {
             "code": self.code,
             "message": self.message,

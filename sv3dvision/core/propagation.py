@@ -6,7 +6,8 @@ measurements) gets its σ from exactly the function that computes it.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Hashable, Iterable, Iterator
+from typing import Any
 
 import numpy as np
 
@@ -45,12 +46,14 @@ def numeric_jacobian(
 def propagate(J: np.ndarray, cov_in: np.ndarray) -> np.ndarray:
     """``J C J^T``, symmetrised."""
     C = J @ cov_in @ J.T
-    return 0.5 * (C + C.T)
+    out: np.ndarray = 0.5 * (C + C.T)
+    return out
 
 
 def sigmas(cov: np.ndarray) -> np.ndarray:
     """Standard deviations: square roots of the (clipped) diagonal."""
-    return np.sqrt(np.clip(np.diag(cov), 0.0, None))
+    out: np.ndarray = np.sqrt(np.clip(np.diag(cov), 0.0, None))
+    return out
 
 
 class Layout:
@@ -69,9 +72,9 @@ class Layout:
 
     def __init__(self) -> None:
         self.size = 0
-        self._slices: dict = {}
+        self._slices: dict[Hashable, slice] = {}
 
-    def add(self, name, size: int) -> slice:
+    def add(self, name: Hashable, size: int) -> slice:
         """Append block ``name`` of ``size`` entries; returns its slice."""
         if name in self._slices:
             raise ValueError(f"block {name!r} is already in the layout")
@@ -80,20 +83,21 @@ class Layout:
         self.size += size
         return s
 
-    def __getitem__(self, name) -> slice:
+    def __getitem__(self, name: Hashable) -> slice:
         return self._slices[name]
 
-    def __contains__(self, name) -> bool:
+    def __contains__(self, name: object) -> bool:
         return name in self._slices
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[Any]:
         return iter(self._slices)
 
-    def block(self, vector: np.ndarray, name) -> np.ndarray:
+    def block(self, vector: np.ndarray, name: Hashable) -> np.ndarray:
         """The entries of block ``name`` of ``vector`` (a view)."""
-        return vector[self._slices[name]]
+        out: np.ndarray = vector[self._slices[name]]
+        return out
 
-    def indices(self, names) -> np.ndarray:
+    def indices(self, names: Iterable[Hashable]) -> np.ndarray:
         """Integer indices of the blocks ``names``, concatenated in that order."""
         idx = [np.arange(self._slices[n].start, self._slices[n].stop) for n in names]
         return np.concatenate(idx).astype(int) if idx else np.zeros(0, int)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
@@ -48,7 +49,9 @@ class RepeatStatistics:
         return (self.mean - self.half_width, self.mean + self.half_width)
 
 
-def repeat_statistics(values, reference: float | None = None) -> RepeatStatistics:
+def repeat_statistics(
+    values: Iterable[float] | np.ndarray, reference: float | None = None
+) -> RepeatStatistics:
     """Validation statistics of repeated measurements (needs n >= 2).
 
     >>> round(prediction_half_width(30, 0.01), 4)
