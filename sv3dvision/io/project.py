@@ -40,6 +40,12 @@ from ..version import program_version
 from .atomic import atomic_write_text
 from .image import ImageError, ImageFile, read_image, sha256_file
 from .jsonio import JSONInputError, dumps_finite, loads_strict
+from .project_photos import (
+    check_photo_images,
+    photo_camera_errors,
+    photos_document,
+    photos_from_document,
+)
 from .migrations import CURRENT_VERSION, SCHEMA_NAME, MigrationError, migrate
 from .reading import ReadRefused, one_line, read_regular_file
 from .schema import schema_errors
@@ -333,7 +339,7 @@ def structure_errors(document: Any, plain: list[FieldPath] | None = None) -> lis
             ]
         if isinstance(value, str):
             if _has_lone_surrogate(value) and not (
-                path == ("image", "path") and _is_file_name_bytes(value)
+                path[-2:] == ("image", "path") and _is_file_name_bytes(value)
             ):
                 return [
                     f"{_field_name(path)}: the text holds a lone surrogate (an escape such as "
@@ -352,6 +358,31 @@ def structure_errors(document: Any, plain: list[FieldPath] | None = None) -> lis
     return []
 
 
+def camera_from_document(cam: dict[str, Any], base_dir: Path) -> CameraKnowns:
+    """The ``camera`` block (of the project or of one of its photos) in memory."""
+    return CameraKnowns(
+        focal_px=cam.get("focal_px"),
+        principal_point=_tuple(cam.get("principal_point")),
+        k1=float(cam.get("k1", 0.0)),
+        k2=float(cam.get("k2", 0.0)),
+        k_sigma=_tuple(cam.get("k_sigma")),
+        mode=cam.get("mode", "auto"),
+        focal_sigma_px=cam.get("focal_sigma_px"),
+        focal_source=cam.get("focal_source"),
+        profile=_profile_ref(cam.get("profile"), base_dir),
+    )
+
+
+def image_from_document(img: dict[str, Any], base_dir: Path) -> ImageRef:
+    """The ``image`` block (of the project or of one of its photos), path made absolute."""
+    return ImageRef(
+        path=str(resolve_image_path(img["path"], base_dir)),
+        sha256=img.get("sha256"),
+        width=img.get("width"),
+        height=img.get("height"),
+    )
+
+
 def project_from_document(document: Any, base_dir: Path) -> tuple[Project, list[int]]:
     """A Project from a parsed document of any supported version; raises ProjectError."""
     plain = [path for path, segs in _segment_lists(document) if _plain_segments(segs)]
@@ -368,29 +399,15 @@ def project_from_document(document: Any, base_dir: Path) -> tuple[Project, list[
         schema_errors(_schema_view(doc, plain), CURRENT_VERSION)
         or _range_errors(doc)
         or _camera_errors(doc)
+        or photo_camera_errors(doc, _camera_errors)
     )
     if errors:
         raise ProjectError(errors)
     img = doc["image"]
     cam = doc.get("camera", {})
     project = Project(
-        image=ImageRef(
-            path=str(resolve_image_path(img["path"], base_dir)),
-            sha256=img.get("sha256"),
-            width=img.get("width"),
-            height=img.get("height"),
-        ),
-        camera=CameraKnowns(
-            focal_px=cam.get("focal_px"),
-            principal_point=_tuple(cam.get("principal_point")),
-            k1=float(cam.get("k1", 0.0)),
-            k2=float(cam.get("k2", 0.0)),
-            k_sigma=_tuple(cam.get("k_sigma")),
-            mode=cam.get("mode", "auto"),
-            focal_sigma_px=cam.get("focal_sigma_px"),
-            focal_source=cam.get("focal_source"),
-            profile=_profile_ref(cam.get("profile"), base_dir),
-        ),
+        image=image_from_document(img, base_dir),
+        camera=camera_from_document(cam, base_dir),
         point_sigma_px=float(doc.get("point_sigma_px", DEFAULT_POINT_SIGMA_PX)),
         line_weighting=doc.get("line_weighting", "uniform"),
         extracted_axes=list(doc.get("extracted_axes", [])),
@@ -401,7 +418,7 @@ def project_from_document(document: Any, base_dir: Path) -> tuple[Project, list[
         },
         points={
             name: Point(
-                xy=_tuple(p["xy"]),
+                xy=_tuple(p.get("xy")),
                 on=p["on"],
                 through=_through(p.get("through")),
                 xyz=_tuple(p.get("xyz")),
@@ -421,6 +438,8 @@ def project_from_document(document: Any, base_dir: Path) -> tuple[Project, list[
         measurements=[_measurement(m) for m in doc.get("measurements", [])],
         outlier_lines=[as_segment(seg) for seg in doc.get("outlier_lines", [])],
         faces=[_face(f) for f in doc.get("faces", [])],
+        photos=photos_from_document(doc, base_dir),
+        shared_camera=bool(doc.get("shared_camera", False)),
     )
     findings = check_project(project)
     if findings:
@@ -451,6 +470,16 @@ def _stored_image_path(image_path: str, project_path: Path) -> str:
         return image.as_posix()
 
 
+def image_document(image: ImageRef, project_path: Path) -> dict[str, Any]:
+    """The ``image`` block of a project (or of one of its photos) saved at ``project_path``."""
+    return {
+        "path": _stored_image_path(image.path, project_path),
+        "sha256": image.sha256,
+        "width": image.width,
+        "height": image.height,
+    }
+
+
 def _reference_document(r: Reference) -> dict[str, Any]:
     """A reference's JSON; version 3's ``source`` only when stated, so an unsourced
     reference keeps its old keys."""
@@ -461,7 +490,7 @@ def _reference_document(r: Reference) -> dict[str, Any]:
 
 
 def _point_document(p: Point) -> dict[str, Any]:
-    out: dict[str, Any] = {"xy": list(p.xy), "on": p.on}
+    out: dict[str, Any] = {"xy": None if p.xy is None else list(p.xy), "on": p.on}
     if p.through is not None:
         out["through"] = p.through if isinstance(p.through, str) else list(p.through)
     if p.xyz is not None:
@@ -496,20 +525,8 @@ def document_from_project(project: Project, project_path: Path) -> dict[str, Any
         "schema": SCHEMA_NAME,
         "schema_version": CURRENT_VERSION,
         "generator": f"sv3dvision {program_version()}",
-        "image": {
-            "path": _stored_image_path(project.image.path, project_path),
-            "sha256": project.image.sha256,
-            "width": project.image.width,
-            "height": project.image.height,
-        },
-        "camera": {
-            "focal_px": cam.focal_px,
-            "principal_point": None if cam.principal_point is None else list(cam.principal_point),
-            "k1": cam.k1,
-            "k2": cam.k2,
-            "k_sigma": None if cam.k_sigma is None else list(cam.k_sigma),
-            "mode": cam.mode,
-        },
+        "image": image_document(project.image, project_path),
+        "camera": camera_document(cam, project_path),
         "point_sigma_px": project.point_sigma_px,
         "line_weighting": project.line_weighting,
         "line_sigma_px": project.line_sigma_px,
@@ -520,21 +537,37 @@ def document_from_project(project: Project, project_path: Path) -> dict[str, Any
         "references": [_reference_document(r) for r in project.references],
         "measurements": [_measurement_document(m) for m in project.measurements],
     }
-    # version 2's camera keys only when set, so a project without them keeps its old keys
-    camera: dict[str, Any] = doc["camera"]  # type: ignore[assignment]
-    if cam.focal_sigma_px is not None:
-        camera["focal_sigma_px"] = cam.focal_sigma_px
-    if cam.focal_source is not None:
-        camera["focal_source"] = cam.focal_source
-    if cam.profile is not None:
-        camera["profile"] = profile_ref_document(cam.profile, project_path)
     if project.extracted_axes:  # optional key, like outlier_lines
         doc["extracted_axes"] = list(project.extracted_axes)
     if project.outlier_lines:  # optional key: files without outliers stay as they were
         doc["outlier_lines"] = [list(seg) for seg in project.outlier_lines]
     if project.faces:  # optional key, likewise: files without faces stay as they were
         doc["faces"] = [_face_document(f) for f in project.faces]
+    if project.photos:  # optional key: a one-photo project stays as it was
+        doc["photos"] = photos_document(project, project_path)
+        if project.shared_camera:
+            doc["shared_camera"] = True
     return doc
+
+
+def camera_document(cam: CameraKnowns, project_path: Path) -> dict[str, Any]:
+    """The ``camera`` block; version 2's keys only when set, so a project without them
+    keeps its old keys."""
+    camera: dict[str, Any] = {
+        "focal_px": cam.focal_px,
+        "principal_point": None if cam.principal_point is None else list(cam.principal_point),
+        "k1": cam.k1,
+        "k2": cam.k2,
+        "k_sigma": None if cam.k_sigma is None else list(cam.k_sigma),
+        "mode": cam.mode,
+    }
+    if cam.focal_sigma_px is not None:
+        camera["focal_sigma_px"] = cam.focal_sigma_px
+    if cam.focal_source is not None:
+        camera["focal_source"] = cam.focal_source
+    if cam.profile is not None:
+        camera["profile"] = profile_ref_document(cam.profile, project_path)
+    return camera
 
 
 def save_project(project: Project, path: str | os.PathLike[str]) -> None:
@@ -554,7 +587,8 @@ def save_project(project: Project, path: str | os.PathLike[str]) -> None:
     errors = schema_errors(loads_strict(text), CURRENT_VERSION)
     if errors:
         raise ProjectError(errors, source=str(path))
-    if Path(os.path.abspath(path)) == Path(os.path.abspath(project.image.path)):
+    images = [project.image.path] + [ph.image.path for ph in project.photos]
+    if any(Path(os.path.abspath(path)) == Path(os.path.abspath(i)) for i in images):
         raise ProjectError("refusing to write the project over its own image", source=str(path))
     try:
         atomic_write_text(path, text)
@@ -687,6 +721,7 @@ def load_project(path: str | os.PathLike[str], *, with_image: bool = True) -> Lo
     loaded = LoadedProject(project=project, path=path, migrated_from=migrated)
     if with_image:
         loaded.image, loaded.warnings = check_image(project)
+        loaded.warnings += check_photo_images(project)
     loaded.warnings += check_profile(project)
     return loaded
 

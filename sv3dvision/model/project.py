@@ -62,9 +62,11 @@ class Point:
 
     ``through`` is a point name, or a pair of names for ``on == "vertical"``.
     ``xyz``/``sigma_xyz`` (metres) only for ``on == "known"``.
+    ``xy`` is the point in photo 0 (the top-level image); None only in a project with
+    :attr:`Project.photos` for a point photo 0 does not show (another photo marks it).
     """
 
-    xy: tuple[float, float]
+    xy: tuple[float, float] | None
     on: str = "floor"
     through: str | tuple[str, str] | None = None
     xyz: tuple[float, float, float] | None = None
@@ -145,6 +147,27 @@ class FaceSpec:
 
 
 @dataclass
+class Photo:
+    """A further photograph of the scene (issue 19): what a one-photo project holds for its
+    photo, and its marks. Same meanings as the :class:`Project` fields of the same name,
+    except that an axis absent from ``vanishing_lines`` means no lines (no extraction).
+
+    marks : point name -> (u, v), this photo's observation of the point, distorted pixels
+        of this photo; every name is a point of :attr:`Project.points`.
+    """
+
+    image: ImageRef
+    camera: CameraPrior = field(default_factory=CameraPrior)
+    point_sigma_px: float = DEFAULT_POINT_SIGMA_PX
+    line_weighting: str = "uniform"
+    line_sigma_px: float = DEFAULT_LINE_SIGMA_PX
+    vanishing_lines: dict[str, list[Segment]] = field(default_factory=dict)
+    outlier_lines: list[Segment] = field(default_factory=list)
+    extracted_axes: list[str] = field(default_factory=list)
+    marks: dict[str, tuple[float, float]] = field(default_factory=dict)
+
+
+@dataclass
 class Project:
     """Everything the user said about one photograph.
 
@@ -158,6 +181,11 @@ class Project:
         marked as outliers: kept so they stay visible and can be taken back, never solved.
     faces : the planar faces the user confirmed (exported instead of the proposals when
         not empty).
+    photos : further photographs of the same scene (:class:`Photo`), adjusted together
+        with this one (photo 0: ``image``, ``camera``, ``vanishing_lines`` and the points'
+        ``xy``); empty: a one-photo project, every field meaning what it always meant.
+    shared_camera : with photos, one camera took them all (one f, principal point, k1, k2:
+        those of ``camera``); False: each photo's own camera.
     """
 
     image: ImageRef
@@ -172,6 +200,8 @@ class Project:
     outlier_lines: list[Segment] = field(default_factory=list)
     faces: list[FaceSpec] = field(default_factory=list)
     extracted_axes: list[str] = field(default_factory=list)
+    photos: list[Photo] = field(default_factory=list)
+    shared_camera: bool = False
 
     def copy(self) -> Project:
         """A deep copy (undo snapshots, solving on a worker thread); see :func:`_copy`.
@@ -285,6 +315,8 @@ def scene_inputs(project: Project) -> SceneInputs:
     }
     points = {}
     for name, p in project.points.items():
+        if p.xy is None:  # not seen in photo 0 (a multi-photo project): not in its solve
+            continue
         through = (
             p.through if (p.through is None or isinstance(p.through, str)) else list(p.through)
         )

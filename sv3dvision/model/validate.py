@@ -151,7 +151,8 @@ def _check_scalars(project: Project, out: list[Finding]) -> None:
 def _check_point(project: Project, name: str, out: list[Finding]) -> None:
     p = project.points[name]
     field = f"points.{name}"
-    _check_numbers(out, f"{field}.xy", p.xy, 2)
+    if p.xy is not None:  # None: not seen in photo 0 (model.photos checks it is marked)
+        _check_numbers(out, f"{field}.xy", p.xy, 2)
     if p.on not in CONSTRAINTS:
         out.append(Finding(f"{field}.on", f"{p.on!r} is not one of {', '.join(CONSTRAINTS)}"))
         return
@@ -429,4 +430,7 @@ def check_project(project: Project) -> list[Finding]:
     _check_references(project, out)
     _check_measurements(project, out)
     _check_faces(project, out)
+    from .photos import check_photos  # several photos of the scene (issue 19)
+
+    out += check_photos(project)
     return out

@@ -1,0 +1,516 @@
+"""Several photos of one scene in one adjustment (issue 19): the whole solve.
+
+1. Each photo is solved alone with :func:`sv3dvision.core.solve.solve_scene`, from its own
+   vanishing lines and the points it marks (those whose constraint chain it marks whole),
+   with the references among them. A photo without a reference of its own gets a
+   provisional one between two of the points it shares with the photos already solved
+   (its length in their frame): it only places the photo, the adjustment does not use it.
+2. The photos' frames are tied to the first photo with a scale (:mod:`.photo_tie`): the
+   axes by the rotation about Z the shared points choose, then scale and translation.
+3. One adjustment over every camera, point, VP and reference (:mod:`.bundle`); a mark
+   whose standardised residual exceeds :data:`~.bundle.W_CRITICAL` is reported as a blunder
+   and left out (the largest first, one at a time, Baarda's data snooping), never
+   averaged in.
+
+Photo numbers are positions in :attr:`MultiPhotoInputs.photos` (photo 0 first). The world
+frame is that of the single-photo solve (:mod:`sv3dvision.core`): Z up, floor Z = 0, the
+origin at the first reference's first point (without control points). Every output
+carries its covariance by first-order propagation of the adjustment's ``(J^T J)^-1``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from . import AXES
+from .bundle import (
+    W_CRITICAL,
+    BundleModel,
+    BundlePhoto,
+    BundleProblem,
+    BundleResult,
+    IntrinsicsGroup,
+    MarkResidual,
+    adjust,
+    measurement_values,
+    output_jacobian,
+)
+from .calibration import assumed_pp_sigma
+from .camera import Camera
+from .horizon import N_EDGE_VALUES, edge_values, horizon_edges
+from .measurements import UNITS
+from .orientation import axis_tilt_swing
+from .photo_tie import FrameTie, tie_frames
+from .points import dependency_order, intersect_plane, point_on_vertical_line
+from .position import Adjustment
+from .problems import GeometryError, Problem, Problems
+from .scene import CameraPrior, MeasurementSpec, PointSpec, ReferenceSpec, SceneInputs
+from .solve import (
+    CameraResult,
+    MeasurementResult,
+    PointResult,
+    Solution,
+    solve_scene,
+    solve_vanishing_and_camera,
+)
+
+# at most this share of the marks is rejected as blunders (beyond it the data are not
+# a few blunders among good marks, and the user must look)
+MAX_BLUNDER_SHARE = 0.2
+
+
+@dataclass
+class MultiPhotoInputs:
+    """Inputs of a multi-photo solve.
+
+    photos : one :class:`SceneInputs` per photo: its size, lines, camera knowns, line and
+        point σ, and in ``points`` the points it marks (``xy``: the mark, distorted px of
+        that photo) with their constraints; its references and measurements are unused.
+    points : every point's constraint (``xy`` unused).
+    references, measurements : of the scene (metres).
+    shared_camera : one camera took every photo: one f, principal point, k1, k2 (the knowns
+        of photo 0's camera).
+    """
+
+    photos: list[SceneInputs]
+    points: dict[str, PointSpec]
+    references: list[ReferenceSpec] = field(default_factory=list)
+    measurements: list[MeasurementSpec] = field(default_factory=list)
+    shared_camera: bool = False
+
+
+@dataclass
+class MultiPhotoSolution:
+    """What the adjustment gives.
+
+    photos : per photo a :class:`Solution` (its adjusted camera with covariance, its VPs,
+        every point and measurement, ``adjustment.residuals`` its marks' residuals), so
+        each reads like a single-photo solve. solo : each photo solved alone (step 1).
+    points, measurements : the adjusted scene. marked_in : point -> photos marking it.
+    marks : every mark's residual and standardised residual; blunders : marks left out.
+    sigma0, dof : of the adjustment (σ0 about 1 when the a-priori σ are right).
+    """
+
+    photos: list[Solution] = field(default_factory=list)
+    solo: list[Solution] = field(default_factory=list)
+    points: dict[str, PointResult] = field(default_factory=dict)
+    measurements: list[MeasurementResult] = field(default_factory=list)
+    marked_in: dict[str, list[int]] = field(default_factory=dict)
+    marks: list[MarkResidual] = field(default_factory=list)
+    blunders: list[MarkResidual] = field(default_factory=list)
+    sigma0: float | None = None
+    dof: int = 0
+    problems: list[Problem] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not any(p.severity == "error" for p in self.problems)
+
+
+def _through(p: PointSpec) -> list[str]:
+    if p.through is None:
+        return []
+    return [p.through] if isinstance(p.through, str) else list(p.through)
+
+
+def solvable_points(marked: dict[str, PointSpec], points: dict[str, PointSpec]) -> dict:
+    """The marked points whose whole constraint chain is marked too (one photo can build
+    them), as given in ``marked``."""
+    ok: dict[str, bool] = {}
+
+    def good(pid: str, depth: int = 0) -> bool:
+        if pid in ok:
+            return ok[pid]
+        ok[pid] = False  # a cycle (refused on load) is not solvable
+        res = pid in marked and depth < 10_000 and all(
+            good(q, depth + 1) for q in _through(points[pid])
+        )
+        ok[pid] = res
+        return res
+
+    return {pid: marked[pid] for pid in marked if pid in points and good(pid)}
+
+
+def _solo_inputs(ph: SceneInputs, pts: dict, refs: list[ReferenceSpec]) -> SceneInputs:
+    return replace(ph, points=pts, references=refs, measurements=[])
+
+
+def _far_pair(names: list[str], X: dict[str, np.ndarray]) -> tuple[str, str]:
+    best, pair = -1.0, (names[0], names[1])
+    for i, a in enumerate(names):
+        for b in names[i + 1 :]:
+            d = float(np.linalg.norm(X[a] - X[b]))
+            if d > best:
+                best, pair = d, (a, b)
+    return pair
+
+
+def _solve_alone(inp: MultiPhotoInputs, probs: Problems):
+    """Step 1 and 2: each photo alone, tied to the first photo with a scale. Returns
+    (solo solutions, ties, VP fits, tied positions) or None after an error."""
+    n = len(inp.photos)
+    solvable = [solvable_points(ph.points, inp.points) for ph in inp.photos]
+    fits = [solve_vanishing_and_camera(ph, Problems()) for ph in inp.photos]
+    for k, (_, vpcam, _) in enumerate(fits):
+        if vpcam is None:
+            probs.error(
+                "photo_not_calibrated",
+                f"photo {k}: its vanishing lines give no camera (two directions with two "
+                "lines or more are needed)",
+                f"photo {k}",
+            )
+    if probs.errors:
+        return None
+    own_refs = [
+        [r for r in inp.references if all(q in solvable[k] for q in r.points)] for k in range(n)
+    ]
+    solo: list[Solution | None] = [None] * n
+    ties: list[FrameTie | None] = [None] * n
+    tied: dict[str, np.ndarray] = {}
+    for k in range(n):  # the anchor: the first photo that is scaled alone
+        if not own_refs[k]:
+            continue
+        sol = solve_scene(_solo_inputs(inp.photos[k], solvable[k], own_refs[k]))
+        if sol.camera is not None and sol.camera.C is not None:
+            solo[k] = sol
+            ties[k] = FrameTie(np.eye(3), 1.0, np.zeros(3), 0.0, [], np.inf)
+            tied = {p: r.xyz for p, r in sol.points.items() if r.xyz is not None}
+            break
+    if not tied:
+        probs.error(
+            "no_scale",
+            "no photo can be scaled alone: a reference needs both its points marked in one "
+            "photo (with the points they are constructed from)",
+        )
+        return None
+    progress = True
+    while progress:
+        progress = False
+        for k in range(n):
+            if ties[k] is not None:
+                continue
+            shared = [p for p in solvable[k] if p in tied]
+            if len(shared) < 2:
+                continue
+            refs = own_refs[k]
+            if not refs:  # provisional, only to place the photo
+                a, b = _far_pair(shared, tied)
+                refs = [ReferenceSpec((a, b), float(np.linalg.norm(tied[a] - tied[b])))]
+            sol = solve_scene(_solo_inputs(inp.photos[k], solvable[k], refs))
+            pts = {p: r.xyz for p, r in sol.points.items() if r.xyz is not None}
+            try:
+                tie = tie_frames(tied, pts)
+            except GeometryError as e:
+                probs.add(Problem(e.problem.code, f"photo {k}: {e.problem.message}", f"photo {k}"))
+                return None
+            solo[k], ties[k] = sol, tie
+            for p, X in pts.items():
+                tied.setdefault(p, tie.point(X))
+            progress = True
+    for k in range(n):
+        if ties[k] is None:
+            probs.error(
+                "photo_not_tied",
+                f"photo {k} shares fewer than two points (that it can construct alone) with "
+                "the other photos; it cannot be placed in the scene",
+                f"photo {k}",
+            )
+    if probs.errors:
+        return None
+    return solo, ties, fits, tied
+
+
+def _group(prior: CameraPrior, x0: np.ndarray, all_2vp: bool, W: int, H: int) -> IntrinsicsGroup:
+    """What is free and what is a prior among (f, cx, cy, k1, k2) of one camera."""
+    free = np.ones(5, bool)
+    rows: list[np.ndarray] = []
+    if prior.intrinsics_cov is not None:  # a calibrated camera: all five with its covariance
+        C = np.asarray(prior.intrinsics_cov, float)
+        w, V = np.linalg.eigh(0.5 * (C + C.T))
+        keep = w > 1e-18 * max(float(np.max(w)), 1e-300)
+        info = (V[:, keep] / np.sqrt(w[keep])).T
+        free[:] = True
+        return IntrinsicsGroup(x0, free, info)
+    if prior.focal_px is not None:
+        if prior.focal_sigma_px:
+            e = np.zeros(5)
+            e[0] = 1.0 / prior.focal_sigma_px
+            rows.append(e)
+        else:
+            free[0] = False
+    if prior.principal_point is not None:
+        free[1:3] = False
+    elif all_2vp:  # not observable from two VPs: the assumed image centre with its σ
+        x0[1:3] = ((W - 1) / 2.0, (H - 1) / 2.0)
+        for i in (1, 2):
+            e = np.zeros(5)
+            e[i] = 1.0 / assumed_pp_sigma(W, H)
+            rows.append(e)
+    ks = prior.k_sigma or (0.0, 0.0)
+    for i, s in ((3, ks[0]), (4, ks[1])):
+        if s and s > 0:
+            e = np.zeros(5)
+            e[i] = 1.0 / s
+            rows.append(e)
+        else:
+            free[i] = False
+    return IntrinsicsGroup(x0, free, np.array(rows) if rows else np.zeros((0, 5)))
+
+
+def _prior_means(prior: CameraPrior, x_solo: np.ndarray) -> np.ndarray:
+    """Where the priors are centred: the given values, else the solo estimate (an assumed
+    principal point: the image centre, set by :func:`_group`)."""
+    x = x_solo.copy()
+    if prior.focal_px is not None:
+        x[0] = prior.focal_px
+    if prior.principal_point is not None:
+        x[1:3] = prior.principal_point
+    x[3:5] = (prior.k1, prior.k2)
+    return x
+
+
+def _start_positions(
+    inp: MultiPhotoInputs, order: list[str], tied: dict, cams: list[Camera]
+) -> dict[str, np.ndarray]:
+    """First positions: the tied single-photo ones, else rebuilt from the first photo
+    that marks the point (its ray on its constraint, through the points already placed)."""
+    X: dict[str, np.ndarray] = {}
+    ez, ex, ey = np.eye(3)
+    for pid in order:
+        if pid in tied:
+            X[pid] = np.asarray(tied[pid], float)
+            continue
+        p = inp.points[pid]
+        if p.on == "known":
+            X[pid] = np.asarray(p.xyz, float)
+            continue
+        k = next(k for k, ph in enumerate(inp.photos) if pid in ph.points)
+        cam = cams[k]
+        und = cam.undistort(np.array([inp.photos[k].points[pid].xy], float))
+        d = cam.ray_directions(und)[0]
+        th = [X[q] for q in _through(p)]
+        C = cam.C
+        if p.on == "floor":
+            X[pid] = intersect_plane(C, d, ez, 0.0, pid)
+        elif p.on == "vertical_line":
+            X[pid] = point_on_vertical_line(C, d, th[0], pid)
+        elif p.on in ("horizontal", "Z"):
+            X[pid] = intersect_plane(C, d, ez, th[0][2], pid)
+        elif p.on == "X":
+            X[pid] = intersect_plane(C, d, ex, th[0][0], pid)
+        elif p.on == "Y":
+            X[pid] = intersect_plane(C, d, ey, th[0][1], pid)
+        else:
+            e = th[1][:2] - th[0][:2]
+            nrm = np.array([-e[1], e[0], 0.0])
+            X[pid] = intersect_plane(C, d, nrm, nrm @ th[0], pid)
+    return X
+
+
+def _bundle_problem(inp: MultiPhotoInputs, solo, ties, fits, tied) -> BundleProblem:
+    n = len(inp.photos)
+    cams0: list[Camera] = []
+    photos: list[BundlePhoto] = []
+    x_solo = []
+    for k in range(n):
+        c = solo[k].camera
+        tie = ties[k]
+        cams0.append(
+            Camera(c.f, c.cx, c.cy, tie.rotation(c.R), tie.point(c.C), c.k1, c.k2,
+                   inp.photos[k].width, inp.photos[k].height)
+        )
+        x_solo.append(np.array([c.f, c.cx, c.cy, c.k1, c.k2]))
+    groups: list[IntrinsicsGroup] = []
+    members = [list(range(n))] if inp.shared_camera else [[k] for k in range(n)]
+    for g, ks in enumerate(members):
+        k0 = ks[0]
+        ph = inp.photos[k0]
+        prior = ph.camera
+        all_2vp = all(fits[k][1].mode == "2vp" for k in ks)
+        x0 = np.mean([x_solo[k] for k in ks], axis=0)
+        means = _prior_means(prior, x0)
+        groups.append(_group(prior, means, all_2vp, ph.width, ph.height))
+    group_of = {k: g for g, ks in enumerate(members) for k in ks}
+    for k in range(n):
+        vps, vpcam, sens = fits[k]
+        tie = ties[k]
+        c = cams0[k]
+        g = groups[group_of[k]]
+        cams0[k] = Camera(*g.x0[:3], c.R, c.C, g.x0[3], g.x0[4], c.width, c.height)
+        by_axis = {tie.axis_of(AXES.index(a)): vp for a, vp in vps.items()}
+        sens_axis = {tie.axis_of(AXES.index(a)): G for a, G in sens.items()}
+        ph = inp.photos[k]
+        photos.append(
+            BundlePhoto(
+                ph.width, ph.height, cams0[k], group_of[k],
+                {p: tuple(s.xy) for p, s in ph.points.items() if p in inp.points},
+                ph.point_sigma_px, by_axis, sens_axis, x_solo[k],
+            )
+        )
+    order = dependency_order(inp.points)
+    start = _start_positions(inp, order, tied, cams0)
+    controls = [p for p in inp.points.values() if p.on == "known"]
+    datum = None if controls or not inp.references else inp.references[0].points[0]
+    if datum is not None:  # start where the datum holds, so only the gauge condition moves
+        shift = np.array([start[datum][0], start[datum][1], 0.0])
+        start = {p: X - shift for p, X in start.items()}
+        for ph in photos:
+            ph.camera = ph.camera.with_centre(ph.camera.C - shift)
+    return BundleProblem(groups, photos, dict(inp.points), order, start,
+                         list(inp.references), datum)
+
+
+def _snoop(prob: BundleProblem, probs: Problems) -> tuple[BundleResult, list[MarkResidual]]:
+    """Adjust, then leave out the worst mark while its |w| exceeds W_CRITICAL."""
+    res = adjust(prob)
+    blunders: list[MarkResidual] = []
+    n_marks = sum(len(ph.marks) for ph in prob.photos)
+    while len(blunders) < max(1, int(MAX_BLUNDER_SHARE * n_marks)):
+        worst = max(res.marks, key=lambda m: float(np.max(np.abs(m.w))), default=None)
+        if worst is None or float(np.max(np.abs(worst.w))) <= W_CRITICAL:
+            break
+        blunders.append(worst)
+        marks = prob.photos[worst.photo].marks
+        uv = marks.pop(worst.point)
+        probs.warn(
+            "mark_blunder",
+            f'the mark of point "{worst.point}" in photo {worst.photo} disagrees with the '
+            f"other observations (standardised residual {float(np.max(np.abs(worst.w))):.1f}"
+            f" > {W_CRITICAL}, residual {np.hypot(*worst.residual_px):.1f} px); it is left "
+            "out: check it",
+            worst.point,
+        )
+        try:
+            res = adjust(prob, res.x)
+        except GeometryError:  # the mark was needed after all: kept, and still flagged
+            marks[worst.point] = uv
+            res = adjust(prob, res.x)
+            break
+    return res, blunders
+
+
+def solve_photos(inp: MultiPhotoInputs) -> MultiPhotoSolution:
+    """Solve several photos of one scene together (module doc); never raises for bad input."""
+    probs = Problems()
+    out = MultiPhotoSolution()
+    out.marked_in = {
+        pid: [k for k, ph in enumerate(inp.photos) if pid in ph.points] for pid in inp.points
+    }
+    try:
+        first = _solve_alone(inp, probs)
+        if first is None:
+            out.problems = probs.items
+            return out
+        solo, ties, fits, tied = first
+        out.solo = list(solo)
+        prob = _bundle_problem(inp, solo, ties, fits, tied)
+        res, out.blunders = _snoop(prob, probs)
+    except GeometryError as e:
+        probs.add(e.problem)
+        out.problems = probs.items
+        return out
+    out.marks, out.sigma0, out.dof = res.marks, res.sigma0, res.dof
+    _outputs(inp, prob, res, fits, out, probs)
+    out.problems = probs.items
+    for sol in out.photos:
+        sol.problems = probs.items
+    return out
+
+
+def _outputs(inp, prob, res, fits, out: MultiPhotoSolution, probs: Problems) -> None:
+    """Values and covariances of every point, camera and measurement (first order)."""
+    model = BundleModel(prob)
+    names = list(prob.order)
+    n = len(prob.photos)
+    cam_size = 3 + 3 + 3 + N_EDGE_VALUES
+    datum = prob.datum
+
+    def outputs(x):
+        X = model.positions(x)
+        cams = model.cameras(x)
+        o = np.zeros(3) if datum is None else np.array([X[datum][0], X[datum][1], 0.0])
+        y = [X[p] - o for p in names]
+        for k, c in enumerate(cams):
+            y += [c.C - o, np.array([c.f, c.cx, c.cy]), np.array(axis_tilt_swing(c.R)),
+                  edge_values(c.f, c.cx, c.cy, c.R, prob.photos[k].width)]
+        vals = measurement_values(inp.measurements, {p: X[p] - o for p in names})
+        y.append(np.array([np.nan if v is None else v for v in vals]))
+        return np.concatenate(y)
+
+    y0 = outputs(res.x)
+    wrap = np.zeros(len(y0), bool)
+    for k in range(n):
+        i = 3 * len(names) + k * cam_size + 6
+        wrap[i : i + 3] = True
+    J = output_jacobian(model, res.x, outputs, wrap)
+    J = np.nan_to_num(J)
+    cov = J @ res.cov_x @ J.T
+    cov = 0.5 * (cov + cov.T)
+    for i, p in enumerate(names):
+        s = slice(3 * i, 3 * i + 3)
+        out.points[p] = PointResult(p, y0[s], cov[s, s], np.zeros(2))
+    base = 3 * len(names)
+    m0 = base + n * cam_size
+    for j, m in enumerate(inp.measurements):
+        v = y0[m0 + j]
+        ok = np.isfinite(v)
+        out.measurements.append(
+            MeasurementResult(m.id, m.kind, list(m.points), float(v) if ok else None,
+                              float(np.sqrt(max(cov[m0 + j, m0 + j], 0.0))) if ok else None,
+                              UNITS.get(m.kind, ""))
+        )
+    for k in range(n):
+        i = base + k * cam_size
+        c = res.cameras[k]
+        sl = lambda a, b: slice(i + a, i + b)  # noqa: E731
+        vps, vpcam, _ = fits[k]
+        ph = prob.photos[k]
+        grp = prob.groups[ph.group]
+        ks = _k_sigma(model, res, ph.group, grp)
+        cam = CameraResult(
+            c.f, c.cx, c.cy, c.R, c.k1, c.k2,
+            "known" if not grp.free[0] and not grp.free[1] else vpcam.mode,
+            cov[sl(3, 6), sl(3, 6)], tuple(float(a) for a in y0[sl(6, 9)]),
+            cov[sl(6, 9), sl(6, 9)], y0[sl(0, 3)], cov[sl(0, 3), sl(0, 3)],
+        )
+        cam.horizon_edges = horizon_edges(y0[sl(9, 12)], cov[sl(9, 12), sl(9, 12)],
+                                          ph.width, ph.height)
+        cam.k_sigma = ks
+        sol = Solution(ph.width, ph.height)
+        sol.camera = cam
+        # the VPs fitted in this photo, named by the scene's axes
+        sol.vanishing_points = {AXES[a]: vp for a, vp in sorted(ph.vps.items())}
+        cam_obj = c.with_centre(y0[sl(0, 3)])
+        for p, r in out.points.items():
+            und = cam_obj.project(r.xyz[None, :], distorted=False)[0]
+            sol.points[p] = PointResult(p, r.xyz, r.cov, und)
+        sol.measurements = list(out.measurements)
+        sol.adjustment = Adjustment(
+            cam.C,
+            [
+                {"kind": "mark", "point": m.point, "photo": m.photo,
+                 "residual_px": m.residual_px, "w": m.w, "redundancy": m.redundancy}
+                for m in res.marks if m.photo == k
+            ],
+            res.sigma0,
+            res.dof,
+        )
+        out.photos.append(sol)
+
+
+def _k_sigma(model: BundleModel, res: BundleResult, g: int, grp: IntrinsicsGroup):
+    """(σ k1, σ k2) from the adjustment when they are free, None when both are exact."""
+    if not grp.free[3] and not grp.free[4]:
+        return None
+    cols = model.cols[("intr", g)]
+    idx = np.flatnonzero(grp.free)
+    out = []
+    for i in (3, 4):
+        if grp.free[i]:
+            j = cols[int(np.flatnonzero(idx == i)[0])]
+            out.append(float(np.sqrt(max(res.cov_x[j, j], 0.0))))
+        else:
+            out.append(0.0)
+    return (out[0], out[1])
