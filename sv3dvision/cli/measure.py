@@ -10,6 +10,7 @@ import argparse
 
 from ..app.findings import warning_list
 from .common import EXIT_OK, EXIT_SOLVE, add_force_argument, audit, error, say_problems, write_json
+from .measure_photos import with_photos
 from .solved import load_and_solve
 
 NAME = "measure"
@@ -48,6 +49,7 @@ def run(args: argparse.Namespace) -> int:
     )
     solution = solved.solution
     out = solution.as_dict()
+    solution, out = with_photos(solved, solution, out)  # several photos: one adjustment
     # the one list (app.findings): integrity first, then errors, then warnings
     out["problems"] = [p.as_dict() for p in warning_list(solved.problems, solution.problems)]
     out["input"] = solved.input_info(schema_history=True)

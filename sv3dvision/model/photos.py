@@ -10,8 +10,13 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from .project import Photo, Project
+from typing import TYPE_CHECKING
+
+from .project import Photo, Project, scene_inputs
 from .validate import Finding, _check_numbers, _check_scalars
+
+if TYPE_CHECKING:  # the solver pulls in scipy.optimize: not needed to load a project
+    from ..core.multiphoto import MultiPhotoInputs
 
 
 def photo_count(project: Project) -> int:
@@ -122,3 +127,28 @@ def check_photos(project: Project) -> list[Finding]:
             )
     return out
 
+
+
+def multiphoto_inputs(project: Project) -> MultiPhotoInputs:
+    """The inputs of :func:`sv3dvision.core.multiphoto.solve_photos` for ``project``: each
+    photo's :func:`~sv3dvision.model.project.scene_inputs` (its marks as the points' xy),
+    every point's constraint, the references and measurements. Raises ValueError when a
+    photo's size is unknown (its image was not read)."""
+    from ..core.multiphoto import MultiPhotoInputs
+
+    photos = []
+    for k in range(photo_count(project)):
+        try:
+            photos.append(scene_inputs(photo_project(project, k)))
+        except ValueError as err:
+            raise ValueError(f"photo {k}: {err}") from None
+    # every point's constraint (the xy is unused)
+    unplaced = {n: replace(p, xy=(0.0, 0.0)) for n, p in project.points.items()}
+    scene = scene_inputs(replace(project, points=unplaced))
+    return MultiPhotoInputs(
+        photos,
+        scene.points,
+        scene.references,
+        scene.measurements,
+        shared_camera=project.shared_camera,
+    )
