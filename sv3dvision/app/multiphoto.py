@@ -7,8 +7,9 @@ and measurements those of the whole adjustment) plus:
   ``"photo"`` (its number) and ``"image"`` (its file);
 * per point, ``"photos"``: the photos it is marked in;
 * ``"multiphoto"``: ``sigma0`` and ``dof`` of the adjustment, ``marks`` (every mark's
-  residual in px, observed minus adjusted, with its standardised residual ``w`` and
-  redundancy numbers) and ``blunders`` (the marks left out by data snooping).
+  residual in px, observed minus adjusted, with its standardised residuals ``w`` and
+  redundancy numbers per coordinate and its test statistic ``T``, χ²(2) for a good mark) and
+  ``blunders`` (the marks left out by data snooping, :mod:`sv3dvision.core.bundle`).
 """
 
 from __future__ import annotations
@@ -41,6 +42,7 @@ def _mark(m: Any) -> dict[str, Any]:
         "residual_px": m.residual_px,
         "w": m.w,
         "redundancy": m.redundancy,
+        "T": m.T,
     }
 
 

@@ -30,9 +30,14 @@ of σ and the a-posteriori σ0 should be about 1):
 
 Solved by :func:`scipy.optimize.least_squares` (trust region, the Jacobian by central
 differences over its sparsity pattern); covariance ``(J^T J)^-1`` (a priori, as the
-single-photo σ are), outputs by first-order propagation. Blunders: Baarda's data snooping,
-the standardised residual ``w = v / (σ sqrt(r))`` (``r`` the redundancy number) of each
-mark coordinate against :data:`W_CRITICAL`.
+single-photo σ are), outputs by first-order propagation. Blunders: Baarda's data snooping
+on every mark, its two coordinates tested together, ``T = v^T Q_vv^-1 v`` (whitened
+residuals ``v``, ``Q_vv = I - J (J^T J)^-1 J^T`` their cofactor block) against the 0.1 %
+level of χ²(2), :data:`T_CRITICAL`; each coordinate's standardised residual
+``w = v / sqrt(r)`` (``r`` its redundancy number, Baarda's :data:`W_CRITICAL`) is reported
+too. Testing the mark whole matters: a wrong mark of a point on a vertical line moves it
+sideways, which its one free coordinate cannot absorb, and the per-coordinate ``w`` then
+points at the mark of its foot as often as at itself.
 """
 
 from __future__ import annotations
@@ -63,6 +68,8 @@ POINT_PARAMS = {
 }
 # Baarda's critical value of |w| (alpha0 = 0.1 %, two-sided, one observation)
 W_CRITICAL = 3.29
+# the same level for a mark's two coordinates together: the 99.9 % quantile of χ²(2)
+T_CRITICAL = 13.8155
 INTRINSICS = ("f", "cx", "cy", "k1", "k2")
 
 
@@ -109,13 +116,21 @@ class BundleProblem:
 @dataclass
 class MarkResidual:
     """A mark's residual ``(u, v)`` px (observed minus adjusted), its standardised
-    residuals ``w`` and redundancy numbers ``r`` per coordinate."""
+    residuals ``w`` and redundancy numbers ``r`` per coordinate, and the test statistic of
+    the mark as a whole ``T = v^T Q_vv^-1 v`` (whitened; χ² with 2 degrees of freedom when
+    the mark is good; :data:`T_CRITICAL`)."""
 
     photo: int
     point: str
     residual_px: np.ndarray
     w: np.ndarray
     redundancy: np.ndarray
+    T: float = 0.0
+
+    @property
+    def test_ratio(self) -> float:
+        """``T / T_CRITICAL``: above 1 the mark is a blunder at the 0.1 % level."""
+        return self.T / T_CRITICAL
 
 
 @dataclass
@@ -401,7 +416,11 @@ def adjust(prob: BundleProblem, x0: np.ndarray | None = None) -> BundleResult:
             s = prob.photos[k].sigma_px
             r = np.clip(red[i : i + n], 0.0, 1.0)
             w = np.where(r > 1e-9, v[i : i + n] / np.sqrt(np.maximum(r, 1e-300)), 0.0)
-            marks.append(MarkResidual(k, pid, v[i : i + n] * s, w, r))
+            Jm = J[i : i + n]
+            Qvv = np.eye(n) - Jm @ cov @ Jm.T
+            T = float(v[i : i + n] @ np.linalg.pinv(Qvv, rcond=1e-6, hermitian=True)
+                      @ v[i : i + n])
+            marks.append(MarkResidual(k, pid, v[i : i + n] * s, w, r, T))
         elif what[0] == "ref":
             r_ = prob.references[what[1]]
             s = r_.sigma if r_.sigma > 0 else 1e-4 * max(r_.length, 1e-9)

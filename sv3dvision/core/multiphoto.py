@@ -8,7 +8,7 @@
 2. The photos' frames are tied to the first photo with a scale (:mod:`.photo_tie`): the
    axes by the rotation about Z the shared points choose, then scale and translation.
 3. One adjustment over every camera, point, VP and reference (:mod:`.bundle`); a mark
-   whose standardised residual exceeds :data:`~.bundle.W_CRITICAL` is reported as a blunder
+   whose test statistic exceeds :data:`~.bundle.T_CRITICAL` is reported as a blunder
    and left out (the largest first, one at a time, Baarda's data snooping), never
    averaged in.
 
@@ -26,7 +26,7 @@ import numpy as np
 
 from . import AXES
 from .bundle import (
-    W_CRITICAL,
+    T_CRITICAL,
     BundleModel,
     BundlePhoto,
     BundleProblem,
@@ -363,13 +363,13 @@ def _bundle_problem(inp: MultiPhotoInputs, solo, ties, fits, tied) -> BundleProb
 
 
 def _snoop(prob: BundleProblem, probs: Problems) -> tuple[BundleResult, list[MarkResidual]]:
-    """Adjust, then leave out the worst mark while its |w| exceeds W_CRITICAL."""
+    """Adjust, then leave out the worst mark while its test statistic exceeds T_CRITICAL."""
     res = adjust(prob)
     blunders: list[MarkResidual] = []
     n_marks = sum(len(ph.marks) for ph in prob.photos)
     while len(blunders) < max(1, int(MAX_BLUNDER_SHARE * n_marks)):
-        worst = max(res.marks, key=lambda m: float(np.max(np.abs(m.w))), default=None)
-        if worst is None or float(np.max(np.abs(worst.w))) <= W_CRITICAL:
+        worst = max(res.marks, key=lambda m: m.T, default=None)
+        if worst is None or worst.T <= T_CRITICAL:
             break
         blunders.append(worst)
         marks = prob.photos[worst.photo].marks
@@ -377,9 +377,8 @@ def _snoop(prob: BundleProblem, probs: Problems) -> tuple[BundleResult, list[Mar
         probs.warn(
             "mark_blunder",
             f'the mark of point "{worst.point}" in photo {worst.photo} disagrees with the '
-            f"other observations (standardised residual {float(np.max(np.abs(worst.w))):.1f}"
-            f" > {W_CRITICAL}, residual {np.hypot(*worst.residual_px):.1f} px); it is left "
-            "out: check it",
+            f"other observations (test statistic {worst.T:.1f} > {T_CRITICAL:.1f}, the 0.1 % "
+            f"level; residual {np.hypot(*worst.residual_px):.1f} px); it is left out: check it",
             worst.point,
         )
         try:
