@@ -106,6 +106,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="use the focal length estimated from the image's EXIF as a prior "
         "with its sigma (written to --project as focal_sigma_px)",
     )
+    parser.add_argument(
+        "--together",
+        action="store_true",
+        help="several photos of one scene: write them as one project (--project OUT), the "
+        "first as photo 0, for one adjustment of all (measure)",
+    )
     parser.add_argument("--seed", type=int, default=0, help="random seed of the search (default 0)")
     parser.add_argument(
         "--jobs",
@@ -289,6 +295,10 @@ def _exit_code(analysis: Analysis) -> int:
 def run(args: argparse.Namespace) -> int:
     options = options_from(args)  # option errors before any work
     paths = expand_inputs(args.inputs)
+    if args.together:  # several photos of one scene in one project (issue 19)
+        from .analyze_together import run_together
+
+        return run_together(paths, options, args.project_out, args.out, args.force)
     batch = len(paths) > 1 or args.out_dir is not None or any(Path(i).is_dir() for i in args.inputs)
     if not batch:
         analysis = analyze_one(
