@@ -16,7 +16,10 @@ FILES = ("project_v3_photos.json", "project_v3_photo_a.png", "project_v3_photo_b
 
 def run(*args: str, cwd: Path) -> subprocess.CompletedProcess:
     return subprocess.run(
-        [sys.executable, "-m", "sv3dvision", *args], cwd=cwd, capture_output=True, text=True,
+        [sys.executable, "-m", "sv3dvision", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
         timeout=300,
     )
 
@@ -48,23 +51,35 @@ def test_measure_gives_every_camera_and_the_photos_of_each_point(workdir):
 
 
 def test_analyze_together_seeds_one_project_of_every_photo(workdir):
-    r = run("analyze", "project_v3_photo_a.png", "project_v3_photo_b.png", "--project", "P.json",
-            "--together", "--json", "S.json", cwd=workdir)
+    r = run(
+        "analyze",
+        "project_v3_photo_a.png",
+        "project_v3_photo_b.png",
+        "--project",
+        "P.json",
+        "--together",
+        "--json",
+        "S.json",
+        cwd=workdir,
+    )
     assert r.returncode in (0, 1), r.stderr
     doc = json.loads((workdir / "P.json").read_text("utf-8"))
     assert doc["image"]["path"] == "project_v3_photo_a.png"
     assert [p["image"]["path"] for p in doc["photos"]] == ["project_v3_photo_b.png"]
-    assert doc["photos"][0]["image"]["sha256"] == json.loads(
-        (DATA / "project_v3_photos.json").read_text("utf-8")
-    )["photos"][0]["image"]["sha256"]
+    assert (
+        doc["photos"][0]["image"]["sha256"]
+        == json.loads((DATA / "project_v3_photos.json").read_text("utf-8"))["photos"][0]["image"][
+            "sha256"
+        ]
+    )
     assert doc["photos"][0]["marks"] == {}
     assert len(json.loads((workdir / "S.json").read_text("utf-8"))["photos"]) == 2
 
 
 def test_analyze_together_needs_a_project_and_two_photos(workdir):
-    r = run("analyze", "project_v3_photo_a.png", "project_v3_photo_b.png", "--together",
-            cwd=workdir)
+    r = run(
+        "analyze", "project_v3_photo_a.png", "project_v3_photo_b.png", "--together", cwd=workdir
+    )
     assert r.returncode == 2 and "--project" in r.stderr and "Traceback" not in r.stderr
-    r = run("analyze", "project_v3_photo_a.png", "--together", "--project", "P.json",
-            cwd=workdir)
+    r = run("analyze", "project_v3_photo_a.png", "--together", "--project", "P.json", cwd=workdir)
     assert r.returncode == 2 and "two photos" in r.stderr

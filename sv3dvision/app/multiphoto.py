@@ -58,11 +58,19 @@ def multiphoto_dict(project: Project, sol: MultiPhotoSolution) -> dict[str, Any]
             cameras.append({"photo": k, "image": images[k], **(cam or {})})
         out["cameras"] = cameras
     else:
-        out = {"ok": False, "camera": None, "horizon": None, "vanishing_points": {},
-               "points": {}, "measurements": [], "adjustment": None, "cameras": []}
+        out = {
+            "ok": False,
+            "camera": None,
+            "horizon": None,
+            "vanishing_points": {},
+            "points": {},
+            "measurements": [],
+            "adjustment": None,
+            "cameras": [],
+        }
     for name, p in out["points"].items():
         p["photos"] = sol.marked_in.get(name, [])
-    out["multiphoto"] = finite(
+    out["multiphoto"] = finite(  # type: ignore[no-untyped-call]
         {
             "photos": len(images),
             "shared_camera": project.shared_camera,

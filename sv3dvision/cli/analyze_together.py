@@ -16,7 +16,10 @@ NAME = "analyze"
 
 
 def run_together(
-    paths: list[Path], options: AnalyzeOptions, project_out: str | None, json_out: str | None,
+    paths: list[Path],
+    options: AnalyzeOptions,
+    project_out: str | None,
+    json_out: str | None,
     force: bool,
 ) -> int:
     """Analyse every photo of ``paths`` and write them as one project to ``project_out``."""

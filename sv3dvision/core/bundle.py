@@ -44,6 +44,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import cv2
 import numpy as np
@@ -146,6 +147,10 @@ class BundleResult:
     iterations: int
 
 
+# an observation block: (what, number of rows, the parameter columns it depends on)
+Row = tuple[tuple[Any, ...], int, np.ndarray]
+
+
 def _through(p: PointSpec) -> list[str]:
     if p.through is None:
         return []
@@ -157,7 +162,7 @@ class BundleModel:
 
     def __init__(self, prob: BundleProblem):
         self.prob = prob
-        self.cols: dict[tuple, np.ndarray] = {}
+        self.cols: dict[tuple[Any, ...], np.ndarray] = {}
         n = 0
         for g, grp in enumerate(prob.groups):
             k = int(np.sum(grp.free))
@@ -174,7 +179,9 @@ class BundleModel:
         self.n = n
         self.R0 = [ph.camera.R for ph in prob.photos]
         self.vpc = {
-            (k, a): _vp_constants(vp) for k, ph in enumerate(prob.photos) for a, vp in ph.vps.items()
+            (k, a): _vp_constants(vp)
+            for k, ph in enumerate(prob.photos)
+            for a, vp in ph.vps.items()
         }
         # columns a point's position depends on: its own and those of its ancestors
         self.anc: dict[str, np.ndarray] = {}
@@ -226,8 +233,17 @@ class BundleModel:
             f, cx, cy, k1, k2 = self.intrinsics(x, ph.group)
             dR, _ = cv2.Rodrigues(x[self.cols[("rot", k)]].reshape(3, 1))
             out.append(
-                Camera(f, cx, cy, dR @ self.R0[k], x[self.cols[("C", k)]].copy(), k1, k2,
-                       ph.width, ph.height)
+                Camera(
+                    f,
+                    cx,
+                    cy,
+                    dR @ self.R0[k],
+                    x[self.cols[("C", k)]].copy(),
+                    k1,
+                    k2,
+                    ph.width,
+                    ph.height,
+                )
             )
         return out
 
@@ -258,10 +274,10 @@ class BundleModel:
 
     # ---- observations ------------------------------------------------------------------
 
-    def residual_rows(self) -> list[tuple[tuple, int, np.ndarray]]:
+    def residual_rows(self) -> list[Row]:
         """(what, number of rows, columns it depends on) of every observation block."""
         prob = self.prob
-        rows: list[tuple[tuple, int, np.ndarray]] = []
+        rows: list[Row] = []
         for k, ph in enumerate(prob.photos):
             cam_cols = np.concatenate(
                 [self.cols[("intr", ph.group)], self.cols[("rot", k)], self.cols[("C", k)]]
@@ -270,8 +286,11 @@ class BundleModel:
                 rows.append((("mark", k, pid), 2, np.concatenate([cam_cols, self.anc[pid]])))
             for a in ph.vps:
                 rows.append(
-                    (("vp", k, a), 2, np.concatenate([self.cols[("intr", ph.group)],
-                                                     self.cols[("rot", k)]]))
+                    (
+                        ("vp", k, a),
+                        2,
+                        np.concatenate([self.cols[("intr", ph.group)], self.cols[("rot", k)]]),
+                    )
                 )
         for i, r in enumerate(prob.references):
             rows.append((("ref", i), 1, np.union1d(self.anc[r.points[0]], self.anc[r.points[1]])))
@@ -286,7 +305,7 @@ class BundleModel:
             rows.append((("datum",), 2, self.anc[prob.datum]))
         return rows
 
-    def sparsity(self, rows) -> lil_matrix:
+    def sparsity(self, rows: list[Row]) -> lil_matrix:
         m = sum(n for _, n, _ in rows)
         S = lil_matrix((m, self.n), dtype=int)
         i = 0
@@ -297,17 +316,19 @@ class BundleModel:
             i += n
         return S
 
-    def residuals(self, x: np.ndarray, rows) -> np.ndarray:
+    def residuals(self, x: np.ndarray, rows: list[Row]) -> np.ndarray:
         prob = self.prob
         cams = self.cameras(x)
         X = self.positions(x)
         out = []
-        for what, n, _ in rows:
+        for what, _n, _ in rows:
             kind = what[0]
             if kind == "mark":
                 k, pid = what[1], what[2]
-                out.append(_mark_residual(cams[k], X[pid], prob.photos[k].marks[pid])
-                           / prob.photos[k].sigma_px)
+                out.append(
+                    _mark_residual(cams[k], X[pid], prob.photos[k].marks[pid])
+                    / prob.photos[k].sigma_px
+                )
             elif kind == "vp":
                 k, a = what[1], what[2]
                 ph = prob.photos[k]
@@ -326,7 +347,7 @@ class BundleModel:
                 p = prob.points[what[1]]
                 s = np.maximum(np.asarray(p.sigma_xyz or (0.0, 0.0, 0.0), float), 1e-6)
                 out.append((X[what[1]] - np.asarray(p.xyz, float)) / s)
-            else:  # the datum (a gauge condition)
+            elif prob.datum is not None:  # the datum (a gauge condition)
                 out.append(X[prob.datum][:2].copy())
         return np.concatenate(out) if out else np.zeros(0)
 
@@ -341,10 +362,14 @@ def _mark_residual(cam: Camera, X: np.ndarray, uv: tuple[float, float]) -> np.nd
     r2 = xn @ xn
     xd = xn * (1.0 + cam.k1 * r2 + cam.k2 * r2 * r2)
     pred = np.array([cam.f * xd[0] + cam.cx, cam.f * xd[1] + cam.cy])
-    return np.asarray(uv, float) - pred
+    out: np.ndarray = np.asarray(uv, float) - pred
+    return out
 
 
-def _vp_constants(vp: VanishingPoint) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+VpConstants = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+
+
+def _vp_constants(vp: VanishingPoint) -> VpConstants:
     """(T, v, B^T, L^-1) of a fitted VP: conditioning, unit vector, tangent basis and the
     whitening of its tangent covariance ``L L^T``."""
     w, V = np.linalg.eigh(0.5 * (vp.cov_tangent + vp.cov_tangent.T))
@@ -352,7 +377,9 @@ def _vp_constants(vp: VanishingPoint) -> tuple[np.ndarray, np.ndarray, np.ndarra
     return vp.T, vp.v, vp.basis.T, Linv
 
 
-def _vp_residual(cam: Camera, ph: BundlePhoto, axis: int, intr: np.ndarray, const) -> np.ndarray:
+def _vp_residual(
+    cam: Camera, ph: BundlePhoto, axis: int, intr: np.ndarray, const: VpConstants
+) -> np.ndarray:
     """Whitened tangent misfit of the VP fitted in the photo against ``K R e_axis``."""
     T, v0, Bt, Linv = const
     r = cam.R[:, axis]
@@ -365,7 +392,8 @@ def _vp_residual(cam: Camera, ph: BundlePhoto, axis: int, intr: np.ndarray, cons
     G = ph.sensitivity.get(axis)
     if G is not None:  # the fitted VP moves with the intrinsics its lines were undistorted by
         d = d - G @ (intr - ph.x_ref)
-    return Linv @ d
+    out: np.ndarray = Linv @ d
+    return out
 
 
 def adjust(prob: BundleProblem, x0: np.ndarray | None = None) -> BundleResult:
@@ -418,8 +446,7 @@ def adjust(prob: BundleProblem, x0: np.ndarray | None = None) -> BundleResult:
             w = np.where(r > 1e-9, v[i : i + n] / np.sqrt(np.maximum(r, 1e-300)), 0.0)
             Jm = J[i : i + n]
             Qvv = np.eye(n) - Jm @ cov @ Jm.T
-            T = float(v[i : i + n] @ np.linalg.pinv(Qvv, rcond=1e-6, hermitian=True)
-                      @ v[i : i + n])
+            T = float(v[i : i + n] @ np.linalg.pinv(Qvv, rcond=1e-6, hermitian=True) @ v[i : i + n])
             marks.append(MarkResidual(k, pid, v[i : i + n] * s, w, r, T))
         elif what[0] == "ref":
             r_ = prob.references[what[1]]
@@ -432,7 +459,9 @@ def adjust(prob: BundleProblem, x0: np.ndarray | None = None) -> BundleResult:
 
 
 def output_jacobian(
-    model: BundleModel, x: np.ndarray, fun: Callable[[np.ndarray], np.ndarray],
+    model: BundleModel,
+    x: np.ndarray,
+    fun: Callable[[np.ndarray], np.ndarray],
     wrap: np.ndarray | None = None,
 ) -> np.ndarray:
     """Central-difference Jacobian of ``fun`` (outputs of the parameters); ``wrap``: mask of
@@ -449,9 +478,7 @@ def output_jacobian(
     return np.stack(cols, axis=1)
 
 
-def measurement_values(
-    meas: list[MeasurementSpec], X: dict[str, np.ndarray]
-) -> list[float | None]:
+def measurement_values(meas: list[MeasurementSpec], X: dict[str, np.ndarray]) -> list[float | None]:
     """The value of each measurement whose points all have a position (None otherwise)."""
     out: list[float | None] = []
     for m in meas:

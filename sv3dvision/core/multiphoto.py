@@ -21,6 +21,7 @@ carries its covariance by first-order propagation of the adjustment's ``(J^T J)^
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 
@@ -115,7 +116,9 @@ def _through(p: PointSpec) -> list[str]:
     return [p.through] if isinstance(p.through, str) else list(p.through)
 
 
-def solvable_points(marked: dict[str, PointSpec], points: dict[str, PointSpec]) -> dict:
+def solvable_points(
+    marked: dict[str, PointSpec], points: dict[str, PointSpec]
+) -> dict[str, PointSpec]:
     """The marked points whose whole constraint chain is marked too (one photo can build
     them), as given in ``marked``."""
     ok: dict[str, bool] = {}
@@ -124,8 +127,10 @@ def solvable_points(marked: dict[str, PointSpec], points: dict[str, PointSpec]) 
         if pid in ok:
             return ok[pid]
         ok[pid] = False  # a cycle (refused on load) is not solvable
-        res = pid in marked and depth < 10_000 and all(
-            good(q, depth + 1) for q in _through(points[pid])
+        res = (
+            pid in marked
+            and depth < 10_000
+            and all(good(q, depth + 1) for q in _through(points[pid]))
         )
         ok[pid] = res
         return res
@@ -133,7 +138,9 @@ def solvable_points(marked: dict[str, PointSpec], points: dict[str, PointSpec]) 
     return {pid: marked[pid] for pid in marked if pid in points and good(pid)}
 
 
-def _solo_inputs(ph: SceneInputs, pts: dict, refs: list[ReferenceSpec]) -> SceneInputs:
+def _solo_inputs(
+    ph: SceneInputs, pts: dict[str, PointSpec], refs: list[ReferenceSpec]
+) -> SceneInputs:
     return replace(ph, points=pts, references=refs, measurements=[])
 
 
@@ -147,7 +154,18 @@ def _far_pair(names: list[str], X: dict[str, np.ndarray]) -> tuple[str, str]:
     return pair
 
 
-def _solve_alone(inp: MultiPhotoInputs, probs: Problems):
+# what steps 1 and 2 give: the solo solutions, the ties, the VP fits, the tied positions
+Alone = tuple[list[Solution], list[FrameTie], list[Any], dict[str, np.ndarray]]
+
+
+def _centre(cam: Camera | CameraResult) -> np.ndarray:
+    """The centre of a camera known to have one (a scaled solve)."""
+    if cam.C is None:
+        raise GeometryError("no_scale", "a photo was solved without a scale")
+    return cam.C
+
+
+def _solve_alone(inp: MultiPhotoInputs, probs: Problems) -> Alone | None:
     """Step 1 and 2: each photo alone, tied to the first photo with a scale. Returns
     (solo solutions, ties, VP fits, tied positions) or None after an error."""
     n = len(inp.photos)
@@ -219,7 +237,7 @@ def _solve_alone(inp: MultiPhotoInputs, probs: Problems):
             )
     if probs.errors:
         return None
-    return solo, ties, fits, tied
+    return [s for s in solo if s is not None], [t for t in ties if t is not None], fits, tied
 
 
 def _group(prior: CameraPrior, x0: np.ndarray, all_2vp: bool, W: int, H: int) -> IntrinsicsGroup:
@@ -272,7 +290,7 @@ def _prior_means(prior: CameraPrior, x_solo: np.ndarray) -> np.ndarray:
 
 
 def _start_positions(
-    inp: MultiPhotoInputs, order: list[str], tied: dict, cams: list[Camera]
+    inp: MultiPhotoInputs, order: list[str], tied: dict[str, np.ndarray], cams: list[Camera]
 ) -> dict[str, np.ndarray]:
     """First positions: the tied single-photo ones, else rebuilt from the first photo
     that marks the point (its ray on its constraint, through the points already placed)."""
@@ -291,7 +309,7 @@ def _start_positions(
         und = cam.undistort(np.array([inp.photos[k].points[pid].xy], float))
         d = cam.ray_directions(und)[0]
         th = [X[q] for q in _through(p)]
-        C = cam.C
+        C = _centre(cam)
         if p.on == "floor":
             X[pid] = intersect_plane(C, d, ez, 0.0, pid)
         elif p.on == "vertical_line":
@@ -309,22 +327,39 @@ def _start_positions(
     return X
 
 
-def _bundle_problem(inp: MultiPhotoInputs, solo, ties, fits, tied) -> BundleProblem:
+def _bundle_problem(
+    inp: MultiPhotoInputs,
+    solo: list[Solution],
+    ties: list[FrameTie],
+    fits: list[Any],
+    tied: dict[str, np.ndarray],
+) -> BundleProblem:
     n = len(inp.photos)
     cams0: list[Camera] = []
     photos: list[BundlePhoto] = []
     x_solo = []
     for k in range(n):
         c = solo[k].camera
+        if c is None:
+            raise GeometryError("photo_not_calibrated", f"photo {k} has no camera")
         tie = ties[k]
         cams0.append(
-            Camera(c.f, c.cx, c.cy, tie.rotation(c.R), tie.point(c.C), c.k1, c.k2,
-                   inp.photos[k].width, inp.photos[k].height)
+            Camera(
+                c.f,
+                c.cx,
+                c.cy,
+                tie.rotation(c.R),
+                tie.point(_centre(c)),
+                c.k1,
+                c.k2,
+                inp.photos[k].width,
+                inp.photos[k].height,
+            )
         )
         x_solo.append(np.array([c.f, c.cx, c.cy, c.k1, c.k2]))
     groups: list[IntrinsicsGroup] = []
     members = [list(range(n))] if inp.shared_camera else [[k] for k in range(n)]
-    for g, ks in enumerate(members):
+    for ks in members:
         k0 = ks[0]
         ph = inp.photos[k0]
         prior = ph.camera
@@ -334,19 +369,26 @@ def _bundle_problem(inp: MultiPhotoInputs, solo, ties, fits, tied) -> BundleProb
         groups.append(_group(prior, means, all_2vp, ph.width, ph.height))
     group_of = {k: g for g, ks in enumerate(members) for k in ks}
     for k in range(n):
-        vps, vpcam, sens = fits[k]
+        vps, _, sens = fits[k]
         tie = ties[k]
-        c = cams0[k]
+        c0 = cams0[k]
         g = groups[group_of[k]]
-        cams0[k] = Camera(*g.x0[:3], c.R, c.C, g.x0[3], g.x0[4], c.width, c.height)
+        f, cx, cy, k1, k2 = (float(v) for v in g.x0)
+        cams0[k] = Camera(f, cx, cy, c0.R, c0.C, k1, k2, c0.width, c0.height)
         by_axis = {tie.axis_of(AXES.index(a)): vp for a, vp in vps.items()}
         sens_axis = {tie.axis_of(AXES.index(a)): G for a, G in sens.items()}
         ph = inp.photos[k]
         photos.append(
             BundlePhoto(
-                ph.width, ph.height, cams0[k], group_of[k],
-                {p: tuple(s.xy) for p, s in ph.points.items() if p in inp.points},
-                ph.point_sigma_px, by_axis, sens_axis, x_solo[k],
+                ph.width,
+                ph.height,
+                cams0[k],
+                group_of[k],
+                {p: (s.xy[0], s.xy[1]) for p, s in ph.points.items() if p in inp.points},
+                ph.point_sigma_px,
+                by_axis,
+                sens_axis,
+                x_solo[k],
             )
         )
     order = dependency_order(inp.points)
@@ -356,10 +398,11 @@ def _bundle_problem(inp: MultiPhotoInputs, solo, ties, fits, tied) -> BundleProb
     if datum is not None:  # start where the datum holds, so only the gauge condition moves
         shift = np.array([start[datum][0], start[datum][1], 0.0])
         start = {p: X - shift for p, X in start.items()}
-        for ph in photos:
-            ph.camera = ph.camera.with_centre(ph.camera.C - shift)
-    return BundleProblem(groups, photos, dict(inp.points), order, start,
-                         list(inp.references), datum)
+        for bp in photos:
+            bp.camera = bp.camera.with_centre(_centre(bp.camera) - shift)
+    return BundleProblem(
+        groups, photos, dict(inp.points), order, start, list(inp.references), datum
+    )
 
 
 def _snoop(prob: BundleProblem, probs: Problems) -> tuple[BundleResult, list[MarkResidual]]:
@@ -411,14 +454,20 @@ def solve_photos(inp: MultiPhotoInputs) -> MultiPhotoSolution:
         out.problems = probs.items
         return out
     out.marks, out.sigma0, out.dof = res.marks, res.sigma0, res.dof
-    _outputs(inp, prob, res, fits, out, probs)
+    _outputs(inp, prob, res, fits, out)
     out.problems = probs.items
     for sol in out.photos:
         sol.problems = probs.items
     return out
 
 
-def _outputs(inp, prob, res, fits, out: MultiPhotoSolution, probs: Problems) -> None:
+def _outputs(
+    inp: MultiPhotoInputs,
+    prob: BundleProblem,
+    res: BundleResult,
+    fits: list[Any],
+    out: MultiPhotoSolution,
+) -> None:
     """Values and covariances of every point, camera and measurement (first order)."""
     model = BundleModel(prob)
     names = list(prob.order)
@@ -426,14 +475,18 @@ def _outputs(inp, prob, res, fits, out: MultiPhotoSolution, probs: Problems) -> 
     cam_size = 3 + 3 + 3 + N_EDGE_VALUES
     datum = prob.datum
 
-    def outputs(x):
+    def outputs(x: np.ndarray) -> np.ndarray:
         X = model.positions(x)
         cams = model.cameras(x)
         o = np.zeros(3) if datum is None else np.array([X[datum][0], X[datum][1], 0.0])
         y = [X[p] - o for p in names]
         for k, c in enumerate(cams):
-            y += [c.C - o, np.array([c.f, c.cx, c.cy]), np.array(axis_tilt_swing(c.R)),
-                  edge_values(c.f, c.cx, c.cy, c.R, prob.photos[k].width)]
+            y += [
+                _centre(c) - o,
+                np.array([c.f, c.cx, c.cy]),
+                np.array(axis_tilt_swing(c.R)),
+                edge_values(c.f, c.cx, c.cy, c.R, prob.photos[k].width),
+            ]
         vals = measurement_values(inp.measurements, {p: X[p] - o for p in names})
         y.append(np.array([np.nan if v is None else v for v in vals]))
         return np.concatenate(y)
@@ -456,42 +509,61 @@ def _outputs(inp, prob, res, fits, out: MultiPhotoSolution, probs: Problems) -> 
         v = y0[m0 + j]
         ok = np.isfinite(v)
         out.measurements.append(
-            MeasurementResult(m.id, m.kind, list(m.points), float(v) if ok else None,
-                              float(np.sqrt(max(cov[m0 + j, m0 + j], 0.0))) if ok else None,
-                              UNITS.get(m.kind, ""))
+            MeasurementResult(
+                m.id,
+                m.kind,
+                list(m.points),
+                float(v) if ok else None,
+                float(np.sqrt(max(cov[m0 + j, m0 + j], 0.0))) if ok else None,
+                UNITS.get(m.kind, ""),
+            )
         )
     for k in range(n):
         i = base + k * cam_size
         c = res.cameras[k]
-        sl = lambda a, b: slice(i + a, i + b)  # noqa: E731
+        C_, K_, ang, hor = (slice(i + a, i + b) for a, b in ((0, 3), (3, 6), (6, 9), (9, 12)))
         vps, vpcam, _ = fits[k]
         ph = prob.photos[k]
         grp = prob.groups[ph.group]
         ks = _k_sigma(model, res, ph.group, grp)
         cam = CameraResult(
-            c.f, c.cx, c.cy, c.R, c.k1, c.k2,
+            c.f,
+            c.cx,
+            c.cy,
+            c.R,
+            c.k1,
+            c.k2,
             "known" if not grp.free[0] and not grp.free[1] else vpcam.mode,
-            cov[sl(3, 6), sl(3, 6)], tuple(float(a) for a in y0[sl(6, 9)]),
-            cov[sl(6, 9), sl(6, 9)], y0[sl(0, 3)], cov[sl(0, 3), sl(0, 3)],
+            cov[K_, K_],
+            (float(y0[ang][0]), float(y0[ang][1]), float(y0[ang][2])),
+            cov[ang, ang],
+            y0[C_],
+            cov[C_, C_],
         )
-        cam.horizon_edges = horizon_edges(y0[sl(9, 12)], cov[sl(9, 12), sl(9, 12)],
-                                          ph.width, ph.height)
+        cam.horizon_edges = horizon_edges(y0[hor], cov[hor, hor], ph.width, ph.height)
         cam.k_sigma = ks
         sol = Solution(ph.width, ph.height)
         sol.camera = cam
         # the VPs fitted in this photo, named by the scene's axes
         sol.vanishing_points = {AXES[a]: vp for a, vp in sorted(ph.vps.items())}
-        cam_obj = c.with_centre(y0[sl(0, 3)])
+        cam_obj = c.with_centre(y0[C_])
         for p, r in out.points.items():
-            und = cam_obj.project(r.xyz[None, :], distorted=False)[0]
+            und = cam_obj.project(np.asarray(r.xyz)[None, :], distorted=False)[0]
             sol.points[p] = PointResult(p, r.xyz, r.cov, und)
         sol.measurements = list(out.measurements)
         sol.adjustment = Adjustment(
-            cam.C,
+            y0[C_],
             [
-                {"kind": "mark", "point": m.point, "photo": m.photo,
-                 "residual_px": m.residual_px, "w": m.w, "redundancy": m.redundancy}
-                for m in res.marks if m.photo == k
+                {
+                    "kind": "mark",
+                    "point": m.point,
+                    "photo": m.photo,
+                    "residual_px": m.residual_px,
+                    "w": m.w,
+                    "redundancy": m.redundancy,
+                }
+                for m in res.marks
+                if m.photo == k
             ],
             res.sigma0,
             res.dof,
@@ -499,7 +571,9 @@ def _outputs(inp, prob, res, fits, out: MultiPhotoSolution, probs: Problems) -> 
         out.photos.append(sol)
 
 
-def _k_sigma(model: BundleModel, res: BundleResult, g: int, grp: IntrinsicsGroup):
+def _k_sigma(
+    model: BundleModel, res: BundleResult, g: int, grp: IntrinsicsGroup
+) -> tuple[float, float] | None:
     """(σ k1, σ k2) from the adjustment when they are free, None when both are exact."""
     if not grp.free[3] and not grp.free[4]:
         return None

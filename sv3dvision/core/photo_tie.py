@@ -40,11 +40,13 @@ class FrameTie:
 
     def point(self, x: np.ndarray) -> np.ndarray:
         """A point (3,) or points (N, 3) of the photo's frame in the frame tied to."""
-        return self.scale * np.asarray(x, float) @ self.P.T + self.t
+        out: np.ndarray = self.scale * np.asarray(x, float) @ self.P.T + self.t
+        return out
 
     def rotation(self, R_k: np.ndarray) -> np.ndarray:
         """The photo's world-to-camera rotation re-expressed in the frame tied to."""
-        return np.asarray(R_k, float) @ self.P.T
+        out: np.ndarray = np.asarray(R_k, float) @ self.P.T
+        return out
 
     def axis_of(self, axis: int) -> int:
         """The axis (0, 1, 2) of the frame tied to that the photo's ``axis`` is parallel to."""
@@ -80,5 +82,7 @@ def tie_frames(tied: dict[str, np.ndarray], photo: dict[str, np.ndarray]) -> Fra
     fits.sort(key=lambda x: x[0])
     rms, P, s = fits[0]
     if not np.isfinite(rms):
-        raise GeometryError("photo_not_tied", "no rotation about the vertical fits the shared points")
+        raise GeometryError(
+            "photo_not_tied", "no rotation about the vertical fits the shared points"
+        )
     return FrameTie(P, s, b0 - s * P @ a0, rms, shared, fits[1][0])

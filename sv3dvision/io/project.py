@@ -40,13 +40,13 @@ from ..version import program_version
 from .atomic import atomic_write_text
 from .image import ImageError, ImageFile, read_image, sha256_file
 from .jsonio import JSONInputError, dumps_finite, loads_strict
+from .migrations import CURRENT_VERSION, SCHEMA_NAME, MigrationError, migrate
 from .project_photos import (
     check_photo_images,
     photo_camera_errors,
     photos_document,
     photos_from_document,
 )
-from .migrations import CURRENT_VERSION, SCHEMA_NAME, MigrationError, migrate
 from .reading import ReadRefused, one_line, read_regular_file
 from .schema import schema_errors
 

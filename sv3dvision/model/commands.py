@@ -465,8 +465,9 @@ def add_take(mid: str, take: Take | None = None, operator: str | None = None) ->
         if take is not None:
             new = copy.deepcopy(take)
         else:
-            new = Take(
-                xy={q: as_pair(_require_point(project, q).xy) for q in m.points}, operator=operator
+            xy = {q: _require_point(project, q).xy for q in m.points}
+            new = Take(  # a point photo 0 does not show (xy None) keeps no position
+                xy={q: as_pair(v) for q, v in xy.items() if v is not None}, operator=operator
             )
         m.takes.append(new)
 

@@ -58,6 +58,8 @@ def _point_specs(project: Project, overrides: dict[str, XY] | None) -> dict[str,
     specs = {}
     for name, p in project.points.items():
         xy = overrides.get(name, p.xy) if overrides else p.xy
+        if xy is None:  # not seen in photo 0 (a multi-photo project), as in scene_inputs
+            continue
         through = (
             p.through if (p.through is None or isinstance(p.through, str)) else list(p.through)
         )

@@ -9,7 +9,6 @@ function here treats it as the list of its one photo.
 from __future__ import annotations
 
 from dataclasses import replace
-
 from typing import TYPE_CHECKING
 
 from .project import Photo, Project, scene_inputs
@@ -96,14 +95,18 @@ def check_photos(project: Project) -> list[Finding]:
                 out.append(
                     Finding(
                         f"{field}.camera",
-                        "must be absent with shared_camera (the top-level camera took "
-                        "every photo)",
+                        "must be absent with shared_camera (the top-level camera took every photo)",
                     )
                 )
             size, first = (ph.image.width, ph.image.height), project.image
-            if None not in size and None not in (first.width, first.height) and size != (
-                first.width,
-                first.height,
+            if (
+                None not in size
+                and None not in (first.width, first.height)
+                and size
+                != (
+                    first.width,
+                    first.height,
+                )
             ):
                 out.append(
                     Finding(
@@ -121,12 +124,10 @@ def check_photos(project: Project) -> list[Finding]:
             out.append(
                 Finding(
                     f"points.{name}.xy",
-                    f"the point is marked {where}: give its position in photo 0 or a "
-                    "photo's marks",
+                    f"the point is marked {where}: give its position in photo 0 or a photo's marks",
                 )
             )
     return out
-
 
 
 def multiphoto_inputs(project: Project) -> MultiPhotoInputs:

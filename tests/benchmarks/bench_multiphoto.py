@@ -68,13 +68,18 @@ def other_views(cfg: dict, n: int, rng) -> list[dict]:
         x, y = corners[(i + int(rng.integers(3))) % 3]
         x, y = x + rng.uniform(-0.1, 0.1) * W, y + rng.uniform(-0.1, 0.1) * D
         yaw = np.degrees(np.arctan2(0.5 * D - y, 0.5 * W - x)) + rng.uniform(-8, 8)
-        out.append({
-            "C": [float(x), float(y), float(rng.uniform(1.3, 1.8))],
-            "yaw_deg": float(yaw), "pitch_deg": float(rng.uniform(12, 24)),
-            "roll_deg": float(rng.uniform(-2, 2)), "hfov_deg": float(rng.uniform(58, 80)),
-            "pp_offset": [float(rng.uniform(-0.01, 0.01)), float(rng.uniform(-0.01, 0.01))],
-            "k1": float(rng.uniform(-0.08, 0.03)), "k2": 0.0,
-        })
+        out.append(
+            {
+                "C": [float(x), float(y), float(rng.uniform(1.3, 1.8))],
+                "yaw_deg": float(yaw),
+                "pitch_deg": float(rng.uniform(12, 24)),
+                "roll_deg": float(rng.uniform(-2, 2)),
+                "hfov_deg": float(rng.uniform(58, 80)),
+                "pp_offset": [float(rng.uniform(-0.01, 0.01)), float(rng.uniform(-0.01, 0.01))],
+                "k1": float(rng.uniform(-0.08, 0.03)),
+                "k2": 0.0,
+            }
+        )
     return out
 
 
@@ -91,19 +96,30 @@ def truth_of(cfg: dict, cam_block: dict | None = None) -> dict:
     ref = sg.select_reference(sc, pts)
     meas = sg.select_measurements(sc, pts, exclude=[(ref["p1"], ref["p2"])] if ref else [])
     segs = sg.compute_segments(sc, cam, rc)
-    return {"points": pts, "reference": ref, "measurements": meas, "segments_gt": segs,
-            "image": {"width": cam.width, "height": cam.height},
-            "camera": {"k1": cam.k1, "k2": cam.k2, "f_px": cam.f}}
+    return {
+        "points": pts,
+        "reference": ref,
+        "measurements": meas,
+        "segments_gt": segs,
+        "image": {"width": cam.width, "height": cam.height},
+        "camera": {"k1": cam.k1, "k2": cam.k2, "f_px": cam.f},
+    }
 
 
 def clickable(tp: dict | None) -> bool:
-    return bool(tp and tp["clear"] and tp["distorted_px"] is not None
-                and (tp["border_margin_px"] or 0) >= MIN_MARGIN)
+    return bool(
+        tp
+        and tp["clear"]
+        and tp["distorted_px"] is not None
+        and (tp["border_margin_px"] or 0) >= MIN_MARGIN
+    )
 
 
 def noisy_lines(truth: dict, rng) -> dict:
-    return {a: [list(np.asarray(s) + rng.normal(0, 0.5, 4)) for s in segs]
-            for a, segs in gt_lines(truth, 40.0).items()}
+    return {
+        a: [list(np.asarray(s) + rng.normal(0, 0.5, 4)) for s in segs]
+        for a, segs in gt_lines(truth, 40.0).items()
+    }
 
 
 def build(preset: str, seed: int, n_photos: int, rng):
@@ -112,8 +128,14 @@ def build(preset: str, seed: int, n_photos: int, rng):
     t0 = truth_of(cfg)
     if t0["reference"] is None:
         return None
-    conv = truth_to_project(t0, "photo0.jpg", lines=noisy_lines(t0, rng), noise_px=1.0,
-                            seed=int(rng.integers(1 << 30)), reference_sigma=0.001)
+    conv = truth_to_project(
+        t0,
+        "photo0.jpg",
+        lines=noisy_lines(t0, rng),
+        noise_px=1.0,
+        seed=int(rng.integers(1 << 30)),
+        reference_sigma=0.001,
+    )
     doc = conv.project
     doc["schema_version"] = 3
     truths = [t0] + [truth_of(cfg, cb) for cb in other_views(cfg, n_photos - 1, rng)]
@@ -121,8 +143,13 @@ def build(preset: str, seed: int, n_photos: int, rng):
     # floor points photo 0 does not show, marked in another photo: the occluded test
     occluded = []
     for name, tp in truths[1]["points"].items():
-        if (name in doc["points"] or clickable(t0["points"].get(name))
-                or not clickable(tp) or abs(tp["world"][2]) > 1e-9 or tp["layer"] != 0):
+        if (
+            name in doc["points"]
+            or clickable(t0["points"].get(name))
+            or not clickable(tp)
+            or abs(tp["world"][2]) > 1e-9
+            or tp["layer"] != 0
+        ):
             continue
         occluded.append(name)
     occluded = occluded[:: max(1, len(occluded) // 5)][:5]
@@ -138,16 +165,32 @@ def build(preset: str, seed: int, n_photos: int, rng):
         for name in doc["points"]:
             tp = tk["points"].get(name)
             if clickable(tp):
-                marks[name] = [float(x) for x in np.asarray(tp["distorted_px"])
-                               + rng.normal(0, 1.0, 2)]
-        photos.append({
-            "image": {"path": f"photo{k}.jpg", "sha256": None,
-                      "width": tk["image"]["width"], "height": tk["image"]["height"]},
-            "camera": {"focal_px": None, "principal_point": None, "k1": tk["camera"]["k1"],
-                       "k2": tk["camera"]["k2"], "k_sigma": None, "mode": "auto"},
-            "point_sigma_px": 1.0, "line_weighting": "uniform", "line_sigma_px": 1.0,
-            "vanishing_lines": noisy_lines(tk, rng), "marks": marks,
-        })
+                marks[name] = [
+                    float(x) for x in np.asarray(tp["distorted_px"]) + rng.normal(0, 1.0, 2)
+                ]
+        photos.append(
+            {
+                "image": {
+                    "path": f"photo{k}.jpg",
+                    "sha256": None,
+                    "width": tk["image"]["width"],
+                    "height": tk["image"]["height"],
+                },
+                "camera": {
+                    "focal_px": None,
+                    "principal_point": None,
+                    "k1": tk["camera"]["k1"],
+                    "k2": tk["camera"]["k2"],
+                    "k_sigma": None,
+                    "mode": "auto",
+                },
+                "point_sigma_px": 1.0,
+                "line_weighting": "uniform",
+                "line_sigma_px": 1.0,
+                "vanishing_lines": noisy_lines(tk, rng),
+                "marks": marks,
+            }
+        )
     # photo 0 marks only the points it shows clearly
     for name, p in doc["points"].items():
         if p["xy"] is not None and not clickable(t0["points"].get(name)):
@@ -170,8 +213,9 @@ def build(preset: str, seed: int, n_photos: int, rng):
     doc["measurements"] = [m for m in doc["measurements"] if set(m["points"]) <= names]
     if not set(doc["references"][0]["points"]) <= names:
         return None
-    truth_vals = {m["id"]: measure(m["kind"], [world[q] for q in m["points"]])
-                  for m in doc["measurements"]}
+    truth_vals = {
+        m["id"]: measure(m["kind"], [world[q] for q in m["points"]]) for m in doc["measurements"]
+    }
     return doc, truth_vals, occluded
 
 
@@ -189,8 +233,9 @@ def run_case(preset, seed, n_photos, rng, stats, verbose):
     sol = solve_multiphoto(project)
     key = f"{n_photos} photos"
     if not sol.ok:
-        stats.setdefault("failed", []).append((preset, seed, n_photos,
-                                                [p.code for p in sol.problems][:3]))
+        stats.setdefault("failed", []).append(
+            (preset, seed, n_photos, [p.code for p in sol.problems][:3])
+        )
         return
     one = solve_scene(scene_inputs(photo_project(project, 0)))
     for m in sol.measurements:
@@ -218,9 +263,11 @@ def run_case(preset, seed, n_photos, rng, stats, verbose):
     stats.setdefault("blunders", []).append(len(sol.blunders))
     if verbose:
         cov = np.mean([inside(m, truth_vals[m.id]) for m in sol.measurements if m.ci95])
-        print(f"  {preset} seed {seed} {key}: {len(sol.measurements)} measurements, "
-              f"coverage {100 * cov:.0f} %, sigma0 {sol.sigma0:.2f}, occluded {len(occluded)}, "
-              f"blunders {len(sol.blunders)}")
+        print(
+            f"  {preset} seed {seed} {key}: {len(sol.measurements)} measurements, "
+            f"coverage {100 * cov:.0f} %, sigma0 {sol.sigma0:.2f}, occluded {len(occluded)}, "
+            f"blunders {len(sol.blunders)}"
+        )
 
 
 def timing(rng) -> tuple[float, int]:
@@ -229,27 +276,54 @@ def timing(rng) -> tuple[float, int]:
     t0 = truth_of(cfg)
     cb = other_views(cfg, 1, np.random.default_rng(3))[0]
     t1 = truth_of(cfg, cb)
-    shared = [n for n, p in t0["points"].items() if clickable(p) and clickable(t1["points"].get(n))
-              and abs(p["world"][2]) < 1e-9 and p["layer"] == 0]
+    shared = [
+        n
+        for n, p in t0["points"].items()
+        if clickable(p)
+        and clickable(t1["points"].get(n))
+        and abs(p["world"][2]) < 1e-9
+        and p["layer"] == 0
+    ]
     ref = [n for n in shared if n.startswith("tile_")][:2]
     shared = ref + [n for n in shared if n not in ref][: 50 - len(ref)]
     w = {n: np.array(t0["points"][n]["world"]) for n in shared}
-    doc = {"schema": "sv3dvision.project", "schema_version": 3,
-           "image": {"path": "a.jpg", "sha256": None, "width": 3008, "height": 2000},
-           "camera": {"k1": 0.0, "k2": 0.0},
-           "vanishing_lines": noisy_lines(t0, rng),
-           "points": {n: {"xy": list(np.asarray(t0["points"][n]["distorted_px"])
-                                      + rng.normal(0, 1, 2)), "on": "floor"} for n in shared},
-           "references": [{"points": ref, "length": float(np.linalg.norm(w[ref[0]] - w[ref[1]])),
-                           "sigma": 0.001}],
-           "measurements": [{"id": f"d{i}", "kind": "distance", "points": [shared[i], shared[i + 1]]}
-                            for i in range(2, len(shared) - 1)],
-           "photos": [{"image": {"path": "b.jpg", "sha256": None, "width": t1["image"]["width"],
-                                 "height": t1["image"]["height"]},
-                       "camera": {"k1": cb["k1"], "k2": 0.0},
-                       "vanishing_lines": noisy_lines(t1, rng),
-                       "marks": {n: list(np.asarray(t1["points"][n]["distorted_px"])
-                                         + rng.normal(0, 1, 2)) for n in shared}}]}
+    doc = {
+        "schema": "sv3dvision.project",
+        "schema_version": 3,
+        "image": {"path": "a.jpg", "sha256": None, "width": 3008, "height": 2000},
+        "camera": {"k1": 0.0, "k2": 0.0},
+        "vanishing_lines": noisy_lines(t0, rng),
+        "points": {
+            n: {
+                "xy": list(np.asarray(t0["points"][n]["distorted_px"]) + rng.normal(0, 1, 2)),
+                "on": "floor",
+            }
+            for n in shared
+        },
+        "references": [
+            {"points": ref, "length": float(np.linalg.norm(w[ref[0]] - w[ref[1]])), "sigma": 0.001}
+        ],
+        "measurements": [
+            {"id": f"d{i}", "kind": "distance", "points": [shared[i], shared[i + 1]]}
+            for i in range(2, len(shared) - 1)
+        ],
+        "photos": [
+            {
+                "image": {
+                    "path": "b.jpg",
+                    "sha256": None,
+                    "width": t1["image"]["width"],
+                    "height": t1["image"]["height"],
+                },
+                "camera": {"k1": cb["k1"], "k2": 0.0},
+                "vanishing_lines": noisy_lines(t1, rng),
+                "marks": {
+                    n: list(np.asarray(t1["points"][n]["distorted_px"]) + rng.normal(0, 1, 2))
+                    for n in shared
+                },
+            }
+        ],
+    }
     project, _ = project_from_document(doc, Path("/tmp"))
     solve_multiphoto(project)  # warm-up (imports)
     t = time.perf_counter()
@@ -277,20 +351,28 @@ def main(argv=None) -> int:
     print("bench_multiphoto (issue 19): scenegen rooms, 1 px marks, 0.5 px lines, k1 known")
     for n in (2, 3):
         key = f"{n} photos"
-        print(f"  {key}: measurements inside their 95 % interval {pct(stats.get(key, []))}; "
-              f"median relative error {100 * np.median(stats.get(key + ' rel_err', [np.nan])):.2f} %"
-              f"; photo 0 alone {pct(stats.get(f'one photo ({key})', []))}")
+        print(
+            f"  {key}: measurements inside their 95 % interval {pct(stats.get(key, []))}; "
+            f"median relative error {100 * np.median(stats.get(key + ' rel_err', [np.nan])):.2f} %"
+            f"; photo 0 alone {pct(stats.get(f'one photo ({key})', []))}"
+        )
     for k in (1, 2, 3):
         r = stats.get(f"ratio k={k}", [])
         if r:
-            print(f"  point sigma, adjustment / photo 0 alone, marked in {k} photo(s): median "
-                  f"{np.median(r):.3f} (1/sqrt(k) = {1 / np.sqrt(k):.3f}), n={len(r)}")
+            print(
+                f"  point sigma, adjustment / photo 0 alone, marked in {k} photo(s): median "
+                f"{np.median(r):.3f} (1/sqrt(k) = {1 / np.sqrt(k):.3f}), n={len(r)}"
+            )
     oc = stats.get("occluded", [])
-    print(f"  points hidden in photo 0, measured from another: inside {pct(oc)}, median error "
-          f"{100 * np.median(stats.get('occluded_err', [np.nan])):.2f} %")
-    print(f"  sigma0 median {np.median(stats.get('sigma0', [np.nan])):.2f}; blunders flagged "
-          f"{sum(stats.get('blunders', []))} (none planted); failed cases "
-          f"{len(stats.get('failed', []))} {stats.get('failed', [])[:3]}")
+    print(
+        f"  points hidden in photo 0, measured from another: inside {pct(oc)}, median error "
+        f"{100 * np.median(stats.get('occluded_err', [np.nan])):.2f} %"
+    )
+    print(
+        f"  sigma0 median {np.median(stats.get('sigma0', [np.nan])):.2f}; blunders flagged "
+        f"{sum(stats.get('blunders', []))} (none planted); failed cases "
+        f"{len(stats.get('failed', []))} {stats.get('failed', [])[:3]}"
+    )
     dt, n = timing(rng)
     print(f"  timing: 2 photos of 3008 px, {n} shared points: {dt:.2f} s (target <= 2 s)")
     return 0

@@ -30,8 +30,9 @@ from tests.core.synthetic import (
 
 CAMS = (
     dict(),
-    dict(f=1100.0, cx=805.0, cy=596.0, yaw=125.0, pitch=17.0, roll=-1.0, C=(4.6, 0.5, 1.5),
-         k1=-0.05),
+    dict(
+        f=1100.0, cx=805.0, cy=596.0, yaw=125.0, pitch=17.0, roll=-1.0, C=(4.6, 0.5, 1.5), k1=-0.05
+    ),
 )
 REF = [ReferenceSpec(("A", "B"), 0.9, 0.001)]
 MEAS = [MeasurementSpec(i, k, p) for i, k, p in MEASUREMENTS]
@@ -48,8 +49,9 @@ def photo(k: int, rng, noise=0.7, hidden=(), relabel=None) -> SceneInputs:
             continue
         uv = cam.project(np.array(WORLD[pid], float))[0] + rng.normal(0.0, noise, 2)
         pts[pid] = PointSpec(pid, (float(uv[0]), float(uv[1])), **spec)
-    return SceneInputs(cam.width, cam.height, lines=lines,
-                       camera=CameraPrior(k1=cam.k1, k2=cam.k2), points=pts)
+    return SceneInputs(
+        cam.width, cam.height, lines=lines, camera=CameraPrior(k1=cam.k1, k2=cam.k2), points=pts
+    )
 
 
 def scene(photos, **kw) -> MultiPhotoInputs:
@@ -132,11 +134,17 @@ def test_one_camera_for_both_photos():
     shared = dict(CAMS[1], f=1400.0, cx=812.0, cy=590.0, k1=0.0)
     cam1 = default_camera(**shared)
     p1 = photo(1, rng)
-    p1 = replace(p1, lines=make_lines(cam1, 8, np.random.default_rng(101), 0.5), points={
-        pid: replace(s, xy=tuple(cam1.project(np.array(WORLD[pid], float))[0]
-                                 + rng.normal(0, 0.7, 2)))
-        for pid, s in p1.points.items()
-    }, camera=CameraPrior())
+    p1 = replace(
+        p1,
+        lines=make_lines(cam1, 8, np.random.default_rng(101), 0.5),
+        points={
+            pid: replace(
+                s, xy=tuple(cam1.project(np.array(WORLD[pid], float))[0] + rng.normal(0, 0.7, 2))
+            )
+            for pid, s in p1.points.items()
+        },
+        camera=CameraPrior(),
+    )
     sol = solve_photos(scene([photo(0, rng), p1], shared_camera=True))
     assert sol.ok, sol.problems
     f0, f1 = (s.camera.f for s in sol.photos)

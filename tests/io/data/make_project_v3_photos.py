@@ -34,8 +34,9 @@ from tests.core.synthetic import (  # noqa: E402
 
 CAMERAS = (
     dict(),
-    dict(f=1100.0, cx=805.0, cy=596.0, yaw=125.0, pitch=17.0, roll=-1.0, C=(4.6, 0.5, 1.5),
-         k1=-0.05),
+    dict(
+        f=1100.0, cx=805.0, cy=596.0, yaw=125.0, pitch=17.0, roll=-1.0, C=(4.6, 0.5, 1.5), k1=-0.05
+    ),
 )
 HIDDEN = ({"T1"}, {"A"})  # not marked in photo 0 / photo 1
 
@@ -64,15 +65,26 @@ def main() -> None:
             marks[pid] = [round(float(uv[0]), 3), round(float(uv[1]), 3)]
         photos.append(
             {
-                "image": {"path": name, "sha256": _png(cam, lines, name),
-                          "width": cam.width, "height": cam.height},
-                "camera": {"focal_px": None, "principal_point": None, "k1": cam.k1, "k2": 0.0,
-                           "k_sigma": None, "mode": "auto"},
+                "image": {
+                    "path": name,
+                    "sha256": _png(cam, lines, name),
+                    "width": cam.width,
+                    "height": cam.height,
+                },
+                "camera": {
+                    "focal_px": None,
+                    "principal_point": None,
+                    "k1": cam.k1,
+                    "k2": 0.0,
+                    "k_sigma": None,
+                    "mode": "auto",
+                },
                 "point_sigma_px": 1.0,
                 "line_weighting": "uniform",
                 "line_sigma_px": 1.0,
-                "vanishing_lines": {a: [[round(float(x), 3) for x in s] for s in segs]
-                                    for a, segs in lines.items()},
+                "vanishing_lines": {
+                    a: [[round(float(x), 3) for x in s] for s in segs] for a, segs in lines.items()
+                },
                 "marks": marks,
             }
         )
@@ -92,15 +104,15 @@ def main() -> None:
         "line_sigma_px": 1.0,
         "vanishing_lines": first["vanishing_lines"],
         "points": points,
-        "references": [{"points": ["A", "B"], "length": 0.9, "sigma": 0.001,
-                        "source": "synthetic truth"}],
+        "references": [
+            {"points": ["A", "B"], "length": 0.9, "sigma": 0.001, "source": "synthetic truth"}
+        ],
         "measurements": [{"id": i, "kind": kind, "points": pts} for i, kind, pts in MEASUREMENTS],
         "photos": photos[1:],
     }
     (HERE / "project_v3_photos.json").write_text(json.dumps(doc, indent=1) + "\n", "utf-8")
     truth = {i: truth_value(kind, pts) for i, kind, pts in MEASUREMENTS}
-    (HERE / "project_v3_photos.truth.json").write_text(json.dumps(truth, indent=1) + "\n",
-                                                       "utf-8")
+    (HERE / "project_v3_photos.truth.json").write_text(json.dumps(truth, indent=1) + "\n", "utf-8")
 
 
 if __name__ == "__main__":
