@@ -8,7 +8,8 @@ and measurements those of the whole adjustment) plus:
 * per point, ``"photos"``: the photos it is marked in;
 * ``"multiphoto"``: ``sigma0`` and ``dof`` of the adjustment, ``marks`` (every mark's
   residual in px, observed minus adjusted, with its standardised residuals ``w`` and
-  redundancy numbers per coordinate and its test statistic ``T``, χ²(2) for a good mark) and
+  redundancy numbers per coordinate and its test statistic ``T`` with its critical value
+  ``T_critical``, 0 when the other observations cannot check the mark) and
   ``blunders`` (the marks left out by data snooping, :mod:`sv3dvision.core.bundle`).
 """
 
@@ -43,6 +44,7 @@ def _mark(m: Any) -> dict[str, Any]:
         "w": m.w,
         "redundancy": m.redundancy,
         "T": m.T,
+        "T_critical": m.T_critical,
     }
 
 

@@ -67,10 +67,37 @@ POINT_PARAMS = {
     "X": 2,
     "Y": 2,
 }
+# the datum condition's σ (m): any value gives the same solution and the same covariance
+# of the outputs (taken relative to the datum), a small one lets Gauss-Newton meet it at
+# once (a loose one leaves the trust region crawling along the gauge freedom)
+DATUM_SIGMA_M = 1e-4
 # Baarda's critical value of |w| (alpha0 = 0.1 %, two-sided, one observation)
 W_CRITICAL = 3.29
 # the same level for a mark's two coordinates together: the 99.9 % quantile of χ²(2)
 T_CRITICAL = 13.8155
+# ... and for a mark of which the others check one direction only: that of χ²(1)
+T_CRITICAL_1 = 10.8276
+# a direction of a mark with a redundancy below this is not checked by the others (a point
+# marked once has none: its mark decides it alone, and a test would divide 0 by 0)
+MIN_REDUNDANCY = 0.01
+
+
+def mark_test(v: np.ndarray, Jm: np.ndarray, cov: np.ndarray) -> tuple[float, float]:
+    """``(T, critical value)`` of one mark: its whitened residuals ``v`` (2,), their rows
+    ``Jm`` (2, n) of the whitened Jacobian and the parameters' covariance ``(J^T J)^-1``.
+    ``T = v^T Q_vv^+ v`` over the directions whose redundancy is at least
+    :data:`MIN_REDUNDANCY`; the critical value is that of χ² with as many degrees of
+    freedom (0 when the mark cannot be checked)."""
+    Qvv = np.eye(len(v)) - Jm @ cov @ Jm.T
+    lam, E = np.linalg.eigh(0.5 * (Qvv + Qvv.T))
+    keep = lam >= MIN_REDUNDANCY
+    if not np.any(keep):
+        return 0.0, 0.0
+    proj = E[:, keep].T @ v
+    T = float(np.sum(proj * proj / lam[keep]))
+    return T, (T_CRITICAL if int(np.sum(keep)) >= 2 else T_CRITICAL_1)
+
+
 INTRINSICS = ("f", "cx", "cy", "k1", "k2")
 
 
@@ -119,7 +146,8 @@ class MarkResidual:
     """A mark's residual ``(u, v)`` px (observed minus adjusted), its standardised
     residuals ``w`` and redundancy numbers ``r`` per coordinate, and the test statistic of
     the mark as a whole ``T = v^T Q_vv^-1 v`` (whitened; χ² with 2 degrees of freedom when
-    the mark is good; :data:`T_CRITICAL`)."""
+    the mark is good) with its critical value ``T_critical`` (:data:`T_CRITICAL`; that of
+    χ²(1) when only one direction of the mark is checked by the others, 0 for none)."""
 
     photo: int
     point: str
@@ -127,11 +155,13 @@ class MarkResidual:
     w: np.ndarray
     redundancy: np.ndarray
     T: float = 0.0
+    T_critical: float = 0.0
 
     @property
     def test_ratio(self) -> float:
-        """``T / T_CRITICAL``: above 1 the mark is a blunder at the 0.1 % level."""
-        return self.T / T_CRITICAL
+        """``T / T_critical``: above 1 the mark is a blunder at the 0.1 % level; 0 for a
+        mark the other observations cannot check (no redundancy)."""
+        return self.T / self.T_critical if self.T_critical > 0 else 0.0
 
 
 @dataclass
@@ -348,7 +378,7 @@ class BundleModel:
                 s = np.maximum(np.asarray(p.sigma_xyz or (0.0, 0.0, 0.0), float), 1e-6)
                 out.append((X[what[1]] - np.asarray(p.xyz, float)) / s)
             elif prob.datum is not None:  # the datum (a gauge condition)
-                out.append(X[prob.datum][:2].copy())
+                out.append(X[prob.datum][:2] / DATUM_SIGMA_M)
         return np.concatenate(out) if out else np.zeros(0)
 
 
@@ -409,8 +439,8 @@ def adjust(prob: BundleProblem, x0: np.ndarray | None = None) -> BundleResult:
         jac_sparsity=S,
         x_scale="jac",
         method="trf",
-        xtol=1e-10,
-        ftol=1e-9,
+        xtol=1e-8,
+        ftol=1e-8,
         gtol=1e-8,
         max_nfev=200,
         verbose=0,
@@ -418,17 +448,20 @@ def adjust(prob: BundleProblem, x0: np.ndarray | None = None) -> BundleResult:
     x = res.x
     J = res.jac.toarray() if hasattr(res.jac, "toarray") else np.asarray(res.jac)
     N = J.T @ J
+    # Jacobi-scaled normal matrix: its condition number does not depend on the units
+    d = np.sqrt(np.maximum(np.diag(N), 1e-300))
+    Ns = N / np.outer(d, d)
     try:
-        cond = np.linalg.cond(N)
+        cond = np.linalg.cond(Ns)
     except np.linalg.LinAlgError:
         cond = np.inf
-    if not np.isfinite(cond) or cond > 1e15:
+    if not np.isfinite(cond) or cond > 1e13:
         raise GeometryError(
             "adjustment_singular",
             "the photos and their marks do not fix every unknown (add shared points, a "
             "reference or a floor point)",
         )
-    cov = np.linalg.inv(N)
+    cov = np.linalg.inv(Ns) / np.outer(d, d)
     cov = 0.5 * (cov + cov.T)
     v = res.fun
     m = len(v)
@@ -444,10 +477,8 @@ def adjust(prob: BundleProblem, x0: np.ndarray | None = None) -> BundleResult:
             s = prob.photos[k].sigma_px
             r = np.clip(red[i : i + n], 0.0, 1.0)
             w = np.where(r > 1e-9, v[i : i + n] / np.sqrt(np.maximum(r, 1e-300)), 0.0)
-            Jm = J[i : i + n]
-            Qvv = np.eye(n) - Jm @ cov @ Jm.T
-            T = float(v[i : i + n] @ np.linalg.pinv(Qvv, rcond=1e-6, hermitian=True) @ v[i : i + n])
-            marks.append(MarkResidual(k, pid, v[i : i + n] * s, w, r, T))
+            T, crit = mark_test(v[i : i + n], J[i : i + n], cov)
+            marks.append(MarkResidual(k, pid, v[i : i + n] * s, w, r, T, crit))
         elif what[0] == "ref":
             r_ = prob.references[what[1]]
             s = r_.sigma if r_.sigma > 0 else 1e-4 * max(r_.length, 1e-9)

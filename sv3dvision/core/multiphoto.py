@@ -2,13 +2,15 @@
 
 1. Each photo is solved alone with :func:`sv3dvision.core.solve.solve_scene`, from its own
    vanishing lines and the points it marks (those whose constraint chain it marks whole),
-   with the references among them. A photo without a reference of its own gets a
-   provisional one between two of the points it shares with the photos already solved
-   (its length in their frame): it only places the photo, the adjustment does not use it.
-2. The photos' frames are tied to the first photo with a scale (:mod:`.photo_tie`): the
-   axes by the rotation about Z the shared points choose, then scale and translation.
+   with the references among them (a photo without one has a camera and no scale).
+2. The photos' frames are tied (:mod:`.photo_tie`): the first photo scaled alone places
+   the scene; every other photo is placed by resection from two or more points placed
+   already: its rotation is its own (from its vanishing points) turned about Z by the
+   quarter turn that the shared points choose (axis labels and signs may differ between
+   photos), its centre the point nearest to the rays of their marks; then it places the
+   points it marks (its ray on their constraints).
 3. One adjustment over every camera, point, VP and reference (:mod:`.bundle`); a mark
-   whose test statistic exceeds :data:`~.bundle.T_CRITICAL` is reported as a blunder
+   whose test statistic exceeds its 0.1 % level (:func:`~.bundle.mark_test`) is reported as a blunder
    and left out (the largest first, one at a time, Baarda's data snooping), never
    averaged in.
 
@@ -27,7 +29,6 @@ import numpy as np
 
 from . import AXES
 from .bundle import (
-    T_CRITICAL,
     BundleModel,
     BundlePhoto,
     BundleProblem,
@@ -43,7 +44,7 @@ from .camera import Camera
 from .horizon import N_EDGE_VALUES, edge_values, horizon_edges
 from .measurements import UNITS
 from .orientation import axis_tilt_swing
-from .photo_tie import FrameTie, tie_frames
+from .photo_tie import Resection, resect_centre
 from .points import dependency_order, intersect_plane, point_on_vertical_line
 from .position import Adjustment
 from .problems import GeometryError, Problem, Problems
@@ -144,18 +145,8 @@ def _solo_inputs(
     return replace(ph, points=pts, references=refs, measurements=[])
 
 
-def _far_pair(names: list[str], X: dict[str, np.ndarray]) -> tuple[str, str]:
-    best, pair = -1.0, (names[0], names[1])
-    for i, a in enumerate(names):
-        for b in names[i + 1 :]:
-            d = float(np.linalg.norm(X[a] - X[b]))
-            if d > best:
-                best, pair = d, (a, b)
-    return pair
-
-
-# what steps 1 and 2 give: the solo solutions, the ties, the VP fits, the tied positions
-Alone = tuple[list[Solution], list[FrameTie], list[Any], dict[str, np.ndarray]]
+# what steps 1 and 2 give: the solo solutions, the placed photos, the VP fits, the positions
+Alone = tuple[list[Solution], list[Resection], list[Any], dict[str, np.ndarray]]
 
 
 def _centre(cam: Camera | CameraResult) -> np.ndarray:
@@ -165,10 +156,40 @@ def _centre(cam: Camera | CameraResult) -> np.ndarray:
     return cam.C
 
 
+def _vp_camera(inp: SceneInputs, fit: Any) -> Camera:
+    """The camera a photo's vanishing points give (no centre), with its known k1, k2."""
+    c = fit[1].camera
+    return Camera(c.f, c.cx, c.cy, c.R, None, inp.camera.k1, inp.camera.k2, inp.width, inp.height)
+
+
+def _place(
+    inp: MultiPhotoInputs,
+    order: list[str],
+    placed: dict[str, np.ndarray],
+    k: int,
+    cam: Camera,
+) -> None:
+    """Add to ``placed`` the points photo ``k`` marks whose constraint chain is placed:
+    its ray on their constraint (a point that cannot be built so is left for another)."""
+    for pid in order:
+        p = inp.points[pid]
+        if pid in placed or pid not in inp.photos[k].points:
+            continue
+        if not all(q in placed for q in _through(p)):
+            continue
+        try:
+            placed[pid] = _on_constraint(p, cam, inp.photos[k].points[pid].xy, placed)
+        except GeometryError:
+            continue
+
+
 def _solve_alone(inp: MultiPhotoInputs, probs: Problems) -> Alone | None:
-    """Step 1 and 2: each photo alone, tied to the first photo with a scale. Returns
-    (solo solutions, ties, VP fits, tied positions) or None after an error."""
+    """Steps 1 and 2: each photo alone; the first photo scaled alone places the scene,
+    every other photo is placed by resection from the points already placed (its rotation
+    from its own vanishing points up to a quarter turn about Z, its centre from the rays of
+    its marks), and then places the points it marks. Returns None after an error."""
     n = len(inp.photos)
+    order = dependency_order(inp.points)
     solvable = [solvable_points(ph.points, inp.points) for ph in inp.photos]
     fits = [solve_vanishing_and_camera(ph, Problems()) for ph in inp.photos]
     for k, (_, vpcam, _) in enumerate(fits):
@@ -184,19 +205,16 @@ def _solve_alone(inp: MultiPhotoInputs, probs: Problems) -> Alone | None:
     own_refs = [
         [r for r in inp.references if all(q in solvable[k] for q in r.points)] for k in range(n)
     ]
-    solo: list[Solution | None] = [None] * n
-    ties: list[FrameTie | None] = [None] * n
-    tied: dict[str, np.ndarray] = {}
+    solo = [solve_scene(_solo_inputs(inp.photos[k], solvable[k], own_refs[k])) for k in range(n)]
+    placed_at: list[Resection | None] = [None] * n
+    placed: dict[str, np.ndarray] = {}
     for k in range(n):  # the anchor: the first photo that is scaled alone
-        if not own_refs[k]:
-            continue
-        sol = solve_scene(_solo_inputs(inp.photos[k], solvable[k], own_refs[k]))
-        if sol.camera is not None and sol.camera.C is not None:
-            solo[k] = sol
-            ties[k] = FrameTie(np.eye(3), 1.0, np.zeros(3), 0.0, [], np.inf)
-            tied = {p: r.xyz for p, r in sol.points.items() if r.xyz is not None}
+        c = solo[k].camera
+        if c is not None and c.C is not None:
+            placed_at[k] = Resection(np.eye(3), c.R, c.C, 0.0, [], np.inf)
+            placed = {p: r.xyz for p, r in solo[k].points.items() if r.xyz is not None}
             break
-    if not tied:
+    if not placed:
         probs.error(
             "no_scale",
             "no photo can be scaled alone: a reference needs both its points marked in one "
@@ -207,37 +225,43 @@ def _solve_alone(inp: MultiPhotoInputs, probs: Problems) -> Alone | None:
     while progress:
         progress = False
         for k in range(n):
-            if ties[k] is not None:
+            if placed_at[k] is not None:
                 continue
-            shared = [p for p in solvable[k] if p in tied]
-            if len(shared) < 2:
+            cam = _vp_camera(inp.photos[k], fits[k])
+            marks = {
+                p: cam.undistort(np.array([s.xy], float))[0]
+                for p, s in inp.photos[k].points.items()
+                if p in placed
+            }
+            if len(marks) < 2:
                 continue
-            refs = own_refs[k]
-            if not refs:  # provisional, only to place the photo
-                a, b = _far_pair(shared, tied)
-                refs = [ReferenceSpec((a, b), float(np.linalg.norm(tied[a] - tied[b])))]
-            sol = solve_scene(_solo_inputs(inp.photos[k], solvable[k], refs))
-            pts = {p: r.xyz for p, r in sol.points.items() if r.xyz is not None}
             try:
-                tie = tie_frames(tied, pts)
+                res = resect_centre(placed, marks, cam.K, cam.R)
             except GeometryError as e:
                 probs.add(Problem(e.problem.code, f"photo {k}: {e.problem.message}", f"photo {k}"))
                 return None
-            solo[k], ties[k] = sol, tie
-            for p, X in pts.items():
-                tied.setdefault(p, tie.point(X))
+            placed_at[k] = res
+            _place(inp, order, placed, k, replace(cam, R=res.R, C=res.C))
             progress = True
     for k in range(n):
-        if ties[k] is None:
+        if placed_at[k] is None:
             probs.error(
                 "photo_not_tied",
-                f"photo {k} shares fewer than two points (that it can construct alone) with "
-                "the other photos; it cannot be placed in the scene",
+                f"photo {k} marks fewer than two points the other photos place; it cannot be "
+                "placed in the scene",
                 f"photo {k}",
             )
     if probs.errors:
         return None
-    return [s for s in solo if s is not None], [t for t in ties if t is not None], fits, tied
+    before = -1
+    while len(placed) != before:  # the remaining points, from any photo that builds them
+        before = len(placed)
+        for k in range(n):
+            r = placed_at[k]
+            if r is not None:
+                cam = replace(_vp_camera(inp.photos[k], fits[k]), R=r.R, C=r.C)
+                _place(inp, order, placed, k, cam)
+    return solo, [r for r in placed_at if r is not None], fits, placed
 
 
 def _group(prior: CameraPrior, x0: np.ndarray, all_2vp: bool, W: int, H: int) -> IntrinsicsGroup:
@@ -289,73 +313,46 @@ def _prior_means(prior: CameraPrior, x_solo: np.ndarray) -> np.ndarray:
     return x
 
 
-def _start_positions(
-    inp: MultiPhotoInputs, order: list[str], tied: dict[str, np.ndarray], cams: list[Camera]
-) -> dict[str, np.ndarray]:
-    """First positions: the tied single-photo ones, else rebuilt from the first photo
-    that marks the point (its ray on its constraint, through the points already placed)."""
-    X: dict[str, np.ndarray] = {}
-    ez, ex, ey = np.eye(3)
-    for pid in order:
-        if pid in tied:
-            X[pid] = np.asarray(tied[pid], float)
-            continue
-        p = inp.points[pid]
-        if p.on == "known":
-            X[pid] = np.asarray(p.xyz, float)
-            continue
-        k = next(k for k, ph in enumerate(inp.photos) if pid in ph.points)
-        cam = cams[k]
-        und = cam.undistort(np.array([inp.photos[k].points[pid].xy], float))
-        d = cam.ray_directions(und)[0]
-        th = [X[q] for q in _through(p)]
-        C = _centre(cam)
-        if p.on == "floor":
-            X[pid] = intersect_plane(C, d, ez, 0.0, pid)
-        elif p.on == "vertical_line":
-            X[pid] = point_on_vertical_line(C, d, th[0], pid)
-        elif p.on in ("horizontal", "Z"):
-            X[pid] = intersect_plane(C, d, ez, th[0][2], pid)
-        elif p.on == "X":
-            X[pid] = intersect_plane(C, d, ex, th[0][0], pid)
-        elif p.on == "Y":
-            X[pid] = intersect_plane(C, d, ey, th[0][1], pid)
-        else:
-            e = th[1][:2] - th[0][:2]
-            nrm = np.array([-e[1], e[0], 0.0])
-            X[pid] = intersect_plane(C, d, nrm, nrm @ th[0], pid)
-    return X
+def _on_constraint(
+    p: PointSpec, cam: Camera, xy: tuple[float, float], X: dict[str, np.ndarray]
+) -> np.ndarray:
+    """A point's position from one mark: the ray of its pixel ``xy`` (distorted) in
+    ``cam`` (with a centre) on its constraint, through the positions ``X`` of its chain."""
+    if p.on == "known":
+        return np.asarray(p.xyz, float)
+    ex, ey, ez = np.eye(3)
+    und = cam.undistort(np.array([xy], float))
+    d = cam.ray_directions(und)[0]
+    th = [X[q] for q in _through(p)]
+    C = _centre(cam)
+    if p.on == "floor":
+        return intersect_plane(C, d, ez, 0.0, p.id)
+    if p.on == "vertical_line":
+        return point_on_vertical_line(C, d, th[0], p.id)
+    if p.on in ("horizontal", "Z"):
+        return intersect_plane(C, d, ez, th[0][2], p.id)
+    if p.on == "X":
+        return intersect_plane(C, d, ex, th[0][0], p.id)
+    if p.on == "Y":
+        return intersect_plane(C, d, ey, th[0][1], p.id)
+    e = th[1][:2] - th[0][:2]
+    nrm = np.array([-e[1], e[0], 0.0])
+    return intersect_plane(C, d, nrm, float(nrm @ th[0]), p.id)
 
 
 def _bundle_problem(
     inp: MultiPhotoInputs,
-    solo: list[Solution],
-    ties: list[FrameTie],
+    placed_at: list[Resection],
     fits: list[Any],
-    tied: dict[str, np.ndarray],
+    start: dict[str, np.ndarray],
 ) -> BundleProblem:
     n = len(inp.photos)
     cams0: list[Camera] = []
     photos: list[BundlePhoto] = []
     x_solo = []
     for k in range(n):
-        c = solo[k].camera
-        if c is None:
-            raise GeometryError("photo_not_calibrated", f"photo {k} has no camera")
-        tie = ties[k]
-        cams0.append(
-            Camera(
-                c.f,
-                c.cx,
-                c.cy,
-                tie.rotation(c.R),
-                tie.point(_centre(c)),
-                c.k1,
-                c.k2,
-                inp.photos[k].width,
-                inp.photos[k].height,
-            )
-        )
+        c = _vp_camera(inp.photos[k], fits[k])
+        cams0.append(replace(c, R=placed_at[k].R, C=placed_at[k].C))
         x_solo.append(np.array([c.f, c.cx, c.cy, c.k1, c.k2]))
     groups: list[IntrinsicsGroup] = []
     members = [list(range(n))] if inp.shared_camera else [[k] for k in range(n)]
@@ -370,7 +367,7 @@ def _bundle_problem(
     group_of = {k: g for g, ks in enumerate(members) for k in ks}
     for k in range(n):
         vps, _, sens = fits[k]
-        tie = ties[k]
+        tie = placed_at[k]
         c0 = cams0[k]
         g = groups[group_of[k]]
         f, cx, cy, k1, k2 = (float(v) for v in g.x0)
@@ -392,7 +389,14 @@ def _bundle_problem(
             )
         )
     order = dependency_order(inp.points)
-    start = _start_positions(inp, order, tied, cams0)
+    missing = [p for p in order if p not in start]
+    if missing:
+        raise GeometryError(
+            "point_not_placed",
+            f'point "{missing[0]}" cannot be built from any photo (its constraint chain is '
+            "not marked in the photos that mark it)",
+            missing[0],
+        )
     controls = [p for p in inp.points.values() if p.on == "known"]
     datum = None if controls or not inp.references else inp.references[0].points[0]
     if datum is not None:  # start where the datum holds, so only the gauge condition moves
@@ -406,13 +410,14 @@ def _bundle_problem(
 
 
 def _snoop(prob: BundleProblem, probs: Problems) -> tuple[BundleResult, list[MarkResidual]]:
-    """Adjust, then leave out the worst mark while its test statistic exceeds T_CRITICAL."""
+    """Adjust, then leave out the worst mark while its test statistic exceeds its critical
+    value (:func:`~.bundle.mark_test`)."""
     res = adjust(prob)
     blunders: list[MarkResidual] = []
     n_marks = sum(len(ph.marks) for ph in prob.photos)
     while len(blunders) < max(1, int(MAX_BLUNDER_SHARE * n_marks)):
-        worst = max(res.marks, key=lambda m: m.T, default=None)
-        if worst is None or worst.T <= T_CRITICAL:
+        worst = max(res.marks, key=lambda m: m.test_ratio, default=None)
+        if worst is None or worst.test_ratio <= 1.0:
             break
         blunders.append(worst)
         marks = prob.photos[worst.photo].marks
@@ -420,7 +425,7 @@ def _snoop(prob: BundleProblem, probs: Problems) -> tuple[BundleResult, list[Mar
         probs.warn(
             "mark_blunder",
             f'the mark of point "{worst.point}" in photo {worst.photo} disagrees with the '
-            f"other observations (test statistic {worst.T:.1f} > {T_CRITICAL:.1f}, the 0.1 % "
+            f"other observations (test statistic {worst.T:.1f} > {worst.T_critical:.1f}, the 0.1 % "
             f"level; residual {np.hypot(*worst.residual_px):.1f} px); it is left out: check it",
             worst.point,
         )
@@ -445,9 +450,9 @@ def solve_photos(inp: MultiPhotoInputs) -> MultiPhotoSolution:
         if first is None:
             out.problems = probs.items
             return out
-        solo, ties, fits, tied = first
+        solo, placed_at, fits, placed = first
         out.solo = list(solo)
-        prob = _bundle_problem(inp, solo, ties, fits, tied)
+        prob = _bundle_problem(inp, placed_at, fits, placed)
         res, out.blunders = _snoop(prob, probs)
     except GeometryError as e:
         probs.add(e.problem)

@@ -8,7 +8,9 @@ with other focal lengths, principal points and radial distortion. Nothing is ren
 marks are the true distorted pixels plus seeded Gaussian noise (σ = 1 px, the stated
 ``point_sigma_px``), the lines the ground-truth segments with 0.5 px noise on each endpoint.
 A point is marked in a photo only where it is clear (visible, unambiguous) and 8 px from the
-border, so a photo does not see what its corner of the room hides. Photo 0's project is made
+border, so a photo does not see what its corner of the room hides; a point scenegen places
+on the face towards each camera (``person_feet``, ``person_head``) is another 3-D point in
+another view, and is marked in photo 0 only (marked in every view, data snooping flags it). Photo 0's project is made
 by ``truth_to_project.py`` (constraints chained to the floor, the reference, the
 measurements); every photo's k1, k2 are given (known lens), focal length and principal point
 are self-calibrated per photo.
@@ -164,7 +166,9 @@ def build(preset: str, seed: int, n_photos: int, rng):
         marks = {}
         for name in doc["points"]:
             tp = tk["points"].get(name)
-            if clickable(tp):
+            # scenegen names some points after the face towards the camera (person_feet,
+            # person_head): another viewpoint's point of that name is another point
+            if clickable(tp) and np.allclose(tp["world"], world[name], atol=1e-9):
                 marks[name] = [
                     float(x) for x in np.asarray(tp["distorted_px"]) + rng.normal(0, 1.0, 2)
                 ]

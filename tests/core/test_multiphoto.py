@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 
 from sv3dvision.core.multiphoto import MultiPhotoInputs, solve_photos
-from sv3dvision.core.photo_tie import QUARTER_TURNS, tie_frames
-from sv3dvision.core.problems import GeometryError
+from sv3dvision.core import multiphoto as mp
+from sv3dvision.core.photo_tie import QUARTER_TURNS, resect_centre
+from sv3dvision.core.problems import GeometryError, Problems
 from sv3dvision.core.scene import (
     CameraPrior,
     MeasurementSpec,
@@ -117,7 +118,22 @@ def test_good_marks_are_not_flagged():
     rng = np.random.default_rng(9)
     sol = solve_photos(scene([photo(0, rng), photo(1, rng)]))
     assert sol.blunders == []
-    assert all(m.T < 13.8 for m in sol.marks)
+    assert all(m.test_ratio <= 1.0 for m in sol.marks)
+
+
+def test_a_mark_nothing_else_checks_is_not_tested():
+    """A floor point marked in one photo only, which nothing else uses: its mark alone
+    decides it (redundancy 0), so it is neither tested nor flagged, whatever its error."""
+    rng = np.random.default_rng(14)
+    p0, p1 = photo(0, rng), photo(1, rng)
+    p1.points["lone"] = PointSpec("lone", (700.0, 900.0), on="floor")
+    inp = scene([p0, p1])
+    inp.points["lone"] = PointSpec("lone", (0.0, 0.0), on="floor")
+    sol = solve_photos(inp)
+    assert sol.ok and sol.blunders == []
+    lone = next(m for m in sol.marks if m.point == "lone")
+    assert lone.T_critical == 0.0 and lone.test_ratio == 0.0
+    assert np.all(lone.redundancy < 1e-6) and np.allclose(lone.residual_px, 0.0, atol=1e-3)
 
 
 def test_axes_named_otherwise_in_another_photo_are_tied_by_the_shared_points():
@@ -159,13 +175,26 @@ def test_a_photo_without_shared_points_is_refused_in_words():
     assert any(p.code == "photo_not_tied" for p in sol.problems)
 
 
-def test_tie_picks_the_quarter_turn_and_scale():
-    rng = np.random.default_rng(13)
-    X = {f"p{i}": rng.uniform(-3, 3, 3) for i in range(5)}
-    P, s, t = QUARTER_TURNS[1], 2.5, np.array([1.0, -2.0, 0.1])
-    Y = {n: s * P @ x + t for n, x in X.items()}
-    tie = tie_frames(Y, X)
-    assert np.allclose(tie.P, P) and tie.scale == pytest.approx(s)
-    assert np.allclose(tie.t, t) and tie.rms_m < 1e-9 < tie.runner_up_rms_m
+def test_resection_picks_the_quarter_turn_and_the_centre():
+    cam = default_camera(**CAMS[1])
+    names = ["A", "B", "P", "Ph", "W1"]
+    X = {n: np.array(WORLD[n], float) for n in names}
+    marks = {n: cam.project(X[n][None, :], distorted=False)[0] for n in names}
+    for P in QUARTER_TURNS:  # the photo's own frame is the scene's turned by P^T
+        res = resect_centre(X, marks, cam.K, cam.R @ P)
+        assert np.allclose(res.P, P, atol=1e-12)
+        assert np.allclose(res.C, cam.C, atol=1e-9) and res.rms_px < 1e-6 < res.runner_up_rms_px
     with pytest.raises(GeometryError):
-        tie_frames(Y, {"p0": X["p0"]})
+        resect_centre(X, {"A": marks["A"]}, cam.K, cam.R)
+
+
+def test_a_point_only_another_photo_marks_starts_on_its_constraint():
+    """Placed before the adjustment from photo 1's ray on the floor (not on a wall)."""
+    rng = np.random.default_rng(15)
+    inp = scene([photo(0, rng, hidden={"T1"}), photo(1, rng, hidden={"A"})])
+    probs = Problems()
+    alone = mp._solve_alone(inp, probs)
+    assert alone is not None, probs.items
+    placed = alone[3]
+    A = np.array(WORLD["A"])
+    assert np.allclose(placed["T1"], np.array(WORLD["T1"]) - [A[0], A[1], 0.0], atol=0.05)
