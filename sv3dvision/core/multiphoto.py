@@ -10,8 +10,8 @@
    photos), its centre the point nearest to the rays of their marks; then it places the
    points it marks (its ray on their constraints).
 3. One adjustment over every camera, point, VP and reference (:mod:`.bundle`); a mark
-   whose test statistic exceeds its 0.1 % level (:func:`~.bundle.mark_test`) is reported as a blunder
-   and left out (the largest first, one at a time, Baarda's data snooping), never
+   whose test statistic exceeds its 0.1 % level (:func:`~.bundle.mark_test`) is reported
+   as a blunder and left out (the largest first, one at a time, Baarda's data snooping), never
    averaged in.
 
 Photo numbers are positions in :attr:`MultiPhotoInputs.photos` (photo 0 first). The world

@@ -64,7 +64,7 @@ def resect_centre(
     X = np.array([tied[n] for n in shared], float)
     uv = np.array([marks_und[n] for n in shared], float)
     rays_cam = np.linalg.solve(K, np.column_stack([uv, np.ones(len(uv))]).T).T
-    fits = []
+    fits: list[tuple[float, np.ndarray, np.ndarray, np.ndarray]] = []
     for P in QUARTER_TURNS:
         Rg = np.asarray(R, float) @ P.T
         d = rays_cam @ Rg  # rows: R_g^T x, the rays in the tied frame

@@ -8,8 +8,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from sv3dvision.core.multiphoto import MultiPhotoInputs, solve_photos
 from sv3dvision.core import multiphoto as mp
+from sv3dvision.core.multiphoto import MultiPhotoInputs, solve_photos
 from sv3dvision.core.photo_tie import QUARTER_TURNS, resect_centre
 from sv3dvision.core.problems import GeometryError, Problems
 from sv3dvision.core.scene import (
