@@ -12,8 +12,8 @@ border, so a photo does not see what its corner of the room hides; a point scene
 on the face towards each camera (``person_feet``, ``person_head``) is another 3-D point in
 another view, and is marked in photo 0 only (marked in every view, data snooping flags it).
 Photo 0's project is made by ``truth_to_project.py`` (constraints chained to the floor,
-the reference, the measurements); every photo's k1, k2 are given (known lens), focal length and principal point
-are self-calibrated per photo.
+the reference, the measurements); every photo's k1, k2 are given (known lens), focal
+length and principal point are self-calibrated per photo.
 
 Figures:
 
