@@ -522,17 +522,37 @@ def segments_along_drawn_lines(
     return labels
 
 
+# k2 of the photo-segment fit needs at least this many segments (drawn lines included)
+PHOTO_MIN_LINES_K2 = 20
+
+
+def _drawn_line_sets(lines: dict, axes: list) -> tuple[list, list]:
+    """The drawn lines as evidence of the fit: each line's two ends (distorted px), each
+    twice (the fit takes segments of at least 4 points), labelled with its axis' index.
+
+    A two-point line has no curvature of its own, but its ends must meet the direction's
+    VP once undistorted: the concurrence of the drawn lines, which reach farther out than
+    the short segments of the photo and are the lines the solve uses (chessboard right14:
+    k1 alone from the segments, -0.30, made the drawn lines' VPs inconsistent, no focal)."""
+    sets, labels = [], []
+    for k, a in enumerate(axes):
+        for u1, v1, u2, v2 in np.asarray(lines[a], float).reshape(-1, 4):
+            sets.append(np.array([[u1, v1], [u1, v1], [u2, v2], [u2, v2]]))
+            labels.append(k)
+    return sets, labels
+
+
 def lens_from_photo_segments(
     segments: np.ndarray, points: list, lines: dict, f: float, cx: float, cy: float, max_side: int
 ) -> DistortionEstimate:
-    """k1 of an unknown lens from the photo's own segments along the hand-drawn lines
+    """k1, k2 of an unknown lens from the photo's own segments along the hand-drawn lines
     (``segments`` (N, 4) and their sub-pixel edge ``points``, from
-    :func:`sv3dvision.core.segments.detect_segments`): the plumb-line and vanishing-point
-    fit of :func:`estimate_radial_distortion` on the segments of the drawn directions, k1
-    alone (k2 = 0: over the part of the photo the lines cover, the one-term fit is the
-    distortion the measurements there see), applied whatever its significance when plausible
+    :func:`sv3dvision.core.segments.detect_segments`) and from the drawn lines themselves
+    (their ends, :func:`_drawn_line_sets`): the plumb-line and vanishing-point fit of
+    :func:`estimate_radial_distortion`, k1 applied whatever its significance when plausible
     (the user's lines pick the segments, so the wrong assignments the significance test
-    guards the automatic path against are not the risk here).
+    guards the automatic path against are not the risk here); k2 when significant, else
+    held at 0 with the σ that holding it costs.
     ``lines``: {axis: (n, 4)} drawn lines, distorted px; ``f, cx, cy`` the current camera.
     """
     axes = [a for a in lines if len(lines[a]) >= 2]
@@ -540,8 +560,18 @@ def lens_from_photo_segments(
     labels = segments_along_drawn_lines(segs, lines, axes, max_side)
     lengths = np.hypot(segs[:, 2] - segs[:, 0], segs[:, 3] - segs[:, 1])
     labels[lengths < PHOTO_MIN_SEGMENT_PX] = -1
+    drawn, drawn_labels = _drawn_line_sets(lines, axes)
+    # the drawn lines first among the longest (MAX_SEGMENTS keeps the longest)
     return estimate_radial_distortion(
-        points, labels, f, cx, cy, lengths=lengths, with_k2=False, significance=0.0
+        [*points, *drawn],
+        np.concatenate([labels, np.asarray(drawn_labels, int)]),
+        f,
+        cx,
+        cy,
+        lengths=np.concatenate([lengths, np.full(len(drawn), np.inf)]),
+        with_k2=True,
+        min_lines_k2=PHOTO_MIN_LINES_K2,
+        significance=0.0,
     )
 
 
@@ -551,18 +581,30 @@ def lens_for_drawn_lines(
     """The lens to solve hand-drawn lines with when the user gave none: never 0 as exact.
 
     The estimate of :func:`lens_from_photo_segments` with its σ, or, when the photo cannot
-    tell k1 (too few segments along the lines, an implausible fit, or a σ larger than the
-    prior's), k1 = 0 ± :data:`UNKNOWN_LENS_SIGMA_K1`, the prior of an unknown lens.
-    ``reason`` says which, for the report; ``sigma_k1`` is always finite, k2 = 0 ± 0.
+    tell k1 (too little evidence, an implausible fit, or a σ larger than the prior's),
+    k1 = 0 ± :data:`UNKNOWN_LENS_SIGMA_K1`, the prior of an unknown lens, k2 = 0 ± 0.
+    ``reason`` says which, for the report; ``sigma_k1`` and ``sigma_k2`` are always finite
+    (a k2 the fit could not try, too few segments, is 0 ± 0: the one-term lens).
     """
     est = lens_from_photo_segments(segments, points, lines, f, cx, cy, max_side)
+    if est.applied and est.k2 == 0.0:
+        # k2 held at 0: k1 is the one-term fit, the lens the lines' part of the photo sees,
+        # with that fit's σ (the σ of holding k2, taken with k1 and k2 as independent,
+        # would forget their strong correlation and count the same error twice)
+        est.sigma_k1, est.sigma_k2 = est.sigma_k1_fit, 0.0
     sk1 = est.sigma_k1
     if est.applied and np.isfinite(sk1) and sk1 < UNKNOWN_LENS_SIGMA_K1:
         told = "significant" if abs(est.k1) > 3.0 * sk1 else "not told apart from 0"
-        est.sigma_k2 = 0.0
+        if not np.isfinite(est.sigma_k2):
+            est.sigma_k2 = 0.0
+        k2 = (
+            f"k2 = {est.k2:.4g} ± {est.sigma_k2:.2g}"
+            if est.k2 != 0.0
+            else "k2 = 0 (not told apart from 0)"
+        )
         est.reason = (
-            f"k1 = {est.k1:.4g} ± {sk1:.2g} ({told}) from {est.n_segments} segments "
-            "of the photo along the drawn lines; k2 = 0"
+            f"k1 = {est.k1:.4g} ± {sk1:.2g} ({told}), {k2}, from {est.n_segments} "
+            "segments of the photo along the drawn lines and the drawn lines"
         )
         return est
     why = est.reason if not est.applied else f"k1 = {est.k1:.4g} ± {sk1:.2g}"

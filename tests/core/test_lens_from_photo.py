@@ -66,7 +66,7 @@ def test_a_strong_barrel_lens_is_estimated_with_an_honest_sigma():
     est, ss, _ = _estimate(-0.25)
     assert est.applied and est.n_segments > 40
     assert abs(est.k1 - -0.25) < max(3 * est.sigma_k1, 0.02), (est.k1, est.sigma_k1)
-    assert est.sigma_k1 < 0.05 and est.sigma_k2 == 0.0
+    assert est.sigma_k1 < 0.05 and np.isfinite(est.sigma_k2)
     assert "significant" in est.reason and "segments of the photo" in est.reason
 
 
@@ -78,7 +78,19 @@ def test_a_weaker_or_no_distortion_is_estimated_with_a_sigma_never_as_exact(k1):
 
 
 def test_a_photo_with_nothing_along_the_lines_gets_the_unknown_lens_prior():
+    # two lines per direction and no segment of the photo: too little to tell k1
     _, lines = _photo(-0.25)
-    est = lens_for_drawn_lines(np.zeros((0, 4)), [], lines, 520.0, 319.5, 239.5, 640)
+    few = {a: v[[0, -1]] for a, v in lines.items()}
+    est = lens_for_drawn_lines(np.zeros((0, 4)), [], few, 520.0, 319.5, 239.5, 640)
     assert est.k1 == 0.0 and est.sigma_k1 == UNKNOWN_LENS_SIGMA_K1
     assert "unknown" in est.reason
+
+
+def test_the_drawn_lines_themselves_tell_the_lens_by_their_concurrence():
+    # no segment of the photo, but 6 + 9 two-point lines whose undistorted ends must meet
+    # in their VPs (the old fit used the photo's segments only: the unknown-lens prior)
+    _, lines = _photo(-0.25)
+    K = cs.K_TRUE
+    est = lens_for_drawn_lines(np.zeros((0, 4)), [], lines, K[0, 0], K[0, 2], K[1, 2], 640)
+    assert est.sigma_k1 < 0.01 and abs(est.k1 - -0.25) < max(3 * est.sigma_k1, 0.005)
+    assert "drawn lines" in est.reason
