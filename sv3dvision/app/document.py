@@ -32,6 +32,7 @@ from ..model.autolines import apply_auto_lines, missing_axes
 from ..model.project import Project, camera_prior
 from ..resources import ResourceError
 from ..version import program_version
+from .lens import fill_unknown_lens
 
 if TYPE_CHECKING:
     from ..core.solve import Solution
@@ -227,8 +228,10 @@ NO_SIZE = (
 
 
 def solve_document(document: Document, *, auto: bool = True) -> Solved:
-    """Fill the missing lines (unless ``auto`` is False; :func:`fill_missing_lines`) and
-    solve (:func:`solve`): what ``measure``, ``export`` and ``report`` compute.
+    """Fill the missing lines (unless ``auto`` is False; :func:`fill_missing_lines`), give
+    a project that states no lens the lens measured on its photo, with σ and a warning
+    (:func:`~sv3dvision.app.lens.fill_unknown_lens`), and solve (:func:`solve`): what
+    ``measure``, ``export`` and ``report`` compute.
 
     Raises DocumentError: the photo cannot be read and its size is not recorded (kind
     INPUT), or the solver stopped (kind SOLVE). A solution that is not ``ok`` is returned."""
@@ -239,6 +242,7 @@ def solve_document(document: Document, *, auto: bool = True) -> Solved:
     problems: list[Problem] = []
     if auto and missing_axes(project):
         automatic, problems = fill_missing_lines(project, document.image)
+    problems += fill_unknown_lens(project, document.image)  # never k1 = 0 as exact
     return Solved(document, solve(project), automatic, problems)
 
 

@@ -21,9 +21,11 @@ asked, 1 px σ stated), the 8 squares of the first row are the reference (0.2 m,
 angles. The cases:
 
 * ``given``: k1, k2 of the calibration given (exact), f and the principal point from the lines;
-* ``lens0``: the lens left out (k1 = k2 = 0), what an operator who does not know it gets;
-* ``photo_lens``: the lens not given, k1 (k2) estimated with σ from the photo's own segments
-  along the drawn lines (``model.lens.estimate_project_lens``) and propagated;
+* ``lens0``: the lens left out (k1 = k2 = 0, no σ), what an operator who does not know it
+  gets from ``measure``: the lens measured on the photo, with σ and a warning
+  (``app.lens.fill_unknown_lens``: the photo's own segments along the drawn lines and the
+  drawn lines' concurrence), propagated;
+* ``lens0_exact``: k1 = k2 = 0 taken as exact, what ``measure`` did before (for comparison);
 * ``loo``: the project names the camera profile of a calibration from the *other* photos
   (leave-one-out; ``camera.profile``: K, k1, k2 and their covariance);
 * ``analyze``: the photo alone through the automatic analysis (`sv3dvision analyze`): f and
@@ -63,7 +65,7 @@ from sv3dvision.io.project import (  # noqa: E402
     project_from_document,
 )
 from sv3dvision.model.controller import Controller  # noqa: E402
-from sv3dvision.model.lens import estimate_project_lens  # noqa: E402
+from sv3dvision.app.lens import fill_unknown_lens  # noqa: E402
 
 # beside the repository (../shared) or beside the worktrees' folder (../../shared)
 DATA = next(
@@ -84,7 +86,7 @@ HALVES = {
     "dev": ["right01", "right03", "right05", "right07", "right09", "right12", "right14"],
     "test": ["right02", "right04", "right06", "right08", "right11", "right13"],
 }
-CASES = ("given", "lens0", "photo_lens", "loo")
+CASES = ("given", "lens0", "lens0_exact", "loo")
 BOARD = {"kind": "chessboard", "inner_corners": list(PATTERN), "square_m": SQUARE_M}
 
 
@@ -225,6 +227,8 @@ def camera_of_case(case: str, cal: CalibrationEstimate, turn: int, photo: Photo)
     use (all photos for ``given``, the other photos for ``loo``)."""
     if case == "lens0":
         return {"k1": 0.0, "k2": 0.0, "mode": "auto"}
+    if case == "lens0_exact":
+        return {"k1": 0.0, "k2": 0.0, "k_sigma": [0.0, 0.0], "mode": "auto"}
     if case == "given":
         return {"k1": cal.k1, "k2": cal.k2, "mode": "auto"}
     if case == "loo":  # the project names the profile of the other photos, turned with it
@@ -238,29 +242,29 @@ def camera_of_case(case: str, cal: CalibrationEstimate, turn: int, photo: Photo)
     raise ValueError(case)
 
 
-def photo_lens_camera(photo: Photo, turn: int) -> tuple[dict, str]:
-    """The camera block of the ``photo_lens`` case: the lens estimated as the program does
-    for hand-drawn lines with no lens given (:func:`sv3dvision.model.lens.estimate_project_lens`:
-    k1 from the photo's own segments along the drawn lines, with σ, or the unknown-lens
-    prior). Returns (camera block, the estimate's reason)."""
-    doc = project_document(photo, turn, {"k1": 0.0, "k2": 0.0, "mode": "auto"}, 0.0, None)
-    project, _ = project_from_document(doc, REPO)
-    est = estimate_project_lens(project, np.ascontiguousarray(np.rot90(photo.gray, turn)))
-    return {
-        "k1": est.k1,
-        "k2": est.k2,
-        "k_sigma": [est.sigma_k1, est.sigma_k2],
-        "mode": "auto",
-    }, est.reason
+class TurnedPhoto:
+    """The photo as the project sees it (turned), for ``app.lens`` (what it reads of an
+    ImageFile: ``gray()``)."""
+
+    def __init__(self, photo: Photo, turn: int):
+        self._gray = np.ascontiguousarray(np.rot90(photo.gray, turn))
+
+    def gray(self) -> np.ndarray:
+        return self._gray
 
 
-def solve(document: dict) -> dict:
+def solve(document: dict, photo: TurnedPhoto | None = None) -> tuple[dict, str | None]:
+    """The solution's dict of ``document`` as ``measure`` computes it (with ``photo``, a
+    project that states no lens gets the photo's, ``app.lens``), and the lens warning."""
     project, _ = project_from_document(json.loads(json.dumps(document)), REPO)
+    lens = fill_unknown_lens(project, photo) if photo is not None else []  # type: ignore[arg-type]
     controller = Controller(project, auto_solve=False)
     solution = controller.solve()
     if solution is None:
         raise ProjectError([str(p) for p in controller.input_problems])
-    return solution.as_dict()
+    out = solution.as_dict()
+    out["problems"] = [p.as_dict() for p in lens] + out.get("problems", [])
+    return out, lens[0].message if lens else None
 
 
 @dataclass
@@ -272,7 +276,7 @@ class CaseResult:
     warnings: list[str] = field(default_factory=list)
     focal: float | None = None
     error: str | None = None
-    lens: str | None = None  # photo_lens: the estimate's reason
+    lens: str | None = None  # lens0: the lens warning
 
     def rel_errors(self, kinds=("distance",)) -> list[float]:
         out = []
@@ -291,11 +295,10 @@ def run_case(
 ) -> CaseResult:
     res = CaseResult(photo.name)
     try:
-        if case == "photo_lens":
-            camera, res.lens = photo_lens_camera(photo, turn)
-        else:
-            camera = camera_of_case(case, cal, turn, photo)
-        out = solve(project_document(photo, turn, camera, noise, rng))
+        camera = camera_of_case(case, cal, turn, photo)
+        out, res.lens = solve(
+            project_document(photo, turn, camera, noise, rng), TurnedPhoto(photo, turn)
+        )
     except ProjectError as err:
         res.error = f"project rejected: {err}"
         return res
@@ -377,7 +380,7 @@ def summarise(name: str, results: list[CaseResult], verbose: bool) -> dict:
             print(
                 f"      {r.photo}: f {r.focal or float('nan'):.1f}, median {pct(np.median(e))},"
                 f" max {pct(max(e))}, outside {len(bad)}: {' '.join(bad) or '-'}"
-                + (f"; lens: {r.lens[:70]}" if r.lens else "")
+                + (f"; lens: {r.lens[26:110]}" if r.lens else "")
                 + (f"; warnings {' '.join(sorted(set(r.warnings)))}" if r.warnings else "")
                 + (f"; ERROR {r.error}" if r.error else "")
             )
