@@ -78,17 +78,15 @@ def test_same_keys_as_measure_for_camera_vps_and_horizon(tmp_path, capsys):
     assert ha["v"] == pytest.approx([-(l[0] * u + l[2]) / l[1] for u in ha["u"]], abs=1e-6)
     assert all(0 < s < 50 for s in ha["sigma"]) and ha["reason"] is None
     assert ha["ci95"][0][0] < ha["v"][0] < ha["ci95"][0][1]
-    # k1, k2: the σ of an estimate (the project carries it into measure), null when exact
+    # k1, k2: the σ of an estimate (the project carries it into measure); a k1 not told
+    # apart from 0 is 0 with a σ, never exact (changed: it was null, k1 = 0 taken as exact)
     d = a["distortion"]
     ks = (a["camera"]["k1_sigma"], a["camera"]["k2_sigma"])
-    assert ks == (
-        (d["sigma_k1"], None if d["k2"] == 0.0 else d["sigma_k2"]) if d["applied"] else (None, None)
-    )
-    assert (
-        (m["camera"]["k1_sigma"], m["camera"]["k2_sigma"]) == pytest.approx(ks)
-        if d["applied"]
-        else (m["camera"]["k1_sigma"], m["camera"]["k2_sigma"]) == (None, None)
-    )
+    if d["applied"]:
+        assert ks == (d["sigma_k1"], None if d["k2"] == 0.0 else d["sigma_k2"])
+    else:
+        assert a["camera"]["k1"] == 0.0 and 0 < ks[0] <= 0.1
+    assert (m["camera"]["k1_sigma"], m["camera"]["k2_sigma"]) == pytest.approx(ks)
     assert a["image"]["sha256"] == TRUTH["image"]["sha256_jpeg"]
     for stage in ("segments", "merging", "clustering", "distortion", "vps", "calibration", "total"):
         assert a["timings_s"][stage] >= 0
@@ -210,3 +208,36 @@ def test_jobs_give_the_same_results_with_progress_and_a_summary(folder, tmp_path
     assert outs["1"] == outs["2"]
     assert main(["analyze", str(folder), "--out-dir", str(tmp_path / "o0"), "--jobs", "0"]) == 2
     assert "--jobs 0" in capsys.readouterr().err
+
+
+def _close(a, b, rel=1e-9, path="") -> None:
+    """``a`` equals ``b`` (nested JSON), numbers to ``rel`` of the larger size."""
+    if isinstance(a, dict):
+        assert set(a) == set(b), path
+        for k in a:
+            _close(a[k], b[k], rel, f"{path}.{k}")
+    elif isinstance(a, list):
+        assert len(a) == len(b), path
+        for i, (x, y) in enumerate(zip(a, b)):
+            _close(x, y, rel, f"{path}[{i}]")
+    elif isinstance(a, float) or isinstance(b, float):
+        assert abs(a - b) <= rel * max(abs(a), abs(b), 1e-300), (path, a, b)
+    else:
+        assert a == b, path
+
+
+def test_one_sigma_path_analyze_equals_measure_on_the_project_it_wrote(tmp_path, capsys):
+    # the camera with its σ (tilt, focal, the lens's σ in them) and the VPs with their
+    # covariances: the same numbers from analyze and from measure (before: analyze gave the
+    # extraction's calibration, without the σ of k1, k2)
+    shutil.copy(BOX / "image.jpg", tmp_path / "room.jpg")
+    project = tmp_path / "room.json"
+    assert main(["analyze", str(tmp_path / "room.jpg"), "--project", str(project)]) == 0
+    a = _strict_json(capsys.readouterr().out)
+    assert main(["measure", str(project)]) == 0
+    m = _strict_json(capsys.readouterr().out)
+    # the horizon of analyze is the extraction's, fitted to all horizontal VPs (documented)
+    ca = {k: v for k, v in a["camera"].items() if k != "horizon_edges_px"}
+    cm = {k: v for k, v in m["camera"].items() if k != "horizon_edges_px"}
+    _close(ca, cm)
+    _close(a["vanishing_points"], m["vanishing_points"])

@@ -23,10 +23,17 @@ from ..core.report_dict import finite, horizon_edges_as_dict, k_sigmas, vp_as_di
 from ..core.scene import CameraPrior
 from ..io.image import ImageError, ImageFile
 from ..model.autolines import apply_auto_lines
-from ..model.project import camera_prior
+from ..model.project import Project, camera_prior
 from ..version import program_version
 from . import audit
-from .document import Document, DocumentError, input_block, open_document, save_project_file
+from .document import (
+    Document,
+    DocumentError,
+    input_block,
+    open_document,
+    save_project_file,
+    solve,
+)
 
 
 @dataclass(frozen=True)
@@ -166,6 +173,43 @@ def summary(
     return json_ready
 
 
+# problems of the solve that analyze reports beside the extraction's (the lens it assumed)
+SOLVE_CODES = ("lens_estimated", "lens_unknown")
+
+
+def _as_measure_solves_it(out: dict[str, Any], project: Project, image: ImageFile) -> None:
+    """The camera and VPs of ``out`` (a :func:`summary`) as ``measure`` solves the project
+    analyze writes (the one σ path: the same lines, lens and σ give the same numbers; the
+    lens's σ is in every σ). ``horizon`` and ``camera.horizon_edges_px`` stay the
+    extraction's, fitted to all horizontal VPs. When that solve finds no camera, ``out``
+    keeps the extraction's and says so."""
+    if out.get("camera") is None:
+        return
+    try:
+        solution = solve(project, image)
+    except DocumentError as err:
+        solution, why = None, str(err)
+    else:
+        why = "; ".join(p.message for p in solution.problems if p.severity == "error")
+    if solution is None or solution.camera is None:
+        out["problems"].append(
+            Problem(
+                "camera_not_resolved",
+                f"the project's lines solved alone give no camera ({why}): the camera is "
+                "the extraction's, without the lens's σ",
+                "camera",
+                "warning",
+            ).as_dict()
+        )
+        return
+    solved = solution.as_dict()
+    camera = dict(solved["camera"])
+    camera["horizon_edges_px"] = out["camera"]["horizon_edges_px"]
+    out["camera"] = camera
+    out["vanishing_points"] = solved["vanishing_points"]
+    out["problems"] += [p for p in solved["problems"] if p["code"] in SOLVE_CODES]
+
+
 def open_for_analysis(path: str | os.PathLike[str]) -> Document:
     """The photo or project file at ``path`` (:func:`~.document.open_document`), which must
     have a readable photo. Raises DocumentError: unusable, or a project whose photo cannot
@@ -256,6 +300,7 @@ def _analyze(
     if options.principal_point is not None:
         project.camera.principal_point = options.principal_point
     out = summary(result, image, filled, with_segments=options.with_segments)
+    _as_measure_solves_it(out, project, image)
     if doc.path is not None:  # a project: whether its photo is the one it was made with, as
         # measure says it (issue 12 D9): the load warnings in the problems, the input block
         out["problems"] = [w.as_dict() for w in doc.warnings] + out["problems"]

@@ -32,7 +32,7 @@ from ..model.autolines import apply_auto_lines, missing_axes
 from ..model.project import Project, camera_prior
 from ..resources import ResourceError
 from ..version import program_version
-from .lens import fill_unknown_lens
+from .lens import photo_lens_solver
 
 if TYPE_CHECKING:
     from ..core.solve import Solution
@@ -157,8 +157,10 @@ def fill_missing_lines(
     return filled, problems
 
 
-def solve(project: Project) -> Solution:
-    """The solution of ``project`` as it stands (what the window's controller computes);
+def solve(project: Project, image: ImageFile | None = None) -> Solution:
+    """The solution of ``project`` as it stands (what the window's controller computes,
+    with the solver of :func:`~sv3dvision.app.lens.photo_lens_solver`: a project that
+    states no lens is solved with the lens of its photo ``image``, with σ and a warning);
     the solver's own failures are in ``Solution.problems`` (``ok`` False).
 
     Raises DocumentError: the inputs cannot be solved at all (no image size; kind INPUT), or
@@ -168,7 +170,7 @@ def solve(project: Project) -> Solution:
     from ..model.controller import Controller
 
     try:
-        controller = Controller(project)
+        controller = Controller(project, solver=photo_lens_solver(image))
     except GeometryError as err:
         raise DocumentError(
             f"the solver stopped on a case it does not handle ({err}); nothing "
@@ -228,10 +230,9 @@ NO_SIZE = (
 
 
 def solve_document(document: Document, *, auto: bool = True) -> Solved:
-    """Fill the missing lines (unless ``auto`` is False; :func:`fill_missing_lines`), give
-    a project that states no lens the lens measured on its photo, with σ and a warning
-    (:func:`~sv3dvision.app.lens.fill_unknown_lens`), and solve (:func:`solve`): what
-    ``measure``, ``export`` and ``report`` compute.
+    """Fill the missing lines (unless ``auto`` is False; :func:`fill_missing_lines`) and
+    solve (:func:`solve`, a project stating no lens with its photo's): what ``measure``,
+    ``export`` and ``report`` compute.
 
     Raises DocumentError: the photo cannot be read and its size is not recorded (kind
     INPUT), or the solver stopped (kind SOLVE). A solution that is not ``ok`` is returned."""
@@ -242,8 +243,7 @@ def solve_document(document: Document, *, auto: bool = True) -> Solved:
     problems: list[Problem] = []
     if auto and missing_axes(project):
         automatic, problems = fill_missing_lines(project, document.image)
-    problems += fill_unknown_lens(project, document.image)  # never k1 = 0 as exact
-    return Solved(document, solve(project), automatic, problems)
+    return Solved(document, solve(project, document.image), automatic, problems)
 
 
 # --- provenance --------------------------------------------------------------------------

@@ -241,9 +241,12 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
         elif fail is not None:
             probs.add(fail)
             return vps, None, {}
+    # also at k1 = k2 = 0 when they have a σ (an unknown lens's prior): the VPs still move
+    # with k, and without it that σ would reach nothing
+    uncertain_k = _k_uncertain(prior) or _intrinsics_factor(prior) is not None
     sensitivity = (
         undistortion_sensitivity(vps, lines, inp, cam.camera)
-        if distorted and cam is not None
+        if (distorted or uncertain_k) and cam is not None
         else {}
     )
     return vps, cam, sensitivity

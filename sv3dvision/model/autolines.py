@@ -10,6 +10,8 @@ import numpy as np
 
 from ..core import AXES
 from ..core.auto import AutoResult
+from ..core.distortion import UNKNOWN_LENS_SIGMA_K1
+from .lens import lens_unknown
 from .project import Project, as_segment
 
 
@@ -48,10 +50,18 @@ def apply_auto_lines(project: Project, result: AutoResult) -> list[str]:
     # the solve caps these axes' VP covariance (their segments share errors)
     project.extracted_axes = [a for a in AXES if a in filled or a in project.extracted_axes]
     d = result.distortion
-    if filled and d.applied and not (project.camera.k1 or project.camera.k2):
-        project.camera.k1, project.camera.k2 = float(d.k1), float(d.k2)
+    cam = project.camera
+    if filled and d.applied and not (cam.k1 or cam.k2):
+        cam.k1, cam.k2 = float(d.k1), float(d.k2)
         if np.isfinite(d.sigma_k1):
             # k2 not estimated (too little evidence) is held at 0: no σ of its own
             sk2 = float(d.sigma_k2) if np.isfinite(d.sigma_k2) else 0.0
-            project.camera.k_sigma = (float(d.sigma_k1), sk2)
+            cam.k_sigma = (float(d.sigma_k1), sk2)
+    elif filled and lens_unknown(project):
+        # a k1 the lines did not tell apart from 0 (or could not measure) is 0 with a σ,
+        # never 0 as exact: the fit's value and σ together, or the prior of an unknown lens
+        sk1 = float(np.hypot(d.k1_fit, d.sigma_k1_fit))
+        if not (np.isfinite(sk1) and 0.0 < sk1 < UNKNOWN_LENS_SIGMA_K1):
+            sk1 = UNKNOWN_LENS_SIGMA_K1
+        cam.k_sigma = (sk1, 0.0)
     return filled

@@ -1,14 +1,17 @@
-"""app.lens: a project that states no lens is solved with the lens of its photo, with σ and a
-warning; never k1 = k2 = 0 taken as exact."""
+"""The lens of a project that states none: measured on its photo, with σ and a warning, the
+same in measure and the window's controller; never k1 = k2 = 0 taken as exact."""
 
 from __future__ import annotations
 
 import cv2
+import numpy as np
 
 from sv3dvision.app import document
-from sv3dvision.app.lens import LENS_ESTIMATED, LENS_UNKNOWN, fill_unknown_lens
+from sv3dvision.app.lens import photo_lens_solver
 from sv3dvision.core.distortion import UNKNOWN_LENS_SIGMA_K1
-from sv3dvision.model.project import CameraKnowns
+from sv3dvision.model.controller import Controller
+from sv3dvision.model.lens import LENS_ESTIMATED, LENS_UNKNOWN, PhotoLensSolver
+from sv3dvision.model.project import CameraKnowns, scene_inputs
 
 from ..core.test_lens_from_photo import _photo
 
@@ -25,27 +28,40 @@ def _document(tmp_path, k1=-0.25):
 def test_measure_of_hand_drawn_lines_with_no_lens_measures_it_on_the_photo(tmp_path):
     doc = _document(tmp_path)
     solved = document.solve_document(doc, auto=False)
-    codes = [p.code for p in solved.problems]
-    assert LENS_ESTIMATED in codes  # a warning, never silent
-    cam = doc.project.camera
-    assert cam.k_sigma is not None and 0 < cam.k_sigma[0] < 0.05
-    assert abs(cam.k1 - -0.25) < max(3 * cam.k_sigma[0], 0.03)
-    out = solved.solution.as_dict()
-    assert out["camera"]["k1"] == cam.k1  # the solve used it (and propagated its σ)
-    message = next(p.message for p in solved.problems if p.code == LENS_ESTIMATED)
-    assert message.startswith("lens distortion not known:") and "segments" in message
+    lens = [p for p in solved.solution.problems if p.code == LENS_ESTIMATED]
+    assert len(lens) == 1 and lens[0].severity == "warning"  # said, never silent
+    assert lens[0].message.startswith("lens distortion not known:")
+    cam = solved.solution.as_dict()["camera"]
+    sk1 = cam["k1_sigma"]
+    assert 0 < sk1 < 0.05 and abs(cam["k1"] - -0.25) < 3 * sk1, (cam["k1"], sk1)
+    assert doc.project.camera.k_sigma is None  # the project is not edited
+    # the window's solver gives the same numbers for the same project
+    window = Controller(doc.project, solver=photo_lens_solver(lambda: doc.image)).solution
+    assert window.as_dict() == solved.solution.as_dict()
 
 
-def test_a_photo_that_cannot_be_read_gets_the_unknown_lens_prior_and_says_so(tmp_path):
+def test_no_photo_gets_the_unknown_lens_prior_and_says_so(tmp_path):
     doc = _document(tmp_path)
-    problems = fill_unknown_lens(doc.project, None)
-    assert [p.code for p in problems] == [LENS_UNKNOWN] and problems[0].severity == "warning"
-    assert doc.project.camera.k_sigma == (UNKNOWN_LENS_SIGMA_K1, 0.0)
-    assert "cannot be read" in problems[0].message
+    inputs = scene_inputs(doc.project)
+    solution = PhotoLensSolver(lambda: None)(inputs)
+    assert solution.problems[0].code == LENS_UNKNOWN
+    assert "cannot be read" in solution.problems[0].message
+    assert solution.camera is not None and solution.camera.k_sigma == (UNKNOWN_LENS_SIGMA_K1, 0.0)
+
+
+def test_the_prior_widens_the_sigma_of_k1_0_taken_as_exact(tmp_path):
+    doc = _document(tmp_path, k1=0.0)
+    exact = scene_inputs(doc.project)
+    assert PhotoLensSolver(lambda: None)(exact).measurements == []  # no measurement asked
+    c_exact = Controller(doc.project).solution.camera
+    c_prior = PhotoLensSolver(lambda: None)(exact).camera
+    assert c_exact is not None and c_prior is not None
+    assert np.sqrt(c_prior.cov_intrinsics[0, 0]) > np.sqrt(c_exact.cov_intrinsics[0, 0])
 
 
 def test_a_given_lens_is_kept_and_nothing_is_said(tmp_path):
     doc = _document(tmp_path)
     doc.project.camera = CameraKnowns(k1=-0.2)
-    assert fill_unknown_lens(doc.project, doc.image) == []
-    assert doc.project.camera.k1 == -0.2 and doc.project.camera.k_sigma is None
+    solution = document.solve(doc.project, doc.image)
+    assert not [p for p in solution.problems if p.code in (LENS_ESTIMATED, LENS_UNKNOWN)]
+    assert solution.camera is not None and solution.camera.k1 == -0.2

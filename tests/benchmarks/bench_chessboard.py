@@ -22,8 +22,8 @@ angles. The cases:
 
 * ``given``: k1, k2 of the calibration given (exact), f and the principal point from the lines;
 * ``lens0``: the lens left out (k1 = k2 = 0, no σ), what an operator who does not know it
-  gets from ``measure``: the lens measured on the photo, with σ and a warning
-  (``app.lens.fill_unknown_lens``: the photo's own segments along the drawn lines and the
+  gets from ``measure`` and the window: the lens measured on the photo, with σ and a warning
+  (``model.lens.PhotoLensSolver``: the photo's own segments along the drawn lines and the
   drawn lines' concurrence), propagated;
 * ``lens0_exact``: k1 = k2 = 0 taken as exact, what ``measure`` did before (for comparison);
 * ``loo``: the project names the camera profile of a calibration from the *other* photos
@@ -65,7 +65,7 @@ from sv3dvision.io.project import (  # noqa: E402
     project_from_document,
 )
 from sv3dvision.model.controller import Controller  # noqa: E402
-from sv3dvision.app.lens import fill_unknown_lens  # noqa: E402
+from sv3dvision.model.lens import PhotoLensSolver  # noqa: E402
 
 # beside the repository (../shared) or beside the worktrees' folder (../../shared)
 DATA = next(
@@ -242,29 +242,18 @@ def camera_of_case(case: str, cal: CalibrationEstimate, turn: int, photo: Photo)
     raise ValueError(case)
 
 
-class TurnedPhoto:
-    """The photo as the project sees it (turned), for ``app.lens`` (what it reads of an
-    ImageFile: ``gray()``)."""
-
-    def __init__(self, photo: Photo, turn: int):
-        self._gray = np.ascontiguousarray(np.rot90(photo.gray, turn))
-
-    def gray(self) -> np.ndarray:
-        return self._gray
-
-
-def solve(document: dict, photo: TurnedPhoto | None = None) -> tuple[dict, str | None]:
-    """The solution's dict of ``document`` as ``measure`` computes it (with ``photo``, a
-    project that states no lens gets the photo's, ``app.lens``), and the lens warning."""
+def solve(document: dict, gray: np.ndarray | None = None) -> tuple[dict, str | None]:
+    """The solution's dict of ``document`` as ``measure`` computes it (a project that states
+    no lens is solved with the lens of the photo ``gray``: ``model.lens.PhotoLensSolver``),
+    and the lens warning."""
     project, _ = project_from_document(json.loads(json.dumps(document)), REPO)
-    lens = fill_unknown_lens(project, photo) if photo is not None else []  # type: ignore[arg-type]
-    controller = Controller(project, auto_solve=False)
+    controller = Controller(project, auto_solve=False, solver=PhotoLensSolver(lambda: gray))
     solution = controller.solve()
     if solution is None:
         raise ProjectError([str(p) for p in controller.input_problems])
     out = solution.as_dict()
-    out["problems"] = [p.as_dict() for p in lens] + out.get("problems", [])
-    return out, lens[0].message if lens else None
+    lens = [p["message"] for p in out["problems"] if p["code"].startswith("lens_")]
+    return out, lens[0] if lens else None
 
 
 @dataclass
@@ -296,9 +285,8 @@ def run_case(
     res = CaseResult(photo.name)
     try:
         camera = camera_of_case(case, cal, turn, photo)
-        out, res.lens = solve(
-            project_document(photo, turn, camera, noise, rng), TurnedPhoto(photo, turn)
-        )
+        gray = np.ascontiguousarray(np.rot90(photo.gray, turn))  # the photo as projected
+        out, res.lens = solve(project_document(photo, turn, camera, noise, rng), gray)
     except ProjectError as err:
         res.error = f"project rejected: {err}"
         return res
