@@ -54,9 +54,9 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
 sys.path.insert(0, str(REPO))
-from sv3dvision.core.auto import AutoParams, analyze_image  # noqa: E402
+from sv3dvision.app.analysis import AnalyzeOptions, analyze_document  # noqa: E402
+from sv3dvision.app.document import open_photo  # noqa: E402
 from sv3dvision.core.chessboard import CalibrationEstimate, calibrate_from_views, find_chessboard  # noqa: E402
-from sv3dvision.core.scene import CameraPrior  # noqa: E402
 from sv3dvision.io.camera_profile import profile_from_estimate, profile_ref, turned_profile  # noqa: E402
 from sv3dvision.io.migrations import CURRENT_VERSION  # noqa: E402
 from sv3dvision.io.project import (  # noqa: E402
@@ -322,18 +322,17 @@ class AnalyzeResult:
         )
 
 
-def run_analyze(photo: Photo) -> AnalyzeResult:
-    result = analyze_image(photo.gray, CameraPrior(), AutoParams(seed=0))
-    cal = result.calibration
-    warnings = [p.code for p in result.problems]
-    if cal is None:
+def run_analyze(photo: Photo, folder: Path) -> AnalyzeResult:
+    """``sv3dvision analyze PHOTO``'s camera (app.analysis: the extraction, then the solve of
+    the project it writes, the lens's σ included)."""
+    analysis = analyze_document(open_photo(folder / f"{photo.name}.jpg"), AnalyzeOptions())
+    out = analysis.summary or {}
+    cam = out.get("camera")
+    warnings = [p["code"] for p in out.get("problems", [])]
+    if cam is None:
         return AnalyzeResult(photo.name, None, None, None, warnings)
     return AnalyzeResult(
-        photo.name,
-        float(cal.f),
-        float(np.sqrt(cal.cov_intrinsics[0, 0])),
-        float(result.k1),
-        warnings,
+        photo.name, float(cam["focal_px"]), float(cam["focal_px_sigma"]), float(cam["k1"]), warnings
     )
 
 
@@ -378,14 +377,19 @@ def summarise(name: str, results: list[CaseResult], verbose: bool) -> dict:
 def summarise_analyze(results: list[AnalyzeResult], f_true: float, verbose: bool) -> dict:
     errs = [float("inf") if r.f is None else abs(r.f - f_true) / f_true for r in results]
     inside = [r.inside(f_true) for r in results]
+    outside = [r for r, b in zip(results, inside) if not b]
+    flagged = [r for r in outside if r.warnings]
     fig = {
         "focal_error_median": float(np.median(errs)),
         "inside": float(np.mean(inside)),
         "photos": len(results),
+        "outside": len(outside),
+        "outside_flagged": len(flagged),
     }
     print(
         f"  analyze focal error median {pct(fig['focal_error_median'])}, f inside its "
-        f"interval on {pct(fig['inside'])} of {len(results)} photos"
+        f"interval on {pct(fig['inside'])} of {len(results)} photos; of the "
+        f"{len(outside)} outside, {len(flagged)} carry a warning"
     )
     if verbose:
         for r, e, b in zip(results, errs, inside):
@@ -444,7 +448,7 @@ def main(argv=None) -> int:
         for case in args.cases:
             if case == "analyze":
                 figures[half][case] = summarise_analyze(
-                    [run_analyze(p) for p in members], cal_all.f, args.verbose
+                    [run_analyze(p, args.data) for p in members], cal_all.f, args.verbose
                 )
                 continue
             results = []
