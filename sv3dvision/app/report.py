@@ -323,7 +323,16 @@ def assumptions(project: Project, solution: Solution) -> list[str]:
                 f=fixed(known.focal_px, 1)
             )
         )
-    if known.k_sigma:
+    if known.profile is not None:
+        out.append(
+            translate(
+                "report",
+                "The camera is the calibration in the camera profile {file} (SHA-256 {sha}): "
+                "its focal length, principal point, k1 and k2 with their covariance, "
+                "propagated into every result.",
+            ).format(file=known.profile.path, sha=known.profile.sha256)
+        )
+    elif known.k_sigma:
         out.append(
             translate(
                 "report",
@@ -336,6 +345,20 @@ def assumptions(project: Project, solution: Solution) -> list[str]:
                 "report",
                 "The radial distortion was given and taken as exact: k1 = {k1}, k2 = {k2}.",
             ).format(k1=fixed(known.k1, 4), k2=fixed(known.k2, 4))
+        )
+    elif cam is not None and cam.k_sigma:  # the solver measured it (model.lens)
+        out.append(
+            translate(
+                "report",
+                "No lens distortion was entered: it was measured on the photograph "
+                "(k1 = {k1} ± {s1}, k2 = {k2} ± {s2}) and its uncertainty is propagated "
+                "into every result.",
+            ).format(
+                k1=fixed(cam.k1, 4),
+                s1=fixed(cam.k_sigma[0], 4),
+                k2=fixed(cam.k2, 4),
+                s2=fixed(cam.k_sigma[1], 4),
+            )
         )
     else:
         out.append(
