@@ -20,11 +20,13 @@ from PySide6.QtWidgets import (
     QLabel,
     QListWidget,
     QListWidgetItem,
+    QPushButton,
     QScrollArea,
     QVBoxLayout,
     QWidget,
 )
 
+from ..app.translate import translate
 from ..core.propagation import sigmas
 from ..core.report_dict import k_sigmas
 from .formatting import UNKNOWN, is_number, num, with_sigma
@@ -75,6 +77,8 @@ class CameraPanel(QWidget):
     """camera_change_requested(dict) : keyword arguments for ``commands.set_camera``."""
 
     camera_change_requested = Signal(dict)
+    # "Use calibration…": the window asks for a camera profile and applies it (one undo step)
+    use_calibration_requested = Signal()
 
     def __init__(self, parent=None):
         super().__init__(parent)
@@ -83,6 +87,7 @@ class CameraPanel(QWidget):
         self._solved_pp = None
         self._width = 0
         self._px_per_mm_exif = None
+        self._exif_focal = None  # the EXIF focal length as a prior (core.focal_prior)
 
         self.mode = QComboBox()
         self.mode.setMinimumWidth(80)
@@ -130,8 +135,25 @@ class CameraPanel(QWidget):
         )
         self.centre = {k: _value_label() for k in "XYZ"}
 
+        # the camera as a whole from a calibration, or the focal length from EXIF as a prior
+        self.use_calibration = QPushButton(translate("CameraPanel", "Use calibration…"))
+        self._calibration_tip = translate(
+            "CameraPanel",
+            "Use a camera profile written by 'sv3dvision calibrate': its focal length, "
+            "principal point, k1 and k2 with their covariance, propagated",
+        )
+        self.use_calibration.setToolTip(self._calibration_tip)
+        self.use_calibration.clicked.connect(self.use_calibration_requested)
+        self.use_exif = QPushButton(translate("CameraPanel", "Use EXIF focal"))
+        self.use_exif.setEnabled(False)
+        self.use_exif.clicked.connect(self._use_exif_focal)
+
         intr = QGroupBox("Intrinsics")
         f = QFormLayout(intr)
+        row = QHBoxLayout()
+        row.addWidget(self.use_calibration)
+        row.addWidget(self.use_exif)
+        f.addRow(row)
         f.addRow("Mode", self.mode)
         f.addRow("Used", self.mode_used)
         f.addRow("Focal length", self.focal)
@@ -191,6 +213,16 @@ class CameraPanel(QWidget):
         if not self._updating:
             self.camera_change_requested.emit(changes)
 
+    def _use_exif_focal(self) -> None:
+        prior = self._exif_focal
+        if prior is not None:  # a prior with its σ, not a fact; replaces a profile
+            self._emit(
+                focal_px=float(prior.focal_px),
+                focal_sigma_px=float(prior.sigma_px),
+                focal_source="exif",
+                profile=None,
+            )
+
     def _mode_changed(self, _):
         self._emit(mode=self.mode.currentData())
 
@@ -237,12 +269,28 @@ class CameraPanel(QWidget):
             self._updating = was
 
     # --- display -------------------------------------------------------------------------
-    def set_exif(self, exif, width: int) -> None:
-        """EXIF of the photo: its focal-plane resolution gives the focal length in mm."""
+    def set_exif(self, exif, width: int, height: int = 0) -> None:
+        """EXIF of the photo: its focal-plane resolution gives the focal length in mm, its
+        focal length (with the photo's ``height``) a prior for "Use EXIF focal"."""
         self._width = width
         self._px_per_mm_exif = None
         if exif is not None and exif.focal_plane_px_per_mm:
             self._px_per_mm_exif = exif.focal_plane_px_per_mm[0]
+        self._exif_focal = exif.focal_prior(width, height) if exif and width and height else None
+        self.use_exif.setEnabled(self._exif_focal is not None)
+        if self._exif_focal is not None:
+            prior = self._exif_focal
+            self.use_exif.setToolTip(
+                translate(
+                    "CameraPanel",
+                    "Use the focal length of the photo's EXIF, {f} ± {s} px ({source}), as a "
+                    "prior with its σ",
+                ).format(f=num(prior.focal_px, 1), s=num(prior.sigma_px, 1), source=prior.source)
+            )
+        else:
+            self.use_exif.setToolTip(
+                translate("CameraPanel", "The photo's EXIF gives no focal length")
+            )
         self._show_focal_mm()
 
     def _show_focal_mm(self) -> None:
@@ -289,6 +337,18 @@ class CameraPanel(QWidget):
                 self.k_sigma.setText(f"{num(ks[0], 5)} (estimated); k2 held at 0")
             elif ks:
                 self.k_sigma.setText(f"{num(ks[0], 5)}, {num(ks[1], 5)} (estimated)")
+            elif cam is not None and cam.k_sigma and not (cam_known.k1 or cam_known.k2):
+                # no lens given: the solver measured it on the photo (model.lens)
+                self.k_sigma.setText(
+                    translate(
+                        "CameraPanel", "k1 {k1} ± {s1}, k2 {k2} ± {s2} (measured on the photo)"
+                    ).format(
+                        k1=num(cam.k1, 4),
+                        s1=num(cam.k_sigma[0], 4),
+                        k2=num(cam.k2, 4),
+                        s2=num(cam.k_sigma[1], 4),
+                    )
+                )
             else:
                 self.k_sigma.setText(
                     "— (entered: exact)" if (cam_known.k1 or cam_known.k2) else "— (no distortion)"
@@ -296,6 +356,14 @@ class CameraPanel(QWidget):
             self.k_sigma.setToolTip(
                 "σ of k1, k2 when they were estimated from the lines (propagated into "
                 "every result); values typed in are taken as exact"
+            )
+            profile = cam_known.profile
+            self.use_calibration.setToolTip(
+                translate("CameraPanel", "In use: the camera profile {path} (SHA-256 {sha})").format(
+                    path=profile.path, sha=profile.sha256
+                )
+                if profile is not None
+                else self._calibration_tip
             )
         self.known_focal.setEnabled(self.lock_focal.isChecked())
         self.known_cx.setEnabled(self.lock_pp.isChecked())

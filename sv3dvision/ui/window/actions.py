@@ -17,6 +17,7 @@ from PySide6.QtWidgets import QLabel
 
 from ...core.rays import floor_point
 from .. import exports
+from ..camera_profile_use import use_calibration
 
 MAX_RECENT = 10
 
@@ -170,6 +171,7 @@ class ActionsMixin:
         i.delete_requested.connect(self.delete_lines)
         i.draw_toggled.connect(self._inspector_draw)
         self.camera_panel.camera_change_requested.connect(self._camera_change)
+        self.camera_panel.use_calibration_requested.connect(lambda: use_calibration(self))
         self.auto_panel.run_requested.connect(self.run_auto_extract)
         self.auto_panel.cancel_requested.connect(self.extractor.cancel)
         self.extractor.finished.connect(self._auto_finished)

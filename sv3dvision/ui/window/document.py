@@ -86,7 +86,9 @@ class DocumentMixin:
         self.banner.setVisible(bool(warnings))
         self.evidence.show_image(image_file, project_path, warnings)
         self.camera_panel.set_exif(
-            image_file.exif if image_file else None, project.image.width or 0
+            image_file.exif if image_file else None,
+            project.image.width or 0,
+            project.image.height or 0,
         )
         self._refresh_lines()
         self._refresh_solution()
