@@ -32,7 +32,7 @@ from ..model.autolines import apply_auto_lines, missing_axes
 from ..model.project import Project, camera_prior
 from ..resources import ResourceError
 from ..version import program_version
-from .lens import photo_lens_solver
+from .lens import document_solver
 
 if TYPE_CHECKING:
     from ..core.solve import Solution
@@ -159,7 +159,7 @@ def fill_missing_lines(
 
 def solve(project: Project, image: ImageFile | None = None) -> Solution:
     """The solution of ``project`` as it stands (what the window's controller computes,
-    with the solver of :func:`~sv3dvision.app.lens.photo_lens_solver`: a project that
+    with the solver of :func:`~sv3dvision.app.lens.document_solver`: a project that
     states no lens is solved with the lens of its photo ``image``, with σ and a warning);
     the solver's own failures are in ``Solution.problems`` (``ok`` False).
 
@@ -170,7 +170,7 @@ def solve(project: Project, image: ImageFile | None = None) -> Solution:
     from ..model.controller import Controller
 
     try:
-        controller = Controller(project, solver=photo_lens_solver(image))
+        controller = Controller(project, solver=document_solver(image))
     except GeometryError as err:
         raise DocumentError(
             f"the solver stopped on a case it does not handle ({err}); nothing "

@@ -1,8 +1,10 @@
-"""The solver of a document: a project that states no lens is solved with its photo's lens.
+"""The solver of a document: what ``measure``, ``export``, ``report`` and the window solve with.
 
-:func:`photo_lens_solver` is the one solver ``measure``, ``export``, ``report`` and the
-window use (:class:`sv3dvision.model.lens.PhotoLensSolver` over the document's photo), so
-they give the same lens, σ and warning for the same project.
+:func:`document_solver` is the one solver (so they give the same lens, σ and warnings
+for the same project): a project that states no lens is solved with its photo's lens
+(:class:`sv3dvision.model.lens.PhotoLensSolver`), and the clicks' σ is the one the
+references imply when it is larger than stated (:class:`sv3dvision.model.sigma0
+.ClickSigma0Solver`).
 """
 
 from __future__ import annotations
@@ -13,9 +15,12 @@ import numpy as np
 
 from ..io.image import ImageError, ImageFile
 from ..model.lens import PhotoLensSolver
+from ..model.sigma0 import ClickSigma0Solver
 
 
-def photo_lens_solver(image: ImageFile | Callable[[], ImageFile | None] | None) -> PhotoLensSolver:
+def document_solver(
+    image: ImageFile | Callable[[], ImageFile | None] | None,
+) -> ClickSigma0Solver:
     """The solver of a document whose photo is ``image`` (or a callable returning the
     current one, for a window whose photo may be located later; None: no photo)."""
 
@@ -28,4 +33,4 @@ def photo_lens_solver(image: ImageFile | Callable[[], ImageFile | None] | None) 
         except ImageError:
             return None
 
-    return PhotoLensSolver(gray)
+    return ClickSigma0Solver(PhotoLensSolver(gray))

@@ -7,7 +7,7 @@ import cv2
 import numpy as np
 
 from sv3dvision.app import document
-from sv3dvision.app.lens import photo_lens_solver
+from sv3dvision.app.lens import document_solver
 from sv3dvision.core.distortion import UNKNOWN_LENS_SIGMA_K1
 from sv3dvision.model.controller import Controller
 from sv3dvision.model.lens import LENS_ESTIMATED, LENS_UNKNOWN, PhotoLensSolver
@@ -36,7 +36,7 @@ def test_measure_of_hand_drawn_lines_with_no_lens_measures_it_on_the_photo(tmp_p
     assert 0 < sk1 < 0.05 and abs(cam["k1"] - -0.25) < 3 * sk1, (cam["k1"], sk1)
     assert doc.project.camera.k_sigma is None  # the project is not edited
     # the window's solver gives the same numbers for the same project
-    window = Controller(doc.project, solver=photo_lens_solver(lambda: doc.image)).solution
+    window = Controller(doc.project, solver=document_solver(lambda: doc.image)).solution
     assert window.as_dict() == solved.solution.as_dict()
 
 

@@ -63,14 +63,14 @@ class DocumentMixin:
     def _set_document(self, project, image_file, project_path, warnings) -> None:
         # imported here, not at start-up: the solver pulls in scipy.stats (~0.7 s), which
         # need not delay the window from appearing
-        from ...app.lens import photo_lens_solver
+        from ...app.lens import document_solver
         from ...model.controller import Controller
 
         if self._unsubscribe is not None:
             self._unsubscribe()
         self.extractor.cancel()
         # a project stating no lens is solved with its photo's (app.lens), as by measure
-        solver = photo_lens_solver(lambda: self.image_file)
+        solver = document_solver(lambda: self.image_file)
         self.controller = Controller(project, auto_solve=False, solver=solver)
         self._unsubscribe = self.controller.subscribe(self._on_change)
         self.project_path = project_path
