@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -34,6 +34,9 @@ from .document import (
     save_project_file,
     solve,
 )
+
+if TYPE_CHECKING:
+    from ..core.solve import Solution
 
 
 @dataclass(frozen=True)
@@ -185,10 +188,11 @@ def _as_measure_solves_it(out: dict[str, Any], project: Project, image: ImageFil
     keeps the extraction's and says so."""
     if out.get("camera") is None:
         return
+    solution: Solution | None = None
     try:
         solution = solve(project, image)
     except DocumentError as err:
-        solution, why = None, str(err)
+        why = str(err)
     else:
         why = "; ".join(p.message for p in solution.problems if p.severity == "error")
     if solution is None or solution.camera is None:

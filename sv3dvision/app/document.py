@@ -32,7 +32,6 @@ from ..model.autolines import apply_auto_lines, missing_axes
 from ..model.project import Project, camera_prior
 from ..resources import ResourceError
 from ..version import program_version
-from .lens import document_solver
 
 if TYPE_CHECKING:
     from ..core.solve import Solution
@@ -168,6 +167,7 @@ def solve(project: Project, image: ImageFile | None = None) -> Solution:
     problems, so this is a program error to report, in words."""
     # imported here: the solver pulls in scipy.stats (~0.7 s), which need not delay a window
     from ..model.controller import Controller
+    from .lens import document_solver
 
     try:
         controller = Controller(project, solver=document_solver(image))

@@ -17,6 +17,7 @@ from __future__ import annotations
 import threading
 from collections.abc import Callable
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -24,8 +25,10 @@ from ..core.distortion import UNKNOWN_LENS_SIGMA_K1, DistortionEstimate, lens_fo
 from ..core.problems import Problem
 from ..core.scene import CameraPrior, SceneInputs
 from ..core.segments import detect_segments
-from ..core.solve import Solution, solve_scene
 from .project import Project, scene_inputs
+
+if TYPE_CHECKING:
+    from ..core.solve import Solution
 
 # rounds of (solve for f with the current lens, estimate the lens with that f): k1 is on
 # coordinates normalised by f, and f depends on the lens
@@ -34,6 +37,14 @@ LENS_ESTIMATED = "lens_estimated"
 LENS_UNKNOWN = "lens_unknown"
 WHERE = "camera.k1"
 ADVICE = "give k1, k2 (with camera.k_sigma) or a camera profile from 'sv3dvision calibrate'"
+
+
+def _solve_scene() -> Callable[[SceneInputs], Solution]:
+    # imported when needed: the solver pulls in scipy.stats (~0.7 s), which need not delay
+    # the window's start
+    from ..core.solve import solve_scene
+
+    return solve_scene
 
 
 def prior_lens_unknown(prior: CameraPrior) -> bool:
@@ -85,17 +96,18 @@ def unknown_lens_prior(why: str) -> DistortionEstimate:
 def estimate_lens(
     inputs: SceneInputs,
     segments: np.ndarray,
-    points: list,
-    solver: Callable[[SceneInputs], Solution] = solve_scene,
+    points: list[np.ndarray],
+    solver: Callable[[SceneInputs], Solution] | None = None,
 ) -> DistortionEstimate:
     """The lens of ``inputs``' lines from the photo's ``segments`` (N, 4) and their edge
     ``points`` (:func:`~sv3dvision.core.segments.detect_segments`); see the module doc."""
+    solve = solver or _solve_scene()
     W, H = int(inputs.width), int(inputs.height)
     lines = {a: np.asarray(s, float).reshape(-1, 4) for a, s in inputs.lines.items() if len(s) >= 2}
     est = DistortionEstimate()
     work = inputs
     for _ in range(ROUNDS):
-        cam = solver(work).camera
+        cam = solve(work).camera
         f = cam.f if cam is not None else 0.9 * max(W, H)
         cx, cy = (cam.cx, cam.cy) if cam is not None else ((W - 1) / 2.0, (H - 1) / 2.0)
         est = lens_for_drawn_lines(segments, points, lines, f, cx, cy, max(W, H))
@@ -129,12 +141,12 @@ class PhotoLensSolver:
     def __init__(
         self,
         photo: Callable[[], np.ndarray | None],
-        solver: Callable[[SceneInputs], Solution] = solve_scene,
+        solver: Callable[[SceneInputs], Solution] | None = None,
     ):
         self._photo = photo
-        self._solver = solver
+        self._solver: Callable[[SceneInputs], Solution] = solver or _solve_scene()
         self._lock = threading.Lock()
-        self._segments: tuple[int, np.ndarray, list] | None = None
+        self._segments: tuple[int, np.ndarray, list[np.ndarray]] | None = None
         self._last: tuple[bytes, DistortionEstimate] | None = None
 
     def lens(self, inputs: SceneInputs) -> DistortionEstimate:

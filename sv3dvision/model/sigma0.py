@@ -15,12 +15,15 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..core.problems import Problem
 from ..core.scene import MeasurementSpec, SceneInputs
-from ..core.solve import Solution
+
+if TYPE_CHECKING:
+    from ..core.solve import Solution
 
 CLICK_SIGMA0 = "click_sigma0"
 # leave-one-out costs one solve per reference: beyond this many, the σ0 is not computed

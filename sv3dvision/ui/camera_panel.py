@@ -359,9 +359,9 @@ class CameraPanel(QWidget):
             )
             profile = cam_known.profile
             self.use_calibration.setToolTip(
-                translate("CameraPanel", "In use: the camera profile {path} (SHA-256 {sha})").format(
-                    path=profile.path, sha=profile.sha256
-                )
+                translate(
+                    "CameraPanel", "In use: the camera profile {path} (SHA-256 {sha})"
+                ).format(path=profile.path, sha=profile.sha256)
                 if profile is not None
                 else self._calibration_tip
             )

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from dataclasses import fields
 from pathlib import Path
+from typing import Any
 
 from ..app.translate import translate
 from ..io.camera_profile import CameraProfileError, use_camera_profile
@@ -13,7 +14,7 @@ from ..model import commands
 PROFILE_FILTER = "Camera profiles (*.json);;All files (*)"
 
 
-def use_calibration(window) -> bool:
+def use_calibration(window: Any) -> bool:
     """Ask ``window`` (its ``prompts``, ``controller`` and ``apply``) for a camera profile
     and make the project use it; an unusable profile (wrong photo size, not a profile) is
     an error message and nothing changes. True when the profile was applied."""

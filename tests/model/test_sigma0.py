@@ -46,7 +46,9 @@ def test_clicks_as_noisy_as_stated_keep_their_sigma():
     assert s0 < 1.0
     solved = ClickSigma0Solver(solve_scene)(inp)
     assert not [p for p in solved.problems if p.code == CLICK_SIGMA0]
-    assert [m.sigma for m in solved.measurements] == [m.sigma for m in solve_scene(inp).measurements]
+    assert [m.sigma for m in solved.measurements] == [
+        m.sigma for m in solve_scene(inp).measurements
+    ]
 
 
 def test_one_reference_has_no_redundancy():
