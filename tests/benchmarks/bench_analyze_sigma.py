@@ -90,7 +90,7 @@ def main(argv=None) -> int:
             d
             for d in (
                 os.path.join(SHARED, "data", "yud"),
-                os.path.join(HERE, *[".."] * 5, "shared/data/yud"),
+                os.path.join(HERE, *[".."] * 4, "shared", "data", "yud"),
             )
             if os.path.isdir(d)
         ),
