@@ -158,8 +158,11 @@ class PhotoLensSolver:
             )
             if self._last is not None and self._last[0] == key:
                 return self._last[1]
-            gray = self._photo()
-            if gray is None:
+            directions = sum(len(v) >= 2 for v in inputs.lines.values())
+            gray = self._photo() if directions >= 2 else None
+            if directions < 2:  # nothing to solve yet: no need to read the photo's segments
+                est = unknown_lens_prior("fewer than two directions have two lines")
+            elif gray is None:
                 est = unknown_lens_prior("the photo cannot be read")
             else:
                 if self._segments is None or self._segments[0] != id(gray):
