@@ -72,3 +72,16 @@ def test_use_exif_focal_is_a_prior_with_its_sigma_in_one_undo_step(make_window, 
     assert (cam.focal_px, cam.focal_sigma_px, cam.focal_source) == (1234.5, 40.0, "exif")
     w.controller.undo()
     assert w.controller.project.camera == before
+
+
+def test_no_lens_given_the_window_measures_it_on_the_photo(make_window, sample):
+    # the window solves with the same solver as measure: never k1 = 0 taken as exact
+    from sv3dvision.model.commands import set_camera
+
+    w = _open(make_window, sample)
+    w.controller.apply(set_camera(k1=0.0, k2=0.0, k_sigma=None))
+    settle(w)
+    sol = w.controller.solution
+    assert sol.camera.k_sigma is not None and sol.camera.k_sigma[0] > 0
+    assert sol.problems[0].code == "lens_estimated"
+    assert "measured on the photo" in w.camera_panel.k_sigma.text()
