@@ -10,6 +10,12 @@ Units: the solver's unit codes (``m``, ``m^2``, ``deg``, ``px``) are shown as th
 m, m², °, px; :class:`UnitIntroducer` adds the unit's name in words the first time a
 document uses it ("m (metres)").
 
+Display unit: the screen may show lengths in m, cm, mm, ft or in (areas in the square of
+it), a setting of the GUI (:func:`set_display_unit`; the window reads it from QSettings).
+Only the ``shown*`` functions use it; the project, the exports and the **report stay in
+metres** (SI), so that two reports of one project are the same whoever's screen settings
+made them. Angles and pixels are never converted.
+
 Axes: one colour per scene axis (X red, Y green, Z blue), as RGB 0-255, for the canvas,
 the 3-D view and the report figures.
 
@@ -40,6 +46,13 @@ __all__ = [
     "UnitIntroducer",
     "axis_hex",
     "axis_bgr",
+    "set_display_unit",
+    "display_unit",
+    "to_display",
+    "shown",
+    "shown_texts",
+    "shown_interval",
+    "shown_unit",
 ]
 
 UNKNOWN = "—"
@@ -54,12 +67,53 @@ UNIT_SYMBOLS = {
     "°": "°",
     "px": "px",
     "": "",
+    "cm": "cm",
+    "mm": "mm",
+    "ft": "ft",
+    "in": "in",
+    "cm^2": "cm²",
+    "mm^2": "mm²",
+    "ft^2": "ft²",
+    "in^2": "in²",
 }
 # decimals for a value shown without σ (unknown or exact), by symbol
-DEFAULT_DECIMALS = {"m": 3, "m²": 3, "°": 1, "px": 1, "": 4}
+DEFAULT_DECIMALS = {
+    "m": 3,
+    "m²": 3,
+    "°": 1,
+    "px": 1,
+    "": 4,
+    "cm": 1,
+    "mm": 0,
+    "ft": 3,
+    "in": 2,
+    "cm²": 0,
+    "mm²": 0,
+    "ft²": 2,
+    "in²": 1,
+}
 # the finest decimal shown, by symbol (0.1 mm, 0.001°, 0.01 px): a σ far below it (a point
 # fixed by its construction, σ ~ 1e-12 m) says "exact", not 14 decimals
-MAX_DECIMALS = {"m": 4, "m²": 4, "°": 3, "px": 2, "": 6}
+# (about 0.1 mm and 1 cm² in every length and area unit)
+MAX_DECIMALS = {
+    "m": 4,
+    "m²": 4,
+    "°": 3,
+    "px": 2,
+    "": 6,
+    "cm": 2,
+    "mm": 1,
+    "ft": 4,
+    "in": 3,
+    "cm²": 0,
+    "mm²": -2,
+    "ft²": 3,
+    "in²": 1,
+}
+# metres per display unit (app.units.METRES_PER, repeated: presentation imports nothing of
+# the entry side); a test checks that the two agree
+_METRES_PER = {"m": 1.0, "cm": 0.01, "mm": 0.001, "ft": 0.3048, "in": 0.0254}
+_display = {"length": "m"}
 SIGNIFICANT_DIGITS = 2  # of σ
 
 # X red, Y green, Z blue (the canvas' colours; light enough on a dark photo)
@@ -74,6 +128,20 @@ def _unit_names() -> dict[str, tuple[str, str]]:
         "m²": (translate("units", "square metre"), translate("units", "square metres")),
         "°": (translate("units", "degree"), translate("units", "degrees")),
         "px": (translate("units", "pixel"), translate("units", "pixels")),
+        "cm": (translate("units", "centimetre"), translate("units", "centimetres")),
+        "mm": (translate("units", "millimetre"), translate("units", "millimetres")),
+        "ft": (translate("units", "foot"), translate("units", "feet")),
+        "in": (translate("units", "inch"), translate("units", "inches")),
+        "cm²": (
+            translate("units", "square centimetre"),
+            translate("units", "square centimetres"),
+        ),
+        "mm²": (
+            translate("units", "square millimetre"),
+            translate("units", "square millimetres"),
+        ),
+        "ft²": (translate("units", "square foot"), translate("units", "square feet")),
+        "in²": (translate("units", "square inch"), translate("units", "square inches")),
     }
 
 
@@ -214,3 +282,60 @@ def axis_bgr(axis: str) -> tuple[int, int, int]:
     """The axis colour in OpenCV's BGR order."""
     r, g, b = AXIS_RGB.get(axis, OTHER_RGB)
     return (b, g, r)
+
+
+def set_display_unit(unit: str) -> None:
+    """Show lengths on screen in ``unit`` (m, cm, mm, ft, in) and areas in its square.
+    An unknown unit is refused (ValueError); the report is not affected."""
+    if unit not in _METRES_PER:
+        raise ValueError(f"unknown length unit {unit!r}")
+    _display["length"] = unit
+
+
+def display_unit() -> str:
+    """The length unit the screen shows (``"m"`` unless :func:`set_display_unit` said)."""
+    return _display["length"]
+
+
+def to_display(value: Any, sigma: Any, unit: str, display: str | None = None) -> tuple:
+    """``(value, sigma, unit)`` in the display unit (``display``, or the setting): metres
+    become ``display``, square metres its square; other units and unknowns pass through.
+
+    >>> to_display(0.914, 0.002, "m", "cm")
+    (91.4, 0.2, 'cm')
+    """
+    d = display or _display["length"]
+    sym = unit_symbol(unit)
+    if d == "m" or sym not in ("m", "m²"):
+        return value, sigma, unit
+    f = _METRES_PER[d] ** (2 if sym == "m²" else 1)
+
+    def conv(x: Any) -> Any:
+        return float(f"{float(x) / f:.12g}") if is_number(x) else x
+
+    return conv(value), conv(sigma), d if sym == "m" else f"{d}^2"
+
+
+def shown(value: Any, sigma: Any = None, unit: str = "", digits: int | None = None) -> str:
+    """:func:`with_sigma` in the display unit (the screen: table, canvas, 3-D labels)."""
+    v, s, u = to_display(value, sigma, unit)
+    return with_sigma(v, s, u, None if u != unit else digits)
+
+
+def shown_texts(
+    value: Any, sigma: Any, unit: str = "", digits: int | None = None, signed: bool = False
+) -> tuple[str, str]:
+    """:func:`value_sigma_texts` in the display unit."""
+    v, s, u = to_display(value, sigma, unit)
+    return value_sigma_texts(v, s, u, None if u != unit else digits, signed)
+
+
+def shown_interval(value: Any, sigma: Any, unit: str = "", digits: int | None = None) -> str:
+    """:func:`interval_text` in the display unit."""
+    v, s, u = to_display(value, sigma, unit)
+    return interval_text(v, s, u, None if u != unit else digits)
+
+
+def shown_unit(unit: str | None) -> str:
+    """The symbol of ``unit`` in the display unit (``m`` -> ``ft``, ``m^2`` -> ``ft²``)."""
+    return unit_symbol(to_display(None, None, unit or "")[2])

@@ -10,9 +10,6 @@ from PySide6.QtCore import QPointF, QRectF, Qt
 from PySide6.QtGui import QColor, QPainter, QPen, QPolygonF
 from PySide6.QtWidgets import (
     QComboBox,
-    QDialog,
-    QDialogButtonBox,
-    QDoubleSpinBox,
     QFormLayout,
     QGraphicsObject,
     QLabel,
@@ -20,7 +17,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from ..model.project import Reference
+from .reference_dialog import ReferenceDialog  # noqa: F401 - the dialog moved there
 
 if TYPE_CHECKING:
     from .measure_tools import MeasureTools
@@ -83,63 +80,6 @@ class MeasureOverlay(QGraphicsObject):
             r = 4.0 / scale
             u, v = preview[-1]
             painter.drawEllipse(QPointF(u, v), r, r)
-
-
-class ReferenceDialog(QDialog):
-    """Two points, the known length between them (m) and its σ (m)."""
-
-    def __init__(
-        self,
-        point_names: list[str],
-        first: str | None = None,
-        second: str | None = None,
-        length: float = 1.0,
-        sigma: float = 0.002,
-        parent: QWidget | None = None,
-    ):
-        super().__init__(parent)
-        self.setWindowTitle("Reference distance")
-        self.a, self.b = QComboBox(self), QComboBox(self)
-        for box, name in ((self.a, first), (self.b, second)):
-            box.addItems(point_names)
-            if name in point_names:
-                box.setCurrentText(name)
-        self.length = QDoubleSpinBox(self)
-        self.length.setRange(0.0001, 100000.0)
-        self.length.setDecimals(4)
-        self.length.setSuffix(" m")
-        self.length.setValue(length)
-        self.sigma = QDoubleSpinBox(self)
-        self.sigma.setRange(0.0, 1000.0)
-        self.sigma.setDecimals(4)
-        self.sigma.setSuffix(" m")
-        self.sigma.setValue(sigma)
-        self.sigma.setToolTip("standard deviation of the length (e.g. 0.002 m for a tape)")
-        self.error = QLabel(self)
-        self.error.setStyleSheet("color: #b00")
-        form = QFormLayout(self)
-        form.addRow("From point", self.a)
-        form.addRow("To point", self.b)
-        form.addRow("Length", self.length)
-        form.addRow("σ", self.sigma)
-        form.addRow(self.error)
-        buttons = QDialogButtonBox(QDialogButtonBox.Ok | QDialogButtonBox.Cancel, parent=self)
-        buttons.accepted.connect(self._accept)
-        buttons.rejected.connect(self.reject)
-        form.addRow(buttons)
-
-    def reference(self) -> Reference:
-        return Reference(
-            (self.a.currentText(), self.b.currentText()),
-            float(self.length.value()),
-            float(self.sigma.value()),
-        )
-
-    def _accept(self) -> None:
-        if self.a.currentText() == self.b.currentText():
-            self.error.setText("choose two different points")
-            return
-        self.accept()
 
 
 class ConstraintEditor(QWidget):

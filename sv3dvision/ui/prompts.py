@@ -38,8 +38,12 @@ class Prompts(Protocol):
     def report_fields(self, case: str, title: str, examiner: str) -> tuple[str, str, str] | None:
         """The report's case, title and examiner (the last ones given as defaults), or None."""
 
-    def reference(self, point_names: list[str], first: str | None, second: str | None) -> Any:
-        """A :class:`~sv3dvision.model.project.Reference` (two points, length, σ), or None."""
+    def reference(
+        self, point_names: list[str], first: str | None, second: str | None, current=None
+    ) -> Any:
+        """A :class:`~sv3dvision.model.project.Reference` (two points, length and σ in
+        metres, source), or None. ``current``: the reference being edited (its values are
+        shown), or None for a new one (nothing pre-filled)."""
 
     def face_name(self, default: str, taken: set[str]) -> str | None:
         """The name of a new face (``taken``: names in use), or None."""
@@ -117,10 +121,23 @@ class QtPrompts:
         dialog = ReportDialog(case, title, examiner, parent=self.parent)
         return dialog.fields() if dialog.exec() else None
 
-    def reference(self, point_names: list[str], first: str | None, second: str | None):
-        from .measure_tools import ReferenceDialog
+    def reference(
+        self, point_names: list[str], first: str | None, second: str | None, current=None
+    ):
+        from .reference_dialog import ReferenceDialog
 
-        dialog = ReferenceDialog(point_names, first, second, parent=self.parent)
+        if current is None:
+            dialog = ReferenceDialog(point_names, first, second, parent=self.parent)
+        else:
+            dialog = ReferenceDialog(
+                point_names,
+                first,
+                second,
+                current.length,
+                current.sigma,
+                parent=self.parent,
+                source=current.source,
+            )
         return dialog.reference() if dialog.exec() else None
 
     def face_name(self, default: str, taken: set[str]) -> str | None:
@@ -291,8 +308,10 @@ class ScriptedPrompts:
     def report_fields(self, case, title, examiner):
         return self._answer("report_fields", case, title, examiner)
 
-    def reference(self, point_names, first, second):
-        return self._answer("reference", point_names, first, second)
+    def reference(self, point_names, first, second, current=None):
+        if current is None:  # the scripts written before references could be edited
+            return self._answer("reference", point_names, first, second)
+        return self._answer("reference", point_names, first, second, current)
 
     def face_name(self, default, taken):
         return self._answer("face_name", default, taken)

@@ -91,3 +91,41 @@ def test_the_95_factor_is_typed_once():
         text=True,
     )
     assert r.stdout.split() == ["sv3dvision/core/statistics.py"]
+
+
+@pytest.fixture
+def display_unit():
+    """Set the display unit for one test and put metres back."""
+    yield pr.set_display_unit
+    pr.set_display_unit("m")
+
+
+@pytest.mark.parametrize(
+    "unit, length, area",
+    [
+        ("m", "2.44 ± 0.20 m", "3.200 ± 0.040 m²"),
+        ("cm", "244 ± 20 cm", "32000 ± 400 cm²"),
+        ("mm", "2440 ± 200 mm", "3200000 ± 40000 mm²"),
+        ("ft", "8.00 ± 0.67 ft", "34.44 ± 0.43 ft²"),
+        ("in", "96.0 ± 8.1 in", "4960 ± 62 in²"),
+    ],
+)
+def test_the_display_unit_converts_lengths_and_areas_only(display_unit, unit, length, area):
+    display_unit(unit)
+    assert pr.shown(2.4372, 0.2048, "m") == length
+    assert pr.shown(3.2, 0.04, "m^2") == area
+    assert pr.shown(89.9712, 0.3456, "deg") == "89.97 ± 0.35°"  # angles never converted
+    assert pr.shown(1321.334, 4.1, "px") == "1321.3 ± 4.1 px"
+    assert pr.shown_unit("m") == unit and pr.shown_unit("m^2") == f"{unit}²"
+    # the report's functions stay in metres whatever the screen shows
+    assert pr.with_sigma(2.4372, 0.2048, "m") == "2.44 ± 0.20 m"
+
+
+def test_the_display_unit_in_words_and_unknown_units_refused(display_unit):
+    display_unit("ft")
+    intro = pr.UnitIntroducer()
+    assert intro(pr.to_display(1.0, None, "m")[2]) == "ft (feet)"
+    assert pr.unit_words("in^2") == "square inches"
+    with pytest.raises(ValueError):
+        pr.set_display_unit("furlong")
+    assert pr.display_unit() == "ft"

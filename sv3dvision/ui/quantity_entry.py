@@ -1,0 +1,116 @@
+"""A length entry a person cannot misread: text, a unit box and, live, the value understood.
+
+The text is read by :func:`sv3dvision.app.units.parse_length` (``.`` and ``,`` are both the
+decimal mark, whatever the system locale; a unit typed after the number wins over the unit
+box). Below the field the entry says what it understood, ``= 0.914 m``, or why it cannot
+read the text, in red. :meth:`QuantityEntry.metres` is None until the text is valid: a
+dialog built on it refuses OK until then. The entry starts empty unless given a value.
+"""
+
+from __future__ import annotations
+
+from PySide6.QtCore import Signal
+from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QLineEdit, QVBoxLayout, QWidget
+
+from ..app.presentation import display_unit
+from ..app.translate import translate
+from ..app.units import LENGTH_UNITS, Length, UnitsError, parse_length, to_unit
+
+__all__ = ["QuantityEntry", "metres_text"]
+
+OK_STYLE = "color: #2a6a2a"
+ERROR_STYLE = "color: #b00"
+
+
+def metres_text(metres: float) -> str:
+    """Metres with every digit that matters and no float noise (``0.9144``, ``0.002``)."""
+    return f"{metres:.10g} m"
+
+
+def _typed_text(value: float) -> str:
+    return f"{value:.10g}"
+
+
+class QuantityEntry(QWidget):
+    """One length: a line edit, a unit box (m, cm, mm, ft, in) and the value understood.
+
+    allow_zero : 0 is valid (a standard deviation; lengths must be > 0).
+    unit : the unit box's first choice (default: the display unit of the screen).
+    ``changed`` is emitted at every edit, with the metres or None.
+    """
+
+    changed = Signal(object)
+
+    def __init__(
+        self,
+        value_m: float | None = None,
+        allow_zero: bool = False,
+        unit: str | None = None,
+        placeholder: str = "",
+        parent: QWidget | None = None,
+    ):
+        super().__init__(parent)
+        self.allow_zero = allow_zero
+        self.edit = QLineEdit(self)
+        self.edit.setPlaceholderText(placeholder)
+        self.unit = QComboBox(self)
+        self.unit.addItems(list(LENGTH_UNITS))
+        self.unit.setToolTip(translate("QuantityEntry", "The unit of a number typed without one"))
+        self.unit.setCurrentText(unit if unit in LENGTH_UNITS else display_unit())
+        self.understood = QLabel(self)
+        self.understood.setWordWrap(True)
+        row = QHBoxLayout()
+        row.setContentsMargins(0, 0, 0, 0)
+        row.addWidget(self.edit, 1)
+        row.addWidget(self.unit)
+        box = QVBoxLayout(self)
+        box.setContentsMargins(0, 0, 0, 0)
+        box.addLayout(row)
+        box.addWidget(self.understood)
+        self._length: Length | None = None
+        self._error = ""
+        self.edit.textChanged.connect(self._update)
+        self.unit.currentTextChanged.connect(self._update)
+        if value_m is not None:
+            self.set_metres(value_m)
+        self._update()
+
+    def set_metres(self, metres: float) -> None:
+        """Show ``metres`` in the unit box's unit (editing an existing value)."""
+        self.edit.setText(_typed_text(to_unit(float(metres), self.unit.currentText())))
+
+    def metres(self) -> float | None:
+        """The length understood, in metres, or None while the text is not a valid length."""
+        return None if self._length is None else self._length.metres
+
+    def error(self) -> str:
+        """Why the text is not a length ("" when it is)."""
+        return self._error
+
+    def _update(self, *_args) -> None:
+        text = self.edit.text()
+        try:
+            self._length = parse_length(text, self.unit.currentText(), self.allow_zero)
+            self._error = ""
+        except UnitsError as e:
+            self._length, self._error = None, str(e)
+        if self._length is None:
+            self.understood.setStyleSheet(ERROR_STYLE)
+            self.understood.setText(self._error)
+        else:
+            self.understood.setStyleSheet(OK_STYLE)
+            self.understood.setText(self.understood_text())
+        self.changed.emit(self.metres())
+
+    def understood_text(self) -> str:
+        """``= 0.914 m``, or ``= 36 in = 0.9144 m`` for another unit ("" when invalid)."""
+        length = self._length
+        if length is None:
+            return ""
+        if length.unit == "m":
+            return translate("QuantityEntry", "= {metres}").format(
+                metres=metres_text(length.metres)
+            )
+        return translate("QuantityEntry", "= {typed} {unit} = {metres}").format(
+            typed=_typed_text(length.value), unit=length.unit, metres=metres_text(length.metres)
+        )

@@ -1,0 +1,85 @@
+"""app.reference_checks: residuals of several references, and the warnings for a reference
+outside 1 mm - 1 km, one that disagrees with the others' scale, and a scale that puts the
+camera implausibly high."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from sv3dvision.app.document import solve
+from sv3dvision.app.reference_checks import range_warning, reference_rows
+from sv3dvision.io.project import load_project
+from sv3dvision.model.project import Reference
+from sv3dvision.resources import resource_path
+
+TRUTH = json.loads(resource_path("samples", "room.truth.json").read_text(encoding="utf-8"))
+
+
+def true_length(a: str, b: str) -> float:
+    pa, pb = (np.array(TRUTH["points"][n]["world"]) for n in (a, b))
+    return float(np.linalg.norm(pa - pb))
+
+
+@pytest.fixture
+def sample():
+    return load_project(resource_path("samples", "room.project.json"), with_image=False).project
+
+
+def test_one_good_reference_has_no_warning_and_a_zero_residual(sample):
+    rows = reference_rows(sample, solve(sample))
+    assert len(rows) == 1 and rows[0].warnings == []
+    assert rows[0].computed == pytest.approx(0.8647) and abs(rows[0].residual) < 1e-9
+    assert rows[0].scale_ratio is None
+
+
+def test_a_second_true_reference_agrees_and_gets_a_residual(sample):
+    rug = true_length("rug_0", "rug_1")
+    sample.references.append(Reference(("rug_0", "rug_1"), rug, 0.002, "tape"))
+    rows = reference_rows(sample, solve(sample))
+    assert [r.warnings for r in rows] == [[], []]
+    for r in rows:
+        assert r.residual == pytest.approx(r.computed - r.reference.length)
+        assert abs(r.residual) < 0.02  # click noise on the sample, not a slip
+        assert 0.97 < r.scale_ratio < 1.03
+
+
+@pytest.mark.parametrize("factor", [10.0, 2.54, 1 / 3.2808])
+def test_a_reference_typed_in_the_wrong_unit_is_flagged_not_the_others(sample, factor):
+    sample.references.append(Reference(("rug_0", "rug_1"), true_length("rug_0", "rug_1"), 0.002))
+    sample.references.append(
+        Reference(
+            ("cabinet_front_BL", "cabinet_front_BR"),
+            factor * true_length("cabinet_front_BL", "cabinet_front_BR"),
+            0.002,
+        )
+    )
+    rows = reference_rows(sample, solve(sample))
+    assert [bool(r.warnings) for r in rows] == [False, False, True]
+    assert "times that of the other references" in rows[2].warnings[0]
+    assert rows[2].scale_ratio == pytest.approx(factor, rel=0.05)
+
+
+def test_a_thousandfold_slip_inside_the_range_is_caught_by_the_camera_height(sample):
+    sample.references[0].length = 864.7  # "0,8647" read as 864.7 (issue 14, item 4)
+    rows = reference_rows(sample, solve(sample))
+    # 864.7 m is a plausible length by itself; the camera 1.6 km up is not
+    assert rows[0].warnings == [
+        "The references put the camera 1600.000 m above the floor: check their lengths and units."
+    ]
+
+
+def test_a_length_outside_1_mm_to_1_km_warns(sample):
+    sample.references[0].length = 8647.0
+    rows = reference_rows(sample, solve(sample))
+    assert "outside 1 mm – 1 km" in rows[0].warnings[0] and len(rows[0].warnings) == 2
+    assert range_warning(0.0005) and range_warning(0.001) is None and range_warning(1000.0) is None
+    assert range_warning(1000.5)
+
+
+def test_without_a_solution_only_the_range_is_checked(sample):
+    sample.references[0].length = 0.0001
+    rows = reference_rows(sample, None)
+    assert rows[0].computed is None and len(rows[0].warnings) == 1
