@@ -656,8 +656,9 @@ def build_report(
             )
 
     parts.append(_section(_t("Reference distances")))
-    h, rows = tables.references_table(project)
-    parts.append(_table(h, rows, units, tables.WIDTHS["references"]) if rows else _para("None."))
+    h, rows = tables.references_table(project, solution)
+    widths = tables.references_widths(len(h))
+    parts.append(_table(h, rows, units, widths) if rows else _para("None."))
 
     parts.append(_section(_t("3-D points")))
     h, rows = tables.points_table(project, solution)

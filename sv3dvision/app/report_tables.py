@@ -135,6 +135,9 @@ _FOR_LUPDATE = (
     QT_TRANSLATE_NOOP("report", "length"),
     QT_TRANSLATE_NOOP("report", "source"),
     QT_TRANSLATE_NOOP("report", "given"),
+    QT_TRANSLATE_NOOP("report", "computed"),
+    QT_TRANSLATE_NOOP("report", "check"),
+    QT_TRANSLATE_NOOP("report", "OK"),
     QT_TRANSLATE_NOOP("report", "parameter"),
     QT_TRANSLATE_NOOP("report", "how obtained"),
     QT_TRANSLATE_NOOP("report", "direction"),
@@ -224,14 +227,45 @@ def points_table(project: Project, solution: Solution) -> Table:
     return header, rows
 
 
-def references_table(project: Project) -> Table:
-    header = tuple(_c(h) for h in ("between", "length", "σ", "unit", "source"))
+def references_table(project: Project, solution: Solution | None = None) -> Table:
+    """Each scale reference: its points, given length, σ, unit and source; with two or more
+    references and a solution, the length computed between its points and the residual
+    (computed − given, m); a "check" column when a plausibility check
+    (:mod:`sv3dvision.app.reference_checks`) doubts one. Metres, whatever the screen shows.
+    """
+    from .reference_checks import reference_rows
+
+    checked = reference_rows(project, solution)
+    several = len(checked) >= 2 and any(r.computed is not None for r in checked)
+    doubtful = any(r.warnings for r in checked)
+    names = ["between", "length", "σ", "unit", "source"]
+    names += ["computed", "residual"] if several else []
+    names += ["check"] if doubtful else []
+    header = tuple(_c(h) for h in names)
     rows = []
-    for r in project.references:
+    for row in checked:
+        r = row.reference
         v, s = value_sigma_texts(r.length, r.sigma, "m")
         source = getattr(r, "source", None) or _c("not recorded in the project")
-        rows.append((f"{r.points[0]} – {r.points[1]}", v, s, "m", source))
+        cells = [f"{r.points[0]} – {r.points[1]}", v, s, "m", source]
+        if several:
+            sigma = r.sigma or None
+            cells.append(value_sigma_texts(row.computed, sigma, "m")[0])
+            cells.append(value_sigma_texts(row.residual, sigma, "m", signed=True)[0])
+        if doubtful:
+            cells.append(" ".join(row.warnings) or _c("OK"))
+        rows.append(tuple(cells))
     return header, rows
+
+
+def references_widths(n_columns: int) -> tuple[int, ...]:
+    """Relative column widths (%) of :func:`references_table` with ``n_columns`` columns."""
+    return {
+        5: WIDTHS["references"],
+        6: (18, 10, 8, 6, 24, 34),
+        7: (20, 11, 9, 6, 28, 13, 13),
+        8: (14, 9, 8, 5, 18, 10, 10, 26),
+    }[n_columns]
 
 
 def _how(given: bool, held: bool = False) -> str:

@@ -27,7 +27,7 @@ from PySide6.QtWidgets import (
 
 from ..core.propagation import sigmas
 from ..core.report_dict import k_sigmas
-from .formatting import UNKNOWN, is_number, num, with_sigma
+from .formatting import UNKNOWN, is_number, num, shown, with_sigma
 
 MODES = (
     ("auto", "Automatic", "3-VP when the three VPs are finite and well conditioned, else 2-VP"),
@@ -315,7 +315,7 @@ class CameraPanel(QWidget):
             if cam.C is not None:
                 sc = sigmas(cam.cov_C) if cam.cov_C is not None else [None] * 3
                 for (k, label), value, s in zip(self.centre.items(), cam.C, sc):
-                    label.setText(with_sigma(value, s, "m"))
+                    label.setText(shown(value, s, "m"))
                 self.position_note.setText("")
             else:
                 for label in self.centre.values():

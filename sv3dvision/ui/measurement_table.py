@@ -45,7 +45,10 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from ..app.presentation import ci95, fixed, interval_text, unit_symbol, value_sigma_texts
+from ..app.presentation import ci95, fixed
+from ..app.presentation import shown_interval as interval_text  # in the display unit
+from ..app.presentation import shown_texts as value_sigma_texts
+from ..app.presentation import shown_unit as unit_symbol
 from ..io.export_tables import csv_table
 from ..model import commands
 from ..model.commands import ModelError

@@ -38,7 +38,7 @@ from PySide6.QtWidgets import QGraphicsItem
 
 from ..app.presentation import AXIS_RGB
 from ..core import image_geometry
-from .formatting import with_sigma
+from .formatting import shown
 from .label_layout import leader_end, place_labels, replace_labels
 
 AXIS_COLORS = {a: QColor(*rgb) for a, rgb in AXIS_RGB.items()}  # app.presentation: one map
@@ -324,7 +324,7 @@ class AnnotationItem(QGraphicsItem):
                     value = "—"
                 else:
                     v = live.get(m.id, r.value) if live else r.value
-                    value = with_sigma(v, r.sigma, r.unit)
+                    value = shown(v, r.sigma, r.unit)  # the display unit
                 self.measurements.append((f"{m.id}: {value}", xy, m.kind == "area", names))
 
     def boundingRect(self) -> QRectF:

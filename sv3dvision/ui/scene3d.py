@@ -32,7 +32,7 @@ from typing import NamedTuple
 import numpy as np
 import pyvista as pv
 
-from ..app.presentation import AXIS_RGB, UNIT_SYMBOLS, axis_hex, with_sigma
+from ..app.presentation import AXIS_RGB, UNIT_SYMBOLS, axis_hex, shown
 from ..core import faces as core_faces
 from ..core.problems import GeometryError
 from ..core.rays import image_corners_at_depth
@@ -81,7 +81,7 @@ def _segments(pairs: np.ndarray) -> pv.PolyData:
 
 def format_value(value: float | None, sigma: float | None, unit: str) -> str:
     """``1.864 ± 0.027 m``: the one formatter (:func:`sv3dvision.app.presentation.with_sigma`)."""
-    return with_sigma(value, sigma, unit)
+    return shown(value, sigma, unit)  # in the display unit (a setting)
 
 
 def solved_points(solution: Solution | None) -> dict[str, np.ndarray]:
@@ -442,6 +442,9 @@ def build_scene(
                 )
             )
 
+    from .reference_scene import reference_items
+
+    items += reference_items(project, X)  # the scale references, their own colour
     results = {m.id: m for m in solution.measurements}
     label_pos, label_text, label_ids = [], [], []
     for m in project.measurements:

@@ -257,7 +257,7 @@ def test_overview_fills_the_view_with_the_model_and_keeps_its_values_off_it(solv
         extent = np.ptp(xy, axis=0) / np.array([W, H])
         assert extent.max() > fill, extent
         boxes = actors["labels:measurements"].boxes
-        assert len(boxes) == len(project.measurements)
+        assert len(boxes) == len(project.measurements) + len(project.references)  # callouts
         # the model's outline on screen, y down as the label boxes
         outline = np.array(
             [[xy[:, 0].min(), H - xy[:, 1].max(), xy[:, 0].max(), H - xy[:, 1].min()]]

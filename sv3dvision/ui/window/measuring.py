@@ -13,6 +13,7 @@ from PySide6.QtGui import QGuiApplication
 from PySide6.QtWidgets import QDockWidget, QLabel, QSplitter, QVBoxLayout, QWidget
 
 from .. import exports
+from .references import attach_references
 
 
 class MeasuringMixin:
@@ -80,6 +81,7 @@ class MeasuringMixin:
         from ..measurement_table import MeasurementTable
 
         c = self.controller
+        attach_references(self)  # the References dock and their drawing on the photo
         rgb = None if image_file is None else np.ascontiguousarray(image_file.bgr()[..., ::-1])
         if self.measure_tools is not None:
             self.measure_tools.set_controller(c)

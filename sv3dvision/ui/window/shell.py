@@ -39,6 +39,7 @@ from .jobs import SolveScheduler
 from .lines import LinesMixin
 from .measuring import MeasuringMixin
 from .outputs import OutputsMixin
+from .references import install_references
 
 APP_NAME = "sv3dvision"
 
@@ -138,6 +139,7 @@ class MainWindow(
         self._scene_timer.timeout.connect(self._scene_idle)
         self._saved_state = None
         self._build_actions()
+        install_references(self)  # the References dock and View > Length unit
         self._build_status_bar()
         self._connect()
         self._restore_settings()

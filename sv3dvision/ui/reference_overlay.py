@@ -1,0 +1,129 @@
+"""The scale references on the photo, in a style of their own: a dimension line (the
+segment with a tick across each end) in magenta, the colour the report's figure uses for
+references, and the given length ± σ in the display unit beside its middle. A reference
+the plausibility checks doubt is drawn in orange with a ⚠; the selected one is thicker.
+
+It reads the point positions from the controller at paint time (so it follows a drag) and
+the rows (length, warnings) from :class:`~sv3dvision.ui.references_table.ReferencesTable`
+(``rowsChanged``).
+"""
+
+from __future__ import annotations
+
+import math
+
+from PySide6.QtCore import QPointF, QRectF, Qt
+from PySide6.QtGui import QColor, QFont, QFontMetricsF, QPainter, QPen
+from PySide6.QtWidgets import QGraphicsObject
+
+from ..app.presentation import shown
+from ..app.translate import translate
+
+__all__ = ["ReferenceOverlay", "REFERENCE_COLOR", "DOUBTFUL_COLOR", "label_text"]
+
+REFERENCE_COLOR = QColor(220, 40, 220)  # app.report_figures.REFERENCE_BGR, in RGB
+DOUBTFUL_COLOR = QColor(255, 150, 0)
+TICK_PX = 7.0  # half-length of the end ticks, screen pixels
+
+
+def label_text(row) -> str:
+    """``ref 0.8647 ± 0.0020 m`` (the display unit), with ⚠ when a check doubts it."""
+    r = row.reference
+    text = translate("ReferenceOverlay", "ref {length}").format(
+        length=shown(r.length, r.sigma or None, "m", digits=4)
+    )
+    return f"⚠ {text}" if row.warnings else text
+
+
+class ReferenceOverlay(QGraphicsObject):
+    """The references of ``controller``'s project on the canvas (see the module doc).
+    A QGraphicsObject, as MeasureOverlay, so that Python knows when the scene deletes it."""
+
+    def __init__(self, controller):
+        super().__init__()
+        self.controller = controller
+        self.rows: list = []
+        self.selected = -1
+        self.setZValue(14)
+        self.setAcceptedMouseButtons(Qt.NoButton)
+
+    def set_controller(self, controller) -> None:
+        self.controller = controller
+        self.rows, self.selected = [], -1
+        self.update()
+
+    def set_rows(self, rows: list) -> None:
+        self.rows = list(rows)
+        self.update()
+
+    def set_selected(self, index: int) -> None:
+        self.selected = index
+        self.update()
+
+    def boundingRect(self) -> QRectF:
+        img = self.controller.project.image if self.controller is not None else None
+        w, h = ((img.width or 1), (img.height or 1)) if img is not None else (1, 1)
+        return QRectF(-w, -h, 3 * w, 3 * h)
+
+    def segments(self) -> list[tuple[int, QPointF, QPointF]]:
+        """``(index, a, b)`` in image pixels of each reference whose points exist."""
+        if self.controller is None:
+            return []
+        points = self.controller.project.points
+        out = []
+        for row in self.rows:
+            a, b = row.reference.points
+            if a in points and b in points:
+                out.append((row.index, QPointF(*points[a].xy), QPointF(*points[b].xy)))
+        return out
+
+    def paint(self, painter: QPainter, option, widget=None) -> None:
+        if not self.rows:
+            return
+        painter.setRenderHint(QPainter.Antialiasing, True)
+        scale = painter.worldTransform().m11() or 1.0
+        font = QFont(painter.font())
+        font.setPointSizeF(9)
+        font.setBold(True)
+        rows = {row.index: row for row in self.rows}
+        for index, a, b in self.segments():
+            row = rows[index]
+            color = DOUBTFUL_COLOR if row.warnings else REFERENCE_COLOR
+            width = 4.0 if index == self.selected else 2.0
+            d = b - a
+            n = math.hypot(d.x(), d.y())
+            if n < 1e-9:
+                continue
+            ux, uy = d.x() / n, d.y() / n
+            tick = QPointF(-uy, ux) * (TICK_PX / scale)
+            # a dark halo under the line: it must read on a light wall and on a dark floor
+            for pen_color, w in ((QColor(0, 0, 0, 160), width + 2.0), (color, width)):
+                pen = QPen(pen_color, w)
+                pen.setCosmetic(True)
+                pen.setCapStyle(Qt.FlatCap)
+                painter.setPen(pen)
+                painter.drawLine(a, b)
+                painter.drawLine(a - tick, a + tick)
+                painter.drawLine(b - tick, b + tick)
+            self._draw_label(painter, font, label_text(row), a, b, QPointF(-uy, ux), scale, color)
+
+    @staticmethod
+    def _draw_label(painter, font, text, a, b, normal, scale, color) -> None:
+        painter.save()
+        mid = (a + b) / 2.0
+        # keep the label on the upper side of the line, a tick's length away
+        if normal.y() > 0:
+            normal = -normal
+        anchor = mid + normal * ((TICK_PX + 4.0) / scale)
+        painter.translate(anchor)
+        painter.scale(1.0 / scale, 1.0 / scale)
+        painter.setFont(font)
+        fm = QFontMetricsF(font)
+        w, h = fm.horizontalAdvance(text) + 8.0, fm.height() + 2.0
+        box = QRectF(-w / 2.0, -h, w, h)
+        painter.setPen(Qt.NoPen)
+        painter.setBrush(QColor(0, 0, 0, 170))
+        painter.drawRoundedRect(box, 3.0, 3.0)
+        painter.setPen(color.lighter(130))
+        painter.drawText(box, Qt.AlignCenter, text)
+        painter.restore()
