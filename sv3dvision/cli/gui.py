@@ -17,7 +17,17 @@ from .common import CommandError, refuse_overwrite
 
 NAME = "gui"
 HELP = "open the desktop application (optionally on an image or a project)"
-DOCKS = ("lines", "auto", "geometry", "camera", "evidence", "measurements", "view3d", "constraint")
+DOCKS = (
+    "lines",
+    "auto",
+    "geometry",
+    "camera",
+    "evidence",
+    "measurements",
+    "view3d",
+    "constraint",
+    "references",
+)
 
 
 def _size(text: str) -> tuple[int, int]:

@@ -15,7 +15,17 @@ from PySide6.QtWidgets import QApplication
 from .prompts import ScriptedPrompts
 from .window import MainWindow
 
-DOCKS = ("lines", "auto", "geometry", "camera", "evidence", "measurements", "view3d", "constraint")
+DOCKS = (
+    "lines",
+    "auto",
+    "geometry",
+    "camera",
+    "evidence",
+    "measurements",
+    "view3d",
+    "constraint",
+    "references",
+)
 
 
 def dark_palette() -> QPalette:

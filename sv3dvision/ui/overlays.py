@@ -225,6 +225,8 @@ class AnnotationItem(QGraphicsItem):
         self.show_vps = True
         self.show_horizon = True
         self.show_points = True
+        # callables giving more label requests, placed with these (the references' labels)
+        self.label_providers: list = []
         self._solution = None
         self._project = None
         self._rect = QRectF()
@@ -509,6 +511,8 @@ class AnnotationItem(QGraphicsItem):
                     out.append(
                         (float(u), float(v), 0.0, 0.0, label, white, LABEL_BACKGROUND, ("m", k))
                     )
+            for provider in self.label_providers:
+                out += provider()
             for name, (u, v) in self.points.items():
                 out.append(
                     (

@@ -5,7 +5,9 @@ the plausibility checks doubt is drawn in orange with a ⚠; the selected one is
 
 It reads the point positions from the controller at paint time (so it follows a drag) and
 the rows (length, warnings) from :class:`~sv3dvision.ui.references_table.ReferencesTable`
-(``rowsChanged``).
+(``rowsChanged``). The labels are not drawn here: :meth:`ReferenceOverlay.label_requests`
+hands them to the canvas's label placer (``AnnotationItem.label_providers``), which keeps
+them off the measurements' and points' labels.
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from __future__ import annotations
 import math
 
 from PySide6.QtCore import QPointF, QRectF, Qt
-from PySide6.QtGui import QColor, QFont, QFontMetricsF, QPainter, QPen
+from PySide6.QtGui import QColor, QPainter, QPen
 from PySide6.QtWidgets import QGraphicsObject
 
 from ..app.presentation import shown
@@ -23,6 +25,7 @@ __all__ = ["ReferenceOverlay", "REFERENCE_COLOR", "DOUBTFUL_COLOR", "label_text"
 
 REFERENCE_COLOR = QColor(220, 40, 220)  # app.report_figures.REFERENCE_BGR, in RGB
 DOUBTFUL_COLOR = QColor(255, 150, 0)
+LABEL_BACKGROUND = QColor(0, 0, 0, 170)  # the canvas labels' box
 TICK_PX = 7.0  # half-length of the end ticks, screen pixels
 
 
@@ -55,6 +58,9 @@ class ReferenceOverlay(QGraphicsObject):
     def set_rows(self, rows: list) -> None:
         self.rows = list(rows)
         self.update()
+        if self.scene() is not None:  # the labels are drawn by the view, over the scene
+            for view in self.scene().views():
+                view.viewport().update()
 
     def set_selected(self, index: int) -> None:
         self.selected = index
@@ -82,9 +88,6 @@ class ReferenceOverlay(QGraphicsObject):
             return
         painter.setRenderHint(QPainter.Antialiasing, True)
         scale = painter.worldTransform().m11() or 1.0
-        font = QFont(painter.font())
-        font.setPointSizeF(9)
-        font.setBold(True)
         rows = {row.index: row for row in self.rows}
         for index, a, b in self.segments():
             row = rows[index]
@@ -105,25 +108,18 @@ class ReferenceOverlay(QGraphicsObject):
                 painter.drawLine(a, b)
                 painter.drawLine(a - tick, a + tick)
                 painter.drawLine(b - tick, b + tick)
-            self._draw_label(painter, font, label_text(row), a, b, QPointF(-uy, ux), scale, color)
 
-    @staticmethod
-    def _draw_label(painter, font, text, a, b, normal, scale, color) -> None:
-        painter.save()
-        mid = (a + b) / 2.0
-        # keep the label on the upper side of the line, a tick's length away
-        if normal.y() > 0:
-            normal = -normal
-        anchor = mid + normal * ((TICK_PX + 4.0) / scale)
-        painter.translate(anchor)
-        painter.scale(1.0 / scale, 1.0 / scale)
-        painter.setFont(font)
-        fm = QFontMetricsF(font)
-        w, h = fm.horizontalAdvance(text) + 8.0, fm.height() + 2.0
-        box = QRectF(-w / 2.0, -h, w, h)
-        painter.setPen(Qt.NoPen)
-        painter.setBrush(QColor(0, 0, 0, 170))
-        painter.drawRoundedRect(box, 3.0, 3.0)
-        painter.setPen(color.lighter(130))
-        painter.drawText(box, Qt.AlignCenter, text)
-        painter.restore()
+    def label_requests(self) -> list[tuple]:
+        """The labels for the canvas's placer, ``(u, v, dx, dy, text, color, background,
+        key)`` as ``AnnotationItem.label_requests``: each at the middle of its line."""
+        if not self.isVisible():
+            return []
+        rows = {row.index: row for row in self.rows}
+        out = []
+        for index, a, b in self.segments():
+            row = rows[index]
+            color = DOUBTFUL_COLOR if row.warnings else REFERENCE_COLOR.lighter(135)
+            mid = (a + b) / 2.0
+            key = ("reference", index)
+            out.append((mid.x(), mid.y(), 0.0, 0.0, label_text(row), color, LABEL_BACKGROUND, key))
+        return out

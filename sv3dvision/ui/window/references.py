@@ -113,6 +113,7 @@ def attach_references(window) -> None:
     table.setAutoFillBackground(True)
     overlay = ReferenceOverlay(c)
     window.canvas.scene().addItem(overlay)
+    window.canvas.annotations.label_providers.append(overlay.label_requests)
     table.rowsChanged.connect(overlay.set_rows)
     table.referenceSelected.connect(overlay.set_selected)
     table.message.connect(lambda text: window.statusBar().showMessage(text, 8000))
