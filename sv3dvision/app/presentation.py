@@ -297,7 +297,9 @@ def display_unit() -> str:
     return _display["length"]
 
 
-def to_display(value: Any, sigma: Any, unit: str, display: str | None = None) -> tuple:
+def to_display(
+    value: Any, sigma: Any, unit: str, display: str | None = None
+) -> tuple[Any, Any, str]:
     """``(value, sigma, unit)`` in the display unit (``display``, or the setting): metres
     become ``display``, square metres its square; other units and unknowns pass through.
 

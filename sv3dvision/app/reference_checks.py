@@ -75,7 +75,7 @@ def range_warning(length_m: float) -> str | None:
     ).format(length=with_sigma(length_m, None, "m", digits=6))
 
 
-def _residual_entries(solution: Any) -> list[dict]:
+def _residual_entries(solution: Any) -> list[dict[str, Any]]:
     adj = getattr(solution, "adjustment", None)
     if adj is None:
         return []

@@ -87,7 +87,7 @@ class QuantityEntry(QWidget):
         """Why the text is not a length ("" when it is)."""
         return self._error
 
-    def _update(self, *_args) -> None:
+    def _update(self, *_args: object) -> None:
         text = self.edit.text()
         try:
             self._length = parse_length(text, self.unit.currentText(), self.allow_zero)

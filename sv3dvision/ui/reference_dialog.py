@@ -80,10 +80,10 @@ class ReferenceDialog(QDialog):
         self.source.addItem("")
         self.source.addItems([translate("ReferenceDialog", s) for s in SOURCE_SUGGESTIONS])
         self.source.setCurrentText(source)
-        self.source.lineEdit().setMaxLength(MAX_SOURCE_CHARS)
-        self.source.lineEdit().setPlaceholderText(
-            translate("ReferenceDialog", "where the length comes from")
-        )
+        line = self.source.lineEdit()
+        assert line is not None  # an editable combo box has one
+        line.setMaxLength(MAX_SOURCE_CHARS)
+        line.setPlaceholderText(translate("ReferenceDialog", "where the length comes from"))
         self.warning = QLabel(self)
         self.warning.setStyleSheet("color: #a60")
         self.warning.setWordWrap(True)
@@ -97,7 +97,9 @@ class ReferenceDialog(QDialog):
         form.addRow(translate("ReferenceDialog", "Source"), self.source)
         form.addRow(self.warning)
         form.addRow(self.error)
-        self.buttons = QDialogButtonBox(QDialogButtonBox.Ok | QDialogButtonBox.Cancel, parent=self)
+        self.buttons = QDialogButtonBox(
+            QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel, parent=self
+        )
         self.buttons.accepted.connect(self._accept)
         self.buttons.rejected.connect(self.reject)
         form.addRow(self.buttons)
@@ -117,8 +119,8 @@ class ReferenceDialog(QDialog):
             return translate("ReferenceDialog", "σ: {why}").format(why=self.sigma.error())
         return ""
 
-    def _update(self, *_args) -> None:
-        self.buttons.button(QDialogButtonBox.Ok).setEnabled(not self.problem())
+    def _update(self, *_args: object) -> None:
+        self.buttons.button(QDialogButtonBox.StandardButton.Ok).setEnabled(not self.problem())
         m = self.length.metres()
         self.warning.setText((range_warning(m) or "") if m is not None else "")
 

@@ -13,12 +13,14 @@ them off the measurements' and points' labels.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from PySide6.QtCore import QPointF, QRectF, Qt
 from PySide6.QtGui import QColor, QPainter, QPen
 from PySide6.QtWidgets import QGraphicsObject
 
 from ..app.presentation import shown
+from ..app.reference_checks import ReferenceRow
 from ..app.translate import translate
 
 __all__ = ["ReferenceOverlay", "REFERENCE_COLOR", "DOUBTFUL_COLOR", "label_text"]
@@ -29,7 +31,7 @@ LABEL_BACKGROUND = QColor(0, 0, 0, 170)  # the canvas labels' box
 TICK_PX = 7.0  # half-length of the end ticks, screen pixels
 
 
-def label_text(row) -> str:
+def label_text(row: ReferenceRow) -> str:
     """``ref 0.8647 ± 0.0020 m`` (the display unit), with ⚠ when a check doubts it."""
     r = row.reference
     text = translate("ReferenceOverlay", "ref {length}").format(
@@ -42,20 +44,20 @@ class ReferenceOverlay(QGraphicsObject):
     """The references of ``controller``'s project on the canvas (see the module doc).
     A QGraphicsObject, as MeasureOverlay, so that Python knows when the scene deletes it."""
 
-    def __init__(self, controller):
+    def __init__(self, controller: Any) -> None:
         super().__init__()
         self.controller = controller
-        self.rows: list = []
+        self.rows: list[ReferenceRow] = []
         self.selected = -1
         self.setZValue(14)
-        self.setAcceptedMouseButtons(Qt.NoButton)
+        self.setAcceptedMouseButtons(Qt.MouseButton.NoButton)
 
-    def set_controller(self, controller) -> None:
+    def set_controller(self, controller: Any) -> None:
         self.controller = controller
         self.rows, self.selected = [], -1
         self.update()
 
-    def set_rows(self, rows: list) -> None:
+    def set_rows(self, rows: list[ReferenceRow]) -> None:
         self.rows = list(rows)
         self.update()
         if self.scene() is not None:  # the labels are drawn by the view, over the scene
@@ -83,10 +85,10 @@ class ReferenceOverlay(QGraphicsObject):
                 out.append((row.index, QPointF(*points[a].xy), QPointF(*points[b].xy)))
         return out
 
-    def paint(self, painter: QPainter, option, widget=None) -> None:
+    def paint(self, painter: QPainter, option: Any, widget: Any = None) -> None:
         if not self.rows:
             return
-        painter.setRenderHint(QPainter.Antialiasing, True)
+        painter.setRenderHint(QPainter.RenderHint.Antialiasing, True)
         scale = painter.worldTransform().m11() or 1.0
         rows = {row.index: row for row in self.rows}
         for index, a, b in self.segments():
@@ -103,13 +105,13 @@ class ReferenceOverlay(QGraphicsObject):
             for pen_color, w in ((QColor(0, 0, 0, 160), width + 2.0), (color, width)):
                 pen = QPen(pen_color, w)
                 pen.setCosmetic(True)
-                pen.setCapStyle(Qt.FlatCap)
+                pen.setCapStyle(Qt.PenCapStyle.FlatCap)
                 painter.setPen(pen)
                 painter.drawLine(a, b)
                 painter.drawLine(a - tick, a + tick)
                 painter.drawLine(b - tick, b + tick)
 
-    def label_requests(self) -> list[tuple]:
+    def label_requests(self) -> list[tuple[Any, ...]]:
         """The labels for the canvas's placer, ``(u, v, dx, dy, text, color, background,
         key)`` as ``AnnotationItem.label_requests``: each at the middle of its line."""
         if not self.isVisible():

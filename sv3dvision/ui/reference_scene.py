@@ -5,6 +5,8 @@ these items)."""
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import pyvista as pv
 
@@ -16,7 +18,9 @@ __all__ = ["REFERENCE_COLOR_3D", "reference_items"]
 REFERENCE_COLOR_3D = "#9a1ea0"  # the references' magenta, darker than the highlight
 
 
-def reference_items(project: Project, X: dict[str, np.ndarray], rows=None) -> list:
+def reference_items(
+    project: Project, X: dict[str, np.ndarray], rows: list[Any] | None = None
+) -> list[Any]:
     """SceneItems of the references whose two points are solved in ``X`` (id -> (3,) m).
     ``rows``: :class:`~sv3dvision.app.reference_checks.ReferenceRow` list for the labels
     (their warnings add a ⚠); None: built from the project alone."""

@@ -19,8 +19,9 @@ Lengths are shown in the display unit (:func:`sv3dvision.app.presentation.shown_
 from __future__ import annotations
 
 import dataclasses
+from typing import Any
 
-from PySide6.QtCore import QAbstractTableModel, QEvent, QModelIndex, Qt, Signal
+from PySide6.QtCore import QAbstractTableModel, QEvent, QModelIndex, QObject, Qt, Signal
 from PySide6.QtGui import QBrush, QColor
 from PySide6.QtWidgets import (
     QAbstractItemView,
@@ -95,7 +96,7 @@ KEYS = tuple(c[0] for c in COLUMNS)
 COL = {k: i for i, k in enumerate(KEYS)}
 EDITABLE = {"length", "sigma", "source"}
 _WARN_BRUSH = QBrush(QColor("#b35c00"))
-_RIGHT = int((Qt.AlignRight | Qt.AlignVCenter).value)
+_RIGHT = int((Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter).value)
 
 
 def _t(text: str) -> str:
@@ -108,7 +109,7 @@ class ReferencesModel(QAbstractTableModel):
     rowsChanged = Signal(list)
     message = Signal(str)
 
-    def __init__(self, controller: Controller, parent=None):
+    def __init__(self, controller: Controller, parent: QObject | None = None) -> None:
         super().__init__(parent)
         self.controller = controller
         self.rows: list[ReferenceRow] = []
@@ -138,25 +139,27 @@ class ReferencesModel(QAbstractTableModel):
         self.rowsChanged.emit(self.rows)
 
     # --- Qt model ------------------------------------------------------------------------
-    def rowCount(self, parent=QModelIndex()) -> int:  # noqa: B008 - Qt's signature
+    def rowCount(self, parent: Any = QModelIndex()) -> int:  # noqa: B008 - Qt's signature
         return 0 if parent.isValid() else len(self.rows)
 
-    def columnCount(self, parent=QModelIndex()) -> int:  # noqa: B008
+    def columnCount(self, parent: Any = QModelIndex()) -> int:  # noqa: B008
         return 0 if parent.isValid() else len(COLUMNS)
 
-    def headerData(self, section, orientation, role=Qt.DisplayRole):
-        if orientation != Qt.Horizontal or not 0 <= section < len(COLUMNS):
+    def headerData(
+        self, section: int, orientation: Any, role: Any = Qt.ItemDataRole.DisplayRole
+    ) -> Any:
+        if orientation != Qt.Orientation.Horizontal or not 0 <= section < len(COLUMNS):
             return None
-        if role == Qt.DisplayRole:
+        if role == Qt.ItemDataRole.DisplayRole:
             return _t(COLUMNS[section][1])
-        if role == Qt.ToolTipRole and COLUMNS[section][2]:
+        if role == Qt.ItemDataRole.ToolTipRole and COLUMNS[section][2]:
             return _t(COLUMNS[section][2])
         return None
 
-    def flags(self, index):
-        f = Qt.ItemIsEnabled | Qt.ItemIsSelectable
+    def flags(self, index: Any) -> Any:
+        f = Qt.ItemFlag.ItemIsEnabled | Qt.ItemFlag.ItemIsSelectable
         if KEYS[index.column()] in EDITABLE:
-            f |= Qt.ItemIsEditable
+            f |= Qt.ItemFlag.ItemIsEditable
         return f
 
     def text(self, row: ReferenceRow, key: str) -> str:
@@ -187,13 +190,13 @@ class ReferencesModel(QAbstractTableModel):
             return "⚠ " + row.warnings[0]
         return ""
 
-    def data(self, index, role=Qt.DisplayRole):
+    def data(self, index: Any, role: Any = Qt.ItemDataRole.DisplayRole) -> Any:
         if not index.isValid() or not 0 <= index.row() < len(self.rows):
             return None
         row, key = self.rows[index.row()], KEYS[index.column()]
-        if role == Qt.DisplayRole:
+        if role == Qt.ItemDataRole.DisplayRole:
             return self.text(row, key)
-        if role == Qt.EditRole:
+        if role == Qt.ItemDataRole.EditRole:
             if key == "source":
                 return row.reference.source
             if key == "length":
@@ -201,7 +204,7 @@ class ReferencesModel(QAbstractTableModel):
             if key == "sigma":
                 return f"{to_display(row.reference.sigma, None, 'm')[0]:.10g}"
             return None
-        if role == Qt.ToolTipRole:
+        if role == Qt.ItemDataRole.ToolTipRole:
             if key == "check" and row.warnings:
                 return "\n".join(row.warnings)
             if key == "source" and not row.reference.source:
@@ -209,14 +212,19 @@ class ReferencesModel(QAbstractTableModel):
                     "ReferencesTable", "Not stated: double-click to say where the length comes from"
                 )
             return None
-        if role == Qt.ForegroundRole and row.warnings and key in ("check", "length"):
+        if role == Qt.ItemDataRole.ForegroundRole and row.warnings and key in ("check", "length"):
             return _WARN_BRUSH
-        if role == Qt.TextAlignmentRole and key in ("length", "sigma", "computed", "residual"):
+        if role == Qt.ItemDataRole.TextAlignmentRole and key in (
+            "length",
+            "sigma",
+            "computed",
+            "residual",
+        ):
             return _RIGHT
         return None
 
-    def setData(self, index, value, role=Qt.EditRole) -> bool:
-        if role != Qt.EditRole or not index.isValid():
+    def setData(self, index: Any, value: Any, role: Any = Qt.ItemDataRole.EditRole) -> bool:
+        if role != Qt.ItemDataRole.EditRole or not index.isValid():
             return False
         row, key = self.rows[index.row()], KEYS[index.column()]
         return self.edit(row.index, key, str(value))
@@ -258,20 +266,23 @@ class ReferencesTable(QWidget):
     rowsChanged = Signal(list)
     message = Signal(str)
 
-    def __init__(self, controller: Controller, prompts=None, parent: QWidget | None = None):
+    def __init__(
+        self, controller: Controller, prompts: Any = None, parent: QWidget | None = None
+    ) -> None:
         super().__init__(parent)
         self.prompts = prompts
         self.model = ReferencesModel(controller, self)
         self.view = QTableView(self)
         self.view.setModel(self.model)
-        self.view.setSelectionBehavior(QAbstractItemView.SelectRows)
-        self.view.setSelectionMode(QAbstractItemView.SingleSelection)
+        self.view.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
+        self.view.setSelectionMode(QAbstractItemView.SelectionMode.SingleSelection)
         self.view.setEditTriggers(
-            QAbstractItemView.DoubleClicked | QAbstractItemView.EditKeyPressed
+            QAbstractItemView.EditTrigger.DoubleClicked
+            | QAbstractItemView.EditTrigger.EditKeyPressed
         )
         self.view.verticalHeader().hide()
         header = self.view.horizontalHeader()
-        header.setSectionResizeMode(QHeaderView.ResizeToContents)
+        header.setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
         header.setStretchLastSection(True)
         self.hint = QLabel(
             translate(
@@ -304,17 +315,17 @@ class ReferencesTable(QWidget):
         self.model.message.connect(self.message)
         self._reset()
 
-    def eventFilter(self, obj, event) -> bool:
+    def eventFilter(self, obj: Any, event: Any) -> bool:
         if (
             obj is self.view
-            and event.type() in (QEvent.ShortcutOverride, QEvent.KeyPress)
-            and event.key() in (Qt.Key_Delete, Qt.Key_Backspace)
-            and self.view.state() != QAbstractItemView.EditingState
+            and event.type() in (QEvent.Type.ShortcutOverride, QEvent.Type.KeyPress)
+            and event.key() in (Qt.Key.Key_Delete, Qt.Key.Key_Backspace)
+            and self.view.state() != QAbstractItemView.State.EditingState
         ):
             # the override is accepted so that a window-wide Delete shortcut (the line
             # inspector's) does not take the key from the table that has the focus
             event.accept()
-            if event.type() == QEvent.KeyPress:
+            if event.type() == QEvent.Type.KeyPress:
                 self.delete_selected()
             return True
         return super().eventFilter(obj, event)
@@ -357,7 +368,7 @@ class ReferencesTable(QWidget):
         self.edit_button.setEnabled(has and self.prompts is not None)
         self.delete_button.setEnabled(has)
 
-    def _selection_changed(self, *_args) -> None:
+    def _selection_changed(self, *_args: object) -> None:
         self._enable()
         self.referenceSelected.emit(self.selected())
 

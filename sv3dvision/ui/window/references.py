@@ -11,6 +11,8 @@ project stays in metres, and so does the report (see :mod:`sv3dvision.app.presen
 
 from __future__ import annotations
 
+from typing import Any
+
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QAction, QActionGroup
 from PySide6.QtWidgets import QDockWidget
@@ -24,7 +26,7 @@ __all__ = ["install_references", "attach_references", "set_display_unit", "DISPL
 DISPLAY_UNIT_KEY = "display/length_unit"
 
 
-def install_references(window) -> None:
+def install_references(window: Any) -> None:
     """The References dock (empty until a document is open, tabbed with the measurement
     table) and the View ▸ Length unit menu, with the unit of the settings applied."""
     from .measuring import MeasuringMixin
@@ -36,7 +38,7 @@ def install_references(window) -> None:
     )
     placeholder.setAutoFillBackground(True)
     dock.setWidget(placeholder)
-    window.addDockWidget(Qt.BottomDockWidgetArea, dock)
+    window.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, dock)
     if "measurements" in window.docks:
         window.tabifyDockWidget(window.docks["measurements"], dock)
         window.docks["measurements"].raise_()
@@ -68,7 +70,7 @@ def install_references(window) -> None:
     set_display_unit(window, saved if saved in LENGTH_UNITS else "m", save=False)
 
 
-def _view_menu(window):
+def _view_menu(window: Any) -> Any:
     for action in window.menuBar().actions():
         if action.menu() is not None and action.text().replace("&", "") in (
             "View",
@@ -78,7 +80,7 @@ def _view_menu(window):
     return None
 
 
-def set_display_unit(window, unit: str, save: bool = True) -> None:
+def set_display_unit(window: Any, unit: str, save: bool = True) -> None:
     """Show lengths in ``unit`` everywhere on screen (table, references, canvas, 3-D view,
     camera panel) and remember it in the settings. Nothing of the project changes."""
     presentation.set_display_unit(unit)
@@ -97,7 +99,7 @@ def set_display_unit(window, unit: str, save: bool = True) -> None:
         window.view3d.rebuild()
 
 
-def attach_references(window) -> None:
+def attach_references(window: Any) -> None:
     """Point the References dock and the overlay at the window's controller (made with the
     first document)."""
     from ..reference_overlay import ReferenceOverlay
