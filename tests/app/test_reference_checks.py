@@ -83,3 +83,53 @@ def test_without_a_solution_only_the_range_is_checked(sample):
     sample.references[0].length = 0.0001
     rows = reference_rows(sample, None)
     assert rows[0].computed is None and len(rows[0].warnings) == 1
+
+
+def test_the_report_lists_each_reference_with_its_source_and_residuals(sample):
+    """issue 15: references (points, length, σ, source); with several, the computed length
+    and the residual, and the check of a doubtful one; always in metres."""
+    from sv3dvision.app import presentation, report
+    from sv3dvision.app.report_tables import references_table, references_widths
+
+    header, rows = references_table(sample, solve(sample))
+    assert header == ("between", "length", "σ", "unit", "source")
+    assert rows == [
+        ("door_open_BL – door_open_BR", "0.8647", "0.0020", "m", "not recorded in the project")
+    ]
+    rug = true_length("rug_0", "rug_1")
+    sample.references[0].source = "tape measure on site"
+    sample.references.append(Reference(("rug_0", "rug_1"), rug, 0.002, "building plan"))
+    sample.references.append(
+        Reference(
+            ("cabinet_front_BL", "cabinet_front_BR"),
+            10 * true_length("cabinet_front_BL", "cabinet_front_BR"),
+            0.002,
+            "",
+        )
+    )
+    solution = solve(sample)
+    presentation.set_display_unit("ft")  # a screen setting: the report stays in metres
+    try:
+        header, rows = references_table(sample, solution)
+        html = report.build_report(
+            sample,
+            solution,
+            None,
+            report.ImageInfo("room.jpg", 1920, 1080, None, None),
+            report.CaseInfo(),
+        ).html
+    finally:
+        presentation.set_display_unit("m")
+    assert header[5:] == ("computed", "residual", "check")
+    assert len(references_widths(len(header))) == len(header)
+    assert [r[4] for r in rows] == [
+        "tape measure on site",
+        "building plan",
+        "not recorded in the project",
+    ]
+    assert all(r[3] == "m" for r in rows)
+    assert rows[0][7] == "OK" and "times that of the other references" in rows[2][7]
+    for r in rows:
+        assert r[5] != "—" and (r[6].startswith(("+", "-")) or r[6] == "0.0000")
+    assert "<td>building plan</td>" in html and ">residual</th>" in html
+    assert "times that of the other references" in html
