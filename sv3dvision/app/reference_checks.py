@@ -28,6 +28,7 @@ import statistics
 from dataclasses import dataclass, field
 from typing import Any
 
+from ..core.problems import Problem
 from ..model.project import Project, Reference
 from .presentation import with_sigma
 from .translate import translate
@@ -39,8 +40,11 @@ __all__ = [
     "ReferenceRow",
     "range_warning",
     "reference_rows",
+    "reference_problems",
+    "PROBLEM_CODE",
 ]
 
+PROBLEM_CODE = "reference_implausible"  # the code of these warnings in the one list
 PLAUSIBLE_M = (0.001, 1000.0)
 SCALE_RATIO = 1.25
 CAMERA_HEIGHT_M = (0.05, 500.0)
@@ -148,3 +152,18 @@ def _camera_height_check(rows: list[ReferenceRow], solution: Any) -> None:
     for row in rows:
         if row.computed is not None:
             row.warnings.append(text)
+
+
+def reference_problems(project: Project, solution: Any = None) -> list[Problem]:
+    """The warnings of :func:`reference_rows` as problems for the one list of
+    :func:`sv3dvision.app.findings.warning_list` (code :data:`PROBLEM_CODE`, where
+    ``references[i]``, severity warning), one per reference and sentence."""
+    out = []
+    for row in reference_rows(project, solution):
+        a, b = row.reference.points
+        for text in row.warnings:
+            message = translate("ReferenceChecks", "reference {a} – {b}: {why}").format(
+                a=a, b=b, why=text
+            )
+            out.append(Problem(PROBLEM_CODE, message, f"references[{row.index}]", "warning"))
+    return out

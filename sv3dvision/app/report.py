@@ -34,6 +34,7 @@ from . import report_figures as figures
 from . import report_tables as tables
 from .findings import integrity_failures, integrity_problem, warning_list
 from .presentation import UnitIntroducer, fixed, with_sigma
+from .reference_checks import reference_problems
 from .translate import QT_TRANSLATE_NOOP, translate
 
 FIGURE_NAME = "overview.png"
@@ -549,6 +550,7 @@ def build_report(
     findings = warning_list(
         problems or [],
         solution.problems,
+        reference_problems(project, solution),  # a reference typed in the wrong unit
         integrity=integrity_problem(image.file_name, image.sha256_recorded, image.sha256_found),
     )
     failures = integrity_failures(findings)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 
 from ..app.findings import warning_list
+from ..app.reference_checks import reference_problems
 from .common import EXIT_OK, EXIT_SOLVE, add_force_argument, audit, error, say_problems, write_json
 from .solved import load_and_solve
 
@@ -49,7 +50,8 @@ def run(args: argparse.Namespace) -> int:
     solution = solved.solution
     out = solution.as_dict()
     # the one list (app.findings): integrity first, then errors, then warnings
-    out["problems"] = [p.as_dict() for p in warning_list(solved.problems, solution.problems)]
+    refs = reference_problems(solved.loaded.project, solution)  # implausible references
+    out["problems"] = [p.as_dict() for p in warning_list(solved.problems, solution.problems, refs)]
     out["input"] = solved.input_info(schema_history=True)
     write_json(out, args.out)
     audit(

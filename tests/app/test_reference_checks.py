@@ -133,3 +133,35 @@ def test_the_report_lists_each_reference_with_its_source_and_residuals(sample):
         assert r[5] != "—" and (r[6].startswith(("+", "-")) or r[6] == "0.0000")
     assert "<td>building plan</td>" in html and ">residual</th>" in html
     assert "times that of the other references" in html
+
+
+def test_the_warnings_are_in_the_one_list_of_measure_and_the_report(sample, tmp_path):
+    import subprocess
+    import sys
+
+    from sv3dvision.app import report
+    from sv3dvision.app.reference_checks import PROBLEM_CODE, reference_problems
+    from sv3dvision.io.project import save_project
+
+    assert reference_problems(sample, solve(sample)) == []
+    sample.references[0].length = 864.7
+    solution = solve(sample)
+    (problem,) = reference_problems(sample, solution)
+    assert (problem.code, problem.where, problem.severity) == (
+        PROBLEM_CODE,
+        "references[0]",
+        "warning",
+    )
+    info = report.ImageInfo("room.jpg", 1920, 1080, None, None)
+    html = report.build_report(sample, solution, None, info, report.CaseInfo()).html
+    warnings = html[html.index("Warnings and problems") : html.index("Reference distances")]
+    assert "put the camera 1600.000 m above the floor" in warnings
+    path = tmp_path / "bad.project.json"
+    save_project(sample, path)
+    out = subprocess.run(
+        [sys.executable, "-m", "sv3dvision", "measure", str(path), "--no-auto"],
+        capture_output=True,
+        text=True,
+    )
+    problems = json.loads(out.stdout)["problems"]
+    assert [p["code"] for p in problems if p["code"] == PROBLEM_CODE] == [PROBLEM_CODE]

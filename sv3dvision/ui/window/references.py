@@ -106,6 +106,7 @@ def attach_references(window: Any) -> None:
     from ..references_table import ReferencesTable
 
     c = window.controller
+    window._reference_doubts = set()
     if window.references_table is not None:
         window.references_table.set_controller(c)
         window.reference_overlay.set_controller(c)
@@ -119,6 +120,7 @@ def attach_references(window: Any) -> None:
     table.rowsChanged.connect(overlay.set_rows)
     table.referenceSelected.connect(overlay.set_selected)
     table.message.connect(lambda text: window.statusBar().showMessage(text, 8000))
+    table.rowsChanged.connect(lambda rows: _announce_doubts(window, rows))
     overlay.set_rows(table.model.rows)
     window.references_table, window.reference_overlay = table, overlay
     dock = window.docks["references"]
@@ -126,3 +128,20 @@ def attach_references(window: Any) -> None:
     dock.setWidget(table)
     if old is not None:
         old.deleteLater()
+
+
+def _announce_doubts(window: Any, rows: list[Any]) -> None:
+    """A reference newly doubted by a plausibility check is said in the status bar, and the
+    References dock comes to the front: a scale typed wrong must not pass unseen."""
+    doubts = {(row.index, text) for row in rows for text in row.warnings}
+    new = doubts - getattr(window, "_reference_doubts", set())
+    window._reference_doubts = doubts
+    if not new:
+        return
+    index, text = min(new)
+    a, b = rows[index].reference.points if index < len(rows) else ("?", "?")
+    window.statusBar().showMessage(
+        translate("MainWindow", "Check the reference {a} – {b}: {why}").format(a=a, b=b, why=text),
+        15000,
+    )
+    window.docks["references"].raise_()
