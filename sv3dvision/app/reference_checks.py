@@ -76,7 +76,7 @@ def range_warning(length_m: float) -> str | None:
     return translate(
         "ReferenceChecks",
         "{length} is outside 1 mm – 1 km: check the unit and the decimal mark.",
-    ).format(length=with_sigma(length_m, None, "m", digits=6))
+    ).format(length=f"{length_m:.10g} m")  # as typed, every digit
 
 
 def _residual_entries(solution: Any) -> list[dict[str, Any]]:

@@ -9,7 +9,9 @@ dialog built on it refuses OK until then. The entry starts empty unless given a 
 
 from __future__ import annotations
 
-from PySide6.QtCore import Signal
+from typing import Any
+
+from PySide6.QtCore import QRect, Qt, Signal
 from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QLineEdit, QVBoxLayout, QWidget
 
 from ..app.presentation import display_unit
@@ -20,6 +22,7 @@ __all__ = ["QuantityEntry", "metres_text"]
 
 OK_STYLE = "color: #2a6a2a"
 ERROR_STYLE = "color: #b00"
+HINT_STYLE = "color: #777"
 
 
 def metres_text(metres: float) -> str:
@@ -36,6 +39,7 @@ class QuantityEntry(QWidget):
 
     allow_zero : 0 is valid (a standard deviation; lengths must be > 0).
     unit : the unit box's first choice (default: the display unit of the screen).
+    placeholder : the grey text in the empty field; empty_hint : the line below it then.
     ``changed`` is emitted at every edit, with the metres or None.
     """
 
@@ -48,9 +52,11 @@ class QuantityEntry(QWidget):
         unit: str | None = None,
         placeholder: str = "",
         parent: QWidget | None = None,
+        empty_hint: str = "",
     ):
         super().__init__(parent)
         self.allow_zero = allow_zero
+        self.empty_hint = empty_hint  # shown in grey while nothing is typed
         self.edit = QLineEdit(self)
         self.edit.setPlaceholderText(placeholder)
         self.unit = QComboBox(self)
@@ -94,13 +100,30 @@ class QuantityEntry(QWidget):
             self._error = ""
         except UnitsError as e:
             self._length, self._error = None, str(e)
-        if self._length is None:
+        if self._length is None and not text.strip():
+            # nothing typed yet: a hint, not an error
+            self.understood.setStyleSheet(HINT_STYLE)
+            self.understood.setText(self.empty_hint)
+        elif self._length is None:
             self.understood.setStyleSheet(ERROR_STYLE)
             self.understood.setText(self._error)
         else:
             self.understood.setStyleSheet(OK_STYLE)
             self.understood.setText(self.understood_text())
+        self._fit_message()
         self.changed.emit(self.metres())
+
+    def _fit_message(self) -> None:
+        # a wrapped message needs its height: nested layouts do not ask for it themselves
+        width = max(self.edit.width() + self.unit.width(), 50)
+        box = self.understood.fontMetrics().boundingRect(
+            QRect(0, 0, width, 10000), Qt.TextFlag.TextWordWrap, self.understood.text()
+        )
+        self.understood.setMinimumHeight(box.height())
+
+    def resizeEvent(self, event: Any) -> None:
+        super().resizeEvent(event)
+        self._fit_message()
 
     def understood_text(self) -> str:
         """``= 0.914 m``, or ``= 36 in = 0.9144 m`` for another unit ("" when invalid)."""

@@ -15,6 +15,7 @@ from PySide6.QtWidgets import (
     QDialogButtonBox,
     QFormLayout,
     QLabel,
+    QLayout,
     QWidget,
 )
 
@@ -61,12 +62,16 @@ class ReferenceDialog(QDialog):
             length,
             placeholder=translate("ReferenceDialog", "e.g. 0.914, 91.4 cm or 3 ft"),
             parent=self,
+            empty_hint=translate(
+                "ReferenceDialog", "The known length: . or , is the decimal mark; m, cm, mm, ft, in"
+            ),
         )
         self.sigma = QuantityEntry(
             sigma,
             allow_zero=True,
             placeholder=translate("ReferenceDialog", "e.g. 2 mm for a tape measure"),
             parent=self,
+            empty_hint=translate("ReferenceDialog", "How far the length may be off; 0 if exact"),
         )
         self.sigma.setToolTip(
             translate(
@@ -90,6 +95,9 @@ class ReferenceDialog(QDialog):
         self.error = QLabel(self)
         self.error.setStyleSheet("color: #b00")
         form = QFormLayout(self)
+        # the dialog follows its messages' height (a wrapped message is never cut off)
+        form.setSizeConstraint(QLayout.SizeConstraint.SetFixedSize)
+        self.length.setMinimumWidth(380)
         form.addRow(translate("ReferenceDialog", "From point"), self.a)
         form.addRow(translate("ReferenceDialog", "To point"), self.b)
         form.addRow(translate("ReferenceDialog", "Length"), self.length)
