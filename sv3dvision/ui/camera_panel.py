@@ -25,6 +25,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ..app.translate import translate
 from ..core.propagation import sigmas
 from ..core.report_dict import k_sigmas
 from .formatting import UNKNOWN, is_number, num, shown, with_sigma
@@ -156,7 +157,7 @@ class CameraPanel(QWidget):
         for k, label in self.angles.items():
             f.addRow(k.capitalize(), label)
         f.addRow("Horizon", self.horizon)
-        pos = QGroupBox("Camera position (world metres, Z up)")
+        pos = QGroupBox(translate("CameraPanel", "Camera position (world frame, Z up)"))
         f = QFormLayout(pos)
         for k, label in self.centre.items():
             f.addRow(k, label)
