@@ -147,3 +147,24 @@ def test_editing_shows_the_current_values_in_the_chosen_unit(qtbot):
     assert dialog.length.edit.text() == "0.9144" and dialog.source.currentText() == "tape"
     ref = dialog.reference()
     assert (ref.length, ref.sigma, ref.source) == (0.9144, 0.002, "tape")
+
+
+def test_the_qt_prompt_opens_this_dialog_empty_or_with_the_reference_edited(qtbot, monkeypatch):
+    from sv3dvision.model.project import Reference
+    from sv3dvision.ui import reference_dialog
+    from sv3dvision.ui.prompts import QtPrompts
+
+    seen = []
+
+    def exec_(self):
+        seen.append((self.length.edit.text(), self.sigma.edit.text(), self.source.currentText()))
+        typed(self.length, "36 in")
+        typed(self.sigma, "0,5 cm")
+        return 1
+
+    monkeypatch.setattr(reference_dialog.ReferenceDialog, "exec", exec_)
+    new = QtPrompts().reference(["A", "B"], "A", "B")
+    assert seen[-1] == ("", "", "")  # nothing pre-filled for a new reference
+    assert (new.length, new.sigma) == (pytest.approx(0.9144), pytest.approx(0.005))
+    QtPrompts().reference(["A", "B"], "A", "B", Reference(("A", "B"), 0.8647, 0.002, "tape"))
+    assert seen[-1] == ("0.8647", "0.002", "tape")
