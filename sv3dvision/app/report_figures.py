@@ -190,7 +190,8 @@ def overview_png(
             cv2.line(mask, a, b, 255, max(1, thick - 1), cv2.LINE_AA)
     alpha = (mask.astype(np.float32) / 255.0 * 0.6)[..., None]  # faint: 60 % at most
     img = np.asarray(img * (1 - alpha) + lines * alpha).astype(np.uint8)
-    pts = {k: _to_fig(p.xy, s) for k, p in project.points.items()}
+    # a point another photo marks (no position in this one) is not drawn
+    pts = {k: _to_fig(p.xy, s) for k, p in project.points.items() if p.xy is not None}
     labels: list[Label] = []
     for m in project.measurements:
         ids = [i for i in m.points if i in pts]
@@ -239,7 +240,10 @@ def point_tile(
     point a thin cross at its exact position and its name in the corner. Outside the photo
     is black."""
     H, W = image_bgr.shape[:2]
-    u, v = project.points[pid].xy
+    xy = project.points[pid].xy
+    if xy is None:
+        raise ValueError(f'point "{pid}" has no position in this photo')
+    u, v = xy
     x0, y0 = int(np.floor(u)) - half, int(np.floor(v)) - half
     tile: np.ndarray = np.zeros((2 * half, 2 * half, 3), np.uint8)
     sx0, sy0, sx1, sy1 = max(x0, 0), max(y0, 0), min(x0 + 2 * half, W), min(y0 + 2 * half, H)
@@ -249,7 +253,7 @@ def point_tile(
         cv2.resize(tile, None, fx=zoom, fy=zoom, interpolation=cv2.INTER_NEAREST), np.uint8
     )
     ends = {q for seg in segments for q in seg}
-    pts = {k: _to_fig(project.points[k].xy, zoom, (x0, y0)) for k in ends}
+    pts = {k: _to_fig(at, zoom, (x0, y0)) for k in ends if (at := project.points[k].xy) is not None}
     pts[pid] = _to_fig((u, v), zoom, (x0, y0))
     for a, b in segments:
         cv2.line(tile, _ip(pts[a]), _ip(pts[b]), MEASURE_BGR, 1, cv2.LINE_AA)
