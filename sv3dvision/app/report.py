@@ -60,6 +60,7 @@ from .translate import QT_TRANSLATE_NOOP, translate
 
 if TYPE_CHECKING:
     from ..io.project import LoadedProject
+    from .document import Document
 
 FIGURE_NAME = "overview.png"
 DEFAULT_FIGURE_WIDTH_PX = 680
@@ -507,7 +508,7 @@ def strict_refusal(problems: list[Problem]) -> str | None:
 
 
 def report_of_loaded(
-    loaded: LoadedProject,
+    loaded: LoadedProject | Document,
     solution: Solution,
     case: CaseInfo,
     *,
@@ -517,13 +518,16 @@ def report_of_loaded(
     when: _dt.datetime | None = None,
     figure_width_px: int = DEFAULT_FIGURE_WIDTH_PX,
 ) -> ReportContent:
-    """The report of a project loaded from its file (:class:`~sv3dvision.io.project.LoadedProject`)
-    and solved: the image's hashes, the project file's SHA-256 and the reproducing command
-    are taken from it. ``problems``: the load and automatic-line findings."""
+    """The report of a project loaded from its file and solved
+    (:class:`~sv3dvision.io.project.LoadedProject` or :class:`~sv3dvision.app.document.Document`):
+    the image's hashes, the project file's SHA-256 and the reproducing command are taken from
+    it. ``problems``: the load and automatic-line findings."""
     from pathlib import Path
 
     from ..io.audit_log import file_sha256
 
+    if loaded.path is None:  # a photo not saved as a project yet: nothing to reproduce from
+        raise ValueError("the report of a loaded project needs the project file's path")
     project, img = loaded.project, loaded.image
     info = ImageInfo(
         Path(project.image.path).name,
