@@ -393,8 +393,8 @@ def project_from_document(document: Any, base_dir: Path) -> tuple[Project, list[
         doc, migrated = migrate(document)
     except MigrationError as err:
         raise ProjectError(str(err)) from None
-    if migrated:  # an upgrade may have moved things: the new document is checked in full
-        plain = []
+    if migrated:  # an upgrade may have moved things: the new document's lists are judged anew
+        plain = [path for path, segs in _segment_lists(doc) if _plain_segments(segs)]
     errors = (
         schema_errors(_schema_view(doc, plain), CURRENT_VERSION)
         or _range_errors(doc)

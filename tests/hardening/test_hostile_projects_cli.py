@@ -279,6 +279,30 @@ def test_a_hundred_thousand_plain_segments_load_without_the_item_by_item_schema(
         project_from_document(doc, DATA)
 
 
+@pytest.mark.parametrize("where", ["X", "outlier_lines"])
+def test_an_upgraded_project_skips_the_item_by_item_schema_of_plain_segments(where, monkeypatch):
+    # found by the fuzzer's long tier (52 "hangs" over 30 s on a loaded machine): the golden
+    # project is version 1, and after its upgrade every one of 100,000 segments went through
+    # the JSON Schema again (10 s of CPU); the upgraded document's lists are judged anew
+    from sv3dvision.io import project as io_project
+
+    seen = []
+    real = io_project.schema_errors
+    monkeypatch.setattr(io_project, "schema_errors", lambda d, v: seen.append(d) or real(d, v))
+    doc = copy.deepcopy(GOLDEN)
+    assert doc["schema_version"] < io_project.CURRENT_VERSION  # it is upgraded on load
+    if where == "X":
+        doc["vanishing_lines"]["X"] = _many_lines(100_000)
+    else:
+        doc["outlier_lines"] = _many_lines(100_000)
+    project, migrated = io_project.project_from_document(doc, DATA)
+    assert migrated
+    checked = seen[0]["vanishing_lines"]["X"] if where == "X" else seen[0]["outlier_lines"]
+    assert len(checked) == 1  # the first item stands for the plain list
+    kept = project.vanishing_lines["X"] if where == "X" else project.outlier_lines
+    assert len(kept) == 100_000
+
+
 @pytest.mark.parametrize(
     "field,n,words",
     [
