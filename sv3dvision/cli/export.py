@@ -12,12 +12,12 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from ..app.export import FORMATS, LEVELS  # the one format table (the window's too)
 from .common import EXIT_OK, CommandError, add_force_argument, audit, checked_output_file, warning
 
 NAME = "export"
 HELP = "export the solved scene (wrl, glb, gltf, obj, ply) or its tables (csv, json)"
-FORMATS = ("wrl", "glb", "gltf", "obj", "ply", "csv", "json")
-LEVELS = ("wireframe", "shaded", "textured")
+__all__ = ["FORMATS", "LEVELS", "NAME", "HELP", "add_arguments", "run"]
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

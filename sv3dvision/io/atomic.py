@@ -29,6 +29,8 @@ import tempfile
 from collections.abc import Iterable
 from pathlib import Path
 
+from .reading import file_kind
+
 NEW, FILE, STREAM = "new", "file", "stream"
 
 
@@ -76,17 +78,8 @@ def output_kind(path: str | os.PathLike[str]) -> str:
         return FILE
     if stat.S_ISCHR(mode) or stat.S_ISFIFO(mode):
         return STREAM
-    what = (
-        "a folder"
-        if stat.S_ISDIR(mode)
-        else "a block device"
-        if stat.S_ISBLK(mode)
-        else "a socket"
-        if stat.S_ISSOCK(mode)
-        else "not a regular file"
-    )
     raise OutputRefused(
-        f"{path}: is {what}; an output must be a file (or a character "
+        f"{path}: is {file_kind(mode)}; an output must be a file (or a character "
         "device or FIFO such as /dev/null)"
     )
 

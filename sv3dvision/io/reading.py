@@ -27,7 +27,10 @@ class ReadRefused(OSError):
         return str(self.args[0])
 
 
-def _kind(mode: int) -> str:
+def file_kind(mode: int) -> str:
+    """What a file that is not a regular one is, in words ("a FIFO (named pipe)", "a folder"
+    ...), from its ``st_mode``: the one wording of the input rule (here) and the output rule
+    (:func:`sv3dvision.io.atomic.output_kind`)."""
     return (
         "a folder"
         if stat.S_ISDIR(mode)
@@ -52,7 +55,7 @@ def read_regular_file(path: str | os.PathLike[str], max_bytes: int) -> bytes:
     try:
         st = os.fstat(fd)
         if not stat.S_ISREG(st.st_mode):
-            raise ReadRefused(f"is {_kind(st.st_mode)}, not a regular file")
+            raise ReadRefused(f"is {file_kind(st.st_mode)}, not a regular file")
         if st.st_size > max_bytes:  # trustworthy for a regular file: refuse before reading
             raise ReadRefused(_too_big(st.st_size, max_bytes))
         parts, total = [], 0

@@ -263,3 +263,25 @@ def test_a_fifo_or_device_is_refused_without_blocking(tmp_path):
     node = null_node(tmp_path / "null.jpg")
     with pytest.raises(ImageError, match="character device"):
         read_image(node)
+
+
+def test_inputs_and_outputs_name_a_special_file_in_the_same_words(tmp_path):
+    # one helper (io.reading.file_kind) for the input rule and the output rule
+    import socket
+
+    from sv3dvision.io.reading import file_kind
+
+    assert file_kind(stat.S_IFDIR) == "a folder"
+    assert file_kind(stat.S_IFIFO) == "a FIFO (named pipe)"
+    assert file_kind(stat.S_IFCHR) == "a character device"
+    assert file_kind(stat.S_IFBLK) == "a block device"
+    assert file_kind(stat.S_IFSOCK) == "a socket"
+    path = tmp_path / "s.sock"
+    with socket.socket(socket.AF_UNIX) as s:
+        s.bind(str(path))
+        with pytest.raises(OutputRefused, match="is a socket;"):
+            output_kind(path)
+    with pytest.raises(OutputRefused, match="is a folder;"):
+        output_kind(tmp_path)
+    with pytest.raises(ReadRefused, match="is a folder, not a regular file"):
+        read_regular_file(tmp_path, 100)
