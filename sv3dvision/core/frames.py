@@ -10,13 +10,32 @@ import numpy as np
 
 
 def homogeneous(xy: np.ndarray) -> np.ndarray:
-    """``(N, 2)`` -> ``(N, 3)`` by appending ones."""
+    """Homogeneous coordinates of points, by appending ones.
+
+    Args:
+        xy: ``(..., 2)`` points (pixel or normalised).
+
+    Returns:
+        ``(..., 3)`` the same points with a last coordinate 1.
+
+    >>> homogeneous(np.array([[2.0, 3.0]])).tolist()
+    [[2.0, 3.0, 1.0]]
+    """
     xy = np.asarray(xy, dtype=float)
     return np.concatenate([xy, np.ones(xy.shape[:-1] + (1,))], axis=-1)
 
 
 def intrinsic_matrix(f: float, cx: float, cy: float) -> np.ndarray:
-    """``K = [[f, 0, cx], [0, f, cy], [0, 0, 1]]``."""
+    """The intrinsic matrix of a camera with square pixels and no skew.
+
+    Args:
+        f: focal length in pixels.
+        cx, cy: principal point in pixels (origin at the centre of the top-left pixel).
+
+    Returns:
+        ``(3, 3)`` ``K = [[f, 0, cx], [0, f, cy], [0, 0, 1]]``, undistorted pixels from
+        normalised camera coordinates.
+    """
     return np.array([[f, 0.0, cx], [0.0, f, cy], [0.0, 0.0, 1.0]])
 
 
@@ -33,18 +52,50 @@ def conditioning_matrix(width: int, height: int) -> np.ndarray:
 
 
 def normalised_from_pixel(uv: np.ndarray, f: float, cx: float, cy: float) -> np.ndarray:
-    """Undistorted pixels ``(N, 2)`` -> normalised camera coordinates ``(N, 2)``."""
+    """Normalised camera coordinates of undistorted pixels: ``((u - cx) / f, (v - cy) / f)``.
+
+    Args:
+        uv: ``(..., 2)`` undistorted pixels (u right, v down).
+        f: focal length in pixels; cx, cy: principal point in pixels.
+
+    Returns:
+        ``(..., 2)`` normalised coordinates (camera frame x right, y down, z = 1 plane).
+
+    >>> normalised_from_pixel(np.array([[1100.0, 440.0]]), 1000.0, 960.0, 540.0).tolist()
+    [[0.14, -0.1]]
+    """
     uv = np.asarray(uv, dtype=float)
     return np.stack([(uv[..., 0] - cx) / f, (uv[..., 1] - cy) / f], axis=-1)
 
 
 def pixel_from_normalised(xy: np.ndarray, f: float, cx: float, cy: float) -> np.ndarray:
+    """Undistorted pixels of normalised camera coordinates: ``(f x + cx, f y + cy)``; the
+    inverse of :func:`normalised_from_pixel`.
+
+    Args:
+        xy: ``(..., 2)`` normalised coordinates (camera frame, z = 1 plane).
+        f: focal length in pixels; cx, cy: principal point in pixels.
+
+    Returns:
+        ``(..., 2)`` undistorted pixels.
+
+    >>> pixel_from_normalised(np.array([[0.14, -0.1]]), 1000.0, 960.0, 540.0).tolist()
+    [[1100.0, 440.0]]
+    """
     xy = np.asarray(xy, dtype=float)
     return np.stack([f * xy[..., 0] + cx, f * xy[..., 1] + cy], axis=-1)
 
 
 def distort_normalised(xy: np.ndarray, k1: float, k2: float) -> np.ndarray:
-    """OpenCV radial model: ``x_d = x_n (1 + k1 r^2 + k2 r^4)``."""
+    """OpenCV's radial model: ``x_d = x_n (1 + k1 r^2 + k2 r^4)``, ``r = |x_n|``.
+
+    Args:
+        xy: ``(..., 2)`` undistorted normalised coordinates.
+        k1, k2: radial coefficients (``k1 < 0``: barrel distortion).
+
+    Returns:
+        ``(..., 2)`` distorted normalised coordinates.
+    """
     xy = np.asarray(xy, dtype=float)
     r2 = np.sum(xy * xy, axis=-1, keepdims=True)
     out: np.ndarray = xy * (1.0 + k1 * r2 + k2 * r2 * r2)
@@ -93,7 +144,15 @@ def undistort_normalised(
 def undistort_pixels(
     uv_d: np.ndarray, f: float, cx: float, cy: float, k1: float, k2: float
 ) -> np.ndarray:
-    """Distorted pixels (as in the photo) -> undistorted pixels, same K."""
+    """Undistorted pixels of distorted ones (as in the photo), the same K on both sides.
+
+    Args:
+        uv_d: ``(..., 2)`` distorted pixels (positions in the photo as displayed).
+        f, cx, cy: intrinsics in pixels; k1, k2: OpenCV radial coefficients.
+
+    Returns:
+        ``(..., 2)`` undistorted pixels (a copy when k1 = k2 = 0).
+    """
     if k1 == 0.0 and k2 == 0.0:
         return np.asarray(uv_d, dtype=float).copy()
     xn = undistort_normalised(normalised_from_pixel(uv_d, f, cx, cy), k1, k2)
@@ -103,7 +162,15 @@ def undistort_pixels(
 def distort_pixels(
     uv: np.ndarray, f: float, cx: float, cy: float, k1: float, k2: float
 ) -> np.ndarray:
-    """Undistorted pixels -> distorted pixels (where the point appears in the photo)."""
+    """Distorted pixels (where a point appears in the photo) of undistorted ones.
+
+    Args:
+        uv: ``(..., 2)`` undistorted pixels.
+        f, cx, cy: intrinsics in pixels; k1, k2: OpenCV radial coefficients.
+
+    Returns:
+        ``(..., 2)`` distorted pixels (a copy when k1 = k2 = 0).
+    """
     if k1 == 0.0 and k2 == 0.0:
         return np.asarray(uv, dtype=float).copy()
     xd = distort_normalised(normalised_from_pixel(uv, f, cx, cy), k1, k2)

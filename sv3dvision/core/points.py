@@ -32,7 +32,16 @@ _EX, _EY, _EZ = np.eye(3)
 
 
 def ray_directions(uv_undistorted: np.ndarray, K: np.ndarray, R: np.ndarray) -> np.ndarray:
-    """World-frame unit ray directions ``(N, 3)`` of undistorted pixels ``(N, 2)``."""
+    """The world-frame directions of the rays through pixels: ``d = unit(R^T K^-1 (u, v, 1))``.
+
+    Args:
+        uv_undistorted: ``(N, 2)`` undistorted pixels.
+        K: ``(3, 3)`` intrinsic matrix (pixels).
+        R: ``(3, 3)`` rotation world -> camera (``X_cam = R (X_world - C)``).
+
+    Returns:
+        ``(N, 3)`` unit directions in the world frame (Z up), from the camera centre.
+    """
     uv = np.atleast_2d(np.asarray(uv_undistorted, float))
     xh = np.column_stack([uv, np.ones(len(uv))])
     d = (R.T @ np.linalg.solve(K, xh.T)).T
@@ -111,7 +120,19 @@ def _through(p: PointSpec) -> list[str]:
 def intersect_plane(
     C: np.ndarray, d: np.ndarray, n: np.ndarray, offset: float, pid: str
 ) -> np.ndarray:
-    """Ray ``C + t d`` with the plane ``n . X = offset``; refuses parallel or behind-camera hits."""
+    """Where the ray ``C + t d`` meets the plane ``n . X = offset``.
+
+    Args:
+        C: ``(3,)`` camera centre, world metres; d: ``(3,)`` world ray direction.
+        n: ``(3,)`` plane normal (world); offset: the plane's ``n . X`` (metres when ``n`` is
+            a unit vector); pid: the point's id, named in a refusal.
+
+    Returns:
+        ``(3,)`` world position (metres).
+
+    Raises:
+        GeometryError: the ray is parallel to the plane, or meets it behind the camera.
+    """
     den = n @ d
     if abs(den) < PARALLEL_EPS * math.sqrt(n @ n):
         raise GeometryError(
@@ -130,7 +151,18 @@ def intersect_plane(
 
 
 def point_on_vertical_line(C: np.ndarray, d: np.ndarray, q: np.ndarray, pid: str) -> np.ndarray:
-    """Point of the vertical line through ``q`` at the ray's horizontally nearest approach."""
+    """The point of the vertical line through ``q`` nearest the ray, horizontally (a height).
+
+    Args:
+        C: ``(3,)`` camera centre, world metres; d: ``(3,)`` world ray direction.
+        q: ``(3,)`` a world point of the vertical line (its foot); pid: named in a refusal.
+
+    Returns:
+        ``(3,)`` world position ``(q_x, q_y, C_z + t d_z)``, metres, Z up.
+
+    Raises:
+        GeometryError: the ray is vertical, or the point would lie behind the camera.
+    """
     dh = d[:2]
     nh = dh @ dh
     if nh < PARALLEL_EPS**2:
@@ -153,10 +185,23 @@ def reconstruct_points(
 ) -> dict[str, np.ndarray]:
     """World positions of the points ``order`` for a camera centre ``C``.
 
-    rays : {id: (3,) world ray direction}; known_xyz : positions of ``known`` points
-    (defaults to their spec). base : positions of the points those in ``order`` are
-    constructed from, when ``order`` rebuilds a few points only (not copied); then only
-    the points of ``order`` are returned. Raises GeometryError for impossible constructions.
+    Args:
+        C: ``(3,)`` camera centre, world metres (Z up, floor Z = 0).
+        rays: ``{id: (3,)}`` world ray direction of each point's click.
+        points: the point specs (constraints) by id.
+        order: the ids to build, each after those it is constructed from
+            (:func:`dependency_order`).
+        known_xyz: ``{id: (3,)}`` positions of ``known`` points (default: their spec).
+        base: positions of the points those in ``order`` are constructed from, when
+            ``order`` rebuilds a few points only (not copied).
+
+    Returns:
+        ``{id: (3,)}`` world positions in metres of the points of ``order`` (only those,
+        also with ``base``).
+
+    Raises:
+        GeometryError: an impossible construction (parallel ray, behind the camera, an
+            unknown constraint), naming the point.
     """
     known_xyz = known_xyz or {}
     built: dict[str, np.ndarray] = {}  # what this call constructs (writes land here)
@@ -197,7 +242,15 @@ def reconstruct_points(
 
 
 def project_points(X: np.ndarray, K: np.ndarray, R: np.ndarray, C: np.ndarray) -> np.ndarray:
-    """Undistorted pixels ``(N, 2)`` of world points ``(N, 3)``."""
+    """Pinhole projection of world points: ``x ~ K R (X - C)``.
+
+    Args:
+        X: ``(N, 3)`` world points, metres; K: ``(3, 3)`` intrinsics (pixels);
+        R: ``(3, 3)`` rotation world -> camera; C: ``(3,)`` camera centre, world metres.
+
+    Returns:
+        ``(N, 2)`` undistorted pixels (u right, v down).
+    """
     Xc = R @ (np.atleast_2d(X) - C).T
     x = K @ Xc
     out: np.ndarray = (x[:2] / x[2]).T

@@ -23,6 +23,14 @@ def numeric_jacobian(
     ``central=False``: forward differences, N + 1 calls instead of 2 N, accuracy ~ step * f''
     (enough for a covariance when the step is ~1e-6 of the scale of x).
     ``step`` is absolute, per parameter when an array. Accuracy ~ step^2 * f'''.
+
+    Args:
+        fun: ``(N,) -> (M,)`` the function.
+        x0: ``(N,)`` where to differentiate; step: absolute step, scalar or ``(N,)``.
+        central: central differences (2 N calls) or forward ones (N + 1).
+
+    Returns:
+        ``(M, N)`` the Jacobian, column j the derivative with respect to ``x0[j]``.
     """
     x0 = np.asarray(x0, float)
     steps = np.broadcast_to(np.asarray(step, float), x0.shape)
@@ -44,14 +52,29 @@ def numeric_jacobian(
 
 
 def propagate(J: np.ndarray, cov_in: np.ndarray) -> np.ndarray:
-    """``J C J^T``, symmetrised."""
+    """First-order propagation of a covariance: ``J C J^T``, symmetrised.
+
+    Args:
+        J: ``(M, N)`` Jacobian of the outputs with respect to the inputs.
+        cov_in: ``(N, N)`` covariance of the inputs.
+
+    Returns:
+        ``(M, M)`` covariance of the outputs (units: those of the outputs, squared).
+    """
     C = J @ cov_in @ J.T
     out: np.ndarray = 0.5 * (C + C.T)
     return out
 
 
 def sigmas(cov: np.ndarray) -> np.ndarray:
-    """Standard deviations: square roots of the (clipped) diagonal."""
+    """Standard deviations: square roots of the diagonal, negative rounding clipped to 0.
+
+    Args:
+        cov: ``(N, N)`` covariance.
+
+    Returns:
+        ``(N,)`` σ of each variable (its unit).
+    """
     out: np.ndarray = np.sqrt(np.clip(np.diag(cov), 0.0, None))
     return out
 

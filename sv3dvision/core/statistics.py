@@ -18,7 +18,17 @@ def _t975(dof: int) -> float:
 
 
 def ci95(value: float, sigma: float) -> tuple[float, float]:
-    """Two-sided 95 % interval of a normally distributed estimate: value ± 1.96 σ."""
+    """Two-sided 95 % interval of a normally distributed estimate: value ± 1.96 σ.
+
+    Args:
+        value: the estimate; sigma: its standard deviation (same unit).
+
+    Returns:
+        ``(low, high)`` in the unit of ``value``.
+
+    >>> [round(x, 4) for x in ci95(2.0, 0.1)]
+    [1.804, 2.196]
+    """
     return (value - Z95 * sigma, value + Z95 * sigma)
 
 
@@ -53,6 +63,14 @@ def repeat_statistics(
     values: Iterable[float] | np.ndarray, reference: float | None = None
 ) -> RepeatStatistics:
     """Validation statistics of repeated measurements (needs n >= 2).
+
+    Args:
+        values: ``(n,)`` the repeated takes of one quantity (one unit).
+        reference: its known value in that unit, or None (no discrepancy then).
+
+    Returns:
+        :class:`RepeatStatistics`: n, mean, standard deviation S, Student quantile
+        t(n-1, 0.975), the prediction half-width and the discrepancy mean - reference.
 
     >>> round(prediction_half_width(30, 0.01), 4)
     0.0208
