@@ -9,13 +9,13 @@ import numpy as np
 import pytest
 
 from sv3dvision.core import camera as camera_module
-from sv3dvision.core import propagation
+from sv3dvision.core import frames, propagation, statistics
 from sv3dvision.core.camera import Camera
 
 from .synthetic import WORLD, default_camera, make_scene
 
 
-@pytest.mark.parametrize("module", [camera_module, propagation])
+@pytest.mark.parametrize("module", [camera_module, propagation, frames, statistics])
 def test_doctests(module):
     result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.attempted > 0 and result.failed == 0
