@@ -26,23 +26,34 @@ def photos(tmp_path_factory):
     return paths, blank
 
 
+def calibrate(photos, out, board="9x6", square="25mm", *extra) -> int:
+    """``sv3dvision calibrate PHOTOS --board B --square S [EXTRA] --out OUT``: the exit code."""
+    return main(
+        ["calibrate", *map(str, photos), "--board", board, "--square", square, *extra]
+        + ["--out", str(out)]
+    )
+
+
+@pytest.fixture
+def charuco_photos(tmp_path):
+    """Five rendered photos of a 7x5 ChArUco board (30 mm squares, 22 mm markers)."""
+    tex, texel, x0 = cs.charuco_texture()
+    rng = np.random.default_rng(4)
+    paths = []
+    for k in range(5):
+        R, _ = cv2.Rodrigues(rng.uniform(-0.5, 0.5, 3) * [1, 1, 0.3])
+        t = np.array([rng.uniform(-0.04, 0.04), rng.uniform(-0.03, 0.03), 0.33]) - R @ np.array(
+            [0.105, 0.075, 0.0]
+        )
+        paths.append(tmp_path / f"ch{k}.png")
+        cv2.imwrite(str(paths[-1]), cs.render_plane(tex, texel, x0, cv2.Rodrigues(R)[0], t))
+    return paths
+
+
 def test_calibrate_writes_a_profile(photos, tmp_path, capsys):
     paths, blank = photos
     out = tmp_path / "cam.json"
-    code = main(
-        [
-            "calibrate",
-            *map(str, paths),
-            str(blank),
-            "--board",
-            "9x6",
-            "--square",
-            "25mm",
-            "--out",
-            str(out),
-        ]
-    )
-    assert code == 0
+    assert calibrate([*paths, blank], out) == 0
     profile = load_camera_profile(out)
     assert abs(profile.focal_px / cs.K_TRUE[0, 0] - 1) < 0.02
     assert abs(profile.k1 - cs.K1_TRUE) < 0.05
@@ -71,73 +82,17 @@ def test_bad_options_are_one_line_errors(photos, tmp_path, capsys, args, message
 
 def test_too_few_boards_and_overwriting_a_photo_are_refused(photos, tmp_path, capsys):
     paths, blank = photos
-    assert (
-        main(
-            [
-                "calibrate",
-                str(paths[0]),
-                str(blank),
-                "--board",
-                "9x6",
-                "--square",
-                "25mm",
-                "--out",
-                str(tmp_path / "c.json"),
-            ]
-        )
-        == 2
-    )
+    assert calibrate([paths[0], blank], tmp_path / "c.json") == 2
     assert "found on 1 photo(s)" in capsys.readouterr().err
     assert not (tmp_path / "c.json").exists()
-    assert (
-        main(
-            [
-                "calibrate",
-                *map(str, paths),
-                "--board",
-                "9x6",
-                "--square",
-                "25mm",
-                "--out",
-                str(paths[0]),
-            ]
-        )
-        == 2
-    )
+    assert calibrate(paths, paths[0]) == 2
     assert "refusing to overwrite" in capsys.readouterr().err
 
 
-def test_calibrate_from_charuco_photos(tmp_path, capsys):
-    import cv2 as _cv2
-
-    tex, texel, x0 = cs.charuco_texture()
-    rng = np.random.default_rng(4)
-    paths = []
-    for k in range(5):
-        R, _ = _cv2.Rodrigues(rng.uniform(-0.5, 0.5, 3) * [1, 1, 0.3])
-        t = np.array([rng.uniform(-0.04, 0.04), rng.uniform(-0.03, 0.03), 0.33]) - R @ np.array(
-            [0.105, 0.075, 0.0]
-        )
-        paths.append(tmp_path / f"ch{k}.png")
-        _cv2.imwrite(str(paths[-1]), cs.render_plane(tex, texel, x0, _cv2.Rodrigues(R)[0], t))
+def test_calibrate_from_charuco_photos(charuco_photos, tmp_path, capsys):
+    paths = charuco_photos
     out = tmp_path / "cam.json"
-    assert (
-        main(
-            [
-                "calibrate",
-                *map(str, paths),
-                "--board",
-                "charuco:7x5",
-                "--square",
-                "30mm",
-                "--marker",
-                "22mm",
-                "--out",
-                str(out),
-            ]
-        )
-        == 0
-    )
+    assert calibrate(paths, out, "charuco:7x5", "30mm", "--marker", "22mm") == 0
     profile = load_camera_profile(out)
     assert profile.board == {
         "kind": "charuco",
@@ -147,41 +102,10 @@ def test_calibrate_from_charuco_photos(tmp_path, capsys):
         "dictionary": "DICT_4X4_50",
     }
     assert abs(profile.focal_px / cs.K_TRUE[0, 0] - 1) < 0.02
-    assert (
-        main(
-            [
-                "calibrate",
-                str(paths[0]),
-                "--board",
-                "charuco:7x5",
-                "--square",
-                "30mm",
-                "--out",
-                str(out),
-            ]
-        )
-        == 2
-    )
+    assert calibrate(paths[:1], out, "charuco:7x5", "30mm") == 2
     assert "needs --marker" in capsys.readouterr().err
-    assert (
-        main(
-            [
-                "calibrate",
-                str(paths[0]),
-                "--board",
-                "charuco:7x5",
-                "--square",
-                "30mm",
-                "--marker",
-                "22mm",
-                "--dictionary",
-                "DICT_NOPE",
-                "--out",
-                str(out),
-            ]
-        )
-        == 2
-    )
+    extra = ("--marker", "22mm", "--dictionary", "DICT_NOPE")
+    assert calibrate(paths[:1], out, "charuco:7x5", "30mm", *extra) == 2
     assert "not an OpenCV ArUco dictionary" in capsys.readouterr().err
 
 
@@ -189,7 +113,7 @@ def test_an_existing_profile_is_replaced_only_with_force(photos, tmp_path, capsy
     paths, _ = photos
     out = tmp_path / "cam.json"
     out.write_text("old")
-    args = ["calibrate", *map(str, paths), "--board", "9x6", "--square", "25mm", "--out", str(out)]
-    assert main(args) == 2 and out.read_text() == "old"
+    assert calibrate(paths, out) == 2 and out.read_text() == "old"
     assert "--force" in capsys.readouterr().err
-    assert main(args + ["--force"]) == 0 and load_camera_profile(out).focal_px > 0
+    assert calibrate(paths, out, "9x6", "25mm", "--force") == 0
+    assert load_camera_profile(out).focal_px > 0
