@@ -347,19 +347,28 @@ class BundleModel:
         return S
 
     def residuals(self, x: np.ndarray, rows: list[Row]) -> np.ndarray:
+        """The whitened residuals of ``rows`` (their order); the marks of one photo in
+        a row are projected together."""
         prob = self.prob
         cams = self.cameras(x)
         X = self.positions(x)
         out = []
-        for what, _n, _ in rows:
+        i, n_rows = 0, len(rows)
+        while i < n_rows:
+            what = rows[i][0]
             kind = what[0]
             if kind == "mark":
-                k, pid = what[1], what[2]
-                out.append(
-                    _mark_residual(cams[k], X[pid], prob.photos[k].marks[pid])
-                    / prob.photos[k].sigma_px
-                )
-            elif kind == "vp":
+                k = what[1]
+                j = i
+                while j < n_rows and rows[j][0][0] == "mark" and rows[j][0][1] == k:
+                    j += 1
+                names = [rows[q][0][2] for q in range(i, j)]
+                P = np.array([X[p] for p in names])
+                uv = np.array([prob.photos[k].marks[p] for p in names], float)
+                out.append((_mark_residuals(cams[k], P, uv) / prob.photos[k].sigma_px).ravel())
+                i = j
+                continue
+            if kind == "vp":
                 k, a = what[1], what[2]
                 ph = prob.photos[k]
                 out.append(
@@ -379,21 +388,23 @@ class BundleModel:
                 out.append((X[what[1]] - np.asarray(p.xyz, float)) / s)
             elif prob.datum is not None:  # the datum (a gauge condition)
                 out.append(X[prob.datum][:2] / DATUM_SIGMA_M)
+            i += 1
         return np.concatenate(out) if out else np.zeros(0)
 
 
-def _mark_residual(cam: Camera, X: np.ndarray, uv: tuple[float, float]) -> np.ndarray:
-    """Observed minus projected distorted pixel; a point behind the camera gets a large
-    residual (the trust region steps back)."""
-    Xc = cam.R @ (X - cam.C)
-    if Xc[2] <= 1e-9:
-        return np.array([1e6, 1e6])
-    xn = Xc[:2] / Xc[2]
-    r2 = xn @ xn
+def _mark_residuals(cam: Camera, X: np.ndarray, uv: np.ndarray) -> np.ndarray:
+    """(N, 2) observed minus projected distorted pixels of points ``X`` (N, 3); a point
+    behind the camera gets a large residual (the trust region steps back)."""
+    Xc = (X - cam.C) @ cam.R.T
+    z = Xc[:, 2]
+    behind = z <= 1e-9
+    xn = Xc[:, :2] / np.where(behind, 1.0, z)[:, None]
+    r2 = np.sum(xn * xn, axis=1, keepdims=True)
     xd = xn * (1.0 + cam.k1 * r2 + cam.k2 * r2 * r2)
-    pred = np.array([cam.f * xd[0] + cam.cx, cam.f * xd[1] + cam.cy])
-    out: np.ndarray = np.asarray(uv, float) - pred
-    return out
+    pred = xd * cam.f + np.array([cam.cx, cam.cy])
+    res: np.ndarray = uv - pred
+    res[behind] = 1e6
+    return res
 
 
 VpConstants = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
@@ -452,7 +463,8 @@ def adjust(prob: BundleProblem, x0: np.ndarray | None = None) -> BundleResult:
     d = np.sqrt(np.maximum(np.diag(N), 1e-300))
     Ns = N / np.outer(d, d)
     try:
-        cond = np.linalg.cond(Ns)
+        lam = np.linalg.eigvalsh(Ns)
+        cond = float(lam[-1] / lam[0]) if lam[0] > 0 else np.inf
     except np.linalg.LinAlgError:
         cond = np.inf
     if not np.isfinite(cond) or cond > 1e13:
@@ -495,17 +507,19 @@ def output_jacobian(
     fun: Callable[[np.ndarray], np.ndarray],
     wrap: np.ndarray | None = None,
 ) -> np.ndarray:
-    """Central-difference Jacobian of ``fun`` (outputs of the parameters); ``wrap``: mask of
-    outputs that are angles in degrees (differences taken modulo 360)."""
+    """Forward-difference Jacobian of ``fun`` (outputs of the parameters; steps 1e-6 of
+    each parameter's size, enough for a covariance); ``wrap``: mask of outputs that are
+    angles in degrees (differences taken modulo 360)."""
     steps = 1e-6 * np.maximum(np.abs(x), 1.0)
+    f0 = fun(x)
     cols = []
     for j in range(len(x)):
         e = np.zeros_like(x)
         e[j] = steps[j]
-        d = fun(x + e) - fun(x - e)
+        d = fun(x + e) - f0
         if wrap is not None:
             d[wrap] = (d[wrap] + 180.0) % 360.0 - 180.0
-        cols.append(d / (2 * steps[j]))
+        cols.append(d / steps[j])
     return np.stack(cols, axis=1)
 
 

@@ -42,7 +42,7 @@ from .bundle import (
 from .calibration import assumed_pp_sigma
 from .camera import Camera
 from .horizon import N_EDGE_VALUES, edge_values, horizon_edges
-from .measurements import UNITS
+from .measurements import UNITS, measurement_gradient
 from .orientation import axis_tilt_swing
 from .photo_tie import Resection, resect_centre
 from .points import dependency_order, intersect_plane, point_on_vertical_line
@@ -89,7 +89,9 @@ class MultiPhotoSolution:
 
     photos : per photo a :class:`Solution` (its adjusted camera with covariance, its VPs,
         every point and measurement, ``adjustment.residuals`` its marks' residuals), so
-        each reads like a single-photo solve. solo : each photo solved alone (step 1).
+        each reads like a single-photo solve. solo : the photos with a reference solved
+        alone (step 1), up to the first that placed the scene; every photo's camera from
+        its own vanishing points is the start of its resection.
     points, measurements : the adjusted scene. marked_in : point -> photos marking it.
     marks : every mark's residual and standardised residual; blunders : marks left out.
     sigma0, dof : of the adjustment (σ0 about 1 when the a-priori σ are right).
@@ -205,14 +207,17 @@ def _solve_alone(inp: MultiPhotoInputs, probs: Problems) -> Alone | None:
     own_refs = [
         [r for r in inp.references if all(q in solvable[k] for q in r.points)] for k in range(n)
     ]
-    solo = [solve_scene(_solo_inputs(inp.photos[k], solvable[k], own_refs[k])) for k in range(n)]
+    solo: list[Solution] = []
     placed_at: list[Resection | None] = [None] * n
     placed: dict[str, np.ndarray] = {}
     for k in range(n):  # the anchor: the first photo that is scaled alone
-        c = solo[k].camera
+        if not own_refs[k]:
+            continue
+        solo.append(solve_scene(_solo_inputs(inp.photos[k], solvable[k], own_refs[k])))
+        c = solo[-1].camera
         if c is not None and c.C is not None:
             placed_at[k] = Resection(np.eye(3), c.R, c.C, 0.0, [], np.inf)
-            placed = {p: r.xyz for p, r in solo[k].points.items() if r.xyz is not None}
+            placed = {p: r.xyz for p, r in solo[-1].points.items() if r.xyz is not None}
             break
     if not placed:
         probs.error(
@@ -492,17 +497,27 @@ def _outputs(
                 np.array(axis_tilt_swing(c.R)),
                 edge_values(c.f, c.cx, c.cy, c.R, prob.photos[k].width),
             ]
-        vals = measurement_values(inp.measurements, {p: X[p] - o for p in names})
-        y.append(np.array([np.nan if v is None else v for v in vals]))
         return np.concatenate(y)
 
-    y0 = outputs(res.x)
-    wrap = np.zeros(len(y0), bool)
+    y_geo = outputs(res.x)
+    wrap = np.zeros(len(y_geo), bool)
     for k in range(n):
         i = 3 * len(names) + k * cam_size + 6
         wrap[i : i + 3] = True
-    J = output_jacobian(model, res.x, outputs, wrap)
-    J = np.nan_to_num(J)
+    J_geo = np.nan_to_num(output_jacobian(model, res.x, outputs, wrap))
+    # the measurements by the chain rule: their analytic gradients times the points' rows
+    index = {p: 3 * i for i, p in enumerate(names)}
+    X0 = {p: y_geo[3 * i : 3 * i + 3] for i, p in enumerate(names)}
+    vals = measurement_values(inp.measurements, X0)
+    J_m = np.zeros((len(vals), J_geo.shape[1]))
+    for j, m in enumerate(inp.measurements):
+        if vals[j] is None:
+            continue
+        grads = measurement_gradient(m.kind, [X0[q] for q in m.points])
+        for q, g in zip(m.points, grads):
+            J_m[j] += g @ J_geo[index[q] : index[q] + 3]
+    y0 = np.concatenate([y_geo, [np.nan if v is None else v for v in vals]])
+    J = np.vstack([J_geo, J_m])
     cov = J @ res.cov_x @ J.T
     cov = 0.5 * (cov + cov.T)
     for i, p in enumerate(names):

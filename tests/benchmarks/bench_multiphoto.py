@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import argparse
 import copy
+import os
 import sys
 import time
 from pathlib import Path
@@ -274,23 +275,48 @@ def run_case(preset, seed, n_photos, rng, stats, verbose):
         )
 
 
-def timing(rng) -> tuple[float, int]:
-    """Seconds for 2 photos of 3008 px with 50 shared floor and wall points (the core)."""
+def floor_marks(cfg: dict, cam_blocks: list[dict], n: int, rng) -> dict[str, list]:
+    """``n`` floor points every camera sees unoccluded, 20 px inside its frame: name ->
+    [world, distorted px per camera] (scenegen's projection and ray caster)."""
+    views = []
+    for cb in cam_blocks:
+        c = copy.deepcopy(cfg)
+        c["camera"] = cb
+        cam = sg.make_camera(c)
+        views.append((cam, sg.RayCaster(sg.build_scene(c, cam), cam)))
+    out: dict[str, list] = {}
+    W, D = cfg["room"]["W"], cfg["room"]["D"]
+    for _ in range(200 * n):
+        if len(out) == n:
+            break
+        X = np.array([[rng.uniform(0.2, W - 0.2), rng.uniform(0.2, D - 0.2), 0.0]])
+        px = []
+        for cam, rc in views:
+            pr = cam.project(X)
+            d = pr["dist"][0]
+            if not (
+                pr["in_frame"][0] and 20 < d[0] < cam.width - 20 and 20 < d[1] < cam.height - 20
+            ):
+                break
+            if rc.occluded(X, [0])[0]:
+                break
+            px.append([float(d[0]), float(d[1])])
+        else:
+            out[f"f{len(out):02d}"] = [X[0], px]
+    return out
+
+
+def timing(rng) -> tuple[float, float, int, int]:
+    """Seconds for 2 photos of 3008 x 2000 px with 50 shared floor points (1 px marks, one
+    reference between two of them, 48 distances), measured after a warm-up solve."""
     cfg, _, _ = sg.resolve_config(sg.PRESETS["room_favorable_3008"], 101)
     t0 = truth_of(cfg)
     cb = other_views(cfg, 1, np.random.default_rng(3))[0]
+    cb = dict(cb, hfov_deg=70.0)
     t1 = truth_of(cfg, cb)
-    shared = [
-        n
-        for n, p in t0["points"].items()
-        if clickable(p)
-        and clickable(t1["points"].get(n))
-        and abs(p["world"][2]) < 1e-9
-        and p["layer"] == 0
-    ]
-    ref = [n for n in shared if n.startswith("tile_")][:2]
-    shared = ref + [n for n in shared if n not in ref][: 50 - len(ref)]
-    w = {n: np.array(t0["points"][n]["world"]) for n in shared}
+    pts = floor_marks(cfg, [cfg["camera"], cb], 50, rng)
+    names = list(pts)
+    a, b = names[0], names[1]
     doc = {
         "schema": "sv3dvision.project",
         "schema_version": 3,
@@ -298,18 +324,19 @@ def timing(rng) -> tuple[float, int]:
         "camera": {"k1": 0.0, "k2": 0.0},
         "vanishing_lines": noisy_lines(t0, rng),
         "points": {
-            n: {
-                "xy": list(np.asarray(t0["points"][n]["distorted_px"]) + rng.normal(0, 1, 2)),
-                "on": "floor",
-            }
-            for n in shared
+            n: {"xy": list(np.asarray(p[1][0]) + rng.normal(0, 1, 2)), "on": "floor"}
+            for n, p in pts.items()
         },
         "references": [
-            {"points": ref, "length": float(np.linalg.norm(w[ref[0]] - w[ref[1]])), "sigma": 0.001}
+            {
+                "points": [a, b],
+                "length": float(np.linalg.norm(pts[a][0] - pts[b][0])),
+                "sigma": 0.001,
+            }
         ],
         "measurements": [
-            {"id": f"d{i}", "kind": "distance", "points": [shared[i], shared[i + 1]]}
-            for i in range(2, len(shared) - 1)
+            {"id": f"d{i}", "kind": "distance", "points": [names[i], names[i + 1]]}
+            for i in range(1, len(names) - 1)
         ],
         "photos": [
             {
@@ -322,19 +349,19 @@ def timing(rng) -> tuple[float, int]:
                 "camera": {"k1": cb["k1"], "k2": 0.0},
                 "vanishing_lines": noisy_lines(t1, rng),
                 "marks": {
-                    n: list(np.asarray(t1["points"][n]["distorted_px"]) + rng.normal(0, 1, 2))
-                    for n in shared
+                    n: list(np.asarray(p[1][1]) + rng.normal(0, 1, 2)) for n, p in pts.items()
                 },
             }
         ],
     }
     project, _ = project_from_document(doc, Path("/tmp"))
     solve_multiphoto(project)  # warm-up (imports)
-    t = time.perf_counter()
+    t, c = time.perf_counter(), time.process_time()
     sol = solve_multiphoto(project)
-    dt = time.perf_counter() - t
-    assert sol.ok, sol.problems
-    return dt, len(shared)
+    dt, cpu = time.perf_counter() - t, time.process_time() - c
+    assert sol is not None and sol.ok, None if sol is None else sol.problems
+    lines = sum(len(v) for v in doc["vanishing_lines"].values())
+    return dt, cpu, len(names), lines
 
 
 def pct(x) -> str:
@@ -345,7 +372,15 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--seeds", type=int, default=3, help="seeds per preset (default 3)")
     ap.add_argument("-v", "--verbose", action="store_true")
+    ap.add_argument("--timing-only", action="store_true", help="only the timing case")
     args = ap.parse_args(argv)
+    if args.timing_only:
+        dt, n, lines = timing(np.random.default_rng(2026))
+        print(
+            f"timing: 2 photos of 3008 px, {n} shared points ({lines} lines in photo 0): "
+            f"{dt:.2f} s (load {os.getloadavg()[0]:.1f})"
+        )
+        return 0
     rng = np.random.default_rng(2026)
     stats: dict = {}
     for preset in PRESETS:
@@ -377,8 +412,11 @@ def main(argv=None) -> int:
         f"{sum(stats.get('blunders', []))} (none planted); failed cases "
         f"{len(stats.get('failed', []))} {stats.get('failed', [])[:3]}"
     )
-    dt, n = timing(rng)
-    print(f"  timing: 2 photos of 3008 px, {n} shared points: {dt:.2f} s (target <= 2 s)")
+    dt, n, lines = timing(rng)
+    print(
+        f"  timing: 2 photos of 3008 px, {n} shared points ({lines} lines in photo 0): "
+        f"{dt:.2f} s (target <= 2 s; the machine's load: {os.getloadavg()[0]:.1f})"
+    )
     return 0
 
 
