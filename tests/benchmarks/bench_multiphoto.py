@@ -375,10 +375,10 @@ def main(argv=None) -> int:
     ap.add_argument("--timing-only", action="store_true", help="only the timing case")
     args = ap.parse_args(argv)
     if args.timing_only:
-        dt, n, lines = timing(np.random.default_rng(2026))
+        dt, cpu, n, lines = timing(np.random.default_rng(2026))
         print(
             f"timing: 2 photos of 3008 px, {n} shared points ({lines} lines in photo 0): "
-            f"{dt:.2f} s (load {os.getloadavg()[0]:.1f})"
+            f"{dt:.2f} s wall, {cpu:.2f} s CPU (load {os.getloadavg()[0]:.1f})"
         )
         return 0
     rng = np.random.default_rng(2026)
@@ -412,10 +412,10 @@ def main(argv=None) -> int:
         f"{sum(stats.get('blunders', []))} (none planted); failed cases "
         f"{len(stats.get('failed', []))} {stats.get('failed', [])[:3]}"
     )
-    dt, n, lines = timing(rng)
+    dt, cpu, n, lines = timing(rng)
     print(
         f"  timing: 2 photos of 3008 px, {n} shared points ({lines} lines in photo 0): "
-        f"{dt:.2f} s (target <= 2 s; the machine's load: {os.getloadavg()[0]:.1f})"
+        f"{dt:.2f} s wall, {cpu:.2f} s CPU (target <= 2 s; load {os.getloadavg()[0]:.1f})"
     )
     return 0
 
