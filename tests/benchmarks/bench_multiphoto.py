@@ -6,7 +6,8 @@ description, seed and objects) are computed by scenegen's own geometry (its ray 
 visibility, occlusion, clear points, ground-truth segments), from other corners of the room,
 with other focal lengths, principal points and radial distortion. Nothing is rendered: the
 marks are the true distorted pixels plus seeded Gaussian noise (σ = 1 px, the stated
-``point_sigma_px``), the lines the ground-truth segments with 0.5 px noise on each endpoint.
+``point_sigma_px``), the lines the ground-truth segments with 0.5 px noise on each endpoint
+(the stated ``line_sigma_px``), the reference length its truth plus its stated σ of 1 mm.
 A point is marked in a photo only where it is clear (visible, unambiguous) and 8 px from the
 border, so a photo does not see what its corner of the room hides; a point scenegen places
 on the face towards each camera (``person_feet``, ``person_head``) is another 3-D point in
@@ -58,6 +59,7 @@ from tests.benchmarks.truth_to_project import gt_lines, truth_to_project  # noqa
 
 PRESETS = ("room_favorable_3008", "livingroom_3008", "hall_1920", "office_1280")
 MIN_MARGIN = 8.0
+LINE_NOISE_PX = 0.5
 
 
 def other_views(cfg: dict, n: int, rng) -> list[dict]:
@@ -141,6 +143,9 @@ def build(preset: str, seed: int, n_photos: int, rng):
     )
     doc = conv.project
     doc["schema_version"] = 3
+    doc["line_sigma_px"] = LINE_NOISE_PX  # the σ stated is the noise simulated
+    ref = doc["references"][0]  # the tape's own error, as stated by its σ
+    ref["length"] = float(ref["length"] + rng.normal(0.0, ref["sigma"]))
     truths = [t0] + [truth_of(cfg, cb) for cb in other_views(cfg, n_photos - 1, rng)]
     world = {n: np.array(p["world"]) for n, p in t0["points"].items()}
     # floor points photo 0 does not show, marked in another photo: the occluded test
@@ -191,7 +196,7 @@ def build(preset: str, seed: int, n_photos: int, rng):
                 },
                 "point_sigma_px": 1.0,
                 "line_weighting": "uniform",
-                "line_sigma_px": 1.0,
+                "line_sigma_px": LINE_NOISE_PX,
                 "vanishing_lines": noisy_lines(tk, rng),
                 "marks": marks,
             }
