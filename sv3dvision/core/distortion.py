@@ -526,6 +526,16 @@ def segments_along_drawn_lines(
 PHOTO_MIN_LINES_K2 = 20
 
 
+PHOTO_MAX_LINES_PER_AXIS = 100
+
+
+def _spread(lines: np.ndarray) -> np.ndarray:
+    """At most PHOTO_MAX_LINES_PER_AXIS rows of ``lines`` (N, 4), evenly spread."""
+    if len(lines) <= PHOTO_MAX_LINES_PER_AXIS:
+        return lines
+    return lines[np.linspace(0, len(lines) - 1, PHOTO_MAX_LINES_PER_AXIS).round().astype(int)]
+
+
 def _drawn_line_sets(lines: dict, axes: list) -> tuple[list, list]:
     """The drawn lines as evidence of the fit: each line's two ends (distorted px), each
     twice (the fit takes segments of at least 4 points), labelled with its axis' index.
@@ -555,6 +565,9 @@ def lens_from_photo_segments(
     held at 0 with the σ that holding it costs.
     ``lines``: {axis: (n, 4)} drawn lines, distorted px; ``f, cx, cy`` the current camera.
     """
+    # at most PHOTO_MAX_LINES_PER_AXIS lines of a direction, evenly spread (the fit keeps
+    # MAX_SEGMENTS anyway; a project of 100,000 lines must not take minutes)
+    lines = {a: _spread(np.asarray(v, float).reshape(-1, 4)) for a, v in lines.items()}
     axes = [a for a in lines if len(lines[a]) >= 2]
     segs = np.asarray(segments, float).reshape(-1, 4)
     labels = segments_along_drawn_lines(segs, lines, axes, max_side)

@@ -38,13 +38,13 @@ from sv3dvision.core.statistics import Z95  # noqa: E402
 M95 = float(np.sqrt(5.991))  # Mahalanobis radius of the 95 % region, 2 dof
 
 
-def vp_figures(vps: list, K: np.ndarray, D: np.ndarray, C_truth) -> tuple[list, list]:
-    """(inside, inside with the truth's σ) per matched direction."""
+def vp_figures(vps: list, K: np.ndarray, D: np.ndarray, C_truth) -> tuple[list, list, list]:
+    """(inside, inside with the truth's σ, that Mahalanobis distance) per matched direction."""
     if not vps:
-        return [], []
+        return [], [], []
     dirs = np.array([direction_covariance(v, K)[0] for v in vps])
     cost = np.degrees(np.arccos(np.clip(np.abs(dirs @ D), 0, 1)))
-    ins, ins_tc = [], []
+    ins, ins_tc, m_tc = [], [], []
     for i, j in zip(*linear_sum_assignment(cost)):
         ang, m = angular_error(vps[i], K, D[:, j])
         ins.append(m <= M95)
@@ -53,8 +53,9 @@ def vp_figures(vps: list, K: np.ndarray, D: np.ndarray, C_truth) -> tuple[list, 
             t = D[:, j] if D[:, j] @ d >= 0 else -D[:, j]
             e = B.T @ (t - d)
             e = e / max(np.linalg.norm(e), 1e-300) * ang
-            ins_tc.append(float(np.sqrt(e @ np.linalg.solve(Cd + B.T @ C_truth[j] @ B, e))) <= M95)
-    return ins, ins_tc
+            m_tc.append(float(np.sqrt(e @ np.linalg.solve(Cd + B.T @ C_truth[j] @ B, e))))
+            ins_tc.append(m_tc[-1] <= M95)
+    return ins, ins_tc, m_tc
 
 
 def one_photo(path: str, gray, K, D, C_truth) -> dict:
@@ -124,6 +125,17 @@ def main(argv=None) -> int:
                 f"  {label:26s} f inside {share(f_in)}; VP directions inside {share(vp_in)},"
                 f" with the truth's σ {share(vp_tc)}"
             )
+    # diagnostic: the factor on the VP σ that would put 95 % of half A's directions inside
+    # (with the truth's σ; the truth's share is not scaled, so it is a slight overestimate),
+    # and what that factor gives on half B: an empirical inflation learnt on A, checked on B
+    m_a = np.array([m for r in rows if r["half"] == "A" for m in r["app_vp"][2]])
+    m_b = np.array([m for r in rows if r["half"] == "B" for m in r["app_vp"][2]])
+    if len(m_a) and len(m_b):
+        c = float(np.quantile(m_a, 0.95)) / M95
+        print(
+            f"diagnostic: a factor {c:.2f} on the VP σ (learnt on A) would put"
+            f" {100 * np.mean(m_b <= c * M95):.1f} % of B's directions inside (not applied)"
+        )
     return 0
 
 
