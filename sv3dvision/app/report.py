@@ -33,6 +33,7 @@ from . import report_figures as figures
 from . import report_tables as tables
 from .findings import integrity_failures, integrity_problem, warning_list
 from .presentation import UnitIntroducer, fixed, with_sigma
+from .reference_checks import reference_problems
 from .report_html import NEW_PAGE
 from .report_html import escape as _e
 from .report_html import figure as _figure
@@ -239,6 +240,7 @@ def build_report(
     findings = warning_list(
         problems or [],
         solution.problems,
+        reference_problems(project, solution),  # a reference typed in the wrong unit
         integrity=integrity_problem(image.file_name, image.sha256_recorded, image.sha256_found),
     )
     failures = integrity_failures(findings)
@@ -346,8 +348,9 @@ def build_report(
             )
 
     parts.append(_section(_t("Reference distances")))
-    h, rows = tables.references_table(project)
-    parts.append(_table(h, rows, units, tables.WIDTHS["references"]) if rows else _para("None."))
+    h, rows = tables.references_table(project, solution)
+    widths = tables.references_widths(len(h))
+    parts.append(_table(h, rows, units, widths) if rows else _para("None."))
 
     parts.append(_section(_t("3-D points")))
     h, rows = tables.points_table(project, solution)
