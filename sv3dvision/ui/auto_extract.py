@@ -30,6 +30,7 @@ from PySide6.QtWidgets import (
 
 from ..core import AXES
 from ..core.auto import STAGE_DONE, AutoParams, analyze_image
+from .quantity_entry import DecimalSpinBox
 
 # what runs once a stage has finished (the core names the finished stage)
 NEXT_STEP = {
@@ -248,7 +249,7 @@ class AutoExtractPanel(QWidget):
         box = QGroupBox("Parameters (tick to set by hand)")
         form = QFormLayout(box)
         for name, label, decimals, lo, hi, tip in PARAMETERS:
-            spin = QDoubleSpinBox()
+            spin = DecimalSpinBox()  # . or , whatever the locale
             spin.setRange(lo, hi)
             spin.setDecimals(decimals)
             spin.setEnabled(False)

@@ -30,6 +30,7 @@ from ..app.translate import translate
 from ..core.propagation import sigmas
 from ..core.report_dict import k_sigmas
 from .formatting import UNKNOWN, is_number, num, shown, with_sigma
+from .quantity_entry import DecimalSpinBox
 
 MODES = (
     ("auto", "Automatic", "3-VP when the three VPs are finite and well conditioned, else 2-VP"),
@@ -44,7 +45,7 @@ MODE_USED = {
 
 
 def _spin(lo: float, hi: float, decimals: int, step: float) -> QDoubleSpinBox:
-    s = QDoubleSpinBox()
+    s = DecimalSpinBox()  # . or , whatever the locale (a QDoubleSpinBox: 1.5 -> 15)
     s.setRange(lo, hi)
     s.setDecimals(decimals)
     s.setSingleStep(step)

@@ -71,6 +71,7 @@ from ..model.live import LiveEvaluator
 from ..model.project import FaceSpec, Measurement, Point
 from .measure_widgets import ConstraintEditor, MeasureOverlay, ReferenceDialog  # noqa: F401
 from .prompts import Prompts, QtPrompts
+from .quantity_entry import DecimalSpinBox
 
 # tool -> (label, shortcut, constraint of the point it creates, points to pick first)
 TOOLS = {
@@ -559,7 +560,7 @@ class MeasureTools(QObject):
             bar.addAction(act)
         bar.addSeparator()
         bar.addWidget(QLabel(" point σ ", bar))
-        spin = QDoubleSpinBox(bar)
+        spin = DecimalSpinBox(bar)  # . or , whatever the locale
         spin.setRange(0.05, 50.0)
         spin.setDecimals(2)
         spin.setSingleStep(0.1)

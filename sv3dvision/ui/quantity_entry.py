@@ -1,5 +1,8 @@
 """A length entry a person cannot misread: text, a unit box and, live, the value understood.
 
+:class:`DecimalSpinBox` is the same rule for the program's number boxes (a QDoubleSpinBox
+follows the system locale: in es_ES it read ``1.5`` as 15, in English ``1,5`` as 15).
+
 The text is read by :func:`sv3dvision.app.units.parse_length` (``.`` and ``,`` are both the
 decimal mark, whatever the system locale; a unit typed after the number wins over the unit
 box). Below the field the entry says what it understood, ``= 0.914 m``, or why it cannot
@@ -11,14 +14,22 @@ from __future__ import annotations
 
 from typing import Any
 
-from PySide6.QtCore import QRect, Qt, Signal
-from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QLineEdit, QVBoxLayout, QWidget
+from PySide6.QtCore import QLocale, QRect, Qt, Signal
+from PySide6.QtWidgets import (
+    QComboBox,
+    QDoubleSpinBox,
+    QHBoxLayout,
+    QLabel,
+    QLineEdit,
+    QVBoxLayout,
+    QWidget,
+)
 
 from ..app.presentation import display_unit
 from ..app.translate import translate
 from ..app.units import LENGTH_UNITS, Length, UnitsError, parse_length, to_unit
 
-__all__ = ["QuantityEntry", "metres_text"]
+__all__ = ["QuantityEntry", "DecimalSpinBox", "metres_text"]
 
 OK_STYLE = "color: #2a6a2a"
 ERROR_STYLE = "color: #b00"
@@ -137,3 +148,27 @@ class QuantityEntry(QWidget):
         return translate("QuantityEntry", "= {typed} {unit} = {metres}").format(
             typed=_typed_text(length.value), unit=length.unit, metres=metres_text(length.metres)
         )
+
+
+class DecimalSpinBox(QDoubleSpinBox):
+    """A QDoubleSpinBox that reads ``.`` and ``,`` both as the decimal mark, whatever the
+    system locale, and shows ``.`` (a comma typed turns into a point as it is typed, so the
+    box shows what it understood). No thousands separators: a second mark is refused.
+    Use it instead of QDoubleSpinBox for every number a person types."""
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        c = QLocale.c()
+        c.setNumberOptions(
+            QLocale.NumberOption.OmitGroupSeparator | QLocale.NumberOption.RejectGroupSeparator
+        )
+        self.setLocale(c)
+
+    def validate(self, text: str, pos: int) -> Any:
+        return super().validate(text.replace(",", "."), pos)
+
+    def fixup(self, text: str) -> str:
+        return super().fixup(text.replace(",", "."))
+
+    def valueFromText(self, text: str) -> float:
+        return super().valueFromText(text.replace(",", "."))
