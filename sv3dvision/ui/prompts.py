@@ -257,7 +257,9 @@ class ScriptedPrompts:
     callable taking the prompt's arguments and returning it; a prompt the script does not
     answer is declined (:data:`DECLINED`). :attr:`errors` collects the messages of
     :meth:`error` (and ``answers["error"]``, when given, is called with each); :attr:`asked`
-    the ``(prompt, args)`` of every question, in order.
+    the ``(prompt, args)`` of every question, in order. ``reference`` is called with
+    ``(point_names, first, second)`` for a new reference and with the reference edited as a
+    fourth argument (``current``) when one is edited.
 
     >>> p = ScriptedPrompts(unsaved_changes="discard", face_name=lambda default, taken: default)
     >>> p.unsaved_changes(), p.face_name("face_1", set()), p.save_path("Save", "a.json", "")
