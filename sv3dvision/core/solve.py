@@ -35,7 +35,7 @@ from .camera import Camera
 from .distortion import intrinsics_fixed_point
 from .frames import intrinsic_matrix
 from .horizon import N_EDGE_VALUES, HorizonEdges, edge_values, horizon_edges
-from .measurements import N_POINTS, UNITS, measure
+from .measurements import N_POINTS, UNITS, measure, measurement_problems
 from .orientation import axis_tilt_swing
 from .points import dependency_order, reconstruct_points
 from .position import Adjustment, adjust_position
@@ -319,6 +319,9 @@ def solve_scene(inp: SceneInputs) -> Solution:
         _propagate_solution(inp, vps, mode, sensitivity, probs, sol)
     except GeometryError as e:  # a construction no check above foresaw: data, not a crash
         probs.add(e.problem)
+    xyz = {pid: p.xyz for pid, p in sol.points.items()}
+    for p in measurement_problems(inp.points, sol.measurements, xyz):  # degenerate, mixed
+        probs.add(p)
     sol.problems = probs.items
     return sol
 

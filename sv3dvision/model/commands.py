@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import copy
 from collections.abc import Callable, Hashable
-from dataclasses import fields, replace
+from dataclasses import dataclass, fields, replace
 from typing import Any
 
 from ..core import AXES
@@ -278,6 +278,76 @@ def remove_point(name: str) -> Edit:
     return Edit(f"Remove point {name}", mutate)
 
 
+@dataclass(frozen=True)
+class Removal:
+    """What deleting a point takes with it: the point, the points constructed from it
+    (directly or not, in dependency order, the point first), the measurements and faces
+    (ids) and the references (indices) that use any of them."""
+
+    points: tuple[str, ...]
+    measurements: tuple[str, ...]
+    references: tuple[int, ...]
+    faces: tuple[str, ...]
+
+    @property
+    def others(self) -> int:
+        """How many things go besides the point itself."""
+        return (
+            len(self.points) - 1 + len(self.measurements) + len(self.references) + len(self.faces)
+        )
+
+
+def removal_of(project: Project, name: str) -> Removal:
+    """What :func:`remove_point_with_dependents` of ``name`` removes (nothing is changed)."""
+    _require_point(project, name)
+    gone = [name]
+    changed = True
+    while changed:
+        changed = False
+        for other, p in project.points.items():
+            if other not in gone and any(q in gone for q in p.through_ids()):
+                gone.append(other)
+                changed = True
+    used = set(gone)
+    return Removal(
+        tuple(gone),
+        tuple(m.id for m in project.measurements if used & set(m.points)),
+        tuple(i for i, r in enumerate(project.references) if used & set(r.points)),
+        tuple(f.id for f in project.faces if used & set(f.points)),
+    )
+
+
+def remove_point_with_dependents(name: str) -> Edit:
+    """Delete point ``name`` and everything :func:`removal_of` lists, as one undo step (the
+    GUI first tells the user what goes)."""
+
+    def mutate(project: Project) -> None:
+        plan = removal_of(project, name)
+        gone = set(plan.points)
+        project.measurements = [m for m in project.measurements if m.id not in plan.measurements]
+        project.references = [
+            r for i, r in enumerate(project.references) if i not in plan.references
+        ]
+        project.faces = [f for f in project.faces if f.id not in plan.faces]
+        project.points = {k: v for k, v in project.points.items() if k not in gone}
+
+    return Edit(f"Delete point {name}", mutate)
+
+
+def set_constraint(name: str, on: str, through: str | tuple[str, str] | None = None) -> Edit:
+    """Put point ``name`` on another constraint (its image position and, for a known point,
+    its world position kept); refused when inconsistent (a cycle, a missing point)."""
+
+    def mutate(project: Project) -> None:
+        p = _require_point(project, name)
+        p.on = on
+        p.through = through if through is None or isinstance(through, str) else as_pair(through)
+        if on != "known":
+            p.xyz = p.sigma_xyz = None
+
+    return Edit(f"Change the constraint of point {name}", mutate)
+
+
 def rename_point(old: str, new: str) -> Edit:
     """Rename a point and every reference to it, keeping the point order."""
 
@@ -436,6 +506,18 @@ def remove_measurement(mid: str) -> Edit:
     return Edit(f"Remove measurement {mid}", mutate)
 
 
+def remove_measurements(ids: list[str]) -> Edit:
+    """Delete several measurements in one undo step."""
+    chosen = list(ids)
+
+    def mutate(project: Project) -> None:
+        for mid in chosen:
+            del project.measurements[_measurement_index(project, mid)]
+
+    label = f"Remove measurement {chosen[0]}" if len(chosen) == 1 else "Remove measurements"
+    return Edit(label, mutate)
+
+
 def set_measurement_label(mid: str, label: str | None) -> Edit:
     """Give a measurement a display label (None or empty: show its id)."""
 
@@ -498,6 +580,20 @@ def add_face(face: FaceSpec) -> Edit:
         project.faces.append(copy.deepcopy(face))
 
     return Edit(f"Add face {face.id}", mutate)
+
+
+def rename_face(old: str, new: str) -> Edit:
+    """Give a recorded face another id (refused when taken or empty)."""
+
+    def mutate(project: Project) -> None:
+        face = project.faces[_face_index(project, old)]
+        if not new.strip():
+            raise ModelError([Finding("faces", "a face needs a name")])
+        if any(f.id == new for f in project.faces):
+            raise ModelError([Finding("faces", f'there is already a face "{new}"')])
+        face.id = new
+
+    return Edit(f"Rename face {old} to {new}", mutate)
 
 
 def remove_face(fid: str) -> Edit:

@@ -40,6 +40,7 @@ from ..app.presentation import AXIS_RGB
 from ..core import image_geometry
 from .formatting import with_sigma
 from .label_layout import leader_end, place_labels, replace_labels
+from .placement import LETTERS, draw_marker
 
 AXIS_COLORS = {a: QColor(*rgb) for a, rgb in AXIS_RGB.items()}  # app.presentation: one map
 OUTLIER_COLOR = QColor(160, 160, 160)
@@ -218,6 +219,7 @@ class AnnotationItem(QGraphicsItem):
         self.horizon_px: np.ndarray | None = None  # (M, 2) distorted px polyline
         self.horizon_band_px: list = []  # polylines (distorted px) of its 95 % band's edges
         self.points: dict = {}  # name -> (u, v)
+        self.point_on: dict = {}  # name -> its constraint (the marker's shape and letter)
         self.measurements: list = []  # (label, [(u, v), ...], closed, point names)
         self.live_points: frozenset = frozenset()  # drawn by live_item, not cached
         self.live_values: dict = {}  # measurement id -> value, while a point is dragged
@@ -312,9 +314,12 @@ class AnnotationItem(QGraphicsItem):
 
     def _set_points(self, solution, project) -> None:
         self.points = {n: p.xy for n, p in project.points.items()} if project is not None else {}
+        self.point_on = {n: p.on for n, p in project.points.items()} if project else {}
         self.measurements = []
         if project is not None:
             results = {m.id: m for m in solution.measurements} if solution is not None else {}
+            # a measurement the solve warns about carries the warning sign on its label
+            warned = {p.where for p in solution.problems} if solution is not None else set()
             live = self.live_values
             for m in project.measurements:
                 names = tuple(n for n in m.points if n in project.points)
@@ -325,7 +330,10 @@ class AnnotationItem(QGraphicsItem):
                 else:
                     v = live.get(m.id, r.value) if live else r.value
                     value = with_sigma(v, r.sigma, r.unit)
-                self.measurements.append((f"{m.id}: {value}", xy, m.kind == "area", names))
+                label = f"{m.label or m.id}: {value}"
+                if m.id in warned:
+                    label = f"\u26a0 {label}"
+                self.measurements.append((label, xy, m.kind == "area", names))
 
     def boundingRect(self) -> QRectF:
         return self._rect
@@ -379,10 +387,11 @@ class AnnotationItem(QGraphicsItem):
         for name, (u, v) in self.points.items():
             if live != (name in markers):
                 continue
+            on = self.point_on.get(name, "floor")  # the marker of its constraint
             painter.setPen(dark)
-            painter.drawEllipse(QPointF(u, v), r, r)
+            draw_marker(painter, on, u, v, r)
             painter.setPen(light)
-            painter.drawEllipse(QPointF(u, v), r, r)
+            draw_marker(painter, on, u, v, r)
 
     def _vp_arrow(self, axis: str, xy, h, s: float):
         """The arrow at the photo's border towards a VP off the photo or at infinity:
@@ -516,7 +525,7 @@ class AnnotationItem(QGraphicsItem):
                         float(v),
                         0.0,
                         0.0,
-                        name,
+                        f"{name} \u00b7 {LETTERS.get(self.point_on.get(name), '?')}",
                         POINT_LABEL_COLOR,
                         POINT_LABEL_BACKGROUND,
                         ("p", name),

@@ -44,6 +44,12 @@ class Prompts(Protocol):
     def face_name(self, default: str, taken: set[str]) -> str | None:
         """The name of a new face (``taken``: names in use), or None."""
 
+    def new_name(self, question: str, default: str, taken: set[str]) -> str | None:
+        """A new name for a point or a face (``default`` proposed; ``taken``: in use)."""
+
+    def confirm_delete(self, question: str) -> bool:
+        """Delete what ``question`` names (it says what else goes)?"""
+
     def recovery(self, rec) -> str:
         """A crashed session's autosave: ``"recover"``, ``"discard"`` or ``"later"``."""
 
@@ -130,6 +136,34 @@ class QtPrompts:
             self.parent, "Face", "Name of the new face:", QLineEdit.Normal, default
         )
         return name.strip() if ok else None
+
+    def new_name(self, question: str, default: str, taken: set[str]) -> str | None:
+        from PySide6.QtWidgets import QInputDialog, QLineEdit
+
+        from ..app.translate import translate
+
+        name, ok = QInputDialog.getText(
+            self.parent, translate("Prompts", "Rename"), question, QLineEdit.Normal, default
+        )
+        return name.strip() if ok else None
+
+    def confirm_delete(self, question: str) -> bool:
+        from PySide6.QtWidgets import QMessageBox
+
+        from ..app.translate import translate
+
+        box = QMessageBox(
+            QMessageBox.Warning,
+            APP_NAME,
+            question,
+            QMessageBox.NoButton,
+            self.parent,
+        )
+        delete = box.addButton(translate("Prompts", "Delete"), QMessageBox.DestructiveRole)
+        keep = box.addButton(translate("Prompts", "Keep"), QMessageBox.RejectRole)
+        box.setDefaultButton(keep)
+        box.exec()
+        return box.clickedButton() is delete
 
     def recovery(self, rec) -> str:
         if self._offscreen():
@@ -226,6 +260,8 @@ DECLINED = {
     "report_fields": None,
     "reference": None,
     "face_name": None,
+    "new_name": None,
+    "confirm_delete": False,
     "recovery": "later",
     "locate_photo": False,
     "photo_file": None,
@@ -296,6 +332,12 @@ class ScriptedPrompts:
 
     def face_name(self, default, taken):
         return self._answer("face_name", default, taken)
+
+    def new_name(self, question, default, taken):
+        return self._answer("new_name", question, default, taken)
+
+    def confirm_delete(self, question):
+        return self._answer("confirm_delete", question)
 
     def recovery(self, rec):
         return self._answer("recovery", rec)
