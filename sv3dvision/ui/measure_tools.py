@@ -962,7 +962,8 @@ class MeasureTools(QObject):
                 return False
             self.select_point(hit)
             self.pointSelected.emit(hit)
-            self.point_menu(hit, self.view).exec(event.globalPos())
+            self._menu = self.point_menu(hit, self.view)  # kept alive while it shows
+            self._menu.popup(event.globalPos())
             return True
         if et == QEvent.MouseButtonDblClick:
             if self.tool == "select":

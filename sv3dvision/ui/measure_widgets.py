@@ -15,12 +15,16 @@ from PySide6.QtWidgets import (
     QDoubleSpinBox,
     QFormLayout,
     QGraphicsObject,
+    QHBoxLayout,
     QLabel,
+    QLineEdit,
     QPushButton,
     QWidget,
 )
 
+from ..app.translate import translate
 from ..model.project import Reference
+from .placement import LETTERS, PLACEMENTS, constraint_icon, constraint_text
 
 if TYPE_CHECKING:
     from .measure_tools import MeasureTools
@@ -143,39 +147,62 @@ class ReferenceDialog(QDialog):
 
 
 class ConstraintEditor(QWidget):
-    """Shows and edits the constraint of one point: what it lies on and the point(s) it hangs
-    off. Follow the selection with ``set_point(name)``; edits go through
-    :meth:`MeasureTools.set_constraint` (undoable; an inconsistent choice is refused and
-    the editor shows why)."""
+    """Shows and edits one point: its name (rename: Enter), what it lies on and the point(s)
+    it hangs off, and deletes it. Follow the selection with ``set_point(name)``; edits go
+    through :class:`MeasureTools` (each one undo step; an inconsistent choice is refused
+    and the editor shows why)."""
 
     def __init__(self, tools: MeasureTools, parent: QWidget | None = None):
         super().__init__(parent)
         self.tools = tools
         self.name: str | None = None
-        self.title = QLabel("no point selected", self)
-        self.on = QComboBox(self)
-        self.on.addItems(
-            ["floor", "vertical_line", "vertical", "horizontal", "X", "Y", "Z", "known"]
+        self.title = QLabel(translate("ConstraintEditor", "no point selected"), self)
+        self.name_edit = QLineEdit(self)
+        self.name_edit.setToolTip(
+            translate(
+                "ConstraintEditor",
+                "The point's name, shown on the photo, in 3-D, in the tables and the report; "
+                "type a new one and press Enter",
+            )
         )
+        self.name_edit.returnPressed.connect(self.rename)
+        self.on = QComboBox(self)
+        for on in (*PLACEMENTS, "known"):
+            self.on.addItem(constraint_icon(on), constraint_text(on, ("…", "…")), on)
         self.through = [QComboBox(self), QComboBox(self)]
-        self.apply_button = QPushButton("Apply", self)
+        self.apply_button = QPushButton(translate("ConstraintEditor", "Apply"), self)
         self.apply_button.clicked.connect(self.apply)
+        self.delete_button = QPushButton(translate("ConstraintEditor", "Delete point…"), self)
+        self.delete_button.setToolTip(
+            translate(
+                "ConstraintEditor",
+                "Delete this point (Delete key on the photo); what uses it is named first",
+            )
+        )
+        self.delete_button.clicked.connect(lambda: self.name and tools.delete_point(self.name))
         self.error = QLabel(self)
         self.error.setStyleSheet("color: #b00")
         self.error.setWordWrap(True)
         form = QFormLayout(self)
         form.addRow(self.title)
-        form.addRow("lies on", self.on)
-        form.addRow("through", self.through[0])
-        form.addRow("and", self.through[1])
-        form.addRow(self.apply_button)
+        form.addRow(translate("ConstraintEditor", "name"), self.name_edit)
+        form.addRow(translate("ConstraintEditor", "lies on"), self.on)
+        form.addRow(translate("ConstraintEditor", "through"), self.through[0])
+        form.addRow(translate("ConstraintEditor", "and"), self.through[1])
+        buttons = QHBoxLayout()
+        buttons.addWidget(self.apply_button)
+        buttons.addWidget(self.delete_button)
+        form.addRow(buttons)
         form.addRow(self.error)
-        self.on.currentTextChanged.connect(self._enable)
+        self.on.currentIndexChanged.connect(lambda _: self._enable(self._on()))
         tools.pointSelected.connect(self.set_point)
         tools.projectChanged.connect(
             lambda kind: self.set_point(self.name) if kind in ("undo", "redo", "project") else None
         )
         self.set_point(None)
+
+    def _on(self) -> str:
+        return self.on.currentData() or "floor"
 
     def _enable(self, on: str) -> None:
         n = {"floor": 0, "known": 0, "vertical": 2}.get(on, 1)
@@ -187,13 +214,21 @@ class ConstraintEditor(QWidget):
         self.name = name if name in project.points else None
         self.error.clear()
         enabled = self.name is not None
-        for w in (self.on, *self.through, self.apply_button):
+        for w in (self.name_edit, self.on, *self.through, self.apply_button, self.delete_button):
             w.setEnabled(enabled)
         if not enabled:
-            self.title.setText("no point selected")
+            self.title.setText(translate("ConstraintEditor", "no point selected"))
+            self.name_edit.clear()
             return
         p = project.points[self.name]
-        self.title.setText(f"point {self.name}")
+        self.title.setText(
+            translate("ConstraintEditor", "point {name} ({letter}): on {where}").format(
+                name=self.name,
+                letter=LETTERS.get(p.on, "?"),
+                where=constraint_text(p.on, p.through),
+            )
+        )
+        self.name_edit.setText(self.name)
         others = [n for n in project.points if n != self.name]
         ids = p.through_ids()
         for k, box in enumerate(self.through):
@@ -203,13 +238,30 @@ class ConstraintEditor(QWidget):
             if k < len(ids):
                 box.setCurrentText(ids[k])
             box.blockSignals(False)
-        self.on.setCurrentText(p.on)
+        self.on.setCurrentIndex(max(self.on.findData(p.on), 0))
         self._enable(p.on)
+
+    def rename(self) -> bool:
+        """Rename the point to the name typed (one undo step)."""
+        if self.name is None:
+            return False
+        new = self.name_edit.text().strip()
+        messages: list[str] = []
+        self.tools.message.connect(messages.append)
+        try:
+            ok = self.tools.rename_point(self.name, new)
+        finally:
+            self.tools.message.disconnect(messages.append)
+        if ok:
+            self.set_point(new)
+        else:
+            self.error.setText(messages[-1] if messages else "")
+        return ok
 
     def apply(self) -> bool:
         if self.name is None:
             return False
-        on = self.on.currentText()
+        on = self._on()
         n = {"floor": 0, "known": 0, "vertical": 2}.get(on, 1)
         through = (
             None
@@ -224,5 +276,9 @@ class ConstraintEditor(QWidget):
             ok = self.tools.set_constraint(self.name, on, through)
         finally:
             self.tools.message.disconnect(messages.append)
-        self.error.setText("" if ok else (messages[-1] if messages else "refused"))
+        if ok:
+            self.set_point(self.name)
+        self.error.setText(
+            "" if ok else (messages[-1] if messages else translate("ConstraintEditor", "refused"))
+        )
         return ok

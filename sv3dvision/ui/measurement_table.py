@@ -39,6 +39,7 @@ from PySide6.QtWidgets import (
     QHeaderView,
     QInputDialog,
     QLabel,
+    QMenu,
     QPushButton,
     QTableView,
     QVBoxLayout,
@@ -46,6 +47,7 @@ from PySide6.QtWidgets import (
 )
 
 from ..app.presentation import ci95, fixed, interval_text, unit_symbol, value_sigma_texts
+from ..app.translate import QT_TRANSLATE_NOOP, translate
 from ..io.export_tables import csv_table
 from ..model import commands
 from ..model.commands import ModelError
@@ -55,6 +57,11 @@ from ..model.live import LiveEvaluator, TakeSummary
 # (key, header, tooltip)
 COLUMNS = (
     ("label", "Measurement", "Label (double-click to edit); the id when no label is set"),
+    (
+        "check",
+        "\u26a0",
+        "What the solve says about this measurement (hover for the whole warning)",
+    ),
     ("kind", "Kind", "distance, height, area or angle"),
     ("points", "Points", "The points measured, in order"),
     ("value", "Value", "Value from the solve (live while a point is dragged)"),
@@ -74,7 +81,14 @@ EDITABLE = {"label", "reference"}
 SORT_ROLE = int(Qt.UserRole.value) + 1
 ID_ROLE = int(Qt.UserRole.value) + 2
 _DISPLAY = int(Qt.DisplayRole.value)
-_TEXT_KEYS = frozenset(("label", "kind", "points", "unit"))
+_TEXT_KEYS = frozenset(("label", "check", "kind", "points", "unit"))
+# the short words of the check column, by problem code (the tooltip gives the message)
+CHECK_WORDS = {
+    "height_zero": QT_TRANSLATE_NOOP("MeasurementTable", "no value: same height"),
+    "area_collinear": QT_TRANSLATE_NOOP("MeasurementTable", "no value: collinear"),
+    "angle_coincident_points": QT_TRANSLATE_NOOP("MeasurementTable", "no value: coincident points"),
+    "mixed_constraints": QT_TRANSLATE_NOOP("MeasurementTable", "mixed constraints"),
+}
 _LIVE_KEYS = ("value", "ci95", "discrepancy")  # the columns live values change
 _RIGHT = int((Qt.AlignRight | Qt.AlignVCenter).value)
 
@@ -95,6 +109,7 @@ class Row:
     reference: float | None
     live: bool = False
     texts: list | None = None  # display texts, cached (None: to be formatted)
+    problems: tuple = ()  # the solve's problems about this measurement (core Problems)
 
     @property
     def discrepancy(self) -> float | None:
@@ -109,6 +124,7 @@ class Row:
         st = self.takes.statistics if self.takes else None
         return {
             "label": self.label or self.id,
+            "check": self.check_text(),
             "kind": self.kind,
             "points": " – ".join(self.points),
             "value": self.value,
@@ -122,6 +138,16 @@ class Row:
             "reference": self.reference,
             "discrepancy": self.discrepancy,
         }[key]
+
+    def check_text(self) -> str:
+        """The check column: the problems' short words ("" when none)."""
+        words = [
+            translate("MeasurementTable", CHECK_WORDS[p.code])
+            if p.code in CHECK_WORDS
+            else p.code.replace("_", " ")
+            for p in self.problems
+        ]
+        return ("\u26a0 " + "; ".join(words)) if words else ""
 
     def text(self, key: str) -> str:
         """The cell's text by the one formatter (:mod:`sv3dvision.app.presentation`): σ to two
@@ -165,7 +191,20 @@ _ITALIC: list = []  # the italic font, made once a QGuiApplication exists
 class _TableView(QTableView):
     """A QTableView that repaints only the column a one-column dataChanged names (a live
     value while a point is dragged): QAbstractItemView repaints its whole viewport for any
-    range, every cell of it costing its data() calls."""
+    range, every cell of it costing its data() calls. Delete or Backspace (not while a
+    cell is edited) asks to delete the selected rows (``deleteRequested``)."""
+
+    deleteRequested = Signal()
+
+    def keyPressEvent(self, event) -> None:
+        if (
+            event.key() in (Qt.Key_Delete, Qt.Key_Backspace)
+            and self.state() != QAbstractItemView.EditingState
+        ):
+            self.deleteRequested.emit()
+            event.accept()
+            return
+        super().keyPressEvent(event)
 
     def dataChanged(self, top_left, bottom_right, roles=()) -> None:
         if (
@@ -225,6 +264,9 @@ class MeasurementTableModel(QAbstractTableModel):
         """Rebuild every row from the project and the latest solution."""
         project, solution = self.controller.project, self.controller.solution
         results = {m.id: m for m in solution.measurements} if solution is not None else {}
+        about: dict[str, list] = {}
+        for p in solution.problems if solution is not None else ():
+            about.setdefault(p.where, []).append(p)
         evaluator = LiveEvaluator(solution) if any(m.takes for m in project.measurements) else None
         rows = []
         for m in project.measurements:
@@ -242,6 +284,7 @@ class MeasurementTableModel(QAbstractTableModel):
                     r.unit if r else "",
                     summary,
                     m.reference_value,
+                    problems=tuple(about.get(m.id, ())),
                 )
             )
         self.beginResetModel()
@@ -318,7 +361,7 @@ class MeasurementTableModel(QAbstractTableModel):
     def _edit(self, row: Row, col: int):
         key = KEYS[col]
         if key == "label":
-            return row.label or ""
+            return row.label or row.id  # the id is the proposal, kept by Enter
         if key == "reference":
             return "" if row.reference is None else repr(row.reference)
         return None
@@ -333,6 +376,8 @@ class MeasurementTableModel(QAbstractTableModel):
 
     def _foreground(self, row: Row, col: int):
         key = KEYS[col]
+        if key == "check" and row.problems:
+            return _RED
         if row.live and key in ("sigma", "ci95"):
             return _GREY
         if key == "value" and row.value is None:
@@ -350,6 +395,8 @@ class MeasurementTableModel(QAbstractTableModel):
 
     def _tooltip(self, row: Row, col: int):
         key = KEYS[col]
+        if key in ("check", "label", "value") and row.problems:
+            return "\n".join(p.message for p in row.problems)
         if row.live and key in ("value", "sigma", "ci95"):
             return "live value while dragging; σ from the last full solve"
         if key == "n" and row.takes is not None:
@@ -373,7 +420,7 @@ class MeasurementTableModel(QAbstractTableModel):
         text = str(value).strip()
         try:
             if key == "label":
-                if (row.label or "") == text:
+                if (row.label or row.id) == text or (row.label is None and text == ""):
                     return False
                 self.controller.apply(commands.set_measurement_label(row.id, text or None))
             elif key == "reference":
@@ -491,6 +538,11 @@ class MeasurementTable(QWidget):
         layout.addWidget(self.view)
         layout.addLayout(buttons)
         QShortcut(QKeySequence.Copy, self.view, self.copy_csv, context=Qt.WidgetShortcut)
+        self.view.deleteRequested.connect(self.delete_selected)
+        self.view.setContextMenuPolicy(Qt.CustomContextMenu)
+        self.view.customContextMenuRequested.connect(
+            lambda pos: self._popup(self.view.viewport().mapToGlobal(pos))
+        )
 
     # the point list of an area can be long: it is elided (the column stays resizable) so
     # that value, σ and the 95 % interval stay in sight
@@ -559,6 +611,70 @@ class MeasurementTable(QWidget):
             idx = self.proxy.mapFromSource(self.model.index(self.model.row_of(mid), 0))
             sm.select(idx, QItemSelectionModel.Select | QItemSelectionModel.Rows)
         return ids
+
+    # --- naming and deleting --------------------------------------------------------------------
+    def _label_index(self, mid: str):
+        row = self.model.row_of(mid)
+        return None if row < 0 else self.proxy.mapFromSource(self.model.index(row, COL["label"]))
+
+    def rename(self, mid: str | None = None) -> bool:
+        """Open the label of ``mid`` (the selected measurement) for typing, in place."""
+        ids = [mid] if mid else self.selected_ids()
+        idx = self._label_index(ids[0]) if len(ids) == 1 else None
+        if idx is None:
+            self.status.setText(translate("MeasurementTable", "select one measurement"))
+            return False
+        self.select_measurement(ids[0])
+        self.view.setCurrentIndex(idx)
+        self.view.edit(idx)
+        return True
+
+    def propose_label(self, mid: str) -> None:
+        """A new measurement: select it and open its label, the id proposed, so the user
+        names it at once (Enter keeps the proposal, typing replaces it)."""
+        if self.rename(mid):
+            self.status.setText(
+                translate(
+                    "MeasurementTable", "{mid} added: type its name, or press Enter to keep it"
+                ).format(mid=mid)
+            )
+
+    def delete_selected(self) -> bool:
+        """Delete the selected measurements (one undo step)."""
+        ids = self.selected_ids()
+        if not ids:
+            self.status.setText(translate("MeasurementTable", "select the measurements to delete"))
+            return False
+        try:
+            self.controller.apply(commands.remove_measurements(ids))
+        except ModelError as err:
+            self.status.setText(str(err))
+            return False
+        self.status.setText(
+            translate("MeasurementTable", "deleted {names} (Undo brings them back)").format(
+                names=", ".join(ids)
+            )
+        )
+        return True
+
+    def _popup(self, global_pos) -> None:
+        self._menu = self.context_menu()  # kept alive while it shows
+        self._menu.popup(global_pos)
+
+    def context_menu(self) -> QMenu:
+        """The table's context menu (for the selected rows)."""
+        menu = QMenu(self)
+        ids = self.selected_ids()
+        rename = menu.addAction(translate("MeasurementTable", "Rename…"), self.rename)
+        rename.setEnabled(len(ids) == 1)
+        menu.addAction(translate("MeasurementTable", "Record take"), self.record_take).setEnabled(
+            len(ids) == 1
+        )
+        menu.addAction(translate("MeasurementTable", "Copy CSV"), self.copy_csv)
+        menu.addSeparator()
+        delete = menu.addAction(translate("MeasurementTable", "Delete"), self.delete_selected)
+        delete.setEnabled(bool(ids))
+        return menu
 
     # --- actions -------------------------------------------------------------------------------
     def copy_csv(self) -> str:

@@ -223,7 +223,7 @@ def test_the_loupe_shows_the_labels_of_what_it_magnifies(rig):
     canvas.loupe.grab()
     placed = canvas.loupe.placed
     texts = [p[3] for p in placed]
-    assert name in texts
+    assert f"{name} \u00b7 F" in texts  # the point's name and its constraint's letter
     size, c = canvas.loupe.SIZE, canvas.loupe.SIZE / 2
     for box, *_ in placed:
         assert 0 <= box[0] and box[2] <= size and 0 <= box[1] and box[3] <= size

@@ -66,12 +66,14 @@ def blank(qtbot):
     project.points, project.references, project.measurements = {}, [], []
     controller = Controller(project)
     tools = MeasureTools(controller, prompts=ScriptedPrompts(reference=typed_reference))
+    tools.set_placement("floor")  # new points on the floor: the user's choice (issue 14)
     table = MeasurementTable(controller)
     qtbot.addWidget(table)
     return controller, tools, table
 
 
 def place_reference_height_and_area(tools: MeasureTools):
+    tools.set_placement("floor")  # the door, the feet and the rug are on the floor
     tools.set_tool("reference")
     tools.click(px("door_open_BL"))
     tools.click(px("door_open_BR"))
@@ -387,11 +389,12 @@ def test_constraint_editor_shows_and_changes_a_points_constraint(blank, qtbot):
     foot, top = controller.project.measurements[0].points
     tools.set_tool("select")
     tools.click(controller.project.points[top].xy)
-    assert editor.name == top and editor.on.currentText() == "vertical_line"
+    # the combo shows the constraint in words; its data is the project's "on"
+    assert editor.name == top and editor.on.currentData() == "vertical_line"
     assert editor.through[0].currentText() == foot
     # a cycle is refused with a message, nothing changes
     tools.click(controller.project.points[foot].xy)
-    editor.on.setCurrentText("horizontal")
+    editor.on.setCurrentIndex(editor.on.findData("horizontal"))
     editor.through[0].setCurrentText(top)
     assert not editor.apply() and "cycle" in editor.error.text()
     assert controller.project.points[foot].on == "floor"
@@ -400,7 +403,7 @@ def test_constraint_editor_shows_and_changes_a_points_constraint(blank, qtbot):
     assert editor.apply()
     assert controller.project.points[foot].on == "horizontal"
     controller.undo()
-    assert controller.project.points[foot].on == "floor" and editor.on.currentText() == "floor"
+    assert controller.project.points[foot].on == "floor" and editor.on.currentData() == "floor"
 
 
 def test_table_and_tools_follow_a_new_controller(blank):

@@ -107,7 +107,8 @@ def test_a_real_click_with_the_floor_key_adds_a_point_and_selecting_a_row_highli
     assert len(w.controller.project.points) == n + 1
     new = list(w.controller.project.points)[-1]
     assert np.hypot(*np.subtract(w.controller.project.points[new].xy, xy)) < 3.0
-    assert w.constraint_editor.title.text() in ("no point selected", f"point {new}")
+    title = w.constraint_editor.title.text()  # the editor names the point and its constraint
+    assert title == "no point selected" or title.startswith(f"point {new} (F)")
     qtbot.keyClick(w.canvas, Qt.Key_Escape)
     assert w.measure_tools.tool == "select"
     w.table.select_measurement(w.controller.project.measurements[0].id)

@@ -115,6 +115,9 @@ class MeasuringMixin:
         tools.liveValues.connect(self.canvas.set_live_values)
         tools.message.connect(lambda text: self.statusBar().showMessage(text, 8000))
         self.table.measurementsSelected.connect(tools.set_highlighted)
+        # the user names what was just made; a point's constraint is edited in its dock
+        tools.measurementAdded.connect(self.table.propose_label)
+        tools.constraintEditRequested.connect(self._edit_point_constraint)
         v = self.view3d
         if v is not None:
             tools.liveValues.connect(lambda values: v.set_live(values=values))
@@ -133,6 +136,14 @@ class MeasuringMixin:
         if self._saved_state is not None:
             # the toolbar did not exist when the saved layout was restored
             self.restoreState(self._saved_state)
+
+    def _edit_point_constraint(self, name: str) -> None:
+        """ "Change constraint…" of a point: its dock, shown and raised, on that point."""
+        self.constraint_editor.set_point(name)
+        dock = self.docks["constraint"]
+        dock.show()
+        dock.raise_()
+        self.constraint_editor.on.setFocus()
 
     def _replace_dock_widget(self, key: str, widget: QWidget) -> None:
         dock = self.docks[key]
