@@ -884,8 +884,16 @@ class MeasureTools(QObject):
 
     def toolbar(self, parent: QWidget | None = None) -> QToolBar:
         """A toolbar with the tools, the clicked-point σ and the reference dialog."""
-        bar = QToolBar("Measure", parent)
+        bar = QToolBar(translate("MeasureTools", "Measure"), parent)
         bar.setObjectName("measure_toolbar")
+        # first, so a narrow window never hides it: where a new point goes
+        box = PlacementBox(bar)
+        box.set_point_names(list(self.controller.project.points))
+        box.set_choice(self.placement_on, self.placement_through)
+        box.changed.connect(lambda on, through: self.set_placement(on or None, through))
+        self.placement_box = box
+        bar.addWidget(box)
+        bar.addSeparator()
         for act in self.actions.actions():
             bar.addAction(act)
         bar.addSeparator()
@@ -903,13 +911,6 @@ class MeasureTools(QObject):
         spin.editingFinished.connect(lambda: self.set_point_sigma(spin.value()))
         self.sigma_box = spin
         bar.addWidget(spin)
-        bar.addSeparator()
-        box = PlacementBox(bar)
-        box.set_point_names(list(self.controller.project.points))
-        box.set_choice(self.placement_on, self.placement_through)
-        box.changed.connect(lambda on, through: self.set_placement(on or None, through))
-        self.placement_box = box
-        bar.addWidget(box)
         return bar
 
     # --- Qt events of the canvas -----------------------------------------------------------------

@@ -287,6 +287,16 @@ class MeasurementTableModel(QAbstractTableModel):
                     problems=tuple(about.get(m.id, ())),
                 )
             )
+        if rows and [r.id for r in rows] == [r.id for r in self.rows]:
+            # the same measurements (a new solve, a label typed): the cells change in place,
+            # so an open editor (a label being typed) and the selection stay
+            relabelled = any(a.label != b.label for a, b in zip(rows, self.rows))
+            self.rows = rows
+            self.live = False
+            last = len(rows) - 1
+            first_col = 0 if relabelled else 1
+            self.dataChanged.emit(self.index(0, first_col), self.index(last, len(COLUMNS) - 1))
+            return
         self.beginResetModel()
         self.rows = rows
         self.live = False
@@ -514,6 +524,10 @@ class MeasurementTable(QWidget):
         self.view.horizontalHeader().setStretchLastSection(False)
         self.view.setWordWrap(False)
         self.model.modelReset.connect(self._fit_columns)
+        # a refresh in place (a new solve) spans every column; a drag's live values one
+        self.model.dataChanged.connect(
+            lambda tl, br, *_: self._fit_columns() if br.column() - tl.column() > 1 else None
+        )
         self._fit_columns()
         self.view.selectionModel().selectionChanged.connect(self._selection_changed)
         self.model.modelReset.connect(self._restore_selection)

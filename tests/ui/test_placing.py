@@ -256,7 +256,9 @@ def test_measurements_are_named_when_made_and_deleted_from_the_table(rig, qtbot)
     (editor,) = table.view.viewport().findChildren(QLineEdit)
     assert editor.text() == mid  # the id proposed
     editor.setText("rug side")
-    table.view.itemDelegate().commitData.emit(editor)  # what Enter in the editor does
+    delegate = table.view.itemDelegate()  # what Enter in the editor does:
+    delegate.commitData.emit(editor)
+    delegate.closeEditor.emit(editor)
     assert controller.project.measurements[-1].label == "rug side"
     canvas.viewport().grab()
     assert any(p[3].startswith("rug side: ") for p in canvas.labels.placed)
