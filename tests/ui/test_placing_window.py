@@ -57,3 +57,28 @@ def test_the_window_refuses_a_point_on_no_plane_then_measures_on_the_chosen_one(
     w.act_undo.trigger()
     settle(w)
     assert len(w.controller.project.points) == n
+
+
+def test_a_recorded_face_is_renamed_and_deleted_from_the_faces_panel(make_window, sample):
+    from sv3dvision.model import commands
+    from sv3dvision.model.project import FaceSpec
+
+    w = make_window()
+    assert w.open_path(sample)
+    settle(w)
+    rug = ("rug_0", "rug_2", "rug_1", "rug_3")
+    w.controller.apply(commands.add_face(FaceSpec("face_1", rug)))
+    settle(w)
+    assert w.face_menu("floor") is None  # a proposal is ticked or unticked, not renamed
+    menu = w.face_menu("face_1")
+    assert [a.text() for a in menu.actions() if a.text() and not a.isSeparator()][-2:] == [
+        "Rename…",
+        "Delete",
+    ]
+    w.prompts.set(new_name=lambda question, default, taken: "rug")
+    next(a for a in menu.actions() if a.text() == "Rename…").trigger()
+    assert [f.id for f in w.controller.project.faces] == ["rug"]
+    assert w.controller.stack.undo_label() == "Rename face face_1 to rug"
+    assert w.delete_face("rug") and w.controller.project.faces == []
+    w.act_undo.trigger()
+    assert [f.id for f in w.controller.project.faces] == ["rug"]

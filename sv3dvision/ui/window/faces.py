@@ -8,6 +8,9 @@ A mixin of :class:`~sv3dvision.ui.window.shell.MainWindow`.
 from __future__ import annotations
 
 import numpy as np
+from PySide6.QtCore import Qt
+
+from ...app.translate import translate
 
 
 class FacesMixin:
@@ -80,3 +83,73 @@ class FacesMixin:
         if self.view3d is not None:
             self.view3d.faces = self.faces_panel.confirmed()
             self.view3d.request_rebuild()
+
+    # --- renaming and deleting a recorded face (the Faces panel's context menu) ---------------
+    def _faces_context_menu(self, pos) -> None:
+        item = self.faces_panel.list.itemAt(pos)
+        if item is None:
+            return
+        menu = self.face_menu(item.data(Qt.UserRole))
+        if menu is not None:
+            self._faces_menu = menu  # kept alive while it shows
+            menu.popup(self.faces_panel.list.viewport().mapToGlobal(pos))
+
+    def face_menu(self, fid: str):
+        """The context menu of face ``fid`` (None for a proposal, which is only ticked or
+        unticked: its id names what it is built from)."""
+        from PySide6.QtWidgets import QMenu
+
+        recorded = {f.id: f for f in self.controller.project.faces}
+        face = recorded.get(fid)
+        if face is None or face.proposal:
+            return None
+        menu = QMenu(self.faces_panel)
+        menu.addSection(fid)
+        menu.addAction(translate("FacesPanel", "Rename…"), lambda: self.rename_face(fid))
+        menu.addAction(translate("FacesPanel", "Delete"), lambda: self.delete_face(fid))
+        return menu
+
+    def rename_face(self, fid: str, new: str | None = None) -> bool:
+        """Rename recorded face ``fid`` (asked when ``new`` is None): one undo step."""
+        from ...model.commands import ModelError, rename_face
+
+        taken = {f.id for f in self.controller.project.faces} | {
+            f.id for f in self.faces_panel.faces
+        }
+        if new is None:
+            new = self.prompts.new_name(
+                translate("FacesPanel", "Name of face {name}:").format(name=fid),
+                fid,
+                taken - {fid},
+            )
+        new = (new or "").strip()
+        if not new or new == fid:
+            return False
+        if new in taken:
+            self.prompts.error(
+                translate("FacesPanel", 'There is already a face "{name}".').format(name=new)
+            )
+            return False
+        try:
+            self.controller.apply(rename_face(fid, new))
+        except ModelError as err:
+            self.prompts.error(str(err))
+            return False
+        self._schedule_scene()
+        return True
+
+    def delete_face(self, fid: str) -> bool:
+        """Delete recorded face ``fid`` (one undo step; its points stay)."""
+        from ...model.commands import ModelError, remove_face
+
+        try:
+            self.controller.apply(remove_face(fid))
+        except ModelError as err:
+            self.prompts.error(str(err))
+            return False
+        self.statusBar().showMessage(
+            translate("FacesPanel", "face {name} deleted (Undo brings it back)").format(name=fid),
+            8000,
+        )
+        self._schedule_scene()
+        return True

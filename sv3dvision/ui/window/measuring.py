@@ -22,6 +22,8 @@ class MeasuringMixin:
         """The docks of issue 5, made now (empty) so the View menu lists them and a saved
         layout places them; their widgets arrive with the first document."""
         self.faces_panel = exports.FacesPanel()
+        self.faces_panel.list.setContextMenuPolicy(Qt.CustomContextMenu)
+        self.faces_panel.list.customContextMenuRequested.connect(self._faces_context_menu)
         self.view3d_holder = QWidget()
         QVBoxLayout(self.view3d_holder).setContentsMargins(0, 0, 0, 0)
         self.view3d_split = QSplitter(Qt.Horizontal)
