@@ -12,6 +12,8 @@ constraint that are not constructed from one another).
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Mapping
+from typing import Any
 
 import numpy as np
 
@@ -158,19 +160,19 @@ CONSTRAINT_WORDS = {
 }
 
 
-def constraint_words(spec) -> str:
+def constraint_words(spec: Any) -> str:
     """What a point lies on, in words ("the horizontal plane through table_top_0")."""
     th = _through_ids(spec)
-    text = CONSTRAINT_WORDS.get(spec.on, spec.on)
+    text = CONSTRAINT_WORDS.get(spec.on, str(spec.on))
     return text.format(through=" and ".join(th) if th else "?")
 
 
-def _through_ids(spec) -> list[str]:
+def _through_ids(spec: Any) -> list[str]:
     t = spec.through
     return [] if t is None else [t] if isinstance(t, str) else list(t)
 
 
-def _ancestors(points: dict, pid: str) -> set[str]:
+def _ancestors(points: Mapping[str, Any], pid: str) -> set[str]:
     """The points ``pid`` is constructed from, directly or not, and itself."""
     out, stack = set(), [pid]
     while stack:
@@ -182,7 +184,7 @@ def _ancestors(points: dict, pid: str) -> set[str]:
     return out
 
 
-def mixed_constraints(points: dict, names) -> list[list[str]]:
+def mixed_constraints(points: Mapping[str, Any], names: Iterable[str]) -> list[list[str]]:
     """The points ``names`` (ids of ``points``: PointSpec or model Point) in groups of
     related points -- one constructed from the other, both constructed from one point, or
     both on the same surface (the floor, one plane through one point) -- when the points
@@ -236,7 +238,9 @@ def _degenerate(kind: str, X: list[np.ndarray], value: float) -> tuple[str, str]
     return None
 
 
-def measurement_problems(points: dict, results, xyz: dict) -> list[Problem]:
+def measurement_problems(
+    points: Mapping[str, Any], results: Iterable[Any], xyz: Mapping[str, Any]
+) -> list[Problem]:
     """The problems of solved measurements, one per measurement at most, each with
     ``where`` = the measurement id. A degenerate one (see :func:`_degenerate`) has its value
     and σ withheld (set to None on ``results``, which are mutated). A measurement

@@ -15,6 +15,7 @@ box is the legend (its tooltip lists them too).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 from PySide6.QtCore import QPointF, QSize, Qt, Signal
 from PySide6.QtGui import QColor, QCursor, QIcon, QPainter, QPen, QPixmap, QPolygonF
@@ -64,7 +65,7 @@ def through_count(on: str | None) -> int:
     return PLACEMENTS[on][1] if on in PLACEMENTS else 0
 
 
-def constraint_text(on: str | None, through=None) -> str:
+def constraint_text(on: str | None, through: str | Sequence[str] | None = None) -> str:
     """The constraint in words ("the horizontal plane through table_top_0"), translated."""
     if on is None:
         return translate("Placement", "nothing chosen")
@@ -111,10 +112,10 @@ def draw_marker(painter: QPainter, on: str, u: float, v: float, r: float) -> Non
 def constraint_icon(on: str | None, size: int = 16) -> QIcon:
     """The marker of ``on`` (and its letter) as an icon: the legend of the box."""
     pm = QPixmap(size * 2, size)
-    pm.fill(Qt.transparent)
+    pm.fill(Qt.GlobalColor.transparent)
     if on is not None:
         p = QPainter(pm)
-        p.setRenderHint(QPainter.Antialiasing, True)
+        p.setRenderHint(QPainter.RenderHint.Antialiasing, True)
         p.setPen(QPen(QColor(20, 20, 20), 1.5))
         p.setBrush(QColor(255, 255, 255, 200))
         draw_marker(p, on, size / 2, size / 2, size * 0.3)
@@ -123,7 +124,7 @@ def constraint_icon(on: str | None, size: int = 16) -> QIcon:
         font.setPixelSize(int(size * 0.75))
         font.setBold(True)
         p.setFont(font)
-        p.drawText(size, 0, size, size, Qt.AlignCenter, LETTERS.get(on, "?"))
+        p.drawText(size, 0, size, size, Qt.AlignmentFlag.AlignCenter, LETTERS.get(on, "?"))
         p.end()
     return QIcon(pm)
 
@@ -132,11 +133,11 @@ def placement_cursor(on: str | None) -> QCursor:
     """The cursor of a tool that may place a new point: a cross with the marker and letter
     of the chosen constraint; a "forbidden" cursor when none is chosen."""
     if on is None:
-        return QCursor(Qt.ForbiddenCursor)
+        return QCursor(Qt.CursorShape.ForbiddenCursor)
     pm = QPixmap(32, 32)
-    pm.fill(Qt.transparent)
+    pm.fill(Qt.GlobalColor.transparent)
     p = QPainter(pm)
-    p.setRenderHint(QPainter.Antialiasing, True)
+    p.setRenderHint(QPainter.RenderHint.Antialiasing, True)
     for color, width in ((QColor(0, 0, 0), 3.0), (QColor(255, 255, 255), 1.0)):
         p.setPen(QPen(color, width))
         p.drawLine(10, 0, 10, 8)
@@ -151,7 +152,7 @@ def placement_cursor(on: str | None) -> QCursor:
     font.setBold(True)
     p.setFont(font)
     p.setPen(QColor(255, 255, 255))
-    p.drawText(14, 0, 18, 14, Qt.AlignCenter, LETTERS.get(on, "?"))
+    p.drawText(14, 0, 18, 14, Qt.AlignmentFlag.AlignCenter, LETTERS.get(on, "?"))
     p.end()
     return QCursor(pm, 10, 10)
 
@@ -205,7 +206,9 @@ class PlacementBox(QWidget):
         self.through = [QComboBox(self), QComboBox(self)]
         for box in self.through:
             box.setMinimumContentsLength(10)
-            box.setSizeAdjustPolicy(QComboBox.AdjustToMinimumContentsLengthWithIcon)
+            box.setSizeAdjustPolicy(
+                QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon
+            )
             box.setToolTip(translate("Placement", "The point the plane or line goes through"))
         lay.addWidget(self.label)
         lay.addWidget(self.on)
@@ -233,7 +236,7 @@ class PlacementBox(QWidget):
             box.blockSignals(False)
         self._emit()
 
-    def set_choice(self, on: str | None, through=None) -> None:
+    def set_choice(self, on: str | None, through: str | Sequence[str] | None = None) -> None:
         """Show ``on`` / ``through`` (without emitting)."""
         ids = () if through is None else (through,) if isinstance(through, str) else through
         self.blockSignals(True)
@@ -246,10 +249,10 @@ class PlacementBox(QWidget):
         self._enable()
 
     def choice(self) -> tuple[str | None, str | tuple[str, str] | None]:
-        on = self.on.currentData() or None
+        on: str | None = self.on.currentData() or None
         n = through_count(on)
-        ids = [box.currentData() or None for box in self.through[:n]]
-        if n == 0 or any(i is None for i in ids):
+        ids: list[str] = [box.currentData() or "" for box in self.through[:n]]
+        if n == 0 or not all(ids):
             return on, None
         return on, ids[0] if n == 1 else (ids[0], ids[1])
 
@@ -258,7 +261,7 @@ class PlacementBox(QWidget):
         for k, box in enumerate(self.through):
             box.setVisible(k < n)
 
-    def _emit(self, *_) -> None:
+    def _emit(self, *_: object) -> None:
         self._enable()
         on, through = self.choice()
         self.changed.emit(on or "", through)
