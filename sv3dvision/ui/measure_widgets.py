@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from PySide6.QtCore import QPointF, QRectF, Qt
+from PySide6.QtCore import QPointF, QRectF, QSize, Qt
 from PySide6.QtGui import QColor, QPainter, QPen, QPolygonF
 from PySide6.QtWidgets import (
     QComboBox,
@@ -24,7 +24,7 @@ from PySide6.QtWidgets import (
 
 from ..app.translate import translate
 from ..model.project import Reference
-from .placement import LETTERS, PLACEMENTS, constraint_icon, constraint_text
+from .placement import LETTERS, PLACEMENTS, constraint_icon, constraint_text, legend_text
 
 if TYPE_CHECKING:
     from .measure_tools import MeasureTools
@@ -167,6 +167,7 @@ class ConstraintEditor(QWidget):
         )
         self.name_edit.returnPressed.connect(self.rename)
         self.on = QComboBox(self)
+        self.on.setIconSize(QSize(32, 16))  # the marker and its letter (constraint_icon)
         for on in (*PLACEMENTS, "known"):
             self.on.addItem(constraint_icon(on), constraint_text(on, ("…", "…")), on)
         self.through = [QComboBox(self), QComboBox(self)]
@@ -194,6 +195,11 @@ class ConstraintEditor(QWidget):
         buttons.addWidget(self.delete_button)
         form.addRow(buttons)
         form.addRow(self.error)
+        # the legend of the markers and letters drawn on the photo
+        self.legend = QLabel(legend_text(), self)
+        self.legend.setWordWrap(True)
+        self.legend.setStyleSheet("color: #999; font-size: 9pt;")
+        form.addRow(self.legend)
         self.on.currentIndexChanged.connect(lambda _: self._enable(self._on()))
         tools.pointSelected.connect(self.set_point)
         tools.projectChanged.connect(
