@@ -90,7 +90,9 @@ def export_contents(
         from ..io.export_tables import csv_files, json_files
 
         files = (
-            csv_files(solution, base) if fmt == "csv" else json_files(solution, base, input_info)
+            csv_files(solution, base, {m.id: m.label for m in project.measurements})
+            if fmt == "csv"
+            else json_files(solution, base, input_info)
         )
         return files, []
     level = level or "textured"

@@ -33,7 +33,19 @@ from ..version import program_version
 from .atomic import write_files
 from .jsonio import dumps_finite
 
-CSV_COLUMNS = ("id", "kind", "points", "value", "sigma", "ci95_low", "ci95_high", "unit")
+# "label": the name the user gave the measurement ("" when none), last so that a reader by
+# position keeps its columns
+CSV_COLUMNS = (
+    "id",
+    "kind",
+    "points",
+    "value",
+    "sigma",
+    "ci95_low",
+    "ci95_high",
+    "unit",
+    "label",
+)
 
 
 FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
@@ -75,7 +87,9 @@ def _float(x: float | None) -> float | None:
     return None if x is None else float(x)
 
 
-def measurements_csv(solution: Solution) -> str:
+def measurements_csv(solution: Solution, labels: dict[str, str | None] | None = None) -> str:
+    """The measurements as CSV; ``labels``: {id: the user's label} (the project's)."""
+    labels = labels or {}
     rows = []
     for m in solution.measurements:
         lo, hi = m.ci95 if m.ci95 is not None else (None, None)
@@ -89,6 +103,7 @@ def measurements_csv(solution: Solution) -> str:
                 _float(lo),
                 _float(hi),
                 m.unit,
+                labels.get(m.id) or "",
             ]
         )
     return csv_table(CSV_COLUMNS, rows)
@@ -101,8 +116,12 @@ def solution_json(solution: Solution, input_info: dict[str, Any] | None = None) 
     return dumps_finite(out)
 
 
-def csv_files(solution: Solution, path: str | os.PathLike[str]) -> list[tuple[Path, bytes]]:
-    return [(Path(path), measurements_csv(solution).encode("utf-8"))]
+def csv_files(
+    solution: Solution,
+    path: str | os.PathLike[str],
+    labels: dict[str, str | None] | None = None,
+) -> list[tuple[Path, bytes]]:
+    return [(Path(path), measurements_csv(solution, labels).encode("utf-8"))]
 
 
 def json_files(
@@ -111,8 +130,12 @@ def json_files(
     return [(Path(path), solution_json(solution, input_info).encode("utf-8"))]
 
 
-def write_csv(solution: Solution, path: str | os.PathLike[str]) -> list[Path]:
-    return write_files(csv_files(solution, path))
+def write_csv(
+    solution: Solution,
+    path: str | os.PathLike[str],
+    labels: dict[str, str | None] | None = None,
+) -> list[Path]:
+    return write_files(csv_files(solution, path, labels))
 
 
 def write_json(

@@ -35,3 +35,13 @@ def test_json_is_the_solution_with_input(tmp_path):
         "sv3dvision"
     )
     assert doc["measurements"][0]["ci95"] == pytest.approx(list(solution.measurements[0].ci95))
+
+
+def test_csv_carries_the_labels_the_user_typed(tmp_path):
+    _, solution, _ = solved_sample()
+    first = solution.measurements[0].id
+    write_csv(solution, tmp_path / "m.csv", {first: "door, left leaf"})
+    with open(tmp_path / "m.csv", newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    assert rows[0]["label"] == "door, left leaf" and rows[0]["id"] == first
+    assert all(r["label"] == "" for r in rows[1:])
