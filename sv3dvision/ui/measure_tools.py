@@ -577,7 +577,10 @@ class MeasureTools(QObject):
         """The context menu of point ``name`` on the canvas."""
         menu = QMenu(parent)
         menu.addSection(name)
-        menu.addAction(translate("MeasureTools", "Rename…"), lambda: self.rename_point(name))
+        rename = menu.addAction(
+            translate("MeasureTools", "Rename…"), lambda: self.rename_point(name)
+        )
+        rename.setShortcut(QKeySequence(Qt.Key_F2))  # shown; the canvas handles the key
         menu.addAction(
             translate("MeasureTools", "Change constraint…"),
             lambda: (self.select_point(name), self.constraintEditRequested.emit(name)),
@@ -587,7 +590,10 @@ class MeasureTools(QObject):
             lambda: self.set_placement("horizontal", name),
         )
         menu.addSeparator()
-        menu.addAction(translate("MeasureTools", "Delete…"), lambda: self.delete_point(name))
+        delete = menu.addAction(
+            translate("MeasureTools", "Delete…"), lambda: self.delete_point(name)
+        )
+        delete.setShortcut(QKeySequence(QKeySequence.Delete))
         return menu
 
     def _update(self) -> None:
@@ -746,13 +752,20 @@ class MeasureTools(QObject):
         """The cursor moved to ``xy`` (preview of the tool in progress; over an existing
         point, the cursor says it will be used)."""
         if self.tool in PLACING_TOOLS and self.view is not None:
-            over = self.hit_point(xy) is not None
+            hit = self.hit_point(xy)
+            over = hit is not None
             if over != self._over_point:
                 self._over_point = over
                 if over:
                     self.view.viewport().setCursor(Qt.PointingHandCursor)
+                    self.message.emit(
+                        translate("MeasureTools", "{tool}: a click uses the point {name}").format(
+                            tool=translate("MeasureTools", TOOLS[self.tool][0]), name=hit
+                        )
+                    )
                 else:
                     self._update_cursor()
+                    self.message.emit(self._hint())
         if not self.pending.picks:
             if self.preview:
                 self.preview = []

@@ -300,3 +300,16 @@ def test_a_height_between_two_floor_points_is_named_not_zero(rig):
     )
     assert label == "⚠ hx: —" or label.startswith("⚠ hx: ")
     assert np.isfinite(_measurement(controller, "person_height").value)
+
+
+def test_hovering_an_existing_point_says_the_click_uses_it(rig):
+    controller, canvas, tools, table, prompts, messages = rig
+    tools.set_placement("floor")
+    tools.set_tool("area")
+    u, v = _px(controller, "rug_2")
+    tools.hover((u + 2.0, v))
+    assert messages[-1] == "Area: a click uses the point rug_2"
+    assert canvas.viewport().cursor().shape() == Qt.PointingHandCursor
+    tools.hover((u + 200.0, v + 150.0))
+    assert "a new point goes on the floor (Z = 0)" in messages[-1]
+    assert canvas.viewport().cursor().shape() == Qt.BitmapCursor
