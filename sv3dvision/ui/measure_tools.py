@@ -16,6 +16,18 @@ dialog. Signals:
   positions, for the 3-D view.
 * ``message(str)``: what the tool expects next (for the status bar).
 
+Where a new point goes
+----------------------
+Distance, Area, Angle, Height and Reference make a new point where the click meets no
+point; it lies on the constraint chosen in the toolbar's "New points on" box
+(:class:`~sv3dvision.ui.placement.PlacementBox`; ``set_placement(on, through)``). Nothing
+chosen: the click is refused and the status line says what to choose -- there is no
+default plane. A click within ``PICK_RADIUS_PX`` of a point uses it. A point is deleted
+(Delete/Backspace on the canvas, its context menu, the Point panel; what else goes is named
+through ``prompts.confirm_delete``) or renamed (F2, the menu, the Point panel;
+``prompts.new_name``) as one undo step. ``pointAdded`` / ``measurementAdded`` say what
+was just made, so the window lets the user name it.
+
 The same actions are available without a mouse (``click``, ``drag_*``, ``finish``) in image
 pixels; the tests drive them directly and through real mouse events.
 
@@ -25,13 +37,14 @@ Tools
 select     drag a point: every dependent value updates live; released, the scene re-solves
 floor      a point on the floor (Z = 0)
 height     click the top (a head), then the foot: it snaps straight below the top along the
-           vertical vanishing point; gives a floor foot, the top on the vertical line through
-           it and a height measurement. Clicking an existing point first uses it as the foot.
+           vertical vanishing point; gives a foot on the chosen placement (below), the top
+           on the vertical line through it and a height measurement. Clicking an existing
+           point first uses it as the foot.
 vertical   a point on the vertical line through a point (click the point, then the top)
 wall       a point on the wall through two floor points (click both, then the point)
 horizontal a point on the horizontal plane through a point (a table top)
 X, Y, Z    a point on the plane X, Y or Z = const through a point
-distance   two points (existing, or new floor points)
+distance   two points (existing, or new points on the chosen placement)
 area       a polygon: click its corners, close on the first corner, press Enter or double-click
 angle      three points P, Q, R: the angle at Q
 reference  two points, then the known length and its σ
