@@ -63,12 +63,15 @@ class DocumentMixin:
     def _set_document(self, project, image_file, project_path, warnings) -> None:
         # imported here, not at start-up: the solver pulls in scipy.stats (~0.7 s), which
         # need not delay the window from appearing
+        from ...app.lens import document_solver
         from ...model.controller import Controller
 
         if self._unsubscribe is not None:
             self._unsubscribe()
         self.extractor.cancel()
-        self.controller = Controller(project, auto_solve=False)
+        # a project stating no lens is solved with its photo's (app.lens), as by measure
+        solver = document_solver(lambda: self.image_file)
+        self.controller = Controller(project, auto_solve=False, solver=solver)
         self._unsubscribe = self.controller.subscribe(self._on_change)
         self.project_path = project_path
         self.image_file = image_file
@@ -83,7 +86,9 @@ class DocumentMixin:
         self.banner.setVisible(bool(warnings))
         self.evidence.show_image(image_file, project_path, warnings)
         self.camera_panel.set_exif(
-            image_file.exif if image_file else None, project.image.width or 0
+            image_file.exif if image_file else None,
+            project.image.width or 0,
+            project.image.height or 0,
         )
         self._refresh_lines()
         self._refresh_solution()
