@@ -41,6 +41,7 @@ from PySide6.QtWidgets import (
     QLabel,
     QMenu,
     QPushButton,
+    QStyledItemDelegate,
     QTableView,
     QVBoxLayout,
     QWidget,
@@ -60,17 +61,17 @@ from ..model.live import LiveEvaluator, TakeSummary
 # (key, header, tooltip)
 COLUMNS = (
     ("label", "Measurement", "Label (double-click to edit); the id when no label is set"),
-    (
-        "check",
-        "\u26a0",
-        "What the solve says about this measurement (hover for the whole warning)",
-    ),
     ("kind", "Kind", "distance, height, area or angle"),
     ("points", "Points", "The points measured, in order"),
     ("value", "Value", "Value from the solve (live while a point is dragged)"),
     ("sigma", "σ", "Standard deviation by first-order propagation"),
     ("ci95", "95 % interval", "value ± 1.96 σ (σ to two significant digits)"),
     ("unit", "Unit", ""),
+    (
+        "check",
+        "\u26a0",
+        "What the solve says about this measurement (hover for the whole warning)",
+    ),
     ("n", "Takes", "Number of repeated takes of this measurement"),
     ("mean", "Mean", "Mean of the takes"),
     ("S", "S", "Standard deviation of the takes (n − 1)"),
@@ -174,6 +175,8 @@ class Row:
             return f"±{hw}  [{lo}, {hi}]"
         if key == "n":
             return str(v) if v else ""
+        if key == "label" and self.problems:
+            return f"\u26a0 {v}"  # the warning in sight whatever the columns shown
         if key == "reference":
             return "" if v is None else f"{v:.10g}"  # as typed
         if key == "discrepancy":
@@ -221,6 +224,17 @@ class _TableView(QTableView):
             vp.update(QRect(self.columnViewportPosition(c), 0, self.columnWidth(c), vp.height()))
             return
         super().dataChanged(top_left, bottom_right, roles)
+
+
+class _KeepTypingDelegate(QStyledItemDelegate):
+    """Fills an editor once: a refresh of the model while a label is typed (a background
+    solve landing) must not put the old text back into it."""
+
+    def setEditorData(self, editor, index) -> None:
+        if editor.property("sv3d_filled"):
+            return
+        super().setEditorData(editor, index)
+        editor.setProperty("sv3d_filled", True)
 
 
 class MeasurementTableModel(QAbstractTableModel):
@@ -293,12 +307,10 @@ class MeasurementTableModel(QAbstractTableModel):
         if rows and [r.id for r in rows] == [r.id for r in self.rows]:
             # the same measurements (a new solve, a label typed): the cells change in place,
             # so an open editor (a label being typed) and the selection stay
-            relabelled = any(a.label != b.label for a, b in zip(rows, self.rows))
             self.rows = rows
             self.live = False
             last = len(rows) - 1
-            first_col = 0 if relabelled else 1
-            self.dataChanged.emit(self.index(0, first_col), self.index(last, len(COLUMNS) - 1))
+            self.dataChanged.emit(self.index(0, 0), self.index(last, len(COLUMNS) - 1))
             return
         self.beginResetModel()
         self.rows = rows
@@ -512,6 +524,7 @@ class MeasurementTable(QWidget):
         self.proxy.setSortRole(SORT_ROLE)
         self.view = _TableView(self)
         self.view.setModel(self.proxy)
+        self.view.setItemDelegate(_KeepTypingDelegate(self.view))
         self.view.setSortingEnabled(True)
         self.view.sortByColumn(-1, Qt.AscendingOrder)  # project order until a header is clicked
         self.view.setSelectionBehavior(QAbstractItemView.SelectRows)
