@@ -73,49 +73,22 @@ from dataclasses import dataclass, field
 import numpy as np
 from PySide6.QtCore import QEvent, QObject, Qt, Signal
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
-from PySide6.QtWidgets import QDoubleSpinBox, QLabel, QMenu, QToolBar, QWidget
+from PySide6.QtWidgets import QDoubleSpinBox, QLabel, QToolBar, QWidget
 
-from ..app.translate import QT_TRANSLATE_NOOP, translate
+from ..app.translate import translate
 from ..core import image_geometry
 from ..core.faces import planarity
 from ..model import commands
-from ..model.commands import ModelError, removal_of
+from ..model.commands import ModelError
 from ..model.controller import Controller
 from ..model.live import LiveEvaluator
 from ..model.project import FaceSpec, Measurement, Point
 from .measure_widgets import ConstraintEditor, MeasureOverlay, ReferenceDialog  # noqa: F401
-from .placement import PlacementBox, constraint_text, placement_cursor, through_count
+from .placement import PlacementBox, constraint_text
+from .placing import PLACING_TOOLS, TOOLS, PlacingMixin
+from .point_edits import PointEditsMixin
 from .prompts import Prompts, QtPrompts
 
-# tool -> (label, shortcut, constraint of the point it creates, points to pick first)
-TOOLS = {
-    "select": (QT_TRANSLATE_NOOP("MeasureTools", "Select / drag"), "Esc", None, 0),
-    "floor": (QT_TRANSLATE_NOOP("MeasureTools", "Floor point"), "F", "floor", 0),
-    "height": (QT_TRANSLATE_NOOP("MeasureTools", "Height"), "H", None, 0),
-    "vertical_line": (
-        QT_TRANSLATE_NOOP("MeasureTools", "On vertical line"),
-        "V",
-        "vertical_line",
-        1,
-    ),
-    "vertical": (QT_TRANSLATE_NOOP("MeasureTools", "On wall"), "W", "vertical", 2),
-    "horizontal": (
-        QT_TRANSLATE_NOOP("MeasureTools", "On horizontal plane"),
-        "T",
-        "horizontal",
-        1,
-    ),
-    "X": (QT_TRANSLATE_NOOP("MeasureTools", "On X = const"), "Shift+X", "X", 1),
-    "Y": (QT_TRANSLATE_NOOP("MeasureTools", "On Y = const"), "Shift+Y", "Y", 1),
-    "Z": (QT_TRANSLATE_NOOP("MeasureTools", "On Z = const"), "Shift+Z", "Z", 1),
-    "distance": (QT_TRANSLATE_NOOP("MeasureTools", "Distance"), "D", None, 0),
-    "area": (QT_TRANSLATE_NOOP("MeasureTools", "Area"), "A", None, 0),
-    "angle": (QT_TRANSLATE_NOOP("MeasureTools", "Angle"), "G", None, 0),
-    "reference": (QT_TRANSLATE_NOOP("MeasureTools", "Reference distance"), "R", None, 0),
-    "face": (QT_TRANSLATE_NOOP("MeasureTools", "Face"), "P", None, 0),
-}
-# the tools whose click where there is no point makes a point on the chosen placement
-PLACING_TOOLS = ("height", "distance", "area", "angle", "reference")
 PICK_RADIUS_PX = 8.0  # screen pixels within which a click picks an existing point
 
 
@@ -166,7 +139,7 @@ class _Pending:
         return [p if isinstance(p, str) else p[0] for p in self.picks]
 
 
-class MeasureTools(QObject):
+class MeasureTools(PlacingMixin, PointEditsMixin, QObject):
     """The measuring tools on a canvas (see the module doc for the integration API)."""
 
     pointSelected = Signal(str)
@@ -287,183 +260,11 @@ class MeasureTools(QObject):
         self.toolChanged.emit(tool)
         self.message.emit(self._hint())
 
-    # --- where new points go ----------------------------------------------------------------
-    def set_placement(self, on: str | None, through=None) -> None:
-        """The constraint of the next new point (the "New points on" box): ``on`` one of
-        :data:`~sv3dvision.ui.placement.PLACEMENTS` (None: nothing chosen, new points are
-        refused), ``through`` the point (or two, for a wall) it goes through."""
-        self.placement_on = on or None
-        self.placement_through = through if self.placement_on is not None else None
-        if self.placement_box is not None:
-            self.placement_box.set_choice(self.placement_on, self.placement_through)
-        self._update_cursor()
-        self.message.emit(self._hint())
-
-    def placement_words(self) -> str:
-        """The chosen constraint in words."""
-        return constraint_text(self.placement_on, self.placement_through)
-
-    def _placement_refusal(self) -> str | None:
-        """Why no new point can be placed now (one line), or None."""
-        tool = translate("MeasureTools", TOOLS[self.tool][0])
-        if self.placement_on is None:
-            return translate(
-                "MeasureTools",
-                "{tool}: there is no point here, and nothing is chosen for a new one: choose "
-                "under \u201cNew points on\u201d what it lies on (the floor, a plane, a line), "
-                "or click an existing point",
-            ).format(tool=tool)
-        n = through_count(self.placement_on)
-        ids = self.placement_through
-        ids = () if ids is None else (ids,) if isinstance(ids, str) else tuple(ids)
-        if len(ids) < n:
-            return translate(
-                "MeasureTools",
-                "{tool}: choose the point that {where} goes through "
-                "(\u201cNew points on\u201d), then click",
-            ).format(tool=tool, where=self.placement_words())
-        missing = [q for q in ids if q not in self.controller.project.points]
-        if missing:
-            return translate(
-                "MeasureTools", "{tool}: there is no point {name} for the new point to hang off"
-            ).format(tool=tool, name=missing[0])
-        return None
-
-    def _new_point(self, xy, taken=()) -> tuple[str, Point] | None:
-        """A new point at ``xy`` on the chosen constraint, named, or None (refused: the
-        message says what to choose)."""
-        why = self._placement_refusal()
-        if why is not None:
-            self.message.emit(why)
-            return None
-        return (
-            self._new_name(taken),
-            Point(
-                xy=(float(xy[0]), float(xy[1])),
-                on=self.placement_on,
-                through=self.placement_through,
-            ),
-        )
-
-    def _update_cursor(self) -> None:
-        self._over_point = False
-        if self.view is None:
-            return
-        vp = self.view.viewport()
-        if self.tool in PLACING_TOOLS:
-            vp.setCursor(placement_cursor(self.placement_on))
-        elif self.tool == "select":
-            vp.unsetCursor()
-        else:
-            vp.setCursor(Qt.CrossCursor)
-
     def cancel(self) -> None:
         """Forget the clicks of the tool in progress."""
         self.pending = _Pending()
         self.preview = []
         self._update()
-
-    def _first_hint(self, tool: str) -> str:
-        """What tool ``tool`` does (its tooltip)."""
-        return {
-            "select": translate("MeasureTools", "click a point to select it, drag it to move it"),
-            "floor": translate("MeasureTools", "click: a new point on the floor"),
-            "height": translate(
-                "MeasureTools", "click the top, then the foot (or an existing foot, then the top)"
-            ),
-            "vertical_line": translate(
-                "MeasureTools", "click a point, then a new point on the vertical line through it"
-            ),
-            "vertical": translate(
-                "MeasureTools", "click two points, then a new point on the wall through them"
-            ),
-            "horizontal": translate(
-                "MeasureTools",
-                "click a point, then a new point on the horizontal plane through it",
-            ),
-            "X": translate("MeasureTools", "click a point, then a new point on X = const"),
-            "Y": translate("MeasureTools", "click a point, then a new point on Y = const"),
-            "Z": translate("MeasureTools", "click a point, then a new point on Z = const"),
-            "distance": translate("MeasureTools", "click two points"),
-            "area": translate("MeasureTools", "click the corners, close on the first"),
-            "angle": translate("MeasureTools", "click P, Q (the vertex), R"),
-            "reference": translate("MeasureTools", "click the two ends of a known length"),
-            "face": translate("MeasureTools", "click existing points in order, close on the first"),
-        }[tool]
-
-    def _hint(self) -> str:
-        """The status line: what the tool expects next, and where a new point goes."""
-        n = len(self.pending.picks)
-        t = self.tool
-        tool = translate("MeasureTools", TOOLS[t][0])
-        if t in PLACING_TOOLS:
-            which = self._which_point(t, n)
-            why = self._placement_refusal()
-            if why is not None:
-                if self.placement_on is None:
-                    return translate(
-                        "MeasureTools",
-                        "{tool}: choose what {which} lies on (\u201cNew points on\u201d), "
-                        "then click it; or click an existing point",
-                    ).format(tool=tool, which=which)
-                return why
-            return translate(
-                "MeasureTools",
-                "{tool}: click {which}; a new point goes on {where} (an existing point is "
-                "used as it is)",
-            ).format(tool=tool, which=which, where=self.placement_words())
-        needed = TOOLS[t][3]
-        if needed:
-            if n < needed:
-                return translate(
-                    "MeasureTools", "{tool}: click the point(s) the new point hangs off ({n}/{k})"
-                ).format(tool=tool, n=n, k=needed)
-            return translate("MeasureTools", "{tool}: click the new point").format(tool=tool)
-        if t == "face":
-            return translate(
-                "MeasureTools",
-                "Face: click the face's corners (existing points) in order; click the first "
-                "again, press Enter or double-click to close",
-            )
-        if t == "select":
-            return translate(
-                "MeasureTools",
-                "Select: click a point to select it (Delete removes it, right-click for more); "
-                "drag it to move it",
-            )
-        return translate("MeasureTools", "{tool}: {what}").format(
-            tool=tool, what=self._first_hint(t)
-        )
-
-    @staticmethod
-    def _which_point(tool: str, n: int) -> str:
-        """The point the next click gives, in words."""
-        if tool == "height":
-            return (
-                translate("MeasureTools", "the top (e.g. the head), then the foot")
-                if n == 0
-                else translate("MeasureTools", "the foot (it snaps straight below the top)")
-            )
-        if tool == "angle":
-            return [
-                translate("MeasureTools", "P, the end of the first arm"),
-                translate("MeasureTools", "Q, the vertex"),
-                translate("MeasureTools", "R, the end of the second arm"),
-            ][min(n, 2)]
-        if tool == "area":
-            return (
-                translate("MeasureTools", "the first corner")
-                if n == 0
-                else translate(
-                    "MeasureTools",
-                    "corner {k} (the first again, Enter or a double-click closes it)",
-                ).format(k=n + 1)
-            )
-        return (
-            translate("MeasureTools", "the first point")
-            if n == 0
-            else translate("MeasureTools", "the second point")
-        )
 
     def set_highlighted(self, measurement_ids) -> None:
         """Measurements to highlight (the table's selection)."""
@@ -486,128 +287,6 @@ class MeasureTools(QObject):
                 "{name} placed on {where}; rename it in the Point panel or with F2",
             ).format(name=name, where=constraint_text(p.on, p.through))
         )
-
-    # --- deleting and renaming ------------------------------------------------------------------
-    def removal_text(self, name: str) -> str:
-        """What deleting point ``name`` removes besides it, in words ("" when nothing)."""
-        project = self.controller.project
-        plan = removal_of(project, name)
-        parts = []
-        if len(plan.points) > 1:
-            parts.append(
-                translate("MeasureTools", "the points built on it: {names}").format(
-                    names=", ".join(plan.points[1:])
-                )
-            )
-        if plan.measurements:
-            labels = {m.id: m.label or m.id for m in project.measurements}
-            parts.append(
-                translate("MeasureTools", "the measurements {names}").format(
-                    names=", ".join(labels[m] for m in plan.measurements)
-                )
-            )
-        if plan.references:
-            refs = [
-                translate("MeasureTools", "{a}\u2013{b} ({length} m)").format(
-                    a=project.references[i].points[0],
-                    b=project.references[i].points[1],
-                    length=f"{project.references[i].length:g}",
-                )
-                for i in plan.references
-            ]
-            parts.append(
-                translate("MeasureTools", "the references {names}").format(names=", ".join(refs))
-            )
-        if plan.faces:
-            parts.append(
-                translate("MeasureTools", "the faces {names}").format(names=", ".join(plan.faces))
-            )
-        return "; ".join(parts)
-
-    def delete_point(self, name: str | None = None) -> bool:
-        """Delete point ``name`` (the selected one by default) as one undo step; when other
-        points, measurements, references or faces use it, the user is asked first, told
-        what else goes (:meth:`Prompts.confirm_delete`)."""
-        name = name or self.selected_point
-        if name is None or name not in self.controller.project.points:
-            self.message.emit(translate("MeasureTools", "select a point to delete it"))
-            return False
-        others = self.removal_text(name)
-        if others:
-            question = translate(
-                "MeasureTools", "Delete point {name}? This also deletes {others}."
-            ).format(name=name, others=others)
-            if not self.prompts.confirm_delete(question):
-                self.message.emit(translate("MeasureTools", "nothing deleted"))
-                return False
-        if not self._apply(commands.remove_point_with_dependents(name)):
-            return False
-        self.cancel()
-        self.select_point(None)
-        self.message.emit(
-            translate("MeasureTools", "point {name} deleted (Undo brings it back)").format(
-                name=name
-            )
-        )
-        return True
-
-    def rename_point(self, name: str | None = None, new: str | None = None) -> bool:
-        """Rename point ``name`` (the selected one) to ``new`` (asked when None): one undo
-        step; every measurement, reference, face and constraint follows."""
-        name = name or self.selected_point
-        points = self.controller.project.points
-        if name is None or name not in points:
-            self.message.emit(translate("MeasureTools", "select a point to rename it"))
-            return False
-        if new is None:
-            new = self.prompts.new_name(
-                translate("MeasureTools", "Name of point {name}:").format(name=name),
-                name,
-                set(points) - {name},
-            )
-        new = (new or "").strip()
-        if not new or new == name:
-            return False
-        if new in points:
-            self.message.emit(
-                translate("MeasureTools", 'there is already a point "{name}"').format(name=new)
-            )
-            return False
-        if not self._apply(commands.rename_point(name, new)):
-            return False
-        if self.selected_point == name:
-            self.selected_point = new
-        if self.placement_through is not None:
-            ids = self.placement_through
-            ids = (ids,) if isinstance(ids, str) else tuple(ids)
-            ids = tuple(new if q == name else q for q in ids)
-            self.set_placement(self.placement_on, ids[0] if len(ids) == 1 else ids)
-        self.pointSelected.emit(new)
-        self._update()
-        return True
-
-    def point_menu(self, name: str, parent: QWidget | None = None) -> QMenu:
-        """The context menu of point ``name`` on the canvas."""
-        menu = QMenu(parent)
-        menu.addSection(name)
-        rename = menu.addAction(
-            translate("MeasureTools", "Rename…"), lambda: self.rename_point(name)
-        )
-        rename.setShortcut(QKeySequence(Qt.Key_F2))  # shown; the canvas handles the key
-        menu.addAction(
-            translate("MeasureTools", "Change constraint…"),
-            lambda: (self.select_point(name), self.constraintEditRequested.emit(name)),
-        )
-        menu.addAction(
-            translate("MeasureTools", "Place new points on the plane through it"),
-            lambda: self.set_placement("horizontal", name),
-        )
-        menu.addSeparator()
-        delete = menu.addAction(
-            translate("MeasureTools", "Delete…"), lambda: self.delete_point(name)
-        )
-        delete.setShortcut(QKeySequence(QKeySequence.Delete))
-        return menu
 
     def _update(self) -> None:
         self.overlay.update()
