@@ -15,6 +15,7 @@ image positions substituted for the current ones) and their validation statistic
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -132,7 +133,8 @@ class LiveEvaluator:
         for m in measurements:
             if len(m.points) in N_POINTS.get(m.kind, ()) and all(q in X for q in m.points):
                 try:
-                    values[m.id] = measure(m.kind, [X[q] for q in m.points])
+                    v = measure(m.kind, [X[q] for q in m.points])
+                    values[m.id] = v if math.isfinite(v) else None  # NaN: coincident points
                 except GeometryError:
                     values[m.id] = None
             else:

@@ -118,3 +118,20 @@ def test_mixed_constraint_warning_names_what_each_point_lies_on():
     assert p.code == "mixed_constraints" and p.where == "d1" and p.severity == "warning"
     assert "Q on the horizontal plane through Tt" in p.message
     assert "rug on the floor" in p.message
+
+
+def test_the_live_value_of_an_angle_with_coincident_points_is_none():
+    # a drag that puts two points of an angle together: no value, not NaN, not a crash
+    from sv3dvision.io.project import load_project
+    from sv3dvision.model.controller import Controller
+    from sv3dvision.model.live import LiveEvaluator
+    from sv3dvision.model.project import Measurement
+    from sv3dvision.resources import resource_path
+
+    project = load_project(resource_path("samples", "room.project.json"), with_image=False).project
+    project.image.width, project.image.height = 1920, 1080
+    project.measurements.append(Measurement("gx", "angle", ("rug_0", "rug_2", "rug_1")))
+    c = Controller(project)
+    project.points["rug_2"].xy = project.points["rug_0"].xy
+    values = LiveEvaluator(c.solution).evaluate(project).values
+    assert values["gx"] is None and values["rug_length"] is not None
