@@ -39,7 +39,9 @@ from PySide6.QtWidgets import (
     QHeaderView,
     QInputDialog,
     QLabel,
+    QMenu,
     QPushButton,
+    QStyledItemDelegate,
     QTableView,
     QVBoxLayout,
     QWidget,
@@ -49,6 +51,7 @@ from ..app.presentation import ci95, fixed
 from ..app.presentation import shown_interval as interval_text  # in the display unit
 from ..app.presentation import shown_texts as value_sigma_texts
 from ..app.presentation import shown_unit as unit_symbol
+from ..app.translate import QT_TRANSLATE_NOOP, translate
 from ..io.export_tables import csv_table
 from ..model import commands
 from ..model.commands import ModelError
@@ -64,6 +67,11 @@ COLUMNS = (
     ("sigma", "σ", "Standard deviation by first-order propagation"),
     ("ci95", "95 % interval", "value ± 1.96 σ (σ to two significant digits)"),
     ("unit", "Unit", ""),
+    (
+        "check",
+        "\u26a0",
+        "What the solve says about this measurement (hover for the whole warning)",
+    ),
     ("n", "Takes", "Number of repeated takes of this measurement"),
     ("mean", "Mean", "Mean of the takes"),
     ("S", "S", "Standard deviation of the takes (n − 1)"),
@@ -77,7 +85,14 @@ EDITABLE = {"label", "reference"}
 SORT_ROLE = int(Qt.UserRole.value) + 1
 ID_ROLE = int(Qt.UserRole.value) + 2
 _DISPLAY = int(Qt.DisplayRole.value)
-_TEXT_KEYS = frozenset(("label", "kind", "points", "unit"))
+_TEXT_KEYS = frozenset(("label", "check", "kind", "points", "unit"))
+# the short words of the check column, by problem code (the tooltip gives the message)
+CHECK_WORDS = {
+    "height_zero": QT_TRANSLATE_NOOP("MeasurementTable", "no value: same height"),
+    "area_collinear": QT_TRANSLATE_NOOP("MeasurementTable", "no value: collinear"),
+    "angle_coincident_points": QT_TRANSLATE_NOOP("MeasurementTable", "no value: coincident points"),
+    "mixed_constraints": QT_TRANSLATE_NOOP("MeasurementTable", "mixed constraints"),
+}
 _LIVE_KEYS = ("value", "ci95", "discrepancy")  # the columns live values change
 _RIGHT = int((Qt.AlignRight | Qt.AlignVCenter).value)
 
@@ -98,6 +113,7 @@ class Row:
     reference: float | None
     live: bool = False
     texts: list | None = None  # display texts, cached (None: to be formatted)
+    problems: tuple = ()  # the solve's problems about this measurement (core Problems)
 
     @property
     def discrepancy(self) -> float | None:
@@ -112,6 +128,7 @@ class Row:
         st = self.takes.statistics if self.takes else None
         return {
             "label": self.label or self.id,
+            "check": self.check_text(),
             "kind": self.kind,
             "points": " – ".join(self.points),
             "value": self.value,
@@ -125,6 +142,16 @@ class Row:
             "reference": self.reference,
             "discrepancy": self.discrepancy,
         }[key]
+
+    def check_text(self) -> str:
+        """The check column: the problems' short words ("" when none)."""
+        words = [
+            translate("MeasurementTable", CHECK_WORDS[p.code])
+            if p.code in CHECK_WORDS
+            else p.code.replace("_", " ")
+            for p in self.problems
+        ]
+        return ("\u26a0 " + "; ".join(words)) if words else ""
 
     def text(self, key: str) -> str:
         """The cell's text by the one formatter (:mod:`sv3dvision.app.presentation`): σ to two
@@ -148,6 +175,8 @@ class Row:
             return f"±{hw}  [{lo}, {hi}]"
         if key == "n":
             return str(v) if v else ""
+        if key == "label" and self.problems:
+            return f"\u26a0 {v}"  # the warning in sight whatever the columns shown
         if key == "reference":
             return "" if v is None else f"{v:.10g}"  # as typed
         if key == "discrepancy":
@@ -168,7 +197,20 @@ _ITALIC: list = []  # the italic font, made once a QGuiApplication exists
 class _TableView(QTableView):
     """A QTableView that repaints only the column a one-column dataChanged names (a live
     value while a point is dragged): QAbstractItemView repaints its whole viewport for any
-    range, every cell of it costing its data() calls."""
+    range, every cell of it costing its data() calls. Delete or Backspace (not while a
+    cell is edited) asks to delete the selected rows (``deleteRequested``)."""
+
+    deleteRequested = Signal()
+
+    def keyPressEvent(self, event) -> None:
+        if (
+            event.key() in (Qt.Key_Delete, Qt.Key_Backspace)
+            and self.state() != QAbstractItemView.EditingState
+        ):
+            self.deleteRequested.emit()
+            event.accept()
+            return
+        super().keyPressEvent(event)
 
     def dataChanged(self, top_left, bottom_right, roles=()) -> None:
         if (
@@ -182,6 +224,17 @@ class _TableView(QTableView):
             vp.update(QRect(self.columnViewportPosition(c), 0, self.columnWidth(c), vp.height()))
             return
         super().dataChanged(top_left, bottom_right, roles)
+
+
+class _KeepTypingDelegate(QStyledItemDelegate):
+    """Fills an editor once: a refresh of the model while a label is typed (a background
+    solve landing) must not put the old text back into it."""
+
+    def setEditorData(self, editor, index) -> None:
+        if editor.property("sv3d_filled"):
+            return
+        super().setEditorData(editor, index)
+        editor.setProperty("sv3d_filled", True)
 
 
 class MeasurementTableModel(QAbstractTableModel):
@@ -228,6 +281,9 @@ class MeasurementTableModel(QAbstractTableModel):
         """Rebuild every row from the project and the latest solution."""
         project, solution = self.controller.project, self.controller.solution
         results = {m.id: m for m in solution.measurements} if solution is not None else {}
+        about: dict[str, list] = {}
+        for p in solution.problems if solution is not None else ():
+            about.setdefault(p.where, []).append(p)
         evaluator = LiveEvaluator(solution) if any(m.takes for m in project.measurements) else None
         rows = []
         for m in project.measurements:
@@ -245,8 +301,17 @@ class MeasurementTableModel(QAbstractTableModel):
                     r.unit if r else "",
                     summary,
                     m.reference_value,
+                    problems=tuple(about.get(m.id, ())),
                 )
             )
+        if rows and [r.id for r in rows] == [r.id for r in self.rows]:
+            # the same measurements (a new solve, a label typed): the cells change in place,
+            # so an open editor (a label being typed) and the selection stay
+            self.rows = rows
+            self.live = False
+            last = len(rows) - 1
+            self.dataChanged.emit(self.index(0, 0), self.index(last, len(COLUMNS) - 1))
+            return
         self.beginResetModel()
         self.rows = rows
         self.live = False
@@ -321,7 +386,7 @@ class MeasurementTableModel(QAbstractTableModel):
     def _edit(self, row: Row, col: int):
         key = KEYS[col]
         if key == "label":
-            return row.label or ""
+            return row.label or row.id  # the id is the proposal, kept by Enter
         if key == "reference":
             return "" if row.reference is None else repr(row.reference)
         return None
@@ -336,6 +401,8 @@ class MeasurementTableModel(QAbstractTableModel):
 
     def _foreground(self, row: Row, col: int):
         key = KEYS[col]
+        if key == "check" and row.problems:
+            return _RED
         if row.live and key in ("sigma", "ci95"):
             return _GREY
         if key == "value" and row.value is None:
@@ -353,6 +420,8 @@ class MeasurementTableModel(QAbstractTableModel):
 
     def _tooltip(self, row: Row, col: int):
         key = KEYS[col]
+        if key in ("check", "label", "value") and row.problems:
+            return "\n".join(p.message for p in row.problems)
         if row.live and key in ("value", "sigma", "ci95"):
             return "live value while dragging; σ from the last full solve"
         if key == "n" and row.takes is not None:
@@ -376,7 +445,7 @@ class MeasurementTableModel(QAbstractTableModel):
         text = str(value).strip()
         try:
             if key == "label":
-                if (row.label or "") == text:
+                if (row.label or row.id) == text or (row.label is None and text == ""):
                     return False
                 self.controller.apply(commands.set_measurement_label(row.id, text or None))
             elif key == "reference":
@@ -455,6 +524,7 @@ class MeasurementTable(QWidget):
         self.proxy.setSortRole(SORT_ROLE)
         self.view = _TableView(self)
         self.view.setModel(self.proxy)
+        self.view.setItemDelegate(_KeepTypingDelegate(self.view))
         self.view.setSortingEnabled(True)
         self.view.sortByColumn(-1, Qt.AscendingOrder)  # project order until a header is clicked
         self.view.setSelectionBehavior(QAbstractItemView.SelectRows)
@@ -470,6 +540,10 @@ class MeasurementTable(QWidget):
         self.view.horizontalHeader().setStretchLastSection(False)
         self.view.setWordWrap(False)
         self.model.modelReset.connect(self._fit_columns)
+        # a refresh in place (a new solve) spans every column; a drag's live values one
+        self.model.dataChanged.connect(
+            lambda tl, br, *_: self._fit_columns() if br.column() - tl.column() > 1 else None
+        )
         self._fit_columns()
         self.view.selectionModel().selectionChanged.connect(self._selection_changed)
         self.model.modelReset.connect(self._restore_selection)
@@ -494,6 +568,11 @@ class MeasurementTable(QWidget):
         layout.addWidget(self.view)
         layout.addLayout(buttons)
         QShortcut(QKeySequence.Copy, self.view, self.copy_csv, context=Qt.WidgetShortcut)
+        self.view.deleteRequested.connect(self.delete_selected)
+        self.view.setContextMenuPolicy(Qt.CustomContextMenu)
+        self.view.customContextMenuRequested.connect(
+            lambda pos: self._popup(self.view.viewport().mapToGlobal(pos))
+        )
 
     # the point list of an area can be long: it is elided (the column stays resizable) so
     # that value, σ and the 95 % interval stay in sight
@@ -562,6 +641,70 @@ class MeasurementTable(QWidget):
             idx = self.proxy.mapFromSource(self.model.index(self.model.row_of(mid), 0))
             sm.select(idx, QItemSelectionModel.Select | QItemSelectionModel.Rows)
         return ids
+
+    # --- naming and deleting --------------------------------------------------------------------
+    def _label_index(self, mid: str):
+        row = self.model.row_of(mid)
+        return None if row < 0 else self.proxy.mapFromSource(self.model.index(row, COL["label"]))
+
+    def rename(self, mid: str | None = None) -> bool:
+        """Open the label of ``mid`` (the selected measurement) for typing, in place."""
+        ids = [mid] if mid else self.selected_ids()
+        idx = self._label_index(ids[0]) if len(ids) == 1 else None
+        if idx is None:
+            self.status.setText(translate("MeasurementTable", "select one measurement"))
+            return False
+        self.select_measurement(ids[0])
+        self.view.setCurrentIndex(idx)
+        self.view.edit(idx)
+        return True
+
+    def propose_label(self, mid: str) -> None:
+        """A new measurement: select it and open its label, the id proposed, so the user
+        names it at once (Enter keeps the proposal, typing replaces it)."""
+        if self.rename(mid):
+            self.status.setText(
+                translate(
+                    "MeasurementTable", "{mid} added: type its name, or press Enter to keep it"
+                ).format(mid=mid)
+            )
+
+    def delete_selected(self) -> bool:
+        """Delete the selected measurements (one undo step)."""
+        ids = self.selected_ids()
+        if not ids:
+            self.status.setText(translate("MeasurementTable", "select the measurements to delete"))
+            return False
+        try:
+            self.controller.apply(commands.remove_measurements(ids))
+        except ModelError as err:
+            self.status.setText(str(err))
+            return False
+        self.status.setText(
+            translate("MeasurementTable", "deleted {names} (Undo brings them back)").format(
+                names=", ".join(ids)
+            )
+        )
+        return True
+
+    def _popup(self, global_pos) -> None:
+        self._menu = self.context_menu()  # kept alive while it shows
+        self._menu.popup(global_pos)
+
+    def context_menu(self) -> QMenu:
+        """The table's context menu (for the selected rows)."""
+        menu = QMenu(self)
+        ids = self.selected_ids()
+        rename = menu.addAction(translate("MeasurementTable", "Rename…"), self.rename)
+        rename.setEnabled(len(ids) == 1)
+        menu.addAction(translate("MeasurementTable", "Record take"), self.record_take).setEnabled(
+            len(ids) == 1
+        )
+        menu.addAction(translate("MeasurementTable", "Copy CSV"), self.copy_csv)
+        menu.addSeparator()
+        delete = menu.addAction(translate("MeasurementTable", "Delete"), self.delete_selected)
+        delete.setEnabled(bool(ids))
+        return menu
 
     # --- actions -------------------------------------------------------------------------------
     def copy_csv(self) -> str:
