@@ -155,7 +155,7 @@ def test_several_images_need_out_dir_and_refuse_single_outputs(folder, tmp_path,
     assert main(["analyze", room, room]) == 2
     assert "give --out-dir DIR" in capsys.readouterr().err
     assert main(["analyze", room, room, "--out-dir", str(tmp_path / "o"), "--json", "x.json"]) == 2
-    assert "--json and --project take one input" in capsys.readouterr().err
+    assert "--json takes one image; 2 were given" in capsys.readouterr().err
     # the same name twice: the second JSON does not overwrite the first
     assert main(["analyze", room, room, "--out-dir", str(tmp_path / "o")]) == 0
     assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["room-2.json", "room.json"]

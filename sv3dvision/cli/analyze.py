@@ -7,12 +7,14 @@ axes the project leaves out of "vanishing_lines" (lines drawn by the user are ne
 One input: the JSON summary (camera, vanishing points and horizon with the keys of `measure`,
 image size and SHA-256, segment counts, distortion, time per stage, problems) goes to stdout
 or --json OUT; --project OUT also writes a project holding the automatic lines, ready for
-`measure`. Several inputs or a folder (a batch: one start-up for all): --out-dir DIR is
-required, one JSON per image is written there (NAME.json, or NAME.analysis.json where
-NAME.json is a project file: a summary never replaces a project) and one summary line per
-image is printed on stdout. Existing files are replaced only with --force. Every image ends
-with a result or a reason; the exit code is the worst of the images' (0 all solved, 1 some
-analysis failed, 2 some input unusable).
+`measure` (the image path stored relative to the project when the image lies below the
+project's folder, else absolute). --out-dir DIR with one image writes its JSON there instead
+(and --project still writes the project). Several inputs or a folder (a batch: one
+start-up for all): --out-dir DIR is required, one JSON per image is written there
+(NAME.json, or NAME.analysis.json where NAME.json is a project file: a summary never
+replaces a project) and one summary line per image is printed on stdout. Existing files
+are replaced only with --force. Every image ends with a result or a reason; the exit code
+is the worst of the images' (0 all solved, 1 some analysis failed, 2 some input unusable).
 """
 
 from __future__ import annotations
@@ -280,6 +282,24 @@ def _batch_targets(paths: list[Path], out_dir: Path, force: bool) -> list[Path]:
     return targets
 
 
+def _check_single_outputs(args: argparse.Namespace, paths: list[Path]) -> None:
+    """--json and --project name one file, so they take one image; --json and --out-dir both
+    say where the summary goes. CommandError names the options and what was given."""
+    single = [o for o, v in (("--json", args.out), ("--project", args.project_out)) if v]
+    folder = any(Path(i).is_dir() for i in args.inputs)
+    if single and (len(paths) > 1 or folder):
+        options = " and ".join(single)
+        takes = "takes" if len(single) == 1 else "take"
+        given = (
+            f"a folder of {len(paths)} image(s) was given" if folder else f"{len(paths)} were given"
+        )
+        raise CommandError(
+            f"{options} {takes} one image; {given}: for several, give --out-dir DIR alone"
+        )
+    if args.out is not None and args.out_dir is not None:
+        raise CommandError("--json and --out-dir both say where the summary goes: give one of them")
+
+
 def _exit_code(analysis: Analysis) -> int:
     if analysis.unusable is not None:
         return EXIT_INPUT
@@ -289,6 +309,7 @@ def _exit_code(analysis: Analysis) -> int:
 def run(args: argparse.Namespace) -> int:
     options = options_from(args)  # option errors before any work
     paths = expand_inputs(args.inputs)
+    _check_single_outputs(args, paths)
     batch = len(paths) > 1 or args.out_dir is not None or any(Path(i).is_dir() for i in args.inputs)
     if not batch:
         analysis = analyze_one(
@@ -306,8 +327,6 @@ def run(args: argparse.Namespace) -> int:
         return EXIT_OK
     if args.out_dir is None:
         raise CommandError("several images: give --out-dir DIR for their JSON files")
-    if args.out is not None or args.project_out is not None:
-        raise CommandError("--json and --project take one input; with several use --out-dir DIR")
     out_dir = Path(args.out_dir)
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
@@ -319,10 +338,21 @@ def run(args: argparse.Namespace) -> int:
     if jobs < 1:
         raise CommandError(f"--jobs {jobs}: give at least 1")
     items = list(zip(paths, _batch_targets(paths, out_dir, args.force)))
+    project_out = args.project_out  # one image (checked above): its project beside the JSON
+    if project_out is not None:
+        from ..app.outputs import OutputRefused, plan_outputs
+
+        try:
+            plan_outputs([items[0][1], project_out], force=True)
+        except OutputRefused as err:
+            raise CommandError(f"--project {err}") from None
     t0 = time.perf_counter()
     results: list = [None] * len(items)
     if jobs == 1 or len(items) == 1:
-        done = ((k, _batch_item(path, options, target)) for k, (path, target) in enumerate(items))
+        done = (
+            (k, _batch_item(path, options, target, project_out, args.force))
+            for k, (path, target) in enumerate(items)
+        )
         results = _collect(done, items, results)
     else:
         with ProcessPoolExecutor(max_workers=min(jobs, len(items))) as pool:
@@ -360,11 +390,20 @@ def _collect(done, items, results) -> list:
     return results
 
 
-def _batch_item(path: Path, options: AnalyzeOptions, target: Path) -> tuple[str, list[str], int]:
-    """One image of a batch, its JSON written to ``target`` (planned): (summary line, notes,
-    exit code). Never raises (it may run in a worker process)."""
+def _batch_item(
+    path: Path,
+    options: AnalyzeOptions,
+    target: Path,
+    project_out: str | None = None,
+    force: bool = False,
+) -> tuple[str, list[str], int]:
+    """One image of a batch, its JSON written to ``target`` (planned), and its project to
+    ``project_out`` when given (a batch of one image): (summary line, notes, exit code).
+    Never raises (it may run in a worker process)."""
     try:
-        analysis = analyze_one(path, options, json_out=None, project_out=None)  # planned
+        analysis = analyze_one(
+            path, options, json_out=None, project_out=project_out, force=force
+        )  # the JSON's target is planned
     except Exception as err:  # noqa: BLE001 - a batch never stops on one image: reported
         analysis = Analysis(unusable=f"internal error ({type(err).__name__}: {err})")
         code, problem = EXIT_SOLVE, "internal_error"

@@ -442,13 +442,14 @@ def parse_project_text(text: str, base_dir: Path) -> tuple[Project, list[int]]:
 
 def _stored_image_path(image_path: str, project_path: Path) -> str:
     """The image path as written in a project file at ``project_path``: relative to its
-    folder with forward slashes, or absolute when no relative path exists (another drive)."""
+    folder with forward slashes when the image lies below that folder (the two move
+    together), else absolute; normalised either way (no ``..``: a path climbing out of the
+    project's folder named a place the project cannot move with)."""
     image = Path(os.path.abspath(image_path))
     folder = Path(os.path.abspath(project_path)).parent
-    try:
-        return Path(os.path.relpath(image, folder)).as_posix()
-    except ValueError:
-        return image.as_posix()
+    if image.is_relative_to(folder):
+        return image.relative_to(folder).as_posix()
+    return image.as_posix()
 
 
 def _reference_document(r: Reference) -> dict[str, Any]:

@@ -97,14 +97,26 @@ def test_save_never_writes_the_image(workdir: Path):
     assert (image.read_bytes(), image.stat().st_mtime_ns) == before
 
 
-def test_image_path_is_relative_to_the_new_folder_on_save_as(workdir: Path):
+def test_image_path_outside_the_new_folder_is_absolute_on_save_as(workdir: Path):
+    # issue 14: relative only below the project's folder, never "../../" (normalised)
     loaded = load_project(workdir / "project.json")
     sub = workdir / "cases" / "2024"
     sub.mkdir(parents=True)
     save_project(loaded.project, sub / "case.json")
     doc = json.loads((sub / "case.json").read_text(encoding="utf-8"))
-    assert doc["image"]["path"] == "../../project_v1.png"
+    assert doc["image"]["path"] == (workdir / "project_v1.png").resolve().as_posix()
     assert load_project(sub / "case.json").warnings == []
+
+
+def test_image_path_below_the_project_folder_is_relative(workdir: Path):
+    loaded = load_project(workdir / "project.json")
+    sub = workdir / "photos"
+    sub.mkdir()
+    shutil.copy(workdir / "project_v1.png", sub / "project_v1.png")
+    loaded.project.image.path = str(sub / ".." / "photos" / "project_v1.png")
+    save_project(loaded.project, workdir / "case.json")
+    doc = json.loads((workdir / "case.json").read_text(encoding="utf-8"))
+    assert doc["image"]["path"] == "photos/project_v1.png"
 
 
 def test_save_refuses_to_overwrite_the_image(workdir: Path):
