@@ -411,7 +411,7 @@ class ImageCanvas(QGraphicsView):
         best = None
         for g in (*AXES, OUTLIER):
             segs = self._lines[g]
-            if not len(segs):
+            if not len(segs) or not self.layers[g].isVisible():  # hidden (View menu): not picked
                 continue
             d = point_segment_distance(p, segs)
             i = int(np.argmin(d))

@@ -143,10 +143,22 @@ def export_files(
 
 
 def report_content(
-    project, solution, image_file, case: str, title: str, examiner: str, figure_width_px: int
+    project,
+    solution,
+    image_file,
+    case: str,
+    title: str,
+    examiner: str,
+    figure_width_px: int,
+    *,
+    project_path=None,
+    project_sha256: str | None = None,
+    problems=(),
 ):
-    """The report of ``solution`` (HTML + figures), as ``sv3dvision report`` builds it."""
-    from ..app.report import CaseInfo, ImageInfo, build_report
+    """The report of ``solution`` (HTML + figures), as ``sv3dvision report`` builds it.
+    ``project_path`` and ``project_sha256`` (None: not saved as reported) fill the
+    reproducibility block; ``problems`` are the load findings to put first."""
+    from ..app.report import CaseInfo, ImageInfo, Reproduction, build_report
 
     if solution is None:
         raise ExportRefused("there is no solution yet (wait for the solve to finish)")
@@ -163,6 +175,10 @@ def report_content(
         None if image_file is None else image_file.bgr(),
         info,
         CaseInfo(case, title, examiner),
+        problems=list(problems),
+        reproduction=Reproduction(
+            "" if project_path is None else str(project_path), project_sha256
+        ),
         figure_width_px=figure_width_px,
     )
 

@@ -9,16 +9,45 @@ A mixin of :class:`~sv3dvision.ui.window.shell.MainWindow`: it reads the window'
 from __future__ import annotations
 
 import os
+import shutil
+import tempfile
 from pathlib import Path
 
 from PySide6.QtCore import QByteArray, Qt
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import QLabel
 
+from ...app.translate import QT_TRANSLATE_NOOP, translate
 from ...core.rays import floor_point
 from .. import exports
 
 MAX_RECENT = 10
+# settings (QSettings keys): extract lines automatically on opening a photo (on by default),
+# or a project that has lines already (off: fills only the directions it lacks)
+AUTO_PHOTO = "lines/auto_extract_photo"
+AUTO_PROJECT = "lines/auto_extract_project_with_lines"
+LINE_FAMILIES = {
+    "X": QT_TRANSLATE_NOOP("MainWindow", "X lines"),
+    "Y": QT_TRANSLATE_NOOP("MainWindow", "Y lines"),
+    "Z": QT_TRANSLATE_NOOP("MainWindow", "Z lines (vertical)"),
+    "outlier": QT_TRANSLATE_NOOP("MainWindow", "Outliers and rejected lines"),
+}
+
+
+def line_family_text(family: str) -> str:
+    """The View menu's name of a family of lines (a layer of the canvas)."""
+    text = LINE_FAMILIES.get(family)
+    if text is None:
+        return translate("MainWindow", "{family} lines").format(family=family)
+    return translate("MainWindow", text)
+
+
+def setting_on(settings, key: str, default: bool) -> bool:
+    """A yes/no setting (QSettings gives "true"/"false" strings from an INI file)."""
+    value = settings.value(key, default)
+    if isinstance(value, str):
+        return value.strip().lower() in ("1", "true", "yes", "on")
+    return bool(value)
 
 
 class ActionsMixin:
@@ -37,83 +66,120 @@ class ActionsMixin:
 
     def _build_actions(self) -> None:
         A = self._action
-        self.act_open = A("&Open…", self.open_dialog, QKeySequence.Open)
-        self.act_save = A("&Save", self.save, QKeySequence.Save)
-        self.act_save_as = A("Save &As…", self.save_as, QKeySequence("Ctrl+Shift+S"))
-        self.act_quit = A("&Quit", self.close, QKeySequence.Quit)
-        self.act_undo = A("&Undo", self.undo, QKeySequence("Ctrl+Z"))
+
+        def t(text: str) -> str:
+            return translate("MainWindow", text)
+
+        self.act_open = A(t("&Open…"), self.open_dialog, QKeySequence.Open)
+        self.act_save = A(t("&Save"), self.save, QKeySequence.Save)
+        self.act_save_as = A(t("Save &As…"), self.save_as, QKeySequence("Ctrl+Shift+S"))
+        self.act_quit = A(t("&Quit"), self.close, QKeySequence.Quit)
+        self.act_undo = A(t("&Undo"), self.undo, QKeySequence("Ctrl+Z"))
         self.act_redo = A(
-            "&Redo", self.redo, [QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")]
+            t("&Redo"), self.redo, [QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")]
         )
         self.act_zoom_in = A(
-            "Zoom &in",
+            t("Zoom &in"),
             lambda: self.canvas.zoom_by(1.25),
             [QKeySequence.ZoomIn, QKeySequence("Ctrl+=")],
         )
-        self.act_zoom_out = A("Zoom &out", lambda: self.canvas.zoom_by(0.8), QKeySequence.ZoomOut)
+        self.act_zoom_out = A(
+            t("Zoom &out"), lambda: self.canvas.zoom_by(0.8), QKeySequence.ZoomOut
+        )
         # no plain "F": it is the floor-point tool's key (measure_tools.TOOLS)
-        self.act_fit = A("&Fit to window", self.canvas.fit, QKeySequence("Ctrl+0"))
-        self.act_1to1 = A("&Actual pixels (1:1)", self.canvas.zoom_1to1, QKeySequence("Ctrl+1"))
+        self.act_fit = A(t("&Fit to window"), self.canvas.fit, QKeySequence("Ctrl+0"))
+        self.act_1to1 = A(t("&Actual pixels (1:1)"), self.canvas.zoom_1to1, QKeySequence("Ctrl+1"))
         self.act_loupe = A(
-            "&Loupe",
+            t("&Loupe"),
             self._toggle_loupe,
             QKeySequence("M"),
             checkable=True,
-            tip="A magnifier for sub-pixel placement",
+            tip=t("A magnifier for sub-pixel placement"),
         )
         self.act_draw = A(
-            "&Draw line",
+            t("&Draw line"),
             self._set_draw_mode,
             QKeySequence("L"),
             checkable=True,
-            tip="Drag on the photo to draw a new line of the chosen direction",
+            tip=t("Drag on the photo to draw a new line of the chosen direction"),
         )
-        self.act_auto = A("&Auto-extract lines", self._auto_run_from_menu, QKeySequence("Ctrl+E"))
+        self.act_auto = A(
+            t("&Auto-extract lines"), self._auto_run_from_menu, QKeySequence("Ctrl+E")
+        )
+        self.act_auto_photo = A(
+            t("Extract lines automatically when a &photo is opened"),
+            lambda on: self.settings.setValue(AUTO_PHOTO, on),
+            checkable=True,
+            tip=t("A setting, kept between sessions"),
+        )
+        self.act_auto_project = A(
+            t("Fill the missing directions when a project with lines is opened"),
+            lambda on: self.settings.setValue(AUTO_PROJECT, on),
+            checkable=True,
+            tip=t("A setting, kept between sessions: the lines drawn are never replaced"),
+        )
+        self.act_auto_photo.setChecked(setting_on(self.settings, AUTO_PHOTO, True))
+        self.act_auto_project.setChecked(setting_on(self.settings, AUTO_PROJECT, False))
         self.act_geometry = A(
-            "Show the &geometry", self._show_geometry, QKeySequence("Ctrl+G"), checkable=True
+            t("Show the &geometry"), self._show_geometry, QKeySequence("Ctrl+G"), checkable=True
         )
         self.act_show_points = A(
-            "Points and &measurements", lambda on: self._overlay("show_points", on), checkable=True
+            t("Points and &measurements"),
+            lambda on: self._overlay("show_points", on),
+            checkable=True,
         )
         self.act_show_vps = A(
-            "&Vanishing points", lambda on: self._overlay("show_vps", on), checkable=True
+            t("&Vanishing points"), lambda on: self._overlay("show_vps", on), checkable=True
         )
         self.act_show_horizon = A(
-            "&Horizon", lambda on: self._overlay("show_horizon", on), checkable=True
+            t("&Horizon"), lambda on: self._overlay("show_horizon", on), checkable=True
         )
         self.act_report = A(
-            "&Report (PDF)…",
+            t("&Report (PDF)…"),
             self.report_dialog,
             QKeySequence("Ctrl+P"),
-            tip="The court report: camera, references, measurements with σ",
+            tip=t("The court report: camera, references, measurements with σ"),
         )
+        self.act_shortcuts = A(t("&Keyboard shortcuts"), self.show_shortcuts, QKeySequence("F1"))
+        self.act_manual = A(t("&Manual"), self.show_manual)
+        self.act_sample = A(t("Open the &sample"), self.open_sample)
+        self.act_about = A(t("&About sv3dvision"), self.show_about)
+        self.act_about.setMenuRole(QAction.AboutRole)
         self.export_actions = []
         for label, fmt, level, filt in exports.EXPORTS:
             a = A(label, lambda _=False, f=fmt, lv=level, fl=filt: self.export_dialog(f, lv, fl))
             self.export_actions.append(a)
         for a in (self.act_show_points, self.act_show_vps, self.act_show_horizon):
             a.setChecked(True)
-        menu = self.menuBar().addMenu("&File")
+        # the menus by key, so that a panel added later can put its actions in one
+        # (``self.menus["view"].addAction(...)``); docks listed in ``self.docks`` appear in
+        # View > Panels without more code
+        self.menus = {}
+        menu = self.menus["file"] = self.menuBar().addMenu(t("&File"))
         menu.addAction(self.act_open)
-        self.recent_menu = menu.addMenu("Open &Recent")
+        self.recent_menu = menu.addMenu(t("Open &Recent"))
         self.recent_menu.aboutToShow.connect(self._fill_recent)
         menu.addSeparator()
         menu.addAction(self.act_save)
         menu.addAction(self.act_save_as)
         menu.addSeparator()
-        self.export_menu = menu.addMenu("&Export")
+        self.export_menu = menu.addMenu(t("&Export"))
         for a in self.export_actions:
             self.export_menu.addAction(a)
         menu.addAction(self.act_report)
         menu.addSeparator()
         menu.addAction(self.act_quit)
-        menu = self.menuBar().addMenu("&Edit")
+        menu = self.menus["edit"] = self.menuBar().addMenu(t("&Edit"))
         menu.addAction(self.act_undo)
         menu.addAction(self.act_redo)
-        menu = self.menuBar().addMenu("&View")
+        menu = self.menus["view"] = self.menuBar().addMenu(t("&View"))
         for a in (self.act_zoom_in, self.act_zoom_out, self.act_fit, self.act_1to1, self.act_loupe):
             menu.addAction(a)
         menu.addSeparator()
+        self.lines_view_menu = menu.addMenu(t("&Lines shown"))
+        self.line_family_actions = {}
+        for family in self.canvas.layers:
+            self._add_line_family(family)
         for a in (
             self.act_show_points,
             self.act_show_vps,
@@ -122,12 +188,21 @@ class ActionsMixin:
         ):
             menu.addAction(a)
         menu.addSeparator()
-        for dock in self.docks.values():
-            menu.addAction(dock.toggleViewAction())
-        menu = self.menuBar().addMenu("&Lines")
+        self.panels_menu = menu.addMenu(t("&Panels"))
+        self.panels_menu.aboutToShow.connect(self._fill_panels)
+        self._fill_panels()
+        menu = self.menus["lines"] = self.menuBar().addMenu(t("&Lines"))
         menu.addAction(self.act_draw)
         menu.addAction(self.act_auto)
-        tb = self.addToolBar("Main")
+        menu.addSeparator()
+        menu.addAction(self.act_auto_photo)
+        menu.addAction(self.act_auto_project)
+        menu = self.menus["help"] = self.menuBar().addMenu(t("&Help"))
+        for a in (self.act_shortcuts, self.act_manual, self.act_sample):
+            menu.addAction(a)
+        menu.addSeparator()
+        menu.addAction(self.act_about)
+        tb = self.addToolBar(t("Main"))
         tb.setObjectName("toolbar_main")
         for a in (
             self.act_open,
@@ -146,6 +221,29 @@ class ActionsMixin:
         ):
             tb.addSeparator() if a is None else tb.addAction(a)
 
+    def _add_line_family(self, family: str) -> QAction:
+        """View > Lines shown > FAMILY: show or hide one layer of lines of the canvas (its
+        key in ``canvas.layers``); a layer added to the canvas later is added with this."""
+        text = line_family_text(family)
+        a = self._action(text, lambda on, f=family: self.show_line_family(f, on), checkable=True)
+        a.setChecked(self.canvas.layers[family].isVisible())
+        self.lines_view_menu.addAction(a)
+        self.line_family_actions[family] = a
+        return a
+
+    def show_line_family(self, family: str, on: bool) -> None:
+        """Show or hide the lines of ``family`` on the photo (nothing in the project
+        changes; hidden lines cannot be clicked)."""
+        self.canvas.layers[family].setVisible(on)
+        action = self.line_family_actions.get(family)
+        if action is not None and action.isChecked() != on:
+            action.setChecked(on)
+
+    def _fill_panels(self) -> None:
+        self.panels_menu.clear()
+        for dock in self.docks.values():
+            self.panels_menu.addAction(dock.toggleViewAction())
+
     def _build_status_bar(self) -> None:
         self.pos_label = QLabel("")
         self.floor_label = QLabel("")
@@ -162,7 +260,11 @@ class ActionsMixin:
         c.line_drawn.connect(self._line_drawn)
         c.cursor_moved.connect(self._cursor_moved)
         c.files_dropped.connect(lambda paths: self.open_path(paths[0]))
-        c.zoom_changed.connect(lambda s: self.zoom_label.setText(f"zoom {100 * s:.0f} %"))
+        c.zoom_changed.connect(
+            lambda s: self.zoom_label.setText(
+                translate("MainWindow", "zoom {percent} %").format(percent=f"{100 * s:.0f}")
+            )
+        )
         i = self.inspector
         i.selection_changed.connect(self.canvas.select)
         i.reassign_requested.connect(self.reassign)
@@ -214,16 +316,24 @@ class ActionsMixin:
             a.setEnabled(os.path.exists(r))
             a.triggered.connect(lambda _=False, r=r: self.open_path(r))
         if not recent:
-            self.recent_menu.addAction("(none)").setEnabled(False)
+            self.recent_menu.addAction(translate("MainWindow", "(none)")).setEnabled(False)
 
     def last_folder(self) -> str:
         return str(self.settings.value("last_folder", str(Path.home())))
 
     def _cursor_moved(self, u: float, v: float) -> None:
-        self.pos_label.setText(f"u {u:.1f}  v {v:.1f} px")
+        self.pos_label.setText(
+            translate("MainWindow", "u {u}  v {v} px").format(u=f"{u:.1f}", v=f"{v:.1f}")
+        )
         sol = self.controller.solution if self.controller else None
         X = floor_point(sol.camera if sol is not None else None, u, v)
-        self.floor_label.setText("" if X is None else f"floor X {X[0]:.3f}  Y {X[1]:.3f} m")
+        self.floor_label.setText(
+            ""
+            if X is None
+            else translate("MainWindow", "floor X {x}  Y {y} m").format(
+                x=f"{X[0]:.3f}", y=f"{X[1]:.3f}"
+            )
+        )
 
     def _overlay(self, attribute: str, on: bool) -> None:
         self.canvas.show_annotations(**{attribute: on})
@@ -258,3 +368,60 @@ class ActionsMixin:
             self.canvas.fit_rect(self.geometry_item.construction_rect(self.canvas.image_rect))
         else:
             self.canvas.fit()
+
+    # --- Help ----------------------------------------------------------------------------
+    def _show_help(self, key: str, make):
+        """Show the Help window ``key`` (made once, non-modal: the user reads it beside the
+        photo); returns it."""
+        dialogs = self.__dict__.setdefault("help_dialogs", {})
+        dialog = dialogs.get(key)
+        if dialog is None or key == "shortcuts":  # the shortcuts are read afresh each time
+            if dialog is not None:
+                dialog.deleteLater()
+            dialog = dialogs[key] = make()
+        dialog.show()
+        dialog.raise_()
+        return dialog
+
+    def show_shortcuts(self):
+        """Help > Keyboard shortcuts: every shortcut of the window's actions."""
+        from ..help import ShortcutsDialog
+
+        return self._show_help("shortcuts", lambda: ShortcutsDialog(self))
+
+    def show_manual(self):
+        """Help > Manual: the manual shipped with the program, offline."""
+        from ..help import ManualDialog
+
+        language = str(self.settings.value("language", "") or "") or None
+        return self._show_help("manual", lambda: ManualDialog(self, language))
+
+    def show_about(self):
+        """Help > About: the version and the licences of the libraries used."""
+        from ..help import AboutDialog
+
+        return self._show_help("about", lambda: AboutDialog(self))
+
+    def open_sample(self) -> bool:
+        """Help > Open the sample: a fresh copy of the bundled sample (photo and project) in
+        a new temporary folder is opened, so that saving never changes the original."""
+        from ...resources import ResourceError, resource_path
+
+        try:
+            project = resource_path("samples", "room.project.json")
+            photo = resource_path("samples", "room.jpg")
+        except ResourceError as err:
+            self.prompts.error(str(err))
+            return False
+        folder = Path(tempfile.mkdtemp(prefix="sv3dvision-sample-"))
+        for source in (project, photo):
+            shutil.copyfile(source, folder / source.name)
+        if not self.open_path(folder / project.name):
+            return False
+        self.statusBar().showMessage(
+            translate(
+                "MainWindow", "The sample is a copy in {folder}: save it elsewhere to keep it."
+            ).format(folder=folder),
+            10000,
+        )
+        return True

@@ -13,13 +13,18 @@ from pathlib import Path
 import numpy as np
 from PySide6.QtGui import QImage
 
-from ...app import document
+from ...app import document, findings
+from ...app.translate import QT_TRANSLATE_NOOP, translate
+from ...core import AXES
 from ...io.project import ProjectError, save_project
 from ...model.autolines import missing_axes
 from .. import exports
+from .actions import AUTO_PHOTO, AUTO_PROJECT, setting_on
 
-IMAGE_FILTER = "Photos (*.jpg *.jpeg *.png *.tif *.tiff *.bmp *.webp)"
-PROJECT_FILTER = "Projects (*.json)"
+IMAGE_FILTER = QT_TRANSLATE_NOOP(
+    "MainWindow", "Photos (*.jpg *.jpeg *.png *.tif *.tiff *.bmp *.webp)"
+)
+PROJECT_FILTER = QT_TRANSLATE_NOOP("MainWindow", "Projects (*.json)")
 
 
 def qimage_from_bgr(bgr: np.ndarray) -> QImage:
@@ -33,10 +38,15 @@ class DocumentMixin:
     """Open a photo or a project, show a located photo, save, ask before discarding."""
 
     def open_dialog(self) -> None:
+        filters = ";;".join(
+            (
+                translate("MainWindow", IMAGE_FILTER),
+                translate("MainWindow", PROJECT_FILTER),
+                translate("MainWindow", "All files (*)"),
+            )
+        )
         path = self.prompts.open_path(
-            "Open a photo or a project",
-            self.last_folder(),
-            f"{IMAGE_FILTER};;{PROJECT_FILTER};;All files (*)",
+            translate("MainWindow", "Open a photo or a project"), self.last_folder(), filters
         )
         if path:
             self.open_path(path)
@@ -49,16 +59,35 @@ class DocumentMixin:
         try:
             doc = document.open_document(path)  # the one "open a photo or a project"
         except (document.DocumentError, OSError) as err:
-            self.prompts.error(f"Cannot open {path.name}: {err}")
+            self.prompts.error(
+                translate("MainWindow", "Cannot open {name}: {reason}").format(
+                    name=path.name, reason=err
+                )
+            )
             return False
         project, image_file, warnings = doc.project, doc.image, doc.warnings
         project_path = None if doc.path is None else doc.path.resolve()
         self._set_document(project, image_file, project_path, warnings)
         self._add_recent(path)
         self.guard.document_opened()  # a missing photo: ask to locate it (SHA-256 checked)
-        if self.auto_extract_on_open and image_file is not None and missing_axes(project):
+        if self.auto_extract_wanted(doc):
             self.run_auto_extract(self.auto_panel.params(), missing_axes(project))
         return True
+
+    def auto_extract_wanted(self, doc: document.Document) -> bool:
+        """Whether opening ``doc`` extracts lines for the directions it lacks: the setting
+        for a photo (or a project without any line; on by default), the other for a
+        project that has lines (off by default: what was drawn is what is shown); never
+        without a readable photo or a missing direction."""
+        project = doc.project
+        if doc.image is None or not missing_axes(project):
+            return False
+        if self.auto_extract_on_open is not None:
+            return bool(self.auto_extract_on_open)
+        has_lines = any(project.vanishing_lines.get(a) for a in AXES)
+        if doc.path is None or not has_lines:
+            return setting_on(self.settings, AUTO_PHOTO, True)
+        return setting_on(self.settings, AUTO_PROJECT, False)
 
     def _set_document(self, project, image_file, project_path, warnings) -> None:
         # imported here, not at start-up: the solver pulls in scipy.stats (~0.7 s), which
@@ -78,9 +107,13 @@ class DocumentMixin:
         self.hint.setVisible(image_file is None)
         self.canvas.setVisible(image_file is not None)
         if image_file is None:
-            self.hint.setText("The photo of this project cannot be shown (see the warning above).")
-        self.banner.setText("\n".join("⚠ " + w.message for w in warnings))
-        self.banner.setVisible(bool(warnings))
+            self.hint.setText(
+                translate(
+                    "MainWindow",
+                    "The photo of this project cannot be shown (see the warning above).",
+                )
+            )
+        self._show_banner()
         self.evidence.show_image(image_file, project_path, warnings)
         self.camera_panel.set_exif(
             image_file.exif if image_file else None, project.image.width or 0
@@ -100,13 +133,33 @@ class DocumentMixin:
         self.canvas.set_image(qimage_from_bgr(image_file.bgr()))
         self.hint.setVisible(False)
         self.canvas.setVisible(True)
-        self.banner.setText("\n".join("⚠ " + w.message for w in self.load_warnings))
-        self.banner.setVisible(bool(self.load_warnings))
+        self._show_banner()
         self.evidence.show_image(image_file, self.project_path, self.load_warnings)
         self._line_cache = {}
         self._refresh_lines()
         self._refresh_solution()
         self._attach_measuring(image_file)
+
+    def banner_findings(self) -> list:
+        """What the banner over the photo shows: the load warnings in the one order of
+        :func:`sv3dvision.app.findings.warning_list` (the same list the report and
+        ``measure`` give), with the integrity finding from the two hashes when the load
+        warnings carry none."""
+        if self.controller is None:
+            return []
+        image = self.controller.project.image
+        found = None if self.image_file is None else self.image_file.sha256
+        integrity = findings.integrity_problem(Path(image.path).name, image.sha256, found)
+        return findings.warning_list(self.load_warnings, integrity=integrity)
+
+    def _show_banner(self) -> None:
+        shown = self.banner_findings()
+        self.banner.setText(
+            "\n".join(
+                translate("MainWindow", "⚠ {message}").format(message=p.message) for p in shown
+            )
+        )
+        self.banner.setVisible(bool(shown))
 
     @property
     def session_outliers(self) -> list[tuple]:
@@ -126,7 +179,11 @@ class DocumentMixin:
         image = Path(self.controller.project.image.path)
         suggestion = self.project_path or image.with_name(image.stem + ".project.json")
         # the replacement is confirmed below, naming the file (also when ".json" was added)
-        path = self.prompts.save_path("Save the project", str(suggestion), PROJECT_FILTER)
+        path = self.prompts.save_path(
+            translate("MainWindow", "Save the project"),
+            str(suggestion),
+            translate("MainWindow", PROJECT_FILTER),
+        )
         if not path:
             return False
         if not path.lower().endswith(".json"):
@@ -148,19 +205,27 @@ class DocumentMixin:
         path = Path(path)
         image = Path(self.controller.project.image.path)
         if image.exists() and path.exists() and path.resolve() == image.resolve():
-            self.prompts.error("Refusing to write the project over the photo.")
+            self.prompts.error(
+                translate("MainWindow", "Refusing to write the project over the photo.")
+            )
             return False
         try:
             save_project(self.controller.project, path)
         except (OSError, ValueError, ProjectError) as err:
-            self.prompts.error(f"Cannot save {path}: {err}")
+            self.prompts.error(
+                translate("MainWindow", "Cannot save {path}: {reason}").format(
+                    path=path, reason=err
+                )
+            )
             return False
         self.project_path = path.resolve()
         self.controller.mark_saved()
         self.evidence.show_image(self.image_file, self.project_path, self.load_warnings)
         self._add_recent(path)
         self._update_title()
-        self.statusBar().showMessage(f"Saved {path}", 4000)
+        self.statusBar().showMessage(
+            translate("MainWindow", "Saved {path}").format(path=path), 4000
+        )
         return True
 
     def maybe_discard(self) -> bool:

@@ -15,6 +15,7 @@ from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QApplication
 
 from ...app import document
+from ...app.translate import translate
 from .. import exports
 
 
@@ -171,15 +172,69 @@ class OutputsMixin:
 
         project, solution, image_file = c.project.copy(), c.solution, self.image_file
         width = printable_width_px()
+        sha, problems = self._report_provenance()
         self.settings.setValue("export_folder", str(out.parent))
+        path = self.project_path
         self._start_job(
             lambda: exports.report_content(
-                project, solution, image_file, case, title, examiner, width
+                project,
+                solution,
+                image_file,
+                case,
+                title,
+                examiner,
+                width,
+                project_path=path,
+                project_sha256=sha,
+                problems=problems,
             ),
             lambda result: self._report_done(out, case, result),
         )
         self.statusBar().showMessage(f"Writing the report {out.name}…")
         return True
+
+    def _report_provenance(self) -> tuple[str | None, list]:
+        """The SHA-256 of the project file for the reproducibility block, and the findings
+        to put first in the report (the load warnings; the report adds the integrity
+        check). The hash names the file only when what is reported is what it holds: a
+        project never saved, or with unsaved changes, has none, and the report says why."""
+        from ...core.problems import Problem
+        from ...io.audit_log import file_sha256
+
+        problems = list(self.load_warnings)
+        c = self.controller
+        if self.project_path is None:
+            sha = None
+            problems.append(
+                Problem(
+                    "project_not_saved",
+                    translate(
+                        "MainWindow",
+                        "the project has not been saved: save it and write the report "
+                        "again so that the numbers can be reproduced from its file",
+                    ),
+                    "project",
+                    "warning",
+                )
+            )
+        elif c.dirty:
+            sha = None
+            problems.append(
+                Problem(
+                    "project_unsaved_changes",
+                    translate(
+                        "MainWindow",
+                        "the project has changes not saved in {name}: save it and write "
+                        "the report again so that the SHA-256 names the file the numbers "
+                        "come from",
+                    ).format(name=Path(self.project_path).name),
+                    "project",
+                    "warning",
+                )
+            )
+        else:
+            sha = file_sha256(self.project_path)
+        return sha, problems
 
     def _report_done(self, out: Path, case: str, result) -> None:
         from ..report_pdf import write_pdf

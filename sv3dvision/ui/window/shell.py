@@ -48,13 +48,16 @@ class MainWindow(
 ):
     """sv3dvision's window. ``settings`` defaults to the user's QSettings (tests pass one);
     ``prompts`` to Qt dialogs (tests and headless runs pass a
-    :class:`~sv3dvision.ui.prompts.ScriptedPrompts`)."""
+    :class:`~sv3dvision.ui.prompts.ScriptedPrompts`). Whether opening extracts lines is a
+    setting (Lines menu; :meth:`~.document.DocumentMixin.auto_extract_wanted`);
+    ``auto_extract_on_open`` True or False overrides it for this window only (tests,
+    benchmarks), never changing the user's setting."""
 
     def __init__(
         self,
         settings: QSettings | None = None,
         *,
-        auto_extract_on_open: bool = True,
+        auto_extract_on_open: bool | None = None,
         prompts: Prompts | None = None,
     ):
         super().__init__()
