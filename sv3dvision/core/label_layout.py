@@ -229,3 +229,30 @@ def _distance(p, box) -> float:
 def leader_end(p, box) -> tuple[float, float]:
     """The point of ``box`` nearest to ``p`` (where a leader line from ``p`` meets it)."""
     return (float(min(max(p[0], box[0]), box[2])), float(min(max(p[1], box[1]), box[3])))
+
+
+def polyline_boxes(polylines, half: float = 4.0, step: float = 10.0) -> np.ndarray:
+    """Small squares ``(M, 4)`` of half-size ``half`` every ``step`` px along each polyline
+    of ``polylines`` (a list of (K, 2) arrays, device px; a closed one repeats its first
+    vertex): obstacles that keep a label off a drawn line, not only off its ends."""
+    out = []
+    for line in polylines:
+        pts = np.asarray(line, float).reshape(-1, 2)
+        if len(pts) == 1:
+            out.append(pts)
+        for a, b in zip(pts[:-1], pts[1:]):
+            n = max(1, int(np.ceil(np.hypot(*(b - a)) / step)))
+            t = np.linspace(0.0, 1.0, n + 1)[:, None]
+            out.append(a + t * (b - a))
+    if not out:
+        return np.zeros((0, 4))
+    c = np.vstack(out)
+    return np.hstack([c - half, c + half])
+
+
+def central_box(rect, fraction: float = 1.0 / 3.0) -> tuple[float, float, float, float]:
+    """The middle of ``rect`` ``(x0, y0, x1, y1)``: a box of ``fraction`` of its width and
+    height about its centre (where the subject of a photo usually is)."""
+    x0, y0, x1, y1 = (float(v) for v in rect)
+    mx, my = 0.5 * (1.0 - fraction) * (x1 - x0), 0.5 * (1.0 - fraction) * (y1 - y0)
+    return (x0 + mx, y0 + my, x1 - mx, y1 - my)

@@ -37,7 +37,9 @@ from PySide6.QtGui import (
 from PySide6.QtWidgets import QGraphicsItem
 
 from ..app.presentation import AXIS_RGB
+from ..app.translate import translate
 from ..core import image_geometry
+from ..core.label_layout import central_box, polyline_boxes
 from .formatting import with_sigma
 from .label_layout import leader_end, place_labels, replace_labels
 
@@ -54,6 +56,16 @@ LABEL_POINT_SIZE = 9.0
 POINT_MARKER_PX = 5.0  # half-size of the box labels keep off round a point marker (r 4 + pen)
 VP_MARKER_PX = 5.0  # the centre of a VP cross (its arms may be crossed)
 CHI2_2DOF_95 = 5.991464547107979  # 95 % quantile of chi-square with 2 dof: the VP ellipse
+# label keys of the evidence (measurements, points): placed first, the geometry's round them
+EVIDENCE_LABELS = ("m", "p")
+# where along the horizon its label may go (fractions of its length on the photo), in
+# order of preference: near the edges, away from the subject of the photo
+HORIZON_LABEL_AT = (0.125, 0.875, 0.0625, 0.9375, 0.25, 0.75)
+HORIZON_CLEARANCE_PX = 60.0  # device px between the horizon's label anchor and any point
+
+
+def _inside(p, box) -> bool:
+    return box[0] <= p[0] <= box[2] and box[1] <= p[1] <= box[3]
 
 
 def cosmetic_pen(color: QColor, width: float = 1.5, style=Qt.SolidLine) -> QPen:
@@ -393,11 +405,13 @@ class AnnotationItem(QGraphicsItem):
             if rect.contains(QPointF(*xy)):
                 return None
             direction = np.asarray(xy) - centre
-            text = f"VP {axis} off image ({xy[0]:.0f}, {xy[1]:.0f})"
+            text = translate("Canvas", "VP {axis} off image ({u}, {v})").format(
+                axis=axis, u=f"{xy[0]:.0f}", v=f"{xy[1]:.0f}"
+            )
         else:
             # at infinity the VP is a direction; point the arrow the way the lines converge
             direction = np.asarray(h[:2], float)
-            text = f"VP {axis} at infinity"
+            text = translate("Canvas", "VP {axis} at infinity").format(axis=axis)
         inner = rect.adjusted(12 * s, 12 * s, -12 * s, -12 * s)
         tip = image_geometry.border_point(_ltrb(inner), centre, direction)
         if tip is None:
@@ -464,7 +478,7 @@ class AnnotationItem(QGraphicsItem):
                             float(xy[1]),
                             0.0,
                             0.0,
-                            f"VP {axis}",
+                            translate("Canvas", "VP {axis}").format(axis=axis),
                             color,
                             LABEL_BACKGROUND,
                             ("vp", axis),
@@ -486,14 +500,14 @@ class AnnotationItem(QGraphicsItem):
                         )
                     )
         if self.show_horizon and self.horizon_px is not None:
-            u, v = self.horizon_px[len(self.horizon_px) // 8]
+            u, v = self._horizon_anchor(s)
             out.append(
                 (
                     float(u),
                     float(v),
                     0.0,
                     0.0,
-                    "horizon",
+                    translate("Canvas", "horizon"),
                     HORIZON_COLOR,
                     LABEL_BACKGROUND,
                     ("horizon",),
@@ -523,6 +537,25 @@ class AnnotationItem(QGraphicsItem):
                     )
                 )
         return out
+
+    def _horizon_anchor(self, s: float) -> tuple[float, float]:
+        """Where on the horizon its label goes: the first place of
+        :data:`HORIZON_LABEL_AT` at least :data:`HORIZON_CLEARANCE_PX` device px (``s``
+        scene px per device px) from every point and measured vertex, else the place
+        farthest from them."""
+        line = np.asarray(self.horizon_px, float)
+        places = [line[min(len(line) - 1, int(f * len(line)))] for f in HORIZON_LABEL_AT]
+        taken = [xy for _, pts, _, _ in self.measurements for xy in pts] if self.show_points else []
+        if self.show_points:
+            taken += list(self.points.values())
+        if not taken:
+            return float(places[0][0]), float(places[0][1])
+        taken_arr = np.asarray(taken, float).reshape(-1, 2)
+        clear = [float(np.min(np.hypot(*(taken_arr - p).T))) / s for p in places]
+        k = next((k for k, c in enumerate(clear) if c >= HORIZON_CLEARANCE_PX), None)
+        if k is None:
+            k = int(np.argmax(clear))
+        return float(places[k][0]), float(places[k][1])
 
     def markers(self) -> list[tuple[float, float, float]]:
         """``(u, v, half-size px)`` of the markers drawn (points, VP crosses): labels keep
@@ -641,13 +674,74 @@ class LabelLayer:
             for k, a in zip(kept, anchors):
                 p = before.get(k[3])
                 previous.append((p[0], p[1]) if p is not None and p[2] == a else None)
-            boxes, leader = replace_labels(
-                anchors, sizes, (1.0, 1.0, width - 1.0, height - 1.0), obstacles, previous
+            boxes, leader = self._place(
+                transform, width, height, kept, anchors, sizes, obstacles, previous
             )
             self.placed = [
                 (boxes[i].tolist(), bool(leader[i]), anchors[i], *kept[i]) for i in range(len(kept))
             ]
         return True
+
+    def _place(self, transform, width, height, kept, anchors, sizes, obstacles, previous):
+        """The evidence first: the labels of points and measurements are placed round the
+        markers; then the labels of the scene's geometry (VPs, their border arrows, the
+        horizon) round those, off the measured lines and off the middle of the photo (where
+        its subject usually is), unless what they name is there."""
+        viewport = (1.0, 1.0, width - 1.0, height - 1.0)
+        n = len(kept)
+        boxes, leader = np.zeros((n, 4)), np.zeros(n, bool)
+        evidence = [i for i in range(n) if kept[i][3][0] in EVIDENCE_LABELS]
+        geometry = [i for i in range(n) if kept[i][3][0] not in EVIDENCE_LABELS]
+        centre = self._centre_box(transform) if geometry else None
+        # (labels, keep off the middle of the photo): the geometry's anchored outside the
+        # middle keep off it, those of a VP inside it are placed by what they name
+        groups = [
+            (evidence, False),
+            ([i for i in geometry if centre is None or not _inside(anchors[i], centre)], True),
+            ([i for i in geometry if centre is not None and _inside(anchors[i], centre)], False),
+        ]
+        keep_off = list(obstacles)
+        for k, (idx, off_centre) in enumerate(groups):
+            if k == 1:  # from here on: off the evidence's labels and lines too
+                keep_off += boxes[evidence].tolist() + self._geometry_keep_off(transform)
+            if not idx:
+                continue
+            off = keep_off + [centre] if off_centre else keep_off
+            b, lead = replace_labels(
+                [anchors[i] for i in idx],
+                [sizes[i] for i in idx],
+                viewport,
+                np.asarray(off, float).reshape(-1, 4),
+                [previous[i] for i in idx],
+            )
+            boxes[idx], leader[idx] = b, lead
+            if k >= 1:
+                keep_off += b.tolist()
+        return boxes, leader
+
+    def _centre_box(self, transform):
+        """The middle third of the photo in device px, or None without a photo."""
+        rect = self.annotations.image_rect
+        if rect.isEmpty():
+            return None
+        r = transform.mapRect(rect)
+        return central_box((r.left(), r.top(), r.right(), r.bottom()))
+
+    def _geometry_keep_off(self, transform) -> list:
+        """Boxes along the measured lines and polygons in device px (the labels of the
+        scene's geometry keep off the evidence)."""
+        a = self.annotations
+        if not a.show_points:
+            return []
+        lines = []
+        for _, xy, closed, _ in a.measurements:
+            if len(xy) < 2:
+                continue
+            line = [(q.x(), q.y()) for q in (transform.map(QPointF(u, v)) for u, v in xy)]
+            if closed:
+                line.append(line[0])
+            lines.append(line)
+        return polyline_boxes(lines).tolist()
 
     def paint(self, painter: QPainter, exposed: QRectF) -> None:
         """Draw the placed labels that meet ``exposed`` (device px) on a painter in device
