@@ -21,6 +21,7 @@ from PySide6.QtWidgets import (
     QListWidget,
     QListWidgetItem,
     QScrollArea,
+    QSizePolicy,
     QVBoxLayout,
     QWidget,
 )
@@ -34,6 +35,7 @@ MODES = (
     ("3vp", "3-VP", "Principal point = orthocentre of the VP triangle"),
     ("2vp", "2-VP", "Principal point at the image centre (or the locked one); focal from two VPs"),
 )
+PROBLEMS_MIN_PX, PROBLEMS_MAX_PX = 40, 180  # the solver messages' box
 MODE_USED = {
     "3vp": "3-VP (orthocentre of the VP triangle)",
     "2vp": "2-VP (principal point assumed)",
@@ -91,6 +93,7 @@ class CameraPanel(QWidget):
             self.mode.setItemData(i, tip, Qt.ToolTipRole)
         self.mode.currentIndexChanged.connect(self._mode_changed)
         self.mode_used = QLabel(UNKNOWN)
+        self.mode_used.setWordWrap(True)  # "3-VP (orthocentre of the VP triangle)": narrow docks
 
         self.focal = _value_label()
         self.focal_mm = _value_label()
@@ -168,13 +171,17 @@ class CameraPanel(QWidget):
         v = QVBoxLayout(probs)
         self.problems = QListWidget()
         self.problems.setWordWrap(True)
-        self.problems.setMinimumHeight(70)
+        self.problems.setMinimumHeight(PROBLEMS_MIN_PX)
+        # as tall as its messages (up to a limit, then it scrolls): an empty box must not
+        # push the camera's values below the fold of a small screen
+        self.problems.setSizePolicy(QSizePolicy.Preferred, QSizePolicy.Fixed)
         v.addWidget(self.problems)
 
         body = QWidget()
         layout = QVBoxLayout(body)
         layout.setContentsMargins(4, 4, 4, 4)
-        for box in (intr, orient, pos, probs):
+        # the solver's messages first: on a short screen they must not be below the fold
+        for box in (probs, intr, orient, pos):
             layout.addWidget(box)
         layout.addStretch(1)
         scroll = QScrollArea()
@@ -356,3 +363,15 @@ class CameraPanel(QWidget):
             )
             item.setToolTip(f"{p.code}" + (f" ({p.where})" if p.where else ""))
             self.problems.addItem(item)
+        self._fit_problems()
+
+    def resizeEvent(self, event) -> None:
+        super().resizeEvent(event)
+        self._fit_problems()  # the messages wrap again at the new width
+
+    def _fit_problems(self) -> None:
+        """The messages' box as tall as its rows (word-wrapped at its width), between
+        :data:`PROBLEMS_MIN_PX` and :data:`PROBLEMS_MAX_PX`."""
+        rows = sum(max(self.problems.sizeHintForRow(i), 0) for i in range(self.problems.count()))
+        frame = 2 * self.problems.frameWidth() + 6
+        self.problems.setFixedHeight(max(PROBLEMS_MIN_PX, min(PROBLEMS_MAX_PX, rows + frame)))

@@ -20,6 +20,7 @@ from PySide6.QtWidgets import QLabel
 from ...app.translate import QT_TRANSLATE_NOOP, translate
 from ...core.rays import floor_point
 from .. import exports
+from .layout import fit_window_to_screen
 
 MAX_RECENT = 10
 # settings (QSettings keys): extract lines automatically on opening a photo (on by default),
@@ -285,7 +286,7 @@ class ActionsMixin:
         if isinstance(geometry, QByteArray) and not geometry.isEmpty():
             self.restoreGeometry(geometry)
         else:
-            self.resize(1500, 920)
+            fit_window_to_screen(self)  # never larger than the screen (a 1366 x 768 laptop)
         state = self.settings.value("window/state")
         if isinstance(state, QByteArray) and not state.isEmpty():
             self._saved_state = state

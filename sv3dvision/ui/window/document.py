@@ -20,6 +20,7 @@ from ...io.project import ProjectError, save_project
 from ...model.autolines import missing_axes
 from .. import exports
 from .actions import AUTO_PHOTO, AUTO_PROJECT, setting_on
+from .layout import compact_rows
 
 IMAGE_FILTER = QT_TRANSLATE_NOOP(
     "MainWindow", "Photos (*.jpg *.jpeg *.png *.tif *.tiff *.bmp *.webp)"
@@ -121,6 +122,7 @@ class DocumentMixin:
         self._refresh_lines()
         self._refresh_solution()
         self._attach_measuring(image_file)
+        compact_rows(self)  # the table is made with the first document
         self.solver.set_controller(self.controller)
         self._update_title()
         self._update_actions()

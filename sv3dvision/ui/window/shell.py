@@ -24,6 +24,7 @@ from pathlib import Path
 from PySide6.QtCore import QSettings, Qt, QTimer
 from PySide6.QtWidgets import QDockWidget, QLabel, QMainWindow, QVBoxLayout, QWidget
 
+from ...app.translate import QT_TRANSLATE_NOOP, translate
 from ...model.commands import ModelError
 from ..auto_extract import AutoExtractor, AutoExtractPanel
 from ..camera_panel import CameraPanel
@@ -36,11 +37,20 @@ from .actions import ActionsMixin
 from .document import DocumentMixin
 from .faces import FacesMixin
 from .jobs import SolveScheduler
+from .layout import DEFAULT_SIZE, first_layout, scrolled
 from .lines import LinesMixin
 from .measuring import MeasuringMixin
 from .outputs import OutputsMixin
 
 APP_NAME = "sv3dvision"
+SCROLLS_ITSELF = ("lines", "camera")  # a tree, and a panel with its own scroll area
+DOCK_TITLES = {
+    "lines": QT_TRANSLATE_NOOP("MainWindow", "Vanishing lines"),
+    "auto": QT_TRANSLATE_NOOP("MainWindow", "Auto-extract"),
+    "geometry": QT_TRANSLATE_NOOP("MainWindow", "Geometry"),
+    "camera": QT_TRANSLATE_NOOP("MainWindow", "Camera"),
+    "evidence": QT_TRANSLATE_NOOP("MainWindow", "Evidence"),
+}
 
 
 class MainWindow(
@@ -78,7 +88,8 @@ class MainWindow(
         self._export_job = None
         self.report_fields = ("", "", "")
         self.setWindowTitle(APP_NAME)
-        self.resize(1500, 920)  # before the docks: a tab bar laid out at 640x480 lingers
+        self.resize(*DEFAULT_SIZE)  # before the docks: a tab bar laid out at 640x480 lingers
+        self.layout_kind = None  # "compact" or "wide" once the first layout is chosen
         self.setAcceptDrops(True)
         self.setDockOptions(QMainWindow.AllowTabbedDocks | QMainWindow.AllowNestedDocks)
 
@@ -89,7 +100,9 @@ class MainWindow(
         self.banner.setWordWrap(True)
         self.banner.setStyleSheet("background: #7a2a1a; color: white; padding: 6px;")
         self.banner.hide()
-        self.hint = QLabel("Open a photo or a project (Ctrl+O), or drop a file here.")
+        self.hint = QLabel(
+            translate("MainWindow", "Open a photo or a project (Ctrl+O), or drop a file here.")
+        )
         self.hint.setAlignment(Qt.AlignCenter)
         self.hint.setStyleSheet("color: #bbb; font-size: 15px; background: #2d2d30;")
         central = QWidget()
@@ -109,17 +122,18 @@ class MainWindow(
         self.evidence = EvidencePanel()
         self.docks = {}
         for key, title, widget, area in (
-            ("lines", "Vanishing lines", self.inspector, Qt.RightDockWidgetArea),
-            ("auto", "Auto-extract", self.auto_panel, Qt.RightDockWidgetArea),
-            ("geometry", "Geometry", self.geometry_panel, Qt.RightDockWidgetArea),
-            ("camera", "Camera", self.camera_panel, Qt.LeftDockWidgetArea),
-            ("evidence", "Evidence", self.evidence, Qt.LeftDockWidgetArea),
+            ("lines", DOCK_TITLES["lines"], self.inspector, Qt.RightDockWidgetArea),
+            ("auto", DOCK_TITLES["auto"], self.auto_panel, Qt.RightDockWidgetArea),
+            ("geometry", DOCK_TITLES["geometry"], self.geometry_panel, Qt.RightDockWidgetArea),
+            ("camera", DOCK_TITLES["camera"], self.camera_panel, Qt.LeftDockWidgetArea),
+            ("evidence", DOCK_TITLES["evidence"], self.evidence, Qt.LeftDockWidgetArea),
         ):
-            dock = QDockWidget(title, self)
+            dock = QDockWidget(translate("MainWindow", title), self)
             dock.setObjectName(f"dock_{key}")  # saveState needs names
             # opaque: Qt's dock layout can leave a stale tab bar behind a transparent panel
             widget.setAutoFillBackground(True)
-            dock.setWidget(widget)
+            # a panel taller than a small screen's column scrolls instead of being cut
+            dock.setWidget(widget if key in SCROLLS_ITSELF else scrolled(widget))
             self.addDockWidget(area, dock)
             self.docks[key] = dock
         self.tabifyDockWidget(self.docks["lines"], self.docks["auto"])
@@ -190,17 +204,8 @@ class MainWindow(
     def showEvent(self, event) -> None:
         super().showEvent(event)
         if not self._docks_sized and self.settings.value("window/state") is None:
-            # first start: panels wide enough for their numbers, the rest to the photo
-            self.resizeDocks([self.docks["camera"], self.docks["lines"]], [340, 380], Qt.Horizontal)
-            # the table's numbers need the width more than the 3-D view does
-            w = max(600, self.width())
-            self.resizeDocks(
-                [self.docks["measurements"], self.docks["view3d"]],
-                [int(0.5 * w), int(0.5 * w)],
-                Qt.Horizontal,
-            )
-            self.resizeDocks([self.docks["measurements"]], [250], Qt.Vertical)
-            self.view3d_split.setSizes([int(0.36 * w), int(0.14 * w)])
+            # first start: a layout for the size the window opens at (ui.window.layout)
+            self.layout_kind = first_layout(self)
         self._docks_sized = True
 
     def dragEnterEvent(self, event) -> None:
@@ -218,7 +223,12 @@ class MainWindow(
             self.canvas.set_solution(controller.solution, controller.project)
             self._update_actions()  # the scheduler, subscribed too, solves the change
             if change.kind in ("undo", "redo"):
-                self.statusBar().showMessage(f"{change.kind.capitalize()}: {change.label}", 3000)
+                text = (
+                    translate("MainWindow", "Undo: {label}")
+                    if change.kind == "undo"
+                    else translate("MainWindow", "Redo: {label}")
+                )
+                self.statusBar().showMessage(text.format(label=change.label), 3000)
         elif change.kind == "solved":
             self._refresh_solution()
             self._schedule_scene()
@@ -256,18 +266,28 @@ class MainWindow(
         self.act_redo.setEnabled(has and c.stack.can_redo())
         # the label goes in the tooltip: a toolbar button must not change width with it
         self.act_undo.setToolTip(
-            f"Undo {c.stack.undo_label()} (Ctrl+Z)" if has and c.stack.can_undo() else "Undo"
+            translate("MainWindow", "Undo {label} (Ctrl+Z)").format(label=c.stack.undo_label())
+            if has and c.stack.can_undo()
+            else translate("MainWindow", "Undo")
         )
         self.act_redo.setToolTip(
-            f"Redo {c.stack.redo_label()} (Ctrl+Shift+Z)" if has and c.stack.can_redo() else "Redo"
+            translate("MainWindow", "Redo {label} (Ctrl+Shift+Z)").format(
+                label=c.stack.redo_label()
+            )
+            if has and c.stack.can_redo()
+            else translate("MainWindow", "Redo")
         )
 
     def _solver_busy(self, busy: bool) -> None:
         if busy:
-            self.solve_label.setText("solving…")
+            self.solve_label.setText(translate("MainWindow", "solving…"))
         else:
             d = self.solver.last_duration_s
-            self.solve_label.setText(f"solved in {1000 * d:.0f} ms" if d is not None else "")
+            self.solve_label.setText(
+                translate("MainWindow", "solved in {ms} ms").format(ms=f"{1000 * d:.0f}")
+                if d is not None
+                else ""
+            )
 
     def apply(self, command) -> bool:
         """Push ``command``; a refused edit is shown in the status bar, nothing changes."""
@@ -276,7 +296,9 @@ class MainWindow(
         try:
             self.controller.apply(command)
         except ModelError as err:
-            self.statusBar().showMessage(f"Not done: {err}", 6000)
+            self.statusBar().showMessage(
+                translate("MainWindow", "Not done: {reason}").format(reason=err), 6000
+            )
             return False
         return True
 
