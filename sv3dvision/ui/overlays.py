@@ -62,6 +62,7 @@ EVIDENCE_LABELS = ("m", "p")
 # order of preference: near the edges, away from the subject of the photo
 HORIZON_LABEL_AT = (0.125, 0.875, 0.0625, 0.9375, 0.25, 0.75)
 HORIZON_CLEARANCE_PX = 60.0  # device px between the horizon's label anchor and any point
+ARROW_HALF_WIDTH_PX = 9.0  # half the width of a VP's border arrow head: labels keep off it
 
 
 def _inside(p, box) -> bool:
@@ -660,6 +661,18 @@ class LabelLayer:
             if -r <= x <= width + r and -r <= y <= height + r:
                 obstacles.append(
                     (round(x - r, 2), round(y - r, 2), round(x + r, 2), round(y + r, 2))
+                )
+        for u, v, ox, oy, _, _, _, key in requests:
+            if key[0] == "arrow":  # a VP's border arrow: from its tip to its base (the anchor)
+                x, y = m11 * u + m21 * v + dx, m12 * u + m22 * v + dy
+                r = ARROW_HALF_WIDTH_PX
+                obstacles.append(
+                    (
+                        round(min(x, x + ox) - r, 2),
+                        round(min(y, y + oy) - r, 2),
+                        round(max(x, x + ox) + r, 2),
+                        round(max(y, y + oy) + r, 2),
+                    )
                 )
         state = (width, height, tuple(anchors), tuple(k[0] for k in kept), tuple(obstacles))
         if state == self._key:

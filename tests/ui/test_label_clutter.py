@@ -74,3 +74,19 @@ def test_polyline_boxes_cover_the_whole_line():
     boxes = polyline_boxes([[(0.0, 0.0), (100.0, 0.0)]], half=4.0, step=10.0)
     assert len(boxes) == 11 and boxes[:, 0].min() == -4.0 and boxes[:, 2].max() == 104.0
     assert np.allclose(central_box((0, 0, 90, 30)), (30.0, 10.0, 60.0, 20.0))
+
+
+def test_no_label_covers_a_vp_border_arrow():
+    a, layer = _layer()
+    a.vps = {"Y": (np.array([-5000.0, 300.0]), None, np.array([-5000.0, 300.0, 1.0]))}
+    # a measurement whose label would sit on the arrow at the left edge
+    line = [(20.0, 330.0), (60.0, 330.0)]
+    a.measurements = [("table_top_area: 0.753 ± 0.025 m²", line, False, ("P1", "P2"))]
+    a.points = {"P1": line[0], "P2": line[1]}
+    assert layer.layout(QTransform(), 800, 600)
+    ((u, v, ox, oy, *_),) = [r for r in a.label_requests(1.0) if r[7][0] == "arrow"]
+    arrow = np.array(
+        [[min(u, u + ox) - 9, min(v, v + oy) - 9, max(u, u + ox) + 9, max(v, v + oy) + 9]]
+    )
+    for p in layer.placed:
+        assert overlap_area(np.asarray(p[0], float)[None, :], arrow)[0] == 0.0, p[3]
