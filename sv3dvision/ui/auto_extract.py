@@ -28,86 +28,97 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ..app.translate import QT_TRANSLATE_NOOP, translate
 from ..core import AXES
 from ..core.auto import STAGE_DONE, AutoParams, analyze_image
 
 # what runs once a stage has finished (the core names the finished stage)
 NEXT_STEP = {
-    "segments": "Merging collinear segments",
-    "merging": "Finding the three directions",
-    "clustering": "Estimating the lens distortion",
-    "distortion": "Fitting the vanishing points",
-    "vps": "Calibrating the camera",
-    "calibration": "Finishing",
-    "done": "Done",
+    "segments": QT_TRANSLATE_NOOP("AutoExtract", "Merging collinear segments"),
+    "merging": QT_TRANSLATE_NOOP("AutoExtract", "Finding the three directions"),
+    "clustering": QT_TRANSLATE_NOOP("AutoExtract", "Estimating the lens distortion"),
+    "distortion": QT_TRANSLATE_NOOP("AutoExtract", "Fitting the vanishing points"),
+    "vps": QT_TRANSLATE_NOOP("AutoExtract", "Calibrating the camera"),
+    "calibration": QT_TRANSLATE_NOOP("AutoExtract", "Finishing"),
+    "done": QT_TRANSLATE_NOOP("AutoExtract", "Done"),
 }
 
 # (field, label, decimals, minimum, maximum, tooltip)
 PARAMETERS = (
     (
         "min_length_px",
-        "Minimum segment length",
+        QT_TRANSLATE_NOOP("AutoExtract", "Minimum segment length"),
         1,
         2.0,
         1000.0,
-        "Shorter segments are ignored (px)",
+        QT_TRANSLATE_NOOP("AutoExtract", "Shorter segments are ignored (px)"),
     ),
     (
         "merge_angle_deg",
-        "Merge: slope tolerance",
+        QT_TRANSLATE_NOOP("AutoExtract", "Merge: slope tolerance"),
         2,
         0.01,
         20.0,
-        "Collinear pieces are joined within this angle (°)",
+        QT_TRANSLATE_NOOP("AutoExtract", "Collinear pieces are joined within this angle (°)"),
     ),
     (
         "merge_dist_px",
-        "Merge: orthogonal distance",
+        QT_TRANSLATE_NOOP("AutoExtract", "Merge: orthogonal distance"),
         2,
         0.01,
         50.0,
-        "… and this distance from each other's line (px)",
+        QT_TRANSLATE_NOOP("AutoExtract", "… and this distance from each other's line (px)"),
     ),
-    ("merge_gap_px", "Merge: largest gap", 1, 0.0, 1000.0, "… and this gap along the line (px)"),
+    (
+        "merge_gap_px",
+        QT_TRANSLATE_NOOP("AutoExtract", "Merge: largest gap"),
+        1,
+        0.0,
+        1000.0,
+        QT_TRANSLATE_NOOP("AutoExtract", "… and this gap along the line (px)"),
+    ),
     (
         "inlier_sigma_px",
-        "Clustering: endpoint σ",
+        QT_TRANSLATE_NOOP("AutoExtract", "Clustering: endpoint σ"),
         2,
         0.01,
         20.0,
-        "Endpoint σ behind the adaptive inlier threshold (px)",
+        QT_TRANSLATE_NOOP("AutoExtract", "Endpoint σ behind the adaptive inlier threshold (px)"),
     ),
     (
         "inlier_min_angle_deg",
-        "Clustering: min. inlier angle",
+        QT_TRANSLATE_NOOP("AutoExtract", "Clustering: min. inlier angle"),
         2,
         0.01,
         20.0,
-        "Floor of the inlier angle threshold (°)",
+        QT_TRANSLATE_NOOP("AutoExtract", "Floor of the inlier angle threshold (°)"),
     ),
     (
         "support_length_px",
-        "Direction support length",
+        QT_TRANSLATE_NOOP("AutoExtract", "Direction support length"),
         1,
         1.0,
         5000.0,
-        "A direction needs two segments at least this long (px)",
+        QT_TRANSLATE_NOOP("AutoExtract", "A direction needs two segments at least this long (px)"),
     ),
     (
         "max_side",
-        "Detection resolution",
+        QT_TRANSLATE_NOOP("AutoExtract", "Detection resolution"),
         0,
         200.0,
         20000.0,
-        "Segments are detected on the pyramid level whose longer side is at most this (px)",
+        QT_TRANSLATE_NOOP(
+            "AutoExtract",
+            "Segments are detected on the pyramid level whose longer side is at most this (px)",
+        ),
     ),
     (
         "n_samples",
-        "Triplet search samples",
+        QT_TRANSLATE_NOOP("AutoExtract", "Triplet search samples"),
         0,
         10.0,
         10000.0,
-        "Minimal samples of the orthogonal-triplet search",
+        QT_TRANSLATE_NOOP("AutoExtract", "Minimal samples of the orthogonal-triplet search"),
     ),
 )
 INTEGER_FIELDS = {"max_side", "n_samples"}
@@ -245,7 +256,7 @@ class AutoExtractPanel(QWidget):
         super().__init__(parent)
         self.spins: dict[str, QDoubleSpinBox] = {}
         self.by_hand: dict[str, QCheckBox] = {}
-        box = QGroupBox("Parameters (tick to set by hand)")
+        box = QGroupBox(translate("AutoExtract", "Parameters (tick to set by hand)"))
         form = QFormLayout(box)
         for name, label, decimals, lo, hi, tip in PARAMETERS:
             spin = QDoubleSpinBox()
@@ -253,21 +264,23 @@ class AutoExtractPanel(QWidget):
             spin.setDecimals(decimals)
             spin.setEnabled(False)
             spin.setSpecialValueText("")
-            spin.setToolTip(tip)
+            spin.setToolTip(translate("AutoExtract", tip))
             check = QCheckBox()
-            check.setToolTip("Set by hand (unticked: chosen automatically)")
+            check.setToolTip(
+                translate("AutoExtract", "Set by hand (unticked: chosen automatically)")
+            )
             check.toggled.connect(spin.setEnabled)
             row = QHBoxLayout()
             row.addWidget(check)
             row.addWidget(spin, 1)
-            form.addRow(label, row)
+            form.addRow(translate("AutoExtract", label), row)
             self.spins[name], self.by_hand[name] = spin, check
-        self.distortion = QCheckBox("Estimate lens distortion (k1, k2)")
+        self.distortion = QCheckBox(translate("AutoExtract", "Estimate lens distortion (k1, k2)"))
         self.distortion.setChecked(True)
         form.addRow(self.distortion)
 
         axes_row = QHBoxLayout()
-        axes_row.addWidget(QLabel("Replace the lines of"))
+        axes_row.addWidget(QLabel(translate("AutoExtract", "Replace the lines of")))
         self.axes = {}
         for a in AXES:
             c = QCheckBox(a)
@@ -276,9 +289,9 @@ class AutoExtractPanel(QWidget):
             self.axes[a] = c
         axes_row.addStretch(1)
 
-        self.run_button = QPushButton("Extract lines automatically")
+        self.run_button = QPushButton(translate("AutoExtract", "Extract lines automatically"))
         self.run_button.clicked.connect(self.run)
-        self.cancel_button = QPushButton("Cancel")
+        self.cancel_button = QPushButton(translate("AutoExtract", "Cancel"))
         self.cancel_button.setEnabled(False)
         self.cancel_button.clicked.connect(self.cancel_requested.emit)
         buttons = QHBoxLayout()
@@ -291,7 +304,7 @@ class AutoExtractPanel(QWidget):
         self.progress.setFormat("%p %")
         self._step = ""
         self._followed: set[int] = set()
-        self.status = QLabel("Not run yet.")
+        self.status = QLabel(translate("AutoExtract", "Not run yet."))
         self.status.setWordWrap(True)
         self._timer = QTimer(self)
         self._timer.setInterval(100)
@@ -320,7 +333,9 @@ class AutoExtractPanel(QWidget):
         self.progress.setValue(int(round(PROGRESS_STEPS * min(1.0, max(0.0, fraction)))))
         # the distortion stage reports each of its rounds, then its end
         running_distortion = stage == "distortion" and fraction < STAGE_DONE["distortion"]
-        self._step = NEXT_STEP["clustering" if running_distortion else stage]
+        self._step = translate(
+            "AutoExtract", NEXT_STEP["clustering" if running_distortion else stage]
+        )
         self._tick()
 
     def params(self) -> AutoParams:
@@ -346,20 +361,28 @@ class AutoExtractPanel(QWidget):
         self.progress.setTextVisible(running)
         if running:
             self._started = time.perf_counter()
-            self._step = "Reading the photo and detecting segments"
+            self._step = translate("AutoExtract", "Reading the photo and detecting segments")
             self._timer.start()
             self._tick()
         else:
             self._timer.stop()
 
     def _tick(self) -> None:
-        self.status.setText(f"{self._step}… {time.perf_counter() - self._started:.1f} s")
+        self.status.setText(
+            translate("AutoExtract", "{step}… {seconds} s").format(
+                step=self._step, seconds=f"{time.perf_counter() - self._started:.1f}"
+            )
+        )
 
     def show_result(self, result) -> None:
         """Show the automatic values a run used and what it found."""
         self.set_running(False)
         if isinstance(result, Exception):
-            self.status.setText(f"The extraction failed unexpectedly: {result}")
+            self.status.setText(
+                translate("AutoExtract", "The extraction failed unexpectedly: {error}").format(
+                    error=result
+                )
+            )
             return
         for name, spin in self.spins.items():
             value = result.params.get(name)
@@ -368,13 +391,22 @@ class AutoExtractPanel(QWidget):
         c = result.counts or {}
         per = ", ".join(f"{a} {c.get(a, 0)}" for a in AXES)
         lines = [
-            f"Found {per}; outliers {c.get('outlier', c.get('outliers', 0))} "
-            f"(of {c.get('merged', c.get('raw', 0))} segments) in {result.timings.get('total', 0):.2f} s."
+            translate(
+                "AutoExtract", "Found {per}; outliers {outliers} (of {segments} segments) in {s} s."
+            ).format(
+                per=per,
+                outliers=c.get("outlier", c.get("outliers", 0)),
+                segments=c.get("merged", c.get("raw", 0)),
+                s=f"{result.timings.get('total', 0):.2f}",
+            )
         ]
         for p in result.problems:
-            lines.append(("✖ " if p.severity == "error" else "⚠ ") + p.message)
+            icon = "✖" if p.severity == "error" else "⚠"
+            lines.append(
+                translate("AutoExtract", "{icon} {message}").format(icon=icon, message=p.message)
+            )
         self.status.setText("\n".join(lines))
 
     def show_cancelled(self) -> None:
         self.set_running(False)
-        self.status.setText("Cancelled; the lines were not changed.")
+        self.status.setText(translate("AutoExtract", "Cancelled; the lines were not changed."))

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...app.translate import translate
 from ...core import AXES
 from ...model import commands, line_edits
 from ...model.project import camera_prior
@@ -111,7 +112,11 @@ class LinesMixin:
         if outliers:
             self.apply(
                 line_edits.use_outliers(
-                    axis, outliers, f"Use {len(outliers)} outlier line(s) as {axis}"
+                    axis,
+                    outliers,
+                    translate("MainWindow", "Use {n} outlier line(s) as {axis}").format(
+                        n=len(outliers), axis=axis
+                    ),
                 )
             )
         n_after = len(self.controller.project.vanishing_lines.get(axis, []))
@@ -123,9 +128,12 @@ class LinesMixin:
         if not in_project:
             return
         n = len(in_project)
-        self.apply(
-            line_edits.mark_outliers(in_project, f"Mark {n} line{'s' if n > 1 else ''} as outlier")
+        label = (
+            translate("MainWindow", "Mark {n} lines as outliers").format(n=n)
+            if n > 1
+            else translate("MainWindow", "Mark 1 line as outlier")
         )
+        self.apply(line_edits.mark_outliers(in_project, label))
         self.select([])
 
     def delete_lines(self, refs) -> None:
@@ -138,7 +146,10 @@ class LinesMixin:
         if len(edits) == 1:
             self.apply(edits[0])
         elif edits:
-            self.apply(commands.compound(f"Delete {len(in_project) + len(outliers)} lines", edits))
+            label = translate("MainWindow", "Delete {n} lines").format(
+                n=len(in_project) + len(outliers)
+            )
+            self.apply(commands.compound(label, edits))
         self.select([])
 
     def select(self, refs) -> None:

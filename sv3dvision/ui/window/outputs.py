@@ -40,7 +40,9 @@ class OutputsMixin:
 
     def _busy_exporting(self) -> bool:
         if self._export_job is not None and self._export_job.running:
-            self.statusBar().showMessage("An export is still being written; wait for it.", 6000)
+            self.statusBar().showMessage(
+                translate("MainWindow", "An export is still being written; wait for it."), 6000
+            )
             return True
         return False
 
@@ -49,7 +51,11 @@ class OutputsMixin:
         if self.controller is None or self._busy_exporting():
             return False
         suffix = f".{level}.wrl" if fmt == "wrl" and level != "textured" else f".{fmt}"
-        path = self.prompts.save_path(f"Export ({fmt})", self._suggest(suffix), file_filter)
+        path = self.prompts.save_path(
+            translate("MainWindow", "Export ({format})").format(format=fmt),
+            self._suggest(suffix),
+            file_filter,
+        )
         if not path:
             return False
         out = Path(path)
@@ -69,7 +75,9 @@ class OutputsMixin:
             except exports.ExportRefused as err:
                 why = str(err)
         if why is not None:
-            self.prompts.error(f"Cannot export: {why}")
+            self.prompts.error(
+                translate("MainWindow", "Cannot export: {reason}").format(reason=why)
+            )
             return False
         if exports.existing_files([out]) and not self.prompts.confirm_replace([out]):
             return False
@@ -99,7 +107,9 @@ class OutputsMixin:
 
         self.settings.setValue("export_folder", str(out.parent))
         self._start_job(work, lambda result: self._export_done(out, fmt, result, confirmed=[out]))
-        self.statusBar().showMessage(f"Exporting {out.name}…")
+        self.statusBar().showMessage(
+            translate("MainWindow", "Exporting {name}…").format(name=out.name)
+        )
         return True
 
     def _start_job(self, work, done) -> None:
@@ -125,16 +135,30 @@ class OutputsMixin:
             else:
                 if files is None:
                     self.statusBar().showMessage(
-                        f"Export of {out.name} cancelled: nothing written", 6000
+                        translate(
+                            "MainWindow", "Export of {name} cancelled: nothing written"
+                        ).format(name=out.name),
+                        6000,
                     )
                     return
         if isinstance(result, BaseException):
             self.statusBar().clearMessage()
-            self.prompts.error(f"Cannot export {out.name}: {exports.user_message(result)}")
+            self.prompts.error(
+                translate("MainWindow", "Cannot export {name}: {reason}").format(
+                    name=out.name, reason=exports.user_message(result)
+                )
+            )
             return
         self._audit("export", files, format=fmt)
-        tail = f" ({len(warnings)} warning(s): {warnings[0]})" if warnings else ""
-        self.statusBar().showMessage(f"Exported {len(files)} file(s): {out}{tail}", 10000)
+        if warnings:
+            text = translate(
+                "MainWindow", "Exported {n} file(s): {path} ({count} warning(s): {first})"
+            ).format(n=len(files), path=out, count=len(warnings), first=warnings[0])
+        else:
+            text = translate("MainWindow", "Exported {n} file(s): {path}").format(
+                n=len(files), path=out
+            )
+        self.statusBar().showMessage(text, 10000)
         self.last_export = (files, warnings)
 
     def report_dialog(self) -> bool:
@@ -146,7 +170,9 @@ class OutputsMixin:
             return False
         self.report_fields = fields
         path = self.prompts.save_path(
-            "Write the report", self._suggest(".report.pdf"), "PDF (*.pdf)"
+            translate("MainWindow", "Write the report"),
+            self._suggest(".report.pdf"),
+            translate("MainWindow", "PDF (*.pdf)"),
         )
         if not path:
             return False
@@ -162,9 +188,11 @@ class OutputsMixin:
         out = Path(out)
         why = self._refuse_path(out)
         if why is None and c.solution is None:
-            why = "there is no solution yet (wait for the solve to finish)"
+            why = translate("MainWindow", "there is no solution yet (wait for the solve to finish)")
         if why is not None:
-            self.prompts.error(f"Cannot write the report: {why}")
+            self.prompts.error(
+                translate("MainWindow", "Cannot write the report: {reason}").format(reason=why)
+            )
             return False
         if exports.existing_files([out]) and not self.prompts.confirm_replace([out]):
             return False
@@ -190,7 +218,9 @@ class OutputsMixin:
             ),
             lambda result: self._report_done(out, case, result),
         )
-        self.statusBar().showMessage(f"Writing the report {out.name}…")
+        self.statusBar().showMessage(
+            translate("MainWindow", "Writing the report {name}…").format(name=out.name)
+        )
         return True
 
     def _report_provenance(self) -> tuple[str | None, list]:
@@ -246,11 +276,17 @@ class OutputsMixin:
         except Exception as err:  # noqa: BLE001 - every failure is one message, not a crash
             self._job_finished()
             self.statusBar().clearMessage()
-            self.prompts.error(f"Cannot write the report {out.name}: {exports.user_message(err)}")
+            self.prompts.error(
+                translate("MainWindow", "Cannot write the report {name}: {reason}").format(
+                    name=out.name, reason=exports.user_message(err)
+                )
+            )
             return
         self._job_finished()
         self._audit("report", [out], case=case)
-        self.statusBar().showMessage(f"Report written: {out}", 10000)
+        self.statusBar().showMessage(
+            translate("MainWindow", "Report written: {path}").format(path=out), 10000
+        )
 
     def _audit(self, event: str, outputs, **extra) -> None:
         """What left the program, as the command line records it (never fails the export)."""
@@ -268,4 +304,6 @@ class OutputsMixin:
             **extra,
         )
         if problem:
-            self.statusBar().showMessage(f"⚠ {problem}", 8000)
+            self.statusBar().showMessage(
+                translate("MainWindow", "⚠ {message}").format(message=problem), 8000
+            )
