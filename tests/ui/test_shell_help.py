@@ -65,6 +65,7 @@ def test_manual_is_shipped_and_shown_offline(make_window, monkeypatch):
     assert "Vanishing lines" in text and "Keyboard shortcuts" in text
     assert dialog.browser.openLinks() is False  # links go through the offline handler
     assert dialog.browser.loadResource(0, help_module.QUrl("https://example.org/x.png")) is None
+    assert fetched == []  # the web address never reached Qt's loader
 
 
 def test_the_wheel_ships_the_manual():
@@ -73,7 +74,8 @@ def test_the_wheel_ships_the_manual():
     root = Path(__file__).resolve().parents[2]
     config = tomllib.loads((root / "pyproject.toml").read_text())
     docs = config["tool"]["setuptools"]["data-files"]["share/sv3dvision/docs"]
-    assert any(Path(root).glob(pattern) and "manual" in pattern for pattern in docs)
+    shipped = [f.name for pattern in docs for f in root.glob(pattern)]
+    assert "manual.md" in shipped, docs
     assert (root / "resources" / "docs" / "manual.md").is_file()
 
 

@@ -154,7 +154,7 @@ class ActionsMixin:
             a.setChecked(True)
         # the menus by key, so that a panel added later can put its actions in one
         # (``self.menus["view"].addAction(...)``); docks listed in ``self.docks`` appear in
-        # View > Panels without more code
+        # the View menu without more code
         self.menus = {}
         menu = self.menus["file"] = self.menuBar().addMenu(t("&File"))
         menu.addAction(self.act_open)
@@ -189,8 +189,10 @@ class ActionsMixin:
         ):
             menu.addAction(a)
         menu.addSeparator()
-        self.panels_menu = menu.addMenu(t("&Panels"))
-        self.panels_menu.aboutToShow.connect(self._fill_panels)
+        # the panels' toggles last, refreshed each time the menu opens
+        self.view_menu = menu
+        self._panel_actions: list = []
+        menu.aboutToShow.connect(self._fill_panels)
         self._fill_panels()
         menu = self.menus["lines"] = self.menuBar().addMenu(t("&Lines"))
         menu.addAction(self.act_draw)
@@ -241,9 +243,13 @@ class ActionsMixin:
             action.setChecked(on)
 
     def _fill_panels(self) -> None:
-        self.panels_menu.clear()
-        for dock in self.docks.values():
-            self.panels_menu.addAction(dock.toggleViewAction())
+        """View menu: one toggle per dock of ``self.docks`` (a dock added later by any
+        mixin is listed without more code)."""
+        for a in self._panel_actions:
+            self.view_menu.removeAction(a)
+        self._panel_actions = [dock.toggleViewAction() for dock in self.docks.values()]
+        for a in self._panel_actions:
+            self.view_menu.addAction(a)
 
     def _build_status_bar(self) -> None:
         self.pos_label = QLabel("")
