@@ -156,8 +156,10 @@ def fill_missing_lines(
     return filled, problems
 
 
-def solve(project: Project) -> Solution:
-    """The solution of ``project`` as it stands (what the window's controller computes);
+def solve(project: Project, image: ImageFile | None = None) -> Solution:
+    """The solution of ``project`` as it stands (what the window's controller computes,
+    with the solver of :func:`~sv3dvision.app.lens.document_solver`: a project that
+    states no lens is solved with the lens of its photo ``image``, with σ and a warning);
     the solver's own failures are in ``Solution.problems`` (``ok`` False).
 
     Raises DocumentError: the inputs cannot be solved at all (no image size; kind INPUT), or
@@ -165,9 +167,10 @@ def solve(project: Project) -> Solution:
     problems, so this is a program error to report, in words."""
     # imported here: the solver pulls in scipy.stats (~0.7 s), which need not delay a window
     from ..model.controller import Controller
+    from .lens import document_solver
 
     try:
-        controller = Controller(project)
+        controller = Controller(project, solver=document_solver(image))
     except GeometryError as err:
         raise DocumentError(
             f"the solver stopped on a case it does not handle ({err}); nothing "
@@ -228,7 +231,8 @@ NO_SIZE = (
 
 def solve_document(document: Document, *, auto: bool = True) -> Solved:
     """Fill the missing lines (unless ``auto`` is False; :func:`fill_missing_lines`) and
-    solve (:func:`solve`): what ``measure``, ``export`` and ``report`` compute.
+    solve (:func:`solve`, a project stating no lens with its photo's): what ``measure``,
+    ``export`` and ``report`` compute.
 
     Raises DocumentError: the photo cannot be read and its size is not recorded (kind
     INPUT), or the solver stopped (kind SOLVE). A solution that is not ``ok`` is returned."""
@@ -239,7 +243,7 @@ def solve_document(document: Document, *, auto: bool = True) -> Solved:
     problems: list[Problem] = []
     if auto and missing_axes(project):
         automatic, problems = fill_missing_lines(project, document.image)
-    return Solved(document, solve(project), automatic, problems)
+    return Solved(document, solve(project, document.image), automatic, problems)
 
 
 # --- provenance --------------------------------------------------------------------------

@@ -41,6 +41,7 @@ from .layout import DEFAULT_SIZE, first_layout, scrolled
 from .lines import LinesMixin
 from .measuring import MeasuringMixin
 from .outputs import OutputsMixin
+from .references import install_references
 
 APP_NAME = "sv3dvision"
 SCROLLS_ITSELF = ("lines", "camera")  # a tree, and a panel with its own scroll area
@@ -155,6 +156,7 @@ class MainWindow(
         self._scene_timer.timeout.connect(self._scene_idle)
         self._saved_state = None
         self._build_actions()
+        install_references(self)  # the References dock and View > Length unit
         self._build_status_bar()
         self._connect()
         self._restore_settings()
