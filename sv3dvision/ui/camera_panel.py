@@ -27,21 +27,43 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from ..app.translate import translate
+from ..app.translate import QT_TRANSLATE_NOOP, translate
 from ..core.propagation import sigmas
 from ..core.report_dict import k_sigmas
 from .formatting import UNKNOWN, is_number, num, shown, with_sigma
 
 MODES = (
-    ("auto", "Automatic", "3-VP when the three VPs are finite and well conditioned, else 2-VP"),
-    ("3vp", "3-VP", "Principal point = orthocentre of the VP triangle"),
-    ("2vp", "2-VP", "Principal point at the image centre (or the locked one); focal from two VPs"),
+    (
+        "auto",
+        QT_TRANSLATE_NOOP("CameraPanel", "Automatic"),
+        QT_TRANSLATE_NOOP(
+            "CameraPanel", "3-VP when the three VPs are finite and well conditioned, else 2-VP"
+        ),
+    ),
+    (
+        "3vp",
+        QT_TRANSLATE_NOOP("CameraPanel", "3-VP"),
+        QT_TRANSLATE_NOOP("CameraPanel", "Principal point = orthocentre of the VP triangle"),
+    ),
+    (
+        "2vp",
+        QT_TRANSLATE_NOOP("CameraPanel", "2-VP"),
+        QT_TRANSLATE_NOOP(
+            "CameraPanel",
+            "Principal point at the image centre (or the locked one); focal from two VPs",
+        ),
+    ),
 )
 PROBLEMS_MIN_PX, PROBLEMS_MAX_PX = 40, 180  # the solver messages' box
 MODE_USED = {
-    "3vp": "3-VP (orthocentre of the VP triangle)",
-    "2vp": "2-VP (principal point assumed)",
-    "known": "known intrinsics (locked)",
+    "3vp": QT_TRANSLATE_NOOP("CameraPanel", "3-VP (orthocentre of the VP triangle)"),
+    "2vp": QT_TRANSLATE_NOOP("CameraPanel", "2-VP (principal point assumed)"),
+    "known": QT_TRANSLATE_NOOP("CameraPanel", "known intrinsics (locked)"),
+}
+ANGLE_NAMES = {
+    "axis": QT_TRANSLATE_NOOP("CameraPanel", "Axis"),
+    "tilt": QT_TRANSLATE_NOOP("CameraPanel", "Tilt"),
+    "swing": QT_TRANSLATE_NOOP("CameraPanel", "Swing"),
 }
 
 
@@ -66,12 +88,18 @@ def _value_label() -> QLabel:
 def horizon_text(edges) -> str:
     """``"left 231.4 ± 3.2, right 235.0 ± 3.0 px"`` (heights at the photo's edges), or why not."""
     if edges is None or edges.v is None:
-        return f"{UNKNOWN} ({edges.reason})" if edges is not None and edges.reason else UNKNOWN
+        if edges is not None and edges.reason:
+            return translate("CameraPanel", "{unknown} ({reason})").format(
+                unknown=UNKNOWN, reason=edges.reason
+            )
+        return UNKNOWN
     sig = edges.sigma if edges.sigma is not None else (None, None)
     left, right = (with_sigma(edges.v[k], sig[k], digits=1) for k in (0, 1))
-    text = f"left {left}, right {right} px"
+    text = translate("CameraPanel", "left {left}, right {right} px").format(left=left, right=right)
     if edges.position != "crosses the image":
-        text += f" ({edges.position})"
+        text = translate("CameraPanel", "{text} ({position})").format(
+            text=text, position=edges.position
+        )
     return text
 
 
@@ -94,8 +122,8 @@ class CameraPanel(QWidget):
         self.mode = QComboBox()
         self.mode.setMinimumWidth(80)
         for i, (key, text, tip) in enumerate(MODES):
-            self.mode.addItem(text, key)
-            self.mode.setItemData(i, tip, Qt.ToolTipRole)
+            self.mode.addItem(translate("CameraPanel", text), key)
+            self.mode.setItemData(i, translate("CameraPanel", tip), Qt.ToolTipRole)
         self.mode.currentIndexChanged.connect(self._mode_changed)
         self.mode_used = QLabel(UNKNOWN)
         self.mode_used.setWordWrap(True)  # "3-VP (orthocentre of the VP triangle)": narrow docks
@@ -103,11 +131,13 @@ class CameraPanel(QWidget):
         self.focal = _value_label()
         self.focal_mm = _value_label()
         self.sensor_mm = _spin(0.0, 100.0, 2, 0.1)
-        self.sensor_mm.setSpecialValueText("unknown")
+        self.sensor_mm.setSpecialValueText(translate("CameraPanel", "unknown"))
         self.sensor_mm.setSuffix(" mm")
-        self.sensor_mm.setToolTip("Sensor width, to give the focal length in mm (0 = unknown)")
+        self.sensor_mm.setToolTip(
+            translate("CameraPanel", "Sensor width, to give the focal length in mm (0 = unknown)")
+        )
         self.sensor_mm.valueChanged.connect(lambda _: self._show_focal_mm())
-        self.lock_focal = QCheckBox("known")
+        self.lock_focal = QCheckBox(translate("CameraPanel", "known"))
         self.known_focal = _spin(1.0, 1e6, 2, 1.0)
         self.known_focal.setSuffix(" px")
         self.known_focal.setMinimumWidth(110)
@@ -115,7 +145,7 @@ class CameraPanel(QWidget):
         self.known_focal.valueChanged.connect(self._focal_edited)
 
         self.pp = _value_label()
-        self.lock_pp = QCheckBox("known")
+        self.lock_pp = QCheckBox(translate("CameraPanel", "known"))
         self.known_cx = _spin(-1e6, 1e6, 2, 1.0)
         self.known_cy = _spin(-1e6, 1e6, 2, 1.0)
         self.lock_pp.toggled.connect(self._pp_lock_toggled)
@@ -132,9 +162,12 @@ class CameraPanel(QWidget):
         self.angles = {k: _value_label() for k in ("axis", "tilt", "swing")}
         self.horizon = _value_label()
         self.horizon.setToolTip(
-            "Height of the horizon (the camera's eye level) where it crosses the "
-            "photo's left and right edges, in undistorted pixels from the top "
-            "row, with σ; the dotted lines on the photo are its 95 % band"
+            translate(
+                "CameraPanel",
+                "Height of the horizon (the camera's eye level) where it crosses the "
+                "photo's left and right edges, in undistorted pixels from the top "
+                "row, with σ; the dotted lines on the photo are its 95 % band",
+            )
         )
         self.centre = {k: _value_label() for k in "XYZ"}
 
@@ -151,36 +184,36 @@ class CameraPanel(QWidget):
         self.use_exif.setEnabled(False)
         self.use_exif.clicked.connect(self._use_exif_focal)
 
-        intr = QGroupBox("Intrinsics")
+        intr = QGroupBox(translate("CameraPanel", "Intrinsics"))
         f = QFormLayout(intr)
         row = QHBoxLayout()
         row.addWidget(self.use_calibration)
         row.addWidget(self.use_exif)
         f.addRow(row)
-        f.addRow("Mode", self.mode)
-        f.addRow("Used", self.mode_used)
-        f.addRow("Focal length", self.focal)
-        f.addRow("… in mm", self.focal_mm)
-        f.addRow("Sensor width", self.sensor_mm)
+        f.addRow(translate("CameraPanel", "Mode"), self.mode)
+        f.addRow(translate("CameraPanel", "Used"), self.mode_used)
+        f.addRow(translate("CameraPanel", "Focal length"), self.focal)
+        f.addRow(translate("CameraPanel", "… in mm"), self.focal_mm)
+        f.addRow(translate("CameraPanel", "Sensor width"), self.sensor_mm)
         row = QHBoxLayout()
         row.addWidget(self.lock_focal)
         row.addWidget(self.known_focal, 1)
-        f.addRow("Lock focal", row)
-        f.addRow("Principal point", self.pp)
+        f.addRow(translate("CameraPanel", "Lock focal"), row)
+        f.addRow(translate("CameraPanel", "Principal point"), self.pp)
         row = QHBoxLayout()
         row.addWidget(self.lock_pp)
         row.addWidget(self.known_cx, 1)
         row.addWidget(self.known_cy, 1)
-        f.addRow("Lock point", row)
+        f.addRow(translate("CameraPanel", "Lock point"), row)
         f.addRow("k1", self.k1)
         f.addRow("k2", self.k2)
-        f.addRow("σ k1, k2", self.k_sigma)
+        f.addRow(translate("CameraPanel", "σ k1, k2"), self.k_sigma)
 
-        orient = QGroupBox("Orientation (degrees)")
+        orient = QGroupBox(translate("CameraPanel", "Orientation (degrees)"))
         f = QFormLayout(orient)
         for k, label in self.angles.items():
-            f.addRow(k.capitalize(), label)
-        f.addRow("Horizon", self.horizon)
+            f.addRow(translate("CameraPanel", ANGLE_NAMES[k]), label)
+        f.addRow(translate("CameraPanel", "Horizon"), self.horizon)
         pos = QGroupBox(translate("CameraPanel", "Camera position (world frame, Z up)"))
         f = QFormLayout(pos)
         for k, label in self.centre.items():
@@ -189,7 +222,7 @@ class CameraPanel(QWidget):
         self.position_note.setWordWrap(True)
         f.addRow(self.position_note)
 
-        probs = QGroupBox("Solver messages")
+        probs = QGroupBox(translate("CameraPanel", "Solver messages"))
         v = QVBoxLayout(probs)
         self.problems = QListWidget()
         self.problems.setWordWrap(True)
@@ -307,12 +340,22 @@ class CameraPanel(QWidget):
             return
         if self.sensor_mm.value() > 0 and self._width:
             self.focal_mm.setText(
-                f"{f * self.sensor_mm.value() / self._width:.2f} mm (sensor width)"
+                translate("CameraPanel", "{mm} mm (sensor width)").format(
+                    mm=f"{f * self.sensor_mm.value() / self._width:.2f}"
+                )
             )
         elif self._px_per_mm_exif:
-            self.focal_mm.setText(f"{f / self._px_per_mm_exif:.2f} mm (EXIF focal plane)")
+            self.focal_mm.setText(
+                translate("CameraPanel", "{mm} mm (EXIF focal plane)").format(
+                    mm=f"{f / self._px_per_mm_exif:.2f}"
+                )
+            )
         else:
-            self.focal_mm.setText(f"{UNKNOWN} (needs the sensor width)")
+            self.focal_mm.setText(
+                translate("CameraPanel", "{unknown} (needs the sensor width)").format(
+                    unknown=UNKNOWN
+                )
+            )
 
     def update_from(self, project, solution, input_problems=()) -> None:
         """Show ``project``'s knowns and ``solution``'s camera (either may be None)."""
@@ -341,9 +384,17 @@ class CameraPanel(QWidget):
             # values have none and are taken as exact
             if ks and k_sigmas(ks, cam_known.k2)["k2_sigma"] is None:
                 # k2 was not estimated but held at 0 (too little evidence)
-                self.k_sigma.setText(f"{num(ks[0], 5)} (estimated); k2 held at 0")
+                self.k_sigma.setText(
+                    translate("CameraPanel", "{s1} (estimated); k2 held at 0").format(
+                        s1=num(ks[0], 5)
+                    )
+                )
             elif ks:
-                self.k_sigma.setText(f"{num(ks[0], 5)}, {num(ks[1], 5)} (estimated)")
+                self.k_sigma.setText(
+                    translate("CameraPanel", "{s1}, {s2} (estimated)").format(
+                        s1=num(ks[0], 5), s2=num(ks[1], 5)
+                    )
+                )
             elif cam is not None and cam.k_sigma and not (cam_known.k1 or cam_known.k2):
                 # no lens given: the solver measured it on the photo (model.lens)
                 self.k_sigma.setText(
@@ -358,11 +409,16 @@ class CameraPanel(QWidget):
                 )
             else:
                 self.k_sigma.setText(
-                    "— (entered: exact)" if (cam_known.k1 or cam_known.k2) else "— (no distortion)"
+                    translate("CameraPanel", "— (entered: exact)")
+                    if (cam_known.k1 or cam_known.k2)
+                    else translate("CameraPanel", "— (no distortion)")
                 )
             self.k_sigma.setToolTip(
-                "σ of k1, k2 when they were estimated from the lines (propagated into "
-                "every result); values typed in are taken as exact"
+                translate(
+                    "CameraPanel",
+                    "σ of k1, k2 when they were estimated from the lines (propagated into "
+                    "every result); values typed in are taken as exact",
+                )
             )
             profile = cam_known.profile
             self.use_calibration.setToolTip(
@@ -380,10 +436,11 @@ class CameraPanel(QWidget):
             sa = sigmas(cam.cov_angles)
             self._solved_f = cam.f
             self._solved_pp = (cam.cx, cam.cy)
-            self.mode_used.setText(MODE_USED.get(cam.mode, cam.mode))
+            used = MODE_USED.get(cam.mode)
+            self.mode_used.setText(translate("CameraPanel", used) if used else cam.mode)
             self.focal.setText(with_sigma(cam.f, si[0], "px"))
             cx, cy = with_sigma(cam.cx, si[1], digits=1), with_sigma(cam.cy, si[2], digits=1)
-            self.pp.setText(f"{cx}, {cy} px")
+            self.pp.setText(translate("CameraPanel", "{cx}, {cy} px").format(cx=cx, cy=cy))
             for (k, label), value, s in zip(self.angles.items(), cam.angles, sa):
                 label.setText(with_sigma(value, s, "deg"))
             self.horizon.setText(horizon_text(cam.horizon_edges))
@@ -396,7 +453,10 @@ class CameraPanel(QWidget):
                 for label in self.centre.values():
                     label.setText(UNKNOWN)
                 self.position_note.setText(
-                    "Unknown until a reference distance (or two known points) gives the scale."
+                    translate(
+                        "CameraPanel",
+                        "Unknown until a reference distance (or two known points) gives the scale.",
+                    )
                 )
         else:
             self._solved_f = self._solved_pp = None
@@ -420,12 +480,16 @@ class CameraPanel(QWidget):
         self.problems.clear()
         problems = list(input_problems) + (list(solution.problems) if solution is not None else [])
         if not problems and cam is not None:
-            item = QListWidgetItem("✓ The camera is calibrated; no warnings.")
+            item = QListWidgetItem(
+                translate("CameraPanel", "✓ The camera is calibrated; no warnings.")
+            )
             item.setForeground(QColor(60, 160, 60))
             self.problems.addItem(item)
         for p in problems:
             icon = "✖" if p.severity == "error" else "⚠"
-            item = QListWidgetItem(f"{icon} {p.message}")
+            item = QListWidgetItem(
+                translate("CameraPanel", "{icon} {message}").format(icon=icon, message=p.message)
+            )
             item.setForeground(
                 QColor(210, 60, 50) if p.severity == "error" else QColor(200, 140, 0)
             )
