@@ -402,7 +402,12 @@ class ActionsMixin:
         """Help > Manual: the manual shipped with the program, offline."""
         from ..help import ManualDialog
 
-        language = str(self.settings.value("language", "") or "") or None
+        try:  # the language of the window (ui.i18n: the setting, else the system's)
+            from ..i18n import choose_language
+
+            language: str | None = choose_language(None, self.settings)
+        except ImportError:  # a build without translations: the setting alone
+            language = str(self.settings.value("language", "") or "") or None
         return self._show_help("manual", lambda: ManualDialog(self, language))
 
     def show_about(self):
