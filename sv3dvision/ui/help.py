@@ -14,8 +14,10 @@
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from importlib import metadata
 from pathlib import Path
+from typing import Any
 
 from PySide6.QtCore import Qt, QUrl, qVersion
 from PySide6.QtGui import QAction, QDesktopServices, QKeySequence, QShortcut
@@ -70,27 +72,34 @@ def shortcut_rows(window: QWidget) -> list[tuple[str, str, str]]:
             continue
         seen.add(id(action))
         what = _plain(action.text()) or action.toolTip()
-        text = translate("Help", " or ").join(k.toString(QKeySequence.NativeText) for k in keys)
+        text = translate("Help", " or ").join(
+            k.toString(QKeySequence.SequenceFormat.NativeText) for k in keys
+        )
         rows.append((what, text, _where(action)))
     for shortcut in window.findChildren(QShortcut):
         if shortcut.whatsThis() and not shortcut.key().isEmpty():
-            where = shortcut.parent().windowTitle() if shortcut.parent() is not None else ""
+            parent = shortcut.parent()
+            where = parent.windowTitle() if isinstance(parent, QWidget) else ""
             rows.append(
-                (shortcut.whatsThis(), shortcut.key().toString(QKeySequence.NativeText), where)
+                (
+                    shortcut.whatsThis(),
+                    shortcut.key().toString(QKeySequence.SequenceFormat.NativeText),
+                    where,
+                )
             )
     return sorted(rows, key=lambda r: (r[2].lower(), r[0].lower()))
 
 
-def _table(headers: list[str], rows: list[tuple[str, ...]]) -> QTableWidget:
+def _table(headers: list[str], rows: Sequence[tuple[str, ...]]) -> QTableWidget:
     table = QTableWidget(len(rows), len(headers))
     table.setHorizontalHeaderLabels(headers)
     table.verticalHeader().hide()
-    table.setEditTriggers(QTableWidget.NoEditTriggers)
-    table.setSelectionBehavior(QTableWidget.SelectRows)
+    table.setEditTriggers(QTableWidget.EditTrigger.NoEditTriggers)
+    table.setSelectionBehavior(QTableWidget.SelectionBehavior.SelectRows)
     for r, row in enumerate(rows):
         for c, text in enumerate(row):
             table.setItem(r, c, QTableWidgetItem(text))
-    table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeToContents)
+    table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
     table.horizontalHeader().setStretchLastSection(True)
     return table
 
@@ -98,7 +107,7 @@ def _table(headers: list[str], rows: list[tuple[str, ...]]) -> QTableWidget:
 class ShortcutsDialog(QDialog):
     """Help > Keyboard shortcuts: a table made from the window's actions when it opens."""
 
-    def __init__(self, window: QWidget):
+    def __init__(self, window: QWidget) -> None:
         super().__init__(window)
         self.setWindowTitle(translate("Help", "Keyboard shortcuts"))
         self.rows = shortcut_rows(window)
@@ -112,7 +121,7 @@ class ShortcutsDialog(QDialog):
         )
         lay = QVBoxLayout(self)
         lay.addWidget(self.table)
-        buttons = QDialogButtonBox(QDialogButtonBox.Close)
+        buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Close)
         buttons.rejected.connect(self.reject)
         lay.addWidget(buttons)
         self.resize(560, 560)
@@ -136,7 +145,7 @@ class OfflineBrowser(QTextBrowser):
     followed, a web link is handed to the desktop's browser only when the user clicks it,
     and remote images are never fetched."""
 
-    def __init__(self, parent=None):
+    def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.setOpenLinks(False)
         self.anchorClicked.connect(self._follow)
@@ -149,8 +158,8 @@ class OfflineBrowser(QTextBrowser):
         else:
             self.setSource(url)
 
-    def loadResource(self, kind: int, url: QUrl):  # noqa: N802 - Qt's name
-        if url.scheme() in ("http", "https", "ftp"):
+    def loadResource(self, kind: int, url: QUrl | str) -> Any:  # noqa: N802 - Qt's name
+        if QUrl(url).scheme() in ("http", "https", "ftp"):
             return None  # offline: never fetched
         return super().loadResource(kind, url)
 
@@ -158,7 +167,7 @@ class OfflineBrowser(QTextBrowser):
 class ManualDialog(QDialog):
     """Help > Manual: the shipped manual (Markdown) in an offline browser."""
 
-    def __init__(self, parent=None, language: str | None = None):
+    def __init__(self, parent: QWidget | None = None, language: str | None = None) -> None:
         super().__init__(parent)
         self.setWindowTitle(translate("Help", "sv3dvision manual"))
         self.browser = OfflineBrowser(self)
@@ -173,7 +182,7 @@ class ManualDialog(QDialog):
             self.browser.setMarkdown(path.read_text(encoding="utf-8"))
         lay = QVBoxLayout(self)
         lay.addWidget(self.browser)
-        buttons = QDialogButtonBox(QDialogButtonBox.Close)
+        buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Close)
         buttons.rejected.connect(self.reject)
         lay.addWidget(buttons)
         self.resize(760, 640)
@@ -201,7 +210,7 @@ def licence_of(dist: metadata.Distribution) -> str:
     """A distribution's licence in a few words: its SPDX ``License-Expression``, a short
     ``License`` field, or the licence classifiers (a field holding a whole licence text is
     summed up by its first line)."""
-    m = dist.metadata
+    m: Any = dist.metadata  # an email.message.Message at run time (get, get_all)
     expression = m.get("License-Expression")
     if expression:
         return str(expression).strip()
@@ -253,12 +262,12 @@ def about_text() -> str:
 class AboutDialog(QDialog):
     """Help > About: the version and the licences of the libraries used."""
 
-    def __init__(self, parent=None):
+    def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.setWindowTitle(translate("Help", "About sv3dvision"))
         text = QLabel(about_text())
         text.setWordWrap(True)
-        text.setTextInteractionFlags(Qt.TextSelectableByMouse)
+        text.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
         self.rows = library_rows()
         self.table = _table(
             [
@@ -271,7 +280,7 @@ class AboutDialog(QDialog):
         lay = QVBoxLayout(self)
         lay.addWidget(text)
         lay.addWidget(self.table, 1)
-        buttons = QDialogButtonBox(QDialogButtonBox.Close)
+        buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Close)
         buttons.rejected.connect(self.reject)
         lay.addWidget(buttons)
         self.resize(560, 480)

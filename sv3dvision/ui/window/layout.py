@@ -13,15 +13,18 @@ Table rows are as tall as their text in both.
 
 A layout the user saved is restored instead (``window/state``); this only decides the first
 one. :func:`fit_window_to_screen` keeps a new window inside the screen it opens on.
-A function of the window rather than a mixin: it reads ``window.docks`` (any dock added
-there is placed with its area's group) and ``window.view3d_split``.
+Functions of the window (a :class:`~.shell.MainWindow`, typed ``Any`` here: its attributes
+come from its mixins) rather than a mixin: they read ``window.docks`` (any dock added there
+is placed with its area's group) and ``window.view3d_split``.
 """
 
 from __future__ import annotations
 
+from typing import Any
+
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QGuiApplication
-from PySide6.QtWidgets import QFrame, QMainWindow, QScrollArea, QWidget
+from PySide6.QtWidgets import QDockWidget, QFrame, QMainWindow, QScrollArea, QWidget
 
 WIDE_WIDTH, WIDE_HEIGHT = 1500, 900  # below either: the compact layout
 DEFAULT_SIZE = (1500, 920)
@@ -55,7 +58,7 @@ def fit_window_to_screen(window: QMainWindow) -> None:
     window.resize(min(w, area.width()), min(h, area.height()))
 
 
-def _tab(window: QMainWindow, keys, area) -> list:
+def _tab(window: Any, keys: tuple[str, ...], area: Qt.DockWidgetArea) -> list[QDockWidget]:
     docks = [window.docks[k] for k in keys if k in window.docks]
     for dock in docks:
         # taken out and put back: tabifying a dock already in a tab group leaves it there
@@ -67,7 +70,7 @@ def _tab(window: QMainWindow, keys, area) -> list:
     return docks
 
 
-def first_layout(window: QMainWindow) -> str:
+def first_layout(window: Any) -> str:
     """Arrange the docks for the window's size now; returns "compact" or "wide"."""
     width, height = window.width(), window.height()
     docks = window.docks
@@ -75,18 +78,24 @@ def first_layout(window: QMainWindow) -> str:
     if compact:
         # the photo is limited by the height left above the bottom docks, so narrower side
         # columns would not enlarge it; the bottom docks share the width as tabs instead
-        bottom = _tab(window, BOTTOM, Qt.BottomDockWidgetArea)
-        window.resizeDocks(bottom[:1], [max(200, int(BOTTOM_SHARE_COMPACT * height))], Qt.Vertical)
+        bottom = _tab(window, BOTTOM, Qt.DockWidgetArea.BottomDockWidgetArea)
+        window.resizeDocks(
+            bottom[:1], [max(200, int(BOTTOM_SHARE_COMPACT * height))], Qt.Orientation.Vertical
+        )
         left, right = LEFT_COLUMN_COMPACT_PX, SIDE_COLUMN_COMPACT_PX
         split_width = width
     else:
         # the table's numbers need the width more than the 3-D view does
         half = max(300, width // 2)
-        window.resizeDocks([docks["measurements"], docks["view3d"]], [half, half], Qt.Horizontal)
-        window.resizeDocks([docks["measurements"]], [int(BOTTOM_SHARE_WIDE * height)], Qt.Vertical)
+        window.resizeDocks(
+            [docks["measurements"], docks["view3d"]], [half, half], Qt.Orientation.Horizontal
+        )
+        window.resizeDocks(
+            [docks["measurements"]], [int(BOTTOM_SHARE_WIDE * height)], Qt.Orientation.Vertical
+        )
         left, right = LEFT_COLUMN_PX, SIDE_COLUMN_PX
         split_width = half
-    window.resizeDocks([docks["camera"], docks["lines"]], [left, right], Qt.Horizontal)
+    window.resizeDocks([docks["camera"], docks["lines"]], [left, right], Qt.Orientation.Horizontal)
     docks["lines"].raise_()
     docks["camera"].raise_()
     docks["measurements"].raise_()
@@ -97,7 +106,7 @@ def first_layout(window: QMainWindow) -> str:
     return kind
 
 
-def compact_rows(window: QMainWindow) -> None:
+def compact_rows(window: Any) -> None:
     """Table rows as tall as a line of text (the style's default is ~30 px: 3.5 rows at
     768 px); applied again when the table is made with the first document."""
     table = getattr(window, "table", None)
@@ -111,7 +120,7 @@ def scrolled(widget: QWidget) -> QScrollArea:
     column of a small screen scrolls rather than pushing the window past the screen)."""
     area = QScrollArea()
     area.setWidgetResizable(True)
-    area.setFrameShape(QFrame.NoFrame)
-    area.setHorizontalScrollBarPolicy(Qt.ScrollBarAlwaysOff)
+    area.setFrameShape(QFrame.Shape.NoFrame)
+    area.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
     area.setWidget(widget)
     return area
