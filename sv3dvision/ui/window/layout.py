@@ -4,8 +4,8 @@ small laptop (1366 x 768) nor wasted on a large screen (1920 x 1080).
 * **Wide** (at least :data:`WIDE_WIDTH` x :data:`WIDE_HEIGHT`): the camera and evidence
   panels on the left, the lines' panels on the right, the measurement table beside the 3-D
   view at the bottom.
-* **Compact** (smaller): narrower side columns, and the table and the 3-D view as tabs at
-  the bottom, so that each gets the whole width (every column of the table, the Faces list
+* **Compact** (smaller): narrower side columns, and the measurements, the references and
+  the 3-D view as tabs at the bottom, so that each gets the whole width (every column of the table, the Faces list
   uncut). On a 16:9 screen the photo is limited by the height left above the bottom docks,
   not by the columns: one column of six tabs was tried and gave the photo 36 % instead of
   34 % at 1366 x 768, with every tab's title cut.
@@ -39,7 +39,7 @@ FACES_SHARE = 0.28  # of the 3-D dock's width, for the Faces list beside the vie
 # it was added
 LEFT = ("camera", "evidence", "constraint")
 RIGHT = ("lines", "auto", "geometry")
-BOTTOM = ("measurements", "view3d")
+BOTTOM = ("measurements", "references", "view3d")  # tabs on a small screen
 
 
 def is_compact(width: int, height: int) -> bool:
