@@ -21,7 +21,9 @@ from __future__ import annotations
 
 import datetime as _dt
 import shlex
+from collections.abc import Iterable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -33,6 +35,7 @@ from . import report_figures as figures
 from . import report_tables as tables
 from .findings import integrity_failures, integrity_problem, warning_list
 from .presentation import UnitIntroducer, fixed, with_sigma
+from .reference_checks import reference_problems
 from .report_html import NEW_PAGE
 from .report_html import escape as _e
 from .report_html import figure as _figure
@@ -54,6 +57,10 @@ from .report_text import (
     horizon_text,
 )
 from .translate import QT_TRANSLATE_NOOP, translate
+
+if TYPE_CHECKING:
+    from ..io.project import LoadedProject
+    from .document import Document
 
 FIGURE_NAME = "overview.png"
 DEFAULT_FIGURE_WIDTH_PX = 680
@@ -196,7 +203,7 @@ def take_values(project: Project, measurement_id: str) -> list[float]:
         p = project.copy()
         for pid, xy in take.xy.items():
             if pid in p.points:
-                p.points[pid].xy = tuple(xy)
+                p.points[pid].xy = (float(xy[0]), float(xy[1]))
         sol = solve_scene(scene_inputs(p))
         r = next((x for x in sol.measurements if x.id == measurement_id), None)
         if r is not None and r.value is not None:
@@ -239,6 +246,7 @@ def build_report(
     findings = warning_list(
         problems or [],
         solution.problems,
+        reference_problems(project, solution),  # a reference typed in the wrong unit
         integrity=integrity_problem(image.file_name, image.sha256_recorded, image.sha256_found),
     )
     failures = integrity_failures(findings)
@@ -346,8 +354,9 @@ def build_report(
             )
 
     parts.append(_section(_t("Reference distances")))
-    h, rows = tables.references_table(project)
-    parts.append(_table(h, rows, units, tables.WIDTHS["references"]) if rows else _para("None."))
+    h, rows = tables.references_table(project, solution)
+    widths = tables.references_widths(len(h))
+    parts.append(_table(h, rows, units, widths) if rows else _para("None."))
 
     parts.append(_section(_t("3-D points")))
     h, rows = tables.points_table(project, solution)
@@ -499,23 +508,26 @@ def strict_refusal(problems: list[Problem]) -> str | None:
 
 
 def report_of_loaded(
-    loaded,
+    loaded: LoadedProject | Document,
     solution: Solution,
     case: CaseInfo,
     *,
-    problems=(),
+    problems: Iterable[Problem] = (),
     no_auto: bool = False,
-    automatic_axes=(),
+    automatic_axes: Iterable[str] = (),
     when: _dt.datetime | None = None,
     figure_width_px: int = DEFAULT_FIGURE_WIDTH_PX,
 ) -> ReportContent:
-    """The report of a project loaded from its file (:class:`~sv3dvision.io.project.LoadedProject`)
-    and solved: the image's hashes, the project file's SHA-256 and the reproducing command
-    are taken from it. ``problems``: the load and automatic-line findings."""
+    """The report of a project loaded from its file and solved
+    (:class:`~sv3dvision.io.project.LoadedProject` or :class:`~sv3dvision.app.document.Document`):
+    the image's hashes, the project file's SHA-256 and the reproducing command are taken from
+    it. ``problems``: the load and automatic-line findings."""
     from pathlib import Path
 
     from ..io.audit_log import file_sha256
 
+    if loaded.path is None:  # a photo not saved as a project yet: nothing to reproduce from
+        raise ValueError("the report of a loaded project needs the project file's path")
     project, img = loaded.project, loaded.image
     info = ImageInfo(
         Path(project.image.path).name,

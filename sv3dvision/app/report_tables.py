@@ -7,6 +7,8 @@ Units in the cells are symbols; the report says each unit in words the first tim
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable, Sequence
+
 import numpy as np
 
 from ..core.problems import Problem
@@ -48,16 +50,16 @@ def measurement_label_text(project: Project, solution: Solution) -> dict[str, st
     return out
 
 
-def _sigma_of(cov, i: int):
+def _sigma_of(cov: object, i: int) -> float | None:
     if cov is None:
         return None
     c = np.asarray(cov, float)
     return float(np.sqrt(max(c[i, i], 0.0))) if np.isfinite(c[i, i]) else None
 
 
-def problems_about(problems: list[Problem], ids) -> list[Problem]:
-    ids = set(ids)
-    return [p for p in problems if p.where in ids]
+def problems_about(problems: list[Problem], ids: Iterable[str]) -> list[Problem]:
+    wanted = set(ids)
+    return [p for p in problems if p.where in wanted]
 
 
 def measurements_table(project: Project, solution: Solution, problems: list[Problem]) -> Table:
@@ -65,7 +67,7 @@ def measurements_table(project: Project, solution: Solution, problems: list[Prob
         _c(h) for h in ("label", "id", "kind", "value", "σ", "95 % interval", "unit", "warnings")
     )
     results = {m.id: m for m in solution.measurements}
-    rows = []
+    rows: list[tuple[str, ...]] = []
     for m in project.measurements:
         r = results.get(m.id)
         unit = r.unit if r is not None else ""
@@ -135,6 +137,9 @@ _FOR_LUPDATE = (
     QT_TRANSLATE_NOOP("report", "length"),
     QT_TRANSLATE_NOOP("report", "source"),
     QT_TRANSLATE_NOOP("report", "given"),
+    QT_TRANSLATE_NOOP("report", "computed"),
+    QT_TRANSLATE_NOOP("report", "check"),
+    QT_TRANSLATE_NOOP("report", "OK"),
     QT_TRANSLATE_NOOP("report", "parameter"),
     QT_TRANSLATE_NOOP("report", "how obtained"),
     QT_TRANSLATE_NOOP("report", "direction"),
@@ -192,7 +197,7 @@ _FOR_LUPDATE = (
 )
 
 
-def constraint_text(on: str, through) -> str:
+def constraint_text(on: str, through: str | Sequence[str] | None) -> str:
     names = " – ".join(through) if isinstance(through, (tuple, list)) else (through or "")
     return translate("report", CONSTRAINT_TEXT.get(on, on)).format(through=names)
 
@@ -203,7 +208,7 @@ def points_table(project: Project, solution: Solution) -> Table:
         _c(h)
         for h in ("point", "constraint", "image u, v (px)", "X ± σ (m)", "Y ± σ (m)", "Z ± σ (m)")
     )
-    rows = []
+    rows: list[tuple[str, ...]] = []
     for pid, p in project.points.items():
         r = solution.points.get(pid)
         cells = []
@@ -217,21 +222,52 @@ def points_table(project: Project, solution: Solution) -> Table:
             (
                 pid,
                 constraint_text(p.on, p.through),
-                f"{fixed(p.xy[0], 1)}, {fixed(p.xy[1], 1)}",
+                "" if p.xy is None else f"{fixed(p.xy[0], 1)}, {fixed(p.xy[1], 1)}",
                 *cells,
             )
         )
     return header, rows
 
 
-def references_table(project: Project) -> Table:
-    header = tuple(_c(h) for h in ("between", "length", "σ", "unit", "source"))
-    rows = []
-    for r in project.references:
+def references_table(project: Project, solution: Solution | None = None) -> Table:
+    """Each scale reference: its points, given length, σ, unit and source; with two or more
+    references and a solution, the length computed between its points and the residual
+    (computed − given, m); a "check" column when a plausibility check
+    (:mod:`sv3dvision.app.reference_checks`) doubts one. Metres, whatever the screen shows.
+    """
+    from .reference_checks import reference_rows
+
+    checked = reference_rows(project, solution)
+    several = len(checked) >= 2 and any(r.computed is not None for r in checked)
+    doubtful = any(r.warnings for r in checked)
+    names = ["between", "length", "σ", "unit", "source"]
+    names += ["computed", "residual"] if several else []
+    names += ["check"] if doubtful else []
+    header = tuple(_c(h) for h in names)
+    rows: list[tuple[str, ...]] = []
+    for row in checked:
+        r = row.reference
         v, s = value_sigma_texts(r.length, r.sigma, "m")
         source = getattr(r, "source", None) or _c("not recorded in the project")
-        rows.append((f"{r.points[0]} – {r.points[1]}", v, s, "m", source))
+        cells = [f"{r.points[0]} – {r.points[1]}", v, s, "m", source]
+        if several:
+            sigma = r.sigma or None
+            cells.append(value_sigma_texts(row.computed, sigma, "m")[0])
+            cells.append(value_sigma_texts(row.residual, sigma, "m", signed=True)[0])
+        if doubtful:
+            cells.append(" ".join(row.warnings) or _c("OK"))
+        rows.append(tuple(cells))
     return header, rows
+
+
+def references_widths(n_columns: int) -> tuple[int, ...]:
+    """Relative column widths (%) of :func:`references_table` with ``n_columns`` columns."""
+    return {
+        5: WIDTHS["references"],
+        6: (18, 10, 8, 6, 24, 34),
+        7: (20, 11, 9, 6, 28, 13, 13),
+        8: (14, 9, 8, 5, 18, 10, 10, 26),
+    }[n_columns]
 
 
 def _how(given: bool, held: bool = False) -> str:
@@ -252,7 +288,9 @@ def camera_table(project: Project, solution: Solution) -> Table:
     f_given = known.focal_px is not None
     si = d.get("principal_point_sigma") or [None, None]
     f_sigma = 0.0 if f_given else d["focal_px_sigma"]
-    rows = [(_c("focal length f"), *value_sigma_texts(cam.f, f_sigma, "px"), "px", _how(f_given))]
+    rows: list[tuple[str, ...]] = [
+        (_c("focal length f"), *value_sigma_texts(cam.f, f_sigma, "px"), "px", _how(f_given))
+    ]
     for k, name in enumerate(("principal point cx", "principal point cy")):
         value = cam.cx if k == 0 else cam.cy
         sig = 0.0 if pp_given else si[k]
@@ -279,12 +317,12 @@ def camera_table(project: Project, solution: Solution) -> Table:
         )
     cs = d.get("center_sigma") or [None] * 3
     for k, a in enumerate("XYZ"):
-        value = None if cam.C is None else float(cam.C[k])
-        how = _c("estimated") if value is not None else _c("unknown: no scale")
+        centre = None if cam.C is None else float(cam.C[k])
+        how = _c("estimated") if centre is not None else _c("unknown: no scale")
         rows.append(
             (
                 translate("report", "camera centre {axis}").format(axis=a),
-                *value_sigma_texts(value, cs[k], "m"),
+                *value_sigma_texts(centre, cs[k], "m"),
                 "m",
                 how,
             )
@@ -298,7 +336,7 @@ def vanishing_points_table(solution: Solution) -> Table:
     header = tuple(
         _c(h) for h in ("direction", "x", "y", "σ x", "σ y", "correlation", "lines kept", "σ₀ (px)")
     )
-    rows = []
+    rows: list[tuple[str, ...]] = []
     for a, vp in sorted(solution.vanishing_points.items()):
         xy, cov = vp.xy, vp.cov_xy
         if xy is None or cov is None or not np.all(np.isfinite(xy)):
@@ -329,7 +367,7 @@ def vanishing_point_covariance_text(solution: Solution) -> list[str]:
     return out
 
 
-def residuals_table(segments, vp, blocks: int = 2) -> Table:
+def residuals_table(segments: Sequence[Sequence[float]], vp: object, blocks: int = 2) -> Table:
     """Each line of a direction: number, length, residual, weight, used; ``blocks`` lines
     side by side per row (line k in block k // rows), so hundreds of lines take few pages."""
     one = tuple(_c(h) for h in ("line", "length", "residual", "weight", "used"))
@@ -352,7 +390,7 @@ def residuals_table(segments, vp, blocks: int = 2) -> Table:
         )
     blocks = max(1, min(blocks, len(cells)))
     n_rows = -(-len(cells) // blocks)
-    rows = []
+    rows: list[tuple[str, ...]] = []
     for i in range(n_rows):
         row: tuple[str, ...] = ()
         for b in range(blocks):
@@ -362,13 +400,13 @@ def residuals_table(segments, vp, blocks: int = 2) -> Table:
     return one * blocks, rows
 
 
-def repeats_table(project: Project, take_values) -> Table:
+def repeats_table(project: Project, take_values: Callable[[Project, str], list[float]]) -> Table:
     """Mean, S, t, prediction half-width and discrepancy of each measurement with two or
     more takes; ``take_values(project, id)`` gives the values of the takes."""
     header = tuple(
         _c(h) for h in ("measurement", "n", "mean", "S", "t", "half-width", "discrepancy")
     )
-    rows = []
+    rows: list[tuple[str, ...]] = []
     for m in project.measurements:
         if len(m.takes or []) < 2:
             continue

@@ -35,7 +35,7 @@ from .camera import Camera
 from .distortion import intrinsics_fixed_point
 from .frames import intrinsic_matrix
 from .horizon import N_EDGE_VALUES, HorizonEdges, edge_values, horizon_edges
-from .measurements import N_POINTS, UNITS, measure
+from .measurements import N_POINTS, UNITS, measure, measurement_problems
 from .orientation import axis_tilt_swing
 from .points import dependency_order, reconstruct_points
 from .position import Adjustment, adjust_position
@@ -43,7 +43,7 @@ from .problems import GeometryError, Problem, Problems
 from .propagation import numeric_jacobian
 from .scene import SceneInputs
 from .statistics import ci95
-from .uncertain_inputs import camera_function, input_blocks
+from .uncertain_inputs import _intrinsics_factor, _k_uncertain, camera_function, input_blocks
 from .uncertainty import SceneFunction
 from .vanishing import VanishingPoint, vanishing_point_from_segments
 
@@ -242,9 +242,12 @@ def solve_vanishing_and_camera(inp: SceneInputs, probs: Problems):
         elif fail is not None:
             probs.add(fail)
             return vps, None, {}
+    # also at k1 = k2 = 0 when they have a σ (an unknown lens's prior): the VPs still move
+    # with k, and without it that σ would reach nothing
+    uncertain_k = _k_uncertain(prior) or _intrinsics_factor(prior) is not None
     sensitivity = (
         undistortion_sensitivity(vps, lines, inp, cam.camera)
-        if distorted and cam is not None
+        if (distorted or uncertain_k) and cam is not None
         else {}
     )
     return vps, cam, sensitivity
@@ -320,6 +323,9 @@ def solve_scene(inp: SceneInputs) -> Solution:
         _propagate_solution(inp, vps, mode, sensitivity, probs, sol)
     except GeometryError as e:  # a construction no check above foresaw: data, not a crash
         probs.add(e.problem)
+    xyz = {pid: p.xyz for pid, p in sol.points.items()}
+    for p in measurement_problems(inp.points, sol.measurements, xyz):  # degenerate, mixed
+        probs.add(p)
     sol.problems = probs.items
     return sol
 

@@ -15,6 +15,7 @@ image positions substituted for the current ones) and their validation statistic
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -58,6 +59,8 @@ def _point_specs(project: Project, overrides: dict[str, XY] | None) -> dict[str,
     specs = {}
     for name, p in project.points.items():
         xy = overrides.get(name, p.xy) if overrides else p.xy
+        if xy is None:  # not seen in photo 0 (a multi-photo project), as in scene_inputs
+            continue
         through = (
             p.through if (p.through is None or isinstance(p.through, str)) else list(p.through)
         )
@@ -130,7 +133,8 @@ class LiveEvaluator:
         for m in measurements:
             if len(m.points) in N_POINTS.get(m.kind, ()) and all(q in X for q in m.points):
                 try:
-                    values[m.id] = measure(m.kind, [X[q] for q in m.points])
+                    v = measure(m.kind, [X[q] for q in m.points])
+                    values[m.id] = v if math.isfinite(v) else None  # NaN: coincident points
                 except GeometryError:
                     values[m.id] = None
             else:

@@ -200,7 +200,22 @@ def test_more_points_than_the_limit_are_refused_at_once(variant):
             d["points"][f"P{k}"] = {"xy": [100 + k % 400, 100 + k // 400], "on": "floor"}
 
     r = run_cli("measure", variant(change), timeout=60)
-    assert_one_line_error(r, "points: 10008 points, more than the 2000")
+    assert_one_line_error(r, "points: 10008 points, more than the 5000")
+
+
+def test_three_thousand_points_solve_under_the_limit_set_from_the_benchmark(variant):
+    # MAX_POINTS was a temporary 2,000 while the propagation was dense; the block-sparse one
+    # solves 5,000 points with 5,000 distances in 1.5 s of CPU (bench_scale.py --only limit)
+    def change(d):
+        for k in range(3_000):
+            d["points"][f"P{k}"] = {"xy": [100 + k % 400, 300 + (k // 400) * 10], "on": "floor"}
+        d["measurements"].append({"id": "far", "kind": "distance", "points": ["P0", "P2999"]})
+
+    r = run_cli("measure", variant(change), timeout=120)
+    assert r.code == 0, r.err
+    out = strict_json(r.out)
+    assert_honest_result(out)
+    assert len(out["points"]) == 3_008
 
 
 # --- D9: analyze on a project whose photo changed -------------------------------------------
@@ -264,11 +279,35 @@ def test_a_hundred_thousand_plain_segments_load_without_the_item_by_item_schema(
         project_from_document(doc, DATA)
 
 
+@pytest.mark.parametrize("where", ["X", "outlier_lines"])
+def test_an_upgraded_project_skips_the_item_by_item_schema_of_plain_segments(where, monkeypatch):
+    # found by the fuzzer's long tier (52 "hangs" over 30 s on a loaded machine): the golden
+    # project is version 1, and after its upgrade every one of 100,000 segments went through
+    # the JSON Schema again (10 s of CPU); the upgraded document's lists are judged anew
+    from sv3dvision.io import project as io_project
+
+    seen = []
+    real = io_project.schema_errors
+    monkeypatch.setattr(io_project, "schema_errors", lambda d, v: seen.append(d) or real(d, v))
+    doc = copy.deepcopy(GOLDEN)
+    assert doc["schema_version"] < io_project.CURRENT_VERSION  # it is upgraded on load
+    if where == "X":
+        doc["vanishing_lines"]["X"] = _many_lines(100_000)
+    else:
+        doc["outlier_lines"] = _many_lines(100_000)
+    project, migrated = io_project.project_from_document(doc, DATA)
+    assert migrated
+    checked = seen[0]["vanishing_lines"]["X"] if where == "X" else seen[0]["outlier_lines"]
+    assert len(checked) == 1  # the first item stands for the plain list
+    kept = project.vanishing_lines["X"] if where == "X" else project.outlier_lines
+    assert len(kept) == 100_000
+
+
 @pytest.mark.parametrize(
     "field,n,words",
     [
         ("lines", 100_001, "vanishing_lines.X: 100001 items, more than the 100000"),
-        ("points", 100_000, "points: 100008 points, more than the 2000"),
+        ("points", 100_000, "points: 100008 points, more than the 5000"),
         ("measurement", 200_000, "measurements[0].points: 200000 items, more than the 10000"),
     ],
 )

@@ -13,6 +13,7 @@ from PySide6.QtGui import QGuiApplication
 from PySide6.QtWidgets import QDockWidget, QLabel, QSplitter, QVBoxLayout, QWidget
 
 from .. import exports
+from .references import attach_references
 
 
 class MeasuringMixin:
@@ -22,6 +23,8 @@ class MeasuringMixin:
         """The docks of issue 5, made now (empty) so the View menu lists them and a saved
         layout places them; their widgets arrive with the first document."""
         self.faces_panel = exports.FacesPanel()
+        self.faces_panel.list.setContextMenuPolicy(Qt.CustomContextMenu)
+        self.faces_panel.list.customContextMenuRequested.connect(self._faces_context_menu)
         self.view3d_holder = QWidget()
         QVBoxLayout(self.view3d_holder).setContentsMargins(0, 0, 0, 0)
         self.view3d_split = QSplitter(Qt.Horizontal)
@@ -80,6 +83,7 @@ class MeasuringMixin:
         from ..measurement_table import MeasurementTable
 
         c = self.controller
+        attach_references(self)  # the References dock and their drawing on the photo
         rgb = None if image_file is None else np.ascontiguousarray(image_file.bgr()[..., ::-1])
         if self.measure_tools is not None:
             self.measure_tools.set_controller(c)
@@ -101,7 +105,7 @@ class MeasuringMixin:
         if QGuiApplication.platformName() != "offscreen":
             from ..view3d import View3D
 
-            self.view3d = View3D(c, rgb)
+            self.view3d = View3D(c, rgb, after_solve=False)  # the faces step asks
             self.view3d.hold = self._interaction_busy
             self.view3d.faces = self.faces_panel.confirmed()
             self._set_view3d_widget(self.view3d)
@@ -115,6 +119,9 @@ class MeasuringMixin:
         tools.liveValues.connect(self.canvas.set_live_values)
         tools.message.connect(lambda text: self.statusBar().showMessage(text, 8000))
         self.table.measurementsSelected.connect(tools.set_highlighted)
+        # the user names what was just made; a point's constraint is edited in its dock
+        tools.measurementAdded.connect(self.table.propose_label)
+        tools.constraintEditRequested.connect(self._edit_point_constraint)
         v = self.view3d
         if v is not None:
             tools.liveValues.connect(lambda values: v.set_live(values=values))
@@ -133,6 +140,14 @@ class MeasuringMixin:
         if self._saved_state is not None:
             # the toolbar did not exist when the saved layout was restored
             self.restoreState(self._saved_state)
+
+    def _edit_point_constraint(self, name: str) -> None:
+        """ "Change constraint…" of a point: its dock, shown and raised, on that point."""
+        self.constraint_editor.set_point(name)
+        dock = self.docks["constraint"]
+        dock.show()
+        dock.raise_()
+        self.constraint_editor.on.setFocus()
 
     def _replace_dock_widget(self, key: str, widget: QWidget) -> None:
         dock = self.docks[key]

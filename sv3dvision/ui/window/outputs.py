@@ -15,6 +15,7 @@ from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QApplication
 
 from ...app import document
+from ...app.translate import translate
 from .. import exports
 
 
@@ -39,7 +40,9 @@ class OutputsMixin:
 
     def _busy_exporting(self) -> bool:
         if self._export_job is not None and self._export_job.running:
-            self.statusBar().showMessage("An export is still being written; wait for it.", 6000)
+            self.statusBar().showMessage(
+                translate("MainWindow", "An export is still being written; wait for it."), 6000
+            )
             return True
         return False
 
@@ -48,7 +51,11 @@ class OutputsMixin:
         if self.controller is None or self._busy_exporting():
             return False
         suffix = f".{level}.wrl" if fmt == "wrl" and level != "textured" else f".{fmt}"
-        path = self.prompts.save_path(f"Export ({fmt})", self._suggest(suffix), file_filter)
+        path = self.prompts.save_path(
+            translate("MainWindow", "Export ({format})").format(format=fmt),
+            self._suggest(suffix),
+            file_filter,
+        )
         if not path:
             return False
         out = Path(path)
@@ -68,7 +75,9 @@ class OutputsMixin:
             except exports.ExportRefused as err:
                 why = str(err)
         if why is not None:
-            self.prompts.error(f"Cannot export: {why}")
+            self.prompts.error(
+                translate("MainWindow", "Cannot export: {reason}").format(reason=why)
+            )
             return False
         if exports.existing_files([out]) and not self.prompts.confirm_replace([out]):
             return False
@@ -98,7 +107,9 @@ class OutputsMixin:
 
         self.settings.setValue("export_folder", str(out.parent))
         self._start_job(work, lambda result: self._export_done(out, fmt, result, confirmed=[out]))
-        self.statusBar().showMessage(f"Exporting {out.name}…")
+        self.statusBar().showMessage(
+            translate("MainWindow", "Exporting {name}…").format(name=out.name)
+        )
         return True
 
     def _start_job(self, work, done) -> None:
@@ -124,16 +135,30 @@ class OutputsMixin:
             else:
                 if files is None:
                     self.statusBar().showMessage(
-                        f"Export of {out.name} cancelled: nothing written", 6000
+                        translate(
+                            "MainWindow", "Export of {name} cancelled: nothing written"
+                        ).format(name=out.name),
+                        6000,
                     )
                     return
         if isinstance(result, BaseException):
             self.statusBar().clearMessage()
-            self.prompts.error(f"Cannot export {out.name}: {exports.user_message(result)}")
+            self.prompts.error(
+                translate("MainWindow", "Cannot export {name}: {reason}").format(
+                    name=out.name, reason=exports.user_message(result)
+                )
+            )
             return
         self._audit("export", files, format=fmt)
-        tail = f" ({len(warnings)} warning(s): {warnings[0]})" if warnings else ""
-        self.statusBar().showMessage(f"Exported {len(files)} file(s): {out}{tail}", 10000)
+        if warnings:
+            text = translate(
+                "MainWindow", "Exported {n} file(s): {path} ({count} warning(s): {first})"
+            ).format(n=len(files), path=out, count=len(warnings), first=warnings[0])
+        else:
+            text = translate("MainWindow", "Exported {n} file(s): {path}").format(
+                n=len(files), path=out
+            )
+        self.statusBar().showMessage(text, 10000)
         self.last_export = (files, warnings)
 
     def report_dialog(self) -> bool:
@@ -145,7 +170,9 @@ class OutputsMixin:
             return False
         self.report_fields = fields
         path = self.prompts.save_path(
-            "Write the report", self._suggest(".report.pdf"), "PDF (*.pdf)"
+            translate("MainWindow", "Write the report"),
+            self._suggest(".report.pdf"),
+            translate("MainWindow", "PDF (*.pdf)"),
         )
         if not path:
             return False
@@ -161,9 +188,11 @@ class OutputsMixin:
         out = Path(out)
         why = self._refuse_path(out)
         if why is None and c.solution is None:
-            why = "there is no solution yet (wait for the solve to finish)"
+            why = translate("MainWindow", "there is no solution yet (wait for the solve to finish)")
         if why is not None:
-            self.prompts.error(f"Cannot write the report: {why}")
+            self.prompts.error(
+                translate("MainWindow", "Cannot write the report: {reason}").format(reason=why)
+            )
             return False
         if exports.existing_files([out]) and not self.prompts.confirm_replace([out]):
             return False
@@ -171,15 +200,71 @@ class OutputsMixin:
 
         project, solution, image_file = c.project.copy(), c.solution, self.image_file
         width = printable_width_px()
+        sha, problems = self._report_provenance()
         self.settings.setValue("export_folder", str(out.parent))
+        path = self.project_path
         self._start_job(
             lambda: exports.report_content(
-                project, solution, image_file, case, title, examiner, width
+                project,
+                solution,
+                image_file,
+                case,
+                title,
+                examiner,
+                width,
+                project_path=path,
+                project_sha256=sha,
+                problems=problems,
             ),
             lambda result: self._report_done(out, case, result),
         )
-        self.statusBar().showMessage(f"Writing the report {out.name}…")
+        self.statusBar().showMessage(
+            translate("MainWindow", "Writing the report {name}…").format(name=out.name)
+        )
         return True
+
+    def _report_provenance(self) -> tuple[str | None, list]:
+        """The SHA-256 of the project file for the reproducibility block, and the findings
+        to put first in the report (the load warnings; the report adds the integrity
+        check). The hash names the file only when what is reported is what it holds: a
+        project never saved, or with unsaved changes, has none, and the report says why."""
+        from ...core.problems import Problem
+        from ...io.audit_log import file_sha256
+
+        problems = list(self.load_warnings)
+        c = self.controller
+        if self.project_path is None:
+            sha = None
+            problems.append(
+                Problem(
+                    "project_not_saved",
+                    translate(
+                        "MainWindow",
+                        "the project has not been saved: save it and write the report "
+                        "again so that the numbers can be reproduced from its file",
+                    ),
+                    "project",
+                    "warning",
+                )
+            )
+        elif c.dirty:
+            sha = None
+            problems.append(
+                Problem(
+                    "project_unsaved_changes",
+                    translate(
+                        "MainWindow",
+                        "the project has changes not saved in {name}: save it and write "
+                        "the report again so that the SHA-256 names the file the numbers "
+                        "come from",
+                    ).format(name=Path(self.project_path).name),
+                    "project",
+                    "warning",
+                )
+            )
+        else:
+            sha = file_sha256(self.project_path)
+        return sha, problems
 
     def _report_done(self, out: Path, case: str, result) -> None:
         from ..report_pdf import write_pdf
@@ -191,11 +276,17 @@ class OutputsMixin:
         except Exception as err:  # noqa: BLE001 - every failure is one message, not a crash
             self._job_finished()
             self.statusBar().clearMessage()
-            self.prompts.error(f"Cannot write the report {out.name}: {exports.user_message(err)}")
+            self.prompts.error(
+                translate("MainWindow", "Cannot write the report {name}: {reason}").format(
+                    name=out.name, reason=exports.user_message(err)
+                )
+            )
             return
         self._job_finished()
         self._audit("report", [out], case=case)
-        self.statusBar().showMessage(f"Report written: {out}", 10000)
+        self.statusBar().showMessage(
+            translate("MainWindow", "Report written: {path}").format(path=out), 10000
+        )
 
     def _audit(self, event: str, outputs, **extra) -> None:
         """What left the program, as the command line records it (never fails the export)."""
@@ -213,4 +304,6 @@ class OutputsMixin:
             **extra,
         )
         if problem:
-            self.statusBar().showMessage(f"⚠ {problem}", 8000)
+            self.statusBar().showMessage(
+                translate("MainWindow", "⚠ {message}").format(message=problem), 8000
+            )
