@@ -233,7 +233,8 @@ def test_a_text_cell_starting_a_formula_is_neutralised(start):
     text_csv = measurements_csv(SimpleNamespace(measurements=[m]))
     row = list(csv.reader(io.StringIO(text_csv, newline="")))[1]
     assert row[0] == "'" + text and row[2] == "'" + start + "p;q"
-    assert row[3:] == ["-1.5", "0.01", "-1.52", "-1.48", "m"]  # numbers stay numbers
+    assert row[3:8] == ["-1.5", "0.01", "-1.52", "-1.48", "m"]  # numbers stay numbers
+    assert row[8] == ""  # no label given
 
 
 def test_csv_table_keeps_numbers_and_plain_text():
