@@ -230,10 +230,11 @@ def test_a_text_cell_starting_a_formula_is_neutralised(start):
         ci95=(-1.52, -1.48),
         unit="m",
     )
-    text_csv = measurements_csv(SimpleNamespace(measurements=[m]))
+    text_csv = measurements_csv(SimpleNamespace(measurements=[m]), {text: start + "label"})
     row = list(csv.reader(io.StringIO(text_csv, newline="")))[1]
     assert row[0] == "'" + text and row[2] == "'" + start + "p;q"
-    assert row[3:] == ["-1.5", "0.01", "-1.52", "-1.48", "m"]  # numbers stay numbers
+    assert row[3:8] == ["-1.5", "0.01", "-1.52", "-1.48", "m"]  # numbers stay numbers
+    assert row[8] == "'" + start + "label"  # the user's label, last (issue 14)
 
 
 def test_csv_table_keeps_numbers_and_plain_text():
