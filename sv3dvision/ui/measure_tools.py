@@ -88,6 +88,7 @@ from .placement import PlacementBox, constraint_text
 from .placing import PLACING_TOOLS, TOOLS, PlacingMixin
 from .point_edits import PointEditsMixin
 from .prompts import Prompts, QtPrompts
+from .quantity_entry import DecimalSpinBox
 
 PICK_RADIUS_PX = 8.0  # screen pixels within which a click picks an existing point
 
@@ -603,7 +604,7 @@ class MeasureTools(PlacingMixin, PointEditsMixin, QObject):
             bar.addAction(act)
         bar.addSeparator()
         bar.addWidget(QLabel(" point σ ", bar))
-        spin = QDoubleSpinBox(bar)
+        spin = DecimalSpinBox(bar)  # . or , whatever the locale
         spin.setRange(0.05, 50.0)
         spin.setDecimals(2)
         spin.setSingleStep(0.1)
