@@ -66,3 +66,25 @@ def test_unusual_photos_are_shown_as_a_viewer_shows_them(make_window, tmp_path, 
         g = img.gray()
         assert g[-5:, :5].mean() > 200 and g[:5, :5].mean() < 200
     assert np.asarray(img.bgr()).shape[:2] == (img.height, img.width)
+
+
+def test_a_several_photo_project_is_refused_in_one_line_not_a_crash(make_window, sample, tmp_path):
+    """The window edits one photo; a project of several photos (schema 3 ``photos``, whose
+    points may have no position in photo 0) is refused with what to do instead (it crashed
+    the window drawing a point with no position)."""
+    import shutil
+    from pathlib import Path
+
+    data = Path(__file__).resolve().parents[1] / "io" / "data"
+    for f in data.glob("project_v3_photos*"):
+        shutil.copy(f, tmp_path / f.name)
+    for f in json.loads((data / "project_v3_photos.json").read_text())["photos"]:
+        shutil.copy(data / f["image"]["path"], tmp_path / f["image"]["path"])
+    doc = json.loads((data / "project_v3_photos.json").read_text())
+    shutil.copy(data / doc["image"]["path"], tmp_path / doc["image"]["path"])
+    w = make_window()
+    assert not w.open_path(tmp_path / "project_v3_photos.json")
+    errors = w.prompts.errors
+    assert len(errors) == 1 and "photos of one scene" in errors[0] and "\n" not in errors[0]
+    assert "sv3dvision measure" in errors[0] and w.controller is None
+    assert w.open_path(sample)  # still works afterwards

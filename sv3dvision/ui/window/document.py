@@ -67,6 +67,17 @@ class DocumentMixin:
             )
             return False
         project, image_file, warnings = doc.project, doc.image, doc.warnings
+        if project.photos:
+            # the window edits one photo; showing only photo 0 of a several-photo project
+            # would hide marks and let a save look complete when it is not
+            self.prompts.error(
+                translate(
+                    "MainWindow",
+                    "{name} holds {n} photos of one scene; this version of the window opens "
+                    "one-photo projects only: measure it with 'sv3dvision measure {name}'",
+                ).format(name=path.name, n=len(project.photos) + 1)
+            )
+            return False
         project_path = None if doc.path is None else doc.path.resolve()
         self._set_document(project, image_file, project_path, warnings)
         self._add_recent(path)
