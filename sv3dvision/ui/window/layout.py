@@ -6,9 +6,9 @@ small laptop (1366 x 768) nor wasted on a large screen (1920 x 1080).
   view at the bottom.
 * **Compact** (smaller): narrower side columns, and the measurements, the references and
   the 3-D view as tabs at the bottom, so that each gets the whole width (every column of
-  the table, the Faces list uncut). On a 16:9 screen the photo is limited by the height left above the bottom docks,
-  not by the columns: one column of six tabs was tried and gave the photo 36 % instead of
-  34 % at 1366 x 768, with every tab's title cut.
+  the table, the Faces list uncut). On a 16:9 screen the photo is limited by the height
+  left above the bottom docks, not by the columns: one column of six tabs was tried and
+  gave the photo 36 % instead of 34 % at 1366 x 768, with every tab's title cut.
 Table rows are as tall as their text in both.
 
 A layout the user saved is restored instead (``window/state``); this only decides the first
