@@ -63,9 +63,7 @@ def test_a_v1_file_loads_unchanged():
     assert prior.focal_sigma_px is None and prior.intrinsics_cov is None
 
 
-@pytest.mark.parametrize(
-    "name", ["project_v2.json", "project_v2_profile.json", "project_v3.json"]
-)
+@pytest.mark.parametrize("name", ["project_v2.json", "project_v2_profile.json", "project_v3.json"])
 def test_golden_files_are_valid_and_resave_as_themselves(workdir, name):
     """A version-2 file resaves as itself but for its number (version 3 only adds an
     optional key); the version-3 golden file resaves exactly."""

@@ -138,8 +138,10 @@ def test_several_references_show_residuals_and_a_unit_slip_is_flagged(make_windo
     for k in (0, 1):
         assert cell(t, k, "computed") != "—" and cell(t, k, "residual") != "—"
     # said in the status bar, the References dock brought to the front
-    assert w.statusBar().currentMessage().startswith(
-        "Check the reference cabinet_front_BL – cabinet_front_BR: Its scale is"
+    assert (
+        w.statusBar()
+        .currentMessage()
+        .startswith("Check the reference cabinet_front_BL – cabinet_front_BR: Its scale is")
     )
     assert not w.docks["references"].visibleRegion().isEmpty()
     # the doubtful reference is drawn in its warning style on the photo
