@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from collections import ChainMap
+from collections.abc import Iterable, MutableMapping
 
 import numpy as np
 
@@ -31,11 +32,21 @@ _EX, _EY, _EZ = np.eye(3)
 
 
 def ray_directions(uv_undistorted: np.ndarray, K: np.ndarray, R: np.ndarray) -> np.ndarray:
-    """World-frame unit ray directions ``(N, 3)`` of undistorted pixels ``(N, 2)``."""
+    """The world-frame directions of the rays through pixels: ``d = unit(R^T K^-1 (u, v, 1))``.
+
+    Args:
+        uv_undistorted: ``(N, 2)`` undistorted pixels.
+        K: ``(3, 3)`` intrinsic matrix (pixels).
+        R: ``(3, 3)`` rotation world -> camera (``X_cam = R (X_world - C)``).
+
+    Returns:
+        ``(N, 3)`` unit directions in the world frame (Z up), from the camera centre.
+    """
     uv = np.atleast_2d(np.asarray(uv_undistorted, float))
     xh = np.column_stack([uv, np.ones(len(uv))])
     d = (R.T @ np.linalg.solve(K, xh.T)).T
-    return d / np.linalg.norm(d, axis=1, keepdims=True)
+    out: np.ndarray = d / np.linalg.norm(d, axis=1, keepdims=True)
+    return out
 
 
 def dependency_order(points: dict[str, PointSpec]) -> list[str]:
@@ -46,7 +57,7 @@ def dependency_order(points: dict[str, PointSpec]) -> list[str]:
     order: list[str] = []
     state: dict[str, int] = {}
 
-    def visit(pid: str, chain: list[str]):
+    def visit(pid: str, chain: list[str]) -> None:
         if state.get(pid) == 2:
             return
         if state.get(pid) == 1:
@@ -88,9 +99,10 @@ def descendants(points: dict[str, PointSpec], order: list[str]) -> dict[str, lis
     return out
 
 
-def ancestors(points: dict[str, PointSpec], ids) -> set[str]:
+def ancestors(points: dict[str, PointSpec], ids: Iterable[str]) -> set[str]:
     """``ids`` and every point they are constructed from, directly or not."""
-    out, stack = set(), list(ids)
+    out: set[str] = set()
+    stack = list(ids)
     while stack:
         q = stack.pop()
         if q not in out:
@@ -108,7 +120,19 @@ def _through(p: PointSpec) -> list[str]:
 def intersect_plane(
     C: np.ndarray, d: np.ndarray, n: np.ndarray, offset: float, pid: str
 ) -> np.ndarray:
-    """Ray ``C + t d`` with the plane ``n . X = offset``; refuses parallel or behind-camera hits."""
+    """Where the ray ``C + t d`` meets the plane ``n . X = offset``.
+
+    Args:
+        C: ``(3,)`` camera centre, world metres; d: ``(3,)`` world ray direction.
+        n: ``(3,)`` plane normal (world); offset: the plane's ``n . X`` (metres when ``n`` is
+            a unit vector); pid: the point's id, named in a refusal.
+
+    Returns:
+        ``(3,)`` world position (metres).
+
+    Raises:
+        GeometryError: the ray is parallel to the plane, or meets it behind the camera.
+    """
     den = n @ d
     if abs(den) < PARALLEL_EPS * math.sqrt(n @ n):
         raise GeometryError(
@@ -122,11 +146,23 @@ def intersect_plane(
             "(for a floor point: it is above the horizon)",
             pid,
         )
-    return C + t * d
+    out: np.ndarray = C + t * d
+    return out
 
 
 def point_on_vertical_line(C: np.ndarray, d: np.ndarray, q: np.ndarray, pid: str) -> np.ndarray:
-    """Point of the vertical line through ``q`` at the ray's horizontally nearest approach."""
+    """The point of the vertical line through ``q`` nearest the ray, horizontally (a height).
+
+    Args:
+        C: ``(3,)`` camera centre, world metres; d: ``(3,)`` world ray direction.
+        q: ``(3,)`` a world point of the vertical line (its foot); pid: named in a refusal.
+
+    Returns:
+        ``(3,)`` world position ``(q_x, q_y, C_z + t d_z)``, metres, Z up.
+
+    Raises:
+        GeometryError: the ray is vertical, or the point would lie behind the camera.
+    """
     dh = d[:2]
     nh = dh @ dh
     if nh < PARALLEL_EPS**2:
@@ -149,13 +185,27 @@ def reconstruct_points(
 ) -> dict[str, np.ndarray]:
     """World positions of the points ``order`` for a camera centre ``C``.
 
-    rays : {id: (3,) world ray direction}; known_xyz : positions of ``known`` points
-    (defaults to their spec). base : positions of the points those in ``order`` are
-    constructed from, when ``order`` rebuilds a few points only (not copied); then only
-    the points of ``order`` are returned. Raises GeometryError for impossible constructions.
+    Args:
+        C: ``(3,)`` camera centre, world metres (Z up, floor Z = 0).
+        rays: ``{id: (3,)}`` world ray direction of each point's click.
+        points: the point specs (constraints) by id.
+        order: the ids to build, each after those it is constructed from
+            (:func:`dependency_order`).
+        known_xyz: ``{id: (3,)}`` positions of ``known`` points (default: their spec).
+        base: positions of the points those in ``order`` are constructed from, when
+            ``order`` rebuilds a few points only (not copied).
+
+    Returns:
+        ``{id: (3,)}`` world positions in metres of the points of ``order`` (only those,
+        also with ``base``).
+
+    Raises:
+        GeometryError: an impossible construction (parallel ray, behind the camera, an
+            unknown constraint), naming the point.
     """
     known_xyz = known_xyz or {}
-    X = {} if base is None else ChainMap({}, base)
+    built: dict[str, np.ndarray] = {}  # what this call constructs (writes land here)
+    X: MutableMapping[str, np.ndarray] = built if base is None else ChainMap(built, base)
     for pid in order:
         p = points[pid]
         d = rays[pid]
@@ -188,11 +238,20 @@ def reconstruct_points(
             X[pid] = intersect_plane(C, d, _EY, q[1], pid)
         else:
             raise GeometryError("bad_constraint", f'point "{pid}": unknown constraint "{on}"', pid)
-    return X if base is None else X.maps[0]
+    return built
 
 
 def project_points(X: np.ndarray, K: np.ndarray, R: np.ndarray, C: np.ndarray) -> np.ndarray:
-    """Undistorted pixels ``(N, 2)`` of world points ``(N, 3)``."""
+    """Pinhole projection of world points: ``x ~ K R (X - C)``.
+
+    Args:
+        X: ``(N, 3)`` world points, metres; K: ``(3, 3)`` intrinsics (pixels);
+        R: ``(3, 3)`` rotation world -> camera; C: ``(3,)`` camera centre, world metres.
+
+    Returns:
+        ``(N, 2)`` undistorted pixels (u right, v down).
+    """
     Xc = R @ (np.atleast_2d(X) - C).T
     x = K @ Xc
-    return (x[:2] / x[2]).T
+    out: np.ndarray = (x[:2] / x[2]).T
+    return out

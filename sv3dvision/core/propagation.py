@@ -6,7 +6,8 @@ measurements) gets its σ from exactly the function that computes it.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Hashable, Iterable, Iterator
+from typing import Any
 
 import numpy as np
 
@@ -22,6 +23,14 @@ def numeric_jacobian(
     ``central=False``: forward differences, N + 1 calls instead of 2 N, accuracy ~ step * f''
     (enough for a covariance when the step is ~1e-6 of the scale of x).
     ``step`` is absolute, per parameter when an array. Accuracy ~ step^2 * f'''.
+
+    Args:
+        fun: ``(N,) -> (M,)`` the function.
+        x0: ``(N,)`` where to differentiate; step: absolute step, scalar or ``(N,)``.
+        central: central differences (2 N calls) or forward ones (N + 1).
+
+    Returns:
+        ``(M, N)`` the Jacobian, column j the derivative with respect to ``x0[j]``.
     """
     x0 = np.asarray(x0, float)
     steps = np.broadcast_to(np.asarray(step, float), x0.shape)
@@ -43,14 +52,31 @@ def numeric_jacobian(
 
 
 def propagate(J: np.ndarray, cov_in: np.ndarray) -> np.ndarray:
-    """``J C J^T``, symmetrised."""
+    """First-order propagation of a covariance: ``J C J^T``, symmetrised.
+
+    Args:
+        J: ``(M, N)`` Jacobian of the outputs with respect to the inputs.
+        cov_in: ``(N, N)`` covariance of the inputs.
+
+    Returns:
+        ``(M, M)`` covariance of the outputs (units: those of the outputs, squared).
+    """
     C = J @ cov_in @ J.T
-    return 0.5 * (C + C.T)
+    out: np.ndarray = 0.5 * (C + C.T)
+    return out
 
 
 def sigmas(cov: np.ndarray) -> np.ndarray:
-    """Standard deviations: square roots of the (clipped) diagonal."""
-    return np.sqrt(np.clip(np.diag(cov), 0.0, None))
+    """Standard deviations: square roots of the diagonal, negative rounding clipped to 0.
+
+    Args:
+        cov: ``(N, N)`` covariance.
+
+    Returns:
+        ``(N,)`` σ of each variable (its unit).
+    """
+    out: np.ndarray = np.sqrt(np.clip(np.diag(cov), 0.0, None))
+    return out
 
 
 class Layout:
@@ -69,9 +95,9 @@ class Layout:
 
     def __init__(self) -> None:
         self.size = 0
-        self._slices: dict = {}
+        self._slices: dict[Hashable, slice] = {}
 
-    def add(self, name, size: int) -> slice:
+    def add(self, name: Hashable, size: int) -> slice:
         """Append block ``name`` of ``size`` entries; returns its slice."""
         if name in self._slices:
             raise ValueError(f"block {name!r} is already in the layout")
@@ -80,20 +106,21 @@ class Layout:
         self.size += size
         return s
 
-    def __getitem__(self, name) -> slice:
+    def __getitem__(self, name: Hashable) -> slice:
         return self._slices[name]
 
-    def __contains__(self, name) -> bool:
+    def __contains__(self, name: object) -> bool:
         return name in self._slices
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[Any]:
         return iter(self._slices)
 
-    def block(self, vector: np.ndarray, name) -> np.ndarray:
+    def block(self, vector: np.ndarray, name: Hashable) -> np.ndarray:
         """The entries of block ``name`` of ``vector`` (a view)."""
-        return vector[self._slices[name]]
+        out: np.ndarray = vector[self._slices[name]]
+        return out
 
-    def indices(self, names) -> np.ndarray:
+    def indices(self, names: Iterable[Hashable]) -> np.ndarray:
         """Integer indices of the blocks ``names``, concatenated in that order."""
         idx = [np.arange(self._slices[n].start, self._slices[n].stop) for n in names]
         return np.concatenate(idx).astype(int) if idx else np.zeros(0, int)
