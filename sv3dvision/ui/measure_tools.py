@@ -16,6 +16,18 @@ dialog. Signals:
   positions, for the 3-D view.
 * ``message(str)``: what the tool expects next (for the status bar).
 
+Where a new point goes
+----------------------
+Distance, Area, Angle, Height and Reference make a new point where the click meets no
+point; it lies on the constraint chosen in the toolbar's "New points on" box
+(:class:`~sv3dvision.ui.placement.PlacementBox`; ``set_placement(on, through)``). Nothing
+chosen: the click is refused and the status line says what to choose -- there is no
+default plane. A click within ``PICK_RADIUS_PX`` of a point uses it. A point is deleted
+(Delete/Backspace on the canvas, its context menu, the Point panel; what else goes is named
+through ``prompts.confirm_delete``) or renamed (F2, the menu, the Point panel;
+``prompts.new_name``) as one undo step. ``pointAdded`` / ``measurementAdded`` say what
+was just made, so the window lets the user name it.
+
 The same actions are available without a mouse (``click``, ``drag_*``, ``finish``) in image
 pixels; the tests drive them directly and through real mouse events.
 
@@ -25,13 +37,14 @@ Tools
 select     drag a point: every dependent value updates live; released, the scene re-solves
 floor      a point on the floor (Z = 0)
 height     click the top (a head), then the foot: it snaps straight below the top along the
-           vertical vanishing point; gives a floor foot, the top on the vertical line through
-           it and a height measurement. Clicking an existing point first uses it as the foot.
+           vertical vanishing point; gives a foot on the chosen placement (below), the top
+           on the vertical line through it and a height measurement. Clicking an existing
+           point first uses it as the foot.
 vertical   a point on the vertical line through a point (click the point, then the top)
 wall       a point on the wall through two floor points (click both, then the point)
 horizontal a point on the horizontal plane through a point (a table top)
 X, Y, Z    a point on the plane X, Y or Z = const through a point
-distance   two points (existing, or new floor points)
+distance   two points (existing, or new points on the chosen placement)
 area       a polygon: click its corners, close on the first corner, press Enter or double-click
 angle      three points P, Q, R: the angle at Q
 reference  two points, then the known length and its σ
@@ -62,6 +75,7 @@ from PySide6.QtCore import QEvent, QObject, Qt, Signal
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from PySide6.QtWidgets import QDoubleSpinBox, QLabel, QToolBar, QWidget
 
+from ..app.translate import translate
 from ..core import image_geometry
 from ..core.faces import planarity
 from ..model import commands
@@ -70,25 +84,12 @@ from ..model.controller import Controller
 from ..model.live import LiveEvaluator
 from ..model.project import FaceSpec, Measurement, Point
 from .measure_widgets import ConstraintEditor, MeasureOverlay, ReferenceDialog  # noqa: F401
+from .placement import PlacementBox, constraint_text
+from .placing import PLACING_TOOLS, TOOLS, PlacingMixin
+from .point_edits import PointEditsMixin
 from .prompts import Prompts, QtPrompts
+from .quantity_entry import DecimalSpinBox
 
-# tool -> (label, shortcut, constraint of the point it creates, points to pick first)
-TOOLS = {
-    "select": ("Select / drag", "Esc", None, 0),
-    "floor": ("Floor point", "F", "floor", 0),
-    "height": ("Height", "H", None, 0),
-    "vertical_line": ("On vertical line", "V", "vertical_line", 1),
-    "vertical": ("On wall", "W", "vertical", 2),
-    "horizontal": ("On horizontal plane", "T", "horizontal", 1),
-    "X": ("On X = const", "Shift+X", "X", 1),
-    "Y": ("On Y = const", "Shift+Y", "Y", 1),
-    "Z": ("On Z = const", "Shift+Z", "Z", 1),
-    "distance": ("Distance", "D", None, 0),
-    "area": ("Area", "A", None, 0),
-    "angle": ("Angle", "G", None, 0),
-    "reference": ("Reference distance", "R", None, 0),
-    "face": ("Face", "P", None, 0),
-}
 PICK_RADIUS_PX = 8.0  # screen pixels within which a click picks an existing point
 
 
@@ -139,7 +140,7 @@ class _Pending:
         return [p if isinstance(p, str) else p[0] for p in self.picks]
 
 
-class MeasureTools(QObject):
+class MeasureTools(PlacingMixin, PointEditsMixin, QObject):
     """The measuring tools on a canvas (see the module doc for the integration API)."""
 
     pointSelected = Signal(str)
@@ -147,6 +148,9 @@ class MeasureTools(QObject):
     livePoints = Signal(dict)
     message = Signal(str)
     toolChanged = Signal(str)
+    pointAdded = Signal(str)  # a new point was placed (name it: the constraint editor)
+    measurementAdded = Signal(str)  # a new measurement (name it: the table)
+    constraintEditRequested = Signal(str)  # "Change constraint…" of a point's context menu
     projectChanged = Signal(str)  # the controller's change kind: "undo", "redo", "project", ...
 
     def __init__(
@@ -172,16 +176,26 @@ class MeasureTools(QObject):
         self._gesture = 0
         self._evaluator: LiveEvaluator | None = None
         self.sigma_box: QDoubleSpinBox | None = None  # made by toolbar()
+        self.placement_box: PlacementBox | None = None  # made by toolbar()
+        self._over_point = False  # the cursor is over an existing point (hover)
+        # the constraint of a new point (the "New points on" box): None until chosen
+        self.placement_on: str | None = None
+        self.placement_through: str | tuple[str, str] | None = None
         self._unsubscribe = controller.subscribe(self._forward)
         self.overlay = MeasureOverlay(self)
         self.actions = QActionGroup(self)
         self.actions.setExclusive(True)
         self._action = {}
         for tool, (label, key, _, _) in TOOLS.items():
+            label = translate("MeasureTools", label)
             act = QAction(label, self)
             act.setCheckable(True)
             act.setShortcut(QKeySequence(key))
-            act.setToolTip(f"{label} ({key})")
+            act.setToolTip(
+                translate("MeasureTools", "{tool} ({key}): {what}").format(
+                    tool=label, key=key, what=self._first_hint(tool)
+                )
+            )
             act.triggered.connect(lambda _=False, t=tool: self.set_tool(t))
             self.actions.addAction(act)
             self._action[tool] = act
@@ -193,6 +207,10 @@ class MeasureTools(QObject):
 
     def _forward(self, controller, change) -> None:
         if change.kind != "clean":
+            if change.kind != "solved" and self.placement_box is not None and not self._drag:
+                self.placement_box.set_point_names(list(controller.project.points))
+            if self.selected_point not in controller.project.points:
+                self.selected_point = None
             self.projectChanged.emit(change.kind)
             if change.kind in ("undo", "redo", "project"):
                 self._update()
@@ -209,6 +227,10 @@ class MeasureTools(QObject):
         self.cancel()
         if self.sigma_box is not None:
             self.sigma_box.setValue(controller.project.point_sigma_px)
+        if self.placement_box is not None:
+            self.placement_box.set_point_names(list(controller.project.points))
+        if self.placement_through is not None:
+            self.set_placement(None)  # its point was in the other project
         self.projectChanged.emit("project")
 
     @property
@@ -235,6 +257,7 @@ class MeasureTools(QObject):
         self.tool = tool
         self.cancel()
         self._action[tool].setChecked(True)
+        self._update_cursor()
         self.toolChanged.emit(tool)
         self.message.emit(self._hint())
 
@@ -244,35 +267,6 @@ class MeasureTools(QObject):
         self.preview = []
         self._update()
 
-    def _hint(self) -> str:
-        n = len(self.pending.picks)
-        t = self.tool
-        if t == "height":
-            return (
-                "click the top (e.g. the head)"
-                if n == 0
-                else "click the foot: it snaps below the top"
-            )
-        needed = TOOLS[t][3]
-        if needed:
-            if n < needed:
-                return f"click the point{'s' if needed > 1 else ''} the new point hangs off ({n}/{needed})"
-            return "click the new point"
-        if t == "area":
-            return "click the corners; click the first again, press Enter or double-click to close"
-        if t == "face":
-            return (
-                "click the face's corners (existing points) in order; click the first again, "
-                "press Enter or double-click to close"
-            )
-        return {
-            "select": "drag a point to move it",
-            "floor": "click a point on the floor",
-            "distance": "click two points",
-            "angle": "click P, Q (the vertex), R",
-            "reference": "click the two points of the known distance",
-        }[t]
-
     def set_highlighted(self, measurement_ids) -> None:
         """Measurements to highlight (the table's selection)."""
         self.highlighted = set(measurement_ids)
@@ -281,6 +275,19 @@ class MeasureTools(QObject):
     def select_point(self, name: str | None) -> None:
         self.selected_point = name
         self._update()
+
+    def _placed(self, name: str) -> None:
+        """A point tool placed ``name``: select it, and let the user name it."""
+        self.select_point(name)
+        self.pointSelected.emit(name)
+        self.pointAdded.emit(name)
+        p = self.controller.project.points[name]
+        self.message.emit(
+            translate(
+                "MeasureTools",
+                "{name} placed on {where}; rename it in the Point panel or with F2",
+            ).format(name=name, where=constraint_text(p.on, p.through))
+        )
 
     def _update(self) -> None:
         self.overlay.update()
@@ -331,7 +338,7 @@ class MeasureTools(QObject):
         if tool == "floor":
             name = self._new_name()
             if self._apply(commands.add_point(name, Point(xy=xy, on="floor"))):
-                self.select_point(name)
+                self._placed(name)
             return
         if tool == "height":
             return self._height_click(xy, hit)
@@ -350,9 +357,10 @@ class MeasureTools(QObject):
             ok = self._apply(commands.add_point(name, Point(xy=xy, on=on, through=through)))
             self.cancel()
             if ok:
-                self.select_point(name)
+                self._placed(name)
             return
-        # measurement tools: existing points, or new floor points (a face: existing only)
+        # measurement tools: existing points, or new points on the chosen placement (a face:
+        # existing only)
         names = self.pending.names()
         if (
             tool in ("area", "face")
@@ -363,17 +371,26 @@ class MeasureTools(QObject):
         ):
             return self.finish()
         if hit is not None and hit in names:
-            self.message.emit(f"{hit} is already part of this {tool}")
+            self.message.emit(
+                translate("MeasureTools", "{name} is already part of this {tool}").format(
+                    name=hit, tool=translate("MeasureTools", TOOLS[tool][0])
+                )
+            )
             return
         if tool == "face" and hit is None:
             self.message.emit(
-                "a face's corners are points of the project: click one (place a "
-                "point first with a point tool)"
+                translate(
+                    "MeasureTools",
+                    "a face's corners are points of the project: click one (place a "
+                    "point first with a point tool)",
+                )
             )
             return
-        self.pending.picks.append(
-            hit if hit is not None else (self._new_name(n for n in names), Point(xy=xy, on="floor"))
-        )
+        if hit is None:
+            new = self._new_point(xy, names)
+            if new is None:
+                return  # refused: the message says what to choose
+        self.pending.picks.append(hit if hit is not None else new)
         n = len(self.pending.picks)
         if (tool in ("distance", "reference") and n == 2) or (tool == "angle" and n == 3):
             return self.finish()
@@ -391,9 +408,15 @@ class MeasureTools(QObject):
             if hit is not None:  # an existing point: it is the foot, next click the top
                 self.pending.picks.append(("foot", hit))
             else:
+                why = self._placement_refusal()  # the foot will be new: say so now
+                if why is not None:
+                    self.message.emit(why)
+                    return
                 self.pending.picks.append(("top", xy))
             self.message.emit(
-                "click the top: it snaps above the foot" if hit is not None else self._hint()
+                translate("MeasureTools", "Height: click the top: it snaps above the foot")
+                if hit is not None
+                else self._hint()
             )
             return
         kind, first = self.pending.picks[0]
@@ -404,20 +427,38 @@ class MeasureTools(QObject):
             foot = first
             top_xy = vertical_snap(project.points[foot].xy, xy, solution)
         else:
-            foot = self._new_name()
-            edits.append(
-                commands.add_point(foot, Point(xy=vertical_snap(first, xy, solution), on="floor"))
-            )
+            new = self._new_point(vertical_snap(first, xy, solution))
+            if new is None:
+                return
+            foot = new[0]
+            edits.append(commands.add_point(*new))
             top_xy = first
         top = self._new_name([foot])
         edits.append(commands.add_point(top, Point(xy=top_xy, on="vertical_line", through=foot)))
         mid = self._new_measurement_id("height")
         edits.append(commands.add_measurement(Measurement(mid, "height", (foot, top))))
         self.cancel()
-        self._apply(commands.compound(f"Measure height {mid}", edits))
+        if self._apply(commands.compound(f"Measure height {mid}", edits)):
+            self.measurementAdded.emit(mid)
 
     def hover(self, xy) -> None:
-        """The cursor moved to ``xy`` (preview of the tool in progress)."""
+        """The cursor moved to ``xy`` (preview of the tool in progress; over an existing
+        point, the cursor says it will be used)."""
+        if self.tool in PLACING_TOOLS and self.view is not None:
+            hit = self.hit_point(xy)
+            over = hit is not None
+            if over != self._over_point:
+                self._over_point = over
+                if over:
+                    self.view.viewport().setCursor(Qt.PointingHandCursor)
+                    self.message.emit(
+                        translate("MeasureTools", "{tool}: a click uses the point {name}").format(
+                            tool=translate("MeasureTools", TOOLS[self.tool][0]), name=hit
+                        )
+                    )
+                else:
+                    self._update_cursor()
+                    self.message.emit(self._hint())
         if not self.pending.picks:
             if self.preview:
                 self.preview = []
@@ -462,7 +503,8 @@ class MeasureTools(QObject):
             return
         mid = self._new_measurement_id(tool)
         edits.append(commands.add_measurement(Measurement(mid, tool, tuple(names))))
-        self._apply(commands.compound(f"Measure {tool} {mid}", edits))
+        if self._apply(commands.compound(f"Measure {tool} {mid}", edits)):
+            self.measurementAdded.emit(mid)
 
     # --- faces ---------------------------------------------------------------------------------
     def _taken_face_ids(self) -> set[str]:
@@ -538,12 +580,7 @@ class MeasureTools(QObject):
 
     def set_constraint(self, name: str, on: str, through=None) -> bool:
         """Change the constraint of point ``name`` (undoable; refused if inconsistent)."""
-        p = self.controller.project.points[name]
-        return self._apply(
-            commands.set_point(
-                name, Point(xy=p.xy, on=on, through=through, xyz=p.xyz, sigma_xyz=p.sigma_xyz)
-            )
-        )
+        return self._apply(commands.set_constraint(name, on, through))
 
     def open_reference_dialog(self, first: str | None = None, second: str | None = None) -> bool:
         reference = self.prompts.reference(list(self.controller.project.points), first, second)
@@ -553,13 +590,21 @@ class MeasureTools(QObject):
 
     def toolbar(self, parent: QWidget | None = None) -> QToolBar:
         """A toolbar with the tools, the clicked-point σ and the reference dialog."""
-        bar = QToolBar("Measure", parent)
+        bar = QToolBar(translate("MeasureTools", "Measure"), parent)
         bar.setObjectName("measure_toolbar")
+        # first, so a narrow window never hides it: where a new point goes
+        box = PlacementBox(bar)
+        box.set_point_names(list(self.controller.project.points))
+        box.set_choice(self.placement_on, self.placement_through)
+        box.changed.connect(lambda on, through: self.set_placement(on or None, through))
+        self.placement_box = box
+        bar.addWidget(box)
+        bar.addSeparator()
         for act in self.actions.actions():
             bar.addAction(act)
         bar.addSeparator()
         bar.addWidget(QLabel(" point σ ", bar))
-        spin = QDoubleSpinBox(bar)
+        spin = DecimalSpinBox(bar)  # . or , whatever the locale
         spin.setRange(0.05, 50.0)
         spin.setDecimals(2)
         spin.setSingleStep(0.1)
@@ -586,6 +631,7 @@ class MeasureTools(QObject):
 
     _FILTERED = (
         QEvent.KeyPress,
+        QEvent.ContextMenu,
         QEvent.MouseButtonPress,
         QEvent.MouseMove,
         QEvent.MouseButtonRelease,
@@ -606,9 +652,26 @@ class MeasureTools(QObject):
             if event.key() == Qt.Key_Escape and self.pending.picks:
                 self.cancel()
                 return True
+            if not self.pending.picks and self.selected_point is not None:
+                if event.key() in (Qt.Key_Delete, Qt.Key_Backspace):
+                    self.delete_point(self.selected_point)
+                    return True
+                if event.key() == Qt.Key_F2:
+                    self.rename_point(self.selected_point)
+                    return True
             return False
         if obj is not self.view.viewport():
             return False
+        if et == QEvent.ContextMenu:
+            pos = self.view.mapToScene(event.pos())
+            hit = self.hit_point((pos.x(), pos.y()))
+            if hit is None or self.pending.picks:
+                return False
+            self.select_point(hit)
+            self.pointSelected.emit(hit)
+            self._menu = self.point_menu(hit, self.view)  # kept alive while it shows
+            self._menu.popup(event.globalPos())
+            return True
         if et == QEvent.MouseButtonDblClick:
             if self.tool == "select":
                 return False

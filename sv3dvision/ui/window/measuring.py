@@ -23,6 +23,8 @@ class MeasuringMixin:
         """The docks of issue 5, made now (empty) so the View menu lists them and a saved
         layout places them; their widgets arrive with the first document."""
         self.faces_panel = exports.FacesPanel()
+        self.faces_panel.list.setContextMenuPolicy(Qt.CustomContextMenu)
+        self.faces_panel.list.customContextMenuRequested.connect(self._faces_context_menu)
         self.view3d_holder = QWidget()
         QVBoxLayout(self.view3d_holder).setContentsMargins(0, 0, 0, 0)
         self.view3d_split = QSplitter(Qt.Horizontal)
@@ -117,6 +119,9 @@ class MeasuringMixin:
         tools.liveValues.connect(self.canvas.set_live_values)
         tools.message.connect(lambda text: self.statusBar().showMessage(text, 8000))
         self.table.measurementsSelected.connect(tools.set_highlighted)
+        # the user names what was just made; a point's constraint is edited in its dock
+        tools.measurementAdded.connect(self.table.propose_label)
+        tools.constraintEditRequested.connect(self._edit_point_constraint)
         v = self.view3d
         if v is not None:
             tools.liveValues.connect(lambda values: v.set_live(values=values))
@@ -135,6 +140,14 @@ class MeasuringMixin:
         if self._saved_state is not None:
             # the toolbar did not exist when the saved layout was restored
             self.restoreState(self._saved_state)
+
+    def _edit_point_constraint(self, name: str) -> None:
+        """ "Change constraint…" of a point: its dock, shown and raised, on that point."""
+        self.constraint_editor.set_point(name)
+        dock = self.docks["constraint"]
+        dock.show()
+        dock.raise_()
+        self.constraint_editor.on.setFocus()
 
     def _replace_dock_widget(self, key: str, widget: QWidget) -> None:
         dock = self.docks[key]
