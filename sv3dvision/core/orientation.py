@@ -66,6 +66,17 @@ def rotation_from_vanishing_points(dirs: dict[str, np.ndarray]) -> np.ndarray:
 
     The directions are signed by :func:`signed_axis_directions`, then the nearest rotation
     is found by orthogonal Procrustes (SVD), which also fills in a missing axis.
+
+    Args:
+        dirs: ``{"X" | "Y" | "Z": (3,)}`` unit directions of the vanishing points in the
+            camera frame (x right, y down, z forward), at least two of them.
+
+    Returns:
+        ``(3, 3)`` rotation R world -> camera (``X_cam = R (X_world - C)``), its columns the
+        world axes X, Y, Z (Z up) seen from the camera.
+
+    Raises:
+        GeometryError: fewer than two directions.
     """
     d = signed_axis_directions(dirs)
     M = np.zeros((3, 3))
@@ -79,7 +90,15 @@ def rotation_from_vanishing_points(dirs: dict[str, np.ndarray]) -> np.ndarray:
 
 
 def axis_tilt_swing(R: np.ndarray) -> tuple[float, float, float]:
-    """(axis, tilt, swing) in degrees of a world-to-camera rotation (ranges in the module doc)."""
+    """The photogrammetric angles of a world-to-camera rotation.
+
+    Args:
+        R: ``(3, 3)`` rotation world -> camera.
+
+    Returns:
+        ``(axis, tilt, swing)`` in degrees: the optical axis' azimuth clockwise from +Y, its
+        angle from the nadir, and the image's rotation about it (ranges in the module doc).
+    """
     R = np.asarray(R, float)
     forward = R.T @ np.array([0.0, 0.0, 1.0])  # optical axis in the world
     tilt = np.degrees(np.arccos(np.clip(-forward[2], -1.0, 1.0)))
@@ -94,7 +113,15 @@ def axis_tilt_swing(R: np.ndarray) -> tuple[float, float, float]:
 
 
 def rotation_from_axis_tilt_swing(axis_deg: float, tilt_deg: float, swing_deg: float) -> np.ndarray:
-    """Inverse of :func:`axis_tilt_swing` (world-to-camera rotation)."""
+    """The world-to-camera rotation of photogrammetric angles; the inverse of
+    :func:`axis_tilt_swing`.
+
+    Args:
+        axis_deg, tilt_deg, swing_deg: the angles in degrees (see :func:`axis_tilt_swing`).
+
+    Returns:
+        ``(3, 3)`` rotation R world -> camera.
+    """
     a, t, s = np.radians([axis_deg, tilt_deg, swing_deg])
     # optical axis in the world: azimuth a clockwise from +Y, tilt t from the nadir
     forward = np.array([np.sin(t) * np.sin(a), np.sin(t) * np.cos(a), -np.cos(t)])

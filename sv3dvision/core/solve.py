@@ -284,7 +284,19 @@ def undistortion_sensitivity(vps, lines, inp: SceneInputs, cam: Camera) -> dict[
 
 
 def solve_scene(inp: SceneInputs) -> Solution:
-    """Solve a scene; never raises for bad input (problems are in the Solution)."""
+    """Solve a scene: vanishing points, camera, 3-D points and measurements with σ.
+
+    Args:
+        inp: the scene (image size in px; vanishing lines per axis in distorted pixels of
+            the photo as displayed; clicked points with constraints; references in m; what
+            is known of the camera).
+
+    Returns:
+        :class:`Solution`: VPs with covariances, the camera (f, cx, cy in px; R world ->
+        camera; C in world metres, Z up) with covariances, every point's XYZ (m) with its
+        3 × 3 covariance, every measurement (m, m², degrees) with σ, and the problems. It
+        never raises for bad input: what cannot be computed is None with a named problem.
+    """
     probs = Problems()
     sol = Solution(inp.width, inp.height)
     if not (inp.width > 0 and inp.height > 0):
