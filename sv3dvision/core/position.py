@@ -19,6 +19,7 @@ and reports residuals, the a-posteriori ``σ0`` (unit weight) and the redundancy
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -37,7 +38,7 @@ class Adjustment:
     """
 
     C: np.ndarray
-    residuals: list[dict] = field(default_factory=list)
+    residuals: list[dict[str, Any]] = field(default_factory=list)
     sigma0: float | None = None
     dof: int = 0
 
@@ -66,7 +67,7 @@ def adjust_position(
         )
     if controls:
 
-        def camera(p):
+        def camera(p: np.ndarray) -> np.ndarray:
             return np.asarray(p, float)
 
         p0 = _initial_centre(rays, points, order, references, controls, K, R)
@@ -76,21 +77,21 @@ def adjust_position(
         X1 = reconstruct_points(np.array([0.0, 0.0, 1.0]), rays, points, order)
         c_tilde = np.array([-X1[first][0], -X1[first][1], 1.0])
 
-        def camera(p):
-            return p[0] * c_tilde
+        def camera(p: np.ndarray) -> np.ndarray:
+            out: np.ndarray = p[0] * c_tilde
+            return out
 
         # closed form in the unit world: distance scales with the height
-        d1 = [np.linalg.norm(X1[r.points[1]] - X1[r.points[0]]) for r in references]
+        d1 = np.array([np.linalg.norm(X1[r.points[1]] - X1[r.points[0]]) for r in references])
         w = np.array([_ref_weight(r) ** 2 for r in references])
         L = np.array([r.length for r in references])
-        d1 = np.array(d1)
         if np.any(d1 < 1e-12):
             raise GeometryError(
                 "zero_reference", "a reference distance joins two coincident points"
             )
         p0 = np.array([np.sum(w * L * d1) / np.sum(w * d1 * d1)])
 
-    def residuals(p):
+    def residuals(p: np.ndarray) -> np.ndarray:
         C = camera(p)
         X = reconstruct_points(C, rays, points, order, controls)
         res = [
@@ -106,12 +107,12 @@ def adjust_position(
     # without control points the weighted closed form above is already the LS solution
     for _ in range(20 if controls else 0):
         r = residuals(p)
-        J = numeric_jacobian(residuals, p, 1e-7 * max(1.0, np.abs(p).max()))
+        J = numeric_jacobian(residuals, p, 1e-7 * max(1.0, float(np.abs(p).max())))
         step, *_ = np.linalg.lstsq(J, -r, rcond=None)
         p = p + step
-        if np.linalg.norm(step) < 1e-12 * max(1.0, np.linalg.norm(p)):
+        if np.linalg.norm(step) < 1e-12 * max(1.0, float(np.linalg.norm(p))):
             break
-    if controls and np.linalg.matrix_rank(J, tol=1e-9 * max(1.0, np.abs(J).max())) < len(p):
+    if controls and np.linalg.matrix_rank(J, tol=1e-9 * max(1.0, float(np.abs(J).max()))) < len(p):
         raise GeometryError(
             "no_scale", "the references and control points do not fix the camera position"
         )
@@ -120,7 +121,7 @@ def adjust_position(
     n, u = len(r), len(p)
     dof = n - u
     X = reconstruct_points(C, rays, points, order, controls)
-    out = []
+    out: list[dict[str, Any]] = []
     for ref in references:
         comp = float(np.linalg.norm(X[ref.points[1]] - X[ref.points[0]]))
         out.append(
@@ -141,7 +142,15 @@ def adjust_position(
     return Adjustment(C=C, residuals=out, sigma0=sigma0, dof=dof)
 
 
-def _initial_centre(rays, points, order, references, controls, K, R) -> np.ndarray:
+def _initial_centre(
+    rays: dict[str, np.ndarray],
+    points: dict[str, PointSpec],
+    order: list[str],
+    references: list[ReferenceSpec],
+    controls: dict[str, np.ndarray],
+    K: np.ndarray,
+    R: np.ndarray,
+) -> np.ndarray:
     """Start for the control-point adjustment: scale from references (or two controls),
     translation from the first control point."""
     X1 = (
@@ -153,14 +162,15 @@ def _initial_centre(rays, points, order, references, controls, K, R) -> np.ndarr
     d0 = rays[ids[0]]
     if references and X1 is not None:
         r = references[0]
-        h = r.length / max(np.linalg.norm(X1[r.points[1]] - X1[r.points[0]]), 1e-12)
+        h = r.length / max(float(np.linalg.norm(X1[r.points[1]] - X1[r.points[0]])), 1e-12)
     elif len(ids) >= 2:
         # two rays from one centre through two known points: depth along the first ray
         a, b = controls[ids[0]], controls[ids[1]]
         d1 = rays[ids[1]]
         ang = np.arccos(np.clip(d0 @ d1, -1, 1))
-        h = np.linalg.norm(b - a) / max(np.sin(ang), 1e-9)  # rough range
-        return a - h * d0
+        h = float(np.linalg.norm(b - a)) / max(float(np.sin(ang)), 1e-9)  # rough range
+        start: np.ndarray = a - h * d0
+        return start
     else:
         h = 1.5
     xyz = controls[ids[0]]
