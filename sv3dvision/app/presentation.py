@@ -22,7 +22,7 @@ import math
 from typing import Any
 
 from ..core.statistics import Z95, ci95
-from .translate import translate
+from .translate import decimal_text, translate
 
 __all__ = [
     "UNKNOWN",
@@ -110,7 +110,8 @@ def fixed(x: Any, decimals: int, signed: bool = False) -> str:
     text = f"{x:.{max(decimals, 0)}f}"
     if text.lstrip("-").strip("0.") == "":
         text = text.lstrip("-")
-    return ("+" + text) if signed and x > 0 else text
+    # the user's decimal separator (a comma in Spanish; app.translate.set_number_format)
+    return decimal_text(("+" + text) if signed and x > 0 else text)
 
 
 def is_exact(sigma: Any, unit: str = "") -> bool:
@@ -172,7 +173,8 @@ def interval_text(value: Any, sigma: Any, unit: str = "", digits: int | None = N
         return UNKNOWN
     lo, hi = ci95(float(value), float(sigma))
     d = _decimals(sigma, unit, digits)
-    return f"[{fixed(lo, d)}, {fixed(hi, d)}]"
+    # "[2,04; 2,84]" where the comma is the decimal separator
+    return translate("units", "[{lo}, {hi}]").format(lo=fixed(lo, d), hi=fixed(hi, d))
 
 
 def unit_symbol(unit: str | None) -> str:

@@ -32,9 +32,15 @@ from ..model.project import Project, scene_inputs
 from ..version import program_version
 from . import report_figures as figures
 from . import report_tables as tables
-from .findings import integrity_failures, integrity_problem, warning_list
+from .findings import (
+    integrity_failures,
+    integrity_problem,
+    message_text,
+    problem_text,
+    warning_list,
+)
 from .presentation import UnitIntroducer, fixed, with_sigma
-from .translate import QT_TRANSLATE_NOOP, translate
+from .translate import QT_TRANSLATE_NOOP, long_date, translate
 
 FIGURE_NAME = "overview.png"
 DEFAULT_FIGURE_WIDTH_PX = 680
@@ -101,7 +107,7 @@ class ReportContent:
     author: str = ""
     subject: str = ""
     creator: str = ""
-    page_text: str = "page {n} of {total}"
+    page_text: str = QT_TRANSLATE_NOOP("report", "page {n} of {total}")  # English by default
 
 
 # The texts this module translates at run time through _t(...),
@@ -201,13 +207,20 @@ def audit_entry_id(when: _dt.datetime) -> str:
 
 
 def format_when(when: _dt.datetime) -> str:
-    """``2026-12-18 15:56:15 CET (UTC+01:00)``: local time with its zone and offset."""
+    """``2026-12-18 15:56:15 CET (UTC+01:00)``: local time with its zone and offset, the
+    date as the user's language writes it (``18 de diciembre de 2026, 15:56:15 CET ...``)."""
     off = when.utcoffset() or _dt.timedelta(0)
     sign = "+" if off >= _dt.timedelta(0) else "-"
     minutes = abs(int(off.total_seconds())) // 60
     zone = when.tzname() or ""
     offset = f"UTC{sign}{minutes // 60:02d}:{minutes % 60:02d}"
-    return f"{when:%Y-%m-%d %H:%M:%S} {zone} ({offset})".replace("  ", " ")
+    text = translate("report", "{date} {time} {zone} ({offset})").format(
+        date=long_date(when.year, when.month, when.day),
+        time=f"{when:%H:%M:%S}",
+        zone=zone,
+        offset=offset,
+    )
+    return text.replace("  ", " ")
 
 
 def _e(x) -> str:
@@ -371,7 +384,11 @@ def horizon_text(cam) -> list[str]:
     corrected = bool(cam.k1 or cam.k2)
     out = [_t(HORIZON_CORRECTED if corrected else HORIZON)]
     if he is None or he.v is None:
-        reason = he.reason if he is not None and he.reason else _t("the camera is not known")
+        reason = (
+            message_text(he.reason)
+            if he is not None and he.reason
+            else _t("the camera is not known")
+        )
         out.append(
             translate(
                 "report",
@@ -411,12 +428,12 @@ def horizon_text(cam) -> list[str]:
                 "report",
                 "The horizon lies {position}: it is outside the photograph and "
                 "was found by extending the lines of the scene.",
-            ).format(position=he.position)
+            ).format(position=message_text(he.position))
         )
     if ci is None:
         out.append(
             translate("report", "No uncertainty can be given for these heights: {reason}.").format(
-                reason=he.reason
+                reason=message_text(he.reason)
             )
         )
     return out
@@ -462,11 +479,11 @@ def _problem_html(p: Problem) -> str:
         if p.severity == "error"
         else _t("warning")
     )
-    return f"<li><b>{_e(sev)}</b>: {_e(where)}{_e(p.message)}</li>"
+    return f"<li><b>{_e(sev)}</b>: {_e(where)}{_e(problem_text(p))}</li>"
 
 
 def _integrity_box(failures: list[Problem]) -> str:
-    lines = "".join(f"<p>{_e(p.message)}</p>" for p in failures)
+    lines = "".join(f"<p>{_e(problem_text(p))}</p>" for p in failures)
     head = _t("INTEGRITY CHECK FAILED")
     tail = _t(
         "The results below must not be relied on until the photograph is verified "
@@ -804,7 +821,7 @@ def strict_refusal(problems: list[Problem]) -> str | None:
         return None
     p = failures[0]
     return translate("report", "--strict: {where}: {message}").format(
-        where=p.where or "image", message=p.message
+        where=p.where or "image", message=problem_text(p)
     )
 
 

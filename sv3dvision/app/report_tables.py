@@ -14,6 +14,7 @@ from ..core.report_dict import k_sigmas
 from ..core.solve import Solution
 from ..core.statistics import repeat_statistics
 from ..model.project import Project
+from .findings import problem_text
 from .presentation import (
     UNKNOWN,
     fixed,
@@ -23,7 +24,7 @@ from .presentation import (
     value_sigma_texts,
     with_sigma,
 )
-from .translate import QT_TRANSLATE_NOOP, translate
+from .translate import QT_TRANSLATE_NOOP, decimal_text, translate
 
 Table = tuple[tuple[str, ...], list[tuple[str, ...]]]
 
@@ -72,7 +73,7 @@ def measurements_table(project: Project, solution: Solution, problems: list[Prob
         value, sigma = (None, None) if r is None else (r.value, r.sigma)
         v, s = value_sigma_texts(value, sigma, unit)
         ci = interval_text(value, sigma, unit)
-        notes = "; ".join(p.message for p in problems_about(problems, (m.id, *m.points)))
+        notes = "; ".join(problem_text(p) for p in problems_about(problems, (m.id, *m.points)))
         if r is None and not notes:
             notes = _c("not computed (see the warnings)")
         rows.append(
@@ -82,14 +83,14 @@ def measurements_table(project: Project, solution: Solution, problems: list[Prob
 
 
 CONSTRAINT_TEXT = {
-    "floor": "floor (Z = 0)",
-    "known": "known coordinates",
-    "vertical_line": "vertical through {through}",
-    "vertical": "vertical plane through {through}",
-    "horizontal": "horizontal plane through {through}",
-    "X": "X as {through}",
-    "Y": "Y as {through}",
-    "Z": "Z as {through}",
+    "floor": QT_TRANSLATE_NOOP("report", "floor (Z = 0)"),
+    "known": QT_TRANSLATE_NOOP("report", "known coordinates"),
+    "vertical_line": QT_TRANSLATE_NOOP("report", "vertical through {through}"),
+    "vertical": QT_TRANSLATE_NOOP("report", "vertical plane through {through}"),
+    "horizontal": QT_TRANSLATE_NOOP("report", "horizontal plane through {through}"),
+    "X": QT_TRANSLATE_NOOP("report", "X as {through}"),
+    "Y": QT_TRANSLATE_NOOP("report", "Y as {through}"),
+    "Z": QT_TRANSLATE_NOOP("report", "Z as {through}"),
 }
 # relative column widths (%) of the wide tables
 WIDTHS = {
@@ -102,14 +103,14 @@ WIDTHS = {
 
 
 KIND_TEXT = {
-    "floor": "on the floor",
-    "known": "at known coordinates",
-    "vertical_line": "on a vertical line through another point",
-    "vertical": "on a vertical plane through two points",
-    "horizontal": "on a horizontal plane through another point",
-    "X": "at the X of another point",
-    "Y": "at the Y of another point",
-    "Z": "at the height Z of another point",
+    "floor": QT_TRANSLATE_NOOP("report", "on the floor"),
+    "known": QT_TRANSLATE_NOOP("report", "at known coordinates"),
+    "vertical_line": QT_TRANSLATE_NOOP("report", "on a vertical line through another point"),
+    "vertical": QT_TRANSLATE_NOOP("report", "on a vertical plane through two points"),
+    "horizontal": QT_TRANSLATE_NOOP("report", "on a horizontal plane through another point"),
+    "X": QT_TRANSLATE_NOOP("report", "at the X of another point"),
+    "Y": QT_TRANSLATE_NOOP("report", "at the Y of another point"),
+    "Z": QT_TRANSLATE_NOOP("report", "at the height Z of another point"),
 }
 
 
@@ -217,7 +218,7 @@ def points_table(project: Project, solution: Solution) -> Table:
             (
                 pid,
                 constraint_text(p.on, p.through),
-                f"{fixed(p.xy[0], 1)}, {fixed(p.xy[1], 1)}",
+                translate("report", "{u}, {v}").format(u=fixed(p.xy[0], 1), v=fixed(p.xy[1], 1)),
                 *cells,
             )
         )
@@ -324,7 +325,7 @@ def vanishing_point_covariance_text(solution: Solution) -> list[str]:
         if cov is None:
             continue
         c = np.asarray(cov, float)
-        cells = "; ".join(" ".join(f"{x:.3e}" for x in row) for row in c)
+        cells = "; ".join(" ".join(decimal_text(f"{x:.3e}") for x in row) for row in c)
         out.append(translate("report", "{axis}: [{cells}]").format(axis=a, cells=cells))
     return out
 

@@ -92,6 +92,18 @@ def add_force_argument(parser) -> None:
     )
 
 
+LANGUAGES = ("en", "es")  # as sv3dvision.ui.i18n.LANGUAGES (the CLI starts without Qt)
+
+
+def add_lang_argument(parser) -> None:
+    parser.add_argument(
+        "--lang",
+        choices=LANGUAGES,
+        help="the language of the window or the report (default: the setting chosen in the "
+        "window, else the system's); JSON and the project file are the same in every language",
+    )
+
+
 def write_json(data, out: str | None) -> None:
     """``data`` as JSON (finite numbers only) to the file ``out`` (atomically) or stdout."""
     text = dumps_finite(data)

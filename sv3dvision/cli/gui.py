@@ -13,7 +13,7 @@ import os
 import sys
 from pathlib import Path
 
-from .common import CommandError, refuse_overwrite
+from .common import CommandError, add_lang_argument, refuse_overwrite
 
 NAME = "gui"
 HELP = "open the desktop application (optionally on an image or a project)"
@@ -55,6 +55,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--select", metavar="AXIS:INDEX", help="with --screenshot: select a line, e.g. X:0"
     )
+    add_lang_argument(parser)
 
 
 def _has_display() -> bool:
@@ -94,4 +95,5 @@ def run(args) -> int:
         show=args.show,
         geometry=args.geometry,
         select=args.select,
+        lang=args.lang,
     )

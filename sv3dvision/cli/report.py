@@ -13,7 +13,14 @@ import datetime as _dt
 import os
 import sys
 
-from .common import EXIT_OK, CommandError, add_force_argument, audit, checked_output_file
+from .common import (
+    EXIT_OK,
+    CommandError,
+    add_force_argument,
+    add_lang_argument,
+    audit,
+    checked_output_file,
+)
 
 NAME = "report"
 HELP = "write the measurement report of a project as PDF"
@@ -43,6 +50,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "from the one the project was made with (default: a boxed warning "
         "on page 1)",
     )
+    add_lang_argument(parser)
     add_force_argument(parser)
 
 
@@ -68,7 +76,9 @@ def run(args: argparse.Namespace) -> int:
     if args.strict and (why := strict_refusal(solved.problems)):
         raise CommandError(why)
     _headless()
-    from ..ui.report_pdf import printable_width_px, write_pdf
+    from ..ui.report_pdf import printable_width_px, use_language, write_pdf
+
+    use_language(args.lang)
 
     when = _dt.datetime.now().astimezone()
     content = report_of_loaded(

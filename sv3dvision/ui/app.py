@@ -79,11 +79,16 @@ def main(
     show: str | None = None,
     geometry: bool = False,
     select: str | None = None,
+    lang: str | None = None,
 ) -> int:
     """Run the window. With ``screenshot``: open ``path``, lay out, render, save a PNG of the
     whole window and exit (0 when written). A fresh default layout is used then, so the
-    picture does not depend on the user's saved settings."""
+    picture does not depend on the user's saved settings. ``lang``: ``--lang`` (else the
+    language setting, else the system's; :mod:`.i18n`)."""
     app = create_app()
+    from . import i18n
+
+    i18n.install(i18n.choose_language(lang, None if screenshot else QSettings()))
     if screenshot:
         tmp = tempfile.TemporaryDirectory()
         settings = QSettings(str(Path(tmp.name) / "settings.ini"), QSettings.IniFormat)

@@ -19,6 +19,8 @@ from PySide6.QtCore import QPoint, QPointF, QRectF, Qt, Signal
 from PySide6.QtGui import QColor, QImage, QPainter, QPen, QTransform
 from PySide6.QtWidgets import QFrame, QGraphicsLineItem, QGraphicsScene, QGraphicsView, QWidget
 
+from ..app.presentation import fixed
+from ..app.translate import translate
 from ..core import AXES
 from .overlays import (
     AXIS_COLORS,
@@ -117,7 +119,9 @@ class Loupe(QWidget):
         p.drawText(
             QRectF(4, self.SIZE - 18, self.SIZE - 8, 16),
             Qt.AlignLeft,
-            f"{self.centre.x():.1f}, {self.centre.y():.1f} px  ×{scale:.0f}",
+            translate("Loupe", "{x}, {y} px  ×{zoom}").format(
+                x=fixed(self.centre.x(), 1), y=fixed(self.centre.y(), 1), zoom=fixed(scale, 0)
+            ),
         )
         p.setPen(QPen(QColor(0, 0, 0), 2))
         p.setBrush(Qt.NoBrush)

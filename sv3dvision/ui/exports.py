@@ -39,20 +39,32 @@ from PySide6.QtWidgets import (
 # ExportRefused, check_solution: used by the window as exports.*
 from ..app.export import ExportRefused, check_solution, export_contents, write_export  # noqa: F401
 from ..app.outputs import FILE, OutputRefused, plan_outputs
+from ..app.translate import QT_TRANSLATE_NOOP, translate
 from ..io.atomic import output_kind, resolved
 from ..io.export_scene import ExportError
 
-# (menu label, format, level, file-dialog filter)
+# (menu label, format, level, file-dialog filter); the label is shown as
+# translate("Exports", label)
 EXPORTS = (
-    ("VRML 2.0, wireframe (.wrl)…", "wrl", "wireframe", "VRML (*.wrl)"),
-    ("VRML 2.0, shaded (.wrl)…", "wrl", "shaded", "VRML (*.wrl)"),
-    ("VRML 2.0, textured (.wrl)…", "wrl", "textured", "VRML (*.wrl)"),
-    ("glTF binary (.glb)…", "glb", "textured", "glTF binary (*.glb)"),
-    ("glTF (.gltf)…", "gltf", "textured", "glTF (*.gltf)"),
-    ("OBJ + MTL (.obj)…", "obj", "textured", "Wavefront OBJ (*.obj)"),
-    ("PLY (.ply)…", "ply", "shaded", "PLY (*.ply)"),
-    ("Measurements as CSV (.csv)…", "csv", None, "CSV (*.csv)"),
-    ("Whole solution as JSON (.json)…", "json", None, "JSON (*.json)"),
+    (
+        QT_TRANSLATE_NOOP("Exports", "VRML 2.0, wireframe (.wrl)…"),
+        "wrl",
+        "wireframe",
+        "VRML (*.wrl)",
+    ),
+    (QT_TRANSLATE_NOOP("Exports", "VRML 2.0, shaded (.wrl)…"), "wrl", "shaded", "VRML (*.wrl)"),
+    (QT_TRANSLATE_NOOP("Exports", "VRML 2.0, textured (.wrl)…"), "wrl", "textured", "VRML (*.wrl)"),
+    (QT_TRANSLATE_NOOP("Exports", "glTF binary (.glb)…"), "glb", "textured", "glTF binary (*.glb)"),
+    (QT_TRANSLATE_NOOP("Exports", "glTF (.gltf)…"), "gltf", "textured", "glTF (*.gltf)"),
+    (QT_TRANSLATE_NOOP("Exports", "OBJ + MTL (.obj)…"), "obj", "textured", "Wavefront OBJ (*.obj)"),
+    (QT_TRANSLATE_NOOP("Exports", "PLY (.ply)…"), "ply", "shaded", "PLY (*.ply)"),
+    (QT_TRANSLATE_NOOP("Exports", "Measurements as CSV (.csv)…"), "csv", None, "CSV (*.csv)"),
+    (
+        QT_TRANSLATE_NOOP("Exports", "Whole solution as JSON (.json)…"),
+        "json",
+        None,
+        "JSON (*.json)",
+    ),
 )
 
 
@@ -81,19 +93,23 @@ def confirm_replace_dialog(parent, paths: list[Path]) -> bool:
     from PySide6.QtWidgets import QMessageBox
 
     names = "\n".join(str(p) for p in paths[:12]) + (
-        f"\n… and {len(paths) - 12} more" if len(paths) > 12 else ""
+        "\n" + translate("Exports", "… and %n more", None, len(paths) - 12)
+        if len(paths) > 12
+        else ""
     )
     box = QMessageBox(
         QMessageBox.Warning,
         "sv3dvision",
-        f"Replace {len(paths)} existing file(s)?"
+        translate("Exports", "Replace %n existing file(s)?", None, len(paths))
         if len(paths) > 1
-        else f"Replace the existing file {Path(paths[0]).name}?",
+        else translate("Exports", "Replace the existing file {name}?").format(
+            name=Path(paths[0]).name
+        ),
         QMessageBox.Yes | QMessageBox.Cancel,
         parent,
     )
     box.setInformativeText(names)
-    box.button(QMessageBox.Yes).setText("Replace")
+    box.button(QMessageBox.Yes).setText(translate("Exports", "Replace"))
     box.setDefaultButton(QMessageBox.Cancel)
     return box.exec() == QMessageBox.Yes
 
@@ -236,19 +252,21 @@ class ReportDialog(QDialog):
 
     def __init__(self, case: str = "", title: str = "", examiner: str = "", parent=None):
         super().__init__(parent)
-        self.setWindowTitle("Report")
+        self.setWindowTitle(translate("ReportDialog", "Report"))
         self.case = QLineEdit(case, self)
         self.title = QLineEdit(title, self)
         self.examiner = QLineEdit(examiner, self)
-        self.case.setPlaceholderText("e.g. 2024-0173")
-        self.title.setPlaceholderText("e.g. Height of the person in photo 12")
-        self.examiner.setPlaceholderText("name of the examiner")
+        self.case.setPlaceholderText(translate("ReportDialog", "e.g. 2024-0173"))
+        self.title.setPlaceholderText(
+            translate("ReportDialog", "e.g. Height of the person in photo 12")
+        )
+        self.examiner.setPlaceholderText(translate("ReportDialog", "name of the examiner"))
         form = QFormLayout(self)
-        form.addRow("Case", self.case)
-        form.addRow("Title", self.title)
-        form.addRow("Examiner", self.examiner)
+        form.addRow(translate("ReportDialog", "Case"), self.case)
+        form.addRow(translate("ReportDialog", "Title"), self.title)
+        form.addRow(translate("ReportDialog", "Examiner"), self.examiner)
         buttons = QDialogButtonBox(QDialogButtonBox.Ok | QDialogButtonBox.Cancel, self)
-        buttons.button(QDialogButtonBox.Ok).setText("Choose the PDF…")
+        buttons.button(QDialogButtonBox.Ok).setText(translate("ReportDialog", "Choose the PDF…"))
         buttons.accepted.connect(self.accept)
         buttons.rejected.connect(self.reject)
         form.addRow(buttons)
@@ -281,22 +299,27 @@ class FacesPanel(QWidget):
         self.list.setTextElideMode(Qt.ElideMiddle)  # a long name keeps its start and its end
         self.list.setAlternatingRowColors(True)  # two lines an entry: where each ends shows
         self.list.setToolTip(
-            "Planar faces recorded in the project and proposed from the points "
-            "and the area measurements; tick or untick one to choose what is "
-            "exported and shown in 3-D (recorded in the project, undoable)"
+            translate(
+                "FacesPanel",
+                "Planar faces recorded in the project and proposed from the points "
+                "and the area measurements; tick or untick one to choose what is "
+                "exported and shown in 3-D (recorded in the project, undoable)",
+            )
         )
         self.caption = QLabel(self)
         self.caption.setWordWrap(True)
         self.caption.setStyleSheet("color: #aaa;")
         lay = QVBoxLayout(self)
         lay.setContentsMargins(4, 2, 4, 2)
-        title = QLabel("Faces: the ticked ones are exported and shown in 3-D", self)
+        title = QLabel(
+            translate("FacesPanel", "Faces: the ticked ones are exported and shown in 3-D"), self
+        )
         title.setWordWrap(True)  # the dock is narrow; the 3-D view needs the width
         lay.addWidget(title)
         lay.addWidget(self.list, 1)
         lay.addWidget(self.caption)
         self.list.itemChanged.connect(self._ticked)
-        self.set_faces([], "no solution yet")
+        self.set_faces([], translate("FacesPanel", "no solution yet"))
 
     def set_faces(self, faces: list, why_none: str = "", recorded: list | None = None) -> None:
         """``faces``: the proposals; ``recorded``: the project's faces (core Faces), listed
@@ -308,26 +331,33 @@ class FacesPanel(QWidget):
         self.list.clear()
         for face in self.faces:
             n = len(face.points) if face.points else len(face.vertices)
-            where = "recorded" if face.id in self.recorded_ids else "proposed"
+            recorded_face = face.id in self.recorded_ids
             # the name on a line of its own, the details below it: the dock beside the 3-D
             # view is narrow, and a name cut off is no use (the tooltip has it all)
-            details = f"{face.kind}, {n} corners, {where}"
+            details = (
+                translate("FacesPanel", "{kind}, %n corners, recorded", None, n)
+                if recorded_face
+                else translate("FacesPanel", "{kind}, %n corners, proposed", None, n)
+            ).format(kind=translate("FacesPanel", face.kind))
             item = QListWidgetItem(f"{face.id}\n{details}")
             item.setData(Qt.UserRole, face.id)
             item.setFlags(Qt.ItemIsEnabled | Qt.ItemIsUserCheckable | Qt.ItemIsSelectable)
-            tip = f"{face.id}: {details}"
             if not face.points:
-                tip += (
-                    "\nbounded by the photo's extent and the solved points; recorded by its "
-                    "id, its outline follows the solution"
+                tip = translate(
+                    "FacesPanel",
+                    "{face}: {details}\nbounded by the photo's extent and the solved points; "
+                    "recorded by its id, its outline follows the solution",
                 )
             else:
-                tip += "\ncorners: " + ", ".join(face.points)
+                tip = translate("FacesPanel", "{face}: {details}\ncorners: {corners}")
+            tip = tip.format(face=face.id, details=details, corners=", ".join(face.points or ()))
             item.setToolTip(tip)
             item.setCheckState(Qt.Checked if self._is_ticked(face) else Qt.Unchecked)
             self.list.addItem(item)
         self.list.blockSignals(False)
-        self.caption.setText("" if self.faces else (why_none or "no face can be proposed"))
+        self.caption.setText(
+            "" if self.faces else (why_none or translate("FacesPanel", "no face can be proposed"))
+        )
         self.changed.emit()
 
     def _is_ticked(self, face) -> bool:
@@ -350,3 +380,14 @@ class FacesPanel(QWidget):
             if self.list.item(i).checkState() == Qt.Checked
         }
         self.record.emit([f for f in self.faces if f.id in on])
+
+
+# the kinds of face (core.faces), shown as translate("FacesPanel", kind)
+_FACE_KINDS = (
+    QT_TRANSLATE_NOOP("FacesPanel", "floor"),
+    QT_TRANSLATE_NOOP("FacesPanel", "horizontal"),
+    QT_TRANSLATE_NOOP("FacesPanel", "wall_X"),
+    QT_TRANSLATE_NOOP("FacesPanel", "wall_Y"),
+    QT_TRANSLATE_NOOP("FacesPanel", "vertical"),
+    QT_TRANSLATE_NOOP("FacesPanel", "plane"),
+)

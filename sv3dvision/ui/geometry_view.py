@@ -21,17 +21,19 @@ from PySide6.QtCore import QPointF, QRectF, Qt, Signal
 from PySide6.QtGui import QColor, QPainter, QPainterPath, QPen, QPolygonF
 from PySide6.QtWidgets import QCheckBox, QComboBox, QGraphicsItem, QLabel, QVBoxLayout, QWidget
 
+from ..app.translate import QT_TRANSLATE_NOOP, translate
 from ..core import AXES
 from ..core.frames import undistort_pixels
+from .formatting import fixed
 from .overlays import AXIS_COLORS, OUTLIER_COLOR, cosmetic_pen, draw_label, view_scale
 
-STEPS = (
-    "All steps",
-    "1. Lines of a direction meet at its vanishing point",
-    "2. The vanishing points form a triangle",
-    "3. Its altitudes meet at the principal point",
-    "4. The horizon joins the horizontal vanishing points",
-    "5. The focal length is the radius of the sphere of view",
+STEPS = (  # shown as translate("GeometryPanel", step)
+    QT_TRANSLATE_NOOP("GeometryPanel", "All steps"),
+    QT_TRANSLATE_NOOP("GeometryPanel", "1. Lines of a direction meet at its vanishing point"),
+    QT_TRANSLATE_NOOP("GeometryPanel", "2. The vanishing points form a triangle"),
+    QT_TRANSLATE_NOOP("GeometryPanel", "3. Its altitudes meet at the principal point"),
+    QT_TRANSLATE_NOOP("GeometryPanel", "4. The horizon joins the horizontal vanishing points"),
+    QT_TRANSLATE_NOOP("GeometryPanel", "5. The focal length is the radius of the sphere of view"),
 )
 MAX_RAYS_PER_AXIS = 300  # rays drawn to each VP (the longest lines), to stay legible
 
@@ -223,13 +225,15 @@ class GaussianSphere(QWidget):
         if cam is not None:
             K, k1, k2 = cam.K, cam.k1, cam.k2
             self.directions = {a: cam.R[:, i] for i, a in enumerate(AXES)}
-            self.note = f"f = {cam.f:.0f} px (solved)"
+            self.note = translate("GeometryPanel", "f = {f} px (solved)").format(f=fixed(cam.f, 0))
         else:
             f = 0.9 * max(width, height, 1)
             K = np.array([[f, 0, (width - 1) / 2], [0, f, (height - 1) / 2], [0, 0, 1.0]])
             k1 = k2 = 0.0
             self.directions = {}
-            self.note = "no camera yet: f assumed 0.9 × image side"
+            self.note = translate(
+                "GeometryPanel", "no camera yet: f assumed {factor} × image side"
+            ).format(factor=fixed(0.9, 1))
         self.normals = {}
         groups = dict(lines)
         groups["outlier"] = outliers
@@ -288,7 +292,7 @@ class GaussianSphere(QWidget):
         p.drawText(
             QRectF(4, 2, self.width() - 8, 16),
             Qt.AlignLeft,
-            "Gaussian sphere: line normals; ■ directions",
+            translate("GeometryPanel", "Gaussian sphere: line normals; ■ directions"),
         )
         p.drawText(QRectF(4, self.height() - 16, self.width() - 8, 16), Qt.AlignLeft, self.note)
         p.end()
@@ -302,10 +306,10 @@ class GeometryPanel(QWidget):
 
     def __init__(self, parent=None):
         super().__init__(parent)
-        self.show_box = QCheckBox("Show the geometry on the photo")
+        self.show_box = QCheckBox(translate("GeometryPanel", "Show the geometry on the photo"))
         self.show_box.toggled.connect(self.shown_changed.emit)
         self.steps = QComboBox()
-        self.steps.addItems(list(STEPS))
+        self.steps.addItems([translate("GeometryPanel", s) for s in STEPS])
         self.steps.currentIndexChanged.connect(self.step_changed.emit)
         self.caption = QLabel("")
         self.caption.setWordWrap(True)
@@ -331,17 +335,23 @@ class GeometryPanel(QWidget):
         cam = solution.camera if solution is not None else None
         if cam is None:
             self.caption.setText(
-                "No camera yet: at least two directions with two lines each are needed."
+                translate(
+                    "GeometryPanel",
+                    "No camera yet: at least two directions with two lines each are needed.",
+                )
             )
             return
         how = (
-            "the orthocentre of the VP triangle"
+            translate("GeometryPanel", "the orthocentre of the VP triangle")
             if cam.mode == "3vp"
-            else "assumed (2-VP mode)"
+            else translate("GeometryPanel", "assumed (2-VP mode)")
             if cam.mode == "2vp"
-            else "known (locked)"
+            else translate("GeometryPanel", "known (locked)")
         )
         self.caption.setText(
-            f"Principal point ({cam.cx:.1f}, {cam.cy:.1f}) px is {how}; "
-            f"focal length f = {cam.f:.1f} px, the radius of the sphere of view."
+            translate(
+                "GeometryPanel",
+                "Principal point ({cx}, {cy}) px is {how}; "
+                "focal length f = {f} px, the radius of the sphere of view.",
+            ).format(cx=fixed(cam.cx, 1), cy=fixed(cam.cy, 1), how=how, f=fixed(cam.f, 1))
         )

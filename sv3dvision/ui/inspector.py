@@ -31,13 +31,19 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ..app.translate import QT_TRANSLATE_NOOP, translate
 from ..core import AXES
 from .canvas import OUTLIER
-from .formatting import UNKNOWN
+from .formatting import UNKNOWN, fixed
 from .overlays import AXIS_COLORS, OUTLIER_COLOR
 
 GROUPS = (*AXES, OUTLIER)
-COLUMNS = ("Line", "Length px", "Residual px", "Status")
+COLUMNS = (  # shown as translate("LineInspector", column)
+    QT_TRANSLATE_NOOP("LineInspector", "Line"),
+    QT_TRANSLATE_NOOP("LineInspector", "Length px"),
+    QT_TRANSLATE_NOOP("LineInspector", "Residual px"),
+    QT_TRANSLATE_NOOP("LineInspector", "Status"),
+)
 
 
 def _same(a, b) -> bool:
@@ -123,7 +129,7 @@ class LineTreeModel(QAbstractItemModel):
 
     def headerData(self, section, orientation, role=Qt.DisplayRole):
         if orientation == Qt.Horizontal and role == Qt.DisplayRole:
-            return COLUMNS[section]
+            return translate("LineInspector", COLUMNS[section])
         return None
 
     def flags(self, index):
@@ -145,15 +151,25 @@ class LineTreeModel(QAbstractItemModel):
         if role == Qt.DisplayRole:
             if column != 0:
                 return None  # the group row spans the columns
-            name = "Outliers (not in the solve)" if g == OUTLIER else f"Direction {g}"
-            text = f"{name} — {n} line{'s' if n != 1 else ''}"
+            name = (
+                translate("LineInspector", "Outliers (not in the solve)")
+                if g == OUTLIER
+                else translate("LineInspector", "Direction {axis}").format(axis=g)
+            )
+            text = translate("LineInspector", "{name} — %n line(s)", None, n).format(name=name)
             if g in AXES and self.residuals[g] is not None and n:
                 used = ~self.rejected[g]
                 r = self.residuals[g][used]
                 k = int((~used).sum())
                 if len(r):
-                    text += f", RMS {np.sqrt(np.mean(r**2)):.2f} px"
-                text += f", {k} rejected by the fit" if k else ", all used"
+                    text = translate("LineInspector", "{text}, RMS {rms} px").format(
+                        text=text, rms=fixed(np.sqrt(np.mean(r**2)), 2)
+                    )
+                text = (
+                    translate("LineInspector", "{text}, %n rejected by the fit", None, k)
+                    if k
+                    else translate("LineInspector", "{text}, all used")
+                ).format(text=text)
             return text
         if role == Qt.ForegroundRole and column == 0:
             return QBrush(AXIS_COLORS.get(g, OUTLIER_COLOR))
@@ -171,24 +187,39 @@ class LineTreeModel(QAbstractItemModel):
                 return f"{g if g != OUTLIER else 'o'}{i + 1}"
             if column == 1:
                 s = self.lines[g][i]
-                return f"{np.hypot(s[2] - s[0], s[3] - s[1]):.1f}"
+                return fixed(np.hypot(s[2] - s[0], s[3] - s[1]), 1)
             if g == OUTLIER:
-                return "outlier" if column == 3 else None
+                return translate("LineInspector", "outlier") if column == 3 else None
             r, j = self.residuals[g], self.rejected[g]
             if column == 2:
                 return (
                     UNKNOWN
                     if r is None or not np.isfinite(r[i])
-                    else f"{round(float(r[i]), 2) + 0.0:+.2f}"
+                    else fixed(r[i], 2, signed=True)
                 )
             if column == 3:
-                return UNKNOWN if j is None else ("rejected" if j[i] else "used")
+                if j is None:
+                    return UNKNOWN
+                return (
+                    translate("LineInspector", "rejected")
+                    if j[i]
+                    else translate("LineInspector", "used")
+                )
         if role == Qt.ToolTipRole and g in AXES:
             r, j = self.residuals[g], self.rejected[g]
             if r is not None and j is not None:
-                return f"{g}{i + 1}: {abs(r[i]):.2f} px from the vanishing point of {g}; " + (
-                    "rejected by the robust fit (not used)" if j[i] else "used in the fit"
-                )
+                return (
+                    translate(
+                        "LineInspector",
+                        "{line}: {d} px from the vanishing point of {axis}; "
+                        "rejected by the robust fit (not used)",
+                    )
+                    if j[i]
+                    else translate(
+                        "LineInspector",
+                        "{line}: {d} px from the vanishing point of {axis}; used in the fit",
+                    )
+                ).format(line=f"{g}{i + 1}", d=fixed(abs(r[i]), 2), axis=g)
         if role == Qt.ForegroundRole:
             if g == OUTLIER or (self.rejected.get(g) is not None and self.rejected[g][i]):
                 return QBrush(QColor(150, 150, 150))
@@ -234,10 +265,12 @@ class LineInspector(QWidget):
         self.tree.selectionModel().selectionChanged.connect(self._on_selection)
         self._syncing = False
 
-        self.draw_button = QPushButton("Draw line")
+        self.draw_button = QPushButton(translate("LineInspector", "Draw line"))
         self.draw_button.setCheckable(True)
         self.draw_button.setToolTip(
-            "Drag on the photo to draw a new line of the chosen direction (L)"
+            translate(
+                "LineInspector", "Drag on the photo to draw a new line of the chosen direction (L)"
+            )
         )
         self.draw_axis = QComboBox()
         self.draw_axis.addItems(list(AXES))
@@ -249,27 +282,33 @@ class LineInspector(QWidget):
         )
         top = QHBoxLayout()
         top.addWidget(self.draw_button)
-        top.addWidget(QLabel("direction"))
+        top.addWidget(QLabel(translate("LineInspector", "direction")))
         top.addWidget(self.draw_axis)
         top.addStretch(1)
 
         actions = QHBoxLayout()
-        actions.addWidget(QLabel("Selection:"))
+        actions.addWidget(QLabel(translate("LineInspector", "Selection:")))
         self.reassign_buttons = {}
         for a in AXES:
             b = QToolButton()
             b.setText(f"→ {a}")
-            b.setToolTip(f"Assign the selected lines to direction {a}")
+            b.setToolTip(
+                translate("LineInspector", "Assign the selected lines to direction {axis}").format(
+                    axis=a
+                )
+            )
             b.clicked.connect(lambda _=False, a=a: self._emit(self.reassign_requested, a))
             actions.addWidget(b)
             self.reassign_buttons[a] = b
         self.outlier_button = QToolButton()
-        self.outlier_button.setText("Outlier")
-        self.outlier_button.setToolTip("Leave the selected lines out of the solve (kept, grey)")
+        self.outlier_button.setText(translate("LineInspector", "Outlier"))
+        self.outlier_button.setToolTip(
+            translate("LineInspector", "Leave the selected lines out of the solve (kept, grey)")
+        )
         self.outlier_button.clicked.connect(lambda: self._emit(self.outlier_requested))
         self.delete_button = QToolButton()
-        self.delete_button.setText("Delete")
-        self.delete_button.setToolTip("Delete the selected lines (Del)")
+        self.delete_button.setText(translate("LineInspector", "Delete"))
+        self.delete_button.setToolTip(translate("LineInspector", "Delete the selected lines (Del)"))
         self.delete_button.clicked.connect(lambda: self._emit(self.delete_requested))
         actions.addWidget(self.outlier_button)
         actions.addWidget(self.delete_button)

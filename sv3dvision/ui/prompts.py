@@ -13,8 +13,13 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any, Protocol
 
+from ..app.translate import QT_TRANSLATE_NOOP, translate
+
 APP_NAME = "sv3dvision"
-PHOTO_FILTER = "Images (*.jpg *.jpeg *.png *.tif *.tiff *.bmp *.webp);;All files (*)"
+# shown as translate("Prompts", PHOTO_FILTER): the patterns stay, the words are translated
+PHOTO_FILTER = QT_TRANSLATE_NOOP(
+    "Prompts", "Images (*.jpg *.jpeg *.png *.tif *.tiff *.bmp *.webp);;All files (*)"
+)
 
 
 class Prompts(Protocol):
@@ -84,11 +89,11 @@ class QtPrompts:
         box = QMessageBox(
             QMessageBox.Warning,
             APP_NAME,
-            "The project has unsaved changes.",
+            translate("Prompts", "The project has unsaved changes."),
             QMessageBox.Save | QMessageBox.Discard | QMessageBox.Cancel,
             self.parent,
         )
-        box.setInformativeText("Save them before closing it?")
+        box.setInformativeText(translate("Prompts", "Save them before closing it?"))
         answer = box.exec()
         return {QMessageBox.Save: "save", QMessageBox.Discard: "discard"}.get(answer, "cancel")
 
@@ -127,7 +132,11 @@ class QtPrompts:
         from PySide6.QtWidgets import QInputDialog, QLineEdit
 
         name, ok = QInputDialog.getText(
-            self.parent, "Face", "Name of the new face:", QLineEdit.Normal, default
+            self.parent,
+            translate("Prompts", "Face"),
+            translate("Prompts", "Name of the new face:"),
+            QLineEdit.Normal,
+            default,
         )
         return name.strip() if ok else None
 
@@ -140,32 +149,42 @@ class QtPrompts:
             box = QMessageBox(
                 QMessageBox.Warning,
                 APP_NAME,
-                "An autosave file cannot be read.",
+                translate("Prompts", "An autosave file cannot be read."),
                 QMessageBox.Discard | QMessageBox.Ignore,
                 self.parent,
             )
             box.setInformativeText(
-                f"{rec.error}\n\nDelete it, or keep it to look at later ({rec.path})?"
+                translate(
+                    "Prompts", "{error}\n\nDelete it, or keep it to look at later ({path})?"
+                ).format(error=rec.error, path=rec.path)
             )
             return "discard" if box.exec() == QMessageBox.Discard else "later"
-        when = (rec.saved_at or "an unknown time").replace("T", " ")
-        text = f"sv3dvision ended without saving {rec.title}."
-        details = (
-            f"Its changes were autosaved at {when} (UTC) on "
-            f"{rec.host or 'this computer'}."
-            + (
-                "\n\nThe project file was saved again after that: the autosave may be "
-                "older than the file."
-                if rec.project_newer
-                else ""
-            )
-            + "\n\nRecover them? They will be shown as unsaved changes (Undo returns "
-            "to the file)."
+        when = (rec.saved_at or translate("Prompts", "an unknown time")).replace("T", " ")
+        text = translate("Prompts", "sv3dvision ended without saving {title}.").format(
+            title=rec.title
         )
+        host = rec.host or translate("Prompts", "this computer")
+        if rec.project_newer:
+            details = translate(
+                "Prompts",
+                "Its changes were autosaved at {when} (UTC) on {host}.\n\nThe project file "
+                "was saved again after that: the autosave may be older than the file."
+                "\n\nRecover them? They will be shown as unsaved changes (Undo returns "
+                "to the file).",
+            )
+        else:
+            details = translate(
+                "Prompts",
+                "Its changes were autosaved at {when} (UTC) on {host}.\n\nRecover them? "
+                "They will be shown as unsaved changes (Undo returns to the file).",
+            )
+        details = details.format(when=when, host=host)
         box = QMessageBox(QMessageBox.Question, APP_NAME, text, QMessageBox.NoButton, self.parent)
-        recover = box.addButton("Recover", QMessageBox.AcceptRole)
-        discard = box.addButton("Discard the changes", QMessageBox.DestructiveRole)
-        box.addButton("Later", QMessageBox.RejectRole)
+        recover = box.addButton(translate("Prompts", "Recover"), QMessageBox.AcceptRole)
+        discard = box.addButton(
+            translate("Prompts", "Discard the changes"), QMessageBox.DestructiveRole
+        )
+        box.addButton(translate("Prompts", "Later"), QMessageBox.RejectRole)
         box.setInformativeText(details)
         box.setDefaultButton(recover)
         box.exec()
@@ -180,19 +199,28 @@ class QtPrompts:
         box = QMessageBox(
             QMessageBox.Warning,
             APP_NAME,
-            f"The photo {missing.name} is not where the project says.",
+            translate("Prompts", "The photo {name} is not where the project says.").format(
+                name=missing.name
+            ),
             QMessageBox.Yes | QMessageBox.No,
             self.parent,
         )
         box.setInformativeText(
-            f"Expected at {missing}.\n\nLocate it? The file you choose is "
-            "checked against the SHA-256 the project recorded."
+            translate(
+                "Prompts",
+                "Expected at {path}.\n\nLocate it? The file you choose is "
+                "checked against the SHA-256 the project recorded.",
+            ).format(path=missing)
         )
-        box.button(QMessageBox.Yes).setText("Locate…")
+        box.button(QMessageBox.Yes).setText(translate("Prompts", "Locate…"))
         return box.exec() == QMessageBox.Yes
 
     def photo_file(self, start) -> str | None:
-        return self.open_path("Locate the photo", str(start or ""), PHOTO_FILTER)
+        return self.open_path(
+            translate("Prompts", "Locate the photo"),
+            str(start or ""),
+            translate("Prompts", PHOTO_FILTER),
+        )
 
     def use_different_photo(self, candidate) -> bool:
         from PySide6.QtWidgets import QMessageBox
@@ -201,17 +229,21 @@ class QtPrompts:
         box = QMessageBox(
             icon,
             APP_NAME,
-            "This file is not verified as the project's photo.",
+            translate("Prompts", "This file is not verified as the project's photo."),
             QMessageBox.NoButton,
             self.parent,
         )
         box.setInformativeText(
-            candidate.message + ".\n\nThe positions in the project may not "
-            "fit it. Use it anyway? The project will then record this "
-            "file's SHA-256."
+            translate(
+                "Prompts",
+                "{why}.\n\nThe positions in the project may not fit it. Use it anyway? "
+                "The project will then record this file's SHA-256.",
+            ).format(why=candidate.message)
         )
-        use = box.addButton("Use this file anyway", QMessageBox.DestructiveRole)
-        other = box.addButton("Choose another file", QMessageBox.RejectRole)
+        use = box.addButton(
+            translate("Prompts", "Use this file anyway"), QMessageBox.DestructiveRole
+        )
+        other = box.addButton(translate("Prompts", "Choose another file"), QMessageBox.RejectRole)
         box.setDefaultButton(other)
         box.exec()
         return box.clickedButton() is use

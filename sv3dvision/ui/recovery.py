@@ -27,6 +27,7 @@ from pathlib import Path
 
 from PySide6.QtCore import QCoreApplication, QObject, QTimer
 
+from ..app.translate import translate
 from ..io.autosave import (
     DEFAULT_INTERVAL_S,
     Autosaver,
@@ -125,7 +126,8 @@ class SessionGuard(QObject):
         self.tick()  # this session's own snapshot first, then the old one may go
         discard_recovery(rec)
         self.window.statusBar().showMessage(
-            "Recovered the autosaved changes: save to keep them", 10000
+            translate("SessionGuard", "Recovered the autosaved changes: save to keep them"),
+            10000,
         )
         return True
 
@@ -171,6 +173,9 @@ class SessionGuard(QObject):
             w.statusBar().showMessage(candidate.message, 10000)
         else:
             w.statusBar().showMessage(
-                f"{candidate.message}. Save and reopen the project to show it.", 15000
+                translate(
+                    "SessionGuard", "{message}. Save and reopen the project to show it."
+                ).format(message=candidate.message),
+                15000,
             )
         return candidate

@@ -62,6 +62,15 @@ def _app():
     return QGuiApplication.instance() or QApplication([])
 
 
+def use_language(lang: str | None) -> str:
+    """Write the report in ``lang`` (``report --lang``; None: the system's language, as the
+    GUI's setting is not the command line's); returns the language in use."""
+    from . import i18n
+
+    _app()
+    return i18n.install(i18n.choose_language(lang))
+
+
 def without_ligatures(font: QFont) -> QFont:
     """A copy of ``font`` whose text is drawn letter by letter (no ligature glyphs)."""
     font = QFont(font)

@@ -31,6 +31,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ..app.translate import QT_TRANSLATE_NOOP, translate
 from ..model.controller import Change, Controller
 from . import scene3d
 
@@ -70,28 +71,41 @@ class View3D(QWidget):
         bar = QHBoxLayout()
         bar.setContentsMargins(2, 2, 2, 2)
         self.mode_box = QComboBox(self)
-        self.mode_box.addItems(scene3d.MODES)
-        self.mode_box.setCurrentText(self.mode)
-        self.mode_box.currentTextChanged.connect(self.set_mode)
-        bar.addWidget(QLabel("Mode", self))
+        for m in scene3d.MODES:  # the text translated, the mode in the item's data
+            self.mode_box.addItem(translate("View3D", m), m)
+        self.mode_box.setCurrentIndex(scene3d.MODES.index(self.mode))
+        self.mode_box.currentIndexChanged.connect(
+            lambda i: self.set_mode(scene3d.MODES[i]) if i >= 0 else None
+        )
+        bar.addWidget(QLabel(translate("View3D", "Mode"), self))
         bar.addWidget(self.mode_box)
         self.buttons = {}
-        for name, tip in (
-            ("overview", "From behind the camera"),
-            ("camera", "From the camera: the photo lines up with the 3-D scene"),
-            ("X", "Along X"),
-            ("Y", "Along Y"),
-            ("Z", "From above"),
+        for name, text, tip in (
+            (
+                "overview",
+                translate("View3D", "Overview"),
+                translate("View3D", "From behind the camera"),
+            ),
+            (
+                "camera",
+                translate("View3D", "Camera"),
+                translate("View3D", "From the camera: the photo lines up with the 3-D scene"),
+            ),
+            ("X", "X", translate("View3D", "Along X")),
+            ("Y", "Y", translate("View3D", "Along Y")),
+            ("Z", "Z", translate("View3D", "From above")),
         ):
             b = QToolButton(self)
-            b.setText(name.capitalize() if len(name) > 1 else name)
+            b.setText(text)
             b.setToolTip(tip)
             b.clicked.connect(lambda _=False, n=name: self.look(n))
             bar.addWidget(b)
             self.buttons[name] = b
-        self.faces_box = QCheckBox("Planes", self)
+        self.faces_box = QCheckBox(translate("View3D", "Planes"), self)
         self.faces_box.setChecked(self.show_faces)
-        self.faces_box.setToolTip("floor, walls and measured polygons reconstructed from the photo")
+        self.faces_box.setToolTip(
+            translate("View3D", "floor, walls and measured polygons reconstructed from the photo")
+        )
         self.faces_box.toggled.connect(self._set_faces)
         bar.addWidget(self.faces_box)
         bar.addStretch(1)
@@ -163,8 +177,8 @@ class View3D(QWidget):
         if mode not in scene3d.MODES:
             raise ValueError(f"unknown mode {mode!r}")
         self.mode = mode
-        if self.mode_box.currentText() != mode:
-            self.mode_box.setCurrentText(mode)
+        if self.mode_box.currentData() != mode:
+            self.mode_box.setCurrentIndex(scene3d.MODES.index(mode))
         self.rebuild()
 
     def _set_faces(self, on: bool) -> None:
@@ -310,3 +324,11 @@ class View3D(QWidget):
         self._unsubscribe()
         self.plotter.close()
         super().closeEvent(event)
+
+
+# the view modes (scene3d.MODES) as shown in the mode box
+_MODE_NAMES = (
+    QT_TRANSLATE_NOOP("View3D", "wireframe"),
+    QT_TRANSLATE_NOOP("View3D", "shaded"),
+    QT_TRANSLATE_NOOP("View3D", "textured"),
+)

@@ -27,6 +27,7 @@ import traceback
 
 from PySide6.QtCore import QCoreApplication, QEventLoop, QObject, QThread, QTimer, Signal, Slot
 
+from ...app.translate import translate
 from ...core.problems import Problem
 
 # the controller's changes that change the inputs of a solve
@@ -142,8 +143,10 @@ class SolveScheduler(QObject):
                 problems=[
                     Problem(
                         "internal_error",
-                        "the solver failed unexpectedly; please report this: "
-                        + (error or "").strip().splitlines()[-1],
+                        translate(
+                            "SolveScheduler",
+                            "the solver failed unexpectedly; please report this: {error}",
+                        ).format(error=(error or "").strip().splitlines()[-1]),
                     )
                 ],
             )
