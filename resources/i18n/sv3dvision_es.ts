@@ -5,431 +5,742 @@
     <name>Dates</name>
     <message>
         <source>January</source>
-        <translation type="unfinished"></translation>
+        <translation>enero</translation>
     </message>
     <message>
         <source>February</source>
-        <translation type="unfinished"></translation>
+        <translation>febrero</translation>
     </message>
     <message>
         <source>March</source>
-        <translation type="unfinished"></translation>
+        <translation>marzo</translation>
     </message>
     <message>
         <source>April</source>
-        <translation type="unfinished"></translation>
+        <translation>abril</translation>
     </message>
     <message>
         <source>May</source>
-        <translation type="unfinished"></translation>
+        <translation>mayo</translation>
     </message>
     <message>
         <source>June</source>
-        <translation type="unfinished"></translation>
+        <translation>junio</translation>
     </message>
     <message>
         <source>July</source>
-        <translation type="unfinished"></translation>
+        <translation>julio</translation>
     </message>
     <message>
         <source>August</source>
-        <translation type="unfinished"></translation>
+        <translation>agosto</translation>
     </message>
     <message>
         <source>September</source>
-        <translation type="unfinished"></translation>
+        <translation>septiembre</translation>
     </message>
     <message>
         <source>October</source>
-        <translation type="unfinished"></translation>
+        <translation>octubre</translation>
     </message>
     <message>
         <source>November</source>
-        <translation type="unfinished"></translation>
+        <translation>noviembre</translation>
     </message>
     <message>
         <source>December</source>
-        <translation type="unfinished"></translation>
+        <translation>diciembre</translation>
     </message>
     <message>
         <source>{year:04d}-{month:02d}-{day:02d}</source>
         <comment>a calendar date; {month_name} is the month in words (e.g. 18 de {month_name} de {year})</comment>
-        <translation type="unfinished"></translation>
+        <translation>{day} de {month_name} de {year}</translation>
     </message>
 </context>
 <context>
     <name>Exports</name>
     <message>
         <source>VRML 2.0, wireframe (.wrl)…</source>
-        <translation type="unfinished"></translation>
+        <translation>VRML 2.0, alambre (.wrl)…</translation>
     </message>
     <message>
         <source>VRML 2.0, shaded (.wrl)…</source>
-        <translation type="unfinished"></translation>
+        <translation>VRML 2.0, sombreado (.wrl)…</translation>
     </message>
     <message>
         <source>VRML 2.0, textured (.wrl)…</source>
-        <translation type="unfinished"></translation>
+        <translation>VRML 2.0, texturizado (.wrl)…</translation>
     </message>
     <message>
         <source>glTF binary (.glb)…</source>
-        <translation type="unfinished"></translation>
+        <translation>glTF binario (.glb)…</translation>
     </message>
     <message>
         <source>glTF (.gltf)…</source>
-        <translation type="unfinished"></translation>
+        <translation>glTF (.gltf)…</translation>
     </message>
     <message>
         <source>OBJ + MTL (.obj)…</source>
-        <translation type="unfinished"></translation>
+        <translation>OBJ + MTL (.obj)…</translation>
     </message>
     <message>
         <source>PLY (.ply)…</source>
-        <translation type="unfinished"></translation>
+        <translation>PLY (.ply)…</translation>
     </message>
     <message>
         <source>Measurements as CSV (.csv)…</source>
-        <translation type="unfinished"></translation>
+        <translation>Mediciones en CSV (.csv)…</translation>
     </message>
     <message>
         <source>Whole solution as JSON (.json)…</source>
-        <translation type="unfinished"></translation>
+        <translation>Solución completa en JSON (.json)…</translation>
     </message>
     <message numerus="yes">
         <source>… and %n more</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>… y %n más</numerusform>
+            <numerusform>… y %n más</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Replace %n existing file(s)?</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>¿Sustituir %n archivo existente?</numerusform>
+            <numerusform>¿Sustituir %n archivos existentes?</numerusform>
         </translation>
     </message>
     <message>
         <source>Replace the existing file {name}?</source>
-        <translation type="unfinished"></translation>
+        <translation>¿Sustituir el archivo existente {name}?</translation>
     </message>
     <message>
         <source>Replace</source>
-        <translation type="unfinished"></translation>
+        <translation>Sustituir</translation>
     </message>
 </context>
 <context>
     <name>FacesPanel</name>
     <message>
         <source>Planar faces recorded in the project and proposed from the points and the area measurements; tick or untick one to choose what is exported and shown in 3-D (recorded in the project, undoable)</source>
-        <translation type="unfinished"></translation>
+        <translation>Caras planas registradas en el proyecto y propuestas a partir de los puntos y de las mediciones de área; marque o desmarque una para elegir qué se exporta y se muestra en 3D (se registra en el proyecto y se puede deshacer)</translation>
     </message>
     <message>
         <source>Faces: the ticked ones are exported and shown in 3-D</source>
-        <translation type="unfinished"></translation>
+        <translation>Caras: las marcadas se exportan y se muestran en 3D</translation>
     </message>
     <message>
         <source>no solution yet</source>
-        <translation type="unfinished"></translation>
+        <translation>todavía no hay solución</translation>
     </message>
     <message numerus="yes">
         <source>{kind}, %n corners, recorded</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>{kind}, %n vértice, registrada</numerusform>
+            <numerusform>{kind}, %n vértices, registrada</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>{kind}, %n corners, proposed</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>{kind}, %n vértice, propuesta</numerusform>
+            <numerusform>{kind}, %n vértices, propuesta</numerusform>
         </translation>
     </message>
     <message>
         <source>{face}: {details}
 bounded by the photo&apos;s extent and the solved points; recorded by its id, its outline follows the solution</source>
-        <translation type="unfinished"></translation>
+        <translation>{face}: {details}
+limitada por la extensión de la foto y los puntos resueltos; registrada por su id, su contorno sigue a la solución</translation>
     </message>
     <message>
         <source>{face}: {details}
 corners: {corners}</source>
-        <translation type="unfinished"></translation>
+        <translation>{face}: {details}
+vértices: {corners}</translation>
     </message>
     <message>
         <source>no face can be proposed</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede proponer ninguna cara</translation>
     </message>
     <message>
         <source>floor</source>
-        <translation type="unfinished"></translation>
+        <translation>suelo</translation>
     </message>
     <message>
         <source>horizontal</source>
-        <translation type="unfinished"></translation>
+        <translation>horizontal</translation>
     </message>
     <message>
         <source>wall_X</source>
-        <translation type="unfinished"></translation>
+        <translation>pared X</translation>
     </message>
     <message>
         <source>wall_Y</source>
-        <translation type="unfinished"></translation>
+        <translation>pared Y</translation>
     </message>
     <message>
         <source>vertical</source>
-        <translation type="unfinished"></translation>
+        <translation>vertical</translation>
     </message>
     <message>
         <source>plane</source>
-        <translation type="unfinished"></translation>
+        <translation>plano</translation>
     </message>
 </context>
 <context>
     <name>GeometryPanel</name>
     <message>
         <source>All steps</source>
-        <translation type="unfinished"></translation>
+        <translation>Todos los pasos</translation>
     </message>
     <message>
         <source>1. Lines of a direction meet at its vanishing point</source>
-        <translation type="unfinished"></translation>
+        <translation>1. Las líneas de una dirección se cortan en su punto de fuga</translation>
     </message>
     <message>
         <source>2. The vanishing points form a triangle</source>
-        <translation type="unfinished"></translation>
+        <translation>2. Los puntos de fuga forman un triángulo</translation>
     </message>
     <message>
         <source>3. Its altitudes meet at the principal point</source>
-        <translation type="unfinished"></translation>
+        <translation>3. Sus alturas se cortan en el punto principal</translation>
     </message>
     <message>
         <source>4. The horizon joins the horizontal vanishing points</source>
-        <translation type="unfinished"></translation>
+        <translation>4. La línea de horizonte une los puntos de fuga horizontales</translation>
     </message>
     <message>
         <source>5. The focal length is the radius of the sphere of view</source>
-        <translation type="unfinished"></translation>
+        <translation>5. La distancia focal es el radio de la esfera de visión</translation>
     </message>
     <message>
         <source>f = {f} px (solved)</source>
-        <translation type="unfinished"></translation>
+        <translation>f = {f} px (calculada)</translation>
     </message>
     <message>
         <source>no camera yet: f assumed {factor} × image side</source>
-        <translation type="unfinished"></translation>
+        <translation>todavía no hay cámara: f supuesta {factor} × lado de la imagen</translation>
     </message>
     <message>
         <source>Gaussian sphere: line normals; ■ directions</source>
-        <translation type="unfinished"></translation>
+        <translation>Esfera de Gauss: normales de las líneas; ■ direcciones</translation>
     </message>
     <message>
         <source>Show the geometry on the photo</source>
-        <translation type="unfinished"></translation>
+        <translation>Mostrar la geometría sobre la foto</translation>
     </message>
     <message>
         <source>No camera yet: at least two directions with two lines each are needed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Todavía no hay cámara: se necesitan al menos dos direcciones con dos líneas cada una.</translation>
     </message>
     <message>
         <source>the orthocentre of the VP triangle</source>
-        <translation type="unfinished"></translation>
+        <translation>el ortocentro del triángulo de puntos de fuga</translation>
     </message>
     <message>
         <source>assumed (2-VP mode)</source>
-        <translation type="unfinished"></translation>
+        <translation>supuesto (modo de 2 puntos de fuga)</translation>
     </message>
     <message>
         <source>known (locked)</source>
-        <translation type="unfinished"></translation>
+        <translation>conocido (fijado)</translation>
     </message>
     <message>
         <source>Principal point ({cx}, {cy}) px is {how}; focal length f = {f} px, the radius of the sphere of view.</source>
-        <translation type="unfinished"></translation>
+        <translation>El punto principal ({cx}; {cy}) px es {how}; distancia focal f = {f} px, el radio de la esfera de visión.</translation>
     </message>
 </context>
 <context>
     <name>Language</name>
     <message>
         <source>System language</source>
-        <translation type="unfinished"></translation>
+        <translation>Idioma del sistema</translation>
     </message>
     <message>
         <source>sv3dvision: no {lang} translation found; using English</source>
-        <translation type="unfinished"></translation>
+        <translation>sv3dvision: no se encuentra la traducción «{lang}»; se usa el inglés</translation>
     </message>
     <message>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Idioma</translation>
     </message>
     <message>
         <source>The language changes the next time sv3dvision starts.</source>
-        <translation type="unfinished"></translation>
+        <translation>El idioma cambia la próxima vez que se inicie sv3dvision.</translation>
     </message>
 </context>
 <context>
     <name>LineInspector</name>
     <message>
         <source>Line</source>
-        <translation type="unfinished"></translation>
+        <translation>Línea</translation>
     </message>
     <message>
         <source>Length px</source>
-        <translation type="unfinished"></translation>
+        <translation>Longitud px</translation>
     </message>
     <message>
         <source>Residual px</source>
-        <translation type="unfinished"></translation>
+        <translation>Residuo px</translation>
     </message>
     <message>
         <source>Status</source>
-        <translation type="unfinished"></translation>
+        <translation>Estado</translation>
     </message>
     <message>
         <source>Outliers (not in the solve)</source>
-        <translation type="unfinished"></translation>
+        <translation>Atípicas (fuera del cálculo)</translation>
     </message>
     <message>
         <source>Direction {axis}</source>
-        <translation type="unfinished"></translation>
+        <translation>Dirección {axis}</translation>
     </message>
     <message numerus="yes">
         <source>{name} — %n line(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>{name} — %n línea</numerusform>
+            <numerusform>{name} — %n líneas</numerusform>
         </translation>
     </message>
     <message>
         <source>{text}, RMS {rms} px</source>
-        <translation type="unfinished"></translation>
+        <translation>{text}, RMS {rms} px</translation>
     </message>
     <message numerus="yes">
         <source>{text}, %n rejected by the fit</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>{text}, %n rechazada por el ajuste</numerusform>
+            <numerusform>{text}, %n rechazadas por el ajuste</numerusform>
         </translation>
     </message>
     <message>
         <source>{text}, all used</source>
-        <translation type="unfinished"></translation>
+        <translation>{text}, todas usadas</translation>
     </message>
     <message>
         <source>outlier</source>
-        <translation type="unfinished"></translation>
+        <translation>atípica</translation>
     </message>
     <message>
         <source>rejected</source>
-        <translation type="unfinished"></translation>
+        <translation>rechazada</translation>
     </message>
     <message>
         <source>used</source>
-        <translation type="unfinished"></translation>
+        <translation>usada</translation>
     </message>
     <message>
         <source>{line}: {d} px from the vanishing point of {axis}; rejected by the robust fit (not used)</source>
-        <translation type="unfinished"></translation>
+        <translation>{line}: a {d} px del punto de fuga de {axis}; rechazada por el ajuste robusto (no se usa)</translation>
     </message>
     <message>
         <source>{line}: {d} px from the vanishing point of {axis}; used in the fit</source>
-        <translation type="unfinished"></translation>
+        <translation>{line}: a {d} px del punto de fuga de {axis}; usada en el ajuste</translation>
     </message>
     <message>
         <source>Draw line</source>
-        <translation type="unfinished"></translation>
+        <translation>Trazar línea</translation>
     </message>
     <message>
         <source>Drag on the photo to draw a new line of the chosen direction (L)</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrastre sobre la foto para trazar una línea nueva de la dirección elegida (L)</translation>
     </message>
     <message>
         <source>direction</source>
-        <translation type="unfinished"></translation>
+        <translation>dirección</translation>
     </message>
     <message>
         <source>Selection:</source>
-        <translation type="unfinished"></translation>
+        <translation>Selección:</translation>
     </message>
     <message>
         <source>Assign the selected lines to direction {axis}</source>
-        <translation type="unfinished"></translation>
+        <translation>Asignar las líneas seleccionadas a la dirección {axis}</translation>
     </message>
     <message>
         <source>Outlier</source>
-        <translation type="unfinished"></translation>
+        <translation>Atípica</translation>
     </message>
     <message>
         <source>Leave the selected lines out of the solve (kept, grey)</source>
-        <translation type="unfinished"></translation>
+        <translation>Dejar las líneas seleccionadas fuera del cálculo (se conservan, en gris)</translation>
     </message>
     <message>
         <source>Delete</source>
-        <translation type="unfinished"></translation>
+        <translation>Eliminar</translation>
     </message>
     <message>
         <source>Delete the selected lines (Del)</source>
-        <translation type="unfinished"></translation>
+        <translation>Eliminar las líneas seleccionadas (Supr)</translation>
+    </message>
+</context>
+<context>
+    <name>Loupe</name>
+    <message>
+        <source>{x}, {y} px  ×{zoom}</source>
+        <translation>{x}; {y} px  ×{zoom}</translation>
     </message>
 </context>
 <context>
     <name>Problems</name>
     <message>
         <source>{file}: the image file cannot be read, so the measurements cannot be checked against the photo</source>
-        <translation type="unfinished"></translation>
+        <translation>{file}: no se puede leer el archivo de imagen, así que las mediciones no se pueden cotejar con la fotografía</translation>
     </message>
     <message>
         <source>no SHA-256 is recorded for the image, so it cannot be verified (the file&apos;s SHA-256 is {found})</source>
-        <translation type="unfinished"></translation>
+        <translation>no hay ningún SHA-256 registrado para la imagen, así que no se puede verificar (el SHA-256 del archivo es {found})</translation>
     </message>
     <message>
         <source>the image file is not the one the project was made with: SHA-256 {found} found, {recorded} recorded</source>
-        <translation type="unfinished"></translation>
+        <translation>el archivo de imagen no es aquel con el que se hizo el proyecto: SHA-256 encontrado {found}, registrado {recorded}</translation>
+    </message>
+    <message>
+        <source>a line has zero length (both endpoints at the same place)</source>
+        <translation>una línea tiene longitud nula (ambos extremos en el mismo lugar)</translation>
+    </message>
+    <message>
+        <source>a reference distance joins two coincident points</source>
+        <translation>una distancia de referencia une dos puntos coincidentes</translation>
+    </message>
+    <message>
+        <source>a vanishing point needs at least 2 lines, got {value}</source>
+        <translation>un punto de fuga necesita al menos 2 líneas; hay {value}</translation>
+    </message>
+    <message>
+        <source>all lines of this direction lie on one image line; the vanishing point is undetermined</source>
+        <translation>todas las líneas de esta dirección están sobre una misma recta de la imagen; el punto de fuga queda indeterminado</translation>
+    </message>
+    <message>
+        <source>an angle needs two segments of non-zero length</source>
+        <translation>un ángulo necesita dos segmentos de longitud no nula</translation>
+    </message>
+    <message>
+        <source>an angle takes 3 points (vertex in the middle) or 4 (two segments)</source>
+        <translation>un ángulo lleva 3 puntos (el vértice en medio) o 4 (dos segmentos)</translation>
+    </message>
+    <message>
+        <source>an area needs at least 3 points</source>
+        <translation>un área necesita al menos 3 puntos</translation>
+    </message>
+    <message>
+        <source>at least two vanishing directions with two or more lines each are needed to calibrate the camera</source>
+        <translation>para calibrar la cámara se necesitan al menos dos direcciones de fuga con dos o más líneas cada una</translation>
+    </message>
+    <message>
+        <source>automatic lines: {message}</source>
+        <translation>líneas automáticas: {message}</translation>
+    </message>
+    <message>
+        <source>control point &quot;{pid}&quot; has no known xyz</source>
+        <translation>el punto de control «{pid}» no tiene xyz conocidas</translation>
+    </message>
+    <message>
+        <source>direction {a} has only one line; a vanishing point needs two</source>
+        <translation>la dirección {a} tiene una sola línea; un punto de fuga necesita dos</translation>
+    </message>
+    <message>
+        <source>estimated from the straightness of the longest edges alone</source>
+        <translation>estimado solo a partir de la rectitud de los bordes más largos</translation>
+    </message>
+    <message>
+        <source>every horizontal vanishing point is at infinity along the horizon: its height is not fixed</source>
+        <translation>todos los puntos de fuga horizontales están en el infinito a lo largo del horizonte: su altura no queda fijada</translation>
+    </message>
+    <message>
+        <source>face &quot;{id}&quot; has no points</source>
+        <translation>la cara «{id}» no tiene puntos</translation>
+    </message>
+    <message>
+        <source>face &quot;{id}&quot;: point &quot;{pid}&quot; has no 3-D position</source>
+        <translation>cara «{id}»: el punto «{pid}» no tiene posición 3D</translation>
+    </message>
+    <message>
+        <source>face &quot;{name}&quot; is not entirely in front of the camera</source>
+        <translation>la cara «{name}» no está entera delante de la cámara</translation>
+    </message>
+    <message>
+        <source>face &quot;{name}&quot; needs at least 3 vertices</source>
+        <translation>la cara «{name}» necesita al menos 3 vértices</translation>
+    </message>
+    <message>
+        <source>face &quot;{name}&quot;: its vertices are collinear</source>
+        <translation>cara «{name}»: sus vértices están alineados</translation>
+    </message>
+    <message>
+        <source>face &quot;{name}&quot;: its vertices are not on one plane (a vertex is {value} mm off the best plane)</source>
+        <translation>cara «{name}»: sus vértices no están en un mismo plano (un vértice dista {value} mm del plano de mejor ajuste)</translation>
+    </message>
+    <message>
+        <source>face skipped: the recorded face &quot;{fid}&quot; is no longer proposed by the solution (its points moved or were removed)</source>
+        <translation>cara omitida: la solución ya no propone la cara registrada «{fid}» (sus puntos se movieron o se eliminaron)</translation>
+    </message>
+    <message>
+        <source>face skipped: {err}</source>
+        <translation>cara omitida: {err}</translation>
+    </message>
+    <message>
+        <source>fewer than two directions are supported by at least 2 segments of {support_length_px} px or more; the lines found do not fix a camera</source>
+        <translation>menos de dos direcciones tienen el apoyo de al menos 2 segmentos de {support_length_px} px o más; las líneas encontradas no determinan una cámara</translation>
+    </message>
+    <message>
+        <source>fewer than two directions were found; the camera cannot be calibrated</source>
+        <translation>se encontraron menos de dos direcciones; no se puede calibrar la cámara</translation>
+    </message>
+    <message>
+        <source>k1 = {k1} (sigma {sigma_k1}) left at 0: the lines agree less with a Manhattan frame once corrected (score {score} -&gt; {score2})</source>
+        <translation>k1 = {k1} (sigma {sigma_k1}) se deja en 0: una vez corregidas, las líneas concuerdan peor con un sistema Manhattan (puntuación {score} -&gt; {score2})</translation>
+    </message>
+    <message>
+        <source>k1 = {k1} (sigma {sk1}) from the straightness of the longest edges is not significant or implausible ({value} % at the image corner); left at 0</source>
+        <translation>k1 = {k1} (sigma {sk1}), obtenido de la rectitud de los bordes más largos, no es significativo o no es verosímil ({value} % en la esquina de la imagen); se deja en 0</translation>
+    </message>
+    <message>
+        <source>k1 = {k1} (sigma {sk1}) is not significant or implausible ({value} % at the image corner); left at 0</source>
+        <translation>k1 = {k1} (sigma {sk1}) no es significativo o no es verosímil ({value} % en la esquina de la imagen); se deja en 0</translation>
+    </message>
+    <message>
+        <source>k1 = {k1} ± {sk1} ({told}) from {n_segments} segments of the photo along the drawn lines; k2 = 0</source>
+        <translation>k1 = {k1} ± {sk1} ({told}) a partir de {n_segments} segmentos de la foto a lo largo de las líneas trazadas; k2 = 0</translation>
+    </message>
+    <message>
+        <source>measurement &quot;{id}&quot; ({kind}) has {value} points</source>
+        <translation>la medición «{id}» ({kind}) tiene {value} puntos</translation>
+    </message>
+    <message>
+        <source>no covariance is known</source>
+        <translation>no se conoce ninguna covarianza</translation>
+    </message>
+    <message>
+        <source>no lines for {value} and the image cannot be read to extract them</source>
+        <translation>no hay líneas para {value} y la imagen no se puede leer para extraerlas</translation>
+    </message>
+    <message>
+        <source>no lines found automatically for {value}</source>
+        <translation>no se encontraron líneas automáticamente para {value}</translation>
+    </message>
+    <message>
+        <source>no lines found for direction {ax}</source>
+        <translation>no se encontraron líneas para la dirección {ax}</translation>
+    </message>
+    <message>
+        <source>no reference distance (or two control points): position and scale are unknown</source>
+        <translation>no hay distancia de referencia (ni dos puntos de control): la posición y la escala son desconocidas</translation>
+    </message>
+    <message>
+        <source>no reference distance: the camera position, the points and all lengths, heights and areas are unknown (angles are still measured)</source>
+        <translation>no hay distancia de referencia: la posición de la cámara, los puntos y todas las longitudes, alturas y áreas son desconocidas (los ángulos sí se miden)</translation>
+    </message>
+    <message>
+        <source>no three orthogonal directions could be formed from the segments</source>
+        <translation>no se pudieron formar tres direcciones ortogonales con los segmentos</translation>
+    </message>
+    <message>
+        <source>only {value} straight segments longer than {min_length_px} px were found; at least 6 are needed</source>
+        <translation>solo se encontraron {value} segmentos rectos de más de {min_length_px} px; se necesitan al menos 6</translation>
+    </message>
+    <message>
+        <source>only {value} straight segments were found; at least 6 are needed</source>
+        <translation>solo se encontraron {value} segmentos rectos; se necesitan al menos 6</translation>
+    </message>
+    <message>
+        <source>point &quot;{bad}&quot; is (almost) at the horizon of its plane or parallel to it: its position is undetermined and it is left out</source>
+        <translation>el punto «{bad}» está (casi) en el horizonte de su plano o es paralelo a él: su posición queda indeterminada y se excluye</translation>
+    </message>
+    <message>
+        <source>point &quot;{pid}&quot; refers to an unknown point &quot;{q}&quot;</source>
+        <translation>el punto «{pid}» remite a un punto desconocido «{q}»</translation>
+    </message>
+    <message>
+        <source>point &quot;{pid}&quot; would lie behind the camera</source>
+        <translation>el punto «{pid}» quedaría detrás de la cámara</translation>
+    </message>
+    <message>
+        <source>point &quot;{pid}&quot; would lie behind the camera on its plane (for a floor point: it is above the horizon)</source>
+        <translation>el punto «{pid}» quedaría detrás de la cámara en su plano (en un punto del suelo: está por encima del horizonte)</translation>
+    </message>
+    <message>
+        <source>point &quot;{pid}&quot;: the two points of its wall are on one vertical line</source>
+        <translation>punto «{pid}»: los dos puntos de su pared están sobre una misma vertical</translation>
+    </message>
+    <message>
+        <source>point &quot;{pid}&quot;: unknown constraint &quot;{on}&quot;</source>
+        <translation>punto «{pid}»: restricción desconocida «{on}»</translation>
+    </message>
+    <message>
+        <source>reference {value} has a length of {length} m; it must be positive</source>
+        <translation>la referencia {value} tiene una longitud de {length} m; debe ser positiva</translation>
+    </message>
+    <message>
+        <source>the analysis broke down numerically ({name}: {e})</source>
+        <translation>el análisis falló numéricamente ({name}: {e})</translation>
+    </message>
+    <message>
+        <source>the camera profile {path} is not found; the values recorded in the project are used</source>
+        <translation>no se encuentra el perfil de cámara {path}; se usan los valores registrados en el proyecto</translation>
+    </message>
+    <message>
+        <source>the camera profile {path} is not the one the project was made with (SHA-256 {found} found, {sha256} recorded); the values recorded in the project are used</source>
+        <translation>el perfil de cámara {path} no es aquel con el que se hizo el proyecto (SHA-256 encontrado {found}, registrado {sha256}); se usan los valores registrados en el proyecto</translation>
+    </message>
+    <message>
+        <source>the camera&apos;s horizon (from its focal length, which assumes X and Y are orthogonal) and the line through the horizontal vanishing points given the vertical disagree by {value} px at the photo&apos;s edges (confidence {confidence}): the streets or walls taken as X and Y may not be at right angles, or a direction is wrong; the focal length and the camera angles rest on that assumption, and the horizon&apos;s interval has been widened to cover the disagreement</source>
+        <translation>el horizonte de la cámara (según su distancia focal, que supone X e Y ortogonales) y la recta por los puntos de fuga horizontales dada la vertical discrepan {value} px en los bordes de la foto (confianza {confidence}): puede que las calles o paredes tomadas como X e Y no formen ángulo recto, o que una dirección sea errónea; la distancia focal y los ángulos de la cámara se basan en esa hipótesis, y el intervalo del horizonte se ha ampliado para cubrir la discrepancia</translation>
+    </message>
+    <message>
+        <source>the extraction was cancelled</source>
+        <translation>se canceló la extracción</translation>
+    </message>
+    <message>
+        <source>the horizon is (nearly) vertical in the photo or at infinity (the camera is rolled by about 90 degrees or looks straight up or down): it does not cross the left and right edges at a defined height</source>
+        <translation>el horizonte es (casi) vertical en la foto o está en el infinito (la cámara está girada unos 90 grados o mira justo hacia arriba o hacia abajo): no corta los bordes izquierdo y derecho a una altura definida</translation>
+    </message>
+    <message>
+        <source>the horizontal vanishing points do not lie on one horizon within their σ (confidence {p_fit}; the furthest, {name}, is {value} σ off): some lines taken as horizontal are not (a sloping road or roof, a wrong direction); the horizon&apos;s interval has been widened to cover the scatter</source>
+        <translation>los puntos de fuga horizontales no están sobre un mismo horizonte dentro de su σ (confianza {p_fit}; el más alejado, {name}, se desvía {value} σ): algunas líneas tomadas como horizontales no lo son (una calle o un tejado en pendiente, una dirección errónea); el intervalo del horizonte se ha ampliado para cubrir la dispersión</translation>
+    </message>
+    <message>
+        <source>the image is (nearly) uniform: there are no edges to find</source>
+        <translation>la imagen es (casi) uniforme: no hay bordes que encontrar</translation>
+    </message>
+    <message>
+        <source>the image is {W}x{H} px; at least {MIN_IMAGE_SIDE} px a side is needed</source>
+        <translation>la imagen mide {W}x{H} px; se necesitan al menos {MIN_IMAGE_SIDE} px de lado</translation>
+    </message>
+    <message>
+        <source>the image is {width}x{height} pixels but the project recorded {width2}x{height2}; the recorded size is used</source>
+        <translation>la imagen mide {width}x{height} píxeles pero el proyecto registró {width2}x{height2}; se usa el tamaño registrado</translation>
+    </message>
+    <message>
+        <source>the image size must be positive</source>
+        <translation>el tamaño de la imagen debe ser positivo</translation>
+    </message>
+    <message>
+        <source>the lines do not fix a vanishing point</source>
+        <translation>las líneas no determinan un punto de fuga</translation>
+    </message>
+    <message>
+        <source>the lines do not fix a vanishing point (singular normal equations)</source>
+        <translation>las líneas no determinan un punto de fuga (ecuaciones normales singulares)</translation>
+    </message>
+    <message>
+        <source>the lines lost a vanishing point</source>
+        <translation>las líneas perdieron un punto de fuga</translation>
+    </message>
+    <message>
+        <source>the lines of direction {a} disagree by {rms_px} px RMS around their vanishing point; check for lines of another direction</source>
+        <translation>las líneas de la dirección {a} discrepan {rms_px} px RMS alrededor de su punto de fuga; compruebe si hay líneas de otra dirección</translation>
+    </message>
+    <message>
+        <source>the lines of {ax} alone put its vanishing point {dev} deg away from the direction orthogonal to the other two; the latter is used, with its σ widened</source>
+        <translation>las líneas de {ax} por sí solas sitúan su punto de fuga a {dev} grados de la dirección ortogonal a las otras dos; se usa esta última, con su σ ampliada</translation>
+    </message>
+    <message>
+        <source>the orientation needs at least two vanishing points</source>
+        <translation>la orientación necesita al menos dos puntos de fuga</translation>
+    </message>
+    <message>
+        <source>the point constraints form a cycle: {cyc}</source>
+        <translation>las restricciones de los puntos forman un ciclo: {cyc}</translation>
+    </message>
+    <message>
+        <source>the propagated covariance is not finite</source>
+        <translation>la covarianza propagada no es finita</translation>
+    </message>
+    <message>
+        <source>the ray of point &quot;{pid}&quot; is parallel to its plane</source>
+        <translation>el rayo del punto «{pid}» es paralelo a su plano</translation>
+    </message>
+    <message>
+        <source>the ray of point &quot;{pid}&quot; is vertical: no height can be read</source>
+        <translation>el rayo del punto «{pid}» es vertical: no se puede leer ninguna altura</translation>
+    </message>
+    <message>
+        <source>the references and control points do not fix the camera position</source>
+        <translation>las referencias y los puntos de control no determinan la posición de la cámara</translation>
+    </message>
+    <message>
+        <source>the segments do not show two or more orthogonal directions</source>
+        <translation>los segmentos no muestran dos o más direcciones ortogonales</translation>
+    </message>
+    <message>
+        <source>the straightness of the longest edges suggested k1 = {k1} (sigma {sigma_k1}), but the lines of the frame found after that correction do not confirm it; left at 0</source>
+        <translation>la rectitud de los bordes más largos sugería k1 = {k1} (sigma {sigma_k1}), pero las líneas del sistema encontrado tras esa corrección no lo confirman; se deja en 0</translation>
+    </message>
+    <message>
+        <source>too little evidence: {value} long segments with edge points (need {PLUMB_MIN_LINES})</source>
+        <translation>datos insuficientes: {value} segmentos largos con puntos de borde (se necesitan {PLUMB_MIN_LINES})</translation>
+    </message>
+    <message>
+        <source>too little evidence: {value} segments with edge points in {value2} direction(s) (need {min_lines} in 2)</source>
+        <translation>datos insuficientes: {value} segmentos con puntos de borde en {value2} direcciones (se necesitan {min_lines} en 2)</translation>
+    </message>
+    <message>
+        <source>within its uncertainty the horizon could be vertical in the photo or at infinity (σ of the cosine between the image&apos;s vertical and the scene&apos;s is {value} % of its value): a first-order σ of its heights would mislead</source>
+        <translation>dentro de su incertidumbre, el horizonte podría ser vertical en la foto o estar en el infinito (la σ del coseno entre la vertical de la imagen y la de la escena es el {value} % de su valor): una σ de primer orden de sus alturas induciría a error</translation>
+    </message>
+    <message>
+        <source>{n_out} line(s) of direction {a} were rejected as outliers</source>
+        <translation>se rechazaron como atípicas {n_out} línea(s) de la dirección {a}</translation>
+    </message>
+    <message>
+        <source>above the image</source>
+        <translation>por encima de la imagen</translation>
+    </message>
+    <message>
+        <source>below the image</source>
+        <translation>por debajo de la imagen</translation>
+    </message>
+    <message>
+        <source>crosses the image</source>
+        <translation>cruza la imagen</translation>
     </message>
 </context>
 <context>
     <name>Prompts</name>
     <message>
         <source>Images (*.jpg *.jpeg *.png *.tif *.tiff *.bmp *.webp);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Imágenes (*.jpg *.jpeg *.png *.tif *.tiff *.bmp *.webp);;Todos los archivos (*)</translation>
     </message>
     <message>
         <source>The project has unsaved changes.</source>
-        <translation type="unfinished"></translation>
+        <translation>El proyecto tiene cambios sin guardar.</translation>
     </message>
     <message>
         <source>Save them before closing it?</source>
-        <translation type="unfinished"></translation>
+        <translation>¿Guardarlos antes de cerrarlo?</translation>
     </message>
     <message>
         <source>Face</source>
-        <translation type="unfinished"></translation>
+        <translation>Cara</translation>
     </message>
     <message>
         <source>Name of the new face:</source>
-        <translation type="unfinished"></translation>
+        <translation>Nombre de la cara nueva:</translation>
     </message>
     <message>
         <source>An autosave file cannot be read.</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede leer un archivo de guardado automático.</translation>
     </message>
     <message>
         <source>{error}
 
 Delete it, or keep it to look at later ({path})?</source>
-        <translation type="unfinished"></translation>
+        <translation>{error}
+
+¿Eliminarlo, o conservarlo para examinarlo más tarde ({path})?</translation>
     </message>
     <message>
         <source>an unknown time</source>
-        <translation type="unfinished"></translation>
+        <translation>una hora desconocida</translation>
     </message>
     <message>
         <source>sv3dvision ended without saving {title}.</source>
-        <translation type="unfinished"></translation>
+        <translation>sv3dvision terminó sin guardar {title}.</translation>
     </message>
     <message>
         <source>this computer</source>
-        <translation type="unfinished"></translation>
+        <translation>este ordenador</translation>
     </message>
     <message>
         <source>Its changes were autosaved at {when} (UTC) on {host}.
@@ -437,875 +748,913 @@ Delete it, or keep it to look at later ({path})?</source>
 The project file was saved again after that: the autosave may be older than the file.
 
 Recover them? They will be shown as unsaved changes (Undo returns to the file).</source>
-        <translation type="unfinished"></translation>
+        <translation>Sus cambios se guardaron automáticamente el {when} (UTC) en {host}.
+
+El archivo del proyecto se volvió a guardar después: el guardado automático puede ser más antiguo que el archivo.
+
+¿Recuperarlos? Se mostrarán como cambios sin guardar (Deshacer vuelve al archivo).</translation>
     </message>
     <message>
         <source>Its changes were autosaved at {when} (UTC) on {host}.
 
 Recover them? They will be shown as unsaved changes (Undo returns to the file).</source>
-        <translation type="unfinished"></translation>
+        <translation>Sus cambios se guardaron automáticamente el {when} (UTC) en {host}.
+
+¿Recuperarlos? Se mostrarán como cambios sin guardar (Deshacer vuelve al archivo).</translation>
     </message>
     <message>
         <source>Recover</source>
-        <translation type="unfinished"></translation>
+        <translation>Recuperar</translation>
     </message>
     <message>
         <source>Discard the changes</source>
-        <translation type="unfinished"></translation>
+        <translation>Descartar los cambios</translation>
     </message>
     <message>
         <source>Later</source>
-        <translation type="unfinished"></translation>
+        <translation>Más tarde</translation>
     </message>
     <message>
         <source>The photo {name} is not where the project says.</source>
-        <translation type="unfinished"></translation>
+        <translation>La foto {name} no está donde indica el proyecto.</translation>
     </message>
     <message>
         <source>Expected at {path}.
 
 Locate it? The file you choose is checked against the SHA-256 the project recorded.</source>
-        <translation type="unfinished"></translation>
+        <translation>Se esperaba en {path}.
+
+¿Localizarla? El archivo que elija se coteja con el SHA-256 que registró el proyecto.</translation>
     </message>
     <message>
         <source>Locate…</source>
-        <translation type="unfinished"></translation>
+        <translation>Localizar…</translation>
     </message>
     <message>
         <source>Locate the photo</source>
-        <translation type="unfinished"></translation>
+        <translation>Localizar la foto</translation>
     </message>
     <message>
         <source>This file is not verified as the project&apos;s photo.</source>
-        <translation type="unfinished"></translation>
+        <translation>Este archivo no está verificado como la foto del proyecto.</translation>
     </message>
     <message>
         <source>{why}.
 
 The positions in the project may not fit it. Use it anyway? The project will then record this file&apos;s SHA-256.</source>
-        <translation type="unfinished"></translation>
+        <translation>{why}.
+
+Puede que las posiciones del proyecto no le correspondan. ¿Usarlo de todos modos? El proyecto registrará entonces el SHA-256 de este archivo.</translation>
     </message>
     <message>
         <source>Use this file anyway</source>
-        <translation type="unfinished"></translation>
+        <translation>Usar este archivo de todos modos</translation>
     </message>
     <message>
         <source>Choose another file</source>
-        <translation type="unfinished"></translation>
+        <translation>Elegir otro archivo</translation>
     </message>
 </context>
 <context>
     <name>ReportDialog</name>
     <message>
         <source>Report</source>
-        <translation type="unfinished"></translation>
+        <translation>Informe</translation>
     </message>
     <message>
         <source>e.g. 2024-0173</source>
-        <translation type="unfinished"></translation>
+        <translation>p. ej. 2024-0173</translation>
     </message>
     <message>
         <source>e.g. Height of the person in photo 12</source>
-        <translation type="unfinished"></translation>
+        <translation>p. ej. Estatura de la persona en la foto 12</translation>
     </message>
     <message>
         <source>name of the examiner</source>
-        <translation type="unfinished"></translation>
+        <translation>nombre del perito</translation>
     </message>
     <message>
         <source>Case</source>
-        <translation type="unfinished"></translation>
+        <translation>Caso</translation>
     </message>
     <message>
         <source>Title</source>
-        <translation type="unfinished"></translation>
+        <translation>Título</translation>
     </message>
     <message>
         <source>Examiner</source>
-        <translation type="unfinished"></translation>
+        <translation>Perito</translation>
     </message>
     <message>
         <source>Choose the PDF…</source>
-        <translation type="unfinished"></translation>
+        <translation>Elegir el PDF…</translation>
     </message>
 </context>
 <context>
     <name>SessionGuard</name>
     <message>
         <source>Recovered the autosaved changes: save to keep them</source>
-        <translation type="unfinished"></translation>
+        <translation>Se recuperaron los cambios guardados automáticamente: guarde para conservarlos</translation>
     </message>
     <message>
         <source>{message}. Save and reopen the project to show it.</source>
-        <translation type="unfinished"></translation>
+        <translation>{message}. Guarde y vuelva a abrir el proyecto para mostrarla.</translation>
     </message>
 </context>
 <context>
     <name>SolveScheduler</name>
     <message>
         <source>the solver failed unexpectedly; please report this: {error}</source>
-        <translation type="unfinished"></translation>
+        <translation>el cálculo falló de forma inesperada; por favor, informe de ello: {error}</translation>
     </message>
 </context>
 <context>
     <name>View3D</name>
     <message>
         <source>Mode</source>
-        <translation type="unfinished"></translation>
+        <translation>Modo</translation>
     </message>
     <message>
         <source>Overview</source>
-        <translation type="unfinished"></translation>
+        <translation>Vista general</translation>
     </message>
     <message>
         <source>From behind the camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Desde detrás de la cámara</translation>
     </message>
     <message>
         <source>Camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Cámara</translation>
     </message>
     <message>
         <source>From the camera: the photo lines up with the 3-D scene</source>
-        <translation type="unfinished"></translation>
+        <translation>Desde la cámara: la foto coincide con la escena 3D</translation>
     </message>
     <message>
         <source>Along X</source>
-        <translation type="unfinished"></translation>
+        <translation>A lo largo de X</translation>
     </message>
     <message>
         <source>Along Y</source>
-        <translation type="unfinished"></translation>
+        <translation>A lo largo de Y</translation>
     </message>
     <message>
         <source>From above</source>
-        <translation type="unfinished"></translation>
+        <translation>Desde arriba</translation>
     </message>
     <message>
         <source>Planes</source>
-        <translation type="unfinished"></translation>
+        <translation>Planos</translation>
     </message>
     <message>
         <source>floor, walls and measured polygons reconstructed from the photo</source>
-        <translation type="unfinished"></translation>
+        <translation>suelo, paredes y polígonos medidos reconstruidos a partir de la foto</translation>
     </message>
     <message>
         <source>wireframe</source>
-        <translation type="unfinished"></translation>
+        <translation>alambre</translation>
     </message>
     <message>
         <source>shaded</source>
-        <translation type="unfinished"></translation>
+        <translation>sombreado</translation>
     </message>
     <message>
         <source>textured</source>
-        <translation type="unfinished"></translation>
+        <translation>texturizado</translation>
     </message>
 </context>
 <context>
     <name>report</name>
     <message>
         <source>page {n} of {total}</source>
-        <translation type="unfinished"></translation>
+        <translation>página {n} de {total}</translation>
     </message>
     <message>
         <source>INTEGRITY CHECK FAILED</source>
-        <translation type="unfinished"></translation>
+        <translation>FALLÓ LA COMPROBACIÓN DE INTEGRIDAD</translation>
     </message>
     <message>
         <source>The results below must not be relied on until the photograph is verified against its recorded SHA-256.</source>
-        <translation type="unfinished"></translation>
+        <translation>No debe confiarse en los resultados siguientes hasta que la fotografía se verifique con su SHA-256 registrado.</translation>
     </message>
     <message>
         <source>The scene&apos;s three edge directions X, Y (horizontal) and Z (vertical) are taken as mutually perpendicular (a Manhattan scene); the floor is the plane Z = 0.</source>
-        <translation type="unfinished"></translation>
+        <translation>Las tres direcciones de aristas de la escena, X, Y (horizontales) y Z (vertical), se consideran perpendiculares entre sí (una escena Manhattan); el suelo es el plano Z = 0.</translation>
     </message>
     <message>
         <source>integrity</source>
-        <translation type="unfinished"></translation>
+        <translation>integridad</translation>
     </message>
     <message>
         <source>Photogrammetric measurement report</source>
-        <translation type="unfinished"></translation>
+        <translation>Informe pericial de medición fotogramétrica</translation>
     </message>
     <message>
         <source>the image file is the one the project was made with</source>
-        <translation type="unfinished"></translation>
+        <translation>el archivo de imagen es aquel con el que se hizo el proyecto</translation>
     </message>
     <message>
         <source>FAILED: see the box above and the warnings</source>
-        <translation type="unfinished"></translation>
+        <translation>FALLIDA: véanse el recuadro superior y los avisos</translation>
     </message>
     <message>
         <source>Signature</source>
-        <translation type="unfinished"></translation>
+        <translation>Firma</translation>
     </message>
     <message>
         <source>Date</source>
-        <translation type="unfinished"></translation>
+        <translation>Fecha</translation>
     </message>
     <message>
         <source>The principal point was given by the user and held fixed.</source>
-        <translation type="unfinished"></translation>
+        <translation>El punto principal lo indicó el usuario y se mantuvo fijo.</translation>
     </message>
     <message>
         <source>the camera is not known</source>
-        <translation type="unfinished"></translation>
+        <translation>la cámara no es conocida</translation>
     </message>
     <message>
         <source>left</source>
-        <translation type="unfinished"></translation>
+        <translation>izquierdo</translation>
     </message>
     <message>
         <source>right</source>
-        <translation type="unfinished"></translation>
+        <translation>derecho</translation>
     </message>
     <message>
         <source>unit</source>
-        <translation type="unfinished"></translation>
+        <translation>unidad</translation>
     </message>
     <message>
         <source>error</source>
-        <translation type="unfinished"></translation>
+        <translation>error</translation>
     </message>
     <message>
         <source>warning</source>
-        <translation type="unfinished"></translation>
+        <translation>aviso</translation>
     </message>
     <message>
         <source>X lines</source>
-        <translation type="unfinished"></translation>
+        <translation>líneas X</translation>
     </message>
     <message>
         <source>Y lines</source>
-        <translation type="unfinished"></translation>
+        <translation>líneas Y</translation>
     </message>
     <message>
         <source>Z lines</source>
-        <translation type="unfinished"></translation>
+        <translation>líneas Z</translation>
     </message>
     <message>
         <source>measurement</source>
-        <translation type="unfinished"></translation>
+        <translation>medición</translation>
     </message>
     <message>
         <source>reference (dashed)</source>
-        <translation type="unfinished"></translation>
+        <translation>referencia (discontinua)</translation>
     </message>
     <message>
         <source>point (white ring)</source>
-        <translation type="unfinished"></translation>
+        <translation>punto (anillo blanco)</translation>
     </message>
     <message>
         <source>Case</source>
-        <translation type="unfinished"></translation>
+        <translation>Caso</translation>
     </message>
     <message>
         <source>Examiner</source>
-        <translation type="unfinished"></translation>
+        <translation>Perito</translation>
     </message>
     <message>
         <source>Organisation</source>
-        <translation type="unfinished"></translation>
+        <translation>Organismo</translation>
     </message>
     <message>
         <source>Date and time</source>
-        <translation type="unfinished"></translation>
+        <translation>Fecha y hora</translation>
     </message>
     <message>
         <source>Program</source>
-        <translation type="unfinished"></translation>
+        <translation>Programa</translation>
     </message>
     <message>
         <source>Image file</source>
-        <translation type="unfinished"></translation>
+        <translation>Archivo de imagen</translation>
     </message>
     <message>
         <source>Image size</source>
-        <translation type="unfinished"></translation>
+        <translation>Tamaño de la imagen</translation>
     </message>
     <message>
         <source>SHA-256 (recorded)</source>
-        <translation type="unfinished"></translation>
+        <translation>SHA-256 (registrado)</translation>
     </message>
     <message>
         <source>SHA-256 (found)</source>
-        <translation type="unfinished"></translation>
+        <translation>SHA-256 (encontrado)</translation>
     </message>
     <message>
         <source>Integrity</source>
-        <translation type="unfinished"></translation>
+        <translation>Integridad</translation>
     </message>
     <message>
         <source>Warnings and problems</source>
-        <translation type="unfinished"></translation>
+        <translation>Avisos y problemas</translation>
     </message>
     <message>
         <source>Measurements</source>
-        <translation type="unfinished"></translation>
+        <translation>Mediciones</translation>
     </message>
     <message>
         <source>image not available</source>
-        <translation type="unfinished"></translation>
+        <translation>imagen no disponible</translation>
     </message>
     <message>
         <source>Figure 1. The photograph with what was used</source>
-        <translation type="unfinished"></translation>
+        <translation>Figura 1. La fotografía con los elementos utilizados</translation>
     </message>
     <message>
         <source>Reference distances</source>
-        <translation type="unfinished"></translation>
+        <translation>Distancias de referencia</translation>
     </message>
     <message>
         <source>3-D points</source>
-        <translation type="unfinished"></translation>
+        <translation>Puntos 3D</translation>
     </message>
     <message>
         <source>Method and assumptions</source>
-        <translation type="unfinished"></translation>
+        <translation>Método e hipótesis</translation>
     </message>
     <message>
         <source>Reproducibility</source>
-        <translation type="unfinished"></translation>
+        <translation>Reproducibilidad</translation>
     </message>
     <message>
         <source>Project file</source>
-        <translation type="unfinished"></translation>
+        <translation>Archivo del proyecto</translation>
     </message>
     <message>
         <source>SHA-256 of the project file</source>
-        <translation type="unfinished"></translation>
+        <translation>SHA-256 del archivo del proyecto</translation>
     </message>
     <message>
         <source>Command that reproduces the numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>Orden que reproduce los resultados</translation>
     </message>
     <message>
         <source>Audit-log entry</source>
-        <translation type="unfinished"></translation>
+        <translation>Entrada del registro de auditoría</translation>
     </message>
     <message>
         <source>Attestation</source>
-        <translation type="unfinished"></translation>
+        <translation>Declaración del perito</translation>
     </message>
     <message>
         <source>Only two vanishing points were usable: the principal point is assumed at the centre of the image.</source>
-        <translation type="unfinished"></translation>
+        <translation>Solo se pudieron usar dos puntos de fuga: se supone el punto principal en el centro de la imagen.</translation>
     </message>
     <message>
         <source>The principal point was estimated as the orthocentre of the vanishing-point triangle; the pixels are assumed square, without skew.</source>
-        <translation type="unfinished"></translation>
+        <translation>El punto principal se estimó como el ortocentro del triángulo de los puntos de fuga; se suponen píxeles cuadrados, sin oblicuidad.</translation>
     </message>
     <message>
         <source>No lens distortion was entered: the lens is assumed free of distortion (k1 = k2 = 0).</source>
-        <translation type="unfinished"></translation>
+        <translation>No se introdujo distorsión del objetivo: se supone un objetivo sin distorsión (k1 = k2 = 0).</translation>
     </message>
     <message>
         <source>Legend:</source>
-        <translation type="unfinished"></translation>
+        <translation>Leyenda:</translation>
     </message>
     <message>
         <source>not recorded</source>
-        <translation type="unfinished"></translation>
+        <translation>no registrado</translation>
     </message>
     <message>
         <source>image not readable</source>
-        <translation type="unfinished"></translation>
+        <translation>imagen ilegible</translation>
     </message>
     <message>
         <source>Figure 2. The points of each measurement, zoomed</source>
-        <translation type="unfinished"></translation>
+        <translation>Figura 2. Los puntos de cada medición, ampliados</translation>
     </message>
     <message>
         <source>Vanishing points</source>
-        <translation type="unfinished"></translation>
+        <translation>Puntos de fuga</translation>
     </message>
     <message>
         <source>Repeated measurements</source>
-        <translation type="unfinished"></translation>
+        <translation>Mediciones repetidas</translation>
     </message>
     <message>
         <source>not known</source>
-        <translation type="unfinished"></translation>
+        <translation>desconocido</translation>
     </message>
     <message>
         <source>Lines extracted automatically</source>
-        <translation type="unfinished"></translation>
+        <translation>Líneas extraídas automáticamente</translation>
     </message>
     <message>
         <source>Appendix. Vanishing directions</source>
-        <translation type="unfinished"></translation>
+        <translation>Anexo. Direcciones de fuga</translation>
     </message>
     <message>
         <source>3-VP</source>
-        <translation type="unfinished"></translation>
+        <translation>3 puntos de fuga</translation>
     </message>
     <message>
         <source>2-VP</source>
-        <translation type="unfinished"></translation>
+        <translation>2 puntos de fuga</translation>
     </message>
     <message>
         <source>known intrinsics</source>
-        <translation type="unfinished"></translation>
+        <translation>parámetros internos conocidos</translation>
     </message>
     <message>
         <source>Horizon</source>
-        <translation type="unfinished"></translation>
+        <translation>Línea de horizonte</translation>
     </message>
     <message>
         <source>{date} {time} {zone} ({offset})</source>
-        <translation type="unfinished"></translation>
+        <translation>{date}, {time} {zone} ({offset})</translation>
     </message>
     <message>
         <source>Each point of a measurement in a window of 96 × 96 pixels of the photograph, enlarged three times without smoothing: the thin cross is the exact position where the point was placed, the orange lines the measurement&apos;s segments.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cada punto de una medición en una ventana de 96 × 96 píxeles de la fotografía, ampliada tres veces sin suavizado: la cruz fina es la posición exacta donde se colocó el punto; las líneas naranjas, los segmentos de la medición.</translation>
     </message>
     <message>
         <source>None: the photograph was verified and the solve reported no warnings or problems.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ninguno: la fotografía se verificó y el cálculo no indicó avisos ni problemas.</translation>
     </message>
     <message>
         <source>u, v: image position in pixels; X, Y, Z and their σ in metres (world frame, Z up, floor Z = 0).</source>
-        <translation type="unfinished"></translation>
+        <translation>u, v: posición en la imagen en píxeles; X, Y, Z y sus σ en metros (sistema de la escena, Z hacia arriba, suelo Z = 0).</translation>
     </message>
     <message>
         <source>Position in undistorted pixels with the σ and correlation of its 2 × 2 covariance. Covariance of each homogeneous unit vector (3 × 3, rows):</source>
-        <translation type="unfinished"></translation>
+        <translation>Posición en píxeles sin distorsión, con la σ y la correlación de su covarianza 2 × 2. Covarianza de cada vector unitario homogéneo (3 × 3, por filas):</translation>
     </message>
     <message>
         <source>Mean, standard deviation S, Student quantile t(n−1, 0.975) and the prediction half-width (1 + 1/n)^½ S t of the repeated takes; discrepancy = mean − reference value.</source>
-        <translation type="unfinished"></translation>
+        <translation>Media, desviación típica S, cuantil de Student t(n−1; 0,975) y semiamplitud de predicción (1 + 1/n)^½ S t de las tomas repetidas; discrepancia = media − valor de referencia.</translation>
     </message>
     <message>
         <source>I made the measurements in this report with the program, the photograph and the project file identified above, by the method and under the assumptions stated. The numbers can be reproduced with the command above.</source>
-        <translation type="unfinished"></translation>
+        <translation>Realicé las mediciones de este informe con el programa, la fotografía y el archivo del proyecto identificados arriba, por el método y con las hipótesis expuestas. Los resultados pueden reproducirse con la orden indicada arriba.</translation>
     </message>
     <message>
         <source>Single-image photogrammetry. Three families of parallel scene edges give three vanishing points (weighted least squares on homogeneous lines, robust reweighting); the camera&apos;s focal length and principal point follow from the vanishing points (self-calibration), its orientation from their directions. The camera position and the scale come from the reference distance(s) by Gauss–Markov least squares. Each measured point is the intersection of its image ray with a known plane or line (floor, wall, vertical through a point). Lens distortion is modelled by OpenCV&apos;s radial k1, k2. The standard deviation σ of every result is propagated to first order from the uncertainties of the vanishing points, the clicked points (σ = {sigma_px} px) and the reference lengths; the 95 % interval is value ± 1.96 σ. Values are given with σ to two significant digits and rounded to the same decimal.</source>
-        <translation type="unfinished"></translation>
+        <translation>Fotogrametría de imagen única. Tres familias de aristas paralelas de la escena dan tres puntos de fuga (mínimos cuadrados ponderados sobre rectas homogéneas, con reponderación robusta); la distancia focal y el punto principal de la cámara se deducen de los puntos de fuga (autocalibración), y su orientación de sus direcciones. La posición de la cámara y la escala se obtienen de la distancia o distancias de referencia por mínimos cuadrados de Gauss–Markov. Cada punto medido es la intersección de su rayo de imagen con un plano o una recta conocidos (suelo, pared, vertical por un punto). La distorsión del objetivo se modela con los coeficientes radiales k1, k2 de OpenCV. La desviación típica σ de cada resultado se propaga en primer orden a partir de las incertidumbres de los puntos de fuga, de los puntos marcados (σ = {sigma_px} px) y de las longitudes de referencia; el intervalo de confianza del 95 % es valor ± 1,96 σ. Los valores se dan con σ de dos cifras significativas y redondeados al mismo decimal.</translation>
     </message>
     <message>
         <source>The points are constrained as: {kinds}. Each constraint is an assumption about the scene (for example that a point lies on the floor).</source>
-        <translation type="unfinished"></translation>
+        <translation>Los puntos están restringidos así: {kinds}. Cada restricción es una hipótesis sobre la escena (por ejemplo, que un punto está en el suelo).</translation>
     </message>
     <message>
         <source>The focal length was given: {f} px.</source>
-        <translation type="unfinished"></translation>
+        <translation>La distancia focal era dato: {f} px.</translation>
     </message>
     <message>
         <source>The radial distortion was estimated from the lines: k1 = {k1}, k2 = {k2}.</source>
-        <translation type="unfinished"></translation>
+        <translation>La distorsión radial se estimó a partir de las líneas: k1 = {k1}; k2 = {k2}.</translation>
     </message>
     <message>
         <source>The radial distortion was given and taken as exact: k1 = {k1}, k2 = {k2}.</source>
-        <translation type="unfinished"></translation>
+        <translation>La distorsión radial era dato y se tomó como exacta: k1 = {k1}; k2 = {k2}.</translation>
     </message>
     <message>
         <source>The horizon is the line in the photograph at the height of the camera&apos;s eye: scene points on it are as high above the floor as the camera. Its position shows how the camera was tilted, its slope how the camera was rolled. Heights are counted in pixels downwards from the top row of pixels of the photograph (row 0).</source>
-        <translation type="unfinished"></translation>
+        <translation>La línea de horizonte es la recta de la fotografía a la altura del ojo de la cámara: los puntos de la escena situados sobre ella están a la misma altura sobre el suelo que la cámara. Su posición muestra la inclinación de la cámara; su pendiente, el giro de la cámara. Las alturas se cuentan en píxeles hacia abajo desde la fila superior de píxeles de la fotografía (fila 0).</translation>
     </message>
     <message>
         <source>The horizon is the line in the photograph at the height of the camera&apos;s eye: scene points on it are as high above the floor as the camera. Its position shows how the camera was tilted, its slope how the camera was rolled. Heights are counted in pixels downwards from the top row of pixels of the photograph (row 0) in the photograph corrected for lens distortion.</source>
-        <translation type="unfinished"></translation>
+        <translation>La línea de horizonte es la recta de la fotografía a la altura del ojo de la cámara: los puntos de la escena situados sobre ella están a la misma altura sobre el suelo que la cámara. Su posición muestra la inclinación de la cámara; su pendiente, el giro de la cámara. Las alturas se cuentan en píxeles hacia abajo desde la fila superior de píxeles de la fotografía (fila 0), en la fotografía corregida de la distorsión del objetivo.</translation>
     </message>
     <message>
         <source>The horizon&apos;s height at the edges of the photograph cannot be given: {reason}.</source>
-        <translation type="unfinished"></translation>
+        <translation>No puede darse la altura de la línea de horizonte en los bordes de la fotografía: {reason}.</translation>
     </message>
     <message>
         <source>At the {side} edge (column {u}) the horizon is at a height of {v} px.</source>
-        <translation type="unfinished"></translation>
+        <translation>En el borde {side} (columna {u}) la línea de horizonte está a una altura de {v} px.</translation>
     </message>
     <message>
         <source>At the {side} edge (column {u}) the horizon is at a height of {v} px, with a standard deviation of {s} px: with 95 % confidence it lies between {lo} px and {hi} px.</source>
-        <translation type="unfinished"></translation>
+        <translation>En el borde {side} (columna {u}) la línea de horizonte está a una altura de {v} px, con una desviación típica de {s} px: con una confianza del 95 % está entre {lo} px y {hi} px.</translation>
     </message>
     <message>
         <source>The horizon lies {position}: it is outside the photograph and was found by extending the lines of the scene.</source>
-        <translation type="unfinished"></translation>
+        <translation>La línea de horizonte queda {position}: está fuera de la fotografía y se halló prolongando las líneas de la escena.</translation>
     </message>
     <message>
         <source>No uncertainty can be given for these heights: {reason}.</source>
-        <translation type="unfinished"></translation>
+        <translation>No puede darse la incertidumbre de estas alturas: {reason}.</translation>
     </message>
     <message>
         <source>{where}: </source>
-        <translation type="unfinished"></translation>
+        <translation>{where}: </translation>
     </message>
     <message>
         <source>{w} × {h} px</source>
-        <translation type="unfinished"></translation>
+        <translation>{w} × {h} px</translation>
     </message>
     <message>
         <source>reference {length}</source>
-        <translation type="unfinished"></translation>
+        <translation>referencia {length}</translation>
     </message>
     <message>
         <source>Drawn where they were placed on the photograph. Only the vanishing lines kept by the fit are drawn ({kept} of {total}); every line, with its residual, is in the appendix.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dibujados donde se colocaron sobre la fotografía. Solo se dibujan las líneas de fuga conservadas por el ajuste ({kept} de {total}); todas las líneas, con su residuo, figuran en el anexo.</translation>
     </message>
     <message>
         <source>Labels left out to avoid overlaps: {names}.</source>
-        <translation type="unfinished"></translation>
+        <translation>Etiquetas omitidas para evitar solapamientos: {names}.</translation>
     </message>
     <message>
         <source>{n} labels were left out to avoid overlaps; every name and value is in the tables.</source>
-        <translation type="unfinished"></translation>
+        <translation>Se omitieron {n} etiquetas para evitar solapamientos; todos los nombres y valores figuran en las tablas.</translation>
     </message>
     <message>
         <source>Camera ({mode} calibration)</source>
-        <translation type="unfinished"></translation>
+        <translation>Cámara (calibración con {mode})</translation>
     </message>
     <message>
         <source>{axes} (the same on every run: fixed seed)</source>
-        <translation type="unfinished"></translation>
+        <translation>{axes} (iguales en cada ejecución: semilla fija)</translation>
     </message>
     <message>
         <source>Direction {axis}</source>
-        <translation type="unfinished"></translation>
+        <translation>Dirección {axis}</translation>
     </message>
     <message>
         <source>All {n} lines of direction {axis}, numbered as in the table; kept lines in colour, rejected ones dashed grey. Lengths and residuals (the distance of a line from the vanishing point&apos;s direction) in pixels; the weight is the line&apos;s weight in the final fit.</source>
-        <translation type="unfinished"></translation>
+        <translation>Las {n} líneas de la dirección {axis}, numeradas como en la tabla; las conservadas en color, las rechazadas en gris discontinuo. Longitudes y residuos (la distancia de una línea a la dirección del punto de fuga) en píxeles; el peso es el peso de la línea en el ajuste final.</translation>
     </message>
     <message>
         <source>{footer} · page {n} of {total}</source>
-        <translation type="unfinished"></translation>
+        <translation>{footer} · página {n} de {total}</translation>
     </message>
     <message>
         <source>--strict: {where}: {message}</source>
-        <translation type="unfinished"></translation>
+        <translation>--strict: {where}: {message}</translation>
     </message>
     <message>
         <source>floor (Z = 0)</source>
-        <translation type="unfinished"></translation>
+        <translation>suelo (Z = 0)</translation>
     </message>
     <message>
         <source>known coordinates</source>
-        <translation type="unfinished"></translation>
+        <translation>coordenadas conocidas</translation>
     </message>
     <message>
         <source>vertical through {through}</source>
-        <translation type="unfinished"></translation>
+        <translation>vertical por {through}</translation>
     </message>
     <message>
         <source>vertical plane through {through}</source>
-        <translation type="unfinished"></translation>
+        <translation>plano vertical por {through}</translation>
     </message>
     <message>
         <source>horizontal plane through {through}</source>
-        <translation type="unfinished"></translation>
+        <translation>plano horizontal por {through}</translation>
     </message>
     <message>
         <source>X as {through}</source>
-        <translation type="unfinished"></translation>
+        <translation>X igual que {through}</translation>
     </message>
     <message>
         <source>Y as {through}</source>
-        <translation type="unfinished"></translation>
+        <translation>Y igual que {through}</translation>
     </message>
     <message>
         <source>Z as {through}</source>
-        <translation type="unfinished"></translation>
+        <translation>Z igual que {through}</translation>
     </message>
     <message>
         <source>on the floor</source>
-        <translation type="unfinished"></translation>
+        <translation>en el suelo</translation>
     </message>
     <message>
         <source>at known coordinates</source>
-        <translation type="unfinished"></translation>
+        <translation>en coordenadas conocidas</translation>
     </message>
     <message>
         <source>on a vertical line through another point</source>
-        <translation type="unfinished"></translation>
+        <translation>en una vertical por otro punto</translation>
     </message>
     <message>
         <source>on a vertical plane through two points</source>
-        <translation type="unfinished"></translation>
+        <translation>en un plano vertical por dos puntos</translation>
     </message>
     <message>
         <source>on a horizontal plane through another point</source>
-        <translation type="unfinished"></translation>
+        <translation>en un plano horizontal por otro punto</translation>
     </message>
     <message>
         <source>at the X of another point</source>
-        <translation type="unfinished"></translation>
+        <translation>en la X de otro punto</translation>
     </message>
     <message>
         <source>at the Y of another point</source>
-        <translation type="unfinished"></translation>
+        <translation>en la Y de otro punto</translation>
     </message>
     <message>
         <source>at the height Z of another point</source>
-        <translation type="unfinished"></translation>
+        <translation>a la altura Z de otro punto</translation>
+    </message>
+    <message>
+        <source>principal point cx</source>
+        <translation>punto principal cx</translation>
+    </message>
+    <message>
+        <source>principal point cy</source>
+        <translation>punto principal cy</translation>
+    </message>
+    <message>
+        <source>radial distortion k1</source>
+        <translation>distorsión radial k1</translation>
+    </message>
+    <message>
+        <source>radial distortion k2</source>
+        <translation>distorsión radial k2</translation>
+    </message>
+    <message>
+        <source>axis</source>
+        <translation>acimut</translation>
+    </message>
+    <message>
+        <source>tilt</source>
+        <translation>inclinación</translation>
+    </message>
+    <message>
+        <source>swing</source>
+        <translation>giro</translation>
     </message>
     <message>
         <source>label</source>
-        <translation type="unfinished"></translation>
+        <translation>etiqueta</translation>
     </message>
     <message>
         <source>id</source>
-        <translation type="unfinished"></translation>
+        <translation>id</translation>
     </message>
     <message>
         <source>kind</source>
-        <translation type="unfinished"></translation>
+        <translation>tipo</translation>
     </message>
     <message>
         <source>value</source>
-        <translation type="unfinished"></translation>
+        <translation>valor</translation>
     </message>
     <message>
         <source>σ</source>
-        <translation type="unfinished"></translation>
+        <translation>σ</translation>
     </message>
     <message>
         <source>95 % interval</source>
-        <translation type="unfinished"></translation>
+        <translation>IC 95 %</translation>
     </message>
     <message>
         <source>warnings</source>
-        <translation type="unfinished"></translation>
+        <translation>avisos</translation>
     </message>
     <message>
         <source>point</source>
-        <translation type="unfinished"></translation>
+        <translation>punto</translation>
     </message>
     <message>
         <source>constraint</source>
-        <translation type="unfinished"></translation>
+        <translation>restricción</translation>
     </message>
     <message>
         <source>image u, v (px)</source>
-        <translation type="unfinished"></translation>
+        <translation>imagen u, v (px)</translation>
     </message>
     <message>
         <source>X ± σ (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>X ± σ (m)</translation>
     </message>
     <message>
         <source>Y ± σ (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Y ± σ (m)</translation>
     </message>
     <message>
         <source>Z ± σ (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Z ± σ (m)</translation>
     </message>
     <message>
         <source>between</source>
-        <translation type="unfinished"></translation>
+        <translation>entre</translation>
     </message>
     <message>
         <source>length</source>
-        <translation type="unfinished"></translation>
+        <translation>longitud</translation>
     </message>
     <message>
         <source>source</source>
-        <translation type="unfinished"></translation>
+        <translation>fuente</translation>
     </message>
     <message>
         <source>given</source>
-        <translation type="unfinished"></translation>
+        <translation>dato</translation>
     </message>
     <message>
         <source>parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>parámetro</translation>
     </message>
     <message>
         <source>how obtained</source>
-        <translation type="unfinished"></translation>
+        <translation>cómo se obtuvo</translation>
     </message>
     <message>
         <source>direction</source>
-        <translation type="unfinished"></translation>
+        <translation>dirección</translation>
     </message>
     <message>
         <source>x</source>
-        <translation type="unfinished"></translation>
+        <translation>x</translation>
     </message>
     <message>
         <source>y</source>
-        <translation type="unfinished"></translation>
+        <translation>y</translation>
     </message>
     <message>
         <source>σ x</source>
-        <translation type="unfinished"></translation>
+        <translation>σ x</translation>
     </message>
     <message>
         <source>σ y</source>
-        <translation type="unfinished"></translation>
+        <translation>σ y</translation>
     </message>
     <message>
         <source>correlation</source>
-        <translation type="unfinished"></translation>
+        <translation>correlación</translation>
     </message>
     <message>
         <source>lines kept</source>
-        <translation type="unfinished"></translation>
+        <translation>líneas conservadas</translation>
     </message>
     <message>
         <source>σ₀ (px)</source>
-        <translation type="unfinished"></translation>
+        <translation>σ₀ (px)</translation>
     </message>
     <message>
         <source>line</source>
-        <translation type="unfinished"></translation>
+        <translation>línea</translation>
     </message>
     <message>
         <source>residual</source>
-        <translation type="unfinished"></translation>
+        <translation>residuo</translation>
     </message>
     <message>
         <source>weight</source>
-        <translation type="unfinished"></translation>
+        <translation>peso</translation>
     </message>
     <message>
         <source>used</source>
-        <translation type="unfinished"></translation>
+        <translation>usada</translation>
     </message>
     <message>
         <source>n</source>
-        <translation type="unfinished"></translation>
+        <translation>n</translation>
     </message>
     <message>
         <source>mean</source>
-        <translation type="unfinished"></translation>
+        <translation>media</translation>
     </message>
     <message>
         <source>S</source>
-        <translation type="unfinished"></translation>
+        <translation>S</translation>
     </message>
     <message>
         <source>t</source>
-        <translation type="unfinished"></translation>
+        <translation>t</translation>
     </message>
     <message>
         <source>half-width</source>
-        <translation type="unfinished"></translation>
+        <translation>semiamplitud</translation>
     </message>
     <message>
         <source>discrepancy</source>
-        <translation type="unfinished"></translation>
+        <translation>discrepancia</translation>
     </message>
     <message>
         <source>not computed (see the warnings)</source>
-        <translation type="unfinished"></translation>
+        <translation>no calculado (véanse los avisos)</translation>
     </message>
     <message>
         <source>not recorded in the project</source>
-        <translation type="unfinished"></translation>
+        <translation>no consta en el proyecto</translation>
     </message>
     <message>
         <source>held</source>
-        <translation type="unfinished"></translation>
+        <translation>fijado</translation>
     </message>
     <message>
         <source>estimated</source>
-        <translation type="unfinished"></translation>
+        <translation>estimado</translation>
     </message>
     <message>
         <source>focal length f</source>
-        <translation type="unfinished"></translation>
+        <translation>distancia focal f</translation>
     </message>
     <message>
         <source>held at the image centre</source>
-        <translation type="unfinished"></translation>
+        <translation>fijado en el centro de la imagen</translation>
     </message>
     <message>
         <source>unknown: no scale</source>
-        <translation type="unfinished"></translation>
+        <translation>desconocido: sin escala</translation>
     </message>
     <message>
         <source>at infinity</source>
-        <translation type="unfinished"></translation>
+        <translation>en el infinito</translation>
     </message>
     <message>
         <source>held at 0</source>
-        <translation type="unfinished"></translation>
+        <translation>fijado en 0</translation>
     </message>
     <message>
         <source>given (exact)</source>
-        <translation type="unfinished"></translation>
+        <translation>dato (exacto)</translation>
     </message>
     <message>
         <source>assumed 0</source>
-        <translation type="unfinished"></translation>
+        <translation>supuesto 0</translation>
     </message>
     <message>
         <source>yes</source>
-        <translation type="unfinished"></translation>
+        <translation>sí</translation>
     </message>
     <message>
         <source>rejected</source>
-        <translation type="unfinished"></translation>
+        <translation>rechazada</translation>
     </message>
     <message>
         <source>distance</source>
-        <translation type="unfinished"></translation>
+        <translation>distancia</translation>
     </message>
     <message>
         <source>height</source>
-        <translation type="unfinished"></translation>
+        <translation>altura</translation>
     </message>
     <message>
         <source>area</source>
-        <translation type="unfinished"></translation>
+        <translation>área</translation>
     </message>
     <message>
         <source>angle</source>
-        <translation type="unfinished"></translation>
+        <translation>ángulo</translation>
     </message>
     <message>
         <source>{u}, {v}</source>
-        <translation type="unfinished"></translation>
+        <translation>{u}; {v}</translation>
     </message>
     <message>
         <source>camera centre {axis}</source>
-        <translation type="unfinished"></translation>
+        <translation>centro de la cámara {axis}</translation>
     </message>
     <message>
         <source>{axis}: [{cells}]</source>
-        <translation type="unfinished"></translation>
+        <translation>{axis}: [{cells}]</translation>
     </message>
 </context>
 <context>
     <name>units</name>
     <message>
         <source>metre</source>
-        <translation type="unfinished"></translation>
+        <translation>metro</translation>
     </message>
     <message>
         <source>metres</source>
-        <translation type="unfinished"></translation>
+        <translation>metros</translation>
     </message>
     <message>
         <source>square metre</source>
-        <translation type="unfinished"></translation>
+        <translation>metro cuadrado</translation>
     </message>
     <message>
         <source>square metres</source>
-        <translation type="unfinished"></translation>
+        <translation>metros cuadrados</translation>
     </message>
     <message>
         <source>degree</source>
-        <translation type="unfinished"></translation>
+        <translation>grado</translation>
     </message>
     <message>
         <source>degrees</source>
-        <translation type="unfinished"></translation>
+        <translation>grados</translation>
     </message>
     <message>
         <source>pixel</source>
-        <translation type="unfinished"></translation>
+        <translation>píxel</translation>
     </message>
     <message>
         <source>pixels</source>
-        <translation type="unfinished"></translation>
+        <translation>píxeles</translation>
     </message>
     <message>
         <source>[{lo}, {hi}]</source>
-        <translation type="unfinished"></translation>
+        <translation>[{lo}; {hi}]</translation>
     </message>
 </context>
 </TS>

@@ -14,7 +14,7 @@ from collections.abc import Iterable
 from functools import cache
 
 from ..core.problems import Problem
-from .translate import QT_TRANSLATE_NOOP, translate
+from .translate import QT_TRANSLATE_NOOP, decimal_text, translate
 
 # the image is not the one recorded, or cannot be checked against it
 INTEGRITY_CODES = (
@@ -97,7 +97,342 @@ MESSAGES = (
     IMAGE_UNREADABLE,
     SHA256_MISSING,
     SHA256_MISMATCH,
+    # the core's and the io layer's messages (values in braces), and the horizon's positions
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "a line has zero length (both endpoints at the same place)",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "a reference distance joins two coincident points",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "a vanishing point needs at least 2 lines, got {value}",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "all lines of this direction lie on one image line; the vanishing point is undetermined",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "an angle needs two segments of non-zero length",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "an angle takes 3 points (vertex in the middle) or 4 (two segments)",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "an area needs at least 3 points",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "at least two vanishing directions with two or more lines each are needed to calibrate "
+        "the camera",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "automatic lines: {message}",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'control point "{pid}" has no known xyz',
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "direction {a} has only one line; a vanishing point needs two",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "estimated from the straightness of the longest edges alone",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "every horizontal vanishing point is at infinity along the horizon: its height is not "
+        "fixed",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'face "{id}" has no points',
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'face "{id}": point "{pid}" has no 3-D position',
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'face "{name}" is not entirely in front of the camera',
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'face "{name}" needs at least 3 vertices',
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'face "{name}": its vertices are collinear',
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'face "{name}": its vertices are not on one plane (a vertex is {value} mm off the '
+        "best plane)",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'face skipped: the recorded face "{fid}" is no longer proposed by the solution (its '
+        "points moved or were removed)",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "face skipped: {err}",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "fewer than two directions are supported by at least 2 segments of {support_length_px} "
+        "px or more; the lines found do not fix a camera",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "fewer than two directions were found; the camera cannot be calibrated",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "k1 = {k1} (sigma {sigma_k1}) left at 0: the lines agree less with a Manhattan frame "
+        "once corrected (score {score} -> {score2})",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "k1 = {k1} (sigma {sk1}) from the straightness of the longest edges is not significant "
+        "or implausible ({value} % at the image corner); left at 0",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "k1 = {k1} (sigma {sk1}) is not significant or implausible ({value} % at the image "
+        "corner); left at 0",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "k1 = {k1} ± {sk1} ({told}) from {n_segments} segments of the photo along the drawn "
+        "lines; k2 = 0",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'measurement "{id}" ({kind}) has {value} points',
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "no covariance is known",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "no lines for {value} and the image cannot be read to extract them",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "no lines found automatically for {value}",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "no lines found for direction {ax}",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "no reference distance (or two control points): position and scale are unknown",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "no reference distance: the camera position, the points and all lengths, heights and "
+        "areas are unknown (angles are still measured)",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "no three orthogonal directions could be formed from the segments",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "only {value} straight segments longer than {min_length_px} px were found; at least 6 "
+        "are needed",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "only {value} straight segments were found; at least 6 are needed",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'point "{bad}" is (almost) at the horizon of its plane or parallel to it: its '
+        "position is undetermined and it is left out",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'point "{pid}" refers to an unknown point "{q}"',
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'point "{pid}" would lie behind the camera',
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'point "{pid}" would lie behind the camera on its plane (for a floor point: it is '
+        "above the horizon)",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'point "{pid}": the two points of its wall are on one vertical line',
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'point "{pid}": unknown constraint "{on}"',
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "reference {value} has a length of {length} m; it must be positive",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the analysis broke down numerically ({name}: {e})",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the camera profile {path} is not found; the values recorded in the project are used",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the camera profile {path} is not the one the project was made with (SHA-256 {found} "
+        "found, {sha256} recorded); the values recorded in the project are used",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the camera's horizon (from its focal length, which assumes X and Y are orthogonal) and"
+        " the line through the horizontal vanishing points given the vertical disagree by "
+        "{value} px at the photo's edges (confidence {confidence}): the streets or walls taken "
+        "as X and Y may not be at right angles, or a direction is wrong; the focal length and "
+        "the camera angles rest on that assumption, and the horizon's interval has been widened"
+        " to cover the disagreement",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the extraction was cancelled",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the horizon is (nearly) vertical in the photo or at infinity (the camera is rolled by "
+        "about 90 degrees or looks straight up or down): it does not cross the left and right "
+        "edges at a defined height",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the horizontal vanishing points do not lie on one horizon within their σ (confidence "
+        "{p_fit}; the furthest, {name}, is {value} σ off): some lines taken as horizontal are "
+        "not (a sloping road or roof, a wrong direction); the horizon's interval has been "
+        "widened to cover the scatter",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the image is (nearly) uniform: there are no edges to find",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the image is {W}x{H} px; at least {MIN_IMAGE_SIDE} px a side is needed",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the image is {width}x{height} pixels but the project recorded {width2}x{height2}; the "
+        "recorded size is used",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the image size must be positive",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the lines do not fix a vanishing point",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the lines do not fix a vanishing point (singular normal equations)",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the lines lost a vanishing point",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the lines of direction {a} disagree by {rms_px} px RMS around their vanishing point; "
+        "check for lines of another direction",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the lines of {ax} alone put its vanishing point {dev} deg away from the direction "
+        "orthogonal to the other two; the latter is used, with its σ widened",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the orientation needs at least two vanishing points",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the point constraints form a cycle: {cyc}",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the propagated covariance is not finite",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'the ray of point "{pid}" is parallel to its plane',
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'the ray of point "{pid}" is vertical: no height can be read',
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the references and control points do not fix the camera position",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the segments do not show two or more orthogonal directions",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the straightness of the longest edges suggested k1 = {k1} (sigma {sigma_k1}), but the "
+        "lines of the frame found after that correction do not confirm it; left at 0",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "too little evidence: {value} long segments with edge points (need {PLUMB_MIN_LINES})",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "too little evidence: {value} segments with edge points in {value2} direction(s) (need "
+        "{min_lines} in 2)",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "within its uncertainty the horizon could be vertical in the photo or at infinity (σ of"
+        " the cosine between the image's vertical and the scene's is {value} % of its value): a"
+        " first-order σ of its heights would mislead",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "{n_out} line(s) of direction {a} were rejected as outliers",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "above the image",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "below the image",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "crosses the image",
+    ),
 )
+
+
+_NUMBER = re.compile(r"[-+]?\d+\.\d+")
 
 
 @cache
@@ -115,8 +450,11 @@ def message_text(message: str) -> str:
     for template in MESSAGES:
         m = _pattern(template).match(message)
         if m is not None:
+            values = {
+                k: decimal_text(v) if _NUMBER.fullmatch(v) else v for k, v in m.groupdict().items()
+            }
             try:
-                return translate("Problems", template).format(**m.groupdict())
+                return translate("Problems", template).format(**values)
             except (KeyError, IndexError, ValueError):
                 return message
     return translate("Problems", message)

@@ -118,6 +118,13 @@ KIND_TEXT = {
 # written out for pyside6-lupdate, which sees only literal calls (tests/app/test_report.py
 # checks that this list is complete).
 _FOR_LUPDATE = (
+    QT_TRANSLATE_NOOP("report", "principal point cx"),
+    QT_TRANSLATE_NOOP("report", "principal point cy"),
+    QT_TRANSLATE_NOOP("report", "radial distortion k1"),
+    QT_TRANSLATE_NOOP("report", "radial distortion k2"),
+    QT_TRANSLATE_NOOP("report", "axis"),
+    QT_TRANSLATE_NOOP("report", "tilt"),
+    QT_TRANSLATE_NOOP("report", "swing"),
     QT_TRANSLATE_NOOP("report", "label"),
     QT_TRANSLATE_NOOP("report", "id"),
     QT_TRANSLATE_NOOP("report", "kind"),

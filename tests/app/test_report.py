@@ -150,7 +150,8 @@ def test_every_string_goes_through_the_translation_hook(solved):
     finally:
         translate.set_translator(None)
     assert ">Mediciones</h2>" in c.html and "página {n} de {total}" in c.page_text
-    assert set(seen) <= {"report", "units"} and len(seen) > 100
+    # the report's words, units, dates and the problems' messages (translated at display)
+    assert set(seen) <= {"report", "units", "Dates", "Problems"} and len(seen) > 100
     assert translate.translate("report", "Measurements") == "Measurements"  # restored
 
 
