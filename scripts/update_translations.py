@@ -73,13 +73,27 @@ def untranslated(ts: Path) -> list[str]:
     return out
 
 
+def messages(ts: Path) -> set[tuple[str, str, str]]:
+    """(context, source, disambiguation) of every message of ``ts``."""
+    return {
+        (ctx.findtext("name") or "", m.findtext("source") or "", m.findtext("comment") or "")
+        for ctx in ET.parse(ts).getroot().iter("context")
+        for m in ctx.iter("message")
+    }
+
+
 def check(lang: str) -> list[str]:
+    """What is wrong with the shipped translation of ``lang``: texts of the code it lacks or
+    has unfinished, texts it has that the code no longer uses (obsolete)."""
     shipped = I18N / f"sv3dvision_{lang}.ts"
     with tempfile.TemporaryDirectory() as tmp:
         copy = Path(tmp) / shipped.name
         shutil.copy(shipped, copy)
         lupdate(copy, lang)
-        return untranslated(copy)
+        gone = messages(shipped) - messages(copy)
+        return untranslated(shipped) + untranslated(copy) + [
+            f"{c}: {s!r} (obsolete: no longer in the code)" for c, s, _ in sorted(gone)
+        ]
 
 
 def main(argv: list[str]) -> int:

@@ -92,6 +92,10 @@
         <translation>Mediciones en CSV (.csv)…</translation>
     </message>
     <message>
+        <source>Measurements as CSV, local number format (.csv)…</source>
+        <translation>Mediciones en CSV, formato numérico local (coma decimal, «;») (.csv)…</translation>
+    </message>
+    <message>
         <source>Whole solution as JSON (.json)…</source>
         <translation>Solución completa en JSON (.json)…</translation>
     </message>

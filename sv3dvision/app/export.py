@@ -89,10 +89,12 @@ def export_contents(
     if fmt in TABLE_FORMATS:
         from ..io.export_tables import csv_files, json_files
 
-        files = (
-            csv_files(solution, base) if fmt == "csv" else json_files(solution, base, input_info)
-        )
-        return files, []
+        if fmt == "json":
+            return json_files(solution, base, input_info), []
+        # level "locale": the user's decimal separator (";" between cells when it is ",")
+        from .translate import decimal_point
+
+        return csv_files(solution, base, decimal_point() if level == "locale" else "."), []
     level = level or "textured"
     if level not in LEVELS:
         raise ExportRefused(f"level {level!r}: must be one of {', '.join(LEVELS)}")

@@ -5,6 +5,11 @@ decimal separator whatever the locale): ``id, kind, points, value, sigma, ci95_l
 ci95_high, unit``; ``points`` joins the point ids with ``;``; unknown values are empty.
 Full precision (repr of the float): rounding is for the reader, not for the file.
 
+The locale's form (``decimal_point=","``, the GUI's "local number format" entry, for a
+spreadsheet set to Spanish): the same columns separated by ``;``, numbers with a decimal
+comma, and a first line ``sep=;`` that states the separator (spreadsheets read it and do not
+show it). The default, neutral form has no such line.
+
 Formula injection: a spreadsheet runs a cell that starts with ``=``, ``+``, ``-``, ``@``,
 a tab or a carriage return as a formula (``=HYPERLINK(...)`` as a point name). Every *text*
 cell (ids, labels, point names, kinds, units) starting with one of them is written with a
@@ -44,7 +49,7 @@ def neutralise_cell(text: str) -> str:
     return "'" + text if text.startswith(FORMULA_STARTS) else text
 
 
-def _cell(x: object) -> str:
+def _cell(x: object, decimal_point: str = ".") -> str:
     if x is None:
         return ""
     if isinstance(x, str):
@@ -54,20 +59,27 @@ def _cell(x: object) -> str:
     if isinstance(x, numbers.Integral):
         return str(int(x))
     if isinstance(x, numbers.Real):  # numpy scalars too; repr(np.float64) is not the number
-        return repr(float(x))
+        return repr(float(x)).replace(".", decimal_point)
     return neutralise_cell(str(x))
 
 
 def csv_table(
-    header: Sequence[object], rows: Iterable[Sequence[object]], lineterminator: str = "\r\n"
+    header: Sequence[object],
+    rows: Iterable[Sequence[object]],
+    lineterminator: str = "\r\n",
+    decimal_point: str = ".",
 ) -> str:
     """CSV text (RFC 4180 quoting) of ``header`` and ``rows``: numbers in full precision,
-    None empty, text cells neutralised against formula injection (:func:`neutralise_cell`)."""
+    None empty, text cells neutralised against formula injection (:func:`neutralise_cell`).
+    ``decimal_point=","``: the locale's form (``sep=;`` first, ``;`` between cells)."""
     buf = io.StringIO()
-    w = csv.writer(buf, lineterminator=lineterminator)
+    delimiter = "," if decimal_point == "." else ";"
+    if delimiter != ",":
+        buf.write(f"sep={delimiter}{lineterminator}")
+    w = csv.writer(buf, lineterminator=lineterminator, delimiter=delimiter)
     w.writerow([_cell(h) for h in header])
     for row in rows:
-        w.writerow([_cell(c) for c in row])
+        w.writerow([_cell(c, decimal_point) for c in row])
     return buf.getvalue()
 
 
@@ -75,7 +87,7 @@ def _float(x: float | None) -> float | None:
     return None if x is None else float(x)
 
 
-def measurements_csv(solution: Solution) -> str:
+def measurements_csv(solution: Solution, decimal_point: str = ".") -> str:
     rows = []
     for m in solution.measurements:
         lo, hi = m.ci95 if m.ci95 is not None else (None, None)
@@ -91,7 +103,7 @@ def measurements_csv(solution: Solution) -> str:
                 m.unit,
             ]
         )
-    return csv_table(CSV_COLUMNS, rows)
+    return csv_table(CSV_COLUMNS, rows, decimal_point=decimal_point)
 
 
 def solution_json(solution: Solution, input_info: dict[str, Any] | None = None) -> str:
@@ -101,8 +113,10 @@ def solution_json(solution: Solution, input_info: dict[str, Any] | None = None) 
     return dumps_finite(out)
 
 
-def csv_files(solution: Solution, path: str | os.PathLike[str]) -> list[tuple[Path, bytes]]:
-    return [(Path(path), measurements_csv(solution).encode("utf-8"))]
+def csv_files(
+    solution: Solution, path: str | os.PathLike[str], decimal_point: str = "."
+) -> list[tuple[Path, bytes]]:
+    return [(Path(path), measurements_csv(solution, decimal_point).encode("utf-8"))]
 
 
 def json_files(

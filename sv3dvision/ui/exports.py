@@ -60,6 +60,12 @@ EXPORTS = (
     (QT_TRANSLATE_NOOP("Exports", "PLY (.ply)…"), "ply", "shaded", "PLY (*.ply)"),
     (QT_TRANSLATE_NOOP("Exports", "Measurements as CSV (.csv)…"), "csv", None, "CSV (*.csv)"),
     (
+        QT_TRANSLATE_NOOP("Exports", "Measurements as CSV, local number format (.csv)…"),
+        "csv",
+        "locale",  # the decimal separator of the language in use (app.translate)
+        "CSV (*.csv)",
+    ),
+    (
         QT_TRANSLATE_NOOP("Exports", "Whole solution as JSON (.json)…"),
         "json",
         None,
