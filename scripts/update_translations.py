@@ -91,9 +91,11 @@ def check(lang: str) -> list[str]:
         shutil.copy(shipped, copy)
         lupdate(copy, lang)
         gone = messages(shipped) - messages(copy)
-        return untranslated(shipped) + untranslated(copy) + [
-            f"{c}: {s!r} (obsolete: no longer in the code)" for c, s, _ in sorted(gone)
-        ]
+        return (
+            untranslated(shipped)
+            + untranslated(copy)
+            + [f"{c}: {s!r} (obsolete: no longer in the code)" for c, s, _ in sorted(gone)]
+        )
 
 
 def main(argv: list[str]) -> int:

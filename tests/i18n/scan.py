@@ -31,24 +31,84 @@ WRAPPERS = {"translate", "QT_TRANSLATE_NOOP", "QT_TR_NOOP", "tr", "_t", "_c"}
 # methods and constructors whose string arguments the user reads
 TEXT_SINKS = {
     # widgets and actions
-    "setText", "setToolTip", "setStatusTip", "setWhatsThis", "setWindowTitle",
-    "setPlaceholderText", "setSuffix", "setPrefix", "setSpecialValueText", "setTitle",
-    "setLabelText", "setHorizontalHeaderLabels", "setVerticalHeaderLabels", "setHeaderLabels",
-    "setTabText", "setItemText", "setInformativeText", "setDetailedText", "setButtonText",
-    "addMenu", "addAction", "addItem", "addItems", "addTab", "insertItem", "addButton",
-    "addRow", "setWindowIconText", "setAccessibleName", "setAccessibleDescription",
-    "showMessage", "setFormat", "setCancelButtonText", "setNameFilter", "setNameFilters",
-    "QLabel", "QPushButton", "QCheckBox", "QRadioButton", "QGroupBox", "QAction",
-    "QToolButton", "QDockWidget", "QMenu", "QTableWidgetItem", "QTreeWidgetItem",
-    "QListWidgetItem", "QStandardItem", "QProgressDialog", "QMessageBox", "QCommandLinkButton",
+    "setText",
+    "setToolTip",
+    "setStatusTip",
+    "setWhatsThis",
+    "setWindowTitle",
+    "setPlaceholderText",
+    "setSuffix",
+    "setPrefix",
+    "setSpecialValueText",
+    "setTitle",
+    "setLabelText",
+    "setHorizontalHeaderLabels",
+    "setVerticalHeaderLabels",
+    "setHeaderLabels",
+    "setTabText",
+    "setItemText",
+    "setInformativeText",
+    "setDetailedText",
+    "setButtonText",
+    "addMenu",
+    "addAction",
+    "addItem",
+    "addItems",
+    "addTab",
+    "insertItem",
+    "addButton",
+    "addRow",
+    "setWindowIconText",
+    "setAccessibleName",
+    "setAccessibleDescription",
+    "showMessage",
+    "setFormat",
+    "setCancelButtonText",
+    "setNameFilter",
+    "setNameFilters",
+    "QLabel",
+    "QPushButton",
+    "QCheckBox",
+    "QRadioButton",
+    "QGroupBox",
+    "QAction",
+    "QToolButton",
+    "QDockWidget",
+    "QMenu",
+    "QTableWidgetItem",
+    "QTreeWidgetItem",
+    "QListWidgetItem",
+    "QStandardItem",
+    "QProgressDialog",
+    "QMessageBox",
+    "QCommandLinkButton",
     # static dialogs
-    "critical", "warning", "information", "question", "about",
-    "getText", "getItem", "getDouble", "getInt", "getOpenFileName", "getSaveFileName",
-    "getExistingDirectory", "getOpenFileNames",
+    "critical",
+    "warning",
+    "information",
+    "question",
+    "about",
+    "getText",
+    "getItem",
+    "getDouble",
+    "getInt",
+    "getOpenFileName",
+    "getSaveFileName",
+    "getExistingDirectory",
+    "getOpenFileNames",
     # the window's own message helpers
-    "error", "status", "set_status", "show_status", "notify", "banner", "set_banner",
+    "error",
+    "status",
+    "set_status",
+    "show_status",
+    "notify",
+    "banner",
+    "set_banner",
     # painting text on the canvas and in the 3-D view
-    "drawText", "add_text", "add_point_labels", "addText",
+    "drawText",
+    "add_text",
+    "add_point_labels",
+    "addText",
 }
 # keyword arguments that are not text for people
 NOT_TEXT_KEYWORDS = {"shortcut", "objectName", "name", "key", "icon", "font_family", "color"}
@@ -86,8 +146,10 @@ def _literals(node: ast.AST):
             if isinstance(v, ast.FormattedValue):
                 yield from _literals(v.value)
         return
-    if isinstance(node, ast.Call) and _call_name(node) in ("format", "join") and isinstance(
-        node.func, ast.Attribute
+    if (
+        isinstance(node, ast.Call)
+        and _call_name(node) in ("format", "join")
+        and isinstance(node.func, ast.Attribute)
     ):
         # "...".format(x): the template is text, its arguments may carry more
         yield from _literals(node.func.value)
