@@ -33,6 +33,8 @@ from PySide6.QtCore import (
     QSettings,
     QTranslator,
 )
+from PySide6.QtGui import QAction, QActionGroup
+from PySide6.QtWidgets import QMenu, QWidget
 
 from ..app.translate import QT_TRANSLATE_NOOP, set_number_format, set_translator, translate
 
@@ -164,12 +166,10 @@ def install(lang: str, app: QCoreApplication | None = None) -> str:
     return lang
 
 
-def add_language_menu(menu, settings: QSettings, parent=None):
+def add_language_menu(menu: QMenu, settings: QSettings, parent: QWidget | None = None) -> QMenu:
     """A "Language" submenu of ``menu``: the system's language or one we ship; the choice
     is saved in ``settings`` and takes effect on the next start (said in the status tip and
     in a message)."""
-    from PySide6.QtGui import QAction, QActionGroup
-
     sub = menu.addMenu(translate("Language", "&Language"))
     group = QActionGroup(sub)
     current = str(settings.value(SETTINGS_KEY, "") or "")
@@ -182,7 +182,7 @@ def add_language_menu(menu, settings: QSettings, parent=None):
         group.addAction(act)
         sub.addAction(act)
 
-    def chosen(act) -> None:
+    def chosen(act: QAction) -> None:
         settings.setValue(SETTINGS_KEY, act.data())
         status = getattr(parent, "statusBar", None)
         if callable(status):
