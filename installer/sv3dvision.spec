@@ -6,7 +6,7 @@ import sys
 from pathlib import Path
 import tomllib
 
-from PyInstaller.utils.hooks import collect_submodules, copy_metadata
+from PyInstaller.utils.hooks import collect_data_files, collect_submodules, copy_metadata
 
 ROOT = Path(SPECPATH).resolve().parent  # the repository (SPECPATH is this file's folder)
 VERSION = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"]
@@ -16,6 +16,8 @@ datas = [(str(ROOT / "resources" / d), f"resources/{d}") for d in ("schema", "sa
 datas += [(str(ROOT / "resources" / "docs" / "project-file.md"), "resources/docs")]
 datas += copy_metadata("sv3dvision")  # program_version() reads the distribution's metadata
 datas += copy_metadata("platformdirs")
+# the compiled translations the wheel carries (sv3dvision/i18n/*.qm, setup.py's build_py)
+datas += collect_data_files("sv3dvision", includes=["i18n/*.qm"])
 
 # The CLI imports its commands by name (importlib), which PyInstaller cannot see.
 hiddenimports = collect_submodules("sv3dvision")

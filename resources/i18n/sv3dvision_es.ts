@@ -400,6 +400,34 @@ vértices: {corners}</translation>
         <translation>el archivo de imagen no es aquel con el que se hizo el proyecto: SHA-256 encontrado {found}, registrado {recorded}</translation>
     </message>
     <message>
+        <source>{err}; the measurements cannot be checked against the photo</source>
+        <translation>{err}; las mediciones no se pueden cotejar con la fotografía</translation>
+    </message>
+    <message>
+        <source>{path}: image file not found</source>
+        <translation>{path}: no se encuentra el archivo de imagen</translation>
+    </message>
+    <message>
+        <source>{path}: is a folder, not an image file</source>
+        <translation>{path}: es una carpeta, no un archivo de imagen</translation>
+    </message>
+    <message>
+        <source>{path}: the file is empty</source>
+        <translation>{path}: el archivo está vacío</translation>
+    </message>
+    <message>
+        <source>{path}: the image has no pixels</source>
+        <translation>{path}: la imagen no tiene píxeles</translation>
+    </message>
+    <message>
+        <source>{path}: not an image file (or a format that cannot be read)</source>
+        <translation>{path}: no es un archivo de imagen (o su formato no se puede leer)</translation>
+    </message>
+    <message>
+        <source>{path}: the image data cannot be decoded: the file is truncated or corrupt, or its pixel format is not supported (e.g. floating-point TIFF)</source>
+        <translation>{path}: no se pueden decodificar los datos de la imagen: el archivo está truncado o dañado, o su formato de píxel no se admite (p. ej. TIFF de coma flotante)</translation>
+    </message>
+    <message>
         <source>a line has zero length (both endpoints at the same place)</source>
         <translation>una línea tiene longitud nula (ambos extremos en el mismo lugar)</translation>
     </message>
@@ -870,6 +898,20 @@ Puede que las posiciones del proyecto no le correspondan. ¿Usarlo de todos modo
     <message>
         <source>the solver failed unexpectedly; please report this: {error}</source>
         <translation>el cálculo falló de forma inesperada; por favor, informe de ello: {error}</translation>
+    </message>
+</context>
+<context>
+    <name>Units</name>
+    <message>
+        <source>{size} {unit} ({n} bytes)</source>
+        <translation>{size} {unit} ({n} bytes)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n bytes</source>
+        <translation>
+            <numerusform>%n byte</numerusform>
+            <numerusform>%n bytes</numerusform>
+        </translation>
     </message>
 </context>
 <context>

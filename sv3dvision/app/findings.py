@@ -98,6 +98,17 @@ MESSAGES = (
     SHA256_MISSING,
     SHA256_MISMATCH,
     # the core's and the io layer's messages (values in braces), and the horizon's positions
+    QT_TRANSLATE_NOOP("Problems", "{err}; the measurements cannot be checked against the photo"),
+    QT_TRANSLATE_NOOP("Problems", "{path}: image file not found"),
+    QT_TRANSLATE_NOOP("Problems", "{path}: is a folder, not an image file"),
+    QT_TRANSLATE_NOOP("Problems", "{path}: the file is empty"),
+    QT_TRANSLATE_NOOP("Problems", "{path}: the image has no pixels"),
+    QT_TRANSLATE_NOOP("Problems", "{path}: not an image file (or a format that cannot be read)"),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "{path}: the image data cannot be decoded: the file is truncated or corrupt, or its "
+        "pixel format is not supported (e.g. floating-point TIFF)",
+    ),
     QT_TRANSLATE_NOOP(
         "Problems",
         "a line has zero length (both endpoints at the same place)",
@@ -450,8 +461,11 @@ def message_text(message: str) -> str:
     for template in MESSAGES:
         m = _pattern(template).match(message)
         if m is not None:
+            # a number in the user's form; a value that is itself a message (an image error
+            # inside a load warning) translated too
             values = {
-                k: decimal_text(v) if _NUMBER.fullmatch(v) else v for k, v in m.groupdict().items()
+                k: decimal_text(v) if _NUMBER.fullmatch(v) else message_text(v)
+                for k, v in m.groupdict().items()
             }
             try:
                 return translate("Problems", template).format(**values)

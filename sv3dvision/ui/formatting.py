@@ -13,6 +13,7 @@ from ..app.presentation import (
     value_sigma_texts,
     with_sigma,
 )
+from ..app.translate import decimal_point, translate
 
 __all__ = [
     "UNKNOWN",
@@ -33,7 +34,11 @@ def num(x, digits: int = 2) -> str:
 
 
 def file_size(n: int) -> str:
+    """``"2.4 MB (2,516,582 bytes)"``; in Spanish ``"2,4 MB (2.516.582 bytes)"``."""
+    grouped = f"{n:,}".replace(",", "." if decimal_point() == "," else ",")
     for unit, scale in (("GB", 1 << 30), ("MB", 1 << 20), ("kB", 1 << 10)):
         if n >= scale:
-            return f"{n / scale:.1f} {unit} ({n:,} bytes)"
-    return f"{n} bytes"
+            return translate("Units", "{size} {unit} ({n} bytes)").format(
+                size=fixed(n / scale, 1), unit=unit, n=grouped
+            )
+    return translate("Units", "%n bytes", None, n)

@@ -78,3 +78,24 @@ def test_gui_starts_in_the_chosen_language(sample, tmp_path, env, args, word):
     r = _run(str(sample), "--screenshot", str(out), "--size", "1200x800", *args, env_extra=env)
     assert r.returncode == 0, r.stderr
     assert r.stdout.split()[-2:] == [word, "0"], r.stdout
+
+
+def test_the_language_menu_saves_the_choice_for_the_next_start(qtbot, settings):
+    from PySide6.QtWidgets import QMainWindow
+
+    from sv3dvision.ui import i18n
+    from sv3dvision.ui.app import create_app
+
+    create_app()
+    w = QMainWindow()
+    qtbot.addWidget(w)
+    sub = i18n.add_language_menu(w.menuBar().addMenu("View"), settings, w)
+    names = [a.text() for a in sub.actions()]
+    assert names == ["System language", "English", "Español"]
+    assert sub.actions()[0].isChecked()  # nothing chosen yet: the system's
+    sub.actions()[2].trigger()
+    assert settings.value(i18n.SETTINGS_KEY) == "es"
+    assert "next time" in w.statusBar().currentMessage()
+    assert i18n.choose_language(None, settings) == "es"
+    sub.actions()[0].trigger()
+    assert settings.value(i18n.SETTINGS_KEY) == ""
