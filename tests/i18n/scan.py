@@ -21,7 +21,14 @@ REPO = Path(__file__).resolve().parents[2]
 UI = REPO / "sv3dvision" / "ui"
 REPORT_MODULES = [
     REPO / "sv3dvision" / "app" / name
-    for name in ("report.py", "report_tables.py", "report_figures.py", "findings.py")
+    for name in (
+        "report.py",
+        "report_html.py",
+        "report_text.py",
+        "report_tables.py",
+        "report_figures.py",
+        "findings.py",
+    )
 ]
 
 # translate() and the report's one-argument shorthands for it (_t, _c: their texts are listed

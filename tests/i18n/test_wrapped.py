@@ -8,6 +8,8 @@ from tests.i18n.scan import all_findings, gui_findings, report_findings
 # {file: literals that look like prose to the scan but are not text for people}
 ALLOWED: dict[str, set[str]] = {
     "sv3dvision/ui/i18n.py": {"English", "Español"},  # each language named in itself
+    # an exception for the program's code, never shown (the report's caller catches it)
+    "sv3dvision/app/report_figures.py": {"the figure could not be encoded"},
 }
 
 
