@@ -94,7 +94,7 @@ CONSTRAINT_TEXT = {
 }
 # relative column widths (%) of the wide tables
 WIDTHS = {
-    "measurements": (17, 17, 9, 8, 7, 17, 13, 12),
+    "measurements": (15, 15, 11, 8, 7, 19, 13, 12),  # kind: "distancia"; the interval whole
     "points": (14, 17, 15, 18, 18, 18),
     "references": (34, 12, 10, 8, 36),
     "camera": (26, 16, 14, 16, 28),

@@ -124,7 +124,12 @@ NOT_TEXT_KEYWORDS = {"shortcut", "objectName", "name", "key", "icon", "font_fami
 _PROSE = re.compile(r"[A-Za-z]{2,}")
 
 
+NOT_PROSE = {"sv3dvision"}  # the program's name, the same in every language
+
+
 def _is_prose(text: str) -> bool:
+    if text.strip() in NOT_PROSE:
+        return False
     t = re.sub(r"\{[^{}]*\}", " ", text)  # placeholders
     t = re.sub(r"%[0-9a-zA-Z]", " ", t)
     return bool(_PROSE.search(t))
