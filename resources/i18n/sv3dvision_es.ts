@@ -2,6 +2,49 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es" sourcelanguage="en">
 <context>
+    <name>CameraPanel</name>
+    <message>
+        <source>Use calibration…</source>
+        <translation>Usar calibración…</translation>
+    </message>
+    <message>
+        <source>Use a camera profile written by &apos;sv3dvision calibrate&apos;: its focal length, principal point, k1 and k2 with their covariance, propagated</source>
+        <translation>Usar un perfil de cámara escrito por «sv3dvision calibrate»: su distancia focal, punto principal, k1 y k2 con su covarianza, propagada</translation>
+    </message>
+    <message>
+        <source>Use EXIF focal</source>
+        <translation>Usar la focal EXIF</translation>
+    </message>
+    <message>
+        <source>Camera position (world frame, Z up)</source>
+        <translation>Posición de la cámara (sistema de la escena, Z hacia arriba)</translation>
+    </message>
+    <message>
+        <source>Use the focal length of the photo&apos;s EXIF, {f} ± {s} px ({source}), as a prior with its σ</source>
+        <translation>Usar la distancia focal del EXIF de la foto, {f} ± {s} px ({source}), como información previa con su σ</translation>
+    </message>
+    <message>
+        <source>The photo&apos;s EXIF gives no focal length</source>
+        <translation>El EXIF de la foto no da distancia focal</translation>
+    </message>
+    <message>
+        <source>k1 {k1} ± {s1}, k2 {k2} ± {s2} (measured on the photo)</source>
+        <translation>k1 {k1} ± {s1}; k2 {k2} ± {s2} (medidos en la foto)</translation>
+    </message>
+    <message>
+        <source>In use: the camera profile {path} (SHA-256 {sha})</source>
+        <translation>En uso: el perfil de cámara {path} (SHA-256 {sha})</translation>
+    </message>
+    <message>
+        <source>Use a camera profile</source>
+        <translation>Usar un perfil de cámara</translation>
+    </message>
+    <message>
+        <source>Cannot use the camera profile: {error}</source>
+        <translation>No se puede usar el perfil de cámara: {error}</translation>
+    </message>
+</context>
+<context>
     <name>Dates</name>
     <message>
         <source>January</source>
@@ -383,6 +426,33 @@ vértices: {corners}</translation>
     <message>
         <source>{x}, {y} px  ×{zoom}</source>
         <translation>{x}; {y} px  ×{zoom}</translation>
+    </message>
+</context>
+<context>
+    <name>MainWindow</name>
+    <message>
+        <source>References</source>
+        <translation>Referencias</translation>
+    </message>
+    <message>
+        <source>Open a photo or a project to enter its scale references.</source>
+        <translation>Abra una foto o un proyecto para introducir sus referencias de escala.</translation>
+    </message>
+    <message>
+        <source>Length &amp;unit</source>
+        <translation>&amp;Unidad de longitud</translation>
+    </message>
+    <message>
+        <source>Show lengths in {unit} (the project stays in metres)</source>
+        <translation>Mostrar las longitudes en {unit} (el proyecto sigue en metros)</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Ver</translation>
+    </message>
+    <message>
+        <source>Check the reference {a} – {b}: {why}</source>
+        <translation>Compruebe la referencia {a} – {b}: {why}</translation>
     </message>
 </context>
 <context>
@@ -848,6 +918,217 @@ Puede que las posiciones del proyecto no le correspondan. ¿Usarlo de todos modo
     </message>
 </context>
 <context>
+    <name>QuantityEntry</name>
+    <message>
+        <source>The unit of a number typed without one</source>
+        <translation>La unidad de un número escrito sin ella</translation>
+    </message>
+    <message>
+        <source>= {metres}</source>
+        <translation>= {metres}</translation>
+    </message>
+    <message>
+        <source>= {typed} {unit} = {metres}</source>
+        <translation>= {typed} {unit} = {metres}</translation>
+    </message>
+</context>
+<context>
+    <name>ReferenceChecks</name>
+    <message>
+        <source>{length} is outside 1 mm – 1 km: check the unit and the decimal mark.</source>
+        <translation>{length} está fuera de 1 mm – 1 km: compruebe la unidad y el separador decimal.</translation>
+    </message>
+    <message>
+        <source>Its scale is {ratio} times that of the other references: check its length, its unit and its points.</source>
+        <translation>Su escala es {ratio} veces la de las demás referencias: compruebe su longitud, su unidad y sus puntos.</translation>
+    </message>
+    <message>
+        <source>The references put the camera {height} above the floor: check their lengths and units.</source>
+        <translation>Las referencias sitúan la cámara a {height} sobre el suelo: compruebe sus longitudes y unidades.</translation>
+    </message>
+    <message>
+        <source>reference {a} – {b}: {why}</source>
+        <translation>referencia {a} – {b}: {why}</translation>
+    </message>
+</context>
+<context>
+    <name>ReferenceDialog</name>
+    <message>
+        <source>tape measure on site</source>
+        <translation>cinta métrica en el lugar</translation>
+    </message>
+    <message>
+        <source>laser distance meter on site</source>
+        <translation>medidor láser de distancias en el lugar</translation>
+    </message>
+    <message>
+        <source>manufacturer&apos;s specification</source>
+        <translation>especificación del fabricante</translation>
+    </message>
+    <message>
+        <source>building plan</source>
+        <translation>plano del edificio</translation>
+    </message>
+    <message>
+        <source>standard dimension (not measured)</source>
+        <translation>dimensión normalizada (no medida)</translation>
+    </message>
+    <message>
+        <source>Reference distance</source>
+        <translation>Distancia de referencia</translation>
+    </message>
+    <message>
+        <source>e.g. 0.914, 91.4 cm or 3 ft</source>
+        <translation>p. ej. 0,914, 91,4 cm o 3 ft</translation>
+    </message>
+    <message>
+        <source>The known length: . or , is the decimal mark; m, cm, mm, ft, in</source>
+        <translation>La longitud conocida: . o , como separador decimal; m, cm, mm, ft, in</translation>
+    </message>
+    <message>
+        <source>e.g. 2 mm for a tape measure</source>
+        <translation>p. ej. 2 mm para una cinta métrica</translation>
+    </message>
+    <message>
+        <source>How far the length may be off; 0 if exact</source>
+        <translation>Cuánto puede desviarse la longitud; 0 si es exacta</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the length: how far it may be off (2 mm for a tape, 0 for an exact specification)</source>
+        <translation>Desviación típica de la longitud: cuánto puede desviarse (2 mm para una cinta, 0 para una especificación exacta)</translation>
+    </message>
+    <message>
+        <source>where the length comes from</source>
+        <translation>de dónde procede la longitud</translation>
+    </message>
+    <message>
+        <source>From point</source>
+        <translation>Desde el punto</translation>
+    </message>
+    <message>
+        <source>To point</source>
+        <translation>Hasta el punto</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Longitud</translation>
+    </message>
+    <message>
+        <source>σ</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Fuente</translation>
+    </message>
+    <message>
+        <source>Choose two different points.</source>
+        <translation>Elija dos puntos distintos.</translation>
+    </message>
+    <message>
+        <source>Length: {why}</source>
+        <translation>Longitud: {why}</translation>
+    </message>
+    <message>
+        <source>σ: {why}</source>
+        <translation>σ: {why}</translation>
+    </message>
+</context>
+<context>
+    <name>ReferenceOverlay</name>
+    <message>
+        <source>ref {length}</source>
+        <translation>ref. {length}</translation>
+    </message>
+</context>
+<context>
+    <name>ReferencesTable</name>
+    <message>
+        <source>Between</source>
+        <translation>Entre</translation>
+    </message>
+    <message>
+        <source>The two points of the known distance</source>
+        <translation>Los dos puntos de la distancia conocida</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Longitud</translation>
+    </message>
+    <message>
+        <source>The known length (double-click to edit; 0.914, 0,914 or 91.4 cm)</source>
+        <translation>La longitud conocida (doble clic para editar; 0.914, 0,914 o 91,4 cm)</translation>
+    </message>
+    <message>
+        <source>σ</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the length (double-click)</source>
+        <translation>Desviación típica de la longitud (doble clic)</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Unidad</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Fuente</translation>
+    </message>
+    <message>
+        <source>Where the length comes from (double-click)</source>
+        <translation>De dónde procede la longitud (doble clic)</translation>
+    </message>
+    <message>
+        <source>Computed</source>
+        <translation>Calculada</translation>
+    </message>
+    <message>
+        <source>The length between the two points in the solution</source>
+        <translation>La longitud entre los dos puntos en la solución</translation>
+    </message>
+    <message>
+        <source>Residual</source>
+        <translation>Residuo</translation>
+    </message>
+    <message>
+        <source>Computed − given: how far the solution is from this reference (0 with one reference, which fixes the scale)</source>
+        <translation>Calculada − dada: cuánto se aparta la solución de esta referencia (0 con una sola referencia, que fija la escala)</translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation>Comprobación</translation>
+    </message>
+    <message>
+        <source>Plausibility: 1 mm – 1 km, the scale of the other references, the camera height</source>
+        <translation>Verosimilitud: 1 mm – 1 km, la escala de las demás referencias, la altura de la cámara</translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>Correcta</translation>
+    </message>
+    <message>
+        <source>Not stated: double-click to say where the length comes from</source>
+        <translation>No consta: doble clic para indicar de dónde procede la longitud</translation>
+    </message>
+    <message>
+        <source>Not changed: {why}</source>
+        <translation>No se ha cambiado: {why}</translation>
+    </message>
+    <message>
+        <source>No reference yet: the Reference tool (R) gives the photo its scale.</source>
+        <translation>Todavía no hay referencias: la herramienta Referencia (R) da la escala a la foto.</translation>
+    </message>
+    <message>
+        <source>Edit…</source>
+        <translation>Editar…</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Eliminar</translation>
+    </message>
+</context>
+<context>
     <name>ReportDialog</name>
     <message>
         <source>Report</source>
@@ -912,6 +1193,30 @@ Puede que las posiciones del proyecto no le correspondan. ¿Usarlo de todos modo
             <numerusform>%n byte</numerusform>
             <numerusform>%n bytes</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Type a length, e.g. 0.914 or 91.4 cm.</source>
+        <translation>Escriba una longitud, p. ej. 0,914 o 91,4 cm.</translation>
+    </message>
+    <message>
+        <source>“{text}” has more than one decimal mark: write it with one (. or ,) and no thousands separator.</source>
+        <translation>«{text}» tiene más de un separador decimal: escríbala con uno solo (. o ,) y sin separador de miles.</translation>
+    </message>
+    <message>
+        <source>“{text}” is not a length: use digits, one decimal mark and a unit (m, cm, mm, ft, in).</source>
+        <translation>«{text}» no es una longitud: use cifras, un separador decimal y una unidad (m, cm, mm, ft, in).</translation>
+    </message>
+    <message>
+        <source>Feet and inches go feet first, as in 5 ft 3 in.</source>
+        <translation>Pies y pulgadas se escriben con los pies primero, como en 5 ft 3 in.</translation>
+    </message>
+    <message>
+        <source>A length must be greater than zero.</source>
+        <translation>Una longitud debe ser mayor que cero.</translation>
+    </message>
+    <message>
+        <source>A standard deviation cannot be negative.</source>
+        <translation>Una desviación típica no puede ser negativa.</translation>
     </message>
 </context>
 <context>
@@ -1260,12 +1565,20 @@ Puede que las posiciones del proyecto no le correspondan. ¿Usarlo de todos modo
         <translation>La distancia focal era dato: {f} px.</translation>
     </message>
     <message>
+        <source>The camera is the calibration in the camera profile {file} (SHA-256 {sha}): its focal length, principal point, k1 and k2 with their covariance, propagated into every result.</source>
+        <translation>La cámara es la calibración del perfil de cámara {file} (SHA-256 {sha}): su distancia focal, punto principal, k1 y k2 con su covarianza, propagada a cada resultado.</translation>
+    </message>
+    <message>
         <source>The radial distortion was estimated from the lines: k1 = {k1}, k2 = {k2}.</source>
         <translation>La distorsión radial se estimó a partir de las líneas: k1 = {k1}; k2 = {k2}.</translation>
     </message>
     <message>
         <source>The radial distortion was given and taken as exact: k1 = {k1}, k2 = {k2}.</source>
         <translation>La distorsión radial era dato y se tomó como exacta: k1 = {k1}; k2 = {k2}.</translation>
+    </message>
+    <message>
+        <source>No lens distortion was entered: it was measured on the photograph (k1 = {k1} ± {s1}, k2 = {k2} ± {s2}) and its uncertainty is propagated into every result.</source>
+        <translation>No se introdujo distorsión del objetivo: se midió en la fotografía (k1 = {k1} ± {s1}; k2 = {k2} ± {s2}) y su incertidumbre se propaga a cada resultado.</translation>
     </message>
     <message>
         <source>The horizon is the line in the photograph at the height of the camera&apos;s eye: scene points on it are as high above the floor as the camera. Its position shows how the camera was tilted, its slope how the camera was rolled. Heights are counted in pixels downwards from the top row of pixels of the photograph (row 0).</source>
@@ -1504,6 +1817,18 @@ Puede que las posiciones del proyecto no le correspondan. ¿Usarlo de todos modo
         <translation>dato</translation>
     </message>
     <message>
+        <source>computed</source>
+        <translation>calculada</translation>
+    </message>
+    <message>
+        <source>check</source>
+        <translation>comprobación</translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>correcta</translation>
+    </message>
+    <message>
         <source>parameter</source>
         <translation>parámetro</translation>
     </message>
@@ -1697,6 +2022,70 @@ Puede que las posiciones del proyecto no le correspondan. ¿Usarlo de todos modo
     <message>
         <source>pixels</source>
         <translation>píxeles</translation>
+    </message>
+    <message>
+        <source>centimetre</source>
+        <translation>centímetro</translation>
+    </message>
+    <message>
+        <source>centimetres</source>
+        <translation>centímetros</translation>
+    </message>
+    <message>
+        <source>millimetre</source>
+        <translation>milímetro</translation>
+    </message>
+    <message>
+        <source>millimetres</source>
+        <translation>milímetros</translation>
+    </message>
+    <message>
+        <source>foot</source>
+        <translation>pie</translation>
+    </message>
+    <message>
+        <source>feet</source>
+        <translation>pies</translation>
+    </message>
+    <message>
+        <source>inch</source>
+        <translation>pulgada</translation>
+    </message>
+    <message>
+        <source>inches</source>
+        <translation>pulgadas</translation>
+    </message>
+    <message>
+        <source>square centimetre</source>
+        <translation>centímetro cuadrado</translation>
+    </message>
+    <message>
+        <source>square centimetres</source>
+        <translation>centímetros cuadrados</translation>
+    </message>
+    <message>
+        <source>square millimetre</source>
+        <translation>milímetro cuadrado</translation>
+    </message>
+    <message>
+        <source>square millimetres</source>
+        <translation>milímetros cuadrados</translation>
+    </message>
+    <message>
+        <source>square foot</source>
+        <translation>pie cuadrado</translation>
+    </message>
+    <message>
+        <source>square feet</source>
+        <translation>pies cuadrados</translation>
+    </message>
+    <message>
+        <source>square inch</source>
+        <translation>pulgada cuadrada</translation>
+    </message>
+    <message>
+        <source>square inches</source>
+        <translation>pulgadas cuadradas</translation>
     </message>
     <message>
         <source>[{lo}, {hi}]</source>

@@ -29,28 +29,29 @@ with ``fc = f / s``.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
 from .frames import conditioning_matrix, unit
+from .manhattan_refinement import FC_MAX as FC_MAX  # re-exported (benchmarks, old imports)
+from .manhattan_refinement import FC_MIN as FC_MIN
+from .manhattan_refinement import FOCAL_PRIOR_FC as FOCAL_PRIOR_FC
+from .manhattan_refinement import FOCAL_PRIOR_SIGMA_LOG as FOCAL_PRIOR_SIGMA_LOG
+from .manhattan_refinement import MAX_REFINE as MAX_REFINE
+from .manhattan_refinement import refine_frame
 from .problems import GeometryError
 from .vanishing import condition_segments, segment_lines
 
-# range of the focal length in the joint refinement (fc = f / half longer side: fields of
-# view of ~170 deg down to ~1 deg), a guard against divergence, not a prior
-FC_MIN, FC_MAX = 0.1, 100.0
-# the joint refinement uses at most this many (the longest) assigned segments
-MAX_REFINE = 300
+# (frame, labels, cov, rms) of a refinement (_refine_rounds)
+_Refined = tuple[dict[str, Any], np.ndarray, np.ndarray, float]
+
 # focal grid (fc = f / half longer side): horizontal fields of view from ~20 to ~110 deg
 FOCAL_GRID_FC = tuple(
     1.0 / np.tan(np.radians(np.array([100, 88, 78, 70, 63, 57, 51, 45, 39, 33])) / 2)
 )
-# weak log-normal prior on the focal length (consumer cameras): centre at a 60 deg field of
-# view along the longer side, sigma 0.35 in log f (+-42 %); it decides only where the lines
-# do not (a VP at infinity, few lines), and keeps wrong triplets from running to telephoto.
-FOCAL_PRIOR_FC = 1.0 / np.tan(np.radians(30.0))
-FOCAL_PRIOR_SIGMA_LOG = 0.35
 SCORE_FOCAL_SIGMA_LOG = 1.0
 # refinement rounds of each candidate of the local optimisation (the winner gets the rest)
 LO_ROUNDS = 1
@@ -94,7 +95,7 @@ def angle_thresholds(lengths: np.ndarray, sigma_px: float, min_deg: float) -> np
     An endpoint error σ perpendicular to a segment of length L turns its direction by about
     σ / (L / 2); 3 σ keeps ~all true inliers.
     """
-    return np.maximum(
+    return np.maximum(  # type: ignore[no-any-return]
         np.radians(min_deg), np.arctan(3.0 * sigma_px / (0.5 * np.maximum(lengths, 1e-9)))
     )
 
@@ -121,18 +122,18 @@ def vp_angle_errors(vps_c: np.ndarray, mids_c: np.ndarray, tdir: np.ndarray) -> 
     a = np.sum(V2[:, :2] ** 2, axis=-1, keepdims=True)
     w2 = a - 2.0 * vw * P + vw**2 * np.sum(mids_c**2, axis=1)
     out = cr / np.sqrt(np.maximum(w2, 1e-30))
-    return out.reshape(*shp, len(mids_c))
+    return np.asarray(out.reshape(*shp, len(mids_c)), float)
 
 
 def _msac(sin_err: np.ndarray, thr: np.ndarray, lengths: np.ndarray) -> np.ndarray:
     inv_t2 = 1.0 / np.sin(thr) ** 2
     q = np.clip(1.0 - sin_err**2 * inv_t2, 0.0, None).max(axis=-2)
-    return q @ lengths
+    return np.asarray(q @ lengths, float)
 
 
 def hypotheses(
     n_c: np.ndarray, lengths: np.ndarray, fcs: np.ndarray, n_samples: int, rng: np.random.Generator
-) -> np.ndarray:
+) -> tuple[np.ndarray, np.ndarray]:
     """Orthogonal triplets ``(H, 3, 3)`` (columns d1, d2, d3, camera frame) and their fc ``(H,)``.
 
     n_c : (N, 3) unit lines in the conditioned frame (principal point assumed at 0).
@@ -159,15 +160,15 @@ def hypotheses(
 def minimal_hypotheses(
     n_c: np.ndarray,
     lengths: np.ndarray,
-    vps_score,
+    vps_score: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]],
     fcs: np.ndarray,
     *,
     n_pairs: int = 24,
     n_first: int = 8,
     n_peaks: int = 4,
     min_sep_deg: float = 2.0,
-    bin_deg=(2.0,),
-):
+    bin_deg: tuple[float, ...] = (2.0,),
+) -> tuple[np.ndarray, np.ndarray]:
     """Deterministic orthogonal triplets ``(H, 3, 3)`` and their fc ``(H,)`` (a minimal
     Manhattan search, made affordable for an unknown focal length).
 
@@ -199,7 +200,7 @@ def minimal_hypotheses(
     if len(v1) == 0:
         return np.zeros((0, 3, 3)), np.zeros(0)
     sc, inl = vps_score(v1)
-    kept = []
+    kept: list[int] = []
     cos_sep = np.cos(np.radians(min_sep_deg))
     fmid = float(np.median(fcs))
     dirs = unit(v1 / np.array([fmid, fmid, 1.0]))
@@ -253,7 +254,8 @@ def minimal_hypotheses(
     return np.concatenate(D), np.concatenate(F)
 
 
-def _seg_geometry(segs_c: np.ndarray):
+def _seg_geometry(segs_c: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Midpoints (N, 2), unit directions (N, 2) and lengths (N,) of conditioned segments."""
     mids = 0.5 * (segs_c[:, 0:2] + segs_c[:, 2:4])
     d = segs_c[:, 2:4] - segs_c[:, 0:2]
     L = np.hypot(d[:, 0], d[:, 1])
@@ -266,7 +268,7 @@ def find_manhattan_frame(
     height: int,
     *,
     focal_px: float | None = None,
-    principal_point=None,
+    principal_point: tuple[float, float] | np.ndarray | None = None,
     sigma_px: float = 1.0,
     min_angle_deg: float = 0.5,
     n_samples: int = 160,
@@ -318,7 +320,11 @@ def find_manhattan_frame(
         mo, to, tho, Lo = mids[order], tdir[order], thr[order], L[order]
         sin_t = np.sin(tho)
 
-        def vps_score(v):  # single VPs relative to pp -> absolute conditioned coordinates
+        def vps_score(
+            v: np.ndarray,
+        ) -> tuple[
+            np.ndarray, np.ndarray
+        ]:  # single VPs relative to pp -> absolute conditioned coordinates
             va = v + np.outer(v[:, 2], [pp_c[0], pp_c[1], 0.0])
             e = vp_angle_errors(va.T[None], mo, to)[0]  # (P, N)
             return np.clip(1.0 - (e / sin_t) ** 2, 0.0, None) @ Lo, e < sin_t
@@ -362,7 +368,8 @@ def find_manhattan_frame(
         # local optimisation of the few best distinct hypotheses: the best raw score is not
         # always the best frame once refined (on YUD the right triplet is often only second
         # or third before refinement); they are then compared by the score of the refined frame
-        best, seen = None, []
+        best: tuple[float, _Refined] | None = None
+        seen: list[dict[str, Any]] = []
         for h in _distinct_best(scores, D, F, n_refine):
             fr0 = dict(fc=float(F[h]), pp=pp_c.copy(), R=D[h])
             cand = _refine_rounds(
@@ -380,6 +387,11 @@ def find_manhattan_frame(
                 )
             if best is None or sc_ref > best[0]:
                 best = (sc_ref, cand)
+        if best is None:  # no candidate at all (the first one is never a duplicate)
+            raise GeometryError(
+                "no_orthogonal_triplet",
+                "no three orthogonal directions could be formed from the segments",
+            )
         best_score, (frame, labels, cov, rms) = best
         if refine_rounds > LO_ROUNDS:  # the winner only: the remaining rounds
             frame, labels, cov, rms = _refine_rounds(
@@ -428,16 +440,25 @@ def find_manhattan_frame(
     )
 
 
-def frame_score(frame: dict, mids, tdir, thr, lengths) -> float:
+def frame_score(
+    frame: dict[str, Any], mids: np.ndarray, tdir: np.ndarray, thr: np.ndarray, lengths: np.ndarray
+) -> float:
     """MSAC score (length-weighted) of a frame dict (fc, pp, R) on segments."""
     err = vp_angle_errors(_vps_c(frame), mids, tdir)
     return float(_msac(err, thr, lengths))
 
 
-def _distinct_best(scores, D, F, k, min_deg: float = 3.0, min_log_f: float = 0.1) -> list:
+def _distinct_best(
+    scores: np.ndarray,
+    D: np.ndarray,
+    F: np.ndarray,
+    k: int,
+    min_deg: float = 3.0,
+    min_log_f: float = 0.1,
+) -> list[int]:
     """Indices of the ``k`` best-scoring hypotheses that differ (a direction more than
     ``min_deg`` from every direction of a kept one, or the focal length by > 10 %)."""
-    out = []
+    out: list[int] = []
     cmin = np.cos(np.radians(min_deg))
     for h in np.argsort(-scores)[: 50 * k]:
         same = False
@@ -453,22 +474,35 @@ def _distinct_best(scores, D, F, k, min_deg: float = 3.0, min_log_f: float = 0.1
     return out
 
 
-def _same_frame(a: dict, b: dict, max_deg: float = 1.0, max_log_f: float = 0.05) -> bool:
+def _same_frame(
+    a: dict[str, Any], b: dict[str, Any], max_deg: float = 1.0, max_log_f: float = 0.05
+) -> bool:
     """Whether two frame dicts agree (every direction within ``max_deg``, f within 5 %)."""
     near = np.max(np.abs(a["R"].T @ b["R"]), axis=1) > np.cos(np.radians(max_deg))
     return bool(near.all() and abs(np.log(a["fc"] / b["fc"])) < max_log_f)
 
 
 def _refine_rounds(
-    frame, sc, mids, tdir, thr, Lc, s, rounds, rkw, labels=None, cov=None, rms=float("nan")
-):
+    frame: dict[str, Any],
+    sc: np.ndarray,
+    mids: np.ndarray,
+    tdir: np.ndarray,
+    thr: np.ndarray,
+    Lc: np.ndarray,
+    s: float,
+    rounds: int,
+    rkw: dict[str, Any],
+    labels: np.ndarray | None = None,
+    cov: np.ndarray | None = None,
+    rms: float = float("nan"),
+) -> _Refined:
     """Assign, refine, re-assign until the labels settle; returns (frame, labels, cov, rms)."""
     labels = _assign(frame, mids, tdir, thr) if labels is None else labels
     cov = np.full((3, 3), np.nan) if cov is None else cov
     for _ in range(rounds):
         if np.sum(labels >= 0) < 6 or len(set(labels[labels >= 0])) < 2:
             break
-        frame, cov, rms = _refine(frame, sc, labels, Lc, s, **rkw)
+        frame, cov, rms = refine_frame(frame, sc, labels, Lc, s, **rkw)
         new = _assign(frame, mids, tdir, thr)
         if np.array_equal(new, labels):
             break
@@ -476,190 +510,18 @@ def _refine_rounds(
     return frame, labels, cov, rms
 
 
-def _vps_c(frame: dict) -> np.ndarray:
+def _vps_c(frame: dict[str, Any]) -> np.ndarray:
     K = np.array([[frame["fc"], 0, frame["pp"][0]], [0, frame["fc"], frame["pp"][1]], [0, 0, 1.0]])
-    return K @ frame["R"]
+    return np.asarray(K @ frame["R"], float)
 
 
-def _assign(frame, mids, tdir, thr) -> np.ndarray:
+def _assign(
+    frame: dict[str, Any], mids: np.ndarray, tdir: np.ndarray, thr: np.ndarray
+) -> np.ndarray:
     err = vp_angle_errors(_vps_c(frame), mids, tdir).T
     a = np.argmin(err, axis=1)
     ok = err[np.arange(len(a)), a] < np.sin(thr)
     return np.where(ok, a, -1)
-
-
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise cross product of (n, 3) arrays (np.cross is slow on small arrays)."""
-    return np.column_stack(
-        [
-            a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
-            a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
-            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0],
-        ]
-    )
-
-
-# [e_j]x for j = x, y, z: d exp([w]x) / dw_j at w = 0
-_GENERATORS = np.array(
-    [
-        [[0, 0, 0], [0, 0, -1], [0, 1, 0]],
-        [[0, 0, 1], [0, 0, 0], [-1, 0, 0]],
-        [[0, -1, 0], [1, 0, 0], [0, 0, 0]],
-    ],
-    float,
-)
-
-
-def _rodrigues(w: np.ndarray) -> np.ndarray:
-    th = np.linalg.norm(w)
-    if th < 1e-15:
-        return np.eye(3)
-    k = w / th
-    Kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    return np.eye(3) + np.sin(th) * Kx + (1 - np.cos(th)) * Kx @ Kx
-
-
-def _refine(
-    frame,
-    sc,
-    labels,
-    Lc,
-    s,
-    *,
-    fix_f,
-    fix_pp,
-    pp_prior,
-    pp_sigma,
-    sigma_px,
-    f_prior_sigma=FOCAL_PRIOR_SIGMA_LOG,
-    max_iter=8,
-):
-    """Joint robust fit of (log fc, pp, rotation) to the assigned segments; returns the new
-    frame, the covariance of (fc, pcx, pcy) in conditioned units, and the residual RMS (px)."""
-    m = labels >= 0
-    if m.sum() > MAX_REFINE:
-        m &= Lc >= np.sort(Lc[m])[-MAX_REFINE]
-    S = sc[m]
-    lab = labels[m]
-    w = np.sqrt(Lc[m] / Lc[m].mean())
-    p1 = np.column_stack([S[:, 0:2], np.ones(len(S))])
-    mid = np.column_stack([0.5 * (S[:, 0:2] + S[:, 2:4]), np.ones(len(S))])
-    # the rotation is R = exp([w]x) R0 with w = 0 at every linearisation: each step's rotation
-    # is folded into R0, so dR/dw_j = [e_j]x R0 exactly (no finite difference)
-    R0 = np.array(frame["R"], float)
-
-    # segment geometry for the analytic residual derivative w.r.t. each VP (see
-    # vanishing.geometric_residuals: r = (p1 x m) . V / |g_xy|, homogeneous of degree 0 in V)
-    nvec = _cross(p1, mid)
-    n_prior = (0 if fix_pp else 2) + (1 if (not fix_f and f_prior_sigma) else 0)
-    k = w * s / sigma_px
-    mx, my = mid[:, 0], mid[:, 1]
-    rows_n = np.arange(len(S))
-
-    def priors(fc, pp):
-        out = []
-        if not fix_pp:
-            out.extend((pp - pp_prior) / pp_sigma)
-        if not fix_f and f_prior_sigma:
-            out.append((np.log(fc) - np.log(FOCAL_PRIOR_FC)) / f_prior_sigma)
-        return np.asarray(out, float)
-
-    def resid_jac(x, R, with_jac=True):
-        """Residuals (segments then priors) and, optionally, their Jacobian (len, 6) at
-        (log fc, pp) = x[:3] and rotation R (the rotation parameters are 0 there).
-
-        Segment rows by the chain rule: analytic dr/dV times dV/dx, all analytic (V = K R, K
-        linear in log f's exponential and the principal point, dR/dw_j = [e_j]x R); the
-        priors' rows are analytic."""
-        fc = frame["fc"] if fix_f else np.exp(x[0])
-        pp = frame["pp"] if fix_pp else x[1:3]
-        K = np.array([[fc, 0, pp[0]], [0, fc, pp[1]], [0, 0, 1.0]])
-        Vr = (K @ R)[:, lab].T  # (n, 3) the VP of each segment's direction
-        a = np.sum(nvec * Vr, axis=1)
-        g1 = my * Vr[:, 2] - Vr[:, 1]
-        g2 = Vr[:, 0] - mx * Vr[:, 2]
-        b = np.maximum(np.sqrt(g1 * g1 + g2 * g2), 1e-300)
-        r = np.concatenate([a / b * k, priors(fc, pp)])
-        if not with_jac:
-            return r, None
-        # dr/dV (n, 3): n / b - a / b^3 (g1 dg1 + g2 dg2)
-        db = np.column_stack([g2, -g1, g1 * my - g2 * mx]) / b[:, None]
-        dr_dV = (nvec / b[:, None] - (a / (b * b))[:, None] * db) * k[:, None]
-        dV = np.zeros((6, 3, 3))  # dV / dx_j
-        if not fix_f:
-            dV[0, :2] = fc * R[:2]  # d K / d log fc = diag(fc, fc, 0)
-        if not fix_pp:
-            dV[1, 0] = R[2]  # K[0, 2] = pcx: row 0 of V gains pcx R[2]
-            dV[2, 1] = R[2]
-        dV[3:] = K @ (_GENERATORS @ R)
-        J = np.zeros((len(r), 6))
-        # J[i, j] = dr_dV[i] . dV[j, :, lab_i]: one product for all (j, axis), then each row's axis
-        G = (dr_dV @ dV.transpose(1, 0, 2).reshape(3, 18)).reshape(-1, 6, 3)
-        J[:n] = G[rows_n, :, lab]
-        if n_prior:
-            row = n
-            if not fix_pp:
-                J[row, 1] = J[row + 1, 2] = 1.0 / pp_sigma
-                row += 2
-            if not fix_f and f_prior_sigma:
-                J[row, 0] = 1.0 / f_prior_sigma
-        J[:, ~free] = 0.0
-        return r, J
-
-    x = np.concatenate([[np.log(frame["fc"])], frame["pp"], np.zeros(3)])
-    free = np.array([not fix_f, not fix_pp, not fix_pp, True, True, True])
-    n = int(np.sum(m))
-    # Gauss-Newton, iteratively reweighted with soft-L1 weights (c = 2.5 sigma) on the
-    # segment residuals; the prior rows keep weight 1.
-    for it in range(max_iter):
-        r, J = resid_jac(x, R0)
-        wr = np.ones(len(r))
-        wr[:n] = 1.0 / np.sqrt(1.0 + (r[:n] / 2.5) ** 2)
-        Jf = J[:, free]
-        Jw = Jf * wr[:, None]
-        N = Jw.T @ Jf
-        g = Jw.T @ r
-        try:
-            step = -np.linalg.solve(N + 1e-12 * np.eye(len(N)), g)
-        except np.linalg.LinAlgError:
-            break
-        # damping: at most 0.3 in log f, 0.3 in pp and ~17 deg of rotation per step
-        step = step * min(1.0, 0.3 / max(np.max(np.abs(step)), 1e-300))
-        x[free] += step
-        x[0] = min(max(x[0], np.log(FC_MIN)), np.log(FC_MAX))
-        R0 = _rodrigues(x[3:6]) @ R0
-        x[3:6] = 0.0
-        if np.max(np.abs(step)) < 1e-7:  # 1e-7 rad ~ 6e-6 deg, 1e-7 relative in f
-            break
-
-    class _Res:  # noqa: D401 - minimal holder with least_squares' field names
-        pass
-
-    res = _Res()
-    res.x, res.fun = x, resid_jac(x, R0, with_jac=False)[0]
-    res.jac = J * np.sqrt(wr)[:, None]
-    fc = frame["fc"] if fix_f else float(np.exp(res.x[0]))
-    pp = frame["pp"] if fix_pp else res.x[1:3]
-    R = R0
-    U, _, Vt = np.linalg.svd(R)
-    R = U @ Vt
-    J = res.jac
-    r = res.fun[:n]
-    dof = max(n - 6, 1)
-    sigma0 = np.sqrt(np.sum(np.minimum(r**2, 25.0)) / dof)
-    try:
-        C = sigma0**2 * np.linalg.pinv(J.T @ J)
-    except np.linalg.LinAlgError:
-        C = np.full((6, 6), np.nan)
-    Jf = np.diag([fc, 1.0, 1.0])  # d fc / d log fc
-    cov = Jf @ C[:3, :3] @ Jf.T
-    if fix_f:
-        cov[0, :] = cov[:, 0] = 0.0
-    if fix_pp:
-        cov[1:, :] = 0.0
-        cov[:, 1:] = 0.0
-    rms = float(np.sqrt(np.mean(np.minimum(r, 5.0) ** 2)) * sigma_px)
-    return dict(fc=float(fc), pp=np.asarray(pp, float), R=R), cov, rms
 
 
 def assign_segments(

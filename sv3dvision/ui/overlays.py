@@ -38,7 +38,7 @@ from PySide6.QtWidgets import QGraphicsItem
 
 from ..app.presentation import AXIS_RGB
 from ..core import image_geometry
-from .formatting import with_sigma
+from .formatting import shown
 from .label_layout import leader_end, place_labels, replace_labels
 
 AXIS_COLORS = {a: QColor(*rgb) for a, rgb in AXIS_RGB.items()}  # app.presentation: one map
@@ -225,6 +225,8 @@ class AnnotationItem(QGraphicsItem):
         self.show_vps = True
         self.show_horizon = True
         self.show_points = True
+        # callables giving more label requests, placed with these (the references' labels)
+        self.label_providers: list = []
         self._solution = None
         self._project = None
         self._rect = QRectF()
@@ -324,7 +326,7 @@ class AnnotationItem(QGraphicsItem):
                     value = "—"
                 else:
                     v = live.get(m.id, r.value) if live else r.value
-                    value = with_sigma(v, r.sigma, r.unit)
+                    value = shown(v, r.sigma, r.unit)  # the display unit
                 self.measurements.append((f"{m.id}: {value}", xy, m.kind == "area", names))
 
     def boundingRect(self) -> QRectF:
@@ -509,6 +511,8 @@ class AnnotationItem(QGraphicsItem):
                     out.append(
                         (float(u), float(v), 0.0, 0.0, label, white, LABEL_BACKGROUND, ("m", k))
                     )
+            for provider in self.label_providers:
+                out += provider()
             for name, (u, v) in self.points.items():
                 out.append(
                     (

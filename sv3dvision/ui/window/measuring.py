@@ -13,6 +13,7 @@ from PySide6.QtGui import QGuiApplication
 from PySide6.QtWidgets import QDockWidget, QLabel, QSplitter, QVBoxLayout, QWidget
 
 from .. import exports
+from .references import attach_references
 
 
 class MeasuringMixin:
@@ -80,6 +81,7 @@ class MeasuringMixin:
         from ..measurement_table import MeasurementTable
 
         c = self.controller
+        attach_references(self)  # the References dock and their drawing on the photo
         rgb = None if image_file is None else np.ascontiguousarray(image_file.bgr()[..., ::-1])
         if self.measure_tools is not None:
             self.measure_tools.set_controller(c)
@@ -101,7 +103,7 @@ class MeasuringMixin:
         if QGuiApplication.platformName() != "offscreen":
             from ..view3d import View3D
 
-            self.view3d = View3D(c, rgb)
+            self.view3d = View3D(c, rgb, after_solve=False)  # the faces step asks
             self.view3d.hold = self._interaction_busy
             self.view3d.faces = self.faces_panel.confirmed()
             self._set_view3d_widget(self.view3d)
