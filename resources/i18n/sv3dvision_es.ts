@@ -470,6 +470,66 @@ vértices: {corners}</translation>
         <translation>el archivo de imagen no es aquel con el que se hizo el proyecto: SHA-256 encontrado {found}, registrado {recorded}</translation>
     </message>
     <message>
+        <source>the project&apos;s lines solved alone give no camera ({why}): the camera is the extraction&apos;s, without the lens&apos;s σ</source>
+        <translation>las líneas del proyecto, resueltas solas, no dan cámara ({why}): la cámara es la de la extracción, sin la σ del objetivo</translation>
+    </message>
+    <message>
+        <source>the image could not be read</source>
+        <translation>no se pudo leer la imagen</translation>
+    </message>
+    <message>
+        <source>the photos and their marks do not fix every unknown (add shared points, a reference or a floor point)</source>
+        <translation>las fotos y sus marcas no determinan todas las incógnitas (añada puntos comunes, una referencia o un punto del suelo)</translation>
+    </message>
+    <message>
+        <source>k1 = {k1} ± {sk1} ({told}), {k2}, from {n_segments} segments of the photo along the drawn lines and the drawn lines</source>
+        <translation>k1 = {k1} ± {sk1} ({told}), {k2}, a partir de {n_segments} segmentos de la foto a lo largo de las líneas trazadas y de las propias líneas trazadas</translation>
+    </message>
+    <message>
+        <source>a photo was solved without a scale</source>
+        <translation>una foto se resolvió sin escala</translation>
+    </message>
+    <message>
+        <source>no photo can be scaled alone: a reference needs both its points marked in one photo (with the points they are constructed from)</source>
+        <translation>ninguna foto puede escalarse sola: una referencia necesita sus dos puntos marcados en una misma foto (con los puntos de los que se construyen)</translation>
+    </message>
+    <message>
+        <source>point &quot;{value}&quot; cannot be built from any photo (its constraint chain is not marked in the photos that mark it)</source>
+        <translation>el punto «{value}» no puede construirse a partir de ninguna foto (su cadena de restricciones no está marcada en las fotos que lo marcan)</translation>
+    </message>
+    <message>
+        <source>the mark of point &quot;{point}&quot; in photo {photo} disagrees with the other observations (test statistic {T} &gt; {T_critical}, the 0.1 % level; residual {value} px); it is left out: check it</source>
+        <translation>la marca del punto «{point}» en la foto {photo} discrepa de las demás observaciones (estadístico de contraste {T} &gt; {T_critical}, nivel del 0,1 %; residuo {value} px); se excluye: compruébela</translation>
+    </message>
+    <message>
+        <source>photo {k}: its vanishing lines give no camera (two directions with two lines or more are needed)</source>
+        <translation>foto {k}: sus líneas de fuga no dan cámara (se necesitan dos direcciones con dos líneas o más)</translation>
+    </message>
+    <message>
+        <source>photo {k} marks fewer than two points the other photos place; it cannot be placed in the scene</source>
+        <translation>la foto {k} marca menos de dos puntos que sitúen las demás fotos; no se puede situar en la escena</translation>
+    </message>
+    <message>
+        <source>{value} of its marks are of points placed by the other photos; two or more are needed to place a photo in the scene</source>
+        <translation>{value} de sus marcas son de puntos situados por las demás fotos; se necesitan dos o más para situar una foto en la escena</translation>
+    </message>
+    <message>
+        <source>no turn about the vertical puts the shared points in front</source>
+        <translation>ningún giro alrededor de la vertical deja los puntos comunes delante</translation>
+    </message>
+    <message>
+        <source>{why}: k1 = 0 ± {sigma}, the prior of an unknown lens</source>
+        <translation>{why}: k1 = 0 ± {sigma}, la información previa de un objetivo desconocido</translation>
+    </message>
+    <message>
+        <source>lens distortion not known: {reason}; propagated into every sigma; give k1, k2 (with camera.k_sigma) or a camera profile from &apos;sv3dvision calibrate&apos;</source>
+        <translation>distorsión del objetivo desconocida: {reason}; se propaga a cada sigma; indique k1, k2 (con camera.k_sigma) o un perfil de cámara de «sv3dvision calibrate»</translation>
+    </message>
+    <message>
+        <source>the {n} references disagree more than the stated σ of the clicks allows (σ0 = {s0}, each reference predicted from the others): every point is taken with σ {sigma} px instead of {point_sigma_px} px</source>
+        <translation>las {n} referencias discrepan más de lo que permite la σ declarada de los clics (σ0 = {s0}, cada referencia predicha a partir de las demás): cada punto se toma con σ {sigma} px en lugar de {point_sigma_px} px</translation>
+    </message>
+    <message>
         <source>{err}; the measurements cannot be checked against the photo</source>
         <translation>{err}; las mediciones no se pueden cotejar con la fotografía</translation>
     </message>

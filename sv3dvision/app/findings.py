@@ -98,6 +98,79 @@ MESSAGES = (
     SHA256_MISSING,
     SHA256_MISMATCH,
     # the core's and the io layer's messages (values in braces), and the horizon's positions
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the project's lines solved alone give no camera ({why}): the camera is the "
+        "extraction's, without the lens's σ",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the image could not be read",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the photos and their marks do not fix every unknown (add shared points, a reference "
+        "or a floor point)",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "k1 = {k1} ± {sk1} ({told}), {k2}, from {n_segments} segments of the photo along the "
+        "drawn lines and the drawn lines",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "a photo was solved without a scale",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "no photo can be scaled alone: a reference needs both its points marked in one photo "
+        "(with the points they are constructed from)",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'point "{value}" cannot be built from any photo (its constraint chain is not marked '
+        "in the photos that mark it)",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        'the mark of point "{point}" in photo {photo} disagrees with the other observations '
+        "(test statistic {T} > {T_critical}, the 0.1 % level; residual {value} px); it is "
+        "left out: check it",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "photo {k}: its vanishing lines give no camera (two directions with two lines or more"
+        " are needed)",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "photo {k} marks fewer than two points the other photos place; it cannot be placed in"
+        " the scene",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "{value} of its marks are of points placed by the other photos; two or more are "
+        "needed to place a photo in the scene",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "no turn about the vertical puts the shared points in front",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "{why}: k1 = 0 ± {sigma}, the prior of an unknown lens",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "lens distortion not known: {reason}; propagated into every sigma; give k1, k2 (with "
+        "camera.k_sigma) or a camera profile from 'sv3dvision calibrate'",
+    ),
+    QT_TRANSLATE_NOOP(
+        "Problems",
+        "the {n} references disagree more than the stated σ of the clicks allows (σ0 = {s0}, "
+        "each reference predicted from the others): every point is taken with σ {sigma} px "
+        "instead of {point_sigma_px} px",
+    ),
     QT_TRANSLATE_NOOP("Problems", "{err}; the measurements cannot be checked against the photo"),
     QT_TRANSLATE_NOOP("Problems", "{path}: image file not found"),
     QT_TRANSLATE_NOOP("Problems", "{path}: is a folder, not an image file"),
