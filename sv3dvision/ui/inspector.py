@@ -193,9 +193,7 @@ class LineTreeModel(QAbstractItemModel):
             r, j = self.residuals[g], self.rejected[g]
             if column == 2:
                 return (
-                    UNKNOWN
-                    if r is None or not np.isfinite(r[i])
-                    else fixed(r[i], 2, signed=True)
+                    UNKNOWN if r is None or not np.isfinite(r[i]) else fixed(r[i], 2, signed=True)
                 )
             if column == 3:
                 if j is None:
