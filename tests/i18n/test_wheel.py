@@ -5,6 +5,7 @@ test environment's setuptools and PySide6 (no download: --no-build-isolation).""
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import sys
@@ -48,3 +49,26 @@ def test_the_wheel_contains_the_compiled_translations(tmp_path):
     assert t.load(str(qm))
     assert t.translate("report", "Measurements") == "Mediciones"
     assert t.translate("Dates", "December") == "diciembre"
+
+    # installed, the program finds the .qm it carries (no source tree, nothing compiled)
+    target = tmp_path / "site"
+    done = subprocess.run(
+        [sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--no-index"]
+        + ["--target", str(target), str(wheel)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+    code = (
+        "from PySide6.QtCore import QCoreApplication; app = QCoreApplication([])\n"
+        "from sv3dvision.ui import i18n\nfrom sv3dvision.app.translate import translate\n"
+        "print(i18n.ts_path('es'), i18n.qm_path('es').name, i18n.install('es'), "
+        "translate('report', 'Measurements'))\n"
+    )
+    env = dict(os.environ, PYTHONPATH=str(target), SV3DVISION_I18N_CACHE=str(tmp_path / "c"))
+    done = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, env=env, cwd=tmp_path
+    )
+    assert done.stdout.split() == ["None", "sv3dvision_es.qm", "es", "Mediciones"], done.stderr
+    assert not (tmp_path / "c").exists()
