@@ -22,6 +22,20 @@ PHOTO_FILTER = QT_TRANSLATE_NOOP(
 )
 
 
+def _local_when(iso: str) -> str:
+    """An ISO 8601 time ("2026-12-18T15:56:15") with its date as the user's language writes
+    it ("18 de diciembre de 2026 15:56:15"); the text as it is when it is not one."""
+    import datetime as dt
+
+    from ..app.translate import long_date
+
+    try:
+        t = dt.datetime.fromisoformat(iso)
+    except ValueError:
+        return iso.replace("T", " ")
+    return f"{long_date(t.year, t.month, t.day)} {t:%H:%M:%S}"
+
+
 class Prompts(Protocol):
     """The questions; each returns the answer, or None / False / "cancel" when declined."""
 
@@ -176,7 +190,9 @@ class QtPrompts:
                 ).format(error=rec.error, path=rec.path)
             )
             return "discard" if box.exec() == QMessageBox.Discard else "later"
-        when = (rec.saved_at or translate("Prompts", "an unknown time")).replace("T", " ")
+        when = (
+            _local_when(rec.saved_at) if rec.saved_at else translate("Prompts", "an unknown time")
+        )
         text = translate("Prompts", "sv3dvision ended without saving {title}.").format(
             title=rec.title
         )
