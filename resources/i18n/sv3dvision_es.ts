@@ -2,7 +2,238 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es" sourcelanguage="en">
 <context>
+    <name>AutoExtract</name>
+    <message>
+        <source>Merging collinear segments</source>
+        <translation>Uniendo segmentos alineados</translation>
+    </message>
+    <message>
+        <source>Finding the three directions</source>
+        <translation>Buscando las tres direcciones</translation>
+    </message>
+    <message>
+        <source>Estimating the lens distortion</source>
+        <translation>Estimando la distorsión del objetivo</translation>
+    </message>
+    <message>
+        <source>Fitting the vanishing points</source>
+        <translation>Ajustando los puntos de fuga</translation>
+    </message>
+    <message>
+        <source>Calibrating the camera</source>
+        <translation>Calibrando la cámara</translation>
+    </message>
+    <message>
+        <source>Finishing</source>
+        <translation>Terminando</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Hecho</translation>
+    </message>
+    <message>
+        <source>Minimum segment length</source>
+        <translation>Longitud mínima de segmento</translation>
+    </message>
+    <message>
+        <source>Shorter segments are ignored (px)</source>
+        <translation>Los segmentos más cortos se ignoran (px)</translation>
+    </message>
+    <message>
+        <source>Merge: slope tolerance</source>
+        <translation>Unión: tolerancia de pendiente</translation>
+    </message>
+    <message>
+        <source>Collinear pieces are joined within this angle (°)</source>
+        <translation>Los trozos alineados se unen dentro de este ángulo (°)</translation>
+    </message>
+    <message>
+        <source>Merge: orthogonal distance</source>
+        <translation>Unión: distancia ortogonal</translation>
+    </message>
+    <message>
+        <source>… and this distance from each other&apos;s line (px)</source>
+        <translation>… y a esta distancia de la recta del otro (px)</translation>
+    </message>
+    <message>
+        <source>Merge: largest gap</source>
+        <translation>Unión: hueco máximo</translation>
+    </message>
+    <message>
+        <source>… and this gap along the line (px)</source>
+        <translation>… y con este hueco a lo largo de la recta (px)</translation>
+    </message>
+    <message>
+        <source>Clustering: endpoint σ</source>
+        <translation>Agrupamiento: σ de los extremos</translation>
+    </message>
+    <message>
+        <source>Endpoint σ behind the adaptive inlier threshold (px)</source>
+        <translation>σ de los extremos en que se basa el umbral adaptativo de inliers (px)</translation>
+    </message>
+    <message>
+        <source>Clustering: min. inlier angle</source>
+        <translation>Agrupamiento: ángulo mín. de inlier</translation>
+    </message>
+    <message>
+        <source>Floor of the inlier angle threshold (°)</source>
+        <translation>Mínimo del umbral angular de inliers (°)</translation>
+    </message>
+    <message>
+        <source>Direction support length</source>
+        <translation>Longitud de apoyo de una dirección</translation>
+    </message>
+    <message>
+        <source>A direction needs two segments at least this long (px)</source>
+        <translation>Una dirección necesita dos segmentos de al menos esta longitud (px)</translation>
+    </message>
+    <message>
+        <source>Detection resolution</source>
+        <translation>Resolución de detección</translation>
+    </message>
+    <message>
+        <source>Segments are detected on the pyramid level whose longer side is at most this (px)</source>
+        <translation>Los segmentos se detectan en el nivel de la pirámide cuyo lado mayor no supera este valor (px)</translation>
+    </message>
+    <message>
+        <source>Triplet search samples</source>
+        <translation>Muestras de la búsqueda de tripletes</translation>
+    </message>
+    <message>
+        <source>Minimal samples of the orthogonal-triplet search</source>
+        <translation>Muestras mínimas de la búsqueda de tripletes ortogonales</translation>
+    </message>
+    <message>
+        <source>Parameters (tick to set by hand)</source>
+        <translation>Parámetros (marque para fijarlos a mano)</translation>
+    </message>
+    <message>
+        <source>Set by hand (unticked: chosen automatically)</source>
+        <translation>Fijado a mano (sin marcar: elegido automáticamente)</translation>
+    </message>
+    <message>
+        <source>Estimate lens distortion (k1, k2)</source>
+        <translation>Estimar la distorsión del objetivo (k1, k2)</translation>
+    </message>
+    <message>
+        <source>Replace the lines of</source>
+        <translation>Sustituir las líneas de</translation>
+    </message>
+    <message>
+        <source>Extract lines automatically</source>
+        <translation>Extraer líneas automáticamente</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>Not run yet.</source>
+        <translation>Todavía no se ha ejecutado.</translation>
+    </message>
+    <message>
+        <source>Reading the photo and detecting segments</source>
+        <translation>Leyendo la foto y detectando segmentos</translation>
+    </message>
+    <message>
+        <source>{step}… {seconds} s</source>
+        <translation>{step}… {seconds} s</translation>
+    </message>
+    <message>
+        <source>The extraction failed unexpectedly: {error}</source>
+        <translation>La extracción falló de forma inesperada: {error}</translation>
+    </message>
+    <message>
+        <source>Found {per}; outliers {outliers} (of {segments} segments) in {s} s.</source>
+        <translation>Encontradas {per}; atípicas {outliers} (de {segments} segmentos) en {s} s.</translation>
+    </message>
+    <message>
+        <source>{icon} {message}</source>
+        <translation>{icon} {message}</translation>
+    </message>
+    <message>
+        <source>Cancelled; the lines were not changed.</source>
+        <translation>Cancelado; las líneas no se han cambiado.</translation>
+    </message>
+</context>
+<context>
     <name>CameraPanel</name>
+    <message>
+        <source>Automatic</source>
+        <translation>Automático</translation>
+    </message>
+    <message>
+        <source>3-VP when the three VPs are finite and well conditioned, else 2-VP</source>
+        <translation>3 puntos de fuga cuando los tres son finitos y están bien condicionados; si no, 2</translation>
+    </message>
+    <message>
+        <source>3-VP</source>
+        <translation>3 puntos de fuga</translation>
+    </message>
+    <message>
+        <source>Principal point = orthocentre of the VP triangle</source>
+        <translation>Punto principal = ortocentro del triángulo de puntos de fuga</translation>
+    </message>
+    <message>
+        <source>2-VP</source>
+        <translation>2 puntos de fuga</translation>
+    </message>
+    <message>
+        <source>Principal point at the image centre (or the locked one); focal from two VPs</source>
+        <translation>Punto principal en el centro de la imagen (o el fijado); focal a partir de dos puntos de fuga</translation>
+    </message>
+    <message>
+        <source>3-VP (orthocentre of the VP triangle)</source>
+        <translation>3 puntos de fuga (ortocentro del triángulo)</translation>
+    </message>
+    <message>
+        <source>2-VP (principal point assumed)</source>
+        <translation>2 puntos de fuga (punto principal supuesto)</translation>
+    </message>
+    <message>
+        <source>known intrinsics (locked)</source>
+        <translation>parámetros internos conocidos (fijados)</translation>
+    </message>
+    <message>
+        <source>Axis</source>
+        <translation>Acimut</translation>
+    </message>
+    <message>
+        <source>Tilt</source>
+        <translation>Inclinación</translation>
+    </message>
+    <message>
+        <source>Swing</source>
+        <translation>Giro</translation>
+    </message>
+    <message>
+        <source>{unknown} ({reason})</source>
+        <translation>{unknown} ({reason})</translation>
+    </message>
+    <message>
+        <source>left {left}, right {right} px</source>
+        <translation>izquierda {left}, derecha {right} px</translation>
+    </message>
+    <message>
+        <source>{text} ({position})</source>
+        <translation>{text} ({position})</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>desconocido</translation>
+    </message>
+    <message>
+        <source>Sensor width, to give the focal length in mm (0 = unknown)</source>
+        <translation>Anchura del sensor, para dar la distancia focal en mm (0 = desconocida)</translation>
+    </message>
+    <message>
+        <source>known</source>
+        <translation>conocida</translation>
+    </message>
+    <message>
+        <source>Height of the horizon (the camera&apos;s eye level) where it crosses the photo&apos;s left and right edges, in undistorted pixels from the top row, with σ; the dotted lines on the photo are its 95 % band</source>
+        <translation>Altura de la línea de horizonte (la altura del ojo de la cámara) donde corta los bordes izquierdo y derecho de la foto, en píxeles sin distorsión desde la fila superior, con σ; las líneas de puntos sobre la foto son su banda del 95 %</translation>
+    </message>
     <message>
         <source>Use calibration…</source>
         <translation>Usar calibración…</translation>
@@ -16,8 +247,60 @@
         <translation>Usar la focal EXIF</translation>
     </message>
     <message>
+        <source>Intrinsics</source>
+        <translation>Parámetros internos</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modo</translation>
+    </message>
+    <message>
+        <source>Used</source>
+        <translation>En uso</translation>
+    </message>
+    <message>
+        <source>Focal length</source>
+        <translation>Distancia focal</translation>
+    </message>
+    <message>
+        <source>… in mm</source>
+        <translation>… en mm</translation>
+    </message>
+    <message>
+        <source>Sensor width</source>
+        <translation>Anchura del sensor</translation>
+    </message>
+    <message>
+        <source>Lock focal</source>
+        <translation>Fijar la focal</translation>
+    </message>
+    <message>
+        <source>Principal point</source>
+        <translation>Punto principal</translation>
+    </message>
+    <message>
+        <source>Lock point</source>
+        <translation>Fijar el punto</translation>
+    </message>
+    <message>
+        <source>σ k1, k2</source>
+        <translation>σ k1, k2</translation>
+    </message>
+    <message>
+        <source>Orientation (degrees)</source>
+        <translation>Orientación (grados)</translation>
+    </message>
+    <message>
+        <source>Horizon</source>
+        <translation>Horizonte</translation>
+    </message>
+    <message>
         <source>Camera position (world frame, Z up)</source>
         <translation>Posición de la cámara (sistema de la escena, Z hacia arriba)</translation>
+    </message>
+    <message>
+        <source>Solver messages</source>
+        <translation>Mensajes del cálculo</translation>
     </message>
     <message>
         <source>Use the focal length of the photo&apos;s EXIF, {f} ± {s} px ({source}), as a prior with its σ</source>
@@ -28,12 +311,60 @@
         <translation>El EXIF de la foto no da distancia focal</translation>
     </message>
     <message>
+        <source>{mm} mm (sensor width)</source>
+        <translation>{mm} mm (anchura del sensor)</translation>
+    </message>
+    <message>
+        <source>{mm} mm (EXIF focal plane)</source>
+        <translation>{mm} mm (plano focal del EXIF)</translation>
+    </message>
+    <message>
+        <source>{unknown} (needs the sensor width)</source>
+        <translation>{unknown} (necesita la anchura del sensor)</translation>
+    </message>
+    <message>
+        <source>{s1} (estimated); k2 held at 0</source>
+        <translation>{s1} (estimada); k2 fijado en 0</translation>
+    </message>
+    <message>
+        <source>{s1}, {s2} (estimated)</source>
+        <translation>{s1}; {s2} (estimadas)</translation>
+    </message>
+    <message>
         <source>k1 {k1} ± {s1}, k2 {k2} ± {s2} (measured on the photo)</source>
         <translation>k1 {k1} ± {s1}; k2 {k2} ± {s2} (medidos en la foto)</translation>
     </message>
     <message>
+        <source>— (entered: exact)</source>
+        <translation>— (introducidos: exactos)</translation>
+    </message>
+    <message>
+        <source>— (no distortion)</source>
+        <translation>— (sin distorsión)</translation>
+    </message>
+    <message>
+        <source>σ of k1, k2 when they were estimated from the lines (propagated into every result); values typed in are taken as exact</source>
+        <translation>σ de k1, k2 cuando se estimaron a partir de las líneas (se propaga a cada resultado); los valores escritos se toman como exactos</translation>
+    </message>
+    <message>
         <source>In use: the camera profile {path} (SHA-256 {sha})</source>
         <translation>En uso: el perfil de cámara {path} (SHA-256 {sha})</translation>
+    </message>
+    <message>
+        <source>{cx}, {cy} px</source>
+        <translation>{cx}; {cy} px</translation>
+    </message>
+    <message>
+        <source>Unknown until a reference distance (or two known points) gives the scale.</source>
+        <translation>Desconocida hasta que una distancia de referencia (o dos puntos conocidos) dé la escala.</translation>
+    </message>
+    <message>
+        <source>✓ The camera is calibrated; no warnings.</source>
+        <translation>✓ La cámara está calibrada; no hay avisos.</translation>
+    </message>
+    <message>
+        <source>{icon} {message}</source>
+        <translation>{icon} {message}</translation>
     </message>
     <message>
         <source>Use a camera profile</source>
@@ -42,6 +373,72 @@
     <message>
         <source>Cannot use the camera profile: {error}</source>
         <translation>No se puede usar el perfil de cámara: {error}</translation>
+    </message>
+</context>
+<context>
+    <name>Canvas</name>
+    <message>
+        <source>VP {axis} off image ({u}, {v})</source>
+        <translation>PF {axis} fuera de la imagen ({u}; {v})</translation>
+    </message>
+    <message>
+        <source>VP {axis} at infinity</source>
+        <translation>PF {axis} en el infinito</translation>
+    </message>
+    <message>
+        <source>VP {axis}</source>
+        <translation>PF {axis}</translation>
+    </message>
+    <message>
+        <source>horizon</source>
+        <translation>horizonte</translation>
+    </message>
+</context>
+<context>
+    <name>ConstraintEditor</name>
+    <message>
+        <source>no point selected</source>
+        <translation>ningún punto seleccionado</translation>
+    </message>
+    <message>
+        <source>The point&apos;s name, shown on the photo, in 3-D, in the tables and the report; type a new one and press Enter</source>
+        <translation>El nombre del punto, que se muestra en la foto, en 3D, en las tablas y en el informe; escriba uno nuevo y pulse Intro</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Aplicar</translation>
+    </message>
+    <message>
+        <source>Delete point…</source>
+        <translation>Eliminar punto…</translation>
+    </message>
+    <message>
+        <source>Delete this point (Delete key on the photo); what uses it is named first</source>
+        <translation>Eliminar este punto (tecla Supr sobre la foto); antes se indica qué lo usa</translation>
+    </message>
+    <message>
+        <source>name</source>
+        <translation>nombre</translation>
+    </message>
+    <message>
+        <source>lies on</source>
+        <translation>está en</translation>
+    </message>
+    <message>
+        <source>through</source>
+        <translation>por</translation>
+    </message>
+    <message>
+        <source>and</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <source>point {name} ({letter}): on {where}</source>
+        <translation>punto {name} ({letter}): en {where}</translation>
+    </message>
+    <message>
+        <source>refused</source>
+        <translation>rechazado</translation>
     </message>
 </context>
 <context>
@@ -98,6 +495,73 @@
         <source>{year:04d}-{month:02d}-{day:02d}</source>
         <comment>a calendar date; {month_name} is the month in words (e.g. 18 de {month_name} de {year})</comment>
         <translation>{day} de {month_name} de {year}</translation>
+    </message>
+</context>
+<context>
+    <name>EvidencePanel</name>
+    <message>
+        <source>File</source>
+        <translation>Archivo</translation>
+    </message>
+    <message>
+        <source>Folder</source>
+        <translation>Carpeta</translation>
+    </message>
+    <message>
+        <source>File size</source>
+        <translation>Tamaño del archivo</translation>
+    </message>
+    <message>
+        <source>Image</source>
+        <translation>Imagen</translation>
+    </message>
+    <message>
+        <source>Camera (EXIF)</source>
+        <translation>Cámara (EXIF)</translation>
+    </message>
+    <message>
+        <source>Lens</source>
+        <translation>Objetivo</translation>
+    </message>
+    <message>
+        <source>Focal (EXIF)</source>
+        <translation>Focal (EXIF)</translation>
+    </message>
+    <message>
+        <source>SHA-256</source>
+        <translation>SHA-256</translation>
+    </message>
+    <message>
+        <source>Project</source>
+        <translation>Proyecto</translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>Avisos</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>no registrado</translation>
+    </message>
+    <message>
+        <source>{width} × {height} px</source>
+        <translation>{width} × {height} px</translation>
+    </message>
+    <message>
+        <source>{size}, EXIF orientation {n}</source>
+        <translation>{size}, orientación EXIF {n}</translation>
+    </message>
+    <message>
+        <source>{mm} mm (35 mm equiv.)</source>
+        <translation>{mm} mm (equiv. 35 mm)</translation>
+    </message>
+    <message>
+        <source>not saved yet</source>
+        <translation>todavía sin guardar</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>ninguno</translation>
     </message>
 </context>
 <context>
@@ -233,6 +697,26 @@ vértices: {corners}</translation>
         <source>plane</source>
         <translation>plano</translation>
     </message>
+    <message>
+        <source>Rename…</source>
+        <translation>Cambiar nombre…</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Eliminar</translation>
+    </message>
+    <message>
+        <source>Name of face {name}:</source>
+        <translation>Nombre de la cara {name}:</translation>
+    </message>
+    <message>
+        <source>There is already a face &quot;{name}&quot;.</source>
+        <translation>Ya existe una cara «{name}».</translation>
+    </message>
+    <message>
+        <source>face {name} deleted (Undo brings it back)</source>
+        <translation>cara {name} eliminada (Deshacer la recupera)</translation>
+    </message>
 </context>
 <context>
     <name>GeometryPanel</name>
@@ -295,6 +779,57 @@ vértices: {corners}</translation>
     <message>
         <source>Principal point ({cx}, {cy}) px is {how}; focal length f = {f} px, the radius of the sphere of view.</source>
         <translation>El punto principal ({cx}; {cy}) px es {how}; distancia focal f = {f} px, el radio de la esfera de visión.</translation>
+    </message>
+</context>
+<context>
+    <name>Help</name>
+    <message>
+        <source> or </source>
+        <translation> o </translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>Atajos de teclado</translation>
+    </message>
+    <message>
+        <source>Command</source>
+        <translation>Orden</translation>
+    </message>
+    <message>
+        <source>Keys</source>
+        <translation>Teclas</translation>
+    </message>
+    <message>
+        <source>Menu or toolbar</source>
+        <translation>Menú o barra de herramientas</translation>
+    </message>
+    <message>
+        <source>sv3dvision manual</source>
+        <translation>Manual de sv3dvision</translation>
+    </message>
+    <message>
+        <source>not stated</source>
+        <translation>no consta</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;sv3dvision {version}&lt;/h3&gt;&lt;p&gt;Metric analysis of a scene from a single photograph (forensic single-image photogrammetry), each number with its standard deviation.&lt;/p&gt;&lt;p&gt;Licence: {licence}. The libraries below are used under their own licences; Qt is used through PySide6 under the LGPL (version 3): it may be replaced by a compatible build.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;sv3dvision {version}&lt;/h3&gt;&lt;p&gt;Medición métrica de una escena a partir de una sola fotografía (fotogrametría forense de imagen única), cada número con su desviación típica.&lt;/p&gt;&lt;p&gt;Licencia: {licence}. Las bibliotecas siguientes se usan bajo sus propias licencias; Qt se usa a través de PySide6 bajo la LGPL (versión 3): puede sustituirse por una compilación compatible.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>About sv3dvision</source>
+        <translation>Acerca de sv3dvision</translation>
+    </message>
+    <message>
+        <source>Library</source>
+        <translation>Biblioteca</translation>
+    </message>
+    <message>
+        <source>Version</source>
+        <translation>Versión</translation>
+    </message>
+    <message>
+        <source>Licence</source>
+        <translation>Licencia</translation>
     </message>
 </context>
 <context>
@@ -453,6 +988,651 @@ vértices: {corners}</translation>
     <message>
         <source>Check the reference {a} – {b}: {why}</source>
         <translation>Compruebe la referencia {a} – {b}: {why}</translation>
+    </message>
+    <message>
+        <source>X lines</source>
+        <translation>líneas X</translation>
+    </message>
+    <message>
+        <source>Y lines</source>
+        <translation>líneas Y</translation>
+    </message>
+    <message>
+        <source>Z lines (vertical)</source>
+        <translation>Líneas Z (verticales)</translation>
+    </message>
+    <message>
+        <source>Outliers and rejected lines</source>
+        <translation>Líneas atípicas y rechazadas</translation>
+    </message>
+    <message>
+        <source>{family} lines</source>
+        <translation>Líneas {family}</translation>
+    </message>
+    <message>
+        <source>zoom {percent} %</source>
+        <translation>zoom {percent} %</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(ninguno)</translation>
+    </message>
+    <message>
+        <source>u {u}  v {v} px</source>
+        <translation>u {u}  v {v} px</translation>
+    </message>
+    <message>
+        <source>floor X {x}  Y {y} m</source>
+        <translation>suelo X {x}  Y {y} m</translation>
+    </message>
+    <message>
+        <source>The sample is a copy in {folder}: save it elsewhere to keep it.</source>
+        <translation>El ejemplo es una copia en {folder}: guárdelo en otro lugar para conservarlo.</translation>
+    </message>
+    <message>
+        <source>Photos (*.jpg *.jpeg *.png *.tif *.tiff *.bmp *.webp)</source>
+        <translation>Fotos (*.jpg *.jpeg *.png *.tif *.tiff *.bmp *.webp)</translation>
+    </message>
+    <message>
+        <source>Projects (*.json)</source>
+        <translation>Proyectos (*.json)</translation>
+    </message>
+    <message>
+        <source>All files (*)</source>
+        <translation>Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Open a photo or a project</source>
+        <translation>Abrir una foto o un proyecto</translation>
+    </message>
+    <message>
+        <source>Cannot open {name}: {reason}</source>
+        <translation>No se puede abrir {name}: {reason}</translation>
+    </message>
+    <message>
+        <source>The photo of this project cannot be shown (see the warning above).</source>
+        <translation>La foto de este proyecto no se puede mostrar (véase el aviso superior).</translation>
+    </message>
+    <message>
+        <source>⚠ {message}</source>
+        <translation>⚠ {message}</translation>
+    </message>
+    <message>
+        <source>Save the project</source>
+        <translation>Guardar el proyecto</translation>
+    </message>
+    <message>
+        <source>Refusing to write the project over the photo.</source>
+        <translation>No se escribe el proyecto encima de la foto.</translation>
+    </message>
+    <message>
+        <source>Cannot save {path}: {reason}</source>
+        <translation>No se puede guardar {path}: {reason}</translation>
+    </message>
+    <message>
+        <source>Saved {path}</source>
+        <translation>Guardado {path}</translation>
+    </message>
+    <message>
+        <source>Use {n} outlier line(s) as {axis}</source>
+        <translation>Usar {n} línea(s) atípica(s) como {axis}</translation>
+    </message>
+    <message>
+        <source>Mark {n} lines as outliers</source>
+        <translation>Marcar {n} líneas como atípicas</translation>
+    </message>
+    <message>
+        <source>Mark 1 line as outlier</source>
+        <translation>Marcar 1 línea como atípica</translation>
+    </message>
+    <message>
+        <source>Delete {n} lines</source>
+        <translation>Eliminar {n} líneas</translation>
+    </message>
+    <message>
+        <source>An export is still being written; wait for it.</source>
+        <translation>Todavía se está escribiendo una exportación; espere a que termine.</translation>
+    </message>
+    <message>
+        <source>Export ({format})</source>
+        <translation>Exportar ({format})</translation>
+    </message>
+    <message>
+        <source>Cannot export: {reason}</source>
+        <translation>No se puede exportar: {reason}</translation>
+    </message>
+    <message>
+        <source>Exporting {name}…</source>
+        <translation>Exportando {name}…</translation>
+    </message>
+    <message>
+        <source>Export of {name} cancelled: nothing written</source>
+        <translation>Exportación de {name} cancelada: no se ha escrito nada</translation>
+    </message>
+    <message>
+        <source>Cannot export {name}: {reason}</source>
+        <translation>No se puede exportar {name}: {reason}</translation>
+    </message>
+    <message>
+        <source>Exported {n} file(s): {path} ({count} warning(s): {first})</source>
+        <translation>Exportados {n} archivo(s): {path} ({count} aviso(s): {first})</translation>
+    </message>
+    <message>
+        <source>Exported {n} file(s): {path}</source>
+        <translation>Exportados {n} archivo(s): {path}</translation>
+    </message>
+    <message>
+        <source>Write the report</source>
+        <translation>Escribir el informe</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>there is no solution yet (wait for the solve to finish)</source>
+        <translation>todavía no hay solución (espere a que termine el cálculo)</translation>
+    </message>
+    <message>
+        <source>Cannot write the report: {reason}</source>
+        <translation>No se puede escribir el informe: {reason}</translation>
+    </message>
+    <message>
+        <source>Writing the report {name}…</source>
+        <translation>Escribiendo el informe {name}…</translation>
+    </message>
+    <message>
+        <source>the project has not been saved: save it and write the report again so that the numbers can be reproduced from its file</source>
+        <translation>el proyecto no se ha guardado: guárdelo y vuelva a generar el informe para que los resultados puedan reproducirse a partir de su archivo</translation>
+    </message>
+    <message>
+        <source>the project has changes not saved in {name}: save it and write the report again so that the SHA-256 names the file the numbers come from</source>
+        <translation>el proyecto tiene cambios no guardados en {name}: guárdelo y vuelva a generar el informe para que el SHA-256 identifique el archivo del que proceden los resultados</translation>
+    </message>
+    <message>
+        <source>Cannot write the report {name}: {reason}</source>
+        <translation>No se puede escribir el informe {name}: {reason}</translation>
+    </message>
+    <message>
+        <source>Report written: {path}</source>
+        <translation>Informe escrito: {path}</translation>
+    </message>
+    <message>
+        <source>Vanishing lines</source>
+        <translation>Líneas de fuga</translation>
+    </message>
+    <message>
+        <source>Auto-extract</source>
+        <translation>Extracción automática</translation>
+    </message>
+    <message>
+        <source>Geometry</source>
+        <translation>Geometría</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Cámara</translation>
+    </message>
+    <message>
+        <source>Evidence</source>
+        <translation>Evidencia</translation>
+    </message>
+    <message>
+        <source>Open a photo or a project (Ctrl+O), or drop a file here.</source>
+        <translation>Abra una foto o un proyecto (Ctrl+O), o suelte un archivo aquí.</translation>
+    </message>
+    <message>
+        <source>Undo: {label}</source>
+        <translation>Deshacer: {label}</translation>
+    </message>
+    <message>
+        <source>Redo: {label}</source>
+        <translation>Rehacer: {label}</translation>
+    </message>
+    <message>
+        <source>Undo {label} (Ctrl+Z)</source>
+        <translation>Deshacer {label} (Ctrl+Z)</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Deshacer</translation>
+    </message>
+    <message>
+        <source>Redo {label} (Ctrl+Shift+Z)</source>
+        <translation>Rehacer {label} (Ctrl+Mayús+Z)</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Rehacer</translation>
+    </message>
+    <message>
+        <source>solving…</source>
+        <translation>calculando…</translation>
+    </message>
+    <message>
+        <source>solved in {ms} ms</source>
+        <translation>calculado en {ms} ms</translation>
+    </message>
+    <message>
+        <source>Not done: {reason}</source>
+        <translation>No se ha hecho: {reason}</translation>
+    </message>
+</context>
+<context>
+    <name>MeasureTools</name>
+    <message>
+        <source>{tool} ({key}): {what}</source>
+        <translation>{tool} ({key}): {what}</translation>
+    </message>
+    <message>
+        <source>{name} placed on {where}; rename it in the Point panel or with F2</source>
+        <translation>{name} colocado en {where}; cámbiele el nombre en el panel Punto o con F2</translation>
+    </message>
+    <message>
+        <source>{name} is already part of this {tool}</source>
+        <translation>{name} ya forma parte de esta {tool}</translation>
+    </message>
+    <message>
+        <source>a face&apos;s corners are points of the project: click one (place a point first with a point tool)</source>
+        <translation>los vértices de una cara son puntos del proyecto: haga clic en uno (coloque antes un punto con una herramienta de puntos)</translation>
+    </message>
+    <message>
+        <source>Height: click the top: it snaps above the foot</source>
+        <translation>Altura: haga clic en la parte superior: se ajusta sobre el pie</translation>
+    </message>
+    <message>
+        <source>{tool}: a click uses the point {name}</source>
+        <translation>{tool}: un clic usa el punto {name}</translation>
+    </message>
+    <message>
+        <source>Measure</source>
+        <translation>Medir</translation>
+    </message>
+    <message>
+        <source>Select / drag</source>
+        <translation>Seleccionar / arrastrar</translation>
+    </message>
+    <message>
+        <source>Floor point</source>
+        <translation>Punto del suelo</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Altura</translation>
+    </message>
+    <message>
+        <source>On vertical line</source>
+        <translation>En vertical</translation>
+    </message>
+    <message>
+        <source>On wall</source>
+        <translation>En pared</translation>
+    </message>
+    <message>
+        <source>On horizontal plane</source>
+        <translation>En plano horizontal</translation>
+    </message>
+    <message>
+        <source>On X = const</source>
+        <translation>En X = const</translation>
+    </message>
+    <message>
+        <source>On Y = const</source>
+        <translation>En Y = const</translation>
+    </message>
+    <message>
+        <source>On Z = const</source>
+        <translation>En Z = const</translation>
+    </message>
+    <message>
+        <source>Distance</source>
+        <translation>Distancia</translation>
+    </message>
+    <message>
+        <source>Area</source>
+        <translation>Área</translation>
+    </message>
+    <message>
+        <source>Angle</source>
+        <translation>Ángulo</translation>
+    </message>
+    <message>
+        <source>Reference distance</source>
+        <translation>Distancia de referencia</translation>
+    </message>
+    <message>
+        <source>Face</source>
+        <translation>Cara</translation>
+    </message>
+    <message>
+        <source>{tool}: there is no point here, and nothing is chosen for a new one: choose under “New points on” what it lies on (the floor, a plane, a line), or click an existing point</source>
+        <translation>{tool}: aquí no hay ningún punto y no se ha elegido dónde va uno nuevo: elija en «Puntos nuevos en» dónde está (el suelo, un plano, una recta) o haga clic en un punto existente</translation>
+    </message>
+    <message>
+        <source>{tool}: choose the point that {where} goes through (“New points on”), then click</source>
+        <translation>{tool}: elija el punto por el que pasa {where} («Puntos nuevos en») y haga clic</translation>
+    </message>
+    <message>
+        <source>{tool}: there is no point {name} for the new point to hang off</source>
+        <translation>{tool}: no existe el punto {name} del que depende el punto nuevo</translation>
+    </message>
+    <message>
+        <source>click a point to select it, drag it to move it</source>
+        <translation>haga clic en un punto para seleccionarlo; arrástrelo para moverlo</translation>
+    </message>
+    <message>
+        <source>click: a new point on the floor</source>
+        <translation>clic: un punto nuevo en el suelo</translation>
+    </message>
+    <message>
+        <source>click the top, then the foot (or an existing foot, then the top)</source>
+        <translation>haga clic en la parte superior y luego en el pie (o en un pie existente y luego en la parte superior)</translation>
+    </message>
+    <message>
+        <source>click a point, then a new point on the vertical line through it</source>
+        <translation>haga clic en un punto y luego en un punto nuevo de la vertical que pasa por él</translation>
+    </message>
+    <message>
+        <source>click two points, then a new point on the wall through them</source>
+        <translation>haga clic en dos puntos y luego en un punto nuevo de la pared que pasa por ellos</translation>
+    </message>
+    <message>
+        <source>click a point, then a new point on the horizontal plane through it</source>
+        <translation>haga clic en un punto y luego en un punto nuevo del plano horizontal que pasa por él</translation>
+    </message>
+    <message>
+        <source>click a point, then a new point on X = const</source>
+        <translation>haga clic en un punto y luego en un punto nuevo con X = const</translation>
+    </message>
+    <message>
+        <source>click a point, then a new point on Y = const</source>
+        <translation>haga clic en un punto y luego en un punto nuevo con Y = const</translation>
+    </message>
+    <message>
+        <source>click a point, then a new point on Z = const</source>
+        <translation>haga clic en un punto y luego en un punto nuevo con Z = const</translation>
+    </message>
+    <message>
+        <source>click two points</source>
+        <translation>haga clic en dos puntos</translation>
+    </message>
+    <message>
+        <source>click the corners, close on the first</source>
+        <translation>haga clic en los vértices; cierre en el primero</translation>
+    </message>
+    <message>
+        <source>click P, Q (the vertex), R</source>
+        <translation>haga clic en P, Q (el vértice), R</translation>
+    </message>
+    <message>
+        <source>click the two ends of a known length</source>
+        <translation>haga clic en los dos extremos de una longitud conocida</translation>
+    </message>
+    <message>
+        <source>click existing points in order, close on the first</source>
+        <translation>haga clic en puntos existentes en orden; cierre en el primero</translation>
+    </message>
+    <message>
+        <source>{tool}: choose what {which} lies on (“New points on”), then click it; or click an existing point</source>
+        <translation>{tool}: elija dónde está {which} («Puntos nuevos en») y haga clic; o haga clic en un punto existente</translation>
+    </message>
+    <message>
+        <source>{tool}: click {which}; a new point goes on {where} (an existing point is used as it is)</source>
+        <translation>{tool}: haga clic en {which}; un punto nuevo va en {where} (un punto existente se usa tal cual)</translation>
+    </message>
+    <message>
+        <source>{tool}: click the point(s) the new point hangs off ({n}/{k})</source>
+        <translation>{tool}: haga clic en el punto o los puntos de los que depende el punto nuevo ({n}/{k})</translation>
+    </message>
+    <message>
+        <source>{tool}: click the new point</source>
+        <translation>{tool}: haga clic en el punto nuevo</translation>
+    </message>
+    <message>
+        <source>Face: click the face&apos;s corners (existing points) in order; click the first again, press Enter or double-click to close</source>
+        <translation>Cara: haga clic en los vértices de la cara (puntos existentes) en orden; para cerrar, vuelva a hacer clic en el primero, pulse Intro o haga doble clic</translation>
+    </message>
+    <message>
+        <source>Select: click a point to select it (Delete removes it, right-click for more); drag it to move it</source>
+        <translation>Seleccionar: haga clic en un punto para seleccionarlo (Supr lo elimina; clic derecho para más opciones); arrástrelo para moverlo</translation>
+    </message>
+    <message>
+        <source>{tool}: {what}</source>
+        <translation>{tool}: {what}</translation>
+    </message>
+    <message>
+        <source>the top (e.g. the head), then the foot</source>
+        <translation>la parte superior (p. ej. la cabeza) y luego el pie</translation>
+    </message>
+    <message>
+        <source>the foot (it snaps straight below the top)</source>
+        <translation>el pie (se ajusta justo debajo de la parte superior)</translation>
+    </message>
+    <message>
+        <source>P, the end of the first arm</source>
+        <translation>P, el extremo del primer lado</translation>
+    </message>
+    <message>
+        <source>Q, the vertex</source>
+        <translation>Q, el vértice</translation>
+    </message>
+    <message>
+        <source>R, the end of the second arm</source>
+        <translation>R, el extremo del segundo lado</translation>
+    </message>
+    <message>
+        <source>the first corner</source>
+        <translation>el primer vértice</translation>
+    </message>
+    <message>
+        <source>corner {k} (the first again, Enter or a double-click closes it)</source>
+        <translation>vértice {k} (el primero otra vez, Intro o un doble clic la cierran)</translation>
+    </message>
+    <message>
+        <source>the first point</source>
+        <translation>el primer punto</translation>
+    </message>
+    <message>
+        <source>the second point</source>
+        <translation>el segundo punto</translation>
+    </message>
+    <message>
+        <source>the points built on it: {names}</source>
+        <translation>los puntos construidos sobre él: {names}</translation>
+    </message>
+    <message>
+        <source>the measurements {names}</source>
+        <translation>las mediciones {names}</translation>
+    </message>
+    <message>
+        <source>{a}–{b} ({length} m)</source>
+        <translation>{a}–{b} ({length} m)</translation>
+    </message>
+    <message>
+        <source>the references {names}</source>
+        <translation>las referencias {names}</translation>
+    </message>
+    <message>
+        <source>the faces {names}</source>
+        <translation>las caras {names}</translation>
+    </message>
+    <message>
+        <source>select a point to delete it</source>
+        <translation>seleccione un punto para eliminarlo</translation>
+    </message>
+    <message>
+        <source>Delete point {name}? This also deletes {others}.</source>
+        <translation>¿Eliminar el punto {name}? También se eliminarán {others}.</translation>
+    </message>
+    <message>
+        <source>nothing deleted</source>
+        <translation>no se ha eliminado nada</translation>
+    </message>
+    <message>
+        <source>point {name} deleted (Undo brings it back)</source>
+        <translation>punto {name} eliminado (Deshacer lo recupera)</translation>
+    </message>
+    <message>
+        <source>select a point to rename it</source>
+        <translation>seleccione un punto para cambiarle el nombre</translation>
+    </message>
+    <message>
+        <source>Name of point {name}:</source>
+        <translation>Nombre del punto {name}:</translation>
+    </message>
+    <message>
+        <source>there is already a point &quot;{name}&quot;</source>
+        <translation>ya existe un punto «{name}»</translation>
+    </message>
+    <message>
+        <source>Rename…</source>
+        <translation>Cambiar nombre…</translation>
+    </message>
+    <message>
+        <source>Change constraint…</source>
+        <translation>Cambiar restricción…</translation>
+    </message>
+    <message>
+        <source>Place new points on the plane through it</source>
+        <translation>Colocar los puntos nuevos en el plano que pasa por él</translation>
+    </message>
+    <message>
+        <source>Delete…</source>
+        <translation>Eliminar…</translation>
+    </message>
+</context>
+<context>
+    <name>MeasurementTable</name>
+    <message>
+        <source>no value: same height</source>
+        <translation>sin valor: misma altura</translation>
+    </message>
+    <message>
+        <source>no value: collinear</source>
+        <translation>sin valor: puntos alineados</translation>
+    </message>
+    <message>
+        <source>no value: coincident points</source>
+        <translation>sin valor: puntos coincidentes</translation>
+    </message>
+    <message>
+        <source>mixed constraints</source>
+        <translation>restricciones mixtas</translation>
+    </message>
+    <message>
+        <source>select one measurement</source>
+        <translation>seleccione una medición</translation>
+    </message>
+    <message>
+        <source>{mid} added: type its name, or press Enter to keep it</source>
+        <translation>{mid} añadida: escriba su nombre o pulse Intro para conservarlo</translation>
+    </message>
+    <message>
+        <source>select the measurements to delete</source>
+        <translation>seleccione las mediciones que desea eliminar</translation>
+    </message>
+    <message>
+        <source>deleted {names} (Undo brings them back)</source>
+        <translation>eliminadas {names} (Deshacer las recupera)</translation>
+    </message>
+    <message>
+        <source>Rename…</source>
+        <translation>Cambiar nombre…</translation>
+    </message>
+    <message>
+        <source>Record take</source>
+        <translation>Registrar toma</translation>
+    </message>
+    <message>
+        <source>Copy CSV</source>
+        <translation>Copiar CSV</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Eliminar</translation>
+    </message>
+</context>
+<context>
+    <name>Placement</name>
+    <message>
+        <source>the floor (Z = 0)</source>
+        <translation>el suelo (Z = 0)</translation>
+    </message>
+    <message>
+        <source>the horizontal plane through {a}</source>
+        <translation>el plano horizontal por {a}</translation>
+    </message>
+    <message>
+        <source>the vertical line through {a}</source>
+        <translation>la vertical por {a}</translation>
+    </message>
+    <message>
+        <source>the wall through {a} and {b}</source>
+        <translation>la pared por {a} y {b}</translation>
+    </message>
+    <message>
+        <source>the plane X = const through {a}</source>
+        <translation>el plano X = const por {a}</translation>
+    </message>
+    <message>
+        <source>the plane Y = const through {a}</source>
+        <translation>el plano Y = const por {a}</translation>
+    </message>
+    <message>
+        <source>the plane Z = const through {a}</source>
+        <translation>el plano Z = const por {a}</translation>
+    </message>
+    <message>
+        <source>a known position (control point)</source>
+        <translation>una posición conocida (punto de control)</translation>
+    </message>
+    <message>
+        <source>nothing chosen</source>
+        <translation>nada elegido</translation>
+    </message>
+    <message>
+        <source>circle</source>
+        <translation>círculo</translation>
+    </message>
+    <message>
+        <source>square</source>
+        <translation>cuadrado</translation>
+    </message>
+    <message>
+        <source>triangle</source>
+        <translation>triángulo</translation>
+    </message>
+    <message>
+        <source>diamond</source>
+        <translation>rombo</translation>
+    </message>
+    <message>
+        <source>star</source>
+        <translation>estrella</translation>
+    </message>
+    <message>
+        <source>Where a new point goes when you click where there is no point. A click on an existing point uses it. Markers on the photo:</source>
+        <translation>Dónde va un punto nuevo al hacer clic donde no hay ningún punto. Un clic en un punto existente lo usa. Marcadores en la foto:</translation>
+    </message>
+    <message>
+        <source>{letter} {shape}: on {where}</source>
+        <translation>{letter} {shape}: en {where}</translation>
+    </message>
+    <message>
+        <source>New points on</source>
+        <translation>Puntos nuevos en</translation>
+    </message>
+    <message>
+        <source>— choose —</source>
+        <translation>— elegir —</translation>
+    </message>
+    <message>
+        <source>The point the plane or line goes through</source>
+        <translation>El punto por el que pasa el plano o la recta</translation>
+    </message>
+    <message>
+        <source>— point —</source>
+        <translation>— punto —</translation>
     </message>
 </context>
 <context>
@@ -879,6 +2059,18 @@ vértices: {corners}</translation>
     <message>
         <source>Name of the new face:</source>
         <translation>Nombre de la cara nueva:</translation>
+    </message>
+    <message>
+        <source>Rename</source>
+        <translation>Cambiar nombre</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Eliminar</translation>
+    </message>
+    <message>
+        <source>Keep</source>
+        <translation>Conservar</translation>
     </message>
     <message>
         <source>An autosave file cannot be read.</source>

@@ -94,7 +94,9 @@ def export_contents(
         # level "locale": the user's decimal separator (";" between cells when it is ",")
         from .translate import decimal_point
 
-        return csv_files(solution, base, decimal_point() if level == "locale" else "."), []
+        labels = {m.id: m.label for m in project.measurements}
+        point = decimal_point() if level == "locale" else "."
+        return csv_files(solution, base, labels, point), []
     level = level or "textured"
     if level not in LEVELS:
         raise ExportRefused(f"level {level!r}: must be one of {', '.join(LEVELS)}")

@@ -38,7 +38,19 @@ from ..version import program_version
 from .atomic import write_files
 from .jsonio import dumps_finite
 
-CSV_COLUMNS = ("id", "kind", "points", "value", "sigma", "ci95_low", "ci95_high", "unit")
+# "label": the name the user gave the measurement ("" when none), last so that a reader by
+# position keeps its columns
+CSV_COLUMNS = (
+    "id",
+    "kind",
+    "points",
+    "value",
+    "sigma",
+    "ci95_low",
+    "ci95_high",
+    "unit",
+    "label",
+)
 
 
 FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
@@ -87,7 +99,12 @@ def _float(x: float | None) -> float | None:
     return None if x is None else float(x)
 
 
-def measurements_csv(solution: Solution, decimal_point: str = ".") -> str:
+def measurements_csv(
+    solution: Solution, labels: dict[str, str | None] | None = None, decimal_point: str = "."
+) -> str:
+    """The measurements as CSV; ``labels``: {id: the user's label} (the project's);
+    ``decimal_point=","``: the locale's form (see the module doc)."""
+    labels = labels or {}
     rows = []
     for m in solution.measurements:
         lo, hi = m.ci95 if m.ci95 is not None else (None, None)
@@ -101,6 +118,7 @@ def measurements_csv(solution: Solution, decimal_point: str = ".") -> str:
                 _float(lo),
                 _float(hi),
                 m.unit,
+                labels.get(m.id) or "",
             ]
         )
     return csv_table(CSV_COLUMNS, rows, decimal_point=decimal_point)
@@ -114,9 +132,12 @@ def solution_json(solution: Solution, input_info: dict[str, Any] | None = None) 
 
 
 def csv_files(
-    solution: Solution, path: str | os.PathLike[str], decimal_point: str = "."
+    solution: Solution,
+    path: str | os.PathLike[str],
+    labels: dict[str, str | None] | None = None,
+    decimal_point: str = ".",
 ) -> list[tuple[Path, bytes]]:
-    return [(Path(path), measurements_csv(solution, decimal_point).encode("utf-8"))]
+    return [(Path(path), measurements_csv(solution, labels, decimal_point).encode("utf-8"))]
 
 
 def json_files(
@@ -125,8 +146,12 @@ def json_files(
     return [(Path(path), solution_json(solution, input_info).encode("utf-8"))]
 
 
-def write_csv(solution: Solution, path: str | os.PathLike[str]) -> list[Path]:
-    return write_files(csv_files(solution, path))
+def write_csv(
+    solution: Solution,
+    path: str | os.PathLike[str],
+    labels: dict[str, str | None] | None = None,
+) -> list[Path]:
+    return write_files(csv_files(solution, path, labels))
 
 
 def write_json(
