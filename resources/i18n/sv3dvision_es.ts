@@ -1010,6 +1010,158 @@ vértices: {corners}</translation>
         <translation>Líneas {family}</translation>
     </message>
     <message>
+        <source>&amp;Open…</source>
+        <translation>&amp;Abrir…</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Guardar</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>Guardar &amp;como…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Salir</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Deshacer</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rehacer</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;in</source>
+        <translation>&amp;Acercar</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;out</source>
+        <translation>Ale&amp;jar</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to window</source>
+        <translation>A&amp;justar a la ventana</translation>
+    </message>
+    <message>
+        <source>&amp;Actual pixels (1:1)</source>
+        <translation>&amp;Píxeles reales (1:1)</translation>
+    </message>
+    <message>
+        <source>&amp;Loupe</source>
+        <translation>&amp;Lupa</translation>
+    </message>
+    <message>
+        <source>A magnifier for sub-pixel placement</source>
+        <translation>Una lupa para colocar con precisión de subpíxel</translation>
+    </message>
+    <message>
+        <source>&amp;Draw line</source>
+        <translation>&amp;Trazar línea</translation>
+    </message>
+    <message>
+        <source>Drag on the photo to draw a new line of the chosen direction</source>
+        <translation>Arrastre sobre la foto para trazar una línea nueva de la dirección elegida</translation>
+    </message>
+    <message>
+        <source>&amp;Auto-extract lines</source>
+        <translation>E&amp;xtraer líneas automáticamente</translation>
+    </message>
+    <message>
+        <source>Extract lines automatically when a &amp;photo is opened</source>
+        <translation>Extraer líneas automáticamente al abrir una &amp;foto</translation>
+    </message>
+    <message>
+        <source>A setting, kept between sessions</source>
+        <translation>Un ajuste que se conserva entre sesiones</translation>
+    </message>
+    <message>
+        <source>Fill the missing directions when a project with lines is opened</source>
+        <translation>Completar las direcciones que faltan al abrir un proyecto con líneas</translation>
+    </message>
+    <message>
+        <source>A setting, kept between sessions: the lines drawn are never replaced</source>
+        <translation>Un ajuste que se conserva entre sesiones: las líneas trazadas nunca se sustituyen</translation>
+    </message>
+    <message>
+        <source>Show the &amp;geometry</source>
+        <translation>Mostrar la &amp;geometría</translation>
+    </message>
+    <message>
+        <source>Points and &amp;measurements</source>
+        <translation>Puntos y &amp;mediciones</translation>
+    </message>
+    <message>
+        <source>&amp;Vanishing points</source>
+        <translation>Puntos de &amp;fuga</translation>
+    </message>
+    <message>
+        <source>&amp;Horizon</source>
+        <translation>Línea de &amp;horizonte</translation>
+    </message>
+    <message>
+        <source>&amp;Report (PDF)…</source>
+        <translation>&amp;Informe (PDF)…</translation>
+    </message>
+    <message>
+        <source>The court report: camera, references, measurements with σ</source>
+        <translation>El informe pericial: cámara, referencias, mediciones con σ</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>&amp;Atajos de teclado</translation>
+    </message>
+    <message>
+        <source>&amp;Manual</source>
+        <translation>&amp;Manual</translation>
+    </message>
+    <message>
+        <source>Open the &amp;sample</source>
+        <translation>Abrir el &amp;ejemplo</translation>
+    </message>
+    <message>
+        <source>&amp;About sv3dvision</source>
+        <translation>A&amp;cerca de sv3dvision</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Archivo</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>Abrir &amp;recientes</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>&amp;Exportar</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Editar</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ver</translation>
+    </message>
+    <message>
+        <source>&amp;Lines shown</source>
+        <translation>&amp;Líneas visibles</translation>
+    </message>
+    <message>
+        <source>&amp;Lines</source>
+        <translation>&amp;Líneas</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>A&amp;yuda</translation>
+    </message>
+    <message>
+        <source>Main</source>
+        <translation>Principal</translation>
+    </message>
+    <message>
         <source>zoom {percent} %</source>
         <translation>zoom {percent} %</translation>
     </message>
@@ -1217,9 +1369,53 @@ vértices: {corners}</translation>
         <source>Not done: {reason}</source>
         <translation>No se ha hecho: {reason}</translation>
     </message>
+    <message>
+        <source>Cannot record the faces: {reason}</source>
+        <translation>No se pueden registrar las caras: {reason}</translation>
+    </message>
+    <message>
+        <source>Measurements</source>
+        <translation>Mediciones</translation>
+    </message>
+    <message>
+        <source>Open a photo or a project to measure.</source>
+        <translation>Abra una foto o un proyecto para medir.</translation>
+    </message>
+    <message>
+        <source>3-D view</source>
+        <translation>Vista 3D</translation>
+    </message>
+    <message>
+        <source>Point constraint</source>
+        <translation>Restricción del punto</translation>
+    </message>
+    <message>
+        <source>Open a photo or a project.</source>
+        <translation>Abra una foto o un proyecto.</translation>
+    </message>
+    <message>
+        <source>The 3-D view appears with the first solved document.</source>
+        <translation>La vista 3D aparece con el primer documento resuelto.</translation>
+    </message>
+    <message>
+        <source>The 3-D view needs a display: it cannot render on Qt&apos;s offscreen platform.</source>
+        <translation>La vista 3D necesita una pantalla: no puede dibujarse en la plataforma offscreen de Qt.</translation>
+    </message>
 </context>
 <context>
     <name>MeasureTools</name>
+    <message>
+        <source>face {face}: not all its points are solved yet; its plane is checked at export</source>
+        <translation>cara {face}: todavía no están resueltos todos sus puntos; su plano se comprueba al exportar</translation>
+    </message>
+    <message>
+        <source>face {face}: its points are on one line, not a face; the export will skip it</source>
+        <translation>cara {face}: sus puntos están sobre una recta, no forman una cara; la exportación la omitirá</translation>
+    </message>
+    <message>
+        <source>face {face}: its points are not on one plane (one is {mm} mm off the best plane); the export will warn and skip it</source>
+        <translation>cara {face}: sus puntos no están en un mismo plano (uno dista {mm} mm del plano de mejor ajuste); la exportación avisará y la omitirá</translation>
+    </message>
     <message>
         <source>{tool} ({key}): {what}</source>
         <translation>{tool} ({key}): {what}</translation>
@@ -1227,6 +1423,10 @@ vértices: {corners}</translation>
     <message>
         <source>{name} placed on {where}; rename it in the Point panel or with F2</source>
         <translation>{name} colocado en {where}; cámbiele el nombre en el panel Punto o con F2</translation>
+    </message>
+    <message>
+        <source>click an existing point first</source>
+        <translation>haga clic antes en un punto existente</translation>
     </message>
     <message>
         <source>{name} is already part of this {tool}</source>
@@ -1245,8 +1445,31 @@ vértices: {corners}</translation>
         <translation>{tool}: un clic usa el punto {name}</translation>
     </message>
     <message>
+        <source>no face recorded</source>
+        <translation>no se ha registrado ninguna cara</translation>
+    </message>
+    <message>
+        <source>there is already a face &quot;{name}&quot;: choose another name</source>
+        <translation>ya existe una cara «{name}»: elija otro nombre</translation>
+    </message>
+    <message numerus="yes">
+        <source>face {name} recorded (%n corners)</source>
+        <translation>
+            <numerusform>cara {name} registrada (%n vértice)</numerusform>
+            <numerusform>cara {name} registrada (%n vértices)</numerusform>
+        </translation>
+    </message>
+    <message>
         <source>Measure</source>
         <translation>Medir</translation>
+    </message>
+    <message>
+        <source>point σ</source>
+        <translation>σ del punto</translation>
+    </message>
+    <message>
+        <source>σ of a clicked point, pixels (each coordinate); use the loupe to place to sub-pixel and lower it</source>
+        <translation>σ de un punto marcado, en píxeles (cada coordenada); use la lupa para colocarlo con precisión de subpíxel y redúzcala</translation>
     </message>
     <message>
         <source>Select / drag</source>
@@ -1544,12 +1767,151 @@ vértices: {corners}</translation>
         <translation>Registrar toma</translation>
     </message>
     <message>
+        <source>Measurement</source>
+        <translation>Medición</translation>
+    </message>
+    <message>
+        <source>Label (double-click to edit); the id when no label is set</source>
+        <translation>Etiqueta (doble clic para editar); el id cuando no hay etiqueta</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Tipo</translation>
+    </message>
+    <message>
+        <source>distance, height, area or angle</source>
+        <translation>distancia, altura, área o ángulo</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>Puntos</translation>
+    </message>
+    <message>
+        <source>The points measured, in order</source>
+        <translation>Los puntos medidos, en orden</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Valor</translation>
+    </message>
+    <message>
+        <source>Value from the solve (live while a point is dragged)</source>
+        <translation>Valor del cálculo (en directo mientras se arrastra un punto)</translation>
+    </message>
+    <message>
+        <source>σ</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <source>Standard deviation by first-order propagation</source>
+        <translation>Desviación típica por propagación de primer orden</translation>
+    </message>
+    <message>
+        <source>95 % interval</source>
+        <translation>IC 95 %</translation>
+    </message>
+    <message>
+        <source>value ± 1.96 σ (σ to two significant digits)</source>
+        <translation>valor ± 1,96 σ (σ con dos cifras significativas)</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Unidad</translation>
+    </message>
+    <message>
+        <source>What the solve says about this measurement (hover for the whole warning)</source>
+        <translation>Lo que dice el cálculo sobre esta medición (pase el ratón para ver el aviso completo)</translation>
+    </message>
+    <message>
+        <source>Takes</source>
+        <translation>Tomas</translation>
+    </message>
+    <message>
+        <source>Number of repeated takes of this measurement</source>
+        <translation>Número de tomas repetidas de esta medición</translation>
+    </message>
+    <message>
+        <source>Mean</source>
+        <translation>Media</translation>
+    </message>
+    <message>
+        <source>Mean of the takes</source>
+        <translation>Media de las tomas</translation>
+    </message>
+    <message>
+        <source>S</source>
+        <translation>S</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the takes (n − 1)</source>
+        <translation>Desviación típica de las tomas (n − 1)</translation>
+    </message>
+    <message>
+        <source>Student-t 95 %</source>
+        <translation>t de Student 95 %</translation>
+    </message>
+    <message>
+        <source>mean ± (1 + 1/n)^½ · S · t(n−1, 0.975), paper Eq. 12</source>
+        <translation>media ± (1 + 1/n)^½ · S · t(n−1; 0,975), ec. 12 del artículo</translation>
+    </message>
+    <message>
+        <source>Reference</source>
+        <translation>Referencia</translation>
+    </message>
+    <message>
+        <source>The true value, typed (double-click to edit)</source>
+        <translation>El valor verdadero, escrito (doble clic para editar)</translation>
+    </message>
+    <message>
+        <source>Discrepancy</source>
+        <translation>Discrepancia</translation>
+    </message>
+    <message>
+        <source>mean of the takes (or the value) − reference</source>
+        <translation>media de las tomas (o el valor) − referencia</translation>
+    </message>
+    <message>
+        <source>distance</source>
+        <translation>distancia</translation>
+    </message>
+    <message>
+        <source>height</source>
+        <translation>altura</translation>
+    </message>
+    <message>
+        <source>area</source>
+        <translation>área</translation>
+    </message>
+    <message>
+        <source>angle</source>
+        <translation>ángulo</translation>
+    </message>
+    <message>
         <source>Copy CSV</source>
         <translation>Copiar CSV</translation>
     </message>
     <message>
+        <source>Record the current positions of the selected measurement&apos;s points as one more take (e.g. another operator&apos;s)</source>
+        <translation>Registrar las posiciones actuales de los puntos de la medición seleccionada como una toma más (p. ej. de otro operador)</translation>
+    </message>
+    <message>
         <source>Delete</source>
         <translation>Eliminar</translation>
+    </message>
+    <message numerus="yes">
+        <source>copied %n row(s)</source>
+        <translation>
+            <numerusform>copiada %n fila</numerusform>
+            <numerusform>copiadas %n filas</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>select one measurement to record a take</source>
+        <translation>seleccione una medición para registrar una toma</translation>
+    </message>
+    <message>
+        <source>Operator (optional):</source>
+        <translation>Operador (opcional):</translation>
     </message>
 </context>
 <context>

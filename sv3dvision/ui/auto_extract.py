@@ -28,6 +28,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ..app.findings import problem_text
 from ..app.translate import QT_TRANSLATE_NOOP, translate
 from ..core import AXES
 from ..core.auto import STAGE_DONE, AutoParams, analyze_image
@@ -404,7 +405,9 @@ class AutoExtractPanel(QWidget):
         for p in result.problems:
             icon = "✖" if p.severity == "error" else "⚠"
             lines.append(
-                translate("AutoExtract", "{icon} {message}").format(icon=icon, message=p.message)
+                translate("AutoExtract", "{icon} {message}").format(
+                    icon=icon, message=problem_text(p)
+                )
             )
         self.status.setText("\n".join(lines))
 

@@ -27,6 +27,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ..app.findings import problem_text
 from ..app.translate import QT_TRANSLATE_NOOP, translate
 from ..core.propagation import sigmas
 from ..core.report_dict import k_sigmas
@@ -489,7 +490,9 @@ class CameraPanel(QWidget):
         for p in problems:
             icon = "✖" if p.severity == "error" else "⚠"
             item = QListWidgetItem(
-                translate("CameraPanel", "{icon} {message}").format(icon=icon, message=p.message)
+                translate("CameraPanel", "{icon} {message}").format(
+                    icon=icon, message=problem_text(p)
+                )
             )
             item.setForeground(
                 QColor(210, 60, 50) if p.severity == "error" else QColor(200, 140, 0)

@@ -13,6 +13,7 @@ from pathlib import Path
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QFormLayout, QLabel, QWidget
 
+from ..app.findings import problem_text
 from ..app.translate import QT_TRANSLATE_NOOP, translate
 from .formatting import UNKNOWN, file_size
 
@@ -100,7 +101,7 @@ class EvidencePanel(QWidget):
             else translate("EvidencePanel", "not saved yet")
         )
         f["warnings"].setText(
-            "\n".join(f"{w.message}" for w in warnings)
+            "\n".join(problem_text(w) for w in warnings)
             if warnings
             else translate("EvidencePanel", "none")
         )

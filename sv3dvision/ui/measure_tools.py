@@ -75,6 +75,7 @@ from PySide6.QtCore import QEvent, QObject, Qt, Signal
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from PySide6.QtWidgets import QDoubleSpinBox, QLabel, QToolBar, QWidget
 
+from ..app.presentation import fixed
 from ..app.translate import translate
 from ..core import image_geometry
 from ..core.faces import planarity
@@ -110,15 +111,22 @@ def face_planarity(solution, face_id: str, names) -> str | None:
     pts = solution.points if solution is not None else {}
     X = [pts[n].xyz for n in names if n in pts and pts[n].xyz is not None]
     if len(X) < len(names):
-        return f"face {face_id}: not all its points are solved yet; its plane is checked at export"
+        return translate(
+            "MeasureTools",
+            "face {face}: not all its points are solved yet; its plane is checked at export",
+        ).format(face=face_id)
     shape, dev = planarity(X)
     if shape == "collinear":
-        return f"face {face_id}: its points are on one line, not a face; the export will skip it"
+        return translate(
+            "MeasureTools",
+            "face {face}: its points are on one line, not a face; the export will skip it",
+        ).format(face=face_id)
     if shape == "not_planar":
-        return (
-            f"face {face_id}: its points are not on one plane (one is {dev * 1000:.1f} mm "
-            f"off the best plane); the export will warn and skip it"
-        )
+        return translate(
+            "MeasureTools",
+            "face {face}: its points are not on one plane (one is {mm} mm off the best plane); "
+            "the export will warn and skip it",
+        ).format(face=face_id, mm=fixed(dev * 1000, 1))
     return None
 
 
@@ -346,7 +354,7 @@ class MeasureTools(PlacingMixin, PointEditsMixin, QObject):
         if on is not None:  # constrained point tools
             if len(self.pending.picks) < needed:
                 if hit is None:
-                    self.message.emit("click an existing point first")
+                    self.message.emit(translate("MeasureTools", "click an existing point first"))
                     return
                 self.pending.picks.append(hit)
                 self.message.emit(self._hint())
@@ -518,10 +526,14 @@ class MeasureTools(PlacingMixin, PointEditsMixin, QObject):
         taken = self._taken_face_ids()
         name = self.prompts.face_name(unique_name(taken, "face_"), taken)
         if not name:
-            self.message.emit("no face recorded")
+            self.message.emit(translate("MeasureTools", "no face recorded"))
             return False
         if name in taken:
-            self.message.emit(f'there is already a face "{name}": choose another name')
+            self.message.emit(
+                translate(
+                    "MeasureTools", 'there is already a face "{name}": choose another name'
+                ).format(name=name)
+            )
             return False
         face = FaceSpec(name, tuple(names))
         if not self.controller.project.faces and self.ticked_faces is not None:
@@ -533,7 +545,13 @@ class MeasureTools(PlacingMixin, PointEditsMixin, QObject):
         if not self._apply(edit):
             return False
         note = face_planarity(self.controller.solution, name, names)
-        self.message.emit(note or f"face {name} recorded ({len(names)} corners)")
+        self.message.emit(
+            note
+            if note
+            else translate(
+                "MeasureTools", "face {name} recorded (%n corners)", None, len(names)
+            ).format(name=name)
+        )
         return True
 
     # --- dragging a point (live update) --------------------------------------------------------
@@ -603,7 +621,7 @@ class MeasureTools(PlacingMixin, PointEditsMixin, QObject):
         for act in self.actions.actions():
             bar.addAction(act)
         bar.addSeparator()
-        bar.addWidget(QLabel(" point σ ", bar))
+        bar.addWidget(QLabel(" " + translate("MeasureTools", "point σ") + " ", bar))
         spin = DecimalSpinBox(bar)  # . or , whatever the locale
         spin.setRange(0.05, 50.0)
         spin.setDecimals(2)
@@ -611,8 +629,11 @@ class MeasureTools(PlacingMixin, PointEditsMixin, QObject):
         spin.setSuffix(" px")
         spin.setValue(self.controller.project.point_sigma_px)
         spin.setToolTip(
-            "σ of a clicked point, pixels (each coordinate); use the loupe to "
-            "place to sub-pixel and lower it"
+            translate(
+                "MeasureTools",
+                "σ of a clicked point, pixels (each coordinate); use the loupe to "
+                "place to sub-pixel and lower it",
+            )
         )
         spin.editingFinished.connect(lambda: self.set_point_sigma(spin.value()))
         self.sigma_box = spin

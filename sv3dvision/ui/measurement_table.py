@@ -47,37 +47,95 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ..app.findings import problem_text
 from ..app.presentation import ci95, fixed
 from ..app.presentation import shown_interval as interval_text  # in the display unit
 from ..app.presentation import shown_texts as value_sigma_texts
 from ..app.presentation import shown_unit as unit_symbol
-from ..app.translate import QT_TRANSLATE_NOOP, translate
+from ..app.translate import QT_TRANSLATE_NOOP, decimal_text, translate
 from ..io.export_tables import csv_table
 from ..model import commands
 from ..model.commands import ModelError
 from ..model.controller import Change, Controller
 from ..model.live import LiveEvaluator, TakeSummary
 
-# (key, header, tooltip)
+# (key, header, tooltip); shown as translate("MeasurementTable", text)
 COLUMNS = (
-    ("label", "Measurement", "Label (double-click to edit); the id when no label is set"),
-    ("kind", "Kind", "distance, height, area or angle"),
-    ("points", "Points", "The points measured, in order"),
-    ("value", "Value", "Value from the solve (live while a point is dragged)"),
-    ("sigma", "σ", "Standard deviation by first-order propagation"),
-    ("ci95", "95 % interval", "value ± 1.96 σ (σ to two significant digits)"),
-    ("unit", "Unit", ""),
+    (
+        "label",
+        QT_TRANSLATE_NOOP("MeasurementTable", "Measurement"),
+        QT_TRANSLATE_NOOP(
+            "MeasurementTable", "Label (double-click to edit); the id when no label is set"
+        ),
+    ),
+    (
+        "kind",
+        QT_TRANSLATE_NOOP("MeasurementTable", "Kind"),
+        QT_TRANSLATE_NOOP("MeasurementTable", "distance, height, area or angle"),
+    ),
+    (
+        "points",
+        QT_TRANSLATE_NOOP("MeasurementTable", "Points"),
+        QT_TRANSLATE_NOOP("MeasurementTable", "The points measured, in order"),
+    ),
+    (
+        "value",
+        QT_TRANSLATE_NOOP("MeasurementTable", "Value"),
+        QT_TRANSLATE_NOOP(
+            "MeasurementTable", "Value from the solve (live while a point is dragged)"
+        ),
+    ),
+    (
+        "sigma",
+        QT_TRANSLATE_NOOP("MeasurementTable", "σ"),
+        QT_TRANSLATE_NOOP("MeasurementTable", "Standard deviation by first-order propagation"),
+    ),
+    (
+        "ci95",
+        QT_TRANSLATE_NOOP("MeasurementTable", "95 % interval"),
+        QT_TRANSLATE_NOOP("MeasurementTable", "value ± 1.96 σ (σ to two significant digits)"),
+    ),
+    ("unit", QT_TRANSLATE_NOOP("MeasurementTable", "Unit"), ""),
     (
         "check",
         "\u26a0",
-        "What the solve says about this measurement (hover for the whole warning)",
+        QT_TRANSLATE_NOOP(
+            "MeasurementTable",
+            "What the solve says about this measurement (hover for the whole warning)",
+        ),
     ),
-    ("n", "Takes", "Number of repeated takes of this measurement"),
-    ("mean", "Mean", "Mean of the takes"),
-    ("S", "S", "Standard deviation of the takes (n − 1)"),
-    ("t_interval", "Student-t 95 %", "mean ± (1 + 1/n)^½ · S · t(n−1, 0.975), paper Eq. 12"),
-    ("reference", "Reference", "The true value, typed (double-click to edit)"),
-    ("discrepancy", "Discrepancy", "mean of the takes (or the value) − reference"),
+    (
+        "n",
+        QT_TRANSLATE_NOOP("MeasurementTable", "Takes"),
+        QT_TRANSLATE_NOOP("MeasurementTable", "Number of repeated takes of this measurement"),
+    ),
+    (
+        "mean",
+        QT_TRANSLATE_NOOP("MeasurementTable", "Mean"),
+        QT_TRANSLATE_NOOP("MeasurementTable", "Mean of the takes"),
+    ),
+    (
+        "S",
+        QT_TRANSLATE_NOOP("MeasurementTable", "S"),
+        QT_TRANSLATE_NOOP("MeasurementTable", "Standard deviation of the takes (n − 1)"),
+    ),
+    (
+        "t_interval",
+        QT_TRANSLATE_NOOP("MeasurementTable", "Student-t 95 %"),
+        QT_TRANSLATE_NOOP(
+            "MeasurementTable", "mean ± (1 + 1/n)^½ · S · t(n−1, 0.975), paper Eq. 12"
+        ),
+    ),
+    (
+        "reference",
+        QT_TRANSLATE_NOOP("MeasurementTable", "Reference"),
+        QT_TRANSLATE_NOOP("MeasurementTable", "The true value, typed (double-click to edit)"),
+    ),
+    (
+        "discrepancy",
+        QT_TRANSLATE_NOOP("MeasurementTable", "Discrepancy"),
+        QT_TRANSLATE_NOOP("MeasurementTable", "mean of the takes (or the value) − reference"),
+    ),
 )
 KEYS = tuple(c[0] for c in COLUMNS)
 COL = {k: i for i, k in enumerate(KEYS)}
@@ -172,13 +230,15 @@ class Row:
                 return ""
             hw = value_sigma_texts(st.half_width, st.half_width, u)[0]
             lo, hi = (value_sigma_texts(x, st.half_width, u)[0] for x in st.interval)
-            return f"±{hw}  [{lo}, {hi}]"
+            return "±" + hw + "  " + translate("units", "[{lo}, {hi}]").format(lo=lo, hi=hi)
         if key == "n":
             return str(v) if v else ""
         if key == "label" and self.problems:
             return f"\u26a0 {v}"  # the warning in sight whatever the columns shown
         if key == "reference":
-            return "" if v is None else f"{v:.10g}"  # as typed
+            return "" if v is None else decimal_text(f"{v:.10g}")  # as typed
+        if key == "kind":
+            return translate("MeasurementTable", v)  # _KINDS
         if key == "discrepancy":
             if v is None:
                 return ""
@@ -188,6 +248,14 @@ class Row:
             return fixed(v, 4)
         return "" if v is None else str(v)
 
+
+# the kinds of measurement, shown as translate("MeasurementTable", kind)
+_KINDS = (
+    QT_TRANSLATE_NOOP("MeasurementTable", "distance"),
+    QT_TRANSLATE_NOOP("MeasurementTable", "height"),
+    QT_TRANSLATE_NOOP("MeasurementTable", "area"),
+    QT_TRANSLATE_NOOP("MeasurementTable", "angle"),
+)
 
 _GREY = QBrush(QColor("#888888"))
 _RED = QBrush(QColor("#aa3333"))
@@ -363,9 +431,10 @@ class MeasurementTableModel(QAbstractTableModel):
         if orientation != Qt.Horizontal:
             return None
         if role == Qt.DisplayRole:
-            return COLUMNS[section][1]
+            return translate("MeasurementTable", COLUMNS[section][1])
         if role == Qt.ToolTipRole:
-            return COLUMNS[section][2] or None
+            tip = COLUMNS[section][2]
+            return translate("MeasurementTable", tip) if tip else None
         return None
 
     def data(self, index: QModelIndex, role=_DISPLAY):
@@ -421,7 +490,7 @@ class MeasurementTableModel(QAbstractTableModel):
     def _tooltip(self, row: Row, col: int):
         key = KEYS[col]
         if key in ("check", "label", "value") and row.problems:
-            return "\n".join(p.message for p in row.problems)
+            return "\n".join(problem_text(p) for p in row.problems)
         if row.live and key in ("value", "sigma", "ci95"):
             return "live value while dragging; σ from the last full solve"
         if key == "n" and row.takes is not None:
@@ -549,12 +618,15 @@ class MeasurementTable(QWidget):
         self.model.modelReset.connect(self._restore_selection)
         self._selected: list[str] = []
 
-        self.copy_button = QPushButton("Copy CSV", self)
+        self.copy_button = QPushButton(translate("MeasurementTable", "Copy CSV"), self)
         self.copy_button.clicked.connect(self.copy_csv)
-        self.take_button = QPushButton("Record take", self)
+        self.take_button = QPushButton(translate("MeasurementTable", "Record take"), self)
         self.take_button.setToolTip(
-            "Record the current positions of the selected measurement's "
-            "points as one more take (e.g. another operator's)"
+            translate(
+                "MeasurementTable",
+                "Record the current positions of the selected measurement's "
+                "points as one more take (e.g. another operator's)",
+            )
         )
         self.take_button.clicked.connect(self.record_take)
         self.status = QLabel(self)
@@ -712,7 +784,8 @@ class MeasurementTable(QWidget):
         rows = [self.model.row_of(mid) for mid in self.selected_ids()] or None
         text = self.model.csv_text(rows)
         QGuiApplication.clipboard().setText(text)
-        self.status.setText(f"copied {len(rows) if rows else len(self.model.rows)} row(s)")
+        n = len(rows) if rows else len(self.model.rows)
+        self.status.setText(translate("MeasurementTable", "copied %n row(s)", None, n))
         return text
 
     def record_take(self, operator: str | None = None) -> bool:
@@ -720,10 +793,16 @@ class MeasurementTable(QWidget):
         when not given. Returns True when recorded."""
         ids = self.selected_ids()
         if len(ids) != 1:
-            self.status.setText("select one measurement to record a take")
+            self.status.setText(
+                translate("MeasurementTable", "select one measurement to record a take")
+            )
             return False
         if operator is None:
-            operator, ok = QInputDialog.getText(self, "Record take", "Operator (optional):")
+            operator, ok = QInputDialog.getText(
+                self,
+                translate("MeasurementTable", "Record take"),
+                translate("MeasurementTable", "Operator (optional):"),
+            )
             if not ok:
                 return False
         try:

@@ -116,6 +116,8 @@ TEXT_SINKS = {
     "add_text",
     "add_point_labels",
     "addText",
+    # a signal carrying a message for the status bar (MeasureTools.message)
+    "emit",
 }
 # keyword arguments that are not text for people
 NOT_TEXT_KEYWORDS = {"shortcut", "objectName", "name", "key", "icon", "font_family", "color"}
@@ -124,7 +126,8 @@ NOT_TEXT_KEYWORDS = {"shortcut", "objectName", "name", "key", "icon", "font_fami
 _PROSE = re.compile(r"[A-Za-z]{2,}")
 
 
-NOT_PROSE = {"sv3dvision"}  # the program's name, the same in every language
+# the program's name, the same in every language; unit codes and symbols
+NOT_PROSE = {"sv3dvision", "px", "mm", "deg", "m"}
 
 
 def _is_prose(text: str) -> bool:
@@ -144,9 +147,22 @@ def _call_name(node: ast.Call) -> str:
     return ""
 
 
+def _is_message_signal(node: ast.Call) -> bool:
+    """``self.message.emit(...)``, ``tools.status.emit(...)``: a signal named for text."""
+    f = node.func
+    return (
+        isinstance(f, ast.Attribute)
+        and isinstance(f.value, ast.Attribute)
+        and f.value.attr in ("message", "status", "status_message", "error")
+    )
+
+
 def _literals(node: ast.AST):
-    """String literals in ``node`` that are not inside a translation call."""
+    """String literals in ``node`` that are not inside a translation call (nor inside a
+    lambda: the slot of an action, not its text)."""
     if isinstance(node, ast.Call) and _call_name(node) in WRAPPERS:
+        return
+    if isinstance(node, ast.Lambda | ast.Subscript):  # an action's slot; a key
         return
     if isinstance(node, ast.Constant) and isinstance(node.value, str):
         yield node, node.value
@@ -198,6 +214,8 @@ def gui_findings(path: Path) -> list[tuple[int, str]]:
     for node in ast.walk(tree):
         if not isinstance(node, ast.Call) or _call_name(node) not in TEXT_SINKS:
             continue
+        if _call_name(node) == "emit" and not _is_message_signal(node):
+            continue  # a signal of data (an id, a key), not of a message
         args = list(node.args) + [k.value for k in node.keywords if k.arg not in NOT_TEXT_KEYWORDS]
         for a in args:
             for lit, text in _literals(a):

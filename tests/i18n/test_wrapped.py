@@ -9,7 +9,11 @@ from tests.i18n.scan import all_findings, gui_findings, report_findings
 ALLOWED: dict[str, set[str]] = {
     "sv3dvision/ui/i18n.py": {"English", "Español"},  # each language named in itself
     # an exception for the program's code, never shown (the report's caller catches it)
-    "sv3dvision/app/report_figures.py": {"the figure could not be encoded"},
+    "sv3dvision/app/report_figures.py": {
+        "the figure could not be encoded",
+        '" has no position in this photo',
+    },
+    "sv3dvision/app/report.py": {"the report of a loaded project needs the project file's path"},
 }
 
 

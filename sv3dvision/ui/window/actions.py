@@ -19,7 +19,7 @@ from PySide6.QtWidgets import QLabel
 
 from ...app.translate import QT_TRANSLATE_NOOP, translate
 from ...core.rays import floor_point
-from .. import exports
+from .. import exports, i18n
 from ..camera_profile_use import use_calibration
 from .layout import fit_window_to_screen
 
@@ -69,83 +69,111 @@ class ActionsMixin:
     def _build_actions(self) -> None:
         A = self._action
 
-        def t(text: str) -> str:
-            return translate("MainWindow", text)
-
-        self.act_open = A(t("&Open…"), self.open_dialog, QKeySequence.Open)
-        self.act_save = A(t("&Save"), self.save, QKeySequence.Save)
-        self.act_save_as = A(t("Save &As…"), self.save_as, QKeySequence("Ctrl+Shift+S"))
-        self.act_quit = A(t("&Quit"), self.close, QKeySequence.Quit)
-        self.act_undo = A(t("&Undo"), self.undo, QKeySequence("Ctrl+Z"))
+        self.act_open = A(translate("MainWindow", "&Open…"), self.open_dialog, QKeySequence.Open)
+        self.act_save = A(translate("MainWindow", "&Save"), self.save, QKeySequence.Save)
+        self.act_save_as = A(
+            translate("MainWindow", "Save &As…"), self.save_as, QKeySequence("Ctrl+Shift+S")
+        )
+        self.act_quit = A(translate("MainWindow", "&Quit"), self.close, QKeySequence.Quit)
+        self.act_undo = A(translate("MainWindow", "&Undo"), self.undo, QKeySequence("Ctrl+Z"))
         self.act_redo = A(
-            t("&Redo"), self.redo, [QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")]
+            translate("MainWindow", "&Redo"),
+            self.redo,
+            [QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")],
         )
         self.act_zoom_in = A(
-            t("Zoom &in"),
+            translate("MainWindow", "Zoom &in"),
             lambda: self.canvas.zoom_by(1.25),
             [QKeySequence.ZoomIn, QKeySequence("Ctrl+=")],
         )
         self.act_zoom_out = A(
-            t("Zoom &out"), lambda: self.canvas.zoom_by(0.8), QKeySequence.ZoomOut
+            translate("MainWindow", "Zoom &out"),
+            lambda: self.canvas.zoom_by(0.8),
+            QKeySequence.ZoomOut,
         )
         # no plain "F": it is the floor-point tool's key (measure_tools.TOOLS)
-        self.act_fit = A(t("&Fit to window"), self.canvas.fit, QKeySequence("Ctrl+0"))
-        self.act_1to1 = A(t("&Actual pixels (1:1)"), self.canvas.zoom_1to1, QKeySequence("Ctrl+1"))
+        self.act_fit = A(
+            translate("MainWindow", "&Fit to window"), self.canvas.fit, QKeySequence("Ctrl+0")
+        )
+        self.act_1to1 = A(
+            translate("MainWindow", "&Actual pixels (1:1)"),
+            self.canvas.zoom_1to1,
+            QKeySequence("Ctrl+1"),
+        )
         self.act_loupe = A(
-            t("&Loupe"),
+            translate("MainWindow", "&Loupe"),
             self._toggle_loupe,
             QKeySequence("M"),
             checkable=True,
-            tip=t("A magnifier for sub-pixel placement"),
+            tip=translate("MainWindow", "A magnifier for sub-pixel placement"),
         )
         self.act_draw = A(
-            t("&Draw line"),
+            translate("MainWindow", "&Draw line"),
             self._set_draw_mode,
             QKeySequence("L"),
             checkable=True,
-            tip=t("Drag on the photo to draw a new line of the chosen direction"),
+            tip=translate(
+                "MainWindow", "Drag on the photo to draw a new line of the chosen direction"
+            ),
         )
         self.act_auto = A(
-            t("&Auto-extract lines"), self._auto_run_from_menu, QKeySequence("Ctrl+E")
+            translate("MainWindow", "&Auto-extract lines"),
+            self._auto_run_from_menu,
+            QKeySequence("Ctrl+E"),
         )
         self.act_auto_photo = A(
-            t("Extract lines automatically when a &photo is opened"),
+            translate("MainWindow", "Extract lines automatically when a &photo is opened"),
             lambda on: self.settings.setValue(AUTO_PHOTO, on),
             checkable=True,
-            tip=t("A setting, kept between sessions"),
+            tip=translate("MainWindow", "A setting, kept between sessions"),
         )
         self.act_auto_project = A(
-            t("Fill the missing directions when a project with lines is opened"),
+            translate(
+                "MainWindow", "Fill the missing directions when a project with lines is opened"
+            ),
             lambda on: self.settings.setValue(AUTO_PROJECT, on),
             checkable=True,
-            tip=t("A setting, kept between sessions: the lines drawn are never replaced"),
+            tip=translate(
+                "MainWindow", "A setting, kept between sessions: the lines drawn are never replaced"
+            ),
         )
         self.act_auto_photo.setChecked(setting_on(self.settings, AUTO_PHOTO, True))
         self.act_auto_project.setChecked(setting_on(self.settings, AUTO_PROJECT, False))
         self.act_geometry = A(
-            t("Show the &geometry"), self._show_geometry, QKeySequence("Ctrl+G"), checkable=True
+            translate("MainWindow", "Show the &geometry"),
+            self._show_geometry,
+            QKeySequence("Ctrl+G"),
+            checkable=True,
         )
         self.act_show_points = A(
-            t("Points and &measurements"),
+            translate("MainWindow", "Points and &measurements"),
             lambda on: self._overlay("show_points", on),
             checkable=True,
         )
         self.act_show_vps = A(
-            t("&Vanishing points"), lambda on: self._overlay("show_vps", on), checkable=True
+            translate("MainWindow", "&Vanishing points"),
+            lambda on: self._overlay("show_vps", on),
+            checkable=True,
         )
         self.act_show_horizon = A(
-            t("&Horizon"), lambda on: self._overlay("show_horizon", on), checkable=True
+            translate("MainWindow", "&Horizon"),
+            lambda on: self._overlay("show_horizon", on),
+            checkable=True,
         )
         self.act_report = A(
-            t("&Report (PDF)…"),
+            translate("MainWindow", "&Report (PDF)…"),
             self.report_dialog,
             QKeySequence("Ctrl+P"),
-            tip=t("The court report: camera, references, measurements with σ"),
+            tip=translate(
+                "MainWindow", "The court report: camera, references, measurements with σ"
+            ),
         )
-        self.act_shortcuts = A(t("&Keyboard shortcuts"), self.show_shortcuts, QKeySequence("F1"))
-        self.act_manual = A(t("&Manual"), self.show_manual)
-        self.act_sample = A(t("Open the &sample"), self.open_sample)
-        self.act_about = A(t("&About sv3dvision"), self.show_about)
+        self.act_shortcuts = A(
+            translate("MainWindow", "&Keyboard shortcuts"), self.show_shortcuts, QKeySequence("F1")
+        )
+        self.act_manual = A(translate("MainWindow", "&Manual"), self.show_manual)
+        self.act_sample = A(translate("MainWindow", "Open the &sample"), self.open_sample)
+        self.act_about = A(translate("MainWindow", "&About sv3dvision"), self.show_about)
         self.act_about.setMenuRole(QAction.AboutRole)
         self.export_actions = []
         for label, fmt, level, filt in exports.EXPORTS:
@@ -157,28 +185,28 @@ class ActionsMixin:
         # (``self.menus["view"].addAction(...)``); docks listed in ``self.docks`` appear in
         # the View menu without more code
         self.menus = {}
-        menu = self.menus["file"] = self.menuBar().addMenu(t("&File"))
+        menu = self.menus["file"] = self.menuBar().addMenu(translate("MainWindow", "&File"))
         menu.addAction(self.act_open)
-        self.recent_menu = menu.addMenu(t("Open &Recent"))
+        self.recent_menu = menu.addMenu(translate("MainWindow", "Open &Recent"))
         self.recent_menu.aboutToShow.connect(self._fill_recent)
         menu.addSeparator()
         menu.addAction(self.act_save)
         menu.addAction(self.act_save_as)
         menu.addSeparator()
-        self.export_menu = menu.addMenu(t("&Export"))
+        self.export_menu = menu.addMenu(translate("MainWindow", "&Export"))
         for a in self.export_actions:
             self.export_menu.addAction(a)
         menu.addAction(self.act_report)
         menu.addSeparator()
         menu.addAction(self.act_quit)
-        menu = self.menus["edit"] = self.menuBar().addMenu(t("&Edit"))
+        menu = self.menus["edit"] = self.menuBar().addMenu(translate("MainWindow", "&Edit"))
         menu.addAction(self.act_undo)
         menu.addAction(self.act_redo)
-        menu = self.menus["view"] = self.menuBar().addMenu(t("&View"))
+        menu = self.menus["view"] = self.menuBar().addMenu(translate("MainWindow", "&View"))
         for a in (self.act_zoom_in, self.act_zoom_out, self.act_fit, self.act_1to1, self.act_loupe):
             menu.addAction(a)
         menu.addSeparator()
-        self.lines_view_menu = menu.addMenu(t("&Lines shown"))
+        self.lines_view_menu = menu.addMenu(translate("MainWindow", "&Lines shown"))
         self.line_family_actions = {}
         for family in self.canvas.layers:
             self._add_line_family(family)
@@ -190,23 +218,25 @@ class ActionsMixin:
         ):
             menu.addAction(a)
         menu.addSeparator()
+        i18n.add_language_menu(menu, self.settings, self)  # effective on the next start
+        menu.addSeparator()
         # the panels' toggles last, refreshed each time the menu opens
         self.view_menu = menu
         self._panel_actions: list = []
         menu.aboutToShow.connect(self._fill_panels)
         self._fill_panels()
-        menu = self.menus["lines"] = self.menuBar().addMenu(t("&Lines"))
+        menu = self.menus["lines"] = self.menuBar().addMenu(translate("MainWindow", "&Lines"))
         menu.addAction(self.act_draw)
         menu.addAction(self.act_auto)
         menu.addSeparator()
         menu.addAction(self.act_auto_photo)
         menu.addAction(self.act_auto_project)
-        menu = self.menus["help"] = self.menuBar().addMenu(t("&Help"))
+        menu = self.menus["help"] = self.menuBar().addMenu(translate("MainWindow", "&Help"))
         for a in (self.act_shortcuts, self.act_manual, self.act_sample):
             menu.addAction(a)
         menu.addSeparator()
         menu.addAction(self.act_about)
-        tb = self.addToolBar(t("Main"))
+        tb = self.addToolBar(translate("MainWindow", "Main"))
         tb.setObjectName("toolbar_main")
         for a in (
             self.act_open,

@@ -14,6 +14,7 @@ import numpy as np
 from PySide6.QtGui import QImage
 
 from ...app import document, findings
+from ...app.findings import problem_text
 from ...app.translate import QT_TRANSLATE_NOOP, translate
 from ...core import AXES
 from ...io.project import ProjectError, save_project
@@ -163,7 +164,8 @@ class DocumentMixin:
         shown = self.banner_findings()
         self.banner.setText(
             "\n".join(
-                translate("MainWindow", "⚠ {message}").format(message=p.message) for p in shown
+                translate("MainWindow", "⚠ {message}").format(message=problem_text(p))
+                for p in shown
             )
         )
         self.banner.setVisible(bool(shown))

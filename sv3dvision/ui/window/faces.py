@@ -61,7 +61,9 @@ class FacesMixin:
         try:
             c.apply(confirm_faces(specs, label))
         except ModelError as err:
-            self.prompts.error(f"Cannot record the faces: {err}")
+            self.prompts.error(
+                translate("MainWindow", "Cannot record the faces: {reason}").format(reason=err)
+            )
         self._schedule_scene()
 
     def _proposed_faces(self) -> tuple[list, str]:

@@ -12,6 +12,7 @@ from PySide6.QtCore import Qt
 from PySide6.QtGui import QGuiApplication
 from PySide6.QtWidgets import QDockWidget, QLabel, QSplitter, QVBoxLayout, QWidget
 
+from ...app.translate import translate
 from .. import exports
 from .references import attach_references
 
@@ -36,15 +37,20 @@ class MeasuringMixin:
         for key, title, widget, area in (
             (
                 "measurements",
-                "Measurements",
-                self._placeholder("Open a photo or a project to measure."),
+                translate("MainWindow", "Measurements"),
+                self._placeholder(translate("MainWindow", "Open a photo or a project to measure.")),
                 Qt.BottomDockWidgetArea,
             ),
-            ("view3d", "3-D view", self.view3d_split, Qt.BottomDockWidgetArea),
+            (
+                "view3d",
+                translate("MainWindow", "3-D view"),
+                self.view3d_split,
+                Qt.BottomDockWidgetArea,
+            ),
             (
                 "constraint",
-                "Point constraint",
-                self._placeholder("Open a photo or a project."),
+                translate("MainWindow", "Point constraint"),
+                self._placeholder(translate("MainWindow", "Open a photo or a project.")),
                 Qt.LeftDockWidgetArea,
             ),
         ):
@@ -57,7 +63,9 @@ class MeasuringMixin:
         self.splitDockWidget(self.docks["measurements"], self.docks["view3d"], Qt.Horizontal)
         self.tabifyDockWidget(self.docks["evidence"], self.docks["constraint"])
         self._set_view3d_widget(
-            self._placeholder("The 3-D view appears with the first solved document.")
+            self._placeholder(
+                translate("MainWindow", "The 3-D view appears with the first solved document.")
+            )
         )
 
     @staticmethod
@@ -112,7 +120,11 @@ class MeasuringMixin:
         else:
             self._set_view3d_widget(
                 self._placeholder(
-                    "The 3-D view needs a display: it cannot render on Qt's offscreen platform."
+                    translate(
+                        "MainWindow",
+                        "The 3-D view needs a display: it cannot render on Qt's offscreen "
+                        "platform.",
+                    )
                 )
             )
         tools.liveValues.connect(self.table.set_live_values)
