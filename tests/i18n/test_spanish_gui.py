@@ -46,6 +46,22 @@ def test_the_panels_in_spanish_with_decimal_commas(spanish, make_window, sample)
     w.geometry_panel.set_caption(w.controller.solution)
     caption = w.geometry_panel.caption.text()
     assert caption.startswith("El punto principal (") and re.search(r"f = \d+,\d px", caption)
+    # the camera panel and the measurement table: Spanish words, decimal commas
+    assert re.fullmatch(r"\d+,\d ± \d+,\d px", w.camera_panel.focal.text()), (
+        w.camera_panel.focal.text()
+    )
+    model = w.table.model
+    headers = [model.headerData(i, Qt.Horizontal) for i in range(model.columnCount())]
+    assert headers[:3] == ["Medición", "Tipo", "Puntos"] and "IC 95 %" in headers
+    row = next(
+        r for r in range(model.rowCount()) if model.data(model.index(r, 0)) == "person_height"
+    )
+    kind, value = model.data(model.index(row, 1)), model.data(model.index(row, 3))
+    assert kind == "altura" and re.fullmatch(r"1,86\d", value), (kind, value)
+    ci = model.data(model.index(row, headers.index("IC 95 %")))
+    assert re.fullmatch(r"\[1,8\d\d; 1,9\d\d\]", ci), ci
+    menus = [a.text() for a in w.menuBar().actions()]
+    assert menus[:3] == ["&Archivo", "&Editar", "&Ver"], menus
 
 
 def _run(*args, env_extra):
