@@ -1202,6 +1202,10 @@ vértices: {corners}</translation>
         <translation>No se puede abrir {name}: {reason}</translation>
     </message>
     <message>
+        <source>{name} holds {n} photos of one scene; this version of the window opens one-photo projects only: measure it with &apos;sv3dvision measure {name}&apos;</source>
+        <translation>{name} contiene {n} fotos de una misma escena; esta versión de la ventana solo abre proyectos de una foto: mídalo con «sv3dvision measure {name}»</translation>
+    </message>
+    <message>
         <source>The photo of this project cannot be shown (see the warning above).</source>
         <translation>La foto de este proyecto no se puede mostrar (véase el aviso superior).</translation>
     </message>
