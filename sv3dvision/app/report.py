@@ -33,7 +33,7 @@ from ..model.project import Project, scene_inputs
 from ..version import program_version
 from . import report_figures as figures
 from . import report_tables as tables
-from .findings import integrity_failures, integrity_problem, warning_list
+from .findings import integrity_failures, integrity_problem, problem_text, warning_list
 from .presentation import UnitIntroducer, fixed, with_sigma
 from .reference_checks import reference_problems
 from .report_html import NEW_PAGE
@@ -56,7 +56,7 @@ from .report_text import (
     assumptions,
     horizon_text,
 )
-from .translate import QT_TRANSLATE_NOOP, translate
+from .translate import QT_TRANSLATE_NOOP, long_date, translate
 
 if TYPE_CHECKING:
     from ..io.project import LoadedProject
@@ -126,7 +126,7 @@ class ReportContent:
     author: str = ""
     subject: str = ""
     creator: str = ""
-    page_text: str = "page {n} of {total}"
+    page_text: str = QT_TRANSLATE_NOOP("report", "page {n} of {total}")  # English by default
 
 
 # The texts this module translates at run time through _t(...),
@@ -185,13 +185,20 @@ def audit_entry_id(when: _dt.datetime) -> str:
 
 
 def format_when(when: _dt.datetime) -> str:
-    """``2026-12-18 15:56:15 CET (UTC+01:00)``: local time with its zone and offset."""
+    """``2026-12-18 15:56:15 CET (UTC+01:00)``: local time with its zone and offset, the
+    date as the user's language writes it (``18 de diciembre de 2026, 15:56:15 CET ...``)."""
     off = when.utcoffset() or _dt.timedelta(0)
     sign = "+" if off >= _dt.timedelta(0) else "-"
     minutes = abs(int(off.total_seconds())) // 60
     zone = when.tzname() or ""
     offset = f"UTC{sign}{minutes // 60:02d}:{minutes % 60:02d}"
-    return f"{when:%Y-%m-%d %H:%M:%S} {zone} ({offset})".replace("  ", " ")
+    text = translate("report", "{date} {time} {zone} ({offset})").format(
+        date=long_date(when.year, when.month, when.day),
+        time=f"{when:%H:%M:%S}",
+        zone=zone,
+        offset=offset,
+    )
+    return text.replace("  ", " ")
 
 
 def take_values(project: Project, measurement_id: str) -> list[float]:
@@ -503,7 +510,7 @@ def strict_refusal(problems: list[Problem]) -> str | None:
         return None
     p = failures[0]
     return translate("report", "--strict: {where}: {message}").format(
-        where=p.where or "image", message=p.message
+        where=p.where or "image", message=problem_text(p)
     )
 
 

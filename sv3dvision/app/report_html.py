@@ -10,6 +10,7 @@ from collections.abc import Iterable, Sequence
 from typing import Any
 
 from ..core.problems import Problem
+from .findings import problem_text
 from .presentation import UnitIntroducer, axis_hex
 from .translate import QT_TRANSLATE_NOOP, translate
 
@@ -89,11 +90,11 @@ def problem_item(p: Problem) -> str:
         if p.severity == "error"
         else _t("warning")
     )
-    return f"<li><b>{escape(sev)}</b>: {escape(where)}{escape(p.message)}</li>"
+    return f"<li><b>{escape(sev)}</b>: {escape(where)}{escape(problem_text(p))}</li>"
 
 
 def integrity_box(failures: list[Problem]) -> str:
-    lines = "".join(f"<p>{escape(p.message)}</p>" for p in failures)
+    lines = "".join(f"<p>{escape(problem_text(p))}</p>" for p in failures)
     head = _t("INTEGRITY CHECK FAILED")
     tail = _t(
         "The results below must not be relied on until the photograph is verified "

@@ -12,6 +12,7 @@ from typing import Any
 from ..core.solve import Solution
 from ..model.project import Project
 from . import report_tables as tables
+from .findings import message_text
 from .presentation import fixed
 from .translate import QT_TRANSLATE_NOOP, translate
 
@@ -211,7 +212,11 @@ def horizon_text(cam: Any) -> list[str]:
     corrected = bool(cam.k1 or cam.k2)
     out = [_t(HORIZON_CORRECTED if corrected else HORIZON)]
     if he is None or he.v is None:
-        reason = he.reason if he is not None and he.reason else _t("the camera is not known")
+        reason = (
+            message_text(he.reason)
+            if he is not None and he.reason
+            else _t("the camera is not known")
+        )
         out.append(
             translate(
                 "report",
@@ -251,12 +256,12 @@ def horizon_text(cam: Any) -> list[str]:
                 "report",
                 "The horizon lies {position}: it is outside the photograph and "
                 "was found by extending the lines of the scene.",
-            ).format(position=he.position)
+            ).format(position=message_text(he.position))
         )
     if ci is None:
         out.append(
             translate("report", "No uncertainty can be given for these heights: {reason}.").format(
-                reason=he.reason
+                reason=message_text(he.reason)
             )
         )
     return out

@@ -5,6 +5,11 @@ decimal separator whatever the locale): ``id, kind, points, value, sigma, ci95_l
 ci95_high, unit``; ``points`` joins the point ids with ``;``; unknown values are empty.
 Full precision (repr of the float): rounding is for the reader, not for the file.
 
+The locale's form (``decimal_point=","``, the GUI's "local number format" entry, for a
+spreadsheet set to Spanish): the same columns separated by ``;``, numbers with a decimal
+comma, and a first line ``sep=;`` that states the separator (spreadsheets read it and do not
+show it). The default, neutral form has no such line.
+
 Formula injection: a spreadsheet runs a cell that starts with ``=``, ``+``, ``-``, ``@``,
 a tab or a carriage return as a formula (``=HYPERLINK(...)`` as a point name). Every *text*
 cell (ids, labels, point names, kinds, units) starting with one of them is written with a
@@ -56,7 +61,7 @@ def neutralise_cell(text: str) -> str:
     return "'" + text if text.startswith(FORMULA_STARTS) else text
 
 
-def _cell(x: object) -> str:
+def _cell(x: object, decimal_point: str = ".") -> str:
     if x is None:
         return ""
     if isinstance(x, str):
@@ -66,20 +71,27 @@ def _cell(x: object) -> str:
     if isinstance(x, numbers.Integral):
         return str(int(x))
     if isinstance(x, numbers.Real):  # numpy scalars too; repr(np.float64) is not the number
-        return repr(float(x))
+        return repr(float(x)).replace(".", decimal_point)
     return neutralise_cell(str(x))
 
 
 def csv_table(
-    header: Sequence[object], rows: Iterable[Sequence[object]], lineterminator: str = "\r\n"
+    header: Sequence[object],
+    rows: Iterable[Sequence[object]],
+    lineterminator: str = "\r\n",
+    decimal_point: str = ".",
 ) -> str:
     """CSV text (RFC 4180 quoting) of ``header`` and ``rows``: numbers in full precision,
-    None empty, text cells neutralised against formula injection (:func:`neutralise_cell`)."""
+    None empty, text cells neutralised against formula injection (:func:`neutralise_cell`).
+    ``decimal_point=","``: the locale's form (``sep=;`` first, ``;`` between cells)."""
     buf = io.StringIO()
-    w = csv.writer(buf, lineterminator=lineterminator)
+    delimiter = "," if decimal_point == "." else ";"
+    if delimiter != ",":
+        buf.write(f"sep={delimiter}{lineterminator}")
+    w = csv.writer(buf, lineterminator=lineterminator, delimiter=delimiter)
     w.writerow([_cell(h) for h in header])
     for row in rows:
-        w.writerow([_cell(c) for c in row])
+        w.writerow([_cell(c, decimal_point) for c in row])
     return buf.getvalue()
 
 
@@ -87,8 +99,11 @@ def _float(x: float | None) -> float | None:
     return None if x is None else float(x)
 
 
-def measurements_csv(solution: Solution, labels: dict[str, str | None] | None = None) -> str:
-    """The measurements as CSV; ``labels``: {id: the user's label} (the project's)."""
+def measurements_csv(
+    solution: Solution, labels: dict[str, str | None] | None = None, decimal_point: str = "."
+) -> str:
+    """The measurements as CSV; ``labels``: {id: the user's label} (the project's);
+    ``decimal_point=","``: the locale's form (see the module doc)."""
     labels = labels or {}
     rows = []
     for m in solution.measurements:
@@ -106,7 +121,7 @@ def measurements_csv(solution: Solution, labels: dict[str, str | None] | None = 
                 labels.get(m.id) or "",
             ]
         )
-    return csv_table(CSV_COLUMNS, rows)
+    return csv_table(CSV_COLUMNS, rows, decimal_point=decimal_point)
 
 
 def solution_json(solution: Solution, input_info: dict[str, Any] | None = None) -> str:
@@ -120,8 +135,9 @@ def csv_files(
     solution: Solution,
     path: str | os.PathLike[str],
     labels: dict[str, str | None] | None = None,
+    decimal_point: str = ".",
 ) -> list[tuple[Path, bytes]]:
-    return [(Path(path), measurements_csv(solution, labels).encode("utf-8"))]
+    return [(Path(path), measurements_csv(solution, labels, decimal_point).encode("utf-8"))]
 
 
 def json_files(
