@@ -13,7 +13,7 @@ import os
 import sys
 from pathlib import Path
 
-from .common import CommandError, add_lang_argument, refuse_overwrite
+from .common import CommandError, add_force_argument, add_lang_argument, refuse_overwrite
 
 NAME = "gui"
 HELP = "open the desktop application (optionally on an image or a project)"
@@ -65,6 +65,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--select", metavar="AXIS:INDEX", help="with --screenshot: select a line, e.g. X:0"
     )
+    add_force_argument(parser)
     add_lang_argument(parser)
 
 
@@ -83,7 +84,7 @@ def run(args) -> int:
             raise CommandError(
                 f"--screenshot {args.screenshot}: the picture is written as PNG; name it .png"
             )
-        refuse_overwrite(args.screenshot, "--screenshot", input=args.input)
+        refuse_overwrite(args.screenshot, "--screenshot", args.force, input=args.input)
     if not _has_display():
         if not args.screenshot:
             raise CommandError(

@@ -33,6 +33,17 @@ def test_screenshot_of_the_sample(sample, tmp_path):
     assert "Traceback" not in r.stderr
 
 
+def test_an_existing_screenshot_is_replaced_only_with_force(sample, tmp_path):
+    """The refusal names --force, so the command must have it (it had not)."""
+    out = tmp_path / "shot.png"
+    out.write_bytes(b"keep me")
+    r = _run(str(sample), "--screenshot", str(out), "--size", "1000x700")
+    assert r.returncode == 2 and "--force" in r.stderr and out.read_bytes() == b"keep me"
+    r = _run(str(sample), "--screenshot", str(out), "--size", "1000x700", "--force")
+    assert r.returncode == 0, r.stderr
+    assert QImage(str(out)).width() == 1000
+
+
 def test_user_errors_are_one_line(tmp_path):
     r = _run(str(tmp_path / "missing.json"), "--screenshot", str(tmp_path / "x.png"))
     assert r.returncode == 2 and "no such file" in r.stderr and "Traceback" not in r.stderr
