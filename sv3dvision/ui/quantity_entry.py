@@ -26,7 +26,7 @@ from PySide6.QtWidgets import (
 )
 
 from ..app.presentation import display_unit
-from ..app.translate import translate
+from ..app.translate import decimal_point, decimal_text, translate
 from ..app.units import LENGTH_UNITS, Length, UnitsError, parse_length, to_unit
 
 __all__ = ["QuantityEntry", "DecimalSpinBox", "metres_text"]
@@ -152,8 +152,9 @@ class QuantityEntry(QWidget):
 
 class DecimalSpinBox(QDoubleSpinBox):
     """A QDoubleSpinBox that reads ``.`` and ``,`` both as the decimal mark, whatever the
-    system locale, and shows ``.`` (a comma typed turns into a point as it is typed, so the
-    box shows what it understood). No thousands separators: a second mark is refused.
+    system locale, and shows the decimal mark of the program's language
+    (:func:`sv3dvision.app.translate.decimal_point`: ``,`` in Spanish, ``.`` in English),
+    like every other number on screen. No thousands separators: a second mark is refused.
     Use it instead of QDoubleSpinBox for every number a person types."""
 
     def __init__(self, parent: QWidget | None = None) -> None:
@@ -165,10 +166,18 @@ class DecimalSpinBox(QDoubleSpinBox):
         self.setLocale(c)
 
     def validate(self, text: str, pos: int) -> Any:
-        return super().validate(text.replace(",", "."), pos)
+        result = super().validate(text.replace(",", "."), pos)
+        mark = decimal_point()
+        if mark != "." and isinstance(result, tuple) and len(result) == 3:
+            state, shown, at = result  # the text Qt puts back in the box: the language's mark
+            return state, shown.replace(".", mark), at
+        return result
 
     def fixup(self, text: str) -> str:
         return super().fixup(text.replace(",", "."))
 
     def valueFromText(self, text: str) -> float:
         return super().valueFromText(text.replace(",", "."))
+
+    def textFromValue(self, value: float) -> str:
+        return decimal_text(super().textFromValue(value))

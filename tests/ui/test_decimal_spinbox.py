@@ -61,3 +61,24 @@ def test_the_windows_number_boxes_in_that_locale(make_window, sample, locale, na
     panel.lock_focal.setChecked(True)
     typed(panel.known_focal, "1321.33" if name == "es_ES" else "1321,33")
     assert panel.known_focal.value() == pytest.approx(1321.33)
+
+
+def test_the_box_shows_the_languages_decimal_mark(qtbot):
+    """In Spanish every number on screen has a decimal comma, the boxes too (they showed
+    1321.33 beside 1321,3 ± 6,6 px); both marks are still read."""
+    from sv3dvision.app.translate import set_number_format
+
+    set_number_format(",")
+    try:
+        spin = DecimalSpinBox()
+        qtbot.addWidget(spin)
+        spin.setRange(0.0, 100000.0)
+        spin.setDecimals(2)
+        spin.setSuffix(" px")
+        for text in ("1.5", "1,5"):
+            typed(spin, text)
+            assert spin.value() == 1.5 and spin.text() == "1,50 px", text
+        typed(spin, "1321.33")
+        assert spin.value() == pytest.approx(1321.33) and spin.text() == "1321,33 px"
+    finally:
+        set_number_format(".")
