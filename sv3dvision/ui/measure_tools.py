@@ -91,6 +91,9 @@ from .point_edits import PointEditsMixin
 from .prompts import Prompts, QtPrompts
 from .quantity_entry import DecimalSpinBox
 
+# the tools that make a measurement (the rest place or select points)
+MEASURING_TOOLS = ("height", "distance", "area", "angle", "reference", "face")
+
 PICK_RADIUS_PX = 8.0  # screen pixels within which a click picks an existing point
 
 
@@ -185,6 +188,7 @@ class MeasureTools(PlacingMixin, PointEditsMixin, QObject):
         self._evaluator: LiveEvaluator | None = None
         self.sigma_box: QDoubleSpinBox | None = None  # made by toolbar()
         self.placement_box: PlacementBox | None = None  # made by toolbar()
+        self.measurement_bar: QToolBar | None = None  # made by toolbar()
         self._over_point = False  # the cursor is over an existing point (hover)
         # the constraint of a new point (the "New points on" box): None until chosen
         self.placement_on: str | None = None
@@ -618,8 +622,13 @@ class MeasureTools(PlacingMixin, PointEditsMixin, QObject):
         self.placement_box = box
         bar.addWidget(box)
         bar.addSeparator()
-        for act in self.actions.actions():
-            bar.addAction(act)
+        # the measuring tools on a bar of their own (``measurement_bar``), which the window
+        # puts beside its main toolbar: one row of every tool is cut off at 1366 px
+        measuring = QToolBar(translate("MeasureTools", "Measurements"), parent)
+        measuring.setObjectName("measurement_toolbar")
+        for tool, act in self._action.items():
+            (measuring if tool in MEASURING_TOOLS else bar).addAction(act)
+        self.measurement_bar = measuring
         bar.addSeparator()
         bar.addWidget(QLabel(" " + translate("MeasureTools", "point σ") + " ", bar))
         spin = DecimalSpinBox(bar)  # . or , whatever the locale

@@ -82,3 +82,25 @@ def test_a_recorded_face_is_renamed_and_deleted_from_the_faces_panel(make_window
     assert w.delete_face("rug") and w.controller.project.faces == []
     w.act_undo.trigger()
     assert [f.id for f in w.controller.project.faces] == ["rug"]
+
+
+def test_every_tool_is_on_screen_at_1366_px(make_window, sample, qtbot):
+    """A police laptop's 1366 px: the measuring tools sit beside the main toolbar and the
+    placement ones on their own row, so no tool hides behind Qt's » button (Angle, Reference
+    distance, Face and the point σ did when they shared one row)."""
+    from PySide6.QtWidgets import QApplication
+
+    w = make_window()
+    w.resize(1366, 768)
+    assert w.open_path(sample)
+    settle(w)
+    QApplication.processEvents()
+    bars = (w.measure_toolbar, w.measure_tools.measurement_bar)
+    hidden = [
+        a.text() or a.objectName()
+        for bar in bars
+        for a in bar.actions()
+        if bar.widgetForAction(a) is not None and not bar.widgetForAction(a).isVisible()
+    ]
+    assert hidden == []
+    assert w.measure_tools.measurement_bar.isVisible()

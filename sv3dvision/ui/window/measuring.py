@@ -102,7 +102,10 @@ class MeasuringMixin:
             return
         self.measure_tools = tools = MeasureTools(c, self.canvas, self, prompts=self.prompts)
         self.measure_toolbar = tools.toolbar(self)
-        self.addToolBarBreak()  # a row of its own: beside the main toolbar its tools are cut off
+        # the measuring tools beside the main toolbar, the placement ones on a row of their
+        # own: all of them on one row are cut off at 1366 px
+        self.addToolBar(tools.measurement_bar)
+        self.addToolBarBreak()
         self.addToolBar(self.measure_toolbar)
         self.table = MeasurementTable(c)
         self.table.setAutoFillBackground(True)
