@@ -1067,7 +1067,7 @@ vértices: {corners}</translation>
     </message>
     <message>
         <source>&amp;Auto-extract lines</source>
-        <translation>E&amp;xtraer líneas automáticamente</translation>
+        <translation>E&amp;xtraer líneas (auto)</translation>
     </message>
     <message>
         <source>Extract lines automatically when a &amp;photo is opened</source>
@@ -1468,6 +1468,10 @@ vértices: {corners}</translation>
         <translation>Medir</translation>
     </message>
     <message>
+        <source>Measurements</source>
+        <translation>Mediciones</translation>
+    </message>
+    <message>
         <source>point σ</source>
         <translation>σ del punto</translation>
     </message>
@@ -1525,7 +1529,7 @@ vértices: {corners}</translation>
     </message>
     <message>
         <source>Reference distance</source>
-        <translation>Distancia de referencia</translation>
+        <translation>Referencia</translation>
     </message>
     <message>
         <source>Face</source>
