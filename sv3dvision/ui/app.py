@@ -15,18 +15,6 @@ from PySide6.QtWidgets import QApplication
 from .prompts import ScriptedPrompts
 from .window import MainWindow
 
-DOCKS = (
-    "lines",
-    "auto",
-    "geometry",
-    "camera",
-    "evidence",
-    "measurements",
-    "view3d",
-    "constraint",
-    "references",
-)
-
 
 def dark_palette() -> QPalette:
     """A neutral dark palette: a photo is judged best on grey, not on white."""
@@ -122,7 +110,7 @@ def main(
     if not screenshot:
         return app.exec()
     settle(window)
-    if show in DOCKS:
+    if show in window.docks:  # the names `gui --show` offers (cli.gui.DOCKS)
         window.docks[show].show()
         window.docks[show].raise_()
     if geometry:

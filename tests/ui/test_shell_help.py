@@ -245,3 +245,13 @@ def _any_edit(w):
     seg = w.controller.project.vanishing_lines["X"][0]
     moved = (seg[0] + 0.5, seg[1], seg[2], seg[3])
     return commands.move_line("X", 0, moved)
+
+
+def test_gui_show_offers_exactly_the_windows_panels(make_window, sample):
+    """`gui --show` names panels from the command line's list (Qt-free); the window's docks
+    are the truth it is checked against (ui.app kept a copy of the list before)."""
+    from sv3dvision.cli.gui import DOCKS
+
+    w = make_window()
+    assert w.open_path(sample)
+    assert set(DOCKS) == set(w.docks)
